@@ -1,0 +1,119 @@
+"""Surface materials: the lecture's coefficients and OpenGL's colours, one object.
+
+The lecture writes the ambient, diffuse and specular reflectances as a scalar
+coefficient times a colour, ``k_a O_d``, ``k_d O_d`` and ``k_s O_s``; OpenGL
+stores their products directly (``GL_AMBIENT``, ``GL_DIFFUSE``,
+``GL_SPECULAR``). :class:`Material` stores the products, and
+:meth:`Material.from_coefficients` builds one from ``k`` and ``O`` separately.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+__all__ = ["Material", "as_rgb"]
+
+
+def as_rgb(value, name: str = "colour") -> tuple[float, float, float]:
+    """Turn a scalar grey or an RGB(A) sequence into an RGB tuple of floats.
+
+    A scalar ``g`` means ``(g, g, g)``; a 4-vector drops its alpha.
+    Raises ``ValueError`` naming ``name`` for anything else or for non-finite values.
+    """
+    a = np.asarray(value, dtype=np.float64).reshape(-1)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    elif a.size == 4:
+        a = a[:3]
+    if a.size != 3:
+        raise ValueError(f"{name}: expected a number or 3 numbers (RGB), got {value!r}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name}: expected finite numbers, got {value!r}")
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
+@dataclass
+class Material:
+    """A surface's reflectances for the local illumination model.
+
+    Attributes
+    ----------
+    ambient : RGB, each >= 0 (usually 0..1)
+        ``k_a O_d``: the fraction of ambient light reflected. OpenGL default 0.2.
+    diffuse : RGB, >= 0
+        ``k_d O_d``: Lambertian reflectance. OpenGL default 0.8.
+    specular : RGB, >= 0
+        ``k_s O_s``: the highlight colour. OpenGL default 0.
+    emission : RGB, >= 0
+        Light the surface gives off itself (not cast on others by local models).
+    shininess : float, >= 0
+        The specular exponent ``n`` (1 to several hundred; OpenGL allows 0..128).
+    alpha : float in [0, 1]
+        Opacity; OpenGL takes the lit alpha from the diffuse alpha.
+    reflectance : RGB in [0, 1]
+        Mirror reflection weight, used by the ray tracer.
+    transmission : RGB in [0, 1]
+        Transmitted fraction (transparent surfaces), used by the ray tracer.
+    ior : float > 0
+        Index of refraction (MTL ``Ni``), used by the ray tracer.
+    illum : int or None
+        The MTL illumination model 0..10 when the material came from an MTL file.
+    name : str
+        For messages and presets.
+    """
+
+    ambient: tuple = (0.2, 0.2, 0.2)
+    diffuse: tuple = (0.8, 0.8, 0.8)
+    specular: tuple = (0.0, 0.0, 0.0)
+    emission: tuple = (0.0, 0.0, 0.0)
+    shininess: float = 0.0
+    alpha: float = 1.0
+    reflectance: tuple = (0.0, 0.0, 0.0)
+    transmission: tuple = (0.0, 0.0, 0.0)
+    ior: float = 1.0
+    illum: int | None = None
+    name: str = ""
+    fresnel: bool = False
+
+    def __post_init__(self):
+        for f in ("ambient", "diffuse", "specular", "emission", "reflectance", "transmission"):
+            rgb = as_rgb(getattr(self, f), f)
+            if min(rgb) < 0:
+                raise ValueError(f"{f}: expected values >= 0, got {rgb}")
+            setattr(self, f, rgb)
+        self.shininess = float(self.shininess)
+        if not np.isfinite(self.shininess) or self.shininess < 0:
+            raise ValueError(f"shininess: expected a finite number >= 0, got {self.shininess}")
+        self.alpha = float(self.alpha)
+        if not 0.0 <= self.alpha <= 1.0:
+            raise ValueError(f"alpha: expected 0..1, got {self.alpha}")
+        self.ior = float(self.ior)
+        if not np.isfinite(self.ior) or self.ior <= 0:
+            raise ValueError(f"ior: expected a number > 0, got {self.ior}")
+
+    @classmethod
+    def from_coefficients(cls, O_d, k_a: float = 0.2, k_d: float = 0.8, k_s: float = 0.0,
+                          O_s=(1.0, 1.0, 1.0), n: float = 0.0, **kw) -> "Material":
+        """The lecture's parametrisation: ``ambient = k_a O_d``, ``diffuse = k_d O_d``,
+        ``specular = k_s O_s``, ``shininess = n``.
+
+        >>> m = Material.from_coefficients((1, 0.5, 0), k_a=0.1, k_d=0.6, k_s=0.4, n=20)
+        >>> m.diffuse
+        (0.6, 0.3, 0.0)
+        """
+        O_d = np.asarray(as_rgb(O_d, "O_d"))
+        O_s = np.asarray(as_rgb(O_s, "O_s"))
+        for k, v in (("k_a", k_a), ("k_d", k_d), ("k_s", k_s)):
+            if not 0.0 <= float(v) <= 1.0:
+                raise ValueError(f"{k}: expected 0..1, got {v}")
+        return cls(ambient=tuple(k_a * O_d), diffuse=tuple(k_d * O_d),
+                   specular=tuple(k_s * O_s), shininess=n, **kw)
+
+    def replace(self, **changes) -> "Material":
+        """A copy with some fields changed."""
+        return replace(self, **changes)
+
+
+Material.DEFAULT = Material()

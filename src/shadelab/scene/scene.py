@@ -1,0 +1,100 @@
+"""A scene: a camera, lights, objects with materials, the light model and the atmosphere."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .camera import Camera
+from .lightmodel import DepthCue, Fog, LightModel
+from .lights import AmbientLight
+from .material import Material, as_rgb
+from .mesh import Mesh
+
+__all__ = ["Scene", "SceneObject"]
+
+
+@dataclass
+class SceneObject:
+    """A mesh placed in the world with a material.
+
+    Attributes
+    ----------
+    mesh : Mesh, or a shape with ``to_mesh()`` (analytic spheres and planes)
+    material : Material
+        Front-face material.
+    back_material : Material or None
+        Back-face material under two-sided lighting; ``None`` means the front one.
+    transform : (4, 4) float64
+        Object -> world.
+    crease_angle : float, degrees
+        Used when the mesh has no normals: normals are generated with it.
+    """
+
+    mesh: object
+    material: Material = field(default_factory=Material)
+    back_material: Material | None = None
+    transform: np.ndarray = field(default_factory=lambda: np.identity(4))
+    crease_angle: float = 180.0
+    name: str = ""
+
+    def __post_init__(self):
+        t = np.asarray(self.transform, dtype=np.float64)
+        if t.shape != (4, 4) or not np.all(np.isfinite(t)):
+            raise ValueError(f"transform: expected a finite 4x4 matrix, got shape {t.shape}")
+        if abs(np.linalg.det(t[:3, :3])) < 1e-300:
+            raise ValueError("transform: the 3x3 part is singular")
+        self.transform = t
+
+    def world_mesh(self) -> Mesh:
+        """The mesh in world space, with vertex normals (generated if missing)."""
+        mesh = self.mesh.to_mesh() if hasattr(self.mesh, "to_mesh") else self.mesh
+        if mesh.normals is None:
+            mesh = mesh.with_normals(self.crease_angle)
+        if np.array_equal(self.transform, np.identity(4)):
+            return mesh
+        return mesh.transformed(self.transform)
+
+
+@dataclass
+class Scene:
+    """Everything a renderer needs.
+
+    ``atmosphere`` is a :class:`Fog`, a :class:`DepthCue` or ``None``.
+    ``background`` is the colour of pixels no surface covers.
+    """
+
+    camera: Camera = field(default_factory=Camera)
+    lights: list = field(default_factory=list)
+    objects: list = field(default_factory=list)
+    light_model: LightModel = field(default_factory=LightModel)
+    atmosphere: Fog | DepthCue | None = None
+    background: tuple = (0.0, 0.0, 0.0)
+    name: str = ""
+
+    def __post_init__(self):
+        self.background = as_rgb(self.background, "background")
+
+    def add(self, mesh, material: Material | None = None, **kw) -> SceneObject:
+        """Add a mesh (or shape) with a material; returns the new object."""
+        obj = SceneObject(mesh, material or Material(), **kw)
+        self.objects.append(obj)
+        return obj
+
+    def global_ambient(self) -> np.ndarray:
+        """The light model's ambient plus every AmbientLight, (3,) float64."""
+        a = np.asarray(self.light_model.ambient, dtype=np.float64)
+        for light in self.lights:
+            if isinstance(light, AmbientLight):
+                a = a + np.asarray(light.ambient)
+        return a
+
+    def materials(self) -> list[Material]:
+        """Distinct materials in object order, front then back."""
+        out = []
+        for o in self.objects:
+            for m in (o.material, o.back_material):
+                if m is not None and not any(m is x for x in out):
+                    out.append(m)
+        return out
