@@ -1,0 +1,300 @@
+"""Rasterization kernels (Numba): triangles -> a visibility buffer.
+
+The rasterizer writes, for every pixel, the nearest triangle's id and the
+screen-space barycentric coordinates of the pixel centre in it (a
+*visibility buffer*). Shading then runs once per visible pixel
+(``shade.py``), which is what makes per-pixel Phong affordable.
+
+Rules, as OpenGL implementations (and Mesa's llvmpipe) apply them:
+
+* vertex window coordinates are snapped to 1/256 pixel (8 sub-pixel bits) and
+  edge functions are evaluated exactly in 64-bit integers;
+* a pixel is covered when its centre (x + 0.5, y + 0.5) is inside the triangle;
+  centres exactly on an edge belong to the triangle only if the edge is a
+  *top* or *left* edge, so triangles sharing an edge neither overlap nor leave
+  a gap;
+* depth is interpolated linearly in window space and compared per pixel.
+
+Window coordinates here are OpenGL's: x right, y up, row 0 at the bottom.
+``readable.py`` has the same rasterizer in plain NumPy for tests.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import get_num_threads, njit, prange
+
+SUBPIXEL_BITS = 8
+ONE = 1 << SUBPIXEL_BITS
+HALF = ONE >> 1
+
+# depth functions, in GL's order (GL_NEVER + k)
+NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
+# cull modes
+CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
+
+
+@njit(parallel=True, cache=True)
+def window_coords(clip, vx, vy, vw, vh, near_d, far_d, X, Y, Z, inv_w):
+    """Clip (n, 4) -> fixed-point window X, Y (int64, 1/256 px), depth Z and 1/w."""
+    for i in prange(clip.shape[0]):
+        w = clip[i, 3]
+        iw = 1.0 / w if w != 0.0 else 0.0
+        xn = clip[i, 0] * iw
+        yn = clip[i, 1] * iw
+        zn = clip[i, 2] * iw
+        xw = (xn + 1.0) * 0.5 * vw + vx
+        yw = (yn + 1.0) * 0.5 * vh + vy
+        X[i] = np.int64(np.round(xw * ONE))
+        Y[i] = np.int64(np.round(yw * ONE))
+        Z[i] = near_d + (far_d - near_d) * (zn + 1.0) * 0.5
+        inv_w[i] = iw
+
+
+@njit(cache=True)
+def _ceil_div(a, b):
+    return -((-a) // b)
+
+
+@njit(cache=True)
+def _pixel_range(lo, hi):
+    """Pixels whose centres p*ONE + HALF lie in [lo, hi] (fixed point)."""
+    return _ceil_div(lo - HALF, ONE), (hi - HALF) // ONE
+
+
+@njit(parallel=True, cache=True)
+def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_bands,
+                    n_chunks, bbox, facing, counts):
+    """Per triangle: facing, culling, pixel bounding box; per (chunk, band) counts.
+
+    bbox : (m, 4) int32 out, (px_lo, px_hi, py_lo, py_hi); facing : (m,) int8
+    out, 1 front, -1 back, 0 dropped. counts : (n_chunks, n_bands) int64 out.
+    The scissor box is [x0, x1) x [y0, y1) pixels.
+    """
+    m = faces.shape[0]
+    per = (m + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        for b in range(n_bands):
+            counts[c, b] = 0
+        for t in range(c * per, min(m, (c + 1) * per)):
+            facing[t] = 0
+            i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+            ax, ay, bx, by, cx, cy = X[i0], Y[i0], X[i1], Y[i1], X[i2], Y[i2]
+            area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+            if area == 0:
+                continue
+            front = (area > 0) == ccw_front
+            if cull == CULL_BOTH or (cull == CULL_BACK and not front) or (cull == CULL_FRONT and front):
+                continue
+            za, zb, zc = Z[i0], Z[i1], Z[i2]
+            if (za > 1.0 and zb > 1.0 and zc > 1.0) or (za < 0.0 and zb < 0.0 and zc < 0.0):
+                continue
+            px_lo, px_hi = _pixel_range(min(ax, bx, cx), max(ax, bx, cx))
+            py_lo, py_hi = _pixel_range(min(ay, by, cy), max(ay, by, cy))
+            px_lo = max(px_lo, x0)
+            px_hi = min(px_hi, x1 - 1)
+            py_lo = max(py_lo, y0)
+            py_hi = min(py_hi, y1 - 1)
+            if px_lo > px_hi or py_lo > py_hi:
+                continue
+            bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3] = px_lo, px_hi, py_lo, py_hi
+            facing[t] = 1 if front else -1
+            for b in range(py_lo // band_h, py_hi // band_h + 1):
+                counts[c, b] += 1
+
+
+@njit(parallel=True, cache=True)
+def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
+    """Write triangle ids into per-band lists; ``offsets`` (n_chunks, n_bands) are the
+    start positions (exclusive prefix sums of the counts, band-major)."""
+    m = facing.shape[0]
+    per = (m + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        pos = offsets[c].copy()
+        for t in range(c * per, min(m, (c + 1) * per)):
+            if facing[t] == 0:
+                continue
+            for b in range(bbox[t, 2] // band_h, bbox[t, 3] // band_h + 1):
+                bins[pos[b]] = t
+                pos[b] += 1
+
+
+@njit(cache=True)
+def _depth_pass(func, z, zbuf):
+    if func == LESS:
+        return z < zbuf
+    if func == LEQUAL:
+        return z <= zbuf
+    if func == ALWAYS:
+        return True
+    if func == GREATER:
+        return z > zbuf
+    if func == GEQUAL:
+        return z >= zbuf
+    if func == EQUAL:
+        return z == zbuf
+    if func == NOTEQUAL:
+        return z != zbuf
+    return False
+
+
+@njit(parallel=True, cache=True)
+def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, depth_func,
+                 depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2):
+    """Rasterize the binned triangles band by band into the visibility buffer.
+
+    depth : (H, W) float32; tri_id : (H, W) int32 (-1 empty); lam1, lam2 : (H, W)
+    float32 screen-space barycentrics of the triangle's 2nd and 3rd vertices.
+    Within a band, triangles go in submission order, so depth ties resolve as
+    in OpenGL (the earlier triangle stays under GL_LESS).
+    """
+    n_bands = band_start.shape[0] - 1
+    H = depth.shape[0]
+    for b in prange(n_bands):
+        row_lo = b * band_h
+        row_hi = min(H, row_lo + band_h) - 1
+        for k in range(band_start[b], band_start[b + 1]):
+            t = bins[k]
+            i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+            ax, ay, bx, by, cx, cy = X[i0], Y[i0], X[i1], Y[i1], X[i2], Y[i2]
+            za, zb, zc = Z[i0], Z[i1], Z[i2]
+            area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+            swapped = area < 0
+            if swapped:    # make it counter-clockwise; remember which lambda is which
+                bx, by, cx, cy = cx, cy, bx, by
+                zb, zc = zc, zb
+                area = -area
+            inv_area = 1.0 / area
+            # edge k is opposite vertex k: e0 = b->c, e1 = c->a, e2 = a->b
+            e0dx, e0dy = cx - bx, cy - by
+            e1dx, e1dy = ax - cx, ay - cy
+            e2dx, e2dy = bx - ax, by - ay
+            # top-left rule: a left edge runs downwards (dy < 0); a top edge is
+            # horizontal with the interior below (y up: dx < 0) or above (dx > 0)
+            if top_is_ymax:
+                bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx < 0)) else -1
+                bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx < 0)) else -1
+                bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx < 0)) else -1
+            else:
+                bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx > 0)) else -1
+                bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx > 0)) else -1
+                bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx > 0)) else -1
+            px_lo, px_hi = bbox[t, 0], bbox[t, 1]
+            py_lo, py_hi = max(bbox[t, 2], row_lo), min(bbox[t, 3], row_hi)
+            sx = px_lo * ONE + HALF
+            dzb = zb - za
+            dzc = zc - za
+            for py in range(py_lo, py_hi + 1):
+                sy = py * ONE + HALF
+                w0 = e0dx * (sy - by) - e0dy * (sx - bx)
+                w1 = e1dx * (sy - cy) - e1dy * (sx - cx)
+                w2 = e2dx * (sy - ay) - e2dy * (sx - ax)
+                for px in range(px_lo, px_hi + 1):
+                    if w0 + bias0 >= 0 and w1 + bias1 >= 0 and w2 + bias2 >= 0:
+                        l_b = w1 * inv_area
+                        l_c = w2 * inv_area
+                        z = za + l_b * dzb + l_c * dzc
+                        if z >= 0.0 and z <= 1.0:
+                            zf = np.float32(z)
+                            if not depth_test or _depth_pass(depth_func, zf, depth[py, px]):
+                                if depth_write:
+                                    depth[py, px] = zf
+                                tri_id[py, px] = t + tri_offset
+                                if swapped:
+                                    lam1[py, px] = l_c
+                                    lam2[py, px] = l_b
+                                else:
+                                    lam1[py, px] = l_b
+                                    lam2[py, px] = l_c
+                    w0 -= e0dy * ONE
+                    w1 -= e1dy * ONE
+                    w2 -= e2dy * ONE
+
+
+def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.0),
+              cull=CULL_NONE, ccw_front=True, depth_test=True, depth_func=LESS,
+              depth_write=True, top_is_ymax=False, buffers=None, tri_offset=0,
+              scissor=None):
+    """Rasterize triangles into a visibility buffer.
+
+    Parameters
+    ----------
+    clip : (n, 4) float64 clip coordinates (already clipped: w > 0).
+    faces : (m, 3) int vertex indices.
+    width, height : framebuffer size in pixels.
+    viewport : (x, y, w, h) in pixels, default the whole framebuffer.
+    cull : CULL_NONE / CULL_BACK / CULL_FRONT / CULL_BOTH; ``ccw_front``: which
+        winding (in window space, y up) is front-facing.
+    depth_func : LESS, LEQUAL, ... (GL order); ``depth_test`` off always writes.
+    top_is_ymax : which horizontal edges count as "top" for the fill rule:
+        False, the edge nearest row 0 of the image (top of a top-down image).
+    buffers : a :class:`VisBuffer` to draw into (several draws share a depth
+        buffer); ``tri_offset`` is added to triangle ids written.
+
+    Returns
+    -------
+    (VisBuffer, Vertices) : the buffers and the per-vertex window data
+    (``X``, ``Y`` fixed point, ``Z`` depth, ``inv_w``) plus per-triangle ``facing``.
+    """
+    n, m = len(clip), len(faces)
+    vx, vy, vw, vh = viewport if viewport is not None else (0, 0, width, height)
+    if buffers is None:
+        buffers = VisBuffer(width, height)
+    clip = np.ascontiguousarray(clip, dtype=np.float64)
+    faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
+    X = np.empty(n, np.int64)
+    Y = np.empty(n, np.int64)
+    Z = np.empty(n, np.float64)
+    inv_w = np.empty(n, np.float64)
+    if n:
+        window_coords(clip, float(vx), float(vy), float(vw), float(vh),
+                      float(depth_range[0]), float(depth_range[1]), X, Y, Z, inv_w)
+    sx0, sy0, sx1, sy1 = max(0, int(vx)), max(0, int(vy)), min(width, int(vx + vw)), min(height, int(vy + vh))
+    if scissor is not None:
+        sx0, sy0 = max(sx0, scissor[0]), max(sy0, scissor[1])
+        sx1, sy1 = min(sx1, scissor[0] + scissor[2]), min(sy1, scissor[1] + scissor[3])
+    facing = np.zeros(m, np.int8)
+    if m and sx1 > sx0 and sy1 > sy0:
+        band_h = 8 if height <= 256 else 16
+        n_bands = (height + band_h - 1) // band_h
+        n_chunks = max(1, min(4 * get_num_threads(), (m + 4095) // 4096))
+        bbox = np.empty((m, 4), np.int32)
+        counts = np.empty((n_chunks, n_bands), np.int64)
+        setup_triangles(faces, X, Y, Z, sx0, sy0, sx1, sy1, int(cull), bool(ccw_front),
+                        band_h, n_bands, n_chunks, bbox, facing, counts)
+        flat = counts.T.reshape(-1)                     # band-major
+        starts = np.zeros(len(flat) + 1, np.int64)
+        np.cumsum(flat, out=starts[1:])
+        offsets = starts[:-1].reshape(n_bands, n_chunks).T.copy()
+        band_start = np.ascontiguousarray(starts[::n_chunks])
+        bins = np.empty(starts[-1], np.int64)
+        bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins)
+        raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
+                     int(depth_func), bool(depth_write), bool(top_is_ymax), int(tri_offset),
+                     buffers.depth, buffers.tri, buffers.lam1, buffers.lam2)
+    return buffers, Vertices(X, Y, Z, inv_w, facing)
+
+
+class VisBuffer:
+    """Per-pixel depth (float32, cleared to ``clear_depth``), nearest triangle id
+    (int32, -1 for none) and its barycentrics ``lam1``, ``lam2`` (float32), all
+    (H, W) with row 0 at the bottom (OpenGL's window order)."""
+
+    def __init__(self, width, height, clear_depth=1.0):
+        self.width, self.height = width, height
+        self.depth = np.full((height, width), clear_depth, np.float32)
+        self.tri = np.full((height, width), -1, np.int32)
+        self.lam1 = np.zeros((height, width), np.float32)
+        self.lam2 = np.zeros((height, width), np.float32)
+
+    def clear(self, depth=True, clear_depth=1.0):
+        self.tri.fill(-1)
+        if depth:
+            self.depth.fill(clear_depth)
+
+
+class Vertices:
+    """Window-space vertex data from :func:`rasterize` and triangle facing."""
+
+    def __init__(self, X, Y, Z, inv_w, facing):
+        self.X, self.Y, self.Z, self.inv_w, self.facing = X, Y, Z, inv_w, facing
