@@ -94,6 +94,11 @@ class Mesh:
     colors : (n, 3) float64 or None
         Optional per-vertex colours (used where a material asks for them).
     name : str
+    source : dict or None
+        How the mesh was made, so a scene file can name it instead of listing
+        its triangles: ``{"mesh": "uv_sphere", "segments": 8, ...}`` for a
+        primitive, ``{"file": path, "part": i}`` for a mesh file. Meshes derived
+        from another (``with_normals``, ``transformed``, ``merged``) have none.
     """
 
     vertices: np.ndarray
@@ -101,6 +106,7 @@ class Mesh:
     normals: np.ndarray | None = None
     colors: np.ndarray | None = None
     name: str = ""
+    source: dict | None = None
 
     def __post_init__(self):
         v = np.asarray(self.vertices, dtype=np.float64)
@@ -146,7 +152,8 @@ class Mesh:
     def copy(self) -> "Mesh":
         return Mesh(self.vertices.copy(), self.faces.copy(),
                     None if self.normals is None else self.normals.copy(),
-                    None if self.colors is None else self.colors.copy(), self.name)
+                    None if self.colors is None else self.colors.copy(), self.name,
+                    None if self.source is None else dict(self.source))
 
     def without_degenerate(self) -> "Mesh":
         """A copy with zero-area faces removed (they cover no pixel anyway)."""
