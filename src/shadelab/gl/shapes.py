@@ -1,0 +1,705 @@
+"""GLU quadrics and GLUT solids: the exact geometry their C libraries emit.
+
+Course code draws with ``gluSphere`` or ``glutSolidTorus`` and expects the
+picture those libraries give, so these functions rebuild their tessellation
+vertex for vertex: SGI's GLU 9.0 (``libutil/quad.c``, the ``libGLU`` that Mesa
+ships) and freeglut 3.4 (``fg_geometry.c``, ``fg_teapot.c``), with the same
+vertex order, primitive types, normals and float32 arithmetic, so a shape
+drawn through :mod:`shadelab.gl` covers the same pixels with the same colours
+as the original. Only the filled styles are here (``GLU_FILL`` and the
+``glutSolid*`` family): lines and points are outside shadelab's lighting scope.
+
+Each function returns a list of :class:`Batch`, one per ``glBegin``/``glEnd``
+(GLU) or per ``glDrawArrays``/``glDrawElements`` call (freeglut).
+
+Arithmetic notes: ``f32`` marks where the C code stores into a ``GLfloat``;
+a ``double`` expression is evaluated in float64 first, as C does. GLU calls
+``sin``/``cos`` in double precision (``sincos``), freeglut likewise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .constants import (GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
+                        GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH)
+
+__all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
+           "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder"]
+
+f32 = np.float32
+PI = 3.14159265358979323846
+CACHE_SIZE = 240
+
+
+@dataclass
+class Batch:
+    """One draw call.
+
+    mode : GL primitive type (``GL_TRIANGLES``, ``GL_TRIANGLE_STRIP``, ...).
+    positions : (n, 3) float32, object space.
+    normals : (n, 3) float32, or None when the call sets no normal.
+    indices : (k,) uint32 into positions, or None for ``glDrawArrays``/``glBegin`` order.
+    normal_set : (n,) bool or None. For immediate-mode batches (GLU): False where
+        no ``glNormal`` preceded the vertex within this batch, so the normal
+        current before the call applies (rows are then NaN in ``normals``).
+    """
+
+    mode: int
+    positions: np.ndarray
+    normals: np.ndarray | None
+    indices: np.ndarray | None = None
+    normal_set: np.ndarray | None = None
+
+
+class Quadric:
+    """State of a GLU quadric object (``gluNewQuadric``)."""
+
+    def __init__(self):
+        self.normals = GLU_SMOOTH
+        self.texture = False
+        self.orientation = GLU_OUTSIDE
+        self.draw_style = GLU_FILL
+        self.callback = None
+
+    def error(self, which):
+        if self.callback is not None:
+            self.callback(which)
+
+
+class _Emitter:
+    """Records glBegin/glNormal3f/glVertex3f the way GLU issues them."""
+
+    def __init__(self):
+        self.batches = []
+        self.normal = None          # the last normal set, carried across batches
+        self._mode = None
+
+    def begin(self, mode):
+        self._mode = mode
+        self._v, self._n, self._set = [], [], []
+        self._local = False
+
+    def normal3f(self, x, y, z):
+        self.normal = (f32(x), f32(y), f32(z))
+        self._local = True
+
+    def vertex3f(self, x, y, z):
+        self._v.append((f32(x), f32(y), f32(z)))
+        if self._local or self.normal is not None:
+            self._n.append(self.normal)
+            self._set.append(True)
+        else:
+            self._n.append((np.nan, np.nan, np.nan))
+            self._set.append(False)
+
+    def end(self):
+        v = np.array(self._v, dtype=np.float32).reshape(-1, 3)
+        n = np.array(self._n, dtype=np.float32).reshape(-1, 3)
+        s = np.array(self._set, dtype=bool)
+        self.batches.append(Batch(self._mode, v, n, None, s))
+
+
+def _sin(a):
+    return f32(math.sin(float(a)))
+
+
+def _cos(a):
+    return f32(math.cos(float(a)))
+
+
+# ---------------------------------------------------------------------------
+# GLU
+# ---------------------------------------------------------------------------
+
+def _check_fill(q):
+    if q.draw_style != GLU_FILL:
+        raise NotImplementedError(
+            "gluQuadricDrawStyle: only GLU_FILL is supported by shadelab.gl "
+            "(lines and points are outside its scope)")
+
+
+def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_normal=None):
+    """``gluSphere``: returns (batches, last normal set or None).
+
+    ``current_normal`` starts the emitter's notion of the current normal (it
+    decides what ``GLU_NONE`` and the flat apex vertices get)."""
+    _check_fill(q)
+    slices, stacks = int(slices), int(stacks)
+    radius = float(radius)
+    if slices >= CACHE_SIZE:
+        slices = CACHE_SIZE - 1
+    if stacks >= CACHE_SIZE:
+        stacks = CACHE_SIZE - 1
+    if slices < 2 or stacks < 1 or radius < 0.0:
+        q.error(100901)      # GLU_INVALID_VALUE
+        return [], None
+    e = _Emitter()
+    e.normal = current_normal
+    smooth, flat = q.normals == GLU_SMOOTH, q.normals == GLU_FLAT
+    outside = q.orientation == GLU_OUTSIDE
+    n = slices + 1
+    s1a, c1a = np.zeros(n, f32), np.zeros(n, f32)
+    s3a, c3a = np.zeros(n, f32), np.zeros(n, f32)
+    s1b, c1b = np.zeros(stacks + 1, f32), np.zeros(stacks + 1, f32)
+    s2b, c2b = np.zeros(stacks + 1, f32), np.zeros(stacks + 1, f32)
+    s3b, c3b = np.zeros(stacks + 1, f32), np.zeros(stacks + 1, f32)
+    for i in range(slices):
+        angle = f32(2 * PI * i / slices)
+        s1a[i], c1a[i] = _sin(angle), _cos(angle)
+    s2a, c2a = s1a, c1a
+    sign = 1.0 if outside else -1.0
+    for j in range(stacks + 1):
+        angle = f32(PI * j / stacks)
+        s2b[j] = f32(sign * math.sin(float(angle)))
+        c2b[j] = f32(sign * math.cos(float(angle)))
+        s1b[j] = f32(radius * math.sin(float(angle)))
+        c1b[j] = f32(radius * math.cos(float(angle)))
+    s1b[0] = 0
+    s1b[stacks] = 0
+    if flat:
+        for i in range(slices):
+            angle = f32(2 * PI * (i - 0.5) / slices)
+            s3a[i], c3a[i] = _sin(angle), _cos(angle)
+        for j in range(stacks + 1):
+            angle = f32(PI * (j - 0.5) / stacks)
+            s3b[j] = f32(sign * math.sin(float(angle)))
+            c3b[j] = f32(sign * math.cos(float(angle)))
+    s1a[slices], c1a[slices] = s1a[0], c1a[0]
+    s3a[slices], c3a[slices] = s3a[0], c3a[0]
+
+    def sa(i):   # sinCache2a[i] read past slices (GLU reads its stack array there)
+        return s2a[i] if i <= slices else f32(0)
+
+    def ca(i):
+        return c2a[i] if i <= slices else f32(0)
+
+    if not q.texture:
+        start, finish = 1, stacks - 1
+        # top fan
+        sintemp2, zhigh = s1b[1], c1b[1]
+        sintemp3 = costemp3 = f32(0)
+        if flat:
+            sintemp3, costemp3 = s3b[1], c3b[1]
+        elif smooth:
+            sintemp3, costemp3 = s2b[1], c2b[1]
+            e.normal3f(s2a[0] * s2b[0], c2a[0] * s2b[0], c2b[0])
+        e.begin(GL_TRIANGLE_FAN)
+        e.vertex3f(0.0, 0.0, radius)
+        order = range(slices, -1, -1) if outside else range(slices + 1)
+        for i in order:
+            if smooth:
+                e.normal3f(s2a[i] * sintemp3, c2a[i] * sintemp3, costemp3)
+            elif flat:
+                if outside:
+                    if i != slices:
+                        e.normal3f(s3a[i + 1] * sintemp3, c3a[i + 1] * sintemp3, costemp3)
+                else:
+                    e.normal3f(s3a[i] * sintemp3, c3a[i] * sintemp3, costemp3)
+            e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
+        e.end()
+        # bottom fan
+        sintemp2, zhigh = s1b[stacks - 1], c1b[stacks - 1]
+        if flat:
+            sintemp3, costemp3 = s3b[stacks], c3b[stacks]
+        elif smooth:
+            sintemp3, costemp3 = s2b[stacks - 1], c2b[stacks - 1]
+            e.normal3f(sa(stacks) * s2b[stacks], ca(stacks) * s2b[stacks], c2b[stacks])
+        e.begin(GL_TRIANGLE_FAN)
+        e.vertex3f(0.0, 0.0, -radius)
+        order = range(slices + 1) if outside else range(slices, -1, -1)
+        for i in order:
+            if smooth:
+                e.normal3f(s2a[i] * sintemp3, c2a[i] * sintemp3, costemp3)
+            elif flat:
+                if outside:
+                    e.normal3f(s3a[i] * sintemp3, c3a[i] * sintemp3, costemp3)
+                elif i != slices:
+                    e.normal3f(s3a[i + 1] * sintemp3, c3a[i + 1] * sintemp3, costemp3)
+            e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
+        e.end()
+    else:
+        start, finish = 0, stacks
+    for j in range(start, finish):
+        zlow, zhigh = c1b[j], c1b[j + 1]
+        sintemp1, sintemp2 = s1b[j], s1b[j + 1]
+        sintemp3 = costemp3 = sintemp4 = costemp4 = f32(0)
+        if flat:
+            sintemp4, costemp4 = s3b[j + 1], c3b[j + 1]
+        elif smooth:
+            if outside:
+                sintemp3, costemp3 = s2b[j + 1], c2b[j + 1]
+                sintemp4, costemp4 = s2b[j], c2b[j]
+            else:
+                sintemp3, costemp3 = s2b[j], c2b[j]
+                sintemp4, costemp4 = s2b[j + 1], c2b[j + 1]
+        e.begin(GL_QUAD_STRIP)
+        for i in range(slices + 1):
+            if smooth:
+                e.normal3f(s2a[i] * sintemp3, c2a[i] * sintemp3, costemp3)
+            if outside:
+                e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
+            else:
+                e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
+            if smooth:
+                e.normal3f(s2a[i] * sintemp4, c2a[i] * sintemp4, costemp4)
+            elif flat:
+                e.normal3f(s3a[i] * sintemp4, c3a[i] * sintemp4, costemp4)
+            if outside:
+                e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
+            else:
+                e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
+        e.end()
+    return e.batches, e.normal
+
+
+def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int, stacks: int,
+                 current_normal=None):
+    """``gluCylinder`` (an open tube along +z): returns (batches, last normal)."""
+    _check_fill(q)
+    slices, stacks = int(slices), int(stacks)
+    base, top, height = float(base), float(top), float(height)
+    if slices >= CACHE_SIZE:
+        slices = CACHE_SIZE - 1
+    if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
+        q.error(100901)
+        return [], None
+    delta = f32(base - top)
+    length = f32(math.sqrt(float(f32(delta * delta)) + height * height))
+    if length == 0.0:
+        q.error(100901)
+        return [], None
+    e = _Emitter()
+    e.normal = current_normal
+    smooth, flat = q.normals == GLU_SMOOTH, q.normals == GLU_FLAT
+    outside = q.orientation == GLU_OUTSIDE
+    z_normal = f32(delta / length)
+    xy_ratio = f32(height / float(length))
+    sign = 1.0 if outside else -1.0
+    sc, cc = np.zeros(slices + 1, f32), np.zeros(slices + 1, f32)
+    sc2, cc2 = np.zeros(slices + 1, f32), np.zeros(slices + 1, f32)
+    sc3, cc3 = np.zeros(slices + 1, f32), np.zeros(slices + 1, f32)
+    for i in range(slices):
+        angle = f32(2 * PI * i / slices)
+        sc2[i] = f32(sign * float(xy_ratio) * math.sin(float(angle)))
+        cc2[i] = f32(sign * float(xy_ratio) * math.cos(float(angle)))
+        sc[i], cc[i] = _sin(angle), _cos(angle)
+    if flat:
+        for i in range(slices):
+            angle = f32(2 * PI * (i - 0.5) / slices)
+            sc3[i] = f32(sign * float(xy_ratio) * math.sin(float(angle)))
+            cc3[i] = f32(sign * float(xy_ratio) * math.cos(float(angle)))
+    for a in (sc, cc, sc2, cc2, sc3, cc3):
+        a[slices] = a[0]
+    for j in range(stacks):
+        zlow = f32(j * height / stacks)
+        zhigh = f32((j + 1) * height / stacks)
+        rlow = f32(base - float(f32(delta * f32(f32(j) / f32(stacks)))))
+        rhigh = f32(base - float(f32(delta * f32(f32(j + 1) / f32(stacks)))))
+        e.begin(GL_QUAD_STRIP)
+        for i in range(slices + 1):
+            if flat:
+                e.normal3f(sc3[i], cc3[i], z_normal)
+            elif smooth:
+                e.normal3f(sc2[i], cc2[i], z_normal)
+            if outside:
+                e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
+                e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
+            else:
+                e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
+                e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
+        e.end()
+    return e.batches, e.normal
+
+
+def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops: int,
+                     start_angle: float, sweep_angle: float, current_normal=None):
+    """``gluPartialDisk`` in the z = 0 plane: returns (batches, last normal)."""
+    _check_fill(q)
+    slices, loops = int(slices), int(loops)
+    inner, outer = float(inner), float(outer)
+    start_angle, sweep_angle = float(start_angle), float(sweep_angle)
+    if slices >= CACHE_SIZE:
+        slices = CACHE_SIZE - 1
+    if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
+        q.error(100901)
+        return [], None
+    if sweep_angle < -360.0:
+        sweep_angle = 360.0
+    if sweep_angle > 360.0:
+        sweep_angle = 360.0
+    if sweep_angle < 0:
+        start_angle += sweep_angle
+        sweep_angle = -sweep_angle
+    e = _Emitter()
+    e.normal = current_normal
+    outside = q.orientation == GLU_OUTSIDE
+    delta = f32(outer - inner)
+    offset = f32(start_angle / 180.0 * PI)
+    sc, cc = np.zeros(slices + 1, f32), np.zeros(slices + 1, f32)
+    for i in range(slices + 1):
+        angle = f32(float(offset) + ((PI * sweep_angle) / 180.0) * i / slices)
+        sc[i], cc[i] = _sin(angle), _cos(angle)
+    if sweep_angle == 360.0:
+        sc[slices], cc[slices] = sc[0], cc[0]
+    if q.normals in (GLU_FLAT, GLU_SMOOTH):
+        e.normal3f(0.0, 0.0, 1.0 if outside else -1.0)
+    if inner == 0.0:
+        finish = loops - 1
+        e.begin(GL_TRIANGLE_FAN)
+        e.vertex3f(0.0, 0.0, 0.0)
+        rlow = f32(outer - float(f32(delta * f32(f32(loops - 1) / f32(loops)))))
+        order = range(slices, -1, -1) if outside else range(slices + 1)
+        for i in order:
+            e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
+        e.end()
+    else:
+        finish = loops
+    for j in range(finish):
+        rlow = f32(outer - float(f32(delta * f32(f32(j) / f32(loops)))))
+        rhigh = f32(outer - float(f32(delta * f32(f32(j + 1) / f32(loops)))))
+        e.begin(GL_QUAD_STRIP)
+        for i in range(slices + 1):
+            if outside:
+                e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
+                e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
+            else:
+                e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
+                e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
+        e.end()
+    return e.batches, e.normal
+
+
+def glu_disk(q: Quadric, inner: float, outer: float, slices: int, loops: int,
+             current_normal=None):
+    """``gluDisk``: a full ``gluPartialDisk``."""
+    return glu_partial_disk(q, inner, outer, slices, loops, 0.0, 360.0, current_normal)
+
+
+# ---------------------------------------------------------------------------
+# freeglut
+# ---------------------------------------------------------------------------
+
+def _circle_table(n: int, half: bool):
+    """freeglut's fghCircleTable: (|n|+1) sines and cosines, float32."""
+    size = abs(n)
+    angle = f32(f32((1 if half else 2) * f32(PI)) / f32(n if n != 0 else 1))
+    s = np.zeros(size + 1, f32)
+    c = np.zeros(size + 1, f32)
+    s[0], c[0] = 0.0, 1.0
+    for i in range(1, size):
+        a = float(f32(angle * f32(i)))
+        s[i], c[i] = math.sin(a), math.cos(a)
+    if half:
+        s[size], c[size] = 0.0, -1.0
+    else:
+        s[size], c[size] = s[0], c[0]
+    return s, c
+
+
+def _strips(verts, norms, strips):
+    v = np.ascontiguousarray(verts, np.float32)
+    n = np.ascontiguousarray(norms, np.float32)
+    return [Batch(GL_TRIANGLE_STRIP, v, n, np.asarray(s, np.uint32)) for s in strips]
+
+
+def glut_sphere(radius: float, slices: int, stacks: int):
+    """``glutSolidSphere``: one triangle strip per stack, about the z axis."""
+    radius = f32(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 2:
+        return []
+    nvert = slices * (stacks - 1) + 2
+    s1, c1 = _circle_table(-slices, False)
+    s2, c2 = _circle_table(stacks, True)
+    v = np.zeros((nvert, 3), f32)
+    nm = np.zeros((nvert, 3), f32)
+    v[0] = (0, 0, radius)
+    nm[0] = (0, 0, 1)
+    x = (c1[None, :slices] * s2[1:stacks, None]).reshape(-1)
+    y = (s1[None, :slices] * s2[1:stacks, None]).reshape(-1)
+    z = np.broadcast_to(c2[1:stacks, None], (stacks - 1, slices)).reshape(-1)
+    v[1:-1, 0], v[1:-1, 1], v[1:-1, 2] = x * radius, y * radius, z * radius
+    nm[1:-1, 0], nm[1:-1, 1], nm[1:-1, 2] = x, y, z
+    v[-1] = (0, 0, -radius)
+    nm[-1] = (0, 0, -1)
+    strips = []
+    j = np.arange(slices)
+    top = np.empty(2 * (slices + 1), np.int64)
+    top[0:-2:2], top[1:-2:2] = j + 1, 0
+    top[-2:] = (1, 0)
+    strips.append(top)
+    for i in range(stacks - 2):
+        off = 1 + i * slices
+        s = np.empty(2 * (slices + 1), np.int64)
+        s[0:-2:2], s[1:-2:2] = off + j + slices, off + j
+        s[-2:] = (off + slices, off)
+        strips.append(s)
+    off = 1 + (stacks - 2) * slices
+    bot = np.empty(2 * (slices + 1), np.int64)
+    bot[0:-2:2], bot[1:-2:2] = nvert - 1, off + j
+    bot[-2:] = (nvert - 1, off)
+    strips.append(bot)
+    return _strips(v, nm, strips)
+
+
+def glut_cone(base: float, height: float, slices: int, stacks: int):
+    """``glutSolidCone``: base disk at z = 0, apex at z = height."""
+    base, height = f32(base), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    zstep = f32(height / f32(stacks))
+    rstep = f32(base / f32(stacks))
+    hyp = math.sqrt(float(f32(f32(height * height) + f32(base * base))))
+    cosn = f32(float(height) / hyp)
+    sinn = f32(float(base) / hyp)
+    s, c = _circle_table(-slices, False)
+    nvert = slices * (stacks + 2) + 1
+    v = np.zeros((nvert, 3), f32)
+    nm = np.zeros((nvert, 3), f32)
+    z, r = f32(0), base
+    v[0] = (0, 0, z)
+    nm[0] = (0, 0, -1)
+    v[1:slices + 1, 0], v[1:slices + 1, 1], v[1:slices + 1, 2] = c[:slices] * r, s[:slices] * r, z
+    nm[1:slices + 1] = (0, 0, -1)
+    idx = slices + 1
+    for _ in range(stacks + 1):
+        v[idx:idx + slices, 0] = c[:slices] * r
+        v[idx:idx + slices, 1] = s[:slices] * r
+        v[idx:idx + slices, 2] = z
+        nm[idx:idx + slices, 0] = c[:slices] * cosn
+        nm[idx:idx + slices, 1] = s[:slices] * cosn
+        nm[idx:idx + slices, 2] = sinn
+        idx += slices
+        z = f32(z + zstep)
+        r = f32(r - rstep)
+    j = np.arange(slices)
+    strips = []
+    top = np.empty(2 * (slices + 1), np.int64)
+    top[0:-2:2], top[1:-2:2] = 0, j + 1
+    top[-2:] = (0, 1)
+    strips.append(top)
+    for i in range(stacks):
+        off = 1 + (i + 1) * slices
+        st = np.empty(2 * (slices + 1), np.int64)
+        st[0:-2:2], st[1:-2:2] = off + j, off + j + slices
+        st[-2:] = (off, off + slices)
+        strips.append(st)
+    return _strips(v, nm, strips)
+
+
+def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
+    """``glutSolidCylinder`` (freeglut extension): capped, z from 0 to height."""
+    radius, height = f32(radius), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    zstep = f32(height / f32(stacks))
+    s, c = _circle_table(-slices, False)
+    nvert = slices * (stacks + 3) + 2
+    v = np.zeros((nvert, 3), f32)
+    nm = np.zeros((nvert, 3), f32)
+    z = f32(0)
+    nm[0] = (0, 0, -1)
+    v[1:slices + 1, 0], v[1:slices + 1, 1], v[1:slices + 1, 2] = c[:slices] * radius, \
+        s[:slices] * radius, z
+    nm[1:slices + 1] = (0, 0, -1)
+    idx = slices + 1
+    for _ in range(stacks + 1):
+        v[idx:idx + slices, 0] = c[:slices] * radius
+        v[idx:idx + slices, 1] = s[:slices] * radius
+        v[idx:idx + slices, 2] = z
+        nm[idx:idx + slices, 0] = c[:slices]
+        nm[idx:idx + slices, 1] = s[:slices]
+        idx += slices
+        z = f32(z + zstep)
+    z = f32(z - zstep)
+    v[idx:idx + slices, 0] = c[:slices] * radius
+    v[idx:idx + slices, 1] = s[:slices] * radius
+    v[idx:idx + slices, 2] = z
+    nm[idx:idx + slices] = (0, 0, 1)
+    v[-1] = (0, 0, height)
+    nm[-1] = (0, 0, 1)
+    j = np.arange(slices)
+    strips = []
+    top = np.empty(2 * (slices + 1), np.int64)
+    top[0:-2:2], top[1:-2:2] = 0, j + 1
+    top[-2:] = (0, 1)
+    strips.append(top)
+    for i in range(stacks):
+        off = 1 + (i + 1) * slices
+        st = np.empty(2 * (slices + 1), np.int64)
+        st[0:-2:2], st[1:-2:2] = off + j, off + j + slices
+        st[-2:] = (off, off + slices)
+        strips.append(st)
+    off = 1 + (stacks + 2) * slices
+    bot = np.empty(2 * (slices + 1), np.int64)
+    bot[0:-2:2], bot[1:-2:2] = off + j, nvert - 1
+    bot[-2:] = (off, nvert - 1)
+    strips.append(bot)
+    return _strips(v, nm, strips)
+
+
+def glut_torus(inner: float, outer: float, sides: int, rings: int):
+    """``glutSolidTorus``: tube radius ``inner`` around a circle of radius ``outer``
+    in the z = 0 plane; one triangle strip per side."""
+    ir, orad = f32(inner), f32(outer)
+    sides, rings = int(sides), int(rings)
+    if sides < 2 or rings < 2:
+        return []
+    spsi, cpsi = _circle_table(rings, False)
+    sphi, cphi = _circle_table(-sides, False)
+    cp, sp = cpsi[:rings, None], spsi[:rings, None]
+    ch, sh = cphi[None, :sides], sphi[None, :sides]
+    ring = orad + ch * ir
+    v = np.stack([cp * ring, sp * ring, np.broadcast_to(sh * ir, (rings, sides))], -1)
+    nm = np.stack([cp * ch, sp * ch, np.broadcast_to(sh, (rings, sides))], -1)
+    strips = []
+    for i in range(sides):
+        ioff = 1 if i != sides - 1 else -i
+        off = np.arange(rings) * sides + i
+        st = np.empty(2 * (rings + 1), np.int64)
+        st[0:-2:2], st[1:-2:2] = off, off + ioff
+        st[-2:] = (i, i + ioff)
+        strips.append(st)
+    return _strips(v.reshape(-1, 3), nm.reshape(-1, 3), strips)
+
+
+# freeglut's cube: 8 corners, 6 face normals, quads as corner indices
+_CUBE_V = np.array([[.5, .5, .5], [-.5, .5, .5], [-.5, -.5, .5], [.5, -.5, .5],
+                    [.5, -.5, -.5], [.5, .5, -.5], [-.5, .5, -.5], [-.5, -.5, -.5]], f32)
+_CUBE_N = np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0], [0, 0, -1]], f32)
+_CUBE_VI = np.array([[0, 1, 2, 3], [0, 3, 4, 5], [0, 5, 6, 1], [1, 6, 7, 2], [7, 4, 3, 2],
+                     [4, 7, 6, 5]])
+
+
+def glut_cube(size: float):
+    """``glutSolidCube``: 24 vertices (4 per face), drawn as 12 triangles."""
+    size = f32(size)
+    v = _CUBE_V[_CUBE_VI.reshape(-1)]
+    if size != 1:
+        v = (v * size).astype(f32)
+    nm = np.repeat(_CUBE_N, 4, axis=0)
+    idx = (np.arange(6)[:, None] * 4 + np.array([0, 1, 2, 0, 2, 3])[None]).reshape(-1)
+    return [Batch(GL_TRIANGLES, np.ascontiguousarray(v), nm, idx.astype(np.uint32))]
+
+
+# --- the teapot ---------------------------------------------------------------------------
+
+def _teapot_patch_indices():
+    """Newell's patches that freeglut evaluates, as control-point indices into
+    :data:`shadelab.scene.teapot_data.VERTICES`: rim, upper and lower body, lid
+    knob, lid, bottom (one quadrant each, rotated to the other three), then the
+    handle and the spout halves (each mirrored once). The knob patch uses the
+    table's tiny offsets of the knob centre in its first row (as the original
+    teaset file does) and the bottom is the quadrant freeglut starts from."""
+    from ..scene import teapot_data
+    P = [list(teapot_data.PATCHES[i]) for i in (0, 4, 8, 20, 24, 31, 12, 14, 16, 18)]
+    P[3][:4] = [203, 204, 205, 203]
+    return np.asarray(P)
+_N_SUB = 8
+_teapot_normals = {}
+
+
+def _bernstein_f32(n):
+    b0 = np.zeros((n, 4), f32)
+    b1 = np.zeros((n, 4), f32)
+    for s in range(n):
+        x = f32(s / f32(n - 1.0))
+        ix = f32(1.0 - x)
+        t = f32(ix * ix)
+        b0[s, 0], b1[s, 0] = ix * t, f32(-3) * t
+        b0[s, 1], b1[s, 1] = f32(3 * x) * t, f32(f32(3) * t) - f32(f32(6 * x) * ix)
+        t = f32(x * x)
+        b0[s, 2], b1[s, 2] = f32(3 * t) * ix, f32(f32(6 * x) * ix) - f32(f32(3) * t)
+        b0[s, 3], b1[s, 3] = x * t, f32(3) * t
+    return b0, b1
+
+
+def _rot_or_reflect(flag, vals, nsub):
+    """freeglut's copies: 3 rotations about y (flag 4) or a mirror in z (flag 2)."""
+    if flag == 4:
+        r1 = np.stack([vals[:, 2], vals[:, 1], -vals[:, 0]], -1)
+        r2 = np.stack([-vals[:, 0], vals[:, 1], -vals[:, 2]], -1)
+        r3 = np.stack([-vals[:, 2], vals[:, 1], vals[:, 0]], -1)
+        return np.concatenate([vals, r1, r2, r3])
+    g = vals.reshape(nsub, nsub, 3)[::-1].reshape(-1, 3)
+    m = np.stack([g[:, 0], g[:, 1], -g[:, 2]], -1)
+    return np.concatenate([vals, m])
+
+
+def _eval_patch(cp, b0, b1, nsub, normals):
+    verts = np.zeros((nsub * nsub, 3), f32)
+    norms = np.zeros((nsub * nsub, 3), f32)
+    o = 0
+    for u in range(nsub):
+        for v in range(nsub):
+            tan1 = np.zeros(3, f32)
+            tan2 = np.zeros(3, f32)
+            for i in range(4):
+                v0 = np.zeros(3, f32)
+                v1 = np.zeros(3, f32)
+                for j in range(4):
+                    v0 = v0 + b0[v, j] * cp[i, j]
+                    v1 = v1 + b1[v, j] * cp[i, j]
+                verts[o] = verts[o] + b0[u, i] * v0
+                tan1 = tan1 + b0[u, i] * v1
+                tan2 = tan2 + b1[u, i] * v0
+            if normals:
+                n = np.array([f32(tan1[1] * tan2[2]) - f32(tan1[2] * tan2[1]),
+                              f32(tan1[2] * tan2[0]) - f32(tan1[0] * tan2[2]),
+                              f32(tan1[0] * tan2[1]) - f32(tan1[1] * tan2[0])], f32)
+                sq = f32(f32(f32(n[0] * n[0]) + f32(n[1] * n[1])) + f32(n[2] * n[2]))
+                length = f32(math.sqrt(float(sq)))
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    norms[o] = n / length
+            o += 1
+    return verts, norms
+
+
+def glut_teapot(size: float):
+    """``glutSolidTeapot``: freeglut's evaluation of the Newell patches, 8 x 8
+    samples per patch (7 x 7 cells, 2 triangles each), y up, spout towards +x,
+    centred on the z = 1.575 table plane; drawn as one ``GL_TRIANGLES`` call.
+
+    Like freeglut, the normals are those computed at the first call's size."""
+    from ..scene import teapot_data
+    scale = f32(size)
+    cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)
+    patches = _teapot_patch_indices()
+    b0, b1 = _bernstein_f32(_N_SUB)
+    z_off = f32(1.575)
+    first = not _teapot_normals
+    vs, ns = [], []
+    for p in range(len(patches)):
+        pts = cpdata[patches[p]]                         # (16, 3)
+        cp = np.empty((4, 4, 3), f32)
+        cp[..., 0] = (f32(pts[:, 0] * scale) / f32(2)).reshape(4, 4)
+        cp[..., 1] = (f32((pts[:, 2] - z_off) * scale) / f32(2)).reshape(4, 4)
+        cp[..., 2] = (f32(-pts[:, 1] * scale) / f32(2)).reshape(4, 4)
+        flag = 4 if p < 6 else 2
+        fix = 1 if p == 3 else (2 if p == 5 else 0)
+        verts, norms = _eval_patch(cp, b0, b1, _N_SUB, first)
+        if first and fix:
+            norms[:_N_SUB] = (0.0, 1.0 if fix == 1 else -1.0, 0.0)
+        vs.append(_rot_or_reflect(flag, verts, _N_SUB))
+        ns.append(_rot_or_reflect(flag, norms, _N_SUB))
+    v = np.concatenate(vs).astype(f32)
+    if first:
+        _teapot_normals["n"] = np.concatenate(ns).astype(f32)
+    nm = _teapot_normals["n"]
+    npatch = len(v) // (_N_SUB * _N_SUB)
+    r, c = np.meshgrid(np.arange(_N_SUB - 1), np.arange(_N_SUB - 1), indexing="ij")
+    row1 = (r * _N_SUB + c).reshape(-1)
+    row2 = row1 + _N_SUB
+    cell = np.stack([row1, row2, row2 + 1, row1, row2 + 1, row1 + 1], -1).reshape(-1)
+    idx = (cell[None] + (np.arange(npatch) * _N_SUB * _N_SUB)[:, None]).reshape(-1)
+    return [Batch(GL_TRIANGLES, v, nm, idx.astype(np.uint32))]
+
+
+GLU_NORMAL_MODES = (GLU_SMOOTH, GLU_FLAT, GLU_NONE)
+GLU_ORIENTATIONS = (GLU_OUTSIDE, GLU_INSIDE)

@@ -1,0 +1,112 @@
+"""GLU quadrics and GLUT solids against the geometry the real libraries emit.
+
+``shape_recorder.c`` links the installed libGLU and freeglut and replaces the
+GL entry points they call with recorders, so we get every vertex and normal
+they send (exact float32 bits). Skipped where a C compiler or the libraries
+are missing.
+"""
+
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from shadelab.gl import shapes
+from shadelab.gl.constants import GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH
+
+HERE = os.path.dirname(__file__)
+
+
+@pytest.fixture(scope="module")
+def recorder(tmp_path_factory):
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler to build the GLU/freeglut recorder")
+    out = tmp_path_factory.mktemp("rec") / "rec"
+    r = subprocess.run([cc, "-O1", "-rdynamic", "-o", str(out), os.path.join(HERE, "shape_recorder.c"),
+                        "-lGLU", "-lglut", "-lGL"], capture_output=True, text=True)
+    if r.returncode != 0:
+        pytest.skip("libGLU/freeglut development files missing: " + r.stderr.strip()[-200:])
+
+    def run(spec):
+        txt = subprocess.run([str(out), spec], capture_output=True, text=True, check=True).stdout
+        prims = []
+        for line in txt.splitlines():
+            if line.startswith("B "):
+                prims.append((int(line[2:]), []))
+            elif line.startswith("V "):
+                prims[-1][1].append([float.fromhex(t) for t in line[2:].split()])
+        return [(m, np.array(v, np.float32).reshape(-1, 6)) for m, v in prims]
+    return run
+
+
+def flatten(batches, current=(0.0, 0.0, 1.0)):
+    """Our batches as (mode, (n, 6) vertex+normal rows in draw order)."""
+    out = []
+    for b in batches:
+        idx = np.arange(len(b.positions)) if b.indices is None else b.indices
+        n = b.normals.copy()
+        if b.normal_set is not None:
+            n[~b.normal_set] = current
+        out.append((b.mode, np.hstack([b.positions[idx], n[idx]]).astype(np.float32)))
+    return out
+
+
+def same(ours, theirs):
+    assert [m for m, _ in ours] == [m for m, _ in theirs]
+    for (_, a), (_, b) in zip(ours, theirs):
+        assert a.shape == b.shape
+        np.testing.assert_array_equal(a.view(np.uint32), b.view(np.uint32))
+
+
+def quadric(normals="smooth", orientation="outside"):
+    q = shapes.Quadric()
+    q.normals = {"smooth": GLU_SMOOTH, "flat": GLU_FLAT, "none": GLU_NONE}[normals]
+    q.orientation = {"outside": GLU_OUTSIDE, "inside": GLU_INSIDE}[orientation]
+    return q
+
+
+@pytest.mark.parametrize("normals", ["smooth", "flat", "none"])
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+@pytest.mark.parametrize("args", [(1.0, 16, 12), (0.7, 5, 9), (2.5, 32, 16)])
+def test_glu_sphere_bitwise(recorder, normals, orientation, args):
+    b, _ = shapes.glu_sphere(quadric(normals, orientation), *args, current_normal=(0, 0, 1))
+    spec = "glu_sphere:" + ":".join(map(str, args)) + f"/{normals}/{orientation}"
+    same(flatten(b), recorder(spec))
+
+
+@pytest.mark.parametrize("normals", ["smooth", "flat"])
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+@pytest.mark.parametrize("args", [(1.0, 1.0, 2.0, 16, 4), (0.8, 0.2, 1.5, 7, 3), (0.0, 1.0, 1.0, 12, 1)])
+def test_glu_cylinder_bitwise(recorder, normals, orientation, args):
+    b, _ = shapes.glu_cylinder(quadric(normals, orientation), *args, current_normal=(0, 0, 1))
+    spec = "glu_cylinder:" + ":".join(map(str, args)) + f"/{normals}/{orientation}"
+    same(flatten(b), recorder(spec))
+
+
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+@pytest.mark.parametrize("args", [(0.0, 1.0, 16, 3), (0.3, 1.2, 9, 2)])
+def test_glu_disk_bitwise(recorder, orientation, args):
+    b, _ = shapes.glu_disk(quadric("smooth", orientation), *args, current_normal=(0, 0, 1))
+    same(flatten(b), recorder("glu_disk:" + ":".join(map(str, args)) + f"/smooth/{orientation}"))
+
+
+def test_glu_partial_disk_bitwise(recorder):
+    b, _ = shapes.glu_partial_disk(quadric(), 0.2, 1.0, 10, 2, 30.0, 200.0, current_normal=(0, 0, 1))
+    same(flatten(b), recorder("glu_partial_disk:0.2:1:10:2:30:200"))
+
+
+@pytest.mark.parametrize("name,args", [
+    ("glut_sphere", (1.0, 16, 12)), ("glut_sphere", (0.6, 7, 2)), ("glut_cube", (1.0,)),
+    ("glut_cube", (1.7,)), ("glut_cone", (0.8, 1.5, 12, 4)), ("glut_cone", (1.0, 2.0, 5, 1)),
+    ("glut_torus", (0.3, 1.0, 12, 24)), ("glut_torus", (0.25, 0.75, 5, 3)),
+    ("glut_cylinder", (0.5, 1.0, 10, 3)),
+])
+def test_glut_solids_bitwise(recorder, name, args):
+    same(flatten(getattr(shapes, name)(*args)), recorder(name + ":" + ":".join(map(str, args))))
+
+
+def test_glut_teapot_bitwise(recorder):
+    same(flatten(shapes.glut_teapot(1.0)), recorder("glut_teapot:1"))
