@@ -1,3 +1,31 @@
-"""shadelab: lighting, shading and colour, computed headless on the CPU."""
+"""shadelab: lighting, shading and colour, computed headless on the CPU.
+
+>>> import shadelab
+>>> scene = shadelab.default_scene()
+>>> image = shadelab.render(scene, 320, 240, shading="phong")
+>>> image.color.shape
+(240, 320, 3)
+"""
 
 __version__ = "0.1.0"
+
+from .raster.image import Image
+from .raster.pipeline import render
+from .scene import (AmbientLight, Attenuation, Camera, DepthCue, DirectionalLight, Fog,
+                    LightModel, Material, Mesh, PointLight, Scene, SceneObject, SpotLight)
+
+__all__ = ["render", "Image", "load_scene", "default_scene", "Scene", "SceneObject", "Camera",
+           "Material", "Mesh", "LightModel", "Fog", "DepthCue", "AmbientLight",
+           "DirectionalLight", "PointLight", "SpotLight", "Attenuation"]
+
+
+def load_scene(path):
+    """Load a TOML or JSON scene file (see ``shadelab.scene.files``)."""
+    from .scene.files import load_scene as _load
+    return _load(path)
+
+
+def default_scene():
+    """The built-in scene ``shadelab render`` draws when given no file."""
+    from .scene.presets import default_scene as _default
+    return _default()

@@ -33,6 +33,25 @@ def overflow3(r, g, b, mode):
     return r, g, b
 
 
+@njit(cache=True)
+def power(x, e):
+    """``x ** e`` for x >= 0; exact repeated squaring for whole exponents up to 1024
+    (several times faster than ``pow``), ``pow`` otherwise. 0 ** 0 is 1."""
+    if e == 0.0:
+        return 1.0
+    k = int(e)
+    if k == e and k <= 1024:
+        r = 1.0
+        b = x
+        while k > 0:
+            if k & 1:
+                r *= b
+            b *= b
+            k >>= 1
+        return r
+    return x ** e
+
+
 @njit(cache=True, fastmath=True)
 def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
                 lights, model, vis, vi):
@@ -45,11 +64,10 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
     vis, vi : (k, L, 3) visibility and this point's index in it, or vi < 0 for
         no shadowing.
     """
-    m = materials[mid]
-    ar, ag, ab = m[M_AMB], m[M_AMB + 1], m[M_AMB + 2]
-    dr, dg, db = m[M_DIF], m[M_DIF + 1], m[M_DIF + 2]
-    sr, sg, sb = m[M_SPE], m[M_SPE + 1], m[M_SPE + 2]
-    er, eg, eb = m[M_EMI], m[M_EMI + 1], m[M_EMI + 2]
+    ar, ag, ab = materials[mid, M_AMB], materials[mid, M_AMB + 1], materials[mid, M_AMB + 2]
+    dr, dg, db = materials[mid, M_DIF], materials[mid, M_DIF + 1], materials[mid, M_DIF + 2]
+    sr, sg, sb = materials[mid, M_SPE], materials[mid, M_SPE + 1], materials[mid, M_SPE + 2]
+    er, eg, eb = materials[mid, M_EMI], materials[mid, M_EMI + 1], materials[mid, M_EMI + 2]
     if cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE:
         ar, ag, ab = cr, cg, cb
     if cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE:
@@ -58,7 +76,7 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
         sr, sg, sb = cr, cg, cb
     if cm_mode == CM_EMISSION:
         er, eg, eb = cr, cg, cb
-    shininess = m[M_SHINE]
+    shininess = materials[mid, M_SHINE]
 
     if model[LOCAL_VIEWER] != 0.0:
         vx, vy, vz = model[EYE] - px, model[EYE + 1] - py, model[EYE + 2] - pz
@@ -77,26 +95,25 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
     separate = model[SEPARATE_SPECULAR] != 0.0
     blinn = model[SPEC_MODE] == SPEC_BLINN
     for i in range(lights.shape[0]):
-        lt = lights[i]
         f_att = 1.0
         spot = 1.0
-        if lt[KIND] == DIRECTIONAL:
-            lx, ly, lz = lt[POS], lt[POS + 1], lt[POS + 2]
+        if lights[i, KIND] == DIRECTIONAL:
+            lx, ly, lz = lights[i, POS], lights[i, POS + 1], lights[i, POS + 2]
         else:
-            lx, ly, lz = lt[POS] - px, lt[POS + 1] - py, lt[POS + 2] - pz
+            lx, ly, lz = lights[i, POS] - px, lights[i, POS + 1] - py, lights[i, POS + 2] - pz
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx, ly, lz = lx / d, ly / d, lz / d
-            f_att = 1.0 / (lt[ATT] + lt[ATT + 1] * d + lt[ATT + 2] * d * d)
-            if lt[ATT_CAP] != 0.0:
+            f_att = 1.0 / (lights[i, ATT] + lights[i, ATT + 1] * d + lights[i, ATT + 2] * d * d)
+            if lights[i, ATT_CAP] != 0.0:
                 f_att = min(f_att, 1.0)
-            if lt[COS_CUT] != NO_CONE:
-                cos_phi = -(lx * lt[SPOT_DIR] + ly * lt[SPOT_DIR + 1] + lz * lt[SPOT_DIR + 2])
-                if cos_phi < lt[COS_CUT]:
+            if lights[i, COS_CUT] != NO_CONE:
+                cos_phi = -(lx * lights[i, SPOT_DIR] + ly * lights[i, SPOT_DIR + 1] + lz * lights[i, SPOT_DIR + 2])
+                if cos_phi < lights[i, COS_CUT]:
                     continue          # outside the cone: the whole light is off
-                spot = max(cos_phi, 0.0) ** lt[SPOT_EXP]
-                if lt[COS_INNER] > lt[COS_CUT]:
-                    t = (cos_phi - lt[COS_CUT]) / (lt[COS_INNER] - lt[COS_CUT])
+                spot = power(max(cos_phi, 0.0), lights[i, SPOT_EXP])
+                if lights[i, COS_INNER] > lights[i, COS_CUT]:
+                    t = (cos_phi - lights[i, COS_CUT]) / (lights[i, COS_INNER] - lights[i, COS_CUT])
                     t = min(max(t, 0.0), 1.0)
                     spot *= t * t * (3.0 - 2.0 * t)
         k = f_att * spot
@@ -115,24 +132,24 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
                 ry = 2.0 * n_dot_l * ny - ly
                 rz = 2.0 * n_dot_l * nz - lz
                 highlight = max(rx * vx + ry * vy + rz * vz, 0.0)
-            specular = highlight ** shininess
+            specular = power(highlight, shininess)
         wr = 1.0
         wg = 1.0
         wb = 1.0
         if vi >= 0:
             wr, wg, wb = vis[vi, i, 0], vis[vi, i, 1], vis[vi, i, 2]
-        pr += k * (lt[AMB] * ar + wr * lt[DIF] * dr * diffuse)
-        pg += k * (lt[AMB + 1] * ag + wg * lt[DIF + 1] * dg * diffuse)
-        pb += k * (lt[AMB + 2] * ab + wb * lt[DIF + 2] * db * diffuse)
+        pr += k * (lights[i, AMB] * ar + wr * lights[i, DIF] * dr * diffuse)
+        pg += k * (lights[i, AMB + 1] * ag + wg * lights[i, DIF + 1] * dg * diffuse)
+        pb += k * (lights[i, AMB + 2] * ab + wb * lights[i, DIF + 2] * db * diffuse)
         s = k * specular
         if separate:
-            qr += s * wr * lt[SPE] * sr
-            qg += s * wg * lt[SPE + 1] * sg
-            qb += s * wb * lt[SPE + 2] * sb
+            qr += s * wr * lights[i, SPE] * sr
+            qg += s * wg * lights[i, SPE + 1] * sg
+            qb += s * wb * lights[i, SPE + 2] * sb
         else:
-            pr += s * wr * lt[SPE] * sr
-            pg += s * wg * lt[SPE + 1] * sg
-            pb += s * wb * lt[SPE + 2] * sb
+            pr += s * wr * lights[i, SPE] * sr
+            pg += s * wg * lights[i, SPE + 1] * sg
+            pb += s * wb * lights[i, SPE + 2] * sb
     mode = int(model[OVERFLOW])
     pr, pg, pb = overflow3(pr, pg, pb, mode)
     qr, qg, qb = overflow3(qr, qg, qb, mode)

@@ -11,6 +11,7 @@ weights: clip space is linear, so this is exact.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit, prange
 
 __all__ = ["ClipResult", "clip_triangles", "GUARD_BAND_PX"]
 
@@ -50,6 +51,29 @@ def _planes(width, height):
                      [0, -1, 0, gy], [0, 1, 0, gy]], dtype=np.float64)
 
 
+@njit(parallel=True, cache=True)
+def _classify(clip, faces, planes, status):
+    """status[t]: 0 wholly inside, 1 wholly outside one plane, 2 crosses a plane."""
+    n = clip.shape[0]
+    codes = np.empty(n, np.int32)
+    for i in prange(n):
+        c = 0
+        for p in range(planes.shape[0]):
+            d = (planes[p, 0] * clip[i, 0] + planes[p, 1] * clip[i, 1]
+                 + planes[p, 2] * clip[i, 2] + planes[p, 3] * clip[i, 3])
+            if not d >= 0:          # NaN counts as outside
+                c |= 1 << p
+        codes[i] = c
+    for t in prange(faces.shape[0]):
+        a, b, c = codes[faces[t, 0]], codes[faces[t, 1]], codes[faces[t, 2]]
+        if (a & b & c) != 0:
+            status[t] = 1
+        elif (a | b | c) != 0:
+            status[t] = 2
+        else:
+            status[t] = 0
+
+
 def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int) -> ClipResult:
     """Clip triangles against the near plane and the guard band.
 
@@ -58,18 +82,21 @@ def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int)
     into a fan of triangles (Sutherland-Hodgman); the rest pass unchanged.
     """
     planes = _planes(width, height)
-    d = np.einsum("nk,pk->np", clip, planes)             # (n, planes)
-    inside = d >= 0
-    fin = inside[faces]                                  # (m, 3, planes)
-    all_in = fin.all(axis=1).all(axis=1)
-    any_plane_all_out = (~fin).all(axis=1).any(axis=1)
-    needs = ~all_in & ~any_plane_all_out
-    keep = all_in
+    faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
+    clip = np.ascontiguousarray(clip, dtype=np.float64)
+    status = np.empty(len(faces), np.int8)
+    if len(faces):
+        _classify(clip, faces, planes, status)
+    n = len(clip)
+    if not status.any():                                 # the common case: nothing to clip
+        return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
+                          np.zeros((0, 3)), n)
+    keep = status == 0
+    needs = status == 2
     face_src = np.flatnonzero(keep)
     out_faces = [faces[keep]]
     out_src = [face_src]
     new_clip, new_src, new_w = [], [], []
-    n = len(clip)
     eye = np.identity(3)
     for t in np.flatnonzero(needs):
         poly = [(clip[v], eye[k]) for k, v in enumerate(faces[t])]

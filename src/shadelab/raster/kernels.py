@@ -275,6 +275,24 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
     return buffers, Vertices(X, Y, Z, inv_w, facing)
 
 
+@njit(parallel=True, cache=True)
+def fill_rows(a, value):
+    """a[...] = value for a 2-D array, in parallel over rows."""
+    for y in prange(a.shape[0]):
+        for x in range(a.shape[1]):
+            a[y, x] = value
+
+
+@njit(parallel=True, cache=True)
+def fill_rgb(a, r, g, b):
+    """a[..., :] = (r, g, b) for an (H, W, 3) array, in parallel over rows."""
+    for y in prange(a.shape[0]):
+        for x in range(a.shape[1]):
+            a[y, x, 0] = r
+            a[y, x, 1] = g
+            a[y, x, 2] = b
+
+
 class VisBuffer:
     """Per-pixel depth (float32, cleared to ``clear_depth``), nearest triangle id
     (int32, -1 for none) and its barycentrics ``lam1``, ``lam2`` (float32), all
@@ -282,15 +300,17 @@ class VisBuffer:
 
     def __init__(self, width, height, clear_depth=1.0):
         self.width, self.height = width, height
-        self.depth = np.full((height, width), clear_depth, np.float32)
-        self.tri = np.full((height, width), -1, np.int32)
-        self.lam1 = np.zeros((height, width), np.float32)
-        self.lam2 = np.zeros((height, width), np.float32)
+        self.depth = np.empty((height, width), np.float32)
+        self.tri = np.empty((height, width), np.int32)
+        fill_rows(self.depth, np.float32(clear_depth))
+        fill_rows(self.tri, np.int32(-1))
+        self.lam1 = np.empty((height, width), np.float32)   # read only where tri >= 0
+        self.lam2 = np.empty((height, width), np.float32)
 
     def clear(self, depth=True, clear_depth=1.0):
-        self.tri.fill(-1)
+        fill_rows(self.tri, np.int32(-1))
         if depth:
-            self.depth.fill(clear_depth)
+            fill_rows(self.depth, np.float32(clear_depth))
 
 
 class Vertices:

@@ -3,8 +3,28 @@
 from __future__ import annotations
 
 import numpy as np
+from numba import njit, prange
 
-__all__ = ["transform_points", "transform_normals", "normal_matrix", "to_clip"]
+__all__ = ["transform_points", "transform_normals", "normal_matrix", "to_clip", "affine_points"]
+
+
+@njit(parallel=True, cache=True)
+def _affine(m, p, out):
+    for i in prange(p.shape[0]):
+        x, y, z = p[i, 0], p[i, 1], p[i, 2]
+        for r in range(out.shape[1]):
+            out[i, r] = m[r, 0] * x + m[r, 1] * y + m[r, 2] * z + m[r, 3]
+
+
+def affine_points(m: np.ndarray, p: np.ndarray, rows: int = 3) -> np.ndarray:
+    """``m @ (p, 1)`` for points (n, 3), keeping the first ``rows`` (3 or 4) rows
+    of the result: (n, rows) float64. With a rotation-only ``m`` (zero translation)
+    it also maps normals under rigid transforms."""
+    p = np.ascontiguousarray(p, dtype=np.float64)
+    out = np.empty((len(p), rows))
+    if len(p):
+        _affine(np.ascontiguousarray(m, dtype=np.float64), p, out)
+    return out
 
 
 def transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -29,7 +49,4 @@ def transform_normals(m: np.ndarray, n: np.ndarray, normalize: bool = True) -> n
 
 def to_clip(projection: np.ndarray, p_eye: np.ndarray) -> np.ndarray:
     """Eye-space points (n, 3) -> homogeneous clip coordinates (n, 4)."""
-    h = np.empty((len(p_eye), 4))
-    h[:, :3] = p_eye
-    h[:, 3] = 1.0
-    return h @ projection.T
+    return affine_points(projection, p_eye, 4)
