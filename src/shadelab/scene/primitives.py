@@ -15,6 +15,8 @@ a fraction of a second.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 
 import numpy as np
@@ -24,6 +26,30 @@ from . import teapot_data
 
 __all__ = ["uv_sphere", "sphere_with_triangles", "icosphere", "torus", "cube", "plane", "grid",
            "cylinder", "cone", "teapot", "bezier_patches", "PRIMITIVES"]
+
+
+def _recorded(fn):
+    """Record the call on the returned mesh's ``source`` (parameters that differ
+    from the defaults), so a scene file can write ``mesh = "uv_sphere"`` back."""
+    sig = inspect.signature(fn)
+
+    @functools.wraps(fn)
+    def build(*args, **kwargs):
+        bound = sig.bind(*args, **kwargs)
+        mesh = fn(*args, **kwargs)
+        params = {k: (list(v) if isinstance(v, tuple) else v) for k, v in bound.arguments.items()
+                  if sig.parameters[k].default is inspect.Parameter.empty
+                  or not _same(v, sig.parameters[k].default)}
+        mesh.source = {"mesh": fn.__name__, **params}
+        return mesh
+    return build
+
+
+def _same(a, b):
+    try:
+        return bool(np.all(np.asarray(a) == np.asarray(b))) and np.shape(a) == np.shape(b)
+    except Exception:
+        return False
 
 
 def _int_at_least(value, low, name):
@@ -50,6 +76,7 @@ def _quads(rows: int, cols: int, wrap: bool) -> np.ndarray:
     return np.stack([np.stack([a, b, c], -1), np.stack([a, c, d], -1)], -2).reshape(-1, 3)
 
 
+@_recorded
 def uv_sphere(radius: float = 1.0, segments: int = 32, rings: int = 16) -> Mesh:
     """A latitude-longitude sphere about the y axis.
 
@@ -76,6 +103,7 @@ def uv_sphere(radius: float = 1.0, segments: int = 32, rings: int = 16) -> Mesh:
     return Mesh(n * r, faces, n, name="uv_sphere")
 
 
+@_recorded
 def sphere_with_triangles(n: int, radius: float = 1.0) -> Mesh:
     """A UV sphere with about ``n`` triangles (``segments = 2 rings``, so the
     equator cells are near square). Used by benchmarks at 20k, 200k and 2M."""
@@ -85,6 +113,7 @@ def sphere_with_triangles(n: int, radius: float = 1.0) -> Mesh:
     return uv_sphere(radius, segments, rings)
 
 
+@_recorded
 def icosphere(radius: float = 1.0, subdivisions: int = 2) -> Mesh:
     """A subdivided icosahedron: ``20 4^k`` triangles, ``10 4^k + 2`` vertices,
     near-uniform triangles (no poles). Normals are the unit positions."""
@@ -112,6 +141,7 @@ def icosphere(radius: float = 1.0, subdivisions: int = 2) -> Mesh:
     return Mesh(v * r, f, v, name="icosphere")
 
 
+@_recorded
 def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
           minor_segments: int = 24) -> Mesh:
     """A ring torus about the y axis: tube radius ``minor`` around a circle of
@@ -134,6 +164,7 @@ def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
     return Mesh(v, f, n, name="torus")
 
 
+@_recorded
 def cube(size: float = 2.0) -> Mesh:
     """An axis-aligned cube of edge ``size``: 24 vertices (four per face, so
     every edge is a crease), 12 triangles, flat normals."""
@@ -154,6 +185,7 @@ def cube(size: float = 2.0) -> Mesh:
     return Mesh(np.array(verts), np.array(faces), np.array(norms), name="cube")
 
 
+@_recorded
 def plane(size=2.0, divisions: int = 1) -> Mesh:
     """A square in the xz plane (y = 0) facing +y, ``size`` wide (a number or
     ``(size_x, size_z)``), cut into ``divisions`` x ``divisions`` cells of two
@@ -168,6 +200,7 @@ def plane(size=2.0, divisions: int = 1) -> Mesh:
     return Mesh(v, _quads(d, d + 1, False), n, name="plane")
 
 
+@_recorded
 def grid(size=2.0, divisions: int = 10) -> Mesh:
     """:func:`plane` with finer default cells (what a floor lit by a spotlight or
     a point light needs under Gouraud shading)."""
@@ -190,6 +223,7 @@ def _cap(radius, y, segments, up: bool):
     return v, n, (f if up else f[:, ::-1])
 
 
+@_recorded
 def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 32,
              caps: bool = True) -> Mesh:
     """A cylinder about the y axis from ``y = -height/2`` to ``height/2``.
@@ -212,6 +246,7 @@ def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 32,
     return _join(parts, "cylinder")
 
 
+@_recorded
 def cone(radius: float = 1.0, height: float = 2.0, segments: int = 32, cap: bool = True) -> Mesh:
     """A cone about the y axis, base at ``y = -height/2``, apex at ``height/2``.
 
@@ -331,6 +366,7 @@ def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> 
     return Mesh(v, faces[keep], n, name="bezier")
 
 
+@_recorded
 def teapot(subdivisions: int = 8, size: float = 1.0) -> Mesh:
     """The Utah teapot from Newell's 32 Bezier patches (:mod:`.teapot_data`).
 

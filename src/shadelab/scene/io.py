@@ -1,0 +1,518 @@
+"""Mesh files in, meshes and materials out: OBJ + MTL, PLY, STL, OFF, glTF/GLB (through trimesh).
+
+:func:`load_mesh` returns one ``(Mesh, Material)`` pair per part of the file
+(an OBJ has one per ``usemtl`` material, a glTF one per primitive, with its
+node transform applied). Vertex normals in the file (OBJ ``vn``, PLY
+``nx ny nz``, glTF ``NORMAL``) are kept; a file without them gets normals
+generated with a crease angle (:meth:`Mesh.with_normals`), so a cube read
+from an STL keeps its edges sharp and a finely tessellated sphere is smooth.
+
+OBJ and MTL files are first checked line by line, so a malformed file is
+reported as ``file:line: what is wrong`` instead of a silent partial load.
+
+MTL onto :class:`Material` (trimesh keeps the raw MTL values in
+``SimpleMaterial.kwargs``; those are read, never its 8-bit colours):
+
+======================  ==========================================================
+MTL                      Material
+======================  ==========================================================
+``Ka``                   ``ambient``
+``Kd``                   ``diffuse``
+``Ks``                   ``specular``
+``Ke``                   ``emission``
+``Ns`` (0..1000)         ``shininess`` (kept as written, not clamped to GL's 128)
+``d``, else ``1 - Tr``   ``alpha``
+``Ni``                   ``ior`` (``Ni`` <= 0, which some exporters write, means 1)
+``illum``                ``illum``, and:
+``illum 0``              colour on, ambient off: ``emission = Kd + Ke``, no ambient,
+                         diffuse or specular (a constant colour)
+``illum 1``              no highlight: ``specular = 0``
+``illum 3 .. 8``         ``reflectance = Ks`` (ray-traced mirror term)
+``illum 4, 6, 7, 9``     ``transmission = Tf`` if given, else ``1 - d``
+``illum 5, 7``           ``fresnel = True``
+======================  ==========================================================
+
+Keys absent from the MTL keep :class:`Material`'s defaults (OpenGL's).
+glTF's metallic-roughness materials are approximated: ``diffuse = base (1 -
+metallic)``, ``specular = 0.04 (1 - metallic) + base metallic``,
+``ambient = diffuse / 4``, ``shininess = 2 / roughness^4 - 2`` capped at 128,
+``emission = emissiveFactor``, ``alpha`` from the base colour's alpha.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from .material import Material
+from .mesh import Mesh, vertex_normals
+
+__all__ = ["MeshFileError", "load_mesh", "load_merged_mesh", "mesh_from_trimesh",
+           "material_from_trimesh", "material_from_mtl", "check_obj", "check_mtl", "save_obj",
+           "MESH_FORMATS"]
+
+MESH_FORMATS = ("obj", "ply", "stl", "off", "gltf", "glb")
+"""File extensions :func:`load_mesh` reads."""
+
+DEFAULT_CREASE_ANGLE = 30.0
+
+
+class MeshFileError(ValueError):
+    """A mesh file that cannot be read; the message names the file (and line)."""
+
+
+# --- OBJ / MTL line checks -----------------------------------------------------------------
+
+def _logical_lines(text):
+    """(line number, tokens) of each non-empty line, comments cut, ``\\`` continuations joined."""
+    pending, start = "", 0
+    for number, raw in enumerate(text.splitlines(), 1):
+        line = raw.split("#", 1)[0].rstrip()
+        if not pending:
+            start = number
+        if line.endswith("\\"):
+            pending += line[:-1] + " "
+            continue
+        line, pending = pending + line, ""
+        tokens = line.split()
+        if tokens:
+            yield start, tokens
+
+
+def _numbers(tokens, where, key, counts, what):
+    try:
+        values = [float(t) for t in tokens]
+    except ValueError:
+        raise MeshFileError(f"{where}: {key}: expected {what}, got {' '.join(tokens)!r}") from None
+    if len(values) not in counts:
+        raise MeshFileError(f"{where}: {key}: expected {what}, got {len(values)} values")
+    if not all(math.isfinite(x) for x in values):
+        raise MeshFileError(f"{where}: {key}: expected finite numbers, got {' '.join(tokens)!r}")
+    return values
+
+
+def check_obj(path) -> dict:
+    """Check an OBJ file line by line; raise :class:`MeshFileError` naming ``file:line``.
+
+    Checks that ``v``/``vn``/``vt`` lines hold finite numbers and that every
+    ``f`` index is an integer within the vertex, texture and normal counts
+    (negative indices count back from the current line, as the format says).
+    Returns what it found: ``{"vertices", "normals", "faces", "materials"
+    (usemtl names in order of first use), "mtllibs" (paths)}``.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(errors="replace")
+    except OSError as e:
+        raise MeshFileError(f"{path}: cannot read: {e.strerror or e}") from None
+    count = {"v": 0, "vt": 0, "vn": 0}
+    faces, materials, mtllibs = 0, [], []
+    refs = []                                        # (line, kind, index) of positive indices
+    for number, tok in _logical_lines(text):
+        key, args, where = tok[0], tok[1:], f"{path}:{number}"
+        if key == "v":
+            _numbers(args, where, "v", (3, 4, 6, 7), "3 numbers x y z (and optional w or r g b)")
+            count["v"] += 1
+        elif key == "vn":
+            _numbers(args, where, "vn", (3,), "3 numbers")
+            count["vn"] += 1
+        elif key == "vt":
+            _numbers(args, where, "vt", (1, 2, 3), "1 to 3 numbers")
+            count["vt"] += 1
+        elif key == "f":
+            if len(args) < 3:
+                raise MeshFileError(f"{where}: f: expected at least 3 vertices, got {len(args)}")
+            for ref in args:
+                parts = ref.split("/")
+                if len(parts) > 3 or parts[0] == "":
+                    raise MeshFileError(f"{where}: f: expected v, v/vt, v//vn or v/vt/vn, got {ref!r}")
+                for kind, s in zip(("v", "vt", "vn"), parts):
+                    if s == "" and kind != "v":
+                        continue
+                    try:
+                        i = int(s)
+                    except ValueError:
+                        raise MeshFileError(f"{where}: f: expected integer indices, got {ref!r}") from None
+                    if i == 0:
+                        raise MeshFileError(f"{where}: f: index 0 in {ref!r} (OBJ counts from 1)")
+                    if i < 0:
+                        if -i > count[kind]:
+                            raise MeshFileError(
+                                f"{where}: f: {kind} index {i} reaches before the first {kind} "
+                                f"({count[kind]} so far)")
+                    else:
+                        refs.append((number, kind, i))
+            faces += 1
+        elif key == "usemtl" and args:
+            name = " ".join(args)
+            if name not in materials:
+                materials.append(name)
+        elif key == "mtllib" and args:
+            mtllibs.append(path.parent / " ".join(args))
+    for number, kind, i in refs:                    # positive indices may point forwards
+        if i > count[kind]:
+            raise MeshFileError(f"{path}:{number}: f: {kind} index {i} out of range "
+                                f"1..{count[kind]}")
+    if faces == 0:
+        raise MeshFileError(f"{path}: no faces (an OBJ without 'f' lines is not a surface)")
+    return {"vertices": count["v"], "normals": count["vn"], "faces": faces,
+            "materials": materials, "mtllibs": mtllibs}
+
+
+_MTL_COLOURS = ("ka", "kd", "ks", "ke", "tf")
+_MTL_SCALARS = {"ns": (0.0, math.inf), "d": (0.0, 1.0), "tr": (0.0, 1.0), "ni": (-math.inf, math.inf),
+                "sharpness": (0.0, math.inf)}
+
+
+def check_mtl(path) -> dict:
+    """Check an MTL file line by line and return ``{name: {key: value}}`` with the
+    keys lower-cased and the values as floats / RGB lists / int (``illum``).
+
+    Colours must be 1 or 3 numbers >= 0, ``d`` and ``Tr`` in 0..1, ``Ns`` >= 0,
+    ``illum`` an integer 0..10; errors name ``file:line``. The ``spectral`` and
+    ``xyz`` colour forms are skipped with a warning.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(errors="replace")
+    except OSError as e:
+        raise MeshFileError(f"{path}: cannot read: {e.strerror or e}") from None
+    out, current = {}, None
+    for number, tok in _logical_lines(text):
+        key, args, where = tok[0].lower(), tok[1:], f"{path}:{number}"
+        if key == "newmtl":
+            if not args:
+                raise MeshFileError(f"{where}: newmtl: expected a material name")
+            current = out.setdefault(" ".join(args), {})
+            continue
+        if key not in _MTL_COLOURS and key not in _MTL_SCALARS and key != "illum":
+            continue                                 # maps, bump, etc.: not used by shading
+        if current is None:
+            raise MeshFileError(f"{where}: {tok[0]} before any newmtl")
+        if key in _MTL_COLOURS:
+            if args and args[0].lower() in ("spectral", "xyz"):
+                warnings.warn(f"{where}: {tok[0]} {args[0]}: colour form not supported, ignored",
+                              stacklevel=3)
+                continue
+            v = _numbers(args, where, tok[0], (1, 3), "1 or 3 numbers (RGB)")
+            if min(v) < 0:
+                raise MeshFileError(f"{where}: {tok[0]}: expected values >= 0, got {' '.join(args)}")
+            current[key] = v * 3 if len(v) == 1 else v
+        elif key == "illum":
+            try:
+                i = int(args[0]) if len(args) == 1 else None
+            except ValueError:
+                i = None
+            if i is None or not 0 <= i <= 10:
+                raise MeshFileError(f"{where}: illum: expected an integer 0..10, got {' '.join(args)!r}")
+            current[key] = i
+        else:
+            if key == "d" and args and args[0] == "-halo":
+                args = args[1:]
+            (x,) = _numbers(args, where, tok[0], (1,), "a number")
+            lo, hi = _MTL_SCALARS[key]
+            if not lo <= x <= hi:
+                raise MeshFileError(f"{where}: {tok[0]}: expected {lo:g}..{hi:g}, got {x:g}")
+            current[key] = x
+    return out
+
+
+# --- materials -----------------------------------------------------------------------------
+
+def _raw(values, key):
+    """A raw MTL value as trimesh keeps it: float, list of floats or list of strings."""
+    if key not in values:
+        return None
+    v = values[key]
+    if isinstance(v, (list, tuple)):
+        try:
+            v = [float(x) for x in v]
+        except (TypeError, ValueError):
+            return None
+        return v[0] if len(v) == 1 else v
+    return v
+
+
+def material_from_mtl(values: dict, name: str = "") -> Material:
+    """An MTL material (keys ``Ka Kd Ks Ke Ns d Tr Ni illum Tf``, any case) as a
+    :class:`Material`, with the mapping in this module's docstring."""
+    r = {k.lower(): v for k, v in values.items()}
+    kw = {}
+    for src, dst in (("ka", "ambient"), ("kd", "diffuse"), ("ks", "specular"), ("ke", "emission")):
+        v = _raw(r, src)
+        if v is not None:
+            kw[dst] = v
+    ns = _raw(r, "ns")
+    if ns is not None:
+        kw["shininess"] = max(float(ns), 0.0)
+    d, tr = _raw(r, "d"), _raw(r, "tr")
+    if d is not None:
+        kw["alpha"] = float(d)
+    elif tr is not None:
+        kw["alpha"] = 1.0 - float(tr)
+    ni = _raw(r, "ni")
+    if ni is not None and float(ni) > 0:
+        kw["ior"] = float(ni)
+    illum = _raw(r, "illum")
+    if illum is not None:
+        illum = int(illum)
+        kw["illum"] = illum
+        specular = kw.get("specular", Material.DEFAULT.specular)
+        if illum == 0:
+            e = np.asarray(kw.get("emission", (0.0, 0.0, 0.0)), float)
+            kw["emission"] = tuple(e + np.asarray(kw.get("diffuse", Material.DEFAULT.diffuse), float))
+            kw["ambient"] = kw["diffuse"] = kw["specular"] = (0.0, 0.0, 0.0)
+        elif illum == 1:
+            kw["specular"] = (0.0, 0.0, 0.0)
+        if 3 <= illum <= 8:
+            kw["reflectance"] = specular
+        if illum in (4, 6, 7, 9):
+            tf = _raw(r, "tf")
+            kw["transmission"] = tf if tf is not None else 1.0 - kw.get("alpha", 1.0)
+        if illum in (5, 7):
+            kw["fresnel"] = True
+    return Material(name=name or str(r.get("name", "")), **kw)
+
+
+def material_from_trimesh(material, name: str = "") -> Material:
+    """A trimesh ``SimpleMaterial`` (from MTL) or ``PBRMaterial`` (glTF) as a Material."""
+    from trimesh.visual import material as tmat
+
+    name = name or (getattr(material, "name", None) or "")
+    if isinstance(material, tmat.PBRMaterial):
+        base = np.asarray(material.baseColorFactor if material.baseColorFactor is not None
+                          else [255, 255, 255, 255], float)
+        base = base / 255.0 if base.dtype.kind in "ui" or base.max() > 1.0 else base
+        metal = float(material.metallicFactor if material.metallicFactor is not None else 1.0)
+        rough = float(material.roughnessFactor if material.roughnessFactor is not None else 1.0)
+        rgb = base[:3]
+        diffuse = rgb * (1 - metal)
+        specular = 0.04 * (1 - metal) + rgb * metal
+        n = 128.0 if rough <= 0 else min(128.0, max(0.0, 2.0 / rough ** 4 - 2.0))
+        emissive = material.emissiveFactor if material.emissiveFactor is not None else (0, 0, 0)
+        return Material(ambient=tuple(diffuse / 4), diffuse=tuple(diffuse), specular=tuple(specular),
+                        emission=tuple(np.asarray(emissive, float)[:3]), shininess=n,
+                        alpha=float(base[3]) if len(base) > 3 else 1.0, name=name)
+    raw = dict(getattr(material, "kwargs", {}) or {})
+    mtl_keys = {"ka", "kd", "ks", "ke", "ns", "d", "tr", "ni", "illum", "tf"}
+    if isinstance(material, tmat.SimpleMaterial) and not mtl_keys & set(raw):
+        # a SimpleMaterial built in code has no raw MTL values: use its 8-bit colours
+        for key, attr in (("ka", "ambient"), ("kd", "diffuse"), ("ks", "specular")):
+            if key not in raw and getattr(material, attr, None) is not None:
+                raw[key] = list(np.asarray(getattr(material, attr), float)[:3] / 255.0)
+        if "ns" not in raw and material.glossiness is not None:
+            raw["ns"] = float(material.glossiness)
+    return material_from_mtl(raw, name)
+
+
+# --- meshes ----------------------------------------------------------------------------------
+
+def _has_vertex_normals(tm) -> bool:
+    """Did the loader give vertex normals (rather than trimesh computing them on demand)?"""
+    try:
+        return "vertex_normals" in tm._cache
+    except Exception:                                 # trimesh internals changed
+        return False
+
+
+def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, name: str = "",
+                      transform=None) -> Mesh:
+    """A ``trimesh.Trimesh`` as a :class:`Mesh`.
+
+    Vertex normals the file gave are kept (normalised; zero-length or
+    non-finite ones are replaced by generated, angle-weighted normals). A mesh
+    without them is welded by position and gets crease-angle normals;
+    ``crease_angle=None`` leaves ``normals`` as ``None``. Per-vertex colours
+    (PLY, OFF, glTF ``COLOR_0``) become ``Mesh.colors`` in 0..1.
+    ``transform`` (4, 4) is applied to vertices and normals.
+    """
+    has_normals = _has_vertex_normals(tm)
+    if not has_normals and crease_angle is not None:
+        tm = tm.copy()
+        tm.merge_vertices(merge_tex=True, merge_norm=True)
+    v = np.asarray(tm.vertices, dtype=np.float64)
+    f = np.asarray(tm.faces, dtype=np.int64).reshape(-1, 3)
+    if len(f) == 0:
+        raise ValueError("no faces")
+    colors = None
+    visual = getattr(tm, "visual", None)
+    if visual is not None and getattr(visual, "kind", None) == "vertex":
+        colors = np.asarray(visual.vertex_colors, float)[:, :3] / 255.0
+    name = name or str(tm.metadata.get("name", "") if hasattr(tm, "metadata") else "")
+    if has_normals:
+        n = np.array(tm.vertex_normals, dtype=np.float64)
+        length = np.linalg.norm(n, axis=1)
+        bad = ~np.isfinite(length) | (length < 1e-12)
+        n[~bad] /= length[~bad, None]
+        if bad.any():
+            n[bad] = vertex_normals(v, f)[bad]
+        mesh = Mesh(v, f, n, colors, name)
+    else:
+        mesh = Mesh(v, f, None, colors, name)
+        if crease_angle is not None:
+            mesh = mesh.with_normals(crease_angle)
+    if transform is not None and not np.allclose(transform, np.identity(4)):
+        mesh = mesh.transformed(transform)
+    return mesh
+
+
+def _parts_of(loaded):
+    """(trimesh, transform, name) for each triangle mesh in a Trimesh or Scene."""
+    import trimesh
+
+    if isinstance(loaded, trimesh.Trimesh):
+        return [(loaded, None, "")]
+    if isinstance(loaded, trimesh.Scene):
+        out = []
+        for node in loaded.graph.nodes_geometry:
+            transform, geometry_name = loaded.graph[node]
+            g = loaded.geometry[geometry_name]
+            if isinstance(g, trimesh.Trimesh):
+                out.append((g, transform, str(geometry_name)))
+        return out
+    return []
+
+
+def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
+              file_type: str | None = None) -> list[tuple[Mesh, Material]]:
+    """Read a mesh file (or take a ``trimesh.Trimesh`` / ``trimesh.Scene``).
+
+    Parameters
+    ----------
+    source : str, Path, trimesh.Trimesh or trimesh.Scene
+        A file of type :data:`MESH_FORMATS`, chosen by extension or ``file_type``.
+    crease_angle : float (degrees) or None
+        For parts without vertex normals: faces meeting at more than this do
+        not share normals. ``None`` leaves such parts without normals.
+
+    Returns
+    -------
+    list of (Mesh, Material), one per part, in the file's order (OBJ: order of
+    first ``usemtl``). A part without a material gets ``Material()``.
+
+    Raises
+    ------
+    MeshFileError
+        Unknown format, unreadable or malformed file, or no triangles at all;
+        the message starts with the file name (``file:line`` for OBJ/MTL).
+    """
+    import trimesh
+
+    if isinstance(source, (trimesh.Trimesh, trimesh.Scene)):
+        label, loaded, order = "mesh", source, []
+    else:
+        path = Path(os.fspath(source))
+        label = str(path)
+        kind = (file_type or path.suffix.lstrip(".")).lower()
+        if kind not in MESH_FORMATS:
+            raise MeshFileError(f"{label}: unknown mesh format {kind!r}; expected one of "
+                                f"{', '.join(MESH_FORMATS)}")
+        if not path.is_file():
+            raise MeshFileError(f"{label}: no such file")
+        order, mtl = [], {}
+        if kind == "obj":
+            info = check_obj(path)
+            order = info["materials"]
+            for lib in info["mtllibs"]:
+                if lib.is_file():
+                    mtl.update(check_mtl(lib))
+                else:
+                    warnings.warn(f"{label}: mtllib {lib.name!r} not found; default materials used",
+                                  stacklevel=2)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                loaded = trimesh.load(str(path), file_type=kind, process=False)
+        except Exception as e:                       # trimesh raises many kinds
+            raise MeshFileError(f"{label}: cannot read as {kind.upper()}: "
+                                f"{type(e).__name__}: {e}") from e
+    parts = _parts_of(loaded)
+    out = []
+    for i, (tm, transform, gname) in enumerate(parts):
+        if len(tm.faces) == 0:
+            continue
+        material = getattr(getattr(tm, "visual", None), "material", None)
+        try:
+            mat = Material() if material is None else material_from_trimesh(material)
+            mesh = mesh_from_trimesh(tm, crease_angle, name=gname, transform=transform)
+        except ValueError as e:
+            where = f"{label}: part {i}" + (f" ({gname!r})" if gname else "")
+            raise MeshFileError(f"{where}: {e}") from e
+        out.append((mesh, mat))
+    if not out:
+        raise MeshFileError(f"{label}: no triangles (empty mesh or point cloud)")
+    if order:
+        rank = {name: k for k, name in enumerate(order)}
+        out.sort(key=lambda p: rank.get(p[1].name, len(rank)))
+    if label != "mesh":
+        for k, (mesh, _) in enumerate(out):
+            mesh.source = {"file": label, "part": k}
+    return out
+
+
+def load_merged_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
+                     file_type: str | None = None) -> tuple[Mesh, Material]:
+    """All parts of a mesh file as one :class:`Mesh`, with the first part's material."""
+    parts = load_mesh(source, crease_angle, file_type=file_type)
+    mesh = parts[0][0]
+    for m, _ in parts[1:]:
+        mesh = mesh.merged(m)
+    return mesh, parts[0][1]
+
+
+# --- writing OBJ ---------------------------------------------------------------------------
+
+def _fmt(values):
+    return " ".join(f"{float(x):.9g}" for x in values)
+
+
+def _mtl_text(mat: Material, name: str) -> str:
+    lines = [f"newmtl {name}", f"Ka {_fmt(mat.ambient)}", f"Kd {_fmt(mat.diffuse)}",
+             f"Ks {_fmt(mat.specular)}", f"Ke {_fmt(mat.emission)}", f"Ns {mat.shininess:.9g}",
+             f"d {mat.alpha:.9g}", f"Ni {mat.ior:.9g}"]
+    if mat.illum is not None:
+        lines.append(f"illum {mat.illum}")
+    if any(mat.transmission):
+        lines.append(f"Tf {_fmt(mat.transmission)}")
+    return "\n".join(lines) + "\n"
+
+
+def save_obj(path, parts) -> None:
+    """Write ``(Mesh, Material)`` pairs (or bare meshes) as an OBJ with an MTL beside it.
+
+    Vertices are written with ``%.9g``; normals as ``vn`` when the mesh has them.
+    The MTL holds ``Ka Kd Ks Ke Ns d Ni`` (and ``illum``, ``Tf`` when set);
+    a round trip through :func:`load_mesh` gives the same numbers.
+    """
+    path = Path(path)
+    if isinstance(parts, Mesh):
+        parts = [parts]
+    parts = [(p, Material()) if isinstance(p, Mesh) else tuple(p) for p in parts]
+    mtl_path = path.with_suffix(".mtl")
+    names, obj, mtl = [], [f"mtllib {mtl_path.name}"], []
+    v_off = n_off = 0
+    for i, (mesh, mat) in enumerate(parts):
+        name = (mat.name or f"material_{i}").replace(" ", "_")
+        while name in names:
+            name += f"_{i}"
+        names.append(name)
+        mtl.append(_mtl_text(mat, name))
+        obj.append("o " + (mesh.name or f"part_{i}").replace(" ", "_"))
+        obj += [f"v {_fmt(p)}" for p in mesh.vertices]
+        if mesh.normals is not None:
+            obj += [f"vn {_fmt(n)}" for n in mesh.normals]
+        obj.append(f"usemtl {name}")
+        f = mesh.faces + 1 + v_off
+        if mesh.normals is not None:
+            g = mesh.faces + 1 + n_off
+            obj += [f"f {a}//{x} {b}//{y} {c}//{z}" for (a, b, c), (x, y, z) in zip(f, g)]
+            n_off += len(mesh.vertices)
+        else:
+            obj += [f"f {a} {b} {c}" for a, b, c in f]
+        v_off += len(mesh.vertices)
+    path.write_text("\n".join(obj) + "\n")
+    mtl_path.write_text("\n".join(mtl))
