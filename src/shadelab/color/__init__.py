@@ -1,0 +1,173 @@
+"""Colour: from spectra to the display.
+
+Modules, in the lecture's order:
+
+``spectrum``      sampled spectral distributions C(λ), interpolation, alignment
+``datasets``      CIE 1931 2° / 1964 10° observers, illuminants A, C, D65, E (shipped data)
+``tristimulus``   spectra -> XYZ, xyY and xy, the spectral locus, CIELAB
+``rgb``           named RGB primaries and white points, RGB <-> XYZ, sRGB encoding
+``matching``      the three-primary match C = T1·C1 + T2·C2 + T3·C3
+``adaptation``    cone fundamentals (LMS), von Kries adaptation
+``chromaticity``  gamuts, dominant / complementary wavelength, excitation purity
+``models``        HSV, HLS, CMY, CMYK, YIQ (NumPy ``reference`` + Numba ``kernels``)
+``conversion``    any model to any other by name
+``display``       m-bit framebuffers, palettes, median cut
+``perception``    opponent channels, Mach bands, afterimages, metamers
+``plots``         the chromaticity diagram and the other pictures (matplotlib)
+
+Arrays vectorise over leading axes with channels (or the spectral axis) last.
+"""
+
+from .adaptation import (
+    MATRIX_XYZ_TO_LMS,
+    LMS_to_XYZ,
+    XYZ_to_LMS,
+    chromatic_adaptation_VonKries,
+    cone_fundamentals,
+)
+from .chromaticity import (
+    DominantWavelength,
+    complementary_wavelength,
+    dominant_wavelength,
+    excitation_purity,
+    gamut_hull,
+    in_gamut,
+    in_spectral_locus,
+)
+from .conversion import MODELS, convert
+from .datasets import CIE_1931_2, CIE_1964_10, ILLUMINANT_NAMES, illuminant, observer, white_point
+from .display import Palette, dequantize, median_cut, palette_indices, quantize
+from .matching import color_match, primaries_XYZ, rgb_color_matching_functions
+from .models import (
+    MATRIX_RGB_TO_YIQ,
+    MATRIX_YIQ_TO_RGB,
+    CMY_to_CMYK,
+    CMY_to_RGB,
+    CMYK_to_CMY,
+    HLS_to_RGB,
+    HSV_to_RGB,
+    RGB_to_CMY,
+    RGB_to_HLS,
+    RGB_to_HSV,
+    RGB_to_YIQ,
+    YIQ_to_RGB,
+)
+from .perception import (
+    MetamericFailure,
+    afterimage,
+    lateral_inhibition,
+    mach_bands,
+    metamer,
+    metameric_failure,
+    opponent_channels,
+)
+from .rgb import (
+    RGB_COLORSPACES,
+    RGB_colorspace,
+    RGB_to_XYZ,
+    RGBColorspace,
+    XYZ_to_RGB,
+    eotf_inverse_sRGB,
+    eotf_sRGB,
+    normalised_primary_matrix,
+    reflectance_to_linear_RGB,
+    sd_to_RGB,
+    sd_to_sRGB,
+)
+from .spectrum import SpectralDistribution, interpolation_matrix, wavelength_grid
+from .tristimulus import (
+    Lab_to_XYZ,
+    XYZ_to_Lab,
+    XYZ_to_xy,
+    XYZ_to_xyY,
+    delta_E_CIE1976,
+    monochromatic_XYZ,
+    sd_to_XYZ,
+    spectral_locus,
+    tristimulus_weights,
+    xy_to_XYZ,
+    xyY_to_XYZ,
+)
+
+__all__ = [
+    # spectra and data
+    "SpectralDistribution",
+    "interpolation_matrix",
+    "wavelength_grid",
+    "CIE_1931_2",
+    "CIE_1964_10",
+    "ILLUMINANT_NAMES",
+    "observer",
+    "illuminant",
+    "white_point",
+    # tristimulus
+    "sd_to_XYZ",
+    "tristimulus_weights",
+    "XYZ_to_xyY",
+    "xyY_to_XYZ",
+    "XYZ_to_xy",
+    "xy_to_XYZ",
+    "spectral_locus",
+    "monochromatic_XYZ",
+    "XYZ_to_Lab",
+    "Lab_to_XYZ",
+    "delta_E_CIE1976",
+    # RGB
+    "RGBColorspace",
+    "RGB_COLORSPACES",
+    "RGB_colorspace",
+    "normalised_primary_matrix",
+    "RGB_to_XYZ",
+    "XYZ_to_RGB",
+    "eotf_sRGB",
+    "eotf_inverse_sRGB",
+    "sd_to_RGB",
+    "sd_to_sRGB",
+    "reflectance_to_linear_RGB",
+    # matching and adaptation
+    "color_match",
+    "primaries_XYZ",
+    "rgb_color_matching_functions",
+    "MATRIX_XYZ_TO_LMS",
+    "XYZ_to_LMS",
+    "LMS_to_XYZ",
+    "cone_fundamentals",
+    "chromatic_adaptation_VonKries",
+    # chromaticity diagram
+    "gamut_hull",
+    "in_gamut",
+    "in_spectral_locus",
+    "DominantWavelength",
+    "dominant_wavelength",
+    "complementary_wavelength",
+    "excitation_purity",
+    # colour models
+    "RGB_to_HSV",
+    "HSV_to_RGB",
+    "RGB_to_HLS",
+    "HLS_to_RGB",
+    "RGB_to_CMY",
+    "CMY_to_RGB",
+    "CMY_to_CMYK",
+    "CMYK_to_CMY",
+    "RGB_to_YIQ",
+    "YIQ_to_RGB",
+    "MATRIX_RGB_TO_YIQ",
+    "MATRIX_YIQ_TO_RGB",
+    "MODELS",
+    "convert",
+    # displays
+    "quantize",
+    "dequantize",
+    "Palette",
+    "median_cut",
+    "palette_indices",
+    # perception
+    "opponent_channels",
+    "lateral_inhibition",
+    "mach_bands",
+    "afterimage",
+    "metamer",
+    "MetamericFailure",
+    "metameric_failure",
+]
