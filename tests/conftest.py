@@ -1,0 +1,11 @@
+import os
+
+import numpy as np
+import pytest
+
+os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(os.path.dirname(__file__), "..", ".numba_cache"))
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(1234)
