@@ -113,12 +113,12 @@ def default_scene() -> Scene:
         DirectionalLight(direction=(-0.4, -1.0, -0.6), color=(1.0, 1.0, 1.0), intensity=0.7),
         PointLight(position=(2.5, 1.2, 2.0), color=(1.0, 0.6, 0.3), intensity=1.0,
                    attenuation=Attenuation(1.0, 0.1, 0.05)),
-        SpotLight(position=(-2.5, 3.5, 1.5), direction=(2.5, -4.2, -1.8), cutoff=22.0, exponent=12.0,
-                  color=(0.5, 0.7, 1.0), intensity=0.9),
+        SpotLight(position=(-2.5, 3.5, 1.5), direction=(2.5, -4.2, -1.8), cutoff=24.0, exponent=8.0,
+                  smooth=6.0, color=(0.5, 0.7, 1.0), intensity=0.9),
     ]
     floor = Material(ambient=(0.2, 0.2, 0.2), diffuse=(0.55, 0.55, 0.5), specular=(0.1, 0.1, 0.1),
                      shininess=10.0, name="floor")
-    scene.add(grid(size=10.0, divisions=20), floor, transform=_translate(0, -1, 0), name="floor")
+    scene.add(grid(size=16.0, divisions=32), floor, transform=_translate(0, -1, 0), name="floor")
     scene.add(teapot(), material("polished_gold"), transform=_translate(0, -1 + 0.75 * 1.3, -0.4, 1.3),
               name="teapot")
     for x, n in ((-1.5, 5.0), (0.0, 30.0), (1.5, 120.0)):

@@ -334,7 +334,7 @@ def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> 
     N = np.cross(Pv, Pu)
     length = np.linalg.norm(N, axis=-1)
     scale = np.ptp(C.reshape(-1, 3), axis=0).max() ** 2
-    for delta in (1e-4, 1e-3, 1e-2, 0.1):
+    for delta in (1e-7, 1e-5, 1e-3, 0.1):
         bad = length <= 1e-12 * scale
         if not bad.any():
             break
@@ -373,8 +373,9 @@ def teapot(subdivisions: int = 8, size: float = 1.0) -> Mesh:
     Placed like ``glutSolidTeapot(size)``: y up, the table scaled by
     ``size / 2`` and lowered by 1.5 table units, so for ``size = 1`` it stands
     from y = -0.75 to 0.825 (height 1.575), spout towards +x, handle towards
-    -x. ``subdivisions`` cells per patch side: ``64 k^2 - 8 k`` triangles
-    (the collapsed rows at the knob and the bottom lose one triangle per cell).
+    -x. ``subdivisions`` cells per patch side: ``64 k^2 - 8 k`` triangles for
+    k >= 2 (the collapsed rows at the knob and the bottom lose one triangle per
+    cell; at k = 1 the spout's lip patches are flat lines and vanish).
     The teapot is not closed: the spout and handle pierce the body and the
     lid rests on the rim.
     """
