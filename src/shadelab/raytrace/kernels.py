@@ -1,0 +1,505 @@
+"""The Whitted integrator in Numba: camera rays, intersection, feelers, recursion.
+
+Per pixel sample the recursion of Whitted (1980) runs as an explicit stack of
+rays with weights::
+
+    I = w_local * I_local + k_r * I(reflected ray) + k_t * I(transmitted ray)
+
+``I_local`` is ``shadelab.lighting.kernels.shade_point`` at the hit, in world
+space, with the viewer at the ray's origin (``LOCAL_VIEWER`` = 1, ``EYE`` set
+per hit) and a visibility per light row found by a shadow ray. Array layouts
+are in ``compile.py`` (shapes, materials, area lights) and
+``shadelab.lighting.packing`` (lights, materials, model).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
+from ..lighting.packing import (ATM_COLOR, ATM_MODE, DIRECTIONAL, EYE, KIND, LOCAL_VIEWER, M_DIF,
+                                OVERFLOW, POS)
+from .bvh import STACK, any_hit, closest_hit
+from .compile import (A_C, A_DISC, A_GU, A_GV, A_R, A_RECT, A_ROW, A_TYPE, A_U, A_V, FRESNEL_DIELECTRIC,
+                      FRESNEL_SCHLICK, P_C, P_CHECKER, P_CU, P_CV, P_LIGHT, P_MAT, P_MAT_BACK,
+                      P_MAT_ODD, P_MAT_ODD_BACK, P_N, P_R, P_SHADOW, P_TYPE, P_U, P_V, R_BEND,
+                      R_CONST, R_FRESNEL, R_IOR, R_LOCAL, R_REFL, R_TRANS, T_DISC, T_PLANE, T_RECT,
+                      T_SPHERE, A_EMIT)
+from .optics import fresnel_dielectric, reflect, refract, schlick
+
+# camera array
+C_EYE, C_S, C_U, C_F, C_TAN, C_ASPECT, C_ORTHO, C_HALF_H, C_NEAR, C_FAR = 0, 3, 6, 9, 12, 13, 14, 15, 16, 17
+CAM_WIDTH = 18
+# options array
+(O_MAX_DEPTH, O_THRESHOLD, O_SHADOWS, O_AA, O_JITTER, O_SEED, O_EPS, O_BG, O_LIGHT_JITTER) = (
+    0, 1, 2, 3, 4, 5, 6, 7, 10)
+OPT_WIDTH = 11
+MAX_STACK = 64
+TILE = 16
+
+
+# ----------------------------------------------------------------------------- random numbers
+@njit(cache=True, inline="always")
+def _mix(z):
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+@njit(cache=True, inline="always")
+def _rand(state):
+    """splitmix64: a uniform float in [0, 1) from a one-element uint64 state."""
+    z = state[0] + np.uint64(0x9E3779B97F4A7C15)
+    state[0] = z
+    return float(_mix(z) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True, inline="always")
+def _seed(state, seed, index):
+    state[0] = _mix(np.uint64(seed) * np.uint64(0x9E3779B97F4A7C15) + np.uint64(index))
+
+
+# ----------------------------------------------------------------------------- analytic shapes
+@njit(cache=True, inline="always")
+def _plane_t(prims, k, ox, oy, oz, dx, dy, dz):
+    nx, ny, nz = prims[k, P_N], prims[k, P_N + 1], prims[k, P_N + 2]
+    den = dx * nx + dy * ny + dz * nz
+    if den == 0.0:
+        return np.inf, 0.0, 0.0, 0.0
+    t = ((prims[k, P_C] - ox) * nx + (prims[k, P_C + 1] - oy) * ny + (prims[k, P_C + 2] - oz) * nz) / den
+    return t, ox + t * dx - prims[k, P_C], oy + t * dy - prims[k, P_C + 1], oz + t * dz - prims[k, P_C + 2]
+
+
+@njit(cache=True, inline="always")
+def prim_hit(prims, k, ox, oy, oz, dx, dy, dz, tmin, tmax, second):
+    """Distance to analytic shape ``k`` within (tmin, tmax), inf for a miss.
+    ``second``: for a sphere, the far root instead of the first valid one."""
+    typ = prims[k, P_TYPE]
+    if typ == T_SPHERE:
+        cx, cy, cz = ox - prims[k, P_C], oy - prims[k, P_C + 1], oz - prims[k, P_C + 2]
+        r = prims[k, P_R]
+        b = cx * dx + cy * dy + cz * dz
+        c = cx * cx + cy * cy + cz * cz - r * r
+        disc = b * b - c
+        if disc < 0.0:
+            return np.inf
+        sq = math.sqrt(disc)
+        t0 = -b - sq
+        if not second and t0 > tmin and t0 < tmax:
+            return t0
+        t1 = -b + sq
+        if t1 > tmin and t1 < tmax and (not second or t0 > tmin):
+            return t1
+        return np.inf
+    t, hx, hy, hz = _plane_t(prims, k, ox, oy, oz, dx, dy, dz)
+    if not (t > tmin and t < tmax):
+        return np.inf
+    if typ == T_RECT:
+        ux, uy, uz = prims[k, P_U], prims[k, P_U + 1], prims[k, P_U + 2]
+        vx, vy, vz = prims[k, P_V], prims[k, P_V + 1], prims[k, P_V + 2]
+        a = (hx * ux + hy * uy + hz * uz) / (ux * ux + uy * uy + uz * uz)
+        b = (hx * vx + hy * vy + hz * vz) / (vx * vx + vy * vy + vz * vz)
+        if abs(a) > 1.0 or abs(b) > 1.0:
+            return np.inf
+    elif typ == T_DISC:
+        r = prims[k, P_R]
+        if hx * hx + hy * hy + hz * hz > r * r:
+            return np.inf
+    return t
+
+
+@njit(cache=True, inline="always")
+def _prim_material(prims, k, px, py, pz, front):
+    """Material row at a point of shape ``k`` (checker parity), front or back."""
+    if prims[k, P_CHECKER] != 0.0:
+        hx, hy, hz = px - prims[k, P_C], py - prims[k, P_C + 1], pz - prims[k, P_C + 2]
+        i = math.floor(hx * prims[k, P_CU] + hy * prims[k, P_CU + 1] + hz * prims[k, P_CU + 2])
+        j = math.floor(hx * prims[k, P_CV] + hy * prims[k, P_CV + 1] + hz * prims[k, P_CV + 2])
+        if (int(i) + int(j)) & 1:
+            return int(prims[k, P_MAT_ODD] if front else prims[k, P_MAT_ODD_BACK])
+    return int(prims[k, P_MAT] if front else prims[k, P_MAT_BACK])
+
+
+@njit(cache=True)
+def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
+    """Nearest hit: ``(t, kind, index, u, v)``, kind 0 none, 1 analytic shape, 2 triangle."""
+    best = tmax
+    kind = 0
+    idx = -1
+    for k in range(prims.shape[0]):
+        t = prim_hit(prims, k, ox, oy, oz, dx, dy, dz, tmin, best, False)
+        if t < best:
+            best, kind, idx = t, 1, k
+    t, tk, u, v = closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, best, stack, tstack)
+    if tk >= 0:
+        return t, 2, tk, u, v
+    return best, kind, idx, 0.0, 0.0
+
+
+@njit(cache=True)
+def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack):
+    """What reaches along a shadow feeler from o to distance tmax: the product
+    of the transmission of every surface crossed (0 for an opaque one)."""
+    ar = 1.0
+    ag = 1.0
+    ab = 1.0
+    for k in range(prims.shape[0]):
+        if prims[k, P_SHADOW] == 0.0:
+            continue
+        for second in (False, True):
+            t = prim_hit(prims, k, ox, oy, oz, dx, dy, dz, 0.0, tmax, second)
+            if t == np.inf:
+                if prims[k, P_TYPE] != T_SPHERE:
+                    break
+                continue
+            m = _prim_material(prims, k, ox + t * dx, oy + t * dy, oz + t * dz, True)
+            ar *= rtm[m, R_TRANS]
+            ag *= rtm[m, R_TRANS + 1]
+            ab *= rtm[m, R_TRANS + 2]
+            if ar == 0.0 and ag == 0.0 and ab == 0.0:
+                return 0.0, 0.0, 0.0
+            if prims[k, P_TYPE] != T_SPHERE:
+                break
+    tr, tg, tb = any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, 0.0, tmax, stack)
+    return ar * tr, ag * tg, ab * tb
+
+
+# ----------------------------------------------------------------------------- area lights
+@njit(cache=True, inline="always")
+def _concentric(a, b):
+    """Shirley-Chiu: the square [-1, 1]^2 onto the unit disc, area preserving."""
+    if a == 0.0 and b == 0.0:
+        return 0.0, 0.0
+    if abs(a) > abs(b):
+        r = a
+        phi = (math.pi / 4) * (b / a)
+    else:
+        r = b
+        phi = (math.pi / 2) - (math.pi / 4) * (a / b)
+    return r * math.cos(phi), r * math.sin(phi)
+
+
+@njit(cache=True)
+def place_area_samples(area, lights, px, py, pz, state, jitter):
+    """Move each area light's sample rows in ``lights`` to stratified points
+    on the light (jittered within their cells when ``jitter``)."""
+    for a in range(area.shape[0]):
+        gu = int(area[a, A_GU])
+        gv = int(area[a, A_GV])
+        row = int(area[a, A_ROW])
+        typ = area[a, A_TYPE]
+        cx, cy, cz = area[a, A_C], area[a, A_C + 1], area[a, A_C + 2]
+        ux, uy, uz = area[a, A_U], area[a, A_U + 1], area[a, A_U + 2]
+        vx, vy, vz = area[a, A_V], area[a, A_V + 1], area[a, A_V + 2]
+        r = area[a, A_R]
+        if typ != A_RECT and typ != A_DISC:
+            # a sphere: the disc of its radius facing the point
+            wx, wy, wz = px - cx, py - cy, pz - cz
+            wl = math.sqrt(wx * wx + wy * wy + wz * wz)
+            if wl > 0.0:
+                wx, wy, wz = wx / wl, wy / wl, wz / wl
+            else:
+                wx, wy, wz = 0.0, 0.0, 1.0
+            if abs(wx) < 0.9:
+                ux, uy, uz = 0.0, -wz, wy          # x cross w
+            else:
+                ux, uy, uz = wz, 0.0, -wx          # y cross w
+            ul = math.sqrt(ux * ux + uy * uy + uz * uz)
+            ux, uy, uz = ux / ul, uy / ul, uz / ul
+            vx, vy, vz = wy * uz - wz * uy, wz * ux - wx * uz, wx * uy - wy * ux
+        for s in range(gu * gv):
+            i = s % gu
+            j = s // gu
+            if jitter:
+                xi, eta = _rand(state), _rand(state)
+            else:
+                xi, eta = 0.5, 0.5
+            a1 = 2.0 * (i + xi) / gu - 1.0
+            b1 = 2.0 * (j + eta) / gv - 1.0
+            if typ != A_RECT:
+                a1, b1 = _concentric(a1, b1)
+                a1 *= r
+                b1 *= r
+            lights[row + s, POS] = cx + a1 * ux + b1 * vx
+            lights[row + s, POS + 1] = cy + a1 * uy + b1 * vy
+            lights[row + s, POS + 2] = cz + a1 * uz + b1 * vz
+
+
+# ----------------------------------------------------------------------------- one sample
+@njit(cache=True)
+def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, cam, prims, nodes, ints, tris, tri_n,
+                 tri_mat, tri_trans, materials, rtm, lights, area, model, atm, opt, state,
+                 st_o, st_d, st_w, st_depth, stack, tstack, vis, counts):
+    """Colour of one camera ray, and its eye-plane depth (inf for a miss).
+
+    ``lights`` and ``model`` are this thread's copies (sample positions and the
+    eye are written into them); the ``st_*``, ``stack``, ``tstack``, ``vis``
+    arrays are scratch; ``counts[0]`` counts ray queries."""
+    max_depth = int(opt[O_MAX_DEPTH])
+    threshold = opt[O_THRESHOLD]
+    shadows = opt[O_SHADOWS] != 0.0
+    eps = opt[O_EPS]
+    light_jitter = opt[O_LIGHT_JITTER] != 0.0
+    n_lights = lights.shape[0]
+    cr = 0.0
+    cg = 0.0
+    cb = 0.0
+    z_depth = np.inf
+    st_o[0, 0], st_o[0, 1], st_o[0, 2] = ox, oy, oz
+    st_d[0, 0], st_d[0, 1], st_d[0, 2] = dx, dy, dz
+    st_w[0, 0] = st_w[0, 1] = st_w[0, 2] = 1.0
+    st_depth[0] = 1
+    sp = 1
+    while sp > 0:
+        sp -= 1
+        ox, oy, oz = st_o[sp, 0], st_o[sp, 1], st_o[sp, 2]
+        dx, dy, dz = st_d[sp, 0], st_d[sp, 1], st_d[sp, 2]
+        wr, wg, wb = st_w[sp, 0], st_w[sp, 1], st_w[sp, 2]
+        depth = st_depth[sp]
+        primary = depth == 1
+        tmin = tmin0 if primary else 0.0
+        tmax = tmax0 if primary else np.inf
+        t, kind, idx, bu, bv = scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz,
+                                         tmin, tmax, stack, tstack)
+        counts[0] += 1
+        if kind == 0:
+            cr += wr * opt[O_BG]
+            cg += wg * opt[O_BG + 1]
+            cb += wb * opt[O_BG + 2]
+            continue
+        px, py, pz = ox + t * dx, oy + t * dy, oz + t * dz
+        if primary:
+            fx, fy, fz = cam[C_F], cam[C_F + 1], cam[C_F + 2]
+            z_depth = t * (dx * fx + dy * fy + dz * fz)
+            if atm[ATM_MODE] != 0.0:
+                f = atmosphere_factor(-z_depth, t, atm)
+                cr += wr * (1.0 - f) * atm[ATM_COLOR]
+                cg += wg * (1.0 - f) * atm[ATM_COLOR + 1]
+                cb += wb * (1.0 - f) * atm[ATM_COLOR + 2]
+                wr *= f
+                wg *= f
+                wb *= f
+        # surface: geometric normal g, shading normal n, material
+        if kind == 1:
+            li = int(prims[idx, P_LIGHT])
+            if li >= 0:
+                cr += wr * area[li, A_EMIT]
+                cg += wg * area[li, A_EMIT + 1]
+                cb += wb * area[li, A_EMIT + 2]
+                continue
+            if prims[idx, P_TYPE] == T_SPHERE:
+                rr = prims[idx, P_R]
+                gx = (px - prims[idx, P_C]) / rr
+                gy = (py - prims[idx, P_C + 1]) / rr
+                gz = (pz - prims[idx, P_C + 2]) / rr
+            else:
+                gx, gy, gz = prims[idx, P_N], prims[idx, P_N + 1], prims[idx, P_N + 2]
+            nx, ny, nz = gx, gy, gz
+        else:
+            e1x, e1y, e1z = tris[idx, 3], tris[idx, 4], tris[idx, 5]
+            e2x, e2y, e2z = tris[idx, 6], tris[idx, 7], tris[idx, 8]
+            gx = e1y * e2z - e1z * e2y
+            gy = e1z * e2x - e1x * e2z
+            gz = e1x * e2y - e1y * e2x
+            gl = math.sqrt(gx * gx + gy * gy + gz * gz)
+            gx, gy, gz = gx / gl, gy / gl, gz / gl
+            w0 = 1.0 - bu - bv
+            nx = w0 * tri_n[idx, 0] + bu * tri_n[idx, 3] + bv * tri_n[idx, 6]
+            ny = w0 * tri_n[idx, 1] + bu * tri_n[idx, 4] + bv * tri_n[idx, 7]
+            nz = w0 * tri_n[idx, 2] + bu * tri_n[idx, 5] + bv * tri_n[idx, 8]
+            nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+            if nl > 0.0:
+                nx, ny, nz = nx / nl, ny / nl, nz / nl
+            else:
+                nx, ny, nz = gx, gy, gz
+        front = dx * gx + dy * gy + dz * gz < 0.0
+        if not front:
+            gx, gy, gz = -gx, -gy, -gz
+            nx, ny, nz = -nx, -ny, -nz
+        if kind == 1:
+            mid = _prim_material(prims, idx, px, py, pz, front)
+        else:
+            mid = tri_mat[idx, 0] if front else tri_mat[idx, 1]
+        # local illumination, with a feeler to every light
+        w_loc = rtm[mid, R_LOCAL]
+        if rtm[mid, R_CONST] != 0.0:
+            lr = materials[mid, M_DIF]
+            lg = materials[mid, M_DIF + 1]
+            lb = materials[mid, M_DIF + 2]
+        elif w_loc > 0.0:
+            if area.shape[0] > 0:
+                place_area_samples(area, lights, px, py, pz, state, light_jitter)
+            sx, sy, sz = px + eps * gx, py + eps * gy, pz + eps * gz
+            vi = -1
+            if shadows:
+                vi = 0
+                for i in range(n_lights):
+                    if lights[i, KIND] == DIRECTIONAL:
+                        lx, ly, lz = lights[i, POS], lights[i, POS + 1], lights[i, POS + 2]
+                        dist = np.inf
+                    else:
+                        lx = lights[i, POS] - sx
+                        ly = lights[i, POS + 1] - sy
+                        lz = lights[i, POS + 2] - sz
+                        dist = math.sqrt(lx * lx + ly * ly + lz * lz)
+                        if dist > 0.0:
+                            lx, ly, lz = lx / dist, ly / dist, lz / dist
+                        dist *= 1.0 - 1e-7
+                    if nx * lx + ny * ly + nz * lz <= 0.0:
+                        # the light is behind the surface: the model gives it no
+                        # diffuse or specular whatever the visibility
+                        vis[0, i, 0] = vis[0, i, 1] = vis[0, i, 2] = 0.0
+                        continue
+                    ar, ag, ab = transmittance(prims, nodes, ints, tris, tri_trans, rtm,
+                                               sx, sy, sz, lx, ly, lz, dist, stack)
+                    counts[1] += 1
+                    vis[0, i, 0], vis[0, i, 1], vis[0, i, 2] = ar, ag, ab
+            model[EYE], model[EYE + 1], model[EYE + 2] = ox, oy, oz
+            p1, p2, p3, q1, q2, q3 = shade_point(px, py, pz, nx, ny, nz, materials, mid,
+                                                 0.0, 0.0, 0.0, 0, lights, model, vis, vi)
+            lr, lg, lb = p1 + q1, p2 + q2, p3 + q3
+        else:
+            lr = lg = lb = 0.0
+        cr += wr * w_loc * lr
+        cg += wg * w_loc * lg
+        cb += wb * w_loc * lb
+        if depth >= max_depth:
+            continue
+        # the reflected and transmitted rays
+        kr_r, kr_g, kr_b = rtm[mid, R_REFL], rtm[mid, R_REFL + 1], rtm[mid, R_REFL + 2]
+        kt_r, kt_g, kt_b = rtm[mid, R_TRANS], rtm[mid, R_TRANS + 1], rtm[mid, R_TRANS + 2]
+        has_t = kt_r > 0.0 or kt_g > 0.0 or kt_b > 0.0
+        if not has_t and kr_r <= 0.0 and kr_g <= 0.0 and kr_b <= 0.0:
+            continue
+        cos1 = -(dx * nx + dy * ny + dz * nz)
+        fres = int(rtm[mid, R_FRESNEL])
+        tx = ty = tz = 0.0
+        if has_t:
+            if rtm[mid, R_BEND] != 0.0:
+                eta = 1.0 / rtm[mid, R_IOR] if front else rtm[mid, R_IOR]
+                ok, tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, eta)
+                if not ok:
+                    # total internal reflection: the transmitted share is reflected
+                    kr_r, kr_g, kr_b = kr_r + kt_r, kr_g + kt_g, kr_b + kt_b
+                    has_t = False
+                elif fres == FRESNEL_DIELECTRIC:
+                    F = fresnel_dielectric(cos1, eta)
+                    kr_r, kr_g, kr_b = kr_r + F * kt_r, kr_g + F * kt_g, kr_b + F * kt_b
+                    kt_r, kt_g, kt_b = (1.0 - F) * kt_r, (1.0 - F) * kt_g, (1.0 - F) * kt_b
+            else:
+                tx, ty, tz = dx, dy, dz
+        if fres == FRESNEL_SCHLICK:
+            kr_r, kr_g, kr_b = schlick(cos1, kr_r), schlick(cos1, kr_g), schlick(cos1, kr_b)
+        if has_t:
+            ar, ag, ab = wr * kt_r, wg * kt_g, wb * kt_b
+            if max(ar, ag, ab) >= threshold and sp < MAX_STACK:
+                tl = math.sqrt(tx * tx + ty * ty + tz * tz)
+                st_o[sp, 0], st_o[sp, 1], st_o[sp, 2] = px - eps * gx, py - eps * gy, pz - eps * gz
+                st_d[sp, 0], st_d[sp, 1], st_d[sp, 2] = tx / tl, ty / tl, tz / tl
+                st_w[sp, 0], st_w[sp, 1], st_w[sp, 2] = ar, ag, ab
+                st_depth[sp] = depth + 1
+                sp += 1
+        ar, ag, ab = wr * kr_r, wg * kr_g, wb * kr_b
+        if max(ar, ag, ab) >= threshold and sp < MAX_STACK:
+            rx, ry, rz = reflect(dx, dy, dz, nx, ny, nz)
+            rl = math.sqrt(rx * rx + ry * ry + rz * rz)
+            st_o[sp, 0], st_o[sp, 1], st_o[sp, 2] = px + eps * gx, py + eps * gy, pz + eps * gz
+            st_d[sp, 0], st_d[sp, 1], st_d[sp, 2] = rx / rl, ry / rl, rz / rl
+            st_w[sp, 0], st_w[sp, 1], st_w[sp, 2] = ar, ag, ab
+            st_depth[sp] = depth + 1
+            sp += 1
+    return cr, cg, cb, z_depth
+
+
+@njit(cache=True, inline="always")
+def camera_ray(cam, x, y, width, height):
+    """Origin, unit direction and the (tmin, tmax) of the near/far planes for
+    the image point (x, y) in pixels (x right, y down, pixel centres at +0.5)."""
+    xn = 2.0 * x / width - 1.0
+    yn = 1.0 - 2.0 * y / height
+    sx, sy, sz = cam[C_S], cam[C_S + 1], cam[C_S + 2]
+    ux, uy, uz = cam[C_U], cam[C_U + 1], cam[C_U + 2]
+    fx, fy, fz = cam[C_F], cam[C_F + 1], cam[C_F + 2]
+    if cam[C_ORTHO] != 0.0:
+        h = cam[C_HALF_H]
+        a = xn * h * cam[C_ASPECT]
+        b = yn * h
+        return (cam[C_EYE] + a * sx + b * ux, cam[C_EYE + 1] + a * sy + b * uy,
+                cam[C_EYE + 2] + a * sz + b * uz, fx, fy, fz, cam[C_NEAR], cam[C_FAR])
+    a = xn * cam[C_TAN] * cam[C_ASPECT]
+    b = yn * cam[C_TAN]
+    dx, dy, dz = fx + a * sx + b * ux, fy + a * sy + b * uy, fz + a * sz + b * uz
+    dl = math.sqrt(dx * dx + dy * dy + dz * dz)
+    dx, dy, dz = dx / dl, dy / dl, dz / dl
+    df = dx * fx + dy * fy + dz * fz
+    return cam[C_EYE], cam[C_EYE + 1], cam[C_EYE + 2], dx, dy, dz, cam[C_NEAR] / df, cam[C_FAR] / df
+
+
+@njit(cache=True, parallel=True)
+def render_tiles(width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, tri_trans,
+                 materials, rtm, lights, area, model, atm, opt, stride, color, zbuf, tile_counts):
+    """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
+    depth, inf where no surface), in parallel over 16 x 16 tiles visited in a
+    scrambled order (``stride`` coprime to the tile count) so that threads get
+    even work."""
+    ntx = (width + TILE - 1) // TILE
+    nty = (height + TILE - 1) // TILE
+    n_tiles = ntx * nty
+    aa = int(opt[O_AA])
+    jitter = opt[O_JITTER] != 0.0
+    seed = int(opt[O_SEED])
+    mode = int(model[OVERFLOW])
+    inv_n = 1.0 / (aa * aa)
+    n_lights = lights.shape[0]
+    for k in prange(n_tiles):
+        tile = (k * stride) % n_tiles
+        tx0 = (tile % ntx) * TILE
+        ty0 = (tile // ntx) * TILE
+        my_lights = lights.copy()
+        my_model = model.copy()
+        my_model[LOCAL_VIEWER] = 1.0
+        st_o = np.empty((MAX_STACK + 2, 3))
+        st_d = np.empty((MAX_STACK + 2, 3))
+        st_w = np.empty((MAX_STACK + 2, 3))
+        st_depth = np.empty(MAX_STACK + 2, np.int64)
+        stack = np.empty(STACK, np.int32)
+        tstack = np.empty(STACK)
+        vis = np.ones((1, max(n_lights, 1), 3))
+        state = np.zeros(1, np.uint64)
+        counts = np.zeros(2, np.int64)
+        for py in range(ty0, min(ty0 + TILE, height)):
+            for px in range(tx0, min(tx0 + TILE, width)):
+                r = 0.0
+                g = 0.0
+                b = 0.0
+                zmin = np.inf
+                for s in range(aa * aa):
+                    _seed(state, seed, (py * width + px) * aa * aa + s)
+                    if aa == 1:
+                        jx, jy = 0.5, 0.5
+                    elif jitter:
+                        jx = ((s % aa) + _rand(state)) / aa
+                        jy = ((s // aa) + _rand(state)) / aa
+                    else:
+                        jx = ((s % aa) + 0.5) / aa
+                        jy = ((s // aa) + 0.5) / aa
+                    ox, oy, oz, dx, dy, dz, t0, t1 = camera_ray(cam, px + jx, py + jy, width, height)
+                    sr, sg, sb, z = trace_sample(ox, oy, oz, dx, dy, dz, t0, t1, cam, prims, nodes,
+                                                 ints, tris, tri_n, tri_mat, tri_trans, materials,
+                                                 rtm, my_lights, area, my_model, atm, opt, state,
+                                                 st_o, st_d, st_w, st_depth, stack, tstack, vis,
+                                                 counts)
+                    sr, sg, sb = overflow3(sr, sg, sb, mode)
+                    r += sr
+                    g += sg
+                    b += sb
+                    zmin = min(zmin, z)
+                color[py, px, 0] = r * inv_n
+                color[py, px, 1] = g * inv_n
+                color[py, px, 2] = b * inv_n
+                zbuf[py, px] = zmin
+        tile_counts[tile, 0] = counts[0]
+        tile_counts[tile, 1] = counts[1]
