@@ -331,6 +331,7 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
     ``transform`` (4, 4) is applied to vertices and normals.
     """
     has_normals = _has_vertex_normals(tm)
+    Mesh(np.asarray(tm.vertices), np.asarray(tm.faces).reshape(-1, 3))   # check before welding
     if not has_normals and crease_angle is not None:
         tm = tm.copy()
         tm.merge_vertices(merge_tex=True, merge_norm=True)
