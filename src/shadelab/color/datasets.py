@@ -76,7 +76,6 @@ def _read_table(filename: str) -> tuple[list[str], np.ndarray]:
     return header, table
 
 
-@lru_cache(maxsize=None)
 def observer(name: str = CIE_1931_2) -> SpectralDistribution:
     """Colour matching functions x̄(λ), ȳ(λ), z̄(λ) of a CIE standard observer.
 
@@ -90,7 +89,11 @@ def observer(name: str = CIE_1931_2) -> SpectralDistribution:
     SpectralDistribution
         wavelengths (471,) 360-830 nm at 1 nm; values (3, 471), rows x̄ ȳ z̄.
     """
-    key = _observer_key(name)
+    return _load_observer(_observer_key(name))
+
+
+@lru_cache(maxsize=None)
+def _load_observer(key: str) -> SpectralDistribution:
     _, table = _read_table(_OBSERVER_FILES[key])
     values = np.ascontiguousarray(table[:, 1:].T)
     values.setflags(write=False)
@@ -108,7 +111,6 @@ def _illuminant_table() -> dict[str, SpectralDistribution]:
     return out
 
 
-@lru_cache(maxsize=None)
 def illuminant(name: str = "D65") -> SpectralDistribution:
     """Relative spectral power distribution of CIE illuminant A, C, D65 or E.
 
@@ -117,7 +119,11 @@ def illuminant(name: str = "D65") -> SpectralDistribution:
     recommends for these tables.  E is 100 at every wavelength of the
     observers' 360-830 nm, 1 nm grid.
     """
-    name = name.upper()
+    return _load_illuminant(name.upper())
+
+
+@lru_cache(maxsize=None)
+def _load_illuminant(name: str) -> SpectralDistribution:
     if name == "E":
         grid = observer().wavelengths
         return SpectralDistribution(grid, np.full(len(grid), 100.0), "CIE illuminant E", "linear")
