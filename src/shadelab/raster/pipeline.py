@@ -86,7 +86,7 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
                    flat_mode="centroid", perspective_correct=True, cull="none", ccw_front=True,
                    two_sided=False, colors=None, cm_mode=CM_NONE, vertex_colors=None,
                    viewport=None, depth_test=True, depth_func=1, depth_write=True,
-                   top_is_ymax=False, tri_offset=0, depth_range=(0.0, 1.0)):
+                   top_is_ymax=False, tri_offset=0, depth_range=(0.0, 1.0), background=None):
     """Draw one batch of lit triangles into shared buffers (the GL layer's entry point).
 
     P_eye, N_eye : (n, 3) eye-space positions and normals (normals used as given
@@ -97,6 +97,8 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
         computed per vertex (unlit drawing); then no lighting is done and
         ``shading`` picks flat (provoking vertex) or smooth interpolation.
     color_out : (H, W, 3) float32, window order (row 0 at the bottom).
+    background : RGB or None; given, pixels this draw does not cover are set to
+        it (a frame drawn in one batch needs no separate clear).
     Returns the number of triangles rasterized.
     """
     H, W = buffers.height, buffers.width
@@ -120,13 +122,22 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
                                depth_write=depth_write, top_is_ymax=top_is_ymax,
                                tri_offset=tri_offset, depth_range=depth_range)
     if m == 0:
+        if background is not None:
+            fill_rgb(color_out, *background)
         return 0
     P = np.ascontiguousarray(P_eye, dtype=np.float64)
     N = np.ascontiguousarray(N_eye, dtype=np.float64)
     cols = _NO_COLORS if colors is None else np.ascontiguousarray(colors[:, :3], np.float32)
-    seen = np.zeros(m, np.uint8)
-    mark_visible(buffers.tri, tri_offset, m, seen)
     n = len(P)
+    # Light only what is visible, when that saves work: finding it costs a pass
+    # over the pixels, so small meshes are lit whole.
+    lit_vertices = vertex_colors is None and mode == GOURAUD
+    lit_faces = vertex_colors is None and mode == FLAT
+    if (lit_vertices and n > W * H // 16) or (lit_faces and m > W * H // 16):
+        seen = np.zeros(m, np.uint8)
+        mark_visible(buffers.tri, tri_offset, m, seen)
+    else:
+        seen = np.ones(m, np.uint8)
     zero_v = np.zeros((1, 3), np.float32)
     vfp = vfs = vbp = vbs = zero_v
     fp = fs = zero_v
@@ -159,7 +170,8 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
     resolve(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w, mode,
             bool(perspective_correct), verts.facing, bool(two_sided), vfp, vfs, vbp, vbs, fp, fs,
             P, N, fmat, cols, cm_mode, lights, materials_f, materials_b, model, atmosphere,
-            color_out)
+            background is not None, np.asarray(background if background is not None else (0, 0, 0),
+                                               np.float64), color_out)
     return m
 
 
@@ -222,17 +234,13 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     atm = pack_atmosphere(scene.atmosphere)
     buffers = VisBuffer(width, height)
     color = np.empty((height, width, 3), np.float32)
-    fill_rgb(color, *scene.background)
     t1 = time.perf_counter()
-    drawn = 0
-    if len(geo.faces):
-        drawn = draw_triangles(buffers, color, P_eye, N_eye, geo.faces, geo.fmat, proj,
-                               lights=lights, materials_f=mats_f, materials_b=mats_b, model=model,
-                               atmosphere=atm, shading=shading, flat_mode=flat_mode,
-                               perspective_correct=perspective_correct, cull=cull,
-                               two_sided=lm.two_sided, colors=geo.colors)
+    drawn = draw_triangles(buffers, color, P_eye, N_eye, geo.faces, geo.fmat, proj,
+                           lights=lights, materials_f=mats_f, materials_b=mats_b, model=model,
+                           atmosphere=atm, shading=shading, flat_mode=flat_mode,
+                           perspective_correct=perspective_correct, cull=cull,
+                           two_sided=lm.two_sided, colors=geo.colors, background=scene.background)
     t2 = time.perf_counter()
-    covered = buffers.tri[::-1] >= 0
-    return Image(color[::-1], buffers.depth[::-1], covered,
+    return Image(color[::-1], buffers.depth[::-1], buffers.tri[::-1] >= 0,
                  info={"triangles": int(len(geo.faces)), "drawn": drawn,
                        "setup_s": t1 - t0, "draw_s": t2 - t1, "shading": shading})

@@ -122,7 +122,7 @@ def _finish(r, g, b, overflow):
 def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing, two_sided,
             vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s,
             P, N, fmat, colors, cm_mode, lights, materials_f, materials_b, model,
-            atm, out):
+            atm, fill, background, out):
     """Write the colour of every pixel this draw owns into ``out`` (H, W, 3).
 
     mode FLAT reads face colours (fcol_*), GOURAUD interpolates vertex colours
@@ -140,6 +140,10 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
         for x in range(W):
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
+                if fill:
+                    out[y, x, 0] = background[0]
+                    out[y, x, 1] = background[1]
+                    out[y, x, 2] = background[2]
                 continue
             i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
             b1 = np.float64(lam1[y, x])

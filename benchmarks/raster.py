@@ -1,0 +1,94 @@
+"""Rasterizer speed against Mesa's llvmpipe, measured in the same run.
+
+The scene: 1024x768, a UV sphere of about 20k, 200k and 2M triangles, lit by
+a directional light, a point light with quadratic attenuation and a spotlight
+(cutoff 30, exponent 20), shininess 50; flat, Gouraud (smooth) and per-pixel
+Phong. Mesa draws it from vertex buffer objects with GL_FLAT, GL_SMOOTH and a
+GLSL per-pixel shader of the same equation (``shadelab.testing.mesa``), with
+LP_NUM_THREADS=2; shadelab renders the same scene with ``shadelab.render``
+(warm: kernels compiled, the mesh's world-space copy cached). Also prints
+how many pixels of the two images agree, as a check that the scenes match.
+
+Run: python benchmarks/raster.py [--frames N] [--sizes 20000 200000 2000000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import shadelab
+from shadelab.scene import Attenuation, Camera, DirectionalLight, LightModel, Material, PointLight, Scene, SpotLight
+from shadelab.scene.primitives import sphere_with_triangles
+from shadelab.testing import mesa
+
+EYE_Z = 3.0     # Mesa's modelview translates the sphere by (0, 0, -3)
+
+
+def _rgb(c):
+    return tuple(c[:3])
+
+
+def shadelab_scene(mesh) -> Scene:
+    """The benchmark scene of ``mesa.BENCH_LIGHTS`` / ``BENCH_MATERIAL`` in world space."""
+    L0, L1, L2 = mesa.BENCH_LIGHTS
+    lights = [
+        DirectionalLight(tuple(-np.asarray(L0["position"][:3])), ambient=_rgb(L0["ambient"]),
+                         diffuse=_rgb(L0["diffuse"]), specular=_rgb(L0["specular"])),
+        PointLight(tuple(np.add(L1["position"][:3], (0, 0, EYE_Z))), ambient=0,
+                   diffuse=_rgb(L1["diffuse"]), specular=_rgb(L1["specular"]),
+                   attenuation=Attenuation(L1["constant"], L1["linear"], L1["quadratic"])),
+        SpotLight(tuple(np.add(L2["position"][:3], (0, 0, EYE_Z))), L2["spot_direction"],
+                  cutoff=L2["cutoff"], exponent=L2["exponent"], ambient=0,
+                  diffuse=_rgb(L2["diffuse"]), specular=_rgb(L2["specular"])),
+    ]
+    m = mesa.BENCH_MATERIAL
+    scene = Scene(camera=Camera(eye=(0, 0, EYE_Z), target=(0, 0, 0), fov=45, near=0.1, far=100),
+                  lights=lights, light_model=LightModel(ambient=(0.2, 0.2, 0.2), specular="blinn"))
+    scene.add(mesh, Material(ambient=_rgb(m["ambient"]), diffuse=_rgb(m["diffuse"]),
+                             specular=_rgb(m["specular"]), shininess=m["shininess"]))
+    return scene
+
+
+def time_shadelab(scene, shading, frames, w=1024, h=768):
+    opts = dict(shading="flat", flat_mode="provoking") if shading == "flat" else dict(shading=shading)
+    for _ in range(2):
+        img = shadelab.render(scene, w, h, **opts)
+    t0 = time.perf_counter()
+    for _ in range(frames):
+        img = shadelab.render(scene, w, h, **opts)
+    return frames / (time.perf_counter() - t0), img
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=10)
+    ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
+    args = ap.parse_args(argv)
+    if not mesa.available():
+        raise SystemExit(f"Mesa is not available: {mesa.unavailable_reason()}")
+    cells = [("flat", "flat"), ("gouraud", "smooth"), ("phong", "perpixel")]
+    rows = []
+    print(f"{'triangles':>10} {'shading':>8} {'shadelab fps':>13} {'llvmpipe fps':>13} {'ratio':>6} {'same px':>8}")
+    for n in args.sizes:
+        mesh = sphere_with_triangles(n)
+        scene = shadelab_scene(mesh)
+        for ours, theirs in cells:
+            fps, img = time_shadelab(scene, ours, args.frames)
+            ref = mesa.time_frames(mesh.vertices, mesh.normals, mesh.faces, theirs,
+                                   frames=max(3, args.frames // 2), threads=2)
+            a = img.to_uint8().astype(int)
+            b = ref["image"][::-1, :, :3].astype(int)
+            same = np.mean(np.abs(a - b).max(axis=2) <= 1)
+            ratio = fps / ref["fps"]
+            rows.append((len(mesh.faces), ours, fps, ref["fps"], ratio, same))
+            print(f"{len(mesh.faces):>10} {ours:>8} {fps:>13.1f} {ref['fps']:>13.1f} {ratio:>6.2f} {same:>8.2%}",
+                  flush=True)
+    print(f"\nreference: {ref['renderer']}, {ref['version']}, LP_NUM_THREADS={ref['threads']}")
+    print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
+
+
+if __name__ == "__main__":
+    main()
