@@ -312,6 +312,12 @@ def _light(r: _Reader, data, path):
                "attenuation": lambda v, p: _attenuation(r, v, p)}
     names = [f.name for f in cls.__dataclass_fields__.values()]
     schema = {k: readers[k] for k in names}
+    for k in data:
+        owners = [t for t, c in _LIGHT_TYPES.items() if k in c.__dataclass_fields__]
+        if k != "type" and k not in schema and owners:
+            article = "an" if kind[0] in "aeiou" else "a"
+            raise r.error(_join(path, k), f"not a key of {article} {kind} light (only of "
+                                          f"{', '.join(repr(t) for t in owners)})")
     kw = r.fields({k: v for k, v in data.items() if k != "type"}, path, schema)
     try:
         return cls(**kw)
