@@ -16,7 +16,8 @@ module adds what the ray tracer alone needs:
     ``R_IOR``; ``R_FRESNEL`` (0 none, 1 Schlick on ``R_REFL``, 2 dielectric);
     ``R_BEND`` 1 to refract by Snell's law, 0 to pass straight through
     (dissolve); ``R_LOCAL`` weight of the local model (``d`` for dissolve);
-    ``R_CONST`` 1 for MTL ``illum 0`` (the diffuse colour, unlit).
+    ``R_CONST`` 1 for MTL ``illum 0`` (the diffuse colour, unlit); ``R_ANY``
+    1 if the material spawns secondary rays at all.
 ``area`` : (A, AREA_WIDTH) float64, area lights
     ``A_TYPE`` (rectangle, disc, sphere); ``A_C`` centre; ``A_U``, ``A_V``
     half-edge vectors or, for a disc, unit axes in its plane; ``A_R`` radius;
@@ -69,8 +70,8 @@ T_SPHERE, T_PLANE, T_RECT, T_DISC = 0, 1, 2, 3
  P_MAT_ODD_BACK, P_LIGHT, P_SHADOW) = (0, 1, 4, 7, 10, 13, 14, 17, 20, 21, 22, 23, 24, 25, 26)
 PRIM_WIDTH = 27
 # ray-tracer material columns
-R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST = 0, 3, 6, 7, 8, 9, 10
-RT_WIDTH = 11
+R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST, R_ANY = 0, 3, 6, 7, 8, 9, 10, 11
+RT_WIDTH = 12
 FRESNEL_NONE, FRESNEL_SCHLICK, FRESNEL_DIELECTRIC = 0, 1, 2
 # area lights
 A_RECT, A_DISC, A_SPHERE = 0, 1, 2
@@ -123,6 +124,7 @@ def rt_material(m) -> tuple[np.ndarray, np.ndarray]:
     rt[R_TRANS:R_TRANS + 3] = trans
     rt[R_BEND] = bend
     rt[R_FRESNEL] = fresnel
+    rt[R_ANY] = float(bool(np.any(refl > 0) or np.any(trans > 0)))
     return light, rt
 
 

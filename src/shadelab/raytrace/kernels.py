@@ -26,7 +26,7 @@ from .bvh import STACK, any_hit, closest_hit
 from .compile import (A_C, A_DISC, A_GU, A_GV, A_R, A_RECT, A_ROW, A_TYPE, A_U, A_V, FRESNEL_DIELECTRIC,
                       FRESNEL_SCHLICK, P_C, P_CHECKER, P_CU, P_CV, P_LIGHT, P_MAT, P_MAT_BACK,
                       P_MAT_ODD, P_MAT_ODD_BACK, P_N, P_R, P_SHADOW, P_TYPE, P_U, P_V, R_BEND,
-                      R_CONST, R_FRESNEL, R_IOR, R_LOCAL, R_REFL, R_TRANS, T_DISC, T_PLANE, T_RECT,
+                      R_ANY, R_CONST, R_FRESNEL, R_IOR, R_LOCAL, R_REFL, R_TRANS, T_DISC, T_PLANE, T_RECT,
                       T_SPHERE, A_EMIT)
 from .optics import fresnel_dielectric, reflect, refract, schlick
 
@@ -230,6 +230,48 @@ def place_area_samples(area, lights, px, py, pz, state, jitter):
 
 # ----------------------------------------------------------------------------- one sample
 @njit(cache=True)
+def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
+    """Weights and direction of the secondary rays at a hit.
+
+    ``d`` the unit incoming direction, ``n`` the unit shading normal turned
+    towards the ray, ``front`` whether the ray arrives from the outside (the
+    normal's side). Returns ``(has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx,
+    ty, tz)``: the mirror ray's weight, the transmitted ray's weight and unit
+    direction (``has_t`` False when there is none). Snell's law with
+    ``eta = 1 / ior`` going in and ``ior`` coming out (the outside is air);
+    under total internal reflection the transmitted weight joins the
+    reflected one; with Fresnel the dielectric reflectance moves a share
+    ``F`` of the transmitted weight to the mirror ray, and Schlick's
+    approximation raises an opaque mirror's weight towards grazing."""
+    kr_r, kr_g, kr_b = rtm[mid, R_REFL], rtm[mid, R_REFL + 1], rtm[mid, R_REFL + 2]
+    kt_r, kt_g, kt_b = rtm[mid, R_TRANS], rtm[mid, R_TRANS + 1], rtm[mid, R_TRANS + 2]
+    has_t = kt_r > 0.0 or kt_g > 0.0 or kt_b > 0.0
+    cos1 = -(dx * nx + dy * ny + dz * nz)
+    fres = int(rtm[mid, R_FRESNEL])
+    tx = ty = tz = 0.0
+    if has_t:
+        if rtm[mid, R_BEND] != 0.0:
+            eta = 1.0 / rtm[mid, R_IOR] if front else rtm[mid, R_IOR]
+            ok, tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, eta)
+            if not ok:
+                kr_r, kr_g, kr_b = kr_r + kt_r, kr_g + kt_g, kr_b + kt_b
+                kt_r = kt_g = kt_b = 0.0
+                has_t = False
+            elif fres == FRESNEL_DIELECTRIC:
+                F = fresnel_dielectric(cos1, eta)
+                kr_r, kr_g, kr_b = kr_r + F * kt_r, kr_g + F * kt_g, kr_b + F * kt_b
+                kt_r, kt_g, kt_b = (1.0 - F) * kt_r, (1.0 - F) * kt_g, (1.0 - F) * kt_b
+            tl = math.sqrt(tx * tx + ty * ty + tz * tz)
+            if tl > 0.0:
+                tx, ty, tz = tx / tl, ty / tl, tz / tl
+        else:
+            tx, ty, tz = dx, dy, dz
+    if fres == FRESNEL_SCHLICK:
+        kr_r, kr_g, kr_b = schlick(cos1, kr_r), schlick(cos1, kr_g), schlick(cos1, kr_b)
+    return has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx, ty, tz
+
+
+@njit(cache=True)
 def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, cam, prims, nodes, ints, tris, tri_n,
                  tri_mat, tri_trans, materials, rtm, lights, area, model, atm, opt, state,
                  st_o, st_d, st_w, st_depth, stack, tstack, vis, counts):
@@ -369,36 +411,15 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, cam, prims, nodes, ints, 
         if depth >= max_depth:
             continue
         # the reflected and transmitted rays
-        kr_r, kr_g, kr_b = rtm[mid, R_REFL], rtm[mid, R_REFL + 1], rtm[mid, R_REFL + 2]
-        kt_r, kt_g, kt_b = rtm[mid, R_TRANS], rtm[mid, R_TRANS + 1], rtm[mid, R_TRANS + 2]
-        has_t = kt_r > 0.0 or kt_g > 0.0 or kt_b > 0.0
-        if not has_t and kr_r <= 0.0 and kr_g <= 0.0 and kr_b <= 0.0:
+        if rtm[mid, R_ANY] == 0.0:
             continue
-        cos1 = -(dx * nx + dy * ny + dz * nz)
-        fres = int(rtm[mid, R_FRESNEL])
-        tx = ty = tz = 0.0
-        if has_t:
-            if rtm[mid, R_BEND] != 0.0:
-                eta = 1.0 / rtm[mid, R_IOR] if front else rtm[mid, R_IOR]
-                ok, tx, ty, tz = refract(dx, dy, dz, nx, ny, nz, eta)
-                if not ok:
-                    # total internal reflection: the transmitted share is reflected
-                    kr_r, kr_g, kr_b = kr_r + kt_r, kr_g + kt_g, kr_b + kt_b
-                    has_t = False
-                elif fres == FRESNEL_DIELECTRIC:
-                    F = fresnel_dielectric(cos1, eta)
-                    kr_r, kr_g, kr_b = kr_r + F * kt_r, kr_g + F * kt_g, kr_b + F * kt_b
-                    kt_r, kt_g, kt_b = (1.0 - F) * kt_r, (1.0 - F) * kt_g, (1.0 - F) * kt_b
-            else:
-                tx, ty, tz = dx, dy, dz
-        if fres == FRESNEL_SCHLICK:
-            kr_r, kr_g, kr_b = schlick(cos1, kr_r), schlick(cos1, kr_g), schlick(cos1, kr_b)
+        has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx, ty, tz = scatter(
+            rtm, mid, front, dx, dy, dz, nx, ny, nz)
         if has_t:
             ar, ag, ab = wr * kt_r, wg * kt_g, wb * kt_b
             if max(ar, ag, ab) >= threshold and sp < MAX_STACK:
-                tl = math.sqrt(tx * tx + ty * ty + tz * tz)
                 st_o[sp, 0], st_o[sp, 1], st_o[sp, 2] = px - eps * gx, py - eps * gy, pz - eps * gz
-                st_d[sp, 0], st_d[sp, 1], st_d[sp, 2] = tx / tl, ty / tl, tz / tl
+                st_d[sp, 0], st_d[sp, 1], st_d[sp, 2] = tx, ty, tz
                 st_w[sp, 0], st_w[sp, 1], st_w[sp, 2] = ar, ag, ab
                 st_depth[sp] = depth + 1
                 sp += 1
