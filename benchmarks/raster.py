@@ -20,37 +20,9 @@ import time
 import numpy as np
 
 import shadelab
-from shadelab.scene import Attenuation, Camera, DirectionalLight, LightModel, Material, PointLight, Scene, SpotLight
 from shadelab.scene.primitives import sphere_with_triangles
 from shadelab.testing import mesa
-
-EYE_Z = 3.0     # Mesa's modelview translates the sphere by (0, 0, -3)
-
-
-def _rgb(c):
-    return tuple(c[:3])
-
-
-def shadelab_scene(mesh) -> Scene:
-    """The benchmark scene of ``mesa.BENCH_LIGHTS`` / ``BENCH_MATERIAL`` in world space."""
-    L0, L1, L2 = mesa.BENCH_LIGHTS
-    lights = [
-        DirectionalLight(tuple(-np.asarray(L0["position"][:3])), ambient=_rgb(L0["ambient"]),
-                         diffuse=_rgb(L0["diffuse"]), specular=_rgb(L0["specular"])),
-        PointLight(tuple(np.add(L1["position"][:3], (0, 0, EYE_Z))), ambient=0,
-                   diffuse=_rgb(L1["diffuse"]), specular=_rgb(L1["specular"]),
-                   attenuation=Attenuation(L1["constant"], L1["linear"], L1["quadratic"])),
-        SpotLight(tuple(np.add(L2["position"][:3], (0, 0, EYE_Z))), L2["spot_direction"],
-                  cutoff=L2["cutoff"], exponent=L2["exponent"], ambient=0,
-                  diffuse=_rgb(L2["diffuse"]), specular=_rgb(L2["specular"])),
-    ]
-    m = mesa.BENCH_MATERIAL
-    scene = Scene(camera=Camera(eye=(0, 0, EYE_Z), target=(0, 0, 0), fov=45, near=0.1, far=100),
-                  lights=lights, light_model=LightModel(ambient=(0.2, 0.2, 0.2), specular="blinn"))
-    scene.add(mesh, Material(ambient=_rgb(m["ambient"]), diffuse=_rgb(m["diffuse"]),
-                             specular=_rgb(m["specular"]), shininess=m["shininess"]))
-    return scene
-
+from shadelab.testing.scenes import bench_scene
 
 def time_shadelab(scene, shading, frames, w=1024, h=768):
     opts = dict(shading="flat", flat_mode="provoking") if shading == "flat" else dict(shading=shading)
@@ -74,7 +46,7 @@ def main(argv=None):
     print(f"{'triangles':>10} {'shading':>8} {'shadelab fps':>13} {'llvmpipe fps':>13} {'ratio':>6} {'same px':>8}")
     for n in args.sizes:
         mesh = sphere_with_triangles(n)
-        scene = shadelab_scene(mesh)
+        scene = bench_scene(mesh)
         for ours, theirs in cells:
             fps, img = time_shadelab(scene, ours, args.frames)
             ref = mesa.time_frames(mesh.vertices, mesh.normals, mesh.faces, theirs,

@@ -22,7 +22,7 @@ from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_E
                       SPEC_MODE, SPOT_DIR, SPOT_EXP, VIEW_DIR)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def overflow3(r, g, b, mode):
     """The overflow policy on one RGB triple (see ``reference.apply_overflow``)."""
     if mode == OVERFLOW_CLAMP:
@@ -33,7 +33,7 @@ def overflow3(r, g, b, mode):
     return r, g, b
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def power(x, e):
     """``x ** e`` for x >= 0; exact repeated squaring for whole exponents up to 1024
     (several times faster than ``pow``), ``pow`` otherwise. 0 ** 0 is 1."""
@@ -52,7 +52,7 @@ def power(x, e):
     return x ** e
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, inline="always")
 def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
                 lights, model, vis, vi):
     """Illumination at one point; returns (primary RGB, secondary RGB) after overflow.
