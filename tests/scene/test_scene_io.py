@@ -93,6 +93,18 @@ def test_obj_parse_agrees_with_trimesh_and_with_our_line_check(square):
         np.testing.assert_allclose(np.asarray(mat.diffuse) * 255, g.visual.material.diffuse[:3], atol=0.5)
     raw = check_mtl(square.with_name("square.mtl"))
     assert raw["glass"]["kd"] == [0.7, 0.1, 0.1] and raw["glass"]["illum"] == 7
+    # trimesh's SimpleMaterial (its raw kwargs) read into the same Material as our own parse
+    from shadelab.scene.io import material_from_trimesh
+    for mesh, mat in ours:
+        assert material_from_trimesh(theirs[mat.name].visual.material) == mat
+
+
+def test_comments_after_values_are_read(tmp_path):
+    write(tmp_path, "c.mtl", "# one material\nnewmtl c\nKd 0.25 0.5 1 # blue\nNs 7 # dull\n")
+    obj = write(tmp_path, "c.obj", "mtllib c.mtl\nv 0 0 0 # origin\nv 1 0 0\nv 0 1 0\n"
+                                   "usemtl c\nf 1 2 3 # one face\n")
+    (mesh, mat), = load_mesh(obj)
+    assert mat.diffuse == (0.25, 0.5, 1.0) and mat.shininess == 7.0 and len(mesh) == 1
 
 
 def test_obj_round_trip_keeps_the_numbers(tmp_path):
@@ -305,3 +317,23 @@ def test_index_out_of_range_in_a_mesh_is_a_clear_error():
         warnings.simplefilter("error")
         m = Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]], normals=[[0, 0, 0]] * 3)
     assert np.all(m.normals == 0)                     # zero normals stay zero, never NaN
+
+
+@pytest.mark.parametrize("body", [
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+    "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n",
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n",
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n",
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n",                    # relative indices
+    "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n",                       # forward references
+    "# c\r\nv 0 0 0\r\nv 1 0 0 # x\r\nv 0 \\\n 1 0\r\ng a b\r\nusemtl m n\r\nf 1 2 3\r\n",
+])
+def test_valid_obj_variants_pass_both_checks_alike(tmp_path, body):
+    from shadelab.scene.io import _check_obj_lines
+    path = write(tmp_path, "ok.obj", body)
+    info = check_obj(path)
+    slow = _check_obj_lines(path, path.read_text())
+    assert info["vertices"] == slow["vertices"] == 3 + ("f 1 2 3 4" in body)
+    assert info["faces"] == slow["faces"] == 1 and info["materials"] == slow["materials"]
+    mesh, _ = load_mesh(path)[0]
+    assert len(mesh) >= 1

@@ -10,8 +10,10 @@ from an STL keeps its edges sharp and a finely tessellated sphere is smooth.
 OBJ and MTL files are first checked line by line, so a malformed file is
 reported as ``file:line: what is wrong`` instead of a silent partial load.
 
-MTL onto :class:`Material` (trimesh keeps the raw MTL values in
-``SimpleMaterial.kwargs``; those are read, never its 8-bit colours):
+MTL onto :class:`Material`. The numbers of an OBJ's MTL come from our own
+line check (:func:`check_mtl`), which also reads values followed by a
+comment; a trimesh ``SimpleMaterial`` given directly is read from the raw MTL
+values trimesh keeps in ``SimpleMaterial.kwargs``, never from its 8-bit colours:
 
 ======================  ==========================================================
 MTL                      Material
@@ -43,7 +45,9 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import warnings
+from io import BytesIO
 from pathlib import Path
 
 import numpy as np
@@ -109,6 +113,86 @@ def check_obj(path) -> dict:
         text = path.read_text(errors="replace")
     except OSError as e:
         raise MeshFileError(f"{path}: cannot read: {e.strerror or e}") from None
+    info = _check_obj_bulk(text)
+    if info is None:                                  # something to report: go line by line
+        info = _check_obj_lines(path, text)
+    info["mtllibs"] = [path.parent / name for name in info["mtllibs"]]
+    return info
+
+
+_OBJ_LINE = re.compile(r"^[ \t]*+(v|vt|vn|f|usemtl|mtllib)[ \t]++([^\n#]*)", re.M)
+
+
+def _rows(text):
+    """``{key: [rest of line, ...]}`` for the OBJ keys we check, in one regular-expression pass."""
+    rows = {"v": [], "vt": [], "vn": [], "f": [], "usemtl": [], "mtllib": []}
+    for key, rest in _OBJ_LINE.findall(text):
+        rows[key].append(rest)
+    return rows
+
+
+def _ints(tokens):
+    try:
+        return np.array(tokens, dtype=object).astype(np.int64) if tokens else np.zeros(0, np.int64)
+    except (ValueError, OverflowError):
+        return None
+
+
+def _check_obj_bulk(text):
+    """The same checks over the whole text at once (regular expressions and NumPy,
+    no Python loop over lines); ``None`` when the file needs the line-by-line pass:
+    an error to locate, relative indices, mixed layouts."""
+    if "\\\n" in text or "\\\r" in text:
+        return None
+    count = {}
+    lines = _rows(text)
+    for key, widths in (("v", (3, 4, 6, 7)), ("vt", (1, 2, 3)), ("vn", (3,))):
+        rows = lines[key]
+        tokens = " ".join(rows).split()
+        if rows and not any(len(tokens) == w * len(rows) for w in widths):
+            return None                               # mixed or wrong widths
+        try:
+            values = np.array(tokens, dtype=np.float64)
+        except ValueError:
+            return None
+        if not np.all(np.isfinite(values)):
+            return None
+        count[key] = len(rows)
+    # possessive quantifiers: no backtracking, one pass over the text
+    if re.search(r"^[ \t]*+f(?:[ \t]++[^\s#]++){0,2}+[ \t\r]*+(?:#[^\n]*)?$", text, re.M):
+        return None                                   # a face with fewer than 3 vertices
+    rows = lines["f"]
+    if not rows:
+        return None
+    joined = " ".join(rows)
+    n = len(joined.split())
+    if "/" not in joined:
+        layout, columns = joined, ("v",)
+    elif joined.count("//") == n and joined.count("/") == 2 * n:
+        layout, columns = joined.replace("//", " "), ("v", "vn")
+    elif "//" not in joined and joined.count("/") == 2 * n:
+        layout, columns = joined.replace("/", " "), ("v", "vt", "vn")
+    elif "//" not in joined and joined.count("/") == n:
+        layout, columns = joined.replace("/", " "), ("v", "vt")
+    else:
+        return None
+    idx = _ints(layout.split())
+    if idx is None or len(idx) != n * len(columns):
+        return None
+    idx = idx.reshape(n, len(columns))
+    for k, kind in enumerate(columns):
+        if idx[:, k].min() < 1 or idx[:, k].max() > count[kind]:
+            return None
+    materials = []
+    for name in (" ".join(r.split()) for r in lines["usemtl"]):
+        if name and name not in materials:
+            materials.append(name)
+    mtllibs = [" ".join(r.split()) for r in lines["mtllib"] if r.strip()]
+    return {"vertices": count["v"], "normals": count["vn"], "faces": len(rows),
+            "materials": materials, "mtllibs": mtllibs}
+
+
+def _check_obj_lines(path, text):
     count = {"v": 0, "vt": 0, "vn": 0}
     faces, materials, mtllibs = 0, [], []
     refs = []                                        # (line, kind, index) of positive indices
@@ -152,7 +236,7 @@ def check_obj(path) -> dict:
             if name not in materials:
                 materials.append(name)
         elif key == "mtllib" and args:
-            mtllibs.append(path.parent / " ".join(args))
+            mtllibs.append(" ".join(args))
     for number, kind, i in refs:                    # positive indices may point forwards
         if i > count[kind]:
             raise MeshFileError(f"{path}:{number}: f: {kind} index {i} out of range "
@@ -403,6 +487,7 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
     """
     import trimesh
 
+    mtl = {}                                          # our own parse of the MTL files, by name
     if isinstance(source, (trimesh.Trimesh, trimesh.Scene)):
         label, loaded, order = "mesh", source, []
     else:
@@ -414,20 +499,33 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
                                 f"{', '.join(MESH_FORMATS)}")
         if not path.is_file():
             raise MeshFileError(f"{label}: no such file")
-        order, mtl = [], {}
+        order = []
         if kind == "obj":
             info = check_obj(path)
             order = info["materials"]
             for lib in info["mtllibs"]:
-                if lib.is_file():
-                    mtl.update(check_mtl(lib))
-                else:
-                    warnings.warn(f"{label}: mtllib {lib.name!r} not found; default materials used",
-                                  stacklevel=2)
+                # one name with spaces, or several names on one line
+                libs = [lib] if lib.is_file() else [lib.parent / n for n in lib.name.split()]
+                for one in libs:
+                    if one.is_file():
+                        mtl.update(check_mtl(one))
+                    else:
+                        warnings.warn(f"{label}: mtllib {one.name!r} not found; default materials "
+                                      f"used", stacklevel=2)
+        source_obj = str(path)
+        if kind == "obj":
+            text = path.read_text(errors="replace")
+            if re.search(r"[^\s#][ \t]*#", text):      # trimesh cannot parse comments after data
+                from trimesh.resolvers import FilePathResolver
+                source_obj = {"file_obj": BytesIO(re.sub(r"#[^\n]*", "", text).encode()),
+                              "resolver": FilePathResolver(str(path))}
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                loaded = trimesh.load(str(path), file_type=kind, process=False)
+                if isinstance(source_obj, dict):
+                    loaded = trimesh.load(file_type=kind, process=False, **source_obj)
+                else:
+                    loaded = trimesh.load(source_obj, file_type=kind, process=False)
         except Exception as e:                       # trimesh raises many kinds
             raise MeshFileError(f"{label}: cannot read as {kind.upper()}: "
                                 f"{type(e).__name__}: {e}") from e
@@ -438,7 +536,11 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
             continue
         material = getattr(getattr(tm, "visual", None), "material", None)
         try:
-            mat = Material() if material is None else material_from_trimesh(material)
+            name = getattr(material, "name", None)
+            if name in mtl:                           # the checked numbers, comments and all
+                mat = material_from_mtl(mtl[name], name)
+            else:
+                mat = Material() if material is None else material_from_trimesh(material)
             mesh = mesh_from_trimesh(tm, crease_angle, name=gname, transform=transform)
         except ValueError as e:
             where = f"{label}: part {i}" + (f" ({gname!r})" if gname else "")
@@ -503,17 +605,17 @@ def save_obj(path, parts) -> None:
         names.append(name)
         mtl.append(_mtl_text(mat, name))
         obj.append("o " + (mesh.name or f"part_{i}").replace(" ", "_"))
-        obj += [f"v {_fmt(p)}" for p in mesh.vertices]
+        obj += ["v %.9g %.9g %.9g" % tuple(p) for p in mesh.vertices.tolist()]
         if mesh.normals is not None:
-            obj += [f"vn {_fmt(n)}" for n in mesh.normals]
+            obj += ["vn %.9g %.9g %.9g" % tuple(n) for n in mesh.normals.tolist()]
         obj.append(f"usemtl {name}")
-        f = mesh.faces + 1 + v_off
+        f = (mesh.faces + 1 + v_off).tolist()
         if mesh.normals is not None:
-            g = mesh.faces + 1 + n_off
-            obj += [f"f {a}//{x} {b}//{y} {c}//{z}" for (a, b, c), (x, y, z) in zip(f, g)]
+            g = (mesh.faces + 1 + n_off).tolist()
+            obj += ["f %d//%d %d//%d %d//%d" % (a, x, b, y, c, z) for (a, b, c), (x, y, z) in zip(f, g)]
             n_off += len(mesh.vertices)
         else:
-            obj += [f"f {a} {b} {c}" for a, b, c in f]
+            obj += ["f %d %d %d" % tuple(t) for t in f]
         v_off += len(mesh.vertices)
     path.write_text("\n".join(obj) + "\n")
     mtl_path.write_text("\n".join(mtl))
