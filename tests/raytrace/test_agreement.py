@@ -1,0 +1,63 @@
+"""Agreement with the rasterizer (no shadows, no recursion) and with POV-Ray 3.7."""
+
+import numpy as np
+import pytest
+
+from shadelab.raytrace import povray, render
+from shadelab.raytrace.scenes import spheres_on_checker
+from shadelab.scene import Camera, LightModel, Material, PointLight, Scene
+from shadelab.scene.primitives import cube, uv_sphere
+
+try:
+    from shadelab.raster.pipeline import render as raster_render
+except ImportError:          # the rasterizer is not there
+    raster_render = None
+
+
+def _local_scene():
+    lm = LightModel(ambient=0.2, specular="phong", local_viewer=True)
+    s = Scene(Camera(eye=(0.8, 1.2, 4.5), target=(0, 0, 0), fov=45),
+              [PointLight((3, 4, 5), intensity=0.8), PointLight((-4, 1, 2), color=(0.3, 0.4, 0.9))],
+              light_model=lm, background=(0.1, 0.1, 0.15))
+    s.add(uv_sphere(0.9, 48, 24), Material(ambient=(0.2, 0.05, 0.05), diffuse=(0.8, 0.2, 0.2),
+                                          specular=0.6, shininess=40))
+    T = np.identity(4)
+    T[:3, 3] = (1.2, -0.4, -1.0)
+    s.add(cube(1.0), Material(diffuse=(0.2, 0.6, 0.9), specular=0.3, shininess=10), transform=T)
+    return s
+
+
+@pytest.mark.skipif(raster_render is None, reason="shadelab.raster.pipeline.render is not there")
+def test_agrees_with_the_phong_rasterizer():
+    s = _local_scene()
+    W, H = 96, 72
+    rt = render(s, W, H, shadows=False, max_depth=1)
+    ra = raster_render(s, W, H, shading="phong")
+    a, b = rt.to_uint8().astype(int), ra.to_uint8().astype(int)
+    close = np.abs(a - b).max(-1) <= 2
+    assert close.mean() >= 0.99, f"{close.mean():.4f} of pixels within 2/255"
+    assert (rt.coverage == ra.coverage).mean() >= 0.99
+
+
+@pytest.mark.skipif(not povray.available(), reason="povray is not installed")
+def test_agrees_with_povray(record_property):
+    s = spheres_on_checker()
+    W, H = 160, 120
+    ours = render(s, W, H).to_uint8().astype(int)
+    pov = povray.render_povray(s, W, H).to_uint8().astype(int)
+    d = np.abs(ours - pov).max(-1)
+    within2 = (d <= 2).mean()
+    record_property("povray_within_2", within2)
+    record_property("povray_mean_abs", float(np.abs(ours - pov).mean()))
+    print(f"POV-Ray: {within2:.4f} of pixels within 2/255, mean |diff| "
+          f"{np.abs(ours - pov).mean():.3f}/255, max {d.max()}")
+    assert within2 >= 0.95
+    assert np.abs(ours - pov).mean() < 1.5
+
+
+def test_pov_export_rejects_what_it_cannot_say():
+    s = _local_scene()
+    with pytest.raises(ValueError):
+        povray.to_pov(s, 10, 10)
+    text = povray.to_pov(spheres_on_checker(), 64, 48)
+    assert "phong_size 50" in text and "ior 1.5" in text and "reflection" in text
