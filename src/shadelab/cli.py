@@ -35,26 +35,46 @@ def _add_render(sub):
     p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
 
 
+class _Notice:
+    """Prints a line on stderr if the work it guards takes longer than ``after`` seconds."""
+
+    def __init__(self, text, after=1.0):
+        import threading
+        self._timer = threading.Timer(after, lambda: print(text, file=sys.stderr, flush=True))
+        self._timer.daemon = True
+
+    def __enter__(self):
+        self._timer.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._timer.cancel()
+
+
 def _run_render(args) -> int:
     import shadelab
     t0 = time.perf_counter()
     scene = shadelab.load_scene(args.scene) if args.scene else shadelab.default_scene()
     w, h = args.size
-    if args.method == "raytrace":
-        opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
-                                  ("seed", args.seed)) if v is not None}
-        if args.specular:
-            scene.light_model.specular = args.specular
-        image = shadelab.render(scene, w, h, method="raytrace", **opts)
-    else:
-        image = shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
-                                perspective_correct=not args.affine, cull=args.cull,
-                                specular=args.specular)
+    with _Notice("rendering... (the first run compiles shadelab's kernels once; later runs start warm)"):
+        image = _render(shadelab, scene, args, w, h)
     image.save(args.output)
     dt = time.perf_counter() - t0
     print(f"wrote {args.output} ({w}x{h}, {args.method}"
           f"{'' if args.method == 'raytrace' else ', ' + args.shading}) in {dt:.2f} s")
     return 0
+
+
+def _render(shadelab, scene, args, w, h):
+    if args.method == "raytrace":
+        opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
+                                  ("seed", args.seed)) if v is not None}
+        if args.specular:
+            scene.light_model.specular = args.specular
+        return shadelab.render(scene, w, h, method="raytrace", **opts)
+    return shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
+                           perspective_correct=not args.affine, cull=args.cull,
+                           specular=args.specular)
 
 
 def _add_gallery(sub):

@@ -162,14 +162,16 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
             vbp = np.zeros((n, 3), np.float32)
             vbs = np.zeros((n, 3), np.float32)
             shade_vertices(P, N, vmat, cols, cm_mode, need_b, True, lights, materials_b, model, vbp, vbs)
-    elif mode == FLAT:
+    mats = np.ascontiguousarray(np.vstack([materials_f, materials_b]), dtype=np.float64)
+    back_offset = len(materials_f)
+    if vertex_colors is None and mode == FLAT:
         fp = np.zeros((m, 3), np.float32)
         fs = np.zeros((m, 3), np.float32)
         shade_faces(faces, P, N, fmat, cols, cm_mode, seen, verts.facing, bool(two_sided),
-                    flat_mode == "centroid", lights, materials_f, materials_b, model, fp, fs)
+                    flat_mode == "centroid", lights, mats, back_offset, model, fp, fs)
     resolve(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w, mode,
             bool(perspective_correct), verts.facing, bool(two_sided), vfp, vfs, vbp, vbs, fp, fs,
-            P, N, fmat, cols, cm_mode, lights, materials_f, materials_b, model, atmosphere,
+            P, N, fmat, cols, cm_mode, lights, mats, back_offset, model, atmosphere,
             background is not None, np.asarray(background if background is not None else (0, 0, 0),
                                                np.float64), color_out)
     return m

@@ -73,9 +73,10 @@ def shade_vertices(P, N, vmat, colors, cm_mode, need, flip, lights, materials, m
 
 @njit(parallel=True, cache=True)
 def shade_faces(faces, P, N, fmat, colors, cm_mode, seen, facing, two_sided, use_centroid,
-                lights, materials_f, materials_b, model, out_p, out_s):
+                lights, mats, back_offset, model, out_p, out_s):
     """Flat shading: one evaluation per visible face, at its centroid with the
-    face normal (``use_centroid``) or at its last (provoking) vertex."""
+    face normal (``use_centroid``) or at its last (provoking) vertex.
+    mats: front material rows, then back rows from ``back_offset``."""
     has_colors = colors.shape[0] == P.shape[0]
     empty_vis = np.zeros((0, lights.shape[0], 3), np.float32)
     for t in prange(faces.shape[0]):
@@ -103,31 +104,34 @@ def shade_faces(faces, P, N, fmat, colors, cm_mode, seen, facing, two_sided, use
             cr = cg = cb = 0.0
             if has_colors:
                 cr, cg, cb = colors[i2, 0], colors[i2, 1], colors[i2, 2]
-        mats = materials_f
+        mid = fmat[t]
         if two_sided and facing[t] < 0:
             nx, ny, nz = -nx, -ny, -nz
-            mats = materials_b
-        pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, fmat[t], cr, cg, cb,
+            mid += back_offset
+        pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, mid, cr, cg, cb,
                                              cm_mode, lights, model, empty_vis, -1)
         out_p[t, 0], out_p[t, 1], out_p[t, 2] = pr, pg, pb
         out_s[t, 0], out_s[t, 1], out_s[t, 2] = qr, qg, qb
 
 
-@njit(cache=True)
-def _finish(r, g, b, overflow):
-    return overflow3(r, g, b, overflow)
+@njit(cache=True, inline="always")
+def _lerp3(c, i0, i1, i2, b0, b1, b2):
+    """Barycentric blend of three rows of an (n, 3) array."""
+    return (b0 * c[i0, 0] + b1 * c[i1, 0] + b2 * c[i2, 0],
+            b0 * c[i0, 1] + b1 * c[i1, 1] + b2 * c[i2, 1],
+            b0 * c[i0, 2] + b1 * c[i1, 2] + b2 * c[i2, 2])
 
 
 @njit(parallel=True, cache=True)
 def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing, two_sided,
             vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s,
-            P, N, fmat, colors, cm_mode, lights, materials_f, materials_b, model,
+            P, N, fmat, colors, cm_mode, lights, mats, back_offset, model,
             atm, fill, background, out):
     """Write the colour of every pixel this draw owns into ``out`` (H, W, 3).
 
     mode FLAT reads face colours (fcol_*), GOURAUD interpolates vertex colours
     (vcol_f* front, vcol_b* back), PHONG interpolates P and N and lights each
-    pixel. Primary and secondary (separate specular) are summed here, after
+    pixel with material rows ``mats`` (back rows from ``back_offset``). Primary and secondary (separate specular) are summed here, after
     interpolation, then the overflow policy and the atmosphere are applied.
     """
     H, W = tri.shape
@@ -160,11 +164,13 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                 g = fcol_p[t, 1] + fcol_s[t, 1]
                 b = fcol_p[t, 2] + fcol_s[t, 2]
             elif mode == GOURAUD:
-                cp = vcol_bp if back else vcol_fp
-                cs = vcol_bs if back else vcol_fs
-                r = b0 * (cp[i0, 0] + cs[i0, 0]) + b1 * (cp[i1, 0] + cs[i1, 0]) + b2 * (cp[i2, 0] + cs[i2, 0])
-                g = b0 * (cp[i0, 1] + cs[i0, 1]) + b1 * (cp[i1, 1] + cs[i1, 1]) + b2 * (cp[i2, 1] + cs[i2, 1])
-                b = b0 * (cp[i0, 2] + cs[i0, 2]) + b1 * (cp[i1, 2] + cs[i1, 2]) + b2 * (cp[i2, 2] + cs[i2, 2])
+                if back:
+                    r, g, b = _lerp3(vcol_bp, i0, i1, i2, b0, b1, b2)
+                    sr, sg, sb = _lerp3(vcol_bs, i0, i1, i2, b0, b1, b2)
+                else:
+                    r, g, b = _lerp3(vcol_fp, i0, i1, i2, b0, b1, b2)
+                    sr, sg, sb = _lerp3(vcol_fs, i0, i1, i2, b0, b1, b2)
+                r, g, b = r + sr, g + sg, b + sb
             else:
                 px = b0 * P[i0, 0] + b1 * P[i1, 0] + b2 * P[i2, 0]
                 py = b0 * P[i0, 1] + b1 * P[i1, 1] + b2 * P[i2, 1]
@@ -175,20 +181,18 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                 ln = math.sqrt(nx * nx + ny * ny + nz * nz)
                 if ln > 0.0:
                     nx, ny, nz = nx / ln, ny / ln, nz / ln
-                mats = materials_f
+                mid = fmat[t]
                 if back:
                     nx, ny, nz = -nx, -ny, -nz
-                    mats = materials_b
+                    mid += back_offset
                 cr = cg = cb = 0.0
                 if has_colors:
-                    cr = b0 * colors[i0, 0] + b1 * colors[i1, 0] + b2 * colors[i2, 0]
-                    cg = b0 * colors[i0, 1] + b1 * colors[i1, 1] + b2 * colors[i2, 1]
-                    cb = b0 * colors[i0, 2] + b1 * colors[i1, 2] + b2 * colors[i2, 2]
-                pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, fmat[t],
+                    cr, cg, cb = _lerp3(colors, i0, i1, i2, b0, b1, b2)
+                pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, mid,
                                                      cr, cg, cb, cm_mode, lights, model,
                                                      empty_vis, -1)
                 r, g, b = pr + qr, pg + qg, pb + qb
-            r, g, b = _finish(r, g, b, overflow)
+            r, g, b = overflow3(r, g, b, overflow)
             if use_atm:
                 ez = b0 * P[i0, 2] + b1 * P[i1, 2] + b2 * P[i2, 2]
                 ex = b0 * P[i0, 0] + b1 * P[i1, 0] + b2 * P[i2, 0]

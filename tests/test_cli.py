@@ -1,0 +1,49 @@
+"""The command line: render and gallery, as a user runs them."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from shadelab.cli import main
+
+
+def test_render_default_scene(tmp_path):
+    out = tmp_path / "x.png"
+    assert main(["render", "-o", str(out), "--size", "64x48"]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.shape == (48, 64, 3) and img.std() > 5
+
+
+@pytest.mark.parametrize("opts", [["--shading", "flat"], ["--shading", "gouraud", "--specular", "phong"],
+                                  ["--affine", "--cull", "back"], ["--flat-mode", "provoking", "--shading", "flat"]])
+def test_render_options(tmp_path, opts):
+    out = tmp_path / "x.png"
+    assert main(["render", "examples/spotlight.toml", "-o", str(out), "--size", "40x30", *opts]) == 0
+    assert out.exists()
+
+
+def test_render_errors_name_the_problem(tmp_path, capsys):
+    assert main(["render", str(tmp_path / "missing.toml"), "-o", str(tmp_path / "x.png")]) == 2
+    assert "missing.toml" in capsys.readouterr().err
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[[lights]]\ntype = 'spot'\ncutoff = 120\n")
+    assert main(["render", str(bad), "-o", str(tmp_path / "x.png")]) == 2
+    err = capsys.readouterr().err
+    assert "bad.toml" in err and "lights[0].cutoff" in err
+    with pytest.raises(SystemExit):
+        main(["render", "--size", "huge"])
+
+
+def test_gallery_writes_pictures_and_index(tmp_path):
+    assert main(["gallery", str(tmp_path), "--only", "shading_models", "terms", "--size", "80x60"]) == 0
+    assert (tmp_path / "shading_models.png").exists() and (tmp_path / "terms.png").exists()
+    html = (tmp_path / "index.html").read_text()
+    assert "shading_models.png" in html and "Gouraud" in html
+
+
+def test_console_script_entry_point():
+    r = subprocess.run([sys.executable, "-m", "shadelab.cli", "--version"], capture_output=True, text=True)
+    assert r.returncode == 0 and "shadelab" in r.stdout
