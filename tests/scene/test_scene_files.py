@@ -8,10 +8,30 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from shadelab.scene import (AmbientLight, Camera, DepthCue, DirectionalLight, Fog, Material,
-                            PointLight, Scene, SpotLight, cube, cylinder, default_scene, uv_sphere)
-from shadelab.scene.files import (SceneError, dumps_toml, load_scene, loads_scene, save_scene,
-                                  scene_from_dict, scene_to_dict)
+from shadelab.scene import (
+    AmbientLight,
+    Camera,
+    DepthCue,
+    DirectionalLight,
+    Fog,
+    Material,
+    PointLight,
+    Scene,
+    SpotLight,
+    cube,
+    cylinder,
+    default_scene,
+    uv_sphere,
+)
+from shadelab.scene.files import (
+    SceneError,
+    dumps_toml,
+    load_scene,
+    loads_scene,
+    save_scene,
+    scene_from_dict,
+    scene_to_dict,
+)
 from shadelab.scene.io import save_obj
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.*"))

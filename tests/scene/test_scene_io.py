@@ -8,8 +8,15 @@ import trimesh
 
 from shadelab.scene import Material, Mesh
 from shadelab.scene import primitives as P
-from shadelab.scene.io import (MeshFileError, check_mtl, check_obj, load_merged_mesh, load_mesh,
-                               material_from_mtl, save_obj)
+from shadelab.scene.io import (
+    MeshFileError,
+    check_mtl,
+    check_obj,
+    load_merged_mesh,
+    load_mesh,
+    material_from_mtl,
+    save_obj,
+)
 
 OBJ = """\
 # a unit square in z = 0 and a triangle standing on it

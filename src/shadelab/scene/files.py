@@ -112,7 +112,8 @@ class _Reader:
         self.mesh_cache = {}
 
     def error(self, path: str, message: str) -> SceneError:
-        return SceneError(f"{self.filename}: {path}: {message}" if path else f"{self.filename}: {message}")
+        where = f"{self.filename}: {path}" if path else self.filename
+        return SceneError(f"{where}: {message}")
 
     def wrap(self, path: str, error: Exception, keys=()) -> SceneError:
         """A dataclass's ``ValueError`` with the file and key path in front."""
@@ -123,7 +124,8 @@ class _Reader:
             msg = msg[len(head.group(1)) + 2:]
             return self.error(path, msg)
         if head and head.group(1) in keys:
-            return SceneError(f"{self.filename}: {path}.{msg}" if path else f"{self.filename}: {msg}")
+            where = f"{self.filename}: {path}." if path else f"{self.filename}: "
+            return SceneError(where + msg)
         return self.error(path, msg)
 
     def table(self, value, path):
@@ -389,7 +391,8 @@ def _transform(r: _Reader, value, path):
         rows = [value[i:i + 4] for i in range(0, 16, 4)] if flat else value
         m = r.array(rows, path, 4, float)
         if m.shape != (4, 4):
-            raise r.error(path, f"expected a 4x4 matrix (4 rows of 4 numbers), got {len(rows)} rows")
+            raise r.error(path, f"expected a 4x4 matrix (4 rows of 4 numbers), "
+                                f"got {len(rows)} rows")
         return m
     r.table(value, path)
     schema = {"translate": r.vector, "rotate": None, "scale": None}
@@ -502,8 +505,11 @@ def _objects(r: _Reader, data, path, named):
         r.keys(table, _MESH_DATA_KEYS, mp, required=("vertices", "faces"))
         v = r.array(table["vertices"], _join(mp, "vertices"), 3, float)
         f = r.array(table["faces"], _join(mp, "faces"), 3, int)
-        n = r.array(table["normals"], _join(mp, "normals"), 3, float) if "normals" in table else None
-        c = r.array(table["colors"], _join(mp, "colors"), 3, float) if "colors" in table else None
+        n = c = None
+        if "normals" in table:
+            n = r.array(table["normals"], _join(mp, "normals"), 3, float)
+        if "colors" in table:
+            c = r.array(table["colors"], _join(mp, "colors"), 3, float)
         try:
             mesh = Mesh(v, f, n, c, r.string(table.get("name", ""), _join(mp, "name")))
         except ValueError as e:
@@ -592,7 +598,8 @@ def scene_from_dict(data: dict, *, filename: str = "<scene>", base_dir=None) -> 
     objects = data.get("objects", [])
     if not isinstance(objects, list):
         raise r.error("objects", f"expected a list of tables ([[objects]]), got {_show(objects)}")
-    kw["objects"] = [o for i, x in enumerate(objects) for o in _objects(r, x, f"objects[{i}]", named)]
+    kw["objects"] = [o for i, x in enumerate(objects)
+                     for o in _objects(r, x, f"objects[{i}]", named)]
     try:
         return Scene(**kw)
     except ValueError as e:

@@ -213,14 +213,16 @@ def _check_obj_lines(path, text):
             for ref in args:
                 parts = ref.split("/")
                 if len(parts) > 3 or parts[0] == "":
-                    raise MeshFileError(f"{where}: f: expected v, v/vt, v//vn or v/vt/vn, got {ref!r}")
+                    raise MeshFileError(f"{where}: f: expected v, v/vt, v//vn or v/vt/vn, "
+                                        f"got {ref!r}")
                 for kind, s in zip(("v", "vt", "vn"), parts):
                     if s == "" and kind != "v":
                         continue
                     try:
                         i = int(s)
                     except ValueError:
-                        raise MeshFileError(f"{where}: f: expected integer indices, got {ref!r}") from None
+                        raise MeshFileError(f"{where}: f: expected integer indices, "
+                                            f"got {ref!r}") from None
                     if i == 0:
                         raise MeshFileError(f"{where}: f: index 0 in {ref!r} (OBJ counts from 1)")
                     if i < 0:
@@ -248,8 +250,8 @@ def _check_obj_lines(path, text):
 
 
 _MTL_COLOURS = ("ka", "kd", "ks", "ke", "tf")
-_MTL_SCALARS = {"ns": (0.0, math.inf), "d": (0.0, 1.0), "tr": (0.0, 1.0), "ni": (-math.inf, math.inf),
-                "sharpness": (0.0, math.inf)}
+_MTL_SCALARS = {"ns": (0.0, math.inf), "d": (0.0, 1.0), "tr": (0.0, 1.0),
+                "ni": (-math.inf, math.inf), "sharpness": (0.0, math.inf)}
 
 
 def check_mtl(path) -> dict:
@@ -284,7 +286,8 @@ def check_mtl(path) -> dict:
                 continue
             v = _numbers(args, where, tok[0], (1, 3), "1 or 3 numbers (RGB)")
             if min(v) < 0:
-                raise MeshFileError(f"{where}: {tok[0]}: expected values >= 0, got {' '.join(args)}")
+                raise MeshFileError(f"{where}: {tok[0]}: expected values >= 0, "
+                                    f"got {' '.join(args)}")
             current[key] = v * 3 if len(v) == 1 else v
         elif key == "illum":
             try:
@@ -292,7 +295,8 @@ def check_mtl(path) -> dict:
             except ValueError:
                 i = None
             if i is None or not 0 <= i <= 10:
-                raise MeshFileError(f"{where}: illum: expected an integer 0..10, got {' '.join(args)!r}")
+                raise MeshFileError(f"{where}: illum: expected an integer 0..10, "
+                                    f"got {' '.join(args)!r}")
             current[key] = i
         else:
             if key == "d" and args and args[0] == "-halo":
@@ -348,7 +352,8 @@ def material_from_mtl(values: dict, name: str = "") -> Material:
         specular = kw.get("specular", Material.DEFAULT.specular)
         if illum == 0:
             e = np.asarray(kw.get("emission", (0.0, 0.0, 0.0)), float)
-            kw["emission"] = tuple(e + np.asarray(kw.get("diffuse", Material.DEFAULT.diffuse), float))
+            kd = np.asarray(kw.get("diffuse", Material.DEFAULT.diffuse), float)
+            kw["emission"] = tuple(e + kd)
             kw["ambient"] = kw["diffuse"] = kw["specular"] = (0.0, 0.0, 0.0)
         elif illum == 1:
             kw["specular"] = (0.0, 0.0, 0.0)
@@ -378,7 +383,8 @@ def material_from_trimesh(material, name: str = "") -> Material:
         specular = 0.04 * (1 - metal) + rgb * metal
         n = 128.0 if rough <= 0 else min(128.0, max(0.0, 2.0 / rough ** 4 - 2.0))
         emissive = material.emissiveFactor if material.emissiveFactor is not None else (0, 0, 0)
-        return Material(ambient=tuple(diffuse / 4), diffuse=tuple(diffuse), specular=tuple(specular),
+        return Material(ambient=tuple(diffuse / 4), diffuse=tuple(diffuse),
+                        specular=tuple(specular),
                         emission=tuple(np.asarray(emissive, float)[:3]), shininess=n,
                         alpha=float(base[3]) if len(base) > 3 else 1.0, name=name)
     raw = dict(getattr(material, "kwargs", {}) or {})
@@ -612,7 +618,8 @@ def save_obj(path, parts) -> None:
         f = (mesh.faces + 1 + v_off).tolist()
         if mesh.normals is not None:
             g = (mesh.faces + 1 + n_off).tolist()
-            obj += ["f %d//%d %d//%d %d//%d" % (a, x, b, y, c, z) for (a, b, c), (x, y, z) in zip(f, g)]
+            obj += ["f %d//%d %d//%d %d//%d" % (a, x, b, y, c, z)
+                    for (a, b, c), (x, y, z) in zip(f, g)]
             n_off += len(mesh.vertices)
         else:
             obj += ["f %d %d %d" % tuple(t) for t in f]

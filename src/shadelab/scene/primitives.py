@@ -21,8 +21,8 @@ import math
 
 import numpy as np
 
-from .mesh import Mesh
 from . import teapot_data
+from .mesh import Mesh
 
 __all__ = ["uv_sphere", "sphere_with_triangles", "icosphere", "torus", "cube", "plane", "grid",
            "cylinder", "cone", "teapot", "bezier_patches", "PRIMITIVES"]
