@@ -344,3 +344,11 @@ def test_valid_obj_variants_pass_both_checks_alike(tmp_path, body):
     assert info["faces"] == slow["faces"] == 1 and info["materials"] == slow["materials"]
     mesh, _ = load_mesh(path)[0]
     assert len(mesh) >= 1
+
+
+def test_gltf_normals_are_kept(tmp_path):
+    tm = trimesh.creation.icosphere(2)
+    tm.vertex_normals = tm.vertices * [1.0, 1.0, -1.0]   # deliberately not the surface's own
+    tm.export(tmp_path / "n.glb", include_normals=True)
+    mesh, _ = load_mesh(tmp_path / "n.glb")[0]
+    np.testing.assert_allclose(mesh.normals, mesh.vertices * [1.0, 1.0, -1.0], atol=1e-6)
