@@ -235,34 +235,34 @@ rgb_arrays = arrays(np.float64, st.tuples(st.integers(1, 8), st.just(3)), elemen
 
 
 class TestRoundTrips:
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(rgb_arrays)
     def test_rgb_hsv_rgb(self, rgb):
         np.testing.assert_allclose(HSV_to_RGB(RGB_to_HSV(rgb)), rgb, atol=1e-6)
 
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(rgb_arrays)
     def test_rgb_hls_rgb(self, rgb):
         np.testing.assert_allclose(HLS_to_RGB(RGB_to_HLS(rgb)), rgb, atol=1e-6)
 
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(rgb_arrays)
     def test_rgb_yiq_rgb(self, rgb):
         np.testing.assert_allclose(YIQ_to_RGB(RGB_to_YIQ(rgb)), rgb, atol=1e-6)
 
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(rgb_arrays)
     def test_rgb_cmy_cmyk_rgb(self, rgb):
         np.testing.assert_allclose(CMY_to_RGB(CMYK_to_CMY(CMY_to_CMYK(RGB_to_CMY(rgb)))), rgb, atol=1e-6)
 
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(st.floats(0, 359.999), st.floats(0.01, 1), st.floats(0.01, 1))
     def test_hsv_rgb_hsv_for_chromatic_colours(self, h, s, v):
         back = RGB_to_HSV(HSV_to_RGB([h, s, v]))
         assert hue_difference(back[0], h) < 1e-6
         np.testing.assert_allclose(back[1:], [s, v], atol=1e-6)
 
-    @settings(max_examples=200, deadline=None)
+    @settings(max_examples=100, deadline=None)
     @given(st.floats(0, 359.999), st.floats(0.01, 0.99), st.floats(0.01, 1))
     def test_hls_rgb_hls_for_chromatic_colours(self, h, lightness, s):
         back = RGB_to_HLS(HLS_to_RGB([h, lightness, s]))

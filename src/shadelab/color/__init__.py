@@ -73,6 +73,7 @@ from .rgb import (
     reflectance_to_linear_RGB,
     sd_to_RGB,
     sd_to_sRGB,
+    xy_to_display_sRGB,
 )
 from .spectrum import SpectralDistribution, interpolation_matrix, wavelength_grid
 from .tristimulus import (
@@ -124,6 +125,7 @@ __all__ = [
     "sd_to_RGB",
     "sd_to_sRGB",
     "reflectance_to_linear_RGB",
+    "xy_to_display_sRGB",
     # matching and adaptation
     "color_match",
     "primaries_XYZ",

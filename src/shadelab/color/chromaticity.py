@@ -123,12 +123,18 @@ def in_spectral_locus(xy, cmfs=CIE_1931_2) -> np.ndarray:
     """
     _, locus = spectral_locus(cmfs)
     xy = as_float_array(xy)
-    x, y = xy[..., 0][..., None], xy[..., 1][..., None]
+    points = xy.reshape(-1, 2)
     a, b = locus, np.roll(locus, -1, axis=0)
-    crosses = (a[:, 1] > y) != (b[:, 1] > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x_at = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
-    return (np.count_nonzero(crosses & (x < x_at), axis=-1) % 2) == 1
+    inside = np.empty(len(points), dtype=bool)
+    chunk = 4096
+    for start in range(0, len(points), chunk):
+        x = points[start : start + chunk, 0, None]
+        y = points[start : start + chunk, 1, None]
+        crosses = (a[:, 1] > y) != (b[:, 1] > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x_at = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+        inside[start : start + chunk] = np.count_nonzero(crosses & (x < x_at), axis=1) % 2 == 1
+    return inside.reshape(xy.shape[:-1])
 
 
 class DominantWavelength(NamedTuple):

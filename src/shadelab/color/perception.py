@@ -188,7 +188,8 @@ def metamer(
     Parameters
     ----------
     sd : a single reflectance spectrum, values (n,) in [0, upper].
-    illuminant : the light under which the two must match.
+    illuminant : the light under which the two must match (None: ``sd`` is
+        itself a light, matched as an emissive spectrum).
     other : the light used to pick a metamer that fails visibly.
     upper : largest plausible value (1 for reflectances, None for no bound).
     amplitude : size of the metameric black before projection.
@@ -241,7 +242,7 @@ def metamer(
             delta = float(delta_E_CIE1976(_lab_under(A2, candidate, XYZ_w2), lab_original))
             if delta > best_delta:
                 best, best_delta = candidate, delta
-    return SpectralDistribution(sd.wavelengths, best, f"metamer of {sd.name}".strip())
+    return SpectralDistribution(sd.wavelengths, best, f"metamer of {sd.name}".strip(), sd.interpolation)
 
 
 class MetamericFailure(NamedTuple):

@@ -38,6 +38,7 @@ __all__ = [
     "sd_to_RGB",
     "sd_to_sRGB",
     "reflectance_to_linear_RGB",
+    "xy_to_display_sRGB",
 ]
 
 
@@ -221,3 +222,19 @@ def reflectance_to_linear_RGB(sd, illuminant="D65", colorspace="sRGB", cmfs=CIE_
 def sd_to_sRGB(sd, illuminant=None, cmfs=CIE_1931_2, adapt: bool = True) -> np.ndarray:
     """Encoded sRGB of a spectrum, (..., n) -> (..., 3); not clipped (clip to [0, 1] to display)."""
     return eotf_inverse_sRGB(sd_to_RGB(sd, "sRGB", illuminant, cmfs, adapt))
+
+
+def xy_to_display_sRGB(xy) -> np.ndarray:
+    """A displayable sRGB colour for a chromaticity, (..., 2) -> (..., 3) in [0, 1].
+
+    Inside the sRGB gamut this is the chromaticity itself, at the brightest
+    level with no channel above 1.  Outside it, white is added (in linear
+    sRGB, i.e. moving towards the sRGB white D65 on the chromaticity diagram)
+    until the colour just enters the gamut: the nearest displayable colour
+    along the line from the white, the diagram's own construction.
+    """
+    RGB = XYZ_to_RGB(xy_to_XYZ(xy), "sRGB")
+    RGB = RGB - np.minimum(RGB.min(axis=-1, keepdims=True), 0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        RGB = RGB / RGB.max(axis=-1, keepdims=True)
+    return eotf_inverse_sRGB(np.clip(RGB, 0, 1))
