@@ -218,6 +218,22 @@ class TestAdaptation:
         after = [XYZ_to_LMS(chromatic_adaptation_VonKries(c, XYZ_w, XYZ_wr)) for c in (a, b)]
         np.testing.assert_allclose(after[0] / after[1], ratio_before, rtol=1e-12)
 
+    def test_von_kries_models_colour_constancy(self):
+        # A surface under tungsten (A) and under daylight (D65): raw, its colour
+        # changes a lot; with the cones rescaled to each light's white it stays put.
+        from shadelab.color import XYZ_to_Lab, delta_E_CIE1976, sd_to_XYZ
+
+        wl = wavelength_grid(380, 780, 5)
+        yellow = SpectralDistribution(wl, 0.1 + 0.75 / (1 + np.exp(-(wl - 520) / 15)))
+        white = SpectralDistribution(wl, np.ones_like(wl))
+        XYZ = {light: sd_to_XYZ(yellow, illuminant=light) / 100 for light in ("A", "D65")}
+        XYZ_w = {light: sd_to_XYZ(white, illuminant=light) / 100 for light in ("A", "D65")}
+        d65 = XYZ_to_xy(XYZ_w["D65"])
+        raw = delta_E_CIE1976(XYZ_to_Lab(XYZ["A"], d65), XYZ_to_Lab(XYZ["D65"], d65))
+        adapted = chromatic_adaptation_VonKries(XYZ["A"], XYZ_w["A"], XYZ_w["D65"])
+        constant = delta_E_CIE1976(XYZ_to_Lab(adapted, d65), XYZ_to_Lab(XYZ["D65"], d65))
+        assert raw > 15 and constant < 0.25 * raw
+
     def test_LMS_round_trip(self):
         XYZ = np.random.default_rng(7).random((4, 4, 3))
         np.testing.assert_allclose(LMS_to_XYZ(XYZ_to_LMS(XYZ)), XYZ, atol=1e-14)

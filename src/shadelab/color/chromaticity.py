@@ -191,12 +191,17 @@ def _ray_hits(origin, direction, locus, wavelengths):
     return np.where(hit, t_best, np.nan), wl, purple
 
 
+def _white_xy(white, cmfs) -> np.ndarray:
+    """The white's xy, from the table of the observer in use (1931 for custom CMFs)."""
+    return white_point(white, cmfs if isinstance(cmfs, str) else CIE_1931_2)
+
+
 def _construction(xy, white, cmfs, inverse: bool) -> DominantWavelength:
     wavelengths, locus = spectral_locus(cmfs)
     xy = as_float_array(xy).astype(np.float64)
     if xy.shape[-1:] != (2,):
         raise ValueError(f"xy must have 2 channels on its last axis, got {xy.shape}")
-    white_xy = white_point(white, cmfs if isinstance(cmfs, str) else CIE_1931_2)
+    white_xy = _white_xy(white, cmfs)
     shape = xy.shape[:-1]
     p = xy.reshape(-1, 2)
     w = np.broadcast_to(white_xy, p.shape).astype(np.float64)
@@ -253,7 +258,7 @@ def excitation_purity(xy, white="C", cmfs=CIE_1931_2) -> np.ndarray:
     of purples), above 1 for chromaticities outside the horseshoe.
     """
     xy = as_float_array(xy).astype(np.float64)
-    white_xy = white_point(white, cmfs if isinstance(cmfs, str) else CIE_1931_2)
+    white_xy = _white_xy(white, cmfs)
     _, xy_wl, _ = dominant_wavelength(xy, white_xy, cmfs)
     distance = np.linalg.norm(xy - white_xy, axis=-1)
     with np.errstate(invalid="ignore", divide="ignore"):

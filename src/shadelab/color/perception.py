@@ -208,8 +208,8 @@ def metamer(
     target_XYZ = A1 @ r
     gram_inv = np.linalg.inv(A1 @ A1.T)
 
-    def to_affine(z, A=A1, G=gram_inv):
-        return z - A.T @ (G @ (A @ z - target_XYZ))
+    def to_affine(z):
+        return z - A1.T @ (gram_inv @ (A1 @ z - target_XYZ))
 
     def to_box(z):
         return np.clip(z, 0.0, hi)
