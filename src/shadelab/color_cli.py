@@ -46,7 +46,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     )
     convert.add_argument("values", help='the components, e.g. "0.2 0.4 0.6" (commas allowed)')
     convert.add_argument("--from", dest="source", required=True, type=str.lower, choices=models)
-    convert.add_argument("--to", dest="target", required=True, type=str.lower, choices=models + ["all"])
+    convert.add_argument(
+        "--to", dest="target", required=True, type=str.lower, choices=models + ["all"]
+    )
 
     diagram = commands.add_parser(
         "diagram",
@@ -54,12 +56,33 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         description="Draw the CIE 1931 chromaticity diagram with gamuts and white points; "
         "each --point gets its dominant-wavelength construction.",
     )
-    diagram.add_argument("-o", "--output", default="diagram.png", help="file to write (.png, .svg, .pdf)")
-    diagram.add_argument("--point", action="append", default=[], metavar="X,Y", help="a chromaticity to mark (repeatable)")
-    diagram.add_argument("--line", action="append", default=[], metavar="X1,Y1,X2,Y2", help="a segment to draw (repeatable)")
-    diagram.add_argument("--gamut", action="append", default=None, metavar="NAME",
-                         help="colourspace whose gamut to draw (repeatable; default: all named ones)")
-    diagram.add_argument("--white", default="C", help="white point of the constructions (default C)")
+    diagram.add_argument(
+        "-o", "--output", default="diagram.png", help="file to write (.png, .svg, .pdf)"
+    )
+    diagram.add_argument(
+        "--point",
+        action="append",
+        default=[],
+        metavar="X,Y",
+        help="a chromaticity to mark (repeatable)",
+    )
+    diagram.add_argument(
+        "--line",
+        action="append",
+        default=[],
+        metavar="X1,Y1,X2,Y2",
+        help="a segment to draw (repeatable)",
+    )
+    diagram.add_argument(
+        "--gamut",
+        action="append",
+        default=None,
+        metavar="NAME",
+        help="colourspace whose gamut to draw (repeatable; default: all named ones)",
+    )
+    diagram.add_argument(
+        "--white", default="C", help="white point of the constructions (default C)"
+    )
 
     info = commands.add_parser(
         "info",
@@ -68,13 +91,17 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "and whether it lies in each named gamut.",
     )
     info.add_argument("color", help='a wavelength such as "520nm", or a chromaticity "x,y"')
-    info.add_argument("--white", default="C", help="white point for wavelength and purity (default C)")
+    info.add_argument(
+        "--white", default="C", help="white point for wavelength and purity (default C)"
+    )
 
     pictures = commands.add_parser(
         "pictures",
         help="write every colour picture (diagram, cubes, hexcones, sections, perception)",
     )
-    pictures.add_argument("-o", "--output", default="docs/color", help="directory (default docs/color)")
+    pictures.add_argument(
+        "-o", "--output", default="docs/color", help="directory (default docs/color)"
+    )
     pictures.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
 
     parser.set_defaults(func=run)
@@ -141,9 +168,15 @@ def _info(args) -> int:
     def describe(value, negative_means):
         if np.isnan(value):
             return "none (the white point)"
-        return f"{value:.2f} nm" if value > 0 else f"{value:.2f} nm (purple: minus the {negative_means})"
+        return (
+            f"{value:.2f} nm"
+            if value > 0
+            else f"{value:.2f} nm (purple: minus the {negative_means})"
+        )
 
-    print(f"  dominant wavelength  {describe(float(result.wavelength), 'complementary wavelength')}  (white {args.white})")
+    print(
+        f"  dominant wavelength  {describe(float(result.wavelength), 'complementary wavelength')}  (white {args.white})"
+    )
     print(f"  complementary        {describe(float(complement.wavelength), 'dominant wavelength')}")
     print(f"  excitation purity    {float(purity):.4f}")
     visible = bool(c.in_spectral_locus(xy))

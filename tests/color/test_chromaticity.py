@@ -66,7 +66,9 @@ class TestGamut:
         for space in ("sRGB", "Adobe RGB 1998"):
             assert in_spectral_locus(RGB_COLORSPACES[space].primaries).all()
         # NTSC's red (x + y = 1) sits on the red end of the locus, a hair outside.
-        assert excitation_purity(RGB_COLORSPACES["NTSC 1953"].primaries[0]) == pytest.approx(1, abs=1e-3)
+        assert excitation_purity(RGB_COLORSPACES["NTSC 1953"].primaries[0]) == pytest.approx(
+            1, abs=1e-3
+        )
         # Rec. 2020's primaries are monochromatic (630, 532, 467 nm): on the locus itself.
         rec2020 = RGB_COLORSPACES["Rec. 2020"].primaries
         assert in_spectral_locus(rec2020 + 1e-3 * (white_point("D65") - rec2020)).all()
@@ -115,7 +117,9 @@ class TestDominantWavelength:
         purple = dominant_wavelength([0.37605506, 0.24452225], d65)
         assert round(float(purple.wavelength)) == -509
         np.testing.assert_allclose(purple.xy_cwl, [0.0104096, 0.7320745], atol=1e-7)
-        assert complementary_wavelength([0.54369557, 0.32107944], d65).wavelength == pytest.approx(492, abs=0.5)
+        assert complementary_wavelength([0.54369557, 0.32107944], d65).wavelength == pytest.approx(
+            492, abs=0.5
+        )
 
     def test_monochromatic_light_has_its_own_wavelength_and_purity_one(self):
         for wl in (450.0, 520.0, 580.0, 600.0, 650.0):
@@ -144,10 +148,16 @@ class TestDominantWavelength:
         a = dominant_wavelength(xy)
         b = complementary_wavelength(xy)
         # the two constructions look along opposite directions of the same line
-        np.testing.assert_allclose(a.xy_cwl, np.where((a.wavelength < 0)[:, None], a.xy_cwl, a.xy_wl))
-        np.testing.assert_array_equal(a.wavelength < 0, ~np.isnan(a.wavelength) & (a.wavelength < 0))
+        np.testing.assert_allclose(
+            a.xy_cwl, np.where((a.wavelength < 0)[:, None], a.xy_cwl, a.xy_wl)
+        )
+        np.testing.assert_array_equal(
+            a.wavelength < 0, ~np.isnan(a.wavelength) & (a.wavelength < 0)
+        )
         both = (a.wavelength > 0) & (b.wavelength > 0)
-        np.testing.assert_allclose(complementary_wavelength(b.xy_wl[both]).xy_wl, a.xy_wl[both], atol=1e-9)
+        np.testing.assert_allclose(
+            complementary_wavelength(b.xy_wl[both]).xy_wl, a.xy_wl[both], atol=1e-9
+        )
 
     def test_white_and_nan(self):
         result = dominant_wavelength(white_point("C"))
@@ -162,15 +172,20 @@ class TestDominantWavelength:
         assert result.wavelength.shape == (2, 3, 4)
         assert result.xy_wl.shape == result.xy_cwl.shape == (2, 3, 4, 2)
         assert excitation_purity(xy).shape == (2, 3, 4)
-        wl, xy_wl, xy_cwl = dominant_wavelength([0.4, 0.4])  # unpacks like colour-science
+        wl, xy_wl, _ = dominant_wavelength([0.4, 0.4])  # unpacks like colour-science
         assert np.ndim(wl) == 0 and xy_wl.shape == (2,)
 
     def test_other_observer_and_white(self):
         xy = [0.4, 0.5]
         wl10 = dominant_wavelength(xy, "D65", "CIE 1964 10°").wavelength
         theirs = colour.dominant_wavelength(
-            xy, white_point("D65", "CIE 1964 10°"), colour.MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]
+            xy,
+            white_point("D65", "CIE 1964 10°"),
+            colour.MSDS_CMFS["CIE 1964 10 Degree Standard Observer"],
         )[0]
         assert abs(wl10 - theirs) <= 1.0
-        assert dominant_wavelength(xy, [0.33, 0.33]).wavelength != dominant_wavelength(xy, "C").wavelength
+        assert (
+            dominant_wavelength(xy, [0.33, 0.33]).wavelength
+            != dominant_wavelength(xy, "C").wavelength
+        )
         assert observer("10") is observer("CIE 1964 10°")

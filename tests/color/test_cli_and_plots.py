@@ -40,7 +40,9 @@ class TestConvert:
             for target in MODELS:
                 direct = convert(values, source, target)
                 via_rgb = convert(convert(values, source, "rgb"), "rgb", target)
-                np.testing.assert_allclose(direct, via_rgb, atol=1e-9, err_msg=f"{source} -> {target}")
+                np.testing.assert_allclose(
+                    direct, via_rgb, atol=1e-9, err_msg=f"{source} -> {target}"
+                )
 
     def test_paths_are_shortest(self):
         assert _path("hsv", "hls") == [("hsv", "rgb"), ("rgb", "hls")]
@@ -70,7 +72,10 @@ class TestCli:
         lines = capsys.readouterr().out.strip().splitlines()
         assert len(lines) == len(MODELS) - 1
         assert lines[lines.index(next(l for l in lines if l.startswith("cmyk")))].split()[1:] == [
-            "0.666667", "0.333333", "0.000000", "0.400000"
+            "0.666667",
+            "0.333333",
+            "0.000000",
+            "0.400000",
         ]
 
     def test_convert_error_is_a_message(self, capsys):
@@ -88,7 +93,10 @@ class TestCli:
         assert "#00ff" in out
         assert "520.00 nm" in out
         for name in ("sRGB", "NTSC 1953", "Adobe RGB 1998", "Rec. 2020", "CIE RGB"):
-            assert any(line.split()[:-3] == name.split() and line.endswith("out of gamut") for line in out.splitlines())
+            assert any(
+                line.split()[:-3] == name.split() and line.endswith("out of gamut")
+                for line in out.splitlines()
+            )
 
     def test_info_chromaticity(self, capsys):
         assert run("color", "info", "0.3,0.2") == 0
@@ -100,9 +108,23 @@ class TestCli:
     @pytest.mark.parametrize("suffix", ["png", "svg"])
     def test_diagram_files(self, tmp_path, suffix, monkeypatch, capsys):
         original = plots.plot_chromaticity_diagram
-        monkeypatch.setattr(plots, "plot_chromaticity_diagram", lambda **kw: original(resolution=120, **kw))
+        monkeypatch.setattr(
+            plots, "plot_chromaticity_diagram", lambda **kw: original(resolution=120, **kw)
+        )
         target = tmp_path / f"diagram.{suffix}"
-        assert run("color", "diagram", "-o", str(target), "--point", "0.45,0.30", "--line", "0.1,0.1,0.6,0.3") == 0
+        assert (
+            run(
+                "color",
+                "diagram",
+                "-o",
+                str(target),
+                "--point",
+                "0.45,0.30",
+                "--line",
+                "0.1,0.1,0.6,0.3",
+            )
+            == 0
+        )
         assert target.stat().st_size > 10_000
         if suffix == "png":
             assert Image.open(target).size == (960, 1050)
@@ -144,12 +166,16 @@ class TestPictures:
         assert blue[2] > 0.9 and blue[1] < 0.3
         assert white[:3].min() > 0.9
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
-        assert labels == [f"{n} ({w})" for n, w in zip(plots.DEFAULT_GAMUTS, ["D65", "C", "D65", "D65", "E"])]
+        assert labels == [
+            f"{n} ({w})" for n, w in zip(plots.DEFAULT_GAMUTS, ["D65", "C", "D65", "D65", "E"])
+        ]
         ticks = {t.get_text() for t in ax.texts}
         assert {"460", "520", "700", "C", "D65", "E"} <= ticks
 
     def test_dominant_wavelength_construction_is_drawn(self):
-        fig = plots.plot_chromaticity_diagram(gamuts=(), points=["0.45,0.30", (0.30, 0.20)], resolution=60)
+        fig = plots.plot_chromaticity_diagram(
+            gamuts=(), points=["0.45,0.30", (0.30, 0.20)], resolution=60
+        )
         texts = [t.get_text() for t in fig.axes[0].texts]
         assert any(t.startswith("λd = ") for t in texts)
         assert any(t.startswith("λc = 555.3") for t in texts)
@@ -158,7 +184,9 @@ class TestPictures:
         fig = plots.plot_afterimage(size=100)
         left, right = (ax.images[0].get_array() for ax in fig.axes)
         np.testing.assert_allclose(right, 1 - left)
-        assert (right[50, 30] > [0.9, 0.7, -0.1]).all() and right[50, 30, 2] < 0.1  # the blue disc comes back yellow
+        assert (right[50, 30] > [0.9, 0.7, -0.1]).all() and right[
+            50, 30, 2
+        ] < 0.1  # the blue disc comes back yellow
 
     def test_mach_band_picture_marks_bands(self):
         fig = plots.plot_mach_bands(steps=4, width=30, height=10)

@@ -1,5 +1,7 @@
 """m-bit framebuffers and palettes; median cut compared with Pillow's."""
 
+import itertools
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -62,14 +64,16 @@ class TestPalette:
         for k in (1, 2, 4, 6, 8):
             palette = median_cut(image, k, 8)
             errors.append(np.mean((palette.lookup(palette_indices(image, palette)) - image) ** 2))
-        assert all(a > b for a, b in zip(errors, errors[1:]))
+        assert all(a > b for a, b in itertools.pairwise(errors))
 
     @pytest.mark.parametrize("k", [2, 4, 6])
     def test_comparable_to_pillow_median_cut(self, k):
         image = test_image()
         palette = median_cut(image, k, 8)
         ours = np.mean((palette.lookup(palette_indices(image, palette)) - image) ** 2)
-        pil = Image.fromarray(quantize(image, 8)).quantize(2**k, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+        pil = Image.fromarray(quantize(image, 8)).quantize(
+            2**k, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
+        )
         theirs_rgb = np.asarray(pil.convert("RGB")) / 255
         theirs = np.mean((theirs_rgb - image) ** 2)
         assert ours < 1.5 * theirs

@@ -20,10 +20,10 @@ from shadelab.color import (
     RGB_to_HSV,
     RGB_to_YIQ,
     YIQ_to_RGB,
+    _arrays,
     kernels,
     reference,
 )
-from shadelab.color import _arrays
 
 HUE_MODELS = [("RGB_to_HSV", "HSV_to_RGB"), ("RGB_to_HLS", "HLS_to_RGB")]
 
@@ -81,7 +81,9 @@ class TestAgainstColorsys:
         yiq = RGB_to_YIQ(rgb)
         np.testing.assert_allclose(yiq, [colorsys.rgb_to_yiq(*p) for p in rgb], atol=1e-12)
         # colorsys clips its result to [0, 1]; in-gamut YIQ needs no clipping.
-        np.testing.assert_allclose(YIQ_to_RGB(yiq), [colorsys.yiq_to_rgb(*p) for p in yiq], atol=1e-12)
+        np.testing.assert_allclose(
+            YIQ_to_RGB(yiq), [colorsys.yiq_to_rgb(*p) for p in yiq], atol=1e-12
+        )
 
 
 class TestAgainstColourScience:
@@ -253,7 +255,9 @@ class TestRoundTrips:
     @settings(max_examples=100, deadline=None)
     @given(rgb_arrays)
     def test_rgb_cmy_cmyk_rgb(self, rgb):
-        np.testing.assert_allclose(CMY_to_RGB(CMYK_to_CMY(CMY_to_CMYK(RGB_to_CMY(rgb)))), rgb, atol=1e-6)
+        np.testing.assert_allclose(
+            CMY_to_RGB(CMYK_to_CMY(CMY_to_CMYK(RGB_to_CMY(rgb)))), rgb, atol=1e-6
+        )
 
     @settings(max_examples=100, deadline=None)
     @given(st.floats(0, 359.999), st.floats(0.01, 1), st.floats(0.01, 1))
@@ -272,4 +276,6 @@ class TestRoundTrips:
     def test_large_arrays_go_through_the_kernels_and_round_trip(self):
         rgb = random_rgb(_arrays.KERNEL_MIN_PIXELS + 3, seed=16)
         for forward, backward in HUE_MODELS:
-            np.testing.assert_allclose(globals()[backward](globals()[forward](rgb)), rgb, atol=1e-12)
+            np.testing.assert_allclose(
+                globals()[backward](globals()[forward](rgb)), rgb, atol=1e-12
+            )

@@ -51,7 +51,8 @@ class TestLateralInhibition:
         image = staircase(rows=8)
         w = 0.6
         theirs = (
-            ndimage.gaussian_filter(image, 1.0, mode="nearest") - w * ndimage.gaussian_filter(image, 4.0, mode="nearest")
+            ndimage.gaussian_filter(image, 1.0, mode="nearest")
+            - w * ndimage.gaussian_filter(image, 4.0, mode="nearest")
         ) / (1 - w)
         np.testing.assert_allclose(lateral_inhibition(image, 1.0, 4.0, w), theirs, atol=1e-12)
 
@@ -80,7 +81,9 @@ class TestLateralInhibition:
 
     def test_threshold_shapes_and_channels(self):
         image = staircase(rows=4)
-        assert np.count_nonzero(mach_bands(image, threshold=0.01)) < np.count_nonzero(mach_bands(image))
+        assert np.count_nonzero(mach_bands(image, threshold=0.01)) < np.count_nonzero(
+            mach_bands(image)
+        )
         colour_image = np.stack([image, image * 0.5, image * 0.25], axis=-1)
         out = mach_bands(colour_image)
         assert out.shape == colour_image.shape
@@ -112,7 +115,11 @@ class TestAfterimage:
 
 def sample_reflectance():
     wl = wavelength_grid(380, 780, 5)
-    r = 0.45 + 0.25 * np.exp(-0.5 * ((wl - 600) / 40) ** 2) - 0.2 * np.exp(-0.5 * ((wl - 450) / 30) ** 2)
+    r = (
+        0.45
+        + 0.25 * np.exp(-0.5 * ((wl - 600) / 40) ** 2)
+        - 0.2 * np.exp(-0.5 * ((wl - 450) / 30) ** 2)
+    )
     return SpectralDistribution(wl, r, "sample")
 
 
@@ -120,7 +127,9 @@ class TestMetamers:
     def test_same_XYZ_different_spectrum_plausible(self):
         sd = sample_reflectance()
         m = metamer(sd, "D65", "A")
-        np.testing.assert_allclose(sd_to_XYZ(m, illuminant="D65"), sd_to_XYZ(sd, illuminant="D65"), rtol=1e-9)
+        np.testing.assert_allclose(
+            sd_to_XYZ(m, illuminant="D65"), sd_to_XYZ(sd, illuminant="D65"), rtol=1e-9
+        )
         assert m.values.min() >= 0 and m.values.max() <= 1
         assert np.abs(m.values - sd.values).max() > 0.2
 

@@ -12,6 +12,7 @@ from shadelab.color import (
     SpectralDistribution,
     XYZ_to_LMS,
     XYZ_to_RGB,
+    XYZ_to_xy,
     chromatic_adaptation_VonKries,
     color_match,
     cone_fundamentals,
@@ -19,7 +20,6 @@ from shadelab.color import (
     eotf_sRGB,
     in_gamut,
     monochromatic_XYZ,
-    normalised_primary_matrix,
     observer,
     reflectance_to_linear_RGB,
     rgb_color_matching_functions,
@@ -29,7 +29,6 @@ from shadelab.color import (
     wavelength_grid,
     white_point,
     xy_to_XYZ,
-    XYZ_to_xy,
 )
 
 COLOUR_NAMES = {
@@ -62,13 +61,20 @@ class TestColorspaces:
     def test_RGB_to_XYZ_matches_colour_with_a_derived_matrix(self, name):
         space = RGB_COLORSPACES[name]
         derived = colour.RGB_Colourspace(
-            name, space.primaries, space.white, use_derived_matrix_RGB_to_XYZ=True,
+            name,
+            space.primaries,
+            space.white,
+            use_derived_matrix_RGB_to_XYZ=True,
             use_derived_matrix_XYZ_to_RGB=True,
         )
         RGB = np.random.default_rng(0).random((3, 7, 3))
-        np.testing.assert_allclose(RGB_to_XYZ(RGB, name), colour.RGB_to_XYZ(RGB, derived), atol=1e-12)
+        np.testing.assert_allclose(
+            RGB_to_XYZ(RGB, name), colour.RGB_to_XYZ(RGB, derived), atol=1e-12
+        )
         XYZ = RGB_to_XYZ(RGB, name)
-        np.testing.assert_allclose(XYZ_to_RGB(XYZ, name), colour.XYZ_to_RGB(XYZ, derived), atol=1e-12)
+        np.testing.assert_allclose(
+            XYZ_to_RGB(XYZ, name), colour.XYZ_to_RGB(XYZ, derived), atol=1e-12
+        )
         np.testing.assert_allclose(XYZ_to_RGB(XYZ, name), RGB, atol=1e-12)
 
     @pytest.mark.parametrize("name", ["sRGB", "Adobe RGB 1998"])
@@ -78,7 +84,9 @@ class TestColorspaces:
 
     def test_white_maps_to_white(self):
         for space in RGB_COLORSPACES.values():
-            np.testing.assert_allclose(RGB_to_XYZ([1.0, 1.0, 1.0], space), xy_to_XYZ(space.white), atol=1e-14)
+            np.testing.assert_allclose(
+                RGB_to_XYZ([1.0, 1.0, 1.0], space), xy_to_XYZ(space.white), atol=1e-14
+            )
 
     def test_names(self):
         assert RGB_colorspace("srgb") is RGB_COLORSPACES["sRGB"]
@@ -97,7 +105,9 @@ class TestTransferFunction:
     def test_against_colour(self):
         V = np.linspace(-0.1, 1.1, 1201)
         np.testing.assert_allclose(eotf_sRGB(V), colour.models.eotf_sRGB(V), atol=1e-14)
-        np.testing.assert_allclose(eotf_inverse_sRGB(V), colour.models.eotf_inverse_sRGB(V), atol=1e-14)
+        np.testing.assert_allclose(
+            eotf_inverse_sRGB(V), colour.models.eotf_inverse_sRGB(V), atol=1e-14
+        )
 
     def test_round_trip_and_nan(self):
         L = np.random.default_rng(2).random((10, 3))
@@ -110,7 +120,9 @@ class TestSpectraToRGB:
         wl = wavelength_grid(380, 780, 5)
         white = SpectralDistribution(wl, np.ones_like(wl))
         for light in ("A", "C", "D65", "E"):
-            np.testing.assert_allclose(reflectance_to_linear_RGB(white, light), [1, 1, 1], atol=1e-12)
+            np.testing.assert_allclose(
+                reflectance_to_linear_RGB(white, light), [1, 1, 1], atol=1e-12
+            )
             np.testing.assert_allclose(sd_to_sRGB(white, light), [1, 1, 1], atol=1e-12)
 
     def test_without_adaptation_the_light_shows(self):
@@ -124,17 +136,26 @@ class TestSpectraToRGB:
         # from the computed white of the light to the colourspace's white.
         wl = wavelength_grid(400, 700, 10)
         sd = SpectralDistribution(wl, 0.2 + 0.6 * (wl > 580))
-        XYZ = colour.sd_to_XYZ(
-            colour.SpectralDistribution(sd.values, wl),
-            colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"],
-            colour.SDS_ILLUMINANTS["D65"],
-            method="Integration",
-        ) / 100
+        XYZ = (
+            colour.sd_to_XYZ(
+                colour.SpectralDistribution(sd.values, wl),
+                colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"],
+                colour.SDS_ILLUMINANTS["D65"],
+                method="Integration",
+            )
+            / 100
+        )
         white = SpectralDistribution(wl, np.ones_like(wl))
-        derived = colour.RGB_Colourspace("s", RGB_COLORSPACES["sRGB"].primaries, white_point("D65"),
-                                         use_derived_matrix_RGB_to_XYZ=True, use_derived_matrix_XYZ_to_RGB=True)
+        derived = colour.RGB_Colourspace(
+            "s",
+            RGB_COLORSPACES["sRGB"].primaries,
+            white_point("D65"),
+            use_derived_matrix_RGB_to_XYZ=True,
+            use_derived_matrix_XYZ_to_RGB=True,
+        )
         theirs = colour.XYZ_to_RGB(
-            XYZ, derived,
+            XYZ,
+            derived,
             illuminant=XYZ_to_xy(sd_to_XYZ(white, illuminant="D65")),
             chromatic_adaptation_transform="Von Kries",
         )
@@ -148,7 +169,9 @@ class TestSpectraToRGB:
 
     def test_stack_of_reflectances(self):
         wl = wavelength_grid(400, 700, 20)
-        stack = SpectralDistribution(wl, np.stack([np.full(16, 0.5), np.where(wl > 600, 0.8, 0.05)]))
+        stack = SpectralDistribution(
+            wl, np.stack([np.full(16, 0.5), np.where(wl > 600, 0.8, 0.05)])
+        )
         RGB = reflectance_to_linear_RGB(stack, "D65")
         assert RGB.shape == (2, 3)
         np.testing.assert_allclose(RGB[0], 0.5, atol=1e-12)
@@ -165,7 +188,9 @@ class TestColorMatch:
 
     def test_matches_linear_RGB_for_a_colorspace(self):
         XYZ = np.random.default_rng(4).random((5, 3))
-        np.testing.assert_allclose(color_match(XYZ, "Rec. 2020"), XYZ_to_RGB(XYZ, "Rec. 2020"), atol=1e-12)
+        np.testing.assert_allclose(
+            color_match(XYZ, "Rec. 2020"), XYZ_to_RGB(XYZ, "Rec. 2020"), atol=1e-12
+        )
 
     def test_negative_weight_exactly_outside_the_gamut(self):
         rng = np.random.default_rng(5)
@@ -183,7 +208,9 @@ class TestColorMatch:
         np.testing.assert_allclose(T @ P, XYZ, atol=1e-12)
         assert T[0] < 0  # 520 nm needs negative red: the negative lobe of r̄
         grid = observer().wavelengths
-        spectra = SpectralDistribution(grid, np.stack([np.exp(-0.5 * ((grid - w) / 10) ** 2) for w in wavelengths]))
+        spectra = SpectralDistribution(
+            grid, np.stack([np.exp(-0.5 * ((grid - w) / 10) ** 2) for w in wavelengths])
+        )
         T = color_match(XYZ, spectra)
         np.testing.assert_allclose(T @ (sd_to_XYZ(spectra) / 100), XYZ, atol=1e-12)
 
@@ -207,12 +234,18 @@ class TestAdaptation:
         XYZ = rng.random((10, 3))
         for source, target in (("A", "D65"), ("D65", "C"), ("E", "A")):
             XYZ_w, XYZ_wr = xy_to_XYZ(white_point(source)), xy_to_XYZ(white_point(target))
-            theirs = colour.adaptation.chromatic_adaptation_VonKries(XYZ, XYZ_w, XYZ_wr, transform="Von Kries")
-            np.testing.assert_allclose(chromatic_adaptation_VonKries(XYZ, XYZ_w, XYZ_wr), theirs, atol=1e-12)
+            theirs = colour.adaptation.chromatic_adaptation_VonKries(
+                XYZ, XYZ_w, XYZ_wr, transform="Von Kries"
+            )
+            np.testing.assert_allclose(
+                chromatic_adaptation_VonKries(XYZ, XYZ_w, XYZ_wr), theirs, atol=1e-12
+            )
 
     def test_white_goes_to_white_and_ratios_are_kept(self):
         XYZ_w, XYZ_wr = xy_to_XYZ(white_point("A")), xy_to_XYZ(white_point("D65"))
-        np.testing.assert_allclose(chromatic_adaptation_VonKries(XYZ_w, XYZ_w, XYZ_wr), XYZ_wr, atol=1e-14)
+        np.testing.assert_allclose(
+            chromatic_adaptation_VonKries(XYZ_w, XYZ_w, XYZ_wr), XYZ_wr, atol=1e-14
+        )
         a, b = np.array([0.3, 0.2, 0.1]), np.array([0.1, 0.4, 0.2])
         ratio_before = XYZ_to_LMS(a) / XYZ_to_LMS(b)
         after = [XYZ_to_LMS(chromatic_adaptation_VonKries(c, XYZ_w, XYZ_wr)) for c in (a, b)]

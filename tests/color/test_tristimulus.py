@@ -68,7 +68,7 @@ class TestShippedData:
 
     def test_data_are_small_and_inside_the_package(self):
         data = resources.files("shadelab.color").joinpath("data")
-        sizes = [f.stat().st_size for f in map(lambda p: data.joinpath(p.name), data.iterdir())]
+        sizes = [data.joinpath(p.name).stat().st_size for p in data.iterdir()]
         assert sum(sizes) < 200_000
 
     def test_loads_without_colour_science(self):
@@ -78,7 +78,9 @@ class TestShippedData:
             "c.observer('1964'); [c.illuminant(n) for n in c.ILLUMINANT_NAMES]\n"
             "print(c.XYZ_to_xy(c.sd_to_XYZ(c.illuminant('D65'))).round(4))\n"
         )
-        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        out = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        )
         assert out.stdout.strip() == "[0.3127 0.329 ]"
 
     def test_unknown_names(self):
@@ -122,13 +124,17 @@ class TestSdToXYZ:
     def test_perfect_white_has_Y_100(self):
         wl = wavelength_grid(360, 830, 5)
         for light in ("A", "D65"):
-            assert sd_to_XYZ(SpectralDistribution(wl, np.ones_like(wl)), illuminant=light)[1] == pytest.approx(100)
+            assert sd_to_XYZ(SpectralDistribution(wl, np.ones_like(wl)), illuminant=light)[
+                1
+            ] == pytest.approx(100)
 
     def test_non_uniform_grid_uses_linear_interpolation(self):
         wl = np.array([400.0, 430, 470, 500, 560, 600, 650, 700])
         sd = SpectralDistribution(wl, np.linspace(0.1, 0.9, 8))
         resampled = sd.resample(observer().wavelengths, "linear")
-        np.testing.assert_allclose(sd_to_XYZ(sd, illuminant="D65"), sd_to_XYZ(resampled, illuminant="D65"))
+        np.testing.assert_allclose(
+            sd_to_XYZ(sd, illuminant="D65"), sd_to_XYZ(resampled, illuminant="D65")
+        )
 
     def test_batch_matches_colour_multi_spectral(self):
         wl = wavelength_grid(360, 830, 5)
@@ -137,7 +143,10 @@ class TestSdToXYZ:
         ours = sd_to_XYZ(SpectralDistribution(wl, values), illuminant="D65")
         msds = colour.MultiSpectralDistributions(values.T, wl)
         theirs = colour.sd_to_XYZ(
-            msds, colour.MSDS_CMFS[COLOUR_OBSERVERS[CIE_1931_2]], colour.SDS_ILLUMINANTS["D65"], method="Integration"
+            msds,
+            colour.MSDS_CMFS[COLOUR_OBSERVERS[CIE_1931_2]],
+            colour.SDS_ILLUMINANTS["D65"],
+            method="Integration",
         )
         np.testing.assert_allclose(ours, theirs, rtol=1e-9)
 
@@ -146,7 +155,9 @@ class TestSdToXYZ:
         values = np.random.default_rng(4).random((2, 3, len(grid)))
         out = sd_to_XYZ(values, illuminant="D65")
         assert out.shape == (2, 3, 3)
-        np.testing.assert_allclose(out[1, 2], sd_to_XYZ(SpectralDistribution(grid, values[1, 2]), illuminant="D65"))
+        np.testing.assert_allclose(
+            out[1, 2], sd_to_XYZ(SpectralDistribution(grid, values[1, 2]), illuminant="D65")
+        )
         with pytest.raises(ValueError, match="samples"):
             sd_to_XYZ(np.ones(10))
 
@@ -221,4 +232,6 @@ class TestChromaticity:
         for white in ("D65", "C", "A"):
             theirs = colour.XYZ_to_Lab(XYZ, white_point(white))
             np.testing.assert_allclose(XYZ_to_Lab(XYZ, white), theirs, atol=1e-10)
-            np.testing.assert_allclose(Lab_to_XYZ(theirs, white), colour.Lab_to_XYZ(theirs, white_point(white)), atol=1e-12)
+            np.testing.assert_allclose(
+                Lab_to_XYZ(theirs, white), colour.Lab_to_XYZ(theirs, white_point(white)), atol=1e-12
+            )

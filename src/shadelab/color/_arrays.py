@@ -29,7 +29,9 @@ def as_pixels(a, channels: int = 3, name: str = "input") -> tuple[np.ndarray, tu
     """Flatten ``(..., channels)`` to a C-contiguous ``(pixels, channels)`` float array."""
     a = as_float_array(a)
     if a.ndim == 0 or a.shape[-1] != channels:
-        raise ValueError(f"{name} must have {channels} channels on its last axis, got shape {a.shape}")
+        raise ValueError(
+            f"{name} must have {channels} channels on its last axis, got shape {a.shape}"
+        )
     return np.ascontiguousarray(a.reshape(-1, channels)), a.shape
 
 

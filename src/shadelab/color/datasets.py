@@ -23,7 +23,7 @@ Everything loads lazily and is cached; arrays are read-only.
 from __future__ import annotations
 
 import json
-from functools import lru_cache
+from functools import cache, lru_cache
 from importlib import resources
 
 import numpy as np
@@ -64,7 +64,9 @@ def _observer_key(name: str) -> str:
     try:
         return _OBSERVER_ALIASES[key]
     except KeyError:
-        raise ValueError(f"unknown observer {name!r}; use {CIE_1931_2!r} or {CIE_1964_10!r}") from None
+        raise ValueError(
+            f"unknown observer {name!r}; use {CIE_1931_2!r} or {CIE_1964_10!r}"
+        ) from None
 
 
 def _read_table(filename: str) -> tuple[list[str], np.ndarray]:
@@ -92,7 +94,7 @@ def observer(name: str = CIE_1931_2) -> SpectralDistribution:
     return _load_observer(_observer_key(name))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _load_observer(key: str) -> SpectralDistribution:
     _, table = _read_table(_OBSERVER_FILES[key])
     values = np.ascontiguousarray(table[:, 1:].T)
@@ -122,7 +124,7 @@ def illuminant(name: str = "D65") -> SpectralDistribution:
     return _load_illuminant(name.upper())
 
 
-@lru_cache(maxsize=None)
+@cache
 def _load_illuminant(name: str) -> SpectralDistribution:
     if name == "E":
         grid = observer().wavelengths

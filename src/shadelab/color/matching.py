@@ -14,7 +14,7 @@ import numpy as np
 
 from ._arrays import apply_matrix
 from .datasets import CIE_1931_2
-from .rgb import RGBColorspace, RGB_colorspace
+from .rgb import RGB_colorspace, RGBColorspace
 from .spectrum import SpectralDistribution
 from .tristimulus import _as_cmfs, monochromatic_XYZ, sd_to_XYZ
 
@@ -82,4 +82,6 @@ def rgb_color_matching_functions(
     T = color_match(cmfs.values.T, np.asarray(wavelengths, dtype=np.float64), cmfs)  # (n, 3)
     T = T * (cmfs.values[1].sum() / T.sum(axis=0))
     names = "/".join(f"{w:g}" for w in wavelengths)
-    return SpectralDistribution(cmfs.wavelengths, T.T, f"RGB colour matching functions ({names} nm)")
+    return SpectralDistribution(
+        cmfs.wavelengths, T.T, f"RGB colour matching functions ({names} nm)"
+    )

@@ -47,6 +47,7 @@ __all__ = [
     "MATRIX_YIQ_TO_RGB",
 ]
 
+
 #: NTSC YIQ as the FCC defined it in 1953 (47 CFR §73.682):
 #: Y = 0.30 R + 0.59 G + 0.11 B, I = 0.74 (R - Y) - 0.27 (B - Y),
 #: Q = 0.48 (R - Y) + 0.41 (B - Y).  These are the constants of Python's

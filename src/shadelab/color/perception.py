@@ -20,7 +20,7 @@ import numpy as np
 
 from ._arrays import as_float_array
 from .datasets import CIE_1931_2
-from .rgb import sd_to_RGB, eotf_inverse_sRGB
+from .rgb import eotf_inverse_sRGB, sd_to_RGB
 from .spectrum import SpectralDistribution
 from .tristimulus import XYZ_to_Lab, XYZ_to_xy, delta_E_CIE1976, tristimulus_weights
 
@@ -242,7 +242,9 @@ def metamer(
             delta = float(delta_E_CIE1976(_lab_under(A2, candidate, XYZ_w2), lab_original))
             if delta > best_delta:
                 best, best_delta = candidate, delta
-    return SpectralDistribution(sd.wavelengths, best, f"metamer of {sd.name}".strip(), sd.interpolation)
+    return SpectralDistribution(
+        sd.wavelengths, best, f"metamer of {sd.name}".strip(), sd.interpolation
+    )
 
 
 class MetamericFailure(NamedTuple):
@@ -275,6 +277,10 @@ def metameric_failure(
         A = tristimulus_weights(stack.wavelengths, cmfs, light, method=sd_1.method()).T
         XYZ_w = A.sum(axis=1)
         deltas.append(
-            float(delta_E_CIE1976(_lab_under(A, stack.values[0], XYZ_w), _lab_under(A, stack.values[1], XYZ_w)))
+            float(
+                delta_E_CIE1976(
+                    _lab_under(A, stack.values[0], XYZ_w), _lab_under(A, stack.values[1], XYZ_w)
+                )
+            )
         )
     return MetamericFailure(np.array(colors), np.array(deltas))

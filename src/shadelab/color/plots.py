@@ -28,7 +28,7 @@ import numpy as np
 from .adaptation import cone_fundamentals
 from .chromaticity import dominant_wavelength, excitation_purity
 from .datasets import CIE_1931_2, illuminant, observer, white_point
-from .display import median_cut, palette_indices, quantize, dequantize
+from .display import dequantize, median_cut, palette_indices, quantize
 from .matching import rgb_color_matching_functions
 from .models import HLS_to_RGB, HSV_to_RGB
 from .perception import afterimage, lateral_inhibition, mach_bands, metamer, metameric_failure
@@ -59,7 +59,31 @@ _GAMUT_STYLE = {
     "Rec. 2020": dict(color="#8c2d04", linestyle=":"),
     "CIE RGB": dict(color="#555555", linestyle=(0, (5, 1, 1, 1, 1, 1))),
 }
-_TICKS = [460, 470, 475, 480, 485, 490, 495, 500, 505, 510, 520, 530, 540, 550, 560, 570, 580, 590, 600, 610, 620, 640, 700]
+_TICKS = [
+    460,
+    470,
+    475,
+    480,
+    485,
+    490,
+    495,
+    500,
+    505,
+    510,
+    520,
+    530,
+    540,
+    550,
+    560,
+    570,
+    580,
+    590,
+    600,
+    610,
+    620,
+    640,
+    700,
+]
 
 
 def _figure(width, height):
@@ -121,9 +145,20 @@ def plot_chromaticity_diagram(
     image, extent = _horseshoe_image(cmfs, resolution)
     ax.imshow(image, extent=extent, origin="lower", interpolation="bilinear", zorder=0)
     ax.plot(*locus.T, color="black", linewidth=1.0, zorder=3)
-    ax.plot(*np.stack([locus[-1], locus[0]]).T, color="black", linewidth=0.8, linestyle="--", zorder=3)
-    ax.text(0.42, 0.12, "line of purples", rotation=np.degrees(np.arctan2(locus[-1, 1] - locus[0, 1], locus[-1, 0] - locus[0, 0])) - 5,
-            fontsize=7, ha="center", va="center", color="#222222", zorder=4)
+    ax.plot(
+        *np.stack([locus[-1], locus[0]]).T, color="black", linewidth=0.8, linestyle="--", zorder=3
+    )
+    ax.text(
+        0.42,
+        0.12,
+        "line of purples",
+        rotation=np.degrees(np.arctan2(locus[-1, 1] - locus[0, 1], locus[-1, 0] - locus[0, 0])) - 5,
+        fontsize=7,
+        ha="center",
+        va="center",
+        color="#222222",
+        zorder=4,
+    )
 
     # wavelength ticks, pointing away from the white
     w = white_point("E")
@@ -142,12 +177,23 @@ def plot_chromaticity_diagram(
     for name in gamuts:
         space = RGB_COLORSPACES[name]
         corners = np.vstack([space.primaries, space.primaries[:1]])
-        ax.plot(*corners.T, linewidth=1.1, label=f"{name} ({space.white_name})", zorder=5, **_GAMUT_STYLE.get(name, {}))
+        ax.plot(
+            *corners.T,
+            linewidth=1.1,
+            label=f"{name} ({space.white_name})",
+            zorder=5,
+            **_GAMUT_STYLE.get(name, {}),
+        )
 
     for name in whites:
         xy = white_point(name, cmfs if isinstance(cmfs, str) else CIE_1931_2)
         ax.plot(*xy, marker="o", markersize=3.5, color="black", markerfacecolor="white", zorder=7)
-        offset = {"C": (-0.045, 0.012), "D65": (0.012, 0.012), "E": (0.012, -0.022), "A": (0.012, 0.0)}.get(name, (0.01, 0.01))
+        offset = {
+            "C": (-0.045, 0.012),
+            "D65": (0.012, 0.012),
+            "E": (0.012, -0.022),
+            "A": (0.012, 0.0),
+        }.get(name, (0.01, 0.01))
         ax.text(xy[0] + offset[0], xy[1] + offset[1], name, fontsize=7, zorder=7)
 
     white = white_point(construction_white)
@@ -155,17 +201,43 @@ def plot_chromaticity_diagram(
         xy = _parse_point(point)
         result = dominant_wavelength(xy, construction_white, cmfs)
         purity = float(excitation_purity(xy, construction_white, cmfs))
-        ax.plot(*np.stack([white, result.xy_wl]).T, color="black", linewidth=0.9, linestyle=(0, (4, 2)), zorder=6)
+        ax.plot(
+            *np.stack([white, result.xy_wl]).T,
+            color="black",
+            linewidth=0.9,
+            linestyle=(0, (4, 2)),
+            zorder=6,
+        )
         if result.wavelength < 0:
-            ax.plot(*np.stack([white, result.xy_cwl]).T, color="black", linewidth=0.9, linestyle=(0, (1, 1.5)), zorder=6)
+            ax.plot(
+                *np.stack([white, result.xy_cwl]).T,
+                color="black",
+                linewidth=0.9,
+                linestyle=(0, (1, 1.5)),
+                zorder=6,
+            )
             ax.plot(*result.xy_cwl, marker="s", markersize=3.5, color="black", zorder=8)
             label = f"λc = {-float(result.wavelength):.1f} nm, pe = {purity:.2f}"
         else:
             label = f"λd = {float(result.wavelength):.1f} nm, pe = {purity:.2f}"
         ax.plot(*result.xy_wl, marker="s", markersize=3.5, color="black", zorder=8)
-        ax.plot(*xy, marker="o", markersize=5, color="black", markerfacecolor=xy_to_display_sRGB(xy), zorder=8)
-        ax.annotate(label, xy, xytext=(6, -10), textcoords="offset points", fontsize=7, zorder=9,
-                    bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor="none", alpha=0.8))
+        ax.plot(
+            *xy,
+            marker="o",
+            markersize=5,
+            color="black",
+            markerfacecolor=xy_to_display_sRGB(xy),
+            zorder=8,
+        )
+        ax.annotate(
+            label,
+            xy,
+            xytext=(6, -10),
+            textcoords="offset points",
+            fontsize=7,
+            zorder=9,
+            bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor="none", alpha=0.8),
+        )
 
     for line in lines:
         values = _parse_point(line)
@@ -179,7 +251,9 @@ def plot_chromaticity_diagram(
     ax.set_title(title)
     ax.grid(color="#cccccc", linewidth=0.4, zorder=-1)
     ax.set_axisbelow(True)
-    ax.legend(loc="upper right", fontsize=7, title="gamut (white)", title_fontsize=7, framealpha=0.9)
+    ax.legend(
+        loc="upper right", fontsize=7, title="gamut (white)", title_fontsize=7, framealpha=0.9
+    )
     return fig
 
 
@@ -190,7 +264,15 @@ def _face(ax, corner, u, v, color_of, n=24):
     s, t = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
     P = corner[:, None, None] + u[:, None, None] * s + v[:, None, None] * t
     colors = color_of(np.moveaxis(P, 0, -1))
-    ax.plot_surface(*P, facecolors=np.clip(colors, 0, 1), shade=False, rstride=1, cstride=1, linewidth=0, antialiased=False)
+    ax.plot_surface(
+        *P,
+        facecolors=np.clip(colors, 0, 1),
+        shade=False,
+        rstride=1,
+        cstride=1,
+        linewidth=0,
+        antialiased=False,
+    )
 
 
 def _cube(ax, axis_names, corner_names, to_display, view, title):
@@ -204,12 +286,18 @@ def _cube(ax, axis_names, corner_names, to_display, view, title):
     for a in range(8):
         for b in range(a + 1, 8):
             on_visible_face = ((vertices[a] == 1) & (vertices[b] == 1)).any()
-            if bin(a ^ b).count("1") == 1 and on_visible_face:
+            if (a ^ b).bit_count() == 1 and on_visible_face:
                 ax.plot(*vertices[[a, b]].T, color="black", linewidth=0.7)
     for vertex in vertices[1:]:
         name = corner_names[tuple(vertex.astype(int))]
-        ax.text(*(vertex + 0.1 * (vertex - 0.5)), name, fontsize=7, ha="center", va="center",
-                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.75))
+        ax.text(
+            *(vertex + 0.1 * (vertex - 0.5)),
+            name,
+            fontsize=7,
+            ha="center",
+            va="center",
+            bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.75),
+        )
     for i, name in enumerate(axis_names):
         ax.plot(*np.stack([e[i], 1.3 * e[i]]).T, color="black", linewidth=0.8)
         ax.text(*(1.38 * e[i]), name, fontsize=9, ha="center", va="center")
@@ -226,16 +314,34 @@ def plot_color_cubes():
     """The RGB cube (black at the origin) and the CMY cube (white at the origin)."""
     fig = _figure(9.0, 4.6)
     rgb_names = {
-        (0, 0, 0): "black", (1, 0, 0): "red", (0, 1, 0): "green", (0, 0, 1): "blue",
-        (0, 1, 1): "cyan", (1, 0, 1): "magenta", (1, 1, 0): "yellow", (1, 1, 1): "white",
+        (0, 0, 0): "black",
+        (1, 0, 0): "red",
+        (0, 1, 0): "green",
+        (0, 0, 1): "blue",
+        (0, 1, 1): "cyan",
+        (1, 0, 1): "magenta",
+        (1, 1, 0): "yellow",
+        (1, 1, 1): "white",
     }
     cmy_names = {k: rgb_names[tuple(1 - np.array(k))] for k in rgb_names}
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    _cube(ax, ("R", "G", "B"), rgb_names, lambda P: P, (22, 35),
-          "RGB cube (additive): black at the origin, hidden behind white")
+    _cube(
+        ax,
+        ("R", "G", "B"),
+        rgb_names,
+        lambda P: P,
+        (22, 35),
+        "RGB cube (additive): black at the origin, hidden behind white",
+    )
     ax = fig.add_subplot(1, 2, 2, projection="3d")
-    _cube(ax, ("C", "M", "Y"), cmy_names, lambda P: 1 - P, (22, 35),
-          "CMY cube (subtractive), [C M Y] = [1 1 1] − [R G B]:\nwhite at the origin, hidden behind black")
+    _cube(
+        ax,
+        ("C", "M", "Y"),
+        cmy_names,
+        lambda P: 1 - P,
+        (22, 35),
+        "CMY cube (subtractive), [C M Y] = [1 1 1] − [R G B]:\nwhite at the origin, hidden behind black",
+    )
     return fig
 
 
@@ -248,18 +354,36 @@ def _chroma_plane(RGB):
 def _surface(ax, hue, second, position_of, color_of):
     H, T = np.meshgrid(hue, second)
     X, Y, Z = position_of(H, T)
-    ax.plot_surface(X, Y, Z, facecolors=np.clip(color_of(H, T), 0, 1), shade=False, rstride=1, cstride=1,
-                    linewidth=0, antialiased=False)
+    ax.plot_surface(
+        X,
+        Y,
+        Z,
+        facecolors=np.clip(color_of(H, T), 0, 1),
+        shade=False,
+        rstride=1,
+        cstride=1,
+        linewidth=0,
+        antialiased=False,
+    )
 
 
 def _hue_labels(ax, z, radius, azimuth):
     """Label the hexagon's corners, skipping the one hidden behind the solid."""
     view = np.radians(azimuth)
-    for angle, name in ((0, "red 0°"), (60, "yellow 60°"), (120, "green 120°"), (180, "cyan 180°"), (240, "blue 240°"), (300, "magenta 300°")):
+    for angle, name in (
+        (0, "red 0°"),
+        (60, "yellow 60°"),
+        (120, "green 120°"),
+        (180, "cyan 180°"),
+        (240, "blue 240°"),
+        (300, "magenta 300°"),
+    ):
         a = np.radians(angle)
         if np.cos(a - view) < -0.6:
             continue
-        ax.text(radius * np.cos(a), radius * np.sin(a), z, name, fontsize=6.5, ha="center", va="center")
+        ax.text(
+            radius * np.cos(a), radius * np.sin(a), z, name, fontsize=6.5, ha="center", va="center"
+        )
 
 
 def plot_hexcones():
@@ -275,10 +399,20 @@ def plot_hexcones():
 
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     # side: S = 1, V from 0 to 1; top: V = 1, S from 0 to 1
-    _surface(ax, hue, ramp, lambda H, V: (*hexagon(H, V), V),
-             lambda H, V: HSV_to_RGB(np.stack([H, np.ones_like(H), V], axis=-1)))
-    _surface(ax, hue, ramp, lambda H, S: (*hexagon(H, S), np.ones_like(H)),
-             lambda H, S: HSV_to_RGB(np.stack([H, S, np.ones_like(H)], axis=-1)))
+    _surface(
+        ax,
+        hue,
+        ramp,
+        lambda H, V: (*hexagon(H, V), V),
+        lambda H, V: HSV_to_RGB(np.stack([H, np.ones_like(H), V], axis=-1)),
+    )
+    _surface(
+        ax,
+        hue,
+        ramp,
+        lambda H, S: (*hexagon(H, S), np.ones_like(H)),
+        lambda H, S: HSV_to_RGB(np.stack([H, S, np.ones_like(H)], axis=-1)),
+    )
     ax.computed_zorder = False
     ax.plot([0, 0], [0, 0], [1.0, 1.35], color="black", linewidth=0.8)
     ax.text(0, 0, 1.42, "V", fontsize=9, ha="center")
@@ -292,8 +426,13 @@ def plot_hexcones():
 
     ax = fig.add_subplot(1, 2, 2, projection="3d")
     # surface: S = 1, L from 0 to 1; radius (chroma) 1 - |2L - 1|
-    _surface(ax, hue, ramp, lambda H, L: (*hexagon(H, 1 - np.abs(2 * L - 1)), L),
-             lambda H, L: HLS_to_RGB(np.stack([H, L, np.ones_like(H)], axis=-1)))
+    _surface(
+        ax,
+        hue,
+        ramp,
+        lambda H, L: (*hexagon(H, 1 - np.abs(2 * L - 1)), L),
+        lambda H, L: HLS_to_RGB(np.stack([H, L, np.ones_like(H)], axis=-1)),
+    )
     ax.computed_zorder = False
     ax.plot([0, 0], [0, 0], [1.0, 1.2], color="black", linewidth=0.8)
     ax.plot([0, 0], [0, 0], [-0.2, 0.0], color="black", linewidth=0.8)
@@ -375,7 +514,9 @@ def plot_cross_sections(n: int = 401):
     for column, L in enumerate((0.5, 0.75)):
         ax = fig.add_subplot(2, 4, 5 + column)
         rgb = HLS_to_RGB(np.stack([angle, np.full_like(A, L), np.clip(radius, 0, 1)], axis=-1))
-        _section_image(ax, rgb, radius <= 1, (-1.05, 1.05, -1.05, 1.05), f"HLS at L = {L:g}: a disc")
+        _section_image(
+            ax, rgb, radius <= 1, (-1.05, 1.05, -1.05, 1.05), f"HLS at L = {L:g}: a disc"
+        )
         ax.set_axis_off()
         ax.set_aspect("equal")
 
@@ -389,7 +530,13 @@ def plot_cross_sections(n: int = 401):
             rgb = HSV_to_RGB(np.stack([hue, S, T], axis=-1))
         else:
             rgb = HLS_to_RGB(np.stack([hue, T, S], axis=-1))
-        _section_image(ax, rgb, np.abs(C) <= span, (-1, 1, 0, 1), f"{model} at H = {hue_pair[1]:g}° / {hue_pair[0]:g}°")
+        _section_image(
+            ax,
+            rgb,
+            np.abs(C) <= span,
+            (-1, 1, 0, 1),
+            f"{model} at H = {hue_pair[1]:g}° / {hue_pair[0]:g}°",
+        )
         ax.set_xticks([-1, 0, 1], [f"{hue_pair[1]:g}°", "grey", f"{hue_pair[0]:g}°"], fontsize=7)
         ax.set_ylabel("V" if model == "HSV" else "L", fontsize=8)
         ax.tick_params(labelsize=7)
@@ -409,9 +556,19 @@ def plot_matching_functions():
     wl = xyz.wavelengths
     keep = (wl >= 380) & (wl <= 780)
     panels = [
-        (rgb.values, ("r̄", "ḡ", "b̄"), ("#c00000", "#008000", "#0000c0"), "r̄ ḡ b̄ for 700 / 546.1 / 435.8 nm"),
+        (
+            rgb.values,
+            ("r̄", "ḡ", "b̄"),
+            ("#c00000", "#008000", "#0000c0"),
+            "r̄ ḡ b̄ for 700 / 546.1 / 435.8 nm",
+        ),
         (xyz.values, ("x̄", "ȳ", "z̄"), ("#c00000", "#008000", "#0000c0"), "CIE 1931 x̄ ȳ z̄"),
-        (lms.values, ("L (\"R\" cones)", "M (\"G\" cones)", "S (\"B\" cones)"), ("#c00000", "#008000", "#0000c0"), "cone sensitivities (normalised)"),
+        (
+            lms.values,
+            ('L ("R" cones)', 'M ("G" cones)', 'S ("B" cones)'),
+            ("#c00000", "#008000", "#0000c0"),
+            "cone sensitivities (normalised)",
+        ),
     ]
     for i, (values, names, colors, title) in enumerate(panels):
         ax = fig.add_subplot(1, 3, i + 1)
@@ -427,7 +584,10 @@ def plot_matching_functions():
 
 def _sample_image(height=96, width=128):
     y, x = np.mgrid[0:height, 0:width]
-    hsv = np.stack([x / width * 360, 0.25 + 0.75 * y / (height - 1), 1 - 0.6 * (y / (height - 1)) ** 2], axis=-1)
+    hsv = np.stack(
+        [x / width * 360, 0.25 + 0.75 * y / (height - 1), 1 - 0.6 * (y / (height - 1)) ** 2],
+        axis=-1,
+    )
     return HSV_to_RGB(hsv)
 
 
@@ -435,13 +595,25 @@ def plot_displays(bits=(8, 2, 1), index_bits: int = 4, palette_bits: int = 8):
     """An image in m-bit framebuffers and through a 2^k-entry median-cut palette."""
     image = _sample_image()
     fig = _figure(11.0, 3.2)
+
     def count(m):
         n = 2 ** (3 * m)
         return f"{n / 1e6:.1f} M" if n >= 1e6 else f"{n}"
 
-    panels = [(dequantize(quantize(image, m), m), f"m = {m} bit{'s' * (m > 1)}/channel: {count(m)} colours") for m in bits]
+    panels = [
+        (
+            dequantize(quantize(image, m), m),
+            f"m = {m} bit{'s' * (m > 1)}/channel: {count(m)} colours",
+        )
+        for m in bits
+    ]
     palette = median_cut(image, index_bits, palette_bits)
-    panels.append((palette.lookup(palette_indices(image, palette)), f"k = {index_bits}: {2 ** index_bits}-entry palette (median cut)"))
+    panels.append(
+        (
+            palette.lookup(palette_indices(image, palette)),
+            f"k = {index_bits}: {2**index_bits}-entry palette (median cut)",
+        )
+    )
     for i, (picture, title) in enumerate(panels):
         ax = fig.add_subplot(1, len(panels) + 1, i + 1)
         ax.imshow(np.clip(picture, 0, 1), interpolation="nearest")
@@ -451,7 +623,14 @@ def plot_displays(bits=(8, 2, 1), index_bits: int = 4, palette_bits: int = 8):
     size = len(palette.codes)
     ax.imshow(palette.colors[:, None, :].repeat(6, axis=1), aspect="auto", interpolation="nearest")
     for i, code in enumerate(palette.codes.tolist()):
-        ax.text(6.2, i, f"{i:2d}: {code[0]:3d} {code[1]:3d} {code[2]:3d}", fontsize=5.5, va="center", family="monospace")
+        ax.text(
+            6.2,
+            i,
+            f"{i:2d}: {code[0]:3d} {code[1]:3d} {code[2]:3d}",
+            fontsize=5.5,
+            va="center",
+            family="monospace",
+        )
     ax.set_xlim(-0.5, 16)
     ax.set_ylim(size - 0.5, -0.5)
     ax.set_axis_off()
@@ -461,7 +640,11 @@ def plot_displays(bits=(8, 2, 1), index_bits: int = 4, palette_bits: int = 8):
 
 def _metamer_example():
     wl = wavelength_grid(380, 780, 5)
-    r = 0.42 + 0.28 * np.exp(-0.5 * ((wl - 610) / 45) ** 2) - 0.18 * np.exp(-0.5 * ((wl - 460) / 35) ** 2)
+    r = (
+        0.42
+        + 0.28 * np.exp(-0.5 * ((wl - 610) / 45) ** 2)
+        - 0.18 * np.exp(-0.5 * ((wl - 460) / 35) ** 2)
+    )
     return SpectralDistribution(wl, r, "sample")
 
 
@@ -473,11 +656,24 @@ def plot_metamers():
     fig = _figure(9.0, 3.8)
     ax = fig.add_subplot(1, 2, 1)
     ax.plot(sd.wavelengths, sd.values, color="black", linewidth=1.4, label="spectrum 1")
-    ax.plot(m.wavelengths, m.values, color="black", linewidth=1.4, linestyle="--", label="spectrum 2 (metamer)")
+    ax.plot(
+        m.wavelengths,
+        m.values,
+        color="black",
+        linewidth=1.4,
+        linestyle="--",
+        label="spectrum 2 (metamer)",
+    )
     for name, style in (("D65", ":"), ("A", "-.")):
         light = illuminant(name).trim(380, 780)
-        ax.plot(light.wavelengths, light.values / light.values.max(), color="#888888", linewidth=0.9, linestyle=style,
-                label=f"illuminant {name} (relative)")
+        ax.plot(
+            light.wavelengths,
+            light.values / light.values.max(),
+            color="#888888",
+            linewidth=0.9,
+            linestyle=style,
+            label=f"illuminant {name} (relative)",
+        )
     ax.set_xlabel("wavelength λ (nm)", fontsize=8)
     ax.set_ylabel("reflectance", fontsize=8)
     ax.set_ylim(0, 1.05)
@@ -488,9 +684,17 @@ def plot_metamers():
     for row, light in enumerate(("D65", "A")):
         for column in range(2):
             y0 = 1 - row
-            ax.add_patch(_rectangle((column * 1.05, y0 * 1.25), 1.0, 1.0, failure.sRGB[row, column]))
+            ax.add_patch(
+                _rectangle((column * 1.05, y0 * 1.25), 1.0, 1.0, failure.sRGB[row, column])
+            )
         verdict = "match" if failure.delta_E[row] < 1 else "differ"
-        ax.text(2.2, y0 * 1.25 + 0.5, f"under {light}:\n{verdict}\nΔE*ab = {failure.delta_E[row]:.1f}", fontsize=8, va="center")
+        ax.text(
+            2.2,
+            y0 * 1.25 + 0.5,
+            f"under {light}:\n{verdict}\nΔE*ab = {failure.delta_E[row]:.1f}",
+            fontsize=8,
+            va="center",
+        )
     ax.text(0.5, 2.35, "spectrum 1", fontsize=7, ha="center")
     ax.text(1.55, 2.35, "spectrum 2", fontsize=7, ha="center")
     ax.set_xlim(-0.1, 3.2)
@@ -504,7 +708,9 @@ def plot_metamers():
 def _rectangle(xy, width, height, color):
     from matplotlib.patches import Rectangle
 
-    return Rectangle(xy, width, height, facecolor=np.clip(color, 0, 1), edgecolor="black", linewidth=0.5)
+    return Rectangle(
+        xy, width, height, facecolor=np.clip(color, 0, 1), edgecolor="black", linewidth=0.5
+    )
 
 
 def plot_mach_bands(steps: int = 8, width: int = 48, height: int = 60):
@@ -520,8 +726,17 @@ def plot_mach_bands(steps: int = 8, width: int = 48, height: int = 60):
     ax.set_title("flat-shaded ramp: each facet has one intensity", fontsize=9)
     ax.set_axis_off()
     ax = fig.add_subplot(grid[1])
-    ax.imshow(np.clip(perceived, 0, 1), cmap="gray", vmin=0, vmax=1, aspect="auto", interpolation="nearest")
-    ax.set_title("predicted appearance: centre-surround (difference of Gaussians) response", fontsize=9)
+    ax.imshow(
+        np.clip(perceived, 0, 1),
+        cmap="gray",
+        vmin=0,
+        vmax=1,
+        aspect="auto",
+        interpolation="nearest",
+    )
+    ax.set_title(
+        "predicted appearance: centre-surround (difference of Gaussians) response", fontsize=9
+    )
     ax.set_axis_off()
     ax = fig.add_subplot(grid[2])
     x = np.arange(len(profile))
@@ -529,8 +744,26 @@ def plot_mach_bands(steps: int = 8, width: int = 48, height: int = 60):
     ax.plot(x, profile + bands, color="#c00000", linewidth=1.0, label="predicted brightness")
     light = bands > 0.01
     dark = bands < -0.01
-    ax.fill_between(x, profile, profile + bands, where=light, color="#f4a582", alpha=0.8, label="light Mach band", linewidth=0)
-    ax.fill_between(x, profile, profile + bands, where=dark, color="#4393c3", alpha=0.8, label="dark Mach band", linewidth=0)
+    ax.fill_between(
+        x,
+        profile,
+        profile + bands,
+        where=light,
+        color="#f4a582",
+        alpha=0.8,
+        label="light Mach band",
+        linewidth=0,
+    )
+    ax.fill_between(
+        x,
+        profile,
+        profile + bands,
+        where=dark,
+        color="#4393c3",
+        alpha=0.8,
+        label="dark Mach band",
+        linewidth=0,
+    )
     ax.set_xlim(0, len(profile) - 1)
     ax.set_xlabel("pixel", fontsize=8)
     ax.set_ylabel("intensity", fontsize=8)
@@ -546,11 +779,18 @@ def plot_afterimage(size: int = 200):
     for centre, color in (((0.3, 0.5), (0.0, 0.2, 1.0)), ((0.7, 0.5), (0.0, 0.8, 0.2))):
         disc = (x - centre[0]) ** 2 + (y - centre[1]) ** 2 < 0.15**2
         image[disc] = color
-    plus = ((np.abs(x - 0.5) < 0.03) & (np.abs(y - 0.5) < 0.005)) | ((np.abs(y - 0.5) < 0.03) & (np.abs(x - 0.5) < 0.005))
+    plus = ((np.abs(x - 0.5) < 0.03) & (np.abs(y - 0.5) < 0.005)) | (
+        (np.abs(y - 0.5) < 0.03) & (np.abs(x - 0.5) < 0.005)
+    )
     image[plus] = 0
     after = afterimage(image)
     fig = _figure(7.0, 3.6)
-    for i, (picture, title) in enumerate(((image, "stare at the + for 30 s ..."), (after, "... then at a grey field: the complement"))):
+    for i, (picture, title) in enumerate(
+        (
+            (image, "stare at the + for 30 s ..."),
+            (after, "... then at a grey field: the complement"),
+        )
+    ):
         ax = fig.add_subplot(1, 2, i + 1)
         ax.imshow(picture, interpolation="bilinear")
         ax.set_title(title, fontsize=9)
@@ -561,7 +801,9 @@ def plot_afterimage(size: int = 200):
 # --------------------------------------------------------------------------- all of them
 
 PICTURES = {
-    "chromaticity_diagram": lambda: plot_chromaticity_diagram(points=("0.45,0.30", "0.30,0.20", "0.20,0.55")),
+    "chromaticity_diagram": lambda: plot_chromaticity_diagram(
+        points=("0.45,0.30", "0.30,0.20", "0.20,0.55")
+    ),
     "color_cubes": plot_color_cubes,
     "hexcones": plot_hexcones,
     "cross_sections": plot_cross_sections,

@@ -129,7 +129,11 @@ def HLS_to_RGB(HLS: np.ndarray) -> np.ndarray:
         m2 = np.where(L <= 0.5, L * (1 + S), L + S - L * S)
         m1 = 2 * L - m2
         out = np.stack(
-            [_hls_channel(m1, m2, h + 1 / 3), _hls_channel(m1, m2, h), _hls_channel(m1, m2, h - 1 / 3)],
+            [
+                _hls_channel(m1, m2, h + 1 / 3),
+                _hls_channel(m1, m2, h),
+                _hls_channel(m1, m2, h - 1 / 3),
+            ],
             axis=-1,
         ).astype(HLS.dtype, copy=False)
     return _finish(out, HLS)

@@ -145,7 +145,9 @@ def RGB_colorspace(name) -> RGBColorspace:
     try:
         return RGB_COLORSPACES[_ALIASES[_key(name)]]
     except KeyError:
-        raise ValueError(f"unknown RGB colourspace {name!r}; known: {sorted(RGB_COLORSPACES)}") from None
+        raise ValueError(
+            f"unknown RGB colourspace {name!r}; known: {sorted(RGB_COLORSPACES)}"
+        ) from None
 
 
 def RGB_to_XYZ(RGB, colorspace="sRGB") -> np.ndarray:
@@ -176,7 +178,9 @@ def eotf_inverse_sRGB(L) -> np.ndarray:
     """
     L = as_float_array(L)
     with np.errstate(invalid="ignore"):
-        return np.where(L <= 0.0031308, 12.92 * L, 1.055 * np.maximum(L, 0.0031308) ** (1 / 2.4) - 0.055)
+        return np.where(
+            L <= 0.0031308, 12.92 * L, 1.055 * np.maximum(L, 0.0031308) ** (1 / 2.4) - 0.055
+        )
 
 
 def sd_to_RGB(

@@ -36,8 +36,8 @@ extrapolation CIE 167:2005 recommends (and colour-science's default).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -48,25 +48,31 @@ __all__ = [
 ]
 
 # Sprague (1880) boundary coefficients and polynomial weights, CIE 167:2005 / Westland (2015).
-_SPRAGUE_BOUNDARY = np.array(
-    [
-        [884, -1960, 3033, -2648, 1080, -180],
-        [508, -540, 488, -367, 144, -24],
-        [-24, 144, -367, 488, -540, 508],
-        [-180, 1080, -2648, 3033, -1960, 884],
-    ],
-    dtype=np.float64,
-) / 209.0
-_SPRAGUE_WEIGHTS = np.array(
-    [
-        [2, -16, 0, 16, -2, 0],
-        [-1, 16, -30, 16, -1, 0],
-        [-9, 39, -70, 66, -33, 7],
-        [13, -64, 126, -124, 61, -12],
-        [-5, 25, -50, 50, -25, 5],
-    ],
-    dtype=np.float64,
-) / 24.0
+_SPRAGUE_BOUNDARY = (
+    np.array(
+        [
+            [884, -1960, 3033, -2648, 1080, -180],
+            [508, -540, 488, -367, 144, -24],
+            [-24, 144, -367, 488, -540, 508],
+            [-180, 1080, -2648, 3033, -1960, 884],
+        ],
+        dtype=np.float64,
+    )
+    / 209.0
+)
+_SPRAGUE_WEIGHTS = (
+    np.array(
+        [
+            [2, -16, 0, 16, -2, 0],
+            [-1, 16, -30, 16, -1, 0],
+            [-9, 39, -70, 66, -33, 7],
+            [13, -64, 126, -124, 61, -12],
+            [-5, 25, -50, 50, -25, 5],
+        ],
+        dtype=np.float64,
+    )
+    / 24.0
+)
 
 
 def wavelength_grid(start: float, end: float, step: float) -> np.ndarray:
@@ -75,7 +81,7 @@ def wavelength_grid(start: float, end: float, step: float) -> np.ndarray:
     >>> wavelength_grid(400, 420, 5)
     array([400., 405., 410., 415., 420.])
     """
-    count = int(round((end - start) / step)) + 1
+    count = round((end - start) / step) + 1
     return start + step * np.arange(count, dtype=np.float64)
 
 
@@ -206,13 +212,13 @@ class SpectralDistribution:
     @classmethod
     def from_function(
         cls, function: Callable[[np.ndarray], np.ndarray], wavelengths, name: str = ""
-    ) -> "SpectralDistribution":
+    ) -> SpectralDistribution:
         """Sample ``function(wavelengths_nm)`` on ``wavelengths``."""
         wavelengths = np.asarray(wavelengths, dtype=np.float64)
         return cls(wavelengths, np.asarray(function(wavelengths), dtype=np.float64), name)
 
     @classmethod
-    def constant(cls, value: float, wavelengths, name: str = "") -> "SpectralDistribution":
+    def constant(cls, value: float, wavelengths, name: str = "") -> SpectralDistribution:
         """A flat spectrum (for example the equal-energy illuminant E)."""
         wavelengths = np.asarray(wavelengths, dtype=np.float64)
         return cls(wavelengths, np.full(len(wavelengths), float(value)), name)
@@ -243,22 +249,22 @@ class SpectralDistribution:
         """The interpolation method a call asking for ``method`` gets."""
         return self.interpolation if method == "auto" else method
 
-    def _like(self, values, wavelengths=None) -> "SpectralDistribution":
+    def _like(self, values, wavelengths=None) -> SpectralDistribution:
         wavelengths = self.wavelengths if wavelengths is None else wavelengths
         return SpectralDistribution(wavelengths, values, self.name, self.interpolation)
 
-    def resample(self, wavelengths, method: str = "auto") -> "SpectralDistribution":
+    def resample(self, wavelengths, method: str = "auto") -> SpectralDistribution:
         """The distribution on a new grid (interpolated inside, held constant outside)."""
         wavelengths = np.asarray(wavelengths, dtype=np.float64)
         if np.array_equal(wavelengths, self.wavelengths):
             return self
         return self._like(self(wavelengths, method), wavelengths)
 
-    def align(self, other: "SpectralDistribution", method: str = "auto") -> "SpectralDistribution":
+    def align(self, other: SpectralDistribution, method: str = "auto") -> SpectralDistribution:
         """Resample onto ``other``'s wavelengths (the alignment colour-science calls ``align``)."""
         return self.resample(other.wavelengths, method)
 
-    def trim(self, start: float, end: float) -> "SpectralDistribution":
+    def trim(self, start: float, end: float) -> SpectralDistribution:
         """Keep only the samples with ``start <= λ <= end``."""
         keep = (self.wavelengths >= start) & (self.wavelengths <= end)
         return self._like(self.values[..., keep], self.wavelengths[keep])
@@ -268,23 +274,23 @@ class SpectralDistribution:
             return other.align(self).values
         return other
 
-    def __mul__(self, other) -> "SpectralDistribution":
+    def __mul__(self, other) -> SpectralDistribution:
         return self._like(self.values * self._operand(other))
 
     __rmul__ = __mul__
 
-    def __add__(self, other) -> "SpectralDistribution":
+    def __add__(self, other) -> SpectralDistribution:
         return self._like(self.values + self._operand(other))
 
     __radd__ = __add__
 
-    def __sub__(self, other) -> "SpectralDistribution":
+    def __sub__(self, other) -> SpectralDistribution:
         return self._like(self.values - self._operand(other))
 
-    def __truediv__(self, other) -> "SpectralDistribution":
+    def __truediv__(self, other) -> SpectralDistribution:
         return self._like(self.values / self._operand(other))
 
-    def __getitem__(self, index) -> "SpectralDistribution":
+    def __getitem__(self, index) -> SpectralDistribution:
         """Index the leading (non-spectral) axes: ``cmfs[1]`` is ȳ(λ)."""
         if self.values.ndim == 1:
             raise IndexError("a single spectrum has no leading axes to index")

@@ -20,7 +20,9 @@ import numpy as np
 
 from . import reference
 from ._arrays import as_float_array, use_kernel
-from .datasets import CIE_1931_2, illuminant as _illuminant, observer as _observer, white_point
+from .datasets import CIE_1931_2, white_point
+from .datasets import illuminant as _illuminant
+from .datasets import observer as _observer
 from .spectrum import SpectralDistribution, interpolation_matrix
 
 __all__ = [
@@ -58,7 +60,11 @@ def _bin_widths(wavelengths: np.ndarray) -> np.ndarray:
     if n == 1:
         return np.ones(1)
     padded = np.concatenate(
-        [[2 * wavelengths[0] - wavelengths[1]], wavelengths, [2 * wavelengths[-1] - wavelengths[-2]]]
+        [
+            [2 * wavelengths[0] - wavelengths[1]],
+            wavelengths,
+            [2 * wavelengths[-1] - wavelengths[-2]],
+        ]
     )
     return (padded[2:] - padded[:-2]) / 2
 

@@ -76,8 +76,10 @@ def main() -> None:
     )
 
     whites = {}
-    for observer, key in (("CIE 1931 2", "CIE 1931 2 Degree Standard Observer"),
-                          ("CIE 1964 10", "CIE 1964 10 Degree Standard Observer")):
+    for observer, key in (
+        ("CIE 1931 2", "CIE 1931 2 Degree Standard Observer"),
+        ("CIE 1964 10", "CIE 1964 10 Degree Standard Observer"),
+    ):
         table = colour.CCS_ILLUMINANTS[key]
         whites[observer] = {n: [float(v) for v in table[n]] for n in ("A", "C", "D65")}
         whites[observer]["E"] = [1 / 3, 1 / 3]
