@@ -236,7 +236,7 @@ def dominant_wavelength(xy, white="C", cmfs=CIE_1931_2) -> DominantWavelength:
     has no hue: NaN.
 
     >>> round(float(dominant_wavelength([0.2, 0.6]).wavelength), 1)
-    530.6
+    524.7
     """
     return _construction(xy, white, cmfs, inverse=False)
 

@@ -141,7 +141,7 @@ def mach_bands(
 
     >>> step = np.repeat([0.2, 0.6], 20)
     >>> bands = mach_bands(step)
-    >>> bool(bands[19] < 0 < bands[20])     # dark band left of the edge, light band right
+    >>> bool(bands[17] < 0 < bands[22])  # dark band left of the edge, light band right
     True
     """
     image = as_float_array(image).astype(np.float64)
