@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from shadelab.lighting.kernels import shade_fast
 from shadelab.lighting import (atmosphere_factor, atmosphere_factor_reference, pack_atmosphere,
                                pack_lights, pack_materials, pack_model, shade, shade_reference)
 from shadelab.lighting import packing as pk
@@ -49,6 +50,22 @@ def test_kernel_matches_reference(rng, spec, local, separate, overflow):
         b = shade_reference(P, N, ids, L, M, model, colors, cm, vis)
         np.testing.assert_allclose(a[0], b[0], atol=2e-5, rtol=2e-5)
         np.testing.assert_allclose(a[1], b[1], atol=2e-5, rtol=2e-5)
+        # the vectorised float32 kernel the rasterizer uses (no shadowing)
+        a = shade_fast(P, N, ids, L, M, model, colors, cm)
+        b = shade_reference(P, N, ids, L, M, model, colors, cm)
+        np.testing.assert_allclose(a[0], b[0], atol=3e-5, rtol=3e-5)
+        np.testing.assert_allclose(a[1], b[1], atol=3e-5, rtol=3e-5)
+
+
+def test_vectorised_kernel_with_one_material_and_odd_sizes(rng):
+    L, M, _, _, _ = _random_setup(rng)
+    model = pack_model(LightModel(specular="blinn"))
+    for n in (1, 255, 256, 257, 1000):
+        P = rng.normal(size=(n, 3))
+        N = _unit(rng.normal(size=(n, 3)))
+        a = shade_fast(P, N, 1, L, M, model)
+        b = shade_reference(P, N, np.ones(n, int), L, M, model)
+        np.testing.assert_allclose(a[0], b[0], atol=3e-5)
 
 
 @settings(max_examples=60, deadline=None)

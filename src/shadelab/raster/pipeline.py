@@ -13,12 +13,14 @@ import time
 
 import numpy as np
 
-from ..lighting.packing import (CM_NONE, pack_atmosphere, pack_lights, pack_materials,
+from ..lighting.kernels import shade_batch
+from ..lighting.packing import (CM_NONE, OVERFLOW, pack_atmosphere, pack_lights, pack_materials,
                                 pack_model)
 from .clip import clip_triangles
 from .image import Image
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE, VisBuffer, fill_rgb, rasterize
-from .shade import FLAT, GOURAUD, PHONG, mark_visible, resolve, shade_faces, shade_vertices, vertex_needs
+from .shade import (FLAT, GOURAUD, PHONG, count_pixels, face_points, gather_pixels, mark_visible,
+                    resolve, scatter_pixels, vertex_needs)
 from .transform import affine_points, to_clip
 
 __all__ = ["render", "SHADINGS", "MAX_PIXELS", "draw_triangles", "Geometry", "gather"]
@@ -138,6 +140,8 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
         mark_visible(buffers.tri, tri_offset, m, seen)
     else:
         seen = np.ones(m, np.uint8)
+    mats = np.ascontiguousarray(np.vstack([materials_f, materials_b]), dtype=np.float64)
+    back_offset = len(materials_f)
     zero_v = np.zeros((1, 3), np.float32)
     vfp = vfs = vbp = vbs = zero_v
     fp = fs = zero_v
@@ -154,27 +158,82 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
         need_b = np.zeros(n, np.uint8)
         vmat = np.zeros(n, np.int32)
         vertex_needs(faces, fmat, seen, verts.facing, bool(two_sided), need_f, need_b, vmat)
-        vfp = np.zeros((n, 3), np.float32)
-        vfs = np.zeros((n, 3), np.float32)
-        shade_vertices(P, N, vmat, cols, cm_mode, need_f, False, lights, materials_f, model, vfp, vfs)
+        vfp, vfs = _light_points(P, N, vmat, cols, cm_mode, lights, mats, model, need_f)
         vbp, vbs = vfp, vfs
         if two_sided and need_b.any():
-            vbp = np.zeros((n, 3), np.float32)
-            vbs = np.zeros((n, 3), np.float32)
-            shade_vertices(P, N, vmat, cols, cm_mode, need_b, True, lights, materials_b, model, vbp, vbs)
-    mats = np.ascontiguousarray(np.vstack([materials_f, materials_b]), dtype=np.float64)
-    back_offset = len(materials_f)
+            vbp, vbs = _light_points(P, -N, vmat + back_offset, cols, cm_mode, lights, mats, model,
+                                     need_b)
     if vertex_colors is None and mode == FLAT:
+        which = np.flatnonzero(seen)
+        k = len(which)
+        Pf, Nf = np.empty((k, 3), np.float32), np.empty((k, 3), np.float32)
+        midf = np.empty(k, np.int32)
+        colf = np.empty((k if len(cols) else 0, 3), np.float32)
+        face_points(faces, P, N, cols, which, verts.facing, bool(two_sided),
+                    flat_mode == "centroid", fmat, back_offset, Pf, Nf, midf, colf)
+        cp, cs = _batch(Pf, Nf, midf, colf, cm_mode, lights, mats, model)
         fp = np.zeros((m, 3), np.float32)
         fs = np.zeros((m, 3), np.float32)
-        shade_faces(faces, P, N, fmat, cols, cm_mode, seen, verts.facing, bool(two_sided),
-                    flat_mode == "centroid", lights, mats, back_offset, model, fp, fs)
+        fp[which], fs[which] = cp, cs
+    bg = np.asarray(background if background is not None else (0, 0, 0), np.float64)
+    if mode == PHONG:
+        _per_pixel(buffers, tri_offset, faces, verts, perspective_correct, two_sided, P, N, fmat,
+                   cols, cm_mode, lights, mats, back_offset, model, atmosphere, background, bg,
+                   color_out)
+        return m
     resolve(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w, mode,
             bool(perspective_correct), verts.facing, bool(two_sided), vfp, vfs, vbp, vbs, fp, fs,
-            P, N, fmat, cols, cm_mode, lights, mats, back_offset, model, atmosphere,
-            background is not None, np.asarray(background if background is not None else (0, 0, 0),
-                                               np.float64), color_out)
+            P, int(model[OVERFLOW]), atmosphere, background is not None, bg, color_out)
     return m
+
+
+def _batch(P, N, mids, cols, cm_mode, lights, mats, model):
+    """The illumination model at k points (float32 in and out)."""
+    k = len(P)
+    cp = np.empty((k, 3), np.float32)
+    cs = np.empty((k, 3), np.float32)
+    if k:
+        shade_batch(np.ascontiguousarray(P, np.float32), np.ascontiguousarray(N, np.float32),
+                    np.ascontiguousarray(mids, np.int32), np.ascontiguousarray(cols, np.float32),
+                    int(cm_mode), lights, mats, model, cp, cs)
+    return cp, cs
+
+
+def _light_points(P, N, mids, cols, cm_mode, lights, mats, model, need):
+    """Per-vertex colours (n, 3) primary and secondary, lit where ``need`` is set."""
+    n = len(P)
+    if need.all():
+        return _batch(P, N, mids, cols, cm_mode, lights, mats, model)
+    idx = np.flatnonzero(need)
+    cp, cs = _batch(P[idx], N[idx], mids[idx], cols[idx] if len(cols) else cols, cm_mode, lights,
+                    mats, model)
+    vp = np.zeros((n, 3), np.float32)
+    vs = np.zeros((n, 3), np.float32)
+    vp[idx], vs[idx] = cp, cs
+    return vp, vs
+
+
+def _per_pixel(buffers, tri_offset, faces, verts, perspective_correct, two_sided, P, N, fmat,
+               cols, cm_mode, lights, mats, back_offset, model, atmosphere, background, bg, out):
+    """Phong shading: gather the owned pixels, light them in one vectorised batch,
+    write them back."""
+    m = len(faces)
+    H = buffers.height
+    counts = np.empty(H, np.int64)
+    count_pixels(buffers.tri, tri_offset, m, counts)
+    row_start = np.zeros(H + 1, np.int64)
+    np.cumsum(counts, out=row_start[1:])
+    k = int(row_start[-1])
+    Pc = np.empty((k, 3), np.float32)
+    Nc = np.empty((k, 3), np.float32)
+    midc = np.empty(k, np.int32)
+    colc = np.empty((k if len(cols) else 0, 3), np.float32)
+    gather_pixels(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w,
+                  bool(perspective_correct), verts.facing, bool(two_sided), P, N, fmat, cols,
+                  back_offset, row_start, Pc, Nc, midc, colc)
+    cp, cs = _batch(Pc, Nc, midc, colc, cm_mode, lights, mats, model)
+    scatter_pixels(buffers.tri, tri_offset, m, row_start, Pc, cp, cs, int(model[OVERFLOW]),
+                   atmosphere, background is not None, bg, out)
 
 
 def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,

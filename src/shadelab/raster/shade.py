@@ -9,7 +9,7 @@ Interpolation is perspective-correct by default (weights ``lambda_k / w_k``
 renormalised), or affine in screen space, which shows the distortion the
 lecture warns about. Only triangles and vertices that end up visible are
 shaded. The illumination model itself is ``shadelab.lighting``'s
-``shade_point``; nothing here re-derives it.
+``shade_batch``; nothing here re-derives it.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
-from ..lighting.packing import ATM_COLOR, ATM_MODE, OVERFLOW
+from ..lighting.kernels import atmosphere_factor, overflow3
+from ..lighting.packing import ATM_COLOR, ATM_MODE
 
 FLAT, GOURAUD, PHONG = 0, 1, 2
 
@@ -52,66 +52,39 @@ def vertex_needs(faces, fmat, seen, facing, two_sided, need_front, need_back, vm
 
 
 @njit(parallel=True, cache=True)
-def shade_vertices(P, N, vmat, colors, cm_mode, need, flip, lights, materials, model, out_p, out_s):
-    """Light the vertices with ``need[i]`` set (``flip``: negate the normal, for
-    back faces under two-sided lighting). vmat: per-vertex material row."""
+def face_points(faces, P, N, colors, which, facing, two_sided, use_centroid, fmat, back_offset,
+                Pf, Nf, midf, colf):
+    """Where flat shading evaluates the model for each face in ``which``: the
+    centroid with the face normal (``use_centroid``), or the last (provoking)
+    vertex with its normal; negated normal and back material on back faces
+    under two-sided lighting."""
     has_colors = colors.shape[0] == P.shape[0]
-    empty_vis = np.zeros((0, lights.shape[0], 3), np.float32)
-    s = -1.0 if flip else 1.0
-    for i in prange(P.shape[0]):
-        if need[i] == 0:
-            continue
-        cr = cg = cb = 0.0
-        if has_colors:
-            cr, cg, cb = colors[i, 0], colors[i, 1], colors[i, 2]
-        pr, pg, pb, qr, qg, qb = shade_point(
-            P[i, 0], P[i, 1], P[i, 2], s * N[i, 0], s * N[i, 1], s * N[i, 2], materials, vmat[i],
-            cr, cg, cb, cm_mode, lights, model, empty_vis, -1)
-        out_p[i, 0], out_p[i, 1], out_p[i, 2] = pr, pg, pb
-        out_s[i, 0], out_s[i, 1], out_s[i, 2] = qr, qg, qb
-
-
-@njit(parallel=True, cache=True)
-def shade_faces(faces, P, N, fmat, colors, cm_mode, seen, facing, two_sided, use_centroid,
-                lights, mats, back_offset, model, out_p, out_s):
-    """Flat shading: one evaluation per visible face, at its centroid with the
-    face normal (``use_centroid``) or at its last (provoking) vertex.
-    mats: front material rows, then back rows from ``back_offset``."""
-    has_colors = colors.shape[0] == P.shape[0]
-    empty_vis = np.zeros((0, lights.shape[0], 3), np.float32)
-    for t in prange(faces.shape[0]):
-        if seen[t] == 0:
-            continue
+    for j in prange(which.shape[0]):
+        t = which[j]
         i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
         if use_centroid:
-            px = (P[i0, 0] + P[i1, 0] + P[i2, 0]) / 3.0
-            py = (P[i0, 1] + P[i1, 1] + P[i2, 1]) / 3.0
-            pz = (P[i0, 2] + P[i1, 2] + P[i2, 2]) / 3.0
+            third = 1.0 / 3.0
+            px, py, pz = _lerp3(P, i0, i1, i2, third, third, third)
             ux, uy, uz = P[i1, 0] - P[i0, 0], P[i1, 1] - P[i0, 1], P[i1, 2] - P[i0, 2]
             vx, vy, vz = P[i2, 0] - P[i0, 0], P[i2, 1] - P[i0, 1], P[i2, 2] - P[i0, 2]
             nx, ny, nz = uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx
             ln = math.sqrt(nx * nx + ny * ny + nz * nz)
             if ln > 0.0:
                 nx, ny, nz = nx / ln, ny / ln, nz / ln
-            cr = cg = cb = 0.0
             if has_colors:
-                cr = (colors[i0, 0] + colors[i1, 0] + colors[i2, 0]) / 3.0
-                cg = (colors[i0, 1] + colors[i1, 1] + colors[i2, 1]) / 3.0
-                cb = (colors[i0, 2] + colors[i1, 2] + colors[i2, 2]) / 3.0
+                colf[j, 0], colf[j, 1], colf[j, 2] = _lerp3(colors, i0, i1, i2, third, third, third)
         else:
             px, py, pz = P[i2, 0], P[i2, 1], P[i2, 2]
             nx, ny, nz = N[i2, 0], N[i2, 1], N[i2, 2]
-            cr = cg = cb = 0.0
             if has_colors:
-                cr, cg, cb = colors[i2, 0], colors[i2, 1], colors[i2, 2]
+                colf[j, 0], colf[j, 1], colf[j, 2] = colors[i2, 0], colors[i2, 1], colors[i2, 2]
         mid = fmat[t]
         if two_sided and facing[t] < 0:
             nx, ny, nz = -nx, -ny, -nz
             mid += back_offset
-        pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, mid, cr, cg, cb,
-                                             cm_mode, lights, model, empty_vis, -1)
-        out_p[t, 0], out_p[t, 1], out_p[t, 2] = pr, pg, pb
-        out_s[t, 0], out_s[t, 1], out_s[t, 2] = qr, qg, qb
+        Pf[j, 0], Pf[j, 1], Pf[j, 2] = px, py, pz
+        Nf[j, 0], Nf[j, 1], Nf[j, 2] = nx, ny, nz
+        midf[j] = mid
 
 
 @njit(cache=True, inline="always")
@@ -124,22 +97,17 @@ def _lerp3(c, i0, i1, i2, b0, b1, b2):
 
 @njit(parallel=True, cache=True)
 def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing, two_sided,
-            vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s,
-            P, N, fmat, colors, cm_mode, lights, mats, back_offset, model,
-            atm, fill, background, out):
+            vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s, P, overflow, atm, fill,
+            background, out):
     """Write the colour of every pixel this draw owns into ``out`` (H, W, 3).
 
     mode FLAT reads face colours (fcol_*), GOURAUD interpolates vertex colours
-    (vcol_f* front, vcol_b* back), PHONG interpolates P and N and lights each
-    pixel with material rows ``mats`` (back rows from ``back_offset``). Primary and secondary (separate specular) are summed here, after
+    (vcol_f* front, vcol_b* back); P (eye positions) serve the atmosphere. Primary and secondary (separate specular) are summed here, after
     interpolation, then the overflow policy and the atmosphere are applied.
     """
     H, W = tri.shape
     m = faces.shape[0]
-    overflow = int(model[OVERFLOW])
     use_atm = atm[ATM_MODE] != 0.0
-    has_colors = colors.shape[0] == P.shape[0]
-    empty_vis = np.zeros((0, lights.shape[0], 3), np.float32)
     for y in prange(H):
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -163,7 +131,7 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                 r = fcol_p[t, 0] + fcol_s[t, 0]
                 g = fcol_p[t, 1] + fcol_s[t, 1]
                 b = fcol_p[t, 2] + fcol_s[t, 2]
-            elif mode == GOURAUD:
+            else:
                 if back:
                     r, g, b = _lerp3(vcol_bp, i0, i1, i2, b0, b1, b2)
                     sr, sg, sb = _lerp3(vcol_bs, i0, i1, i2, b0, b1, b2)
@@ -171,27 +139,6 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                     r, g, b = _lerp3(vcol_fp, i0, i1, i2, b0, b1, b2)
                     sr, sg, sb = _lerp3(vcol_fs, i0, i1, i2, b0, b1, b2)
                 r, g, b = r + sr, g + sg, b + sb
-            else:
-                px = b0 * P[i0, 0] + b1 * P[i1, 0] + b2 * P[i2, 0]
-                py = b0 * P[i0, 1] + b1 * P[i1, 1] + b2 * P[i2, 1]
-                pz = b0 * P[i0, 2] + b1 * P[i1, 2] + b2 * P[i2, 2]
-                nx = b0 * N[i0, 0] + b1 * N[i1, 0] + b2 * N[i2, 0]
-                ny = b0 * N[i0, 1] + b1 * N[i1, 1] + b2 * N[i2, 1]
-                nz = b0 * N[i0, 2] + b1 * N[i1, 2] + b2 * N[i2, 2]
-                ln = math.sqrt(nx * nx + ny * ny + nz * nz)
-                if ln > 0.0:
-                    nx, ny, nz = nx / ln, ny / ln, nz / ln
-                mid = fmat[t]
-                if back:
-                    nx, ny, nz = -nx, -ny, -nz
-                    mid += back_offset
-                cr = cg = cb = 0.0
-                if has_colors:
-                    cr, cg, cb = _lerp3(colors, i0, i1, i2, b0, b1, b2)
-                pr, pg, pb, qr, qg, qb = shade_point(px, py, pz, nx, ny, nz, mats, mid,
-                                                     cr, cg, cb, cm_mode, lights, model,
-                                                     empty_vis, -1)
-                r, g, b = pr + qr, pg + qg, pb + qb
             r, g, b = overflow3(r, g, b, overflow)
             if use_atm:
                 ez = b0 * P[i0, 2] + b1 * P[i1, 2] + b2 * P[i2, 2]
@@ -204,3 +151,92 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
+
+
+# ---------------------------------------------------------------------------
+# Per-pixel (Phong) shading in three passes: gather the covered pixels'
+# interpolated positions and normals into flat arrays, light them all with the
+# vectorised ``shade_batch``, then write the colours back with fog.
+# ---------------------------------------------------------------------------
+
+@njit(parallel=True, cache=True)
+def count_pixels(tri, tri_offset, m, counts):
+    """counts[y] = pixels of row y this draw owns."""
+    H, W = tri.shape
+    for y in prange(H):
+        c = 0
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t >= 0 and t < m:
+                c += 1
+        counts[y] = c
+
+
+@njit(parallel=True, cache=True)
+def gather_pixels(tri, lam1, lam2, tri_offset, faces, inv_w, perspective, facing, two_sided,
+                  P, N, fmat, colors, back_offset, row_start, Pc, Nc, midc, colc):
+    """Interpolated eye position, unit normal (negated on back faces under
+    two-sided lighting), material row and colour of each owned pixel, in row order."""
+    H, W = tri.shape
+    m = faces.shape[0]
+    has_colors = colors.shape[0] == P.shape[0]
+    for y in prange(H):
+        j = row_start[y]
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                continue
+            i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+            b1 = np.float64(lam1[y, x])
+            b2 = np.float64(lam2[y, x])
+            b0 = 1.0 - b1 - b2
+            if perspective:
+                q0, q1, q2 = b0 * inv_w[i0], b1 * inv_w[i1], b2 * inv_w[i2]
+                s = q0 + q1 + q2
+                if s != 0.0:
+                    b0, b1, b2 = q0 / s, q1 / s, q2 / s
+            px, py, pz = _lerp3(P, i0, i1, i2, b0, b1, b2)
+            nx, ny, nz = _lerp3(N, i0, i1, i2, b0, b1, b2)
+            ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+            if ln > 0.0:
+                nx, ny, nz = nx / ln, ny / ln, nz / ln
+            mid = fmat[t]
+            if two_sided and facing[t] < 0:
+                nx, ny, nz = -nx, -ny, -nz
+                mid += back_offset
+            Pc[j, 0], Pc[j, 1], Pc[j, 2] = px, py, pz
+            Nc[j, 0], Nc[j, 1], Nc[j, 2] = nx, ny, nz
+            midc[j] = mid
+            if has_colors:
+                colc[j, 0], colc[j, 1], colc[j, 2] = _lerp3(colors, i0, i1, i2, b0, b1, b2)
+            j += 1
+
+
+@njit(parallel=True, cache=True)
+def scatter_pixels(tri, tri_offset, m, row_start, Pc, cp, cs, overflow, atm, fill, background, out):
+    """Write lit colours (primary + secondary, overflow policy, atmosphere) back
+    to the owned pixels; with ``fill`` the rest get ``background``."""
+    H, W = tri.shape
+    use_atm = atm[ATM_MODE] != 0.0
+    for y in prange(H):
+        j = row_start[y]
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                if fill:
+                    out[y, x, 0] = background[0]
+                    out[y, x, 1] = background[1]
+                    out[y, x, 2] = background[2]
+                continue
+            r, g, b = overflow3(np.float64(cp[j, 0]) + cs[j, 0], np.float64(cp[j, 1]) + cs[j, 1],
+                                np.float64(cp[j, 2]) + cs[j, 2], overflow)
+            if use_atm:
+                ex, ey, ez = np.float64(Pc[j, 0]), np.float64(Pc[j, 1]), np.float64(Pc[j, 2])
+                f = atmosphere_factor(ez, math.sqrt(ex * ex + ey * ey + ez * ez), atm)
+                r = f * r + (1.0 - f) * atm[ATM_COLOR]
+                g = f * g + (1.0 - f) * atm[ATM_COLOR + 1]
+                b = f * b + (1.0 - f) * atm[ATM_COLOR + 2]
+            out[y, x, 0] = r
+            out[y, x, 1] = g
+            out[y, x, 2] = b
+            j += 1
