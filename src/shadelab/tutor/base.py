@@ -1,0 +1,68 @@
+"""What every tutor offers the session: state in, pictures and text out."""
+
+from __future__ import annotations
+
+__all__ = ["Tutor"]
+
+
+class Tutor:
+    """A tutor's interface. Message handlers return the set of views they made stale;
+    they raise ValueError (with a message for the page) to refuse a message."""
+
+    VIEWS: tuple = ()
+    """View names, in the order they are drawn."""
+    NAME = ""
+
+    ps = None
+
+    def specs(self) -> dict:
+        return self.ps.specs() if self.ps is not None else {}
+
+    def meta(self) -> dict:
+        """Menus and other fixed facts for the page's hello."""
+        return {"views": list(self.VIEWS)}
+
+    def state(self) -> dict:
+        return {"values": self.ps.snapshot() if self.ps is not None else {}}
+
+    def set(self, params: dict) -> set:
+        changes = [self.ps.set(k, v) for k, v in params.items()]
+        self.ps.apply(changes)
+        return set(self.VIEWS)
+
+    def _refuse(self, what):
+        raise ValueError(f"{what}: not part of the {self.NAME} tutor")
+
+    def rotate(self, view, dx, dy) -> set:
+        self._refuse("rotate")
+
+    def click(self, view, u, v) -> set:
+        self._refuse("click")
+
+    def set_model(self, name) -> set:
+        self._refuse("model")
+
+    def preset(self, name) -> set:
+        self._refuse("preset")
+
+    def set_page(self, name) -> set:
+        self._refuse("page")
+
+    def load_obj(self, name, text) -> set:
+        self._refuse("obj")
+
+    def script(self) -> str:
+        self._refuse("script")
+
+    def reset(self) -> set:
+        self.ps.reset()
+        return set(self.VIEWS)
+
+    def job(self, views: set) -> dict:
+        return {"values": self.ps.snapshot(), "views": set(views)}
+
+    def render(self, job: dict, view: str):
+        raise NotImplementedError
+
+    def close(self):
+        pass

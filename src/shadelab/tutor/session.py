@@ -1,0 +1,270 @@
+"""One browser tab's tutor: its state, its messages and its render loop.
+
+Messages change the tutor's state at once (on the event loop) and mark the
+views they affect as stale. A render loop per socket draws stale views one
+at a time on the shared render thread, always from the state as it is when
+the frame starts, so a burst of drag messages costs one frame, not a queue
+of them: at most one frame per socket is ever in flight, and the latest
+parameters win. While a drag keeps the first view busy, the other views
+are drawn at least every other frame.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import io
+import json
+import logging
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from .protocol import ProtocolError, frame, parse
+
+__all__ = ["Session", "RENDERER", "encode", "set_render_threads"]
+
+log = logging.getLogger("shadelab.tutor")
+
+
+
+def default_render_threads() -> int:
+    """Numba threads for rendering: one core is left to the browser and the event loop
+    (``SHADELAB_TUTOR_THREADS`` overrides)."""
+    import os
+    env = os.environ.get("SHADELAB_TUTOR_THREADS")
+    if env:
+        return max(1, int(env))
+    return max(1, min(4, (os.cpu_count() or 2) - 1))
+
+
+def _init_render_thread():
+    try:
+        import numba
+        numba.set_num_threads(min(default_render_threads(), numba.config.NUMBA_NUM_THREADS))
+    except Exception:                                 # pragma: no cover
+        pass
+
+
+RENDERER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shadelab-render",
+                              initializer=_init_render_thread)
+"""The one thread every tutor draws on (GL contexts and Numba kernels are used from it only)."""
+
+JPEG_QUALITY = 85
+
+
+def set_render_threads(n: int) -> None:
+    """Use ``n`` Numba threads for the kernels the render thread runs."""
+    import numba
+    n = max(1, min(int(n), numba.config.NUMBA_NUM_THREADS))
+    RENDERER.submit(numba.set_num_threads, n).result()
+
+
+def encode(rgb, fmt: str) -> tuple[bytes, str]:
+    """(H, W, 3) uint8 -> (file bytes, MIME type), with Pillow."""
+    from PIL import Image
+    buf = io.BytesIO()
+    img = Image.fromarray(rgb, "RGB")
+    if fmt == "png":
+        img.save(buf, "PNG", compress_level=1)
+        return buf.getvalue(), "image/png"
+    img.save(buf, "JPEG", quality=JPEG_QUALITY, subsampling="4:2:0")
+    return buf.getvalue(), "image/jpeg"
+
+
+def make_tutor(kind: str):
+    if kind in ("light_material", "light_position"):
+        from .gltutor import GLTutor
+        return GLTutor(kind)
+    if kind == "shading":
+        from .shading import ShadingTutor
+        return ShadingTutor()
+    if kind == "color":
+        from .colortutor import ColorTutor
+        return ColorTutor()
+    raise ValueError(f"unknown tutor {kind!r}")
+
+
+def _draw(tutor, job, view, fmt):
+    """Render thread: one view -> (header fields, bytes)."""
+    t0 = time.perf_counter()
+    rgb = tutor.render(job, view)
+    t1 = time.perf_counter()
+    data, mime = encode(rgb, fmt)
+    t2 = time.perf_counter()
+    return {"view": view, "mime": mime, "width": int(rgb.shape[1]), "height": int(rgb.shape[0]),
+            "render_ms": round(1000 * (t1 - t0), 2), "encode_ms": round(1000 * (t2 - t1), 2)}, data
+
+
+class Session:
+    """A connected page. ``send_text``/``send_bytes`` are the socket's coroutines."""
+
+    def __init__(self, send_text, send_bytes, registry=None):
+        self.send_text = send_text
+        self.send_bytes = send_bytes
+        self.registry = registry
+        self.tutor = None
+        self.kind = None
+        self.format = "jpeg"
+        self.stale: set = set()
+        self.state_stale = False
+        self.skipped: dict = {}
+        self.first_view = None
+        self.seq = 0
+        self.wake = asyncio.Event()
+        self.inflight = None
+        self.frames = 0
+        self.closed = False
+
+    # -- messages ------------------------------------------------------------------------
+    async def error(self, message: str, seq=None):
+        await self.send_text(json.dumps({"type": "error", "message": message, "seq": seq}))
+
+    async def receive(self, data):
+        """Handle one message from the page; a bad one gets an error reply."""
+        seq = None
+        try:
+            msg = parse(data)
+            seq = msg.get("seq")
+            await self._dispatch(msg)
+        except ProtocolError as e:
+            await self.error(str(e), e.seq if e.seq is not None else seq)
+        except ValueError as e:
+            await self.error(str(e), seq)
+        except Exception as e:                    # never let one message end the socket
+            log.exception("tutor message failed")
+            await self.error(f"internal error: {type(e).__name__}: {e}", seq)
+
+    def _mark(self, views, first=None):
+        if views:
+            self.stale |= set(views)
+            if first:
+                self.first_view = first
+        self.state_stale = True
+        self.wake.set()
+
+    async def _dispatch(self, msg):
+        kind = msg["type"]
+        seq = msg.get("seq")
+        if kind == "ping":
+            await self.send_text(json.dumps({"type": "pong", "seq": seq}))
+            return
+        if kind == "hello":
+            if self.tutor is not None:
+                self._close_tutor()
+            self.tutor = make_tutor(msg["tutor"])
+            self.kind = msg["tutor"]
+            self.stale = set()
+            await self.send_text(json.dumps({"type": "hello", "tutor": self.kind,
+                                             "specs": self.tutor.specs(), **self.tutor.meta(),
+                                             "seq": seq}))
+            self._advance(seq)
+            self._mark(self.tutor.VIEWS)
+            return
+        if self.tutor is None:
+            raise ProtocolError("send a hello message first", seq)
+        t = self.tutor
+        if kind == "set":
+            views = t.set(msg["params"])
+            first = None
+        elif kind == "rotate":
+            views = t.rotate(msg["view"], float(msg["dx"]), float(msg["dy"]))
+            first = msg["view"]
+        elif kind == "click":
+            views = t.click(msg["view"], float(msg["u"]), float(msg["v"]))
+            first = msg["view"]
+        elif kind == "model":
+            views = t.set_model(msg["name"])
+            first = None
+        elif kind == "preset":
+            views = t.preset(msg["name"])
+            first = None
+        elif kind == "page":
+            views = t.set_page(msg["name"])
+            first = None
+        elif kind == "reset":
+            views = t.reset()
+            first = None
+        elif kind == "obj":
+            loop = asyncio.get_running_loop()
+            views = await loop.run_in_executor(RENDERER, t.load_obj, msg["name"], msg["text"])
+            first = None
+        elif kind == "script":
+            text = t.script()
+            await self.send_text(json.dumps({"type": "script", "text": text, "seq": seq}))
+            return
+        elif kind == "format":
+            self.format = msg["value"]
+            views = set(t.VIEWS)
+            first = None
+        else:                                      # pragma: no cover (parse() refuses it)
+            raise ProtocolError(f"unknown type {kind!r}", seq)
+        self._advance(seq)
+        self._mark(views, first)
+
+    def _advance(self, seq):
+        if seq is not None:
+            self.seq = max(self.seq, seq)
+
+    # -- frames ---------------------------------------------------------------------------
+    def _order(self):
+        order = list(self.tutor.VIEWS)
+        if self.first_view in order:
+            order.remove(self.first_view)
+            order.insert(0, self.first_view)
+        return [v for v in order if v in self.stale]
+
+    async def render_loop(self):
+        loop = asyncio.get_running_loop()
+        while True:
+            await self.wake.wait()
+            self.wake.clear()
+            if self.tutor is None:
+                continue
+            if self.state_stale:
+                self.state_stale = False
+                await self.send_text(json.dumps({"type": "state", "seq": self.seq,
+                                                 **self.tutor.state()}))
+            views = self._order()
+            if not views:
+                continue
+            self.stale -= set(views)
+            tutor, seq, fmt = self.tutor, self.seq, self.format
+            job = tutor.job(set(views))
+            for i, view in enumerate(views):
+                if i > 0 and view in self.stale and self.skipped.get(view, 0) < 1:
+                    # newer input is waiting: draw the first view again first,
+                    # this one on the next round (but never skip it twice running)
+                    self.skipped[view] = self.skipped.get(view, 0) + 1
+                    continue
+                self.skipped[view] = 0
+                self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
+                try:
+                    header, data = await self.inflight
+                except Exception as e:             # a frame that fails is reported, not fatal
+                    if not isinstance(e, ValueError):
+                        log.exception("tutor frame failed")
+                    await self.error(f"{view}: {type(e).__name__}: {e}", seq)
+                    continue
+                finally:
+                    self.inflight = None
+                if tutor is not self.tutor:
+                    break
+                header["seq"] = seq
+                await self.send_bytes(frame(header, data))
+                self.frames += 1
+            if self.stale:
+                self.wake.set()
+
+    # -- teardown -------------------------------------------------------------------------
+    def _close_tutor(self):
+        t, self.tutor = self.tutor, None
+        if t is None:
+            return
+        fut = self.inflight
+        if fut is not None and not fut.done():
+            fut.add_done_callback(lambda _f: t.close())      # after the frame in flight
+        else:
+            t.close()
+
+    def close(self):
+        self.closed = True
+        self._close_tutor()
