@@ -254,14 +254,22 @@ def _pow_rows(S, src, dst, e, k):
             S[dst, j] = S[src, j] ** np.float32(e)
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True)
 def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """Vectorised twin of ``_shade_many`` (no shadowing): P, N (n, 3) float32,
     mids (n,) int32, colors (n, 3) float32 or (0, 3); writes out_p, out_s (n, 3)
-    float32 after the overflow policy. Loops are branch-free and work on one
+    float32 after the overflow policy. Blocks of ``BLOCK`` points in parallel."""
+    n_blocks = (P.shape[0] + BLOCK - 1) // BLOCK
+    for blk in prange(n_blocks):
+        _shade_block(blk * BLOCK, P, N, mids, colors, cm_mode, lights, materials, model,
+                     out_p, out_s)
+
+
+@njit(cache=True, fastmath=True)
+def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
+    """One block of ``shade_batch``. Loops are branch-free and work on one
     scratch array so that they compile to SIMD instructions."""
     n = P.shape[0]
-    n_blocks = (n + BLOCK - 1) // BLOCK
     has_colors = colors.shape[0] == n
     local = model[LOCAL_VIEWER] != 0.0
     separate = model[SEPARATE_SPECULAR] != 0.0
@@ -270,114 +278,112 @@ def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, ou
     f32 = np.float32
     zero = f32(0.0)
     one = f32(1.0)
-    for blk in prange(n_blocks):
-        j0 = blk * BLOCK
-        k = min(n, j0 + BLOCK) - j0
-        S = np.empty((_ROWS, BLOCK), f32)
-        mat = np.empty((12, BLOCK), f32)        # amb, dif, spe, emi RGB per point
-        acc = np.zeros((6, BLOCK), f32)          # primary RGB, secondary RGB
-        uniform = True
-        m0 = mids[j0]
+    k = min(n, j0 + BLOCK) - j0
+    S = np.empty((_ROWS, BLOCK), f32)
+    mat = np.empty((12, BLOCK), f32)        # amb, dif, spe, emi RGB per point
+    acc = np.zeros((6, BLOCK), f32)          # primary RGB, secondary RGB
+    uniform = True
+    m0 = mids[j0]
+    for j in range(k):
+        i = j0 + j
+        S[_PX, j], S[_PY, j], S[_PZ, j] = P[i, 0], P[i, 1], P[i, 2]
+        S[_NX, j], S[_NY, j], S[_NZ, j] = N[i, 0], N[i, 1], N[i, 2]
+        mid = mids[i]
+        uniform = uniform and mid == m0
+        for c in range(12):
+            mat[c, j] = materials[mid, c]
+        S[_SH, j] = materials[mid, M_SHINE]
+        if has_colors:
+            if cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE:
+                mat[0, j], mat[1, j], mat[2, j] = colors[i, 0], colors[i, 1], colors[i, 2]
+            if cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE:
+                mat[3, j], mat[4, j], mat[5, j] = colors[i, 0], colors[i, 1], colors[i, 2]
+            if cm_mode == CM_SPECULAR:
+                mat[6, j], mat[7, j], mat[8, j] = colors[i, 0], colors[i, 1], colors[i, 2]
+            if cm_mode == CM_EMISSION:
+                mat[9, j], mat[10, j], mat[11, j] = colors[i, 0], colors[i, 1], colors[i, 2]
+    if local:
+        ex, ey, ez = f32(model[EYE]), f32(model[EYE + 1]), f32(model[EYE + 2])
         for j in range(k):
-            i = j0 + j
-            S[_PX, j], S[_PY, j], S[_PZ, j] = P[i, 0], P[i, 1], P[i, 2]
-            S[_NX, j], S[_NY, j], S[_NZ, j] = N[i, 0], N[i, 1], N[i, 2]
-            mid = mids[i]
-            uniform = uniform and mid == m0
-            for c in range(12):
-                mat[c, j] = materials[mid, c]
-            S[_SH, j] = materials[mid, M_SHINE]
-            if has_colors:
-                if cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE:
-                    mat[0, j], mat[1, j], mat[2, j] = colors[i, 0], colors[i, 1], colors[i, 2]
-                if cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE:
-                    mat[3, j], mat[4, j], mat[5, j] = colors[i, 0], colors[i, 1], colors[i, 2]
-                if cm_mode == CM_SPECULAR:
-                    mat[6, j], mat[7, j], mat[8, j] = colors[i, 0], colors[i, 1], colors[i, 2]
-                if cm_mode == CM_EMISSION:
-                    mat[9, j], mat[10, j], mat[11, j] = colors[i, 0], colors[i, 1], colors[i, 2]
-        if local:
-            ex, ey, ez = f32(model[EYE]), f32(model[EYE + 1]), f32(model[EYE + 2])
+            ax, ay, az = ex - S[_PX, j], ey - S[_PY, j], ez - S[_PZ, j]
+            inv = one / np.sqrt(max(ax * ax + ay * ay + az * az, f32(TINY)))
+            S[_VX, j], S[_VY, j], S[_VZ, j] = ax * inv, ay * inv, az * inv
+    else:
+        wx, wy, wz = f32(model[VIEW_DIR]), f32(model[VIEW_DIR + 1]), f32(model[VIEW_DIR + 2])
+        for j in range(k):
+            S[_VX, j], S[_VY, j], S[_VZ, j] = wx, wy, wz
+    for c in range(3):
+        g = f32(model[G_AMB + c])
+        for j in range(k):
+            acc[c, j] = mat[9 + c, j] + mat[c, j] * g
+    for i in range(lights.shape[0]):
+        if lights[i, KIND] == DIRECTIONAL:
+            Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
             for j in range(k):
-                ax, ay, az = ex - S[_PX, j], ey - S[_PY, j], ez - S[_PZ, j]
-                inv = one / np.sqrt(max(ax * ax + ay * ay + az * az, f32(TINY)))
-                S[_VX, j], S[_VY, j], S[_VZ, j] = ax * inv, ay * inv, az * inv
+                S[_LX, j], S[_LY, j], S[_LZ, j] = Lx, Ly, Lz
+                S[_K, j] = one
         else:
-            wx, wy, wz = f32(model[VIEW_DIR]), f32(model[VIEW_DIR + 1]), f32(model[VIEW_DIR + 2])
+            Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
+            c1, c2, c3 = f32(lights[i, ATT]), f32(lights[i, ATT + 1]), f32(lights[i, ATT + 2])
+            cap = f32(1.0) if lights[i, ATT_CAP] != 0.0 else f32(3.4e38)
             for j in range(k):
-                S[_VX, j], S[_VY, j], S[_VZ, j] = wx, wy, wz
-        for c in range(3):
-            g = f32(model[G_AMB + c])
-            for j in range(k):
-                acc[c, j] = mat[9 + c, j] + mat[c, j] * g
-        for i in range(lights.shape[0]):
-            if lights[i, KIND] == DIRECTIONAL:
-                Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
+                ax, ay, az = Lx - S[_PX, j], Ly - S[_PY, j], Lz - S[_PZ, j]
+                d2 = ax * ax + ay * ay + az * az
+                inv = one / np.sqrt(max(d2, f32(TINY)))
+                d = d2 * inv
+                S[_LX, j], S[_LY, j], S[_LZ, j] = ax * inv, ay * inv, az * inv
+                S[_K, j] = min(one / (c1 + c2 * d + c3 * d2), cap)
+            if lights[i, COS_CUT] != NO_CONE:
+                sx, sy, sz = f32(lights[i, SPOT_DIR]), f32(lights[i, SPOT_DIR + 1]), f32(lights[i, SPOT_DIR + 2])
+                cut, inner = f32(lights[i, COS_CUT]), f32(lights[i, COS_INNER])
                 for j in range(k):
-                    S[_LX, j], S[_LY, j], S[_LZ, j] = Lx, Ly, Lz
-                    S[_K, j] = one
-            else:
-                Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
-                c1, c2, c3 = f32(lights[i, ATT]), f32(lights[i, ATT + 1]), f32(lights[i, ATT + 2])
-                cap = f32(1.0) if lights[i, ATT_CAP] != 0.0 else f32(3.4e38)
+                    S[_HL, j] = max(-(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz), zero)
+                _pow_rows(S, _HL, _SP, lights[i, SPOT_EXP], k)
+                width = inner - cut if inner > cut else one
+                smooth = inner > cut
                 for j in range(k):
-                    ax, ay, az = Lx - S[_PX, j], Ly - S[_PY, j], Lz - S[_PZ, j]
-                    d2 = ax * ax + ay * ay + az * az
-                    inv = one / np.sqrt(max(d2, f32(TINY)))
-                    d = d2 * inv
-                    S[_LX, j], S[_LY, j], S[_LZ, j] = ax * inv, ay * inv, az * inv
-                    S[_K, j] = min(one / (c1 + c2 * d + c3 * d2), cap)
-                if lights[i, COS_CUT] != NO_CONE:
-                    sx, sy, sz = f32(lights[i, SPOT_DIR]), f32(lights[i, SPOT_DIR + 1]), f32(lights[i, SPOT_DIR + 2])
-                    cut, inner = f32(lights[i, COS_CUT]), f32(lights[i, COS_INNER])
-                    for j in range(k):
-                        S[_HL, j] = max(-(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz), zero)
-                    _pow_rows(S, _HL, _SP, lights[i, SPOT_EXP], k)
-                    width = inner - cut if inner > cut else one
-                    smooth = inner > cut
-                    for j in range(k):
-                        cos_phi = -(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz)
-                        s = S[_SP, j] if cos_phi >= cut else zero
-                        if smooth:
-                            t = min(max((cos_phi - cut) / width, zero), one)
-                            s *= t * t * (f32(3.0) - f32(2.0) * t)
-                        S[_K, j] *= s
-            for j in range(k):
-                S[_NDL, j] = S[_NX, j] * S[_LX, j] + S[_NY, j] * S[_LY, j] + S[_NZ, j] * S[_LZ, j]
-            if blinn:
-                for j in range(k):
-                    hx, hy, hz = S[_LX, j] + S[_VX, j], S[_LY, j] + S[_VY, j], S[_LZ, j] + S[_VZ, j]
-                    inv = one / np.sqrt(max(hx * hx + hy * hy + hz * hz, f32(TINY)))
-                    S[_HL, j] = max((S[_NX, j] * hx + S[_NY, j] * hy + S[_NZ, j] * hz) * inv, zero)
-            else:
-                for j in range(k):
-                    d2 = f32(2.0) * S[_NDL, j]
-                    rx = d2 * S[_NX, j] - S[_LX, j]
-                    ry = d2 * S[_NY, j] - S[_LY, j]
-                    rz = d2 * S[_NZ, j] - S[_LZ, j]
-                    S[_HL, j] = max(rx * S[_VX, j] + ry * S[_VY, j] + rz * S[_VZ, j], zero)
-            if uniform:
-                _pow_rows(S, _HL, _SP, S[_SH, 0], k)
-            else:
-                for j in range(k):
-                    S[_SP, j] = power(S[_HL, j], S[_SH, j])
-            for c in range(3):
-                la = f32(lights[i, AMB + c])
-                ld = f32(lights[i, DIF + c])
-                ls = f32(lights[i, SPE + c])
-                so = 3 + c if separate else c
-                for j in range(k):
-                    ndl = S[_NDL, j]
-                    acc[c, j] += S[_K, j] * (la * mat[c, j] + ld * mat[3 + c, j] * max(ndl, zero))
-                for j in range(k):
-                    sp = S[_SP, j] if S[_NDL, j] > zero else zero
-                    acc[so, j] += S[_K, j] * ls * mat[6 + c, j] * sp
+                    cos_phi = -(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz)
+                    s = S[_SP, j] if cos_phi >= cut else zero
+                    if smooth:
+                        t = min(max((cos_phi - cut) / width, zero), one)
+                        s *= t * t * (f32(3.0) - f32(2.0) * t)
+                    S[_K, j] *= s
         for j in range(k):
-            i = j0 + j
-            r, g, b = overflow3(acc[0, j], acc[1, j], acc[2, j], mode)
-            out_p[i, 0], out_p[i, 1], out_p[i, 2] = r, g, b
-            r, g, b = overflow3(acc[3, j], acc[4, j], acc[5, j], mode)
-            out_s[i, 0], out_s[i, 1], out_s[i, 2] = r, g, b
+            S[_NDL, j] = S[_NX, j] * S[_LX, j] + S[_NY, j] * S[_LY, j] + S[_NZ, j] * S[_LZ, j]
+        if blinn:
+            for j in range(k):
+                hx, hy, hz = S[_LX, j] + S[_VX, j], S[_LY, j] + S[_VY, j], S[_LZ, j] + S[_VZ, j]
+                inv = one / np.sqrt(max(hx * hx + hy * hy + hz * hz, f32(TINY)))
+                S[_HL, j] = max((S[_NX, j] * hx + S[_NY, j] * hy + S[_NZ, j] * hz) * inv, zero)
+        else:
+            for j in range(k):
+                d2 = f32(2.0) * S[_NDL, j]
+                rx = d2 * S[_NX, j] - S[_LX, j]
+                ry = d2 * S[_NY, j] - S[_LY, j]
+                rz = d2 * S[_NZ, j] - S[_LZ, j]
+                S[_HL, j] = max(rx * S[_VX, j] + ry * S[_VY, j] + rz * S[_VZ, j], zero)
+        if uniform:
+            _pow_rows(S, _HL, _SP, S[_SH, 0], k)
+        else:
+            for j in range(k):
+                S[_SP, j] = power(S[_HL, j], S[_SH, j])
+        for c in range(3):
+            la = f32(lights[i, AMB + c])
+            ld = f32(lights[i, DIF + c])
+            ls = f32(lights[i, SPE + c])
+            so = 3 + c if separate else c
+            for j in range(k):
+                ndl = S[_NDL, j]
+                acc[c, j] += S[_K, j] * (la * mat[c, j] + ld * mat[3 + c, j] * max(ndl, zero))
+            for j in range(k):
+                sp = S[_SP, j] if S[_NDL, j] > zero else zero
+                acc[so, j] += S[_K, j] * ls * mat[6 + c, j] * sp
+    for j in range(k):
+        i = j0 + j
+        r, g, b = overflow3(acc[0, j], acc[1, j], acc[2, j], mode)
+        out_p[i, 0], out_p[i, 1], out_p[i, 2] = r, g, b
+        r, g, b = overflow3(acc[3, j], acc[4, j], acc[5, j], mode)
+        out_s[i, 0], out_s[i, 1], out_s[i, 2] = r, g, b
 
 
 def shade_fast(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0):
