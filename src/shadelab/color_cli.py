@@ -205,6 +205,14 @@ def run(args) -> int:
     except ValueError as error:
         print(f"shadelab color: {error}", file=sys.stderr)
         return 2
+    except ModuleNotFoundError as error:
+        if (error.name or "").split(".")[0] != "matplotlib":
+            raise
+        print(
+            "shadelab color: pictures need matplotlib (pip install 'shadelab[plot]')",
+            file=sys.stderr,
+        )
+        return 2
 
 
 def main(argv=None) -> int:

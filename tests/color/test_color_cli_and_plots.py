@@ -136,6 +136,15 @@ class TestCli:
         assert run("color", "pictures", "-o", str(tmp_path)) == 0
         assert (tmp_path / "afterimage.png").exists()
 
+    def test_pictures_without_matplotlib_is_a_message(self, tmp_path, monkeypatch, capsys):
+        import sys
+
+        monkeypatch.setitem(sys.modules, "matplotlib", None)
+        monkeypatch.setitem(sys.modules, "matplotlib.figure", None)
+        monkeypatch.setattr(plots, "PICTURES", {"afterimage": plots.plot_afterimage})
+        assert run("color", "pictures", "-o", str(tmp_path)) == 2
+        assert "matplotlib" in capsys.readouterr().err
+
     def test_main(self, capsys):
         assert color_cli.main(["color", "convert", "1 0 0", "--from", "rgb", "--to", "cmy"]) == 0
         assert capsys.readouterr().out.strip() == "0.000000 1.000000 1.000000"
