@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = ["Mesh", "triangulate", "face_normals", "vertex_normals"]
 
@@ -204,6 +205,29 @@ def _repair_normals(n):
     return n
 
 
+@njit(cache=True)
+def _corner_normals(order, starts, ends, corner_face, fn, w, cos_c, out):
+    """For the corners around each vertex, the angle-weighted average of the
+    face normals within the crease angle of the corner's own face."""
+    for g in range(starts.shape[0]):
+        for a in range(starts[g], ends[g]):
+            ca = order[a]
+            fa = corner_face[ca]
+            sx = sy = sz = 0.0
+            for b in range(starts[g], ends[g]):
+                cb = order[b]
+                fb = corner_face[cb]
+                if fn[fa, 0] * fn[fb, 0] + fn[fa, 1] * fn[fb, 1] + fn[fa, 2] * fn[fb, 2] >= cos_c:
+                    sx += w[cb] * fn[fb, 0]
+                    sy += w[cb] * fn[fb, 1]
+                    sz += w[cb] * fn[fb, 2]
+            ln = np.sqrt(sx * sx + sy * sy + sz * sz)
+            if ln > 0:
+                out[ca, 0], out[ca, 1], out[ca, 2] = sx / ln, sy / ln, sz / ln
+            else:
+                out[ca, 0], out[ca, 1], out[ca, 2] = fn[fa, 0], fn[fa, 1], fn[fa, 2]
+
+
 def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     """Per-corner normals: average of adjacent faces within the crease angle,
     then weld corners with equal position and normal."""
@@ -219,15 +243,7 @@ def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     starts = np.flatnonzero(np.r_[True, cv[1:] != cv[:-1]])
     ends = np.r_[starts[1:], len(cv)]
     corner_n = np.zeros((3 * m, 3))
-    wflat = w.reshape(-1)
-    for s, e in zip(starts, ends):
-        cs = order[s:e]                 # corners around one vertex
-        fs = corner_face[cs]
-        nrm = fn[fs]
-        close = (nrm @ nrm.T) >= cos_c - 1e-12   # which neighbours smooth into which
-        acc = close.astype(np.float64) @ (nrm * wflat[cs, None])
-        ln = np.linalg.norm(acc, axis=1)
-        corner_n[cs] = np.where(ln[:, None] > 0, acc / np.where(ln > 0, ln, 1)[:, None], nrm)
+    _corner_normals(order, starts, ends, corner_face, fn, w.reshape(-1), cos_c - 1e-12, corner_n)
     key = np.concatenate([corner_v[:, None].astype(np.float64), np.round(corner_n, 9)], axis=1)
     uniq, inv = np.unique(key, axis=0, return_inverse=True)
     inv = inv.reshape(-1)
