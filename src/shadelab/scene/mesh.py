@@ -244,9 +244,33 @@ def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     ends = np.r_[starts[1:], len(cv)]
     corner_n = np.zeros((3 * m, 3))
     _corner_normals(order, starts, ends, corner_face, fn, w.reshape(-1), cos_c - 1e-12, corner_n)
-    key = np.concatenate([corner_v[:, None].astype(np.float64), np.round(corner_n, 9)], axis=1)
-    uniq, inv = np.unique(key, axis=0, return_inverse=True)
-    inv = inv.reshape(-1)
-    src = uniq[:, 0].astype(np.int64)
+    new_index = np.empty(3 * m, np.int64)
+    first = np.empty(3 * m, np.int64)
+    count = _weld(order, starts, ends, corner_n, new_index, first)
+    src = corner_v[first[:count]]
     colors = None if mesh.colors is None else mesh.colors[src]
-    return Mesh(v[src], inv.reshape(-1, 3), uniq[:, 1:], colors, mesh.name)
+    return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first[:count]], colors, mesh.name)
+
+
+@njit(cache=True)
+def _weld(order, starts, ends, corner_n, new_index, first):
+    """Give corners of one vertex with the same normal (to 1e-9) one new vertex;
+    first[k] is a corner of new vertex k. Returns the number of new vertices."""
+    count = 0
+    for g in range(starts.shape[0]):
+        base = count
+        for a in range(starts[g], ends[g]):
+            ca = order[a]
+            found = -1
+            for k in range(base, count):
+                cb = first[k]
+                if (abs(corner_n[ca, 0] - corner_n[cb, 0]) < 1e-9 and abs(corner_n[ca, 1] - corner_n[cb, 1]) < 1e-9
+                        and abs(corner_n[ca, 2] - corner_n[cb, 2]) < 1e-9):
+                    found = k
+                    break
+            if found < 0:
+                first[count] = ca
+                found = count
+                count += 1
+            new_index[ca] = found
+    return count
