@@ -23,13 +23,12 @@ __all__ = ["FIGURES", "write_gallery", "scene_path"]
 
 
 def scene_path(name: str) -> Path:
-    """The path of a bundled example scene (``examples/NAME``)."""
-    here = Path(__file__).resolve().parent
-    for base in (here / "scenes", here.parent.parent / "examples"):
-        p = base / name
-        if p.exists():
-            return p
-    raise FileNotFoundError(f"example scene {name!r} not found in shadelab/scenes or examples/")
+    """The path of a bundled example scene (``examples/`` in the repository is
+    the package folder ``shadelab/scenes``)."""
+    p = Path(__file__).resolve().parent / "scenes" / name
+    if not p.exists():
+        raise FileNotFoundError(f"example scene {name!r} not found in {p.parent}")
+    return p
 
 
 @dataclass
