@@ -17,9 +17,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import carray, njit, prange, types
+from numba.extending import intrinsic
 
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
+
+# The illumination model itself, compiled into the tracing kernel (Numba
+# inlines it there, so the per-hit call passes no arrays): the same function,
+# shadelab.lighting.kernels.shade_point, not a copy of its maths.
+_shade = njit(inline="always")(shade_point.py_func)
 from ..lighting.packing import (ATM_COLOR, ATM_MODE, DIRECTIONAL, EYE, KIND, LOCAL_VIEWER, M_DIF,
                                 OVERFLOW, POS)
 from .bvh import STACK, any_hit, closest_hit
@@ -123,7 +129,7 @@ def _prim_material(prims, k, px, py, pz, front):
     return int(prims[k, P_MAT] if front else prims[k, P_MAT_BACK])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
     """Nearest hit: ``(t, kind, index, u, v)``, kind 0 none, 1 analytic shape, 2 triangle."""
     best = tmax
@@ -139,7 +145,7 @@ def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stac
     return best, kind, idx, 0.0, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack):
     """What reaches along a shadow feeler from o to distance tmax: the product
     of the transmission of every surface crossed (0 for an opaque one)."""
@@ -149,8 +155,8 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
     for k in range(prims.shape[0]):
         if prims[k, P_SHADOW] == 0.0:
             continue
-        for second in (False, True):
-            t = prim_hit(prims, k, ox, oy, oz, dx, dy, dz, 0.0, tmax, second)
+        for which in range(2):
+            t = prim_hit(prims, k, ox, oy, oz, dx, dy, dz, 0.0, tmax, which == 1)
             if t == np.inf:
                 if prims[k, P_TYPE] != T_SPHERE:
                     break
@@ -271,15 +277,20 @@ def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
     return has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx, ty, tz
 
 
-@njit(cache=True)
-def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, cam, prims, nodes, ints, tris, tri_n,
-                 tri_mat, tri_trans, materials, rtm, lights, area, model, atm, opt, state,
-                 st_o, st_d, st_w, st_depth, stack, tstack, vis, counts):
+@njit(cache=True, inline="always")
+def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     """Colour of one camera ray, and its eye-plane depth (inf for a miss).
 
+    ``geo`` = (prims, nodes, ints, tris, tri_n, tri_mat, tri_trans);
+    ``shading`` = (cam, materials, rtm, lights, area, model, atm, opt), where
     ``lights`` and ``model`` are this thread's copies (sample positions and the
-    eye are written into them); the ``st_*``, ``stack``, ``tstack``, ``vis``
-    arrays are scratch; ``counts[0]`` counts ray queries."""
+    eye are written into them); ``scratch`` = (state, st_o, st_d, st_w,
+    st_depth, stack, tstack, vis, counts): ``counts`` [0] counts ray queries,
+    [1] shadow feelers. (Grouped in tuples to stay under Python's 30-argument
+    call form, which Numba cannot inline.)"""
+    prims, nodes, ints, tris, tri_n, tri_mat, tri_trans = geo
+    cam, materials, rtm, lights, area, model, atm, opt = shading
+    state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts = scratch
     max_depth = int(opt[O_MAX_DEPTH])
     threshold = opt[O_THRESHOLD]
     shadows = opt[O_SHADOWS] != 0.0
@@ -400,7 +411,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, cam, prims, nodes, ints, 
                     counts[1] += 1
                     vis[0, i, 0], vis[0, i, 1], vis[0, i, 2] = ar, ag, ab
             model[EYE], model[EYE + 1], model[EYE + 2] = ox, oy, oz
-            p1, p2, p3, q1, q2, q3 = shade_point(px, py, pz, nx, ny, nz, materials, mid,
+            p1, p2, p3, q1, q2, q3 = _shade(px, py, pz, nx, ny, nz, materials, mid,
                                                  0.0, 0.0, 0.0, 0, lights, model, vis, vi)
             lr, lg, lb = p1 + q1, p2 + q2, p3 + q3
         else:
@@ -459,6 +470,85 @@ def camera_ray(cam, x, y, width, height):
     return cam[C_EYE], cam[C_EYE + 1], cam[C_EYE + 2], dx, dy, dz, cam[C_NEAR] / df, cam[C_FAR] / df
 
 
+@intrinsic
+def _address_as_pointer(typingctx, address, like):
+    """The integer ``address`` as a pointer to ``like``'s element type."""
+    sig = types.CPointer(like.dtype)(address, like)
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+    return sig, codegen
+
+
+@njit(cache=True, inline="always")
+def borrowed(a):
+    """A view of ``a`` without a reference count (Numba's ``carray`` over its
+    data). Passing it to a function costs no atomic increment and decrement,
+    which for arrays passed per ray costs more than the ray itself. Only for
+    use while ``a`` is alive."""
+    return carray(_address_as_pointer(a.ctypes.data, a), a.shape)
+
+
+@njit(cache=True)
+def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, tri_trans,
+               materials, rtm, lights, area, model, atm, opt, color, zbuf, counts):
+    """One tile: every pixel's samples traced, averaged into ``color`` and ``zbuf``."""
+    aa = int(opt[O_AA])
+    jitter = opt[O_JITTER] != 0.0
+    seed = int(opt[O_SEED])
+    mode = int(model[OVERFLOW])
+    inv_n = 1.0 / (aa * aa)
+    n_lights = lights.shape[0]
+    my_lights = lights.copy()
+    my_model = model.copy()
+    my_model[LOCAL_VIEWER] = 1.0
+    st_o = np.empty((MAX_STACK + 2, 3))
+    st_d = np.empty((MAX_STACK + 2, 3))
+    st_w = np.empty((MAX_STACK + 2, 3))
+    st_depth = np.empty(MAX_STACK + 2, np.int64)
+    stack = np.empty(STACK, np.int32)
+    tstack = np.empty(STACK)
+    vis = np.ones((1, max(n_lights, 1), 3))
+    state = np.zeros(1, np.uint64)
+    cnt = np.zeros(2, np.int64)
+    # borrowed views: no reference counting when the tuples are unpacked per ray
+    geo = (borrowed(prims), borrowed(nodes), borrowed(ints), borrowed(tris), borrowed(tri_n),
+           borrowed(tri_mat), borrowed(tri_trans))
+    shading = (borrowed(cam), borrowed(materials), borrowed(rtm), borrowed(my_lights),
+               borrowed(area), borrowed(my_model), borrowed(atm), borrowed(opt))
+    scratch = (borrowed(state), borrowed(st_o), borrowed(st_d), borrowed(st_w), borrowed(st_depth),
+               borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt))
+    for py in range(ty0, min(ty0 + TILE, height)):
+        for px in range(tx0, min(tx0 + TILE, width)):
+            r = 0.0
+            g = 0.0
+            b = 0.0
+            zmin = np.inf
+            for s in range(aa * aa):
+                _seed(scratch[0], seed, (py * width + px) * aa * aa + s)
+                if aa == 1:
+                    jx, jy = 0.5, 0.5
+                elif jitter:
+                    jx = ((s % aa) + _rand(scratch[0])) / aa
+                    jy = ((s // aa) + _rand(scratch[0])) / aa
+                else:
+                    jx = ((s % aa) + 0.5) / aa
+                    jy = ((s // aa) + 0.5) / aa
+                ox, oy, oz, dx, dy, dz, t0, t1 = camera_ray(cam, px + jx, py + jy, width, height)
+                sr, sg, sb, z = trace_sample(ox, oy, oz, dx, dy, dz, t0, t1, geo, shading, scratch)
+                sr, sg, sb = overflow3(sr, sg, sb, mode)
+                r += sr
+                g += sg
+                b += sb
+                zmin = min(zmin, z)
+            color[py, px, 0] = r * inv_n
+            color[py, px, 1] = g * inv_n
+            color[py, px, 2] = b * inv_n
+            zbuf[py, px] = zmin
+    counts[0] += cnt[0]
+    counts[1] += cnt[1]
+
+
 @njit(cache=True, parallel=True)
 def render_tiles(width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, tri_trans,
                  materials, rtm, lights, area, model, atm, opt, stride, color, zbuf, tile_counts):
@@ -469,58 +559,11 @@ def render_tiles(width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, t
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     n_tiles = ntx * nty
-    aa = int(opt[O_AA])
-    jitter = opt[O_JITTER] != 0.0
-    seed = int(opt[O_SEED])
-    mode = int(model[OVERFLOW])
-    inv_n = 1.0 / (aa * aa)
-    n_lights = lights.shape[0]
     for k in prange(n_tiles):
         tile = (k * stride) % n_tiles
-        tx0 = (tile % ntx) * TILE
-        ty0 = (tile // ntx) * TILE
-        my_lights = lights.copy()
-        my_model = model.copy()
-        my_model[LOCAL_VIEWER] = 1.0
-        st_o = np.empty((MAX_STACK + 2, 3))
-        st_d = np.empty((MAX_STACK + 2, 3))
-        st_w = np.empty((MAX_STACK + 2, 3))
-        st_depth = np.empty(MAX_STACK + 2, np.int64)
-        stack = np.empty(STACK, np.int32)
-        tstack = np.empty(STACK)
-        vis = np.ones((1, max(n_lights, 1), 3))
-        state = np.zeros(1, np.uint64)
         counts = np.zeros(2, np.int64)
-        for py in range(ty0, min(ty0 + TILE, height)):
-            for px in range(tx0, min(tx0 + TILE, width)):
-                r = 0.0
-                g = 0.0
-                b = 0.0
-                zmin = np.inf
-                for s in range(aa * aa):
-                    _seed(state, seed, (py * width + px) * aa * aa + s)
-                    if aa == 1:
-                        jx, jy = 0.5, 0.5
-                    elif jitter:
-                        jx = ((s % aa) + _rand(state)) / aa
-                        jy = ((s // aa) + _rand(state)) / aa
-                    else:
-                        jx = ((s % aa) + 0.5) / aa
-                        jy = ((s // aa) + 0.5) / aa
-                    ox, oy, oz, dx, dy, dz, t0, t1 = camera_ray(cam, px + jx, py + jy, width, height)
-                    sr, sg, sb, z = trace_sample(ox, oy, oz, dx, dy, dz, t0, t1, cam, prims, nodes,
-                                                 ints, tris, tri_n, tri_mat, tri_trans, materials,
-                                                 rtm, my_lights, area, my_model, atm, opt, state,
-                                                 st_o, st_d, st_w, st_depth, stack, tstack, vis,
-                                                 counts)
-                    sr, sg, sb = overflow3(sr, sg, sb, mode)
-                    r += sr
-                    g += sg
-                    b += sb
-                    zmin = min(zmin, z)
-                color[py, px, 0] = r * inv_n
-                color[py, px, 1] = g * inv_n
-                color[py, px, 2] = b * inv_n
-                zbuf[py, px] = zmin
+        trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,
+                   ints, tris, tri_n, tri_mat, tri_trans, materials, rtm, lights, area, model, atm,
+                   opt, color, zbuf, counts)
         tile_counts[tile, 0] = counts[0]
         tile_counts[tile, 1] = counts[1]
