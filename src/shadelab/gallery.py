@@ -153,11 +153,37 @@ def render_figure(fig: Figure, size=(320, 240)):
     return sheet
 
 
+_COLOR_CAPTIONS = {
+    "chromaticity_diagram": "The CIE 1931 chromaticity diagram: gamuts as convex hulls of their "
+                            "primaries, and dominant wavelength, purity and complement by the "
+                            "lecture's construction from white C.",
+    "matching_functions": "Colour matching functions: r, g, b with the negative lobe; x, y, z; "
+                          "the cone absorptions.",
+    "color_cubes": "The RGB and CMY cubes.",
+    "hexcones": "The HSV hexcone and the HLS double hexcone.",
+    "cross_sections": "Hexagonal, triangular and circular cross sections of the colour solids.",
+    "displays": "Colour displays: m bits per channel, and a palette of 2^k entries.",
+    "metamers": "Metamers: two spectra that match under one light and differ under another.",
+    "mach_bands": "Centre/surround lateral inhibition predicting Mach bands on a step ramp.",
+    "afterimage": "The afterimage experiment: the complement the eye sees after staring.",
+}
+
+
+def _color_figures(outdir: Path):
+    try:
+        from .color.plots import write_pictures
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return []
+    return [(p.name, _COLOR_CAPTIONS.get(p.stem, p.stem)) for p in write_pictures(outdir)]
+
+
 def _extra_figures(outdir: Path, only):
-    """Figures other modules contribute: [(group, filename, title, caption)]."""
+    """Figures other modules contribute: [(group, filename, caption)]."""
     out = []
-    for group, module in (("raytrace", "shadelab.raytrace"), ("radiosity", "shadelab.radiosity"),
-                          ("color", "shadelab.color")):
+    if not only or "color" in only:
+        out += [("color", name, caption) for name, caption in _color_figures(outdir)]
+    for group, module in (("raytrace", "shadelab.raytrace"), ("radiosity", "shadelab.radiosity")):
         if only and group not in only:
             continue
         try:
