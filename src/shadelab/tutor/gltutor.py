@@ -111,7 +111,7 @@ def _params(kind: str) -> ParamSet:
                  help="1: glLightfv(GL_POSITION) before gluLookAt (a light fixed to the eye); "
                       "0: after it (a light fixed in the world)"))
     ps.add(Param("world", 3, (-180.0, -89.0, 4.0), (180.0, 89.0, 40.0), step=0.5,
-                 default=[35.0, 25.0, 12.0],
+                 default=[35.0, 25.0, 10.0],
                  help=("world-space camera azimuth, degrees (drag the world-space view)",
                        "world-space camera elevation, degrees",
                        "world-space camera distance from the origin (mouse wheel)")))
@@ -524,8 +524,9 @@ def framebuffer_rgb8(ctx) -> np.ndarray:
     """
     c = ctx.color
     buf = np.empty_like(c)
-    np.fmax(c, np.float32(0.0), out=buf)            # NaN -> 0
-    np.minimum(buf, np.float32(1.0), out=buf)
+    np.clip(c, np.float32(0.0), np.float32(1.0), out=buf)
+    if np.isnan(buf).any():                         # NaN -> 0, as glReadPixels
+        np.nan_to_num(buf, copy=False, nan=0.0)
     np.multiply(buf, np.float32(255.0), out=buf)
     np.rint(buf, out=buf)
     out = np.empty(c.shape, np.uint8)

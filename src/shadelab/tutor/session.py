@@ -5,8 +5,9 @@ views they affect as stale. A render loop per socket draws stale views one
 at a time on the shared render thread, always from the state as it is when
 the frame starts, so a burst of drag messages costs one frame, not a queue
 of them: at most one frame per socket is ever in flight, and the latest
-parameters win. While a drag keeps the first view busy, the other views
-are drawn at least every other frame.
+parameters win. While a drag keeps the first view (the one being dragged)
+busy, the other views are drawn at most every :data:`SECONDARY_INTERVAL`
+seconds, and at once when the input pauses.
 """
 
 from __future__ import annotations
@@ -49,6 +50,8 @@ RENDERER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shadelab-render
 """The one thread every tutor draws on (GL contexts and Numba kernels are used from it only)."""
 
 JPEG_QUALITY = 85
+SECONDARY_INTERVAL = 0.3
+"""While the first view has input waiting, the others are drawn at most this often (s)."""
 
 
 def set_render_threads(n: int) -> None:
@@ -106,7 +109,7 @@ class Session:
         self.format = "jpeg"
         self.stale: set = set()
         self.state_stale = False
-        self.skipped: dict = {}
+        self.drawn_at: dict = {}
         self.first_view = None
         self.seq = 0
         self.wake = asyncio.Event()
@@ -230,12 +233,13 @@ class Session:
             tutor, seq, fmt = self.tutor, self.seq, self.format
             job = tutor.job(set(views))
             for i, view in enumerate(views):
-                if i > 0 and view in self.stale and self.skipped.get(view, 0) < 1:
-                    # newer input is waiting: draw the first view again first,
-                    # this one on the next round (but never skip it twice running)
-                    self.skipped[view] = self.skipped.get(view, 0) + 1
+                if (i > 0 and views[0] in self.stale
+                        and time.perf_counter() - self.drawn_at.get(view, 0.0) < SECONDARY_INTERVAL):
+                    # newer input for the first view is waiting: draw that first, and
+                    # this one when the input pauses (or SECONDARY_INTERVAL has passed)
+                    self.stale.add(view)
                     continue
-                self.skipped[view] = 0
+                self.drawn_at[view] = time.perf_counter()
                 self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
                 try:
                     header, data = await self.inflight

@@ -27,7 +27,7 @@ from .worldview import font
 
 __all__ = ["ShadingTutor", "SIZE", "SHADINGS"]
 
-SIZE = 340
+SIZE = 400
 MACH_W, MACH_H = 2 * SIZE + 14, SIZE
 SHADINGS = ("flat", "gouraud", "phong")
 MODELS = ("sphere", "torus", "teapot", "cylinder", "cube", "plane")
@@ -200,9 +200,10 @@ def mach_view(intensity: np.ndarray, row: float, surround: float, inhibition: fl
         d.text((x0 - 6, y), f"{t:g}", font=f, fill=(90, 98, 112), anchor="rm")
     d.line(pts(line_i), fill=(40, 44, 52), width=2)
     d.line(pts(line_p), fill=(230, 110, 20), width=2)
-    d.text((x0, 8), "scan line: intensity on screen", font=f, fill=(40, 44, 52), anchor="lm")
-    d.text((x0 + 200, 8), "perceived (centre - surround)", font=f, fill=(200, 90, 10),
-           anchor="lm")
+    d.line([(x0, 9), (x0 + 22, 9)], fill=(40, 44, 52), width=2)
+    d.text((x0 + 28, 9), "intensity on the screen", font=f, fill=(40, 44, 52), anchor="lm")
+    d.line([(x0 + 190, 9), (x0 + 212, 9)], fill=(230, 110, 20), width=2)
+    d.text((x0 + 218, 9), "response: centre - surround", font=f, fill=(200, 90, 10), anchor="lm")
     d.text(((x0 + x1) / 2, MACH_H - 14), "x (pixels along the yellow line)", font=f,
            fill=(90, 98, 112), anchor="mm")
     return np.asarray(out)

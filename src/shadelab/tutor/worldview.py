@@ -143,7 +143,7 @@ class _Pen:
         for a, b in zip(pts, pts[1:] + (pts[:1] if closed else [])):
             self.line(a, b, color, width, dash)
 
-    def dot(self, p, radius, fill, outline=(0, 0, 0, 255)):
+    def dot(self, p, radius, fill, outline=(0, 0, 0, 255), width=1):
         q = self.point(p)
         if q is None:
             return None
@@ -151,7 +151,7 @@ class _Pen:
         hid = self.hidden(x, y, z)
         f = fill[:3] + ((fill[3] if len(fill) > 3 else 255) // (3 if hid else 1),)
         self.draw.ellipse([x - radius, y - radius, x + radius, y + radius], fill=f, outline=outline,
-                          width=1)
+                          width=width)
         return x, y
 
     def label(self, p, text, color=(235, 235, 235, 255), dx=8, dy=-8, size=13):
@@ -214,10 +214,12 @@ def overlay(rgb: np.ndarray, v: dict, weye, geo: dict, depth=None) -> np.ndarray
             h = d * t
             c = eye + f * d
             rects.append([c - s * h - u * h, c + s * h - u * h, c + s * h + u * h, c - s * h + u * h])
-        for corner in rects[1]:
-            pen.line(eye, corner, frust, width=1)
-        pen.polyline(rects[0], frust, width=1, closed=True)
-        pen.polyline(rects[1], frust, width=1, closed=True)
+        faint = frust[:3] + (95,)
+        for near, corner in zip(rects[0], rects[1]):
+            pen.line(eye, near, frust, width=1)
+            pen.line(near, corner, faint, width=1)
+        pen.polyline(rects[0], frust, width=2, closed=True)
+        pen.polyline(rects[1], faint, width=1, closed=True)
         top = (rects[0][2] + rects[0][3]) / 2
         pen.line(top, top + u * 0.35, (255, 220, 120, 255), width=2)
         pen.line(eye, np.asarray(v["center"], np.float64), (200, 200, 215, 150), width=1, dash=6)
@@ -250,6 +252,6 @@ def overlay(rgb: np.ndarray, v: dict, weye, geo: dict, depth=None) -> np.ndarray
                     pen.line(p, q, cone, width=1)
                 pen.polyline(ring, cone, width=1, closed=True)
                 pen.arrow(p, p + sd * 1.2, (255, 160, 60, 255), width=2)
-            pen.dot(p, 7, lc)
+            pen.dot(p, 7, lc, outline=(255, 226, 90, 255), width=2)
             pen.label(p, "light" if cut == 180.0 else "spotlight", (255, 226, 90, 255))
     return np.asarray(img)

@@ -97,7 +97,7 @@ function painted(view, head) {
   const now = performance.now();
   S.frames[view] = (S.frames[view] || 0) + 1;
   S.frameSeq[view] = head.seq;
-  S.paintTimes.push({ view, t: now, seq: head.seq, render_ms: head.render_ms });
+  S.paintTimes.push({ view, t: now, seq: head.seq, render_ms: head.render_ms, encode_ms: head.encode_ms });
   if (S.paintTimes.length > 2000) S.paintTimes.splice(0, 1000);
   const keep = [];
   for (const p of S.pending) {

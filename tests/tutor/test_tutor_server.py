@@ -1,0 +1,210 @@
+"""The tutor server over real sockets: bad messages, closed sockets, static files, binding."""
+
+import json
+import socket
+import time
+
+import numpy as np
+import pytest
+
+from tutor_helpers import Client, decode
+
+
+def _status(server):
+    import httpx
+    return httpx.get(server.url + "api/status", timeout=10).json()
+
+
+def test_pages_and_static_files(server):
+    import httpx
+    for path in ("", "light-material", "light-position", "shading", "color"):
+        r = httpx.get(server.url + path, timeout=10)
+        assert r.status_code == 200 and "tutor.js" in r.text
+        assert r.headers["content-type"].startswith("text/html")
+        assert "default-src 'self'" in r.headers["content-security-policy"]
+    r = httpx.get(server.url + "static/tutor.js", timeout=10)
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/javascript")
+    assert httpx.get(server.url + "static/nope.js", timeout=10).status_code == 404
+
+
+def _raw_get(server, target, host=None):
+    with socket.create_connection(("127.0.0.1", server.port), timeout=10) as s:
+        s.sendall(f"GET {target} HTTP/1.1\r\nHost: {host or f'127.0.0.1:{server.port}'}\r\n"
+                  "Connection: close\r\n\r\n".encode())
+        data = b""
+        while chunk := s.recv(65536):
+            data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    return int(head.split()[1]), body
+
+
+@pytest.mark.parametrize("target", [
+    "/static/../server.py", "/static/..%2fserver.py", "/static/%2e%2e/server.py",
+    "/static/%2e%2e%2f%2e%2e%2f__init__.py", "/static/../../../../etc/passwd",
+    "/static/%2e%2e%2f%2e%2e%2f%2e%2e%2f%2e%2e%2f%2e%2e%2fetc%2fpasswd", "/static//etc/passwd",
+    "/static/.%2e/server.py", "/static/..\\server.py", "/static/%5c..%5cserver.py",
+    "/static/./tutor.js/../../server.py", "/../src/shadelab/tutor/server.py",
+    "/static/.hidden", "/static/C:/Windows/win.ini",
+])
+def test_static_files_refuse_path_traversal(server, target):
+    status, body = _raw_get(server, target)
+    assert status in (400, 404), (target, status)
+    assert b"import" not in body and b"root:" not in body
+
+
+def test_requests_for_another_host_are_refused(server):
+    # a page on another site resolving its name to 127.0.0.1 (DNS rebinding)
+    status, _ = _raw_get(server, "/", host="evil.example:80")
+    assert status == 400
+    status, _ = _raw_get(server, "/", host=f"localhost:{server.port}")
+    assert status == 200
+
+
+def test_websocket_from_another_origin_is_refused(server):
+    from websockets.exceptions import InvalidStatus
+    with pytest.raises((InvalidStatus, OSError, Exception)) as e:
+        c = Client(server.url, origin="http://evil.example")
+        c.hello("color")
+    assert "403" in str(e.value) or "1008" in str(e.value) or "closed" in str(e.value).lower()
+
+
+def test_bad_messages_get_an_error_reply_and_the_server_keeps_serving(server, client):
+    client.send_raw("{not json")
+    assert "not JSON" in client.text("error")["message"]
+    client.send_raw(json.dumps({"type": "set", "params": {"a": 1}}))
+    assert "hello" in client.text("error")["message"]
+    client.hello("light_material")
+    head, _ = client.frame("screen")
+    bad = [
+        ({"type": "set", "params": {"material_Kd[0]": 7}}, "out of range"),
+        ({"type": "set", "params": {"light_pos": [1, 2]}}, "list of 4"),
+        ({"type": "set", "params": {"spot_cutoff": 120}}, "0..90 or 180"),
+        ({"type": "set", "params": {"no_such": 1}}, "unknown parameter"),
+        ({"type": "set", "params": {"material_Se": "shiny"}}, "a number"),
+        ({"type": "model", "name": "bunny"}, "model: expected one of"),
+        ({"type": "preset", "name": "unobtainium"}, "unknown material"),
+        ({"type": "page", "name": "nope"}, "page: expected one of"),
+        ({"type": "rotate", "view": "screen", "dx": "x", "dy": 0}, "rotate.dx"),
+        ({"type": "click", "view": "diagram", "u": 0.5, "v": 0.5}, "not part of"),
+        ({"type": "obj", "name": "../../evil.txt", "text": "v 0 0 0"}, ".obj"),
+        ({"type": "obj", "name": "broken.obj", "text": "v 0 0\nf 1 2 3\n"}, "broken.obj"),
+    ]
+    for msg, says in bad:
+        seq = client.send(msg)
+        err = client.text("error", seq)
+        assert says in err["message"] and err["seq"] == seq, (msg, err)
+    # oversized, binary and deeply nested messages
+    client.send_raw(json.dumps({"type": "set", "params": {"x": "y" * 100_000}}))
+    assert "too large" in client.text("error")["message"]
+    client.send_raw(b"\x89PNG")
+    assert "binary" in client.text("error")["message"]
+    client.send_raw("[" * 50_000)
+    assert "not JSON" in client.text("error")["message"]
+    # a bad set changes nothing, even the values beside the bad one
+    seq = client.send({"type": "set", "params": {"material_Se": 50, "material_Ka[0]": 9}})
+    client.text("error", seq)
+    seq = client.send({"type": "set", "params": {"material_Ks[0]": 0.9}})
+    st = client.text("state", seq)
+    assert st["values"]["material_Se"] == 10.0 and st["values"]["material_Ks"][0] == 0.9
+    head, _ = client.frame("screen", seq)
+    assert head["seq"] >= seq
+    # and a fresh connection is served too
+    other = Client(server.url)
+    try:
+        other.hello("color")
+        other.frame("diagram")
+    finally:
+        other.close()
+
+
+def test_socket_closed_mid_frame_is_cleaned_up(server):
+    base = _status(server)["sessions"]
+    for _ in range(3):
+        c = Client(server.url)
+        c.send({"type": "hello", "tutor": "light_material"})
+        c.send({"type": "rotate", "view": "screen", "dx": 30, "dy": 5})
+        time.sleep(0.05)                    # the first frame is being drawn
+        c.ws.socket.close()                 # no close handshake: a vanished tab
+    end = time.monotonic() + 60
+    while time.monotonic() < end:
+        st = _status(server)
+        if st["sessions"] == base and st["in_flight"] == 0:
+            break
+        time.sleep(0.1)
+    assert st["sessions"] == base and st["in_flight"] == 0, st
+    c = Client(server.url)
+    try:
+        c.hello("light_position")
+        head, data = c.frame("screen")
+        assert decode(data).shape == (512, 512, 3)
+    finally:
+        c.close()
+
+
+def test_two_sockets_have_their_own_state(server):
+    a, b = Client(server.url), Client(server.url)
+    try:
+        a.hello("light_material")
+        b.hello("light_material")
+        a.frame("screen")
+        _, before = b.frame("screen")
+        seq = a.send({"type": "preset", "name": "ruby"})
+        st = a.text("state", seq)
+        assert st["values"]["material_Kd"][:3] == [0.61, 0.04, 0.04]
+        a.frame("screen", seq)
+        seq_b = b.send({"type": "ping"})
+        b.text("pong", seq_b)
+        seq_b = b.send({"type": "format", "value": "jpeg"})
+        st_b = b.text("state", seq_b)
+        assert st_b["values"]["material_Kd"][:3] == [0.43, 0.47, 0.54]
+        _, after = b.frame("screen", seq_b)
+        assert np.abs(decode(after).astype(int) - decode(before).astype(int)).max() <= 8
+    finally:
+        a.close()
+        b.close()
+
+
+def test_drag_bursts_do_not_queue_frames(server, client):
+    """Thirty drag messages at once are answered by a few frames, the last with the last seq."""
+    client.hello("light_material")
+    client.frame("screen")
+    client.frame("world")
+    last = 0
+    for k in range(30):
+        last = client.send({"type": "rotate", "view": "screen", "dx": 3, "dy": 1})
+    frames = []
+    while True:
+        head, _ = client.frame("screen")
+        frames.append(head["seq"])
+        if head["seq"] >= last:
+            break
+    assert len(frames) <= 6, frames
+    st = client.text("state", last)
+    assert st["values"]["spin"] == [20.0 + 15.0, -30.0 + 45.0]
+
+
+def test_non_loopback_bind_needs_to_be_asked_for():
+    from shadelab.tutor.server import TutorServer, check_host
+    for host in ("0.0.0.0", "::", "192.168.1.10", "example.org"):
+        with pytest.raises(ValueError, match="allow-remote"):
+            TutorServer(host, 0)
+    for host in ("127.0.0.1", "localhost", "::1", "127.0.0.2"):
+        assert check_host(host) == host
+    assert check_host("0.0.0.0", allow_remote=True) == "0.0.0.0"
+
+
+def test_cli_refuses_non_loopback_and_prints_the_url(capsys):
+    import argparse
+
+    from shadelab.tutor import cli
+    p = argparse.ArgumentParser()
+    sub = p.add_subparsers(dest="command")
+    cli.add_parser(sub)
+    args = p.parse_args(["tutor", "--host", "0.0.0.0", "--port", "0"])
+    assert cli.run(args) == 2
+    assert "--allow-remote" in capsys.readouterr().err
+    args = p.parse_args(["tutor", "--port", "70000"])
+    assert cli.run(args) == 2
+    from shadelab.cli import build_parser
+    args = build_parser().parse_args(["tutor", "--port", "0", "--open"])
+    assert args.command == "tutor" and args.open and args.host == "127.0.0.1"
