@@ -233,3 +233,17 @@ def test_packing_moves_lights_to_eye_space():
     L = pack_lights([PointLight((1, 2, 3)), DirectionalLight((0, -1, 0))], view)
     np.testing.assert_allclose(L[0, pk.POS:pk.POS + 3], [1, 2, -2])
     np.testing.assert_allclose(L[1, pk.POS:pk.POS + 3], [0, 1, 0])
+
+
+def test_cone_on_a_directional_row():
+    """OpenGL applies GL_SPOT_CUTOFF/EXPONENT to w = 0 lights as well: with L fixed,
+    the factor is one constant (or 0 outside the cone)."""
+    from shadelab.lighting.packing import DIRECTIONAL, light_row
+    m = pack_materials([Material(ambient=0, diffuse=1)])
+    P, N = np.zeros((1, 3)), np.array([[0, 0, 1.0]])
+    for axis, expect in (((0, 0.2, -1), (1 / math.sqrt(1.04)) ** 4), ((0, 1, -0.2), 0.0)):
+        L = light_row(DIRECTIONAL, (0, 0, 1), 0, 1, 0, axis, cutoff=45, exponent=4)[None]
+        model = pack_model(LightModel(ambient=0, overflow="none"))
+        for f in (shade_reference, shade, shade_fast):
+            got = f(P, N, np.zeros(1, int), L, m, model)[0][0]
+            np.testing.assert_allclose(got, expect, rtol=1e-5, atol=1e-7)

@@ -107,15 +107,15 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
             f_att = 1.0 / (lights[i, ATT] + lights[i, ATT + 1] * d + lights[i, ATT + 2] * d * d)
             if lights[i, ATT_CAP] != 0.0:
                 f_att = min(f_att, 1.0)
-            if lights[i, COS_CUT] != NO_CONE:
-                cos_phi = -(lx * lights[i, SPOT_DIR] + ly * lights[i, SPOT_DIR + 1] + lz * lights[i, SPOT_DIR + 2])
-                if cos_phi < lights[i, COS_CUT]:
-                    continue          # outside the cone: the whole light is off
-                spot = power(max(cos_phi, 0.0), lights[i, SPOT_EXP])
-                if lights[i, COS_INNER] > lights[i, COS_CUT]:
-                    t = (cos_phi - lights[i, COS_CUT]) / (lights[i, COS_INNER] - lights[i, COS_CUT])
-                    t = min(max(t, 0.0), 1.0)
-                    spot *= t * t * (3.0 - 2.0 * t)
+        if lights[i, COS_CUT] != NO_CONE:      # OpenGL cones w = 0 lights too
+            cos_phi = -(lx * lights[i, SPOT_DIR] + ly * lights[i, SPOT_DIR + 1] + lz * lights[i, SPOT_DIR + 2])
+            if cos_phi < lights[i, COS_CUT]:
+                continue          # outside the cone: the whole light is off
+            spot = power(max(cos_phi, 0.0), lights[i, SPOT_EXP])
+            if lights[i, COS_INNER] > lights[i, COS_CUT]:
+                t = (cos_phi - lights[i, COS_CUT]) / (lights[i, COS_INNER] - lights[i, COS_CUT])
+                t = min(max(t, 0.0), 1.0)
+                spot *= t * t * (3.0 - 2.0 * t)
         k = f_att * spot
         n_dot_l = nx * lx + ny * ly + nz * lz
         diffuse = max(n_dot_l, 0.0)
@@ -333,21 +333,21 @@ def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_
                 d = d2 * inv
                 S[_LX, j], S[_LY, j], S[_LZ, j] = ax * inv, ay * inv, az * inv
                 S[_K, j] = min(one / (c1 + c2 * d + c3 * d2), cap)
-            if lights[i, COS_CUT] != NO_CONE:
-                sx, sy, sz = f32(lights[i, SPOT_DIR]), f32(lights[i, SPOT_DIR + 1]), f32(lights[i, SPOT_DIR + 2])
-                cut, inner = f32(lights[i, COS_CUT]), f32(lights[i, COS_INNER])
-                for j in range(k):
-                    S[_HL, j] = max(-(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz), zero)
-                _pow_rows(S, _HL, _SP, lights[i, SPOT_EXP], k)
-                width = inner - cut if inner > cut else one
-                smooth = inner > cut
-                for j in range(k):
-                    cos_phi = -(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz)
-                    s = S[_SP, j] if cos_phi >= cut else zero
-                    if smooth:
-                        t = min(max((cos_phi - cut) / width, zero), one)
-                        s *= t * t * (f32(3.0) - f32(2.0) * t)
-                    S[_K, j] *= s
+        if lights[i, COS_CUT] != NO_CONE:
+            sx, sy, sz = f32(lights[i, SPOT_DIR]), f32(lights[i, SPOT_DIR + 1]), f32(lights[i, SPOT_DIR + 2])
+            cut, inner = f32(lights[i, COS_CUT]), f32(lights[i, COS_INNER])
+            for j in range(k):
+                S[_HL, j] = max(-(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz), zero)
+            _pow_rows(S, _HL, _SP, lights[i, SPOT_EXP], k)
+            width = inner - cut if inner > cut else one
+            smooth = inner > cut
+            for j in range(k):
+                cos_phi = -(S[_LX, j] * sx + S[_LY, j] * sy + S[_LZ, j] * sz)
+                s = S[_SP, j] if cos_phi >= cut else zero
+                if smooth:
+                    t = min(max((cos_phi - cut) / width, zero), one)
+                    s *= t * t * (f32(3.0) - f32(2.0) * t)
+                S[_K, j] *= s
         for j in range(k):
             S[_NDL, j] = S[_NX, j] * S[_LX, j] + S[_NY, j] * S[_LY, j] + S[_NZ, j] * S[_LZ, j]
         if blinn:

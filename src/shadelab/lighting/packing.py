@@ -77,14 +77,16 @@ def light_row(kind, position, ambient, diffuse, specular, spot_direction=(0, 0, 
     kind : DIRECTIONAL, POINT or SPOT
     position : 3-vector; for DIRECTIONAL the direction *towards* the light
         (normalised here).
-    cutoff, smooth : degrees; cutoff 180 means no cone.
+    cutoff, smooth : degrees; cutoff 180 means no cone. A directional row may
+        carry a cone too (OpenGL's spot factor on a w = 0 light; constant over
+        the scene since L is).
     """
     row = np.zeros(LIGHT_WIDTH)
     row[KIND] = kind
     row[POS:POS + 3] = _unit(position) if kind == DIRECTIONAL else position
     row[AMB:AMB + 3], row[DIF:DIF + 3], row[SPE:SPE + 3] = ambient, diffuse, specular
     row[SPOT_DIR:SPOT_DIR + 3] = _unit(spot_direction)
-    if kind == SPOT and cutoff != 180.0:
+    if kind in (SPOT, DIRECTIONAL) and cutoff != 180.0:   # GL cones w = 0 lights too
         row[COS_CUT] = math.cos(math.radians(cutoff))
         row[COS_INNER] = math.cos(math.radians(max(cutoff - smooth, 0.0)))
     else:

@@ -111,7 +111,7 @@ def shade_reference(P, N, mat_ids, lights, materials, model, colors=None, cm_mod
             if light[ATT_CAP]:
                 f_att = np.minimum(f_att, 1.0)
         spot = np.ones(n)
-        if light[KIND] != DIRECTIONAL and light[COS_CUT] != NO_CONE:
+        if light[COS_CUT] != NO_CONE:       # OpenGL applies a cone to w = 0 lights too
             cos_phi = _dot(-L, np.broadcast_to(light[SPOT_DIR:SPOT_DIR + 3], (n, 3)))
             spot = np.where(cos_phi >= light[COS_CUT],
                             np.maximum(cos_phi, 0.0) ** light[SPOT_EXP], 0.0)

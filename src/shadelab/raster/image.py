@@ -11,10 +11,11 @@ __all__ = ["Image", "to_uint8"]
 
 
 def to_uint8(color: np.ndarray) -> np.ndarray:
-    """Float colour in [0, 1] -> uint8, rounding to nearest (values outside are clamped;
-    NaN becomes 0)."""
+    """Float colour in [0, 1] -> uint8 as OpenGL implementations (Mesa) write it:
+    ``rint(float32(c) * 255)``, rounding to nearest with ties to even. Values
+    outside [0, 1] are clamped; NaN becomes 0."""
     c = np.nan_to_num(np.asarray(color, dtype=np.float32), nan=0.0)
-    return np.floor(np.clip(c, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+    return np.rint(np.clip(c, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
 
 
 @dataclass
