@@ -10,7 +10,7 @@ from shadelab.scene.shapes import Sphere
 
 
 def _brute(v, f, o, d):
-    """Nearest hit of one ray on all triangles (Moller-Trumbore in NumPy, float64)."""
+    """Distance of one ray to every triangle, inf for a miss (Moller-Trumbore in NumPy, float64)."""
     a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
     e1, e2 = b - a, c - a
     p = np.cross(d, e2)
@@ -23,7 +23,7 @@ def _brute(v, f, o, d):
         w = (q @ d) * inv
         t = np.einsum("ij,ij->i", e2, q) * inv
     ok = (det != 0) & (u >= 0) & (w >= 0) & (u + w <= 1) & (t > 1e-9)
-    return t[ok].min() if ok.any() else np.inf
+    return np.where(ok, t, np.inf)
 
 
 def test_closest_hit_matches_brute_force_on_a_triangle_soup():
@@ -41,12 +41,12 @@ def test_closest_hit_matches_brute_force_on_a_triangle_soup():
         d = rng.uniform(-0.5, 0.5, 3) - o
         d /= np.linalg.norm(d)
         t, k, u, w = closest_hit(bvh.nodes, bvh.node_ints, bvh.tris, *o, *d, 1e-9, np.inf, stack, tstack)
-        ref = _brute(v, f, o, d)
+        all_t = _brute(v, f, o, d)
+        ref = all_t.min()
         if np.isfinite(ref):
             hits += 1
             assert abs(t - ref) < 1e-5 * max(1, ref)
-            assert bvh.order[k] == np.argmin(np.abs([_brute(v, f[i:i + 1], o, d) - ref
-                                                     for i in range(len(f))]))
+            assert bvh.order[k] == np.argmin(all_t)
         else:
             assert k == -1
     assert hits > 100
