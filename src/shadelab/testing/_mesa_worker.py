@@ -474,6 +474,10 @@ def main(argv):
             msg = _recv(r)
         except EOFError:
             return 0
+        except Exception:
+            _send(w, ("error", "the request could not be unpickled in the Mesa worker "
+                               "(is the program importable there?):\n" + traceback.format_exc()))
+            continue
         op = msg[0]
         if op == "quit":
             return 0

@@ -65,14 +65,31 @@ class MesaUnavailable(MesaError):
 # framing: 8-byte little-endian length, then a pickle
 # ---------------------------------------------------------------------------
 
+def _by_value(obj) -> bool:
+    """Functions the worker cannot import by name (defined in ``__main__``, lambdas,
+    closures) travel by value."""
+    if callable(obj):
+        mod = getattr(obj, "__module__", None)
+        qual = getattr(obj, "__qualname__", "")
+        return mod in (None, "__main__") or "<" in qual
+    if isinstance(obj, (tuple, list)):
+        return any(_by_value(o) for o in obj)
+    if isinstance(obj, dict):
+        return any(_by_value(o) for o in obj.values())
+    return False
+
+
 def _dumps(obj) -> bytes:
+    if _by_value(obj):
+        try:
+            import cloudpickle
+            return cloudpickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+        except ImportError:
+            pass
     try:
         return pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
     except (pickle.PicklingError, AttributeError, TypeError):
-        try:
-            import cloudpickle
-        except ImportError:
-            raise
+        import cloudpickle
         return cloudpickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
 
 

@@ -1,0 +1,72 @@
+"""Primitive assembly: OpenGL's primitive types as triangles with provoking vertices.
+
+The decompositions are those Mesa's llvmpipe uses (measured against it):
+strips alternate winding, fans and polygons pivot on the first vertex, a
+quad-strip cell (v2i, v2i+1, v2i+3, v2i+2) is split along v2i-v2i+3, and a
+quad (v0, v1, v2, v3) along v1-v3 -- except in one case, where llvmpipe's
+pass-through path splits it along v0-v2: a non-indexed draw (``glBegin``/
+``glEnd``, ``glDrawArrays``; not a display list, not ``glDrawElements``)
+all of whose vertices lie inside the clip volume. ``quads_02`` selects that
+split; the caller decides (see ``Context``). The provoking vertex (whose
+colour a flat-shaded primitive takes, OpenGL 2.1 table 2.2) is the last
+vertex of each independent triangle, strip or fan triangle, quad and
+quad-strip cell, and the *first* vertex of a polygon.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .constants import (GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
+                        GL_TRIANGLES)
+
+__all__ = ["decompose", "TRIANGLE_MODES"]
+
+TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
+                  GL_POLYGON)
+_EMPTY = (np.zeros((0, 3), np.int64), np.zeros(0, np.int64))
+
+
+def decompose(mode: int, n: int, quads_02: bool = False):
+    """Triangles of a primitive of ``n`` vertices numbered 0..n-1.
+
+    Returns ``faces`` (m, 3) int64 and ``prov`` (m,) int64. Incomplete
+    trailing vertices are ignored, as OpenGL ignores them.
+    """
+    if mode == GL_TRIANGLES:
+        k = n // 3
+        f = np.arange(3 * k, dtype=np.int64).reshape(k, 3)
+        return f, f[:, 2].copy()
+    if mode == GL_TRIANGLE_STRIP:
+        if n < 3:
+            return _EMPTY
+        i = np.arange(n - 2, dtype=np.int64)
+        odd = (i & 1).astype(bool)
+        f = np.stack([np.where(odd, i + 1, i), np.where(odd, i, i + 1), i + 2], -1)
+        return f, i + 2
+    if mode == GL_TRIANGLE_FAN:
+        if n < 3:
+            return _EMPTY
+        i = np.arange(1, n - 1, dtype=np.int64)
+        f = np.stack([np.zeros_like(i), i, i + 1], -1)
+        return f, i + 1
+    if mode == GL_POLYGON:
+        if n < 3:
+            return _EMPTY
+        i = np.arange(1, n - 1, dtype=np.int64)
+        f = np.stack([i, i + 1, np.zeros_like(i)], -1)
+        return f, np.zeros_like(i)
+    if mode == GL_QUADS:
+        k = n // 4
+        b = 4 * np.arange(k, dtype=np.int64)
+        if quads_02:
+            f = np.stack([np.stack([b, b + 1, b + 2], -1), np.stack([b, b + 2, b + 3], -1)], 1)
+        else:
+            f = np.stack([np.stack([b, b + 1, b + 3], -1), np.stack([b + 1, b + 2, b + 3], -1)], 1)
+        return f.reshape(-1, 3), np.repeat(b + 3, 2)
+    if mode == GL_QUAD_STRIP:
+        k = (n - 2) // 2 if n >= 4 else 0
+        b = 2 * np.arange(k, dtype=np.int64)
+        f = np.stack([np.stack([b + 2, b, b + 3], -1), np.stack([b, b + 1, b + 3], -1)], 1)
+        return f.reshape(-1, 3), np.repeat(b + 3, 2)
+    raise ValueError(f"not a triangle primitive: {mode:#x}")

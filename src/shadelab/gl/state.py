@@ -1,0 +1,122 @@
+"""The lighting state of an OpenGL 2.1 context, with every default of the specification.
+
+Values are stored as OpenGL stores them: float32, light positions and spot
+directions in eye coordinates (transformed by the modelview matrix in force
+when ``glLight`` was called).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .constants import (GL_AMBIENT_AND_DIFFUSE, GL_CCW, GL_BACK, GL_EXP, GL_FRONT_AND_BACK,
+                        GL_LESS, GL_SINGLE_COLOR, GL_SMOOTH)
+
+f32 = np.float32
+MAX_LIGHTS = 8
+
+
+def vec4(*v) -> np.ndarray:
+    return np.array(v, dtype=f32)
+
+
+class Light:
+    """One of GL_LIGHT0..7 (OpenGL 2.1, table 6.9/6.10 defaults)."""
+
+    __slots__ = ("ambient", "diffuse", "specular", "position", "spot_direction",
+                 "spot_exponent", "spot_cutoff", "constant", "linear", "quadratic")
+
+    def __init__(self, index: int):
+        on = 1.0 if index == 0 else 0.0
+        self.ambient = vec4(0, 0, 0, 1)
+        self.diffuse = vec4(on, on, on, 1)
+        self.specular = vec4(on, on, on, 1)
+        self.position = vec4(0, 0, 1, 0)
+        self.spot_direction = np.array([0, 0, -1], f32)
+        self.spot_exponent = f32(0)
+        self.spot_cutoff = f32(180)
+        self.constant = f32(1)
+        self.linear = f32(0)
+        self.quadratic = f32(0)
+
+    def copy(self) -> "Light":
+        c = Light.__new__(Light)
+        for k in Light.__slots__:
+            v = getattr(self, k)
+            setattr(c, k, v.copy() if isinstance(v, np.ndarray) else v)
+        return c
+
+    @property
+    def cos_cutoff(self) -> float:
+        """Mesa's ``_CosCutoff``: cos of the cutoff in float32."""
+        return float(f32(math.cos(float(self.spot_cutoff) * math.pi / 180.0)))
+
+
+class Material:
+    """One face's material (OpenGL 2.1, table 6.8 defaults)."""
+
+    __slots__ = ("ambient", "diffuse", "specular", "emission", "shininess")
+
+    def __init__(self):
+        self.ambient = vec4(0.2, 0.2, 0.2, 1)
+        self.diffuse = vec4(0.8, 0.8, 0.8, 1)
+        self.specular = vec4(0, 0, 0, 1)
+        self.emission = vec4(0, 0, 0, 1)
+        self.shininess = f32(0)
+
+    def copy(self) -> "Material":
+        c = Material.__new__(Material)
+        c.ambient, c.diffuse = self.ambient.copy(), self.diffuse.copy()
+        c.specular, c.emission = self.specular.copy(), self.emission.copy()
+        c.shininess = self.shininess
+        return c
+
+    def key(self) -> bytes:
+        return (self.ambient.tobytes() + self.diffuse.tobytes() + self.specular.tobytes()
+                + self.emission.tobytes() + f32(self.shininess).tobytes())
+
+
+class LightModel:
+    __slots__ = ("ambient", "local_viewer", "two_side", "color_control")
+
+    def __init__(self):
+        self.ambient = vec4(0.2, 0.2, 0.2, 1)
+        self.local_viewer = False
+        self.two_side = False
+        self.color_control = GL_SINGLE_COLOR
+
+
+class Fog:
+    __slots__ = ("mode", "density", "start", "end", "color", "index")
+
+    def __init__(self):
+        self.mode = GL_EXP
+        self.density = f32(1)
+        self.start = f32(0)
+        self.end = f32(1)
+        self.color = vec4(0, 0, 0, 0)
+        self.index = f32(0)
+
+
+class Raster:
+    """Rasterization and per-fragment state."""
+
+    __slots__ = ("shade_model", "front_face", "cull_face_mode", "depth_func", "depth_mask",
+                 "depth_range", "clear_color", "clear_depth", "viewport", "scissor",
+                 "color_material_face", "color_material_mode")
+
+    def __init__(self, width, height):
+        self.shade_model = GL_SMOOTH
+        self.front_face = GL_CCW
+        self.cull_face_mode = GL_BACK
+        self.depth_func = GL_LESS
+        self.depth_mask = True
+        self.depth_range = (0.0, 1.0)
+        self.clear_color = vec4(0, 0, 0, 0)
+        self.clear_depth = 1.0
+        self.viewport = (0, 0, int(width), int(height))
+        self.scissor = (0, 0, int(width), int(height))
+        self.color_material_face = GL_FRONT_AND_BACK
+        self.color_material_mode = GL_AMBIENT_AND_DIFFUSE

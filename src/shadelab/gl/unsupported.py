@@ -1,0 +1,60 @@
+"""OpenGL, GLU and GLUT functions outside shadelab.gl's scope.
+
+shadelab.gl covers what lighting code uses (see ``docs/gl.md``). Calling
+anything listed here raises ``NotImplementedError`` naming the function, so
+course code that strays beyond lighting fails loudly instead of drawing
+something else.
+"""
+
+from __future__ import annotations
+
+__all__ = []
+
+_WHY = {
+    "texturing": """glTexImage1D glTexImage2D glTexImage3D glTexSubImage2D glBindTexture glGenTextures
+        glDeleteTextures glCopyTexImage2D glTexGeni glTexGenf glTexGenfv glTexGendv glGenerateMipmap
+        gluBuild2DMipmaps gluBuild1DMipmaps gluScaleImage glActiveTexture glClientActiveTexture
+        glMultiTexCoord2f""",
+    "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
+        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv glReadBuffer glDrawBuffer
+        glAccum glClearAccum""",
+    "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
+        glBlendColor glLogicOp glSampleCoverage""",
+    "clip planes": "glClipPlane glGetClipPlane",
+    "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
+        glPopName glLoadName glPassThrough gluPickMatrix""",
+    "evaluators": """glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glEvalCoord1f
+        glEvalCoord2f glEvalPoint1 glEvalPoint2 gluNewNurbsRenderer gluNurbsSurface""",
+    "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
+    "stipples and line state": "glLineStipple glPolygonStipple",
+    "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader
+        glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
+        glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
+        glBindVertexArray""",
+    "GLU tessellation and projection": """gluNewTess gluTessCallback gluTessBeginPolygon gluProject
+        gluUnProject gluErrorString""",
+    "windows and events (GLUT)": """glutInit glutInitDisplayMode glutInitWindowSize
+        glutInitWindowPosition glutCreateWindow glutDisplayFunc glutReshapeFunc glutIdleFunc
+        glutKeyboardFunc glutMouseFunc glutMotionFunc glutMainLoop glutSwapBuffers
+        glutPostRedisplay glutTimerFunc glutGet""",
+    "wireframe and other GLUT shapes": """glutWireSphere glutWireCube glutWireTorus glutWireCone
+        glutWireTeapot glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
+        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon
+        glutBitmapCharacter glutStrokeCharacter""",
+    "points and lines": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
+}
+
+
+def _make(name, why):
+    def fn(*args, **kwargs):
+        raise NotImplementedError(f"{name}: {why} is outside the scope of shadelab.gl "
+                                  "(fixed-function lighting); see docs/gl.md")
+    fn.__name__ = fn.__qualname__ = name
+    fn.__doc__ = f"Not supported ({why}): raises NotImplementedError."
+    return fn
+
+
+for _why, _names in _WHY.items():
+    for _name in _names.split():
+        globals()[_name] = _make(_name, _why)
+        __all__.append(_name)
