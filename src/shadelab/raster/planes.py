@@ -1,0 +1,327 @@
+"""Attribute interpolation with float32 plane equations, as Mesa's llvmpipe does it.
+
+``shade.resolve`` interpolates with double-precision barycentrics, which is
+the mathematically exact value; an 8-bit picture of it differs from an
+OpenGL implementation's in the last bit wherever a colour lies within
+about 1e-6 of a rounding boundary (about 1 % of Gouraud pixels against
+llvmpipe). This module reproduces llvmpipe's arithmetic instead
+(``lp_state_setup.c``, ``lp_bld_interp.c``), which makes those pixels
+identical too:
+
+* per triangle, from the float32 window coordinates (xw, yw) and 1/w of its
+  vertices v0, v1, v2 *in submission order*::
+
+      x0c, y0c = xw0 - 0.5, yw0 - 0.5
+      dx01, dy01 = xw0 - xw1, yw0 - yw1;  dx20, dy20 = xw2 - xw0, yw2 - yw0
+      ooa = 1 / (dx01 dy20 - dy01 dx20)
+      plane(a0, a1, a2):  da01 = a0 - a1,  da20 = a2 - a0
+          dadx = da01 dy20 ooa - da20 dy01 ooa
+          dady = da20 dx01 ooa - da01 dx20 ooa
+          a_0  = a0 - (dadx x0c + dady y0c)
+
+* perspective-correct attributes are premultiplied by 1/w; at the pixel
+  (x, y) (integers) ``A = fma(dady, y, fma(dadx, x, a_0))`` and the value is
+  ``A * (1 / W)``, W being the interpolated 1/w. All float32.
+
+``notes/llvmpipe_interpolation_proto.py`` and ``tests/conformance`` compare it
+with Mesa. Coverage still comes from ``kernels.rasterize``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ..lighting.packing import ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR, \
+    ATM_MODE, ATM_START
+
+__all__ = ["window_f32", "setup_planes", "resolve_planes", "setup_planes_phong", "count_rows",
+           "gather_planes", "scatter_planes", "K_PRIMARY", "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W"]
+
+f32 = np.float32
+K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W = 0, 3, 6, 7, 8
+N_ATTR = 9
+
+
+@njit(cache=True, inline="always")
+def _fma(a, b, c):
+    """float32 fused multiply-add (the product and sum exact in float64, one rounding)."""
+    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+
+
+@njit(parallel=True, cache=True)
+def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
+    """Clip (n, 4) float32 -> float32 window x, y and 1/w, llvmpipe's viewport transform."""
+    sx, tx = np.float32(vw * 0.5), np.float32(vx + vw * 0.5)
+    sy, ty = np.float32(vh * 0.5), np.float32(vy + vh * 0.5)
+    one = np.float32(1.0)
+    for i in prange(clip.shape[0]):
+        w = np.float32(clip[i, 3])
+        iw = one / w if w != 0 else np.float32(0.0)
+        xw[i] = np.float32(np.float32(np.float32(clip[i, 0]) * iw) * sx) + tx
+        yw[i] = np.float32(np.float32(np.float32(clip[i, 1]) * iw) * sy) + ty
+        oow[i] = iw
+
+
+@njit(parallel=True, cache=True)
+def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
+                 va, ba, fogz, cvert, coef, ctri):
+    """Plane coefficients (m, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle.
+
+    faces : (m, 3) vertex indices of the drawn (clipped) triangles; src : (m,) the
+    input primitive triangle each came from; prov : provoking vertex per *input*
+    triangle. vp/vs (primary/secondary RGB), va (alpha), fogz (fog coordinate) per
+    vertex, bp/bs/ba the back-face colours (two-sided lighting). Flat triangles get
+    constant colour planes from the provoking vertex; the fog coordinate and 1/w are
+    always interpolated. ``cvert`` (n,) marks vertices whose colour is a uniform of
+    the draw (not a per-vertex attribute): their triangles get the exact constant
+    (``ctri[t] = 1``), as a shader reading the uniform does.
+    """
+    half = np.float32(0.5)
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    for t in prange(faces.shape[0]):
+        if seen[t] == 0:
+            continue
+        i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+        x0c = xw[i0] - half
+        y0c = yw[i0] - half
+        dx01 = xw[i0] - xw[i1]
+        dy01 = yw[i0] - yw[i1]
+        dx20 = xw[i2] - xw[i0]
+        dy20 = yw[i2] - yw[i0]
+        e = dx01 * dy20
+        f = dy01 * dx20
+        ooa = one / (e - f)
+        dx20o, dy20o = dx20 * ooa, dy20 * ooa
+        dx01o, dy01o = dx01 * ooa, dy01 * ooa
+        w0, w1, w2 = oow[i0], oow[i1], oow[i2]
+        back = two_sided and facing[t] < 0
+        const = cvert[prov[src[t]]] != 0
+        ctri[t] = 1 if const else 0
+        for k in range(N_ATTR):
+            if k < 3:
+                arr_f, arr_b, c = vp, bp, k
+            elif k < 6:
+                arr_f, arr_b, c = vs, bs, k - 3
+            elif k == K_ALPHA:
+                arr_f, arr_b, c = va, ba, 0
+            elif k == K_FOG:
+                arr_f, arr_b, c = fogz, fogz, 0
+            else:
+                arr_f, arr_b, c = fogz, fogz, -1
+            arr = arr_b if back else arr_f
+            if (flat or const) and k <= K_ALPHA:
+                v = prov[src[t]]
+                coef[t, k, 0] = arr[v, c]
+                coef[t, k, 1] = zero
+                coef[t, k, 2] = zero
+                continue
+            if c < 0:                       # 1/w itself
+                a0, a1, a2 = w0, w1, w2
+            else:
+                a0 = arr[i0, c] * w0
+                a1 = arr[i1, c] * w1
+                a2 = arr[i2, c] * w2
+            da01 = a0 - a1
+            da20 = a2 - a0
+            dadx = da01 * dy20o - da20 * dy01o
+            dady = da20 * dx01o - da01 * dx20o
+            coef[t, k, 0] = a0 - (dadx * x0c + dady * y0c)
+            coef[t, k, 1] = dadx
+            coef[t, k, 2] = dady
+
+
+@njit(cache=True, inline="always")
+def _fog_factor(z, atm):
+    mode = int(atm[ATM_MODE])
+    if mode == ATM_LINEAR:
+        f = (atm[ATM_END] - z) / (atm[ATM_END] - atm[ATM_START])
+    elif mode == ATM_EXP:
+        f = math.exp(-atm[ATM_DENSITY] * z)
+    elif mode == ATM_EXP2:
+        dz = atm[ATM_DENSITY] * z
+        f = math.exp(-dz * dz)
+    else:
+        f = 1.0
+    return min(max(f, 0.0), 1.0)
+
+
+@njit(parallel=True, cache=True)
+def resolve_planes(tri, tri_offset, coef, ctri, flat, atm, out, alpha):
+    """Colour and alpha of every pixel this draw owns (flat or Gouraud), fog applied
+    per pixel from the interpolated eye-plane distance (``atm`` packed, mode 0 off)."""
+    H, W = tri.shape
+    m = coef.shape[0]
+    use_fog = atm[ATM_MODE] != 0.0
+    one = np.float32(1.0)
+    for y in prange(H):
+        yf = np.float32(y)
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                continue
+            xf = np.float32(x)
+            Wi = _fma(coef[t, K_W, 2], yf, _fma(coef[t, K_W, 1], xf, coef[t, K_W, 0]))
+            inv = one / Wi
+            r = g = b = a = np.float32(0.0)
+            const = flat or ctri[t] != 0
+            for c in range(3):
+                if const:
+                    p = coef[t, c, 0]
+                    s = coef[t, K_SECONDARY + c, 0]
+                else:
+                    p = _fma(coef[t, c, 2], yf, _fma(coef[t, c, 1], xf, coef[t, c, 0])) * inv
+                    k = K_SECONDARY + c
+                    s = _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0])) * inv
+                v = p + s
+                if c == 0:
+                    r = v
+                elif c == 1:
+                    g = v
+                else:
+                    b = v
+            if const:
+                a = coef[t, K_ALPHA, 0]
+            else:
+                a = _fma(coef[t, K_ALPHA, 2], yf, _fma(coef[t, K_ALPHA, 1], xf,
+                                                        coef[t, K_ALPHA, 0])) * inv
+            r = min(max(r, np.float32(0.0)), one)
+            g = min(max(g, np.float32(0.0)), one)
+            b = min(max(b, np.float32(0.0)), one)
+            if use_fog:
+                z = _fma(coef[t, K_FOG, 2], yf, _fma(coef[t, K_FOG, 1], xf, coef[t, K_FOG, 0])) * inv
+                f = _fog_factor(np.float64(z), atm)
+                r = np.float32(f * r + (1.0 - f) * atm[ATM_COLOR])
+                g = np.float32(f * g + (1.0 - f) * atm[ATM_COLOR + 1])
+                b = np.float32(f * b + (1.0 - f) * atm[ATM_COLOR + 2])
+            out[y, x, 0] = r
+            out[y, x, 1] = g
+            out[y, x, 2] = b
+            alpha[y, x] = min(max(a, np.float32(0.0)), one)
+
+
+@njit(parallel=True, cache=True)
+def count_rows(tri, tri_offset, m, counts):
+    H, W = tri.shape
+    for y in prange(H):
+        c = 0
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t >= 0 and t < m:
+                c += 1
+        counts[y] = c
+
+
+@njit(parallel=True, cache=True)
+def gather_planes(tri, tri_offset, pcoef, facing, two_sided, fmat, back_offset, row_start,
+                  Pc, Nc, Cc, midc):
+    """Per-pixel (Phong) inputs from planes: eye position, normal (renormalised, negated on
+    back faces under two-sided lighting), colour, material row; packed row by row.
+
+    pcoef : (m, 10, 3) planes of eye x, y, z, normal x, y, z, colour r, g, b and 1/w
+    (attributes premultiplied by 1/w)."""
+    H, W = tri.shape
+    m = pcoef.shape[0]
+    one = np.float32(1.0)
+    for y in prange(H):
+        yf = np.float32(y)
+        k = row_start[y]
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                continue
+            xf = np.float32(x)
+            Wi = _fma(pcoef[t, 9, 2], yf, _fma(pcoef[t, 9, 1], xf, pcoef[t, 9, 0]))
+            inv = one / Wi
+            px = _fma(pcoef[t, 0, 2], yf, _fma(pcoef[t, 0, 1], xf, pcoef[t, 0, 0])) * inv
+            py = _fma(pcoef[t, 1, 2], yf, _fma(pcoef[t, 1, 1], xf, pcoef[t, 1, 0])) * inv
+            pz = _fma(pcoef[t, 2, 2], yf, _fma(pcoef[t, 2, 1], xf, pcoef[t, 2, 0])) * inv
+            nx = _fma(pcoef[t, 3, 2], yf, _fma(pcoef[t, 3, 1], xf, pcoef[t, 3, 0])) * inv
+            ny = _fma(pcoef[t, 4, 2], yf, _fma(pcoef[t, 4, 1], xf, pcoef[t, 4, 0])) * inv
+            nz = _fma(pcoef[t, 5, 2], yf, _fma(pcoef[t, 5, 1], xf, pcoef[t, 5, 0])) * inv
+            cr = _fma(pcoef[t, 6, 2], yf, _fma(pcoef[t, 6, 1], xf, pcoef[t, 6, 0])) * inv
+            cg = _fma(pcoef[t, 7, 2], yf, _fma(pcoef[t, 7, 1], xf, pcoef[t, 7, 0])) * inv
+            cb = _fma(pcoef[t, 8, 2], yf, _fma(pcoef[t, 8, 1], xf, pcoef[t, 8, 0])) * inv
+            ln = np.float32(math.sqrt(nx * nx + ny * ny + nz * nz))
+            if ln > 0:
+                nx, ny, nz = nx / ln, ny / ln, nz / ln
+            mid = fmat[t]
+            if two_sided and facing[t] < 0:
+                nx, ny, nz = -nx, -ny, -nz
+                mid += back_offset
+            Pc[k, 0], Pc[k, 1], Pc[k, 2] = px, py, pz
+            Nc[k, 0], Nc[k, 1], Nc[k, 2] = nx, ny, nz
+            if Cc.shape[0] > 0:
+                Cc[k, 0], Cc[k, 1], Cc[k, 2] = cr, cg, cb
+            midc[k] = mid
+            k += 1
+
+
+@njit(parallel=True, cache=True)
+def setup_planes_phong(faces, seen, xw, yw, oow, P, N, C, pcoef):
+    """Planes (m, 10, 3) of eye position, normal, colour and 1/w for per-pixel lighting."""
+    half = np.float32(0.5)
+    one = np.float32(1.0)
+    for t in prange(faces.shape[0]):
+        if seen[t] == 0:
+            continue
+        i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+        x0c = xw[i0] - half
+        y0c = yw[i0] - half
+        dx01 = xw[i0] - xw[i1]
+        dy01 = yw[i0] - yw[i1]
+        dx20 = xw[i2] - xw[i0]
+        dy20 = yw[i2] - yw[i0]
+        ooa = one / (dx01 * dy20 - dy01 * dx20)
+        dx20o, dy20o = dx20 * ooa, dy20 * ooa
+        dx01o, dy01o = dx01 * ooa, dy01 * ooa
+        w0, w1, w2 = oow[i0], oow[i1], oow[i2]
+        for a in range(10):
+            if a == 9:
+                a0, a1, a2 = w0, w1, w2
+            else:
+                if a < 3:
+                    arr, c = P, a
+                elif a < 6:
+                    arr, c = N, a - 3
+                else:
+                    arr, c = C, a - 6
+                a0 = np.float32(arr[i0, c]) * w0
+                a1 = np.float32(arr[i1, c]) * w1
+                a2 = np.float32(arr[i2, c]) * w2
+            da01 = a0 - a1
+            da20 = a2 - a0
+            dadx = da01 * dy20o - da20 * dy01o
+            dady = da20 * dx01o - da01 * dx20o
+            pcoef[t, a, 0] = a0 - (dadx * x0c + dady * y0c)
+            pcoef[t, a, 1] = dadx
+            pcoef[t, a, 2] = dady
+
+
+@njit(parallel=True, cache=True)
+def scatter_planes(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, atm, out, alpha):
+    """Write per-pixel lit colours back (clamped primary + secondary, then fog)."""
+    H, W = tri.shape
+    use_fog = atm[ATM_MODE] != 0.0
+    for y in prange(H):
+        k = row_start[y]
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                continue
+            r = min(max(cp[k, 0] + cs[k, 0], 0.0), 1.0)
+            g = min(max(cp[k, 1] + cs[k, 1], 0.0), 1.0)
+            b = min(max(cp[k, 2] + cs[k, 2], 0.0), 1.0)
+            if use_fog:
+                f = _fog_factor(abs(np.float64(Pc[k, 2])), atm)
+                r = f * r + (1.0 - f) * atm[ATM_COLOR]
+                g = f * g + (1.0 - f) * atm[ATM_COLOR + 1]
+                b = f * b + (1.0 - f) * atm[ATM_COLOR + 2]
+            out[y, x, 0] = r
+            out[y, x, 1] = g
+            out[y, x, 2] = b
+            alpha[y, x] = alpha_value
+            k += 1
