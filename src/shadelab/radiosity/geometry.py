@@ -1,0 +1,122 @@
+"""Small polygon kernels shared by the form-factor methods (Numba).
+
+A patch is a planar convex polygon of three or four vertices stored as four
+(a triangle repeats its last vertex: the zero-length edge adds nothing to
+any of the contour sums below). Positions are float64 world units.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+MAXV = 8          # a quad clipped by one plane has at most 5 vertices
+
+
+@njit(cache=True, inline="always")
+def dot3(ax, ay, az, bx, by, bz):
+    return ax * bx + ay * by + az * bz
+
+
+@njit(cache=True)
+def newell(poly, nv):
+    """Vector area of a polygon (its unit normal times its area) as a tuple."""
+    nx = ny = nz = 0.0
+    for k in range(nv):
+        k1 = (k + 1) % nv
+        nx += (poly[k, 1] - poly[k1, 1]) * (poly[k, 2] + poly[k1, 2])
+        ny += (poly[k, 2] - poly[k1, 2]) * (poly[k, 0] + poly[k1, 0])
+        nz += (poly[k, 0] - poly[k1, 0]) * (poly[k, 1] + poly[k1, 1])
+    return 0.5 * nx, 0.5 * ny, 0.5 * nz
+
+
+@njit(cache=True)
+def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
+    """Sutherland-Hodgman: the part of ``poly[:nv]`` where ``n . p >= d``
+    (points within ``tol`` of the plane count as on it). Writes ``out`` (MAXV, 3)
+    and returns the vertex count (0 when nothing is left)."""
+    m = 0
+    for k in range(nv):
+        k1 = (k + 1) % nv
+        da = poly[k, 0] * nx + poly[k, 1] * ny + poly[k, 2] * nz - d
+        db = poly[k1, 0] * nx + poly[k1, 1] * ny + poly[k1, 2] * nz - d
+        ina = da >= -tol
+        inb = db >= -tol
+        if ina:
+            if m < MAXV:
+                out[m, 0], out[m, 1], out[m, 2] = poly[k, 0], poly[k, 1], poly[k, 2]
+                m += 1
+        if ina != inb and abs(da - db) > 0.0:
+            s = da / (da - db)
+            if s > 0.0 and s < 1.0 and m < MAXV:
+                out[m, 0] = poly[k, 0] + s * (poly[k1, 0] - poly[k, 0])
+                out[m, 1] = poly[k, 1] + s * (poly[k1, 1] - poly[k, 1])
+                out[m, 2] = poly[k, 2] + s * (poly[k1, 2] - poly[k, 2])
+                m += 1
+    return m
+
+
+@njit(cache=True)
+def bilinear(poly, u, v):
+    """The point (u, v) in [0, 1]^2 of the bilinear map of a four-vertex polygon
+    (a triangle's repeated last vertex makes it the map onto the triangle)."""
+    w0 = (1.0 - u) * (1.0 - v)
+    w1 = u * (1.0 - v)
+    w2 = u * v
+    w3 = (1.0 - u) * v
+    out = np.empty(3)
+    for c in range(3):
+        out[c] = w0 * poly[0, c] + w1 * poly[1, c] + w2 * poly[2, c] + w3 * poly[3, c]
+    return out
+
+
+@njit(cache=True)
+def bilinear_jacobian(poly, u, v):
+    """|dP/du x dP/dv| of the bilinear map at (u, v): the area density."""
+    pu = (1.0 - v) * (poly[1] - poly[0]) + v * (poly[2] - poly[3])
+    pv = (1.0 - u) * (poly[3] - poly[0]) + u * (poly[2] - poly[1])
+    cx = pu[1] * pv[2] - pu[2] * pv[1]
+    cy = pu[2] * pv[0] - pu[0] * pv[2]
+    cz = pu[0] * pv[1] - pu[1] * pv[0]
+    return math.sqrt(cx * cx + cy * cy + cz * cz)
+
+
+def polygon_frame(verts: np.ndarray, nverts: np.ndarray):
+    """Vector areas, areas, unit normals and area centroids of polygons.
+
+    verts : (n, 4, 3) float64 (triangles repeat the last vertex); nverts : (n,)
+    Returns ``area (n,)``, ``normal (n, 3)``, ``centroid (n, 3)``.
+    """
+    v = np.asarray(verts, dtype=np.float64)
+    # fan triangles (0, 1, 2) and (0, 2, 3); the second is empty for a triangle
+    c1 = 0.5 * np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    c2 = 0.5 * np.cross(v[:, 2] - v[:, 0], v[:, 3] - v[:, 0])
+    vec = c1 + c2
+    area = np.linalg.norm(vec, axis=1)
+    normal = vec / np.where(area > 0, area, 1.0)[:, None]
+    a1 = np.einsum("ij,ij->i", c1, normal)
+    a2 = np.einsum("ij,ij->i", c2, normal)
+    g1 = (v[:, 0] + v[:, 1] + v[:, 2]) / 3.0
+    g2 = (v[:, 0] + v[:, 2] + v[:, 3]) / 3.0
+    tot = np.where(a1 + a2 != 0, a1 + a2, 1.0)
+    centroid = (a1[:, None] * g1 + a2[:, None] * g2) / tot[:, None]
+    return area, normal, centroid
+
+
+def bilinear_points(verts: np.ndarray, m: int):
+    """An m x m midpoint rule on each polygon: points (n, m*m, 3) and weights
+    (n, m*m) summing to 1 per polygon (the bilinear map's area density)."""
+    v = np.asarray(verts, dtype=np.float64)
+    t = (np.arange(m) + 0.5) / m
+    uu, vv = np.meshgrid(t, t, indexing="ij")
+    u = uu.reshape(-1)[None, :, None]
+    w = vv.reshape(-1)[None, :, None]
+    p0, p1, p2, p3 = (v[:, k][:, None, :] for k in range(4))
+    pts = (1 - u) * (1 - w) * p0 + u * (1 - w) * p1 + u * w * p2 + (1 - u) * w * p3
+    pu = (1 - w) * (p1 - p0) + w * (p2 - p3)
+    pv = (1 - u) * (p3 - p0) + u * (p2 - p1)
+    jac = np.linalg.norm(np.cross(pu, pv), axis=2)
+    s = jac.sum(axis=1, keepdims=True)
+    return pts, jac / np.where(s > 0, s, 1.0)

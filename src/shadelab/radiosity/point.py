@@ -1,0 +1,171 @@
+"""Point-sampled form factors with ray-cast visibility: the fast estimate.
+
+For a pair of patches (or hierarchy elements) i, j:
+
+    G_ij = (A_i F(c_i -> j) + A_j F(c_j -> i)) / 2          (symmetrised)
+    F_ij = V_ij G_ij / A_i ,     F_ji = V_ij G_ij / A_j
+
+with ``F(c -> j)`` the exact point-to-polygon form factor from a patch's
+centroid (:func:`~shadelab.radiosity.analytic.point_polygon`) and ``V_ij`` the
+fraction of clear segments between sample points of the two patches (the
+ray tracer's BVH). Reciprocity ``A_i F_ij = A_j F_ji`` holds exactly by
+construction. The hierarchical solver's links use this same kernel, so a
+fully refined hierarchy reproduces the full matrix exactly.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ..raytrace.bvh import STACK
+from .analytic import point_polygon_xyz
+from .geometry import MAXV
+from .visibility import Occluders, may_block, segment_visible
+
+__all__ = ["link_G", "link_visibility", "point_form_factors", "OFFSET"]
+
+OFFSET = 2e-5   # sample points sit this fraction of the scene size off their surface
+
+
+@njit(cache=True, inline="always")
+def _sample(poly, m, a):
+    """Midpoint a (0 <= a < m*m) of an m x m bilinear grid on a polygon."""
+    u = ((a // m) + 0.5) / m
+    v = ((a % m) + 0.5) / m
+    w0 = (1.0 - u) * (1.0 - v)
+    w1 = u * (1.0 - v)
+    w2 = u * v
+    w3 = (1.0 - u) * v
+    return (w0 * poly[0, 0] + w1 * poly[1, 0] + w2 * poly[2, 0] + w3 * poly[3, 0],
+            w0 * poly[0, 1] + w1 * poly[1, 1] + w2 * poly[2, 1] + w3 * poly[3, 1],
+            w0 * poly[0, 2] + w1 * poly[1, 2] + w2 * poly[2, 2] + w3 * poly[3, 2])
+
+
+@njit(cache=True)
+def facing_pair(pi, nvi, ni, pj, nvj, nj, tol):
+    """Whether some vertex of each polygon lies strictly in front of the other's plane."""
+    ok = False
+    for k in range(nvj):
+        if (ni[0] * (pj[k, 0] - pi[0, 0]) + ni[1] * (pj[k, 1] - pi[0, 1])
+                + ni[2] * (pj[k, 2] - pi[0, 2])) > tol:
+            ok = True
+            break
+    if not ok:
+        return False
+    for k in range(nvi):
+        if (nj[0] * (pi[k, 0] - pj[0, 0]) + nj[1] * (pi[k, 1] - pj[0, 1])
+                + nj[2] * (pi[k, 2] - pj[0, 2])) > tol:
+            return True
+    return False
+
+
+@njit(cache=True)
+def straddles(pi, nvi, pj, nj, tol):
+    """Whether polygon ``pi`` has vertices strictly on both sides of the plane of
+    ``pj`` (normal ``nj``): then one centroid cannot stand for all of it."""
+    front = False
+    back = False
+    for k in range(nvi):
+        d = (nj[0] * (pi[k, 0] - pj[0, 0]) + nj[1] * (pi[k, 1] - pj[0, 1])
+             + nj[2] * (pi[k, 2] - pj[0, 2]))
+        if d > tol:
+            front = True
+        elif d < -tol:
+            back = True
+    return front and back
+
+
+@njit(cache=True)
+def link_G(pi, nvi, ci, ni, Ai, pj, nvj, cj, nj, Aj, buf):
+    """The symmetrised unoccluded transport ``G = A_i F_ij = A_j F_ji``
+    (``buf``: scratch (MAXV, 3))."""
+    fij = point_polygon_xyz(ci[0], ci[1], ci[2], ni[0], ni[1], ni[2], pj, nvj, buf)
+    fji = point_polygon_xyz(cj[0], cj[1], cj[2], nj[0], nj[1], nj[2], pi, nvi, buf)
+    return 0.5 * (Ai * fij + Aj * fji)
+
+
+@njit(cache=True)
+def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, nodes, ints, tris, trans, boxes, planes,
+                    offset, stack):
+    """Visible fraction over ``max(mi^2, mj^2)`` segments between midpoint samples
+    (an mi x mi grid on i, mj x mj on j), each end lifted ``offset`` along its
+    normal; 1 without casting when no occluder can come between the two.
+    Returns (fraction, rays cast)."""
+    if not may_block(pi, nvi, pj, nvj, boxes, planes, 2.0 * offset):
+        return 1.0, 0
+    ki = mi * mi
+    kj = mj * mj
+    k = max(ki, kj)
+    clear = 0
+    for s in range(k):
+        a0, a1, a2 = _sample(pi, mi, s % ki)
+        b0, b1, b2 = _sample(pj, mj, (k - 1 - s) % kj)
+        if segment_visible(nodes, ints, tris, trans,
+                           a0 + offset * ni[0], a1 + offset * ni[1], a2 + offset * ni[2],
+                           b0 + offset * nj[0], b1 + offset * nj[1], b2 + offset * nj[2],
+                           1e-6, stack):
+            clear += 1
+    return clear / k, k
+
+
+@njit(cache=True)
+def _row(i, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
+         use_vis, F, stack, buf):
+    n = verts.shape[0]
+    tol = 1e-9 * math.sqrt(area[i])
+    for j in range(i + 1, n):
+        if not facing_pair(verts[i], nv[i], nrm[i], verts[j], nv[j], nrm[j], tol):
+            continue
+        G = link_G(verts[i], nv[i], cen[i], nrm[i], area[i], verts[j], nv[j], cen[j], nrm[j],
+                   area[j], buf)
+        if G <= 0.0:
+            continue
+        V = 1.0
+        if use_vis:
+            V, _ = link_visibility(verts[i], nv[i], nrm[i], m, verts[j], nv[j], nrm[j], m, nodes,
+                                   ints, tris, trans, boxes, planes, offset, stack)
+        g = G * V
+        if g > 0.0:
+            F[i, j] = g / area[i]
+            F[j, i] = g / area[j]
+
+
+@njit(parallel=True, cache=True)
+def _matrix(verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
+            use_vis, F, lo, hi):
+    n = verts.shape[0]
+    for r in prange(lo, hi):
+        stack = np.empty(STACK, np.int32)
+        buf = np.empty((MAXV, 3))
+        _row(r, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
+             use_vis, F, stack, buf)
+        if n - 1 - r != r:
+            _row(n - 1 - r, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes,
+                 offset, use_vis, F, stack, buf)
+
+
+def point_form_factors(patches, occluders: Occluders | None = None, samples: int = 1,
+                       visibility: bool = True, dtype=np.float64, progress=None) -> np.ndarray:
+    """Dense (n, n) form factors by the symmetrised point-to-polygon estimate
+    times ray-cast visibility (``samples`` x ``samples`` points per patch; the
+    occluders default to the patches' surfaces). ``dtype=np.float32`` halves
+    the memory of a large matrix."""
+    n = len(patches)
+    if occluders is None:
+        occluders = Occluders.from_surfaces(patches.surfaces) if patches.surfaces else \
+            Occluders.from_patches(patches)
+    F = np.zeros((n, n), dtype=dtype)
+    offset = OFFSET * patches.scale()
+    args = (np.ascontiguousarray(patches.verts), patches.nverts, patches.centroid, patches.normal,
+            patches.area, int(samples), *occluders.arrays, float(offset), bool(visibility))
+    half = n // 2 + n % 2
+    step = max(1, half // 50)
+    for lo in range(0, half, step):
+        hi = min(half, lo + step)
+        _matrix(*args, F, lo, hi)
+        if progress is not None:
+            progress(hi / half)
+    return F
