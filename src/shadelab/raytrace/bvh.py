@@ -280,7 +280,7 @@ def tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     return t, u, v
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
     """Nearest triangle hit with ``tmin < t < tmax``.
 
@@ -340,7 +340,7 @@ def closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, ts
     return best_t, best_k, best_u, best_v
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, stack):
     """Transmittance (r, g, b) along the segment ``tmin < t < tmax``: the
     product of ``tri_trans[k]`` (0 for opaque) over every triangle crossed;

@@ -17,6 +17,7 @@ import numpy as np
 from numba import njit, prange
 
 from .bvh import STACK, build_bvh, closest_hit
+from .kernels import borrowed
 
 __all__ = ["RayCaster", "embree_available", "camera_rays"]
 
@@ -34,13 +35,19 @@ def _intersect(nodes, ints, tris, O, D, tmax, t_out, k_out, chunk):
     n = O.shape[0]
     nchunks = (n + chunk - 1) // chunk
     for c in prange(nchunks):
-        stack = np.empty(STACK, np.int32)
-        tstack = np.empty(STACK)
-        for i in range(c * chunk, min(n, (c + 1) * chunk)):
-            t, k, u, v = closest_hit(nodes, ints, tris, O[i, 0], O[i, 1], O[i, 2],
-                                     D[i, 0], D[i, 1], D[i, 2], 0.0, tmax, stack, tstack)
-            t_out[i] = t if k >= 0 else np.inf
-            k_out[i] = k
+        _intersect_chunk(nodes, ints, tris, O, D, tmax, t_out, k_out, c * chunk, min(n, (c + 1) * chunk))
+
+
+@njit(cache=True)
+def _intersect_chunk(nodes, ints, tris, O, D, tmax, t_out, k_out, lo, hi):
+    stack = np.empty(STACK, np.int32)
+    tstack = np.empty(STACK)
+    bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
+    for i in range(lo, hi):
+        t, k, u, v = closest_hit(bn, bi, bt, O[i, 0], O[i, 1], O[i, 2],
+                                 D[i, 0], D[i, 1], D[i, 2], 0.0, tmax, stack, tstack)
+        t_out[i] = t if k >= 0 else np.inf
+        k_out[i] = k
 
 
 @njit(cache=True, parallel=True)
@@ -49,22 +56,30 @@ def _cast_camera(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, h
     tiles_x = (width + 7) // 8
     n_tiles = tiles_x * ((height + 7) // 8)
     for tile in prange(n_tiles):
-        stack = np.empty(STACK, np.int32)
-        tstack = np.empty(STACK)
-        x0 = (tile % tiles_x) * 8
-        y0 = (tile // tiles_x) * 8
-        for y in range(y0, min(y0 + 8, height)):
-            b = (1.0 - 2.0 * (y + 0.5) / height) * tan_y
-            for x in range(x0, min(x0 + 8, width)):
-                a = (2.0 * (x + 0.5) / width - 1.0) * tan_y * aspect
-                dx = f[0] + a * s[0] + b * u[0]
-                dy = f[1] + a * s[1] + b * u[1]
-                dz = f[2] + a * s[2] + b * u[2]
-                dl = math.sqrt(dx * dx + dy * dy + dz * dz)
-                t, k, _, _ = closest_hit(nodes, ints, tris, eye[0], eye[1], eye[2], dx / dl, dy / dl,
-                                         dz / dl, 0.0, np.inf, stack, tstack)
-                t_out[y, x] = t if k >= 0 else np.inf
-                k_out[y, x] = order[k] if k >= 0 else -1
+        _camera_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
+                     k_out, tile, tiles_x)
+
+
+@njit(cache=True)
+def _camera_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out,
+                 tile, tiles_x):
+    stack = np.empty(STACK, np.int32)
+    tstack = np.empty(STACK)
+    bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
+    x0 = (tile % tiles_x) * 8
+    y0 = (tile // tiles_x) * 8
+    for y in range(y0, min(y0 + 8, height)):
+        b = (1.0 - 2.0 * (y + 0.5) / height) * tan_y
+        for x in range(x0, min(x0 + 8, width)):
+            a = (2.0 * (x + 0.5) / width - 1.0) * tan_y * aspect
+            dx = f[0] + a * s[0] + b * u[0]
+            dy = f[1] + a * s[1] + b * u[1]
+            dz = f[2] + a * s[2] + b * u[2]
+            dl = math.sqrt(dx * dx + dy * dy + dz * dz)
+            t, k, _, _ = closest_hit(bn, bi, bt, eye[0], eye[1], eye[2], dx / dl, dy / dl,
+                                     dz / dl, 0.0, np.inf, stack, tstack)
+            t_out[y, x] = t if k >= 0 else np.inf
+            k_out[y, x] = order[k] if k >= 0 else -1
 
 
 def camera_rays(camera, width, height):

@@ -55,6 +55,7 @@ reflectance is zero; ``Tf`` is ``Material.transmission``.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -141,6 +142,7 @@ class CompiledScene:
     """The arrays of one scene for the kernels (see the module docstring)."""
 
     def __init__(self, scene, bvh_max_leaf: int = 8):
+        t_start = time.perf_counter()
         self.scene = scene
         mats, self._mat_index = [], {}
 
@@ -289,6 +291,7 @@ class CompiledScene:
                 hi.append(p[P_C:P_C + 3])
         lo, hi = np.min(lo, 0), np.max(hi, 0)
         self.extent = float(np.linalg.norm(hi - lo)) if np.all(np.isfinite(lo)) else 1.0
+        self.compile_s = time.perf_counter() - t_start
 
     def _plane_row(self, shape: Plane, A, t, mid):
         row = np.zeros(PRIM_WIDTH)

@@ -157,8 +157,9 @@ def to_pov(scene, width: int, height: int, max_depth: int = 5, threshold: float 
 class PovRayResult:
     """An image from POV-Ray: ``color`` (H, W, 3) float in [0, 1], top row
     first, ``trace_s`` and ``parse_s`` from its statistics, ``wall_s`` of the
-    whole run, ``rays`` (camera + shadow + reflected + transmitted rays)
-    and the raw ``stats`` text."""
+    whole run, ``traced_rays`` (camera, reflected and refracted: its
+    "Rays"), ``shadow_rays`` ("Shadow Ray Tests"), ``rays`` their sum, and
+    the raw ``stats`` text."""
 
     def __init__(self, color, stats, wall_s):
         self.color = color
@@ -166,8 +167,10 @@ class PovRayResult:
         self.wall_s = wall_s
         self.trace_s = _seconds(stats, "Trace Time")
         self.parse_s = _seconds(stats, "Parse Time")
-        self.rays = sum(_count(stats, k) for k in ("Camera Rays", "Shadow Ray Tests", "Reflected Rays",
-                                                   "Refracted Rays", "Transmitted Rays"))
+        m = re.search(r"^\s*Rays:\s+(\d+)", stats, re.M)
+        self.traced_rays = int(m.group(1)) if m else 0       # camera, reflected, refracted
+        self.shadow_rays = _count(stats, "Shadow Ray Tests")
+        self.rays = self.traced_rays + self.shadow_rays
 
     def to_uint8(self):
         return np.floor(np.clip(self.color, 0, 1) * 255 + 0.5).astype(np.uint8)

@@ -1,0 +1,151 @@
+"""Ray tracer benchmark: a Whitted scene against POV-Ray 3.7, and ray casting throughput.
+
+Part 1 renders the scene of ``shadelab.raytrace.scenes.spheres_on_checker``
+(a checkered plane, three reflective spheres with ambient 0.1, diffuse 0.6,
+Phong exponent 50, reflection 0.5, a glass sphere of index 1.5, two point
+lights), depth 5, 1024 x 768, no antialiasing, with shadelab and with
+Debian's ``povray`` on the same number of threads in the same run.
+Target: shadelab's trace time at most 0.5x POV-Ray's.
+
+Part 2 casts coherent primary rays (a camera filling its view with a
+1M-triangle mesh) and random rays (origins inside it, uniform directions)
+with our BVH and, when ``embreex`` is installed, with Embree; it reports
+Mrays/s and the build times. Target: 15 Mrays/s for primary rays.
+
+    python benchmarks/raytrace.py [--threads 2] [--repeat 3] [--quick]
+
+Numba compiles (or loads from its cache) before anything is timed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+
+def _args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke test")
+    p.add_argument("--triangles", type=int, default=1_000_000)
+    return p.parse_args()
+
+
+ARGS = _args()
+os.environ.setdefault("NUMBA_NUM_THREADS", str(ARGS.threads))
+
+import numpy as np  # noqa: E402
+
+from shadelab.raytrace import compile_scene, povray, render  # noqa: E402
+from shadelab.raytrace.caster import RayCaster, camera_rays, embree_available  # noqa: E402
+from shadelab.raytrace.scenes import spheres_on_checker  # noqa: E402
+from shadelab.scene import Camera  # noqa: E402
+from shadelab.scene.primitives import sphere_with_triangles  # noqa: E402
+
+
+def best(fn, n):
+    out = [fn() for _ in range(n)]
+    return min(out, key=lambda r: r[0]), out
+
+
+def scene_part():
+    W, H = (256, 192) if ARGS.quick else (1024, 768)
+    s = spheres_on_checker(aspect=W / H)
+    t0 = time.perf_counter()
+    cs = compile_scene(s)
+    render(s, 32, 24, compiled=cs)                      # compile / load the kernels
+    warm = time.perf_counter() - t0
+
+    def ours():
+        t = time.perf_counter()
+        im = render(s, W, H, compiled=cs)
+        return im.info["trace_s"], time.perf_counter() - t, im
+
+    def pov():
+        r = povray.render_povray(s, W, H, threads=ARGS.threads)
+        return r.trace_s, r.wall_s, r
+
+    rows = []
+    for _ in range(ARGS.repeat):          # interleaved, so both see the same machine
+        rows.append((ours(), pov() if povray.available() else None))
+    o = min((r[0] for r in rows), key=lambda x: x[0])
+    im = o[2]
+    print(f"\n## Scene render, {W}x{H}, depth 5, no antialiasing, {ARGS.threads} threads "
+          f"(best of {ARGS.repeat}, interleaved)\n")
+    print("| renderer | trace s | whole run s | ray queries (camera+secondary / shadow) |")
+    print("|---|---:|---:|---:|")
+    print(f"| shadelab | {o[0]:.3f} | {o[1]:.3f} (+{cs_time(cs):.3f} scene arrays, "
+          f"{warm:.2f} first call) | {im.info['rays'] + im.info['shadow_rays']:,} "
+          f"({im.info['rays']:,} / {im.info['shadow_rays']:,}) |")
+    if povray.available():
+        p = min((r[1] for r in rows), key=lambda x: x[0])
+        pr = p[2]
+        print(f"| POV-Ray 3.7 | {p[0]:.3f} | {p[1]:.3f} | {pr.rays:,} "
+              f"({pr.traced_rays:,} / {pr.shadow_rays:,}) |")
+        ratio = o[0] / p[0]
+        ours_u8, pov_u8 = im.to_uint8().astype(int), pr.to_uint8().astype(int)
+        d = np.abs(ours_u8 - pov_u8).max(-1)
+        print(f"\ntrace-time ratio shadelab / POV-Ray: **{ratio:.2f}** (target <= 0.5)  ")
+        print(f"image difference: {np.mean(d <= 2):.2%} of pixels within 2/255, "
+              f"{np.mean(d <= 8):.2%} within 8/255, mean |diff| "
+              f"{np.abs(ours_u8 - pov_u8).mean():.2f}/255")
+        all_o = ", ".join(f"{r[0][0]:.3f}" for r in rows)
+        all_p = ", ".join(f"{r[1][0]:.3f}" for r in rows)
+        print(f"all runs, trace s: shadelab {all_o}; POV-Ray {all_p}")
+    else:
+        print("\n(povray is not installed: no comparison)")
+
+
+def cs_time(cs):
+    return cs.compile_s
+
+
+def casting_part():
+    n = 50_000 if ARGS.quick else ARGS.triangles
+    mesh = sphere_with_triangles(n)
+    W, H = (256, 192) if ARGS.quick else (1024, 768)
+    cam = Camera(eye=(0.0, 0.0, 2.45), target=(0.0, 0.0, 0.0), fov=45.0, aspect=W / H)
+    O, D = camera_rays(cam, W, H)
+    rng = np.random.default_rng(1)
+    m = W * H
+    Or = (rng.uniform(-1, 1, (m, 3)) * 0.5).astype(np.float32)
+    Dr = rng.normal(size=(m, 3))
+    Dr = (Dr / np.linalg.norm(Dr, axis=1, keepdims=True)).astype(np.float32)
+    engines = ["shadelab"] + (["embree"] if embree_available() else [])
+    print(f"\n## Ray casting, {len(mesh.faces):,}-triangle sphere mesh, {m:,} rays a set, "
+          f"{ARGS.threads} threads for shadelab (best of {ARGS.repeat})\n")
+    print("| engine | build s | primary Mrays/s | random Mrays/s | primary hit |")
+    print("|---|---:|---:|---:|---:|")
+    for eng in engines:
+        rc = RayCaster(mesh.vertices, mesh.faces, eng)
+        rc.intersect(O[:1024], D[:1024])
+
+        def run(o, d):
+            t = time.perf_counter()
+            _, k = rc.intersect(o, d)
+            return time.perf_counter() - t, k
+        tp, k = min((run(O, D) for _ in range(ARGS.repeat)), key=lambda x: x[0])
+        tr, _ = min((run(Or, Dr) for _ in range(ARGS.repeat)), key=lambda x: x[0])
+        label = eng if eng == "shadelab" else "Embree (embreex, 1 thread)"
+        print(f"| {label} (ray arrays) | {rc.build_s:.2f} | {m / tp / 1e6:.2f} | {m / tr / 1e6:.2f} "
+              f"| {np.mean(k >= 0):.1%} |")
+        if eng == "shadelab":
+            rc.cast_camera(cam, W, H)
+
+            def cam_run():
+                t = time.perf_counter()
+                rc.cast_camera(cam, W, H)
+                return time.perf_counter() - t
+            tc = min(cam_run() for _ in range(ARGS.repeat))
+            print(f"| shadelab (camera rays made in the kernel) | | {m / tc / 1e6:.2f} | | |")
+    print("\ntarget: 15 Mrays/s for primary rays")
+
+
+if __name__ == "__main__":
+    print(f"python {sys.version.split()[0]}, NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}, "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
+    scene_part()
+    casting_part()
