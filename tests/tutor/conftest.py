@@ -17,6 +17,7 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
 def server():
     pytest.importorskip("starlette")
     pytest.importorskip("uvicorn")
+    pytest.importorskip("websockets")             # uvicorn's WebSocket protocol, and the client
     from shadelab.tutor.server import TutorServer
 
     s = TutorServer("127.0.0.1", 0).start()

@@ -89,7 +89,8 @@ function onFrame(buf) {
       canvas.getContext("2d").drawImage(bmp, 0, 0);
     }
     bmp.close();
-    requestAnimationFrame(() => painted(view, head));
+    // on screen at the next animation frame (a hidden tab has none: count it now)
+    if (document.hidden) painted(view, head); else requestAnimationFrame(() => painted(view, head));
   });
 }
 
