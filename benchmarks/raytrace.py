@@ -133,14 +133,17 @@ def casting_part():
         print(f"| {label} (ray arrays) | {rc.build_s:.2f} | {m / tp / 1e6:.2f} | {m / tr / 1e6:.2f} "
               f"| {np.mean(k >= 0):.1%} |")
         if eng == "shadelab":
-            rc.cast_camera(cam, W, H)
+            for packets in (False, True):
+                rc.cast_camera(cam, W, H, packets)
 
-            def cam_run():
-                t = time.perf_counter()
-                rc.cast_camera(cam, W, H)
-                return time.perf_counter() - t
-            tc = min(cam_run() for _ in range(ARGS.repeat))
-            print(f"| shadelab (camera rays made in the kernel) | | {m / tc / 1e6:.2f} | | |")
+                def cam_run():
+                    t = time.perf_counter()
+                    rc.cast_camera(cam, W, H, packets)
+                    return time.perf_counter() - t
+                tc = min(cam_run() for _ in range(ARGS.repeat))
+                kind = "4x4 packets" if packets else "one ray at a time"
+                print(f"| shadelab (camera rays made in the kernel, {kind}) | | {m / tc / 1e6:.2f} "
+                      "| | |")
     print("\ntarget: 15 Mrays/s for primary rays")
 
 

@@ -1,0 +1,44 @@
+"""The ray-casting interface: ray arrays, in-kernel camera rays one at a time and in packets,
+and Embree where it is installed, all give the same hits."""
+
+import numpy as np
+import pytest
+
+from shadelab.raytrace.caster import RayCaster, camera_rays, embree_available
+from shadelab.scene import Camera
+from shadelab.scene.primitives import sphere_with_triangles
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    return sphere_with_triangles(5000)
+
+
+def test_camera_rays_agree(mesh):
+    cam = Camera(eye=(0.3, 0.2, 2.6), target=(0, 0, 0), fov=45)
+    W, H = 37, 29                       # not a multiple of the packet or tile size
+    rc = RayCaster(mesh.vertices, mesh.faces)
+    t, k = rc.intersect(*camera_rays(cam, W, H))
+    for packets in (False, True):
+        tc, kc = rc.cast_camera(cam, W, H, packets)
+        assert (kc.reshape(-1) == k).mean() > 0.995
+        both = (kc.reshape(-1) >= 0) & (k >= 0)
+        assert np.allclose(tc.reshape(-1)[both], t[both], rtol=1e-4)
+    hit = k >= 0
+    assert 0.3 < hit.mean() < 0.9
+    # hits lie on the unit sphere (the mesh's vertices do; its faces are slightly inside)
+    o, d = camera_rays(cam, W, H)
+    p = o[hit] + t[hit, None] * d[hit]
+    assert np.all(np.abs(np.linalg.norm(p, axis=1) - 1) < 2e-3)
+
+
+@pytest.mark.skipif(not embree_available(), reason="embreex is not installed")
+def test_embree_gives_the_same_hits(mesh):
+    rng = np.random.default_rng(2)
+    o = rng.uniform(-0.5, 0.5, (2000, 3))
+    d = rng.normal(size=(2000, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    t1, k1 = RayCaster(mesh.vertices, mesh.faces).intersect(o, d)
+    t2, k2 = RayCaster(mesh.vertices, mesh.faces, "embree").intersect(o, d)
+    assert (k1 == k2).mean() > 0.995
+    assert np.allclose(t1[k1 == k2], t2[k1 == k2], rtol=1e-4)
