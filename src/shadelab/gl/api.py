@@ -43,7 +43,7 @@ from .constants import (GL_QUADS, GL_ALPHA, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, 
                         GLU_INVALID_ENUM, GL_TRIANGLES)
 from .context import (_DRAW_CAPS, _HARMLESS_CAPS, _LIGHTS, _TYPES, _VERTEX_CAPS,
                       MAX_LIST_NESTING, MAX_SHININESS, MAX_SPOT_EXPONENT, MAX_VIEWPORT_DIMS,
-                      UNSUPPORTED_CAPS, Context, DisplayList, GLError, Prim, _Builder,
+                      UNSUPPORTED_CAPS, Context, DisplayList, GLError, Prim, _Builder, _clear,
                       _int_color, _to_unorm8, _vec, current_context)
 from .geometry import TRIANGLE_MODES, decompose
 from .state import MAX_LIGHTS, Material
@@ -188,13 +188,11 @@ def glClear(ctx, mask):
         x1, y1 = min(x1, sx + sw), min(y1, sy + sh)
         if x1 <= x0 or y1 <= y0:
             return
-    if mask & GL_COLOR_BUFFER_BIT:
-        c = ctx.rs.clear_color
-        ctx.color[y0:y1, x0:x1] = c[:3]
-        ctx.alpha[y0:y1, x0:x1] = c[3]
-    if mask & GL_DEPTH_BUFFER_BIT and ctx.rs.depth_mask:
-        ctx.vis.depth[y0:y1, x0:x1] = ctx.rs.clear_depth
-    ctx.vis.tri[y0:y1, x0:x1] = -1
+    c = ctx.rs.clear_color
+    _clear(ctx.color, ctx.alpha, ctx.vis.depth, x0, y0, x1, y1, bool(mask & GL_COLOR_BUFFER_BIT),
+           bool(mask & GL_DEPTH_BUFFER_BIT) and ctx.rs.depth_mask, f32(c[0]), f32(c[1]),
+           f32(c[2]), f32(c[3]), f32(ctx.rs.clear_depth))
+    # the triangle-id buffer needs no clearing: every draw owns a fresh range of ids
 
 
 @gl(compiled=False)

@@ -136,9 +136,10 @@ def _int_color(v):
 # --------------------------------------------------------------------------------------
 
 @njit(parallel=True, cache=True)
-def _transform(mv, V, nm, Nin, rescale, normalize, P, N):
-    """Eye-space positions (x/w, y/w, z/w of ``mv @ V``) and normals
-    (``nm @ n``, then rescaled by ``rescale`` or normalised)."""
+def _transform_clip(mv, nm, mvp, V, Nin, rescale, normalize, P, N, clip):
+    """Eye-space positions (x/w, y/w, z/w of ``mv @ v``), normals (``nm @ n``, rescaled by
+    ``rescale`` or normalised), both stored as float32 like a vertex program's, and float32
+    clip coordinates ``mvp @ v`` (term by term, as Mesa's vertex program) in one pass."""
     for i in prange(V.shape[0]):
         x, y, z, w = V[i, 0], V[i, 1], V[i, 2], V[i, 3]
         ex = mv[0, 0] * x + mv[0, 1] * y + mv[0, 2] * z + mv[0, 3] * w
@@ -159,18 +160,25 @@ def _transform(mv, V, nm, Nin, rescale, normalize, P, N):
         else:
             nx, ny, nz = nx * rescale, ny * rescale, nz * rescale
         N[i, 0], N[i, 1], N[i, 2] = nx, ny, nz
+        for r in range(4):
+            acc = mvp[r, 0] * x
+            acc = acc + mvp[r, 1] * y
+            acc = acc + mvp[r, 2] * z
+            acc = acc + mvp[r, 3] * w
+            clip[i, r] = acc
 
 
 @njit(parallel=True, cache=True)
-def _clip_f32(mvp, V, out):
-    """Clip coordinates ``mvp @ v`` in float32, term by term (as Mesa's vertex program)."""
-    for i in prange(V.shape[0]):
-        for r in range(4):
-            acc = mvp[r, 0] * V[i, 0]
-            acc = acc + mvp[r, 1] * V[i, 1]
-            acc = acc + mvp[r, 2] * V[i, 2]
-            acc = acc + mvp[r, 3] * V[i, 3]
-            out[i, r] = acc
+def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, d):
+    for y in prange(y0, y1):
+        for x in range(x0, x1):
+            if do_color:
+                color[y, x, 0] = r
+                color[y, x, 1] = g
+                color[y, x, 2] = b
+                alpha[y, x] = a
+            if do_depth:
+                depth[y, x] = d
 
 
 # --------------------------------------------------------------------------------------
@@ -486,16 +494,16 @@ class Context:
         if n == 0 or len(faces) == 0:
             return
         nm, rescale = self._normal_matrix()
-        P = np.empty((n, 3))
-        Ne = np.empty((n, 3))
-        V = np.ascontiguousarray(V, np.float32)
-        _transform(self.modelview.astype(np.float64), V, nm,
-                   np.ascontiguousarray(N, np.float32), float(rescale) if self.enabled[
-                       GL_RESCALE_NORMAL] else 1.0, bool(self.enabled[GL_NORMALIZE]), P, Ne)
+        P = np.empty((n, 3), f32)
+        Ne = np.empty((n, 3), f32)
         clip = np.empty((n, 4))
-        _clip_f32(mx.matmul(self.projection, self.modelview), V, clip)
+        _transform_clip(self.modelview.astype(np.float64), nm,
+                        mx.matmul(self.projection, self.modelview), np.ascontiguousarray(V, f32),
+                        np.ascontiguousarray(N, f32), float(rescale) if self.enabled[
+                            GL_RESCALE_NORMAL] else 1.0, bool(self.enabled[GL_NORMALIZE]), P, Ne,
+                        clip)
         base = self.pending_n
-        self.pending.append((P, Ne, clip, np.asarray(C, f32), np.asarray(S, np.int32),
+        self.pending.append((P, Ne, clip, C, np.asarray(S, np.int32),
                              faces + base, prov + base, np.asarray(CV, bool)))
         self.pending_n += n
 
@@ -506,7 +514,9 @@ class Context:
         if p.n_inherit:
             N = N.copy()
             N[:p.n_inherit] = self.current_normal
-        if p.c_inherit:
+        if p.c_inherit == n:
+            C = np.broadcast_to(self.current_color, (n, 4))
+        elif p.c_inherit:
             C = C.copy()
             C[:p.c_inherit] = self.current_color
         if p.mat_events:
@@ -545,6 +555,10 @@ class Context:
         if p.quads02 is not None and self._clip_inside(p.V):
             p.faces = p.quads02                  # glDrawArrays(GL_QUADS) wholly inside
         self._run_prim(p)
+
+    def _needs_vertex_colors(self):
+        """Whether the next draw reads the colour of every vertex."""
+        return not self.enabled[GL_LIGHTING] or self.enabled[GL_COLOR_MATERIAL]
 
     def _build_draw_state(self):
         st = DrawState()
@@ -610,6 +624,8 @@ class Context:
             P, N, K, C, S, F, R, CV = chunks[0]
         else:
             P, N, K, C, S, F, R, CV = (np.concatenate(a) for a in zip(*chunks))
+        if C.strides[0] == 0 and not self._needs_vertex_colors():
+            C = C[:1]                   # one uniform colour (a broadcast view)
         st = self._build_draw_state()
         self.snapshots = []
         self.snapshot_id = -1

@@ -25,11 +25,11 @@ import numpy as np
 from numba import njit, prange
 
 from ..lighting import kernels as _lk
-from ..lighting.packing import CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE
+from ..lighting.packing import CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE, SEPARATE_SPECULAR
 from ..raster import planes as _pl
 from ..raster.clip import clip_triangles
 from ..raster.kernels import rasterize
-from ..raster.shade import FLAT, GOURAUD, PHONG, mark_visible
+from ..raster.shade import FLAT, GOURAUD, PHONG
 
 __all__ = ["Geometry", "DrawState", "draw", "FLAT", "GOURAUD", "PHONG"]
 
@@ -40,10 +40,11 @@ TOP_IS_YMAX = False
 class Geometry:
     """Triangles ready to draw.
 
-    P : (n, 3) float64 eye-space positions; N : (n, 3) float64 eye-space normals
+    P : (n, 3) float32 eye-space positions; N : (n, 3) float32 eye-space normals
     (after GL_NORMALIZE / GL_RESCALE_NORMAL); clip : (n, 4) float64 clip
     coordinates (computed in float32 as Mesa does); C : (n, 4) float32 vertex
-    colours (unclamped); vmat : (n,) int32 material snapshot of each vertex;
+    colours (unclamped), or (1, 4) when one colour serves all vertices and the draw
+    does not read per-vertex colours; vmat : (n,) int32 material snapshot of each vertex;
     faces : (m, 3) int64; prov : (m,) int64 provoking vertex of each face;
     CV : (n,) bool, the colour is a per-vertex attribute (else the current colour
     for the whole draw, a uniform: Mesa's shaders then see the exact constant).
@@ -101,9 +102,14 @@ def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need):
     """Lit primary and secondary colours (n, 3) of the vertices with ``need`` set, by the
     one illumination model (``shadelab.lighting``); zeros elsewhere."""
     n = len(P)
+    shade = _shade_fn()
+    if np.count_nonzero(need) > n // 3:          # gathering would cost more than it saves
+        cp, cs = shade(P, N, vmat, lights, mats, model,
+                       colors=cols if cm_mode != CM_NONE else None, cm_mode=cm_mode)
+        return np.ascontiguousarray(cp, np.float32), np.ascontiguousarray(cs, np.float32)
     idx = np.flatnonzero(need)
-    cp, cs = _shade_fn()(P[idx], N[idx], vmat[idx], lights, mats, model,
-                         colors=cols[idx] if cm_mode != CM_NONE else None, cm_mode=cm_mode)
+    cp, cs = shade(P[idx], N[idx], vmat[idx], lights, mats, model,
+                   colors=cols[idx] if cm_mode != CM_NONE else None, cm_mode=cm_mode)
     if len(idx) == n:
         return np.ascontiguousarray(cp, np.float32), np.ascontiguousarray(cs, np.float32)
     vp = np.zeros((n, 3), np.float32)
@@ -114,7 +120,8 @@ def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need):
 
 def _alphas(geo, st):
     """Per-vertex alpha of the front and back sides, clamped to [0, 1]."""
-    ca = np.clip(geo.C[:, 3], 0.0, 1.0).astype(np.float32)
+    n = len(geo.P)
+    ca = np.broadcast_to(np.clip(geo.C[:, 3], 0.0, 1.0).astype(np.float32), (n,))
     if not st.lighting:
         return ca, ca
     af = ca if st.cm_front in (CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE) else \
@@ -154,8 +161,9 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
                            depth_func=st.depth_func, depth_write=st.depth_write,
                            top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
                            scissor=st.scissor)
+    y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
-    mark_visible(vis.tri, off, m, seen)
+    _pl.mark_rows(vis.tri, off, m, y0, y1, seen)
     if not seen.any():
         return m
     facing = verts.facing
@@ -164,8 +172,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     xw = np.empty(nc, np.float32)
     yw = np.empty(nc, np.float32)
     oow = np.empty(nc, np.float32)
-    _pl.window_f32(np.ascontiguousarray(cr.clip, np.float32), float(vx), float(vy), float(vw),
-                   float(vh), xw, yw, oow)
+    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
     two = bool(st.two_side)
     if st.shade == PHONG and st.lighting:
         _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m)
@@ -176,7 +183,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
         need_f = np.zeros(n, np.uint8)
         need_b = np.zeros(n, np.uint8)
         _needs(faces, geo.prov, src, seen, facing, two, flat, need_f, need_b)
-        cols = np.ascontiguousarray(geo.C[:, :3], np.float32)
+        cols = np.ascontiguousarray(geo.C[:, :3], np.float32) if len(geo.C) == n else None
         vfp, vfs = _light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), st.lights, st.mats_f,
                           st.model, need_f)
         vbp, vbs = vfp, vfs
@@ -196,19 +203,29 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
         cvert = np.zeros(n, np.uint8)     # lit colours are computed per vertex: varyings
     else:
         cvert = (~geo.CV).astype(np.uint8)
-    fogz = np.abs(geo.P[:, 2:3]).astype(np.float32)
+    fogz = np.abs(geo.P[:, 2:3]) if st.atm[0] != 0.0 else np.zeros((n, 1), np.float32)
     if not flat:
         vfp, vfs, vbp, vbs = (_ext(cr, a, faces) for a in (vfp, vfs, vbp, vbs))
         va, ba = _ext(cr, va, faces), _ext(cr, ba, faces)
     fogz = _ext(cr, fogz, faces)
-    coef = np.zeros((m, _pl.N_ATTR, 3), np.float32)
-    ctri = np.zeros(m, np.uint8)
+    use_secondary = bool(st.lighting and st.model[SEPARATE_SPECULAR] != 0.0)
+    a_lo, a_hi = min(af.min(), ab.min()), max(af.max(), ab.max())
+    use_alpha = bool(a_lo != a_hi)
+    need = np.zeros(_pl.N_ATTR, np.uint8)
+    need[_pl.K_PRIMARY:_pl.K_PRIMARY + 3] = 1
+    need[_pl.K_W] = 1
+    need[_pl.K_SECONDARY:_pl.K_SECONDARY + 3] = use_secondary
+    need[_pl.K_ALPHA] = use_alpha
+    need[_pl.K_FOG] = st.atm[0] != 0.0
+    coef = np.empty((m, _pl.N_ATTR, 3), np.float32)
+    ctri = np.empty(m, np.uint8)
     _pl.setup_planes(faces_c, src, geo.prov, seen, facing, two, flat, xw, yw, oow,
                      np.ascontiguousarray(vfp), np.ascontiguousarray(vfs),
                      np.ascontiguousarray(vbp), np.ascontiguousarray(vbs),
                      np.ascontiguousarray(va), np.ascontiguousarray(ba),
-                     np.ascontiguousarray(fogz), cvert, coef, ctri)
-    _pl.resolve_planes(vis.tri, off, coef, ctri, flat, st.atm, fb.color, fb.alpha)
+                     np.ascontiguousarray(fogz), cvert, need, coef, ctri)
+    _pl.resolve_planes(vis.tri, off, coef, ctri, flat, use_secondary, use_alpha,
+                       np.float32(a_lo), st.atm, y0, y1, fb.color, fb.alpha)
     return m
 
 
@@ -218,9 +235,10 @@ def _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m):
     primitive's provoking vertex; alpha that of the first primitive."""
     faces = geo.faces
     cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
-    P = np.ascontiguousarray(_ext(cr, geo.P.astype(np.float32), faces))
-    N = np.ascontiguousarray(_ext(cr, geo.N.astype(np.float32), faces))
-    C = np.ascontiguousarray(_ext(cr, geo.C[:, :3].astype(np.float32), faces))
+    P = np.ascontiguousarray(_ext(cr, geo.P, faces))
+    N = np.ascontiguousarray(_ext(cr, geo.N, faces))
+    C3 = geo.C[:, :3] if len(geo.C) == len(geo.P) else np.repeat(geo.C[:1, :3], len(geo.P), 0)
+    C = np.ascontiguousarray(_ext(cr, np.ascontiguousarray(C3, np.float32), faces))
     pcoef = np.zeros((m, 10, 3), np.float32)
     _pl.setup_planes_phong(faces_c, seen, xw, yw, oow, P, N, C, pcoef)
     H = fb.vis.height

@@ -370,6 +370,34 @@ def _do_render(program, width, height, args, kwargs, depth):
     return _with_context(width, height, run)
 
 
+_sessions = {}
+
+
+def _do_open(width, height):
+    ctx = _Context(width, height)
+    key = id(ctx)
+    _sessions[key] = (ctx, _namespace(_Phong()), {})
+    return key
+
+
+def _do_call_in(key, function, args):
+    ctx, ns, state = _sessions[key]
+    if not osmesa.OSMesaMakeCurrent(ctx.ctx, ctx.buf, GL.GL_UNSIGNED_BYTE, ctx.width, ctx.height):
+        raise RuntimeError("OSMesaMakeCurrent failed")
+    return function(ns, state, *args)
+
+
+def _do_read_in(key):
+    ctx, _, _ = _sessions[key]
+    osmesa.OSMesaMakeCurrent(ctx.ctx, ctx.buf, GL.GL_UNSIGNED_BYTE, ctx.width, ctx.height)
+    return ctx.read()
+
+
+def _do_close(key):
+    ctx, _, _ = _sessions.pop(key)
+    ctx.destroy()
+
+
 def _do_call(function, width, height, args, kwargs):
     return _with_context(width, height,
                          lambda ctx: function(_namespace(_Phong()), *args, **kwargs))
@@ -498,6 +526,14 @@ def main(argv):
                 result = _do_call(*msg[1:])
             elif op == "bench":
                 result = _do_bench(*msg[1:])
+            elif op == "open":
+                result = _do_open(*msg[1:])
+            elif op == "call_in":
+                result = _do_call_in(*msg[1:])
+            elif op == "read_in":
+                result = _do_read_in(*msg[1:])
+            elif op == "close":
+                result = _do_close(*msg[1:])
             else:
                 raise ValueError(f"unknown request {op!r}")
         except BaseException:

@@ -47,7 +47,7 @@ import threading
 import numpy as np
 
 __all__ = ["MesaError", "MesaUnavailable", "available", "unavailable_reason", "info", "render",
-           "call", "time_frames", "BENCH_LIGHTS", "BENCH_MATERIAL", "shutdown", "Worker",
+           "call", "Session", "time_frames", "BENCH_LIGHTS", "BENCH_MATERIAL", "shutdown", "Worker",
            "GL_PHONG_WIN"]
 
 GL_PHONG_WIN = 0x80EA
@@ -284,6 +284,41 @@ def call(function, *args, width: int = 16, height: int = 16, threads: int | None
     its (picklable) result, e.g. to read state back with ``glGetFloatv``."""
     return _worker(threads).request("call", function, int(width), int(height), args, kwargs,
                                     timeout=timeout)
+
+
+class Session:
+    """A Mesa context that lives across calls (for timing, or building state once).
+
+    ``Session(width, height, threads=2)``; ``session.call(fn, *args)`` runs
+    ``fn(gl, state, *args)`` in that context, ``state`` being a dict kept between
+    calls; ``session.read()`` returns the framebuffer like :func:`render`. Use it
+    as a context manager or call ``close()``.
+    """
+
+    def __init__(self, width: int, height: int, threads: int | None = None):
+        self.worker = _worker(threads)
+        self.id = self.worker.request("open", int(width), int(height))
+
+    def call(self, function, *args, timeout: float = 600.0):
+        return self.worker.request("call_in", self.id, function, args, timeout=timeout)
+
+    def read(self):
+        return self.worker.request("read_in", self.id)["rgba"]
+
+    def close(self):
+        if self.id is not None:
+            try:
+                self.worker.request("close", self.id)
+            except MesaError:
+                pass
+            self.id = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
 
 
 # ---------------------------------------------------------------------------

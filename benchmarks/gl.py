@@ -1,0 +1,162 @@
+"""shadelab.gl against Mesa's llvmpipe: one GL program, timed on both in the same run.
+
+The raster benchmark's scene (``benchmarks/raster.py``): 1024x768, a UV sphere
+of about 20k, 200k and 2M triangles, lit by a directional light, a point light
+with quadratic attenuation and a spotlight (cutoff 30, exponent 20),
+shininess 50 (``shadelab.testing.mesa.BENCH_LIGHTS``/``BENCH_MATERIAL``);
+flat (``GL_FLAT``), smooth (``GL_SMOOTH``) and per-pixel (``GL_PHONG_WIN``;
+Mesa runs its GLSL per-pixel program). The mesh goes into a display list
+built from vertex arrays (``glDrawElements``); each frame is ``glClear``,
+``glCallList``, ``glFinish``. llvmpipe runs with LP_NUM_THREADS=2 in a worker
+process; shadelab.gl in this one (Numba threads as configured, 2 on the
+reference machine). Both are warm when timed; the two are timed in
+alternating rounds and each side's best round counts, so that load from other
+processes on a shared machine hits both alike. Also prints how many pixels of
+the two last frames agree within 1/255.
+
+Run: python benchmarks/gl.py [--frames N] [--rounds R] [--sizes 20000 200000 2000000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import shadelab.gl as G
+from shadelab.scene.primitives import sphere_with_triangles
+from shadelab.testing import mesa
+
+W, H = 1024, 768
+SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN"}
+
+
+def setup(gl, pos, nrm, idx, shading):
+    """The scene's state and a display list of the mesh; returns the list name."""
+    gl.glViewport(0, 0, W, H)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(45.0, W / H, 0.1, 100.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_LIGHTING)
+    for i, L in enumerate(mesa.BENCH_LIGHTS):
+        light = gl.GL_LIGHT0 + i
+        gl.glEnable(light)
+        for key, pname in (("ambient", gl.GL_AMBIENT), ("diffuse", gl.GL_DIFFUSE),
+                           ("specular", gl.GL_SPECULAR), ("position", gl.GL_POSITION),
+                           ("spot_direction", gl.GL_SPOT_DIRECTION)):
+            if key in L:
+                gl.glLightfv(light, pname, L[key])
+        for key, pname in (("cutoff", gl.GL_SPOT_CUTOFF), ("exponent", gl.GL_SPOT_EXPONENT),
+                           ("constant", gl.GL_CONSTANT_ATTENUATION),
+                           ("linear", gl.GL_LINEAR_ATTENUATION),
+                           ("quadratic", gl.GL_QUADRATIC_ATTENUATION)):
+            if key in L:
+                gl.glLightf(light, pname, L[key])
+    M = mesa.BENCH_MATERIAL
+    for key, pname in (("ambient", gl.GL_AMBIENT), ("diffuse", gl.GL_DIFFUSE),
+                       ("specular", gl.GL_SPECULAR)):
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, pname, M[key])
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, M["shininess"])
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glShadeModel(getattr(gl, SHADE[shading]))
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
+    gl.glEndList()
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    return lst
+
+
+def frame(gl, lst):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glCallList(lst)
+    gl.glFinish()
+
+
+def timed_frames(gl, lst, frames):
+    """Seconds per frame over ``frames`` frames."""
+    t0 = time.perf_counter()
+    for _ in range(frames):
+        frame(gl, lst)
+    return (time.perf_counter() - t0) / frames
+
+
+def _mesa_setup(gl, state, pos, nrm, idx, shading):
+    state["list"] = setup(gl, pos, nrm, idx, shading)
+    frame(gl, state["list"])
+
+
+def _mesa_time(gl, state, frames):
+    return timed_frames(gl, state["list"], frames)
+
+
+def read(gl):
+    img = np.asarray(gl.glReadPixels(0, 0, W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, outputType=None))
+    return np.frombuffer(img.tobytes(), np.uint8).reshape(H, W, 4).copy()
+
+
+def run_cell(pos, nrm, idx, shading, frames, rounds):
+    """Both renderers set up, then ``rounds`` alternating rounds of ``frames`` frames
+    each; the best round of each side counts (the machine may be shared)."""
+    with G.Context(W, H), mesa.Session(W, H, threads=2) as m:
+        lst = setup(G, pos, nrm, idx, shading)
+        frame(G, lst)
+        frame(G, lst)                       # warm: kernels compiled
+        m.call(_mesa_setup, pos, nrm, idx, shading, timeout=1200)
+        ours, theirs = [], []
+        for _ in range(rounds):
+            ours.append(timed_frames(G, lst, frames))
+            theirs.append(m.call(_mesa_time, frames, timeout=1200))
+        a = read(G)
+        b = m.read()
+    return 1.0 / min(ours), 1.0 / min(theirs), a, b
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=4, help="frames per timed round")
+    ap.add_argument("--rounds", type=int, default=5, help="alternating rounds per cell")
+    ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
+    ap.add_argument("--shadings", nargs="*", default=["flat", "smooth", "perpixel"])
+    args = ap.parse_args(argv)
+    reason = mesa.unavailable_reason()
+    if reason:
+        raise SystemExit(f"Mesa is not available: {reason}")
+    import numba
+    info = mesa.call(lambda gl: (gl.glGetString(gl.GL_VERSION).decode(),
+                                 gl.glGetString(gl.GL_RENDERER).decode()), threads=2)
+    rows = []
+    print(f"{'triangles':>10} {'shading':>8} {'shadelab.gl fps':>16} {'llvmpipe fps':>13} "
+          f"{'ratio':>6} {'px within 1':>12}")
+    for n in args.sizes:
+        mesh = sphere_with_triangles(n)
+        pos = np.ascontiguousarray(mesh.vertices, np.float32)
+        nrm = np.ascontiguousarray(mesh.normals, np.float32)
+        idx = np.ascontiguousarray(mesh.faces, np.uint32).reshape(-1)
+        frames = max(1, args.frames if n < 1_000_000 else args.frames // 2)
+        for shading in args.shadings:
+            fps, ref_fps, a, b = run_cell(pos, nrm, idx, shading, frames, args.rounds)
+            d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
+            same = np.mean(d <= 1)
+            rows.append((len(mesh.faces), shading, fps, ref_fps, fps / ref_fps, same))
+            print(f"{len(mesh.faces):>10} {shading:>8} {fps:>16.1f} {ref_fps:>13.1f} "
+                  f"{fps / ref_fps:>6.2f} {same:>12.4%}", flush=True)
+    print(f"\nreference: {info[1]}, {info[0]}, LP_NUM_THREADS=2; shadelab.gl with "
+          f"{numba.get_num_threads()} Numba threads; {W}x{H}")
+    print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
+    return rows
+
+
+if __name__ == "__main__":
+    main()
