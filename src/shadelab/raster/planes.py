@@ -67,7 +67,7 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
 
 @njit(parallel=True, cache=True)
 def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
-                 va, ba, fogz, cvert, coef, ctri):
+                 va, ba, fogz, cvert, need, coef, ctri):
     """Plane coefficients (m, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle.
 
     faces : (m, 3) vertex indices of the drawn (clipped) triangles; src : (m,) the
@@ -77,7 +77,8 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
     constant colour planes from the provoking vertex; the fog coordinate and 1/w are
     always interpolated. ``cvert`` (n,) marks vertices whose colour is a uniform of
     the draw (not a per-vertex attribute): their triangles get the exact constant
-    (``ctri[t] = 1``), as a shader reading the uniform does.
+    (``ctri[t] = 1``), as a shader reading the uniform does. ``need`` (N_ATTR,) uint8
+    selects the attributes to set up (the others are left as they are).
     """
     half = np.float32(0.5)
     one = np.float32(1.0)
@@ -102,6 +103,8 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
         const = cvert[prov[src[t]]] != 0
         ctri[t] = 1 if const else 0
         for k in range(N_ATTR):
+            if need[k] == 0:
+                continue
             if k < 3:
                 arr_f, arr_b, c = vp, bp, k
             elif k < 6:
@@ -150,14 +153,17 @@ def _fog_factor(z, atm):
 
 
 @njit(parallel=True, cache=True)
-def resolve_planes(tri, tri_offset, coef, ctri, flat, atm, out, alpha):
+def resolve_planes(tri, tri_offset, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
+                   atm, y0, y1, out, alpha):
     """Colour and alpha of every pixel this draw owns (flat or Gouraud), fog applied
-    per pixel from the interpolated eye-plane distance (``atm`` packed, mode 0 off)."""
+    per pixel from the interpolated eye-plane distance (``atm`` packed, mode 0 off).
+    Without ``use_secondary`` the secondary colour is taken as 0; without
+    ``use_alpha`` every pixel gets ``alpha_value``. Rows y0 <= y < y1 only."""
     H, W = tri.shape
     m = coef.shape[0]
     use_fog = atm[ATM_MODE] != 0.0
     one = np.float32(1.0)
-    for y in prange(H):
+    for y in prange(y0, y1):
         yf = np.float32(y)
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -169,13 +175,16 @@ def resolve_planes(tri, tri_offset, coef, ctri, flat, atm, out, alpha):
             r = g = b = a = np.float32(0.0)
             const = flat or ctri[t] != 0
             for c in range(3):
+                s = np.float32(0.0)
                 if const:
                     p = coef[t, c, 0]
-                    s = coef[t, K_SECONDARY + c, 0]
+                    if use_secondary:
+                        s = coef[t, K_SECONDARY + c, 0]
                 else:
                     p = _fma(coef[t, c, 2], yf, _fma(coef[t, c, 1], xf, coef[t, c, 0])) * inv
-                    k = K_SECONDARY + c
-                    s = _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0])) * inv
+                    if use_secondary:
+                        k = K_SECONDARY + c
+                        s = _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0])) * inv
                 v = p + s
                 if c == 0:
                     r = v
@@ -183,7 +192,9 @@ def resolve_planes(tri, tri_offset, coef, ctri, flat, atm, out, alpha):
                     g = v
                 else:
                     b = v
-            if const:
+            if not use_alpha:
+                a = alpha_value
+            elif const:
                 a = coef[t, K_ALPHA, 0]
             else:
                 a = _fma(coef[t, K_ALPHA, 2], yf, _fma(coef[t, K_ALPHA, 1], xf,
@@ -201,6 +212,34 @@ def resolve_planes(tri, tri_offset, coef, ctri, flat, atm, out, alpha):
             out[y, x, 1] = g
             out[y, x, 2] = b
             alpha[y, x] = min(max(a, np.float32(0.0)), one)
+
+
+@njit(parallel=True, cache=True)
+def mark_rows(tri, tri_offset, m, y0, y1, seen):
+    """seen[t] = 1 for each triangle t of this draw owning a pixel in rows y0..y1-1."""
+    W = tri.shape[1]
+    for y in prange(y0, y1):
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t >= 0 and t < m:
+                seen[t] = 1
+
+
+@njit(cache=True)
+def row_range(Y, faces, H):
+    """Rows (y0, y1) that triangles with fixed-point window y ``Y`` (1/256 px) can touch."""
+    lo = 1 << 62
+    hi = -(1 << 62)
+    for t in range(faces.shape[0]):
+        for k in range(3):
+            v = Y[faces[t, k]]
+            if v < lo:
+                lo = v
+            if v > hi:
+                hi = v
+    y0 = max(0, (lo >> 8) - 1)
+    y1 = min(H, (hi >> 8) + 2)
+    return y0, max(y0, y1)
 
 
 @njit(parallel=True, cache=True)
