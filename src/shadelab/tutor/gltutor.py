@@ -111,7 +111,7 @@ def _params(kind: str) -> ParamSet:
                  help="1: glLightfv(GL_POSITION) before gluLookAt (a light fixed to the eye); "
                       "0: after it (a light fixed in the world)"))
     ps.add(Param("world", 3, (-180.0, -89.0, 4.0), (180.0, 89.0, 40.0), step=0.5,
-                 default=[35.0, 25.0, 10.0],
+                 default=[35.0, 25.0, 10.0] if lm else [-60.0, 28.0, 10.0],
                  help=("world-space camera azimuth, degrees (drag the world-space view)",
                        "world-space camera elevation, degrees",
                        "world-space camera distance from the origin (mouse wheel)")))
@@ -376,6 +376,12 @@ class GLTutor(Tutor):
             kind = "spot" + kind[5:] + f", cone {v['spot_cutoff']:g} deg"
         frame = ("eye coordinates (fixed to the eye)" if v["light_first"]
                  else "world coordinates (fixed in the scene)")
+        if v["light_first"]:
+            w = worldview.light_in_world(v)["position"]
+            if w is not None:
+                frame += ("; in the world it is " + (
+                    "the direction ({:.2f}, {:.2f}, {:.2f})".format(*w[:3]) if w[3] == 0 else
+                    "at ({:.2f}, {:.2f}, {:.2f})".format(*(c / w[3] for c in w[:3]))))
         return {"light": kind, "frame": frame}
 
     # -- pictures (render thread only) ---------------------------------------------------------

@@ -50,7 +50,7 @@ RENDERER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shadelab-render
 """The one thread every tutor draws on (GL contexts and Numba kernels are used from it only)."""
 
 JPEG_QUALITY = 85
-SECONDARY_INTERVAL = 0.3
+SECONDARY_INTERVAL = 0.5
 """While the first view has input waiting, the others are drawn at most this often (s)."""
 
 

@@ -186,24 +186,27 @@ def mach_view(intensity: np.ndarray, row: float, surround: float, inhibition: fl
     d.rectangle([x0, y0, x1, y1], outline=(190, 196, 206))
     line_i = intensity[r]
     line_p = perceived[r]
-    lo = float(min(line_i.min(), line_p.min(), 0.0))
-    hi = float(max(line_i.max(), line_p.max(), 1.0))
+    lo = float(min(line_i.min(), line_p.min()))
+    hi = float(max(line_i.max(), line_p.max()))
+    pad = max(0.05 * (hi - lo), 0.02)
+    lo, hi = max(lo - pad, -0.1), hi + pad
 
     def pts(values):
         xs = np.linspace(x0, x1, len(values))
         ys = y1 - (values - lo) / (hi - lo) * (y1 - y0)
         return list(zip(xs.tolist(), ys.tolist()))
 
-    for t in (0.0, 0.5, 1.0):
+    step = 0.05 if hi - lo < 0.3 else 0.1 if hi - lo < 0.6 else 0.25
+    for t in np.arange(math.ceil(lo / step) * step, hi, step):
         y = y1 - (t - lo) / (hi - lo) * (y1 - y0)
         d.line([(x0, y), (x1, y)], fill=(226, 229, 234))
-        d.text((x0 - 6, y), f"{t:g}", font=f, fill=(90, 98, 112), anchor="rm")
+        d.text((x0 - 6, y), f"{t:.2f}", font=f, fill=(90, 98, 112), anchor="rm")
     d.line(pts(line_i), fill=(40, 44, 52), width=2)
     d.line(pts(line_p), fill=(230, 110, 20), width=2)
     d.line([(x0, 9), (x0 + 22, 9)], fill=(40, 44, 52), width=2)
     d.text((x0 + 28, 9), "intensity on the screen", font=f, fill=(40, 44, 52), anchor="lm")
     d.line([(x0 + 190, 9), (x0 + 212, 9)], fill=(230, 110, 20), width=2)
-    d.text((x0 + 218, 9), "response: centre - surround", font=f, fill=(200, 90, 10), anchor="lm")
+    d.text((x0 + 218, 9), "centre - surround", font=f, fill=(200, 90, 10), anchor="lm")
     d.text(((x0 + x1) / 2, MACH_H - 14), "x (pixels along the yellow line)", font=f,
            fill=(90, 98, 112), anchor="mm")
     return np.asarray(out)

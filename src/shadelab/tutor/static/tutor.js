@@ -37,6 +37,8 @@ function send(msg, track) {
   return msg.seq;
 }
 
+S.send = (msg) => send(msg, "");
+
 function connect() {
   const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
   ws.binaryType = "arraybuffer";
