@@ -1,0 +1,88 @@
+"""The same invalid calls on shadelab.gl and on Mesa: the same glGetError codes.
+
+(Mesa deviates from the specification in one respect, deliberately not listed
+here: ``glLightf``/``glMaterialf`` with a vector parameter such as GL_AMBIENT set
+the first component instead of raising GL_INVALID_ENUM; shadelab.gl follows the
+specification, see tests/gl/test_errors.py.)"""
+
+import os
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(__file__))
+
+import shadelab.gl as G  # noqa: E402
+from shadelab.testing import mesa  # noqa: E402
+
+pytestmark = [pytest.mark.mesa,
+              pytest.mark.skipif(not mesa.available(),
+                                 reason=f"Mesa llvmpipe through OSMesa is not available: "
+                                        f"{mesa.unavailable_reason()}")]
+
+
+def error_sequence(gl):
+    """A series of invalid (and some valid) calls, each followed by glGetError."""
+    out = []
+
+    def check():
+        out.append(int(gl.glGetError()))
+    calls = [
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 200.0),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, -1.0),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 100.0),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 180.0),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_CONSTANT_ATTENUATION, -1.0),
+        lambda: gl.glLightf(gl.GL_LIGHT0, gl.GL_QUADRATIC_ATTENUATION, 0.5),
+        lambda: gl.glLightf(gl.GL_LIGHT0 + 8, gl.GL_SPOT_CUTOFF, 10.0),
+        lambda: gl.glLightfv(gl.GL_LIGHT0, 0x1234, (0.0, 0.0, 0.0, 0.0)),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 129.0),
+        lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 64.0),
+        lambda: gl.glMaterialfv(0x1234, gl.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0)),
+        lambda: gl.glGetMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE),
+        lambda: gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, 5),
+        lambda: gl.glLightModelf(0x1234, 1.0),
+        lambda: gl.glFogf(gl.GL_FOG_DENSITY, -1.0),
+        lambda: gl.glFogi(gl.GL_FOG_MODE, gl.GL_FLAT),
+        lambda: gl.glShadeModel(gl.GL_LINEAR),
+        lambda: gl.glColorMaterial(gl.GL_FRONT, gl.GL_SHININESS),
+        lambda: gl.glEnable(0x1234),
+        lambda: gl.glDepthFunc(0x1234),
+        lambda: gl.glFrontFace(gl.GL_FRONT),
+        lambda: gl.glCullFace(gl.GL_CCW),
+        lambda: gl.glMatrixMode(gl.GL_LIGHTING),
+        lambda: gl.glPopMatrix(),
+        lambda: gl.glViewport(0, 0, -1, 4),
+        lambda: gl.glFrustum(-1, 1, -1, 1, 0.0, 10.0),
+        lambda: gl.glOrtho(0, 1, 0, 1, 2, 2),
+        lambda: gl.glClear(0x1),
+        lambda: gl.glNewList(0, gl.GL_COMPILE),
+        lambda: gl.glEndList(),
+        lambda: gl.glEnd(),
+    ]
+    for call in calls:
+        call()
+        check()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    for _ in range(40):
+        gl.glPushMatrix()
+    check()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnd()
+    check()
+    out.append(int(gl.glIsEnabled(gl.GL_LIGHTING)))
+    gl.glBegin(gl.GL_TRIANGLES)
+    inside = int(gl.glGetError())
+    gl.glEnd()
+    out += [inside, int(gl.glGetError())]
+    out.append(float(gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF)))
+    out.append(float(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_SHININESS)))
+    return out
+
+
+def test_error_codes_match_mesa():
+    with G.Context(16, 16):
+        ours = error_sequence(G)
+    theirs = mesa.call(error_sequence)
+    assert ours == theirs
