@@ -648,30 +648,26 @@ def _to_unorm8(c):
 
 
 def _light_row(L: Light):
-    """One enabled GL light as a packed light row (eye space), or None when it gives
-    nothing (a directional spotlight pointing away)."""
+    """One enabled GL light as a packed light row (eye space)."""
     amb, dif, spe = (np.asarray(a[:3], np.float64) for a in (L.ambient, L.diffuse, L.specular))
     pos = L.position
     cutoff = float(L.spot_cutoff)
     sdir = np.asarray(L.spot_direction, np.float64)
+    from ..lighting.packing import COS_CUT, COS_INNER
     if pos[3] == 0.0:
         d = np.asarray(pos[:3], np.float64)
-        if cutoff != 180.0:
-            # OpenGL applies the spot cone to directional lights too; with VP fixed the
-            # spot factor is one number for the whole draw (see notes/gl-requests.md)
-            ln, ls = np.linalg.norm(d), np.linalg.norm(sdir)
-            c = -float(d @ sdir) / (ln * ls) if ln > 0 and ls > 0 else 0.0
-            k = c ** float(L.spot_exponent) if c > L.cos_cutoff else 0.0
-            if k == 0.0:
-                return None
-            amb, dif, spe = amb * k, dif * k, spe * k
-        return light_row(DIRECTIONAL, d, amb, dif, spe)
+        if cutoff == 180.0:
+            return light_row(DIRECTIONAL, d, amb, dif, spe)
+        # OpenGL applies the spot cone to w = 0 lights too; the lighting kernel
+        # honours a cone on a directional row
+        row = light_row(DIRECTIONAL, d, amb, dif, spe, sdir, cutoff, float(L.spot_exponent))
+        row[COS_CUT] = row[COS_INNER] = L.cos_cutoff
+        return row
     p = np.asarray(pos[:3], np.float64) / float(pos[3])
     att = (float(L.constant), float(L.linear), float(L.quadratic))
     if cutoff == 180.0:
         return light_row(POINT, p, amb, dif, spe, attenuation=att)
     row = light_row(SPOT, p, amb, dif, spe, sdir, cutoff, float(L.spot_exponent), 0.0, att)
-    from ..lighting.packing import COS_CUT, COS_INNER
     row[COS_CUT] = row[COS_INNER] = L.cos_cutoff
     return row
 
