@@ -178,10 +178,12 @@ def _color_figures(outdir: Path):
     return [(p.name, _COLOR_CAPTIONS.get(p.stem, p.stem)) for p in write_pictures(outdir)]
 
 
-def _extra_figures(outdir: Path, only):
+def _extra_figures(outdir: Path, only, progress=True):
     """Figures other modules contribute: [(group, filename, caption)]."""
     out = []
     if not only or "color" in only:
+        if progress:
+            print("[color] pictures...", file=sys.stderr, flush=True)
         out += [("color", name, caption) for name, caption in _color_figures(outdir)]
     for group, module in (("raytrace", "shadelab.raytrace"), ("radiosity", "shadelab.radiosity")):
         if only and group not in only:
@@ -193,7 +195,14 @@ def _extra_figures(outdir: Path, only):
         fn = getattr(mod, "gallery_figures", None)
         if fn is None:
             continue
-        for item in fn(outdir):
+        if progress:
+            print(f"[{group}] rendering...", file=sys.stderr, flush=True)
+        t0 = time.perf_counter()
+        items = fn(outdir)
+        if progress:
+            print(f"[{group}] {len(items)} figures in {time.perf_counter() - t0:.1f} s",
+                  file=sys.stderr, flush=True)
+        for item in items:
             name, caption = item[0], item[1]
             out.append((group, name, caption))
     return out
@@ -213,9 +222,7 @@ def write_gallery(outdir="gallery", only=None, size=None, progress=True) -> Path
         png = f"{fig.name}.png"
         render_figure(fig, size).save(outdir / png)
         entries.append((fig.title, png, fig.caption))
-    for group, name, caption in _extra_figures(outdir, only):
-        if progress:
-            print(f"[{group}] {name}", file=sys.stderr, flush=True)
+    for group, name, caption in _extra_figures(outdir, only, progress):
         entries.append((group.capitalize(), name, caption))
     rows = "\n".join(
         f'<figure><h2>{html.escape(t)}</h2><img src="{html.escape(p)}" alt="{html.escape(t)}">'
