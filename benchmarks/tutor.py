@@ -91,12 +91,15 @@ def run(seconds: float, tutor: str, warmup: float = 1.0) -> dict:
     others = [p for p in paints if p["view"] != view and start <= p["t"] <= stop]
     fps = len(frames) / ((stop - start) / 1000.0)
     render = [p["render_ms"] + p["encode_ms"] for p in frames]
+    med = lambda k: statistics.median([p[k] for p in frames]) if frames else float("nan")
     return {"tutor": tutor, "view": view, "size": box["width"], "seconds": elapsed,
             "drag_events": events, "frames": len(frames), "fps": fps,
             "other_view_frames": len(others),
             "latency_median_ms": statistics.median(lat) if lat else float("nan"),
             "latency_p90_ms": percentile(lat, 0.9), "latency_samples": len(lat),
             "server_render_median_ms": statistics.median(render) if render else float("nan"),
+            "server_median_ms": med("server_ms"), "decode_median_ms": med("decode_ms"),
+            "paint_median_ms": med("paint_ms"), "round_median_ms": med("round_ms"),
             "cpus": os.cpu_count(), "load": os.getloadavg()[0]}
 
 
@@ -121,6 +124,10 @@ def main(argv=None) -> int:
           f"(+{r['other_view_frames']} of the other views)")
     print(f"  anchor, server render+encode per frame: median {r['server_render_median_ms']:.1f} ms "
           f"(latency / render = {r['latency_median_ms'] / r['server_render_median_ms']:.2f})")
+    print(f"  per frame (medians): newest input sent to frame received {r['round_median_ms']:.1f} ms"
+          f" (of which on the server {r['server_median_ms']:.1f} ms), "
+          f"decode {r['decode_median_ms']:.1f} ms, to the next animation frame "
+          f"{r['paint_median_ms']:.1f} ms")
     print(f"  target (median <= 50 ms, >= 20 fps): {'met' if ok else 'NOT met'}")
     if args.json:
         with open(args.json, "w") as f:

@@ -38,7 +38,7 @@ PRESETS = tuple(MATERIALS)
 """The classic material table, by name."""
 
 _MODEL_CODE = {
-    "torus": ["glutSolidTorus(0.275, 0.85, 32, 64)"],
+    "torus": ["glutSolidTorus(0.275, 0.85, 24, 48)"],
     "sphere": ["glutSolidSphere(1.0, 48, 32)"],
     "teapot": ["glutSolidTeapot(0.8)"],
     "plane": ["glNormal3f(0.0, 0.0, 1.0)",

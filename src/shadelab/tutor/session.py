@@ -7,7 +7,7 @@ the frame starts, so a burst of drag messages costs one frame, not a queue
 of them: at most one frame per socket is ever in flight, and the latest
 parameters win. While a drag keeps the first view (the one being dragged)
 busy, the other views are drawn at most every :data:`SECONDARY_INTERVAL`
-seconds, and at once when the input pauses.
+seconds, and as soon as the drag pauses (:data:`DRAG_PAUSE`).
 """
 
 from __future__ import annotations
@@ -51,7 +51,9 @@ RENDERER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shadelab-render
 
 JPEG_QUALITY = 85
 SECONDARY_INTERVAL = 0.5
-"""While the first view has input waiting, the others are drawn at most this often (s)."""
+"""While the first view is being dragged, the others are drawn at most this often (s)."""
+DRAG_PAUSE = 0.12
+"""A drag whose last event is older than this (s) has paused: the other views catch up."""
 
 
 def set_render_threads(n: int) -> None:
@@ -110,6 +112,9 @@ class Session:
         self.stale: set = set()
         self.state_stale = False
         self.drawn_at: dict = {}
+        self.input_at: dict = {}
+        self._later = None
+        self.last_input = 0.0
         self.first_view = None
         self.seq = 0
         self.wake = asyncio.Event()
@@ -141,6 +146,7 @@ class Session:
             self.stale |= set(views)
             if first:
                 self.first_view = first
+                self.input_at[first] = time.perf_counter()
         self.state_stale = True
         self.wake.set()
 
@@ -206,6 +212,7 @@ class Session:
     def _advance(self, seq):
         if seq is not None:
             self.seq = max(self.seq, seq)
+        self.last_input = time.perf_counter()
 
     # -- frames ---------------------------------------------------------------------------
     def _order(self):
@@ -230,14 +237,19 @@ class Session:
             if not views:
                 continue
             self.stale -= set(views)
-            tutor, seq, fmt = self.tutor, self.seq, self.format
+            tutor, seq, fmt, since = self.tutor, self.seq, self.format, self.last_input
             job = tutor.job(set(views))
-            for i, view in enumerate(views):
-                if (i > 0 and views[0] in self.stale
-                        and time.perf_counter() - self.drawn_at.get(view, 0.0) < SECONDARY_INTERVAL):
-                    # newer input for the first view is waiting: draw that first, and
-                    # this one when the input pauses (or SECONDARY_INTERVAL has passed)
-                    self.stale.add(view)
+            primary = self.first_view
+            deferred = set()
+            for view in views:
+                now = time.perf_counter()
+                dragging = (primary in self.stale
+                            or now - self.input_at.get(primary, -1e9) < DRAG_PAUSE)
+                if (view != primary and dragging
+                        and now - self.drawn_at.get(view, -1e9) < SECONDARY_INTERVAL):
+                    # the first view is being dragged: keep drawing it, and this one
+                    # when the drag pauses (or SECONDARY_INTERVAL has passed)
+                    deferred.add(view)
                     continue
                 self.drawn_at[view] = time.perf_counter()
                 self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
@@ -253,9 +265,16 @@ class Session:
                 if tutor is not self.tutor:
                     break
                 header["seq"] = seq
+                # from the newest message in this frame to its bytes leaving (ms)
+                header["server_ms"] = round(1000 * (time.perf_counter() - since), 2)
                 await self.send_bytes(frame(header, data))
                 self.frames += 1
-            if self.stale:
+            if deferred:
+                self.stale |= deferred
+                if self._later is not None:
+                    self._later.cancel()
+                self._later = loop.call_later(DRAG_PAUSE, self.wake.set)
+            if self.stale - deferred:
                 self.wake.set()
 
     # -- teardown -------------------------------------------------------------------------
@@ -271,4 +290,6 @@ class Session:
 
     def close(self):
         self.closed = True
+        if self._later is not None:
+            self._later.cancel()
         self._close_tutor()

@@ -12,7 +12,7 @@ const S = window.shadelab = {
   tutor: TUTOR_BY_PATH[location.pathname] || "light_material",
   ws: null, ready: false, seq: 0, specs: {}, meta: {}, values: {}, state: null,
   frames: {}, frameSeq: {}, errors: [], latencies: [], script: null, pending: [],
-  dragging: null, paintTimes: [],
+  dragging: null, paintTimes: [], sentAt: new Array(4096),
 };
 
 const $ = (sel, root = document) => root.querySelector(sel);
@@ -32,6 +32,7 @@ function el(tag, attrs = {}, ...kids) {
 function send(msg, track) {
   if (!S.ws || S.ws.readyState !== 1) return 0;
   msg.seq = ++S.seq;
+  S.sentAt[msg.seq % 4096] = performance.now();
   if (track) S.pending.push({ seq: msg.seq, t: performance.now(), view: track });
   S.ws.send(JSON.stringify(msg));
   return msg.seq;
@@ -75,13 +76,16 @@ function onText(msg) {
 
 const decoders = {};
 function onFrame(buf) {
+  const tRecv = performance.now();
   const dv = new DataView(buf);
   const n = dv.getUint32(0);
   const head = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, n)));
   const blob = new Blob([new Uint8Array(buf, 4 + n)], { type: head.mime });
   const view = head.view;
   const order = (decoders[view] = (decoders[view] || 0) + 1);
+  head.t_recv = tRecv;
   createImageBitmap(blob).then((bmp) => {
+    head.t_decoded = performance.now();
     if (order !== decoders[view]) { bmp.close(); return; }   // a newer frame is already decoded
     const canvas = document.querySelector(`canvas[data-view="${view}"]`);
     if (canvas) {
@@ -100,7 +104,10 @@ function painted(view, head) {
   const now = performance.now();
   S.frames[view] = (S.frames[view] || 0) + 1;
   S.frameSeq[view] = head.seq;
-  S.paintTimes.push({ view, t: now, seq: head.seq, render_ms: head.render_ms, encode_ms: head.encode_ms });
+  S.paintTimes.push({ view, t: now, seq: head.seq, render_ms: head.render_ms, encode_ms: head.encode_ms,
+                      server_ms: head.server_ms, decode_ms: head.t_decoded - head.t_recv,
+                      paint_ms: now - head.t_decoded,
+                      round_ms: head.t_recv - S.sentAt[head.seq % 4096] });
   if (S.paintTimes.length > 2000) S.paintTimes.splice(0, 1000);
   const keep = [];
   for (const p of S.pending) {
@@ -205,7 +212,7 @@ function renderCode(pre, lines) {
     for (const span of pre.querySelectorAll("[data-key]")) {
       if (span.classList.contains("hot")) continue;
       const v = lineValue(span.dataset.key, span.dataset.idx);
-      if (v !== undefined) span.textContent = v;
+      if (v !== undefined && span.textContent !== v) span.textContent = v;
     }
     return;
   }
@@ -369,6 +376,9 @@ function buildGL(meta) {
 
   UI.update = (st) => {
     renderCode(pre, st.code);
+    const key = [st.page, st.model, st.obj, st.values.light_first, st.info.light, st.info.frame].join("|");
+    if (key === info.dataset.key) return;          // nothing else changed: leave the DOM alone
+    info.dataset.key = key;
     for (const b of tabs.children) b.classList.toggle("active", b.dataset.page === st.page);
     model.value = st.model;
     $("#model-obj").textContent = st.obj ? `OBJ: ${st.obj}` : "OBJ file…";
