@@ -37,13 +37,13 @@ def _args():
 ARGS = _args()
 os.environ.setdefault("NUMBA_NUM_THREADS", str(ARGS.threads))
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-from shadelab.raytrace import compile_scene, povray, render  # noqa: E402
-from shadelab.raytrace.caster import RayCaster, camera_rays, embree_available  # noqa: E402
-from shadelab.raytrace.scenes import spheres_on_checker  # noqa: E402
-from shadelab.scene import Camera  # noqa: E402
-from shadelab.scene.primitives import sphere_with_triangles  # noqa: E402
+from shadelab.raytrace import compile_scene, povray, render
+from shadelab.raytrace.caster import RayCaster, camera_rays, embree_available
+from shadelab.raytrace.scenes import spheres_on_checker
+from shadelab.scene import Camera
+from shadelab.scene.primitives import sphere_with_triangles
 
 
 def best(fn, n):
@@ -123,7 +123,7 @@ def casting_part():
         rc = RayCaster(mesh.vertices, mesh.faces, eng)
         rc.intersect(O[:1024], D[:1024])
 
-        def run(o, d):
+        def run(o, d, rc=rc):
             t = time.perf_counter()
             _, k = rc.intersect(o, d)
             return time.perf_counter() - t, k
@@ -136,7 +136,7 @@ def casting_part():
             for packets in (False, True):
                 rc.cast_camera(cam, W, H, packets)
 
-                def cam_run():
+                def cam_run(rc=rc, packets=packets):
                     t = time.perf_counter()
                     rc.cast_camera(cam, W, H, packets)
                     return time.perf_counter() - t

@@ -40,7 +40,7 @@ def test_closest_hit_matches_brute_force_on_a_triangle_soup():
         o = rng.uniform(-3, 3, 3)
         d = rng.uniform(-0.5, 0.5, 3) - o
         d /= np.linalg.norm(d)
-        t, k, u, w = closest_hit(bvh.nodes, bvh.node_ints, bvh.tris, *o, *d, 1e-9, np.inf, stack, tstack)
+        t, k, _, _ = closest_hit(bvh.nodes, bvh.node_ints, bvh.tris, *o, *d, 1e-9, np.inf, stack, tstack)
         all_t = _brute(v, f, o, d)
         ref = all_t.min()
         if np.isfinite(ref):

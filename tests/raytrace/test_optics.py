@@ -59,7 +59,7 @@ def test_fresnel_values():
 
 
 def _scatter(m, theta, front=True):
-    light, rt = rt_material(m)
+    _, rt = rt_material(m)
     d = _ray(theta)
     n = (0.0, 0.0, 1.0)
     return scatter(rt[None, :], 0, front, *d, *n)
@@ -67,11 +67,11 @@ def _scatter(m, theta, front=True):
 
 def test_scatter_snell_and_tir_weights():
     glass = Material(diffuse=0, ambient=0, transmission=0.9, reflectance=0.1, ior=1.5)
-    has_t, *k, tx, ty, tz = _scatter(glass, 0.5, front=True)
+    has_t, *k, tx, ty, _ = _scatter(glass, 0.5, front=True)
     assert has_t and k == pytest.approx([0.1] * 3 + [0.9] * 3)
     assert math.sin(0.5) == pytest.approx(1.5 * math.hypot(tx, ty))
     # leaving the glass past the critical angle: all of it is reflected
-    has_t, *k, tx, ty, tz = _scatter(glass, critical_angle(1.5, 1.0) + 0.01, front=False)
+    has_t, *k, _, _, _ = _scatter(glass, critical_angle(1.5, 1.0) + 0.01, front=False)
     assert not has_t and k == pytest.approx([1.0] * 3 + [0.0] * 3)
 
 
@@ -87,8 +87,8 @@ def test_scatter_fresnel_splits_the_transmitted_share():
     (0, 0, 0, 0, 0), (1, 0, 0, 0, 0), (2, 0, 0, 0, 0), (3, 0.4, 0, 0, 0), (4, 0.4, 0.7, 0, 0),
     (5, 0.4, 0, 1, 0), (6, 0.4, 0.7, 0, 1), (7, 0.4, 0.7, 2, 1), (8, 0, 0, 0, 0), (9, 0, 0.7, 0, 0)])
 def test_mtl_illum_table(illum, refl, trans, fresnel, bend):
-    from shadelab.raytrace.compile import R_BEND, R_CONST, R_FRESNEL, R_REFL, R_TRANS
     from shadelab.lighting.packing import M_SPE
+    from shadelab.raytrace.compile import R_BEND, R_CONST, R_FRESNEL, R_REFL, R_TRANS
     m = Material(specular=0.4, shininess=10, transmission=0.7, ior=1.5, illum=illum)
     light, rt = rt_material(m)
     assert rt[R_REFL] == pytest.approx(refl) and rt[R_TRANS] == pytest.approx(trans)

@@ -1,6 +1,7 @@
 """Whitted ray tracing against closed forms: the local model at exact hits, a mirror,
 shadow edges where geometry puts them, transparent shadows, area lights, supersampling."""
 
+import itertools
 import math
 
 import numpy as np
@@ -8,11 +9,17 @@ import pytest
 
 from shadelab.lighting import pack_lights, pack_materials, pack_model, shade_reference
 from shadelab.raytrace import compile_scene, render
-from shadelab.raytrace.compile import A_C, A_R, A_ROW, A_U, A_V
 from shadelab.raytrace.kernels import place_area_samples
 from shadelab.scene import Camera, DirectionalLight, LightModel, Material, PointLight, Scene
-from shadelab.scene.shapes import (Checker, DiscLight, Plane, RectLight, Sphere, SphereLight,
-                                   expand_checkers)
+from shadelab.scene.shapes import (
+    Checker,
+    DiscLight,
+    Plane,
+    RectLight,
+    Sphere,
+    SphereLight,
+    expand_checkers,
+)
 
 W, H = 48, 36
 
@@ -123,7 +130,7 @@ def test_area_lights_give_penumbrae_between_the_cones(top_view, light):
     frac = np.where(free > 0, c / np.where(free > 0, free, 1), 0)
     # lit fraction, averaged in rings, rises from 0 (umbra) to 1 monotonically
     bins = np.linspace(0.52, 1.4, 12)
-    means = [frac[(rho >= a) & (rho < b)].mean() for a, b in zip(bins[:-1], bins[1:])]
+    means = [frac[(rho >= a) & (rho < b)].mean() for a, b in itertools.pairwise(bins)]
     assert means[0] < 0.05 and means[-1] > 0.99
     assert np.all(np.diff(means) > -0.03)
     assert np.sum((frac > 0.1) & (frac < 0.9)) > 60          # a real penumbra
@@ -164,7 +171,6 @@ def test_supersampling_is_the_box_filter_of_its_samples():
     big = render(s, 40, 30).color.reshape(15, 2, 20, 2, 3).mean((1, 3))
     np.testing.assert_allclose(aa, big, atol=1e-6)
     jit = render(s, 20, 15, samples=3).color
-    edge = (aa > 0).any(-1) & ~(render(s, 20, 15).color > 0).all(-1)
     assert np.abs(jit - aa).max() < 0.2
 
 

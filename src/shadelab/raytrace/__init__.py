@@ -23,14 +23,36 @@ import numpy as np
 from ..lighting.packing import pack_atmosphere, pack_model
 from ..raster.image import Image
 from .compile import CompiledScene, global_ambient
-from .kernels import (C_ASPECT, C_EYE, C_F, C_FAR, C_HALF_H, C_NEAR, C_ORTHO, C_S, C_TAN, C_U,
-                      CAM_WIDTH, O_AA, O_BG, O_EPS, O_JITTER, O_LIGHT_JITTER, O_MAX_DEPTH,
-                      O_SEED, O_SHADOWS, O_THRESHOLD, OPT_WIDTH, TILE, render_tiles)
+from .kernels import (
+    C_ASPECT,
+    C_EYE,
+    C_F,
+    C_FAR,
+    C_HALF_H,
+    C_NEAR,
+    C_ORTHO,
+    C_S,
+    C_TAN,
+    C_U,
+    CAM_WIDTH,
+    O_AA,
+    O_BG,
+    O_EPS,
+    O_JITTER,
+    O_LIGHT_JITTER,
+    O_MAX_DEPTH,
+    O_SEED,
+    O_SHADOWS,
+    O_THRESHOLD,
+    OPT_WIDTH,
+    TILE,
+    render_tiles,
+)
 
-__all__ = ["render", "compile_scene", "CompiledScene", "gallery_figures", "DEFAULTS"]
+__all__ = ["DEFAULTS", "CompiledScene", "compile_scene", "gallery_figures", "render"]
 
-DEFAULTS = dict(max_depth=5, threshold=1.0 / 255.0, shadows=True, samples=1, jitter=True, seed=0,
-                light_jitter=True, epsilon=None)
+DEFAULTS = {"max_depth": 5, "threshold": 1.0 / 255.0, "shadows": True, "samples": 1,
+            "jitter": True, "seed": 0, "light_jitter": True, "epsilon": None}
 """Options of :func:`render` and their defaults.
 
 max_depth : int >= 1
@@ -152,9 +174,9 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
                  model, atm, opt, _stride(ntiles), color, zbuf, counts)
     t3 = time.perf_counter()
     depth = _window_depth(scene.camera, zbuf, width, height)
-    info = dict(method="raytrace", rays=int(counts[:, 0].sum()), shadow_rays=int(counts[:, 1].sum()),
-                trace_s=t3 - t2, compile_s=t1 - t0, bvh_s=bvh.build_s, triangles=cs.n_triangles,
-                options=o)
+    info = {"method": "raytrace", "rays": int(counts[:, 0].sum()),
+            "shadow_rays": int(counts[:, 1].sum()), "trace_s": t3 - t2, "compile_s": t1 - t0,
+            "bvh_s": bvh.build_s, "triangles": cs.n_triangles, "options": o}
     return Image(color, depth, np.isfinite(zbuf), info)
 
 

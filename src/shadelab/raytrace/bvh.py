@@ -19,14 +19,13 @@ taken, unless a leaf (cost ``N``) is cheaper and small enough.
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
-__all__ = ["BVH", "build_bvh", "closest_hit", "any_hit", "N_BINS", "MAX_LEAF"]
+__all__ = ["BVH", "MAX_LEAF", "N_BINS", "any_hit", "build_bvh", "closest_hit"]
 
 N_BINS = 16
 MAX_LEAF = 8
@@ -64,7 +63,6 @@ def _build(lo, hi, max_leaf):
     bin_hi = np.empty((N_BINS, 3))
     right_area = np.empty(N_BINS)
     right_cnt = np.empty(N_BINS, np.int64)
-    bins = np.empty(n, np.int32)
     while sp > 0:
         sp -= 1
         node, s, e, depth = stack_node[sp], stack_s[sp], stack_e[sp], stack_d[sp]
@@ -362,7 +360,7 @@ def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, st
         if cnt > 0:
             first = ints[node, 6]
             for k in range(first, first + cnt):
-                t, u, v = tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax)
+                t, _, _ = tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax)
                 if t < np.inf:
                     ar *= tri_trans[k, 0]
                     ag *= tri_trans[k, 1]

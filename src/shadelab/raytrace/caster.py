@@ -19,13 +19,13 @@ from numba import njit, prange
 from .bvh import STACK, build_bvh, closest_hit
 from .kernels import borrowed
 
-__all__ = ["RayCaster", "embree_available", "camera_rays"]
+__all__ = ["RayCaster", "camera_rays", "embree_available"]
 
 
 def embree_available() -> bool:
     try:
         import embreex.rtcore_scene  # noqa: F401
-    except Exception:
+    except (ImportError, OSError):
         return False
     return True
 
@@ -44,7 +44,7 @@ def _intersect_chunk(nodes, ints, tris, O, D, tmax, t_out, k_out, lo, hi):
     tstack = np.empty(STACK)
     bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
     for i in range(lo, hi):
-        t, k, u, v = closest_hit(bn, bi, bt, O[i, 0], O[i, 1], O[i, 2],
+        t, k, _, _ = closest_hit(bn, bi, bt, O[i, 0], O[i, 1], O[i, 2],
                                  D[i, 0], D[i, 1], D[i, 2], 0.0, tmax, stack, tstack)
         t_out[i] = t if k >= 0 else np.inf
         k_out[i] = k

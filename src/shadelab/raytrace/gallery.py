@@ -7,7 +7,15 @@ import os
 import numpy as np
 
 from ..scene import Camera, LightModel, Material, PointLight, Scene
-from ..scene.shapes import Checker, DiscLight, Plane, RectLight, Sphere, SphereLight, expand_checkers
+from ..scene.shapes import (
+    Checker,
+    DiscLight,
+    Plane,
+    RectLight,
+    Sphere,
+    SphereLight,
+    expand_checkers,
+)
 from . import render
 from .scenes import glass, reflective, spheres_on_checker
 
@@ -117,21 +125,21 @@ def antialiasing(width=160, height=120):
 
 FIGURES = [
     ("raytrace_local_vs_global.png", local_vs_global,
-     "Local vs global models: the same scene, materials and illumination model, rasterized with "
-     "Phong shading (left) and ray traced (right) with shadow feelers, mirror reflection and "
-     "refraction through the glass ball (index 1.5), depth 5."),
+     ("Local vs global models: the same scene, materials and illumination model, rasterized with "
+      "Phong shading (left) and ray traced (right) with shadow feelers, mirror reflection and "
+      "refraction through the glass ball (index 1.5), depth 5.")),
     ("raytrace_soft_shadows.png", soft_shadows,
-     "A point light's hard shadow against rectangle, disc and sphere area lights of the same "
-     "size, each sampled by 64 stratified point lights with a shadow feeler each."),
+     ("A point light's hard shadow against rectangle, disc and sphere area lights of the same "
+      "size, each sampled by 64 stratified point lights with a shadow feeler each.")),
     ("raytrace_glass_fresnel.png", glass_and_fresnel,
-     "Transmission by Snell's law (glass 1.5), with the Fresnel split between reflected and "
-     "refracted rays, water (1.33) with Fresnel, and a mirror."),
+     ("Transmission by Snell's law (glass 1.5), with the Fresnel split between reflected and "
+      "refracted rays, water (1.33) with Fresnel, and a mirror.")),
     ("raytrace_mtl_illum.png", mtl_illum,
-     "MTL illumination models 0 to 7 on one material: constant colour, ambient+diffuse, "
-     "highlights, ray-traced reflection, glass (dissolve), Fresnel reflection, refraction, "
-     "refraction with Fresnel."),
+     ("MTL illumination models 0 to 7 on one material: constant colour, ambient+diffuse, "
+      "highlights, ray-traced reflection, glass (dissolve), Fresnel reflection, refraction, "
+      "refraction with Fresnel.")),
     ("raytrace_antialiasing.png", antialiasing,
-     "Supersampling: one ray per pixel against 4x4 stratified, seeded samples per pixel."),
+     ("Supersampling: one ray per pixel against 4x4 stratified, seeded samples per pixel.")),
 ]
 
 

@@ -14,7 +14,9 @@ are in ``compile.py`` (shapes, materials, area lights) and
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
 
 import numpy as np
 from numba import carray, njit, prange, types
@@ -22,18 +24,100 @@ from numba.extending import intrinsic
 
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
 
+
+def _drop_stale_cache():
+    """Numba's on-disk cache checks only the source file of the cached
+    function, but these kernels compile in code from other modules (the
+    lighting model, the BVH). Drop this package's cached kernels when any of
+    those sources changed since they were cached."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    deps = [os.path.join(here, "..", "lighting", n) for n in ("kernels.py", "packing.py")]
+    deps += [os.path.join(here, n) for n in ("bvh.py", "optics.py", "compile.py", "kernels.py")]
+    h = hashlib.sha1()
+    for path in deps:
+        try:
+            with open(path, "rb") as f:
+                h.update(f.read())
+        except OSError:
+            return
+    cache = os.path.join(here, "__pycache__")
+    stamp = os.path.join(cache, "raytrace-deps.sha1")
+    try:
+        with open(stamp) as f:
+            if f.read() == h.hexdigest():
+                return
+    except OSError:
+        pass
+    try:
+        for name in os.listdir(cache):
+            if name.startswith(("kernels.", "caster.")) and name.endswith((".nbi", ".nbc")):
+                os.remove(os.path.join(cache, name))
+        with open(stamp, "w") as f:
+            f.write(h.hexdigest())
+    except OSError:
+        pass
+
+
+if not os.environ.get("NUMBA_CACHE_DIR"):
+    _drop_stale_cache()
+
 # The illumination model itself, compiled into the tracing kernel (Numba
 # inlines it there, so the per-hit call passes no arrays): the same function,
 # shadelab.lighting.kernels.shade_point, not a copy of its maths.
 _shade = njit(inline="always")(shade_point.py_func)
-from ..lighting.packing import (ATM_COLOR, ATM_MODE, DIRECTIONAL, EYE, KIND, LOCAL_VIEWER, M_DIF,
-                                OVERFLOW, POS)
+from ..lighting.packing import (
+    ATM_COLOR,
+    ATM_MODE,
+    DIRECTIONAL,
+    EYE,
+    KIND,
+    LOCAL_VIEWER,
+    M_DIF,
+    OVERFLOW,
+    POS,
+)
 from .bvh import STACK, any_hit, closest_hit
-from .compile import (A_C, A_DISC, A_GU, A_GV, A_R, A_RECT, A_ROW, A_TYPE, A_U, A_V, FRESNEL_DIELECTRIC,
-                      FRESNEL_SCHLICK, P_C, P_CHECKER, P_CU, P_CV, P_LIGHT, P_MAT, P_MAT_BACK,
-                      P_MAT_ODD, P_MAT_ODD_BACK, P_N, P_R, P_SHADOW, P_TYPE, P_U, P_V, R_BEND,
-                      R_ANY, R_CONST, R_FRESNEL, R_IOR, R_LOCAL, R_REFL, R_TRANS, T_DISC, T_PLANE, T_RECT,
-                      T_SPHERE, A_EMIT)
+from .compile import (
+    A_C,
+    A_DISC,
+    A_EMIT,
+    A_GU,
+    A_GV,
+    A_R,
+    A_RECT,
+    A_ROW,
+    A_TYPE,
+    A_U,
+    A_V,
+    FRESNEL_DIELECTRIC,
+    FRESNEL_SCHLICK,
+    P_C,
+    P_CHECKER,
+    P_CU,
+    P_CV,
+    P_LIGHT,
+    P_MAT,
+    P_MAT_BACK,
+    P_MAT_ODD,
+    P_MAT_ODD_BACK,
+    P_N,
+    P_R,
+    P_SHADOW,
+    P_TYPE,
+    P_U,
+    P_V,
+    R_ANY,
+    R_BEND,
+    R_CONST,
+    R_FRESNEL,
+    R_IOR,
+    R_LOCAL,
+    R_REFL,
+    R_TRANS,
+    T_DISC,
+    T_RECT,
+    T_SPHERE,
+)
 from .optics import fresnel_dielectric, reflect, refract, schlick
 
 # camera array

@@ -15,7 +15,7 @@ import math
 
 from numba import njit
 
-__all__ = ["reflect", "refract", "fresnel_dielectric", "schlick", "critical_angle"]
+__all__ = ["critical_angle", "fresnel_dielectric", "reflect", "refract", "schlick"]
 
 
 @njit(cache=True, inline="always")

@@ -45,7 +45,7 @@ import numpy as np
 from ..scene.lights import AmbientLight, PointLight
 from ..scene.shapes import Plane, Sphere
 
-__all__ = ["to_pov", "render_povray", "available", "PovRayResult"]
+__all__ = ["PovRayResult", "available", "render_povray", "to_pov"]
 
 
 def available() -> bool:
@@ -111,11 +111,11 @@ def to_pov(scene, width: int, height: int, max_depth: int = 5, threshold: float 
         if isinstance(lt, AmbientLight):
             ga = ga + np.asarray(lt.ambient)
     out = ["#version 3.7;",
-           f"global_settings {{ assumed_gamma 1.0 ambient_light {_rgb(ga)} "
-           f"max_trace_level {int(max_depth)} adc_bailout {threshold:.9g} }}",
+           (f"global_settings {{ assumed_gamma 1.0 ambient_light {_rgb(ga)} "
+            f"max_trace_level {int(max_depth)} adc_bailout {threshold:.9g} }}"),
            f"background {{ color {_rgb(scene.background)} }}",
-           f"camera {{ perspective location {_v(cam.eye)} sky {_v(cam.up)} up y "
-           f"right x*{aspect:.9g} angle {h_fov:.9g} look_at {_v(cam.target)} }}"]
+           (f"camera {{ perspective location {_v(cam.eye)} sky {_v(cam.up)} up y "
+            f"right x*{aspect:.9g} angle {h_fov:.9g} look_at {_v(cam.target)} }}")]
     for lt in scene.lights:
         if isinstance(lt, AmbientLight):
             continue
@@ -167,7 +167,7 @@ class PovRayResult:
         self.wall_s = wall_s
         self.trace_s = _seconds(stats, "Trace Time")
         self.parse_s = _seconds(stats, "Parse Time")
-        m = re.search(r"^\s*Rays:\s+(\d+)", stats, re.M)
+        m = re.search(r"^\s*Rays:\s+(\d+)", stats, re.MULTILINE)
         self.traced_rays = int(m.group(1)) if m else 0       # camera, reflected, refracted
         self.shadow_rays = _count(stats, "Shadow Ray Tests")
         self.rays = self.traced_rays + self.shadow_rays
@@ -182,7 +182,7 @@ def _seconds(text, label):
 
 
 def _count(text, label):
-    m = re.search(r"^\s*" + label + r":?\s+(\d+)", text, re.M)
+    m = re.search(r"^\s*" + label + r":?\s+(\d+)", text, re.MULTILINE)
     return int(m.group(1)) if m else 0
 
 
@@ -199,7 +199,7 @@ def render_povray(scene, width: int, height: int, threads: int = 2, max_depth: i
         cmd = ["povray", "+Iscene.pov", "+Oout.png", f"+W{width}", f"+H{height}", "-D", "-A",
                "+FN16", f"+WT{int(threads)}", "File_Gamma=1.0", "Display_Gamma=1.0", "-V", "+Q9"]
         t0 = time.perf_counter()
-        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=timeout)
+        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=timeout, check=False)
         wall = time.perf_counter() - t0
         if p.returncode != 0 or not os.path.exists(os.path.join(d, "out.png")):
             raise RuntimeError(f"povray failed ({p.returncode}):\n{p.stderr[-2000:]}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from ..scene import Camera, LightModel, Material, PointLight, Scene
 from ..scene.shapes import Checker, Plane, Sphere
 
-__all__ = ["spheres_on_checker", "reflective", "glass"]
+__all__ = ["glass", "reflective", "spheres_on_checker"]
 
 
 def reflective(color, k_a=0.1, k_d=0.6, k_s=0.5, n=50.0, k_r=0.5, name=""):

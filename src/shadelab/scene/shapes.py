@@ -32,8 +32,17 @@ from .lights import PointLight
 from .material import Material, as_rgb
 from .mesh import Mesh
 
-__all__ = ["Sphere", "Plane", "Checker", "RectLight", "DiscLight", "SphereLight", "AreaLight",
-           "plane_axes", "expand_checkers"]
+__all__ = [
+    "AreaLight",
+    "Checker",
+    "DiscLight",
+    "Plane",
+    "RectLight",
+    "Sphere",
+    "SphereLight",
+    "expand_checkers",
+    "plane_axes",
+]
 
 
 def _vec3(v, name):
@@ -68,7 +77,7 @@ def plane_axes(normal):
     u = a - np.dot(a, n) * n
     u /= np.linalg.norm(u)
     v = np.cross(u, n)
-    clean = lambda w: tuple(float(x) + 0.0 for x in np.round(w, 15))  # noqa: E731
+    clean = lambda w: tuple(float(x) + 0.0 for x in np.round(w, 15))
     return clean(u), clean(v)
 
 
@@ -304,7 +313,7 @@ def sample_grid(n: int) -> tuple[int, int]:
     """The stratification of ``n`` samples: ``gu x gv`` cells with
     ``gu = round(sqrt(n))`` and ``gv = ceil(n / gu)`` (so 16 -> 4 x 4; a count
     that is no such product is rounded up)."""
-    gu = max(1, int(round(math.sqrt(n))))
+    gu = max(1, round(math.sqrt(n)))
     return gu, -(-n // gu)
 
 
