@@ -42,3 +42,10 @@ def test_embree_gives_the_same_hits(mesh):
     t2, k2 = RayCaster(mesh.vertices, mesh.faces, "embree").intersect(o, d)
     assert (k1 == k2).mean() > 0.995
     assert np.allclose(t1[k1 == k2], t2[k1 == k2], rtol=1e-4)
+
+
+def test_auto_engine(mesh):
+    rc = RayCaster(mesh.vertices, mesh.faces, "auto")
+    assert rc.engine == ("embree" if embree_available() else "shadelab")
+    with pytest.raises(ValueError, match="engine"):
+        RayCaster(mesh.vertices, mesh.faces, "optix")

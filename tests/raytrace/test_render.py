@@ -230,3 +230,14 @@ def test_transformed_shapes():
     T[1, 1] = 1.0
     e = render(s, 24, 18)
     assert e.info["triangles"] > 0 and e.coverage.sum() < render(t, 24, 18).coverage.sum()
+
+
+def test_shadelab_render_dispatches_to_the_ray_tracer():
+    import shadelab
+    s = Scene(Camera(eye=(0, 0, 4)), [PointLight((2, 3, 4))])
+    s.add(Sphere(), Material(diffuse=(0.8, 0.4, 0.2)))
+    a = shadelab.render(s, 20, 15, method="raytrace", max_depth=2)
+    assert a.info["method"] == "raytrace"
+    np.testing.assert_array_equal(a.color, render(s, 20, 15, max_depth=2).color)
+    with pytest.raises(TypeError, match="unknown options"):
+        render(s, 4, 4, bounces=3)

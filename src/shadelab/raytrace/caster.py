@@ -101,11 +101,16 @@ def camera_rays(camera, width, height):
 class RayCaster:
     """Nearest-hit queries on one triangle mesh.
 
-    vertices : (n, 3), faces : (m, 3) int; engine : "shadelab" or "embree".
-    ``build_s`` is the acceleration structure's build time in seconds.
+    vertices : (n, 3), faces : (m, 3) int; engine : "shadelab", "embree" or
+    "auto" (Embree when ``embreex`` is installed: for bulk ray arrays it beats
+    our traversal on the 2-core machine this was measured on, see
+    ``benchmarks/raytrace.py``; else ours). ``build_s`` is the acceleration
+    structure's build time in seconds.
     """
 
     def __init__(self, vertices, faces, engine: str = "shadelab"):
+        if engine == "auto":
+            engine = "embree" if embree_available() else "shadelab"
         self.engine = engine
         v = np.asarray(vertices, dtype=np.float64)
         f = np.asarray(faces, dtype=np.int64)
