@@ -220,3 +220,19 @@ def test_cutoff_and_ranges_in_the_gl_tutor():
     assert "GL_SPOT_CUTOFF, 90.00" in t.script()
     t.rotate("screen", 720, 0)
     assert -180 < t.ps.values["spin"][1] <= 180
+
+
+def test_degenerate_values_are_refused_or_explained():
+    from shadelab.tutor.gltutor import GLTutor
+
+    t = GLTutor("light_material")
+    with pytest.raises(ValueError, match="cannot all be 0"):
+        t.set({"constant_attenuation": 0.0})
+    assert t.ps.values["constant_attenuation"] == 1.0
+    t.set({"constant_attenuation": 0.0, "quadratic_attenuation": 0.5})
+    t = GLTutor("light_position")
+    t.set({"eye": [0.0, 0.0, 0.0]})
+    assert "no view" in t.info(t.ps.snapshot())["frame"]
+    job = t.job({"screen", "world"})
+    assert t.render(job, "screen").shape == (512, 512, 3)
+    assert t.render(job, "world").std() > 5

@@ -208,3 +208,24 @@ def test_cli_refuses_non_loopback_and_prints_the_url(capsys):
     from shadelab.cli import build_parser
     args = build_parser().parse_args(["tutor", "--port", "0", "--open"])
     assert args.command == "tutor" and args.open and args.host == "127.0.0.1"
+
+
+def test_shadelab_tutor_command_serves_and_prints_the_url():
+    import os
+    import subprocess
+    import sys
+
+    import httpx
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [os.path.join(os.path.dirname(__file__), "..", "..", "src"), os.environ.get("PYTHONPATH", "")]))
+    p = subprocess.Popen([sys.executable, "-m", "shadelab.cli", "tutor", "--port", "0"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = p.stdout.readline()
+        assert line.startswith("shadelab tutor: serving on http://127.0.0.1:"), line
+        url = line.split()[4]
+        r = httpx.get(url + "shading", timeout=30)
+        assert r.status_code == 200 and "tutor.js" in r.text
+    finally:
+        p.terminate()
+        p.wait(timeout=30)

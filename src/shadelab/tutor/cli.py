@@ -22,7 +22,7 @@ def add_parser(subparsers):
                    help="allow a --host other than a loopback address (the tutor has no login)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
     p.add_argument("--threads", type=int, default=None,
-                   help="Numba threads for rendering (default: Numba's choice)")
+                   help="Numba threads for rendering (default: the CPU count less one, at most 4)")
     return p
 
 
@@ -41,9 +41,10 @@ def run(args) -> int:
         print(f"shadelab tutor: error: cannot listen on {args.host}:{args.port}: {e.strerror or e}",
               file=sys.stderr)
         return 2
+    from .session import set_render_threads, warm_up
     if args.threads is not None:
-        from .session import set_render_threads
         set_render_threads(args.threads)
+    warm_up()
     import uvicorn
 
     url = server.url

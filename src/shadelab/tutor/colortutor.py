@@ -272,7 +272,9 @@ class ColorTutor(Tutor):
             purity = f"{100 * f['purity']:.1f} %"
         gamuts = [name for name, _, _ in GAMUTS
                   if bool(C.in_gamut(xy, C.RGB_COLORSPACES[name].primaries))]
-        facts = [["Chromaticity xy", f"({xy[0]:.4f}, {xy[1]:.4f})"],
+        xy_text = ("none: black (Y = 0) has no chromaticity" if f["black"]
+                   else f"({xy[0]:.4f}, {xy[1]:.4f})")
+        facts = [["Chromaticity xy", xy_text],
                  ["Luminance Y", f"{f['XYZ'][1]:.4f}"],
                  ["Dominant wavelength", dom_text],
                  ["Excitation purity", purity],

@@ -163,7 +163,13 @@ class GLTutor(Tutor):
     def set(self, params: dict) -> set:
         """Check every change first, then apply all (a bad one changes nothing)."""
         changes = [self.ps.set(k, v) for k, v in params.items()]
+        before = self.ps.snapshot()
         self.ps.apply(changes)
+        v = self.ps.values
+        if v["constant_attenuation"] == v["linear_attenuation"] == v["quadratic_attenuation"] == 0:
+            self.ps.values = before
+            raise ValueError("attenuation: kc, kl and kq cannot all be 0 "
+                             "(1 / (kc + kl d + kq d^2) would be infinite)")
         if all(name == "world" for name, _, _ in changes):
             return {"world"}
         return {"screen", "world"}
@@ -374,6 +380,9 @@ class GLTutor(Tutor):
                 else "point light at ({:.2f}, {:.2f}, {:.2f})".format(*(c / p[3] for c in p[:3])))
         if p[3] != 0 and v["spot_cutoff"] != 180.0:
             kind = "spot" + kind[5:] + f", cone {v['spot_cutoff']:g} deg"
+        if worldview.view_matrix(v) is None:
+            return {"light": kind, "frame": "nowhere: gluLookAt has no view (the eye is at the "
+                                            "center, or up points along the line of sight)"}
         frame = ("eye coordinates (fixed to the eye)" if v["light_first"]
                  else "world coordinates (fixed in the scene)")
         if v["light_first"]:

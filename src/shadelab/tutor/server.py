@@ -201,6 +201,7 @@ class TutorServer:
         self.sock = socket.socket(family, socket.SOCK_STREAM)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self.sock.bind((self.host.strip("[]"), port))
+        self.sock.listen(128)                   # connections wait until the server runs
         self.port = self.sock.getsockname()[1]
         self.app = create_app(loopback_only=is_loopback(self.host))
         self._server = None

@@ -21,7 +21,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from .protocol import ProtocolError, frame, parse
 
-__all__ = ["Session", "RENDERER", "encode", "set_render_threads"]
+__all__ = ["Session", "RENDERER", "encode", "set_render_threads", "warm_up"]
 
 log = logging.getLogger("shadelab.tutor")
 
@@ -73,6 +73,22 @@ def encode(rgb, fmt: str) -> tuple[bytes, str]:
         return buf.getvalue(), "image/png"
     img.save(buf, "JPEG", quality=JPEG_QUALITY, subsampling="4:2:0")
     return buf.getvalue(), "image/jpeg"
+
+
+def warm_up() -> None:
+    """Draw one small frame of each tutor on the render thread, in the background, so the
+    first page does not wait for kernels to load."""
+    def run():
+        for kind in ("light_material", "shading", "color"):
+            try:
+                t = make_tutor(kind)
+                job = t.job(set(t.VIEWS))
+                for view in t.VIEWS:
+                    t.render(job, view)
+                t.close()
+            except Exception:                        # a warm-up is only a head start
+                log.debug("warm-up of %s failed", kind, exc_info=True)
+    RENDERER.submit(run)
 
 
 def make_tutor(kind: str):
