@@ -241,3 +241,41 @@ def test_shadelab_render_dispatches_to_the_ray_tracer():
     np.testing.assert_array_equal(a.color, render(s, 20, 15, max_depth=2).color)
     with pytest.raises(TypeError, match="unknown options"):
         render(s, 4, 4, bounces=3)
+
+
+def _one_ray(eye, d):
+    """A 1 x 1 orthographic camera whose one ray leaves ``eye`` along ``d``."""
+    eye, d = np.asarray(eye, float), np.asarray(d, float)
+    return Camera(eye=tuple(eye), target=tuple(eye + d), up=(0, 0, 1), projection="orthographic",
+                  ortho_height=1e-3, near=1e-3, far=50)
+
+
+@pytest.mark.parametrize("theta_deg", [20.0, 45.0, 70.0])
+def test_refraction_bends_the_ray_by_snells_law(theta_deg):
+    """A ray enters a glass half-space (surface y = 1) at (0, 1, 0); under it a
+    floor (y = 0) changes colour at x = c. The ray reaches the floor at
+    x = tan(theta_2), theta_2 = asin(sin(theta_1) / 1.5), not at tan(theta_1)."""
+    th = math.radians(theta_deg)
+    d = np.array([math.sin(th), -math.cos(th), 0.0])
+    x_floor = math.tan(math.asin(math.sin(th) / 1.5))
+    light, dark = Material(diffuse=0.9, illum=0), Material(diffuse=0.1, illum=0)
+    for c, expect in ((x_floor - 0.02, 0.1), (x_floor + 0.02, 0.9)):
+        s = Scene(_one_ray(np.array([0, 1, 0]) - 3 * d, d), [], background=(0.5, 0.5, 0.5))
+        s.add(Plane((0, 1, 0), (0, 1, 0)), Material(ambient=0, diffuse=0, transmission=1, ior=1.5))
+        s.add(Plane((c, 0, 0.5), (0, 1, 0), checker=Checker(dark, 10.0)), light)
+        assert render(s, 1, 1).color[0, 0, 0] == pytest.approx(expect), (theta_deg, c)
+    assert abs(math.tan(th) - x_floor) > 0.1          # the unbent ray would land elsewhere
+
+
+@pytest.mark.parametrize("theta_deg, tir", [(30.0, False), (41.0, False), (42.5, True), (60.0, True)])
+def test_total_internal_reflection_past_the_critical_angle(theta_deg, tir):
+    """From inside glass (index 1.5) a ray meets the surface at theta; past
+    asin(1/1.5) = 41.81 degrees it is reflected whole, down to the floor's colour;
+    below it, it leaves into the background."""
+    th = math.radians(theta_deg)
+    d = (math.sin(th), math.cos(th), 0.0)
+    s = Scene(_one_ray((0, 0.5, 0), d), [], background=(0.2, 0.4, 0.6))
+    s.add(Plane((0, 1, 0), (0, 1, 0)), Material(ambient=0, diffuse=0, transmission=1, ior=1.5))
+    s.add(Plane((0, 0, 0), (0, 1, 0)), Material(diffuse=(0.9, 0.5, 0.1), illum=0))
+    expect = (0.9, 0.5, 0.1) if tir else (0.2, 0.4, 0.6)
+    assert render(s, 1, 1).color[0, 0] == pytest.approx(expect)
