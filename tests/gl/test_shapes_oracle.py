@@ -109,4 +109,5 @@ def test_glut_solids_bitwise(recorder, name, args):
 
 
 def test_glut_teapot_bitwise(recorder):
+    shapes.reset_teapot()               # a fresh freeglut process: normals at this size
     same(flatten(shapes.glut_teapot(1.0)), recorder("glut_teapot:1"))

@@ -332,6 +332,8 @@ class Context:
             raise ValueError(f"Context: width and height must be 1..{MAX_VIEWPORT_DIMS}, "
                              f"got {width}x{height}")
         self.width, self.height = width, height
+        from .shapes import reset_teapot
+        reset_teapot()
         self.color = np.zeros((height, width, 3), f32)
         self.alpha = np.zeros((height, width), f32)
         self.vis = VisBuffer(width, height)

@@ -605,6 +605,13 @@ _N_SUB = 8
 _teapot_normals = {}
 
 
+def reset_teapot() -> None:
+    """Forget the teapot normals of the first call (freeglut keeps them for its
+    process; shadelab.gl and the Mesa harness forget them with each new context,
+    so a program's pictures do not depend on what ran before it)."""
+    _teapot_normals.clear()
+
+
 def _bernstein_f32(n):
     b0 = np.zeros((n, 4), f32)
     b1 = np.zeros((n, 4), f32)
@@ -666,7 +673,8 @@ def glut_teapot(size: float):
     samples per patch (7 x 7 cells, 2 triangles each), y up, spout towards +x,
     centred on the z = 1.575 table plane; drawn as one ``GL_TRIANGLES`` call.
 
-    Like freeglut, the normals are those computed at the first call's size."""
+    Like freeglut, the normals are those computed at the first call's size (the
+    first call in the current context, see :func:`reset_teapot`)."""
     from ..scene import teapot_data
     scale = f32(size)
     cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)

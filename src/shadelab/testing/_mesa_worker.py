@@ -7,6 +7,7 @@ pickles on READ_FD, answers leave on WRITE_FD as ``(status, payload)``.
 
 from __future__ import annotations
 
+import importlib
 import os
 import sys
 import time
@@ -47,6 +48,8 @@ class _Context:
 
     def __init__(self, width, height):
         self.width, self.height = width, height
+        from shadelab.gl.shapes import reset_teapot
+        reset_teapot()                  # glutSolidTeapot's first-call normals, per context
         self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
         if not self.ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
@@ -509,6 +512,13 @@ def main(argv):
         op = msg[0]
         if op == "quit":
             return 0
+        if op == "path":
+            for entry in reversed(msg[1]):
+                if entry not in sys.path:
+                    sys.path.insert(0, entry)
+            importlib.invalidate_caches()
+            _send(w, ("ok", None))
+            continue
         _import_gl()
         if _import_error is not None:
             _send(w, ("unavailable", _import_error))

@@ -111,6 +111,10 @@ def _recv(f):
     return pickle.loads(data)
 
 
+def _paths() -> list:
+    return [p if p else os.getcwd() for p in sys.path]
+
+
 class Worker:
     """One Mesa worker process with its own environment.
 
@@ -126,6 +130,7 @@ class Worker:
         self.threads = threads
         self.extra_env = dict(env or {})
         self._proc = None
+        self._sent_paths: list = []
         self._lock = threading.Lock()
 
     # -- process management ------------------------------------------------
@@ -136,8 +141,9 @@ class Worker:
         if self.threads is not None:
             env["LP_NUM_THREADS"] = str(int(self.threads))
         env.update(self.extra_env)
-        paths = [p if p else os.getcwd() for p in sys.path]
+        paths = _paths()
         env["PYTHONPATH"] = os.pathsep.join(paths)
+        self._sent_paths = paths
         to_child_r, to_child_w = os.pipe()
         from_child_r, from_child_w = os.pipe()
         cmd = [sys.executable, "-m", "shadelab.testing._mesa_worker",
@@ -185,6 +191,13 @@ class Worker:
                 timer.daemon = True
                 timer.start()
             try:
+                paths = _paths()
+                if paths != self._sent_paths:
+                    # programs may live in modules whose folder joined sys.path after the
+                    # worker started (pytest's rootdir-relative imports, for one)
+                    _send(self._w, ("path", paths))
+                    _recv(self._r)
+                    self._sent_paths = paths
                 _send(self._w, msg)
                 status, payload = _recv(self._r)
             except (EOFError, OSError, BrokenPipeError) as exc:
