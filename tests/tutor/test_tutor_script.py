@@ -138,13 +138,15 @@ def test_obj_model_script_reproduces_the_frame(server, client, tmp_path):
 def test_code_window_is_the_program_that_runs(server, client):
     """Every page's lines are Python that compiles, and each number is a value it holds."""
     client.hello("light_material")
+    code = client.text("state")["code"]
     for page in ("material", "light model", "spotlight"):
         seq = client.send({"type": "page", "name": page})
         st = client.text("state", seq)
+        code = st.get("code", code)        # sent only when the lines around the numbers change
         text = "".join("".join(p if isinstance(p, str) else p[2] for p in line) + "\n"
-                       for line in st["code"])
+                       for line in code)
         compile(text, page, "exec")
-        for line in st["code"]:
+        for line in code:
             for p in line:
                 if isinstance(p, list):
                     key, idx, shown = p
@@ -153,7 +155,7 @@ def test_code_window_is_the_program_that_runs(server, client):
                         assert (shown == "GL_TRUE") == bool(v)
                     else:
                         assert float(shown) == v
-    assert any("GL_SPOT_CUTOFF" in "".join(map(str, line)) for line in st["code"])
+    assert any("GL_SPOT_CUTOFF" in "".join(map(str, line)) for line in code)
 
 
 def test_framebuffer_conversion_matches_glReadPixels():

@@ -198,7 +198,9 @@ class TutorServer:
     def __init__(self, host: str = "127.0.0.1", port: int = 0, allow_remote: bool = False):
         self.host = check_host(host, allow_remote)
         family = socket.AF_INET6 if ":" in self.host else socket.AF_INET
-        self.sock = socket.socket(family, socket.SOCK_STREAM)
+        # IPPROTO_TCP, so that asyncio turns Nagle off on each connection (TCP_NODELAY):
+        # otherwise a frame after a state message waits for a delayed ACK
+        self.sock = socket.socket(family, socket.SOCK_STREAM, socket.IPPROTO_TCP)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self.sock.bind((self.host.strip("[]"), port))
         self.sock.listen(128)                   # connections wait until the server runs

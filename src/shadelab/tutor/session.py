@@ -131,6 +131,7 @@ class Session:
         self.input_at: dict = {}
         self._later = None
         self.last_input = 0.0
+        self.code_shape = None
         self.first_view = None
         self.seq = 0
         self.wake = asyncio.Event()
@@ -178,6 +179,7 @@ class Session:
             self.tutor = make_tutor(msg["tutor"])
             self.kind = msg["tutor"]
             self.stale = set()
+            self.code_shape = None
             await self.send_text(json.dumps({"type": "hello", "tutor": self.kind,
                                              "specs": self.tutor.specs(), **self.tutor.meta(),
                                              "seq": seq}))
@@ -247,8 +249,17 @@ class Session:
                 continue
             if self.state_stale:
                 self.state_stale = False
-                await self.send_text(json.dumps({"type": "state", "seq": self.seq,
-                                                 **self.tutor.state()}))
+                state = self.tutor.state()
+                code = state.get("code")
+                if code is not None:
+                    # the page redraws the numbers from the values; the lines only
+                    # travel when the program's text around them changed
+                    shape = json.dumps([[p if isinstance(p, str) else p[:2] for p in line]
+                                        for line in code])
+                    if shape == self.code_shape:
+                        del state["code"]
+                    self.code_shape = shape
+                await self.send_text(json.dumps({"type": "state", "seq": self.seq, **state}))
             views = self._order()
             if not views:
                 continue

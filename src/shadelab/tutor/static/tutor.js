@@ -64,6 +64,7 @@ function onText(msg) {
     build(msg);
     S.ready = true;
   } else if (msg.type === "state") {
+    if (msg.code === undefined && S.state) msg.code = S.state.code;   // same lines, new numbers
     S.state = msg; S.values = msg.values;
     if (UI.update) UI.update(msg);
   } else if (msg.type === "error") {
@@ -100,6 +101,7 @@ function onFrame(buf) {
   });
 }
 
+let perfShown = 0;
 function painted(view, head) {
   const now = performance.now();
   S.frames[view] = (S.frames[view] || 0) + 1;
@@ -115,8 +117,11 @@ function painted(view, head) {
     else if (now - p.t < 10000) keep.push(p);
   }
   S.pending = keep;
-  $("#perf").textContent = `${view}: render ${head.render_ms.toFixed(1)} ms` +
-    (S.latencies.length ? `, drag to frame ${S.latencies[S.latencies.length - 1].toFixed(0)} ms` : "");
+  if (now - perfShown > 250) {                     // a footer that does not cost a layout per frame
+    perfShown = now;
+    $("#perf").textContent = `${view}: render ${head.render_ms.toFixed(1)} ms` +
+      (S.latencies.length ? `, drag to frame ${S.latencies[S.latencies.length - 1].toFixed(0)} ms` : "");
+  }
 }
 
 let toastTimer = 0;
