@@ -106,17 +106,20 @@ def polygon_frame(verts: np.ndarray, nverts: np.ndarray):
 
 
 def bilinear_points(verts: np.ndarray, m: int):
-    """An m x m midpoint rule on each polygon: points (n, m*m, 3) and weights
-    (n, m*m) summing to 1 per polygon (the bilinear map's area density)."""
+    """An m x m Gauss-Legendre rule on each polygon's bilinear map: points
+    (n, m*m, 3) and weights (n, m*m) summing to 1 per polygon (node weights
+    times the map's area density). m = 1 is the centre of the map."""
     v = np.asarray(verts, dtype=np.float64)
-    t = (np.arange(m) + 0.5) / m
+    g, gw = np.polynomial.legendre.leggauss(int(m))
+    t = 0.5 * (g + 1.0)
     uu, vv = np.meshgrid(t, t, indexing="ij")
+    ww = np.outer(gw, gw).reshape(-1)[None, :]
     u = uu.reshape(-1)[None, :, None]
     w = vv.reshape(-1)[None, :, None]
     p0, p1, p2, p3 = (v[:, k][:, None, :] for k in range(4))
     pts = (1 - u) * (1 - w) * p0 + u * (1 - w) * p1 + u * w * p2 + (1 - u) * w * p3
     pu = (1 - w) * (p1 - p0) + w * (p2 - p3)
     pv = (1 - u) * (p3 - p0) + u * (p2 - p1)
-    jac = np.linalg.norm(np.cross(pu, pv), axis=2)
+    jac = np.linalg.norm(np.cross(pu, pv), axis=2) * ww
     s = jac.sum(axis=1, keepdims=True)
     return pts, jac / np.where(s > 0, s, 1.0)

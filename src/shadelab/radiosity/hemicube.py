@@ -19,8 +19,10 @@ point at the centroid when ``samples = 1``, the classic method).
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from functools import lru_cache
 
+import numba
 import numpy as np
 
 from ..raster.clip import clip_triangles
@@ -64,6 +66,19 @@ def delta_form_factors(resolution: int):
     return top, side
 
 
+@contextmanager
+def single_threaded():
+    """Run the rasterizer's kernels on the calling thread: a hemicube face is a
+    small job, and waking worker threads for each of its kernels costs more
+    than the job (a lot more on a busy machine)."""
+    old = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(old)
+
+
 def _frame(n):
     a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.6 else np.array([0.0, 1.0, 0.0])
     u = np.cross(n, a)
@@ -100,15 +115,20 @@ class _Drawer:
         faces = [(n, v, frustum(-nr, nr, -nr, nr, nr, self.far), self.buf_top, self.top)]
         for d in (u, -u, v, -v):
             faces.append((d, n, frustum(-nr, nr, 0.0, nr, nr, self.far), self.buf_side, self.side))
+        # only triangles reaching above the hemicube's base plane can be seen
+        above = (self.vertices - x) @ n > self.near
+        keep = np.flatnonzero(above[self.faces].any(axis=1))
+        tri = self.faces[keep]
+        owner = self.owner[keep]
         for fwd, up, proj, buf, dff in faces:
             view = look_at(x, x + fwd, up)
             clip = self.homog @ (proj @ view).T
-            cr = clip_triangles(clip, self.faces, buf.width, buf.height)
+            cr = clip_triangles(clip, tri, buf.width, buf.height)
             buf.clear()
             rasterize(cr.clip, cr.faces, buf.width, buf.height, buffers=buf)
             ids = buf.tri
             hit = ids >= 0
-            pid = self.owner[cr.face_src[ids[hit]]]
+            pid = owner[cr.face_src[ids[hit]]]
             out += np.bincount(pid, weights=dff[hit], minlength=self.n)
         out[~front] = 0.0                    # a patch seen from behind blocks, but sends nothing
         if skip is not None:
@@ -121,8 +141,9 @@ def hemicube_row(patches, i: int, resolution: int = 256, samples: int = 1, drawe
     d = drawer or _Drawer(patches, resolution)
     pts, w = patches.points(samples)
     row = np.zeros(len(patches))
-    for p, wt in zip(pts[i], w[i]):
-        row += wt * d.row(p, patches.normal[i], i)
+    with single_threaded():
+        for p, wt in zip(pts[i], w[i]):
+            row += wt * d.row(p, patches.normal[i], i)
     return row
 
 
@@ -136,9 +157,10 @@ def hemicube_form_factors(patches, resolution: int = 256, samples: int = 1,
     d = _Drawer(patches, resolution)
     pts, w = patches.points(samples)
     F = np.zeros((n, n))
-    for i in range(n):
-        for p, wt in zip(pts[i], w[i]):
-            F[i] += wt * d.row(p, patches.normal[i], i)
-        if progress is not None and (i % 16 == 15 or i == n - 1):
-            progress((i + 1) / n)
+    with single_threaded():
+        for i in range(n):
+            for p, wt in zip(pts[i], w[i]):
+                F[i] += wt * d.row(p, patches.normal[i], i)
+            if progress is not None and (i % 16 == 15 or i == n - 1):
+                progress((i + 1) / n)
     return F

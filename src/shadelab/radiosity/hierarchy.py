@@ -359,7 +359,10 @@ class _Oracle:
         h, leaf = self.h, self.is_leaf
         F = G / h.area[p]
         leafpair = leaf[p] & leaf[q]
-        if self.criterion == "bf":
+        if self.eps <= 0:                       # everything down to the leaves
+            split = ~leafpair
+            split_q = ~leaf[q] & ((h.area[q] >= h.area[p]) | leaf[p])
+        elif self.criterion == "bf":
             est = self.rho_max[p] * F * self.Bmax[q]
             split = ((est > self.eps) | forced) & ~leafpair
             split_q = ~leaf[q] & ((h.area[q] >= h.area[p]) | leaf[p])
@@ -420,7 +423,7 @@ def _refine(h: Hierarchy, cp, cq, oracle, occ, offset, msamp, links: Links, stat
         cp, cq = _children_pairs(h, cp[split], cq[split], split_q[split])
 
 
-def hierarchical(h: Hierarchy, eps: float | None = None, bf_tol: float = 1e-2,
+def hierarchical(h: Hierarchy, eps: float | None = None, bf_tol: float = 2e-3,
                  criterion: str = "error", tol: float = 1e-6, max_iterations: int = 500,
                  max_rounds: int = 6, occluders: Occluders | None = None,
                  vis_samples: int = 4, progress=None) -> SolveResult:

@@ -197,8 +197,8 @@ class Patches:
         return tri[order], owner[order]
 
     def points(self, m: int = 1):
-        """Quadrature points on each patch: an m x m midpoint rule of the bilinear
-        map, (n, m*m, 3) points and (n, m*m) weights summing to 1."""
+        """Quadrature points on each patch: an m x m Gauss-Legendre rule on the
+        bilinear map, (n, m*m, 3) points and (n, m*m) weights summing to 1."""
         return bilinear_points(self.verts, m)
 
     @property
