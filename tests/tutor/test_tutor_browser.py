@@ -181,8 +181,17 @@ def test_menus_presets_pages_reset_and_obj(context, server, tmp_path):
     assert page.evaluate("window.shadelab.errors") == []
 
 
-def test_copy_gives_the_script(context, server):
+def test_copy_gives_the_script_that_draws_the_canvas(context, server, tmp_path):
+    from test_tutor_script import _run_in_process
+
     page = open_tutor(context, server, "light_material")
+    page.select_option("#preset", "jade")
+    drag(page, 'canvas[data-view="screen"]', 40, 25)
+    page.check("#png-frames")                       # exact pixels
+    page.wait_for_function("() => { const s = window.shadelab, p = s.paintTimes;"
+                           " return p.some(f => f.view === 'screen' && f.mime === 'image/png'"
+                           " && f.seq >= s.seq); }")
+    settle(page, ["screen"])
     page.click("#copy")
     page.wait_for_function("() => window.shadelab.script !== null")
     script = page.evaluate("window.shadelab.script")
@@ -190,7 +199,12 @@ def test_copy_gives_the_script(context, server):
     assert "from shadelab.gl import *" in script and "glReadPixels(0, 0, 512, 512" in script
     assert page.locator("#script-dialog").is_visible()
     assert page.locator("#script-text").input_value() == script
-    compile(script, "script.py", "exec")
+    canvas = np.array(page.evaluate("""() => {
+        const c = document.querySelector('canvas[data-view="screen"]');
+        return Array.from(c.getContext("2d").getImageData(0, 0, 512, 512).data); }"""),
+        np.uint8).reshape(512, 512, 4)[..., :3]
+    drawn = _run_in_process(script, tmp_path)
+    assert np.array_equal(canvas, drawn), int(np.abs(canvas.astype(int) - drawn).max())
 
 
 def test_two_tabs_stay_independent(context, server):

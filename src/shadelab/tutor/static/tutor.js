@@ -106,7 +106,7 @@ function painted(view, head) {
   const now = performance.now();
   S.frames[view] = (S.frames[view] || 0) + 1;
   S.frameSeq[view] = head.seq;
-  S.paintTimes.push({ view, t: now, seq: head.seq, render_ms: head.render_ms, encode_ms: head.encode_ms,
+  S.paintTimes.push({ view, t: now, seq: head.seq, mime: head.mime, render_ms: head.render_ms, encode_ms: head.encode_ms,
                       server_ms: head.server_ms, decode_ms: head.t_decoded - head.t_recv,
                       paint_ms: now - head.t_decoded,
                       round_ms: head.t_recv - S.sentAt[head.seq % 4096] });
@@ -363,6 +363,10 @@ function buildGL(meta) {
   toolbar.append(el("button", { id: "reset", text: "Reset", onclick: () => send({ type: "reset" }, "screen") }),
                  el("button", { id: "copy", class: "primary", text: "Copy script",
                                 onclick: () => send({ type: "script" }) }));
+  const exact = el("input", { type: "checkbox", id: "png-frames" });
+  exact.addEventListener("change", () => send({ type: "format", value: exact.checked ? "png" : "jpeg" }));
+  toolbar.append(el("label", { class: "switch", title: "JPEG is smaller; PNG shows the exact pixels glReadPixels gives" },
+                    exact, "exact pixels (PNG)"));
   const pre = el("pre", { class: "code", id: "code" });
   const extra = el("div", { class: "toolbar" });
   if (!lm) {
