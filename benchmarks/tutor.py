@@ -19,8 +19,8 @@ Target: median drag-to-frame at most 50 ms, at least 20 frames per second.
 from __future__ import annotations
 
 import argparse
-import math
 import json
+import math
 import os
 import statistics
 import sys
@@ -55,7 +55,8 @@ def run(seconds: float, tutor: str, warmup: float = 1.0) -> dict:
         page = browser.new_page(viewport={"width": 1680, "height": 1050})
         page.goto(server.url + PATHS[tutor])
         page.wait_for_function("() => window.shadelab.meta.views && Object.keys("
-                               "window.shadelab.frames).length >= window.shadelab.meta.views.length",
+                               "window.shadelab.frames).length >= "
+                               "window.shadelab.meta.views.length",
                                timeout=300_000)
         box = page.locator(f'canvas[data-view="{view}"]').bounding_box()
         cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
@@ -91,7 +92,10 @@ def run(seconds: float, tutor: str, warmup: float = 1.0) -> dict:
     others = [p for p in paints if p["view"] != view and start <= p["t"] <= stop]
     fps = len(frames) / ((stop - start) / 1000.0)
     render = [p["render_ms"] + p["encode_ms"] for p in frames]
-    med = lambda k: statistics.median([p[k] for p in frames]) if frames else float("nan")
+
+    def med(k):
+        return statistics.median([p[k] for p in frames]) if frames else float("nan")
+
     return {"tutor": tutor, "view": view, "size": box["width"], "seconds": elapsed,
             "drag_events": events, "frames": len(frames), "fps": fps,
             "other_view_frames": len(others),
@@ -124,7 +128,8 @@ def main(argv=None) -> int:
           f"(+{r['other_view_frames']} of the other views)")
     print(f"  anchor, server render+encode per frame: median {r['server_render_median_ms']:.1f} ms "
           f"(latency / render = {r['latency_median_ms'] / r['server_render_median_ms']:.2f})")
-    print(f"  per frame (medians): newest input sent to frame received {r['round_median_ms']:.1f} ms"
+    print(f"  per frame (medians): newest input sent to frame received "
+          f"{r['round_median_ms']:.1f} ms"
           f" (of which on the server {r['server_median_ms']:.1f} ms), "
           f"decode {r['decode_median_ms']:.1f} ms, to the next animation frame "
           f"{r['paint_median_ms']:.1f} ms")

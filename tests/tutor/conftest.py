@@ -4,7 +4,6 @@ and Debian's Chromium driven by Playwright."""
 import os
 
 import pytest
-
 from tutor_helpers import Client
 
 CHROMIUM = "/usr/bin/chromium"

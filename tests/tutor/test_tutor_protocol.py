@@ -6,8 +6,14 @@ import pytest
 
 from shadelab.tutor.code import Code, fmt, vector
 from shadelab.tutor.params import CUTOFF, Param, ParamSet
-from shadelab.tutor.protocol import (MAX_MESSAGE, MAX_OBJ_MESSAGE, ProtocolError, frame, parse,
-                                     read_frame)
+from shadelab.tutor.protocol import (
+    MAX_MESSAGE,
+    MAX_OBJ_MESSAGE,
+    ProtocolError,
+    frame,
+    parse,
+    read_frame,
+)
 
 
 def test_parse_accepts_each_message_type():

@@ -14,8 +14,7 @@ import sys
 import numpy as np
 import pytest
 from PIL import Image
-
-from tutor_helpers import Client, decode
+from tutor_helpers import decode
 
 OBJ = """# an octahedron with its own normals
 v 1 0 0

@@ -6,7 +6,6 @@ import time
 
 import numpy as np
 import pytest
-
 from tutor_helpers import Client, decode
 
 
@@ -217,7 +216,8 @@ def test_shadelab_tutor_command_serves_and_prints_the_url():
 
     import httpx
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [os.path.join(os.path.dirname(__file__), "..", "..", "src"), os.environ.get("PYTHONPATH", "")]))
+        [os.path.join(os.path.dirname(__file__), "..", "..", "src"),
+         os.environ.get("PYTHONPATH", "")]))
     p = subprocess.Popen([sys.executable, "-m", "shadelab.cli", "tutor", "--port", "0"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:

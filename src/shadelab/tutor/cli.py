@@ -11,7 +11,8 @@ DEFAULT_PORT = 8765
 
 def add_parser(subparsers):
     p = subparsers.add_parser(
-        "tutor", help="the Light & Material, Light Position, Shading and Colour tutors in a browser",
+        "tutor",
+        help="the Light & Material, Light Position, Shading and Colour tutors in a browser",
         description="Start a local web server with the tutors; every picture is computed by "
                     "shadelab in Python and sent to the page.")
     p.add_argument("--port", type=int, default=DEFAULT_PORT,

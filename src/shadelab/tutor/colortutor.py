@@ -36,7 +36,8 @@ MODELS = ("rgb", "hsv", "hls", "cmy", "cmyk", "yiq", "xyz", "xyy")
 LABELS = {"rgb": "RGB", "hsv": "HSV", "hls": "HLS", "cmy": "CMY", "cmyk": "CMYK", "yiq": "YIQ",
           "xyz": "XYZ", "xyy": "xyY"}
 COMPONENTS = {"rgb": ["R", "G", "B"], "hsv": ["H (degrees)", "S", "V"],
-              "hls": ["H (degrees)", "L", "S"], "cmy": ["C", "M", "Y"], "cmyk": ["C", "M", "Y", "K"],
+              "hls": ["H (degrees)", "L", "S"], "cmy": ["C", "M", "Y"],
+              "cmyk": ["C", "M", "Y", "K"],
               "yiq": ["Y", "I", "Q"], "xyz": ["X", "Y", "Z"], "xyy": ["x", "y", "Y"]}
 _RANGES = {"rgb": ((0, 0, 0), (1, 1, 1)), "hsv": ((0, 0, 0), (360, 1, 1)),
            "hls": ((0, 0, 0), (360, 1, 1)), "cmy": ((0, 0, 0), (1, 1, 1)),
@@ -44,7 +45,8 @@ _RANGES = {"rgb": ((0, 0, 0), (1, 1, 1)), "hsv": ((0, 0, 0), (360, 1, 1)),
            "xyz": ((0, 0, 0), (0.951, 1.0, 1.09)), "xyy": ((0, 0, 0), (0.8, 0.9, 1.0))}
 _HELP = {"rgb": "display RGB (sRGB-encoded), 0..1", "hsv": "hexcone: hue, saturation, value",
          "hls": "double hexcone: hue, lightness, saturation", "cmy": "subtractive: 1 - RGB",
-         "cmyk": "CMY with black K = min(C, M, Y) taken out", "yiq": "NTSC: luminance Y, chroma I, Q",
+         "cmyk": "CMY with black K = min(C, M, Y) taken out",
+         "yiq": "NTSC: luminance Y, chroma I, Q",
          "xyz": "CIE 1931 XYZ, Y = 1 at the sRGB white (D65)",
          "xyy": "chromaticity x, y and luminance Y"}
 
@@ -101,7 +103,8 @@ def _base() -> Image.Image:
     # grid and axes
     for t in np.arange(0, 0.81, 0.1):
         x, _ = pixel_of_xy(t, 0)
-        d.line([(k * x, k * _TOP), (k * x, k * pixel_of_xy(0, 0)[1])], fill=(226, 228, 233), width=1)
+        d.line([(k * x, k * _TOP), (k * x, k * pixel_of_xy(0, 0)[1])], fill=(226, 228, 233),
+               width=1)
         d.text((k * x, k * (pixel_of_xy(0, 0)[1] + 12)), f"{t:.1f}", font=f, fill=(80, 86, 98),
                anchor="mm")
     for t in np.arange(0, 0.91, 0.1):
@@ -148,7 +151,8 @@ def _base() -> Image.Image:
                anchor="lm")
     for name in WHITES:
         x, y = pixel_of_xy(*C.white_point(name))
-        d.ellipse([k * x - 3 * k, k * y - 3 * k, k * x + 3 * k, k * y + 3 * k], fill=(255, 255, 255),
+        d.ellipse([k * x - 3 * k, k * y - 3 * k, k * x + 3 * k, k * y + 3 * k],
+                  fill=(255, 255, 255),
                   outline=(0, 0, 0), width=k)
     return big.resize((W, H), Image.LANCZOS)
 

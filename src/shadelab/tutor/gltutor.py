@@ -23,7 +23,7 @@ import numpy as np
 from ..scene.presets import MATERIALS
 from . import worldview
 from .base import Tutor
-from .code import Code, fmt, number, vector
+from .code import Code, number, vector
 from .params import CUTOFF, Param, ParamSet
 
 __all__ = ["GLTutor", "MODELS", "PRESETS", "SCREEN_SIZE", "WORLD_SIZE"]
@@ -77,7 +77,8 @@ def _params(kind: str) -> ParamSet:
     ps.add(Param("spot_exponent", 1, 0.0, 128.0, step=0.25, default=30.0,
                  help="GL_SPOT_EXPONENT: the spot factor is cos(angle from the axis)^exponent"))
     ps.add(Param("spot_cutoff", 1, 0.0, 180.0, step=0.25, kind=CUTOFF, default=180.0,
-                 help="GL_SPOT_CUTOFF: half-angle of the cone in degrees, 0..90, or 180 for no cone "
+                 help="GL_SPOT_CUTOFF: half-angle of the cone in degrees, 0..90, or 180 for no "
+                      "cone "
                       "(drag past 90 to switch it off)"))
     ps.add(Param("constant_attenuation", 1, 0.0, 5.0, step=0.01, default=1.0,
                  help="kc in 1 / (kc + kl d + kq d^2): the light's distance attenuation"))
@@ -360,7 +361,8 @@ class GLTutor(Tutor):
                 "# bottom row first", "",
                 'if __name__ == "__main__":',
                 "    from PIL import Image",
-                f"    Image.fromarray(pixels.reshape({S}, {S}, 3)[::-1]).save({self.kind + '.png'!r})",
+                f"    Image.fromarray(pixels.reshape({S}, {S}, 3)[::-1])"
+                f".save({self.kind + '.png'!r})",
                 f"    print('wrote {self.kind}.png')", ""]
         return "\n".join(out)
 

@@ -67,7 +67,8 @@ def take(outdir, names=None, width=1640, height=1010) -> list[Path]:
             bottom = page.evaluate("() => Math.max(...[...document.querySelectorAll('.pane')]"
                                    ".map(e => e.getBoundingClientRect().bottom))")
             page.screenshot(path=str(target),
-                            clip={"x": 0, "y": 0, "width": width, "height": min(height, bottom + 14)})
+                            clip={"x": 0, "y": 0, "width": width,
+                                  "height": min(height, bottom + 14)})
             written.append(target)
             page.close()
         browser.close()

@@ -5,7 +5,7 @@ Routes::
     /  /light-material  /light-position  /shading  /color   the page (static/index.html)
     /static/...                                            its scripts, styles, pictures
     /api/status                                            JSON: open sessions, frames in flight
-    /ws                                                    the tutor socket (shadelab.tutor.protocol)
+    /ws                                                    the tutor socket (see protocol.py)
 
 The server binds to 127.0.0.1 unless told otherwise; binding anywhere else
 must be asked for with ``allow_remote=True`` (``--allow-remote``), since the
@@ -45,7 +45,8 @@ _LOOPBACK_NAMES = {"localhost", "127.0.0.1", "::1", "[::1]"}
 _HEADERS = {"Cache-Control": "no-cache", "X-Content-Type-Options": "nosniff",
             "Referrer-Policy": "no-referrer",
             "Content-Security-Policy": "default-src 'self'; img-src 'self' blob: data:; "
-                                       "connect-src 'self'; style-src 'self' 'unsafe-inline'; script-src 'self'; "
+                                       "connect-src 'self'; style-src 'self' 'unsafe-inline'; "
+                                       "script-src 'self'; "
                                        "frame-ancestors 'none'"}
 
 

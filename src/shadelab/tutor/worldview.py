@@ -213,7 +213,8 @@ def overlay(rgb: np.ndarray, v: dict, weye, geo: dict, depth=None) -> np.ndarray
         for d in (1.0, far):
             h = d * t
             c = eye + f * d
-            rects.append([c - s * h - u * h, c + s * h - u * h, c + s * h + u * h, c - s * h + u * h])
+            rects.append([c - s * h - u * h, c + s * h - u * h, c + s * h + u * h,
+                          c - s * h + u * h])
         faint = frust[:3] + (95,)
         for near, corner in zip(rects[0], rects[1]):
             pen.line(eye, near, frust, width=1)
@@ -245,8 +246,8 @@ def overlay(rgb: np.ndarray, v: dict, weye, geo: dict, depth=None) -> np.ndarray
                 L = 2.2
                 r = L * math.sin(math.radians(cut))
                 h = L * math.cos(math.radians(cut))
-                ring = [p + sd * h + r * (math.cos(k * math.pi / 12) * a + math.sin(k * math.pi / 12) * b)
-                        for k in range(24)]
+                ring = [p + sd * h + r * (math.cos(k * math.pi / 12) * a
+                                          + math.sin(k * math.pi / 12) * b) for k in range(24)]
                 cone = (255, 200, 80, 200)
                 for q in ring[::3]:
                     pen.line(p, q, cone, width=1)
