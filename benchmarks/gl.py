@@ -14,19 +14,28 @@ alternating rounds and each side's best round counts, so that load from other
 processes on a shared machine hits both alike. Also prints how many pixels of
 the two last frames agree within 1/255.
 
+Numba's threads use its ``workqueue`` layer unless ``NUMBA_THREADING_LAYER``
+says otherwise: the OpenMP layer's threads spin between parallel regions,
+which on a shared 2-core machine made frames 3-5x slower and erratic (a
+frame has a few dozen short parallel regions).
+
 Run: python benchmarks/gl.py [--frames N] [--rounds R] [--sizes 20000 200000 2000000]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
+import os
 
-import numpy as np
+os.environ.setdefault("NUMBA_THREADING_LAYER", "workqueue")   # before Numba is imported
 
-import shadelab.gl as G
-from shadelab.scene.primitives import sphere_with_triangles
-from shadelab.testing import mesa
+import argparse  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+import shadelab.gl as G  # noqa: E402
+from shadelab.scene.primitives import sphere_with_triangles  # noqa: E402
+from shadelab.testing import mesa  # noqa: E402
 
 W, H = 1024, 768
 SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN"}
@@ -153,7 +162,8 @@ def main(argv=None):
             print(f"{len(mesh.faces):>10} {shading:>8} {fps:>16.1f} {ref_fps:>13.1f} "
                   f"{fps / ref_fps:>6.2f} {same:>12.4%}", flush=True)
     print(f"\nreference: {info[1]}, {info[0]}, LP_NUM_THREADS=2; shadelab.gl with "
-          f"{numba.get_num_threads()} Numba threads; {W}x{H}")
+          f"{numba.get_num_threads()} Numba threads ({numba.threading_layer()} layer); {W}x{H}; "
+          f"load average {' '.join(f'{x:.1f}' for x in os.getloadavg())} at the end")
     print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
     return rows
 

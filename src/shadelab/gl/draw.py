@@ -164,7 +164,9 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
     _pl.mark_rows(vis.tri, off, m, y0, y1, seen)
-    if not seen.any():
+    slot = np.empty(m, np.int32)
+    k = _pl.compact(seen, slot)          # plane tables for the visible triangles only
+    if k == 0:
         return m
     facing = verts.facing
     vx, vy, vw, vh = st.viewport
@@ -175,7 +177,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
     two = bool(st.two_side)
     if st.shade == PHONG and st.lighting:
-        _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m)
+        _phong(fb, geo, st, cr, faces_c, src, slot, k, facing, xw, yw, oow, off, m)
         return m
     n = len(geo.P)
     flat = st.shade == FLAT
@@ -217,19 +219,19 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     need[_pl.K_SECONDARY:_pl.K_SECONDARY + 3] = use_secondary
     need[_pl.K_ALPHA] = use_alpha
     need[_pl.K_FOG] = st.atm[0] != 0.0
-    coef = np.empty((m, _pl.N_ATTR, 3), np.float32)
-    ctri = np.empty(m, np.uint8)
-    _pl.setup_planes(faces_c, src, geo.prov, seen, facing, two, flat, xw, yw, oow,
+    coef = np.empty((k, _pl.N_ATTR, 3), np.float32)
+    ctri = np.empty(k, np.uint8)
+    _pl.setup_planes(faces_c, src, geo.prov, slot, facing, two, flat, xw, yw, oow,
                      np.ascontiguousarray(vfp), np.ascontiguousarray(vfs),
                      np.ascontiguousarray(vbp), np.ascontiguousarray(vbs),
                      np.ascontiguousarray(va), np.ascontiguousarray(ba),
                      np.ascontiguousarray(fogz), cvert, need, coef, ctri)
-    _pl.resolve_planes(vis.tri, off, coef, ctri, flat, use_secondary, use_alpha,
+    _pl.resolve_planes(vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
                        np.float32(a_lo), st.atm, y0, y1, fb.color, fb.alpha)
     return m
 
 
-def _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m):
+def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m):
     """GL_PHONG_WIN: eye position, normal and colour interpolated per pixel (planes), the
     normal renormalised, every pixel lit by ``shadelab.lighting``; the material of each
     primitive's provoking vertex; alpha that of the first primitive."""
@@ -239,8 +241,8 @@ def _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m):
     N = np.ascontiguousarray(_ext(cr, geo.N, faces))
     C3 = geo.C[:, :3] if len(geo.C) == len(geo.P) else np.repeat(geo.C[:1, :3], len(geo.P), 0)
     C = np.ascontiguousarray(_ext(cr, np.ascontiguousarray(C3, np.float32), faces))
-    pcoef = np.zeros((m, 10, 3), np.float32)
-    _pl.setup_planes_phong(faces_c, seen, xw, yw, oow, P, N, C, pcoef)
+    pcoef = np.empty((nvis, 10, 3), np.float32)
+    _pl.setup_planes_phong(faces_c, slot, xw, yw, oow, P, N, C, pcoef)
     H = fb.vis.height
     counts = np.empty(H, np.int64)
     _pl.count_rows(fb.vis.tri, off, m, counts)
@@ -253,7 +255,7 @@ def _phong(fb, geo, st, cr, faces_c, src, seen, facing, xw, yw, oow, off, m):
     midc = np.empty(k, np.int32)
     fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]))
-    _pl.gather_planes(fb.vis.tri, off, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
+    _pl.gather_planes(fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
                       row_start, Pc, Nc, Cc, midc)
     cp, cs = _shade_fn()(Pc, Nc, midc, st.lights, mats, st.model,
                          colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))

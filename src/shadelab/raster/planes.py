@@ -23,8 +23,7 @@ identical too:
   (x, y) (integers) ``A = fma(dady, y, fma(dadx, x, a_0))`` and the value is
   ``A * (1 / W)``, W being the interpolated 1/w. All float32.
 
-``notes/llvmpipe_interpolation_proto.py`` and ``tests/conformance`` compare it
-with Mesa. Coverage still comes from ``kernels.rasterize``.
+``tests/conformance`` compares it with Mesa. Coverage still comes from ``kernels.rasterize``.
 """
 
 from __future__ import annotations
@@ -37,7 +36,8 @@ from numba import njit, prange
 from ..lighting.packing import ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR, \
     ATM_MODE, ATM_START
 
-__all__ = ["window_f32", "setup_planes", "resolve_planes", "setup_planes_phong", "count_rows",
+__all__ = ["window_f32", "compact", "setup_planes", "resolve_planes", "setup_planes_phong",
+           "count_rows",
            "gather_planes", "scatter_planes", "K_PRIMARY", "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W"]
 
 f32 = np.float32
@@ -66,9 +66,10 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
 
 
 @njit(parallel=True, cache=True)
-def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
+def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
                  va, ba, fogz, cvert, need, coef, ctri):
-    """Plane coefficients (m, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle.
+    """Plane coefficients (k, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle,
+    triangle t in row ``slot[t]`` (-1: not visible, skipped; see :func:`compact`).
 
     faces : (m, 3) vertex indices of the drawn (clipped) triangles; src : (m,) the
     input primitive triangle each came from; prov : provoking vertex per *input*
@@ -84,7 +85,8 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
     one = np.float32(1.0)
     zero = np.float32(0.0)
     for t in prange(faces.shape[0]):
-        if seen[t] == 0:
+        q = slot[t]
+        if q < 0:
             continue
         i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
         x0c = xw[i0] - half
@@ -101,7 +103,7 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
         w0, w1, w2 = oow[i0], oow[i1], oow[i2]
         back = two_sided and facing[t] < 0
         const = cvert[prov[src[t]]] != 0
-        ctri[t] = 1 if const else 0
+        ctri[q] = 1 if const else 0
         for k in range(N_ATTR):
             if need[k] == 0:
                 continue
@@ -118,9 +120,9 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
             arr = arr_b if back else arr_f
             if (flat or const) and k <= K_ALPHA:
                 v = prov[src[t]]
-                coef[t, k, 0] = arr[v, c]
-                coef[t, k, 1] = zero
-                coef[t, k, 2] = zero
+                coef[q, k, 0] = arr[v, c]
+                coef[q, k, 1] = zero
+                coef[q, k, 2] = zero
                 continue
             if c < 0:                       # 1/w itself
                 a0, a1, a2 = w0, w1, w2
@@ -132,9 +134,9 @@ def setup_planes(faces, src, prov, seen, facing, two_sided, flat, xw, yw, oow, v
             da20 = a2 - a0
             dadx = da01 * dy20o - da20 * dy01o
             dady = da20 * dx01o - da01 * dx20o
-            coef[t, k, 0] = a0 - (dadx * x0c + dady * y0c)
-            coef[t, k, 1] = dadx
-            coef[t, k, 2] = dady
+            coef[q, k, 0] = a0 - (dadx * x0c + dady * y0c)
+            coef[q, k, 1] = dadx
+            coef[q, k, 2] = dady
 
 
 @njit(cache=True, inline="always")
@@ -153,14 +155,14 @@ def _fog_factor(z, atm):
 
 
 @njit(parallel=True, cache=True)
-def resolve_planes(tri, tri_offset, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
-                   atm, y0, y1, out, alpha):
+def resolve_planes(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
+                   alpha_value, atm, y0, y1, out, alpha):
     """Colour and alpha of every pixel this draw owns (flat or Gouraud), fog applied
     per pixel from the interpolated eye-plane distance (``atm`` packed, mode 0 off).
     Without ``use_secondary`` the secondary colour is taken as 0; without
     ``use_alpha`` every pixel gets ``alpha_value``. Rows y0 <= y < y1 only."""
     H, W = tri.shape
-    m = coef.shape[0]
+    m = slot.shape[0]
     use_fog = atm[ATM_MODE] != 0.0
     one = np.float32(1.0)
     for y in prange(y0, y1):
@@ -169,6 +171,7 @@ def resolve_planes(tri, tri_offset, coef, ctri, flat, use_secondary, use_alpha, 
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 continue
+            t = slot[t]
             xf = np.float32(x)
             Wi = _fma(coef[t, K_W, 2], yf, _fma(coef[t, K_W, 1], xf, coef[t, K_W, 0]))
             inv = one / Wi
@@ -225,21 +228,32 @@ def mark_rows(tri, tri_offset, m, y0, y1, seen):
                 seen[t] = 1
 
 
-@njit(cache=True)
+@njit(parallel=True, cache=True)
 def row_range(Y, faces, H):
     """Rows (y0, y1) that triangles with fixed-point window y ``Y`` (1/256 px) can touch."""
     lo = 1 << 62
     hi = -(1 << 62)
-    for t in range(faces.shape[0]):
-        for k in range(3):
-            v = Y[faces[t, k]]
-            if v < lo:
-                lo = v
-            if v > hi:
-                hi = v
+    for t in prange(faces.shape[0]):
+        a, b, c = Y[faces[t, 0]], Y[faces[t, 1]], Y[faces[t, 2]]
+        lo = min(lo, min(a, min(b, c)))
+        hi = max(hi, max(a, max(b, c)))
     y0 = max(0, (lo >> 8) - 1)
     y1 = min(H, (hi >> 8) + 2)
     return y0, max(y0, y1)
+
+
+@njit(cache=True)
+def compact(seen, slot):
+    """slot[t] = rank of t among the triangles with seen[t] != 0, else -1; returns their
+    number (plane tables hold the visible triangles only)."""
+    k = 0
+    for t in range(seen.shape[0]):
+        if seen[t] != 0:
+            slot[t] = k
+            k += 1
+        else:
+            slot[t] = -1
+    return k
 
 
 @njit(parallel=True, cache=True)
@@ -255,23 +269,24 @@ def count_rows(tri, tri_offset, m, counts):
 
 
 @njit(parallel=True, cache=True)
-def gather_planes(tri, tri_offset, pcoef, facing, two_sided, fmat, back_offset, row_start,
+def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_offset, row_start,
                   Pc, Nc, Cc, midc):
     """Per-pixel (Phong) inputs from planes: eye position, normal (renormalised, negated on
     back faces under two-sided lighting), colour, material row; packed row by row.
 
-    pcoef : (m, 10, 3) planes of eye x, y, z, normal x, y, z, colour r, g, b and 1/w
-    (attributes premultiplied by 1/w)."""
+    pcoef : (k, 10, 3) planes of eye x, y, z, normal x, y, z, colour r, g, b and 1/w
+    (attributes premultiplied by 1/w) of triangle t in row ``slot[t]``."""
     H, W = tri.shape
-    m = pcoef.shape[0]
+    m = slot.shape[0]
     one = np.float32(1.0)
     for y in prange(H):
         yf = np.float32(y)
         k = row_start[y]
         for x in range(W):
-            t = tri[y, x] - tri_offset
-            if t < 0 or t >= m:
+            t0 = tri[y, x] - tri_offset
+            if t0 < 0 or t0 >= m:
                 continue
+            t = slot[t0]
             xf = np.float32(x)
             Wi = _fma(pcoef[t, 9, 2], yf, _fma(pcoef[t, 9, 1], xf, pcoef[t, 9, 0]))
             inv = one / Wi
@@ -287,8 +302,8 @@ def gather_planes(tri, tri_offset, pcoef, facing, two_sided, fmat, back_offset, 
             ln = np.float32(math.sqrt(nx * nx + ny * ny + nz * nz))
             if ln > 0:
                 nx, ny, nz = nx / ln, ny / ln, nz / ln
-            mid = fmat[t]
-            if two_sided and facing[t] < 0:
+            mid = fmat[t0]
+            if two_sided and facing[t0] < 0:
                 nx, ny, nz = -nx, -ny, -nz
                 mid += back_offset
             Pc[k, 0], Pc[k, 1], Pc[k, 2] = px, py, pz
@@ -300,12 +315,14 @@ def gather_planes(tri, tri_offset, pcoef, facing, two_sided, fmat, back_offset, 
 
 
 @njit(parallel=True, cache=True)
-def setup_planes_phong(faces, seen, xw, yw, oow, P, N, C, pcoef):
-    """Planes (m, 10, 3) of eye position, normal, colour and 1/w for per-pixel lighting."""
+def setup_planes_phong(faces, slot, xw, yw, oow, P, N, C, pcoef):
+    """Planes (k, 10, 3) of eye position, normal, colour and 1/w for per-pixel lighting,
+    triangle t in row ``slot[t]`` (-1: skipped)."""
     half = np.float32(0.5)
     one = np.float32(1.0)
     for t in prange(faces.shape[0]):
-        if seen[t] == 0:
+        q = slot[t]
+        if q < 0:
             continue
         i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
         x0c = xw[i0] - half
@@ -335,9 +352,9 @@ def setup_planes_phong(faces, seen, xw, yw, oow, P, N, C, pcoef):
             da20 = a2 - a0
             dadx = da01 * dy20o - da20 * dy01o
             dady = da20 * dx01o - da01 * dx20o
-            pcoef[t, a, 0] = a0 - (dadx * x0c + dady * y0c)
-            pcoef[t, a, 1] = dadx
-            pcoef[t, a, 2] = dady
+            pcoef[q, a, 0] = a0 - (dadx * x0c + dady * y0c)
+            pcoef[q, a, 1] = dadx
+            pcoef[q, a, 2] = dady
 
 
 @njit(parallel=True, cache=True)
