@@ -110,6 +110,10 @@ def _mesa_time(gl, state, frames):
     return timed_frames(gl, state["list"], frames)
 
 
+def _strings(gl):
+    return gl.glGetString(gl.GL_VERSION).decode(), gl.glGetString(gl.GL_RENDERER).decode()
+
+
 def read(gl):
     img = np.asarray(gl.glReadPixels(0, 0, W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, outputType=None))
     return np.frombuffer(img.tobytes(), np.uint8).reshape(H, W, 4).copy()
@@ -143,8 +147,7 @@ def main(argv=None):
     if reason:
         raise SystemExit(f"Mesa is not available: {reason}")
     import numba
-    info = mesa.call(lambda gl: (gl.glGetString(gl.GL_VERSION).decode(),
-                                 gl.glGetString(gl.GL_RENDERER).decode()), threads=2)
+    info = mesa.call(_strings, threads=2)
     rows = []
     print(f"{'triangles':>10} {'shading':>8} {'shadelab.gl fps':>16} {'llvmpipe fps':>13} "
           f"{'ratio':>6} {'px within 1':>12}")

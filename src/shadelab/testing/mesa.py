@@ -31,18 +31,22 @@ What the namespace adds to PyOpenGL's ``GL`` and ``GLU`` names:
 
 Pickling: a program is sent to the worker by reference (module and name),
 so it must be importable there; the worker gets this process's ``sys.path``.
-Lambdas and closures go through ``cloudpickle`` when it is installed.
+Lambdas and closures go through ``cloudpickle`` when it is installed;
+without it, top-level functions of a ``__main__`` script still work (the
+worker loads them from the script's file).
 """
 
 from __future__ import annotations
 
 import atexit
+import io
 import os
 import pickle
 import struct
 import subprocess
 import sys
 import threading
+import types
 
 import numpy as np
 
@@ -79,17 +83,59 @@ def _by_value(obj) -> bool:
     return False
 
 
+_main_modules: dict = {}
+
+
+def _load_main(path, qualname):
+    """In the worker: a top-level function of the caller's ``__main__`` script, loaded
+    from its file as a module (its ``if __name__ == "__main__"`` part does not run)."""
+    mod = _main_modules.get(path)
+    if mod is None:
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("__shadelab_main__", path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules.setdefault("__shadelab_main__", mod)
+        spec.loader.exec_module(mod)
+        _main_modules[path] = mod
+    obj = mod
+    for part in qualname.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+class _MainPickler(pickle.Pickler):
+    """Without cloudpickle: top-level functions of a ``__main__`` script travel as
+    (file, name) and are loaded from the file in the worker."""
+
+    def reducer_override(self, obj):
+        if (isinstance(obj, types.FunctionType) and obj.__module__ == "__main__"
+                and "<" not in obj.__qualname__):
+            path = getattr(sys.modules["__main__"], "__file__", None)
+            if path:
+                return _load_main, (os.path.abspath(path), obj.__qualname__)
+        if isinstance(obj, types.FunctionType) and "<" in obj.__qualname__:
+            raise pickle.PicklingError(
+                f"{obj.__qualname__} cannot be sent to the Mesa worker without cloudpickle "
+                "(pip install cloudpickle), or define it at the top level of a module")
+        return NotImplemented
+
+
 def _dumps(obj) -> bytes:
     if _by_value(obj):
         try:
             import cloudpickle
             return cloudpickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
         except ImportError:
-            pass
+            buf = io.BytesIO()
+            _MainPickler(buf, protocol=pickle.HIGHEST_PROTOCOL).dump(obj)
+            return buf.getvalue()
     try:
         return pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
     except (pickle.PicklingError, AttributeError, TypeError):
-        import cloudpickle
+        try:
+            import cloudpickle
+        except ImportError:
+            raise
         return cloudpickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
 
 
