@@ -12,7 +12,7 @@ Part 2 casts coherent primary rays (a camera filling its view with a
 with our BVH and, when ``embreex`` is installed, with Embree; it reports
 Mrays/s and the build times. Target: 15 Mrays/s for primary rays.
 
-    python benchmarks/raytrace.py [--threads 2] [--repeat 3] [--quick]
+    python benchmarks/raytrace.py [--threads 2] [--repeat 3] [--quick] [--part casting]
 
 Numba compiles (or loads from its cache) before anything is timed.
 """
@@ -31,6 +31,7 @@ def _args():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--quick", action="store_true", help="smaller sizes, for a smoke test")
     p.add_argument("--triangles", type=int, default=1_000_000)
+    p.add_argument("--part", choices=("all", "scene", "casting"), default="all")
     return p.parse_args()
 
 
@@ -115,34 +116,55 @@ def casting_part():
     Dr = rng.normal(size=(m, 3))
     Dr = (Dr / np.linalg.norm(Dr, axis=1, keepdims=True)).astype(np.float32)
     engines = ["shadelab"] + (["embree"] if embree_available() else [])
+    small = sphere_with_triangles(2000)               # compile / load the kernels before timing
+    for eng in engines:
+        w = RayCaster(small.vertices, small.faces, eng)
+        w.intersect(O[:64], D[:64])
+        if eng == "shadelab":
+            w.cast_camera(cam, 16, 12, False)
+            w.cast_camera(cam, 16, 12, True)
+    casters = {eng: RayCaster(mesh.vertices, mesh.faces, eng) for eng in engines}
+
+    def timed(fn):
+        """(wall s, CPU s of this process, result)"""
+        w, c = time.perf_counter(), time.process_time()
+        r = fn()
+        return time.perf_counter() - w, time.process_time() - c, r
+
+    runs = {}                                         # (label, ray set) -> [(wall, cpu)]
+    hit = {}
+    for _ in range(ARGS.repeat):                      # interleaved: all see the same machine
+        for eng, rc in casters.items():
+            for name, (o, d) in (("primary", (O, D)), ("random", (Or, Dr))):
+                w, c, (_, k) = timed(lambda rc=rc, o=o, d=d: rc.intersect(o, d))
+                runs.setdefault((eng, name), []).append((w, c))
+                if name == "primary":
+                    hit[eng] = np.mean(k >= 0)
+            if eng == "shadelab":
+                for packets in (False, True):
+                    w, c, _ = timed(lambda rc=rc, p=packets: rc.cast_camera(cam, W, H, p))
+                    runs.setdefault((f"camera{int(packets)}", "primary"), []).append((w, c))
+
+    def rate(key):
+        r = np.array(runs[key])
+        return m / r[:, 0].min() / 1e6, m / np.median(r[:, 1]) / 1e6
+
     print(f"\n## Ray casting, {len(mesh.faces):,}-triangle sphere mesh, {m:,} rays a set, "
-          f"{ARGS.threads} threads for shadelab (best of {ARGS.repeat})\n")
+          f"{ARGS.threads} threads for shadelab (best of {ARGS.repeat}, interleaved)\n")
+    print("Mrays/s: best wall-clock rate; in brackets rays per CPU-second of this process "
+          "(median), which a loaded machine disturbs less.\n")
     print("| engine | build s | primary Mrays/s | random Mrays/s | primary hit |")
     print("|---|---:|---:|---:|---:|")
-    for eng in engines:
-        rc = RayCaster(mesh.vertices, mesh.faces, eng)
-        rc.intersect(O[:1024], D[:1024])
-
-        def run(o, d, rc=rc):
-            t = time.perf_counter()
-            _, k = rc.intersect(o, d)
-            return time.perf_counter() - t, k
-        tp, k = min((run(O, D) for _ in range(ARGS.repeat)), key=lambda x: x[0])
-        tr, _ = min((run(Or, Dr) for _ in range(ARGS.repeat)), key=lambda x: x[0])
-        label = eng if eng == "shadelab" else "Embree (embreex, 1 thread)"
-        print(f"| {label} (ray arrays) | {rc.build_s:.2f} | {m / tp / 1e6:.2f} | {m / tr / 1e6:.2f} "
-              f"| {np.mean(k >= 0):.1%} |")
+    for eng, rc in casters.items():
+        label = "shadelab, 4-wide BVH" if eng == "shadelab" else "Embree (embreex, 1 thread)"
+        (pw, pc), (rw, rcpu) = rate((eng, "primary")), rate((eng, "random"))
+        print(f"| {label} (ray arrays) | {rc.build_s:.2f} | {pw:.2f} ({pc:.2f}) | {rw:.2f} ({rcpu:.2f}) "
+              f"| {hit[eng]:.1%} |")
         if eng == "shadelab":
-            for packets in (False, True):
-                rc.cast_camera(cam, W, H, packets)
-
-                def cam_run(rc=rc, packets=packets):
-                    t = time.perf_counter()
-                    rc.cast_camera(cam, W, H, packets)
-                    return time.perf_counter() - t
-                tc = min(cam_run() for _ in range(ARGS.repeat))
-                kind = "4x4 packets" if packets else "one ray at a time"
-                print(f"| shadelab (camera rays made in the kernel, {kind}) | | {m / tc / 1e6:.2f} "
+            for packets, kind in ((False, "4-wide BVH, one ray at a time"),
+                                  (True, "binary BVH, 4x4 packets")):
+                cw, cc = rate((f"camera{int(packets)}", "primary"))
+                print(f"| shadelab (camera rays made in the kernel, {kind}) | | {cw:.2f} ({cc:.2f}) "
                       "| | |")
     print("\ntarget: 15 Mrays/s for primary rays")
 
@@ -150,5 +172,7 @@ def casting_part():
 if __name__ == "__main__":
     print(f"python {sys.version.split()[0]}, NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}, "
           f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
-    scene_part()
-    casting_part()
+    if ARGS.part in ("all", "scene"):
+        scene_part()
+    if ARGS.part in ("all", "casting"):
+        casting_part()

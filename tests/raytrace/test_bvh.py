@@ -3,7 +3,7 @@
 import numpy as np
 
 from shadelab.raytrace import render
-from shadelab.raytrace.bvh import STACK, build_bvh, closest_hit
+from shadelab.raytrace.bvh import STACK, STACK4, build_bvh, closest_hit, closest_hit4
 from shadelab.scene import Camera, Material, PointLight, Scene
 from shadelab.scene.primitives import uv_sphere
 from shadelab.scene.shapes import Sphere
@@ -50,6 +50,80 @@ def test_closest_hit_matches_brute_force_on_a_triangle_soup():
         else:
             assert k == -1
     assert hits > 100
+
+
+def _wide_hit(bvh, o, d, tmax=np.inf):
+    w = bvh.wide
+    scratch = (np.empty(STACK4, np.int32), np.empty(STACK4, np.int32), np.empty(STACK4, np.float32),
+               np.empty(4, np.float32))
+    f = np.float32
+    return closest_hit4(w, w.view(np.int32), bvh.tris, *map(f, o), *map(f, d), f(tmax), *scratch)
+
+
+def test_wide_bvh_covers_every_triangle_once_inside_its_parents():
+    rng = np.random.default_rng(5)
+    v = rng.uniform(-1, 1, (2000, 3, 3))
+    bvh = build_bvh(v.reshape(-1, 3), np.arange(3 * len(v)).reshape(-1, 3))
+    w = bvh.wide
+    wi = w.view(np.int32)
+    assert len(w) < len(bvh.nodes) / 2
+    seen = np.zeros(len(bvh), int)
+    stack = [(0, np.array([-np.inf] * 3), np.array([np.inf] * 3))]
+    while stack:
+        q, plo, phi = stack.pop()
+        for c in range(4):
+            cnt = wi[q, 28 + c]
+            if cnt < 0:
+                continue
+            lo, hi = w[q, [c, 4 + c, 8 + c]], w[q, [12 + c, 16 + c, 20 + c]]
+            assert np.all(lo >= plo) and np.all(hi <= phi)
+            if cnt > 0:
+                k = slice(wi[q, 24 + c], wi[q, 24 + c] + cnt)
+                seen[k] += 1
+                pts = v[bvh.order[k]].reshape(-1, 3).astype(np.float32)
+                assert np.all(pts >= lo) and np.all(pts <= hi)
+            else:
+                stack.append((wi[q, 24 + c], lo, hi))
+    assert np.all(seen == 1)
+
+
+def test_wide_closest_hit_matches_brute_force():
+    rng = np.random.default_rng(4)
+    centers = rng.uniform(-1, 1, (3000, 3))
+    v = (centers[:, None, :] + rng.normal(scale=0.05, size=(3000, 3, 3))).reshape(-1, 3)
+    f = np.arange(len(v)).reshape(-1, 3)
+    bvh = build_bvh(v, f)
+    hits = 0
+    for i in range(400):
+        o = rng.uniform(-3, 3, 3) if i % 2 else rng.uniform(-0.5, 0.5, 3)   # outside and inside
+        d = rng.uniform(-0.5, 0.5, 3) - o if i % 2 else rng.normal(size=3)
+        if i % 7 == 0:
+            d[i % 3] = 0.0                                                # axis-parallel planes
+        d /= np.linalg.norm(d)
+        t, k, u, w = _wide_hit(bvh, o, d)
+        all_t = _brute(v, f, o, d)
+        ref = all_t.min()
+        if np.isfinite(ref):
+            hits += 1
+            assert abs(t - ref) < 1e-5 * max(1, ref)
+            assert bvh.order[k] == np.argmin(all_t)
+            a, e1, e2 = v[f[bvh.order[k]]][0], *(v[f[bvh.order[k]]][1:] - v[f[bvh.order[k]]][0])
+            assert np.allclose(a + u * e1 + w * e2, o + t * d, atol=1e-4)
+            t2, k2, _, _ = _wide_hit(bvh, o, d, ref * 0.999)     # tmax cuts the hit off
+            assert k2 == -1 or all_t[bvh.order[k2]] < ref * 0.999
+        else:
+            assert k == -1
+    assert hits > 150
+
+
+def test_wide_bvh_of_tiny_and_empty_meshes():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    one = build_bvh(v, [[0, 1, 2]])
+    t, k, _, _ = _wide_hit(one, (0.2, 0.2, 1.0), (0, 0, -1.0))
+    assert k == 0 and abs(t - 1) < 1e-6
+    assert _wide_hit(one, (2.0, 2.0, 1.0), (0, 0, -1.0))[1] == -1
+    empty = build_bvh(np.zeros((0, 3)), np.zeros((0, 3), int))
+    assert _wide_hit(empty, (0, 0, 1.0), (0, 0, -1.0))[1] == -1
 
 
 def test_degenerate_inputs_build():

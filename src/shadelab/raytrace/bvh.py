@@ -11,6 +11,18 @@ Layout (flattened, children of a node stored next to each other)::
 
 Inner node ``k`` has children ``nodes[k, 6]`` and ``nodes[k, 6] + 1``.
 
+For bulk ray casting the binary tree is collapsed into a 4-wide one
+(:func:`collapse4`, ``BVH.wide``), four child boxes per node in
+structure-of-arrays order so that one node's four slab tests are one SIMD
+operation (:func:`slab4`)::
+
+    wide : (M, 32) float32   [0:4] lo x of the 4 children, [4:8] lo y,
+                             [8:12] lo z, [12:16] hi x, [16:20] hi y,
+                             [20:24] hi z; int32 bits: [24:28] child (a wide
+                             node, or the first triangle of a leaf),
+                             [28:32] triangle count (0: wide node, -1: empty
+                             slot, whose box is empty)
+
 The build is the binned surface-area heuristic (Wald 2007): at each node the
 centroids are binned along each axis (``N_BINS`` bins), and the split
 minimising ``C_trav + (A_l N_l + A_r N_r) / A`` (areas of the bins' boxes) is
@@ -23,15 +35,19 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
-__all__ = ["BVH", "MAX_LEAF", "N_BINS", "any_hit", "build_bvh", "closest_hit"]
+__all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "any_hit", "build_bvh", "closest_hit",
+           "closest_hit4", "collapse4"]
 
 N_BINS = 16
 MAX_LEAF = 8
 C_TRAV = 1.0
 INF = np.float32(np.inf)
 STACK = 64
+STACK4 = 256            # >= 3 * (MAX_DEPTH + 1) + 1: a wide node pushes at most 3 more
 MAX_DEPTH = STACK - 2   # deeper nodes split by count (24 levels halve 16M prims); then leaves
 
 
@@ -176,10 +192,18 @@ class BVH:
     tris: np.ndarray
     order: np.ndarray
     build_s: float = 0.0
+    _wide: np.ndarray | None = None
 
     @property
     def node_ints(self) -> np.ndarray:
         return self.nodes.view(np.int32)
+
+    @property
+    def wide(self) -> np.ndarray:
+        """The 4-wide collapse of ``nodes`` (see the module docstring), made on first use."""
+        if self._wide is None:
+            self._wide = collapse4(self.nodes, self.node_ints)
+        return self._wide
 
     def __len__(self):
         return len(self.tris)
@@ -373,3 +397,198 @@ def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, st
             stack[sp + 1] = c0
             sp += 2
     return ar, ag, ab
+
+
+# ----------------------------------------------------------------------------- 4-wide BVH
+@njit(cache=True)
+def collapse4(nodes, ints):
+    """The binary BVH ``nodes`` as a 4-wide one (layout in the module
+    docstring): each wide node takes a binary node's children and opens the
+    inner child of largest surface area until it has four."""
+    n2 = nodes.shape[0]
+    out = np.zeros((n2 // 2 + 1, 32), np.float32)
+    oi = out.view(np.int32)
+    work_b = np.empty(n2 + 1, np.int64)
+    work_q = np.empty(n2 + 1, np.int64)
+    work_b[0], work_q[0] = 0, 0
+    ws = 1
+    m = 1
+    kids = np.empty(4, np.int64)
+    while ws > 0:
+        ws -= 1
+        b, q = work_b[ws], work_q[ws]
+        if ints[b, 7] > 0 or n2 == 1:           # a root leaf: one leaf child
+            kids[0] = b
+            nk = 1
+        else:
+            kids[0], kids[1] = ints[b, 6], ints[b, 6] + 1
+            nk = 2
+            while nk < 4:
+                best, best_a = -1, -1.0
+                for j in range(nk):
+                    c = kids[j]
+                    if ints[c, 7] == 0:
+                        a = _area(nodes[c, 0], nodes[c, 1], nodes[c, 2],
+                                  nodes[c, 3], nodes[c, 4], nodes[c, 5])
+                        if a > best_a:
+                            best, best_a = j, a
+                if best < 0:
+                    break
+                c = kids[best]
+                kids[best], kids[nk] = ints[c, 6], ints[c, 6] + 1
+                nk += 1
+        for j in range(4):
+            if j < nk:
+                c = kids[j]
+                for a in range(3):
+                    out[q, 4 * a + j] = nodes[c, a]
+                    out[q, 12 + 4 * a + j] = nodes[c, 3 + a]
+                if ints[c, 7] > 0 or n2 == 1:
+                    oi[q, 24 + j], oi[q, 28 + j] = ints[c, 6], ints[c, 7]
+                else:
+                    oi[q, 24 + j], oi[q, 28 + j] = m, 0
+                    work_b[ws], work_q[ws] = c, m
+                    ws += 1
+                    m += 1
+            else:
+                for a in range(3):
+                    out[q, 4 * a + j] = np.inf
+                    out[q, 12 + 4 * a + j] = -np.inf
+                oi[q, 24 + j], oi[q, 28 + j] = 0, -1
+    return out[:m].copy()
+
+
+@intrinsic
+def slab4(typingctx, wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, out):
+    """The four slab tests of wide node ``node`` as one <4 x float32>
+    operation: each child's entry distance into ``out[0:4]`` (inf for a
+    miss); returns the bit mask of children hit. ``nx, ny, nz``: column of
+    the near planes (0 / 12, 4 / 16, 8 / 20 for a positive / negative
+    direction); ``ix..`` the inverse direction, ``oxi..`` origin times it."""
+    sig = types.int32(wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, out)
+
+    def codegen(context, builder, signature, args):
+        nodes = context.make_array(signature.args[0])(context, builder, args[0])
+        dest = context.make_array(signature.args[12])(context, builder, args[12])
+        i32, i64 = ir.IntType(32), ir.IntType(64)
+        f4 = ir.VectorType(ir.FloatType(), 4)
+
+        def i64_(v):
+            return builder.sext(v, i64) if v.type.width < 64 else v
+        row = builder.mul(i64_(args[1]), ir.Constant(i64, 32))
+
+        def load(col):
+            p = builder.gep(nodes.data, [builder.add(row, col)])
+            return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
+
+        def splat(x):
+            v = builder.insert_element(ir.Constant(f4, ir.Undefined), x, ir.Constant(i32, 0))
+            return builder.shuffle_vector(v, ir.Constant(f4, ir.Undefined),
+                                          ir.Constant(ir.VectorType(i32, 4), [0, 0, 0, 0]))
+
+        def vmin(a, b):
+            return builder.select(builder.fcmp_ordered("<", a, b), a, b)
+
+        def vmax(a, b):
+            return builder.select(builder.fcmp_ordered(">", a, b), a, b)
+
+        nx, ny, nz = i64_(args[2]), i64_(args[3]), i64_(args[4])
+        fx = builder.sub(ir.Constant(i64, 12), nx)
+        fy = builder.sub(ir.Constant(i64, 20), ny)
+        fz = builder.sub(ir.Constant(i64, 28), nz)
+        ix, iy, iz = splat(args[5]), splat(args[6]), splat(args[7])
+        ox, oy, oz = splat(args[8]), splat(args[9]), splat(args[10])
+
+        def dist(col, inv, oi):
+            return builder.fsub(builder.fmul(load(col), inv), oi)
+        t_near = vmax(vmax(dist(nx, ix, ox), dist(ny, iy, oy)),
+                      vmax(dist(nz, iz, oz), ir.Constant(f4, [0.0] * 4)))
+        t_far = vmin(vmin(dist(fx, ix, ox), dist(fy, iy, oy)), vmin(dist(fz, iz, oz), splat(args[11])))
+        hit = builder.fcmp_ordered("<=", t_near, t_far)
+        res = builder.select(hit, t_near, ir.Constant(f4, [float("inf")] * 4))
+        builder.store(res, builder.bitcast(dest.data, f4.as_pointer()), align=4)
+        return builder.zext(builder.bitcast(hit, ir.IntType(4)), i32)
+    return sig, codegen
+
+
+F32_0 = np.float32(0.0)
+F32_INF = np.float32(np.inf)
+
+
+@njit(cache=True, inline="always")
+def _inv32(d):
+    if abs(d) < 1e-20:
+        return np.float32(1e20) if d >= 0 else np.float32(-1e20)
+    return np.float32(1.0) / d
+
+
+@njit(cache=True, inline="always")
+def _tri32(tris, k, ox, oy, oz, dx, dy, dz, tmax):
+    """Moller-Trumbore in float32 without early outs: (t, u, v), t = inf for a miss."""
+    e1x, e1y, e1z = tris[k, 3], tris[k, 4], tris[k, 5]
+    e2x, e2y, e2z = tris[k, 6], tris[k, 7], tris[k, 8]
+    px = dy * e2z - dz * e2y
+    py = dz * e2x - dx * e2z
+    pz = dx * e2y - dy * e2x
+    det = e1x * px + e1y * py + e1z * pz
+    inv = np.float32(1.0) / det
+    sx, sy, sz = ox - tris[k, 0], oy - tris[k, 1], oz - tris[k, 2]
+    u = (sx * px + sy * py + sz * pz) * inv
+    qx = sy * e1z - sz * e1y
+    qy = sz * e1x - sx * e1z
+    qz = sx * e1y - sy * e1x
+    v = (dx * qx + dy * qy + dz * qz) * inv
+    t = (e2x * qx + e2y * qy + e2z * qz) * inv
+    ok = (det != 0) & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0) & (t < tmax)
+    return (t if ok else F32_INF), u, v
+
+
+@njit(cache=True, inline="always", fastmath={"contract", "arcp", "nsz"})
+def closest_hit4(wide, wints, tris, ox, oy, oz, dx, dy, dz, tmax, sref, scnt, st, tn):
+    """Nearest hit with ``0 < t < tmax`` on the 4-wide BVH, in float32 (all
+    arguments float32): ``(t, k, u, v)`` as :func:`closest_hit`. Children are
+    visited nearest first; stacked ones beyond the best hit are skipped.
+    Scratch: ``sref``, ``scnt`` int32 and ``st`` float32 of ``STACK4``,
+    ``tn`` float32 of 4."""
+    best, best_k, best_u, best_v = tmax, -1, F32_0, F32_0
+    if tris.shape[0] == 0:
+        return best, best_k, best_u, best_v
+    ix, iy, iz = _inv32(dx), _inv32(dy), _inv32(dz)
+    nx = 0 if ix >= 0 else 12
+    ny = 4 if iy >= 0 else 16
+    nz = 8 if iz >= 0 else 20
+    oxi, oyi, ozi = ox * ix, oy * iy, oz * iz
+    ref, cnt, sp = 0, 0, 0
+    while True:
+        if cnt > 0:
+            for k in range(ref, ref + cnt):
+                t, u, v = _tri32(tris, k, ox, oy, oz, dx, dy, dz, best)
+                if t < best:
+                    best, best_k, best_u, best_v = t, k, u, v
+        else:
+            mask = slab4(wide, ref, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, best, tn)
+            if mask != 0:
+                # stack the children hit, farthest deepest; go on with the nearest
+                base = sp
+                for c in range(4):
+                    if (mask >> c) & 1:
+                        a = tn[c]
+                        j = sp
+                        while j > base and st[j - 1] < a:
+                            st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
+                            j -= 1
+                        st[j], sref[j], scnt[j] = a, wints[ref, 24 + c], wints[ref, 28 + c]
+                        sp += 1
+                sp -= 1
+                ref, cnt = sref[sp], scnt[sp]
+                continue
+        found = False
+        while sp > 0:
+            sp -= 1
+            if st[sp] < best:
+                ref, cnt = sref[sp], scnt[sp]
+                found = True
+                break
+        if not found:
+            break
+    return best, best_k, best_u, best_v

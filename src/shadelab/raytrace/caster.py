@@ -16,7 +16,7 @@ import time
 import numpy as np
 from numba import njit, prange
 
-from .bvh import STACK, build_bvh, closest_hit
+from .bvh import F32_INF, STACK, STACK4, build_bvh, closest_hit4
 from .kernels import borrowed
 
 __all__ = ["RayCaster", "camera_rays", "embree_available"]
@@ -31,41 +31,51 @@ def embree_available() -> bool:
 
 
 @njit(cache=True, parallel=True)
-def _intersect(nodes, ints, tris, O, D, tmax, t_out, k_out, chunk):
+def _intersect(wide, wints, tris, O, D, tmax, t_out, k_out, chunk):
     n = O.shape[0]
     nchunks = (n + chunk - 1) // chunk
     for c in prange(nchunks):
-        _intersect_chunk(nodes, ints, tris, O, D, tmax, t_out, k_out, c * chunk, min(n, (c + 1) * chunk))
+        _intersect_chunk(wide, wints, tris, O, D, tmax, t_out, k_out, c * chunk,
+                         min(n, (c + 1) * chunk))
 
 
 @njit(cache=True)
-def _intersect_chunk(nodes, ints, tris, O, D, tmax, t_out, k_out, lo, hi):
-    stack = np.empty(STACK, np.int32)
-    tstack = np.empty(STACK)
-    bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
+def _intersect_chunk(wide, wints, tris, O, D, tmax, t_out, k_out, lo, hi):
+    sref = np.empty(STACK4, np.int32)
+    scnt = np.empty(STACK4, np.int32)
+    st = np.empty(STACK4, np.float32)
+    tn = np.empty(4, np.float32)
+    # borrowed views: the inlined per-ray traversal passes them without reference counting
+    bw, bi, bt = borrowed(wide), borrowed(wints), borrowed(tris)
+    b_ref, b_cnt, b_st, b_tn = borrowed(sref), borrowed(scnt), borrowed(st), borrowed(tn)
+    tm = np.float32(tmax)
     for i in range(lo, hi):
-        t, k, _, _ = closest_hit(bn, bi, bt, O[i, 0], O[i, 1], O[i, 2],
-                                 D[i, 0], D[i, 1], D[i, 2], 0.0, tmax, stack, tstack)
+        t, k, _, _ = closest_hit4(bw, bi, bt, O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1], D[i, 2],
+                                  tm, b_ref, b_cnt, b_st, b_tn)
         t_out[i] = t if k >= 0 else np.inf
         k_out[i] = k
 
 
 @njit(cache=True, parallel=True)
-def _cast_camera(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out):
+def _cast_camera(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out):
     """Primary rays through pixel centres, generated in the kernel, 8 x 8 tiles."""
     tiles_x = (width + 7) // 8
     n_tiles = tiles_x * ((height + 7) // 8)
     for tile in prange(n_tiles):
-        _camera_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
+        _camera_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
                      k_out, tile, tiles_x)
 
 
 @njit(cache=True)
-def _camera_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out,
+def _camera_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out,
                  tile, tiles_x):
-    stack = np.empty(STACK, np.int32)
-    tstack = np.empty(STACK)
-    bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
+    sref = np.empty(STACK4, np.int32)
+    scnt = np.empty(STACK4, np.int32)
+    st = np.empty(STACK4, np.float32)
+    tn = np.empty(4, np.float32)
+    bw, bi, bt = borrowed(wide), borrowed(wints), borrowed(tris)
+    b_ref, b_cnt, b_st, b_tn = borrowed(sref), borrowed(scnt), borrowed(st), borrowed(tn)
+    ox, oy, oz = np.float32(eye[0]), np.float32(eye[1]), np.float32(eye[2])
     x0 = (tile % tiles_x) * 8
     y0 = (tile // tiles_x) * 8
     for y in range(y0, min(y0 + 8, height)):
@@ -76,8 +86,9 @@ def _camera_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, h
             dy = f[1] + a * s[1] + b * u[1]
             dz = f[2] + a * s[2] + b * u[2]
             dl = math.sqrt(dx * dx + dy * dy + dz * dz)
-            t, k, _, _ = closest_hit(bn, bi, bt, eye[0], eye[1], eye[2], dx / dl, dy / dl,
-                                     dz / dl, 0.0, np.inf, stack, tstack)
+            t, k, _, _ = closest_hit4(bw, bi, bt, ox, oy, oz, np.float32(dx / dl),
+                                      np.float32(dy / dl), np.float32(dz / dl), F32_INF,
+                                      b_ref, b_cnt, b_st, b_tn)
             t_out[y, x] = t if k >= 0 else np.inf
             k_out[y, x] = order[k] if k >= 0 else -1
 
@@ -117,6 +128,7 @@ class RayCaster:
         t0 = time.perf_counter()
         if engine == "shadelab":
             self.bvh = build_bvh(v, f)
+            self.bvh.wide                   # the 4-wide nodes the casting kernels traverse
         elif engine == "embree":
             from embreex import rtcore_scene
             from embreex.mesh_construction import TriangleMesh
@@ -140,7 +152,8 @@ class RayCaster:
             return t, k
         t = np.empty(len(O))
         k = np.empty(len(O), np.int64)
-        _intersect(self.bvh.nodes, self.bvh.node_ints, self.bvh.tris, O, D, float(tmax), t, k, 64)
+        w = self.bvh.wide
+        _intersect(w, w.view(np.int32), self.bvh.tris, O, D, float(tmax), t, k, 64)
         hit = k >= 0
         k[hit] = self.bvh.order[k[hit]]
         return t, k
@@ -156,8 +169,11 @@ class RayCaster:
         m = camera.view_matrix()
         t = np.empty((height, width))
         k = np.empty((height, width), np.int64)
-        kernel = _cast_camera_packets if packets else _cast_camera
-        kernel(self.bvh.nodes, self.bvh.node_ints, self.bvh.tris, self.bvh.order,
+        if packets:
+            kernel, nodes = _cast_camera_packets, self.bvh.nodes
+        else:
+            kernel, nodes = _cast_camera, self.bvh.wide
+        kernel(nodes, nodes.view(np.int32), self.bvh.tris, self.bvh.order,
                np.asarray(camera.eye, np.float64), m[0, :3].copy(), m[1, :3].copy(),
                -m[2, :3].copy(), math.tan(math.radians(camera.fov) / 2),
                camera.aspect or width / height, width, height, t, k)
