@@ -530,6 +530,10 @@ def main(argv):
                 except Exception as exc:
                     _send(w, ("unavailable", f"no OSMesa context could be created: {exc!r}"))
                     continue
+                # modules imported here that ask whether Mesa is available (a test
+                # module's skip marker) get the answer without a worker of their own
+                from shadelab.testing import mesa as _mesa
+                _mesa._status.update(info=dict(result), reason=None)
             elif op == "render":
                 result = _do_render(*msg[1:])
             elif op == "call":
