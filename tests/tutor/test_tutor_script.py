@@ -84,12 +84,18 @@ def test_copied_script_reproduces_the_frame_when_run(server, client, tmp_path):
 
 
 def _run_in_process(script, cwd):
-    old = os.getcwd()
-    os.chdir(cwd)
-    try:
-        ns = runpy.run_path(_write(cwd, script), run_name="tutor_script")
-    finally:
-        os.chdir(old)
+    """Run the script in this process, on the tutor's render thread: shadelab.gl has one
+    current context per process, and the server in this process draws on that thread."""
+    from shadelab.tutor.session import RENDERER
+
+    def run():
+        old = os.getcwd()
+        os.chdir(cwd)
+        try:
+            return runpy.run_path(_write(cwd, script), run_name="tutor_script")
+        finally:
+            os.chdir(old)
+    ns = RENDERER.submit(run).result(timeout=600)
     return ns["pixels"].reshape(512, 512, 3)[::-1]
 
 
@@ -237,3 +243,26 @@ def test_degenerate_values_are_refused_or_explained():
     job = t.job({"screen", "world"})
     assert t.render(job, "screen").shape == (512, 512, 3)
     assert t.render(job, "world").std() > 5
+
+
+def test_mach_view_uses_the_colour_modules_model():
+    from shadelab.color import mach_bands
+    from shadelab.tutor import shading
+
+    step = shading.staircase(64, 8, steps=4)
+    seen = {}
+    real = shading.lateral_inhibition
+
+    def spy(image, *a):
+        seen["perceived"] = real(image, *a)
+        return seen["perceived"]
+    shading.lateral_inhibition = spy
+    try:
+        img = shading.mach_view(step, 0.5, 4.0, 0.6)
+    finally:
+        shading.lateral_inhibition = real
+    assert img.shape == (shading.MACH_H, shading.MACH_W, 3)
+    assert np.allclose(seen["perceived"] - step, mach_bands(step, 1.0, 4.0, 0.6))
+    row = (seen["perceived"] - step)[4]
+    edge = 16                                  # first step edge: dark band left, light band right
+    assert row[edge - 4:edge - 1].min() < -0.05 and row[edge + 1:edge + 4].max() > 0.05

@@ -15,6 +15,10 @@ class Tutor:
 
     ps = None
 
+    def primary(self, view) -> tuple:
+        """The views a drag over ``view`` is about: drawn first, and the others wait."""
+        return (view,) if view in self.VIEWS else ()
+
     def specs(self) -> dict:
         return self.ps.specs() if self.ps is not None else {}
 

@@ -191,6 +191,11 @@ def uvicorn_config(app, sock_host: str, port: int, **kw):
 class TutorServer:
     """Runs the tutor on a background thread (for scripts, tests and benchmarks).
 
+    The tutors draw on one render thread (``shadelab.tutor.session.RENDERER``).
+    :mod:`shadelab.gl` has one current context per process, so in a process that
+    runs a server, run other ``shadelab.gl`` code on that thread too
+    (``RENDERER.submit(fn)``), as ``tests/tutor`` does.
+
     >>> with TutorServer() as server:            # doctest: +SKIP
     ...     print(server.url)
     http://127.0.0.1:41233/

@@ -128,7 +128,7 @@ class Session:
         self.stale: set = set()
         self.state_stale = False
         self.drawn_at: dict = {}
-        self.input_at: dict = {}
+        self.input_at = -1e9             # when the dragged view last had input
         self._later = None
         self.last_input = 0.0
         self.code_shape = None
@@ -163,7 +163,7 @@ class Session:
             self.stale |= set(views)
             if first:
                 self.first_view = first
-                self.input_at[first] = time.perf_counter()
+                self.input_at = time.perf_counter()
         self.state_stale = True
         self.wake.set()
 
@@ -235,9 +235,8 @@ class Session:
     # -- frames ---------------------------------------------------------------------------
     def _order(self):
         order = list(self.tutor.VIEWS)
-        if self.first_view in order:
-            order.remove(self.first_view)
-            order.insert(0, self.first_view)
+        first = [v for v in self.tutor.primary(self.first_view) if v in order]
+        order = first + [v for v in order if v not in first]
         return [v for v in order if v in self.stale]
 
     async def render_loop(self):
@@ -266,13 +265,12 @@ class Session:
             self.stale -= set(views)
             tutor, seq, fmt, since = self.tutor, self.seq, self.format, self.last_input
             job = tutor.job(set(views))
-            primary = self.first_view
+            primary = set(tutor.primary(self.first_view)) if self.first_view else set()
             deferred = set()
             for view in views:
                 now = time.perf_counter()
-                dragging = (primary in self.stale
-                            or now - self.input_at.get(primary, -1e9) < DRAG_PAUSE)
-                if (view != primary and dragging
+                dragging = bool(primary & self.stale) or now - self.input_at < DRAG_PAUSE
+                if (primary and view not in primary and dragging
                         and now - self.drawn_at.get(view, -1e9) < SECONDARY_INTERVAL):
                     # the first view is being dragged: keep drawing it, and this one
                     # when the drag pauses (or SECONDARY_INTERVAL has passed)

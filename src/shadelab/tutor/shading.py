@@ -3,10 +3,12 @@
 Each panel is ``shadelab.render(scene, ..., shading=...)`` of the same scene,
 with the page's tessellation, shininess, light, crease angle and
 interpolation (perspective-correct or affine). The Mach band view runs the
-colour module's centre-surround model (:func:`shadelab.color.lateral_inhibition`,
-:func:`shadelab.color.mach_bands`) over one of the pictures, or over the
-lecture's staircase of grey steps, and plots one scan line: the intensity on
-the screen against the response the eye's lateral inhibition predicts.
+colour module's centre-surround model (:func:`shadelab.color.lateral_inhibition`;
+the bands are its difference from the intensity, as
+:func:`shadelab.color.mach_bands` defines them) over one of the pictures, or
+over the lecture's staircase of grey steps, and plots one scan line: the
+intensity on the screen against the response the eye's lateral inhibition
+predicts.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from .. import render
-from ..color import lateral_inhibition, mach_bands
+from ..color import lateral_inhibition
 from ..scene import Camera, DirectionalLight, LightModel, Material, PointLight, Scene
 from ..scene import primitives as prim
 from .base import Tutor
@@ -167,7 +169,7 @@ def mach_view(intensity: np.ndarray, row: float, surround: float, inhibition: fl
     """
     H, W = intensity.shape
     perceived = lateral_inhibition(intensity, 1.0, surround, inhibition)
-    bands = mach_bands(intensity, 1.0, surround, inhibition)
+    bands = perceived - intensity          # = mach_bands(intensity, ...), without a second pass
     # left: the source, tinted where bands are predicted (warm: light band, cool: dark band)
     k = np.clip(bands / 0.04, -1, 1)[..., None]
     src = np.repeat(intensity[..., None], 3, -1)
@@ -220,6 +222,9 @@ class ShadingTutor(Tutor):
 
     def __init__(self):
         self.ps = _params()
+
+    def primary(self, view) -> tuple:
+        return SHADINGS if view in ("shading",) + SHADINGS else (view,)
 
     def meta(self) -> dict:
         return {"views": list(self.VIEWS), "size": SIZE, "mach_width": MACH_W,
