@@ -164,6 +164,12 @@ def test_code_window_is_the_program_that_runs(server, client):
 
 
 def test_framebuffer_conversion_matches_glReadPixels():
+    from shadelab.tutor.session import RENDERER
+
+    RENDERER.submit(_framebuffer_conversion).result(timeout=600)   # the GL thread here
+
+
+def _framebuffer_conversion():
     from shadelab import gl
     from shadelab.tutor.gltutor import framebuffer_rgb8
 
@@ -241,8 +247,9 @@ def test_degenerate_values_are_refused_or_explained():
     t.set({"eye": [0.0, 0.0, 0.0]})
     assert "no view" in t.info(t.ps.snapshot())["frame"]
     job = t.job({"screen", "world"})
-    assert t.render(job, "screen").shape == (512, 512, 3)
-    assert t.render(job, "world").std() > 5
+    from shadelab.tutor.session import RENDERER
+    assert RENDERER.submit(t.render, job, "screen").result().shape == (512, 512, 3)
+    assert RENDERER.submit(t.render, job, "world").result().std() > 5
 
 
 def test_mach_view_uses_the_colour_modules_model():
