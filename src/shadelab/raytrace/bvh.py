@@ -62,7 +62,11 @@ def _area(lx, ly, lz, hx, hy, hz):
 @njit(cache=True)
 def _build(lo, hi, max_leaf):
     n = lo.shape[0]
-    cent = (lo + hi) * 0.5
+    # the boxes travel with their indices through the partitions, so that
+    # every pass over a node's primitives reads memory in order
+    box = np.empty((n, 6))
+    box[:, :3] = lo
+    box[:, 3:] = hi
     idx = np.arange(n).astype(np.int32)
     cap = max(2 * n, 1)
     nodes = np.zeros((cap, 8), np.float32)
@@ -74,11 +78,12 @@ def _build(lo, hi, max_leaf):
     stack_node[0], stack_s[0], stack_e[0], stack_d[0] = 0, 0, n, 1
     sp = 1
     n_nodes = 1
-    bin_cnt = np.zeros(N_BINS, np.int64)
-    bin_lo = np.empty((N_BINS, 3))
-    bin_hi = np.empty((N_BINS, 3))
+    bin_cnt = np.zeros((3, N_BINS), np.int64)
+    bin_box = np.empty((3, N_BINS, 6))
     right_area = np.empty(N_BINS)
     right_cnt = np.empty(N_BINS, np.int64)
+    cmin = np.empty(3)
+    scale = np.empty(3)
     while sp > 0:
         sp -= 1
         node, s, e, depth = stack_node[sp], stack_s[sp], stack_e[sp], stack_d[sp]
@@ -88,11 +93,12 @@ def _build(lo, hi, max_leaf):
         clx = cly = clz = np.inf
         chx = chy = chz = -np.inf
         for k in range(s, e):
-            i = idx[k]
-            blx = min(blx, lo[i, 0]); bly = min(bly, lo[i, 1]); blz = min(blz, lo[i, 2])
-            bhx = max(bhx, hi[i, 0]); bhy = max(bhy, hi[i, 1]); bhz = max(bhz, hi[i, 2])
-            clx = min(clx, cent[i, 0]); cly = min(cly, cent[i, 1]); clz = min(clz, cent[i, 2])
-            chx = max(chx, cent[i, 0]); chy = max(chy, cent[i, 1]); chz = max(chz, cent[i, 2])
+            lx, ly, lz, hx, hy, hz = box[k, 0], box[k, 1], box[k, 2], box[k, 3], box[k, 4], box[k, 5]
+            blx = min(blx, lx); bly = min(bly, ly); blz = min(blz, lz)
+            bhx = max(bhx, hx); bhy = max(bhy, hy); bhz = max(bhz, hz)
+            cx, cy, cz = (lx + hx) * 0.5, (ly + hy) * 0.5, (lz + hz) * 0.5
+            clx = min(clx, cx); cly = min(cly, cy); clz = min(clz, cz)
+            chx = max(chx, cx); chy = max(chy, cy); chz = max(chz, cz)
         nodes[node, 0], nodes[node, 1], nodes[node, 2] = blx, bly, blz
         nodes[node, 3], nodes[node, 4], nodes[node, 5] = bhx, bhy, bhz
         if count <= 2 or count == 0:
@@ -102,41 +108,48 @@ def _build(lo, hi, max_leaf):
         best_cost = np.inf
         best_axis = -1
         best_bin = 0
-        for axis in range(3):
-            cmin = clx if axis == 0 else (cly if axis == 1 else clz)
-            cmax = chx if axis == 0 else (chy if axis == 1 else chz)
-            ext = cmax - cmin
-            if not ext > 0.0:
-                continue
-            scale = N_BINS * (1.0 - 1e-6) / ext
-            bin_cnt[:] = 0
-            bin_lo[:] = np.inf
-            bin_hi[:] = -np.inf
-            for k in range(s, e):
-                i = idx[k]
-                b = int((cent[i, axis] - cmin) * scale)
+        # bin the centroids along all three axes in one pass
+        cmin[0], cmin[1], cmin[2] = clx, cly, clz
+        ext0, ext1, ext2 = chx - clx, chy - cly, chz - clz
+        scale[0] = N_BINS * (1.0 - 1e-6) / ext0 if ext0 > 0.0 else 0.0
+        scale[1] = N_BINS * (1.0 - 1e-6) / ext1 if ext1 > 0.0 else 0.0
+        scale[2] = N_BINS * (1.0 - 1e-6) / ext2 if ext2 > 0.0 else 0.0
+        bin_cnt[:] = 0
+        bin_box[:, :, :3] = np.inf
+        bin_box[:, :, 3:] = -np.inf
+        for k in range(s, e):
+            for axis in range(3):
+                c = (box[k, axis] + box[k, 3 + axis]) * 0.5
+                b = int((c - cmin[axis]) * scale[axis])
                 b = min(max(b, 0), N_BINS - 1)
-                bin_cnt[b] += 1
-                for c in range(3):
-                    bin_lo[b, c] = min(bin_lo[b, c], lo[i, c])
-                    bin_hi[b, c] = max(bin_hi[b, c], hi[i, c])
+                bin_cnt[axis, b] += 1
+                for j in range(3):
+                    bin_box[axis, b, j] = min(bin_box[axis, b, j], box[k, j])
+                    bin_box[axis, b, 3 + j] = max(bin_box[axis, b, 3 + j], box[k, 3 + j])
+        for axis in range(3):
+            if scale[axis] == 0.0:
+                continue
             # sweep from the right
             rlx = rly = rlz = np.inf
             rhx = rhy = rhz = -np.inf
             rc = 0
             for b in range(N_BINS - 1, 0, -1):
-                rc += bin_cnt[b]
-                rlx = min(rlx, bin_lo[b, 0]); rly = min(rly, bin_lo[b, 1]); rlz = min(rlz, bin_lo[b, 2])
-                rhx = max(rhx, bin_hi[b, 0]); rhy = max(rhy, bin_hi[b, 1]); rhz = max(rhz, bin_hi[b, 2])
+                rc += bin_cnt[axis, b]
+                rlx = min(rlx, bin_box[axis, b, 0]); rly = min(rly, bin_box[axis, b, 1])
+                rlz = min(rlz, bin_box[axis, b, 2])
+                rhx = max(rhx, bin_box[axis, b, 3]); rhy = max(rhy, bin_box[axis, b, 4])
+                rhz = max(rhz, bin_box[axis, b, 5])
                 right_area[b] = _area(rlx, rly, rlz, rhx, rhy, rhz) if rc > 0 else 0.0
                 right_cnt[b] = rc
             llx = lly = llz = np.inf
             lhx = lhy = lhz = -np.inf
             lc = 0
             for b in range(N_BINS - 1):
-                lc += bin_cnt[b]
-                llx = min(llx, bin_lo[b, 0]); lly = min(lly, bin_lo[b, 1]); llz = min(llz, bin_lo[b, 2])
-                lhx = max(lhx, bin_hi[b, 0]); lhy = max(lhy, bin_hi[b, 1]); lhz = max(lhz, bin_hi[b, 2])
+                lc += bin_cnt[axis, b]
+                llx = min(llx, bin_box[axis, b, 0]); lly = min(lly, bin_box[axis, b, 1])
+                llz = min(llz, bin_box[axis, b, 2])
+                lhx = max(lhx, bin_box[axis, b, 3]); lhy = max(lhy, bin_box[axis, b, 4])
+                lhz = max(lhz, bin_box[axis, b, 5])
                 if lc == 0 or right_cnt[b + 1] == 0:
                     continue
                 cost = _area(llx, lly, llz, lhx, lhy, lhz) * lc + right_area[b + 1] * right_cnt[b + 1]
@@ -152,20 +165,21 @@ def _build(lo, hi, max_leaf):
             continue
         mid = s
         if best_axis >= 0 and depth < MAX_DEPTH - 24:
-            cmin = clx if best_axis == 0 else (cly if best_axis == 1 else clz)
-            cmax = chx if best_axis == 0 else (chy if best_axis == 1 else chz)
-            scale = N_BINS * (1.0 - 1e-6) / (cmax - cmin)
+            cm, sc = cmin[best_axis], scale[best_axis]
             j = e - 1
             k = s
             while k <= j:
-                i = idx[k]
-                b = int((cent[i, best_axis] - cmin) * scale)
+                c = (box[k, best_axis] + box[k, 3 + best_axis]) * 0.5
+                b = int((c - cm) * sc)
                 b = min(max(b, 0), N_BINS - 1)
                 if b <= best_bin:
                     k += 1
                 else:
+                    i = idx[k]
                     idx[k] = idx[j]
                     idx[j] = i
+                    for a in range(6):
+                        box[k, a], box[j, a] = box[j, a], box[k, a]
                     j -= 1
             mid = k
         if mid <= s or mid >= e:
@@ -219,11 +233,31 @@ class BVH:
         return best
 
 
-@njit(cache=True, parallel=False)
-def _tri_bounds(v0, v1, v2):
-    lo = np.minimum(np.minimum(v0, v1), v2)
-    hi = np.maximum(np.maximum(v0, v1), v2)
+@njit(cache=True)
+def _tri_bounds(v, f):
+    m = f.shape[0]
+    lo = np.empty((m, 3))
+    hi = np.empty((m, 3))
+    for i in range(m):
+        a, b, c = f[i, 0], f[i, 1], f[i, 2]
+        for j in range(3):
+            lo[i, j] = min(v[a, j], v[b, j], v[c, j])
+            hi[i, j] = max(v[a, j], v[b, j], v[c, j])
     return lo, hi
+
+
+@njit(cache=True)
+def _pack_tris(v, f, order):
+    """(T, 9) float32 v0, e1, e2 of the triangles in BVH order."""
+    tris = np.empty((order.shape[0], 9), np.float32)
+    for k in range(order.shape[0]):
+        i = order[k]
+        a, b, c = f[i, 0], f[i, 1], f[i, 2]
+        for j in range(3):
+            tris[k, j] = v[a, j]
+            tris[k, 3 + j] = v[b, j] - v[a, j]
+            tris[k, 6 + j] = v[c, j] - v[a, j]
+    return tris
 
 
 def build_bvh(vertices, faces, max_leaf: int = MAX_LEAF) -> BVH:
@@ -231,25 +265,20 @@ def build_bvh(vertices, faces, max_leaf: int = MAX_LEAF) -> BVH:
 
     Returns a :class:`BVH`. An empty mesh gives one empty leaf."""
     t0 = time.perf_counter()
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    v = np.ascontiguousarray(vertices, dtype=np.float64).reshape(-1, 3)
+    f = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
     if len(f) == 0:
         nodes = np.zeros((1, 8), np.float32)
         nodes[0, :3], nodes[0, 3:6] = np.inf, -np.inf
         nodes.view(np.int32)[0, 6:8] = 0
         return BVH(nodes, np.zeros((0, 9), np.float32), np.zeros(0, np.int32), 0.0)
-    v0, v1, v2 = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-    lo, hi = _tri_bounds(v0, v1, v2)
+    lo, hi = _tri_bounds(v, f)
     nodes, order = _build(lo, hi, int(max_leaf))
     # float32 boxes rounded outwards (two ulps) so they hold the float32 triangles
     b = nodes[:, :6]
     b[:, :3] = np.nextafter(np.nextafter(b[:, :3], np.float32(-np.inf)), np.float32(-np.inf))
     b[:, 3:] = np.nextafter(np.nextafter(b[:, 3:], np.float32(np.inf)), np.float32(np.inf))
-    o = order.astype(np.int64)
-    tris = np.empty((len(f), 9), np.float32)
-    tris[:, 0:3] = v0[o]
-    tris[:, 3:6] = v1[o] - v0[o]
-    tris[:, 6:9] = v2[o] - v0[o]
+    tris = _pack_tris(v, f, order)
     return BVH(nodes, tris, order, time.perf_counter() - t0)
 
 
