@@ -9,7 +9,7 @@ from PIL import Image
 from shadelab.color import HSV_to_RGB, Palette, dequantize, median_cut, palette_indices, quantize
 
 
-def test_image(height=48, width=64):
+def sample_image(height=48, width=64):
     y, x = np.mgrid[0:height, 0:width]
     hsv = np.stack([x / width * 360, 0.3 + 0.7 * y / height, 0.4 + 0.6 * (1 - y / height)], axis=-1)
     return HSV_to_RGB(hsv)
@@ -59,7 +59,7 @@ class TestPalette:
         np.testing.assert_allclose(palette.lookup(indices), dequantize(quantize(image, 8), 8))
 
     def test_error_falls_with_more_entries(self):
-        image = test_image()
+        image = sample_image()
         errors = []
         for k in (1, 2, 4, 6, 8):
             palette = median_cut(image, k, 8)
@@ -68,7 +68,7 @@ class TestPalette:
 
     @pytest.mark.parametrize("k", [2, 4, 6])
     def test_comparable_to_pillow_median_cut(self, k):
-        image = test_image()
+        image = sample_image()
         palette = median_cut(image, k, 8)
         ours = np.mean((palette.lookup(palette_indices(image, palette)) - image) ** 2)
         pil = Image.fromarray(quantize(image, 8)).quantize(
@@ -79,6 +79,6 @@ class TestPalette:
         assert ours < 1.5 * theirs
 
     def test_entry_bits(self):
-        palette = median_cut(test_image(), 4, bits=3)
+        palette = median_cut(sample_image(), 4, bits=3)
         assert palette.codes.max() <= 7
         assert palette.colors.max() <= 1
