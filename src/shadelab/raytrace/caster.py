@@ -1,6 +1,7 @@
 """Ray casting against a triangle mesh behind one interface, with two engines.
 
-``RayCaster(vertices, faces, engine="shadelab")`` builds our SAH BVH;
+``RayCaster(vertices, faces, engine="shadelab")`` builds our SAH BVH and
+casts on its 4-wide collapse (``bvh.closest_hit4``);
 ``engine="embree"`` uses Intel Embree through ``embreex`` when it is
 installed. Both answer :meth:`RayCaster.intersect` with the same arrays, so
 the benchmark measures them on equal terms. The Whitted integrator itself
@@ -161,8 +162,9 @@ class RayCaster:
     def cast_camera(self, camera, width, height, packets: bool = True):
         """Primary rays of a perspective camera generated inside the kernel:
         (t, triangle) arrays of shape (H, W). Our engine only. ``packets``:
-        4 x 4 rays traverse the BVH together (one node fetch for sixteen rays,
-        tested in one vectorisable loop); else one ray at a time."""
+        4 x 4 rays traverse the binary BVH together (one node fetch for sixteen
+        rays); else one ray at a time on the 4-wide BVH (``BVH.wide``), which
+        is the faster of the two on a large mesh (``benchmarks/raytrace.py``)."""
         if self.engine != "shadelab":
             t, k = self.intersect(*camera_rays(camera, width, height))
             return t.reshape(height, width), k.reshape(height, width)
