@@ -119,7 +119,7 @@ def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
                 pos[b] += 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _depth_pass(func, z, zbuf):
     if func == LESS:
         return z < zbuf
@@ -140,11 +140,12 @@ def _depth_pass(func, z, zbuf):
 
 @njit(parallel=True, cache=True)
 def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, depth_func,
-                 depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2):
+                 depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2, write_lam):
     """Rasterize the binned triangles band by band into the visibility buffer.
 
     depth : (H, W) float32; tri_id : (H, W) int32 (-1 empty); lam1, lam2 : (H, W)
-    float32 screen-space barycentrics of the triangle's 2nd and 3rd vertices.
+    float32 screen-space barycentrics of the triangle's 2nd and 3rd vertices
+    (written only with ``write_lam``).
     Within a band, triangles go in submission order, so depth ties resolve as
     in OpenGL (the earlier triangle stays under GL_LESS).
     """
@@ -184,37 +185,41 @@ def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, dep
             sx = px_lo * ONE + HALF
             dzb = zb - za
             dzc = zc - za
+            s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
+            tid = np.int32(t + tri_offset)
             for py in range(py_lo, py_hi + 1):
                 sy = py * ONE + HALF
-                w0 = e0dx * (sy - by) - e0dy * (sx - bx)
-                w1 = e1dx * (sy - cy) - e1dy * (sx - cx)
-                w2 = e2dx * (sy - ay) - e2dy * (sx - ax)
+                # edge values with the fill-rule bias folded in: inside iff all >= 0
+                w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
+                w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
+                w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
                 for px in range(px_lo, px_hi + 1):
-                    if w0 + bias0 >= 0 and w1 + bias1 >= 0 and w2 + bias2 >= 0:
-                        l_b = w1 * inv_area
-                        l_c = w2 * inv_area
+                    if (w0 | w1 | w2) >= 0:          # no sign bit set
+                        l_b = (w1 - bias1) * inv_area
+                        l_c = (w2 - bias2) * inv_area
                         z = za + l_b * dzb + l_c * dzc
                         if z >= 0.0 and z <= 1.0:
                             zf = np.float32(z)
                             if not depth_test or _depth_pass(depth_func, zf, depth[py, px]):
                                 if depth_write:
                                     depth[py, px] = zf
-                                tri_id[py, px] = t + tri_offset
-                                if swapped:
-                                    lam1[py, px] = l_c
-                                    lam2[py, px] = l_b
-                                else:
-                                    lam1[py, px] = l_b
-                                    lam2[py, px] = l_c
-                    w0 -= e0dy * ONE
-                    w1 -= e1dy * ONE
-                    w2 -= e2dy * ONE
+                                tri_id[py, px] = tid
+                                if write_lam:
+                                    if swapped:
+                                        lam1[py, px] = l_c
+                                        lam2[py, px] = l_b
+                                    else:
+                                        lam1[py, px] = l_b
+                                        lam2[py, px] = l_c
+                    w0 -= s0
+                    w1 -= s1
+                    w2 -= s2
 
 
 def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.0),
               cull=CULL_NONE, ccw_front=True, depth_test=True, depth_func=LESS,
               depth_write=True, top_is_ymax=False, buffers=None, tri_offset=0,
-              scissor=None):
+              scissor=None, barycentrics=True):
     """Rasterize triangles into a visibility buffer.
 
     Parameters
@@ -230,6 +235,8 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         False, the edge nearest row 0 of the image (top of a top-down image).
     buffers : a :class:`VisBuffer` to draw into (several draws share a depth
         buffer); ``tri_offset`` is added to triangle ids written.
+    barycentrics : write ``lam1``/``lam2`` (callers that interpolate otherwise,
+        such as plane equations, can skip them).
 
     Returns
     -------
@@ -271,7 +278,7 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins)
         raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
                      int(depth_func), bool(depth_write), bool(top_is_ymax), int(tri_offset),
-                     buffers.depth, buffers.tri, buffers.lam1, buffers.lam2)
+                     buffers.depth, buffers.tri, buffers.lam1, buffers.lam2, bool(barycentrics))
     return buffers, Vertices(X, Y, Z, inv_w, facing)
 
 
