@@ -38,7 +38,7 @@ from numba import njit, prange
 
 from .geometry import MAXV, clip_polygon, newell
 
-__all__ = ["point_polygon", "point_polygon_xyz", "polygon_polygon", "form_factor_matrix", "point_polygon_many",
+__all__ = ["point_polygon", "point_polygon_xyz", "edge_sum", "polygon_polygon", "form_factor_matrix", "point_polygon_many",
            "circle", "contour_form_factor", "point_contour_form_factor"]
 
 TWO_PI = 2.0 * math.pi
@@ -61,6 +61,27 @@ _WG = np.array([0.129484966168869693270611432679082, 0.2797053914892766679014677
 # --------------------------------------------------------------------------
 
 @njit(cache=True)
+def edge_sum(x0, x1, x2, n0, n1, n2, q, m):
+    """Lambert's edge sum from the point x (normal n) over the polygon ``q[:m]``,
+    already clipped to x's hemisphere: the point-to-polygon form factor."""
+    s = 0.0
+    for k in range(m):
+        ax, ay, az = q[k, 0] - x0, q[k, 1] - x1, q[k, 2] - x2
+        k1 = (k + 1) % m
+        bx, by, bz = q[k1, 0] - x0, q[k1, 1] - x1, q[k1, 2] - x2
+        cx = ay * bz - az * by
+        cy = az * bx - ax * bz
+        cz = ax * by - ay * bx
+        lc = math.sqrt(cx * cx + cy * cy + cz * cz)
+        if lc == 0.0:
+            continue
+        g = math.atan2(lc, ax * bx + ay * by + az * bz)
+        s += g * (n0 * cx + n1 * cy + n2 * cz) / lc
+    f = -s / TWO_PI
+    return f if f > 0.0 else 0.0
+
+
+@njit(cache=True)
 def point_polygon_xyz(x0, x1, x2, n0, n1, n2, poly, nv, buf):
     """:func:`point_polygon` on scalars, with a scratch ``buf`` (MAXV, 3): no
     allocation, for inner loops."""
@@ -75,21 +96,7 @@ def point_polygon_xyz(x0, x1, x2, n0, n1, n2, poly, nv, buf):
     m = clip_polygon(poly, nv, n0, n1, n2, n0 * x0 + n1 * x1 + n2 * x2, tol, buf)
     if m < 3:
         return 0.0
-    s = 0.0
-    for k in range(m):
-        ax, ay, az = buf[k, 0] - x0, buf[k, 1] - x1, buf[k, 2] - x2
-        k1 = (k + 1) % m
-        bx, by, bz = buf[k1, 0] - x0, buf[k1, 1] - x1, buf[k1, 2] - x2
-        cx = ay * bz - az * by
-        cy = az * bx - ax * bz
-        cz = ax * by - ay * bx
-        lc = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if lc == 0.0:
-            continue
-        g = math.atan2(lc, ax * bx + ay * by + az * bz)
-        s += g * (n0 * cx + n1 * cy + n2 * cz) / lc
-    f = -s / TWO_PI
-    return f if f > 0.0 else 0.0
+    return edge_sum(x0, x1, x2, n0, n1, n2, buf, m)
 
 
 @njit(cache=True)

@@ -34,8 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from ..raytrace.bvh import STACK
-from .analytic import point_polygon_xyz
+from .analytic import edge_sum
+from .geometry import clip_polygon
 from .patches import Patches, patch_size_for_count, subdivide
 from .geometry import MAXV
 from .point import OFFSET, facing_pair, link_visibility, straddles
@@ -167,9 +167,11 @@ def build_hierarchy(surfaces, elements: int | None = None, levels: int | None = 
 # --------------------------------------------------------------------------
 
 @njit(cache=True)
-def _spread_over(poly, n0, n1, n2, fc, target, nvt, buf):
-    """max - min of the point form factor to ``target`` over five points of
-    ``poly`` (``fc`` at its centroid, and at 1/8 and 7/8 of its bilinear map)."""
+def _spread_over(poly, n0, n1, n2, fc, front_n, front_p, tol, target, mt):
+    """max - min of the point form factor to ``target[:mt]`` (already clipped
+    by poly's plane) over five points of ``poly``: ``fc`` at its centroid, and
+    at 1/8 and 7/8 of its bilinear map. A point behind the target's plane
+    (normal ``front_n`` through ``front_p``) sees nothing."""
     lo = fc
     hi = fc
     for a in range(4):
@@ -182,7 +184,10 @@ def _spread_over(poly, n0, n1, n2, fc, target, nvt, buf):
         x0 = w0 * poly[0, 0] + w1 * poly[1, 0] + w2 * poly[2, 0] + w3 * poly[3, 0]
         x1 = w0 * poly[0, 1] + w1 * poly[1, 1] + w2 * poly[2, 1] + w3 * poly[3, 1]
         x2 = w0 * poly[0, 2] + w1 * poly[1, 2] + w2 * poly[2, 2] + w3 * poly[3, 2]
-        f = point_polygon_xyz(x0, x1, x2, n0, n1, n2, target, nvt, buf)
+        f = 0.0
+        if (front_n[0] * (x0 - front_p[0]) + front_n[1] * (x1 - front_p[1])
+                + front_n[2] * (x2 - front_p[2])) > tol:
+            f = edge_sum(x0, x1, x2, n0, n1, n2, target, mt)
         lo = min(lo, f)
         hi = max(hi, f)
     return hi - lo
@@ -191,45 +196,59 @@ def _spread_over(poly, n0, n1, n2, fc, target, nvt, buf):
 @njit(parallel=True, cache=True)
 def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
     """For candidate links p <- q: the unoccluded symmetrised transport
-    ``G = A_p F_pq`` (:func:`~shadelab.radiosity.point.link_G`); whether either
-    node straddles the other's plane (1 = p does, 2 = q, 3 = both); ``dF`` the
-    spread over p of the point form factor to q (p not a leaf), and ``rq`` the
-    relative spread over q of the point form factor to p (q not a leaf; 0..1):
-    how unevenly q's parts send to p."""
+    ``G = A_p F_pq`` (the G of :func:`~shadelab.radiosity.point.link_G`);
+    whether either node straddles the other's plane (1 = p does, 2 = q, 3 =
+    both); ``dF`` the spread over p of the point form factor to q (p not a
+    leaf), and ``rq`` the relative spread over q of the point form factor to p
+    (q not a leaf; 0..1): how unevenly q's parts send to p. Each polygon is
+    clipped by the other's plane once; every point of a polygon shares that
+    plane."""
     for k in prange(cp.shape[0]):
         p, q = cp[k], cq[k]
-        buf = np.empty((MAXV, 3))
         tol = 1e-9 * math.sqrt(max(area[p], area[q]))
         partial[k] = 0
         dF[k] = 0.0
         rq[k] = 0.0
+        G[k] = 0.0
         if not facing_pair(verts[p], nv[p], nrm[p], verts[q], nv[q], nrm[q], tol):
-            G[k] = 0.0
             continue
         if straddles(verts[p], nv[p], verts[q], nrm[q], tol):
             partial[k] += 1
         if straddles(verts[q], nv[q], verts[p], nrm[p], tol):
             partial[k] += 2
-        fc = point_polygon_xyz(cen[p, 0], cen[p, 1], cen[p, 2], nrm[p, 0], nrm[p, 1], nrm[p, 2],
-                               verts[q], nv[q], buf)
-        fq = point_polygon_xyz(cen[q, 0], cen[q, 1], cen[q, 2], nrm[q, 0], nrm[q, 1], nrm[q, 2],
-                               verts[p], nv[p], buf)
+        np_ = nrm[p]
+        nq = nrm[q]
+        bq = np.empty((MAXV, 3))
+        bp = np.empty((MAXV, 3))
+        tq = 1e-12 * math.sqrt(area[q])
+        tp = 1e-12 * math.sqrt(area[p])
+        mq = clip_polygon(verts[q], nv[q], np_[0], np_[1], np_[2],
+                          np_[0] * cen[p, 0] + np_[1] * cen[p, 1] + np_[2] * cen[p, 2], tq, bq)
+        mp = clip_polygon(verts[p], nv[p], nq[0], nq[1], nq[2],
+                          nq[0] * cen[q, 0] + nq[1] * cen[q, 1] + nq[2] * cen[q, 2], tp, bp)
+        fc = 0.0
+        fq = 0.0
+        if mq >= 3 and (nq[0] * (cen[p, 0] - verts[q, 0, 0]) + nq[1] * (cen[p, 1] - verts[q, 0, 1])
+                        + nq[2] * (cen[p, 2] - verts[q, 0, 2])) > tq:
+            fc = edge_sum(cen[p, 0], cen[p, 1], cen[p, 2], np_[0], np_[1], np_[2], bq, mq)
+        if mp >= 3 and (np_[0] * (cen[q, 0] - verts[p, 0, 0]) + np_[1] * (cen[q, 1] - verts[p, 0, 1])
+                        + np_[2] * (cen[q, 2] - verts[p, 0, 2])) > tp:
+            fq = edge_sum(cen[q, 0], cen[q, 1], cen[q, 2], nq[0], nq[1], nq[2], bp, mp)
         G[k] = 0.5 * (area[p] * fc + area[q] * fq)
-        if not is_leaf[p]:
-            dF[k] = _spread_over(verts[p], nrm[p, 0], nrm[p, 1], nrm[p, 2], fc, verts[q], nv[q], buf)
-        if not is_leaf[q]:
-            d = _spread_over(verts[q], nrm[q, 0], nrm[q, 1], nrm[q, 2], fq, verts[p], nv[p], buf)
+        if not is_leaf[p] and mq >= 3:
+            dF[k] = _spread_over(verts[p], np_[0], np_[1], np_[2], fc, nq, verts[q, 0], tq, bq, mq)
+        if not is_leaf[q] and mp >= 3:
+            d = _spread_over(verts[q], nq[0], nq[1], nq[2], fq, np_, verts[p, 0], tp, bp, mp)
             rq[k] = min(1.0, d / fq) if fq > 0.0 else 1.0
 
 
 @njit(parallel=True, cache=True)
-def _visibility(lp, lq, verts, nv, nrm, msamp, nodes, ints, tris, trans, boxes, planes, offset, V,
-                cast):
+def _visibility(lp, lq, verts, nv, nrm, msamp, boxes, planes, tri64, offset, V, cast):
     for k in prange(lp.shape[0]):
         p, q = lp[k], lq[k]
-        stack = np.empty(STACK, np.int32)
+        idx = np.empty(max(1, boxes.shape[0]), np.int64)
         V[k], cast[k] = link_visibility(verts[p], nv[p], nrm[p], msamp[p], verts[q], nv[q], nrm[q],
-                               msamp[q], nodes, ints, tris, trans, boxes, planes, offset, stack)
+                                        msamp[q], boxes, planes, tri64, offset, idx)
 
 
 @njit(cache=True)
@@ -426,7 +445,7 @@ def _refine(h: Hierarchy, cp, cq, oracle, occ, offset, msamp, links: Links, stat
 def hierarchical(h: Hierarchy, eps: float | None = None, bf_tol: float = 2e-3,
                  criterion: str = "error", tol: float = 1e-6, max_iterations: int = 500,
                  max_rounds: int = 6, occluders: Occluders | None = None,
-                 vis_samples: int = 4, progress=None) -> SolveResult:
+                 vis_samples: int = 3, progress=None) -> SolveResult:
     """Solve by hierarchical radiosity; ``result.B`` holds the leaves' radiosity
     (in the order of ``h.elements``), ``result.links`` the final links.
 

@@ -7,8 +7,8 @@ For a pair of patches (or hierarchy elements) i, j:
 
 with ``F(c -> j)`` the exact point-to-polygon form factor from a patch's
 centroid (:func:`~shadelab.radiosity.analytic.point_polygon`) and ``V_ij`` the
-fraction of clear segments between sample points of the two patches (the
-ray tracer's BVH). Reciprocity ``A_i F_ij = A_j F_ji`` holds exactly by
+fraction of clear segments between sample points of the two patches
+(against the occluders a shaft test keeps, see :mod:`.visibility`). Reciprocity ``A_i F_ij = A_j F_ji`` holds exactly by
 construction. The hierarchical solver's links use this same kernel, so a
 fully refined hierarchy reproduces the full matrix exactly.
 """
@@ -20,10 +20,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..raytrace.bvh import STACK
 from .analytic import point_polygon_xyz
 from .geometry import MAXV
-from .visibility import Occluders, may_block, segment_visible
+from .visibility import Occluders, blockers, segment_clear
 
 __all__ = ["link_G", "link_visibility", "point_form_factors", "OFFSET"]
 
@@ -88,13 +87,14 @@ def link_G(pi, nvi, ci, ni, Ai, pj, nvj, cj, nj, Aj, buf):
 
 
 @njit(cache=True)
-def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, nodes, ints, tris, trans, boxes, planes,
-                    offset, stack):
+def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, boxes, planes, tri64, offset, idx):
     """Visible fraction over ``max(mi^2, mj^2)`` segments between midpoint samples
     (an mi x mi grid on i, mj x mj on j), each end lifted ``offset`` along its
-    normal; 1 without casting when no occluder can come between the two.
-    Returns (fraction, rays cast)."""
-    if not may_block(pi, nvi, pj, nvj, boxes, planes, 2.0 * offset):
+    normal, against the occluders the shaft test keeps (1 without casting when
+    there are none). ``idx`` is scratch of one int per occluder triangle.
+    Returns (fraction, segments tested)."""
+    count = blockers(pi, nvi, pj, nvj, boxes, planes, 2.0 * offset, idx)
+    if count == 0:
         return 1.0, 0
     ki = mi * mi
     kj = mj * mj
@@ -103,17 +103,15 @@ def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, nodes, ints, tris, trans, 
     for s in range(k):
         a0, a1, a2 = _sample(pi, mi, s % ki)
         b0, b1, b2 = _sample(pj, mj, (k - 1 - s) % kj)
-        if segment_visible(nodes, ints, tris, trans,
-                           a0 + offset * ni[0], a1 + offset * ni[1], a2 + offset * ni[2],
-                           b0 + offset * nj[0], b1 + offset * nj[1], b2 + offset * nj[2],
-                           1e-6, stack):
+        if segment_clear(tri64, idx, count,
+                         a0 + offset * ni[0], a1 + offset * ni[1], a2 + offset * ni[2],
+                         b0 + offset * nj[0], b1 + offset * nj[1], b2 + offset * nj[2], 1e-6):
             clear += 1
     return clear / k, k
 
 
 @njit(cache=True)
-def _row(i, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
-         use_vis, F, stack, buf):
+def _row(i, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, idx, buf):
     n = verts.shape[0]
     tol = 1e-9 * math.sqrt(area[i])
     for j in range(i + 1, n):
@@ -125,8 +123,8 @@ def _row(i, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, plane
             continue
         V = 1.0
         if use_vis:
-            V, _ = link_visibility(verts[i], nv[i], nrm[i], m, verts[j], nv[j], nrm[j], m, nodes,
-                                   ints, tris, trans, boxes, planes, offset, stack)
+            V, _ = link_visibility(verts[i], nv[i], nrm[i], m, verts[j], nv[j], nrm[j], m, boxes,
+                                   planes, tri64, offset, idx)
         g = G * V
         if g > 0.0:
             F[i, j] = g / area[i]
@@ -134,17 +132,15 @@ def _row(i, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, plane
 
 
 @njit(parallel=True, cache=True)
-def _matrix(verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
-            use_vis, F, lo, hi):
+def _matrix(verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, lo, hi):
     n = verts.shape[0]
     for r in prange(lo, hi):
-        stack = np.empty(STACK, np.int32)
+        idx = np.empty(max(1, boxes.shape[0]), np.int64)
         buf = np.empty((MAXV, 3))
-        _row(r, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes, offset,
-             use_vis, F, stack, buf)
+        _row(r, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, idx, buf)
         if n - 1 - r != r:
-            _row(n - 1 - r, verts, nv, cen, nrm, area, m, nodes, ints, tris, trans, boxes, planes,
-                 offset, use_vis, F, stack, buf)
+            _row(n - 1 - r, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F,
+                 idx, buf)
 
 
 def point_form_factors(patches, occluders: Occluders | None = None, samples: int = 1,
@@ -169,3 +165,37 @@ def point_form_factors(patches, occluders: Occluders | None = None, samples: int
         if progress is not None:
             progress(hi / half)
     return F
+
+
+@njit(parallel=True, cache=True)
+def _column(verts, nv, cen, nrm, poly, pnv, pnrm, m, skip, boxes, planes, tri64, offset, out):
+    for j in prange(verts.shape[0]):
+        out[j] = 0.0
+        if skip[j]:
+            continue
+        buf = np.empty((MAXV, 3))
+        f = point_polygon_xyz(cen[j, 0], cen[j, 1], cen[j, 2], nrm[j, 0], nrm[j, 1], nrm[j, 2],
+                              poly, pnv, buf)
+        if f <= 0.0:
+            continue
+        idx = np.empty(max(1, boxes.shape[0]), np.int64)
+        v, _ = link_visibility(verts[j], nv[j], nrm[j], 1, poly, pnv, pnrm, m, boxes, planes, tri64,
+                               offset, idx)
+        out[j] = f * v
+
+
+def column_to_polygon(patches, poly, normal, occluders: Occluders, samples: int = 4,
+                      skip=None) -> np.ndarray:
+    """Form factors from every patch to one polygon ``poly`` (4, 3) (a shooter):
+    the point-to-polygon value at each patch's centroid times the visible
+    fraction between the patch's midpoint and ``samples`` x ``samples`` points
+    of the polygon. ``skip`` (n,) bool: patches to give 0 (the shooter's own)."""
+    n = len(patches)
+    out = np.empty(n)
+    poly = np.ascontiguousarray(poly, dtype=np.float64).reshape(4, 3)
+    pnv = 3 if np.array_equal(poly[3], poly[2]) else 4
+    skip = np.zeros(n, np.bool_) if skip is None else np.ascontiguousarray(skip, dtype=np.bool_)
+    _column(np.ascontiguousarray(patches.verts), patches.nverts, patches.centroid, patches.normal,
+            poly, pnv, np.ascontiguousarray(normal, dtype=np.float64), int(samples), skip,
+            *occluders.arrays, float(OFFSET * patches.scale()), out)
+    return out

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-__all__ = ["SolveResult", "direct", "jacobi", "gauss_seidel", "progressive", "ambient_term",
-           "SOLVERS"]
+__all__ = ["SolveResult", "direct", "jacobi", "gauss_seidel", "progressive",
+           "progressive_shooters", "ambient_term", "SOLVERS"]
 
 
 @dataclass
@@ -220,6 +220,60 @@ def progressive(F, rho, E, area, tol: float = 1e-3, max_shots: int | None = None
             "ambient": amb.tolist()}
     return SolveResult(B, shots, history, info, B_display=B + rho * amb,
                        rounds=snapshots or None)
+
+
+def progressive_shooters(patches, shooters, shooter_polys, shooter_normals, occluders,
+                         tol: float = 1e-2, max_shots: int = 100_000, samples: int = 4,
+                         ambient: bool = True, progress=None) -> SolveResult:
+    """Progressive refinement with form factors computed as it goes, shooting
+    from coarse *patches* and gathering at fine *elements* (Cohen et al.'s
+    substructuring): ``shooters`` (n,) gives each element's shooting patch,
+    ``shooter_polys`` (g, 4, 3) and ``shooter_normals`` (g, 3) their polygons.
+
+    A shot sends the patch's unshot power (the area-weighted mean of its
+    elements' dB) to every element j with the form factor from j to the
+    patch (:func:`~shadelab.radiosity.point.column_to_polygon`), so no matrix
+    is stored. ``info["form_factors"]`` counts the element-patch factors computed.
+    """
+    from .point import column_to_polygon
+    rho, E, area = patches.rho, patches.emission, patches.area
+    n = len(patches)
+    shooters = np.asarray(shooters, dtype=np.int64)
+    g = int(shooters.max()) + 1
+    g_area = np.bincount(shooters, weights=area, minlength=g)
+    t0 = time.perf_counter()
+    B = E.copy()
+    dB = E.copy()
+
+    def group_power():
+        return np.stack([np.bincount(shooters, weights=dB[:, c] * area, minlength=g)
+                         for c in range(3)], axis=1)
+
+    U = group_power()
+    emitted = float(U.sum())
+    history = [emitted]
+    shots = 0
+    while shots < max_shots and emitted > 0 and history[-1] > tol * emitted:
+        k = int(np.argmax(U.sum(axis=1)))
+        dBk = U[k] / g_area[k]
+        mine = shooters == k
+        col = column_to_polygon(patches, shooter_polys[k], shooter_normals[k], occluders,
+                                samples=samples, skip=mine)
+        dB[mine] = 0.0
+        add = rho * col[:, None] * dBk[None, :]
+        B += add
+        dB += add
+        U = group_power()
+        shots += 1
+        history.append(float(U.sum()))
+        if progress is not None:
+            progress(min(1.0, np.log(emitted / max(history[-1], 1e-300)) / np.log(1.0 / tol)))
+    amb = ambient_term(rho, area, dB) if ambient else np.zeros(3)
+    info = {"solver": "progressive", "time_s": time.perf_counter() - t0, "shots": shots,
+            "shooters": g, "form_factors": shots * n,
+            "unshot_fraction": history[-1] / emitted if emitted > 0 else 0.0,
+            "ambient": amb.tolist()}
+    return SolveResult(B, shots, history, info, B_display=B + rho * amb)
 
 
 SOLVERS = {"direct": direct, "jacobi": jacobi, "gauss_seidel": gauss_seidel,

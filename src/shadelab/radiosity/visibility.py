@@ -2,10 +2,14 @@
 
 Everything goes through one object, :class:`Occluders`, built from the
 scene's surfaces (the unsubdivided input polygons, which is all that can
-block). Its traversal is the ray tracer's: the BVH and ``any_hit`` /
-``closest_hit`` of :mod:`shadelab.raytrace.bvh`, so radiosity sees the scene
-exactly as the ray tracer does. The kernels below take the BVH arrays and
-can be called from other Numba kernels (``segment_visible``).
+block). General queries (:meth:`Occluders.visible`, :meth:`Occluders.first_hit`,
+the ray-cast form factors) use the ray tracer's traversal: the BVH and
+``any_hit`` / ``closest_hit`` of :mod:`shadelab.raytrace.bvh`.
+
+Between two patches, where many segments share their ends' polygons, a
+conservative shaft test first picks the few occluders that could come between
+the two (:func:`blockers`); the segments are then tested against just those
+(:func:`segment_clear`), and not at all when there are none.
 
 :func:`visible_reference` is a brute-force NumPy twin used by the tests.
 """
@@ -17,7 +21,7 @@ from numba import njit, prange
 
 from ..raytrace.bvh import STACK, any_hit, build_bvh, closest_hit
 
-__all__ = ["Occluders", "segment_visible", "may_block", "visible_reference", "EPS"]
+__all__ = ["Occluders", "segment_visible", "blockers", "segment_clear", "visible_reference", "EPS"]
 
 EPS = 1e-6   # segment ends are trimmed by this fraction of the length (self-hits)
 
@@ -32,11 +36,12 @@ def segment_visible(nodes, ints, tris, trans, px, py, pz, qx, qy, qz, eps, stack
 
 
 @njit(cache=True)
-def may_block(pi, nvi, pj, nvj, boxes, planes, margin):
-    """Whether any occluder triangle could cut a segment between the polygons
-    ``pi`` and ``pj``: its box meets their joint box (grown by ``margin``) and its
-    plane has vertices of the two strictly on both sides. False proves every
-    such segment clear, with no ray cast."""
+def blockers(pi, nvi, pj, nvj, boxes, planes, margin, idx):
+    """The occluder triangles that could cut a segment between the polygons
+    ``pi`` and ``pj`` (a conservative shaft test): those whose box meets the
+    two polygons' joint box (grown by ``margin``) and whose plane has vertices
+    of the two strictly on both sides. Writes their indices into ``idx`` and
+    returns how many; 0 proves every such segment clear."""
     lo0 = lo1 = lo2 = np.inf
     hi0 = hi1 = hi2 = -np.inf
     for k in range(nvi):
@@ -51,6 +56,7 @@ def may_block(pi, nvi, pj, nvj, boxes, planes, margin):
     hi0 += margin
     hi1 += margin
     hi2 += margin
+    count = 0
     for t in range(boxes.shape[0]):
         if (boxes[t, 0] > hi0 or boxes[t, 3] < lo0 or boxes[t, 1] > hi1 or boxes[t, 4] < lo1
                 or boxes[t, 2] > hi2 or boxes[t, 5] < lo2):
@@ -71,8 +77,41 @@ def may_block(pi, nvi, pj, nvj, boxes, planes, margin):
             elif e < -margin:
                 back = True
         if front and back:
-            return True
-    return False
+            idx[count] = t
+            count += 1
+    return count
+
+
+@njit(cache=True)
+def segment_clear(tri64, idx, count, px, py, pz, qx, qy, qz, eps):
+    """Moller-Trumbore of the segment p -> q (ends trimmed by ``eps`` of its
+    length) against the triangles ``idx[:count]`` of ``tri64`` (v0, e1, e2)."""
+    dx, dy, dz = qx - px, qy - py, qz - pz
+    for c in range(count):
+        t = idx[c]
+        e1x, e1y, e1z = tri64[t, 3], tri64[t, 4], tri64[t, 5]
+        e2x, e2y, e2z = tri64[t, 6], tri64[t, 7], tri64[t, 8]
+        hx = dy * e2z - dz * e2y
+        hy = dz * e2x - dx * e2z
+        hz = dx * e2y - dy * e2x
+        det = e1x * hx + e1y * hy + e1z * hz
+        if det == 0.0:
+            continue
+        inv = 1.0 / det
+        sx, sy, sz = px - tri64[t, 0], py - tri64[t, 1], pz - tri64[t, 2]
+        u = (sx * hx + sy * hy + sz * hz) * inv
+        if u < 0.0 or u > 1.0:
+            continue
+        rx = sy * e1z - sz * e1y
+        ry = sz * e1x - sx * e1z
+        rz = sx * e1y - sy * e1x
+        v = (dx * rx + dy * ry + dz * rz) * inv
+        if v < 0.0 or u + v > 1.0:
+            continue
+        tt = (e2x * rx + e2y * ry + e2z * rz) * inv
+        if tt > eps and tt < 1.0 - eps:
+            return False
+    return True
 
 
 @njit(parallel=True, cache=True)
@@ -123,6 +162,8 @@ class Occluders:
         nrm = nrm / np.where(ln > 0, ln, 1.0)[:, None]
         self.planes = np.ascontiguousarray(np.concatenate(
             [nrm, -np.einsum("ij,ij->i", nrm, T[:, 0])[:, None]], axis=1) if len(T) else np.zeros((0, 4)))
+        self.tri64 = np.ascontiguousarray(np.concatenate(
+            [T[:, 0], T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]], axis=1) if len(T) else np.zeros((0, 9)))
 
     @classmethod
     def from_surfaces(cls, surfaces):
@@ -150,8 +191,9 @@ class Occluders:
 
     @property
     def arrays(self):
-        """(nodes, ints, tris, trans, boxes, planes): what the Numba kernels take."""
-        return self.nodes, self.ints, self.tris, self.trans, self.boxes, self.planes
+        """(boxes, planes, tri64): what the link-visibility kernels take (per
+        triangle: box, plane, float64 v0/e1/e2)."""
+        return self.boxes, self.planes, self.tri64
 
     def visible(self, p, q, eps: float = EPS) -> np.ndarray:
         """Batch visibility: (m,) bool, True where the segment p[i] -> q[i] is clear."""
