@@ -247,3 +247,17 @@ def test_cone_on_a_directional_row():
         for f in (shade_reference, shade, shade_fast):
             got = f(P, N, np.zeros(1, int), L, m, model)[0][0]
             np.testing.assert_allclose(got, expect, rtol=1e-5, atol=1e-7)
+
+
+def test_all_zero_attenuation_is_finite_in_every_implementation():
+    """OpenGL accepts constant = linear = quadratic = 0; the light is then as bright
+    as a float allows: lit points clamp to 1, unlit ones keep only the ambient."""
+    from shadelab.lighting.packing import POINT, light_row
+    L = light_row(POINT, (0, 0, 1), 0, 1, 0, attenuation=(0, 0, 0))[None]
+    M = pack_materials([Material()])
+    model = pack_model(LightModel())
+    P = np.zeros((2, 3))
+    N = np.array([[0, 0, 1.0], [0, 0, -1.0]])
+    for f in (shade_reference, shade, shade_fast):
+        c = f(P, N, np.zeros(2, int), L, M, model)[0]
+        np.testing.assert_allclose(c, [[1, 1, 1], [0.04, 0.04, 0.04]], rtol=1e-6)

@@ -22,7 +22,10 @@ from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_E
                       SPEC_MODE, SPOT_DIR, SPOT_EXP, VIEW_DIR)
 
 
-@njit(cache=True, inline="always")
+F_MAX = 3.4e38     # below float32's largest value: attenuation of all-zero coefficients
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def overflow3(r, g, b, mode):
     """The overflow policy on one RGB triple (see ``reference.apply_overflow``)."""
     if mode == OVERFLOW_CLAMP:
@@ -33,7 +36,7 @@ def overflow3(r, g, b, mode):
     return r, g, b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def power(x, e):
     """``x ** e`` for x >= 0; exact repeated squaring for whole exponents up to 1024
     (several times faster than ``pow``), ``pow`` otherwise. 0 ** 0 is 1."""
@@ -52,7 +55,7 @@ def power(x, e):
     return x ** e
 
 
-@njit(cache=True, fastmath=True, inline="always")
+@njit(cache=True, fastmath=True, inline="always", error_model="numpy")
 def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
                 lights, model, vis, vi):
     """Illumination at one point; returns (primary RGB, secondary RGB) after overflow.
@@ -104,7 +107,10 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx, ly, lz = lx / d, ly / d, lz / d
-            f_att = 1.0 / (lights[i, ATT] + lights[i, ATT + 1] * d + lights[i, ATT + 2] * d * d)
+            # min(): all-zero coefficients (OpenGL allows them) give the largest
+            # float, not inf, so that 0 * f_att stays 0
+            f_att = min(1.0 / (lights[i, ATT] + lights[i, ATT + 1] * d + lights[i, ATT + 2] * d * d),
+                        F_MAX)
             if lights[i, ATT_CAP] != 0.0:
                 f_att = min(f_att, 1.0)
         if lights[i, COS_CUT] != NO_CONE:      # OpenGL cones w = 0 lights too
@@ -156,7 +162,7 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
     return pr, pg, pb, qr, qg, qb
 
 
-@njit(parallel=True, cache=True, fastmath=True)
+@njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _shade_many(P, N, mat_ids, colors, cm_mode, lights, materials, model, vis, out_p, out_s):
     n = P.shape[0]
     has_colors = colors.shape[0] == n
@@ -199,7 +205,7 @@ def shade(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0, vis=N
     return out_p, out_s
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def atmosphere_factor(z_eye, radial, atm):
     """Scalar twin of ``reference.atmosphere_factor_reference``."""
     mode = int(atm[ATM_MODE])
@@ -233,7 +239,7 @@ _PX, _PY, _PZ, _NX, _NY, _NZ, _VX, _VY, _VZ, _LX, _LY, _LZ, _K, _NDL, _HL, _SP, 
 _ROWS = 17
 
 
-@njit(cache=True, fastmath=True, inline="always")
+@njit(cache=True, fastmath=True, inline="always", error_model="numpy")
 def _pow_rows(S, src, dst, e, k):
     """S[dst, :k] = S[src, :k] ** e (0 ** 0 = 1), by repeated squaring for whole
     exponents (vectorisable), ``**`` otherwise."""
@@ -254,7 +260,7 @@ def _pow_rows(S, src, dst, e, k):
             S[dst, j] = S[src, j] ** np.float32(e)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=True, error_model="numpy")
 def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """Vectorised twin of ``_shade_many`` (no shadowing): P, N (n, 3) float32,
     mids (n,) int32, colors (n, 3) float32 or (0, 3); writes out_p, out_s (n, 3)
@@ -265,7 +271,7 @@ def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, ou
                      out_p, out_s)
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """One block of ``shade_batch``. Loops are branch-free and work on one
     scratch array so that they compile to SIMD instructions."""
@@ -325,7 +331,7 @@ def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_
         else:
             Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
             c1, c2, c3 = f32(lights[i, ATT]), f32(lights[i, ATT + 1]), f32(lights[i, ATT + 2])
-            cap = f32(1.0) if lights[i, ATT_CAP] != 0.0 else f32(3.4e38)
+            cap = f32(1.0) if lights[i, ATT_CAP] != 0.0 else f32(F_MAX)
             for j in range(k):
                 ax, ay, az = Lx - S[_PX, j], Ly - S[_PY, j], Lz - S[_PZ, j]
                 d2 = ax * ax + ay * ay + az * az

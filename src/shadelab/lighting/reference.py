@@ -107,7 +107,8 @@ def shade_reference(P, N, mat_ids, lights, materials, model, colors=None, cm_mod
             d = np.linalg.norm(D, axis=1)
             L = _normalize(D)
             c1, c2, c3 = light[ATT:ATT + 3]
-            f_att = 1.0 / (c1 + c2 * d + c3 * d * d)
+            with np.errstate(divide="ignore"):
+                f_att = np.minimum(1.0 / (c1 + c2 * d + c3 * d * d), 3.4e38)
             if light[ATT_CAP]:
                 f_att = np.minimum(f_att, 1.0)
         spot = np.ones(n)
