@@ -9,13 +9,20 @@ LP_NUM_THREADS=2; shadelab renders the same scene with ``shadelab.render``
 (warm: kernels compiled, the mesh's world-space copy cached). Also prints
 how many pixels of the two images agree, as a check that the scenes match.
 
+Numba's threads use its ``workqueue`` layer unless ``NUMBA_THREADING_LAYER``
+says otherwise: on a shared machine OpenMP's threads spin between the short
+parallel regions of a frame and make frames several times slower and erratic.
+
 Run: python benchmarks/raster.py [--frames N] [--sizes 20000 200000 2000000]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
+
+os.environ.setdefault("NUMBA_THREADING_LAYER", "workqueue")   # before Numba is imported
 
 import numpy as np
 
