@@ -10,10 +10,11 @@ cut into quadtrees) are solved three ways:
   factors computed as it goes, until 1 % of the emitted energy is unshot;
 * **hierarchical**: links refined by the error criterion (default settings).
 
-Each run reports its time, the peak of memory allocated while it runs
-(tracemalloc: NumPy arrays, not the interpreter or Numba's code), its form
-factors or links, and for progressive and hierarchical the mean relative
-error against the full solution (luminance, lit elements). The growth
+Each run happens in a fresh process (kernels come from Numba's cache) and
+reports its time, its peak memory (the rise of the process's maximum
+resident set size over what it held before the run), its form factors or
+links, and for progressive and hierarchical the mean relative error against
+the full solution (luminance, lit elements). The growth
 exponents are least-squares slopes of log(count) and log(time) against
 log(elements). The anchor is the O(n^2) solver measured in the same run.
 
@@ -26,11 +27,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing as mp
 import os
 import platform
+import resource
 import sys
 import time
-import tracemalloc
 
 import numpy as np
 
@@ -49,14 +51,51 @@ def _mem_total():
         return 8 << 30
 
 
-def _measure(fn):
-    tracemalloc.start()
+def _maxrss():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024      # KiB on Linux
+
+
+def _job(kind, target, tol):
+    """One run in its own process: (result dict, B)."""
+    from shadelab.radiosity.hierarchy import build_hierarchy, hierarchical
+    from shadelab.radiosity.patches import surfaces_from_scene
+    from shadelab.radiosity.point import point_form_factors
+    from shadelab.radiosity.solvers import gauss_seidel, progressive_shooters
+    from shadelab.radiosity.visibility import Occluders
+    from shadelab.scene.cornell import cornell_box
+    surfaces = surfaces_from_scene(cornell_box())
+    occ = Occluders.from_surfaces(surfaces)
+    h = build_hierarchy(surfaces, elements=target)
+    P = h.elements
+    base_rss = _maxrss()
     t0 = time.perf_counter()
-    out = fn()
-    dt = time.perf_counter() - t0
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    return out, dt, peak
+    if kind == "hr":
+        res = hierarchical(h)
+        out = {"links": res.info["links"], "refine_s": res.info["refine_s"],
+               "solve_s": res.info["solve_s"], "candidates": res.info["candidates_evaluated"],
+               "rays": res.info["visibility_rays"]}
+        B = res.B
+    elif kind == "pr":
+        base = np.flatnonzero(h.level == 0)
+        res = progressive_shooters(P, _shooters(h), h.verts[base], h.normal[base], occ, tol=tol)
+        out = {"form_factors": res.info["form_factors"], "shots": res.info["shots"]}
+        B = res.B_display
+    else:
+        F = point_form_factors(P, occluders=occ, dtype=np.float32)
+        t_ff = time.perf_counter() - t0
+        g = gauss_seidel(F, P.rho, P.emission, tol=1e-6)
+        n = len(P)
+        out = {"form_factors": n * (n - 1), "nonzero": int(np.count_nonzero(F)), "ff_s": t_ff,
+               "sweeps": g.iterations}
+        B = g.B
+    out["time_s"] = time.perf_counter() - t0
+    out["peak_rss_bytes"] = _maxrss()
+    out["peak_bytes"] = max(0, out["peak_rss_bytes"] - base_rss)
+    return out, B, P.emission, len(P), int((h.level == 0).sum()), h.n_levels
+
+
+def _measure(pool, kind, target, tol=1e-2):
+    return pool.apply(_job, (kind, target, tol))
 
 
 def _mean_rel(B, ref, P):
@@ -103,66 +142,46 @@ def _shooters(h):
 
 
 def run(sizes, full_limit_bytes, verbose=True):
-    from shadelab.radiosity.hierarchy import build_hierarchy, hierarchical
-    from shadelab.radiosity.patches import surfaces_from_scene
-    from shadelab.radiosity.point import point_form_factors
-    from shadelab.radiosity.solvers import gauss_seidel, progressive_shooters
-    from shadelab.radiosity.visibility import Occluders
-    from shadelab.scene.cornell import cornell_box
-    surfaces = surfaces_from_scene(cornell_box())
-    occ = Occluders.from_surfaces(surfaces)
+    ctx = mp.get_context("spawn")
     rows = []
+
+    class _P:                      # what _mean_rel needs of the patches
+        pass
+
     for target in sizes:
-        h = build_hierarchy(surfaces, elements=target)
-        P = h.elements
-        n = len(P)
-        row = {"target": target, "elements": n, "base_patches": int((h.level == 0).sum()),
-               "levels": h.n_levels}
-        # hierarchical
-        res, dt, peak = _measure(lambda: hierarchical(h))
-        row["hr"] = {"time_s": dt, "peak_bytes": peak, "links": res.info["links"],
-                     "refine_s": res.info["refine_s"], "solve_s": res.info["solve_s"],
-                     "candidates": res.info["candidates_evaluated"],
-                     "rays": res.info["visibility_rays"]}
-        B_hr = res.B
-        if verbose:
-            print(f"  {n:6d} elements  hierarchical  {dt:7.1f} s  {res.info['links']:>9d} links",
-                  file=sys.stderr, flush=True)
-        # progressive (patches shoot, elements gather)
-        base = np.flatnonzero(h.level == 0)
-        pr, dt, peak = _measure(lambda: progressive_shooters(
-            P, _shooters(h), h.verts[base], h.normal[base], occ, tol=1e-2))
-        row["pr"] = {"time_s": dt, "peak_bytes": peak, "form_factors": pr.info["form_factors"],
-                     "shots": pr.info["shots"]}
-        if verbose:
-            print(f"  {n:6d} elements  progressive   {dt:7.1f} s  {pr.info['shots']} shots",
-                  file=sys.stderr, flush=True)
-        # full matrix, where it fits
-        need = 4 * n * n
-        if need <= full_limit_bytes:
-            def full():
-                F = point_form_factors(P, occluders=occ, dtype=np.float32)
-                t_ff = time.perf_counter()
-                g = gauss_seidel(F, P.rho, P.emission, tol=1e-6)
-                return g, int(np.count_nonzero(F)), time.perf_counter() - t_ff
-            (g, nnz, t_gs), dt, peak = _measure(full)
-            row["full"] = {"time_s": dt, "peak_bytes": peak, "form_factors": n * (n - 1),
-                           "nonzero": nnz, "gs_s": t_gs, "sweeps": g.iterations}
-            row["hr"]["error"] = _mean_rel(B_hr, g.B, P)
-            row["pr"]["error"] = _mean_rel(pr.B_display, g.B, P)
+        row = {"target": target}
+        results = {}
+        for kind in ("hr", "pr", "full"):
+            n_est = results["hr"][3] if "hr" in results else target
+            if kind == "full" and 4 * n_est * n_est > full_limit_bytes:
+                row["full"] = {"skipped": f"matrix {4 * n_est * n_est / 2**30:.1f} GiB > limit "
+                                          f"{full_limit_bytes / 2**30:.1f} GiB"}
+                continue
+            with ctx.Pool(1) as pool:
+                out, B, E, n, nb, lv = _measure(pool, kind, target)
+            results[kind] = (out, B, E, n)
+            row[kind] = out
+            row.update(elements=n, base_patches=nb, levels=lv)
             if verbose:
-                print(f"  {n:6d} elements  full matrix   {dt:7.1f} s", file=sys.stderr, flush=True)
-        else:
-            row["full"] = {"skipped": f"matrix {need / 2**30:.1f} GiB > limit "
-                                      f"{full_limit_bytes / 2**30:.1f} GiB"}
+                what = (f"{out['links']:>9d} links" if kind == "hr" else
+                        f"{out.get('shots', '')} shots" if kind == "pr" else "")
+                print(f"  {n:6d} elements  {kind:4s}  {out['time_s']:7.1f} s  {what}",
+                      file=sys.stderr, flush=True)
+        if "full" in results:
+            P = _P()
+            P.emission = results["full"][2]
+            ref = results["full"][1]
+            row["hr"]["error"] = _mean_rel(results["hr"][1], ref, P)
+            row["pr"]["error"] = _mean_rel(results["pr"][1], ref, P)
         rows.append(row)
     return rows
 
 
 def table(rows):
-    def mb(b):
-        return f"{b / 2**20:,.0f} MB"
-    out = ["| elements | method | time | peak memory | form factors / links | error vs full |",
+    def mb(r):
+        return f"{r['peak_bytes'] / 2**20:,.0f} MB ({r['peak_rss_bytes'] / 2**20:,.0f})"
+    out = [("| elements | method | time | memory: rise (peak RSS) | form factors / links | "
+            "error vs full |"),
            "|---:|---|---:|---:|---:|---:|"]
     for r in rows:
         n = r["elements"]
@@ -170,15 +189,15 @@ def table(rows):
         if "skipped" in f:
             out.append(f"| {n:,} | full GS | not run | | {n * (n - 1):,} needed | ({f['skipped']}) |")
         else:
-            out.append(f"| {n:,} | full GS | {f['time_s']:.1f} s | {mb(f['peak_bytes'])} | "
+            out.append(f"| {n:,} | full GS | {f['time_s']:.1f} s | {mb(f)} | "
                        f"{f['form_factors']:,} ({f['nonzero']:,} nonzero) | reference |")
         p = r["pr"]
         e = f"{100 * p['error']:.1f} %" if "error" in p else "n/a"
-        out.append(f"| {n:,} | progressive | {p['time_s']:.1f} s | {mb(p['peak_bytes'])} | "
+        out.append(f"| {n:,} | progressive | {p['time_s']:.1f} s | {mb(p)} | "
                    f"{p['form_factors']:,} ({p['shots']} shots) | {e} |")
         hh = r["hr"]
         e = f"{100 * hh['error']:.2f} %" if "error" in hh else "n/a"
-        out.append(f"| {n:,} | hierarchical | {hh['time_s']:.1f} s | {mb(hh['peak_bytes'])} | "
+        out.append(f"| {n:,} | hierarchical | {hh['time_s']:.1f} s | {mb(hh)} | "
                    f"{hh['links']:,} links | {e} |")
     ns = [r["elements"] for r in rows]
     full = [r for r in rows if "skipped" not in r["full"]]
@@ -212,7 +231,7 @@ def main(argv=None):
           f"{os.cpu_count()} CPUs, numba threads {numba.get_num_threads()}, "
           f"load average {os.getloadavg()[0]:.1f}", file=sys.stderr, flush=True)
     t0 = time.perf_counter()
-    warm_up()
+    warm_up()                       # fills Numba's on-disk cache for the workers
     print(f"  kernels compiled or loaded in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     rows = run(sizes, limit)
     text = table(rows)

@@ -6,7 +6,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from shadelab.radiosity.patches import Surface, subdivide  # noqa: E402
+from shadelab.radiosity.patches import Surface, subdivide
 
 
 def surfaces_of(polys, rho=0.5, emission=0.0, names=None):
@@ -26,7 +26,7 @@ def box_polys(size=(1.0, 1.5, 2.0), origin=(0.0, 0.0, 0.0), inward=True):
     o = np.asarray(origin, dtype=float)
     sx, sy, sz = size
     c = o + 0.5 * np.array(size)
-    P = lambda x, y, z: o + np.array([x, y, z])  # noqa: E731
+    P = lambda x, y, z: o + np.array([x, y, z])
     faces = [
         [P(0, 0, 0), P(sx, 0, 0), P(sx, 0, sz), P(0, 0, sz)],          # y = 0
         [P(0, sy, 0), P(0, sy, sz), P(sx, sy, sz), P(sx, sy, 0)],      # y = sy

@@ -40,7 +40,7 @@ def test_geometry_is_the_published_geometry():
     # the ceiling: the published quad minus the lamp
     ceil = np.array(d["surfaces"]["ceiling"]["quad"])
     lamp = np.array(d["surfaces"]["light"]["quad"])
-    area = lambda q: 0.5 * np.linalg.norm(np.cross(q[2] - q[0], q[1] - q[0]) +  # noqa: E731
+    area = lambda q: 0.5 * np.linalg.norm(np.cross(q[2] - q[0], q[1] - q[0]) +
                                           np.cross(q[3] - q[0], q[2] - q[0]))
     assert objs["ceiling"].mesh.areas.sum() == pytest.approx(area(ceil) - area(lamp), rel=1e-12)
     for name, blk in d["blocks"].items():

@@ -183,3 +183,20 @@ def test_cli_is_wired_into_shadelab():
     from shadelab.cli import build_parser
     args = build_parser().parse_args(["radiosity", "cornell", "--patches", "50"])
     assert args.command == "radiosity" and args.patches == 50
+
+
+def test_gallery_figures(tmp_path):
+    from PIL import Image
+
+    from shadelab.radiosity import gallery_figures
+    figs = gallery_figures(tmp_path, size=96, quick=True)
+    names = [f for f, _ in figs]
+    assert names == ["radiosity_cornell_flat.png", "radiosity_cornell_gouraud.png",
+                     "radiosity_rounds.png", "radiosity_local_vs_global.png",
+                     "radiosity_walkthrough.gif"]
+    for f, caption in figs:
+        assert (tmp_path / f).stat().st_size > 0 and len(caption) > 40
+    flat = np.asarray(Image.open(tmp_path / "radiosity_cornell_flat.png"))
+    assert flat.shape == (96, 96, 3) and flat.mean() > 20
+    strip = Image.open(tmp_path / "radiosity_rounds.png")
+    assert strip.width > 3 * 96

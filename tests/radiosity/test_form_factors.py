@@ -4,22 +4,33 @@ import math
 
 import numpy as np
 import pytest
-from closed_forms import (coaxial_discs, parallel_rectangles, perpendicular_rectangles,
-                          point_to_disc, rect)
+from closed_forms import (
+    coaxial_discs,
+    parallel_rectangles,
+    perpendicular_rectangles,
+    point_to_disc,
+    rect,
+)
 from conftest import box_polys, surfaces_of
 
 from shadelab.radiosity import reference
-from shadelab.radiosity.analytic import (circle, contour_form_factor, form_factor_matrix,
-                                         point_contour_form_factor, point_polygon,
-                                         point_polygon_many, polygon_polygon)
+from shadelab.radiosity.analytic import (
+    circle,
+    contour_form_factor,
+    form_factor_matrix,
+    point_contour_form_factor,
+    point_polygon,
+    point_polygon_many,
+    polygon_polygon,
+)
 from shadelab.radiosity.hemicube import delta_form_factors, hemicube_form_factors, hemicube_row
-from shadelab.radiosity.patches import Patches, subdivide
+from shadelab.radiosity.patches import subdivide
 from shadelab.radiosity.point import point_form_factors
 from shadelab.radiosity.raycast import raycast_form_factors, raycast_row
 from shadelab.radiosity.visibility import Occluders
 
 # the stated settings of the sampled methods
-HEMICUBE = dict(resolution=256, samples=8)
+HEMICUBE = {"resolution": 256, "samples": 8}
 RAYS = 1 << 18
 
 
@@ -190,7 +201,7 @@ def _disc_polys(center, normal_z, r, sectors=64, rings=3):
     radii = r * np.sqrt(np.arange(rings + 1) / rings)       # equal-area rings
     th = 2 * np.pi * np.arange(sectors + 1) / sectors
     c = np.asarray(center, dtype=float)
-    pt = lambda rr, t: c + np.array([rr * np.cos(t), rr * np.sin(t), 0.0])  # noqa: E731
+    pt = lambda rr, t: c + np.array([rr * np.cos(t), rr * np.sin(t), 0.0])
     for k in range(rings):
         for s in range(sectors):
             r0, r1, t0, t1 = radii[k], radii[k + 1], th[s], th[s + 1]

@@ -5,8 +5,12 @@ import pytest
 from closed_forms import rect
 from conftest import surfaces_of
 
-from shadelab.radiosity.patches import (make_patches, smoothing_groups, subdivide,
-                                        surfaces_from_scene)
+from shadelab.radiosity.patches import (
+    make_patches,
+    smoothing_groups,
+    subdivide,
+    surfaces_from_scene,
+)
 from shadelab.radiosity.visibility import Occluders, visible_reference
 from shadelab.scene import Material, Mesh, Scene
 from shadelab.scene.cornell import cornell_box

@@ -3,7 +3,7 @@ progressive refinement's unshot energy, colour bleeding."""
 
 import numpy as np
 import pytest
-from conftest import box_polys, surfaces_of
+from conftest import surfaces_of
 
 from shadelab.radiosity import reference
 from shadelab.radiosity.analytic import form_factor_matrix
@@ -133,9 +133,10 @@ def test_progressive_unshot_energy_falls_monotonically(closed_box, box_F, small_
     R = rng.uniform(0.2, 0.8, (n, 3))
     E = np.zeros((n, 3))
     E[:4] = [5.0, 4.0, 3.0]
-    for F, P, R, E in ((box_F, closed_box, R, E),
-                       (small_cornell_F, small_cornell, small_cornell.rho, small_cornell.emission)):
-        res = progressive(F, R, E, P.area, tol=1e-6)
+    for F, P, rho, emission in ((box_F, closed_box, R, E),
+                                (small_cornell_F, small_cornell, small_cornell.rho,
+                                 small_cornell.emission)):
+        res = progressive(F, rho, emission, P.area, tol=1e-6)
         h = np.array(res.history)
         assert len(h) > 10 and np.all(np.diff(h) <= 1e-12 * h[0])
         assert h[-1] <= 1e-6 * h[0]
@@ -165,10 +166,10 @@ def test_colour_bleeding(small_cornell, small_cornell_F):
     x = P.centroid[:, 0]
     red_side = back & (x > 400)          # x = 556 is the red wall
     green_side = back & (x < 150)        # x = 0 is the green wall
-    ratio = lambda M, m: M[m, 0].sum() / M[m, 1].sum()  # noqa: E731
+    ratio = lambda M, m: M[m, 0].sum() / M[m, 1].sum()
     assert ratio(B, red_side) > 1.15 * ratio(B, green_side)
     assert ratio(B, red_side) > 1.1 * ratio(r1, red_side)
-    gratio = lambda M, m: M[m, 1].sum() / M[m, 0].sum()  # noqa: E731
+    gratio = lambda M, m: M[m, 1].sum() / M[m, 0].sum()
     assert gratio(B, green_side) > 1.1 * gratio(r1, green_side)
 
 

@@ -11,7 +11,7 @@ The lecture's recipe, step by step:
    with ray-cast visibility (:mod:`.point`);
 3. balance the energy: ``B_i = E_i + rho_i sum_j F_ij B_j``, by Jacobi rounds
    (round one is the first bounce), Gauss-Seidel, progressive refinement or
-   hierarchical radiosity (:mod:`.solvers`, :mod:`.hierarchical`);
+   hierarchical radiosity (:mod:`.solvers`, :mod:`.hierarchy`);
 4. draw the patch colours with flat shading, or Gouraud with vertex averages
    (:mod:`.display`); the solution is view-independent, so it can be walked
    through (:mod:`.walk`) and saved (:class:`Solution`).
@@ -30,11 +30,34 @@ from .solvers import SolveResult, direct, gauss_seidel, jacobi, progressive
 from .visibility import Occluders
 from .walk import camera_path, write_walk
 
-__all__ = ["Patches", "Surface", "make_patches", "subdivide", "surfaces_from_scene",
-           "form_factors", "form_factor_matrix", "point_polygon", "polygon_polygon",
-           "direct", "jacobi", "gauss_seidel", "progressive", "hierarchical", "Hierarchy",
-           "build_hierarchy", "SolveResult", "Solution", "solve", "draw", "vertex_radiosity",
-           "auto_exposure", "camera_path", "write_walk", "Occluders", "gallery_figures"]
+__all__ = [
+    "Hierarchy",
+    "Occluders",
+    "Patches",
+    "Solution",
+    "SolveResult",
+    "Surface",
+    "auto_exposure",
+    "build_hierarchy",
+    "camera_path",
+    "direct",
+    "draw",
+    "form_factor_matrix",
+    "form_factors",
+    "gallery_figures",
+    "gauss_seidel",
+    "hierarchical",
+    "jacobi",
+    "make_patches",
+    "point_polygon",
+    "polygon_polygon",
+    "progressive",
+    "solve",
+    "subdivide",
+    "surfaces_from_scene",
+    "vertex_radiosity",
+    "write_walk",
+]
 
 
 def gallery_figures(outdir, size: int = 384, quick: bool = False):

@@ -38,8 +38,17 @@ from numba import njit, prange
 
 from .geometry import MAXV, clip_polygon, newell
 
-__all__ = ["point_polygon", "point_polygon_xyz", "edge_sum", "polygon_polygon", "form_factor_matrix", "point_polygon_many",
-           "circle", "contour_form_factor", "point_contour_form_factor"]
+__all__ = [
+    "circle",
+    "contour_form_factor",
+    "edge_sum",
+    "form_factor_matrix",
+    "point_contour_form_factor",
+    "point_polygon",
+    "point_polygon_many",
+    "point_polygon_xyz",
+    "polygon_polygon",
+]
 
 TWO_PI = 2.0 * math.pi
 
@@ -78,7 +87,7 @@ def edge_sum(x0, x1, x2, n0, n1, n2, q, m):
         g = math.atan2(lc, ax * bx + ay * by + az * bz)
         s += g * (n0 * cx + n1 * cy + n2 * cz) / lc
     f = -s / TWO_PI
-    return f if f > 0.0 else 0.0
+    return max(0.0, f)
 
 
 @njit(cache=True)
@@ -280,7 +289,7 @@ def polygon_polygon(pi, nvi, pj, nvj, tol=1e-13):
         for q in range(mj):
             s += edge_pair(qi[p], qi[(p + 1) % mi], qj[q], qj[(q + 1) % mj], tol)
     f = s / (TWO_PI * (Ai / (L * L)))
-    return f if f > 0.0 else 0.0
+    return max(0.0, f)
 
 
 @njit(cache=True)

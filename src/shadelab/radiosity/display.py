@@ -22,7 +22,7 @@ from ..raster.transform import affine_points
 from ..scene.lightmodel import LightModel
 from ..scene.material import Material
 
-__all__ = ["vertex_radiosity", "auto_exposure", "encode", "draw", "SHADINGS"]
+__all__ = ["SHADINGS", "auto_exposure", "draw", "encode", "vertex_radiosity"]
 
 SHADINGS = ("flat", "gouraud")
 LUMA = np.array([0.2126, 0.7152, 0.0722])     # Rec. 709 / sRGB luminance weights
@@ -124,4 +124,4 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     bg = encode(np.asarray(background, dtype=np.float64), 1.0, transfer)
     out[~covered] = bg
     return Image(out[::-1].copy(), buffers.depth[::-1].copy(), covered[::-1].copy(),
-                 info={"triangles": int(len(faces)), "shading": shading, "exposure": exposure})
+                 info={"triangles": len(faces), "shading": shading, "exposure": exposure})

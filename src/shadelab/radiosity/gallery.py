@@ -14,12 +14,13 @@
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["gallery_figures", "cornell_solution"]
+__all__ = ["cornell_solution", "gallery_figures"]
 
 
 def cornell_solution(patches: int = 2400, samples: int = 2):
@@ -77,7 +78,6 @@ def _lamp_lights(scene):
 def gallery_figures(outdir, size: int = 384, quick: bool = False):
     """Write the radiosity figures into ``outdir``; returns ``[(filename, caption)]``.
     ``quick`` uses fewer patches and frames (for tests)."""
-    from PIL import Image
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     n = 400 if quick else 2400
@@ -91,13 +91,13 @@ def gallery_figures(outdir, size: int = 384, quick: bool = False):
     flat.save(outdir / "radiosity_cornell_flat.png")
     gour.save(outdir / "radiosity_cornell_gouraud.png")
     figs.append(("radiosity_cornell_flat.png",
-                 f"The Cornell box by radiosity, flat shaded: {len(sol)} patches, each one "
+                 (f"The Cornell box by radiosity, flat shaded: {len(sol)} patches, each one "
                  f"constant colour (point-to-polygon form factors with ray-cast visibility, "
-                 f"Jacobi rounds to convergence; solved in {solve_s:.1f} s)."))
+                 f"Jacobi rounds to convergence; solved in {solve_s:.1f} s).")))
     figs.append(("radiosity_cornell_gouraud.png",
-                 "The same solution with Gouraud shading: every vertex takes the area-weighted "
+                 ("The same solution with Gouraud shading: every vertex takes the area-weighted "
                  "average of the patches around it and the rasterizer interpolates. The white "
-                 "walls and blocks pick up red and green from the side walls (colour bleeding)."))
+                 "walls and blocks pick up red and green from the side walls (colour bleeding).")))
     rounds = sol.rounds
     panels = [sol.render(width=s, height=s, values=rounds[1]).to_pil(),
               sol.render(width=s, height=s, values=rounds[2]).to_pil(),
@@ -105,14 +105,14 @@ def gallery_figures(outdir, size: int = 384, quick: bool = False):
     _strip(panels, ["after round 1", "after round 2", f"converged ({len(rounds) - 1} rounds)"]
            ).save(outdir / "radiosity_rounds.png")
     figs.append(("radiosity_rounds.png",
-                 "The lecture's rounds (Jacobi iteration, one exposure for all three): round 1 "
+                 ("The lecture's rounds (Jacobi iteration, one exposure for all three): round 1 "
                  "is the first bounce, light from the lamp reflected once, with hard black where "
                  "the lamp is hidden; round 2 adds light reflected twice, so the white walls turn "
                  "red and green near the coloured ones (RG + RB, GR + GB, ...); repeated, the "
-                 "rounds converge to the energy balance."))
+                 "rounds converge to the energy balance.")))
     # local versus global
-    from ..scene.cornell import cornell_box
     from ..raster.pipeline import render
+    from ..scene.cornell import cornell_box
     local_scene = cornell_box()
     point, area = _lamp_lights(local_scene)
     local_scene.lights.append(point)
@@ -124,16 +124,16 @@ def gallery_figures(outdir, size: int = 384, quick: bool = False):
         rt_scene.lights.append(area)
         imgs.append(raytrace.render(rt_scene, s, s, samples=1 if quick else 2).to_pil())
         labels.append("ray traced (area-light shadows)")
-    except Exception:                    # the ray tracer is optional here
-        pass
+    except Exception as exc:             # noqa: BLE001 - the ray tracer is optional here
+        print(f"radiosity gallery: ray-traced panel left out ({exc})", file=sys.stderr)
     imgs.append(gour)
     labels.append("radiosity")
     _strip(imgs, labels).save(outdir / "radiosity_local_vs_global.png")
     figs.append(("radiosity_local_vs_global.png",
-                 "Local versus global models on one scene. The local model lights each point "
+                 ("Local versus global models on one scene. The local model lights each point "
                  "from the lamp (here a point light) and fills the rest with a flat ambient "
                  "term; the ray tracer adds shadows; radiosity adds the diffuse-diffuse "
-                 "interreflection: lit ceiling, soft light in the shadows, colour bleeding."))
+                 "interreflection: lit ceiling, soft light in the shadows, colour bleeding.")))
     # walkthrough
     from .walk import write_walk
     frames = 12 if quick else 40
@@ -142,7 +142,7 @@ def gallery_figures(outdir, size: int = 384, quick: bool = False):
     write_walk(sol, outdir / "radiosity_walkthrough.gif", frames=frames, width=ws, height=ws)
     walk_s = time.perf_counter() - t1
     figs.append(("radiosity_walkthrough.gif",
-                 f"A walkthrough of the solved box: radiosity is view-independent, so all "
+                 (f"A walkthrough of the solved box: radiosity is view-independent, so all "
                  f"{frames} frames are drawn from the one solution by the rasterizer "
-                 f"({walk_s:.1f} s in all), none solved again."))
+                 f"({walk_s:.1f} s in all), none solved again.")))
     return figs

@@ -44,10 +44,9 @@ def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
         db = poly[k1, 0] * nx + poly[k1, 1] * ny + poly[k1, 2] * nz - d
         ina = da >= -tol
         inb = db >= -tol
-        if ina:
-            if m < MAXV:
-                out[m, 0], out[m, 1], out[m, 2] = poly[k, 0], poly[k, 1], poly[k, 2]
-                m += 1
+        if ina and m < MAXV:
+            out[m, 0], out[m, 1], out[m, 2] = poly[k, 0], poly[k, 1], poly[k, 2]
+            m += 1
         if ina != inb and abs(da - db) > 0.0:
             s = da / (da - db)
             if s > 0.0 and s < 1.0 and m < MAXV:

@@ -5,23 +5,27 @@ quadtree of *elements* (quads into four bilinear quarters, triangles into
 four midpoint triangles) down to uniform leaves: the leaves are the mesh the
 full-matrix solvers would use. Energy is exchanged along *links* between
 nodes of any level: two nodes are linked where their interaction is weak
-enough for a single form factor to carry it, and otherwise the larger one is
-split and its children linked instead ("refine"). Weak is the **BF
-criterion**: a link from q to p is kept when the radiosity it carries,
-``rho_p F_pq B_q``, is at most ``eps``; links to the leaves end the recursion.
-Far, dim or small interactions stay at coarse levels, so the number of links
-grows about linearly with the number of elements instead of as its square.
+enough for a single form factor to carry it, and otherwise one of them is
+split and its children linked instead ("refine"). Weak is a **BF threshold**
+``eps`` (radiosity units): Hanrahan et al.'s criterion (``criterion="bf"``)
+keeps a link when the radiosity it carries, ``rho_p F_pq B_q``, is at most
+``eps``; the default (``criterion="error"``) keeps it when a bound on the
+error it makes, ``rho_p (dF_p B_q + F_pq dB_q r_q)`` (the spreads of F over
+the receiver and of B under the source), is at most ``eps`` (see
+:class:`_Oracle`). Links to the leaves end the recursion. Far, dim, small or
+even interactions stay at coarse levels, so the number of links grows about
+linearly with the number of elements instead of as its square.
 
 Solving alternates *gather* (every node sums ``F_pq B_q`` over its links)
 with *push-pull*: gathered light is pushed down to the leaves, where
 ``B = E + rho * (gathered at the leaf and all its ancestors)``, and the
 leaves' area-weighted averages are pulled back up to every parent. Because
-links are refined by BF, refinement is repeated with the current solution
+the test depends on B, refinement is repeated with the current solution
 (links only get finer as B grows) until no link splits.
 
 A link's form factor is the symmetrised point-to-polygon estimate with
 ray-cast visibility of :mod:`shadelab.radiosity.point`, with 1 visibility
-sample per leaf and up to 4 x 4 on larger nodes. With ``eps = 0`` every link
+sample per leaf and up to 3 x 3 on larger nodes. With ``eps = 0`` every link
 is refined to leaf-leaf, which reproduces the full-matrix solution.
 """
 
@@ -35,14 +39,13 @@ import numpy as np
 from numba import njit, prange
 
 from .analytic import edge_sum
-from .geometry import clip_polygon
+from .geometry import MAXV, clip_polygon
 from .patches import Patches, patch_size_for_count, subdivide
-from .geometry import MAXV
 from .point import OFFSET, facing_pair, link_visibility, straddles
 from .solvers import SolveResult
 from .visibility import Occluders
 
-__all__ = ["Hierarchy", "build_hierarchy", "hierarchical", "Links"]
+__all__ = ["Hierarchy", "Links", "build_hierarchy", "hierarchical"]
 
 
 @dataclass
@@ -116,8 +119,8 @@ def build_hierarchy(surfaces, elements: int | None = None, levels: int | None = 
     if elements is not None:
         elements = int(elements)
         if levels is None:
-            levels = max(0, int(math.floor(math.log(max(elements / (2 * len(surfaces)), 1), 4))))
-        n_base = max(len(surfaces), int(round(elements / 4 ** levels)))
+            levels = max(0, math.floor(math.log(max(elements / (2 * len(surfaces)), 1), 4)))
+        n_base = max(len(surfaces), round(elements / 4 ** levels))
         base_size = patch_size_for_count(surfaces, n_base)
     if levels is None:
         levels = 0

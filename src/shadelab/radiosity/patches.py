@@ -29,7 +29,7 @@ import numpy as np
 
 from .geometry import bilinear_points, polygon_frame
 
-__all__ = ["Surface", "Patches", "surfaces_from_scene", "subdivide", "make_patches"]
+__all__ = ["Patches", "Surface", "make_patches", "subdivide", "surfaces_from_scene"]
 
 
 @dataclass
@@ -165,7 +165,7 @@ class Patches:
             q = max(float(np.max(hi - lo)), 1e-300) * 1e-9
             key = np.concatenate([np.repeat(groups[surface], 4)[:, None],
                                   np.round((pts - lo) / q).astype(np.int64)], axis=1)
-            uniq, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
+            _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
             vertices = pts[first]
             corners = inv.reshape(-1, 4)
         else:

@@ -24,7 +24,7 @@ from .analytic import point_polygon_xyz
 from .geometry import MAXV
 from .visibility import Occluders, blockers, segment_clear
 
-__all__ = ["link_G", "link_visibility", "point_form_factors", "OFFSET"]
+__all__ = ["OFFSET", "link_G", "link_visibility", "point_form_factors"]
 
 OFFSET = 2e-5   # sample points sit this fraction of the scene size off their surface
 

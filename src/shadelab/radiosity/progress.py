@@ -19,7 +19,7 @@ class Progress:
         self._last = -1.0
         self._shown = False
 
-    def stage(self, label: str) -> "Progress":
+    def stage(self, label: str) -> Progress:
         self.done()
         self.label = label
         self.t0 = time.perf_counter()

@@ -30,7 +30,7 @@ from ..raytrace.bvh import STACK, closest_hit
 from .point import OFFSET
 from .visibility import Occluders
 
-__all__ = ["raycast_form_factors", "raycast_row", "R4"]
+__all__ = ["R4", "raycast_form_factors", "raycast_row"]
 
 
 def _r4_alpha():
@@ -95,7 +95,7 @@ def _rays_from(i, verts, nrm, scale_off, rays, shift, alpha, nodes, ints, tris, 
         ox += scale_off * nx
         oy += scale_off * ny
         oz += scale_off * nz
-        t, k, hu, hv = closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, 0.0, np.inf,
+        _t, k, _u, _v = closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, 0.0, np.inf,
                                    stack, tstack)
         if k >= 0:
             j = order[k]

@@ -15,7 +15,7 @@ import numpy as np
 
 from .visibility import visible_reference
 
-__all__ = ["point_polygon", "polygon_polygon_quadrature", "point_form_factors", "gauss_seidel"]
+__all__ = ["gauss_seidel", "point_form_factors", "point_polygon", "polygon_polygon_quadrature"]
 
 
 def _clip(poly, n, d):

@@ -17,10 +17,10 @@ import numpy as np
 
 from ..scene.camera import Camera
 from .display import auto_exposure, draw, vertex_radiosity
-from .patches import Patches, Surface, make_patches, surfaces_from_scene, subdivide
+from .patches import Patches, Surface, subdivide, surfaces_from_scene
 from .progress import Progress
 
-__all__ = ["Solution", "solve", "form_factors", "FORM_FACTOR_METHODS", "SOLVER_NAMES"]
+__all__ = ["FORM_FACTOR_METHODS", "SOLVER_NAMES", "Solution", "form_factors", "solve"]
 
 FORM_FACTOR_METHODS = ("point", "analytic", "hemicube", "raycast")
 SOLVER_NAMES = ("gauss_seidel", "jacobi", "progressive", "hierarchical", "direct")
@@ -117,7 +117,7 @@ class Solution:
                             B_display=self.B_display, meta=np.array(json.dumps(meta)))
 
     @classmethod
-    def load(cls, path) -> "Solution":
+    def load(cls, path) -> Solution:
         """Read a file written by :meth:`save`."""
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))

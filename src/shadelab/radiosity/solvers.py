@@ -26,8 +26,16 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-__all__ = ["SolveResult", "direct", "jacobi", "gauss_seidel", "progressive",
-           "progressive_shooters", "ambient_term", "SOLVERS"]
+__all__ = [
+    "SOLVERS",
+    "SolveResult",
+    "ambient_term",
+    "direct",
+    "gauss_seidel",
+    "jacobi",
+    "progressive",
+    "progressive_shooters",
+]
 
 
 @dataclass

@@ -21,7 +21,7 @@ from numba import njit, prange
 
 from ..raytrace.bvh import STACK, any_hit, build_bvh, closest_hit
 
-__all__ = ["Occluders", "segment_visible", "blockers", "segment_clear", "visible_reference", "EPS"]
+__all__ = ["EPS", "Occluders", "blockers", "segment_clear", "segment_visible", "visible_reference"]
 
 EPS = 1e-6   # segment ends are trimmed by this fraction of the length (self-hits)
 
@@ -31,7 +31,7 @@ def segment_visible(nodes, ints, tris, trans, px, py, pz, qx, qy, qz, eps, stack
     """True when nothing blocks the open segment p -> q (its ends trimmed by
     ``eps`` of its length)."""
     dx, dy, dz = qx - px, qy - py, qz - pz
-    r, g, b = any_hit(nodes, ints, tris, trans, px, py, pz, dx, dy, dz, eps, 1.0 - eps, stack)
+    r, _g, _b = any_hit(nodes, ints, tris, trans, px, py, pz, dx, dy, dz, eps, 1.0 - eps, stack)
     return r > 0.0
 
 
@@ -127,7 +127,7 @@ def _first_hit_many(nodes, ints, tris, order, O, D, tmin, tmax, hit, dist):
     for i in prange(O.shape[0]):
         stack = np.empty(STACK, np.int32)
         tstack = np.empty(STACK, np.float64)
-        t, k, u, v = closest_hit(nodes, ints, tris, O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1],
+        t, k, _u, _v = closest_hit(nodes, ints, tris, O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1],
                                  D[i, 2], tmin, tmax, stack, tstack)
         hit[i] = order[k] if k >= 0 else -1
         dist[i] = t if k >= 0 else np.inf

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..scene.camera import Camera
 
-__all__ = ["camera_path", "load_path", "default_path", "walk_frames", "write_walk"]
+__all__ = ["camera_path", "default_path", "load_path", "walk_frames", "write_walk"]
 
 
 def _catmull_rom(P, t):
