@@ -94,3 +94,11 @@ def test_closed_box_is_an_enclosure():
     open_box = subdivide(surfaces_from_scene(cornell_box()), count=80)
     Fo = raycast_form_factors(open_box, rays=1024)
     assert Fo.sum(axis=1).min() < 0.9            # the open front lets light out
+
+
+def test_lamp_spectrum_samples_through_the_colour_module():
+    from shadelab.scene.cornell import lamp_rgb_from_samples
+    rgb = lamp_rgb_from_samples()
+    stand_in = np.array(cornell_box_data()["materials_rgb_approx"]["light_emission"]) / 17.0
+    assert rgb[0] == 1.0 and rgb[0] > rgb[1] > rgb[2] > 0          # orange, as the stand-in
+    assert np.all(np.abs(rgb - stand_in) < 0.25)

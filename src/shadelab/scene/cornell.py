@@ -19,7 +19,9 @@ light       (0.78, 0.78, 0.78)      (17, 12, 4)
 ==========  ======================  ==========================
 
 (The light's diffuse reflectance is the published one's usual stand-in; it
-only matters for light falling back onto the lamp.)
+only matters for light falling back onto the lamp.) The lamp's four published
+spectral samples give a similar, more saturated orange through the colour
+module (:func:`lamp_rgb_from_samples`).
 
 Every surface faces into the room (blocks: out of the block), so the mesh
 winding is counter-clockwise seen from the lit side. Two changes to the raw
@@ -52,7 +54,7 @@ from .material import Material
 from .mesh import Mesh
 from .scene import Scene
 
-__all__ = ["cornell_box", "cornell_box_data", "CORNELL_SURFACES", "LIGHT_REFLECTANCE"]
+__all__ = ["CORNELL_SURFACES", "LIGHT_REFLECTANCE", "cornell_box", "cornell_box_data"]
 
 CORNELL_SURFACES = ("floor", "ceiling", "light", "back_wall", "right_wall_green", "left_wall_red")
 LIGHT_REFLECTANCE = (0.78, 0.78, 0.78)
@@ -68,6 +70,25 @@ def cornell_box_data() -> dict:
     ``camera``, ``surfaces``, ``blocks``, ``materials_rgb_approx``,
     ``light_emission_spectrum_samples``."""
     return json.loads(_raw())
+
+
+def lamp_rgb_from_samples(data: dict | None = None) -> np.ndarray:
+    """Linear sRGB of the lamp's four published spectral samples (400-700 nm),
+    interpolated linearly every 5 nm and integrated with the CIE 1931 2-degree
+    observer (``shadelab.color``), scaled to 1 in red. Four samples cannot pin
+    the spectrum down; the result, about (1, 0.52, 0.13), is the same orange as
+    the stand-in (17, 12, 4) / 17 = (1, 0.71, 0.24), more saturated. The scene
+    keeps the stand-in."""
+    from ..color.rgb import sd_to_RGB
+    from ..color.spectrum import SpectralDistribution, wavelength_grid
+    d = cornell_box_data() if data is None else data
+    samples = d["light_emission_spectrum_samples"]
+    wl = np.array(sorted(float(k) for k in samples))
+    values = np.array([samples[k] for k in sorted(samples, key=float)], dtype=np.float64)
+    sd = SpectralDistribution(wl, values).resample(wavelength_grid(wl[0], wl[-1], 5.0),
+                                                   method="linear")
+    rgb = np.asarray(sd_to_RGB(sd), dtype=np.float64)
+    return rgb / rgb[0]
 
 
 def _unit(v):
