@@ -88,6 +88,22 @@ def face_points(faces, P, N, colors, which, facing, two_sided, use_centroid, fma
 
 
 @njit(cache=True, inline="always")
+def _weights(l1, l2, q0, q1, q2, perspective):
+    """Interpolation weights of a pixel from its screen-space barycentrics
+    (of vertices 1 and 2) and the vertices' 1/w: perspective-correct
+    (``lambda_k / w_k`` renormalised) or affine."""
+    b1 = np.float64(l1)
+    b2 = np.float64(l2)
+    b0 = 1.0 - b1 - b2
+    if perspective:
+        q0, q1, q2 = b0 * q0, b1 * q1, b2 * q2
+        s = q0 + q1 + q2
+        if s != 0.0:
+            return q0 / s, q1 / s, q2 / s
+    return b0, b1, b2
+
+
+@njit(cache=True, inline="always")
 def _lerp3(c, i0, i1, i2, b0, b1, b2):
     """Barycentric blend of three rows of an (n, 3) array."""
     return (b0 * c[i0, 0] + b1 * c[i1, 0] + b2 * c[i2, 0],
@@ -118,14 +134,8 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                     out[y, x, 2] = background[2]
                 continue
             i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
-            b1 = np.float64(lam1[y, x])
-            b2 = np.float64(lam2[y, x])
-            b0 = 1.0 - b1 - b2
-            if perspective:
-                q0, q1, q2 = b0 * inv_w[i0], b1 * inv_w[i1], b2 * inv_w[i2]
-                s = q0 + q1 + q2
-                if s != 0.0:
-                    b0, b1, b2 = q0 / s, q1 / s, q2 / s
+            b0, b1, b2 = _weights(lam1[y, x], lam2[y, x], inv_w[i0], inv_w[i1], inv_w[i2],
+                                  perspective)
             back = two_sided and facing[t] < 0
             if mode == FLAT:
                 r = fcol_p[t, 0] + fcol_s[t, 0]
@@ -187,14 +197,8 @@ def gather_pixels(tri, lam1, lam2, tri_offset, faces, inv_w, perspective, facing
             if t < 0 or t >= m:
                 continue
             i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
-            b1 = np.float64(lam1[y, x])
-            b2 = np.float64(lam2[y, x])
-            b0 = 1.0 - b1 - b2
-            if perspective:
-                q0, q1, q2 = b0 * inv_w[i0], b1 * inv_w[i1], b2 * inv_w[i2]
-                s = q0 + q1 + q2
-                if s != 0.0:
-                    b0, b1, b2 = q0 / s, q1 / s, q2 / s
+            b0, b1, b2 = _weights(lam1[y, x], lam2[y, x], inv_w[i0], inv_w[i1], inv_w[i2],
+                                  perspective)
             px, py, pz = _lerp3(P, i0, i1, i2, b0, b1, b2)
             nx, ny, nz = _lerp3(N, i0, i1, i2, b0, b1, b2)
             ln = math.sqrt(nx * nx + ny * ny + nz * nz)
