@@ -9,9 +9,10 @@ LP_NUM_THREADS=2; shadelab renders the same scene with ``shadelab.render``
 (warm: kernels compiled, the mesh's world-space copy cached). Also prints
 how many pixels of the two images agree, as a check that the scenes match.
 
-Numba's threads use its ``workqueue`` layer unless ``NUMBA_THREADING_LAYER``
-says otherwise: on a shared machine OpenMP's threads spin between the short
-parallel regions of a frame and make frames several times slower and erratic.
+Numba's default threading layer (OpenMP here) is the fastest on a quiet
+machine; on a shared one its threads spin between a frame's short parallel
+regions and make frames several times slower and erratic: there, run with
+``NUMBA_THREADING_LAYER=workqueue``.
 
 Run: python benchmarks/raster.py [--frames N] [--sizes 20000 200000 2000000]
 """
@@ -19,10 +20,8 @@ Run: python benchmarks/raster.py [--frames N] [--sizes 20000 200000 2000000]
 from __future__ import annotations
 
 import argparse
-import os
 import time
 
-os.environ.setdefault("NUMBA_THREADING_LAYER", "workqueue")   # before Numba is imported
 
 import numpy as np
 
