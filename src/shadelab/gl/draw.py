@@ -160,7 +160,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
                            cull=st.cull, ccw_front=st.ccw_front, depth_test=st.depth_test,
                            depth_func=st.depth_func, depth_write=st.depth_write,
                            top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
-                           scissor=st.scissor)
+                           scissor=st.scissor, barycentrics=False)   # planes interpolate
     y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
     _pl.mark_rows(vis.tri, off, m, y0, y1, seen)

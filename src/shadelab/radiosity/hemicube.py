@@ -125,7 +125,8 @@ class _Drawer:
             clip = self.homog @ (proj @ view).T
             cr = clip_triangles(clip, tri, buf.width, buf.height)
             buf.clear()
-            rasterize(cr.clip, cr.faces, buf.width, buf.height, buffers=buf)
+            rasterize(cr.clip, cr.faces, buf.width, buf.height, buffers=buf,
+                      barycentrics=False)     # only ids are read
             ids = buf.tri
             hit = ids >= 0
             pid = owner[cr.face_src[ids[hit]]]
