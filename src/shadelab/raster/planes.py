@@ -33,6 +33,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .shade import count_pixels as count_rows   # pixels of each row a draw owns
 from ..lighting.packing import ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR, \
     ATM_MODE, ATM_START
 
@@ -254,18 +255,6 @@ def compact(seen, slot):
         else:
             slot[t] = -1
     return k
-
-
-@njit(parallel=True, cache=True)
-def count_rows(tri, tri_offset, m, counts):
-    H, W = tri.shape
-    for y in prange(H):
-        c = 0
-        for x in range(W):
-            t = tri[y, x] - tri_offset
-            if t >= 0 and t < m:
-                c += 1
-        counts[y] = c
 
 
 @njit(parallel=True, cache=True)
