@@ -15,7 +15,9 @@ import math
 import time
 
 import numpy as np
-from numba import njit, prange
+from llvmlite import ir
+from numba import njit, prange, types
+from numba.extending import intrinsic
 
 from .bvh import F32_INF, STACK, STACK4, build_bvh, closest_hit4
 from .kernels import borrowed
@@ -171,10 +173,8 @@ class RayCaster:
         m = camera.view_matrix()
         t = np.empty((height, width))
         k = np.empty((height, width), np.int64)
-        if packets:
-            kernel, nodes = _cast_camera_packets, self.bvh.nodes
-        else:
-            kernel, nodes = _cast_camera, self.bvh.wide
+        kernel = _cast_camera_packets if packets else _cast_camera
+        nodes = self.bvh.wide
         kernel(nodes, nodes.view(np.int32), self.bvh.tris, self.bvh.order,
                np.asarray(camera.eye, np.float64), m[0, :3].copy(), m[1, :3].copy(),
                -m[2, :3].copy(), math.tan(math.radians(camera.fov) / 2),
@@ -182,139 +182,268 @@ class RayCaster:
         return t, k
 
 
-# ----------------------------------------------------------------------------- ray packets
+# ----------------------------------------------------------------------------- frustum packets
 PACKET = 4                     # 4 x 4 coherent camera rays traverse together
 NP = PACKET * PACKET
+_MARGIN = 0.01                 # pixels the packet frustum is widened by, against rounding
 
 
-@njit(cache=True, fastmath=True)
-def _packet_boxes(nodes, k, ox, oy, oz, ix, iy, iz, tmax, tnear):
-    """Entry distance of each packet ray into node ``k``'s box (inf for a miss);
-    returns the smallest (inf when no ray hits). One loop over the rays, free
-    of branches, so that LLVM vectorises it."""
-    lx, ly, lz = nodes[k, 0], nodes[k, 1], nodes[k, 2]
-    hx, hy, hz = nodes[k, 3], nodes[k, 4], nodes[k, 5]
-    best = np.float32(np.inf)
-    for r in range(NP):
-        tx0 = (lx - ox) * ix[r]
-        tx1 = (hx - ox) * ix[r]
-        ty0 = (ly - oy) * iy[r]
-        ty1 = (hy - oy) * iy[r]
-        tz0 = (lz - oz) * iz[r]
-        tz1 = (hz - oz) * iz[r]
-        tn = max(max(min(tx0, tx1), min(ty0, ty1)), max(min(tz0, tz1), np.float32(0.0)))
-        tf = min(min(max(tx0, tx1), max(ty0, ty1)), min(max(tz0, tz1), tmax[r]))
-        t = tn if tn <= tf else np.float32(np.inf)
-        tnear[r] = t
-        best = min(best, t)
-    return best
+@njit(cache=True, inline="always")
+def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz, eye):
+    """Row ``j`` of ``planes``: the plane through the eye spanned by directions
+    a and b, its normal turned towards direction m."""
+    nx = ay * bz - az * by
+    ny = az * bx - ax * bz
+    nz = ax * by - ay * bx
+    if nx * mx + ny * my + nz * mz < 0.0:
+        nx, ny, nz = -nx, -ny, -nz
+    planes[j, 0], planes[j, 1], planes[j, 2] = nx, ny, nz
+    planes[j, 3] = nx * eye[0] + ny * eye[1] + nz * eye[2]
 
 
-@njit(cache=True, fastmath=True)
-def _packet_tris(tris, first, cnt, ox, oy, oz, dx, dy, dz, tmax, kbest):
+@njit(cache=True, inline="always")
+def _frustum_planes(eye, s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, planes):
+    """The four side planes of the pyramid from ``eye`` holding every ray
+    through pixel centres ``x0..x1, y0..y1`` (widened by ``_MARGIN``):
+    ``planes[j] = (n, n . eye)`` with ``n`` pointing inwards, so a point
+    ``p`` is outside plane ``j`` when ``n . p < n . eye``."""
+    a0 = (2.0 * (x0 + 0.5 - _MARGIN) / width - 1.0) * tan_y * aspect
+    a1 = (2.0 * (x1 + 0.5 + _MARGIN) / width - 1.0) * tan_y * aspect
+    b0 = (1.0 - 2.0 * (y0 + 0.5 - _MARGIN) / height) * tan_y
+    b1 = (1.0 - 2.0 * (y1 + 0.5 + _MARGIN) / height) * tan_y
+    # the corner directions, in order around the rectangle
+    c0x, c0y, c0z = f[0] + a0 * s[0] + b0 * u[0], f[1] + a0 * s[1] + b0 * u[1], f[2] + a0 * s[2] + b0 * u[2]
+    c1x, c1y, c1z = f[0] + a1 * s[0] + b0 * u[0], f[1] + a1 * s[1] + b0 * u[1], f[2] + a1 * s[2] + b0 * u[2]
+    c2x, c2y, c2z = f[0] + a1 * s[0] + b1 * u[0], f[1] + a1 * s[1] + b1 * u[1], f[2] + a1 * s[2] + b1 * u[2]
+    c3x, c3y, c3z = f[0] + a0 * s[0] + b1 * u[0], f[1] + a0 * s[1] + b1 * u[1], f[2] + a0 * s[2] + b1 * u[2]
+    mx, my, mz = c0x + c2x, c0y + c2y, c0z + c2z
+    _plane(planes, 0, c0x, c0y, c0z, c1x, c1y, c1z, mx, my, mz, eye)
+    _plane(planes, 1, c1x, c1y, c1z, c2x, c2y, c2z, mx, my, mz, eye)
+    _plane(planes, 2, c2x, c2y, c2z, c3x, c3y, c3z, mx, my, mz, eye)
+    _plane(planes, 3, c3x, c3y, c3z, c0x, c0y, c0z, mx, my, mz, eye)
+
+
+@intrinsic
+def _frustum4(typingctx, wide, node, planes, eye, far2, out):
+    """The four children of wide node ``node`` against a packet's frustum, as
+    ``<4 x double>`` operations: a child is kept when its box is not empty,
+    not wholly behind one of the four ``planes`` (its corner farthest along
+    the inward normal is on the inside) and nearer to ``eye`` than
+    ``sqrt(far2)``. ``out[0:4]`` gets each child's squared distance from the
+    eye (no unit-speed ray from the eye reaches the box sooner); returns the
+    bit mask of the children kept. ``planes`` (4, 4) float64 rows
+    ``(n, n . eye)``, ``eye`` (3,) float64, ``out`` (4,) float64."""
+    sig = types.int32(wide, node, planes, eye, far2, out)
+
+    def codegen(context, builder, signature, args):
+        nodes = context.make_array(signature.args[0])(context, builder, args[0])
+        pl = context.make_array(signature.args[2])(context, builder, args[2])
+        ey = context.make_array(signature.args[3])(context, builder, args[3])
+        dest = context.make_array(signature.args[5])(context, builder, args[5])
+        i32, i64 = ir.IntType(32), ir.IntType(64)
+        f4, d4 = ir.VectorType(ir.FloatType(), 4), ir.VectorType(ir.DoubleType(), 4)
+        k = args[1]
+        k = builder.sext(k, i64) if k.type.width < 64 else k
+        row = builder.mul(k, ir.Constant(i64, 32))
+
+        def col(c):                     # four child values of column block c, as doubles
+            p = builder.gep(nodes.data, [builder.add(row, ir.Constant(i64, c))])
+            return builder.fpext(builder.load(builder.bitcast(p, f4.as_pointer()), align=4), d4)
+
+        def splat(x):
+            v = builder.insert_element(ir.Constant(d4, ir.Undefined), x, ir.Constant(i32, 0))
+            return builder.shuffle_vector(v, ir.Constant(d4, ir.Undefined),
+                                          ir.Constant(ir.VectorType(i32, 4), [0, 0, 0, 0]))
+
+        def scalar(arr, j):
+            return builder.load(builder.gep(arr.data, [ir.Constant(i64, j)]))
+
+        def vmin(a, b):
+            return builder.select(builder.fcmp_ordered("<", a, b), a, b)
+
+        def vmax(a, b):
+            return builder.select(builder.fcmp_ordered(">", a, b), a, b)
+
+        lo = [col(0), col(4), col(8)]
+        hi = [col(12), col(16), col(20)]
+        zero = ir.Constant(d4, [0.0] * 4)
+        keep = builder.fcmp_ordered("<=", lo[0], hi[0])
+        for j in range(4):
+            dot = None
+            for a in range(3):
+                n = splat(scalar(pl, 4 * j + a))
+                far_corner = builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a])
+                term = builder.fmul(n, far_corner)
+                dot = term if dot is None else builder.fadd(dot, term)
+            keep = builder.and_(keep, builder.fcmp_ordered(">=", dot, splat(scalar(pl, 4 * j + 3))))
+        d2 = None
+        for a in range(3):
+            e = splat(scalar(ey, a))
+            q = builder.fsub(vmin(vmax(e, lo[a]), hi[a]), e)
+            q2 = builder.fmul(q, q)
+            d2 = q2 if d2 is None else builder.fadd(d2, q2)
+        keep = builder.and_(keep, builder.fcmp_ordered("<", d2, splat(args[4])))
+        builder.store(d2, builder.bitcast(dest.data, d4.as_pointer()), align=8)
+        return builder.zext(builder.bitcast(keep, ir.IntType(4)), i32)
+    return sig, codegen
+
+
+@intrinsic
+def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
+    """Triangle ``k`` against all ``NP`` packet rays as ``<NP x float>``
+    operations (float32 Moller-Trumbore, no branches): where a ray hits it
+    nearer than ``tmax[r]``, ``tmax[r]`` and ``kbest[r]`` take the hit.
+    ``dx, dy, dz, tmax`` float32 and ``kbest`` int32 arrays of ``NP``;
+    LLVM does not vectorise the equivalent loop (the arrays may alias)."""
+    sig = types.void(tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest)
+
+    def codegen(context, builder, signature, args):
+        arr = {i: context.make_array(signature.args[i])(context, builder, args[i])
+               for i in (0, 5, 6, 7, 8, 9)}
+        i32, i64 = ir.IntType(32), ir.IntType(64)
+        f32 = ir.FloatType()
+        fv, iv = ir.VectorType(f32, NP), ir.VectorType(i32, NP)
+        kk = args[1]
+        kk = builder.sext(kk, i64) if kk.type.width < 64 else kk
+        row = builder.mul(kk, ir.Constant(i64, 9))
+
+        def tri(j):                     # a scalar of the triangle, on every lane
+            x = builder.load(builder.gep(arr[0].data, [builder.add(row, ir.Constant(i64, j))]))
+            return splat(x, fv)
+
+        def splat(x, vt):
+            v = builder.insert_element(ir.Constant(vt, ir.Undefined), x, ir.Constant(i32, 0))
+            return builder.shuffle_vector(v, ir.Constant(vt, ir.Undefined),
+                                          ir.Constant(ir.VectorType(i32, NP), [0] * NP))
+
+        def vec(i, vt):
+            return builder.load(builder.bitcast(arr[i].data, vt.as_pointer()), align=4)
+
+        def mul(a, b):
+            return builder.fmul(a, b)
+
+        def sub(a, b):
+            return builder.fsub(a, b)
+
+        def add(a, b):
+            return builder.fadd(a, b)
+
+        def dot(ax, ay, az, bx, by, bz):
+            return add(add(mul(ax, bx), mul(ay, by)), mul(az, bz))
+
+        v0x, v0y, v0z = tri(0), tri(1), tri(2)
+        e1x, e1y, e1z = tri(3), tri(4), tri(5)
+        e2x, e2y, e2z = tri(6), tri(7), tri(8)
+        dx, dy, dz = vec(5, fv), vec(6, fv), vec(7, fv)
+        tmax, kbest = vec(8, fv), vec(9, iv)
+        sx, sy, sz = sub(splat(args[2], fv), v0x), sub(splat(args[3], fv), v0y), sub(splat(args[4], fv), v0z)
+        px, py, pz = sub(mul(dy, e2z), mul(dz, e2y)), sub(mul(dz, e2x), mul(dx, e2z)), sub(mul(dx, e2y), mul(dy, e2x))
+        qx, qy, qz = sub(mul(sy, e1z), mul(sz, e1y)), sub(mul(sz, e1x), mul(sx, e1z)), sub(mul(sx, e1y), mul(sy, e1x))
+        det = dot(e1x, e1y, e1z, px, py, pz)
+        inv = builder.fdiv(ir.Constant(fv, [1.0] * NP), det)
+        u = mul(dot(sx, sy, sz, px, py, pz), inv)
+        v = mul(dot(dx, dy, dz, qx, qy, qz), inv)
+        t = mul(dot(e2x, e2y, e2z, qx, qy, qz), inv)
+        zero, one = ir.Constant(fv, [0.0] * NP), ir.Constant(fv, [1.0] * NP)
+        ok = builder.fcmp_ordered("!=", det, zero)
+        for c in (builder.fcmp_ordered(">=", u, zero), builder.fcmp_ordered(">=", v, zero),
+                  builder.fcmp_ordered("<=", add(u, v), one), builder.fcmp_ordered(">", t, zero),
+                  builder.fcmp_ordered("<", t, tmax)):
+            ok = builder.and_(ok, c)
+        builder.store(builder.select(ok, t, tmax), builder.bitcast(arr[8].data, fv.as_pointer()), align=4)
+        kv = splat(builder.trunc(kk, i32), iv)
+        builder.store(builder.select(ok, kv, kbest), builder.bitcast(arr[9].data, iv.as_pointer()), align=4)
+        return context.get_dummy_value()
+    return sig, codegen
+
+
+@njit(cache=True, inline="always")
+def _packet_leaf(tris, first, cnt, ox, oy, oz, dx, dy, dz, tmax, kbest):
+    """Every packet ray against triangles ``first .. first + cnt``."""
     for k in range(first, first + cnt):
-        v0x, v0y, v0z = tris[k, 0], tris[k, 1], tris[k, 2]
-        e1x, e1y, e1z = tris[k, 3], tris[k, 4], tris[k, 5]
-        e2x, e2y, e2z = tris[k, 6], tris[k, 7], tris[k, 8]
-        sx, sy, sz = ox - v0x, oy - v0y, oz - v0z
-        qx = sy * e1z - sz * e1y
-        qy = sz * e1x - sx * e1z
-        qz = sx * e1y - sy * e1x
-        tq = e2x * qx + e2y * qy + e2z * qz
-        for r in range(NP):
-            px = dy[r] * e2z - dz[r] * e2y
-            py = dz[r] * e2x - dx[r] * e2z
-            pz = dx[r] * e2y - dy[r] * e2x
-            det = e1x * px + e1y * py + e1z * pz
-            inv = np.float32(1.0) / det
-            u = (sx * px + sy * py + sz * pz) * inv
-            v = (dx[r] * qx + dy[r] * qy + dz[r] * qz) * inv
-            t = tq * inv
-            ok = (det != 0) & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0) & (t < tmax[r])
-            tmax[r] = t if ok else tmax[r]
-            kbest[r] = k if ok else kbest[r]
+        _tri_lanes(tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest)
+
+
+@njit(cache=True, inline="always", fastmath={"nnan", "ninf", "nsz"})
+def _farthest(tmax):
+    m = tmax[0]
+    for r in range(1, NP):
+        m = max(m, tmax[r])
+    return m
 
 
 @njit(cache=True)
-def _packet_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out,
-                 x0, y0, size):
-    bn, bi, bt = borrowed(nodes), borrowed(ints), borrowed(tris)
+def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
+                 k_out, x0, y0, size):
+    """The 4 x 4 packets of one ``size`` x ``size`` tile of camera rays."""
     dx = np.empty(NP, np.float32)
     dy = np.empty(NP, np.float32)
     dz = np.empty(NP, np.float32)
-    ix = np.empty(NP, np.float32)
-    iy = np.empty(NP, np.float32)
-    iz = np.empty(NP, np.float32)
     tmax = np.empty(NP, np.float32)
     kbest = np.empty(NP, np.int32)
-    t0 = np.empty(NP, np.float32)
-    t1 = np.empty(NP, np.float32)
-    stack = np.empty(STACK, np.int32)
-    tstack = np.empty(STACK, np.float32)
-    # borrowed views: the per-node calls below pass them without reference counting
-    dx, dy, dz, ix, iy, iz = (borrowed(dx), borrowed(dy), borrowed(dz), borrowed(ix), borrowed(iy),
-                              borrowed(iz))
-    tmax, kbest, t0, t1 = borrowed(tmax), borrowed(kbest), borrowed(t0), borrowed(t1)
+    planes = np.empty((4, 4))
+    eye3 = eye.copy()
+    d2 = np.empty(4)
+    ca = np.empty(PACKET)
+    cb = np.empty(PACKET)
+    sref = np.empty(STACK4, np.int32)
+    scnt = np.empty(STACK4, np.int32)
+    st = np.empty(STACK4)
+    # borrowed views: the inlined helpers take them without reference counting
+    bw, bi, bt = borrowed(wide), borrowed(wints), borrowed(tris)
+    dx, dy, dz, tmax, kbest = borrowed(dx), borrowed(dy), borrowed(dz), borrowed(tmax), borrowed(kbest)
+    planes, sref, scnt, st = borrowed(planes), borrowed(sref), borrowed(scnt), borrowed(st)
+    eye3, d2, ca, cb = borrowed(eye3), borrowed(d2), borrowed(ca), borrowed(cb)
     ox, oy, oz = np.float32(eye[0]), np.float32(eye[1]), np.float32(eye[2])
     for py0 in range(y0, min(y0 + size, height), PACKET):
         for px0 in range(x0, min(x0 + size, width), PACKET):
+            px1, py1 = min(px0 + PACKET, width) - 1, min(py0 + PACKET, height) - 1
+            for j in range(PACKET):
+                ca[j] = (2.0 * (min(px0 + j, px1) + 0.5) / width - 1.0) * tan_y * aspect
+                cb[j] = (1.0 - 2.0 * (min(py0 + j, py1) + 0.5) / height) * tan_y
             for r in range(NP):
-                x = min(px0 + r % PACKET, width - 1)
-                y = min(py0 + r // PACKET, height - 1)
-                a = (2.0 * (x + 0.5) / width - 1.0) * tan_y * aspect
-                b = (1.0 - 2.0 * (y + 0.5) / height) * tan_y
+                a, b = ca[r % PACKET], cb[r // PACKET]
                 ddx = f[0] + a * s[0] + b * u[0]
                 ddy = f[1] + a * s[1] + b * u[1]
                 ddz = f[2] + a * s[2] + b * u[2]
-                dl = math.sqrt(ddx * ddx + ddy * ddy + ddz * ddz)
-                ddx, ddy, ddz = ddx / dl, ddy / dl, ddz / dl
-                dx[r], dy[r], dz[r] = ddx, ddy, ddz
-                ix[r] = 1.0 / ddx if abs(ddx) > 1e-30 else 1e30
-                iy[r] = 1.0 / ddy if abs(ddy) > 1e-30 else 1e30
-                iz[r] = 1.0 / ddz if abs(ddz) > 1e-30 else 1e30
+                il = 1.0 / math.sqrt(ddx * ddx + ddy * ddy + ddz * ddz)
+                dx[r], dy[r], dz[r] = ddx * il, ddy * il, ddz * il
                 tmax[r] = np.inf
                 kbest[r] = -1
-            if _packet_boxes(bn, 0, ox, oy, oz, ix, iy, iz, tmax, t0) < np.inf:
-                node = 0
-                sp = 0
-                while True:
-                    cnt = bi[node, 7]
-                    if cnt > 0:
-                        _packet_tris(bt, bi[node, 6], cnt, ox, oy, oz, dx, dy, dz, tmax, kbest)
-                    else:
-                        c0 = bi[node, 6]
-                        n0 = _packet_boxes(bn, c0, ox, oy, oz, ix, iy, iz, tmax, t0)
-                        n1 = _packet_boxes(bn, c0 + 1, ox, oy, oz, ix, iy, iz, tmax, t1)
-                        if n0 < np.inf and n1 < np.inf:
-                            if n1 < n0:
-                                stack[sp] = c0
-                                tstack[sp] = n0
-                                node = c0 + 1
-                            else:
-                                stack[sp] = c0 + 1
-                                tstack[sp] = n1
-                                node = c0
-                            sp += 1
-                            continue
-                        if n0 < np.inf:
-                            node = c0
-                            continue
-                        if n1 < np.inf:
-                            node = c0 + 1
-                            continue
-                    # pop the next node some ray could still hit in front of its hit
-                    tfar = tmax[0]
-                    for r in range(1, NP):
-                        tfar = max(tfar, tmax[r])
-                    found = False
-                    while sp > 0:
+            _frustum_planes(eye, s, u, f, tan_y, aspect, width, height, px0, py0, px1, py1, planes)
+            far2 = np.inf
+            ref, cnt, sp = 0, 0, 0
+            while True:
+                if cnt > 0:
+                    _packet_leaf(bt, ref, cnt, ox, oy, oz, dx, dy, dz, tmax, kbest)
+                    far = np.float64(_farthest(tmax))
+                    far2 = far * far
+                else:
+                    # children in the frustum and nearer than some ray's hit, nearest on top
+                    mask = _frustum4(bw, ref, planes, eye3, far2, d2)
+                    if mask != 0:
+                        base = sp
+                        for c in range(4):
+                            if (mask >> c) & 1:
+                                dist = d2[c]
+                                j = sp
+                                while j > base and st[j - 1] < dist:
+                                    st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
+                                    j -= 1
+                                st[j], sref[j], scnt[j] = dist, bi[ref, 24 + c], bi[ref, 28 + c]
+                                sp += 1
                         sp -= 1
-                        if tstack[sp] < tfar:
-                            node = stack[sp]
-                            found = True
-                            break
-                    if not found:
+                        ref, cnt = sref[sp], scnt[sp]
+                        continue
+                found = False
+                while sp > 0:
+                    sp -= 1
+                    if st[sp] < far2:
+                        ref, cnt = sref[sp], scnt[sp]
+                        found = True
                         break
+                if not found:
+                    break
             for r in range(NP):
                 x = px0 + r % PACKET
                 y = py0 + r // PACKET
@@ -325,11 +454,12 @@ def _packet_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, h
 
 
 @njit(cache=True, parallel=True)
-def _cast_camera_packets(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height,
+def _cast_camera_packets(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height,
                          t_out, k_out):
-    size = 32
+    """Camera rays in 4 x 4 frustum packets on the 4-wide BVH, 16 x 16 tiles."""
+    size = 16
     tiles_x = (width + size - 1) // size
     n_tiles = tiles_x * ((height + size - 1) // size)
     for tile in prange(n_tiles):
-        _packet_tile(nodes, ints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
+        _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
                      k_out, (tile % tiles_x) * size, (tile // tiles_x) * size, size)
