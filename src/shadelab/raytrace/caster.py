@@ -183,30 +183,29 @@ class RayCaster:
 
 
 # ----------------------------------------------------------------------------- frustum packets
-PACKET = 4                     # 4 x 4 coherent camera rays traverse together
-NP = PACKET * PACKET
-_MARGIN = 0.01                 # pixels the packet frustum is widened by, against rounding
+PACKET_W, PACKET_H = 4, 4      # a packet: 4 x 4 coherent camera rays that traverse together
+NP = PACKET_W * PACKET_H
+_MARGIN = 0.05                 # pixels the packet frustum is widened by, against rounding
 
 
 @njit(cache=True, inline="always")
-def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz, eye):
-    """Row ``j`` of ``planes``: the plane through the eye spanned by directions
-    a and b, its normal turned towards direction m."""
+def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz):
+    """Row ``j`` of ``planes``: the normal of the plane through the eye spanned
+    by directions a and b, turned towards direction m."""
     nx = ay * bz - az * by
     ny = az * bx - ax * bz
     nz = ax * by - ay * bx
     if nx * mx + ny * my + nz * mz < 0.0:
         nx, ny, nz = -nx, -ny, -nz
     planes[j, 0], planes[j, 1], planes[j, 2] = nx, ny, nz
-    planes[j, 3] = nx * eye[0] + ny * eye[1] + nz * eye[2]
 
 
 @njit(cache=True, inline="always")
-def _frustum_planes(eye, s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, planes):
-    """The four side planes of the pyramid from ``eye`` holding every ray
-    through pixel centres ``x0..x1, y0..y1`` (widened by ``_MARGIN``):
-    ``planes[j] = (n, n . eye)`` with ``n`` pointing inwards, so a point
-    ``p`` is outside plane ``j`` when ``n . p < n . eye``."""
+def _frustum_planes(s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, planes):
+    """The inward normals (4, 3) of the four side planes of the pyramid from
+    the eye that holds every ray through pixel centres ``x0..x1, y0..y1``
+    (widened by ``_MARGIN``): a point ``p`` is outside plane ``j`` when
+    ``planes[j] . (p - eye) < 0``."""
     a0 = (2.0 * (x0 + 0.5 - _MARGIN) / width - 1.0) * tan_y * aspect
     a1 = (2.0 * (x1 + 0.5 + _MARGIN) / width - 1.0) * tan_y * aspect
     b0 = (1.0 - 2.0 * (y0 + 0.5 - _MARGIN) / height) * tan_y
@@ -217,22 +216,22 @@ def _frustum_planes(eye, s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, 
     c2x, c2y, c2z = f[0] + a1 * s[0] + b1 * u[0], f[1] + a1 * s[1] + b1 * u[1], f[2] + a1 * s[2] + b1 * u[2]
     c3x, c3y, c3z = f[0] + a0 * s[0] + b1 * u[0], f[1] + a0 * s[1] + b1 * u[1], f[2] + a0 * s[2] + b1 * u[2]
     mx, my, mz = c0x + c2x, c0y + c2y, c0z + c2z
-    _plane(planes, 0, c0x, c0y, c0z, c1x, c1y, c1z, mx, my, mz, eye)
-    _plane(planes, 1, c1x, c1y, c1z, c2x, c2y, c2z, mx, my, mz, eye)
-    _plane(planes, 2, c2x, c2y, c2z, c3x, c3y, c3z, mx, my, mz, eye)
-    _plane(planes, 3, c3x, c3y, c3z, c0x, c0y, c0z, mx, my, mz, eye)
+    _plane(planes, 0, c0x, c0y, c0z, c1x, c1y, c1z, mx, my, mz)
+    _plane(planes, 1, c1x, c1y, c1z, c2x, c2y, c2z, mx, my, mz)
+    _plane(planes, 2, c2x, c2y, c2z, c3x, c3y, c3z, mx, my, mz)
+    _plane(planes, 3, c3x, c3y, c3z, c0x, c0y, c0z, mx, my, mz)
 
 
 @intrinsic
 def _frustum4(typingctx, wide, node, planes, eye, far2, out):
     """The four children of wide node ``node`` against a packet's frustum, as
-    ``<4 x double>`` operations: a child is kept when its box is not empty,
+    ``<4 x float>`` operations: a child is kept when its box is not empty,
     not wholly behind one of the four ``planes`` (its corner farthest along
-    the inward normal is on the inside) and nearer to ``eye`` than
-    ``sqrt(far2)``. ``out[0:4]`` gets each child's squared distance from the
-    eye (no unit-speed ray from the eye reaches the box sooner); returns the
-    bit mask of the children kept. ``planes`` (4, 4) float64 rows
-    ``(n, n . eye)``, ``eye`` (3,) float64, ``out`` (4,) float64."""
+    the inward normal ``n`` has ``n . (corner - eye) >= 0``) and nearer to
+    ``eye`` than ``sqrt(far2)``. ``out[0:4]`` gets each child's squared
+    distance from the eye (no unit-speed ray from the eye reaches the box
+    sooner); returns the bit mask of the children kept. All float32:
+    ``planes`` (4, 3), ``eye`` (3,), ``out`` (4,)."""
     sig = types.int32(wide, node, planes, eye, far2, out)
 
     def codegen(context, builder, signature, args):
@@ -241,18 +240,18 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
         ey = context.make_array(signature.args[3])(context, builder, args[3])
         dest = context.make_array(signature.args[5])(context, builder, args[5])
         i32, i64 = ir.IntType(32), ir.IntType(64)
-        f4, d4 = ir.VectorType(ir.FloatType(), 4), ir.VectorType(ir.DoubleType(), 4)
+        f4 = ir.VectorType(ir.FloatType(), 4)
         k = args[1]
         k = builder.sext(k, i64) if k.type.width < 64 else k
         row = builder.mul(k, ir.Constant(i64, 32))
 
-        def col(c):                     # four child values of column block c, as doubles
+        def col(c):                     # the four children's values of column block c
             p = builder.gep(nodes.data, [builder.add(row, ir.Constant(i64, c))])
-            return builder.fpext(builder.load(builder.bitcast(p, f4.as_pointer()), align=4), d4)
+            return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
 
         def splat(x):
-            v = builder.insert_element(ir.Constant(d4, ir.Undefined), x, ir.Constant(i32, 0))
-            return builder.shuffle_vector(v, ir.Constant(d4, ir.Undefined),
+            v = builder.insert_element(ir.Constant(f4, ir.Undefined), x, ir.Constant(i32, 0))
+            return builder.shuffle_vector(v, ir.Constant(f4, ir.Undefined),
                                           ir.Constant(ir.VectorType(i32, 4), [0, 0, 0, 0]))
 
         def scalar(arr, j):
@@ -264,26 +263,26 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
         def vmax(a, b):
             return builder.select(builder.fcmp_ordered(">", a, b), a, b)
 
-        lo = [col(0), col(4), col(8)]
-        hi = [col(12), col(16), col(20)]
-        zero = ir.Constant(d4, [0.0] * 4)
+        e = [splat(scalar(ey, a)) for a in range(3)]
+        # box corners relative to the eye: exact to one rounding, whatever the scene's offset
+        lo = [builder.fsub(col(4 * a), e[a]) for a in range(3)]
+        hi = [builder.fsub(col(12 + 4 * a), e[a]) for a in range(3)]
+        zero = ir.Constant(f4, [0.0] * 4)
         keep = builder.fcmp_ordered("<=", lo[0], hi[0])
         for j in range(4):
             dot = None
             for a in range(3):
-                n = splat(scalar(pl, 4 * j + a))
-                far_corner = builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a])
-                term = builder.fmul(n, far_corner)
+                n = splat(scalar(pl, 3 * j + a))
+                term = builder.fmul(n, builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a]))
                 dot = term if dot is None else builder.fadd(dot, term)
-            keep = builder.and_(keep, builder.fcmp_ordered(">=", dot, splat(scalar(pl, 4 * j + 3))))
+            keep = builder.and_(keep, builder.fcmp_ordered(">=", dot, zero))
         d2 = None
         for a in range(3):
-            e = splat(scalar(ey, a))
-            q = builder.fsub(vmin(vmax(e, lo[a]), hi[a]), e)
+            q = vmin(vmax(zero, lo[a]), hi[a])
             q2 = builder.fmul(q, q)
             d2 = q2 if d2 is None else builder.fadd(d2, q2)
         keep = builder.and_(keep, builder.fcmp_ordered("<", d2, splat(args[4])))
-        builder.store(d2, builder.bitcast(dest.data, d4.as_pointer()), align=8)
+        builder.store(d2, builder.bitcast(dest.data, f4.as_pointer()), align=4)
         return builder.zext(builder.bitcast(keep, ir.IntType(4)), i32)
     return sig, codegen
 
@@ -381,28 +380,29 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
     dz = np.empty(NP, np.float32)
     tmax = np.empty(NP, np.float32)
     kbest = np.empty(NP, np.int32)
-    planes = np.empty((4, 4))
-    eye3 = eye.copy()
-    d2 = np.empty(4)
-    ca = np.empty(PACKET)
-    cb = np.empty(PACKET)
+    planes = np.empty((4, 3), np.float32)
+    eye3 = eye.astype(np.float32)        # the rays' origin, which the planes pass through
+    d2 = np.empty(4, np.float32)
+    ca = np.empty(PACKET_W)
+    cb = np.empty(PACKET_H)
     sref = np.empty(STACK4, np.int32)
     scnt = np.empty(STACK4, np.int32)
-    st = np.empty(STACK4)
+    st = np.empty(STACK4, np.float32)
     # borrowed views: the inlined helpers take them without reference counting
     bw, bi, bt = borrowed(wide), borrowed(wints), borrowed(tris)
     dx, dy, dz, tmax, kbest = borrowed(dx), borrowed(dy), borrowed(dz), borrowed(tmax), borrowed(kbest)
     planes, sref, scnt, st = borrowed(planes), borrowed(sref), borrowed(scnt), borrowed(st)
     eye3, d2, ca, cb = borrowed(eye3), borrowed(d2), borrowed(ca), borrowed(cb)
     ox, oy, oz = np.float32(eye[0]), np.float32(eye[1]), np.float32(eye[2])
-    for py0 in range(y0, min(y0 + size, height), PACKET):
-        for px0 in range(x0, min(x0 + size, width), PACKET):
-            px1, py1 = min(px0 + PACKET, width) - 1, min(py0 + PACKET, height) - 1
-            for j in range(PACKET):
+    for py0 in range(y0, min(y0 + size, height), PACKET_H):
+        for px0 in range(x0, min(x0 + size, width), PACKET_W):
+            px1, py1 = min(px0 + PACKET_W, width) - 1, min(py0 + PACKET_H, height) - 1
+            for j in range(PACKET_W):
                 ca[j] = (2.0 * (min(px0 + j, px1) + 0.5) / width - 1.0) * tan_y * aspect
+            for j in range(PACKET_H):
                 cb[j] = (1.0 - 2.0 * (min(py0 + j, py1) + 0.5) / height) * tan_y
             for r in range(NP):
-                a, b = ca[r % PACKET], cb[r // PACKET]
+                a, b = ca[r % PACKET_W], cb[r // PACKET_W]
                 ddx = f[0] + a * s[0] + b * u[0]
                 ddy = f[1] + a * s[1] + b * u[1]
                 ddz = f[2] + a * s[2] + b * u[2]
@@ -410,13 +410,13 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                 dx[r], dy[r], dz[r] = ddx * il, ddy * il, ddz * il
                 tmax[r] = np.inf
                 kbest[r] = -1
-            _frustum_planes(eye, s, u, f, tan_y, aspect, width, height, px0, py0, px1, py1, planes)
-            far2 = np.inf
+            _frustum_planes(s, u, f, tan_y, aspect, width, height, px0, py0, px1, py1, planes)
+            far2 = F32_INF
             ref, cnt, sp = 0, 0, 0
             while True:
                 if cnt > 0:
                     _packet_leaf(bt, ref, cnt, ox, oy, oz, dx, dy, dz, tmax, kbest)
-                    far = np.float64(_farthest(tmax))
+                    far = _farthest(tmax)
                     far2 = far * far
                 else:
                     # children in the frustum and nearer than some ray's hit, nearest on top
@@ -445,8 +445,8 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                 if not found:
                     break
             for r in range(NP):
-                x = px0 + r % PACKET
-                y = py0 + r // PACKET
+                x = px0 + r % PACKET_W
+                y = py0 + r // PACKET_W
                 if x < width and y < height:
                     k = kbest[r]
                     t_out[y, x] = tmax[r] if k >= 0 else np.inf
