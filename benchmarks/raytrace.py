@@ -10,7 +10,10 @@ Target: shadelab's trace time at most 0.5x POV-Ray's.
 Part 2 casts coherent primary rays (a camera filling its view with a
 1M-triangle mesh) and random rays (origins inside it, uniform directions)
 with our BVH and, when ``embreex`` is installed, with Embree; it reports
-Mrays/s and the build times. Target: 15 Mrays/s for primary rays.
+Mrays/s and the build times. Primary rays run three ways: as ray arrays
+(one ray at a time), and made inside the kernel one at a time or in 4 x 4
+frustum packets (``RayCaster.cast_camera``). Target: 15 Mrays/s for primary
+rays.
 
     python benchmarks/raytrace.py [--threads 2] [--repeat 3] [--quick] [--part casting]
 
@@ -162,11 +165,18 @@ def casting_part():
               f"| {hit[eng]:.1%} |")
         if eng == "shadelab":
             for packets, kind in ((False, "4-wide BVH, one ray at a time"),
-                                  (True, "binary BVH, 4x4 packets")):
+                                  (True, "4-wide BVH, 4x4 frustum packets")):
                 cw, cc = rate((f"camera{int(packets)}", "primary"))
                 print(f"| shadelab (camera rays made in the kernel, {kind}) | | {cw:.2f} ({cc:.2f}) "
                       "| | |")
-    print("\ntarget: 15 Mrays/s for primary rays")
+    best_w, best_c = rate(("camera1", "primary"))
+    line = (f"\nprimary rays, frustum packets: **{best_w:.2f} Mrays/s** on {ARGS.threads} threads "
+            f"(target 15: {'met' if best_w >= 15 else 'not met'}); "
+            f"{best_w / rate(('shadelab', 'primary'))[0]:.2f}x our ray arrays")
+    if "embree" in casters:
+        line += (f", {best_w / rate(('embree', 'primary'))[0]:.2f}x Embree's rate and "
+                 f"{best_c / rate(('embree', 'primary'))[1]:.2f}x per CPU-second")
+    print(line)
 
 
 if __name__ == "__main__":

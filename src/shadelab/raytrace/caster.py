@@ -1,7 +1,8 @@
 """Ray casting against a triangle mesh behind one interface, with two engines.
 
 ``RayCaster(vertices, faces, engine="shadelab")`` builds our SAH BVH and
-casts on its 4-wide collapse (``bvh.closest_hit4``);
+casts on its 4-wide collapse (``bvh.closest_hit4``; camera rays in 4 x 4
+frustum packets, :meth:`RayCaster.cast_camera`);
 ``engine="embree"`` uses Intel Embree through ``embreex`` when it is
 installed. Both answer :meth:`RayCaster.intersect` with the same arrays, so
 the benchmark measures them on equal terms. The Whitted integrator itself
@@ -162,11 +163,22 @@ class RayCaster:
         return t, k
 
     def cast_camera(self, camera, width, height, packets: bool = True):
-        """Primary rays of a perspective camera generated inside the kernel:
-        (t, triangle) arrays of shape (H, W). Our engine only. ``packets``:
-        4 x 4 rays traverse the binary BVH together (one node fetch for sixteen
-        rays); else one ray at a time on the 4-wide BVH (``BVH.wide``), which
-        is the faster of the two on a large mesh (``benchmarks/raytrace.py``)."""
+        """Primary rays of a perspective camera, through pixel centres, made
+        inside the kernel: (t, triangle) arrays of shape (H, W), as
+        :meth:`intersect` gives them. ``packets``: 4 x 4 neighbouring rays
+        traverse the 4-wide BVH together, culled by their frustum (four
+        planes through the eye) and by the farthest of their current hits,
+        with the triangle tests run on all sixteen rays at once (the fast
+        path, about 3x one ray at a time on a 1M-triangle mesh,
+        ``benchmarks/raytrace.py``); else one ray at a time. Embree's engine
+        casts the same rays as ray arrays."""
+        if not getattr(camera, "is_perspective", True):
+            raise ValueError("cast_camera: expected a perspective camera (camera rays share the eye); "
+                             "cast orthographic rays with intersect()")
+        for name, n in (("width", width), ("height", height)):
+            if isinstance(n, bool) or int(n) != n or n < 1:
+                raise ValueError(f"cast_camera: {name}: expected an integer >= 1, got {n!r}")
+        width, height = int(width), int(height)
         if self.engine != "shadelab":
             t, k = self.intersect(*camera_rays(camera, width, height))
             return t.reshape(height, width), k.reshape(height, width)
