@@ -21,6 +21,8 @@ Window coordinates here are OpenGL's: x right, y up, row 0 at the bottom.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import get_num_threads, njit, prange
 
@@ -119,6 +121,9 @@ def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
                 pos[b] += 1
 
 
+SPAN_MIN_WIDTH = 8      # bounding boxes at least this wide (pixels - 1) rasterize by row spans
+
+
 @njit(cache=True, inline="always")
 def _depth_pass(func, z, zbuf):
     if func == LESS:
@@ -187,33 +192,90 @@ def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, dep
             dzc = zc - za
             s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
             tid = np.int32(t + tri_offset)
+            # Narrow triangles test every pixel of their box; wide ones find each row's
+            # span from the edge values (x = px_lo + j is inside edge k iff
+            # w_k - j * s_k >= 0), which skips the box's empty corners.
+            if px_hi - px_lo < SPAN_MIN_WIDTH:
+                for py in range(py_lo, py_hi + 1):
+                    sy = py * ONE + HALF
+                    # edge values with the fill-rule bias folded in: inside iff all >= 0
+                    w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
+                    w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
+                    w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
+                    for px in range(px_lo, px_hi + 1):
+                        if (w0 | w1 | w2) >= 0:          # no sign bit set
+                            _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
+                                   dzc, swapped, tid, depth_test, depth_func, depth_write, write_lam,
+                                   depth, tri_id, lam1, lam2)
+                        w0 -= s0
+                        w1 -= s1
+                        w2 -= s2
+                continue
+            r0, r1, r2 = _recip(s0), _recip(s1), _recip(s2)
             for py in range(py_lo, py_hi + 1):
                 sy = py * ONE + HALF
-                # edge values with the fill-rule bias folded in: inside iff all >= 0
                 w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
                 w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
                 w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
-                for px in range(px_lo, px_hi + 1):
-                    if (w0 | w1 | w2) >= 0:          # no sign bit set
-                        l_b = (w1 - bias1) * inv_area
-                        l_c = (w2 - bias2) * inv_area
-                        z = za + l_b * dzb + l_c * dzc
-                        if z >= 0.0 and z <= 1.0:
-                            zf = np.float32(z)
-                            if not depth_test or _depth_pass(depth_func, zf, depth[py, px]):
-                                if depth_write:
-                                    depth[py, px] = zf
-                                tri_id[py, px] = tid
-                                if write_lam:
-                                    if swapped:
-                                        lam1[py, px] = l_c
-                                        lam2[py, px] = l_b
-                                    else:
-                                        lam1[py, px] = l_b
-                                        lam2[py, px] = l_c
-                    w0 -= s0
+                j_lo, j_hi = 0, px_hi - px_lo
+                j_lo, j_hi = _edge_span(w0, s0, r0, j_lo, j_hi)
+                j_lo, j_hi = _edge_span(w1, s1, r1, j_lo, j_hi)
+                j_lo, j_hi = _edge_span(w2, s2, r2, j_lo, j_hi)
+                w1 -= j_lo * s1
+                w2 -= j_lo * s2
+                for px in range(px_lo + j_lo, px_lo + j_hi + 1):
+                    _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb, dzc,
+                           swapped, tid, depth_test, depth_func, depth_write, write_lam,
+                           depth, tri_id, lam1, lam2)
                     w1 -= s1
                     w2 -= s2
+
+
+@njit(cache=True, inline="always")
+def _pixel(py, px, l_b, l_c, za, dzb, dzc, swapped, tid, depth_test, depth_func, depth_write,
+           write_lam, depth, tri_id, lam1, lam2):
+    """One covered pixel: depth from the screen-space barycentrics, the depth
+    test, then the visibility-buffer writes."""
+    z = za + l_b * dzb + l_c * dzc
+    if z >= 0.0 and z <= 1.0:
+        zf = np.float32(z)
+        if not depth_test or _depth_pass(depth_func, zf, depth[py, px]):
+            if depth_write:
+                depth[py, px] = zf
+            tri_id[py, px] = tid
+            if write_lam:
+                if swapped:
+                    lam1[py, px] = l_c
+                    lam2[py, px] = l_b
+                else:
+                    lam1[py, px] = l_b
+                    lam2[py, px] = l_c
+
+
+@njit(cache=True, inline="always")
+def _recip(s):
+    return 1.0 / s if s != 0 else 0.0
+
+
+@njit(cache=True, inline="always")
+def _edge_span(w, s, r, j_lo, j_hi):
+    """Narrow ``[j_lo, j_hi]`` to the steps ``j`` with ``w - j * s >= 0``
+    (integers; ``r`` = 1 / s as a float, a first guess corrected exactly)."""
+    if s == 0:
+        return (j_lo, j_hi) if w >= 0 else (1, 0)
+    j = np.int64(math.floor(w * r))
+    # the float guess can be one off either way: settle it in integers
+    if s > 0:           # w falls along the row: inside up to the last j with w - j s >= 0
+        while w - (j + 1) * s >= 0:
+            j += 1
+        while w - j * s < 0:
+            j -= 1
+        return j_lo, min(j_hi, j)
+    while w - (j - 1) * s >= 0:   # w rises: inside from the first such j
+        j -= 1
+    while w - j * s < 0:
+        j += 1
+    return max(j_lo, j), j_hi
 
 
 def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.0),
