@@ -79,7 +79,7 @@ def test_gouraud_misses_a_highlight_inside_a_polygon():
     assert fl <= ph
 
 
-def _fog_plane(perspective):
+def _fog_plane(perspective, shading="gouraud"):
     """A floor plane seen at a grazing angle, coloured only by linear fog of
     the eye-plane distance: pixel = (end - |z_eye|) / (end - start)."""
     sc = Scene(camera=Camera(eye=(0, 1, 0), target=(0, 1 - math.tan(math.radians(25)), -1), fov=50,
@@ -89,7 +89,7 @@ def _fog_plane(perspective):
     v = np.array([[-20, 0, 2], [20, 0, 2], [20, 0, -40], [-20, 0, -40.0]])
     sc.add(Mesh(v, [[0, 1, 2], [0, 2, 3]], np.tile([0, 1.0, 0], (4, 1))),
            Material(ambient=0, diffuse=0, emission=(1, 1, 1)))
-    img = shadelab.render(sc, 96, 72, shading="gouraud", perspective_correct=perspective)
+    img = shadelab.render(sc, 96, 72, shading=shading, perspective_correct=perspective)
     # exact |z_eye| at each pixel centre by ray-plane intersection
     view = sc.camera.view_matrix()
     t = math.tan(math.radians(25))
@@ -104,8 +104,9 @@ def _fog_plane(perspective):
     return img, expect
 
 
-def test_perspective_correct_interpolation_is_exact():
-    img, expect = _fog_plane(True)
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_perspective_correct_interpolation_is_exact(shading):
+    img, expect = _fog_plane(True, shading)
     cov = img.coverage
     assert cov.sum() > 2000
     assert np.abs(img.color[cov, 0] - expect[cov]).max() < 1e-3    # 8 bits is 3.9e-3
@@ -159,3 +160,20 @@ def test_geometry_through_the_eye_plane_renders():
     sc.add(Mesh(v, [[0, 1, 2], [0, 2, 3]], np.tile([0, 1.0, 0], (4, 1))))
     img = shadelab.render(sc, 40, 30)
     assert img.coverage[-1].all() and not img.coverage[0].any()
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_separate_specular_adds_the_same_highlight(shading):
+    """Without texturing, OpenGL's separate specular colour changes nothing while
+    no sum overflows: the secondary colour is interpolated and added back."""
+    images = []
+    for separate in (False, True):
+        sc = Scene(camera=Camera(eye=(0, 0, 3), target=(0, 0, 0), fov=40),
+                   lights=[PointLight((2, 2, 3))],
+                   light_model=LightModel(ambient=0.1, separate_specular=separate))
+        sc.add(uv_sphere(1.0, 32, 16), Material(diffuse=(0.5, 0.2, 0.2), specular=(0.4, 0.4, 0.4),
+                                                shininess=20))
+        images.append(shadelab.render(sc, 80, 60, shading=shading).color)
+    assert images[0].max() < 1.0                      # no overflow: the two must agree
+    assert np.abs(images[0] - images[1]).max() < 1e-6
+    assert images[1][..., 2].max() > 0.3              # blue comes only from the highlight

@@ -14,8 +14,8 @@ import time
 import numpy as np
 
 from ..lighting.kernels import shade_batch
-from ..lighting.packing import (CM_NONE, OVERFLOW, pack_atmosphere, pack_lights, pack_materials,
-                                pack_model)
+from ..lighting.packing import (ATM_MODE, CM_NONE, OVERFLOW, pack_atmosphere, pack_lights,
+                                pack_materials, pack_model)
 from .clip import clip_triangles
 from .image import Image
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE, VisBuffer, fill_rgb, rasterize
@@ -118,8 +118,10 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
     faces = cr.faces
     fmat = np.ascontiguousarray(np.asarray(fmat, np.int32)[cr.face_src])
     m = len(faces)
+    # flat shading without fog reads no barycentrics: the rasterizer need not write them
+    barycentrics = not (mode == FLAT and atmosphere[ATM_MODE] == 0.0)
     buffers, verts = rasterize(cr.clip, faces, W, H, viewport=viewport, cull=CULLS.get(cull, cull),
-                               buffers=buffers,
+                               buffers=buffers, barycentrics=barycentrics,
                                ccw_front=ccw_front, depth_test=depth_test, depth_func=depth_func,
                                depth_write=depth_write, top_is_ymax=top_is_ymax,
                                tri_offset=tri_offset, depth_range=depth_range)
@@ -181,9 +183,10 @@ def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
                    cols, cm_mode, lights, mats, back_offset, model, atmosphere, background, bg,
                    color_out)
         return m
+    secondary = bool(fs.any()) if mode == FLAT else bool(vfs.any() or vbs.any())
     resolve(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w, mode,
             bool(perspective_correct), verts.facing, bool(two_sided), vfp, vfs, vbp, vbs, fp, fs,
-            P, int(model[OVERFLOW]), atmosphere, background is not None, bg, color_out)
+            secondary, P, int(model[OVERFLOW]), atmosphere, background is not None, bg, color_out)
     return m
 
 

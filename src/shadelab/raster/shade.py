@@ -113,12 +113,16 @@ def _lerp3(c, i0, i1, i2, b0, b1, b2):
 
 @njit(parallel=True, cache=True)
 def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing, two_sided,
-            vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s, P, overflow, atm, fill,
+            vcol_fp, vcol_fs, vcol_bp, vcol_bs, fcol_p, fcol_s, secondary, P, overflow, atm, fill,
             background, out):
     """Write the colour of every pixel this draw owns into ``out`` (H, W, 3).
 
     mode FLAT reads face colours (fcol_*), GOURAUD interpolates vertex colours
-    (vcol_f* front, vcol_b* back); P (eye positions) serve the atmosphere. Primary and secondary (separate specular) are summed here, after
+    (vcol_f* front, vcol_b* back); ``secondary`` False says the secondary
+    (separate specular) colours are all zero, so they are not read. P (eye
+    positions) serve the atmosphere.
+    ``lam1``/``lam2`` are read only where interpolation needs them (not by
+    FLAT without atmosphere, whose rasterization may skip writing them). Primary and secondary (separate specular) are summed here, after
     interpolation, then the overflow policy and the atmosphere are applied.
     """
     H, W = tri.shape
@@ -134,21 +138,26 @@ def resolve(tri, lam1, lam2, tri_offset, faces, inv_w, mode, perspective, facing
                     out[y, x, 2] = background[2]
                 continue
             i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
-            b0, b1, b2 = _weights(lam1[y, x], lam2[y, x], inv_w[i0], inv_w[i1], inv_w[i2],
-                                  perspective)
+            b0 = b1 = b2 = 0.0
+            if mode != FLAT or use_atm:     # flat, fog-free pixels need no barycentrics
+                b0, b1, b2 = _weights(lam1[y, x], lam2[y, x], inv_w[i0], inv_w[i1], inv_w[i2],
+                                      perspective)
             back = two_sided and facing[t] < 0
             if mode == FLAT:
-                r = fcol_p[t, 0] + fcol_s[t, 0]
-                g = fcol_p[t, 1] + fcol_s[t, 1]
-                b = fcol_p[t, 2] + fcol_s[t, 2]
+                r, g, b = fcol_p[t, 0], fcol_p[t, 1], fcol_p[t, 2]
+                if secondary:
+                    r, g, b = r + fcol_s[t, 0], g + fcol_s[t, 1], b + fcol_s[t, 2]
             else:
                 if back:
                     r, g, b = _lerp3(vcol_bp, i0, i1, i2, b0, b1, b2)
-                    sr, sg, sb = _lerp3(vcol_bs, i0, i1, i2, b0, b1, b2)
+                    if secondary:
+                        sr, sg, sb = _lerp3(vcol_bs, i0, i1, i2, b0, b1, b2)
+                        r, g, b = r + sr, g + sg, b + sb
                 else:
                     r, g, b = _lerp3(vcol_fp, i0, i1, i2, b0, b1, b2)
-                    sr, sg, sb = _lerp3(vcol_fs, i0, i1, i2, b0, b1, b2)
-                r, g, b = r + sr, g + sg, b + sb
+                    if secondary:
+                        sr, sg, sb = _lerp3(vcol_fs, i0, i1, i2, b0, b1, b2)
+                        r, g, b = r + sr, g + sg, b + sb
             r, g, b = overflow3(r, g, b, overflow)
             if use_atm:
                 ez = b0 * P[i0, 2] + b1 * P[i1, 2] + b2 * P[i2, 2]
