@@ -192,41 +192,33 @@ def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, dep
             dzc = zc - za
             s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
             tid = np.int32(t + tri_offset)
-            # Narrow triangles test every pixel of their box; wide ones find each row's
-            # span from the edge values (x = px_lo + j is inside edge k iff
-            # w_k - j * s_k >= 0), which skips the box's empty corners.
-            if px_hi - px_lo < SPAN_MIN_WIDTH:
-                for py in range(py_lo, py_hi + 1):
-                    sy = py * ONE + HALF
-                    # edge values with the fill-rule bias folded in: inside iff all >= 0
-                    w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
-                    w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
-                    w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
-                    for px in range(px_lo, px_hi + 1):
-                        if (w0 | w1 | w2) >= 0:          # no sign bit set
-                            _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
-                                   dzc, swapped, tid, depth_test, depth_func, depth_write, write_lam,
-                                   depth, tri_id, lam1, lam2)
-                        w0 -= s0
-                        w1 -= s1
-                        w2 -= s2
-                continue
-            r0, r1, r2 = _recip(s0), _recip(s1), _recip(s2)
+            # Narrow triangles test every pixel of their box; wide ones first narrow
+            # each row to its span from the edge values (x = px_lo + j is inside
+            # edge k iff w_k - j * s_k >= 0), which skips the box's empty corners.
+            spans = px_hi - px_lo >= SPAN_MIN_WIDTH
+            r0 = r1 = r2 = 0.0
+            if spans:
+                r0, r1, r2 = _recip(s0), _recip(s1), _recip(s2)
             for py in range(py_lo, py_hi + 1):
                 sy = py * ONE + HALF
+                # edge values with the fill-rule bias folded in: inside iff all >= 0
                 w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
                 w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
                 w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
                 j_lo, j_hi = 0, px_hi - px_lo
-                j_lo, j_hi = _edge_span(w0, s0, r0, j_lo, j_hi)
-                j_lo, j_hi = _edge_span(w1, s1, r1, j_lo, j_hi)
-                j_lo, j_hi = _edge_span(w2, s2, r2, j_lo, j_hi)
-                w1 -= j_lo * s1
-                w2 -= j_lo * s2
+                if spans:
+                    j_lo, j_hi = _edge_span(w0, s0, r0, j_lo, j_hi)
+                    j_lo, j_hi = _edge_span(w1, s1, r1, j_lo, j_hi)
+                    j_lo, j_hi = _edge_span(w2, s2, r2, j_lo, j_hi)
+                    w0 -= j_lo * s0
+                    w1 -= j_lo * s1
+                    w2 -= j_lo * s2
                 for px in range(px_lo + j_lo, px_lo + j_hi + 1):
-                    _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb, dzc,
-                           swapped, tid, depth_test, depth_func, depth_write, write_lam,
-                           depth, tri_id, lam1, lam2)
+                    if (w0 | w1 | w2) >= 0:          # no sign bit set (always, within a span)
+                        _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
+                               dzc, swapped, tid, depth_test, depth_func, depth_write, write_lam,
+                               depth, tri_id, lam1, lam2)
+                    w0 -= s0
                     w1 -= s1
                     w2 -= s2
 
@@ -252,15 +244,17 @@ def _pixel(py, px, l_b, l_c, za, dzb, dzc, swapped, tid, depth_test, depth_func,
                     lam2[py, px] = l_c
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _recip(s):
     return 1.0 / s if s != 0 else 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _edge_span(w, s, r, j_lo, j_hi):
     """Narrow ``[j_lo, j_hi]`` to the steps ``j`` with ``w - j * s >= 0``
-    (integers; ``r`` = 1 / s as a float, a first guess corrected exactly)."""
+    (integers; ``r`` = 1 / s as a float, a first guess corrected exactly).
+    Not inlined by Numba (LLVM still may): inlining it in the parallel kernel
+    doubled the kernel's compile time."""
     if s == 0:
         return (j_lo, j_hi) if w >= 0 else (1, 0)
     j = np.int64(math.floor(w * r))
