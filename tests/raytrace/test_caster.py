@@ -49,3 +49,28 @@ def test_auto_engine(mesh):
     assert rc.engine == ("embree" if embree_available() else "shadelab")
     with pytest.raises(ValueError, match="engine"):
         RayCaster(mesh.vertices, mesh.faces, "optix")
+
+
+@pytest.mark.parametrize("vertices, faces, match", [
+    (np.zeros((3, 2)), [[0, 1, 2]], r"vertices: expected an \(n, 3\)"),
+    ([[0, 0, np.nan], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]], "vertex 0"),
+    (np.eye(3), [[0, 1, 3]], r"face 0 is \[0, 1, 3\].*\[0, 3\)"),
+    (np.eye(3), [[0, 1, 2], [0, -1, 2]], "face 1"),
+    (np.eye(3), [[0, 1]], r"faces: expected an \(m, 3\)"),
+    (np.eye(3), [[0, 1, 1.5]], "integer"),
+])
+def test_malformed_meshes_are_refused(vertices, faces, match):
+    with pytest.raises(ValueError, match=match):
+        RayCaster(vertices, faces)
+
+
+def test_malformed_rays_are_refused(mesh):
+    rc = RayCaster(mesh.vertices, mesh.faces)
+    with pytest.raises(ValueError, match="origins"):
+        rc.intersect(np.zeros((3, 2)), np.ones((3, 3)))
+    with pytest.raises(ValueError, match="as many"):
+        rc.intersect(np.zeros((3, 3)), np.ones((2, 3)))
+    with pytest.raises(ValueError, match="directions: expected finite"):
+        rc.intersect(np.zeros((1, 3)), [[np.inf, 0, 0]])
+    t, k = rc.intersect(np.zeros((0, 3)), np.zeros((0, 3)))
+    assert len(t) == len(k) == 0

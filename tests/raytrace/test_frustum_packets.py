@@ -110,7 +110,7 @@ def test_far_from_the_origin(ball):
     rc1 = RayCaster(ball.vertices + off, ball.faces)
     t0, k0 = rc0.cast_camera(cam0, 36, 28)
     t1, k1 = rc1.cast_camera(cam1, 36, 28)
-    ts, ks = rc1.cast_camera(cam1, 36, 28, packets=False)
+    _, ks = rc1.cast_camera(cam1, 36, 28, packets=False)
     assert np.mean(k1 == ks) > 0.999              # packets = single rays on the far scene
     # float32 vertices at 3e4 are rounded by 2e-3: the same silhouette, faces may move at edges
     assert np.mean((k0 >= 0) == (k1 >= 0)) > 0.99

@@ -39,8 +39,8 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
-__all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "any_hit", "build_bvh", "closest_hit",
-           "closest_hit4", "collapse4"]
+__all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "any_hit", "build_bvh", "check_mesh",
+           "closest_hit", "closest_hit4", "collapse4"]
 
 N_BINS = 16
 MAX_LEAF = 8
@@ -260,13 +260,42 @@ def _pack_tris(v, f, order):
     return tris
 
 
+def check_mesh(vertices, faces):
+    """``(vertices, faces)`` as contiguous float64 (n, 3) and int64 (m, 3)
+    arrays, or a ValueError saying what is wrong: the kernels index vertices
+    by faces without bounds checks, so a bad index must not reach them."""
+    v = np.asarray(vertices)
+    if v.ndim != 2 or v.shape[1] != 3 or not np.issubdtype(v.dtype, np.number):
+        raise ValueError(f"vertices: expected an (n, 3) array of numbers, got shape {v.shape}")
+    v = np.ascontiguousarray(v, dtype=np.float64)
+    if not np.isfinite(v).all():
+        bad = int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])
+        raise ValueError(f"vertices: expected finite coordinates, vertex {bad} is {v[bad].tolist()}")
+    f = np.asarray(faces)
+    if f.size == 0:
+        return v, np.zeros((0, 3), np.int64)
+    if f.ndim != 2 or f.shape[1] != 3:
+        raise ValueError(f"faces: expected an (m, 3) array of vertex indices, got shape {f.shape}")
+    whole = np.issubdtype(f.dtype, np.integer) or (
+        np.issubdtype(f.dtype, np.floating) and bool(np.all(np.mod(f, 1) == 0)))
+    if not whole:
+        raise ValueError("faces: expected integer vertex indices")
+    f = np.ascontiguousarray(f, dtype=np.int64)
+    out = (f < 0) | (f >= len(v))
+    if out.any():
+        row = int(np.flatnonzero(out.any(axis=1))[0])
+        raise ValueError(f"faces: face {row} is {f[row].tolist()}, but vertex indices must lie in "
+                         f"[0, {len(v)})")
+    return v, f
+
+
 def build_bvh(vertices, faces, max_leaf: int = MAX_LEAF) -> BVH:
     """Build over triangles ``vertices[faces]``: vertices (n, 3), faces (m, 3) int.
 
-    Returns a :class:`BVH`. An empty mesh gives one empty leaf."""
+    Returns a :class:`BVH`. An empty mesh gives one empty leaf; malformed
+    arrays raise ValueError (:func:`check_mesh`)."""
     t0 = time.perf_counter()
-    v = np.ascontiguousarray(vertices, dtype=np.float64).reshape(-1, 3)
-    f = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
+    v, f = check_mesh(vertices, faces)
     if len(f) == 0:
         nodes = np.zeros((1, 8), np.float32)
         nodes[0, :3], nodes[0, 3:6] = np.inf, -np.inf

@@ -20,7 +20,7 @@ from llvmlite import ir
 from numba import njit, prange, types
 from numba.extending import intrinsic
 
-from .bvh import F32_INF, STACK, STACK4, build_bvh, closest_hit4
+from .bvh import F32_INF, STACK4, build_bvh, check_mesh, closest_hit4
 from .kernels import borrowed
 
 __all__ = ["RayCaster", "camera_rays", "embree_available"]
@@ -113,6 +113,22 @@ def camera_rays(camera, width, height):
             np.ascontiguousarray(d.reshape(-1, 3), np.float32))
 
 
+def _rays(origins, directions):
+    """Ray arrays as float32 (k, 3), checked: one origin per direction, finite."""
+    out = []
+    for name, a in (("origins", origins), ("directions", directions)):
+        a = np.asarray(a)
+        if a.ndim != 2 or a.shape[1] != 3 or not np.issubdtype(a.dtype, np.number):
+            raise ValueError(f"{name}: expected a (k, 3) array of numbers, got shape {a.shape}")
+        if not np.isfinite(a).all():
+            raise ValueError(f"{name}: expected finite values")
+        out.append(np.ascontiguousarray(a, dtype=np.float32))
+    if len(out[0]) != len(out[1]):
+        raise ValueError(f"origins and directions: expected as many of each, got {len(out[0])} "
+                         f"and {len(out[1])}")
+    return out
+
+
 class RayCaster:
     """Nearest-hit queries on one triangle mesh.
 
@@ -127,28 +143,26 @@ class RayCaster:
         if engine == "auto":
             engine = "embree" if embree_available() else "shadelab"
         self.engine = engine
-        v = np.asarray(vertices, dtype=np.float64)
-        f = np.asarray(faces, dtype=np.int64)
+        if engine not in ("shadelab", "embree"):
+            raise ValueError(f"engine: expected 'shadelab', 'embree' or 'auto', got {engine!r}")
+        v, f = check_mesh(vertices, faces)
         t0 = time.perf_counter()
         if engine == "shadelab":
             self.bvh = build_bvh(v, f)
-            self.bvh.wide                   # the 4-wide nodes the casting kernels traverse
-        elif engine == "embree":
+            _ = self.bvh.wide               # build the 4-wide nodes the casting kernels traverse
+        else:
             from embreex import rtcore_scene
             from embreex.mesh_construction import TriangleMesh
             self._scene = rtcore_scene.EmbreeScene()
             TriangleMesh(self._scene, np.ascontiguousarray(v[f], dtype=np.float32))
             # Embree builds lazily on the first query: make it build now
             self._scene.run(np.zeros((1, 3), np.float32), np.ones((1, 3), np.float32), output=1)
-        else:
-            raise ValueError(f"engine: expected 'shadelab' or 'embree', got {engine!r}")
         self.build_s = time.perf_counter() - t0
 
     def intersect(self, origins, directions, tmax: float = np.inf):
         """(t, triangle) per ray: distance along the unit direction (inf for a
         miss) and the input face index (-1 for a miss)."""
-        O = np.ascontiguousarray(origins, dtype=np.float32).reshape(-1, 3)
-        D = np.ascontiguousarray(directions, dtype=np.float32).reshape(-1, 3)
+        O, D = _rays(origins, directions)
         if self.engine == "embree":
             res = self._scene.run(O, D, output=1)
             k = np.asarray(res["primID"], dtype=np.int64)
