@@ -4,7 +4,8 @@ and Embree where it is installed, all give the same hits."""
 import numpy as np
 import pytest
 
-from shadelab.raytrace.caster import RayCaster, camera_rays, embree_available
+from shadelab.raytrace.caster import (RayCaster, camera_rays, embree_available,
+                                     nearest_hits_reference)
 from shadelab.scene import Camera
 from shadelab.scene.primitives import sphere_with_triangles
 
@@ -74,3 +75,26 @@ def test_malformed_rays_are_refused(mesh):
         rc.intersect(np.zeros((1, 3)), [[np.inf, 0, 0]])
     t, k = rc.intersect(np.zeros((0, 3)), np.zeros((0, 3)))
     assert len(t) == len(k) == 0
+
+
+def test_reference_against_closed_form():
+    """The NumPy reference itself: a unit right triangle at z = 0 seen from z = 2."""
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0.0]])
+    o = np.array([[0.2, 0.2, 2.0], [0.8, 0.8, 2.0], [0.2, 0.2, -2.0], [0.2, 0.2, 2.0]])
+    d = np.array([[0, 0, -1.0], [0, 0, -1.0], [0, 0, -1.0], [0, 0, 1.0]])
+    t, k = nearest_hits_reference(v, [[0, 1, 2]], o, d)
+    assert t[0] == 2.0 and k[0] == 0               # inside
+    assert k[1] == -1 and t[1] == np.inf           # outside the hypotenuse
+    assert k[2] == -1 and k[3] == -1               # behind the origin
+
+
+def test_ray_arrays_match_the_reference(mesh):
+    rng = np.random.default_rng(5)
+    o = rng.uniform(-0.5, 0.5, (3000, 3))
+    d = rng.normal(size=(3000, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    t, k = RayCaster(mesh.vertices, mesh.faces).intersect(o, d)
+    tr, kr = nearest_hits_reference(mesh.vertices, mesh.faces, o, d)
+    assert (k >= 0).all() and (kr >= 0).all()     # origins inside the sphere
+    assert np.allclose(t, tr, rtol=2e-5)
+    assert (k == kr).mean() > 0.995

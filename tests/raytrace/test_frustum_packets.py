@@ -1,6 +1,7 @@
 """Camera rays in frustum packets (``RayCaster.cast_camera(packets=True)``):
 the same nearest hits as a brute-force float64 intersection of every ray
-with every triangle, and as one ray at a time, for cameras anywhere."""
+with every triangle (``nearest_hits_reference``), and as one ray at a time,
+for cameras anywhere."""
 
 import math
 
@@ -9,30 +10,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from shadelab.raytrace.caster import RayCaster, _frustum_planes, camera_rays
+from shadelab.raytrace.caster import RayCaster, _frustum_planes, camera_rays, nearest_hits_reference
 from shadelab.scene import Camera
 from shadelab.scene.primitives import icosphere, teapot
-
-
-def brute_force(vertices, faces, O, D):
-    """(t, face) of the nearest hit of each ray, every triangle tested (float64)."""
-    v = np.asarray(vertices, float)[np.asarray(faces)]
-    v0, e1, e2 = v[:, 0], v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]
-    O, D = np.asarray(O, float), np.asarray(D, float)
-    p = np.cross(D[:, None, :], e2[None])
-    det = np.einsum("tj,rtj->rt", e1, p)
-    s = O[:, None, :] - v0[None]
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inv = 1.0 / det
-        u = np.einsum("rtj,rtj->rt", s, p) * inv
-        q = np.cross(s, e1[None])
-        w = np.einsum("rj,rtj->rt", D, q) * inv
-        t = np.einsum("tj,rtj->rt", e2, q) * inv
-        ok = (det != 0) & (u >= 0) & (w >= 0) & (u + w <= 1) & (t > 0)
-    t = np.where(ok, t, np.inf)
-    k = np.argmin(t, axis=1)
-    tk = t[np.arange(len(O)), k]
-    return tk, np.where(np.isfinite(tk), k, -1)
 
 
 def on_face(mesh, faces, points, eps=1e-4):
@@ -52,7 +32,7 @@ def check_against_reference(mesh, cam, W, H):
     tp, kp = rc.cast_camera(cam, W, H, packets=True)
     ts, ks = rc.cast_camera(cam, W, H, packets=False)
     O, D = camera_rays(cam, W, H)
-    tr, kr = brute_force(mesh.vertices, mesh.faces, O, D)
+    tr, kr = nearest_hits_reference(mesh.vertices, mesh.faces, O, D)
     tp, kp, ts, ks = tp.ravel(), kp.ravel(), ts.ravel(), ks.ravel()
     # the same coverage; where two triangles tie (a shared edge) either may win
     assert np.array_equal(kp >= 0, kr >= 0) or np.mean((kp >= 0) == (kr >= 0)) > 0.999

@@ -23,7 +23,7 @@ from numba.extending import intrinsic
 from .bvh import F32_INF, STACK4, build_bvh, check_mesh, closest_hit4
 from .kernels import borrowed
 
-__all__ = ["RayCaster", "camera_rays", "embree_available"]
+__all__ = ["RayCaster", "camera_rays", "embree_available", "nearest_hits_reference"]
 
 
 def embree_available() -> bool:
@@ -111,6 +111,38 @@ def camera_rays(camera, width, height):
     o = np.broadcast_to(np.asarray(camera.eye), d.shape)
     return (np.ascontiguousarray(o.reshape(-1, 3), np.float32),
             np.ascontiguousarray(d.reshape(-1, 3), np.float32))
+
+
+def nearest_hits_reference(vertices, faces, origins, directions, chunk: int = 256):
+    """Readable NumPy reference of :meth:`RayCaster.intersect`: every ray
+    against every triangle (float64 Moller-Trumbore, ``t > 0``), for tests
+    and small meshes. Returns (t, face) per ray, (inf, -1) for a miss; memory
+    grows as ``chunk * len(faces)``."""
+    v, f = check_mesh(vertices, faces)
+    O, D = (np.asarray(a, np.float64) for a in _rays(origins, directions))
+    tri = v[f]
+    v0, e1, e2 = tri[:, 0], tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    t_out = np.full(len(O), np.inf)
+    k_out = np.full(len(O), -1, np.int64)
+    if len(f) == 0:
+        return t_out, k_out
+    for lo in range(0, len(O), chunk):
+        o, d = O[lo:lo + chunk, None, :], D[lo:lo + chunk, None, :]
+        p = np.cross(d, e2)
+        det = (e1 * p).sum(-1)
+        s = o - v0
+        q = np.cross(s, e1)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            u = (s * p).sum(-1) / det
+            w = (d * q).sum(-1) / det
+            t = (e2 * q).sum(-1) / det
+            hit = (det != 0) & (u >= 0) & (w >= 0) & (u + w <= 1) & (t > 0)
+        t = np.where(hit, t, np.inf)
+        k = np.argmin(t, axis=1)
+        tk = t[np.arange(len(k)), k]
+        t_out[lo:lo + len(k)] = tk
+        k_out[lo:lo + len(k)] = np.where(np.isfinite(tk), k, -1)
+    return t_out, k_out
 
 
 def _rays(origins, directions):
