@@ -46,8 +46,10 @@ def test_embree_gives_the_same_hits(mesh):
 
 
 def test_auto_engine(mesh):
+    from numba import get_num_threads
     rc = RayCaster(mesh.vertices, mesh.faces, "auto")
-    assert rc.engine == ("embree" if embree_available() else "shadelab")
+    single = get_num_threads() < 2
+    assert rc.engine == ("embree" if embree_available() and single else "shadelab")
     with pytest.raises(ValueError, match="engine"):
         RayCaster(mesh.vertices, mesh.faces, "optix")
 

@@ -6,8 +6,9 @@ frustum packets, :meth:`RayCaster.cast_camera`);
 ``engine="embree"`` uses Intel Embree through ``embreex`` when it is
 installed. Both answer :meth:`RayCaster.intersect` with the same arrays, so
 the benchmark measures them on equal terms. The Whitted integrator itself
-runs inside Numba and uses our BVH: Embree cannot be called from Numba code,
-and on this machine our traversal is the faster one (``benchmarks/raytrace.py``).
+runs inside Numba and uses our BVH: Embree cannot be called from Numba code.
+On the 2-core machine this was measured on, ours is the faster in wall-clock
+time for every ray set (``benchmarks/raytrace.py``).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import time
 
 import numpy as np
 from llvmlite import ir
-from numba import njit, prange, types
+from numba import get_num_threads, njit, prange, types
 from numba.extending import intrinsic
 
 from .bvh import F32_INF, STACK4, build_bvh, check_mesh, closest_hit4
@@ -165,15 +166,18 @@ class RayCaster:
     """Nearest-hit queries on one triangle mesh.
 
     vertices : (n, 3), faces : (m, 3) int; engine : "shadelab", "embree" or
-    "auto" (Embree when ``embreex`` is installed: for bulk ray arrays it beats
-    our traversal on the 2-core machine this was measured on, see
-    ``benchmarks/raytrace.py``; else ours). ``build_s`` is the acceleration
-    structure's build time in seconds.
+    "auto". Embree (``embreex``) runs one thread; per CPU-second it casts ray
+    arrays about 1.4x (coherent) to 1.9x (random) as fast as our traversal,
+    which runs on all of Numba's threads, so "auto" takes Embree only where it
+    is installed and Numba has a single thread (``benchmarks/raytrace.py``
+    measures both). Camera rays (:meth:`cast_camera`) are fastest with ours in
+    every case. ``build_s`` is the acceleration structure's build time in
+    seconds.
     """
 
     def __init__(self, vertices, faces, engine: str = "shadelab"):
         if engine == "auto":
-            engine = "embree" if embree_available() else "shadelab"
+            engine = "embree" if embree_available() and get_num_threads() < 2 else "shadelab"
         self.engine = engine
         if engine not in ("shadelab", "embree"):
             raise ValueError(f"engine: expected 'shadelab', 'embree' or 'auto', got {engine!r}")
