@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["ClipResult", "clip_triangles", "GUARD_BAND_PX"]
+__all__ = ["GUARD_BAND_PX", "ClipResult", "clip_triangles", "clip_triangles_reference"]
 
 GUARD_BAND_PX = 1 << 20   # |window coordinate| limit for the fixed-point rasterizer
 
@@ -74,13 +74,105 @@ def _classify(clip, faces, planes, status):
             status[t] = 0
 
 
+MAX_POLY = 16     # vertices a clipped triangle may have (5 planes add at most 5 to 3)
+
+
+@njit(cache=True)
+def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_faces, fan_src):
+    """Sutherland-Hodgman for each triangle in ``crossing`` against every
+    plane, in turn; the polygon left (if any) is written as new vertices
+    (clip coordinates, weights over the triangle's corners, source triangle)
+    and a fan of triangles over them. Capacity: ``MAX_POLY`` vertices and
+    ``MAX_POLY - 2`` fan triangles per input. Returns (new vertices, fan
+    triangles) written."""
+    pc = np.empty((2, MAX_POLY, 4))
+    pw = np.empty((2, MAX_POLY, 3))
+    nv = 0
+    nf = 0
+    for t in crossing:
+        for k in range(3):
+            pc[0, k, :] = clip[faces[t, k]]
+            pw[0, k, :] = 0.0
+            pw[0, k, k] = 1.0
+        cur, m = 0, 3
+        for p in range(planes.shape[0]):
+            if m == 0:
+                break
+            nxt, mm = 1 - cur, 0
+            for i in range(m):
+                j = (i + 1) % m
+                da = (pc[cur, i, 0] * planes[p, 0] + pc[cur, i, 1] * planes[p, 1]
+                      + pc[cur, i, 2] * planes[p, 2] + pc[cur, i, 3] * planes[p, 3])
+                db = (pc[cur, j, 0] * planes[p, 0] + pc[cur, j, 1] * planes[p, 1]
+                      + pc[cur, j, 2] * planes[p, 2] + pc[cur, j, 3] * planes[p, 3])
+                if mm + 2 > MAX_POLY:       # only non-finite input grows a polygon this far
+                    mm = 0
+                    break
+                if da >= 0:
+                    pc[nxt, mm, :] = pc[cur, i, :]
+                    pw[nxt, mm, :] = pw[cur, i, :]
+                    mm += 1
+                if (da >= 0) != (db >= 0):
+                    s = da / (da - db)
+                    for c in range(4):
+                        pc[nxt, mm, c] = pc[cur, i, c] + s * (pc[cur, j, c] - pc[cur, i, c])
+                    for c in range(3):
+                        pw[nxt, mm, c] = pw[cur, i, c] + s * (pw[cur, j, c] - pw[cur, i, c])
+                    mm += 1
+            cur, m = nxt, mm
+        if m < 3:
+            continue
+        base = n0 + nv
+        for i in range(m):
+            new_clip[nv, :] = pc[cur, i, :]
+            new_w[nv, :] = pw[cur, i, :]
+            new_src[nv] = t
+            nv += 1
+        for i in range(1, m - 1):
+            fan_faces[nf, 0], fan_faces[nf, 1], fan_faces[nf, 2] = base, base + i, base + i + 1
+            fan_src[nf] = t
+            nf += 1
+    return nv, nf
+
+
 def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int) -> ClipResult:
     """Clip triangles against the near plane and the guard band.
 
     clip : (n, 4) float64 clip coordinates; faces : (m, 3) int.
     Triangles wholly outside a plane are dropped; those crossing one are cut
-    into a fan of triangles (Sutherland-Hodgman); the rest pass unchanged.
+    into a fan of triangles (Sutherland-Hodgman, :func:`_clip_fans`; the
+    readable twin is :func:`clip_triangles_reference`); the rest pass unchanged.
     """
+    planes = _planes(width, height)
+    faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
+    clip = np.ascontiguousarray(clip, dtype=np.float64)
+    status = np.empty(len(faces), np.int8)
+    if len(faces):
+        _classify(clip, faces, planes, status)
+    n = len(clip)
+    if not status.any():                                 # the common case: nothing to clip
+        return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
+                          np.zeros((0, 3)), n)
+    keep = np.flatnonzero(status == 0)
+    crossing = np.flatnonzero(status == 2)
+    k = len(crossing)
+    new_clip = np.empty((k * MAX_POLY, 4))
+    new_w = np.empty((k * MAX_POLY, 3))
+    new_src = np.empty(k * MAX_POLY, np.int64)
+    fan_faces = np.empty((k * (MAX_POLY - 2), 3), np.int64)
+    fan_src = np.empty(k * (MAX_POLY - 2), np.int64)
+    nv, nf = _clip_fans(clip, faces, planes, crossing, n, new_clip, new_w, new_src, fan_faces,
+                        fan_src)
+    return ClipResult(np.vstack([clip, new_clip[:nv]]),
+                      np.concatenate([faces[keep], fan_faces[:nf]]),
+                      np.concatenate([keep, fan_src[:nf]]).astype(np.int64),
+                      new_src[:nv].copy(), new_w[:nv].copy(), n)
+
+
+def clip_triangles_reference(clip: np.ndarray, faces: np.ndarray, width: int,
+                             height: int) -> ClipResult:
+    """Readable twin of :func:`clip_triangles` (a Python loop per crossing
+    triangle), for tests."""
     planes = _planes(width, height)
     faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
     clip = np.ascontiguousarray(clip, dtype=np.float64)
