@@ -45,3 +45,15 @@ def test_nothing_to_clip_and_non_finite_input():
     assert a.faces.tolist() == [[0, 1, 2]] and len(a.new_src) == 0
     a, b = (f(clip, [[0, 1, 3], [0, 1, 2]], 64, 64) for f in (clip_triangles, clip_triangles_reference))
     _same(a, b)
+
+
+@pytest.mark.parametrize("face", [[0, 1, 3], [0, -1, 2]])
+def test_faces_naming_missing_vertices_are_refused(face):
+    from shadelab.raster.kernels import rasterize
+    clip = np.array([[0, 0, 0, 1.0], [0.5, 0, 0, 1], [0, 0.5, 0, 1]])
+    faces = np.array([[0, 1, 2], face])
+    for fn in (clip_triangles, clip_triangles_reference):
+        with pytest.raises(ValueError, match=r"face 1 is .*\[0, 3\)"):
+            fn(clip, faces, 64, 64)
+    with pytest.raises(ValueError, match=r"face 1 is .*\[0, 3\)"):
+        rasterize(clip, faces, 64, 64)

@@ -53,7 +53,8 @@ def _planes(width, height):
 
 @njit(parallel=True, cache=True)
 def _classify(clip, faces, planes, status):
-    """status[t]: 0 wholly inside, 1 wholly outside one plane, 2 crosses a plane."""
+    """status[t]: 0 wholly inside, 1 wholly outside one plane, 2 crosses a plane,
+    3 names a vertex that does not exist (nothing is read for it)."""
     n = clip.shape[0]
     codes = np.empty(n, np.int32)
     for i in prange(n):
@@ -65,13 +66,23 @@ def _classify(clip, faces, planes, status):
                 c |= 1 << p
         codes[i] = c
     for t in prange(faces.shape[0]):
-        a, b, c = codes[faces[t, 0]], codes[faces[t, 1]], codes[faces[t, 2]]
+        i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+        if min(i0, i1, i2) < 0 or max(i0, i1, i2) >= n:
+            status[t] = 3
+            continue
+        a, b, c = codes[i0], codes[i1], codes[i2]
         if (a & b & c) != 0:
             status[t] = 1
         elif (a | b | c) != 0:
             status[t] = 2
         else:
             status[t] = 0
+
+
+def _bad_face(faces, status, n):
+    row = int(np.flatnonzero(status == 3)[0])
+    raise ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices must lie in "
+                     f"[0, {n})")
 
 
 MAX_POLY = 16     # vertices a clipped triangle may have (5 planes add at most 5 to 3)
@@ -150,7 +161,10 @@ def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int)
     if len(faces):
         _classify(clip, faces, planes, status)
     n = len(clip)
-    if not status.any():                                 # the common case: nothing to clip
+    worst = int(status.max()) if len(faces) else 0
+    if worst == 3:
+        _bad_face(faces, status, n)
+    if worst == 0:                                       # the common case: nothing to clip
         return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
                           np.zeros((0, 3)), n)
     keep = np.flatnonzero(status == 0)
@@ -180,6 +194,8 @@ def clip_triangles_reference(clip: np.ndarray, faces: np.ndarray, width: int,
     if len(faces):
         _classify(clip, faces, planes, status)
     n = len(clip)
+    if (status == 3).any():
+        _bad_face(faces, status, n)
     if not status.any():                                 # the common case: nothing to clip
         return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
                           np.zeros((0, 3)), n)

@@ -66,21 +66,27 @@ def _pixel_range(lo, hi):
 
 @njit(parallel=True, cache=True)
 def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_bands,
-                    n_chunks, bbox, facing, counts):
+                    n_chunks, bbox, facing, counts, bad):
     """Per triangle: facing, culling, pixel bounding box; per (chunk, band) counts.
 
     bbox : (m, 4) int32 out, (px_lo, px_hi, py_lo, py_hi); facing : (m,) int8
     out, 1 front, -1 back, 0 dropped. counts : (n_chunks, n_bands) int64 out.
+    bad : (n_chunks,) int64 out, triangles naming a vertex that does not exist.
     The scissor box is [x0, x1) x [y0, y1) pixels.
     """
     m = faces.shape[0]
+    n_vertices = X.shape[0]
     per = (m + n_chunks - 1) // n_chunks
     for c in prange(n_chunks):
+        bad[c] = 0
         for b in range(n_bands):
             counts[c, b] = 0
         for t in range(c * per, min(m, (c + 1) * per)):
             facing[t] = 0
             i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+            if min(i0, i1, i2) < 0 or max(i0, i1, i2) >= n_vertices:
+                bad[c] += 1                 # nothing is read for it
+                continue
             ax, ay, bx, by, cx, cy = X[i0], Y[i0], X[i1], Y[i1], X[i2], Y[i2]
             area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
             if area == 0:
@@ -323,8 +329,14 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         n_chunks = max(1, min(4 * get_num_threads(), (m + 4095) // 4096))
         bbox = np.empty((m, 4), np.int32)
         counts = np.empty((n_chunks, n_bands), np.int64)
+        bad = np.empty(n_chunks, np.int64)
         setup_triangles(faces, X, Y, Z, sx0, sy0, sx1, sy1, int(cull), bool(ccw_front),
-                        band_h, n_bands, n_chunks, bbox, facing, counts)
+                        band_h, n_bands, n_chunks, bbox, facing, counts, bad)
+        if bad.any():
+            out = (faces < 0) | (faces >= n)
+            row = int(np.flatnonzero(out.any(axis=1))[0])
+            raise ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices "
+                             f"must lie in [0, {n})")
         flat = counts.T.reshape(-1)                     # band-major
         starts = np.zeros(len(flat) + 1, np.int64)
         np.cumsum(flat, out=starts[1:])
