@@ -39,6 +39,29 @@ def test_agrees_with_the_phong_rasterizer():
     assert (rt.coverage == ra.coverage).mean() >= 0.99
 
 
+@pytest.mark.skipif(raster_render is None, reason="shadelab.raster.pipeline.render is not there")
+@pytest.mark.parametrize("mode", ["diffuse", "ambient_and_diffuse", "specular", "emission"])
+def test_vertex_colours_agree_with_the_rasterizer(mode):
+    """Material.color_material: the ray tracer interpolates the corner colours at
+    the hit as the rasterizer does per pixel."""
+    s = _local_scene()
+    s.objects = s.objects[:1]
+    mesh = s.objects[0].mesh
+    mesh.colors = 0.5 + 0.5 * mesh.normals[:, [2, 0, 1]]
+    s.objects[0].material = (Material.unlit() if mode == "emission" else
+                             Material(ambient=0.2, diffuse=0.7, specular=0.5, shininess=30,
+                                      color_material=mode))
+    W, H = 96, 72
+    rt = render(s, W, H, shadows=False, max_depth=1)
+    ra = raster_render(s, W, H, shading="phong")
+    a, b = rt.to_uint8().astype(int), ra.to_uint8().astype(int)
+    close = np.abs(a - b).max(-1) <= 2
+    assert close.mean() >= 0.99, f"{close.mean():.4f} of pixels within 2/255"
+    s.objects[0].material = Material(**{**s.objects[0].material.__dict__, "color_material": "none"})
+    plain = render(s, W, H, shadows=False, max_depth=1).to_uint8().astype(int)
+    assert np.abs(plain - a).max() > 10            # the colours made a difference
+
+
 @pytest.mark.skipif(not povray.available(), reason="povray is not installed")
 def test_agrees_with_povray(record_property):
     s = spheres_on_checker()

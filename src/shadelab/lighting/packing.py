@@ -58,6 +58,10 @@ ATM_WIDTH = 10
 ATM_NONE, ATM_LINEAR, ATM_EXP, ATM_EXP2, ATM_DEPTH_CUE = 0, 1, 2, 3, 4
 # colour material modes: which material colour a per-point colour replaces
 CM_NONE, CM_AMBIENT, CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE, CM_SPECULAR, CM_EMISSION = range(6)
+# Material.color_material -> the mode code
+CM_MODES = {"none": CM_NONE, "ambient": CM_AMBIENT, "diffuse": CM_DIFFUSE,
+            "ambient_and_diffuse": CM_AMBIENT_AND_DIFFUSE, "specular": CM_SPECULAR,
+            "emission": CM_EMISSION}
 
 _OVERFLOW = {"clamp": OVERFLOW_CLAMP, "normalize": OVERFLOW_NORMALIZE, "none": OVERFLOW_NONE}
 _FOG = {"linear": ATM_LINEAR, "exp": ATM_EXP, "exp2": ATM_EXP2}

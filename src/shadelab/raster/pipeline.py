@@ -14,8 +14,8 @@ import time
 import numpy as np
 
 from ..lighting.kernels import shade_batch
-from ..lighting.packing import (ATM_MODE, CM_NONE, OVERFLOW, pack_atmosphere, pack_lights,
-                                pack_materials, pack_model)
+from ..lighting.packing import (ATM_MODE, CM_MODES, CM_NONE, OVERFLOW, pack_atmosphere,
+                                pack_lights, pack_materials, pack_model)
 from .clip import clip_triangles
 from .image import Image
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE, VisBuffer, fill_rgb, rasterize
@@ -239,6 +239,18 @@ def _per_pixel(buffers, tri_offset, faces, verts, perspective_correct, two_sided
                    atmosphere, background is not None, bg, out)
 
 
+def _cm_groups(scene, geo):
+    """(cm_mode, faces, fmat) per colour-material mode in use, in object order of
+    first appearance; one group with mode CM_NONE when no mesh has colours."""
+    modes = np.array([CM_MODES[o.material.color_material] for o in scene.objects], np.int64)
+    if geo.colors is None or not modes.any() or len(set(modes.tolist())) == 1:
+        mode = int(modes[0]) if len(modes) and geo.colors is not None else CM_NONE
+        return [(mode, geo.faces, geo.fmat)]
+    face_mode = modes[geo.fmat]
+    order = list(dict.fromkeys(modes.tolist()))
+    return [(mode, geo.faces[face_mode == mode], geo.fmat[face_mode == mode]) for mode in order]
+
+
 def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
            flat_mode: str = "centroid", perspective_correct: bool = True, cull="none",
            specular: str | None = None, method: str = "raster", **options) -> Image:
@@ -299,11 +311,18 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     buffers = VisBuffer(width, height)
     color = np.empty((height, width, 3), np.float32)
     t1 = time.perf_counter()
-    drawn = draw_triangles(buffers, color, P_eye, N_eye, geo.faces, geo.fmat, proj,
-                           lights=lights, materials_f=mats_f, materials_b=mats_b, model=model,
-                           atmosphere=atm, shading=shading, flat_mode=flat_mode,
-                           perspective_correct=perspective_correct, cull=cull,
-                           two_sided=lm.two_sided, colors=geo.colors, background=scene.background)
+    drawn = 0
+    background = scene.background
+    # one draw per colour-material mode (the kernels take one mode a draw), into
+    # shared buffers: later draws own the pixels where they are nearer, as in GL
+    for cm_mode, faces, fmat in _cm_groups(scene, geo):
+        drawn += draw_triangles(buffers, color, P_eye, N_eye, faces, fmat, proj,
+                                lights=lights, materials_f=mats_f, materials_b=mats_b,
+                                model=model, atmosphere=atm, shading=shading, flat_mode=flat_mode,
+                                perspective_correct=perspective_correct, cull=cull,
+                                two_sided=lm.two_sided, colors=geo.colors, cm_mode=cm_mode,
+                                tri_offset=drawn, background=background)
+        background = None                 # the first draw filled the uncovered pixels
     t2 = time.perf_counter()
     return Image(color[::-1], buffers.depth[::-1], buffers.tri[::-1] >= 0,
                  info={"triangles": int(len(geo.faces)), "drawn": drawn,

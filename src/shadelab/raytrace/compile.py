@@ -17,7 +17,8 @@ module adds what the ray tracer alone needs:
     ``R_BEND`` 1 to refract by Snell's law, 0 to pass straight through
     (dissolve); ``R_LOCAL`` weight of the local model (``d`` for dissolve);
     ``R_CONST`` 1 for MTL ``illum 0`` (the diffuse colour, unlit); ``R_ANY``
-    1 if the material spawns secondary rays at all.
+    1 if the material spawns secondary rays at all; ``R_CM`` the colour-material
+    mode (``packing.CM_*``: which reflectance the vertex colours replace).
 ``area`` : (A, AREA_WIDTH) float64, area lights
     ``A_TYPE`` (rectangle, disc, sphere); ``A_C`` centre; ``A_U``, ``A_V``
     half-edge vectors or, for a disc, unit axes in its plane; ``A_R`` radius;
@@ -60,7 +61,7 @@ import time
 import numpy as np
 
 from ..lighting import packing
-from ..lighting.packing import LIGHT_WIDTH, POINT, light_row, pack_lights
+from ..lighting.packing import CM_MODES, LIGHT_WIDTH, POINT, light_row, pack_lights
 from ..scene.lights import AmbientLight
 from ..scene.shapes import DiscLight, Plane, RectLight, Sphere, SphereLight, sample_grid
 from .bvh import build_bvh
@@ -71,8 +72,8 @@ T_SPHERE, T_PLANE, T_RECT, T_DISC = 0, 1, 2, 3
  P_MAT_ODD_BACK, P_LIGHT, P_SHADOW) = (0, 1, 4, 7, 10, 13, 14, 17, 20, 21, 22, 23, 24, 25, 26)
 PRIM_WIDTH = 27
 # ray-tracer material columns
-R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST, R_ANY = 0, 3, 6, 7, 8, 9, 10, 11
-RT_WIDTH = 12
+R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST, R_ANY, R_CM = 0, 3, 6, 7, 8, 9, 10, 11, 12
+RT_WIDTH = 13
 FRESNEL_NONE, FRESNEL_SCHLICK, FRESNEL_DIELECTRIC = 0, 1, 2
 # area lights
 A_RECT, A_DISC, A_SPHERE = 0, 1, 2
@@ -126,6 +127,7 @@ def rt_material(m) -> tuple[np.ndarray, np.ndarray]:
     rt[R_BEND] = bend
     rt[R_FRESNEL] = fresnel
     rt[R_ANY] = float(bool(np.any(refl > 0) or np.any(trans > 0)))
+    rt[R_CM] = CM_MODES[m.color_material]
     return light, rt
 
 
@@ -156,7 +158,7 @@ class CompiledScene:
             return self._mat_index[key]
 
         prims = []
-        verts, faces, norms, tri_mat = [], [], [], []
+        verts, faces, norms, cols, tri_mat = [], [], [], [], []
         nverts = 0
         for obj in scene.objects:
             front = mid(obj.material)
@@ -186,6 +188,7 @@ class CompiledScene:
                 continue
             verts.append(mesh.vertices)
             norms.append(mesh.normals)
+            cols.append(mesh.colors if mesh.colors is not None else np.ones_like(mesh.vertices))
             faces.append(mesh.faces + nverts)
             nverts += len(mesh.vertices)
             tri_mat.append(np.tile([front, back], (len(mesh.faces), 1)))
@@ -261,16 +264,20 @@ class CompiledScene:
             V = np.vstack(verts)
             F = np.vstack(faces)
             N = np.vstack(norms)
+            C = np.vstack(cols)
             TM = np.vstack(tri_mat).astype(np.int32)
         else:
             V = np.zeros((0, 3))
             F = np.zeros((0, 3), np.int64)
             N = np.zeros((0, 3))
+            C = np.zeros((0, 3))
             TM = np.zeros((0, 2), np.int32)
         self.bvh = build_bvh(V, F, bvh_max_leaf)
         o = self.bvh.order.astype(np.int64)
         Fo = F[o]
-        self.tri_normals = np.ascontiguousarray(N[Fo].reshape(-1, 9), dtype=np.float32)
+        # per triangle, its corners' normals then their colours (white where a mesh has none)
+        self.tri_corners = np.ascontiguousarray(
+            np.hstack([N[Fo].reshape(-1, 9), C[Fo].reshape(-1, 9)]), dtype=np.float32)
         self.tri_mat = np.ascontiguousarray(TM[o], dtype=np.int32).reshape(-1, 2)
         # shadow transmittance of each triangle (front material; 0 = opaque)
         trans = self.rt_materials[:, R_TRANS:R_TRANS + 3]

@@ -68,6 +68,8 @@ _shade = njit(inline="always")(shade_point.py_func)
 from ..lighting.packing import (
     ATM_COLOR,
     ATM_MODE,
+    CM_AMBIENT_AND_DIFFUSE,
+    CM_DIFFUSE,
     DIRECTIONAL,
     EYE,
     KIND,
@@ -108,6 +110,7 @@ from .compile import (
     P_V,
     R_ANY,
     R_BEND,
+    R_CM,
     R_CONST,
     R_FRESNEL,
     R_IOR,
@@ -365,14 +368,15 @@ def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
 def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     """Colour of one camera ray, and its eye-plane depth (inf for a miss).
 
-    ``geo`` = (prims, nodes, ints, tris, tri_n, tri_mat, tri_trans);
+    ``geo`` = (prims, nodes, ints, tris, corners, tri_mat, tri_trans), ``corners``
+    (T, 18) the triangles' corner normals [0:9] and corner colours [9:18];
     ``shading`` = (cam, materials, rtm, lights, area, model, atm, opt), where
     ``lights`` and ``model`` are this thread's copies (sample positions and the
     eye are written into them); ``scratch`` = (state, st_o, st_d, st_w,
     st_depth, stack, tstack, vis, counts): ``counts`` [0] counts ray queries,
     [1] shadow feelers. (Grouped in tuples to stay under Python's 30-argument
     call form, which Numba cannot inline.)"""
-    prims, nodes, ints, tris, tri_n, tri_mat, tri_trans = geo
+    prims, nodes, ints, tris, corners, tri_mat, tri_trans = geo
     cam, materials, rtm, lights, area, model, atm, opt = shading
     state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts = scratch
     max_depth = int(opt[O_MAX_DEPTH])
@@ -435,6 +439,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             else:
                 gx, gy, gz = prims[idx, P_N], prims[idx, P_N + 1], prims[idx, P_N + 2]
             nx, ny, nz = gx, gy, gz
+            vr = vg = vb = 1.0                  # analytic shapes have no vertex colours
         else:
             e1x, e1y, e1z = tris[idx, 3], tris[idx, 4], tris[idx, 5]
             e2x, e2y, e2z = tris[idx, 6], tris[idx, 7], tris[idx, 8]
@@ -444,9 +449,12 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             gl = math.sqrt(gx * gx + gy * gy + gz * gz)
             gx, gy, gz = gx / gl, gy / gl, gz / gl
             w0 = 1.0 - bu - bv
-            nx = w0 * tri_n[idx, 0] + bu * tri_n[idx, 3] + bv * tri_n[idx, 6]
-            ny = w0 * tri_n[idx, 1] + bu * tri_n[idx, 4] + bv * tri_n[idx, 7]
-            nz = w0 * tri_n[idx, 2] + bu * tri_n[idx, 5] + bv * tri_n[idx, 8]
+            vr = w0 * corners[idx, 9] + bu * corners[idx, 12] + bv * corners[idx, 15]
+            vg = w0 * corners[idx, 10] + bu * corners[idx, 13] + bv * corners[idx, 16]
+            vb = w0 * corners[idx, 11] + bu * corners[idx, 14] + bv * corners[idx, 17]
+            nx = w0 * corners[idx, 0] + bu * corners[idx, 3] + bv * corners[idx, 6]
+            ny = w0 * corners[idx, 1] + bu * corners[idx, 4] + bv * corners[idx, 7]
+            nz = w0 * corners[idx, 2] + bu * corners[idx, 5] + bv * corners[idx, 8]
             nl = math.sqrt(nx * nx + ny * ny + nz * nz)
             if nl > 0.0:
                 nx, ny, nz = nx / nl, ny / nl, nz / nl
@@ -462,10 +470,13 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             mid = tri_mat[idx, 0] if front else tri_mat[idx, 1]
         # local illumination, with a feeler to every light
         w_loc = rtm[mid, R_LOCAL]
+        cm = int(rtm[mid, R_CM])            # which reflectance the vertex colour replaces
         if rtm[mid, R_CONST] != 0.0:
             lr = materials[mid, M_DIF]
             lg = materials[mid, M_DIF + 1]
             lb = materials[mid, M_DIF + 2]
+            if cm == CM_DIFFUSE or cm == CM_AMBIENT_AND_DIFFUSE:
+                lr, lg, lb = vr, vg, vb
         elif w_loc > 0.0:
             if area.shape[0] > 0:
                 place_area_samples(area, lights, px, py, pz, state, light_jitter)
@@ -496,7 +507,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
                     vis[0, i, 0], vis[0, i, 1], vis[0, i, 2] = ar, ag, ab
             model[EYE], model[EYE + 1], model[EYE + 2] = ox, oy, oz
             p1, p2, p3, q1, q2, q3 = _shade(px, py, pz, nx, ny, nz, materials, mid,
-                                                 0.0, 0.0, 0.0, 0, lights, model, vis, vi)
+                                                 vr, vg, vb, cm, lights, model, vis, vi)
             lr, lg, lb = p1 + q1, p2 + q2, p3 + q3
         else:
             lr = lg = lb = 0.0
@@ -574,7 +585,7 @@ def borrowed(a):
 
 
 @njit(cache=True)
-def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, tri_trans,
+def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
                materials, rtm, lights, area, model, atm, opt, color, zbuf, counts):
     """One tile: every pixel's samples traced, averaged into ``color`` and ``zbuf``."""
     aa = int(opt[O_AA])
@@ -596,7 +607,7 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, tri_n, tr
     state = np.zeros(1, np.uint64)
     cnt = np.zeros(2, np.int64)
     # borrowed views: no reference counting when the tuples are unpacked per ray
-    geo = (borrowed(prims), borrowed(nodes), borrowed(ints), borrowed(tris), borrowed(tri_n),
+    geo = (borrowed(prims), borrowed(nodes), borrowed(ints), borrowed(tris), borrowed(corners),
            borrowed(tri_mat), borrowed(tri_trans))
     shading = (borrowed(cam), borrowed(materials), borrowed(rtm), borrowed(my_lights),
                borrowed(area), borrowed(my_model), borrowed(atm), borrowed(opt))
@@ -634,7 +645,7 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, tri_n, tr
 
 
 @njit(cache=True, parallel=True)
-def render_tiles(width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, tri_trans,
+def render_tiles(width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
                  materials, rtm, lights, area, model, atm, opt, stride, color, zbuf, tile_counts):
     """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
     depth, inf where no surface), in parallel over 16 x 16 tiles visited in a
@@ -647,7 +658,7 @@ def render_tiles(width, height, cam, prims, nodes, ints, tris, tri_n, tri_mat, t
         tile = (k * stride) % n_tiles
         counts = np.zeros(2, np.int64)
         trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,
-                   ints, tris, tri_n, tri_mat, tri_trans, materials, rtm, lights, area, model, atm,
+                   ints, tris, corners, tri_mat, tri_trans, materials, rtm, lights, area, model, atm,
                    opt, color, zbuf, counts)
         tile_counts[tile, 0] = counts[0]
         tile_counts[tile, 1] = counts[1]

@@ -75,7 +75,7 @@ import numpy as np
 from .camera import Camera
 from .lightmodel import OVERFLOW_POLICIES, SPECULAR_MODES, DepthCue, Fog, LightModel
 from .lights import AmbientLight, Attenuation, DirectionalLight, PointLight, SpotLight
-from .material import Material
+from .material import COLOR_MATERIAL, Material
 from .mesh import Mesh
 from .presets import MATERIALS, _key
 from .presets import material as preset_material
@@ -96,7 +96,8 @@ _LIGHT_TYPES = {"point": PointLight, "spot": SpotLight, "directional": Direction
 _TOP_KEYS = ("name", "background", "camera", "light_model", "fog", "depth_cue", "lights",
              "materials", "objects")
 _MATERIAL_FIELDS = ("ambient", "diffuse", "specular", "emission", "shininess", "alpha",
-                    "reflectance", "transmission", "ior", "illum", "name", "fresnel")
+                    "reflectance", "transmission", "ior", "illum", "name", "fresnel",
+                    "color_material")
 _COEFFICIENTS = ("k_a", "k_d", "k_s", "O_d", "O_s", "n")
 _OBJECT_KEYS = ("name", "mesh", "file", "part", "transform", "material", "back_material",
                 "crease_angle")
@@ -333,6 +334,7 @@ def _material(r: _Reader, data, path, name=""):
               "shininess": r.number, "alpha": r.number, "reflectance": r.rgb,
               "transmission": r.rgb, "ior": r.number, "illum": lambda v, p: r.integer(v, p, 0),
               "name": r.string, "fresnel": r.boolean,
+              "color_material": lambda v, p: r.choice(v, p, COLOR_MATERIAL),
               "k_a": r.number, "k_d": r.number, "k_s": r.number, "O_d": r.rgb, "O_s": r.rgb,
               "n": r.number, "preset": r.string}
     kw = r.fields(data, path, schema)

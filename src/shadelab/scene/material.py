@@ -13,7 +13,10 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["Material", "as_rgb"]
+__all__ = ["COLOR_MATERIAL", "Material", "as_rgb"]
+
+# glColorMaterial's modes: which reflectance a mesh's per-vertex colours replace
+COLOR_MATERIAL = ("none", "ambient", "diffuse", "ambient_and_diffuse", "specular", "emission")
 
 
 def as_rgb(value, name: str = "colour") -> tuple[float, float, float]:
@@ -62,6 +65,14 @@ class Material:
         The MTL illumination model 0..10 when the material came from an MTL file.
     name : str
         For messages and presets.
+    fresnel : bool
+        Weight reflection and transmission by the Fresnel equations (ray tracer).
+    color_material : str
+        Which reflectance the mesh's per-vertex colours (``Mesh.colors``) replace,
+        as OpenGL's ``glColorMaterial``: "none" (default: colours unused),
+        "ambient", "diffuse", "ambient_and_diffuse", "specular" or "emission".
+        "emission" with zero ambient, diffuse and specular draws the colours
+        unlit, as they are (see :meth:`unlit`).
     """
 
     ambient: tuple = (0.2, 0.2, 0.2)
@@ -76,6 +87,7 @@ class Material:
     illum: int | None = None
     name: str = ""
     fresnel: bool = False
+    color_material: str = "none"
 
     def __post_init__(self):
         for f in ("ambient", "diffuse", "specular", "emission", "reflectance", "transmission"):
@@ -92,6 +104,15 @@ class Material:
         self.ior = float(self.ior)
         if not np.isfinite(self.ior) or self.ior <= 0:
             raise ValueError(f"ior: expected a number > 0, got {self.ior}")
+        if self.color_material not in COLOR_MATERIAL:
+            raise ValueError(f"color_material: expected one of {', '.join(COLOR_MATERIAL)}, "
+                             f"got {self.color_material!r}")
+
+    @classmethod
+    def unlit(cls, name: str = "unlit") -> "Material":
+        """A material that shows the mesh's per-vertex colours as they are: no
+        ambient, diffuse or specular reflection, the colours as emission."""
+        return cls(ambient=0.0, diffuse=0.0, specular=0.0, color_material="emission", name=name)
 
     @classmethod
     def from_coefficients(cls, O_d, k_a: float = 0.2, k_d: float = 0.8, k_s: float = 0.0,
