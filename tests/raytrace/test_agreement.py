@@ -84,3 +84,8 @@ def test_pov_export_rejects_what_it_cannot_say():
         povray.to_pov(s, 10, 10)
     text = povray.to_pov(spheres_on_checker(), 64, 48)
     assert "phong_size 50" in text and "ior 1.5" in text and "reflection" in text
+    s = spheres_on_checker()
+    s.objects[-1].material = Material(**{**s.objects[-1].material.__dict__,
+                                         "color_material": "diffuse"})
+    with pytest.raises(ValueError, match="color_material"):
+        povray.to_pov(s, 64, 48)

@@ -72,6 +72,8 @@ def _texture(m):
         raise ValueError(f"material {m.name!r}: POV-Ray's phong highlight is grey; specular {spe}")
     if m.illum is not None or m.fresnel:
         raise ValueError(f"material {m.name!r}: illum / fresnel are not exported")
+    if m.color_material != "none":
+        raise ValueError(f"material {m.name!r}: per-vertex colours (color_material) are not exported")
     if T.any():
         if dif.any() or amb.any():
             raise ValueError(f"material {m.name!r}: a transparent material must have "
