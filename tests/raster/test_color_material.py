@@ -129,3 +129,15 @@ def test_color_material_in_scene_files():
         scene_from_dict(d)
     with pytest.raises(ValueError, match="color_material"):
         Material(color_material="glow")
+
+
+def test_colours_given_to_a_primitive_survive_a_save(tmp_path):
+    from shadelab.scene.files import load_scene, save_scene
+    ball = uv_sphere(1.0, 8, 4)
+    ball.colors = 0.5 + 0.5 * ball.normals
+    sc = Scene()
+    sc.add(ball, Material.unlit())
+    save_scene(sc, tmp_path / "coloured.toml")
+    back = load_scene(tmp_path / "coloured.toml")
+    assert np.allclose(back.objects[0].mesh.colors, ball.colors)
+    assert back.objects[0].material.color_material == "emission"

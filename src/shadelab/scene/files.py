@@ -710,7 +710,8 @@ def scene_to_dict(scene: Scene, *, base_dir=None, source_dir=None) -> dict:
 
     Primitives are written by name and parameters (from ``Mesh.source``),
     meshes read from files by file name (relative to ``base_dir`` if given),
-    other meshes as inline ``vertices``/``faces``/``normals``. Materials go
+    other meshes (and primitives given per-vertex colours) as inline
+    ``vertices``/``faces``/``normals``/``colors``. Materials go
     into a ``materials`` table by name.
     """
     out = {}
@@ -744,6 +745,8 @@ def scene_to_dict(scene: Scene, *, base_dir=None, source_dir=None) -> dict:
             d["name"] = o.name
         mesh = o.mesh
         src = getattr(mesh, "source", None) or {}
+        if "mesh" in src and getattr(mesh, "colors", None) is not None:
+            src = {}                    # a primitive's name cannot carry colours given later
         if "mesh" in src:
             d.update({k: _plain(v) for k, v in src.items()})
         elif "file" in src:
