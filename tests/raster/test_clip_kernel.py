@@ -36,14 +36,16 @@ def test_kernel_matches_reference(seed):
     # and every output vertex is inside the near plane (z >= -w)
     used = a.clip[np.unique(a.faces)]
     assert np.all(used[:, 2] + used[:, 3] >= -1e-9)
-    assert np.all(np.abs(a.clip[a.n_orig:, 0]) <= a.clip[a.n_orig:, 3] * GUARD_BAND_PX / W * 2 + 1e-6)
+    new = a.clip[a.n_orig:]
+    assert np.all(np.abs(new[:, 0]) <= new[:, 3] * GUARD_BAND_PX / W * 2 + 1e-6)
 
 
 def test_nothing_to_clip_and_non_finite_input():
     clip = np.array([[0, 0, 0, 1.0], [0.5, 0, 0, 1], [0, 0.5, 0, 1], [0, 0, np.nan, 1]])
     a = clip_triangles(clip, [[0, 1, 2]], 64, 64)
     assert a.faces.tolist() == [[0, 1, 2]] and len(a.new_src) == 0
-    a, b = (f(clip, [[0, 1, 3], [0, 1, 2]], 64, 64) for f in (clip_triangles, clip_triangles_reference))
+    a, b = (f(clip, [[0, 1, 3], [0, 1, 2]], 64, 64)
+            for f in (clip_triangles, clip_triangles_reference))
     _same(a, b)
 
 

@@ -124,7 +124,8 @@ def test_teapot_overlapping_surfaces():
        yaw=st.floats(-math.pi, math.pi), pitch=st.floats(-1.5, 1.5), fov=st.floats(5, 170))
 def test_every_packet_ray_is_inside_its_frustum(x0, y0, w, h, yaw, pitch, fov):
     W, H = 204, 154
-    f = np.array([math.cos(pitch) * math.sin(yaw), math.sin(pitch), -math.cos(pitch) * math.cos(yaw)])
+    f = np.array([math.cos(pitch) * math.sin(yaw), math.sin(pitch),
+                  -math.cos(pitch) * math.cos(yaw)])
     s = np.cross(f, [0.0, 1.0, 0.0])
     s /= np.linalg.norm(s)
     u = np.cross(s, f)

@@ -270,7 +270,8 @@ def check_mesh(vertices, faces):
     v = np.ascontiguousarray(v, dtype=np.float64)
     if not np.isfinite(v).all():
         bad = int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])
-        raise ValueError(f"vertices: expected finite coordinates, vertex {bad} is {v[bad].tolist()}")
+        raise ValueError(f"vertices: expected finite coordinates, vertex {bad} is "
+                         f"{v[bad].tolist()}")
     f = np.asarray(faces)
     if f.size == 0:
         return v, np.zeros((0, 3), np.int64)

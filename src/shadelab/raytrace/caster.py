@@ -223,8 +223,8 @@ class RayCaster:
         ``benchmarks/raytrace.py``); else one ray at a time. Embree's engine
         casts the same rays as ray arrays."""
         if not getattr(camera, "is_perspective", True):
-            raise ValueError("cast_camera: expected a perspective camera (camera rays share the eye); "
-                             "cast orthographic rays with intersect()")
+            raise ValueError("cast_camera: expected a perspective camera (camera rays share "
+                             "the eye); cast orthographic rays with intersect()")
         for name, n in (("width", width), ("height", height)):
             if isinstance(n, bool) or int(n) != n or n < 1:
                 raise ValueError(f"cast_camera: {name}: expected an integer >= 1, got {n!r}")
@@ -251,6 +251,12 @@ _MARGIN = 0.05                 # pixels the packet frustum is widened by, agains
 
 
 @njit(cache=True, inline="always")
+def _direction(s, u, f, a, b):
+    """The (unnormalised) camera ray direction f + a s + b u."""
+    return (f[0] + a * s[0] + b * u[0], f[1] + a * s[1] + b * u[1], f[2] + a * s[2] + b * u[2])
+
+
+@njit(cache=True, inline="always")
 def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz):
     """Row ``j`` of ``planes``: the normal of the plane through the eye spanned
     by directions a and b, turned towards direction m."""
@@ -273,10 +279,10 @@ def _frustum_planes(s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, plane
     b0 = (1.0 - 2.0 * (y0 + 0.5 - _MARGIN) / height) * tan_y
     b1 = (1.0 - 2.0 * (y1 + 0.5 + _MARGIN) / height) * tan_y
     # the corner directions, in order around the rectangle
-    c0x, c0y, c0z = f[0] + a0 * s[0] + b0 * u[0], f[1] + a0 * s[1] + b0 * u[1], f[2] + a0 * s[2] + b0 * u[2]
-    c1x, c1y, c1z = f[0] + a1 * s[0] + b0 * u[0], f[1] + a1 * s[1] + b0 * u[1], f[2] + a1 * s[2] + b0 * u[2]
-    c2x, c2y, c2z = f[0] + a1 * s[0] + b1 * u[0], f[1] + a1 * s[1] + b1 * u[1], f[2] + a1 * s[2] + b1 * u[2]
-    c3x, c3y, c3z = f[0] + a0 * s[0] + b1 * u[0], f[1] + a0 * s[1] + b1 * u[1], f[2] + a0 * s[2] + b1 * u[2]
+    c0x, c0y, c0z = _direction(s, u, f, a0, b0)
+    c1x, c1y, c1z = _direction(s, u, f, a1, b0)
+    c2x, c2y, c2z = _direction(s, u, f, a1, b1)
+    c3x, c3y, c3z = _direction(s, u, f, a0, b1)
     mx, my, mz = c0x + c2x, c0y + c2y, c0z + c2z
     _plane(planes, 0, c0x, c0y, c0z, c1x, c1y, c1z, mx, my, mz)
     _plane(planes, 1, c1x, c1y, c1z, c2x, c2y, c2z, mx, my, mz)
@@ -335,7 +341,8 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
             dot = None
             for a in range(3):
                 n = splat(scalar(pl, 3 * j + a))
-                term = builder.fmul(n, builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a]))
+                far_corner = builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a])
+                term = builder.fmul(n, far_corner)
                 dot = term if dot is None else builder.fadd(dot, term)
             keep = builder.and_(keep, builder.fcmp_ordered(">=", dot, zero))
         d2 = None
@@ -397,9 +404,14 @@ def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
         e2x, e2y, e2z = tri(6), tri(7), tri(8)
         dx, dy, dz = vec(5, fv), vec(6, fv), vec(7, fv)
         tmax, kbest = vec(8, fv), vec(9, iv)
-        sx, sy, sz = sub(splat(args[2], fv), v0x), sub(splat(args[3], fv), v0y), sub(splat(args[4], fv), v0z)
-        px, py, pz = sub(mul(dy, e2z), mul(dz, e2y)), sub(mul(dz, e2x), mul(dx, e2z)), sub(mul(dx, e2y), mul(dy, e2x))
-        qx, qy, qz = sub(mul(sy, e1z), mul(sz, e1y)), sub(mul(sz, e1x), mul(sx, e1z)), sub(mul(sx, e1y), mul(sy, e1x))
+        def cross(ax, ay, az, bx, by, bz):
+            return (sub(mul(ay, bz), mul(az, by)), sub(mul(az, bx), mul(ax, bz)),
+                    sub(mul(ax, by), mul(ay, bx)))
+
+        sx, sy, sz = (sub(splat(args[2], fv), v0x), sub(splat(args[3], fv), v0y),
+                      sub(splat(args[4], fv), v0z))
+        px, py, pz = cross(dx, dy, dz, e2x, e2y, e2z)
+        qx, qy, qz = cross(sx, sy, sz, e1x, e1y, e1z)
         det = dot(e1x, e1y, e1z, px, py, pz)
         inv = builder.fdiv(ir.Constant(fv, [1.0] * NP), det)
         u = mul(dot(sx, sy, sz, px, py, pz), inv)
@@ -411,9 +423,11 @@ def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
                   builder.fcmp_ordered("<=", add(u, v), one), builder.fcmp_ordered(">", t, zero),
                   builder.fcmp_ordered("<", t, tmax)):
             ok = builder.and_(ok, c)
-        builder.store(builder.select(ok, t, tmax), builder.bitcast(arr[8].data, fv.as_pointer()), align=4)
+        builder.store(builder.select(ok, t, tmax), builder.bitcast(arr[8].data, fv.as_pointer()),
+                      align=4)
         kv = splat(builder.trunc(kk, i32), iv)
-        builder.store(builder.select(ok, kv, kbest), builder.bitcast(arr[9].data, iv.as_pointer()), align=4)
+        builder.store(builder.select(ok, kv, kbest), builder.bitcast(arr[9].data, iv.as_pointer()),
+                      align=4)
         return context.get_dummy_value()
     return sig, codegen
 
@@ -452,7 +466,8 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
     st = np.empty(STACK4, np.float32)
     # borrowed views: the inlined helpers take them without reference counting
     bw, bi, bt = borrowed(wide), borrowed(wints), borrowed(tris)
-    dx, dy, dz, tmax, kbest = borrowed(dx), borrowed(dy), borrowed(dz), borrowed(tmax), borrowed(kbest)
+    dx, dy, dz = borrowed(dx), borrowed(dy), borrowed(dz)
+    tmax, kbest = borrowed(tmax), borrowed(kbest)
     planes, sref, scnt, st = borrowed(planes), borrowed(sref), borrowed(scnt), borrowed(st)
     eye3, d2, ca, cb = borrowed(eye3), borrowed(d2), borrowed(ca), borrowed(cb)
     ox, oy, oz = np.float32(eye[0]), np.float32(eye[1]), np.float32(eye[2])
