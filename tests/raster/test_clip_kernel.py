@@ -59,3 +59,21 @@ def test_faces_naming_missing_vertices_are_refused(face):
             fn(clip, faces, 64, 64)
     with pytest.raises(ValueError, match=r"face 1 is .*\[0, 3\)"):
         rasterize(clip, faces, 64, 64)
+
+
+def test_rasterize_on_one_thread_gives_the_same_buffers():
+    from numba import get_num_threads
+
+    from shadelab.raster.kernels import rasterize
+    rng = np.random.default_rng(3)
+    clip = np.column_stack([rng.uniform(-1, 1, (60, 3)) * [1, 1, 0.5], np.ones(60)])
+    faces = rng.integers(0, 60, (80, 3))
+    before = get_num_threads()
+    a, _ = rasterize(clip, faces, 48, 40)
+    b, _ = rasterize(clip, faces, 48, 40, threads=1)
+    assert get_num_threads() == before                 # restored
+    assert np.array_equal(a.tri, b.tri) and np.array_equal(a.depth, b.depth)
+    assert (a.tri >= 0).sum() > 200
+    for bad in (0, 1.5, True, 10 ** 6):
+        with pytest.raises(ValueError, match="threads"):
+            rasterize(clip, faces, 48, 40, threads=bad)

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import get_num_threads, njit, prange
+from numba import config, get_num_threads, njit, prange, set_num_threads
 
 SUBPIXEL_BITS = 8
 ONE = 1 << SUBPIXEL_BITS
@@ -281,7 +281,7 @@ def _edge_span(w, s, r, j_lo, j_hi):
 def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.0),
               cull=CULL_NONE, ccw_front=True, depth_test=True, depth_func=LESS,
               depth_write=True, top_is_ymax=False, buffers=None, tri_offset=0,
-              scissor=None, barycentrics=True):
+              scissor=None, barycentrics=True, threads=None):
     """Rasterize triangles into a visibility buffer.
 
     Parameters
@@ -299,12 +299,29 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         buffer); ``tri_offset`` is added to triangle ids written.
     barycentrics : write ``lam1``/``lam2`` (callers that interpolate otherwise,
         such as plane equations, can skip them).
+    threads : how many of Numba's threads this call uses (default: all). For
+        many tiny rasterizations (a hemicube face of a few triangles) waking
+        the threads costs more than the work: ``threads=1`` runs on the caller.
 
     Returns
     -------
     (VisBuffer, Vertices) : the buffers and the per-vertex window data
     (``X``, ``Y`` fixed point, ``Z`` depth, ``inv_w``) plus per-triangle ``facing``.
     """
+    if threads is not None:
+        most = config.NUMBA_NUM_THREADS
+        if isinstance(threads, bool) or int(threads) != threads or not 1 <= threads <= most:
+            raise ValueError(f"threads: expected an integer in 1..{most}, got {threads!r}")
+        before = get_num_threads()
+        set_num_threads(int(threads))
+        try:
+            return rasterize(clip, faces, width, height, viewport=viewport,
+                             depth_range=depth_range, cull=cull, ccw_front=ccw_front,
+                             depth_test=depth_test, depth_func=depth_func, depth_write=depth_write,
+                             top_is_ymax=top_is_ymax, buffers=buffers, tri_offset=tri_offset,
+                             scissor=scissor, barycentrics=barycentrics)
+        finally:
+            set_num_threads(before)
     n, m = len(clip), len(faces)
     vx, vy, vw, vh = viewport if viewport is not None else (0, 0, width, height)
     if buffers is None:
