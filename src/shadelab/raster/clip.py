@@ -79,10 +79,11 @@ def _classify(clip, faces, planes, status):
             status[t] = 0
 
 
-def _bad_face(faces, status, n):
-    row = int(np.flatnonzero(status == 3)[0])
-    raise ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices must lie in "
-                     f"[0, {n})")
+def bad_face_error(faces, n):
+    """The ValueError for the first of ``faces`` (m, 3) naming a vertex outside [0, n)."""
+    row = int(np.flatnonzero(((faces < 0) | (faces >= n)).any(axis=1))[0])
+    return ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices must lie "
+                      f"in [0, {n})")
 
 
 MAX_POLY = 16     # vertices a clipped triangle may have (5 planes add at most 5 to 3)
@@ -163,7 +164,7 @@ def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int)
     n = len(clip)
     worst = int(status.max()) if len(faces) else 0
     if worst == 3:
-        _bad_face(faces, status, n)
+        raise bad_face_error(faces, n)
     if worst == 0:                                       # the common case: nothing to clip
         return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
                           np.zeros((0, 3)), n)
@@ -195,7 +196,7 @@ def clip_triangles_reference(clip: np.ndarray, faces: np.ndarray, width: int,
         _classify(clip, faces, planes, status)
     n = len(clip)
     if (status == 3).any():
-        _bad_face(faces, status, n)
+        raise bad_face_error(faces, n)
     if not status.any():                                 # the common case: nothing to clip
         return ClipResult(clip, faces, np.arange(len(faces)), np.zeros(0, np.int64),
                           np.zeros((0, 3)), n)

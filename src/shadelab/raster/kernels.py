@@ -26,6 +26,8 @@ import math
 import numpy as np
 from numba import config, get_num_threads, njit, prange, set_num_threads
 
+from .clip import bad_face_error
+
 SUBPIXEL_BITS = 8
 ONE = 1 << SUBPIXEL_BITS
 HALF = ONE >> 1
@@ -350,10 +352,7 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         setup_triangles(faces, X, Y, Z, sx0, sy0, sx1, sy1, int(cull), bool(ccw_front),
                         band_h, n_bands, n_chunks, bbox, facing, counts, bad)
         if bad.any():
-            out = (faces < 0) | (faces >= n)
-            row = int(np.flatnonzero(out.any(axis=1))[0])
-            raise ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices "
-                             f"must lie in [0, {n})")
+            raise bad_face_error(faces, n)
         flat = counts.T.reshape(-1)                     # band-major
         starts = np.zeros(len(flat) + 1, np.int64)
         np.cumsum(flat, out=starts[1:])

@@ -39,8 +39,10 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
+from ..raster.clip import bad_face_error
+
 __all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "any_hit", "build_bvh", "check_mesh",
-           "closest_hit", "closest_hit4", "collapse4"]
+           "closest_hit", "closest_hit4", "collapse4", "pop_nearer", "push_children4"]
 
 N_BINS = 16
 MAX_LEAF = 8
@@ -282,11 +284,8 @@ def check_mesh(vertices, faces):
     if not whole:
         raise ValueError("faces: expected integer vertex indices")
     f = np.ascontiguousarray(f, dtype=np.int64)
-    out = (f < 0) | (f >= len(v))
-    if out.any():
-        row = int(np.flatnonzero(out.any(axis=1))[0])
-        raise ValueError(f"faces: face {row} is {f[row].tolist()}, but vertex indices must lie in "
-                         f"[0, {len(v)})")
+    if len(f) and (f.min() < 0 or f.max() >= len(v)):
+        raise bad_face_error(f, len(v))
     return v, f
 
 
@@ -517,6 +516,50 @@ def collapse4(nodes, ints):
     return out[:m].copy()
 
 
+def ir_splat(builder, x, vt):
+    """LLVM IR: the scalar ``x`` on every lane of vector type ``vt``."""
+    i32 = ir.IntType(32)
+    v = builder.insert_element(ir.Constant(vt, ir.Undefined), x, ir.Constant(i32, 0))
+    return builder.shuffle_vector(v, ir.Constant(vt, ir.Undefined),
+                                  ir.Constant(ir.VectorType(i32, vt.count), [0] * vt.count))
+
+
+def ir_min(builder, a, b):
+    return builder.select(builder.fcmp_ordered("<", a, b), a, b)
+
+
+def ir_max(builder, a, b):
+    return builder.select(builder.fcmp_ordered(">", a, b), a, b)
+
+
+@njit(cache=True, inline="always")
+def push_children4(wints, ref, mask, dist, sp, st, sref, scnt):
+    """Stack the children of wide node ``ref`` whose bit is set in ``mask``,
+    ordered by ``dist[c]`` so that the nearest is on top; returns the new
+    stack size. ``st`` (distances), ``sref``, ``scnt`` are the stack."""
+    base = sp
+    for c in range(4):
+        if (mask >> c) & 1:
+            a = dist[c]
+            j = sp
+            while j > base and st[j - 1] < a:
+                st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
+                j -= 1
+            st[j], sref[j], scnt[j] = a, wints[ref, 24 + c], wints[ref, 28 + c]
+            sp += 1
+    return sp
+
+
+@njit(cache=True, inline="always")
+def pop_nearer(sp, st, sref, scnt, limit):
+    """Pop stacked entries until one nearer than ``limit``: (found, sp, ref, cnt)."""
+    while sp > 0:
+        sp -= 1
+        if st[sp] < limit:
+            return True, sp, sref[sp], scnt[sp]
+    return False, 0, 0, 0
+
+
 @intrinsic
 def slab4(typingctx, wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, out):
     """The four slab tests of wide node ``node`` as one <4 x float32>
@@ -541,15 +584,13 @@ def slab4(typingctx, wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, ou
             return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
 
         def splat(x):
-            v = builder.insert_element(ir.Constant(f4, ir.Undefined), x, ir.Constant(i32, 0))
-            return builder.shuffle_vector(v, ir.Constant(f4, ir.Undefined),
-                                          ir.Constant(ir.VectorType(i32, 4), [0, 0, 0, 0]))
+            return ir_splat(builder, x, f4)
 
         def vmin(a, b):
-            return builder.select(builder.fcmp_ordered("<", a, b), a, b)
+            return ir_min(builder, a, b)
 
         def vmax(a, b):
-            return builder.select(builder.fcmp_ordered(">", a, b), a, b)
+            return ir_max(builder, a, b)
 
         nx, ny, nz = i64_(args[2]), i64_(args[3]), i64_(args[4])
         fx = builder.sub(ir.Constant(i64, 12), nx)
@@ -628,26 +669,10 @@ def closest_hit4(wide, wints, tris, ox, oy, oz, dx, dy, dz, tmax, sref, scnt, st
             mask = slab4(wide, ref, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, best, tn)
             if mask != 0:
                 # stack the children hit, farthest deepest; go on with the nearest
-                base = sp
-                for c in range(4):
-                    if (mask >> c) & 1:
-                        a = tn[c]
-                        j = sp
-                        while j > base and st[j - 1] < a:
-                            st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
-                            j -= 1
-                        st[j], sref[j], scnt[j] = a, wints[ref, 24 + c], wints[ref, 28 + c]
-                        sp += 1
-                sp -= 1
+                sp = push_children4(wints, ref, mask, tn, sp, st, sref, scnt) - 1
                 ref, cnt = sref[sp], scnt[sp]
                 continue
-        found = False
-        while sp > 0:
-            sp -= 1
-            if st[sp] < best:
-                ref, cnt = sref[sp], scnt[sp]
-                found = True
-                break
+        found, sp, ref, cnt = pop_nearer(sp, st, sref, scnt, best)
         if not found:
             break
     return best, best_k, best_u, best_v

@@ -21,7 +21,8 @@ from llvmlite import ir
 from numba import get_num_threads, njit, prange, types
 from numba.extending import intrinsic
 
-from .bvh import F32_INF, STACK4, build_bvh, check_mesh, closest_hit4
+from .bvh import (F32_INF, STACK4, build_bvh, check_mesh, closest_hit4, ir_max, ir_min,
+                  ir_splat, pop_nearer, push_children4)
 from .kernels import borrowed
 
 __all__ = ["RayCaster", "camera_rays", "embree_available", "nearest_hits_reference"]
@@ -318,18 +319,10 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
             return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
 
         def splat(x):
-            v = builder.insert_element(ir.Constant(f4, ir.Undefined), x, ir.Constant(i32, 0))
-            return builder.shuffle_vector(v, ir.Constant(f4, ir.Undefined),
-                                          ir.Constant(ir.VectorType(i32, 4), [0, 0, 0, 0]))
+            return ir_splat(builder, x, f4)
 
         def scalar(arr, j):
             return builder.load(builder.gep(arr.data, [ir.Constant(i64, j)]))
-
-        def vmin(a, b):
-            return builder.select(builder.fcmp_ordered("<", a, b), a, b)
-
-        def vmax(a, b):
-            return builder.select(builder.fcmp_ordered(">", a, b), a, b)
 
         e = [splat(scalar(ey, a)) for a in range(3)]
         # box corners relative to the eye: exact to one rounding, whatever the scene's offset
@@ -347,7 +340,7 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
             keep = builder.and_(keep, builder.fcmp_ordered(">=", dot, zero))
         d2 = None
         for a in range(3):
-            q = vmin(vmax(zero, lo[a]), hi[a])
+            q = ir_min(builder, ir_max(builder, zero, lo[a]), hi[a])
             q2 = builder.fmul(q, q)
             d2 = q2 if d2 is None else builder.fadd(d2, q2)
         keep = builder.and_(keep, builder.fcmp_ordered("<", d2, splat(args[4])))
@@ -380,9 +373,7 @@ def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
             return splat(x, fv)
 
         def splat(x, vt):
-            v = builder.insert_element(ir.Constant(vt, ir.Undefined), x, ir.Constant(i32, 0))
-            return builder.shuffle_vector(v, ir.Constant(vt, ir.Undefined),
-                                          ir.Constant(ir.VectorType(i32, NP), [0] * NP))
+            return ir_splat(builder, x, vt)
 
         def vec(i, vt):
             return builder.load(builder.bitcast(arr[i].data, vt.as_pointer()), align=4)
@@ -499,26 +490,10 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                     # children in the frustum and nearer than some ray's hit, nearest on top
                     mask = _frustum4(bw, ref, planes, eye3, far2, d2)
                     if mask != 0:
-                        base = sp
-                        for c in range(4):
-                            if (mask >> c) & 1:
-                                dist = d2[c]
-                                j = sp
-                                while j > base and st[j - 1] < dist:
-                                    st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
-                                    j -= 1
-                                st[j], sref[j], scnt[j] = dist, bi[ref, 24 + c], bi[ref, 28 + c]
-                                sp += 1
-                        sp -= 1
+                        sp = push_children4(bi, ref, mask, d2, sp, st, sref, scnt) - 1
                         ref, cnt = sref[sp], scnt[sp]
                         continue
-                found = False
-                while sp > 0:
-                    sp -= 1
-                    if st[sp] < far2:
-                        ref, cnt = sref[sp], scnt[sp]
-                        found = True
-                        break
+                found, sp, ref, cnt = pop_nearer(sp, st, sref, scnt, far2)
                 if not found:
                     break
             for r in range(NP):
