@@ -9,8 +9,8 @@
 
 __version__ = "0.1.0"
 
-from .raster.image import Image
-from .raster.pipeline import render
+from .image import Image
+from .render import render
 from .scene import (AmbientLight, Attenuation, Camera, DepthCue, DirectionalLight, Fog,
                     LightModel, Material, Mesh, PointLight, Scene, SceneObject, SpotLight)
 

@@ -175,5 +175,6 @@ def test_separate_specular_adds_the_same_highlight(shading):
                                                 shininess=20))
         images.append(shadelab.render(sc, 80, 60, shading=shading).color)
     assert images[0].max() < 1.0                      # no overflow: the two must agree
-    assert np.abs(images[0] - images[1]).max() < 1e-6
+    # to float32 rounding: two interpolated planes summed against one (llvmpipe's arithmetic)
+    assert np.abs(images[0] - images[1]).max() < 4e-6
     assert images[1][..., 2].max() > 0.3              # blue comes only from the highlight

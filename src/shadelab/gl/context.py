@@ -7,7 +7,7 @@ not allowed between ``glBegin`` and ``glEnd`` and compiles display lists.
 
 Geometry is transformed to eye space when it is submitted (with the
 modelview in force then, as OpenGL does) and kept in a pending batch; the
-batch is drawn in one go (``draw.draw``) when state that affects drawing
+batch is drawn in one go (``shadelab.raster.pipeline.draw``, the one pipeline) when state that affects drawing
 changes, or at ``glFinish``/``glFlush``/``glReadPixels``/``glClear``.
 Consecutive primitives with the same state thus cost one pass of the
 rasterizer, while pixels come out as if each had been drawn on its own.
@@ -50,7 +50,7 @@ from .constants import (GL_QUADS, GL_ALPHA, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, 
                         GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY,
                         GL_ACCUM_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_COLOR_INDEXES,
                         GL_BGRA, GL_BGR, GL_LUMINANCE_ALPHA)
-from .draw import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
+from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from .geometry import TRIANGLE_MODES, decompose
 from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
 

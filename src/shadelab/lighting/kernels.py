@@ -192,7 +192,8 @@ def shade(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0, vis=N
     P = np.ascontiguousarray(P, dtype=np.float32)
     N = np.ascontiguousarray(N, dtype=np.float32)
     n = len(P)
-    mat_ids = np.ascontiguousarray(np.broadcast_to(mat_ids, (n,)), dtype=np.int32)
+    # writable and C-contiguous, so every caller shares one compiled signature
+    mat_ids = np.require(np.broadcast_to(mat_ids, (n,)), np.int32, ["C", "W"])
     lights = np.ascontiguousarray(lights, dtype=np.float64).reshape(-1, LIGHT_WIDTH)
     colors = _NO_COLORS if colors is None else np.ascontiguousarray(colors[:, :3], dtype=np.float32)
     vis = (np.zeros((0, lights.shape[0], 3), np.float32) if vis is None
@@ -397,7 +398,8 @@ def shade_fast(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0):
     P = np.ascontiguousarray(P, dtype=np.float32)
     N = np.ascontiguousarray(N, dtype=np.float32)
     n = len(P)
-    mat_ids = np.ascontiguousarray(np.broadcast_to(mat_ids, (n,)), dtype=np.int32)
+    # writable and C-contiguous, so every caller shares one compiled signature
+    mat_ids = np.require(np.broadcast_to(mat_ids, (n,)), np.int32, ["C", "W"])
     colors = _NO_COLORS if colors is None else np.ascontiguousarray(colors[:, :3], dtype=np.float32)
     out_p = np.empty((n, 3), np.float32)
     out_s = np.empty((n, 3), np.float32)

@@ -5,8 +5,8 @@ Radiosity gives one value per patch. The lecture draws it with flat shading
 and allows Gouraud: for that each vertex takes the area-weighted average of
 the patches around it (:func:`vertex_radiosity`), and the rasterizer
 interpolates. No lighting happens here: the colours go through the
-rasterizer's unlit path (``draw_triangles(..., vertex_colors=...)``), linear
-and perspective-correct, and are encoded for the display (exposure, then
+pipeline unlit (``shadelab.raster.pipeline.draw`` with lighting off and no
+overflow clamp), linear and perspective-correct, and are encoded for the display (exposure, then
 sRGB) per pixel afterwards.
 """
 
@@ -14,13 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..lighting.packing import LIGHT_WIDTH, pack_atmosphere, pack_materials, pack_model
-from ..raster.image import Image
-from ..raster.kernels import VisBuffer, fill_rgb
-from ..raster.pipeline import draw_triangles
-from ..raster.transform import affine_points
+from ..image import Image
+from ..lighting.packing import pack_atmosphere, pack_model
+from ..raster.pipeline import FLAT, GOURAUD, DrawState, Framebuffer, Geometry, draw as draw_pipeline
+from ..raster.transform import affine_points, to_clip
 from ..scene.lightmodel import LightModel
-from ..scene.material import Material
 
 __all__ = ["SHADINGS", "auto_exposure", "draw", "encode", "vertex_radiosity"]
 
@@ -71,16 +69,11 @@ def encode(linear, exposure: float = 1.0, transfer: str = "srgb") -> np.ndarray:
     return np.asarray(eotf_inverse_sRGB(x), dtype=np.float32)
 
 
-_UNLIT = None
-
-
-def _unlit_arrays():
-    global _UNLIT
-    if _UNLIT is None:
-        mats = pack_materials([Material()])
-        model = pack_model(LightModel(overflow="none"), global_ambient=(0.0, 0.0, 0.0))
-        _UNLIT = (np.zeros((0, LIGHT_WIDTH)), mats, model, pack_atmosphere(None))
-    return _UNLIT
+def _unlit_state(shading):
+    """Colours drawn as they are: no lighting, no clamp (values above 1 are exposed later)."""
+    model = pack_model(LightModel(overflow="none"), global_ambient=(0.0, 0.0, 0.0))
+    return DrawState(lighting=False, model=model, atm=pack_atmosphere(None),
+                     shade=FLAT if shading == "flat" else GOURAUD)
 
 
 def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str = "gouraud",
@@ -110,15 +103,15 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     view = camera.view_matrix()
     proj = camera.projection_matrix(width / height)
     P_eye = affine_points(view, P)
-    N_eye = np.zeros_like(P_eye)
-    lights, mats, model, atm = _unlit_arrays()
-    buffers = VisBuffer(width, height)
-    color = np.empty((height, width, 3), np.float32)
-    fill_rgb(color, 0.0, 0.0, 0.0)
-    prim = np.ascontiguousarray(colors * exposure, dtype=np.float32)
-    draw_triangles(buffers, color, P_eye, N_eye, faces, np.zeros(len(faces), np.int32), proj,
-                   lights=lights, materials_f=mats, materials_b=mats, model=model, atmosphere=atm,
-                   shading=shading, vertex_colors=(prim, np.zeros_like(prim)))
+    n = len(P_eye)
+    C = np.ones((n, 4), np.float32)
+    C[:, :3] = colors * exposure
+    fb = Framebuffer(width, height)
+    faces = np.ascontiguousarray(faces, np.int64)
+    draw_pipeline(fb, Geometry(np.ascontiguousarray(P_eye, np.float32), np.zeros((n, 3), np.float32),
+                               to_clip(proj, P_eye), C, np.zeros(n, np.int32), faces,
+                               faces[:, 2].copy()), _unlit_state(shading))
+    color, buffers = fb.color, fb.vis
     covered = buffers.tri >= 0
     out = encode(color, 1.0, transfer)
     bg = encode(np.asarray(background, dtype=np.float64), 1.0, transfer)

@@ -1,329 +1,381 @@
-"""``render``: a scene through transform, clipping, rasterization and shading.
+"""The fixed-function pipeline: one draw of triangles, stage by stage.
 
-The stages follow the fixed-function pipeline the lecture describes: model
-and view transforms into eye space (normals by the inverse transpose), the
-projection into clip space, homogeneous clipping at the near plane, the
-viewport, back-face culling, a z-buffer, then one of the three shading models
-with the one illumination model of ``shadelab.lighting``.
+Every raster picture goes through :func:`draw`: ``shadelab.render`` (a scene,
+``raster/scene.py``), every ``shadelab.gl`` draw call (``gl/context.py``) and
+radiosity's display. What differs between them is data: a :class:`Geometry`
+(eye-space vertices, clip coordinates, colours, materials, provoking vertices)
+and a :class:`DrawState` (lights, materials, the light model, fog, shading and
+the raster state), never a second path. The stages, in OpenGL's order:
+
+1. **vertex lighting**: the vertices some visible triangle needs are lit, front
+   or back side, by the one illumination model (``shadelab.lighting``); for
+   the lecture's flat shading, the face centroids instead;
+2. **clipping** (``clip.py``) at the near plane and a guard band; vertices made
+   by clipping get the lit colours interpolated, as OpenGL lights before it clips;
+3. **rasterization** (``kernels.py``): coverage with the top-left rule, the
+   depth test, the id of the nearest triangle per pixel (a visibility buffer);
+4. **interpolation** (``planes.py``): float32 plane equations of each visible
+   triangle's attributes, evaluated as llvmpipe does, perspective-correct or
+   affine; for Phong shading, eye position, normal and colour per pixel, each
+   pixel then lit by ``shadelab.lighting``;
+5. **fragment operations** (``fragment.py``) in OpenGL's order, into the
+   colour and alpha buffers.
+
+Lighting is computed once per vertex (or pixel) that is seen: the rasterizer
+runs before stage 1's arithmetic, which only needs to know which vertices the
+visible triangles use.
 """
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
-from ..lighting.kernels import shade_batch
-from ..lighting.packing import (ATM_MODE, CM_MODES, CM_NONE, OVERFLOW, pack_atmosphere,
-                                pack_lights, pack_materials, pack_model)
+from ..lighting.kernels import shade_fast
+from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE,
+                                LIGHT_WIDTH, M_ALPHA, OVERFLOW, OVERFLOW_CLAMP,
+                                SEPARATE_SPECULAR)
+from . import fragment as _fr
+from . import planes as _pl
 from .clip import clip_triangles
-from .image import Image
-from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE, VisBuffer, fill_rgb, rasterize
-from .shade import (FLAT, GOURAUD, PHONG, count_pixels, face_points, gather_pixels, mark_visible,
-                    resolve, scatter_pixels, vertex_needs)
-from .transform import affine_points, to_clip
+from .kernels import CULL_NONE, LESS, VisBuffer, fill_rgb, fill_rows, rasterize
+from .shade import FLAT, GOURAUD, PHONG, face_points, vertex_needs
 
-__all__ = ["render", "SHADINGS", "MAX_PIXELS", "draw_triangles", "Geometry", "gather"]
+__all__ = ["Geometry", "DrawState", "Framebuffer", "draw", "FLAT", "GOURAUD", "PHONG",
+           "MAX_PIXELS", "FLAT_POINTS"]
 
-SHADINGS = {"flat": FLAT, "gouraud": GOURAUD, "phong": PHONG}
-CULLS = {"none": CULL_NONE, None: CULL_NONE, False: CULL_NONE, "back": CULL_BACK,
-         True: CULL_BACK, "front": CULL_FRONT}
-MAX_PIXELS = 50_000_000          # the pixel budget of one render (about 7000 x 7000)
+MAX_PIXELS = 50_000_000          # the pixel budget of one frame (about 7000 x 7000)
+FLAT_POINTS = ("provoking", "centroid")
+TOP_IS_YMAX = False
+"""Which horizontal edges the top-left rule treats as top (measured against llvmpipe)."""
 
 
 class Geometry:
-    """All objects of a scene as one triangle list in world space.
+    """Triangles ready to draw.
 
-    vertices, normals : (n, 3) float64; faces : (m, 3) int64; fmat : (m,) int32
-    object (= material row) of each face; colors : (n, 3) float32 or None.
+    P : (n, 3) float32 eye-space positions; N : (n, 3) float32 eye-space normals;
+    clip : (n, 4) float64 clip coordinates; C : (n, 4) float32 vertex colours
+    (unclamped), or (1, 4) when one colour serves all vertices and the draw does
+    not read per-vertex colours; vmat : (n,) int32 material row of each vertex;
+    faces : (m, 3) int64; prov : (m,) int64 provoking vertex of each face (its
+    colour and material serve flat shading); CV : (n,) bool, the colour is a
+    per-vertex attribute (else the current colour for the whole draw, a uniform:
+    Mesa's shaders then see the exact constant).
     """
 
-    def __init__(self, vertices, normals, faces, fmat, colors=None):
-        self.vertices, self.normals, self.faces, self.fmat, self.colors = (
-            vertices, normals, faces, fmat, colors)
+    __slots__ = ("P", "N", "clip", "C", "vmat", "faces", "prov", "CV")
+
+    def __init__(self, P, N, clip, C, vmat, faces, prov, CV=None):
+        self.P, self.N, self.clip, self.C = P, N, clip, C
+        self.vmat, self.faces, self.prov = vmat, faces, prov
+        self.CV = np.ones(len(P), bool) if CV is None else CV
 
 
-_world_cache: dict = {}
+class DrawState:
+    """Everything a draw reads besides the geometry; defaults in :data:`DrawState.DEFAULTS`.
 
-
-def _world_mesh(obj):
-    key = (id(obj.mesh), obj.transform.tobytes(), obj.crease_angle)
-    hit = _world_cache.get(id(obj))
-    if hit is not None and hit[0] == key and hit[1] is obj.mesh:
-        return hit[2]
-    mesh = obj.world_mesh()
-    if len(_world_cache) > 256:
-        _world_cache.clear()
-    _world_cache[id(obj)] = (key, obj.mesh, mesh)
-    return mesh
-
-
-def gather(scene) -> Geometry:
-    """Concatenate the scene's objects (world space, with normals)."""
-    meshes = [_world_mesh(o) for o in scene.objects]
-    if len(meshes) == 1:
-        m = meshes[0]
-        return Geometry(m.vertices, m.normals, m.faces, np.zeros(len(m.faces), np.int32),
-                        None if m.colors is None else m.colors.astype(np.float32))
-    if not meshes:
-        z = np.zeros((0, 3))
-        return Geometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32))
-    offsets = np.cumsum([0] + [len(m.vertices) for m in meshes])
-    faces = np.vstack([m.faces + o for m, o in zip(meshes, offsets)])
-    fmat = np.concatenate([np.full(len(m.faces), i, np.int32) for i, m in enumerate(meshes)])
-    colors = None
-    if any(m.colors is not None for m in meshes):
-        colors = np.vstack([m.colors if m.colors is not None else np.ones((len(m.vertices), 3))
-                            for m in meshes]).astype(np.float32)
-    return Geometry(np.vstack([m.vertices for m in meshes]), np.vstack([m.normals for m in meshes]),
-                    faces, fmat, colors)
-
-
-_NO_COLORS = np.zeros((0, 3), np.float32)
-_EMPTY3 = np.zeros((0, 3), np.float32)
-
-
-def draw_triangles(buffers, color_out, P_eye, N_eye, faces, fmat, projection, *,
-                   lights, materials_f, materials_b, model, atmosphere, shading="phong",
-                   flat_mode="centroid", perspective_correct=True, cull="none", ccw_front=True,
-                   two_sided=False, colors=None, cm_mode=CM_NONE, vertex_colors=None,
-                   viewport=None, depth_test=True, depth_func=1, depth_write=True,
-                   top_is_ymax=False, tri_offset=0, depth_range=(0.0, 1.0), background=None):
-    """Draw one batch of lit triangles into shared buffers (the GL layer's entry point).
-
-    P_eye, N_eye : (n, 3) eye-space positions and normals (normals used as given
-        by flat-provoking and Gouraud; renormalised per pixel by Phong).
-    faces : (m, 3); fmat : (m,) material row of each face in materials_f/_b.
-    lights, model, atmosphere : packed arrays (eye space).
-    vertex_colors : optional (primary, secondary) (n, 3) each: colours already
-        computed per vertex (unlit drawing); then no lighting is done and
-        ``shading`` picks flat (provoking vertex) or smooth interpolation.
-    color_out : (H, W, 3) float32, window order (row 0 at the bottom).
-    background : RGB or None; given, pixels this draw does not cover are set to
-        it (a frame drawn in one batch needs no separate clear).
-    Returns the number of triangles rasterized.
+    lighting : light the vertices (else the colours ``C`` are drawn as they are);
+    lights (k, LIGHT_WIDTH), model (MODEL_WIDTH,), atm (ATM_WIDTH,) : packed, eye space;
+    mats_f, mats_b : (M, MATERIAL_WIDTH) front and back material rows; alpha_f,
+    alpha_b : (M,) their alphas (default: the rows' ``M_ALPHA``);
+    cm_front, cm_back : colour-material mode per side; two_side : two-sided lighting;
+    shade : FLAT, GOURAUD or PHONG; flat_point : where flat shading lights a face,
+    "provoking" (OpenGL: the provoking vertex) or "centroid" (the lecture: the face
+    centroid with the face normal); perspective : perspective-correct interpolation
+    (else affine in screen space);
+    viewport (x, y, w, h) or None (the whole buffer); depth_range (near, far);
+    cull : CULL_*; ccw_front; depth_test, depth_func (LESS...), depth_write;
+    scissor (x, y, w, h) or None; background : RGB that the pixels this draw does
+    not cover get (alpha 0), or None to leave them.
     """
-    H, W = buffers.height, buffers.width
-    mode = SHADINGS[shading] if isinstance(shading, str) else int(shading)
-    clip = to_clip(projection, P_eye)
-    cr = clip_triangles(clip, faces, W, H)
-    faces_in = faces
-    if len(cr.new_src):
-        P_eye = cr.extend(np.asarray(P_eye, np.float64), faces_in)
-        N_eye = cr.extend(np.asarray(N_eye, np.float64), faces_in)
-        if colors is not None:
-            colors = cr.extend(np.asarray(colors, np.float32), faces_in)
-        if vertex_colors is not None:
-            vertex_colors = tuple(cr.extend(np.asarray(c, np.float32), faces_in) for c in vertex_colors)
-    faces = cr.faces
-    fmat = np.ascontiguousarray(np.asarray(fmat, np.int32)[cr.face_src])
-    m = len(faces)
-    # flat shading without fog reads no barycentrics: the rasterizer need not write them
-    barycentrics = not (mode == FLAT and atmosphere[ATM_MODE] == 0.0)
-    buffers, verts = rasterize(cr.clip, faces, W, H, viewport=viewport, cull=CULLS.get(cull, cull),
-                               buffers=buffers, barycentrics=barycentrics,
-                               ccw_front=ccw_front, depth_test=depth_test, depth_func=depth_func,
-                               depth_write=depth_write, top_is_ymax=top_is_ymax,
-                               tri_offset=tri_offset, depth_range=depth_range)
+
+    DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
+                "alpha_f": None, "alpha_b": None, "model": None, "atm": None,
+                "cm_front": CM_NONE, "cm_back": CM_NONE, "two_side": False, "shade": GOURAUD,
+                "flat_point": "provoking", "perspective": True, "viewport": None,
+                "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
+                "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
+                "background": None}
+    __slots__ = tuple(DEFAULTS)
+
+    def __init__(self, **values):
+        unknown = set(values) - set(self.DEFAULTS)
+        if unknown:
+            raise TypeError(f"DrawState: unknown fields {sorted(unknown)}")
+        for k, v in {**self.DEFAULTS, **values}.items():
+            setattr(self, k, v)
+
+
+class Framebuffer:
+    """The buffers a draw writes: ``color`` (H, W, 3) and ``alpha`` (H, W) float32,
+    ``vis`` a :class:`~shadelab.raster.kernels.VisBuffer` (depth, triangle ids), all
+    in window order (row 0 at the bottom); ``next_tri_id`` the first id of the next
+    draw. ``shadelab.gl``'s context has the same attributes."""
+
+    def __init__(self, width: int, height: int, clear_depth: float = 1.0):
+        self.color = np.empty((height, width, 3), np.float32)
+        self.alpha = np.empty((height, width), np.float32)
+        fill_rgb(self.color, 0.0, 0.0, 0.0)
+        fill_rows(self.alpha, np.float32(0.0))
+        self.vis = VisBuffer(width, height, clear_depth)
+        self.next_tri_id = 0
+
+
+def draw(fb, geo: Geometry, st: DrawState) -> int:
+    """Draw ``geo`` into the framebuffer ``fb`` (a :class:`Framebuffer` or a GL
+    context). Returns the number of triangles rasterized (after clipping)."""
+    H, W = fb.vis.height, fb.vis.width
+    faces = geo.faces
+    cr = clip_triangles(geo.clip, faces, W, H) if len(faces) else None
+    m = len(cr.faces) if cr is not None else 0
     if m == 0:
-        if background is not None:
-            fill_rgb(color_out, *background)
+        _fill_background(fb, st)
         return 0
-    P = np.ascontiguousarray(P_eye, dtype=np.float64)
-    N = np.ascontiguousarray(N_eye, dtype=np.float64)
-    cols = _NO_COLORS if colors is None else np.ascontiguousarray(colors[:, :3], np.float32)
-    n = len(P)
-    # Light only what is visible, when that saves work: finding it costs a pass
-    # over the pixels, so small meshes are lit whole.
-    lit_vertices = vertex_colors is None and mode == GOURAUD
-    lit_faces = vertex_colors is None and mode == FLAT
-    if (lit_vertices and n > W * H // 16) or (lit_faces and m > W * H // 16):
-        seen = np.zeros(m, np.uint8)
-        mark_visible(buffers.tri, tri_offset, m, seen)
-    else:
-        seen = np.ones(m, np.uint8)
-    mats = np.ascontiguousarray(np.vstack([materials_f, materials_b]), dtype=np.float64)
-    back_offset = len(materials_f)
-    zero_v = np.zeros((1, 3), np.float32)
-    vfp = vfs = vbp = vbs = zero_v
-    fp = fs = zero_v
-    if vertex_colors is not None:
-        vfp = vbp = np.ascontiguousarray(vertex_colors[0], np.float32)
-        vfs = vbs = np.ascontiguousarray(vertex_colors[1], np.float32)
-        if mode == FLAT:                # OpenGL: the provoking (last) vertex's colour
-            last = faces[:, 2]
-            fp, fs = vfp[last], vfs[last]
-        else:
-            mode = GOURAUD
-    elif mode == GOURAUD:
-        need_f = np.zeros(n, np.uint8)
-        need_b = np.zeros(n, np.uint8)
-        vmat = np.zeros(n, np.int32)
-        vertex_needs(faces, fmat, seen, verts.facing, bool(two_sided), need_f, need_b, vmat)
-        vfp, vfs = _light_points(P, N, vmat, cols, cm_mode, lights, mats, model, need_f)
-        vbp, vbs = vfp, vfs
-        if two_sided and need_b.any():
-            vbp, vbs = _light_points(P, -N, vmat + back_offset, cols, cm_mode, lights, mats, model,
-                                     need_b)
-    if vertex_colors is None and mode == FLAT:
-        which = np.flatnonzero(seen)
-        k = len(which)
-        Pf, Nf = np.empty((k, 3), np.float32), np.empty((k, 3), np.float32)
-        midf = np.empty(k, np.int32)
-        colf = np.empty((k if len(cols) else 0, 3), np.float32)
-        face_points(faces, P, N, cols, which, verts.facing, bool(two_sided),
-                    flat_mode == "centroid", fmat, back_offset, Pf, Nf, midf, colf)
-        cp, cs = _batch(Pf, Nf, midf, colf, cm_mode, lights, mats, model)
-        fp = np.zeros((m, 3), np.float32)
-        fs = np.zeros((m, 3), np.float32)
-        fp[which], fs[which] = cp, cs
-    bg = np.asarray(background if background is not None else (0, 0, 0), np.float64)
-    if mode == PHONG:
-        _per_pixel(buffers, tri_offset, faces, verts, perspective_correct, two_sided, P, N, fmat,
-                   cols, cm_mode, lights, mats, back_offset, model, atmosphere, background, bg,
-                   color_out)
+    faces_c, src = cr.faces, cr.face_src
+    off = fb.next_tri_id
+    if off + m >= 2 ** 31 - 1:                  # ids wrap: earlier draws' ids are not needed
+        fb.vis.tri.fill(-1)
+        off = 0
+    fb.next_tri_id = off + m
+    viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
+    vis, verts = rasterize(cr.clip, faces_c, W, H, viewport=viewport, depth_range=st.depth_range,
+                           cull=st.cull, ccw_front=st.ccw_front, depth_test=st.depth_test,
+                           depth_func=st.depth_func, depth_write=st.depth_write,
+                           top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
+                           scissor=st.scissor, barycentrics=False)   # planes interpolate
+    y0, y1 = _pl.row_range(verts.Y, faces_c, H)
+    seen = np.zeros(m, np.uint8)
+    _pl.mark_rows(vis.tri, off, m, y0, y1, seen)
+    slot = np.empty(m, np.int32)
+    k = _pl.compact(seen, slot)          # plane tables for the visible triangles only
+    if k == 0:
+        _fill_background(fb, st)
         return m
-    secondary = bool(fs.any()) if mode == FLAT else bool(vfs.any() or vbs.any())
-    resolve(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w, mode,
-            bool(perspective_correct), verts.facing, bool(two_sided), vfp, vfs, vbp, vbs, fp, fs,
-            secondary, P, int(model[OVERFLOW]), atmosphere, background is not None, bg, color_out)
+    vx, vy, vw, vh = viewport
+    nc = len(cr.clip)
+    xw = np.empty(nc, np.float32)
+    yw = np.empty(nc, np.float32)
+    oow = np.empty(nc, np.float32)
+    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
+    if not st.perspective:
+        oow[:] = 1.0                     # affine: every attribute linear in window space
+    if st.shade == PHONG and st.lighting:
+        _phong(fb, geo, st, cr, faces_c, src, slot, k, verts.facing, xw, yw, oow, off, m)
+        return m
+    _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, verts.facing, xw, yw, oow,
+                    off, m, y0, y1)
     return m
 
 
-def _batch(P, N, mids, cols, cm_mode, lights, mats, model):
-    """The illumination model at k points (float32 in and out)."""
-    k = len(P)
-    cp = np.empty((k, 3), np.float32)
-    cs = np.empty((k, 3), np.float32)
-    if k:
-        shade_batch(np.ascontiguousarray(P, np.float32), np.ascontiguousarray(N, np.float32),
-                    np.ascontiguousarray(mids, np.int32), np.ascontiguousarray(cols, np.float32),
-                    int(cm_mode), lights, mats, model, cp, cs)
-    return cp, cs
+# -- stage 1: vertex colours ----------------------------------------------------------------------
 
-
-def _light_points(P, N, mids, cols, cm_mode, lights, mats, model, need):
-    """Per-vertex colours (n, 3) primary and secondary, lit where ``need`` is set."""
+def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need):
+    """Lit primary and secondary colours (n, 3) float32 of the points with ``need``
+    set, by the one illumination model; zeros elsewhere."""
     n = len(P)
-    if need.all():
-        return _batch(P, N, mids, cols, cm_mode, lights, mats, model)
+    colors = cols if cm_mode != CM_NONE else None
+    if np.count_nonzero(need) > n // 3:          # gathering would cost more than it saves
+        return shade_fast(P, N, vmat, lights, mats, model, colors=colors, cm_mode=cm_mode)
     idx = np.flatnonzero(need)
-    cp, cs = _batch(P[idx], N[idx], mids[idx], cols[idx] if len(cols) else cols, cm_mode, lights,
-                    mats, model)
+    cp, cs = shade_fast(P[idx], N[idx], vmat[idx], lights, mats, model,
+                        colors=None if colors is None else colors[idx], cm_mode=cm_mode)
     vp = np.zeros((n, 3), np.float32)
     vs = np.zeros((n, 3), np.float32)
     vp[idx], vs[idx] = cp, cs
     return vp, vs
 
 
-def _per_pixel(buffers, tri_offset, faces, verts, perspective_correct, two_sided, P, N, fmat,
-               cols, cm_mode, lights, mats, back_offset, model, atmosphere, background, bg, out):
-    """Phong shading: gather the owned pixels, light them in one vectorised batch,
-    write them back."""
-    m = len(faces)
-    H = buffers.height
+def _alphas(geo, st):
+    """Per-vertex alpha (n,) float32 of the front and back sides, clamped to [0, 1]:
+    the colour's where lighting is off or colour material sets the diffuse colour,
+    else the material's."""
+    n = len(geo.P)
+    ca = np.broadcast_to(np.clip(geo.C[:, 3], 0.0, 1.0).astype(np.float32), (n,))
+    if not st.lighting:
+        return ca, ca
+    af = ca if st.cm_front in (CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE) else \
+        np.clip(_alpha_rows(st, front=True)[geo.vmat], 0.0, 1.0).astype(np.float32)
+    if not st.two_side:
+        return af, af
+    ab = ca if st.cm_back in (CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE) else \
+        np.clip(_alpha_rows(st, front=False)[geo.vmat], 0.0, 1.0).astype(np.float32)
+    return af, ab
+
+
+def _alpha_rows(st, front):
+    rows = st.alpha_f if front else st.alpha_b
+    if rows is None:
+        rows = (st.mats_f if front else st.mats_b)[:, M_ALPHA]
+    return np.asarray(rows, np.float32)
+
+
+def _lights(st):
+    return st.lights if st.lights is not None else np.zeros((0, LIGHT_WIDTH))
+
+
+def _colors(geo, st, cr, src, seen, facing):
+    """Stage 1: what the colour planes interpolate.
+
+    Returns (vfp, vfs, vbp, vbs, va, ba, prov, cvert): primary and secondary RGB
+    of the front and back sides and alphas per row, the row flat shading reads
+    for each input face, and which rows are uniform colours. Rows are vertices,
+    or input faces for the lecture's centroid flat shading."""
+    n = len(geo.P)
+    flat = st.shade == FLAT
+    two = bool(st.two_side)
+    af, ab = _alphas(geo, st)
+    prov = geo.prov
+    cols = np.ascontiguousarray(geo.C[:, :3], np.float32) if len(geo.C) == n else None
+    if st.lighting and flat and st.flat_point == "centroid":
+        faces = geo.faces
+        face_seen = np.zeros(len(faces), np.uint8)
+        face_seen[src[seen != 0]] = 1
+        which = np.flatnonzero(face_seen)
+        face_facing = np.zeros(len(faces), np.int8)
+        face_facing[src] = facing
+        mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
+        kk = len(which)
+        Pf, Nf = np.empty((kk, 3), np.float32), np.empty((kk, 3), np.float32)
+        midf = np.empty(kk, np.int32)
+        use_cols = cols is not None and st.cm_front != CM_NONE
+        colf = np.empty((kk if use_cols else 0, 3), np.float32)
+        face_points(faces, geo.P, cols if use_cols else np.zeros((0, 3), np.float32), which,
+                    face_facing, two, np.ascontiguousarray(geo.vmat[prov], np.int32),
+                    len(st.mats_f), Pf, Nf, midf, colf)
+        cp, cs = shade_fast(Pf, Nf, midf, _lights(st), mats, st.model,
+                            colors=colf if use_cols else None, cm_mode=int(st.cm_front))
+        fp = np.zeros((len(faces), 3), np.float32)
+        fs = np.zeros((len(faces), 3), np.float32)
+        fp[which], fs[which] = cp, cs
+        fa, fb_ = np.ascontiguousarray(af[prov]), np.ascontiguousarray(ab[prov])
+        back = face_facing < 0
+        if two:                          # face_points lit back faces with the back material
+            fa = np.where(back, fb_, fa).astype(np.float32)
+        return (fp, fs, fp, fs, fa[:, None], fa[:, None], np.arange(len(faces)),
+                np.zeros(len(faces), np.uint8))
+    if st.lighting:
+        need_f = np.zeros(n, np.uint8)
+        need_b = np.zeros(n, np.uint8)
+        vertex_needs(geo.faces, prov, src, seen, facing, two, flat, need_f, need_b)
+        vfp, vfs = _light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _lights(st), st.mats_f,
+                          st.model, need_f)
+        vbp, vbs = vfp, vfs
+        if two and need_b.any():
+            vbp, vbs = _light(geo.P, -geo.N, geo.vmat, cols, int(st.cm_back), _lights(st),
+                              st.mats_b, st.model, need_b)
+        # lit colours are computed per vertex: varyings, never uniforms
+        cvert = np.zeros(n, np.uint8)
+    else:
+        vfp = np.ascontiguousarray(np.broadcast_to(geo.C[:, :3], (n, 3)), np.float32)
+        if int(st.model[OVERFLOW]) == OVERFLOW_CLAMP:
+            vfp = np.clip(vfp, 0.0, 1.0)                 # glColor clamps per vertex
+        vfs = np.zeros((n, 3), np.float32)
+        vbp, vbs = vfp, vfs
+        # unlit colours from the current colour (no glColor between glBegin and glEnd, no
+        # colour array) are uniforms of Mesa's shaders: the fragments see the exact constant
+        cvert = (~geo.CV).astype(np.uint8)
+    return vfp, vfs, vbp, vbs, af[:, None], ab[:, None], prov, cvert
+
+
+def _ext(cr, a, faces):
+    """Per-vertex values extended to the vertices clipping made (interpolated)."""
+    return cr.extend(a, faces) if len(cr.new_src) else a
+
+
+# -- stages 4-5: interpolation and fragments ------------------------------------------------------
+
+def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, off, m,
+                    y0, y1):
+    """Flat and Gouraud shading: colour planes of the visible triangles, then the
+    fragment stage."""
+    faces = geo.faces
+    flat = st.shade == FLAT
+    vfp, vfs, vbp, vbs, va, ba, prov, cvert = _colors(geo, st, cr, src, seen, facing)
+    if not flat:                         # flat reads the provoking rows, never new vertices
+        vfp, vfs, vbp, vbs, va, ba = (_ext(cr, a, faces) for a in (vfp, vfs, vbp, vbs, va, ba))
+    atm = st.atm
+    use_fog = atm[ATM_MODE] != 0.0
+    radial = use_fog and atm[ATM_RADIAL] != 0.0
+    nc = len(cr.clip)
+    if use_fog:                          # from the clipped positions: exact at the new vertices
+        Pc = _ext(cr, geo.P, faces)
+        fogp = np.empty((nc, 3), np.float32)
+        fogp[:, 0] = np.abs(Pc[:, 2])
+        fogp[:, 1:] = Pc[:, :2]
+    else:
+        fogp = np.zeros((nc, 3), np.float32)
+    use_secondary = bool(st.lighting and st.model[SEPARATE_SPECULAR] != 0.0)
+    a_lo, a_hi = float(min(va.min(), ba.min())), float(max(va.max(), ba.max()))
+    use_alpha = a_lo != a_hi
+    need = np.zeros(_pl.N_ATTR, np.uint8)
+    need[_pl.K_PRIMARY:_pl.K_PRIMARY + 3] = 1
+    need[_pl.K_W] = 1
+    need[_pl.K_SECONDARY:_pl.K_SECONDARY + 3] = use_secondary
+    need[_pl.K_ALPHA] = use_alpha
+    need[_pl.K_FOG] = use_fog
+    need[_pl.K_EX] = need[_pl.K_EY] = radial
+    coef = np.empty((k, _pl.N_ATTR, 3), np.float32)
+    ctri = np.empty(k, np.uint8)
+    c = np.ascontiguousarray
+    _pl.setup_planes(faces_c, src, c(prov, np.int64), slot, facing, bool(st.two_side), flat,
+                     xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(cvert),
+                     need, coef, ctri)
+    fill, bg = _background(st)
+    _fr.resolve(fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
+                np.float32(a_lo), int(st.model[OVERFLOW]), atm, y0, y1, fill, bg, fb.color,
+                fb.alpha)
+
+
+def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m):
+    """Phong shading (GL_PHONG_WIN in ``shadelab.gl``): eye position, normal and colour
+    interpolated per pixel, the normal renormalised, every pixel lit by
+    ``shadelab.lighting``; the material of each primitive's provoking vertex; alpha
+    that of the first primitive."""
+    faces = geo.faces
+    cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
+    P = np.ascontiguousarray(_ext(cr, geo.P, faces))
+    N = np.ascontiguousarray(_ext(cr, geo.N, faces))
+    C3 = geo.C[:, :3] if len(geo.C) == len(geo.P) else np.repeat(geo.C[:1, :3], len(geo.P), 0)
+    C = np.ascontiguousarray(_ext(cr, np.ascontiguousarray(C3, np.float32), faces))
+    pcoef = np.empty((nvis, 10, 3), np.float32)
+    _pl.setup_planes_phong(faces_c, slot, xw, yw, oow, P, N, C, pcoef)
+    H = fb.vis.height
     counts = np.empty(H, np.int64)
-    count_pixels(buffers.tri, tri_offset, m, counts)
+    _pl.count_rows(fb.vis.tri, off, m, counts)
     row_start = np.zeros(H + 1, np.int64)
     np.cumsum(counts, out=row_start[1:])
     k = int(row_start[-1])
     Pc = np.empty((k, 3), np.float32)
     Nc = np.empty((k, 3), np.float32)
+    Cc = np.empty((k if cm != CM_NONE else 0, 3), np.float32)
     midc = np.empty(k, np.int32)
-    colc = np.empty((k if len(cols) else 0, 3), np.float32)
-    gather_pixels(buffers.tri, buffers.lam1, buffers.lam2, tri_offset, faces, verts.inv_w,
-                  bool(perspective_correct), verts.facing, bool(two_sided), P, N, fmat, cols,
-                  back_offset, row_start, Pc, Nc, midc, colc)
-    cp, cs = _batch(Pc, Nc, midc, colc, cm_mode, lights, mats, model)
-    scatter_pixels(buffers.tri, tri_offset, m, row_start, Pc, cp, cs, int(model[OVERFLOW]),
-                   atmosphere, background is not None, bg, out)
+    fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
+    mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
+    _pl.gather_planes(fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
+                      len(st.mats_f), row_start, Pc, Nc, Cc, midc)
+    cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
+                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
+    af, _ = _alphas(geo, st)
+    fill, bg = _background(st)
+    _fr.scatter(fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
+                int(st.model[OVERFLOW]), st.atm, fill, bg, fb.color, fb.alpha)
 
 
-def _cm_groups(scene, geo):
-    """(cm_mode, faces, fmat) per colour-material mode in use, in object order of
-    first appearance; one group with mode CM_NONE when no mesh has colours."""
-    modes = np.array([CM_MODES[o.material.color_material] for o in scene.objects], np.int64)
-    if geo.colors is None or not modes.any() or len(set(modes.tolist())) == 1:
-        mode = int(modes[0]) if len(modes) and geo.colors is not None else CM_NONE
-        return [(mode, geo.faces, geo.fmat)]
-    face_mode = modes[geo.fmat]
-    order = list(dict.fromkeys(modes.tolist()))
-    return [(mode, geo.faces[face_mode == mode], geo.fmat[face_mode == mode]) for mode in order]
+def _background(st):
+    if st.background is None:
+        return False, np.zeros(3)
+    return True, np.asarray(st.background, np.float64).reshape(3)
 
 
-def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
-           flat_mode: str = "centroid", perspective_correct: bool = True, cull="none",
-           specular: str | None = None, method: str = "raster", **options) -> Image:
-    """Render a scene to an :class:`Image`.
+def _fill_background(fb, st):
+    """A draw that covers nothing still clears what it was asked to."""
+    if st.background is not None:
+        fill_rgb(fb.color, *(float(v) for v in st.background))
+        fill_rows(fb.alpha, np.float32(0.0))
 
-    Parameters
-    ----------
-    scene : Scene
-    width, height : pixels (at most ``MAX_PIXELS`` in all).
-    shading : "flat", "gouraud" or "phong".
-    flat_mode : "centroid" (the lecture: one evaluation at the face centroid with
-        the face normal) or "provoking" (OpenGL: the last vertex's lit colour).
-    perspective_correct : interpolate with perspective correction (default) or
-        affinely in screen space.
-    cull : "none", "back" or "front" faces removed before rasterization.
-    specular : "phong" or "blinn" overrides the scene's light model.
-    method : "raster" (this pipeline) or "raytrace" (``shadelab.raytrace``).
-    """
-    if method == "raytrace":
-        from .. import raytrace
-        return raytrace.render(scene, width, height, **options)
-    if method != "raster":
-        raise ValueError(f"method: expected 'raster' or 'raytrace', got {method!r}")
-    if options:
-        raise TypeError(f"render: unexpected options {sorted(options)}")
-    width, height = int(width), int(height)
-    if width < 1 or height < 1:
-        raise ValueError(f"size: expected positive width and height, got {width}x{height}")
-    if width * height > MAX_PIXELS:
-        raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
-                         f"{MAX_PIXELS} (shadelab.raster.MAX_PIXELS)")
-    if shading not in SHADINGS:
-        raise ValueError(f"shading: expected one of {sorted(SHADINGS)}, got {shading!r}")
-    if flat_mode not in ("centroid", "provoking"):
-        raise ValueError(f"flat_mode: expected 'centroid' or 'provoking', got {flat_mode!r}")
-    if cull not in CULLS:
-        raise ValueError(f"cull: expected 'none', 'back' or 'front', got {cull!r}")
-    t0 = time.perf_counter()
-    lm = scene.light_model
-    if specular is not None:
-        if specular not in ("phong", "blinn"):
-            raise ValueError(f"specular: expected 'phong' or 'blinn', got {specular!r}")
-        lm = type(lm)(**{**lm.__dict__, "specular": specular})
-    cam = scene.camera
-    view = cam.view_matrix()
-    proj = cam.projection_matrix(width / height)
-    geo = gather(scene)
-    P_eye = affine_points(view, geo.vertices)
-    rot = view.copy()
-    rot[:3, 3] = 0.0
-    N_eye = affine_points(rot, geo.normals)           # the view matrix is a rotation
-    lights = pack_lights(scene.lights, view)
-    mats_f = pack_materials([o.material for o in scene.objects])
-    mats_b = pack_materials([o.back_material or o.material for o in scene.objects])
-    model = pack_model(lm, scene.global_ambient(), eye=(0, 0, 0),
-                       view_dir=(0, 0, 1))
-    atm = pack_atmosphere(scene.atmosphere)
-    buffers = VisBuffer(width, height)
-    color = np.empty((height, width, 3), np.float32)
-    t1 = time.perf_counter()
-    drawn = 0
-    background = scene.background
-    # one draw per colour-material mode (the kernels take one mode a draw), into
-    # shared buffers: later draws own the pixels where they are nearer, as in GL
-    for cm_mode, faces, fmat in _cm_groups(scene, geo):
-        drawn += draw_triangles(buffers, color, P_eye, N_eye, faces, fmat, proj,
-                                lights=lights, materials_f=mats_f, materials_b=mats_b,
-                                model=model, atmosphere=atm, shading=shading, flat_mode=flat_mode,
-                                perspective_correct=perspective_correct, cull=cull,
-                                two_sided=lm.two_sided, colors=geo.colors, cm_mode=cm_mode,
-                                tri_offset=drawn, background=background)
-        background = None                 # the first draw filled the uncovered pixels
-    t2 = time.perf_counter()
-    return Image(color[::-1], buffers.depth[::-1], buffers.tri[::-1] >= 0,
-                 info={"triangles": int(len(geo.faces)), "drawn": drawn,
-                       "setup_s": t1 - t0, "draw_s": t2 - t1, "shading": shading})
+
+def __getattr__(name):
+    # the raster front end for scenes lived here; ``shadelab.raster.scene`` has it now
+    if name in ("render", "gather"):
+        from . import scene
+        return getattr(scene, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -23,7 +23,9 @@ identical too:
   (x, y) (integers) ``A = fma(dady, y, fma(dadx, x, a_0))`` and the value is
   ``A * (1 / W)``, W being the interpolated 1/w. All float32.
 
-``tests/conformance`` compares it with Mesa. Coverage still comes from ``kernels.rasterize``.
+Coverage comes from ``kernels.rasterize``; what is done with the interpolated
+values is the fragment stage's (``fragment.py``). ``tests/conformance``
+compares the result with Mesa.
 """
 
 from __future__ import annotations
@@ -33,23 +35,41 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .shade import count_pixels as count_rows   # pixels of each row a draw owns
-from ..lighting.packing import ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR, \
-    ATM_MODE, ATM_START
-
-__all__ = ["window_f32", "compact", "setup_planes", "resolve_planes", "setup_planes_phong",
-           "count_rows",
-           "gather_planes", "scatter_planes", "K_PRIMARY", "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W"]
+__all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
+           "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
+           "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY"]
 
 f32 = np.float32
-K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W = 0, 3, 6, 7, 8
-N_ATTR = 9
+# attribute rows of a triangle's plane table: primary RGB, secondary RGB, alpha, the
+# fog coordinate |z_eye|, 1/w, and eye x, y (for radial fog)
+K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY = 0, 3, 6, 7, 8, 9, 10
+N_ATTR = 11
 
 
 @njit(cache=True, inline="always")
 def _fma(a, b, c):
     """float32 fused multiply-add (the product and sum exact in float64, one rounding)."""
     return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+
+
+@njit(cache=True, inline="always")
+def plane_at(coef, t, k, xf, yf):
+    """Attribute ``k`` of plane table row ``t`` at pixel (xf, yf), as llvmpipe
+    evaluates it (still premultiplied by 1/w where the attribute is)."""
+    return _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0]))
+
+
+@njit(parallel=True, cache=True)
+def count_rows(tri, tri_offset, m, counts):
+    """counts[y] = pixels of row y this draw owns."""
+    H, W = tri.shape
+    for y in prange(H):
+        c = 0
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t >= 0 and t < m:
+                c += 1
+        counts[y] = c
 
 
 @njit(parallel=True, cache=True)
@@ -68,16 +88,17 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
 
 @njit(parallel=True, cache=True)
 def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
-                 va, ba, fogz, cvert, need, coef, ctri):
+                 va, ba, fogp, cvert, need, coef, ctri):
     """Plane coefficients (k, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle,
     triangle t in row ``slot[t]`` (-1: not visible, skipped; see :func:`compact`).
 
     faces : (m, 3) vertex indices of the drawn (clipped) triangles; src : (m,) the
     input primitive triangle each came from; prov : provoking vertex per *input*
-    triangle. vp/vs (primary/secondary RGB), va (alpha), fogz (fog coordinate) per
-    vertex, bp/bs/ba the back-face colours (two-sided lighting). Flat triangles get
-    constant colour planes from the provoking vertex; the fog coordinate and 1/w are
-    always interpolated. ``cvert`` (n,) marks vertices whose colour is a uniform of
+    triangle (the row of vp, vs, va, bp, bs, ba, cvert that flat shading reads).
+    vp/vs (primary/secondary RGB), va (alpha) per vertex, bp/bs/ba the back-face
+    colours (two-sided lighting); fogp (n, 3): the fog coordinate |z_eye| and eye
+    x, y per vertex. Flat triangles get constant colour planes from the provoking
+    vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks vertices whose colour is a uniform of
     the draw (not a per-vertex attribute): their triangles get the exact constant
     (``ctri[t] = 1``), as a shader reading the uniform does. ``need`` (N_ATTR,) uint8
     selects the attributes to set up (the others are left as they are).
@@ -115,9 +136,13 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
             elif k == K_ALPHA:
                 arr_f, arr_b, c = va, ba, 0
             elif k == K_FOG:
-                arr_f, arr_b, c = fogz, fogz, 0
+                arr_f, arr_b, c = fogp, fogp, 0
+            elif k == K_EX:
+                arr_f, arr_b, c = fogp, fogp, 1
+            elif k == K_EY:
+                arr_f, arr_b, c = fogp, fogp, 2
             else:
-                arr_f, arr_b, c = fogz, fogz, -1
+                arr_f, arr_b, c = fogp, fogp, -1
             arr = arr_b if back else arr_f
             if (flat or const) and k <= K_ALPHA:
                 v = prov[src[t]]
@@ -138,84 +163,6 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
             coef[q, k, 0] = a0 - (dadx * x0c + dady * y0c)
             coef[q, k, 1] = dadx
             coef[q, k, 2] = dady
-
-
-@njit(cache=True, inline="always")
-def _fog_factor(z, atm):
-    mode = int(atm[ATM_MODE])
-    if mode == ATM_LINEAR:
-        f = (atm[ATM_END] - z) / (atm[ATM_END] - atm[ATM_START])
-    elif mode == ATM_EXP:
-        f = math.exp(-atm[ATM_DENSITY] * z)
-    elif mode == ATM_EXP2:
-        dz = atm[ATM_DENSITY] * z
-        f = math.exp(-dz * dz)
-    else:
-        f = 1.0
-    return min(max(f, 0.0), 1.0)
-
-
-@njit(parallel=True, cache=True)
-def resolve_planes(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
-                   alpha_value, atm, y0, y1, out, alpha):
-    """Colour and alpha of every pixel this draw owns (flat or Gouraud), fog applied
-    per pixel from the interpolated eye-plane distance (``atm`` packed, mode 0 off).
-    Without ``use_secondary`` the secondary colour is taken as 0; without
-    ``use_alpha`` every pixel gets ``alpha_value``. Rows y0 <= y < y1 only."""
-    H, W = tri.shape
-    m = slot.shape[0]
-    use_fog = atm[ATM_MODE] != 0.0
-    one = np.float32(1.0)
-    for y in prange(y0, y1):
-        yf = np.float32(y)
-        for x in range(W):
-            t = tri[y, x] - tri_offset
-            if t < 0 or t >= m:
-                continue
-            t = slot[t]
-            xf = np.float32(x)
-            Wi = _fma(coef[t, K_W, 2], yf, _fma(coef[t, K_W, 1], xf, coef[t, K_W, 0]))
-            inv = one / Wi
-            r = g = b = a = np.float32(0.0)
-            const = flat or ctri[t] != 0
-            for c in range(3):
-                s = np.float32(0.0)
-                if const:
-                    p = coef[t, c, 0]
-                    if use_secondary:
-                        s = coef[t, K_SECONDARY + c, 0]
-                else:
-                    p = _fma(coef[t, c, 2], yf, _fma(coef[t, c, 1], xf, coef[t, c, 0])) * inv
-                    if use_secondary:
-                        k = K_SECONDARY + c
-                        s = _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0])) * inv
-                v = p + s
-                if c == 0:
-                    r = v
-                elif c == 1:
-                    g = v
-                else:
-                    b = v
-            if not use_alpha:
-                a = alpha_value
-            elif const:
-                a = coef[t, K_ALPHA, 0]
-            else:
-                a = _fma(coef[t, K_ALPHA, 2], yf, _fma(coef[t, K_ALPHA, 1], xf,
-                                                        coef[t, K_ALPHA, 0])) * inv
-            r = min(max(r, np.float32(0.0)), one)
-            g = min(max(g, np.float32(0.0)), one)
-            b = min(max(b, np.float32(0.0)), one)
-            if use_fog:
-                z = _fma(coef[t, K_FOG, 2], yf, _fma(coef[t, K_FOG, 1], xf, coef[t, K_FOG, 0])) * inv
-                f = _fog_factor(np.float64(z), atm)
-                r = np.float32(f * r + (1.0 - f) * atm[ATM_COLOR])
-                g = np.float32(f * g + (1.0 - f) * atm[ATM_COLOR + 1])
-                b = np.float32(f * b + (1.0 - f) * atm[ATM_COLOR + 2])
-            out[y, x, 0] = r
-            out[y, x, 1] = g
-            out[y, x, 2] = b
-            alpha[y, x] = min(max(a, np.float32(0.0)), one)
 
 
 @njit(parallel=True, cache=True)
@@ -277,17 +224,13 @@ def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_of
                 continue
             t = slot[t0]
             xf = np.float32(x)
-            Wi = _fma(pcoef[t, 9, 2], yf, _fma(pcoef[t, 9, 1], xf, pcoef[t, 9, 0]))
-            inv = one / Wi
-            px = _fma(pcoef[t, 0, 2], yf, _fma(pcoef[t, 0, 1], xf, pcoef[t, 0, 0])) * inv
-            py = _fma(pcoef[t, 1, 2], yf, _fma(pcoef[t, 1, 1], xf, pcoef[t, 1, 0])) * inv
-            pz = _fma(pcoef[t, 2, 2], yf, _fma(pcoef[t, 2, 1], xf, pcoef[t, 2, 0])) * inv
-            nx = _fma(pcoef[t, 3, 2], yf, _fma(pcoef[t, 3, 1], xf, pcoef[t, 3, 0])) * inv
-            ny = _fma(pcoef[t, 4, 2], yf, _fma(pcoef[t, 4, 1], xf, pcoef[t, 4, 0])) * inv
-            nz = _fma(pcoef[t, 5, 2], yf, _fma(pcoef[t, 5, 1], xf, pcoef[t, 5, 0])) * inv
-            cr = _fma(pcoef[t, 6, 2], yf, _fma(pcoef[t, 6, 1], xf, pcoef[t, 6, 0])) * inv
-            cg = _fma(pcoef[t, 7, 2], yf, _fma(pcoef[t, 7, 1], xf, pcoef[t, 7, 0])) * inv
-            cb = _fma(pcoef[t, 8, 2], yf, _fma(pcoef[t, 8, 1], xf, pcoef[t, 8, 0])) * inv
+            inv = one / plane_at(pcoef, t, 9, xf, yf)
+            px = plane_at(pcoef, t, 0, xf, yf) * inv
+            py = plane_at(pcoef, t, 1, xf, yf) * inv
+            pz = plane_at(pcoef, t, 2, xf, yf) * inv
+            nx = plane_at(pcoef, t, 3, xf, yf) * inv
+            ny = plane_at(pcoef, t, 4, xf, yf) * inv
+            nz = plane_at(pcoef, t, 5, xf, yf) * inv
             ln = np.float32(math.sqrt(nx * nx + ny * ny + nz * nz))
             if ln > 0:
                 nx, ny, nz = nx / ln, ny / ln, nz / ln
@@ -298,7 +241,9 @@ def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_of
             Pc[k, 0], Pc[k, 1], Pc[k, 2] = px, py, pz
             Nc[k, 0], Nc[k, 1], Nc[k, 2] = nx, ny, nz
             if Cc.shape[0] > 0:
-                Cc[k, 0], Cc[k, 1], Cc[k, 2] = cr, cg, cb
+                Cc[k, 0] = plane_at(pcoef, t, 6, xf, yf) * inv
+                Cc[k, 1] = plane_at(pcoef, t, 7, xf, yf) * inv
+                Cc[k, 2] = plane_at(pcoef, t, 8, xf, yf) * inv
             midc[k] = mid
             k += 1
 
@@ -344,29 +289,3 @@ def setup_planes_phong(faces, slot, xw, yw, oow, P, N, C, pcoef):
             pcoef[q, a, 0] = a0 - (dadx * x0c + dady * y0c)
             pcoef[q, a, 1] = dadx
             pcoef[q, a, 2] = dady
-
-
-@njit(parallel=True, cache=True)
-def scatter_planes(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, atm, out, alpha):
-    """Write per-pixel lit colours back (clamped primary + secondary, then fog)."""
-    H, W = tri.shape
-    use_fog = atm[ATM_MODE] != 0.0
-    for y in prange(H):
-        k = row_start[y]
-        for x in range(W):
-            t = tri[y, x] - tri_offset
-            if t < 0 or t >= m:
-                continue
-            r = min(max(cp[k, 0] + cs[k, 0], 0.0), 1.0)
-            g = min(max(cp[k, 1] + cs[k, 1], 0.0), 1.0)
-            b = min(max(cp[k, 2] + cs[k, 2], 0.0), 1.0)
-            if use_fog:
-                f = _fog_factor(abs(np.float64(Pc[k, 2])), atm)
-                r = f * r + (1.0 - f) * atm[ATM_COLOR]
-                g = f * g + (1.0 - f) * atm[ATM_COLOR + 1]
-                b = f * b + (1.0 - f) * atm[ATM_COLOR + 2]
-            out[y, x, 0] = r
-            out[y, x, 1] = g
-            out[y, x, 2] = b
-            alpha[y, x] = alpha_value
-            k += 1

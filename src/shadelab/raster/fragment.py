@@ -1,0 +1,158 @@
+"""The fragment stage: every pixel a draw owns, through OpenGL's per-fragment operations.
+
+A draw reaches this stage with a visibility buffer (which triangle owns each
+pixel, from ``kernels.rasterize``) and either plane equations of the colours
+(flat and Gouraud shading, ``planes.setup_planes``) or colours already lit per
+pixel (Phong shading, ``planes.gather_planes`` then ``shadelab.lighting``).
+Each owned pixel then goes through :func:`fragment`, which applies the
+operations in the order OpenGL 1.x defines (:data:`FRAGMENT_OPS`).
+
+Depth is tested while rasterizing (the nearest fragment owns the pixel), which
+is the same as testing it here for as long as no earlier operation discards
+fragments; an operation that can (the alpha test) must move the test here.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from ..lighting.kernels import atmosphere_factor, overflow3
+from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
+from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_SECONDARY, K_W, plane_at
+
+__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter"]
+
+FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
+"""The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
+
+IMPLEMENTED_OPS = ("color sum", "fog", "depth")
+"""Those the pipeline performs; the others pass fragments through unchanged
+(no texture, alpha test, stencil or blending yet; every channel written)."""
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
+    """One fragment: primary (r, g, b) and secondary (sr, sg, sb) colour, alpha
+    ``a``, eye-plane distance ``fog_z`` and eye distance ``fog_radial`` (eye
+    units) -> the (r, g, b, a) written to the colour buffer.
+
+    ``overflow`` is the lecture's overflow policy (``packing.OVERFLOW_*``;
+    OpenGL clamps); ``atm`` the packed fog or depth cue (mode 0: none).
+    """
+    # texture: none yet
+    # colour sum (the separate specular colour added after interpolation), then overflow
+    r, g, b = overflow3(r + sr, g + sg, b + sb, overflow)
+    # fog / depth cue: the lecture's I' = s I + (1 - s) I_dc, one formula for every renderer
+    if atm[ATM_MODE] != 0.0:
+        s = atmosphere_factor(fog_z, fog_radial, atm)
+        r = s * r + (1.0 - s) * atm[ATM_COLOR]
+        g = s * g + (1.0 - s) * atm[ATM_COLOR + 1]
+        b = s * b + (1.0 - s) * atm[ATM_COLOR + 2]
+    # alpha test, stencil: none yet; depth: tested at rasterization (see the module)
+    # blend: none yet (the fragment replaces the pixel); masks: every channel written
+    return r, g, b, min(max(a, 0.0), 1.0)
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
+            overflow, atm, y0, y1, fill, background, out, alpha):
+    """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
+    plane equations ``coef`` (k, N_ATTR, 3) of its triangle (row ``slot[t]``),
+    through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32.
+
+    ``flat`` or ``ctri[slot] != 0``: colours are the planes' constants. Without
+    ``use_secondary`` the secondary colour is 0; without ``use_alpha`` every
+    pixel's alpha is ``alpha_value``. Radial fog (``atm[ATM_RADIAL]``) reads the
+    eye distance from the planes K_EX, K_EY, K_FOG, other fog K_FOG alone. Rows
+    y0 <= y < y1 only, unless ``fill``: then every row, and pixels the draw does
+    not own get ``background`` (RGB) and alpha 0.
+    """
+    H, W = tri.shape
+    m = slot.shape[0]
+    use_fog = atm[ATM_MODE] != 0.0
+    radial = atm[ATM_RADIAL] != 0.0
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    if fill:
+        y0, y1 = 0, H
+    for y in prange(y0, y1):
+        yf = np.float32(y)
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                if fill:
+                    out[y, x, 0] = background[0]
+                    out[y, x, 1] = background[1]
+                    out[y, x, 2] = background[2]
+                    alpha[y, x] = 0.0
+                continue
+            t = slot[t]
+            xf = np.float32(x)
+            inv = one / plane_at(coef, t, K_W, xf, yf)
+            const = flat or ctri[t] != 0
+            if const:
+                r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
+            else:
+                r = plane_at(coef, t, 0, xf, yf) * inv
+                g = plane_at(coef, t, 1, xf, yf) * inv
+                b = plane_at(coef, t, 2, xf, yf) * inv
+            sr = sg = sb = zero
+            if use_secondary:
+                k = K_SECONDARY
+                if const:
+                    sr, sg, sb = coef[t, k, 0], coef[t, k + 1, 0], coef[t, k + 2, 0]
+                else:
+                    sr = plane_at(coef, t, k, xf, yf) * inv
+                    sg = plane_at(coef, t, k + 1, xf, yf) * inv
+                    sb = plane_at(coef, t, k + 2, xf, yf) * inv
+            if not use_alpha:
+                a = alpha_value
+            elif const:
+                a = coef[t, K_ALPHA, 0]
+            else:
+                a = plane_at(coef, t, K_ALPHA, xf, yf) * inv
+            fz = fr = 0.0
+            if use_fog:
+                fz = np.float64(plane_at(coef, t, K_FOG, xf, yf) * inv)
+                if radial:
+                    ex = np.float64(plane_at(coef, t, K_EX, xf, yf) * inv)
+                    ey = np.float64(plane_at(coef, t, K_EY, xf, yf) * inv)
+                    fr = math.sqrt(ex * ex + ey * ey + fz * fz)
+            r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm)
+            out[y, x, 0] = r
+            out[y, x, 1] = g
+            out[y, x, 2] = b
+            alpha[y, x] = a
+
+
+@njit(parallel=True, cache=True, error_model="numpy")
+def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, atm, fill,
+            background, out, alpha):
+    """Phong shading: the pixels lit one by one (``cp``, ``cs`` (k, 3) primary and
+    secondary, eye positions ``Pc`` (k, 3), packed row by row from ``row_start``)
+    through :func:`fragment` into ``out`` and ``alpha``; with ``fill`` the pixels
+    the draw does not own get ``background`` and alpha 0."""
+    H, W = tri.shape
+    for y in prange(H):
+        k = row_start[y]
+        for x in range(W):
+            t = tri[y, x] - tri_offset
+            if t < 0 or t >= m:
+                if fill:
+                    out[y, x, 0] = background[0]
+                    out[y, x, 1] = background[1]
+                    out[y, x, 2] = background[2]
+                    alpha[y, x] = 0.0
+                continue
+            ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
+            r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
+                                  alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
+                                  overflow, atm)
+            out[y, x, 0] = r
+            out[y, x, 1] = g
+            out[y, x, 2] = b
+            alpha[y, x] = a
+            k += 1

@@ -1,0 +1,159 @@
+"""A scene through the raster pipeline: ``shadelab.render(scene, method="raster")``.
+
+The scene's objects become one :class:`~shadelab.raster.pipeline.Geometry` in eye
+space (normals by the view's rotation; the model transforms were applied by
+``SceneObject.world_mesh``), its lights, materials, light model and atmosphere
+one :class:`~shadelab.raster.pipeline.DrawState`, and
+:func:`~shadelab.raster.pipeline.draw` does the rest, as it does for every
+``shadelab.gl`` draw.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..image import Image
+from ..lighting.packing import (CM_MODES, CM_NONE, pack_atmosphere, pack_lights, pack_materials,
+                                pack_model)
+from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
+from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
+from .transform import affine_points, to_clip
+
+__all__ = ["render", "gather", "SceneGeometry", "SHADINGS", "CULLS", "FLAT_MODES"]
+
+SHADINGS = {"flat": FLAT, "gouraud": GOURAUD, "phong": PHONG}
+CULLS = {"none": CULL_NONE, "back": CULL_BACK, "front": CULL_FRONT}
+FLAT_MODES = ("centroid", "provoking")
+
+
+class SceneGeometry:
+    """All objects of a scene as one triangle list in world space.
+
+    vertices, normals : (n, 3) float64; faces : (m, 3) int64; fmat : (m,) int32
+    object (= material row) of each face; colors : (n, 3) float32 or None.
+    """
+
+    def __init__(self, vertices, normals, faces, fmat, colors=None):
+        self.vertices, self.normals, self.faces, self.fmat, self.colors = (
+            vertices, normals, faces, fmat, colors)
+
+
+_world_cache: dict = {}
+
+
+def _world_mesh(obj):
+    key = (id(obj.mesh), obj.transform.tobytes(), obj.crease_angle)
+    hit = _world_cache.get(id(obj))
+    if hit is not None and hit[0] == key and hit[1] is obj.mesh:
+        return hit[2]
+    mesh = obj.world_mesh()
+    if len(_world_cache) > 256:
+        _world_cache.clear()
+    _world_cache[id(obj)] = (key, obj.mesh, mesh)
+    return mesh
+
+
+def gather(scene) -> SceneGeometry:
+    """Concatenate the scene's objects (world space, with normals)."""
+    meshes = [_world_mesh(o) for o in scene.objects]
+    if len(meshes) == 1:
+        m = meshes[0]
+        return SceneGeometry(m.vertices, m.normals, m.faces, np.zeros(len(m.faces), np.int32),
+                             None if m.colors is None else m.colors.astype(np.float32))
+    if not meshes:
+        z = np.zeros((0, 3))
+        return SceneGeometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32))
+    offsets = np.cumsum([0] + [len(m.vertices) for m in meshes])
+    faces = np.vstack([m.faces + o for m, o in zip(meshes, offsets)])
+    fmat = np.concatenate([np.full(len(m.faces), i, np.int32) for i, m in enumerate(meshes)])
+    colors = None
+    if any(m.colors is not None for m in meshes):
+        colors = np.vstack([m.colors if m.colors is not None else np.ones((len(m.vertices), 3))
+                            for m in meshes]).astype(np.float32)
+    return SceneGeometry(np.vstack([m.vertices for m in meshes]),
+                         np.vstack([m.normals for m in meshes]), faces, fmat, colors)
+
+
+def _cm_groups(scene, geo):
+    """(cm_mode, face mask or None) per colour-material mode in use, in object order
+    of first appearance; one group with mode CM_NONE when no mesh has colours."""
+    modes = np.array([CM_MODES[o.material.color_material] for o in scene.objects], np.int64)
+    if geo.colors is None or not modes.any() or len(set(modes.tolist())) == 1:
+        mode = int(modes[0]) if len(modes) and geo.colors is not None else CM_NONE
+        return [(mode, None)]
+    face_mode = modes[geo.fmat]
+    return [(mode, face_mode == mode) for mode in dict.fromkeys(modes.tolist())]
+
+
+def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
+           flat_mode: str = "centroid", perspective_correct: bool = True,
+           cull: str = "none") -> Image:
+    """Rasterize a scene to an :class:`~shadelab.image.Image`.
+
+    Parameters
+    ----------
+    scene : Scene
+    width, height : pixels (at most ``shadelab.raster.pipeline.MAX_PIXELS`` in all).
+    shading : "flat", "gouraud" or "phong".
+    flat_mode : "centroid" (the lecture: one evaluation at the face centroid with
+        the face normal) or "provoking" (OpenGL: the last vertex's lit colour).
+    perspective_correct : interpolate with perspective correction (default) or
+        affinely in screen space.
+    cull : "none", "back" or "front" faces removed before rasterization.
+    """
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        raise ValueError(f"size: expected positive width and height, got {width}x{height}")
+    if width * height > MAX_PIXELS:
+        raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
+                         f"{MAX_PIXELS} (shadelab.raster.pipeline.MAX_PIXELS)")
+    if shading not in SHADINGS:
+        raise ValueError(f"shading: expected one of {sorted(SHADINGS)}, got {shading!r}")
+    if flat_mode not in FLAT_MODES:
+        raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
+    if cull not in CULLS:
+        raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
+    t0 = time.perf_counter()
+    lm = scene.light_model
+    view = scene.camera.view_matrix()
+    proj = scene.camera.projection_matrix(width / height)
+    sg = gather(scene)
+    P_eye = affine_points(view, sg.vertices)
+    rot = view.copy()
+    rot[:3, 3] = 0.0
+    N_eye = affine_points(rot, sg.normals)           # the view matrix is a rotation
+    n = len(P_eye)
+    vmat = np.zeros(n, np.int32)
+    vmat[sg.faces] = sg.fmat[:, None]               # objects share no vertices
+    if sg.colors is None:
+        C = np.ones((1, 4), np.float32)
+    else:
+        C = np.ones((n, 4), np.float32)
+        C[:, :3] = sg.colors[:, :3]
+    mats_f = pack_materials([o.material for o in scene.objects])
+    st = DrawState(
+        lighting=True, lights=pack_lights(scene.lights, view), mats_f=mats_f,
+        mats_b=pack_materials([o.back_material or o.material for o in scene.objects]),
+        model=pack_model(lm, scene.global_ambient(), eye=(0, 0, 0), view_dir=(0, 0, 1)),
+        atm=pack_atmosphere(scene.atmosphere), two_side=bool(lm.two_sided),
+        shade=SHADINGS[shading], flat_point=flat_mode, perspective=bool(perspective_correct),
+        cull=CULLS[cull], background=scene.background)
+    P32 = np.ascontiguousarray(P_eye, np.float32)
+    N32 = np.ascontiguousarray(N_eye, np.float32)
+    clip = to_clip(proj, P_eye)
+    fb = Framebuffer(width, height)
+    t1 = time.perf_counter()
+    drawn = 0
+    # one draw per colour-material mode (a draw has one mode a side), into shared
+    # buffers: later draws own the pixels where they are nearer, as in GL
+    for cm_mode, mask in _cm_groups(scene, sg):
+        faces = sg.faces if mask is None else sg.faces[mask]
+        st.cm_front = st.cm_back = cm_mode
+        drawn += draw(fb, Geometry(P32, N32, clip, C, vmat, faces, faces[:, 2].copy()), st)
+        st.background = None                 # the first draw filled the uncovered pixels
+    t2 = time.perf_counter()
+    return Image(fb.color[::-1], fb.vis.depth[::-1], fb.vis.tri[::-1] >= 0,
+                 info={"triangles": int(len(sg.faces)), "drawn": drawn,
+                       "setup_s": t1 - t0, "draw_s": t2 - t1, "shading": shading})

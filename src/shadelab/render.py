@@ -1,0 +1,93 @@
+"""``shadelab.render``: one entry point for the three ways to render a scene.
+
+``method="raster"`` is the fixed-function pipeline (``shadelab.raster``),
+``"raytrace"`` Whitted ray tracing (``shadelab.raytrace``) and ``"radiosity"``
+a radiosity solution drawn by the pipeline (``shadelab.radiosity``). Each
+method takes its own options; an option that does not belong to the chosen
+method is an error, never silently dropped. The renderers are imported when
+first asked for, so that ``import shadelab`` stays light.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+
+from .image import Image
+
+__all__ = ["render", "METHODS", "method_options"]
+
+METHODS = ("raster", "raytrace", "radiosity")
+
+_RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular"})
+_RADIOSITY_DRAW = frozenset({"shading", "transfer", "exposure", "background"})
+_RADIOSITY_SOLVE = frozenset({"patches", "max_size", "form_factor", "solver", "rounds", "tol",
+                              "progress", "ff_options", "solver_options"})
+
+
+def method_options(method: str) -> frozenset:
+    """The option names :func:`render` accepts for ``method``."""
+    if method == "raster":
+        return _RASTER
+    if method == "raytrace":
+        from .raytrace import DEFAULTS
+        return frozenset(DEFAULTS) | {"specular", "compiled"}
+    if method == "radiosity":
+        return _RADIOSITY_DRAW | _RADIOSITY_SOLVE
+    raise ValueError(f"method: expected one of {METHODS}, got {method!r}")
+
+
+def render(scene, width: int = 640, height: int = 480, shading: str | None = None, *,
+           method: str = "raster", **options) -> Image:
+    """Render ``scene`` to an :class:`~shadelab.image.Image` (``width`` x ``height`` pixels).
+
+    Parameters
+    ----------
+    scene : Scene
+    shading : "flat", "gouraud" or "phong" (raster; default "phong"), "flat" or
+        "gouraud" (radiosity; default "gouraud"); the ray tracer takes none.
+    method : "raster", "raytrace" or "radiosity".
+    options : the chosen method's, see :func:`method_options`:
+
+        * raster: ``flat_mode``, ``perspective_correct``, ``cull`` (see
+          :func:`shadelab.raster.scene.render`) and ``specular``;
+        * raytrace: :data:`shadelab.raytrace.DEFAULTS` (``max_depth``,
+          ``samples``, ``shadows``, ...), ``specular`` and ``compiled``;
+        * radiosity: the solver's (:func:`shadelab.radiosity.solve`: ``patches``,
+          ``form_factor``, ``solver``, ...) and the display's (``transfer``,
+          ``exposure``, ``background``).
+
+        ``specular`` ("phong" or "blinn") overrides the scene's light model for
+        this render; the scene itself is not changed.
+
+    Raises
+    ------
+    TypeError
+        For options that do not belong to ``method``, naming them.
+    """
+    if shading is not None:
+        options["shading"] = shading
+    known = method_options(method)
+    unknown = set(options) - known
+    if unknown:
+        raise TypeError(f"render(method={method!r}): options {sorted(unknown)} do not belong to "
+                        f"this method; its options are {sorted(known)}")
+    specular = options.pop("specular", None)
+    if specular is not None:
+        scene = _with_specular(scene, specular)
+    if method == "raster":
+        from .raster.scene import render as raster
+        return raster(scene, width, height, **options)
+    if method == "raytrace":
+        from . import raytrace
+        return raytrace.render(scene, width, height, **options)
+    from .radiosity import solve
+    draw = {k: options.pop(k) for k in _RADIOSITY_DRAW if k in options}
+    return solve(scene, **options).render(scene.camera, width, height, **draw)
+
+
+def _with_specular(scene, specular: str):
+    """A shallow copy of ``scene`` whose light model uses ``specular``."""
+    out = copy.copy(scene)
+    out.light_model = dataclasses.replace(scene.light_model, specular=specular)
+    return out
