@@ -1,9 +1,13 @@
 """The OpenGL context: state, framebuffer, errors, display lists, primitive assembly.
 
-Every ``gl*`` name of :mod:`shadelab.gl` is a method here (``Context.glEnable``)
-wrapped by :mod:`shadelab.gl.api` into a module function that acts on the
-current context, records errors instead of raising, refuses calls that are
-not allowed between ``glBegin`` and ``glEnd`` and compiles display lists.
+A :class:`Context` holds everything OpenGL calls state, and its public
+methods and attributes are the operations the ``gl*`` functions of
+:mod:`shadelab.gl.api` need (setting an error, changing a matrix, starting a
+``glBegin`` block, recording a call into a display list...). The ``gl*``
+functions themselves live in :mod:`shadelab.gl.api`, one module per section
+of the specification: they check their arguments, record errors instead of
+raising, refuse calls that are not allowed between ``glBegin`` and ``glEnd``
+and act on the current context.
 
 Geometry is transformed to eye space when it is submitted (with the
 modelview in force then, as OpenGL does) and kept in a pending batch; the
@@ -20,38 +24,37 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..lighting.packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2,
-                                ATM_LINEAR, ATM_MODE, ATM_START, ATM_WIDTH, CM_AMBIENT,
-                                CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_EMISSION, CM_NONE,
-                                CM_SPECULAR, DIF, DIRECTIONAL, G_AMB, LIGHT_WIDTH, LOCAL_VIEWER,
-                                M_ALPHA, M_AMB, M_DIF, M_EMI, M_SHINE, M_SPE, MATERIAL_WIDTH,
-                                MODEL_WIDTH, OVERFLOW, OVERFLOW_CLAMP, POINT, SEPARATE_SPECULAR,
-                                SPE, SPEC_BLINN, SPEC_MODE, SPOT, VIEW_DIR, light_row)
+from ..lighting.packing import (ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR,
+                                ATM_MODE, ATM_START, ATM_WIDTH, CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE,
+                                CM_DIFFUSE, CM_EMISSION, CM_NONE, CM_SPECULAR, DIRECTIONAL, G_AMB,
+                                LIGHT_WIDTH, LOCAL_VIEWER, M_ALPHA, M_AMB, M_DIF, M_EMI, M_SHINE,
+                                M_SPE, MATERIAL_WIDTH, MODEL_WIDTH, OVERFLOW, OVERFLOW_CLAMP, POINT,
+                                SEPARATE_SPECULAR, SPEC_BLINN, SPEC_MODE, SPOT, VIEW_DIR, light_row)
 from ..raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer
 from . import matrix as mx
-from .constants import *  # noqa: F401,F403  (the enumerants, by their GL names)
-from .constants import (GL_QUADS, GL_ALPHA, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_BLUE,
-                        GL_BYTE, GL_CCW, GL_COLOR_ARRAY, GL_COLOR_BUFFER_BIT,
-                        GL_COLOR_MATERIAL, GL_COMPILE, GL_COMPILE_AND_EXECUTE,
-                        GL_CONSTANT_ATTENUATION, GL_CULL_FACE, GL_CW, GL_DEPTH_BUFFER_BIT,
-                        GL_DEPTH_COMPONENT, GL_DEPTH_TEST, GL_DIFFUSE, GL_DOUBLE, GL_EMISSION,
-                        GL_EXP, GL_EXP2, GL_FLAT, GL_FLOAT, GL_FOG, GL_FOG_COLOR, GL_FOG_DENSITY,
-                        GL_FOG_END, GL_FOG_INDEX, GL_FOG_MODE, GL_FOG_START, GL_FRONT,
-                        GL_FRONT_AND_BACK, GL_GREEN, GL_INT, GL_INVALID_ENUM,
-                        GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LIGHT0, GL_LIGHT_MODEL_AMBIENT,
-                        GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER,
-                        GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING, GL_LINEAR, GL_LINEAR_ATTENUATION,
-                        GL_LUMINANCE, GL_MODELVIEW, GL_NO_ERROR, GL_NORMAL_ARRAY, GL_NORMALIZE,
-                        GL_PHONG_WIN, GL_POSITION, GL_PROJECTION, GL_QUADRATIC_ATTENUATION,
-                        GL_RED, GL_RESCALE_NORMAL, GL_RGB, GL_RGBA, GL_SCISSOR_TEST,
-                        GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SHORT, GL_SINGLE_COLOR,
-                        GL_SMOOTH, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
-                        GL_SPOT_EXPONENT, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, GL_TEXTURE,
-                        GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY,
-                        GL_ACCUM_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_COLOR_INDEXES,
-                        GL_BGRA, GL_BGR, GL_LUMINANCE_ALPHA)
+from .constants import *  # noqa: F403  (the enumerants, by their GL names)
+from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AUTO_NORMAL, GL_BACK,
+                        GL_BLEND, GL_CCW, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
+                        GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_COLOR_ARRAY,
+                        GL_COLOR_INDEXES, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
+                        GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_CULL_FACE, GL_DEPTH_TEST, GL_DIFFUSE,
+                        GL_DITHER, GL_EMISSION, GL_EXP, GL_EXP2, GL_FLAT, GL_FLOAT, GL_FOG,
+                        GL_FRAGMENT_PROGRAM_ARB, GL_FRONT, GL_FRONT_AND_BACK, GL_INDEX_LOGIC_OP,
+                        GL_INVALID_ENUM, GL_LIGHT0, GL_LIGHTING, GL_LINEAR,
+                        GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_LOGIC_OP_MODE,
+                        GL_MAP1_COLOR_4, GL_MAP1_VERTEX_3, GL_MAP2_COLOR_4, GL_MAP2_VERTEX_3,
+                        GL_MODELVIEW, GL_MULTISAMPLE, GL_NORMALIZE, GL_NORMAL_ARRAY, GL_NO_ERROR,
+                        GL_PHONG_WIN, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL,
+                        GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH,
+                        GL_POLYGON_STIPPLE, GL_PROGRAM_POINT_SIZE, GL_PROJECTION, GL_QUADS,
+                        GL_RESCALE_NORMAL, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SCISSOR_TEST,
+                        GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SPECULAR, GL_STACK_OVERFLOW,
+                        GL_STACK_UNDERFLOW, GL_STENCIL_TEST, GL_TEXTURE, GL_TEXTURE_1D,
+                        GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_Q,
+                        GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_VERTEX_ARRAY,
+                        GL_VERTEX_PROGRAM_ARB)
 from .draw import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
-from .geometry import TRIANGLE_MODES, decompose
+from .geometry import decompose
 from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
 
 f32 = np.float32
@@ -73,33 +76,41 @@ _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
-_HARMLESS_CAPS = {0x0BD0: True,     # GL_DITHER (on by default; 8-bit output is not dithered)
-                  0x0B10: False,    # GL_POINT_SMOOTH
-                  0x0B20: False,    # GL_LINE_SMOOTH
-                  0x0B24: False,    # GL_LINE_STIPPLE
-                  0x809D: True,     # GL_MULTISAMPLE (no multisample buffer: no effect)
-                  0x0D80: False,    # GL_AUTO_NORMAL (evaluators are not supported)
-                  0x8642: False}    # GL_PROGRAM_POINT_SIZE / GL_VERTEX_PROGRAM_POINT_SIZE
+_HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
+                  GL_POINT_SMOOTH: False,
+                  GL_LINE_SMOOTH: False,
+                  GL_LINE_STIPPLE: False,
+                  GL_MULTISAMPLE: True,      # no multisample buffer: no effect
+                  GL_AUTO_NORMAL: False,     # evaluators are not supported
+                  GL_PROGRAM_POINT_SIZE: False}
 UNSUPPORTED_CAPS = {
-    0x0BE2: "GL_BLEND", 0x0DE1: "GL_TEXTURE_2D", 0x0DE0: "GL_TEXTURE_1D", 0x806F: "GL_TEXTURE_3D",
-    0x8513: "GL_TEXTURE_CUBE_MAP", 0x0BC0: "GL_ALPHA_TEST", 0x0B90: "GL_STENCIL_TEST",
-    0x0B41: "GL_POLYGON_SMOOTH", 0x8037: "GL_POLYGON_OFFSET_FILL", 0x2A02: "GL_POLYGON_OFFSET_LINE",
-    0x2A01: "GL_POLYGON_OFFSET_POINT", 0x0B42: "GL_POLYGON_STIPPLE", 0x0C60: "GL_TEXTURE_GEN_S",
-    0x0C61: "GL_TEXTURE_GEN_T", 0x0C62: "GL_TEXTURE_GEN_R", 0x0C63: "GL_TEXTURE_GEN_Q",
-    0x0BF2: "GL_COLOR_LOGIC_OP", 0x0BF1: "GL_INDEX_LOGIC_OP", 0x809E: "GL_SAMPLE_ALPHA_TO_COVERAGE",
-    0x3000: "GL_CLIP_PLANE0", 0x3001: "GL_CLIP_PLANE1", 0x3002: "GL_CLIP_PLANE2",
-    0x3003: "GL_CLIP_PLANE3", 0x3004: "GL_CLIP_PLANE4", 0x3005: "GL_CLIP_PLANE5",
-    0x8458: "GL_COLOR_SUM", 0x8620: "GL_VERTEX_PROGRAM_ARB", 0x8804: "GL_FRAGMENT_PROGRAM_ARB",
-    0x0D90: "GL_MAP1_COLOR_4", 0x0DB0: "GL_MAP2_COLOR_4", 0x0DB7: "GL_MAP2_VERTEX_3",
-    0x0D97: "GL_MAP1_VERTEX_3", 0x0BF0: "GL_LOGIC_OP",
+    GL_BLEND: "GL_BLEND", GL_TEXTURE_2D: "GL_TEXTURE_2D", GL_TEXTURE_1D: "GL_TEXTURE_1D",
+    GL_TEXTURE_3D: "GL_TEXTURE_3D", GL_TEXTURE_CUBE_MAP: "GL_TEXTURE_CUBE_MAP",
+    GL_ALPHA_TEST: "GL_ALPHA_TEST", GL_STENCIL_TEST: "GL_STENCIL_TEST",
+    GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH", GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL",
+    GL_POLYGON_OFFSET_LINE: "GL_POLYGON_OFFSET_LINE",
+    GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
+    GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
+    GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
+    GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
+    GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_CLIP_PLANE0: "GL_CLIP_PLANE0",
+    GL_CLIP_PLANE1: "GL_CLIP_PLANE1", GL_CLIP_PLANE2: "GL_CLIP_PLANE2",
+    GL_CLIP_PLANE3: "GL_CLIP_PLANE3", GL_CLIP_PLANE4: "GL_CLIP_PLANE4",
+    GL_CLIP_PLANE5: "GL_CLIP_PLANE5", GL_COLOR_SUM: "GL_COLOR_SUM",
+    GL_VERTEX_PROGRAM_ARB: "GL_VERTEX_PROGRAM_ARB",
+    GL_FRAGMENT_PROGRAM_ARB: "GL_FRAGMENT_PROGRAM_ARB", GL_MAP1_COLOR_4: "GL_MAP1_COLOR_4",
+    GL_MAP2_COLOR_4: "GL_MAP2_COLOR_4", GL_MAP2_VERTEX_3: "GL_MAP2_VERTEX_3",
+    GL_MAP1_VERTEX_3: "GL_MAP1_VERTEX_3",
+    # 0x0BF0 is GL_LOGIC_OP_MODE, not a capability; it has always been refused under this name
+    GL_LOGIC_OP_MODE: "GL_LOGIC_OP",
 }
+
+# the materials (0 front, 1 back) a face name selects
+_FACES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
 
 _CULL = {GL_FRONT: CULL_FRONT, GL_BACK: CULL_BACK, GL_FRONT_AND_BACK: CULL_BOTH}
 _CM = {GL_AMBIENT: CM_AMBIENT, GL_DIFFUSE: CM_DIFFUSE, GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT_AND_DIFFUSE,
        GL_SPECULAR: CM_SPECULAR, GL_EMISSION: CM_EMISSION}
-_TYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
-          GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
-          GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
 
 
 class GLError(Exception):
@@ -110,25 +121,12 @@ class GLError(Exception):
         self.code = code
 
 
-_current: "Context | None" = None
+_current: Context | None = None
 
 
-def current_context() -> "Context | None":
+def current_context() -> Context | None:
     """The context GL calls act on (None before the first ``Context``)."""
     return _current
-
-
-def _vec(values, n, what, dtype=f32):
-    """A Python sequence or array of exactly ``n`` numbers (more are ignored, like C)."""
-    a = np.asarray(values, dtype=np.float64).reshape(-1)
-    if a.size < n:
-        raise ValueError(f"{what}: expected {n} values, got {a.size}")
-    return a[:n].astype(dtype)
-
-
-def _int_color(v):
-    """Integer colour components to floats: [-2^31, 2^31 - 1] -> [-1, 1] (GL 2.1 table 2.9)."""
-    return ((2.0 * np.asarray(v, np.float64) + 1.0) / (2.0 ** 32 - 1.0)).astype(f32)
 
 
 # --------------------------------------------------------------------------------------
@@ -166,19 +164,6 @@ def _transform_clip(mv, nm, mvp, V, Nin, rescale, normalize, P, N, clip):
             acc = acc + mvp[r, 2] * z
             acc = acc + mvp[r, 3] * w
             clip[i, r] = acc
-
-
-@njit(parallel=True, cache=True)
-def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, d):
-    for y in prange(y0, y1):
-        for x in range(x0, x1):
-            if do_color:
-                color[y, x, 0] = r
-                color[y, x, 1] = g
-                color[y, x, 2] = b
-                alpha[y, x] = a
-            if do_depth:
-                depth[y, x] = d
 
 
 # --------------------------------------------------------------------------------------
@@ -316,14 +301,38 @@ class Context:
     ``Context(width, height)`` is made current on creation; as a context
     manager it is made current on entry and the previous one restored on exit.
 
+    The ``gl*`` functions use the methods below and these attributes (state
+    that OpenGL itself names; the API reads and sets them directly):
+
     Attributes
     ----------
+    width, height : int
     color : (height, width, 3) float32
         The colour buffer, window order (row 0 at the bottom), before the
         8-bit conversion ``glReadPixels`` does.
     alpha : (height, width) float32
     vis : shadelab.raster.kernels.VisBuffer
         Depth and the per-pixel triangle ids of the rasterizer.
+    error : int
+        The error ``glGetError`` returns next (GL_NO_ERROR when none).
+    enabled : dict
+        Capability -> on, for every capability that is not refused.
+    lights, material, light_model, fog, rs : shadelab.gl.state objects
+        The 8 lights, the (front, back) materials, the light model, fog and
+        the rasterization state (viewport, scissor, depth, culling, shading).
+    matrix_mode, stacks, stack_limits
+        The current matrix mode; per mode, the matrix stack and its depth limit.
+    current_color, current_normal : float32 arrays
+    builder
+        The glBegin/glEnd block being collected, or None outside one.
+    arrays : dict
+        The client vertex arrays by name (GL_VERTEX_ARRAY...): ``enabled``,
+        ``size``, ``type``, ``stride``, ``data``, ``buffer``.
+    buffers, next_buffer, array_buffer, element_buffer
+        Buffer objects by name, the next unused name and the bound ones.
+    lists, compiling, list_depth, list_base
+        Display lists by name; (name, mode, DisplayList) while glNewList
+        compiles one, else None; the glCallList nesting depth; glListBase's base.
     """
 
     def __init__(self, width: int, height: int):
@@ -372,6 +381,9 @@ class Context:
         self._mv_cache = None
         self.version = 0                                  # bumped by every state change
         self.quad_group = []                              # immediate GL_QUADS awaiting their split
+        self.list_base = 0
+        self._last_normal = None                          # set inside the current glBegin/glEnd
+        self._last_color = None
         self.make_current()
 
     # -- context management -------------------------------------------------------
@@ -399,27 +411,58 @@ class Context:
 
     # -- errors ---------------------------------------------------------------------
     def set_error(self, code):
+        """Record ``code`` for ``glGetError``, unless an earlier error is still unread."""
         if self.error == GL_NO_ERROR:
             self.error = code
+
+    def get_error(self):
+        """The recorded error (GL_NO_ERROR when none), cleared."""
+        e, self.error = self.error, GL_NO_ERROR
+        return e
 
     # -- matrices ---------------------------------------------------------------------
     @property
     def modelview(self):
+        """The top of the modelview stack, M[row, col] float32."""
         return self.stacks[GL_MODELVIEW][-1]
 
     @property
     def projection(self):
+        """The top of the projection stack, M[row, col] float32."""
         return self.stacks[GL_PROJECTION][-1]
 
-    def _top(self):
-        return self.stacks[self.matrix_mode]
+    @property
+    def matrix(self):
+        """The top of the current (``matrix_mode``) stack, M[row, col] float32.
 
-    def _set_top(self, m):
+        Setting it replaces that matrix; a new projection is a change of drawing
+        state (see ``state_change``)."""
+        return self.stacks[self.matrix_mode][-1]
+
+    @matrix.setter
+    def matrix(self, m):
         if self.matrix_mode == GL_PROJECTION:
-            self._state_change()
-        self._top()[-1] = np.asarray(m, f32)
+            self.state_change()
+        self.stacks[self.matrix_mode][-1] = np.asarray(m, f32)
         if self.matrix_mode == GL_MODELVIEW:
             self._mv_cache = None
+
+    def push_matrix(self):
+        """glPushMatrix on the current stack; GLError(GL_STACK_OVERFLOW) when it is full."""
+        s = self.stacks[self.matrix_mode]
+        if len(s) >= self.stack_limits[self.matrix_mode]:
+            raise GLError(GL_STACK_OVERFLOW)
+        s.append(s[-1].copy())
+
+    def pop_matrix(self):
+        """glPopMatrix on the current stack; GLError(GL_STACK_UNDERFLOW) at its last matrix."""
+        s = self.stacks[self.matrix_mode]
+        if len(s) <= 1:
+            raise GLError(GL_STACK_UNDERFLOW)
+        if self.matrix_mode == GL_PROJECTION:
+            self.state_change()
+        s.pop()
+        self._mv_cache = None
 
     def _normal_matrix(self):
         """(normal matrix (3, 3) float64, rescale factor) of the current modelview."""
@@ -432,16 +475,160 @@ class Context:
         return self._mv_cache
 
     # -- drawing state ------------------------------------------------------------------
-    def _state_change(self):
+    def state_change(self):
+        """State that affects drawing is about to change: draw what is pending first."""
         self._close_quads()
         if self.pending:
             self._flush()
+
+    def flush(self):
+        """Draw everything submitted so far (glFinish, glFlush, glReadPixels)."""
+        self._flush()
 
     def bump(self):
         """A state change in Mesa's sense: it ends a run of mergeable GL_QUADS blocks."""
         if self.quad_group:
             self._close_quads()
         self.version += 1
+
+    # -- capabilities -------------------------------------------------------------------
+    def set_enabled(self, cap, value):
+        """glEnable/glDisable ``cap``. GLError(GL_INVALID_ENUM) for an unknown one;
+        NotImplementedError when switching on one outside shadelab's scope."""
+        cap = int(cap)
+        if cap in _DRAW_CAPS:
+            if self.enabled[cap] != value:
+                self.state_change()
+                self.enabled[cap] = value
+                if cap == GL_COLOR_MATERIAL and value:
+                    self.track_color_material()
+            return
+        if cap in _VERTEX_CAPS:
+            self.enabled[cap] = value
+            return
+        if cap in _HARMLESS_CAPS:
+            self.enabled[cap] = value
+            return
+        if cap in UNSUPPORTED_CAPS:
+            if value:
+                raise NotImplementedError(f"glEnable({UNSUPPORTED_CAPS[cap]}): outside the scope "
+                                          "of shadelab.gl (fixed-function lighting only)")
+            return
+        raise GLError(GL_INVALID_ENUM)
+
+    def is_enabled(self, cap):
+        """glIsEnabled: a capability or client array; GLError(GL_INVALID_ENUM) for others."""
+        cap = int(cap)
+        if cap in self.enabled:
+            return bool(self.enabled[cap])
+        if cap in UNSUPPORTED_CAPS:
+            return False
+        if cap in self.arrays:
+            return bool(self.arrays[cap].enabled)
+        raise GLError(GL_INVALID_ENUM)
+
+    # -- lights and materials -----------------------------------------------------------
+    def light(self, name):
+        """The :class:`~shadelab.gl.state.Light` of ``name`` (GL_LIGHT0..GL_LIGHT7);
+        GLError(GL_INVALID_ENUM) for any other value."""
+        if name not in _LIGHTS:
+            raise GLError(GL_INVALID_ENUM)
+        return self.lights[name - GL_LIGHT0]
+
+    def set_material(self, face, pname, values):
+        """glMaterial with checked arguments: between glBegin and glEnd it takes effect
+        from the next vertex on, elsewhere now."""
+        b = self.builder
+        if b is not None:
+            b.mat_events.append((len(b.v), face, pname, np.asarray(values, np.float64).copy()))
+            return
+        self.bump()
+        self._apply_material(face, pname, values)
+
+    def _apply_material(self, face, pname, vals):
+        vals = np.asarray(vals, np.float64).reshape(-1)
+        for f in _FACES[face]:
+            m = self.material[f]
+            if pname == GL_SHININESS:
+                m.shininess = f32(vals[0])
+            elif pname == GL_AMBIENT_AND_DIFFUSE:
+                m.ambient = vals[:4].astype(f32)
+                m.diffuse = vals[:4].astype(f32)
+            elif pname == GL_COLOR_INDEXES:
+                pass
+            else:
+                setattr(m, {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular",
+                            GL_EMISSION: "emission"}[pname], vals[:4].astype(f32))
+        self._material_changed()
+
+    # -- immediate mode -----------------------------------------------------------------
+    def begin(self, mode):
+        """glBegin with a checked ``mode``: start collecting a block. While a display list
+        is compiled the block inherits the normal and colour current when it runs."""
+        if self.compiling is not None:
+            self.builder = _Builder(mode, None, None)
+        else:
+            self.builder = _Builder(mode, tuple(self.current_normal), tuple(self.current_color))
+        self._last_normal = None
+        self._last_color = None
+
+    def end(self):
+        """glEnd inside a block: compile and/or draw the primitive collected."""
+        b = self.builder
+        self.builder = None
+        if b.mode != GL_QUADS or self.compiling is not None:
+            self.bump()
+        self.emit(b.prim(self._last_normal, self._last_color, self.compiling is None))
+
+    def vertex(self, x, y, z, w):
+        """glVertex inside a glBegin/glEnd block: a vertex with the block's current
+        normal and colour."""
+        self.builder.vertex(x, y, z, w)
+
+    def set_normal(self, v):
+        """glNormal (3 floats): the normal of the following vertices and the current normal."""
+        b = self.builder
+        if b is not None:
+            b.normal = v
+            b.n_set = True
+            self._last_normal = v
+            if self.compiling is None:
+                self.current_normal = np.array(v, f32)
+            return
+        self.bump()
+        self.current_normal = np.array(v, f32)
+
+    def set_color(self, v):
+        """glColor (4 floats): the colour of the following vertices and the current colour,
+        which GL_COLOR_MATERIAL's tracked material parameters follow."""
+        b = self.builder
+        if b is not None:
+            b.color = v
+            b.c_set = True
+            b.c_inside = True
+            self._last_color = v
+            if self.compiling is None:
+                self.current_color = np.array(v, f32)
+            return
+        self.current_color = np.array(v, f32)
+        if self.enabled[GL_COLOR_MATERIAL]:
+            self.bump()
+        self.track_color_material()
+
+    # -- display lists ------------------------------------------------------------------
+    @property
+    def executing(self):
+        """Whether calls take effect now: no list is compiled, or it is compiled with
+        GL_COMPILE_AND_EXECUTE."""
+        return self.compiling is None or self.compiling[1] == GL_COMPILE_AND_EXECUTE
+
+    def compile_call(self, name, args, kw=None):
+        """Record the call ``name(*args, **kw)`` in the display list being compiled, if any;
+        return whether the call must also take effect now (see ``executing``)."""
+        if self.compiling is None:
+            return True
+        self.compiling[2].ops.append(("call", name, args, {} if kw is None else kw))
+        return self.compiling[1] != GL_COMPILE
 
     def _clip_inside(self, V):
         """True when every vertex (object coordinates) is inside the clip volume, in
@@ -461,7 +648,7 @@ class Context:
         for p in group:
             if inside:
                 p.faces = p.quads02
-            self._run_prim(p)
+            self.run_prim(p)
 
     def _snapshot(self):
         if self.snapshot_id < 0:
@@ -472,12 +659,11 @@ class Context:
     def _material_changed(self):
         self.snapshot_id = -1
 
-    def _track_color_material(self):
+    def track_color_material(self):
         """COLOR_MATERIAL: the tracked material parameters follow the current colour."""
         if not self.enabled[GL_COLOR_MATERIAL]:
             return
-        faces = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}[
-            self.rs.color_material_face]
+        faces = _FACES[self.rs.color_material_face]
         mode = self.rs.color_material_mode
         names = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",),
                  GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse"), GL_SPECULAR: ("specular",),
@@ -509,8 +695,8 @@ class Context:
                              faces + base, prov + base, np.asarray(CV, bool)))
         self.pending_n += n
 
-    def _run_prim(self, p: Prim):
-        """Execute a compiled primitive with the current state."""
+    def run_prim(self, p: Prim):
+        """Draw a compiled primitive (a display list's) with the current state."""
         n = len(p.V)
         N, C = p.N, p.C
         if p.n_inherit:
@@ -538,25 +724,27 @@ class Context:
             self.current_normal = np.array(p.last_n, f32)
         if p.last_c is not None:
             self.current_color = np.array(p.last_c, f32)
-            self._track_color_material()
+            self.track_color_material()
 
-    def _emit(self, p: Prim):
+    def emit(self, p: Prim):
         """A primitive made by a call (glEnd, glDrawArrays, GLU, GLUT): compile it into the
         open display list and/or execute it."""
         if self.compiling is not None:
             self.compiling[2].ops.append(("prim", p))
             if self.compiling[1] == GL_COMPILE:
                 return
-        self._execute(p)
+        self.execute(p)
 
-    def _execute(self, p: Prim):
+    def execute(self, p: Prim):
+        """Draw a primitive made by a call now; immediate GL_QUADS blocks wait to be split
+        (see ``_close_quads``)."""
         if p.quads02 is not None and p.live:
             self.quad_group.append(p)            # may merge with the next GL_QUADS block
             return
         self._close_quads()
         if p.quads02 is not None and self._clip_inside(p.V):
             p.faces = p.quads02                  # glDrawArrays(GL_QUADS) wholly inside
-        self._run_prim(p)
+        self.run_prim(p)
 
     def _needs_vertex_colors(self):
         """Whether the next draw reads the colour of every vertex."""
@@ -632,21 +820,6 @@ class Context:
         self.snapshots = []
         self.snapshot_id = -1
         draw(self, Geometry(P, N, K, C, S, F, R, CV), st)
-
-    # -- pixels ------------------------------------------------------------------------------
-    def rgba8(self) -> np.ndarray:
-        """The framebuffer as (height, width, 4) uint8, bottom row first: float
-        colour clamped and rounded to nearest even, as Mesa converts."""
-        self._flush()
-        out = np.empty((self.height, self.width, 4), np.uint8)
-        out[..., :3] = _to_unorm8(self.color)
-        out[..., 3] = _to_unorm8(self.alpha)
-        return out
-
-
-def _to_unorm8(c):
-    c = np.clip(np.nan_to_num(c, nan=0.0), 0.0, 1.0).astype(f32)
-    return np.rint(c * f32(255.0)).astype(np.uint8)
 
 
 def _light_row(L: Light):

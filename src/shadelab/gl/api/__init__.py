@@ -1,0 +1,65 @@
+"""The ``gl*``/``glu*``/``glut*`` functions, with PyOpenGL's names and calling conventions.
+
+Each function acts on the current :class:`~shadelab.gl.context.Context`
+through its public methods and attributes. OpenGL errors never raise: an
+invalid enum, value or operation sets the error ``glGetError`` returns (the
+first one since the last read) and leaves the state unchanged, exactly as the
+OpenGL 2.1 specification says. Python arguments of the wrong kind (a string
+for a float, too few numbers for a vector) raise ``TypeError``/``ValueError``
+as PyOpenGL does; functions beyond shadelab's lighting scope raise
+``NotImplementedError`` naming themselves.
+
+One module per section of the specification:
+
+=================  ==============================================================
+``calls``          what every call does: current context, errors, glBegin/glEnd
+                   rule, display-list recording
+``values``         argument conversions shared by the sections
+``errors``         glGetError
+``capabilities``   glEnable, glDisable, glIsEnabled
+``queries``        glGet*v, glGetString
+``matrices``       matrix stacks and transforms, gluPerspective/LookAt/Ortho2D
+``immediate``      glBegin/glEnd, glVertex, glNormal, glColor
+``arrays``         vertex arrays, glDrawArrays, glDrawElements
+``buffers``        buffer objects
+``lighting``       lights, light model, glShadeModel
+``materials``      glMaterial, glColorMaterial
+``fog``            glFog
+``rasterization``  viewport, depth range, scissor, culling, depth test, masks
+``accepted``       calls accepted and ignored (hints, out-of-scope state)
+``framebuffer``    glClear*, glFinish, glFlush
+``pixels``         glReadPixels, glPixelStore
+``lists``          display lists
+``quadrics``       GLU quadrics and GLUT solids
+=================  ==============================================================
+"""
+
+from __future__ import annotations
+
+from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
+               lighting, lists, materials, matrices, pixels, quadrics, queries, rasterization)
+from .accepted import *  # noqa: F403
+from .arrays import *  # noqa: F403
+from .buffers import *  # noqa: F403
+from .calls import FUNCTIONS
+from .capabilities import *  # noqa: F403
+from .errors import *  # noqa: F403
+from .fog import *  # noqa: F403
+from .framebuffer import *  # noqa: F403
+from .immediate import *  # noqa: F403
+from .lighting import *  # noqa: F403
+from .lists import *  # noqa: F403
+from .materials import *  # noqa: F403
+from .matrices import *  # noqa: F403
+from .pixels import *  # noqa: F403
+from .quadrics import *  # noqa: F403
+from .queries import *  # noqa: F403
+from .rasterization import *  # noqa: F403
+
+# The names that make up ``from shadelab.gl import *`` (with the constants).
+__all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
+                          lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
+                          lists, quadrics) for name in m.__all__]
+
+# display lists replay recorded calls through the functions user code calls
+FUNCTIONS.update((name, globals()[name]) for name in __all__)

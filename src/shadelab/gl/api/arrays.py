@@ -1,0 +1,266 @@
+"""Vertex arrays (OpenGL 2.1 section 2.8): client state, pointers, ``glDrawArrays`` and
+``glDrawElements``. Arrays may live in buffer objects (:mod:`.buffers`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..constants import (GL_BYTE, GL_COLOR_ARRAY, GL_DOUBLE, GL_EDGE_FLAG_ARRAY, GL_FLOAT,
+                         GL_INDEX_ARRAY, GL_INT, GL_INVALID_ENUM, GL_INVALID_OPERATION,
+                         GL_INVALID_VALUE, GL_NORMAL_ARRAY, GL_QUADS, GL_SHORT,
+                         GL_TEXTURE_COORD_ARRAY, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT,
+                         GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
+from ..context import GLError, Prim
+from ..geometry import TRIANGLE_MODES, decompose
+from .calls import current, gl
+from .values import DTYPES
+
+__all__ = ["glColorPointer", "glColorPointerf", "glDisableClientState", "glDrawArrays",
+           "glDrawElements", "glDrawRangeElements", "glEnableClientState", "glNormalPointer",
+           "glNormalPointerf", "glVertexPointer", "glVertexPointerf"]
+
+f32 = np.float32
+
+
+_CLIENT_ARRAYS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY)
+# arrays of attributes shadelab ignores: enabling them is accepted
+_IGNORED_ARRAYS = (GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY)
+
+
+@gl(compiled=False)
+def glEnableClientState(ctx, array):
+    """Enable GL_VERTEX_ARRAY, GL_NORMAL_ARRAY or GL_COLOR_ARRAY."""
+    a = int(array)
+    if a not in _CLIENT_ARRAYS:
+        if a in _IGNORED_ARRAYS:
+            return
+        raise GLError(GL_INVALID_ENUM)
+    ctx.arrays[a].enabled = True
+
+
+@gl(compiled=False)
+def glDisableClientState(ctx, array):
+    a = int(array)
+    if a not in _CLIENT_ARRAYS:
+        if a in _IGNORED_ARRAYS:
+            return
+        raise GLError(GL_INVALID_ENUM)
+    ctx.arrays[a].enabled = False
+
+
+def _pointer(ctx, which, size, type_, stride, pointer, sizes, types):
+    if size not in sizes or stride < 0:
+        raise GLError(GL_INVALID_VALUE)
+    if type_ not in types:
+        raise GLError(GL_INVALID_ENUM)
+    a = ctx.arrays[which]
+    a.size, a.type, a.stride = int(size), int(type_), int(stride)
+    a.buffer = ctx.array_buffer
+    if ctx.array_buffer:
+        a.data = _offset(pointer)
+    else:
+        a.data = pointer if isinstance(pointer, np.ndarray) else np.asarray(pointer,
+                                                                          DTYPES[int(type_)])
+
+
+def _offset(p):
+    if p is None:
+        return 0
+    v = getattr(p, "value", p)
+    return int(v or 0)
+
+
+@gl(compiled=False)
+def glVertexPointer(ctx, size, type, stride, pointer):
+    """Positions: ``size`` 2, 3 or 4 of ``type`` GL_SHORT/INT/FLOAT/DOUBLE, ``stride`` bytes
+    apart (0: tightly packed); ``pointer`` an array, or a byte offset into the bound
+    GL_ARRAY_BUFFER."""
+    _pointer(ctx, GL_VERTEX_ARRAY, int(size), int(type), int(stride), pointer, (2, 3, 4),
+             (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE))
+
+
+@gl(compiled=False)
+def glNormalPointer(ctx, type, stride, pointer):
+    _pointer(ctx, GL_NORMAL_ARRAY, 3, int(type), int(stride), pointer, (3,),
+             (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE))
+
+
+@gl(compiled=False)
+def glColorPointer(ctx, size, type, stride, pointer):
+    _pointer(ctx, GL_COLOR_ARRAY, int(size), int(type), int(stride), pointer, (3, 4),
+             tuple(DTYPES))
+
+
+glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+                                             np.asarray(p, np.float32))
+glNormalPointerf = lambda p: glNormalPointer(GL_FLOAT, 0, np.asarray(p, np.float32))  # noqa: E731
+glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+                                           np.asarray(p, np.float32))
+
+
+def _fetch(ctx, a, first, count):
+    """``count`` elements of client array ``a`` from ``first``: (count, size) float32."""
+    dt = np.dtype(DTYPES[a.type])
+    item = dt.itemsize * a.size
+    stride = a.stride or item
+    if a.buffer:
+        raw = ctx.buffers[a.buffer].data
+        base = a.data
+    else:
+        arr = np.ascontiguousarray(a.data)
+        raw = arr.view(np.uint8).reshape(-1)
+        base = 0
+    start = base + first * stride
+    need = start + (count - 1) * stride + item if count else start
+    if count and need > raw.size:
+        raise ValueError(f"vertex array too short: {count} elements from {first} need "
+                         f"{need} bytes, have {raw.size}")
+    if count == 0:
+        return np.zeros((0, a.size), f32)
+    view = np.lib.stride_tricks.as_strided(raw[start:], shape=(count, item), strides=(stride, 1))
+    vals = np.ascontiguousarray(view).view(dt).reshape(count, a.size)
+    return vals
+
+
+def _normalize_int(vals, type_):
+    """Integer normals/colours to floats as OpenGL maps them (table 2.9)."""
+    if type_ in (GL_FLOAT, GL_DOUBLE):
+        return vals.astype(f32)
+    if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
+        return (vals.astype(np.float64) / np.iinfo(DTYPES[type_]).max).astype(f32)
+    bits = np.dtype(DTYPES[type_]).itemsize * 8
+    return ((2.0 * vals.astype(np.float64) + 1.0) / (2.0 ** bits - 1.0)).astype(f32)
+
+
+def _array_prim(ctx, mode, first, count, indices=None):
+    va = ctx.arrays[GL_VERTEX_ARRAY]
+    if not va.enabled:
+        return None
+    n = count
+    V = np.zeros((n, 4), f32)
+    V[:, 3] = 1.0
+    pos = _fetch(ctx, va, first, n).astype(f32)
+    V[:, :va.size] = pos
+    na, ca = ctx.arrays[GL_NORMAL_ARRAY], ctx.arrays[GL_COLOR_ARRAY]
+    n_inh = c_inh = 0
+    if na.enabled:
+        N = _normalize_int(_fetch(ctx, na, first, n), na.type)
+    else:
+        N = np.zeros((n, 3), f32)
+        n_inh = n
+    if ca.enabled:
+        C = np.ones((n, 4), f32)
+        C[:, :ca.size] = _normalize_int(_fetch(ctx, ca, first, n), ca.type)
+    else:
+        C = np.ones((n, 4), f32)
+        c_inh = n
+    q02 = None
+    if indices is None:
+        faces, prov = decompose(mode, n)
+        if mode == GL_QUADS and ctx.compiling is None:
+            q02 = decompose(mode, n, True)[0]
+    else:
+        lf, lp = decompose(mode, len(indices))
+        faces, prov = indices[lf], indices[lp]
+    return Prim(V, N, C, faces.astype(np.int64), prov.astype(np.int64), n_inh, c_inh,
+                quads02=q02, CV=np.full(n, bool(ca.enabled)))
+
+
+def _check_mode(mode):
+    mode = int(mode)
+    if mode not in TRIANGLE_MODES:
+        if 0 <= mode <= 3:
+            raise NotImplementedError("points and lines are outside shadelab.gl's scope")
+        raise GLError(GL_INVALID_ENUM)
+    return mode
+
+
+@gl()
+def glDrawArrays(ctx, mode, first, count):
+    """Draw ``count`` vertices of the enabled arrays from ``first`` as one primitive."""
+    mode, first, count = _check_mode(mode), int(first), int(count)
+    if count < 0:
+        raise GLError(GL_INVALID_VALUE)
+    p = _array_prim(ctx, mode, first, count)
+    if p is not None:
+        ctx.execute(p)
+
+
+@gl()
+def glDrawElements(ctx, mode, count, type, indices):
+    """Draw the vertices ``indices`` (GL_UNSIGNED_BYTE/SHORT/INT; an array, or a byte offset
+    into the bound GL_ELEMENT_ARRAY_BUFFER) as one primitive."""
+    mode, count = _check_mode(mode), int(count)
+    if count < 0:
+        raise GLError(GL_INVALID_VALUE)
+    type = int(type)
+    if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
+        raise GLError(GL_INVALID_ENUM)
+    dt = DTYPES[type]
+    if ctx.element_buffer:
+        raw = ctx.buffers[ctx.element_buffer].data
+        off = _offset(indices)
+        idx = np.frombuffer(raw[off:off + count * np.dtype(dt).itemsize].tobytes(), dt)
+    else:
+        idx = np.asarray(indices).reshape(-1)
+        if idx.dtype != dt:
+            idx = idx.astype(dt)
+        idx = idx[:count]
+    idx = idx.astype(np.int64)
+    if len(idx) == 0:
+        return
+    hi = int(idx.max()) + 1
+    p = _array_prim(ctx, mode, 0, hi, idx)
+    if p is not None:
+        ctx.execute(p)
+
+
+@gl()
+def glDrawRangeElements(ctx, mode, start, end, count, type, indices):
+    glDrawElements.__wrapped__(ctx, mode, count, type, indices)
+
+
+# Inside glNewList the array functions must compile the dereferenced data (not the call)
+def _compiling_array_call(fn, build):
+    def wrapper(*args):
+        ctx = current()
+        if ctx.compiling is None:
+            return fn(*args)
+        if ctx.builder is not None:
+            ctx.set_error(GL_INVALID_OPERATION)
+            return None
+        try:
+            p = build(ctx, *args)
+        except GLError as e:
+            ctx.set_error(e.code)
+            return None
+        if p is not None:
+            ctx.emit(p)
+        return None
+    wrapper.__name__ = fn.__name__
+    wrapper.__doc__ = fn.__doc__
+    wrapper.__wrapped__ = fn.__wrapped__
+    return wrapper
+
+
+def _build_arrays(ctx, mode, first, count):
+    mode, first, count = _check_mode(mode), int(first), int(count)
+    if count < 0:
+        raise GLError(GL_INVALID_VALUE)
+    return _array_prim(ctx, mode, first, count)
+
+
+def _build_elements(ctx, mode, count, type, indices):
+    mode, count, type = _check_mode(mode), int(count), int(type)
+    if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
+        raise GLError(GL_INVALID_ENUM)
+    idx = np.asarray(indices).reshape(-1)[:count].astype(np.int64) if not ctx.element_buffer \
+        else np.frombuffer(ctx.buffers[ctx.element_buffer].data[_offset(indices):].tobytes()[
+            :count * np.dtype(DTYPES[type]).itemsize], DTYPES[type]).astype(np.int64)
+    if len(idx) == 0:
+        return None
+    return _array_prim(ctx, mode, 0, int(idx.max()) + 1, idx)
+
+
+glDrawArrays = _compiling_array_call(glDrawArrays, _build_arrays)
+glDrawElements = _compiling_array_call(glDrawElements, _build_elements)

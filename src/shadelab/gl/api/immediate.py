@@ -1,0 +1,178 @@
+"""Immediate mode (OpenGL 2.1 section 2.6 and 2.7): ``glBegin``/``glEnd`` and the vertex
+attributes set inside or outside them (``glVertex``, ``glNormal``, ``glColor``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..constants import GL_INVALID_ENUM, GL_INVALID_OPERATION
+from ..geometry import TRIANGLE_MODES
+from .calls import current
+
+__all__ = ["glBegin", "glEnd"]      # and the glVertex/glNormal/glColor/glTexCoord variants below
+
+f32 = np.float32
+
+
+def glBegin(mode):
+    """Start a primitive: GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
+    GL_QUAD_STRIP or GL_POLYGON (points and lines are outside shadelab's scope)."""
+    ctx = current()
+    if ctx.builder is not None:
+        ctx.set_error(GL_INVALID_OPERATION)
+        return
+    mode = int(mode)
+    if mode not in TRIANGLE_MODES:
+        if 0 <= mode <= 3:
+            raise NotImplementedError("glBegin: points and lines (GL_POINTS, GL_LINES, "
+                                      "GL_LINE_LOOP, GL_LINE_STRIP) are outside shadelab.gl's "
+                                      "scope")
+        ctx.set_error(GL_INVALID_ENUM)
+        return
+    ctx.begin(mode)
+
+
+def glEnd():
+    """Finish the primitive begun by glBegin and draw (or compile) it."""
+    ctx = current()
+    if ctx.builder is None:
+        ctx.set_error(GL_INVALID_OPERATION)
+        return
+    ctx.end()
+
+
+def _set_normal(x, y, z):
+    ctx = current()
+    v = (float(f32(x)), float(f32(y)), float(f32(z)))
+    # inside glBegin/glEnd the normal belongs to the block (compiled with it)
+    if ctx.builder is None and not ctx.compile_call("glNormal3f", v):
+        return
+    ctx.set_normal(v)
+
+
+def _set_color(r, g, b, a):
+    ctx = current()
+    v = (float(f32(r)), float(f32(g)), float(f32(b)), float(f32(a)))
+    if ctx.builder is None and not ctx.compile_call("glColor4f", v):
+        return
+    ctx.set_color(v)
+
+
+def _vertex(x, y, z=0.0, w=1.0):
+    ctx = current()
+    if ctx.builder is None:
+        return                      # outside glBegin/glEnd: undefined, ignored
+    ctx.vertex(float(f32(x)), float(f32(y)), float(f32(z)), float(f32(w)))
+
+
+def _make_vertex_functions():
+    g = globals()
+    for n in (2, 3, 4):
+        for t in ("f", "d", "i", "s"):
+            def f(*a, _n=n):
+                if len(a) != _n:
+                    raise TypeError(f"glVertex{_n}: expected {_n} coordinates, got {len(a)}")
+                _vertex(*a)
+
+            def fv(v, _n=n):
+                a = np.asarray(v, np.float64).reshape(-1)
+                if a.size < _n:
+                    raise ValueError(f"glVertex{_n}v: expected {_n} coordinates, got {a.size}")
+                _vertex(*a[:_n])
+            for fn, nm in ((f, f"glVertex{n}{t}"), (fv, f"glVertex{n}{t}v")):
+                fn.__name__ = nm
+                fn.__doc__ = "Specify a vertex (between glBegin and glEnd)."
+                g[nm] = fn
+                __all__.append(nm)
+    for t in ("f", "d", "i", "s", "b"):
+        scale = {"f": None, "d": None, "i": "i", "s": "s", "b": "b"}[t]
+
+        def nf(x, y, z, _s=scale):
+            _set_normal(*_norm_int(_s, (x, y, z)))
+
+        def nfv(v, _s=scale):
+            a = np.asarray(v).reshape(-1)
+            if a.size < 3:
+                raise ValueError(f"glNormal3v: expected 3 values, got {a.size}")
+            _set_normal(*_norm_int(_s, a[:3]))
+        for fn, nm in ((nf, f"glNormal3{t}"), (nfv, f"glNormal3{t}v")):
+            fn.__name__ = nm
+            fn.__doc__ = "Set the current normal (object coordinates)."
+            g[nm] = fn
+            __all__.append(nm)
+    for n in (3, 4):
+        for t in ("f", "d", "b", "s", "i", "ub", "us", "ui"):
+            def cf(*a, _n=n, _t=t):
+                if len(a) != _n:
+                    raise TypeError(f"glColor{_n}: expected {_n} components, got {len(a)}")
+                c = _color_conv(_t, a)
+                _set_color(*(list(c) + [1.0] * (4 - _n)))
+
+            def cfv(v, _n=n, _t=t):
+                a = np.asarray(v).reshape(-1)
+                if a.size < _n:
+                    raise ValueError(f"glColor{_n}v: expected {_n} components, got {a.size}")
+                c = _color_conv(_t, a[:_n])
+                _set_color(*(list(c) + [1.0] * (4 - _n)))
+            for fn, nm in ((cf, f"glColor{n}{t}"), (cfv, f"glColor{n}{t}v")):
+                fn.__name__ = nm
+                fn.__doc__ = "Set the current colour (unclamped until rasterization)."
+                g[nm] = fn
+                __all__.append(nm)
+
+
+def _norm_int(kind, v):
+    v = np.asarray(v, np.float64)
+    if kind is None:
+        return v
+    bits = {"b": 8, "s": 16, "i": 32}[kind]
+    return (2.0 * v + 1.0) / (2.0 ** bits - 1.0)
+
+
+def _color_conv(t, a):
+    a = np.asarray(a, np.float64)
+    if t in ("f", "d"):
+        return a
+    if t == "ub":
+        return a / 255.0
+    if t == "us":
+        return a / 65535.0
+    if t == "ui":
+        return a / 4294967295.0
+    bits = {"b": 8, "s": 16, "i": 32}[t]
+    return (2.0 * a + 1.0) / (2.0 ** bits - 1.0)
+
+
+def _norm_int(kind, v):
+    v = np.asarray(v, np.float64)
+    if kind is None:
+        return v
+    bits = {"b": 8, "s": 16, "i": 32}[kind]
+    return (2.0 * v + 1.0) / (2.0 ** bits - 1.0)
+
+
+def _color_conv(t, a):
+    a = np.asarray(a, np.float64)
+    if t in ("f", "d"):
+        return a
+    if t == "ub":
+        return a / 255.0
+    if t == "us":
+        return a / 65535.0
+    if t == "ui":
+        return a / 4294967295.0
+    bits = {"b": 8, "s": 16, "i": 32}[t]
+    return (2.0 * a + 1.0) / (2.0 ** bits - 1.0)
+
+
+_make_vertex_functions()
+
+
+def glTexCoord2f(*args):
+    """Accepted and ignored: texturing is outside shadelab.gl's scope."""
+
+
+for _n in ("glTexCoord1f", "glTexCoord2f", "glTexCoord3f", "glTexCoord4f", "glTexCoord2d",
+           "glTexCoord2fv", "glTexCoord2dv", "glTexCoord2i", "glEdgeFlag", "glEdgeFlagv"):
+    globals()[_n] = glTexCoord2f
+    __all__.append(_n)

@@ -1,0 +1,149 @@
+"""GLU quadrics and GLUT solids: tessellated as libGLU and freeglut do (:mod:`shadelab.gl.shapes`)
+and drawn through the same path as glBegin/glEnd or glDrawElements."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import shapes as tess
+from ..constants import (GL_INVALID_OPERATION, GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,
+                         GLU_INVALID_ENUM, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT,
+                         GLU_SILHOUETTE, GLU_SMOOTH)
+from ..context import Prim
+from ..geometry import decompose
+from .calls import current
+
+__all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQuadric",
+           "gluPartialDisk", "gluQuadricCallback", "gluQuadricDrawStyle", "gluQuadricNormals",
+           "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "glutSolidCone",
+           "glutSolidCube", "glutSolidCylinder", "glutSolidSphere", "glutSolidTeapot",
+           "glutSolidTorus"]
+
+f32 = np.float32
+
+
+def _emit_batches(batches):
+    """Draw GLU/GLUT batches through the same path as glBegin/glEnd or glDrawElements."""
+    ctx = current()
+    if ctx.builder is not None:
+        ctx.set_error(GL_INVALID_OPERATION)
+        return
+    for b in batches:
+        n = len(b.positions)
+        V = np.ones((n, 4), f32)
+        V[:, :3] = b.positions
+        if b.indices is None:
+            faces, prov = decompose(b.mode, n)
+        else:
+            lf, lp = decompose(b.mode, len(b.indices))
+            idx = b.indices.astype(np.int64)
+            faces, prov = idx[lf], idx[lp]
+        C = np.ones((n, 4), f32)
+        if b.normals is None:
+            N = np.zeros((n, 3), f32)
+            p = Prim(V, N, C, faces, prov, n, n)
+        elif b.normal_set is not None:
+            # immediate mode (GLU): leading vertices without glNormal inherit the current one
+            # (an unset normal after a set one cannot happen: the emitter carries the last)
+            lead = int(np.argmax(b.normal_set)) if b.normal_set.any() else n
+            N = np.nan_to_num(b.normals.astype(f32), nan=0.0)
+            last_n = tuple(float(x) for x in b.normals[np.flatnonzero(b.normal_set)[-1]]) \
+                if b.normal_set.any() else None
+            p = Prim(V, N, C, faces, prov, lead, n, last_n, None)
+        else:
+            p = Prim(V, np.asarray(b.normals, f32), C, faces, prov, 0, n)
+        ctx.emit(p)
+
+
+class GLUquadric(tess.Quadric):
+    """The object ``gluNewQuadric`` returns."""
+
+
+def gluNewQuadric():
+    """A quadric object: normals GLU_SMOOTH, orientation GLU_OUTSIDE, style GLU_FILL."""
+    return GLUquadric()
+
+
+def gluDeleteQuadric(quad):
+    """Nothing to free."""
+
+
+def gluQuadricNormals(quad, normal):
+    if normal not in (GLU_SMOOTH, GLU_FLAT, GLU_NONE):
+        quad.error(GLU_INVALID_ENUM)
+        return
+    quad.normals = int(normal)
+
+
+def gluQuadricOrientation(quad, orientation):
+    if orientation not in (GLU_OUTSIDE, GLU_INSIDE):
+        quad.error(GLU_INVALID_ENUM)
+        return
+    quad.orientation = int(orientation)
+
+
+def gluQuadricDrawStyle(quad, draw):
+    if draw not in (GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE):
+        quad.error(GLU_INVALID_ENUM)
+        return
+    quad.draw_style = int(draw)
+
+
+def gluQuadricTexture(quad, texture):
+    quad.texture = bool(texture)
+
+
+def gluQuadricCallback(quad, which, callback):
+    if which != GLU_ERROR:
+        quad.error(GLU_INVALID_ENUM)
+        return
+    quad.callback = callback
+
+
+def gluSphere(quad, radius, slices, stacks):
+    """A sphere about the z axis, as libGLU tessellates it (fans at the poles, quad strips)."""
+    batches, _ = tess.glu_sphere(quad, radius, slices, stacks, current_normal=None)
+    _emit_batches(batches)
+
+
+def gluCylinder(quad, base, top, height, slices, stacks):
+    """An open tube along +z from radius ``base`` at z = 0 to ``top`` at z = height."""
+    batches, _ = tess.glu_cylinder(quad, base, top, height, slices, stacks, current_normal=None)
+    _emit_batches(batches)
+
+
+def gluDisk(quad, inner, outer, slices, loops):
+    batches, _ = tess.glu_disk(quad, inner, outer, slices, loops, current_normal=None)
+    _emit_batches(batches)
+
+
+def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
+    batches, _ = tess.glu_partial_disk(quad, inner, outer, slices, loops, start, sweep,
+                                         current_normal=None)
+    _emit_batches(batches)
+
+
+def glutSolidSphere(radius, slices, stacks):
+    """freeglut's sphere about the z axis: one triangle strip per stack."""
+    _emit_batches(tess.glut_sphere(radius, slices, stacks))
+
+
+def glutSolidCube(size):
+    _emit_batches(tess.glut_cube(size))
+
+
+def glutSolidTorus(innerRadius, outerRadius, nsides, rings):
+    _emit_batches(tess.glut_torus(innerRadius, outerRadius, nsides, rings))
+
+
+def glutSolidCone(base, height, slices, stacks):
+    _emit_batches(tess.glut_cone(base, height, slices, stacks))
+
+
+def glutSolidCylinder(radius, height, slices, stacks):
+    _emit_batches(tess.glut_cylinder(radius, height, slices, stacks))
+
+
+def glutSolidTeapot(size):
+    """The Utah teapot, evaluated as freeglut does (y up, spout towards +x)."""
+    _emit_batches(tess.glut_teapot(size))

@@ -1,0 +1,160 @@
+"""State queries (OpenGL 2.1 section 6.1): ``glGet*v`` and ``glGetString``.
+
+The light and material queries (``glGetLight*``, ``glGetMaterial*``) are with
+their setters in :mod:`.lighting` and :mod:`.materials`; ``glIsEnabled`` is in
+:mod:`.capabilities`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..constants import (GL_ALPHA_BITS, GL_BLUE_BITS, GL_COLOR_ARRAY, GL_COLOR_ARRAY_SIZE,
+                         GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_TYPE, GL_COLOR_CLEAR_VALUE,
+                         GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_CULL_FACE_MODE,
+                         GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_DEPTH_BITS, GL_DEPTH_CLEAR_VALUE,
+                         GL_DEPTH_FUNC, GL_DEPTH_RANGE, GL_DEPTH_WRITEMASK, GL_DOUBLEBUFFER,
+                         GL_EXTENSIONS, GL_FOG_COLOR, GL_FOG_DENSITY, GL_FOG_END, GL_FOG_INDEX,
+                         GL_FOG_MODE, GL_FOG_START, GL_FRONT_FACE, GL_GREEN_BITS, GL_INDEX_MODE,
+                         GL_INVALID_ENUM, GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL,
+                         GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIST_BASE,
+                         GL_LIST_INDEX, GL_LIST_MODE, GL_MATRIX_MODE, GL_MAX_ATTRIB_STACK_DEPTH,
+                         GL_MAX_CLIP_PLANES, GL_MAX_ELEMENTS_INDICES, GL_MAX_ELEMENTS_VERTICES,
+                         GL_MAX_LIGHTS, GL_MAX_LIST_NESTING, GL_MAX_MODELVIEW_STACK_DEPTH,
+                         GL_MAX_PROJECTION_STACK_DEPTH, GL_MAX_TEXTURE_STACK_DEPTH,
+                         GL_MAX_VIEWPORT_DIMS, GL_MODELVIEW, GL_MODELVIEW_MATRIX,
+                         GL_MODELVIEW_STACK_DEPTH, GL_NORMAL_ARRAY, GL_NORMAL_ARRAY_STRIDE,
+                         GL_NORMAL_ARRAY_TYPE, GL_PACK_ALIGNMENT, GL_PROJECTION,
+                         GL_PROJECTION_MATRIX, GL_PROJECTION_STACK_DEPTH, GL_RED_BITS, GL_RENDER,
+                         GL_RENDERER, GL_RENDER_MODE, GL_RGBA_MODE, GL_SCISSOR_BOX, GL_SHADE_MODEL,
+                         GL_STENCIL_BITS, GL_SUBPIXEL_BITS, GL_TEXTURE, GL_TEXTURE_MATRIX,
+                         GL_TEXTURE_STACK_DEPTH, GL_UNPACK_ALIGNMENT, GL_VENDOR, GL_VERSION,
+                         GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_STRIDE,
+                         GL_VERTEX_ARRAY_TYPE, GL_VIEWPORT)
+from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
+from ..state import MAX_LIGHTS
+from .calls import gl
+from .values import float_to_int_color
+
+__all__ = ["glGetBoolean", "glGetBooleanv", "glGetDouble", "glGetDoublev", "glGetFloat",
+           "glGetFloatv", "glGetInteger", "glGetIntegerv", "glGetString"]
+
+
+_COLORISH = {GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
+             GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_NORMAL}
+
+
+def _query(ctx, pname):
+    """The value of a state variable: a number or a tuple/array (float data)."""
+    p = int(pname)
+    rs, lm, fog = ctx.rs, ctx.light_model, ctx.fog
+    if p in ctx.enabled:
+        return float(ctx.enabled[p])
+    if p in ctx.arrays:
+        return float(ctx.arrays[p].enabled)
+    table = {
+        GL_MAX_LIGHTS: MAX_LIGHTS, GL_MAX_MODELVIEW_STACK_DEPTH: ctx.stack_limits[GL_MODELVIEW],
+        GL_MAX_PROJECTION_STACK_DEPTH: ctx.stack_limits[GL_PROJECTION],
+        GL_MAX_TEXTURE_STACK_DEPTH: ctx.stack_limits[GL_TEXTURE],
+        GL_MAX_LIST_NESTING: MAX_LIST_NESTING, GL_MAX_ATTRIB_STACK_DEPTH: 16,
+        GL_MAX_CLIP_PLANES: 8, GL_SUBPIXEL_BITS: 8,
+        GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
+        GL_RED_BITS: 8, GL_GREEN_BITS: 8, GL_BLUE_BITS: 8, GL_ALPHA_BITS: 8, GL_DEPTH_BITS: 24,
+        GL_STENCIL_BITS: 0, GL_DOUBLEBUFFER: 0, GL_RGBA_MODE: 1, GL_INDEX_MODE: 0,
+        GL_MATRIX_MODE: ctx.matrix_mode,
+        GL_MODELVIEW_STACK_DEPTH: len(ctx.stacks[GL_MODELVIEW]),
+        GL_PROJECTION_STACK_DEPTH: len(ctx.stacks[GL_PROJECTION]),
+        GL_TEXTURE_STACK_DEPTH: len(ctx.stacks[GL_TEXTURE]),
+        GL_VIEWPORT: rs.viewport, GL_SCISSOR_BOX: rs.scissor,
+        GL_DEPTH_RANGE: rs.depth_range, GL_DEPTH_FUNC: rs.depth_func,
+        GL_DEPTH_WRITEMASK: float(rs.depth_mask), GL_DEPTH_CLEAR_VALUE: rs.clear_depth,
+        GL_COLOR_CLEAR_VALUE: tuple(rs.clear_color), GL_SHADE_MODEL: rs.shade_model,
+        GL_FRONT_FACE: rs.front_face, GL_CULL_FACE_MODE: rs.cull_face_mode,
+        GL_COLOR_MATERIAL_FACE: rs.color_material_face,
+        GL_COLOR_MATERIAL_PARAMETER: rs.color_material_mode,
+        GL_LIGHT_MODEL_AMBIENT: tuple(lm.ambient), GL_LIGHT_MODEL_TWO_SIDE: float(lm.two_side),
+        GL_LIGHT_MODEL_LOCAL_VIEWER: float(lm.local_viewer),
+        GL_LIGHT_MODEL_COLOR_CONTROL: lm.color_control,
+        GL_FOG_MODE: fog.mode, GL_FOG_DENSITY: fog.density, GL_FOG_START: fog.start,
+        GL_FOG_END: fog.end, GL_FOG_COLOR: tuple(fog.color), GL_FOG_INDEX: fog.index,
+        GL_CURRENT_COLOR: tuple(ctx.current_color), GL_CURRENT_NORMAL: tuple(ctx.current_normal),
+        GL_LIST_INDEX: ctx.compiling[0] if ctx.compiling else 0,
+        GL_LIST_MODE: ctx.compiling[1] if ctx.compiling else 0,
+        GL_LIST_BASE: ctx.list_base,
+        GL_VERTEX_ARRAY_SIZE: ctx.arrays[GL_VERTEX_ARRAY].size,
+        GL_VERTEX_ARRAY_TYPE: ctx.arrays[GL_VERTEX_ARRAY].type,
+        GL_VERTEX_ARRAY_STRIDE: ctx.arrays[GL_VERTEX_ARRAY].stride,
+        GL_NORMAL_ARRAY_TYPE: ctx.arrays[GL_NORMAL_ARRAY].type,
+        GL_NORMAL_ARRAY_STRIDE: ctx.arrays[GL_NORMAL_ARRAY].stride,
+        GL_COLOR_ARRAY_SIZE: ctx.arrays[GL_COLOR_ARRAY].size,
+        GL_COLOR_ARRAY_TYPE: ctx.arrays[GL_COLOR_ARRAY].type,
+        GL_COLOR_ARRAY_STRIDE: ctx.arrays[GL_COLOR_ARRAY].stride,
+        GL_RENDER_MODE: GL_RENDER, GL_PACK_ALIGNMENT: 4, GL_UNPACK_ALIGNMENT: 4,
+        GL_MAX_ELEMENTS_VERTICES: 3000, GL_MAX_ELEMENTS_INDICES: 3000,
+    }
+    if p in (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX):
+        mode = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION,
+                GL_TEXTURE_MATRIX: GL_TEXTURE}[p]
+        return ctx.stacks[mode][-1].T.copy()           # column-major, as OpenGL returns it
+    if p not in table:
+        raise GLError(GL_INVALID_ENUM)
+    return table[p]
+
+
+def _shape(v, dtype):
+    if isinstance(v, np.ndarray):
+        return v.astype(dtype)
+    if isinstance(v, tuple):
+        return np.array(v, np.float64).astype(dtype)
+    return dtype(v)
+
+
+@gl(compiled=False)
+def glGetFloatv(ctx, pname):
+    """A state value as float32 (scalar or array; matrices (4, 4) column-major)."""
+    return _shape(_query(ctx, pname), np.float32)
+
+
+@gl(compiled=False)
+def glGetDoublev(ctx, pname):
+    return _shape(_query(ctx, pname), np.float64)
+
+
+@gl(compiled=False)
+def glGetIntegerv(ctx, pname):
+    """A state value as int32; colours map [-1, 1] to the whole int range, as OpenGL."""
+    v = _query(ctx, pname)
+    if int(pname) in _COLORISH:
+        return float_to_int_color(np.asarray(v, np.float64)) if isinstance(v, tuple) else \
+            np.int32(float_to_int_color(np.array([v]))[0])
+    if isinstance(v, (tuple, np.ndarray)):
+        return np.rint(np.asarray(v, np.float64)).astype(np.int32)
+    return np.int32(round(float(v)))
+
+
+@gl(compiled=False)
+def glGetBooleanv(ctx, pname):
+    v = _query(ctx, pname)
+    if isinstance(v, (tuple, np.ndarray)):
+        return (np.asarray(v, np.float64) != 0).astype(np.uint8)
+    return np.uint8(float(v) != 0)
+
+
+glGetInteger = glGetIntegerv
+glGetFloat = glGetFloatv
+glGetBoolean = glGetBooleanv
+glGetDouble = glGetDoublev
+
+
+@gl(compiled=False)
+def glGetString(ctx, name):
+    """GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS (bytes, as PyOpenGL returns)."""
+    from ... import __version__ as v
+    table = {GL_VENDOR: b"shadelab", GL_RENDERER: b"shadelab.gl (NumPy/Numba rasterizer)",
+             GL_VERSION: f"2.1 shadelab {v}".encode(),
+             GL_EXTENSIONS: b"GL_WIN_phong_shading GL_EXT_separate_specular_color "
+                            b"GL_EXT_rescale_normal"}
+    n = int(name)
+    if n not in table:
+        raise GLError(GL_INVALID_ENUM)
+    return table[n]

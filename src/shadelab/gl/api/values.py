@@ -1,0 +1,36 @@
+"""Argument conversions shared by the ``gl*`` functions: GL types, integer colours, vectors."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_SHORT, GL_UNSIGNED_BYTE,
+                         GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+
+__all__ = ["DTYPES", "float_to_int_color", "int_color", "vec_len"]
+
+f32 = np.float32
+
+# the NumPy type of each GL data type
+DTYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+          GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
+          GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
+
+
+def int_color(v):
+    """Integer colour components to floats: [-2^31, 2^31 - 1] -> [-1, 1] (GL 2.1 table 2.9)."""
+    return ((2.0 * np.asarray(v, np.float64) + 1.0) / (2.0 ** 32 - 1.0)).astype(f32)
+
+
+def float_to_int_color(v):
+    """Float colour components as ``glGet*iv`` returns them: [-1, 1] -> the int32 range."""
+    v = np.asarray(v, np.float64)
+    return np.clip(np.trunc(v * 2147483647.0), -2147483648, 2147483647).astype(np.int32)
+
+
+def vec_len(pname, values, n):
+    """``values`` as a flat float64 array of at least ``n`` numbers (ValueError otherwise)."""
+    a = np.asarray(values, np.float64).reshape(-1)
+    if a.size < n:
+        raise ValueError(f"expected {n} values for pname {pname:#x}, got {a.size}")
+    return a
