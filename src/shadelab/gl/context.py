@@ -30,6 +30,7 @@ from ..lighting.packing import (ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EX
                                 LIGHT_WIDTH, LOCAL_VIEWER, M_ALPHA, M_AMB, M_DIF, M_EMI, M_SHINE,
                                 M_SPE, MATERIAL_WIDTH, MODEL_WIDTH, OVERFLOW, OVERFLOW_CLAMP, POINT,
                                 SEPARATE_SPECULAR, SPEC_BLINN, SPEC_MODE, SPOT, VIEW_DIR, light_row)
+from ..parallel import by_size
 from ..raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer
 from . import matrix as mx
 from .constants import *  # noqa: F403  (the enumerants, by their GL names)
@@ -133,7 +134,7 @@ def current_context() -> Context | None:
 # transform kernels
 # --------------------------------------------------------------------------------------
 
-@njit(parallel=True, cache=True)
+@by_size(size_arg=3)
 def _transform_clip(mv, nm, mvp, V, Nin, rescale, normalize, P, N, clip):
     """Eye-space positions (x/w, y/w, z/w of ``mv @ v``), normals (``nm @ n``, rescaled by
     ``rescale`` or normalised), both stored as float32 like a vertex program's, and float32

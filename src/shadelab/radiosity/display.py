@@ -99,7 +99,8 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     else:
         faces, owner = patches.triangles()
         P = patches.vertices
-        colors = vertex_radiosity(patches, B) if vertex_values is None else np.asarray(vertex_values)
+        colors = (vertex_radiosity(patches, B) if vertex_values is None
+                  else np.asarray(vertex_values))
     view = camera.view_matrix()
     proj = camera.projection_matrix(width / height)
     P_eye = affine_points(view, P)
@@ -108,9 +109,9 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     C[:, :3] = colors * exposure
     fb = Framebuffer(width, height)
     faces = np.ascontiguousarray(faces, np.int64)
-    draw_pipeline(fb, Geometry(np.ascontiguousarray(P_eye, np.float32), np.zeros((n, 3), np.float32),
-                               to_clip(proj, P_eye), C, np.zeros(n, np.int32), faces,
-                               faces[:, 2].copy()), _unlit_state(shading))
+    geo = Geometry(np.ascontiguousarray(P_eye, np.float32), np.zeros((n, 3), np.float32),
+                   to_clip(proj, P_eye), C, np.zeros(n, np.int32), faces, faces[:, 2].copy())
+    draw_pipeline(fb, geo, _unlit_state(shading))
     color, buffers = fb.color, fb.vis
     covered = buffers.tri >= 0
     out = encode(color, 1.0, transfer)

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
+from ..parallel import by_size
+
 __all__ = ["GUARD_BAND_PX", "ClipResult", "clip_triangles", "clip_triangles_reference"]
 
 GUARD_BAND_PX = 1 << 20   # |window coordinate| limit for the fixed-point rasterizer
@@ -51,7 +53,7 @@ def _planes(width, height):
                      [0, -1, 0, gy], [0, 1, 0, gy]], dtype=np.float64)
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def _classify(clip, faces, planes, status):
     """status[t]: 0 wholly inside, 1 wholly outside one plane, 2 crosses a plane,
     3 names a vertex that does not exist (nothing is read for it)."""

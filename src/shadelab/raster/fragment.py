@@ -61,7 +61,8 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
             overflow, atm, y0, y1, fill, background, out, alpha):
     """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
     plane equations ``coef`` (k, N_ATTR, 3) of its triangle (row ``slot[t]``),
-    through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32.
+    through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32
+    (or (0, 0): no alpha kept).
 
     ``flat`` or ``ctri[slot] != 0``: colours are the planes' constants. Without
     ``use_secondary`` the secondary colour is 0; without ``use_alpha`` every
@@ -72,6 +73,7 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
     """
     H, W = tri.shape
     m = slot.shape[0]
+    has_alpha = alpha.shape[0] != 0
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
     one = np.float32(1.0)
@@ -87,7 +89,8 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
                     out[y, x, 0] = background[0]
                     out[y, x, 1] = background[1]
                     out[y, x, 2] = background[2]
-                    alpha[y, x] = 0.0
+                    if has_alpha:
+                        alpha[y, x] = 0.0
                 continue
             t = slot[t]
             xf = np.float32(x)
@@ -125,7 +128,8 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
-            alpha[y, x] = a
+            if has_alpha:
+                alpha[y, x] = a
 
 
 @njit(parallel=True, cache=True, error_model="numpy")
@@ -136,6 +140,7 @@ def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, at
     through :func:`fragment` into ``out`` and ``alpha``; with ``fill`` the pixels
     the draw does not own get ``background`` and alpha 0."""
     H, W = tri.shape
+    has_alpha = alpha.shape[0] != 0
     for y in prange(H):
         k = row_start[y]
         for x in range(W):
@@ -145,7 +150,8 @@ def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, at
                     out[y, x, 0] = background[0]
                     out[y, x, 1] = background[1]
                     out[y, x, 2] = background[2]
-                    alpha[y, x] = 0.0
+                    if has_alpha:
+                        alpha[y, x] = 0.0
                 continue
             ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
             r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
@@ -154,5 +160,6 @@ def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, at
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
-            alpha[y, x] = a
+            if has_alpha:
+                alpha[y, x] = a
             k += 1

@@ -26,6 +26,7 @@ import math
 import numpy as np
 from numba import config, get_num_threads, njit, prange, set_num_threads
 
+from ..parallel import by_size
 from .clip import bad_face_error
 
 SUBPIXEL_BITS = 8
@@ -36,9 +37,10 @@ HALF = ONE >> 1
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
 # cull modes
 CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
+_NO_LAM = np.empty((1, 1), np.float32)      # stands in for barycentrics nobody reads
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def window_coords(clip, vx, vy, vw, vh, near_d, far_d, X, Y, Z, inv_w):
     """Clip (n, 4) -> fixed-point window X, Y (int64, 1/256 px), depth Z and 1/w."""
     for i in prange(clip.shape[0]):
@@ -66,7 +68,7 @@ def _pixel_range(lo, hi):
     return _ceil_div(lo - HALF, ONE), (hi - HALF) // ONE
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_bands,
                     n_chunks, bbox, facing, counts, bad):
     """Per triangle: facing, culling, pixel bounding box; per (chunk, band) counts.
@@ -113,7 +115,7 @@ def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_b
                 counts[c, b] += 1
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
     """Write triangle ids into per-band lists; ``offsets`` (n_chunks, n_bands) are the
     start positions (exclusive prefix sums of the counts, band-major)."""
@@ -362,22 +364,33 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins)
         raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
                      int(depth_func), bool(depth_write), bool(top_is_ymax), int(tri_offset),
-                     buffers.depth, buffers.tri, buffers.lam1, buffers.lam2, bool(barycentrics))
+                     buffers.depth, buffers.tri, *(buffers._barycentrics() if barycentrics
+                                                   else (_NO_LAM, _NO_LAM)), bool(barycentrics))
     return buffers, Vertices(X, Y, Z, inv_w, facing)
 
 
-@njit(parallel=True, cache=True)
+@njit(cache=True)
 def fill_rows(a, value):
-    """a[...] = value for a 2-D array, in parallel over rows."""
-    for y in prange(a.shape[0]):
+    """a[...] = value for a 2-D array (memory-bound: one thread is as fast)."""
+    for y in range(a.shape[0]):
         for x in range(a.shape[1]):
             a[y, x] = value
 
 
-@njit(parallel=True, cache=True)
+@njit(cache=True)
+def clear_vis(depth, tri, d, do_depth):
+    """tri[...] = -1 and, with ``do_depth``, depth[...] = d, in one pass."""
+    for y in range(tri.shape[0]):
+        for x in range(tri.shape[1]):
+            tri[y, x] = -1
+            if do_depth:
+                depth[y, x] = d
+
+
+@njit(cache=True)
 def fill_rgb(a, r, g, b):
-    """a[..., :] = (r, g, b) for an (H, W, 3) array, in parallel over rows."""
-    for y in prange(a.shape[0]):
+    """a[..., :] = (r, g, b) for an (H, W, 3) array."""
+    for y in range(a.shape[0]):
         for x in range(a.shape[1]):
             a[y, x, 0] = r
             a[y, x, 1] = g
@@ -386,22 +399,33 @@ def fill_rgb(a, r, g, b):
 
 class VisBuffer:
     """Per-pixel depth (float32, cleared to ``clear_depth``), nearest triangle id
-    (int32, -1 for none) and its barycentrics ``lam1``, ``lam2`` (float32), all
-    (H, W) with row 0 at the bottom (OpenGL's window order)."""
+    (int32, -1 for none) and its barycentrics ``lam1``, ``lam2`` (float32, written
+    only by ``rasterize(barycentrics=True)``), all (H, W) with row 0 at the bottom
+    (OpenGL's window order)."""
 
     def __init__(self, width, height, clear_depth=1.0):
         self.width, self.height = width, height
         self.depth = np.empty((height, width), np.float32)
         self.tri = np.empty((height, width), np.int32)
-        fill_rows(self.depth, np.float32(clear_depth))
-        fill_rows(self.tri, np.int32(-1))
-        self.lam1 = np.empty((height, width), np.float32)   # read only where tri >= 0
-        self.lam2 = np.empty((height, width), np.float32)
+        clear_vis(self.depth, self.tri, np.float32(clear_depth), True)
+        self._lam = None
+
+    @property
+    def lam1(self):
+        return self._barycentrics()[0]
+
+    @property
+    def lam2(self):
+        return self._barycentrics()[1]
+
+    def _barycentrics(self):
+        if self._lam is None:            # most draws interpolate by planes and never ask
+            self._lam = (np.empty((self.height, self.width), np.float32),
+                         np.empty((self.height, self.width), np.float32))
+        return self._lam
 
     def clear(self, depth=True, clear_depth=1.0):
-        fill_rows(self.tri, np.int32(-1))
-        if depth:
-            fill_rows(self.depth, np.float32(clear_depth))
+        clear_vis(self.depth, self.tri, np.float32(clear_depth), bool(depth))
 
 
 class Vertices:

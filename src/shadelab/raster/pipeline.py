@@ -109,13 +109,19 @@ class Framebuffer:
     """The buffers a draw writes: ``color`` (H, W, 3) and ``alpha`` (H, W) float32,
     ``vis`` a :class:`~shadelab.raster.kernels.VisBuffer` (depth, triangle ids), all
     in window order (row 0 at the bottom); ``next_tri_id`` the first id of the next
-    draw. ``shadelab.gl``'s context has the same attributes."""
+    draw. ``shadelab.gl``'s context has the same attributes.
 
-    def __init__(self, width: int, height: int, clear_depth: float = 1.0):
+    ``alpha=False`` keeps no alpha (``alpha`` is (0, 0)); ``clear=False`` leaves
+    the colour unset, for a caller whose first draw fills the background.
+    """
+
+    def __init__(self, width: int, height: int, clear_depth: float = 1.0, *,
+                 alpha: bool = True, clear: bool = True):
         self.color = np.empty((height, width, 3), np.float32)
-        self.alpha = np.empty((height, width), np.float32)
-        fill_rgb(self.color, 0.0, 0.0, 0.0)
-        fill_rows(self.alpha, np.float32(0.0))
+        self.alpha = np.empty((height, width) if alpha else (0, 0), np.float32)
+        if clear:
+            fill_rgb(self.color, 0.0, 0.0, 0.0)
+            fill_rows(self.alpha, np.float32(0.0))
         self.vis = VisBuffer(width, height, clear_depth)
         self.next_tri_id = 0
 

@@ -35,6 +35,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from ..parallel import by_size
+
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
            "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY"]
@@ -72,7 +74,7 @@ def count_rows(tri, tri_offset, m, counts):
         counts[y] = c
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
     """Clip (n, 4) float32 -> float32 window x, y and 1/w, llvmpipe's viewport transform."""
     sx, tx = np.float32(vw * 0.5), np.float32(vx + vw * 0.5)
@@ -86,7 +88,7 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
         oow[i] = iw
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
                  va, ba, fogp, cvert, need, coef, ctri):
     """Plane coefficients (k, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle,
@@ -98,8 +100,8 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     vp/vs (primary/secondary RGB), va (alpha) per vertex, bp/bs/ba the back-face
     colours (two-sided lighting); fogp (n, 3): the fog coordinate |z_eye| and eye
     x, y per vertex. Flat triangles get constant colour planes from the provoking
-    vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks vertices whose colour is a uniform of
-    the draw (not a per-vertex attribute): their triangles get the exact constant
+    vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks
+    vertices whose colour is a uniform of the draw (not a per-vertex attribute): their triangles get the exact constant
     (``ctri[t] = 1``), as a shader reading the uniform does. ``need`` (N_ATTR,) uint8
     selects the attributes to set up (the others are left as they are).
     """
@@ -176,7 +178,7 @@ def mark_rows(tri, tri_offset, m, y0, y1, seen):
                 seen[t] = 1
 
 
-@njit(parallel=True, cache=True)
+@by_size(size_arg=1)
 def row_range(Y, faces, H):
     """Rows (y0, y1) that triangles with fixed-point window y ``Y`` (1/256 px) can touch."""
     lo = 1 << 62
@@ -248,7 +250,7 @@ def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_of
             k += 1
 
 
-@njit(parallel=True, cache=True)
+@by_size
 def setup_planes_phong(faces, slot, xw, yw, oow, P, N, C, pcoef):
     """Planes (k, 10, 3) of eye position, normal, colour and 1/w for per-pixel lighting,
     triangle t in row ``slot[t]`` (-1: skipped)."""

@@ -143,7 +143,7 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     P32 = np.ascontiguousarray(P_eye, np.float32)
     N32 = np.ascontiguousarray(N_eye, np.float32)
     clip = to_clip(proj, P_eye)
-    fb = Framebuffer(width, height)
+    fb = Framebuffer(width, height, alpha=False, clear=False)   # the first draw fills
     t1 = time.perf_counter()
     drawn = 0
     # one draw per colour-material mode (a draw has one mode a side), into shared

@@ -19,6 +19,8 @@ import math
 
 from numba import njit, prange
 
+from ..parallel import by_size
+
 FLAT, GOURAUD, PHONG = 0, 1, 2
 
 
@@ -49,7 +51,7 @@ def vertex_needs(faces, prov, src, seen, facing, two_sided, flat, need_front, ne
                     need_front[faces[s, k]] = 1
 
 
-@njit(parallel=True, cache=True)
+@by_size(size_arg=3)
 def face_points(faces, P, colors, which, facing, two_sided, fmat, back_offset, Pf, Nf, midf, colf):
     """Where the lecture's flat shading evaluates the model for each face in
     ``which``: the centroid, with the face's geometric normal (from its winding),

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
+
+from ..parallel import by_size
 
 __all__ = ["transform_points", "transform_normals", "normal_matrix", "to_clip", "affine_points"]
 
 
-@njit(parallel=True, cache=True)
+@by_size(size_arg=1)
 def _affine(m, p, out):
     for i in prange(p.shape[0]):
         x, y, z = p[i, 0], p[i, 1], p[i, 2]

@@ -15,9 +15,9 @@ __all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glFinish
 f32 = np.float32
 
 
-@njit(parallel=True, cache=True)
+@njit(cache=True)     # memory-bound: threads gain little and cost much on a busy machine
 def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, d):
-    for y in prange(y0, y1):
+    for y in range(y0, y1):
         for x in range(x0, x1):
             if do_color:
                 color[y, x, 0] = r
