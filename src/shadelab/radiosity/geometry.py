@@ -7,17 +7,10 @@ any of the contour sums below). Positions are float64 world units.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
 MAXV = 8          # a quad clipped by one plane has at most 5 vertices
-
-
-@njit(cache=True, inline="always")
-def dot3(ax, ay, az, bx, by, bz):
-    return ax * bx + ay * by + az * bz
 
 
 @njit(cache=True)
@@ -55,31 +48,6 @@ def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
                 out[m, 2] = poly[k, 2] + s * (poly[k1, 2] - poly[k, 2])
                 m += 1
     return m
-
-
-@njit(cache=True)
-def bilinear(poly, u, v):
-    """The point (u, v) in [0, 1]^2 of the bilinear map of a four-vertex polygon
-    (a triangle's repeated last vertex makes it the map onto the triangle)."""
-    w0 = (1.0 - u) * (1.0 - v)
-    w1 = u * (1.0 - v)
-    w2 = u * v
-    w3 = (1.0 - u) * v
-    out = np.empty(3)
-    for c in range(3):
-        out[c] = w0 * poly[0, c] + w1 * poly[1, c] + w2 * poly[2, c] + w3 * poly[3, c]
-    return out
-
-
-@njit(cache=True)
-def bilinear_jacobian(poly, u, v):
-    """|dP/du x dP/dv| of the bilinear map at (u, v): the area density."""
-    pu = (1.0 - v) * (poly[1] - poly[0]) + v * (poly[2] - poly[3])
-    pv = (1.0 - u) * (poly[3] - poly[0]) + u * (poly[2] - poly[1])
-    cx = pu[1] * pv[2] - pu[2] * pv[1]
-    cy = pu[2] * pv[0] - pu[0] * pv[2]
-    cz = pu[0] * pv[1] - pu[1] * pv[0]
-    return math.sqrt(cx * cx + cy * cy + cz * cz)
 
 
 def polygon_frame(verts: np.ndarray, nverts: np.ndarray):
