@@ -1,6 +1,6 @@
 """The tutors in a browser: Light & Material, Light Position, Shading and Colour.
 
-``shadelab tutor`` serves them (:mod:`shadelab.tutor.cli`); the page in
+``shadelab tutor`` serves them (:mod:`shadelab.cli.tutor`); the page in
 ``static/`` is only a front end. Every picture is computed here, by the same
 API a script would call: :mod:`shadelab.gl` for the two OpenGL tutors (the
 frame is the command window's code, run), :func:`shadelab.render` for the

@@ -1,0 +1,69 @@
+"""The ``shadelab`` command: every subcommand, in one table.
+
+Each entry of :data:`COMMANDS` names a subcommand, the function that adds it
+(with its arguments) to an argparse ``subparsers`` object, and the function
+that runs it with the parsed arguments and returns the exit status. The
+modules here only parse; each handler imports the rest of shadelab when it
+runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable
+from typing import NamedTuple
+
+from . import color, gallery, radiosity, render, tutor
+
+__all__ = ["COMMANDS", "Command", "build_parser", "main"]
+
+
+class Command(NamedTuple):
+    name: str
+    add_parser: Callable[[argparse._SubParsersAction], argparse.ArgumentParser]
+    run: Callable[[argparse.Namespace], int]
+
+
+COMMANDS = (
+    Command("render", render.add_parser, render.run),
+    Command("gallery", gallery.add_parser, gallery.run),
+    Command("color", color.add_parser, color.run),
+    Command("radiosity", radiosity.add_parser, radiosity.run),
+    Command("tutor", tutor.add_parser, tutor.run),
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``shadelab`` argument parser with every subcommand of :data:`COMMANDS`."""
+    from .. import __version__
+
+    parser = argparse.ArgumentParser(
+        prog="shadelab",
+        description="Lighting, shading and colour: render, gallery, color, radiosity, tutor.")
+    parser.add_argument("--version", action="version", version=f"shadelab {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for command in COMMANDS:
+        command.add_parser(sub)
+        if command.name not in sub.choices:
+            raise RuntimeError(f"{command.add_parser.__module__}.add_parser did not add "
+                               f"the {command.name!r} subcommand")
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run ``shadelab`` with ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not args.command:
+        parser.print_help()
+        return 0
+    run = {c.name: c.run for c in COMMANDS}[args.command]
+    try:
+        return int(run(args) or 0)
+    except (ValueError, FileNotFoundError, OSError) as exc:
+        print(f"shadelab {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,25 @@
+"""``shadelab gallery``: write every figure as PNG plus an ``index.html``."""
+
+from __future__ import annotations
+
+from .args import size
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers):
+    """Add the ``gallery`` subcommand to an argparse ``subparsers``."""
+    p = subparsers.add_parser("gallery", help="write every lecture figure as PNG plus an index.html")
+    p.add_argument("dir", nargs="?", default="gallery")
+    p.add_argument("--only", nargs="*", help="figure groups to write (default: all)")
+    p.add_argument("--size", type=size, default=None, help="panel size WIDTHxHEIGHT")
+    return p
+
+
+def run(args) -> int:
+    """Run ``shadelab gallery`` with parsed ``args``; returns the exit status."""
+    from ..gallery import write_gallery
+
+    path = write_gallery(args.dir, only=args.only, size=args.size)
+    print(f"wrote {path}")
+    return 0

@@ -1,0 +1,107 @@
+"""``shadelab radiosity``: solve a scene (or the Cornell box), draw it, walk through it.
+
+::
+
+    shadelab radiosity cornell -o cornell.png --patches 2000
+    shadelab radiosity cornell --solver hierarchical --patches 16000 --save box.npz
+    shadelab radiosity --load box.npz --walk walk.gif --frames 60
+    shadelab radiosity scene.toml --solver jacobi --rounds 1 -o first_bounce.png
+
+``SCENE`` is a TOML/JSON scene file or ``cornell`` (the built-in Cornell box;
+``cornell-closed`` adds the front wall). ``--walk PATH`` writes frames along
+a camera path: PATH ending in ``.gif`` or ``.mp4`` is an animation, anything
+else a folder of PNG frames; ``--camera-path FILE`` gives the keyframes
+(a JSON list of ``{"eye": [...], "target": [...]}``), otherwise a walk into
+the scene is made up.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+from .args import size
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers):
+    """Add the ``radiosity`` subcommand to an argparse ``subparsers``."""
+    p = subparsers.add_parser("radiosity", help="solve diffuse interreflection by radiosity, "
+                              "draw it, walk through it",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("scene", nargs="?", default="cornell",
+                   help="scene file, 'cornell' (default) or 'cornell-closed'")
+    p.add_argument("-o", "--output", default=None, help="image to write (default radiosity.png "
+                   "unless only --save or --walk is asked for)")
+    p.add_argument("--size", type=size, default=(512, 512), help="WIDTHxHEIGHT (default 512x512)")
+    p.add_argument("--shading", choices=["flat", "gouraud"], default="gouraud")
+    p.add_argument("--solver", choices=["gauss-seidel", "jacobi", "progressive", "hierarchical",
+                                        "direct"], default="gauss-seidel")
+    p.add_argument("--form-factors", choices=["point", "analytic", "hemicube", "raycast"],
+                   default="point", help="form-factor method (not used by hierarchical)")
+    p.add_argument("--patches", type=int, default=None, help="about how many patches (elements)")
+    p.add_argument("--rounds", type=int, default=None,
+                   help="jacobi: stop after this many rounds (1 = the first bounce)")
+    p.add_argument("--walk", metavar="PATH", default=None,
+                   help="write a walkthrough: .gif, .mp4 or a folder of PNG frames")
+    p.add_argument("--camera-path", metavar="FILE", default=None, help="walk keyframes (JSON)")
+    p.add_argument("--frames", type=int, default=48, help="walkthrough frames (default 48)")
+    p.add_argument("--fps", type=float, default=12.0)
+    p.add_argument("--save", metavar="FILE", default=None, help="save the solution (.npz)")
+    p.add_argument("--load", metavar="FILE", default=None,
+                   help="load a saved solution instead of solving")
+    p.add_argument("--exposure", type=float, default=None, help="display scale (default: automatic)")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    return p
+
+
+def _scene(name):
+    if name in ("cornell", "cornell-box", "cornell_box"):
+        from ..scene.cornell import cornell_box
+        return cornell_box()
+    if name in ("cornell-closed", "cornell_closed"):
+        from ..scene.cornell import cornell_box
+        return cornell_box(closed=True)
+    from .. import load_scene
+    return load_scene(name)
+
+
+def run(args) -> int:
+    """Run ``shadelab radiosity`` with parsed ``args``; returns the exit status."""
+    from ..radiosity.solution import Solution, solve
+    from ..radiosity.walk import load_path, write_walk
+    t0 = time.perf_counter()
+    if args.load:
+        sol = Solution.load(args.load)
+        what = f"loaded {args.load} ({len(sol)} patches)"
+    else:
+        scene = _scene(args.scene)
+        sol = solve(scene, patches=args.patches, form_factor=args.form_factors,
+                    solver=args.solver.replace("-", "_"), rounds=args.rounds,
+                    progress=not args.quiet)
+        info = sol.info
+        what = (f"solved {args.scene} by {info['solver']} ({len(sol)} patches"
+                + (f", {info['links']} links" if "links" in info else "")
+                + f") in {info['time_s']:.2f} s")
+    if args.exposure is not None:
+        sol.exposure = float(args.exposure)
+    print(what, file=sys.stderr if args.quiet else sys.stdout)
+    if args.save:
+        sol.save(args.save)
+        print(f"wrote {args.save}")
+    w, h = args.size
+    out = args.output
+    if out is None and not (args.save or args.walk):
+        out = "radiosity.png"
+    if out:
+        sol.render(width=w, height=h, shading=args.shading).save(out)
+        print(f"wrote {out} ({w}x{h}, {args.shading})")
+    if args.walk:
+        keys = load_path(args.camera_path) if args.camera_path else None
+        files = write_walk(sol, args.walk, keys, frames=args.frames, width=w, height=h,
+                           shading=args.shading, fps=args.fps)
+        print(f"wrote {args.walk} ({len(files)} file{'s' if len(files) != 1 else ''}, "
+              f"{args.frames} frames)")
+    print(f"done in {time.perf_counter() - t0:.2f} s")
+    return 0

@@ -1,0 +1,80 @@
+"""``shadelab render``: draw a scene file (or the built-in default scene) to an image."""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+
+from .args import size
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers):
+    """Add the ``render`` subcommand to an argparse ``subparsers``."""
+    p = subparsers.add_parser(
+        "render", help="render a scene file (or the built-in default scene) to an image")
+    p.add_argument("scene", nargs="?",
+                   help="TOML or JSON scene file; omitted: the built-in default scene")
+    p.add_argument("-o", "--output", default="shadelab.png", help="output image (PNG, JPEG, ...)")
+    p.add_argument("--size", type=size, default=(800, 600), help="WIDTHxHEIGHT (default 800x600)")
+    p.add_argument("--shading", choices=["flat", "gouraud", "phong"], default="phong")
+    p.add_argument("--specular", choices=["phong", "blinn"], default=None,
+                   help="specular term: the lecture's (R.V)^n or OpenGL's (N.H)^n "
+                        "(default: the scene's)")
+    p.add_argument("--method", choices=["raster", "raytrace"], default="raster")
+    p.add_argument("--flat-mode", choices=["centroid", "provoking"], default="centroid")
+    p.add_argument("--affine", action="store_true",
+                   help="affine (not perspective-correct) interpolation")
+    p.add_argument("--cull", choices=["none", "back", "front"], default="none")
+    p.add_argument("--samples", type=int, default=None, help="ray tracer: supersamples per pixel")
+    p.add_argument("--depth", type=int, default=None, help="ray tracer: maximum recursion depth")
+    p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
+    return p
+
+
+class _Notice:
+    """Prints a line on stderr if the work it guards takes longer than ``after`` seconds."""
+
+    def __init__(self, text, after=1.0):
+        self._timer = threading.Timer(after, lambda: print(text, file=sys.stderr, flush=True))
+        self._timer.daemon = True
+
+    def __enter__(self):
+        self._timer.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._timer.cancel()
+
+
+def run(args) -> int:
+    """Run ``shadelab render`` with parsed ``args``; returns the exit status."""
+    import shadelab
+
+    t0 = time.perf_counter()
+    scene = shadelab.load_scene(args.scene) if args.scene else shadelab.default_scene()
+    w, h = args.size
+    with _Notice("rendering... (the first run compiles shadelab's kernels once; "
+                 "later runs start warm)"):
+        image = _render(shadelab, scene, args, w, h)
+    image.save(args.output)
+    dt = time.perf_counter() - t0
+    print(f"wrote {args.output} ({w}x{h}, {args.method}"
+          f"{'' if args.method == 'raytrace' else ', ' + args.shading}) in {dt:.2f} s")
+    return 0
+
+
+def _render(shadelab, scene, args, w, h):
+    if args.method == "raytrace":
+        opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
+                                  ("seed", args.seed)) if v is not None}
+        # TODO(render): pass specular= once render accepts it (for method="raytrace" it
+        # is dropped today, so the scene, loaded just above, carries it instead)
+        if args.specular:
+            scene.light_model.specular = args.specular
+        return shadelab.render(scene, w, h, method="raytrace", **opts)
+    return shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
+                           perspective_correct=not args.affine, cull=args.cull,
+                           specular=args.specular)
