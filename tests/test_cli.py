@@ -45,5 +45,21 @@ def test_gallery_writes_pictures_and_index(tmp_path):
 
 
 def test_console_script_entry_point():
-    r = subprocess.run([sys.executable, "-m", "shadelab.cli", "--version"], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "shadelab.cli", "--version"], capture_output=True,
+                       text=True, check=False)
     assert r.returncode == 0 and "shadelab" in r.stdout
+
+
+def test_gallery_unknown_name_is_an_error_listing_the_names(tmp_path, capsys):
+    assert main(["gallery", str(tmp_path), "--only", "nosuch"]) == 2
+    err = capsys.readouterr().err
+    assert "'nosuch'" in err and "shading_models" in err and "radiosity" in err
+
+
+def test_every_subcommand_has_help(capsys):
+    from shadelab.cli import COMMANDS
+    for command in COMMANDS:
+        with pytest.raises(SystemExit) as exit:
+            main([command.name, "--help"])
+        assert exit.value.code == 0
+        assert f"usage: shadelab {command.name}" in capsys.readouterr().out

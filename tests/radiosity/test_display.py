@@ -188,14 +188,15 @@ def test_cli_is_wired_into_shadelab():
 def test_gallery_figures(tmp_path):
     from PIL import Image
 
-    from shadelab.radiosity import gallery_figures
-    figs = gallery_figures(tmp_path, size=96, quick=True)
-    names = [f for f, _ in figs]
+    from shadelab.figures import Options, select, write_figures
+    figs = write_figures(tmp_path, select(["radiosity"]), Options(size=(96, 96), quick=True),
+                         progress=False)
+    names = [p.name for _, p, _ in figs]
     assert names == ["radiosity_cornell_flat.png", "radiosity_cornell_gouraud.png",
                      "radiosity_rounds.png", "radiosity_local_vs_global.png",
                      "radiosity_walkthrough.gif"]
-    for f, caption in figs:
-        assert (tmp_path / f).stat().st_size > 0 and len(caption) > 40
+    for _, path, caption in figs:
+        assert path.stat().st_size > 0 and len(caption) > 40 and "{" not in caption
     flat = np.asarray(Image.open(tmp_path / "radiosity_cornell_flat.png"))
     assert flat.shape == (96, 96, 3) and flat.mean() > 20
     strip = Image.open(tmp_path / "radiosity_rounds.png")

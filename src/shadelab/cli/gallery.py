@@ -11,14 +11,17 @@ def add_parser(subparsers):
     """Add the ``gallery`` subcommand to an argparse ``subparsers``."""
     p = subparsers.add_parser("gallery", help="write every lecture figure as PNG plus an index.html")
     p.add_argument("dir", nargs="?", default="gallery")
-    p.add_argument("--only", nargs="*", help="figure groups to write (default: all)")
-    p.add_argument("--size", type=size, default=None, help="panel size WIDTHxHEIGHT")
+    p.add_argument("--only", nargs="*", metavar="NAME",
+                   help="figures or topics (lecture, color, raytrace, radiosity) to write "
+                        "(default: all)")
+    p.add_argument("--size", type=size, default=None,
+                   help="panel size WIDTHxHEIGHT of the lecture and radiosity figures")
     return p
 
 
 def run(args) -> int:
     """Run ``shadelab gallery`` with parsed ``args``; returns the exit status."""
-    from ..gallery import write_gallery
+    from ..figures import write_gallery
 
     path = write_gallery(args.dir, only=args.only, size=args.size)
     print(f"wrote {path}")

@@ -44,7 +44,6 @@ __all__ = [
     "draw",
     "form_factor_matrix",
     "form_factors",
-    "gallery_figures",
     "gauss_seidel",
     "hierarchical",
     "jacobi",
@@ -58,10 +57,3 @@ __all__ = [
     "vertex_radiosity",
     "write_walk",
 ]
-
-
-def gallery_figures(outdir, size: int = 384, quick: bool = False):
-    """Write the radiosity figures into ``outdir``; returns ``[(filename, caption)]``
-    (see :mod:`shadelab.radiosity.gallery`)."""
-    from .gallery import gallery_figures as _g
-    return _g(outdir, size=size, quick=quick)

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..scene.camera import Camera
 
-__all__ = ["camera_path", "default_path", "load_path", "walk_frames", "write_walk"]
+__all__ = ["camera_path", "default_path", "load_path", "walk_frames", "write_frames", "write_walk"]
 
 
 def _catmull_rom(P, t):
@@ -107,6 +107,13 @@ def write_walk(solution, out, keyframes=None, frames: int = 48, width: int = 320
     animation; anything else is a folder of ``frame_0000.png`` ...
     Returns the files written."""
     imgs = walk_frames(solution, keyframes, frames, width, height, shading)
+    return write_frames(imgs, out, fps)
+
+
+def write_frames(imgs, out, fps: float = 12.0) -> list[str]:
+    """Write frames ``imgs`` (each (height, width, 3) uint8): ``out`` ending in
+    ``.gif`` or ``.mp4`` is one animation at ``fps`` frames per second; anything
+    else a folder of ``frame_0000.png`` ... Returns the files written."""
     out = str(out)
     ext = os.path.splitext(out)[1].lower()
     if ext in (".gif", ".mp4"):

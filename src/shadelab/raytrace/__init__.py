@@ -49,7 +49,7 @@ from .kernels import (
     render_tiles,
 )
 
-__all__ = ["DEFAULTS", "CompiledScene", "compile_scene", "gallery_figures", "render"]
+__all__ = ["DEFAULTS", "CompiledScene", "compile_scene", "render"]
 
 DEFAULTS = {"max_depth": 5, "threshold": 1.0 / 255.0, "shadows": True, "samples": 1,
             "jitter": True, "seed": 0, "light_jitter": True, "epsilon": None}
@@ -178,10 +178,3 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
             "shadow_rays": int(counts[:, 1].sum()), "trace_s": t3 - t2, "compile_s": t1 - t0,
             "bvh_s": bvh.build_s, "triangles": cs.n_triangles, "options": o}
     return Image(color, depth, np.isfinite(zbuf), info)
-
-
-def gallery_figures(outdir) -> list[tuple[str, str]]:
-    """Write the ray tracer's gallery pictures into ``outdir``; returns
-    ``[(filename, caption), ...]`` (see :mod:`shadelab.raytrace.gallery`)."""
-    from .gallery import gallery_figures as _g
-    return _g(outdir)

@@ -1,0 +1,46 @@
+"""The colour figures: the pictures of :mod:`shadelab.color.plots` (matplotlib).
+
+Each figure draws one entry of :data:`shadelab.color.plots.PICTURES`, looked
+up when it is drawn; ``shadelab color pictures`` writes the same pictures to
+``docs/color``.
+"""
+
+from __future__ import annotations
+
+from ..color import plots
+from .figure import Figure
+
+__all__ = ["FIGURES"]
+
+
+def picture(name: str):
+    """The ``draw`` of the colour picture ``name`` (a key of ``plots.PICTURES``)."""
+    return lambda options: plots.PICTURES[name]()
+
+
+# (gallery name, picture, title, caption); the Mach-band picture is renamed in the
+# gallery, where the lecture's figure of flat shading already has that name
+_TEXT = [
+    ("chromaticity_diagram", "chromaticity_diagram", "The CIE 1931 chromaticity diagram",
+     ("The CIE 1931 chromaticity diagram: gamuts as convex hulls of their primaries, and "
+      "dominant wavelength, purity and complement by the lecture's construction from white C.")),
+    ("color_cubes", "color_cubes", "The RGB and CMY cubes", "The RGB and CMY cubes."),
+    ("hexcones", "hexcones", "The HSV and HLS hexcones",
+     "The HSV hexcone and the HLS double hexcone."),
+    ("cross_sections", "cross_sections", "Cross sections of the colour solids",
+     "Hexagonal, triangular and circular cross sections of the colour solids."),
+    ("matching_functions", "matching_functions", "Colour matching functions",
+     ("Colour matching functions: r, g, b with the negative lobe; x, y, z; the cone "
+      "absorptions.")),
+    ("displays", "displays", "Colour displays",
+     "Colour displays: m bits per channel, and a palette of 2^k entries."),
+    ("metamers", "metamers", "Metamers",
+     "Metamers: two spectra that match under one light and differ under another."),
+    ("lateral_inhibition", "mach_bands", "Mach bands from lateral inhibition",
+     "Centre/surround lateral inhibition predicting Mach bands on a step ramp."),
+    ("afterimage", "afterimage", "The afterimage",
+     "The afterimage experiment: the complement the eye sees after staring."),
+]
+
+FIGURES = [Figure(name, title, caption, picture(key), extras=("plot",))
+           for name, key, title, caption in _TEXT]

@@ -1,0 +1,118 @@
+"""The lecture's figures: rows of panels rendered from the example scenes.
+
+The scene files are ``examples/`` in the repository, shipped inside the
+package as ``shadelab/scenes``; each panel is one scene, optionally edited,
+rendered with the options that the slide contrasts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import load_scene, render
+from ..scene import Material, Mesh
+from .figure import Figure, Options, row
+
+__all__ = ["FIGURES", "Panel", "scene_path"]
+
+SIZE = (320, 240)       # default panel size, pixels
+
+
+def scene_path(name: str) -> Path:
+    """The path of a bundled example scene."""
+    p = Path(__file__).resolve().parent.parent / "scenes" / name
+    if not p.exists():
+        raise FileNotFoundError(f"example scene {name!r} not found in {p.parent}")
+    return p
+
+
+@dataclass(frozen=True)
+class Panel:
+    """One panel: ``scene`` (a file name in ``shadelab/scenes``) rendered with
+    ``options`` of :func:`shadelab.render`, after ``edit(scene)`` if given."""
+
+    scene: str
+    label: str
+    options: dict = field(default_factory=dict)
+    edit: Callable | None = None
+
+
+def panels(*items: Panel) -> Callable[[Options], object]:
+    """The ``draw`` of a figure that renders ``items`` side by side."""
+    def draw(options: Options):
+        w, h = options.size or SIZE
+        images = []
+        for p in items:
+            scene = load_scene(scene_path(p.scene))
+            if p.edit:
+                p.edit(scene)
+            images.append(render(scene, w, h, **p.options))
+        return row(images, [p.label for p in items])
+    return draw
+
+
+def _coarse_floor(scene):
+    """Keep the lights and camera; replace the objects by a floor of two triangles."""
+    v = np.array([[-6, 0, 4], [6, 0, 4], [6, 0, -16], [-6, 0, -16.0]])
+    scene.objects = []
+    scene.add(Mesh(v, [[0, 1, 2], [0, 2, 3]], np.tile([0, 1.0, 0], (4, 1))),
+              Material(ambient=(0.1, 0.1, 0.1), diffuse=(0.8, 0.8, 0.8), specular=(0.5, 0.5, 0.5),
+                       shininess=20))
+
+
+FIGURES = [
+    Figure("specular_exponent", "Specular reflection: the exponent n",
+           "The Phong highlight (R.V)^n on the same sphere at n = 0, 10 and 100: from a broad "
+           "wash to a sharp, focused highlight.",
+           panels(Panel("specular_n0.toml", "n = 0"), Panel("specular_n10.toml", "n = 10"),
+                  Panel("specular_n100.toml", "n = 100"))),
+    Figure("terms", "The illumination model, term by term",
+           "Ambient only (I_a k_a O_d), then + diffuse (I_p k_d O_d N.L), then + specular "
+           "(I_p k_s O_s (R.V)^n).",
+           panels(Panel("ambient_only.toml", "ambient"),
+                  Panel("ambient_diffuse.toml", "+ diffuse"),
+                  Panel("ambient_diffuse_specular.toml", "+ specular"))),
+    Figure("shading_models", "Flat, Gouraud and Phong shading",
+           "A coarse sphere. Flat: one colour per facet. Gouraud: the model at the vertices, "
+           "colours interpolated; it misses the highlight inside a polygon and smears it along "
+           "edges. Phong: normals interpolated, the model at every pixel.",
+           panels(Panel("shading_coarse_sphere.toml", "flat", {"shading": "flat"}),
+                  Panel("shading_coarse_sphere.toml", "Gouraud", {"shading": "gouraud"}),
+                  Panel("shading_coarse_sphere.toml", "Phong", {"shading": "phong"}))),
+    Figure("mach_bands", "Mach bands under flat shading",
+           "Flat shading at rising tessellation. More facets do not look smoother: the eye "
+           "still sees light and dark lines at every facet boundary.",
+           panels(*(Panel(f"mach_bands_{k}.toml", f"{k} segments", {"shading": "flat"})
+                    for k in (8, 16, 32, 64)))),
+    Figure("attenuation", "Light-source attenuation",
+           "A point light over a floor: f_att = min(1 / (c1 + c2 d + c3 d^2), 1), then the "
+           "inverse-square law 1 / d^2, which falls off too fast.",
+           panels(Panel("attenuation.toml", "1/(c1 + c2 d + c3 d^2), capped"),
+                  Panel("attenuation_inverse_square.toml", "1/d^2"))),
+    Figure("spotlight", "A spotlight",
+           "A point source limited to a cone, its intensity falling off as cos(phi)^e inside the "
+           "cutoff.",
+           panels(Panel("spotlight.toml", "Phong", {"shading": "phong"}),
+                  Panel("spotlight.toml", "Gouraud: a ragged cone edge", {"shading": "gouraud"}))),
+    Figure("atmosphere", "Depth cueing and fog",
+           "Objects further from the viewer fade towards the cue colour: the lecture's depth cue "
+           "I' = s I + (1 - s) I_dc, and OpenGL's fog.",
+           panels(Panel("depth_cue.toml", "depth cue"), Panel("fog.toml", "fog"))),
+    Figure("crease_normals", "Vertex normals at creases",
+           "The cylinder in pieces: left, cap and side share rim vertices and their averaged "
+           "normals round the edge off; right, separate rim vertices keep the crease sharp.",
+           panels(Panel("crease_cylinder.toml", "Gouraud", {"shading": "gouraud"}),
+                  Panel("crease_cylinder.toml", "Phong", {"shading": "phong"}))),
+    Figure("perspective", "Interpolation and perspective",
+           "A floor of just two triangles, Phong shaded under a point light: perspective-correct "
+           "interpolation keeps the pool of light round; screen-space (affine) interpolation "
+           "ignores the foreshortening and bends it along the diagonal.",
+           panels(Panel("attenuation.toml", "perspective-correct", {"shading": "phong"},
+                        _coarse_floor),
+                  Panel("attenuation.toml", "affine",
+                        {"shading": "phong", "perspective_correct": False}, _coarse_floor))),
+]
