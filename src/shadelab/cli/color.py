@@ -1,8 +1,8 @@
 """``shadelab color ...``: colour conversions, the chromaticity diagram, facts about a colour, pictures.
 
 :mod:`shadelab.cli` adds this subcommand with :func:`add_parser` and calls
-:func:`run` with the parsed arguments.  It also runs on its own:
-``python -m shadelab.cli.color color convert "0.2 0.4 0.6" --from rgb --to hsv``.
+:func:`run` with the parsed arguments; :func:`main` runs it without the other
+subcommands: ``main(["color", "convert", "0.2 0.4 0.6", "--from", "rgb", "--to", "hsv"])``.
 
 Commands::
 
@@ -216,10 +216,7 @@ def run(args) -> int:
 
 
 def main(argv=None) -> int:
+    """Parse ``argv`` (``["color", ...]``) and run it; returns the exit status."""
     parser = argparse.ArgumentParser(prog="shadelab")
     add_parser(parser.add_subparsers(dest="command", required=True))
     return run(parser.parse_args(argv))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
