@@ -20,6 +20,9 @@ __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
 
 class Command(NamedTuple):
+    """A subcommand: ``add_parser(subparsers)`` adds it and returns its parser;
+    ``run(args)`` runs it and returns the exit status."""
+
     name: str
     add_parser: Callable[[argparse._SubParsersAction], argparse.ArgumentParser]
     run: Callable[[argparse.Namespace], int]
