@@ -1,0 +1,28 @@
+"""``shadelab gallery``: write every figure as PNG plus an ``index.html``."""
+
+from __future__ import annotations
+
+from .args import size
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers):
+    """Add the ``gallery`` subcommand to an argparse ``subparsers``."""
+    p = subparsers.add_parser("gallery", help="write every lecture figure as PNG plus an index.html")
+    p.add_argument("dir", nargs="?", default="gallery")
+    p.add_argument("--only", nargs="*", metavar="NAME",
+                   help="figures or topics (lecture, color, raytrace, radiosity) to write "
+                        "(default: all)")
+    p.add_argument("--size", type=size, default=None,
+                   help="panel size WIDTHxHEIGHT of the lecture and radiosity figures")
+    return p
+
+
+def run(args) -> int:
+    """Run ``shadelab gallery`` with parsed ``args``; returns the exit status."""
+    from ..figures import write_gallery
+
+    path = write_gallery(args.dir, only=args.only, size=args.size)
+    print(f"wrote {path}")
+    return 0
