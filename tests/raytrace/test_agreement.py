@@ -3,15 +3,11 @@
 import numpy as np
 import pytest
 
+from shadelab.raster.scene import render as raster_render
 from shadelab.raytrace import povray, render
 from shadelab.raytrace.scenes import spheres_on_checker
 from shadelab.scene import Camera, LightModel, Material, PointLight, Scene
 from shadelab.scene.primitives import cube, uv_sphere
-
-try:
-    from shadelab.raster.pipeline import render as raster_render
-except ImportError:          # the rasterizer is not there
-    raster_render = None
 
 
 def _local_scene():
@@ -27,7 +23,6 @@ def _local_scene():
     return s
 
 
-@pytest.mark.skipif(raster_render is None, reason="shadelab.raster.pipeline.render is not there")
 def test_agrees_with_the_phong_rasterizer():
     s = _local_scene()
     W, H = 96, 72
@@ -39,7 +34,6 @@ def test_agrees_with_the_phong_rasterizer():
     assert (rt.coverage == ra.coverage).mean() >= 0.99
 
 
-@pytest.mark.skipif(raster_render is None, reason="shadelab.raster.pipeline.render is not there")
 @pytest.mark.parametrize("mode", ["diffuse", "ambient_and_diffuse", "specular", "emission"])
 def test_vertex_colours_agree_with_the_rasterizer(mode):
     """Material.color_material: the ray tracer interpolates the corner colours at

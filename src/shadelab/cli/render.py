@@ -70,11 +70,7 @@ def _render(shadelab, scene, args, w, h):
     if args.method == "raytrace":
         opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
                                   ("seed", args.seed)) if v is not None}
-        # TODO(render): pass specular= once render accepts it (for method="raytrace" it
-        # is dropped today, so the scene, loaded just above, carries it instead)
-        if args.specular:
-            scene.light_model.specular = args.specular
-        return shadelab.render(scene, w, h, method="raytrace", **opts)
+        return shadelab.render(scene, w, h, method="raytrace", specular=args.specular, **opts)
     return shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
                            perspective_correct=not args.affine, cull=args.cull,
                            specular=args.specular)

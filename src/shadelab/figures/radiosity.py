@@ -21,7 +21,7 @@ import numpy as np
 
 from ..radiosity.solution import solve
 from ..radiosity.walk import walk_frames, write_frames
-from ..raster.pipeline import render as raster
+from ..raster.scene import render as raster
 from ..raytrace import render as raytrace
 from ..scene.cornell import cornell_box, cornell_box_data
 from ..scene.shapes import RectLight

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from PIL import ImageDraw
 
-from ..raster.pipeline import render as raster
+from ..raster.scene import render as raster
 from ..raytrace import render
 from ..raytrace.scenes import glass, reflective, spheres_on_checker
 from ..scene import Camera, LightModel, Material, PointLight, Scene
