@@ -34,7 +34,9 @@ def test_render_matches_llvmpipe(mesh, ours, theirs):
     ca, cb, diff = _compare(mesh, ours, theirs)
     assert cb.sum() > 3000                      # the reference drew something
     assert (ca != cb).sum() <= 0.001 * cb.sum()  # the same covered pixels
-    # Mesa lights in float32, we in float64: colours within about 2e-5 of a
-    # rounding boundary can land one step apart (measured: 99.3-99.8% identical)
-    assert np.mean(diff == 0) >= 0.99
+    # interpolation as llvmpipe's float32 planes; lighting differs in the last bits,
+    # so a colour at a rounding boundary can land one step apart (measured: 99.95-100 %
+    # of covered pixels identical, every pixel within 1/255)
+    covered = cb.sum()
+    assert (diff[cb] == 0).sum() >= 0.999 * covered
     assert np.mean(diff <= 1) >= 0.9995

@@ -89,7 +89,7 @@ class Solution:
 
     def render(self, camera: Camera | None = None, width: int = 512, height: int = 512,
                shading: str = "gouraud", values=None, **kw):
-        """An :class:`~shadelab.raster.image.Image` from ``camera`` (default: the
+        """An :class:`~shadelab.image.Image` from ``camera`` (default: the
         scene's); no solving. ``values`` draws other per-patch values (a round)."""
         B = self.B_display if values is None else values
         return draw(self.patches, B, camera or self.camera, width, height, shading,

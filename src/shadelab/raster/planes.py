@@ -1,8 +1,8 @@
 """Attribute interpolation with float32 plane equations, as Mesa's llvmpipe does it.
 
-``shade.resolve`` interpolates with double-precision barycentrics, which is
-the mathematically exact value; an 8-bit picture of it differs from an
-OpenGL implementation's in the last bit wherever a colour lies within
+The pipeline's one interpolation back end. Double-precision barycentrics
+would give the mathematically exact value, but an 8-bit picture of it differs
+from an OpenGL implementation's in the last bit wherever a colour lies within
 about 1e-6 of a rounding boundary (about 1 % of Gouraud pixels against
 llvmpipe). This module reproduces llvmpipe's arithmetic instead
 (``lp_state_setup.c``, ``lp_bld_interp.c``), which makes those pixels

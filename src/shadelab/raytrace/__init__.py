@@ -21,7 +21,7 @@ import time
 import numpy as np
 
 from ..lighting.packing import pack_atmosphere, pack_model
-from ..raster.image import Image
+from ..image import Image
 from .compile import CompiledScene, global_ambient
 from .kernels import (
     C_ASPECT,
@@ -125,7 +125,7 @@ def _window_depth(camera, z, width, height):
 
 def render(scene, width: int, height: int, compiled: CompiledScene | None = None,
            **options) -> Image:
-    """Ray-trace ``scene`` into an :class:`~shadelab.raster.image.Image`
+    """Ray-trace ``scene`` into an :class:`~shadelab.image.Image`
     (colour top row first, linear, after the overflow policy).
 
     ``options`` are those of :data:`DEFAULTS`. ``compiled`` reuses a
