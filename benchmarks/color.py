@@ -1,7 +1,7 @@
 """Colour conversion throughput: shadelab against colour-science and colorsys, in one run.
 
-    python benchmarks/color.py                 # 10 million pixels, 1 million spectra
-    python benchmarks/color.py --pixels 1e6    # quicker
+    python -m benchmarks.color                 # 10 million pixels, 1 million spectra
+    python -m benchmarks.color --pixels 1e6    # quicker
 
 Every conversion runs on the same float64 data for shadelab and colour-science
 (hue rescaled to colour-science's [0, 1] outside the timed region); colorsys

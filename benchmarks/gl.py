@@ -1,9 +1,9 @@
 """shadelab.gl against Mesa's llvmpipe: one GL program, timed on both in the same run.
 
-The raster benchmark's scene (``benchmarks/raster.py``): 1024x768, a UV sphere
+The raster benchmark's scene (``benchmarks.raster``): 1024x768, a UV sphere
 of about 20k, 200k and 2M triangles, lit by a directional light, a point light
 with quadratic attenuation and a spotlight (cutoff 30, exponent 20),
-shininess 50 (``shadelab.testing.mesa.BENCH_LIGHTS``/``BENCH_MATERIAL``);
+shininess 50 (``tests.oracles.mesa.BENCH_LIGHTS``/``BENCH_MATERIAL``);
 flat (``GL_FLAT``), smooth (``GL_SMOOTH``) and per-pixel (``GL_PHONG_WIN``;
 Mesa runs its GLSL per-pixel program). The mesh goes into a display list
 built from vertex arrays (``glDrawElements``); each frame is ``glClear``,
@@ -19,7 +19,7 @@ says otherwise: the OpenMP layer's threads spin between parallel regions,
 which on a shared 2-core machine made frames 3-5x slower and erratic (a
 frame has a few dozen short parallel regions).
 
-Run: python benchmarks/gl.py [--frames N] [--rounds R] [--sizes 20000 200000 2000000]
+Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes 20000 200000 2000000]
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ import numpy as np  # noqa: E402
 
 import shadelab.gl as G  # noqa: E402
 from shadelab.scene.primitives import sphere_with_triangles  # noqa: E402
-from shadelab.testing import mesa  # noqa: E402
+from tests.oracles import mesa  # noqa: E402
 
 W, H = 1024, 768
 SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN"}

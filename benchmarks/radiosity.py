@@ -18,9 +18,9 @@ the full solution (luminance, lit elements). The growth
 exponents are least-squares slopes of log(count) and log(time) against
 log(elements). The anchor is the O(n^2) solver measured in the same run.
 
-    python benchmarks/radiosity.py                 # 1k, 4k, 16k, 64k
-    python benchmarks/radiosity.py --sizes 1k,4k   # quicker
-    python benchmarks/radiosity.py --json out.json
+    python -m benchmarks.radiosity                 # 1k, 4k, 16k, 64k
+    python -m benchmarks.radiosity --sizes 1k,4k   # quicker
+    python -m benchmarks.radiosity --json out.json
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ The scene: 1024x768, a UV sphere of about 20k, 200k and 2M triangles, lit by
 a directional light, a point light with quadratic attenuation and a spotlight
 (cutoff 30, exponent 20), shininess 50; flat, Gouraud (smooth) and per-pixel
 Phong. Mesa draws it from vertex buffer objects with GL_FLAT, GL_SMOOTH and a
-GLSL per-pixel shader of the same equation (``shadelab.testing.mesa``), with
+GLSL per-pixel shader of the same equation (``tests.oracles.mesa``), with
 LP_NUM_THREADS=2; shadelab renders the same scene with ``shadelab.render``
 (warm: kernels compiled, the mesh's world-space copy cached). Also prints
 how many pixels of the two images agree, as a check that the scenes match.
@@ -14,7 +14,7 @@ machine; on a shared one its threads spin between a frame's short parallel
 regions and make frames several times slower and erratic: there, run with
 ``NUMBA_THREADING_LAYER=workqueue``.
 
-Run: python benchmarks/raster.py [--frames N] [--sizes 20000 200000 2000000]
+Run: python -m benchmarks.raster [--frames N] [--sizes 20000 200000 2000000]
 """
 
 from __future__ import annotations
@@ -22,13 +22,13 @@ from __future__ import annotations
 import argparse
 import time
 
-
 import numpy as np
 
 import shadelab
 from shadelab.scene.primitives import sphere_with_triangles
-from shadelab.testing import mesa
-from shadelab.testing.scenes import bench_scene
+from tests.oracles import mesa
+from tests.oracles.scenes import bench_scene
+
 
 def time_shadelab(scene, shading, frames, w=1024, h=768):
     opts = dict(shading="flat", flat_mode="provoking") if shading == "flat" else dict(shading=shading)

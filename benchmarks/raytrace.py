@@ -15,7 +15,7 @@ Mrays/s and the build times. Primary rays run three ways: as ray arrays
 frustum packets (``RayCaster.cast_camera``). Target: 15 Mrays/s for primary
 rays.
 
-    python benchmarks/raytrace.py [--threads 2] [--repeat 3] [--quick] [--part casting]
+    python -m benchmarks.raytrace [--threads 2] [--repeat 3] [--quick] [--part casting]
 
 Numba compiles (or loads from its cache) before anything is timed.
 """

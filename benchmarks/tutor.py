@@ -13,7 +13,7 @@ transport, decoding and painting.
 
 Target: median drag-to-frame at most 50 ms, at least 20 frames per second.
 
-    python benchmarks/tutor.py [--seconds 4] [--tutor light_material] [--json out.json]
+    python -m benchmarks.tutor [--seconds 4] [--tutor light_material] [--json out.json]
 """
 
 from __future__ import annotations
@@ -114,7 +114,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", help="also write the result here")
     args = ap.parse_args(argv)
     if not os.path.exists(CHROMIUM):
-        print(f"benchmarks/tutor.py: needs Debian's chromium at {CHROMIUM} "
+        print(f"benchmarks.tutor: needs Debian's chromium at {CHROMIUM} "
               "(apt-get install chromium)", file=sys.stderr)
         return 2
     r = run(args.seconds, args.tutor)

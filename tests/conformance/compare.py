@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import shadelab.gl as G
-from shadelab.testing import mesa
+from tests.oracles import mesa
 
 TARGET_IDENTICAL = 0.995
 TARGET_WITHIN_1 = 0.9995

@@ -1,22 +1,18 @@
 """Print the per-case agreement of shadelab.gl with Mesa's llvmpipe.
 
-Run from the repository root: ``python tests/conformance/report.py [case ...]``.
+Run from the repository root: ``python -m tests.conformance.report [case ...]``.
 Columns: covered pixels (Mesa), pixels whose coverage differs, % of covered
 pixels identical in RGBA, % within 1/255 in every channel, largest difference.
 """
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(__file__))
-
-from compare import TARGET_IDENTICAL, TARGET_WITHIN_1, run_case  # noqa: E402
-from gl_cases import CASES, TIE_CASES  # noqa: E402
-
-from shadelab.testing import mesa  # noqa: E402
+from tests.conformance.compare import TARGET_IDENTICAL, TARGET_WITHIN_1, run_case
+from tests.conformance.gl_cases import CASES, TIE_CASES
+from tests.oracles import mesa
 
 
 def main(argv):

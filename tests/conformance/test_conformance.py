@@ -1,24 +1,22 @@
 """shadelab.gl against Mesa's llvmpipe, case by case (see gl_cases.py).
 
 Every case is one GL program drawn by both; the references are rendered live
-by Mesa (``shadelab.testing.mesa``), never stored. Targets for every case:
+by Mesa (``tests.oracles.mesa``), never stored. Targets for every case:
 the same covered pixels, at least 99.5 % of them identical in RGBA and at
 least 99.95 % within 1/255 in every channel.
 """
 
-import os
-import sys
-
-import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(__file__))
-
-from compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement, render_mesa,  # noqa: E402
-                     render_shadelab)
-from gl_cases import CASES, TIE_CASES  # noqa: E402
-
-from shadelab.testing import mesa  # noqa: E402
+from tests.conformance.compare import (
+    TARGET_IDENTICAL,
+    TARGET_WITHIN_1,
+    agreement,
+    render_mesa,
+    render_shadelab,
+)
+from tests.conformance.gl_cases import CASES, TIE_CASES
+from tests.oracles import mesa
 
 pytestmark = [pytest.mark.mesa,
               pytest.mark.skipif(not mesa.available(),

@@ -5,15 +5,10 @@ here: ``glLightf``/``glMaterialf`` with a vector parameter such as GL_AMBIENT se
 the first component instead of raising GL_INVALID_ENUM; shadelab.gl follows the
 specification, see tests/gl/test_errors.py.)"""
 
-import os
-import sys
-
 import pytest
 
-sys.path.insert(0, os.path.dirname(__file__))
-
-import shadelab.gl as G  # noqa: E402
-from shadelab.testing import mesa  # noqa: E402
+import shadelab.gl as G
+from tests.oracles import mesa
 
 pytestmark = [pytest.mark.mesa,
               pytest.mark.skipif(not mesa.available(),

@@ -4,8 +4,6 @@ import argparse
 
 import numpy as np
 import pytest
-from closed_forms import rect
-from conftest import surfaces_of
 
 from shadelab.radiosity.cli import add_parser, run
 from shadelab.radiosity.display import auto_exposure, draw, encode, vertex_radiosity
@@ -14,6 +12,8 @@ from shadelab.radiosity.solution import Solution, solve
 from shadelab.radiosity.walk import camera_path, load_path, write_walk
 from shadelab.scene.camera import Camera
 from shadelab.scene.cornell import cornell_box
+from tests.radiosity.closed_forms import rect
+from tests.radiosity.surfaces import surfaces_of
 
 
 @pytest.fixture(scope="module")

@@ -4,14 +4,6 @@ import math
 
 import numpy as np
 import pytest
-from closed_forms import (
-    coaxial_discs,
-    parallel_rectangles,
-    perpendicular_rectangles,
-    point_to_disc,
-    rect,
-)
-from conftest import box_polys, surfaces_of
 
 from shadelab.radiosity import reference
 from shadelab.radiosity.analytic import (
@@ -28,6 +20,14 @@ from shadelab.radiosity.patches import subdivide
 from shadelab.radiosity.point import point_form_factors
 from shadelab.radiosity.raycast import raycast_form_factors, raycast_row
 from shadelab.radiosity.visibility import Occluders
+from tests.radiosity.closed_forms import (
+    coaxial_discs,
+    parallel_rectangles,
+    perpendicular_rectangles,
+    point_to_disc,
+    rect,
+)
+from tests.radiosity.surfaces import box_polys, surfaces_of
 
 # the stated settings of the sampled methods
 HEMICUBE = {"resolution": 256, "samples": 8}

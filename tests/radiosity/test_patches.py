@@ -2,8 +2,6 @@
 
 import numpy as np
 import pytest
-from closed_forms import rect
-from conftest import surfaces_of
 
 from shadelab.radiosity.patches import (
     make_patches,
@@ -14,6 +12,8 @@ from shadelab.radiosity.patches import (
 from shadelab.radiosity.visibility import Occluders, visible_reference
 from shadelab.scene import Material, Mesh, Scene
 from shadelab.scene.cornell import cornell_box
+from tests.radiosity.closed_forms import rect
+from tests.radiosity.surfaces import surfaces_of
 
 
 def test_quads_come_back_from_triangle_pairs():

@@ -3,12 +3,12 @@ progressive refinement's unshot energy, colour bleeding."""
 
 import numpy as np
 import pytest
-from conftest import surfaces_of
 
 from shadelab.radiosity import reference
 from shadelab.radiosity.analytic import form_factor_matrix
 from shadelab.radiosity.patches import subdivide
 from shadelab.radiosity.solvers import ambient_term, direct, gauss_seidel, jacobi, progressive
+from tests.radiosity.surfaces import surfaces_of
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +105,7 @@ def test_lecture_three_walls():
     holds only light in its own colour; round two adds light that arrived from
     the other two walls (the lecture's RG + RB, GR + GB, BR + BG): on the red
     wall it came in green and blue."""
-    from closed_forms import rect
+    from tests.radiosity.closed_forms import rect
     c = (0.5, 0.5, 0.5)
     walls = [_facing(rect((0, 0, 0), (0, 0, 1), (0, 1, 0)), c),     # x = 0
              _facing(rect((1, 0, 0), (0, 1, 0), (0, 0, 1)), c),     # x = 1

@@ -9,7 +9,7 @@ import shadelab
 from shadelab.scene import Camera, LightModel, Material, Mesh, PointLight, Scene
 from shadelab.scene.files import scene_from_dict, scene_to_dict
 from shadelab.scene.primitives import uv_sphere
-from shadelab.testing import mesa
+from tests.oracles import mesa
 
 W, H = 160, 120
 MODES = ["diffuse", "emission", "none", "ambient_and_diffuse", "specular"]

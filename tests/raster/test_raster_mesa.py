@@ -6,8 +6,8 @@ import pytest
 
 import shadelab
 from shadelab.scene.primitives import teapot, uv_sphere
-from shadelab.testing import mesa
-from shadelab.testing.scenes import bench_scene
+from tests.oracles import mesa
+from tests.oracles.scenes import bench_scene
 
 pytestmark = [pytest.mark.mesa,
               pytest.mark.skipif(not mesa.available(), reason=f"Mesa: {mesa.unavailable_reason()}")]

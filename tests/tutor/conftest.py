@@ -4,7 +4,8 @@ and Debian's Chromium driven by Playwright."""
 import os
 
 import pytest
-from tutor_helpers import Client
+
+from tests.tutor.tutor_helpers import Client
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",

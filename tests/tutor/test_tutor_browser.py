@@ -144,7 +144,7 @@ def test_dragging_the_views_turns_the_model_and_the_world_camera(context, server
 
 
 def test_menus_presets_pages_reset_and_obj(context, server, tmp_path):
-    from test_tutor_script import OBJ
+    from tests.tutor.test_tutor_script import OBJ
 
     page = open_tutor(context, server, "light_material")
     torus = pixels(page, "screen")
@@ -182,7 +182,7 @@ def test_menus_presets_pages_reset_and_obj(context, server, tmp_path):
 
 
 def test_copy_gives_the_script_that_draws_the_canvas(context, server, tmp_path):
-    from test_tutor_script import _run_in_process
+    from tests.tutor.test_tutor_script import _run_in_process
 
     page = open_tutor(context, server, "light_material")
     page.select_option("#preset", "jade")

@@ -14,7 +14,8 @@ import sys
 import numpy as np
 import pytest
 from PIL import Image
-from tutor_helpers import decode
+
+from tests.tutor.tutor_helpers import decode
 
 OBJ = """# an octahedron with its own normals
 v 1 0 0

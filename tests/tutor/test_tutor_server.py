@@ -6,7 +6,8 @@ import time
 
 import numpy as np
 import pytest
-from tutor_helpers import Client, decode
+
+from tests.tutor.tutor_helpers import Client, decode
 
 
 def _status(server):

@@ -4,8 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..scene import (Attenuation, Camera, DirectionalLight, LightModel, Material, PointLight,
-                     Scene, SpotLight)
+from shadelab.scene import (
+    Attenuation,
+    Camera,
+    DirectionalLight,
+    LightModel,
+    Material,
+    PointLight,
+    Scene,
+    SpotLight,
+)
+
 from . import mesa
 
 EYE_Z = 3.0     # the Mesa side's modelview translates the mesh by (0, 0, -3)

@@ -1,6 +1,6 @@
-"""The Mesa worker process of :mod:`shadelab.testing.mesa`.
+"""The Mesa worker process of :mod:`tests.oracles.mesa`.
 
-Run as ``python -m shadelab.testing._mesa_worker READ_FD WRITE_FD`` with
+Run as ``python -m tests.oracles._mesa_worker READ_FD WRITE_FD`` with
 ``PYOPENGL_PLATFORM=osmesa`` in the environment. Requests arrive as framed
 pickles on READ_FD, answers leave on WRITE_FD as ``(status, payload)``.
 """
@@ -18,7 +18,7 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 
 import numpy as np  # noqa: E402
 
-from shadelab.testing.mesa import GL_PHONG_WIN, _recv, _send  # noqa: E402
+from tests.oracles.mesa import GL_PHONG_WIN, _recv, _send  # noqa: E402
 
 GL = GLU = osmesa = None
 _import_error = None
@@ -532,7 +532,7 @@ def main(argv):
                     continue
                 # modules imported here that ask whether Mesa is available (a test
                 # module's skip marker) get the answer without a worker of their own
-                from shadelab.testing import mesa as _mesa
+                from tests.oracles import mesa as _mesa
                 _mesa._status.update(info=dict(result), reason=None)
             elif op == "render":
                 result = _do_render(*msg[1:])

@@ -5,11 +5,11 @@ PyOpenGL's names taken from the namespace ``gl`` (``gl.glEnable(gl.GL_LIGHTING)`
 ``gl.gluPerspective(...)``). The same function runs on :mod:`shadelab.gl`
 (pass the module) and, through this module, on Mesa::
 
-    from shadelab.testing import mesa
+    from tests.oracles import mesa
     img = mesa.render(program, 128, 128)      # (h, w, 4) uint8, bottom row first
 
 Mesa runs in a persistent worker process (``python -m
-shadelab.testing._mesa_worker``) started on first use: PyOpenGL must see
+tests.oracles._mesa_worker``) started on first use: PyOpenGL must see
 ``PYOPENGL_PLATFORM=osmesa`` before it is first imported, the test process
 imports other things, and a crash inside Mesa must not take the caller down.
 Importing this module needs neither OpenGL nor PyOpenGL.
@@ -55,6 +55,9 @@ __all__ = ["MesaError", "MesaUnavailable", "available", "unavailable_reason", "i
            "GL_PHONG_WIN"]
 
 GL_PHONG_WIN = 0x80EA
+
+# the repository root: the folder that holds the ``tests`` package
+_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 class MesaError(RuntimeError):
@@ -188,11 +191,12 @@ class Worker:
             env["LP_NUM_THREADS"] = str(int(self.threads))
         env.update(self.extra_env)
         paths = _paths()
-        env["PYTHONPATH"] = os.pathsep.join(paths)
+        # the worker imports this package by name, whatever the caller's sys.path says
+        env["PYTHONPATH"] = os.pathsep.join([_ROOT] + paths)
         self._sent_paths = paths
         to_child_r, to_child_w = os.pipe()
         from_child_r, from_child_w = os.pipe()
-        cmd = [sys.executable, "-m", "shadelab.testing._mesa_worker",
+        cmd = [sys.executable, "-m", "tests.oracles._mesa_worker",
                str(to_child_r), str(from_child_w)]
         self._proc = subprocess.Popen(cmd, env=env, pass_fds=(to_child_r, from_child_w),
                                       stdin=subprocess.DEVNULL, close_fds=True)
@@ -381,7 +385,7 @@ class Session:
 
 
 # ---------------------------------------------------------------------------
-# the benchmark scene shared by benchmarks/gl.py and benchmarks/raster.py
+# the benchmark scene shared by benchmarks.gl and benchmarks.raster
 # ---------------------------------------------------------------------------
 
 BENCH_LIGHTS = (

@@ -1,0 +1,1 @@
+"""shadelab's test suite; ``tests.oracles`` holds the outside references it compares with."""
