@@ -18,10 +18,7 @@ from tests.conformance.compare import (
 from tests.conformance.gl_cases import CASES, TIE_CASES
 from tests.oracles import mesa
 
-pytestmark = [pytest.mark.mesa,
-              pytest.mark.skipif(not mesa.available(),
-                                 reason=f"Mesa llvmpipe through OSMesa is not available: "
-                                        f"{mesa.unavailable_reason()}")]
+pytestmark = pytest.mark.mesa
 
 
 def test_enough_cases():

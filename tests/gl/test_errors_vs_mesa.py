@@ -10,10 +10,7 @@ import pytest
 import shadelab.gl as G
 from tests.oracles import mesa
 
-pytestmark = [pytest.mark.mesa,
-              pytest.mark.skipif(not mesa.available(),
-                                 reason=f"Mesa llvmpipe through OSMesa is not available: "
-                                        f"{mesa.unavailable_reason()}")]
+pytestmark = pytest.mark.mesa
 
 
 def error_sequence(gl):

@@ -2,8 +2,8 @@
 
 ``shape_recorder.c`` links the installed libGLU and freeglut and replaces the
 GL entry points they call with recorders, so we get every vertex and normal
-they send (exact float32 bits). Skipped where a C compiler or the libraries
-are missing.
+they send (exact float32 bits). Skipped, with the reason, where a C compiler
+or the libraries are missing (the ``glu`` oracle).
 """
 
 import os
@@ -18,17 +18,18 @@ from shadelab.gl.constants import GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, G
 
 HERE = os.path.dirname(__file__)
 
+pytestmark = pytest.mark.glu
+
 
 @pytest.fixture(scope="module")
 def recorder(tmp_path_factory):
     cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.skip("no C compiler to build the GLU/freeglut recorder")
     out = tmp_path_factory.mktemp("rec") / "rec"
     r = subprocess.run([cc, "-O1", "-rdynamic", "-o", str(out), os.path.join(HERE, "shape_recorder.c"),
                         "-lGLU", "-lglut", "-lGL"], capture_output=True, text=True)
     if r.returncode != 0:
-        pytest.skip("libGLU/freeglut development files missing: " + r.stderr.strip()[-200:])
+        pytest.skip("libGLU/freeglut development files missing (apt-get install "
+                    "libglu1-mesa-dev freeglut3-dev): " + r.stderr.strip()[-200:])
 
     def run(spec):
         txt = subprocess.run([str(out), spec], capture_output=True, text=True, check=True).stdout

@@ -75,7 +75,6 @@ def draw_with_color_material(gl, objects):
 
 
 @pytest.mark.mesa
-@pytest.mark.skipif(not mesa.available(), reason=f"Mesa: {mesa.unavailable_reason()}")
 def test_color_material_matches_mesa():
     objects = [(m.vertices.tolist(), m.normals.tolist(), m.colors.tolist(), m.faces.tolist(),
                 {k: list(getattr(mat, k)) if k != "shininess" else mat.shininess

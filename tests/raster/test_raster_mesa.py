@@ -9,8 +9,7 @@ from shadelab.scene.primitives import teapot, uv_sphere
 from tests.oracles import mesa
 from tests.oracles.scenes import bench_scene
 
-pytestmark = [pytest.mark.mesa,
-              pytest.mark.skipif(not mesa.available(), reason=f"Mesa: {mesa.unavailable_reason()}")]
+pytestmark = pytest.mark.mesa
 
 W, H = 200, 150
 

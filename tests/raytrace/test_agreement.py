@@ -62,7 +62,7 @@ def test_vertex_colours_agree_with_the_rasterizer(mode):
     assert np.abs(plain - a).max() > 10            # the colours made a difference
 
 
-@pytest.mark.skipif(not povray.available(), reason="povray is not installed")
+@pytest.mark.povray
 def test_agrees_with_povray(record_property):
     s = spheres_on_checker()
     W, H = 160, 120

@@ -1,13 +1,11 @@
 """Fixtures for the tutor tests: a server on a free loopback port, a WebSocket client,
 and Debian's Chromium driven by Playwright."""
 
-import os
-
 import pytest
 
+from tests.oracles import CHROMIUM, missing
 from tests.tutor.tutor_helpers import Client
 
-CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync"]
@@ -35,9 +33,10 @@ def client(server):
 
 @pytest.fixture(scope="module")
 def browser():
-    if not os.path.exists(CHROMIUM):
-        pytest.skip(f"Debian's chromium is not installed at {CHROMIUM} (apt-get install chromium)")
-    sync_api = pytest.importorskip("playwright.sync_api")
+    reason = missing("chromium")
+    if reason is not None:
+        pytest.skip(reason)
+    from playwright import sync_api
     with sync_api.sync_playwright() as p:
         b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
