@@ -1,7 +1,9 @@
 """The built-in Cornell box against the published numbers."""
 
+import hashlib
 import json
-from pathlib import Path
+import re
+from importlib import resources
 
 import numpy as np
 import pytest
@@ -10,17 +12,18 @@ from shadelab.radiosity.patches import subdivide, surfaces_from_scene
 from shadelab.radiosity.raycast import raycast_form_factors
 from shadelab.scene.cornell import CORNELL_SURFACES, cornell_box, cornell_box_data
 
-SHARED = Path(__file__).resolve().parents[3] / "shared" / "data" / "cornell_box.json"
-
 
 def test_package_data_is_the_published_file():
-    d = cornell_box_data()
-    assert set(d) >= {"camera", "surfaces", "blocks", "materials_rgb_approx"}
-    if SHARED.exists():
-        assert d == json.loads(SHARED.read_text())
-    from importlib import resources
-    src = resources.files("shadelab.scene").joinpath("data/cornell_box.SOURCE.txt").read_text()
+    data = resources.files("shadelab.scene").joinpath("data")
+    raw = data.joinpath("cornell_box.json").read_bytes()
+    src = data.joinpath("cornell_box.SOURCE.txt").read_text()
     assert "graphics.cornell.edu" in src
+    # the repository's copy is the file as received: its digest is recorded beside it
+    recorded = re.search(r"SHA-256\s+([0-9a-f]{64})", src)
+    assert recorded and hashlib.sha256(raw).hexdigest() == recorded.group(1)
+    d = cornell_box_data()
+    assert d == json.loads(raw)
+    assert set(d) >= {"camera", "surfaces", "blocks", "materials_rgb_approx"}
 
 
 def _objects(scene):
