@@ -1,5 +1,6 @@
 """Scene files: every key onto the scene classes, round trips, and the error messages."""
 
+import dataclasses
 import json
 import math
 import tomllib
@@ -259,6 +260,33 @@ def test_full_scene_round_trips_through_toml_and_json(tmp_path):
     back = loads_scene(dumps_toml(d))
     assert back.objects[0].back_material == s.objects[0].back_material
     assert back.objects[3].mesh.vertices.tolist() == s.objects[3].mesh.vertices.tolist()
+
+
+def _other_value(name, default):
+    """A valid value of a Material field that differs from its default."""
+    if name == "color_material":
+        return "diffuse"
+    if isinstance(default, bool):
+        return not default
+    if isinstance(default, tuple):
+        return (0.25, 0.5, 0.75)
+    if isinstance(default, float):
+        return 0.5 * default if default else 0.5
+    if isinstance(default, str):
+        return default + "x"
+    return 2                                          # illum, int or None
+
+
+@pytest.mark.parametrize("field", [f.name for f in dataclasses.fields(Material)])
+def test_each_material_field_is_a_key_that_round_trips(field):
+    # a new Material field is read and written without touching scene/files.py
+    m = Material(**{"name": "m", field: _other_value(field, getattr(Material(), field))})
+    s = Scene()
+    s.add(cube(), m)
+    text = dumps_toml(scene_to_dict(s))
+    if field != "name":
+        assert f"\n{field} = " in text
+    assert loads_scene(text).objects[0].material == m
 
 
 def test_python_scene_round_trip(tmp_path):

@@ -61,6 +61,7 @@ suggested. Errors are :class:`SceneError` and read
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import inspect
 import json
@@ -68,6 +69,8 @@ import math
 import os
 import re
 import tomllib
+import types
+import typing
 from pathlib import Path
 
 import numpy as np
@@ -95,9 +98,7 @@ _LIGHT_TYPES = {"point": PointLight, "spot": SpotLight, "directional": Direction
                 "ambient": AmbientLight}
 _TOP_KEYS = ("name", "background", "camera", "light_model", "fog", "depth_cue", "lights",
              "materials", "objects")
-_MATERIAL_FIELDS = ("ambient", "diffuse", "specular", "emission", "shininess", "alpha",
-                    "reflectance", "transmission", "ior", "illum", "name", "fresnel",
-                    "color_material")
+_MATERIAL_FIELDS = tuple(f.name for f in dataclasses.fields(Material))
 _COEFFICIENTS = ("k_a", "k_d", "k_s", "O_d", "O_s", "n")
 _OBJECT_KEYS = ("name", "mesh", "file", "part", "transform", "material", "back_material",
                 "crease_angle")
@@ -231,12 +232,30 @@ def _range(low, high):
 
 # --- sections ----------------------------------------------------------------------------
 
+def _schema(r: _Reader, cls, tuple_reader, special=None):
+    """``{field: reader}`` for the fields of dataclass ``cls``, each read by its type
+    (``float`` a number, ``X | None`` as ``X``, ``tuple`` by ``tuple_reader``);
+    ``special`` gives the readers of fields whose type does not say enough."""
+    special = special or {}
+    by_type = {tuple: tuple_reader, float: r.number, int: r.integer, bool: r.boolean,
+               str: r.string}
+    hints = typing.get_type_hints(cls)
+    schema = {}
+    for f in dataclasses.fields(cls):
+        if f.name in special:
+            schema[f.name] = special[f.name]
+            continue
+        t = hints[f.name]
+        if typing.get_origin(t) in (types.UnionType, typing.Union):
+            t, = [a for a in typing.get_args(t) if a is not type(None)]
+        schema[f.name] = by_type[t]
+    return schema
+
+
 def _camera(r: _Reader, data, path="camera"):
     r.table(data, path)
-    schema = {"eye": r.vector, "target": r.vector, "up": r.vector, "fov": r.number,
-              "aspect": r.number, "near": r.number, "far": r.number,
-              "projection": lambda v, p: r.choice(v, p, ("perspective", "orthographic")),
-              "ortho_height": r.number}
+    schema = _schema(r, Camera, r.vector, {
+        "projection": lambda v, p: r.choice(v, p, ("perspective", "orthographic"))})
     kw = r.fields(data, path, schema)
     try:
         return Camera(**kw)
@@ -246,10 +265,9 @@ def _camera(r: _Reader, data, path="camera"):
 
 def _light_model(r: _Reader, data, path="light_model"):
     r.table(data, path)
-    schema = {"ambient": r.rgb, "two_sided": r.boolean, "local_viewer": r.boolean,
-              "separate_specular": r.boolean,
-              "specular": lambda v, p: r.choice(v, p, SPECULAR_MODES),
-              "overflow": lambda v, p: r.choice(v, p, OVERFLOW_POLICIES)}
+    schema = _schema(r, LightModel, r.rgb, {
+        "specular": lambda v, p: r.choice(v, p, SPECULAR_MODES),
+        "overflow": lambda v, p: r.choice(v, p, OVERFLOW_POLICIES)})
     kw = r.fields(data, path, schema)
     try:
         return LightModel(**kw)
@@ -263,8 +281,8 @@ def _distance(r):
 
 def _fog(r: _Reader, data, path="fog"):
     r.table(data, path)
-    schema = {"mode": lambda v, p: r.choice(v, p, ("linear", "exp", "exp2")), "color": r.rgb,
-              "density": r.number, "start": r.number, "end": r.number, "distance": _distance(r)}
+    schema = _schema(r, Fog, r.rgb, {
+        "mode": lambda v, p: r.choice(v, p, ("linear", "exp", "exp2")), "distance": _distance(r)})
     kw = r.fields(data, path, schema)
     try:
         return Fog(**kw)
@@ -274,8 +292,7 @@ def _fog(r: _Reader, data, path="fog"):
 
 def _depth_cue(r: _Reader, data, path="depth_cue"):
     r.table(data, path)
-    schema = {"front": r.number, "back": r.number, "s_f": r.number, "s_b": r.number,
-              "color": r.rgb, "distance": _distance(r)}
+    schema = _schema(r, DepthCue, r.rgb, {"distance": _distance(r)})
     kw = r.fields(data, path, schema)
     try:
         return DepthCue(**kw)
@@ -294,7 +311,7 @@ def _attenuation(r: _Reader, value, path):
         schema = ("c1", "c2", "c3")
     else:
         r.table(value, path)
-        schema = {"c1": r.number, "c2": r.number, "c3": r.number, "cap": r.boolean}
+        schema = _schema(r, Attenuation, None)
         kw = r.fields(value, path, schema)
     try:
         return Attenuation(**kw)
@@ -309,12 +326,8 @@ def _light(r: _Reader, data, path):
                                            "'directional', 'ambient'")
     kind = r.choice(data["type"], _join(path, "type"), tuple(_LIGHT_TYPES))
     cls = _LIGHT_TYPES[kind]
-    readers = {"position": r.vector, "direction": r.vector, "color": r.rgb, "intensity": r.number,
-               "ambient": r.rgb, "diffuse": r.rgb, "specular": r.rgb, "cutoff": r.number,
-               "exponent": r.number, "smooth": r.number,
-               "attenuation": lambda v, p: _attenuation(r, v, p)}
-    names = [f.name for f in cls.__dataclass_fields__.values()]
-    schema = {k: readers[k] for k in names}
+    schema = _schema(r, cls, r.rgb, {"position": r.vector, "direction": r.vector,
+                                     "attenuation": lambda v, p: _attenuation(r, v, p)})
     for k in data:
         owners = [t for t, c in _LIGHT_TYPES.items() if k in c.__dataclass_fields__]
         if k != "type" and k not in schema and owners:
@@ -330,13 +343,12 @@ def _light(r: _Reader, data, path):
 
 def _material(r: _Reader, data, path, name=""):
     r.table(data, path)
-    schema = {"ambient": r.rgb, "diffuse": r.rgb, "specular": r.rgb, "emission": r.rgb,
-              "shininess": r.number, "alpha": r.number, "reflectance": r.rgb,
-              "transmission": r.rgb, "ior": r.number, "illum": lambda v, p: r.integer(v, p, 0),
-              "name": r.string, "fresnel": r.boolean,
-              "color_material": lambda v, p: r.choice(v, p, COLOR_MATERIAL),
-              "k_a": r.number, "k_d": r.number, "k_s": r.number, "O_d": r.rgb, "O_s": r.rgb,
-              "n": r.number, "preset": r.string}
+    # Material's own fields, then the lecture's coefficients and a preset's name
+    schema = _schema(r, Material, r.rgb, {
+        "illum": lambda v, p: r.integer(v, p, 0),
+        "color_material": lambda v, p: r.choice(v, p, COLOR_MATERIAL)})
+    schema.update({"k_a": r.number, "k_d": r.number, "k_s": r.number, "O_d": r.rgb,
+                   "O_s": r.rgb, "n": r.number, "preset": r.string})
     kw = r.fields(data, path, schema)
     kw.setdefault("name", name)
     coeffs = {k: kw.pop(k) for k in _COEFFICIENTS if k in kw}
