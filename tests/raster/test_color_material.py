@@ -9,7 +9,7 @@ import shadelab
 from shadelab.scene import Camera, LightModel, Material, Mesh, PointLight, Scene
 from shadelab.scene.files import scene_from_dict, scene_to_dict
 from shadelab.scene.primitives import uv_sphere
-from shadelab.testing import mesa
+from tests.oracles import mesa
 
 W, H = 160, 120
 MODES = ["diffuse", "emission", "none", "ambient_and_diffuse", "specular"]
@@ -75,7 +75,6 @@ def draw_with_color_material(gl, objects):
 
 
 @pytest.mark.mesa
-@pytest.mark.skipif(not mesa.available(), reason=f"Mesa: {mesa.unavailable_reason()}")
 def test_color_material_matches_mesa():
     objects = [(m.vertices.tolist(), m.normals.tolist(), m.colors.tolist(), m.faces.tolist(),
                 {k: list(getattr(mat, k)) if k != "shininess" else mat.shininess
