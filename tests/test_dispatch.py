@@ -46,3 +46,14 @@ def test_radiosity_method_draws_a_solution():
     assert img.color.shape == (32, 32, 3)
     assert img.coverage.mean() > 0.9
     assert img.color.max() > 0.2
+
+
+def test_the_raster_pipeline_imports_no_other_renderer():
+    """No import cycle raster -> raytrace -> raster: each renderer is imported when asked for."""
+    import subprocess
+    import sys
+    code = ("import sys, shadelab, shadelab.raster.scene, shadelab.gl; "
+            "print(sorted(m for m in sys.modules if m.startswith(('shadelab.raytrace', "
+            "'shadelab.radiosity'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

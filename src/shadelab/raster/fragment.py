@@ -94,8 +94,9 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
                 continue
             t = slot[t]
             xf = np.float32(x)
-            inv = one / plane_at(coef, t, K_W, xf, yf)
             const = flat or ctri[t] != 0
+            # 1/W: for anything interpolated (a flat, fog-free pixel needs none)
+            inv = one / plane_at(coef, t, K_W, xf, yf) if not const or use_fog else one
             if const:
                 r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
             else:
