@@ -36,13 +36,16 @@ from dataclasses import dataclass
 
 import numpy as np
 from llvmlite import ir
-from numba import njit, types
+from numba import types
 from numba.extending import intrinsic
 
+from ..jit import (I64, ir_i64, ir_lane_mask, ir_load_vector, ir_max, ir_min, ir_splat,
+                   ir_store_vector, ir_vector, kernel, require_array, require_scalar)
 from ..raster.clip import bad_face_error
 
-__all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "any_hit", "build_bvh", "check_mesh",
-           "closest_hit", "closest_hit4", "collapse4", "pop_nearer", "push_children4"]
+__all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "WIDE_CHILD", "WIDE_COLS", "WIDE_COUNT",
+           "WIDE_HI", "WIDE_LANES", "WIDE_LO", "any_hit", "build_bvh", "check_mesh", "closest_hit",
+           "closest_hit4", "collapse4", "pop_nearer", "push_children4"]
 
 N_BINS = 16
 MAX_LEAF = 8
@@ -51,9 +54,13 @@ INF = np.float32(np.inf)
 STACK = 64
 STACK4 = 256            # >= 3 * (MAX_DEPTH + 1) + 1: a wide node pushes at most 3 more
 MAX_DEPTH = STACK - 2   # deeper nodes split by count (24 levels halve 16M prims); then leaves
+# columns of a 4-wide node (module docstring): axis a of child j at LO / HI + WIDE_LANES * a + j
+WIDE_LANES = 4
+WIDE_LO, WIDE_HI, WIDE_CHILD, WIDE_COUNT, WIDE_COLS = 0, 12, 24, 28, 32
+TRI_COLS = 9            # a triangle row: v0, e1, e2
 
 
-@njit(cache=True)
+@kernel
 def _area(lx, ly, lz, hx, hy, hz):
     ex, ey, ez = hx - lx, hy - ly, hz - lz
     if ex < 0.0:
@@ -61,7 +68,7 @@ def _area(lx, ly, lz, hx, hy, hz):
     return ex * ey + ey * ez + ez * ex
 
 
-@njit(cache=True)
+@kernel
 def _build(lo, hi, max_leaf):
     n = lo.shape[0]
     # the boxes travel with their indices through the partitions, so that
@@ -95,12 +102,21 @@ def _build(lo, hi, max_leaf):
         clx = cly = clz = np.inf
         chx = chy = chz = -np.inf
         for k in range(s, e):
-            lx, ly, lz, hx, hy, hz = box[k, 0], box[k, 1], box[k, 2], box[k, 3], box[k, 4], box[k, 5]
-            blx = min(blx, lx); bly = min(bly, ly); blz = min(blz, lz)
-            bhx = max(bhx, hx); bhy = max(bhy, hy); bhz = max(bhz, hz)
+            lx, ly, lz = box[k, 0], box[k, 1], box[k, 2]
+            hx, hy, hz = box[k, 3], box[k, 4], box[k, 5]
+            blx = min(blx, lx)
+            bly = min(bly, ly)
+            blz = min(blz, lz)
+            bhx = max(bhx, hx)
+            bhy = max(bhy, hy)
+            bhz = max(bhz, hz)
             cx, cy, cz = (lx + hx) * 0.5, (ly + hy) * 0.5, (lz + hz) * 0.5
-            clx = min(clx, cx); cly = min(cly, cy); clz = min(clz, cz)
-            chx = max(chx, cx); chy = max(chy, cy); chz = max(chz, cz)
+            clx = min(clx, cx)
+            cly = min(cly, cy)
+            clz = min(clz, cz)
+            chx = max(chx, cx)
+            chy = max(chy, cy)
+            chz = max(chz, cz)
         nodes[node, 0], nodes[node, 1], nodes[node, 2] = blx, bly, blz
         nodes[node, 3], nodes[node, 4], nodes[node, 5] = bhx, bhy, bhz
         if count <= 2 or count == 0:
@@ -137,9 +153,11 @@ def _build(lo, hi, max_leaf):
             rc = 0
             for b in range(N_BINS - 1, 0, -1):
                 rc += bin_cnt[axis, b]
-                rlx = min(rlx, bin_box[axis, b, 0]); rly = min(rly, bin_box[axis, b, 1])
+                rlx = min(rlx, bin_box[axis, b, 0])
+                rly = min(rly, bin_box[axis, b, 1])
                 rlz = min(rlz, bin_box[axis, b, 2])
-                rhx = max(rhx, bin_box[axis, b, 3]); rhy = max(rhy, bin_box[axis, b, 4])
+                rhx = max(rhx, bin_box[axis, b, 3])
+                rhy = max(rhy, bin_box[axis, b, 4])
                 rhz = max(rhz, bin_box[axis, b, 5])
                 right_area[b] = _area(rlx, rly, rlz, rhx, rhy, rhz) if rc > 0 else 0.0
                 right_cnt[b] = rc
@@ -148,13 +166,16 @@ def _build(lo, hi, max_leaf):
             lc = 0
             for b in range(N_BINS - 1):
                 lc += bin_cnt[axis, b]
-                llx = min(llx, bin_box[axis, b, 0]); lly = min(lly, bin_box[axis, b, 1])
+                llx = min(llx, bin_box[axis, b, 0])
+                lly = min(lly, bin_box[axis, b, 1])
                 llz = min(llz, bin_box[axis, b, 2])
-                lhx = max(lhx, bin_box[axis, b, 3]); lhy = max(lhy, bin_box[axis, b, 4])
+                lhx = max(lhx, bin_box[axis, b, 3])
+                lhy = max(lhy, bin_box[axis, b, 4])
                 lhz = max(lhz, bin_box[axis, b, 5])
                 if lc == 0 or right_cnt[b + 1] == 0:
                     continue
-                cost = _area(llx, lly, llz, lhx, lhy, lhz) * lc + right_area[b + 1] * right_cnt[b + 1]
+                cost = (_area(llx, lly, llz, lhx, lhy, lhz) * lc
+                        + right_area[b + 1] * right_cnt[b + 1])
                 if cost < best_cost:
                     best_cost, best_axis, best_bin = cost, axis, b
         leaf_cost = float(count)
@@ -235,7 +256,7 @@ class BVH:
         return best
 
 
-@njit(cache=True)
+@kernel
 def _tri_bounds(v, f):
     m = f.shape[0]
     lo = np.empty((m, 3))
@@ -248,7 +269,7 @@ def _tri_bounds(v, f):
     return lo, hi
 
 
-@njit(cache=True)
+@kernel
 def _pack_tris(v, f, order):
     """(T, 9) float32 v0, e1, e2 of the triangles in BVH order."""
     tris = np.empty((order.shape[0], 9), np.float32)
@@ -311,14 +332,14 @@ def build_bvh(vertices, faces, max_leaf: int = MAX_LEAF) -> BVH:
     return BVH(nodes, tris, order, time.perf_counter() - t0)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _safe_inv(d):
     if abs(d) < 1e-30:
         d = 1e-30 if d >= 0.0 else -1e-30
     return 1.0 / d
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _box(nodes, k, ox, oy, oz, ix, iy, iz, tmin, tmax):
     """Entry distance of the ray into node ``k``'s box, or inf for a miss."""
     tx0 = (nodes[k, 0] - ox) * ix
@@ -332,7 +353,7 @@ def _box(nodes, k, ox, oy, oz, ix, iy, iz, tmin, tmax):
     return t_near if t_near <= t_far else np.inf
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """Moller-Trumbore: (t, u, v) of the ray on BVH triangle ``k``; t = inf for a miss."""
     e1x, e1y, e1z = tris[k, 3], tris[k, 4], tris[k, 5]
@@ -360,7 +381,7 @@ def tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     return t, u, v
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
     """Nearest triangle hit with ``tmin < t < tmax``.
 
@@ -420,7 +441,7 @@ def closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, ts
     return best_t, best_k, best_u, best_v
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, stack):
     """Transmittance (r, g, b) along the segment ``tmin < t < tmax``: the
     product of ``tri_trans[k]`` (0 for opaque) over every triangle crossed;
@@ -458,13 +479,13 @@ def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, st
 
 
 # ----------------------------------------------------------------------------- 4-wide BVH
-@njit(cache=True)
+@kernel
 def collapse4(nodes, ints):
     """The binary BVH ``nodes`` as a 4-wide one (layout in the module
     docstring): each wide node takes a binary node's children and opens the
     inner child of largest surface area until it has four."""
     n2 = nodes.shape[0]
-    out = np.zeros((n2 // 2 + 1, 32), np.float32)
+    out = np.zeros((n2 // 2 + 1, WIDE_COLS), np.float32)
     oi = out.view(np.int32)
     work_b = np.empty(n2 + 1, np.int64)
     work_q = np.empty(n2 + 1, np.int64)
@@ -499,40 +520,24 @@ def collapse4(nodes, ints):
             if j < nk:
                 c = kids[j]
                 for a in range(3):
-                    out[q, 4 * a + j] = nodes[c, a]
-                    out[q, 12 + 4 * a + j] = nodes[c, 3 + a]
+                    out[q, WIDE_LO + WIDE_LANES * a + j] = nodes[c, a]
+                    out[q, WIDE_HI + WIDE_LANES * a + j] = nodes[c, 3 + a]
                 if ints[c, 7] > 0 or n2 == 1:
-                    oi[q, 24 + j], oi[q, 28 + j] = ints[c, 6], ints[c, 7]
+                    oi[q, WIDE_CHILD + j], oi[q, WIDE_COUNT + j] = ints[c, 6], ints[c, 7]
                 else:
-                    oi[q, 24 + j], oi[q, 28 + j] = m, 0
+                    oi[q, WIDE_CHILD + j], oi[q, WIDE_COUNT + j] = m, 0
                     work_b[ws], work_q[ws] = c, m
                     ws += 1
                     m += 1
             else:
                 for a in range(3):
-                    out[q, 4 * a + j] = np.inf
-                    out[q, 12 + 4 * a + j] = -np.inf
-                oi[q, 24 + j], oi[q, 28 + j] = 0, -1
+                    out[q, WIDE_LO + WIDE_LANES * a + j] = np.inf
+                    out[q, WIDE_HI + WIDE_LANES * a + j] = -np.inf
+                oi[q, WIDE_CHILD + j], oi[q, WIDE_COUNT + j] = 0, -1
     return out[:m].copy()
 
 
-def ir_splat(builder, x, vt):
-    """LLVM IR: the scalar ``x`` on every lane of vector type ``vt``."""
-    i32 = ir.IntType(32)
-    v = builder.insert_element(ir.Constant(vt, ir.Undefined), x, ir.Constant(i32, 0))
-    return builder.shuffle_vector(v, ir.Constant(vt, ir.Undefined),
-                                  ir.Constant(ir.VectorType(i32, vt.count), [0] * vt.count))
-
-
-def ir_min(builder, a, b):
-    return builder.select(builder.fcmp_ordered("<", a, b), a, b)
-
-
-def ir_max(builder, a, b):
-    return builder.select(builder.fcmp_ordered(">", a, b), a, b)
-
-
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def push_children4(wints, ref, mask, dist, sp, st, sref, scnt):
     """Stack the children of wide node ``ref`` whose bit is set in ``mask``,
     ordered by ``dist[c]`` so that the nearest is on top; returns the new
@@ -545,12 +550,12 @@ def push_children4(wints, ref, mask, dist, sp, st, sref, scnt):
             while j > base and st[j - 1] < a:
                 st[j], sref[j], scnt[j] = st[j - 1], sref[j - 1], scnt[j - 1]
                 j -= 1
-            st[j], sref[j], scnt[j] = a, wints[ref, 24 + c], wints[ref, 28 + c]
+            st[j], sref[j], scnt[j] = a, wints[ref, WIDE_CHILD + c], wints[ref, WIDE_COUNT + c]
             sp += 1
     return sp
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def pop_nearer(sp, st, sref, scnt, limit):
     """Pop stacked entries until one nearer than ``limit``: (found, sp, ref, cnt)."""
     while sp > 0:
@@ -564,24 +569,29 @@ def pop_nearer(sp, st, sref, scnt, limit):
 def slab4(typingctx, wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, out):
     """The four slab tests of wide node ``node`` as one <4 x float32>
     operation: each child's entry distance into ``out[0:4]`` (inf for a
-    miss); returns the bit mask of children hit. ``nx, ny, nz``: column of
-    the near planes (0 / 12, 4 / 16, 8 / 20 for a positive / negative
-    direction); ``ix..`` the inverse direction, ``oxi..`` origin times it."""
+    miss); returns the bit mask of children hit. ``wide`` (M, 32) float32,
+    ``out`` (4,) float32, both C-contiguous. ``nx, ny, nz``: integer column
+    of the near planes (``WIDE_LO`` / ``WIDE_HI``, plus ``WIDE_LANES`` times
+    the axis, for a positive / negative direction); ``ix..`` the inverse
+    direction, ``oxi..`` origin times it, ``tmax``: float32. Other types are
+    refused when the caller is compiled (TypingError)."""
+    for what, ty in (("wide", wide), ("out", out)):
+        require_array("slab4", what, ty, types.float32, 2 if what == "wide" else 1)
+    for what, ty in (("node", node), ("nx", nx), ("ny", ny), ("nz", nz)):
+        require_scalar("slab4", what, ty, types.Integer)
+    for what, ty in (("ix", ix), ("iy", iy), ("iz", iz), ("oxi", oxi), ("oyi", oyi),
+                     ("ozi", ozi), ("tmax", tmax)):
+        require_scalar("slab4", what, ty, types.float32)
     sig = types.int32(wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, out)
 
     def codegen(context, builder, signature, args):
         nodes = context.make_array(signature.args[0])(context, builder, args[0])
         dest = context.make_array(signature.args[12])(context, builder, args[12])
-        i32, i64 = ir.IntType(32), ir.IntType(64)
-        f4 = ir.VectorType(ir.FloatType(), 4)
-
-        def i64_(v):
-            return builder.sext(v, i64) if v.type.width < 64 else v
-        row = builder.mul(i64_(args[1]), ir.Constant(i64, 32))
+        f4 = ir.VectorType(ir.FloatType(), WIDE_LANES)
+        row = builder.mul(ir_i64(builder, args[1]), ir.Constant(I64, WIDE_COLS))
 
         def load(col):
-            p = builder.gep(nodes.data, [builder.add(row, col)])
-            return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
+            return ir_load_vector(builder, nodes.data, builder.add(row, col), f4)
 
         def splat(x):
             return ir_splat(builder, x, f4)
@@ -592,22 +602,22 @@ def slab4(typingctx, wide, node, nx, ny, nz, ix, iy, iz, oxi, oyi, ozi, tmax, ou
         def vmax(a, b):
             return ir_max(builder, a, b)
 
-        nx, ny, nz = i64_(args[2]), i64_(args[3]), i64_(args[4])
-        fx = builder.sub(ir.Constant(i64, 12), nx)
-        fy = builder.sub(ir.Constant(i64, 20), ny)
-        fz = builder.sub(ir.Constant(i64, 28), nz)
-        ix, iy, iz = splat(args[5]), splat(args[6]), splat(args[7])
-        ox, oy, oz = splat(args[8]), splat(args[9]), splat(args[10])
+        near = [ir_i64(builder, args[2 + a]) for a in range(3)]
+        # the far plane of an axis is its other column: LO + HI + 2 * LANES * a - near
+        far = [builder.sub(ir.Constant(I64, WIDE_LO + WIDE_HI + 2 * WIDE_LANES * a), near[a])
+               for a in range(3)]
+        inv = [splat(args[5 + a]) for a in range(3)]
+        org = [splat(args[8 + a]) for a in range(3)]
 
-        def dist(col, inv, oi):
-            return builder.fsub(builder.fmul(load(col), inv), oi)
-        t_near = vmax(vmax(dist(nx, ix, ox), dist(ny, iy, oy)),
-                      vmax(dist(nz, iz, oz), ir.Constant(f4, [0.0] * 4)))
-        t_far = vmin(vmin(dist(fx, ix, ox), dist(fy, iy, oy)), vmin(dist(fz, iz, oz), splat(args[11])))
+        def dist(col, a):
+            return builder.fsub(builder.fmul(load(col), inv[a]), org[a])
+        t_near = vmax(vmax(dist(near[0], 0), dist(near[1], 1)),
+                      vmax(dist(near[2], 2), ir_vector(f4, 0.0)))
+        t_far = vmin(vmin(dist(far[0], 0), dist(far[1], 1)), vmin(dist(far[2], 2), splat(args[11])))
         hit = builder.fcmp_ordered("<=", t_near, t_far)
-        res = builder.select(hit, t_near, ir.Constant(f4, [float("inf")] * 4))
-        builder.store(res, builder.bitcast(dest.data, f4.as_pointer()), align=4)
-        return builder.zext(builder.bitcast(hit, ir.IntType(4)), i32)
+        res = builder.select(hit, t_near, ir_vector(f4, float("inf")))
+        ir_store_vector(builder, res, dest.data)
+        return ir_lane_mask(builder, hit)
     return sig, codegen
 
 
@@ -615,14 +625,14 @@ F32_0 = np.float32(0.0)
 F32_INF = np.float32(np.inf)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _inv32(d):
     if abs(d) < 1e-20:
         return np.float32(1e20) if d >= 0 else np.float32(-1e20)
     return np.float32(1.0) / d
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _tri32(tris, k, ox, oy, oz, dx, dy, dz, tmax):
     """Moller-Trumbore in float32 without early outs: (t, u, v), t = inf for a miss."""
     e1x, e1y, e1z = tris[k, 3], tris[k, 4], tris[k, 5]
@@ -643,7 +653,7 @@ def _tri32(tris, k, ox, oy, oz, dx, dy, dz, tmax):
     return (t if ok else F32_INF), u, v
 
 
-@njit(cache=True, inline="always", fastmath={"contract", "arcp", "nsz"})
+@kernel(inline=True)
 def closest_hit4(wide, wints, tris, ox, oy, oz, dx, dy, dz, tmax, sref, scnt, st, tn):
     """Nearest hit with ``0 < t < tmax`` on the 4-wide BVH, in float32 (all
     arguments float32): ``(t, k, u, v)`` as :func:`closest_hit`. Children are
@@ -654,9 +664,9 @@ def closest_hit4(wide, wints, tris, ox, oy, oz, dx, dy, dz, tmax, sref, scnt, st
     if tris.shape[0] == 0:
         return best, best_k, best_u, best_v
     ix, iy, iz = _inv32(dx), _inv32(dy), _inv32(dz)
-    nx = 0 if ix >= 0 else 12
-    ny = 4 if iy >= 0 else 16
-    nz = 8 if iz >= 0 else 20
+    nx = WIDE_LO if ix >= 0 else WIDE_HI
+    ny = WIDE_LO + WIDE_LANES if iy >= 0 else WIDE_HI + WIDE_LANES
+    nz = WIDE_LO + 2 * WIDE_LANES if iz >= 0 else WIDE_HI + 2 * WIDE_LANES
     oxi, oyi, ozi = ox * ix, oy * iy, oz * iz
     ref, cnt, sp = 0, 0, 0
     while True:

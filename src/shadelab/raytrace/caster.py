@@ -18,12 +18,13 @@ import time
 
 import numpy as np
 from llvmlite import ir
-from numba import get_num_threads, njit, prange, types
+from numba import get_num_threads, prange, types
 from numba.extending import intrinsic
 
-from .bvh import (F32_INF, STACK4, build_bvh, check_mesh, closest_hit4, ir_max, ir_min,
-                  ir_splat, pop_nearer, push_children4)
-from .kernels import borrowed
+from ..jit import (I64, borrowed, ir_i64, ir_lane_mask, ir_load, ir_load_vector, ir_max, ir_min,
+                   ir_splat, ir_store_vector, ir_vector, kernel, require_array, require_scalar)
+from .bvh import (F32_INF, STACK4, TRI_COLS, WIDE_COLS, WIDE_HI, WIDE_LANES, WIDE_LO, build_bvh,
+                  check_mesh, closest_hit4, pop_nearer, push_children4)
 
 __all__ = ["RayCaster", "camera_rays", "embree_available", "nearest_hits_reference"]
 
@@ -36,7 +37,7 @@ def embree_available() -> bool:
     return True
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _intersect(wide, wints, tris, O, D, tmax, t_out, k_out, chunk):
     n = O.shape[0]
     nchunks = (n + chunk - 1) // chunk
@@ -45,7 +46,7 @@ def _intersect(wide, wints, tris, O, D, tmax, t_out, k_out, chunk):
                          min(n, (c + 1) * chunk))
 
 
-@njit(cache=True)
+@kernel
 def _intersect_chunk(wide, wints, tris, O, D, tmax, t_out, k_out, lo, hi):
     sref = np.empty(STACK4, np.int32)
     scnt = np.empty(STACK4, np.int32)
@@ -62,8 +63,9 @@ def _intersect_chunk(wide, wints, tris, O, D, tmax, t_out, k_out, lo, hi):
         k_out[i] = k
 
 
-@njit(cache=True, parallel=True)
-def _cast_camera(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out):
+@kernel(parallel=True)
+def _cast_camera(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
+                 k_out):
     """Primary rays through pixel centres, generated in the kernel, 8 x 8 tiles."""
     tiles_x = (width + 7) // 8
     n_tiles = tiles_x * ((height + 7) // 8)
@@ -72,7 +74,7 @@ def _cast_camera(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                      k_out, tile, tiles_x)
 
 
-@njit(cache=True)
+@kernel
 def _camera_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out, k_out,
                  tile, tiles_x):
     sref = np.empty(STACK4, np.int32)
@@ -251,13 +253,13 @@ NP = PACKET_W * PACKET_H
 _MARGIN = 0.05                 # pixels the packet frustum is widened by, against rounding
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _direction(s, u, f, a, b):
     """The (unnormalised) camera ray direction f + a s + b u."""
     return (f[0] + a * s[0] + b * u[0], f[1] + a * s[1] + b * u[1], f[2] + a * s[2] + b * u[2])
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz):
     """Row ``j`` of ``planes``: the normal of the plane through the eye spanned
     by directions a and b, turned towards direction m."""
@@ -269,7 +271,7 @@ def _plane(planes, j, ax, ay, az, bx, by, bz, mx, my, mz):
     planes[j, 0], planes[j, 1], planes[j, 2] = nx, ny, nz
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _frustum_planes(s, u, f, tan_y, aspect, width, height, x0, y0, x1, y1, planes):
     """The inward normals (4, 3) of the four side planes of the pyramid from
     the eye that holds every ray through pixel centres ``x0..x1, y0..y1``
@@ -299,8 +301,15 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
     the inward normal ``n`` has ``n . (corner - eye) >= 0``) and nearer to
     ``eye`` than ``sqrt(far2)``. ``out[0:4]`` gets each child's squared
     distance from the eye (no unit-speed ray from the eye reaches the box
-    sooner); returns the bit mask of the children kept. All float32:
-    ``planes`` (4, 3), ``eye`` (3,), ``out`` (4,)."""
+    sooner); returns the bit mask of the children kept. All float32 and
+    C-contiguous: ``wide`` (M, 32), ``planes`` (4, 3), ``eye`` (3,), ``out``
+    (4,); ``node`` an integer, ``far2`` float32. Other types are refused when
+    the caller is compiled (TypingError)."""
+    for what, ty, nd in (("wide", wide, 2), ("planes", planes, 2), ("eye", eye, 1),
+                         ("out", out, 1)):
+        require_array("_frustum4", what, ty, types.float32, nd)
+    require_scalar("_frustum4", "node", node, types.Integer)
+    require_scalar("_frustum4", "far2", far2, types.float32)
     sig = types.int32(wide, node, planes, eye, far2, out)
 
     def codegen(context, builder, signature, args):
@@ -308,32 +317,25 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
         pl = context.make_array(signature.args[2])(context, builder, args[2])
         ey = context.make_array(signature.args[3])(context, builder, args[3])
         dest = context.make_array(signature.args[5])(context, builder, args[5])
-        i32, i64 = ir.IntType(32), ir.IntType(64)
-        f4 = ir.VectorType(ir.FloatType(), 4)
-        k = args[1]
-        k = builder.sext(k, i64) if k.type.width < 64 else k
-        row = builder.mul(k, ir.Constant(i64, 32))
+        f4 = ir.VectorType(ir.FloatType(), WIDE_LANES)
+        row = builder.mul(ir_i64(builder, args[1]), ir.Constant(I64, WIDE_COLS))
 
         def col(c):                     # the four children's values of column block c
-            p = builder.gep(nodes.data, [builder.add(row, ir.Constant(i64, c))])
-            return builder.load(builder.bitcast(p, f4.as_pointer()), align=4)
+            return ir_load_vector(builder, nodes.data, builder.add(row, ir.Constant(I64, c)), f4)
 
         def splat(x):
             return ir_splat(builder, x, f4)
 
-        def scalar(arr, j):
-            return builder.load(builder.gep(arr.data, [ir.Constant(i64, j)]))
-
-        e = [splat(scalar(ey, a)) for a in range(3)]
+        e = [splat(ir_load(builder, ey.data, a)) for a in range(3)]
         # box corners relative to the eye: exact to one rounding, whatever the scene's offset
-        lo = [builder.fsub(col(4 * a), e[a]) for a in range(3)]
-        hi = [builder.fsub(col(12 + 4 * a), e[a]) for a in range(3)]
-        zero = ir.Constant(f4, [0.0] * 4)
+        lo = [builder.fsub(col(WIDE_LO + WIDE_LANES * a), e[a]) for a in range(3)]
+        hi = [builder.fsub(col(WIDE_HI + WIDE_LANES * a), e[a]) for a in range(3)]
+        zero = ir_vector(f4, 0.0)
         keep = builder.fcmp_ordered("<=", lo[0], hi[0])
         for j in range(4):
             dot = None
             for a in range(3):
-                n = splat(scalar(pl, 3 * j + a))
+                n = splat(ir_load(builder, pl.data, 3 * j + a))
                 far_corner = builder.select(builder.fcmp_ordered(">=", n, zero), hi[a], lo[a])
                 term = builder.fmul(n, far_corner)
                 dot = term if dot is None else builder.fadd(dot, term)
@@ -344,8 +346,8 @@ def _frustum4(typingctx, wide, node, planes, eye, far2, out):
             q2 = builder.fmul(q, q)
             d2 = q2 if d2 is None else builder.fadd(d2, q2)
         keep = builder.and_(keep, builder.fcmp_ordered("<", d2, splat(args[4])))
-        builder.store(d2, builder.bitcast(dest.data, f4.as_pointer()), align=4)
-        return builder.zext(builder.bitcast(keep, ir.IntType(4)), i32)
+        ir_store_vector(builder, d2, dest.data)
+        return ir_lane_mask(builder, keep)
     return sig, codegen
 
 
@@ -354,29 +356,36 @@ def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
     """Triangle ``k`` against all ``NP`` packet rays as ``<NP x float>``
     operations (float32 Moller-Trumbore, no branches): where a ray hits it
     nearer than ``tmax[r]``, ``tmax[r]`` and ``kbest[r]`` take the hit.
-    ``dx, dy, dz, tmax`` float32 and ``kbest`` int32 arrays of ``NP``;
-    LLVM does not vectorise the equivalent loop (the arrays may alias)."""
+    ``tris`` (T, 9) float32, ``dx, dy, dz, tmax`` float32 and ``kbest``
+    int32 arrays of ``NP``, all C-contiguous; ``k`` an integer, ``ox, oy,
+    oz`` float32. Other types are refused when the caller is compiled
+    (TypingError). LLVM does not vectorise the equivalent loop (the arrays
+    may alias)."""
+    require_array("_tri_lanes", "tris", tris, types.float32, 2)
+    for what, ty in (("dx", dx), ("dy", dy), ("dz", dz), ("tmax", tmax)):
+        require_array("_tri_lanes", what, ty, types.float32, 1)
+    require_array("_tri_lanes", "kbest", kbest, types.int32, 1)
+    require_scalar("_tri_lanes", "k", k, types.Integer)
+    for what, ty in (("ox", ox), ("oy", oy), ("oz", oz)):
+        require_scalar("_tri_lanes", what, ty, types.float32)
     sig = types.void(tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest)
 
     def codegen(context, builder, signature, args):
         arr = {i: context.make_array(signature.args[i])(context, builder, args[i])
                for i in (0, 5, 6, 7, 8, 9)}
-        i32, i64 = ir.IntType(32), ir.IntType(64)
-        f32 = ir.FloatType()
-        fv, iv = ir.VectorType(f32, NP), ir.VectorType(i32, NP)
-        kk = args[1]
-        kk = builder.sext(kk, i64) if kk.type.width < 64 else kk
-        row = builder.mul(kk, ir.Constant(i64, 9))
-
-        def tri(j):                     # a scalar of the triangle, on every lane
-            x = builder.load(builder.gep(arr[0].data, [builder.add(row, ir.Constant(i64, j))]))
-            return splat(x, fv)
+        i32 = ir.IntType(32)
+        fv, iv = ir.VectorType(ir.FloatType(), NP), ir.VectorType(i32, NP)
+        kk = ir_i64(builder, args[1])
+        row = builder.mul(kk, ir.Constant(I64, TRI_COLS))
 
         def splat(x, vt):
             return ir_splat(builder, x, vt)
 
+        def tri(j):                     # a scalar of the triangle, on every lane
+            return splat(ir_load(builder, arr[0].data, builder.add(row, ir.Constant(I64, j))), fv)
+
         def vec(i, vt):
-            return builder.load(builder.bitcast(arr[i].data, vt.as_pointer()), align=4)
+            return ir_load_vector(builder, arr[i].data, 0, vt)
 
         def mul(a, b):
             return builder.fmul(a, b)
@@ -390,47 +399,45 @@ def _tri_lanes(typingctx, tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest):
         def dot(ax, ay, az, bx, by, bz):
             return add(add(mul(ax, bx), mul(ay, by)), mul(az, bz))
 
+        def cross(ax, ay, az, bx, by, bz):
+            return (sub(mul(ay, bz), mul(az, by)), sub(mul(az, bx), mul(ax, bz)),
+                    sub(mul(ax, by), mul(ay, bx)))
+
         v0x, v0y, v0z = tri(0), tri(1), tri(2)
         e1x, e1y, e1z = tri(3), tri(4), tri(5)
         e2x, e2y, e2z = tri(6), tri(7), tri(8)
         dx, dy, dz = vec(5, fv), vec(6, fv), vec(7, fv)
         tmax, kbest = vec(8, fv), vec(9, iv)
-        def cross(ax, ay, az, bx, by, bz):
-            return (sub(mul(ay, bz), mul(az, by)), sub(mul(az, bx), mul(ax, bz)),
-                    sub(mul(ax, by), mul(ay, bx)))
-
         sx, sy, sz = (sub(splat(args[2], fv), v0x), sub(splat(args[3], fv), v0y),
                       sub(splat(args[4], fv), v0z))
         px, py, pz = cross(dx, dy, dz, e2x, e2y, e2z)
         qx, qy, qz = cross(sx, sy, sz, e1x, e1y, e1z)
         det = dot(e1x, e1y, e1z, px, py, pz)
-        inv = builder.fdiv(ir.Constant(fv, [1.0] * NP), det)
+        inv = builder.fdiv(ir_vector(fv, 1.0), det)
         u = mul(dot(sx, sy, sz, px, py, pz), inv)
         v = mul(dot(dx, dy, dz, qx, qy, qz), inv)
         t = mul(dot(e2x, e2y, e2z, qx, qy, qz), inv)
-        zero, one = ir.Constant(fv, [0.0] * NP), ir.Constant(fv, [1.0] * NP)
+        zero, one = ir_vector(fv, 0.0), ir_vector(fv, 1.0)
         ok = builder.fcmp_ordered("!=", det, zero)
         for c in (builder.fcmp_ordered(">=", u, zero), builder.fcmp_ordered(">=", v, zero),
                   builder.fcmp_ordered("<=", add(u, v), one), builder.fcmp_ordered(">", t, zero),
                   builder.fcmp_ordered("<", t, tmax)):
             ok = builder.and_(ok, c)
-        builder.store(builder.select(ok, t, tmax), builder.bitcast(arr[8].data, fv.as_pointer()),
-                      align=4)
+        ir_store_vector(builder, builder.select(ok, t, tmax), arr[8].data)
         kv = splat(builder.trunc(kk, i32), iv)
-        builder.store(builder.select(ok, kv, kbest), builder.bitcast(arr[9].data, iv.as_pointer()),
-                      align=4)
+        ir_store_vector(builder, builder.select(ok, kv, kbest), arr[9].data)
         return context.get_dummy_value()
     return sig, codegen
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _packet_leaf(tris, first, cnt, ox, oy, oz, dx, dy, dz, tmax, kbest):
     """Every packet ray against triangles ``first .. first + cnt``."""
     for k in range(first, first + cnt):
         _tri_lanes(tris, k, ox, oy, oz, dx, dy, dz, tmax, kbest)
 
 
-@njit(cache=True, inline="always", fastmath={"nnan", "ninf", "nsz"})
+@kernel(inline=True)
 def _farthest(tmax):
     m = tmax[0]
     for r in range(1, NP):
@@ -438,7 +445,7 @@ def _farthest(tmax):
     return m
 
 
-@njit(cache=True)
+@kernel
 def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height, t_out,
                  k_out, x0, y0, size):
     """The 4 x 4 packets of one ``size`` x ``size`` tile of camera rays."""
@@ -505,7 +512,7 @@ def _packet_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                     k_out[y, x] = order[k] if k >= 0 else -1
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def _cast_camera_packets(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, height,
                          t_out, k_out):
     """Camera rays in 4 x 4 frustum packets on the 4-wide BVH, 16 x 16 tiles."""

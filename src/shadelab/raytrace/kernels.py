@@ -19,52 +19,10 @@ import math
 import os
 
 import numpy as np
-from numba import carray, njit, prange, types
-from numba.extending import intrinsic
+from numba import prange
 
+from ..jit import borrowed, inlined_copy, kernel
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
-
-
-def _drop_stale_cache():
-    """Numba's on-disk cache checks only the source file of the cached
-    function, but these kernels compile in code from other modules (the
-    lighting model, the BVH). Drop this package's cached kernels when any of
-    those sources changed since they were cached."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    deps = [os.path.join(here, "..", "lighting", n) for n in ("kernels.py", "packing.py")]
-    deps += [os.path.join(here, n) for n in ("bvh.py", "optics.py", "compile.py", "kernels.py")]
-    h = hashlib.sha1()
-    for path in deps:
-        try:
-            with open(path, "rb") as f:
-                h.update(f.read())
-        except OSError:
-            return
-    cache = os.path.join(here, "__pycache__")
-    stamp = os.path.join(cache, "raytrace-deps.sha1")
-    try:
-        with open(stamp) as f:
-            if f.read() == h.hexdigest():
-                return
-    except OSError:
-        pass
-    try:
-        for name in os.listdir(cache):
-            if name.startswith(("kernels.", "caster.")) and name.endswith((".nbi", ".nbc")):
-                os.remove(os.path.join(cache, name))
-        with open(stamp, "w") as f:
-            f.write(h.hexdigest())
-    except OSError:
-        pass
-
-
-if not os.environ.get("NUMBA_CACHE_DIR"):
-    _drop_stale_cache()
-
-# The illumination model itself, compiled into the tracing kernel (Numba
-# inlines it there, so the per-hit call passes no arrays): the same function,
-# shadelab.lighting.kernels.shade_point, not a copy of its maths.
-_shade = njit(inline="always")(shade_point.py_func)
 from ..lighting.packing import (
     ATM_COLOR,
     ATM_MODE,
@@ -123,8 +81,53 @@ from .compile import (
 )
 from .optics import fresnel_dielectric, reflect, refract, schlick
 
+
+def _drop_stale_cache():
+    """Numba's on-disk cache checks only the source file of the cached
+    function, but these kernels compile in code from other modules (the
+    lighting model, the BVH). Drop this package's cached kernels when any of
+    those sources changed since they were cached."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    deps = [os.path.join(here, "..", "lighting", n) for n in ("kernels.py", "packing.py")]
+    deps.append(os.path.join(here, "..", "jit.py"))
+    deps += [os.path.join(here, n) for n in ("bvh.py", "optics.py", "compile.py", "kernels.py")]
+    h = hashlib.sha1()
+    for path in deps:
+        try:
+            with open(path, "rb") as f:
+                h.update(f.read())
+        except OSError:
+            return
+    cache = os.path.join(here, "__pycache__")
+    stamp = os.path.join(cache, "raytrace-deps.sha1")
+    try:
+        with open(stamp) as f:
+            if f.read() == h.hexdigest():
+                return
+    except OSError:
+        pass
+    try:
+        for name in os.listdir(cache):
+            if name.startswith(("kernels.", "caster.")) and name.endswith((".nbi", ".nbc")):
+                os.remove(os.path.join(cache, name))
+        with open(stamp, "w") as f:
+            f.write(h.hexdigest())
+    except OSError:
+        pass
+
+
+
+if not os.environ.get("NUMBA_CACHE_DIR"):
+    _drop_stale_cache()
+
+# The illumination model itself, compiled into the tracing kernel (Numba
+# inlines it there, so the per-hit call passes no arrays): the same function,
+# shadelab.lighting.kernels.shade_point, not a copy of its maths.
+_shade = inlined_copy(shade_point)
+
 # camera array
-C_EYE, C_S, C_U, C_F, C_TAN, C_ASPECT, C_ORTHO, C_HALF_H, C_NEAR, C_FAR = 0, 3, 6, 9, 12, 13, 14, 15, 16, 17
+(C_EYE, C_S, C_U, C_F, C_TAN, C_ASPECT, C_ORTHO, C_HALF_H, C_NEAR, C_FAR) = (
+    0, 3, 6, 9, 12, 13, 14, 15, 16, 17)
 CAM_WIDTH = 18
 # options array
 (O_MAX_DEPTH, O_THRESHOLD, O_SHADOWS, O_AA, O_JITTER, O_SEED, O_EPS, O_BG, O_LIGHT_JITTER) = (
@@ -135,14 +138,14 @@ TILE = 16
 
 
 # ----------------------------------------------------------------------------- random numbers
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _mix(z):
     z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
     z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
     return z ^ (z >> np.uint64(31))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _rand(state):
     """splitmix64: a uniform float in [0, 1) from a one-element uint64 state."""
     z = state[0] + np.uint64(0x9E3779B97F4A7C15)
@@ -150,23 +153,25 @@ def _rand(state):
     return float(_mix(z) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _seed(state, seed, index):
     state[0] = _mix(np.uint64(seed) * np.uint64(0x9E3779B97F4A7C15) + np.uint64(index))
 
 
 # ----------------------------------------------------------------------------- analytic shapes
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _plane_t(prims, k, ox, oy, oz, dx, dy, dz):
     nx, ny, nz = prims[k, P_N], prims[k, P_N + 1], prims[k, P_N + 2]
     den = dx * nx + dy * ny + dz * nz
     if den == 0.0:
         return np.inf, 0.0, 0.0, 0.0
-    t = ((prims[k, P_C] - ox) * nx + (prims[k, P_C + 1] - oy) * ny + (prims[k, P_C + 2] - oz) * nz) / den
-    return t, ox + t * dx - prims[k, P_C], oy + t * dy - prims[k, P_C + 1], oz + t * dz - prims[k, P_C + 2]
+    t = ((prims[k, P_C] - ox) * nx + (prims[k, P_C + 1] - oy) * ny
+         + (prims[k, P_C + 2] - oz) * nz) / den
+    return (t, ox + t * dx - prims[k, P_C], oy + t * dy - prims[k, P_C + 1],
+            oz + t * dz - prims[k, P_C + 2])
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def prim_hit(prims, k, ox, oy, oz, dx, dy, dz, tmin, tmax, second):
     """Distance to analytic shape ``k`` within (tmin, tmax), inf for a miss.
     ``second``: for a sphere, the far root instead of the first valid one."""
@@ -204,7 +209,7 @@ def prim_hit(prims, k, ox, oy, oz, dx, dy, dz, tmin, tmax, second):
     return t
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _prim_material(prims, k, px, py, pz, front):
     """Material row at a point of shape ``k`` (checker parity), front or back."""
     if prims[k, P_CHECKER] != 0.0:
@@ -216,7 +221,7 @@ def _prim_material(prims, k, px, py, pz, front):
     return int(prims[k, P_MAT] if front else prims[k, P_MAT_BACK])
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
     """Nearest hit: ``(t, kind, index, u, v)``, kind 0 none, 1 analytic shape, 2 triangle."""
     best = tmax
@@ -232,7 +237,7 @@ def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stac
     return best, kind, idx, 0.0, 0.0
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack):
     """What reaches along a shadow feeler from o to distance tmax: the product
     of the transmission of every surface crossed (0 for an opaque one)."""
@@ -261,7 +266,7 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
 
 
 # ----------------------------------------------------------------------------- area lights
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _concentric(a, b):
     """Shirley-Chiu: the square [-1, 1]^2 onto the unit disc, area preserving."""
     if a == 0.0 and b == 0.0:
@@ -275,7 +280,7 @@ def _concentric(a, b):
     return r * math.cos(phi), r * math.sin(phi)
 
 
-@njit(cache=True)
+@kernel
 def place_area_samples(area, lights, px, py, pz, state, jitter):
     """Move each area light's sample rows in ``lights`` to stratified points
     on the light (jittered within their cells when ``jitter``)."""
@@ -322,7 +327,7 @@ def place_area_samples(area, lights, px, py, pz, state, jitter):
 
 
 # ----------------------------------------------------------------------------- one sample
-@njit(cache=True)
+@kernel
 def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
     """Weights and direction of the secondary rays at a hit.
 
@@ -364,7 +369,7 @@ def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
     return has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx, ty, tz
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     """Colour of one camera ray, and its eye-plane depth (inf for a miss).
 
@@ -541,7 +546,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     return cr, cg, cb, z_depth
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def camera_ray(cam, x, y, width, height):
     """Origin, unit direction and the (tmin, tmax) of the near/far planes for
     the image point (x, y) in pixels (x right, y down, pixel centres at +0.5)."""
@@ -565,26 +570,7 @@ def camera_ray(cam, x, y, width, height):
     return cam[C_EYE], cam[C_EYE + 1], cam[C_EYE + 2], dx, dy, dz, cam[C_NEAR] / df, cam[C_FAR] / df
 
 
-@intrinsic
-def _address_as_pointer(typingctx, address, like):
-    """The integer ``address`` as a pointer to ``like``'s element type."""
-    sig = types.CPointer(like.dtype)(address, like)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
-
-
-@njit(cache=True, inline="always")
-def borrowed(a):
-    """A view of ``a`` without a reference count (Numba's ``carray`` over its
-    data). Passing it to a function costs no atomic increment and decrement,
-    which for arrays passed per ray costs more than the ray itself. Only for
-    use while ``a`` is alive."""
-    return carray(_address_as_pointer(a.ctypes.data, a), a.shape)
-
-
-@njit(cache=True)
+@kernel
 def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
                materials, rtm, lights, area, model, atm, opt, color, zbuf, counts):
     """One tile: every pixel's samples traced, averaged into ``color`` and ``zbuf``."""
@@ -644,7 +630,7 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
     counts[1] += cnt[1]
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def render_tiles(width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
                  materials, rtm, lights, area, model, atm, opt, stride, color, zbuf, tile_counts):
     """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
@@ -658,7 +644,7 @@ def render_tiles(width, height, cam, prims, nodes, ints, tris, corners, tri_mat,
         tile = (k * stride) % n_tiles
         counts = np.zeros(2, np.int64)
         trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,
-                   ints, tris, corners, tri_mat, tri_trans, materials, rtm, lights, area, model, atm,
-                   opt, color, zbuf, counts)
+                   ints, tris, corners, tri_mat, tri_trans, materials, rtm, lights, area, model,
+                   atm, opt, color, zbuf, counts)
         tile_counts[tile, 0] = counts[0]
         tile_counts[tile, 1] = counts[1]

@@ -13,19 +13,19 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from ..jit import kernel
 
 __all__ = ["critical_angle", "fresnel_dielectric", "reflect", "refract", "schlick"]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def reflect(dx, dy, dz, nx, ny, nz):
     """``R = d - 2 (d . n) n``: the mirror direction."""
     k = 2.0 * (dx * nx + dy * ny + dz * nz)
     return dx - k * nx, dy - k * ny, dz - k * nz
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def refract(dx, dy, dz, nx, ny, nz, eta):
     """Snell's law ``n_1 sin(theta_1) = n_2 sin(theta_2)`` in vector form.
 
@@ -42,7 +42,7 @@ def refract(dx, dy, dz, nx, ny, nz, eta):
     return True, eta * dx + k * nx, eta * dy + k * ny, eta * dz + k * nz
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def fresnel_dielectric(cos1, eta):
     """Unpolarised Fresnel reflectance of a smooth dielectric boundary:
     the mean of ``R_s`` and ``R_p`` (1 under total internal reflection)."""
@@ -56,7 +56,7 @@ def fresnel_dielectric(cos1, eta):
     return 0.5 * (rs * rs + rp * rp)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def schlick(cos1, f0):
     """Schlick's approximation ``F0 + (1 - F0) (1 - cos)^5``: a reflectance
     ``f0`` at normal incidence rising to 1 at grazing."""

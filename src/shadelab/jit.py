@@ -1,0 +1,208 @@
+"""The one Numba policy of shadelab's kernels, and the low-level helpers they share.
+
+Every compiled function is declared with :func:`kernel`::
+
+    @kernel                                  # a plain kernel
+    @kernel(parallel=True)                   # its loop is a prange over large work
+    @kernel(inline=True)                     # Numba inlines it into its callers
+    @kernel(inline="llvm")                   # LLVM inlines it into its callers
+
+Why these choices:
+
+* ``cache=True`` always: a kernel is compiled once per machine, not once per
+  process (tens of seconds for the tracing kernels).
+* ``error_model="numpy"`` everywhere: a float division by zero gives inf or
+  nan (and an integer one 0), as NumPy does, instead of raising
+  ZeroDivisionError. An inlined function is compiled with its caller's
+  flags, so with two error models in one package the same function would
+  raise in one caller and return inf in another; with one model it behaves
+  the same in all of them. (It also spares each division its check.)
+* ``parallel=True`` only for a kernel whose ``prange`` covers large work (an
+  image, all ray or patch pairs): waking Numba's thread pool costs
+  milliseconds on a busy machine, more than a small call's work.
+* ``inline``: ``True`` copies the function's Numba IR into each caller
+  before typing. The caller then sees through the tuples and arrays it
+  passes (no reference counting per call, which for arrays passed per ray
+  costs more than the ray), but the body is typed again in every caller and
+  takes the caller's flags: ``fastmath`` on such a function would have no
+  effect, so :func:`kernel` refuses the pair. ``"llvm"`` (Numba's
+  ``forceinline``) compiles the function once, with its own flags, and has
+  LLVM inline the machine IR: cheaper to compile for a big function called
+  from many places, at the price of the calling convention's reference
+  counts on arrays. The tracing kernels use ``True`` for the per-ray
+  functions, which is what their speed was measured with.
+
+Numba's cache key holds a function's bytecode, not its flags: after a change
+to this policy, delete the ``__pycache__`` folders of the packages that use
+it, or their kernels keep the old flags.
+
+The helpers: :func:`borrowed` (an array view without reference counting),
+the typing-time checks of hand-written intrinsics (:func:`require_array`,
+:func:`require_scalar`) and builders of LLVM IR for SIMD intrinsics over
+``<N x float>`` vectors (``ir_*``).
+"""
+
+from __future__ import annotations
+
+import numba
+from llvmlite import ir
+from numba import carray, types
+from numba.core.errors import TypingError
+from numba.extending import intrinsic
+
+__all__ = ["ERROR_MODEL", "TypingError", "borrowed", "inlined_copy", "ir_i64", "ir_lane_mask",
+           "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
+           "ir_vector", "kernel", "require_array", "require_scalar"]
+
+ERROR_MODEL = "numpy"
+_INLINE = (False, True, "llvm")
+
+
+def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model=ERROR_MODEL):
+    """``numba.njit`` with the package's policy (module docstring): always
+    cached, NumPy's error model unless told otherwise.
+
+    ``parallel``: compile ``prange`` loops for the thread pool; ``fastmath``:
+    as ``numba.njit`` (True or a set of LLVM flags); ``inline``: False, True
+    (Numba IR inlining) or ``"llvm"`` (LLVM ``alwaysinline``). Usable bare
+    (``@kernel``) or with options (``@kernel(parallel=True)``). Raises
+    ValueError for an unknown ``inline`` or ``error_model``, and for
+    ``fastmath`` or another error model on an IR-inlined function, whose
+    flags are its callers'."""
+    if inline not in _INLINE:
+        raise ValueError(f"kernel: inline: expected one of {_INLINE}, got {inline!r}")
+    if error_model not in ("numpy", "python"):
+        raise ValueError(f"kernel: error_model: expected 'numpy' or 'python', got {error_model!r}")
+    if inline is True and (fastmath or error_model != ERROR_MODEL):
+        raise ValueError("kernel: an IR-inlined function (inline=True) is compiled with its "
+                         "callers' flags: set fastmath and error_model on the callers, or use "
+                         "inline='llvm'")
+    opts = dict(cache=True, error_model=error_model)
+    if parallel:
+        opts["parallel"] = True
+    if fastmath:
+        opts["fastmath"] = fastmath
+    if inline is True:
+        opts["inline"] = "always"
+    elif inline == "llvm":
+        opts["forceinline"] = True
+    wrap = numba.njit(**opts)
+    return wrap if fn is None else wrap(fn)
+
+
+def inlined_copy(dispatcher):
+    """An IR-inlined copy of the compiled function ``dispatcher`` (a Numba
+    dispatcher) for use inside other kernels, so that its per-call arrays
+    are seen through. Not cached: its cache file would be the original's."""
+    return numba.njit(inline="always", error_model=ERROR_MODEL)(dispatcher.py_func)
+
+
+# ----------------------------------------------------------------------------- typing-time checks
+def require_array(where, what, ty, dtype, ndim, layout="C"):
+    """Raise TypingError unless Numba type ``ty`` is an ``ndim``-d array of
+    ``dtype`` (a Numba scalar type) with ``layout`` ('C': C-contiguous).
+    ``where``, ``what``: the function and argument named in the message."""
+    if (not isinstance(ty, types.Array) or ty.dtype != dtype or ty.ndim != ndim
+            or ty.layout != layout):
+        raise TypingError(f"{where}: {what}: expected a C-contiguous {ndim}-d {dtype} array, "
+                          f"got {ty}")
+
+
+def require_scalar(where, what, ty, kind):
+    """Raise TypingError unless Numba type ``ty`` is ``kind``: a Numba scalar
+    type (``types.float32``) or a class of them (``types.Integer``)."""
+    ok = isinstance(ty, kind) if isinstance(kind, type) else ty == kind
+    if not ok:
+        name = kind.__name__ if isinstance(kind, type) else str(kind)
+        raise TypingError(f"{where}: {what}: expected {name}, got {ty}")
+
+
+# ----------------------------------------------------------------------------- borrowed views
+@intrinsic
+def _address_as_pointer(typingctx, address, like):
+    """The integer ``address`` as a pointer to ``like``'s element type;
+    ``like`` must be C-contiguous (the view made from the pointer has no
+    strides)."""
+    if not isinstance(like, types.Array) or like.layout != "C":
+        raise TypingError(f"borrowed: expected a C-contiguous array, got {like} (a transposed "
+                          "or strided view would be read as if it were contiguous; pass "
+                          "np.ascontiguousarray(a))")
+    sig = types.CPointer(like.dtype)(address, like)
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+    return sig, codegen
+
+
+@kernel(inline=True)
+def borrowed(a):
+    """A view of the C-contiguous array ``a`` (any shape and dtype) without
+    a reference count (Numba's ``carray`` over its data). Passing it to a
+    function costs no atomic increment and decrement, which for arrays
+    passed per ray costs more than the ray itself. Only for use while ``a``
+    is alive. Any other layout is refused when the caller is compiled
+    (TypingError)."""
+    return carray(_address_as_pointer(a.ctypes.data, a), a.shape)
+
+
+# ----------------------------------------------------------------------------- LLVM IR builders
+I32 = ir.IntType(32)
+I64 = ir.IntType(64)
+
+
+def ir_i64(builder, v):
+    """The integer value ``v`` sign-extended to i64 (an array index)."""
+    return builder.sext(v, I64) if v.type.width < 64 else v
+
+
+def ir_vector(vt, value):
+    """The constant ``value`` on every lane of vector type ``vt``."""
+    return ir.Constant(vt, [value] * vt.count)
+
+
+def ir_splat(builder, x, vt):
+    """The scalar ``x`` on every lane of vector type ``vt``."""
+    v = builder.insert_element(ir.Constant(vt, ir.Undefined), x, ir.Constant(I32, 0))
+    return builder.shuffle_vector(v, ir.Constant(vt, ir.Undefined),
+                                  ir.Constant(ir.VectorType(I32, vt.count), [0] * vt.count))
+
+
+def ir_min(builder, a, b):
+    """Lane-wise ``a if a < b else b`` (b where either is nan)."""
+    return builder.select(builder.fcmp_ordered("<", a, b), a, b)
+
+
+def ir_max(builder, a, b):
+    """Lane-wise ``a if a > b else b`` (b where either is nan)."""
+    return builder.select(builder.fcmp_ordered(">", a, b), a, b)
+
+
+def ir_load(builder, ptr, index):
+    """The scalar at element ``index`` (a Python int or an i64) of ``ptr``."""
+    if isinstance(index, int):
+        index = ir.Constant(I64, index)
+    return builder.load(builder.gep(ptr, [index]))
+
+
+def ir_load_vector(builder, ptr, index, vt):
+    """``vt.count`` consecutive elements from element ``index`` (a Python int
+    or an i64) of ``ptr``, as one vector load (element-aligned)."""
+    if isinstance(index, int):
+        index = ir.Constant(I64, index)
+    p = builder.gep(ptr, [index])
+    return builder.load(builder.bitcast(p, vt.as_pointer()), align=_align(vt))
+
+
+def ir_store_vector(builder, value, ptr):
+    """Store the vector ``value`` to the consecutive elements at ``ptr``."""
+    builder.store(value, builder.bitcast(ptr, value.type.as_pointer()), align=_align(value.type))
+
+
+def ir_lane_mask(builder, cond):
+    """A ``<N x i1>`` condition as an i32 bit mask (bit j: lane j)."""
+    return builder.zext(builder.bitcast(cond, ir.IntType(cond.type.count)), I32)
+
+
+def _align(vt):
+    e = vt.element
+    return e.width // 8 if isinstance(e, ir.IntType) else (8 if isinstance(e, ir.DoubleType) else 4)
