@@ -58,6 +58,7 @@ def test_kernel_llvm_inline_compiles():
 
 @pytest.mark.parametrize("opts", [dict(inline=True, fastmath=True),
                                   dict(inline=True, error_model="python"),
+                                  dict(inline=True, parallel=True),
                                   dict(inline="always"), dict(error_model="nan")])
 def test_kernel_refuses_flags_without_effect(opts):
     with pytest.raises(ValueError, match="kernel"):

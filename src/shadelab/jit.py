@@ -24,8 +24,8 @@ Why these choices:
   before typing. The caller then sees through the tuples and arrays it
   passes (no reference counting per call, which for arrays passed per ray
   costs more than the ray), but the body is typed again in every caller and
-  takes the caller's flags: ``fastmath`` on such a function would have no
-  effect, so :func:`kernel` refuses the pair. ``"llvm"`` (Numba's
+  takes the caller's flags: ``fastmath`` or ``parallel`` on such a function
+  would have no effect, so :func:`kernel` refuses them. ``"llvm"`` (Numba's
   ``forceinline``) compiles the function once, with its own flags, and has
   LLVM inline the machine IR: cheaper to compile for a big function called
   from many places, at the price of the calling convention's reference
@@ -67,16 +67,16 @@ def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model
     (Numba IR inlining) or ``"llvm"`` (LLVM ``alwaysinline``). Usable bare
     (``@kernel``) or with options (``@kernel(parallel=True)``). Raises
     ValueError for an unknown ``inline`` or ``error_model``, and for
-    ``fastmath`` or another error model on an IR-inlined function, whose
-    flags are its callers'."""
+    ``fastmath``, ``parallel`` or another error model on an IR-inlined
+    function, whose flags are its callers'."""
     if inline not in _INLINE:
         raise ValueError(f"kernel: inline: expected one of {_INLINE}, got {inline!r}")
     if error_model not in ("numpy", "python"):
         raise ValueError(f"kernel: error_model: expected 'numpy' or 'python', got {error_model!r}")
-    if inline is True and (fastmath or error_model != ERROR_MODEL):
+    if inline is True and (fastmath or parallel or error_model != ERROR_MODEL):
         raise ValueError("kernel: an IR-inlined function (inline=True) is compiled with its "
-                         "callers' flags: set fastmath and error_model on the callers, or use "
-                         "inline='llvm'")
+                         "callers' flags: set fastmath, parallel and error_model on the "
+                         "callers, or use inline='llvm'")
     opts = dict(cache=True, error_model=error_model)
     if parallel:
         opts["parallel"] = True

@@ -11,7 +11,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
+
+from ..jit import kernel
 
 __all__ = [
     "RGB_to_HSV",
@@ -23,7 +25,7 @@ __all__ = [
 ]
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _hue(r, g, b, maxc, delta):
     rc = (maxc - r) / delta
     gc = (maxc - g) / delta
@@ -42,12 +44,12 @@ def _hue(r, g, b, maxc, delta):
     return hue
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _finite3(a, b, c):
     return math.isfinite(a) and math.isfinite(b) and math.isfinite(c)
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def RGB_to_HSV(RGB, out):
     """(N, 3) RGB -> out (N, 3) HSV, H in degrees."""
     for n in prange(RGB.shape[0]):
@@ -73,7 +75,7 @@ def RGB_to_HSV(RGB, out):
         out[n, 2] = maxc
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def HSV_to_RGB(HSV, out):
     """(N, 3) HSV, H in degrees (any value, taken mod 360) -> out (N, 3) RGB."""
     for n in prange(HSV.shape[0]):
@@ -110,7 +112,7 @@ def HSV_to_RGB(HSV, out):
         out[n, 2] = b
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def RGB_to_HLS(RGB, out):
     """(N, 3) RGB -> out (N, 3) HLS, H in degrees."""
     for n in prange(RGB.shape[0]):
@@ -142,7 +144,7 @@ def RGB_to_HLS(RGB, out):
         out[n, 2] = s
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _hls_channel(m1, m2, hue):
     hue = hue - math.floor(hue)
     if hue < 1.0 / 6.0:
@@ -154,7 +156,7 @@ def _hls_channel(m1, m2, hue):
     return m1
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def HLS_to_RGB(HLS, out):
     """(N, 3) HLS, H in degrees (any value, taken mod 360) -> out (N, 3) RGB."""
     for n in prange(HLS.shape[0]):
@@ -178,7 +180,7 @@ def HLS_to_RGB(HLS, out):
         out[n, 2] = _hls_channel(m1, m2, h - 1.0 / 3.0)
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def apply_matrix3(a, matrix, out):
     """(N, 3) a, (3, 3) matrix -> out (N, 3) = matrix @ a[n]."""
     m00, m01, m02 = matrix[0, 0], matrix[0, 1], matrix[0, 2]
@@ -193,7 +195,7 @@ def apply_matrix3(a, matrix, out):
         out[n, 2] = m20 * x + m21 * y + m22 * z
 
 
-@njit(cache=True, parallel=True)
+@kernel(parallel=True)
 def weighted_sums(values, weights, out):
     """(N, n) spectra, (n, 3) float64 weights -> out (N, 3) float64 = values @ weights."""
     count = values.shape[1]

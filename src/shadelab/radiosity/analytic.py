@@ -34,8 +34,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from .geometry import MAXV, clip_polygon, newell
 
 __all__ = [
@@ -69,7 +70,7 @@ _WG = np.array([0.129484966168869693270611432679082, 0.2797053914892766679014677
 # point to polygon
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@kernel
 def edge_sum(x0, x1, x2, n0, n1, n2, q, m):
     """Lambert's edge sum from the point x (normal n) over the polygon ``q[:m]``,
     already clipped to x's hemisphere: the point-to-polygon form factor."""
@@ -90,7 +91,7 @@ def edge_sum(x0, x1, x2, n0, n1, n2, q, m):
     return max(0.0, f)
 
 
-@njit(cache=True)
+@kernel
 def point_polygon_xyz(x0, x1, x2, n0, n1, n2, poly, nv, buf):
     """:func:`point_polygon` on scalars, with a scratch ``buf`` (MAXV, 3): no
     allocation, for inner loops."""
@@ -108,7 +109,7 @@ def point_polygon_xyz(x0, x1, x2, n0, n1, n2, poly, nv, buf):
     return edge_sum(x0, x1, x2, n0, n1, n2, buf, m)
 
 
-@njit(cache=True)
+@kernel
 def point_polygon(x, n, poly, nv):
     """Form factor from a differential area at ``x`` with unit normal ``n`` to the
     planar polygon ``poly[:nv]`` (counter-clockwise about its front normal).
@@ -120,7 +121,7 @@ def point_polygon(x, n, poly, nv):
     return point_polygon_xyz(x[0], x[1], x[2], n[0], n[1], n[2], poly, nv, buf)
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _point_polygon_many(X, N, polys, nvs, out):
     for i in prange(X.shape[0]):
         out[i] = point_polygon(X[i], N[i], polys[i], nvs[i])
@@ -144,7 +145,7 @@ def point_polygon_many(X, N, polys, nverts=None):
 # polygon to polygon: edge-pair integrals of ln r
 # --------------------------------------------------------------------------
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _inner(u, h):
     """d Psi / du = \\int ln sqrt(u^2 + h^2) du = u ln r - u + h atan(u / h)."""
     if h > 0.0:
@@ -154,7 +155,7 @@ def _inner(u, h):
     return u * math.log(abs(u)) - u
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _psi(u, h):
     """Psi with Psi'' = ln sqrt(u^2 + h^2):
     (u^2 - h^2)/4 ln(u^2 + h^2) - 3u^2/4 + h u atan(u / h)."""
@@ -167,7 +168,7 @@ def _psi(u, h):
     return t
 
 
-@njit(cache=True)
+@kernel
 def _skew_outer(ax, ay, az, ex, ey, ez, bx, by, bz, fx, fy, fz, lb, s):
     """Inner integral over edge b (start b, unit direction f, length lb) of ln r
     at the point a + s e of edge a."""
@@ -180,7 +181,7 @@ def _skew_outer(ax, ay, az, ex, ey, ez, bx, by, bz, fx, fy, fz, lb, s):
     return _inner(lb - t0, h) - _inner(-t0, h)
 
 
-@njit(cache=True)
+@kernel
 def _gk15(ax, ay, az, ex, ey, ez, bx, by, bz, fx, fy, fz, lb, lo, hi):
     c = 0.5 * (lo + hi)
     hw = 0.5 * (hi - lo)
@@ -197,7 +198,7 @@ def _gk15(ax, ay, az, ex, ey, ez, bx, by, bz, fx, fy, fz, lb, lo, hi):
     return resk * hw, abs((resk - resg) * hw)
 
 
-@njit(cache=True)
+@kernel
 def edge_pair(a0, a1, b0, b1, tol):
     """\\int_a \\int_b ln r dx_a . dx_b for two segments (scaled units)."""
     ex, ey, ez = a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]
@@ -242,7 +243,7 @@ def edge_pair(a0, a1, b0, b1, tol):
     return c * total
 
 
-@njit(cache=True)
+@kernel
 def polygon_polygon(pi, nvi, pj, nvj, tol=1e-13):
     """Form factor F_ij from polygon ``pi[:nvi]`` to polygon ``pj[:nvj]`` (both
     planar, convex, counter-clockwise about their front normals), unoccluded.
@@ -292,7 +293,7 @@ def polygon_polygon(pi, nvi, pj, nvj, tol=1e-13):
     return max(0.0, f)
 
 
-@njit(cache=True)
+@kernel
 def _row_upper(verts, nv, area, F, i):
     n = verts.shape[0]
     for j in range(i + 1, n):
@@ -302,7 +303,7 @@ def _row_upper(verts, nv, area, F, i):
             F[j, i] = f * area[i] / area[j]       # the same contour integral: reciprocity
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _matrix(verts, nv, area, F, lo, hi):
     n = verts.shape[0]
     for r in prange(lo, hi):              # rows r and n-1-r together: balanced work

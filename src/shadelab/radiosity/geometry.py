@@ -10,17 +10,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from ..jit import kernel
 
 MAXV = 8          # a quad clipped by one plane has at most 5 vertices
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def dot3(ax, ay, az, bx, by, bz):
     return ax * bx + ay * by + az * bz
 
 
-@njit(cache=True)
+@kernel
 def newell(poly, nv):
     """Vector area of a polygon (its unit normal times its area) as a tuple."""
     nx = ny = nz = 0.0
@@ -32,7 +33,7 @@ def newell(poly, nv):
     return 0.5 * nx, 0.5 * ny, 0.5 * nz
 
 
-@njit(cache=True)
+@kernel
 def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
     """Sutherland-Hodgman: the part of ``poly[:nv]`` where ``n . p >= d``
     (points within ``tol`` of the plane count as on it). Writes ``out`` (MAXV, 3)
@@ -57,7 +58,7 @@ def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
     return m
 
 
-@njit(cache=True)
+@kernel
 def bilinear(poly, u, v):
     """The point (u, v) in [0, 1]^2 of the bilinear map of a four-vertex polygon
     (a triangle's repeated last vertex makes it the map onto the triangle)."""
@@ -71,7 +72,7 @@ def bilinear(poly, u, v):
     return out
 
 
-@njit(cache=True)
+@kernel
 def bilinear_jacobian(poly, u, v):
     """|dP/du x dP/dv| of the bilinear map at (u, v): the area density."""
     pu = (1.0 - v) * (poly[1] - poly[0]) + v * (poly[2] - poly[3])

@@ -36,8 +36,9 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from .analytic import edge_sum
 from .geometry import MAXV, clip_polygon
 from .patches import Patches, patch_size_for_count, subdivide
@@ -169,7 +170,7 @@ def build_hierarchy(surfaces, elements: int | None = None, levels: int | None = 
 # kernels
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@kernel
 def _spread_over(poly, n0, n1, n2, fc, front_n, front_p, tol, target, mt):
     """max - min of the point form factor to ``target[:mt]`` (already clipped
     by poly's plane) over five points of ``poly``: ``fc`` at its centroid, and
@@ -196,7 +197,7 @@ def _spread_over(poly, n0, n1, n2, fc, front_n, front_p, tol, target, mt):
     return hi - lo
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
     """For candidate links p <- q: the unoccluded symmetrised transport
     ``G = A_p F_pq`` (the G of :func:`~shadelab.radiosity.point.link_G`);
@@ -245,7 +246,7 @@ def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
             rq[k] = min(1.0, d / fq) if fq > 0.0 else 1.0
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _visibility(lp, lq, verts, nv, nrm, msamp, boxes, planes, tri64, offset, V, cast):
     for k in prange(lp.shape[0]):
         p, q = lp[k], lq[k]
@@ -254,7 +255,7 @@ def _visibility(lp, lq, verts, nv, nrm, msamp, boxes, planes, tri64, offset, V, 
                                         msamp[q], boxes, planes, tri64, offset, idx)
 
 
-@njit(cache=True)
+@kernel
 def _gather_push_pull(lp, lq, lF, B, E, rho, area, parent, child, is_leaf, H, Htot, Bnew):
     """One Jacobi step of gather + push-pull; returns the largest leaf change."""
     N = B.shape[0]
@@ -286,7 +287,7 @@ def _gather_push_pull(lp, lq, lF, B, E, rho, area, parent, child, is_leaf, H, Ht
     return change
 
 
-@njit(cache=True)
+@kernel
 def _pull(B, area, child, is_leaf):
     for k in range(B.shape[0] - 1, -1, -1):
         if not is_leaf[k]:
@@ -298,7 +299,7 @@ def _pull(B, area, child, is_leaf):
                 B[k, c] = s / area[k]
 
 
-@njit(cache=True)
+@kernel
 def _spread(B, child, is_leaf, lo, hi):
     """Smallest and largest leaf radiosity (largest channel) under every node."""
     for k in range(B.shape[0] - 1, -1, -1):

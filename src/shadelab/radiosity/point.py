@@ -18,8 +18,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from .analytic import point_polygon_xyz
 from .geometry import MAXV
 from .visibility import Occluders, blockers, segment_clear
@@ -29,7 +30,7 @@ __all__ = ["OFFSET", "link_G", "link_visibility", "point_form_factors"]
 OFFSET = 2e-5   # sample points sit this fraction of the scene size off their surface
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _sample(poly, m, a):
     """Midpoint a (0 <= a < m*m) of an m x m bilinear grid on a polygon."""
     u = ((a // m) + 0.5) / m
@@ -43,7 +44,7 @@ def _sample(poly, m, a):
             w0 * poly[0, 2] + w1 * poly[1, 2] + w2 * poly[2, 2] + w3 * poly[3, 2])
 
 
-@njit(cache=True)
+@kernel
 def facing_pair(pi, nvi, ni, pj, nvj, nj, tol):
     """Whether some vertex of each polygon lies strictly in front of the other's plane."""
     ok = False
@@ -61,7 +62,7 @@ def facing_pair(pi, nvi, ni, pj, nvj, nj, tol):
     return False
 
 
-@njit(cache=True)
+@kernel
 def straddles(pi, nvi, pj, nj, tol):
     """Whether polygon ``pi`` has vertices strictly on both sides of the plane of
     ``pj`` (normal ``nj``): then one centroid cannot stand for all of it."""
@@ -77,7 +78,7 @@ def straddles(pi, nvi, pj, nj, tol):
     return front and back
 
 
-@njit(cache=True)
+@kernel
 def link_G(pi, nvi, ci, ni, Ai, pj, nvj, cj, nj, Aj, buf):
     """The symmetrised unoccluded transport ``G = A_i F_ij = A_j F_ji``
     (``buf``: scratch (MAXV, 3))."""
@@ -86,7 +87,7 @@ def link_G(pi, nvi, ci, ni, Ai, pj, nvj, cj, nj, Aj, buf):
     return 0.5 * (Ai * fij + Aj * fji)
 
 
-@njit(cache=True)
+@kernel
 def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, boxes, planes, tri64, offset, idx):
     """Visible fraction over ``max(mi^2, mj^2)`` segments between midpoint samples
     (an mi x mi grid on i, mj x mj on j), each end lifted ``offset`` along its
@@ -110,7 +111,7 @@ def link_visibility(pi, nvi, ni, mi, pj, nvj, nj, mj, boxes, planes, tri64, offs
     return clear / k, k
 
 
-@njit(cache=True)
+@kernel
 def _row(i, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, idx, buf):
     n = verts.shape[0]
     tol = 1e-9 * math.sqrt(area[i])
@@ -131,7 +132,7 @@ def _row(i, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis,
             F[j, i] = g / area[j]
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _matrix(verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, lo, hi):
     n = verts.shape[0]
     for r in prange(lo, hi):
@@ -167,7 +168,7 @@ def point_form_factors(patches, occluders: Occluders | None = None, samples: int
     return F
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _column(verts, nv, cen, nrm, poly, pnv, pnrm, m, skip, boxes, planes, tri64, offset, out):
     for j in prange(verts.shape[0]):
         out[j] = 0.0

@@ -24,8 +24,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from ..raytrace.bvh import STACK, closest_hit
 from .point import OFFSET
 from .visibility import Occluders
@@ -43,7 +44,7 @@ def _r4_alpha():
 R4 = _r4_alpha()
 
 
-@njit(cache=True)
+@kernel
 def _rays_from(i, verts, nrm, scale_off, rays, shift, alpha, nodes, ints, tris, order, pnrm, row):
     stack = np.empty(STACK, np.int32)
     tstack = np.empty(STACK, np.float64)
@@ -106,7 +107,7 @@ def _rays_from(i, verts, nrm, scale_off, rays, shift, alpha, nodes, ints, tris, 
             row[j] /= total
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _matrix(verts, nrm, scale_off, rays, shifts, alpha, nodes, ints, tris, order, F, lo, hi):
     for i in prange(lo, hi):
         _rays_from(i, verts, nrm, scale_off, rays, shifts[i], alpha, nodes, ints, tris, order,

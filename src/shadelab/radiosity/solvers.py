@@ -24,7 +24,8 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
+
+from ..jit import kernel
 
 __all__ = [
     "SOLVERS",
@@ -116,7 +117,7 @@ def jacobi(F, rho, E, rounds: int | None = None, tol: float = 1e-10, max_rounds:
                        rounds=kept)
 
 
-@njit(cache=True)
+@kernel
 def _gs_sweep(F, rho, E, B):
     n = B.shape[0]
     change = 0.0
@@ -165,7 +166,7 @@ def ambient_term(rho, area, unshot) -> np.ndarray:
     return (unshot * area[:, None]).sum(axis=0) / area.sum() / (1.0 - rho_avg)
 
 
-@njit(cache=True)
+@kernel
 def _shoot(Fcol, rho, dB_i, B, dB):
     n = B.shape[0]
     for j in range(n):

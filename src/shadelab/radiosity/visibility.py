@@ -17,8 +17,9 @@ the two (:func:`blockers`); the segments are then tested against just those
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from ..raytrace.bvh import STACK, any_hit, build_bvh, closest_hit
 
 __all__ = ["EPS", "Occluders", "blockers", "segment_clear", "segment_visible", "visible_reference"]
@@ -26,7 +27,7 @@ __all__ = ["EPS", "Occluders", "blockers", "segment_clear", "segment_visible", "
 EPS = 1e-6   # segment ends are trimmed by this fraction of the length (self-hits)
 
 
-@njit(cache=True)
+@kernel
 def segment_visible(nodes, ints, tris, trans, px, py, pz, qx, qy, qz, eps, stack):
     """True when nothing blocks the open segment p -> q (its ends trimmed by
     ``eps`` of its length)."""
@@ -35,7 +36,7 @@ def segment_visible(nodes, ints, tris, trans, px, py, pz, qx, qy, qz, eps, stack
     return r > 0.0
 
 
-@njit(cache=True)
+@kernel
 def blockers(pi, nvi, pj, nvj, boxes, planes, margin, idx):
     """The occluder triangles that could cut a segment between the polygons
     ``pi`` and ``pj`` (a conservative shaft test): those whose box meets the
@@ -82,7 +83,7 @@ def blockers(pi, nvi, pj, nvj, boxes, planes, margin, idx):
     return count
 
 
-@njit(cache=True)
+@kernel
 def segment_clear(tri64, idx, count, px, py, pz, qx, qy, qz, eps):
     """Moller-Trumbore of the segment p -> q (ends trimmed by ``eps`` of its
     length) against the triangles ``idx[:count]`` of ``tri64`` (v0, e1, e2)."""
@@ -114,7 +115,7 @@ def segment_clear(tri64, idx, count, px, py, pz, qx, qy, qz, eps):
     return True
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _visible_many(nodes, ints, tris, trans, P, Q, eps, out):
     for i in prange(P.shape[0]):
         stack = np.empty(STACK, np.int32)
@@ -122,7 +123,7 @@ def _visible_many(nodes, ints, tris, trans, P, Q, eps, out):
                                  Q[i, 0], Q[i, 1], Q[i, 2], eps, stack)
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def _first_hit_many(nodes, ints, tris, order, O, D, tmin, tmax, hit, dist):
     for i in prange(O.shape[0]):
         stack = np.empty(STACK, np.int32)

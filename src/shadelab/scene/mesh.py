@@ -13,7 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+
+from ..jit import kernel
 
 __all__ = ["Mesh", "triangulate", "face_normals", "vertex_normals"]
 
@@ -205,7 +206,7 @@ def _repair_normals(n):
     return n
 
 
-@njit(cache=True)
+@kernel
 def _corner_normals(order, starts, ends, corner_face, fn, w, cos_c, out):
     """For the corners around each vertex, the angle-weighted average of the
     face normals within the crease angle of the corner's own face."""
@@ -252,7 +253,7 @@ def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first[:count]], colors, mesh.name)
 
 
-@njit(cache=True)
+@kernel
 def _weld(order, starts, ends, corner_n, new_index, first):
     """Give corners of one vertex with the same normal (to 1e-9) one new vertex;
     first[k] is a corner of new vertex k. Returns the number of new vertices."""
