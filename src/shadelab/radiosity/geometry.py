@@ -8,12 +8,13 @@ any of the contour sums below). Positions are float64 world units.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..jit import kernel
 
 MAXV = 8          # a quad clipped by one plane has at most 5 vertices
 
 
-@njit(cache=True)
+@kernel
 def newell(poly, nv):
     """Vector area of a polygon (its unit normal times its area) as a tuple."""
     nx = ny = nz = 0.0
@@ -25,7 +26,7 @@ def newell(poly, nv):
     return 0.5 * nx, 0.5 * ny, 0.5 * nz
 
 
-@njit(cache=True)
+@kernel
 def clip_polygon(poly, nv, nx, ny, nz, d, tol, out):
     """Sutherland-Hodgman: the part of ``poly[:nv]`` where ``n . p >= d``
     (points within ``tol`` of the plane count as on it). Writes ``out`` (MAXV, 3)
