@@ -19,7 +19,9 @@ says otherwise: the OpenMP layer's threads spin between parallel regions,
 which on a shared 2-core machine made frames 3-5x slower and erratic (a
 frame has a few dozen short parallel regions).
 
-Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes 20000 200000 2000000]
+``--under-load`` measures the table again with one busy process per core.
+
+Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes ...] [--under-load]
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ import numpy as np  # noqa: E402
 
 import shadelab.gl as G  # noqa: E402
 from shadelab.scene.primitives import sphere_with_triangles  # noqa: E402
+from benchmarks.load import cpu_load, load_average  # noqa: E402
 from tests.oracles import mesa  # noqa: E402
 
 W, H = 1024, 768
@@ -136,38 +139,51 @@ def run_cell(pos, nrm, idx, shading, frames, rounds):
     return 1.0 / min(ours), 1.0 / min(theirs), a, b
 
 
+def run_table(sizes, shadings, frames, rounds, label):
+    import numba
+    info = mesa.call(_strings, threads=2)
+    rows = []
+    print(f"\n{label}")
+    print(f"{'triangles':>10} {'shading':>8} {'shadelab.gl fps':>16} {'llvmpipe fps':>13} "
+          f"{'ratio':>6} {'px within 1':>12}")
+    for n in sizes:
+        mesh = sphere_with_triangles(n)
+        pos = np.ascontiguousarray(mesh.vertices, np.float32)
+        nrm = np.ascontiguousarray(mesh.normals, np.float32)
+        idx = np.ascontiguousarray(mesh.faces, np.uint32).reshape(-1)
+        f = max(1, frames if n < 1_000_000 else frames // 2)
+        for shading in shadings:
+            fps, ref_fps, a, b = run_cell(pos, nrm, idx, shading, f, rounds)
+            d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
+            same = np.mean(d <= 1)
+            rows.append((len(mesh.faces), shading, fps, ref_fps, fps / ref_fps, same))
+            print(f"{len(mesh.faces):>10} {shading:>8} {fps:>16.1f} {ref_fps:>13.1f} "
+                  f"{fps / ref_fps:>6.2f} {same:>12.4%}", flush=True)
+    print(f"reference: {info[1]}, {info[0]}, LP_NUM_THREADS=2; shadelab.gl with "
+          f"{numba.get_num_threads()} Numba threads ({numba.threading_layer()} layer); {W}x{H}; "
+          f"load average {load_average()} at the end")
+    print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=4, help="frames per timed round")
     ap.add_argument("--rounds", type=int, default=5, help="alternating rounds per cell")
     ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
     ap.add_argument("--shadings", nargs="*", default=["flat", "smooth", "perpixel"])
+    ap.add_argument("--under-load", action="store_true",
+                    help="measure the table again with one busy process per core")
     args = ap.parse_args(argv)
     reason = mesa.unavailable_reason()
     if reason:
         raise SystemExit(f"Mesa is not available: {reason}")
-    import numba
-    info = mesa.call(_strings, threads=2)
-    rows = []
-    print(f"{'triangles':>10} {'shading':>8} {'shadelab.gl fps':>16} {'llvmpipe fps':>13} "
-          f"{'ratio':>6} {'px within 1':>12}")
-    for n in args.sizes:
-        mesh = sphere_with_triangles(n)
-        pos = np.ascontiguousarray(mesh.vertices, np.float32)
-        nrm = np.ascontiguousarray(mesh.normals, np.float32)
-        idx = np.ascontiguousarray(mesh.faces, np.uint32).reshape(-1)
-        frames = max(1, args.frames if n < 1_000_000 else args.frames // 2)
-        for shading in args.shadings:
-            fps, ref_fps, a, b = run_cell(pos, nrm, idx, shading, frames, args.rounds)
-            d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
-            same = np.mean(d <= 1)
-            rows.append((len(mesh.faces), shading, fps, ref_fps, fps / ref_fps, same))
-            print(f"{len(mesh.faces):>10} {shading:>8} {fps:>16.1f} {ref_fps:>13.1f} "
-                  f"{fps / ref_fps:>6.2f} {same:>12.4%}", flush=True)
-    print(f"\nreference: {info[1]}, {info[0]}, LP_NUM_THREADS=2; shadelab.gl with "
-          f"{numba.get_num_threads()} Numba threads ({numba.threading_layer()} layer); {W}x{H}; "
-          f"load average {' '.join(f'{x:.1f}' for x in os.getloadavg())} at the end")
-    print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
+    rows = run_table(args.sizes, args.shadings, args.frames, args.rounds,
+                     "quiet (as the machine is)")
+    if args.under_load:
+        with cpu_load() as n:
+            rows += run_table(args.sizes, args.shadings, args.frames, args.rounds,
+                              f"under load ({n} busy processes)")
     return rows
 
 

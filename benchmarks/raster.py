@@ -14,7 +14,11 @@ machine; on a shared one its threads spin between a frame's short parallel
 regions and make frames several times slower and erratic: there, run with
 ``NUMBA_THREADING_LAYER=workqueue``.
 
-Run: python -m benchmarks.raster [--frames N] [--sizes 20000 200000 2000000]
+shadelab and llvmpipe are timed in alternating rounds and each side's best
+round counts, so that load from other processes hits both alike;
+``--under-load`` measures the table again with one busy process per core.
+
+Run: python -m benchmarks.raster [--frames N] [--rounds R] [--sizes ...] [--under-load]
 """
 
 from __future__ import annotations
@@ -26,46 +30,75 @@ import numpy as np
 
 import shadelab
 from shadelab.scene.primitives import sphere_with_triangles
+from benchmarks.load import cpu_load, load_average
 from tests.oracles import mesa
 from tests.oracles.scenes import bench_scene
 
 
-def time_shadelab(scene, shading, frames, w=1024, h=768):
-    opts = dict(shading="flat", flat_mode="provoking") if shading == "flat" else dict(shading=shading)
-    for _ in range(2):
-        img = shadelab.render(scene, w, h, **opts)
+def time_shadelab(scene, opts, frames, w=1024, h=768):
+    """Frames per second of ``frames`` warm renders, and the last image."""
     t0 = time.perf_counter()
     for _ in range(frames):
         img = shadelab.render(scene, w, h, **opts)
     return frames / (time.perf_counter() - t0), img
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--frames", type=int, default=10)
-    ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
-    args = ap.parse_args(argv)
-    if not mesa.available():
-        raise SystemExit(f"Mesa is not available: {mesa.unavailable_reason()}")
+def run_table(sizes, frames, rounds, label):
+    """One table: every size and shading, shadelab and llvmpipe in alternating
+    rounds, the best round of each counting."""
     cells = [("flat", "flat"), ("gouraud", "smooth"), ("phong", "perpixel")]
     rows = []
-    print(f"{'triangles':>10} {'shading':>8} {'shadelab fps':>13} {'llvmpipe fps':>13} {'ratio':>6} {'same px':>8}")
-    for n in args.sizes:
+    print(f"\n{label}")
+    print(f"{'triangles':>10} {'shading':>8} {'shadelab fps':>13} {'llvmpipe fps':>13} "
+          f"{'ratio':>6} {'same px':>8}")
+    ref = None
+    for n in sizes:
         mesh = sphere_with_triangles(n)
         scene = bench_scene(mesh)
+        f = frames if n < 1_000_000 else max(2, frames // 3)
         for ours, theirs in cells:
-            fps, img = time_shadelab(scene, ours, args.frames)
-            ref = mesa.time_frames(mesh.vertices, mesh.normals, mesh.faces, theirs,
-                                   frames=max(3, args.frames // 2), threads=2)
+            opts = (dict(shading="flat", flat_mode="provoking") if ours == "flat"
+                    else dict(shading=ours))
+            for _ in range(2):
+                img = shadelab.render(scene, 1024, 768, **opts)       # warm
+            fps, ref_fps = [], []
+            for _ in range(rounds):
+                r, img = time_shadelab(scene, opts, f)
+                fps.append(r)
+                ref = mesa.time_frames(mesh.vertices, mesh.normals, mesh.faces, theirs,
+                                       frames=max(2, f // 2), threads=2)
+                ref_fps.append(ref["fps"])
             a = img.to_uint8().astype(int)
             b = ref["image"][::-1, :, :3].astype(int)
             same = np.mean(np.abs(a - b).max(axis=2) <= 1)
-            ratio = fps / ref["fps"]
-            rows.append((len(mesh.faces), ours, fps, ref["fps"], ratio, same))
-            print(f"{len(mesh.faces):>10} {ours:>8} {fps:>13.1f} {ref['fps']:>13.1f} {ratio:>6.2f} {same:>8.2%}",
-                  flush=True)
-    print(f"\nreference: {ref['renderer']}, {ref['version']}, LP_NUM_THREADS={ref['threads']}")
+            ratio = max(fps) / max(ref_fps)
+            rows.append((len(mesh.faces), ours, max(fps), max(ref_fps), ratio, same))
+            print(f"{len(mesh.faces):>10} {ours:>8} {max(fps):>13.1f} {max(ref_fps):>13.1f} "
+                  f"{ratio:>6.2f} {same:>8.2%}", flush=True)
+    import numba
+    print(f"reference: {ref['renderer']}, {ref['version']}, LP_NUM_THREADS={ref['threads']}; "
+          f"shadelab with {numba.get_num_threads()} Numba threads "
+          f"({numba.threading_layer()} layer); load average {load_average()}")
     print(f"target: ratio >= 1.5 in every cell; met in {sum(r[4] >= 1.5 for r in rows)}/{len(rows)}")
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=10, help="frames per timed round")
+    ap.add_argument("--rounds", type=int, default=3, help="alternating rounds per cell")
+    ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
+    ap.add_argument("--under-load", action="store_true",
+                    help="measure the table again with one busy process per core")
+    args = ap.parse_args(argv)
+    if not mesa.available():
+        raise SystemExit(f"Mesa is not available: {mesa.unavailable_reason()}")
+    rows = run_table(args.sizes, args.frames, args.rounds, "quiet (as the machine is)")
+    if args.under_load:
+        with cpu_load() as n:
+            rows += run_table(args.sizes, args.frames, args.rounds,
+                              f"under load ({n} busy processes)")
+    return rows
 
 
 if __name__ == "__main__":

@@ -19,7 +19,10 @@ Why these choices:
   the same in all of them. (It also spares each division its check.)
 * ``parallel=True`` only for a kernel whose ``prange`` covers large work (an
   image, all ray or patch pairs): waking Numba's thread pool costs
-  milliseconds on a busy machine, more than a small call's work.
+  milliseconds on a busy machine, more than a small call's work. A kernel
+  whose work is sometimes small and sometimes large (a pass over a draw's
+  vertices or triangles) is a :func:`by_size` kernel: serial below
+  :data:`PARALLEL_MIN_ITEMS` rows, threaded above.
 * ``inline``: ``True`` copies the function's Numba IR into each caller
   before typing. The caller then sees through the tuples and arrays it
   passes (no reference counting per call, which for arrays passed per ray
@@ -44,13 +47,16 @@ the typing-time checks of hand-written intrinsics (:func:`require_array`,
 
 from __future__ import annotations
 
+import functools
+import types as types_
+
 import numba
 from llvmlite import ir
 from numba import carray, types
 from numba.core.errors import TypingError
 from numba.extending import intrinsic
 
-__all__ = ["ERROR_MODEL", "TypingError", "borrowed", "inlined_copy", "ir_i64", "ir_lane_mask",
+__all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "inlined_copy", "ir_i64", "ir_lane_mask",
            "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
            "ir_vector", "kernel", "require_array", "require_scalar"]
 
@@ -95,6 +101,42 @@ def inlined_copy(dispatcher):
     dispatcher) for use inside other kernels, so that its per-call arrays
     are seen through. Not cached: its cache file would be the original's."""
     return numba.njit(inline="always", error_model=ERROR_MODEL)(dispatcher.py_func)
+
+
+# ----------------------------------------------------------------------------- parallel granularity
+PARALLEL_MIN_ITEMS = 100_000
+"""Rows of the sized argument from which a :func:`by_size` kernel uses threads."""
+
+
+def by_size(fn=None, *, threshold: int = PARALLEL_MIN_ITEMS, size_arg: int = 0, **flags):
+    """``fn`` as a serial and a parallel kernel (:func:`kernel` with ``flags``), the
+    parallel one used when argument ``size_arg`` has at least ``threshold`` rows.
+
+    Waking a thread pool and joining it costs tens of microseconds on an idle
+    machine and milliseconds on a busy one (the other threads wait for cores
+    that other processes hold), while the per-vertex and per-triangle passes of
+    a frame take 0.05-0.6 ms on one thread at 20k triangles. Each variant is
+    compiled the first time a call of its size comes, so a process that only
+    draws small batches never compiles the parallel one; ``prange`` runs as
+    ``range`` in the serial one, which is cached under its own name.
+    ``.serial`` and ``.parallel`` are the two dispatchers. Whole-frame passes
+    (rasterizing spans, resolving pixels) are ``kernel(parallel=True)``.
+    """
+    if fn is None:
+        return functools.partial(by_size, threshold=threshold, size_arg=size_arg, **flags)
+    parallel = kernel(fn, parallel=True, **flags)
+    twin = types_.FunctionType(fn.__code__, fn.__globals__, fn.__name__ + "_serial",
+                               fn.__defaults__, fn.__closure__)
+    twin.__qualname__ = fn.__qualname__ + "_serial"     # its own cache file
+    twin.__module__, twin.__doc__ = fn.__module__, fn.__doc__
+    serial = kernel(twin, **flags)
+
+    @functools.wraps(fn)
+    def call(*args):
+        return (parallel if args[size_arg].shape[0] >= threshold else serial)(*args)
+
+    call.serial, call.parallel, call.threshold = serial, parallel, threshold
+    return call
 
 
 # ----------------------------------------------------------------------------- typing-time checks

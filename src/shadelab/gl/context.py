@@ -12,7 +12,8 @@ and act on the current context.
 Geometry is transformed to eye space when it is submitted (with the
 modelview in force then, as OpenGL does) and kept in a pending batch; the
 batch is drawn in one go (``shadelab.raster.pipeline.draw``, the one
-pipeline) when state that affects drawing changes, or at ``glFinish``/``glFlush``/``glReadPixels``/``glClear``.
+pipeline) when state that affects drawing changes, or at ``glFinish``,
+``glFlush``, ``glReadPixels`` or ``glClear``.
 Consecutive primitives with the same state thus cost one pass of the
 rasterizer, while pixels come out as if each had been drawn on its own.
 """
@@ -22,7 +23,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
 from ..lighting.packing import (ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EXP2, ATM_LINEAR,
                                 ATM_MODE, ATM_START, ATM_WIDTH, CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE,
@@ -30,7 +31,7 @@ from ..lighting.packing import (ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EX
                                 LIGHT_WIDTH, LOCAL_VIEWER, M_ALPHA, M_AMB, M_DIF, M_EMI, M_SHINE,
                                 M_SPE, MATERIAL_WIDTH, MODEL_WIDTH, OVERFLOW, OVERFLOW_CLAMP, POINT,
                                 SEPARATE_SPECULAR, SPEC_BLINN, SPEC_MODE, SPOT, VIEW_DIR, light_row)
-from ..parallel import by_size
+from ..jit import by_size
 from ..raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer
 from . import matrix as mx
 from .constants import *  # noqa: F403  (the enumerants, by their GL names)

@@ -11,8 +11,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_EXP, ATM_EXP2,
                       ATM_LINEAR, ATM_MODE, ATM_RADIAL, ATM_SB, ATM_SF, ATM_START, ATT, ATT_CAP,
                       CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR,
@@ -25,7 +26,7 @@ from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_E
 F_MAX = 3.4e38     # below float32's largest value: attenuation of all-zero coefficients
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@kernel(inline=True)
 def overflow3(r, g, b, mode):
     """The overflow policy on one RGB triple (see ``reference.apply_overflow``)."""
     if mode == OVERFLOW_CLAMP:
@@ -36,7 +37,7 @@ def overflow3(r, g, b, mode):
     return r, g, b
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@kernel(inline=True)
 def power(x, e):
     """``x ** e`` for x >= 0; exact repeated squaring for whole exponents up to 1024
     (several times faster than ``pow``), ``pow`` otherwise. 0 ** 0 is 1."""
@@ -55,7 +56,7 @@ def power(x, e):
     return x ** e
 
 
-@njit(cache=True, fastmath=True, inline="always", error_model="numpy")
+@kernel(inline=True)
 def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
                 lights, model, vis, vi):
     """Illumination at one point; returns (primary RGB, secondary RGB) after overflow.
@@ -162,7 +163,7 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
     return pr, pg, pb, qr, qg, qb
 
 
-@njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
+@kernel(parallel=True, fastmath=True)
 def _shade_many(P, N, mat_ids, colors, cm_mode, lights, materials, model, vis, out_p, out_s):
     n = P.shape[0]
     has_colors = colors.shape[0] == n
@@ -206,7 +207,7 @@ def shade(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0, vis=N
     return out_p, out_s
 
 
-@njit(cache=True, error_model="numpy")
+@kernel
 def atmosphere_factor(z_eye, radial, atm):
     """Scalar twin of ``reference.atmosphere_factor_reference``."""
     mode = int(atm[ATM_MODE])
@@ -240,7 +241,7 @@ _PX, _PY, _PZ, _NX, _NY, _NZ, _VX, _VY, _VZ, _LX, _LY, _LZ, _K, _NDL, _HL, _SP, 
 _ROWS = 17
 
 
-@njit(cache=True, fastmath=True, inline="always", error_model="numpy")
+@kernel(inline=True)
 def _pow_rows(S, src, dst, e, k):
     """S[dst, :k] = S[src, :k] ** e (0 ** 0 = 1), by repeated squaring for whole
     exponents (vectorisable), ``**`` otherwise."""
@@ -261,7 +262,7 @@ def _pow_rows(S, src, dst, e, k):
             S[dst, j] = S[src, j] ** np.float32(e)
 
 
-@njit(parallel=True, cache=True, error_model="numpy")
+@kernel(parallel=True)
 def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """Vectorised twin of ``_shade_many`` (no shadowing): P, N (n, 3) float32,
     mids (n,) int32, colors (n, 3) float32 or (0, 3); writes out_p, out_s (n, 3)
@@ -272,7 +273,7 @@ def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, ou
                      out_p, out_s)
 
 
-@njit(cache=True, fastmath=True, error_model="numpy")
+@kernel(fastmath=True)
 def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """One block of ``shade_batch``. Loops are branch-free and work on one
     scratch array so that they compile to SIMD instructions."""

@@ -11,9 +11,10 @@ weights: clip space is linear, so this is exact.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
-from ..parallel import by_size
+from ..jit import by_size, kernel
+from ..scene.mesh import bad_face_error
 
 __all__ = ["GUARD_BAND_PX", "ClipResult", "clip_triangles", "clip_triangles_reference"]
 
@@ -81,17 +82,10 @@ def _classify(clip, faces, planes, status):
             status[t] = 0
 
 
-def bad_face_error(faces, n):
-    """The ValueError for the first of ``faces`` (m, 3) naming a vertex outside [0, n)."""
-    row = int(np.flatnonzero(((faces < 0) | (faces >= n)).any(axis=1))[0])
-    return ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices must lie "
-                      f"in [0, {n})")
-
-
 MAX_POLY = 16     # vertices a clipped triangle may have (5 planes add at most 5 to 3)
 
 
-@njit(cache=True)
+@kernel
 def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_faces, fan_src):
     """Sutherland-Hodgman for each triangle in ``crossing`` against every
     plane, in turn; the polygon left (if any) is written as new vertices

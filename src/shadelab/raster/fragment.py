@@ -17,8 +17,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
+from ..jit import kernel
 from ..lighting.kernels import atmosphere_factor, overflow3
 from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_SECONDARY, K_W, plane_at
@@ -33,7 +34,7 @@ IMPLEMENTED_OPS = ("color sum", "fog", "depth")
 (no texture, alpha test, stencil or blending yet; every channel written)."""
 
 
-@njit(cache=True, inline="always", error_model="numpy")
+@kernel(inline=True)
 def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
     """One fragment: primary (r, g, b) and secondary (sr, sg, sb) colour, alpha
     ``a``, eye-plane distance ``fog_z`` and eye distance ``fog_radial`` (eye
@@ -56,7 +57,7 @@ def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
     return r, g, b, min(max(a, 0.0), 1.0)
 
 
-@njit(parallel=True, cache=True, error_model="numpy")
+@kernel(parallel=True)
 def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
             overflow, atm, y0, y1, fill, background, out, alpha):
     """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
@@ -133,7 +134,7 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
                 alpha[y, x] = a
 
 
-@njit(parallel=True, cache=True, error_model="numpy")
+@kernel(parallel=True)
 def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, atm, fill,
             background, out, alpha):
     """Phong shading: the pixels lit one by one (``cp``, ``cs`` (k, 3) primary and

@@ -24,10 +24,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import config, get_num_threads, njit, prange, set_num_threads
+from numba import config, get_num_threads, prange, set_num_threads
 
-from ..parallel import by_size
-from .clip import bad_face_error
+from ..jit import by_size, kernel
+from ..scene.mesh import bad_face_error
 
 SUBPIXEL_BITS = 8
 ONE = 1 << SUBPIXEL_BITS
@@ -57,12 +57,12 @@ def window_coords(clip, vx, vy, vw, vh, near_d, far_d, X, Y, Z, inv_w):
         inv_w[i] = iw
 
 
-@njit(cache=True)
+@kernel
 def _ceil_div(a, b):
     return -((-a) // b)
 
 
-@njit(cache=True)
+@kernel
 def _pixel_range(lo, hi):
     """Pixels whose centres p*ONE + HALF lie in [lo, hi] (fixed point)."""
     return _ceil_div(lo - HALF, ONE), (hi - HALF) // ONE
@@ -134,7 +134,7 @@ def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
 SPAN_MIN_WIDTH = 8      # bounding boxes at least this wide (pixels - 1) rasterize by row spans
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _depth_pass(func, z, zbuf):
     if func == LESS:
         return z < zbuf
@@ -153,7 +153,7 @@ def _depth_pass(func, z, zbuf):
     return False
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, depth_func,
                  depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2, write_lam):
     """Rasterize the binned triangles band by band into the visibility buffer.
@@ -233,7 +233,7 @@ def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, dep
                     w2 -= s2
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _pixel(py, px, l_b, l_c, za, dzb, dzc, swapped, tid, depth_test, depth_func, depth_write,
            write_lam, depth, tri_id, lam1, lam2):
     """One covered pixel: depth from the screen-space barycentrics, the depth
@@ -254,12 +254,12 @@ def _pixel(py, px, l_b, l_c, za, dzb, dzc, swapped, tid, depth_test, depth_func,
                     lam2[py, px] = l_c
 
 
-@njit(cache=True)
+@kernel
 def _recip(s):
     return 1.0 / s if s != 0 else 0.0
 
 
-@njit(cache=True)
+@kernel
 def _edge_span(w, s, r, j_lo, j_hi):
     """Narrow ``[j_lo, j_hi]`` to the steps ``j`` with ``w - j * s >= 0``
     (integers; ``r`` = 1 / s as a float, a first guess corrected exactly).
@@ -369,7 +369,7 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
     return buffers, Vertices(X, Y, Z, inv_w, facing)
 
 
-@njit(cache=True)
+@kernel
 def fill_rows(a, value):
     """a[...] = value for a 2-D array (memory-bound: one thread is as fast)."""
     for y in range(a.shape[0]):
@@ -377,7 +377,7 @@ def fill_rows(a, value):
             a[y, x] = value
 
 
-@njit(cache=True)
+@kernel
 def clear_vis(depth, tri, d, do_depth):
     """tri[...] = -1 and, with ``do_depth``, depth[...] = d, in one pass."""
     for y in range(tri.shape[0]):
@@ -387,7 +387,7 @@ def clear_vis(depth, tri, d, do_depth):
                 depth[y, x] = d
 
 
-@njit(cache=True)
+@kernel
 def fill_rgb(a, r, g, b):
     """a[..., :] = (r, g, b) for an (H, W, 3) array."""
     for y in range(a.shape[0]):

@@ -33,9 +33,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
-from ..parallel import by_size
+from ..jit import by_size, kernel
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
@@ -48,20 +48,20 @@ K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY = 0, 3, 6, 7, 8, 9, 10
 N_ATTR = 11
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _fma(a, b, c):
     """float32 fused multiply-add (the product and sum exact in float64, one rounding)."""
     return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def plane_at(coef, t, k, xf, yf):
     """Attribute ``k`` of plane table row ``t`` at pixel (xf, yf), as llvmpipe
     evaluates it (still premultiplied by 1/w where the attribute is)."""
     return _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0]))
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def count_rows(tri, tri_offset, m, counts):
     """counts[y] = pixels of row y this draw owns."""
     H, W = tri.shape
@@ -167,7 +167,7 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
             coef[q, k, 2] = dady
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def mark_rows(tri, tri_offset, m, y0, y1, seen):
     """seen[t] = 1 for each triangle t of this draw owning a pixel in rows y0..y1-1."""
     W = tri.shape[1]
@@ -192,7 +192,7 @@ def row_range(Y, faces, H):
     return y0, max(y0, y1)
 
 
-@njit(cache=True)
+@kernel
 def compact(seen, slot):
     """slot[t] = rank of t among the triangles with seen[t] != 0, else -1; returns their
     number (plane tables hold the visible triangles only)."""
@@ -206,7 +206,7 @@ def compact(seen, slot):
     return k
 
 
-@njit(parallel=True, cache=True)
+@kernel(parallel=True)
 def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_offset, row_start,
                   Pc, Nc, Cc, midc):
     """Per-pixel (Phong) inputs from planes: eye position, normal (renormalised, negated on

@@ -17,14 +17,14 @@ from __future__ import annotations
 
 import math
 
-from numba import njit, prange
+from numba import prange
 
-from ..parallel import by_size
+from ..jit import by_size, kernel
 
 FLAT, GOURAUD, PHONG = 0, 1, 2
 
 
-@njit(cache=True)
+@kernel
 def vertex_needs(faces, prov, src, seen, facing, two_sided, flat, need_front, need_back):
     """Mark the vertices some visible triangle needs lit, per side.
 
@@ -81,7 +81,7 @@ def face_points(faces, P, colors, which, facing, two_sided, fmat, back_offset, P
         midf[j] = mid
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _lerp3(c, i0, i1, i2, b0, b1, b2):
     """Barycentric blend of three rows of an (n, 3) array."""
     return (b0 * c[i0, 0] + b1 * c[i1, 0] + b2 * c[i2, 0],

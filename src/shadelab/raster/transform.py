@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
-from ..parallel import by_size
+from ..jit import by_size
 
 __all__ = ["transform_points", "transform_normals", "normal_matrix", "to_clip", "affine_points"]
 

@@ -16,7 +16,15 @@ import numpy as np
 
 from ..jit import kernel
 
-__all__ = ["Mesh", "triangulate", "face_normals", "vertex_normals"]
+__all__ = ["Mesh", "triangulate", "face_normals", "vertex_normals", "bad_face_error"]
+
+
+def bad_face_error(faces, n):
+    """The ValueError for the first of ``faces`` (m, 3) naming a vertex outside [0, n),
+    raised by every consumer of faces that checks them (clipping, rasterization, the BVH)."""
+    row = int(np.flatnonzero(((faces < 0) | (faces >= n)).any(axis=1))[0])
+    return ValueError(f"faces: face {row} is {faces[row].tolist()}, but vertex indices must lie "
+                      f"in [0, {n})")
 
 
 def triangulate(polygons) -> np.ndarray:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
 
+from ...jit import kernel
 from ..constants import (GL_ACCUM_BUFFER_BIT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT,
                          GL_INVALID_VALUE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT)
 from ..context import GLError
@@ -15,7 +15,7 @@ __all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glFinish
 f32 = np.float32
 
 
-@njit(cache=True)     # memory-bound: threads gain little and cost much on a busy machine
+@kernel     # memory-bound: threads gain little and cost much on a busy machine
 def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, d):
     for y in range(y0, y1):
         for x in range(x0, x1):
