@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from shadelab.jit import TypingError, borrowed, kernel
+from shadelab.jit import TypingError, borrowed, by_size, fma32, kernel
 from shadelab.raytrace.bvh import WIDE_COLS, WIDE_HI, WIDE_LANES, WIDE_LO, slab4
 from shadelab.raytrace.caster import NP, _frustum4, _tri_lanes
 
@@ -148,3 +148,61 @@ def test_tri_lanes_hits_and_refuses_wrong_dtype():
         _lanes(tris, d[0], d[1], d[2], tmax, kbest.astype(np.int64))
     with pytest.raises(TypingError, match="_tri_lanes: tris: expected"):
         _lanes(tris.astype(np.float64), d[0], d[1], d[2], tmax, kbest)
+
+
+def _round_f32(x):
+    """The float32 nearest the exact rational ``x`` (ties to even)."""
+    from fractions import Fraction
+    f = np.float32(float(x))
+    cands = [f, np.nextafter(f, np.float32(np.inf)), np.nextafter(f, np.float32(-np.inf))]
+    best = min(cands, key=lambda c: (abs(Fraction(float(c)) - x),
+                                     int(np.frombuffer(c.tobytes(), np.uint32)[0]) & 1))
+    return best
+
+
+@kernel
+def _fma_all(a, b, c, out):
+    for i in range(a.shape[0]):
+        out[i] = fma32(a[i], b[i], c[i])
+
+
+def test_fma32_rounds_once_exactly():
+    """Against exact rational arithmetic, and where rounding a*b + c to float64
+    first and then to float32 (double rounding) gives another value."""
+    from fractions import Fraction
+    rng = np.random.default_rng(7)
+    n = 4000
+    a = rng.standard_normal(n).astype(np.float32)
+    b = rng.standard_normal(n).astype(np.float32)
+    # c close to -a*b: the sum cancels, where a single rounding matters most
+    c = (-(a.astype(np.float64) * b) * (1 + rng.standard_normal(n) * 1e-7)).astype(np.float32)
+    c[::2] = rng.standard_normal(n // 2).astype(np.float32)
+    out = np.empty(n, np.float32)
+    _fma_all(a, b, c, out)
+    exact = [_round_f32(Fraction(float(x)) * Fraction(float(y)) + Fraction(float(z)))
+             for x, y, z in zip(a, b, c)]
+    np.testing.assert_array_equal(out, np.array(exact, np.float32))
+    # (1 + 2^-12)^2 + 2^-60 lies just above the midpoint between two float32s; rounding
+    # to float64 first drops the 2^-60 and the tie then goes to even: one step low
+    x, z = np.float32(1 + 2 ** -12), np.float32(2 ** -60)
+    one = np.empty(1, np.float32)
+    _fma_all(np.array([x]), np.array([x]), np.array([z]), one)
+    assert one[0] == np.float32(1 + 2 ** -11 + 2 ** -23)
+    assert np.float32(np.float64(x) * np.float64(x) + np.float64(z)) == np.float32(1 + 2 ** -11)
+
+
+def test_by_size_runs_the_same_function_serial_and_parallel():
+    from numba import prange
+
+    @by_size(threshold=100)
+    def _double(a, out):
+        for i in prange(a.shape[0]):
+            out[i] = 2 * a[i]
+
+    for n in (10, 1000):
+        a = np.arange(n, dtype=np.float64)
+        out = np.empty(n)
+        _double(a, out)
+        np.testing.assert_array_equal(out, 2 * a)
+    assert _double.serial.signatures and _double.parallel.signatures
+    assert _double.serial is not _double.parallel

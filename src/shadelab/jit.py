@@ -53,10 +53,12 @@ import types as types_
 import numba
 from llvmlite import ir
 from numba import carray, types
+from numba.core import cgutils
 from numba.core.errors import TypingError
 from numba.extending import intrinsic
 
-__all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "inlined_copy", "ir_i64", "ir_lane_mask",
+__all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "fma32",
+           "inlined_copy", "ir_i64", "ir_lane_mask",
            "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
            "ir_vector", "kernel", "require_array", "require_scalar"]
 
@@ -157,6 +159,24 @@ def require_scalar(where, what, ty, kind):
     if not ok:
         name = kind.__name__ if isinstance(kind, type) else str(kind)
         raise TypingError(f"{where}: {what}: expected {name}, got {ty}")
+
+
+# ----------------------------------------------------------------------------- arithmetic
+@intrinsic
+def fma32(typingctx, a, b, c):
+    """``a * b + c`` in float32 with a single rounding (LLVM's ``llvm.fma.f32``:
+    one instruction where the CPU has FMA, as llvmpipe's plane evaluation uses).
+    Arguments of other float types are converted to float32 first."""
+    for name, ty in (("a", a), ("b", b), ("c", c)):
+        require_scalar("fma32", name, ty, types.Float)
+    sig = types.float32(types.float32, types.float32, types.float32)
+
+    def codegen(context, builder, signature, args):
+        f32 = ir.FloatType()
+        f = cgutils.get_or_insert_function(builder.module, ir.FunctionType(f32, [f32] * 3),
+                                           "llvm.fma.f32")
+        return builder.call(f, args)
+    return sig, codegen
 
 
 # ----------------------------------------------------------------------------- borrowed views

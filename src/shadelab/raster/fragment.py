@@ -79,6 +79,7 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
     radial = atm[ATM_RADIAL] != 0.0
     one = np.float32(1.0)
     zero = np.float32(0.0)
+    bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     if fill:
         y0, y1 = 0, H
     for y in prange(y0, y1):
@@ -87,9 +88,9 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    out[y, x, 0] = background[0]
-                    out[y, x, 1] = background[1]
-                    out[y, x, 2] = background[2]
+                    out[y, x, 0] = bg0
+                    out[y, x, 1] = bg1
+                    out[y, x, 2] = bg2
                     if has_alpha:
                         alpha[y, x] = 0.0
                 continue
@@ -143,15 +144,16 @@ def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, at
     the draw does not own get ``background`` and alpha 0."""
     H, W = tri.shape
     has_alpha = alpha.shape[0] != 0
+    bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     for y in prange(H):
         k = row_start[y]
         for x in range(W):
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    out[y, x, 0] = background[0]
-                    out[y, x, 1] = background[1]
-                    out[y, x, 2] = background[2]
+                    out[y, x, 0] = bg0
+                    out[y, x, 1] = bg1
+                    out[y, x, 2] = bg2
                     if has_alpha:
                         alpha[y, x] = 0.0
                 continue

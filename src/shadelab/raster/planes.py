@@ -35,7 +35,7 @@ import math
 import numpy as np
 from numba import prange
 
-from ..jit import by_size, kernel
+from ..jit import by_size, fma32, kernel
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
@@ -49,16 +49,10 @@ N_ATTR = 11
 
 
 @kernel(inline=True)
-def _fma(a, b, c):
-    """float32 fused multiply-add (the product and sum exact in float64, one rounding)."""
-    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
-
-
-@kernel(inline=True)
 def plane_at(coef, t, k, xf, yf):
     """Attribute ``k`` of plane table row ``t`` at pixel (xf, yf), as llvmpipe
     evaluates it (still premultiplied by 1/w where the attribute is)."""
-    return _fma(coef[t, k, 2], yf, _fma(coef[t, k, 1], xf, coef[t, k, 0]))
+    return fma32(coef[t, k, 2], yf, fma32(coef[t, k, 1], xf, coef[t, k, 0]))
 
 
 @kernel(parallel=True)
