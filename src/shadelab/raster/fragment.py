@@ -57,6 +57,16 @@ def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
     return r, g, b, min(max(a, 0.0), 1.0)
 
 
+@kernel(inline=True)
+def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2):
+    """A pixel no fragment of the draw reached, when the draw fills the background."""
+    out[y, x, 0] = bg0
+    out[y, x, 1] = bg1
+    out[y, x, 2] = bg2
+    if has_alpha:
+        alpha[y, x] = 0.0
+
+
 @kernel(parallel=True)
 def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
             overflow, atm, y0, y1, fill, background, out, alpha):
@@ -88,11 +98,7 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    out[y, x, 0] = bg0
-                    out[y, x, 1] = bg1
-                    out[y, x, 2] = bg2
-                    if has_alpha:
-                        alpha[y, x] = 0.0
+                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
             t = slot[t]
             xf = np.float32(x)
@@ -151,11 +157,7 @@ def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, at
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    out[y, x, 0] = bg0
-                    out[y, x, 1] = bg1
-                    out[y, x, 2] = bg2
-                    if has_alpha:
-                        alpha[y, x] = 0.0
+                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
             ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
             r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],

@@ -139,30 +139,7 @@ def _color_conv(t, a):
         return a / 65535.0
     if t == "ui":
         return a / 4294967295.0
-    bits = {"b": 8, "s": 16, "i": 32}[t]
-    return (2.0 * a + 1.0) / (2.0 ** bits - 1.0)
-
-
-def _norm_int(kind, v):
-    v = np.asarray(v, np.float64)
-    if kind is None:
-        return v
-    bits = {"b": 8, "s": 16, "i": 32}[kind]
-    return (2.0 * v + 1.0) / (2.0 ** bits - 1.0)
-
-
-def _color_conv(t, a):
-    a = np.asarray(a, np.float64)
-    if t in ("f", "d"):
-        return a
-    if t == "ub":
-        return a / 255.0
-    if t == "us":
-        return a / 65535.0
-    if t == "ui":
-        return a / 4294967295.0
-    bits = {"b": 8, "s": 16, "i": 32}[t]
-    return (2.0 * a + 1.0) / (2.0 ** bits - 1.0)
+    return _norm_int(t, a)            # signed: GL's (2c + 1) / (2^b - 1)
 
 
 _make_vertex_functions()
