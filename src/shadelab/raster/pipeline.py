@@ -199,19 +199,23 @@ def _alphas(geo, st):
     if not st.lighting:
         return ca, ca
     af = ca if st.cm_front in (CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE) else \
-        np.clip(_alpha_rows(st, front=True)[geo.vmat], 0.0, 1.0).astype(np.float32)
+        _material_alpha(st, geo.vmat, front=True)
     if not st.two_side:
         return af, af
     ab = ca if st.cm_back in (CM_DIFFUSE, CM_AMBIENT_AND_DIFFUSE) else \
-        np.clip(_alpha_rows(st, front=False)[geo.vmat], 0.0, 1.0).astype(np.float32)
+        _material_alpha(st, geo.vmat, front=False)
     return af, ab
 
 
-def _alpha_rows(st, front):
+def _material_alpha(st, vmat, front):
+    """(n,) float32 alpha of each vertex's material, in [0, 1]."""
     rows = st.alpha_f if front else st.alpha_b
     if rows is None:
         rows = (st.mats_f if front else st.mats_b)[:, M_ALPHA]
-    return np.asarray(rows, np.float32)
+    rows = np.clip(np.asarray(rows, np.float32), 0.0, 1.0)
+    if len(rows) and rows.min() == rows.max():   # one alpha: no per-vertex gather
+        return np.broadcast_to(rows[:1], (len(vmat),))
+    return rows[vmat]
 
 
 def _lights(st):

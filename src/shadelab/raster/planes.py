@@ -82,6 +82,25 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
         oow[i] = iw
 
 
+@kernel(inline=True)
+def _plane(coef, q, k, a0, a1, a2, dx01o, dy01o, dx20o, dy20o, x0c, y0c):
+    """Row k of plane table q from the attribute's values at the three vertices."""
+    da01 = a0 - a1
+    da20 = a2 - a0
+    dadx = da01 * dy20o - da20 * dy01o
+    dady = da20 * dx01o - da01 * dx20o
+    coef[q, k, 0] = a0 - (dadx * x0c + dady * y0c)
+    coef[q, k, 1] = dadx
+    coef[q, k, 2] = dady
+
+
+@kernel(inline=True)
+def _constant(coef, q, k, v):
+    coef[q, k, 0] = v
+    coef[q, k, 1] = np.float32(0.0)
+    coef[q, k, 2] = np.float32(0.0)
+
+
 @by_size
 def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
                  va, ba, fogp, cvert, need, coef, ctri):
@@ -95,13 +114,17 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     colours (two-sided lighting); fogp (n, 3): the fog coordinate |z_eye| and eye
     x, y per vertex. Flat triangles get constant colour planes from the provoking
     vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks
-    vertices whose colour is a uniform of the draw (not a per-vertex attribute): their triangles get the exact constant
-    (``ctri[t] = 1``), as a shader reading the uniform does. ``need`` (N_ATTR,) uint8
-    selects the attributes to set up (the others are left as they are).
+    vertices whose colour is a uniform of the draw (not a per-vertex attribute):
+    their triangles get the exact constant (``ctri[t] = 1``), as a shader reading
+    the uniform does. ``need`` (N_ATTR,) uint8 selects the attributes to set up
+    (the others are left as they are); 1/w and the primary colour always are.
     """
     half = np.float32(0.5)
     one = np.float32(1.0)
-    zero = np.float32(0.0)
+    use_secondary = need[K_SECONDARY] != 0
+    use_alpha = need[K_ALPHA] != 0
+    use_fog = need[K_FOG] != 0
+    use_radial = need[K_EX] != 0
     for t in prange(faces.shape[0]):
         q = slot[t]
         if q < 0:
@@ -113,52 +136,41 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
         dy01 = yw[i0] - yw[i1]
         dx20 = xw[i2] - xw[i0]
         dy20 = yw[i2] - yw[i0]
-        e = dx01 * dy20
-        f = dy01 * dx20
-        ooa = one / (e - f)
+        ooa = one / (dx01 * dy20 - dy01 * dx20)
         dx20o, dy20o = dx20 * ooa, dy20 * ooa
         dx01o, dy01o = dx01 * ooa, dy01 * ooa
         w0, w1, w2 = oow[i0], oow[i1], oow[i2]
+        _plane(coef, q, K_W, w0, w1, w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
         back = two_sided and facing[t] < 0
-        const = cvert[prov[src[t]]] != 0
-        ctri[q] = 1 if const else 0
-        for k in range(N_ATTR):
-            if need[k] == 0:
-                continue
-            if k < 3:
-                arr_f, arr_b, c = vp, bp, k
-            elif k < 6:
-                arr_f, arr_b, c = vs, bs, k - 3
-            elif k == K_ALPHA:
-                arr_f, arr_b, c = va, ba, 0
-            elif k == K_FOG:
-                arr_f, arr_b, c = fogp, fogp, 0
-            elif k == K_EX:
-                arr_f, arr_b, c = fogp, fogp, 1
-            elif k == K_EY:
-                arr_f, arr_b, c = fogp, fogp, 2
+        v = prov[src[t]]
+        const = flat or cvert[v] != 0
+        ctri[q] = 1 if cvert[v] != 0 else 0
+        p = bp if back else vp
+        s = bs if back else vs
+        a = ba if back else va
+        for c in range(3):
+            if const:
+                _constant(coef, q, K_PRIMARY + c, p[v, c])
             else:
-                arr_f, arr_b, c = fogp, fogp, -1
-            arr = arr_b if back else arr_f
-            if (flat or const) and k <= K_ALPHA:
-                v = prov[src[t]]
-                coef[q, k, 0] = arr[v, c]
-                coef[q, k, 1] = zero
-                coef[q, k, 2] = zero
-                continue
-            if c < 0:                       # 1/w itself
-                a0, a1, a2 = w0, w1, w2
+                _plane(coef, q, K_PRIMARY + c, p[i0, c] * w0, p[i1, c] * w1, p[i2, c] * w2,
+                       dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+        if use_secondary:
+            for c in range(3):
+                if const:
+                    _constant(coef, q, K_SECONDARY + c, s[v, c])
+                else:
+                    _plane(coef, q, K_SECONDARY + c, s[i0, c] * w0, s[i1, c] * w1,
+                           s[i2, c] * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+        if use_alpha:
+            if const:
+                _constant(coef, q, K_ALPHA, a[v, 0])
             else:
-                a0 = arr[i0, c] * w0
-                a1 = arr[i1, c] * w1
-                a2 = arr[i2, c] * w2
-            da01 = a0 - a1
-            da20 = a2 - a0
-            dadx = da01 * dy20o - da20 * dy01o
-            dady = da20 * dx01o - da01 * dx20o
-            coef[q, k, 0] = a0 - (dadx * x0c + dady * y0c)
-            coef[q, k, 1] = dadx
-            coef[q, k, 2] = dady
+                _plane(coef, q, K_ALPHA, a[i0, 0] * w0, a[i1, 0] * w1, a[i2, 0] * w2,
+                       dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+        if use_fog:
+            for c in range(3 if use_radial else 1):     # |z|, then eye x, y for radial fog
+                _plane(coef, q, (K_FOG, K_EX, K_EY)[c], fogp[i0, c] * w0, fogp[i1, c] * w1,
+                       fogp[i2, c] * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
 
 
 @kernel(parallel=True)

@@ -32,12 +32,13 @@ class SceneGeometry:
     """All objects of a scene as one triangle list in world space.
 
     vertices, normals : (n, 3) float64; faces : (m, 3) int64; fmat : (m,) int32
-    object (= material row) of each face; colors : (n, 3) float32 or None.
+    object (= material row) of each face; vmat : (n,) int32 that of each vertex
+    (objects share no vertices); colors : (n, 3) float32 or None.
     """
 
-    def __init__(self, vertices, normals, faces, fmat, colors=None):
-        self.vertices, self.normals, self.faces, self.fmat, self.colors = (
-            vertices, normals, faces, fmat, colors)
+    def __init__(self, vertices, normals, faces, fmat, vmat, colors=None):
+        self.vertices, self.normals, self.faces, self.fmat, self.vmat, self.colors = (
+            vertices, normals, faces, fmat, vmat, colors)
 
 
 _world_cache: dict = {}
@@ -61,19 +62,22 @@ def gather(scene) -> SceneGeometry:
     if len(meshes) == 1:
         m = meshes[0]
         return SceneGeometry(m.vertices, m.normals, m.faces, np.zeros(len(m.faces), np.int32),
+                             np.zeros(len(m.vertices), np.int32),
                              None if m.colors is None else m.colors.astype(np.float32))
     if not meshes:
         z = np.zeros((0, 3))
-        return SceneGeometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32))
+        return SceneGeometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32),
+                             np.zeros(0, np.int32))
     offsets = np.cumsum([0] + [len(m.vertices) for m in meshes])
     faces = np.vstack([m.faces + o for m, o in zip(meshes, offsets)])
     fmat = np.concatenate([np.full(len(m.faces), i, np.int32) for i, m in enumerate(meshes)])
+    vmat = np.repeat(np.arange(len(meshes), dtype=np.int32), [len(m.vertices) for m in meshes])
     colors = None
     if any(m.colors is not None for m in meshes):
         colors = np.vstack([m.colors if m.colors is not None else np.ones((len(m.vertices), 3))
                             for m in meshes]).astype(np.float32)
     return SceneGeometry(np.vstack([m.vertices for m in meshes]),
-                         np.vstack([m.normals for m in meshes]), faces, fmat, colors)
+                         np.vstack([m.normals for m in meshes]), faces, fmat, vmat, colors)
 
 
 def _cm_groups(scene, geo):
@@ -125,8 +129,6 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     rot[:3, 3] = 0.0
     N_eye = affine_points(rot, sg.normals)           # the view matrix is a rotation
     n = len(P_eye)
-    vmat = np.zeros(n, np.int32)
-    vmat[sg.faces] = sg.fmat[:, None]               # objects share no vertices
     if sg.colors is None:
         C = np.ones((1, 4), np.float32)
     else:
@@ -151,7 +153,7 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     for cm_mode, mask in _cm_groups(scene, sg):
         faces = sg.faces if mask is None else sg.faces[mask]
         st.cm_front = st.cm_back = cm_mode
-        drawn += draw(fb, Geometry(P32, N32, clip, C, vmat, faces, faces[:, 2].copy()), st)
+        drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy()), st)
         st.background = None                 # the first draw filled the uncovered pixels
     t2 = time.perf_counter()
     return Image(fb.color[::-1], fb.vis.depth[::-1], fb.vis.tri[::-1] >= 0,
