@@ -83,6 +83,21 @@ def window_f32(clip, vx, vy, vw, vh, xw, yw, oow):
 
 
 @kernel(inline=True)
+def _triangle(xw, yw, i0, i1, i2):
+    """llvmpipe's per-triangle set-up from the float32 window coordinates of the
+    vertices in submission order: (x0c, y0c, dx01/A, dy01/A, dx20/A, dy20/A)."""
+    half = np.float32(0.5)
+    x0c = xw[i0] - half
+    y0c = yw[i0] - half
+    dx01 = xw[i0] - xw[i1]
+    dy01 = yw[i0] - yw[i1]
+    dx20 = xw[i2] - xw[i0]
+    dy20 = yw[i2] - yw[i0]
+    ooa = np.float32(1.0) / (dx01 * dy20 - dy01 * dx20)
+    return x0c, y0c, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa
+
+
+@kernel(inline=True)
 def _plane(coef, q, k, a0, a1, a2, dx01o, dy01o, dx20o, dy20o, x0c, y0c):
     """Row k of plane table q from the attribute's values at the three vertices."""
     da01 = a0 - a1
@@ -119,8 +134,6 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     the uniform does. ``need`` (N_ATTR,) uint8 selects the attributes to set up
     (the others are left as they are); 1/w and the primary colour always are.
     """
-    half = np.float32(0.5)
-    one = np.float32(1.0)
     use_secondary = need[K_SECONDARY] != 0
     use_alpha = need[K_ALPHA] != 0
     use_fog = need[K_FOG] != 0
@@ -130,15 +143,7 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
         if q < 0:
             continue
         i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
-        x0c = xw[i0] - half
-        y0c = yw[i0] - half
-        dx01 = xw[i0] - xw[i1]
-        dy01 = yw[i0] - yw[i1]
-        dx20 = xw[i2] - xw[i0]
-        dy20 = yw[i2] - yw[i0]
-        ooa = one / (dx01 * dy20 - dy01 * dx20)
-        dx20o, dy20o = dx20 * ooa, dy20 * ooa
-        dx01o, dy01o = dx01 * ooa, dy01 * ooa
+        x0c, y0c, dx01o, dy01o, dx20o, dy20o = _triangle(xw, yw, i0, i1, i2)
         w0, w1, w2 = oow[i0], oow[i1], oow[i2]
         _plane(coef, q, K_W, w0, w1, w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
         back = two_sided and facing[t] < 0
@@ -260,40 +265,18 @@ def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_of
 def setup_planes_phong(faces, slot, xw, yw, oow, P, N, C, pcoef):
     """Planes (k, 10, 3) of eye position, normal, colour and 1/w for per-pixel lighting,
     triangle t in row ``slot[t]`` (-1: skipped)."""
-    half = np.float32(0.5)
-    one = np.float32(1.0)
     for t in prange(faces.shape[0]):
         q = slot[t]
         if q < 0:
             continue
         i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
-        x0c = xw[i0] - half
-        y0c = yw[i0] - half
-        dx01 = xw[i0] - xw[i1]
-        dy01 = yw[i0] - yw[i1]
-        dx20 = xw[i2] - xw[i0]
-        dy20 = yw[i2] - yw[i0]
-        ooa = one / (dx01 * dy20 - dy01 * dx20)
-        dx20o, dy20o = dx20 * ooa, dy20 * ooa
-        dx01o, dy01o = dx01 * ooa, dy01 * ooa
+        x0c, y0c, dx01o, dy01o, dx20o, dy20o = _triangle(xw, yw, i0, i1, i2)
         w0, w1, w2 = oow[i0], oow[i1], oow[i2]
-        for a in range(10):
-            if a == 9:
-                a0, a1, a2 = w0, w1, w2
-            else:
-                if a < 3:
-                    arr, c = P, a
-                elif a < 6:
-                    arr, c = N, a - 3
-                else:
-                    arr, c = C, a - 6
-                a0 = np.float32(arr[i0, c]) * w0
-                a1 = np.float32(arr[i1, c]) * w1
-                a2 = np.float32(arr[i2, c]) * w2
-            da01 = a0 - a1
-            da20 = a2 - a0
-            dadx = da01 * dy20o - da20 * dy01o
-            dady = da20 * dx01o - da01 * dx20o
-            pcoef[q, a, 0] = a0 - (dadx * x0c + dady * y0c)
-            pcoef[q, a, 1] = dadx
-            pcoef[q, a, 2] = dady
+        _plane(pcoef, q, 9, w0, w1, w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+        for c in range(3):
+            _plane(pcoef, q, c, np.float32(P[i0, c]) * w0, np.float32(P[i1, c]) * w1,
+                   np.float32(P[i2, c]) * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+            _plane(pcoef, q, 3 + c, np.float32(N[i0, c]) * w0, np.float32(N[i1, c]) * w1,
+                   np.float32(N[i2, c]) * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+            _plane(pcoef, q, 6 + c, np.float32(C[i0, c]) * w0, np.float32(C[i1, c]) * w1,
+                   np.float32(C[i2, c]) * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
