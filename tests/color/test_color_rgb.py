@@ -219,13 +219,20 @@ class TestColorMatch:
         theirs = colour.MSDS_CMFS["Wright & Guild 1931 2 Degree RGB CMFs"]
         o = ours(theirs.wavelengths).T
         t = theirs.values
-        # Same shapes (the 1931 tables were smoothed before x̄ȳz̄ were derived);
-        # the CIE table's scale is 0.17697 of the equal-area scale used here.
-        o, t = o / o.sum(axis=0), t / t.sum(axis=0)
+        # the CIE's own values and scale (the 1931 tables were smoothed before x̄ȳz̄
+        # were derived from them, so agreement is to about 1e-3)
         np.testing.assert_allclose(o, t, atol=2e-3 * t.max())
-        full = rgb_color_matching_functions().values
-        np.testing.assert_allclose(full.sum(axis=1), observer().values[1].sum(), rtol=1e-12)
+        for wl, r in ((600, 0.34429), (700, 0.0041)):
+            assert abs(ours(wl)[0] - r) < 1e-3
         assert theirs.wavelengths[np.argmin(o[:, 0])] == 515
+        assert abs(o[:, 0].min() - (-0.0936)) < 2e-3
+        # equal areas, and the CIE's luminance relation ȳ = r̄ + 4.5907 ḡ + 0.0601 b̄
+        full = ours.values
+        np.testing.assert_allclose(full.sum(axis=1), full[0].sum(), rtol=1e-9)
+        y = observer().values[1]
+        L = np.linalg.lstsq(full.T, y, rcond=None)[0]
+        np.testing.assert_allclose(full.T @ L, y, atol=1e-12)
+        np.testing.assert_allclose(L, [1.0, 4.5907, 0.0601], rtol=5e-3)
 
 
 class TestAdaptation:

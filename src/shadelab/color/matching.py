@@ -72,7 +72,10 @@ def rgb_color_matching_functions(
 
     The default primaries are the CIE 1931 ones (700, 546.1 and 435.8 nm).
     Normalised as the CIE did: the equal-energy spectrum is matched by equal
-    amounts, ``Σ r̄ = Σ ḡ = Σ b̄ = Σ ȳ``.
+    amounts (``Σ r̄ = Σ ḡ = Σ b̄``), and the scale is the one that makes the
+    first primary's luminance coefficient 1, ``ȳ = r̄ + L_g ḡ + L_b b̄`` (for
+    the CIE 1931 primaries ``ȳ = r̄ + 4.5907 ḡ + 0.0601 b̄``, and
+    r̄(600 nm) = 0.344 as in the CIE's table).
 
     Returns
     -------
@@ -80,7 +83,11 @@ def rgb_color_matching_functions(
     """
     cmfs = _as_cmfs(cmfs)
     T = color_match(cmfs.values.T, np.asarray(wavelengths, dtype=np.float64), cmfs)  # (n, 3)
-    T = T * (cmfs.values[1].sum() / T.sum(axis=0))
+    T = T / T.sum(axis=0)                                   # equal areas
+    # ȳ is exactly a combination of the three (they span x̄ ȳ z̄): its coefficients are
+    # the primaries' luminances; the first one is the unit
+    L = np.linalg.lstsq(T, cmfs.values[1], rcond=None)[0]
+    T = T * L[0]
     names = "/".join(f"{w:g}" for w in wavelengths)
     return SpectralDistribution(
         cmfs.wavelengths, T.T, f"RGB colour matching functions ({names} nm)"
