@@ -241,18 +241,29 @@ def expand_checkers(scene):
     return replace(scene, objects=objects)
 
 
-@dataclass
+# Area lights take their geometry positionally, right after the position
+# (``RectLight(position, edge_u, edge_v)``); what they share with PointLight
+# (colour, intensity, attenuation, ...) is keyword-only, so that a number meant
+# as a size can never land in the colour.
+
+@dataclass(init=False)
 class RectLight(PointLight):
     """A rectangular area light centred on ``position``, spanned by the full
     edge vectors ``edge_u`` and ``edge_v`` (world units). It shines to both
     sides, each sample as an isotropic point light (as POV-Ray's
     ``area_light``). ``visible``: camera and mirror rays see the rectangle in
-    the light's colour; it never casts shadows itself."""
+    the light's colour; it never casts shadows itself. ``PointLight``'s other
+    fields (``color``, ``intensity``, ...) are keyword arguments."""
 
     edge_u: tuple = (1.0, 0.0, 0.0)
     edge_v: tuple = (0.0, 0.0, 1.0)
     samples: int = 16
     visible: bool = True
+
+    def __init__(self, position=(0.0, 0.0, 0.0), edge_u=(1.0, 0.0, 0.0),
+                 edge_v=(0.0, 0.0, 1.0), *, samples=16, visible=True, **light):
+        self.edge_u, self.edge_v, self.samples, self.visible = edge_u, edge_v, samples, visible
+        PointLight.__init__(self, position, **light)       # ends in __post_init__
 
     def __post_init__(self):
         super().__post_init__()
@@ -263,15 +274,21 @@ class RectLight(PointLight):
         self.samples = _samples(self.samples)
 
 
-@dataclass
+@dataclass(init=False)
 class DiscLight(PointLight):
     """A disc of ``radius`` about ``position`` facing ``normal`` (both sides
-    shine); sampled by a stratified, area-preserving map of the unit square."""
+    shine); sampled by a stratified, area-preserving map of the unit square.
+    ``PointLight``'s other fields are keyword arguments."""
 
     normal: tuple = (0.0, -1.0, 0.0)
     radius: float = 0.5
     samples: int = 16
     visible: bool = True
+
+    def __init__(self, position=(0.0, 0.0, 0.0), normal=(0.0, -1.0, 0.0), radius=0.5, *,
+                 samples=16, visible=True, **light):
+        self.normal, self.radius, self.samples, self.visible = normal, radius, samples, visible
+        PointLight.__init__(self, position, **light)
 
     def __post_init__(self):
         super().__post_init__()
@@ -282,15 +299,21 @@ class DiscLight(PointLight):
         self.samples = _samples(self.samples)
 
 
-@dataclass
+@dataclass(init=False)
 class SphereLight(PointLight):
     """A glowing ball of ``radius`` about ``position``. Seen from a shaded
     point it is sampled over the disc of the same radius facing that point
-    (its outline, to first order in radius / distance)."""
+    (its outline, to first order in radius / distance). ``PointLight``'s
+    other fields are keyword arguments."""
 
     radius: float = 0.5
     samples: int = 16
     visible: bool = True
+
+    def __init__(self, position=(0.0, 0.0, 0.0), radius=0.5, *, samples=16, visible=True,
+                 **light):
+        self.radius, self.samples, self.visible = radius, samples, visible
+        PointLight.__init__(self, position, **light)
 
     def __post_init__(self):
         super().__post_init__()
