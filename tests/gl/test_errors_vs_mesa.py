@@ -78,3 +78,23 @@ def test_error_codes_match_mesa():
         ours = error_sequence(G)
     theirs = mesa.call(error_sequence)
     assert ours == theirs
+
+
+def color_index_material(gl):
+    """glMaterial's colour indexes in RGBA mode: stored and returned, no error."""
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_COLOR_INDEXES, (1.25, 2.5, 3.75))
+    gl.glMaterialiv(gl.GL_BACK, gl.GL_COLOR_INDEXES, (4, 5, 6))
+    out = [int(gl.glGetError())]
+    for face in (gl.GL_FRONT, gl.GL_BACK):
+        out.append([float(x) for x in gl.glGetMaterialfv(face, gl.GL_COLOR_INDEXES)])
+        out.append([int(x) for x in gl.glGetMaterialiv(face, gl.GL_COLOR_INDEXES)])
+    out.append(int(gl.glGetError()))
+    return out
+
+
+def test_color_indexes_are_kept_as_mesa_keeps_them():
+    with G.Context(16, 16):
+        ours = color_index_material(G)
+    theirs = mesa.call(color_index_material)
+    assert ours == theirs
+    assert ours[1] == [1.25, 2.5, 3.75]

@@ -557,7 +557,7 @@ class Context:
                 m.ambient = vals[:4].astype(f32)
                 m.diffuse = vals[:4].astype(f32)
             elif pname == GL_COLOR_INDEXES:
-                pass
+                m.color_indexes = vals[:3].astype(f32)
             else:
                 setattr(m, {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular",
                             GL_EMISSION: "emission"}[pname], vals[:4].astype(f32))

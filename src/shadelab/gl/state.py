@@ -57,7 +57,7 @@ class Light:
 class Material:
     """One face's material (OpenGL 2.1, table 6.8 defaults)."""
 
-    __slots__ = ("ambient", "diffuse", "specular", "emission", "shininess")
+    __slots__ = ("ambient", "diffuse", "specular", "emission", "shininess", "color_indexes")
 
     def __init__(self):
         self.ambient = vec4(0.2, 0.2, 0.2, 1)
@@ -65,12 +65,16 @@ class Material:
         self.specular = vec4(0, 0, 0, 1)
         self.emission = vec4(0, 0, 0, 1)
         self.shininess = f32(0)
+        # ambient, diffuse, specular indexes of colour-index lighting: kept and
+        # returned as OpenGL does, with no effect in RGBA mode
+        self.color_indexes = np.array([0, 1, 1], f32)
 
     def copy(self) -> "Material":
         c = Material.__new__(Material)
         c.ambient, c.diffuse = self.ambient.copy(), self.diffuse.copy()
         c.specular, c.emission = self.specular.copy(), self.emission.copy()
         c.shininess = self.shininess
+        c.color_indexes = self.color_indexes.copy()
         return c
 
     def key(self) -> bytes:

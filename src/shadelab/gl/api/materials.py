@@ -82,7 +82,7 @@ def glGetMaterialfv(ctx, face, pname):
     m = ctx.material[0 if face == GL_FRONT else 1]
     table = {GL_AMBIENT: m.ambient, GL_DIFFUSE: m.diffuse, GL_SPECULAR: m.specular,
              GL_EMISSION: m.emission, GL_SHININESS: m.shininess,
-             GL_COLOR_INDEXES: np.array([0, 1, 1], f32)}
+             GL_COLOR_INDEXES: m.color_indexes}
     if pname not in table:
         raise GLError(GL_INVALID_ENUM)
     v = table[pname]
@@ -94,6 +94,8 @@ def glGetMaterialiv(ctx, face, pname):
     v = glGetMaterialfv.__wrapped__(ctx, face, pname)
     if int(pname) == GL_SHININESS:
         return np.int32(round(float(v)))
+    if int(pname) == GL_COLOR_INDEXES:    # indexes, not colours: rounded half away from 0
+        return (np.sign(v) * np.floor(np.abs(v) + 0.5)).astype(np.int32)
     return float_to_int_color(v)
 
 
