@@ -17,7 +17,7 @@ from ..constants import (GL_AMBIENT, GL_CONSTANT_ATTENUATION, GL_DIFFUSE, GL_FLA
                          GL_SPOT_DIRECTION, GL_SPOT_EXPONENT)
 from ..context import MAX_SPOT_EXPONENT, GLError
 from .calls import enum_check, gl
-from .values import float_to_int_color, int_color, vec_len
+from .values import float_to_int_color, int_color, state_value, vec_len
 
 __all__ = ["glGetLightfv", "glGetLightiv", "glLightModelf", "glLightModelfv", "glLightModeli",
            "glLightModeliv", "glLightf", "glLightfv", "glLighti", "glLightiv", "glShadeModel"]
@@ -113,10 +113,7 @@ def glGetLightfv(ctx, light, pname):
              GL_SPOT_EXPONENT: L.spot_exponent, GL_SPOT_CUTOFF: L.spot_cutoff,
              GL_CONSTANT_ATTENUATION: L.constant, GL_LINEAR_ATTENUATION: L.linear,
              GL_QUADRATIC_ATTENUATION: L.quadratic}
-    if pname not in table:
-        raise GLError(GL_INVALID_ENUM)
-    v = table[pname]
-    return v.copy() if isinstance(v, np.ndarray) else f32(v)
+    return state_value(table, pname)
 
 
 @gl(compiled=False)

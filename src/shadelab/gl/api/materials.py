@@ -10,7 +10,7 @@ from ..constants import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_I
                          GL_INVALID_VALUE, GL_SHININESS, GL_SPECULAR)
 from ..context import MAX_SHININESS, GLError
 from .calls import current, gl
-from .values import float_to_int_color, int_color, vec_len
+from .values import float_to_int_color, int_color, state_value, vec_len
 
 __all__ = ["glColorMaterial", "glGetMaterialfv", "glGetMaterialiv", "glMaterialf",
            "glMaterialfv", "glMateriali", "glMaterialiv"]
@@ -83,10 +83,7 @@ def glGetMaterialfv(ctx, face, pname):
     table = {GL_AMBIENT: m.ambient, GL_DIFFUSE: m.diffuse, GL_SPECULAR: m.specular,
              GL_EMISSION: m.emission, GL_SHININESS: m.shininess,
              GL_COLOR_INDEXES: m.color_indexes}
-    if pname not in table:
-        raise GLError(GL_INVALID_ENUM)
-    v = table[pname]
-    return v.copy() if isinstance(v, np.ndarray) else f32(v)
+    return state_value(table, pname)
 
 
 @gl(compiled=False)

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_SHORT, GL_UNSIGNED_BYTE,
-                         GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_INVALID_ENUM, GL_SHORT,
+                         GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..context import GLError
 
-__all__ = ["DTYPES", "float_to_int_color", "int_color", "vec_len"]
+__all__ = ["DTYPES", "float_to_int_color", "int_color", "state_value", "vec_len"]
 
 f32 = np.float32
 
@@ -34,3 +35,12 @@ def vec_len(pname, values, n):
     if a.size < n:
         raise ValueError(f"expected {n} values for pname {pname:#x}, got {a.size}")
     return a
+
+
+def state_value(table, pname):
+    """``glGet*fv``'s answer: ``table[pname]`` copied (arrays) or as float32, and
+    GL_INVALID_ENUM for a pname the table lacks."""
+    if pname not in table:
+        raise GLError(GL_INVALID_ENUM)
+    v = table[pname]
+    return v.copy() if isinstance(v, np.ndarray) else f32(v)
