@@ -9,8 +9,10 @@ Every compiled function is declared with :func:`kernel`::
 
 Why these choices:
 
-* ``cache=True`` always: a kernel is compiled once per machine, not once per
-  process (tens of seconds for the tracing kernels).
+* cached always: a kernel is compiled once per machine, not once per
+  process (tens of seconds for the tracing kernels), in the cache of
+  :mod:`shadelab.kernel_cache`, which is looked up by the sources of every
+  module the kernel's module imports, so that it is never stale.
 * ``error_model="numpy"`` everywhere: a float division by zero gives inf or
   nan (and an integer one 0), as NumPy does, instead of raising
   ZeroDivisionError. An inlined function is compiled with its caller's
@@ -35,10 +37,6 @@ Why these choices:
   counts on arrays. The tracing kernels use ``True`` for the per-ray
   functions, which is what their speed was measured with.
 
-Numba's cache key holds a function's bytecode, not its flags: after a change
-to this policy, delete the ``__pycache__`` folders of the packages that use
-it, or their kernels keep the old flags.
-
 The helpers: :func:`borrowed` (an array view without reference counting),
 the typing-time checks of hand-written intrinsics (:func:`require_array`,
 :func:`require_scalar`) and builders of LLVM IR for SIMD intrinsics over
@@ -56,6 +54,8 @@ from numba import carray, types
 from numba.core import cgutils
 from numba.core.errors import TypingError
 from numba.extending import intrinsic
+
+from . import kernel_cache
 
 __all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "fma32",
            "inlined_copy", "ir_i64", "ir_lane_mask",
@@ -85,7 +85,7 @@ def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model
         raise ValueError("kernel: an IR-inlined function (inline=True) is compiled with its "
                          "callers' flags: set fastmath, parallel and error_model on the "
                          "callers, or use inline='llvm'")
-    opts = dict(cache=True, error_model=error_model)
+    opts = dict(error_model=error_model)
     if parallel:
         opts["parallel"] = True
     if fastmath:
@@ -94,7 +94,10 @@ def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model
         opts["inline"] = "always"
     elif inline == "llvm":
         opts["forceinline"] = True
-    wrap = numba.njit(**opts)
+    def wrap(f):
+        dispatcher = numba.njit(**opts)(f)
+        kernel_cache.enable(dispatcher)
+        return dispatcher
     return wrap if fn is None else wrap(fn)
 
 

@@ -98,10 +98,11 @@ def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_
     nv = 0
     nf = 0
     for t in crossing:
-        for k in range(3):
-            pc[0, k, :] = clip[faces[t, k]]
-            pw[0, k, :] = 0.0
-            pw[0, k, k] = 1.0
+        for k in range(3):                  # element loops: a slice copy compiles its
+            for c in range(4):              # shape-mismatch message (seconds of compile)
+                pc[0, k, c] = clip[faces[t, k], c]
+            for c in range(3):
+                pw[0, k, c] = 1.0 if c == k else 0.0
         cur, m = 0, 3
         for p in range(planes.shape[0]):
             if m == 0:
@@ -117,8 +118,10 @@ def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_
                     mm = 0
                     break
                 if da >= 0:
-                    pc[nxt, mm, :] = pc[cur, i, :]
-                    pw[nxt, mm, :] = pw[cur, i, :]
+                    for c in range(4):
+                        pc[nxt, mm, c] = pc[cur, i, c]
+                    for c in range(3):
+                        pw[nxt, mm, c] = pw[cur, i, c]
                     mm += 1
                 if (da >= 0) != (db >= 0):
                     s = da / (da - db)
@@ -132,8 +135,10 @@ def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_
             continue
         base = n0 + nv
         for i in range(m):
-            new_clip[nv, :] = pc[cur, i, :]
-            new_w[nv, :] = pw[cur, i, :]
+            for c in range(4):
+                new_clip[nv, c] = pc[cur, i, c]
+            for c in range(3):
+                new_w[nv, c] = pw[cur, i, c]
             new_src[nv] = t
             nv += 1
         for i in range(1, m - 1):

@@ -51,8 +51,8 @@ def window_coords(clip, vx, vy, vw, vh, near_d, far_d, X, Y, Z, inv_w):
         zn = clip[i, 2] * iw
         xw = (xn + 1.0) * 0.5 * vw + vx
         yw = (yn + 1.0) * 0.5 * vh + vy
-        X[i] = np.int64(np.round(xw * ONE))
-        Y[i] = np.int64(np.round(yw * ONE))
+        X[i] = np.int64(np.rint(xw * ONE))      # half to even, as np.round; rint is one
+        Y[i] = np.int64(np.rint(yw * ONE))      # instruction, round() compiles a digits loop
         Z[i] = near_d + (far_d - near_d) * (zn + 1.0) * 0.5
         inv_w[i] = iw
 
@@ -215,7 +215,7 @@ def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, dep
                 w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
                 w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
                 w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
-                j_lo, j_hi = 0, px_hi - px_lo
+                j_lo, j_hi = np.int64(0), px_hi - px_lo   # not Literal[int](0): one signature
                 if spans:
                     j_lo, j_hi = _edge_span(w0, s0, r0, j_lo, j_hi)
                     j_lo, j_hi = _edge_span(w1, s1, r1, j_lo, j_hi)

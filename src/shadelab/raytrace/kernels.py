@@ -82,44 +82,6 @@ from .compile import (
 from .optics import fresnel_dielectric, reflect, refract, schlick
 
 
-def _drop_stale_cache():
-    """Numba's on-disk cache checks only the source file of the cached
-    function, but these kernels compile in code from other modules (the
-    lighting model, the BVH). Drop this package's cached kernels when any of
-    those sources changed since they were cached."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    deps = [os.path.join(here, "..", "lighting", n) for n in ("kernels.py", "packing.py")]
-    deps.append(os.path.join(here, "..", "jit.py"))
-    deps += [os.path.join(here, n) for n in ("bvh.py", "optics.py", "compile.py", "kernels.py")]
-    h = hashlib.sha1()
-    for path in deps:
-        try:
-            with open(path, "rb") as f:
-                h.update(f.read())
-        except OSError:
-            return
-    cache = os.path.join(here, "__pycache__")
-    stamp = os.path.join(cache, "raytrace-deps.sha1")
-    try:
-        with open(stamp) as f:
-            if f.read() == h.hexdigest():
-                return
-    except OSError:
-        pass
-    try:
-        for name in os.listdir(cache):
-            if name.startswith(("kernels.", "caster.")) and name.endswith((".nbi", ".nbc")):
-                os.remove(os.path.join(cache, name))
-        with open(stamp, "w") as f:
-            f.write(h.hexdigest())
-    except OSError:
-        pass
-
-
-
-if not os.environ.get("NUMBA_CACHE_DIR"):
-    _drop_stale_cache()
-
 # The illumination model itself, compiled into the tracing kernel (Numba
 # inlines it there, so the per-hit call passes no arrays): the same function,
 # shadelab.lighting.kernels.shade_point, not a copy of its maths.
