@@ -13,3 +13,30 @@ os.environ.setdefault("NUMBA_CACHE_DIR",
 @pytest.fixture
 def rng():
     return np.random.default_rng(1234)
+
+
+# The suite runs in one process, so it compiles on one core. A background
+# `shadelab warmup` of the journeys the later test folders need (the ray
+# tracer's kernel alone is over a minute) compiles them on the other core
+# meanwhile, into the same cache. SHADELAB_TEST_WARMUP=0 turns it off.
+BACKGROUND_WARMUP = ("raytrace", "radiosity", "render-large")
+_warmup = None
+
+
+def pytest_sessionstart(session):
+    global _warmup
+    import subprocess
+    import sys
+    workers = getattr(session.config, "workerinput", None)
+    if (os.environ.get("SHADELAB_TEST_WARMUP", "1") == "0" or workers is not None
+            or (os.cpu_count() or 1) < 2):
+        return
+    _warmup = subprocess.Popen(
+        [sys.executable, "-m", "shadelab", "warmup", "--processes", "1", *BACKGROUND_WARMUP],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=dict(os.environ))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if _warmup is not None and _warmup.poll() is None:
+        _warmup.terminate()
+        _warmup.wait(30)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from shadelab.jit import TypingError, borrowed, by_size, fma32, kernel
+from shadelab.jit import TypingError, borrowed, by_size, fma32, kernel, threaded
 from shadelab.raytrace.bvh import WIDE_COLS, WIDE_HI, WIDE_LANES, WIDE_LO, slab4
 from shadelab.raytrace.caster import NP, _frustum4, _tri_lanes
 
@@ -206,3 +206,42 @@ def test_by_size_runs_the_same_function_serial_and_parallel():
         np.testing.assert_array_equal(out, 2 * a)
     assert _double.serial.signatures and _double.parallel.signatures
     assert _double.serial is not _double.parallel
+
+
+@threaded
+def _square_rows(lo, hi, a, out, seen):
+    for i in range(lo, hi):
+        out[i] = a[i] * a[i]
+        seen[i] += 1
+
+
+@threaded
+def _fail_at(lo, hi, bad, out):
+    for i in range(lo, hi):
+        if i == bad:
+            raise ValueError("bad row")
+        out[i] = i
+
+
+@pytest.mark.parametrize("n", [0, 1, 7, 1000, 100_003])
+@pytest.mark.parametrize("threads", [1, 2])
+def test_threaded_covers_every_item_once(n, threads):
+    import numba
+    a = np.arange(n, dtype=np.float64)
+    out = np.full(n, -1.0)
+    seen = np.zeros(n, np.int64)
+    before = numba.get_num_threads()
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    try:
+        _square_rows(n, a, out, seen)
+    finally:
+        numba.set_num_threads(before)
+    np.testing.assert_array_equal(out, a * a)
+    np.testing.assert_array_equal(seen, 1)
+
+
+def test_threaded_raises_a_chunks_error_in_the_caller():
+    out = np.zeros(5000, np.int64)
+    with pytest.raises(ValueError, match="bad row"):
+        _fail_at(5000, 4321, out)
+    assert _fail_at.kernel.signatures

@@ -6,6 +6,7 @@ Every compiled function is declared with :func:`kernel`::
     @kernel(parallel=True)                   # its loop is a prange over large work
     @kernel(inline=True)                     # Numba inlines it into its callers
     @kernel(inline="llvm")                   # LLVM inlines it into its callers
+    @threaded                                # f(lo, hi, ...) run as f(n, ...) on threads
 
 Why these choices:
 
@@ -19,9 +20,12 @@ Why these choices:
   flags, so with two error models in one package the same function would
   raise in one caller and return inf in another; with one model it behaves
   the same in all of them. (It also spares each division its check.)
-* ``parallel=True`` only for a kernel whose ``prange`` covers large work (an
-  image, all ray or patch pairs): waking Numba's thread pool costs
-  milliseconds on a busy machine, more than a small call's work. A kernel
+* whole-frame passes (an image's rows or tiles) are :func:`threaded`: a
+  serial GIL-free kernel over a range of items, run on threads in chunks from
+  Python; that compiles 2-5 times faster than a parfor and balances a busy
+  machine better. ``parallel=True`` is for the remaining kernels whose
+  ``prange`` covers large work (all ray or patch pairs): waking Numba's thread
+  pool costs milliseconds on a busy machine, more than a small call's work. A kernel
   whose work is sometimes small and sometimes large (a pass over a draw's
   vertices or triangles) is a :func:`by_size` kernel: serial below
   :data:`PARALLEL_MIN_ITEMS` rows, threaded above.
@@ -46,7 +50,11 @@ the typing-time checks of hand-written intrinsics (:func:`require_array`,
 from __future__ import annotations
 
 import functools
+import itertools
+import threading
 import types as types_
+import warnings
+from concurrent.futures import ThreadPoolExecutor
 
 import numba
 from llvmlite import ir
@@ -58,7 +66,7 @@ from numba.extending import intrinsic
 from . import kernel_cache
 
 __all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "fma32",
-           "inlined_copy", "ir_i64", "ir_lane_mask",
+           "inlined_copy", "ir_i64", "threaded", "ir_lane_mask",
            "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
            "ir_vector", "kernel", "require_array", "require_scalar"]
 
@@ -66,11 +74,13 @@ ERROR_MODEL = "numpy"
 _INLINE = (False, True, "llvm")
 
 
-def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model=ERROR_MODEL):
+def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model=ERROR_MODEL,
+           nogil=False):
     """``numba.njit`` with the package's policy (module docstring): always
     cached, NumPy's error model unless told otherwise.
 
-    ``parallel``: compile ``prange`` loops for the thread pool; ``fastmath``:
+    ``parallel``: compile ``prange`` loops for the thread pool; ``nogil``: release
+    the GIL while running (for :func:`threaded`); ``fastmath``:
     as ``numba.njit`` (True or a set of LLVM flags); ``inline``: False, True
     (Numba IR inlining) or ``"llvm"`` (LLVM ``alwaysinline``). Usable bare
     (``@kernel``) or with options (``@kernel(parallel=True)``). Raises
@@ -90,6 +100,8 @@ def kernel(fn=None, *, parallel=False, fastmath=False, inline=False, error_model
         opts["parallel"] = True
     if fastmath:
         opts["fastmath"] = fastmath
+    if nogil:
+        opts["nogil"] = True
     if inline is True:
         opts["inline"] = "always"
     elif inline == "llvm":
@@ -141,6 +153,69 @@ def by_size(fn=None, *, threshold: int = PARALLEL_MIN_ITEMS, size_arg: int = 0, 
         return (parallel if args[size_arg].shape[0] >= threshold else serial)(*args)
 
     call.serial, call.parallel, call.threshold = serial, parallel, threshold
+    return call
+
+
+# ----------------------------------------------------------------------------- threads without parfors
+_POOL = None
+_POOL_LOCK = threading.Lock()
+warnings.filterwarnings("ignore", r"\s*The keyword argument 'parallel=True' was specified but no "
+                        "transformation", numba.NumbaPerformanceWarning)
+
+
+def _pool():
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None:
+            _POOL = ThreadPoolExecutor(max(1, numba.config.NUMBA_NUM_THREADS - 1),
+                                       thread_name_prefix="shadelab-kernel")
+        return _POOL
+
+
+def threaded(fn=None, *, chunks_per_thread: int = 4, **flags):
+    """``fn(lo, hi, *args)``, a serial kernel over the items ``lo <= i < hi``, as a
+    GIL-free :func:`kernel` that ``f(n, *args)`` runs over all ``n`` items on
+    ``numba.get_num_threads()`` threads (the caller's and the package's worker
+    threads), ``chunks_per_thread`` chunks per thread handed out as threads come
+    free.
+
+    Why not ``parallel=True``: Numba's parfor lowering makes a kernel 2-5 times
+    slower to compile (``raster_bands`` 6.4 s against 2.2 s, ``shade_batch`` 5.1 s
+    against 1.2 s), and its OpenMP workers split the work into one fixed block
+    per thread, so on a busy machine every frame waits for the thread that got
+    the fewest cycles; chunks taken as threads come free keep all of them
+    working. The chunks must write disjoint outputs. ``f.kernel`` is the
+    compiled function; an exception in a chunk is raised in the caller.
+    """
+    if fn is None:
+        return functools.partial(threaded, chunks_per_thread=chunks_per_thread, **flags)
+    # parallel=True without a prange: no parfor is made, but Numba's parallel
+    # pipeline still runs, and these kernels then run 3x faster (raster_bands 24
+    # against 75 ms a frame on one thread)
+    compiled = kernel(fn, nogil=True, parallel=True, **flags)
+
+    @functools.wraps(fn)
+    def call(n, *args):
+        n = int(n)
+        threads = min(numba.get_num_threads(), max(1, n))
+        if threads == 1:
+            compiled(0, n, *args)
+            return
+        n_chunks = min(n, threads * chunks_per_thread)
+        bounds = [n * c // n_chunks for c in range(n_chunks + 1)]
+        taken = itertools.count()                  # next() is atomic under the GIL
+
+        def work():
+            while (c := next(taken)) < n_chunks:
+                compiled(bounds[c], bounds[c + 1], *args)
+        helpers = [_pool().submit(work) for _ in range(threads - 1)]
+        try:
+            work()
+        finally:
+            for h in helpers:
+                h.result()
+
+    call.kernel = compiled
     return call
 
 

@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-from . import color, gallery, radiosity, render, tutor
+from . import color, gallery, radiosity, render, tutor, warmup
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -34,6 +34,8 @@ COMMANDS = (
     Command("color", color.add_parser, color.run),
     Command("radiosity", radiosity.add_parser, radiosity.run),
     Command("tutor", tutor.add_parser, tutor.run),
+    Command("warmup", warmup.add_warmup_parser, warmup.run_warmup),
+    Command("cache", warmup.add_cache_parser, warmup.run_cache),
 )
 
 
@@ -43,7 +45,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="shadelab",
-        description="Lighting, shading and colour: render, gallery, color, radiosity, tutor.")
+        description="Lighting, shading and colour: render, gallery, color, radiosity, tutor "
+                    "(and warmup, cache: the compiled kernels).")
     parser.add_argument("--version", action="version", version=f"shadelab {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:
@@ -62,8 +65,12 @@ def main(argv=None) -> int:
         parser.print_help()
         return 0
     run = {c.name: c.run for c in COMMANDS}[args.command]
+    from ..warmup import CompileProgress
     try:
-        return int(run(args) or 0)
+        if args.command == "warmup":            # it reports per journey itself
+            return int(run(args) or 0)
+        with CompileProgress():                  # a line on stderr whenever kernels compile
+            return int(run(args) or 0)
     except (ValueError, FileNotFoundError, OSError) as exc:
         print(f"shadelab {args.command}: error: {exc}", file=sys.stderr)
         return 2

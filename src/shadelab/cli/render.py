@@ -56,8 +56,7 @@ def run(args) -> int:
     t0 = time.perf_counter()
     scene = shadelab.load_scene(args.scene) if args.scene else shadelab.default_scene()
     w, h = args.size
-    with _Notice("rendering... (the first run compiles shadelab's kernels once; "
-                 "later runs start warm)"):
+    with _Notice(f"rendering {w}x{h} ({args.method})...", after=2.0):
         image = _render(shadelab, scene, args, w, h)
     image.save(args.output)
     dt = time.perf_counter() - t0

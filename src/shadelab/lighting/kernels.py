@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_EXP, ATM_EXP2,
                       ATM_LINEAR, ATM_MODE, ATM_RADIAL, ATM_SB, ATM_SF, ATM_START, ATT, ATT_CAP,
                       CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR,
@@ -262,13 +262,13 @@ def _pow_rows(S, src, dst, e, k):
             S[dst, j] = S[src, j] ** np.float32(e)
 
 
-@kernel(parallel=True)
-def shade_batch(P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
+@threaded
+def shade_batch(b_lo, b_hi, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
     """Vectorised twin of ``_shade_many`` (no shadowing): P, N (n, 3) float32,
     mids (n,) int32, colors (n, 3) float32 or (0, 3); writes out_p, out_s (n, 3)
-    float32 after the overflow policy. Blocks of ``BLOCK`` points in parallel."""
-    n_blocks = (P.shape[0] + BLOCK - 1) // BLOCK
-    for blk in prange(n_blocks):
+    float32 after the overflow policy. Called as ``shade_batch(n_blocks, P, ...)``:
+    blocks of ``BLOCK`` points, ``b_lo <= blk < b_hi``, on threads."""
+    for blk in range(b_lo, b_hi):
         _shade_block(blk * BLOCK, P, N, mids, colors, cm_mode, lights, materials, model,
                      out_p, out_s)
 
@@ -405,7 +405,7 @@ def shade_fast(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0):
     out_p = np.empty((n, 3), np.float32)
     out_s = np.empty((n, 3), np.float32)
     if n:
-        shade_batch(P, N, mat_ids, colors, int(cm_mode),
+        shade_batch((n + BLOCK - 1) // BLOCK, P, N, mat_ids, colors, int(cm_mode),
                     np.ascontiguousarray(lights, dtype=np.float64).reshape(-1, LIGHT_WIDTH),
                     np.ascontiguousarray(materials, dtype=np.float64),
                     np.ascontiguousarray(model, dtype=np.float64), out_p, out_s)

@@ -17,9 +17,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3
 from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_SECONDARY, K_W, plane_at
@@ -67,9 +66,9 @@ def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2):
         alpha[y, x] = 0.0
 
 
-@kernel(parallel=True)
-def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
-            overflow, atm, y0, y1, fill, background, out, alpha):
+@threaded
+def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
+            alpha_value, overflow, atm, y0, fill, background, out, alpha):
     """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
     plane equations ``coef`` (k, N_ATTR, 3) of its triangle (row ``slot[t]``),
     through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32
@@ -78,9 +77,10 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
     ``flat`` or ``ctri[slot] != 0``: colours are the planes' constants. Without
     ``use_secondary`` the secondary colour is 0; without ``use_alpha`` every
     pixel's alpha is ``alpha_value``. Radial fog (``atm[ATM_RADIAL]``) reads the
-    eye distance from the planes K_EX, K_EY, K_FOG, other fog K_FOG alone. Rows
-    y0 <= y < y1 only, unless ``fill``: then every row, and pixels the draw does
-    not own get ``background`` (RGB) and alpha 0.
+    eye distance from the planes K_EX, K_EY, K_FOG, other fog K_FOG alone. Called
+    as ``resolve(y1 - y0, tri, ..., y0, ...)``: rows y0 <= y < y1 on threads; with
+    ``fill`` (pass y0 = 0, y1 = H) pixels the draw does not own get
+    ``background`` (RGB) and alpha 0.
     """
     H, W = tri.shape
     m = slot.shape[0]
@@ -90,9 +90,7 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
     one = np.float32(1.0)
     zero = np.float32(0.0)
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
-    if fill:
-        y0, y1 = 0, H
-    for y in prange(y0, y1):
+    for y in range(y0 + lo, y0 + hi):
         yf = np.float32(y)
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -141,17 +139,18 @@ def resolve(tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha, a
                 alpha[y, x] = a
 
 
-@kernel(parallel=True)
-def scatter(tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, atm, fill,
-            background, out, alpha):
+@threaded
+def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, atm,
+            fill, background, out, alpha):
     """Phong shading: the pixels lit one by one (``cp``, ``cs`` (k, 3) primary and
     secondary, eye positions ``Pc`` (k, 3), packed row by row from ``row_start``)
     through :func:`fragment` into ``out`` and ``alpha``; with ``fill`` the pixels
-    the draw does not own get ``background`` and alpha 0."""
+    the draw does not own get ``background`` and alpha 0. ``scatter(H, tri, ...)``:
+    rows ``y_lo <= y < y_hi`` on threads."""
     H, W = tri.shape
     has_alpha = alpha.shape[0] != 0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
-    for y in prange(H):
+    for y in range(y_lo, y_hi):
         k = row_start[y]
         for x in range(W):
             t = tri[y, x] - tri_offset

@@ -26,7 +26,7 @@ import math
 import numpy as np
 from numba import config, get_num_threads, prange, set_num_threads
 
-from ..jit import by_size, kernel
+from ..jit import by_size, kernel, threaded
 from ..scene.mesh import bad_face_error
 
 SUBPIXEL_BITS = 8
@@ -153,20 +153,21 @@ def _depth_pass(func, z, zbuf):
     return False
 
 
-@kernel(parallel=True)
-def raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test, depth_func,
-                 depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2, write_lam):
+@threaded
+def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test,
+                 depth_func, depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2,
+                 write_lam):
     """Rasterize the binned triangles band by band into the visibility buffer.
 
     depth : (H, W) float32; tri_id : (H, W) int32 (-1 empty); lam1, lam2 : (H, W)
     float32 screen-space barycentrics of the triangle's 2nd and 3rd vertices
     (written only with ``write_lam``).
     Within a band, triangles go in submission order, so depth ties resolve as
-    in OpenGL (the earlier triangle stays under GL_LESS).
+    in OpenGL (the earlier triangle stays under GL_LESS). Called as
+    ``raster_bands(n_bands, faces, ...)``: bands ``b_lo <= b < b_hi`` on threads.
     """
-    n_bands = band_start.shape[0] - 1
     H = depth.shape[0]
-    for b in prange(n_bands):
+    for b in range(b_lo, b_hi):
         row_lo = b * band_h
         row_hi = min(H, row_lo + band_h) - 1
         for k in range(band_start[b], band_start[b + 1]):
@@ -362,7 +363,7 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         band_start = np.ascontiguousarray(starts[::n_chunks])
         bins = np.empty(starts[-1], np.int64)
         bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins)
-        raster_bands(faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
+        raster_bands(n_bands, faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
                      int(depth_func), bool(depth_write), bool(top_is_ymax), int(tri_offset),
                      buffers.depth, buffers.tri, *(buffers._barycentrics() if barycentrics
                                                    else (_NO_LAM, _NO_LAM)), bool(barycentrics))

@@ -150,7 +150,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
                            scissor=st.scissor, barycentrics=False)   # planes interpolate
     y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
-    _pl.mark_rows(vis.tri, off, m, y0, y1, seen)
+    _pl.mark_rows(y1 - y0, vis.tri, off, m, y0, seen)
     slot = np.empty(m, np.int32)
     k = _pl.compact(seen, slot)          # plane tables for the visible triangles only
     if k == 0:
@@ -325,13 +325,16 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     need[_pl.K_EX] = need[_pl.K_EY] = radial
     coef = np.empty((k, _pl.N_ATTR, 3), np.float32)
     ctri = np.empty(k, np.uint8)
-    c = np.ascontiguousarray
+    def c(a, dtype=None):       # C-contiguous and writable: one compiled signature for all
+        return np.require(a, dtype, ["C", "W"])
     _pl.setup_planes(faces_c, src, c(prov, np.int64), slot, facing, bool(st.two_side), flat,
                      xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(cvert),
                      need, coef, ctri)
     fill, bg = _background(st)
-    _fr.resolve(fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
-                np.float32(a_lo), int(st.model[OVERFLOW]), atm, y0, y1, fill, bg, fb.color,
+    if fill:
+        y0, y1 = 0, fb.vis.height
+    _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
+                np.float32(a_lo), int(st.model[OVERFLOW]), atm, y0, fill, bg, fb.color,
                 fb.alpha)
 
 
@@ -350,7 +353,7 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     _pl.setup_planes_phong(faces_c, slot, xw, yw, oow, P, N, C, pcoef)
     H = fb.vis.height
     counts = np.empty(H, np.int64)
-    _pl.count_rows(fb.vis.tri, off, m, counts)
+    _pl.count_rows(H, fb.vis.tri, off, m, counts)
     row_start = np.zeros(H + 1, np.int64)
     np.cumsum(counts, out=row_start[1:])
     k = int(row_start[-1])
@@ -360,13 +363,13 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     midc = np.empty(k, np.int32)
     fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
-    _pl.gather_planes(fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
+    _pl.gather_planes(H, fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
                       len(st.mats_f), row_start, Pc, Nc, Cc, midc)
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
     af, _ = _alphas(geo, st)
     fill, bg = _background(st)
-    _fr.scatter(fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
+    _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                 int(st.model[OVERFLOW]), st.atm, fill, bg, fb.color, fb.alpha)
 
 

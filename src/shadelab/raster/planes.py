@@ -35,7 +35,7 @@ import math
 import numpy as np
 from numba import prange
 
-from ..jit import by_size, fma32, kernel
+from ..jit import by_size, fma32, kernel, threaded
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
@@ -55,11 +55,11 @@ def plane_at(coef, t, k, xf, yf):
     return fma32(coef[t, k, 2], yf, fma32(coef[t, k, 1], xf, coef[t, k, 0]))
 
 
-@kernel(parallel=True)
-def count_rows(tri, tri_offset, m, counts):
-    """counts[y] = pixels of row y this draw owns."""
-    H, W = tri.shape
-    for y in prange(H):
+@threaded
+def count_rows(y_lo, y_hi, tri, tri_offset, m, counts):
+    """counts[y] = pixels of row y this draw owns; ``count_rows(H, tri, ...)``."""
+    W = tri.shape[1]
+    for y in range(y_lo, y_hi):
         c = 0
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -178,11 +178,13 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
                        fogp[i2, c] * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
 
 
-@kernel(parallel=True)
-def mark_rows(tri, tri_offset, m, y0, y1, seen):
-    """seen[t] = 1 for each triangle t of this draw owning a pixel in rows y0..y1-1."""
+@threaded
+def mark_rows(lo, hi, tri, tri_offset, m, y0, seen):
+    """seen[t] = 1 for each triangle t of this draw owning a pixel in rows y0 + lo ..
+    y0 + hi - 1; ``mark_rows(y1 - y0, tri, tri_offset, m, y0, seen)`` marks rows
+    y0..y1-1 (threads may write the same 1 to a triangle)."""
     W = tri.shape[1]
-    for y in prange(y0, y1):
+    for y in range(y0 + lo, y0 + hi):
         for x in range(W):
             t = tri[y, x] - tri_offset
             if t >= 0 and t < m:
@@ -217,18 +219,19 @@ def compact(seen, slot):
     return k
 
 
-@kernel(parallel=True)
-def gather_planes(tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_offset, row_start,
-                  Pc, Nc, Cc, midc):
+@threaded
+def gather_planes(y_lo, y_hi, tri, tri_offset, slot, pcoef, facing, two_sided, fmat, back_offset,
+                  row_start, Pc, Nc, Cc, midc):
     """Per-pixel (Phong) inputs from planes: eye position, normal (renormalised, negated on
     back faces under two-sided lighting), colour, material row; packed row by row.
 
     pcoef : (k, 10, 3) planes of eye x, y, z, normal x, y, z, colour r, g, b and 1/w
-    (attributes premultiplied by 1/w) of triangle t in row ``slot[t]``."""
+    (attributes premultiplied by 1/w) of triangle t in row ``slot[t]``. Called as
+    ``gather_planes(H, tri, ...)``: rows ``y_lo <= y < y_hi`` on threads."""
     H, W = tri.shape
     m = slot.shape[0]
     one = np.float32(1.0)
-    for y in prange(H):
+    for y in range(y_lo, y_hi):
         yf = np.float32(y)
         k = row_start[y]
         for x in range(W):

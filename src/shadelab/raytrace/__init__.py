@@ -169,7 +169,7 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     counts = np.zeros((ntiles, 2), np.int64)
     bvh = cs.bvh
     t2 = time.perf_counter()
-    render_tiles(width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris, cs.tri_corners,
+    render_tiles(ntiles, width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris, cs.tri_corners,
                  cs.tri_mat, cs.tri_trans, cs.materials, cs.rt_materials, cs.lights, cs.area,
                  model, atm, opt, _stride(ntiles), color, zbuf, counts)
     t3 = time.perf_counter()

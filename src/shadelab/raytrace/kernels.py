@@ -19,9 +19,8 @@ import math
 import os
 
 import numpy as np
-from numba import prange
 
-from ..jit import borrowed, inlined_copy, kernel
+from ..jit import borrowed, inlined_copy, kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
 from ..lighting.packing import (
     ATM_COLOR,
@@ -592,17 +591,18 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
     counts[1] += cnt[1]
 
 
-@kernel(parallel=True)
-def render_tiles(width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
-                 materials, rtm, lights, area, model, atm, opt, stride, color, zbuf, tile_counts):
+@threaded(chunks_per_thread=16)
+def render_tiles(k_lo, k_hi, width, height, cam, prims, nodes, ints, tris, corners, tri_mat,
+                 tri_trans, materials, rtm, lights, area, model, atm, opt, stride, color, zbuf,
+                 tile_counts):
     """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
-    depth, inf where no surface), in parallel over 16 x 16 tiles visited in a
-    scrambled order (``stride`` coprime to the tile count) so that threads get
-    even work."""
+    depth, inf where no surface), over 16 x 16 tiles visited in a scrambled order
+    (``stride`` coprime to the tile count) so that threads get even work. Called
+    as ``render_tiles(n_tiles, width, ...)``: tiles ``k_lo <= k < k_hi`` on threads."""
     ntx = (width + TILE - 1) // TILE
     nty = (height + TILE - 1) // TILE
     n_tiles = ntx * nty
-    for k in prange(n_tiles):
+    for k in range(k_lo, k_hi):
         tile = (k * stride) % n_tiles
         counts = np.zeros(2, np.int64)
         trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,

@@ -75,20 +75,31 @@ def encode(rgb, fmt: str) -> tuple[bytes, str]:
     return buf.getvalue(), "image/jpeg"
 
 
-def warm_up() -> None:
-    """Draw one small frame of each tutor on the render thread, in the background, so the
-    first page does not wait for kernels to load."""
+WARM_UP_ORDER = ("light_material", "shading", "color")
+"""The tutors :func:`warm_up` draws, most likely first (the index page opens the first)."""
+
+
+def warm_up(kinds=WARM_UP_ORDER) -> None:
+    """Draw one small frame of each tutor of ``kinds`` on the render thread, in the
+    background, so that a page does not wait for kernels to load. One tutor per
+    task, each submitted behind what is queued by then: a page that asks for its
+    frame waits for at most the one tutor being warmed, not for all of them."""
+    kinds = list(kinds)
+
     def run():
-        for kind in ("light_material", "shading", "color"):
-            try:
-                t = make_tutor(kind)
-                job = t.job(set(t.VIEWS))
-                for view in t.VIEWS:
-                    t.render(job, view)
-                t.close()
-            except Exception:                        # a warm-up is only a head start
-                log.debug("warm-up of %s failed", kind, exc_info=True)
-    RENDERER.submit(run)
+        kind = kinds.pop(0)
+        try:
+            t = make_tutor(kind)
+            job = t.job(set(t.VIEWS))
+            for view in t.VIEWS:
+                t.render(job, view)
+            t.close()
+        except Exception:                        # a warm-up is only a head start
+            log.debug("warm-up of %s failed", kind, exc_info=True)
+        if kinds:
+            RENDERER.submit(run)                 # behind any page's frame queued meanwhile
+    if kinds:
+        RENDERER.submit(run)
 
 
 def make_tutor(kind: str):

@@ -1,0 +1,58 @@
+"""shadelab.warmup and the `warmup` / `cache` commands: compiling ahead of time, and
+saying so while compiling."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from shadelab.cli import main
+from shadelab.warmup import JOURNEYS, CompileProgress, warmup
+
+
+def test_compile_progress_reports_compiles_and_is_silent_when_cached():
+    from shadelab.jit import kernel
+
+    @kernel
+    def _fresh_kernel(a):
+        return a.sum() * 3.0
+
+    lines = []
+    # every=0: report each compile
+    with CompileProgress(report=lines.append, every=0.0) as progress:
+        _fresh_kernel(np.ones(3))
+    assert progress.done >= 1
+    assert lines and "compiling kernels" in lines[0] and "_fresh_kernel" in lines[0]
+    lines.clear()
+    with CompileProgress(report=lines.append, every=0.0) as progress:
+        _fresh_kernel(np.ones(4))                   # same signature: compiled already
+    assert progress.done == 0 and lines == []
+
+
+def test_warmup_refuses_an_unknown_journey():
+    with pytest.raises(ValueError, match="unknown journeys"):
+        warmup(["render", "nonsense"])
+
+
+def test_warmup_command_compiles_into_the_cache(tmp_path):
+    env = dict(os.environ, SHADELAB_CACHE_DIR=str(tmp_path / "cache"))
+    out = subprocess.run([sys.executable, "-m", "shadelab", "warmup", "color"],
+                         env=env, capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr
+    assert "color" in out.stdout and "warmed up 1 journey in" in out.stdout
+    assert list((tmp_path / "cache").rglob("*.nbc"))
+    shown = subprocess.run([sys.executable, "-m", "shadelab", "cache"], env=env,
+                           capture_output=True, text=True, timeout=120)
+    assert str(tmp_path / "cache") in shown.stdout and "compiled kernels" in shown.stdout
+    cleared = subprocess.run([sys.executable, "-m", "shadelab", "cache", "--clear"], env=env,
+                             capture_output=True, text=True, timeout=120)
+    assert cleared.returncode == 0 and not (tmp_path / "cache").exists()
+
+
+def test_cli_lists_every_journey_in_warmup_help(capsys):
+    with pytest.raises(SystemExit):
+        main(["warmup", "--help"])
+    text = capsys.readouterr().out
+    assert all(name in text for name in JOURNEYS)
