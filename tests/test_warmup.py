@@ -4,6 +4,7 @@ saying so while compiling."""
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -15,18 +16,20 @@ from shadelab.warmup import JOURNEYS, CompileProgress, warmup
 def test_compile_progress_reports_compiles_and_is_silent_when_cached():
     from shadelab.jit import kernel
 
+    salt = float(time.time_ns())     # a closure value: a cache key no earlier run has used
+
     @kernel
     def _fresh_kernel(a):
-        return a.sum() * 3.0
+        return a.sum() * salt
 
     lines = []
     # every=0: report each compile
-    with CompileProgress(report=lines.append, every=0.0) as progress:
+    with CompileProgress(report=lines.append, every=0.0, modules=__name__) as progress:
         _fresh_kernel(np.ones(3))
     assert progress.done >= 1
     assert lines and "compiling kernels" in lines[0] and "_fresh_kernel" in lines[0]
     lines.clear()
-    with CompileProgress(report=lines.append, every=0.0) as progress:
+    with CompileProgress(report=lines.append, every=0.0, modules=__name__) as progress:
         _fresh_kernel(np.ones(4))                   # same signature: compiled already
     assert progress.done == 0 and lines == []
 

@@ -125,10 +125,13 @@ class CompileProgress:
 
     ``report`` defaults to rewriting one line of stderr (a new line per
     report when stderr is not a terminal, at most one every ``every`` seconds).
-    Thread-safe; use as a context manager."""
+    Only kernels of modules whose names start with ``modules`` count. Thread-safe;
+    use as a context manager."""
 
-    def __init__(self, report: Callable[[str], None] | None = None, every: float = 2.0):
+    def __init__(self, report: Callable[[str], None] | None = None, every: float = 2.0,
+                 modules: str = "shadelab."):
         self._report = report or self._stderr
+        self.modules = modules
         self.every = every
         self.done = 0
         self.seconds = 0.0
@@ -174,13 +177,13 @@ class CompileProgress:
                 disp = ev.data.get("dispatcher")
                 fn = getattr(disp, "py_func", None)
                 module = getattr(fn, "__module__", "") or ""
-                if module.startswith("shadelab."):
-                    progress._start(f"{module[len('shadelab.'):]}.{fn.__qualname__}")
+                if module.startswith(progress.modules):
+                    progress._start(f"{module[len(progress.modules):]}.{fn.__qualname__}")
 
             def on_end(self, ev):
                 disp = ev.data.get("dispatcher")
                 fn = getattr(disp, "py_func", None)
-                if (getattr(fn, "__module__", "") or "").startswith("shadelab."):
+                if (getattr(fn, "__module__", "") or "").startswith(progress.modules):
                     progress._end()
 
         self._listener = Listener()
