@@ -38,8 +38,10 @@ Why these choices:
   ``forceinline``) compiles the function once, with its own flags, and has
   LLVM inline the machine IR: cheaper to compile for a big function called
   from many places, at the price of the calling convention's reference
-  counts on arrays. The tracing kernels use ``True`` for the per-ray
-  functions, which is what their speed was measured with.
+  counts on arrays. The ray tracer's big per-ray functions
+  (``trace_sample``, ``scene_hit``, ``transmittance``) are ``"llvm"``: the
+  first ray-traced picture compiled in 69 s of CPU instead of 125 s, and a
+  640x480 trace of the default scene took 394-418 ms against 356-403 ms.
 
 The helpers: :func:`borrowed` (an array view without reference counting),
 the typing-time checks of hand-written intrinsics (:func:`require_array`,

@@ -182,7 +182,7 @@ def _prim_material(prims, k, px, py, pz, front):
     return int(prims[k, P_MAT] if front else prims[k, P_MAT_BACK])
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack, tstack):
     """Nearest hit: ``(t, kind, index, u, v)``, kind 0 none, 1 analytic shape, 2 triangle."""
     best = tmax
@@ -198,7 +198,7 @@ def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stac
     return best, kind, idx, 0.0, 0.0
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack):
     """What reaches along a shadow feeler from o to distance tmax: the product
     of the transmission of every surface crossed (0 for an opaque one)."""
@@ -330,7 +330,7 @@ def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
     return has_t, kr_r, kr_g, kr_b, kt_r, kt_g, kt_b, tx, ty, tz
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     """Colour of one camera ray, and its eye-plane depth (inf for a miss).
 
