@@ -74,8 +74,10 @@ def _build(lo, hi, max_leaf):
     # the boxes travel with their indices through the partitions, so that
     # every pass over a node's primitives reads memory in order
     box = np.empty((n, 6))
-    box[:, :3] = lo
-    box[:, 3:] = hi
+    for i in range(n):              # element loops: an array-from-array slice copy
+        for c in range(3):          # compiles Numba's shape-mismatch message (seconds)
+            box[i, c] = lo[i, c]
+            box[i, 3 + c] = hi[i, c]
     idx = np.arange(n).astype(np.int32)
     cap = max(2 * n, 1)
     nodes = np.zeros((cap, 8), np.float32)
@@ -133,8 +135,11 @@ def _build(lo, hi, max_leaf):
         scale[1] = N_BINS * (1.0 - 1e-6) / ext1 if ext1 > 0.0 else 0.0
         scale[2] = N_BINS * (1.0 - 1e-6) / ext2 if ext2 > 0.0 else 0.0
         bin_cnt[:] = 0
-        bin_box[:, :, :3] = np.inf
-        bin_box[:, :, 3:] = -np.inf
+        for ax in range(bin_box.shape[0]):
+            for q in range(bin_box.shape[1]):
+                for c in range(3):
+                    bin_box[ax, q, c] = np.inf
+                    bin_box[ax, q, 3 + c] = -np.inf
         for k in range(s, e):
             for axis in range(3):
                 c = (box[k, axis] + box[k, 3 + axis]) * 0.5
