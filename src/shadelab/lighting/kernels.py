@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
 
 from ..jit import kernel, threaded
 from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_EXP, ATM_EXP2,
@@ -163,12 +162,13 @@ def shade_point(px, py, pz, nx, ny, nz, materials, mid, cr, cg, cb, cm_mode,
     return pr, pg, pb, qr, qg, qb
 
 
-@kernel(parallel=True, fastmath=True)
-def _shade_many(P, N, mat_ids, colors, cm_mode, lights, materials, model, vis, out_p, out_s):
+@threaded(fastmath=True)
+def _shade_many(lo, hi, P, N, mat_ids, colors, cm_mode, lights, materials, model, vis, out_p,
+                out_s):
     n = P.shape[0]
     has_colors = colors.shape[0] == n
     has_vis = vis.shape[0] == n
-    for i in prange(n):
+    for i in range(lo, hi):
         cr = cg = cb = 0.0
         vi = -1
         if has_vis:
@@ -201,7 +201,7 @@ def shade(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0, vis=N
            else np.ascontiguousarray(vis, dtype=np.float32))
     out_p = np.empty((n, 3), np.float32)
     out_s = np.empty((n, 3), np.float32)
-    _shade_many(P, N, mat_ids, colors, int(cm_mode), lights,
+    _shade_many(n, P, N, mat_ids, colors, int(cm_mode), lights,
                 np.ascontiguousarray(materials, dtype=np.float64),
                 np.ascontiguousarray(model, dtype=np.float64), vis, out_p, out_s)
     return out_p, out_s

@@ -34,9 +34,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from .geometry import MAXV, clip_polygon, newell
 
 __all__ = [
@@ -121,9 +120,9 @@ def point_polygon(x, n, poly, nv):
     return point_polygon_xyz(x[0], x[1], x[2], n[0], n[1], n[2], poly, nv, buf)
 
 
-@kernel(parallel=True)
-def _point_polygon_many(X, N, polys, nvs, out):
-    for i in prange(X.shape[0]):
+@threaded
+def _point_polygon_many(lo, hi, X, N, polys, nvs, out):
+    for i in range(lo, hi):
         out[i] = point_polygon(X[i], N[i], polys[i], nvs[i])
 
 
@@ -137,7 +136,7 @@ def point_polygon_many(X, N, polys, nverts=None):
     nv = np.full(len(X), polys.shape[1], np.int64) if nverts is None else np.broadcast_to(
         np.asarray(nverts, np.int64), (len(X),)).copy()
     out = np.empty(len(X))
-    _point_polygon_many(X, N, polys, nv, out)
+    _point_polygon_many(len(X), X, N, polys, nv, out)
     return out
 
 
@@ -303,10 +302,10 @@ def _row_upper(verts, nv, area, F, i):
             F[j, i] = f * area[i] / area[j]       # the same contour integral: reciprocity
 
 
-@kernel(parallel=True)
-def _matrix(verts, nv, area, F, lo, hi):
+@threaded
+def _matrix(a, b, verts, nv, area, F, lo):
     n = verts.shape[0]
-    for r in prange(lo, hi):              # rows r and n-1-r together: balanced work
+    for r in range(lo + a, lo + b):       # rows r and n-1-r together: balanced work
         _row_upper(verts, nv, area, F, r)
         if n - 1 - r != r:
             _row_upper(verts, nv, area, F, n - 1 - r)
@@ -325,7 +324,7 @@ def form_factor_matrix(patches, progress=None) -> np.ndarray:
     step = max(1, half // 20)
     for lo in range(0, half, step):
         hi = min(half, lo + step)
-        _matrix(verts, nv, area, F, lo, hi)
+        _matrix(hi - lo, verts, nv, area, F, lo)
         if progress is not None:
             progress(hi / half)
     return F

@@ -36,9 +36,8 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from .analytic import edge_sum
 from .geometry import MAXV, clip_polygon
 from .patches import Patches, patch_size_for_count, subdivide
@@ -197,8 +196,8 @@ def _spread_over(poly, n0, n1, n2, fc, front_n, front_p, tol, target, mt):
     return hi - lo
 
 
-@kernel(parallel=True)
-def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
+@threaded
+def _estimate(lo, hi, cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
     """For candidate links p <- q: the unoccluded symmetrised transport
     ``G = A_p F_pq`` (the G of :func:`~shadelab.radiosity.point.link_G`);
     whether either node straddles the other's plane (1 = p does, 2 = q, 3 =
@@ -207,7 +206,7 @@ def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
     (q not a leaf; 0..1): how unevenly q's parts send to p. Each polygon is
     clipped by the other's plane once; every point of a polygon shares that
     plane."""
-    for k in prange(cp.shape[0]):
+    for k in range(lo, hi):
         p, q = cp[k], cq[k]
         tol = 1e-9 * math.sqrt(max(area[p], area[q]))
         partial[k] = 0
@@ -246,9 +245,9 @@ def _estimate(cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF, rq):
             rq[k] = min(1.0, d / fq) if fq > 0.0 else 1.0
 
 
-@kernel(parallel=True)
-def _visibility(lp, lq, verts, nv, nrm, msamp, boxes, planes, tri64, offset, V, cast):
-    for k in prange(lp.shape[0]):
+@threaded
+def _visibility(lo, hi, lp, lq, verts, nv, nrm, msamp, boxes, planes, tri64, offset, V, cast):
+    for k in range(lo, hi):
         p, q = lp[k], lq[k]
         idx = np.empty(max(1, boxes.shape[0]), np.int64)
         V[k], cast[k] = link_visibility(verts[p], nv[p], nrm[p], msamp[p], verts[q], nv[q], nrm[q],
@@ -414,7 +413,7 @@ def _refine(h: Hierarchy, cp, cq, oracle, occ, offset, msamp, links: Links, stat
         part = np.empty(len(cp), np.int8)
         dF = np.zeros(len(cp))
         rq = np.zeros(len(cp))
-        _estimate(cp, cq, h.verts, h.nverts, h.centroid, h.normal, h.area, leaf, G, part, dF, rq)
+        _estimate(len(cp), cp, cq, h.verts, h.nverts, h.centroid, h.normal, h.area, leaf, G, part, dF, rq)
         stats["evaluated"] += len(cp)
         # a node cut by the other's plane is split (while it can be) whatever its
         # estimate says: one centroid cannot stand for both sides
@@ -430,7 +429,7 @@ def _refine(h: Hierarchy, cp, cq, oracle, occ, offset, msamp, links: Links, stat
             ap, aq = cp[acc], cq[acc]
             V = np.empty(len(acc))
             cast = np.empty(len(acc), np.int64)
-            _visibility(ap, aq, h.verts, h.nverts, h.normal, msamp, *occ.arrays, offset, V, cast)
+            _visibility(len(ap), ap, aq, h.verts, h.nverts, h.normal, msamp, *occ.arrays, offset, V, cast)
             stats["rays"] += int(cast.sum())
             # a partly hidden link that carries enough light is refined as well:
             # its visibility is not the same for all of its children

@@ -18,9 +18,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from .analytic import point_polygon_xyz
 from .geometry import MAXV
 from .visibility import Occluders, blockers, segment_clear
@@ -132,10 +131,10 @@ def _row(i, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis,
             F[j, i] = g / area[j]
 
 
-@kernel(parallel=True)
-def _matrix(verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, lo, hi):
+@threaded
+def _matrix(a, b, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, lo):
     n = verts.shape[0]
-    for r in prange(lo, hi):
+    for r in range(lo + a, lo + b):       # _matrix(hi - lo, ..., F, lo): rows lo..hi-1
         idx = np.empty(max(1, boxes.shape[0]), np.int64)
         buf = np.empty((MAXV, 3))
         _row(r, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, use_vis, F, idx, buf)
@@ -162,15 +161,16 @@ def point_form_factors(patches, occluders: Occluders | None = None, samples: int
     step = max(1, half // 50)
     for lo in range(0, half, step):
         hi = min(half, lo + step)
-        _matrix(*args, F, lo, hi)
+        _matrix(hi - lo, *args, F, lo)
         if progress is not None:
             progress(hi / half)
     return F
 
 
-@kernel(parallel=True)
-def _column(verts, nv, cen, nrm, poly, pnv, pnrm, m, skip, boxes, planes, tri64, offset, out):
-    for j in prange(verts.shape[0]):
+@threaded
+def _column(lo, hi, verts, nv, cen, nrm, poly, pnv, pnrm, m, skip, boxes, planes, tri64, offset,
+            out):
+    for j in range(lo, hi):
         out[j] = 0.0
         if skip[j]:
             continue
@@ -196,7 +196,7 @@ def column_to_polygon(patches, poly, normal, occluders: Occluders, samples: int 
     poly = np.ascontiguousarray(poly, dtype=np.float64).reshape(4, 3)
     pnv = 3 if np.array_equal(poly[3], poly[2]) else 4
     skip = np.zeros(n, np.bool_) if skip is None else np.ascontiguousarray(skip, dtype=np.bool_)
-    _column(np.ascontiguousarray(patches.verts), patches.nverts, patches.centroid, patches.normal,
+    _column(n, np.ascontiguousarray(patches.verts), patches.nverts, patches.centroid, patches.normal,
             poly, pnv, np.ascontiguousarray(normal, dtype=np.float64), int(samples), skip,
             *occluders.arrays, float(OFFSET * patches.scale()), out)
     return out

@@ -24,9 +24,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from ..raytrace.bvh import STACK, closest_hit
 from .point import OFFSET
 from .visibility import Occluders
@@ -107,9 +106,9 @@ def _rays_from(i, verts, nrm, scale_off, rays, shift, alpha, nodes, ints, tris, 
             row[j] /= total
 
 
-@kernel(parallel=True)
-def _matrix(verts, nrm, scale_off, rays, shifts, alpha, nodes, ints, tris, order, F, lo, hi):
-    for i in prange(lo, hi):
+@threaded
+def _matrix(a, b, verts, nrm, scale_off, rays, shifts, alpha, nodes, ints, tris, order, F, lo):
+    for i in range(lo + a, lo + b):       # _matrix(hi - lo, ..., F, lo): rows lo..hi-1
         _rays_from(i, verts, nrm, scale_off, rays, shifts[i], alpha, nodes, ints, tris, order,
                    nrm, F[i])
 
@@ -130,8 +129,8 @@ def raycast_form_factors(patches, rays: int = 65536, seed: int = 0, progress=Non
     step = max(1, n // 50)
     for lo in range(0, n, step):
         hi = min(n, lo + step)
-        _matrix(patches.verts, patches.normal, off, int(rays), shifts, R4, occ.nodes, occ.ints,
-                occ.tris, occ.order, F, lo, hi)
+        _matrix(hi - lo, patches.verts, patches.normal, off, int(rays), shifts, R4, occ.nodes,
+                occ.ints, occ.tris, occ.order, F, lo)
         if progress is not None:
             progress(hi / n)
     return F

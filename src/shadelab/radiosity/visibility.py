@@ -17,9 +17,8 @@ the two (:func:`blockers`); the segments are then tested against just those
 from __future__ import annotations
 
 import numpy as np
-from numba import prange
 
-from ..jit import kernel
+from ..jit import kernel, threaded
 from ..raytrace.bvh import STACK, any_hit, build_bvh, closest_hit
 
 __all__ = ["EPS", "Occluders", "blockers", "segment_clear", "segment_visible", "visible_reference"]
@@ -115,17 +114,17 @@ def segment_clear(tri64, idx, count, px, py, pz, qx, qy, qz, eps):
     return True
 
 
-@kernel(parallel=True)
-def _visible_many(nodes, ints, tris, trans, P, Q, eps, out):
-    for i in prange(P.shape[0]):
+@threaded
+def _visible_many(lo, hi, nodes, ints, tris, trans, P, Q, eps, out):
+    for i in range(lo, hi):
         stack = np.empty(STACK, np.int32)
         out[i] = segment_visible(nodes, ints, tris, trans, P[i, 0], P[i, 1], P[i, 2],
                                  Q[i, 0], Q[i, 1], Q[i, 2], eps, stack)
 
 
-@kernel(parallel=True)
-def _first_hit_many(nodes, ints, tris, order, O, D, tmin, tmax, hit, dist):
-    for i in prange(O.shape[0]):
+@threaded
+def _first_hit_many(lo, hi, nodes, ints, tris, order, O, D, tmin, tmax, hit, dist):
+    for i in range(lo, hi):
         stack = np.empty(STACK, np.int32)
         tstack = np.empty(STACK, np.float64)
         t, k, _u, _v = closest_hit(nodes, ints, tris, O[i, 0], O[i, 1], O[i, 2], D[i, 0], D[i, 1],
@@ -202,7 +201,7 @@ class Occluders:
         Q = np.ascontiguousarray(np.asarray(q, dtype=np.float64).reshape(-1, 3))
         out = np.empty(len(P), np.bool_)
         if len(P):
-            _visible_many(self.nodes, self.ints, self.tris, self.trans, P, Q, float(eps), out)
+            _visible_many(len(P), self.nodes, self.ints, self.tris, self.trans, P, Q, float(eps), out)
         return out
 
     def first_hit(self, origins, directions, tmin: float = 1e-9, tmax: float = np.inf):
@@ -212,7 +211,7 @@ class Occluders:
         hit = np.empty(len(O), np.int64)
         dist = np.empty(len(O))
         if len(O):
-            _first_hit_many(self.nodes, self.ints, self.tris, self.order, O, D, float(tmin),
+            _first_hit_many(len(O), self.nodes, self.ints, self.tris, self.order, O, D, float(tmin),
                             float(tmax), hit, dist)
         return hit, dist
 
