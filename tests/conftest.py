@@ -31,12 +31,19 @@ def pytest_sessionstart(session):
     if (os.environ.get("SHADELAB_TEST_WARMUP", "1") == "0" or workers is not None
             or (os.cpu_count() or 1) < 2):
         return
+    # its own process group, so that the end of the session stops its worker too
     _warmup = subprocess.Popen(
         [sys.executable, "-m", "shadelab", "warmup", "--processes", "1", *BACKGROUND_WARMUP],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=dict(os.environ))
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=dict(os.environ),
+        start_new_session=True)
 
 
 def pytest_sessionfinish(session, exitstatus):
-    if _warmup is not None and _warmup.poll() is None:
-        _warmup.terminate()
-        _warmup.wait(30)
+    import signal
+    if _warmup is None:
+        return
+    try:
+        os.killpg(_warmup.pid, signal.SIGTERM)      # the warm-up and its worker process
+    except ProcessLookupError:
+        pass
+    _warmup.wait(30)

@@ -203,6 +203,18 @@ class CompileProgress:
 
 
 # ----------------------------------------------------------------------------- shadelab warmup
+def _exit_with_parent(parent: int) -> None:
+    """Worker initializer: leave when the ``shadelab warmup`` process that started
+    this worker is gone (killed or interrupted), instead of compiling on for no one."""
+    import os
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def _run_group(names):
     """Worker process: run the journeys ``names`` in turn; [(name, seconds, kernels compiled)]."""
     out = []
@@ -238,7 +250,8 @@ def warmup(journeys=None, processes: int | None = None,
     t0 = time.perf_counter()
     results: dict[str, tuple[float, int]] = {}
     # spawn: a fresh interpreter per worker (no forked Numba or thread state)
-    with cf.ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
+    with cf.ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn"),
+                                initializer=_exit_with_parent, initargs=(os.getpid(),)) as pool:
         futures = [pool.submit(_run_group, g) for g in groups]
         for fut in cf.as_completed(futures):
             for name, seconds, compiled in fut.result():
