@@ -68,7 +68,7 @@ from numba.extending import intrinsic
 from . import kernel_cache
 
 __all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_size", "fma32",
-           "inlined_copy", "ir_i64", "threaded", "ir_lane_mask",
+           "inlined_copy", "ir_i64", "keep_alive", "threaded", "ir_lane_mask",
            "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
            "ir_vector", "kernel", "require_array", "require_scalar"]
 
@@ -285,6 +285,22 @@ def borrowed(a):
     is alive. Any other layout is refused when the caller is compiled
     (TypingError)."""
     return carray(_address_as_pointer(a.ctypes.data, a), a.shape)
+
+
+@intrinsic
+def keep_alive(typingctx, a):
+    """Use ``a`` here and do nothing: Numba frees a local array after its last use,
+    and a :func:`borrowed` view does not count as one, so the owner of views that
+    are used later must be kept alive by a call at the end of the views' use.
+    (Without it a 200,000-light scene freed the ray tracer's copy of the lights,
+    32 MB, back to the system while its views were read: a segfault.)"""
+    if not isinstance(a, types.Array):
+        raise TypingError(f"keep_alive: expected an array, got {a}")
+    sig = types.none(a)
+
+    def codegen(context, builder, signature, args):
+        return context.get_dummy_value()
+    return sig, codegen
 
 
 # ----------------------------------------------------------------------------- LLVM IR builders

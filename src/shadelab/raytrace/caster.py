@@ -22,7 +22,8 @@ from numba import get_num_threads, prange, types
 from numba.extending import intrinsic
 
 from ..jit import (I64, borrowed, ir_i64, ir_lane_mask, ir_load, ir_load_vector, ir_max, ir_min,
-                   ir_splat, ir_store_vector, ir_vector, kernel, require_array, require_scalar)
+                   ir_splat, ir_store_vector, ir_vector, keep_alive, kernel, require_array,
+                   require_scalar)
 from .bvh import (F32_INF, STACK4, TRI_COLS, WIDE_COLS, WIDE_HI, WIDE_LANES, WIDE_LO, build_bvh,
                   check_mesh, closest_hit4, pop_nearer, push_children4)
 
@@ -35,6 +36,14 @@ def embree_available() -> bool:
     except (ImportError, OSError):
         return False
     return True
+
+
+@kernel(inline=True)
+def _keep_stacks(sref, scnt, st, tn):
+    keep_alive(sref)
+    keep_alive(scnt)
+    keep_alive(st)
+    keep_alive(tn)
 
 
 @kernel(parallel=True)
@@ -61,6 +70,7 @@ def _intersect_chunk(wide, wints, tris, O, D, tmax, t_out, k_out, lo, hi):
                                   tm, b_ref, b_cnt, b_st, b_tn)
         t_out[i] = t if k >= 0 else np.inf
         k_out[i] = k
+    _keep_stacks(sref, scnt, st, tn)          # the owners outlive their borrowed views
 
 
 @kernel(parallel=True)
@@ -99,6 +109,7 @@ def _camera_tile(wide, wints, tris, order, eye, s, u, f, tan_y, aspect, width, h
                                       b_ref, b_cnt, b_st, b_tn)
             t_out[y, x] = t if k >= 0 else np.inf
             k_out[y, x] = order[k] if k >= 0 else -1
+    _keep_stacks(sref, scnt, st, tn)          # the owners outlive their borrowed views
 
 
 def camera_rays(camera, width, height):

@@ -14,13 +14,11 @@ are in ``compile.py`` (shapes, materials, area lights) and
 
 from __future__ import annotations
 
-import hashlib
 import math
-import os
 
 import numpy as np
 
-from ..jit import borrowed, inlined_copy, kernel, threaded
+from ..jit import borrowed, inlined_copy, keep_alive, kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
 from ..lighting.packing import (
     ATM_COLOR,
@@ -589,6 +587,17 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
             zbuf[py, px] = zmin
     counts[0] += cnt[0]
     counts[1] += cnt[1]
+    # the owners of the borrowed views live until here (jit.keep_alive)
+    keep_alive(my_lights)
+    keep_alive(my_model)
+    keep_alive(st_o)
+    keep_alive(st_d)
+    keep_alive(st_w)
+    keep_alive(st_depth)
+    keep_alive(stack)
+    keep_alive(tstack)
+    keep_alive(vis)
+    keep_alive(state)
 
 
 @threaded(chunks_per_thread=16)
