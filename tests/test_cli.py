@@ -63,3 +63,19 @@ def test_every_subcommand_has_help(capsys):
             main([command.name, "--help"])
         assert exit.value.code == 0
         assert f"usage: shadelab {command.name}" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("command", [["render"], ["radiosity", "cornell"]])
+@pytest.mark.parametrize("name", ["out.exr", "out.hdr", "out"])
+def test_an_unwritable_output_is_refused_before_the_work(tmp_path, capsys, monkeypatch, command,
+                                                         name):
+    import shadelab
+    from shadelab.radiosity import solution
+
+    def no_work(*a, **k):
+        raise AssertionError("the work ran before the output name was checked")
+    monkeypatch.setattr(shadelab, "render", no_work)
+    monkeypatch.setattr(solution, "solve", no_work)
+    assert main([*command, "-o", str(tmp_path / name)]) == 2
+    err = capsys.readouterr().err
+    assert name in err and ".png" in err

@@ -7,7 +7,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["Image", "to_uint8"]
+__all__ = ["Image", "to_uint8", "check_image_path"]
+
+
+def check_image_path(path) -> None:
+    """Raise ValueError unless Pillow can write an image to ``path`` (by its
+    extension), naming the extension and the ones it can write: for commands to
+    call before their work, so that a long render is not lost to a bad name."""
+    from pathlib import Path
+
+    from PIL import Image as PILImage
+    ext = Path(str(path)).suffix.lower()
+    writable = {e: f for e, f in PILImage.registered_extensions().items() if f in PILImage.SAVE}
+    if ext not in writable:
+        common = [e for e in (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".gif")
+                  if e in writable]
+        raise ValueError(f"{path}: cannot write {ext or 'a file without an extension'} images; "
+                         f"expected one of {', '.join(common)} (or another format Pillow writes)")
 
 
 def to_uint8(color: np.ndarray) -> np.ndarray:
@@ -56,7 +72,10 @@ class Image:
         return PILImage.fromarray(self.to_uint8(), "RGB")
 
     def save(self, path) -> None:
-        """Write the colour as PNG/JPEG/... (by extension), with Pillow."""
+        """Write the colour as PNG/JPEG/... (by extension), with Pillow; ValueError
+        for an extension Pillow cannot write (:func:`check_image_path`)."""
+        if isinstance(path, (str, bytes)) or hasattr(path, "__fspath__"):
+            check_image_path(path)
         self.to_pil().save(path)
 
     def _repr_png_(self) -> bytes:

@@ -71,6 +71,9 @@ def run(args) -> int:
     """Run ``shadelab radiosity`` with parsed ``args``; returns the exit status."""
     from ..radiosity.solution import Solution, solve
     from ..radiosity.walk import load_path, write_walk
+    if args.output:
+        from ..image import check_image_path
+        check_image_path(args.output)            # before the solve, not after it
     t0 = time.perf_counter()
     if args.load:
         sol = Solution.load(args.load)

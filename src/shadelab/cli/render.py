@@ -53,6 +53,8 @@ def run(args) -> int:
     """Run ``shadelab render`` with parsed ``args``; returns the exit status."""
     import shadelab
 
+    from ..image import check_image_path
+    check_image_path(args.output)                # before the work, not after it
     t0 = time.perf_counter()
     scene = shadelab.load_scene(args.scene) if args.scene else shadelab.default_scene()
     w, h = args.size
