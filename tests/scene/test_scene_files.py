@@ -501,3 +501,25 @@ def test_scene_errors_are_value_errors_and_cylinders_round_trip():
     s.add(cylinder(segments=5))
     back = loads_scene(dumps_toml(scene_to_dict(s)))
     np.testing.assert_array_equal(back.objects[0].mesh.vertices, s.objects[0].mesh.vertices)
+
+
+def test_documented_example_paths_and_bare_names_load_outside_the_repository(tmp_path,
+                                                                              monkeypatch):
+    from shadelab.scene.files import BUILTIN_SCENES, builtin_scenes
+    monkeypatch.chdir(tmp_path)                          # no examples/ folder here
+    assert "spotlight.toml" in builtin_scenes()
+    a = load_scene("examples/spotlight.toml")
+    b = load_scene("spotlight")
+    c = load_scene(BUILTIN_SCENES / "spotlight.toml")
+    assert len(a.lights) == len(b.lights) == len(c.lights) > 0
+
+
+def test_a_missing_scene_names_the_built_in_ones(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SceneError, match="built-in scenes: .*spotlight.toml"):
+        load_scene("examples/no_such_scene.toml")
+    with pytest.raises(SceneError, match="built-in scene .*spotlight.toml"):
+        load_scene("no_such_scene")
+    with pytest.raises(SceneError, match="cannot read") as err:     # a real path: no fallback
+        load_scene(tmp_path / "elsewhere" / "spotlight.toml")
+    assert "built-in" not in str(err.value)

@@ -85,7 +85,7 @@ from .presets import material as preset_material
 from .primitives import PRIMITIVES
 from .scene import Scene, SceneObject
 
-__all__ = ["SceneError", "load_scene", "loads_scene", "scene_from_dict", "scene_to_dict",
+__all__ = ["SceneError", "BUILTIN_SCENES", "builtin_scenes", "load_scene", "loads_scene", "scene_from_dict", "scene_to_dict",
            "save_scene", "dumps_toml"]
 
 
@@ -640,16 +640,45 @@ def loads_scene(text: str, format: str = "toml", *, filename: str | None = None,
     return scene_from_dict(data, filename=filename, base_dir=base_dir)
 
 
+BUILTIN_SCENES = Path(__file__).resolve().parent.parent / "scenes"
+"""The scenes installed with shadelab (the repository's ``examples/``)."""
+
+
+def builtin_scenes() -> list[str]:
+    """Names of the built-in scenes (file names in :data:`BUILTIN_SCENES`)."""
+    return sorted(p.name for p in BUILTIN_SCENES.glob("*.*") if p.suffix in (".toml", ".json"))
+
+
+def _builtin(path: Path) -> Path | None:
+    """The built-in scene a missing ``path`` names: a bare name (``spotlight``,
+    ``spotlight.toml``) or ``examples/<name>``, as the docs write it."""
+    if path.exists() or str(path.parent) not in (".", "examples"):
+        return None
+    for name in ([path.name] if path.suffix else [path.name + ".toml", path.name + ".json"]):
+        if (BUILTIN_SCENES / name).is_file():
+            return BUILTIN_SCENES / name
+    return None
+
+
 def load_scene(path) -> Scene:
-    """Read a ``.toml`` or ``.json`` scene file; raises :class:`SceneError`."""
+    """Read a ``.toml`` or ``.json`` scene file; raises :class:`SceneError`.
+
+    A path that does not exist but names a built-in scene, bare (``"spotlight"``)
+    or as the docs write it (``"examples/spotlight.toml"``), loads that scene, so
+    the documented commands work outside the repository too."""
     path = Path(path)
+    path = _builtin(path) or path
     fmt = path.suffix.lower().lstrip(".")
     if fmt not in ("toml", "json"):
-        raise SceneError(f"{path}: expected a .toml or .json scene file")
+        hint = f" or a built-in scene ({', '.join(builtin_scenes())})" if not fmt else ""
+        raise SceneError(f"{path}: expected a .toml or .json scene file{hint}")
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as e:
-        raise SceneError(f"{path}: cannot read: {e.strerror or e}") from None
+        hint = ""
+        if not path.exists() and str(path.parent) in (".", "examples"):
+            hint = f" (built-in scenes: {', '.join(builtin_scenes())})"
+        raise SceneError(f"{path}: cannot read: {e.strerror or e}{hint}") from None
     return loads_scene(text, fmt, filename=str(path), base_dir=path.parent)
 
 
