@@ -79,3 +79,22 @@ def test_an_unwritable_output_is_refused_before_the_work(tmp_path, capsys, monke
     assert main([*command, "-o", str(tmp_path / name)]) == 2
     err = capsys.readouterr().err
     assert name in err and ".png" in err
+
+
+def test_render_a_mesh_file_by_itself(tmp_path, capsys):
+    from shadelab.scene.io import save_obj, scene_for_mesh
+    from shadelab.scene.primitives import uv_sphere
+    from shadelab.scene import Material
+    obj = tmp_path / "ball.obj"
+    save_obj(obj, [(uv_sphere(3.0, 24, 12), Material.from_coefficients((0.9, 0.4, 0.1)))])
+    scene = scene_for_mesh(obj)
+    target = np.asarray(scene.camera.target)
+    assert np.linalg.norm(target) < 1e-6                  # looks at the mesh's centre
+    out = tmp_path / "ball.png"
+    assert main(["render", str(obj), "-o", str(out), "--size", "64x48"]) == 0
+    img = np.asarray(Image.open(out)).astype(float)
+    lit = (img.sum(axis=2) > 30).mean()
+    assert 0.2 < lit < 0.9                                # framed: neither lost nor cropped
+    assert img[..., 0].mean() > img[..., 2].mean()        # its MTL colour, not grey
+    assert main(["render", str(tmp_path / "missing.ply"), "-o", str(out)]) == 2
+    assert "missing.ply" in capsys.readouterr().err

@@ -16,7 +16,9 @@ def add_parser(subparsers):
     p = subparsers.add_parser(
         "render", help="render a scene file (or the built-in default scene) to an image")
     p.add_argument("scene", nargs="?",
-                   help="TOML or JSON scene file; omitted: the built-in default scene")
+                   help="TOML or JSON scene file, a built-in scene's name, or a mesh file "
+                        "(OBJ/MTL, PLY, STL, OFF, glTF) shown by itself; omitted: the "
+                        "built-in default scene")
     p.add_argument("-o", "--output", default="shadelab.png", help="output image (PNG, JPEG, ...)")
     p.add_argument("--size", type=size, default=(800, 600), help="WIDTHxHEIGHT (default 800x600)")
     p.add_argument("--shading", choices=["flat", "gouraud", "phong"], default="phong")
@@ -56,7 +58,7 @@ def run(args) -> int:
     from ..image import check_image_path
     check_image_path(args.output)                # before the work, not after it
     t0 = time.perf_counter()
-    scene = shadelab.load_scene(args.scene) if args.scene else shadelab.default_scene()
+    scene = _scene(shadelab, args.scene)
     w, h = args.size
     with _Notice(f"rendering {w}x{h} ({args.method})...", after=2.0):
         image = _render(shadelab, scene, args, w, h)
@@ -65,6 +67,18 @@ def run(args) -> int:
     print(f"wrote {args.output} ({w}x{h}, {args.method}"
           f"{'' if args.method == 'raytrace' else ', ' + args.shading}) in {dt:.2f} s")
     return 0
+
+
+def _scene(shadelab, name):
+    """The built-in default scene, a scene file, or a mesh file shown by itself."""
+    from pathlib import Path
+
+    from ..scene.io import MESH_FORMATS, scene_for_mesh
+    if not name:
+        return shadelab.default_scene()
+    if Path(name).suffix.lower().lstrip(".") in MESH_FORMATS:
+        return scene_for_mesh(name)
+    return shadelab.load_scene(name)
 
 
 def _render(shadelab, scene, args, w, h):

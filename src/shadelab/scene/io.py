@@ -57,7 +57,7 @@ from .mesh import Mesh, vertex_normals
 
 __all__ = ["MeshFileError", "load_mesh", "load_merged_mesh", "mesh_from_trimesh",
            "material_from_trimesh", "material_from_mtl", "check_obj", "check_mtl", "save_obj",
-           "MESH_FORMATS"]
+           "MESH_FORMATS", "scene_for_mesh"]
 
 MESH_FORMATS = ("obj", "ply", "stl", "off", "gltf", "glb")
 """File extensions :func:`load_mesh` reads."""
@@ -626,3 +626,30 @@ def save_obj(path, parts) -> None:
         v_off += len(mesh.vertices)
     path.write_text("\n".join(obj) + "\n")
     mtl_path.write_text("\n".join(mtl))
+
+
+def scene_for_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE):
+    """A scene that shows the mesh file ``source`` (any of :data:`MESH_FORMATS`) as
+    it is: its parts with their materials (``Material()`` where the file has none),
+    a camera looking at the bounding sphere from the front, above and right, so that
+    it fills about 80 % of the picture, and a key and a fill light from the camera's
+    side. What ``shadelab render model.obj`` draws. Raises :class:`MeshFileError`."""
+    from .camera import Camera
+    from .lights import DirectionalLight
+    from .scene import Scene
+    parts = load_mesh(source, crease_angle)
+    pts = np.concatenate([m.vertices for m, _ in parts])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre = (lo + hi) / 2
+    radius = max(float(np.sqrt(((pts - centre) ** 2).sum(axis=1).max())), 1e-9)
+    fov = 40.0
+    dist = radius / math.sin(math.radians(fov / 2)) / 0.8
+    view = np.array([0.45, 0.35, 1.0]) / np.linalg.norm([0.45, 0.35, 1.0])
+    camera = Camera(eye=tuple(centre + dist * view), target=tuple(centre), fov=fov,
+                    near=max(dist - 2 * radius, dist * 1e-3), far=dist + 2 * radius)
+    lights = [DirectionalLight(direction=(-0.5, -0.8, -0.6), intensity=0.85),
+              DirectionalLight(direction=(0.7, 0.1, -0.4), intensity=0.3)]
+    scene = Scene(camera=camera, lights=lights)
+    for mesh, material in parts:
+        scene.add(mesh, material)
+    return scene
