@@ -102,10 +102,12 @@ JOURNEYS: dict[str, Callable[[], None]] = {
 }
 """Journey name -> the function that runs it (small pictures, same kernels)."""
 
-GROUPS: tuple[tuple[str, ...], ...] = (("render", "gl", "tutor", "render-large"),
-                                       ("raytrace", "radiosity", "color"))
-"""Journeys run one after another in one process: those of a group share kernels,
-so running them side by side would compile the same kernels twice."""
+GROUPS: tuple[tuple[str, ...], ...] = (("render", "gl", "tutor", "radiosity", "render-large"),
+                                       ("raytrace", "color"))
+"""Journeys run one after another in one process: those of a group share kernels
+(radiosity draws through the rasterizer), so running them side by side would compile
+the same kernels twice. The two groups take about as long (the ray tracer's kernels
+alone are over a minute)."""
 
 
 def run_journey(name: str) -> float:
