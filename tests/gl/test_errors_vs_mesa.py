@@ -73,10 +73,15 @@ def error_sequence(gl):
     return out
 
 
-def test_error_codes_match_mesa():
+def _ours_and_mesas(sequence):
+    """``sequence(gl)`` run on a shadelab context and on Mesa: (ours, theirs)."""
     with G.Context(16, 16):
-        ours = error_sequence(G)
-    theirs = mesa.call(error_sequence)
+        ours = sequence(G)
+    return ours, mesa.call(sequence)
+
+
+def test_error_codes_match_mesa():
+    ours, theirs = _ours_and_mesas(error_sequence)
     assert ours == theirs
 
 
@@ -93,8 +98,6 @@ def color_index_material(gl):
 
 
 def test_color_indexes_are_kept_as_mesa_keeps_them():
-    with G.Context(16, 16):
-        ours = color_index_material(G)
-    theirs = mesa.call(color_index_material)
+    ours, theirs = _ours_and_mesas(color_index_material)
     assert ours == theirs
     assert ours[1] == [1.25, 2.5, 3.75]
