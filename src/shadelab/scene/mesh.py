@@ -214,72 +214,171 @@ def _repair_normals(n):
     return n
 
 
+def _corner_normals_reference(group_start, group_end, unit, S, cos_c):
+    """Readable twin of :func:`_corner_normals`: for each distinct face normal
+    ``unit[a]`` (d, 3) around a vertex (the range ``group_start[g]:group_end[g]``),
+    the sum (d, 3) of ``S[b]`` (angle-weighted normals of the corners sharing
+    ``unit[b]``) over the ``b`` of the same vertex with ``unit[a] . unit[b] >= cos_c``."""
+    out = np.zeros_like(S)
+    for lo, hi in zip(group_start, group_end):
+        near = unit[lo:hi] @ unit[lo:hi].T >= cos_c
+        out[lo:hi] = near.astype(np.float64) @ S[lo:hi]
+    return out
+
+
+# Around a vertex with more distinct normals than this (a cone's apex has as
+# many as the cone has sides), the normals go into a k-d tree whose nodes hold
+# their sums, so a query adds whole subtrees inside the crease cone at once.
+_BRUTE_GROUP = 48
+_LEAF = 16
+
+
 @kernel
-def _corner_normals(order, starts, ends, corner_face, fn, w, cos_c, out):
-    """For the corners around each vertex, the angle-weighted average of the
-    face normals within the crease angle of the corner's own face."""
-    for g in range(starts.shape[0]):
-        for a in range(starts[g], ends[g]):
-            ca = order[a]
-            fa = corner_face[ca]
+def _corner_normals(group_start, group_end, unit, S, cos_c, out):
+    """See :func:`_corner_normals_reference`; a pass over the corners for a fan
+    of one normal, about log(d) tree nodes per normal for d distinct ones."""
+    for g in range(group_start.shape[0]):
+        lo, hi = group_start[g], group_end[g]
+        d = hi - lo
+        if d <= _BRUTE_GROUP:
+            for a in range(lo, hi):
+                sx = sy = sz = 0.0
+                for b in range(lo, hi):
+                    if unit[a, 0] * unit[b, 0] + unit[a, 1] * unit[b, 1] + unit[a, 2] * unit[b, 2] >= cos_c:
+                        sx += S[b, 0]
+                        sy += S[b, 1]
+                        sz += S[b, 2]
+                out[a, 0], out[a, 1], out[a, 2] = sx, sy, sz
+            continue
+        # build: node k covers perm[node_lo[k]:node_hi[k]], with the bounding box
+        # of its normals and the sum of their S; children of an inner node are
+        # node_left[k] and node_left[k] + 1
+        perm = np.arange(lo, hi)
+        cap = d // 2 + 8                   # > the nodes of a median-split tree
+        node_lo = np.empty(cap, np.int64)
+        node_hi = np.empty(cap, np.int64)
+        node_left = np.full(cap, -1, np.int64)
+        box = np.empty((cap, 6))
+        node_S = np.zeros((cap, 3))
+        stack = np.empty(cap, np.int64)
+        node_lo[0], node_hi[0] = 0, d
+        n_nodes = 1
+        top = 0
+        stack[0] = 0
+        while top >= 0:
+            k = stack[top]
+            top -= 1
+            for q in range(3):
+                box[k, q] = np.inf
+                box[k, 3 + q] = -np.inf
+            for e in range(node_lo[k], node_hi[k]):
+                b = perm[e]
+                for q in range(3):
+                    box[k, q] = min(box[k, q], unit[b, q])
+                    box[k, 3 + q] = max(box[k, 3 + q], unit[b, q])
+                    node_S[k, q] += S[b, q]
+            if node_hi[k] - node_lo[k] <= _LEAF:
+                continue
+            axis = 0
+            for q in range(1, 3):
+                if box[k, 3 + q] - box[k, q] > box[k, 3 + axis] - box[k, axis]:
+                    axis = q
+            part = perm[node_lo[k]:node_hi[k]].copy()
+            vals = np.empty(part.shape[0])
+            for e in range(part.shape[0]):
+                vals[e] = unit[part[e], axis]
+            srt = np.argsort(vals)
+            for e in range(part.shape[0]):
+                perm[node_lo[k] + e] = part[srt[e]]
+            mid = (node_lo[k] + node_hi[k]) // 2
+            left = n_nodes
+            n_nodes += 2
+            node_left[k] = left
+            node_lo[left], node_hi[left] = node_lo[k], mid
+            node_lo[left + 1], node_hi[left + 1] = mid, node_hi[k]
+            stack[top + 1] = left
+            stack[top + 2] = left + 1
+            top += 2
+        for a in range(lo, hi):
+            ux, uy, uz = unit[a, 0], unit[a, 1], unit[a, 2]
             sx = sy = sz = 0.0
-            for b in range(starts[g], ends[g]):
-                cb = order[b]
-                fb = corner_face[cb]
-                if fn[fa, 0] * fn[fb, 0] + fn[fa, 1] * fn[fb, 1] + fn[fa, 2] * fn[fb, 2] >= cos_c:
-                    sx += w[cb] * fn[fb, 0]
-                    sy += w[cb] * fn[fb, 1]
-                    sz += w[cb] * fn[fb, 2]
-            ln = np.sqrt(sx * sx + sy * sy + sz * sz)
-            if ln > 0:
-                out[ca, 0], out[ca, 1], out[ca, 2] = sx / ln, sy / ln, sz / ln
-            else:
-                out[ca, 0], out[ca, 1], out[ca, 2] = fn[fa, 0], fn[fa, 1], fn[fa, 2]
+            top = 0
+            stack[0] = 0
+            while top >= 0:
+                k = stack[top]
+                top -= 1
+                # the dot of u with every normal in the box lies in [dmin, dmax]
+                dmin = (min(ux * box[k, 0], ux * box[k, 3]) + min(uy * box[k, 1], uy * box[k, 4])
+                        + min(uz * box[k, 2], uz * box[k, 5]))
+                dmax = (max(ux * box[k, 0], ux * box[k, 3]) + max(uy * box[k, 1], uy * box[k, 4])
+                        + max(uz * box[k, 2], uz * box[k, 5]))
+                if dmax < cos_c - 1e-9:
+                    continue
+                if dmin >= cos_c + 1e-9:
+                    sx += node_S[k, 0]
+                    sy += node_S[k, 1]
+                    sz += node_S[k, 2]
+                elif node_left[k] < 0:
+                    for e in range(node_lo[k], node_hi[k]):
+                        b = perm[e]
+                        if ux * unit[b, 0] + uy * unit[b, 1] + uz * unit[b, 2] >= cos_c:
+                            sx += S[b, 0]
+                            sy += S[b, 1]
+                            sz += S[b, 2]
+                else:
+                    stack[top + 1] = node_left[k]
+                    stack[top + 2] = node_left[k] + 1
+                    top += 2
+            out[a, 0], out[a, 1], out[a, 2] = sx, sy, sz
 
 
 def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     """Per-corner normals: average of adjacent faces within the crease angle,
-    then weld corners with equal position and normal."""
+    then weld corners with equal position and normal.
+
+    Corners of one vertex whose faces have the same normal get the same result,
+    so they are summed first (a fan of 100,000 coplanar triangles has one); the
+    distinct normals around a vertex are then compared through a k-d tree
+    (:func:`_corner_normals`), not pairwise.
+    """
     v, f = mesh.vertices, mesh.faces
     fn, _ = face_normals(v, f)
-    w = _corner_angles(v, f)
+    w = _corner_angles(v, f).reshape(-1)
     m = len(f)
-    cos_c = np.cos(np.radians(crease))
+    cos_c = np.cos(np.radians(crease)) - 1e-12
     corner_v = f.reshape(-1)
     corner_face = np.repeat(np.arange(m), 3)
-    order = np.argsort(corner_v, kind="stable")
-    cv = corner_v[order]
-    starts = np.flatnonzero(np.r_[True, cv[1:] != cv[:-1]])
-    ends = np.r_[starts[1:], len(cv)]
-    corner_n = np.zeros((3 * m, 3))
-    _corner_normals(order, starts, ends, corner_face, fn, w.reshape(-1), cos_c - 1e-12, corner_n)
-    new_index = np.empty(3 * m, np.int64)
-    first = np.empty(3 * m, np.int64)
-    count = _weld(order, starts, ends, corner_n, new_index, first)
-    src = corner_v[first[:count]]
+    fc = fn[corner_face]
+    # distinct (vertex, face normal) pairs, sorted by vertex
+    order = np.lexsort((fc[:, 2], fc[:, 1], fc[:, 0], corner_v))
+    vs, fs = corner_v[order], fc[order]
+    new = np.r_[True, (vs[1:] != vs[:-1]) | np.any(fs[1:] != fs[:-1], axis=1)]
+    pair = np.cumsum(new) - 1                       # pair of each corner in `order`
+    first_of_pair = np.flatnonzero(new)
+    unit = fs[first_of_pair]
+    S = np.zeros((len(first_of_pair), 3))
+    np.add.at(S, pair, fc[order] * w[order, None])
+    pv = vs[first_of_pair]
+    group_start = np.flatnonzero(np.r_[True, pv[1:] != pv[:-1]])
+    group_end = np.r_[group_start[1:], len(pv)]
+    summed = np.zeros_like(S)
+    _corner_normals(group_start, group_end, unit, S, cos_c, summed)
+    length = np.linalg.norm(summed, axis=1)
+    pair_n = np.where(length[:, None] > 0, summed / np.where(length > 0, length, 1.0)[:, None], unit)
+    corner_n = np.empty((3 * m, 3))
+    corner_n[order] = pair_n[pair]
+    # weld: corners of one vertex whose normals agree to 1e-9 share a new vertex,
+    # numbered in order of first corner
+    q = np.rint(corner_n * 1e9).astype(np.int64)
+    wo = np.lexsort((q[:, 2], q[:, 1], q[:, 0], corner_v))
+    same = np.r_[False, (corner_v[wo][1:] == corner_v[wo][:-1]) & np.all(q[wo][1:] == q[wo][:-1], axis=1)]
+    label = np.empty(3 * m, np.int64)
+    label[wo] = np.cumsum(~same) - 1
+    uniq, first = np.unique(label, return_index=True)
+    rank = np.empty(len(uniq), np.int64)
+    rank[np.argsort(first, kind="stable")] = np.arange(len(uniq))
+    new_index = rank[label]
+    first = np.sort(first)
+    src = corner_v[first]
     colors = None if mesh.colors is None else mesh.colors[src]
-    return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first[:count]], colors, mesh.name)
-
-
-@kernel
-def _weld(order, starts, ends, corner_n, new_index, first):
-    """Give corners of one vertex with the same normal (to 1e-9) one new vertex;
-    first[k] is a corner of new vertex k. Returns the number of new vertices."""
-    count = 0
-    for g in range(starts.shape[0]):
-        base = count
-        for a in range(starts[g], ends[g]):
-            ca = order[a]
-            found = -1
-            for k in range(base, count):
-                cb = first[k]
-                if (abs(corner_n[ca, 0] - corner_n[cb, 0]) < 1e-9 and abs(corner_n[ca, 1] - corner_n[cb, 1]) < 1e-9
-                        and abs(corner_n[ca, 2] - corner_n[cb, 2]) < 1e-9):
-                    found = k
-                    break
-            if found < 0:
-                first[count] = ca
-                found = count
-                count += 1
-            new_index[ca] = found
-    return count
+    return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first], colors, mesh.name)
