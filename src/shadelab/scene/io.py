@@ -99,6 +99,16 @@ def _numbers(tokens, where, key, counts, what):
     return values
 
 
+def _comment_after_data(text) -> bool:
+    """Does a ``#`` comment follow data on its line (``v 1 2 3  # corner``)?"""
+    i = text.find("#")
+    while i >= 0:
+        if text[text.rfind("\n", 0, i) + 1:i].strip():
+            return True
+        i = text.find("#", text.find("\n", i) + 1 or len(text))
+    return False
+
+
 def check_obj(path) -> dict:
     """Check an OBJ file line by line; raise :class:`MeshFileError` naming ``file:line``.
 
@@ -120,13 +130,17 @@ def check_obj(path) -> dict:
     return info
 
 
-_OBJ_LINE = re.compile(r"^[ \t]*+(v|vt|vn|f|usemtl|mtllib)[ \t]++([^\n#]*)", re.M)
+# an ``f`` line with no vertex (``_OBJ_LINE`` needs a blank after the key); the
+# pattern starts with a literal newline so that the search skips from line to line
+_BARE_F = re.compile(r"\n[ \t]*f[ \t]*(?:#[^\n]*)?\r?(?=\n|$)")
+
+_OBJ_LINE = re.compile(r"\n[ \t]*+(v|vt|vn|f|usemtl|mtllib)[ \t]++([^\n#]*)")
 
 
 def _rows(text):
     """``{key: [rest of line, ...]}`` for the OBJ keys we check, in one regular-expression pass."""
     rows = {"v": [], "vt": [], "vn": [], "f": [], "usemtl": [], "mtllib": []}
-    for key, rest in _OBJ_LINE.findall(text):
+    for key, rest in _OBJ_LINE.findall("\n" + text):
         rows[key].append(rest)
     return rows
 
@@ -136,6 +150,15 @@ def _ints(tokens):
         return np.array(tokens, dtype=object).astype(np.int64) if tokens else np.zeros(0, np.int64)
     except (ValueError, OverflowError):
         return None
+
+
+def _fewest_tokens(rows) -> int:
+    """The fewest blank-separated tokens in any of ``rows`` (strings without newlines)."""
+    b = np.frombuffer(("\n".join(rows) + "\n").encode(), np.uint8)
+    word = b > 32
+    starts = word & ~np.r_[False, word[:-1]]
+    line = np.cumsum(b == 10) - (b == 10)
+    return int(np.bincount(line[starts], minlength=len(rows)).min())
 
 
 def _check_obj_bulk(text):
@@ -158,12 +181,9 @@ def _check_obj_bulk(text):
         if not np.all(np.isfinite(values)):
             return None
         count[key] = len(rows)
-    # possessive quantifiers: no backtracking, one pass over the text
-    if re.search(r"^[ \t]*+f(?:[ \t]++[^\s#]++){0,2}+[ \t\r]*+(?:#[^\n]*)?$", text, re.M):
-        return None                                   # a face with fewer than 3 vertices
     rows = lines["f"]
-    if not rows:
-        return None
+    if not rows or _BARE_F.search("\n" + text) or _fewest_tokens(rows) < 3:
+        return None                                   # a face with fewer than 3 vertices
     joined = " ".join(rows)
     n = len(joined.split())
     if "/" not in joined:
@@ -521,7 +541,7 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
         source_obj = str(path)
         if kind == "obj":
             text = path.read_text(errors="replace")
-            if re.search(r"[^\s#][ \t]*#", text):      # trimesh cannot parse comments after data
+            if _comment_after_data(text):             # trimesh cannot parse those
                 from trimesh.resolvers import FilePathResolver
                 source_obj = {"file_obj": BytesIO(re.sub(r"#[^\n]*", "", text).encode()),
                               "resolver": FilePathResolver(str(path))}
