@@ -98,3 +98,26 @@ def test_render_a_mesh_file_by_itself(tmp_path, capsys):
     assert img[..., 0].mean() > img[..., 2].mean()        # its MTL colour, not grey
     assert main(["render", str(tmp_path / "missing.ply"), "-o", str(out)]) == 2
     assert "missing.ply" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("ext", ["obj", "ply", "stl", "glb"])
+def test_render_any_mesh_format_well_framed(tmp_path, monkeypatch, capsys, ext):
+    """An off-centre, elongated model in each format, rendered from a folder outside
+    the project: its pixels are centred in the picture and fill a good part of it."""
+    import trimesh
+    model = trimesh.creation.capsule(height=3.0, radius=0.5)     # along z: lay it along x
+    model.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, (0, 1, 0)))
+    model.apply_translation((10.0, -4.0, 2.0))
+    path = tmp_path / f"model.{ext}"
+    model.export(path)
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "model.png"
+    assert main(["render", path.name, "-o", str(out), "--size", "80x60", "--ground"]) == 0
+    said = capsys.readouterr().out
+    assert f"model.{ext}: 1 part" in said and "ground plane" in said
+    assert main(["render", path.name, "-o", str(out), "--size", "80x60"]) == 0
+    img = np.asarray(Image.open(out)).astype(float).sum(axis=2)
+    ys, xs = np.nonzero(img > 30)
+    assert 0.05 < len(xs) / img.size < 0.8
+    assert abs(xs.mean() - 40) < 8 and abs(ys.mean() - 30) < 8     # centred
+    assert 0.4 < np.ptp(xs) / 80 < 1.0                             # neither lost nor cropped

@@ -190,7 +190,56 @@ def test_ply_normals_and_colours(tmp_path):
     mesh, mat = load_mesh(write(tmp_path, "tri.ply", PLY))[0]
     np.testing.assert_allclose(mesh.normals, [[0, 0, 1], [0, 0.6, 0.8], [0, 0, 1]], atol=1e-7)
     np.testing.assert_allclose(mesh.colors, np.identity(3))
-    assert mat == Material()
+    assert mat == Material(color_material="ambient_and_diffuse")   # the colours are shown
+
+
+def test_ply_vertex_colours_are_drawn(tmp_path):
+    """The red, green and blue corners of the PLY triangle come out red, green and blue."""
+    from shadelab import render
+    from shadelab.scene.io import scene_for_mesh
+    scene = scene_for_mesh(write(tmp_path, "tri.ply", PLY))
+    img = render(scene, 96, 96).to_uint8().astype(int)
+    covered = img.sum(axis=2) > 40
+    assert covered.mean() > 0.1
+    for k, corner in enumerate([(0, 0, 0), (1, 0, 0), (0, 1, 0)]):
+        x, y = _project(scene, corner, 96, 96)
+        patch = img[max(y - 12, 0):y + 12, max(x - 12, 0):x + 12][covered[max(y - 12, 0):y + 12,
+                                                                        max(x - 12, 0):x + 12]]
+        mean = patch.mean(axis=0)
+        assert np.argmax(mean) == k, (corner, mean)
+
+
+def _project(scene, p, w, h):
+    """Pixel (x, y), row 0 at the top, of world point ``p``."""
+    cam = scene.camera
+    clip = cam.projection_matrix(w / h) @ cam.view_matrix() @ np.r_[p, 1.0]
+    ndc = clip[:3] / clip[3]
+    return int((ndc[0] + 1) / 2 * w), int((1 - ndc[1]) / 2 * h)
+
+
+def test_scene_add_reads_trimesh_objects_and_files(tmp_path):
+    from shadelab.scene import Scene
+    box = trimesh.creation.box(extents=(2, 2, 2))
+    scene = Scene()
+    obj = scene.add(box)
+    assert len(obj.mesh.faces) == 12 and obj.mesh.normals is not None
+    path = tmp_path / "box.stl"
+    box.export(path)
+    assert len(scene.add(str(path)).mesh.faces) == 12
+    assert len(scene.add(path, Material(diffuse=(1, 0, 0))).mesh.faces) == 12
+    two = trimesh.Scene([box, trimesh.creation.icosphere(1)])
+    parts = scene.add(two)
+    assert isinstance(parts, list) and len(parts) == 2
+    merged = scene.add(two, Material())
+    assert len(merged.mesh.faces) == 12 + 80
+    assert len(scene.objects) == 6
+    with pytest.raises(TypeError, match="expected a shadelab Mesh"):
+        scene.add(np.zeros((3, 3)))
+    with pytest.raises(TypeError, match="material: expected a Material"):
+        scene.add(box, "red")
+    with pytest.raises(MeshFileError, match="nosuch.obj"):
+        scene.add(tmp_path / "nosuch.obj")
+    assert len(scene.objects) == 6                        # nothing added by the refusals
 
 
 @pytest.mark.parametrize("ext", ["stl", "off", "ply"])

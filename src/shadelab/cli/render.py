@@ -33,6 +33,8 @@ def add_parser(subparsers):
     p.add_argument("--samples", type=int, default=None, help="ray tracer: supersamples per pixel")
     p.add_argument("--depth", type=int, default=None, help="ray tracer: maximum recursion depth")
     p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
+    p.add_argument("--ground", action="store_true",
+                   help="mesh files: put a floor under the model")
     return p
 
 
@@ -58,7 +60,7 @@ def run(args) -> int:
     from ..image import check_image_path
     check_image_path(args.output)                # before the work, not after it
     t0 = time.perf_counter()
-    scene = _scene(shadelab, args.scene)
+    scene = _scene(shadelab, args.scene, ground=args.ground)
     w, h = args.size
     with _Notice(f"rendering {w}x{h} ({args.method})...", after=2.0):
         image = _render(shadelab, scene, args, w, h)
@@ -69,15 +71,18 @@ def run(args) -> int:
     return 0
 
 
-def _scene(shadelab, name):
-    """The built-in default scene, a scene file, or a mesh file shown by itself."""
+def _scene(shadelab, name, ground=False):
+    """The built-in default scene, a scene file, or a mesh file shown by itself
+    (saying how it was framed)."""
     from pathlib import Path
 
     from ..scene.io import MESH_FORMATS, scene_for_mesh
     if not name:
         return shadelab.default_scene()
     if Path(name).suffix.lower().lstrip(".") in MESH_FORMATS:
-        return scene_for_mesh(name)
+        scene = scene_for_mesh(name, ground=ground)
+        print(scene.name)
+        return scene
     return shadelab.load_scene(name)
 
 

@@ -43,6 +43,7 @@ metallic)``, ``specular = 0.04 (1 - metallic) + base metallic``,
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import re
@@ -568,6 +569,10 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
             else:
                 mat = Material() if material is None else material_from_trimesh(material)
             mesh = mesh_from_trimesh(tm, crease_angle, name=gname, transform=transform)
+            if mesh.colors is not None and mat.color_material == "none":
+                # vertex colours are shown, as a viewer shows them: they replace the
+                # ambient and diffuse reflectance (OpenGL's default glColorMaterial)
+                mat = dataclasses.replace(mat, color_material="ambient_and_diffuse")
         except ValueError as e:
             where = f"{label}: part {i}" + (f" ({gname!r})" if gname else "")
             raise MeshFileError(f"{where}: {e}") from e
@@ -648,14 +653,18 @@ def save_obj(path, parts) -> None:
     mtl_path.write_text("\n".join(mtl))
 
 
-def scene_for_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE):
-    """A scene that shows the mesh file ``source`` (any of :data:`MESH_FORMATS`) as
-    it is: its parts with their materials (``Material()`` where the file has none),
-    a camera looking at the bounding sphere from the front, above and right, so that
-    it fills about 80 % of the picture, and a key and a fill light from the camera's
-    side. What ``shadelab render model.obj`` draws. Raises :class:`MeshFileError`."""
+def scene_for_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
+                   ground: bool = False):
+    """A scene that shows the mesh file ``source`` (any of :data:`MESH_FORMATS`, or a
+    ``trimesh.Trimesh`` / ``trimesh.Scene``) as it is: its parts with their materials
+    (``Material()`` where the file has none; vertex colours shown), a camera looking
+    at the bounding sphere from the front, above and right (a three-quarter view) so
+    that it fills about 80 % of the picture, a key, a fill and a rim light, and with
+    ``ground=True`` a grey floor under it (y up). What ``shadelab render model.obj``
+    draws. ``scene.name`` says what was made, in one line. Raises :class:`MeshFileError`."""
     from .camera import Camera
     from .lights import DirectionalLight
+    from .primitives import plane
     from .scene import Scene
     parts = load_mesh(source, crease_angle)
     pts = np.concatenate([m.vertices for m, _ in parts])
@@ -666,10 +675,24 @@ def scene_for_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE):
     dist = radius / math.sin(math.radians(fov / 2)) / 0.8
     view = np.array([0.45, 0.35, 1.0]) / np.linalg.norm([0.45, 0.35, 1.0])
     camera = Camera(eye=tuple(centre + dist * view), target=tuple(centre), fov=fov,
-                    near=max(dist - 2 * radius, dist * 1e-3), far=dist + 2 * radius)
-    lights = [DirectionalLight(direction=(-0.5, -0.8, -0.6), intensity=0.85),
-              DirectionalLight(direction=(0.7, 0.1, -0.4), intensity=0.3)]
+                    near=max(dist - 2 * radius, dist * 1e-3), far=dist + 3 * radius)
+    lights = [DirectionalLight(direction=(-0.5, -0.8, -0.6), intensity=0.85),   # key
+              DirectionalLight(direction=(0.7, 0.1, -0.4), intensity=0.3),     # fill
+              DirectionalLight(direction=(0.2, -0.45, 0.87), intensity=0.45)]  # rim, from behind
     scene = Scene(camera=camera, lights=lights)
     for mesh, material in parts:
         scene.add(mesh, material)
+    if ground:
+        floor = plane(size=6 * radius)
+        t = np.identity(4)
+        t[:3, 3] = (centre[0], lo[1] - 1e-3 * radius, centre[2])
+        scene.add(floor, Material(ambient=(0.35, 0.35, 0.35), diffuse=(0.55, 0.55, 0.55)),
+                  transform=t)
+    label = "mesh" if not isinstance(source, (str, os.PathLike)) else os.fspath(source)
+    n = sum(len(m.faces) for m, _ in parts)
+    coloured = sum(m.colors is not None for m, _ in parts)
+    scene.name = (f"{label}: {len(parts)} part{'s' * (len(parts) != 1)}, {n} triangles"
+                  f"{f', vertex colours on {coloured}' if coloured else ''}, bounding sphere "
+                  f"radius {radius:.4g} at ({centre[0]:.4g}, {centre[1]:.4g}, {centre[2]:.4g}); "
+                  f"three-quarter view, key, fill and rim lights{', ground plane' * ground}")
     return scene

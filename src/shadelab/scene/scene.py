@@ -15,6 +15,11 @@ from .mesh import Mesh
 __all__ = ["Scene", "SceneObject"]
 
 
+def _is_trimesh(x) -> bool:
+    """A ``trimesh.Trimesh`` or ``trimesh.Scene``, without importing trimesh for it."""
+    return type(x).__module__.startswith("trimesh") and type(x).__name__ in ("Trimesh", "Scene")
+
+
 @dataclass
 class SceneObject:
     """A mesh placed in the world with a material.
@@ -40,6 +45,14 @@ class SceneObject:
     name: str = ""
 
     def __post_init__(self):
+        if not (isinstance(self.mesh, Mesh) or hasattr(self.mesh, "to_mesh")):
+            what = type(self.mesh).__name__
+            hint = (" (Scene.add reads trimesh objects and mesh files)"
+                    if _is_trimesh(self.mesh) else "")
+            raise TypeError(f"mesh: expected a shadelab Mesh or a shape with to_mesh(), "
+                            f"got {what}{hint}")
+        if not isinstance(self.material, Material):
+            raise TypeError(f"material: expected a Material, got {type(self.material).__name__}")
         t = np.asarray(self.transform, dtype=np.float64)
         if t.shape != (4, 4) or not np.all(np.isfinite(t)):
             raise ValueError(f"transform: expected a finite 4x4 matrix, got shape {t.shape}")
@@ -76,8 +89,31 @@ class Scene:
     def __post_init__(self):
         self.background = as_rgb(self.background, "background")
 
-    def add(self, mesh, material: Material | None = None, **kw) -> SceneObject:
-        """Add a mesh (or shape) with a material; returns the new object."""
+    def add(self, mesh, material: Material | None = None, **kw):
+        """Add a mesh with a material; returns the new :class:`SceneObject`.
+
+        ``mesh`` is a :class:`Mesh`, a shape with ``to_mesh()`` (analytic spheres
+        and planes), a ``trimesh.Trimesh`` or ``trimesh.Scene``, or the path of a
+        mesh file (read by :func:`shadelab.scene.io.load_mesh`, with its materials
+        and vertex colours). A file or trimesh scene of several parts adds one
+        object per part, each with its own material, and returns the list of them;
+        with ``material`` given, the parts are merged into one object of that
+        material. ``kw`` are :class:`SceneObject` fields (``transform``,
+        ``crease_angle``, ``back_material``, ``name``); ``crease_angle`` also
+        sets the normals of a loaded file's parts that have none.
+        Anything else raises ``TypeError`` at once.
+        """
+        import os
+
+        if isinstance(mesh, (str, os.PathLike)) or _is_trimesh(mesh):
+            from .io import DEFAULT_CREASE_ANGLE, load_mesh
+            parts = load_mesh(mesh, kw.get("crease_angle", DEFAULT_CREASE_ANGLE))
+            if material is not None or len(parts) == 1:
+                merged = parts[0][0]
+                for part, _ in parts[1:]:
+                    merged = merged.merged(part)
+                return self.add(merged, material or parts[0][1], **kw)
+            return [self.add(part, mat, **kw) for part, mat in parts]
         obj = SceneObject(mesh, material or Material(), **kw)
         self.objects.append(obj)
         return obj
