@@ -330,3 +330,50 @@ def test_point_method_without_visibility_is_close_to_analytic(closed_box):
     G, Ga = closed_box.area[:, None] * F, closed_box.area[:, None] * Fa
     far = Ga > 0
     assert np.median(np.abs(G - Ga)[far] / Ga[far]) < 0.05
+
+
+def test_point_method_near_pairs_against_the_closed_form():
+    """Two unit squares meeting at a right angle along an edge: the centroid rule
+    alone is 4 % off the closed form (C-14, 0.2000438); averaging over each patch
+    for near pairs is within 0.5 %."""
+    P = _pair(rect((0, 0, 0), (1, 0, 0), (0, 1, 0)), rect((0, 0, 0), (0, 1, 0), (0, 0, 1)))
+    exact = perpendicular_rectangles(1.0, 1.0, 1.0)
+    centroid = point_polygon(P.centroid[0], P.normal[0], P.verts[1], 4)
+    assert abs(centroid - exact) > 0.03 * exact
+    F = point_form_factors(P, visibility=False)
+    assert F[0, 1] == pytest.approx(exact, rel=5e-3)
+    assert F[1, 0] == pytest.approx(exact, rel=5e-3)
+
+
+@pytest.mark.parametrize("count", [245, 799, 2000])
+def test_point_rows_never_sum_above_one_in_the_closed_cornell_box(count):
+    """A closed room sends each patch's light to the others, no more: row sums
+    <= 1 + 1e-3 at coarse and fine meshes (they reached 1.31 and 1.12 at 245 and
+    799 patches with the centroid rule alone), with reciprocity kept."""
+    from shadelab.radiosity.patches import surfaces_from_scene
+    from shadelab.scene.cornell import cornell_box
+    P = subdivide(surfaces_from_scene(cornell_box(closed=True)), count=count)
+    F = point_form_factors(P)
+    assert F.sum(axis=1).max() <= 1 + 1e-3
+    G = P.area[:, None] * F
+    assert np.abs(G - G.T).max() < 1e-9 * G.max()
+    # closure only trims the estimate's overshoot: the mean row stays near 1
+    assert F.sum(axis=1)[F.sum(axis=1) > 0.5].mean() > 0.97
+
+
+def test_enforce_closure_matches_its_twin_and_keeps_reciprocity():
+    from shadelab.radiosity.point import enforce_closure
+    rng = np.random.default_rng(3)
+    A = rng.uniform(0.5, 2.0, 40)
+    G = rng.uniform(0, 0.06, (40, 40))
+    G = G + G.T
+    np.fill_diagonal(G, 0)
+    F = G / A[:, None]
+    want = reference.enforce_closure(F)
+    got = enforce_closure(F.copy())
+    assert np.abs(got - want).max() < 1e-12
+    assert got.sum(axis=1).max() <= 1 + 1e-9
+    Gs = A[:, None] * got
+    assert np.abs(Gs - Gs.T).max() < 1e-12
+    under = F.sum(axis=1) < 0.5                  # rows well below 1 only lose what
+    assert np.all(got[under].sum(axis=1) <= F[under].sum(axis=1))   # their partners do

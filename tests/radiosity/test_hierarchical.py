@@ -34,7 +34,7 @@ def test_hierarchy_structure(surfaces):
 def test_fully_refined_hierarchy_is_the_full_matrix(surfaces):
     h = build_hierarchy(surfaces, elements=256)
     P = h.elements
-    F = point_form_factors(P)
+    F = point_form_factors(P, closure=False)      # links are not rescaled row by row
     full = direct(F, P.rho, P.emission).B
     res = hierarchical(h, eps=0.0, tol=1e-12)
     assert np.abs(res.B - full).max() < 1e-9 * full.max()

@@ -178,3 +178,25 @@ def test_bad_shapes_are_rejected(small_cornell_F):
         jacobi(small_cornell_F, np.zeros((3, 3)), np.zeros((3, 3)))
     with pytest.raises(ValueError, match="give F or column"):
         progressive(None, np.zeros((3, 3)), np.zeros((3, 3)), np.ones(3))
+
+
+def test_default_patch_count_and_the_line_before_the_work(capsys):
+    """Without a count or size a solve makes about DEFAULT_PATCHES patches and says
+    so, with the expected time, before any form factor is computed."""
+    import io
+
+    from shadelab.radiosity.progress import Progress
+    from shadelab.radiosity.solution import DEFAULT_PATCHES, LARGE, _announce, solve
+    from shadelab.scene.cornell import cornell_box
+    sol = solve(cornell_box(), progress=True, solver="jacobi", rounds=1)
+    err = capsys.readouterr().err
+    n = len(sol.patches)
+    assert abs(n - DEFAULT_PATCHES) < 0.1 * DEFAULT_PATCHES
+    assert err.splitlines()[0].startswith(f"radiosity: {n} patches from 24 surfaces, point")
+    assert err.index("patches from") < err.index("point F")      # before the work
+    out = io.StringIO()
+    _announce(Progress(stream=out), LARGE + 1, 10, "gauss_seidel", "point")
+    assert "about" in out.getvalue() and "--solver hierarchical" in out.getvalue()
+    out = io.StringIO()
+    _announce(Progress(stream=out), LARGE + 1, 10, "hierarchical", None)
+    assert "hierarchical" not in out.getvalue().split("\n", 1)[1]

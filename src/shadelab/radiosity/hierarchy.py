@@ -41,7 +41,8 @@ from ..jit import kernel, threaded
 from .analytic import edge_sum
 from .geometry import MAXV, clip_polygon
 from .patches import Patches, patch_size_for_count, subdivide
-from .point import OFFSET, facing_pair, link_visibility, straddles
+from .point import (NEAR, NEAR_SAMPLES, OFFSET, facing_pair, link_visibility, mean_point_polygon,
+                    straddles)
 from .solvers import SolveResult
 from .visibility import Occluders
 
@@ -238,6 +239,12 @@ def _estimate(lo, hi, cp, cq, verts, nv, cen, nrm, area, is_leaf, G, partial, dF
                         + np_[2] * (cen[q, 2] - verts[p, 0, 2])) > tp:
             fq = edge_sum(cen[q, 0], cen[q, 1], cen[q, 2], nq[0], nq[1], nq[2], bp, mp)
         G[k] = 0.5 * (area[p] * fc + area[q] * fq)
+        d2 = ((cen[p, 0] - cen[q, 0]) ** 2 + (cen[p, 1] - cen[q, 1]) ** 2
+              + (cen[p, 2] - cen[q, 2]) ** 2)
+        if d2 < NEAR * NEAR * max(area[p], area[q]):      # link_G's near-pair rule
+            buf = np.empty((MAXV, 3))
+            G[k] = 0.5 * (area[p] * mean_point_polygon(verts[p], np_, NEAR_SAMPLES, verts[q], nv[q], buf)
+                          + area[q] * mean_point_polygon(verts[q], nq, NEAR_SAMPLES, verts[p], nv[p], buf))
         if not is_leaf[p] and mq >= 3:
             dF[k] = _spread_over(verts[p], np_[0], np_[1], np_[2], fc, nq, verts[q, 0], tq, bq, mq)
         if not is_leaf[q] and mp >= 3:

@@ -24,7 +24,8 @@ from .analytic import point_polygon_xyz
 from .geometry import MAXV
 from .visibility import Occluders, blockers, segment_clear
 
-__all__ = ["OFFSET", "link_G", "link_visibility", "point_form_factors"]
+__all__ = ["OFFSET", "NEAR", "NEAR_SAMPLES", "enforce_closure", "link_G", "link_visibility",
+           "point_form_factors"]
 
 OFFSET = 2e-5   # sample points sit this fraction of the scene size off their surface
 
@@ -77,10 +78,56 @@ def straddles(pi, nvi, pj, nj, tol):
     return front and back
 
 
+# Pairs closer than NEAR patch sizes (centroid distance against sqrt(max(A_i, A_j)))
+# average the point-to-polygon form factor over NEAR_SAMPLES^2 points of each
+# patch instead of taking it at the centroid: there one point cannot stand for a
+# patch (a block's side standing on the floor), and the centroid alone gives
+# row sums up to 1.3 in the closed Cornell box.
+NEAR = 2.0
+NEAR_SAMPLES = 4
+
+
+@kernel(inline=True)
+def _area_weight(poly, m, a):
+    """|d x / du  x  d x / dv| of the bilinear map at grid midpoint a: the area a
+    sample of an m x m grid stands for (a triangle is a quad with two equal corners)."""
+    u = ((a // m) + 0.5) / m
+    v = ((a % m) + 0.5) / m
+    du0 = (1 - v) * (poly[1, 0] - poly[0, 0]) + v * (poly[2, 0] - poly[3, 0])
+    du1 = (1 - v) * (poly[1, 1] - poly[0, 1]) + v * (poly[2, 1] - poly[3, 1])
+    du2 = (1 - v) * (poly[1, 2] - poly[0, 2]) + v * (poly[2, 2] - poly[3, 2])
+    dv0 = (1 - u) * (poly[3, 0] - poly[0, 0]) + u * (poly[2, 0] - poly[1, 0])
+    dv1 = (1 - u) * (poly[3, 1] - poly[0, 1]) + u * (poly[2, 1] - poly[1, 1])
+    dv2 = (1 - u) * (poly[3, 2] - poly[0, 2]) + u * (poly[2, 2] - poly[1, 2])
+    c0 = du1 * dv2 - du2 * dv1
+    c1 = du2 * dv0 - du0 * dv2
+    c2 = du0 * dv1 - du1 * dv0
+    return math.sqrt(c0 * c0 + c1 * c1 + c2 * c2)
+
+
+@kernel
+def mean_point_polygon(pi, ni, m, pj, nvj, buf):
+    """The form factor from polygon ``pi`` (4, 3) to ``pj[:nvj]``, averaged over
+    an m x m grid of points on ``pi`` weighted by the area each stands for."""
+    s = 0.0
+    wsum = 0.0
+    for a in range(m * m):
+        x0, x1, x2 = _sample(pi, m, a)
+        w = _area_weight(pi, m, a)
+        s += w * point_polygon_xyz(x0, x1, x2, ni[0], ni[1], ni[2], pj, nvj, buf)
+        wsum += w
+    return s / wsum if wsum > 0.0 else 0.0
+
+
 @kernel
 def link_G(pi, nvi, ci, ni, Ai, pj, nvj, cj, nj, Aj, buf):
-    """The symmetrised unoccluded transport ``G = A_i F_ij = A_j F_ji``
-    (``buf``: scratch (MAXV, 3))."""
+    """The symmetrised unoccluded transport ``G = A_i F_ij = A_j F_ji``: the
+    point-to-polygon form factors from the centroids, or averaged over each
+    patch for pairs nearer than ``NEAR`` patch sizes (``buf``: scratch (MAXV, 3))."""
+    d2 = (ci[0] - cj[0]) ** 2 + (ci[1] - cj[1]) ** 2 + (ci[2] - cj[2]) ** 2
+    if d2 < NEAR * NEAR * max(Ai, Aj):
+        return 0.5 * (Ai * mean_point_polygon(pi, ni, NEAR_SAMPLES, pj, nvj, buf)
+                      + Aj * mean_point_polygon(pj, nj, NEAR_SAMPLES, pi, nvi, buf))
     fij = point_polygon_xyz(ci[0], ci[1], ci[2], ni[0], ni[1], ni[2], pj, nvj, buf)
     fji = point_polygon_xyz(cj[0], cj[1], cj[2], nj[0], nj[1], nj[2], pi, nvi, buf)
     return 0.5 * (Ai * fij + Aj * fji)
@@ -144,11 +191,14 @@ def _matrix(a, b, verts, nv, cen, nrm, area, m, boxes, planes, tri64, offset, us
 
 
 def point_form_factors(patches, occluders: Occluders | None = None, samples: int = 1,
-                       visibility: bool = True, dtype=np.float64, progress=None) -> np.ndarray:
+                       visibility: bool = True, dtype=np.float64, progress=None,
+                       closure: bool = True) -> np.ndarray:
     """Dense (n, n) form factors by the symmetrised point-to-polygon estimate
     times ray-cast visibility (``samples`` x ``samples`` points per patch; the
     occluders default to the patches' surfaces). ``dtype=np.float32`` halves
-    the memory of a large matrix."""
+    the memory of a large matrix. ``closure``: rows that sum to more than 1 (the
+    estimate's error: a patch cannot send out more than it has) are scaled down
+    as :func:`enforce_closure` does, keeping reciprocity."""
     n = len(patches)
     if occluders is None:
         occluders = Occluders.from_surfaces(patches.surfaces) if patches.surfaces else \
@@ -164,6 +214,25 @@ def point_form_factors(patches, occluders: Occluders | None = None, samples: int
         _matrix(hi - lo, *args, F, lo)
         if progress is not None:
             progress(hi / half)
+    if closure:
+        enforce_closure(F)
+    return F
+
+
+def enforce_closure(F, tol: float = 1e-9, max_rounds: int = 100) -> np.ndarray:
+    """Scale form factors in place so that no row sums to more than 1 + ``tol``,
+    keeping reciprocity ``A_i F_ij = A_j F_ji``: ``F_ij *= d_i d_j`` with
+    ``d_i = 1 / sqrt(row sum)`` for the rows above 1, repeated until none is
+    (a symmetric scaling of ``G = A F``, so it shrinks only where the estimate
+    overshoots; rows below 1, open to the outside, are left alone). Returns ``F``."""
+    for _ in range(max_rounds):
+        s = F.sum(axis=1, dtype=np.float64)
+        over = s > 1.0 + tol
+        if not over.any():
+            break
+        d = np.where(over, 1.0 / np.sqrt(np.where(over, s, 1.0)), 1.0).astype(F.dtype)
+        F *= d[:, None]
+        F *= d[None, :]
     return F
 
 

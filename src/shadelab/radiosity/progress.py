@@ -8,7 +8,7 @@ import time
 
 class Progress:
     """``Progress("form factors")(0.45)`` rewrites one stderr line,
-    ``radiosity: form factors  45%  3.2 s``, at most every ``interval`` seconds;
+    ``radiosity: form factors  45%  3.2 s  3.9 s left``, at most every ``interval`` seconds;
     :meth:`done` ends the line. ``enabled=False`` makes it silent."""
 
     def __init__(self, label: str = "", enabled: bool = True, stream=None, interval: float = 0.25):
@@ -33,8 +33,10 @@ class Progress:
         if now - self._last < self.interval and fraction < 1.0:
             return
         self._last = now
-        self.stream.write(f"\rradiosity: {self.label:<16s} {100 * min(max(fraction, 0.0), 1.0):3.0f}%"
-                          f"  {now - self.t0:6.1f} s")
+        f = min(max(fraction, 0.0), 1.0)
+        left = f"  {(now - self.t0) * (1 - f) / f:6.1f} s left" if 0.02 < f < 1.0 else ""
+        self.stream.write(f"\rradiosity: {self.label:<16s} {100 * f:3.0f}%"
+                          f"  {now - self.t0:6.1f} s{left}   ")
         self.stream.flush()
         self._shown = True
 

@@ -15,7 +15,8 @@ import numpy as np
 
 from .visibility import visible_reference
 
-__all__ = ["gauss_seidel", "point_form_factors", "point_polygon", "polygon_polygon_quadrature"]
+__all__ = ["enforce_closure", "gauss_seidel", "mean_point_polygon", "point_form_factors", "point_polygon",
+           "polygon_polygon_quadrature"]
 
 
 def _clip(poly, n, d):
@@ -91,19 +92,60 @@ def polygon_polygon_quadrature(pi, pj, order: int = 24) -> float:
     return float(wi @ K @ wj / wi.sum())
 
 
-def point_form_factors(patches, tri_vertices=None, offset: float = 0.0) -> np.ndarray:
+def _grid(quad, m):
+    """Midpoints (m*m, 3) of an m x m bilinear grid on ``quad`` (4, 3) and the
+    area each stands for (m*m,), |dx/du x dx/dv|, in the kernel's order."""
+    a = np.arange(m * m)
+    u, v = ((a // m) + 0.5) / m, ((a % m) + 0.5) / m
+    w = np.stack([(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v], axis=1)
+    x = w @ quad
+    du = (1 - v)[:, None] * (quad[1] - quad[0]) + v[:, None] * (quad[2] - quad[3])
+    dv = (1 - u)[:, None] * (quad[3] - quad[0]) + u[:, None] * (quad[2] - quad[1])
+    return x, np.linalg.norm(np.cross(du, dv), axis=1)
+
+
+def mean_point_polygon(quad, normal, m, poly) -> float:
+    """The form factor from ``quad`` (4, 3) to ``poly`` averaged over an m x m
+    grid of points, weighted by area (the near-pair rule of the point method)."""
+    x, w = _grid(quad, m)
+    f = [point_polygon(p, normal, poly)[0] for p in x]
+    return float(np.dot(w, f) / w.sum()) if w.sum() > 0 else 0.0
+
+
+def enforce_closure(F, tol: float = 1e-9) -> np.ndarray:
+    """Readable twin of :func:`shadelab.radiosity.point.enforce_closure`: a copy of
+    ``F`` scaled symmetrically (``F_ij d_i d_j``) until no row sums above 1 + tol."""
+    F = np.array(F, dtype=np.float64)
+    while True:
+        s = F.sum(axis=1)
+        if not (s > 1 + tol).any():
+            return F
+        d = np.where(s > 1 + tol, 1 / np.sqrt(np.maximum(s, 1e-300)), 1.0)
+        F = d[:, None] * F * d[None, :]
+
+
+def point_form_factors(patches, tri_vertices=None, offset: float = 0.0,
+                       closure: bool = True) -> np.ndarray:
     """The point estimate of :func:`shadelab.radiosity.point.point_form_factors`
-    (one visibility segment between the patches' bilinear midpoints, the mean
-    of their four stored vertices), pair by pair in NumPy.
+    (centroid point-to-polygon values, or their means over NEAR_SAMPLES^2 points
+    of each patch for pairs nearer than NEAR patch sizes; one visibility segment
+    between the patches' bilinear midpoints, the mean of their four stored
+    vertices; rows above 1 scaled down), pair by pair in NumPy.
     ``tri_vertices`` (m, 3, 3) are the occluders (None: no occlusion)."""
+    from .point import NEAR, NEAR_SAMPLES
     n = len(patches)
     F = np.zeros((n, n))
     polys = [patches.verts[i, :patches.nverts[i]] for i in range(n)]
+    A, c, N = patches.area, patches.centroid, patches.normal
     for i in range(n):
         for j in range(i + 1, n):
-            fij = point_polygon(patches.centroid[i], patches.normal[i], polys[j])[0]
-            fji = point_polygon(patches.centroid[j], patches.normal[j], polys[i])[0]
-            G = 0.5 * (patches.area[i] * fij + patches.area[j] * fji)
+            if np.sum((c[i] - c[j]) ** 2) < NEAR * NEAR * max(A[i], A[j]):
+                fij = mean_point_polygon(patches.verts[i], N[i], NEAR_SAMPLES, polys[j])
+                fji = mean_point_polygon(patches.verts[j], N[j], NEAR_SAMPLES, polys[i])
+            else:
+                fij = point_polygon(c[i], N[i], polys[j])[0]
+                fji = point_polygon(c[j], N[j], polys[i])[0]
+            G = 0.5 * (A[i] * fij + A[j] * fji)
             if G <= 0:
                 continue
             if tri_vertices is not None:
@@ -112,7 +154,7 @@ def point_form_factors(patches, tri_vertices=None, offset: float = 0.0) -> np.nd
                 G *= float(visible_reference(tri_vertices, a, b)[0])
             F[i, j] = G / patches.area[i]
             F[j, i] = G / patches.area[j]
-    return F
+    return enforce_closure(F) if closure else F
 
 
 def gauss_seidel(F, rho, E, sweeps: int):

@@ -20,11 +20,51 @@ from .display import auto_exposure, draw, vertex_radiosity
 from .patches import Patches, Surface, subdivide, surfaces_from_scene
 from .progress import Progress
 
-__all__ = ["FORM_FACTOR_METHODS", "SOLVER_NAMES", "Solution", "form_factors", "solve"]
+__all__ = ["DEFAULT_PATCHES", "FORM_FACTOR_METHODS", "LARGE", "SOLVER_NAMES", "Solution",
+           "expected_seconds", "form_factors", "solve"]
 
 FORM_FACTOR_METHODS = ("point", "analytic", "hemicube", "raycast")
 SOLVER_NAMES = ("gauss_seidel", "jacobi", "progressive", "hierarchical", "direct")
 FORMAT_VERSION = 1
+
+
+DEFAULT_PATCHES = 600
+"""Patches (elements) a solve makes when neither a count nor a size is given."""
+
+LARGE = 4000
+"""Above this many patches a dense form-factor matrix is slow and large (n^2
+entries): the progress line suggests the hierarchical solver."""
+
+# seconds per patch pair of each form-factor method, two cores (a rough guide for
+# the expected time printed before a solve; raycast at its default 65536 rays)
+_PAIR_SECONDS = {"point": 3e-6, "hemicube": 2e-5, "raycast": 1.3e-4}
+
+
+def expected_seconds(n: int, form_factor: str, options: dict | None = None) -> float | None:
+    """A rough time for the form factors of ``n`` patches (None: no estimate)."""
+    per = _PAIR_SECONDS.get(form_factor)
+    if per is None:
+        return None
+    if form_factor == "raycast":
+        per *= (options or {}).get("rays", 65536) / 65536
+    return per * n * n
+
+
+def _announce(prog, n, n_surfaces, solver, form_factor, ff_options=None):
+    """The line before the work: the count, the expected time, a hint for large counts."""
+    if not prog.enabled:
+        return
+    line = f"radiosity: {n} patches from {n_surfaces} surfaces"
+    if form_factor is not None:
+        t = expected_seconds(n, form_factor, ff_options)
+        line += f", {form_factor} form factors" + (f" (about {t:.0f} s)" if t and t >= 2 else "")
+    prog.stream.write(line + "\n")
+    if n > LARGE and solver != "hierarchical":
+        prog.stream.write(f"radiosity: {n} patches make a dense {n}x{n} matrix "
+                          f"({8 * n * n / 1e9:.1f} GB); solver='hierarchical' "
+                          "(--solver hierarchical) links only what matters, and "
+                          "patches=N (--patches N) sets the count\n")
+    prog.stream.flush()
 
 
 def form_factors(patches, method: str = "point", progress=None, **options) -> np.ndarray:
@@ -33,7 +73,9 @@ def form_factors(patches, method: str = "point", progress=None, **options) -> np
     ``"analytic"`` contour integrals, exact, no occlusion
     (:func:`~shadelab.radiosity.analytic.form_factor_matrix`);
     ``"hemicube"`` (``resolution``, ``samples``); ``"raycast"`` (``rays``, ``seed``);
-    ``"point"`` point-to-polygon with ray-cast visibility (``samples``).
+    ``"point"`` point-to-polygon with ray-cast visibility (``samples``), averaged
+    over each patch for near pairs, rows scaled to sum to at most 1
+    (:func:`~shadelab.radiosity.point.point_form_factors`).
     """
     if method == "analytic":
         from .analytic import form_factor_matrix
@@ -174,12 +216,15 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
     ----------
     scene : Scene (or a list of :class:`Surface`)
     patches, max_size : about how many patches (elements), or their largest
-        size; neither gives a size of 1/12 of the scene.
+        size; neither gives :data:`DEFAULT_PATCHES` (or one per input polygon
+        where the scene has more polygons than that: a mesh is not coarsened).
     form_factor : "point" (default), "analytic", "hemicube" or "raycast";
         ignored by ``solver="hierarchical"``, which computes its own links.
     solver : "gauss_seidel", "jacobi" (``rounds`` to stop after that many
         bounces), "progressive", "hierarchical" or "direct".
-    progress : print a progress line on stderr.
+    progress : print a progress line on stderr, after a line that gives the
+        patch count and the expected time, and suggests the hierarchical solver
+        above :data:`LARGE` patches.
     """
     if solver not in SOLVER_NAMES:
         raise ValueError(f"solver: expected one of {SOLVER_NAMES}, got {solver!r}")
@@ -191,8 +236,7 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
     lights = [] if isinstance(scene, list) else list(scene.lights)
     camera = None if isinstance(scene, list) else scene.camera
     if patches is None and max_size is None:
-        ext = np.array([p for s in surfaces for p in s.vertices])
-        max_size = float(np.linalg.norm(ext.max(axis=0) - ext.min(axis=0))) / 12.0
+        patches = max(DEFAULT_PATCHES, len(surfaces))
     info = {"solver": solver, "surfaces": len(surfaces)}
     so = dict(solver_options or {})
     if solver == "hierarchical":
@@ -202,6 +246,7 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
         else:
             h = build_hierarchy(surfaces, levels=so.pop("levels", 3), base_size=max_size * 8)
         P = h.elements
+        _announce(prog, len(P), len(surfaces), solver, None)
         E = P.emission.copy()
         occ = None
         if lights:
@@ -217,6 +262,7 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
         info["time_s"] = time.perf_counter() - t0
         return Solution(P, res.B, res.B_display, camera=camera, info=info)
     P = subdivide(surfaces, max_size=max_size, count=patches)
+    _announce(prog, len(P), len(surfaces), solver, form_factor, ff_options)
     E = P.emission.copy()
     if lights:
         from .direct import direct_light
