@@ -16,6 +16,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import math
+
 import numpy as np
 
 from ._arrays import as_float_array
@@ -62,12 +64,30 @@ def _gaussian_kernel(sigma: float, truncate: float = 4.0) -> np.ndarray:
     return phi / phi.sum()
 
 
+def _folded_kernel(sigma: float, length: int, truncate: float = 4.0) -> np.ndarray:
+    """:func:`_gaussian_kernel` for a signal of ``length`` samples with edge
+    replication: taps ``length`` or more away read the edge value from every sample,
+    so they are folded onto the taps at +-``length`` (the same blur, in O(length)
+    taps whatever ``sigma``)."""
+    radius = int(truncate * sigma + 0.5)
+    if radius <= length:
+        return _gaussian_kernel(sigma, truncate)
+    x = np.arange(-length + 1, length, dtype=np.float64)
+    if radius <= 1_000_000:
+        full = 2.0 * np.exp(-0.5 * np.arange(1, radius + 1, dtype=np.float64) ** 2 / sigma**2).sum() + 1
+    else:                                 # the sum as its integral (exact to e^(-2 pi^2 sigma^2))
+        full = sigma * math.sqrt(2 * math.pi) * math.erf((radius + 0.5) / (sigma * math.sqrt(2)))
+    inner = np.exp(-0.5 * x**2 / sigma**2) / full
+    tail = max(0.0, (1.0 - inner.sum()) / 2)
+    return np.r_[tail, inner, tail]
+
+
 def _blur(image: np.ndarray, sigma: float, axes) -> np.ndarray:
     """Separable Gaussian blur with edge replication (scipy.ndimage's mode="nearest")."""
-    kernel = _gaussian_kernel(sigma)
-    radius = len(kernel) // 2
     out = image
     for axis in axes:
+        kernel = _folded_kernel(sigma, out.shape[axis])
+        radius = len(kernel) // 2
         pad = [(0, 0)] * out.ndim
         pad[axis] = (radius, radius)
         padded = np.pad(out, pad, mode="edge")
@@ -113,8 +133,9 @@ def lateral_inhibition(
     """
     if not 0 <= inhibition < 1:
         raise ValueError("inhibition must be in [0, 1)")
-    if not 0 < sigma_center < sigma_surround:
-        raise ValueError("need 0 < sigma_center < sigma_surround")
+    if not 0 < sigma_center < sigma_surround < math.inf:
+        raise ValueError(f"need 0 < sigma_center < sigma_surround < inf, got {sigma_center!r} "
+                         f"and {sigma_surround!r}")
     image = as_float_array(image).astype(np.float64)
     axes = _spatial_axes(image)
     center = _blur(image, sigma_center, axes)

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..budget import check
 from .geometry import bilinear_points, polygon_frame
 
 __all__ = ["Patches", "Surface", "make_patches", "subdivide", "surfaces_from_scene"]
@@ -306,11 +307,14 @@ def subdivide(surfaces, max_size: float | None = None, count: int | None = None)
         raise ValueError("subdivide: give max_size or count, not both")
     if count is not None:
         count = int(count)
+        check("patches", count, "patches (count)")
         if count < len(surfaces):
             raise ValueError(f"count: expected at least one patch per surface ({len(surfaces)}), got {count}")
         max_size = patch_size_for_count(surfaces, count)
     if max_size is not None and not (max_size > 0 and math.isfinite(max_size)):
         raise ValueError(f"max_size: expected a positive size, got {max_size}")
+    if max_size is not None:
+        check("patches", _count(surfaces, max_size), f"patches (max_size={max_size:g})")
     polys, nv, rho, em, sid = [], [], [], [], []
     for k, s in enumerate(surfaces):
         if max_size is None:

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..budget import LIMITS, BudgetError
 from ..scene.camera import Camera
 from .display import auto_exposure, draw, vertex_radiosity
 from .patches import Patches, Surface, subdivide, surfaces_from_scene
@@ -68,7 +69,9 @@ def _announce(prog, n, n_surfaces, solver, form_factor, ff_options=None):
 
 
 def form_factors(patches, method: str = "point", progress=None, **options) -> np.ndarray:
-    """The dense form-factor matrix of ``patches`` by one of the methods:
+    """The dense form-factor matrix of ``patches`` by one of the methods (at most
+    ``shadelab.budget.LIMITS["dense_patches"]`` patches: beyond, the hierarchical
+    solver):
 
     ``"analytic"`` contour integrals, exact, no occlusion
     (:func:`~shadelab.radiosity.analytic.form_factor_matrix`);
@@ -77,6 +80,12 @@ def form_factors(patches, method: str = "point", progress=None, **options) -> np
     over each patch for near pairs, rows scaled to sum to at most 1
     (:func:`~shadelab.radiosity.point.point_form_factors`).
     """
+    n = len(patches)
+    if n > LIMITS["dense_patches"]:
+        raise BudgetError(f"patches: {n} make a dense {n}x{n} form-factor matrix of "
+                          f"{8 * n * n / 1e9:.0f} GB, over the limit of {LIMITS['dense_patches']:,} "
+                          "patches (shadelab.budget.LIMITS['dense_patches']); use "
+                          "solver='hierarchical' (--solver hierarchical)")
     if method == "analytic":
         from .analytic import form_factor_matrix
         return form_factor_matrix(patches, progress=progress, **options)

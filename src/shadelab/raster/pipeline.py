@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..budget import LIMITS
 from ..lighting.kernels import shade_fast
 from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE,
                                 LIGHT_WIDTH, M_ALPHA, OVERFLOW, OVERFLOW_CLAMP,
@@ -43,7 +44,7 @@ from .shade import FLAT, GOURAUD, PHONG, face_points, vertex_needs
 __all__ = ["Geometry", "DrawState", "Framebuffer", "draw", "FLAT", "GOURAUD", "PHONG",
            "MAX_PIXELS", "FLAT_POINTS"]
 
-MAX_PIXELS = 50_000_000          # the pixel budget of one frame (about 7000 x 7000)
+MAX_PIXELS = LIMITS["pixels"]    # the pixel budget of one frame (about 7000 x 7000)
 FLAT_POINTS = ("provoking", "centroid")
 TOP_IS_YMAX = False
 """Which horizontal edges the top-left rule treats as top (measured against llvmpipe)."""

@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+from ..budget import check
 from ..lighting.packing import pack_atmosphere, pack_model
 from ..image import Image
 from .compile import CompiledScene, global_ambient
@@ -146,6 +147,8 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
         raise ValueError(f"max_depth: expected >= 1, got {o['max_depth']}")
     if int(o["samples"]) < 1:
         raise ValueError(f"samples: expected >= 1, got {o['samples']}")
+    check("samples", int(o["samples"]), "samples (per side of a pixel)")
+    check("pixels", width * height, f"pixels ({width} x {height})")
     t0 = time.perf_counter()
     cs = compiled if compiled is not None else CompiledScene(scene)
     t1 = time.perf_counter()

@@ -60,6 +60,7 @@ import time
 
 import numpy as np
 
+from ..budget import check
 from ..lighting import packing
 from ..lighting.packing import CM_MODES, LIGHT_WIDTH, POINT, light_row, pack_lights
 from ..scene.lights import AmbientLight
@@ -243,6 +244,7 @@ class CompiledScene:
                 prims.append(shape)
             area.append(a)
             nrows += n
+        check("lights", nrows, "lights (area-light samples included)")
         self.lights = np.ascontiguousarray(np.vstack(rows), dtype=np.float64).reshape(-1, LIGHT_WIDTH)
         self.area = np.array(area, dtype=np.float64).reshape(-1, AREA_WIDTH)
 

@@ -660,6 +660,10 @@ def _builtin(path: Path) -> Path | None:
     return None
 
 
+MAX_SCENE_BYTES = 64 << 20
+"""The largest scene file :func:`load_scene` reads (mesh data belongs in mesh files)."""
+
+
 def load_scene(path) -> Scene:
     """Read a ``.toml`` or ``.json`` scene file; raises :class:`SceneError`.
 
@@ -672,8 +676,15 @@ def load_scene(path) -> Scene:
     if fmt not in ("toml", "json"):
         hint = f" or a built-in scene ({', '.join(builtin_scenes())})" if not fmt else ""
         raise SceneError(f"{path}: expected a .toml or .json scene file{hint}")
+    if path.exists() and not path.is_file():         # a FIFO or a device would block or never end
+        raise SceneError(f"{path}: not a regular file")
+    if path.is_file() and path.stat().st_size > MAX_SCENE_BYTES:
+        raise SceneError(f"{path}: {path.stat().st_size:,} bytes, over the {MAX_SCENE_BYTES:,} a "
+                         "scene file may have (meshes belong in mesh files)")
     try:
         text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise SceneError(f"{path}: not UTF-8 text (byte {e.start}: {e.object[e.start:e.start + 1]!r})") from None
     except OSError as e:
         hint = ""
         if not path.exists() and str(path.parent) in (".", "examples"):

@@ -525,7 +525,8 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
             raise MeshFileError(f"{label}: unknown mesh format {kind!r}; expected one of "
                                 f"{', '.join(MESH_FORMATS)}")
         if not path.is_file():
-            raise MeshFileError(f"{label}: no such file")
+            raise MeshFileError(f"{label}: " + ("not a regular file" if path.exists()
+                                                else "no such file"))
         order = []
         if kind == "obj":
             info = check_obj(path)

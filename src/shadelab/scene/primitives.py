@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from ..budget import check
 from . import teapot_data
 from .mesh import Mesh
 
@@ -58,6 +59,11 @@ def _int_at_least(value, low, name):
     return int(value)
 
 
+def _triangles(n, what):
+    """The recipe's triangle count against the work budget, before building it."""
+    check("triangles", n, what)
+
+
 def _positive(value, name):
     v = float(value)
     if not math.isfinite(v) or v <= 0:
@@ -88,6 +94,7 @@ def uv_sphere(radius: float = 1.0, segments: int = 32, rings: int = 16) -> Mesh:
     r = _positive(radius, "radius")
     s = _int_at_least(segments, 3, "segments")
     k = _int_at_least(rings, 2, "rings")
+    _triangles(2 * s * k, "uv_sphere: triangles (2 segments rings)")
     theta = np.pi * np.arange(1, k) / k                    # polar angle of the inner rings
     phi = 2 * np.pi * np.arange(s) / s
     st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
@@ -108,6 +115,7 @@ def sphere_with_triangles(n: int, radius: float = 1.0) -> Mesh:
     """A UV sphere with about ``n`` triangles (``segments = 2 rings``, so the
     equator cells are near square). Used by benchmarks at 20k, 200k and 2M."""
     n = _int_at_least(n, 8, "n")
+    _triangles(n, "sphere_with_triangles: n")
     rings = max(2, round((1 + math.sqrt(1 + n)) / 2))
     segments = max(3, round(n / (2 * (rings - 1))))
     return uv_sphere(radius, segments, rings)
@@ -119,6 +127,7 @@ def icosphere(radius: float = 1.0, subdivisions: int = 2) -> Mesh:
     near-uniform triangles (no poles). Normals are the unit positions."""
     r = _positive(radius, "radius")
     k = _int_at_least(subdivisions, 0, "subdivisions")
+    _triangles(20 * 4 ** k, f"icosphere: triangles (20 x 4^{k} for subdivisions={k})")
     t = (1 + math.sqrt(5)) / 2
     v = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],
                   [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]], float)
@@ -154,6 +163,7 @@ def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
         raise ValueError(f"minor: expected less than major ({R:g}), got {r:g}")
     M = _int_at_least(major_segments, 3, "major_segments")
     m = _int_at_least(minor_segments, 3, "minor_segments")
+    _triangles(2 * M * m, "torus: triangles (2 major_segments minor_segments)")
     phi = 2 * np.pi * np.arange(M)[:, None] / M         # around the y axis
     psi = 2 * np.pi * np.arange(m)[None, :] / m         # around the tube
     cp, sp, cq, sq = np.cos(phi), np.sin(phi), np.cos(psi), np.sin(psi)
@@ -193,6 +203,7 @@ def plane(size=2.0, divisions: int = 1) -> Mesh:
     sx, sz = (size, size) if np.ndim(size) == 0 else tuple(size)
     sx, sz = _positive(sx, "size"), _positive(sz, "size")
     d = _int_at_least(divisions, 1, "divisions")
+    _triangles(2 * d * d, "plane: triangles (2 divisions^2)")
     z, x = np.meshgrid(np.linspace(-sz / 2, sz / 2, d + 1), np.linspace(-sx / 2, sx / 2, d + 1),
                        indexing="ij")
     v = np.stack([x, np.zeros_like(x), z], -1).reshape(-1, 3)
@@ -236,6 +247,7 @@ def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 32,
     r = _positive(radius, "radius")
     h = _positive(height, "height") / 2
     s = _int_at_least(segments, 3, "segments")
+    _triangles(4 * s, "cylinder: triangles (4 segments)")
     side_v = np.vstack([_ring(r, -h, s), _ring(r, h, s)])
     side_n = side_v.copy()
     side_n[:, 1] = 0.0
@@ -259,6 +271,7 @@ def cone(radius: float = 1.0, height: float = 2.0, segments: int = 32, cap: bool
     height = _positive(height, "height")
     h = height / 2
     s = _int_at_least(segments, 3, "segments")
+    _triangles(2 * s, "cone: triangles (2 segments)")
 
     def slant(phi):
         return np.stack([height * np.cos(phi), np.full_like(phi, r), -height * np.sin(phi)],
@@ -329,6 +342,7 @@ def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> 
     if C.ndim != 4 or C.shape[1:] != (4, 4, 3):
         raise ValueError(f"control_points: expected shape (p, 4, 4, 3), got {C.shape}")
     k = _int_at_least(subdivisions, 1, "subdivisions")
+    _triangles(2 * k * k * len(C), f"bezier_patches: triangles (2 x {len(C)} patches x subdivisions^2)")
     t = np.linspace(0.0, 1.0, k + 1)
     P, Pu, Pv = _patch_eval(C, t, t)
     N = np.cross(Pv, Pu)

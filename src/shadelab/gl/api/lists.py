@@ -12,8 +12,9 @@ import builtins
 
 import numpy as np
 
+from ...budget import LIMITS
 from ..constants import (GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM,
-                         GL_INVALID_OPERATION, GL_INVALID_VALUE)
+                         GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY)
 from ..context import MAX_LIST_NESTING, DisplayList, GLError
 from .calls import FUNCTIONS, current, gl
 
@@ -29,9 +30,15 @@ def glGenLists(ctx, range):
         raise GLError(GL_INVALID_VALUE)
     if range == 0:
         return 0
+    if range > LIMITS["display_lists"]:
+        raise GLError(GL_OUT_OF_MEMORY)           # the budget: never allocate 10**9 lists
     first = 1
-    while any(i in ctx.lists for i in builtins.range(first, first + range)):
-        first += 1
+    taken = sorted(ctx.lists)
+    for name in taken:                            # the first gap of ``range`` free names
+        if name >= first + range:
+            break
+        if name >= first:
+            first = name + 1
     for i in builtins.range(first, first + range):
         ctx.lists[i] = DisplayList()
     return first
@@ -106,9 +113,14 @@ def glListBase(ctx, base):
 
 @gl(compiled=False)
 def glDeleteLists(ctx, list, range):
-    if int(range) < 0:
+    list, range = int(list), int(range)
+    if range < 0:
         raise GLError(GL_INVALID_VALUE)
-    for i in builtins.range(int(list), int(list) + int(range)):
+    if range > len(ctx.lists):                    # glDeleteLists(1, 10**12): look at what exists
+        for i in [k for k in ctx.lists if list <= k < list + range]:
+            del ctx.lists[i]
+        return
+    for i in builtins.range(list, list + range):
         ctx.lists.pop(i, None)
 
 
