@@ -274,3 +274,21 @@ def test_mach_view_uses_the_colour_modules_model():
     row = (seen["perceived"] - step)[4]
     edge = 16                                  # first step edge: dark band left, light band right
     assert row[edge - 4:edge - 1].min() < -0.05 and row[edge + 1:edge + 4].max() > 0.05
+
+
+@pytest.mark.parametrize("model", ["cube", "cylinder"])
+def test_crease_slider_changes_the_normals(model):
+    """The lecture's crease example: below the edge angle (90 degrees for both) the
+    edges stay sharp, above it they are smoothed; the slider's ends differ."""
+    from shadelab.tutor.shading import _mesh
+    sharp, _ = _mesh(model, 8, 45.0)
+    smooth, _ = _mesh(model, 8, 180.0)
+    faceted, _ = _mesh(model, 8, 0.0)
+    assert len(smooth.vertices) < len(sharp.vertices) <= len(faceted.vertices)
+    # a cube's corner normal: (1, 1, 1)/sqrt(3) smoothed, an axis when sharp
+    corner = np.argmax(smooth.vertices @ [1.0, 1.0, 1.0])
+    if model == "cube":
+        np.testing.assert_allclose(np.abs(smooth.normals[corner]), np.full(3, 3 ** -0.5), atol=1e-9)
+        assert np.all(np.isclose(np.abs(sharp.normals).max(axis=1), 1.0))
+    # the sharp mesh draws the same faces, the rim/edges split into separate normals
+    assert len(sharp.faces) == len(smooth.faces)

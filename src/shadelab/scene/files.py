@@ -439,13 +439,6 @@ def _transform(r: _Reader, value, path):
     return T @ R @ S
 
 
-def _weld(mesh: Mesh) -> Mesh:
-    """The mesh with vertices at the same position merged (their normals dropped)."""
-    key = np.round(mesh.vertices, 9)
-    _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    return Mesh(mesh.vertices[first], inv.reshape(-1)[mesh.faces], name=mesh.name)
-
-
 def _primitive_params(r: _Reader, kind, table, path):
     fn = PRIMITIVES[kind]
     sig = inspect.signature(fn)
@@ -509,7 +502,7 @@ def _objects(r: _Reader, data, path, named):
                 raise r.wrap(path, e, params_allowed) from None
             if crease is not None:
                 source = dict(mesh.source, crease_angle=crease)
-                mesh = _weld(mesh).with_normals(crease)
+                mesh = mesh.welded().with_normals(crease)
                 mesh.source = source
             r.mesh_cache[key] = mesh
         parts = [(r.mesh_cache[key], Material())]

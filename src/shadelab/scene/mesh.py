@@ -186,6 +186,17 @@ class Mesh:
                         self.colors, self.name)
         return _split_creases(self, crease)
 
+    def welded(self, decimals: int = 9) -> "Mesh":
+        """A copy with the vertices at the same position (to ``decimals`` places)
+        merged and the normals dropped, so that :meth:`with_normals` can decide by
+        the crease angle where the surface is smooth (a primitive that keeps
+        separate vertices per face, such as a cube, is otherwise faceted at every
+        angle). Colours of merged vertices: the first one's."""
+        key = np.round(self.vertices, decimals)
+        _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
+        colors = None if self.colors is None else self.colors[first]
+        return Mesh(self.vertices[first], inv.reshape(-1)[self.faces], None, colors, self.name)
+
     def transformed(self, matrix) -> "Mesh":
         """A copy in another frame: vertices by ``matrix`` (4, 4), normals by its inverse transpose."""
         m = np.asarray(matrix, dtype=np.float64)

@@ -118,7 +118,9 @@ def _mesh(model: str, n: int, crease: float):
         base[:3, :3] = [[1, 0, 0], [0, c, -s], [0, s, c]]      # tilted to the eye
     else:
         raise ValueError(f"model: unknown {model!r}")
-    return m.with_normals(crease), base
+    # welded first: the primitives keep separate vertices along their edges
+    # (a cube's faces, a cylinder's rim), which no crease angle would ever join
+    return m.welded().with_normals(crease), base
 
 
 def _rotation(ax: float, ay: float) -> np.ndarray:
