@@ -292,3 +292,25 @@ def test_crease_slider_changes_the_normals(model):
         assert np.all(np.isclose(np.abs(sharp.normals).max(axis=1), 1.0))
     # the sharp mesh draws the same faces, the rim/edges split into separate normals
     assert len(sharp.faces) == len(smooth.faces)
+
+
+def test_colour_tutor_keeps_a_picked_chromaticity_apart_from_the_displayed_colour():
+    """A click outside sRGB at (0.191, 0.527): the XYZ, xyY and xy rows describe the
+    colour on screen (one colour), the picked chromaticity has its own row and fact."""
+    from shadelab import color as C
+    from shadelab.tutor.colortutor import H, W, ColorTutor, pixel_of_xy
+    t = ColorTutor()
+    px, py = pixel_of_xy(0.191, 0.527)
+    t.click("diagram", px / W, py / H)
+    st = t.state()
+    rows = {r["model"]: [float(x) for x in r["values"]] for r in st["table"]}
+    assert rows["pick"] == pytest.approx([0.191, 0.527], abs=2e-3)
+    shown_xy = C.XYZ_to_xy(np.asarray(rows["xyz"]))
+    assert rows["xy"] == pytest.approx(shown_xy, abs=2e-3)        # the same colour as XYZ
+    assert rows["xyy"][:2] == pytest.approx(rows["xy"], abs=2e-3)
+    assert abs(rows["xy"][0] - 0.191) > 0.02                        # clipped: not the pick
+    facts = dict(map(tuple, st["facts"]))
+    assert "(0.19" in facts["Picked chromaticity xy"]
+    assert facts["Displayed chromaticity xy"].startswith(f"({rows['xy'][0]:.3f}"[:6])
+    t.set({"rgb": [0.2, 0.5, 0.3]})                                 # a colour inside: one xy
+    assert "pick" not in {r["model"] for r in t.state()["table"]}

@@ -254,7 +254,12 @@ class ColorTutor(Tutor):
         rgb = np.clip(v["rgb"], 0, 1)
         table = [{"model": m, "label": LABELS[m], "values": _fmt(v[m])}
                  for m in MODELS]
-        table.insert(7, {"model": "xy", "label": "xy", "values": _fmt(xy)})
+        # every row describes the displayed colour; a chromaticity picked outside
+        # sRGB is a row of its own, never mixed with them
+        shown = xy if self.pick is None or f["black"] else C.XYZ_to_xy(f["XYZ"])
+        table.insert(7, {"model": "xy", "label": "xy", "values": _fmt(shown)})
+        if self.pick is not None:
+            table.insert(8, {"model": "pick", "label": "xy picked", "values": _fmt(self.pick)})
         wl = float(dom.wavelength)
         cw = float(comp.wavelength)
         if f["black"]:
@@ -278,8 +283,11 @@ class ColorTutor(Tutor):
                   if bool(C.in_gamut(xy, C.RGB_COLORSPACES[name].primaries))]
         xy_text = ("none: black (Y = 0) has no chromaticity" if f["black"]
                    else f"({xy[0]:.4f}, {xy[1]:.4f})")
-        facts = [["Chromaticity xy", xy_text],
-                 ["Luminance Y", f"{f['XYZ'][1]:.4f}"],
+        facts = [["Picked chromaticity xy" if self.pick is not None else "Chromaticity xy", xy_text]]
+        if self.pick is not None:
+            facts.append(["Displayed chromaticity xy", f"({shown[0]:.4f}, {shown[1]:.4f}): the "
+                          "picked one clipped into sRGB along the line to D65"])
+        facts += [["Luminance Y", f"{f['XYZ'][1]:.4f}"],
                  ["Dominant wavelength", dom_text],
                  ["Excitation purity", purity],
                  ["Complementary", comp_text],
