@@ -132,3 +132,72 @@ def test_scene_file_that_is_not_utf8_names_the_file(tmp_path):
     p.write_bytes(b'[camera]\nname = "caf\xe9"\n')
     with pytest.raises(SceneError, match="bad.toml: not UTF-8"):
         load_scene(p)
+
+
+def _bad_calls():
+    import json
+
+    from shadelab import color as C
+    from shadelab import default_scene, render
+    from shadelab.radiosity.solution import solve
+    from shadelab.scene.camera import Camera
+    from shadelab.scene.cornell import cornell_box
+    from shadelab.scene.files import loads_scene
+    deep = "[" * 100_000 + "]" * 100_000
+    big_face = json.dumps({"objects": [{"mesh": {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                                                 "faces": [[0, 1, 2 ** 63]]}}]})
+    nan = float("nan")
+    return {
+        "threshold": lambda: render(default_scene(), 8, 6, method="raytrace", threshold=nan),
+        "epsilon": lambda: render(default_scene(), 8, 6, method="raytrace", epsilon=-1.0),
+        "rounds": lambda: solve(cornell_box(), patches=50, solver="jacobi", rounds=-1),
+        "tol": lambda: solve(cornell_box(), patches=50, tol=nan),
+        "ortho_height": lambda: Camera(projection="orthographic", ortho_height=0),
+        "wavelength_grid": lambda: C.wavelength_grid(360, 830, 0),
+        "wavelengths": lambda: C.wavelength_grid(360, 830, 1e-9),
+        "nested": lambda: loads_scene('{"objects": ' + deep + "}", "json"),
+        "an index": lambda: loads_scene(big_face, "json"),
+    }
+
+
+@pytest.mark.parametrize("key", list(_bad_calls()))
+def test_bad_numbers_are_one_clear_value_error(key):
+    """Each used to be accepted (NaN threshold, negative rounds), or to raise
+    ZeroDivisionError, MemoryError, RecursionError or OverflowError."""
+    with pytest.raises(ValueError, match=key):
+        _within(60, _bad_calls()[key])
+
+
+def test_orthographic_height_set_after_construction_is_checked():
+    from shadelab.scene.camera import Camera
+    cam = Camera(projection="orthographic")
+    cam.ortho_height = 0
+    with pytest.raises(ValueError, match="ortho_height"):
+        cam.projection_matrix(1.0)
+
+
+def test_crafted_radiosity_files_name_the_file(tmp_path):
+    from shadelab.radiosity.solution import Solution
+    cases = {"nometa.npz": {"foo": np.zeros(3)},
+             "badmeta.npz": {"meta": np.array('{"format": "shadelab.radiosity", "surfaces": 3}')},
+             "notjson.npz": {"meta": np.array("{")}}
+    for name, arrays in cases.items():
+        np.savez(tmp_path / name, **arrays)
+        with pytest.raises(ValueError, match=f"{name}: not a shadelab radiosity solution"):
+            Solution.load(tmp_path / name)
+    (tmp_path / "junk.npz").write_bytes(b"PK\x03\x04 not a zip")
+    with pytest.raises(ValueError, match="junk.npz"):
+        Solution.load(tmp_path / "junk.npz")
+
+
+@pytest.mark.parametrize("ext,data", [
+    ("off", b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n# caf\xe9\n"),
+    ("stl", b"solid caf\xe9\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+            b"vertex 0 1 0\nendloop\nendfacet\nendsolid\n")])
+def test_text_mesh_files_with_a_non_utf8_byte_load(tmp_path, ext, data):
+    """They failed with "No module named 'charset_normalizer'" (not a dependency)."""
+    from shadelab.scene.io import load_mesh
+    path = tmp_path / f"tri.{ext}"
+    path.write_bytes(data)
+    (mesh, _), = load_mesh(path)
+    assert len(mesh.faces) == 1

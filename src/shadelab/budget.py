@@ -18,6 +18,7 @@ key                     what it bounds
 ``patches``             radiosity patches (elements) of one solve
 ``dense_patches``       patches of a dense n x n form-factor matrix (8 n^2 bytes)
 ``display_lists``       display-list names one ``glGenLists``/``glDeleteLists`` spans
+``wavelengths``         samples of one wavelength grid
 ======================  ==========================================================
 """
 
@@ -35,6 +36,7 @@ LIMITS = {
     "patches": 2_000_000,
     "dense_patches": 60_000,
     "display_lists": 1 << 24,
+    "wavelengths": 10_000_000,
 }
 
 

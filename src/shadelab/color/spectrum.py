@@ -41,6 +41,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..budget import check
+
 __all__ = [
     "SpectralDistribution",
     "interpolation_matrix",
@@ -81,7 +83,14 @@ def wavelength_grid(start: float, end: float, step: float) -> np.ndarray:
     >>> wavelength_grid(400, 420, 5)
     array([400., 405., 410., 415., 420.])
     """
+    start, end, step = float(start), float(end), float(step)
+    if not (np.isfinite(start) and np.isfinite(end) and 0 < step < np.inf):
+        raise ValueError(f"wavelength_grid: expected finite start and end and a step > 0, "
+                         f"got {start}, {end}, {step}")
     count = round((end - start) / step) + 1
+    if count < 1:
+        raise ValueError(f"wavelength_grid: end {end} is before start {start}")
+    check("wavelengths", count, f"wavelengths ({start:g} to {end:g} nm by {step:g})")
     return start + step * np.arange(count, dtype=np.float64)
 
 

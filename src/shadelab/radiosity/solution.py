@@ -10,7 +10,9 @@ settings, which is all a later viewer needs.
 from __future__ import annotations
 
 import json
+import math
 import time
+import zipfile
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -169,7 +171,19 @@ class Solution:
 
     @classmethod
     def load(cls, path) -> Solution:
-        """Read a file written by :meth:`save`."""
+        """Read a file written by :meth:`save`; anything else raises ``ValueError``
+        naming the file."""
+        try:
+            return cls._load(path)
+        except (KeyError, TypeError, IndexError, AttributeError, json.JSONDecodeError,
+                EOFError, OSError, ValueError, zipfile.BadZipFile) as e:
+            if isinstance(e, ValueError) and str(e).startswith(f"{path}:"):
+                raise
+            raise ValueError(f"{path}: not a shadelab radiosity solution "
+                             f"({type(e).__name__}: {e})") from None
+
+    @classmethod
+    def _load(cls, path) -> Solution:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             if meta.get("format") != "shadelab.radiosity":
@@ -237,6 +251,12 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
     """
     if solver not in SOLVER_NAMES:
         raise ValueError(f"solver: expected one of {SOLVER_NAMES}, got {solver!r}")
+    if rounds is not None and (isinstance(rounds, bool) or int(rounds) != rounds or rounds < 1):
+        raise ValueError(f"rounds: expected an integer >= 1 or None, got {rounds!r}")
+    if tol is not None and not 0 < tol < math.inf:
+        raise ValueError(f"tol: expected a finite number > 0 or None, got {tol!r}")
+    if patches is not None and (isinstance(patches, bool) or int(patches) != patches or patches < 1):
+        raise ValueError(f"patches: expected an integer >= 1, got {patches!r}")
     if form_factor not in FORM_FACTOR_METHODS:
         raise ValueError(f"form factors: expected one of {FORM_FACTOR_METHODS}, got {form_factor!r}")
     prog = progress if isinstance(progress, Progress) else Progress(enabled=bool(progress))

@@ -74,6 +74,11 @@ def orthographic(left, right, bottom, top, near, far) -> np.ndarray:
     return m
 
 
+
+def _check_ortho(h):
+    if not 0 < h < math.inf:
+        raise ValueError(f"ortho_height: expected a finite number > 0, got {h!r}")
+
 @dataclass
 class Camera:
     """A viewpoint and a projection.
@@ -115,8 +120,9 @@ class Camera:
             raise ValueError(f"fov: expected 0..180 degrees (exclusive), got {self.fov}")
         if not 0 < self.near < self.far:
             raise ValueError(f"near, far: expected 0 < near < far, got {self.near}, {self.far}")
-        if self.aspect is not None and not self.aspect > 0:
-            raise ValueError(f"aspect: expected a number > 0, got {self.aspect}")
+        if self.aspect is not None and not 0 < self.aspect < math.inf:
+            raise ValueError(f"aspect: expected a finite number > 0, got {self.aspect}")
+        _check_ortho(self.ortho_height)
         self.view_matrix()  # validates eye/target/up
 
     def view_matrix(self) -> np.ndarray:
@@ -128,6 +134,7 @@ class Camera:
         a = self.aspect or aspect or 1.0
         if self.projection == "perspective":
             return perspective(self.fov, a, self.near, self.far)
+        _check_ortho(self.ortho_height)                # it may have been set since
         h = self.ortho_height / 2
         return orthographic(-h * a, h * a, -h, h, self.near, self.far)
 

@@ -205,6 +205,8 @@ class _Reader:
             for j, x in enumerate(row):
                 if kind is int:
                     self.integer(x, f"{path}[{i}][{j}]")
+                    if not -2**63 <= x < 2**63:
+                        raise self.error(f"{path}[{i}][{j}]", f"expected an index, got {x}")
                 else:
                     self.number(x, f"{path}[{i}][{j}]")
         return np.asarray(value, dtype=np.int64 if kind is int else np.float64).reshape(-1, width)
@@ -622,15 +624,22 @@ def loads_scene(text: str, format: str = "toml", *, filename: str | None = None,
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
             raise SceneError(f"{filename}: not valid TOML: {e}") from None
+        except RecursionError:
+            raise SceneError(f"{filename}: nested too deeply to be a scene") from None
     elif format == "json":
         try:
             data = json.loads(text)
+        except RecursionError:
+            raise SceneError(f"{filename}: nested too deeply to be a scene") from None
         except json.JSONDecodeError as e:
             raise SceneError(f"{filename}:{e.lineno}: not valid JSON: {e.msg} "
                              f"(column {e.colno})") from None
     else:
         raise SceneError(f"{filename}: unknown scene format {format!r}; expected 'toml' or 'json'")
-    return scene_from_dict(data, filename=filename, base_dir=base_dir)
+    try:
+        return scene_from_dict(data, filename=filename, base_dir=base_dir)
+    except RecursionError:
+        raise SceneError(f"{filename}: nested too deeply to be a scene") from None
 
 
 BUILTIN_SCENES = Path(__file__).resolve().parent.parent / "scenes"

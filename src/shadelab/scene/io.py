@@ -541,6 +541,17 @@ def load_mesh(source, crease_angle: float | None = DEFAULT_CREASE_ANGLE, *,
                         warnings.warn(f"{label}: mtllib {one.name!r} not found; default materials "
                                       f"used", stacklevel=2)
         source_obj = str(path)
+        if kind in ("off", "stl", "ply"):
+            # trimesh guesses the encoding of text that is not UTF-8 through
+            # charset_normalizer, which is not a dependency: hand it UTF-8
+            raw = path.read_bytes()
+            text_like = kind == "off" or raw[:5].lower() == b"solid" or b"format ascii" in raw[:200]
+            if text_like and b"\0" not in raw[:4096]:
+                try:
+                    raw.decode("utf-8")
+                except UnicodeDecodeError:
+                    source_obj = {"file_obj": BytesIO(raw.decode("utf-8", errors="replace")
+                                                      .encode("utf-8"))}
         if kind == "obj":
             text = path.read_text(errors="replace")
             if _comment_after_data(text):             # trimesh cannot parse those
