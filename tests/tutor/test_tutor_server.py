@@ -230,3 +230,57 @@ def test_shadelab_tutor_command_serves_and_prints_the_url():
     finally:
         p.terminate()
         p.wait(timeout=30)
+
+
+def test_an_upload_never_reads_a_file_the_client_did_not_send(server, client, tmp_path):
+    """An OBJ naming a server file in ``mtllib`` (absolute, or ``..``) used to have it
+    opened and its offending lines quoted in the error reply."""
+    secret = tmp_path / "secret.mtl"
+    secret.write_text("newmtl x\nKd TOKEN-5f2c not numbers\n")
+    client.hello("light_material")
+    tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+    for ref in (str(secret), "../" * 12 + str(secret).lstrip("/")):
+        seq = client.send({"type": "obj", "name": "tri.obj", "text": f"mtllib {ref}\nusemtl x\n" + tri})
+        kind, head, _ = client.until(lambda k, a, b: (a.get("seq") or 0) >= seq and (
+            k == "frame" or a.get("type") == "error"))
+        assert kind == "frame", head                          # the mesh loaded without it
+        assert "TOKEN-5f2c" not in json.dumps(client.texts)
+
+
+def test_a_slow_upload_does_not_stall_other_sessions(server, client):
+    """While one session's large OBJ is checked and loaded (in its own process; about
+    2 s of work in the server's process before), a second session keeps getting frames."""
+    import threading
+    import time
+    k, R = 300, 150
+    t = np.linspace(0, 2 * np.pi, k, endpoint=False)
+    rows = [f"v {x:.6f} {y:.6f} {z:.6f}" for z in np.linspace(0, 1, R) for x, y in zip(np.cos(t), np.sin(t))]
+    unused = [f"v {a:.6f} {b:.6f} {c:.6f}" for a, b, c in np.random.default_rng(0).random((150_000, 3))]
+    faces = [f"f {r * k + i + 1} {r * k + (i + 1) % k + 1} {(r + 1) * k + i + 1}"
+             for r in range(R - 1) for i in range(k)]
+    text = "\n".join(rows + unused + faces) + "\n"            # 6.6 MB, within the 8 MB limit
+    client.hello("light_material")
+    other = Client(server.url)
+    try:
+        other.hello("color")
+        other.frame("diagram")
+        done = threading.Event()
+
+        def upload():
+            seq = client.send({"type": "obj", "name": "big.obj", "text": text})
+            client.frame("screen", seq)
+            done.set()
+        th = threading.Thread(target=upload, daemon=True)
+        th.start()
+        gaps, last = [], time.perf_counter()
+        while not done.is_set() and time.perf_counter() - last < 60:
+            seq = other.send({"type": "set", "params": {"hsv[0]": float(len(gaps) % 300)}})
+            other.frame("diagram", seq)
+            now = time.perf_counter()
+            gaps.append(now - last)
+            last = now
+        th.join(120)
+        assert done.is_set()
+        assert len(gaps) > 5 and max(gaps) < 1.5, gaps      # frames kept coming meanwhile
+    finally:
+        other.close()

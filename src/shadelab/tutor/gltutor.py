@@ -131,6 +131,51 @@ PAGES = {
 }
 
 
+UPLOAD_SECONDS = 30.0
+"""The time an uploaded OBJ may take to check and load (in its own process)."""
+
+_MTLLIB = re.compile(r"^[ \t]*mtllib\b[^\n]*", re.M)
+_MESHES = {}              # upload path -> (Mesh, Material), while its session lasts
+
+
+def _load_child(path, conn):
+    try:
+        from ..scene.io import load_merged_mesh
+        conn.send(("ok", load_merged_mesh(path)))
+    except ValueError as e:
+        conn.send(("error", str(e)))
+    except Exception as e:                            # noqa: BLE001 - reported, not raised here
+        conn.send(("error", f"{type(e).__name__}: {e}"))
+    finally:
+        conn.close()
+
+
+def _load_isolated(path: str, fname: str):
+    """``load_merged_mesh(path)`` in a child process, killed after UPLOAD_SECONDS."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    recv, send = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_load_child, args=(path, send), daemon=True)
+    proc.start()
+    send.close()
+    try:
+        if not recv.poll(UPLOAD_SECONDS):
+            raise ValueError(f"{fname}: checking and loading took more than {UPLOAD_SECONDS:g} s "
+                             "(the upload budget); try a smaller mesh")
+        status, value = recv.recv()
+    except EOFError:
+        raise ValueError(f"{fname}: the loader stopped without an answer") from None
+    finally:
+        recv.close()
+        if proc.is_alive():
+            proc.kill()
+        proc.join()
+    if status != "ok":
+        raise ValueError(value)
+    return value
+
+
 def _safe_obj_name(name: str) -> str:
     base = os.path.basename(name.replace("\\", "/"))
     base = re.sub(r"[^A-Za-z0-9._-]", "_", base)[:100] or "model.obj"
@@ -218,20 +263,30 @@ class GLTutor(Tutor):
         return {"screen", "world"}
 
     def load_obj(self, name: str, text: str) -> set:
-        """Keep an OBJ file's text (checked and loaded when it is first drawn)."""
-        from ..scene.io import load_merged_mesh
-
+        """Check and load an uploaded OBJ file's text, in a process of its own with a
+        time budget (:data:`UPLOAD_SECONDS`), so that no upload can stall the frames
+        of other sessions or read a file the client did not send: ``mtllib`` lines
+        are dropped (an upload is one file, so they could only name the server's)."""
         fname = _safe_obj_name(name)
         if self._tmp is None:
             self._tmp = tempfile.mkdtemp(prefix="shadelab-tutor-")
-        path = os.path.join(self._tmp, fname)
+        path = os.path.join(self._tmp, "upload-" + fname)
         with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
+            f.write(_MTLLIB.sub("", text))
         try:
-            mesh, _ = load_merged_mesh(path)
+            mesh = _load_isolated(path, fname)
         except ValueError as e:
+            os.remove(path)
             raise ValueError(str(e).replace(path, fname)) from None
-        v = mesh.vertices
+        final = os.path.join(self._tmp, fname)
+        for old in os.listdir(self._tmp):                 # one upload per session on disk
+            if old != os.path.basename(path):
+                _MESHES.pop(os.path.join(self._tmp, old), None)
+                os.remove(os.path.join(self._tmp, old))
+        os.replace(path, final)
+        path = final
+        _MESHES[path] = mesh
+        v = mesh[0].vertices
         centre = (v.min(0) + v.max(0)) / 2
         radius = float(np.linalg.norm(v - centre, axis=1).max()) or 1.0
         self.obj = (fname, path, [float(f"{c:.6g}") for c in centre], float(f"{1.0 / radius:.6g}"))
@@ -239,6 +294,8 @@ class GLTutor(Tutor):
         return {"screen", "world"}
 
     def close(self):
+        if self.obj:
+            _MESHES.pop(self.obj[1], None)
         if self._tmp:
             import shutil
             shutil.rmtree(self._tmp, ignore_errors=True)
@@ -435,6 +492,8 @@ class _Views:
             fname, path = obj[0], obj[1]
 
             def load(name, *a, **k):
+                if name == fname and path in _MESHES and not a and not k:
+                    return _MESHES[path]              # loaded once, by the upload's worker
                 return load_merged_mesh(path if name == fname else name, *a, **k)
             ns["load_merged_mesh"] = load
         return ns

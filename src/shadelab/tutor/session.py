@@ -49,6 +49,9 @@ RENDERER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="shadelab-render
                               initializer=_init_render_thread)
 """The one thread every tutor draws on (GL contexts and Numba kernels are used from it only)."""
 
+UPLOADS = ThreadPoolExecutor(max_workers=2, thread_name_prefix="shadelab-upload")
+"""Threads that wait for uploads' loader processes (see ``GLTutor.load_obj``)."""
+
 JPEG_QUALITY = 85
 SECONDARY_INTERVAL = 0.5
 """While the first view is being dragged, the others are drawn at most this often (s)."""
@@ -223,7 +226,8 @@ class Session:
             first = None
         elif kind == "obj":
             loop = asyncio.get_running_loop()
-            views = await loop.run_in_executor(RENDERER, t.load_obj, msg["name"], msg["text"])
+            # not on the render thread: the upload's own worker process does the work
+            views = await loop.run_in_executor(UPLOADS, t.load_obj, msg["name"], msg["text"])
             first = None
         elif kind == "script":
             text = t.script()
