@@ -45,6 +45,7 @@ def _raw_get(server, target, host=None):
     "/static/.%2e/server.py", "/static/..\\server.py", "/static/%5c..%5cserver.py",
     "/static/./tutor.js/../../server.py", "/../src/shadelab/tutor/server.py",
     "/static/.hidden", "/static/C:/Windows/win.ini",
+    "/static/" + "a" * 8000 + ".js", "/static/tutor%00.js", "/static/%00",
 ])
 def test_static_files_refuse_path_traversal(server, target):
     status, body = _raw_get(server, target)
@@ -284,3 +285,22 @@ def test_a_slow_upload_does_not_stall_other_sessions(server, client):
         assert len(gaps) > 5 and max(gaps) < 1.5, gaps      # frames kept coming meanwhile
     finally:
         other.close()
+
+
+def test_a_remote_bind_still_refuses_other_host_names():
+    """With --allow-remote the Host check stays on: IP addresses, this machine's name
+    and --allow-host names are served, a rebinding page's name is not."""
+    from starlette.testclient import TestClient
+
+    from shadelab.tutor.server import create_app
+    app = create_app(loopback_only=False, allowed_hosts=["tutor.lab.example"])
+    with TestClient(app) as c:
+        def status(host):
+            return c.get("/", headers={"host": host}).status_code
+        assert status("evil.example") == 400
+        assert status("evil.example:8000") == 400
+        assert status("192.168.1.20:8000") == 200
+        assert status("[fe80::1]:8000") == 200
+        assert status("tutor.lab.example:8000") == 200
+        assert status("localhost") == 200
+        assert c.get("/api/status", headers={"host": "evil.example"}).status_code == 400

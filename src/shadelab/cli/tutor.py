@@ -22,6 +22,10 @@ def add_parser(subparsers):
                    help="address to bind (default 127.0.0.1, this machine only)")
     p.add_argument("--allow-remote", action="store_true",
                    help="allow a --host other than a loopback address (the tutor has no login)")
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="with --allow-remote: a host name the page may be opened by (repeat; "
+                        "IP addresses and this machine's name are allowed, other names refused "
+                        "against DNS rebinding)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
     p.add_argument("--threads", type=int, default=None,
                    help="Numba threads for rendering (default: the CPU count less one, at most 4)")
@@ -36,7 +40,8 @@ def run(args) -> int:
         print(f"shadelab tutor: error: --port must be 0..65535, got {args.port}", file=sys.stderr)
         return 2
     try:
-        server = TutorServer(args.host, args.port, allow_remote=args.allow_remote)
+        server = TutorServer(args.host, args.port, allow_remote=args.allow_remote,
+                             allow_hosts=args.allow_host)
     except ValueError as e:
         print(f"shadelab tutor: error: {e}", file=sys.stderr)
         return 2

@@ -9,9 +9,11 @@ Routes::
 
 The server binds to 127.0.0.1 unless told otherwise; binding anywhere else
 must be asked for with ``allow_remote=True`` (``--allow-remote``), since the
-tutor has no login. On a loopback bind, requests naming another host
-(DNS rebinding) are refused, and WebSocket handshakes from another origin
-are refused on any bind.
+tutor has no login. Requests whose Host is a name other than this server's
+(DNS rebinding: a page on evil.example whose name now resolves here) are
+refused on every bind: a loopback bind answers loopback names only, a remote
+one also IP addresses, this machine's name and the names given with
+``--allow-host``. WebSocket handshakes from another origin are refused too.
 """
 
 from __future__ import annotations
@@ -89,16 +91,31 @@ class Stats:
                 "frames": self.frames + sum(s.frames for s in self.sessions)}
 
 
-def create_app(*, loopback_only: bool = True) -> Starlette:
-    """The tutor application. ``loopback_only``: refuse requests whose Host is not a
-    loopback name (set by the runner when it binds to a loopback address)."""
+def _is_ip(name: str) -> bool:
+    try:
+        ipaddress.ip_address(name)
+        return True
+    except ValueError:
+        return False
+
+
+def create_app(*, loopback_only: bool = True, allowed_hosts=()) -> Starlette:
+    """The tutor application. Requests (and WebSocket handshakes) are answered only
+    when their Host names this server: a loopback name, and with ``loopback_only``
+    False also an IP address, this machine's host name or one of ``allowed_hosts``.
+    Any other name is what a DNS-rebinding page sends, so it is refused in every
+    mode."""
     stats = Stats()
     static_root = STATIC.resolve()
+    allowed = {h.lower() for h in allowed_hosts}
+    if not loopback_only:
+        allowed |= {socket.gethostname().lower(), socket.getfqdn().lower()}
 
     def host_ok(headers) -> bool:
-        if not loopback_only:
+        name = _host_name(headers.get("host", ""))
+        if is_loopback(name):
             return True
-        return is_loopback(_host_name(headers.get("host", "")))
+        return not loopback_only and (_is_ip(name) or name in allowed)
 
     async def page(request):
         if not host_ok(request.headers):
@@ -113,8 +130,11 @@ def create_app(*, loopback_only: bool = True) -> Starlette:
         parts = rel.replace("\\", "/").split("/")
         if any(p in ("", ".", "..") or p.startswith(".") or ":" in p for p in parts):
             return PlainTextResponse("not found", status_code=404)
-        target = (static_root / Path(*parts)).resolve()
-        if static_root not in target.parents or not target.is_file():
+        try:                                   # a name too long, a NUL: not a file of ours
+            target = (static_root / Path(*parts)).resolve()
+            if static_root not in target.parents or not target.is_file():
+                return PlainTextResponse("not found", status_code=404)
+        except (OSError, ValueError):
             return PlainTextResponse("not found", status_code=404)
         kind = _TYPES.get(target.suffix.lower())
         if kind is None:
@@ -201,7 +221,8 @@ class TutorServer:
     http://127.0.0.1:41233/
     """
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 0, allow_remote: bool = False):
+    def __init__(self, host: str = "127.0.0.1", port: int = 0, allow_remote: bool = False,
+                 allow_hosts=()):
         self.host = check_host(host, allow_remote)
         family = socket.AF_INET6 if ":" in self.host else socket.AF_INET
         # IPPROTO_TCP, so that asyncio turns Nagle off on each connection (TCP_NODELAY):
@@ -211,7 +232,7 @@ class TutorServer:
         self.sock.bind((self.host.strip("[]"), port))
         self.sock.listen(128)                   # connections wait until the server runs
         self.port = self.sock.getsockname()[1]
-        self.app = create_app(loopback_only=is_loopback(self.host))
+        self.app = create_app(loopback_only=is_loopback(self.host), allowed_hosts=allow_hosts)
         self._server = None
         self._thread = None
 
