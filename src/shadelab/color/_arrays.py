@@ -22,6 +22,8 @@ def as_float_array(a) -> np.ndarray:
     a = np.asarray(a)
     if a.dtype == np.float32 or a.dtype == np.float64:
         return a
+    if a.dtype.kind not in "biuf":                 # strings, objects, complex: not colours
+        raise TypeError(f"expected numbers, got {a.dtype} values such as {a.ravel()[:1].tolist()}")
     return a.astype(np.float64)
 
 

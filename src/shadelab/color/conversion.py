@@ -89,6 +89,9 @@ def convert(values, source: str, target: str) -> np.ndarray:
 
     Model names (case-insensitive): see :data:`MODELS`.
     """
+    for what, name in (("source", source), ("target", target)):
+        if not isinstance(name, str):
+            raise TypeError(f"{what}: expected a colour model name such as 'hsv', got {name!r}")
     source, target = source.lower(), target.lower()
     for name in (source, target):
         if name not in MODELS:

@@ -157,9 +157,14 @@ def white_point(name="D65", observer_name: str = CIE_1931_2) -> np.ndarray:
     array([0.31006, 0.31616])
     """
     if not isinstance(name, str):
-        xy = np.asarray(name, dtype=np.float64)
-        if xy.shape[-1] != 2:
-            raise ValueError("a white point given as numbers must be an xy pair")
+        try:
+            xy = np.asarray(name, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(f"white point: expected a name such as 'D65' or an xy pair, "
+                            f"got {name!r}") from None
+        if xy.ndim == 0 or xy.shape[-1] != 2:
+            raise ValueError(f"white point: expected a name such as 'D65' or an xy pair, "
+                             f"got {name!r}")
         return xy
     key = {CIE_1931_2: "CIE 1931 2", CIE_1964_10: "CIE 1964 10"}[_observer_key(observer_name)]
     table = _white_points()[key]

@@ -184,6 +184,8 @@ def XYZ_to_xyY(XYZ) -> np.ndarray:
     colour-science 0.4 does, so that ``xyY_to_XYZ`` maps it back to black.
     """
     XYZ = as_float_array(XYZ)
+    if XYZ.ndim == 0 or XYZ.shape[-1] != 3:
+        raise ValueError(f"XYZ must have 3 channels on its last axis, got shape {XYZ.shape}")
     X, Y, Z = XYZ[..., 0], XYZ[..., 1], XYZ[..., 2]
     total = X + Y + Z
     black = total == 0
