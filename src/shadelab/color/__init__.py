@@ -61,6 +61,18 @@ from .perception import (
     metameric_failure,
     opponent_channels,
 )
+from .vision import (
+    HUE_DISCRIMINATION,
+    hermann_grid,
+    night_vision,
+    photopic_luminous_efficiency,
+    purkinje_shift,
+    scotopic_luminance,
+    scotopic_luminous_efficiency,
+    scotopic_weights,
+    simultaneous_contrast,
+    subtractive_mix,
+)
 from .rgb import (
     RGB_COLORSPACES,
     RGB_colorspace,
@@ -165,6 +177,10 @@ __all__ = [
     "median_cut",
     "palette_indices",
     # perception
+    # night vision, illusions, subtractive mixing
+    "scotopic_luminous_efficiency", "photopic_luminous_efficiency", "purkinje_shift",
+    "scotopic_luminance", "scotopic_weights", "night_vision", "hermann_grid", "simultaneous_contrast",
+    "subtractive_mix", "HUE_DISCRIMINATION",
     "opponent_channels",
     "lateral_inhibition",
     "mach_bands",

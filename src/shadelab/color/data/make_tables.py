@@ -16,6 +16,9 @@ Sources (the CIE publications):
   at 1 nm: CIE S 014-1/E:2006 (ISO 11664-1:2007), "Colorimetry - Part 1:
   CIE Standard Colorimetric Observers"; also CIE 015:2018, "Colorimetry",
   4th edition, Tables 1 and 2 (data files CIE_xyz_1931_2deg, CIE_xyz_1964_10deg).
+* CIE 1951 scotopic luminous efficiency V'(λ), 380-780 nm at 1 nm:
+  ISO 23539:2005 / CIE S 010/E:2004, "Photometry - The CIE system of
+  physical photometry"; CIE 018:2019.
 * CIE standard illuminants A and D65, 300-780 nm at 5 nm: CIE S 014-2/E:2006
   (ISO 11664-2:2007), "Colorimetry - Part 2: CIE Standard Illuminants";
   CIE 015:2018 Table 5.
@@ -60,6 +63,12 @@ def main() -> None:
         cmfs = colour.MSDS_CMFS[key]
         rows = np.column_stack([cmfs.wavelengths, cmfs.values])
         _write_csv(HERE / filename, ["wavelength", "x_bar", "y_bar", "z_bar"], rows, note)
+
+    scotopic = colour.colorimetry.SDS_LEFS_SCOTOPIC["CIE 1951 Scotopic Standard Observer"]
+    _write_csv(HERE / "cie1951_scotopic.csv", ["wavelength", "V_prime"],
+               np.column_stack([scotopic.wavelengths, scotopic.values]),
+               "CIE 1951 scotopic luminous efficiency V'(lambda), 380-780 nm at 1 nm; "
+               "CIE 018:2019 / ISO 23539:2005 (CIE S 010/E:2004)")
 
     names = ["A", "C", "D65"]
     sds = [colour.SDS_ILLUMINANTS[n] for n in names]
