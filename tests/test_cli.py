@@ -98,3 +98,26 @@ def test_render_a_mesh_file_by_itself(tmp_path, capsys):
     assert img[..., 0].mean() > img[..., 2].mean()        # its MTL colour, not grey
     assert main(["render", str(tmp_path / "missing.ply"), "-o", str(out)]) == 2
     assert "missing.ply" in capsys.readouterr().err
+
+
+def test_mp4_without_its_packages_is_refused_before_the_solve(tmp_path, capsys, monkeypatch):
+    import importlib.util
+
+    from shadelab.radiosity import solution
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
+
+    def no_work(*a, **k):
+        raise AssertionError("the solve ran before the walkthrough's format was checked")
+    monkeypatch.setattr(solution, "solve", no_work)
+    assert main(["radiosity", "cornell", "--walk", str(tmp_path / "walk.mp4")]) == 2
+    err = capsys.readouterr().err
+    assert "imageio_ffmpeg" in err and "pip install imageio imageio-ffmpeg" in err
+
+
+def test_color_info_outside_the_tables_says_so(capsys):
+    assert main(["color", "info", "900nm"]) == 2
+    err = capsys.readouterr().err
+    assert "900 nm is outside the 360-830 nm tables" in err
+    assert main(["color", "info", "830nm"]) == 0

@@ -26,7 +26,29 @@ def test_a_missing_extra_leaves_the_figure_out_with_the_install_command(tmp_path
     monkeypatch.setitem(figures.figure.EXTRAS, "plot", "no_such_module_for_the_test")
     fig = Figure("needs_plot", "t", "c", lambda options: None, extras=("plot",))
     assert write_figures(tmp_path, [fig], Options(), progress=False) == []
-    assert "pip install 'shadelab[plot]'" in capsys.readouterr().err
+    assert "pip install no_such_module_for_the_test" in capsys.readouterr().err
+
+
+def test_a_failing_figure_leaves_an_index_of_those_written(tmp_path, monkeypatch):
+    from PIL import Image
+    good = Figure("good", "Good", "c", lambda options: Image.new("RGB", (4, 4)))
+
+    def fail(options):
+        raise RuntimeError("broken figure")
+    monkeypatch.setattr(figures, "FIGURES", [good, Figure("bad", "Bad", "c", fail)])
+    monkeypatch.setattr(figures, "_names", ["good", "bad"])
+    with pytest.raises(RuntimeError, match="broken figure"):
+        figures.write_gallery(tmp_path, progress=False)
+    html = (tmp_path / "index.html").read_text()
+    assert "good.png" in html and "bad.png" not in html
+
+
+def test_progress_callback_is_called_per_figure(tmp_path):
+    from PIL import Image
+    figs = [Figure(f"f{k}", "t", "c", lambda options: Image.new("RGB", (4, 4))) for k in range(3)]
+    seen = []
+    write_figures(tmp_path, figs, progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(1, 3), (2, 3), (3, 3)]
 
 
 def test_captions_take_the_facts_a_drawing_returns(tmp_path):

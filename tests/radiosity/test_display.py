@@ -9,7 +9,7 @@ from shadelab.radiosity.cli import add_parser, run
 from shadelab.radiosity.display import auto_exposure, draw, encode, vertex_radiosity
 from shadelab.radiosity.patches import subdivide
 from shadelab.radiosity.solution import Solution, solve
-from shadelab.radiosity.walk import camera_path, load_path, write_walk
+from shadelab.radiosity.walk import camera_path, load_path, walk_frames, write_walk
 from shadelab.scene.camera import Camera
 from shadelab.scene.cornell import cornell_box
 from tests.radiosity.closed_forms import rect
@@ -141,9 +141,17 @@ def test_camera_path_and_walk(solution, tmp_path):
     frames = write_walk(solution, tmp_path / "frames", frames=3, width=32, height=32)
     assert len(frames) == 3 and all((tmp_path / "frames" / f"frame_000{k}.png").exists()
                                     for k in range(3))
-    gif = write_walk(solution, tmp_path / "walk.gif", frames=4, width=32, height=32)
-    import imageio.v3 as iio
-    assert iio.imread(gif[0]).shape[:3] == (4, 32, 32)
+    seen = []
+    gif = write_walk(solution, tmp_path / "walk.gif", frames=4, width=32, height=32,
+                     progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    from PIL import Image, ImageSequence
+    with Image.open(gif[0]) as im:                 # Pillow wrote it, Pillow reads it back
+        assert im.format == "GIF" and im.size == (32, 32) and im.n_frames == 4
+        assert im.info["loop"] == 0 and abs(im.info["duration"] - 1000 / 12) < 10   # 1/100 s
+        first = np.asarray(next(iter(ImageSequence.Iterator(im))).convert("RGB"), float)
+    direct = walk_frames(solution, frames=4, width=32, height=32)[0].astype(float)
+    assert np.abs(first - direct).mean() < 8           # the palette quantizes, little else
     p = tmp_path / "path.json"
     p.write_text('{"keyframes": [{"eye": [1, 2, 3], "target": [0, 0, 0]}]}')
     assert load_path(p)[0]["eye"] == [1, 2, 3]

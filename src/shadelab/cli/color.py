@@ -147,6 +147,11 @@ def _info(args) -> int:
     match = _WAVELENGTH.match(args.color)
     if match:
         wavelength = float(match.group(1))
+        tables = c.observer(c.CIE_1931_2).wavelengths
+        lo, hi = float(tables.min()), float(tables.max())
+        if not lo <= wavelength <= hi:           # the tables would only repeat their end
+            raise ValueError(f"{wavelength:g} nm is outside the {lo:g}-{hi:g} nm tables of the "
+                             f"{c.CIE_1931_2} observer; give a wavelength in that range")
         _, xy = c.spectral_locus(wavelengths=[wavelength])
         xy = xy[0]
         print(f"{wavelength:g} nm, monochromatic ({c.CIE_1931_2} observer)")
@@ -196,22 +201,28 @@ def _pictures(args) -> int:
 
 
 _COMMANDS = {"convert": _convert, "diagram": _diagram, "info": _info, "pictures": _pictures}
+_NEED_MATPLOTLIB = ("diagram", "pictures")
+
+
+def _have_matplotlib() -> bool:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 def run(args) -> int:
     """Run a parsed ``shadelab color ...`` command; returns the exit status."""
+    if args.color_command in _NEED_MATPLOTLIB and not _have_matplotlib():
+        # a dependency of shadelab: checked before drawing, in case it was removed
+        print("shadelab color: pictures need matplotlib (pip install matplotlib)",
+              file=sys.stderr)
+        return 2
     try:
         return _COMMANDS[args.color_command](args)
     except ValueError as error:
         print(f"shadelab color: {error}", file=sys.stderr)
-        return 2
-    except ModuleNotFoundError as error:
-        if (error.name or "").split(".")[0] != "matplotlib":
-            raise
-        print(
-            "shadelab color: pictures need matplotlib (pip install 'shadelab[plot]')",
-            file=sys.stderr,
-        )
         return 2
 
 

@@ -44,15 +44,17 @@ def add_parser(subparsers):
     p.add_argument("--rounds", type=int, default=None,
                    help="jacobi: stop after this many rounds (1 = the first bounce)")
     p.add_argument("--walk", metavar="PATH", default=None,
-                   help="write a walkthrough: .gif, .mp4 or a folder of PNG frames")
+                   help="write a walkthrough: .gif, .mp4 (needs imageio and imageio-ffmpeg) "
+                        "or a folder of PNG frames")
     p.add_argument("--camera-path", metavar="FILE", default=None, help="walk keyframes (JSON)")
     p.add_argument("--frames", type=int, default=48, help="walkthrough frames (default 48)")
-    p.add_argument("--fps", type=float, default=12.0)
+    p.add_argument("--fps", type=float, default=12.0,
+                   help="walkthrough frames per second (default 12)")
     p.add_argument("--save", metavar="FILE", default=None, help="save the solution (.npz)")
     p.add_argument("--load", metavar="FILE", default=None,
                    help="load a saved solution instead of solving")
     p.add_argument("--exposure", type=float, default=None, help="display scale (default: automatic)")
-    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--quiet", action="store_true", help="no progress lines or bars")
     return p
 
 
@@ -70,10 +72,12 @@ def _scene(name):
 def run(args) -> int:
     """Run ``shadelab radiosity`` with parsed ``args``; returns the exit status."""
     from ..radiosity.solution import Solution, solve
-    from ..radiosity.walk import load_path, write_walk
+    from ..radiosity.walk import check_output, load_path, write_walk
     if args.output:
         from ..image import check_image_path
         check_image_path(args.output)            # before the solve, not after it
+    if args.walk:
+        check_output(args.walk)                  # MP4's packages, before the solve
     t0 = time.perf_counter()
     if args.load:
         sol = Solution.load(args.load)
@@ -103,7 +107,7 @@ def run(args) -> int:
     if args.walk:
         keys = load_path(args.camera_path) if args.camera_path else None
         files = write_walk(sol, args.walk, keys, frames=args.frames, width=w, height=h,
-                           shading=args.shading, fps=args.fps)
+                           shading=args.shading, fps=args.fps, progress=not args.quiet)
         print(f"wrote {args.walk} ({len(files)} file{'s' if len(files) != 1 else ''}, "
               f"{args.frames} frames)")
     print(f"done in {time.perf_counter() - t0:.2f} s")

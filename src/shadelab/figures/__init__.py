@@ -18,7 +18,8 @@ from pathlib import Path
 from . import color, lecture, radiosity, raytrace
 from .figure import EXTRAS, Figure, Options
 
-__all__ = ["FIGURES", "TOPICS", "Figure", "Options", "select", "write_figures", "write_gallery"]
+__all__ = ["FIGURES", "TOPICS", "Figure", "Options", "select", "write_figures", "write_gallery",
+           "write_index"]
 
 TOPICS = {"lecture": lecture.FIGURES, "color": color.FIGURES, "raytrace": raytrace.FIGURES,
           "radiosity": radiosity.FIGURES}
@@ -42,12 +43,18 @@ def select(only=None) -> list[Figure]:
     return [f for f in FIGURES if f.name in wanted]
 
 
-def write_figures(outdir, figures, options: Options | None = None,
-                  progress: bool = True) -> list[tuple[Figure, Path, str]]:
+def write_figures(outdir, figures, options: Options | None = None, progress=True,
+                  written: list | None = None) -> list[tuple[Figure, Path, str]]:
     """Draw ``figures`` into ``outdir``; returns ``[(figure, path, caption)]``.
 
-    A figure whose extras are not installed is left out, with one line on
-    stderr per missing extra naming the install command."""
+    A figure whose extras are not installed is left out, before any drawing,
+    with one line on stderr per missing extra naming the install command.
+    ``progress``: True prints a line per figure on stderr (and a bar while it
+    draws, on a terminal), False nothing, a callable ``progress(done, total)``
+    is called after each figure. ``written``, if given, is the list the
+    results are appended to as each figure is written (so a caller keeps what
+    was made when a later figure fails)."""
+    from ..progress import bar
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     options = options or Options()
@@ -61,36 +68,52 @@ def write_figures(outdir, figures, options: Options | None = None,
             todo.append(f)
     for extra, names in skipped.items():
         print(f"shadelab gallery: left out {', '.join(names)}: they need {EXTRAS[extra]} "
-              f"(pip install 'shadelab[{extra}]')", file=sys.stderr)
-    written = []
-    for i, f in enumerate(todo, 1):
-        t0 = time.perf_counter()
-        path, caption = f.write(outdir, options)
-        if progress:
-            print(f"[{i}/{len(todo)}] {f.name} ({time.perf_counter() - t0:.1f} s)",
-                  file=sys.stderr, flush=True)
-        written.append((f, path, caption))
+              f"(pip install {EXTRAS[extra]})", file=sys.stderr)
+    written = [] if written is None else written
+    with bar(progress, len(todo), "gallery", unit="figure") as b:
+        for i, f in enumerate(todo, 1):
+            b.note(f.name)
+            t0 = time.perf_counter()
+            path, caption = f.write(outdir, options)
+            written.append((f, path, caption))
+            if progress is True:
+                b.write(f"[{i}/{len(todo)}] {f.name} ({time.perf_counter() - t0:.1f} s)")
+            b.update(1)
     return written
 
 
-def write_gallery(outdir="gallery", only=None, size=None, progress: bool = True,
-                  quick: bool = False) -> Path:
-    """Write the figures (all, or those ``only`` names) plus ``index.html``
-    into ``outdir``; returns the index path. ``size`` (width, height) is the
-    panel size of the lecture and radiosity figures; ``quick`` draws with fewer
-    samples, patches and frames."""
-    figures = select(only)
-    t0 = time.perf_counter()
-    written = write_figures(outdir, figures, Options(size=size, quick=quick), progress)
+def write_index(outdir, written, seconds: float | None = None) -> Path:
+    """Write ``outdir/index.html`` showing ``written`` (as :func:`write_figures`
+    returns it); returns its path."""
     rows = "\n".join(
         f'<figure><h2>{html.escape(f.title)}</h2><img src="{html.escape(p.name)}" '
         f'alt="{html.escape(f.title)}"><figcaption>{html.escape(c)}</figcaption></figure>'
         for f, p, c in written)
     index = Path(outdir) / "index.html"
+    index.parent.mkdir(parents=True, exist_ok=True)
     index.write_text(
         "<!doctype html><meta charset=utf-8><title>shadelab gallery</title>"
         "<style>body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
         "figure{margin:0 0 2em}img{max-width:100%}figcaption{color:#333;max-width:70em}</style>"
         f"<h1>shadelab: the lecture's figures</h1>\n{rows}\n"
-        f"<p>Rendered in {time.perf_counter() - t0:.1f} s.</p>\n")
+        + (f"<p>Rendered in {seconds:.1f} s.</p>\n" if seconds is not None else ""))
     return index
+
+
+def write_gallery(outdir="gallery", only=None, size=None, progress=True,
+                  quick: bool = False) -> Path:
+    """Write the figures (all, or those ``only`` names) plus ``index.html``
+    into ``outdir``; returns the index path. ``size`` (width, height) is the
+    panel size of the lecture and radiosity figures; ``quick`` draws with fewer
+    samples, patches and frames; ``progress`` as for :func:`write_figures`.
+    Unknown names in ``only`` raise ``ValueError`` before anything is drawn;
+    if a figure fails, ``index.html`` still shows those written before it."""
+    figures = select(only)
+    t0 = time.perf_counter()
+    written: list = []
+    try:
+        write_figures(outdir, figures, Options(size=size, quick=quick), progress, written)
+    except BaseException:
+        write_index(outdir, written)
+        raise
+    return write_index(outdir, written, time.perf_counter() - t0)

@@ -13,8 +13,10 @@ from PIL import ImageDraw, ImageFont
 
 __all__ = ["EXTRAS", "Figure", "Options", "row", "save"]
 
-# pip extra of shadelab -> the module it installs
-EXTRAS = {"plot": "matplotlib", "radiosity": "imageio"}
+# what a figure may need beyond numpy and Pillow -> the module to import (and to
+# pip install); matplotlib is a dependency of shadelab, so it is missing only
+# where someone removed it
+EXTRAS = {"plot": "matplotlib"}
 
 
 @dataclass
@@ -43,7 +45,7 @@ class Figure:
         filled from the facts ``draw`` returns (a patch count, a time).
     draw : ``draw(options)`` returns the picture (a PIL or shadelab image, a
         matplotlib figure, or anything with ``save(path)``), or ``(picture, facts)``.
-    extras : the pip extras of shadelab it needs (keys of :data:`EXTRAS`).
+    extras : the optional packages it needs (keys of :data:`EXTRAS`).
     suffix : the file suffix, ``.png`` unless it is an animation.
     """
 
@@ -59,7 +61,7 @@ class Figure:
         return self.name + self.suffix
 
     def missing(self) -> list[str]:
-        """The extras this figure needs that are not installed."""
+        """The extras this figure needs whose module cannot be imported."""
         return [e for e in self.extras if importlib.util.find_spec(EXTRAS[e]) is None]
 
     def write(self, directory, options: Options | None = None) -> tuple[Path, str]:

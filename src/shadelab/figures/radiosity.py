@@ -138,5 +138,5 @@ FIGURES = [
            "A walkthrough of the solved box: radiosity is view-independent, so all {frames} "
            "frames are drawn from the one solution by the rasterizer ({walk_s:.1f} s in all), "
            "none solved again.",
-           walkthrough, extras=("radiosity",), suffix=".gif"),
+           walkthrough, suffix=".gif"),
 ]

@@ -4,8 +4,9 @@ A camera path is a list of keyframes ``{"eye": [x, y, z], "target": [x, y, z]}``
 (optionally ``"up"`` and ``"fov"``), as Python dicts or a JSON file holding
 such a list (or ``{"keyframes": [...]}``). Frames are spaced along it by
 Catmull-Rom interpolation of eye and target. Output is a folder of PNG
-frames, an animated GIF or an MP4 (the last two through ``imageio``; MP4
-also needs its ffmpeg plugin).
+frames, an animated GIF (through Pillow) or an MP4 (through ``imageio`` and
+its ffmpeg plugin, when they are installed: :func:`check_output` says so
+before any frame is drawn).
 """
 
 from __future__ import annotations
@@ -18,7 +19,23 @@ import numpy as np
 
 from ..scene.camera import Camera
 
-__all__ = ["camera_path", "default_path", "load_path", "walk_frames", "write_frames", "write_walk"]
+__all__ = ["MP4_INSTALL", "camera_path", "check_output", "default_path", "load_path", "walk_frames", "write_frames", "write_walk"]
+
+
+MP4_INSTALL = "pip install imageio imageio-ffmpeg"
+"""The one install command MP4 output needs (GIF and PNG frames need nothing more)."""
+
+
+def check_output(out) -> None:
+    """Raise ``ValueError`` naming the install command if ``out`` (a ``.mp4``)
+    needs a package that is not installed; call it before drawing frames."""
+    if os.path.splitext(str(out))[1].lower() != ".mp4":
+        return
+    import importlib.util
+    missing = [m for m in ("imageio", "imageio_ffmpeg") if importlib.util.find_spec(m) is None]
+    if missing:
+        raise ValueError(f"{out}: writing MP4 needs {' and '.join(missing)} ({MP4_INSTALL}); "
+                         f"a .gif or a folder of PNG frames needs nothing more")
 
 
 def _catmull_rom(P, t):
@@ -94,43 +111,51 @@ def default_path(solution) -> list[dict]:
 
 
 def walk_frames(solution, keyframes=None, frames: int = 48, width: int = 320, height: int = 320,
-                shading: str = "gouraud"):
-    """Render the solution along a camera path, (frames, H, W, 3) uint8; no solving."""
+                shading: str = "gouraud", progress=False):
+    """Render the solution along a camera path, (frames, H, W, 3) uint8; no solving.
+
+    progress : False, True (a bar on stderr when it is a terminal) or a callable
+        ``progress(done, total)`` called after each frame."""
+    from ..progress import bar
     keys = keyframes if keyframes is not None else default_path(solution)
     cams = camera_path(keys, frames, solution.camera)
-    return np.stack([solution.render(c, width, height, shading).to_uint8() for c in cams])
+    out = []
+    with bar(progress, len(cams), "walkthrough", unit="frame") as b:
+        for c in cams:
+            out.append(solution.render(c, width, height, shading).to_uint8())
+            b.update(1)
+    return np.stack(out)
 
 
 def write_walk(solution, out, keyframes=None, frames: int = 48, width: int = 320,
-               height: int = 320, shading: str = "gouraud", fps: float = 12.0) -> list[str]:
+               height: int = 320, shading: str = "gouraud", fps: float = 12.0,
+               progress=False) -> list[str]:
     """Write a walkthrough: ``out`` ending in ``.gif`` or ``.mp4`` is one
     animation; anything else is a folder of ``frame_0000.png`` ...
-    Returns the files written."""
-    imgs = walk_frames(solution, keyframes, frames, width, height, shading)
+    Returns the files written. ``progress`` as for :func:`walk_frames`."""
+    check_output(out)                        # before the frames, not after them
+    imgs = walk_frames(solution, keyframes, frames, width, height, shading, progress)
     return write_frames(imgs, out, fps)
 
 
 def write_frames(imgs, out, fps: float = 12.0) -> list[str]:
     """Write frames ``imgs`` (each (height, width, 3) uint8): ``out`` ending in
-    ``.gif`` or ``.mp4`` is one animation at ``fps`` frames per second; anything
-    else a folder of ``frame_0000.png`` ... Returns the files written."""
+    ``.gif`` (Pillow) or ``.mp4`` (imageio with ffmpeg, see :func:`check_output`)
+    is one animation at ``fps`` frames per second, looping; anything else a
+    folder of ``frame_0000.png`` ... Returns the files written."""
+    from PIL import Image as PILImage
     out = str(out)
     ext = os.path.splitext(out)[1].lower()
-    if ext in (".gif", ".mp4"):
-        try:
-            import imageio.v3 as iio
-        except ImportError as e:            # pragma: no cover - depends on the environment
-            raise ValueError("writing GIF or MP4 needs imageio (pip install imageio)") from e
-        if ext == ".gif":
-            iio.imwrite(out, imgs, duration=1000.0 / fps, loop=0)
-        else:
-            try:
-                iio.imwrite(out, imgs, fps=fps, codec="libx264")
-            except Exception as e:          # pragma: no cover - needs imageio-ffmpeg
-                raise ValueError(f"writing MP4 needs imageio's ffmpeg plugin "
-                                 f"(pip install imageio-ffmpeg): {e}") from e
+    if ext == ".gif":
+        frames = [PILImage.fromarray(np.ascontiguousarray(im), "RGB") for im in imgs]
+        frames[0].save(out, save_all=True, append_images=frames[1:], loop=0,
+                       duration=round(1000.0 / fps), optimize=False)
         return [out]
-    from PIL import Image as PILImage
+    if ext == ".mp4":
+        check_output(out)
+        import imageio.v3 as iio
+        iio.imwrite(out, np.asarray(imgs), fps=fps, codec="libx264")
+        return [out]
     os.makedirs(out, exist_ok=True)
     files = []
     for k, im in enumerate(imgs):
