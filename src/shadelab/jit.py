@@ -188,6 +188,9 @@ def threaded(fn=None, *, chunks_per_thread: int = 4, **flags):
     the fewest cycles; chunks taken as threads come free keep all of them
     working. The chunks must write disjoint outputs. ``f.kernel`` is the
     compiled function; an exception in a chunk is raised in the caller.
+    ``f(n, *args, done=callback)`` calls ``callback(items)`` after each chunk
+    (from the thread that ran it; one thread then runs chunks too), for
+    progress reports.
     """
     if fn is None:
         return functools.partial(threaded, chunks_per_thread=chunks_per_thread, **flags)
@@ -197,10 +200,10 @@ def threaded(fn=None, *, chunks_per_thread: int = 4, **flags):
     compiled = kernel(fn, nogil=True, parallel=True, **flags)
 
     @functools.wraps(fn)
-    def call(n, *args):
+    def call(n, *args, done=None):
         n = int(n)
         threads = min(numba.get_num_threads(), max(1, n))
-        if threads == 1:
+        if threads == 1 and done is None:
             compiled(0, n, *args)
             return
         n_chunks = min(n, threads * chunks_per_thread)
@@ -210,6 +213,8 @@ def threaded(fn=None, *, chunks_per_thread: int = 4, **flags):
         def work():
             while (c := next(taken)) < n_chunks:
                 compiled(bounds[c], bounds[c + 1], *args)
+                if done is not None:
+                    done(bounds[c + 1] - bounds[c])
         helpers = [_pool().submit(work) for _ in range(threads - 1)]
         try:
             work()

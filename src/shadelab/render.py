@@ -31,7 +31,7 @@ def method_options(method: str) -> frozenset:
         return _RASTER
     if method == "raytrace":
         from .raytrace import DEFAULTS
-        return frozenset(DEFAULTS) | {"specular", "compiled"}
+        return frozenset(DEFAULTS) | {"specular", "compiled", "progress"}
     if method == "radiosity":
         return _RADIOSITY_DRAW | _RADIOSITY_SOLVE
     raise ValueError(f"method: expected one of {METHODS}, got {method!r}")
@@ -52,7 +52,8 @@ def render(scene, width: int = 640, height: int = 480, shading: str | None = Non
         * raster: ``flat_mode``, ``perspective_correct``, ``cull`` (see
           :func:`shadelab.raster.scene.render`) and ``specular``;
         * raytrace: :data:`shadelab.raytrace.DEFAULTS` (``max_depth``,
-          ``samples``, ``shadows``, ...), ``specular`` and ``compiled``;
+          ``samples``, ``shadows``, ...), ``specular``, ``compiled`` and
+          ``progress`` (True: a bar on stderr; or ``progress(tiles_done, tiles)``);
         * radiosity: the solver's (:func:`shadelab.radiosity.solve`: ``patches``,
           ``form_factor``, ``solver``, ...) and the display's (``transfer``,
           ``exposure``, ``background``).

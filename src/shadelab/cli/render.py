@@ -33,18 +33,21 @@ def add_parser(subparsers):
     p.add_argument("--samples", type=int, default=None, help="ray tracer: supersamples per pixel")
     p.add_argument("--depth", type=int, default=None, help="ray tracer: maximum recursion depth")
     p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or notices on stderr")
     return p
 
 
 class _Notice:
     """Prints a line on stderr if the work it guards takes longer than ``after`` seconds."""
 
-    def __init__(self, text, after=1.0):
+    def __init__(self, text, after=1.0, quiet=False):
         self._timer = threading.Timer(after, lambda: print(text, file=sys.stderr, flush=True))
         self._timer.daemon = True
+        self._quiet = quiet
 
     def __enter__(self):
-        self._timer.start()
+        if not self._quiet:
+            self._timer.start()
         return self
 
     def __exit__(self, *exc):
@@ -60,8 +63,11 @@ def run(args) -> int:
     t0 = time.perf_counter()
     scene = _scene(shadelab, args.scene)
     w, h = args.size
-    with _Notice(f"rendering {w}x{h} ({args.method})...", after=2.0):
+    if args.method == "raytrace":                # a bar of its own, tiles and rays/s
         image = _render(shadelab, scene, args, w, h)
+    else:
+        with _Notice(f"rendering {w}x{h} ({args.method})...", after=2.0, quiet=args.quiet):
+            image = _render(shadelab, scene, args, w, h)
     image.save(args.output)
     dt = time.perf_counter() - t0
     print(f"wrote {args.output} ({w}x{h}, {args.method}"
@@ -85,7 +91,8 @@ def _render(shadelab, scene, args, w, h):
     if args.method == "raytrace":
         opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
                                   ("seed", args.seed)) if v is not None}
-        return shadelab.render(scene, w, h, method="raytrace", specular=args.specular, **opts)
+        return shadelab.render(scene, w, h, method="raytrace", specular=args.specular,
+                               progress=not args.quiet, **opts)
     return shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
                            perspective_correct=not args.affine, cull=args.cull,
                            specular=args.specular)

@@ -20,8 +20,9 @@ import time
 
 import numpy as np
 
-from ..lighting.packing import pack_atmosphere, pack_model
 from ..image import Image
+from ..lighting.packing import pack_atmosphere, pack_model
+from ..progress import bar
 from .compile import CompiledScene, global_ambient
 from .kernels import (
     C_ASPECT,
@@ -124,7 +125,7 @@ def _window_depth(camera, z, width, height):
 
 
 def render(scene, width: int, height: int, compiled: CompiledScene | None = None,
-           **options) -> Image:
+           progress=False, **options) -> Image:
     """Ray-trace ``scene`` into an :class:`~shadelab.image.Image`
     (colour top row first, linear, after the overflow policy).
 
@@ -132,7 +133,10 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     :func:`compile_scene` result (else the scene is compiled here).
     ``Image.info`` holds ``rays`` (all ray queries: camera, reflected,
     transmitted), ``shadow_rays``, ``trace_s`` (the kernel), ``compile_s``
-    (arrays and BVH), ``bvh_s`` and ``triangles``.
+    (arrays and BVH), ``bvh_s`` and ``triangles``. ``progress``: False, True
+    (a bar on stderr when it is a terminal: tiles done, rays per second, time
+    left) or ``progress(tiles_done, tiles)`` called as tiles finish (16 x 16
+    pixels each, from the threads that trace them).
     """
     unknown = set(options) - set(DEFAULTS)
     if unknown:
@@ -169,9 +173,16 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     counts = np.zeros((ntiles, 2), np.int64)
     bvh = cs.bvh
     t2 = time.perf_counter()
-    render_tiles(ntiles, width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris, cs.tri_corners,
-                 cs.tri_mat, cs.tri_trans, cs.materials, cs.rt_materials, cs.lights, cs.area,
-                 model, atm, opt, _stride(ntiles), color, zbuf, counts)
+    with bar(progress, ntiles, "ray tracing", unit="tile") as b:
+        def done(tiles):
+            b.update(tiles)
+            # rays of the finished tiles (others may be mid-write: an estimate)
+            rays = counts.sum()
+            b.note(f"{rays / max(time.perf_counter() - t2, 1e-9) / 1e6:.2f} Mrays/s")
+        render_tiles(ntiles, width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris,
+                     cs.tri_corners, cs.tri_mat, cs.tri_trans, cs.materials, cs.rt_materials,
+                     cs.lights, cs.area, model, atm, opt, _stride(ntiles), color, zbuf, counts,
+                     done=done if progress else None)
     t3 = time.perf_counter()
     depth = _window_depth(scene.camera, zbuf, width, height)
     info = {"method": "raytrace", "rays": int(counts[:, 0].sum()),
