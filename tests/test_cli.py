@@ -121,3 +121,18 @@ def test_color_info_outside_the_tables_says_so(capsys):
     err = capsys.readouterr().err
     assert "900 nm is outside the 360-830 nm tables" in err
     assert main(["color", "info", "830nm"]) == 0
+
+
+def test_examples_lists_every_built_in_scene_with_its_description(capsys, tmp_path):
+    from shadelab.scene.files import builtin_scenes
+    assert main(["examples"]) == 0
+    out = capsys.readouterr().out
+    lines = {line.split()[0]: line for line in out.splitlines() if line.strip()}
+    for name in builtin_scenes():
+        stem = name.rsplit(".", 1)[0]
+        assert stem in lines and len(lines[stem].split(None, 1)[1]) > 10, stem
+    assert "Depth cueing: I' = s I + (1 - s) I_dc" in lines["depth_cue"]   # its top comment
+    assert "teapots.c" in lines["teapots"]                                 # a JSON description
+    # a listed name is what render takes, from any folder
+    first = sorted(builtin_scenes())[0].rsplit(".", 1)[0]
+    assert main(["render", first, "-o", str(tmp_path / "x.png"), "--size", "32x24"]) == 0

@@ -1,17 +1,19 @@
-"""Every Python block of docs/gl.md runs, in order, in one namespace."""
+"""Every Python block of docs/gl.md runs, in order, in one namespace, and prints
+what the page says (the blocks are found as tests/test_docs_examples.py finds
+those of every other page)."""
 
 from __future__ import annotations
 
 import contextlib
 import io
-import pathlib
-import re
 
-DOC = pathlib.Path(__file__).resolve().parents[2] / "docs" / "gl.md"
+from tests.docs_harness import ROOT, python_blocks
+
+DOC = ROOT / "docs" / "gl.md"
 
 
 def blocks():
-    return re.findall(r"```python\n(.*?)```", DOC.read_text(), flags=re.S)
+    return [b.text for b in python_blocks(DOC)]
 
 
 def test_doc_has_examples():

@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-from . import color, gallery, radiosity, render, tutor, warmup
+from . import color, examples, gallery, radiosity, render, tutor, warmup
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -31,6 +31,7 @@ class Command(NamedTuple):
 COMMANDS = (
     Command("render", render.add_parser, render.run),
     Command("gallery", gallery.add_parser, gallery.run),
+    Command("examples", examples.add_parser, examples.run),
     Command("color", color.add_parser, color.run),
     Command("radiosity", radiosity.add_parser, radiosity.run),
     Command("tutor", tutor.add_parser, tutor.run),
@@ -45,8 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="shadelab",
-        description="Lighting, shading and colour: render, gallery, color, radiosity, tutor "
-                    "(and warmup, cache: the compiled kernels).")
+        description="Lighting, shading and colour: render, gallery, examples, color, radiosity, "
+                    "tutor (and warmup, cache: the compiled kernels).")
     parser.add_argument("--version", action="version", version=f"shadelab {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:

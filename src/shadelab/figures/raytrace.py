@@ -35,7 +35,11 @@ def local_vs_global(options=None, width=400, height=300):
 
 
 def soft_shadows(options=None, width=260, height=195):
-    """A point light and the three area lights of the same size, 64 samples each."""
+    """A point light and the three area lights of the same size, 64 samples each
+    (16 and no supersampling when ``options.quick``)."""
+    quick = bool(options is not None and options.quick)
+    n = 16 if quick else 64
+
     def scene(light):
         s = Scene(Camera(eye=(0, 3.2, 5.5), target=(0, 0.4, 0), fov=40, aspect=width / height),
                   [light], light_model=LightModel(ambient=0.15, specular="phong"),
@@ -47,11 +51,12 @@ def soft_shadows(options=None, width=260, height=195):
         return s
     p = (1.5, 3.0, 1.0)
     lights = [PointLight(p),
-              RectLight(p, edge_u=(1.2, 0, 0), edge_v=(0, 0, 1.2), samples=64, visible=False),
-              DiscLight(p, radius=0.6, samples=64, visible=False),
-              SphereLight(p, radius=0.6, samples=64, visible=False)]
+              RectLight(p, edge_u=(1.2, 0, 0), edge_v=(0, 0, 1.2), samples=n, visible=False),
+              DiscLight(p, radius=0.6, samples=n, visible=False),
+              SphereLight(p, radius=0.6, samples=n, visible=False)]
     names = ["point light", "rectangle light", "disc light", "sphere light"]
-    return row([render(scene(lt), width, height, samples=2) for lt in lights], names)
+    return row([render(scene(lt), width, height, samples=1 if quick else 2) for lt in lights],
+               names)
 
 
 def glass_and_fresnel(options=None, width=260, height=195):

@@ -85,7 +85,7 @@ from .presets import material as preset_material
 from .primitives import PRIMITIVES
 from .scene import Scene, SceneObject
 
-__all__ = ["SceneError", "BUILTIN_SCENES", "builtin_scenes", "load_scene", "loads_scene", "scene_from_dict", "scene_to_dict",
+__all__ = ["SceneError", "BUILTIN_SCENES", "builtin_scenes", "scene_description", "load_scene", "loads_scene", "scene_from_dict", "scene_to_dict",
            "save_scene", "dumps_toml"]
 
 
@@ -96,7 +96,7 @@ class SceneError(ValueError):
 
 _LIGHT_TYPES = {"point": PointLight, "spot": SpotLight, "directional": DirectionalLight,
                 "ambient": AmbientLight}
-_TOP_KEYS = ("name", "background", "camera", "light_model", "fog", "depth_cue", "lights",
+_TOP_KEYS = ("name", "description", "background", "camera", "light_model", "fog", "depth_cue", "lights",
              "materials", "objects")
 _MATERIAL_FIELDS = tuple(f.name for f in dataclasses.fields(Material))
 _COEFFICIENTS = ("k_a", "k_d", "k_s", "O_d", "O_s", "n")
@@ -647,6 +647,30 @@ BUILTIN_SCENES = Path(__file__).resolve().parent.parent / "scenes"
 def builtin_scenes() -> list[str]:
     """Names of the built-in scenes (file names in :data:`BUILTIN_SCENES`)."""
     return sorted(p.name for p in BUILTIN_SCENES.glob("*.*") if p.suffix in (".toml", ".json"))
+
+
+def scene_description(path) -> str:
+    """One line saying what a scene file shows: its top-level ``description``
+    string if it has one, else (TOML) the first line of its opening comment,
+    else ""."""
+    path = Path(path)
+    text = path.read_text()
+    if path.suffix.lower() == ".json":
+        data = json.loads(text)
+        value = data.get("description", "") if isinstance(data, dict) else ""
+        return value.strip().splitlines()[0] if isinstance(value, str) and value.strip() else ""
+    data = tomllib.loads(text)
+    if isinstance(data.get("description"), str) and data["description"].strip():
+        return data["description"].strip().splitlines()[0]
+    for line in text.splitlines():
+        if not line.strip():
+            continue
+        if not line.lstrip().startswith("#"):
+            break
+        comment = line.lstrip().lstrip("#").strip()
+        if comment:
+            return comment
+    return ""
 
 
 def _builtin(path: Path) -> Path | None:
