@@ -9,10 +9,31 @@
 
 __version__ = "0.1.0"
 
-from .image import Image
-from .render import render
-from .scene import (AmbientLight, Attenuation, Camera, DepthCue, DirectionalLight, Fog,
-                    LightModel, Material, Mesh, PointLight, Scene, SceneObject, SpotLight)
+
+def _import_numba() -> None:
+    """Import Numba even where colour-science, installed without SciPy, has put
+    ``unittest.mock`` stand-ins into ``sys.modules["scipy..."]``: Numba reads
+    ``scipy.__version__`` when it can import scipy, and a mock has none."""
+    import sys
+    import types
+    fakes = {k: m for k, m in sys.modules.items()
+             if (k == "scipy" or k.startswith("scipy.")) and not isinstance(m, types.ModuleType)}
+    for k in fakes:
+        del sys.modules[k]
+    try:
+        import numba  # noqa: F401
+    finally:
+        sys.modules.update(fakes)            # colour-science keeps what it set up
+
+
+_import_numba()
+del _import_numba
+
+from .image import Image  # noqa: E402
+from .render import render  # noqa: E402
+from .scene import (AmbientLight, Attenuation, Camera, DepthCue,  # noqa: E402
+                    DirectionalLight, Fog, LightModel, Material, Mesh, PointLight, Scene,
+                    SceneObject, SpotLight)
 
 __all__ = ["render", "Image", "load_scene", "default_scene", "Scene", "SceneObject", "Camera",
            "Material", "Mesh", "LightModel", "Fog", "DepthCue", "AmbientLight",

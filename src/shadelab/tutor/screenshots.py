@@ -40,7 +40,26 @@ SCENES = {
 }
 
 
+def missing(chromium: str | None = None) -> str | None:
+    """One line saying what to install, or None when Playwright and Chromium
+    (``chromium``, default :data:`CHROMIUM`) are there."""
+    import importlib.util
+    import os
+    chromium = chromium or CHROMIUM
+    if importlib.util.find_spec("playwright") is None:
+        return "screenshots need Playwright: pip install playwright"
+    if not os.access(chromium, os.X_OK):
+        return (f"screenshots need Chromium at {chromium}: apt-get install chromium "
+                "(Debian's package)")
+    return None
+
+
 def take(outdir, names=None, width=1640, height=1010) -> list[Path]:
+    """Write the screenshots into ``outdir`` (those of ``names``, default all);
+    raises ``RuntimeError`` with :func:`missing`'s line before starting anything."""
+    problem = missing()
+    if problem:
+        raise RuntimeError(problem)
     from playwright.sync_api import sync_playwright
 
     from .server import TutorServer
@@ -75,6 +94,17 @@ def take(outdir, names=None, width=1640, height=1010) -> list[Path]:
     return written
 
 
-if __name__ == "__main__":
-    for path in take(sys.argv[1] if len(sys.argv) > 1 else "docs/images", sys.argv[2:] or None):
+def main(argv=None) -> int:
+    """``python -m shadelab.tutor.screenshots [DIR [NAME ...]]``; returns the exit status."""
+    argv = sys.argv[1:] if argv is None else argv
+    problem = missing()
+    if problem:
+        print(f"shadelab.tutor.screenshots: {problem}", file=sys.stderr)
+        return 2
+    for path in take(argv[0] if argv else "docs/images", argv[1:] or None):
         print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
