@@ -136,3 +136,42 @@ def test_examples_lists_every_built_in_scene_with_its_description(capsys, tmp_pa
     # a listed name is what render takes, from any folder
     first = sorted(builtin_scenes())[0].rsplit(".", 1)[0]
     assert main(["render", first, "-o", str(tmp_path / "x.png"), "--size", "32x24"]) == 0
+
+
+def _options(parser, name="shadelab"):
+    import argparse
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub, p in action.choices.items():
+                yield from _options(p, f"{name} {sub}")
+        elif not isinstance(action, (argparse._HelpAction, argparse._VersionAction)):
+            yield name, action
+
+
+def test_every_option_has_help_text():
+    from shadelab.cli import build_parser
+    missing = [f"{name} {a.option_strings or a.dest}" for name, a in _options(build_parser())
+               if not (a.help or "").strip()]
+    assert not missing
+
+
+def test_api_spellings_are_the_cli_spellings_with_aliases():
+    from shadelab.cli import build_parser
+    parser = build_parser()
+    for spelling in ("gauss-seidel", "gauss_seidel", "GAUSS-SEIDEL"):
+        assert parser.parse_args(["radiosity", "--solver", spelling]).solver == "gauss_seidel"
+    assert parser.parse_args(["radiosity", "--form-factors", "hemicube"]).form_factors == "hemicube"
+    assert parser.parse_args(["radiosity", "--form-factor", "hemicube"]).form_factors == "hemicube"
+    for flag in ("--depth", "--max-depth"):
+        assert parser.parse_args(["render", flag, "3"]).depth == 3
+
+
+def test_an_invalid_choice_lists_the_valid_ones(capsys):
+    with pytest.raises(SystemExit):
+        main(["radiosity", "--solver", "newton"])
+    err = capsys.readouterr().err
+    assert "'newton'" in err and all(s in err for s in ("gauss_seidel", "jacobi", "hierarchical"))
+    with pytest.raises(SystemExit):
+        main(["render", "--shading", "toon"])
+    err = capsys.readouterr().err
+    assert all(s in err for s in ("flat", "gouraud", "phong")), err

@@ -15,3 +15,9 @@ def size(text: str) -> tuple[int, int]:
     if w < 1 or h < 1:
         raise argparse.ArgumentTypeError(f"expected positive sizes, got {text!r}")
     return w, h
+
+
+def api_name(text: str) -> str:
+    """A choice as the Python API spells it: ``gauss-seidel`` -> ``gauss_seidel``
+    (so that both spellings are accepted and argparse lists the API's)."""
+    return text.strip().lower().replace("-", "_")

@@ -45,9 +45,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "linear is linear sRGB, xyz is CIE XYZ with D65 white at Y = 1; hue in degrees.",
     )
     convert.add_argument("values", help='the components, e.g. "0.2 0.4 0.6" (commas allowed)')
-    convert.add_argument("--from", dest="source", required=True, type=str.lower, choices=models)
+    convert.add_argument("--from", dest="source", required=True, type=str.lower, choices=models,
+                         help="the model VALUES are in")
     convert.add_argument(
-        "--to", dest="target", required=True, type=str.lower, choices=models + ["all"]
+        "--to", dest="target", required=True, type=str.lower, choices=models + ["all"],
+        help="the model to convert to, or all of them",
     )
 
     diagram = commands.add_parser(
@@ -102,7 +104,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     pictures.add_argument(
         "-o", "--output", default="docs/color", help="directory (default docs/color)"
     )
-    pictures.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
+    pictures.add_argument("--format", default="png", choices=["png", "svg", "pdf"],
+                          help="file format of the pictures (default png)")
 
     parser.set_defaults(func=run)
     return parser

@@ -20,7 +20,7 @@ from __future__ import annotations
 import sys
 import time
 
-from .args import size
+from .args import api_name, size
 
 __all__ = ["add_parser", "run"]
 
@@ -35,11 +35,16 @@ def add_parser(subparsers):
     p.add_argument("-o", "--output", default=None, help="image to write (default radiosity.png "
                    "unless only --save or --walk is asked for)")
     p.add_argument("--size", type=size, default=(512, 512), help="WIDTHxHEIGHT (default 512x512)")
-    p.add_argument("--shading", choices=["flat", "gouraud"], default="gouraud")
-    p.add_argument("--solver", choices=["gauss-seidel", "jacobi", "progressive", "hierarchical",
-                                        "direct"], default="gauss-seidel")
-    p.add_argument("--form-factors", choices=["point", "analytic", "hemicube", "raycast"],
-                   default="point", help="form-factor method (not used by hierarchical)")
+    p.add_argument("--shading", choices=["flat", "gouraud"], default="gouraud",
+                   help="flat: one colour per patch; gouraud (default): per-vertex averages "
+                        "interpolated")
+    p.add_argument("--solver", type=api_name, default="gauss_seidel",
+                   choices=["gauss_seidel", "jacobi", "progressive", "hierarchical", "direct"],
+                   help="how the energy balance is solved (default gauss_seidel; gauss-seidel "
+                        "is accepted too); hierarchical for many patches")
+    p.add_argument("--form-factor", "--form-factors", dest="form_factors", type=api_name,
+                   choices=["point", "analytic", "hemicube", "raycast"], default="point",
+                   help="form-factor method (default point; not used by hierarchical)")
     p.add_argument("--patches", type=int, default=None, help="about how many patches (elements)")
     p.add_argument("--rounds", type=int, default=None,
                    help="jacobi: stop after this many rounds (1 = the first bounce)")
@@ -85,7 +90,7 @@ def run(args) -> int:
     else:
         scene = _scene(args.scene)
         sol = solve(scene, patches=args.patches, form_factor=args.form_factors,
-                    solver=args.solver.replace("-", "_"), rounds=args.rounds,
+                    solver=args.solver, rounds=args.rounds,
                     progress=not args.quiet)
         info = sol.info
         what = (f"solved {args.scene} by {info['solver']} ({len(sol)} patches"

@@ -6,7 +6,7 @@ import sys
 import threading
 import time
 
-from .args import size
+from .args import api_name, size
 
 __all__ = ["add_parser", "run"]
 
@@ -21,17 +21,27 @@ def add_parser(subparsers):
                         "built-in default scene")
     p.add_argument("-o", "--output", default="shadelab.png", help="output image (PNG, JPEG, ...)")
     p.add_argument("--size", type=size, default=(800, 600), help="WIDTHxHEIGHT (default 800x600)")
-    p.add_argument("--shading", choices=["flat", "gouraud", "phong"], default="phong")
+    p.add_argument("--shading", choices=["flat", "gouraud", "phong"], default="phong",
+                   help="rasterizer: flat (one colour per polygon), gouraud (per-vertex colours "
+                        "interpolated) or phong (default: normals interpolated, lit per pixel)")
     p.add_argument("--specular", choices=["phong", "blinn"], default=None,
                    help="specular term: the lecture's (R.V)^n or OpenGL's (N.H)^n "
                         "(default: the scene's)")
-    p.add_argument("--method", choices=["raster", "raytrace"], default="raster")
-    p.add_argument("--flat-mode", choices=["centroid", "provoking"], default="centroid")
+    p.add_argument("--method", choices=["raster", "raytrace"], default="raster",
+                   help="raster (default: the z-buffer pipeline) or raytrace (Whitted: shadows, "
+                        "mirrors, glass)")
+    p.add_argument("--flat-mode", type=api_name, choices=["centroid", "provoking"],
+                   default="centroid",
+                   help="flat shading: lit at the face centroid with the face normal (default, "
+                        "the lecture) or the last vertex's colour (OpenGL's provoking vertex)")
     p.add_argument("--affine", action="store_true",
                    help="affine (not perspective-correct) interpolation")
-    p.add_argument("--cull", choices=["none", "back", "front"], default="none")
+    p.add_argument("--cull", choices=["none", "back", "front"], default="none",
+                   help="faces to discard before rasterizing (default none)")
     p.add_argument("--samples", type=int, default=None, help="ray tracer: supersamples per pixel")
-    p.add_argument("--depth", type=int, default=None, help="ray tracer: maximum recursion depth")
+    p.add_argument("--max-depth", "--depth", dest="depth", type=int, default=None,
+                   help="ray tracer: rays per path, the camera ray counting as 1 (default 5; "
+                        "--depth is accepted too)")
     p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
     p.add_argument("--quiet", action="store_true", help="no progress bar or notices on stderr")
     return p
