@@ -325,3 +325,26 @@ def test_colour_tutor(context, server):
     page.mouse.click(box["x"] + px * box["width"] / W, box["y"] + py * box["height"] / H)
     page.wait_for_function("() => window.shadelab.errors.length > 0")
     assert "outside the spectral locus" in page.locator("#toast").inner_text()
+
+
+def test_a_view_says_the_renderer_is_being_prepared_instead_of_staying_blank(context, server,
+                                                                             monkeypatch):
+    import threading
+
+    from shadelab.tutor import session
+    gate = threading.Event()
+    monkeypatch.setitem(session._WARM_UP, "active", True)
+    monkeypatch.setitem(session._WARM_UP, "fraction", 0.4)
+    session.RENDERER.submit(gate.wait, 30)             # the renderer is busy: no frame yet
+    try:
+        page = context.new_page()
+        page.goto(server.url + PATHS["shading"])
+        page.wait_for_function("() => window.shadelab.preparing", timeout=30_000)
+        assert page.evaluate("() => window.shadelab.preparing") == "preparing the renderer, 40 %"
+        lit = pixels(page, "flat")                      # the text is drawn on the view
+        assert (lit > 100).any() and (lit < 30).mean() > 0.9
+    finally:
+        session._WARM_UP.update(active=False, fraction=1.0)
+        gate.set()
+    page.wait_for_function("() => (window.shadelab.frames.flat || 0) > 0", timeout=120_000)
+    page.close()

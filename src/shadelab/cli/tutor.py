@@ -47,7 +47,14 @@ def run(args) -> int:
     from ..tutor.session import set_render_threads, warm_up
     if args.threads is not None:
         set_render_threads(args.threads)
-    warm_up()
+    import time
+    t0 = time.perf_counter()
+
+    def ready(done, total):                     # the pages say how far it is meanwhile
+        if done == total:
+            print(f"shadelab tutor: renderer ready ({time.perf_counter() - t0:.1f} s)",
+                  flush=True)
+    warm_up(progress=ready)
     import uvicorn
 
     url = server.url

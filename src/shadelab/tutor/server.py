@@ -4,7 +4,8 @@ Routes::
 
     /  /light-material  /light-position  /shading  /color   the page (static/index.html)
     /static/...                                            its scripts, styles, pictures
-    /api/status                                            JSON: open sessions, frames in flight
+    /api/status                                            JSON: open sessions, frames in flight,
+                                                           how far the renderer's warm-up is
     /ws                                                    the tutor socket (see protocol.py)
 
 The server binds to 127.0.0.1 unless told otherwise; binding anywhere else
@@ -84,9 +85,11 @@ class Stats:
         self.frames = 0
 
     def json(self):
+        from .session import warm_up_status
         return {"sessions": len(self.sessions),
                 "in_flight": sum(1 for s in self.sessions if s.inflight is not None),
-                "frames": self.frames + sum(s.frames for s in self.sessions)}
+                "frames": self.frames + sum(s.frames for s in self.sessions),
+                "warm_up": warm_up_status()}
 
 
 def create_app(*, loopback_only: bool = True) -> Starlette:

@@ -21,7 +21,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from .protocol import ProtocolError, frame, parse
 
-__all__ = ["Session", "RENDERER", "encode", "set_render_threads", "warm_up"]
+__all__ = ["Session", "RENDERER", "encode", "set_render_threads", "warm_up", "warm_up_status"]
 
 log = logging.getLogger("shadelab.tutor")
 
@@ -79,27 +79,53 @@ WARM_UP_ORDER = ("light_material", "shading", "color")
 """The tutors :func:`warm_up` draws, most likely first (the index page opens the first)."""
 
 
-def warm_up(kinds=WARM_UP_ORDER) -> None:
+_WARM_UP = {"active": False, "fraction": 1.0, "tutor": None}
+
+
+def warm_up_status() -> dict:
+    """How far :func:`warm_up` is: ``{"active": bool, "fraction": 0..1, "tutor":
+    the kind being warmed or None}`` (the page shows "preparing the renderer, 40 %"
+    from it until its first frame arrives)."""
+    return dict(_WARM_UP)
+
+
+def warm_up(kinds=WARM_UP_ORDER, progress=None) -> None:
     """Draw one small frame of each tutor of ``kinds`` on the render thread, in the
     background, so that a page does not wait for kernels to load. One tutor per
     task, each submitted behind what is queued by then: a page that asks for its
-    frame waits for at most the one tutor being warmed, not for all of them."""
+    frame waits for at most the one tutor being warmed, not for all of them.
+    :func:`warm_up_status` reports how far it is after each view drawn, and
+    ``progress(done, total)``, if given, is called then too (views of all kinds)."""
     kinds = list(kinds)
+    n = len(kinds)
+    if not n:
+        return
+    _WARM_UP.update(active=True, fraction=0.0, tutor=kinds[0])
+
+    def step(i, j, views):
+        _WARM_UP["fraction"] = (i + j / max(views, 1)) / n
+        if progress is not None:
+            progress(round(1000 * _WARM_UP["fraction"]), 1000)
 
     def run():
+        i = n - len(kinds)
         kind = kinds.pop(0)
+        _WARM_UP["tutor"] = kind
         try:
             t = make_tutor(kind)
             job = t.job(set(t.VIEWS))
-            for view in t.VIEWS:
+            for j, view in enumerate(t.VIEWS, 1):
                 t.render(job, view)
+                step(i, j, len(t.VIEWS))
             t.close()
         except Exception:                        # a warm-up is only a head start
             log.debug("warm-up of %s failed", kind, exc_info=True)
+        step(i + 1, 0, 1)
         if kinds:
             RENDERER.submit(run)                 # behind any page's frame queued meanwhile
-    if kinds:
-        RENDERER.submit(run)
+        else:
+            _WARM_UP.update(active=False, fraction=1.0, tutor=None)
+    RENDERER.submit(run)
 
 
 def make_tutor(kind: str):

@@ -94,6 +94,7 @@ function onFrame(buf) {
         canvas.width = bmp.width; canvas.height = bmp.height;
       }
       canvas.getContext("2d").drawImage(bmp, 0, 0);
+      canvas.dataset.drawn = "1";                   // no "preparing" text over it from now on
     }
     bmp.close();
     // on screen at the next animation frame (a hidden tab has none: count it now)
@@ -530,6 +531,31 @@ function buildColor(meta) {
   };
 }
 
+// ---------------------------------------------------------------- before the first frame
+// A view that has had no frame yet says why, instead of staying blank: the
+// server's renderer may still be loading (or, the first time, compiling) its
+// kernels; /api/status says how far that warm-up is.
+let preparingTimer = 0;
+function showPreparing() {
+  clearTimeout(preparingTimer);
+  const waiting = [...document.querySelectorAll("canvas[data-view]")]
+    .filter((c) => !c.dataset.drawn);
+  if (!waiting.length) return;
+  fetch("/api/status", { cache: "no-store" }).then((r) => r.json()).then((st) => {
+    const w = st.warm_up || {};
+    const text = w.active ? `preparing the renderer, ${Math.round(100 * w.fraction)} %`
+                          : "drawing the first frame\u2026";
+    S.preparing = text;
+    for (const c of waiting) {
+      if (c.dataset.drawn) continue;
+      const g = c.getContext("2d");
+      g.fillStyle = "#000"; g.fillRect(0, 0, c.width, c.height);
+      g.fillStyle = "#cfd8e6"; g.font = "15px 'DejaVu Sans', sans-serif"; g.textAlign = "center";
+      g.fillText(text, c.width / 2, c.height / 2);
+    }
+  }).catch(() => {}).finally(() => { preparingTimer = setTimeout(showPreparing, 400); });
+}
+
 // ---------------------------------------------------------------- start
 function build(meta) {
   $("#app").textContent = "";
@@ -538,6 +564,7 @@ function build(meta) {
   if (S.tutor === "light_material" || S.tutor === "light_position") buildGL(meta);
   else if (S.tutor === "shading") buildShading(meta);
   else buildColor(meta);
+  showPreparing();
 }
 
 connect();
