@@ -234,10 +234,14 @@ def test_threaded_covers_every_item_once(n, threads):
     numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     try:
         _square_rows(n, a, out, seen)
+        np.testing.assert_array_equal(out, a * a)
+        np.testing.assert_array_equal(seen, 1)
+        done = []                                # per-chunk reports add up to n, on 1 thread too
+        _square_rows(n, a, out, seen, done=done.append)
     finally:
         numba.set_num_threads(before)
-    np.testing.assert_array_equal(out, a * a)
-    np.testing.assert_array_equal(seen, 1)
+    assert sum(done) == n and (n < 2 or len(done) > 1)
+    np.testing.assert_array_equal(seen, 2)
 
 
 def test_threaded_raises_a_chunks_error_in_the_caller():

@@ -203,6 +203,8 @@ def threaded(fn=None, *, chunks_per_thread: int = 4, **flags):
     def call(n, *args, done=None):
         n = int(n)
         threads = min(numba.get_num_threads(), max(1, n))
+        if n == 0 and done is not None:
+            return
         if threads == 1 and done is None:
             compiled(0, n, *args)
             return

@@ -209,3 +209,29 @@ def test_gallery_figures(tmp_path):
     assert flat.shape == (96, 96, 3) and flat.mean() > 20
     strip = Image.open(tmp_path / "radiosity_rounds.png")
     assert strip.width > 3 * 96
+
+
+def test_mp4_goes_through_imageio_with_its_ffmpeg_plugin(tmp_path, monkeypatch):
+    import importlib.util
+    import sys
+    import types
+
+    from shadelab.radiosity.walk import check_output, write_frames
+    real = importlib.util.find_spec
+    calls = []
+    fake = types.ModuleType("imageio.v3")
+    fake.imwrite = lambda path, frames, **kw: calls.append((path, frames.shape, kw))
+    package = types.ModuleType("imageio")
+    package.v3 = fake
+    monkeypatch.setitem(sys.modules, "imageio", package)
+    monkeypatch.setitem(sys.modules, "imageio.v3", fake)
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: object()
+                        if name in ("imageio", "imageio_ffmpeg") else real(name, *a))
+    frames = np.zeros((5, 8, 10, 3), np.uint8)
+    assert write_frames(frames, tmp_path / "w.mp4", fps=24) == [str(tmp_path / "w.mp4")]
+    assert calls == [(str(tmp_path / "w.mp4"), (5, 8, 10, 3), {"fps": 24, "codec": "libx264"})]
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None
+                        if name == "imageio_ffmpeg" else object())
+    with pytest.raises(ValueError, match="pip install imageio imageio-ffmpeg"):
+        check_output("walk.MP4")
+    check_output("walk.gif")                                # needs nothing more
