@@ -73,19 +73,23 @@ def test_commands_run(page, reader_folder, capsys):
     """A page's commands, in order, in one folder (a later one may read what an
     earlier one wrote, as radiosity.md's --load box.npz does)."""
     from shadelab.cli import main
+    from shadelab.warmup import CompileProgress
     for block, argv in commands(page):
         if argv[:1] == ["tutor"]:
             _serve(argv, reader_folder)
             continue
         t0 = time.perf_counter()
-        try:
-            status = main(argv)
-        except SystemExit as exc:           # --help and argparse errors exit
-            status = exc.code
+        with CompileProgress(report=lambda line: None) as compiling:
+            try:
+                status = main(argv)
+            except SystemExit as exc:       # --help and argparse errors exit
+                status = exc.code
         out = capsys.readouterr()
         where = f"{_id(block)}: shadelab {' '.join(argv)}"
         assert status == 0, f"{where}\n{out.err}"
-        assert time.perf_counter() - t0 < 60, f"{where}: give it a smaller size in the doc"
+        # the doc's sizes keep a command short once compiled (warmup only compiles)
+        work = time.perf_counter() - t0 - compiling.seconds
+        assert argv[:1] == ["warmup"] or work < 60, f"{where}: give it a smaller size in the doc"
         for name in re.findall(r"(?:-o|--output|--save|--walk)\s+(\S+)", " ".join(argv)):
             assert (reader_folder / name).exists(), f"{where}: wrote no {name}"
 
