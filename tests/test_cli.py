@@ -121,3 +121,80 @@ def test_render_any_mesh_format_well_framed(tmp_path, monkeypatch, capsys, ext):
     assert 0.05 < len(xs) / img.size < 0.8
     assert abs(xs.mean() - 40) < 8 and abs(ys.mean() - 30) < 8     # centred
     assert 0.4 < np.ptp(xs) / 80 < 1.0                             # neither lost nor cropped
+
+
+def test_mp4_without_its_packages_is_refused_before_the_solve(tmp_path, capsys, monkeypatch):
+    import importlib.util
+
+    from shadelab.radiosity import solution
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
+
+    def no_work(*a, **k):
+        raise AssertionError("the solve ran before the walkthrough's format was checked")
+    monkeypatch.setattr(solution, "solve", no_work)
+    assert main(["radiosity", "cornell", "--walk", str(tmp_path / "walk.mp4")]) == 2
+    err = capsys.readouterr().err
+    assert "imageio_ffmpeg" in err and "pip install imageio imageio-ffmpeg" in err
+
+
+def test_color_info_outside_the_tables_says_so(capsys):
+    assert main(["color", "info", "900nm"]) == 2
+    err = capsys.readouterr().err
+    assert "900 nm is outside the 360-830 nm tables" in err
+    assert main(["color", "info", "830nm"]) == 0
+
+
+def test_examples_lists_every_built_in_scene_with_its_description(capsys, tmp_path):
+    from shadelab.scene.files import builtin_scenes
+    assert main(["examples"]) == 0
+    out = capsys.readouterr().out
+    lines = {line.split()[0]: line for line in out.splitlines() if line.strip()}
+    for name in builtin_scenes():
+        stem = name.rsplit(".", 1)[0]
+        assert stem in lines and len(lines[stem].split(None, 1)[1]) > 10, stem
+    assert "Depth cueing: I' = s I + (1 - s) I_dc" in lines["depth_cue"]   # its top comment
+    assert "teapots.c" in lines["teapots"]                                 # a JSON description
+    # a listed name is what render takes, from any folder
+    first = sorted(builtin_scenes())[0].rsplit(".", 1)[0]
+    assert main(["render", first, "-o", str(tmp_path / "x.png"), "--size", "32x24"]) == 0
+
+
+def _options(parser, name="shadelab"):
+    import argparse
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub, p in action.choices.items():
+                yield from _options(p, f"{name} {sub}")
+        elif not isinstance(action, (argparse._HelpAction, argparse._VersionAction)):
+            yield name, action
+
+
+def test_every_option_has_help_text():
+    from shadelab.cli import build_parser
+    missing = [f"{name} {a.option_strings or a.dest}" for name, a in _options(build_parser())
+               if not (a.help or "").strip()]
+    assert not missing
+
+
+def test_api_spellings_are_the_cli_spellings_with_aliases():
+    from shadelab.cli import build_parser
+    parser = build_parser()
+    for spelling in ("gauss-seidel", "gauss_seidel", "GAUSS-SEIDEL"):
+        assert parser.parse_args(["radiosity", "--solver", spelling]).solver == "gauss_seidel"
+    assert parser.parse_args(["radiosity", "--form-factors", "hemicube"]).form_factors == "hemicube"
+    assert parser.parse_args(["radiosity", "--form-factor", "hemicube"]).form_factors == "hemicube"
+    for flag in ("--depth", "--max-depth"):
+        assert parser.parse_args(["render", flag, "3"]).depth == 3
+
+
+def test_an_invalid_choice_lists_the_valid_ones(capsys):
+    with pytest.raises(SystemExit):
+        main(["radiosity", "--solver", "newton"])
+    err = capsys.readouterr().err
+    assert "'newton'" in err and all(s in err for s in ("gauss_seidel", "jacobi", "hierarchical"))
+    with pytest.raises(SystemExit):
+        main(["render", "--shading", "toon"])
+    err = capsys.readouterr().err
+    assert all(s in err for s in ("flat", "gouraud", "phong")), err

@@ -9,7 +9,7 @@ from shadelab.radiosity.cli import add_parser, run
 from shadelab.radiosity.display import auto_exposure, draw, encode, vertex_radiosity
 from shadelab.radiosity.patches import subdivide
 from shadelab.radiosity.solution import Solution, solve
-from shadelab.radiosity.walk import camera_path, load_path, write_walk
+from shadelab.radiosity.walk import camera_path, load_path, walk_frames, write_walk
 from shadelab.scene.camera import Camera
 from shadelab.scene.cornell import cornell_box
 from tests.radiosity.closed_forms import rect
@@ -141,9 +141,17 @@ def test_camera_path_and_walk(solution, tmp_path):
     frames = write_walk(solution, tmp_path / "frames", frames=3, width=32, height=32)
     assert len(frames) == 3 and all((tmp_path / "frames" / f"frame_000{k}.png").exists()
                                     for k in range(3))
-    gif = write_walk(solution, tmp_path / "walk.gif", frames=4, width=32, height=32)
-    import imageio.v3 as iio
-    assert iio.imread(gif[0]).shape[:3] == (4, 32, 32)
+    seen = []
+    gif = write_walk(solution, tmp_path / "walk.gif", frames=4, width=32, height=32,
+                     progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    from PIL import Image, ImageSequence
+    with Image.open(gif[0]) as im:                 # Pillow wrote it, Pillow reads it back
+        assert im.format == "GIF" and im.size == (32, 32) and im.n_frames == 4
+        assert im.info["loop"] == 0 and abs(im.info["duration"] - 1000 / 12) < 10   # 1/100 s
+        first = np.asarray(next(iter(ImageSequence.Iterator(im))).convert("RGB"), float)
+    direct = walk_frames(solution, frames=4, width=32, height=32)[0].astype(float)
+    assert np.abs(first - direct).mean() < 8           # the palette quantizes, little else
     p = tmp_path / "path.json"
     p.write_text('{"keyframes": [{"eye": [1, 2, 3], "target": [0, 0, 0]}]}')
     assert load_path(p)[0]["eye"] == [1, 2, 3]
@@ -201,3 +209,29 @@ def test_gallery_figures(tmp_path):
     assert flat.shape == (96, 96, 3) and flat.mean() > 20
     strip = Image.open(tmp_path / "radiosity_rounds.png")
     assert strip.width > 3 * 96
+
+
+def test_mp4_goes_through_imageio_with_its_ffmpeg_plugin(tmp_path, monkeypatch):
+    import importlib.util
+    import sys
+    import types
+
+    from shadelab.radiosity.walk import check_output, write_frames
+    real = importlib.util.find_spec
+    calls = []
+    fake = types.ModuleType("imageio.v3")
+    fake.imwrite = lambda path, frames, **kw: calls.append((path, frames.shape, kw))
+    package = types.ModuleType("imageio")
+    package.v3 = fake
+    monkeypatch.setitem(sys.modules, "imageio", package)
+    monkeypatch.setitem(sys.modules, "imageio.v3", fake)
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: object()
+                        if name in ("imageio", "imageio_ffmpeg") else real(name, *a))
+    frames = np.zeros((5, 8, 10, 3), np.uint8)
+    assert write_frames(frames, tmp_path / "w.mp4", fps=24) == [str(tmp_path / "w.mp4")]
+    assert calls == [(str(tmp_path / "w.mp4"), (5, 8, 10, 3), {"fps": 24, "codec": "libx264"})]
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None
+                        if name == "imageio_ffmpeg" else object())
+    with pytest.raises(ValueError, match="pip install imageio imageio-ffmpeg"):
+        check_output("walk.MP4")
+    check_output("walk.gif")                                # needs nothing more

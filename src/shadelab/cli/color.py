@@ -45,9 +45,11 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "linear is linear sRGB, xyz is CIE XYZ with D65 white at Y = 1; hue in degrees.",
     )
     convert.add_argument("values", help='the components, e.g. "0.2 0.4 0.6" (commas allowed)')
-    convert.add_argument("--from", dest="source", required=True, type=str.lower, choices=models)
+    convert.add_argument("--from", dest="source", required=True, type=str.lower, choices=models,
+                         help="the model VALUES are in")
     convert.add_argument(
-        "--to", dest="target", required=True, type=str.lower, choices=models + ["all"]
+        "--to", dest="target", required=True, type=str.lower, choices=models + ["all"],
+        help="the model to convert to, or all of them",
     )
 
     diagram = commands.add_parser(
@@ -102,7 +104,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     pictures.add_argument(
         "-o", "--output", default="docs/color", help="directory (default docs/color)"
     )
-    pictures.add_argument("--format", default="png", choices=["png", "svg", "pdf"])
+    pictures.add_argument("--format", default="png", choices=["png", "svg", "pdf"],
+                          help="file format of the pictures (default png)")
 
     parser.set_defaults(func=run)
     return parser
@@ -147,6 +150,11 @@ def _info(args) -> int:
     match = _WAVELENGTH.match(args.color)
     if match:
         wavelength = float(match.group(1))
+        tables = c.observer(c.CIE_1931_2).wavelengths
+        lo, hi = float(tables.min()), float(tables.max())
+        if not lo <= wavelength <= hi:           # the tables would only repeat their end
+            raise ValueError(f"{wavelength:g} nm is outside the {lo:g}-{hi:g} nm tables of the "
+                             f"{c.CIE_1931_2} observer; give a wavelength in that range")
         _, xy = c.spectral_locus(wavelengths=[wavelength])
         xy = xy[0]
         print(f"{wavelength:g} nm, monochromatic ({c.CIE_1931_2} observer)")
@@ -196,22 +204,28 @@ def _pictures(args) -> int:
 
 
 _COMMANDS = {"convert": _convert, "diagram": _diagram, "info": _info, "pictures": _pictures}
+_NEED_MATPLOTLIB = ("diagram", "pictures")
+
+
+def _have_matplotlib() -> bool:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 def run(args) -> int:
     """Run a parsed ``shadelab color ...`` command; returns the exit status."""
+    if args.color_command in _NEED_MATPLOTLIB and not _have_matplotlib():
+        # a dependency of shadelab: checked before drawing, in case it was removed
+        print("shadelab color: pictures need matplotlib (pip install matplotlib)",
+              file=sys.stderr)
+        return 2
     try:
         return _COMMANDS[args.color_command](args)
     except ValueError as error:
         print(f"shadelab color: {error}", file=sys.stderr)
-        return 2
-    except ModuleNotFoundError as error:
-        if (error.name or "").split(".")[0] != "matplotlib":
-            raise
-        print(
-            "shadelab color: pictures need matplotlib (pip install 'shadelab[plot]')",
-            file=sys.stderr,
-        )
         return 2
 
 
