@@ -20,11 +20,13 @@ Mesa's llvmpipe pixel for pixel (``tests/conformance``). ``glShadeModel
 
 from . import api as _api
 from . import constants as _constants
+from . import glut as _glut
 from . import unsupported as _unsupported
 from .api import *  # noqa: F401,F403
 from .constants import *  # noqa: F401,F403
 from .context import Context, GLError, current_context
+from .glut import *  # noqa: F401,F403  (the headless GLUT: glut* and GLUT_*)
 from .unsupported import *  # noqa: F401,F403
 
 __all__ = (["Context", "GLError", "current_context"] + list(_constants.__all__) + list(_api.__all__)
-           + list(_unsupported.__all__))
+           + list(_unsupported.__all__) + list(_glut.__all__))

@@ -33,14 +33,9 @@ _WHY = {
         glBindVertexArray""",
     "GLU tessellation and projection": """gluNewTess gluTessCallback gluTessBeginPolygon gluProject
         gluUnProject gluErrorString""",
-    "windows and events (GLUT)": """glutInit glutInitDisplayMode glutInitWindowSize
-        glutInitWindowPosition glutCreateWindow glutDisplayFunc glutReshapeFunc glutIdleFunc
-        glutKeyboardFunc glutMouseFunc glutMotionFunc glutMainLoop glutSwapBuffers
-        glutPostRedisplay glutTimerFunc glutGet""",
     "wireframe and other GLUT shapes": """glutWireSphere glutWireCube glutWireTorus glutWireCone
         glutWireTeapot glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
-        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon
-        glutBitmapCharacter glutStrokeCharacter""",
+        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon""",
     "points and lines": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 
