@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-from . import color, gallery, radiosity, render, tutor, warmup
+from . import color, gallery, gl_run, radiosity, render, tutor, warmup
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -33,6 +33,7 @@ COMMANDS = (
     Command("gallery", gallery.add_parser, gallery.run),
     Command("color", color.add_parser, color.run),
     Command("radiosity", radiosity.add_parser, radiosity.run),
+    Command("gl-run", gl_run.add_parser, gl_run.run),
     Command("tutor", tutor.add_parser, tutor.run),
     Command("warmup", warmup.add_warmup_parser, warmup.run_warmup),
     Command("cache", warmup.add_cache_parser, warmup.run_cache),

@@ -31,13 +31,15 @@ One module per section of the specification:
 ``pixels``         glReadPixels, glPixelStore
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
+``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
 =================  ==============================================================
 """
 
 from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, quadrics, queries, rasterization)
+               lighting, lists, materials, matrices, pixels, pyopengl, quadrics, queries,
+               rasterization)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -52,6 +54,7 @@ from .lists import *  # noqa: F403
 from .materials import *  # noqa: F403
 from .matrices import *  # noqa: F403
 from .pixels import *  # noqa: F403
+from .pyopengl import *  # noqa: F403
 from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
@@ -59,7 +62,7 @@ from .rasterization import *  # noqa: F403
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          lists, quadrics) for name in m.__all__]
+                          lists, quadrics, pyopengl) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

@@ -1,0 +1,377 @@
+"""Run an unmodified PyOpenGL program on shadelab.gl: ``run_program`` and ``shadelab gl-run``.
+
+For the run, ``import OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU``, ``OpenGL.GLUT``,
+``OpenGL.arrays``, ``OpenGL.constants``, ``OpenGL.error``, ``OpenGL._bytes``,
+``OpenGL.GL.shaders`` and the extension modules (``OpenGL.GL.ARB.multitexture``,
+``OpenGL.GL.EXT.fog_coord``...: their suffixed names are shadelab.gl's
+unsuffixed ones) resolve to modules made from :mod:`shadelab.gl`, by a finder
+at the front of ``sys.meta_path``; whatever ``OpenGL`` modules were imported
+before are put back afterwards, so the real PyOpenGL stays usable in the same
+process. The program runs as ``__main__`` with its own ``sys.argv``, its
+folder first on ``sys.path``, and the headless GLUT
+(:mod:`shadelab.gl.glut`) gives its frames.
+
+:func:`execute` is the part independent of the GL back end: the tests run
+the same program on Mesa with PyOpenGL's real GL and GLU and this GLUT.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import importlib.abc
+import importlib.machinery
+import os
+import re
+import runpy
+import sys
+import traceback
+import types
+
+import numpy as np
+
+__all__ = ["ProgramError", "execute", "frames_to_images", "pyopengl_modules", "run_program"]
+
+_SHADER = re.compile(r"Shader|Program(?!matic)|Uniform|VertexAttrib|shaders\.|compileProgram")
+SHADER_MESSAGE = ("GLSL shaders are out of scope: shadelab.gl is OpenGL's fixed-function "
+                  "pipeline")
+
+
+class ProgramError(RuntimeError):
+    """A program stopped on something shadelab.gl lacks, or raised: one line,
+    ``file:line: what``, with ``path``, ``line`` and ``call`` (the GL name, if any)."""
+
+    def __init__(self, message, path=None, line=None, call=None):
+        super().__init__(message)
+        self.path, self.line, self.call = path, line, call
+
+
+class Missing(AttributeError, NotImplementedError):
+    """A name a PyOpenGL module has and shadelab.gl lacks (``hasattr`` sees False)."""
+
+
+# ---------------------------------------------------------------------------------------
+# the modules a program imports
+# ---------------------------------------------------------------------------------------
+
+class _ErrorModule:
+    """OpenGL.error's exception classes."""
+
+    class Error(Exception):
+        pass
+
+    class GLError(Error):
+        pass
+
+    class GLUError(Error):
+        pass
+
+    class GLUTError(Error):
+        pass
+
+    class NullFunctionError(Error):
+        pass
+
+    class CopyError(Error):
+        pass
+
+    class NoContext(Error):
+        pass
+
+
+def _errors() -> dict:
+    E = _ErrorModule
+    return {"Error": E.Error, "GLError": E.GLError, "GLerror": E.GLError, "GLUError": E.GLUError,
+            "GLUerror": E.GLUError, "GLUTError": E.GLUTError, "GLUTerror": E.GLUTError,
+            "NullFunctionError": E.NullFunctionError, "CopyError": E.CopyError,
+            "NoContext": E.NoContext, "ArgumentError": ctypes.ArgumentError}
+
+
+def _shader_stub(name):
+    def fn(*args, **kwargs):
+        raise NotImplementedError(f"{name}: {SHADER_MESSAGE}")
+    fn.__name__ = fn.__qualname__ = name
+    return fn
+
+
+def pyopengl_modules(glut_ns: dict | None = None) -> dict:
+    """``{module name: namespace dict}`` for the run: shadelab.gl's names split as PyOpenGL
+    splits them (gl*/GL_* and the ctypes types in OpenGL.GL, glu*/GLU_* in OpenGL.GLU,
+    glut*/GLUT_* in OpenGL.GLUT), ``glut_ns`` replacing the GLUT part when given."""
+    from .. import gl
+    from .api import pyopengl
+    names = gl.__all__
+    GL = {n: getattr(gl, n) for n in names
+          if (n.startswith("gl") and not n.startswith("glu")) or n.startswith("GL_")}
+    GL.update((n, getattr(pyopengl, n)) for n in pyopengl.__all__)
+    GL.update(_errors())
+    GL.update(long=int, unicode=str, bytes=bytes, integer_types=(int,), sizeof=ctypes.sizeof,
+              c_int=ctypes.c_int, c_char_p=ctypes.c_char_p, size_t=ctypes.c_size_t,
+              int32_t=ctypes.c_int32, int64_t=ctypes.c_int64, ctypes=ctypes)
+    GLU = {n: getattr(gl, n) for n in names
+           if (n.startswith("glu") and not n.startswith("glut")) or n.startswith("GLU_")}
+    GLU["GLUquadric"] = gl.GLUquadric
+    GLU["GLUquadricObj"] = gl.GLUquadric
+    GLU["GLUerror"] = _ErrorModule.GLUError
+    if glut_ns is None:
+        glut_ns = {n: getattr(gl, n) for n in names if n.startswith(("glut", "GLUT_"))}
+    GLUT = dict(glut_ns)
+    constants = {n: GL[n] for n in pyopengl.__all__ if n.startswith("GL")}
+    constants.update((n, GL[n]) for n in ("GL_TRUE", "GL_FALSE", "GL_BYTE", "GL_SHORT", "GL_INT",
+                                          "GL_FLOAT", "GL_DOUBLE", "GL_UNSIGNED_BYTE",
+                                          "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT") if n in GL)
+    constants["as_8_bit"] = pyopengl.as_8_bit
+    shaders = {n: _shader_stub(f"OpenGL.GL.shaders.{n}") for n in (
+        "compileShader", "compileProgram", "glUseProgram", "ShaderProgram", "ShaderCompilationError",
+        "ShaderValidationError", "ShaderLinkError")}
+    return {
+        "OpenGL": {"__version__": "3.1.7", "ERROR_CHECKING": True, "ERROR_LOGGING": False,
+                   "ERROR_ON_COPY": False, "ARRAY_SIZE_CHECKING": True, "CONTEXT_CHECKING": False,
+                   "STORE_POINTERS": True, "FULL_LOGGING": False, "ALLOW_NUMPY_SCALARS": False,
+                   "UNSIGNED_BYTE_IMAGES_AS_STRING": True, "FORWARD_COMPATIBLE_ONLY": False,
+                   "SIZE_1_ARRAY_UNPACK": True, "USE_ACCELERATE": True, "MODULE_ANNOTATIONS": False,
+                   "TYPE_ANNOTATIONS": False, "WARN_ON_FORMAT_UNAVAILABLE": False,
+                   "ERROR_DEBUG_OUTPUT": False},
+        "OpenGL.GL": GL, "OpenGL.GLU": GLU, "OpenGL.GLUT": GLUT,
+        "OpenGL.GLUT.freeglut": GLUT, "OpenGL.GLUT.special": GLUT, "OpenGL.GLUT.fonts": GLUT,
+        "OpenGL.error": _errors(), "OpenGL.constants": constants, "OpenGL.constant": constants,
+        "OpenGL._bytes": {"as_8_bit": pyopengl.as_8_bit, "bytes": bytes, "unicode": str,
+                          "integer_types": (int,), "long": int},
+        "OpenGL.arrays": {"buffer_offset": pyopengl.buffer_offset},
+        "OpenGL.GL.shaders": shaders,
+    }
+
+
+# extension modules: OpenGL.GL.<VENDOR>.<name> -> the suffixed spellings of shadelab.gl's names
+_VENDOR = re.compile(r"^OpenGL\.GL\.([A-Z0-9_]+)(?:\.([a-z0-9_]+))?$")
+_SHADER_EXTENSIONS = ("shader", "program", "glsl")
+
+
+def _extension(fullname, GL) -> dict | None:
+    m = _VENDOR.match(fullname)
+    if not m:
+        return None
+    vendor, ext = m.group(1), m.group(2)
+    if ext is None:
+        return {}                         # the vendor package itself
+    init = "glInit" + "".join(p.capitalize() for p in ext.split("_")) + vendor
+    ns: dict = {}
+    if vendor != "VERSION" and any(s in ext for s in _SHADER_EXTENSIONS):
+        ns[init] = _shader_stub(init)
+        ns["__getattr__"] = lambda name: _shader_stub(name)
+        ns["__all__"] = [init]
+        return ns
+    ns[init] = lambda: True
+    for n, v in GL.items():
+        if n.startswith("gl") and callable(v):
+            ns[n + vendor] = v
+        elif n.startswith("GL_"):
+            ns[f"{n}_{vendor}"] = v
+    if vendor == "VERSION":
+        ns.update(GL)
+    ns["__all__"] = sorted(ns)
+    return ns
+
+
+class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """Serves the run's ``OpenGL`` modules from namespace dicts."""
+
+    def __init__(self, modules: dict, prefixes):
+        self.modules = modules
+        self.prefixes = tuple(prefixes)
+
+    def handles(self, fullname) -> bool:
+        return any(fullname == p or fullname.startswith(p + ".") for p in self.prefixes)
+
+    def find_spec(self, fullname, path=None, target=None):
+        if not self.handles(fullname):
+            return None
+        if fullname not in self.modules:
+            ns = _extension(fullname, self.modules.get("OpenGL.GL", {}))
+            if ns is None:          # never the real module: it would mix two GLs
+                raise ModuleNotFoundError(f"{fullname}: not provided by shadelab.gl "
+                                          "(see docs/gl.md)", name=fullname)
+            self.modules[fullname] = ns
+        return importlib.machinery.ModuleSpec(fullname, self, is_package=True)
+
+    def create_module(self, spec):
+        name = spec.name
+        if name not in self.modules:
+            raise ModuleNotFoundError(f"{name}: not provided by shadelab.gl (see docs/gl.md)",
+                                      name=name)
+        mod = types.ModuleType(name)
+        ns = dict(self.modules[name])
+        getter = ns.pop("__getattr__", None)
+        mod.__dict__.update(ns)
+        if "__all__" not in ns:
+            mod.__all__ = sorted(k for k in ns if not k.startswith("_"))
+        mod.__path__ = []
+        mod.__getattr__ = getter or _missing_getter(name)
+        return mod
+
+    def exec_module(self, module):
+        pass
+
+
+def _missing_getter(modname):
+    def __getattr__(name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        if _SHADER.search(name):
+            raise Missing(f"{name}: {SHADER_MESSAGE}")
+        raise Missing(f"{name}: not provided by shadelab.gl ({modname}; see docs/gl.md)")
+    return __getattr__
+
+
+# ---------------------------------------------------------------------------------------
+# running a program
+# ---------------------------------------------------------------------------------------
+
+def _program_frame(tb, path):
+    """The innermost traceback entry in the program's own file (else its folder)."""
+    entries = traceback.extract_tb(tb)
+    path = os.path.abspath(path)
+    folder = os.path.dirname(path)
+    for test in (lambda f: os.path.abspath(f) == path,
+                 lambda f: os.path.dirname(os.path.abspath(f)) == folder):
+        hits = [e for e in entries if test(e.filename)]
+        if hits:
+            return hits[-1]
+    return None
+
+
+def _message(exc) -> tuple:
+    """(one line, the GL call it names or None) for an exception out of a program."""
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    if isinstance(exc, NameError) and getattr(exc, "name", None):
+        name = exc.name
+        if re.match(r"^(gl|GL_|glu|GLU_|glut|GLUT_)", name):
+            if _SHADER.search(name):
+                return f"{name}: {SHADER_MESSAGE}", name
+            return f"{name}: not provided by shadelab.gl (see docs/gl.md)", name
+    if isinstance(exc, ImportError) and getattr(exc, "name", None) and \
+            str(exc.name).startswith("OpenGL"):
+        return text, exc.name
+    call = re.match(r"^([A-Za-z_.][A-Za-z0-9_.]*(?:\([A-Z0-9_]+\))?):", text)
+    name = call.group(1) if call else None
+    if name and _SHADER.search(name) and isinstance(exc, NotImplementedError):
+        bare = name.split("(")[0]
+        return f"{bare}: {SHADER_MESSAGE}", bare
+    if isinstance(exc, (NotImplementedError, Missing)):
+        return text, name
+    return f"{type(exc).__name__}: {text}", name
+
+
+def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",)):
+    """Run the program at ``path`` as ``__main__`` with ``sys.argv = [path, *args]``, the
+    modules under ``prefixes`` served from ``modules`` (see :func:`pyopengl_modules`).
+
+    Returns normally when the program ends (``sys.exit(0)``, the end of the script, or the
+    headless loop's end); raises :class:`ProgramError` (one line naming the program's
+    file:line) when it stops on anything else.
+    """
+    from .glut.window import LeaveProgram
+    path = os.path.abspath(os.fspath(path))
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{path}: no such program")
+    finder = _Finder(dict(modules or {}), prefixes)
+    saved = {n: m for n, m in sys.modules.items() if finder.handles(n)}
+    for n in saved:
+        del sys.modules[n]
+    parents = {}
+    for n in saved:
+        parent, _, child = n.rpartition(".")
+        if parent in sys.modules and not finder.handles(parent):
+            parents[(parent, child)] = getattr(sys.modules[parent], child, None)
+    sys.meta_path.insert(0, finder)
+    old_argv, old_path = sys.argv, list(sys.path)
+    sys.argv = [path] + [str(a) for a in args]
+    sys.path.insert(0, os.path.dirname(path))
+    try:
+        runpy.run_path(path, run_name="__main__")
+    except LeaveProgram:
+        pass
+    except SystemExit as exc:
+        if exc.code not in (None, 0):
+            raise ProgramError(f"{os.path.basename(path)}: exited with status {exc.code}",
+                               path) from None
+    except BaseException as exc:
+        if isinstance(exc, KeyboardInterrupt):
+            raise
+        where = _program_frame(exc.__traceback__, path)
+        msg, call = _message(exc)
+        if where is not None:
+            loc = f"{os.path.relpath(where.filename)}:{where.lineno}"
+            raise ProgramError(f"{loc}: {msg}", where.filename, where.lineno, call) from exc
+        raise ProgramError(f"{os.path.relpath(path)}: {msg}", path, None, call) from exc
+    finally:
+        sys.meta_path.remove(finder)
+        for n in [n for n in sys.modules if finder.handles(n)]:
+            del sys.modules[n]
+        sys.modules.update(saved)
+        for (parent, child), value in parents.items():
+            if value is None:
+                if hasattr(sys.modules[parent], child):
+                    delattr(sys.modules[parent], child)
+            else:
+                setattr(sys.modules[parent], child, value)
+        sys.argv = old_argv
+        sys.path[:] = old_path
+
+
+def frames_to_images(frames) -> list:
+    """:class:`~shadelab.image.Image` per captured frame (top row first, colour in [0, 1]);
+    ``info`` holds ``window``, ``tick`` and ``time_ms``."""
+    from ..image import Image
+    out = []
+    for f in frames:
+        rgba = f.rgba[::-1]
+        color = (rgba[..., :3].astype(np.float32) / np.float32(255.0))
+        depth = np.ones(rgba.shape[:2], np.float32) if f.depth is None else \
+            np.ascontiguousarray(f.depth[::-1], np.float32)
+        out.append(Image(np.ascontiguousarray(color), depth, None,
+                         {"window": f.window, "tick": f.tick, "time_ms": f.time_ms,
+                          "rgba": np.ascontiguousarray(rgba)}))
+    return out
+
+
+def run_program(path, args=(), *, frames: int = 60, size=None, events=None,
+                dt: float = 1 / 60) -> list:
+    """Run an unmodified PyOpenGL GLUT program on shadelab.gl and return its frames.
+
+    Parameters
+    ----------
+    path : the program (a ``.py`` file); args : its command-line arguments.
+    frames : int
+        Stop after this many frames (a static program gives fewer: its loop
+        ends when nothing is left to happen).
+    size : (width, height) or None
+        The window size (None: the program's ``glutInitWindowSize``).
+    events : list of dicts, the path of an ``events.toml`` or None
+        Scripted input (see :func:`shadelab.gl.glut.window.parse_events`).
+    dt : float
+        Simulated seconds per loop tick.
+
+    Returns
+    -------
+    list of :class:`~shadelab.image.Image`, one per ``glutSwapBuffers`` (or
+    per display of a single-buffered window), ``info["rgba"]`` the 8-bit
+    frame with alpha.
+
+    Raises
+    ------
+    ProgramError
+        One line ``file:line: call: why`` when the program calls something
+        shadelab.gl lacks (GLSL shaders among them) or raises.
+    """
+    from . import glut
+    from .glut.backend import ShadelabBackend
+    g = glut.Glut(ShadelabBackend(), frames=frames, size=size, events=events, dt=dt,
+                  exit_at_end=True)
+    prev = glut.use(g)
+    try:
+        execute(path, args, pyopengl_modules())
+        if not g.frames and g.windows:
+            g._capture(g.windows[min(g.windows)])    # no loop ran: what the program drew
+    finally:
+        glut.use(prev)
+    return frames_to_images(g.frames)

@@ -1,0 +1,97 @@
+"""Run an unmodified PyOpenGL GLUT program on Mesa: PyOpenGL's real GL and GLU over OSMesa,
+with shadelab's headless GLUT (:mod:`shadelab.gl.glut`) as ``OpenGL.GLUT``.
+
+OSMesa has no windows, so the GLUT is the same state machine and loop that
+``shadelab gl-run`` uses, over a back end whose windows are OSMesa contexts
+(colour RGBA8; depth, stencil and accumulation buffers as the display mode
+asks) read with ``glReadPixels`` at each ``glutSwapBuffers``. The GLUT solids
+are freeglut's geometry drawn with vertex arrays (the worker's namespace).
+Runs inside the Mesa worker::
+
+    from tests.oracles import glut_mesa
+    frames = glut_mesa.run(path, frames=10, size=(160, 120))   # [(h, w, 4) uint8]
+"""
+
+from __future__ import annotations
+
+from tests.oracles import mesa
+
+
+class _MesaBackend:
+    def __init__(self, W):
+        self.W = W
+        self.GL = W.GL
+        self.gl = W.GL
+        ns = W._namespace(W._Phong())
+        self.shapes = {n: getattr(ns, n) for n in dir(ns) if n.startswith("glutSolid")}
+
+    def open(self, width, height, mode):
+        from shadelab.gl.glut import constants as K
+        GL, osmesa = self.GL, self.W.osmesa
+        from shadelab.gl.shapes import reset_teapot
+        reset_teapot()
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24 if mode & K.GLUT_DEPTH else 0,
+                                            8 if mode & K.GLUT_STENCIL else 0,
+                                            16 if mode & K.GLUT_ACCUM else 0, None)
+        if not ctx:
+            raise RuntimeError("OSMesaCreateContextExt failed")
+        h = {"ctx": ctx, "w": width, "h": height, "depth": bool(mode & K.GLUT_DEPTH)}
+        self._buffer(h)
+        return h
+
+    def _buffer(self, h):
+        h["buf"] = (self.GL.GLubyte * (h["w"] * h["h"] * 4))()
+        self.make_current(h)
+
+    def make_current(self, h):
+        if not self.W.osmesa.OSMesaMakeCurrent(h["ctx"], h["buf"], self.GL.GL_UNSIGNED_BYTE,
+                                               h["w"], h["h"]):
+            raise RuntimeError("OSMesaMakeCurrent failed")
+
+    def resize(self, h, width, height):
+        h["w"], h["h"] = width, height
+        self._buffer(h)
+
+    def read(self, h):
+        import numpy as np
+        GL = self.GL
+        self.make_current(h)
+        GL.glFinish()
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        data = GL.glReadPixels(0, 0, h["w"], h["h"], GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(bytes(data), np.uint8).reshape(h["h"], h["w"], 4).copy()
+
+    def close(self, h):
+        self.W.osmesa.OSMesaDestroyContext(h["ctx"])
+
+
+def _run_in_worker(gl_ns, path, args, frames, size, events):
+    """In the worker (through :func:`mesa.call`): the frames, or the ProgramError line."""
+    from shadelab.gl.glut import Glut, constants
+    from shadelab.gl.run import ProgramError, execute
+    import sys
+    W = sys.modules["__main__"]          # the worker runs as __main__: its GL is imported there
+    backend = _MesaBackend(W)
+    g = Glut(backend, frames=frames, size=size, events=events, exit_at_end=True)
+    ns = {n: getattr(constants, n) for n in constants.__all__}
+    ns.update((n, getattr(g, n)) for n in dir(g) if n.startswith("glut"))
+    ns.update(backend.shapes)
+    modules = {m: ns for m in ("OpenGL.GLUT", "OpenGL.GLUT.freeglut", "OpenGL.GLUT.special",
+                               "OpenGL.GLUT.fonts")}
+    try:
+        execute(path, args, modules, prefixes=("OpenGL.GLUT",))
+        if not g.frames and g.windows:
+            g._capture(g.windows[min(g.windows)])
+    except ProgramError as exc:
+        return {"error": str(exc), "frames": [f.rgba for f in g.frames]}
+    finally:
+        for h in [w.handle for w in g.windows.values()]:
+            backend.close(h)
+    return {"error": None, "frames": [f.rgba for f in g.frames]}
+
+
+def run(path, args=(), *, frames=60, size=None, events=None, timeout=600.0) -> dict:
+    """``{"error": None or the one-line message, "frames": [(h, w, 4) uint8, bottom row
+    first]}`` of the program at ``path`` on Mesa."""
+    return mesa.call(_run_in_worker, str(path), tuple(args), int(frames), size, events,
+                     timeout=timeout)
