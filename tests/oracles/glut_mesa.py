@@ -79,7 +79,7 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
     modules = {m: ns for m in ("OpenGL.GLUT", "OpenGL.GLUT.freeglut", "OpenGL.GLUT.special",
                                "OpenGL.GLUT.fonts")}
     try:
-        execute(path, args, modules, prefixes=("OpenGL.GLUT",))
+        execute(path, args, modules, prefixes=("OpenGL.GLUT",), clock=lambda: g.tick * g.dt)
         if not g.frames and g.windows:
             g._capture(g.windows[min(g.windows)])
     except ProgramError as exc:

@@ -31,7 +31,8 @@ import numpy as np
 
 __all__ = ["ProgramError", "execute", "frames_to_images", "pyopengl_modules", "run_program"]
 
-_SHADER = re.compile(r"Shader|Program(?!matic)|Uniform|VertexAttrib|shaders\.|compileProgram")
+_SHADER = re.compile(r"Shader|Program(?!matic)|Uniform|VertexAttrib|shaders\.|compileProgram|"
+                     r"^GL_\w*(SHADER|PROGRAM|UNIFORM|GLSL)")
 SHADER_MESSAGE = ("GLSL shaders are out of scope: shadelab.gl is OpenGL's fixed-function "
                   "pipeline")
 
@@ -261,13 +262,39 @@ def _message(exc) -> tuple:
     return f"{type(exc).__name__}: {text}", name
 
 
-def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",)):
+EPOCH = 1.7e9
+"""What the program's ``time.time()`` answers at the start of the simulated clock."""
+
+
+def simulated_time(seconds) -> types.ModuleType:
+    """A ``time`` module whose clocks read ``seconds()`` (the simulated clock) and whose
+    ``sleep`` returns at once; everything else is the real module's."""
+    import time as real
+    mod = types.ModuleType("time")
+    mod.__dict__.update({k: v for k, v in vars(real).items() if not k.startswith("__")})
+    mod.time = lambda: EPOCH + seconds()
+    mod.time_ns = lambda: int((EPOCH + seconds()) * 1e9)
+    for name in ("perf_counter", "monotonic", "process_time", "thread_time"):
+        setattr(mod, name, lambda: seconds())
+        setattr(mod, name + "_ns", lambda: int(seconds() * 1e9))
+    mod.sleep = lambda s: None
+    return mod
+
+
+def _where(filename) -> str:
+    rel = os.path.relpath(filename)
+    return filename if rel.startswith("..") else rel
+
+
+def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), clock=None):
     """Run the program at ``path`` as ``__main__`` with ``sys.argv = [path, *args]``, the
     modules under ``prefixes`` served from ``modules`` (see :func:`pyopengl_modules`).
 
     Returns normally when the program ends (``sys.exit(0)``, the end of the script, or the
     headless loop's end); raises :class:`ProgramError` (one line naming the program's
-    file:line) when it stops on anything else.
+    file:line) when it stops on anything else. ``clock``: a function giving simulated
+    seconds, which the program's ``import time`` then reads (:func:`simulated_time`), so
+    programs that animate by the wall clock give the same frames on every run.
     """
     from .glut.window import LeaveProgram
     path = os.path.abspath(os.fspath(path))
@@ -282,6 +309,9 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",)):
         parent, _, child = n.rpartition(".")
         if parent in sys.modules and not finder.handles(parent):
             parents[(parent, child)] = getattr(sys.modules[parent], child, None)
+    real_time = sys.modules.get("time")
+    if clock is not None:
+        sys.modules["time"] = simulated_time(clock)
     sys.meta_path.insert(0, finder)
     old_argv, old_path = sys.argv, list(sys.path)
     sys.argv = [path] + [str(a) for a in args]
@@ -300,11 +330,13 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",)):
         where = _program_frame(exc.__traceback__, path)
         msg, call = _message(exc)
         if where is not None:
-            loc = f"{os.path.relpath(where.filename)}:{where.lineno}"
+            loc = f"{_where(where.filename)}:{where.lineno}"
             raise ProgramError(f"{loc}: {msg}", where.filename, where.lineno, call) from exc
-        raise ProgramError(f"{os.path.relpath(path)}: {msg}", path, None, call) from exc
+        raise ProgramError(f"{_where(path)}: {msg}", path, None, call) from exc
     finally:
         sys.meta_path.remove(finder)
+        if real_time is not None:
+            sys.modules["time"] = real_time
         for n in [n for n in sys.modules if finder.handles(n)]:
             del sys.modules[n]
         sys.modules.update(saved)
@@ -369,7 +401,7 @@ def run_program(path, args=(), *, frames: int = 60, size=None, events=None,
                   exit_at_end=True)
     prev = glut.use(g)
     try:
-        execute(path, args, pyopengl_modules())
+        execute(path, args, pyopengl_modules(), clock=lambda: g.tick * g.dt)
         if not g.frames and g.windows:
             g._capture(g.windows[min(g.windows)])    # no loop ran: what the program drew
     finally:

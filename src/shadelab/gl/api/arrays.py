@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from ..constants import (GL_BYTE, GL_COLOR_ARRAY, GL_DOUBLE, GL_EDGE_FLAG_ARRAY, GL_FLOAT,
@@ -59,8 +61,21 @@ def _pointer(ctx, which, size, type_, stride, pointer, sizes, types):
     if ctx.array_buffer:
         a.data = _offset(pointer)
     else:
-        a.data = pointer if isinstance(pointer, np.ndarray) else np.asarray(pointer,
-                                                                          DTYPES[int(type_)])
+        a.data = client_data(pointer, DTYPES[int(type_)])
+
+
+def client_data(data, dtype):
+    """Array data as PyOpenGL takes it: a NumPy array of another dtype or a list is
+    converted to ``dtype`` by value; bytes, bytearray, memoryview, array.array and ctypes
+    arrays are memory, read as ``dtype``."""
+    if isinstance(data, np.ndarray):
+        return data if data.dtype == dtype else data.astype(dtype)
+    if isinstance(data, (bytes, bytearray, memoryview)) or hasattr(data, "buffer_info") or \
+            isinstance(data, ctypes.Array):
+        raw = np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
+        n = raw.size // np.dtype(dtype).itemsize
+        return raw[:n * np.dtype(dtype).itemsize].view(dtype)
+    return np.asarray(data, dtype)
 
 
 def _offset(p):
@@ -202,7 +217,7 @@ def glDrawElements(ctx, mode, count, type, indices):
         off = _offset(indices)
         idx = np.frombuffer(raw[off:off + count * np.dtype(dt).itemsize].tobytes(), dt)
     else:
-        idx = np.asarray(indices).reshape(-1)
+        idx = client_data(indices, dt).reshape(-1)
         if idx.dtype != dt:
             idx = idx.astype(dt)
         idx = idx[:count]
