@@ -617,7 +617,6 @@ class Glut:
             K.GLUT_INIT_WINDOW_WIDTH: self.init_size[0],
             K.GLUT_INIT_WINDOW_HEIGHT: self.init_size[1],
             K.GLUT_INIT_DISPLAY_MODE: self.init_mode, K.GLUT_DISPLAY_MODE_POSSIBLE: 1,
-            K.GLUT_WINDOW_COUNT: len(self.windows),
             K.GLUT_MENU_NUM_ITEMS: len(self.menus[self.current_menu].entries)
             if self.current_menu in self.menus else 0,
             K.GLUT_WINDOW_NUM_SAMPLES: 0, K.GLUT_WINDOW_STEREO: 0,
