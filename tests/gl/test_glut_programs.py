@@ -15,7 +15,6 @@ import pytest
 
 import shadelab.gl as G
 from shadelab.gl.run import ProgramError
-from tests.oracles import mesa
 
 HERE = pathlib.Path(__file__).resolve().parent / "programs"
 SIZE = (160, 120)

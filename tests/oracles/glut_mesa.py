@@ -67,9 +67,10 @@ class _MesaBackend:
 
 def _run_in_worker(gl_ns, path, args, frames, size, events):
     """In the worker (through :func:`mesa.call`): the frames, or the ProgramError line."""
+    import sys
+
     from shadelab.gl.glut import Glut, constants
     from shadelab.gl.run import ProgramError, execute
-    import sys
     W = sys.modules["__main__"]          # the worker runs as __main__: its GL is imported there
     backend = _MesaBackend(W)
     g = Glut(backend, frames=frames, size=size, events=events, exit_at_end=True)

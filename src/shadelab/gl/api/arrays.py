@@ -7,11 +7,26 @@ import ctypes
 
 import numpy as np
 
-from ..constants import (GL_BYTE, GL_COLOR_ARRAY, GL_DOUBLE, GL_EDGE_FLAG_ARRAY, GL_FLOAT,
-                         GL_INDEX_ARRAY, GL_INT, GL_INVALID_ENUM, GL_INVALID_OPERATION,
-                         GL_INVALID_VALUE, GL_NORMAL_ARRAY, GL_QUADS, GL_SHORT,
-                         GL_TEXTURE_COORD_ARRAY, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT,
-                         GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
+from ..constants import (
+    GL_BYTE,
+    GL_COLOR_ARRAY,
+    GL_DOUBLE,
+    GL_EDGE_FLAG_ARRAY,
+    GL_FLOAT,
+    GL_INDEX_ARRAY,
+    GL_INT,
+    GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
+    GL_INVALID_VALUE,
+    GL_NORMAL_ARRAY,
+    GL_QUADS,
+    GL_SHORT,
+    GL_TEXTURE_COORD_ARRAY,
+    GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_INT,
+    GL_UNSIGNED_SHORT,
+    GL_VERTEX_ARRAY,
+)
 from ..context import GLError, Prim
 from ..geometry import TRIANGLE_MODES, decompose
 from .calls import current, gl
@@ -106,10 +121,10 @@ def glColorPointer(ctx, size, type, stride, pointer):
              tuple(DTYPES))
 
 
-glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
                                              np.asarray(p, np.float32))
-glNormalPointerf = lambda p: glNormalPointer(GL_FLOAT, 0, np.asarray(p, np.float32))  # noqa: E731
-glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+glNormalPointerf = lambda p: glNormalPointer(GL_FLOAT, 0, np.asarray(p, np.float32))
+glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
                                            np.asarray(p, np.float32))
 
 

@@ -16,8 +16,17 @@ import ctypes
 
 import numpy as np
 
-from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_QUADS, GL_SHORT,
-                         GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..constants import (
+    GL_BYTE,
+    GL_DOUBLE,
+    GL_FLOAT,
+    GL_INT,
+    GL_QUADS,
+    GL_SHORT,
+    GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_INT,
+    GL_UNSIGNED_SHORT,
+)
 from . import arrays, immediate, lighting, materials, matrices
 
 __all__ = ["GLbitfield", "GLboolean", "GLbyte", "GLchar", "GLclampd", "GLclampf", "GLdouble",
@@ -144,7 +153,7 @@ def _make_rect(suffix, cast):
 for _s, _cast in (("d", float), ("f", lambda v: float(np.float32(v))), ("i", int),
                   ("s", lambda v: int(np.int16(v)))):
     globals()[f"glRect{_s}"], globals()[f"glRect{_s}v"] = _make_rect(_s, _cast)
-    __all__ += [f"glRect{_s}", f"glRect{_s}v"]
+    __all__ += [f"glRect{_s}", f"glRect{_s}v"]  # noqa: PLE0604
 
 
 def _typed_pointer(name, base, gltype, dtype, with_size):

@@ -26,8 +26,8 @@ keeps the frames (see :mod:`shadelab.gl.glut.window`)::
 from __future__ import annotations
 
 from . import constants as _constants
-from .constants import *  # noqa: F401,F403
-from .window import FUNCTIONS, Frame, Glut, LeaveProgram, parse_events
+from .constants import *
+from .window import FUNCTIONS, Frame, Glut, LeaveProgram, parse_events  # noqa: F401
 
 __all__ = list(_constants.__all__) + list(FUNCTIONS)
 

@@ -27,8 +27,8 @@ class ShadelabBackend:
 
     def __init__(self):
         self.gl = _GL()
-        from ..api import quadrics
         from .. import unsupported
+        from ..api import quadrics
         self.shapes = {n: getattr(quadrics, n) for n in quadrics.__all__ if n.startswith("glut")}
         self.shapes.update((n, getattr(unsupported, n)) for n in unsupported.__all__
                            if n.startswith(("glutWire", "glutSolid")))

@@ -39,7 +39,7 @@ import numpy as np
 
 from . import constants as K
 
-__all__ = ["Frame", "Glut", "LeaveProgram", "parse_events", "FUNCTIONS"]
+__all__ = ["FUNCTIONS", "Frame", "Glut", "LeaveProgram", "parse_events"]
 
 
 class LeaveProgram(Exception):
