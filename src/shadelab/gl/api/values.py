@@ -30,8 +30,15 @@ def float_to_int_color(v):
 
 
 def vec_len(pname, values, n):
-    """``values`` as a flat float64 array of at least ``n`` numbers (ValueError otherwise)."""
+    """``values`` as a flat float64 array of at least ``n`` numbers (ValueError otherwise).
+
+    Three values for a 4-vector are padded with 0: PyOpenGL passes the three and the
+    driver reads a fourth past them, which Mesa reads as 0 (``[1, 2, 3]`` as a light
+    position is directional), as real programs that pass colours as RGB rely on.
+    """
     a = np.asarray(values, np.float64).reshape(-1)
+    if n == 4 and a.size == 3:
+        a = np.append(a, 0.0)
     if a.size < n:
         raise ValueError(f"expected {n} values for pname {pname:#x}, got {a.size}")
     return a
