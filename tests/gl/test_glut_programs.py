@@ -22,14 +22,19 @@ FRAMES = 5
 
 RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook_hello",
         "redbook_smooth", "redbook_double", "redbook_fog", "redbook_scene", "redbook_teapots",
-        "glut_gears", "tom_cone", "proesch_colorCube", "proesch_simpleQuad",
+        "glut_gears", "glut_glutplane", "tom/cone", "tom/checker", "tom/conechecker",
+        "tom/conesave", "tom/text", "proesch_colorCube", "proesch_simpleQuad",
         "proesch_simpleAnimation"]
 # below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
 # interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
 KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"redbook_cube": ("glutWireCube", 75), "redbook_movelight": ("glutWireCube", 105),
-         "glut_shader_test": ("GL_VERTEX_SHADER", 49)}
+         "glut_shader_test": ("GL_VERTEX_SHADER", 49),
+         "glut_gluttimerfunc_testCase": ("glRasterPos2f", 65),
+         "glut_molehill": ("gluNewNurbsRenderer", 66)}
+# program -> the events.toml its run scripts
+EVENTS = {"glut_glutplane": HERE / "glutplane_events.toml"}
 
 
 def agreement(ours, theirs):
@@ -54,8 +59,9 @@ def test_programs_are_unmodified():
 def test_program_matches_mesa(name):
     from tests.oracles import glut_mesa
     path = HERE / f"{name}.py"
-    images = G.run_program(path, frames=FRAMES, size=SIZE)
-    ref = glut_mesa.run(path, frames=FRAMES, size=SIZE)
+    events = EVENTS.get(name)
+    images = G.run_program(path, frames=FRAMES, size=SIZE, events=events)
+    ref = glut_mesa.run(path, frames=FRAMES, size=SIZE, events=events)
     assert ref["error"] is None, ref["error"]
     assert len(images) == len(ref["frames"]) >= 1
     ours = [im.info["rgba"][::-1] for im in images]          # bottom row first, as Mesa reads
@@ -71,7 +77,7 @@ def test_program_beyond_scope_fails_with_one_line(name):
         G.run_program(path, frames=2, size=SIZE)
     msg = str(info.value)
     assert "\n" not in msg
-    assert re.match(rf"^.*{name}\.py:{line}: {call}: ", msg), msg
+    assert re.match(rf"^.*{name.split('/')[-1]}\.py:{line}: {call}: ", msg), msg
     assert info.value.line == line
     if "shader" in name:
         assert "GLSL shaders are out of scope" in msg

@@ -113,6 +113,8 @@ def pyopengl_modules(glut_ns: dict | None = None) -> dict:
     GLU["GLUquadric"] = gl.GLUquadric
     GLU["GLUquadricObj"] = gl.GLUquadric
     GLU["GLUerror"] = _ErrorModule.GLUError
+    GLU.update(GLU_VERSION_1_1=1, GLU_VERSION_1_2=1, GLU_VERSION_1_3=1, GLU_TRUE=1, GLU_FALSE=0,
+               GLU_VERSION=100800, GLU_EXTENSIONS=100801)     # libGLU's, as PyOpenGL has them
     if glut_ns is None:
         glut_ns = {n: getattr(gl, n) for n in names if n.startswith(("glut", "GLUT_"))}
     GLUT = dict(glut_ns)
@@ -292,7 +294,9 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
 
     Returns normally when the program ends (``sys.exit(0)``, the end of the script, or the
     headless loop's end); raises :class:`ProgramError` (one line naming the program's
-    file:line) when it stops on anything else. ``clock``: a function giving simulated
+    file:line) when it stops on anything else. Python's ``random`` is seeded with 0 for
+    the run (and its state restored after), and the modules imported from the program's
+    folder are forgotten after it, so a second run starts afresh. ``clock``: a function giving simulated
     seconds, which the program's ``import time`` then reads (:func:`simulated_time`), so
     programs that animate by the wall clock give the same frames on every run.
     """
@@ -309,6 +313,10 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
         parent, _, child = n.rpartition(".")
         if parent in sys.modules and not finder.handles(parent):
             parents[(parent, child)] = getattr(sys.modules[parent], child, None)
+    import random
+    random_state = random.getstate()
+    random.seed(0)                  # programs that draw random scenes repeat them
+    before = set(sys.modules)
     real_time = sys.modules.get("time")
     if clock is not None:
         sys.modules["time"] = simulated_time(clock)
@@ -335,6 +343,12 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
         raise ProgramError(f"{_where(path)}: {msg}", path, None, call) from exc
     finally:
         sys.meta_path.remove(finder)
+        random.setstate(random_state)
+        folder = os.path.dirname(path) + os.sep
+        for n in set(sys.modules) - before:      # the program's own modules hold its GL
+            f = getattr(sys.modules[n], "__file__", None) or ""
+            if os.path.abspath(f).startswith(folder):
+                del sys.modules[n]
         if real_time is not None:
             sys.modules["time"] = real_time
         for n in [n for n in sys.modules if finder.handles(n)]:

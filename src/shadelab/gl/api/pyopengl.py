@@ -34,7 +34,7 @@ __all__ = ["GLbitfield", "GLboolean", "GLbyte", "GLchar", "GLclampd", "GLclampf"
            "GLfloat_3", "GLfloat_4", "GLhandle", "GLint", "GLint64", "GLintptr", "GLshort",
            "GLsizei", "GLsizeiptr", "GLubyte", "GLubyte_3", "GLuint", "GLuint64", "GLulong",
            "GLushort", "GLvoid", "GLvoidp", "as_8_bit", "buffer_offset",
-           "glColor", "glLight", "glMaterial", "glNormal", "glRotate", "glScale", "glTexCoord",
+           "glColor", "glLight", "glMaterial", "glNormal", "glRasterPos", "glRotate", "glScale", "glTexCoord",
            "glTranslate", "glVertex"]
 
 # the ctypes types PyOpenGL names (OpenGL.constants / OpenGL.raw.GL._types)
@@ -117,6 +117,19 @@ def glVertex(*args):
     if len(args) not in (2, 3, 4):
         raise ValueError(f"glVertex: expected 2, 3 or 4 coordinates, got {len(args)}")
     return getattr(immediate, f"glVertex{len(args)}d")(*args)
+
+
+def glRasterPos(*args):
+    """Two, three or four numbers, or one sequence: glRasterPos{2,3,4}d(v)."""
+    from .. import api, unsupported
+    v = _values(args[0]) if len(args) == 1 else np.asarray(args, np.float64)
+    if v.size not in (2, 3, 4):
+        raise ValueError(f"glRasterPos: expected 2, 3 or 4 coordinates, got {v.size}")
+    for name in (f"glRasterPos{v.size}d", f"glRasterPos{v.size}f"):
+        fn = getattr(api, name, None) or getattr(unsupported, name, None)
+        if fn is not None:
+            return fn(*v.tolist())
+    raise NotImplementedError(f"glRasterPos{v.size}f: raster positions are not supported")
 
 
 def glMaterial(face, pname, *args):
