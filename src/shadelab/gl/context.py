@@ -45,8 +45,8 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
                         GL_INVALID_ENUM, GL_LIGHT0, GL_LIGHTING, GL_LINEAR,
                         GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_LOGIC_OP_MODE,
                         GL_MAP1_COLOR_4, GL_MAP1_VERTEX_3, GL_MAP2_COLOR_4, GL_MAP2_VERTEX_3,
-                        GL_MODELVIEW, GL_MULTISAMPLE, GL_NORMALIZE, GL_NORMAL_ARRAY, GL_NO_ERROR,
-                        GL_PHONG_WIN, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL,
+                        GL_MODELVIEW, GL_MULTISAMPLE, GL_NONE, GL_NORMALIZE, GL_NORMAL_ARRAY,
+                        GL_NO_ERROR, GL_PHONG_WIN, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL,
                         GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH,
                         GL_POLYGON_STIPPLE, GL_PROGRAM_POINT_SIZE, GL_PROJECTION, GL_QUADS,
                         GL_RESCALE_NORMAL, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SCISSOR_TEST,
@@ -335,9 +335,17 @@ class Context:
     lists, compiling, list_depth, list_base
         Display lists by name; (name, mode, DisplayList) while glNewList
         compiles one, else None; the glCallList nesting depth; glListBase's base.
+    depth_bits : int
+        24, or 0 for a framebuffer without a depth buffer (the depth test then
+        always passes and nothing writes depth, OpenGL 2.1 section 4.1.5).
+    double_buffer, color_buffers, draw_buffer, read_buffer
+        Whether there is a back buffer; ``{GL_FRONT: (color, alpha)[, GL_BACK: ...]}``;
+        the ``glDrawBuffer``/``glReadBuffer`` choices (GL_BACK when double-buffered,
+        else GL_FRONT). ``color``/``alpha`` are the buffer drawn into.
     """
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, *, depth_bits: int = 24,
+                 double_buffer: bool = False):
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_VIEWPORT_DIMS and 1 <= height <= MAX_VIEWPORT_DIMS):
             raise ValueError(f"Context: width and height must be 1..{MAX_VIEWPORT_DIMS}, "
@@ -345,9 +353,13 @@ class Context:
         self.width, self.height = width, height
         from .shapes import reset_teapot
         reset_teapot()
-        self.color = np.zeros((height, width, 3), f32)
-        self.alpha = np.zeros((height, width), f32)
-        self.vis = VisBuffer(width, height)
+        if depth_bits not in (0, 24):
+            raise ValueError(f"Context: depth_bits must be 0 or 24, got {depth_bits}")
+        self.depth_bits = int(depth_bits)
+        self.double_buffer = bool(double_buffer)
+        self.draw_buffer = self.read_buffer = GL_BACK if double_buffer else GL_FRONT
+        self.draw_target = self.draw_buffer          # the key of color_buffers drawn into
+        self._make_buffers(width, height)
         self.next_tri_id = 0
         self.error = GL_NO_ERROR
         self.enabled = {c: False for c in _DRAW_CAPS + _VERTEX_CAPS}
@@ -387,6 +399,39 @@ class Context:
         self._last_normal = None                          # set inside the current glBegin/glEnd
         self._last_color = None
         self.make_current()
+
+    # -- framebuffer ------------------------------------------------------------------
+    def _make_buffers(self, width, height):
+        self.color_buffers = {b: (np.zeros((height, width, 3), f32), np.zeros((height, width), f32))
+                              for b in ((GL_FRONT, GL_BACK) if self.double_buffer else (GL_FRONT,))}
+        self.vis = VisBuffer(width, height)
+        if self.draw_target == GL_NONE:
+            self.color_buffers[GL_NONE] = (np.zeros((height, width, 3), f32),
+                                           np.zeros((height, width), f32))
+        self.color, self.alpha = self.color_buffers[self.draw_target]
+
+    def select_draw_buffer(self, buffer):
+        """Draw into ``buffer`` (GL_FRONT, GL_BACK, or GL_NONE: a scratch buffer nobody reads)."""
+        self._flush()
+        if buffer not in self.color_buffers:
+            h, w = self.vis.depth.shape
+            self.color_buffers[GL_NONE] = (np.zeros((h, w, 3), f32), np.zeros((h, w), f32))
+        self.color, self.alpha = self.color_buffers[buffer]
+        self.draw_buffer = self.draw_target = buffer
+
+    def swap_buffers(self):
+        """Draw what is pending and copy the back buffer to the front (a swap whose back
+        buffer keeps its content, as Mesa's)."""
+        self._flush()
+        if self.double_buffer:
+            for dst, src in zip(self.color_buffers[GL_FRONT], self.color_buffers[GL_BACK]):
+                dst[...] = src
+
+    def resize(self, width, height):
+        """New (cleared) buffers of another size; the state, viewport included, stays."""
+        self._flush()
+        self.width, self.height = int(width), int(height)
+        self._make_buffers(self.width, self.height)
 
     # -- context management -------------------------------------------------------
     def make_current(self):
@@ -800,9 +845,9 @@ class Context:
         st.depth_range = self.rs.depth_range
         st.cull = _CULL[self.rs.cull_face_mode] if en[GL_CULL_FACE] else CULL_NONE
         st.ccw_front = self.rs.front_face == GL_CCW
-        st.depth_test = bool(en[GL_DEPTH_TEST])
+        st.depth_test = bool(en[GL_DEPTH_TEST]) and self.depth_bits > 0
         st.depth_func = int(self.rs.depth_func) - 0x0200
-        st.depth_write = bool(en[GL_DEPTH_TEST]) and bool(self.rs.depth_mask)
+        st.depth_write = st.depth_test and bool(self.rs.depth_mask)
         st.scissor = self.rs.scissor if en[GL_SCISSOR_TEST] else None
         return st
 

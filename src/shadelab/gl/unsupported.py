@@ -16,7 +16,7 @@ _WHY = {
         gluBuild2DMipmaps gluBuild1DMipmaps gluScaleImage glActiveTexture glClientActiveTexture
         glMultiTexCoord2f""",
     "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
-        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv glReadBuffer glDrawBuffer
+        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv
         glAccum glClearAccum""",
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",

@@ -5,12 +5,16 @@ from __future__ import annotations
 import numpy as np
 
 from ...jit import kernel
-from ..constants import (GL_ACCUM_BUFFER_BIT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT,
-                         GL_INVALID_VALUE, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT)
+from ..constants import (GL_ACCUM_BUFFER_BIT, GL_AUX0, GL_AUX1, GL_AUX2, GL_AUX3, GL_BACK,
+                         GL_BACK_LEFT, GL_BACK_RIGHT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT,
+                         GL_FRONT, GL_FRONT_AND_BACK, GL_FRONT_LEFT, GL_FRONT_RIGHT,
+                         GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LEFT, GL_NONE,
+                         GL_RIGHT, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT)
 from ..context import GLError
 from .calls import gl
 
-__all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glFinish", "glFlush"]
+__all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glDrawBuffer", "glFinish",
+           "glFlush", "glReadBuffer"]
 
 f32 = np.float32
 
@@ -74,3 +78,49 @@ def glFinish(ctx):
 def glFlush(ctx):
     ctx.bump()
     ctx.flush()
+
+
+# the colour buffers each glDrawBuffer/glReadBuffer name selects on a mono window
+# (OpenGL 2.1 table 4.4); RIGHT and AUX buffers never exist here
+_SELECTS = {GL_NONE: (), GL_FRONT_LEFT: (GL_FRONT,), GL_FRONT: (GL_FRONT,), GL_LEFT:
+            (GL_FRONT, GL_BACK), GL_BACK_LEFT: (GL_BACK,), GL_BACK: (GL_BACK,),
+            GL_FRONT_AND_BACK: (GL_FRONT, GL_BACK), GL_FRONT_RIGHT: (), GL_BACK_RIGHT: (),
+            GL_RIGHT: (), GL_AUX0: (), GL_AUX1: (), GL_AUX2: (), GL_AUX3: ()}
+
+
+def _buffers(ctx, mode):
+    """The existing buffers ``mode`` selects; GL_INVALID_ENUM for a name that is not a
+    colour buffer, GL_INVALID_OPERATION when none of those it names exists."""
+    mode = int(mode)
+    if mode not in _SELECTS:
+        raise GLError(GL_INVALID_ENUM)
+    found = tuple(b for b in _SELECTS[mode] if b in ctx.color_buffers)
+    if mode != GL_NONE and not found:
+        raise GLError(GL_INVALID_OPERATION)
+    return mode, found
+
+
+@gl(flush=True)
+def glDrawBuffer(ctx, mode):
+    """The colour buffer drawing and glClear write: GL_BACK (a double-buffered window's
+    default), GL_FRONT (the default otherwise, and what ``glutSwapBuffers`` shows) or
+    GL_NONE. A buffer the framebuffer lacks (GL_BACK of a single-buffered one, RIGHT,
+    AUX) is GL_INVALID_OPERATION."""
+    mode, found = _buffers(ctx, mode)
+    if len(found) > 1:
+        raise NotImplementedError("glDrawBuffer: drawing into the front and the back buffer "
+                                  "at once (GL_FRONT_AND_BACK, GL_LEFT) is not supported")
+    ctx.select_draw_buffer(found[0] if found else GL_NONE)
+    ctx.draw_buffer = mode          # as glGet(GL_DRAW_BUFFER) answers it
+
+
+@gl()
+def glReadBuffer(ctx, mode):
+    """The colour buffer glReadPixels reads: GL_FRONT (also GL_FRONT_LEFT, GL_LEFT) or GL_BACK
+    (GL_BACK_LEFT). GL_NONE and GL_FRONT_AND_BACK are GL_INVALID_ENUM (OpenGL 2.1 section
+    4.3.2; Mesa, following later versions, accepts them)."""
+    mode = int(mode)
+    if mode in (GL_NONE, GL_FRONT_AND_BACK):
+        raise GLError(GL_INVALID_ENUM)
+    _buffers(ctx, GL_FRONT if mode == GL_LEFT else mode)
+    ctx.read_buffer = mode

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_ALPHA, GL_BGR, GL_BGRA, GL_BLUE, GL_DEPTH_COMPONENT, GL_FLOAT,
-                         GL_GREEN, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_LUMINANCE,
-                         GL_LUMINANCE_ALPHA, GL_RED, GL_RGB, GL_RGBA, GL_UNSIGNED_BYTE)
+from ..constants import (GL_ALPHA, GL_BACK, GL_BACK_LEFT, GL_BGR, GL_BGRA, GL_BLUE,
+                         GL_DEPTH_COMPONENT, GL_FLOAT, GL_FRONT, GL_GREEN, GL_INVALID_ENUM,
+                         GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                         GL_RED, GL_RGB, GL_RGBA, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE)
 from ..context import GLError
 from .calls import gl
 from .values import DTYPES
@@ -42,6 +43,10 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     x, y, width, height = int(x), int(y), int(width), int(height)
     if width < 0 or height < 0:
         raise GLError(GL_INVALID_VALUE)
+    if format == GL_STENCIL_INDEX and getattr(ctx, "stencil", None) is None:
+        raise GLError(GL_INVALID_OPERATION)      # no stencil buffer (section 4.3.2)
+    if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
+        raise GLError(GL_INVALID_OPERATION)      # no depth buffer
     if format not in _FORMATS:
         raise GLError(GL_INVALID_ENUM)
     if type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
@@ -63,8 +68,11 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
             img = np.rint(np.clip(d, 0, 1) * 255).astype(np.uint8)
         img = np.where(inside, img, 0)[..., None]
     else:
-        rgb = ctx.color[np.ix_(ys, xs)]
-        a = ctx.alpha[np.ix_(ys, xs)]
+        # the glReadBuffer choice: the front or the back buffer
+        color, alpha = ctx.color_buffers[GL_BACK if ctx.read_buffer in (GL_BACK, GL_BACK_LEFT)
+                                         else GL_FRONT]
+        rgb = color[np.ix_(ys, xs)]
+        a = alpha[np.ix_(ys, xs)]
         rgba = np.concatenate([rgb, a[..., None]], -1)
         if type == GL_UNSIGNED_BYTE:
             rgba = _to_unorm8(rgba)

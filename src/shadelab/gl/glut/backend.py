@@ -1,12 +1,14 @@
 """The :mod:`shadelab.gl` back end of the headless GLUT: a :class:`~shadelab.gl.Context` per
-window."""
+window, with the depth and back buffers its display mode asks for."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ...raster.kernels import VisBuffer
+from ...image import to_uint8
+from ..constants import GL_FRONT
 from ..context import Context
+from . import constants as K
 
 __all__ = ["ShadelabBackend"]
 
@@ -17,13 +19,14 @@ class _GL:
 
     def __getattr__(self, name):
         from .. import api, unsupported
-        fn = getattr(api, name, None) or getattr(unsupported, name)
-        return fn
+        return getattr(api, name, None) or getattr(unsupported, name)
 
 
 class ShadelabBackend:
-    """Windows as shadelab.gl contexts (RGBA8 colour, 24-bit depth whatever the display
-    mode asks: a context has no other framebuffer)."""
+    """Windows as shadelab.gl contexts: RGBA8 colour; a 24-bit depth buffer with
+    GLUT_DEPTH, none without (the depth test then always passes, as on a window without
+    one); a back buffer with GLUT_DOUBLE. Stencil, accumulation and multisample buffers
+    are not made (``glutGet`` still answers what the mode asked)."""
 
     def __init__(self):
         self.gl = _GL()
@@ -34,36 +37,28 @@ class ShadelabBackend:
                            if n.startswith(("glutWire", "glutSolid")))
 
     def open(self, width, height, mode):
-        return Context(width, height)      # made current
+        return Context(width, height, depth_bits=24 if mode & K.GLUT_DEPTH else 0,
+                       double_buffer=bool(mode & K.GLUT_DOUBLE))      # made current
 
     def make_current(self, ctx):
         ctx.make_current()
 
     def resize(self, ctx, width, height):
         """A resized window keeps its GL state; its buffers are new (and cleared)."""
-        ctx.flush()
-        ctx.width, ctx.height = int(width), int(height)
-        ctx.color = np.zeros((height, width, 3), np.float32)
-        ctx.alpha = np.zeros((height, width), np.float32)
-        ctx.vis = VisBuffer(width, height)
+        ctx.resize(width, height)
+
+    def swap(self, ctx):
+        ctx.swap_buffers()
 
     def read(self, ctx):
-        """(rgba, depth): (h, w, 4) uint8 and (h, w) float32, bottom row first."""
-        from ..api.pixels import glReadPixels
-        from ..constants import GL_DEPTH_COMPONENT, GL_FLOAT, GL_RGBA, GL_UNSIGNED_BYTE
-        prev = None
-        from ..context import current_context
-        if current_context() is not ctx:
-            prev = current_context()
-            ctx.make_current()
-        try:
-            w, h = ctx.width, ctx.height
-            rgba = np.asarray(glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)).reshape(h, w, 4)
-            depth = np.asarray(glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT)).reshape(h, w)
-        finally:
-            if prev is not None:
-                prev.make_current()
-        return rgba.copy(), depth.copy()
+        """(rgba, depth) of the front buffer: (h, w, 4) uint8 and (h, w) float32, bottom
+        row first, converted as glReadPixels converts."""
+        ctx.flush()
+        color, alpha = ctx.color_buffers[GL_FRONT]
+        rgba = to_uint8(np.concatenate([color, alpha[..., None]], -1))
+        depth = ctx.vis.depth.astype(np.float32) if ctx.depth_bits else \
+            np.ones(color.shape[:2], np.float32)
+        return rgba, depth.copy()
 
     def close(self, ctx):
         ctx.flush()

@@ -8,9 +8,10 @@ tests, on Mesa through PyOpenGL. A back end provides:
 ``open(width, height, mode) -> handle``
     a framebuffer for a new window (``mode``: the ``GLUT_*`` display-mode
     bits), made current;
-``make_current(handle)``, ``resize(handle, width, height)``, ``close(handle)``;
+``make_current(handle)``, ``resize(handle, width, height)``, ``close(handle)``,
+and optionally ``swap(handle)`` (a double-buffered window's glutSwapBuffers);
 ``read(handle) -> (height, width, 4) uint8``
-    the colour buffer after ``glFinish``, bottom row first;
+    the (front) colour buffer after ``glFinish``, bottom row first;
 ``gl``
     an object with the GL functions GLUT itself calls (``glViewport``,
     ``glBitmap``, ``glPixelStorei``, ``glGetFloatv``, ``glBegin``/``glEnd``,
@@ -488,6 +489,9 @@ class Glut:
     def glutSwapBuffers(self):
         """Finish drawing and capture the frame (the front buffer becomes what was drawn)."""
         win = self.window()
+        swap = getattr(self.backend, "swap", None)
+        if swap is not None and win.mode & K.GLUT_DOUBLE:
+            swap(win.handle)
         self._capture(win)
 
     def glutIgnoreKeyRepeat(self, ignore):
