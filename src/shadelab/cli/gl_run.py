@@ -45,9 +45,9 @@ def add_parser(subparsers):
     return p
 
 
-def write_frames(images, out) -> list:
-    """Write ``images``: an animation (.gif/.mp4), the last frame (.png/.jpg...) or a folder
-    of ``frame_0000.png``...; returns the files written."""
+def write_frames(images, out, fps: float = 60.0) -> list:
+    """Write ``images``: an animation (.gif/.mp4, ``fps`` frames a second), the last frame
+    (.png/.jpg...) or a folder of ``frame_0000.png``...; returns the files written."""
     out = pathlib.Path(out)
     ext = out.suffix.lower()
     if not images:
@@ -56,13 +56,13 @@ def write_frames(images, out) -> list:
     if ext == ".gif":
         from PIL import Image as PILImage
         pics = [PILImage.fromarray(a, "RGB") for a in arrays]
-        pics[0].save(out, save_all=True, append_images=pics[1:], duration=max(round(1000 / 60), 1),
+        pics[0].save(out, save_all=True, append_images=pics[1:], duration=max(round(1000 / fps), 1),
                      loop=0)
         return [out]
     if ext == ".mp4":
         try:
             import imageio.v3 as iio
-            iio.imwrite(out, arrays, fps=60)
+            iio.imwrite(out, arrays, fps=fps)
         except Exception as e:           # pragma: no cover - needs imageio-ffmpeg
             raise ValueError(f"writing MP4 needs imageio with its ffmpeg plugin: {e}") from e
         return [out]
@@ -92,7 +92,7 @@ def run(args) -> int:
     except ProgramError as exc:
         print(f"shadelab gl-run: {exc}", file=sys.stderr)
         return 1
-    files = write_frames(images, out)
+    files = write_frames(images, out, args.fps)
     print(f"wrote {out} ({len(images)} frame{'s' if len(images) != 1 else ''}, "
           f"{images[0].width}x{images[0].height})")
     return 0 if files else 1

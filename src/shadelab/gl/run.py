@@ -94,6 +94,17 @@ def _shader_stub(name):
     return fn
 
 
+def _read_pixels_as_pyopengl(read, ubyte):
+    """glReadPixels as PyOpenGL's: GL_UNSIGNED_BYTE images come back as bytes
+    (its UNSIGNED_BYTE_IMAGES_AS_STRING), other types as arrays."""
+    def glReadPixels(x, y, width, height, format, type, array=None, outputType=None):
+        if type == ubyte and array is None and outputType is None:
+            outputType = bytes
+        return read(x, y, width, height, format, type, array, outputType)
+    glReadPixels.__doc__ = read.__doc__
+    return glReadPixels
+
+
 def pyopengl_modules(glut_ns: dict | None = None) -> dict:
     """``{module name: namespace dict}`` for the run: shadelab.gl's names split as PyOpenGL
     splits them (gl*/GL_* and the ctypes types in OpenGL.GL, glu*/GLU_* in OpenGL.GLU,
@@ -105,6 +116,7 @@ def pyopengl_modules(glut_ns: dict | None = None) -> dict:
           if (n.startswith("gl") and not n.startswith("glu")) or n.startswith("GL_")}
     GL.update((n, getattr(pyopengl, n)) for n in pyopengl.__all__)
     GL.update(_errors())
+    GL["glReadPixels"] = _read_pixels_as_pyopengl(gl.glReadPixels, gl.GL_UNSIGNED_BYTE)
     GL.update(long=int, unicode=str, bytes=bytes, integer_types=(int,), sizeof=ctypes.sizeof,
               c_int=ctypes.c_int, c_char_p=ctypes.c_char_p, size_t=ctypes.c_size_t,
               int32_t=ctypes.c_int32, int64_t=ctypes.c_int64, ctypes=ctypes)

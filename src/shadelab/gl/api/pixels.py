@@ -74,10 +74,9 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         rgb = color[np.ix_(ys, xs)]
         a = alpha[np.ix_(ys, xs)]
         rgba = np.concatenate([rgb, a[..., None]], -1)
-        if type == GL_UNSIGNED_BYTE:
-            rgba = _to_unorm8(rgba)
-        else:
-            rgba = np.clip(rgba, 0, 1).astype(f32)
+        rgba = _to_unorm8(rgba)
+        if type == GL_FLOAT:        # what an 8-bit framebuffer holds, as floats (k / 255)
+            rgba = rgba.astype(f32) / f32(255.0)
         rgba = np.where(inside[..., None], rgba, 0).astype(rgba.dtype)
         if format == GL_LUMINANCE or format == GL_LUMINANCE_ALPHA:
             lum = np.clip(rgba[..., :3].astype(np.float64).sum(-1) if type == GL_FLOAT else

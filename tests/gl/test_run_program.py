@@ -1,0 +1,138 @@
+"""run_program: what an unmodified program sees (argv, __main__, the OpenGL modules, the
+clock), its one-line errors, and extension modules drawn as on Mesa."""
+
+import json
+import sys
+import time
+
+import numpy as np
+import pytest
+
+import shadelab.gl as G
+from shadelab.gl.run import ProgramError
+
+PROBE = '''
+import sys, json, time
+import OpenGL
+OpenGL.ERROR_CHECKING = False
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+from OpenGL.constants import GLfloat
+from OpenGL.error import GLError, NullFunctionError
+from OpenGL._bytes import as_8_bit
+seen = {"argv": sys.argv[1:], "name": __name__, "times": [], "elapsed": []}
+def display():
+    glClearColor(0.5, 0.25, 1.0, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    seen["times"].append(time.time() - 1.7e9)
+    seen["elapsed"].append(glutGet(GLUT_ELAPSED_TIME))
+    data = glReadPixels(0, 0, 2, 1, GL_RGB, GL_UNSIGNED_BYTE)
+    seen["read"] = [type(data).__name__, list(data)]
+    glutSwapBuffers()
+    if len(seen["times"]) == 3:
+        json.dump(seen, open(sys.argv[1], "w"))
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE)
+glutCreateWindow(as_8_bit("probe"))
+glutDisplayFunc(display)
+glutIdleFunc(glutPostRedisplay)
+glutMainLoop()
+print("not reached: glutMainLoop does not return")
+'''
+
+
+def test_what_the_program_sees(tmp_path, capsys):
+    prog = tmp_path / "probe.py"
+    prog.write_text(PROBE)
+    out = tmp_path / "seen.json"
+    argv, real_time = list(sys.argv), sys.modules["time"]
+    frames = G.run_program(prog, [str(out), "--flag"], frames=3, size=(8, 4))
+    seen = json.loads(out.read_text())
+    assert seen["argv"] == [str(out), "--flag"] and seen["name"] == "__main__"
+    assert seen["elapsed"] == [0, 16, 33]
+    assert seen["times"] == pytest.approx([0.0, 1 / 60, 2 / 60], abs=1e-6)
+    assert seen["read"] == ["bytes", [128, 64, 255, 128, 64, 255]]
+    assert len(frames) == 3 and frames[0].color.shape == (4, 8, 3)
+    assert "not reached" not in capsys.readouterr().out
+    assert sys.argv == argv and sys.modules["time"] is real_time is time
+    assert "OpenGL.GLUT" not in sys.modules or "shadelab" not in str(
+        getattr(sys.modules["OpenGL.GLUT"], "glutInit", ""))
+
+
+ONE_LINERS = {
+    "from OpenGL.GL import *\nglIndexi(1)\n":
+        r"bad\.py:2: glIndexi: not provided by shadelab\.gl",
+    "import OpenGL.Tk\n": r"bad\.py:1: OpenGL\.Tk: not provided by shadelab\.gl",
+    "from OpenGL.GL.shaders import compileShader\ncompileShader('x', 1)\n":
+        r"bad\.py:2: OpenGL\.GL\.shaders\.compileShader: GLSL shaders are out of scope",
+    "from OpenGL.GL import *\nglCreateShader(GL_VERTEX_SHADER)\n":
+        r"bad\.py:2: GL_VERTEX_SHADER: GLSL shaders are out of scope",
+    "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nglutInit()\nglutCreateWindow('x')\n"
+    "glBegin(GL_LINES)\n": r"bad\.py:5: glBegin: points and lines",
+    "import OpenGL.GL as GL\nGL.glFancyThing()\n": r"bad\.py:2: glFancyThing: not provided",
+    "x = 1 / 0\n": r"bad\.py:1: ZeroDivisionError: division by zero",
+    "import sys\nsys.exit(3)\n": r"bad\.py: exited with status 3",
+}
+
+
+@pytest.mark.parametrize("src", list(ONE_LINERS))
+def test_one_line_errors(tmp_path, src):
+    prog = tmp_path / "bad.py"
+    prog.write_text(src)
+    with pytest.raises(ProgramError) as info:
+        G.run_program(prog, frames=1)
+    msg = str(info.value)
+    assert "\n" not in msg
+    import re
+    assert re.search(ONE_LINERS[src], msg), msg
+
+
+def test_hasattr_sees_missing_names(tmp_path):
+    prog = tmp_path / "probe.py"
+    out = tmp_path / "o.json"
+    prog.write_text("import sys, json\nimport OpenGL.GL as GL\n"
+                    "json.dump([hasattr(GL, 'glBegin'), hasattr(GL, 'glFancyThing')], "
+                    "open(sys.argv[1], 'w'))\n")
+    G.run_program(prog, [str(out)])
+    assert json.loads(out.read_text()) == [True, False]
+
+
+VBO = '''
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+from OpenGL.GL.ARB.vertex_buffer_object import *
+from OpenGL.GL.ARB.multitexture import *
+from OpenGL.GL.EXT.fog_coord import *
+import numpy
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    buf = glGenBuffersARB(1)
+    glBindBufferARB(GL_ARRAY_BUFFER_ARB, buf)
+    v = numpy.array([[-0.8, -0.8], [0.8, -0.6], [0.1, 0.9]], "f")
+    glBufferDataARB(GL_ARRAY_BUFFER_ARB, v.nbytes, v, GL_STATIC_DRAW_ARB)
+    glEnableClientState(GL_VERTEX_ARRAY)
+    glVertexPointer(2, GL_FLOAT, 0, None)
+    glColor3f(0.9, 0.6, 0.2)
+    glDrawArrays(GL_TRIANGLES, 0, 3)
+    glFlush()
+glutInit()
+glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE)
+glutInitWindowSize(32, 24)
+glutCreateWindow(b"vbo")
+assert glInitVertexBufferObjectARB()
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+@pytest.mark.mesa
+def test_extension_modules_draw_as_on_mesa(tmp_path):
+    from tests.oracles import glut_mesa
+    prog = tmp_path / "vbo.py"
+    prog.write_text(VBO)
+    ours = G.run_program(prog, frames=1)
+    ref = glut_mesa.run(prog, frames=1)
+    assert ref["error"] is None, ref["error"]
+    np.testing.assert_array_equal(ours[0].info["rgba"][::-1], ref["frames"][0])
+    assert (ref["frames"][0][..., 0] > 200).sum() > 100      # the triangle is there
