@@ -56,8 +56,8 @@ def write_frames(images, out, fps: float = 60.0) -> list:
     if ext == ".gif":
         from PIL import Image as PILImage
         pics = [PILImage.fromarray(a, "RGB") for a in arrays]
-        pics[0].save(out, save_all=True, append_images=pics[1:], duration=max(round(1000 / fps), 1),
-                     loop=0)
+        pics[0].save(out, save_all=True, append_images=pics[1:],
+                     duration=max(round(1000 / fps), 1), loop=0)
         return [out]
     if ext == ".mp4":
         try:
