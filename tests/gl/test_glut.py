@@ -210,3 +210,51 @@ def test_module_functions_drive_shadelab_contexts():
     gl.glutMainLoop()
     assert [int(f.rgba[0, 0, 0]) for f in glut.frames()] == [51, 102]
     assert glut.frames()[0].rgba.shape == (6, 8, 4)
+
+
+class _Recorder(_Null):
+    """Records the GL calls GLUT's text functions make."""
+
+    def __init__(self):
+        calls = self.calls = []
+
+        class gl:
+            def __getattr__(self, name):
+                return lambda *a: calls.append((name,) + a)
+        self.gl = gl()
+
+
+def test_bitmap_and_stroke_text_draw_as_freeglut():
+    b = _Recorder()
+    g = Glut(b)
+    g.glutBitmapCharacter(K.GLUT_BITMAP_8_BY_13, ord("A"))
+    store, bitmap = b.calls
+    assert store == ("glPixelStorei", 0x0CF5, 1)
+    name, w, h, xorig, yorig, xmove, ymove, bits = bitmap
+    # freeglut: glBitmap(width, font height, xorig, yorig, advance, 0, rows bottom first)
+    assert (name, w, h, xorig, yorig, xmove, ymove) == ("glBitmap", 8, 14, 0.0, 3.0, 8.0, 0.0)
+    assert bits.dtype == np.uint8 and bits.size == 14 and bits.any()
+    b.calls.clear()
+    g.glutStrokeCharacter(K.GLUT_STROKE_ROMAN, "L")
+    kinds = [c[0] for c in b.calls]
+    assert kinds.count("glBegin") == kinds.count("glEnd") == 2     # "L": two strokes
+    assert all(c[1] == 0x0003 for c in b.calls if c[0] == "glBegin")   # GL_LINE_STRIP
+    assert b.calls[-1][:2] == ("glTranslatef", pytest.approx(g.glutStrokeWidthf(
+        K.GLUT_STROKE_ROMAN, "L")))
+
+
+def test_frame_kernels_equal_their_references():
+    from shadelab.gl.glut import capture as F
+    rng = np.random.default_rng(7)
+    color = rng.uniform(-0.3, 1.3, (9, 13, 3)).astype(np.float32)
+    alpha = rng.uniform(-0.3, 1.3, (9, 13)).astype(np.float32)
+    color[0, 0] = [np.nan, np.inf, -np.inf]
+    k = np.arange(256, dtype=np.float32)
+    color[1, :, 0] = (k[:13] + 0.5) / 255        # exact ties round to even
+    rgba = F.capture_rgba8(color, alpha)
+    np.testing.assert_array_equal(rgba, F.capture_rgba8_reference(color, alpha))
+    assert rgba[0, 0, :3].tolist() == [0, 255, 0]
+    from shadelab.image import to_uint8
+    np.testing.assert_array_equal(rgba[..., :3], to_uint8(color))
+    np.testing.assert_array_equal(F.rgba8_to_color(rgba), F.rgba8_to_color_reference(rgba))
+    assert (to_uint8(F.rgba8_to_color(rgba)) == rgba[::-1, :, :3]).all()

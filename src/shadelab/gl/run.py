@@ -378,17 +378,17 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
 
 def frames_to_images(frames) -> list:
     """:class:`~shadelab.image.Image` per captured frame (top row first, colour in [0, 1]);
-    ``info`` holds ``window``, ``tick`` and ``time_ms``."""
+    ``info`` holds ``window``, ``tick``, ``time_ms`` and ``rgba`` ((H, W, 4) uint8, top row
+    first; depth and rgba are views of the captured frame)."""
     from ..image import Image
+    from .glut.capture import rgba8_to_color
     out = []
     for f in frames:
         rgba = f.rgba[::-1]
-        color = (rgba[..., :3].astype(np.float32) / np.float32(255.0))
-        depth = np.ones(rgba.shape[:2], np.float32) if f.depth is None else \
-            np.ascontiguousarray(f.depth[::-1], np.float32)
-        out.append(Image(np.ascontiguousarray(color), depth, None,
-                         {"window": f.window, "tick": f.tick, "time_ms": f.time_ms,
-                          "rgba": np.ascontiguousarray(rgba)}))
+        color = rgba8_to_color(f.rgba)
+        depth = np.ones(rgba.shape[:2], np.float32) if f.depth is None else f.depth[::-1]
+        out.append(Image(color, depth, None, {"window": f.window, "tick": f.tick,
+                                              "time_ms": f.time_ms, "rgba": rgba}))
     return out
 
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...image import to_uint8
 from ..constants import GL_FRONT
 from ..context import Context
 from . import constants as K
+from .capture import capture_rgba8
 
 __all__ = ["ShadelabBackend"]
 
@@ -55,7 +55,7 @@ class ShadelabBackend:
         row first, converted as glReadPixels converts."""
         ctx.flush()
         color, alpha = ctx.color_buffers[GL_FRONT]
-        rgba = to_uint8(np.concatenate([color, alpha[..., None]], -1))
+        rgba = capture_rgba8(color, alpha)
         depth = ctx.vis.depth.astype(np.float32) if ctx.depth_bits else \
             np.ones(color.shape[:2], np.float32)
         return rgba, depth.copy()
