@@ -136,3 +136,17 @@ def test_extension_modules_draw_as_on_mesa(tmp_path):
     assert ref["error"] is None, ref["error"]
     np.testing.assert_array_equal(ours[0].info["rgba"][::-1], ref["frames"][0])
     assert (ref["frames"][0][..., 0] > 200).sum() > 100      # the triangle is there
+
+
+def test_cli_passes_program_arguments(tmp_path, capsys):
+    from shadelab.cli import main
+    prog = tmp_path / "argv.py"
+    seen = tmp_path / "argv.json"
+    prog.write_text("import sys, json\nfrom OpenGL.GL import *\nfrom OpenGL.GLUT import *\n"
+                    f"json.dump(sys.argv[1:], open({str(seen)!r}, 'w'))\n"
+                    "glutInit(); glutCreateWindow(b'a')\nglutDisplayFunc(lambda: glFlush())\n"
+                    "glutMainLoop()\n")
+    assert main(["gl-run", str(prog), "a", "b", "-o", str(tmp_path / "a.png"), "--arg=-v",
+                 "--size", "8x8"]) == 0
+    assert json.loads(seen.read_text()) == ["a", "b", "-v"]
+    assert "wrote" in capsys.readouterr().out

@@ -4,7 +4,7 @@
 
     shadelab gl-run lesson5.py -o lesson5.gif --frames 60 --size 320x240
     shadelab gl-run teapots.py -o frames/
-    shadelab gl-run gears.py --events events.toml -o gears.gif -- --some-program-arg
+    shadelab gl-run gears.py input.dat --events events.toml -o gears.gif --arg=-v
 
 ``OpenGL.GL``, ``OpenGL.GLU``, ``OpenGL.GLUT`` and the other PyOpenGL modules
 the program imports are shadelab.gl's for the run (see ``docs/gl.md``), and
@@ -32,7 +32,9 @@ def add_parser(subparsers):
     p = subparsers.add_parser("gl-run", help="run an unmodified PyOpenGL GLUT program headless "
                               "and save its frames", description=__doc__.splitlines()[0])
     p.add_argument("program", help="the program (.py)")
-    p.add_argument("args", nargs="*", help="the program's own arguments (after --)")
+    p.add_argument("args", nargs="*", help="the program's own arguments (right after it)")
+    p.add_argument("--arg", action="append", default=[], metavar="ARG",
+                   help="one more program argument, e.g. --arg=-v for one that starts with -")
     p.add_argument("-o", "--output", default=None,
                    help="out.gif, out.mp4, out.png (the last frame) or a folder for PNG frames "
                         "(default: PROGRAM.gif)")
@@ -87,7 +89,7 @@ def run(args) -> int:
     if args.frames < 1:
         raise ValueError(f"--frames must be at least 1, got {args.frames}")
     try:
-        images = run_program(program, args.args, frames=args.frames, size=args.size,
+        images = run_program(program, args.args + args.arg, frames=args.frames, size=args.size,
                              events=args.events, dt=1.0 / args.fps)
     except ProgramError as exc:
         print(f"shadelab gl-run: {exc}", file=sys.stderr)
