@@ -258,3 +258,30 @@ def test_frame_kernels_equal_their_references():
     np.testing.assert_array_equal(rgba[..., :3], to_uint8(color))
     np.testing.assert_array_equal(F.rgba8_to_color(rgba), F.rgba8_to_color_reference(rgba))
     assert (to_uint8(F.rgba8_to_color(rgba)) == rgba[::-1, :, :3]).all()
+
+
+def test_text_names_the_glut_call_when_gl_lacks_what_it_needs():
+    class Lacking(_Null):
+        class gl:
+            def __getattr__(self, name):
+                def fn(*a):
+                    raise NotImplementedError(f"{name}: not here")
+                return fn
+        gl = gl()
+    g = Glut(Lacking())
+    with pytest.raises(NotImplementedError, match=r"^glutBitmapCharacter: draws with glPixel"):
+        g.glutBitmapCharacter(K.GLUT_BITMAP_8_BY_13, ord("a"))
+    with pytest.raises(NotImplementedError, match=r"^glutStrokeCharacter: draws with glBegin"):
+        g.glutStrokeCharacter(K.GLUT_STROKE_ROMAN, ord("a"))
+
+
+def test_a_program_driving_its_own_loop_is_stopped():
+    from shadelab.gl.glut.window import LeaveProgram
+    g = Glut(_Null(), frames=3, exit_at_end=True)
+    _window(g)
+    g.glutDisplayFunc(g.glutSwapBuffers)
+    g.glutIdleFunc(g.glutPostRedisplay)
+    with pytest.raises(LeaveProgram):
+        for _ in range(100):
+            g.glutMainLoopEvent()
+    assert len(g.frames) == 3

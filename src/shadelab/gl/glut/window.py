@@ -250,6 +250,22 @@ def _font(kind, handle):
         raise ValueError(f"not a GLUT {kind} font: {handle!r}") from None
 
 
+class _needs:
+    """Re-raise a NotImplementedError of the GL calls a GLUT function makes under the GLUT
+    function's name (the program called that one)."""
+
+    def __init__(self, name):
+        self.name = name
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if kind is not None and issubclass(kind, NotImplementedError):
+            raise NotImplementedError(f"{self.name}: draws with {exc}") from exc
+        return False
+
+
 def _char_code(c) -> int:
     if isinstance(c, (bytes, bytearray)):
         return c[0]
@@ -667,9 +683,10 @@ class Glut:
         if g is None:
             return
         gl = self.backend.gl
-        gl.glPixelStorei(0x0CF5, 1)      # GL_UNPACK_ALIGNMENT: freeglut's glyph rows are packed
-        bits = np.asarray(g[1], np.uint8)
-        gl.glBitmap(g[0], f["height"], f["xorig"], f["yorig"], float(g[0]), 0.0, bits)
+        with _needs("glutBitmapCharacter"):
+            gl.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT: freeglut's glyph rows are packed
+            bits = np.asarray(g[1], np.uint8)
+            gl.glBitmap(g[0], f["height"], f["xorig"], f["yorig"], float(g[0]), 0.0, bits)
 
     def glutBitmapString(self, font, string):
         """Draw a string; a newline goes back to the start column one line down."""
@@ -711,11 +728,12 @@ class Glut:
         if g is None:
             return
         gl = self.backend.gl
-        for strip in g[1]:
-            gl.glBegin(0x0003)           # GL_LINE_STRIP
-            for vx, vy in strip:
-                gl.glVertex2f(vx, vy)
-            gl.glEnd()
+        with _needs("glutStrokeCharacter"):
+            for strip in g[1]:
+                gl.glBegin(0x0003)       # GL_LINE_STRIP
+                for vx, vy in strip:
+                    gl.glVertex2f(vx, vy)
+                gl.glEnd()
         gl.glTranslatef(g[0], 0.0, 0.0)
 
     def glutStrokeString(self, font, string):
