@@ -75,6 +75,10 @@ def _gl():
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glutSolidTeapot(1.0)
         gl.glReadPixels(0, 0, 64, 64, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+    # what shadelab gl-run does at each glutSwapBuffers and with the frames it returns
+    from shadelab.gl.glut.capture import capture_rgba8, rgba8_to_color
+    ctx = gl.current_context()
+    rgba8_to_color(capture_rgba8(ctx.color, ctx.alpha))
 
 
 def _tutor():
