@@ -32,7 +32,9 @@ KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
 FAILS = {"redbook_cube": ("glutWireCube", 75), "redbook_movelight": ("glutWireCube", 105),
          "glut_shader_test": ("GL_VERTEX_SHADER", 49),
          "glut_gluttimerfunc_testCase": ("glRasterPos2f", 65),
-         "glut_molehill": ("gluNewNurbsRenderer", 66)}
+         "glut_molehill": ("gluNewNurbsRenderer", 66),
+         "tom/arraytest": ("glDrawArrays", 46), "tom/lorentz": ("glBegin", 41),
+         "da_dots": ("glDrawArrays", 59)}
 # program -> the events.toml its run scripts
 EVENTS = {"glut_glutplane": HERE / "glutplane_events.toml"}
 

@@ -150,3 +150,44 @@ def test_cli_passes_program_arguments(tmp_path, capsys):
                  "--size", "8x8"]) == 0
     assert json.loads(seen.read_text()) == ["a", "b", "-v"]
     assert "wrote" in capsys.readouterr().out
+
+
+SOLIDS = '''
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+def display():
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    for i, draw in enumerate([lambda: glutSolidSphere(0.4, 16, 8), lambda: glutSolidCube(0.6),
+                              lambda: glutSolidTorus(0.1, 0.3, 8, 16),
+                              lambda: glutSolidCone(0.3, 0.6, 12, 4),
+                              lambda: glutSolidCylinder(0.3, 0.6, 12, 3),
+                              lambda: glutSolidTeapot(0.3)]):
+        glPushMatrix()
+        glTranslatef(-1.0 + 1.0 * (i % 3), 0.5 - 1.0 * (i // 3), 0.0)
+        glRotatef(30, 1, 1, 0)
+        draw()
+        glPopMatrix()
+    glutSwapBuffers()
+glutInit()
+glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH)
+glutInitWindowSize(96, 64)
+glutCreateWindow(b"solids")
+glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glEnable(GL_DEPTH_TEST); glEnable(GL_NORMALIZE)
+glMatrixMode(GL_PROJECTION); glOrtho(-1.5, 1.5, -1, 1, -2, 2); glMatrixMode(GL_MODELVIEW)
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+@pytest.mark.mesa
+def test_every_glut_solid_as_on_mesa(tmp_path):
+    from tests.oracles import glut_mesa
+    from tests.gl.test_glut_programs import agreement
+    prog = tmp_path / "solids.py"
+    prog.write_text(SOLIDS)
+    ours = G.run_program(prog, frames=1)
+    ref = glut_mesa.run(prog, frames=1)
+    assert ref["error"] is None, ref["error"]
+    same, near = agreement([ours[0].info["rgba"][::-1]], ref["frames"])
+    assert same >= 0.995 and near >= 0.9995, (same, near)

@@ -24,6 +24,27 @@ class _MesaBackend:
         self.gl = W.GL
         ns = W._namespace(W._Phong())
         self.shapes = {n: getattr(ns, n) for n in dir(ns) if n.startswith("glutSolid")}
+        from shadelab.gl import shapes
+        self.shapes["glutSolidCylinder"] = lambda r, h, sl, st: self._emit(
+            shapes.glut_cylinder(r, h, sl, st))
+
+    def _emit(self, batches):
+        """freeglut's batches through client vertex arrays, as the worker draws its solids."""
+        import numpy as np
+        GL = self.GL
+        GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        for b in batches:
+            v = np.ascontiguousarray(b.positions, np.float32)
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, v)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, np.ascontiguousarray(b.normals, np.float32))
+            if b.indices is None:
+                GL.glDrawArrays(b.mode, 0, len(v))
+            else:
+                idx = np.ascontiguousarray(b.indices, np.uint32)
+                GL.glDrawElements(b.mode, len(idx), GL.GL_UNSIGNED_INT, idx)
+        GL.glPopClientAttrib()
 
     def open(self, width, height, mode):
         from shadelab.gl.glut import constants as K

@@ -196,11 +196,12 @@ def _array_prim(ctx, mode, first, count, indices=None):
                 quads02=q02, CV=np.full(n, bool(ca.enabled)))
 
 
-def _check_mode(mode):
+def _check_mode(mode, call):
     mode = int(mode)
     if mode not in TRIANGLE_MODES:
         if 0 <= mode <= 3:
-            raise NotImplementedError("points and lines are outside shadelab.gl's scope")
+            raise NotImplementedError(f"{call}: points and lines are outside shadelab.gl's "
+                                      "scope")
         raise GLError(GL_INVALID_ENUM)
     return mode
 
@@ -208,7 +209,7 @@ def _check_mode(mode):
 @gl()
 def glDrawArrays(ctx, mode, first, count):
     """Draw ``count`` vertices of the enabled arrays from ``first`` as one primitive."""
-    mode, first, count = _check_mode(mode), int(first), int(count)
+    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     p = _array_prim(ctx, mode, first, count)
@@ -220,7 +221,7 @@ def glDrawArrays(ctx, mode, first, count):
 def glDrawElements(ctx, mode, count, type, indices):
     """Draw the vertices ``indices`` (GL_UNSIGNED_BYTE/SHORT/INT; an array, or a byte offset
     into the bound GL_ELEMENT_ARRAY_BUFFER) as one primitive."""
-    mode, count = _check_mode(mode), int(count)
+    mode, count = _check_mode(mode, "glDrawElements"), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     type = int(type)
@@ -274,14 +275,14 @@ def _compiling_array_call(fn, build):
 
 
 def _build_arrays(ctx, mode, first, count):
-    mode, first, count = _check_mode(mode), int(first), int(count)
+    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     return _array_prim(ctx, mode, first, count)
 
 
 def _build_elements(ctx, mode, count, type, indices):
-    mode, count, type = _check_mode(mode), int(count), int(type)
+    mode, count, type = _check_mode(mode, "glDrawElements"), int(count), int(type)
     if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
         raise GLError(GL_INVALID_ENUM)
     idx = np.asarray(indices).reshape(-1)[:count].astype(np.int64) if not ctx.element_buffer \
