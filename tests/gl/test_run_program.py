@@ -191,3 +191,50 @@ def test_every_glut_solid_as_on_mesa(tmp_path):
     assert ref["error"] is None, ref["error"]
     same, near = agreement([ours[0].info["rgba"][::-1]], ref["frames"])
     assert same >= 0.995 and near >= 0.9995, (same, near)
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("name, events", [
+    # a left click starts the spin (idle callback), a right click stops it
+    ("redbook_double", [{"frame": 1, "mouse": "left", "x": 10, "y": 10},
+                        {"frame": 6, "mouse": "right", "state": "down"}]),
+    # the window is resized mid-run: the reshape callback sets viewport and projection
+    ("nehe_lesson4", [{"frame": 2, "reshape": [100, 70]}]),
+])
+def test_scripted_input_on_real_programs_as_on_mesa(name, events):
+    from tests.gl.test_glut_programs import HERE, agreement
+    from tests.oracles import glut_mesa
+    path = HERE / f"{name}.py"
+    ours = G.run_program(path, frames=8, size=(80, 60), events=events)
+    ref = glut_mesa.run(path, frames=8, size=(80, 60), events=events)
+    assert ref["error"] is None, ref["error"]
+    assert [im.info["rgba"].shape for im in ours] == [f.shape for f in ref["frames"]]
+    same, near = agreement([im.info["rgba"][::-1] for im in ours], ref["frames"])
+    assert same >= 0.995 and near >= 0.9995, (same, near)
+    if name == "nehe_lesson4":
+        assert ours[-1].width == 100 and ours[0].width == 80
+    else:
+        assert len(ours) > 2 and len({im.info["rgba"].tobytes() for im in ours}) > 2   # it spun
+
+
+def test_two_windows():
+    from shadelab.gl import glut
+    g = glut.configure(frames=4)
+    G.glutInit()
+    G.glutInitDisplayMode(G.GLUT_RGB | G.GLUT_DOUBLE)
+    colours = {}
+    for i, (w, h) in enumerate([(8, 6), (5, 4)]):
+        G.glutInitWindowSize(w, h)
+        wid = G.glutCreateWindow(f"w{i}")
+        colours[wid] = (0.2 + 0.6 * i, 0.4, 0.0)
+
+        def display(wid=wid):
+            assert G.glutGetWindow() == wid
+            G.glClearColor(*colours[wid], 1.0)
+            G.glClear(G.GL_COLOR_BUFFER_BIT)
+            G.glutSwapBuffers()
+        G.glutDisplayFunc(display)
+    assert G.glutGetWindow() == 2
+    G.glutMainLoop()
+    assert [(f.window, f.rgba.shape[:2], int(f.rgba[0, 0, 0])) for f in g.frames] == \
+        [(1, (6, 8), 51), (2, (4, 5), 204)]
