@@ -48,7 +48,7 @@ class _MesaBackend:
 
     def open(self, width, height, mode):
         from shadelab.gl.glut import constants as K
-        GL, osmesa = self.GL, self.W.osmesa
+        osmesa = self.W.osmesa
         from shadelab.gl.shapes import reset_teapot
         reset_teapot()
         ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24 if mode & K.GLUT_DEPTH else 0,

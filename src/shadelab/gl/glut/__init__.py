@@ -36,10 +36,7 @@ _active: Glut | None = None
 
 def active() -> Glut:
     """The GLUT the ``glut*`` functions act on (made on first use, over shadelab.gl)."""
-    global _active
-    if _active is None:
-        configure()
-    return _active
+    return _active if _active is not None else configure()
 
 
 def configure(backend=None, **options) -> Glut:
