@@ -238,3 +238,47 @@ def test_two_windows():
     G.glutMainLoop()
     assert [(f.window, f.rgba.shape[:2], int(f.rgba[0, 0, 0])) for f in g.frames] == \
         [(1, (6, 8), 51), (2, (4, 5), 204)]
+
+
+VBO_CLASS = '''
+import numpy
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+from OpenGL.arrays import vbo
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    # interleaved x, y, r, g, b as float32: 20 bytes a vertex
+    data = numpy.array([[-0.9, -0.8, 1, 0, 0], [0.7, -0.9, 0, 1, 0], [0.0, 0.9, 0, 0, 1],
+                        [0.5, 0.5, 1, 1, 0], [0.95, 0.6, 1, 1, 0], [0.7, 0.95, 1, 1, 0]], "f")
+    buf = vbo.VBO(data)
+    buf.bind()
+    glEnableClientState(GL_VERTEX_ARRAY)
+    glEnableClientState(GL_COLOR_ARRAY)
+    glVertexPointer(2, GL_FLOAT, 20, buf)
+    glColorPointer(3, GL_FLOAT, 20, buf + 8)
+    glDrawArrays(GL_TRIANGLES, 0, 6)
+    buf.unbind()
+    glDisableClientState(GL_COLOR_ARRAY)
+    glDisableClientState(GL_VERTEX_ARRAY)
+    glFlush()
+glutInit()
+glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE)
+glutInitWindowSize(40, 30)
+glutCreateWindow(b"vbo")
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+@pytest.mark.mesa
+def test_vbo_class_as_on_mesa(tmp_path):
+    from tests.oracles import glut_mesa
+    prog = tmp_path / "vboclass.py"
+    prog.write_text(VBO_CLASS)
+    ours = G.run_program(prog, frames=1)
+    ref = glut_mesa.run(prog, frames=1)
+    assert ref["error"] is None, ref["error"]
+    from tests.gl.test_glut_programs import agreement
+    same, near = agreement([ours[0].info["rgba"][::-1]], ref["frames"])
+    assert same >= 0.995 and near == 1.0, (same, near)      # one interpolation tie in 1200
+    assert len(np.unique(ref["frames"][0].reshape(-1, 4), axis=0)) > 20    # interpolated colours

@@ -1,7 +1,7 @@
 """Run an unmodified PyOpenGL program on shadelab.gl: ``run_program`` and ``shadelab gl-run``.
 
 For the run, ``import OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU``, ``OpenGL.GLUT``,
-``OpenGL.arrays``, ``OpenGL.constants``, ``OpenGL.error``, ``OpenGL._bytes``,
+``OpenGL.arrays`` (with ``vbo``), ``OpenGL.constants``, ``OpenGL.error``, ``OpenGL._bytes``,
 ``OpenGL.GL.shaders`` and the extension modules (``OpenGL.GL.ARB.multitexture``,
 ``OpenGL.GL.EXT.fog_coord``...: their suffixed names are shadelab.gl's
 unsuffixed ones) resolve to modules made from :mod:`shadelab.gl`, by a finder
@@ -94,6 +94,13 @@ def _shader_stub(name):
     return fn
 
 
+def _vbo_module():
+    from . import vbo
+    mod = types.ModuleType("OpenGL.arrays.vbo")
+    mod.VBO, mod.VBOOffset = vbo.VBO, vbo.VBOOffset
+    return mod
+
+
 def _read_pixels_as_pyopengl(read, ubyte):
     """glReadPixels as PyOpenGL's: GL_UNSIGNED_BYTE images come back as bytes
     (its UNSIGNED_BYTE_IMAGES_AS_STRING), other types as arrays."""
@@ -110,6 +117,7 @@ def pyopengl_modules(glut_ns: dict | None = None) -> dict:
     splits them (gl*/GL_* and the ctypes types in OpenGL.GL, glu*/GLU_* in OpenGL.GLU,
     glut*/GLUT_* in OpenGL.GLUT), ``glut_ns`` replacing the GLUT part when given."""
     from .. import gl
+    from . import vbo
     from .api import pyopengl
     names = gl.__all__
     GL = {n: getattr(gl, n) for n in names
@@ -151,7 +159,8 @@ def pyopengl_modules(glut_ns: dict | None = None) -> dict:
         "OpenGL.error": _errors(), "OpenGL.constants": constants, "OpenGL.constant": constants,
         "OpenGL._bytes": {"as_8_bit": pyopengl.as_8_bit, "bytes": bytes, "unicode": str,
                           "integer_types": (int,), "long": int},
-        "OpenGL.arrays": {"buffer_offset": pyopengl.buffer_offset},
+        "OpenGL.arrays": {"buffer_offset": pyopengl.buffer_offset, "vbo": _vbo_module()},
+        "OpenGL.arrays.vbo": {"VBO": vbo.VBO, "VBOOffset": vbo.VBOOffset},
         "OpenGL.GL.shaders": shaders,
     }
 
