@@ -31,8 +31,7 @@ _WHY = {
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
-    "GLU tessellation and projection": """gluNewTess gluTessCallback gluTessBeginPolygon gluProject
-        gluUnProject gluErrorString""",
+    "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
     "wireframe and other GLUT shapes": """glutWireSphere glutWireCube glutWireTorus glutWireCone
         glutWireTeapot glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
         glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon""",

@@ -32,14 +32,15 @@ One module per section of the specification:
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
+``projection``     gluProject, gluUnProject, gluErrorString
 =================  ==============================================================
 """
 
 from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, pyopengl, quadrics, queries,
-               rasterization)
+               lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
+               queries, rasterization)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -54,6 +55,7 @@ from .lists import *  # noqa: F403
 from .materials import *  # noqa: F403
 from .matrices import *  # noqa: F403
 from .pixels import *  # noqa: F403
+from .projection import *  # noqa: F403
 from .pyopengl import *  # noqa: F403
 from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
@@ -62,7 +64,7 @@ from .rasterization import *  # noqa: F403
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          lists, quadrics, pyopengl) for name in m.__all__]
+                          lists, quadrics, pyopengl, projection) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)
