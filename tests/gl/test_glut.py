@@ -285,3 +285,21 @@ def test_a_program_driving_its_own_loop_is_stopped():
         for _ in range(100):
             g.glutMainLoopEvent()
     assert len(g.frames) == 3
+
+
+def test_wheel_events_as_freeglut_reports_them():
+    events = [{"frame": 0, "wheel": 1, "x": 3, "y": 4}, {"frame": 1, "wheel": -1}]
+    g = Glut(_Null(), frames=100, events=events)
+    _window(g)
+    got = []
+    g.glutMouseFunc(lambda b, s, x, y: got.append((b, s, x, y)))
+    g.glutDisplayFunc(lambda: None)
+    g.glutMainLoop()
+    assert got == [(3, K.GLUT_DOWN, 3, 4), (3, K.GLUT_UP, 3, 4), (4, K.GLUT_DOWN, 0, 0),
+                   (4, K.GLUT_UP, 0, 0)]
+    g = Glut(_Null(), frames=100, events=events)
+    _window(g)
+    g.glutMouseWheelFunc(lambda w, d, x, y: got.append(("wheel", w, d, x, y)))
+    g.glutDisplayFunc(lambda: None)
+    g.glutMainLoop()
+    assert got[4:] == [("wheel", 0, 1, 3, 4), ("wheel", 0, -1, 0, 0)]

@@ -282,3 +282,21 @@ def test_vbo_class_as_on_mesa(tmp_path):
     same, near = agreement([ours[0].info["rgba"][::-1]], ref["frames"])
     assert same >= 0.995 and near == 1.0, (same, near)      # one interpolation tie in 1200
     assert len(np.unique(ref["frames"][0].reshape(-1, 4), axis=0)) > 20    # interpolated colours
+
+
+def test_chdir_runs_in_the_program_folder(tmp_path, monkeypatch):
+    folder = tmp_path / "prog"
+    folder.mkdir()
+    (folder / "data.txt").write_text("0.5")
+    (folder / "p.py").write_text(
+        "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nv = float(open('data.txt').read())\n"
+        "glutInit(); glutInitWindowSize(4, 4); glutCreateWindow(b'd')\n"
+        "def display():\n    glClearColor(v, 0, 0, 1); glClear(GL_COLOR_BUFFER_BIT); glFlush()\n"
+        "glutDisplayFunc(display)\nglutMainLoop()\n")
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ProgramError, match="FileNotFoundError"):
+        G.run_program(folder / "p.py")
+    frames = G.run_program(folder / "p.py", chdir=True)
+    assert frames[0].info["rgba"][0, 0, 0] == 128
+    import os
+    assert os.getcwd() == str(tmp_path)

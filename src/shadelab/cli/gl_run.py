@@ -42,6 +42,8 @@ def add_parser(subparsers):
                    help="window WIDTHxHEIGHT (default: the program's glutInitWindowSize)")
     p.add_argument("--frames", type=int, default=60, help="frames to run (default 60)")
     p.add_argument("--events", default=None, metavar="FILE", help="scripted input (TOML)")
+    p.add_argument("--chdir", action="store_true",
+                   help="run in the program's folder (for data files it opens by bare name)")
     p.add_argument("--fps", type=float, default=60.0,
                    help="simulated frames per second, also the animation's (default 60)")
     return p
@@ -90,7 +92,7 @@ def run(args) -> int:
         raise ValueError(f"--frames must be at least 1, got {args.frames}")
     try:
         images = run_program(program, args.args + args.arg, frames=args.frames, size=args.size,
-                             events=args.events, dt=1.0 / args.fps)
+                             events=args.events, dt=1.0 / args.fps, chdir=args.chdir)
     except ProgramError as exc:
         print(f"shadelab gl-run: {exc}", file=sys.stderr)
         return 1

@@ -309,7 +309,8 @@ def _where(filename) -> str:
     return filename if rel.startswith("..") else rel
 
 
-def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), clock=None):
+def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), clock=None,
+            chdir: bool = False):
     """Run the program at ``path`` as ``__main__`` with ``sys.argv = [path, *args]``, the
     modules under ``prefixes`` served from ``modules`` (see :func:`pyopengl_modules`).
 
@@ -319,7 +320,8 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
     the run (and its state restored after), and the modules imported from the program's
     folder are forgotten after it, so a second run starts afresh. ``clock``: a function giving simulated
     seconds, which the program's ``import time`` then reads (:func:`simulated_time`), so
-    programs that animate by the wall clock give the same frames on every run.
+    programs that animate by the wall clock give the same frames on every run. ``chdir``:
+    run in the program's folder (for programs that open their data files by bare name).
     """
     from .glut.window import LeaveProgram
     path = os.path.abspath(os.fspath(path))
@@ -342,7 +344,9 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
     if clock is not None:
         sys.modules["time"] = simulated_time(clock)
     sys.meta_path.insert(0, finder)
-    old_argv, old_path = sys.argv, list(sys.path)
+    old_argv, old_path, old_cwd = sys.argv, list(sys.path), os.getcwd()
+    if chdir:
+        os.chdir(os.path.dirname(path))
     sys.argv = [path] + [str(a) for a in args]
     sys.path.insert(0, os.path.dirname(path))
     try:
@@ -383,6 +387,7 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
                 setattr(sys.modules[parent], child, value)
         sys.argv = old_argv
         sys.path[:] = old_path
+        os.chdir(old_cwd)
 
 
 def frames_to_images(frames) -> list:
@@ -402,7 +407,7 @@ def frames_to_images(frames) -> list:
 
 
 def run_program(path, args=(), *, frames: int = 60, size=None, events=None,
-                dt: float = 1 / 60) -> list:
+                dt: float = 1 / 60, chdir: bool = False) -> list:
     """Run an unmodified PyOpenGL GLUT program on shadelab.gl and return its frames.
 
     Parameters
@@ -417,6 +422,8 @@ def run_program(path, args=(), *, frames: int = 60, size=None, events=None,
         Scripted input (see :func:`shadelab.gl.glut.window.parse_events`).
     dt : float
         Simulated seconds per loop tick.
+    chdir : bool
+        Run in the program's folder (programs that load ``NeHe.bmp`` by bare name).
 
     Returns
     -------
@@ -436,7 +443,7 @@ def run_program(path, args=(), *, frames: int = 60, size=None, events=None,
                   exit_at_end=True)
     prev = glut.use(g)
     try:
-        execute(path, args, pyopengl_modules(), clock=lambda: g.tick * g.dt)
+        execute(path, args, pyopengl_modules(), clock=lambda: g.tick * g.dt, chdir=chdir)
         if not g.frames and g.windows:
             g._capture(g.windows[min(g.windows)])    # no loop ran: what the program drew
     finally:

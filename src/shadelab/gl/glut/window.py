@@ -161,6 +161,9 @@ def parse_events(events) -> list:
       the passive one);
     - ``drag = [[x0, y0], [x1, y1]]`` with ``button`` (default left) and
       ``frames`` (ticks it lasts, default 10): press, moves, release;
+    - ``wheel = 1`` (away from the user) or ``-1``: the mouse-wheel callback, or
+      without one the mouse callback with buttons 3 / 4 pressed and released, as
+      freeglut reports a wheel;
     - ``reshape = [width, height]``; ``menu = value`` (the menu attached to
       ``button``, default right, is chosen with that value).
 
@@ -214,6 +217,8 @@ def parse_events(events) -> list:
                 out.append((tick + k, "motion", (round(x0 + (x1 - x0) * k / n),
                                                  round(y0 + (y1 - y0) * k / n)), mods))
             out.append((tick + n, "mouse", (b, K.GLUT_UP, int(x1), int(y1)), mods))
+        elif "wheel" in e:
+            out.append((tick, "wheel", (int(e.pop("wheel")), x, y), mods))
         elif "reshape" in e:
             w, h = e.pop("reshape")
             out.append((tick, "reshape", (int(w), int(h)), 0))
@@ -221,7 +226,7 @@ def parse_events(events) -> list:
             out.append((tick, "menu", (int(e.pop("menu")), _button(e.pop("button", "right"))), 0))
         else:
             raise ValueError(f"events[{i}]: expected one of key, special, mouse, motion, drag, "
-                             f"reshape, menu; got {sorted(e) or 'nothing'}")
+                             f"wheel, reshape, menu; got {sorted(e) or 'nothing'}")
         e.pop("button", None)
         if e:
             raise ValueError(f"events[{i}]: unknown fields {sorted(e)}")
@@ -840,6 +845,13 @@ class Glut:
         elif kind == "motion":
             self.pointer = args
             self._call(win, "motion" if self.buttons_down else "passive_motion", *args)
+        elif kind == "wheel":
+            direction, x, y = args
+            self.pointer = (x, y)
+            if not self._call(win, "mouse_wheel", 0, direction, x, y):
+                button = 3 if direction > 0 else 4
+                self._call(win, "mouse", button, K.GLUT_DOWN, x, y)
+                self._call(win, "mouse", button, K.GLUT_UP, x, y)
         elif kind == "reshape":
             self._resize(win, *args)        # the user resizes the window
         elif kind == "menu":
