@@ -303,3 +303,16 @@ def test_wheel_events_as_freeglut_reports_them():
     g.glutDisplayFunc(lambda: None)
     g.glutMainLoop()
     assert got[4:] == [("wheel", 0, 1, 3, 4), ("wheel", 0, -1, 0, 0)]
+
+
+def test_glut_get_reports_the_buffers_the_context_has():
+    from shadelab import gl
+    glut.configure()
+    gl.glutInit()
+    gl.glutInitDisplayMode(gl.GLUT_RGB | gl.GLUT_DEPTH | gl.GLUT_STENCIL | gl.GLUT_ACCUM)
+    gl.glutCreateWindow(b"b")
+    assert gl.glutGet(gl.GLUT_WINDOW_DEPTH_SIZE) == 24
+    assert gl.glutGet(gl.GLUT_WINDOW_STENCIL_SIZE) == 0      # no stencil buffer is made
+    assert gl.glutGet(gl.GLUT_WINDOW_ACCUM_RED_SIZE) == 0
+    assert gl.glutGet(gl.GLUT_WINDOW_DOUBLEBUFFER) == 0
+    assert gl.glGetIntegerv(gl.GL_DEPTH_BITS) == 24

@@ -56,9 +56,16 @@ class _MesaBackend:
                                             16 if mode & K.GLUT_ACCUM else 0, None)
         if not ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
-        h = {"ctx": ctx, "w": width, "h": height, "depth": bool(mode & K.GLUT_DEPTH)}
+        h = {"ctx": ctx, "w": width, "h": height,
+             "bits": {"red": 8, "green": 8, "blue": 8, "alpha": 8,
+                      "depth": 24 * bool(mode & K.GLUT_DEPTH),
+                      "stencil": 8 * bool(mode & K.GLUT_STENCIL),
+                      "accum": 16 * bool(mode & K.GLUT_ACCUM)}}
         self._buffer(h)
         return h
+
+    def bits(self, h):
+        return h["bits"]
 
     def _buffer(self, h):
         h["buf"] = (self.GL.GLubyte * (h["w"] * h["h"] * 4))()

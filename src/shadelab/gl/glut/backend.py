@@ -47,6 +47,11 @@ class ShadelabBackend:
         """A resized window keeps its GL state; its buffers are new (and cleared)."""
         ctx.resize(width, height)
 
+    def bits(self, ctx):
+        """The sizes glutGet(GLUT_WINDOW_*_SIZE) reports: what the context has."""
+        return {"red": 8, "green": 8, "blue": 8, "alpha": 8, "depth": ctx.depth_bits,
+                "stencil": 0, "accum": 0}
+
     def swap(self, ctx):
         ctx.swap_buffers()
 

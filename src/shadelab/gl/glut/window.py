@@ -9,7 +9,9 @@ tests, on Mesa through PyOpenGL. A back end provides:
     a framebuffer for a new window (``mode``: the ``GLUT_*`` display-mode
     bits), made current;
 ``make_current(handle)``, ``resize(handle, width, height)``, ``close(handle)``,
-and optionally ``swap(handle)`` (a double-buffered window's glutSwapBuffers);
+and optionally ``swap(handle)`` (a double-buffered window's glutSwapBuffers) and
+``bits(handle) -> {"depth": 24, "stencil": 0, ...}`` (what ``glutGet`` reports; without
+it, what the display mode asked);
 ``read(handle) -> (height, width, 4) uint8``
     the (front) colour buffer after ``glFinish``, bottom row first;
 ``gl``
@@ -277,6 +279,14 @@ def _char_code(c) -> int:
     if isinstance(c, str):
         return ord(c)
     return int(c)
+
+
+# glutGet's framebuffer sizes -> the back end's ``bits(handle)`` keys
+_BITS = {K.GLUT_WINDOW_RED_SIZE: "red", K.GLUT_WINDOW_GREEN_SIZE: "green",
+         K.GLUT_WINDOW_BLUE_SIZE: "blue", K.GLUT_WINDOW_ALPHA_SIZE: "alpha",
+         K.GLUT_WINDOW_DEPTH_SIZE: "depth", K.GLUT_WINDOW_STENCIL_SIZE: "stencil",
+         K.GLUT_WINDOW_ACCUM_RED_SIZE: "accum", K.GLUT_WINDOW_ACCUM_GREEN_SIZE: "accum",
+         K.GLUT_WINDOW_ACCUM_BLUE_SIZE: "accum", K.GLUT_WINDOW_ACCUM_ALPHA_SIZE: "accum"}
 
 
 class Glut:
@@ -623,17 +633,18 @@ class Glut:
         what = int(what)
         win = self.windows.get(self.current)
         mode = win.mode if win else self.init_mode
-        bits = {K.GLUT_WINDOW_RED_SIZE: 8, K.GLUT_WINDOW_GREEN_SIZE: 8,
-                K.GLUT_WINDOW_BLUE_SIZE: 8,
-                K.GLUT_WINDOW_ALPHA_SIZE: 8 if mode & K.GLUT_ALPHA else 0,
-                K.GLUT_WINDOW_DEPTH_SIZE: 24 if mode & K.GLUT_DEPTH else 0,
-                K.GLUT_WINDOW_STENCIL_SIZE: 8 if mode & K.GLUT_STENCIL else 0,
-                K.GLUT_WINDOW_ACCUM_RED_SIZE: 16 if mode & K.GLUT_ACCUM else 0,
-                K.GLUT_WINDOW_ACCUM_GREEN_SIZE: 16 if mode & K.GLUT_ACCUM else 0,
-                K.GLUT_WINDOW_ACCUM_BLUE_SIZE: 16 if mode & K.GLUT_ACCUM else 0,
-                K.GLUT_WINDOW_ACCUM_ALPHA_SIZE: 16 if mode & K.GLUT_ACCUM else 0}
-        if what in bits:
-            return bits[what] if win else 0
+        if what in _BITS:
+            if win is None:
+                return 0
+            made = getattr(self.backend, "bits", None)
+            have = made(win.handle) if made else {}
+            key = _BITS[what]
+            if key in have:
+                return have[key]            # what the framebuffer really has
+            return {"red": 8, "green": 8, "blue": 8, "alpha": 8 * bool(mode & K.GLUT_ALPHA),
+                    "depth": 24 * bool(mode & K.GLUT_DEPTH),
+                    "stencil": 8 * bool(mode & K.GLUT_STENCIL),
+                    "accum": 16 * bool(mode & K.GLUT_ACCUM)}[key]
         table = {
             K.GLUT_ELAPSED_TIME: self.time_ms,
             K.GLUT_SCREEN_WIDTH: 1920, K.GLUT_SCREEN_HEIGHT: 1080,
