@@ -300,3 +300,18 @@ def test_chdir_runs_in_the_program_folder(tmp_path, monkeypatch):
     assert frames[0].info["rgba"][0, 0, 0] == 128
     import os
     assert os.getcwd() == str(tmp_path)
+
+
+def test_libraries_imported_during_a_run_get_the_real_clock_back(tmp_path, monkeypatch):
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    (lib / "clocklib_for_test.py").write_text(
+        "import time\nfrom time import perf_counter\ndef now():\n    return time.time()\n")
+    monkeypatch.syspath_prepend(str(lib))
+    prog = tmp_path / "p.py"
+    prog.write_text("import clocklib_for_test\nassert clocklib_for_test.now() == 1.7e9\n")
+    G.run_program(prog)
+    import clocklib_for_test
+    assert clocklib_for_test.time is time
+    assert clocklib_for_test.perf_counter is time.perf_counter
+    assert abs(clocklib_for_test.now() - time.time()) < 5

@@ -304,6 +304,21 @@ def simulated_time(seconds) -> types.ModuleType:
     return mod
 
 
+def _unfake(fake, real, modules):
+    """Libraries first imported during the run took the simulated ``time`` (or its
+    functions): give them the real one back."""
+    fns = {id(v): k for k, v in vars(fake).items() if callable(v)}
+    for mod in modules:
+        d = getattr(mod, "__dict__", None)
+        if not d:
+            continue
+        for k, v in list(d.items()):
+            if v is fake:
+                d[k] = real
+            elif id(v) in fns and vars(fake)[fns[id(v)]] is v:
+                d[k] = getattr(real, fns[id(v)])
+
+
 def _where(filename) -> str:
     rel = os.path.relpath(filename)
     return filename if rel.startswith("..") else rel
@@ -374,8 +389,10 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
             f = getattr(sys.modules[n], "__file__", None) or ""
             if os.path.abspath(f).startswith(folder):
                 del sys.modules[n]
-        if real_time is not None:
+        if clock is not None and real_time is not None:
+            fake = sys.modules["time"]
             sys.modules["time"] = real_time
+            _unfake(fake, real_time, [sys.modules[n] for n in set(sys.modules) - before])
         for n in [n for n in sys.modules if finder.handles(n)]:
             del sys.modules[n]
         sys.modules.update(saved)
