@@ -120,3 +120,31 @@ def test_ctypes_types_and_helpers():
     assert G.GLfloat_4._length_ == 4 and G.GLdouble_3._length_ == 3
     assert G.as_8_bit("abc") == b"abc" and G.as_8_bit(b"x") == b"x"
     assert G.buffer_offset(12).value == 12
+
+
+def get_shapes(gl, pnames):
+    """(type, dtype, shape, error) of glGet{Integer,Float,Double,Boolean}v for each pname."""
+    out = {}
+    for p in pnames:
+        for fn in ("glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv"):
+            v = getattr(gl, fn)(p)
+            out[p, fn] = (type(v).__name__, str(getattr(v, "dtype", None)), np.shape(v),
+                          int(gl.glGetError()))
+    return out
+
+
+def test_every_queryable_state_has_pyopengls_type_and_shape():
+    import inspect
+    import re
+
+    from shadelab.gl.api import queries
+    names = sorted(set(re.findall(r"\b(GL_[A-Z0-9_]+):", inspect.getsource(queries._query))))
+    pnames = [getattr(G, n) for n in names]
+    assert len(pnames) > 60
+    with G.Context(8, 8):
+        ours = get_shapes(G, pnames)
+    theirs = mesa.call(get_shapes, pnames)
+    bad = [(n, fn, ours[p, fn], theirs[p, fn]) for n, p in zip(names, pnames)
+           for fn in ("glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv")
+           if ours[p, fn] != theirs[p, fn]]
+    assert not bad, bad
