@@ -23,17 +23,23 @@ def capture_rgba8_reference(color, alpha):
 
 
 @kernel
+def _unorm8(v):
+    if not v > 0.0:                      # also NaN
+        return np.uint8(0)
+    if v > 1.0:
+        return np.uint8(255)
+    return np.uint8(np.rint(v * np.float32(255.0)))
+
+
+@kernel
 def _capture(color, alpha, out):
     h, w = alpha.shape
     for y in range(h):
         for x in range(w):
-            for k in range(4):
-                v = color[y, x, k] if k < 3 else alpha[y, x]
-                if not v > 0.0:          # also NaN
-                    v = np.float32(0.0)
-                elif v > 1.0:
-                    v = np.float32(1.0)
-                out[y, x, k] = np.uint8(np.rint(v * np.float32(255.0)))
+            out[y, x, 0] = _unorm8(color[y, x, 0])
+            out[y, x, 1] = _unorm8(color[y, x, 1])
+            out[y, x, 2] = _unorm8(color[y, x, 2])
+            out[y, x, 3] = _unorm8(alpha[y, x])
 
 
 def capture_rgba8(color, alpha):
@@ -51,17 +57,20 @@ def rgba8_to_color_reference(rgba):
 
 
 @kernel
-def _to_color(rgba, out):
+def _to_color(rgba, lut, out):
     h, w = out.shape[0], out.shape[1]
     for y in range(h):
         for x in range(w):
             for k in range(3):
-                out[h - 1 - y, x, k] = np.float32(rgba[y, x, k]) / np.float32(255.0)
+                out[h - 1 - y, x, k] = lut[rgba[y, x, k]]
+
+
+_LUT = np.arange(256, dtype=np.float32) / np.float32(255.0)     # k / 255, rounded once
 
 
 def rgba8_to_color(rgba):
-    """:func:`rgba8_to_color_reference` as one kernel pass."""
+    """:func:`rgba8_to_color_reference` as one kernel pass (a table of the 256 quotients)."""
     rgba = np.ascontiguousarray(rgba, np.uint8)
     out = np.empty(rgba.shape[:2] + (3,), np.float32)
-    _to_color(rgba, out)
+    _to_color(rgba, _LUT, out)
     return out
