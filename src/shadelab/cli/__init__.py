@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-from . import color, examples, gallery, radiosity, render, tutor, warmup
+from . import color, examples, gallery, gl_run, radiosity, render, tutor, warmup
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -34,6 +34,7 @@ COMMANDS = (
     Command("examples", examples.add_parser, examples.run),
     Command("color", color.add_parser, color.run),
     Command("radiosity", radiosity.add_parser, radiosity.run),
+    Command("gl-run", gl_run.add_parser, gl_run.run),
     Command("tutor", tutor.add_parser, tutor.run),
     Command("warmup", warmup.add_warmup_parser, warmup.run_warmup),
     Command("cache", warmup.add_cache_parser, warmup.run_cache),

@@ -16,7 +16,7 @@ _WHY = {
         gluBuild2DMipmaps gluBuild1DMipmaps gluScaleImage glActiveTexture glClientActiveTexture
         glMultiTexCoord2f""",
     "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
-        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv glReadBuffer glDrawBuffer
+        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv
         glAccum glClearAccum""",
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",
@@ -31,16 +31,10 @@ _WHY = {
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
-    "GLU tessellation and projection": """gluNewTess gluTessCallback gluTessBeginPolygon gluProject
-        gluUnProject gluErrorString""",
-    "windows and events (GLUT)": """glutInit glutInitDisplayMode glutInitWindowSize
-        glutInitWindowPosition glutCreateWindow glutDisplayFunc glutReshapeFunc glutIdleFunc
-        glutKeyboardFunc glutMouseFunc glutMotionFunc glutMainLoop glutSwapBuffers
-        glutPostRedisplay glutTimerFunc glutGet""",
+    "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
     "wireframe and other GLUT shapes": """glutWireSphere glutWireCube glutWireTorus glutWireCone
         glutWireTeapot glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
-        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon
-        glutBitmapCharacter glutStrokeCharacter""",
+        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon""",
     "points and lines": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 

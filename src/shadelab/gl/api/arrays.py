@@ -3,13 +3,30 @@
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
-from ..constants import (GL_BYTE, GL_COLOR_ARRAY, GL_DOUBLE, GL_EDGE_FLAG_ARRAY, GL_FLOAT,
-                         GL_INDEX_ARRAY, GL_INT, GL_INVALID_ENUM, GL_INVALID_OPERATION,
-                         GL_INVALID_VALUE, GL_NORMAL_ARRAY, GL_QUADS, GL_SHORT,
-                         GL_TEXTURE_COORD_ARRAY, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT,
-                         GL_UNSIGNED_SHORT, GL_VERTEX_ARRAY)
+from ..constants import (
+    GL_BYTE,
+    GL_COLOR_ARRAY,
+    GL_DOUBLE,
+    GL_EDGE_FLAG_ARRAY,
+    GL_FLOAT,
+    GL_INDEX_ARRAY,
+    GL_INT,
+    GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
+    GL_INVALID_VALUE,
+    GL_NORMAL_ARRAY,
+    GL_QUADS,
+    GL_SHORT,
+    GL_TEXTURE_COORD_ARRAY,
+    GL_UNSIGNED_BYTE,
+    GL_UNSIGNED_INT,
+    GL_UNSIGNED_SHORT,
+    GL_VERTEX_ARRAY,
+)
 from ..context import GLError, Prim
 from ..geometry import TRIANGLE_MODES, decompose
 from .calls import current, gl
@@ -59,8 +76,21 @@ def _pointer(ctx, which, size, type_, stride, pointer, sizes, types):
     if ctx.array_buffer:
         a.data = _offset(pointer)
     else:
-        a.data = pointer if isinstance(pointer, np.ndarray) else np.asarray(pointer,
-                                                                          DTYPES[int(type_)])
+        a.data = client_data(pointer, DTYPES[int(type_)])
+
+
+def client_data(data, dtype):
+    """Array data as PyOpenGL takes it: a NumPy array of another dtype or a list is
+    converted to ``dtype`` by value; bytes, bytearray, memoryview, array.array and ctypes
+    arrays are memory, read as ``dtype``."""
+    if isinstance(data, np.ndarray):
+        return data if data.dtype == dtype else data.astype(dtype)
+    if isinstance(data, (bytes, bytearray, memoryview)) or hasattr(data, "buffer_info") or \
+            isinstance(data, ctypes.Array):
+        raw = np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
+        n = raw.size // np.dtype(dtype).itemsize
+        return raw[:n * np.dtype(dtype).itemsize].view(dtype)
+    return np.asarray(data, dtype)
 
 
 def _offset(p):
@@ -91,10 +121,10 @@ def glColorPointer(ctx, size, type, stride, pointer):
              tuple(DTYPES))
 
 
-glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
                                              np.asarray(p, np.float32))
-glNormalPointerf = lambda p: glNormalPointer(GL_FLOAT, 0, np.asarray(p, np.float32))  # noqa: E731
-glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,  # noqa: E731
+glNormalPointerf = lambda p: glNormalPointer(GL_FLOAT, 0, np.asarray(p, np.float32))
+glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
                                            np.asarray(p, np.float32))
 
 
@@ -166,11 +196,12 @@ def _array_prim(ctx, mode, first, count, indices=None):
                 quads02=q02, CV=np.full(n, bool(ca.enabled)))
 
 
-def _check_mode(mode):
+def _check_mode(mode, call):
     mode = int(mode)
     if mode not in TRIANGLE_MODES:
         if 0 <= mode <= 3:
-            raise NotImplementedError("points and lines are outside shadelab.gl's scope")
+            raise NotImplementedError(f"{call}: points and lines are outside shadelab.gl's "
+                                      "scope")
         raise GLError(GL_INVALID_ENUM)
     return mode
 
@@ -178,7 +209,7 @@ def _check_mode(mode):
 @gl()
 def glDrawArrays(ctx, mode, first, count):
     """Draw ``count`` vertices of the enabled arrays from ``first`` as one primitive."""
-    mode, first, count = _check_mode(mode), int(first), int(count)
+    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     p = _array_prim(ctx, mode, first, count)
@@ -190,7 +221,7 @@ def glDrawArrays(ctx, mode, first, count):
 def glDrawElements(ctx, mode, count, type, indices):
     """Draw the vertices ``indices`` (GL_UNSIGNED_BYTE/SHORT/INT; an array, or a byte offset
     into the bound GL_ELEMENT_ARRAY_BUFFER) as one primitive."""
-    mode, count = _check_mode(mode), int(count)
+    mode, count = _check_mode(mode, "glDrawElements"), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     type = int(type)
@@ -202,7 +233,7 @@ def glDrawElements(ctx, mode, count, type, indices):
         off = _offset(indices)
         idx = np.frombuffer(raw[off:off + count * np.dtype(dt).itemsize].tobytes(), dt)
     else:
-        idx = np.asarray(indices).reshape(-1)
+        idx = client_data(indices, dt).reshape(-1)
         if idx.dtype != dt:
             idx = idx.astype(dt)
         idx = idx[:count]
@@ -244,14 +275,14 @@ def _compiling_array_call(fn, build):
 
 
 def _build_arrays(ctx, mode, first, count):
-    mode, first, count = _check_mode(mode), int(first), int(count)
+    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
     if count < 0:
         raise GLError(GL_INVALID_VALUE)
     return _array_prim(ctx, mode, first, count)
 
 
 def _build_elements(ctx, mode, count, type, indices):
-    mode, count, type = _check_mode(mode), int(count), int(type)
+    mode, count, type = _check_mode(mode, "glDrawElements"), int(count), int(type)
     if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
         raise GLError(GL_INVALID_ENUM)
     idx = np.asarray(indices).reshape(-1)[:count].astype(np.int64) if not ctx.element_buffer \
