@@ -348,3 +348,31 @@ def test_a_view_says_the_renderer_is_being_prepared_instead_of_staying_blank(con
         gate.set()
     page.wait_for_function("() => (window.shadelab.frames.flat || 0) > 0", timeout=120_000)
     page.close()
+
+
+def test_view_opens_a_mesh_file_in_the_world_view(browser, tmp_path):
+    """``shadelab view model.ply``: the page opened with ?model loads the server's
+    model as an upload, shows it in both views, and the world view orbits."""
+    import trimesh
+
+    from shadelab.cli.tutor import model_for_view
+    from shadelab.tutor.server import TutorServer
+    path = tmp_path / "capsule.ply"
+    trimesh.creation.capsule(height=1.0, radius=0.4).export(path)
+    model = model_for_view(path)
+    assert model["name"] == "capsule.obj" and "vn " in model["text"]
+    with TutorServer("127.0.0.1", 0, model=model) as srv:
+        ctx = browser.new_context(viewport={"width": 1400, "height": 1000})
+        try:
+            page = ctx.new_page()
+            page.goto(srv.url + "light-position?model")
+            page.wait_for_function("() => window.shadelab.state && window.shadelab.state.obj",
+                                   timeout=120_000)
+            assert page.evaluate("window.shadelab.state.obj") == "capsule.obj"
+            settle(page, ["screen", "world"])
+            before = pixels(page, "world")
+            drag(page, 'canvas[data-view="world"]', 80, 0)
+            settle(page, ["world"])
+            assert changed(before, pixels(page, "world")) > 5
+        finally:
+            ctx.close()

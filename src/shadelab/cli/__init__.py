@@ -36,6 +36,7 @@ COMMANDS = (
     Command("radiosity", radiosity.add_parser, radiosity.run),
     Command("gl-run", gl_run.add_parser, gl_run.run),
     Command("tutor", tutor.add_parser, tutor.run),
+    Command("view", tutor.add_view_parser, tutor.run_view),
     Command("warmup", warmup.add_warmup_parser, warmup.run_warmup),
     Command("cache", warmup.add_cache_parser, warmup.run_cache),
 )
@@ -48,7 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="shadelab",
         description="Lighting, shading and colour: render, gallery, examples, color, radiosity, "
-                    "tutor (and warmup, cache: the compiled kernels).")
+                    "gl-run, tutor, view (and warmup, cache: the compiled kernels).")
     parser.add_argument("--version", action="version", version=f"shadelab {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:

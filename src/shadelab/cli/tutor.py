@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-__all__ = ["DEFAULT_PORT", "add_parser", "run"]
+__all__ = ["DEFAULT_PORT", "add_parser", "add_view_parser", "model_for_view", "run", "run_view"]
 
 DEFAULT_PORT = 8765
 
@@ -32,7 +32,55 @@ def add_parser(subparsers):
     return p
 
 
-def run(args) -> int:
+def add_view_parser(subparsers):
+    """Add the ``view`` subcommand: one mesh file in the tutor's orbitable world view."""
+    p = subparsers.add_parser(
+        "view", help="open a mesh file (OBJ, PLY, STL, OFF, glTF) in the browser tutor",
+        description="Serve the Light Position tutor with MODEL loaded: drag to orbit it in the "
+                    "world view, move the light, change the material.")
+    p.add_argument("model", help="mesh file: .obj, .ply, .stl, .off, .gltf or .glb")
+    p.add_argument("--port", type=int, default=DEFAULT_PORT,
+                   help=f"TCP port (default {DEFAULT_PORT}; 0 picks a free one)")
+    p.add_argument("--open", action="store_true", help="open the page in the default browser")
+    p.add_argument("--threads", type=int, default=None,
+                   help="Numba threads for rendering (default: the CPU count less one, at most 4)")
+    return p
+
+
+def model_for_view(path) -> dict:
+    """``{"name", "text"}``: the mesh file as OBJ text with normals, for the page to load
+    (the tutor reads OBJ); raises ``ValueError`` naming the file."""
+    import os
+    import tempfile
+    from pathlib import Path
+
+    from ..scene.io import load_merged_mesh, save_obj
+    mesh, material = load_merged_mesh(path)
+    with tempfile.TemporaryDirectory() as tmp:
+        obj = Path(tmp) / (Path(path).stem + ".obj")
+        save_obj(obj, [(mesh, material)])
+        text = obj.read_text()
+    limit = 8 * 1024 * 1024 - 4096                # the tutor's upload limit
+    if len(text.encode()) > limit:
+        raise ValueError(f"{os.fspath(path)}: {len(mesh.faces)} triangles make "
+                         f"{len(text.encode()) / 2**20:.1f} MiB of OBJ text, more than the tutor's "
+                         "8 MiB; use shadelab render for it")
+    return {"name": Path(path).stem + ".obj", "text": text}
+
+
+def run_view(args) -> int:
+    """Run ``shadelab view`` with parsed ``args``."""
+    try:
+        model = model_for_view(args.model)
+    except ValueError as e:
+        print(f"shadelab view: error: {e}", file=sys.stderr)
+        return 2
+    args.host, args.allow_remote, args.allow_host = "127.0.0.1", False, []
+    return run(args, model=model, pages=(("light-position?model", f"{model['name']} in "
+                                                                  "Light Position"),))
+
+
+def run(args, model=None, pages=None) -> int:
     """Run ``shadelab tutor`` with parsed ``args``; returns the exit status."""
     from ..tutor.server import TutorServer, uvicorn_config
 
@@ -41,7 +89,7 @@ def run(args) -> int:
         return 2
     try:
         server = TutorServer(args.host, args.port, allow_remote=args.allow_remote,
-                             allow_hosts=args.allow_host)
+                             allow_hosts=args.allow_host, model=model)
     except ValueError as e:
         print(f"shadelab tutor: error: {e}", file=sys.stderr)
         return 2
@@ -64,14 +112,15 @@ def run(args) -> int:
 
     url = server.url
     print(f"shadelab tutor: serving on {url}  (Ctrl-C to stop)")
-    for path, name in (("light-material", "Light & Material"), ("light-position", "Light Position"),
-                       ("shading", "Shading"), ("color", "Colour")):
+    pages = pages or (("light-material", "Light & Material"), ("light-position", "Light Position"),
+                      ("shading", "Shading"), ("color", "Colour"))
+    for path, name in pages:
         print(f"  {name:<17} {url}{path}")
     sys.stdout.flush()
     if args.open:
         import threading
         import webbrowser
-        threading.Timer(0.5, webbrowser.open, args=(url,)).start()
+        threading.Timer(0.5, webbrowser.open, args=(url + pages[0][0],)).start()
     uv = uvicorn.Server(uvicorn_config(server.app, server.host, server.port))
     try:
         uv.run(sockets=[server.sock])

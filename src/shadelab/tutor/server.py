@@ -102,12 +102,13 @@ def _is_ip(name: str) -> bool:
         return False
 
 
-def create_app(*, loopback_only: bool = True, allowed_hosts=()) -> Starlette:
+def create_app(*, loopback_only: bool = True, allowed_hosts=(), model=None) -> Starlette:
     """The tutor application. Requests (and WebSocket handshakes) are answered only
     when their Host names this server: a loopback name, and with ``loopback_only``
     False also an IP address, this machine's host name or one of ``allowed_hosts``.
     Any other name is what a DNS-rebinding page sends, so it is refused in every
-    mode."""
+    mode. ``model``: ``{"name": "x.obj", "text": ...}`` served at ``/api/model``
+    (``shadelab view``: a page opened with ``?model`` loads it)."""
     stats = Stats()
     static_root = STATIC.resolve()
     allowed = {h.lower() for h in allowed_hosts}
@@ -148,6 +149,13 @@ def create_app(*, loopback_only: bool = True, allowed_hosts=()) -> Starlette:
         if not host_ok(request.headers):
             return PlainTextResponse("bad Host header", status_code=400)
         return JSONResponse(stats.json(), headers={"Cache-Control": "no-store"})
+
+    async def model_file(request):
+        if not host_ok(request.headers):
+            return PlainTextResponse("bad Host header", status_code=400)
+        if model is None:
+            return PlainTextResponse("no model", status_code=404)
+        return JSONResponse(model, headers={"Cache-Control": "no-store"})
 
     async def favicon(request):
         return Response(status_code=204)
@@ -198,6 +206,7 @@ def create_app(*, loopback_only: bool = True, allowed_hosts=()) -> Starlette:
 
     routes = [Route(p, page) for p in PAGES]
     routes += [Route("/static/{path:path}", static), Route("/api/status", status),
+               Route("/api/model", model_file),
                Route("/favicon.ico", favicon), WebSocketRoute("/ws", ws_endpoint)]
     app = Starlette(routes=routes)
     app.state.stats = stats
@@ -225,7 +234,7 @@ class TutorServer:
     """
 
     def __init__(self, host: str = "127.0.0.1", port: int = 0, allow_remote: bool = False,
-                 allow_hosts=()):
+                 allow_hosts=(), model=None):
         self.host = check_host(host, allow_remote)
         family = socket.AF_INET6 if ":" in self.host else socket.AF_INET
         # IPPROTO_TCP, so that asyncio turns Nagle off on each connection (TCP_NODELAY):
@@ -235,7 +244,8 @@ class TutorServer:
         self.sock.bind((self.host.strip("[]"), port))
         self.sock.listen(128)                   # connections wait until the server runs
         self.port = self.sock.getsockname()[1]
-        self.app = create_app(loopback_only=is_loopback(self.host), allowed_hosts=allow_hosts)
+        self.app = create_app(loopback_only=is_loopback(self.host), allowed_hosts=allow_hosts,
+                              model=model)
         self._server = None
         self._thread = None
 

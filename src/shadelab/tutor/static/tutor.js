@@ -63,6 +63,7 @@ function onText(msg) {
     S.specs = msg.specs; S.meta = msg;
     build(msg);
     S.ready = true;
+    if (new URLSearchParams(location.search).has("model")) loadServerModel();
   } else if (msg.type === "state") {
     if (msg.code === undefined && S.state) msg.code = S.state.code;   // same lines, new numbers
     S.state = msg; S.values = msg.values;
@@ -73,6 +74,14 @@ function onText(msg) {
   } else if (msg.type === "script") {
     showScript(msg.text);
   }
+}
+
+// shadelab view MODEL: the server holds the model as OBJ text; load it as an upload
+async function loadServerModel() {
+  const r = await fetch("/api/model", { cache: "no-store" });
+  if (!r.ok) { toast("no model on the server"); return; }
+  const m = await r.json();
+  send({ type: "obj", name: m.name, text: m.text }, "screen");
 }
 
 const decoders = {};
