@@ -6,7 +6,10 @@ The Python blocks of one page run in order in one namespace; every
 empty temporary folder, as a reader outside the repository would; the only
 files put there first are the ones the docs ask the reader for: ``model.obj``
 (a small mesh, "any mesh file") and ``path.json`` (radiosity.md's camera
-path keyframes). ``shadelab tutor`` serves forever, so it runs in a
+path keyframes). A file of the repository that a command names outside
+``examples/`` (README's gl-run of a test program, as a reader with a clone
+runs it) is copied in at the same relative path; ``examples/`` is not, since
+those scenes are installed and found by name. ``shadelab tutor`` serves forever, so it runs in a
 subprocess that must print its address and answer a request. A block is left
 out only with ``<!-- no-test: reason -->`` before it (see tests/docs_harness.py).
 docs/gl.md's Python blocks run in tests/gl/test_docs.py, which checks their output.
@@ -75,6 +78,7 @@ def test_commands_run(page, reader_folder, capsys):
     from shadelab.cli import main
     from shadelab.warmup import CompileProgress
     for block, argv in commands(page):
+        _copy_repository_files(argv, reader_folder)
         if argv[:1] == ["tutor"]:
             _serve(argv, reader_folder)
             continue
@@ -92,6 +96,18 @@ def test_commands_run(page, reader_folder, capsys):
         assert argv[:1] == ["warmup"] or work < 60, f"{where}: give it a smaller size in the doc"
         for name in re.findall(r"(?:-o|--output|--save|--walk)\s+(\S+)", " ".join(argv)):
             assert (reader_folder / name).exists(), f"{where}: wrote no {name}"
+
+
+def _copy_repository_files(argv, folder):
+    import shutil
+    for arg in argv:
+        source = ROOT / arg
+        if arg.startswith("examples/") or arg.startswith("-") or not source.is_file():
+            continue
+        target = folder / arg
+        if not target.exists():
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(source, target)
 
 
 def _serve(argv, folder):
