@@ -60,9 +60,7 @@ def commands(page: Path) -> list[tuple[Block, list[str]]]:
         if b.lang not in _SHELL or b.skip:
             continue
         for raw in b.text.splitlines():
-            line = raw.strip()
-            if line.startswith("$ "):
-                line = line[2:]
+            line = raw.strip().removeprefix("$ ")
             for part in line.split("&&"):        # pip install . && shadelab render
                 argv = shlex.split(part, comments=True)
                 for prefix in (["shadelab"], ["python", "-m", "shadelab"],

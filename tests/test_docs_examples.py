@@ -102,7 +102,7 @@ def _copy_repository_files(argv, folder):
     import shutil
     for arg in argv:
         source = ROOT / arg
-        if arg.startswith("examples/") or arg.startswith("-") or not source.is_file():
+        if arg.startswith(("examples/", "-")) or not source.is_file():
             continue
         target = folder / arg
         if not target.exists():

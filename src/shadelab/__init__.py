@@ -29,9 +29,9 @@ def _import_numba() -> None:
 _import_numba()
 del _import_numba
 
-from .image import Image  # noqa: E402
-from .render import render  # noqa: E402
-from .scene import (AmbientLight, Attenuation, Camera, DepthCue,  # noqa: E402
+from .image import Image
+from .render import render
+from .scene import (AmbientLight, Attenuation, Camera, DepthCue,
                     DirectionalLight, Fog, LightModel, Material, Mesh, PointLight, Scene,
                     SceneObject, SpotLight)
 
