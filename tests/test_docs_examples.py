@@ -79,7 +79,7 @@ def test_commands_run(page, reader_folder, capsys):
     from shadelab.warmup import CompileProgress
     for block, argv in commands(page):
         _copy_repository_files(argv, reader_folder)
-        if argv[:1] == ["tutor"]:
+        if argv[:1] in (["tutor"], ["view"]):
             _serve(argv, reader_folder)
             continue
         t0 = time.perf_counter()
@@ -129,6 +129,9 @@ def _serve(argv, folder):
         assert url, f"shadelab {' '.join(argv)} printed no address: {line!r}"
         with urllib.request.urlopen(url.group(0), timeout=10) as r:
             assert r.status == 200 and b"shadelab" in r.read()
+        if argv[:1] == ["view"]:                        # the model the page will load
+            with urllib.request.urlopen(url.group(0) + "api/model", timeout=10) as r:
+                assert b'"text"' in r.read()
     finally:
         proc.terminate()
         proc.wait(timeout=10)
