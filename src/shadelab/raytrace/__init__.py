@@ -152,8 +152,8 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     if int(o["samples"]) < 1:
         raise ValueError(f"samples: expected >= 1, got {o['samples']}")
     check("samples", int(o["samples"]), "samples (per side of a pixel)")
-    if not 0.0 <= float(o["threshold"]) <= 1.0:          # NaN fails too
-        raise ValueError(f"threshold: expected a number in [0, 1], got {o['threshold']!r}")
+    if not 0.0 <= float(o["threshold"]) < math.inf:      # NaN fails too
+        raise ValueError(f"threshold: expected a finite number >= 0, got {o['threshold']!r}")
     if o["epsilon"] is not None and not 0.0 < float(o["epsilon"]) < math.inf:
         raise ValueError(f"epsilon: expected a finite number > 0 or None, got {o['epsilon']!r}")
     check("pixels", width * height, f"pixels ({width} x {height})")
