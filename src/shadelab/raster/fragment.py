@@ -21,28 +21,40 @@ import numpy as np
 from ..jit import kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3
 from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
-from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_SECONDARY, K_W, plane_at
+from ..texture.kernels import lod as _lod
+from ..texture.kernels import sample as _sample
+from ..texture.kernels import tex_env
+from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_S, K_SECONDARY, K_T, K_W, plane_at
 
 __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter"]
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
 """The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
 
-IMPLEMENTED_OPS = ("color sum", "fog", "depth")
+IMPLEMENTED_OPS = ("texture", "color sum", "fog", "depth")
 """Those the pipeline performs; the others pass fragments through unchanged
-(no texture, alpha test, stencil or blending yet; every channel written)."""
+(no alpha test, stencil or blending yet; every channel written). Texturing is
+done for flat and Gouraud shading (``resolve``), not yet for Phong's ``scatter``."""
 
 
 @kernel(inline=True)
-def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
+def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm, textured, tr, tg, tb, ta,
+             tp):
     """One fragment: primary (r, g, b) and secondary (sr, sg, sb) colour, alpha
     ``a``, eye-plane distance ``fog_z`` and eye distance ``fog_radial`` (eye
     units) -> the (r, g, b, a) written to the colour buffer.
 
     ``overflow`` is the lecture's overflow policy (``packing.OVERFLOW_*``;
-    OpenGL clamps); ``atm`` the packed fog or depth cue (mode 0: none).
+    OpenGL clamps); ``atm`` the packed fog or depth cue (mode 0: none). With
+    ``textured``, (tr, tg, tb, ta) is the filtered texel and ``tp`` the packed
+    texture (``shadelab.texture.pack``) whose environment combines it with the
+    primary colour, clamped to [0, 1] first as OpenGL's colours are.
     """
-    # texture: none yet
+    # texture: the environment (GL 2.1 table 3.22) on the primary colour; the
+    # separate specular colour is added after it (colour sum)
+    if textured:
+        r, g, b, a = tex_env(min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0),
+                             min(max(b, 0.0), 1.0), min(max(a, 0.0), 1.0), tr, tg, tb, ta, tp)
     # colour sum (the separate specular colour added after interpolation), then overflow
     r, g, b = overflow3(r + sr, g + sg, b + sb, overflow)
     # fog / depth cue: the lecture's I' = s I + (1 - s) I_dc, one formula for every renderer
@@ -68,7 +80,8 @@ def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2):
 
 @threaded
 def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
-            alpha_value, overflow, atm, y0, fill, background, out, alpha):
+            alpha_value, overflow, atm, texels, levels, tp, use_q, y0, fill, background, out,
+            alpha):
     """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
     plane equations ``coef`` (k, N_ATTR, 3) of its triangle (row ``slot[t]``),
     through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32
@@ -81,6 +94,10 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     as ``resolve(y1 - y0, tri, ..., y0, ...)``: rows y0 <= y < y1 on threads; with
     ``fill`` (pass y0 = 0, y1 = H) pixels the draw does not own get
     ``background`` (RGB) and alpha 0.
+
+    Texturing (``tp`` packs a texture, see :func:`_texcoords`): the texture
+    coordinates from the planes K_S, K_T (divided by K_Q with ``use_q``), the
+    level of detail from their differences over the pixel's 2x2 quad.
     """
     H, W = tri.shape
     m = slot.shape[0]
@@ -90,6 +107,12 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     one = np.float32(1.0)
     zero = np.float32(0.0)
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
+    textured = tp[0] != 0.0
+    tw, th = np.float64(levels[0, 1]), np.float64(levels[0, 2])
+    if textured:
+        b0 = int(tp[12])
+        tw, th = np.float64(levels[b0, 1]), np.float64(levels[b0, 2])
+    tr = tg = tb = ta = 0.0
     for y in range(y0 + lo, y0 + hi):
         yf = np.float32(y)
         for x in range(W):
@@ -131,12 +154,46 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
                     ex = np.float64(plane_at(coef, t, K_EX, xf, yf) * inv)
                     ey = np.float64(plane_at(coef, t, K_EY, xf, yf) * inv)
                     fr = math.sqrt(ex * ex + ey * ey + fz * fz)
-            r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm)
+            if textured:
+                ts, tt, lam = _texcoords(coef, t, x, y, H, use_q, tw, th)
+                tr, tg, tb, ta = _sample(texels, levels, tp, ts, tt, lam)
+            r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, textured,
+                                  tr, tg, tb, ta, tp)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
             if has_alpha:
                 alpha[y, x] = a
+
+
+@kernel(inline=True)
+def _st(coef, t, use_q, xf, yf):
+    """Perspective-correct (s, t) of plane row t at pixel (xf, yf), float32 as llvmpipe."""
+    inv = np.float32(1.0) / plane_at(coef, t, K_W, xf, yf)
+    s = plane_at(coef, t, K_S, xf, yf) * inv
+    tt = plane_at(coef, t, K_T, xf, yf) * inv
+    if use_q:
+        q = plane_at(coef, t, K_Q, xf, yf) * inv
+        s, tt = s / q, tt / q
+    return s, tt
+
+
+@kernel(inline=True)
+def _texcoords(coef, t, x, y, H, use_q, tw, th):
+    """Texture coordinates (s, t) at pixel (x, y) and the level of detail of its 2x2
+    quad: llvmpipe shades pixels in quads aligned in memory (row 0 at the top), and
+    takes the derivatives as differences from the quad's top-left pixel, with the
+    plane of the triangle being shaded evaluated at all four (tw, th: base level size)."""
+    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y))
+    qx = x - (x & 1)
+    qy = (H - 1) - (((H - 1) - y) & ~1)           # the quad's top row, window y
+    s0, t0 = _st(coef, t, use_q, np.float32(qx), np.float32(qy))
+    sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy))
+    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1))
+    fw, fh = np.float32(tw), np.float32(th)
+    lam = _lod(np.float64((sx - s0) * fw), np.float64((tx - t0) * fh),
+               np.float64((sy - s0) * fw), np.float64((ty - t0) * fh))
+    return np.float64(s), np.float64(tt), lam
 
 
 @threaded
@@ -161,7 +218,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
             ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
             r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
                                   alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
-                                  overflow, atm)
+                                  overflow, atm, False, 0.0, 0.0, 0.0, 0.0, atm)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b

@@ -34,6 +34,7 @@ from ..lighting.kernels import shade_fast
 from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE,
                                 LIGHT_WIDTH, M_ALPHA, OVERFLOW, OVERFLOW_CLAMP,
                                 SEPARATE_SPECULAR)
+from ..texture.image import NO_TEXTURE, TP_WIDTH
 from . import fragment as _fr
 from . import planes as _pl
 from .clip import clip_triangles
@@ -59,15 +60,17 @@ class Geometry:
     faces : (m, 3) int64; prov : (m,) int64 provoking vertex of each face (its
     colour and material serve flat shading); CV : (n,) bool, the colour is a
     per-vertex attribute (else the current colour for the whole draw, a uniform:
-    Mesa's shaders then see the exact constant).
+    Mesa's shaders then see the exact constant); T : (n, 4) float32 texture
+    coordinates (s, t, r, q), or None (read only when the state textures).
     """
 
-    __slots__ = ("P", "N", "clip", "C", "vmat", "faces", "prov", "CV")
+    __slots__ = ("P", "N", "clip", "C", "vmat", "faces", "prov", "CV", "T")
 
-    def __init__(self, P, N, clip, C, vmat, faces, prov, CV=None):
+    def __init__(self, P, N, clip, C, vmat, faces, prov, CV=None, T=None):
         self.P, self.N, self.clip, self.C = P, N, clip, C
         self.vmat, self.faces, self.prov = vmat, faces, prov
         self.CV = np.ones(len(P), bool) if CV is None else CV
+        self.T = T
 
 
 class DrawState:
@@ -85,7 +88,9 @@ class DrawState:
     viewport (x, y, w, h) or None (the whole buffer); depth_range (near, far);
     cull : CULL_*; ccw_front; depth_test, depth_func (LESS...), depth_write;
     scissor (x, y, w, h) or None; background : RGB that the pixels this draw does
-    not cover get (alpha 0), or None to leave them.
+    not cover get (alpha 0), or None to leave them; texture : None, or the packed
+    texture and its environment ``shadelab.texture.pack(...)`` (texels, levels,
+    params) applied to every fragment (needs ``Geometry.T``).
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -94,7 +99,7 @@ class DrawState:
                 "flat_point": "provoking", "perspective": True, "viewport": None,
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
-                "background": None}
+                "background": None, "texture": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -165,6 +170,9 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     if not st.perspective:
         oow[:] = 1.0                     # affine: every attribute linear in window space
     if st.shade == PHONG and st.lighting:
+        if _textured(st):
+            raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
+                                      "is not supported yet")
         _phong(fb, geo, st, cr, faces_c, src, slot, k, verts.facing, xw, yw, oow, off, m)
         return m
     _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, verts.facing, xw, yw, oow,
@@ -323,19 +331,33 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     need[_pl.K_ALPHA] = use_alpha
     need[_pl.K_FOG] = use_fog
     need[_pl.K_EX] = need[_pl.K_EY] = radial
+    textured = _textured(st)
+    if textured:
+        texels, levels, tp = st.texture
+        T = geo.T if geo.T is not None else np.zeros((len(geo.P), 4), np.float32)
+        T = _ext(cr, np.ascontiguousarray(T, np.float32), faces)
+        use_q = bool(np.any(T[:, 3] != 1.0))
+        tc = np.ascontiguousarray(T[:, (0, 1, 3)])
+        need[_pl.K_S] = need[_pl.K_T] = 1
+        need[_pl.K_Q] = use_q
+    else:
+        texels, levels = NO_TEXTURE
+        tp = _NO_TP
+        tc = np.zeros((1, 3), np.float32)
+        use_q = False
     coef = np.empty((k, _pl.N_ATTR, 3), np.float32)
     ctri = np.empty(k, np.uint8)
     def c(a, dtype=None):       # C-contiguous and writable: one compiled signature for all
         return np.require(a, dtype, ["C", "W"])
     _pl.setup_planes(faces_c, src, c(prov, np.int64), slot, facing, bool(st.two_side), flat,
-                     xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(cvert),
-                     need, coef, ctri)
+                     xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(tc),
+                     c(cvert), need, coef, ctri)
     fill, bg = _background(st)
     if fill:
         y0, y1 = 0, fb.vis.height
     _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
-                np.float32(a_lo), int(st.model[OVERFLOW]), atm, y0, fill, bg, fb.color,
-                fb.alpha)
+                np.float32(a_lo), int(st.model[OVERFLOW]), atm, texels, levels, tp, use_q, y0,
+                fill, bg, fb.color, fb.alpha)
 
 
 def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m):
@@ -371,6 +393,13 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                 int(st.model[OVERFLOW]), st.atm, fill, bg, fb.color, fb.alpha)
+
+
+_NO_TP = np.zeros(TP_WIDTH)
+
+
+def _textured(st):
+    return st.texture is not None and st.texture[2][0] != 0.0
 
 
 def _background(st):

@@ -39,13 +39,14 @@ from ..jit import by_size, fma32, kernel, threaded
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
-           "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY"]
+           "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY", "K_S", "K_T", "K_Q"]
 
 f32 = np.float32
 # attribute rows of a triangle's plane table: primary RGB, secondary RGB, alpha, the
-# fog coordinate |z_eye|, 1/w, and eye x, y (for radial fog)
-K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY = 0, 3, 6, 7, 8, 9, 10
-N_ATTR = 11
+# fog coordinate |z_eye|, 1/w, eye x, y (for radial fog), texture coordinates s, t, q
+K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY, K_S, K_T, K_Q = \
+    0, 3, 6, 7, 8, 9, 10, 11, 12, 13
+N_ATTR = 14
 
 
 @kernel(inline=True)
@@ -118,7 +119,7 @@ def _constant(coef, q, k, v):
 
 @by_size
 def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, vp, vs, bp, bs,
-                 va, ba, fogp, cvert, need, coef, ctri):
+                 va, ba, fogp, tc, cvert, need, coef, ctri):
     """Plane coefficients (k, N_ATTR, 3) = (a_0, dadx, dady) of each visible triangle,
     triangle t in row ``slot[t]`` (-1: not visible, skipped; see :func:`compact`).
 
@@ -127,7 +128,8 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     triangle (the row of vp, vs, va, bp, bs, ba, cvert that flat shading reads).
     vp/vs (primary/secondary RGB), va (alpha) per vertex, bp/bs/ba the back-face
     colours (two-sided lighting); fogp (n, 3): the fog coordinate |z_eye| and eye
-    x, y per vertex. Flat triangles get constant colour planes from the provoking
+    x, y per vertex; tc (n, 3): texture coordinates s, t, q per vertex (read when
+    ``need[K_S]``; q when ``need[K_Q]``, else q = 1). Flat triangles get constant colour planes from the provoking
     vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks
     vertices whose colour is a uniform of the draw (not a per-vertex attribute):
     their triangles get the exact constant (``ctri[t] = 1``), as a shader reading
@@ -138,6 +140,8 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     use_alpha = need[K_ALPHA] != 0
     use_fog = need[K_FOG] != 0
     use_radial = need[K_EX] != 0
+    use_tex = need[K_S] != 0
+    use_q = need[K_Q] != 0
     for t in prange(faces.shape[0]):
         q = slot[t]
         if q < 0:
@@ -176,6 +180,10 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
             for c in range(3 if use_radial else 1):     # |z|, then eye x, y for radial fog
                 _plane(coef, q, (K_FOG, K_EX, K_EY)[c], fogp[i0, c] * w0, fogp[i1, c] * w1,
                        fogp[i2, c] * w2, dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+        if use_tex:                      # s, t (and q for projective coordinates)
+            for c in range(3 if use_q else 2):
+                _plane(coef, q, K_S + c, tc[i0, c] * w0, tc[i1, c] * w1, tc[i2, c] * w2,
+                       dx01o, dy01o, dx20o, dy20o, x0c, y0c)
 
 
 @threaded

@@ -1,0 +1,189 @@
+"""The one texture sampler as Numba kernels: one lookup at a time, for the fragment stage.
+
+Same rules and same packed inputs as the NumPy reference (``reference.py``,
+which documents them); ``sample_many`` runs :func:`sample` over arrays so that
+a test can hold the two equal. ``texels`` (N, 4) float32, ``levels`` (L, 3)
+int64 (offset, width, height), ``p`` the float64 parameters (``image.TP``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..jit import kernel
+from .image import TP
+
+__all__ = ["fast_log2", "lod", "sample", "sample_many", "tex_env"]
+
+_ENABLED, _WRAP_S, _WRAP_T, _MIN, _MAG = TP["ENABLED"], TP["WRAP_S"], TP["WRAP_T"], TP["MIN"], \
+    TP["MAG"]
+_BORDER, _MIN_LOD, _MAX_LOD, _BIAS = TP["BORDER"], TP["MIN_LOD"], TP["MAX_LOD"], TP["BIAS"]
+_BASE, _LAST, _FORMAT, _ENV, _ENV_COLOR = TP["BASE"], TP["LAST"], TP["FORMAT"], TP["ENV"], \
+    TP["ENV_COLOR"]
+
+
+@kernel(inline=True)
+def fast_log2(x):
+    """llvmpipe's piecewise-linear log2 (exact at powers of two); -inf for x <= 0."""
+    if not x > 0.0:
+        return -math.inf
+    m, e = math.frexp(x)
+    return (e - 1) + (2.0 * m - 1.0)
+
+
+@kernel(inline=True)
+def lod(dudx, dvdx, dudy, dvdy):
+    """Level of detail from derivatives in texels per pixel (before bias and clamps)."""
+    return fast_log2(max(max(abs(dudx), abs(dvdx)), max(abs(dudy), abs(dvdy))))
+
+
+@kernel(inline=True)
+def _wrap(i, n, mode):
+    """(index in [0, n), outside: use the border) of integer texel index i."""
+    if mode == 0:
+        return i % n, False
+    if mode == 3:
+        m = i % (2 * n)
+        return (2 * n - 1 - m if m >= n else m), False
+    out = mode != 2 and (i < 0 or i >= n)
+    return min(max(i, 0), n - 1), out
+
+
+@kernel(inline=True)
+def _texel(texels, off, w, p, i, j, outside, c):
+    if outside:
+        return p[_BORDER + c]
+    return np.float64(texels[off + j * w + i, c])
+
+
+@kernel(inline=True)
+def _level(texels, levels, p, k, linear, s, t):
+    """RGBA of level k at (s, t), NEAREST or LINEAR."""
+    off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
+    ws, wt = int(p[_WRAP_S]), int(p[_WRAP_T])
+    if ws == 1:
+        s = min(max(s, 0.0), 1.0)
+    if wt == 1:
+        t = min(max(t, 0.0), 1.0)
+    u = s * w
+    v = t * h
+    if not linear:
+        i, oi = _wrap(np.int64(math.floor(u)), w, 2 if ws == 1 else ws)
+        j, oj = _wrap(np.int64(math.floor(v)), h, 2 if wt == 1 else wt)
+        o = oi or oj
+        return (_texel(texels, off, w, p, i, j, o, 0), _texel(texels, off, w, p, i, j, o, 1),
+                _texel(texels, off, w, p, i, j, o, 2), _texel(texels, off, w, p, i, j, o, 3))
+    u -= 0.5
+    v -= 0.5
+    fi, fj = math.floor(u), math.floor(v)
+    a, b = u - fi, v - fj
+    i0, oi0 = _wrap(np.int64(fi), w, ws)
+    i1, oi1 = _wrap(np.int64(fi) + 1, w, ws)
+    j0, oj0 = _wrap(np.int64(fj), h, wt)
+    j1, oj1 = _wrap(np.int64(fj) + 1, h, wt)
+    w00, w10, w01, w11 = (1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b
+    r = g = bl = al = 0.0
+    for c in range(4):
+        x = (w00 * _texel(texels, off, w, p, i0, j0, oi0 or oj0, c)
+             + w10 * _texel(texels, off, w, p, i1, j0, oi1 or oj0, c)
+             + w01 * _texel(texels, off, w, p, i0, j1, oi0 or oj1, c)
+             + w11 * _texel(texels, off, w, p, i1, j1, oi1 or oj1, c))
+        if c == 0:
+            r = x
+        elif c == 1:
+            g = x
+        elif c == 2:
+            bl = x
+        else:
+            al = x
+    return r, g, bl, al
+
+
+@kernel(inline=True)
+def sample(texels, levels, p, s, t, lam):
+    """RGBA (4 floats) at (s, t) with level of detail ``lam`` (before bias; -inf:
+    magnify); zeros when ``p`` packs no texture."""
+    if p[_ENABLED] == 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    minf, magf = int(p[_MIN]), int(p[_MAG])
+    base, last = int(p[_BASE]), int(p[_LAST])
+    lam = min(max(lam + p[_BIAS], p[_MIN_LOD]), p[_MAX_LOD])
+    c = 0.5 if magf == 1 and (minf == 2 or minf == 4) else 0.0
+    if lam <= c:
+        return _level(texels, levels, p, base, magf == 1, s, t)
+    if minf < 2:
+        return _level(texels, levels, p, base, minf == 1, s, t)
+    linear = minf == 3 or minf == 5
+    if minf < 4:
+        d = int(math.ceil(lam + 0.5)) - 1 if lam > 0.5 else 0
+        return _level(texels, levels, p, min(base + d, last), linear, s, t)
+    fl = math.floor(lam)
+    d1 = min(base + int(fl), last)
+    r1, g1, b1, a1 = _level(texels, levels, p, d1, linear, s, t)
+    if d1 >= last:
+        return r1, g1, b1, a1
+    f = lam - fl
+    r2, g2, b2, a2 = _level(texels, levels, p, d1 + 1, linear, s, t)
+    return ((1 - f) * r1 + f * r2, (1 - f) * g1 + f * g2, (1 - f) * b1 + f * b2,
+            (1 - f) * a1 + f * a2)
+
+
+@kernel(inline=True)
+def tex_env(r, g, b, a, tr, tg, tb, ta, p):
+    """The texture environment (GL 2.1 table 3.22) of fragment colour (r, g, b, a) and
+    texture colour (tr, tg, tb, ta) -> RGBA clamped to [0, 1]."""
+    fmt, env = int(p[_FORMAT]), int(p[_ENV])
+    has_rgb = fmt != 0
+    has_a = fmt == 0 or fmt == 2 or fmt == 3 or fmt == 5
+    if env == 1:                                            # REPLACE
+        if has_rgb:
+            r, g, b = tr, tg, tb
+        if has_a:
+            a = ta
+    elif env == 0:                                          # MODULATE
+        if has_rgb:
+            r, g, b = r * tr, g * tg, b * tb
+        if has_a:
+            a = a * ta
+    elif env == 2:                                          # DECAL
+        if fmt == 4:
+            r, g, b = tr, tg, tb
+        elif fmt == 5:
+            r, g, b = r * (1 - ta) + tr * ta, g * (1 - ta) + tg * ta, b * (1 - ta) + tb * ta
+    elif env == 3:                                          # BLEND
+        if has_rgb:
+            r = r * (1 - tr) + p[_ENV_COLOR] * tr
+            g = g * (1 - tg) + p[_ENV_COLOR + 1] * tg
+            b = b * (1 - tb) + p[_ENV_COLOR + 2] * tb
+        if fmt == 3:
+            a = a * (1 - ta) + p[_ENV_COLOR + 3] * ta
+        elif has_a:
+            a = a * ta
+    elif env == 4:                                          # ADD
+        if has_rgb:
+            r, g, b = r + tr, g + tg, b + tb
+        if fmt == 3:
+            a = a + ta
+        elif has_a:
+            a = a * ta
+    return (min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0), min(max(b, 0.0), 1.0),
+            min(max(a, 0.0), 1.0))
+
+
+@kernel
+def sample_many(texels, levels, p, s, t, lam, out):
+    """out[i] = :func:`sample` at (s[i], t[i], lam[i]); out (n, 4) float64."""
+    for i in range(s.shape[0]):
+        r, g, b, a = sample(texels, levels, p, s[i], t[i], lam[i])
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
+
+
+@kernel
+def tex_env_many(cf, ct, p, out):
+    """out[i] = :func:`tex_env` of cf[i] and ct[i] (n, 4) float64."""
+    for i in range(cf.shape[0]):
+        r, g, b, a = tex_env(cf[i, 0], cf[i, 1], cf[i, 2], cf[i, 3], ct[i, 0], ct[i, 1],
+                             ct[i, 2], ct[i, 3], p)
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a

@@ -1,0 +1,155 @@
+"""The texture sampler in plain NumPy, as OpenGL 2.1 section 3.8.8-3.8.13 defines it.
+
+The readable reference of ``kernels.py`` (same packed inputs, same results; a
+test holds them equal). Vectorised over any number of lookups:
+
+* wrap (per texel index, integer): REPEAT ``i mod n``; CLAMP_TO_EDGE and
+  (nearest) CLAMP ``clamp(i, 0, n - 1)``; MIRRORED_REPEAT ``i mod 2n`` folded;
+  CLAMP_TO_BORDER and (linear) CLAMP: outside [0, n) the border colour, CLAMP
+  first clamping the coordinate to [0, 1];
+* NEAREST: the texel ``floor(u)`` with u = s * width; LINEAR: the texels
+  ``floor(u - 1/2)`` and the next, weights from ``frac(u - 1/2)``, in s and t;
+* the level of detail ``lambda = log2(rho) + bias``, clamped to [min_lod,
+  max_lod], with rho the largest of |du/dx|, |dv/dx|, |du/dy|, |dv/dy| (texels
+  per pixel) and log2 llvmpipe's piecewise-linear ``fast_log2`` (exact at powers
+  of two); lambda <= c magnifies (c = 0.5 for a LINEAR magnification with a
+  NEAREST_MIPMAP_* minification, else 0);
+* mipmaps: *_MIPMAP_NEAREST reads level base + round(lambda) (``ceil(lambda +
+  1/2) - 1``), *_MIPMAP_LINEAR blends levels floor(lambda) and the next by
+  frac(lambda), both clamped to the last level q.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .image import TP
+
+__all__ = ["fast_log2", "lod", "sample", "tex_env"]
+
+
+def fast_log2(x):
+    """llvmpipe's log2 approximation: e - 1 + m for x = m 2^(e-1), m in [1, 2); exact at
+    powers of two; -inf for x <= 0."""
+    x = np.asarray(x, np.float64)
+    m, e = np.frexp(np.where(x > 0, x, 1.0))          # x = m 2^e, m in [0.5, 1)
+    return np.where(x > 0, (e - 1) + (2.0 * m - 1.0), -np.inf)
+
+
+def lod(dudx, dvdx, dudy, dvdy):
+    """Level of detail (before bias and clamps) from derivatives in texels per pixel."""
+    rho = np.maximum(np.maximum(np.abs(dudx), np.abs(dvdx)),
+                     np.maximum(np.abs(dudy), np.abs(dvdy)))
+    return fast_log2(rho)
+
+
+def _wrap(i, n, mode):
+    """Integer texel indices -> (index in [0, n), outside: use the border)."""
+    if mode == 0:                                           # REPEAT
+        return np.mod(i, n), np.zeros(i.shape, bool)
+    if mode == 3:                                           # MIRRORED_REPEAT
+        m = np.mod(i, 2 * n)
+        return np.where(m >= n, 2 * n - 1 - m, m), np.zeros(i.shape, bool)
+    if mode == 2:                                           # CLAMP_TO_EDGE
+        return np.clip(i, 0, n - 1), np.zeros(i.shape, bool)
+    out = (i < 0) | (i >= n)                                # CLAMP (linear), CLAMP_TO_BORDER
+    return np.clip(i, 0, n - 1), out
+
+
+def _level(texels, levels, p, k, linear, s, t):
+    off, w, h = (int(v) for v in levels[k])
+    img = texels[off:off + w * h].reshape(h, w, 4).astype(np.float64)
+    border = p[TP["BORDER"]:TP["BORDER"] + 4]
+    ws, wt = int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]])
+    if ws == 1:
+        s = np.clip(s, 0.0, 1.0)
+    if wt == 1:
+        t = np.clip(t, 0.0, 1.0)
+    u = s * w
+    v = t * h
+    if not linear:
+        i, oi = _wrap(np.floor(u).astype(np.int64), w, 2 if ws == 1 else ws)
+        j, oj = _wrap(np.floor(v).astype(np.int64), h, 2 if wt == 1 else wt)
+        return np.where((oi | oj)[..., None], border, img[j, i])
+    u, v = u - 0.5, v - 0.5
+    i0f, j0f = np.floor(u), np.floor(v)
+    a, b = (u - i0f)[..., None], (v - j0f)[..., None]
+    i0, j0 = i0f.astype(np.int64), j0f.astype(np.int64)
+    (i0, oi0), (i1, oi1) = _wrap(i0, w, ws), _wrap(i0 + 1, w, ws)
+    (j0, oj0), (j1, oj1) = _wrap(j0, h, wt), _wrap(j0 + 1, h, wt)
+
+    def tex(j, oj, i, oi):
+        return np.where((oi | oj)[..., None], border, img[j, i])
+    return ((1 - a) * (1 - b) * tex(j0, oj0, i0, oi0) + a * (1 - b) * tex(j0, oj0, i1, oi1)
+            + (1 - a) * b * tex(j1, oj1, i0, oi0) + a * b * tex(j1, oj1, i1, oi1))
+
+
+def sample(texels, levels, p, s, t, lam):
+    """RGBA (..., 4) float64 at texture coordinates (s, t) with level of detail ``lam``
+    (before bias; -inf: magnify) for the packed texture (``image.pack``)."""
+    s, t, lam = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in (s, t, lam)))
+    out = np.zeros(s.shape + (4,))
+    if p[TP["ENABLED"]] == 0:
+        return out
+    minf, magf = int(p[TP["MIN"]]), int(p[TP["MAG"]])
+    base, last = int(p[TP["BASE"]]), int(p[TP["LAST"]])
+    lam = np.clip(lam + p[TP["BIAS"]], p[TP["MIN_LOD"]], p[TP["MAX_LOD"]])
+    c = 0.5 if magf == 1 and minf in (2, 4) else 0.0
+    mag = lam <= c
+    out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag])
+    m = ~mag
+    sm, tm, lm = s[m], t[m], lam[m]
+    if minf in (0, 1):
+        out[m] = _level(texels, levels, p, base, minf == 1, sm, tm)
+        return out
+    linear = minf in (3, 5)
+    res = np.zeros(sm.shape + (4,))
+    if minf in (2, 3):                                      # *_MIPMAP_NEAREST
+        d = np.where(lm > 0.5, np.ceil(lm + 0.5) - 1, 0).astype(np.int64)
+        d = np.minimum(base + d, last)
+        for k in np.unique(d):
+            sel = d == k
+            res[sel] = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+    else:                                                   # *_MIPMAP_LINEAR
+        fl = np.floor(lm)
+        d1 = np.minimum(base + fl.astype(np.int64), last)
+        d2 = np.minimum(d1 + 1, last)
+        f = np.where(d1 >= last, 0.0, lm - fl)[..., None]
+        for k in np.unique(d1):
+            sel = d1 == k
+            t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+            k2 = min(k + 1, last)
+            t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel])
+            res[sel] = (1 - f[sel]) * t1 + f[sel] * t2
+    out[m] = res
+    return out
+
+
+def tex_env(cf, ct, p):
+    """The texture environment (GL 2.1 table 3.22): fragment colour ``cf`` and texture
+    colour ``ct`` (..., 4) RGBA -> (..., 4), by the packed base format and mode."""
+    cf, ct = np.asarray(cf, np.float64), np.asarray(ct, np.float64)
+    fmt, env = int(p[TP["FORMAT"]]), int(p[TP["ENV"]])
+    cc = p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4]
+    Cf, Af, Ct, At = cf[..., :3], cf[..., 3:], ct[..., :3], ct[..., 3:]
+    has_rgb, has_a = fmt != 0, fmt in (0, 2, 3, 5)
+    C, A = Cf, Af
+    if env == 1:                                            # REPLACE
+        C = Ct if has_rgb else Cf
+        A = At if has_a else Af
+    elif env == 0:                                          # MODULATE
+        C = Cf * Ct if has_rgb else Cf
+        A = Af * At if has_a else Af
+    elif env == 2:                                          # DECAL (RGB, RGBA only)
+        if fmt == 4:
+            C = Ct
+        elif fmt == 5:
+            C = Cf * (1 - At) + Ct * At
+    elif env == 3:                                          # BLEND
+        C = Cf * (1 - Ct) + cc[:3] * Ct if has_rgb else Cf
+        A = (Af * (1 - At) + cc[3] * At) if fmt == 3 else (Af * At if has_a else Af)
+    elif env == 4:                                          # ADD
+        C = Cf + Ct if has_rgb else Cf
+        A = (Af + At) if fmt == 3 else (Af * At if has_a else Af)
+    return np.clip(np.concatenate([np.broadcast_to(C, cf.shape[:-1] + (3,)),
+                                   np.broadcast_to(A, cf.shape[:-1] + (1,))], -1), 0.0, 1.0)

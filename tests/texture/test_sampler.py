@@ -1,0 +1,125 @@
+"""The texture sampler: the Numba kernel against the NumPy reference, and closed forms."""
+
+import numpy as np
+import pytest
+
+from shadelab.texture import FILTERS, FORMATS, WRAPS, Texture, pack
+from shadelab.texture import kernels as K
+from shadelab.texture import reference as R
+
+_NC = {"RGBA": 4, "RGB": 3, "LUMINANCE": 1, "ALPHA": 1, "INTENSITY": 1, "LUMINANCE_ALPHA": 2}
+
+
+def _kernel_sample(tx, lv, p, s, t, lam):
+    out = np.empty((len(s), 4))
+    K.sample_many(tx, lv, p, np.asarray(s, float), np.asarray(t, float),
+                  np.asarray(lam, float), out)
+    return out
+
+
+@pytest.mark.parametrize("wrap", WRAPS)
+@pytest.mark.parametrize("min_filter", FILTERS)
+def test_kernel_equals_reference(wrap, min_filter):
+    rng = np.random.default_rng(WRAPS.index(wrap) * 10 + FILTERS.index(min_filter))
+    img = rng.integers(0, 256, (16, 8, 4), dtype=np.uint8)
+    for fmt in FORMATS:
+        tex = Texture.from_array(img[..., :_NC[fmt]], fmt, mipmaps=True, wrap_s=wrap,
+                                 wrap_t="MIRRORED_REPEAT" if wrap == "REPEAT" else wrap,
+                                 min_filter=min_filter, mag_filter="LINEAR",
+                                 border_color=(0.1, 0.2, 0.3, 0.4), lod_bias=0.25)
+        tx, lv, p = pack(tex)
+        n = 3000
+        s, t = rng.uniform(-2.5, 2.5, n), rng.uniform(-2.5, 2.5, n)
+        lam = rng.uniform(-2, 6, n)
+        ref = R.sample(tx, lv, p, s, t, lam)
+        np.testing.assert_allclose(_kernel_sample(tx, lv, p, s, t, lam), ref, atol=1e-12)
+        cf = rng.uniform(0, 1, (n, 4))
+        for env in range(5):
+            p[14 + 1] = env
+            out = np.empty((n, 4))
+            K.tex_env_many(cf, ref, p, out)
+            np.testing.assert_allclose(out, R.tex_env(cf, ref, p), atol=1e-12)
+
+
+def _ramp(values, **kw):
+    a = np.asarray(values, np.float32).reshape(1, -1)
+    return pack(Texture.from_array(a, "LUMINANCE", quantize=False, **kw))
+
+
+def test_nearest_returns_the_texel_whose_centre_is_nearest():
+    tx, lv, p = _ramp([0.0, 0.25, 0.5, 1.0], min_filter="NEAREST", mag_filter="NEAREST",
+                      wrap_s="CLAMP_TO_EDGE")
+    s = np.array([0.01, 0.24, 0.26, 0.49, 0.51, 0.74, 0.76, 0.99])
+    got = R.sample(tx, lv, p, s, 0.5, -np.inf)[:, 0]
+    np.testing.assert_array_equal(got, [0, 0, 0.25, 0.25, 0.5, 0.5, 1, 1])
+
+
+def test_linear_of_a_two_texel_ramp_is_the_exact_lerp():
+    tx, lv, p = _ramp([0.2, 0.9], min_filter="LINEAR", mag_filter="LINEAR",
+                      wrap_s="CLAMP_TO_EDGE", wrap_t="CLAMP_TO_EDGE")
+    s = np.linspace(0.25, 0.75, 11)                 # between the two texel centres
+    want = 0.2 + (s - 0.25) / 0.5 * 0.7
+    np.testing.assert_allclose(R.sample(tx, lv, p, s, 0.5, -np.inf)[:, 0], want, atol=1e-7)
+    np.testing.assert_allclose(_kernel_sample(tx, lv, p, s, np.full(11, .5), np.full(11, -np.inf))
+                               [:, 0], want, atol=1e-7)
+
+
+def test_lod_of_a_2_to_1_minification_is_1():
+    assert R.lod(2.0, 0.0, 0.0, 2.0) == 1.0
+    assert K.lod(2.0, 0.0, 0.0, 2.0) == 1.0
+    assert K.lod(1.0, 0.0, 0.0, 1.0) == 0.0 and K.lod(8.0, 0.0, 0.0, 0.5) == 3.0
+    # between powers of two the approximation is linear in the mantissa
+    assert K.lod(3.0, 0.0, 0.0, 0.0) == pytest.approx(1.5)
+
+
+# s = -0.2 and 1.2 on 4 texels (0, 0.25, 0.75, 1): REPEAT reads s = 0.8 (texel 3) and 0.2
+# (texel 0); MIRRORED_REPEAT 0.2 and 0.8; the clamps the edge texels; CLAMP_TO_BORDER the border
+@pytest.mark.parametrize("wrap,want", [("REPEAT", [1.0, 0.0]), ("CLAMP_TO_EDGE", [0.0, 1.0]),
+                                       ("MIRRORED_REPEAT", [0.0, 1.0]),
+                                       ("CLAMP_TO_BORDER", [0.5, 0.5]),
+                                       ("CLAMP", [0.0, 1.0])])
+def test_wrap_modes_outside_0_1(wrap, want):
+    tx, lv, p = _ramp([0.0, 0.25, 0.75, 1.0], min_filter="NEAREST", mag_filter="NEAREST",
+                      wrap_s=wrap, border_color=(0.5, 0.5, 0.5, 1.0))
+    got = R.sample(tx, lv, p, np.array([-0.2, 1.2]), 0.5, -np.inf)[:, 0]
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(_kernel_sample(tx, lv, p, [-0.2, 1.2], [0.5, 0.5],
+                                                 [-np.inf, -np.inf])[:, 0], want)
+
+
+def test_box_mipmaps_of_a_checkerboard_are_grey():
+    chk = ((np.indices((8, 8)).sum(0) % 2) * 255).astype(np.uint8)
+    tex = Texture.from_array(chk, mipmaps=True)
+    assert [lev.shape[:2] for lev in tex.levels] == [(8, 8), (4, 4), (2, 2), (1, 1)]
+    assert np.all(tex.levels[1][..., 0] == np.float32(128 / 255))    # (0 + 255*2 + 0 + 2) / 4
+    assert tex.complete()
+    tex.levels.pop()
+    assert not tex.complete()
+
+
+def test_incomplete_texture_packs_no_texture():
+    tex = Texture.from_array(np.zeros((4, 4, 3), np.uint8), min_filter="LINEAR_MIPMAP_LINEAR")
+    assert pack(tex)[2][0] == 0.0
+
+
+def test_formats_expand_as_gl_table_3_21():
+    a = np.array([[[0.4, 0.8]]], np.float32)
+    for fmt, want in (("LUMINANCE", (0.4, 0.4, 0.4, 1.0)), ("ALPHA", (0, 0, 0, 0.4)),
+                      ("INTENSITY", (0.4,) * 4), ("LUMINANCE_ALPHA", (0.4, 0.4, 0.4, 0.8))):
+        tex = Texture.from_array(a[..., :2 if fmt == "LUMINANCE_ALPHA" else 1], fmt,
+                                 quantize=False)
+        np.testing.assert_allclose(tex.levels[0][0, 0], want, atol=1e-7)
+    with pytest.raises(ValueError, match="components"):
+        Texture.from_array(np.zeros((2, 2, 3)), "LUMINANCE")
+    with pytest.raises(ValueError, match="wrap_s"):
+        Texture.from_array(np.zeros((2, 2, 3)), wrap_s="WRAP")
+
+
+def test_from_file_reads_png_bottom_row_first(tmp_path):
+    from PIL import Image
+    a = np.zeros((2, 3, 3), np.uint8)
+    a[0] = 255                                     # top row of the picture white
+    Image.fromarray(a).save(tmp_path / "t.png")
+    tex = Texture.from_file(tmp_path / "t.png")
+    assert tex.format == "RGB" and tex.levels[0].shape == (2, 3, 4)
+    assert tex.levels[0][1, 0, 0] == 1.0 and tex.levels[0][0, 0, 0] == 0.0
