@@ -56,12 +56,16 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
                         GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_VERTEX_ARRAY,
                         GL_VERTEX_PROGRAM_ARB)
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
+from ..texture import Texture, pack
 from .geometry import decompose
 from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
 
 f32 = np.float32
 
 __all__ = ["Context", "GLError", "current_context"]
+
+_ENV_NAMES = {GL_MODULATE: "MODULATE", GL_REPLACE: "REPLACE", GL_DECAL: "DECAL",
+              GL_BLEND: "BLEND", GL_ADD: "ADD"}
 
 MAX_MODELVIEW_STACK_DEPTH = 32
 MAX_PROJECTION_STACK_DEPTH = 32
@@ -76,7 +80,7 @@ MAX_SHININESS = 128.0
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
-              GL_SCISSOR_TEST) + _LIGHTS
+              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_POINT_SMOOTH: False,
@@ -86,7 +90,7 @@ _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not 
                   GL_AUTO_NORMAL: False,     # evaluators are not supported
                   GL_PROGRAM_POINT_SIZE: False}
 UNSUPPORTED_CAPS = {
-    GL_BLEND: "GL_BLEND", GL_TEXTURE_2D: "GL_TEXTURE_2D", GL_TEXTURE_1D: "GL_TEXTURE_1D",
+    GL_BLEND: "GL_BLEND",
     GL_TEXTURE_3D: "GL_TEXTURE_3D", GL_TEXTURE_CUBE_MAP: "GL_TEXTURE_CUBE_MAP",
     GL_ALPHA_TEST: "GL_ALPHA_TEST", GL_STENCIL_TEST: "GL_STENCIL_TEST",
     GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH", GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL",
@@ -181,15 +185,20 @@ class Prim:
     (display lists); ``last_n``/``last_c`` : the current normal/colour after it
     (None: unchanged). faces/prov : local triangles and provoking vertices.
     ``mat_events`` : [(vertex index, face, pname, values)] for glMaterial calls
-    between glBegin and glEnd.
+    between glBegin and glEnd. T : (n, 4) float32 texture coordinates (None: all
+    the current ones), ``t_inherit``/``last_t`` as for colours.
     """
 
     __slots__ = ("V", "N", "C", "n_inherit", "c_inherit", "last_n", "last_c", "faces", "prov",
-                 "mat_events", "quads02", "live", "CV")
+                 "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t")
 
     def __init__(self, V, N, C, faces, prov, n_inherit=0, c_inherit=0, last_n=None, last_c=None,
-                 mat_events=(), quads02=None, live=False, CV=None):
+                 mat_events=(), quads02=None, live=False, CV=None, T=None, t_inherit=None,
+                 last_t=None):
         self.V, self.N, self.C = V, N, C
+        self.T = np.zeros((len(V), 4), f32) if T is None else T
+        self.t_inherit = (len(V) if T is None else 0) if t_inherit is None else t_inherit
+        self.last_t = last_t
         # CV (n,) bool: the colour is a per-vertex attribute (set between glBegin and glEnd,
         # or a colour array) rather than the current colour for the whole draw
         self.CV = np.zeros(len(V), bool) if CV is None else CV
@@ -204,17 +213,21 @@ class Prim:
 class _Builder:
     """Collects one glBegin/glEnd block."""
 
-    def __init__(self, mode, normal, color):
+    def __init__(self, mode, normal, color, texcoord=None):
         self.mode = mode
         self.v = []
         self.n = []
         self.c = []
+        self.t = []
         self.normal = normal            # None: not known (compiling a list)
         self.color = color
+        self.texcoord = texcoord
         self.n_set = normal is not None
         self.c_set = color is not None
+        self.t_set = texcoord is not None
         self.n_inherit = 0
         self.c_inherit = 0
+        self.t_inherit = 0
         self.c_inside = False
         self.mat_events = []
 
@@ -223,17 +236,21 @@ class _Builder:
             self.n_inherit += 1
         if not self.c_set:
             self.c_inherit += 1
+        if not self.t_set:
+            self.t_inherit += 1
+        self.t.append(self.texcoord if self.texcoord is not None else (0.0, 0.0, 0.0, 1.0))
         self.v.append((x, y, z, w))
         self.n.append(self.normal if self.normal is not None else (0.0, 0.0, 1.0))
         self.c.append(self.color if self.color is not None else (1.0, 1.0, 1.0, 1.0))
 
-    def prim(self, last_n, last_c, live):
+    def prim(self, last_n, last_c, live, last_t=None):
         V = np.array(self.v, f32).reshape(-1, 4)
         faces, prov = decompose(self.mode, len(V))
         q02 = decompose(self.mode, len(V), True)[0] if self.mode == GL_QUADS and live else None
         return Prim(V, np.array(self.n, f32).reshape(-1, 3), np.array(self.c, f32).reshape(-1, 4),
                     faces, prov, self.n_inherit, self.c_inherit, last_n, last_c,
-                    self.mat_events, q02, live, np.full(len(V), self.c_inside))
+                    self.mat_events, q02, live, np.full(len(V), self.c_inside),
+                    np.array(self.t, f32).reshape(-1, 4), self.t_inherit, last_t)
 
 
 class _Array:
@@ -283,14 +300,22 @@ def _merge(a: Prim, b: Prim) -> Prim:
             C[n0:n0 + b.c_inherit] = a.last_c
         elif c_inh == n0:
             c_inh = n0 + b.c_inherit
+    T = np.concatenate([a.T, b.T])
+    t_inh = a.t_inherit
+    if b.t_inherit:
+        if a.last_t is not None:
+            T[n0:n0 + b.t_inherit] = a.last_t
+        elif t_inh == n0:
+            t_inh = n0 + b.t_inherit
     last_n = b.last_n if b.last_n is not None else a.last_n
     last_c = b.last_c if b.last_c is not None else a.last_c
+    last_t = b.last_t if b.last_t is not None else a.last_t
     if (a.n_inherit < n0 and b.n_inherit and a.last_n is None) or \
             (a.c_inherit < n0 and b.c_inherit and a.last_c is None):
         raise AssertionError("inconsistent inherit state")   # cannot happen: see _Builder
     return Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
                 np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
-                CV=np.concatenate([a.CV, b.CV]))
+                CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t)
 
 
 # --------------------------------------------------------------------------------------
@@ -365,10 +390,18 @@ class Context:
                              GL_TEXTURE: MAX_TEXTURE_STACK_DEPTH}
         self.current_color = np.array([1, 1, 1, 1], f32)
         self.current_normal = np.array([0, 0, 1], f32)
+        self.current_texcoord = np.array([0, 0, 0, 1], f32)
+        self.textures = {}                                # name -> shadelab.texture.Texture
+        self.default_textures = {GL_TEXTURE_1D: Texture(dims=1), GL_TEXTURE_2D: Texture()}
+        self.texture_binding = {GL_TEXTURE_1D: 0, GL_TEXTURE_2D: 0}
+        self.texture_names = set()                        # names glGenTextures handed out
+        self.texture_env = {"mode": GL_MODULATE, "color": np.zeros(4, f32), "lod_bias": 0.0}
+        self.unpack = {GL_UNPACK_ALIGNMENT: 4, GL_UNPACK_ROW_LENGTH: 0, GL_UNPACK_SKIP_ROWS: 0,
+                       GL_UNPACK_SKIP_PIXELS: 0}
         self.builder = None                               # inside glBegin/glEnd
         self.list_builder = None                          # glBegin inside glNewList
         self.arrays = {GL_VERTEX_ARRAY: _Array(4), GL_NORMAL_ARRAY: _Array(3),
-                       GL_COLOR_ARRAY: _Array(4)}
+                       GL_COLOR_ARRAY: _Array(4), GL_TEXTURE_COORD_ARRAY: _Array(4)}
         self.buffers = {}
         self.next_buffer = 1
         self.array_buffer = 0
@@ -386,6 +419,7 @@ class Context:
         self.list_base = 0
         self._last_normal = None                          # set inside the current glBegin/glEnd
         self._last_color = None
+        self._last_texcoord = None
         self.make_current()
 
     # -- context management -------------------------------------------------------
@@ -570,9 +604,11 @@ class Context:
         if self.compiling is not None:
             self.builder = _Builder(mode, None, None)
         else:
-            self.builder = _Builder(mode, tuple(self.current_normal), tuple(self.current_color))
+            self.builder = _Builder(mode, tuple(self.current_normal), tuple(self.current_color),
+                                    tuple(self.current_texcoord))
         self._last_normal = None
         self._last_color = None
+        self._last_texcoord = None
 
     def end(self):
         """glEnd inside a block: compile and/or draw the primitive collected."""
@@ -580,7 +616,8 @@ class Context:
         self.builder = None
         if b.mode != GL_QUADS or self.compiling is not None:
             self.bump()
-        self.emit(b.prim(self._last_normal, self._last_color, self.compiling is None))
+        self.emit(b.prim(self._last_normal, self._last_color, self.compiling is None,
+                         self._last_texcoord))
 
     def vertex(self, x, y, z, w):
         """glVertex inside a glBegin/glEnd block: a vertex with the block's current
@@ -616,6 +653,35 @@ class Context:
         if self.enabled[GL_COLOR_MATERIAL]:
             self.bump()
         self.track_color_material()
+
+    def set_texcoord(self, v):
+        """glTexCoord (4 floats s, t, r, q): the texture coordinates of the following vertices
+        and the current ones."""
+        b = self.builder
+        if b is not None:
+            b.texcoord = v
+            b.t_set = True
+            self._last_texcoord = v
+            if self.compiling is None:
+                self.current_texcoord = np.array(v, f32)
+            return
+        self.current_texcoord = np.array(v, f32)
+
+    # -- textures -------------------------------------------------------------------------
+    def bound_texture(self, target):
+        """The texture object bound to GL_TEXTURE_1D or GL_TEXTURE_2D
+        (a :class:`shadelab.texture.Texture`); GLError(GL_INVALID_ENUM) for other targets."""
+        if target not in self.texture_binding:
+            raise GLError(GL_INVALID_ENUM)
+        name = self.texture_binding[target]
+        return self.textures[name] if name else self.default_textures[target]
+
+    def texturing(self):
+        """The texture the next draw samples (GL_TEXTURE_2D wins over GL_TEXTURE_1D), or None."""
+        for target in (GL_TEXTURE_2D, GL_TEXTURE_1D):
+            if self.enabled[target]:
+                return self.bound_texture(target)
+        return None
 
     # -- display lists ------------------------------------------------------------------
     @property
@@ -677,9 +743,11 @@ class Context:
                     self._material_changed()
 
     # -- submission -----------------------------------------------------------------------
-    def _submit(self, V, N, C, faces, prov, S, CV):
+    def _submit(self, V, N, C, faces, prov, S, CV, T=None):
         """Queue triangles: object-space V (n, 4), N (n, 3), colours C (n, 4), material
-        snapshot ids S (n,), local faces/prov. Positions and normals go to eye space now."""
+        snapshot ids S (n,), local faces/prov, texture coordinates T (n, 4). Positions and
+        normals go to eye space now, texture coordinates through the texture matrix (only
+        while texturing is on: a change of it draws what is pending first)."""
         n = len(V)
         if n == 0 or len(faces) == 0:
             return
@@ -693,8 +761,14 @@ class Context:
                             GL_RESCALE_NORMAL] else 1.0, bool(self.enabled[GL_NORMALIZE]), P, Ne,
                         clip)
         base = self.pending_n
+        Tt = None
+        if T is not None and self.texturing() is not None:
+            m = self.stacks[GL_TEXTURE][-1]
+            Tt = np.asarray(T, f32)
+            if not np.array_equal(m, mx.IDENTITY):
+                Tt = (Tt.astype(np.float64) @ m.astype(np.float64).T).astype(f32)
         self.pending.append((P, Ne, clip, C, np.asarray(S, np.int32),
-                             faces + base, prov + base, np.asarray(CV, bool)))
+                             faces + base, prov + base, np.asarray(CV, bool), Tt))
         self.pending_n += n
 
     def run_prim(self, p: Prim):
@@ -719,9 +793,17 @@ class Context:
             S[start:] = self._snapshot()
         else:
             S = np.full(n, self._snapshot(), np.int32)
-        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV)
+        T = p.T
+        if p.t_inherit == n:
+            T = np.broadcast_to(self.current_texcoord, (n, 4))
+        elif p.t_inherit:
+            T = T.copy()
+            T[:p.t_inherit] = self.current_texcoord
+        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T)
         if p.live:
             return
+        if p.last_t is not None:
+            self.current_texcoord = np.array(p.last_t, f32)
         if p.last_n is not None:
             self.current_normal = np.array(p.last_n, f32)
         if p.last_c is not None:
@@ -804,6 +886,10 @@ class Context:
         st.depth_func = int(self.rs.depth_func) - 0x0200
         st.depth_write = bool(en[GL_DEPTH_TEST]) and bool(self.rs.depth_mask)
         st.scissor = self.rs.scissor if en[GL_SCISSOR_TEST] else None
+        tex = self.texturing()
+        if tex is not None:
+            env = self.texture_env
+            st.texture = pack(tex, _ENV_NAMES[env["mode"]], env["color"], env["lod_bias"])
         return st
 
     def _flush(self):
@@ -812,16 +898,21 @@ class Context:
             return
         chunks, self.pending = self.pending, []
         self.pending_n = 0
+        Ts = [c[8] for c in chunks]
+        chunks = [c[:8] for c in chunks]
         if len(chunks) == 1:
             P, N, K, C, S, F, R, CV = chunks[0]
         else:
             P, N, K, C, S, F, R, CV = (np.concatenate(a) for a in zip(*chunks))
+        T = None
+        if all(t is not None for t in Ts):
+            T = Ts[0] if len(Ts) == 1 else np.concatenate(Ts)
         if C.strides[0] == 0 and not self._needs_vertex_colors():
             C = C[:1]                   # one uniform colour (a broadcast view)
         st = self._build_draw_state()
         self.snapshots = []
         self.snapshot_id = -1
-        draw(self, Geometry(P, N, K, C, S, F, R, CV), st)
+        draw(self, Geometry(P, N, K, C, S, F, R, CV, T), st)
 
 
 def _light_row(L: Light):

@@ -11,10 +11,9 @@ from __future__ import annotations
 __all__ = []
 
 _WHY = {
-    "texturing": """glTexImage1D glTexImage2D glTexImage3D glTexSubImage2D glBindTexture glGenTextures
-        glDeleteTextures glCopyTexImage2D glTexGeni glTexGenf glTexGenfv glTexGendv glGenerateMipmap
-        gluBuild2DMipmaps gluBuild1DMipmaps gluScaleImage glActiveTexture glClientActiveTexture
-        glMultiTexCoord2f""",
+    "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
+        glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
+        gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
         glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv glReadBuffer glDrawBuffer
         glAccum glClearAccum""",

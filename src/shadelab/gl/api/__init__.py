@@ -29,6 +29,7 @@ One module per section of the specification:
 ``accepted``       calls accepted and ignored (hints, out-of-scope state)
 ``framebuffer``    glClear*, glFinish, glFlush
 ``pixels``         glReadPixels, glPixelStore
+``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
 =================  ==============================================================
@@ -37,7 +38,8 @@ One module per section of the specification:
 from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, quadrics, queries, rasterization)
+               lighting, lists, materials, matrices, pixels, quadrics, queries, rasterization,
+               textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -55,11 +57,12 @@ from .pixels import *  # noqa: F403
 from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
+from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          lists, quadrics) for name in m.__all__]
+                          lists, quadrics, textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

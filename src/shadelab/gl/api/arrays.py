@@ -22,14 +22,14 @@ __all__ = ["glColorPointer", "glColorPointerf", "glDisableClientState", "glDrawA
 f32 = np.float32
 
 
-_CLIENT_ARRAYS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY)
+_CLIENT_ARRAYS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY)
 # arrays of attributes shadelab ignores: enabling them is accepted
-_IGNORED_ARRAYS = (GL_TEXTURE_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY)
+_IGNORED_ARRAYS = (GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY)
 
 
 @gl(compiled=False)
 def glEnableClientState(ctx, array):
-    """Enable GL_VERTEX_ARRAY, GL_NORMAL_ARRAY or GL_COLOR_ARRAY."""
+    """Enable GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY or GL_TEXTURE_COORD_ARRAY."""
     a = int(array)
     if a not in _CLIENT_ARRAYS:
         if a in _IGNORED_ARRAYS:
@@ -61,6 +61,9 @@ def _pointer(ctx, which, size, type_, stride, pointer, sizes, types):
     else:
         a.data = pointer if isinstance(pointer, np.ndarray) else np.asarray(pointer,
                                                                           DTYPES[int(type_)])
+
+
+set_pointer = _pointer       # for glTexCoordPointer (textures.py)
 
 
 def _offset(p):
@@ -154,6 +157,12 @@ def _array_prim(ctx, mode, first, count, indices=None):
     else:
         C = np.ones((n, 4), f32)
         c_inh = n
+    ta = ctx.arrays[GL_TEXTURE_COORD_ARRAY]
+    T = None
+    if ta.enabled:
+        T = np.zeros((n, 4), f32)
+        T[:, 3] = 1.0
+        T[:, :ta.size] = _fetch(ctx, ta, first, n).astype(f32)
     q02 = None
     if indices is None:
         faces, prov = decompose(mode, n)
@@ -163,7 +172,7 @@ def _array_prim(ctx, mode, first, count, indices=None):
         lf, lp = decompose(mode, len(indices))
         faces, prov = indices[lf], indices[lp]
     return Prim(V, N, C, faces.astype(np.int64), prov.astype(np.int64), n_inh, c_inh,
-                quads02=q02, CV=np.full(n, bool(ca.enabled)))
+                quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T)
 
 
 def _check_mode(mode):

@@ -145,11 +145,43 @@ def _color_conv(t, a):
 _make_vertex_functions()
 
 
-def glTexCoord2f(*args):
-    """Accepted and ignored: texturing is outside shadelab.gl's scope."""
+def _set_texcoord(s, t=0.0, r=0.0, q=1.0):
+    ctx = current()
+    v = (float(f32(s)), float(f32(t)), float(f32(r)), float(f32(q)))
+    if ctx.builder is None and not ctx.compile_call("glTexCoord4f", v):
+        return
+    ctx.set_texcoord(v)
 
 
-for _n in ("glTexCoord1f", "glTexCoord2f", "glTexCoord3f", "glTexCoord4f", "glTexCoord2d",
-           "glTexCoord2fv", "glTexCoord2dv", "glTexCoord2i", "glEdgeFlag", "glEdgeFlagv"):
-    globals()[_n] = glTexCoord2f
+def _make_texcoord_functions():
+    g = globals()
+    for n in (1, 2, 3, 4):
+        for t in ("f", "d", "i", "s"):
+            def tf(*a, _n=n):
+                if len(a) != _n:
+                    raise TypeError(f"glTexCoord{_n}: expected {_n} coordinates, got {len(a)}")
+                _set_texcoord(*a)
+
+            def tfv(v, _n=n):
+                a = np.asarray(v, np.float64).reshape(-1)
+                if a.size < _n:
+                    raise ValueError(f"glTexCoord{_n}v: expected {_n} coordinates, got {a.size}")
+                _set_texcoord(*a[:_n])
+            for fn, nm in ((tf, f"glTexCoord{n}{t}"), (tfv, f"glTexCoord{n}{t}v")):
+                fn.__name__ = nm
+                fn.__doc__ = ("Set the current texture coordinates (s, t, r, q; missing ones "
+                              "t = r = 0, q = 1).")
+                g[nm] = fn
+                __all__.append(nm)
+
+
+_make_texcoord_functions()
+
+
+def glEdgeFlag(*args):
+    """Accepted and ignored: edge flags only matter for polygon modes other than GL_FILL."""
+
+
+for _n in ("glEdgeFlag", "glEdgeFlagv"):
+    globals()[_n] = glEdgeFlag
     __all__.append(_n)

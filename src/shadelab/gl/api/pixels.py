@@ -6,7 +6,10 @@ import numpy as np
 
 from ..constants import (GL_ALPHA, GL_BGR, GL_BGRA, GL_BLUE, GL_DEPTH_COMPONENT, GL_FLOAT,
                          GL_GREEN, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_LUMINANCE,
-                         GL_LUMINANCE_ALPHA, GL_RED, GL_RGB, GL_RGBA, GL_UNSIGNED_BYTE)
+                         GL_LUMINANCE_ALPHA, GL_PACK_ALIGNMENT, GL_PACK_LSB_FIRST,
+                         GL_PACK_ROW_LENGTH, GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS,
+                         GL_PACK_SWAP_BYTES, GL_RED, GL_RGB, GL_RGBA, GL_UNPACK_ALIGNMENT,
+                         GL_UNPACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES, GL_UNSIGNED_BYTE)
 from ..context import GLError
 from .calls import gl
 from .values import DTYPES
@@ -14,6 +17,12 @@ from .values import DTYPES
 __all__ = ["glPixelStoref", "glPixelStorei", "glReadPixels"]
 
 f32 = np.float32
+
+# pixel store parameters accepted without effect (glReadPixels packs tightly; swapped bytes
+# and bit order matter only for formats shadelab.gl does not read)
+_ACCEPTED_STORE = (GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS,
+                   GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES,
+                   GL_UNPACK_LSB_FIRST)
 
 
 def _to_unorm8(c):
@@ -91,7 +100,18 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
 
 @gl(compiled=False)
 def glPixelStorei(ctx, pname, param):
-    """Accepted; shadelab.gl always packs rows tightly."""
+    """GL_UNPACK_ALIGNMENT (1, 2, 4, 8), GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS and
+    GL_UNPACK_SKIP_PIXELS (>= 0) for texture images; the pack parameters are accepted
+    (``glReadPixels`` always packs rows tightly)."""
+    pname, v = int(pname), int(param)
+    if pname in (GL_UNPACK_ALIGNMENT, GL_PACK_ALIGNMENT) and v not in (1, 2, 4, 8):
+        raise GLError(GL_INVALID_VALUE)
+    if v < 0:
+        raise GLError(GL_INVALID_VALUE)
+    if pname in ctx.unpack:
+        ctx.unpack[pname] = v
+    elif pname not in _ACCEPTED_STORE:
+        raise GLError(GL_INVALID_ENUM)
 
 
 glPixelStoref = glPixelStorei

@@ -31,9 +31,16 @@ from ..constants import (GL_ALPHA_BITS, GL_BLUE_BITS, GL_COLOR_ARRAY, GL_COLOR_A
                          GL_TEXTURE_STACK_DEPTH, GL_UNPACK_ALIGNMENT, GL_VENDOR, GL_VERSION,
                          GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_STRIDE,
                          GL_VERTEX_ARRAY_TYPE, GL_VIEWPORT)
+from ..constants import (GL_CURRENT_TEXTURE_COORDS, GL_MAX_TEXTURE_LOD_BIAS, GL_MAX_TEXTURE_SIZE,
+                         GL_MAX_TEXTURE_UNITS, GL_TEXTURE_1D, GL_TEXTURE_2D,
+                         GL_TEXTURE_BINDING_1D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_COORD_ARRAY,
+                         GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_STRIDE,
+                         GL_TEXTURE_COORD_ARRAY_TYPE, GL_UNPACK_ROW_LENGTH,
+                         GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS)
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
+from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
 
 __all__ = ["glGetBoolean", "glGetBooleanv", "glGetDouble", "glGetDoublev", "glGetFloat",
@@ -89,7 +96,19 @@ def _query(ctx, pname):
         GL_COLOR_ARRAY_SIZE: ctx.arrays[GL_COLOR_ARRAY].size,
         GL_COLOR_ARRAY_TYPE: ctx.arrays[GL_COLOR_ARRAY].type,
         GL_COLOR_ARRAY_STRIDE: ctx.arrays[GL_COLOR_ARRAY].stride,
-        GL_RENDER_MODE: GL_RENDER, GL_PACK_ALIGNMENT: 4, GL_UNPACK_ALIGNMENT: 4,
+        GL_RENDER_MODE: GL_RENDER, GL_PACK_ALIGNMENT: 4,
+        GL_UNPACK_ALIGNMENT: ctx.unpack[GL_UNPACK_ALIGNMENT],
+        GL_UNPACK_ROW_LENGTH: ctx.unpack[GL_UNPACK_ROW_LENGTH],
+        GL_UNPACK_SKIP_ROWS: ctx.unpack[GL_UNPACK_SKIP_ROWS],
+        GL_UNPACK_SKIP_PIXELS: ctx.unpack[GL_UNPACK_SKIP_PIXELS],
+        GL_MAX_TEXTURE_SIZE: MAX_TEXTURE_SIZE, GL_MAX_TEXTURE_UNITS: 1,
+        GL_MAX_TEXTURE_LOD_BIAS: 16.0,
+        GL_TEXTURE_BINDING_1D: ctx.texture_binding[GL_TEXTURE_1D],
+        GL_TEXTURE_BINDING_2D: ctx.texture_binding[GL_TEXTURE_2D],
+        GL_CURRENT_TEXTURE_COORDS: tuple(ctx.current_texcoord),
+        GL_TEXTURE_COORD_ARRAY_SIZE: ctx.arrays[GL_TEXTURE_COORD_ARRAY].size,
+        GL_TEXTURE_COORD_ARRAY_TYPE: ctx.arrays[GL_TEXTURE_COORD_ARRAY].type,
+        GL_TEXTURE_COORD_ARRAY_STRIDE: ctx.arrays[GL_TEXTURE_COORD_ARRAY].stride,
         GL_MAX_ELEMENTS_VERTICES: 3000, GL_MAX_ELEMENTS_INDICES: 3000,
     }
     if p in (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX):

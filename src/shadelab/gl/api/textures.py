@@ -1,0 +1,625 @@
+"""Texturing (OpenGL 2.1 section 3.8): texture objects, images, parameters, the environment.
+
+Texture objects are :class:`shadelab.texture.Texture` values (the one sampler
+of every renderer), named and bound as OpenGL does; ``glEnable(GL_TEXTURE_2D)``
+(or ``GL_TEXTURE_1D``) makes every following draw sample the bound one. Images
+are stored with 8 bits per component whatever the internal format asks (as
+Mesa's ``GL_RGB``/``GL_RGBA``/``GL_LUMINANCE``... are), read from the client
+memory with the unpack state of ``glPixelStore`` (alignment, row length, skips).
+One texture unit: multitexture, texture coordinate generation, 3D and cube map
+textures and ``GL_COMBINE`` are not supported (``NotImplementedError`` naming
+the call).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...texture.image import expand, quantize8
+from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, GL_BYTE, GL_CLAMP,
+                         GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE, GL_COMBINE, GL_DECAL, GL_DOUBLE,
+                         GL_FLOAT, GL_GENERATE_MIPMAP, GL_GREEN, GL_INT, GL_INTENSITY,
+                         GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LINEAR,
+                         GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LUMINANCE,
+                         GL_LUMINANCE_ALPHA, GL_MIRRORED_REPEAT, GL_MODULATE, GL_NEAREST,
+                         GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_RED, GL_REPEAT,
+                         GL_REPLACE, GL_RGB, GL_RGBA, GL_SHORT, GL_TEXTURE_1D, GL_TEXTURE_2D,
+                         GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_BORDER,
+                         GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_COMPONENTS, GL_TEXTURE_COORD_ARRAY,
+                         GL_TEXTURE_CUBE_MAP, GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR,
+                         GL_TEXTURE_ENV_MODE, GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_HEIGHT,
+                         GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_LOD_BIAS, GL_TEXTURE_MAG_FILTER,
+                         GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_MAX_LOD, GL_TEXTURE_MIN_FILTER,
+                         GL_TEXTURE_MIN_LOD, GL_TEXTURE_PRIORITY, GL_TEXTURE_RESIDENT,
+                         GL_TEXTURE_WIDTH, GL_TEXTURE_WRAP_R, GL_TEXTURE_WRAP_S,
+                         GL_TEXTURE_WRAP_T, GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH,
+                         GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS, GL_UNSIGNED_BYTE,
+                         GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..constants import __all__ as ALL_CONSTANTS
+from ..context import GLError
+from . import arrays as _arrays
+from .calls import gl
+from .values import DTYPES, vec_len
+
+__all__ = ["glBindTexture", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
+           "glGetTexEnvfv", "glGetTexEnviv", "glGetTexLevelParameterfv",
+           "glGetTexLevelParameteriv", "glGetTexParameterfv", "glGetTexParameteriv",
+           "glIsTexture", "glTexCoordPointer", "glTexCoordPointerf", "glTexEnvf", "glTexEnvfv",
+           "glTexEnvi", "glTexEnviv", "glTexImage1D", "glTexImage2D", "glTexParameterf",
+           "glTexParameterfv", "glTexParameteri", "glTexParameteriv", "glTexSubImage1D",
+           "glTexSubImage2D", "gluBuild2DMipmaps"]
+
+f32 = np.float32
+
+MAX_TEXTURE_SIZE = 8192
+MAX_LEVELS = 14                        # log2(MAX_TEXTURE_SIZE) + 1
+
+_WRAP = {GL_REPEAT: "REPEAT", GL_CLAMP: "CLAMP", GL_CLAMP_TO_EDGE: "CLAMP_TO_EDGE",
+         GL_MIRRORED_REPEAT: "MIRRORED_REPEAT", GL_CLAMP_TO_BORDER: "CLAMP_TO_BORDER"}
+_FILTER = {GL_NEAREST: "NEAREST", GL_LINEAR: "LINEAR",
+           GL_NEAREST_MIPMAP_NEAREST: "NEAREST_MIPMAP_NEAREST",
+           GL_LINEAR_MIPMAP_NEAREST: "LINEAR_MIPMAP_NEAREST",
+           GL_NEAREST_MIPMAP_LINEAR: "NEAREST_MIPMAP_LINEAR",
+           GL_LINEAR_MIPMAP_LINEAR: "LINEAR_MIPMAP_LINEAR"}
+_ENV = (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD)
+_BASE_ENUM = {"ALPHA": GL_ALPHA, "LUMINANCE": GL_LUMINANCE, "LUMINANCE_ALPHA": GL_LUMINANCE_ALPHA,
+              "INTENSITY": GL_INTENSITY, "RGB": GL_RGB, "RGBA": GL_RGBA}
+
+
+def _internal_formats():
+    """Internal format (an enum, or 1-4 components) -> base format (GL 2.1 tables 3.15, 3.16)."""
+    import shadelab.gl.constants as C
+    table = {1: "LUMINANCE", 2: "LUMINANCE_ALPHA", 3: "RGB", 4: "RGBA"}
+    sized = {"ALPHA": "ALPHA ALPHA4 ALPHA8 ALPHA12 ALPHA16",
+             "LUMINANCE": "LUMINANCE LUMINANCE4 LUMINANCE8 LUMINANCE12 LUMINANCE16",
+             "LUMINANCE_ALPHA": """LUMINANCE_ALPHA LUMINANCE4_ALPHA4 LUMINANCE6_ALPHA2
+                 LUMINANCE8_ALPHA8 LUMINANCE12_ALPHA4 LUMINANCE12_ALPHA12 LUMINANCE16_ALPHA16""",
+             "INTENSITY": "INTENSITY INTENSITY4 INTENSITY8 INTENSITY12 INTENSITY16",
+             "RGB": "RGB R3_G3_B2 RGB4 RGB5 RGB8 RGB10 RGB12 RGB16",
+             "RGBA": "RGBA RGBA2 RGBA4 RGB5_A1 RGBA8 RGB10_A2 RGBA12 RGBA16"}
+    for base, names in sized.items():
+        for n in names.split():
+            table[getattr(C, "GL_" + n)] = base
+    return table
+
+
+_INTERNAL = _internal_formats()
+# client formats: components per group
+_FORMATS = {GL_RED: 1, GL_GREEN: 1, GL_BLUE: 1, GL_ALPHA: 1, GL_RGB: 3, GL_RGBA: 4, GL_BGR: 3,
+            GL_BGRA: 4, GL_LUMINANCE: 1, GL_LUMINANCE_ALPHA: 2}
+_TYPES = (GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT,
+          GL_FLOAT)
+
+
+def _check_target(target, allowed, call):
+    target = int(target)
+    if target in (GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP):
+        raise NotImplementedError(f"{call}: 3D and cube map textures are outside the scope of "
+                                  "shadelab.gl (1D and 2D textures); see docs/gl.md")
+    if target not in allowed:
+        raise GLError(GL_INVALID_ENUM)
+    return target
+
+
+# -- texture objects ----------------------------------------------------------------------------
+
+@gl(compiled=False)
+def glGenTextures(ctx, n):
+    """``n`` unused texture names: one name (n = 1) or an array of them, as PyOpenGL returns."""
+    n = int(n)
+    if n < 0:
+        raise GLError(GL_INVALID_VALUE)
+    names = []
+    k = 1
+    while len(names) < n:
+        if k not in ctx.texture_names and k not in ctx.textures:
+            names.append(k)
+        k += 1
+    ctx.texture_names.update(names)
+    out = np.array(names, np.uint32)
+    return out[0] if n == 1 else out
+
+
+@gl(compiled=False, flush=True)
+def glDeleteTextures(ctx, textures, n=None):
+    """Delete the named texture objects (0 and unknown names are ignored); a bound one
+    reverts its target to the default texture. ``glDeleteTextures(n, names)`` works too."""
+    if n is not None:                       # the C signature: (n, names)
+        textures, n = n, int(textures)
+    names = np.asarray(textures).reshape(-1).astype(np.int64)
+    if n is not None:
+        if n < 0:
+            raise GLError(GL_INVALID_VALUE)
+        names = names[:n]
+    for name in names:
+        name = int(name)
+        if name == 0:
+            continue
+        for target, bound in ctx.texture_binding.items():
+            if bound == name:
+                ctx.texture_binding[target] = 0
+        ctx.textures.pop(name, None)
+        ctx.texture_names.discard(name)
+
+
+@gl(flush=True)
+def glBindTexture(ctx, target, texture):
+    """Bind texture object ``texture`` to GL_TEXTURE_1D or GL_TEXTURE_2D, creating it on
+    first bind; GL_INVALID_OPERATION when it exists with the other dimensionality."""
+    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glBindTexture")
+    name = int(texture)
+    if name < 0:
+        raise GLError(GL_INVALID_VALUE)
+    from ...texture import Texture
+    if name:
+        tex = ctx.textures.get(name)
+        dims = 1 if target == GL_TEXTURE_1D else 2
+        if tex is None:
+            ctx.textures[name] = Texture(dims=dims)
+            ctx.texture_names.add(name)
+        elif tex.dims != dims:
+            raise GLError(GL_INVALID_OPERATION)
+    ctx.texture_binding[target] = name
+
+
+@gl(compiled=False, default=False)
+def glIsTexture(ctx, texture):
+    """Whether ``texture`` names a texture object (bound at least once, not deleted)."""
+    return int(texture) in ctx.textures
+
+
+# -- images -------------------------------------------------------------------------------------
+
+def _unpack(ctx, pixels, width, height, format, type_):
+    """Client pixels -> (height, width, 4) float32 RGBA (GL 2.1 sections 3.6.4 and 3.8.1:
+    unpacked with the unpack state, converted to floats, L/LA spread to RGB)."""
+    format, type_ = int(format), int(type_)
+    if format not in _FORMATS:
+        raise GLError(GL_INVALID_ENUM)
+    if type_ not in _TYPES:
+        if type_ in (GL_DOUBLE,):
+            raise GLError(GL_INVALID_ENUM)
+        import shadelab.gl.constants as C
+        names = [n for n in ALL_CONSTANTS if getattr(C, n) == type_]
+        if names and names[0].startswith(("GL_UNSIGNED_BYTE_", "GL_UNSIGNED_SHORT_",
+                                          "GL_UNSIGNED_INT_", "GL_BITMAP")):
+            raise NotImplementedError(f"glTexImage: packed pixel type {names[0]} is not "
+                                      "supported by shadelab.gl")
+        raise GLError(GL_INVALID_ENUM)
+    nc = _FORMATS[format]
+    dt = np.dtype(DTYPES[type_])
+    rgba = np.zeros((height, width, 4), f32)
+    rgba[..., 3] = 1.0
+    if width == 0 or height == 0:
+        return rgba
+    if pixels is None:
+        return rgba                         # undefined texels; GL allocates them
+    if isinstance(pixels, (bytes, bytearray, memoryview)):
+        raw = np.frombuffer(bytes(pixels), np.uint8)
+    else:
+        raw = np.ascontiguousarray(np.asarray(pixels).astype(dt, copy=False)).view(np.uint8)
+        raw = raw.reshape(-1)
+    up = ctx.unpack
+    row_len = up[GL_UNPACK_ROW_LENGTH] or width
+    group = nc * dt.itemsize
+    align = up[GL_UNPACK_ALIGNMENT]
+    row_bytes = row_len * group
+    if dt.itemsize < align:
+        row_bytes = align * math.ceil(row_bytes / align)
+    start = up[GL_UNPACK_SKIP_ROWS] * row_bytes + up[GL_UNPACK_SKIP_PIXELS] * group
+    need = start + (height - 1) * row_bytes + width * group
+    if raw.size < need:
+        raise ValueError(f"glTexImage: {width}x{height} pixels of {nc} components need "
+                         f"{need} bytes with this unpack state, got {raw.size}")
+    rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * group),
+                                           strides=(row_bytes, 1))
+    vals = np.ascontiguousarray(rows).view(dt).reshape(height, width, nc).astype(np.float64)
+    if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
+        vals = vals / np.iinfo(dt).max
+    elif type_ in (GL_BYTE, GL_SHORT, GL_INT):
+        vals = (2.0 * vals + 1.0) / (2.0 ** (8 * dt.itemsize) - 1.0)
+    vals = vals.astype(f32)
+    if format == GL_LUMINANCE:
+        rgba[..., :3] = vals
+    elif format == GL_LUMINANCE_ALPHA:
+        rgba[..., :3] = vals[..., :1]
+        rgba[..., 3] = vals[..., 1]
+    elif format in (GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA):
+        rgba[..., :3] = 0.0
+        rgba[..., {GL_RED: 0, GL_GREEN: 1, GL_BLUE: 2, GL_ALPHA: 3}[format]] = vals[..., 0]
+    elif format in (GL_BGR, GL_BGRA):
+        rgba[..., :3] = vals[..., 2::-1]
+        if format == GL_BGRA:
+            rgba[..., 3] = vals[..., 3]
+    else:
+        rgba[..., :nc] = vals
+    return rgba
+
+
+def _texels(rgba, base):
+    """RGBA -> the internal base format's components (table 3.15), 8-bit, expanded as the
+    lookup sees them (table 3.21)."""
+    comp = {"ALPHA": rgba[..., 3:], "LUMINANCE": rgba[..., :1], "INTENSITY": rgba[..., :1],
+            "LUMINANCE_ALPHA": rgba[..., (0, 3)], "RGB": rgba[..., :3], "RGBA": rgba}[base]
+    return expand(quantize8(comp), base)
+
+
+def _check_image(level, internalformat, width, height, border, dims):
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if level < 0 or level >= MAX_LEVELS:
+        raise GLError(GL_INVALID_VALUE)
+    base = _INTERNAL.get(int(internalformat))
+    if base is None:
+        raise GLError(GL_INVALID_VALUE)
+    if border not in (0, 1):
+        raise GLError(GL_INVALID_VALUE)
+    if border == 1:
+        raise NotImplementedError("glTexImage: texture borders (border = 1) are not supported "
+                                  "by shadelab.gl; use GL_CLAMP_TO_BORDER and "
+                                  "GL_TEXTURE_BORDER_COLOR")
+    limit = MAX_TEXTURE_SIZE >> level
+    if not (0 <= width <= limit and 0 <= height <= (limit if dims == 2 else 1)):
+        raise GLError(GL_INVALID_VALUE)
+    return level, base, width, height
+
+
+def _store(ctx, tex, level, base, rgba):
+    tex.eight_bit = True
+    tex.set_level(level, _texels(rgba, base), base)
+    if getattr(tex, "generate_mipmap", False) and level == tex.base_level:
+        _regenerate(tex)
+
+
+def _regenerate(tex):
+    b = tex.levels[tex.base_level]
+    if b is not None and b.size:
+        tex.generate_mipmaps()
+
+
+@gl(flush=True)
+def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
+                 pixels):
+    """Specify level ``level`` of the bound 2D texture from ``pixels`` (an array, bytes or
+    None) of ``format``/``type``; internal formats 1-4, GL_RGB, GL_RGBA, GL_LUMINANCE,
+    GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY and their sized variants (stored 8-bit)."""
+    _check_target(target, (GL_TEXTURE_2D,), "glTexImage2D")
+    level, base, width, height = _check_image(level, internalformat, width, height, border, 2)
+    rgba = _unpack(ctx, pixels, width, height, format, type)
+    _store(ctx, ctx.bound_texture(GL_TEXTURE_2D), level, base, rgba)
+
+
+@gl(flush=True)
+def glTexImage1D(ctx, target, level, internalformat, width, border, format, type, pixels):
+    """Specify level ``level`` of the bound 1D texture (a 2D texture one texel high)."""
+    _check_target(target, (GL_TEXTURE_1D,), "glTexImage1D")
+    level, base, width, _ = _check_image(level, internalformat, width, 1, border, 1)
+    rgba = _unpack(ctx, pixels, width, 1, format, type)
+    _store(ctx, ctx.bound_texture(GL_TEXTURE_1D), level, base, rgba)
+
+
+def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
+    tex = ctx.bound_texture(target)
+    level, xoffset, yoffset = int(level), int(xoffset), int(yoffset)
+    width, height = int(width), int(height)
+    if level < 0 or level >= MAX_LEVELS:
+        raise GLError(GL_INVALID_VALUE)
+    if level >= len(tex.levels) or tex.levels[level] is None:
+        raise GLError(GL_INVALID_OPERATION)
+    img = tex.levels[level]
+    h, w = img.shape[:2]
+    if (width < 0 or height < 0 or xoffset < 0 or yoffset < 0 or xoffset + width > w
+            or yoffset + height > h):
+        raise GLError(GL_INVALID_VALUE)
+    rgba = _unpack(ctx, pixels, width, height, format, type)
+    img = img.copy()
+    img[yoffset:yoffset + height, xoffset:xoffset + width] = _texels(rgba, tex.level_formats[
+        level])
+    tex.set_level(level, img, tex.level_formats[level])
+    if getattr(tex, "generate_mipmap", False) and level == tex.base_level:
+        _regenerate(tex)
+
+
+@gl(flush=True)
+def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
+    """Replace a rectangle of level ``level`` of the bound 2D texture."""
+    _check_target(target, (GL_TEXTURE_2D,), "glTexSubImage2D")
+    _sub_image(ctx, GL_TEXTURE_2D, level, xoffset, yoffset, width, height, format, type, pixels)
+
+
+@gl(flush=True)
+def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
+    """Replace a span of level ``level`` of the bound 1D texture."""
+    _check_target(target, (GL_TEXTURE_1D,), "glTexSubImage1D")
+    _sub_image(ctx, GL_TEXTURE_1D, level, xoffset, 0, width, 1, format, type, pixels)
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    """Level 0 from ``data`` and every smaller level by GLU's 2x2 box filter; returns 0.
+    Power-of-two sizes only (GLU would first rescale others with gluScaleImage, which
+    shadelab.gl does not do: NotImplementedError)."""
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        return GL_INVALID_VALUE
+    if width & (width - 1) or height & (height - 1):
+        raise NotImplementedError("gluBuild2DMipmaps: sizes that are not powers of two need "
+                                  "gluScaleImage, which shadelab.gl does not implement")
+    return _build_mipmaps(target, internalFormat, width, height, format, type, data)
+
+
+@gl(compiled=False, flush=True, default=GL_INVALID_VALUE)
+def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, data):
+    _check_target(target, (GL_TEXTURE_2D,), "gluBuild2DMipmaps")
+    base = _INTERNAL.get(int(internalFormat))
+    if base is None:
+        raise GLError(GL_INVALID_VALUE)
+    tex = ctx.bound_texture(GL_TEXTURE_2D)
+    rgba = _unpack(ctx, data, width, height, format, type)
+    tex.eight_bit = True
+    tex.set_level(0, _texels(rgba, base), base)
+    saved = tex.base_level
+    tex.base_level = 0
+    tex.generate_mipmaps(0)
+    tex.base_level = saved
+    return 0
+
+
+@gl(flush=True)
+def glGenerateMipmap(ctx, target):
+    """Levels base+1 ... of the bound texture from its base level (2x2 box filter)."""
+    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGenerateMipmap")
+    tex = ctx.bound_texture(target)
+    if tex.base_level >= len(tex.levels) or tex.levels[tex.base_level] is None:
+        raise GLError(GL_INVALID_OPERATION)
+    _regenerate(tex)
+
+
+# -- parameters ---------------------------------------------------------------------------------
+
+def _set_param(ctx, target, pname, values):
+    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glTexParameter")
+    tex = ctx.bound_texture(target)
+    pname = int(pname)
+    v = np.asarray(values, np.float64).reshape(-1)
+    if pname == GL_TEXTURE_BORDER_COLOR:
+        if v.size < 4:
+            raise ValueError(f"glTexParameter: GL_TEXTURE_BORDER_COLOR needs 4 values, "
+                             f"got {v.size}")
+        tex.border_color = tuple(float(x) for x in np.clip(v[:4], 0.0, 1.0))
+        return
+    x = float(v[0])
+    if pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+        if int(x) not in _WRAP or x != int(x):
+            raise GLError(GL_INVALID_ENUM)
+        if pname == GL_TEXTURE_WRAP_S:
+            tex.wrap_s = _WRAP[int(x)]
+        elif pname == GL_TEXTURE_WRAP_T:
+            tex.wrap_t = _WRAP[int(x)]
+        else:
+            tex.wrap_r = int(x)
+    elif pname == GL_TEXTURE_MIN_FILTER:
+        if int(x) not in _FILTER or x != int(x):
+            raise GLError(GL_INVALID_ENUM)
+        tex.min_filter = _FILTER[int(x)]
+    elif pname == GL_TEXTURE_MAG_FILTER:
+        if int(x) not in (GL_NEAREST, GL_LINEAR) or x != int(x):
+            raise GLError(GL_INVALID_ENUM)
+        tex.mag_filter = _FILTER[int(x)]
+    elif pname == GL_TEXTURE_MIN_LOD:
+        tex.min_lod = x
+    elif pname == GL_TEXTURE_MAX_LOD:
+        tex.max_lod = x
+    elif pname == GL_TEXTURE_LOD_BIAS:
+        tex.lod_bias = x
+    elif pname in (GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL):
+        if x < 0:
+            raise GLError(GL_INVALID_VALUE)
+        if pname == GL_TEXTURE_BASE_LEVEL:
+            tex.base_level = int(x)
+        else:
+            tex.max_level = int(x)
+    elif pname == GL_GENERATE_MIPMAP:
+        tex.generate_mipmap = x != 0.0
+        if tex.generate_mipmap:
+            pass                            # takes effect at the next change of the base level
+    elif pname == GL_TEXTURE_PRIORITY:
+        tex.priority = min(max(x, 0.0), 1.0)
+    else:
+        raise GLError(GL_INVALID_ENUM)
+
+
+@gl(flush=True)
+def glTexParameteri(ctx, target, pname, param):
+    """Set a parameter of the bound texture: GL_TEXTURE_WRAP_S/T (GL_REPEAT, GL_CLAMP,
+    GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER), GL_TEXTURE_MIN_FILTER,
+    GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_LOD/MAX_LOD/LOD_BIAS, GL_TEXTURE_BASE_LEVEL/
+    MAX_LEVEL, GL_GENERATE_MIPMAP, GL_TEXTURE_PRIORITY."""
+    _set_param(ctx, target, pname, [param])
+
+
+@gl(flush=True)
+def glTexParameterf(ctx, target, pname, param):
+    _set_param(ctx, target, pname, [param])
+
+
+@gl(flush=True)
+def glTexParameteriv(ctx, target, pname, params):
+    """As glTexParameteri, and GL_TEXTURE_BORDER_COLOR (4 integers, [-2^31, 2^31) -> [-1, 1])."""
+    v = np.asarray(params, np.float64).reshape(-1)
+    if int(pname) == GL_TEXTURE_BORDER_COLOR:
+        v = (2.0 * v + 1.0) / (2.0 ** 32 - 1.0)
+    _set_param(ctx, target, pname, v)
+
+
+@gl(flush=True)
+def glTexParameterfv(ctx, target, pname, params):
+    """As glTexParameterf, and GL_TEXTURE_BORDER_COLOR (4 floats)."""
+    _set_param(ctx, target, pname, vec_len(pname, params, 1))
+
+
+def _get_param(ctx, target, pname):
+    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexParameter")
+    tex = ctx.bound_texture(target)
+    pname = int(pname)
+    inv_wrap = {v: k for k, v in _WRAP.items()}
+    inv_filter = {v: k for k, v in _FILTER.items()}
+    table = {GL_TEXTURE_WRAP_S: inv_wrap[tex.wrap_s], GL_TEXTURE_WRAP_T: inv_wrap[tex.wrap_t],
+             GL_TEXTURE_WRAP_R: getattr(tex, "wrap_r", GL_REPEAT),
+             GL_TEXTURE_MIN_FILTER: inv_filter[tex.min_filter],
+             GL_TEXTURE_MAG_FILTER: inv_filter[tex.mag_filter],
+             GL_TEXTURE_MIN_LOD: tex.min_lod, GL_TEXTURE_MAX_LOD: tex.max_lod,
+             GL_TEXTURE_LOD_BIAS: tex.lod_bias, GL_TEXTURE_BASE_LEVEL: tex.base_level,
+             GL_TEXTURE_MAX_LEVEL: tex.max_level,
+             GL_GENERATE_MIPMAP: float(getattr(tex, "generate_mipmap", False)),
+             GL_TEXTURE_PRIORITY: getattr(tex, "priority", 1.0), GL_TEXTURE_RESIDENT: 1.0}
+    if pname == GL_TEXTURE_BORDER_COLOR:
+        return np.array(tex.border_color, np.float64), True
+    if pname not in table:
+        raise GLError(GL_INVALID_ENUM)
+    return float(table[pname]), False
+
+
+@gl(compiled=False)
+def glGetTexParameterfv(ctx, target, pname):
+    """A parameter of the bound texture (float32; the border colour as (4,))."""
+    v, vec = _get_param(ctx, target, pname)
+    return v.astype(f32) if vec else f32(v)
+
+
+@gl(compiled=False)
+def glGetTexParameteriv(ctx, target, pname):
+    """A parameter of the bound texture as int32 (the border colour mapped to the int range)."""
+    v, vec = _get_param(ctx, target, pname)
+    if vec:
+        return np.clip(np.trunc(v * 2147483647.0), -2147483648, 2147483647).astype(np.int32)
+    return np.int32(round(v))
+
+
+def _level_param(ctx, target, level, pname):
+    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexLevelParameter")
+    tex = ctx.bound_texture(target)
+    level = int(level)
+    if level < 0 or level >= MAX_LEVELS:
+        raise GLError(GL_INVALID_VALUE)
+    img = tex.levels[level] if level < len(tex.levels) else None
+    fmt = tex.level_formats[level] if img is not None else None
+    table = {GL_TEXTURE_WIDTH: 0 if img is None else img.shape[1],
+             GL_TEXTURE_HEIGHT: 0 if img is None else img.shape[0],
+             GL_TEXTURE_BORDER: 0,
+             GL_TEXTURE_INTERNAL_FORMAT: 1 if fmt is None else _BASE_ENUM[fmt],
+             GL_TEXTURE_COMPONENTS: 1 if fmt is None else _BASE_ENUM[fmt]}
+    if int(pname) not in table:
+        raise GLError(GL_INVALID_ENUM)
+    return table[int(pname)]
+
+
+@gl(compiled=False)
+def glGetTexLevelParameteriv(ctx, target, level, pname):
+    """GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_BORDER, GL_TEXTURE_INTERNAL_FORMAT of a
+    level of the bound texture (the base format: images are stored 8-bit)."""
+    return np.int32(_level_param(ctx, target, level, pname))
+
+
+@gl(compiled=False)
+def glGetTexLevelParameterfv(ctx, target, level, pname):
+    return f32(_level_param(ctx, target, level, pname))
+
+
+# -- the texture environment ----------------------------------------------------------------------
+
+def _set_env(ctx, target, pname, values):
+    target, pname = int(target), int(pname)
+    v = np.asarray(values, np.float64).reshape(-1)
+    env = ctx.texture_env
+    if target == GL_TEXTURE_FILTER_CONTROL:
+        if pname != GL_TEXTURE_LOD_BIAS:
+            raise GLError(GL_INVALID_ENUM)
+        env["lod_bias"] = float(v[0])
+        return
+    if target != GL_TEXTURE_ENV:
+        raise GLError(GL_INVALID_ENUM)
+    if pname == GL_TEXTURE_ENV_MODE:
+        mode = int(v[0])
+        if mode == GL_COMBINE:
+            raise NotImplementedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE) is not "
+                                      "supported by shadelab.gl; see docs/gl.md")
+        if mode not in _ENV:
+            raise GLError(GL_INVALID_ENUM)
+        env["mode"] = mode
+    elif pname == GL_TEXTURE_ENV_COLOR:
+        if v.size < 4:
+            raise ValueError(f"glTexEnv: GL_TEXTURE_ENV_COLOR needs 4 values, got {v.size}")
+        env["color"] = np.clip(v[:4], 0.0, 1.0).astype(f32)
+    else:
+        raise GLError(GL_INVALID_ENUM)
+
+
+@gl(flush=True)
+def glTexEnvi(ctx, target, pname, param):
+    """GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE: GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND or
+    GL_ADD; GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS: a bias added to every LOD."""
+    _set_env(ctx, target, pname, [param])
+
+
+@gl(flush=True)
+def glTexEnvf(ctx, target, pname, param):
+    _set_env(ctx, target, pname, [param])
+
+
+@gl(flush=True)
+def glTexEnviv(ctx, target, pname, params):
+    v = np.asarray(params, np.float64).reshape(-1)
+    if int(pname) == GL_TEXTURE_ENV_COLOR:
+        v = (2.0 * v + 1.0) / (2.0 ** 32 - 1.0)
+    _set_env(ctx, target, pname, v)
+
+
+@gl(flush=True)
+def glTexEnvfv(ctx, target, pname, params):
+    """As glTexEnvf, and GL_TEXTURE_ENV_COLOR (4 floats, the colour GL_BLEND blends to)."""
+    _set_env(ctx, target, pname, vec_len(pname, params, 1))
+
+
+def _get_env(ctx, target, pname):
+    target, pname = int(target), int(pname)
+    env = ctx.texture_env
+    if target == GL_TEXTURE_FILTER_CONTROL and pname == GL_TEXTURE_LOD_BIAS:
+        return env["lod_bias"]
+    if target != GL_TEXTURE_ENV:
+        raise GLError(GL_INVALID_ENUM)
+    if pname == GL_TEXTURE_ENV_MODE:
+        return env["mode"]
+    if pname == GL_TEXTURE_ENV_COLOR:
+        return np.asarray(env["color"], np.float64)
+    raise GLError(GL_INVALID_ENUM)
+
+
+@gl(compiled=False)
+def glGetTexEnvfv(ctx, target, pname):
+    v = _get_env(ctx, target, pname)
+    return v.astype(f32) if isinstance(v, np.ndarray) else f32(v)
+
+
+@gl(compiled=False)
+def glGetTexEnviv(ctx, target, pname):
+    v = _get_env(ctx, target, pname)
+    if isinstance(v, np.ndarray):
+        return np.clip(np.trunc(v * 2147483647.0), -2147483648, 2147483647).astype(np.int32)
+    return np.int32(v)
+
+
+# -- texture coordinate arrays --------------------------------------------------------------------
+
+@gl(compiled=False)
+def glTexCoordPointer(ctx, size, type, stride, pointer):
+    """Texture coordinates: ``size`` 1-4 of GL_SHORT/INT/FLOAT/DOUBLE (not normalised),
+    ``stride`` bytes apart; ``pointer`` an array or a byte offset into GL_ARRAY_BUFFER."""
+    _arrays.set_pointer(ctx, GL_TEXTURE_COORD_ARRAY, int(size), int(type), int(stride), pointer,
+                        (1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE))
+
+
+def glTexCoordPointerf(p):
+    a = np.asarray(p, np.float32)
+    glTexCoordPointer(a.shape[-1], GL_FLOAT, 0, a)
+

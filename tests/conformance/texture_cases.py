@@ -1,0 +1,415 @@
+"""Textured conformance cases: OpenGL programs run on shadelab.gl and on Mesa's llvmpipe.
+
+Same conventions as ``gl_cases.py`` (plain PyOpenGL names from ``gl``, clear to
+(0, 0, 0, 0), draw with alpha > 0). ``TEXTURE_CASES`` lists (name, program,
+width, height); the agreement each reaches is in ``docs/dev/llvmpipe.md``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
+
+
+def checker(n=8, c0=(230, 40, 30), c1=(30, 60, 220), alpha=255):
+    """(n, n, 4) uint8 checkerboard of two colours."""
+    k = (np.indices((n, n)).sum(0) % 2).astype(bool)
+    img = np.empty((n, n, 4), np.uint8)
+    img[~k, :3], img[k, :3] = c0, c1
+    img[..., 3] = alpha
+    return img
+
+
+def gradient(n=16):
+    """(n, n, 4) uint8: red along s, green along t, a blue stripe, alpha 255."""
+    i, j = np.indices((n, n))
+    img = np.empty((n, n, 4), np.uint8)
+    img[..., 0] = (j * 255) // (n - 1)
+    img[..., 1] = (i * 255) // (n - 1)
+    img[..., 2] = np.where((i + 2 * j) % 5 == 0, 255, 40)
+    img[..., 3] = 255
+    return img
+
+
+def texture(gl, img, fmt=None, internal=None, min_filter=None, mag_filter=None, wrap=None,
+            mipmaps=False):
+    """Make, bind and fill a 2D texture from (h, w, c) uint8 ``img``; returns its name."""
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    h, w, c = img.shape
+    fmt = fmt if fmt is not None else {1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA,
+                                       3: gl.GL_RGB, 4: gl.GL_RGBA}[c]
+    internal = internal if internal is not None else fmt
+    data = np.ascontiguousarray(img)
+    if mipmaps:
+        gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, internal, w, h, fmt, gl.GL_UNSIGNED_BYTE, data)
+    else:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE, data)
+    if min_filter is not None:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, min_filter)
+    if mag_filter is not None:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mag_filter)
+    if wrap is not None:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, wrap)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, wrap)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    return name
+
+
+def floor_quad(gl, size=6.0, reps=4.0, y=-1.0, depth=(-1.0, -30.0)):
+    """A floor receding from the camera, texture repeated ``reps`` times across it."""
+    z0, z1 = depth
+    gl.glBegin(gl.GL_QUADS)
+    gl.glTexCoord2f(0.0, 0.0)
+    gl.glVertex3f(-size, y, z0)
+    gl.glTexCoord2f(reps, 0.0)
+    gl.glVertex3f(size, y, z0)
+    gl.glTexCoord2f(reps, reps * 4)
+    gl.glVertex3f(size, y, z1)
+    gl.glTexCoord2f(0.0, reps * 4)
+    gl.glVertex3f(-size, y, z1)
+    gl.glEnd()
+
+
+def floor_camera(gl):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(50.0, W / H, 0.5, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+
+
+def tilted_quad(gl, s0=0.0, s1=1.0):
+    """A square leaning back in perspective, texture coordinates s0..s1 in s and t."""
+    camera(gl)
+    gl.glRotatef(-35.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(20.0, 0.0, 1.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y) in zip(((s0, s0), (s1, s0), (s1, s1), (s0, s1)),
+                              ((-1.4, -1.4), (1.4, -1.4), (1.4, 1.4), (-1.4, 1.4))):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
+
+
+def uv_sphere(gl, r=1.3, slices=24, stacks=16):
+    """A sphere with longitude/latitude texture coordinates, as quad strips."""
+    for i in range(stacks):
+        t0, t1 = i / stacks, (i + 1) / stacks
+        a0, a1 = math.pi * (t0 - 0.5), math.pi * (t1 - 0.5)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for j in range(slices + 1):
+            s = j / slices
+            b = 2.0 * math.pi * s
+            for t, a in ((t1, a1), (t0, a0)):
+                n = (math.cos(a) * math.sin(b), math.sin(a), math.cos(a) * math.cos(b))
+                gl.glNormal3f(*n)
+                gl.glTexCoord2f(s, t)
+                gl.glVertex3f(r * n[0], r * n[1], r * n[2])
+        gl.glEnd()
+
+
+# -- filters -----------------------------------------------------------------------------------
+
+def checker_nearest(gl):
+    """NEAREST minification and magnification on a quad in perspective."""
+    clear(gl)
+    texture(gl, checker(), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    tilted_quad(gl, 0.0, 3.0)
+
+
+def checker_linear(gl):
+    """LINEAR filtering (magnified: 8 texels over ~100 pixels) in perspective."""
+    clear(gl)
+    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    tilted_quad(gl, 0.0, 1.0)
+
+
+def gradient_linear(gl):
+    clear(gl)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    tilted_quad(gl, 0.0, 1.0)
+
+
+def _floor(gl, min_filter, mipmaps=True):
+    clear(gl)
+    floor_camera(gl)
+    texture(gl, checker(16), min_filter=min_filter, mag_filter=gl.GL_LINEAR, mipmaps=mipmaps)
+    floor_quad(gl)
+
+
+def floor_linear(gl):
+    """No mipmaps: the far floor aliases (the lecture's picture)."""
+    _floor(gl, gl.GL_LINEAR, mipmaps=False)
+
+
+def floor_nearest_mipmap_nearest(gl):
+    _floor(gl, gl.GL_NEAREST_MIPMAP_NEAREST)
+
+
+def floor_linear_mipmap_nearest(gl):
+    _floor(gl, gl.GL_LINEAR_MIPMAP_NEAREST)
+
+
+def floor_nearest_mipmap_linear(gl):
+    _floor(gl, gl.GL_NEAREST_MIPMAP_LINEAR)
+
+
+def floor_linear_mipmap_linear(gl):
+    """Trilinear filtering of a floor receding to the horizon."""
+    _floor(gl, gl.GL_LINEAR_MIPMAP_LINEAR)
+
+
+def floor_generate_mipmap(gl):
+    """GL_GENERATE_MIPMAP builds the chain at glTexImage2D; LOD bias and clamps."""
+    clear(gl)
+    floor_camera(gl)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_NEAREST)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LOD, 2.5)
+    img = checker(16)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16, 16, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    img)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    floor_quad(gl)
+
+
+# -- wrap modes (coordinates -1 .. 2 on a screen-aligned square) ---------------------------------
+
+def _wrap(gl, mode, filt):
+    clear(gl, depth=False)
+    ortho2d(gl)
+    texture(gl, gradient(4), min_filter=filt, mag_filter=filt, wrap=mode)
+    gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.2, 0.9, 0.4, 1.0))
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y) in zip(((-1, -1), (2, -1), (2, 2), (-1, 2)),
+                              ((4, 3), (124, 3), (124, 93), (4, 93))):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def wrap_repeat(gl):
+    _wrap(gl, gl.GL_REPEAT, gl.GL_LINEAR)
+
+
+def wrap_clamp(gl):
+    _wrap(gl, gl.GL_CLAMP, gl.GL_LINEAR)
+
+
+def wrap_clamp_to_edge(gl):
+    _wrap(gl, gl.GL_CLAMP_TO_EDGE, gl.GL_LINEAR)
+
+
+def wrap_mirrored_repeat(gl):
+    _wrap(gl, gl.GL_MIRRORED_REPEAT, gl.GL_LINEAR)
+
+
+def wrap_clamp_to_border(gl):
+    _wrap(gl, gl.GL_CLAMP_TO_BORDER, gl.GL_LINEAR)
+
+
+def wrap_repeat_nearest(gl):
+    _wrap(gl, gl.GL_REPEAT, gl.GL_NEAREST)
+
+
+def wrap_mirrored_nearest(gl):
+    _wrap(gl, gl.GL_MIRRORED_REPEAT, gl.GL_NEAREST)
+
+
+def wrap_border_nearest(gl):
+    _wrap(gl, gl.GL_CLAMP_TO_BORDER, gl.GL_NEAREST)
+
+
+# -- the texture environment over a lit sphere ----------------------------------------------------
+
+def _env_sphere(gl, mode, img=None, separate=False, fog=False):
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0), diffuse=(1.0, 1.0, 1.0, 1.0),
+          specular=(1.0, 1.0, 1.0, 1.0))
+    material(gl, diffuse=(0.8, 0.7, 0.6, 0.9), ambient=(0.2, 0.2, 0.2, 1.0),
+             specular=(0.7, 0.7, 0.7, 1.0), shininess=30.0)
+    if separate:
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    if fog:
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        gl.glFogf(gl.GL_FOG_START, 3.5)
+        gl.glFogf(gl.GL_FOG_END, 7.0)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.5, 0.5, 0.6, 1.0))
+    texture(gl, checker(8, alpha=180) if img is None else img, min_filter=gl.GL_LINEAR,
+            mag_filter=gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, mode)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.8, 0.3, 0.5))
+    uv_sphere(gl)
+
+
+def env_modulate(gl):
+    _env_sphere(gl, gl.GL_MODULATE)
+
+
+def env_replace(gl):
+    _env_sphere(gl, gl.GL_REPLACE)
+
+
+def env_decal(gl):
+    _env_sphere(gl, gl.GL_DECAL)
+
+
+def env_blend(gl):
+    _env_sphere(gl, gl.GL_BLEND)
+
+
+def env_add(gl):
+    _env_sphere(gl, gl.GL_ADD)
+
+
+def env_modulate_separate_specular(gl):
+    """The separate specular colour is added after texturing."""
+    _env_sphere(gl, gl.GL_MODULATE, separate=True)
+
+
+def env_modulate_fog(gl):
+    """Fog applies to the textured colour."""
+    _env_sphere(gl, gl.GL_MODULATE, fog=True)
+
+
+def _format_sphere(gl, internal, nc, mode):
+    img = checker(8, (220, 90, 40), (50, 160, 230), alpha=120)
+    if nc == 1:
+        data = img[..., 1:2].copy()
+        data[data < 100] = 100                    # alpha/intensity stay > 0: coverage is alpha
+    elif nc == 2:
+        data = np.ascontiguousarray(img[..., (1, 3)])
+    else:
+        data = img
+    fmt = {1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA, 4: gl.GL_RGBA}[nc]
+    if internal == gl.GL_ALPHA:
+        fmt = gl.GL_ALPHA
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0))
+    material(gl, diffuse=(0.8, 0.7, 0.6, 0.8), ambient=(0.2, 0.2, 0.2, 1.0))
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 8, 8, 0, fmt, gl.GL_UNSIGNED_BYTE,
+                    np.ascontiguousarray(data))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, mode)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.8, 0.3, 0.5))
+    uv_sphere(gl)
+
+
+def luminance_modulate(gl):
+    _format_sphere(gl, gl.GL_LUMINANCE, 1, gl.GL_MODULATE)
+
+
+def luminance_alpha_blend(gl):
+    _format_sphere(gl, gl.GL_LUMINANCE_ALPHA, 2, gl.GL_BLEND)
+
+
+def alpha_modulate(gl):
+    _format_sphere(gl, gl.GL_ALPHA, 1, gl.GL_MODULATE)
+
+
+def intensity_blend(gl):
+    _format_sphere(gl, gl.GL_INTENSITY, 1, gl.GL_BLEND)
+
+
+def intensity_add(gl):
+    _format_sphere(gl, gl.GL_INTENSITY, 1, gl.GL_ADD)
+
+
+# -- how coordinates arrive: arrays, lists, the texture matrix, q -------------------------------
+
+def texcoord_arrays(gl):
+    """glTexCoordPointer with glDrawArrays, compiled into a display list and called twice."""
+    clear(gl)
+    camera(gl)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    V = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
+    T = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, V)
+    gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, T)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glEndList()
+    gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+    gl.glPushMatrix()
+    gl.glTranslatef(-1.1, 0.0, 0.0)
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    gl.glCallList(lst)
+    gl.glPopMatrix()
+    gl.glTranslatef(1.2, 0.0, -1.0)
+    gl.glRotatef(-40.0, 1.0, 0.0, 0.0)
+    gl.glCallList(lst)
+
+
+def texture_matrix(gl):
+    """Texture coordinates through the texture matrix (rotated and scaled)."""
+    clear(gl)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+    gl.glScalef(2.0, 2.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    tilted_quad(gl, 0.0, 1.0)
+
+
+def projective_q(gl):
+    """Homogeneous texture coordinates (glTexCoord4f with q != 1)."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t, q), (x, y) in zip(((0, 0, 1), (3, 0, 3), (3, 3, 3), (0, 1, 1)),
+                                 ((10, 8), (118, 8), (118, 88), (10, 88))):
+        gl.glTexCoord4f(s, t, 0.0, q)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def sub_image_and_rebind(gl):
+    """glTexSubImage2D into a texture, two texture objects bound in turn."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    a = texture(gl, checker(), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    patch = np.full((3, 4, 4), (250, 250, 20, 255), np.uint8)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 3, 4, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, patch)
+    b = texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    for name, x0 in ((a, 4), (b, 66)):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glBegin(gl.GL_QUADS)
+        for (s, t), (x, y) in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                                  ((x0, 20), (x0 + 58, 20), (x0 + 58, 78), (x0, 78))):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+
+
+TEXTURE_CASES = [(f.__name__, f, W, H) for f in (
+    checker_nearest, checker_linear, gradient_linear, floor_linear, floor_nearest_mipmap_nearest,
+    floor_linear_mipmap_nearest, floor_nearest_mipmap_linear, floor_linear_mipmap_linear,
+    floor_generate_mipmap, wrap_repeat, wrap_clamp, wrap_clamp_to_edge, wrap_mirrored_repeat,
+    wrap_clamp_to_border, wrap_repeat_nearest, wrap_mirrored_nearest, wrap_border_nearest,
+    env_modulate, env_replace, env_decal, env_blend, env_add, env_modulate_separate_specular,
+    env_modulate_fog, luminance_modulate, luminance_alpha_blend, alpha_modulate,
+    intensity_blend, intensity_add, texcoord_arrays, texture_matrix, projective_q,
+    sub_image_and_rebind)]
