@@ -1,5 +1,7 @@
 """The texture sampler: the Numba kernel against the NumPy reference, and closed forms."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -68,8 +70,8 @@ def test_lod_of_a_2_to_1_minification_is_1():
     assert R.lod(2.0, 0.0, 0.0, 2.0) == 1.0
     assert K.lod(2.0, 0.0, 0.0, 2.0) == 1.0
     assert K.lod(1.0, 0.0, 0.0, 1.0) == 0.0 and K.lod(8.0, 0.0, 0.0, 0.5) == 3.0
-    # between powers of two the approximation is linear in the mantissa
-    assert K.lod(3.0, 0.0, 0.0, 0.0) == pytest.approx(1.5)
+    assert K.lod(3.0, -1.0, 0.0, 0.0) == pytest.approx(math.log2(3.0))
+    assert K.lod(0.0, 0.0, 0.0, 0.0) == -math.inf
 
 
 # s = -0.2 and 1.2 on 4 texels (0, 0.25, 0.75, 1): REPEAT reads s = 0.8 (texel 3) and 0.2

@@ -232,9 +232,13 @@ class Texture:
 
 # -- packing for the kernels --------------------------------------------------------------------
 TP = dict(ENABLED=0, WRAP_S=1, WRAP_T=2, MIN=3, MAG=4, BORDER=5, MIN_LOD=9, MAX_LOD=10, BIAS=11,
-          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20)
+          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21)
 """Indices into the packed sampler parameters (float64)."""
-TP_WIDTH = 21
+TP_WIDTH = 22
+
+FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
+"""With these wrap modes in s and t, 8-bit textures are filtered in 8-bit fixed point
+(llvmpipe's AoS sampling path; see ``reference.py``)."""
 
 
 def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0.0),
@@ -277,6 +281,8 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
     p[TP["ENV"]] = ENVS.index(env)
     p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4] = np.clip(np.asarray(env_color, np.float64), 0, 1)
     p[TP["DIMS"]] = tex.dims
+    p[TP["FIXED"]] = float(tex.eight_bit and tex.wrap_s in FIXED_POINT_WRAPS
+                           and (tex.dims == 1 or tex.wrap_t in FIXED_POINT_WRAPS))
     return texels, rows, p
 
 

@@ -15,28 +15,22 @@ import numpy as np
 from ..jit import kernel
 from .image import TP
 
-__all__ = ["fast_log2", "lod", "sample", "sample_many", "tex_env"]
+__all__ = ["lod", "sample", "sample_many", "tex_env"]
 
 _ENABLED, _WRAP_S, _WRAP_T, _MIN, _MAG = TP["ENABLED"], TP["WRAP_S"], TP["WRAP_T"], TP["MIN"], \
     TP["MAG"]
 _BORDER, _MIN_LOD, _MAX_LOD, _BIAS = TP["BORDER"], TP["MIN_LOD"], TP["MAX_LOD"], TP["BIAS"]
 _BASE, _LAST, _FORMAT, _ENV, _ENV_COLOR = TP["BASE"], TP["LAST"], TP["FORMAT"], TP["ENV"], \
     TP["ENV_COLOR"]
-
-
-@kernel(inline=True)
-def fast_log2(x):
-    """llvmpipe's piecewise-linear log2 (exact at powers of two); -inf for x <= 0."""
-    if not x > 0.0:
-        return -math.inf
-    m, e = math.frexp(x)
-    return (e - 1) + (2.0 * m - 1.0)
+_FIXED = TP["FIXED"]
 
 
 @kernel(inline=True)
 def lod(dudx, dvdx, dudy, dvdy):
-    """Level of detail from derivatives in texels per pixel (before bias and clamps)."""
-    return fast_log2(max(max(abs(dudx), abs(dvdx)), max(abs(dudy), abs(dvdy))))
+    """Level of detail log2(rho) from derivatives in texels per pixel (before bias and
+    clamps), rho the largest of their magnitudes; -inf when all are 0."""
+    rho = max(max(abs(dudx), abs(dvdx)), max(abs(dudy), abs(dvdy)))
+    return math.log2(rho) if rho > 0.0 else -math.inf
 
 
 @kernel(inline=True)
@@ -59,10 +53,39 @@ def _texel(texels, off, w, p, i, j, outside, c):
 
 
 @kernel(inline=True)
+def _k8(texels, off, w, i, j, c):
+    return np.int64(np.rint(texels[off + j * w + i, c] * np.float32(255.0)))
+
+
+@kernel(inline=True)
+def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
+    """llvmpipe's 8-bit fixed-point filtering (see ``reference.py``): RGBA as k / 255."""
+    U = np.int64(np.rint(np.float32(s) * np.float32(w) * np.float32(256.0)))
+    V = np.int64(np.rint(np.float32(t) * np.float32(h) * np.float32(256.0)))
+    U -= 128
+    V -= 128
+    a, b = U & 255, V & 255
+    i0, _ = _wrap(U >> 8, w, ws)
+    i1, _ = _wrap((U >> 8) + 1, w, ws)
+    j0, _ = _wrap(V >> 8, h, wt)
+    j1, _ = _wrap((V >> 8) + 1, h, wt)
+    out = np.empty(4)
+    for c in range(4):
+        h0 = (_k8(texels, off, w, i0, j0, c) * (256 - a) + _k8(texels, off, w, i1, j0, c) * a
+              + 128) >> 8
+        h1 = (_k8(texels, off, w, i0, j1, c) * (256 - a) + _k8(texels, off, w, i1, j1, c) * a
+              + 128) >> 8
+        out[c] = ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
+    return out[0], out[1], out[2], out[3]
+
+
+@kernel(inline=True)
 def _level(texels, levels, p, k, linear, s, t):
     """RGBA of level k at (s, t), NEAREST or LINEAR."""
     off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
     ws, wt = int(p[_WRAP_S]), int(p[_WRAP_T])
+    if p[_FIXED] != 0.0 and linear:
+        return _fixed_level(texels, off, w, h, ws, wt, linear, s, t)
     if ws == 1:
         s = min(max(s, 0.0), 1.0)
     if wt == 1:
@@ -102,6 +125,12 @@ def _level(texels, levels, p, k, linear, s, t):
 
 
 @kernel(inline=True)
+def _lerp8(x1, x2, f8):
+    a1, a2 = np.int64(np.rint(x1 * 255.0)), np.int64(np.rint(x2 * 255.0))
+    return ((a1 * (256 - f8) + a2 * f8 + 128) >> 8) / 255.0
+
+
+@kernel(inline=True)
 def sample(texels, levels, p, s, t, lam):
     """RGBA (4 floats) at (s, t) with level of detail ``lam`` (before bias; -inf:
     magnify); zeros when ``p`` packs no texture."""
@@ -110,14 +139,13 @@ def sample(texels, levels, p, s, t, lam):
     minf, magf = int(p[_MIN]), int(p[_MAG])
     base, last = int(p[_BASE]), int(p[_LAST])
     lam = min(max(lam + p[_BIAS], p[_MIN_LOD]), p[_MAX_LOD])
-    c = 0.5 if magf == 1 and (minf == 2 or minf == 4) else 0.0
-    if lam <= c:
+    if lam <= 0.0:                      # magnify (llvmpipe: c = 0 for every filter pair)
         return _level(texels, levels, p, base, magf == 1, s, t)
     if minf < 2:
         return _level(texels, levels, p, base, minf == 1, s, t)
     linear = minf == 3 or minf == 5
     if minf < 4:
-        d = int(math.ceil(lam + 0.5)) - 1 if lam > 0.5 else 0
+        d = int(math.floor(lam + 0.5))
         return _level(texels, levels, p, min(base + d, last), linear, s, t)
     fl = math.floor(lam)
     d1 = min(base + int(fl), last)
@@ -126,6 +154,9 @@ def sample(texels, levels, p, s, t, lam):
         return r1, g1, b1, a1
     f = lam - fl
     r2, g2, b2, a2 = _level(texels, levels, p, d1 + 1, linear, s, t)
+    if p[_FIXED] != 0.0:
+        f8 = np.int64(np.rint(f * 256.0))
+        return (_lerp8(r1, r2, f8), _lerp8(g1, g2, f8), _lerp8(b1, b2, f8), _lerp8(a1, a2, f8))
     return ((1 - f) * r1 + f * r2, (1 - f) * g1 + f * g2, (1 - f) * b1 + f * b2,
             (1 - f) * a1 + f * a2)
 
@@ -150,15 +181,15 @@ def tex_env(r, g, b, a, tr, tg, tb, ta, p):
     elif env == 2:                                          # DECAL
         if fmt == 4:
             r, g, b = tr, tg, tb
-        elif fmt == 5:
-            r, g, b = r * (1 - ta) + tr * ta, g * (1 - ta) + tg * ta, b * (1 - ta) + tb * ta
-    elif env == 3:                                          # BLEND
+        elif fmt == 5:                  # as a lerp, Cf + At (Ct - Cf), the way llvmpipe rounds
+            r, g, b = r + ta * (tr - r), g + ta * (tg - g), b + ta * (tb - b)
+    elif env == 3:                                          # BLEND: Cf + Ct (Cc - Cf)
         if has_rgb:
-            r = r * (1 - tr) + p[_ENV_COLOR] * tr
-            g = g * (1 - tg) + p[_ENV_COLOR + 1] * tg
-            b = b * (1 - tb) + p[_ENV_COLOR + 2] * tb
+            r = r + tr * (p[_ENV_COLOR] - r)
+            g = g + tg * (p[_ENV_COLOR + 1] - g)
+            b = b + tb * (p[_ENV_COLOR + 2] - b)
         if fmt == 3:
-            a = a * (1 - ta) + p[_ENV_COLOR + 3] * ta
+            a = a + ta * (p[_ENV_COLOR + 3] - a)
         elif has_a:
             a = a * ta
     elif env == 4:                                          # ADD

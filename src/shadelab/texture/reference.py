@@ -11,12 +11,20 @@ test holds them equal). Vectorised over any number of lookups:
   ``floor(u - 1/2)`` and the next, weights from ``frac(u - 1/2)``, in s and t;
 * the level of detail ``lambda = log2(rho) + bias``, clamped to [min_lod,
   max_lod], with rho the largest of |du/dx|, |dv/dx|, |du/dy|, |dv/dy| (texels
-  per pixel) and log2 llvmpipe's piecewise-linear ``fast_log2`` (exact at powers
-  of two); lambda <= c magnifies (c = 0.5 for a LINEAR magnification with a
-  NEAREST_MIPMAP_* minification, else 0);
-* mipmaps: *_MIPMAP_NEAREST reads level base + round(lambda) (``ceil(lambda +
-  1/2) - 1``), *_MIPMAP_LINEAR blends levels floor(lambda) and the next by
-  frac(lambda), both clamped to the last level q.
+  per pixel; llvmpipe's measured rule, not the specification's longer vector
+  length); lambda <= 0 magnifies (llvmpipe, as every Gallium driver, uses
+  c = 0 where the specification says 0.5 for a LINEAR magnification with a
+  NEAREST_MIPMAP_* minification);
+* mipmaps: *_MIPMAP_NEAREST reads level base + floor(lambda + 1/2),
+  *_MIPMAP_LINEAR blends levels floor(lambda) and the next by frac(lambda),
+  both clamped to the last level q.
+
+Fixed point (``TP["FIXED"]``: 8-bit texels, wrap REPEAT or CLAMP_TO_EDGE in s
+and t) follows llvmpipe's AoS path, measured bit for bit against it: the
+coordinate in 1/256 texel ``U = rint(s * width * 256) - 128`` (float32
+product), texel ``U >> 8``, weight ``w = U & 255``; each lerp of 8-bit values
+``(a (256 - w) + b w + 128) >> 8``, first along s, then t, then between mipmap
+levels (weight ``rint(frac(lambda) 256)``). NEAREST is the same in both paths.
 """
 
 from __future__ import annotations
@@ -25,22 +33,16 @@ import numpy as np
 
 from .image import TP
 
-__all__ = ["fast_log2", "lod", "sample", "tex_env"]
-
-
-def fast_log2(x):
-    """llvmpipe's log2 approximation: e - 1 + m for x = m 2^(e-1), m in [1, 2); exact at
-    powers of two; -inf for x <= 0."""
-    x = np.asarray(x, np.float64)
-    m, e = np.frexp(np.where(x > 0, x, 1.0))          # x = m 2^e, m in [0.5, 1)
-    return np.where(x > 0, (e - 1) + (2.0 * m - 1.0), -np.inf)
+__all__ = ["lod", "sample", "tex_env"]
 
 
 def lod(dudx, dvdx, dudy, dvdy):
-    """Level of detail (before bias and clamps) from derivatives in texels per pixel."""
+    """Level of detail log2(rho) (before bias and clamps) from derivatives in texels per
+    pixel; -inf where all are 0."""
     rho = np.maximum(np.maximum(np.abs(dudx), np.abs(dvdx)),
                      np.maximum(np.abs(dudy), np.abs(dvdy)))
-    return fast_log2(rho)
+    with np.errstate(divide="ignore"):
+        return np.log2(rho)
 
 
 def _wrap(i, n, mode):
@@ -56,9 +58,25 @@ def _wrap(i, n, mode):
     return np.clip(i, 0, n - 1), out
 
 
+def _fixed_level(img, w, h, ws, wt, linear, s, t):
+    """llvmpipe's 8-bit fixed-point filtering (module docstring): RGBA as k / 255."""
+    k8 = np.rint(img * 255.0).astype(np.int64)
+    U = np.rint(s.astype(np.float32) * np.float32(w) * np.float32(256.0)).astype(np.int64)
+    V = np.rint(t.astype(np.float32) * np.float32(h) * np.float32(256.0)).astype(np.int64)
+    U, V = U - 128, V - 128
+    a, b = (U & 255)[..., None], (V & 255)[..., None]
+    (i0, _), (i1, _) = _wrap(U >> 8, w, ws), _wrap((U >> 8) + 1, w, ws)
+    (j0, _), (j1, _) = _wrap(V >> 8, h, wt), _wrap((V >> 8) + 1, h, wt)
+    h0 = (k8[j0, i0] * (256 - a) + k8[j0, i1] * a + 128) >> 8
+    h1 = (k8[j1, i0] * (256 - a) + k8[j1, i1] * a + 128) >> 8
+    return ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
+
+
 def _level(texels, levels, p, k, linear, s, t):
     off, w, h = (int(v) for v in levels[k])
     img = texels[off:off + w * h].reshape(h, w, 4).astype(np.float64)
+    if p[TP["FIXED"]] != 0 and linear:
+        return _fixed_level(img, w, h, int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]]), linear, s, t)
     border = p[TP["BORDER"]:TP["BORDER"] + 4]
     ws, wt = int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]])
     if ws == 1:
@@ -94,8 +112,7 @@ def sample(texels, levels, p, s, t, lam):
     minf, magf = int(p[TP["MIN"]]), int(p[TP["MAG"]])
     base, last = int(p[TP["BASE"]]), int(p[TP["LAST"]])
     lam = np.clip(lam + p[TP["BIAS"]], p[TP["MIN_LOD"]], p[TP["MAX_LOD"]])
-    c = 0.5 if magf == 1 and minf in (2, 4) else 0.0
-    mag = lam <= c
+    mag = lam <= 0.0
     out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag])
     m = ~mag
     sm, tm, lm = s[m], t[m], lam[m]
@@ -105,7 +122,7 @@ def sample(texels, levels, p, s, t, lam):
     linear = minf in (3, 5)
     res = np.zeros(sm.shape + (4,))
     if minf in (2, 3):                                      # *_MIPMAP_NEAREST
-        d = np.where(lm > 0.5, np.ceil(lm + 0.5) - 1, 0).astype(np.int64)
+        d = np.floor(lm + 0.5).astype(np.int64)
         d = np.minimum(base + d, last)
         for k in np.unique(d):
             sel = d == k
@@ -120,7 +137,12 @@ def sample(texels, levels, p, s, t, lam):
             t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
             k2 = min(k + 1, last)
             t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel])
-            res[sel] = (1 - f[sel]) * t1 + f[sel] * t2
+            if p[TP["FIXED"]] != 0:
+                f8 = np.rint(f[sel] * 256.0).astype(np.int64)
+                a1, a2 = np.rint(t1 * 255.0).astype(np.int64), np.rint(t2 * 255.0).astype(np.int64)
+                res[sel] = ((a1 * (256 - f8) + a2 * f8 + 128) >> 8) / 255.0
+            else:
+                res[sel] = (1 - f[sel]) * t1 + f[sel] * t2
     out[m] = res
     return out
 
@@ -144,10 +166,10 @@ def tex_env(cf, ct, p):
         if fmt == 4:
             C = Ct
         elif fmt == 5:
-            C = Cf * (1 - At) + Ct * At
-    elif env == 3:                                          # BLEND
-        C = Cf * (1 - Ct) + cc[:3] * Ct if has_rgb else Cf
-        A = (Af * (1 - At) + cc[3] * At) if fmt == 3 else (Af * At if has_a else Af)
+            C = Cf + At * (Ct - Cf)                         # Cf (1 - At) + Ct At, as a lerp
+    elif env == 3:                                          # BLEND: Cf (1 - Ct) + Cc Ct
+        C = Cf + Ct * (cc[:3] - Cf) if has_rgb else Cf
+        A = (Af + At * (cc[3] - Af)) if fmt == 3 else (Af * At if has_a else Af)
     elif env == 4:                                          # ADD
         C = Cf + Ct if has_rgb else Cf
         A = (Af + At) if fmt == 3 else (Af * At if has_a else Af)
