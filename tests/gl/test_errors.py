@@ -196,8 +196,8 @@ def test_errors_never_raise(ctx):
 
 
 def test_unsupported_functions_raise_not_implemented(ctx):
-    with pytest.raises(NotImplementedError, match="glTexImage2D"):
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, b"\0" * 4)
+    with pytest.raises(NotImplementedError, match="glTexGeni"):
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
     with pytest.raises(NotImplementedError, match="glutWireTeapot"):
         glutWireTeapot(1.0)
     with pytest.raises(NotImplementedError, match="GL_BLEND"):

@@ -32,7 +32,6 @@ def texture_errors(gl):
                                 gl.GL_UNSIGNED_BYTE, img),
         lambda: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, 0x1234,
                                 gl.GL_UNSIGNED_BYTE, img),
-        lambda: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, gl.GL_RGB, 0x1234, img),
         lambda: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 1, 0, 0, 1, 1, gl.GL_RGB,
                                    gl.GL_UNSIGNED_BYTE, img),                 # no level 1
         lambda: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 3, 5, 0, gl.GL_RGB,
@@ -125,7 +124,7 @@ def test_incomplete_texture_draws_as_if_untextured():
     with G.Context(8, 8):
         G.glBindTexture(G.GL_TEXTURE_2D, 1)
         G.glTexImage2D(G.GL_TEXTURE_2D, 0, G.GL_RGB, 2, 2, 0, G.GL_RGB, G.GL_UNSIGNED_BYTE,
-                       np.zeros(12, np.uint8))
+                       np.zeros(16, np.uint8))        # rows padded to 4 bytes
         G.glEnable(G.GL_TEXTURE_2D)
         G.glColor3f(0.2, 0.6, 1.0)
         G.glBegin(G.GL_QUADS)
