@@ -23,7 +23,7 @@ EXACT = {"floor_linear": 0.975,                 # far floor: last bit of the coo
          "wrap_mirrored_repeat": 0.96,          # float filter path: ties at x.5
          "wrap_mirrored_nearest": 0.985,        # a row on a texel boundary
          "sub_image_and_rebind": 0.98,          # rows on texel boundaries
-         "env_decal": 0.58,                     # the fragment alpha 0.9: 229 or 230
+         "env_decal": 0.67,                     # the fragment alpha 0.9: 229 or 230
          "intensity_blend": 0.97}
 # cases below WITHIN_1: (within 1/255, why)
 LOOSE = {"floor_nearest_mipmap_linear": (0.86, "a mipmap level apart where LOD is 0.03 off"),

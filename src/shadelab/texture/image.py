@@ -101,7 +101,9 @@ class Texture:
     wrap_s, wrap_t : one of :data:`WRAPS`; min_filter, mag_filter : one of
     :data:`FILTERS` (mag: NEAREST or LINEAR); border_color : (4,) RGBA in [0, 1];
     min_lod, max_lod, lod_bias : level-of-detail clamps and bias (levels);
-    base_level, max_level : the levels a mipmap filter may use.
+    base_level, max_level : the levels a mipmap filter may use; generate_mipmap :
+    rebuild the levels below the base level whenever it changes (GL_GENERATE_MIPMAP);
+    wrap_r, priority : kept for queries (no 3D textures, no residency).
     """
 
     levels: list = field(default_factory=list)
@@ -118,6 +120,9 @@ class Texture:
     lod_bias: float = 0.0
     base_level: int = 0
     max_level: int = 1000
+    generate_mipmap: bool = False
+    wrap_r: str = "REPEAT"
+    priority: float = 1.0
     level_formats: list = field(default_factory=list)
 
     @classmethod

@@ -179,8 +179,6 @@ def _unpack(ctx, pixels, width, height, format, type_):
     if format not in _FORMATS:
         raise GLError(GL_INVALID_ENUM)
     if type_ not in _TYPES:
-        if type_ in (GL_DOUBLE,):
-            raise GLError(GL_INVALID_ENUM)
         import shadelab.gl.constants as C
         names = [n for n in ALL_CONSTANTS if getattr(C, n) == type_]
         if names and names[0].startswith(("GL_UNSIGNED_BYTE_", "GL_UNSIGNED_SHORT_",
@@ -268,7 +266,7 @@ def _check_image(level, internalformat, width, height, border, dims):
 def _store(ctx, tex, level, base, rgba):
     tex.eight_bit = True
     tex.set_level(level, _texels(rgba, base), base)
-    if getattr(tex, "generate_mipmap", False) and level == tex.base_level:
+    if tex.generate_mipmap and level == tex.base_level:
         _regenerate(tex)
 
 
@@ -317,7 +315,7 @@ def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type
     img[yoffset:yoffset + height, xoffset:xoffset + width] = _texels(rgba, tex.level_formats[
         level])
     tex.set_level(level, img, tex.level_formats[level])
-    if getattr(tex, "generate_mipmap", False) and level == tex.base_level:
+    if tex.generate_mipmap and level == tex.base_level:
         _regenerate(tex)
 
 
@@ -397,7 +395,7 @@ def _set_param(ctx, target, pname, values):
         elif pname == GL_TEXTURE_WRAP_T:
             tex.wrap_t = _WRAP[int(x)]
         else:
-            tex.wrap_r = int(x)
+            tex.wrap_r = _WRAP[int(x)]
     elif pname == GL_TEXTURE_MIN_FILTER:
         if int(x) not in _FILTER or x != int(x):
             raise GLError(GL_INVALID_ENUM)
@@ -419,10 +417,8 @@ def _set_param(ctx, target, pname, values):
             tex.base_level = int(x)
         else:
             tex.max_level = int(x)
-    elif pname == GL_GENERATE_MIPMAP:
+    elif pname == GL_GENERATE_MIPMAP:       # takes effect at the next change of the base level
         tex.generate_mipmap = x != 0.0
-        if tex.generate_mipmap:
-            pass                            # takes effect at the next change of the base level
     elif pname == GL_TEXTURE_PRIORITY:
         tex.priority = min(max(x, 0.0), 1.0)
     else:
@@ -465,14 +461,14 @@ def _get_param(ctx, target, pname):
     inv_wrap = {v: k for k, v in _WRAP.items()}
     inv_filter = {v: k for k, v in _FILTER.items()}
     table = {GL_TEXTURE_WRAP_S: inv_wrap[tex.wrap_s], GL_TEXTURE_WRAP_T: inv_wrap[tex.wrap_t],
-             GL_TEXTURE_WRAP_R: getattr(tex, "wrap_r", GL_REPEAT),
+             GL_TEXTURE_WRAP_R: inv_wrap[tex.wrap_r],
              GL_TEXTURE_MIN_FILTER: inv_filter[tex.min_filter],
              GL_TEXTURE_MAG_FILTER: inv_filter[tex.mag_filter],
              GL_TEXTURE_MIN_LOD: tex.min_lod, GL_TEXTURE_MAX_LOD: tex.max_lod,
              GL_TEXTURE_LOD_BIAS: tex.lod_bias, GL_TEXTURE_BASE_LEVEL: tex.base_level,
              GL_TEXTURE_MAX_LEVEL: tex.max_level,
-             GL_GENERATE_MIPMAP: float(getattr(tex, "generate_mipmap", False)),
-             GL_TEXTURE_PRIORITY: getattr(tex, "priority", 1.0), GL_TEXTURE_RESIDENT: 1.0}
+             GL_GENERATE_MIPMAP: float(tex.generate_mipmap),
+             GL_TEXTURE_PRIORITY: tex.priority, GL_TEXTURE_RESIDENT: 1.0}
     if pname == GL_TEXTURE_BORDER_COLOR:
         return np.array(tex.border_color, np.float64), True
     if pname not in table:
