@@ -166,7 +166,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
                 alpha[y, x] = a
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _st(coef, t, use_q, xf, yf):
     """Perspective-correct (s, t) of plane row t at pixel (xf, yf), float32 as llvmpipe."""
     inv = np.float32(1.0) / plane_at(coef, t, K_W, xf, yf)
@@ -178,7 +178,7 @@ def _st(coef, t, use_q, xf, yf):
     return s, tt
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _texcoords(coef, t, x, y, H, use_q, tw, th):
     """Texture coordinates (s, t) at pixel (x, y) and the level of detail of its 2x2
     quad: llvmpipe shades pixels in quads aligned in memory (row 0 at the top), and

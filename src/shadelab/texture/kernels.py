@@ -25,7 +25,7 @@ _BASE, _LAST, _FORMAT, _ENV, _ENV_COLOR = TP["BASE"], TP["LAST"], TP["FORMAT"], 
 _FIXED = TP["FIXED"]
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def lod(dudx, dvdx, dudy, dvdy):
     """Level of detail log2(rho) from derivatives in texels per pixel (before bias and
     clamps), rho the largest of their magnitudes; -inf when all are 0."""
@@ -33,7 +33,7 @@ def lod(dudx, dvdx, dudy, dvdy):
     return math.log2(rho) if rho > 0.0 else -math.inf
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _wrap(i, n, mode):
     """(index in [0, n), outside: use the border) of integer texel index i."""
     if mode == 0:
@@ -45,19 +45,19 @@ def _wrap(i, n, mode):
     return min(max(i, 0), n - 1), out
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _texel(texels, off, w, p, i, j, outside, c):
     if outside:
         return p[_BORDER + c]
     return np.float64(texels[off + j * w + i, c])
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _k8(texels, off, w, i, j, c):
     return np.int64(np.rint(texels[off + j * w + i, c] * np.float32(255.0)))
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
     """llvmpipe's 8-bit fixed-point filtering (see ``reference.py``): RGBA as k / 255."""
     U = np.int64(np.rint(np.float32(s) * np.float32(w) * np.float32(256.0)))
@@ -79,7 +79,7 @@ def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
     return out[0], out[1], out[2], out[3]
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _level(texels, levels, p, k, linear, s, t):
     """RGBA of level k at (s, t), NEAREST or LINEAR."""
     off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
@@ -124,13 +124,13 @@ def _level(texels, levels, p, k, linear, s, t):
     return r, g, bl, al
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _lerp8(x1, x2, f8):
     a1, a2 = np.int64(np.rint(x1 * 255.0)), np.int64(np.rint(x2 * 255.0))
     return ((a1 * (256 - f8) + a2 * f8 + 128) >> 8) / 255.0
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def sample(texels, levels, p, s, t, lam):
     """RGBA (4 floats) at (s, t) with level of detail ``lam`` (before bias; -inf:
     magnify); zeros when ``p`` packs no texture."""
@@ -161,7 +161,7 @@ def sample(texels, levels, p, s, t, lam):
             (1 - f) * a1 + f * a2)
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def tex_env(r, g, b, a, tr, tg, tb, ta, p):
     """The texture environment (GL 2.1 table 3.22) of fragment colour (r, g, b, a) and
     texture colour (tr, tg, tb, ta) -> RGBA clamped to [0, 1]."""
