@@ -7,6 +7,8 @@ any of the contour sums below). Positions are float64 world units.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..jit import kernel
@@ -24,6 +26,23 @@ def newell(poly, nv):
         ny += (poly[k, 2] - poly[k1, 2]) * (poly[k, 0] + poly[k1, 0])
         nz += (poly[k, 0] - poly[k1, 0]) * (poly[k, 1] + poly[k1, 1])
     return 0.5 * nx, 0.5 * ny, 0.5 * nz
+
+
+@kernel(inline=True)
+def bilinear_density(p, u, v):
+    """|dx/du x dx/dv| of the bilinear map of the quad ``p`` (4, 3) at (u, v) in
+    [0, 1]^2: the area per unit (u, v) there (a triangle is a quad with two equal
+    corners, so its density falls to 0 at the repeated one)."""
+    pux = (1.0 - v) * (p[1, 0] - p[0, 0]) + v * (p[2, 0] - p[3, 0])
+    puy = (1.0 - v) * (p[1, 1] - p[0, 1]) + v * (p[2, 1] - p[3, 1])
+    puz = (1.0 - v) * (p[1, 2] - p[0, 2]) + v * (p[2, 2] - p[3, 2])
+    pvx = (1.0 - u) * (p[3, 0] - p[0, 0]) + u * (p[2, 0] - p[1, 0])
+    pvy = (1.0 - u) * (p[3, 1] - p[0, 1]) + u * (p[2, 1] - p[1, 1])
+    pvz = (1.0 - u) * (p[3, 2] - p[0, 2]) + u * (p[2, 2] - p[1, 2])
+    jx = puy * pvz - puz * pvy
+    jy = puz * pvx - pux * pvz
+    jz = pux * pvy - puy * pvx
+    return math.sqrt(jx * jx + jy * jy + jz * jz)
 
 
 @kernel

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..jit import kernel, threaded
 from .analytic import point_polygon_xyz
-from .geometry import MAXV
+from .geometry import MAXV, bilinear_density
 from .visibility import Occluders, blockers, segment_clear
 
 __all__ = ["OFFSET", "NEAR", "NEAR_SAMPLES", "enforce_closure", "link_G", "link_visibility",
@@ -91,18 +91,7 @@ NEAR_SAMPLES = 4
 def _area_weight(poly, m, a):
     """|d x / du  x  d x / dv| of the bilinear map at grid midpoint a: the area a
     sample of an m x m grid stands for (a triangle is a quad with two equal corners)."""
-    u = ((a // m) + 0.5) / m
-    v = ((a % m) + 0.5) / m
-    du0 = (1 - v) * (poly[1, 0] - poly[0, 0]) + v * (poly[2, 0] - poly[3, 0])
-    du1 = (1 - v) * (poly[1, 1] - poly[0, 1]) + v * (poly[2, 1] - poly[3, 1])
-    du2 = (1 - v) * (poly[1, 2] - poly[0, 2]) + v * (poly[2, 2] - poly[3, 2])
-    dv0 = (1 - u) * (poly[3, 0] - poly[0, 0]) + u * (poly[2, 0] - poly[1, 0])
-    dv1 = (1 - u) * (poly[3, 1] - poly[0, 1]) + u * (poly[2, 1] - poly[1, 1])
-    dv2 = (1 - u) * (poly[3, 2] - poly[0, 2]) + u * (poly[2, 2] - poly[1, 2])
-    c0 = du1 * dv2 - du2 * dv1
-    c1 = du2 * dv0 - du0 * dv2
-    c2 = du0 * dv1 - du1 * dv0
-    return math.sqrt(c0 * c0 + c1 * c1 + c2 * c2)
+    return bilinear_density(poly, ((a // m) + 0.5) / m, ((a % m) + 0.5) / m)
 
 
 @kernel

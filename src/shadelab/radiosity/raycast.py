@@ -27,6 +27,7 @@ import numpy as np
 
 from ..jit import kernel, threaded
 from ..raytrace.bvh import STACK, closest_hit
+from .geometry import bilinear_density
 from .point import OFFSET
 from .visibility import Occluders
 
@@ -71,17 +72,7 @@ def _rays_from(i, verts, nrm, scale_off, rays, shift, alpha, nodes, ints, tris, 
         ox = w0 * p[0, 0] + w1 * p[1, 0] + w2 * p[2, 0] + w3 * p[3, 0]
         oy = w0 * p[0, 1] + w1 * p[1, 1] + w2 * p[2, 1] + w3 * p[3, 1]
         oz = w0 * p[0, 2] + w1 * p[1, 2] + w2 * p[2, 2] + w3 * p[3, 2]
-        # area density of the bilinear map at (s0, s1)
-        pux = (1.0 - s1) * (p[1, 0] - p[0, 0]) + s1 * (p[2, 0] - p[3, 0])
-        puy = (1.0 - s1) * (p[1, 1] - p[0, 1]) + s1 * (p[2, 1] - p[3, 1])
-        puz = (1.0 - s1) * (p[1, 2] - p[0, 2]) + s1 * (p[2, 2] - p[3, 2])
-        pvx = (1.0 - s0) * (p[3, 0] - p[0, 0]) + s0 * (p[2, 0] - p[1, 0])
-        pvy = (1.0 - s0) * (p[3, 1] - p[0, 1]) + s0 * (p[2, 1] - p[1, 1])
-        pvz = (1.0 - s0) * (p[3, 2] - p[0, 2]) + s0 * (p[2, 2] - p[1, 2])
-        jx = puy * pvz - puz * pvy
-        jy = puz * pvx - pux * pvz
-        jz = pux * pvy - puy * pvx
-        w = math.sqrt(jx * jx + jy * jy + jz * jz)
+        w = bilinear_density(p, s0, s1)             # area density of the map at (s0, s1)
         total += w
         # cosine-weighted direction
         rad = math.sqrt(s2)
