@@ -15,10 +15,16 @@ def rng():
     return np.random.default_rng(1234)
 
 
-# The suite runs in one process, so it compiles on one core. A background
-# `shadelab warmup` of the journeys the later test folders need (the ray
-# tracer's kernel alone is over a minute) compiles them on the other core
-# meanwhile, into the same cache. SHADELAB_TEST_WARMUP=0 turns it off.
+def pytest_xdist_auto_num_workers(config):
+    # "-n auto": one worker per core, at most 4 (each starts its own Mesa and browser)
+    return max(1, min(os.cpu_count() or 1, 4))
+
+
+# Each test process compiles the kernels it reaches, and two workers reaching
+# the same kernel at once would both compile it. A background `shadelab warmup`
+# of the journeys the later test folders need (the ray tracer's kernel alone is
+# over a minute) compiles them once, from the start, into the shared cache.
+# SHADELAB_TEST_WARMUP=0 turns it off.
 BACKGROUND_WARMUP = ("raytrace", "radiosity", "render-large")
 _warmup = None
 

@@ -64,7 +64,7 @@ def test_agrees_with_povray(record_property):
     pov = povray.render_povray(s, W, H).to_uint8().astype(int)
     d = np.abs(ours - pov).max(-1)
     within2 = (d <= 2).mean()
-    record_property("povray_within_2", within2)
+    record_property("povray_within_2", float(within2))
     record_property("povray_mean_abs", float(np.abs(ours - pov).mean()))
     print(f"POV-Ray: {within2:.4f} of pixels within 2/255, mean |diff| "
           f"{np.abs(ours - pov).mean():.3f}/255, max {d.max()}")
