@@ -10,6 +10,18 @@ os.environ.setdefault("NUMBA_CACHE_DIR",
                       os.path.join(os.path.dirname(__file__), "..", ".numba_cache"))
 
 
+def pytest_addoption(parser):
+    parser.addoption("--fuzz", type=int, default=None, metavar="N",
+                     help="examples per test of tests/fuzz (default 25, or "
+                          "$SHADELAB_FUZZ_EXAMPLES)")
+
+
+def pytest_configure(config):
+    n = config.getoption("--fuzz")
+    if n is not None:                # read by tests/fuzz/strategies.py when it is imported
+        os.environ["SHADELAB_FUZZ_EXAMPLES"] = str(n)
+
+
 @pytest.fixture
 def rng():
     return np.random.default_rng(1234)

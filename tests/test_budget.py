@@ -9,6 +9,7 @@ import threading
 import numpy as np
 import pytest
 
+import shadelab
 from shadelab import budget
 from shadelab.budget import BudgetError
 
@@ -201,3 +202,28 @@ def test_text_mesh_files_with_a_non_utf8_byte_load(tmp_path, ext, data):
     path.write_bytes(data)
     (mesh, _), = load_mesh(path)
     assert len(mesh.faces) == 1
+
+
+def test_a_scene_number_past_the_magnitude_budget_is_refused_by_name():
+    """1e308 as a colour or 1e30 as a light position overflowed float32 lighting
+    to NaN pixels (found by tests/fuzz)."""
+    import json
+
+    from shadelab.scene.files import SceneError, loads_scene, scene_to_dict
+    doc = scene_to_dict(shadelab.default_scene())
+    doc["lights"][1]["position"][0] = 1e30
+    with pytest.raises(SceneError, match=r"lights\[1\]\.position\[0\].*magnitude"):
+        loads_scene(json.dumps(doc), "json")
+    doc["lights"][1]["position"][0] = 1e12               # at the limit: drawn, finite
+    img = shadelab.render(loads_scene(json.dumps(doc), "json"), 8, 6)
+    assert np.isfinite(img.color).all()
+
+
+def test_a_vertex_only_degenerate_faces_use_still_gets_a_unit_normal(tmp_path):
+    from shadelab.scene.io import load_mesh
+    path = tmp_path / "mixed.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nvn 0 0 1\n"
+                    "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\nf 5//1 5//1 5//1\n")
+    for mesh, _ in load_mesh(path):
+        if mesh.normals is not None:
+            np.testing.assert_allclose(np.linalg.norm(mesh.normals, axis=1), 1.0, atol=1e-6)

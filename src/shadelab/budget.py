@@ -19,6 +19,9 @@ key                     what it bounds
 ``dense_patches``       patches of a dense n x n form-factor matrix (8 n^2 bytes)
 ``display_lists``       display-list names one ``glGenLists``/``glDeleteLists`` spans
 ``wavelengths``         samples of one wavelength grid
+``magnitude``           absolute value of any number in a scene file (positions,
+                        colours, intensities, coefficients): beyond it the float32
+                        arithmetic of lighting overflows to inf and then NaN
 ======================  ==========================================================
 """
 
@@ -37,6 +40,7 @@ LIMITS = {
     "dense_patches": 60_000,
     "display_lists": 1 << 24,
     "wavelengths": 10_000_000,
+    "magnitude": 1e12,
 }
 
 

@@ -19,6 +19,14 @@ from shadelab import color as C
     (lambda: C.convert([0.1, 0.2, 0.3], "rgb", "lab2"), ValueError, "known: rgb"),
     (lambda: C.white_point(5), ValueError, "name such as 'D65'"),
     (lambda: C.white_point(object()), TypeError, "name such as 'D65'"),
+    # found by tests/fuzz: 0-d input used to raise IndexError, a tiny step OverflowError
+    (lambda: C.xyY_to_XYZ(0.0), ValueError, "3 channels"),
+    (lambda: C.xy_to_XYZ([0.3]), ValueError, "2 channels"),
+    (lambda: C.XYZ_to_Lab(1.0), ValueError, "3 channels"),
+    (lambda: C.Lab_to_XYZ([50.0, 1.0]), ValueError, "3 channels"),
+    (lambda: C.in_gamut(0.3, "sRGB"), ValueError, "2 channels"),
+    (lambda: C.in_spectral_locus([0.3, 0.3, 0.3]), ValueError, "2 channels"),
+    (lambda: C.wavelength_grid(0, 1, 5e-324), ValueError, "LIMITS"),
 ])
 def test_refused_with_the_expected_shape_or_kind(call, error, says):
     with pytest.raises(error, match=says):

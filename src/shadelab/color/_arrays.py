@@ -27,6 +27,16 @@ def as_float_array(a) -> np.ndarray:
     return a.astype(np.float64)
 
 
+def with_channels(a, channels: int, name: str) -> np.ndarray:
+    """``a`` as a float array (:func:`as_float_array`) of shape (..., channels); a
+    ValueError naming ``name`` and the shape otherwise."""
+    a = as_float_array(a)
+    if a.ndim == 0 or a.shape[-1] != channels:
+        raise ValueError(f"{name} must have {channels} channels on its last axis, "
+                         f"got shape {a.shape}")
+    return a
+
+
 def as_pixels(a, channels: int = 3, name: str = "input") -> tuple[np.ndarray, tuple]:
     """Flatten ``(..., channels)`` to a C-contiguous ``(pixels, channels)`` float array."""
     a = as_float_array(a)

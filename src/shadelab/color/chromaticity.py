@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._arrays import as_float_array
+from ._arrays import as_float_array, with_channels
 from .datasets import CIE_1931_2, white_point
 from .tristimulus import spectral_locus
 
@@ -105,7 +105,7 @@ def in_gamut(xy, primaries_xy, tolerance: float = 1e-12) -> np.ndarray:
 
         primaries_xy = RGB_colorspace(primaries_xy).primaries
     hull = gamut_hull(primaries_xy)
-    xy = as_float_array(xy)
+    xy = with_channels(xy, 2, "xy")
     inside = np.ones(xy.shape[:-1], dtype=bool)
     for a, b in zip(hull, np.roll(hull, -1, axis=0)):
         edge = b - a
@@ -122,7 +122,7 @@ def in_spectral_locus(xy, cmfs=CIE_1931_2) -> np.ndarray:
     are handled).  (..., 2) -> (...) bool.
     """
     _, locus = spectral_locus(cmfs)
-    xy = as_float_array(xy)
+    xy = with_channels(xy, 2, "xy")
     points = xy.reshape(-1, 2)
     a, b = locus, np.roll(locus, -1, axis=0)
     inside = np.empty(len(points), dtype=bool)

@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..budget import check
+from ..budget import LIMITS, BudgetError, check
 
 __all__ = [
     "SpectralDistribution",
@@ -87,7 +87,11 @@ def wavelength_grid(start: float, end: float, step: float) -> np.ndarray:
     if not (np.isfinite(start) and np.isfinite(end) and 0 < step < np.inf):
         raise ValueError(f"wavelength_grid: expected finite start and end and a step > 0, "
                          f"got {start}, {end}, {step}")
-    count = round((end - start) / step) + 1
+    span = (end - start) / step
+    if not np.isfinite(span):
+        raise BudgetError(f"wavelengths ({start:g} to {end:g} nm by {step:g}): too many samples "
+                          f"(shadelab.budget.LIMITS['wavelengths'] = {LIMITS['wavelengths']:,})")
+    count = round(span) + 1
     if count < 1:
         raise ValueError(f"wavelength_grid: end {end} is before start {start}")
     check("wavelengths", count, f"wavelengths ({start:g} to {end:g} nm by {step:g})")

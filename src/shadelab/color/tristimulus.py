@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import reference
-from ._arrays import as_float_array, use_kernel
+from ._arrays import as_float_array, use_kernel, with_channels
 from .datasets import CIE_1931_2, white_point
 from .datasets import illuminant as _illuminant
 from .datasets import observer as _observer
@@ -183,9 +183,7 @@ def XYZ_to_xyY(XYZ) -> np.ndarray:
     (X + Y + Z = 0) has no chromaticity; it is returned as ``(0, 0, 0)``, as
     colour-science 0.4 does, so that ``xyY_to_XYZ`` maps it back to black.
     """
-    XYZ = as_float_array(XYZ)
-    if XYZ.ndim == 0 or XYZ.shape[-1] != 3:
-        raise ValueError(f"XYZ must have 3 channels on its last axis, got shape {XYZ.shape}")
+    XYZ = with_channels(XYZ, 3, "XYZ")
     X, Y, Z = XYZ[..., 0], XYZ[..., 1], XYZ[..., 2]
     total = X + Y + Z
     black = total == 0
@@ -197,7 +195,7 @@ def XYZ_to_xyY(XYZ) -> np.ndarray:
 
 def xyY_to_XYZ(xyY) -> np.ndarray:
     """CIE XYZ from xyY, (..., 3) -> (..., 3); y = 0 gives X = Z = 0."""
-    xyY = as_float_array(xyY)
+    xyY = with_channels(xyY, 3, "xyY")
     x, y, Y = xyY[..., 0], xyY[..., 1], xyY[..., 2]
     zero = y == 0
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -214,7 +212,7 @@ def XYZ_to_xy(XYZ) -> np.ndarray:
 
 def xy_to_XYZ(xy, Y=1.0) -> np.ndarray:
     """XYZ of chromaticity ``xy`` (..., 2) at luminance ``Y`` (default 1), (..., 3)."""
-    xy = as_float_array(xy)
+    xy = with_channels(xy, 2, "xy")
     Y = np.broadcast_to(np.asarray(Y, dtype=xy.dtype), xy.shape[:-1])
     return xyY_to_XYZ(np.concatenate([xy, Y[..., None]], axis=-1))
 
@@ -262,7 +260,7 @@ def XYZ_to_Lab(XYZ, white="D65") -> np.ndarray:
     XYZ on the 0-1 scale (Y = 1 is the white); ``white`` is an illuminant
     name or xy pair.  L* is in [0, 100].
     """
-    XYZ = as_float_array(XYZ)
+    XYZ = with_channels(XYZ, 3, "XYZ")
     t = XYZ / _white_XYZ(white)
     f = np.where(t > _LAB_EPSILON, np.cbrt(t), (_LAB_KAPPA * t + 16) / 116)
     L = 116 * f[..., 1] - 16
@@ -273,7 +271,7 @@ def XYZ_to_Lab(XYZ, white="D65") -> np.ndarray:
 
 def Lab_to_XYZ(Lab, white="D65") -> np.ndarray:
     """Inverse of :func:`XYZ_to_Lab`; XYZ on the 0-1 scale."""
-    Lab = as_float_array(Lab)
+    Lab = with_channels(Lab, 3, "Lab")
     L, a, b = Lab[..., 0], Lab[..., 1], Lab[..., 2]
     fy = (L + 16) / 116
     f = np.stack([fy + a / 500, fy, fy - b / 200], axis=-1)

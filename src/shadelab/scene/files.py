@@ -75,6 +75,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..budget import LIMITS
 from .camera import Camera
 from .lightmodel import OVERFLOW_POLICIES, SPECULAR_MODES, DepthCue, Fog, LightModel
 from .lights import AmbientLight, Attenuation, DirectionalLight, PointLight, SpotLight
@@ -152,6 +153,10 @@ class _Reader:
         x = float(value)
         if not math.isfinite(x):
             raise self.error(path, f"expected a finite number, got {_show(value)}")
+        if abs(x) > LIMITS["magnitude"]:
+            raise self.error(path, f"expected a number of magnitude at most "
+                                   f"{LIMITS['magnitude']:g} (shadelab.budget.LIMITS"
+                                   f"['magnitude']), got {x:g}")
         if (low is not None and x < low) or (high is not None and x > high):
             raise self.error(path, f"expected {_range(low, high)}, got {x:g}")
         return x

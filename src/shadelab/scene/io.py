@@ -430,12 +430,25 @@ def _has_vertex_normals(tm) -> bool:
         return False
 
 
+def _unit_or_z(n):
+    """Normals (n, 3) with any that are still zero or not finite (a vertex that only
+    degenerate faces use: no direction to give it) set to +z, so that every normal is
+    a unit vector."""
+    length = np.linalg.norm(n, axis=1)
+    bad = ~np.isfinite(length) | (length < 0.5)
+    if bad.any():
+        n = n.copy()
+        n[bad] = (0.0, 0.0, 1.0)
+    return n
+
+
 def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, name: str = "",
                       transform=None) -> Mesh:
     """A ``trimesh.Trimesh`` as a :class:`Mesh`.
 
     Vertex normals the file gave are kept (normalised; zero-length or
-    non-finite ones are replaced by generated, angle-weighted normals). A mesh
+    non-finite ones are replaced by generated, angle-weighted normals, and by +z
+    where even those have no direction: a vertex of degenerate faces only). A mesh
     without them is welded by position and gets crease-angle normals;
     ``crease_angle=None`` leaves ``normals`` as ``None``. Per-vertex colours
     (PLY, OFF, glTF ``COLOR_0``) become ``Mesh.colors`` in 0..1.
@@ -462,11 +475,12 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
         n[~bad] /= length[~bad, None]
         if bad.any():
             n[bad] = vertex_normals(v, f)[bad]
-        mesh = Mesh(v, f, n, colors, name)
+        mesh = Mesh(v, f, _unit_or_z(n), colors, name)
     else:
         mesh = Mesh(v, f, None, colors, name)
         if crease_angle is not None:
             mesh = mesh.with_normals(crease_angle)
+            mesh.normals = _unit_or_z(mesh.normals)
     if transform is not None and not np.allclose(transform, np.identity(4)):
         mesh = mesh.transformed(transform)
     return mesh
