@@ -24,6 +24,7 @@ from shadelab.scene import (
     default_scene,
     uv_sphere,
 )
+from shadelab.scene.material import MAPS
 from shadelab.scene.files import (
     SceneError,
     dumps_toml,
@@ -264,6 +265,8 @@ def test_full_scene_round_trips_through_toml_and_json(tmp_path):
 
 def _other_value(name, default):
     """A valid value of a Material field that differs from its default."""
+    if name in MAPS:                                  # an image file
+        return str(Path(__file__).parent / "data" / "quad.png")
     if name == "color_material":
         return "diffuse"
     if isinstance(default, bool):
@@ -286,7 +289,11 @@ def test_each_material_field_is_a_key_that_round_trips(field):
     text = dumps_toml(scene_to_dict(s))
     if field != "name":
         assert f"\n{field} = " in text
-    assert loads_scene(text).objects[0].material == m
+    back = loads_scene(text).objects[0].material
+    assert back == m
+    if field in MAPS:                                 # maps do not take part in ==
+        np.testing.assert_array_equal(getattr(back, field).levels[0], getattr(m, field).levels[0])
+        assert getattr(back, field).source == getattr(m, field).source
 
 
 def test_python_scene_round_trip(tmp_path):

@@ -78,7 +78,7 @@ import numpy as np
 from .camera import Camera
 from .lightmodel import OVERFLOW_POLICIES, SPECULAR_MODES, DepthCue, Fog, LightModel
 from .lights import AmbientLight, Attenuation, DirectionalLight, PointLight, SpotLight
-from .material import COLOR_MATERIAL, Material
+from .material import COLOR_MATERIAL, MAPS, Material, as_map
 from .mesh import Mesh
 from .presets import MATERIALS, _key
 from .presets import material as preset_material
@@ -102,7 +102,9 @@ _MATERIAL_FIELDS = tuple(f.name for f in dataclasses.fields(Material))
 _COEFFICIENTS = ("k_a", "k_d", "k_s", "O_d", "O_s", "n")
 _OBJECT_KEYS = ("name", "mesh", "file", "part", "transform", "material", "back_material",
                 "crease_angle")
-_MESH_DATA_KEYS = ("vertices", "faces", "normals", "colors", "name")
+_MESH_DATA_KEYS = ("vertices", "faces", "normals", "colors", "uv", "name")
+# a material map's table: the image and the sampler settings of shadelab.texture.Texture
+_MAP_SAMPLER = ("wrap_s", "wrap_t", "min_filter", "mag_filter")
 
 
 # --- small typed readers; each raises SceneError naming the key path ------------------------
@@ -343,12 +345,34 @@ def _light(r: _Reader, data, path):
         raise r.wrap(path, e, schema) from None
 
 
+def _map(r: _Reader, value, path):
+    """A material map: an image file name (relative to the scene file) or a table
+    ``{file = "...", wrap_s = "REPEAT", min_filter = "LINEAR_MIPMAP_LINEAR", ...}``."""
+    from ..texture.image import FILTERS, WRAPS
+    if isinstance(value, str):
+        value = {"file": value}
+    table = r.table(value, path)
+    r.keys(table, ("file",) + _MAP_SAMPLER, path, required=("file",))
+    file = r.string(table["file"], _join(path, "file"))
+    try:
+        tex = as_map(file, "", base_dir=r.base_dir)
+    except ValueError as e:
+        raise r.error(_join(path, "file"), str(e).lstrip(": ")) from None
+    for k in _MAP_SAMPLER:
+        if k in table:
+            options = WRAPS if k.startswith("wrap") else FILTERS[:2] if k == "mag_filter" \
+                else FILTERS
+            setattr(tex, k, r.choice(table[k], _join(path, k), options))
+    return tex
+
+
 def _material(r: _Reader, data, path, name=""):
     r.table(data, path)
     # Material's own fields, then the lecture's coefficients and a preset's name
     schema = _schema(r, Material, r.rgb, {
         "illum": lambda v, p: r.integer(v, p, 0),
-        "color_material": lambda v, p: r.choice(v, p, COLOR_MATERIAL)})
+        "color_material": lambda v, p: r.choice(v, p, COLOR_MATERIAL),
+        **{k: (lambda v, p: _map(r, v, p)) for k in MAPS}})
     schema.update({"k_a": r.number, "k_d": r.number, "k_s": r.number, "O_d": r.rgb,
                    "O_s": r.rgb, "n": r.number, "preset": r.string})
     kw = r.fields(data, path, schema)
@@ -514,13 +538,15 @@ def _objects(r: _Reader, data, path, named):
         r.keys(table, _MESH_DATA_KEYS, mp, required=("vertices", "faces"))
         v = r.array(table["vertices"], _join(mp, "vertices"), 3, float)
         f = r.array(table["faces"], _join(mp, "faces"), 3, int)
-        n = c = None
+        n = c = uv = None
         if "normals" in table:
             n = r.array(table["normals"], _join(mp, "normals"), 3, float)
         if "colors" in table:
             c = r.array(table["colors"], _join(mp, "colors"), 3, float)
+        if "uv" in table:
+            uv = r.array(table["uv"], _join(mp, "uv"), 2, float)
         try:
-            mesh = Mesh(v, f, n, c, r.string(table.get("name", ""), _join(mp, "name")))
+            mesh = Mesh(v, f, n, c, r.string(table.get("name", ""), _join(mp, "name")), uv=uv)
         except ValueError as e:
             raise r.error(mp, str(e)) from None
         if len(mesh.faces) == 0:
@@ -761,7 +787,17 @@ def _light_dict(light):
     return d
 
 
-def _material_dict(m: Material, key: str):
+def _map_dict(tex, name, base_dir):
+    if not tex.source:
+        raise SceneError(f"{name}: a map made from an array cannot be saved in a scene file; "
+                         f"save the image and give its path")
+    d = {"file": _relative(tex.source, base_dir)}
+    fresh = as_map(tex.source)                         # the settings a bare file name gives
+    d.update({k: getattr(tex, k) for k in _MAP_SAMPLER if getattr(tex, k) != getattr(fresh, k)})
+    return d["file"] if len(d) == 1 else d
+
+
+def _material_dict(m: Material, key: str, base_dir=None):
     default = Material()
     d = {}
     for f in _MATERIAL_FIELDS:
@@ -769,6 +805,9 @@ def _material_dict(m: Material, key: str):
         if f == "name":
             if v != key:
                 d["name"] = v
+        elif f in MAPS:
+            if v is not None:
+                d[f] = _map_dict(v, f"material {key!r}: {f}", base_dir)
         elif v is not None and v != getattr(default, f):
             d[f] = _plain(v)
     return d
@@ -813,7 +852,7 @@ def scene_to_dict(scene: Scene, *, base_dir=None, source_dir=None) -> dict:
         while k in materials:
             k = f"{k}_{len(keys)}"
         keys.append((m, k))
-        materials[k] = _material_dict(m, k)
+        materials[k] = _material_dict(m, k, base_dir)
         return k
 
     objects = []
@@ -839,6 +878,8 @@ def scene_to_dict(scene: Scene, *, base_dir=None, source_dir=None) -> dict:
                 md["normals"] = mesh.normals.tolist()
             if mesh.colors is not None:
                 md["colors"] = mesh.colors.tolist()
+            if mesh.uv is not None:
+                md["uv"] = mesh.uv.tolist()
             if mesh.name:
                 md["name"] = mesh.name
             d["mesh"] = md

@@ -32,7 +32,15 @@ MTL                      Material
 ``illum 3 .. 8``         ``reflectance = Ks`` (ray-traced mirror term)
 ``illum 4, 6, 7, 9``     ``transmission = Tf`` if given, else ``1 - d``
 ``illum 5, 7``           ``fresnel = True``
+``map_Kd map_Ks map_Ke`` ``map_Kd map_Ks map_Ke`` (images, paths relative to the MTL)
+``map_Ns map_d``         ``map_Ns map_d``
+``map_bump``, ``bump``   ``map_bump``, its ``-bm`` option ``bump_scale``
+``norm``                 ``map_normal`` (a tangent-space normal map)
 ======================  ==========================================================
+
+Of a map line's options ``-clamp on`` (wrap CLAMP_TO_EDGE) and ``-bm`` are read,
+the others skipped; a map whose image file is missing is an error naming the
+MTL line. Texture coordinates (OBJ ``vt``, glTF ``TEXCOORD_0``) become ``Mesh.uv``.
 
 Keys absent from the MTL keep :class:`Material`'s defaults (OpenGL's).
 glTF's metallic-roughness materials are approximated: ``diffuse = base (1 -
@@ -53,7 +61,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .material import Material
+from .material import Material, as_map
 from .mesh import Mesh, vertex_normals
 
 __all__ = ["MeshFileError", "load_mesh", "load_merged_mesh", "mesh_from_trimesh",
@@ -271,6 +279,37 @@ def _check_obj_lines(path, text):
 
 
 _MTL_COLOURS = ("ka", "kd", "ks", "ke", "tf")
+# MTL map statements -> Material fields; the number of arguments of each map option
+_MTL_MAPS = {"map_kd": "map_Kd", "map_ks": "map_Ks", "map_ns": "map_Ns", "map_d": "map_d",
+             "map_bump": "map_bump", "bump": "map_bump", "norm": "map_normal",
+             "map_ke": "map_Ke"}
+_MAP_OPTIONS = {"-blendu": 1, "-blendv": 1, "-bm": 1, "-boost": 1, "-cc": 1, "-clamp": 1,
+                "-imfchan": 1, "-mm": 2, "-o": 3, "-s": 3, "-t": 3, "-texres": 1, "-type": 1}
+
+
+def _mtl_map(path, where, key, args):
+    """``{"file": Path, "clamp": bool, "bm": float}`` of a map statement; the image must exist."""
+    out, i = {"clamp": False, "bm": 1.0}, 0
+    while i < len(args) and args[i].lower() in _MAP_OPTIONS:
+        opt, n = args[i].lower(), _MAP_OPTIONS[args[i].lower()]
+        vals = []
+        i += 1
+        while len(vals) < n and i < len(args) - 1:
+            if opt in ("-o", "-s", "-t") and vals and not re.fullmatch(r"[-+0-9.eE]+", args[i]):
+                break
+            vals.append(args[i])
+            i += 1
+        if opt == "-clamp":
+            out["clamp"] = bool(vals) and vals[0].lower() == "on"
+        elif opt == "-bm":
+            (out["bm"],) = _numbers(vals, where, f"{key} -bm", (1,), "a number")
+    if i >= len(args):
+        raise MeshFileError(f"{where}: {key}: expected an image file name")
+    file = path.parent / " ".join(args[i:])
+    if not file.is_file():
+        raise MeshFileError(f"{where}: {key}: no such image file {str(file)!r}")
+    out["file"] = file
+    return out
 _MTL_SCALARS = {"ns": (0.0, math.inf), "d": (0.0, 1.0), "tr": (0.0, 1.0),
                 "ni": (-math.inf, math.inf), "sharpness": (0.0, math.inf)}
 
@@ -280,7 +319,8 @@ def check_mtl(path) -> dict:
     keys lower-cased and the values as floats / RGB lists / int (``illum``).
 
     Colours must be 1 or 3 numbers >= 0, ``d`` and ``Tr`` in 0..1, ``Ns`` >= 0,
-    ``illum`` an integer 0..10; errors name ``file:line``. The ``spectral`` and
+    ``illum`` an integer 0..10, a map's image file must exist (maps are
+    ``{"file": Path, "clamp": bool, "bm": float}``); errors name ``file:line``. The ``spectral`` and
     ``xyz`` colour forms are skipped with a warning.
     """
     path = Path(path)
@@ -296,11 +336,14 @@ def check_mtl(path) -> dict:
                 raise MeshFileError(f"{where}: newmtl: expected a material name")
             current = out.setdefault(" ".join(args), {})
             continue
-        if key not in _MTL_COLOURS and key not in _MTL_SCALARS and key != "illum":
-            continue                                 # maps, bump, etc.: not used by shading
+        if key not in _MTL_COLOURS and key not in _MTL_SCALARS and key not in _MTL_MAPS \
+                and key != "illum":
+            continue                                 # map_Ka, refl, etc.: not used by shading
         if current is None:
             raise MeshFileError(f"{where}: {tok[0]} before any newmtl")
-        if key in _MTL_COLOURS:
+        if key in _MTL_MAPS:
+            current[key] = _mtl_map(path, where, tok[0], args)
+        elif key in _MTL_COLOURS:
             if args and args[0].lower() in ("spectral", "xyz"):
                 warnings.warn(f"{where}: {tok[0]} {args[0]}: colour form not supported, ignored",
                               stacklevel=3)
@@ -385,6 +428,15 @@ def material_from_mtl(values: dict, name: str = "") -> Material:
             kw["transmission"] = tf if tf is not None else 1.0 - kw.get("alpha", 1.0)
         if illum in (5, 7):
             kw["fresnel"] = True
+    for key, field in _MTL_MAPS.items():
+        m = r.get(key)
+        if isinstance(m, dict) and field not in kw:
+            tex = as_map(m["file"], field)
+            if m["clamp"]:
+                tex.wrap_s = tex.wrap_t = "CLAMP_TO_EDGE"
+            kw[field] = tex
+            if field == "map_bump":
+                kw["bump_scale"] = m["bm"]
     return Material(name=name or str(r.get("name", "")), **kw)
 
 
@@ -445,7 +497,8 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
     Mesh(np.asarray(tm.vertices), np.asarray(tm.faces).reshape(-1, 3))   # check before welding
     if not has_normals and crease_angle is not None:
         tm = tm.copy()
-        tm.merge_vertices(merge_tex=True, merge_norm=True)
+        # vertices with different texture coordinates stay apart (a seam)
+        tm.merge_vertices(merge_tex=_uv_of(tm) is None, merge_norm=True)
     v = np.asarray(tm.vertices, dtype=np.float64)
     f = np.asarray(tm.faces, dtype=np.int64).reshape(-1, 3)
     if len(f) == 0:
@@ -455,6 +508,7 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
     if visual is not None and getattr(visual, "kind", None) == "vertex":
         colors = np.asarray(visual.vertex_colors, float)[:, :3] / 255.0
     name = name or str(tm.metadata.get("name", "") if hasattr(tm, "metadata") else "")
+    uv = _uv_of(tm)
     if has_normals:
         n = np.array(tm.vertex_normals, dtype=np.float64)
         length = np.linalg.norm(n, axis=1)
@@ -462,14 +516,26 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
         n[~bad] /= length[~bad, None]
         if bad.any():
             n[bad] = vertex_normals(v, f)[bad]
-        mesh = Mesh(v, f, n, colors, name)
+        mesh = Mesh(v, f, n, colors, name, uv=uv)
     else:
-        mesh = Mesh(v, f, None, colors, name)
+        mesh = Mesh(v, f, None, colors, name, uv=uv)
         if crease_angle is not None:
             mesh = mesh.with_normals(crease_angle)
     if transform is not None and not np.allclose(transform, np.identity(4)):
         mesh = mesh.transformed(transform)
     return mesh
+
+
+def _uv_of(tm):
+    """(n, 2) float64 texture coordinates of a trimesh's vertices, or None."""
+    visual = getattr(tm, "visual", None)
+    uv = getattr(visual, "uv", None) if getattr(visual, "kind", None) == "texture" else None
+    if uv is None:
+        return None
+    uv = np.asarray(uv, np.float64)
+    if uv.shape != (len(tm.vertices), 2) or not np.all(np.isfinite(uv)):
+        return None
+    return uv
 
 
 def _parts_of(loaded):
@@ -624,14 +690,22 @@ def _mtl_text(mat: Material, name: str) -> str:
         lines.append(f"illum {mat.illum}")
     if any(mat.transmission):
         lines.append(f"Tf {_fmt(mat.transmission)}")
+    keys = {v: k for k, v in _MTL_MAPS.items() if k != "bump"}
+    for field, tex in mat.maps.items():
+        if tex.source:
+            opts = f"-bm {mat.bump_scale:.9g} " if field == "map_bump" else ""
+            if tex.wrap_s == "CLAMP_TO_EDGE":
+                opts += "-clamp on "
+            lines.append(f"{keys[field]} {opts}{os.path.abspath(tex.source)}")
     return "\n".join(lines) + "\n"
 
 
 def save_obj(path, parts) -> None:
     """Write ``(Mesh, Material)`` pairs (or bare meshes) as an OBJ with an MTL beside it.
 
-    Vertices are written with ``%.9g``; normals as ``vn`` when the mesh has them.
-    The MTL holds ``Ka Kd Ks Ke Ns d Ni`` (and ``illum``, ``Tf`` when set);
+    Vertices are written with ``%.9g``; normals as ``vn`` and texture coordinates as
+    ``vt`` when the mesh has them. The MTL holds ``Ka Kd Ks Ke Ns d Ni`` (and
+    ``illum``, ``Tf`` when set, and the maps read from image files, by absolute path);
     a round trip through :func:`load_mesh` gives the same numbers.
     """
     path = Path(path)
@@ -640,7 +714,7 @@ def save_obj(path, parts) -> None:
     parts = [(p, Material()) if isinstance(p, Mesh) else tuple(p) for p in parts]
     mtl_path = path.with_suffix(".mtl")
     names, obj, mtl = [], [f"mtllib {mtl_path.name}"], []
-    v_off = n_off = 0
+    v_off = n_off = t_off = 0
     for i, (mesh, mat) in enumerate(parts):
         name = (mat.name or f"material_{i}").replace(" ", "_")
         while name in names:
@@ -651,15 +725,26 @@ def save_obj(path, parts) -> None:
         obj += ["v %.9g %.9g %.9g" % tuple(p) for p in mesh.vertices.tolist()]
         if mesh.normals is not None:
             obj += ["vn %.9g %.9g %.9g" % tuple(n) for n in mesh.normals.tolist()]
+        if mesh.uv is not None:
+            obj += ["vt %.9g %.9g" % tuple(t) for t in mesh.uv.tolist()]
         obj.append(f"usemtl {name}")
         f = (mesh.faces + 1 + v_off).tolist()
+        vt = (mesh.faces + 1 + t_off).tolist() if mesh.uv is not None else None
         if mesh.normals is not None:
             g = (mesh.faces + 1 + n_off).tolist()
-            obj += ["f %d//%d %d//%d %d//%d" % (a, x, b, y, c, z)
-                    for (a, b, c), (x, y, z) in zip(f, g)]
+            if vt is not None:
+                obj += ["f " + " ".join(f"{a}/{t}/{x}" for a, t, x in zip(ff, tt, gg))
+                        for ff, tt, gg in zip(f, vt, g)]
+            else:
+                obj += ["f %d//%d %d//%d %d//%d" % (a, x, b, y, c, z)
+                        for (a, b, c), (x, y, z) in zip(f, g)]
             n_off += len(mesh.vertices)
+        elif vt is not None:
+            obj += ["f " + " ".join(f"{a}/{t}" for a, t in zip(ff, tt)) for ff, tt in zip(f, vt)]
         else:
             obj += ["f %d %d %d" % tuple(t) for t in f]
+        if vt is not None:
+            t_off += len(mesh.vertices)
         v_off += len(mesh.vertices)
     path.write_text("\n".join(obj) + "\n")
     mtl_path.write_text("\n".join(mtl))

@@ -9,11 +9,18 @@ stores their products directly (``GL_AMBIENT``, ``GL_DIFFUSE``,
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import numpy as np
 
-__all__ = ["COLOR_MATERIAL", "Material", "as_rgb"]
+from ..texture.image import Texture
+
+__all__ = ["COLOR_MATERIAL", "MAPS", "Material", "as_rgb", "as_map"]
+
+MAPS = ("map_Kd", "map_Ks", "map_Ns", "map_d", "map_bump", "map_normal", "map_Ke")
+"""The texture maps a material may carry (MTL's names; ``map_normal`` is MTL's ``norm``)."""
 
 # glColorMaterial's modes: which reflectance a mesh's per-vertex colours replace
 COLOR_MATERIAL = ("none", "ambient", "diffuse", "ambient_and_diffuse", "specular", "emission")
@@ -35,6 +42,39 @@ def as_rgb(value, name: str = "colour") -> tuple[float, float, float]:
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name}: expected finite numbers, got {value!r}")
     return (float(a[0]), float(a[1]), float(a[2]))
+
+
+def as_map(value, name: str = "map", base_dir=None) -> Texture | None:
+    """A material map as a :class:`~shadelab.texture.Texture`.
+
+    ``value`` : None; a Texture (kept as it is); an image file path (PNG, JPEG...,
+    relative to ``base_dir`` if given), read 8-bit with its top row at t = 1 and a
+    trilinear mipmap chain (``LINEAR_MIPMAP_LINEAR``, ``REPEAT``); or an array
+    (h, w) or (h, w, c) in [0, 1] (float) or 0..255 (uint8), row 0 at t = 0, with
+    the same sampler settings. Raises ``ValueError`` naming ``name``.
+    """
+    if value is None or isinstance(value, Texture):
+        return value
+    if isinstance(value, (str, os.PathLike)):
+        path = Path(value)
+        if base_dir is not None and not path.is_absolute():
+            path = Path(base_dir) / path
+        if not path.is_file():
+            raise ValueError(f"{name}: no such image file {str(path)!r}")
+        try:
+            tex = Texture.from_file(path, mipmaps=True, min_filter="LINEAR_MIPMAP_LINEAR")
+        except Exception as e:                        # Pillow raises many kinds
+            raise ValueError(f"{name}: cannot read {str(path)!r} as an image: {e}") from None
+        tex.source = str(path)
+        return tex
+    a = np.asarray(value)
+    if a.dtype.kind not in "uif" or a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] > 4):
+        raise ValueError(f"{name}: expected a Texture, an image path or an (h, w[, c]) array, "
+                         f"got {type(value).__name__} {getattr(a, 'shape', '')}")
+    if a.dtype.kind == "f" and not np.all(np.isfinite(a)):
+        raise ValueError(f"{name}: the image holds non-finite values")
+    return Texture.from_array(a if a.dtype == np.uint8 else a.astype(np.float32), mipmaps=True,
+                              min_filter="LINEAR_MIPMAP_LINEAR")
 
 
 @dataclass
@@ -73,6 +113,23 @@ class Material:
         "ambient", "diffuse", "ambient_and_diffuse", "specular" or "emission".
         "emission" with zero ambient, diffuse and specular draws the colours
         unlit, as they are (see :meth:`unlit`).
+    map_Kd, map_Ks, map_Ke : Texture or None
+        Texture maps (MTL's names): the texel's RGB multiplies the diffuse and
+        ambient, the specular and the emission colour (OpenGL's MODULATE).
+    map_Ns : Texture or None
+        Its luminance multiplies the shininess (ray tracer).
+    map_d : Texture or None
+        Its luminance (or alpha) multiplies the alpha.
+    map_bump : Texture or None
+        A height map in [0, 1] (its red channel), scaled by ``bump_scale`` in
+        texture-space units: Blinn's perturbed normal from its gradient.
+    bump_scale : float
+        MTL's ``-bm``; height = ``bump_scale`` x texel value.
+    map_normal : Texture or None
+        A tangent-space normal map (RGB = (n + 1) / 2), tangents from the UVs.
+
+    A map given as an image path or an array becomes a Texture by :func:`as_map`;
+    maps are read at the mesh's texture coordinates (``Mesh.uv``).
     """
 
     ambient: tuple = (0.2, 0.2, 0.2)
@@ -88,6 +145,14 @@ class Material:
     name: str = ""
     fresnel: bool = False
     color_material: str = "none"
+    map_Kd: Texture | None = field(default=None, compare=False)
+    map_Ks: Texture | None = field(default=None, compare=False)
+    map_Ns: Texture | None = field(default=None, compare=False)
+    map_d: Texture | None = field(default=None, compare=False)
+    map_bump: Texture | None = field(default=None, compare=False)
+    bump_scale: float = 1.0
+    map_normal: Texture | None = field(default=None, compare=False)
+    map_Ke: Texture | None = field(default=None, compare=False)
 
     def __post_init__(self):
         for f in ("ambient", "diffuse", "specular", "emission", "reflectance", "transmission"):
@@ -107,6 +172,16 @@ class Material:
         if self.color_material not in COLOR_MATERIAL:
             raise ValueError(f"color_material: expected one of {', '.join(COLOR_MATERIAL)}, "
                              f"got {self.color_material!r}")
+        for name in MAPS:
+            setattr(self, name, as_map(getattr(self, name), name))
+        self.bump_scale = float(self.bump_scale)
+        if not np.isfinite(self.bump_scale):
+            raise ValueError(f"bump_scale: expected a finite number, got {self.bump_scale}")
+
+    @property
+    def maps(self) -> dict:
+        """``{name: Texture}`` of the maps this material has."""
+        return {k: getattr(self, k) for k in MAPS if getattr(self, k) is not None}
 
     @classmethod
     def unlit(cls, name: str = "unlit") -> "Material":

@@ -103,6 +103,11 @@ class Mesh:
         Per-vertex normals; ``None`` until given or generated.
     colors : (n, 3) float64 or None
         Optional per-vertex colours (used where a material asks for them).
+    uv : (n, 2) float64 or None
+        Optional texture coordinates (u, v) per vertex, the image's bottom-left at
+        (0, 0) and top-right at (1, 1) as in OBJ's ``vt`` and OpenGL's (s, t);
+        read by a material's maps. Kept through ``with_normals``, ``transformed``
+        and ``merged`` (when both meshes have them).
     name : str
     source : dict or None
         How the mesh was made, so a scene file can name it instead of listing
@@ -117,6 +122,7 @@ class Mesh:
     colors: np.ndarray | None = None
     name: str = ""
     source: dict | None = None
+    uv: np.ndarray | None = None
 
     def __post_init__(self):
         v = np.asarray(self.vertices, dtype=np.float64)
@@ -143,6 +149,14 @@ class Mesh:
             if c.shape != v.shape:
                 raise ValueError(f"{self._label()}colors: expected shape {v.shape}, got {c.shape}")
             self.colors = c
+        if self.uv is not None:
+            t = np.asarray(self.uv, dtype=np.float64)
+            if t.shape != (len(v), 2):
+                raise ValueError(f"{self._label()}uv: expected shape ({len(v)}, 2), got {t.shape}")
+            if not np.all(np.isfinite(t)):
+                bad = int(np.argwhere(~np.isfinite(t))[0, 0])
+                raise ValueError(f"{self._label()}uv[{bad}]: expected finite numbers, got {t[bad]}")
+            self.uv = t
 
     def _label(self):
         return f"mesh {self.name!r}: " if self.name else ""
@@ -163,12 +177,14 @@ class Mesh:
         return Mesh(self.vertices.copy(), self.faces.copy(),
                     None if self.normals is None else self.normals.copy(),
                     None if self.colors is None else self.colors.copy(), self.name,
-                    None if self.source is None else dict(self.source))
+                    None if self.source is None else dict(self.source),
+                    None if self.uv is None else self.uv.copy())
 
     def without_degenerate(self) -> "Mesh":
         """A copy with zero-area faces removed (they cover no pixel anyway)."""
         keep = self.areas > 0
-        return Mesh(self.vertices, self.faces[keep], self.normals, self.colors, self.name)
+        return Mesh(self.vertices, self.faces[keep], self.normals, self.colors, self.name,
+                    uv=self.uv)
 
     def with_normals(self, crease_angle: float | None = 180.0) -> "Mesh":
         """A copy with generated vertex normals.
@@ -183,7 +199,7 @@ class Mesh:
         crease = 180.0 if crease_angle is None else float(crease_angle)
         if crease >= 180.0:
             return Mesh(self.vertices, self.faces, vertex_normals(self.vertices, self.faces),
-                        self.colors, self.name)
+                        self.colors, self.name, uv=self.uv)
         return _split_creases(self, crease)
 
     def welded(self, decimals: int = 9) -> "Mesh":
@@ -191,11 +207,16 @@ class Mesh:
         merged and the normals dropped, so that :meth:`with_normals` can decide by
         the crease angle where the surface is smooth (a primitive that keeps
         separate vertices per face, such as a cube, is otherwise faceted at every
-        angle). Colours of merged vertices: the first one's."""
+        angle). Colours of merged vertices: the first one's. Vertices with texture
+        coordinates merge only where those agree too (a texture seam stays a seam)."""
         key = np.round(self.vertices, decimals)
+        if self.uv is not None:
+            key = np.hstack([key, np.round(self.uv, decimals)])
         _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
         colors = None if self.colors is None else self.colors[first]
-        return Mesh(self.vertices[first], inv.reshape(-1)[self.faces], None, colors, self.name)
+        uv = None if self.uv is None else self.uv[first]
+        return Mesh(self.vertices[first], inv.reshape(-1)[self.faces], None, colors, self.name,
+                    uv=uv)
 
     def transformed(self, matrix) -> "Mesh":
         """A copy in another frame: vertices by ``matrix`` (4, 4), normals by its inverse transpose."""
@@ -206,14 +227,16 @@ class Mesh:
             n = self.normals @ np.linalg.inv(m[:3, :3])
             n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
         f = self.faces if np.linalg.det(m[:3, :3]) > 0 else self.faces[:, ::-1].copy()
-        return Mesh(v, f, n, self.colors, self.name)
+        return Mesh(v, f, n, self.colors, self.name, uv=self.uv)
 
     def merged(self, other: "Mesh") -> "Mesh":
         """Both meshes as one (normals and colours kept only if both have them)."""
         n = None if self.normals is None or other.normals is None else np.vstack([self.normals, other.normals])
         c = None if self.colors is None or other.colors is None else np.vstack([self.colors, other.colors])
+        uv = None if self.uv is None or other.uv is None else np.vstack([self.uv, other.uv])
         return Mesh(np.vstack([self.vertices, other.vertices]),
-                    np.vstack([self.faces, other.faces + len(self.vertices)]), n, c, self.name)
+                    np.vstack([self.faces, other.faces + len(self.vertices)]), n, c, self.name,
+                    uv=uv)
 
 
 def _repair_normals(n):
@@ -392,4 +415,5 @@ def _split_creases(mesh: Mesh, crease: float) -> Mesh:
     first = np.sort(first)
     src = corner_v[first]
     colors = None if mesh.colors is None else mesh.colors[src]
-    return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first], colors, mesh.name)
+    uv = None if mesh.uv is None else mesh.uv[src]
+    return Mesh(v[src], new_index.reshape(-1, 3), corner_n[first], colors, mesh.name, uv=uv)

@@ -83,18 +83,39 @@ def _quads(rows: int, cols: int, wrap: bool) -> np.ndarray:
 
 
 @_recorded
-def uv_sphere(radius: float = 1.0, segments: int = 32, rings: int = 16) -> Mesh:
+def uv_sphere(radius: float = 1.0, segments: int = 32, rings: int = 16, uv: bool = False) -> Mesh:
     """A latitude-longitude sphere about the y axis.
 
     ``segments`` meridians (>= 3) and ``rings`` bands from pole to pole (>= 2).
     Each pole is one vertex, so the mesh is closed: ``2 + segments (rings - 1)``
     vertices and ``2 segments (rings - 1)`` triangles. Normals are the unit
     positions.
+
+    ``uv=True`` adds texture coordinates: longitude ``u = phi / 2 pi`` (phi from
+    +x towards -z) and latitude ``v = 1 - theta / pi`` (1 at the north pole, +y).
+    The seam meridian is then doubled (u = 0 and u = 1) and each pole is one vertex
+    per segment (at the middle u of its triangle): ``(segments + 1) (rings + 1)``
+    vertices, the same triangles.
     """
     r = _positive(radius, "radius")
     s = _int_at_least(segments, 3, "segments")
     k = _int_at_least(rings, 2, "rings")
     _triangles(2 * s * k, "uv_sphere: triangles (2 segments rings)")
+    if uv:
+        theta = np.pi * np.arange(k + 1) / k
+        u = np.arange(s + 1) / s
+        phi = 2 * np.pi * u
+        st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
+        st[0] = st[-1] = 0.0                               # exact poles
+        n = np.stack([st * np.cos(phi), np.broadcast_to(ct, (k + 1, s + 1)), -st * np.sin(phi)],
+                     -1).reshape(-1, 3)
+        uu = np.broadcast_to(u, (k + 1, s + 1)).copy()
+        uu[[0, -1], :s] += 0.5 / s                         # pole vertices: mid-segment u
+        tex = np.stack([uu, np.broadcast_to(1.0 - theta[:, None] / np.pi, (k + 1, s + 1))],
+                       -1).reshape(-1, 2)
+        cells = _quads(k, s + 1, False).reshape(k, s, 2, 3)
+        faces = np.vstack([cells[0, :, 0], cells[1:-1].reshape(-1, 3), cells[-1, :, 1]])
+        return Mesh(n * r, faces, n, name="uv_sphere", uv=tex)
     theta = np.pi * np.arange(1, k) / k                    # polar angle of the inner rings
     phi = 2 * np.pi * np.arange(s) / s
     st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
@@ -152,11 +173,13 @@ def icosphere(radius: float = 1.0, subdivisions: int = 2) -> Mesh:
 
 @_recorded
 def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
-          minor_segments: int = 24) -> Mesh:
+          minor_segments: int = 24, uv: bool = False) -> Mesh:
     """A ring torus about the y axis: tube radius ``minor`` around a circle of
     radius ``major`` (``minor < major``) in the xz plane. ``M m`` vertices and
     ``2 M m`` triangles; Euler characteristic 0. Normals point away from the
-    tube's centre circle."""
+    tube's centre circle. ``uv=True``: ``u`` the angle around the y axis / 2 pi,
+    ``v`` the angle around the tube / 2 pi, with both seams doubled
+    (``(M + 1)(m + 1)`` vertices)."""
     R = _positive(major, "major")
     r = _positive(minor, "minor")
     if r >= R:
@@ -164,12 +187,17 @@ def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
     M = _int_at_least(major_segments, 3, "major_segments")
     m = _int_at_least(minor_segments, 3, "minor_segments")
     _triangles(2 * M * m, "torus: triangles (2 major_segments minor_segments)")
-    phi = 2 * np.pi * np.arange(M)[:, None] / M         # around the y axis
-    psi = 2 * np.pi * np.arange(m)[None, :] / m         # around the tube
+    Mu, mu = (M + 1, m + 1) if uv else (M, m)
+    phi = 2 * np.pi * np.arange(Mu)[:, None] / M        # around the y axis
+    psi = 2 * np.pi * np.arange(mu)[None, :] / m        # around the tube
     cp, sp, cq, sq = np.cos(phi), np.sin(phi), np.cos(psi), np.sin(psi)
-    n = np.stack([cq * cp, np.broadcast_to(sq, (M, m)), -cq * sp], -1).reshape(-1, 3)
+    n = np.stack([cq * cp, np.broadcast_to(sq, (Mu, mu)), -cq * sp], -1).reshape(-1, 3)
     centre = np.stack([cp * R, np.zeros_like(cp), -sp * R], -1)
-    v = (np.broadcast_to(centre, (M, m, 3)).reshape(-1, 3) + r * n)
+    v = (np.broadcast_to(centre, (Mu, mu, 3)).reshape(-1, 3) + r * n)
+    if uv:
+        tex = np.stack(np.meshgrid(np.arange(Mu) / M, np.arange(mu) / m, indexing="ij"),
+                       -1).reshape(-1, 2)
+        return Mesh(v, _quads(M, mu, False), n, name="torus", uv=tex)
     f = _quads(M, m, True) % (M * m)                    # the last row wraps to the first
     return Mesh(v, f, n, name="torus")
 
@@ -177,7 +205,8 @@ def torus(major: float = 1.0, minor: float = 0.25, major_segments: int = 48,
 @_recorded
 def cube(size: float = 2.0) -> Mesh:
     """An axis-aligned cube of edge ``size``: 24 vertices (four per face, so
-    every edge is a crease), 12 triangles, flat normals."""
+    every edge is a crease), 12 triangles, flat normals; each face has the whole
+    texture, (0, 0) to (1, 1), upright on the side faces."""
     h = _positive(size, "size") / 2
     verts, norms, faces = [], [], []
     for axis in range(3):
@@ -192,14 +221,17 @@ def cube(size: float = 2.0) -> Mesh:
             verts += [c + h * (-u - w), c + h * (u - w), c + h * (u + w), c + h * (-u + w)]
             norms += [n] * 4
             faces += [[base, base + 1, base + 2], [base, base + 2, base + 3]]
-    return Mesh(np.array(verts), np.array(faces), np.array(norms), name="cube")
+    uv = np.tile([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], (6, 1))
+    return Mesh(np.array(verts), np.array(faces), np.array(norms), name="cube", uv=uv)
 
 
 @_recorded
 def plane(size=2.0, divisions: int = 1) -> Mesh:
     """A square in the xz plane (y = 0) facing +y, ``size`` wide (a number or
     ``(size_x, size_z)``), cut into ``divisions`` x ``divisions`` cells of two
-    triangles: ``(d + 1)^2`` vertices, ``2 d^2`` triangles."""
+    triangles: ``(d + 1)^2`` vertices, ``2 d^2`` triangles. Texture coordinates
+    ``u = x / size_x + 1/2``, ``v = 1/2 - z / size_z``: the image lies upright
+    seen from above with -z up."""
     sx, sz = (size, size) if np.ndim(size) == 0 else tuple(size)
     sx, sz = _positive(sx, "size"), _positive(sz, "size")
     d = _int_at_least(divisions, 1, "divisions")
@@ -208,7 +240,8 @@ def plane(size=2.0, divisions: int = 1) -> Mesh:
                        indexing="ij")
     v = np.stack([x, np.zeros_like(x), z], -1).reshape(-1, 3)
     n = np.tile([0.0, 1.0, 0.0], (len(v), 1))
-    return Mesh(v, _quads(d, d + 1, False), n, name="plane")
+    uv = np.stack([v[:, 0] / sx + 0.5, 0.5 - v[:, 2] / sz], -1)
+    return Mesh(v, _quads(d, d + 1, False), n, name="plane", uv=uv)
 
 
 @_recorded
@@ -226,46 +259,60 @@ def _ring(radius, y, segments):
 
 
 def _cap(radius, y, segments, up: bool):
-    """A disc at height ``y`` as a fan: centre vertex then the rim, normal +-y."""
+    """A disc at height ``y`` as a fan: centre vertex then the rim, normal +-y; and its
+    texture coordinates, the disc projected on the unit square (seen from outside:
+    u along +x, v along -z on the top, +z on the bottom)."""
     v = np.vstack([[0.0, y, 0.0], _ring(radius, y, segments)])
     n = np.tile([0.0, 1.0 if up else -1.0, 0.0], (segments + 1, 1))
     j = np.arange(segments)
     f = np.stack([np.zeros(segments, np.int64), 1 + j, 1 + (j + 1) % segments], -1)
-    return v, n, (f if up else f[:, ::-1])
+    uv = np.stack([0.5 + v[:, 0] / (2 * radius),
+                   0.5 + (-1.0 if up else 1.0) * v[:, 2] / (2 * radius)], -1)
+    return v, n, (f if up else f[:, ::-1]), uv
 
 
 @_recorded
 def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 32,
-             caps: bool = True) -> Mesh:
+             caps: bool = True, uv: bool = False) -> Mesh:
     """A cylinder about the y axis from ``y = -height/2`` to ``height/2``.
 
     The side has ``2 segments`` vertices with radial normals; each cap its own
     ``segments + 1`` vertices with normal +-y. The rim vertices are thus
     duplicated, so Gouraud and Phong shading keep the rim a sharp crease.
-    ``4 segments`` triangles with caps, ``2 segments`` without.
+    ``4 segments`` triangles with caps, ``2 segments`` without. ``uv=True``: on
+    the side ``u = phi / 2 pi`` (from +x towards -z), ``v`` from 0 at the bottom to
+    1 at the top, the seam doubled (``2 (segments + 1)`` side vertices); the caps
+    projected on the unit square.
     """
     r = _positive(radius, "radius")
     h = _positive(height, "height") / 2
     s = _int_at_least(segments, 3, "segments")
     _triangles(4 * s, "cylinder: triangles (4 segments)")
+    c = s + 1 if uv else s
     side_v = np.vstack([_ring(r, -h, s), _ring(r, h, s)])
+    if uv:
+        side_v = np.vstack([_ring(r, -h, s), side_v[:1], _ring(r, h, s), side_v[s:s + 1]])
     side_n = side_v.copy()
     side_n[:, 1] = 0.0
     side_n /= r
-    parts = [(side_v, side_n, _quads(1, s, True)[:, ::-1])]
+    side_uv = np.stack([np.tile(np.arange(c) / s, 2), np.repeat([0.0, 1.0], c)], -1)
+    parts = [(side_v, side_n, _quads(1, c, not uv)[:, ::-1], side_uv)]
     if caps:
         parts += [_cap(r, h, s, True), _cap(r, -h, s, False)]
-    return _join(parts, "cylinder")
+    return _join(parts, "cylinder", uv)
 
 
 @_recorded
-def cone(radius: float = 1.0, height: float = 2.0, segments: int = 32, cap: bool = True) -> Mesh:
+def cone(radius: float = 1.0, height: float = 2.0, segments: int = 32, cap: bool = True,
+         uv: bool = False) -> Mesh:
     """A cone about the y axis, base at ``y = -height/2``, apex at ``height/2``.
 
     Side normals are analytic, ``(h cos(phi), r, -h sin(phi)) / sqrt(h^2 + r^2)``.
     The apex has no normal of its own, so it is one vertex per segment carrying
     that segment's middle normal. The base (``cap``) has its own vertices, as
-    for :func:`cylinder`. ``2 segments`` triangles with the cap.
+    for :func:`cylinder`. ``2 segments`` triangles with the cap. ``uv=True``: ``u =
+    phi / 2 pi``, ``v`` 0 at the base and 1 at the apex (the seam doubled), the cap as
+    :func:`cylinder`'s.
     """
     r = _positive(radius, "radius")
     height = _positive(height, "height")
@@ -277,25 +324,33 @@ def cone(radius: float = 1.0, height: float = 2.0, segments: int = 32, cap: bool
         return np.stack([height * np.cos(phi), np.full_like(phi, r), -height * np.sin(phi)],
                         -1) / math.hypot(height, r)
 
-    phi = 2 * np.pi * np.arange(s) / s
+    c = s + 1 if uv else s
+    phi = 2 * np.pi * np.arange(c) / s
     base = _ring(r, -h, s)
+    if uv:
+        base = np.vstack([base, base[:1]])
     apex = np.tile([0.0, h, 0.0], (s, 1))
     j = np.arange(s)
-    f = np.stack([j, (j + 1) % s, s + j], -1)
-    parts = [(np.vstack([base, apex]), np.vstack([slant(phi), slant(phi + np.pi / s)]), f)]
+    f = np.stack([j, (j + 1) % c, c + j], -1)
+    tex = np.vstack([np.stack([np.arange(c) / s, np.zeros(c)], -1),
+                     np.stack([(j + 0.5) / s, np.ones(s)], -1)])
+    parts = [(np.vstack([base, apex]), np.vstack([slant(phi), slant(phi[:s] + np.pi / s)]), f,
+              tex)]
     if cap:
         parts.append(_cap(r, -h, s, False))
-    return _join(parts, "cone")
+    return _join(parts, "cone", uv)
 
 
-def _join(parts, name):
-    vs, ns, fs, off = [], [], [], 0
-    for v, n, f in parts:
+def _join(parts, name, uv=False):
+    vs, ns, fs, ts, off = [], [], [], [], 0
+    for v, n, f, t in parts:
         vs.append(v)
         ns.append(n)
         fs.append(f + off)
+        ts.append(t)
         off += len(v)
-    return Mesh(np.vstack(vs), np.vstack(fs), np.vstack(ns), name=name)
+    return Mesh(np.vstack(vs), np.vstack(fs), np.vstack(ns), name=name,
+                uv=np.vstack(ts) if uv else None)
 
 
 # --- Bezier patches and the teapot -------------------------------------------------------
@@ -319,7 +374,8 @@ def _patch_eval(C, u, v):
     return P, Pu, Pv
 
 
-def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> Mesh:
+def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True,
+                   uv: bool = False) -> Mesh:
     """Tessellate bicubic Bezier patches into one mesh.
 
     Parameters
@@ -337,6 +393,10 @@ def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> 
     a little way into the patch, where the derivatives are not degenerate; a
     sample with no usable neighbour gets a zero normal, never NaN. Triangles
     of zero area (at collapsed rows) are dropped.
+
+    ``uv=True``: texture coordinates are the patch parameters, ``(v, u)`` (so that
+    ``dP/ds x dP/dt`` is the outward normal); each patch has the whole texture, and
+    samples weld only where these agree too.
     """
     C = np.asarray(control_points, dtype=np.float64)
     if C.ndim != 4 or C.shape[1:] != (4, 4, 3):
@@ -369,19 +429,24 @@ def bezier_patches(control_points, subdivisions: int = 8, weld: bool = True) -> 
     faces = (cells[None] + (np.arange(npatch) * (k + 1) ** 2)[:, None, None]).reshape(-1, 3)
     v = P.reshape(-1, 3)
     n = N.reshape(-1, 3)
+    tex = None
+    if uv:
+        tt = np.broadcast_to(t[:, None], (k + 1, k + 1))
+        tex = np.tile(np.stack([tt.T, tt], -1).reshape(-1, 2), (npatch, 1))
     if weld:
-        key = np.hstack([np.round(v, 9), np.round(n, 6)])
+        key = np.hstack([np.round(v, 9), np.round(n, 6)] + ([tex] if uv else []))
         _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
         v, n, faces = v[first], n[first], inv.reshape(-1)[faces]
+        tex = tex[first] if uv else None
     mesh = Mesh(v, faces, n, name="bezier")
     a = mesh.areas
     keep = (a > 1e-14 * scale) & (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) \
         & (faces[:, 2] != faces[:, 0])
-    return Mesh(v, faces[keep], n, name="bezier")
+    return Mesh(v, faces[keep], n, name="bezier", uv=tex)
 
 
 @_recorded
-def teapot(subdivisions: int = 8, size: float = 1.0) -> Mesh:
+def teapot(subdivisions: int = 8, size: float = 1.0, uv: bool = False) -> Mesh:
     """The Utah teapot from Newell's 32 Bezier patches (:mod:`.teapot_data`).
 
     Placed like ``glutSolidTeapot(size)``: y up, the table scaled by
@@ -391,16 +456,17 @@ def teapot(subdivisions: int = 8, size: float = 1.0) -> Mesh:
     k >= 2 (the collapsed rows at the knob and the bottom lose one triangle per
     cell; at k = 1 the spout's lip patches are flat lines and vanish).
     The teapot is not closed: the spout and handle pierce the body and the
-    lid rests on the rim.
+    lid rests on the rim. ``uv=True``: texture coordinates from the Bezier patch
+    parameters (see :func:`bezier_patches`), each patch the whole texture.
     """
     s = _positive(size, "size") * 0.5
     V = np.asarray(teapot_data.VERTICES, dtype=np.float64)
     C = V[np.asarray(teapot_data.PATCHES)].reshape(-1, 4, 4, 3)
-    m = bezier_patches(C, subdivisions)
+    m = bezier_patches(C, subdivisions, uv=uv)
     # Newell's z up -> y up: (x, y, z) -> (x, z, -y), a proper rotation (GLUT's glRotate(270, x))
     rot = np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])
     v = (m.vertices - [0.0, 0.0, 1.5]) @ rot.T * s
-    return Mesh(v, m.faces, m.normals @ rot.T, name="teapot")
+    return Mesh(v, m.faces, m.normals @ rot.T, name="teapot", uv=m.uv)
 
 
 PRIMITIVES = {

@@ -61,8 +61,12 @@ class SceneObject:
         self.transform = t
 
     def world_mesh(self) -> Mesh:
-        """The mesh in world space, with vertex normals (generated if missing)."""
-        mesh = self.mesh.to_mesh() if hasattr(self.mesh, "to_mesh") else self.mesh
+        """The mesh in world space, with vertex normals (generated if missing); an
+        analytic shape under a material with maps gets texture coordinates."""
+        if hasattr(self.mesh, "to_mesh"):
+            mesh = self.mesh.to_mesh(uv=True) if self.material.maps else self.mesh.to_mesh()
+        else:
+            mesh = self.mesh
         if mesh.normals is None:
             mesh = mesh.with_normals(self.crease_angle)
         if np.array_equal(self.transform, np.identity(4)):

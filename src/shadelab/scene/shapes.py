@@ -102,10 +102,21 @@ class Sphere:
         if not math.isfinite(self.radius) or self.radius <= 0:
             raise ValueError(f"radius: expected a number > 0, got {self.radius}")
 
-    def to_mesh(self) -> Mesh:
+    def to_mesh(self, uv: bool = False) -> Mesh:
+        """The sphere tessellated (``uv``: with :func:`~.primitives.uv_sphere`'s texture
+        coordinates, the same as :meth:`uv_at` gives at its vertices)."""
         from .primitives import uv_sphere
-        m = uv_sphere(self.radius, self.segments, self.rings)
-        return Mesh(m.vertices + np.asarray(self.center), m.faces, m.normals, name="sphere")
+        m = uv_sphere(self.radius, self.segments, self.rings, uv=uv)
+        return Mesh(m.vertices + np.asarray(self.center), m.faces, m.normals, name="sphere",
+                    uv=m.uv)
+
+    @staticmethod
+    def uv_at(n):
+        """Texture coordinates (k, 2) at unit normals ``n`` (k, 3): longitude
+        ``u = atan2(-z, x) / 2 pi`` in [0, 1), latitude ``v = 1 - acos(y) / pi``."""
+        n = np.asarray(n, np.float64)
+        u = np.mod(np.arctan2(-n[..., 2], n[..., 0]) / (2 * np.pi), 1.0)
+        return np.stack([u, 1.0 - np.arccos(np.clip(n[..., 1], -1, 1)) / np.pi], -1)
 
 
 @dataclass
@@ -172,13 +183,27 @@ class Plane:
         verts = np.asarray(self.point) + A[..., None] * u + B[..., None] * v
         return verts.reshape(-1, 3), A, B
 
-    def to_mesh(self) -> Mesh:
+    def to_mesh(self, uv: bool = False) -> Mesh:
         """The plane (its ``extent()``) as ``divisions`` x ``divisions`` cells,
-        counter-clockwise seen from the normal side, normals = ``normal``."""
+        counter-clockwise seen from the normal side, normals = ``normal``; ``uv``:
+        with the texture coordinates of :meth:`uv_at`."""
         su, sv = self.extent()
         d = max(1, int(self.divisions))
         verts, _, _ = self._grid(d, d, su, sv, -su / 2, -sv / 2)
-        return Mesh(verts, _cells(d, d), np.tile(self.normal, (len(verts), 1)), name="plane")
+        return Mesh(verts, _cells(d, d), np.tile(self.normal, (len(verts), 1)), name="plane",
+                    uv=self.uv_at(verts) if uv else None)
+
+    def uv_at(self, p):
+        """Texture coordinates (k, 2) of points ``p`` (k, 3) on the plane: along the
+        axes ``(u, -v)`` of :func:`plane_axes` (so ``s x t`` is the normal), the image
+        once over a finite plane's ``size`` (from its corner), once per world unit
+        on an infinite one (repeating)."""
+        u, v = (np.asarray(a) for a in self.axes)
+        d = np.asarray(p, np.float64) - np.asarray(self.point)
+        a, b = d @ u, -(d @ v)
+        if self.size is None:
+            return np.stack([a, b], -1)
+        return np.stack([a / self.size[0] + 0.5, b / self.size[1] + 0.5], -1)
 
     def checker_meshes(self) -> tuple[Mesh, Mesh]:
         """(even squares, odd squares) as two meshes, cut along the checker's

@@ -103,7 +103,8 @@ class Texture:
     min_lod, max_lod, lod_bias : level-of-detail clamps and bias (levels);
     base_level, max_level : the levels a mipmap filter may use; generate_mipmap :
     rebuild the levels below the base level whenever it changes (GL_GENERATE_MIPMAP);
-    wrap_r, priority : kept for queries (no 3D textures, no residency).
+    wrap_r, priority : kept for queries (no 3D textures, no residency); source : the
+    image file it was read from as given (a scene file names it), or "".
     """
 
     levels: list = field(default_factory=list)
@@ -124,6 +125,7 @@ class Texture:
     wrap_r: str = "REPEAT"
     priority: float = 1.0
     level_formats: list = field(default_factory=list)
+    source: str = ""
 
     @classmethod
     def from_array(cls, data, format: str | None = None, *, quantize: bool | None = None,
@@ -152,7 +154,8 @@ class Texture:
         if "min_filter" not in sampler and not mipmaps:
             sampler["min_filter"] = "LINEAR"      # a lone image is complete as a scene map
         for k, v in sampler.items():
-            if not hasattr(tex, k) or k in ("levels", "format", "eight_bit", "level_formats"):
+            if not hasattr(tex, k) or k in ("levels", "format", "eight_bit", "level_formats",
+                                            "source"):
                 raise TypeError(f"Texture: unknown sampler field {k!r}")
             setattr(tex, k, v)
         if mipmaps:
