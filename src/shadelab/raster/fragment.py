@@ -26,7 +26,8 @@ from ..texture.kernels import sample as _sample
 from ..texture.kernels import tex_env
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_S, K_SECONDARY, K_T, K_W, plane_at
 
-__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter"]
+__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
+           "pixel_texcoords"]
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
 """The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
@@ -34,7 +35,8 @@ FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth",
 IMPLEMENTED_OPS = ("texture", "color sum", "fog", "depth")
 """Those the pipeline performs; the others pass fragments through unchanged
 (no alpha test, stencil or blending yet; every channel written). Texturing is
-done for flat and Gouraud shading (``resolve``), not yet for Phong's ``scatter``."""
+done for flat and Gouraud shading (``resolve``) and for Phong's ``scatter`` (the
+texels looked up at the coordinates of :func:`pixel_texcoords`)."""
 
 
 @kernel(inline=True)
@@ -197,16 +199,56 @@ def _texcoords(coef, t, x, y, H, use_q, tw, th):
 
 
 @threaded
+def pixel_texcoords(y_lo, y_hi, tri, tri_offset, m, slot, coef, use_q, tw, th, row_start, stx,
+                    face):
+    """Per-pixel texture coordinates for Phong shading, packed row by row as
+    ``gather_planes`` packs the pixels: ``stx`` (k, 7) float64 rows (s, t, lambda,
+    ds/dx, dt/dx, ds/dy, dt/dy) with lambda and the differences as :func:`_texcoords`
+    takes them (lambda for a base level of tw x th texels; the differences per pixel,
+    unscaled, for maps of other sizes), ``face`` (k,) int64 the drawn triangle of
+    each pixel. ``pixel_texcoords(H, tri, ...)``: rows ``y_lo <= y < y_hi`` on threads."""
+    H, W = tri.shape
+    fw, fh = np.float32(tw), np.float32(th)
+    for y in range(y_lo, y_hi):
+        k = row_start[y]
+        for x in range(W):
+            t0 = tri[y, x] - tri_offset
+            if t0 < 0 or t0 >= m:
+                continue
+            t = slot[t0]
+            s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y))
+            qx = x - (x & 1)
+            qy = (H - 1) - (((H - 1) - y) & ~1)
+            s0, t00 = _st(coef, t, use_q, np.float32(qx), np.float32(qy))
+            sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy))
+            sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1))
+            stx[k, 0] = np.float64(s)
+            stx[k, 1] = np.float64(tt)
+            stx[k, 2] = _lod(np.float64((sx - s0) * fw), np.float64((tx - t00) * fh),
+                             np.float64((sy - s0) * fw), np.float64((ty - t00) * fh))
+            stx[k, 3] = np.float64(sx - s0)
+            stx[k, 4] = np.float64(tx - t00)
+            stx[k, 5] = np.float64(sy - s0)
+            stx[k, 6] = np.float64(ty - t00)
+            face[k] = t0
+            k += 1
+
+
+@threaded
 def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, overflow, atm,
-            fill, background, out, alpha):
+            texel, tp, fill, background, out, alpha):
     """Phong shading: the pixels lit one by one (``cp``, ``cs`` (k, 3) primary and
     secondary, eye positions ``Pc`` (k, 3), packed row by row from ``row_start``)
     through :func:`fragment` into ``out`` and ``alpha``; with ``fill`` the pixels
-    the draw does not own get ``background`` and alpha 0. ``scatter(H, tri, ...)``:
-    rows ``y_lo <= y < y_hi`` on threads."""
+    the draw does not own get ``background`` and alpha 0. ``texel`` (k, 4) float64:
+    each pixel's filtered texel, combined by the environment of the packed texture
+    ``tp`` (``texel`` (0, 4): untextured). ``scatter(H, tri, ...)``: rows
+    ``y_lo <= y < y_hi`` on threads."""
     H, W = tri.shape
     has_alpha = alpha.shape[0] != 0
+    textured = texel.shape[0] != 0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
+    tr = tg = tb = ta = 0.0
     for y in range(y_lo, y_hi):
         k = row_start[y]
         for x in range(W):
@@ -216,9 +258,11 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
                     _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
             ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
+            if textured:
+                tr, tg, tb, ta = texel[k, 0], texel[k, 1], texel[k, 2], texel[k, 3]
             r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
                                   alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
-                                  overflow, atm, False, 0.0, 0.0, 0.0, 0.0, atm)
+                                  overflow, atm, textured, tr, tg, tb, ta, tp)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b

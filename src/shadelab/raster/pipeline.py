@@ -35,7 +35,8 @@ from ..lighting.kernels import shade_fast
 from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE,
                                 LIGHT_WIDTH, M_ALPHA, OVERFLOW, OVERFLOW_CLAMP,
                                 SEPARATE_SPECULAR)
-from ..texture.image import NO_TEXTURE, TP_WIDTH
+from ..texture import bump as _bump
+from ..texture.image import NO_TEXTURE, TP_WIDTH, pack
 from . import fragment as _fr
 from . import planes as _pl
 from .clip import clip_triangles
@@ -91,7 +92,11 @@ class DrawState:
     scissor (x, y, w, h) or None; background : RGB that the pixels this draw does
     not cover get (alpha 0), or None to leave them; texture : None, or the packed
     texture and its environment ``shadelab.texture.pack(...)`` (texels, levels,
-    params) applied to every fragment (needs ``Geometry.T``).
+    params) applied to every fragment (needs ``Geometry.T``); bump : None, or
+    ``(kind, texture, scale)`` with kind "height" (Blinn's bump map, height =
+    scale x red channel, eye-space units) or "normal" (a tangent-space normal map)
+    and texture a ``shadelab.texture.Texture``, read at ``Geometry.T`` under Phong
+    shading (tangents from the texture coordinates; ignored by flat and Gouraud).
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -100,7 +105,7 @@ class DrawState:
                 "flat_point": "provoking", "perspective": True, "viewport": None,
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
-                "background": None, "texture": None}
+                "background": None, "texture": None, "bump": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -171,9 +176,6 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     if not st.perspective:
         oow[:] = 1.0                     # affine: every attribute linear in window space
     if st.shade == PHONG and st.lighting:
-        if _textured(st):
-            raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
-                                      "is not supported yet")
         _phong(fb, geo, st, cr, faces_c, src, slot, k, verts.facing, xw, yw, oow, off, m)
         return m
     _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, verts.facing, xw, yw, oow,
@@ -363,9 +365,12 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
 
 def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m):
     """Phong shading (GL_PHONG_WIN in ``shadelab.gl``): eye position, normal and colour
-    interpolated per pixel, the normal renormalised, every pixel lit by
-    ``shadelab.lighting``; the material of each primitive's provoking vertex; alpha
-    that of the first primitive."""
+    interpolated per pixel, the normal renormalised (then bumped, with ``st.bump``),
+    every pixel lit by ``shadelab.lighting``; the material of each primitive's
+    provoking vertex; alpha that of the first primitive. Textured: the texture
+    coordinates and level of detail per pixel as flat and Gouraud shading take them
+    (:func:`~shadelab.raster.fragment.pixel_texcoords`), the texel combined with the
+    lit primary colour by the texture environment."""
     faces = geo.faces
     cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
     P = np.ascontiguousarray(_ext(cr, geo.P, faces))
@@ -388,12 +393,77 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _pl.gather_planes(H, fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
                       len(st.mats_f), row_start, Pc, Nc, Cc, midc)
+    textured = _textured(st)
+    texel, tp = np.zeros((0, 4)), _NO_TP
+    if textured or st.bump is not None:
+        T = np.ascontiguousarray(_ext(cr, _tex_coords(geo), faces))
+        stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw,
+                                     oow, off, m, k, row_start)
+        if st.bump is not None:
+            Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
+        if textured:
+            texels, levels, tp = st.texture
+            texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
     af, _ = _alphas(geo, st)
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
-                int(st.model[OVERFLOW]), st.atm, fill, bg, fb.color, fb.alpha)
+                int(st.model[OVERFLOW]), st.atm, texel, tp, fill, bg, fb.color, fb.alpha)
+
+
+def _tex_coords(geo):
+    T = geo.T if geo.T is not None else np.zeros((len(geo.P), 4), np.float32)
+    return np.ascontiguousarray(T, np.float32)
+
+
+def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m, k,
+                     row_start):
+    """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`: the
+    planes of s, t (and q) set up exactly as for Gouraud shading."""
+    nc = len(T)
+    use_q = bool(np.any(T[:, 3] != 1.0))
+    need = np.zeros(_pl.N_ATTR, np.uint8)
+    need[_pl.K_W] = need[_pl.K_S] = need[_pl.K_T] = 1
+    need[_pl.K_Q] = use_q
+    coef = np.empty((nvis, _pl.N_ATTR, 3), np.float32)
+    ctri = np.empty(nvis, np.uint8)
+    z3 = np.zeros((nc, 3), np.float32)
+    z1 = np.zeros((nc, 1), np.float32)
+    tc = np.ascontiguousarray(T[:, (0, 1, 3)])
+    prov = np.zeros(int(src.max()) + 1, np.int64)     # colour planes unused: any vertex
+    _pl.setup_planes(faces_c, src, prov, slot, facing, False, False, xw, yw, oow, z3, z3, z3, z3,
+                     z1, z1, z3, tc, np.zeros(nc, np.uint8), need, coef, ctri)
+    if st.texture is not None and st.texture[2][0] != 0.0:
+        levels, tp = st.texture[1], st.texture[2]
+        b0 = int(tp[12])
+        tw, th = float(levels[b0, 1]), float(levels[b0, 2])
+    else:
+        tw = th = 1.0
+    stx = np.empty((k, 7))
+    face = np.empty(k, np.int64)
+    _fr.pixel_texcoords(fb.vis.height, fb.vis.tri, off, m, slot, coef, use_q, tw, th, row_start,
+                        stx, face)
+    return stx, face
+
+
+def _bumped(bump, Nc, P, T, faces_c, stx, face):
+    """Per-pixel normals (k, 3) float32 bumped by ``bump`` = (kind, Texture, scale)."""
+    kind, tex, scale = bump
+    packed = pack(tex, "REPLACE")
+    if packed[2][0] == 0.0:                      # incomplete: nothing to read
+        return Nc
+    size = (tex.levels[tex.base_level].shape[1], tex.levels[tex.base_level].shape[0])
+    Ps, Pt = _bump.face_tangents(P, T[:, :2], faces_c)
+    Ps, Pt = Ps[face], Pt[face]
+    lam = _bump.map_lod(size, stx[:, 3:7])
+    if kind == "height":
+        hs, ht = _bump.height_gradient(packed, size, stx[:, 0], stx[:, 1], lam)
+        n = _bump.perturb_height(Nc, Ps, Pt, hs, ht, scale)
+    else:
+        rgb = _bump.sample_at(packed, stx[:, 0], stx[:, 1], lam)[:, :3]
+        n = _bump.perturb_normal_map(Nc, Ps, Pt, rgb)
+    return np.ascontiguousarray(n, np.float32)
 
 
 _NO_TP = np.zeros(TP_WIDTH)

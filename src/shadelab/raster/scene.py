@@ -6,6 +6,15 @@ space (normals by the view's rotation; the model transforms were applied by
 one :class:`~shadelab.raster.pipeline.DrawState`, and
 :func:`~shadelab.raster.pipeline.draw` does the rest, as it does for every
 ``shadelab.gl`` draw.
+
+Texture maps: the meshes' ``uv`` become ``Geometry.T``; objects are drawn in
+groups of one colour-material mode and one set of maps. ``map_Kd`` is the draw's
+texture under OpenGL's MODULATE with the separate specular colour
+(``GL_SEPARATE_SPECULAR_COLOR``): the texel multiplies the lit emission + ambient
++ diffuse colour and the highlight is added after it, white on a dark texel as
+in other viewers (MTL's ``Kd`` map scales the diffuse and ambient reflectance,
+not ``Ks``). ``map_bump`` (or else ``map_normal``) bumps the normals under Phong
+shading.
 """
 
 from __future__ import annotations
@@ -15,8 +24,9 @@ import time
 import numpy as np
 
 from ..image import Image
-from ..lighting.packing import (CM_MODES, CM_NONE, pack_atmosphere, pack_lights, pack_materials,
-                                pack_model)
+from ..lighting.packing import (CM_MODES, CM_NONE, SEPARATE_SPECULAR, pack_atmosphere,
+                                pack_lights, pack_materials, pack_model)
+from ..texture.image import pack
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
 from .transform import affine_points, to_clip
@@ -33,12 +43,14 @@ class SceneGeometry:
 
     vertices, normals : (n, 3) float64; faces : (m, 3) int64; fmat : (m,) int32
     object (= material row) of each face; vmat : (n,) int32 that of each vertex
-    (objects share no vertices); colors : (n, 3) float32 or None.
+    (objects share no vertices); colors : (n, 3) float32 or None; uv : (n, 2)
+    float64 or None (zeros for the meshes without texture coordinates).
     """
 
-    def __init__(self, vertices, normals, faces, fmat, vmat, colors=None):
+    def __init__(self, vertices, normals, faces, fmat, vmat, colors=None, uv=None):
         self.vertices, self.normals, self.faces, self.fmat, self.vmat, self.colors = (
             vertices, normals, faces, fmat, vmat, colors)
+        self.uv = uv
 
 
 _world_cache: dict = {}
@@ -63,7 +75,7 @@ def gather(scene) -> SceneGeometry:
         m = meshes[0]
         return SceneGeometry(m.vertices, m.normals, m.faces, np.zeros(len(m.faces), np.int32),
                              np.zeros(len(m.vertices), np.int32),
-                             None if m.colors is None else m.colors.astype(np.float32))
+                             None if m.colors is None else m.colors.astype(np.float32), m.uv)
     if not meshes:
         z = np.zeros((0, 3))
         return SceneGeometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32),
@@ -76,24 +88,60 @@ def gather(scene) -> SceneGeometry:
     if any(m.colors is not None for m in meshes):
         colors = np.vstack([m.colors if m.colors is not None else np.ones((len(m.vertices), 3))
                             for m in meshes]).astype(np.float32)
+    uv = None
+    if any(m.uv is not None for m in meshes):
+        uv = np.vstack([m.uv if m.uv is not None else np.zeros((len(m.vertices), 2))
+                        for m in meshes])
     return SceneGeometry(np.vstack([m.vertices for m in meshes]),
-                         np.vstack([m.normals for m in meshes]), faces, fmat, vmat, colors)
+                         np.vstack([m.normals for m in meshes]), faces, fmat, vmat, colors, uv)
 
 
-def _cm_groups(scene, geo):
-    """(cm_mode, face mask or None) per colour-material mode in use, in object order
-    of first appearance; one group with mode CM_NONE when no mesh has colours."""
-    modes = np.array([CM_MODES[o.material.color_material] for o in scene.objects], np.int64)
-    if geo.colors is None or not modes.any() or len(set(modes.tolist())) == 1:
-        mode = int(modes[0]) if len(modes) and geo.colors is not None else CM_NONE
-        return [(mode, None)]
-    face_mode = modes[geo.fmat]
-    return [(mode, face_mode == mode) for mode in dict.fromkeys(modes.tolist())]
+def _map_key(m):
+    return (id(m.map_Kd), id(m.map_bump), id(m.map_normal), m.bump_scale)
+
+
+def _groups(scene, geo):
+    """(cm_mode, face mask or None, material whose maps the group draws) per colour-
+    material mode and set of maps in use, in object order of first appearance; one
+    group with mode CM_NONE when no mesh has colours."""
+    if not scene.objects:
+        return [(CM_NONE, None, None)]
+    coloured = geo.colors is not None
+    modes = [CM_MODES[o.material.color_material] if coloured else CM_NONE
+             for o in scene.objects]
+    keys = [(mode,) + _map_key(o.material) for mode, o in zip(modes, scene.objects)]
+    first = {}
+    for i, key in enumerate(keys):
+        first.setdefault(key, i)
+    if len(first) == 1:
+        return [(modes[0], None, scene.objects[0].material)]
+    code = np.array([list(first).index(key) for key in keys], np.int64)
+    face_group = code[geo.fmat]
+    return [(modes[i], face_group == g, scene.objects[i].material)
+            for g, i in enumerate(first.values())]
+
+
+def _maps(material, packed):
+    """(texture, bump) of a DrawState for ``material``'s maps (packed once per render)."""
+    if material is None:
+        return None, None
+    texture = None
+    if material.map_Kd is not None:
+        key = id(material.map_Kd)
+        if key not in packed:
+            packed[key] = pack(material.map_Kd, "MODULATE")
+        texture = packed[key]
+    bump = None
+    if material.map_bump is not None:
+        bump = ("height", material.map_bump, material.bump_scale)
+    elif material.map_normal is not None:
+        bump = ("normal", material.map_normal, 1.0)
+    return texture, bump
 
 
 def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
            flat_mode: str = "centroid", perspective_correct: bool = True,
-           cull: str = "none") -> Image:
+           cull: str = "none", perspective: bool | None = None) -> Image:
     """Rasterize a scene to an :class:`~shadelab.image.Image`.
 
     Parameters
@@ -104,7 +152,8 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     flat_mode : "centroid" (the lecture: one evaluation at the face centroid with
         the face normal) or "provoking" (OpenGL: the last vertex's lit colour).
     perspective_correct : interpolate with perspective correction (default) or
-        affinely in screen space.
+        affinely in screen space (colours and texture coordinates: the lecture's
+        distortion of a textured floor). ``perspective`` is the same switch.
     cull : "none", "back" or "front" faces removed before rasterization.
     """
     width, height = int(width), int(height)
@@ -119,6 +168,8 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
     if cull not in CULLS:
         raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
+    if perspective is not None:
+        perspective_correct = perspective
     t0 = time.perf_counter()
     lm = scene.light_model
     view = scene.camera.view_matrix()
@@ -145,15 +196,27 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     P32 = np.ascontiguousarray(P_eye, np.float32)
     N32 = np.ascontiguousarray(N_eye, np.float32)
     clip = to_clip(proj, P_eye)
+    T = None
+    if sg.uv is not None:
+        T = np.zeros((n, 4), np.float32)
+        T[:, :2] = sg.uv
+        T[:, 3] = 1.0
     fb = Framebuffer(width, height, alpha=False, clear=False)   # the first draw fills
     t1 = time.perf_counter()
     drawn = 0
-    # one draw per colour-material mode (a draw has one mode a side), into shared
-    # buffers: later draws own the pixels where they are nearer, as in GL
-    for cm_mode, mask in _cm_groups(scene, sg):
+    model, packed = st.model, {}
+    # one draw per colour-material mode (a draw has one mode a side) and set of maps,
+    # into shared buffers: later draws own the pixels where they are nearer, as in GL
+    for cm_mode, mask, material in _groups(scene, sg):
         faces = sg.faces if mask is None else sg.faces[mask]
         st.cm_front = st.cm_back = cm_mode
-        drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy()), st)
+        st.texture, st.bump = _maps(material, packed)
+        st.model = model
+        if st.texture is not None:           # MODULATE, the highlight added after it
+            st.model = model.copy()
+            st.model[SEPARATE_SPECULAR] = 1.0
+        drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy(), T=T),
+                      st)
         st.background = None                 # the first draw filled the uncovered pixels
     t2 = time.perf_counter()
     return Image(fb.color[::-1], fb.vis.depth[::-1], fb.vis.tri[::-1] >= 0,
