@@ -45,6 +45,8 @@ from .kernels import (
     O_MAX_DEPTH,
     O_SEED,
     O_SHADOWS,
+    O_SPREAD,
+    O_SPREAD_ORTHO,
     O_THRESHOLD,
     OPT_WIDTH,
     TILE,
@@ -174,6 +176,14 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     eps = o["epsilon"]
     opt[O_EPS] = max(1e-5 * cs.extent, 1e-6) if eps is None else float(eps)
     opt[O_BG:O_BG + 3] = scene.background
+    # the ray footprint for texture filtering: a pixel sample's angle (perspective) or
+    # width (orthographic) across the image height
+    aa = int(o["samples"])
+    if scene.camera.is_perspective:
+        opt[O_SPREAD] = 2.0 * cam[C_TAN] / (height * aa)
+    else:
+        opt[O_SPREAD] = 2.0 * cam[C_HALF_H] / (height * aa)
+        opt[O_SPREAD_ORTHO] = 1.0
     color = np.zeros((height, width, 3), np.float32)
     zbuf = np.full((height, width), np.inf, np.float32)
     ntiles = ((width + TILE - 1) // TILE) * ((height + TILE - 1) // TILE)
@@ -188,7 +198,8 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
             b.note(f"{rays / max(time.perf_counter() - t2, 1e-9) / 1e6:.2f} Mrays/s")
         render_tiles(ntiles, width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris,
                      cs.tri_corners, cs.tri_mat, cs.tri_trans, cs.materials, cs.rt_materials,
-                     cs.lights, cs.area, model, atm, opt, _stride(ntiles), color, zbuf, counts,
+                     cs.lights, cs.area, model, atm, opt, cs.tex_texels, cs.tex_levels,
+                     cs.tex_params, _stride(ntiles), color, zbuf, counts,
                      done=done if progress else None)
     t3 = time.perf_counter()
     depth = _window_depth(scene.camera, zbuf, width, height)

@@ -18,7 +18,17 @@ module adds what the ray tracer alone needs:
     (dissolve); ``R_LOCAL`` weight of the local model (``d`` for dissolve);
     ``R_CONST`` 1 for MTL ``illum 0`` (the diffuse colour, unlit); ``R_ANY``
     1 if the material spawns secondary rays at all; ``R_CM`` the colour-material
-    mode (``packing.CM_*``: which reflectance the vertex colours replace).
+    mode (``packing.CM_*``: which reflectance the vertex colours replace);
+    ``R_TEX`` the row of its ``map_Kd`` in the packed maps (-1: none); ``R_BUMP``
+    that of its bump map (-1: none), ``R_BUMP_KIND`` 1 a height map (``map_bump``),
+    2 a normal map (``map_normal``), ``R_BUMP_SCALE`` the height scale.
+``tex_texels, tex_levels, tex_params`` : the maps, ``texture.image.pack_many``.
+``tri_corners`` : (T, 30) float32 per triangle: corner normals [0:9], corner
+    colours [9:18], corner texture coordinates [18:24] and the tangents
+    ``dP/ds`` [24:27] and ``dP/dt`` [27:30] (``texture.bump.face_tangents``).
+    Analytic shapes: a sphere's (s, t) is the longitude and latitude of its
+    world-space normal (``Sphere.uv_at``), a plane's as ``Plane.uv_at`` along its
+    world axes (``P_U``, ``P_V`` hold the unit axes of an infinite plane).
 ``area`` : (A, AREA_WIDTH) float64, area lights
     ``A_TYPE`` (rectangle, disc, sphere); ``A_C`` centre; ``A_U``, ``A_V``
     half-edge vectors or, for a disc, unit axes in its plane; ``A_R`` radius;
@@ -65,6 +75,8 @@ from ..lighting import packing
 from ..lighting.packing import CM_MODES, LIGHT_WIDTH, POINT, light_row, pack_lights
 from ..scene.lights import AmbientLight
 from ..scene.shapes import DiscLight, Plane, RectLight, Sphere, SphereLight, sample_grid
+from ..texture.bump import face_tangents
+from ..texture.image import pack_many
 from .bvh import build_bvh
 
 # primitive types and columns
@@ -75,7 +87,8 @@ PRIM_WIDTH = 27
 # ray-tracer material columns
 R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST, R_ANY, R_CM = (
     0, 3, 6, 7, 8, 9, 10, 11, 12)
-RT_WIDTH = 13
+R_TEX, R_BUMP, R_BUMP_KIND, R_BUMP_SCALE = 13, 14, 15, 16
+RT_WIDTH = 17
 FRESNEL_NONE, FRESNEL_SCHLICK, FRESNEL_DIELECTRIC = 0, 1, 2
 # area lights
 A_RECT, A_DISC, A_SPHERE = 0, 1, 2
@@ -130,6 +143,8 @@ def rt_material(m) -> tuple[np.ndarray, np.ndarray]:
     rt[R_FRESNEL] = fresnel
     rt[R_ANY] = float(bool(np.any(refl > 0) or np.any(trans > 0)))
     rt[R_CM] = CM_MODES[m.color_material]
+    rt[R_TEX] = rt[R_BUMP] = -1.0
+    rt[R_BUMP_SCALE] = m.bump_scale
     return light, rt
 
 
@@ -160,7 +175,7 @@ class CompiledScene:
             return self._mat_index[key]
 
         prims = []
-        verts, faces, norms, cols, tri_mat = [], [], [], [], []
+        verts, faces, norms, cols, uvs, tri_mat = [], [], [], [], [], []
         nverts = 0
         for obj in scene.objects:
             front = mid(obj.material)
@@ -191,6 +206,7 @@ class CompiledScene:
             verts.append(mesh.vertices)
             norms.append(mesh.normals)
             cols.append(mesh.colors if mesh.colors is not None else np.ones_like(mesh.vertices))
+            uvs.append(mesh.uv if mesh.uv is not None else np.zeros((len(mesh.vertices), 2)))
             faces.append(mesh.faces + nverts)
             nverts += len(mesh.vertices)
             tri_mat.append(np.tile([front, back], (len(mesh.faces), 1)))
@@ -250,14 +266,28 @@ class CompiledScene:
 
         if not mats:
             mats.append(scene.objects[0].material if scene.objects else None)
-        light_rows, rt_rows = [], []
+        light_rows, rt_rows, maps = [], [], {}
+
+        def map_row(tex):
+            if id(tex) not in maps:
+                maps[id(tex)] = (len(maps), tex)
+            return maps[id(tex)][0]
+
         for m in mats:
             if m is None:
                 from ..scene.material import Material
                 m = Material()
             lr, rr = rt_material(m)
+            if m.map_Kd is not None:
+                rr[R_TEX] = map_row(m.map_Kd)
+            if m.map_bump is not None:
+                rr[R_BUMP], rr[R_BUMP_KIND] = map_row(m.map_bump), 1
+            elif m.map_normal is not None:
+                rr[R_BUMP], rr[R_BUMP_KIND] = map_row(m.map_normal), 2
             light_rows.append(lr)
             rt_rows.append(rr)
+        self.tex_texels, self.tex_levels, self.tex_params = pack_many(
+            [tex for _, tex in maps.values()])
         self.materials_list = mats
         self.materials = np.array(light_rows, dtype=np.float64).reshape(-1, packing.MATERIAL_WIDTH)
         self.rt_materials = np.array(rt_rows, dtype=np.float64).reshape(-1, RT_WIDTH)
@@ -268,19 +298,24 @@ class CompiledScene:
             F = np.vstack(faces)
             N = np.vstack(norms)
             C = np.vstack(cols)
+            UV = np.vstack(uvs)
             TM = np.vstack(tri_mat).astype(np.int32)
         else:
             V = np.zeros((0, 3))
             F = np.zeros((0, 3), np.int64)
             N = np.zeros((0, 3))
             C = np.zeros((0, 3))
+            UV = np.zeros((0, 2))
             TM = np.zeros((0, 2), np.int32)
         self.bvh = build_bvh(V, F, bvh_max_leaf)
         o = self.bvh.order.astype(np.int64)
         Fo = F[o]
-        # per triangle, its corners' normals then their colours (white where a mesh has none)
+        # per triangle, its corners' normals, colours (white where a mesh has none) and
+        # texture coordinates, and its tangents along them
+        Ps, Pt = face_tangents(V, UV, Fo)
         self.tri_corners = np.ascontiguousarray(
-            np.hstack([N[Fo].reshape(-1, 9), C[Fo].reshape(-1, 9)]), dtype=np.float32)
+            np.hstack([N[Fo].reshape(-1, 9), C[Fo].reshape(-1, 9), UV[Fo].reshape(-1, 6), Ps, Pt]),
+            dtype=np.float32).reshape(-1, 30)
         self.tri_mat = np.ascontiguousarray(TM[o], dtype=np.int32).reshape(-1, 2)
         # shadow transmittance of each triangle (front material; 0 = opaque)
         trans = self.rt_materials[:, R_TRANS:R_TRANS + 3]
@@ -314,6 +349,8 @@ class CompiledScene:
         row[P_N:P_N + 3] = n
         if shape.size is None:
             row[P_TYPE] = T_PLANE
+            row[P_U:P_U + 3] = A @ u                 # the texture axes (prim_hit reads none)
+            row[P_V:P_V + 3] = A @ v
         else:
             row[P_TYPE] = T_RECT
             row[P_U:P_U + 3] = A @ (u * shape.size[0] / 2)

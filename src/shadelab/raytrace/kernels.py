@@ -20,6 +20,8 @@ import numpy as np
 
 from ..jit import borrowed, inlined_copy, keep_alive, kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
+from ..texture.image import TP
+from ..texture.kernels import sample as _sample
 from ..lighting.packing import (
     ATM_COLOR,
     ATM_MODE,
@@ -65,14 +67,19 @@ from .compile import (
     P_V,
     R_ANY,
     R_BEND,
+    R_BUMP,
+    R_BUMP_KIND,
+    R_BUMP_SCALE,
     R_CM,
     R_CONST,
     R_FRESNEL,
     R_IOR,
     R_LOCAL,
     R_REFL,
+    R_TEX,
     R_TRANS,
     T_DISC,
+    T_PLANE,
     T_RECT,
     T_SPHERE,
 )
@@ -89,9 +96,10 @@ _shade = inlined_copy(shade_point)
     0, 3, 6, 9, 12, 13, 14, 15, 16, 17)
 CAM_WIDTH = 18
 # options array
-(O_MAX_DEPTH, O_THRESHOLD, O_SHADOWS, O_AA, O_JITTER, O_SEED, O_EPS, O_BG, O_LIGHT_JITTER) = (
-    0, 1, 2, 3, 4, 5, 6, 7, 10)
-OPT_WIDTH = 11
+(O_MAX_DEPTH, O_THRESHOLD, O_SHADOWS, O_AA, O_JITTER, O_SEED, O_EPS, O_BG, O_LIGHT_JITTER,
+ O_SPREAD, O_SPREAD_ORTHO) = (0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 12)
+OPT_WIDTH = 13
+_TP_BASE = TP["BASE"]
 MAX_STACK = 64
 TILE = 16
 
@@ -285,6 +293,113 @@ def place_area_samples(area, lights, px, py, pz, state, jitter):
             lights[row + s, POS + 2] = cz + a1 * uz + b1 * vz
 
 
+# ----------------------------------------------------------------------------- textures
+@kernel(inline=True)
+def hit_uv(kind, idx, prims, corners, px, py, pz, bu, bv):
+    """Texture coordinates (s, t) at a hit and the tangents ``dP/ds``, ``dP/dt``
+    (world space): barycentric on a triangle (``corners`` [18:30]), analytic on a
+    sphere (longitude, latitude), a rectangle and an infinite plane (their axes)."""
+    if kind == 2:
+        w0 = 1.0 - bu - bv
+        s = w0 * corners[idx, 18] + bu * corners[idx, 20] + bv * corners[idx, 22]
+        t = w0 * corners[idx, 19] + bu * corners[idx, 21] + bv * corners[idx, 23]
+        return (np.float64(s), np.float64(t), np.float64(corners[idx, 24]),
+                np.float64(corners[idx, 25]), np.float64(corners[idx, 26]),
+                np.float64(corners[idx, 27]), np.float64(corners[idx, 28]),
+                np.float64(corners[idx, 29]))
+    typ = prims[idx, P_TYPE]
+    hx, hy, hz = px - prims[idx, P_C], py - prims[idx, P_C + 1], pz - prims[idx, P_C + 2]
+    if typ == T_SPHERE:
+        r = prims[idx, P_R]
+        gx, gy, gz = hx / r, hy / r, hz / r
+        gy = min(max(gy, -1.0), 1.0)
+        st = math.sqrt(max(1.0 - gy * gy, 0.0))
+        s = math.atan2(-gz, gx) / (2.0 * math.pi)
+        if s < 0.0:
+            s += 1.0
+        t = 1.0 - math.acos(gy) / math.pi
+        c = 2.0 * math.pi * r
+        if st > 0.0:
+            q = -math.pi * r
+            return s, t, c * gz, 0.0, -c * gx, q * gy * gx / st, -q * st, q * gy * gz / st
+        return s, t, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    ux, uy, uz = prims[idx, P_U], prims[idx, P_U + 1], prims[idx, P_U + 2]
+    vx, vy, vz = prims[idx, P_V], prims[idx, P_V + 1], prims[idx, P_V + 2]
+    a = hx * ux + hy * uy + hz * uz
+    b = hx * vx + hy * vy + hz * vz
+    if typ == T_PLANE:
+        return a, -b, ux, uy, uz, -vx, -vy, -vz
+    if typ == T_RECT:
+        a /= ux * ux + uy * uy + uz * uz
+        b /= vx * vx + vy * vy + vz * vz
+        return (0.5 * a + 0.5, 0.5 - 0.5 * b, 2.0 * ux, 2.0 * uy, 2.0 * uz, -2.0 * vx,
+                -2.0 * vy, -2.0 * vz)
+    return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+
+
+@kernel(inline=True)
+def footprint_lod(levels, params, k, width, cosv, psl, ptl):
+    """Level of detail of map ``k`` for a ray footprint ``width`` (world units, across
+    the ray) on a surface at ``cosv`` = |cos| to the ray with tangent lengths
+    ``psl = |dP/ds|``, ``ptl = |dP/dt|``: log2 of the texels the footprint covers,
+    stretched by 1 / cos along the surface."""
+    b = int(params[k, _TP_BASE])
+    rho = 0.0
+    if psl > 0.0:
+        rho = levels[b, 1] / psl
+    if ptl > 0.0:
+        rho = max(rho, levels[b, 2] / ptl)
+    rho *= width / max(cosv, 1e-3)
+    return math.log2(rho) if rho > 0.0 else -math.inf
+
+
+@kernel(inline=True)
+def bump_normal(texels, levels, params, k, kind, scale, s, t, lam, nx, ny, nz, psx, psy, psz,
+                ptx, pty, ptz):
+    """The shading normal bumped by map ``k``: kind 1 Blinn's height map (central
+    differences a texel apart, height = scale x red), kind 2 a tangent-space normal
+    map; see ``shadelab.texture.bump`` (the same formulas in NumPy)."""
+    b = int(params[k, _TP_BASE])
+    p = params[k]
+    if kind == 1:
+        w, h = levels[b, 1], levels[b, 2]
+        ds, dt = 1.0 / w, 1.0 / h
+        h1 = _sample(texels, levels, p, s + ds, t, lam)[0]
+        h0 = _sample(texels, levels, p, s - ds, t, lam)[0]
+        hs = scale * (h1 - h0) * (0.5 * w)
+        h1 = _sample(texels, levels, p, s, t + dt, lam)[0]
+        h0 = _sample(texels, levels, p, s, t - dt, lam)[0]
+        ht = scale * (h1 - h0) * (0.5 * h)
+        # D = hs (n x Pt) + ht (Ps x n), over |Ps x Pt|
+        ax, ay, az = psy * ptz - psz * pty, psz * ptx - psx * ptz, psx * pty - psy * ptx
+        area = math.sqrt(ax * ax + ay * ay + az * az)
+        Dx = hs * (ny * ptz - nz * pty) + ht * (psy * nz - psz * ny)
+        Dy = hs * (nz * ptx - nx * ptz) + ht * (psz * nx - psx * nz)
+        Dz = hs * (nx * pty - ny * ptx) + ht * (psx * ny - psy * nx)
+        if area == 0.0 or (Dx == 0.0 and Dy == 0.0 and Dz == 0.0):
+            return nx, ny, nz
+        mx, my, mz = nx + Dx / area, ny + Dy / area, nz + Dz / area
+    else:
+        r, g, bb, _ = _sample(texels, levels, p, s, t, lam)
+        r, g, bb = 2.0 * r - 1.0, 2.0 * g - 1.0, 2.0 * bb - 1.0
+        d = nx * psx + ny * psy + nz * psz
+        Tx, Ty, Tz = psx - d * nx, psy - d * ny, psz - d * nz
+        tl = math.sqrt(Tx * Tx + Ty * Ty + Tz * Tz)
+        if tl == 0.0:
+            return nx, ny, nz
+        Tx, Ty, Tz = Tx / tl, Ty / tl, Tz / tl
+        hand = 1.0
+        if ((psy * ptz - psz * pty) * nx + (psz * ptx - psx * ptz) * ny
+                + (psx * pty - psy * ptx) * nz) < 0.0:
+            hand = -1.0
+        Bx, By, Bz = hand * (ny * Tz - nz * Ty), hand * (nz * Tx - nx * Tz), hand * (nx * Ty - ny * Tx)
+        mx, my, mz = r * Tx + g * Bx + bb * nx, r * Ty + g * By + bb * ny, r * Tz + g * Bz + bb * nz
+    ml = math.sqrt(mx * mx + my * my + mz * mz)
+    if ml == 0.0:
+        return nx, ny, nz
+    return mx / ml, my / ml, mz / ml
+
+
 # ----------------------------------------------------------------------------- one sample
 @kernel
 def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
@@ -329,7 +444,7 @@ def scatter(rtm, mid, front, dx, dy, dz, nx, ny, nz):
 
 
 @kernel(inline="llvm")
-def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
+def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, tex):
     """Colour of one camera ray, and its eye-plane depth (inf for a miss).
 
     ``geo`` = (prims, nodes, ints, tris, corners, tri_mat, tri_trans), ``corners``
@@ -338,10 +453,17 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
     ``lights`` and ``model`` are this thread's copies (sample positions and the
     eye are written into them); ``scratch`` = (state, st_o, st_d, st_w,
     st_depth, stack, tstack, vis, counts): ``counts`` [0] counts ray queries,
-    [1] shadow feelers. (Grouped in tuples to stay under Python's 30-argument
-    call form, which Numba cannot inline.)"""
+    [1] shadow feelers; ``tex`` = (texels, levels, params) the materials' maps
+    (``texture.image.pack_many``), sampled at the hit's texture coordinates with
+    the level of detail of the ray's footprint (``opt[O_SPREAD]`` radians per
+    sample, or world units for an orthographic camera's primary rays).
+    (Grouped in tuples to stay under Python's 30-argument call form, which
+    Numba cannot inline.)"""
     prims, nodes, ints, tris, corners, tri_mat, tri_trans = geo
     cam, materials, rtm, lights, area, model, atm, opt = shading
+    tex_texels, tex_levels, tex_params = tex
+    spread = opt[O_SPREAD]
+    ortho = opt[O_SPREAD_ORTHO] != 0.0
     state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts = scratch
     max_depth = int(opt[O_MAX_DEPTH])
     threshold = opt[O_THRESHOLD]
@@ -432,6 +554,25 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             mid = _prim_material(prims, idx, px, py, pz, front)
         else:
             mid = tri_mat[idx, 0] if front else tri_mat[idx, 1]
+        # texture maps: map_Kd's texel (tr, tg, tb), the bumped shading normal
+        ti = int(rtm[mid, R_TEX])
+        bi = int(rtm[mid, R_BUMP])
+        tr = tg = tb = 1.0
+        if ti >= 0 or bi >= 0:
+            su, sv, psx, psy, psz, ptx, pty, ptz = hit_uv(kind, idx, prims, corners, px, py, pz,
+                                                          bu, bv)
+            width = spread if ortho and primary else spread * t
+            cosv = abs(dx * gx + dy * gy + dz * gz)
+            psl = math.sqrt(psx * psx + psy * psy + psz * psz)
+            ptl = math.sqrt(ptx * ptx + pty * pty + ptz * ptz)
+            if ti >= 0:
+                lam = footprint_lod(tex_levels, tex_params, ti, width, cosv, psl, ptl)
+                tr, tg, tb, _ = _sample(tex_texels, tex_levels, tex_params[ti], su, sv, lam)
+            if bi >= 0:
+                lam = footprint_lod(tex_levels, tex_params, bi, width, cosv, psl, ptl)
+                nx, ny, nz = bump_normal(tex_texels, tex_levels, tex_params, bi,
+                                         int(rtm[mid, R_BUMP_KIND]), rtm[mid, R_BUMP_SCALE], su,
+                                         sv, lam, nx, ny, nz, psx, psy, psz, ptx, pty, ptz)
         # local illumination, with a feeler to every light
         w_loc = rtm[mid, R_LOCAL]
         cm = int(rtm[mid, R_CM])            # which reflectance the vertex colour replaces
@@ -441,6 +582,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             lb = materials[mid, M_DIF + 2]
             if cm == CM_DIFFUSE or cm == CM_AMBIENT_AND_DIFFUSE:
                 lr, lg, lb = vr, vg, vb
+            lr, lg, lb = lr * tr, lg * tg, lb * tb
         elif w_loc > 0.0:
             if area.shape[0] > 0:
                 place_area_samples(area, lights, px, py, pz, state, light_jitter)
@@ -472,6 +614,12 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch):
             model[EYE], model[EYE + 1], model[EYE + 2] = ox, oy, oz
             p1, p2, p3, q1, q2, q3 = _shade(px, py, pz, nx, ny, nz, materials, mid,
                                                  vr, vg, vb, cm, lights, model, vis, vi)
+            if ti >= 0:
+                # OpenGL's MODULATE on the primary colour (clamped first, as GL's colours
+                # are), the separate specular colour added after it: as the rasterizer
+                p1 = min(max(p1, 0.0), 1.0) * tr
+                p2 = min(max(p2, 0.0), 1.0) * tg
+                p3 = min(max(p3, 0.0), 1.0) * tb
             lr, lg, lb = p1 + q1, p2 + q2, p3 + q3
         else:
             lr = lg = lb = 0.0
@@ -531,7 +679,8 @@ def camera_ray(cam, x, y, width, height):
 
 @kernel
 def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
-               materials, rtm, lights, area, model, atm, opt, color, zbuf, counts):
+               materials, rtm, lights, area, model, atm, opt, tex_texels, tex_levels, tex_params,
+               color, zbuf, counts):
     """One tile: every pixel's samples traced, averaged into ``color`` and ``zbuf``."""
     aa = int(opt[O_AA])
     jitter = opt[O_JITTER] != 0.0
@@ -558,6 +707,7 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
                borrowed(area), borrowed(my_model), borrowed(atm), borrowed(opt))
     scratch = (borrowed(state), borrowed(st_o), borrowed(st_d), borrowed(st_w), borrowed(st_depth),
                borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt))
+    tex = (borrowed(tex_texels), borrowed(tex_levels), borrowed(tex_params))
     for py in range(ty0, min(ty0 + TILE, height)):
         for px in range(tx0, min(tx0 + TILE, width)):
             r = 0.0
@@ -575,7 +725,8 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
                     jx = ((s % aa) + 0.5) / aa
                     jy = ((s // aa) + 0.5) / aa
                 ox, oy, oz, dx, dy, dz, t0, t1 = camera_ray(cam, px + jx, py + jy, width, height)
-                sr, sg, sb, z = trace_sample(ox, oy, oz, dx, dy, dz, t0, t1, geo, shading, scratch)
+                sr, sg, sb, z = trace_sample(ox, oy, oz, dx, dy, dz, t0, t1, geo, shading, scratch,
+                                             tex)
                 sr, sg, sb = overflow3(sr, sg, sb, mode)
                 r += sr
                 g += sg
@@ -602,8 +753,8 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
 
 @threaded(chunks_per_thread=16)
 def render_tiles(k_lo, k_hi, width, height, cam, prims, nodes, ints, tris, corners, tri_mat,
-                 tri_trans, materials, rtm, lights, area, model, atm, opt, stride, color, zbuf,
-                 tile_counts):
+                 tri_trans, materials, rtm, lights, area, model, atm, opt, tex_texels, tex_levels,
+                 tex_params, stride, color, zbuf, tile_counts):
     """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
     depth, inf where no surface), over 16 x 16 tiles visited in a scrambled order
     (``stride`` coprime to the tile count) so that threads get even work. Called
@@ -616,6 +767,6 @@ def render_tiles(k_lo, k_hi, width, height, cam, prims, nodes, ints, tris, corne
         counts = np.zeros(2, np.int64)
         trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,
                    ints, tris, corners, tri_mat, tri_trans, materials, rtm, lights, area, model,
-                   atm, opt, color, zbuf, counts)
+                   atm, opt, tex_texels, tex_levels, tex_params, color, zbuf, counts)
         tile_counts[tile, 0] = counts[0]
         tile_counts[tile, 1] = counts[1]

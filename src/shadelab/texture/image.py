@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["Texture", "FORMATS", "WRAPS", "FILTERS", "ENVS", "MIPMAP_FILTERS", "expand",
-           "quantize8", "halve", "pack", "TP", "TP_WIDTH", "NO_TEXTURE"]
+           "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH", "NO_TEXTURE"]
 
 # base formats (GL 2.1 table 3.15), wrap modes, filters and environment modes, by code
 FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA")
@@ -296,3 +296,30 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
 
 NO_TEXTURE = (np.zeros((1, 4), np.float32), np.zeros((1, 3), np.int64))
 """The texels and levels passed when nothing is textured (one signature for all)."""
+
+
+def pack_many(textures, env: str = "MODULATE"):
+    """Several textures as one set of kernel arrays: (texels (N, 4) float32, levels
+    (L, 3) int64, params (K, TP_WIDTH) float64), texture k sampled as
+    ``sample(texels, levels, params[k], ...)``: its texels and level rows are
+    appended to those before it, and its base and last level indices shifted to
+    its rows (the sampler reads levels relative to them). No textures: one row of
+    "no texture" (one signature for all)."""
+    if not textures:
+        return NO_TEXTURE[0], NO_TEXTURE[1], np.zeros((1, TP_WIDTH))
+    all_t, all_l, params = [], [], []
+    n_texels = n_levels = 0
+    for tex in textures:
+        texels, levels, p = pack(tex, env)
+        levels = levels.copy()
+        levels[:, 0] += n_texels
+        p = p.copy()
+        p[TP["BASE"]] += n_levels
+        p[TP["LAST"]] += n_levels
+        all_t.append(texels)
+        all_l.append(levels)
+        params.append(p)
+        n_texels += len(texels)
+        n_levels += len(levels)
+    return (np.ascontiguousarray(np.vstack(all_t), np.float32),
+            np.ascontiguousarray(np.vstack(all_l), np.int64), np.ascontiguousarray(params))
