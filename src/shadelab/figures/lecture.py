@@ -14,7 +14,9 @@ from pathlib import Path
 import numpy as np
 
 from .. import load_scene, render
-from ..scene import Material, Mesh
+from ..scene import Camera, DirectionalLight, Material, Mesh, Scene
+from ..scene.primitives import uv_sphere
+from ..texture import Texture
 from .figure import Figure, Options, row
 
 __all__ = ["FIGURES", "Panel", "scene_path"]
@@ -62,6 +64,54 @@ def _coarse_floor(scene):
     scene.add(Mesh(v, [[0, 1, 2], [0, 2, 3]], np.tile([0, 1.0, 0], (4, 1))),
               Material(ambient=(0.1, 0.1, 0.1), diffuse=(0.8, 0.8, 0.8), specular=(0.5, 0.5, 0.5),
                        shininess=20))
+
+
+def _checker(n: int, c0=(235, 225, 200), c1=(40, 60, 120)):
+    """(n, n, 3) uint8 checkerboard of two colours (texture data, not a computation)."""
+    k = (np.indices((n, n)).sum(0) % 2).astype(bool)
+    img = np.empty((n, n, 3), np.uint8)
+    img[~k], img[k] = c0, c1
+    return img
+
+
+def _textured_floor():
+    """A floor of two triangles, a checkerboard of 12 x 24 squares over it."""
+    v = np.array([[-6, 0, 4], [6, 0, 4], [6, 0, -16], [-6, 0, -16.0]])
+    uv = np.array([[0, 0], [1.5, 0], [1.5, 3], [0, 3.0]])
+    s = Scene(camera=Camera(eye=(0, 2.5, 6), target=(0, 0, -4), fov=50),
+              lights=[DirectionalLight(direction=(0.2, -1, -0.3))], background=(0.55, 0.7, 0.9))
+    s.add(Mesh(v, [[0, 1, 2], [0, 2, 3]], np.tile([0, 1.0, 0], (4, 1)), uv=uv),
+          Material(ambient=0.3, diffuse=0.8,
+                   map_Kd=Texture.from_array(_checker(8), mipmaps=True, mag_filter="NEAREST",
+                                             min_filter="LINEAR_MIPMAP_LINEAR")))
+    return s
+
+
+def _texture_perspective(options: Options):
+    w, h = options.size or SIZE
+    scene = _textured_floor()
+    images = [render(scene, w, h, shading="gouraud"),
+              render(scene, w, h, shading="gouraud", perspective_correct=False)]
+    return row(images, ["perspective-correct", "affine"])
+
+
+def _bump_sphere(bump: bool):
+    # dimples: a height field of 16 x 8 bumps in (u, v)
+    u, v = np.meshgrid(np.arange(128) / 128, np.arange(64) / 64)
+    height = 0.5 + 0.5 * np.sin(2 * np.pi * 16 * u) * np.sin(2 * np.pi * 8 * v)
+    s = Scene(camera=Camera(eye=(0, 0.8, 3.6)),
+              lights=[DirectionalLight(direction=(-0.6, -0.5, -1.0))])
+    m = Material(ambient=(0.15, 0.05, 0.05), diffuse=(0.75, 0.2, 0.15), specular=0.6,
+                 shininess=40, map_bump=height if bump else None, bump_scale=0.03)
+    s.add(uv_sphere(1.0, 16, 8, uv=True), m)
+    return s
+
+
+def _bump_shading(options: Options):
+    w, h = options.size or SIZE
+    images = [render(_bump_sphere(False), w, h, shading=k) for k in ("flat", "gouraud", "phong")]
+    images.append(render(_bump_sphere(True), w, h, shading="phong"))
+    return row(images, ["flat", "Gouraud", "Phong", "Phong + bump map"])
 
 
 FIGURES = [
@@ -115,4 +165,12 @@ FIGURES = [
                         _coarse_floor),
                   Panel("attenuation.toml", "affine",
                         {"shading": "phong", "perspective_correct": False}, _coarse_floor))),
+    Figure("texture_perspective", "Texture coordinates and perspective",
+           "A checkered floor of two triangles. Perspective-correct interpolation of (s, t) "
+           "keeps the squares' rows straight as they recede; affine interpolation in screen "
+           "space bends them along the triangles' shared diagonal.", _texture_perspective),
+    Figure("bump_shading", "Flat, Gouraud, Phong and bump mapping",
+           "The same coarse sphere flat, Gouraud and Phong shaded, then Phong with Blinn's bump "
+           "map: the normal perturbed by the gradient of a height field of dimples, the "
+           "geometry unchanged (see the silhouette).", _bump_shading),
 ]
