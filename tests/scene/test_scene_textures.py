@@ -180,3 +180,26 @@ def test_inline_mesh_data_carries_uv():
     s.add(Mesh(np.eye(3), [[0, 1, 2]], uv=[[0, 0], [1, 0], [0, 1]]))
     back = loads_scene(dumps_toml(scene_to_dict(s)))
     np.testing.assert_array_equal(back.objects[0].mesh.uv, [[0, 0], [1, 0], [0, 1]])
+
+
+@pytest.mark.parametrize("method", ["raster", "raytrace"])
+def test_shadelab_render_shows_an_obj_texture_upright(tmp_path, method):
+    from PIL import Image
+
+    from shadelab.cli import main
+    out = tmp_path / "q.png"
+    assert main(["render", str(DATA / "quad.obj"), "-o", str(out), "--size", "80x60",
+                 "--method", method, "--quiet"]) == 0
+    a = np.asarray(Image.open(out)).astype(int)[..., :3]
+    ys, xs = np.nonzero(a.sum(axis=2) > 30)
+    cy, cx = int(ys.mean()), int(xs.mean())
+    top_left, bottom_right = a[cy - 6, cx - 6], a[cy + 6, cx + 6]
+    assert top_left[0] > 2 * max(top_left[1], top_left[2])         # the red quadrant
+    assert bottom_right.min() > 0.6 * bottom_right.max()            # the white one
+
+
+def test_a_missing_map_kd_is_reported_by_shadelab_render(tmp_path, capsys):
+    from shadelab.cli import main
+    path = _write_obj(tmp_path, "map_Kd gone.png\n")
+    assert main(["render", str(path), "-o", str(tmp_path / "x.png"), "--size", "8x8"]) != 0
+    assert "m.mtl:3: map_Kd: no such image file" in capsys.readouterr().err
