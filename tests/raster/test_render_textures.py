@@ -64,9 +64,7 @@ def test_perspective_false_is_affine_texture_interpolation():
                   lights=[DirectionalLight(direction=(0, -1, 0))])
     floor.add(P.plane(size=6.0), Material(map_Kd=_checker(8)))
     a = render(floor, W, H, "gouraud").to_uint8()
-    b = render(floor, W, H, "gouraud", perspective=False).to_uint8()
-    c = render(floor, W, H, "gouraud", perspective_correct=False).to_uint8()
-    np.testing.assert_array_equal(b, c)
+    b = render(floor, W, H, "gouraud", perspective_correct=False).to_uint8()
     assert (np.abs(a.astype(int) - b.astype(int)).max(axis=2) > 30).mean() > 0.05
 
 

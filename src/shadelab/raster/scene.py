@@ -141,7 +141,7 @@ def _maps(material, packed):
 
 def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
            flat_mode: str = "centroid", perspective_correct: bool = True,
-           cull: str = "none", perspective: bool | None = None) -> Image:
+           cull: str = "none") -> Image:
     """Rasterize a scene to an :class:`~shadelab.image.Image`.
 
     Parameters
@@ -153,7 +153,7 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         the face normal) or "provoking" (OpenGL: the last vertex's lit colour).
     perspective_correct : interpolate with perspective correction (default) or
         affinely in screen space (colours and texture coordinates: the lecture's
-        distortion of a textured floor). ``perspective`` is the same switch.
+        distortion of a textured floor).
     cull : "none", "back" or "front" faces removed before rasterization.
     """
     width, height = int(width), int(height)
@@ -168,8 +168,6 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
     if cull not in CULLS:
         raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
-    if perspective is not None:
-        perspective_correct = perspective
     t0 = time.perf_counter()
     lm = scene.light_model
     view = scene.camera.view_matrix()
