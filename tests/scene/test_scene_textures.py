@@ -203,3 +203,22 @@ def test_a_missing_map_kd_is_reported_by_shadelab_render(tmp_path, capsys):
     path = _write_obj(tmp_path, "map_Kd gone.png\n")
     assert main(["render", str(path), "-o", str(tmp_path / "x.png"), "--size", "8x8"]) != 0
     assert "m.mtl:3: map_Kd: no such image file" in capsys.readouterr().err
+
+
+def test_gltf_and_trimesh_materials_keep_their_textures(tmp_path):
+    import trimesh
+    tm = trimesh.load(DATA / "quad.obj", process=False)
+    (_, direct), = load_mesh(tm)                      # a trimesh given directly: its image
+    tm.export(tmp_path / "quad.glb")
+    (mesh, mat), = load_mesh(tmp_path / "quad.glb")   # glTF's baseColorTexture
+    assert mesh.uv is not None
+    for m in (direct, mat):
+        np.testing.assert_allclose(m.map_Kd.levels[0][12, 3, :3], np.array([220, 30, 30]) / 255,
+                                   atol=2 / 255)
+
+
+def test_maps_without_texture_coordinates_are_reported():
+    s = Scene()
+    s.add(P.uv_sphere(), Material(map_Kd=np.ones((2, 2))))
+    with pytest.warns(UserWarning, match="no texture coordinates.*uv=True"):
+        s.objects[0].world_mesh()

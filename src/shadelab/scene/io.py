@@ -38,6 +38,8 @@ MTL                      Material
 ``norm``                 ``map_normal`` (a tangent-space normal map)
 ======================  ==========================================================
 
+glTF's ``baseColorTexture`` and ``normalTexture`` become ``map_Kd`` and ``map_normal``.
+
 Of a map line's options ``-clamp on`` (wrap CLAMP_TO_EDGE) and ``-bm`` are read,
 the others skipped; a map whose image file is missing is an error naming the
 MTL line. Texture coordinates (OBJ ``vt``, glTF ``TEXCOORD_0``) become ``Mesh.uv``.
@@ -459,7 +461,9 @@ def material_from_trimesh(material, name: str = "") -> Material:
         return Material(ambient=tuple(diffuse / 4), diffuse=tuple(diffuse),
                         specular=tuple(specular),
                         emission=tuple(np.asarray(emissive, float)[:3]), shininess=n,
-                        alpha=float(base[3]) if len(base) > 3 else 1.0, name=name)
+                        alpha=float(base[3]) if len(base) > 3 else 1.0, name=name,
+                        map_Kd=_image_map(getattr(material, "baseColorTexture", None)),
+                        map_normal=_image_map(getattr(material, "normalTexture", None)))
     raw = dict(getattr(material, "kwargs", {}) or {})
     mtl_keys = {"ka", "kd", "ks", "ke", "ns", "d", "tr", "ni", "illum", "tf"}
     if isinstance(material, tmat.SimpleMaterial) and not mtl_keys & set(raw):
@@ -469,7 +473,19 @@ def material_from_trimesh(material, name: str = "") -> Material:
                 raw[key] = list(np.asarray(getattr(material, attr), float)[:3] / 255.0)
         if "ns" not in raw and material.glossiness is not None:
             raw["ns"] = float(material.glossiness)
-    return material_from_mtl(raw, name)
+    mat = material_from_mtl(raw, name)
+    if mat.map_Kd is None and getattr(material, "image", None) is not None:
+        mat = dataclasses.replace(mat, map_Kd=_image_map(material.image))
+    return mat
+
+
+def _image_map(image):
+    """A PIL image trimesh loaded (glTF, or an MTL's map_Kd) as a map, or None."""
+    if image is None:
+        return None
+    mode = image.mode if image.mode in ("L", "LA", "RGB", "RGBA") else "RGBA"
+    a = np.asarray(image.convert(mode), np.uint8)
+    return as_map(a[::-1].copy(), "map")              # image rows top first, texels t = 0 first
 
 
 # --- meshes ----------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -67,6 +68,10 @@ class SceneObject:
             mesh = self.mesh.to_mesh(uv=True) if self.material.maps else self.mesh.to_mesh()
         else:
             mesh = self.mesh
+        if mesh.uv is None and self.material.maps:
+            warnings.warn(f"object {self.name or mesh.name!r}: its material has maps but its mesh "
+                          f"has no texture coordinates (Mesh.uv; primitives take uv=True): the "
+                          f"maps are read at (0, 0)", stacklevel=2)
         if mesh.normals is None:
             mesh = mesh.with_normals(self.crease_angle)
         if np.array_equal(self.transform, np.identity(4)):
