@@ -14,8 +14,14 @@ import pytest
 
 from tests.conformance.compare import agreement, render_mesa, render_shadelab
 from tests.conformance.gl_cases import H, W, light, material
-from tests.conformance.texture_cases import (checker, clear, floor_camera, floor_quad, texture,
-                                             tilted_quad)
+from tests.conformance.texture_cases import (
+    checker,
+    clear,
+    floor_camera,
+    floor_quad,
+    texture,
+    tilted_quad,
+)
 
 pytestmark = pytest.mark.mesa
 

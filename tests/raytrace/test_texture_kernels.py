@@ -2,8 +2,18 @@
 
 import numpy as np
 
-from shadelab.raytrace.compile import P_C, P_N, P_R, P_TYPE, P_U, P_V, PRIM_WIDTH, T_PLANE, \
-    T_RECT, T_SPHERE
+from shadelab.raytrace.compile import (
+    P_C,
+    P_N,
+    P_R,
+    P_TYPE,
+    P_U,
+    P_V,
+    PRIM_WIDTH,
+    T_PLANE,
+    T_RECT,
+    T_SPHERE,
+)
 from shadelab.raytrace.kernels import bump_normal, hit_uv
 from shadelab.scene.shapes import Plane, Sphere
 from shadelab.texture import Texture

@@ -24,7 +24,6 @@ from shadelab.scene import (
     default_scene,
     uv_sphere,
 )
-from shadelab.scene.material import MAPS
 from shadelab.scene.files import (
     SceneError,
     dumps_toml,
@@ -35,6 +34,7 @@ from shadelab.scene.files import (
     scene_to_dict,
 )
 from shadelab.scene.io import save_obj
+from shadelab.scene.material import MAPS
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.*"))
 

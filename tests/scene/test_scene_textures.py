@@ -91,7 +91,7 @@ def test_material_maps_from_arrays_paths_and_textures():
     with pytest.raises(ValueError, match="map_Kd: no such image file"):
         Material(map_Kd="nowhere.png")
     with pytest.raises(ValueError, match="map_d: expected a Texture"):
-        Material(map_d="x y".split())
+        Material(map_d=["x", "y"])
 
 
 def test_obj_keeps_uvs_and_map_kd_upright():

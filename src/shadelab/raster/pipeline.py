@@ -32,9 +32,18 @@ import numpy as np
 
 from ..budget import LIMITS
 from ..lighting.kernels import shade_fast
-from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_NONE,
-                                LIGHT_WIDTH, M_ALPHA, OVERFLOW, OVERFLOW_CLAMP,
-                                SEPARATE_SPECULAR)
+from ..lighting.packing import (
+    ATM_MODE,
+    ATM_RADIAL,
+    CM_AMBIENT_AND_DIFFUSE,
+    CM_DIFFUSE,
+    CM_NONE,
+    LIGHT_WIDTH,
+    M_ALPHA,
+    OVERFLOW,
+    OVERFLOW_CLAMP,
+    SEPARATE_SPECULAR,
+)
 from ..texture import bump as _bump
 from ..texture.image import NO_TEXTURE, TP_WIDTH, pack
 from . import fragment as _fr

@@ -24,8 +24,15 @@ import time
 import numpy as np
 
 from ..image import Image
-from ..lighting.packing import (CM_MODES, CM_NONE, SEPARATE_SPECULAR, pack_atmosphere,
-                                pack_lights, pack_materials, pack_model)
+from ..lighting.packing import (
+    CM_MODES,
+    CM_NONE,
+    SEPARATE_SPECULAR,
+    pack_atmosphere,
+    pack_lights,
+    pack_materials,
+    pack_model,
+)
 from ..texture.image import pack
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw

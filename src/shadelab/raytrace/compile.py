@@ -25,7 +25,8 @@ module adds what the ray tracer alone needs:
 ``tex_texels, tex_levels, tex_params`` : the maps, ``texture.image.pack_many``.
 ``tri_corners`` : (T, 30) float32 per triangle: corner normals [0:9], corner
     colours [9:18], corner texture coordinates [18:24] and the tangents
-    ``dP/ds`` [24:27] and ``dP/dt`` [27:30] (``texture.bump.face_tangents``).
+    ``dP/ds`` [24:27] and ``dP/dt`` [27:30] (``texture.bump.face_tangents``);
+    (T, 18) when no material has maps (the kernel reads [18:30] only for those).
     Analytic shapes: a sphere's (s, t) is the longitude and latitude of its
     world-space normal (``Sphere.uv_at``), a plane's as ``Plane.uv_at`` along its
     world axes (``P_U``, ``P_V`` hold the unit axes of an infinite plane).
@@ -310,12 +311,14 @@ class CompiledScene:
         self.bvh = build_bvh(V, F, bvh_max_leaf)
         o = self.bvh.order.astype(np.int64)
         Fo = F[o]
-        # per triangle, its corners' normals, colours (white where a mesh has none) and
-        # texture coordinates, and its tangents along them
-        Ps, Pt = face_tangents(V, UV, Fo)
-        self.tri_corners = np.ascontiguousarray(
-            np.hstack([N[Fo].reshape(-1, 9), C[Fo].reshape(-1, 9), UV[Fo].reshape(-1, 6), Ps, Pt]),
-            dtype=np.float32).reshape(-1, 30)
+        # per triangle, its corners' normals, colours (white where a mesh has none) and,
+        # when some material has maps (the kernel reads them only then), texture
+        # coordinates and the tangents along them
+        cols = [N[Fo].reshape(-1, 9), C[Fo].reshape(-1, 9)]
+        if maps:
+            cols += [UV[Fo].reshape(-1, 6), *face_tangents(V, UV, Fo)]
+        self.tri_corners = np.ascontiguousarray(np.hstack(cols), dtype=np.float32).reshape(
+            -1, 30 if maps else 18)
         self.tri_mat = np.ascontiguousarray(TM[o], dtype=np.int32).reshape(-1, 2)
         # shadow transmittance of each triangle (front material; 0 = opaque)
         trans = self.rt_materials[:, R_TRANS:R_TRANS + 3]

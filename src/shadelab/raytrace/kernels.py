@@ -20,8 +20,6 @@ import numpy as np
 
 from ..jit import borrowed, inlined_copy, keep_alive, kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3, shade_point
-from ..texture.image import TP
-from ..texture.kernels import sample as _sample
 from ..lighting.packing import (
     ATM_COLOR,
     ATM_MODE,
@@ -35,6 +33,8 @@ from ..lighting.packing import (
     OVERFLOW,
     POS,
 )
+from ..texture.image import TP
+from ..texture.kernels import sample as _sample
 from .bvh import STACK, any_hit, closest_hit
 from .compile import (
     A_C,
@@ -84,7 +84,6 @@ from .compile import (
     T_SPHERE,
 )
 from .optics import fresnel_dielectric, reflect, refract, schlick
-
 
 # The illumination model itself, compiled into the tracing kernel (Numba
 # inlines it there, so the per-hit call passes no arrays): the same function,
