@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["Texture", "FORMATS", "WRAPS", "FILTERS", "ENVS", "MIPMAP_FILTERS", "expand",
-           "quantize8", "halve", "pack", "TP", "TP_WIDTH", "NO_TEXTURE"]
+           "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH", "NO_TEXTURE"]
 
 # base formats (GL 2.1 table 3.15), wrap modes, filters and environment modes, by code
 FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA")
@@ -103,7 +103,8 @@ class Texture:
     min_lod, max_lod, lod_bias : level-of-detail clamps and bias (levels);
     base_level, max_level : the levels a mipmap filter may use; generate_mipmap :
     rebuild the levels below the base level whenever it changes (GL_GENERATE_MIPMAP);
-    wrap_r, priority : kept for queries (no 3D textures, no residency).
+    wrap_r, priority : kept for queries (no 3D textures, no residency); source : the
+    image file it was read from as given (a scene file names it), or "".
     """
 
     levels: list = field(default_factory=list)
@@ -124,6 +125,7 @@ class Texture:
     wrap_r: str = "REPEAT"
     priority: float = 1.0
     level_formats: list = field(default_factory=list)
+    source: str = ""
 
     @classmethod
     def from_array(cls, data, format: str | None = None, *, quantize: bool | None = None,
@@ -152,7 +154,8 @@ class Texture:
         if "min_filter" not in sampler and not mipmaps:
             sampler["min_filter"] = "LINEAR"      # a lone image is complete as a scene map
         for k, v in sampler.items():
-            if not hasattr(tex, k) or k in ("levels", "format", "eight_bit", "level_formats"):
+            if not hasattr(tex, k) or k in ("levels", "format", "eight_bit", "level_formats",
+                                            "source"):
                 raise TypeError(f"Texture: unknown sampler field {k!r}")
             setattr(tex, k, v)
         if mipmaps:
@@ -293,3 +296,30 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
 
 NO_TEXTURE = (np.zeros((1, 4), np.float32), np.zeros((1, 3), np.int64))
 """The texels and levels passed when nothing is textured (one signature for all)."""
+
+
+def pack_many(textures, env: str = "MODULATE"):
+    """Several textures as one set of kernel arrays: (texels (N, 4) float32, levels
+    (L, 3) int64, params (K, TP_WIDTH) float64), texture k sampled as
+    ``sample(texels, levels, params[k], ...)``: its texels and level rows are
+    appended to those before it, and its base and last level indices shifted to
+    its rows (the sampler reads levels relative to them). No textures: one row of
+    "no texture" (one signature for all)."""
+    if not textures:
+        return NO_TEXTURE[0], NO_TEXTURE[1], np.zeros((1, TP_WIDTH))
+    all_t, all_l, params = [], [], []
+    n_texels = n_levels = 0
+    for tex in textures:
+        texels, levels, p = pack(tex, env)
+        levels = levels.copy()
+        levels[:, 0] += n_texels
+        p = p.copy()
+        p[TP["BASE"]] += n_levels
+        p[TP["LAST"]] += n_levels
+        all_t.append(texels)
+        all_l.append(levels)
+        params.append(p)
+        n_texels += len(texels)
+        n_levels += len(levels)
+    return (np.ascontiguousarray(np.vstack(all_t), np.float32),
+            np.ascontiguousarray(np.vstack(all_l), np.int64), np.ascontiguousarray(params))
