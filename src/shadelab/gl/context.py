@@ -55,9 +55,10 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
                         GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_Q,
                         GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_VERTEX_ARRAY,
                         GL_VERTEX_PROGRAM_ARB)
+from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
-from .geometry import decompose
+from .geometry import LINE_MODES, decompose, decompose_lines
 from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
 
 f32 = np.float32
@@ -74,18 +75,19 @@ MAX_LIST_NESTING = 64
 MAX_VIEWPORT_DIMS = 16384
 MAX_SPOT_EXPONENT = 128.0
 MAX_SHININESS = 128.0
+MAX_POINT_SIZE = 255.0          # GL_POINT_SIZE_RANGE and GL_LINE_WIDTH_RANGE are (1, these),
+MAX_LINE_WIDTH = 255.0          # as llvmpipe answers
 
 # capabilities glEnable accepts; the ones that change drawing are implemented,
 # the rest either change nothing shadelab draws (points, lines, dithering) or
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
-              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D) + _LIGHTS
+              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_POINT_SMOOTH: False,
                   GL_LINE_SMOOTH: False,
-                  GL_LINE_STIPPLE: False,
                   GL_MULTISAMPLE: True,      # no multisample buffer: no effect
                   GL_AUTO_NORMAL: False,     # evaluators are not supported
                   GL_PROGRAM_POINT_SIZE: False}
@@ -190,12 +192,15 @@ class Prim:
     """
 
     __slots__ = ("V", "N", "C", "n_inherit", "c_inherit", "last_n", "last_c", "faces", "prov",
-                 "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t")
+                 "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t", "restart")
 
     def __init__(self, V, N, C, faces, prov, n_inherit=0, c_inherit=0, last_n=None, last_c=None,
                  mat_events=(), quads02=None, live=False, CV=None, T=None, t_inherit=None,
-                 last_t=None):
+                 last_t=None, restart=None):
         self.V, self.N, self.C = V, N, C
+        # faces (m, 3) triangles, (m, 2) line segments or (m, 1) points; restart (m,) bool:
+        # the line stipple counter restarts at the segment (None: at every one)
+        self.restart = restart
         self.T = np.zeros((len(V), 4), f32) if T is None else T
         self.t_inherit = (len(V) if T is None else 0) if t_inherit is None else t_inherit
         self.last_t = last_t
@@ -245,12 +250,16 @@ class _Builder:
 
     def prim(self, last_n, last_c, live, last_t=None):
         V = np.array(self.v, f32).reshape(-1, 4)
-        faces, prov = decompose(self.mode, len(V))
+        restart = None
+        if self.mode in LINE_MODES:
+            faces, prov, restart = decompose_lines(self.mode, len(V))
+        else:
+            faces, prov = decompose(self.mode, len(V))
         q02 = decompose(self.mode, len(V), True)[0] if self.mode == GL_QUADS and live else None
         return Prim(V, np.array(self.n, f32).reshape(-1, 3), np.array(self.c, f32).reshape(-1, 4),
                     faces, prov, self.n_inherit, self.c_inherit, last_n, last_c,
                     self.mat_events, q02, live, np.full(len(V), self.c_inside),
-                    np.array(self.t, f32).reshape(-1, 4), self.t_inherit, last_t)
+                    np.array(self.t, f32).reshape(-1, 4), self.t_inherit, last_t, restart)
 
 
 class _Array:
@@ -276,7 +285,8 @@ class DisplayList:
         out = []
         for op in self.ops:
             if (op[0] == "prim" and out and out[-1][0] == "prim" and not op[1].mat_events
-                    and not out[-1][1].mat_events):
+                    and not out[-1][1].mat_events
+                    and op[1].faces.shape[1] == out[-1][1].faces.shape[1]):
                 out[-1] = ("prim", _merge(out[-1][1], op[1]))
             else:
                 out.append(op)
@@ -313,9 +323,17 @@ def _merge(a: Prim, b: Prim) -> Prim:
     if (a.n_inherit < n0 and b.n_inherit and a.last_n is None) or \
             (a.c_inherit < n0 and b.c_inherit and a.last_c is None):
         raise AssertionError("inconsistent inherit state")   # cannot happen: see _Builder
+    restart = None
+    if a.restart is not None or b.restart is not None:
+        restart = np.concatenate([_restarts(a), _restarts(b)])
     return Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
                 np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
-                CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t)
+                CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t,
+                restart=restart)
+
+
+def _restarts(p: Prim):
+    return np.ones(len(p.faces), bool) if p.restart is None else p.restart
 
 
 # --------------------------------------------------------------------------------------
@@ -403,6 +421,7 @@ class Context:
         self.current_color = np.array([1, 1, 1, 1], f32)
         self.current_normal = np.array([0, 0, 1], f32)
         self.current_texcoord = np.array([0, 0, 0, 1], f32)
+        self.current_edge_flag = True
         self.textures = {}                                # name -> shadelab.texture.Texture
         self.default_textures = {GL_TEXTURE_1D: Texture(dims=1), GL_TEXTURE_2D: Texture()}
         self.texture_binding = {GL_TEXTURE_1D: 0, GL_TEXTURE_2D: 0}
@@ -788,7 +807,7 @@ class Context:
                     self._material_changed()
 
     # -- submission -----------------------------------------------------------------------
-    def _submit(self, V, N, C, faces, prov, S, CV, T=None):
+    def _submit(self, V, N, C, faces, prov, S, CV, T=None, restart=None):
         """Queue triangles: object-space V (n, 4), N (n, 3), colours C (n, 4), material
         snapshot ids S (n,), local faces/prov, texture coordinates T (n, 4). Positions and
         normals go to eye space now, texture coordinates through the texture matrix (only
@@ -796,6 +815,8 @@ class Context:
         n = len(V)
         if n == 0 or len(faces) == 0:
             return
+        if self.pending and self.pending[0][5].shape[1] != faces.shape[1]:
+            self._flush()               # triangles, lines and points are drawn in order
         nm, rescale = self._normal_matrix()
         P = np.empty((n, 3), f32)
         Ne = np.empty((n, 3), f32)
@@ -812,8 +833,10 @@ class Context:
             Tt = np.asarray(T, f32)
             if not np.array_equal(m, mx.IDENTITY):
                 Tt = (Tt.astype(np.float64) @ m.astype(np.float64).T).astype(f32)
+        if restart is None:
+            restart = np.ones(len(faces), bool)
         self.pending.append((P, Ne, clip, C, np.asarray(S, np.int32),
-                             faces + base, prov + base, np.asarray(CV, bool), Tt))
+                             faces + base, prov + base, np.asarray(CV, bool), Tt, restart))
         self.pending_n += n
 
     def run_prim(self, p: Prim):
@@ -844,7 +867,7 @@ class Context:
         elif p.t_inherit:
             T = T.copy()
             T[:p.t_inherit] = self.current_texcoord
-        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T)
+        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T, p.restart)
         if p.live:
             return
         if p.last_t is not None:
@@ -944,6 +967,7 @@ class Context:
         chunks, self.pending = self.pending, []
         self.pending_n = 0
         Ts = [c[8] for c in chunks]
+        restart = np.concatenate([c[9] for c in chunks])
         chunks = [c[:8] for c in chunks]
         if len(chunks) == 1:
             P, N, K, C, S, F, R, CV = chunks[0]
@@ -957,7 +981,23 @@ class Context:
         st = self._build_draw_state()
         self.snapshots = []
         self.snapshot_id = -1
-        draw(self, Geometry(P, N, K, C, S, F, R, CV, T), st)
+        geo = Geometry(P, N, K, C, S, F, R, CV, T)
+        if F.shape[1] != 3:
+            self._draw_points_lines(geo, st, restart)
+            return
+        draw(self, geo, st)
+
+    def _draw_points_lines(self, geo, st, restart):
+        """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""
+        rs = self.rs
+        if geo.faces.shape[1] == 1:
+            lines.draw(self, geo, st, lines.POINTS, rs.point_size)
+            return
+        stipple = rs.line_stipple if self.enabled[GL_LINE_STIPPLE] else None
+        counters = None
+        if stipple is not None:
+            counters = lines.stipple_counters(geo, st, restart, self.width, self.height)
+        lines.draw(self, geo, st, lines.LINES, rs.line_width, stipple, counters)
 
 
 def _light_row(L: Light):

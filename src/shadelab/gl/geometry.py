@@ -17,13 +17,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .constants import (GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
                         GL_TRIANGLES)
 
-__all__ = ["decompose", "TRIANGLE_MODES"]
+__all__ = ["decompose", "decompose_lines", "TRIANGLE_MODES", "LINE_MODES", "ALL_MODES"]
 
 TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                   GL_POLYGON)
+LINE_MODES = (GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP)
+ALL_MODES = LINE_MODES + TRIANGLE_MODES
 _EMPTY = (np.zeros((0, 3), np.int64), np.zeros(0, np.int64))
 
 
@@ -33,6 +35,8 @@ def decompose(mode: int, n: int, quads_02: bool = False):
     Returns ``faces`` (m, 3) int64 and ``prov`` (m,) int64. Incomplete
     trailing vertices are ignored, as OpenGL ignores them.
     """
+    if mode in LINE_MODES:
+        return decompose_lines(mode, n)[:2]
     if mode == GL_TRIANGLES:
         k = n // 3
         f = np.arange(3 * k, dtype=np.int64).reshape(k, 3)
@@ -70,3 +74,31 @@ def decompose(mode: int, n: int, quads_02: bool = False):
         f = np.stack([np.stack([b + 2, b, b + 3], -1), np.stack([b, b + 1, b + 3], -1)], 1)
         return f.reshape(-1, 3), np.repeat(b + 3, 2)
     raise ValueError(f"not a triangle primitive: {mode:#x}")
+
+
+def decompose_lines(mode: int, n: int):
+    """Points or line segments of a primitive of ``n`` vertices numbered 0..n-1.
+
+    Returns ``faces`` ((m, 1) for GL_POINTS, (m, 2) for lines) int64, ``prov`` (m,) int64
+    (a segment's provoking vertex is its last, OpenGL 2.1 table 2.2) and ``restart``
+    (m,) bool: the line stipple counter restarts at this segment (each independent
+    segment, the first of a strip or loop). A loop closes with (n-1, 0).
+    """
+    if mode == GL_POINTS:
+        i = np.arange(n, dtype=np.int64)
+        return i[:, None].copy(), i, np.ones(n, bool)
+    if mode == GL_LINES:
+        k = n // 2
+        f = np.arange(2 * k, dtype=np.int64).reshape(k, 2)
+        return f, f[:, 1].copy(), np.ones(k, bool)
+    if mode in (GL_LINE_STRIP, GL_LINE_LOOP):
+        if n < 2:
+            return np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros(0, bool)
+        i = np.arange(n - 1, dtype=np.int64)
+        f = np.stack([i, i + 1], -1)
+        if mode == GL_LINE_LOOP and n > 2:
+            f = np.concatenate([f, np.array([[n - 1, 0]], np.int64)])
+        r = np.zeros(len(f), bool)
+        r[0] = True
+        return f, f[:, 1].copy(), r
+    raise ValueError(f"not a point or line primitive: {mode:#x}")

@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 
-from .constants import (GL_AMBIENT_AND_DIFFUSE, GL_CCW, GL_BACK, GL_EXP, GL_FRONT_AND_BACK,
-                        GL_LESS, GL_SINGLE_COLOR, GL_SMOOTH)
+from .constants import (GL_AMBIENT_AND_DIFFUSE, GL_CCW, GL_BACK, GL_EXP, GL_FILL,
+                        GL_FRONT_AND_BACK, GL_LESS, GL_SINGLE_COLOR, GL_SMOOTH)
 
 f32 = np.float32
 MAX_LIGHTS = 8
@@ -109,7 +109,8 @@ class Raster:
 
     __slots__ = ("shade_model", "front_face", "cull_face_mode", "depth_func", "depth_mask",
                  "depth_range", "clear_color", "clear_depth", "viewport", "scissor",
-                 "color_material_face", "color_material_mode")
+                 "color_material_face", "color_material_mode", "point_size", "line_width",
+                 "line_stipple", "polygon_mode")
 
     def __init__(self, width, height):
         self.shade_model = GL_SMOOTH
@@ -124,3 +125,7 @@ class Raster:
         self.scissor = (0, 0, int(width), int(height))
         self.color_material_face = GL_FRONT_AND_BACK
         self.color_material_mode = GL_AMBIENT_AND_DIFFUSE
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.line_stipple = (1, 0xFFFF)             # (factor, pattern)
+        self.polygon_mode = [GL_FILL, GL_FILL]      # front, back

@@ -28,7 +28,7 @@ from ..constants import (
     GL_VERTEX_ARRAY,
 )
 from ..context import GLError, Prim
-from ..geometry import TRIANGLE_MODES, decompose
+from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines
 from .calls import current, gl
 from .values import DTYPES
 
@@ -194,23 +194,24 @@ def _array_prim(ctx, mode, first, count, indices=None):
         T[:, 3] = 1.0
         T[:, :ta.size] = _fetch(ctx, ta, first, n).astype(f32)
     q02 = None
+    restart = None
+    m = n if indices is None else len(indices)
+    if mode in LINE_MODES:
+        faces, prov, restart = decompose_lines(mode, m)
+    else:
+        faces, prov = decompose(mode, m)
     if indices is None:
-        faces, prov = decompose(mode, n)
         if mode == GL_QUADS and ctx.compiling is None:
             q02 = decompose(mode, n, True)[0]
     else:
-        lf, lp = decompose(mode, len(indices))
-        faces, prov = indices[lf], indices[lp]
+        faces, prov = indices[faces], indices[prov]
     return Prim(V, N, C, faces.astype(np.int64), prov.astype(np.int64), n_inh, c_inh,
-                quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T)
+                quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T, restart=restart)
 
 
 def _check_mode(mode, call):
     mode = int(mode)
-    if mode not in TRIANGLE_MODES:
-        if 0 <= mode <= 3:
-            raise NotImplementedError(f"{call}: points and lines are outside shadelab.gl's "
-                                      "scope")
+    if mode not in ALL_MODES:
         raise GLError(GL_INVALID_ENUM)
     return mode
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..constants import GL_INVALID_ENUM, GL_INVALID_OPERATION
-from ..geometry import TRIANGLE_MODES
+from ..geometry import ALL_MODES
 from .calls import current
 
 __all__ = ["glBegin", "glEnd"]      # and the glVertex/glNormal/glColor/glTexCoord variants below
@@ -15,18 +15,14 @@ f32 = np.float32
 
 
 def glBegin(mode):
-    """Start a primitive: GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
-    GL_QUAD_STRIP or GL_POLYGON (points and lines are outside shadelab's scope)."""
+    """Start a primitive: GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+    GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP or GL_POLYGON."""
     ctx = current()
     if ctx.builder is not None:
         ctx.set_error(GL_INVALID_OPERATION)
         return
     mode = int(mode)
-    if mode not in TRIANGLE_MODES:
-        if 0 <= mode <= 3:
-            raise NotImplementedError("glBegin: points and lines (GL_POINTS, GL_LINES, "
-                                      "GL_LINE_LOOP, GL_LINE_STRIP) are outside shadelab.gl's "
-                                      "scope")
+    if mode not in ALL_MODES:
         ctx.set_error(GL_INVALID_ENUM)
         return
     ctx.begin(mode)

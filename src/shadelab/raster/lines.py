@@ -1,0 +1,544 @@
+"""Points and lines: clipping, the window transform and rasterization as Mesa's llvmpipe does it.
+
+:func:`draw` is the point-and-line twin of ``pipeline.draw``: the same
+:class:`~shadelab.raster.pipeline.Geometry` and
+:class:`~shadelab.raster.pipeline.DrawState`, with ``faces`` holding one
+vertex per point or two per line segment. The stages:
+
+1. **vertex colours**: each vertex a primitive uses is lit once by the one
+   illumination model (``pipeline._light``, front material: points and lines
+   have no back side), or takes its colour when lighting is off;
+2. **clipping**: a point is kept whole when its vertex lies inside the clip
+   volume and dropped otherwise; a segment is cut at the near and far planes
+   and at a wide guard band on the side planes, its colours, alpha and fog
+   coordinate interpolated linearly in clip space at the new ends (OpenGL 2.1
+   section 2.12); pixels outside the viewport and scissor box are never drawn;
+3. **rasterization** (:func:`raster_prims`, one serial kernel, primitives in
+   order) as llvmpipe's ``lp_setup_line`` and ``lp_setup_point`` do:
+
+   - a line becomes a parallelogram: for an x-major line (|dx| >= |dy|) the
+     ends are moved along the line by up to half a pixel where GL's
+     *diamond-exit* rule says the end pixel is (or is not) drawn, and the
+     quad extends ``width / 2`` above and below the line (left and right for
+     a y-major line); corners are snapped to 1/256 pixel and the quad is
+     filled with the triangles' top-left rule at pixel centres;
+   - a point of size ``s`` (rounded to an integer, at least 1) covers the
+     pixels whose centres lie in ``(x - s/2, x + s/2] x (y - s/2, y + s/2]``;
+   - attributes along a line are llvmpipe's float32 line planes:
+     ``da/dx = (a1 - a2) dx / (dx^2 + dy^2)`` (likewise for y), anchored at
+     the first end, perspective-correct through 1/w; a point's are its
+     vertex's; flat shading takes the provoking vertex (the last of each
+     segment);
+   - line stipple: fragment ``k`` along the major axis from the start of a
+     segment has stipple counter ``c = c0 + k``, drawn when bit
+     ``(c / factor) mod 16`` of the pattern is set; the counter runs on along a
+     strip or loop and restarts at each independent segment;
+4. **fragments**: the depth test (any ``depth_func``), depth write and
+   :func:`shadelab.raster.fragment.fragment` (colour sum, fog) for every
+   fragment, in one inline function (:func:`_put`), into the colour buffer.
+
+Smoothing (GL_POINT_SMOOTH, GL_LINE_SMOOTH) is not modelled: points and lines
+are drawn aliased.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..jit import kernel
+from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
+from .fragment import fragment
+from .kernels import _depth_pass
+
+__all__ = ["POINTS", "LINES", "draw", "point_pixels", "line_pixels", "clip_lines", "stipple_counters",
+           "clip_points", "GUARD_BAND", "N_LATTR"]
+
+POINTS, LINES = 1, 2
+GUARD_BAND = 8.0
+"""Side planes clip at |x|, |y| <= GUARD_BAND * w; the viewport bounds the pixels."""
+
+# per-vertex attributes the kernel interpolates
+L_R, L_G, L_B, L_A, L_SR, L_SG, L_SB, L_FZ, L_EX, L_EY = range(10)
+N_LATTR = 10
+
+f32 = np.float32
+
+
+# -- the readable reference: which pixels a point or a line covers -----------------------------
+
+def point_pixels(x, y, size):
+    """Pixels (ix, iy) covered by a non-smooth point at window (x, y) of ``size`` pixels,
+    as llvmpipe draws it: size rounded half down to an integer (at least 1), pixel centres
+    in ``(x - s/2, x + s/2]`` and ``(y - s/2, y + s/2]``, on the 1/256 pixel grid."""
+    s = _point_size(size)
+    fw = s * 256
+    X0 = int(np.rint(f32(x) * f32(256))) - fw // 2
+    Y0 = int(np.rint(f32(y) * f32(256))) - fw // 2
+    xs = [p for p in range(X0 // 256 - 1, (X0 + fw) // 256 + 2) if X0 < p * 256 + 128 <= X0 + fw]
+    ys = [p for p in range(Y0 // 256 - 1, (Y0 + fw) // 256 + 2) if Y0 < p * 256 + 128 <= Y0 + fw]
+    return [(px, py) for py in ys for px in xs]
+
+
+def _point_size(size):
+    return max(1, int(math.ceil(float(size) - 0.5)))
+
+
+def line_pixels(x1, y1, x2, y2, width=1.0):
+    """Pixels (ix, iy) covered by a non-smooth line from window (x1, y1) to (x2, y2):
+    the readable twin of the kernel's :func:`_line_quad` and edge test."""
+    q = _line_quad(f32(x1), f32(y1), f32(x2), f32(y2), f32(_line_width(width)))
+    if not q[8]:
+        return []
+    X, Y = q[0:4], q[4:8]
+    out = []
+    for py in range(min(Y) // 256 - 1, max(Y) // 256 + 2):
+        for px in range(min(X) // 256 - 1, max(X) // 256 + 2):
+            if _inside(X[0], Y[0], X[1], Y[1], X[2], Y[2], X[3], Y[3], px * 256, py * 256):
+                out.append((px, py))
+    return out
+
+
+def _line_width(width):
+    return max(1.0, float(width))
+
+
+# -- kernels ----------------------------------------------------------------------------------
+
+@kernel(inline=True)
+def _sgn(v):
+    """llvmpipe's sign test: v >= 0 (so that -0.0 counts as positive)."""
+    return v >= 0.0
+
+
+@kernel(inline=True)
+def _snap(v):
+    """Window coordinate (float32, pixel offset removed) -> 1/256 pixel fixed point."""
+    return np.int64(np.rint(v * np.float32(256.0)))
+
+
+@kernel(inline=True)
+def _line_quad(x1, y1, x2, y2, width):
+    """llvmpipe's line set-up: the quad corners (X0..X3, Y0..Y3, fixed point, pixel offset
+    removed), whether anything is drawn, and the ends (x1, y1, x2, y2) after it orders them.
+    All arithmetic float32, as llvmpipe's."""
+    half = np.float32(0.5)
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    hw = max(width, one) * half
+    dx = x1 - x2
+    dy = y1 - y2
+    xo = yo = xoe = yoe = zero
+    if dx * dx + dy * dy == zero:
+        return (0, 0, 0, 0, 0, 0, 0, 0, False, x1, y1, x2, y2)
+    x1d = x1 - np.float32(math.floor(x1)) - half
+    y1d = y1 - np.float32(math.floor(y1)) - half
+    x2d = x2 - np.float32(math.floor(x2)) - half
+    y2d = y2 - np.float32(math.floor(y2)) - half
+    if abs(dx) >= abs(dy):
+        dydx = dy / dx
+        if y2d == -half and dy < zero:
+            y2d = half
+        # diamond-exit rule at the start
+        if abs(x1d) + abs(y1d) < half:
+            ds = True
+        elif _sgn(x1d) == _sgn(-dx):
+            ds = False
+        elif _sgn(-y1d) != _sgn(dy):
+            ds = True
+        else:
+            yi = (y1 - np.float32(math.floor(y1))) + x1d * dydx
+            ds = yi < one and yi > zero
+        # ... and at the end
+        if abs(x2d) + abs(y2d) < half:
+            de = False
+        elif _sgn(x2d) != _sgn(-dx):
+            de = False
+        elif _sgn(-y2d) == _sgn(dy):
+            de = True
+        else:
+            yi = (y2 - np.float32(math.floor(y2))) + x2d * dydx
+            de = yi < one and yi > zero
+        wds = _sgn(-x1d) != _sgn(dx)
+        wde = _sgn(x2d) == _sgn(-dx) or x2d == zero
+        if dx < zero:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+            if wds != ds:
+                xoe = -x1d - half
+                yoe = xoe * dydx
+            if wde != de:
+                xo = -x2d - half
+                yo = xo * dydx
+        else:
+            if wds != ds:
+                xo = -x1d + half
+                yo = xo * dydx
+            if wde != de:
+                xoe = -x2d + half
+                yoe = xoe * dydx
+        ax = x1 + xo - half
+        bx = x2 + xoe - half
+        return (_snap(ax), _snap(ax), _snap(bx), _snap(bx),
+                _snap(y1 + yo - hw - half), _snap(y1 + yo + hw - half),
+                _snap(y2 + yoe + hw - half), _snap(y2 + yoe - hw - half), True, x1, y1, x2, y2)
+    dxdy = dx / dy
+    if x2d == -half and dx < zero:
+        x2d = half
+    if abs(x1d) + abs(y1d) < half:
+        ds = True
+    elif _sgn(y1d) == _sgn(-dy):
+        ds = False
+    elif _sgn(-x1d) != _sgn(dx):
+        ds = True
+    else:
+        xi = (x1 - np.float32(math.floor(x1))) + y1d * dxdy
+        ds = xi < one and xi > zero
+    if abs(x2d) + abs(y2d) < half:
+        de = False
+    elif _sgn(y2d) != _sgn(-dy):
+        de = False
+    elif _sgn(-x2d) == _sgn(dx):
+        de = True
+    else:
+        xi = (x2 - np.float32(math.floor(x2))) + y2d * dxdy
+        de = xi < one and xi > zero
+    wds = _sgn(-y1d) != _sgn(dy)
+    wde = _sgn(y2d) == _sgn(-dy) or y2d == zero
+    if dy > zero:
+        x1, y1, x2, y2 = x2, y2, x1, y1
+        if wds != ds:
+            yoe = -y1d + half
+            xoe = yoe * dxdy
+        if wde != de:
+            yo = -y2d + half
+            xo = yo * dxdy
+    else:
+        if wds != ds:
+            yo = -y1d - half
+            xo = yo * dxdy
+        if wde != de:
+            yoe = -y2d - half
+            xoe = yoe * dxdy
+    ay = y1 + yo - half
+    by = y2 + yoe - half
+    return (_snap(x1 + xo - hw - half), _snap(x1 + xo + hw - half),
+            _snap(x2 + xoe + hw - half), _snap(x2 + xoe - hw - half),
+            _snap(ay), _snap(ay), _snap(by), _snap(by), True, x1, y1, x2, y2)
+
+
+@kernel(inline=True)
+def _edge_in(xa, ya, xb, yb, px, py, ccw):
+    """Whether (px, py) is on the inner side of edge a->b (fixed point), ties by the
+    top-left rule."""
+    if not ccw:
+        xa, ya, xb, yb = xb, yb, xa, ya
+    ex = xb - xa
+    ey = yb - ya
+    e = ex * (py - ya) - ey * (px - xa)
+    if e > 0:
+        return True
+    if e < 0:
+        return False
+    return ey < 0 or (ey == 0 and ex > 0)
+
+
+@kernel(inline=True)
+def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
+    """Whether the pixel at fixed-point (px, py) is inside the quad (any winding)."""
+    area = (X0 * Y1 - X1 * Y0) + (X1 * Y2 - X2 * Y1) + (X2 * Y3 - X3 * Y2) + (X3 * Y0 - X0 * Y3)
+    ccw = area > 0
+    return (_edge_in(X0, Y0, X1, Y1, px, py, ccw) and _edge_in(X1, Y1, X2, Y2, px, py, ccw)
+            and _edge_in(X2, Y2, X3, Y3, px, py, ccw) and _edge_in(X3, Y3, X0, Y0, px, py, ccw))
+
+
+@kernel(inline=True)
+def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, depth_test, depth_func,
+         depth_write, depth, out, alpha, has_alpha):
+    """One fragment at pixel (x, y) with window depth ``z``: the per-fragment operations
+    in OpenGL's order (``fragment.fragment``: colour sum, fog; then the depth test and
+    the writes). The one place a point or line fragment reaches the framebuffer."""
+    if z < 0.0 or z > 1.0:
+        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+    if depth_test and not _depth_pass(depth_func, z, depth[y, x]):
+        return
+    r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, False, 0.0, 0.0, 0.0,
+                          0.0, atm)
+    if depth_write:
+        depth[y, x] = z
+    out[y, x, 0] = r
+    out[y, x, 1] = g
+    out[y, x, 2] = b
+    if has_alpha:
+        alpha[y, x] = a
+
+
+@kernel
+def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
+                 stipple, box, depth_test, depth_func, depth_write, overflow, atm, depth, out,
+                 alpha):
+    """Rasterize points or lines in submission order and write their fragments.
+
+    kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
+    aprov : (m, N_LATTR) float32 the provoking vertex's attributes (flat shading);
+    cbase : (m,) int64 stipple counter at each segment's start; xw, yw, zw, oow : (n,) float32 window x, y, depth
+    and 1/w; A : (n, N_LATTR) float32 attributes (see ``L_*``); flat, uniform : take
+    ``aprov`` (flat shading, or one uniform colour for the draw);
+    size : point size or line width (pixels); stipple : (enabled, factor, pattern) int64;
+    box : (x0, y0, x1, y1) int64 pixels that may be drawn (viewport, scissor, buffer);
+    depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32: written.
+    """
+    has_alpha = alpha.shape[0] != 0
+    use_fog = atm[ATM_MODE] != 0.0
+    radial = atm[ATM_RADIAL] != 0.0
+    bx0, by0, bx1, by1 = box[0], box[1], box[2], box[3]
+    half = np.float32(0.5)
+    one = np.float32(1.0)
+    av = np.empty(N_LATTR, np.float32)
+    dadx = np.empty(N_LATTR + 2, np.float32)
+    dady = np.empty(N_LATTR + 2, np.float32)
+    a0 = np.empty(N_LATTR + 2, np.float32)
+    for p in range(prims.shape[0]):
+        i = prims[p, 0]
+        if kind == POINTS:
+            s = max(1, int(math.ceil(size - 0.5)))
+            fw = np.int64(s) * 256
+            X0 = _snap(xw[i]) - fw // 2
+            Y0 = _snap(yw[i]) - fw // 2
+            # pixel centres p*256 + 128 in (X0, X0 + fw]
+            px0 = max(bx0, (X0 - 128) // 256 + 1)
+            px1 = min(bx1, (X0 + fw - 128) // 256 + 1)
+            py0 = max(by0, (Y0 - 128) // 256 + 1)
+            py1 = min(by1, (Y0 + fw - 128) // 256 + 1)
+            for k in range(N_LATTR):
+                av[k] = aprov[p, k] if flat or uniform else A[i, k]
+            fz = np.float64(av[L_FZ])
+            fr = 0.0
+            if radial:
+                fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2 + fz * fz)
+            for py in range(py0, py1):
+                for px in range(px0, px1):
+                    _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A], av[L_SR],
+                         av[L_SG], av[L_SB], fz, fr, overflow, atm, depth_test, depth_func,
+                         depth_write, depth, out, alpha, has_alpha)
+            continue
+        j = prims[p, 1]
+        q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
+        if not q[8]:
+            continue
+        X0, X1, X2, X3, Y0, Y1, Y2, Y3 = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
+        swapped = q[9] != xw[i] or q[10] != yw[i]
+        v1, v2 = (j, i) if swapped else (i, j)
+        # llvmpipe's line planes: the gradient along the line, anchored at v1
+        ldx = xw[v1] - xw[v2]
+        ldy = yw[v1] - yw[v2]
+        ooa = one / (ldx * ldx + ldy * ldy)
+        cx, cy = xw[v1] - half, yw[v1] - half
+        for k in range(N_LATTR + 2):
+            if k < N_LATTR:
+                a1, a2 = A[v1, k] * oow[v1], A[v2, k] * oow[v2]
+            elif k == N_LATTR:
+                a1, a2 = oow[v1], oow[v2]
+            else:
+                a1, a2 = zw[v1], zw[v2]
+            da = a1 - a2
+            gx = da * ldx * ooa
+            gy = da * ldy * ooa
+            dadx[k], dady[k] = gx, gy
+            a0[k] = a1 - (gx * cx + gy * cy)
+        const = flat or uniform
+        # stipple: counter from the segment's first submitted vertex, along the major axis
+        xmajor = abs(xw[i] - xw[j]) >= abs(yw[i] - yw[j])
+        sx, sy = xw[i], yw[i]
+        px0 = max(bx0, min(X0, X1, X2, X3) // 256)
+        px1 = min(bx1, max(X0, X1, X2, X3) // 256 + 1)
+        py0 = max(by0, min(Y0, Y1, Y2, Y3) // 256)
+        py1 = min(by1, max(Y0, Y1, Y2, Y3) // 256 + 1)
+        for py in range(py0, py1):
+            yf = np.float32(py)
+            for px in range(px0, px1):
+                if not _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, np.int64(px) * 256,
+                               np.int64(py) * 256):
+                    continue
+                if stipple[0] != 0:
+                    d = abs(np.float32(px) + half - sx) if xmajor else \
+                        abs(np.float32(py) + half - sy)
+                    c = cbase[p] + int(math.floor(d))
+                    if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
+                        continue
+                xf = np.float32(px)
+                w = one / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
+                z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
+                for k in range(N_LATTR):
+                    if const and k < L_FZ:
+                        av[k] = aprov[p, k]
+                    else:
+                        av[k] = (dadx[k] * xf + dady[k] * yf + a0[k]) * w
+                fz = 0.0
+                fr = 0.0
+                if use_fog:
+                    fz = np.float64(av[L_FZ])
+                    if radial:
+                        fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2
+                                       + fz * fz)
+                _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A], av[L_SR], av[L_SG],
+                     av[L_SB], fz, fr, overflow, atm, depth_test, depth_func, depth_write,
+                     depth, out, alpha, has_alpha)
+
+
+# -- clipping ---------------------------------------------------------------------------------
+
+def clip_points(clip, idx):
+    """The points (indices ``idx`` (m,) into ``clip`` (n, 4)) whose vertex lies inside the
+    clip volume -x, y, z <= w... (a point is kept or dropped whole): a bool mask (m,)."""
+    c = clip[idx]
+    w = c[:, 3:4]
+    return np.all((c[:, :3] <= w) & (c[:, :3] >= -w), axis=1) & (c[:, 3] > 0)
+
+
+def clip_lines(clip, segs, guard=GUARD_BAND):
+    """Liang-Barsky clipping of segments ``segs`` (m, 2) int64 into ``clip`` (n, 4) float64
+    against the near and far planes (-w <= z <= w) and the side planes at the guard band
+    (|x|, |y| <= guard w). Returns (keep (m,) bool, t0, t1 (m,) float64): the part of each
+    kept segment from ``v0 + t0 (v1 - v0)`` to ``v0 + t1 (v1 - v0)``."""
+    a = clip[segs[:, 0]]
+    b = clip[segs[:, 1]]
+    t0 = np.zeros(len(segs))
+    t1 = np.ones(len(segs))
+    keep = np.ones(len(segs), bool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k, s, g in ((2, 1, 1.0), (2, -1, 1.0), (0, 1, guard), (0, -1, guard), (1, 1, guard),
+                        (1, -1, guard)):
+            # inside when g w - s c >= 0
+            da = g * a[:, 3] - s * a[:, k]
+            db = g * b[:, 3] - s * b[:, k]
+            out_a, out_b = da < 0, db < 0
+            keep &= ~(out_a & out_b)
+            t = da / (da - db)
+            t0 = np.where(out_a & ~out_b, np.maximum(t0, t), t0)
+            t1 = np.where(out_b & ~out_a, np.minimum(t1, t), t1)
+    keep &= t0 <= t1
+    return keep, t0, t1
+
+
+# -- the draw ---------------------------------------------------------------------------------
+
+def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None):
+    """Draw points (``kind`` POINTS, ``geo.faces`` (m, 1)) or line segments (LINES,
+    ``geo.faces`` (m, 2), ``geo.prov`` (m,) the provoking vertex of each) into ``fb``.
+
+    ``size``: point size or line width in pixels; ``stipple``: None or (factor, pattern)
+    (factor 1..256, a 16-bit pattern); ``counters`` (m,) int64: the stipple counter at
+    each segment's first vertex (default 0: every segment restarts). Returns the number
+    of primitives rasterized after clipping.
+    """
+    from . import pipeline as _p
+    H, W = fb.vis.height, fb.vis.width
+    faces = np.asarray(geo.faces, np.int64).reshape(len(geo.faces), -1)
+    m = len(faces)
+    if m == 0:
+        return 0
+    n = len(geo.P)
+    clip = np.ascontiguousarray(geo.clip, np.float64)
+    # stage 1: vertex attributes (front side only)
+    used = np.zeros(n, np.uint8)
+    used[faces.reshape(-1)] = 1
+    A = np.zeros((n, N_LATTR), np.float32)
+    cols = np.ascontiguousarray(geo.C[:, :3], np.float32) if len(geo.C) == n else None
+    if st.lighting:
+        vp, vs = _p._light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _p._lights(st),
+                           st.mats_f, st.model, used)
+        A[:, L_R:L_B + 1] = vp
+        if st.model[SEPARATE_SPECULAR] != 0.0:
+            A[:, L_SR:L_SB + 1] = vs
+        else:
+            A[:, L_R:L_B + 1] += vs
+    else:
+        c = np.broadcast_to(geo.C[:, :3], (n, 3))
+        if int(st.model[OVERFLOW]) == OVERFLOW_CLAMP:
+            c = np.clip(c, 0.0, 1.0)
+        A[:, L_R:L_B + 1] = c
+    A[:, L_A] = _p._alphas(geo, st)[0]
+    A[:, L_FZ] = np.abs(geo.P[:, 2])
+    A[:, L_EX:L_EY + 1] = geo.P[:, :2]
+    uniform = (not st.lighting) and not np.any(geo.CV)
+    prov = np.asarray(geo.prov, np.int64)
+    aprov = np.ascontiguousarray(A[prov])
+    cbase = np.zeros(m, np.int64) if counters is None else np.asarray(counters, np.int64)
+    # stage 2: clipping
+    if kind == POINTS:
+        keep = clip_points(clip, faces[:, 0])
+        prims = np.zeros((int(keep.sum()), 2), np.int64)
+        prims[:, 0] = faces[keep, 0]
+        prims[:, 1] = prims[:, 0]
+        Kc, Ac = clip, A
+    else:
+        keep, t0, t1 = clip_lines(clip, faces)
+        fk = faces[keep]
+        t0, t1 = t0[keep][:, None], t1[keep][:, None]
+        k = len(fk)
+        ca, cb = clip[fk[:, 0]], clip[fk[:, 1]]
+        aa, ab = A[fk[:, 0]].astype(np.float64), A[fk[:, 1]].astype(np.float64)
+        Kc = np.empty((2 * k, 4))
+        Kc[0::2] = np.where(t0 > 0, ca + t0 * (cb - ca), ca)
+        Kc[1::2] = np.where(t1 < 1, ca + t1 * (cb - ca), cb)
+        Ac = np.empty((2 * k, N_LATTR), np.float32)
+        Ac[0::2] = np.where(t0 > 0, aa + t0 * (ab - aa), aa)
+        Ac[1::2] = np.where(t1 < 1, aa + t1 * (ab - aa), ab)
+        prims = np.arange(2 * k, dtype=np.int64).reshape(k, 2)
+        # the stipple counter where a clipped segment now starts
+        cbase = cbase[keep]
+    aprov = np.ascontiguousarray(aprov[keep])
+    cbase = np.ascontiguousarray(cbase[:len(prims)], np.int64)
+    if len(prims) == 0:
+        return 0
+    # window transform, float32 as llvmpipe
+    vx, vy, vw, vh = st.viewport if st.viewport is not None else (0, 0, W, H)
+    nk = len(Kc)
+    xw = np.empty(nk, np.float32)
+    yw = np.empty(nk, np.float32)
+    oow = np.empty(nk, np.float32)
+    from .planes import window_f32
+    Kc = np.ascontiguousarray(Kc, np.float64)
+    window_f32(Kc, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
+    n_, f_ = st.depth_range
+    zn = (Kc[:, 2] / Kc[:, 3]).astype(np.float32)
+    zw = (f32((f_ - n_) * 0.5) * zn + f32((f_ + n_) * 0.5)).astype(np.float32)
+    x0, y0 = max(0, int(vx)), max(0, int(vy))
+    x1, y1 = min(W, int(vx) + int(vw)), min(H, int(vy) + int(vh))
+    if st.scissor is not None:
+        sx, sy, sw, sh = st.scissor
+        x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+    box = np.array([x0, y0, x1, y1], np.int64)
+    stip = np.zeros(3, np.int64)
+    if stipple is not None and kind == LINES:
+        stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
+    raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
+                 np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
+                 float(size), stip, box, bool(st.depth_test), int(st.depth_func),
+                 bool(st.depth_write), int(st.model[OVERFLOW]),
+                 np.ascontiguousarray(st.atm, np.float64), fb.vis.depth, fb.color, fb.alpha)
+    return len(prims)
+
+
+def stipple_counters(geo, st, restart, width, height):
+    """The line stipple counter at the first vertex of each segment (m,) int64: 0 where
+    ``restart`` (m,) is set, else the previous segment's counter plus the whole pixels it
+    steps along its major axis (``ceil(max(|dx|, |dy|))``, as Mesa's stipple stage
+    counts them)."""
+    faces = np.asarray(geo.faces, np.int64)
+    vx, vy, vw, vh = st.viewport if st.viewport is not None else (0, 0, width, height)
+    c = np.asarray(geo.clip, np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = (c[:, 0] / c[:, 3] + 1.0) * 0.5 * vw + vx
+        y = (c[:, 1] / c[:, 3] + 1.0) * 0.5 * vh + vy
+    a, b = faces[:, 0], faces[:, 1]
+    steps = np.ceil(np.nan_to_num(np.maximum(np.abs(x[b] - x[a]), np.abs(y[b] - y[a])),
+                                  posinf=0.0)).astype(np.int64)
+    out = np.zeros(len(faces), np.int64)
+    run = 0
+    for k in range(len(faces)):          # a short scan (strips are what restarts)
+        run = 0 if restart[k] else run
+        out[k] = run
+        run += int(steps[k])
+    return out
