@@ -80,6 +80,22 @@ int main(int argc, char **argv) {
         else if (!strcmp(what, "glut_torus")) glutSolidTorus(p[0], p[1], (int)p[2], (int)p[3]);
         else if (!strcmp(what, "glut_cylinder")) glutSolidCylinder(p[0], p[1], (int)p[2], (int)p[3]);
         else if (!strcmp(what, "glut_teapot")) glutSolidTeapot(p[0]);
+        else if (!strcmp(what, "glut_wire_sphere")) glutWireSphere(p[0], (int)p[1], (int)p[2]);
+        else if (!strcmp(what, "glut_wire_cube")) glutWireCube(p[0]);
+        else if (!strcmp(what, "glut_wire_cone")) glutWireCone(p[0], p[1], (int)p[2], (int)p[3]);
+        else if (!strcmp(what, "glut_wire_torus")) glutWireTorus(p[0], p[1], (int)p[2], (int)p[3]);
+        else if (!strcmp(what, "glut_wire_cylinder")) glutWireCylinder(p[0], p[1], (int)p[2], (int)p[3]);
+        else if (!strcmp(what, "glut_wire_teapot")) glutWireTeapot(p[0]);
+        else if (!strcmp(what, "glut_solid_tetrahedron")) glutSolidTetrahedron();
+        else if (!strcmp(what, "glut_wire_tetrahedron")) glutWireTetrahedron();
+        else if (!strcmp(what, "glut_solid_octahedron")) glutSolidOctahedron();
+        else if (!strcmp(what, "glut_wire_octahedron")) glutWireOctahedron();
+        else if (!strcmp(what, "glut_solid_icosahedron")) glutSolidIcosahedron();
+        else if (!strcmp(what, "glut_wire_icosahedron")) glutWireIcosahedron();
+        else if (!strcmp(what, "glut_solid_dodecahedron")) glutSolidDodecahedron();
+        else if (!strcmp(what, "glut_wire_dodecahedron")) glutWireDodecahedron();
+        else if (!strcmp(what, "glut_solid_rhombic_dodecahedron")) glutSolidRhombicDodecahedron();
+        else if (!strcmp(what, "glut_wire_rhombic_dodecahedron")) glutWireRhombicDodecahedron();
         printf("#end\n");
         cur_n[0] = 0.f; cur_n[1] = 0.f; cur_n[2] = 1.f;
     }

@@ -24,11 +24,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .constants import (GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_QUAD_STRIP,
+                        GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
                         GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH)
 
 __all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
-           "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder"]
+           "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder",
+           "glut_wire_sphere", "glut_wire_cube", "glut_wire_cone", "glut_wire_torus",
+           "glut_wire_teapot", "glut_wire_cylinder"]
 
 f32 = np.float32
 PI = 3.14159265358979323846
@@ -406,12 +409,9 @@ def _strips(verts, norms, strips):
     return [Batch(GL_TRIANGLE_STRIP, v, n, np.asarray(s, np.uint32)) for s in strips]
 
 
-def glut_sphere(radius: float, slices: int, stacks: int):
-    """``glutSolidSphere``: one triangle strip per stack, about the z axis."""
-    radius = f32(radius)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 2:
-        return []
+def _sphere_vertices(radius, slices, stacks):
+    """freeglut's sphere vertices and normals: the top pole, ``stacks - 1`` rings of
+    ``slices``, the bottom pole."""
     nvert = slices * (stacks - 1) + 2
     s1, c1 = _circle_table(-slices, False)
     s2, c2 = _circle_table(stacks, True)
@@ -426,6 +426,17 @@ def glut_sphere(radius: float, slices: int, stacks: int):
     nm[1:-1, 0], nm[1:-1, 1], nm[1:-1, 2] = x, y, z
     v[-1] = (0, 0, -radius)
     nm[-1] = (0, 0, -1)
+    return v, nm
+
+
+def glut_sphere(radius: float, slices: int, stacks: int):
+    """``glutSolidSphere``: one triangle strip per stack, about the z axis."""
+    radius = f32(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 2:
+        return []
+    v, nm = _sphere_vertices(radius, slices, stacks)
+    nvert = len(v)
     strips = []
     j = np.arange(slices)
     top = np.empty(2 * (slices + 1), np.int64)
@@ -446,12 +457,9 @@ def glut_sphere(radius: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_cone(base: float, height: float, slices: int, stacks: int):
-    """``glutSolidCone``: base disk at z = 0, apex at z = height."""
-    base, height = f32(base), f32(height)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def _cone_vertices(base, height, slices, stacks):
+    """freeglut's cone vertices: the base centre, the base ring (normal -z), then
+    ``stacks + 1`` rings with the side's normals, the last at the apex."""
     zstep = f32(height / f32(stacks))
     rstep = f32(base / f32(stacks))
     hyp = math.sqrt(float(f32(f32(height * height) + f32(base * base))))
@@ -477,6 +485,16 @@ def glut_cone(base: float, height: float, slices: int, stacks: int):
         idx += slices
         z = f32(z + zstep)
         r = f32(r - rstep)
+    return v, nm
+
+
+def glut_cone(base: float, height: float, slices: int, stacks: int):
+    """``glutSolidCone``: base disk at z = 0, apex at z = height."""
+    base, height = f32(base), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cone_vertices(base, height, slices, stacks)
     j = np.arange(slices)
     strips = []
     top = np.empty(2 * (slices + 1), np.int64)
@@ -492,12 +510,9 @@ def glut_cone(base: float, height: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
-    """``glutSolidCylinder`` (freeglut extension): capped, z from 0 to height."""
-    radius, height = f32(radius), f32(height)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def _cylinder_vertices(radius, height, slices, stacks):
+    """freeglut's cylinder vertices: the bottom centre and ring (normal -z), ``stacks + 1``
+    side rings, the top ring (normal +z) and centre."""
     zstep = f32(height / f32(stacks))
     s, c = _circle_table(-slices, False)
     nvert = slices * (stacks + 3) + 2
@@ -524,6 +539,17 @@ def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
     nm[idx:idx + slices] = (0, 0, 1)
     v[-1] = (0, 0, height)
     nm[-1] = (0, 0, 1)
+    return v, nm
+
+
+def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
+    """``glutSolidCylinder`` (freeglut extension): capped, z from 0 to height."""
+    radius, height = f32(radius), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cylinder_vertices(radius, height, slices, stacks)
+    nvert = len(v)
     j = np.arange(slices)
     strips = []
     top = np.empty(2 * (slices + 1), np.int64)
@@ -544,13 +570,8 @@ def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_torus(inner: float, outer: float, sides: int, rings: int):
-    """``glutSolidTorus``: tube radius ``inner`` around a circle of radius ``outer``
-    in the z = 0 plane; one triangle strip per side."""
-    ir, orad = f32(inner), f32(outer)
-    sides, rings = int(sides), int(rings)
-    if sides < 2 or rings < 2:
-        return []
+def _torus_vertices(ir, orad, sides, rings):
+    """freeglut's torus vertices, ring by ring, ``sides`` per ring, as (rings, sides, 3)."""
     spsi, cpsi = _circle_table(rings, False)
     sphi, cphi = _circle_table(-sides, False)
     cp, sp = cpsi[:rings, None], spsi[:rings, None]
@@ -558,6 +579,17 @@ def glut_torus(inner: float, outer: float, sides: int, rings: int):
     ring = orad + ch * ir
     v = np.stack([cp * ring, sp * ring, np.broadcast_to(sh * ir, (rings, sides))], -1)
     nm = np.stack([cp * ch, sp * ch, np.broadcast_to(sh, (rings, sides))], -1)
+    return v, nm
+
+
+def glut_torus(inner: float, outer: float, sides: int, rings: int):
+    """``glutSolidTorus``: tube radius ``inner`` around a circle of radius ``outer``
+    in the z = 0 plane; one triangle strip per side."""
+    ir, orad = f32(inner), f32(outer)
+    sides, rings = int(sides), int(rings)
+    if sides < 2 or rings < 2:
+        return []
+    v, nm = _torus_vertices(ir, orad, sides, rings)
     strips = []
     for i in range(sides):
         ioff = 1 if i != sides - 1 else -i
@@ -675,31 +707,7 @@ def glut_teapot(size: float):
 
     Like freeglut, the normals are those computed at the first call's size (the
     first call in the current context, see :func:`reset_teapot`)."""
-    from ..scene import teapot_data
-    scale = f32(size)
-    cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)
-    patches = _teapot_patch_indices()
-    b0, b1 = _bernstein_f32(_N_SUB)
-    z_off = f32(1.575)
-    first = not _teapot_normals
-    vs, ns = [], []
-    for p in range(len(patches)):
-        pts = cpdata[patches[p]]                         # (16, 3)
-        cp = np.empty((4, 4, 3), f32)
-        cp[..., 0] = (f32(pts[:, 0] * scale) / f32(2)).reshape(4, 4)
-        cp[..., 1] = (f32((pts[:, 2] - z_off) * scale) / f32(2)).reshape(4, 4)
-        cp[..., 2] = (f32(-pts[:, 1] * scale) / f32(2)).reshape(4, 4)
-        flag = 4 if p < 6 else 2
-        fix = 1 if p == 3 else (2 if p == 5 else 0)
-        verts, norms = _eval_patch(cp, b0, b1, _N_SUB, first)
-        if first and fix:
-            norms[:_N_SUB] = (0.0, 1.0 if fix == 1 else -1.0, 0.0)
-        vs.append(_rot_or_reflect(flag, verts, _N_SUB))
-        ns.append(_rot_or_reflect(flag, norms, _N_SUB))
-    v = np.concatenate(vs).astype(f32)
-    if first:
-        _teapot_normals["n"] = np.concatenate(ns).astype(f32)
-    nm = _teapot_normals["n"]
+    v, nm = _teapot_vertices(size, _N_SUB, "n")
     npatch = len(v) // (_N_SUB * _N_SUB)
     r, c = np.meshgrid(np.arange(_N_SUB - 1), np.arange(_N_SUB - 1), indexing="ij")
     row1 = (r * _N_SUB + c).reshape(-1)
@@ -709,5 +717,123 @@ def glut_teapot(size: float):
     return [Batch(GL_TRIANGLES, v, nm, idx.astype(np.uint32))]
 
 
+def _teapot_vertices(size, nsub, key):
+    """The teapot's patches evaluated on ``nsub`` x ``nsub`` samples; the normals those of
+    the first call (kept under ``key``: the solid and the wire teapot keep their own)."""
+    from ..scene import teapot_data
+    scale = f32(size)
+    cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)
+    patches = _teapot_patch_indices()
+    b0, b1 = _bernstein_f32(nsub)
+    z_off = f32(1.575)
+    first = key not in _teapot_normals
+    vs, ns = [], []
+    for p in range(len(patches)):
+        pts = cpdata[patches[p]]                         # (16, 3)
+        cp = np.empty((4, 4, 3), f32)
+        cp[..., 0] = (f32(pts[:, 0] * scale) / f32(2)).reshape(4, 4)
+        cp[..., 1] = (f32((pts[:, 2] - z_off) * scale) / f32(2)).reshape(4, 4)
+        cp[..., 2] = (f32(-pts[:, 1] * scale) / f32(2)).reshape(4, 4)
+        flag = 4 if p < 6 else 2
+        fix = 1 if p == 3 else (2 if p == 5 else 0)
+        verts, norms = _eval_patch(cp, b0, b1, nsub, first)
+        if first and fix:
+            norms[:nsub] = (0.0, 1.0 if fix == 1 else -1.0, 0.0)
+        vs.append(_rot_or_reflect(flag, verts, nsub))
+        ns.append(_rot_or_reflect(flag, norms, nsub))
+    v = np.concatenate(vs).astype(f32)
+    if first:
+        _teapot_normals[key] = np.concatenate(ns).astype(f32)
+    return v, _teapot_normals[key]
+
+
 GLU_NORMAL_MODES = (GLU_SMOOTH, GLU_FLAT, GLU_NONE)
 GLU_ORIENTATIONS = (GLU_OUTSIDE, GLU_INSIDE)
+
+
+# --- wire shapes (freeglut's fghDrawGeometryWire: parts of one primitive type, then loops) ---
+
+def _wire(v, nm, mode, parts, mode2=None, parts2=()):
+    """Batches of ``mode`` for each index list of ``parts``, then GL_LINE_LOOP ones."""
+    v = np.ascontiguousarray(v, f32).reshape(-1, 3)
+    nm = np.ascontiguousarray(nm, f32).reshape(-1, 3)
+    out = [Batch(mode, v, nm, np.asarray(p, np.uint32)) for p in parts]
+    return out + [Batch(GL_LINE_LOOP, v, nm, np.asarray(p, np.uint32)) for p in parts2]
+
+
+def glut_wire_sphere(radius: float, slices: int, stacks: int):
+    """``glutWireSphere``: a line strip from pole to pole for each slice, then a line
+    loop for each of the ``stacks - 1`` rings (the solid's vertices)."""
+    radius = f32(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 2:
+        return []
+    v, nm = _sphere_vertices(radius, slices, stacks)
+    n = len(v)
+    strips = [[0] + [1 + i + j * slices for j in range(stacks - 1)] + [n - 1]
+              for i in range(slices)]
+    rings = [[1 + i * slices + j for j in range(slices)] for i in range(stacks - 1)]
+    return _wire(v, nm, GL_LINE_STRIP, strips, GL_LINE_LOOP, rings)
+
+
+def glut_wire_cone(base: float, height: float, slices: int, stacks: int):
+    """``glutWireCone``: one GL_LINES call from the base ring to the apex for every
+    slice, then a line loop for each of the ``stacks`` lower rings."""
+    base, height = f32(base), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cone_vertices(base, height, slices, stacks)
+    lines = [k for i in range(slices) for k in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
+    rings = [[1 + (i + 1) * slices + j for j in range(slices)] for i in range(stacks)]
+    return _wire(v, nm, GL_LINES, [lines], GL_LINE_LOOP, rings)
+
+
+def glut_wire_cylinder(radius: float, height: float, slices: int, stacks: int):
+    """``glutWireCylinder``: the side lines (one GL_LINES call), then a loop for each of
+    the ``stacks + 1`` rings."""
+    radius, height = f32(radius), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cylinder_vertices(radius, height, slices, stacks)
+    lines = [k for i in range(slices) for k in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
+    rings = [[1 + (i + 1) * slices + j for j in range(slices)] for i in range(stacks + 1)]
+    return _wire(v, nm, GL_LINES, [lines], GL_LINE_LOOP, rings)
+
+
+def glut_wire_torus(inner: float, outer: float, sides: int, rings: int):
+    """``glutWireTorus``: a line loop around the tube at each ring, then one along the
+    ring at each side."""
+    ir, orad = f32(inner), f32(outer)
+    sides, rings = int(sides), int(rings)
+    if sides < 2 or rings < 2:
+        return []
+    v, nm = _torus_vertices(ir, orad, sides, rings)
+    ring = [[j * sides + i for i in range(sides)] for j in range(rings)]
+    side = [[j * sides + i for j in range(rings)] for i in range(sides)]
+    return _wire(v, nm, GL_LINE_LOOP, ring, GL_LINE_LOOP, side)
+
+
+def glut_wire_cube(size: float):
+    """``glutWireCube``: a line loop around each of the 6 faces, with the face's normal."""
+    size = f32(size)
+    v = _CUBE_V[_CUBE_VI.reshape(-1)]
+    if size != 1:
+        v = (v * size).astype(f32)
+    nm = np.repeat(_CUBE_N, 4, axis=0)
+    return _wire(v, nm, GL_LINE_LOOP, [range(4 * f, 4 * f + 4) for f in range(6)])
+
+
+_N_SUB_WIRE = 10
+
+
+def glut_wire_teapot(size: float):
+    """``glutWireTeapot``: each patch sampled 10 x 10; a line strip along each column of
+    samples of every patch, then along each row."""
+    v, nm = _teapot_vertices(size, _N_SUB_WIRE, "wire")
+    n = _N_SUB_WIRE
+    patches = range(0, len(v), n * n)
+    strips = [[o + j * n + i for j in range(n)] for o in patches for i in range(n)]
+    strips += [[o + i * n + j for j in range(n)] for o in patches for i in range(n)]
+    return _wire(v, nm, GL_LINE_STRIP, strips)

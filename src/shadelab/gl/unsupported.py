@@ -25,16 +25,15 @@ _WHY = {
     "evaluators": """glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glEvalCoord1f
         glEvalCoord2f glEvalPoint1 glEvalPoint2 gluNewNurbsRenderer gluNurbsSurface""",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
-    "stipples and line state": "glLineStipple glPolygonStipple",
+    "polygon stipple": "glPolygonStipple",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
     "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
-    "wireframe and other GLUT shapes": """glutWireSphere glutWireCube glutWireTorus glutWireCone
-        glutWireTeapot glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
+    "other GLUT shapes": """glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
         glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon""",
-    "points and lines": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
+    "other vertex array calls": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 
 

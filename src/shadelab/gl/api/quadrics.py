@@ -10,14 +10,15 @@ from ..constants import (GL_INVALID_OPERATION, GLU_ERROR, GLU_FILL, GLU_FLAT, GL
                          GLU_INVALID_ENUM, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT,
                          GLU_SILHOUETTE, GLU_SMOOTH)
 from ..context import Prim
-from ..geometry import decompose
+from ..geometry import LINE_MODES, decompose, decompose_lines
 from .calls import current
 
 __all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQuadric",
            "gluPartialDisk", "gluQuadricCallback", "gluQuadricDrawStyle", "gluQuadricNormals",
            "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "glutSolidCone",
            "glutSolidCube", "glutSolidCylinder", "glutSolidSphere", "glutSolidTeapot",
-           "glutSolidTorus"]
+           "glutSolidTorus", "glutWireCone", "glutWireCube", "glutWireCylinder", "glutWireSphere",
+           "glutWireTeapot", "glutWireTorus"]
 
 f32 = np.float32
 
@@ -32,12 +33,15 @@ def _emit_batches(batches):
         n = len(b.positions)
         V = np.ones((n, 4), f32)
         V[:, :3] = b.positions
-        if b.indices is None:
-            faces, prov = decompose(b.mode, n)
+        restart = None
+        m = n if b.indices is None else len(b.indices)
+        if b.mode in LINE_MODES:
+            faces, prov, restart = decompose_lines(b.mode, m)
         else:
-            lf, lp = decompose(b.mode, len(b.indices))
+            faces, prov = decompose(b.mode, m)
+        if b.indices is not None:
             idx = b.indices.astype(np.int64)
-            faces, prov = idx[lf], idx[lp]
+            faces, prov = idx[faces], idx[prov]
         C = np.ones((n, 4), f32)
         if b.normals is None:
             N = np.zeros((n, 3), f32)
@@ -52,6 +56,7 @@ def _emit_batches(batches):
             p = Prim(V, N, C, faces, prov, lead, n, last_n, None)
         else:
             p = Prim(V, np.asarray(b.normals, f32), C, faces, prov, 0, n)
+        p.restart = restart
         ctx.emit(p)
 
 
@@ -147,3 +152,30 @@ def glutSolidCylinder(radius, height, slices, stacks):
 def glutSolidTeapot(size):
     """The Utah teapot, evaluated as freeglut does (y up, spout towards +x)."""
     _emit_batches(tess.glut_teapot(size))
+
+
+def glutWireSphere(radius, slices, stacks):
+    """freeglut's wire sphere: a line strip per slice, a line loop per stack."""
+    _emit_batches(tess.glut_wire_sphere(radius, slices, stacks))
+
+
+def glutWireCube(size):
+    """freeglut's wire cube: a line loop around each face."""
+    _emit_batches(tess.glut_wire_cube(size))
+
+
+def glutWireTorus(innerRadius, outerRadius, nsides, rings):
+    _emit_batches(tess.glut_wire_torus(innerRadius, outerRadius, nsides, rings))
+
+
+def glutWireCone(base, height, slices, stacks):
+    _emit_batches(tess.glut_wire_cone(base, height, slices, stacks))
+
+
+def glutWireCylinder(radius, height, slices, stacks):
+    _emit_batches(tess.glut_wire_cylinder(radius, height, slices, stacks))
+
+
+def glutWireTeapot(size):
+    """The Utah teapot as freeglut's wire frame (10 x 10 samples a patch)."""
+    _emit_batches(tess.glut_wire_teapot(size))

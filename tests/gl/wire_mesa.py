@@ -1,0 +1,37 @@
+"""Run a GLUT program on Mesa with freeglut's wire shapes as well as its solids.
+
+``tests.oracles.glut_mesa`` gives Mesa's GLUT the ``glutSolid*`` shapes only; this
+runs the same thing with ``glutWire*`` added, drawn like the solids: freeglut's
+batches (:mod:`shadelab.gl.shapes`, tested bit for bit against freeglut by
+``test_shapes_oracle.py``) through client vertex arrays on Mesa.
+"""
+
+from __future__ import annotations
+
+from tests.oracles import glut_mesa, mesa
+
+WIRE = {"glutWireSphere": "glut_wire_sphere", "glutWireCube": "glut_wire_cube",
+        "glutWireCone": "glut_wire_cone", "glutWireTorus": "glut_wire_torus",
+        "glutWireCylinder": "glut_wire_cylinder", "glutWireTeapot": "glut_wire_teapot"}
+
+
+def _run_in_worker(gl_ns, path, args, frames, size, events):
+    from shadelab.gl import shapes
+    original = glut_mesa._MesaBackend.__init__
+
+    def init(self, W):
+        original(self, W)
+        for name, fn in WIRE.items():
+            self.shapes[name] = (lambda f: lambda *a: self._emit(f(*a)))(getattr(shapes, fn))
+
+    glut_mesa._MesaBackend.__init__ = init
+    try:
+        return glut_mesa._run_in_worker(gl_ns, path, args, frames, size, events)
+    finally:
+        glut_mesa._MesaBackend.__init__ = original
+
+
+def run(path, args=(), *, frames=60, size=None, events=None, timeout=600.0) -> dict:
+    """As ``glut_mesa.run``, with the wire shapes."""
+    return mesa.call(_run_in_worker, str(path), tuple(args), int(frames), size, events,
+                     timeout=timeout)
