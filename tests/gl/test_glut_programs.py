@@ -24,17 +24,15 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "redbook_smooth", "redbook_double", "redbook_fog", "redbook_scene", "redbook_teapots",
         "glut_gears", "glut_glutplane", "tom/cone", "tom/checker", "tom/conechecker",
         "tom/conesave", "tom/text", "proesch_colorCube", "proesch_simpleQuad",
-        "proesch_simpleAnimation"]
+        "proesch_simpleAnimation", "da_dots", "redbook_cube", "redbook_movelight",
+        "tom/arraytest", "tom/lorentz"]
 # below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
 # interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
 KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
 # program -> (the call named, the line of the program that makes it)
-FAILS = {"redbook_cube": ("glutWireCube", 75), "redbook_movelight": ("glutWireCube", 105),
-         "glut_shader_test": ("GL_VERTEX_SHADER", 49),
+FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49),
          "glut_gluttimerfunc_testCase": ("glRasterPos2f", 65),
-         "glut_molehill": ("gluNewNurbsRenderer", 66),
-         "tom/arraytest": ("glDrawArrays", 46), "tom/lorentz": ("glBegin", 41),
-         "da_dots": ("glDrawArrays", 59)}
+         "glut_molehill": ("gluNewNurbsRenderer", 66)}
 # program -> the events.toml its run scripts
 EVENTS = {"glut_glutplane": HERE / "glutplane_events.toml"}
 
@@ -59,11 +57,11 @@ def test_programs_are_unmodified():
 @pytest.mark.mesa
 @pytest.mark.parametrize("name", RUNS)
 def test_program_matches_mesa(name):
-    from tests.oracles import glut_mesa
+    from tests.gl import wire_mesa      # Mesa's GLUT with freeglut's wire shapes as well
     path = HERE / f"{name}.py"
     events = EVENTS.get(name)
     images = G.run_program(path, frames=FRAMES, size=SIZE, events=events)
-    ref = glut_mesa.run(path, frames=FRAMES, size=SIZE, events=events)
+    ref = wire_mesa.run(path, frames=FRAMES, size=SIZE, events=events)
     assert ref["error"] is None, ref["error"]
     assert len(images) == len(ref["frames"]) >= 1
     ours = [im.info["rgba"][::-1] for im in images]          # bottom row first, as Mesa reads

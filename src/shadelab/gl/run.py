@@ -331,8 +331,8 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
 
     Returns normally when the program ends (``sys.exit(0)``, the end of the script, or the
     headless loop's end); raises :class:`ProgramError` (one line naming the program's
-    file:line) when it stops on anything else. Python's ``random`` is seeded with 0 for
-    the run (and its state restored after), and the modules imported from the program's
+    file:line) when it stops on anything else. Python's ``random`` and NumPy's global
+    generator are seeded with 0 for the run (and their states restored after), and the modules imported from the program's
     folder are forgotten after it, so a second run starts afresh. ``clock``: a function giving simulated
     seconds, which the program's ``import time`` then reads (:func:`simulated_time`), so
     programs that animate by the wall clock give the same frames on every run. ``chdir``:
@@ -354,6 +354,8 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
     import random
     random_state = random.getstate()
     random.seed(0)                  # programs that draw random scenes repeat them
+    np_state = np.random.get_state()
+    np.random.seed(0)               # numpy's global generator too (from numpy.random import *)
     before = set(sys.modules)
     real_time = sys.modules.get("time")
     if clock is not None:
@@ -384,6 +386,7 @@ def execute(path, args=(), modules: dict | None = None, prefixes=("OpenGL",), cl
     finally:
         sys.meta_path.remove(finder)
         random.setstate(random_state)
+        np.random.set_state(np_state)
         folder = os.path.dirname(path) + os.sep
         for n in set(sys.modules) - before:      # the program's own modules hold its GL
             f = getattr(sys.modules[n], "__file__", None) or ""

@@ -24,9 +24,10 @@ vertex per point or two per line segment. The stages:
      filled with the triangles' top-left rule at pixel centres;
    - a point of size ``s`` (rounded to an integer, at least 1) covers the
      pixels whose centres lie in ``(x - s/2, x + s/2] x (y - s/2, y + s/2]``;
-   - attributes along a line are llvmpipe's float32 line planes:
-     ``da/dx = (a1 - a2) dx / (dx^2 + dy^2)`` (likewise for y), anchored at
-     the first end, perspective-correct through 1/w; a point's are its
+   - attributes along a line vary along its major axis only, as llvmpipe's
+     float32 line planes: ``da/dx = (a1 - a2) / (x1 - x2)``, ``da/dy = 0`` for
+     an x-major line (the other way round for a y-major one), anchored at the
+     first end, perspective-correct through 1/w; a point's are its
      vertex's; flat shading takes the provoking vertex (the last of each
      segment);
    - line stipple: fragment ``k`` along the major axis from the start of a
@@ -329,10 +330,12 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
         X0, X1, X2, X3, Y0, Y1, Y2, Y3 = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
         swapped = q[9] != xw[i] or q[10] != yw[i]
         v1, v2 = (j, i) if swapped else (i, j)
-        # llvmpipe's line planes: the gradient along the line, anchored at v1
+        # llvmpipe's line planes: attributes vary along the major axis only (measured),
+        # anchored at v1's pixel-centre offset
         ldx = xw[v1] - xw[v2]
         ldy = yw[v1] - yw[v2]
-        ooa = one / (ldx * ldx + ldy * ldy)
+        xmaj = abs(ldx) >= abs(ldy)
+        inv = one / (ldx if xmaj else ldy)
         cx, cy = xw[v1] - half, yw[v1] - half
         for k in range(N_LATTR + 2):
             if k < N_LATTR:
@@ -341,9 +344,9 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                 a1, a2 = oow[v1], oow[v2]
             else:
                 a1, a2 = zw[v1], zw[v2]
-            da = a1 - a2
-            gx = da * ldx * ooa
-            gy = da * ldy * ooa
+            g = (a1 - a2) * inv
+            gx = g if xmaj else np.float32(0.0)
+            gy = np.float32(0.0) if xmaj else g
             dadx[k], dady[k] = gx, gy
             a0[k] = a1 - (gx * cx + gy * cy)
         const = flat or uniform
