@@ -1,0 +1,40 @@
+"""Points and lines on shadelab.gl against Mesa's llvmpipe, case by case (line_cases.py).
+
+Targets as for the other conformance cases: the same covered pixels, at least 99.5 %
+of them identical and 99.95 % within 1/255. ``KNOWN`` lists the cases that fall
+short, with (a little under) what they reach against Mesa 22.3.6 llvmpipe and why;
+their tests hold them to that, so a regression still fails.
+"""
+
+import pytest
+
+from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
+                                       render_mesa, render_shadelab)
+from tests.conformance.line_cases import LINE_CASES
+
+pytestmark = pytest.mark.mesa
+
+# name -> (identical, within 1/255, coverage mismatch at most, why)
+KNOWN = {
+    # the square's outline drawn again with GL_LEQUAL: Mesa's 24-bit depth buffer makes the
+    # line and triangle depths equal on more edge pixels than shadelab's float32 depth does
+    "lines_through_triangles": (0.99, 0.99, 0, "GL_LEQUAL on the triangles' own edges"),
+}
+
+
+def test_enough_line_cases():
+    assert len(LINE_CASES) >= 12
+    assert len({name for name, *_ in LINE_CASES}) == len(LINE_CASES)
+
+
+@pytest.mark.parametrize("name,program,width,height", LINE_CASES, ids=[c[0] for c in LINE_CASES])
+def test_line_case_matches_mesa(name, program, width, height):
+    ours, errors = render_shadelab(program, width, height)
+    theirs = render_mesa(program, width, height)
+    a = agreement(name, ours, theirs)
+    assert errors == 0, f"{name}: the program raised GL error {errors:#x} on shadelab.gl"
+    assert a.covered_mesa > 300, f"{name}: the reference drew almost nothing"
+    identical, within_1, mismatch, _ = KNOWN.get(name, (TARGET_IDENTICAL, TARGET_WITHIN_1, 0, ""))
+    assert a.coverage_mismatch <= mismatch, f"{name}: {a}"
+    assert a.identical >= identical, f"{name}: {a}"
+    assert a.within_1 >= within_1, f"{name}: {a}"
