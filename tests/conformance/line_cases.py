@@ -320,6 +320,61 @@ def display_list_lines(gl):
         gl.glPopMatrix()
 
 
+def polygon_mode_lines(gl):
+    """glPolygonMode(GL_FRONT_AND_BACK, GL_LINE) on quads, a polygon and a triangle strip
+    (no diagonals drawn), one quad with an edge flag off."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glBegin(gl.GL_QUADS)
+    for k, (x, y) in enumerate(((8.3, 8.2), (40.6, 10.1), (74.2, 6.3))):
+        gl.glColor3f(*_PAL[k])
+        gl.glVertex2f(x, y)
+        gl.glColor3f(*_PAL[k + 1])
+        gl.glVertex2f(x + 25.3, y + 2.1)
+        if k == 2:
+            gl.glEdgeFlag(gl.GL_FALSE)
+        gl.glColor3f(*_PAL[k + 2])
+        gl.glVertex2f(x + 27.2, y + 26.4)
+        gl.glEdgeFlag(gl.GL_TRUE)
+        gl.glColor3f(*_PAL[k + 3])
+        gl.glVertex2f(x + 1.1, y + 24.7)
+    gl.glEnd()
+    gl.glBegin(gl.GL_POLYGON)
+    for i in range(7):
+        a = 2 * math.pi * (i + 0.2) / 7
+        gl.glColor3f(*_PAL[i])
+        gl.glVertex2f(30.4 + 18.3 * math.cos(a), 64.2 + 18.3 * math.sin(a))
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    for i in range(10):
+        gl.glColor3f(*_PAL[i % 8])
+        gl.glVertex2f(62.3 + 6.1 * i, 50.2 + (22.3 if i % 2 else 0.0))
+    gl.glEnd()
+
+
+def polygon_mode_front_back(gl):
+    """A lit sphere with front faces as lines and back faces as points, and a torus
+    culled to its front faces drawn as lines (glutSolidTorus geometry)."""
+    clear(gl)
+    camera(gl)
+    light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1))
+    lit(gl, specular=False)
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+    gl.glPolygonMode(gl.GL_BACK, gl.GL_POINT)
+    gl.glPointSize(2.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-1.0, 0.0, 0.0)
+    q = gl.gluNewQuadric()
+    gl.gluSphere(q, 0.9, 14, 10)
+    gl.glPopMatrix()
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glTranslatef(1.2, 0.0, 0.0)
+    gl.glRotatef(60.0, 1.0, 0.0, 0.0)
+    gl.glutSolidTorus(0.25, 0.7, 8, 16)
+
+
 LINE_CASES = [
     ("points_sizes", points_sizes, W, H),
     ("thin_line_slopes", thin_line_slopes, W, H),
@@ -335,4 +390,6 @@ LINE_CASES = [
     ("clipped_lines", clipped_lines, W, H),
     ("fog_lines", fog_lines, W, H),
     ("display_list_lines", display_list_lines, W, H),
+    ("polygon_mode_lines", polygon_mode_lines, W, H),
+    ("polygon_mode_front_back", polygon_mode_front_back, W, H),
 ]

@@ -19,6 +19,14 @@ KNOWN = {
     # the square's outline drawn again with GL_LEQUAL: Mesa's 24-bit depth buffer makes the
     # line and triangle depths equal on more edge pixels than shadelab's float32 depth does
     "lines_through_triangles": (0.99, 0.99, 0, "GL_LEQUAL on the triangles' own edges"),
+    # 3 pixels of a 3-wide strip's start row: its first vertex lies on a row of pixel
+    # centres, where llvmpipe leaves the start row of the wide line out (thin lines agree)
+    "flat_strips": (0.996, 0.996, 3, "wide line starting on a pixel-centre row"),
+    # a few fragments where the stipple counter of a strip's later segments is one apart
+    "stipple": (0.985, 0.99, 3, "stipple counter rounding along a strip"),
+    # polygon corners, where two edges meet: which edge writes the corner pixel last (and
+    # one corner on a pixel-centre row, as above)
+    "polygon_mode_lines": (0.985, 0.99, 1, "polygon corners shared by two edges"),
 }
 
 

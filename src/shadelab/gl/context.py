@@ -40,9 +40,9 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
                         GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_COLOR_ARRAY,
                         GL_COLOR_INDEXES, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
                         GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_CULL_FACE, GL_DEPTH_TEST, GL_DIFFUSE,
-                        GL_DITHER, GL_EMISSION, GL_EXP, GL_EXP2, GL_FLAT, GL_FLOAT, GL_FOG,
+                        GL_DITHER, GL_EMISSION, GL_EXP, GL_EXP2, GL_FILL, GL_FLAT, GL_FLOAT, GL_FOG,
                         GL_FRAGMENT_PROGRAM_ARB, GL_FRONT, GL_FRONT_AND_BACK, GL_INDEX_LOGIC_OP,
-                        GL_INVALID_ENUM, GL_LIGHT0, GL_LIGHTING, GL_LINEAR,
+                        GL_INVALID_ENUM, GL_LIGHT0, GL_LIGHTING, GL_LINE, GL_LINEAR,
                         GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_LOGIC_OP_MODE,
                         GL_MAP1_COLOR_4, GL_MAP1_VERTEX_3, GL_MAP2_COLOR_4, GL_MAP2_VERTEX_3,
                         GL_MODELVIEW, GL_MULTISAMPLE, GL_NONE, GL_NORMALIZE, GL_NORMAL_ARRAY,
@@ -58,7 +58,7 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
-from .geometry import LINE_MODES, decompose, decompose_lines
+from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
 
 f32 = np.float32
@@ -192,12 +192,16 @@ class Prim:
     """
 
     __slots__ = ("V", "N", "C", "n_inherit", "c_inherit", "last_n", "last_c", "faces", "prov",
-                 "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t", "restart")
+                 "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t", "restart",
+                 "edges", "edges02")
 
     def __init__(self, V, N, C, faces, prov, n_inherit=0, c_inherit=0, last_n=None, last_c=None,
                  mat_events=(), quads02=None, live=False, CV=None, T=None, t_inherit=None,
-                 last_t=None, restart=None):
+                 last_t=None, restart=None, edges=None, edges02=None):
         self.V, self.N, self.C = V, N, C
+        # edges (m, 3) bool: which triangle edges are polygon edges with their edge flag set
+        # (glPolygonMode GL_LINE draws them; None: all); edges02 the same for quads02
+        self.edges, self.edges02 = edges, edges02
         # faces (m, 3) triangles, (m, 2) line segments or (m, 1) points; restart (m,) bool:
         # the line stipple counter restarts at the segment (None: at every one)
         self.restart = restart
@@ -235,6 +239,8 @@ class _Builder:
         self.t_inherit = 0
         self.c_inside = False
         self.mat_events = []
+        self.edge_flag = True
+        self.e = []
 
     def vertex(self, x, y, z, w):
         if not self.n_set:
@@ -244,22 +250,27 @@ class _Builder:
         if not self.t_set:
             self.t_inherit += 1
         self.t.append(self.texcoord if self.texcoord is not None else (0.0, 0.0, 0.0, 1.0))
+        self.e.append(self.edge_flag)
         self.v.append((x, y, z, w))
         self.n.append(self.normal if self.normal is not None else (0.0, 0.0, 1.0))
         self.c.append(self.color if self.color is not None else (1.0, 1.0, 1.0, 1.0))
 
     def prim(self, last_n, last_c, live, last_t=None):
         V = np.array(self.v, f32).reshape(-1, 4)
-        restart = None
+        restart = edges = edges02 = None
         if self.mode in LINE_MODES:
             faces, prov, restart = decompose_lines(self.mode, len(V))
         else:
             faces, prov = decompose(self.mode, len(V))
+            edges = with_edge_flags(faces, edge_flags(self.mode, len(V)), self.e)
         q02 = decompose(self.mode, len(V), True)[0] if self.mode == GL_QUADS and live else None
+        if q02 is not None:
+            edges02 = with_edge_flags(q02, edge_flags(self.mode, len(V), True), self.e)
         return Prim(V, np.array(self.n, f32).reshape(-1, 3), np.array(self.c, f32).reshape(-1, 4),
                     faces, prov, self.n_inherit, self.c_inherit, last_n, last_c,
                     self.mat_events, q02, live, np.full(len(V), self.c_inside),
-                    np.array(self.t, f32).reshape(-1, 4), self.t_inherit, last_t, restart)
+                    np.array(self.t, f32).reshape(-1, 4), self.t_inherit, last_t, restart, edges,
+                    edges02)
 
 
 class _Array:
@@ -323,17 +334,32 @@ def _merge(a: Prim, b: Prim) -> Prim:
     if (a.n_inherit < n0 and b.n_inherit and a.last_n is None) or \
             (a.c_inherit < n0 and b.c_inherit and a.last_c is None):
         raise AssertionError("inconsistent inherit state")   # cannot happen: see _Builder
-    restart = None
+    restart = edges = None
     if a.restart is not None or b.restart is not None:
         restart = np.concatenate([_restarts(a), _restarts(b)])
+    if a.edges is not None or b.edges is not None:
+        edges = np.concatenate([_edges(a), _edges(b)])
     return Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
                 np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
                 CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t,
-                restart=restart)
+                restart=restart, edges=edges)
 
 
 def _restarts(p: Prim):
     return np.ones(len(p.faces), bool) if p.restart is None else p.restart
+
+
+def _edges(p: Prim):
+    return np.ones((len(p.faces), 3), bool) if p.edges is None else p.edges
+
+
+def with_edge_flags(faces, edges, flags):
+    """``edges`` (m, 3) where the edge's first vertex has its glEdgeFlag set (``flags``
+    (n,) per vertex): OpenGL marks an edge by the flag of the vertex it starts at."""
+    flags = np.asarray(flags, bool)
+    if len(faces) == 0 or flags.all():
+        return edges
+    return edges & flags[faces]
 
 
 # --------------------------------------------------------------------------------------
@@ -670,6 +696,7 @@ class Context:
         else:
             self.builder = _Builder(mode, tuple(self.current_normal), tuple(self.current_color),
                                     tuple(self.current_texcoord))
+        self.builder.edge_flag = bool(self.current_edge_flag)
         self._last_normal = None
         self._last_color = None
         self._last_texcoord = None
@@ -779,7 +806,7 @@ class Context:
         inside = all(self._clip_inside(p.V) for p in group)
         for p in group:
             if inside:
-                p.faces = p.quads02
+                p.faces, p.edges = p.quads02, p.edges02
             self.run_prim(p)
 
     def _snapshot(self):
@@ -808,6 +835,8 @@ class Context:
 
     # -- submission -----------------------------------------------------------------------
     def _submit(self, V, N, C, faces, prov, S, CV, T=None, restart=None):
+        # restart: (m,) bool for line segments (stipple restarts), or (m, 3) bool polygon
+        # edges for triangles (glPolygonMode GL_LINE)
         """Queue triangles: object-space V (n, 4), N (n, 3), colours C (n, 4), material
         snapshot ids S (n,), local faces/prov, texture coordinates T (n, 4). Positions and
         normals go to eye space now, texture coordinates through the texture matrix (only
@@ -834,7 +863,7 @@ class Context:
             if not np.array_equal(m, mx.IDENTITY):
                 Tt = (Tt.astype(np.float64) @ m.astype(np.float64).T).astype(f32)
         if restart is None:
-            restart = np.ones(len(faces), bool)
+            restart = np.ones(len(faces) if faces.shape[1] != 3 else (len(faces), 3), bool)
         self.pending.append((P, Ne, clip, C, np.asarray(S, np.int32),
                              faces + base, prov + base, np.asarray(CV, bool), Tt, restart))
         self.pending_n += n
@@ -867,7 +896,8 @@ class Context:
         elif p.t_inherit:
             T = T.copy()
             T[:p.t_inherit] = self.current_texcoord
-        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T, p.restart)
+        self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T,
+                     p.restart if p.faces.shape[1] != 3 else p.edges)
         if p.live:
             return
         if p.last_t is not None:
@@ -895,7 +925,7 @@ class Context:
             return
         self._close_quads()
         if p.quads02 is not None and self._clip_inside(p.V):
-            p.faces = p.quads02                  # glDrawArrays(GL_QUADS) wholly inside
+            p.faces, p.edges = p.quads02, p.edges02   # glDrawArrays(GL_QUADS) wholly inside
         self.run_prim(p)
 
     def _needs_vertex_colors(self):
@@ -985,7 +1015,50 @@ class Context:
         if F.shape[1] != 3:
             self._draw_points_lines(geo, st, restart)
             return
+        if self.rs.polygon_mode != [GL_FILL, GL_FILL]:
+            self._draw_polygon_modes(geo, st, restart)
+            return
         draw(self, geo, st)
+
+    def _draw_polygon_modes(self, geo, st, edges):
+        """glPolygonMode other than GL_FILL: each triangle faces front or back (culled as
+        GL_CULL_FACE says), then is filled, or drawn as its polygon edges (``edges`` (m, 3)
+        bool) or its vertices with the line and point state, lit with the side it faces."""
+        c = np.asarray(geo.clip, np.float64)[geo.faces]          # (m, 3, 4)
+        det = np.linalg.det(c[:, :, (0, 1, 3)])                   # sign of the window area
+        front = (det > 0) == bool(st.ccw_front)
+        keep = np.ones(len(det), bool)
+        if st.cull in (CULL_BACK, CULL_BOTH):
+            keep &= front
+        if st.cull in (CULL_FRONT, CULL_BOTH):
+            keep &= ~front
+        rs = self.rs
+        for side, mode in ((True, rs.polygon_mode[0]), (False, rs.polygon_mode[1])):
+            sel = keep & (front == side)
+            if not sel.any():
+                continue
+            faces, prov = geo.faces[sel], geo.prov[sel]
+            sst, sgeo = st, geo
+            if not side and st.two_side:         # back faces: the back material and -N
+                sst = self._build_draw_state()
+                sst.mats_f, sst.alpha_f, sst.cm_front = st.mats_b, st.alpha_b, st.cm_back
+                sgeo = Geometry(geo.P, -geo.N, geo.clip, geo.C, geo.vmat, geo.faces, geo.prov,
+                                geo.CV, geo.T)
+            if mode == GL_FILL:
+                draw(self, Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces, prov,
+                                    geo.CV, geo.T), st)
+            elif mode == GL_LINE:
+                e = edges[sel]
+                segs = np.stack([faces, np.roll(faces, -1, axis=1)], -1)[e]   # (k, 2)
+                lprov = np.repeat(prov, 3)[e.reshape(-1)]
+                g = Geometry(sgeo.P, sgeo.N, sgeo.clip, sgeo.C, sgeo.vmat, segs, lprov,
+                             sgeo.CV, sgeo.T)
+                self._draw_points_lines(g, sst, np.ones(len(segs), bool))
+            else:
+                pts = faces[edges[sel]]
+                g = Geometry(sgeo.P, sgeo.N, sgeo.clip, sgeo.C, sgeo.vmat, pts[:, None], pts,
+                             sgeo.CV, sgeo.T)
+                self._draw_points_lines(g, sst, None)
 
     def _draw_points_lines(self, geo, st, restart):
         """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""

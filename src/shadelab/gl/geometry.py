@@ -20,7 +20,8 @@ import numpy as np
 from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
                         GL_TRIANGLES)
 
-__all__ = ["decompose", "decompose_lines", "TRIANGLE_MODES", "LINE_MODES", "ALL_MODES"]
+__all__ = ["decompose", "decompose_lines", "edge_flags", "TRIANGLE_MODES", "LINE_MODES",
+           "ALL_MODES"]
 
 TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                   GL_POLYGON)
@@ -102,3 +103,28 @@ def decompose_lines(mode: int, n: int):
         r[0] = True
         return f, f[:, 1].copy(), r
     raise ValueError(f"not a point or line primitive: {mode:#x}")
+
+
+def edge_flags(mode: int, n: int, quads_02: bool = False):
+    """Which edges of the triangles of ``decompose(mode, n, quads_02)`` are edges of the
+    polygon they came from (drawn by glPolygonMode GL_LINE): (m, 3) bool for the edges
+    (f0, f1), (f1, f2), (f2, f0). Every edge of independent, strip and fan triangles;
+    not the diagonals of quads and quad-strip cells, nor a polygon's inner fan edges."""
+    faces, _ = decompose(mode, n, quads_02)
+    e = np.ones((len(faces), 3), bool)
+    if mode == GL_QUADS:
+        if quads_02:                    # (b, b+1, b+2), (b, b+2, b+3): the diagonal b+2 - b
+            e[0::2, 2] = False
+            e[1::2, 0] = False
+        else:                           # (b, b+1, b+3), (b+1, b+2, b+3): b+1 - b+3
+            e[0::2, 1] = False
+            e[1::2, 2] = False
+    elif mode == GL_QUAD_STRIP:         # (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3): 2i - 2i+3
+        e[0::2, 1] = False
+        e[1::2, 2] = False
+    elif mode == GL_POLYGON and len(faces):   # (i+1, i+2, 0): outer edges only
+        e[:, 1] = False
+        e[:, 2] = False
+        e[-1, 1] = True
+        e[0, 2] = True
+    return e

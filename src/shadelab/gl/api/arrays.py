@@ -28,7 +28,7 @@ from ..constants import (
     GL_VERTEX_ARRAY,
 )
 from ..context import GLError, Prim
-from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines
+from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current, gl
 from .values import DTYPES
 
@@ -194,19 +194,22 @@ def _array_prim(ctx, mode, first, count, indices=None):
         T[:, 3] = 1.0
         T[:, :ta.size] = _fetch(ctx, ta, first, n).astype(f32)
     q02 = None
-    restart = None
+    restart = edges = edges02 = None
     m = n if indices is None else len(indices)
     if mode in LINE_MODES:
         faces, prov, restart = decompose_lines(mode, m)
     else:
         faces, prov = decompose(mode, m)
+        edges = edge_flags(mode, m)
     if indices is None:
         if mode == GL_QUADS and ctx.compiling is None:
             q02 = decompose(mode, n, True)[0]
+            edges02 = edge_flags(mode, n, True)
     else:
         faces, prov = indices[faces], indices[prov]
     return Prim(V, N, C, faces.astype(np.int64), prov.astype(np.int64), n_inh, c_inh,
-                quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T, restart=restart)
+                quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T, restart=restart,
+                edges=edges, edges02=edges02)
 
 
 def _check_mode(mode, call):

@@ -174,10 +174,22 @@ def _make_texcoord_functions():
 _make_texcoord_functions()
 
 
-def glEdgeFlag(*args):
-    """Accepted and ignored: edge flags only matter for polygon modes other than GL_FILL."""
+def glEdgeFlag(flag):
+    """Whether the following vertices start boundary edges (GL_TRUE, the default): an edge
+    whose first vertex has the flag off is not drawn by glPolygonMode GL_LINE (nor its
+    vertex by GL_POINT). Allowed between glBegin and glEnd; compiled into display lists."""
+    ctx = current()
+    v = bool(np.asarray(flag).reshape(-1)[0]) if np.ndim(flag) else bool(flag)
+    if ctx.builder is None and not ctx.compile_call("glEdgeFlag", (v,)):
+        return
+    ctx.current_edge_flag = v
+    if ctx.builder is not None:
+        ctx.builder.edge_flag = v
 
 
-for _n in ("glEdgeFlag", "glEdgeFlagv"):
-    globals()[_n] = glEdgeFlag
-    __all__.append(_n)
+def glEdgeFlagv(flag):
+    """glEdgeFlag from a one-element array."""
+    glEdgeFlag(np.asarray(flag).reshape(-1)[0])
+
+
+__all__ += ["glEdgeFlag", "glEdgeFlagv"]

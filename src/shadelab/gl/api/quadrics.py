@@ -10,7 +10,7 @@ from ..constants import (GL_INVALID_OPERATION, GLU_ERROR, GLU_FILL, GLU_FLAT, GL
                          GLU_INVALID_ENUM, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT,
                          GLU_SILHOUETTE, GLU_SMOOTH)
 from ..context import Prim
-from ..geometry import LINE_MODES, decompose, decompose_lines
+from ..geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current
 
 __all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQuadric",
@@ -33,12 +33,13 @@ def _emit_batches(batches):
         n = len(b.positions)
         V = np.ones((n, 4), f32)
         V[:, :3] = b.positions
-        restart = None
+        restart = edges = None
         m = n if b.indices is None else len(b.indices)
         if b.mode in LINE_MODES:
             faces, prov, restart = decompose_lines(b.mode, m)
         else:
             faces, prov = decompose(b.mode, m)
+            edges = edge_flags(b.mode, m)
         if b.indices is not None:
             idx = b.indices.astype(np.int64)
             faces, prov = idx[faces], idx[prov]
@@ -56,7 +57,7 @@ def _emit_batches(batches):
             p = Prim(V, N, C, faces, prov, lead, n, last_n, None)
         else:
             p = Prim(V, np.asarray(b.normals, f32), C, faces, prov, 0, n)
-        p.restart = restart
+        p.restart, p.edges = restart, edges
         ctx.emit(p)
 
 
