@@ -198,13 +198,13 @@ def test_errors_never_raise(ctx):
 def test_unsupported_functions_raise_not_implemented(ctx):
     with pytest.raises(NotImplementedError, match="glTexGeni"):
         glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
-    with pytest.raises(NotImplementedError, match="glutWireTeapot"):
-        glutWireTeapot(1.0)
+    with pytest.raises(NotImplementedError, match="glutSolidTeacup"):
+        glutSolidTeacup(1.0)
     with pytest.raises(NotImplementedError, match="GL_BLEND"):
         glEnable(GL_BLEND)
     glDisable(GL_BLEND)                                   # the default: harmless
-    with pytest.raises(NotImplementedError, match="lines"):
-        glBegin(GL_LINES)
+    with pytest.raises(NotImplementedError, match="polygon stipple"):
+        glPolygonStipple(bytes(128))
     q = gluNewQuadric()
     gluQuadricDrawStyle(q, GLU_LINE)
     with pytest.raises(NotImplementedError, match="GLU_FILL"):
