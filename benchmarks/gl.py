@@ -21,7 +21,11 @@ frame has a few dozen short parallel regions).
 
 ``--under-load`` measures the table again with one busy process per core.
 
-Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes ...] [--under-load]
+A line-heavy row follows the table: the edges of a sphere (about 200k,
+``--wire-edges``) as lit, smooth ``GL_LINES`` from a display list.
+
+Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes ...] [--wire-edges E]
+     [--under-load]
 """
 
 from __future__ import annotations
@@ -41,7 +45,8 @@ from benchmarks.load import cpu_load, load_average  # noqa: E402
 from tests.oracles import mesa  # noqa: E402
 
 W, H = 1024, 768
-SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN"}
+SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN",
+         "wire": "GL_SMOOTH"}        # wire: the mesh's edges as lit GL_LINES
 
 
 def setup(gl, pos, nrm, idx, shading):
@@ -83,7 +88,8 @@ def setup(gl, pos, nrm, idx, shading):
     gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
     lst = gl.glGenLists(1)
     gl.glNewList(lst, gl.GL_COMPILE)
-    gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
+    mode = gl.GL_LINES if shading == "wire" else gl.GL_TRIANGLES
+    gl.glDrawElements(mode, len(idx), gl.GL_UNSIGNED_INT, idx)
     gl.glEndList()
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
     gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
@@ -139,6 +145,26 @@ def run_cell(pos, nrm, idx, shading, frames, rounds):
     return 1.0 / min(ours), 1.0 / min(theirs), a, b
 
 
+def mesh_edges(faces):
+    """The unique edges (k, 2) of triangles (m, 3), as GL_LINES indices."""
+    e = np.sort(np.concatenate([faces[:, (0, 1)], faces[:, (1, 2)], faces[:, (2, 0)]]), axis=1)
+    return np.unique(e, axis=0)
+
+
+def run_wire(edges, frames, rounds, label):
+    """The line-heavy row: a lit wire frame of about ``edges`` edges (a sphere's)."""
+    mesh = sphere_with_triangles(int(edges / 1.5))
+    pos = np.ascontiguousarray(mesh.vertices, np.float32)
+    nrm = np.ascontiguousarray(mesh.normals, np.float32)
+    e = mesh_edges(np.asarray(mesh.faces, np.int64))
+    idx = np.ascontiguousarray(e, np.uint32).reshape(-1)
+    fps, ref_fps, a, b = run_cell(pos, nrm, idx, "wire", frames, rounds)
+    same = np.mean(np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1)
+    print(f"{len(e):>10} {'wire':>8} {fps:>16.1f} {ref_fps:>13.1f} {fps / ref_fps:>6.2f} "
+          f"{same:>12.4%}   ({label}: edges as lit GL_LINES)", flush=True)
+    return (len(e), "wire", fps, ref_fps, fps / ref_fps, same)
+
+
 def run_table(sizes, shadings, frames, rounds, label):
     import numba
     info = mesa.call(_strings, threads=2)
@@ -172,6 +198,8 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=5, help="alternating rounds per cell")
     ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
     ap.add_argument("--shadings", nargs="*", default=["flat", "smooth", "perpixel"])
+    ap.add_argument("--wire-edges", type=int, default=200_000,
+                    help="edges of the wire-frame row (0: none)")
     ap.add_argument("--under-load", action="store_true",
                     help="measure the table again with one busy process per core")
     args = ap.parse_args(argv)
@@ -180,10 +208,14 @@ def main(argv=None):
         raise SystemExit(f"Mesa is not available: {reason}")
     rows = run_table(args.sizes, args.shadings, args.frames, args.rounds,
                      "quiet (as the machine is)")
+    if args.wire_edges:
+        rows.append(run_wire(args.wire_edges, args.frames, args.rounds, "quiet"))
     if args.under_load:
         with cpu_load() as n:
             rows += run_table(args.sizes, args.shadings, args.frames, args.rounds,
                               f"under load ({n} busy processes)")
+            if args.wire_edges:
+                rows.append(run_wire(args.wire_edges, args.frames, args.rounds, "under load"))
     return rows
 
 

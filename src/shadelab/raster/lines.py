@@ -357,9 +357,33 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
         px1 = min(bx1, max(X0, X1, X2, X3) // 256 + 1)
         py0 = max(by0, min(Y0, Y1, Y2, Y3) // 256)
         py1 = min(by1, max(Y0, Y1, Y2, Y3) // 256 + 1)
-        for py in range(py0, py1):
-            yf = np.float32(py)
-            for px in range(px0, px1):
+        # walk the major axis; across it only the pixels near the line (the exact test
+        # decides), so a long diagonal costs its length, not its bounding box
+        slope = (yw[i] - yw[j]) / (xw[i] - xw[j]) if xmajor else \
+            (xw[i] - xw[j]) / (yw[i] - yw[j])
+        reach = np.float32(size) * half + np.float32(1.5)
+        n_major = (px1 - px0) if xmajor else (py1 - py0)
+        lo, hi = (py0, py1) if xmajor else (px0, px1)
+        spans = (hi - lo) > 2.0 * reach + 3.0       # worth narrowing (a long slanted line)
+        for u in range(n_major):
+            if xmajor:
+                px = px0 + u
+                if spans:
+                    yc = yw[i] + (np.float32(px) + half - xw[i]) * slope
+                    lo = max(py0, int(math.floor(yc - reach)))
+                    hi = min(py1, int(math.ceil(yc + reach)) + 1)
+            else:
+                py = py0 + u
+                if spans:
+                    xc = xw[i] + (np.float32(py) + half - yw[i]) * slope
+                    lo = max(px0, int(math.floor(xc - reach)))
+                    hi = min(px1, int(math.ceil(xc + reach)) + 1)
+            for v in range(lo, hi):
+                if xmajor:
+                    py = v
+                else:
+                    px = v
+                yf = np.float32(py)
                 if not _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, np.int64(px) * 256,
                                np.int64(py) * 256):
                     continue
@@ -372,7 +396,7 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                 xf = np.float32(px)
                 w = one / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
                 z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
-                for k in range(N_LATTR):
+                for k in range(N_LATTR if use_fog else L_FZ):
                     if const and k < L_FZ:
                         av[k] = aprov[p, k]
                     else:
@@ -422,6 +446,13 @@ def clip_lines(clip, segs, guard=GUARD_BAND):
             t1 = np.where(out_b & ~out_a, np.minimum(t1, t), t1)
     keep &= t0 <= t1
     return keep, t0, t1
+
+
+def _inside_guard(clip, guard=GUARD_BAND):
+    """Whether every vertex lies inside the near and far planes and the guard band."""
+    w = clip[:, 3]
+    return bool(np.all((np.abs(clip[:, 2]) <= w) & (np.abs(clip[:, 0]) <= guard * w)
+                       & (np.abs(clip[:, 1]) <= guard * w)))
 
 
 # -- the draw ---------------------------------------------------------------------------------
@@ -474,6 +505,11 @@ def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None):
         prims = np.zeros((int(keep.sum()), 2), np.int64)
         prims[:, 0] = faces[keep, 0]
         prims[:, 1] = prims[:, 0]
+        Kc, Ac = clip, A
+    elif _inside_guard(clip):
+        # nothing to clip (the common case): the segments as they are
+        keep = np.ones(m, bool)
+        prims = np.ascontiguousarray(faces)
         Kc, Ac = clip, A
     else:
         keep, t0, t1 = clip_lines(clip, faces)
