@@ -375,6 +375,34 @@ def polygon_mode_front_back(gl):
     gl.glutSolidTorus(0.25, 0.7, 8, 16)
 
 
+def glu_draw_styles(gl):
+    """GLU quadrics in every draw style, lit: a GLU_LINE sphere, a GLU_SILHOUETTE
+    cylinder, GLU_POINT and GLU_LINE disks (the Mesa side runs the real libGLU)."""
+    clear(gl)
+    camera(gl)
+    light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1))
+    lit(gl)
+    gl.glPointSize(2.0)
+    for k, (style, x, y) in enumerate(((gl.GLU_LINE, -1.1, 0.6), (gl.GLU_SILHOUETTE, 1.1, 0.4),
+                                       (gl.GLU_POINT, -1.1, -0.9), (gl.GLU_LINE, 1.1, -0.9))):
+        q = gl.gluNewQuadric()
+        gl.gluQuadricDrawStyle(q, style)
+        if k == 3:
+            gl.gluQuadricNormals(q, gl.GLU_FLAT)
+        gl.glPushMatrix()
+        gl.glTranslatef(x, y, 0.0)
+        gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+        if k == 0:
+            gl.gluSphere(q, 0.75, 14, 9)
+        elif k == 1:
+            gl.gluCylinder(q, 0.6, 0.3, 0.9, 12, 3)
+        elif k == 2:
+            gl.gluDisk(q, 0.2, 0.7, 12, 3)
+        else:
+            gl.gluPartialDisk(q, 0.2, 0.7, 10, 2, 30.0, 240.0)
+        gl.glPopMatrix()
+
+
 LINE_CASES = [
     ("points_sizes", points_sizes, W, H),
     ("thin_line_slopes", thin_line_slopes, W, H),
@@ -392,4 +420,5 @@ LINE_CASES = [
     ("display_list_lines", display_list_lines, W, H),
     ("polygon_mode_lines", polygon_mode_lines, W, H),
     ("polygon_mode_front_back", polygon_mode_front_back, W, H),
+    ("glu_draw_styles", glu_draw_styles, W, H),
 ]

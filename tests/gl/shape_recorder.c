@@ -62,13 +62,15 @@ int main(int argc, char **argv) {
     fgState[28] = 1;   /* SFG_State.Initialised: no window needed for the solids */
     GLUquadric *q = gluNewQuadric();
     for (int a = 1; a < argc; a++) {
-        char what[64]; double p[6] = {0}; char s1[16] = "", s2[16] = "";
+        char what[64]; double p[6] = {0}; char s1[16] = "", s2[16] = "", s3[16] = "";
         int n = sscanf(argv[a], "%63[^:]:%lf:%lf:%lf:%lf:%lf:%lf", what, p, p+1, p+2, p+3, p+4, p+5);
         (void)n;
         char *opt = strchr(argv[a], '/');
-        if (opt) sscanf(opt + 1, "%15[^/]/%15s", s1, s2);
+        if (opt) sscanf(opt + 1, "%15[^/]/%15[^/]/%15s", s1, s2, s3);
         gluQuadricNormals(q, !strcmp(s1, "flat") ? GLU_FLAT : !strcmp(s1, "none") ? GLU_NONE : GLU_SMOOTH);
         gluQuadricOrientation(q, !strcmp(s2, "inside") ? GLU_INSIDE : GLU_OUTSIDE);
+        gluQuadricDrawStyle(q, !strcmp(s3, "line") ? GLU_LINE : !strcmp(s3, "point") ? GLU_POINT
+                            : !strcmp(s3, "silhouette") ? GLU_SILHOUETTE : GLU_FILL);
         printf("# %s\n", argv[a]);
         if (!strcmp(what, "glu_sphere")) gluSphere(q, p[0], (int)p[1], (int)p[2]);
         else if (!strcmp(what, "glu_cylinder")) gluCylinder(q, p[0], p[1], p[2], (int)p[3], (int)p[4]);

@@ -205,10 +205,6 @@ def test_unsupported_functions_raise_not_implemented(ctx):
     glDisable(GL_BLEND)                                   # the default: harmless
     with pytest.raises(NotImplementedError, match="polygon stipple"):
         glPolygonStipple(bytes(128))
-    q = gluNewQuadric()
-    gluQuadricDrawStyle(q, GLU_LINE)
-    with pytest.raises(NotImplementedError, match="GLU_FILL"):
-        gluSphere(q, 1, 8, 8)
     assert err() == GL_NO_ERROR
 
 

@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 from shadelab.gl import shapes
-from shadelab.gl.constants import GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH
+from shadelab.gl.constants import (GLU_FLAT, GLU_INSIDE, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT,
+                                   GLU_SILHOUETTE, GLU_SMOOTH)
 
 HERE = os.path.dirname(__file__)
 
@@ -112,3 +113,50 @@ def test_glut_solids_bitwise(recorder, name, args):
 def test_glut_teapot_bitwise(recorder):
     shapes.reset_teapot()               # a fresh freeglut process: normals at this size
     same(flatten(shapes.glut_teapot(1.0)), recorder("glut_teapot:1"))
+
+
+STYLES = {"line": GLU_LINE, "silhouette": GLU_SILHOUETTE, "point": GLU_POINT}
+
+
+def styled(style, normals="smooth", orientation="outside"):
+    q = quadric(normals, orientation)
+    q.draw_style = STYLES[style]
+    return q
+
+
+@pytest.mark.parametrize("style", sorted(STYLES))
+@pytest.mark.parametrize("normals", ["smooth", "flat", "none"])
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+def test_glu_draw_styles_bitwise(recorder, style, normals, orientation):
+    opts = f"/{normals}/{orientation}/{style}"
+    # GLU_FLAT with GLU_POINT or GLU_SILHOUETTE: libGLU's sphere and cylinder read normal
+    # caches it did not fill (whatever its stack held); not compared
+    if not (normals == "flat" and style in ("point", "silhouette")):
+        b, _ = shapes.glu_sphere(styled(style, normals, orientation), 1.0, 9, 6,
+                                 current_normal=(0, 0, 1))
+        same(flatten(b), recorder("glu_sphere:1:9:6" + opts))
+        b, _ = shapes.glu_cylinder(styled(style, normals, orientation), 0.8, 0.3, 1.5, 7, 3,
+                                   current_normal=(0, 0, 1))
+        same(flatten(b), recorder("glu_cylinder:0.8:0.3:1.5:7:3" + opts))
+    for args in ((0.3, 1.2, 9, 2), (0.0, 1.0, 8, 3)):
+        b, _ = shapes.glu_disk(styled(style, normals, orientation), *args,
+                               current_normal=(0, 0, 1))
+        same(flatten(b), recorder("glu_disk:" + ":".join(map(str, args)) + opts))
+    b, _ = shapes.glu_partial_disk(styled(style, normals, orientation), 0.2, 1.0, 10, 2, 30.0,
+                                   200.0, current_normal=(0, 0, 1))
+    same(flatten(b), recorder("glu_partial_disk:0.2:1:10:2:30:200" + opts))
+
+
+@pytest.mark.parametrize("name,args", [
+    ("glut_wire_sphere", (1.0, 16, 12)), ("glut_wire_sphere", (0.6, 7, 2)),
+    ("glut_wire_cube", (1.0,)), ("glut_wire_cube", (1.7,)),
+    ("glut_wire_cone", (0.8, 1.5, 12, 4)), ("glut_wire_torus", (0.3, 1.0, 12, 24)),
+    ("glut_wire_cylinder", (0.5, 1.0, 10, 3)),
+])
+def test_glut_wire_shapes_bitwise(recorder, name, args):
+    same(flatten(getattr(shapes, name)(*args)), recorder(name + ":" + ":".join(map(str, args))))
+
+
+def test_glut_wire_teapot_bitwise(recorder):
+    shapes.reset_teapot()
+    same(flatten(shapes.glut_wire_teapot(1.0)), recorder("glut_wire_teapot:1"))

@@ -6,8 +6,8 @@ vertex for vertex: SGI's GLU 9.0 (``libutil/quad.c``, the ``libGLU`` that Mesa
 ships) and freeglut 3.4 (``fg_geometry.c``, ``fg_teapot.c``), with the same
 vertex order, primitive types, normals and float32 arithmetic, so a shape
 drawn through :mod:`shadelab.gl` covers the same pixels with the same colours
-as the original. Only the filled styles are here (``GLU_FILL`` and the
-``glutSolid*`` family): lines and points are outside shadelab's lighting scope.
+as the original: every GLU draw style (``GLU_FILL``, ``GLU_LINE``,
+``GLU_SILHOUETTE``, ``GLU_POINT``) and freeglut's solid and wire shapes.
 
 Each function returns a list of :class:`Batch`, one per ``glBegin``/``glEnd``
 (GLU) or per ``glDrawArrays``/``glDrawElements`` call (freeglut).
@@ -24,9 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_QUAD_STRIP,
-                        GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
-                        GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH)
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUAD_STRIP,
+                        GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES, GLU_FILL, GLU_FLAT,
+                        GLU_INSIDE, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE,
+                        GLU_SMOOTH)
 
 __all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
            "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder",
@@ -118,19 +119,11 @@ def _cos(a):
 # GLU
 # ---------------------------------------------------------------------------
 
-def _check_fill(q):
-    if q.draw_style != GLU_FILL:
-        raise NotImplementedError(
-            "gluQuadricDrawStyle: only GLU_FILL is supported by shadelab.gl "
-            "(lines and points are outside its scope)")
-
-
 def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_normal=None):
     """``gluSphere``: returns (batches, last normal set or None).
 
     ``current_normal`` starts the emitter's notion of the current normal (it
     decides what ``GLU_NONE`` and the flat apex vertices get)."""
-    _check_fill(q)
     slices, stacks = int(slices), int(stacks)
     radius = float(radius)
     if slices >= CACHE_SIZE:
@@ -180,6 +173,35 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
     def ca(i):
         return c2a[i] if i <= slices else f32(0)
 
+    if q.draw_style == GLU_POINT:            # every vertex of the rings, poles repeated
+        e.begin(GL_POINTS)
+        for j in range(stacks + 1):
+            for i in range(slices):
+                if flat or smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style in (GLU_LINE, GLU_SILHOUETTE):   # the same for a sphere
+        for j in range(1, stacks):           # latitude circles
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if flat:
+                    e.normal3f(s3a[i] * s2b[j], c3a[i] * s2b[j], c2b[j])
+                elif smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
+            e.end()
+        for i in range(slices):              # meridians, pole to pole
+            e.begin(GL_LINE_STRIP)
+            for j in range(stacks + 1):
+                if flat:
+                    e.normal3f(s2a[i] * s3b[j], c2a[i] * s3b[j], c3b[j])
+                elif smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                e.vertex3f(s1a[i] * s1b[j], c1a[i] * s1b[j], c1b[j])
+            e.end()
+        return e.batches, e.normal
     if not q.texture:
         start, finish = 1, stacks - 1
         # top fan
@@ -262,7 +284,6 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
 def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int, stacks: int,
                  current_normal=None):
     """``gluCylinder`` (an open tube along +z): returns (batches, last normal)."""
-    _check_fill(q)
     slices, stacks = int(slices), int(stacks)
     base, top, height = float(base), float(top), float(height)
     if slices >= CACHE_SIZE:
@@ -297,6 +318,43 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
             cc3[i] = f32(sign * float(xy_ratio) * math.cos(float(angle)))
     for a in (sc, cc, sc2, cc2, sc3, cc3):
         a[slices] = a[0]
+
+    def ring(j):                 # GLU's z and radius of ring j, float32 as it stores them
+        return (f32(j * height / stacks),
+                f32(base - float(f32(delta * f32(f32(j) / f32(stacks))))))
+
+    if q.draw_style == GLU_POINT:
+        e.begin(GL_POINTS)
+        for i in range(slices):
+            if flat or smooth:
+                e.normal3f(sc2[i], cc2[i], z_normal)
+            for j in range(stacks + 1):
+                z, r = ring(j)
+                e.vertex3f(r * sc[i], r * cc[i], z)
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style in (GLU_LINE, GLU_SILHOUETTE):
+        # GLU_LINE: every ring; GLU_SILHOUETTE: the two end rings; then the side lines
+        rings = range(1, stacks) if q.draw_style == GLU_LINE else ()
+        for j in list(rings) + [0, stacks]:
+            z, r = ring(j)
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if flat:
+                    e.normal3f(sc3[i], cc3[i], z_normal)
+                elif smooth:
+                    e.normal3f(sc2[i], cc2[i], z_normal)
+                e.vertex3f(r * sc[i], r * cc[i], z)
+            e.end()
+        for i in range(slices):
+            if flat or smooth:
+                e.normal3f(sc2[i], cc2[i], 0.0)
+            e.begin(GL_LINE_STRIP)
+            for j in range(stacks + 1):
+                z, r = ring(j)
+                e.vertex3f(r * sc[i], r * cc[i], z)
+            e.end()
+        return e.batches, e.normal
     for j in range(stacks):
         zlow = f32(j * height / stacks)
         zhigh = f32((j + 1) * height / stacks)
@@ -321,7 +379,6 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
 def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops: int,
                      start_angle: float, sweep_angle: float, current_normal=None):
     """``gluPartialDisk`` in the z = 0 plane: returns (batches, last normal)."""
-    _check_fill(q)
     slices, loops = int(slices), int(loops)
     inner, outer = float(inner), float(outer)
     start_angle, sweep_angle = float(start_angle), float(sweep_angle)
@@ -350,6 +407,43 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
         sc[slices], cc[slices] = sc[0], cc[0]
     if q.normals in (GLU_FLAT, GLU_SMOOTH):
         e.normal3f(0.0, 0.0, 1.0 if outside else -1.0)
+    slices2 = slices if sweep_angle == 360.0 else slices + 1
+
+    def radius(j):
+        return f32(outer - float(f32(delta * f32(f32(j) / f32(loops)))))
+
+    def strip(points):
+        e.begin(GL_LINE_STRIP)
+        for r, i in points:
+            e.vertex3f(r * sc[i], r * cc[i], 0.0)
+        e.end()
+
+    if q.draw_style == GLU_POINT:
+        e.begin(GL_POINTS)
+        for i in range(slices2):
+            for j in range(loops + 1):
+                r = radius(j)
+                e.vertex3f(r * sc[i], r * cc[i], 0.0)
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style == GLU_LINE:
+        if inner == outer:
+            strip((f32(inner), i) for i in range(slices + 1))
+            return e.batches, e.normal
+        for j in range(loops + 1):                      # the circles
+            strip((radius(j), i) for i in range(slices + 1))
+        for i in range(slices2):                        # the spokes
+            strip((radius(j), i) for j in range(loops + 1))
+        return e.batches, e.normal
+    if q.draw_style == GLU_SILHOUETTE:
+        if sweep_angle < 360.0:                         # the two straight edges
+            for i in (0, slices):
+                strip((radius(j), i) for j in range(loops + 1))
+        for j in (0, loops):                            # the outer and inner circle
+            strip((radius(j), i) for i in range(slices + 1))
+            if inner == outer:
+                break
+        return e.batches, e.normal
     if inner == 0.0:
         finish = loops - 1
         e.begin(GL_TRIANGLE_FAN)

@@ -89,6 +89,8 @@ def gluQuadricOrientation(quad, orientation):
 
 
 def gluQuadricDrawStyle(quad, draw):
+    """GLU_FILL (default), GLU_LINE (the mesh's lines), GLU_SILHOUETTE (outline lines only)
+    or GLU_POINT (its vertices), as libGLU draws them."""
     if draw not in (GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE):
         quad.error(GLU_INVALID_ENUM)
         return
