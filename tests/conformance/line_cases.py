@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from tests.conformance.gl_cases import W, H, camera, clear, light, lit, material, ortho2d
+from tests.conformance.gl_cases import H, W, camera, clear, light, lit, ortho2d
 
 # no channel at an exact half level (0.1, 0.3, 0.5, 0.7, 0.9 x 255 are x.5 ties that the
 # last bit of llvmpipe's arithmetic decides, see gl_cases.TIE_CASES)

@@ -8,8 +8,13 @@ their tests hold them to that, so a regression still fails.
 
 import pytest
 
-from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
-                                       render_mesa, render_shadelab)
+from tests.conformance.compare import (
+    TARGET_IDENTICAL,
+    TARGET_WITHIN_1,
+    agreement,
+    render_mesa,
+    render_shadelab,
+)
 from tests.conformance.line_cases import LINE_CASES
 
 pytestmark = pytest.mark.mesa

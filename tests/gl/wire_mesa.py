@@ -22,13 +22,18 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
     def init(self, W):
         original(self, W)
         for name, fn in WIRE.items():
-            self.shapes[name] = (lambda f: lambda *a: self._emit(f(*a)))(getattr(shapes, fn))
+            self.shapes[name] = _drawer(self, getattr(shapes, fn))
 
     glut_mesa._MesaBackend.__init__ = init
     try:
         return glut_mesa._run_in_worker(gl_ns, path, args, frames, size, events)
     finally:
         glut_mesa._MesaBackend.__init__ = original
+
+
+def _drawer(backend, make):
+    """``glutWire*(...)``: freeglut's batches drawn through the back end's vertex arrays."""
+    return lambda *args: backend._emit(make(*args))
 
 
 def run(path, args=(), *, frames=60, size=None, events=None, timeout=600.0) -> dict:

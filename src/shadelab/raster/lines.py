@@ -53,8 +53,8 @@ from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, S
 from .fragment import fragment
 from .kernels import _depth_pass
 
-__all__ = ["POINTS", "LINES", "draw", "point_pixels", "line_pixels", "clip_lines", "stipple_counters",
-           "clip_points", "GUARD_BAND", "N_LATTR"]
+__all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "clip_lines", "clip_points", "draw",
+           "line_pixels", "point_pixels", "stipple_counters"]
 
 POINTS, LINES = 1, 2
 GUARD_BAND = 8.0
@@ -152,9 +152,7 @@ def _line_quad(x1, y1, x2, y2, width):
             yi = (y1 - np.float32(math.floor(y1))) + x1d * dydx
             ds = yi < one and yi > zero
         # ... and at the end
-        if abs(x2d) + abs(y2d) < half:
-            de = False
-        elif _sgn(x2d) != _sgn(-dx):
+        if abs(x2d) + abs(y2d) < half or _sgn(x2d) != _sgn(-dx):
             de = False
         elif _sgn(-y2d) == _sgn(dy):
             de = True
@@ -195,9 +193,7 @@ def _line_quad(x1, y1, x2, y2, width):
     else:
         xi = (x1 - np.float32(math.floor(x1))) + y1d * dxdy
         ds = xi < one and xi > zero
-    if abs(x2d) + abs(y2d) < half:
-        de = False
-    elif _sgn(y2d) != _sgn(-dy):
+    if abs(x2d) + abs(y2d) < half or _sgn(y2d) != _sgn(-dy):
         de = False
     elif _sgn(-x2d) == _sgn(dx):
         de = True
