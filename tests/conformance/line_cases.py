@@ -40,6 +40,12 @@ def points_sizes(gl):
         gl.glEnd()
 
 
+def smooth_points(gl):
+    """GL_POINT_SMOOTH: round points of sizes 1..8 and fractional sizes."""
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    points_sizes(gl)
+
+
 def thin_line_slopes(gl):
     """A fan of 1-pixel lines at 48 slopes, smooth-shaded from centre to rim."""
     clear(gl, depth=False)
@@ -405,6 +411,7 @@ def glu_draw_styles(gl):
 
 LINE_CASES = [
     ("points_sizes", points_sizes, W, H),
+    ("smooth_points", smooth_points, W, H),
     ("thin_line_slopes", thin_line_slopes, W, H),
     ("axis_and_diagonal_lines", axis_and_diagonal_lines, W, H),
     ("wide_lines", wide_lines, W, H),

@@ -79,14 +79,14 @@ MAX_POINT_SIZE = 255.0          # GL_POINT_SIZE_RANGE and GL_LINE_WIDTH_RANGE ar
 MAX_LINE_WIDTH = 255.0          # as llvmpipe answers
 
 # capabilities glEnable accepts; the ones that change drawing are implemented,
-# the rest either change nothing shadelab draws (points, lines, dithering) or
+# the rest either change nothing shadelab draws (line smoothing, dithering) or
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
-              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE) + _LIGHTS
+              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE,
+              GL_POINT_SMOOTH) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
-                  GL_POINT_SMOOTH: False,
                   GL_LINE_SMOOTH: False,
                   GL_MULTISAMPLE: True,      # no multisample buffer: no effect
                   GL_AUTO_NORMAL: False,     # evaluators are not supported
@@ -1064,7 +1064,8 @@ class Context:
         """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""
         rs = self.rs
         if geo.faces.shape[1] == 1:
-            lines.draw(self, geo, st, lines.POINTS, rs.point_size)
+            lines.draw(self, geo, st, lines.POINTS, rs.point_size,
+                       smooth=bool(self.enabled[GL_POINT_SMOOTH]))
             return
         stipple = rs.line_stipple if self.enabled[GL_LINE_STIPPLE] else None
         counters = None

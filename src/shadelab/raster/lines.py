@@ -38,8 +38,11 @@ vertex per point or two per line segment. The stages:
    :func:`shadelab.raster.fragment.fragment` (colour sum, fog) for every
    fragment, in one inline function (:func:`_put`), into the colour buffer.
 
-Smoothing (GL_POINT_SMOOTH, GL_LINE_SMOOTH) is not modelled: points and lines
-are drawn aliased.
+With GL_POINT_SMOOTH a point covers the pixels whose centres lie within
+``max(size, 2) / 2`` of it (the size not rounded), each fully, as llvmpipe
+draws it.
+GL_LINE_SMOOTH is not modelled: lines are drawn aliased (llvmpipe draws a
+wider antialiased footprint with coverage in alpha).
 """
 
 from __future__ import annotations
@@ -272,7 +275,7 @@ def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, depth_test, dep
 
 @kernel
 def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
-                 stipple, box, depth_test, depth_func, depth_write, overflow, atm, depth, out,
+                 round_points, stipple, box, depth_test, depth_func, depth_write, overflow, atm, depth, out,
                  alpha):
     """Rasterize points or lines in submission order and write their fragments.
 
@@ -281,7 +284,9 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     cbase : (m,) int64 stipple counter at each segment's start; xw, yw, zw, oow : (n,) float32 window x, y, depth
     and 1/w; A : (n, N_LATTR) float32 attributes (see ``L_*``); flat, uniform : take
     ``aprov`` (flat shading, or one uniform colour for the draw);
-    size : point size or line width (pixels); stipple : (enabled, factor, pattern) int64;
+    size : point size or line width (pixels); round_points : GL_POINT_SMOOTH, points are
+    the pixels whose centres lie within ``max(size, 2) / 2`` of the vertex;
+    stipple : (enabled, factor, pattern) int64;
     box : (x0, y0, x1, y1) int64 pixels that may be drawn (viewport, scissor, buffer);
     depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32: written.
     """
@@ -298,15 +303,23 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     for p in range(prims.shape[0]):
         i = prims[p, 0]
         if kind == POINTS:
-            s = max(1, int(math.ceil(size - 0.5)))
-            fw = np.int64(s) * 256
-            X0 = _snap(xw[i]) - fw // 2
-            Y0 = _snap(yw[i]) - fw // 2
-            # pixel centres p*256 + 128 in (X0, X0 + fw]
-            px0 = max(bx0, (X0 - 128) // 256 + 1)
-            px1 = min(bx1, (X0 + fw - 128) // 256 + 1)
-            py0 = max(by0, (Y0 - 128) // 256 + 1)
-            py1 = min(by1, (Y0 + fw - 128) // 256 + 1)
+            r = np.float32(size) * half
+            if round_points:
+                r = max(r, one)              # llvmpipe draws smooth points 2 wide at least
+                px0 = max(bx0, int(math.floor(xw[i] - r)))
+                px1 = min(bx1, int(math.ceil(xw[i] + r)) + 1)
+                py0 = max(by0, int(math.floor(yw[i] - r)))
+                py1 = min(by1, int(math.ceil(yw[i] + r)) + 1)
+            else:
+                s = max(1, int(math.ceil(size - 0.5)))
+                fw = np.int64(s) * 256
+                X0 = _snap(xw[i]) - fw // 2
+                Y0 = _snap(yw[i]) - fw // 2
+                # pixel centres p*256 + 128 in (X0, X0 + fw]
+                px0 = max(bx0, (X0 - 128) // 256 + 1)
+                px1 = min(bx1, (X0 + fw - 128) // 256 + 1)
+                py0 = max(by0, (Y0 - 128) // 256 + 1)
+                py1 = min(by1, (Y0 + fw - 128) // 256 + 1)
             for k in range(N_LATTR):
                 av[k] = aprov[p, k] if flat or uniform else A[i, k]
             fz = np.float64(av[L_FZ])
@@ -315,6 +328,11 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                 fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2 + fz * fz)
             for py in range(py0, py1):
                 for px in range(px0, px1):
+                    if round_points:
+                        ddx = np.float32(px) + half - xw[i]
+                        ddy = np.float32(py) + half - yw[i]
+                        if ddx * ddx + ddy * ddy >= r * r:
+                            continue
                     _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A], av[L_SR],
                          av[L_SG], av[L_SB], fz, fr, overflow, atm, depth_test, depth_func,
                          depth_write, depth, out, alpha, has_alpha)
@@ -453,13 +471,14 @@ def _inside_guard(clip, guard=GUARD_BAND):
 
 # -- the draw ---------------------------------------------------------------------------------
 
-def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None):
+def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None, smooth=False):
     """Draw points (``kind`` POINTS, ``geo.faces`` (m, 1)) or line segments (LINES,
     ``geo.faces`` (m, 2), ``geo.prov`` (m,) the provoking vertex of each) into ``fb``.
 
     ``size``: point size or line width in pixels; ``stipple``: None or (factor, pattern)
     (factor 1..256, a 16-bit pattern); ``counters`` (m,) int64: the stipple counter at
-    each segment's first vertex (default 0: every segment restarts). Returns the number
+    each segment's first vertex (default 0: every segment restarts); ``smooth``: round
+    points (GL_POINT_SMOOTH, as llvmpipe draws them: no partial coverage). Returns the number
     of primitives rasterized after clipping.
     """
     from . import pipeline as _p
@@ -550,7 +569,7 @@ def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None):
         stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
     raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
                  np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
-                 float(size), stip, box, bool(st.depth_test), int(st.depth_func),
+                 float(size), bool(smooth and kind == POINTS), stip, box, bool(st.depth_test), int(st.depth_func),
                  bool(st.depth_write), int(st.model[OVERFLOW]),
                  np.ascontiguousarray(st.atm, np.float64), fb.vis.depth, fb.color, fb.alpha)
     return len(prims)
