@@ -409,6 +409,56 @@ def glu_draw_styles(gl):
         gl.glPopMatrix()
 
 
+def _glut(gl, name, *args):
+    """A GLUT shape: shadelab.gl's own function; on Mesa (whose namespace has no GLUT
+    window) freeglut's batches through vertex arrays, as the Mesa harness draws solids."""
+    fn = getattr(gl, name, None)
+    if fn is not None and getattr(gl, "__name__", "") == "shadelab.gl":
+        fn(*args)
+        return
+    from shadelab.gl import shapes
+    solid = {"Tetrahedron": "tetrahedron", "Octahedron": "octahedron",
+             "Icosahedron": "icosahedron", "Dodecahedron": "dodecahedron",
+             "RhombicDodecahedron": "rhombic_dodecahedron"}
+    kind, shape = ("Wire", name[8:]) if name.startswith("glutWire") else ("Solid", name[9:])
+    if shape in solid:
+        batches = shapes.glut_polyhedron(solid[shape], kind == "Wire")
+    else:
+        batches = getattr(shapes, "glut_wire_" + shape.lower())(*args)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    for bt in batches:
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.ascontiguousarray(bt.positions, np.float32))
+        gl.glNormalPointer(gl.GL_FLOAT, 0, np.ascontiguousarray(bt.normals, np.float32))
+        if bt.indices is None:
+            gl.glDrawArrays(bt.mode, 0, len(bt.positions))
+        else:
+            idx = np.ascontiguousarray(bt.indices, np.uint32)
+            gl.glDrawElements(bt.mode, len(idx), gl.GL_UNSIGNED_INT, idx)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+
+
+def glut_shapes(gl):
+    """Lit GLUT polyhedra, solid and wire, and wire round shapes (freeglut's geometry)."""
+    clear(gl)
+    camera(gl, eye=(0.0, 0.0, 9.0))
+    light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1))
+    lit(gl)
+    shapes = (("glutSolidTetrahedron",), ("glutWireOctahedron",), ("glutSolidIcosahedron",),
+              ("glutWireDodecahedron",), ("glutSolidRhombicDodecahedron",),
+              ("glutWireTetrahedron",), ("glutWireTorus", 0.3, 0.8, 8, 14),
+              ("glutWireCone", 0.8, 1.4, 10, 3), ("glutWireTeapot", 0.8))
+    for k, (name, *args) in enumerate(shapes):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3.3 + 3.3 * (k % 3), 2.2 - 2.2 * (k // 3), 0.0)
+        gl.glRotatef(25.0 + 10 * k, 1.0, 0.6, 0.2)
+        if name == "glutWireDodecahedron":
+            gl.glScalef(0.55, 0.55, 0.55)
+        _glut(gl, name, *args)
+        gl.glPopMatrix()
+
+
 LINE_CASES = [
     ("points_sizes", points_sizes, W, H),
     ("smooth_points", smooth_points, W, H),
@@ -428,4 +478,5 @@ LINE_CASES = [
     ("polygon_mode_lines", polygon_mode_lines, W, H),
     ("polygon_mode_front_back", polygon_mode_front_back, W, H),
     ("glu_draw_styles", glu_draw_styles, W, H),
+    ("glut_shapes", glut_shapes, W, H),
 ]

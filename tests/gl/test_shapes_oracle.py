@@ -160,3 +160,10 @@ def test_glut_wire_shapes_bitwise(recorder, name, args):
 def test_glut_wire_teapot_bitwise(recorder):
     shapes.reset_teapot()
     same(flatten(shapes.glut_wire_teapot(1.0)), recorder("glut_wire_teapot:1"))
+
+
+@pytest.mark.parametrize("wire", [False, True])
+@pytest.mark.parametrize("name", shapes.POLYHEDRA)
+def test_glut_polyhedra_bitwise(recorder, name, wire):
+    spec = ("glut_wire_" if wire else "glut_solid_") + name
+    same(flatten(shapes.glut_polyhedron(name, wire)), recorder(spec))

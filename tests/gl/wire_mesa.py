@@ -1,7 +1,7 @@
-"""Run a GLUT program on Mesa with freeglut's wire shapes as well as its solids.
+"""Run a GLUT program on Mesa with freeglut's wire shapes and polyhedra as well.
 
-``tests.oracles.glut_mesa`` gives Mesa's GLUT the ``glutSolid*`` shapes only; this
-runs the same thing with ``glutWire*`` added, drawn like the solids: freeglut's
+``tests.oracles.glut_mesa`` gives Mesa's GLUT the round ``glutSolid*`` shapes only; this
+runs the same thing with ``glutWire*`` and the polyhedra added, drawn like the solids: freeglut's
 batches (:mod:`shadelab.gl.shapes`, tested bit for bit against freeglut by
 ``test_shapes_oracle.py``) through client vertex arrays on Mesa.
 """
@@ -15,6 +15,11 @@ WIRE = {"glutWireSphere": "glut_wire_sphere", "glutWireCube": "glut_wire_cube",
         "glutWireCylinder": "glut_wire_cylinder", "glutWireTeapot": "glut_wire_teapot"}
 
 
+POLYHEDRA = {"Tetrahedron": "tetrahedron", "Octahedron": "octahedron",
+             "Icosahedron": "icosahedron", "Dodecahedron": "dodecahedron",
+             "RhombicDodecahedron": "rhombic_dodecahedron"}
+
+
 def _run_in_worker(gl_ns, path, args, frames, size, events):
     from shadelab.gl import shapes
     original = glut_mesa._MesaBackend.__init__
@@ -23,6 +28,10 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
         original(self, W)
         for name, fn in WIRE.items():
             self.shapes[name] = _drawer(self, getattr(shapes, fn))
+        for name, solid in POLYHEDRA.items():
+            for kind, wire in (("Solid", False), ("Wire", True)):
+                self.shapes[f"glut{kind}{name}"] = _drawer(
+                    self, lambda s=solid, w=wire: shapes.glut_polyhedron(s, w))
 
     glut_mesa._MesaBackend.__init__ = init
     try:

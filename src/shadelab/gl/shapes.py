@@ -32,7 +32,7 @@ from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUA
 __all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
            "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder",
            "glut_wire_sphere", "glut_wire_cube", "glut_wire_cone", "glut_wire_torus",
-           "glut_wire_teapot", "glut_wire_cylinder"]
+           "glut_wire_teapot", "glut_wire_cylinder", "glut_polyhedron", "POLYHEDRA"]
 
 f32 = np.float32
 PI = 3.14159265358979323846
@@ -931,3 +931,97 @@ def glut_wire_teapot(size: float):
     strips = [[o + j * n + i for j in range(n)] for o in patches for i in range(n)]
     strips += [[o + i * n + j for j in range(n)] for o in patches for i in range(n)]
     return _wire(v, nm, GL_LINE_STRIP, strips)
+
+
+# --- the Platonic solids and the rhombic dodecahedron -------------------------------------
+# Each is a vertex table (the constants below, exact in float64, stored as float32), its
+# faces as vertex indices in freeglut's order and winding, and one normal per face.
+# freeglut draws the triangle-faced ones with glDrawArrays(GL_TRIANGLES), the others split
+# into triangles by glDrawElements (a quad (0,1,2)(0,2,3), a pentagon (0,1,2)(0,2,4)(4,2,3)),
+# and every wire solid as one GL_LINE_LOOP per face.
+
+_S5 = math.sqrt(5.0)
+_K = {"T": 1 / 3, "R2": math.sqrt(2) / 3, "R6": math.sqrt(6) / 3, "R8": 2 * math.sqrt(2) / 3,
+      "Q": math.sqrt(0.5), "Q8": math.sqrt(0.125), "S3": 1 / math.sqrt(3), "H": 0.5,
+      "I1": 1 / _S5, "I2": 2 / _S5, "IA": (1 - 1 / _S5) / 2, "IB": (1 + 1 / _S5) / 2,
+      "IC": math.sqrt((5 + _S5) / 10), "ID": math.sqrt((5 - _S5) / 10),
+      "P": (1 + _S5) / 2, "p": (_S5 - 1) / 2, "1": 1.0, "0": 0.0}
+
+
+def _table(rows):
+    """Rows of constant names ('-' for negative) -> (n, 3) float64, exact (stored as
+    float32 when drawn)."""
+    def val(name):
+        return -_K[name[1:]] if name.startswith("-") else _K[name]
+    return np.array([[val(c) for c in r.split()] for r in rows], np.float64)
+
+
+_POLYHEDRA = {
+    "tetrahedron": (
+        _table(["-T R8 0", "-T -R2 -R6", "-T -R2 R6", "1 0 0"]),
+        [[0, 1, 2], [3, 2, 1], [3, 1, 0], [3, 0, 2]],
+        _table(["-1 0 0", "T -R8 0", "T R2 -R6", "T R2 R6"])),
+    "octahedron": (
+        _table(["1 0 0", "0 1 0", "0 0 1", "0 0 -1", "0 -1 0", "-1 0 0"]),
+        [[0, 1, 2], [0, 3, 1], [0, 2, 4], [0, 4, 3], [5, 2, 1], [5, 1, 3], [5, 4, 2],
+         [5, 3, 4]],
+        _table(["S3 S3 S3", "S3 S3 -S3", "S3 -S3 S3", "S3 -S3 -S3", "-S3 S3 S3",
+                "-S3 S3 -S3", "-S3 -S3 S3", "-S3 -S3 -S3"])),
+    "icosahedron": (
+        _table(["1 0 0", "I1 I2 0", "I1 IA IC", "I1 -IB ID", "I1 -IB -ID", "I1 IA -IC",
+                "-I1 IB ID", "-I1 -IA IC", "-I1 -I2 0", "-I1 -IA -IC", "-I1 IB -ID",
+                "-1 0 0"]),
+        [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 1], [1, 6, 2], [2, 7, 3],
+         [3, 8, 4], [4, 9, 5], [5, 10, 1], [1, 10, 6], [2, 6, 7], [3, 7, 8], [4, 8, 9],
+         [5, 9, 10], [11, 10, 9], [11, 6, 10], [11, 7, 6], [11, 8, 7], [11, 9, 8]],
+        None),                       # the unnormalised cross products of the edges
+    "dodecahedron": (
+        _table(["0 P p", "-1 1 1", "-p 0 P", "p 0 P", "1 1 1", "0 P -p", "1 1 -1",
+                "p 0 -P", "-p 0 -P", "-1 1 -1", "0 -P p", "1 -1 1", "-1 -1 1", "0 -P -p",
+                "-1 -1 -1", "1 -1 -1", "P -p 0", "P p 0", "-P p 0", "-P -p 0"]),
+        [[0, 1, 2, 3, 4], [5, 6, 7, 8, 9], [10, 11, 3, 2, 12], [13, 14, 8, 7, 15],
+         [3, 11, 16, 17, 4], [2, 1, 18, 19, 12], [7, 6, 17, 16, 15], [8, 14, 19, 18, 9],
+         [17, 6, 5, 0, 4], [16, 11, 10, 13, 15], [18, 1, 0, 5, 9], [19, 14, 13, 10, 12]],
+        _table(["0 ID IC", "0 ID -IC", "0 -ID IC", "0 -ID -IC", "IC 0 ID", "-IC 0 ID",
+                "IC 0 -ID", "-IC 0 -ID", "ID IC 0", "ID -IC 0", "-ID IC 0", "-ID -IC 0"])),
+    "rhombic_dodecahedron": (
+        _table(["0 0 1", "Q 0 H", "Q Q 0", "0 Q H", "-Q Q 0", "-Q 0 H", "-Q -Q 0", "0 -Q H",
+                "Q -Q 0", "0 Q -H", "-Q 0 -H", "0 -Q -H", "Q 0 -H", "0 0 -1"]),
+        [[0, 1, 2, 3], [0, 3, 4, 5], [0, 5, 6, 7], [0, 7, 8, 1], [2, 9, 4, 3], [4, 10, 6, 5],
+         [6, 11, 8, 7], [8, 12, 2, 1], [2, 12, 13, 9], [4, 9, 13, 10], [6, 10, 13, 11],
+         [8, 11, 13, 12]],
+        _table(["Q8 Q8 H", "-Q8 Q8 H", "-Q8 -Q8 H", "Q8 -Q8 H", "0 1 0", "-1 0 0", "0 -1 0",
+                "1 0 0", "Q8 Q8 -H", "-Q8 Q8 -H", "-Q8 -Q8 -H", "Q8 -Q8 -H"])),
+}
+_DECOMPOSE = {4: [0, 1, 2, 0, 2, 3], 5: [0, 1, 2, 0, 2, 4, 4, 2, 3]}
+
+
+def _polyhedron(name):
+    """Per-face vertices (f * k, 3) and normals, freeglut's layout."""
+    V, faces, N = _POLYHEDRA[name]
+    faces = np.asarray(faces)
+    if N is None:       # freeglut's icosahedron normals: (v1 - v0) x (v2 - v0), exact
+        a, b, c = V[faces[:, 0]], V[faces[:, 1]], V[faces[:, 2]]
+        N = np.cross(b - a, c - a)
+    k = faces.shape[1]
+    return (V[faces.reshape(-1)].astype(f32), np.repeat(N.astype(f32), k, axis=0), k,
+            len(faces))
+
+
+def glut_polyhedron(name: str, wire: bool = False):
+    """``glutSolid<Name>`` / ``glutWire<Name>`` for ``name`` "tetrahedron", "octahedron",
+    "icosahedron", "dodecahedron" or "rhombic_dodecahedron": radius 1 (the dodecahedron's
+    vertices at distance sqrt(3), as freeglut's)."""
+    v, nm, k, nf = _polyhedron(name)
+    v = np.ascontiguousarray(v, f32)
+    nm = np.ascontiguousarray(nm, f32)
+    if wire:
+        return [Batch(GL_LINE_LOOP, v, nm, np.arange(f * k, f * k + k, dtype=np.uint32))
+                for f in range(nf)]
+    if k == 3:
+        return [Batch(GL_TRIANGLES, v, nm, None)]
+    idx = (np.arange(nf)[:, None] * k + np.array(_DECOMPOSE[k])[None]).reshape(-1)
+    return [Batch(GL_TRIANGLES, v, nm, idx.astype(np.uint32))]
+
+
+POLYHEDRA = tuple(_POLYHEDRA)

@@ -31,8 +31,7 @@ _WHY = {
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
     "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
-    "other GLUT shapes": """glutSolidDodecahedron glutSolidOctahedron glutSolidTetrahedron
-        glutSolidIcosahedron glutSolidRhombicDodecahedron glutSolidTeacup glutSolidTeaspoon""",
+    "other GLUT shapes": "glutSolidTeacup glutSolidTeaspoon",
     "other vertex array calls": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 

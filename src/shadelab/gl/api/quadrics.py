@@ -16,9 +16,12 @@ from .calls import current
 __all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQuadric",
            "gluPartialDisk", "gluQuadricCallback", "gluQuadricDrawStyle", "gluQuadricNormals",
            "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "glutSolidCone",
-           "glutSolidCube", "glutSolidCylinder", "glutSolidSphere", "glutSolidTeapot",
-           "glutSolidTorus", "glutWireCone", "glutWireCube", "glutWireCylinder", "glutWireSphere",
-           "glutWireTeapot", "glutWireTorus"]
+           "glutSolidCube", "glutSolidCylinder", "glutSolidDodecahedron", "glutSolidIcosahedron",
+           "glutSolidOctahedron", "glutSolidRhombicDodecahedron", "glutSolidSphere",
+           "glutSolidTeapot", "glutSolidTetrahedron", "glutSolidTorus", "glutWireCone",
+           "glutWireCube", "glutWireCylinder", "glutWireDodecahedron", "glutWireIcosahedron",
+           "glutWireOctahedron", "glutWireRhombicDodecahedron", "glutWireSphere", "glutWireTeapot",
+           "glutWireTetrahedron", "glutWireTorus"]
 
 f32 = np.float32
 
@@ -182,3 +185,54 @@ def glutWireCylinder(radius, height, slices, stacks):
 def glutWireTeapot(size):
     """The Utah teapot as freeglut's wire frame (10 x 10 samples a patch)."""
     _emit_batches(tess.glut_wire_teapot(size))
+
+
+
+def glutSolidTetrahedron():
+    """freeglut's solid tetrahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("tetrahedron"))
+
+
+def glutWireTetrahedron():
+    """freeglut's wire tetrahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("tetrahedron", wire=True))
+
+
+def glutSolidOctahedron():
+    """freeglut's solid octahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("octahedron"))
+
+
+def glutWireOctahedron():
+    """freeglut's wire octahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("octahedron", wire=True))
+
+
+def glutSolidIcosahedron():
+    """freeglut's solid icosahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("icosahedron"))
+
+
+def glutWireIcosahedron():
+    """freeglut's wire icosahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("icosahedron", wire=True))
+
+
+def glutSolidDodecahedron():
+    """freeglut's solid dodecahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("dodecahedron"))
+
+
+def glutWireDodecahedron():
+    """freeglut's wire dodecahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("dodecahedron", wire=True))
+
+
+def glutSolidRhombicDodecahedron():
+    """freeglut's solid rhombic dodecahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("rhombic_dodecahedron"))
+
+
+def glutWireRhombicDodecahedron():
+    """freeglut's wire rhombic dodecahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("rhombic_dodecahedron", wire=True))
