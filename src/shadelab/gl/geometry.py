@@ -97,7 +97,7 @@ def decompose_lines(mode: int, n: int):
             return np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros(0, bool)
         i = np.arange(n - 1, dtype=np.int64)
         f = np.stack([i, i + 1], -1)
-        if mode == GL_LINE_LOOP and n > 2:
+        if mode == GL_LINE_LOOP:            # closed by (n-1, 0), even for n = 2
             f = np.concatenate([f, np.array([[n - 1, 0]], np.int64)])
         r = np.zeros(len(f), bool)
         r[0] = True
