@@ -459,6 +459,30 @@ def glut_shapes(gl):
         gl.glPopMatrix()
 
 
+def glu_textured_quadrics(gl):
+    """gluQuadricTexture: a lit, textured gluSphere, gluCylinder and gluDisk with libGLU's
+    texture coordinates (the Mesa side runs the real libGLU)."""
+    from tests.conformance.texture_cases import checker, texture
+    clear(gl)
+    camera(gl)
+    light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1))
+    lit(gl, specular=False)
+    texture(gl, checker(8), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    for k, x in enumerate((-1.3, 0.0, 1.3)):
+        q = gl.gluNewQuadric()
+        gl.gluQuadricTexture(q, gl.GL_TRUE)
+        gl.glPushMatrix()
+        gl.glTranslatef(x, 0.0, 0.0)
+        gl.glRotatef(-70.0, 1.0, 0.0, 0.0)
+        if k == 0:
+            gl.gluSphere(q, 0.6, 16, 10)
+        elif k == 1:
+            gl.gluCylinder(q, 0.5, 0.3, 0.9, 12, 2)
+        else:
+            gl.gluDisk(q, 0.1, 0.6, 12, 2)
+        gl.glPopMatrix()
+
+
 LINE_CASES = [
     ("points_sizes", points_sizes, W, H),
     ("smooth_points", smooth_points, W, H),
@@ -479,4 +503,5 @@ LINE_CASES = [
     ("polygon_mode_front_back", polygon_mode_front_back, W, H),
     ("glu_draw_styles", glu_draw_styles, W, H),
     ("glut_shapes", glut_shapes, W, H),
+    ("glu_textured_quadrics", glu_textured_quadrics, W, H),
 ]

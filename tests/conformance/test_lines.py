@@ -32,6 +32,9 @@ KNOWN = {
     # polygon corners, where two edges meet: which edge writes the corner pixel last (and
     # one corner on a pixel-centre row, as above)
     "polygon_mode_lines": (0.985, 0.99, 1, "polygon corners shared by two edges"),
+    # 29 pixels of the textured sphere's dark side (colours 1-12), the red channel one
+    # level apart: the product of a nearly black lit colour and the texel, rounded
+    "glu_textured_quadrics": (0.98, TARGET_WITHIN_1, 0, "dark lit x texel rounding"),
 }
 
 

@@ -24,7 +24,7 @@ void glNormal3f(GLfloat x, GLfloat y, GLfloat z) { cur_n[0] = x; cur_n[1] = y; c
 void glVertex3f(GLfloat x, GLfloat y, GLfloat z) {
     printf("V %a %a %a %a %a %a\n", x, y, z, cur_n[0], cur_n[1], cur_n[2]);
 }
-void glTexCoord2f(GLfloat s, GLfloat t) { (void)s; (void)t; }
+void glTexCoord2f(GLfloat s, GLfloat t) { printf("T %a %a\n", s, t); }
 void glEnableClientState(GLenum a) { (void)a; }
 void glDisableClientState(GLenum a) { (void)a; }
 void glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *p) {
@@ -62,11 +62,12 @@ int main(int argc, char **argv) {
     fgState[28] = 1;   /* SFG_State.Initialised: no window needed for the solids */
     GLUquadric *q = gluNewQuadric();
     for (int a = 1; a < argc; a++) {
-        char what[64]; double p[6] = {0}; char s1[16] = "", s2[16] = "", s3[16] = "";
+        char what[64]; double p[6] = {0}; char s1[16] = "", s2[16] = "", s3[16] = "", s4[16] = "";
         int n = sscanf(argv[a], "%63[^:]:%lf:%lf:%lf:%lf:%lf:%lf", what, p, p+1, p+2, p+3, p+4, p+5);
         (void)n;
         char *opt = strchr(argv[a], '/');
-        if (opt) sscanf(opt + 1, "%15[^/]/%15[^/]/%15s", s1, s2, s3);
+        if (opt) sscanf(opt + 1, "%15[^/]/%15[^/]/%15[^/]/%15s", s1, s2, s3, s4);
+        gluQuadricTexture(q, !strcmp(s4, "tex") ? GL_TRUE : GL_FALSE);
         gluQuadricNormals(q, !strcmp(s1, "flat") ? GLU_FLAT : !strcmp(s1, "none") ? GLU_NONE : GLU_SMOOTH);
         gluQuadricOrientation(q, !strcmp(s2, "inside") ? GLU_INSIDE : GLU_OUTSIDE);
         gluQuadricDrawStyle(q, !strcmp(s3, "line") ? GLU_LINE : !strcmp(s3, "point") ? GLU_POINT

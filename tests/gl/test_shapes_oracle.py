@@ -167,3 +167,45 @@ def test_glut_wire_teapot_bitwise(recorder):
 def test_glut_polyhedra_bitwise(recorder, name, wire):
     spec = ("glut_wire_" if wire else "glut_solid_") + name
     same(flatten(shapes.glut_polyhedron(name, wire)), recorder(spec))
+
+
+def recorded_texcoords(spec, exe):
+    """The texture coordinates libGLU gives each vertex: (n, 2) float32 per primitive."""
+    txt = subprocess.run([exe, spec], capture_output=True, text=True, check=True).stdout
+    out, cur = [], None
+    for line in txt.splitlines():
+        if line.startswith("B "):
+            out.append([])
+        elif line.startswith("T "):
+            cur = [float.fromhex(t) for t in line[2:].split()]
+        elif line.startswith("V "):
+            out[-1].append(cur)
+    return [np.array(t, np.float32).reshape(-1, 2) for t in out]
+
+
+@pytest.fixture(scope="module")
+def recorder_path(recorder, tmp_path_factory):
+    cc = shutil.which("cc") or shutil.which("gcc")
+    out = tmp_path_factory.mktemp("rect") / "rec"
+    subprocess.run([cc, "-O1", "-rdynamic", "-o", str(out), os.path.join(HERE, "shape_recorder.c"),
+                    "-lGLU", "-lglut", "-lGL"], check=True, capture_output=True)
+    return str(out)
+
+
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+def test_glu_texture_coordinates_bitwise(recorder, recorder_path, orientation):
+    for fn, args, spec in (
+            (shapes.glu_sphere, (1.0, 9, 6), "glu_sphere:1:9:6"),
+            (shapes.glu_cylinder, (0.8, 0.3, 1.5, 7, 3), "glu_cylinder:0.8:0.3:1.5:7:3"),
+            (shapes.glu_disk, (0.0, 1.0, 8, 3), "glu_disk:0:1:8:3"),
+            (shapes.glu_partial_disk, (0.2, 1.0, 10, 2, 30.0, 200.0),
+             "glu_partial_disk:0.2:1:10:2:30:200")):
+        q = quadric("smooth", orientation)
+        q.texture = True
+        b, _ = fn(q, *args, current_normal=(0, 0, 1))
+        full = f"{spec}/smooth/{orientation}/fill/tex"
+        same(flatten(b), recorder(full))
+        theirs = recorded_texcoords(full, recorder_path)
+        assert len(theirs) == len(b)
+        for ours, t in zip(b, theirs):
+            np.testing.assert_array_equal(ours.texcoords.view(np.uint32), t.view(np.uint32))

@@ -50,6 +50,8 @@ class Batch:
     normal_set : (n,) bool or None. For immediate-mode batches (GLU): False where
         no ``glNormal`` preceded the vertex within this batch, so the normal
         current before the call applies (rows are then NaN in ``normals``).
+    texcoords : (n, 2) float32 (s, t) or None (GLU with ``gluQuadricTexture``: every
+        vertex has one).
     """
 
     mode: int
@@ -57,6 +59,7 @@ class Batch:
     normals: np.ndarray | None
     indices: np.ndarray | None = None
     normal_set: np.ndarray | None = None
+    texcoords: np.ndarray | None = None
 
 
 class Quadric:
@@ -84,8 +87,12 @@ class _Emitter:
 
     def begin(self, mode):
         self._mode = mode
-        self._v, self._n, self._set = [], [], []
+        self._v, self._n, self._set, self._t = [], [], [], []
         self._local = False
+        self._tc = None
+
+    def texcoord2f(self, s, t):
+        self._tc = (f32(s), f32(t))
 
     def normal3f(self, x, y, z):
         self.normal = (f32(x), f32(y), f32(z))
@@ -93,6 +100,7 @@ class _Emitter:
 
     def vertex3f(self, x, y, z):
         self._v.append((f32(x), f32(y), f32(z)))
+        self._t.append(self._tc)
         if self._local or self.normal is not None:
             self._n.append(self.normal)
             self._set.append(True)
@@ -104,7 +112,16 @@ class _Emitter:
         v = np.array(self._v, dtype=np.float32).reshape(-1, 3)
         n = np.array(self._n, dtype=np.float32).reshape(-1, 3)
         s = np.array(self._set, dtype=bool)
-        self.batches.append(Batch(self._mode, v, n, None, s))
+        t = None
+        if self._t and all(tc is not None for tc in self._t):
+            t = np.array(self._t, dtype=np.float32).reshape(-1, 2)
+        self.batches.append(Batch(self._mode, v, n, None, s, t))
+
+
+def _tex_frac(i, n, flip):
+    """GLU's texture coordinate ``(float) i / n`` (or ``1 - `` it), float32 as C computes."""
+    v = f32(f32(i) / f32(n))
+    return f32(f32(1.0) - v) if flip else v
 
 
 def _sin(a):
@@ -262,20 +279,31 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
                 sintemp3, costemp3 = s2b[j], c2b[j]
                 sintemp4, costemp4 = s2b[j + 1], c2b[j + 1]
         e.begin(GL_QUAD_STRIP)
+        tex = q.texture
         for i in range(slices + 1):
+            u = _tex_frac(i, slices, True)
+            t_hi, t_lo = _tex_frac(j + 1, stacks, True), _tex_frac(j, stacks, True)
             if smooth:
                 e.normal3f(s2a[i] * sintemp3, c2a[i] * sintemp3, costemp3)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
             else:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
             if smooth:
                 e.normal3f(s2a[i] * sintemp4, c2a[i] * sintemp4, costemp4)
             elif flat:
                 e.normal3f(s3a[i] * sintemp4, c3a[i] * sintemp4, costemp4)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
             else:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
         e.end()
     return e.batches, e.normal
@@ -361,16 +389,27 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
         rlow = f32(base - float(f32(delta * f32(f32(j) / f32(stacks)))))
         rhigh = f32(base - float(f32(delta * f32(f32(j + 1) / f32(stacks)))))
         e.begin(GL_QUAD_STRIP)
+        tex = q.texture
+        t_lo, t_hi = _tex_frac(j, stacks, False), _tex_frac(j + 1, stacks, False)
         for i in range(slices + 1):
+            u = _tex_frac(i, slices, True)
             if flat:
                 e.normal3f(sc3[i], cc3[i], z_normal)
             elif smooth:
                 e.normal3f(sc2[i], cc2[i], z_normal)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
             else:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
         e.end()
     return e.batches, e.normal
@@ -444,13 +483,23 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
             if inner == outer:
                 break
         return e.batches, e.normal
+    tex = q.texture
+
+    def disk_tc(r, i):          # GLU: texLow = radius / outer / 2 (a float), s = texLow sin + .5
+        tl = f32(float(r) / outer / 2)
+        e.texcoord2f(float(f32(tl * sc[i])) + 0.5, float(f32(tl * cc[i])) + 0.5)
+
     if inner == 0.0:
         finish = loops - 1
         e.begin(GL_TRIANGLE_FAN)
+        if tex:
+            e.texcoord2f(0.5, 0.5)
         e.vertex3f(0.0, 0.0, 0.0)
         rlow = f32(outer - float(f32(delta * f32(f32(loops - 1) / f32(loops)))))
         order = range(slices, -1, -1) if outside else range(slices + 1)
         for i in order:
+            if tex:
+                disk_tc(rlow, i)
             e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
         e.end()
     else:
@@ -461,10 +510,18 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
         e.begin(GL_QUAD_STRIP)
         for i in range(slices + 1):
             if outside:
+                if tex:
+                    disk_tc(rlow, i)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
+                if tex:
+                    disk_tc(rhigh, i)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
             else:
+                if tex:
+                    disk_tc(rhigh, i)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
+                if tex:
+                    disk_tc(rlow, i)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
         e.end()
     return e.batches, e.normal

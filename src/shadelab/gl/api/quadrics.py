@@ -60,6 +60,12 @@ def _emit_batches(batches):
             p = Prim(V, N, C, faces, prov, lead, n, last_n, None)
         else:
             p = Prim(V, np.asarray(b.normals, f32), C, faces, prov, 0, n)
+        if b.texcoords is not None:            # gluQuadricTexture: one per vertex
+            p.T = np.zeros((n, 4), f32)
+            p.T[:, :2] = b.texcoords
+            p.T[:, 3] = 1.0
+            p.t_inherit = 0
+            p.last_t = tuple(float(x) for x in p.T[-1])
         p.restart, p.edges = restart, edges
         ctx.emit(p)
 
@@ -101,6 +107,7 @@ def gluQuadricDrawStyle(quad, draw):
 
 
 def gluQuadricTexture(quad, texture):
+    """Whether the filled (GLU_FILL) quadrics carry libGLU's texture coordinates."""
     quad.texture = bool(texture)
 
 
