@@ -281,8 +281,9 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
 
     kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
     aprov : (m, N_LATTR) float32 the provoking vertex's attributes (flat shading);
-    cbase : (m,) int64 stipple counter at each segment's start; xw, yw, zw, oow : (n,) float32 window x, y, depth
-    and 1/w; A : (n, N_LATTR) float32 attributes (see ``L_*``); flat, uniform : take
+    cbase : (m,) int64 stipple counter at each segment's start; xw, yw, zw, oow : (n,)
+    float32 window x, y, depth and 1/w; A : (n, N_LATTR) float32 attributes (see
+    ``L_*``); flat, uniform : take
     ``aprov`` (flat shading, or one uniform colour for the draw);
     size : point size or line width (pixels); round_points : GL_POINT_SMOOTH, points are
     the pixels whose centres lie within ``max(size, 2) / 2`` of the vertex;
