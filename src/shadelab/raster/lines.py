@@ -275,8 +275,8 @@ def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, depth_test, dep
 
 @kernel
 def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
-                 round_points, stipple, box, depth_test, depth_func, depth_write, overflow, atm, depth, out,
-                 alpha):
+                 round_points, stipple, box, depth_test, depth_func, depth_write, overflow, atm,
+                 depth, out, alpha):
     """Rasterize points or lines in submission order and write their fragments.
 
     kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
@@ -570,8 +570,8 @@ def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None, smooth=False)
         stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
     raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
                  np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
-                 float(size), bool(smooth and kind == POINTS), stip, box, bool(st.depth_test), int(st.depth_func),
-                 bool(st.depth_write), int(st.model[OVERFLOW]),
+                 float(size), bool(smooth and kind == POINTS), stip, box, bool(st.depth_test),
+                 int(st.depth_func), bool(st.depth_write), int(st.model[OVERFLOW]),
                  np.ascontiguousarray(st.atm, np.float64), fb.vis.depth, fb.color, fb.alpha)
     return len(prims)
 
