@@ -417,11 +417,16 @@ def _glut(gl, name, *args):
         fn(*args)
         return
     from shadelab.gl import shapes
+    if name.endswith("SierpinskiSponge"):
+        batches = shapes.glut_sierpinski_sponge(*args, wire=name.startswith("glutWire"))
+        name = ""
     solid = {"Tetrahedron": "tetrahedron", "Octahedron": "octahedron",
              "Icosahedron": "icosahedron", "Dodecahedron": "dodecahedron",
              "RhombicDodecahedron": "rhombic_dodecahedron"}
     kind, shape = ("Wire", name[8:]) if name.startswith("glutWire") else ("Solid", name[9:])
-    if shape in solid:
+    if not name:
+        pass
+    elif shape in solid:
         batches = shapes.glut_polyhedron(solid[shape], kind == "Wire")
     else:
         batches = getattr(shapes, "glut_wire_" + shape.lower())(*args)
@@ -440,7 +445,8 @@ def _glut(gl, name, *args):
 
 
 def glut_shapes(gl):
-    """Lit GLUT polyhedra, solid and wire, and wire round shapes (freeglut's geometry)."""
+    """Lit GLUT polyhedra and Sierpinski sponges, solid and wire, and wire round shapes
+    (freeglut's geometry)."""
     clear(gl)
     camera(gl, eye=(0.0, 0.0, 9.0))
     light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1))
@@ -448,10 +454,13 @@ def glut_shapes(gl):
     shapes = (("glutSolidTetrahedron",), ("glutWireOctahedron",), ("glutSolidIcosahedron",),
               ("glutWireDodecahedron",), ("glutSolidRhombicDodecahedron",),
               ("glutWireTetrahedron",), ("glutWireTorus", 0.3, 0.8, 8, 14),
-              ("glutWireCone", 0.8, 1.4, 10, 3), ("glutWireTeapot", 0.8))
+              ("glutWireCone", 0.8, 1.4, 10, 3), ("glutWireTeapot", 0.8),
+              ("glutSolidSierpinskiSponge", 2, (0.0, 0.0, 0.0), 0.9),
+              ("glutWireSierpinskiSponge", 1, (0.0, 0.0, 0.0), 0.9))
     for k, (name, *args) in enumerate(shapes):
         gl.glPushMatrix()
-        gl.glTranslatef(-3.3 + 3.3 * (k % 3), 2.2 - 2.2 * (k // 3), 0.0)
+        gl.glTranslatef(-3.3 + 3.3 * (k % 3), 2.2 - 2.2 * (k // 3), 0.0) if k < 9 else \
+            gl.glTranslatef(-4.6 + 9.2 * (k - 9), 0.0, 0.0)
         gl.glRotatef(25.0 + 10 * k, 1.0, 0.6, 0.2)
         if name == "glutWireDodecahedron":
             gl.glScalef(0.55, 0.55, 0.55)

@@ -99,6 +99,8 @@ int main(int argc, char **argv) {
         else if (!strcmp(what, "glut_wire_dodecahedron")) glutWireDodecahedron();
         else if (!strcmp(what, "glut_solid_rhombic_dodecahedron")) glutSolidRhombicDodecahedron();
         else if (!strcmp(what, "glut_wire_rhombic_dodecahedron")) glutWireRhombicDodecahedron();
+        else if (!strcmp(what, "glut_solid_sponge")) glutSolidSierpinskiSponge((int)p[0], p + 1, p[4]);
+        else if (!strcmp(what, "glut_wire_sponge")) glutWireSierpinskiSponge((int)p[0], p + 1, p[4]);
         printf("#end\n");
         cur_n[0] = 0.f; cur_n[1] = 0.f; cur_n[2] = 1.f;
     }

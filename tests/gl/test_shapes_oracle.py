@@ -209,3 +209,12 @@ def test_glu_texture_coordinates_bitwise(recorder, recorder_path, orientation):
         assert len(theirs) == len(b)
         for ours, t in zip(b, theirs):
             np.testing.assert_array_equal(ours.texcoords.view(np.uint32), t.view(np.uint32))
+
+
+@pytest.mark.parametrize("wire", [False, True])
+@pytest.mark.parametrize("levels,offset,scale", [(0, (0, 0, 0), 1.0), (2, (0.1, -0.2, 0.3), 1.3),
+                                                 (3, (0.5, 0.25, -1.0), 0.7)])
+def test_glut_sierpinski_sponge_bitwise(recorder, levels, offset, scale, wire):
+    spec = ("glut_wire_sponge:" if wire else "glut_solid_sponge:") + ":".join(
+        map(str, (levels, *offset, scale)))
+    same(flatten(shapes.glut_sierpinski_sponge(levels, offset, scale, wire)), recorder(spec))

@@ -28,6 +28,9 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
         original(self, W)
         for name, fn in WIRE.items():
             self.shapes[name] = _drawer(self, getattr(shapes, fn))
+        for kind, wire in (("Solid", False), ("Wire", True)):
+            self.shapes[f"glut{kind}SierpinskiSponge"] = _drawer(
+                self, lambda n, o, s, w=wire: shapes.glut_sierpinski_sponge(n, o, s, w))
         for name, solid in POLYHEDRA.items():
             for kind, wire in (("Solid", False), ("Wire", True)):
                 self.shapes[f"glut{kind}{name}"] = _drawer(

@@ -32,7 +32,8 @@ from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUA
 __all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
            "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder",
            "glut_wire_sphere", "glut_wire_cube", "glut_wire_cone", "glut_wire_torus",
-           "glut_wire_teapot", "glut_wire_cylinder", "glut_polyhedron", "POLYHEDRA"]
+           "glut_wire_teapot", "glut_wire_cylinder", "glut_polyhedron", "POLYHEDRA",
+           "glut_sierpinski_sponge"]
 
 f32 = np.float32
 PI = 3.14159265358979323846
@@ -1082,3 +1083,39 @@ def glut_polyhedron(name: str, wire: bool = False):
 
 
 POLYHEDRA = tuple(_POLYHEDRA)
+
+
+# freeglut's sponge recurses over its tetrahedron's vertices in its own order: (1, 0, 0),
+# (-1/3, 2 sqrt(2)/3, 0), (-1/3, -sqrt(2)/3, sqrt(6)/3), (-1/3, -sqrt(2)/3, -sqrt(6)/3)
+_SPONGE_CORNERS = (3, 0, 2, 1)          # those, as rows of the tetrahedron table above
+
+
+def glut_sierpinski_sponge(levels: int, offset, scale: float, wire: bool = False):
+    """``glutSolidSierpinskiSponge`` / ``glutWire...``: 4**levels tetrahedra (``levels``
+    < 0: none), each corner's sub-sponge at half the scale, as freeglut builds it (offsets
+    in float64, scales and vertices in float32)."""
+    levels = int(levels)
+    if levels < 0:
+        return []
+    T = _POLYHEDRA["tetrahedron"][0].astype(f32)
+    faces = np.asarray(_POLYHEDRA["tetrahedron"][1])
+    Nf = _POLYHEDRA["tetrahedron"][2].astype(f32)
+    verts = []
+
+    def build(n, off, sc):
+        if n == 0:
+            o = np.array([f32(off[0]), f32(off[1]), f32(off[2])], f32)
+            verts.append(o + sc * T[faces.reshape(-1)])
+            return
+        sc = f32(float(sc) / 2.0)
+        for k in _SPONGE_CORNERS:
+            # a float product added to a double offset, as C evaluates it
+            build(n - 1, [off[c] + float(f32(sc * T[k, c])) for c in range(3)], sc)
+
+    build(levels, [float(v) for v in offset], f32(scale))
+    v = np.ascontiguousarray(np.concatenate(verts), f32)
+    nm = np.ascontiguousarray(np.tile(np.repeat(Nf, 3, axis=0), (len(verts), 1)), f32)
+    if wire:
+        return [Batch(GL_LINE_LOOP, v, nm, np.arange(3 * f, 3 * f + 3, dtype=np.uint32))
+                for f in range(len(v) // 3)]
+    return [Batch(GL_TRIANGLES, v, nm, None)]

@@ -17,11 +17,12 @@ __all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQu
            "gluPartialDisk", "gluQuadricCallback", "gluQuadricDrawStyle", "gluQuadricNormals",
            "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "glutSolidCone",
            "glutSolidCube", "glutSolidCylinder", "glutSolidDodecahedron", "glutSolidIcosahedron",
-           "glutSolidOctahedron", "glutSolidRhombicDodecahedron", "glutSolidSphere",
-           "glutSolidTeapot", "glutSolidTetrahedron", "glutSolidTorus", "glutWireCone",
-           "glutWireCube", "glutWireCylinder", "glutWireDodecahedron", "glutWireIcosahedron",
-           "glutWireOctahedron", "glutWireRhombicDodecahedron", "glutWireSphere", "glutWireTeapot",
-           "glutWireTetrahedron", "glutWireTorus"]
+           "glutSolidOctahedron", "glutSolidRhombicDodecahedron", "glutSolidSierpinskiSponge",
+           "glutSolidSphere", "glutSolidTeapot", "glutSolidTetrahedron", "glutSolidTorus",
+           "glutWireCone", "glutWireCube", "glutWireCylinder", "glutWireDodecahedron",
+           "glutWireIcosahedron", "glutWireOctahedron", "glutWireRhombicDodecahedron",
+           "glutWireSierpinskiSponge", "glutWireSphere", "glutWireTeapot", "glutWireTetrahedron",
+           "glutWireTorus"]
 
 f32 = np.float32
 
@@ -243,3 +244,20 @@ def glutSolidRhombicDodecahedron():
 def glutWireRhombicDodecahedron():
     """freeglut's wire rhombic dodecahedron: a line loop around each face."""
     _emit_batches(tess.glut_polyhedron("rhombic_dodecahedron", wire=True))
+
+
+def glutSolidSierpinskiSponge(num_levels, offset, scale):
+    """freeglut's Sierpinski sponge: 4**num_levels tetrahedra about ``offset`` (3 numbers)."""
+    _emit_batches(tess.glut_sierpinski_sponge(num_levels, _vec3(offset), scale))
+
+
+def glutWireSierpinskiSponge(num_levels, offset, scale):
+    """The sponge as a line loop around every tetrahedron face."""
+    _emit_batches(tess.glut_sierpinski_sponge(num_levels, _vec3(offset), scale, wire=True))
+
+
+def _vec3(v):
+    a = np.asarray(v, np.float64).reshape(-1)
+    if a.size < 3:
+        raise ValueError(f"glutSierpinskiSponge: offset needs 3 numbers, got {a.size}")
+    return a[:3]
