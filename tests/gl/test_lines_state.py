@@ -143,3 +143,18 @@ def test_polygon_mode_line_draws_the_outline_not_the_diagonal(ctx):
         G.glVertex2f(*p)
     G.glEnd()
     assert not (_image()[..., 3] > 0).any()
+
+
+def test_state_calls_compile_into_display_lists(ctx):
+    lst = G.glGenLists(1)
+    G.glNewList(lst, G.GL_COMPILE)
+    G.glLineWidth(3.0)
+    G.glPointSize(2.0)
+    G.glLineStipple(2, 0x0F0F)
+    G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_LINE)
+    G.glEndList()
+    assert G.glGetFloatv(G.GL_LINE_WIDTH) == 1.0            # compiled, not executed
+    G.glCallList(lst)
+    assert G.glGetFloatv(G.GL_LINE_WIDTH) == 3.0 and G.glGetFloatv(G.GL_POINT_SIZE) == 2.0
+    assert G.glGetIntegerv(G.GL_LINE_STIPPLE_REPEAT) == 2
+    assert G.glGetIntegerv(G.GL_POLYGON_MODE).tolist() == [G.GL_LINE, G.GL_LINE]
