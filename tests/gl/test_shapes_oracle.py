@@ -192,8 +192,9 @@ def recorder_path(recorder, tmp_path_factory):
     return str(out)
 
 
+@pytest.mark.parametrize("style", ["fill", "line", "silhouette", "point"])
 @pytest.mark.parametrize("orientation", ["outside", "inside"])
-def test_glu_texture_coordinates_bitwise(recorder, recorder_path, orientation):
+def test_glu_texture_coordinates_bitwise(recorder, recorder_path, orientation, style):
     for fn, args, spec in (
             (shapes.glu_sphere, (1.0, 9, 6), "glu_sphere:1:9:6"),
             (shapes.glu_cylinder, (0.8, 0.3, 1.5, 7, 3), "glu_cylinder:0.8:0.3:1.5:7:3"),
@@ -202,8 +203,10 @@ def test_glu_texture_coordinates_bitwise(recorder, recorder_path, orientation):
              "glu_partial_disk:0.2:1:10:2:30:200")):
         q = quadric("smooth", orientation)
         q.texture = True
+        if style != "fill":
+            q.draw_style = STYLES[style]
         b, _ = fn(q, *args, current_normal=(0, 0, 1))
-        full = f"{spec}/smooth/{orientation}/fill/tex"
+        full = f"{spec}/smooth/{orientation}/{style}/tex"
         same(flatten(b), recorder(full))
         theirs = recorded_texcoords(full, recorder_path)
         assert len(theirs) == len(b)

@@ -197,6 +197,8 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
             for i in range(slices):
                 if flat or smooth:
                     e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
                 e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
         e.end()
         return e.batches, e.normal
@@ -208,6 +210,8 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
                     e.normal3f(s3a[i] * s2b[j], c3a[i] * s2b[j], c2b[j])
                 elif smooth:
                     e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
                 e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
             e.end()
         for i in range(slices):              # meridians, pole to pole
@@ -217,6 +221,8 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
                     e.normal3f(s2a[i] * s3b[j], c2a[i] * s3b[j], c3b[j])
                 elif smooth:
                     e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
                 e.vertex3f(s1a[i] * s1b[j], c1a[i] * s1b[j], c1b[j])
             e.end()
         return e.batches, e.normal
@@ -359,6 +365,8 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
                 e.normal3f(sc2[i], cc2[i], z_normal)
             for j in range(stacks + 1):
                 z, r = ring(j)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
                 e.vertex3f(r * sc[i], r * cc[i], z)
         e.end()
         return e.batches, e.normal
@@ -373,6 +381,8 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
                     e.normal3f(sc3[i], cc3[i], z_normal)
                 elif smooth:
                     e.normal3f(sc2[i], cc2[i], z_normal)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
                 e.vertex3f(r * sc[i], r * cc[i], z)
             e.end()
         for i in range(slices):
@@ -381,6 +391,8 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
             e.begin(GL_LINE_STRIP)
             for j in range(stacks + 1):
                 z, r = ring(j)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
                 e.vertex3f(r * sc[i], r * cc[i], z)
             e.end()
         return e.batches, e.normal
@@ -452,9 +464,17 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
     def radius(j):
         return f32(outer - float(f32(delta * f32(f32(j) / f32(loops)))))
 
+    tex = q.texture
+
+    def disk_tc(r, i):          # GLU: texLow = radius / outer / 2 (a float), s = texLow sin + .5
+        tl = f32(float(r) / outer / 2)
+        e.texcoord2f(float(f32(tl * sc[i])) + 0.5, float(f32(tl * cc[i])) + 0.5)
+
     def strip(points):
         e.begin(GL_LINE_STRIP)
         for r, i in points:
+            if tex:
+                disk_tc(r, i)
             e.vertex3f(r * sc[i], r * cc[i], 0.0)
         e.end()
 
@@ -463,12 +483,20 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
         for i in range(slices2):
             for j in range(loops + 1):
                 r = radius(j)
+                if tex:
+                    disk_tc(r, i)
                 e.vertex3f(r * sc[i], r * cc[i], 0.0)
         e.end()
         return e.batches, e.normal
     if q.draw_style == GLU_LINE:
         if inner == outer:
-            strip((f32(inner), i) for i in range(slices + 1))
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if tex:                 # here GLU uses sin / 2 + 0.5
+                    e.texcoord2f(float(f32(sc[i] / f32(2))) + 0.5,
+                                 float(f32(cc[i] / f32(2))) + 0.5)
+                e.vertex3f(f32(inner) * sc[i], f32(inner) * cc[i], 0.0)
+            e.end()
             return e.batches, e.normal
         for j in range(loops + 1):                      # the circles
             strip((radius(j), i) for i in range(slices + 1))
@@ -484,12 +512,6 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
             if inner == outer:
                 break
         return e.batches, e.normal
-    tex = q.texture
-
-    def disk_tc(r, i):          # GLU: texLow = radius / outer / 2 (a float), s = texLow sin + .5
-        tl = f32(float(r) / outer / 2)
-        e.texcoord2f(float(f32(tl * sc[i])) + 0.5, float(f32(tl * cc[i])) + 0.5)
-
     if inner == 0.0:
         finish = loops - 1
         e.begin(GL_TRIANGLE_FAN)

@@ -108,7 +108,7 @@ def gluQuadricDrawStyle(quad, draw):
 
 
 def gluQuadricTexture(quad, texture):
-    """Whether the filled (GLU_FILL) quadrics carry libGLU's texture coordinates."""
+    """Whether the quadrics carry libGLU's texture coordinates (every draw style)."""
     quad.texture = bool(texture)
 
 
