@@ -17,13 +17,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .constants import (GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
-                        GL_TRIANGLES)
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_POLYGON,
+                        GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES)
 
-__all__ = ["decompose", "TRIANGLE_MODES"]
+__all__ = ["ALL_MODES", "LINE_MODES", "TRIANGLE_MODES", "decompose", "decompose_lines",
+           "edge_flags"]
 
 TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                   GL_POLYGON)
+LINE_MODES = (GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP)
+ALL_MODES = LINE_MODES + TRIANGLE_MODES
 _EMPTY = (np.zeros((0, 3), np.int64), np.zeros(0, np.int64))
 
 
@@ -33,6 +36,8 @@ def decompose(mode: int, n: int, quads_02: bool = False):
     Returns ``faces`` (m, 3) int64 and ``prov`` (m,) int64. Incomplete
     trailing vertices are ignored, as OpenGL ignores them.
     """
+    if mode in LINE_MODES:
+        return decompose_lines(mode, n)[:2]
     if mode == GL_TRIANGLES:
         k = n // 3
         f = np.arange(3 * k, dtype=np.int64).reshape(k, 3)
@@ -70,3 +75,56 @@ def decompose(mode: int, n: int, quads_02: bool = False):
         f = np.stack([np.stack([b + 2, b, b + 3], -1), np.stack([b, b + 1, b + 3], -1)], 1)
         return f.reshape(-1, 3), np.repeat(b + 3, 2)
     raise ValueError(f"not a triangle primitive: {mode:#x}")
+
+
+def decompose_lines(mode: int, n: int):
+    """Points or line segments of a primitive of ``n`` vertices numbered 0..n-1.
+
+    Returns ``faces`` ((m, 1) for GL_POINTS, (m, 2) for lines) int64, ``prov`` (m,) int64
+    (a segment's provoking vertex is its last, OpenGL 2.1 table 2.2) and ``restart``
+    (m,) bool: the line stipple counter restarts at this segment (each independent
+    segment, the first of a strip or loop). A loop closes with (n-1, 0).
+    """
+    if mode == GL_POINTS:
+        i = np.arange(n, dtype=np.int64)
+        return i[:, None].copy(), i, np.ones(n, bool)
+    if mode == GL_LINES:
+        k = n // 2
+        f = np.arange(2 * k, dtype=np.int64).reshape(k, 2)
+        return f, f[:, 1].copy(), np.ones(k, bool)
+    if mode in (GL_LINE_STRIP, GL_LINE_LOOP):
+        if n < 2:
+            return np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros(0, bool)
+        i = np.arange(n - 1, dtype=np.int64)
+        f = np.stack([i, i + 1], -1)
+        if mode == GL_LINE_LOOP:            # closed by (n-1, 0), even for n = 2
+            f = np.concatenate([f, np.array([[n - 1, 0]], np.int64)])
+        r = np.zeros(len(f), bool)
+        r[0] = True
+        return f, f[:, 1].copy(), r
+    raise ValueError(f"not a point or line primitive: {mode:#x}")
+
+
+def edge_flags(mode: int, n: int, quads_02: bool = False):
+    """Which edges of the triangles of ``decompose(mode, n, quads_02)`` are edges of the
+    polygon they came from (drawn by glPolygonMode GL_LINE): (m, 3) bool for the edges
+    (f0, f1), (f1, f2), (f2, f0). Every edge of independent, strip and fan triangles;
+    not the diagonals of quads and quad-strip cells, nor a polygon's inner fan edges."""
+    faces, _ = decompose(mode, n, quads_02)
+    e = np.ones((len(faces), 3), bool)
+    if mode == GL_QUADS:
+        if quads_02:                    # (b, b+1, b+2), (b, b+2, b+3): the diagonal b+2 - b
+            e[0::2, 2] = False
+            e[1::2, 0] = False
+        else:                           # (b, b+1, b+3), (b+1, b+2, b+3): b+1 - b+3
+            e[0::2, 1] = False
+            e[1::2, 2] = False
+    elif mode == GL_QUAD_STRIP:         # (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3): 2i - 2i+3
+        e[0::2, 1] = False
+        e[1::2, 2] = False
+    elif mode == GL_POLYGON and len(faces):   # (i+1, i+2, 0): outer edges only
+        e[:, 1] = False
+        e[:, 2] = False
+        e[-1, 1] = True
+        e[0, 2] = True
+    return e

@@ -6,8 +6,8 @@ vertex for vertex: SGI's GLU 9.0 (``libutil/quad.c``, the ``libGLU`` that Mesa
 ships) and freeglut 3.4 (``fg_geometry.c``, ``fg_teapot.c``), with the same
 vertex order, primitive types, normals and float32 arithmetic, so a shape
 drawn through :mod:`shadelab.gl` covers the same pixels with the same colours
-as the original. Only the filled styles are here (``GLU_FILL`` and the
-``glutSolid*`` family): lines and points are outside shadelab's lighting scope.
+as the original: every GLU draw style (``GLU_FILL``, ``GLU_LINE``,
+``GLU_SILHOUETTE``, ``GLU_POINT``) and freeglut's solid and wire shapes.
 
 Each function returns a list of :class:`Batch`, one per ``glBegin``/``glEnd``
 (GLU) or per ``glDrawArrays``/``glDrawElements`` call (freeglut).
@@ -24,11 +24,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .constants import (GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES,
-                        GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_NONE, GLU_OUTSIDE, GLU_SMOOTH)
+from .constants import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS, GL_QUAD_STRIP,
+                        GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES, GLU_FILL, GLU_FLAT,
+                        GLU_INSIDE, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE,
+                        GLU_SMOOTH)
 
 __all__ = ["Batch", "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
-           "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder"]
+           "glut_sphere", "glut_cube", "glut_cone", "glut_torus", "glut_teapot", "glut_cylinder",
+           "glut_wire_sphere", "glut_wire_cube", "glut_wire_cone", "glut_wire_torus",
+           "glut_wire_teapot", "glut_wire_cylinder", "glut_polyhedron", "POLYHEDRA",
+           "glut_sierpinski_sponge"]
 
 f32 = np.float32
 PI = 3.14159265358979323846
@@ -46,6 +51,8 @@ class Batch:
     normal_set : (n,) bool or None. For immediate-mode batches (GLU): False where
         no ``glNormal`` preceded the vertex within this batch, so the normal
         current before the call applies (rows are then NaN in ``normals``).
+    texcoords : (n, 2) float32 (s, t) or None (GLU with ``gluQuadricTexture``: every
+        vertex has one).
     """
 
     mode: int
@@ -53,6 +60,7 @@ class Batch:
     normals: np.ndarray | None
     indices: np.ndarray | None = None
     normal_set: np.ndarray | None = None
+    texcoords: np.ndarray | None = None
 
 
 class Quadric:
@@ -80,8 +88,12 @@ class _Emitter:
 
     def begin(self, mode):
         self._mode = mode
-        self._v, self._n, self._set = [], [], []
+        self._v, self._n, self._set, self._t = [], [], [], []
         self._local = False
+        self._tc = None
+
+    def texcoord2f(self, s, t):
+        self._tc = (f32(s), f32(t))
 
     def normal3f(self, x, y, z):
         self.normal = (f32(x), f32(y), f32(z))
@@ -89,6 +101,7 @@ class _Emitter:
 
     def vertex3f(self, x, y, z):
         self._v.append((f32(x), f32(y), f32(z)))
+        self._t.append(self._tc)
         if self._local or self.normal is not None:
             self._n.append(self.normal)
             self._set.append(True)
@@ -100,7 +113,16 @@ class _Emitter:
         v = np.array(self._v, dtype=np.float32).reshape(-1, 3)
         n = np.array(self._n, dtype=np.float32).reshape(-1, 3)
         s = np.array(self._set, dtype=bool)
-        self.batches.append(Batch(self._mode, v, n, None, s))
+        t = None
+        if self._t and all(tc is not None for tc in self._t):
+            t = np.array(self._t, dtype=np.float32).reshape(-1, 2)
+        self.batches.append(Batch(self._mode, v, n, None, s, t))
+
+
+def _tex_frac(i, n, flip):
+    """GLU's texture coordinate ``(float) i / n`` (or ``1 - `` it), float32 as C computes."""
+    v = f32(f32(i) / f32(n))
+    return f32(f32(1.0) - v) if flip else v
 
 
 def _sin(a):
@@ -115,19 +137,11 @@ def _cos(a):
 # GLU
 # ---------------------------------------------------------------------------
 
-def _check_fill(q):
-    if q.draw_style != GLU_FILL:
-        raise NotImplementedError(
-            "gluQuadricDrawStyle: only GLU_FILL is supported by shadelab.gl "
-            "(lines and points are outside its scope)")
-
-
 def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_normal=None):
     """``gluSphere``: returns (batches, last normal set or None).
 
     ``current_normal`` starts the emitter's notion of the current normal (it
     decides what ``GLU_NONE`` and the flat apex vertices get)."""
-    _check_fill(q)
     slices, stacks = int(slices), int(stacks)
     radius = float(radius)
     if slices >= CACHE_SIZE:
@@ -177,6 +191,41 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
     def ca(i):
         return c2a[i] if i <= slices else f32(0)
 
+    if q.draw_style == GLU_POINT:            # every vertex of the rings, poles repeated
+        e.begin(GL_POINTS)
+        for j in range(stacks + 1):
+            for i in range(slices):
+                if flat or smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
+                e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style in (GLU_LINE, GLU_SILHOUETTE):   # the same for a sphere
+        for j in range(1, stacks):           # latitude circles
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if flat:
+                    e.normal3f(s3a[i] * s2b[j], c3a[i] * s2b[j], c2b[j])
+                elif smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
+                e.vertex3f(s1b[j] * s1a[i], s1b[j] * c1a[i], c1b[j])
+            e.end()
+        for i in range(slices):              # meridians, pole to pole
+            e.begin(GL_LINE_STRIP)
+            for j in range(stacks + 1):
+                if flat:
+                    e.normal3f(s2a[i] * s3b[j], c2a[i] * s3b[j], c3b[j])
+                elif smooth:
+                    e.normal3f(s2a[i] * s2b[j], c2a[i] * s2b[j], c2b[j])
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, True))
+                e.vertex3f(s1a[i] * s1b[j], c1a[i] * s1b[j], c1b[j])
+            e.end()
+        return e.batches, e.normal
     if not q.texture:
         start, finish = 1, stacks - 1
         # top fan
@@ -237,20 +286,31 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
                 sintemp3, costemp3 = s2b[j], c2b[j]
                 sintemp4, costemp4 = s2b[j + 1], c2b[j + 1]
         e.begin(GL_QUAD_STRIP)
+        tex = q.texture
         for i in range(slices + 1):
+            u = _tex_frac(i, slices, True)
+            t_hi, t_lo = _tex_frac(j + 1, stacks, True), _tex_frac(j, stacks, True)
             if smooth:
                 e.normal3f(s2a[i] * sintemp3, c2a[i] * sintemp3, costemp3)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
             else:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
             if smooth:
                 e.normal3f(s2a[i] * sintemp4, c2a[i] * sintemp4, costemp4)
             elif flat:
                 e.normal3f(s3a[i] * sintemp4, c3a[i] * sintemp4, costemp4)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(sintemp1 * s1a[i], sintemp1 * c1a[i], zlow)
             else:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(sintemp2 * s1a[i], sintemp2 * c1a[i], zhigh)
         e.end()
     return e.batches, e.normal
@@ -259,7 +319,6 @@ def glu_sphere(q: Quadric, radius: float, slices: int, stacks: int, current_norm
 def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int, stacks: int,
                  current_normal=None):
     """``gluCylinder`` (an open tube along +z): returns (batches, last normal)."""
-    _check_fill(q)
     slices, stacks = int(slices), int(stacks)
     base, top, height = float(base), float(top), float(height)
     if slices >= CACHE_SIZE:
@@ -294,22 +353,76 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
             cc3[i] = f32(sign * float(xy_ratio) * math.cos(float(angle)))
     for a in (sc, cc, sc2, cc2, sc3, cc3):
         a[slices] = a[0]
+
+    def ring(j):                 # GLU's z and radius of ring j, float32 as it stores them
+        return (f32(j * height / stacks),
+                f32(base - float(f32(delta * f32(f32(j) / f32(stacks))))))
+
+    if q.draw_style == GLU_POINT:
+        e.begin(GL_POINTS)
+        for i in range(slices):
+            if flat or smooth:
+                e.normal3f(sc2[i], cc2[i], z_normal)
+            for j in range(stacks + 1):
+                z, r = ring(j)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
+                e.vertex3f(r * sc[i], r * cc[i], z)
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style in (GLU_LINE, GLU_SILHOUETTE):
+        # GLU_LINE: every ring; GLU_SILHOUETTE: the two end rings; then the side lines
+        rings = range(1, stacks) if q.draw_style == GLU_LINE else ()
+        for j in list(rings) + [0, stacks]:
+            z, r = ring(j)
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if flat:
+                    e.normal3f(sc3[i], cc3[i], z_normal)
+                elif smooth:
+                    e.normal3f(sc2[i], cc2[i], z_normal)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
+                e.vertex3f(r * sc[i], r * cc[i], z)
+            e.end()
+        for i in range(slices):
+            if flat or smooth:
+                e.normal3f(sc2[i], cc2[i], 0.0)
+            e.begin(GL_LINE_STRIP)
+            for j in range(stacks + 1):
+                z, r = ring(j)
+                if q.texture:
+                    e.texcoord2f(_tex_frac(i, slices, True), _tex_frac(j, stacks, False))
+                e.vertex3f(r * sc[i], r * cc[i], z)
+            e.end()
+        return e.batches, e.normal
     for j in range(stacks):
         zlow = f32(j * height / stacks)
         zhigh = f32((j + 1) * height / stacks)
         rlow = f32(base - float(f32(delta * f32(f32(j) / f32(stacks)))))
         rhigh = f32(base - float(f32(delta * f32(f32(j + 1) / f32(stacks)))))
         e.begin(GL_QUAD_STRIP)
+        tex = q.texture
+        t_lo, t_hi = _tex_frac(j, stacks, False), _tex_frac(j + 1, stacks, False)
         for i in range(slices + 1):
+            u = _tex_frac(i, slices, True)
             if flat:
                 e.normal3f(sc3[i], cc3[i], z_normal)
             elif smooth:
                 e.normal3f(sc2[i], cc2[i], z_normal)
             if outside:
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
             else:
+                if tex:
+                    e.texcoord2f(u, t_hi)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], zhigh)
+                if tex:
+                    e.texcoord2f(u, t_lo)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], zlow)
         e.end()
     return e.batches, e.normal
@@ -318,7 +431,6 @@ def glu_cylinder(q: Quadric, base: float, top: float, height: float, slices: int
 def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops: int,
                      start_angle: float, sweep_angle: float, current_normal=None):
     """``gluPartialDisk`` in the z = 0 plane: returns (batches, last normal)."""
-    _check_fill(q)
     slices, loops = int(slices), int(loops)
     inner, outer = float(inner), float(outer)
     start_angle, sweep_angle = float(start_angle), float(sweep_angle)
@@ -347,13 +459,70 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
         sc[slices], cc[slices] = sc[0], cc[0]
     if q.normals in (GLU_FLAT, GLU_SMOOTH):
         e.normal3f(0.0, 0.0, 1.0 if outside else -1.0)
+    slices2 = slices if sweep_angle == 360.0 else slices + 1
+
+    def radius(j):
+        return f32(outer - float(f32(delta * f32(f32(j) / f32(loops)))))
+
+    tex = q.texture
+
+    def disk_tc(r, i):          # GLU: texLow = radius / outer / 2 (a float), s = texLow sin + .5
+        tl = f32(float(r) / outer / 2)
+        e.texcoord2f(float(f32(tl * sc[i])) + 0.5, float(f32(tl * cc[i])) + 0.5)
+
+    def strip(points):
+        e.begin(GL_LINE_STRIP)
+        for r, i in points:
+            if tex:
+                disk_tc(r, i)
+            e.vertex3f(r * sc[i], r * cc[i], 0.0)
+        e.end()
+
+    if q.draw_style == GLU_POINT:
+        e.begin(GL_POINTS)
+        for i in range(slices2):
+            for j in range(loops + 1):
+                r = radius(j)
+                if tex:
+                    disk_tc(r, i)
+                e.vertex3f(r * sc[i], r * cc[i], 0.0)
+        e.end()
+        return e.batches, e.normal
+    if q.draw_style == GLU_LINE:
+        if inner == outer:
+            e.begin(GL_LINE_STRIP)
+            for i in range(slices + 1):
+                if tex:                 # here GLU uses sin / 2 + 0.5
+                    e.texcoord2f(float(f32(sc[i] / f32(2))) + 0.5,
+                                 float(f32(cc[i] / f32(2))) + 0.5)
+                e.vertex3f(f32(inner) * sc[i], f32(inner) * cc[i], 0.0)
+            e.end()
+            return e.batches, e.normal
+        for j in range(loops + 1):                      # the circles
+            strip((radius(j), i) for i in range(slices + 1))
+        for i in range(slices2):                        # the spokes
+            strip((radius(j), i) for j in range(loops + 1))
+        return e.batches, e.normal
+    if q.draw_style == GLU_SILHOUETTE:
+        if sweep_angle < 360.0:                         # the two straight edges
+            for i in (0, slices):
+                strip((radius(j), i) for j in range(loops + 1))
+        for j in (0, loops):                            # the outer and inner circle
+            strip((radius(j), i) for i in range(slices + 1))
+            if inner == outer:
+                break
+        return e.batches, e.normal
     if inner == 0.0:
         finish = loops - 1
         e.begin(GL_TRIANGLE_FAN)
+        if tex:
+            e.texcoord2f(0.5, 0.5)
         e.vertex3f(0.0, 0.0, 0.0)
         rlow = f32(outer - float(f32(delta * f32(f32(loops - 1) / f32(loops)))))
         order = range(slices, -1, -1) if outside else range(slices + 1)
         for i in order:
+            if tex:
+                disk_tc(rlow, i)
             e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
         e.end()
     else:
@@ -364,10 +533,18 @@ def glu_partial_disk(q: Quadric, inner: float, outer: float, slices: int, loops:
         e.begin(GL_QUAD_STRIP)
         for i in range(slices + 1):
             if outside:
+                if tex:
+                    disk_tc(rlow, i)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
+                if tex:
+                    disk_tc(rhigh, i)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
             else:
+                if tex:
+                    disk_tc(rhigh, i)
                 e.vertex3f(rhigh * sc[i], rhigh * cc[i], 0.0)
+                if tex:
+                    disk_tc(rlow, i)
                 e.vertex3f(rlow * sc[i], rlow * cc[i], 0.0)
         e.end()
     return e.batches, e.normal
@@ -406,12 +583,9 @@ def _strips(verts, norms, strips):
     return [Batch(GL_TRIANGLE_STRIP, v, n, np.asarray(s, np.uint32)) for s in strips]
 
 
-def glut_sphere(radius: float, slices: int, stacks: int):
-    """``glutSolidSphere``: one triangle strip per stack, about the z axis."""
-    radius = f32(radius)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 2:
-        return []
+def _sphere_vertices(radius, slices, stacks):
+    """freeglut's sphere vertices and normals: the top pole, ``stacks - 1`` rings of
+    ``slices``, the bottom pole."""
     nvert = slices * (stacks - 1) + 2
     s1, c1 = _circle_table(-slices, False)
     s2, c2 = _circle_table(stacks, True)
@@ -426,6 +600,17 @@ def glut_sphere(radius: float, slices: int, stacks: int):
     nm[1:-1, 0], nm[1:-1, 1], nm[1:-1, 2] = x, y, z
     v[-1] = (0, 0, -radius)
     nm[-1] = (0, 0, -1)
+    return v, nm
+
+
+def glut_sphere(radius: float, slices: int, stacks: int):
+    """``glutSolidSphere``: one triangle strip per stack, about the z axis."""
+    radius = f32(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 2:
+        return []
+    v, nm = _sphere_vertices(radius, slices, stacks)
+    nvert = len(v)
     strips = []
     j = np.arange(slices)
     top = np.empty(2 * (slices + 1), np.int64)
@@ -446,12 +631,9 @@ def glut_sphere(radius: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_cone(base: float, height: float, slices: int, stacks: int):
-    """``glutSolidCone``: base disk at z = 0, apex at z = height."""
-    base, height = f32(base), f32(height)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def _cone_vertices(base, height, slices, stacks):
+    """freeglut's cone vertices: the base centre, the base ring (normal -z), then
+    ``stacks + 1`` rings with the side's normals, the last at the apex."""
     zstep = f32(height / f32(stacks))
     rstep = f32(base / f32(stacks))
     hyp = math.sqrt(float(f32(f32(height * height) + f32(base * base))))
@@ -477,6 +659,16 @@ def glut_cone(base: float, height: float, slices: int, stacks: int):
         idx += slices
         z = f32(z + zstep)
         r = f32(r - rstep)
+    return v, nm
+
+
+def glut_cone(base: float, height: float, slices: int, stacks: int):
+    """``glutSolidCone``: base disk at z = 0, apex at z = height."""
+    base, height = f32(base), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cone_vertices(base, height, slices, stacks)
     j = np.arange(slices)
     strips = []
     top = np.empty(2 * (slices + 1), np.int64)
@@ -492,12 +684,9 @@ def glut_cone(base: float, height: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
-    """``glutSolidCylinder`` (freeglut extension): capped, z from 0 to height."""
-    radius, height = f32(radius), f32(height)
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def _cylinder_vertices(radius, height, slices, stacks):
+    """freeglut's cylinder vertices: the bottom centre and ring (normal -z), ``stacks + 1``
+    side rings, the top ring (normal +z) and centre."""
     zstep = f32(height / f32(stacks))
     s, c = _circle_table(-slices, False)
     nvert = slices * (stacks + 3) + 2
@@ -524,6 +713,17 @@ def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
     nm[idx:idx + slices] = (0, 0, 1)
     v[-1] = (0, 0, height)
     nm[-1] = (0, 0, 1)
+    return v, nm
+
+
+def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
+    """``glutSolidCylinder`` (freeglut extension): capped, z from 0 to height."""
+    radius, height = f32(radius), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cylinder_vertices(radius, height, slices, stacks)
+    nvert = len(v)
     j = np.arange(slices)
     strips = []
     top = np.empty(2 * (slices + 1), np.int64)
@@ -544,13 +744,8 @@ def glut_cylinder(radius: float, height: float, slices: int, stacks: int):
     return _strips(v, nm, strips)
 
 
-def glut_torus(inner: float, outer: float, sides: int, rings: int):
-    """``glutSolidTorus``: tube radius ``inner`` around a circle of radius ``outer``
-    in the z = 0 plane; one triangle strip per side."""
-    ir, orad = f32(inner), f32(outer)
-    sides, rings = int(sides), int(rings)
-    if sides < 2 or rings < 2:
-        return []
+def _torus_vertices(ir, orad, sides, rings):
+    """freeglut's torus vertices, ring by ring, ``sides`` per ring, as (rings, sides, 3)."""
     spsi, cpsi = _circle_table(rings, False)
     sphi, cphi = _circle_table(-sides, False)
     cp, sp = cpsi[:rings, None], spsi[:rings, None]
@@ -558,6 +753,17 @@ def glut_torus(inner: float, outer: float, sides: int, rings: int):
     ring = orad + ch * ir
     v = np.stack([cp * ring, sp * ring, np.broadcast_to(sh * ir, (rings, sides))], -1)
     nm = np.stack([cp * ch, sp * ch, np.broadcast_to(sh, (rings, sides))], -1)
+    return v, nm
+
+
+def glut_torus(inner: float, outer: float, sides: int, rings: int):
+    """``glutSolidTorus``: tube radius ``inner`` around a circle of radius ``outer``
+    in the z = 0 plane; one triangle strip per side."""
+    ir, orad = f32(inner), f32(outer)
+    sides, rings = int(sides), int(rings)
+    if sides < 2 or rings < 2:
+        return []
+    v, nm = _torus_vertices(ir, orad, sides, rings)
     strips = []
     for i in range(sides):
         ioff = 1 if i != sides - 1 else -i
@@ -675,31 +881,7 @@ def glut_teapot(size: float):
 
     Like freeglut, the normals are those computed at the first call's size (the
     first call in the current context, see :func:`reset_teapot`)."""
-    from ..scene import teapot_data
-    scale = f32(size)
-    cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)
-    patches = _teapot_patch_indices()
-    b0, b1 = _bernstein_f32(_N_SUB)
-    z_off = f32(1.575)
-    first = not _teapot_normals
-    vs, ns = [], []
-    for p in range(len(patches)):
-        pts = cpdata[patches[p]]                         # (16, 3)
-        cp = np.empty((4, 4, 3), f32)
-        cp[..., 0] = (f32(pts[:, 0] * scale) / f32(2)).reshape(4, 4)
-        cp[..., 1] = (f32((pts[:, 2] - z_off) * scale) / f32(2)).reshape(4, 4)
-        cp[..., 2] = (f32(-pts[:, 1] * scale) / f32(2)).reshape(4, 4)
-        flag = 4 if p < 6 else 2
-        fix = 1 if p == 3 else (2 if p == 5 else 0)
-        verts, norms = _eval_patch(cp, b0, b1, _N_SUB, first)
-        if first and fix:
-            norms[:_N_SUB] = (0.0, 1.0 if fix == 1 else -1.0, 0.0)
-        vs.append(_rot_or_reflect(flag, verts, _N_SUB))
-        ns.append(_rot_or_reflect(flag, norms, _N_SUB))
-    v = np.concatenate(vs).astype(f32)
-    if first:
-        _teapot_normals["n"] = np.concatenate(ns).astype(f32)
-    nm = _teapot_normals["n"]
+    v, nm = _teapot_vertices(size, _N_SUB, "n")
     npatch = len(v) // (_N_SUB * _N_SUB)
     r, c = np.meshgrid(np.arange(_N_SUB - 1), np.arange(_N_SUB - 1), indexing="ij")
     row1 = (r * _N_SUB + c).reshape(-1)
@@ -709,5 +891,253 @@ def glut_teapot(size: float):
     return [Batch(GL_TRIANGLES, v, nm, idx.astype(np.uint32))]
 
 
+def _teapot_vertices(size, nsub, key):
+    """The teapot's patches evaluated on ``nsub`` x ``nsub`` samples; the normals those of
+    the first call (kept under ``key``: the solid and the wire teapot keep their own)."""
+    from ..scene import teapot_data
+    scale = f32(size)
+    cpdata = np.asarray(teapot_data.VERTICES, dtype=np.float32)
+    patches = _teapot_patch_indices()
+    b0, b1 = _bernstein_f32(nsub)
+    z_off = f32(1.575)
+    first = key not in _teapot_normals
+    vs, ns = [], []
+    for p in range(len(patches)):
+        pts = cpdata[patches[p]]                         # (16, 3)
+        cp = np.empty((4, 4, 3), f32)
+        cp[..., 0] = (f32(pts[:, 0] * scale) / f32(2)).reshape(4, 4)
+        cp[..., 1] = (f32((pts[:, 2] - z_off) * scale) / f32(2)).reshape(4, 4)
+        cp[..., 2] = (f32(-pts[:, 1] * scale) / f32(2)).reshape(4, 4)
+        flag = 4 if p < 6 else 2
+        fix = 1 if p == 3 else (2 if p == 5 else 0)
+        verts, norms = _eval_patch(cp, b0, b1, nsub, first)
+        if first and fix:
+            norms[:nsub] = (0.0, 1.0 if fix == 1 else -1.0, 0.0)
+        vs.append(_rot_or_reflect(flag, verts, nsub))
+        ns.append(_rot_or_reflect(flag, norms, nsub))
+    v = np.concatenate(vs).astype(f32)
+    if first:
+        _teapot_normals[key] = np.concatenate(ns).astype(f32)
+    return v, _teapot_normals[key]
+
+
 GLU_NORMAL_MODES = (GLU_SMOOTH, GLU_FLAT, GLU_NONE)
 GLU_ORIENTATIONS = (GLU_OUTSIDE, GLU_INSIDE)
+
+
+# --- wire shapes (freeglut's fghDrawGeometryWire: parts of one primitive type, then loops) ---
+
+def _wire(v, nm, mode, parts, mode2=None, parts2=()):
+    """Batches of ``mode`` for each index list of ``parts``, then GL_LINE_LOOP ones."""
+    v = np.ascontiguousarray(v, f32).reshape(-1, 3)
+    nm = np.ascontiguousarray(nm, f32).reshape(-1, 3)
+    out = [Batch(mode, v, nm, np.asarray(p, np.uint32)) for p in parts]
+    return out + [Batch(GL_LINE_LOOP, v, nm, np.asarray(p, np.uint32)) for p in parts2]
+
+
+def glut_wire_sphere(radius: float, slices: int, stacks: int):
+    """``glutWireSphere``: a line strip from pole to pole for each slice, then a line
+    loop for each of the ``stacks - 1`` rings (the solid's vertices)."""
+    radius = f32(radius)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 2:
+        return []
+    v, nm = _sphere_vertices(radius, slices, stacks)
+    n = len(v)
+    strips = [[0] + [1 + i + j * slices for j in range(stacks - 1)] + [n - 1]
+              for i in range(slices)]
+    rings = [[1 + i * slices + j for j in range(slices)] for i in range(stacks - 1)]
+    return _wire(v, nm, GL_LINE_STRIP, strips, GL_LINE_LOOP, rings)
+
+
+def glut_wire_cone(base: float, height: float, slices: int, stacks: int):
+    """``glutWireCone``: one GL_LINES call from the base ring to the apex for every
+    slice, then a line loop for each of the ``stacks`` lower rings."""
+    base, height = f32(base), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cone_vertices(base, height, slices, stacks)
+    lines = [k for i in range(slices) for k in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
+    rings = [[1 + (i + 1) * slices + j for j in range(slices)] for i in range(stacks)]
+    return _wire(v, nm, GL_LINES, [lines], GL_LINE_LOOP, rings)
+
+
+def glut_wire_cylinder(radius: float, height: float, slices: int, stacks: int):
+    """``glutWireCylinder``: the side lines (one GL_LINES call), then a loop for each of
+    the ``stacks + 1`` rings."""
+    radius, height = f32(radius), f32(height)
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    v, nm = _cylinder_vertices(radius, height, slices, stacks)
+    lines = [k for i in range(slices) for k in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
+    rings = [[1 + (i + 1) * slices + j for j in range(slices)] for i in range(stacks + 1)]
+    return _wire(v, nm, GL_LINES, [lines], GL_LINE_LOOP, rings)
+
+
+def glut_wire_torus(inner: float, outer: float, sides: int, rings: int):
+    """``glutWireTorus``: a line loop around the tube at each ring, then one along the
+    ring at each side."""
+    ir, orad = f32(inner), f32(outer)
+    sides, rings = int(sides), int(rings)
+    if sides < 2 or rings < 2:
+        return []
+    v, nm = _torus_vertices(ir, orad, sides, rings)
+    ring = [[j * sides + i for i in range(sides)] for j in range(rings)]
+    side = [[j * sides + i for j in range(rings)] for i in range(sides)]
+    return _wire(v, nm, GL_LINE_LOOP, ring, GL_LINE_LOOP, side)
+
+
+def glut_wire_cube(size: float):
+    """``glutWireCube``: a line loop around each of the 6 faces, with the face's normal."""
+    size = f32(size)
+    v = _CUBE_V[_CUBE_VI.reshape(-1)]
+    if size != 1:
+        v = (v * size).astype(f32)
+    nm = np.repeat(_CUBE_N, 4, axis=0)
+    return _wire(v, nm, GL_LINE_LOOP, [range(4 * f, 4 * f + 4) for f in range(6)])
+
+
+_N_SUB_WIRE = 10
+
+
+def glut_wire_teapot(size: float):
+    """``glutWireTeapot``: each patch sampled 10 x 10; a line strip along each column of
+    samples of every patch, then along each row."""
+    v, nm = _teapot_vertices(size, _N_SUB_WIRE, "wire")
+    n = _N_SUB_WIRE
+    patches = range(0, len(v), n * n)
+    strips = [[o + j * n + i for j in range(n)] for o in patches for i in range(n)]
+    strips += [[o + i * n + j for j in range(n)] for o in patches for i in range(n)]
+    return _wire(v, nm, GL_LINE_STRIP, strips)
+
+
+# --- the Platonic solids and the rhombic dodecahedron -------------------------------------
+# Each is a vertex table (the constants below, exact in float64, stored as float32), its
+# faces as vertex indices in freeglut's order and winding, and one normal per face.
+# freeglut draws the triangle-faced ones with glDrawArrays(GL_TRIANGLES), the others split
+# into triangles by glDrawElements (a quad (0,1,2)(0,2,3), a pentagon (0,1,2)(0,2,4)(4,2,3)),
+# and every wire solid as one GL_LINE_LOOP per face.
+
+_S5 = math.sqrt(5.0)
+_K = {"T": 1 / 3, "R2": math.sqrt(2) / 3, "R6": math.sqrt(6) / 3, "R8": 2 * math.sqrt(2) / 3,
+      "Q": math.sqrt(0.5), "Q8": math.sqrt(0.125), "S3": 1 / math.sqrt(3), "H": 0.5,
+      "I1": 1 / _S5, "I2": 2 / _S5, "IA": (1 - 1 / _S5) / 2, "IB": (1 + 1 / _S5) / 2,
+      "IC": math.sqrt((5 + _S5) / 10), "ID": math.sqrt((5 - _S5) / 10),
+      "P": (1 + _S5) / 2, "p": (_S5 - 1) / 2, "1": 1.0, "0": 0.0}
+
+
+def _table(rows):
+    """Rows of constant names ('-' for negative) -> (n, 3) float64, exact (stored as
+    float32 when drawn)."""
+    def val(name):
+        return -_K[name[1:]] if name.startswith("-") else _K[name]
+    return np.array([[val(c) for c in r.split()] for r in rows], np.float64)
+
+
+_POLYHEDRA = {
+    "tetrahedron": (
+        _table(["-T R8 0", "-T -R2 -R6", "-T -R2 R6", "1 0 0"]),
+        [[0, 1, 2], [3, 2, 1], [3, 1, 0], [3, 0, 2]],
+        _table(["-1 0 0", "T -R8 0", "T R2 -R6", "T R2 R6"])),
+    "octahedron": (
+        _table(["1 0 0", "0 1 0", "0 0 1", "0 0 -1", "0 -1 0", "-1 0 0"]),
+        [[0, 1, 2], [0, 3, 1], [0, 2, 4], [0, 4, 3], [5, 2, 1], [5, 1, 3], [5, 4, 2],
+         [5, 3, 4]],
+        _table(["S3 S3 S3", "S3 S3 -S3", "S3 -S3 S3", "S3 -S3 -S3", "-S3 S3 S3",
+                "-S3 S3 -S3", "-S3 -S3 S3", "-S3 -S3 -S3"])),
+    "icosahedron": (
+        _table(["1 0 0", "I1 I2 0", "I1 IA IC", "I1 -IB ID", "I1 -IB -ID", "I1 IA -IC",
+                "-I1 IB ID", "-I1 -IA IC", "-I1 -I2 0", "-I1 -IA -IC", "-I1 IB -ID",
+                "-1 0 0"]),
+        [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 1], [1, 6, 2], [2, 7, 3],
+         [3, 8, 4], [4, 9, 5], [5, 10, 1], [1, 10, 6], [2, 6, 7], [3, 7, 8], [4, 8, 9],
+         [5, 9, 10], [11, 10, 9], [11, 6, 10], [11, 7, 6], [11, 8, 7], [11, 9, 8]],
+        None),                       # the unnormalised cross products of the edges
+    "dodecahedron": (
+        _table(["0 P p", "-1 1 1", "-p 0 P", "p 0 P", "1 1 1", "0 P -p", "1 1 -1",
+                "p 0 -P", "-p 0 -P", "-1 1 -1", "0 -P p", "1 -1 1", "-1 -1 1", "0 -P -p",
+                "-1 -1 -1", "1 -1 -1", "P -p 0", "P p 0", "-P p 0", "-P -p 0"]),
+        [[0, 1, 2, 3, 4], [5, 6, 7, 8, 9], [10, 11, 3, 2, 12], [13, 14, 8, 7, 15],
+         [3, 11, 16, 17, 4], [2, 1, 18, 19, 12], [7, 6, 17, 16, 15], [8, 14, 19, 18, 9],
+         [17, 6, 5, 0, 4], [16, 11, 10, 13, 15], [18, 1, 0, 5, 9], [19, 14, 13, 10, 12]],
+        _table(["0 ID IC", "0 ID -IC", "0 -ID IC", "0 -ID -IC", "IC 0 ID", "-IC 0 ID",
+                "IC 0 -ID", "-IC 0 -ID", "ID IC 0", "ID -IC 0", "-ID IC 0", "-ID -IC 0"])),
+    "rhombic_dodecahedron": (
+        _table(["0 0 1", "Q 0 H", "Q Q 0", "0 Q H", "-Q Q 0", "-Q 0 H", "-Q -Q 0", "0 -Q H",
+                "Q -Q 0", "0 Q -H", "-Q 0 -H", "0 -Q -H", "Q 0 -H", "0 0 -1"]),
+        [[0, 1, 2, 3], [0, 3, 4, 5], [0, 5, 6, 7], [0, 7, 8, 1], [2, 9, 4, 3], [4, 10, 6, 5],
+         [6, 11, 8, 7], [8, 12, 2, 1], [2, 12, 13, 9], [4, 9, 13, 10], [6, 10, 13, 11],
+         [8, 11, 13, 12]],
+        _table(["Q8 Q8 H", "-Q8 Q8 H", "-Q8 -Q8 H", "Q8 -Q8 H", "0 1 0", "-1 0 0", "0 -1 0",
+                "1 0 0", "Q8 Q8 -H", "-Q8 Q8 -H", "-Q8 -Q8 -H", "Q8 -Q8 -H"])),
+}
+_DECOMPOSE = {4: [0, 1, 2, 0, 2, 3], 5: [0, 1, 2, 0, 2, 4, 4, 2, 3]}
+
+
+def _polyhedron(name):
+    """Per-face vertices (f * k, 3) and normals, freeglut's layout."""
+    V, faces, N = _POLYHEDRA[name]
+    faces = np.asarray(faces)
+    if N is None:       # freeglut's icosahedron normals: (v1 - v0) x (v2 - v0), exact
+        a, b, c = V[faces[:, 0]], V[faces[:, 1]], V[faces[:, 2]]
+        N = np.cross(b - a, c - a)
+    k = faces.shape[1]
+    return (V[faces.reshape(-1)].astype(f32), np.repeat(N.astype(f32), k, axis=0), k,
+            len(faces))
+
+
+def glut_polyhedron(name: str, wire: bool = False):
+    """``glutSolid<Name>`` / ``glutWire<Name>`` for ``name`` "tetrahedron", "octahedron",
+    "icosahedron", "dodecahedron" or "rhombic_dodecahedron": radius 1 (the dodecahedron's
+    vertices at distance sqrt(3), as freeglut's)."""
+    v, nm, k, nf = _polyhedron(name)
+    v = np.ascontiguousarray(v, f32)
+    nm = np.ascontiguousarray(nm, f32)
+    if wire:
+        return [Batch(GL_LINE_LOOP, v, nm, np.arange(f * k, f * k + k, dtype=np.uint32))
+                for f in range(nf)]
+    if k == 3:
+        return [Batch(GL_TRIANGLES, v, nm, None)]
+    idx = (np.arange(nf)[:, None] * k + np.array(_DECOMPOSE[k])[None]).reshape(-1)
+    return [Batch(GL_TRIANGLES, v, nm, idx.astype(np.uint32))]
+
+
+POLYHEDRA = tuple(_POLYHEDRA)
+
+
+# freeglut's sponge recurses over its tetrahedron's vertices in its own order: (1, 0, 0),
+# (-1/3, 2 sqrt(2)/3, 0), (-1/3, -sqrt(2)/3, sqrt(6)/3), (-1/3, -sqrt(2)/3, -sqrt(6)/3)
+_SPONGE_CORNERS = (3, 0, 2, 1)          # those, as rows of the tetrahedron table above
+
+
+def glut_sierpinski_sponge(levels: int, offset, scale: float, wire: bool = False):
+    """``glutSolidSierpinskiSponge`` / ``glutWire...``: 4**levels tetrahedra (``levels``
+    < 0: none), each corner's sub-sponge at half the scale, as freeglut builds it (offsets
+    in float64, scales and vertices in float32)."""
+    levels = int(levels)
+    if levels < 0:
+        return []
+    T = _POLYHEDRA["tetrahedron"][0].astype(f32)
+    faces = np.asarray(_POLYHEDRA["tetrahedron"][1])
+    Nf = _POLYHEDRA["tetrahedron"][2].astype(f32)
+    verts = []
+
+    def build(n, off, sc):
+        if n == 0:
+            o = np.array([f32(off[0]), f32(off[1]), f32(off[2])], f32)
+            verts.append(o + sc * T[faces.reshape(-1)])
+            return
+        sc = f32(float(sc) / 2.0)
+        for k in _SPONGE_CORNERS:
+            # a float product added to a double offset, as C evaluates it
+            build(n - 1, [off[c] + float(f32(sc * T[k, c])) for c in range(3)], sc)
+
+    build(levels, [float(v) for v in offset], f32(scale))
+    v = np.ascontiguousarray(np.concatenate(verts), f32)
+    nm = np.ascontiguousarray(np.tile(np.repeat(Nf, 3, axis=0), (len(verts), 1)), f32)
+    if wire:
+        return [Batch(GL_LINE_LOOP, v, nm, np.arange(3 * f, 3 * f + 3, dtype=np.uint32))
+                for f in range(len(v) // 3)]
+    return [Batch(GL_TRIANGLES, v, nm, None)]

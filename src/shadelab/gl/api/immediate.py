@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..constants import GL_INVALID_ENUM, GL_INVALID_OPERATION
-from ..geometry import TRIANGLE_MODES
+from ..geometry import ALL_MODES
 from .calls import current
 
 __all__ = ["glBegin", "glEnd"]      # and the glVertex/glNormal/glColor/glTexCoord variants below
@@ -15,18 +15,14 @@ f32 = np.float32
 
 
 def glBegin(mode):
-    """Start a primitive: GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
-    GL_QUAD_STRIP or GL_POLYGON (points and lines are outside shadelab's scope)."""
+    """Start a primitive: GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+    GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP or GL_POLYGON."""
     ctx = current()
     if ctx.builder is not None:
         ctx.set_error(GL_INVALID_OPERATION)
         return
     mode = int(mode)
-    if mode not in TRIANGLE_MODES:
-        if 0 <= mode <= 3:
-            raise NotImplementedError("glBegin: points and lines (GL_POINTS, GL_LINES, "
-                                      "GL_LINE_LOOP, GL_LINE_STRIP) are outside shadelab.gl's "
-                                      "scope")
+    if mode not in ALL_MODES:
         ctx.set_error(GL_INVALID_ENUM)
         return
     ctx.begin(mode)
@@ -178,10 +174,22 @@ def _make_texcoord_functions():
 _make_texcoord_functions()
 
 
-def glEdgeFlag(*args):
-    """Accepted and ignored: edge flags only matter for polygon modes other than GL_FILL."""
+def glEdgeFlag(flag):
+    """Whether the following vertices start boundary edges (GL_TRUE, the default): an edge
+    whose first vertex has the flag off is not drawn by glPolygonMode GL_LINE (nor its
+    vertex by GL_POINT). Allowed between glBegin and glEnd; compiled into display lists."""
+    ctx = current()
+    v = bool(np.asarray(flag).reshape(-1)[0]) if np.ndim(flag) else bool(flag)
+    if ctx.builder is None and not ctx.compile_call("glEdgeFlag", (v,)):
+        return
+    ctx.current_edge_flag = v
+    if ctx.builder is not None:
+        ctx.builder.edge_flag = v
 
 
-for _n in ("glEdgeFlag", "glEdgeFlagv"):
-    globals()[_n] = glEdgeFlag
-    __all__.append(_n)
+def glEdgeFlagv(flag):
+    """glEdgeFlag from a one-element array."""
+    glEdgeFlag(np.asarray(flag).reshape(-1)[0])
+
+
+__all__ += ["glEdgeFlag", "glEdgeFlagv"]

@@ -10,14 +10,19 @@ from ..constants import (GL_INVALID_OPERATION, GLU_ERROR, GLU_FILL, GLU_FLAT, GL
                          GLU_INVALID_ENUM, GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT,
                          GLU_SILHOUETTE, GLU_SMOOTH)
 from ..context import Prim
-from ..geometry import decompose
+from ..geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current
 
 __all__ = ["GLUquadric", "gluCylinder", "gluDeleteQuadric", "gluDisk", "gluNewQuadric",
            "gluPartialDisk", "gluQuadricCallback", "gluQuadricDrawStyle", "gluQuadricNormals",
            "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "glutSolidCone",
-           "glutSolidCube", "glutSolidCylinder", "glutSolidSphere", "glutSolidTeapot",
-           "glutSolidTorus"]
+           "glutSolidCube", "glutSolidCylinder", "glutSolidDodecahedron", "glutSolidIcosahedron",
+           "glutSolidOctahedron", "glutSolidRhombicDodecahedron", "glutSolidSierpinskiSponge",
+           "glutSolidSphere", "glutSolidTeapot", "glutSolidTetrahedron", "glutSolidTorus",
+           "glutWireCone", "glutWireCube", "glutWireCylinder", "glutWireDodecahedron",
+           "glutWireIcosahedron", "glutWireOctahedron", "glutWireRhombicDodecahedron",
+           "glutWireSierpinskiSponge", "glutWireSphere", "glutWireTeapot", "glutWireTetrahedron",
+           "glutWireTorus"]
 
 f32 = np.float32
 
@@ -32,12 +37,16 @@ def _emit_batches(batches):
         n = len(b.positions)
         V = np.ones((n, 4), f32)
         V[:, :3] = b.positions
-        if b.indices is None:
-            faces, prov = decompose(b.mode, n)
+        restart = edges = None
+        m = n if b.indices is None else len(b.indices)
+        if b.mode in LINE_MODES:
+            faces, prov, restart = decompose_lines(b.mode, m)
         else:
-            lf, lp = decompose(b.mode, len(b.indices))
+            faces, prov = decompose(b.mode, m)
+            edges = edge_flags(b.mode, m)
+        if b.indices is not None:
             idx = b.indices.astype(np.int64)
-            faces, prov = idx[lf], idx[lp]
+            faces, prov = idx[faces], idx[prov]
         C = np.ones((n, 4), f32)
         if b.normals is None:
             N = np.zeros((n, 3), f32)
@@ -52,6 +61,13 @@ def _emit_batches(batches):
             p = Prim(V, N, C, faces, prov, lead, n, last_n, None)
         else:
             p = Prim(V, np.asarray(b.normals, f32), C, faces, prov, 0, n)
+        if b.texcoords is not None:            # gluQuadricTexture: one per vertex
+            p.T = np.zeros((n, 4), f32)
+            p.T[:, :2] = b.texcoords
+            p.T[:, 3] = 1.0
+            p.t_inherit = 0
+            p.last_t = tuple(float(x) for x in p.T[-1])
+        p.restart, p.edges = restart, edges
         ctx.emit(p)
 
 
@@ -83,6 +99,8 @@ def gluQuadricOrientation(quad, orientation):
 
 
 def gluQuadricDrawStyle(quad, draw):
+    """GLU_FILL (default), GLU_LINE (the mesh's lines), GLU_SILHOUETTE (outline lines only)
+    or GLU_POINT (its vertices), as libGLU draws them."""
     if draw not in (GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE):
         quad.error(GLU_INVALID_ENUM)
         return
@@ -90,6 +108,7 @@ def gluQuadricDrawStyle(quad, draw):
 
 
 def gluQuadricTexture(quad, texture):
+    """Whether the quadrics carry libGLU's texture coordinates (every draw style)."""
     quad.texture = bool(texture)
 
 
@@ -147,3 +166,98 @@ def glutSolidCylinder(radius, height, slices, stacks):
 def glutSolidTeapot(size):
     """The Utah teapot, evaluated as freeglut does (y up, spout towards +x)."""
     _emit_batches(tess.glut_teapot(size))
+
+
+def glutWireSphere(radius, slices, stacks):
+    """freeglut's wire sphere: a line strip per slice, a line loop per stack."""
+    _emit_batches(tess.glut_wire_sphere(radius, slices, stacks))
+
+
+def glutWireCube(size):
+    """freeglut's wire cube: a line loop around each face."""
+    _emit_batches(tess.glut_wire_cube(size))
+
+
+def glutWireTorus(innerRadius, outerRadius, nsides, rings):
+    _emit_batches(tess.glut_wire_torus(innerRadius, outerRadius, nsides, rings))
+
+
+def glutWireCone(base, height, slices, stacks):
+    _emit_batches(tess.glut_wire_cone(base, height, slices, stacks))
+
+
+def glutWireCylinder(radius, height, slices, stacks):
+    _emit_batches(tess.glut_wire_cylinder(radius, height, slices, stacks))
+
+
+def glutWireTeapot(size):
+    """The Utah teapot as freeglut's wire frame (10 x 10 samples a patch)."""
+    _emit_batches(tess.glut_wire_teapot(size))
+
+
+
+def glutSolidTetrahedron():
+    """freeglut's solid tetrahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("tetrahedron"))
+
+
+def glutWireTetrahedron():
+    """freeglut's wire tetrahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("tetrahedron", wire=True))
+
+
+def glutSolidOctahedron():
+    """freeglut's solid octahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("octahedron"))
+
+
+def glutWireOctahedron():
+    """freeglut's wire octahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("octahedron", wire=True))
+
+
+def glutSolidIcosahedron():
+    """freeglut's solid icosahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("icosahedron"))
+
+
+def glutWireIcosahedron():
+    """freeglut's wire icosahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("icosahedron", wire=True))
+
+
+def glutSolidDodecahedron():
+    """freeglut's solid dodecahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("dodecahedron"))
+
+
+def glutWireDodecahedron():
+    """freeglut's wire dodecahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("dodecahedron", wire=True))
+
+
+def glutSolidRhombicDodecahedron():
+    """freeglut's solid rhombic dodecahedron (radius 1)."""
+    _emit_batches(tess.glut_polyhedron("rhombic_dodecahedron"))
+
+
+def glutWireRhombicDodecahedron():
+    """freeglut's wire rhombic dodecahedron: a line loop around each face."""
+    _emit_batches(tess.glut_polyhedron("rhombic_dodecahedron", wire=True))
+
+
+def glutSolidSierpinskiSponge(num_levels, offset, scale):
+    """freeglut's Sierpinski sponge: 4**num_levels tetrahedra about ``offset`` (3 numbers)."""
+    _emit_batches(tess.glut_sierpinski_sponge(num_levels, _vec3(offset), scale))
+
+
+def glutWireSierpinskiSponge(num_levels, offset, scale):
+    """The sponge as a line loop around every tetrahedron face."""
+    _emit_batches(tess.glut_sierpinski_sponge(num_levels, _vec3(offset), scale, wire=True))
+
+
+def _vec3(v):
+    a = np.asarray(v, np.float64).reshape(-1)
+    if a.size < 3:
+        raise ValueError(f"glutSierpinskiSponge: offset needs 3 numbers, got {a.size}")
+    return a[:3]
