@@ -58,7 +58,7 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import decompose
-from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
+from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, PixelTransfer, Raster, RasterPos
 
 f32 = np.float32
 
@@ -363,6 +363,9 @@ class Context:
     depth_bits : int
         24, or 0 for a framebuffer without a depth buffer (the depth test then
         always passes and nothing writes depth, OpenGL 2.1 section 4.1.5).
+    raster_pos, pixel : shadelab.gl.state objects
+        The current raster position (glRasterPos, glWindowPos, glBitmap) and the
+        pixel zoom and transfer state (glPixelZoom, glPixelTransfer).
     double_buffer, color_buffers, draw_buffer, read_buffer
         Whether there is a back buffer; ``{GL_FRONT: (color, alpha)[, GL_BACK: ...]}``;
         the ``glDrawBuffer``/``glReadBuffer`` choices (GL_BACK when double-buffered,
@@ -409,7 +412,9 @@ class Context:
         self.texture_names = set()                        # names glGenTextures handed out
         self.texture_env = {"mode": GL_MODULATE, "color": np.zeros(4, f32), "lod_bias": 0.0}
         self.unpack = {GL_UNPACK_ALIGNMENT: 4, GL_UNPACK_ROW_LENGTH: 0, GL_UNPACK_SKIP_ROWS: 0,
-                       GL_UNPACK_SKIP_PIXELS: 0}
+                       GL_UNPACK_SKIP_PIXELS: 0, GL_UNPACK_LSB_FIRST: 0, GL_UNPACK_SWAP_BYTES: 0}
+        self.raster_pos = RasterPos()                     # glRasterPos, glWindowPos, glBitmap
+        self.pixel = PixelTransfer()                      # glPixelZoom, glPixelTransfer
         self.builder = None                               # inside glBegin/glEnd
         self.list_builder = None                          # glBegin inside glNewList
         self.arrays = {GL_VERTEX_ARRAY: _Array(4), GL_NORMAL_ARRAY: _Array(3),
@@ -936,6 +941,17 @@ class Context:
             env = self.texture_env
             st.texture = pack(tex, _ENV_NAMES[env["mode"]], env["color"], env["lod_bias"])
         return st
+
+    def draw_state(self):
+        """The :class:`~shadelab.raster.pipeline.DrawState` of the current state (what is
+        pending is drawn first): lights, materials and light model for lighting one point
+        (the raster position), depth, scissor and viewport for pixel fragments."""
+        self.state_change()
+        snapshots, self.snapshots = self.snapshots, []       # the current material only
+        try:
+            return self._build_draw_state()
+        finally:
+            self.snapshots = snapshots
 
     def _flush(self):
         self._close_quads()

@@ -124,3 +124,46 @@ class Raster:
         self.scissor = (0, 0, int(width), int(height))
         self.color_material_face = GL_FRONT_AND_BACK
         self.color_material_mode = GL_AMBIENT_AND_DIFFUSE
+
+
+class RasterPos:
+    """The current raster position (section 2.13, table 6.5 defaults).
+
+    ``window`` (x, y, z, w) float32: window x, y, z and the clip w; ``valid``;
+    ``color``, ``secondary`` (4,) float32 in [0, 1]; ``texcoord`` (s, t, r, q);
+    ``distance`` from the eye (fog); ``index`` (colour index mode, kept for queries).
+    """
+
+    __slots__ = ("window", "valid", "color", "secondary", "texcoord", "distance", "index")
+
+    def __init__(self):
+        self.window = vec4(0, 0, 0, 1)
+        self.valid = True
+        self.color = vec4(1, 1, 1, 1)
+        self.secondary = vec4(0, 0, 0, 1)
+        self.texcoord = vec4(0, 0, 0, 1)
+        self.distance = f32(0)
+        self.index = f32(1)
+
+
+class PixelTransfer:
+    """glPixelZoom and glPixelTransfer state (sections 3.6.3-3.6.5, tables 6.17, 6.18).
+
+    ``zoom`` (x, y); ``scale``, ``bias`` (4,) float32 for R, G, B, A;
+    ``depth_scale``, ``depth_bias``; ``map_color``, ``map_stencil`` (pixel maps are
+    identity maps: only False is drawn); ``index_shift``, ``index_offset``.
+    """
+
+    __slots__ = ("zoom", "scale", "bias", "depth_scale", "depth_bias", "map_color",
+                 "map_stencil", "index_shift", "index_offset")
+
+    def __init__(self):
+        self.zoom = (f32(1), f32(1))
+        self.scale = vec4(1, 1, 1, 1)
+        self.bias = vec4(0, 0, 0, 0)
+        self.depth_scale = f32(1)
+        self.depth_bias = f32(0)
+        self.map_color = False
+        self.map_stencil = False
+        self.index_shift = 0
+        self.index_offset = 0

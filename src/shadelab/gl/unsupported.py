@@ -14,9 +14,7 @@ _WHY = {
     "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
         glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
-    "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
-        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv
-        glAccum glClearAccum""",
+    "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",
     "clip planes": "glClipPlane glGetClipPlane",

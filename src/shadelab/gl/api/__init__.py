@@ -28,7 +28,9 @@ One module per section of the specification:
 ``rasterization``  viewport, depth range, scissor, culling, depth test, masks
 ``accepted``       calls accepted and ignored (hints, out-of-scope state)
 ``framebuffer``    glClear*, glFinish, glFlush
-``pixels``         glReadPixels, glPixelStore
+``rasterpos``      glRasterPos, glWindowPos: the current raster position
+``pixels``         glReadPixels, glPixelStore, glDrawPixels, glBitmap, glCopyPixels,
+                   glPixelZoom, glPixelTransfer
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
@@ -41,7 +43,7 @@ from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
                lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
-               queries, rasterization, textures)
+               queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -61,12 +63,13 @@ from .pyopengl import *  # noqa: F403
 from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
+from .rasterpos import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          lists, quadrics, pyopengl, projection, textures) for name in m.__all__]
+                          rasterpos, lists, quadrics, pyopengl, projection, textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

@@ -1,6 +1,20 @@
-"""Reading pixels (OpenGL 2.1 section 4.3): ``glReadPixels`` and ``glPixelStore``."""
+"""Pixel rectangles (OpenGL 2.1 sections 3.6, 3.7, 4.3): reading, drawing, copying, bitmaps.
+
+``glReadPixels`` reads the framebuffer; ``glDrawPixels``, ``glBitmap`` and
+``glCopyPixels`` make fragments at the current raster position
+(:mod:`.rasterpos`) that go through the per-fragment operations
+(``shadelab.raster.pixels.write_fragments``: scissor, depth test with the
+raster position's depth, colour and depth writes), nothing when the raster
+position is invalid. Client memory is read with the ``glPixelStore`` unpack
+state by the one unpacker of texture images (``textures.unpack_rgba``);
+``glPixelTransfer`` scales and biases the components, ``glPixelZoom`` sizes
+the rectangle (negative factors mirror it). Pixel fragments are neither
+textured nor fogged here (see docs/gl.md).
+"""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -11,19 +25,27 @@ from ..constants import (GL_ALPHA, GL_BACK, GL_BACK_LEFT, GL_BGR, GL_BGRA, GL_BL
                          GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS, GL_PACK_SWAP_BYTES, GL_RED,
                          GL_RGB, GL_RGBA, GL_STENCIL_INDEX, GL_UNPACK_ALIGNMENT,
                          GL_UNPACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES, GL_UNSIGNED_BYTE)
+from ...raster.pixels import write_fragments, zoom_indices
+from ..constants import (GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_BITMAP, GL_BLUE_BIAS, GL_BLUE_SCALE,
+                         GL_COLOR, GL_COLOR_INDEX, GL_DEPTH, GL_DEPTH_BIAS, GL_DEPTH_SCALE,
+                         GL_GREEN_BIAS, GL_GREEN_SCALE, GL_INDEX_OFFSET, GL_INDEX_SHIFT,
+                         GL_MAP_COLOR, GL_MAP_STENCIL, GL_RED_BIAS, GL_RED_SCALE, GL_STENCIL,
+                         GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS,
+                         GL_ZOOM_X, GL_ZOOM_Y)
 from ..context import GLError
 from .calls import gl
+from .textures import unpack_rgba, unpack_values
 from .values import DTYPES
 
-__all__ = ["glPixelStoref", "glPixelStorei", "glReadPixels"]
+__all__ = ["glBitmap", "glCopyPixels", "glDrawPixels", "glPixelStoref", "glPixelStorei",
+           "glPixelTransferf", "glPixelTransferi", "glPixelZoom", "glReadPixels"]
 
 f32 = np.float32
 
 # pixel store parameters accepted without effect (glReadPixels packs tightly; swapped bytes
-# and bit order matter only for formats shadelab.gl does not read)
+# matter only for types wider than a byte, which shadelab.gl reads in the machine's order)
 _ACCEPTED_STORE = (GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS,
-                   GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES,
-                   GL_UNPACK_LSB_FIRST)
+                   GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST)
 
 
 def _to_unorm8(c):
@@ -107,9 +129,10 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
 
 @gl(compiled=False)
 def glPixelStorei(ctx, pname, param):
-    """GL_UNPACK_ALIGNMENT (1, 2, 4, 8), GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS and
-    GL_UNPACK_SKIP_PIXELS (>= 0) for texture images; the pack parameters are accepted
-    (``glReadPixels`` always packs rows tightly)."""
+    """GL_UNPACK_ALIGNMENT (1, 2, 4, 8), GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS,
+    GL_UNPACK_SKIP_PIXELS (>= 0) and GL_UNPACK_LSB_FIRST (bitmaps) for texture images,
+    glDrawPixels and glBitmap; the pack parameters are accepted (``glReadPixels``
+    always packs rows tightly)."""
     pname, v = int(pname), int(param)
     if pname in (GL_UNPACK_ALIGNMENT, GL_PACK_ALIGNMENT) and v not in (1, 2, 4, 8):
         raise GLError(GL_INVALID_VALUE)
@@ -122,3 +145,249 @@ def glPixelStorei(ctx, pname, param):
 
 
 glPixelStoref = glPixelStorei
+
+
+# -- pixel transfer and zoom -------------------------------------------------------------
+
+_SCALE_BIAS = {GL_RED_SCALE: ("scale", 0), GL_GREEN_SCALE: ("scale", 1),
+               GL_BLUE_SCALE: ("scale", 2), GL_ALPHA_SCALE: ("scale", 3),
+               GL_RED_BIAS: ("bias", 0), GL_GREEN_BIAS: ("bias", 1), GL_BLUE_BIAS: ("bias", 2),
+               GL_ALPHA_BIAS: ("bias", 3)}
+
+
+@gl(flush=True)
+def glPixelTransferf(ctx, pname, param):
+    """Scale and bias of the colour (GL_RED_SCALE... GL_ALPHA_BIAS) and depth
+    (GL_DEPTH_SCALE, GL_DEPTH_BIAS) components of drawn and copied pixels, and
+    GL_INDEX_SHIFT/GL_INDEX_OFFSET; GL_MAP_COLOR/GL_MAP_STENCIL (pixel maps) only off."""
+    pname, v = int(pname), float(param)
+    px = ctx.pixel
+    if pname in _SCALE_BIAS:
+        what, i = _SCALE_BIAS[pname]
+        getattr(px, what)[i] = f32(v)
+    elif pname == GL_DEPTH_SCALE:
+        px.depth_scale = f32(v)
+    elif pname == GL_DEPTH_BIAS:
+        px.depth_bias = f32(v)
+    elif pname in (GL_MAP_COLOR, GL_MAP_STENCIL):
+        if v != 0.0:
+            raise NotImplementedError("glPixelTransfer: pixel maps (GL_MAP_COLOR, "
+                                      "GL_MAP_STENCIL) are not supported by shadelab.gl")
+    elif pname == GL_INDEX_SHIFT:
+        px.index_shift = int(v)
+    elif pname == GL_INDEX_OFFSET:
+        px.index_offset = int(v)
+    else:
+        raise GLError(GL_INVALID_ENUM)
+
+
+glPixelTransferi = glPixelTransferf
+
+
+@gl(flush=True)
+def glPixelZoom(ctx, xfactor, yfactor):
+    """Zoom factors of glDrawPixels and glCopyPixels (negative ones mirror the rectangle)."""
+    ctx.pixel.zoom = (f32(xfactor), f32(yfactor))
+
+
+def pixel_queries(ctx):
+    """The pixel transfer, zoom and unpack state values for ``glGet*`` (tables 6.17, 6.18)."""
+    px = ctx.pixel
+    q = {GL_ZOOM_X: float(px.zoom[0]), GL_ZOOM_Y: float(px.zoom[1]),
+         GL_DEPTH_SCALE: float(px.depth_scale), GL_DEPTH_BIAS: float(px.depth_bias),
+         GL_MAP_COLOR: float(px.map_color), GL_MAP_STENCIL: float(px.map_stencil),
+         GL_INDEX_SHIFT: px.index_shift, GL_INDEX_OFFSET: px.index_offset,
+         GL_UNPACK_LSB_FIRST: float(ctx.unpack[GL_UNPACK_LSB_FIRST]),
+         GL_UNPACK_SWAP_BYTES: float(ctx.unpack[GL_UNPACK_SWAP_BYTES])}
+    for pname, (what, i) in _SCALE_BIAS.items():
+        q[pname] = float(getattr(px, what)[i])
+    return q
+
+
+# -- drawing pixels ----------------------------------------------------------------------
+
+def _raster_origin(ctx):
+    """The window pixel a rectangle starts at: the raster position rounded to the nearest
+    integer (as Mesa, which then draws the zoomed rectangle from there)."""
+    x, y = ctx.raster_pos.window[:2]
+    return int(math.floor(float(x) + 0.5)), int(math.floor(float(y) + 0.5))
+
+
+def _draw_rect(ctx, rgba, depth):
+    """Fragments of an image (height, width, 4) ``rgba`` (or None: the raster colour) and
+    (height, width) ``depth`` (or None: the raster depth), zoomed from the raster
+    position, through the per-fragment operations."""
+    rp, px = ctx.raster_pos, ctx.pixel
+    h, w = (rgba if rgba is not None else depth).shape[:2]
+    ox, oy = _raster_origin(ctx)
+    x0, ix = zoom_indices(ox, float(px.zoom[0]), w)
+    y0, iy = zoom_indices(oy, float(px.zoom[1]), h)
+    if len(ix) == 0 or len(iy) == 0:
+        return
+    grid = np.ix_(iy, ix)
+    if rgba is None:
+        c = np.broadcast_to(rp.color, (len(iy), len(ix), 4))
+    else:
+        c = rgba[grid]
+    z = float(rp.window[2]) if depth is None else np.ascontiguousarray(depth[grid], f32)
+    write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), z, None, ctx.draw_state())
+
+
+def _transfer_color(ctx, rgba, unorm8=False):
+    """Scale, bias and the final clamp to [0, 1] of RGBA components (section 3.6.5).
+
+    ``unorm8``: the source holds 8 bits per component (values k / 255); Mesa then
+    computes k * float32(1 / 255) * scale + bias in float32 and holds the result with 8
+    bits again (rounded to nearest even), and so does this."""
+    px = ctx.pixel
+    if unorm8:
+        k = np.rint(rgba.astype(np.float64) * 255.0).astype(f32)
+        rgba = k * (f32(1) / f32(255))
+    out = np.clip(rgba.astype(f32) * px.scale + px.bias, f32(0), f32(1)).astype(f32)
+    if unorm8:
+        out = np.rint(out * f32(255)).astype(f32) / f32(255)
+    return out
+
+
+def _transfer_depth(ctx, d):
+    px = ctx.pixel
+    return np.clip(d.astype(f32) * px.depth_scale + px.depth_bias, f32(0), f32(1)).astype(f32)
+
+
+_DRAW_FORMATS = (GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_BGRA, GL_BGR,
+                 GL_LUMINANCE, GL_LUMINANCE_ALPHA)
+
+
+@gl(flush=True)
+def glDrawPixels(ctx, width, height, format, type, pixels):
+    """Draw a (height, width) image, bottom row first, at the raster position.
+
+    ``format``: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED/GREEN/BLUE/ALPHA,
+    GL_LUMINANCE(_ALPHA) or GL_DEPTH_COMPONENT (depth values, coloured with the raster
+    colour); ``type``: GL_UNSIGNED_BYTE, GL_BYTE, GL_(UNSIGNED_)SHORT, GL_(UNSIGNED_)INT
+    or GL_FLOAT; ``pixels``: bytes or an array, read with the unpack state. Each
+    component is scaled and biased by glPixelTransfer and clamped to [0, 1]; the
+    fragments take the raster position's depth (colour formats) and are zoomed by
+    glPixelZoom.
+    """
+    width, height, format, type = int(width), int(height), int(format), int(type)
+    if width < 0 or height < 0:
+        raise GLError(GL_INVALID_VALUE)
+    if format not in _DRAW_FORMATS + (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_COLOR_INDEX):
+        raise GLError(GL_INVALID_ENUM)
+    if type == GL_BITMAP:
+        if format not in (GL_STENCIL_INDEX, GL_COLOR_INDEX):
+            raise GLError(GL_INVALID_ENUM)
+    elif type not in DTYPES or type == 0x140A:       # GL_DOUBLE is no pixel type
+        unpack_rgba(ctx, None, 0, 0, GL_RGBA, type, "glDrawPixels")   # the right error
+        raise GLError(GL_INVALID_ENUM)
+    if format == GL_STENCIL_INDEX:
+        raise GLError(GL_INVALID_OPERATION)          # no stencil buffer
+    if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
+        raise GLError(GL_INVALID_OPERATION)
+    if format == GL_COLOR_INDEX:
+        raise NotImplementedError("glDrawPixels: GL_COLOR_INDEX images (pixel maps) are not "
+                                  "supported by shadelab.gl")
+    if not ctx.raster_pos.valid or width == 0 or height == 0:
+        return
+    if format == GL_DEPTH_COMPONENT:
+        d = unpack_values(ctx, pixels, width, height, 1, type, "glDrawPixels")[..., 0]
+        _draw_rect(ctx, None, _transfer_depth(ctx, d))
+        return
+    rgba = unpack_rgba(ctx, pixels, width, height, format, type, "glDrawPixels")
+    _draw_rect(ctx, _transfer_color(ctx, rgba, type == GL_UNSIGNED_BYTE), None)
+
+
+@gl(flush=True)
+def glCopyPixels(ctx, x, y, width, height, type):
+    """Copy a rectangle of the read buffer (GL_COLOR) or of depth (GL_DEPTH) to the raster
+    position, through pixel transfer, zoom and the per-fragment operations, as if
+    glReadPixels then glDrawPixels (section 4.3.3). Pixels outside the window give no
+    fragments."""
+    x, y, width, height, type = int(x), int(y), int(width), int(height), int(type)
+    if width < 0 or height < 0:
+        raise GLError(GL_INVALID_VALUE)
+    if type not in (GL_COLOR, GL_DEPTH, GL_STENCIL):
+        raise GLError(GL_INVALID_ENUM)
+    if type == GL_STENCIL or (type == GL_DEPTH and not ctx.depth_bits):
+        raise GLError(GL_INVALID_OPERATION)
+    if not ctx.raster_pos.valid or width == 0 or height == 0:
+        return
+    H, W = ctx.height, ctx.width
+    ys, xs = np.arange(y, y + height), np.arange(x, x + width)
+    inside = ((ys >= 0) & (ys < H))[:, None] & ((xs >= 0) & (xs < W))[None, :]
+    grid = np.ix_(np.clip(ys, 0, H - 1), np.clip(xs, 0, W - 1))
+    if type == GL_DEPTH:
+        src = _transfer_depth(ctx, ctx.vis.depth[grid])
+        rgba = None
+    else:
+        color, alpha = ctx.color_buffers[GL_BACK if ctx.read_buffer in (GL_BACK, GL_BACK_LEFT)
+                                         else GL_FRONT]
+        # what the 8-bit framebuffer holds, as k / 255
+        held = _to_unorm8(np.concatenate([color[grid], alpha[grid][..., None]], -1))
+        rgba = _transfer_color(ctx, held.astype(f32) / f32(255.0), True)
+        src = None
+    rp, px = ctx.raster_pos, ctx.pixel
+    ox, oy = _raster_origin(ctx)
+    x0, ix = zoom_indices(ox, float(px.zoom[0]), width)
+    y0, iy = zoom_indices(oy, float(px.zoom[1]), height)
+    if len(ix) == 0 or len(iy) == 0:
+        return
+    g = np.ix_(iy, ix)
+    c = np.broadcast_to(rp.color, (len(iy), len(ix), 4)) if rgba is None else rgba[g]
+    z = float(rp.window[2]) if src is None else np.ascontiguousarray(src[g], f32)
+    write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), z, inside[g], ctx.draw_state())
+
+
+def _bitmap_bits(ctx, width, height, bitmap):
+    """A bitmap's (height, width) bool bits, bottom row first, read with the unpack state:
+    rows of ceil(row length / 8) bytes padded to the alignment, most significant bit
+    first unless GL_UNPACK_LSB_FIRST (section 3.7)."""
+    up = ctx.unpack
+    row_len = up[GL_UNPACK_ROW_LENGTH] or width
+    skip_px, skip_rows = up[GL_UNPACK_SKIP_PIXELS], up[GL_UNPACK_SKIP_ROWS]
+    align = up[GL_UNPACK_ALIGNMENT]
+    row_bytes = align * math.ceil(math.ceil(row_len / 8) / align)
+    if isinstance(bitmap, (bytes, bytearray, memoryview)):
+        raw = np.frombuffer(bytes(bitmap), np.uint8)
+    else:
+        raw = np.ascontiguousarray(np.asarray(bitmap).astype(np.uint8, copy=False)).reshape(-1)
+    need = skip_rows * row_bytes + (height - 1) * row_bytes + math.ceil((skip_px + width) / 8)
+    if raw.size < need:
+        raise ValueError(f"glBitmap: a {width}x{height} bitmap needs {need} bytes with this "
+                         f"unpack state, got {raw.size}")
+    order = "little" if up[GL_UNPACK_LSB_FIRST] else "big"
+    rows = np.zeros((height, row_bytes), np.uint8)
+    for j in range(height):
+        seg = raw[(skip_rows + j) * row_bytes:(skip_rows + j + 1) * row_bytes]
+        rows[j, :len(seg)] = seg
+    bits = np.unpackbits(rows, axis=1, bitorder=order)
+    return bits[:, skip_px:skip_px + width].astype(bool)
+
+
+@gl(flush=True)
+def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
+    """Draw a bitmap at the raster position and move the raster position by
+    (xmove, ymove) (section 3.7).
+
+    Each set bit makes a fragment with the raster colour and depth; bit (i, j) (column,
+    row from the bottom) lands on window pixel (floor(x_r - xorig) + i,
+    floor(y_r - yorig) + j). ``bitmap``: bytes or a uint8 array, read with the unpack
+    state (None with width or height 0: only the move). With the raster position
+    invalid nothing is drawn and it does not move.
+    """
+    width, height = int(width), int(height)
+    if width < 0 or height < 0:
+        raise GLError(GL_INVALID_VALUE)
+    rp = ctx.raster_pos
+    if not rp.valid:
+        return
+    if width and height and bitmap is not None:
+        bits = _bitmap_bits(ctx, width, height, bitmap)
+        # Mesa's epsilon: a raster position a rounding error below an integer keeps it
+        x0 = int(math.floor(float(rp.window[0]) + 1e-4 - float(xorig)))
+        y0 = int(math.floor(float(rp.window[1]) + 1e-4 - float(yorig)))
+        c = np.broadcast_to(rp.color, (height, width, 4))
+        write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), float(rp.window[2]), bits,
+                        ctx.draw_state())
+    rp.window = (rp.window + np.array([xmove, ymove, 0, 0], np.float64)).astype(f32)

@@ -41,6 +41,8 @@ from ..constants import (GL_CURRENT_TEXTURE_COORDS, GL_MAX_TEXTURE_LOD_BIAS, GL_
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
+from .pixels import pixel_queries
+from .rasterpos import raster_queries
 from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
 
@@ -119,6 +121,8 @@ def _query(ctx, pname):
         mode = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION,
                 GL_TEXTURE_MATRIX: GL_TEXTURE}[p]
         return ctx.stacks[mode][-1].T.copy()           # column-major, as OpenGL returns it
+    table.update(raster_queries(ctx))
+    table.update(pixel_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]

@@ -172,28 +172,16 @@ def glIsTexture(ctx, texture):
 
 # -- images -------------------------------------------------------------------------------------
 
-def _unpack(ctx, pixels, width, height, format, type_):
-    """Client pixels -> (height, width, 4) float32 RGBA (GL 2.1 sections 3.6.4 and 3.8.1:
-    unpacked with the unpack state, converted to floats, L/LA spread to RGB)."""
-    format, type_ = int(format), int(type_)
-    if format not in _FORMATS:
-        raise GLError(GL_INVALID_ENUM)
-    if type_ not in _TYPES:
-        import shadelab.gl.constants as C
-        names = [n for n in ALL_CONSTANTS if getattr(C, n) == type_]
-        if names and names[0].startswith(("GL_UNSIGNED_BYTE_", "GL_UNSIGNED_SHORT_",
-                                          "GL_UNSIGNED_INT_", "GL_BITMAP")):
-            raise NotImplementedError(f"glTexImage: packed pixel type {names[0]} is not "
-                                      "supported by shadelab.gl")
-        raise GLError(GL_INVALID_ENUM)
-    nc = _FORMATS[format]
+def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
+    """Client pixels -> (height, width, nc) float64 components (GL 2.1 section 3.6.4):
+    read with the unpack state (alignment, row length, skips), unsigned integers mapped
+    to [0, 1] and signed ones to [-1, 1], floats as they are; None for ``pixels=None``.
+    ``type_`` a GL data type of ``DTYPES``; ValueError when ``pixels`` is too short."""
     dt = np.dtype(DTYPES[type_])
-    rgba = np.zeros((height, width, 4), f32)
-    rgba[..., 3] = 1.0
-    if width == 0 or height == 0:
-        return rgba
     if pixels is None:
-        return rgba                         # undefined texels; GL allocates them
+        return None
+    if width == 0 or height == 0:
+        return np.zeros((height, width, nc))
     if isinstance(pixels, (bytes, bytearray, memoryview)):
         raw = np.frombuffer(bytes(pixels), np.uint8)
     else:
@@ -209,7 +197,7 @@ def _unpack(ctx, pixels, width, height, format, type_):
     start = up[GL_UNPACK_SKIP_ROWS] * row_bytes + up[GL_UNPACK_SKIP_PIXELS] * group
     need = start + (height - 1) * row_bytes + width * group
     if raw.size < need:
-        raise ValueError(f"glTexImage: {width}x{height} pixels of {nc} components need "
+        raise ValueError(f"{call}: {width}x{height} pixels of {nc} components need "
                          f"{need} bytes with this unpack state, got {raw.size}")
     rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * group),
                                            strides=(row_bytes, 1))
@@ -218,6 +206,32 @@ def _unpack(ctx, pixels, width, height, format, type_):
         vals = vals / np.iinfo(dt).max
     elif type_ in (GL_BYTE, GL_SHORT, GL_INT):
         vals = (2.0 * vals + 1.0) / (2.0 ** (8 * dt.itemsize) - 1.0)
+    return vals
+
+
+def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
+    """Client pixels -> (height, width, 4) float32 RGBA (GL 2.1 sections 3.6.4 and 3.8.1:
+    unpacked with the unpack state, converted to floats, L/LA spread to RGB); the one
+    unpacker of texture images and pixel rectangles."""
+    format, type_ = int(format), int(type_)
+    if format not in _FORMATS:
+        raise GLError(GL_INVALID_ENUM)
+    if type_ not in _TYPES:
+        import shadelab.gl.constants as C
+        names = [n for n in ALL_CONSTANTS if getattr(C, n) == type_]
+        if names and names[0].startswith(("GL_UNSIGNED_BYTE_", "GL_UNSIGNED_SHORT_",
+                                          "GL_UNSIGNED_INT_", "GL_BITMAP")):
+            raise NotImplementedError(f"{call}: packed pixel type {names[0]} is not "
+                                      "supported by shadelab.gl")
+        raise GLError(GL_INVALID_ENUM)
+    nc = _FORMATS[format]
+    rgba = np.zeros((height, width, 4), f32)
+    rgba[..., 3] = 1.0
+    if width == 0 or height == 0:
+        return rgba
+    vals = unpack_values(ctx, pixels, width, height, nc, type_, call)
+    if vals is None:
+        return rgba                         # undefined texels; GL allocates them
     vals = vals.astype(f32)
     if format == GL_LUMINANCE:
         rgba[..., :3] = vals
@@ -284,7 +298,7 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY and their sized variants (stored 8-bit)."""
     _check_target(target, (GL_TEXTURE_2D,), "glTexImage2D")
     level, base, width, height = _check_image(level, internalformat, width, height, border, 2)
-    rgba = _unpack(ctx, pixels, width, height, format, type)
+    rgba = unpack_rgba(ctx, pixels, width, height, format, type)
     _store(ctx, ctx.bound_texture(GL_TEXTURE_2D), level, base, rgba)
 
 
@@ -293,7 +307,7 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
     """Specify level ``level`` of the bound 1D texture (a 2D texture one texel high)."""
     _check_target(target, (GL_TEXTURE_1D,), "glTexImage1D")
     level, base, width, _ = _check_image(level, internalformat, width, 1, border, 1)
-    rgba = _unpack(ctx, pixels, width, 1, format, type)
+    rgba = unpack_rgba(ctx, pixels, width, 1, format, type)
     _store(ctx, ctx.bound_texture(GL_TEXTURE_1D), level, base, rgba)
 
 
@@ -310,7 +324,7 @@ def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type
     if (width < 0 or height < 0 or xoffset < 0 or yoffset < 0 or xoffset + width > w
             or yoffset + height > h):
         raise GLError(GL_INVALID_VALUE)
-    rgba = _unpack(ctx, pixels, width, height, format, type)
+    rgba = unpack_rgba(ctx, pixels, width, height, format, type)
     img = img.copy()
     img[yoffset:yoffset + height, xoffset:xoffset + width] = _texels(rgba, tex.level_formats[
         level])
@@ -353,7 +367,7 @@ def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, dat
     if base is None:
         raise GLError(GL_INVALID_VALUE)
     tex = ctx.bound_texture(GL_TEXTURE_2D)
-    rgba = _unpack(ctx, data, width, height, format, type)
+    rgba = unpack_rgba(ctx, data, width, height, format, type)
     tex.eight_bit = True
     tex.set_level(0, _texels(rgba, base), base)
     saved = tex.base_level

@@ -1,0 +1,300 @@
+"""Pixel conformance cases: raster positions, glDrawPixels, glBitmap, glCopyPixels, GLUT text.
+
+Same conventions as ``gl_cases.py`` (plain PyOpenGL names from ``gl``, clear to
+(0, 0, 0, 0), draw with alpha > 0). ``PIXEL_CASES`` lists (name, program,
+width, height); ``test_pixels.py`` runs them on shadelab.gl and on Mesa.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
+
+
+def image(w=30, h=20, alpha=200):
+    """(h, w, 4) uint8: red along x, green along y, a blue diagonal band."""
+    i, j = np.indices((h, w))
+    img = np.empty((h, w, 4), np.uint8)
+    img[..., 0] = (j * 255) // max(w - 1, 1)
+    img[..., 1] = (i * 255) // max(h - 1, 1)
+    img[..., 2] = np.where((i + j) % 7 < 3, 230, 40)
+    img[..., 3] = alpha
+    return img
+
+
+SMILEY = np.array([0x3c, 0x42, 0x99, 0xa5, 0x81, 0xa5, 0x42, 0x3c], np.uint8)   # bottom row first
+
+
+def quad(gl, z=0.0, color=(0.2, 0.4, 0.9, 1.0)):
+    gl.glColor4f(*color)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((20, 10), (100, 10), (100, 80), (20, 80)):
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+# --------------------------------------------------------------------------------------
+# glDrawPixels
+# --------------------------------------------------------------------------------------
+
+def draw_rgba_ubyte(gl):
+    clear(gl)
+    ortho2d(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2f(10.3, 12.6)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image())
+    gl.glRasterPos2i(70, 50)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=255).tobytes())
+
+
+def draw_rgb_alignment(gl):
+    """GL_RGB rows of 31 * 3 bytes padded to the default 4-byte alignment."""
+    clear(gl)
+    ortho2d(gl)
+    img = image(31, 17)[..., :3]
+    rows = np.zeros((17, 96), np.uint8)
+    rows[:, :93] = img.reshape(17, 93)
+    gl.glRasterPos2i(40, 30)
+    gl.glDrawPixels(31, 17, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, rows)
+
+
+def draw_luminance_float(gl):
+    clear(gl)
+    ortho2d(gl)
+    lum = np.linspace(0.0, 1.0, 40 * 25, dtype=np.float32).reshape(25, 40)
+    gl.glRasterPos2i(5, 5)
+    gl.glDrawPixels(40, 25, gl.GL_LUMINANCE, gl.GL_FLOAT, lum)
+    la = np.stack([lum, 1.0 - 0.5 * lum], -1).astype(np.float32)
+    gl.glRasterPos2i(60, 50)
+    gl.glDrawPixels(40, 25, gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT, la)
+
+
+def draw_rgba_float(gl):
+    clear(gl)
+    ortho2d(gl)
+    img = image(24, 24).astype(np.float32) / 255.0
+    img[..., 3] = 0.75
+    img[3:6, :, 0] = 1.7                     # clamped to 1
+    gl.glRasterPos2i(50, 40)
+    gl.glDrawPixels(24, 24, gl.GL_RGBA, gl.GL_FLOAT, img)
+
+
+def draw_bgra_skip(gl):
+    """GL_BGRA with row length and skipped rows and pixels."""
+    clear(gl)
+    ortho2d(gl)
+    img = image(40, 30, alpha=255)[..., [2, 1, 0, 3]]
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 40)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 5)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 7)
+    gl.glRasterPos2i(30, 20)
+    gl.glDrawPixels(25, 20, gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img))
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+
+
+def draw_zoom(gl):
+    clear(gl)
+    ortho2d(gl)
+    img = image(16, 10, alpha=255)
+    gl.glPixelZoom(2.0, 3.0)
+    gl.glRasterPos2i(4, 4)
+    gl.glDrawPixels(16, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(-1.5, 2.5)
+    gl.glRasterPos2i(120, 20)
+    gl.glDrawPixels(16, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(1.0, -1.0)
+    gl.glRasterPos2i(40, 90)
+    gl.glDrawPixels(16, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(1.0, 1.0)
+
+
+def draw_depth_test(gl):
+    """A quad at depth 0 (window 0.5), then images in front of and behind it."""
+    clear(gl)
+    ortho2d(gl)
+    quad(gl, 0.0)
+    img = image(40, 30, alpha=255)
+    gl.glRasterPos3f(10, 20, 0.5)           # window z 0.25: in front
+    gl.glDrawPixels(40, 30, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glRasterPos3f(75, 40, -0.5)          # window z 0.75: behind
+    gl.glDrawPixels(40, 30, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+
+
+def draw_transfer(gl):
+    clear(gl)
+    ortho2d(gl)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.25)
+    gl.glPixelTransferf(gl.GL_BLUE_SCALE, 2.0)
+    gl.glPixelTransferf(gl.GL_ALPHA_BIAS, -0.1)
+    gl.glRasterPos2i(20, 20)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=230))
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.0)
+    gl.glPixelTransferf(gl.GL_BLUE_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_ALPHA_BIAS, 0.0)
+    gl.glRasterPos2i(70, 50)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=230))
+
+
+def draw_depth_component(gl):
+    """Depth written by glDrawPixels(GL_DEPTH_COMPONENT) then a quad tested against it."""
+    clear(gl)
+    ortho2d(gl)
+    d = np.tile(np.linspace(0.0, 1.0, 60, dtype=np.float32), (40, 1))
+    gl.glColor4f(1.0, 0.5, 0.0, 1.0)
+    gl.glRasterPos2i(30, 20)                # the raster colour colours the fragments
+    gl.glDrawPixels(60, 40, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, d)
+    quad(gl, 0.0)                           # window z 0.5: hidden where the depth < 0.5
+
+
+def draw_perspective_raster(gl):
+    """Raster positions through a perspective camera, one outside the view volume."""
+    clear(gl)
+    camera(gl)
+    img = image(20, 14, alpha=255)
+    for p in ((-1.0, -0.5, 0.0), (0.5, 0.3, -2.0), (0.0, 0.0, 4.5), (3.0, 0.0, 0.0)):
+        gl.glRasterPos3f(*p)
+        gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+
+
+def draw_window_pos(gl):
+    clear(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glColor4f(0.3, 0.9, 0.5, 1.0)
+    gl.glWindowPos2i(10, 10)
+    gl.glDrawPixels(30, 20, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image(alpha=255)[..., :3].copy())
+    gl.glWindowPos3f(60.0, 40.0, 0.0)
+    gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, SMILEY)
+
+
+# --------------------------------------------------------------------------------------
+# raster position colour (lit, unlit) through glBitmap
+# --------------------------------------------------------------------------------------
+
+def bitmap_unlit(gl):
+    clear(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    ortho2d(gl)
+    gl.glColor4f(1.0, 1.0, 0.0, 1.0)
+    gl.glRasterPos2f(5.5, 60.2)
+    for k in range(8):
+        gl.glBitmap(8, 8, 0.0, 0.0, 10.0, 1.0, SMILEY)
+    gl.glColor4f(0.2, 0.8, 1.0, 1.0)        # no effect until the next glRasterPos
+    gl.glBitmap(8, 8, 4.0, 4.0, 0.0, -20.0, SMILEY)
+    gl.glBitmap(8, 8, 4.0, 4.0, 0.0, -20.0, SMILEY)
+    gl.glRasterPos2i(20, 20)
+    gl.glBitmap(16, 3, 0.0, 0.0, 0.0, 0.0, np.array([0xff, 0x0f, 0xaa, 0x55, 0xf0, 0xff],
+                                                    np.uint8))
+
+
+def bitmap_lit(gl):
+    """The raster position is lit: its colour is the lit colour of the point."""
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    light(gl, 0, position=(1.0, 1.0, 2.0, 0.0), diffuse=(1.0, 0.9, 0.7, 1.0),
+          specular=(1.0, 1.0, 1.0, 1.0))
+    material(gl, ambient=(0.2, 0.1, 0.1, 1.0), diffuse=(0.8, 0.3, 0.2, 1.0),
+             specular=(0.5, 0.5, 0.5, 1.0), shininess=20.0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    big = np.full(16 * 2, 0xff, np.uint8)
+    for i, n in enumerate(((0, 0, 1), (1, 0, 0), (0, 1, 1), (-1, 0.5, 1), (0.3, 0.3, -1))):
+        gl.glNormal3f(*n)
+        gl.glRasterPos3f(-1.2 + 0.55 * i, -0.3 + 0.2 * i, 0.0)
+        gl.glBitmap(16, 16, 0.0, 0.0, 0.0, 0.0, big)
+
+
+def bitmap_clipped(gl):
+    """An invalid raster position: glBitmap draws nothing and does not move it."""
+    clear(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    ortho2d(gl)
+    gl.glColor4f(1.0, 0.3, 0.3, 1.0)
+    gl.glRasterPos2i(10, 10)
+    gl.glBitmap(8, 8, 0.0, 0.0, 20.0, 0.0, SMILEY)
+    gl.glRasterPos2i(-5, 10)                # outside: invalid
+    gl.glBitmap(8, 8, 0.0, 0.0, 20.0, 0.0, SMILEY)
+    gl.glBitmap(8, 8, 0.0, 0.0, 20.0, 0.0, SMILEY)
+    gl.glRasterPos2i(60, 40)
+    gl.glBitmap(8, 8, 20.0, 0.0, 0.0, 0.0, SMILEY)   # xorig: starts off-window at the left
+    gl.glRasterPos2i(4, 40)
+    gl.glBitmap(8, 8, 8.0, 0.0, 0.0, 0.0, SMILEY)    # partly left of the window
+
+
+def bitmap_depth(gl):
+    """Bitmap fragments take the raster depth and are depth tested."""
+    clear(gl)
+    ortho2d(gl)
+    quad(gl, 0.0)
+    gl.glColor4f(1.0, 1.0, 1.0, 1.0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    bits = np.full(4 * 32, 0xa5, np.uint8)
+    gl.glRasterPos3f(10, 30, 0.5)
+    gl.glBitmap(32, 32, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glRasterPos3f(80, 30, -0.5)
+    gl.glBitmap(32, 32, 0.0, 0.0, 0.0, 0.0, bits)
+
+
+# --------------------------------------------------------------------------------------
+# glCopyPixels
+# --------------------------------------------------------------------------------------
+
+def copy_color(gl):
+    clear(gl)
+    ortho2d(gl)
+    gl.glRasterPos2i(5, 5)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=255))
+    gl.glRasterPos2i(50, 10)
+    gl.glCopyPixels(0, 0, 40, 30, gl.GL_COLOR)
+    gl.glPixelZoom(1.5, -1.0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glRasterPos2i(60, 90)
+    gl.glCopyPixels(5, 5, 30, 20, gl.GL_COLOR)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelZoom(1.0, 1.0)
+
+
+def copy_depth(gl):
+    clear(gl)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    d = np.tile(np.linspace(0.0, 1.0, 40, dtype=np.float32), (30, 1))
+    gl.glRasterPos2i(0, 0)
+    gl.glDrawPixels(40, 30, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, d)
+    gl.glColor4f(0.0, 1.0, 0.0, 1.0)
+    gl.glRasterPos2i(60, 40)
+    gl.glCopyPixels(0, 0, 40, 30, gl.GL_DEPTH)     # depth copied, coloured with the raster
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    quad(gl, 0.0)
+
+
+# --------------------------------------------------------------------------------------
+# display lists
+# --------------------------------------------------------------------------------------
+
+def pixels_in_list(gl):
+    clear(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    ortho2d(gl)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glRasterPos2i(10, 10)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=255))
+    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, SMILEY)
+    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, SMILEY)
+    gl.glEndList()
+    gl.glColor4f(1.0, 0.0, 1.0, 1.0)
+    gl.glCallList(lst)
+    gl.glTranslatef(60.0, 30.0, 0.0)
+    gl.glCallList(lst)
+
+
+PIXEL_CASES = [(f.__name__, f, W, H) for f in (
+    draw_rgba_ubyte, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
+    draw_zoom, draw_depth_test, draw_transfer, draw_depth_component, draw_perspective_raster,
+    draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_depth, copy_color,
+    copy_depth, pixels_in_list)]
