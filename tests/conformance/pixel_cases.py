@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from shadelab.gl.glut import constants as K
 from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
 
 
@@ -293,8 +294,62 @@ def pixels_in_list(gl):
     gl.glCallList(lst)
 
 
+# --------------------------------------------------------------------------------------
+# GLUT bitmap text
+# --------------------------------------------------------------------------------------
+
+def text(gl, font, string):
+    """glutBitmapCharacter for each character: shadelab.gl's GLUT, or on Mesa's side (no
+    GLUT without a display) freeglut's fg_font.c steps over the same glyph tables (read
+    from libglut.so by make_fonts.py): the pixel store set for packed rows, then
+    glBitmap(width, height, xorig, yorig, width, 0, rows)."""
+    if hasattr(gl, "glutBitmapCharacter"):
+        for c in string:
+            gl.glutBitmapCharacter(font, ord(c))
+        return
+    from shadelab.gl.glut.window import fonts
+    f = fonts()["bitmap"][int(font)]
+    saved = gl.glGetIntegerv(gl.GL_UNPACK_ALIGNMENT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for c in string:
+        g = f["glyphs"][ord(c)]
+        if g is not None:
+            gl.glBitmap(g[0], f["height"], f["xorig"], f["yorig"], float(g[0]), 0.0,
+                        np.asarray(g[1], np.uint8))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, int(saved))
+
+
+def glut_text(gl):
+    """Bitmap text in the seven GLUT bitmap fonts (handles: shadelab.gl's GLUT_* values)."""
+    clear(gl)
+    ortho2d(gl)
+    fonts = (K.GLUT_BITMAP_8_BY_13, K.GLUT_BITMAP_9_BY_15, K.GLUT_BITMAP_TIMES_ROMAN_10,
+             K.GLUT_BITMAP_TIMES_ROMAN_24, K.GLUT_BITMAP_HELVETICA_10,
+             K.GLUT_BITMAP_HELVETICA_12, K.GLUT_BITMAP_HELVETICA_18)
+    for i, font in enumerate(fonts):
+        gl.glColor4f(1.0, 0.2 + 0.1 * i, 1.0 - 0.12 * i, 1.0)
+        gl.glRasterPos2f(2.0 + i, 3.0 + 13.0 * i)
+        text(gl, font, "Phong {[gj]} 3.14!")
+
+
+def glut_text_lit_3d(gl):
+    """Lit raster positions in perspective. The light is directional: Mesa 22.3.6 lights a
+    raster position with its object coordinates against eye-space light positions
+    (rastpos.c), so local lights differ from the specification there (test_rasterpos.py
+    checks them against Mesa's lighting of a vertex at the same point instead)."""
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    light(gl, 0, position=(0.3, 2.0, 3.0, 0.0), diffuse=(0.9, 0.9, 0.6, 1.0))
+    material(gl, diffuse=(0.3, 0.8, 0.9, 1.0))
+    for i, z in enumerate((0.0, -2.0, 2.0)):
+        gl.glNormal3f(0.0, 0.3 * i, 1.0)
+        gl.glRasterPos3f(-1.5, -0.8 + 0.6 * i, z)
+        text(gl, K.GLUT_BITMAP_HELVETICA_18, "Gouraud")
+
+
 PIXEL_CASES = [(f.__name__, f, W, H) for f in (
     draw_rgba_ubyte, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
     draw_zoom, draw_depth_test, draw_transfer, draw_depth_component, draw_perspective_raster,
     draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_depth, copy_color,
-    copy_depth, pixels_in_list)]
+    copy_depth, pixels_in_list, glut_text, glut_text_lit_3d)]

@@ -220,6 +220,8 @@ class _Recorder(_Null):
 
         class gl:
             def __getattr__(self, name):
+                if name.startswith("glGet"):         # the program's unpack state: 4s
+                    return lambda *a: calls.append((name,) + a) or 4
                 return lambda *a: calls.append((name,) + a)
         self.gl = gl()
 
@@ -228,8 +230,12 @@ def test_bitmap_and_stroke_text_draw_as_freeglut():
     b = _Recorder()
     g = Glut(b)
     g.glutBitmapCharacter(K.GLUT_BITMAP_8_BY_13, ord("A"))
-    store, bitmap = b.calls
-    assert store == ("glPixelStorei", 0x0CF5, 1)
+    unpack = list(range(0x0CF0, 0x0CF6))     # GL_UNPACK_SWAP_BYTES .. GL_UNPACK_ALIGNMENT
+    gets, sets, bitmap, restores = b.calls[:6], b.calls[6:12], b.calls[12], b.calls[13:]
+    # freeglut pushes the pixel store state, draws with packed rows, pops it
+    assert gets == [("glGetIntegerv", p) for p in unpack]
+    assert sets == [("glPixelStorei", p, 1 if p == 0x0CF5 else 0) for p in unpack]
+    assert restores == [("glPixelStorei", p, 4) for p in unpack]
     name, w, h, xorig, yorig, xmove, ymove, bits = bitmap
     # freeglut: glBitmap(width, font height, xorig, yorig, advance, 0, rows bottom first)
     assert (name, w, h, xorig, yorig, xmove, ymove) == ("glBitmap", 8, 14, 0.0, 3.0, 8.0, 0.0)
@@ -269,7 +275,7 @@ def test_text_names_the_glut_call_when_gl_lacks_what_it_needs():
                 return fn
         gl = gl()
     g = Glut(Lacking())
-    with pytest.raises(NotImplementedError, match=r"^glutBitmapCharacter: draws with glPixel"):
+    with pytest.raises(NotImplementedError, match=r"^glutBitmapCharacter: draws with glGetIntegerv"):
         g.glutBitmapCharacter(K.GLUT_BITMAP_8_BY_13, ord("a"))
     with pytest.raises(NotImplementedError, match=r"^glutStrokeCharacter: draws with glBegin"):
         g.glutStrokeCharacter(K.GLUT_STROKE_ROMAN, ord("a"))

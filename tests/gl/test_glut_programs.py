@@ -24,14 +24,13 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "redbook_smooth", "redbook_double", "redbook_fog", "redbook_scene", "redbook_teapots",
         "glut_gears", "glut_glutplane", "tom/cone", "tom/checker", "tom/conechecker",
         "tom/conesave", "tom/text", "proesch_colorCube", "proesch_simpleQuad",
-        "proesch_simpleAnimation"]
+        "proesch_simpleAnimation", "glut_gluttimerfunc_testCase"]
 # below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
 # interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
 KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"redbook_cube": ("glutWireCube", 75), "redbook_movelight": ("glutWireCube", 105),
          "glut_shader_test": ("GL_VERTEX_SHADER", 49),
-         "glut_gluttimerfunc_testCase": ("glRasterPos2f", 65),
          "glut_molehill": ("gluNewNurbsRenderer", 66),
          "tom/arraytest": ("glDrawArrays", 46), "tom/lorentz": ("glBegin", 41),
          "da_dots": ("glDrawArrays", 59)}

@@ -273,6 +273,11 @@ class _needs:
         return False
 
 
+# the unpack state freeglut's glutBitmapCharacter draws glyphs with: GL_UNPACK_SWAP_BYTES,
+# LSB_FIRST, ROW_LENGTH, SKIP_ROWS, SKIP_PIXELS 0 and ALIGNMENT 1 (rows are packed)
+_GLYPH_UNPACK = {0x0CF0: 0, 0x0CF1: 0, 0x0CF2: 0, 0x0CF3: 0, 0x0CF4: 0, 0x0CF5: 1}
+
+
 def _char_code(c) -> int:
     if isinstance(c, (bytes, bytearray)):
         return c[0]
@@ -700,9 +705,16 @@ class Glut:
             return
         gl = self.backend.gl
         with _needs("glutBitmapCharacter"):
-            gl.glPixelStorei(0x0CF5, 1)  # GL_UNPACK_ALIGNMENT: freeglut's glyph rows are packed
+            # freeglut draws with the unpack state of packed rows and restores the program's
+            # (glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT))
+            saved = [(p, int(np.asarray(gl.glGetIntegerv(p)).reshape(-1)[0]))
+                     for p in _GLYPH_UNPACK]
+            for p, v in _GLYPH_UNPACK.items():
+                gl.glPixelStorei(p, v)
             bits = np.asarray(g[1], np.uint8)
             gl.glBitmap(g[0], f["height"], f["xorig"], f["yorig"], float(g[0]), 0.0, bits)
+            for p, v in saved:
+                gl.glPixelStorei(p, v)
 
     def glutBitmapString(self, font, string):
         """Draw a string; a newline goes back to the start column one line down."""
