@@ -38,9 +38,10 @@ def depth_passes(func, z, d):
 
 def zoom_indices(origin, zoom, n):
     """Window pixels covered by ``n`` image pixels drawn from window coordinate ``origin``
-    with zoom factor ``zoom`` (section 3.6.5): image pixel ``i`` covers
-    [origin + zoom i, origin + zoom (i + 1)), and a window pixel whose centre lies in that
-    span is its fragment. Returns (first window pixel, (k,) int64 image index of each of
+    with zoom factor ``zoom`` (section 3.6.5): image pixel ``i`` covers the window span
+    from origin + zoom i (included) to origin + zoom (i + 1) (excluded), which runs
+    leftwards or downwards for a negative zoom (as Mesa's), and a window pixel whose
+    centre lies in that span is its fragment. Returns (first window pixel, (k,) int64 image index of each of
     the k window pixels from there on)."""
     if n == 0 or zoom == 0:
         return 0, np.zeros(0, np.int64)

@@ -49,8 +49,9 @@ def _pos(ctx, x, y, z, w):
     rp.window = np.array([vx + (ndc[0] + 1.0) * 0.5 * vw, vy + (ndc[1] + 1.0) * 0.5 * vh,
                           n + (ndc[2] + 1.0) * 0.5 * (f - n), cw], f32)
     rp.valid = True
+    # the distance of the eye coordinates (x_e, y_e, z_e), not divided by w_e (as Mesa)
+    rp.distance = f32(math.sqrt(float(eye[:3].astype(np.float64) @ eye[:3])))
     e = eye[:3].astype(np.float64) / (float(eye[3]) if eye[3] not in (0.0, 1.0) else 1.0)
-    rp.distance = f32(math.sqrt(float(e @ e)))
     if ctx.enabled[GL_LIGHTING]:
         rp.color, rp.secondary = _lit(ctx, ctx.draw_state(), e)
     else:
