@@ -21,6 +21,10 @@ frame has a few dozen short parallel regions).
 
 ``--under-load`` measures the table again with one busy process per core.
 
+The pixel row: each frame is ``glClear``, ``glRasterPos2i``, ``glDrawPixels`` of a
+1024x768 RGBA ``GL_UNSIGNED_BYTE`` image (the whole window), ``glFinish``, timed the
+same way (``--pixel-frames``; 0 leaves the row out).
+
 Run: python -m benchmarks.gl [--frames N] [--rounds R] [--sizes ...] [--under-load]
 """
 
@@ -139,6 +143,57 @@ def run_cell(pos, nrm, idx, shading, frames, rounds):
     return 1.0 / min(ours), 1.0 / min(theirs), a, b
 
 
+def pixel_image():
+    """(768, 1024, 4) uint8: a gradient with a pattern, alpha 255."""
+    i, j = np.indices((H, W))
+    img = np.empty((H, W, 4), np.uint8)
+    img[..., 0], img[..., 1] = (j * 255) // (W - 1), (i * 255) // (H - 1)
+    img[..., 2], img[..., 3] = ((i ^ j) & 0xFF), 255
+    return img
+
+
+def pixel_frame(gl, img):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glRasterPos2i(-1, -1)                 # identity matrices: the window's corner
+    gl.glDrawPixels(W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glFinish()
+
+
+def pixel_frames(gl, img, frames):
+    t0 = time.perf_counter()
+    for _ in range(frames):
+        pixel_frame(gl, img)
+    return (time.perf_counter() - t0) / frames
+
+
+def _mesa_pixel_setup(gl, state, img):
+    state["img"] = img
+    pixel_frame(gl, img)
+
+
+def _mesa_pixel_time(gl, state, frames):
+    return pixel_frames(gl, state["img"], frames)
+
+
+def run_pixels(frames, rounds, label):
+    """The pixel row: glDrawPixels of the whole 1024x768 window each frame."""
+    img = pixel_image()
+    with G.Context(W, H), mesa.Session(W, H, threads=2) as m:
+        pixel_frame(G, img)
+        m.call(_mesa_pixel_setup, img, timeout=1200)
+        ours, theirs = [], []
+        for _ in range(rounds):
+            ours.append(pixel_frames(G, img, frames))
+            theirs.append(m.call(_mesa_pixel_time, frames, timeout=1200))
+        a, b = read(G), m.read()
+    fps, ref_fps = 1.0 / min(ours), 1.0 / min(theirs)
+    same = np.mean(np.abs(a.astype(int) - b.astype(int)).max(axis=2) == 0)
+    print(f"\n{label}: glDrawPixels {W}x{H} RGBA8 each frame")
+    print(f"{'shadelab.gl fps':>16} {'llvmpipe fps':>13} {'ratio':>6} {'px identical':>13}")
+    print(f"{fps:>16.1f} {ref_fps:>13.1f} {fps / ref_fps:>6.2f} {same:>13.4%}", flush=True)
+    return ("drawpixels", fps, ref_fps, fps / ref_fps, same)
+
+
 def run_table(sizes, shadings, frames, rounds, label):
     import numba
     info = mesa.call(_strings, threads=2)
@@ -174,16 +229,23 @@ def main(argv=None):
     ap.add_argument("--shadings", nargs="*", default=["flat", "smooth", "perpixel"])
     ap.add_argument("--under-load", action="store_true",
                     help="measure the table again with one busy process per core")
+    ap.add_argument("--pixel-frames", type=int, default=8,
+                    help="frames per timed round of the pixel row (0: no pixel row)")
     args = ap.parse_args(argv)
     reason = mesa.unavailable_reason()
     if reason:
         raise SystemExit(f"Mesa is not available: {reason}")
     rows = run_table(args.sizes, args.shadings, args.frames, args.rounds,
                      "quiet (as the machine is)")
+    if args.pixel_frames:
+        rows.append(run_pixels(args.pixel_frames, args.rounds, "quiet (as the machine is)"))
     if args.under_load:
         with cpu_load() as n:
             rows += run_table(args.sizes, args.shadings, args.frames, args.rounds,
                               f"under load ({n} busy processes)")
+            if args.pixel_frames:
+                rows.append(run_pixels(args.pixel_frames, args.rounds,
+                                       f"under load ({n} busy processes)"))
     return rows
 
 

@@ -222,3 +222,45 @@ def test_pixels_of_a_wrong_size_raise_a_clear_error():
         for bad_type in (0x1234, G.GL_BITMAP, G.GL_DOUBLE):
             G.glDrawPixels(4, 4, G.GL_RGBA, bad_type, np.zeros(64, np.uint8))
             assert G.glGetError() == G.GL_INVALID_ENUM
+
+
+class _FB:
+    def __init__(self, rng, H=23, W=31):
+        self.color = rng.uniform(0, 1, (H, W, 3)).astype(np.float32)
+        self.alpha = rng.uniform(0, 1, (H, W)).astype(np.float32)
+
+        class vis:
+            depth = rng.uniform(0, 1, (H, W)).astype(np.float32)
+            tri = rng.integers(-1, 50, (H, W)).astype(np.int32)
+        self.vis = vis
+
+
+written = []
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_fragment_kernel_equals_its_reference(seed):
+    from shadelab.raster.pipeline import DrawState
+    from shadelab.raster.pixels import write_fragments, write_fragments_reference
+    rng = np.random.default_rng(seed)
+    h, w = rng.integers(1, 12, 2)
+    rgba = rng.uniform(0, 1, (h, w, 4)).astype(np.float32)
+    z = rng.uniform(-0.2, 1.2, (h, w)).astype(np.float32) if seed % 2 else 0.4
+    mask = rng.uniform(size=(h, w)) < 0.6 if seed % 3 else None
+    x0, y0 = (int(v) for v in rng.integers(-4, 18, 2))
+    _, ix = zoom_indices(x0, [1.0, 2.0, -1.5, 0.5][seed % 4], w)
+    _, iy = zoom_indices(y0, [1.0, -1.0, 3.0][seed % 3], h)
+    st = DrawState(depth_test=seed != 4, depth_func=(1, 3, 4, 6, 7, 5)[seed],
+                   depth_write=seed != 2, scissor=(3, 2, 20, 15) if seed % 2 else None)
+    a, b = _FB(np.random.default_rng(99)), _FB(np.random.default_rng(99))
+    na = write_fragments(a, x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st)
+    nb = write_fragments_reference(b, x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st)
+    assert na == nb
+    written.append(na)
+    for u, v in ((a.color, b.color), (a.alpha, b.alpha), (a.vis.depth, b.vis.depth),
+                 (a.vis.tri, b.vis.tri)):
+        np.testing.assert_array_equal(u, v)
+
+
+def test_fragment_kernel_cases_wrote_fragments():
+    assert len(written) == 6 and sum(n > 0 for n in written) >= 4, written

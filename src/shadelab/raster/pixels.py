@@ -7,7 +7,8 @@ They skip rasterization and interpolation and enter the pipeline at its
 fragment stage. :func:`write_fragments` is that stage for them: the pixel
 ownership and scissor tests, the depth test, then the colour and depth writes.
 Alpha test, stencil, blending and masks belong here too, in the order of
-``fragment.FRAGMENT_OPS``, when the pipeline gains them.
+``fragment.FRAGMENT_OPS``, when the pipeline gains them. It is a kernel,
+with :func:`write_fragments_reference` in NumPy beside it.
 
 :func:`zoom_indices` maps window columns (or rows) to the image's under
 ``glPixelZoom`` (section 3.6.5): which image pixel, if any, covers each
@@ -20,7 +21,10 @@ import math
 
 import numpy as np
 
-__all__ = ["DEPTH_FUNCS", "depth_passes", "write_fragments", "zoom_indices"]
+from ..jit import kernel
+
+__all__ = ["DEPTH_FUNCS", "depth_passes", "write_fragments", "write_fragments_reference",
+           "zoom_indices"]
 
 f32 = np.float32
 
@@ -57,45 +61,117 @@ def zoom_indices(origin, zoom, n):
     return int(w[0]), i
 
 
-def write_fragments(fb, x0, y0, rgba, z, mask, st):
-    """Write a rectangle of fragments through the per-fragment operations.
-
-    fb : a framebuffer with ``color`` (H, W, 3), ``alpha`` (H, W) float32 and
-        ``vis.depth`` (H, W) float32, ``vis.tri`` (H, W) int32, row 0 at the bottom
-        (a ``shadelab.gl`` context);
-    x0, y0 : int, window coordinates of the rectangle's lower left fragment;
-    rgba : (h, w, 4) float32 colours in [0, 1], or None to leave colour alone (a
-        depth-only copy); z : float or (h, w) float32 window depth in [0, 1];
-    mask : (h, w) bool, the fragments that exist (a bitmap's set bits), or None for all;
-    st : a ``shadelab.raster.pipeline.DrawState`` (``depth_test``, ``depth_func``,
-        ``depth_write``, ``scissor``) of the state the fragments are drawn with.
-
-    Returns the number of fragments written.
-    """
+def _clip_box(fb, st, x0, y0, k, l):
+    """The window rectangle [cx0, cx1) x [cy0, cy1) of the k x l fragments from (x0, y0)
+    that pass the pixel ownership and scissor tests."""
     H, W = fb.vis.depth.shape
-    h, w = (rgba.shape[:2] if rgba is not None else np.shape(z)[:2]) if mask is None else \
-        mask.shape
-    xa, ya, xb, yb = x0, y0, x0 + w, y0 + h
     bx0, by0, bx1, by1 = 0, 0, W, H                      # pixel ownership: the window
     if st.scissor is not None:
         sx, sy, sw, sh = st.scissor
         bx0, by0, bx1, by1 = max(bx0, sx), max(by0, sy), min(bx1, sx + sw), min(by1, sy + sh)
-    cx0, cy0, cx1, cy1 = max(xa, bx0), max(ya, by0), min(xb, bx1), min(yb, by1)
+    return max(x0, bx0), max(y0, by0), min(x0 + l, bx1), min(y0 + k, by1)
+
+
+def write_fragments_reference(fb, x0, y0, iy, ix, rgba, z, mask, st):
+    """NumPy reference of :func:`write_fragments` (same arguments and result)."""
+    cx0, cy0, cx1, cy1 = _clip_box(fb, st, x0, y0, len(iy), len(ix))
     if cx0 >= cx1 or cy0 >= cy1:
         return 0
     win = (slice(cy0, cy1), slice(cx0, cx1))
-    src = (slice(cy0 - y0, cy1 - y0), slice(cx0 - x0, cx1 - x0))
-    live = np.ones((cy1 - cy0, cx1 - cx0), bool) if mask is None else mask[src].copy()
-    zz = np.broadcast_to(np.asarray(z, f32), (h, w))[src] if np.ndim(z) else \
-        np.full((cy1 - cy0, cx1 - cx0), f32(z))
+    grid = np.ix_(iy[cy0 - y0:cy1 - y0], ix[cx0 - x0:cx1 - x0])
+    live = np.ones((cy1 - cy0, cx1 - cx0), bool) if mask is None else mask[grid].copy()
+    zz = np.asarray(z, f32)[grid] if np.ndim(z) else np.full(live.shape, f32(z))
     zz = np.clip(zz, f32(0), f32(1))
     if st.depth_test:
         live &= depth_passes(int(st.depth_func), zz, fb.vis.depth[win])
         if st.depth_write:
             fb.vis.depth[win][live] = zz[live]
     if rgba is not None:
-        c = rgba[src]
+        c = rgba[grid]
         fb.color[win][live] = c[..., :3][live]
         fb.alpha[win][live] = c[..., 3][live]
     fb.vis.tri[win][live] = -1                            # no triangle owns these pixels now
     return int(live.sum())
+
+
+@kernel(inline="llvm")
+def _depth_pass(func, z, d):
+    if func == 0:
+        return False
+    if func == 1:
+        return z < d
+    if func == 2:
+        return z == d
+    if func == 3:
+        return z <= d
+    if func == 4:
+        return z > d
+    if func == 5:
+        return z != d
+    if func == 6:
+        return z >= d
+    return True
+
+
+@kernel     # memory-bound: threads gain little and cost much on a busy machine
+def _write_rect(color, alpha, depth, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba, has_color,
+                zimg, zconst, has_zimg, mask, has_mask, depth_test, depth_func, depth_write):
+    n = 0
+    for y in range(cy0, cy1):
+        r = iy[y - y0]
+        for x in range(cx0, cx1):
+            c = ix[x - x0]
+            if has_mask and mask[r, c] == 0:
+                continue
+            z = zimg[r, c] if has_zimg else zconst
+            z = min(max(z, np.float32(0.0)), np.float32(1.0))
+            if depth_test:
+                if not _depth_pass(depth_func, z, depth[y, x]):
+                    continue
+                if depth_write:
+                    depth[y, x] = z
+            if has_color:
+                color[y, x, 0] = rgba[r, c, 0]
+                color[y, x, 1] = rgba[r, c, 1]
+                color[y, x, 2] = rgba[r, c, 2]
+                alpha[y, x] = rgba[r, c, 3]
+            tri[y, x] = -1
+            n += 1
+    return n
+
+
+_NO_RGBA = np.zeros((1, 1, 4), f32)
+_NO_Z = np.zeros((1, 1), f32)
+_NO_MASK = np.zeros((1, 1), np.uint8)
+
+
+def write_fragments(fb, x0, y0, iy, ix, rgba, z, mask, st):
+    """Write a window-aligned rectangle of fragments through the per-fragment operations.
+
+    fb : a framebuffer with ``color`` (H, W, 3), ``alpha`` (H, W) float32 and
+        ``vis.depth`` (H, W) float32, ``vis.tri`` (H, W) int32, row 0 at the bottom
+        (a ``shadelab.gl`` context);
+    x0, y0 : int, window coordinates of the rectangle's lower left fragment;
+    iy (k,), ix (l,) : int64, the image row and column of each of the k rows and l
+        columns of fragments (``zoom_indices``); the image arrays below are indexed so:
+    rgba : (h, w, 4) float32 colours in [0, 1], or None to leave colour alone (a
+        depth-only copy); z : a float, or (h, w) float32 window depths in [0, 1];
+    mask : (h, w) bool, the image pixels that make fragments (a bitmap's set bits,
+        a copy's pixels inside the window), or None for all;
+    st : a ``shadelab.raster.pipeline.DrawState`` (``depth_test``, ``depth_func``,
+        ``depth_write``, ``scissor``) of the state the fragments are drawn with.
+
+    Returns the number of fragments written. :func:`write_fragments_reference` is the
+    same in NumPy.
+    """
+    cx0, cy0, cx1, cy1 = _clip_box(fb, st, x0, y0, len(iy), len(ix))
+    if cx0 >= cx1 or cy0 >= cy1:
+        return 0
+    has_z = bool(np.ndim(z))
+    return int(_write_rect(
+        fb.color, fb.alpha, fb.vis.depth, fb.vis.tri, cx0, cy0, cx1, cy1, int(x0), int(y0),
+        np.ascontiguousarray(iy, np.int64), np.ascontiguousarray(ix, np.int64),
+        _NO_RGBA if rgba is None else np.require(rgba, f32, ["C", "W"]), rgba is not None,
+        np.require(z, f32, ["C", "W"]) if has_z else _NO_Z, f32(0.0 if has_z else z), has_z,
+        _NO_MASK if mask is None else np.require(mask, np.uint8, ["C", "W"]), mask is not None,
+        bool(st.depth_test), int(st.depth_func), bool(st.depth_write)))

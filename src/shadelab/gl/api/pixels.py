@@ -213,10 +213,11 @@ def _raster_origin(ctx):
     return int(math.floor(float(x) + 0.5)), int(math.floor(float(y) + 0.5))
 
 
-def _draw_rect(ctx, rgba, depth):
+def _draw_rect(ctx, rgba, depth, mask=None):
     """Fragments of an image (height, width, 4) ``rgba`` (or None: the raster colour) and
     (height, width) ``depth`` (or None: the raster depth), zoomed from the raster
-    position, through the per-fragment operations."""
+    position, through the per-fragment operations; ``mask`` (height, width) bool: the
+    image pixels that exist (None: all)."""
     rp, px = ctx.raster_pos, ctx.pixel
     h, w = (rgba if rgba is not None else depth).shape[:2]
     ox, oy = _raster_origin(ctx)
@@ -224,13 +225,10 @@ def _draw_rect(ctx, rgba, depth):
     y0, iy = zoom_indices(oy, float(px.zoom[1]), h)
     if len(ix) == 0 or len(iy) == 0:
         return
-    grid = np.ix_(iy, ix)
     if rgba is None:
-        c = np.broadcast_to(rp.color, (len(iy), len(ix), 4))
-    else:
-        c = rgba[grid]
-    z = float(rp.window[2]) if depth is None else np.ascontiguousarray(depth[grid], f32)
-    write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), z, None, ctx.draw_state())
+        rgba = np.ascontiguousarray(np.broadcast_to(rp.color, (h, w, 4)), f32)
+    z = float(rp.window[2]) if depth is None else depth
+    write_fragments(ctx, x0, y0, iy, ix, rgba, z, mask, ctx.draw_state())
 
 
 def _transfer_color(ctx, rgba, unorm8=False):
@@ -240,6 +238,9 @@ def _transfer_color(ctx, rgba, unorm8=False):
     computes k * float32(1 / 255) * scale + bias in float32 and holds the result with 8
     bits again (rounded to nearest even), and so does this."""
     px = ctx.pixel
+    if not (px.scale != 1).any() and not px.bias.any():
+        # the identity: 8-bit values stay k / 255, others are only clamped
+        return rgba if unorm8 else np.clip(rgba, f32(0), f32(1)).astype(f32)
     if unorm8:
         k = np.rint(rgba.astype(np.float64) * 255.0).astype(f32)
         rgba = k * (f32(1) / f32(255))
@@ -327,16 +328,7 @@ def glCopyPixels(ctx, x, y, width, height, type):
         held = _to_unorm8(np.concatenate([color[grid], alpha[grid][..., None]], -1))
         rgba = _transfer_color(ctx, held.astype(f32) / f32(255.0), True)
         src = None
-    rp, px = ctx.raster_pos, ctx.pixel
-    ox, oy = _raster_origin(ctx)
-    x0, ix = zoom_indices(ox, float(px.zoom[0]), width)
-    y0, iy = zoom_indices(oy, float(px.zoom[1]), height)
-    if len(ix) == 0 or len(iy) == 0:
-        return
-    g = np.ix_(iy, ix)
-    c = np.broadcast_to(rp.color, (len(iy), len(ix), 4)) if rgba is None else rgba[g]
-    z = float(rp.window[2]) if src is None else np.ascontiguousarray(src[g], f32)
-    write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), z, inside[g], ctx.draw_state())
+    _draw_rect(ctx, rgba, src, inside)
 
 
 def _bitmap_bits(ctx, width, height, bitmap):
@@ -387,7 +379,7 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
         # Mesa's epsilon: a raster position a rounding error below an integer keeps it
         x0 = int(math.floor(float(rp.window[0]) + 1e-4 - float(xorig)))
         y0 = int(math.floor(float(rp.window[1]) + 1e-4 - float(yorig)))
-        c = np.broadcast_to(rp.color, (height, width, 4))
-        write_fragments(ctx, x0, y0, np.ascontiguousarray(c, f32), float(rp.window[2]), bits,
-                        ctx.draw_state())
+        c = np.ascontiguousarray(np.broadcast_to(rp.color, (height, width, 4)), f32)
+        write_fragments(ctx, x0, y0, np.arange(height), np.arange(width), c,
+                        float(rp.window[2]), bits, ctx.draw_state())
     rp.window = (rp.window + np.array([xmove, ymove, 0, 0], np.float64)).astype(f32)

@@ -173,7 +173,7 @@ def glIsTexture(ctx, texture):
 # -- images -------------------------------------------------------------------------------------
 
 def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
-    """Client pixels -> (height, width, nc) float64 components (GL 2.1 section 3.6.4):
+    """Client pixels -> (height, width, nc) float32 components (GL 2.1 section 3.6.4):
     read with the unpack state (alignment, row length, skips), unsigned integers mapped
     to [0, 1] and signed ones to [-1, 1], floats as they are; None for ``pixels=None``.
     ``type_`` a GL data type of ``DTYPES``; ValueError when ``pixels`` is too short."""
@@ -181,7 +181,7 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
     if pixels is None:
         return None
     if width == 0 or height == 0:
-        return np.zeros((height, width, nc))
+        return np.zeros((height, width, nc), f32)
     if isinstance(pixels, (bytes, bytearray, memoryview)):
         raw = np.frombuffer(bytes(pixels), np.uint8)
     else:
@@ -201,12 +201,16 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
                          f"{need} bytes with this unpack state, got {raw.size}")
     rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * group),
                                            strides=(row_bytes, 1))
-    vals = np.ascontiguousarray(rows).view(dt).reshape(height, width, nc).astype(np.float64)
-    if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
+    vals = np.ascontiguousarray(rows).view(dt).reshape(height, width, nc)
+    if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT):
+        # float32 k / max is the float64 quotient rounded to float32 for every k < 2^16
+        return vals.astype(f32) / f32(np.iinfo(dt).max)
+    vals = vals.astype(np.float64)
+    if type_ == GL_UNSIGNED_INT:
         vals = vals / np.iinfo(dt).max
     elif type_ in (GL_BYTE, GL_SHORT, GL_INT):
         vals = (2.0 * vals + 1.0) / (2.0 ** (8 * dt.itemsize) - 1.0)
-    return vals
+    return vals.astype(f32)
 
 
 def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
@@ -232,7 +236,6 @@ def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
     vals = unpack_values(ctx, pixels, width, height, nc, type_, call)
     if vals is None:
         return rgba                         # undefined texels; GL allocates them
-    vals = vals.astype(f32)
     if format == GL_LUMINANCE:
         rgba[..., :3] = vals
     elif format == GL_LUMINANCE_ALPHA:
@@ -245,6 +248,8 @@ def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
         rgba[..., :3] = vals[..., 2::-1]
         if format == GL_BGRA:
             rgba[..., 3] = vals[..., 3]
+    elif nc == 4:
+        return vals                         # RGBA as unpacked
     else:
         rgba[..., :nc] = vals
     return rgba
