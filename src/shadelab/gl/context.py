@@ -44,7 +44,6 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
                         GL_FRAGMENT_PROGRAM_ARB, GL_FRONT, GL_FRONT_AND_BACK, GL_INDEX_LOGIC_OP,
                         GL_INVALID_ENUM, GL_LIGHT0, GL_LIGHTING, GL_LINEAR,
                         GL_LINE_SMOOTH, GL_LINE_STIPPLE, GL_LOGIC_OP_MODE,
-                        GL_MAP1_COLOR_4, GL_MAP1_VERTEX_3, GL_MAP2_COLOR_4, GL_MAP2_VERTEX_3,
                         GL_MODELVIEW, GL_MULTISAMPLE, GL_NONE, GL_NORMALIZE, GL_NORMAL_ARRAY,
                         GL_NO_ERROR, GL_PHONG_WIN, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL,
                         GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH,
@@ -58,7 +57,8 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import decompose
-from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, PixelTransfer, Raster, RasterPos
+from .state import (MAX_LIGHTS, Evaluators, Fog, Light, LightModel, Material, PixelTransfer, Raster,
+                    RasterPos)
 
 f32 = np.float32
 
@@ -81,13 +81,15 @@ MAX_SHININESS = 128.0
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D) + _LIGHTS
-_VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
+# the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
+# glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
+_EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
+_VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL) + _EVAL_CAPS
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_POINT_SMOOTH: False,
                   GL_LINE_SMOOTH: False,
                   GL_LINE_STIPPLE: False,
                   GL_MULTISAMPLE: True,      # no multisample buffer: no effect
-                  GL_AUTO_NORMAL: False,     # evaluators are not supported
                   GL_PROGRAM_POINT_SIZE: False}
 UNSUPPORTED_CAPS = {
     GL_BLEND: "GL_BLEND",
@@ -104,9 +106,7 @@ UNSUPPORTED_CAPS = {
     GL_CLIP_PLANE3: "GL_CLIP_PLANE3", GL_CLIP_PLANE4: "GL_CLIP_PLANE4",
     GL_CLIP_PLANE5: "GL_CLIP_PLANE5", GL_COLOR_SUM: "GL_COLOR_SUM",
     GL_VERTEX_PROGRAM_ARB: "GL_VERTEX_PROGRAM_ARB",
-    GL_FRAGMENT_PROGRAM_ARB: "GL_FRAGMENT_PROGRAM_ARB", GL_MAP1_COLOR_4: "GL_MAP1_COLOR_4",
-    GL_MAP2_COLOR_4: "GL_MAP2_COLOR_4", GL_MAP2_VERTEX_3: "GL_MAP2_VERTEX_3",
-    GL_MAP1_VERTEX_3: "GL_MAP1_VERTEX_3",
+    GL_FRAGMENT_PROGRAM_ARB: "GL_FRAGMENT_PROGRAM_ARB",
     # 0x0BF0 is GL_LOGIC_OP_MODE, not a capability; it has always been refused under this name
     GL_LOGIC_OP_MODE: "GL_LOGIC_OP",
 }
@@ -366,6 +366,8 @@ class Context:
     raster_pos, pixel : shadelab.gl.state objects
         The current raster position (glRasterPos, glWindowPos, glBitmap) and the
         pixel zoom and transfer state (glPixelZoom, glPixelTransfer).
+    evaluators : shadelab.gl.state.Evaluators
+        The glMap1/glMap2 maps and the glMapGrid grids.
     double_buffer, color_buffers, draw_buffer, read_buffer
         Whether there is a back buffer; ``{GL_FRONT: (color, alpha)[, GL_BACK: ...]}``;
         the ``glDrawBuffer``/``glReadBuffer`` choices (GL_BACK when double-buffered,
@@ -415,6 +417,7 @@ class Context:
                        GL_UNPACK_SKIP_PIXELS: 0, GL_UNPACK_LSB_FIRST: 0, GL_UNPACK_SWAP_BYTES: 0}
         self.raster_pos = RasterPos()                     # glRasterPos, glWindowPos, glBitmap
         self.pixel = PixelTransfer()                      # glPixelZoom, glPixelTransfer
+        self.evaluators = Evaluators()                    # glMap1/2, glMapGrid1/2
         self.builder = None                               # inside glBegin/glEnd
         self.list_builder = None                          # glBegin inside glNewList
         self.arrays = {GL_VERTEX_ARRAY: _Array(4), GL_NORMAL_ARRAY: _Array(3),

@@ -167,3 +167,22 @@ class PixelTransfer:
         self.map_stencil = False
         self.index_shift = 0
         self.index_offset = 0
+
+
+class Evaluators:
+    """Evaluator maps and grids (section 5.1, table 6.26 defaults).
+
+    ``maps1[target]`` = (u1, u2, points (order, k) float32) and ``maps2[target]`` =
+    (u1, u2, v1, v2, points (uorder, vorder, k) float32), k the target's number of
+    components; a target never given a map has its default (order 1, the component
+    defaults: (0, 0, 0, 1), normal (0, 0, 1), colour (1, 1, 1, 1), index 1) on [0, 1].
+    ``grid1`` = (n, u1, u2), ``grid2`` = (nu, u1, u2, nv, v1, v2).
+    """
+
+    __slots__ = ("maps1", "maps2", "grid1", "grid2")
+
+    def __init__(self):
+        self.maps1 = {}
+        self.maps2 = {}
+        self.grid1 = (1, f32(0), f32(1))
+        self.grid2 = (1, f32(0), f32(1), 1, f32(0), f32(1))

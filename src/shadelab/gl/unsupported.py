@@ -20,8 +20,7 @@ _WHY = {
     "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",
-    "evaluators": """glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glEvalCoord1f
-        glEvalCoord2f glEvalPoint1 glEvalPoint2 gluNewNurbsRenderer gluNurbsSurface""",
+    "NURBS": "gluNewNurbsRenderer gluNurbsSurface",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
     "stipples and line state": "glLineStipple glPolygonStipple",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader

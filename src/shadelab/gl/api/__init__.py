@@ -32,6 +32,7 @@ One module per section of the specification:
 ``pixels``         glReadPixels, glPixelStore, glDrawPixels, glBitmap, glCopyPixels,
                    glPixelZoom, glPixelTransfer
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
+``evaluators``     glMap1/2, glMapGrid, glEvalCoord, glEvalPoint, glEvalMesh
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
@@ -41,15 +42,16 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
-               queries, rasterization, rasterpos, textures)
+from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
+               immediate, lighting, lists, materials, matrices, pixels, projection, pyopengl,
+               quadrics, queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
 from .calls import FUNCTIONS
 from .capabilities import *  # noqa: F403
 from .errors import *  # noqa: F403
+from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
 from .framebuffer import *  # noqa: F403
 from .immediate import *  # noqa: F403
@@ -69,7 +71,8 @@ from .textures import *  # noqa: F403
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          rasterpos, lists, quadrics, pyopengl, projection, textures) for name in m.__all__]
+                          rasterpos, evaluators, lists, quadrics, pyopengl, projection,
+                          textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

@@ -41,6 +41,7 @@ from ..constants import (GL_CURRENT_TEXTURE_COORDS, GL_MAX_TEXTURE_LOD_BIAS, GL_
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
+from .evaluators import eval_queries
 from .pixels import pixel_queries
 from .rasterpos import raster_queries
 from .textures import MAX_TEXTURE_SIZE
@@ -123,6 +124,7 @@ def _query(ctx, pname):
         return ctx.stacks[mode][-1].T.copy()           # column-major, as OpenGL returns it
     table.update(raster_queries(ctx))
     table.update(pixel_queries(ctx))
+    table.update(eval_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]
