@@ -294,6 +294,28 @@ def pixels_in_list(gl):
     gl.glCallList(lst)
 
 
+def pixels_fog_texture(gl):
+    """With fog and a texture on, llvmpipe draws pixel rectangles and bitmaps neither
+    fogged nor textured, and so does shadelab.gl."""
+    from tests.conformance.texture_cases import checker, texture
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 3.0)
+    gl.glFogf(gl.GL_FOG_END, 9.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.2, 0.3, 0.9, 1.0))
+    texture(gl, checker(8))
+    gl.glTexCoord2f(0.3, 0.6)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for i, z in enumerate((1.0, -1.0, -3.0)):
+        gl.glRasterPos3f(-1.5 + 1.0 * i, -0.5, z)
+        gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=255))
+        gl.glColor4f(1.0, 1.0, 1.0, 1.0)
+        gl.glRasterPos3f(-1.5 + 1.0 * i, 0.5, z)
+        gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, SMILEY)
+
+
 # --------------------------------------------------------------------------------------
 # GLUT bitmap text
 # --------------------------------------------------------------------------------------
@@ -352,4 +374,4 @@ PIXEL_CASES = [(f.__name__, f, W, H) for f in (
     draw_rgba_ubyte, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
     draw_zoom, draw_depth_test, draw_transfer, draw_depth_component, draw_perspective_raster,
     draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_depth, copy_color,
-    copy_depth, pixels_in_list, glut_text, glut_text_lit_3d)]
+    copy_depth, pixels_in_list, pixels_fog_texture, glut_text, glut_text_lit_3d)]

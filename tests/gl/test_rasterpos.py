@@ -264,3 +264,24 @@ def test_fragment_kernel_equals_its_reference(seed):
 
 def test_fragment_kernel_cases_wrote_fragments():
     assert len(written) == 6 and sum(n > 0 for n in written) >= 4, written
+
+
+def test_shipped_fonts_are_freeglut_s():
+    """fonts.json is what make_fonts.py reads from libglut.so (freeglut's own tables)."""
+    import ctypes
+    import ctypes.util
+    import json
+    import pathlib
+    from shadelab.gl.glut import make_fonts
+    name = ctypes.util.find_library("glut")
+    if name is None:
+        pytest.skip("freeglut (libglut.so) is not installed")
+    data = make_fonts.read(ctypes.CDLL(name))
+    shipped = json.loads(pathlib.Path(make_fonts.__file__).with_name("fonts.json").read_text())
+    assert data["bitmap"] == shipped["bitmap"]
+    for h, f in data["stroke"].items():
+        g = shipped["stroke"][h]
+        assert f["name"] == g["name"] and f["height"] == pytest.approx(g["height"])
+        assert [x and x[1] for x in f["glyphs"]] == [x and x[1] for x in g["glyphs"]]
+        assert [x and x[0] for x in f["glyphs"]] == pytest.approx([x and x[0]
+                                                                   for x in g["glyphs"]])
