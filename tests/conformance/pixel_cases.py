@@ -282,12 +282,20 @@ def pixels_in_list(gl):
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     ortho2d(gl)
     lst = gl.glGenLists(1)
+    img, bits = image(alpha=255), SMILEY.copy()
+    bits4 = np.zeros((8, 4), np.uint8)       # the same rows padded to 4-byte alignment
+    bits4[:, 0] = SMILEY[::-1]
     gl.glNewList(lst, gl.GL_COMPILE)
     gl.glRasterPos2i(10, 10)
-    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=255))
-    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, SMILEY)
-    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, SMILEY)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, bits)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)     # client state: read when compiling
+    gl.glBitmap(8, 8, 0.0, 0.0, 30.0, 25.0, bits4)
     gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    img[...] = 0                             # the list holds the pixels read at compile time
+    bits[...] = 0xff
+    bits4[...] = 0xff
     gl.glColor4f(1.0, 0.0, 1.0, 1.0)
     gl.glCallList(lst)
     gl.glTranslatef(60.0, 30.0, 0.0)

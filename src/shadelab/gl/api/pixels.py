@@ -259,8 +259,8 @@ _DRAW_FORMATS = (GL_RGBA, GL_RGB, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_BGRA, 
                  GL_LUMINANCE, GL_LUMINANCE_ALPHA)
 
 
-@gl(flush=True)
-def glDrawPixels(ctx, width, height, format, type, pixels):
+@gl(compiled=False, flush=True)
+def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
     """Draw a (height, width) image, bottom row first, at the raster position.
 
     ``format``: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED/GREEN/BLUE/ALPHA,
@@ -269,7 +269,8 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     or GL_FLOAT; ``pixels``: bytes or an array, read with the unpack state. Each
     component is scaled and biased by glPixelTransfer and clamped to [0, 1]; the
     fragments take the raster position's depth (colour formats) and are zoomed by
-    glPixelZoom.
+    glPixelZoom. Compiled into a display list, the image is read from ``pixels`` then
+    (``unpacked``: that image, as the list replays it), transfer and zoom when it runs.
     """
     width, height, format, type = int(width), int(height), int(format), int(type)
     if width < 0 or height < 0:
@@ -289,14 +290,20 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     if format == GL_COLOR_INDEX:
         raise NotImplementedError("glDrawPixels: GL_COLOR_INDEX images (pixel maps) are not "
                                   "supported by shadelab.gl")
+    if unpacked is None and width and height:
+        unpacked = (unpack_values(ctx, pixels, width, height, 1, type, "glDrawPixels")[..., 0]
+                    if format == GL_DEPTH_COMPONENT else
+                    unpack_rgba(ctx, pixels, width, height, format, type, "glDrawPixels"))
+    if ctx.compiling is not None and not ctx.compile_call(
+            "glDrawPixels", (width, height, format, type, None), {"unpacked": unpacked}):
+        return
+    ctx.bump()
     if not ctx.raster_pos.valid or width == 0 or height == 0:
         return
     if format == GL_DEPTH_COMPONENT:
-        d = unpack_values(ctx, pixels, width, height, 1, type, "glDrawPixels")[..., 0]
-        _draw_rect(ctx, None, _transfer_depth(ctx, d))
+        _draw_rect(ctx, None, _transfer_depth(ctx, unpacked))
         return
-    rgba = unpack_rgba(ctx, pixels, width, height, format, type, "glDrawPixels")
-    _draw_rect(ctx, _transfer_color(ctx, rgba, type == GL_UNSIGNED_BYTE), None)
+    _draw_rect(ctx, _transfer_color(ctx, unpacked, type == GL_UNSIGNED_BYTE), None)
 
 
 @gl(flush=True)
@@ -357,8 +364,8 @@ def _bitmap_bits(ctx, width, height, bitmap):
     return bits[:, skip_px:skip_px + width].astype(bool)
 
 
-@gl(flush=True)
-def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
+@gl(compiled=False, flush=True)
+def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap, unpacked=None):
     """Draw a bitmap at the raster position and move the raster position by
     (xmove, ymove) (section 3.7).
 
@@ -366,16 +373,24 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
     row from the bottom) lands on window pixel (floor(x_r - xorig) + i,
     floor(y_r - yorig) + j). ``bitmap``: bytes or a uint8 array, read with the unpack
     state (None with width or height 0: only the move). With the raster position
-    invalid nothing is drawn and it does not move.
+    invalid nothing is drawn and it does not move. Compiled into a display list, the
+    bits are read then (``unpacked``: those (height, width) bool bits, as the list
+    replays them).
     """
     width, height = int(width), int(height)
     if width < 0 or height < 0:
         raise GLError(GL_INVALID_VALUE)
+    if unpacked is None and width and height and bitmap is not None:
+        unpacked = _bitmap_bits(ctx, width, height, bitmap)
+    if ctx.compiling is not None and not ctx.compile_call(
+            "glBitmap", (width, height, xorig, yorig, xmove, ymove, None), {"unpacked": unpacked}):
+        return
+    ctx.bump()
     rp = ctx.raster_pos
     if not rp.valid:
         return
-    if width and height and bitmap is not None:
-        bits = _bitmap_bits(ctx, width, height, bitmap)
+    if unpacked is not None:
+        bits = unpacked
         # Mesa's epsilon: a raster position a rounding error below an integer keeps it
         x0 = int(math.floor(float(rp.window[0]) + 1e-4 - float(xorig)))
         y0 = int(math.floor(float(rp.window[1]) + 1e-4 - float(yorig)))
