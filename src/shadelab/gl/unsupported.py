@@ -20,7 +20,8 @@ _WHY = {
     "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",
-    "NURBS": "gluNewNurbsRenderer gluNurbsSurface",
+    "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
+        gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
     "stipples and line state": "glLineStipple glPolygonStipple",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader

@@ -33,6 +33,7 @@ One module per section of the specification:
                    glPixelZoom, glPixelTransfer
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
 ``evaluators``     glMap1/2, glMapGrid, glEvalCoord, glEvalPoint, glEvalMesh
+``nurbs``          GLU NURBS surfaces over the evaluators
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
@@ -43,8 +44,8 @@ One module per section of the specification:
 from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
-               immediate, lighting, lists, materials, matrices, pixels, projection, pyopengl,
-               quadrics, queries, rasterization, rasterpos, textures)
+               immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
+               pyopengl, quadrics, queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -59,6 +60,7 @@ from .lighting import *  # noqa: F403
 from .lists import *  # noqa: F403
 from .materials import *  # noqa: F403
 from .matrices import *  # noqa: F403
+from .nurbs import *  # noqa: F403
 from .pixels import *  # noqa: F403
 from .projection import *  # noqa: F403
 from .pyopengl import *  # noqa: F403
@@ -71,7 +73,7 @@ from .textures import *  # noqa: F403
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          rasterpos, evaluators, lists, quadrics, pyopengl, projection,
+                          rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
                           textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
