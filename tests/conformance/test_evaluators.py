@@ -11,8 +11,13 @@ import pytest
 
 import shadelab.gl as G
 from shadelab.gl.api.evaluators import horner_curve, horner_surface, surface_derivatives
-from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement, render_mesa,
-                                       render_shadelab)
+from tests.conformance.compare import (
+    TARGET_IDENTICAL,
+    TARGET_WITHIN_1,
+    agreement,
+    render_mesa,
+    render_shadelab,
+)
 from tests.conformance.eval_cases import CTRL, EVAL_CASES
 
 

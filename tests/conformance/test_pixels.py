@@ -7,8 +7,13 @@ on all of its pixels.
 
 import pytest
 
-from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement, render_mesa,
-                                       render_shadelab)
+from tests.conformance.compare import (
+    TARGET_IDENTICAL,
+    TARGET_WITHIN_1,
+    agreement,
+    render_mesa,
+    render_shadelab,
+)
 from tests.conformance.pixel_cases import PIXEL_CASES
 
 pytestmark = pytest.mark.mesa

@@ -272,6 +272,7 @@ def test_shipped_fonts_are_freeglut_s():
     import ctypes.util
     import json
     import pathlib
+
     from shadelab.gl.glut import make_fonts
     name = ctypes.util.find_library("glut")
     if name is None:

@@ -18,10 +18,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_AUTO_NORMAL, GL_COEFF, GL_DOMAIN, GL_FILL, GL_INVALID_ENUM,
-                         GL_INVALID_VALUE, GL_LINE, GL_MAP1_GRID_DOMAIN,
-                         GL_MAP1_GRID_SEGMENTS, GL_MAP2_GRID_DOMAIN, GL_MAP2_GRID_SEGMENTS,
-                         GL_MAX_EVAL_ORDER, GL_ORDER, GL_POINT, GL_TRIANGLE_STRIP)
+from ..constants import (
+    GL_AUTO_NORMAL,
+    GL_COEFF,
+    GL_DOMAIN,
+    GL_FILL,
+    GL_INVALID_ENUM,
+    GL_INVALID_VALUE,
+    GL_LINE,
+    GL_MAP1_GRID_DOMAIN,
+    GL_MAP1_GRID_SEGMENTS,
+    GL_MAP2_GRID_DOMAIN,
+    GL_MAP2_GRID_SEGMENTS,
+    GL_MAX_EVAL_ORDER,
+    GL_ORDER,
+    GL_POINT,
+    GL_TRIANGLE_STRIP,
+)
 from ..context import GLError
 from .calls import current, gl
 
@@ -279,9 +292,9 @@ def _make_map(dims, t):
             else:
                 raise TypeError(f"glMap1{t}(target, u1, u2, points) or (target, u1, u2, "
                                 "stride, order, points)")
-        fn.__doc__ = ("Define a 1D map: ``glMap1{t}(target, u1, u2, points)`` with points "
+        fn.__doc__ = (f"Define a 1D map: ``glMap1{t}(target, u1, u2, points)`` with points "
                       "(order, components) as PyOpenGL, or the C arguments (target, u1, u2, "
-                      "stride, order, points).").format(t=t)
+                      "stride, order, points).")
     else:
         def fn(ctx, target, u1, u2, *rest):
             # PyOpenGL: (target, u1, u2, v1, v2, points (uorder, vorder, stride));
@@ -296,9 +309,9 @@ def _make_map(dims, t):
                       int(vs), int(vo), pts)
             else:
                 raise TypeError(f"glMap2{t}(target, u1, u2, v1, v2, points) or the C arguments")
-        fn.__doc__ = ("Define a 2D map: ``glMap2{t}(target, u1, u2, v1, v2, points)`` with "
+        fn.__doc__ = (f"Define a 2D map: ``glMap2{t}(target, u1, u2, v1, v2, points)`` with "
                       "points (uorder, vorder, components) as PyOpenGL, or the C arguments."
-                      ).format(t=t)
+                      )
     fn.__name__ = fn.__qualname__ = f"glMap{dims}{t}"      # the name display lists record
     return gl()(fn)
 

@@ -19,11 +19,19 @@ import numpy as np
 from ...lighting.kernels import shade_fast
 from ...lighting.packing import M_ALPHA
 from .. import matrix as mx
-from ..constants import (GL_CURRENT_RASTER_COLOR, GL_CURRENT_RASTER_DISTANCE,
-                         GL_CURRENT_RASTER_INDEX, GL_CURRENT_RASTER_POSITION,
-                         GL_CURRENT_RASTER_POSITION_VALID, GL_CURRENT_RASTER_SECONDARY_COLOR,
-                         GL_CURRENT_RASTER_TEXTURE_COORDS, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL,
-                         GL_TEXTURE)
+from ..constants import (
+    GL_CURRENT_RASTER_COLOR,
+    GL_CURRENT_RASTER_DISTANCE,
+    GL_CURRENT_RASTER_INDEX,
+    GL_CURRENT_RASTER_POSITION,
+    GL_CURRENT_RASTER_POSITION_VALID,
+    GL_CURRENT_RASTER_SECONDARY_COLOR,
+    GL_CURRENT_RASTER_TEXTURE_COORDS,
+    GL_LIGHTING,
+    GL_NORMALIZE,
+    GL_RESCALE_NORMAL,
+    GL_TEXTURE,
+)
 from .calls import gl
 
 f32 = np.float32
