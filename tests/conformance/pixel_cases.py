@@ -226,6 +226,28 @@ def bitmap_clipped(gl):
     gl.glBitmap(8, 8, 8.0, 0.0, 0.0, 0.0, SMILEY)    # partly left of the window
 
 
+def bitmap_unpack(gl):
+    """Bitmap rows read with GL_UNPACK_LSB_FIRST, row length, skipped rows and pixels,
+    and alignment 2."""
+    clear(gl)
+    ortho2d(gl)
+    rng = np.random.default_rng(5)
+    bits = rng.integers(0, 256, 4 * 20, dtype=np.uint8)      # 20 rows of 32 bits
+    gl.glColor4f(0.4, 1.0, 0.6, 1.0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 2)
+    gl.glRasterPos2i(10, 10)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 32)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 5)
+    gl.glBitmap(21, 15, 0.0, 0.0, 40.0, 0.0, bits)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 1)
+    gl.glBitmap(21, 15, 0.0, 0.0, 40.0, 0.0, bits)
+    for pname in (gl.GL_UNPACK_ROW_LENGTH, gl.GL_UNPACK_SKIP_ROWS, gl.GL_UNPACK_SKIP_PIXELS):
+        gl.glPixelStorei(pname, 0)
+    gl.glBitmap(13, 9, 0.0, 0.0, 0.0, 0.0, bits)             # rows of 2 bytes, LSB first
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 0)
+
+
 def bitmap_depth(gl):
     """Bitmap fragments take the raster depth and are depth tested."""
     clear(gl)
@@ -381,5 +403,5 @@ def glut_text_lit_3d(gl):
 PIXEL_CASES = [(f.__name__, f, W, H) for f in (
     draw_rgba_ubyte, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
     draw_zoom, draw_depth_test, draw_transfer, draw_depth_component, draw_perspective_raster,
-    draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_depth, copy_color,
-    copy_depth, pixels_in_list, pixels_fog_texture, glut_text, glut_text_lit_3d)]
+    draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_unpack, bitmap_depth,
+    copy_color, copy_depth, pixels_in_list, pixels_fog_texture, glut_text, glut_text_lit_3d)]
