@@ -14,16 +14,14 @@ _WHY = {
     "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
         glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
-    "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
-        glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv
-        glAccum glClearAccum""",
+    "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",
     "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",
-    "evaluators": """glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glEvalCoord1f
-        glEvalCoord2f glEvalPoint1 glEvalPoint2 gluNewNurbsRenderer gluNurbsSurface""",
+    "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
+        gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
     "polygon stipple": "glPolygonStipple",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader

@@ -28,8 +28,12 @@ One module per section of the specification:
 ``rasterization``  viewport, depth range, scissor, culling, depth test, masks
 ``accepted``       calls accepted and ignored (hints, out-of-scope state)
 ``framebuffer``    glClear*, glFinish, glFlush
-``pixels``         glReadPixels, glPixelStore
+``rasterpos``      glRasterPos, glWindowPos: the current raster position
+``pixels``         glReadPixels, glPixelStore, glDrawPixels, glBitmap, glCopyPixels,
+                   glPixelZoom, glPixelTransfer
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
+``evaluators``     glMap1/2, glMapGrid, glEvalCoord, glEvalPoint, glEvalMesh
+``nurbs``          GLU NURBS surfaces over the evaluators
 ``lists``          display lists
 ``quadrics``       GLU quadrics and GLUT solids
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
@@ -39,15 +43,16 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
-               queries, rasterization, textures)
+from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
+               immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
+               pyopengl, quadrics, queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
 from .calls import FUNCTIONS
 from .capabilities import *  # noqa: F403
 from .errors import *  # noqa: F403
+from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
 from .framebuffer import *  # noqa: F403
 from .immediate import *  # noqa: F403
@@ -55,18 +60,21 @@ from .lighting import *  # noqa: F403
 from .lists import *  # noqa: F403
 from .materials import *  # noqa: F403
 from .matrices import *  # noqa: F403
+from .nurbs import *  # noqa: F403
 from .pixels import *  # noqa: F403
 from .projection import *  # noqa: F403
 from .pyopengl import *  # noqa: F403
 from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
+from .rasterpos import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          lists, quadrics, pyopengl, projection, textures) for name in m.__all__]
+                          rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
+                          textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

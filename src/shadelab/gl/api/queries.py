@@ -46,6 +46,9 @@ from ..context import MAX_LINE_WIDTH, MAX_POINT_SIZE
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
+from .evaluators import eval_queries
+from .pixels import pixel_queries
+from .rasterpos import raster_queries
 from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
 
@@ -131,6 +134,9 @@ def _query(ctx, pname):
         mode = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION,
                 GL_TEXTURE_MATRIX: GL_TEXTURE}[p]
         return ctx.stacks[mode][-1].T.copy()           # column-major, as OpenGL returns it
+    table.update(raster_queries(ctx))
+    table.update(pixel_queries(ctx))
+    table.update(eval_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]
