@@ -106,6 +106,6 @@ def test_cli_gl_run(tmp_path, capsys):
                  "-o", str(frames)]) == 0
     assert sorted(p.name for p in frames.iterdir()) == ["frame_0000.png"]
     capsys.readouterr()
-    assert main(["gl-run", str(HERE / "glut_molehill.py"), "-o", str(tmp_path / "c.png")]) == 1
+    assert main(["gl-run", str(HERE / "glut_shader_test.py"), "-o", str(tmp_path / "c.png")]) == 1
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "glut_molehill.py:66: gluNewNurbsRenderer:" in err[0], err
+    assert len(err) == 1 and "glut_shader_test.py:49: GL_VERTEX_SHADER" in err[0], err
