@@ -44,20 +44,22 @@ def _import_gl():
 # ---------------------------------------------------------------------------
 
 class _Context:
-    """An OSMesa RGBA8 context with a 24-bit depth buffer, made current."""
+    """An OSMesa RGBA8 context with a 24-bit depth buffer (and an 8-bit stencil buffer
+    with ``stencil``), made current."""
 
-    def __init__(self, width, height):
+    def __init__(self, width, height, stencil=False):
         self.width, self.height = width, height
         from shadelab.gl.shapes import reset_teapot
         reset_teapot()                  # glutSolidTeapot's first-call normals, per context
-        self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
+        self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8 if stencil else 0, 0,
+                                                 None)
         if not self.ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
         self.buf = (GL.GLubyte * (width * height * 4))()
         if not osmesa.OSMesaMakeCurrent(self.ctx, self.buf, GL.GL_UNSIGNED_BYTE, width, height):
             raise RuntimeError("OSMesaMakeCurrent failed")
 
-    def read(self, depth=False):
+    def read(self, depth=False, stencil=False):
         GL.glFinish()
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         data = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
@@ -66,6 +68,11 @@ class _Context:
         if depth:
             d = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT)
             out["depth"] = np.asarray(d, np.float32).reshape(self.height, self.width).copy()
+        if stencil:
+            s = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_STENCIL_INDEX,
+                                GL.GL_UNSIGNED_BYTE)
+            out["stencil"] = np.frombuffer(bytes(s), np.uint8).reshape(self.height,
+                                                                       self.width).copy()
         return out
 
     def destroy(self):
@@ -346,8 +353,8 @@ def _namespace(phong):
 # requests
 # ---------------------------------------------------------------------------
 
-def _with_context(width, height, fn):
-    ctx = _Context(width, height)
+def _with_context(width, height, fn, stencil=False):
+    ctx = _Context(width, height, stencil)
     try:
         return fn(ctx)
     finally:
@@ -365,12 +372,12 @@ def _do_info():
     return _with_context(4, 4, run)
 
 
-def _do_render(program, width, height, args, kwargs, depth):
+def _do_render(program, width, height, args, kwargs, depth, stencil=False):
     def run(ctx):
         ns = _namespace(_Phong())
         program(ns, *args, **kwargs)
-        return ctx.read(depth)
-    return _with_context(width, height, run)
+        return ctx.read(depth, stencil)
+    return _with_context(width, height, run, stencil)
 
 
 _sessions = {}

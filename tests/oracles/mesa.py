@@ -16,7 +16,9 @@ Importing this module needs neither OpenGL nor PyOpenGL.
 
 Framebuffer: ``OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0)``, i.e. RGBA8
 colour with a 24-bit depth buffer and no stencil or accumulation buffer,
-viewport the whole buffer, everything else at GL's defaults.
+viewport the whole buffer, everything else at GL's defaults;
+``render(..., stencil=True)`` adds an 8-bit stencil buffer
+(``OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0)``).
 
 What the namespace adds to PyOpenGL's ``GL`` and ``GLU`` names:
 
@@ -317,7 +319,7 @@ def info() -> dict:
 
 
 def render(program, width: int, height: int, *, args=(), kwargs=None, depth: bool = False,
-           threads: int | None = None, timeout: float = 300.0):
+           stencil: bool = False, threads: int | None = None, timeout: float = 300.0):
     """Run ``program(gl, *args, **kwargs)`` on Mesa and read the framebuffer back.
 
     Parameters
@@ -328,6 +330,8 @@ def render(program, width: int, height: int, *, args=(), kwargs=None, depth: boo
         Framebuffer size in pixels.
     depth : bool
         Also return the depth buffer.
+    stencil : bool
+        Give the framebuffer an 8-bit stencil buffer (GL_STENCIL_BITS 8) and return it.
 
     Returns
     -------
@@ -335,10 +339,16 @@ def render(program, width: int, height: int, *, args=(), kwargs=None, depth: boo
         ``glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)``, bottom row first.
     depth : (height, width) float32, only with ``depth=True``
         ``glReadPixels(..., GL_DEPTH_COMPONENT, GL_FLOAT)``.
+    stencil : (height, width) uint8, only with ``stencil=True`` (after depth if both)
+        ``glReadPixels(..., GL_STENCIL_INDEX, GL_UNSIGNED_BYTE)``.
     """
-    out = _worker(threads).request("render", program, int(width), int(height), tuple(args),
-                                   dict(kwargs or {}), bool(depth), timeout=timeout)
-    return (out["rgba"], out["depth"]) if depth else out["rgba"]
+    msg = ("render", program, int(width), int(height), tuple(args), dict(kwargs or {}),
+           bool(depth))
+    if stencil:                 # the request of every other caller stays as it was
+        msg += (True,)
+    out = _worker(threads).request(*msg, timeout=timeout)
+    extra = ((out["depth"],) if depth else ()) + ((out["stencil"],) if stencil else ())
+    return (out["rgba"],) + extra if extra else out["rgba"]
 
 
 def call(function, *args, width: int = 16, height: int = 16, threads: int | None = None,

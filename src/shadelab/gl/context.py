@@ -58,7 +58,8 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import decompose
-from .state import MAX_LIGHTS, Fog, Light, LightModel, Material, Raster
+from .state import MAX_LIGHTS, Fog, FragmentOps, Light, LightModel, Material, Raster
+from ..raster import ops as _ops
 
 f32 = np.float32
 
@@ -80,7 +81,8 @@ MAX_SHININESS = 128.0
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
-              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D) + _LIGHTS
+              GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_BLEND, GL_ALPHA_TEST,
+              GL_STENCIL_TEST, GL_POLYGON_OFFSET_FILL) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_POINT_SMOOTH: False,
@@ -90,10 +92,8 @@ _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not 
                   GL_AUTO_NORMAL: False,     # evaluators are not supported
                   GL_PROGRAM_POINT_SIZE: False}
 UNSUPPORTED_CAPS = {
-    GL_BLEND: "GL_BLEND",
     GL_TEXTURE_3D: "GL_TEXTURE_3D", GL_TEXTURE_CUBE_MAP: "GL_TEXTURE_CUBE_MAP",
-    GL_ALPHA_TEST: "GL_ALPHA_TEST", GL_STENCIL_TEST: "GL_STENCIL_TEST",
-    GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH", GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL",
+    GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     GL_POLYGON_OFFSET_LINE: "GL_POLYGON_OFFSET_LINE",
     GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
@@ -117,6 +117,21 @@ _FACES = {GL_FRONT: (0,), GL_BACK: (1,), GL_FRONT_AND_BACK: (0, 1)}
 _CULL = {GL_FRONT: CULL_FRONT, GL_BACK: CULL_BACK, GL_FRONT_AND_BACK: CULL_BOTH}
 _CM = {GL_AMBIENT: CM_AMBIENT, GL_DIFFUSE: CM_DIFFUSE, GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT_AND_DIFFUSE,
        GL_SPECULAR: CM_SPECULAR, GL_EMISSION: CM_EMISSION}
+
+
+POLYGON_OFFSET_R = 2.0 ** -23
+"""Window depth per glPolygonOffset unit: what llvmpipe adds for a 24-bit depth buffer
+(measured: 100 units move a constant-depth quad by 1.19e-5)."""
+
+_FACTORS = {v: k for k, v in enumerate((
+    GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR,
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA,
+    GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_ALPHA,
+    GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE))}    # -> shadelab.raster.ops codes
+_EQUATIONS = {v: k for k, v in enumerate((GL_FUNC_ADD, GL_FUNC_SUBTRACT,
+                                          GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX))}
+_STENCIL_OPS = {v: k for k, v in enumerate((GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR,
+                                            GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP))}
 
 
 class GLError(Exception):
@@ -323,7 +338,8 @@ def _merge(a: Prim, b: Prim) -> Prim:
 # --------------------------------------------------------------------------------------
 
 class Context:
-    """An OpenGL 1.x/2.1 fixed-function context with an RGBA8 + 24-bit depth framebuffer.
+    """An OpenGL 1.x/2.1 fixed-function context with an RGBA8 + 24-bit depth framebuffer
+    (and an 8-bit stencil buffer with ``stencil=True``).
 
     ``Context(width, height)`` is made current on creation; as a context
     manager it is made current on entry and the previous one restored on exit.
@@ -363,6 +379,11 @@ class Context:
     depth_bits : int
         24, or 0 for a framebuffer without a depth buffer (the depth test then
         always passes and nothing writes depth, OpenGL 2.1 section 4.1.5).
+    stencil : (height, width) uint8 or None
+        The stencil buffer (8 bits), None without one (the stencil test then always
+        passes and nothing is written, section 4.1.5).
+    frag : shadelab.gl.state.FragmentOps
+        Alpha test, stencil, blending, colour mask and polygon offset state.
     double_buffer, color_buffers, draw_buffer, read_buffer
         Whether there is a back buffer; ``{GL_FRONT: (color, alpha)[, GL_BACK: ...]}``;
         the ``glDrawBuffer``/``glReadBuffer`` choices (GL_BACK when double-buffered,
@@ -370,7 +391,7 @@ class Context:
     """
 
     def __init__(self, width: int, height: int, *, depth_bits: int = 24,
-                 double_buffer: bool = False):
+                 double_buffer: bool = False, stencil: bool = False):
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_VIEWPORT_DIMS and 1 <= height <= MAX_VIEWPORT_DIMS):
             raise ValueError(f"Context: width and height must be 1..{MAX_VIEWPORT_DIMS}, "
@@ -382,6 +403,7 @@ class Context:
             raise ValueError(f"Context: depth_bits must be 0 or 24, got {depth_bits}")
         self.depth_bits = int(depth_bits)
         self.double_buffer = bool(double_buffer)
+        self.stencil_bits = 8 if stencil else 0
         self.draw_buffer = self.read_buffer = GL_BACK if double_buffer else GL_FRONT
         self.draw_target = self.draw_buffer          # the key of color_buffers drawn into
         self._make_buffers(width, height)
@@ -393,6 +415,7 @@ class Context:
         self.material = [Material(), Material()]          # front, back
         self.light_model = LightModel()
         self.fog = Fog()
+        self.frag = FragmentOps()
         self.rs = Raster(width, height)
         self.matrix_mode = GL_MODELVIEW
         self.stacks = {GL_MODELVIEW: [mx.IDENTITY.copy()], GL_PROJECTION: [mx.IDENTITY.copy()],
@@ -439,6 +462,7 @@ class Context:
         self.color_buffers = {b: (np.zeros((height, width, 3), f32), np.zeros((height, width), f32))
                               for b in ((GL_FRONT, GL_BACK) if self.double_buffer else (GL_FRONT,))}
         self.vis = VisBuffer(width, height)
+        self.stencil = np.zeros((height, width), np.uint8) if self.stencil_bits else None
         if self.draw_target == GL_NONE:
             self.color_buffers[GL_NONE] = (np.zeros((height, width, 3), f32),
                                            np.zeros((height, width), f32))
@@ -931,6 +955,21 @@ class Context:
         st.depth_func = int(self.rs.depth_func) - 0x0200
         st.depth_write = st.depth_test and bool(self.rs.depth_mask)
         st.scissor = self.rs.scissor if en[GL_SCISSOR_TEST] else None
+        f = self.frag
+        if en[GL_POLYGON_OFFSET_FILL] and (f.offset_factor or f.offset_units):
+            st.polygon_offset = (f.offset_factor, f.offset_units * POLYGON_OFFSET_R)
+        st.ops = _ops.pack(
+            alpha_test=en[GL_ALPHA_TEST], alpha_func=f.alpha_func - GL_NEVER,
+            alpha_ref=f.alpha_ref, stencil_test=en[GL_STENCIL_TEST] and self.stencil_bits > 0,
+            stencil_func=f.stencil_func - GL_NEVER, stencil_ref=f.stencil_ref,
+            stencil_value_mask=f.stencil_value_mask, stencil_fail=_STENCIL_OPS[f.stencil_fail],
+            stencil_zfail=_STENCIL_OPS[f.stencil_zfail],
+            stencil_zpass=_STENCIL_OPS[f.stencil_zpass], stencil_writemask=f.stencil_writemask,
+            blend=en[GL_BLEND], eq_rgb=_EQUATIONS[f.blend_eq_rgb],
+            eq_alpha=_EQUATIONS[f.blend_eq_alpha], src_rgb=_FACTORS[f.blend_src_rgb],
+            dst_rgb=_FACTORS[f.blend_dst_rgb], src_alpha=_FACTORS[f.blend_src_alpha],
+            dst_alpha=_FACTORS[f.blend_dst_alpha], blend_color=f.blend_color,
+            color_mask=f.color_mask)
         tex = self.texturing()
         if tex is not None:
             env = self.texture_env

@@ -11,8 +11,9 @@ import math
 
 import numpy as np
 
-from .constants import (GL_AMBIENT_AND_DIFFUSE, GL_CCW, GL_BACK, GL_EXP, GL_FRONT_AND_BACK,
-                        GL_LESS, GL_SINGLE_COLOR, GL_SMOOTH)
+from .constants import (GL_ALWAYS, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_EXP,
+                        GL_FRONT_AND_BACK, GL_FUNC_ADD, GL_KEEP, GL_LESS, GL_ONE,
+                        GL_SINGLE_COLOR, GL_SMOOTH, GL_ZERO)
 
 f32 = np.float32
 MAX_LIGHTS = 8
@@ -124,3 +125,32 @@ class Raster:
         self.scissor = (0, 0, int(width), int(height))
         self.color_material_face = GL_FRONT_AND_BACK
         self.color_material_mode = GL_AMBIENT_AND_DIFFUSE
+
+
+class FragmentOps:
+    """The per-fragment operations' state (OpenGL 2.1 tables 6.20-6.21 defaults): the alpha
+    test, the stencil test and its operations, blending, the colour write mask, the stencil
+    clear value and polygon offset. Enumerants are GL's values."""
+
+    __slots__ = ("alpha_func", "alpha_ref", "stencil_func", "stencil_ref", "stencil_value_mask",
+                 "stencil_fail", "stencil_zfail", "stencil_zpass", "stencil_writemask",
+                 "clear_stencil", "blend_src_rgb", "blend_dst_rgb", "blend_src_alpha",
+                 "blend_dst_alpha", "blend_eq_rgb", "blend_eq_alpha", "blend_color",
+                 "color_mask", "offset_factor", "offset_units")
+
+    def __init__(self):
+        self.alpha_func = GL_ALWAYS
+        self.alpha_ref = 0.0
+        self.stencil_func = GL_ALWAYS
+        self.stencil_ref = 0
+        self.stencil_value_mask = 0xFF          # all ones of the 8 stencil bits
+        self.stencil_fail = self.stencil_zfail = self.stencil_zpass = GL_KEEP
+        self.stencil_writemask = 0xFF
+        self.clear_stencil = 0
+        self.blend_src_rgb = self.blend_src_alpha = GL_ONE
+        self.blend_dst_rgb = self.blend_dst_alpha = GL_ZERO
+        self.blend_eq_rgb = self.blend_eq_alpha = GL_FUNC_ADD
+        self.blend_color = vec4(0, 0, 0, 0)
+        self.color_mask = (True, True, True, True)
+        self.offset_factor = 0.0
+        self.offset_units = 0.0

@@ -104,66 +104,76 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     has_alpha = alpha.shape[0] != 0
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
-    one = np.float32(1.0)
-    zero = np.float32(0.0)
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     textured = tp[0] != 0.0
     tw, th = np.float64(levels[0, 1]), np.float64(levels[0, 2])
     if textured:
         b0 = int(tp[12])
         tw, th = np.float64(levels[b0, 1]), np.float64(levels[b0, 2])
-    tr = tg = tb = ta = 0.0
     for y in range(y0 + lo, y0 + hi):
-        yf = np.float32(y)
         for x in range(W):
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
                     _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
-            t = slot[t]
-            xf = np.float32(x)
-            const = flat or ctri[t] != 0
-            # 1/W: for anything interpolated (a flat, fog-free pixel needs none)
-            inv = one / plane_at(coef, t, K_W, xf, yf) if not const or use_fog else one
-            if const:
-                r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
-            else:
-                r = plane_at(coef, t, 0, xf, yf) * inv
-                g = plane_at(coef, t, 1, xf, yf) * inv
-                b = plane_at(coef, t, 2, xf, yf) * inv
-            sr = sg = sb = zero
-            if use_secondary:
-                k = K_SECONDARY
-                if const:
-                    sr, sg, sb = coef[t, k, 0], coef[t, k + 1, 0], coef[t, k + 2, 0]
-                else:
-                    sr = plane_at(coef, t, k, xf, yf) * inv
-                    sg = plane_at(coef, t, k + 1, xf, yf) * inv
-                    sb = plane_at(coef, t, k + 2, xf, yf) * inv
-            if not use_alpha:
-                a = alpha_value
-            elif const:
-                a = coef[t, K_ALPHA, 0]
-            else:
-                a = plane_at(coef, t, K_ALPHA, xf, yf) * inv
-            fz = fr = 0.0
-            if use_fog:
-                fz = np.float64(plane_at(coef, t, K_FOG, xf, yf) * inv)
-                if radial:
-                    ex = np.float64(plane_at(coef, t, K_EX, xf, yf) * inv)
-                    ey = np.float64(plane_at(coef, t, K_EY, xf, yf) * inv)
-                    fr = math.sqrt(ex * ex + ey * ey + fz * fz)
-            if textured:
-                ts, tt, lam = _texcoords(coef, t, x, y, H, use_q, tw, th)
-                tr, tg, tb, ta = _sample(texels, levels, tp, ts, tt, lam)
-            r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, textured,
-                                  tr, tg, tb, ta, tp)
+            r, g, b, a = shade_pixel(coef, slot[t], x, y, H, flat, ctri, use_secondary,
+                                     use_alpha, alpha_value, overflow, atm, use_fog, radial,
+                                     textured, texels, levels, tp, use_q, tw, th)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
             if has_alpha:
                 alpha[y, x] = a
+
+
+@kernel(inline=True)
+def shade_pixel(coef, t, x, y, H, flat, ctri, use_secondary, use_alpha, alpha_value, overflow,
+                atm, use_fog, radial, textured, texels, levels, tp, use_q, tw, th):
+    """The (r, g, b, a) of pixel (x, y) of the triangle in plane-table row ``t``: its
+    attributes from the planes, then :func:`fragment` (texture, colour sum, fog). The
+    arguments are :func:`resolve`'s (``tw``, ``th``: the texture's base level size);
+    the ordered path (``ordered.py``) shades its fragments with it too."""
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    xf = np.float32(x)
+    yf = np.float32(y)
+    const = flat or ctri[t] != 0
+    # 1/W: for anything interpolated (a flat, fog-free pixel needs none)
+    inv = one / plane_at(coef, t, K_W, xf, yf) if not const or use_fog else one
+    if const:
+        r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
+    else:
+        r = plane_at(coef, t, 0, xf, yf) * inv
+        g = plane_at(coef, t, 1, xf, yf) * inv
+        b = plane_at(coef, t, 2, xf, yf) * inv
+    sr = sg = sb = zero
+    if use_secondary:
+        k = K_SECONDARY
+        if const:
+            sr, sg, sb = coef[t, k, 0], coef[t, k + 1, 0], coef[t, k + 2, 0]
+        else:
+            sr = plane_at(coef, t, k, xf, yf) * inv
+            sg = plane_at(coef, t, k + 1, xf, yf) * inv
+            sb = plane_at(coef, t, k + 2, xf, yf) * inv
+    if not use_alpha:
+        a = alpha_value
+    elif const:
+        a = coef[t, K_ALPHA, 0]
+    else:
+        a = plane_at(coef, t, K_ALPHA, xf, yf) * inv
+    fz = fr = 0.0
+    if use_fog:
+        fz = np.float64(plane_at(coef, t, K_FOG, xf, yf) * inv)
+        if radial:
+            ex = np.float64(plane_at(coef, t, K_EX, xf, yf) * inv)
+            ey = np.float64(plane_at(coef, t, K_EY, xf, yf) * inv)
+            fr = math.sqrt(ex * ex + ey * ey + fz * fz)
+    tr = tg = tb = ta = 0.0
+    if textured:
+        ts, tt, lam = _texcoords(coef, t, x, y, H, use_q, tw, th)
+        tr, tg, tb, ta = _sample(texels, levels, tp, ts, tt, lam)
+    return fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, textured, tr, tg, tb, ta, tp)
 
 
 @kernel(inline="llvm")

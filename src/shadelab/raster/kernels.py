@@ -155,18 +155,21 @@ def _depth_pass(func, z, zbuf):
 
 @threaded
 def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, depth_test,
-                 depth_func, depth_write, top_is_ymax, tri_offset, depth, tri_id, lam1, lam2,
-                 write_lam):
+                 depth_func, depth_write, top_is_ymax, tri_offset, offset_factor, offset_units,
+                 depth, tri_id, lam1, lam2, write_lam):
     """Rasterize the binned triangles band by band into the visibility buffer.
 
     depth : (H, W) float32; tri_id : (H, W) int32 (-1 empty); lam1, lam2 : (H, W)
     float32 screen-space barycentrics of the triangle's 2nd and 3rd vertices
     (written only with ``write_lam``).
     Within a band, triangles go in submission order, so depth ties resolve as
-    in OpenGL (the earlier triangle stays under GL_LESS). Called as
-    ``raster_bands(n_bands, faces, ...)``: bands ``b_lo <= b < b_hi`` on threads.
+    in OpenGL (the earlier triangle stays under GL_LESS). ``offset_factor`` and
+    ``offset_units`` (units * r, window depth) are glPolygonOffset's: each triangle's
+    depth moves by max(|dz/dx|, |dz/dy|) * factor + units, then is clamped to [0, 1].
+    Called as ``raster_bands(n_bands, faces, ...)``: bands ``b_lo <= b < b_hi`` on threads.
     """
     H = depth.shape[0]
+    use_offset = offset_factor != 0.0 or offset_units != 0.0
     for b in range(b_lo, b_hi):
         row_lo = b * band_h
         row_hi = min(H, row_lo + band_h) - 1
@@ -201,6 +204,11 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
             sx = px_lo * ONE + HALF
             dzb = zb - za
             dzc = zc - za
+            zoff = 0.0
+            if use_offset:          # GL 2.1 eq. 3.9: m * factor + r * units
+                dzdx = (dzb * (cy - ay) - dzc * (by - ay)) * inv_area * ONE
+                dzdy = (dzc * (bx - ax) - dzb * (cx - ax)) * inv_area * ONE
+                zoff = max(abs(dzdx), abs(dzdy)) * offset_factor + offset_units
             s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
             tid = np.int32(t + tri_offset)
             # Narrow triangles test every pixel of their box; wide ones first narrow
@@ -227,21 +235,21 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
                 for px in range(px_lo + j_lo, px_lo + j_hi + 1):
                     if (w0 | w1 | w2) >= 0:          # no sign bit set (always, within a span)
                         _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
-                               dzc, swapped, tid, depth_test, depth_func, depth_write, write_lam,
-                               depth, tri_id, lam1, lam2)
+                               dzc, zoff, swapped, tid, depth_test, depth_func, depth_write,
+                               write_lam, depth, tri_id, lam1, lam2)
                     w0 -= s0
                     w1 -= s1
                     w2 -= s2
 
 
 @kernel(inline=True)
-def _pixel(py, px, l_b, l_c, za, dzb, dzc, swapped, tid, depth_test, depth_func, depth_write,
-           write_lam, depth, tri_id, lam1, lam2):
-    """One covered pixel: depth from the screen-space barycentrics, the depth
-    test, then the visibility-buffer writes."""
+def _pixel(py, px, l_b, l_c, za, dzb, dzc, zoff, swapped, tid, depth_test, depth_func,
+           depth_write, write_lam, depth, tri_id, lam1, lam2):
+    """One covered pixel: depth from the screen-space barycentrics (plus the polygon
+    offset ``zoff``), the depth test, then the visibility-buffer writes."""
     z = za + l_b * dzb + l_c * dzc
     if z >= 0.0 and z <= 1.0:
-        zf = np.float32(z)
+        zf = np.float32(min(max(z + zoff, 0.0), 1.0))
         if not depth_test or _depth_pass(depth_func, zf, depth[py, px]):
             if depth_write:
                 depth[py, px] = zf
@@ -286,7 +294,7 @@ def _edge_span(w, s, r, j_lo, j_hi):
 def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.0),
               cull=CULL_NONE, ccw_front=True, depth_test=True, depth_func=LESS,
               depth_write=True, top_is_ymax=False, buffers=None, tri_offset=0,
-              scissor=None, barycentrics=True, threads=None):
+              scissor=None, barycentrics=True, threads=None, polygon_offset=None):
     """Rasterize triangles into a visibility buffer.
 
     Parameters
@@ -304,6 +312,8 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         buffer); ``tri_offset`` is added to triangle ids written.
     barycentrics : write ``lam1``/``lam2`` (callers that interpolate otherwise,
         such as plane equations, can skip them).
+    polygon_offset : None or (factor, units * r): glPolygonOffset's depth offset
+        (r the depth buffer's minimum resolvable difference, in window depth).
     threads : how many of Numba's threads this call uses (default: all). For
         many tiny rasterizations (a hemicube face of a few triangles) waking
         the threads costs more than the work: ``threads=1`` runs on the caller.
@@ -324,7 +334,8 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
                              depth_range=depth_range, cull=cull, ccw_front=ccw_front,
                              depth_test=depth_test, depth_func=depth_func, depth_write=depth_write,
                              top_is_ymax=top_is_ymax, buffers=buffers, tri_offset=tri_offset,
-                             scissor=scissor, barycentrics=barycentrics)
+                             scissor=scissor, barycentrics=barycentrics,
+                             polygon_offset=polygon_offset)
         finally:
             set_num_threads(before)
     n, m = len(clip), len(faces)
@@ -363,9 +374,10 @@ def rasterize(clip, faces, width, height, *, viewport=None, depth_range=(0.0, 1.
         band_start = np.ascontiguousarray(starts[::n_chunks])
         bins = np.empty(starts[-1], np.int64)
         bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins)
+        of, ou = (0.0, 0.0) if polygon_offset is None else map(float, polygon_offset)
         raster_bands(n_bands, faces, X, Y, Z, bbox, band_start, bins, band_h, bool(depth_test),
                      int(depth_func), bool(depth_write), bool(top_is_ymax), int(tri_offset),
-                     buffers.depth, buffers.tri, *(buffers._barycentrics() if barycentrics
+                     of, ou, buffers.depth, buffers.tri, *(buffers._barycentrics() if barycentrics
                                                    else (_NO_LAM, _NO_LAM)), bool(barycentrics))
     return buffers, Vertices(X, Y, Z, inv_w, facing)
 

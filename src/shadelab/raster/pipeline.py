@@ -37,9 +37,12 @@ from ..lighting.packing import (ATM_MODE, ATM_RADIAL, CM_AMBIENT_AND_DIFFUSE, CM
                                 SEPARATE_SPECULAR)
 from ..texture.image import NO_TEXTURE, TP_WIDTH
 from . import fragment as _fr
+from . import ops as _ops
+from . import ordered as _ord
 from . import planes as _pl
 from .clip import clip_triangles
 from .kernels import CULL_NONE, LESS, VisBuffer, fill_rgb, fill_rows, rasterize
+from .planes import compact
 from .shade import FLAT, GOURAUD, PHONG, face_points, vertex_needs
 
 __all__ = ["Geometry", "DrawState", "Framebuffer", "draw", "FLAT", "GOURAUD", "PHONG",
@@ -100,7 +103,7 @@ class DrawState:
                 "flat_point": "provoking", "perspective": True, "viewport": None,
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
-                "background": None, "texture": None}
+                "background": None, "texture": None, "ops": None, "polygon_offset": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -119,12 +122,15 @@ class Framebuffer:
 
     ``alpha=False`` keeps no alpha (``alpha`` is (0, 0)); ``clear=False`` leaves
     the colour unset, for a caller whose first draw fills the background.
+    ``stencil=True`` adds an 8-bit stencil buffer ``stencil`` (H, W) uint8, cleared
+    to 0 (else (0, 0): none).
     """
 
     def __init__(self, width: int, height: int, clear_depth: float = 1.0, *,
-                 alpha: bool = True, clear: bool = True):
+                 alpha: bool = True, clear: bool = True, stencil: bool = False):
         self.color = np.empty((height, width, 3), np.float32)
         self.alpha = np.empty((height, width) if alpha else (0, 0), np.float32)
+        self.stencil = np.zeros((height, width) if stencil else (0, 0), np.uint8)
         if clear:
             fill_rgb(self.color, 0.0, 0.0, 0.0)
             fill_rows(self.alpha, np.float32(0.0))
@@ -143,6 +149,10 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
         _fill_background(fb, st)
         return 0
     faces_c, src = cr.faces, cr.face_src
+    fs = _fragment_state(st)
+    stencil = _stencil(fb)
+    if fs is not None and _ord.needs_ordered(fs, stencil.shape[0] != 0):
+        return _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil)
     off = fb.next_tri_id
     if off + m >= 2 ** 31 - 1:                  # ids wrap: earlier draws' ids are not needed
         fb.vis.tri.fill(-1)
@@ -153,7 +163,8 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
                            cull=st.cull, ccw_front=st.ccw_front, depth_test=st.depth_test,
                            depth_func=st.depth_func, depth_write=st.depth_write,
                            top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
-                           scissor=st.scissor, barycentrics=False)   # planes interpolate
+                           scissor=st.scissor, barycentrics=False,   # planes interpolate
+                           polygon_offset=st.polygon_offset)
     y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
     _pl.mark_rows(y1 - y0, vis.tri, off, m, y0, seen)
@@ -178,6 +189,62 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
         return m
     _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, verts.facing, xw, yw, oow,
                     off, m, y0, y1)
+    return m
+
+
+def _fragment_state(st):
+    """The packed per-fragment state (``ops.pack``) of the draw, its depth test from the
+    draw state's depth fields; None when the state sets no per-fragment operation
+    beyond the depth test (``DrawState.ops`` None)."""
+    if st.ops is None:
+        return None
+    fs = np.array(st.ops, np.float64)
+    fs[_ops.FS_DEPTH_TEST] = bool(st.depth_test)
+    fs[_ops.FS_DEPTH_FUNC] = int(st.depth_func)
+    fs[_ops.FS_DEPTH_WRITE] = bool(st.depth_write)
+    return fs
+
+
+_NO_STENCIL = np.zeros((0, 0), np.uint8)
+
+
+def _stencil(fb):
+    s = getattr(fb, "stencil", None)
+    return _NO_STENCIL if s is None else s
+
+
+def _window_f32(cr, st, viewport):
+    vx, vy, vw, vh = viewport
+    nc = len(cr.clip)
+    xw = np.empty(nc, np.float32)
+    yw = np.empty(nc, np.float32)
+    oow = np.empty(nc, np.float32)
+    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
+    if not st.perspective:
+        oow[:] = 1.0                     # affine: every attribute linear in window space
+    return xw, yw, oow
+
+
+def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
+    """The ordered path (``ordered.py``): every triangle, in submission order, through the
+    per-fragment operations ``fs``."""
+    H, W = fb.vis.height, fb.vis.width
+    if st.shade == PHONG and st.lighting:
+        raise NotImplementedError("per-pixel (Phong, GL_PHONG_WIN) shading with blending, the "
+                                  "alpha test, the stencil test or colour masks is not "
+                                  "supported yet")
+    viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
+    X, Y, Z, bbox, facing = _ord.prepare(cr.clip, faces_c, W, H, viewport, st.depth_range,
+                                         st.cull, st.ccw_front, st.scissor)
+    seen = (facing != 0).astype(np.uint8)
+    slot = np.empty(m, np.int32)
+    k = compact(seen, slot)
+    if k == 0:
+        _fill_background(fb, st)
+        return m
+    xw, yw, oow = _window_f32(cr, st, viewport)
+    _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, 0, m,
+                    0, H, ordered=(X, Y, Z, bbox, facing, fs, stencil))
     return m
 
 
@@ -303,9 +370,11 @@ def _ext(cr, a, faces):
 # -- stages 4-5: interpolation and fragments ------------------------------------------------------
 
 def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, off, m,
-                    y0, y1):
+                    y0, y1, ordered=None):
     """Flat and Gouraud shading: colour planes of the visible triangles, then the
-    fragment stage."""
+    fragment stage: ``fragment.resolve`` over the visibility buffer, or with
+    ``ordered`` = (X, Y, Z, bbox, facing, fs, stencil) every triangle in submission
+    order through ``ordered.draw_triangles``."""
     faces = geo.faces
     flat = st.shade == FLAT
     vfp, vfs, vbp, vbs, va, ba, prov, cvert = _colors(geo, st, cr, src, seen, facing)
@@ -354,6 +423,19 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
                      xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(tc),
                      c(cvert), need, coef, ctri)
     fill, bg = _background(st)
+    if ordered is not None:
+        X, Y, Z, bbox, facing_o, fs, stencil = ordered
+        if fill:
+            _fill_background(fb, st)
+        order = np.argsort(src, kind="stable")      # submission order: clipping appends fans
+        of, ou = (0.0, 0.0) if st.polygon_offset is None else map(float, st.polygon_offset)
+        H = fb.vis.height
+        _ord.draw_triangles((H + _ord.BAND_ROWS - 1) // _ord.BAND_ROWS, order, faces_c, X, Y, Z,
+                            bbox, facing_o, TOP_IS_YMAX, of, ou, slot, coef, ctri, flat,
+                            use_secondary, use_alpha, np.float32(a_lo), int(st.model[OVERFLOW]),
+                            atm, use_fog, bool(radial), texels, levels, tp, use_q, fs, fb.color,
+                            fb.alpha, fb.vis.depth, stencil)
+        return
     if fill:
         y0, y1 = 0, fb.vis.height
     _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,

@@ -28,6 +28,7 @@ One module per section of the specification:
 ``rasterization``  viewport, depth range, scissor, culling, depth test, masks
 ``accepted``       calls accepted and ignored (hints, out-of-scope state)
 ``framebuffer``    glClear*, glFinish, glFlush
+``fragments``      alpha test, stencil, blending, polygon offset
 ``pixels``         glReadPixels, glPixelStore
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
 ``lists``          display lists
@@ -39,8 +40,8 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, errors, fog, framebuffer, immediate,
-               lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
+from . import (accepted, arrays, buffers, capabilities, errors, fog, fragments, framebuffer,
+               immediate, lighting, lists, materials, matrices, pixels, projection, pyopengl, quadrics,
                queries, rasterization, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
@@ -49,6 +50,7 @@ from .calls import FUNCTIONS
 from .capabilities import *  # noqa: F403
 from .errors import *  # noqa: F403
 from .fog import *  # noqa: F403
+from .fragments import *  # noqa: F403
 from .framebuffer import *  # noqa: F403
 from .immediate import *  # noqa: F403
 from .lighting import *  # noqa: F403
@@ -65,7 +67,8 @@ from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
-                          lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
+                          lighting, materials, fog, rasterization, fragments, accepted,
+                          framebuffer, pixels,
                           lists, quadrics, pyopengl, projection, textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls

@@ -13,7 +13,7 @@ def glHint(ctx, target, mode):
     """Accepted; hints do not change shadelab's output."""
 
 
-for _n in ("glLineWidth", "glPointSize", "glBlendFunc", "glAlphaFunc", "glPolygonOffset"):
+for _n in ("glLineWidth", "glPointSize"):
     def _accept(*a, _n=_n):
         """Accepted: state that only matters for features outside shadelab's scope, which
         cannot be enabled here."""

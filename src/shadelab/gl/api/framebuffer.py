@@ -32,6 +32,17 @@ def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, 
                 depth[y, x] = d
 
 
+def _clear_masked(ctx, x0, y0, x1, y1, c):
+    """glClear of the colour buffer through the colour write mask (the channels masked
+    off keep their values)."""
+    m = ctx.frag.color_mask
+    for i in range(3):
+        if m[i]:
+            ctx.color[y0:y1, x0:x1, i] = c[i]
+    if m[3]:
+        ctx.alpha[y0:y1, x0:x1] = c[3]
+
+
 @gl()
 def glClearColor(ctx, red, green, blue, alpha):
     """The colour ``glClear`` writes (clamped to [0, 1])."""
@@ -48,7 +59,8 @@ glClearDepthf = glClearDepth
 
 @gl(flush=True)
 def glClear(ctx, mask):
-    """Clear the colour and/or depth buffer (inside the scissor box when it is on)."""
+    """Clear the colour, depth and/or stencil buffer (inside the scissor box when it is on,
+    through the colour, depth and stencil write masks)."""
     mask = int(mask)
     valid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
     if mask & ~valid:
@@ -61,9 +73,18 @@ def glClear(ctx, mask):
         if x1 <= x0 or y1 <= y0:
             return
     c = ctx.rs.clear_color
-    _clear(ctx.color, ctx.alpha, ctx.vis.depth, x0, y0, x1, y1, bool(mask & GL_COLOR_BUFFER_BIT),
+    do_color = bool(mask & GL_COLOR_BUFFER_BIT)
+    if do_color and not all(ctx.frag.color_mask):
+        _clear_masked(ctx, x0, y0, x1, y1, c)
+        do_color = False
+    _clear(ctx.color, ctx.alpha, ctx.vis.depth, x0, y0, x1, y1, do_color,
            bool(mask & GL_DEPTH_BUFFER_BIT) and ctx.rs.depth_mask, f32(c[0]), f32(c[1]),
            f32(c[2]), f32(c[3]), f32(ctx.rs.clear_depth))
+    if mask & GL_STENCIL_BUFFER_BIT and ctx.stencil is not None:
+        # through the stencil write mask: the bits it leaves out keep their values
+        wm = ctx.frag.stencil_writemask & 0xFF
+        s = ctx.stencil[y0:y1, x0:x1]
+        s[...] = (s & (~wm & 0xFF)) | (ctx.frag.clear_stencil & wm)
     # the triangle-id buffer needs no clearing: every draw owns a fresh range of ids
 
 

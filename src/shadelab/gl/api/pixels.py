@@ -46,7 +46,8 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     whose memory holds the rows of the block bottom first, so
     ``.reshape(height, width, -1)`` is the image. ``outputType=bytes`` gives
     the raw bytes instead. ``format``: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR,
-    GL_RED/GREEN/BLUE/ALPHA, GL_LUMINANCE(_ALPHA), GL_DEPTH_COMPONENT;
+    GL_RED/GREEN/BLUE/ALPHA, GL_LUMINANCE(_ALPHA), GL_DEPTH_COMPONENT, GL_STENCIL_INDEX
+    (with a stencil buffer);
     ``type``: GL_UNSIGNED_BYTE or GL_FLOAT.
     """
     x, y, width, height = int(x), int(y), int(width), int(height)
@@ -56,7 +57,7 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         raise GLError(GL_INVALID_OPERATION)      # no stencil buffer (section 4.3.2)
     if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
         raise GLError(GL_INVALID_OPERATION)      # no depth buffer
-    if format not in _FORMATS:
+    if format not in _FORMATS and format != GL_STENCIL_INDEX:
         raise GLError(GL_INVALID_ENUM)
     if type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
         if type in DTYPES:
@@ -69,7 +70,10 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     xs = np.clip(np.arange(x, x + width), 0, W - 1)
     inside = ((np.arange(y, y + height) >= 0) & (np.arange(y, y + height) < H))[:, None] & \
              ((np.arange(x, x + width) >= 0) & (np.arange(x, x + width) < W))[None, :]
-    if format == GL_DEPTH_COMPONENT:
+    if format == GL_STENCIL_INDEX:        # the 8-bit stencil values (as floats with GL_FLOAT)
+        sv = ctx.stencil[np.ix_(ys, xs)]
+        img = np.where(inside, sv, 0).astype(f32 if type == GL_FLOAT else np.uint8)[..., None]
+    elif format == GL_DEPTH_COMPONENT:
         d = ctx.vis.depth[np.ix_(ys, xs)].astype(np.float64)
         if type == GL_FLOAT:
             img = d.astype(f32)

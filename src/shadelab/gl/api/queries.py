@@ -38,6 +38,14 @@ from ..constants import (GL_CURRENT_TEXTURE_COORDS, GL_MAX_TEXTURE_LOD_BIAS, GL_
                          GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_STRIDE,
                          GL_TEXTURE_COORD_ARRAY_TYPE, GL_UNPACK_ROW_LENGTH,
                          GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS)
+from ..constants import (GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF, GL_BLEND_COLOR, GL_BLEND_DST,
+                         GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_EQUATION_ALPHA,
+                         GL_BLEND_EQUATION_RGB, GL_BLEND_SRC, GL_BLEND_SRC_ALPHA,
+                         GL_BLEND_SRC_RGB, GL_COLOR_WRITEMASK, GL_POLYGON_OFFSET_FACTOR,
+                         GL_POLYGON_OFFSET_UNITS, GL_STENCIL_CLEAR_VALUE, GL_STENCIL_FAIL,
+                         GL_STENCIL_FUNC, GL_STENCIL_PASS_DEPTH_FAIL,
+                         GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK,
+                         GL_STENCIL_WRITEMASK)
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
@@ -49,13 +57,14 @@ __all__ = ["glGetBoolean", "glGetBooleanv", "glGetDouble", "glGetDoublev", "glGe
 
 
 _COLORISH = {GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
-             GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_NORMAL}
+             GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_NORMAL, GL_ALPHA_TEST_REF,
+             GL_BLEND_COLOR}
 
 
 def _query(ctx, pname):
     """The value of a state variable: a number or a tuple/array (float data)."""
     p = int(pname)
-    rs, lm, fog = ctx.rs, ctx.light_model, ctx.fog
+    rs, lm, fog, fr = ctx.rs, ctx.light_model, ctx.fog, ctx.frag
     if p in ctx.enabled:
         return float(ctx.enabled[p])
     if p in ctx.arrays:
@@ -68,7 +77,7 @@ def _query(ctx, pname):
         GL_MAX_CLIP_PLANES: 8, GL_SUBPIXEL_BITS: 8,
         GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
         GL_RED_BITS: 8, GL_GREEN_BITS: 8, GL_BLUE_BITS: 8, GL_ALPHA_BITS: 8,
-        GL_DEPTH_BITS: ctx.depth_bits, GL_STENCIL_BITS: 0,
+        GL_DEPTH_BITS: ctx.depth_bits, GL_STENCIL_BITS: ctx.stencil_bits,
         GL_DOUBLEBUFFER: float(ctx.double_buffer), GL_RGBA_MODE: 1, GL_INDEX_MODE: 0,
         GL_DRAW_BUFFER: ctx.draw_buffer, GL_READ_BUFFER: ctx.read_buffer, GL_AUX_BUFFERS: 0,
         GL_STEREO: 0.0,
@@ -114,6 +123,19 @@ def _query(ctx, pname):
         GL_TEXTURE_COORD_ARRAY_TYPE: ctx.arrays[GL_TEXTURE_COORD_ARRAY].type,
         GL_TEXTURE_COORD_ARRAY_STRIDE: ctx.arrays[GL_TEXTURE_COORD_ARRAY].stride,
         GL_MAX_ELEMENTS_VERTICES: 3000, GL_MAX_ELEMENTS_INDICES: 3000,
+        GL_ALPHA_TEST_FUNC: fr.alpha_func, GL_ALPHA_TEST_REF: fr.alpha_ref,
+        GL_STENCIL_FUNC: fr.stencil_func, GL_STENCIL_REF: fr.stencil_ref,
+        GL_STENCIL_VALUE_MASK: fr.stencil_value_mask, GL_STENCIL_FAIL: fr.stencil_fail,
+        GL_STENCIL_PASS_DEPTH_FAIL: fr.stencil_zfail,
+        GL_STENCIL_PASS_DEPTH_PASS: fr.stencil_zpass,
+        GL_STENCIL_WRITEMASK: fr.stencil_writemask, GL_STENCIL_CLEAR_VALUE: fr.clear_stencil,
+        GL_BLEND_SRC: fr.blend_src_rgb, GL_BLEND_DST: fr.blend_dst_rgb,
+        GL_BLEND_SRC_RGB: fr.blend_src_rgb, GL_BLEND_DST_RGB: fr.blend_dst_rgb,
+        GL_BLEND_SRC_ALPHA: fr.blend_src_alpha, GL_BLEND_DST_ALPHA: fr.blend_dst_alpha,
+        GL_BLEND_EQUATION_RGB: fr.blend_eq_rgb, GL_BLEND_EQUATION_ALPHA: fr.blend_eq_alpha,
+        GL_BLEND_COLOR: tuple(float(v) for v in fr.blend_color),
+        GL_COLOR_WRITEMASK: tuple(float(m) for m in fr.color_mask),
+        GL_POLYGON_OFFSET_FACTOR: fr.offset_factor, GL_POLYGON_OFFSET_UNITS: fr.offset_units,
     }
     if p in (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX):
         mode = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION,

@@ -69,7 +69,7 @@ def glPolygonMode(ctx, face, mode):
                                   "are outside shadelab.gl's scope)")
 
 
-@gl()
+@gl(flush=True)
 def glColorMask(ctx, r, g, b, a):
-    if not (r and g and b and a):
-        raise NotImplementedError("glColorMask: masking colour channels is not supported")
+    """Which colour channels drawing and ``glClear`` write (GL_TRUE: written)."""
+    ctx.frag.color_mask = (bool(r), bool(g), bool(b), bool(a))

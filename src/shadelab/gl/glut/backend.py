@@ -25,8 +25,9 @@ class _GL:
 class ShadelabBackend:
     """Windows as shadelab.gl contexts: RGBA8 colour; a 24-bit depth buffer with
     GLUT_DEPTH, none without (the depth test then always passes, as on a window without
-    one); a back buffer with GLUT_DOUBLE. Stencil, accumulation and multisample buffers
-    are not made (``glutGet`` still answers what the mode asked)."""
+    one); a back buffer with GLUT_DOUBLE; an 8-bit stencil buffer with GLUT_STENCIL, none
+    without. Accumulation and multisample buffers are not made (``glutGet`` still answers
+    what the mode asked)."""
 
     def __init__(self):
         self.gl = _GL()
@@ -38,7 +39,8 @@ class ShadelabBackend:
 
     def open(self, width, height, mode):
         return Context(width, height, depth_bits=24 if mode & K.GLUT_DEPTH else 0,
-                       double_buffer=bool(mode & K.GLUT_DOUBLE))      # made current
+                       double_buffer=bool(mode & K.GLUT_DOUBLE),
+                       stencil=bool(mode & K.GLUT_STENCIL))          # made current
 
     def make_current(self, ctx):
         ctx.make_current()
@@ -50,7 +52,7 @@ class ShadelabBackend:
     def bits(self, ctx):
         """The sizes glutGet(GLUT_WINDOW_*_SIZE) reports: what the context has."""
         return {"red": 8, "green": 8, "blue": 8, "alpha": 8, "depth": ctx.depth_bits,
-                "stencil": 0, "accum": 0}
+                "stencil": ctx.stencil_bits, "accum": 0}
 
     def swap(self, ctx):
         ctx.swap_buffers()

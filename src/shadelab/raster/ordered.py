@@ -1,0 +1,167 @@
+"""The ordered triangle path: every fragment of a draw, in submission order, through the ops.
+
+The fast path (``kernels.rasterize`` -> a visibility buffer -> ``fragment.resolve``)
+keeps one fragment per pixel per draw, the nearest; that is exact while a fragment
+simply replaces the pixel. When the result depends on every fragment and their
+order, :func:`needs_ordered` sends the draw here instead: triangle after triangle
+in the order they were submitted, each covered pixel shaded from the same plane
+equations (``planes.setup_planes``, set up for every drawn triangle) by
+``fragment.shade_pixel``, then through ``ops.apply`` (alpha test, stencil, depth,
+blending, masks).
+
+Coverage is the fast path's: the same fixed-point window coordinates
+(``kernels.window_coords``, 8 sub-pixel bits), bounding boxes, culling and
+scissor (``kernels.setup_triangles``), the same edge functions with the top-left
+rule and the same depth interpolation; ``tests/raster/test_ordered.py`` checks
+that both paths give identical pictures when blending ONE, ZERO.
+
+Rows are cut into bands run on threads: every fragment of a pixel lies in one
+band, and within a band the triangles go in submission order, so each pixel sees
+its fragments in order.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..jit import threaded
+from . import ops
+from .fragment import shade_pixel
+from .kernels import HALF, ONE, setup_triangles, window_coords
+
+__all__ = ["needs_ordered", "prepare", "draw_triangles", "BAND_ROWS"]
+
+BAND_ROWS = 16
+
+
+def needs_ordered(fs, has_stencil=True) -> bool:
+    """Whether the per-fragment state ``fs`` (``ops.pack``) makes the result depend on every
+    fragment in order, not only on the nearest one per pixel:
+
+    - blending on (each fragment combines with what is there);
+    - the alpha test on (a nearer fragment it discards must not hide a farther one);
+    - the stencil test on with a stencil buffer (its ops count every fragment);
+    - a colour channel masked (the fast path writes every channel);
+    - depth test with writes off, or depth test off: the last fragment in order wins,
+      where the visibility buffer keeps the nearest (``depth_func`` ALWAYS and NEVER
+      and every other test with writes on are the fast path's).
+    """
+    if fs[ops.FS_BLEND] or fs[ops.FS_ALPHA_TEST]:
+        return True
+    if has_stencil and fs[ops.FS_STENCIL_TEST]:
+        return True
+    if not all(fs[ops.FS_COLOR_MASK:ops.FS_COLOR_MASK + 4]):
+        return True
+    if not fs[ops.FS_DEPTH_TEST] or not fs[ops.FS_DEPTH_WRITE]:
+        return True
+    return False
+
+
+def prepare(clip, faces, width, height, viewport, depth_range, cull, ccw_front, scissor):
+    """Window coordinates and per-triangle setup exactly as ``kernels.rasterize`` makes
+    them: X, Y (n,) int64 fixed point, Z (n,) float64 window depth, bbox (m, 4) int32
+    pixel box (x_lo, x_hi, y_lo, y_hi) inside viewport and scissor, facing (m,) int8
+    (1 front, -1 back, 0 dropped)."""
+    n, m = len(clip), len(faces)
+    vx, vy, vw, vh = viewport
+    X = np.empty(n, np.int64)
+    Y = np.empty(n, np.int64)
+    Z = np.empty(n, np.float64)
+    inv_w = np.empty(n, np.float64)
+    window_coords(clip, float(vx), float(vy), float(vw), float(vh), float(depth_range[0]),
+                  float(depth_range[1]), X, Y, Z, inv_w)
+    sx0, sy0 = max(0, int(vx)), max(0, int(vy))
+    sx1, sy1 = min(width, int(vx + vw)), min(height, int(vy + vh))
+    if scissor is not None:
+        sx0, sy0 = max(sx0, scissor[0]), max(sy0, scissor[1])
+        sx1, sy1 = min(sx1, scissor[0] + scissor[2]), min(sy1, scissor[1] + scissor[3])
+    bbox = np.zeros((m, 4), np.int32)
+    facing = np.zeros(m, np.int8)
+    if m and sx1 > sx0 and sy1 > sy0:
+        counts = np.empty((1, 1), np.int64)
+        bad = np.empty(1, np.int64)
+        setup_triangles(faces, X, Y, Z, sx0, sy0, sx1, sy1, int(cull), bool(ccw_front),
+                        height + 1, 1, 1, bbox, facing, counts, bad)
+    return X, Y, Z, bbox, facing
+
+
+@threaded
+def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax, offset_factor,
+                   offset_units, slot, coef, ctri, flat, use_secondary, use_alpha, alpha_value,
+                   overflow, atm, use_fog, radial, texels, levels, tp, use_q, fs, color, alpha,
+                   depth, stencil):
+    """Rasterize triangles ``order[0], order[1], ...`` (submission order) and push every
+    covered pixel's fragment through ``ops.apply``.
+
+    faces, X, Y, Z, bbox, facing : from :func:`prepare`; slot (m,) plane-table row of each
+    triangle, coef/ctri and the shading arguments as ``fragment.resolve`` takes them;
+    offset_factor, offset_units : glPolygonOffset's factor and units * r (window depth);
+    fs : ``ops.pack``; color (H, W, 3), alpha (H, W) or (0, 0), depth (H, W), stencil
+    (H, W) uint8 or (0, 0). Called as ``draw_triangles(n_bands, order, ...)``: row bands
+    of BAND_ROWS rows ``b_lo <= b < b_hi`` on threads.
+    """
+    H = depth.shape[0]
+    textured = tp[0] != 0.0
+    tw, th = np.float64(levels[0, 1]), np.float64(levels[0, 2])
+    if textured:
+        b0 = int(tp[12])
+        tw, th = np.float64(levels[b0, 1]), np.float64(levels[b0, 2])
+    use_offset = offset_factor != 0.0 or offset_units != 0.0
+    for band in range(b_lo, b_hi):
+        row_lo = band * BAND_ROWS
+        row_hi = min(H, row_lo + BAND_ROWS) - 1
+        for k in range(order.shape[0]):
+            t = order[k]
+            if facing[t] == 0 or bbox[t, 3] < row_lo or bbox[t, 2] > row_hi:
+                continue
+            i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+            ax, ay, bx, by, cx, cy = X[i0], Y[i0], X[i1], Y[i1], X[i2], Y[i2]
+            za, zb, zc = Z[i0], Z[i1], Z[i2]
+            area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+            if area < 0:            # counter-clockwise, as the fast path
+                bx, by, cx, cy = cx, cy, bx, by
+                zb, zc = zc, zb
+                area = -area
+            inv_area = 1.0 / area
+            e0dx, e0dy = cx - bx, cy - by
+            e1dx, e1dy = ax - cx, ay - cy
+            e2dx, e2dy = bx - ax, by - ay
+            if top_is_ymax:
+                bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx < 0)) else -1
+                bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx < 0)) else -1
+                bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx < 0)) else -1
+            else:
+                bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx > 0)) else -1
+                bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx > 0)) else -1
+                bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx > 0)) else -1
+            dzb = zb - za
+            dzc = zc - za
+            zoff = 0.0
+            if use_offset:          # GL 2.1 eq. 3.9: m * factor + r * units
+                dzdx = (dzb * (cy - ay) - dzc * (by - ay)) * inv_area * ONE
+                dzdy = (dzc * (bx - ax) - dzb * (cx - ax)) * inv_area * ONE
+                zoff = max(abs(dzdx), abs(dzdy)) * offset_factor + offset_units
+            px_lo, px_hi = bbox[t, 0], bbox[t, 1]
+            py_lo, py_hi = max(bbox[t, 2], row_lo), min(bbox[t, 3], row_hi)
+            sx = px_lo * ONE + HALF
+            s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
+            q = slot[t]
+            for py in range(py_lo, py_hi + 1):
+                sy = py * ONE + HALF
+                w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
+                w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
+                w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
+                for px in range(px_lo, px_hi + 1):
+                    if (w0 | w1 | w2) >= 0:
+                        z = za + (w1 - bias1) * inv_area * dzb + (w2 - bias2) * inv_area * dzc
+                        if z >= 0.0 and z <= 1.0:
+                            z = min(max(z + zoff, 0.0), 1.0)
+                            r, g, b, a = shade_pixel(coef, q, px, py, H, flat, ctri,
+                                                     use_secondary, use_alpha, alpha_value,
+                                                     overflow, atm, use_fog, radial, textured,
+                                                     texels, levels, tp, use_q, tw, th)
+                            ops.apply(px, py, r, g, b, a, np.float32(z), fs, color, alpha,
+                                      depth, stencil)
+                    w0 -= s0
+                    w1 -= s1
+                    w2 -= s2
