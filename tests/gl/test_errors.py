@@ -200,9 +200,9 @@ def test_unsupported_functions_raise_not_implemented(ctx):
         glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
     with pytest.raises(NotImplementedError, match="glutWireTeapot"):
         glutWireTeapot(1.0)
-    with pytest.raises(NotImplementedError, match="GL_BLEND"):
-        glEnable(GL_BLEND)
-    glDisable(GL_BLEND)                                   # the default: harmless
+    with pytest.raises(NotImplementedError, match="GL_POLYGON_SMOOTH"):
+        glEnable(GL_POLYGON_SMOOTH)
+    glDisable(GL_POLYGON_SMOOTH)                          # the default: harmless
     with pytest.raises(NotImplementedError, match="lines"):
         glBegin(GL_LINES)
     q = gluNewQuadric()
