@@ -9,7 +9,9 @@ operations in the order OpenGL 1.x defines (:data:`FRAGMENT_OPS`).
 
 Depth is tested while rasterizing (the nearest fragment owns the pixel), which
 is the same as testing it here for as long as no earlier operation discards
-fragments; an operation that can (the alpha test) must move the test here.
+fragments. Draws whose result depends on every fragment in order (blending, the
+alpha and stencil tests, colour masks) go through ``ordered.py`` instead, which
+shades each fragment with :func:`shade_pixel` and hands it to ``ops.apply``.
 """
 
 from __future__ import annotations
@@ -26,15 +28,16 @@ from ..texture.kernels import sample as _sample
 from ..texture.kernels import tex_env
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_S, K_SECONDARY, K_T, K_W, plane_at
 
-__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter"]
+__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter", "shade_pixel"]
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
 """The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
 
-IMPLEMENTED_OPS = ("texture", "color sum", "fog", "depth")
-"""Those the pipeline performs; the others pass fragments through unchanged
-(no alpha test, stencil or blending yet; every channel written). Texturing is
-done for flat and Gouraud shading (``resolve``), not yet for Phong's ``scatter``."""
+IMPLEMENTED_OPS = FRAGMENT_OPS
+"""Those the pipeline performs: texture, colour sum and fog here (:func:`fragment`), the
+rest in ``ops.py`` (the ordered path, ``ordered.py``; the fast path's depth test is the
+rasterizer's). Texturing is done for flat and Gouraud shading (``resolve`` and the
+ordered path), not yet for Phong's ``scatter``, which has no ordered path either."""
 
 
 @kernel(inline=True)
@@ -63,8 +66,8 @@ def fragment(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm, textured,
         r = s * r + (1.0 - s) * atm[ATM_COLOR]
         g = s * g + (1.0 - s) * atm[ATM_COLOR + 1]
         b = s * b + (1.0 - s) * atm[ATM_COLOR + 2]
-    # alpha test, stencil: none yet; depth: tested at rasterization (see the module)
-    # blend: none yet (the fragment replaces the pixel); masks: every channel written
+    # alpha test, stencil, depth, blend, masks: ops.apply (ordered path) or, for an
+    # opaque draw, the rasterizer's depth test and a plain write (see the module)
     return r, g, b, min(max(a, 0.0), 1.0)
 
 
