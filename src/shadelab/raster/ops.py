@@ -32,9 +32,10 @@ and :func:`apply_reference` (plain Python and NumPy, the readable statement of
 the same rules) are held equal by ``tests/raster/test_ops.py``.
 
 The colour buffer is RGBA8: blending reads the destination as the 8-bit value
-it holds (k / 255) and quantizes the source and the constant colour to 8 bits
-first, as llvmpipe's blend stage does on an 8-bit buffer; what it writes is
-already a multiple of 1/255 up to float32 rounding.
+it holds, converts the source and the constant colour to 8 bits
+(rint(c * 255)) and blends in 8-bit arithmetic as llvmpipe does on an 8-bit
+buffer (each product a * b / 255 rounded, sums saturated); what it writes is
+k / 255.
 """
 
 from __future__ import annotations
@@ -168,65 +169,75 @@ def _stencil_write(stencil, y, x, op, s, ref, wmask):
 
 @kernel(inline=True)
 def _unorm8(c):
-    """A colour in [0, 1] as the 8-bit framebuffer holds it (k / 255), float32."""
-    return np.float32(math.floor(min(max(c, 0.0), 1.0) * 255.0 + 0.5)) / np.float32(255.0)
+    """A colour as the 8-bit framebuffer holds it: rint(float32(c) * 255) of c clamped to
+    [0, 1] (ties to even, as llvmpipe converts), an integer 0..255."""
+    return int(np.rint(np.float32(min(max(c, 0.0), 1.0)) * np.float32(255.0)))
+
+
+@kernel(inline=True)
+def _mul8(a, b):
+    """a * b / 255 rounded, for 8-bit a, b, as llvmpipe multiplies normalized bytes:
+    (ab + (ab >> 8) + 128) >> 8."""
+    ab = a * b
+    return (ab + (ab >> 8) + 128) >> 8
 
 
 @kernel(inline=True)
 def _factor(f, c_s, a_s, c_d, a_d, c_c, a_c, alpha_channel):
-    """Blend factor ``f`` for one channel: c_s, c_d, c_c the source, destination and
-    constant values of that channel, a_s, a_d, a_c their alphas."""
+    """Blend factor ``f`` (8-bit) for one channel: c_s, c_d, c_c the source, destination
+    and constant values of that channel, a_s, a_d, a_c their alphas (all 0..255)."""
     if f == ZERO:
-        return 0.0
+        return 0
     if f == ONE:
-        return 1.0
+        return 255
     if f == SRC_COLOR:
         return c_s
     if f == ONE_MINUS_SRC_COLOR:
-        return 1.0 - c_s
+        return 255 - c_s
     if f == DST_COLOR:
         return c_d
     if f == ONE_MINUS_DST_COLOR:
-        return 1.0 - c_d
+        return 255 - c_d
     if f == SRC_ALPHA:
         return a_s
     if f == ONE_MINUS_SRC_ALPHA:
-        return 1.0 - a_s
+        return 255 - a_s
     if f == DST_ALPHA:
         return a_d
     if f == ONE_MINUS_DST_ALPHA:
-        return 1.0 - a_d
+        return 255 - a_d
     if f == CONSTANT_COLOR:
         return c_c
     if f == ONE_MINUS_CONSTANT_COLOR:
-        return 1.0 - c_c
+        return 255 - c_c
     if f == CONSTANT_ALPHA:
         return a_c
     if f == ONE_MINUS_CONSTANT_ALPHA:
-        return 1.0 - a_c
+        return 255 - a_c
     # SRC_ALPHA_SATURATE: (f, f, f, 1) with f = min(A_s, 1 - A_d)
-    return 1.0 if alpha_channel else min(a_s, 1.0 - a_d)
+    return 255 if alpha_channel else min(a_s, 255 - a_d)
 
 
 @kernel(inline=True)
 def _equation(eq, s, fs_, d, fd):
-    """One channel of the blend equation, clamped to [0, 1]."""
+    """One channel of the blend equation on 8-bit values, saturated to 0..255."""
     if eq == MIN:
         v = min(s, d)
     elif eq == MAX:
         v = max(s, d)
     elif eq == FUNC_SUBTRACT:
-        v = s * fs_ - d * fd
+        v = _mul8(s, fs_) - _mul8(d, fd)
     elif eq == FUNC_REVERSE_SUBTRACT:
-        v = d * fd - s * fs_
+        v = _mul8(d, fd) - _mul8(s, fs_)
     else:
-        v = s * fs_ + d * fd
-    return min(max(v, 0.0), 1.0)
+        v = _mul8(s, fs_) + _mul8(d, fd)
+    return np.float32(min(max(v, 0), 255)) / np.float32(255.0)
 
 
 @kernel(inline=True)
 def _blend(r, g, b, a, dr, dg, db, da, fs):
-    """Source (r, g, b, a) blended over the destination (dr, dg, db, da), all in [0, 1]."""
+    """Source (r, g, b, a) in [0, 1] blended over the destination's 8-bit values (dr, dg,
+    db, da), in llvmpipe's 8-bit arithmetic; returns float32 values k / 255."""
     cr, cg = _unorm8(fs[FS_BLEND_COLOR]), _unorm8(fs[FS_BLEND_COLOR + 1])
     cb, ca = _unorm8(fs[FS_BLEND_COLOR + 2]), _unorm8(fs[FS_BLEND_COLOR + 3])
     sr, sg, sb, sa = _unorm8(r), _unorm8(g), _unorm8(b), _unorm8(a)
@@ -276,9 +287,9 @@ def apply(x, y, r, g, b, a, z, fs, color, alpha, depth, stencil):
         _stencil_write(stencil, y, x, int(fs[FS_STENCIL_ZPASS]), s, ref, wmask)
     has_alpha = alpha.shape[0] != 0
     if fs[FS_BLEND] != 0.0:
-        da = alpha[y, x] if has_alpha else np.float32(1.0)
+        da = _unorm8(alpha[y, x]) if has_alpha else 255
         r, g, b, a = _blend(r, g, b, a, _unorm8(color[y, x, 0]), _unorm8(color[y, x, 1]),
-                            _unorm8(color[y, x, 2]), _unorm8(da), fs)
+                            _unorm8(color[y, x, 2]), da, fs)
     if fs[FS_COLOR_MASK] != 0.0:
         color[y, x, 0] = r
     if fs[FS_COLOR_MASK + 1] != 0.0:
@@ -309,21 +320,27 @@ _CMP = {NEVER: lambda a, b: False, LESS: lambda a, b: a < b, EQUAL: lambda a, b:
 
 
 def _q8(c):
-    return np.float32(np.floor(np.clip(np.float64(c), 0.0, 1.0) * 255.0 + 0.5)) / np.float32(255)
+    """rint(float32(c) * 255) of c clamped to [0, 1]: the 8-bit value."""
+    return int(np.rint(np.float32(np.clip(c, 0.0, 1.0)) * np.float32(255)))
+
+
+def _mul8_ref(a, b):
+    return (a * b + ((a * b) >> 8) + 128) >> 8
 
 
 def _factors_ref(code, src, dst, const):
-    """(4,) factor of ``code`` given (4,) source, destination and constant RGBA."""
-    one = np.ones(4)
-    sat = min(src[3], 1.0 - dst[3])
-    table = {ZERO: 0 * one, ONE: one, SRC_COLOR: src, ONE_MINUS_SRC_COLOR: 1 - src,
-             DST_COLOR: dst, ONE_MINUS_DST_COLOR: 1 - dst, SRC_ALPHA: src[3] * one,
-             ONE_MINUS_SRC_ALPHA: (1 - src[3]) * one, DST_ALPHA: dst[3] * one,
-             ONE_MINUS_DST_ALPHA: (1 - dst[3]) * one, CONSTANT_COLOR: const,
-             ONE_MINUS_CONSTANT_COLOR: 1 - const, CONSTANT_ALPHA: const[3] * one,
-             ONE_MINUS_CONSTANT_ALPHA: (1 - const[3]) * one,
-             SRC_ALPHA_SATURATE: np.array([sat, sat, sat, 1.0])}
-    return np.asarray(table[code], np.float64)
+    """(4,) 8-bit factor of ``code`` given (4,) 8-bit source, destination and constant."""
+    src, dst, const = (np.asarray(v, np.int64) for v in (src, dst, const))
+    one = np.full(4, 255)
+    sat = min(src[3], 255 - dst[3])
+    table = {ZERO: 0 * one, ONE: one, SRC_COLOR: src, ONE_MINUS_SRC_COLOR: 255 - src,
+             DST_COLOR: dst, ONE_MINUS_DST_COLOR: 255 - dst, SRC_ALPHA: src[3] * one // 255,
+             ONE_MINUS_SRC_ALPHA: (255 - src[3]) * one // 255, DST_ALPHA: dst[3] * one // 255,
+             ONE_MINUS_DST_ALPHA: (255 - dst[3]) * one // 255, CONSTANT_COLOR: const,
+             ONE_MINUS_CONSTANT_COLOR: 255 - const, CONSTANT_ALPHA: const[3] * one // 255,
+             ONE_MINUS_CONSTANT_ALPHA: (255 - const[3]) * one // 255,
+             SRC_ALPHA_SATURATE: np.array([sat, sat, sat, 255])}
+    return np.asarray(table[code], np.int64)
 
 
 def apply_reference(xy, rgba, z, fs, color, alpha, depth, stencil):
@@ -360,21 +377,21 @@ def apply_reference(xy, rgba, z, fs, color, alpha, depth, stencil):
             op(FS_STENCIL_ZPASS)
         out = np.asarray(c, np.float64)
         if fs[FS_BLEND]:
-            src = np.array([_q8(v) for v in c], np.float64)
-            dst = np.array([_q8(v) for v in color[y, x]] +
-                           [_q8(alpha[y, x]) if alpha.size else 1.0], np.float64)
-            const = np.array([_q8(v) for v in fs[FS_BLEND_COLOR:FS_BLEND_COLOR + 4]], np.float64)
+            src = [_q8(v) for v in c]
+            dst = [_q8(v) for v in color[y, x]] + [_q8(alpha[y, x]) if alpha.size else 255]
+            const = [_q8(v) for v in fs[FS_BLEND_COLOR:FS_BLEND_COLOR + 4]]
             f_s = _factors_ref(int(fs[FS_SRC_RGB]), src, dst, const)[:3].tolist() + \
                 [_factors_ref(int(fs[FS_SRC_ALPHA]), src, dst, const)[3]]
             f_d = _factors_ref(int(fs[FS_DST_RGB]), src, dst, const)[:3].tolist() + \
                 [_factors_ref(int(fs[FS_DST_ALPHA]), src, dst, const)[3]]
             f_s, f_d = np.array(f_s), np.array(f_d)
             eqs = [int(fs[FS_EQ_RGB])] * 3 + [int(fs[FS_EQ_ALPHA])]
-            out = np.array([{FUNC_ADD: s * a + d * b, FUNC_SUBTRACT: s * a - d * b,
-                             FUNC_REVERSE_SUBTRACT: d * b - s * a, MIN: min(s, d),
+            m = _mul8_ref
+            out = np.array([{FUNC_ADD: m(s, a) + m(d, b), FUNC_SUBTRACT: m(s, a) - m(d, b),
+                             FUNC_REVERSE_SUBTRACT: m(d, b) - m(s, a), MIN: min(s, d),
                              MAX: max(s, d)}[e]
                             for e, s, a, d, b in zip(eqs, src, f_s, dst, f_d)])
-            out = np.clip(out, 0.0, 1.0)
+            out = np.clip(out, 0, 255).astype(np.float32) / np.float32(255)
         mask = fs[FS_COLOR_MASK:FS_COLOR_MASK + 4] != 0
         for i in range(3):
             if mask[i]:
