@@ -489,3 +489,51 @@ FRAGMENT_CASES = [(f.__name__, f, W, H) for f in (
     *_ALPHA_CASES, alpha_test_texture_cutout, *_DEPTH_CASES, depth_mask_off, color_mask,
     color_mask_alpha_clear, *_STENCIL_CASES, stencil_depth_fail, stencil_planar_shadow,
     stencil_reflection, polygon_offset_decal, polygon_offset_outline, scissor)]
+
+
+# -- textured fragments through the ordered path ----------------------------------------------
+
+def _alpha_texture(gl):
+    import numpy as np
+    from tests.conformance.texture_cases import texture
+    n = 16
+    i, j = np.indices((n, n))
+    img = np.empty((n, n, 4), np.uint8)
+    img[..., 0] = (j * 255) // (n - 1)
+    img[..., 1] = (i * 255) // (n - 1)
+    img[..., 2] = 120
+    img[..., 3] = np.where((i // 4 + j // 4) % 2 == 0, 230, 40)
+    texture(gl, img, min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+
+
+def _textured_quad(gl):
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y) in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                              ((-1.5, -1.1), (1.5, -1.1), (1.5, 1.1), (-1.5, 1.1))):
+        gl.glColor4f(1.0, 1.0, 1.0, 1.0)
+        gl.glTexCoord2f(s, t)
+        gl.glVertex3f(x, y, 0.6)
+    gl.glEnd()
+
+
+def texture_alpha_cutout(gl):
+    """A texture's alpha cut out by the alpha test (GL_GREATER 0.5) in front of a sphere."""
+    _clear_all(gl)
+    _lit_sphere(gl)
+    _alpha_texture(gl)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    _textured_quad(gl)
+
+
+def texture_blended(gl):
+    """A texture's alpha as blending weight (SRC_ALPHA / ONE_MINUS_SRC_ALPHA) over a sphere."""
+    _clear_all(gl)
+    _lit_sphere(gl)
+    _alpha_texture(gl)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    _textured_quad(gl)
+
+
+FRAGMENT_CASES += [(f.__name__, f, W, H) for f in (texture_alpha_cutout, texture_blended)]
