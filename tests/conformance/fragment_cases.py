@@ -537,3 +537,36 @@ def texture_blended(gl):
 
 
 FRAGMENT_CASES += [(f.__name__, f, W, H) for f in (texture_alpha_cutout, texture_blended)]
+
+
+def _logic(gl, op):
+    """glLogicOp over a lit sphere: two overlapping triangles in one draw."""
+    _clear_all(gl)
+    _lit_sphere(gl)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    gl.glLogicOp(getattr(gl, op))
+    gl.glBegin(gl.GL_TRIANGLES)
+    for (x, y), c in zip(((10, 8), (100, 20), (40, 88), (30, 30), (120, 50), (70, 92)),
+                         ((0.2, 0.6, 1.0, 0.45), (0.6, 1.0, 0.2, 0.7), (1.0, 0.2, 0.6, 0.9),
+                          (1.0, 0.3, 0.1, 0.6), (0.3, 1.0, 0.2, 0.3), (0.8, 0.8, 0.1, 0.9))):
+        gl.glColor4f(*c)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+
+
+def logic_xor(gl):
+    _logic(gl, "GL_XOR")
+
+
+def logic_or(gl):
+    _logic(gl, "GL_OR")
+
+
+def logic_equiv(gl):
+    _logic(gl, "GL_EQUIV")
+
+
+FRAGMENT_CASES += [(f.__name__, f, W, H) for f in (logic_xor, logic_or, logic_equiv)]

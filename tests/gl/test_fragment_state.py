@@ -148,3 +148,20 @@ def test_color_mask_on_draw_and_clear(ctx):
     img = np.asarray(G.glReadPixels(0, 0, 8, 6, G.GL_RGBA, G.GL_UNSIGNED_BYTE)).reshape(6, 8, 4)
     assert list(img[0, 6]) == [51, 255, 153, 255]
     assert list(img[0, 1]) == [51, 0, 153, 0]
+
+
+def test_logic_op_state_and_errors(ctx):
+    assert G.glGetIntegerv(G.GL_LOGIC_OP_MODE) == G.GL_COPY
+    G.glLogicOp(G.GL_XOR)
+    assert G.glGetIntegerv(G.GL_LOGIC_OP_MODE) == G.GL_XOR
+    G.glLogicOp(G.GL_ONE)
+    assert _err() == G.GL_INVALID_ENUM
+    assert G.glGetIntegerv(G.GL_LOGIC_OP_MODE) == G.GL_XOR
+    G.glEnable(G.GL_COLOR_LOGIC_OP)
+    assert G.glIsEnabled(G.GL_COLOR_LOGIC_OP)
+    G.glClearColor(0.0, 1.0, 0.2, 1.0)            # green 255, blue 51
+    G.glClear(G.GL_COLOR_BUFFER_BIT)
+    G.glColor4f(1.0, 1.0, 0.6, 1.0)               # blue 153: 51 ^ 153 = 170
+    G.glRectf(-1, -1, 1, 1)
+    img = np.asarray(G.glReadPixels(0, 0, 8, 6, G.GL_RGBA, G.GL_UNSIGNED_BYTE)).reshape(-1, 4)
+    assert (img == [255, 0, 170, 0]).all()

@@ -26,7 +26,8 @@ def _random_state(rng):
         blend=rng.random() < 0.8, eq_rgb=rng.integers(5), eq_alpha=rng.integers(5),
         src_rgb=rng.integers(15), dst_rgb=rng.integers(14), src_alpha=rng.integers(15),
         dst_alpha=rng.integers(14), blend_color=rng.random(4),
-        color_mask=rng.random(4) < 0.8)
+        color_mask=rng.random(4) < 0.8, logic_op=rng.random() < 0.25,
+        logic_code=rng.integers(16))
 
 
 @pytest.mark.parametrize("seed", range(40))

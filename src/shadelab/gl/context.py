@@ -82,7 +82,7 @@ MAX_SHININESS = 128.0
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_BLEND, GL_ALPHA_TEST,
-              GL_STENCIL_TEST, GL_POLYGON_OFFSET_FILL) + _LIGHTS
+              GL_STENCIL_TEST, GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP) + _LIGHTS
 _VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL)
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_POINT_SMOOTH: False,
@@ -98,7 +98,7 @@ UNSUPPORTED_CAPS = {
     GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
     GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
-    GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
+    GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
     GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_CLIP_PLANE0: "GL_CLIP_PLANE0",
     GL_CLIP_PLANE1: "GL_CLIP_PLANE1", GL_CLIP_PLANE2: "GL_CLIP_PLANE2",
     GL_CLIP_PLANE3: "GL_CLIP_PLANE3", GL_CLIP_PLANE4: "GL_CLIP_PLANE4",
@@ -969,7 +969,8 @@ class Context:
             eq_alpha=_EQUATIONS[f.blend_eq_alpha], src_rgb=_FACTORS[f.blend_src_rgb],
             dst_rgb=_FACTORS[f.blend_dst_rgb], src_alpha=_FACTORS[f.blend_src_alpha],
             dst_alpha=_FACTORS[f.blend_dst_alpha], blend_color=f.blend_color,
-            color_mask=f.color_mask)
+            color_mask=f.color_mask, logic_op=en[GL_COLOR_LOGIC_OP],
+            logic_code=f.logic_op - GL_CLEAR)
         tex = self.texturing()
         if tex is not None:
             env = self.texture_env

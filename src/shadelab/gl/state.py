@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .constants import (GL_ALWAYS, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_EXP,
+from .constants import (GL_ALWAYS, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_COPY, GL_EXP,
                         GL_FRONT_AND_BACK, GL_FUNC_ADD, GL_KEEP, GL_LESS, GL_ONE,
                         GL_SINGLE_COLOR, GL_SMOOTH, GL_ZERO)
 
@@ -129,14 +129,14 @@ class Raster:
 
 class FragmentOps:
     """The per-fragment operations' state (OpenGL 2.1 tables 6.20-6.21 defaults): the alpha
-    test, the stencil test and its operations, blending, the colour write mask, the stencil
-    clear value and polygon offset. Enumerants are GL's values."""
+    test, the stencil test and its operations, blending, the logic op, the colour write
+    mask, the stencil clear value and polygon offset. Enumerants are GL's values."""
 
     __slots__ = ("alpha_func", "alpha_ref", "stencil_func", "stencil_ref", "stencil_value_mask",
                  "stencil_fail", "stencil_zfail", "stencil_zpass", "stencil_writemask",
                  "clear_stencil", "blend_src_rgb", "blend_dst_rgb", "blend_src_alpha",
                  "blend_dst_alpha", "blend_eq_rgb", "blend_eq_alpha", "blend_color",
-                 "color_mask", "offset_factor", "offset_units")
+                 "color_mask", "offset_factor", "offset_units", "logic_op")
 
     def __init__(self):
         self.alpha_func = GL_ALWAYS
@@ -154,3 +154,4 @@ class FragmentOps:
         self.color_mask = (True, True, True, True)
         self.offset_factor = 0.0
         self.offset_units = 0.0
+        self.logic_op = GL_COPY

@@ -17,7 +17,7 @@ _WHY = {
     "pixel drawing": """glDrawPixels glCopyPixels glBitmap glRasterPos2f glRasterPos2i glRasterPos3f
         glWindowPos2i glPixelZoom glPixelTransferf glPixelMapfv
         glAccum glClearAccum""",
-    "logic operations and multisample coverage": "glLogicOp glSampleCoverage",
+    "multisample coverage": "glSampleCoverage",
     "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",

@@ -1,7 +1,7 @@
 """The per-fragment operations after fog, in OpenGL's order (GL 2.1 sections 4.1.4-4.2.2).
 
 alpha test -> stencil test -> depth test (stencil ops on stencil fail, depth fail,
-depth pass) -> depth write -> blending -> colour masks.
+depth pass) -> depth write -> blending or the logic op -> colour masks.
 
 The contract every rasterizer follows
 -------------------------------------
@@ -78,7 +78,12 @@ FS_BLEND, FS_EQ_RGB, FS_EQ_ALPHA = 14, 15, 16
 FS_SRC_RGB, FS_DST_RGB, FS_SRC_ALPHA, FS_DST_ALPHA = 17, 18, 19, 20
 FS_BLEND_COLOR = 21                 # 4 slots: r, g, b, a
 FS_COLOR_MASK = 25                  # 4 slots: r, g, b, a (1 written, 0 kept)
-FS_WIDTH = 29
+FS_LOGIC_OP, FS_LOGIC_CODE = 29, 30  # logic op on (blending then off) and its code
+FS_WIDTH = 31
+
+# logic operations (GL 2.1 table 4.3), GL's order (GL_CLEAR + k)
+L_CLEAR, L_AND, L_AND_REVERSE, L_COPY, L_AND_INVERTED, L_NOOP, L_XOR, L_OR, L_NOR, L_EQUIV, \
+    L_INVERT, L_OR_REVERSE, L_COPY_INVERTED, L_OR_INVERTED, L_NAND, L_SET = range(16)
 
 
 def pack(*, alpha_test=False, alpha_func=ALWAYS, alpha_ref=0.0, stencil_test=False,
@@ -86,14 +91,17 @@ def pack(*, alpha_test=False, alpha_func=ALWAYS, alpha_ref=0.0, stencil_test=Fal
          stencil_zfail=KEEP, stencil_zpass=KEEP, stencil_writemask=255, depth_test=False,
          depth_func=LESS, depth_write=True, blend=False, eq_rgb=FUNC_ADD, eq_alpha=FUNC_ADD,
          src_rgb=ONE, dst_rgb=ZERO, src_alpha=ONE, dst_alpha=ZERO,
-         blend_color=(0.0, 0.0, 0.0, 0.0), color_mask=(True, True, True, True)) -> np.ndarray:
+         blend_color=(0.0, 0.0, 0.0, 0.0), color_mask=(True, True, True, True),
+         logic_op=False, logic_code=L_COPY) -> np.ndarray:
     """The packed state (FS_WIDTH,) float64 of the per-fragment operations.
 
     Comparisons are ``NEVER``..``ALWAYS``, factors ``ZERO``..``SRC_ALPHA_SATURATE``
     (:data:`FACTORS`), equations ``FUNC_ADD``..``MAX``, stencil operations
     ``KEEP``..``DECR_WRAP`` (:data:`STENCIL_OPS`). ``alpha_ref`` and the blend
     colour are clamped to [0, 1], ``stencil_ref`` to [0, 255]; masks keep their
-    low 8 bits. Defaults: every test off, blending off, every channel written.
+    low 8 bits. ``logic_op`` with ``logic_code`` (``L_CLEAR``..``L_SET``) replaces
+    blending by a bitwise operation on the 8-bit values (GL 2.1 section 4.1.10).
+    Defaults: every test off, blending and the logic op off, every channel written.
     """
     fs = np.zeros(FS_WIDTH, np.float64)
     for k, v, hi in ((FS_ALPHA_FUNC, alpha_func, 7), (FS_STENCIL_FUNC, stencil_func, 7),
@@ -101,7 +109,7 @@ def pack(*, alpha_test=False, alpha_func=ALWAYS, alpha_ref=0.0, stencil_test=Fal
                      (FS_STENCIL_ZFAIL, stencil_zfail, 7), (FS_STENCIL_ZPASS, stencil_zpass, 7),
                      (FS_EQ_RGB, eq_rgb, 4), (FS_EQ_ALPHA, eq_alpha, 4), (FS_SRC_RGB, src_rgb, 14),
                      (FS_DST_RGB, dst_rgb, 14), (FS_SRC_ALPHA, src_alpha, 14),
-                     (FS_DST_ALPHA, dst_alpha, 14)):
+                     (FS_DST_ALPHA, dst_alpha, 14), (FS_LOGIC_CODE, logic_code, 15)):
         if int(v) != v or not 0 <= v <= hi:
             raise ValueError(f"ops.pack: slot {k} expects an integer code in 0..{hi}, got {v!r}")
         fs[k] = int(v)
@@ -116,6 +124,7 @@ def pack(*, alpha_test=False, alpha_func=ALWAYS, alpha_ref=0.0, stencil_test=Fal
     fs[FS_BLEND] = bool(blend)
     fs[FS_BLEND_COLOR:FS_BLEND_COLOR + 4] = np.clip(np.asarray(blend_color, np.float64), 0, 1)
     fs[FS_COLOR_MASK:FS_COLOR_MASK + 4] = [bool(m) for m in color_mask]
+    fs[FS_LOGIC_OP] = bool(logic_op)
     return fs
 
 
@@ -256,6 +265,45 @@ def _blend(r, g, b, a, dr, dg, db, da, fs):
 
 
 @kernel(inline=True)
+def _logic(op, s, d):
+    """Logic operation ``op`` on the 8-bit source ``s`` and destination ``d`` -> float32
+    k / 255."""
+    if op == L_CLEAR:
+        v = 0
+    elif op == L_AND:
+        v = s & d
+    elif op == L_AND_REVERSE:
+        v = s & ~d
+    elif op == L_COPY:
+        v = s
+    elif op == L_AND_INVERTED:
+        v = ~s & d
+    elif op == L_NOOP:
+        v = d
+    elif op == L_XOR:
+        v = s ^ d
+    elif op == L_OR:
+        v = s | d
+    elif op == L_NOR:
+        v = ~(s | d)
+    elif op == L_EQUIV:
+        v = ~(s ^ d)
+    elif op == L_INVERT:
+        v = ~d
+    elif op == L_OR_REVERSE:
+        v = s | ~d
+    elif op == L_COPY_INVERTED:
+        v = ~s
+    elif op == L_OR_INVERTED:
+        v = ~s | d
+    elif op == L_NAND:
+        v = ~(s & d)
+    else:
+        v = 255
+    return np.float32(v & 255) / np.float32(255.0)
+
+
+@kernel(inline=True)
 def apply(x, y, r, g, b, a, z, fs, color, alpha, depth, stencil):
     """One fragment at pixel (x, y) through the alpha test, stencil test, depth test,
     stencil and depth writes, blending and colour masks (see the module's contract).
@@ -286,7 +334,14 @@ def apply(x, y, r, g, b, a, z, fs, color, alpha, depth, stencil):
     if s_test:
         _stencil_write(stencil, y, x, int(fs[FS_STENCIL_ZPASS]), s, ref, wmask)
     has_alpha = alpha.shape[0] != 0
-    if fs[FS_BLEND] != 0.0:
+    if fs[FS_LOGIC_OP] != 0.0:        # replaces blending
+        op = int(fs[FS_LOGIC_CODE])
+        da = _unorm8(alpha[y, x]) if has_alpha else 255
+        r = _logic(op, _unorm8(r), _unorm8(color[y, x, 0]))
+        g = _logic(op, _unorm8(g), _unorm8(color[y, x, 1]))
+        b = _logic(op, _unorm8(b), _unorm8(color[y, x, 2]))
+        a = _logic(op, _unorm8(a), da)
+    elif fs[FS_BLEND] != 0.0:
         da = _unorm8(alpha[y, x]) if has_alpha else 255
         r, g, b, a = _blend(r, g, b, a, _unorm8(color[y, x, 0]), _unorm8(color[y, x, 1]),
                             _unorm8(color[y, x, 2]), da, fs)
@@ -376,7 +431,18 @@ def apply_reference(xy, rgba, z, fs, color, alpha, depth, stencil):
         if s_test:
             op(FS_STENCIL_ZPASS)
         out = np.asarray(c, np.float64)
-        if fs[FS_BLEND]:
+        if fs[FS_LOGIC_OP]:
+            src = [_q8(v) for v in c]
+            dst = [_q8(v) for v in color[y, x]] + [_q8(alpha[y, x]) if alpha.size else 255]
+            code = int(fs[FS_LOGIC_CODE])
+            table = [lambda s, d: 0, lambda s, d: s & d, lambda s, d: s & ~d, lambda s, d: s,
+                     lambda s, d: ~s & d, lambda s, d: d, lambda s, d: s ^ d,
+                     lambda s, d: s | d, lambda s, d: ~(s | d), lambda s, d: ~(s ^ d),
+                     lambda s, d: ~d, lambda s, d: s | ~d, lambda s, d: ~s,
+                     lambda s, d: ~s | d, lambda s, d: ~(s & d), lambda s, d: 255]
+            out = np.array([table[code](a, b) & 255 for a, b in zip(src, dst)],
+                           np.float32) / np.float32(255)
+        elif fs[FS_BLEND]:
             src = [_q8(v) for v in c]
             dst = [_q8(v) for v in color[y, x]] + [_q8(alpha[y, x]) if alpha.size else 255]
             const = [_q8(v) for v in fs[FS_BLEND_COLOR:FS_BLEND_COLOR + 4]]

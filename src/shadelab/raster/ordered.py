@@ -38,7 +38,8 @@ def needs_ordered(fs, has_stencil=True) -> bool:
     """Whether the per-fragment state ``fs`` (``ops.pack``) makes the result depend on every
     fragment in order, not only on the nearest one per pixel:
 
-    - blending on (each fragment combines with what is there);
+    - blending on (each fragment combines with what is there), or a logic op other
+      than GL_COPY;
     - the alpha test on (a nearer fragment it discards must not hide a farther one);
     - the stencil test on with a stencil buffer (its ops count every fragment);
     - a colour channel masked (the fast path writes every channel);
@@ -47,6 +48,8 @@ def needs_ordered(fs, has_stencil=True) -> bool:
       and every other test with writes on are the fast path's).
     """
     if fs[ops.FS_BLEND] or fs[ops.FS_ALPHA_TEST]:
+        return True
+    if fs[ops.FS_LOGIC_OP] and fs[ops.FS_LOGIC_CODE] != ops.L_COPY:
         return True
     if has_stencil and fs[ops.FS_STENCIL_TEST]:
         return True

@@ -1,13 +1,13 @@
-"""Per-fragment operations (OpenGL 2.1 sections 3.5.5, 4.1.4-4.1.8, 4.2.2, 4.2.3): the alpha
-test, the stencil test and its operations, blending, the colour write mask, the stencil
-clear value and polygon offset. The drawing itself is ``shadelab.raster.ops``'s, in the
+"""Per-fragment operations (OpenGL 2.1 sections 3.5.5, 4.1.4-4.1.10, 4.2.2, 4.2.3): the alpha
+test, the stencil test and its operations, blending, the logic op, the colour write mask,
+the stencil clear value and polygon offset. The drawing itself is ``shadelab.raster.ops``'s, in the
 pipeline's ordered path (``shadelab.raster.ordered``)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_ALWAYS, GL_CONSTANT_ALPHA, GL_CONSTANT_COLOR, GL_DECR, GL_DECR_WRAP,
+from ..constants import (GL_ALWAYS, GL_CLEAR, GL_SET, GL_CONSTANT_ALPHA, GL_CONSTANT_COLOR, GL_DECR, GL_DECR_WRAP,
                          GL_DST_ALPHA, GL_DST_COLOR, GL_FUNC_ADD, GL_FUNC_REVERSE_SUBTRACT,
                          GL_FUNC_SUBTRACT, GL_INCR, GL_INCR_WRAP, GL_INVERT, GL_KEEP, GL_MAX,
                          GL_MIN, GL_NEVER, GL_ONE, GL_ONE_MINUS_CONSTANT_ALPHA,
@@ -17,7 +17,7 @@ from ..constants import (GL_ALWAYS, GL_CONSTANT_ALPHA, GL_CONSTANT_COLOR, GL_DEC
 from .calls import enum_check, gl
 
 __all__ = ["glAlphaFunc", "glBlendColor", "glBlendEquation", "glBlendEquationSeparate",
-           "glBlendFunc", "glBlendFuncSeparate", "glClearStencil", "glPolygonOffset",
+           "glBlendFunc", "glBlendFuncSeparate", "glClearStencil", "glLogicOp", "glPolygonOffset",
            "glStencilFunc", "glStencilMask", "glStencilOp"]
 
 # GL's enumerants -> the codes of shadelab.raster.ops (same order as ops.FACTORS, ...)
@@ -126,3 +126,11 @@ def glPolygonOffset(ctx, factor, units):
     buffer (what llvmpipe adds per unit, measured)."""
     ctx.frag.offset_factor = float(np.float32(factor))
     ctx.frag.offset_units = float(np.float32(units))
+
+
+@gl(flush=True)
+def glLogicOp(ctx, opcode):
+    """The bitwise operation of ``glEnable(GL_COLOR_LOGIC_OP)`` on the 8-bit source and
+    destination (GL_CLEAR..GL_SET; default GL_COPY); it replaces blending."""
+    enum_check(int(opcode), tuple(range(GL_CLEAR, GL_SET + 1)))
+    ctx.frag.logic_op = int(opcode)

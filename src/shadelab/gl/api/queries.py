@@ -45,7 +45,7 @@ from ..constants import (GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF, GL_BLEND_COLOR, 
                          GL_POLYGON_OFFSET_UNITS, GL_STENCIL_CLEAR_VALUE, GL_STENCIL_FAIL,
                          GL_STENCIL_FUNC, GL_STENCIL_PASS_DEPTH_FAIL,
                          GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK,
-                         GL_STENCIL_WRITEMASK)
+                         GL_STENCIL_WRITEMASK, GL_LOGIC_OP_MODE)
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_LIGHTS
 from .calls import gl
@@ -136,6 +136,7 @@ def _query(ctx, pname):
         GL_BLEND_COLOR: tuple(float(v) for v in fr.blend_color),
         GL_COLOR_WRITEMASK: tuple(float(m) for m in fr.color_mask),
         GL_POLYGON_OFFSET_FACTOR: fr.offset_factor, GL_POLYGON_OFFSET_UNITS: fr.offset_units,
+        GL_LOGIC_OP_MODE: fr.logic_op,
     }
     if p in (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX):
         mode = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION,
