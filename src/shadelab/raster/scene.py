@@ -17,6 +17,7 @@ import numpy as np
 from ..image import Image
 from ..lighting.packing import (CM_MODES, CM_NONE, pack_atmosphere, pack_lights, pack_materials,
                                 pack_model)
+from . import ops
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
 from .transform import affine_points, to_clip
@@ -106,6 +107,12 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     perspective_correct : interpolate with perspective correction (default) or
         affinely in screen space.
     cull : "none", "back" or "front" faces removed before rasterization.
+
+    Objects whose material has ``alpha`` < 1 are transparent: drawn after the opaque
+    ones, their triangles sorted back to front (by eye depth of the centroid) and
+    blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's ordered path,
+    depth-tested against the opaque ones without writing depth (flat and Gouraud
+    shading; Phong shading of transparent objects raises NotImplementedError).
     """
     width, height = int(width), int(height)
     if width < 1 or height < 1:
@@ -145,17 +152,46 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     P32 = np.ascontiguousarray(P_eye, np.float32)
     N32 = np.ascontiguousarray(N_eye, np.float32)
     clip = to_clip(proj, P_eye)
-    fb = Framebuffer(width, height, alpha=False, clear=False)   # the first draw fills
+    see_through = np.array([o.material.alpha < 1.0 for o in scene.objects], bool)
+    clear_face = see_through[sg.fmat] if see_through.any() else None
+    if clear_face is not None and shading == "phong":
+        raise NotImplementedError("render: transparent materials (alpha < 1) with phong "
+                                  "shading are not supported yet; use shading='gouraud' or "
+                                  "'flat'")
+    fb = Framebuffer(width, height, alpha=False, clear=False,   # the first draw fills
+                     stencil=clear_face is not None)
     t1 = time.perf_counter()
     drawn = 0
     # one draw per colour-material mode (a draw has one mode a side), into shared
     # buffers: later draws own the pixels where they are nearer, as in GL
-    for cm_mode, mask in _cm_groups(scene, sg):
+    groups = _cm_groups(scene, sg)
+    for cm_mode, mask in groups:
+        if clear_face is not None:           # opaque objects first
+            mask = ~clear_face if mask is None else mask & ~clear_face
         faces = sg.faces if mask is None else sg.faces[mask]
         st.cm_front = st.cm_back = cm_mode
         drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy()), st)
         st.background = None                 # the first draw filled the uncovered pixels
+    if clear_face is not None:
+        # then the transparent ones, back to front, blended over what is there; the
+        # stencil marks the pixels they cover (the image's mask)
+        st.ops = ops.pack(blend=True, src_rgb=ops.SRC_ALPHA, dst_rgb=ops.ONE_MINUS_SRC_ALPHA,
+                          src_alpha=ops.SRC_ALPHA, dst_alpha=ops.ONE_MINUS_SRC_ALPHA,
+                          stencil_test=True, stencil_ref=1, stencil_zpass=ops.REPLACE)
+        st.depth_write = False
+        z = P_eye[:, 2][sg.faces].sum(axis=1)
+        for cm_mode, mask in groups:
+            sel = clear_face if mask is None else clear_face & mask
+            idx = np.flatnonzero(sel)
+            idx = idx[np.argsort(z[idx], kind="stable")]     # farthest (most negative z) first
+            faces = sg.faces[idx]
+            st.cm_front = st.cm_back = cm_mode
+            drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy()),
+                          st)
     t2 = time.perf_counter()
-    return Image(fb.color[::-1], fb.vis.depth[::-1], fb.vis.tri[::-1] >= 0,
+    covered = fb.vis.tri >= 0
+    if clear_face is not None:
+        covered |= fb.stencil != 0
+    return Image(fb.color[::-1], fb.vis.depth[::-1], covered[::-1],
                  info={"triangles": int(len(sg.faces)), "drawn": drawn,
                        "setup_s": t1 - t0, "draw_s": t2 - t1, "shading": shading})
