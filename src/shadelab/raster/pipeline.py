@@ -94,7 +94,12 @@ class DrawState:
     scissor (x, y, w, h) or None; background : RGB that the pixels this draw does
     not cover get (alpha 0), or None to leave them; texture : None, or the packed
     texture and its environment ``shadelab.texture.pack(...)`` (texels, levels,
-    params) applied to every fragment (needs ``Geometry.T``).
+    params) applied to every fragment (needs ``Geometry.T``); ops : None, or the
+    packed per-fragment state ``raster.ops.pack(...)`` (alpha test, stencil,
+    blending, logic op, masks; its depth slots are filled from the depth fields),
+    which sends the draw through the ordered path when it needs every fragment
+    (``raster.ordered.needs_ordered``); polygon_offset : None or (factor,
+    units * r), added to each triangle's window depth.
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
