@@ -570,3 +570,27 @@ def logic_equiv(gl):
 
 
 FRAGMENT_CASES += [(f.__name__, f, W, H) for f in (logic_xor, logic_or, logic_equiv)]
+
+
+def blend_phong(gl):
+    """Per-pixel lighting (GL_PHONG_WIN) of a translucent sphere (diffuse alpha 0.5)
+    blended over a backdrop: the ordered path's batch-lit fragments."""
+    _clear_all(gl)
+    ortho2d(gl)
+    _quad(gl, 0, 0, W, H, [(0.2, 0.5, 0.3, 1.0), (0.6, 0.2, 0.3, 1.0), (0.3, 0.3, 0.8, 1.0),
+                           (0.7, 0.7, 0.2, 1.0)])
+    camera(gl)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    material(gl, diffuse=(0.8, 0.45, 0.3, 0.5), ambient=(0.25, 0.2, 0.2, 0.5),
+             specular=(0.9, 0.9, 0.9, 0.5), shininess=40.0)
+    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0))
+    gl.glShadeModel(gl.GL_PHONG_WIN)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_CULL_FACE)
+    sphere(gl, 1.1)
+    gl.glShadeModel(gl.GL_SMOOTH)
+
+
+FRAGMENT_CASES += [("blend_phong", blend_phong, W, H)]

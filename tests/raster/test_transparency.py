@@ -24,9 +24,10 @@ def _scene(alpha, with_back=True, with_front=True):
     return sc
 
 
-def test_blend_is_the_closed_form_over_the_opaque_picture():
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_blend_is_the_closed_form_over_the_opaque_picture(shading):
     a = 0.4
-    kw = dict(width=96, height=72, shading="gouraud", cull="back")   # one layer of the front
+    kw = dict(width=96, height=72, shading=shading, cull="back")   # one layer of the front
     mixed = render(_scene(a), **kw)
     under = render(_scene(a, with_front=False), **kw)
     over = render(_scene(1.0, with_back=False), **kw)
@@ -53,8 +54,3 @@ def test_back_to_front_order_decides():
     sc.objects.reverse()
     b = render(sc, **kw).color
     np.testing.assert_allclose(a, b, atol=0.5 / 255)
-
-
-def test_phong_refused():
-    with pytest.raises(NotImplementedError, match="transparent"):
-        render(_scene(0.5), width=48, height=36, shading="phong")

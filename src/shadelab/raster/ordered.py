@@ -18,18 +18,29 @@ that both paths give identical pictures when blending ONE, ZERO.
 Rows are cut into bands run on threads: every fragment of a pixel lies in one
 band, and within a band the triangles go in submission order, so each pixel sees
 its fragments in order.
+
+Per-pixel (Phong) shading lights fragments in batches, so its ordered path lists
+the fragments first (:func:`list_fragments`, the same coverage and depth), gathers
+their eye positions, normals and colours (:func:`gather_fragments`), lights them in
+one call of ``lighting.kernels.shade_fast`` and then pushes them in order through
+``fragment.fragment`` and ``ops.apply`` (:func:`apply_lit`): the fragment contract
+of ``ops.py`` with a list.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ..jit import threaded
+from ..jit import kernel, threaded
 from . import ops
-from .fragment import shade_pixel
+from .fragment import fragment, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
+from .planes import plane_at
 
-__all__ = ["needs_ordered", "prepare", "draw_triangles", "BAND_ROWS"]
+__all__ = ["needs_ordered", "prepare", "draw_triangles", "list_fragments", "gather_fragments",
+           "apply_lit", "BAND_ROWS"]
 
 BAND_ROWS = 16
 
@@ -168,3 +179,119 @@ def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax,
                     w0 -= s0
                     w1 -= s1
                     w2 -= s2
+
+
+# -- per-pixel (Phong) shading: fragments listed in order, lit in one batch, then the ops -------
+
+@kernel
+def list_fragments(order, faces, X, Y, Z, bbox, facing, top_is_ymax, offset_factor,
+                   offset_units, fill, frag_xy, frag_t, frag_z):
+    """The fragments of triangles ``order[0], order[1], ...`` in submission order, with the
+    coverage and depth rules of :func:`draw_triangles`. Returns their number; with ``fill``
+    writes pixel ``frag_xy`` (n, 2) int64, triangle ``frag_t`` (n,) int64 and window depth
+    ``frag_z`` (n,) float32 (call once without ``fill`` to size them)."""
+    n = 0
+    use_offset = offset_factor != 0.0 or offset_units != 0.0
+    for k in range(order.shape[0]):
+        t = order[k]
+        if facing[t] == 0:
+            continue
+        i0, i1, i2 = faces[t, 0], faces[t, 1], faces[t, 2]
+        ax, ay, bx, by, cx, cy = X[i0], Y[i0], X[i1], Y[i1], X[i2], Y[i2]
+        za, zb, zc = Z[i0], Z[i1], Z[i2]
+        area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+        if area < 0:
+            bx, by, cx, cy = cx, cy, bx, by
+            zb, zc = zc, zb
+            area = -area
+        inv_area = 1.0 / area
+        e0dx, e0dy = cx - bx, cy - by
+        e1dx, e1dy = ax - cx, ay - cy
+        e2dx, e2dy = bx - ax, by - ay
+        if top_is_ymax:
+            bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx < 0)) else -1
+            bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx < 0)) else -1
+            bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx < 0)) else -1
+        else:
+            bias0 = 0 if (e0dy < 0 or (e0dy == 0 and e0dx > 0)) else -1
+            bias1 = 0 if (e1dy < 0 or (e1dy == 0 and e1dx > 0)) else -1
+            bias2 = 0 if (e2dy < 0 or (e2dy == 0 and e2dx > 0)) else -1
+        dzb = zb - za
+        dzc = zc - za
+        zoff = 0.0
+        if use_offset:
+            dzdx = (dzb * (cy - ay) - dzc * (by - ay)) * inv_area * ONE
+            dzdy = (dzc * (bx - ax) - dzb * (cx - ax)) * inv_area * ONE
+            zoff = max(abs(dzdx), abs(dzdy)) * offset_factor + offset_units
+        px_lo, px_hi = bbox[t, 0], bbox[t, 1]
+        sx = px_lo * ONE + HALF
+        s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
+        for py in range(bbox[t, 2], bbox[t, 3] + 1):
+            sy = py * ONE + HALF
+            w0 = e0dx * (sy - by) - e0dy * (sx - bx) + bias0
+            w1 = e1dx * (sy - cy) - e1dy * (sx - cx) + bias1
+            w2 = e2dx * (sy - ay) - e2dy * (sx - ax) + bias2
+            for px in range(px_lo, px_hi + 1):
+                if (w0 | w1 | w2) >= 0:
+                    z = za + (w1 - bias1) * inv_area * dzb + (w2 - bias2) * inv_area * dzc
+                    if z >= 0.0 and z <= 1.0:
+                        if fill:
+                            frag_xy[n, 0] = px
+                            frag_xy[n, 1] = py
+                            frag_t[n] = t
+                            frag_z[n] = np.float32(min(max(z + zoff, 0.0), 1.0))
+                        n += 1
+                w0 -= s0
+                w1 -= s1
+                w2 -= s2
+    return n
+
+
+@kernel
+def gather_fragments(frag_xy, frag_t, slot, pcoef, facing, two_sided, fmat, back_offset, Pc,
+                     Nc, Cc, midc):
+    """Eye position, normal (renormalised; negated on back faces under two-sided
+    lighting), colour and material row of each listed fragment, from the planes
+    ``pcoef`` (k, 10, 3) of ``planes.setup_planes_phong`` (as ``planes.gather_planes``
+    does for the pixels of a visibility buffer)."""
+    one = np.float32(1.0)
+    for k in range(frag_t.shape[0]):
+        t0 = frag_t[k]
+        t = slot[t0]
+        xf = np.float32(frag_xy[k, 0])
+        yf = np.float32(frag_xy[k, 1])
+        inv = one / plane_at(pcoef, t, 9, xf, yf)
+        nx = plane_at(pcoef, t, 3, xf, yf) * inv
+        ny = plane_at(pcoef, t, 4, xf, yf) * inv
+        nz = plane_at(pcoef, t, 5, xf, yf) * inv
+        ln = np.float32(math.sqrt(nx * nx + ny * ny + nz * nz))
+        if ln > 0:
+            nx, ny, nz = nx / ln, ny / ln, nz / ln
+        mid = fmat[t0]
+        if two_sided and facing[t0] < 0:
+            nx, ny, nz = -nx, -ny, -nz
+            mid += back_offset
+        Pc[k, 0] = plane_at(pcoef, t, 0, xf, yf) * inv
+        Pc[k, 1] = plane_at(pcoef, t, 1, xf, yf) * inv
+        Pc[k, 2] = plane_at(pcoef, t, 2, xf, yf) * inv
+        Nc[k, 0], Nc[k, 1], Nc[k, 2] = nx, ny, nz
+        if Cc.shape[0] > 0:
+            Cc[k, 0] = plane_at(pcoef, t, 6, xf, yf) * inv
+            Cc[k, 1] = plane_at(pcoef, t, 7, xf, yf) * inv
+            Cc[k, 2] = plane_at(pcoef, t, 8, xf, yf) * inv
+        midc[k] = mid
+
+
+@kernel
+def apply_lit(frag_xy, frag_z, Pc, cp, cs, alpha_value, overflow, atm, fs, color, alpha, depth,
+              stencil):
+    """The listed fragments, lit per pixel (``cp``, ``cs`` primary and secondary colour,
+    ``Pc`` eye position), through ``fragment.fragment`` (colour sum, fog) and ``ops.apply``
+    in order."""
+    for k in range(frag_z.shape[0]):
+        ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
+        r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
+                              alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
+                              overflow, atm, False, 0.0, 0.0, 0.0, 0.0, atm)
+        ops.apply(frag_xy[k, 0], frag_xy[k, 1], r, g, b, a, frag_z[k], fs, color, alpha, depth,
+                  stencil)

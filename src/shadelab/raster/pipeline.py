@@ -234,10 +234,9 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
     """The ordered path (``ordered.py``): every triangle, in submission order, through the
     per-fragment operations ``fs``."""
     H, W = fb.vis.height, fb.vis.width
-    if st.shade == PHONG and st.lighting:
-        raise NotImplementedError("per-pixel (Phong, GL_PHONG_WIN) shading with blending, the "
-                                  "alpha test, the stencil test or colour masks is not "
-                                  "supported yet")
+    if st.shade == PHONG and st.lighting and _textured(st):
+        raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
+                                  "is not supported yet")
     viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
     X, Y, Z, bbox, facing = _ord.prepare(cr.clip, faces_c, W, H, viewport, st.depth_range,
                                          st.cull, st.ccw_front, st.scissor)
@@ -248,9 +247,56 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
         _fill_background(fb, st)
         return m
     xw, yw, oow = _window_f32(cr, st, viewport)
+    if st.shade == PHONG and st.lighting:
+        _phong_ordered(fb, geo, st, cr, faces_c, src, slot, k, X, Y, Z, bbox, facing, xw, yw,
+                       oow, fs, stencil)
+        return m
     _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, 0, m,
                     0, H, ordered=(X, Y, Z, bbox, facing, fs, stencil))
     return m
+
+
+def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, facing, xw, yw,
+                   oow, fs, stencil):
+    """Phong shading on the ordered path: the fragments listed in submission order, lit in
+    one batch, then through the fragment operations in that order (``ordered.py``)."""
+    faces = geo.faces
+    cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
+    P = np.ascontiguousarray(_ext(cr, geo.P, faces))
+    N = np.ascontiguousarray(_ext(cr, geo.N, faces))
+    C3 = geo.C[:, :3] if len(geo.C) == len(geo.P) else np.repeat(geo.C[:1, :3], len(geo.P), 0)
+    C = np.ascontiguousarray(_ext(cr, np.ascontiguousarray(C3, np.float32), faces))
+    pcoef = np.empty((nvis, 10, 3), np.float32)
+    _pl.setup_planes_phong(faces_c, slot, xw, yw, oow, P, N, C, pcoef)
+    order = np.argsort(src, kind="stable")          # submission order: clipping appends fans
+    of, ou = (0.0, 0.0) if st.polygon_offset is None else map(float, st.polygon_offset)
+    xy = np.empty((0, 2), np.int64)
+    ft = np.empty(0, np.int64)
+    fz = np.empty(0, np.float32)
+    n = _ord.list_fragments(order, faces_c, X, Y, Z, bbox, facing, TOP_IS_YMAX, of, ou, False,
+                            xy, ft, fz)
+    if st.background is not None:
+        _fill_background(fb, st)
+    if n == 0:
+        return
+    xy = np.empty((n, 2), np.int64)
+    ft = np.empty(n, np.int64)
+    fz = np.empty(n, np.float32)
+    _ord.list_fragments(order, faces_c, X, Y, Z, bbox, facing, TOP_IS_YMAX, of, ou, True, xy,
+                        ft, fz)
+    Pc = np.empty((n, 3), np.float32)
+    Nc = np.empty((n, 3), np.float32)
+    Cc = np.empty((n if cm != CM_NONE else 0, 3), np.float32)
+    midc = np.empty(n, np.int32)
+    fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
+    mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
+    _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
+                          Pc, Nc, Cc, midc)
+    cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
+                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
+    af, _ = _alphas(geo, st)
+    _ord.apply_lit(xy, fz, Pc, cp, cs, np.float32(af[geo.prov[0]]), int(st.model[OVERFLOW]),
+                   st.atm, fs, fb.color, fb.alpha, fb.vis.depth, stencil)
 
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------

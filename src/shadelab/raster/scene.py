@@ -111,8 +111,7 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     Objects whose material has ``alpha`` < 1 are transparent: drawn after the opaque
     ones, their triangles sorted back to front (by eye depth of the centroid) and
     blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's ordered path,
-    depth-tested against the opaque ones without writing depth (flat and Gouraud
-    shading; Phong shading of transparent objects raises NotImplementedError).
+    depth-tested against the opaque ones without writing depth.
     """
     width, height = int(width), int(height)
     if width < 1 or height < 1:
@@ -154,10 +153,6 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
     clip = to_clip(proj, P_eye)
     see_through = np.array([o.material.alpha < 1.0 for o in scene.objects], bool)
     clear_face = see_through[sg.fmat] if see_through.any() else None
-    if clear_face is not None and shading == "phong":
-        raise NotImplementedError("render: transparent materials (alpha < 1) with phong "
-                                  "shading are not supported yet; use shading='gouraud' or "
-                                  "'flat'")
     fb = Framebuffer(width, height, alpha=False, clear=False,   # the first draw fills
                      stencil=clear_face is not None)
     t1 = time.perf_counter()
