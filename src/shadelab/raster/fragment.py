@@ -37,7 +37,7 @@ IMPLEMENTED_OPS = FRAGMENT_OPS
 """Those the pipeline performs: texture, colour sum and fog here (:func:`fragment`), the
 rest in ``ops.py`` (the ordered path, ``ordered.py``; the fast path's depth test is the
 rasterizer's). Texturing is done for flat and Gouraud shading (``resolve`` and the
-ordered path), not yet for Phong's ``scatter``, which has no ordered path either."""
+ordered path), not yet for Phong's ``scatter`` (nor its ordered path)."""
 
 
 @kernel(inline=True)
