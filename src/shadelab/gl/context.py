@@ -379,8 +379,8 @@ class Context:
     depth_bits : int
         24, or 0 for a framebuffer without a depth buffer (the depth test then
         always passes and nothing writes depth, OpenGL 2.1 section 4.1.5).
-    stencil : (height, width) uint8 or None
-        The stencil buffer (8 bits), None without one (the stencil test then always
+    stencil, stencil_bits : (height, width) uint8 or None, and 8 or 0
+        The stencil buffer (8 bits, ``Context(..., stencil=True)``), None without one (the stencil test then always
         passes and nothing is written, section 4.1.5).
     frag : shadelab.gl.state.FragmentOps
         Alpha test, stencil, blending, colour mask and polygon offset state.
