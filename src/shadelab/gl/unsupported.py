@@ -15,8 +15,7 @@ _WHY = {
         glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
-    "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
-        glBlendColor glLogicOp glSampleCoverage""",
+    "multisample coverage": "glSampleCoverage",
     "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",

@@ -47,9 +47,12 @@ from ..lighting.packing import (
 from ..texture import bump as _bump
 from ..texture.image import NO_TEXTURE, TP_WIDTH, pack
 from . import fragment as _fr
+from . import ops as _ops
+from . import ordered as _ord
 from . import planes as _pl
 from .clip import clip_triangles
 from .kernels import CULL_NONE, LESS, VisBuffer, fill_rgb, fill_rows, rasterize
+from .planes import compact
 from .shade import FLAT, GOURAUD, PHONG, face_points, vertex_needs
 
 __all__ = ["Geometry", "DrawState", "Framebuffer", "draw", "FLAT", "GOURAUD", "PHONG",
@@ -106,6 +109,12 @@ class DrawState:
     scale x red channel, eye-space units) or "normal" (a tangent-space normal map)
     and texture a ``shadelab.texture.Texture``, read at ``Geometry.T`` under Phong
     shading (tangents from the texture coordinates; ignored by flat and Gouraud).
+    ops : None, or the
+    packed per-fragment state ``raster.ops.pack(...)`` (alpha test, stencil,
+    blending, logic op, masks; its depth slots are filled from the depth fields),
+    which sends the draw through the ordered path when it needs every fragment
+    (``raster.ordered.needs_ordered``); polygon_offset : None or (factor,
+    units * r), added to each triangle's window depth.
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -114,7 +123,8 @@ class DrawState:
                 "flat_point": "provoking", "perspective": True, "viewport": None,
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
-                "background": None, "texture": None, "bump": None}
+                "background": None, "texture": None, "bump": None, "ops": None,
+                "polygon_offset": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -133,12 +143,15 @@ class Framebuffer:
 
     ``alpha=False`` keeps no alpha (``alpha`` is (0, 0)); ``clear=False`` leaves
     the colour unset, for a caller whose first draw fills the background.
+    ``stencil=True`` adds an 8-bit stencil buffer ``stencil`` (H, W) uint8, cleared
+    to 0 (else (0, 0): none).
     """
 
     def __init__(self, width: int, height: int, clear_depth: float = 1.0, *,
-                 alpha: bool = True, clear: bool = True):
+                 alpha: bool = True, clear: bool = True, stencil: bool = False):
         self.color = np.empty((height, width, 3), np.float32)
         self.alpha = np.empty((height, width) if alpha else (0, 0), np.float32)
+        self.stencil = np.zeros((height, width) if stencil else (0, 0), np.uint8)
         if clear:
             fill_rgb(self.color, 0.0, 0.0, 0.0)
             fill_rows(self.alpha, np.float32(0.0))
@@ -157,6 +170,10 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
         _fill_background(fb, st)
         return 0
     faces_c, src = cr.faces, cr.face_src
+    fs = _fragment_state(st)
+    stencil = _stencil(fb)
+    if fs is not None and _ord.needs_ordered(fs, stencil.shape[0] != 0):
+        return _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil)
     off = fb.next_tri_id
     if off + m >= 2 ** 31 - 1:                  # ids wrap: earlier draws' ids are not needed
         fb.vis.tri.fill(-1)
@@ -167,7 +184,8 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
                            cull=st.cull, ccw_front=st.ccw_front, depth_test=st.depth_test,
                            depth_func=st.depth_func, depth_write=st.depth_write,
                            top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
-                           scissor=st.scissor, barycentrics=False)   # planes interpolate
+                           scissor=st.scissor, barycentrics=False,   # planes interpolate
+                           polygon_offset=st.polygon_offset)
     y0, y1 = _pl.row_range(verts.Y, faces_c, H)
     seen = np.zeros(m, np.uint8)
     _pl.mark_rows(y1 - y0, vis.tri, off, m, y0, seen)
@@ -190,6 +208,108 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, verts.facing, xw, yw, oow,
                     off, m, y0, y1)
     return m
+
+
+def _fragment_state(st):
+    """The packed per-fragment state (``ops.pack``) of the draw, its depth test from the
+    draw state's depth fields; None when the state sets no per-fragment operation
+    beyond the depth test (``DrawState.ops`` None)."""
+    if st.ops is None:
+        return None
+    fs = np.array(st.ops, np.float64)
+    fs[_ops.FS_DEPTH_TEST] = bool(st.depth_test)
+    fs[_ops.FS_DEPTH_FUNC] = int(st.depth_func)
+    fs[_ops.FS_DEPTH_WRITE] = bool(st.depth_write)
+    return fs
+
+
+_NO_STENCIL = np.zeros((0, 0), np.uint8)
+
+
+def _stencil(fb):
+    s = getattr(fb, "stencil", None)
+    return _NO_STENCIL if s is None else s
+
+
+def _window_f32(cr, st, viewport):
+    vx, vy, vw, vh = viewport
+    nc = len(cr.clip)
+    xw = np.empty(nc, np.float32)
+    yw = np.empty(nc, np.float32)
+    oow = np.empty(nc, np.float32)
+    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
+    if not st.perspective:
+        oow[:] = 1.0                     # affine: every attribute linear in window space
+    return xw, yw, oow
+
+
+def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
+    """The ordered path (``ordered.py``): every triangle, in submission order, through the
+    per-fragment operations ``fs``."""
+    H, W = fb.vis.height, fb.vis.width
+    if st.shade == PHONG and st.lighting and _textured(st):
+        raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
+                                  "is not supported yet")
+    viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
+    X, Y, Z, bbox, facing = _ord.prepare(cr.clip, faces_c, W, H, viewport, st.depth_range,
+                                         st.cull, st.ccw_front, st.scissor)
+    seen = (facing != 0).astype(np.uint8)
+    slot = np.empty(m, np.int32)
+    k = compact(seen, slot)
+    if k == 0:
+        _fill_background(fb, st)
+        return m
+    xw, yw, oow = _window_f32(cr, st, viewport)
+    if st.shade == PHONG and st.lighting:
+        _phong_ordered(fb, geo, st, cr, faces_c, src, slot, k, X, Y, Z, bbox, facing, xw, yw,
+                       oow, fs, stencil)
+        return m
+    _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, 0, m,
+                    0, H, ordered=(X, Y, Z, bbox, facing, fs, stencil))
+    return m
+
+
+def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, facing, xw, yw,
+                   oow, fs, stencil):
+    """Phong shading on the ordered path: the fragments listed in submission order, lit in
+    one batch, then through the fragment operations in that order (``ordered.py``)."""
+    faces = geo.faces
+    cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
+    P = np.ascontiguousarray(_ext(cr, geo.P, faces))
+    N = np.ascontiguousarray(_ext(cr, geo.N, faces))
+    C3 = geo.C[:, :3] if len(geo.C) == len(geo.P) else np.repeat(geo.C[:1, :3], len(geo.P), 0)
+    C = np.ascontiguousarray(_ext(cr, np.ascontiguousarray(C3, np.float32), faces))
+    pcoef = np.empty((nvis, 10, 3), np.float32)
+    _pl.setup_planes_phong(faces_c, slot, xw, yw, oow, P, N, C, pcoef)
+    order = np.argsort(src, kind="stable")          # submission order: clipping appends fans
+    of, ou = (0.0, 0.0) if st.polygon_offset is None else map(float, st.polygon_offset)
+    xy = np.empty((0, 2), np.int64)
+    ft = np.empty(0, np.int64)
+    fz = np.empty(0, np.float32)
+    n = _ord.list_fragments(order, faces_c, X, Y, Z, bbox, facing, TOP_IS_YMAX, of, ou, False,
+                            xy, ft, fz)
+    if st.background is not None:
+        _fill_background(fb, st)
+    if n == 0:
+        return
+    xy = np.empty((n, 2), np.int64)
+    ft = np.empty(n, np.int64)
+    fz = np.empty(n, np.float32)
+    _ord.list_fragments(order, faces_c, X, Y, Z, bbox, facing, TOP_IS_YMAX, of, ou, True, xy,
+                        ft, fz)
+    Pc = np.empty((n, 3), np.float32)
+    Nc = np.empty((n, 3), np.float32)
+    Cc = np.empty((n if cm != CM_NONE else 0, 3), np.float32)
+    midc = np.empty(n, np.int32)
+    fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
+    mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
+    _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
+                          Pc, Nc, Cc, midc)
+    cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
+                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
+    af, _ = _alphas(geo, st)
+    _ord.apply_lit(xy, fz, Pc, cp, cs, np.float32(af[geo.prov[0]]), int(st.model[OVERFLOW]),
+                   st.atm, fs, fb.color, fb.alpha, fb.vis.depth, stencil)
 
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------
@@ -314,9 +434,11 @@ def _ext(cr, a, faces):
 # -- stages 4-5: interpolation and fragments ------------------------------------------------------
 
 def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw, oow, off, m,
-                    y0, y1):
+                    y0, y1, ordered=None):
     """Flat and Gouraud shading: colour planes of the visible triangles, then the
-    fragment stage."""
+    fragment stage: ``fragment.resolve`` over the visibility buffer, or with
+    ``ordered`` = (X, Y, Z, bbox, facing, fs, stencil) every triangle in submission
+    order through ``ordered.draw_triangles``."""
     faces = geo.faces
     flat = st.shade == FLAT
     vfp, vfs, vbp, vbs, va, ba, prov, cvert = _colors(geo, st, cr, src, seen, facing)
@@ -365,6 +487,19 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
                      xw, yw, oow, c(vfp), c(vfs), c(vbp), c(vbs), c(va), c(ba), fogp, c(tc),
                      c(cvert), need, coef, ctri)
     fill, bg = _background(st)
+    if ordered is not None:
+        X, Y, Z, bbox, facing_o, fs, stencil = ordered
+        if fill:
+            _fill_background(fb, st)
+        order = np.argsort(src, kind="stable")      # submission order: clipping appends fans
+        of, ou = (0.0, 0.0) if st.polygon_offset is None else map(float, st.polygon_offset)
+        H = fb.vis.height
+        _ord.draw_triangles((H + _ord.BAND_ROWS - 1) // _ord.BAND_ROWS, order, faces_c, X, Y, Z,
+                            bbox, facing_o, TOP_IS_YMAX, of, ou, slot, coef, ctri, flat,
+                            use_secondary, use_alpha, np.float32(a_lo), int(st.model[OVERFLOW]),
+                            atm, use_fog, bool(radial), texels, levels, tp, use_q, fs, fb.color,
+                            fb.alpha, fb.vis.depth, stencil)
+        return
     if fill:
         y0, y1 = 0, fb.vis.height
     _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,

@@ -34,6 +34,7 @@ from ..lighting.packing import (
     pack_model,
 )
 from ..texture.image import pack
+from . import ops
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
 from .transform import affine_points, to_clip
@@ -162,6 +163,11 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         affinely in screen space (colours and texture coordinates: the lecture's
         distortion of a textured floor).
     cull : "none", "back" or "front" faces removed before rasterization.
+
+    Objects whose material has ``alpha`` < 1 are transparent: drawn after the opaque
+    ones, their triangles sorted back to front (by eye depth of the centroid) and
+    blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's ordered path,
+    depth-tested against the opaque ones without writing depth.
     """
     width, height = int(width), int(height)
     if width < 1 or height < 1:
@@ -206,24 +212,53 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         T = np.zeros((n, 4), np.float32)
         T[:, :2] = sg.uv
         T[:, 3] = 1.0
-    fb = Framebuffer(width, height, alpha=False, clear=False)   # the first draw fills
+    see_through = np.array([o.material.alpha < 1.0 for o in scene.objects], bool)
+    clear_face = see_through[sg.fmat] if see_through.any() else None
+    fb = Framebuffer(width, height, alpha=False, clear=False,   # the first draw fills
+                     stencil=clear_face is not None)
     t1 = time.perf_counter()
     drawn = 0
     model, packed = st.model, {}
-    # one draw per colour-material mode (a draw has one mode a side) and set of maps,
-    # into shared buffers: later draws own the pixels where they are nearer, as in GL
-    for cm_mode, mask, material in _groups(scene, sg):
-        faces = sg.faces if mask is None else sg.faces[mask]
+
+    def use(cm_mode, material):
         st.cm_front = st.cm_back = cm_mode
         st.texture, st.bump = _maps(material, packed)
         st.model = model
         if st.texture is not None:           # MODULATE, the highlight added after it
             st.model = model.copy()
             st.model[SEPARATE_SPECULAR] = 1.0
+
+    # one draw per colour-material mode (a draw has one mode a side) and set of maps,
+    # into shared buffers: later draws own the pixels where they are nearer, as in GL
+    groups = _groups(scene, sg)
+    for cm_mode, mask, material in groups:
+        if clear_face is not None:           # opaque objects first
+            mask = ~clear_face if mask is None else mask & ~clear_face
+        faces = sg.faces if mask is None else sg.faces[mask]
+        use(cm_mode, material)
         drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy(), T=T),
                       st)
         st.background = None                 # the first draw filled the uncovered pixels
+    if clear_face is not None:
+        # then the transparent ones, back to front, blended over what is there; the
+        # stencil marks the pixels they cover (the image's mask)
+        st.ops = ops.pack(blend=True, src_rgb=ops.SRC_ALPHA, dst_rgb=ops.ONE_MINUS_SRC_ALPHA,
+                          src_alpha=ops.SRC_ALPHA, dst_alpha=ops.ONE_MINUS_SRC_ALPHA,
+                          stencil_test=True, stencil_ref=1, stencil_zpass=ops.REPLACE)
+        st.depth_write = False
+        z = P_eye[:, 2][sg.faces].sum(axis=1)
+        for cm_mode, mask, material in groups:
+            sel = clear_face if mask is None else clear_face & mask
+            idx = np.flatnonzero(sel)
+            idx = idx[np.argsort(z[idx], kind="stable")]     # farthest (most negative z) first
+            faces = sg.faces[idx]
+            use(cm_mode, material)
+            drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy(),
+                                       T=T), st)
     t2 = time.perf_counter()
-    return Image(fb.color[::-1], fb.vis.depth[::-1], fb.vis.tri[::-1] >= 0,
+    covered = fb.vis.tri >= 0
+    if clear_face is not None:
+        covered |= fb.stencil != 0
+    return Image(fb.color[::-1], fb.vis.depth[::-1], covered[::-1],
                  info={"triangles": int(len(sg.faces)), "drawn": drawn,
                        "setup_s": t1 - t0, "draw_s": t2 - t1, "shading": shading})

@@ -28,6 +28,7 @@ One module per section of the specification:
 ``rasterization``  viewport, depth range, scissor, culling, depth test, masks
 ``accepted``       calls accepted and ignored (hints, out-of-scope state)
 ``framebuffer``    glClear*, glFinish, glFlush
+``fragments``      alpha test, stencil, blending, polygon offset
 ``rasterpos``      glRasterPos, glWindowPos: the current raster position
 ``pixels``         glReadPixels, glPixelStore, glDrawPixels, glBitmap, glCopyPixels,
                    glPixelZoom, glPixelTransfer
@@ -43,9 +44,9 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
-               immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
-               pyopengl, quadrics, queries, rasterization, rasterpos, textures)
+from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, fragments,
+               framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
+               projection, pyopengl, quadrics, queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -54,6 +55,7 @@ from .capabilities import *  # noqa: F403
 from .errors import *  # noqa: F403
 from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
+from .fragments import *  # noqa: F403
 from .framebuffer import *  # noqa: F403
 from .immediate import *  # noqa: F403
 from .lighting import *  # noqa: F403
@@ -72,9 +74,9 @@ from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
-                          lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
-                          rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
-                          textures) for name in m.__all__]
+                          lighting, materials, fog, rasterization, fragments, accepted,
+                          framebuffer, pixels, rasterpos, evaluators, nurbs, lists, quadrics,
+                          pyopengl, projection, textures) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

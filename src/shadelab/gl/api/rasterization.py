@@ -102,7 +102,7 @@ def glLineStipple(ctx, factor, pattern):
     ctx.rs.line_stipple = (min(max(int(factor), 1), 256), int(pattern) & 0xFFFF)
 
 
-@gl()
+@gl(flush=True)
 def glColorMask(ctx, r, g, b, a):
-    if not (r and g and b and a):
-        raise NotImplementedError("glColorMask: masking colour channels is not supported")
+    """Which colour channels drawing and ``glClear`` write (GL_TRUE: written)."""
+    ctx.frag.color_mask = (bool(r), bool(g), bool(b), bool(a))
