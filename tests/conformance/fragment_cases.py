@@ -594,3 +594,92 @@ def blend_phong(gl):
 
 
 FRAGMENT_CASES += [("blend_phong", blend_phong, W, H)]
+
+
+# -- points, lines and pixel rectangles through the same operations -------------------------------
+
+def blend_lines_and_points(gl):
+    """Wide translucent lines and points blended over a lit sphere, overlapping each other
+    within one draw (the classic GL_BLEND set-up of line drawing programs)."""
+    _clear_all(gl)
+    _lit_sphere(gl)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glLineWidth(3.0)
+    gl.glBegin(gl.GL_LINES)
+    for (x0, y0, x1, y1), c in zip(((5, 10, 150, 100), (5, 100, 150, 12), (80, 2, 82, 118)),
+                                   ((1.0, 0.2, 0.1, 0.5), (0.1, 1.0, 0.3, 0.4),
+                                    (0.2, 0.4, 1.0, 0.7))):
+        gl.glColor4f(*c)
+        gl.glVertex2f(x0, y0)
+        gl.glVertex2f(x1, y1)
+    gl.glEnd()
+    gl.glPointSize(6.0)
+    gl.glBegin(gl.GL_POINTS)
+    for x, y in ((40, 40), (43, 42), (120, 80), (80, 60)):
+        gl.glColor4f(1.0, 1.0, 0.2, 0.45)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def stencil_lines(gl):
+    """A stencil mask drawn by a quad, then lines drawn only where the stencil is not set."""
+    _clear_all(gl)
+    ortho2d(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    gl.glColorMask(False, False, False, False)
+    _quad(gl, 40, 30, 110, 90, [(1.0, 1.0, 1.0, 1.0)])
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilFunc(gl.GL_NOTEQUAL, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glLineWidth(2.0)
+    gl.glBegin(gl.GL_LINES)
+    for k in range(12):
+        gl.glColor4f(0.3 + 0.05 * k, 0.9 - 0.05 * k, 0.4, 1.0)
+        gl.glVertex2f(2 + 13 * k, 2)
+        gl.glVertex2f(150 - 11 * k, 117)
+    gl.glEnd()
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def blend_draw_pixels(gl):
+    """glDrawPixels of an RGBA image with varying alpha blended over a lit sphere, and a
+    glBitmap through the alpha test and stencil."""
+    import numpy as np
+    _clear_all(gl)
+    _lit_sphere(gl)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    i, j = np.indices((40, 60))
+    img = np.empty((40, 60, 4), np.uint8)
+    img[..., 0] = (j * 255) // 59
+    img[..., 1] = (i * 255) // 39
+    img[..., 2] = 200
+    img[..., 3] = ((i + j) * 3) % 256
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos2i(30, 20)
+    gl.glPixelZoom(2.0, 2.0)              # 1.5 would put pixel centres on ties
+    gl.glDrawPixels(60, 40, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 2, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    bits = np.array([0xAA, 0x55] * 16, np.uint8)
+    gl.glColor4f(1.0, 0.2, 0.2, 1.0)
+    gl.glRasterPos2i(5, 95)
+    gl.glBitmap(16, 16, 0.0, 0.0, 20.0, 0.0, bits)
+    gl.glStencilFunc(gl.GL_EQUAL, 2, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    _quad(gl, 0, 90, 40, 115, [(0.2, 0.3, 1.0, 1.0)])
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+FRAGMENT_CASES += [(f.__name__, f, W, H) for f in (blend_lines_and_points, stencil_lines,
+                                                   blend_draw_pixels)]

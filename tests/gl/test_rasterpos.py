@@ -262,6 +262,33 @@ def test_fragment_kernel_equals_its_reference(seed):
         np.testing.assert_array_equal(u, v)
 
 
+@pytest.mark.parametrize("seed", range(6, 9))
+def test_fragment_kernel_equals_its_reference_with_blending_alpha_and_stencil(seed):
+    from shadelab.raster import ops
+    from shadelab.raster.pipeline import DrawState
+    from shadelab.raster.pixels import write_fragments, write_fragments_reference
+    rng = np.random.default_rng(seed)
+    h, w = rng.integers(2, 12, 2)
+    rgba = rng.uniform(0, 1, (h, w, 4)).astype(np.float32)
+    x0, y0 = (int(v) for v in rng.integers(0, 12, 2))
+    _, ix = zoom_indices(x0, [1.0, 2.0, -1.5][seed % 3], w)
+    _, iy = zoom_indices(y0, [1.0, -1.0, 3.0][seed % 3], h)
+    fs = ops.pack(blend=True, src_rgb=ops.SRC_ALPHA, dst_rgb=ops.ONE_MINUS_SRC_ALPHA,
+                  alpha_test=seed != 7, alpha_func=ops.GREATER, alpha_ref=0.3,
+                  stencil_test=True, stencil_func=ops.NOTEQUAL, stencil_ref=1,
+                  stencil_zpass=ops.REPLACE, color_mask=(True, seed != 8, True, True))
+    st = DrawState(depth_test=True, depth_func=(1, 3, 7)[seed % 3], ops=fs)
+    a, b = _FB(np.random.default_rng(99)), _FB(np.random.default_rng(99))
+    for fb in (a, b):
+        fb.stencil = np.random.default_rng(5).integers(0, 2, fb.alpha.shape).astype(np.uint8)
+    na = write_fragments(a, x0, y0, iy, ix, rgba, 0.4, None, st)
+    nb = write_fragments_reference(b, x0, y0, iy, ix, rgba, 0.4, None, st)
+    assert na == nb and na > 0
+    for u, v in ((a.color, b.color), (a.alpha, b.alpha), (a.vis.depth, b.vis.depth),
+                 (a.vis.tri, b.vis.tri), (a.stencil, b.stencil)):
+        np.testing.assert_array_equal(u, v)
+
+
 def test_fragment_kernel_cases_wrote_fragments():
     assert len(written) == 6 and sum(n > 0 for n in written) >= 4, written
 

@@ -34,9 +34,10 @@ vertex per point or two per line segment. The stages:
      segment has stipple counter ``c = c0 + k``, drawn when bit
      ``(c / factor) mod 16`` of the pattern is set; the counter runs on along a
      strip or loop and restarts at each independent segment;
-4. **fragments**: the depth test (any ``depth_func``), depth write and
-   :func:`shadelab.raster.fragment.fragment` (colour sum, fog) for every
-   fragment, in one inline function (:func:`_put`), into the colour buffer.
+4. **fragments**: :func:`shadelab.raster.fragment.fragment` (colour sum, fog),
+   then ``ops.apply`` (alpha, stencil and depth tests, blending, logic op,
+   masks: the contract of ``raster/ops.py``) for every fragment in submission
+   order, in one inline function (:func:`_put`).
 
 With GL_POINT_SMOOTH a point covers the pixels whose centres lie within
 ``max(size, 2) / 2`` of it (the size not rounded), each fully, as llvmpipe
@@ -54,7 +55,7 @@ import numpy as np
 from ..jit import kernel
 from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
 from .fragment import fragment
-from .kernels import _depth_pass
+from .ops import apply, fragment_state
 
 __all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "clip_lines", "clip_points", "draw",
            "line_pixels", "point_pixels", "stipple_counters"]
@@ -253,30 +254,22 @@ def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
 
 
 @kernel(inline=True)
-def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, depth_test, depth_func,
-         depth_write, depth, out, alpha, has_alpha):
-    """One fragment at pixel (x, y) with window depth ``z``: the per-fragment operations
-    in OpenGL's order (``fragment.fragment``: colour sum, fog; then the depth test and
-    the writes). The one place a point or line fragment reaches the framebuffer."""
+def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
+         stencil):
+    """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog
+    (``fragment.fragment``), then the per-fragment operations ``ops.apply`` (alpha,
+    stencil and depth tests, blending, masks) with the packed state ``fs``. The one
+    place a point or line fragment reaches the framebuffer."""
     if z < 0.0 or z > 1.0:
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
-    if depth_test and not _depth_pass(depth_func, z, depth[y, x]):
-        return
     r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, False, 0.0, 0.0, 0.0,
                           0.0, atm)
-    if depth_write:
-        depth[y, x] = z
-    out[y, x, 0] = r
-    out[y, x, 1] = g
-    out[y, x, 2] = b
-    if has_alpha:
-        alpha[y, x] = a
+    apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
 
 
 @kernel
 def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
-                 round_points, stipple, box, depth_test, depth_func, depth_write, overflow, atm,
-                 depth, out, alpha):
+                 round_points, stipple, box, fs, overflow, atm, depth, out, alpha, stencil):
     """Rasterize points or lines in submission order and write their fragments.
 
     kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
@@ -289,9 +282,10 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     the pixels whose centres lie within ``max(size, 2) / 2`` of the vertex;
     stipple : (enabled, factor, pattern) int64;
     box : (x0, y0, x1, y1) int64 pixels that may be drawn (viewport, scissor, buffer);
-    depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32: written.
+    fs : (FS_WIDTH,) float64 the per-fragment state (``ops.pack``, depth test included);
+    depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32, stencil (H, W)
+    uint8 or (0, 0): read and written by ``ops.apply``.
     """
-    has_alpha = alpha.shape[0] != 0
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
     bx0, by0, bx1, by1 = box[0], box[1], box[2], box[3]
@@ -335,8 +329,8 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                         if ddx * ddx + ddy * ddy >= r * r:
                             continue
                     _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A], av[L_SR],
-                         av[L_SG], av[L_SB], fz, fr, overflow, atm, depth_test, depth_func,
-                         depth_write, depth, out, alpha, has_alpha)
+                         av[L_SG], av[L_SB], fz, fr, overflow, atm, fs, depth, out, alpha,
+                         stencil)
             continue
         j = prims[p, 1]
         q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
@@ -424,8 +418,7 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                         fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2
                                        + fz * fz)
                 _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A], av[L_SR], av[L_SG],
-                     av[L_SB], fz, fr, overflow, atm, depth_test, depth_func, depth_write,
-                     depth, out, alpha, has_alpha)
+                     av[L_SB], fz, fr, overflow, atm, fs, depth, out, alpha, stencil)
 
 
 # -- clipping ---------------------------------------------------------------------------------
@@ -570,9 +563,9 @@ def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None, smooth=False)
         stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
     raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
                  np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
-                 float(size), bool(smooth and kind == POINTS), stip, box, bool(st.depth_test),
-                 int(st.depth_func), bool(st.depth_write), int(st.model[OVERFLOW]),
-                 np.ascontiguousarray(st.atm, np.float64), fb.vis.depth, fb.color, fb.alpha)
+                 float(size), bool(smooth and kind == POINTS), stip, box, fragment_state(st),
+                 int(st.model[OVERFLOW]), np.ascontiguousarray(st.atm, np.float64),
+                 fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
     return len(prims)
 
 

@@ -46,7 +46,7 @@ import numpy as np
 
 from ..jit import kernel
 
-__all__ = ["FS_WIDTH", "pack", "apply", "apply_fragments", "apply_reference", "passes",
+__all__ = ["FS_WIDTH", "pack", "fragment_state", "apply", "apply_fragments", "apply_reference", "passes",
            "NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS",
            "FACTORS", "EQUATIONS", "STENCIL_OPS"]
 
@@ -125,6 +125,18 @@ def pack(*, alpha_test=False, alpha_func=ALWAYS, alpha_ref=0.0, stencil_test=Fal
     fs[FS_BLEND_COLOR:FS_BLEND_COLOR + 4] = np.clip(np.asarray(blend_color, np.float64), 0, 1)
     fs[FS_COLOR_MASK:FS_COLOR_MASK + 4] = [bool(m) for m in color_mask]
     fs[FS_LOGIC_OP] = bool(logic_op)
+    return fs
+
+
+def fragment_state(st) -> np.ndarray:
+    """The packed state (FS_WIDTH,) float64 a draw's fragments go through: the
+    ``DrawState``'s ``ops`` (or :func:`pack`'s defaults: every test off, every channel
+    written) with the depth test from its ``depth_test``, ``depth_func`` (``LESS``...)
+    and ``depth_write`` fields."""
+    fs = pack() if st.ops is None else np.array(st.ops, np.float64)
+    fs[FS_DEPTH_TEST] = bool(st.depth_test)
+    fs[FS_DEPTH_FUNC] = int(st.depth_func)
+    fs[FS_DEPTH_WRITE] = bool(st.depth_write)
     return fs
 
 

@@ -214,13 +214,7 @@ def _fragment_state(st):
     """The packed per-fragment state (``ops.pack``) of the draw, its depth test from the
     draw state's depth fields; None when the state sets no per-fragment operation
     beyond the depth test (``DrawState.ops`` None)."""
-    if st.ops is None:
-        return None
-    fs = np.array(st.ops, np.float64)
-    fs[_ops.FS_DEPTH_TEST] = bool(st.depth_test)
-    fs[_ops.FS_DEPTH_FUNC] = int(st.depth_func)
-    fs[_ops.FS_DEPTH_WRITE] = bool(st.depth_write)
-    return fs
+    return None if st.ops is None else _ops.fragment_state(st)
 
 
 _NO_STENCIL = np.zeros((0, 0), np.uint8)

@@ -5,10 +5,10 @@
 rectangle of them, each with its own colour and depth (or one depth for all).
 They skip rasterization and interpolation and enter the pipeline at its
 fragment stage. :func:`write_fragments` is that stage for them: the pixel
-ownership and scissor tests, the depth test, then the colour and depth writes.
-Alpha test, stencil, blending and masks belong here too, in the order of
-``fragment.FRAGMENT_OPS``, when the pipeline gains them. It is a kernel,
-with :func:`write_fragments_reference` in NumPy beside it.
+ownership and scissor tests, then for each colour fragment, row by row,
+``ops.apply`` (alpha test, stencil, depth test, blending, logic op, masks: the
+contract of ``raster/ops.py``); a depth-only copy is depth-tested and written.
+It is a kernel, with :func:`write_fragments_reference` in NumPy beside it.
 
 :func:`zoom_indices` maps window columns (or rows) to the image's under
 ``glPixelZoom`` (section 3.6.5): which image pixel, if any, covers each
@@ -22,6 +22,7 @@ import math
 import numpy as np
 
 from ..jit import kernel
+from .ops import FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_DEPTH_WRITE, apply, apply_reference, fragment_state
 
 __all__ = ["DEPTH_FUNCS", "depth_passes", "write_fragments", "write_fragments_reference",
            "zoom_indices"]
@@ -82,14 +83,17 @@ def write_fragments_reference(fb, x0, y0, iy, ix, rgba, z, mask, st):
     live = np.ones((cy1 - cy0, cx1 - cx0), bool) if mask is None else mask[grid].copy()
     zz = np.asarray(z, f32)[grid] if np.ndim(z) else np.full(live.shape, f32(z))
     zz = np.clip(zz, f32(0), f32(1))
-    if st.depth_test:
+    if rgba is not None:          # colour fragments, row by row: every per-fragment operation
+        yy, xx = np.nonzero(live)
+        xy = np.stack([xx + cx0, yy + cy0], axis=1).astype(np.int64)
+        passed = apply_reference(xy, rgba[grid][yy, xx], zz[yy, xx], fragment_state(st),
+                                 fb.color, fb.alpha, fb.vis.depth, _stencil(fb))
+        live[:] = False
+        live[yy[passed != 0], xx[passed != 0]] = True
+    elif st.depth_test:           # a depth-only copy: the depth test and write
         live &= depth_passes(int(st.depth_func), zz, fb.vis.depth[win])
         if st.depth_write:
             fb.vis.depth[win][live] = zz[live]
-    if rgba is not None:
-        c = rgba[grid]
-        fb.color[win][live] = c[..., :3][live]
-        fb.alpha[win][live] = c[..., 3][live]
     fb.vis.tri[win][live] = -1                            # no triangle owns these pixels now
     return int(live.sum())
 
@@ -114,9 +118,12 @@ def _depth_pass(func, z, d):
 
 
 @kernel     # memory-bound: threads gain little and cost much on a busy machine
-def _write_rect(color, alpha, depth, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba, has_color,
-                zimg, zconst, has_zimg, mask, has_mask, depth_test, depth_func, depth_write):
+def _write_rect(color, alpha, depth, stencil, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba,
+                has_color, zimg, zconst, has_zimg, mask, has_mask, fs):
     n = 0
+    depth_test = fs[FS_DEPTH_TEST] != 0.0
+    depth_func = int(fs[FS_DEPTH_FUNC])
+    depth_write = fs[FS_DEPTH_WRITE] != 0.0
     for y in range(cy0, cy1):
         r = iy[y - y0]
         for x in range(cx0, cx1):
@@ -125,16 +132,15 @@ def _write_rect(color, alpha, depth, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rg
                 continue
             z = zimg[r, c] if has_zimg else zconst
             z = min(max(z, np.float32(0.0)), np.float32(1.0))
-            if depth_test:
+            if has_color:                # a colour fragment: every per-fragment operation
+                if not apply(x, y, rgba[r, c, 0], rgba[r, c, 1], rgba[r, c, 2], rgba[r, c, 3],
+                             z, fs, color, alpha, depth, stencil):
+                    continue
+            elif depth_test:             # a depth-only copy: the depth test and write
                 if not _depth_pass(depth_func, z, depth[y, x]):
                     continue
                 if depth_write:
                     depth[y, x] = z
-            if has_color:
-                color[y, x, 0] = rgba[r, c, 0]
-                color[y, x, 1] = rgba[r, c, 1]
-                color[y, x, 2] = rgba[r, c, 2]
-                alpha[y, x] = rgba[r, c, 3]
             tri[y, x] = -1
             n += 1
     return n
@@ -143,6 +149,12 @@ def _write_rect(color, alpha, depth, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rg
 _NO_RGBA = np.zeros((1, 1, 4), f32)
 _NO_Z = np.zeros((1, 1), f32)
 _NO_MASK = np.zeros((1, 1), np.uint8)
+_NO_STENCIL = np.zeros((0, 0), np.uint8)
+
+
+def _stencil(fb):
+    s = getattr(fb, "stencil", None)
+    return _NO_STENCIL if s is None else s
 
 
 def write_fragments(fb, x0, y0, iy, ix, rgba, z, mask, st):
@@ -169,9 +181,10 @@ def write_fragments(fb, x0, y0, iy, ix, rgba, z, mask, st):
         return 0
     has_z = bool(np.ndim(z))
     return int(_write_rect(
-        fb.color, fb.alpha, fb.vis.depth, fb.vis.tri, cx0, cy0, cx1, cy1, int(x0), int(y0),
+        fb.color, fb.alpha, fb.vis.depth, _stencil(fb), fb.vis.tri, cx0, cy0, cx1, cy1,
+        int(x0), int(y0),
         np.ascontiguousarray(iy, np.int64), np.ascontiguousarray(ix, np.int64),
         _NO_RGBA if rgba is None else np.require(rgba, f32, ["C", "W"]), rgba is not None,
         np.require(z, f32, ["C", "W"]) if has_z else _NO_Z, f32(0.0 if has_z else z), has_z,
         _NO_MASK if mask is None else np.require(mask, np.uint8, ["C", "W"]), mask is not None,
-        bool(st.depth_test), int(st.depth_func), bool(st.depth_write)))
+        fragment_state(st)))
