@@ -485,6 +485,8 @@ class Context:
         self._last_normal = None                          # set inside the current glBegin/glEnd
         self._last_color = None
         self._last_texcoord = None
+        self.render_mode = GL_RENDER                      # glRenderMode
+        self.selection = None                             # GL_SELECT state (api.selection)
         self.make_current()
 
     # -- framebuffer ------------------------------------------------------------------
@@ -1031,6 +1033,10 @@ class Context:
         self.snapshots = []
         self.snapshot_id = -1
         geo = Geometry(P, N, K, C, S, F, R, CV, T)
+        if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
+            from .api.selection import select_primitives
+            select_primitives(self, geo, st)
+            return
         if F.shape[1] != 3:
             self._draw_points_lines(geo, st, restart)
             return

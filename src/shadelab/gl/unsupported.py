@@ -18,8 +18,7 @@ _WHY = {
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",
     "clip planes": "glClipPlane glGetClipPlane",
-    "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
-        glPopName glLoadName glPassThrough gluPickMatrix""",
+    "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
         gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",

@@ -38,6 +38,7 @@ One module per section of the specification:
 ``quadrics``       GLU quadrics and GLUT solids
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
 ``projection``     gluProject, gluUnProject, gluErrorString
+``selection``      glRenderMode(GL_SELECT), glSelectBuffer, the name stack, gluPickMatrix
 =================  ==============================================================
 """
 
@@ -45,7 +46,7 @@ from __future__ import annotations
 
 from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
                immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
-               pyopengl, quadrics, queries, rasterization, rasterpos, textures)
+               pyopengl, quadrics, queries, rasterization, rasterpos, selection, textures)
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -68,13 +69,14 @@ from .quadrics import *  # noqa: F403
 from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
 from .rasterpos import *  # noqa: F403
+from .selection import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
                           rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
-                          textures) for name in m.__all__]
+                          textures, selection) for name in m.__all__]
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

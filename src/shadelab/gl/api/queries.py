@@ -49,6 +49,7 @@ from .calls import gl
 from .evaluators import eval_queries
 from .pixels import pixel_queries
 from .rasterpos import raster_queries
+from .selection import selection_queries
 from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
 
@@ -108,7 +109,7 @@ def _query(ctx, pname):
         GL_COLOR_ARRAY_SIZE: ctx.arrays[GL_COLOR_ARRAY].size,
         GL_COLOR_ARRAY_TYPE: ctx.arrays[GL_COLOR_ARRAY].type,
         GL_COLOR_ARRAY_STRIDE: ctx.arrays[GL_COLOR_ARRAY].stride,
-        GL_RENDER_MODE: GL_RENDER, GL_PACK_ALIGNMENT: 4,
+        GL_PACK_ALIGNMENT: 4,
         GL_UNPACK_ALIGNMENT: ctx.unpack[GL_UNPACK_ALIGNMENT],
         GL_UNPACK_ROW_LENGTH: ctx.unpack[GL_UNPACK_ROW_LENGTH],
         GL_UNPACK_SKIP_ROWS: ctx.unpack[GL_UNPACK_SKIP_ROWS],
@@ -137,6 +138,7 @@ def _query(ctx, pname):
     table.update(raster_queries(ctx))
     table.update(pixel_queries(ctx))
     table.update(eval_queries(ctx))
+    table.update(selection_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]

@@ -1,0 +1,225 @@
+"""Selection (OpenGL 2.1 section 5.2): glRenderMode(GL_SELECT), glSelectBuffer, the name
+stack and gluPickMatrix, on shadelab.gl and against Mesa's llvmpipe.
+
+Hit depths are compared as PyOpenGL returns them (near/far in [0, 1], the record's unsigned
+integers divided by 2^32 - 1) within DEPTH_TOL: Mesa scales window z by 2^32 - 1 in single
+precision (a 24-bit mantissa), so its integers carry about 2^8 units of rounding near 1.0;
+2^-20 of the range (4096 units of 2^32) allows that and the float32 vertex transform, and
+still tells apart depths 1/2^20 apart.
+"""
+
+import numpy as np
+import pytest
+
+import shadelab.gl as G
+from tests.oracles import mesa
+
+DEPTH_TOL = 2.0 ** -20
+
+# (x0, z) of three overlapping triangles named 1, 2, 3; each is tilted in z
+TRIANGLES = [(-0.8, 0.3), (0.0, -0.5), (-0.4, 0.1)]
+PICKS = [(10, 16), (16, 16), (20, 10), (2, 2), (27, 22), (16, 29)]
+
+
+def _hits(records):
+    return [(float(h.near), float(h.far), [int(n) for n in h.names]) for h in records]
+
+
+def pick_triangles(gl, x, y, cull):
+    gl.glSelectBuffer(64)
+    vp = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPickMatrix(x, y, 5, 5, vp)
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+    for i, (x0, z) in enumerate(TRIANGLES):
+        gl.glLoadName(i + 1)
+        gl.glBegin(gl.GL_TRIANGLES)
+        if i == 1:                                  # clockwise: culled as a back face
+            gl.glVertex3f(x0, -0.5, z)
+            gl.glVertex3f(x0 + 0.4, 0.5, z + 0.4)
+            gl.glVertex3f(x0 + 0.8, -0.5, z - 0.2)
+        else:
+            gl.glVertex3f(x0, -0.5, z)
+            gl.glVertex3f(x0 + 0.8, -0.5, z - 0.2)
+            gl.glVertex3f(x0 + 0.4, 0.5, z + 0.4)
+        gl.glEnd()
+
+    depth = int(gl.glGetIntegerv(gl.GL_NAME_STACK_DEPTH))
+    mode = int(gl.glGetIntegerv(gl.GL_RENDER_MODE))
+    hits = gl.glRenderMode(gl.GL_RENDER)
+    return (_hits(hits), depth, mode, int(gl.glGetIntegerv(gl.GL_RENDER_MODE)),
+            int(gl.glGetIntegerv(gl.GL_NAME_STACK_DEPTH)), int(gl.glGetError()))
+
+
+def nested_names(gl):
+    """Red Book select.c style: a named group of lines, points and a clipped triangle in a
+    perspective view, names nested two deep."""
+    gl.glSelectBuffer(128)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glPushName(7)
+    gl.glPushName(1)
+    gl.glBegin(gl.GL_LINES)                       # crosses the near plane
+    gl.glVertex3f(0.0, 0.0, -0.5)
+    gl.glVertex3f(0.2, 0.1, -4.0)
+    gl.glEnd()
+    gl.glLoadName(2)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(0.1, 0.1, -3.0)
+    gl.glVertex3f(50.0, 0.0, -3.0)                 # outside: no hit of its own
+    gl.glEnd()
+    gl.glPopName()
+    gl.glPushName(3)
+    gl.glBegin(gl.GL_TRIANGLES)                    # crosses the side planes
+    gl.glVertex3f(-3.0, -1.0, -2.0)
+    gl.glVertex3f(3.0, -1.0, -2.0)
+    gl.glVertex3f(0.0, 9.0, -8.0)
+    gl.glEnd()
+    gl.glLoadName(4)
+    gl.glBegin(gl.GL_TRIANGLES)                    # wholly outside: no record
+    gl.glVertex3f(5.0, 5.0, -2.0)
+    gl.glVertex3f(6.0, 5.0, -2.0)
+    gl.glVertex3f(5.0, 6.0, -2.0)
+    gl.glEnd()
+    gl.glPopName()
+    gl.glPopName()
+    gl.glDepthRange(0.25, 0.75)
+    gl.glBegin(gl.GL_QUADS)                        # no names: a record with count 0
+    gl.glVertex3f(-0.1, -0.1, -5.0)
+    gl.glVertex3f(0.1, -0.1, -5.0)
+    gl.glVertex3f(0.1, 0.1, -2.0)
+    gl.glVertex3f(-0.1, 0.1, -2.0)
+    gl.glEnd()
+    return _hits(gl.glRenderMode(gl.GL_RENDER))
+
+
+def overflow_and_errors(gl):
+    out = []
+    gl.glRenderMode(gl.GL_SELECT)                  # no buffer yet
+    out.append(("select without buffer", int(gl.glGetError()),
+                int(gl.glGetIntegerv(gl.GL_RENDER_MODE))))
+    gl.glSelectBuffer(-1)
+    out.append(("negative size", int(gl.glGetError())))
+    gl.glRenderMode(0x1234)
+    out.append(("bad mode", int(gl.glGetError())))
+    gl.glPushName(3)                               # ignored outside GL_SELECT
+    gl.glPopName()
+    gl.glPopName()
+    gl.glLoadName(1)
+    out.append(("names in GL_RENDER", int(gl.glGetError()),
+                int(gl.glGetIntegerv(gl.GL_NAME_STACK_DEPTH))))
+    gl.glSelectBuffer(4)
+    out.append(("size", int(gl.glGetIntegerv(gl.GL_SELECTION_BUFFER_SIZE)),
+                int(gl.glGetIntegerv(gl.GL_MAX_NAME_STACK_DEPTH))))
+    out.append(("enter", gl.glRenderMode(gl.GL_SELECT)))
+    gl.glSelectBuffer(8)
+    out.append(("buffer in GL_SELECT", int(gl.glGetError()),
+                int(gl.glGetIntegerv(gl.GL_SELECTION_BUFFER_SIZE))))
+    gl.glLoadName(1)
+    out.append(("load on empty stack", int(gl.glGetError())))
+    gl.glPopName()
+    out.append(("underflow", int(gl.glGetError())))
+    for i in range(64):
+        gl.glPushName(i)
+    out.append(("64 names", int(gl.glGetError())))
+    gl.glPushName(64)
+    out.append(("overflow", int(gl.glGetError()),
+                int(gl.glGetIntegerv(gl.GL_NAME_STACK_DEPTH))))
+    gl.glInitNames()
+    gl.glPushName(1)
+    gl.glPushName(2)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(0, 0, 0)
+    gl.glEnd()
+    gl.glPopName()                                 # the record needs 5 values; 4 fit
+    try:
+        r = gl.glRenderMode(gl.GL_RENDER)
+    except Exception:                              # PyOpenGL raises where C returns -1
+        r = -1
+    out.append(("overflowed", r if isinstance(r, int) else len(r), int(gl.glGetError())))
+    gl.glSelectBuffer(8)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(0, 0, 0.5)
+    gl.glEnd()
+    out.append(("after overflow", _hits(gl.glRenderMode(gl.GL_RENDER)), int(gl.glGetError())))
+    return out
+
+
+def _close(ours, theirs):
+    assert len(ours) == len(theirs), (ours, theirs)
+    for (n0, f0, a), (n1, f1, b) in zip(ours, theirs):
+        assert a == b, (ours, theirs)
+        assert abs(n0 - n1) <= DEPTH_TOL and abs(f0 - f1) <= DEPTH_TOL, (ours, theirs)
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("cull", [False, True])
+def test_pick_matrix_hits_match_mesa(cull):
+    nonempty = 0
+    for x, y in PICKS:
+        with G.Context(32, 32):
+            ours = pick_triangles(G, x, y, cull)
+            drawn = G.glReadPixels(0, 0, 32, 32, G.GL_RGBA, G.GL_UNSIGNED_BYTE)
+        theirs = mesa.call(pick_triangles, x, y, cull, width=32, height=32)
+        _close(ours[0], theirs[0])
+        assert ours[1:] == theirs[1:]
+        assert not np.asarray(drawn).any()                    # nothing reached the pixels
+        nonempty += bool(ours[0])
+    assert nonempty >= 3                                      # the picks do hit something
+
+
+@pytest.mark.mesa
+def test_nested_names_and_clipped_depths_match_mesa():
+    with G.Context(16, 16):
+        ours = nested_names(G)
+    theirs = mesa.call(nested_names)
+    assert len(ours) == 4
+    _close(ours, theirs)
+
+
+@pytest.mark.mesa
+def test_overflow_and_errors_match_mesa():
+    with G.Context(16, 16):
+        ours = overflow_and_errors(G)
+    assert ours == mesa.call(overflow_and_errors)
+
+
+def test_hit_depth_closed_form():
+    """One triangle at eye z -2 .. -4 under glOrtho(.., 1, 5): window z (d - 1) / 4."""
+    with G.Context(8, 8):
+        G.glSelectBuffer(16)
+        G.glRenderMode(G.GL_SELECT)
+        G.glInitNames()
+        G.glPushName(9)
+        G.glMatrixMode(G.GL_PROJECTION)
+        G.glOrtho(-1, 1, -1, 1, 1, 5)
+        G.glBegin(G.GL_TRIANGLES)
+        G.glVertex3f(-0.5, -0.5, -2)
+        G.glVertex3f(0.5, -0.5, -4)
+        G.glVertex3f(0, 0.5, -3)
+        G.glEnd()
+        (h,) = G.glRenderMode(G.GL_RENDER)
+        assert h.names == [9] and h[2] == [9]
+        assert abs(h.near - 0.25) < 1e-6 and abs(h.far - 0.75) < 1e-6
+
+
+def test_feedback_is_refused_clearly():
+    with G.Context(8, 8):
+        with pytest.raises(NotImplementedError, match="GL_FEEDBACK"):
+            G.glRenderMode(G.GL_FEEDBACK)
+        with pytest.raises(NotImplementedError, match="glFeedbackBuffer"):
+            G.glFeedbackBuffer(8, 0x0600)
