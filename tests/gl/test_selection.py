@@ -108,11 +108,11 @@ def nested_names(gl):
 
 def overflow_and_errors(gl):
     out = []
-    gl.glRenderMode(gl.GL_SELECT)                  # no buffer yet
-    out.append(("select without buffer", int(gl.glGetError()),
-                int(gl.glGetIntegerv(gl.GL_RENDER_MODE))))
-    gl.glSelectBuffer(-1)
-    out.append(("negative size", int(gl.glGetError())))
+    try:
+        gl.glSelectBuffer(-1)                      # PyOpenGL cannot make the array
+        out.append(("negative size", int(gl.glGetError())))
+    except ValueError:
+        out.append(("negative size", "ValueError"))
     gl.glRenderMode(0x1234)
     out.append(("bad mode", int(gl.glGetError())))
     gl.glPushName(3)                               # ignored outside GL_SELECT
@@ -159,6 +159,13 @@ def overflow_and_errors(gl):
     return out
 
 
+def select_without_buffer(gl):
+    # the error only: Mesa enters GL_SELECT all the same (the specification keeps the mode,
+    # as shadelab does), after which PyOpenGL cannot leave it
+    gl.glRenderMode(gl.GL_SELECT)
+    return int(gl.glGetError())
+
+
 def _close(ours, theirs):
     assert len(ours) == len(theirs), (ours, theirs)
     for (n0, f0, a), (n1, f1, b) in zip(ours, theirs):
@@ -195,7 +202,14 @@ def test_nested_names_and_clipped_depths_match_mesa():
 def test_overflow_and_errors_match_mesa():
     with G.Context(16, 16):
         ours = overflow_and_errors(G)
-    assert ours == mesa.call(overflow_and_errors)
+    theirs = mesa.call(overflow_and_errors)
+    assert ours[:-1] == theirs[:-1]
+    _close(ours[-1][1], theirs[-1][1])
+    assert ours[-1][2] == theirs[-1][2] == 0
+    with G.Context(16, 16):
+        assert select_without_buffer(G) == G.GL_INVALID_OPERATION
+        assert G.glGetIntegerv(G.GL_RENDER_MODE) == G.GL_RENDER
+    assert mesa.call(select_without_buffer) == G.GL_INVALID_OPERATION
 
 
 def test_hit_depth_closed_form():

@@ -187,9 +187,13 @@ def selection_queries(ctx):
 @gl(compiled=False)
 def glSelectBuffer(ctx, size, buffer=None):
     """Set the selection buffer of ``size`` (>= 0) unsigned ints and return it (a uint32
-    array, ``buffer`` itself when one is given). GL_INVALID_OPERATION in GL_SELECT mode."""
+    array, ``buffer`` itself when one is given). GL_INVALID_OPERATION in GL_SELECT mode;
+    GL_INVALID_VALUE for a negative size with a buffer (ValueError without one, as
+    PyOpenGL)."""
     size = int(size)
     if size < 0:
+        if buffer is None:             # as PyOpenGL, which cannot make the array
+            raise ValueError(f"glSelectBuffer: negative size {size}")
         raise GLError(GL_INVALID_VALUE)
     if ctx.render_mode == GL_SELECT:
         raise GLError(GL_INVALID_OPERATION)
