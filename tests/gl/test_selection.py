@@ -106,6 +106,41 @@ def nested_names(gl):
     return _hits(gl.glRenderMode(gl.GL_RENDER))
 
 
+def raster_pos_and_polygon_modes(gl):
+    """A valid raster position is a hit; glBitmap and glDrawPixels neither hit nor draw; a
+    triangle in glPolygonMode(GL_LINE) hits where its clipped edges lie, not its inside."""
+    gl.glSelectBuffer(64)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(1)
+    gl.glRasterPos3f(0.0, 0.0, 0.5)
+    gl.glLoadName(2)
+    gl.glBitmap(0, 0, 0, 0, 1, 0, None)
+    gl.glLoadName(3)
+    gl.glRasterPos3f(0.2, 0.0, -0.25)
+    gl.glLoadName(4)
+    gl.glDrawPixels(2, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.full(8, 200, np.uint8))
+    gl.glRasterPos3f(0.0, 0.0, 2.0)                # outside: invalid, no hit
+    gl.glLoadName(5)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glBegin(gl.GL_TRIANGLES)                    # only the corners (+-1, 1) are inside
+    gl.glVertex3f(-3, -3, 0.9)
+    gl.glVertex3f(3, -3, 0.9)
+    gl.glVertex3f(0, 3, -0.9)
+    gl.glEnd()
+    gl.glLoadName(6)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+    gl.glBegin(gl.GL_TRIANGLES)                    # filled, the same triangle covers z 0.35..0.65
+    gl.glVertex3f(-3, -3, 0.9)
+    gl.glVertex3f(3, -3, 0.9)
+    gl.glVertex3f(0, 3, -0.9)
+    gl.glEnd()
+    hits = _hits(gl.glRenderMode(gl.GL_RENDER))
+    px = gl.glReadPixels(8, 8, 2, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    px = np.frombuffer(px, np.uint8) if isinstance(px, bytes) else np.asarray(px, np.uint8)
+    return hits, px.reshape(-1).tolist()
+
+
 def overflow_and_errors(gl):
     out = []
     try:
@@ -147,7 +182,7 @@ def overflow_and_errors(gl):
     gl.glPopName()                                 # the record needs 5 values; 4 fit
     try:
         r = gl.glRenderMode(gl.GL_RENDER)
-    except Exception:                              # PyOpenGL raises where C returns -1
+    except Exception:  # noqa: BLE001  (PyOpenGL raises its GLError where C returns -1)
         r = -1
     out.append(("overflowed", r if isinstance(r, int) else len(r), int(gl.glGetError())))
     gl.glSelectBuffer(8)
@@ -157,6 +192,16 @@ def overflow_and_errors(gl):
     gl.glEnd()
     out.append(("after overflow", _hits(gl.glRenderMode(gl.GL_RENDER)), int(gl.glGetError())))
     return out
+
+
+@pytest.mark.mesa
+def test_raster_pos_pixels_and_polygon_modes_match_mesa():
+    with G.Context(16, 16):
+        ours = raster_pos_and_polygon_modes(G)
+    theirs = mesa.call(raster_pos_and_polygon_modes)
+    assert [h[2] for h in ours[0]] == [[1], [3], [5], [6]]
+    _close(ours[0], theirs[0])
+    assert ours[1] == theirs[1] == [0] * 8                    # nothing drawn
 
 
 def select_without_buffer(gl):

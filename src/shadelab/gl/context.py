@@ -1033,15 +1033,18 @@ class Context:
         self.snapshots = []
         self.snapshot_id = -1
         geo = Geometry(P, N, K, C, S, F, R, CV, T)
-        if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
-            from .api.selection import select_primitives
-            select_primitives(self, geo, st)
-            return
         if F.shape[1] != 3:
             self._draw_points_lines(geo, st, restart)
             return
         if self.rs.polygon_mode != [GL_FILL, GL_FILL]:
             self._draw_polygon_modes(geo, st, restart)
+            return
+        self._draw_triangles(geo, st)
+
+    def _draw_triangles(self, geo, st):
+        if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
+            from .api.selection import select_primitives
+            select_primitives(self, geo, st)
             return
         draw(self, geo, st)
 
@@ -1070,8 +1073,8 @@ class Context:
                 sgeo = Geometry(geo.P, -geo.N, geo.clip, geo.C, geo.vmat, geo.faces, geo.prov,
                                 geo.CV, geo.T)
             if mode == GL_FILL:
-                draw(self, Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces, prov,
-                                    geo.CV, geo.T), st)
+                self._draw_triangles(Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces,
+                                              prov, geo.CV, geo.T), st)
             elif mode == GL_LINE:
                 e = edges[sel]
                 segs = np.stack([faces, np.roll(faces, -1, axis=1)], -1)[e]   # (k, 2)
@@ -1087,6 +1090,10 @@ class Context:
 
     def _draw_points_lines(self, geo, st, restart):
         """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""
+        if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
+            from .api.selection import select_primitives
+            select_primitives(self, geo, st)
+            return
         rs = self.rs
         if geo.faces.shape[1] == 1:
             lines.draw(self, geo, st, lines.POINTS, rs.point_size,

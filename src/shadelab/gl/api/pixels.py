@@ -29,9 +29,9 @@ from ...raster.pixels import write_fragments, zoom_indices
 from ..constants import (GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_BITMAP, GL_BLUE_BIAS, GL_BLUE_SCALE,
                          GL_COLOR, GL_COLOR_INDEX, GL_DEPTH, GL_DEPTH_BIAS, GL_DEPTH_SCALE,
                          GL_GREEN_BIAS, GL_GREEN_SCALE, GL_INDEX_OFFSET, GL_INDEX_SHIFT,
-                         GL_MAP_COLOR, GL_MAP_STENCIL, GL_RED_BIAS, GL_RED_SCALE, GL_STENCIL,
-                         GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS,
-                         GL_ZOOM_X, GL_ZOOM_Y)
+                         GL_MAP_COLOR, GL_MAP_STENCIL, GL_RED_BIAS, GL_RED_SCALE, GL_RENDER,
+                         GL_STENCIL, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
+                         GL_UNPACK_SKIP_ROWS, GL_ZOOM_X, GL_ZOOM_Y)
 from ..context import GLError
 from .calls import gl
 from .textures import unpack_rgba, unpack_values
@@ -298,7 +298,8 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
             "glDrawPixels", (width, height, format, type, None), {"unpacked": unpacked}):
         return
     ctx.bump()
-    if not ctx.raster_pos.valid or width == 0 or height == 0:
+    # GL_SELECT: no fragments and no hit (as Mesa)
+    if not ctx.raster_pos.valid or width == 0 or height == 0 or ctx.render_mode != GL_RENDER:
         return
     if format == GL_DEPTH_COMPONENT:
         _draw_rect(ctx, None, _transfer_depth(ctx, unpacked))
@@ -319,7 +320,8 @@ def glCopyPixels(ctx, x, y, width, height, type):
         raise GLError(GL_INVALID_ENUM)
     if type == GL_STENCIL or (type == GL_DEPTH and not ctx.depth_bits):
         raise GLError(GL_INVALID_OPERATION)
-    if not ctx.raster_pos.valid or width == 0 or height == 0:
+    # GL_SELECT: no fragments and no hit (as Mesa)
+    if not ctx.raster_pos.valid or width == 0 or height == 0 or ctx.render_mode != GL_RENDER:
         return
     H, W = ctx.height, ctx.width
     ys, xs = np.arange(y, y + height), np.arange(x, x + width)
@@ -389,7 +391,7 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap, unpacked=No
     rp = ctx.raster_pos
     if not rp.valid:
         return
-    if unpacked is not None:
+    if unpacked is not None and ctx.render_mode == GL_RENDER:     # GL_SELECT: only the move
         bits = unpacked
         # Mesa's epsilon: a raster position a rounding error below an integer keeps it
         x0 = int(math.floor(float(rp.window[0]) + 1e-4 - float(xorig)))

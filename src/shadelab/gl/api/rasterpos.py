@@ -33,6 +33,7 @@ from ..constants import (
     GL_TEXTURE,
 )
 from .calls import gl
+from .selection import select_raster_pos
 
 f32 = np.float32
 
@@ -57,6 +58,7 @@ def _pos(ctx, x, y, z, w):
     rp.window = np.array([vx + (ndc[0] + 1.0) * 0.5 * vw, vy + (ndc[1] + 1.0) * 0.5 * vh,
                           n + (ndc[2] + 1.0) * 0.5 * (f - n), cw], f32)
     rp.valid = True
+    select_raster_pos(ctx)                 # GL_SELECT: a valid raster position is a hit
     # the distance of the eye coordinates (x_e, y_e, z_e), not divided by w_e (as Mesa)
     rp.distance = f32(math.sqrt(float(eye[:3].astype(np.float64) @ eye[:3])))
     e = eye[:3].astype(np.float64) / (float(eye[3]) if eye[3] not in (0.0, 1.0) else 1.0)

@@ -12,13 +12,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_FEEDBACK, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE,
-                         GL_MAX_NAME_STACK_DEPTH, GL_NAME_STACK_DEPTH, GL_RENDER, GL_RENDER_MODE,
-                         GL_SELECT, GL_SELECTION_BUFFER_SIZE, GL_STACK_OVERFLOW,
-                         GL_STACK_UNDERFLOW)
-from ..context import GLError
 from ...raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT
 from ...raster.lines import clip_lines, clip_points
+from ..constants import (
+    GL_FEEDBACK,
+    GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
+    GL_INVALID_VALUE,
+    GL_MAX_NAME_STACK_DEPTH,
+    GL_NAME_STACK_DEPTH,
+    GL_RENDER,
+    GL_RENDER_MODE,
+    GL_SELECT,
+    GL_SELECTION_BUFFER_SIZE,
+    GL_STACK_OVERFLOW,
+    GL_STACK_UNDERFLOW,
+)
+from ..context import GLError
 from .calls import gl
 from .matrices import glScaled, glTranslated
 
@@ -39,7 +49,7 @@ class GLSelectRecord:
     int, bottom of the name stack first); ``record[0..2]`` index them as a tuple."""
 
     DISTANCE_DIVISOR = Z_SCALE
-    __slots__ = ("near", "far", "names")
+    __slots__ = ("far", "names", "near")
 
     def __init__(self, near, far, names):
         self.near = int(near) / Z_SCALE
@@ -174,6 +184,12 @@ def select_primitives(ctx, geo, st):
     sel.update(_window_z(c[inside].reshape(-1, 4), dr))
     for tri in c[~inside & ~out]:
         sel.update(_window_z(_clip_polygon(tri), dr))
+
+
+def select_raster_pos(ctx):
+    """glRasterPos made a valid raster position: in GL_SELECT mode, a hit at its window z."""
+    if ctx.render_mode == GL_SELECT:
+        _selection(ctx).update(ctx.raster_pos.window[2:3].astype(np.float64))
 
 
 def selection_queries(ctx):
