@@ -204,6 +204,54 @@ def test_raster_pos_pixels_and_polygon_modes_match_mesa():
     assert ours[1] == theirs[1] == [0] * 8                    # nothing drawn
 
 
+def picksquare(gl, x, y):
+    """The Red Book's picksquare.c: a 3 x 3 board of squares named (row, column) with two
+    names each, drawn from a display list under a perspective pick region of a 60 x 60
+    window; returns the hits under window pixel (x, y)."""
+    gl.glSelectBuffer(512)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(0)
+    vp = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    gl.gluPickMatrix(float(x), float(60 - y), 5.0, 5.0, vp)
+    gl.gluPerspective(50.0, 1.0, 1.0, 10.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(-1.5, -1.5, -4.0)
+    gl.glRotatef(-25.0, 1.0, 0.0, 0.0)            # the board tilts: each row at its own depth
+    board = gl.glGenLists(1)
+    gl.glNewList(board, gl.GL_COMPILE)
+    for i in range(3):
+        gl.glLoadName(i)
+        for j in range(3):
+            gl.glPushName(j)
+            gl.glColor3f(i / 3.0, j / 3.0, 0.5)
+            gl.glRecti(i, j, i + 1, j + 1)
+            gl.glPopName()
+    gl.glEndList()
+    gl.glCallList(board)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPopMatrix()
+    gl.glFlush()
+    return _hits(gl.glRenderMode(gl.GL_RENDER)), int(gl.glGetError())
+
+
+@pytest.mark.mesa
+def test_picksquare_program_matches_mesa():
+    names = set()
+    for x, y in [(30, 30), (8, 50), (52, 12), (45, 40), (16, 22), (30, 2)]:
+        with G.Context(60, 60):
+            ours = picksquare(G, x, y)
+        theirs = mesa.call(picksquare, x, y, width=60, height=60)
+        _close(ours[0], theirs[0])
+        assert ours[1] == theirs[1] == 0
+        names.update(tuple(h[2]) for h in ours[0])
+    assert len(names) >= 5                                    # several squares picked
+
+
 def select_without_buffer(gl):
     # the error only: Mesa enters GL_SELECT all the same (the specification keeps the mode,
     # as shadelab does), after which PyOpenGL cannot leave it
