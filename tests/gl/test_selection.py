@@ -252,6 +252,53 @@ def test_picksquare_program_matches_mesa():
     assert len(names) >= 5                                    # several squares picked
 
 
+def pick_spheres(gl, x, y, front_face):
+    """GLU spheres and a cylinder under gluPerspective, back faces culled (GL_CW front faces
+    flip which side that is): the min/max z of each hit come from triangles cut by the
+    pick region's planes."""
+    gl.glSelectBuffer(256)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPickMatrix(float(x), float(y), 3.0, 3.0, gl.glGetIntegerv(gl.GL_VIEWPORT))
+    gl.gluPerspective(45.0, 1.0, 1.0, 20.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -6.0)
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glFrontFace(front_face)
+    q = gl.gluNewQuadric()
+    for name, (tx, tz, r) in enumerate([(-1.0, 0.0, 1.2), (0.8, -1.5, 1.5), (0.0, 1.5, 0.5)]):
+        gl.glPushName(name + 10)
+        gl.glPushMatrix()
+        gl.glTranslatef(tx, 0.0, tz)
+        gl.gluSphere(q, r, 16, 12)
+        gl.glPopMatrix()
+        gl.glPopName()
+    gl.glPushName(20)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)             # a strip: alternate windings
+    for i in range(6):
+        gl.glVertex3f(-2.0 + 0.8 * i, -1.0 + 2.0 * (i % 2), -1.0 - 0.3 * i)
+    gl.glEnd()
+    gl.glPopName()
+    return _hits(gl.glRenderMode(gl.GL_RENDER)), int(gl.glGetError())
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("front_face", ["GL_CCW", "GL_CW"])
+def test_pick_culled_spheres_and_strip_match_mesa(front_face):
+    count = 0
+    for x, y in [(20, 32), (40, 32), (32, 32), (32, 10), (5, 60), (47, 20)]:
+        with G.Context(64, 64):
+            ours = pick_spheres(G, x, y, getattr(G, front_face))
+        theirs = mesa.call(pick_spheres, x, y, getattr(G, front_face), width=64, height=64)
+        _close(ours[0], theirs[0])
+        assert ours[1] == theirs[1] == 0
+        count += len(ours[0])
+    assert count >= 6
+
+
 def select_without_buffer(gl):
     # the error only: Mesa enters GL_SELECT all the same (the specification keeps the mode,
     # as shadelab does), after which PyOpenGL cannot leave it
