@@ -17,8 +17,7 @@ _WHY = {
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "multisample coverage": "glSampleCoverage",
     "clip planes": "glClipPlane glGetClipPlane",
-    "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
-        glPopName glLoadName glPassThrough gluPickMatrix""",
+    "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
         gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
     "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
