@@ -58,7 +58,7 @@ from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
-from .state import (MAX_LIGHTS, Evaluators, Fog, Light, LightModel, Material, PixelTransfer, Raster,
+from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, Light, LightModel, Material, PixelTransfer, Raster,
                     RasterPos)
 
 f32 = np.float32
@@ -82,9 +82,11 @@ MAX_LINE_WIDTH = 255.0          # as llvmpipe answers
 # the rest either change nothing shadelab draws (line smoothing, dithering) or
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
+_CLIP_PLANES = (GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4,
+                GL_CLIP_PLANE5)
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE,
-              GL_POINT_SMOOTH) + _LIGHTS
+              GL_POINT_SMOOTH) + _LIGHTS + _CLIP_PLANES
 # the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
 # glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
 _EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
@@ -103,10 +105,7 @@ UNSUPPORTED_CAPS = {
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
     GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
     GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
-    GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_CLIP_PLANE0: "GL_CLIP_PLANE0",
-    GL_CLIP_PLANE1: "GL_CLIP_PLANE1", GL_CLIP_PLANE2: "GL_CLIP_PLANE2",
-    GL_CLIP_PLANE3: "GL_CLIP_PLANE3", GL_CLIP_PLANE4: "GL_CLIP_PLANE4",
-    GL_CLIP_PLANE5: "GL_CLIP_PLANE5", GL_COLOR_SUM: "GL_COLOR_SUM",
+    GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_COLOR_SUM: "GL_COLOR_SUM",
     GL_VERTEX_PROGRAM_ARB: "GL_VERTEX_PROGRAM_ARB",
     GL_FRAGMENT_PROGRAM_ARB: "GL_FRAGMENT_PROGRAM_ARB",
     # 0x0BF0 is GL_LOGIC_OP_MODE, not a capability; it has always been refused under this name
@@ -442,6 +441,7 @@ class Context:
         self.material = [Material(), Material()]          # front, back
         self.light_model = LightModel()
         self.fog = Fog()
+        self.clip_planes = np.zeros((MAX_CLIP_PLANES, 4), f32)   # eye space (glClipPlane)
         self.rs = Raster(width, height)
         self.matrix_mode = GL_MODELVIEW
         self.stacks = {GL_MODELVIEW: [mx.IDENTITY.copy()], GL_PROJECTION: [mx.IDENTITY.copy()],
@@ -798,12 +798,36 @@ class Context:
         return self.compiling[1] != GL_COMPILE
 
     def _clip_inside(self, V):
-        """True when every vertex (object coordinates) is inside the clip volume, in
-        Mesa's float32 arithmetic (modelview-projection product, then MVP @ v)."""
+        """True when every vertex (object coordinates) is inside the clip volume and the
+        enabled user planes, in Mesa's float32 arithmetic (modelview-projection product,
+        then MVP @ v)."""
         mvp = mx.matmul(self.projection, self.modelview).astype(np.float64)
         c = (np.asarray(V, np.float64) @ mvp.T).astype(f32)
         w = c[:, 3:4]
-        return bool(np.all((c[:, :3] <= w) & (c[:, :3] >= -w)))
+        inside = bool(np.all((c[:, :3] <= w) & (c[:, :3] >= -w)))
+        planes = self.user_clip_planes()
+        if inside and planes is not None:
+            inside = bool(np.all(c.astype(np.float64) @ planes.T >= 0))
+        return inside
+
+    # -- user clip planes ---------------------------------------------------------------
+    def set_clip_plane(self, i, equation):
+        """glClipPlane: plane ``i`` (0..5) from ``equation`` (4,) in object coordinates,
+        stored in eye coordinates, p M^-1 with M the current modelview (float32)."""
+        p = np.asarray(equation, np.float64) @ mx.inverse(self.modelview)
+        if self.enabled[_CLIP_PLANES[i]]:
+            self.state_change()
+        self.clip_planes[i] = p.astype(f32)
+
+    def user_clip_planes(self):
+        """The enabled user planes in clip space, (k, 4) float64, or None when none is
+        enabled: each eye-space plane times the inverse of the current projection, in
+        float32 as Mesa does (a point's clip-space distance p_c . c equals p_e . e)."""
+        on = [i for i in range(MAX_CLIP_PLANES) if self.enabled[_CLIP_PLANES[i]]]
+        if not on:
+            return None
+        inv = mx.inverse(self.projection).astype(f32)
+        return (self.clip_planes[on] @ inv).astype(np.float64)
 
     def _close_quads(self):
         """Run the pending immediate-mode GL_QUADS: llvmpipe splits them along v0-v2 when
@@ -992,6 +1016,7 @@ class Context:
         st.depth_func = int(self.rs.depth_func) - 0x0200
         st.depth_write = st.depth_test and bool(self.rs.depth_mask)
         st.scissor = self.rs.scissor if en[GL_SCISSOR_TEST] else None
+        st.clip_planes = self.user_clip_planes()
         tex = self.texturing()
         if tex is not None:
             env = self.texture_env

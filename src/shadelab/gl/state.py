@@ -16,6 +16,7 @@ from .constants import (GL_AMBIENT_AND_DIFFUSE, GL_CCW, GL_BACK, GL_EXP, GL_FILL
 
 f32 = np.float32
 MAX_LIGHTS = 8
+MAX_CLIP_PLANES = 6      # user clip planes, GL_CLIP_PLANE0..5 (the context keeps them, eye space)
 
 
 def vec4(*v) -> np.ndarray:

@@ -17,7 +17,6 @@ _WHY = {
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "stencil and blending": """glStencilFunc glStencilOp glStencilMask glClearStencil glBlendEquation
         glBlendColor glLogicOp glSampleCoverage""",
-    "clip planes": "glClipPlane glGetClipPlane",
     "selection and feedback": """glRenderMode glSelectBuffer glFeedbackBuffer glInitNames glPushName
         glPopName glLoadName glPassThrough gluPickMatrix""",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim

@@ -1,7 +1,8 @@
 """Homogeneous clipping of triangles in clip space.
 
-Only triangles that cross the near plane (``z = -w``) or leave a wide guard
-band around the viewport are clipped; the rasterizer handles the rest by
+Only triangles that cross the near plane (``z = -w``), leave a wide guard
+band around the viewport or cross an enabled user clip plane (glClipPlane,
+given in clip space) are clipped; the rasterizer handles the rest by
 bounding boxes, as hardware does. A clipped triangle's new vertices are
 written as barycentric weights of its three original vertices, so any
 per-vertex attribute (eye position, normal, colour) follows by the same
@@ -16,7 +17,7 @@ from numba import prange
 from ..jit import by_size, kernel
 from ..scene.mesh import bad_face_error
 
-__all__ = ["GUARD_BAND_PX", "ClipResult", "clip_triangles", "clip_triangles_reference"]
+__all__ = ["GUARD_BAND_PX", "MAX_USER_PLANES", "ClipResult", "clip_triangles", "clip_triangles_reference"]
 
 GUARD_BAND_PX = 1 << 20   # |window coordinate| limit for the fixed-point rasterizer
 
@@ -45,13 +46,23 @@ class ClipResult:
         return np.concatenate([attr, (corners * w).sum(axis=1).astype(attr.dtype)])
 
 
-def _planes(width, height):
-    """Clip planes as 4-vectors p with p . (x, y, z, w) >= 0 inside."""
+MAX_USER_PLANES = 6    # GL_MAX_CLIP_PLANES
+
+
+def _planes(width, height, user_planes=None):
+    """Clip planes as 4-vectors p with p . (x, y, z, w) >= 0 inside: the near plane,
+    the guard band, then ``user_planes`` (k, 4) clip-space planes (k <= 6) if given."""
     gx = GUARD_BAND_PX / max(width, 1) * 2.0
     gy = GUARD_BAND_PX / max(height, 1) * 2.0
-    return np.array([[0, 0, 1, 1],          # near: z >= -w
-                     [-1, 0, 0, gx], [1, 0, 0, gx],
-                     [0, -1, 0, gy], [0, 1, 0, gy]], dtype=np.float64)
+    fixed = np.array([[0, 0, 1, 1],          # near: z >= -w
+                      [-1, 0, 0, gx], [1, 0, 0, gx],
+                      [0, -1, 0, gy], [0, 1, 0, gy]], dtype=np.float64)
+    if user_planes is None or len(user_planes) == 0:
+        return fixed
+    u = np.asarray(user_planes, np.float64).reshape(-1, 4)
+    if len(u) > MAX_USER_PLANES:
+        raise ValueError(f"clip_triangles: at most {MAX_USER_PLANES} user planes, got {len(u)}")
+    return np.ascontiguousarray(np.vstack([fixed, u]))
 
 
 @by_size
@@ -82,7 +93,7 @@ def _classify(clip, faces, planes, status):
             status[t] = 0
 
 
-MAX_POLY = 16     # vertices a clipped triangle may have (5 planes add at most 5 to 3)
+MAX_POLY = 16     # vertices a clipped triangle may have (11 planes add at most 11 to 3)
 
 
 @kernel
@@ -148,15 +159,19 @@ def _clip_fans(clip, faces, planes, crossing, n0, new_clip, new_w, new_src, fan_
     return nv, nf
 
 
-def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int) -> ClipResult:
-    """Clip triangles against the near plane and the guard band.
+def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
+                   user_planes: np.ndarray | None = None) -> ClipResult:
+    """Clip triangles against the near plane, the guard band and the user planes.
 
-    clip : (n, 4) float64 clip coordinates; faces : (m, 3) int.
+    clip : (n, 4) float64 clip coordinates; faces : (m, 3) int; user_planes :
+    None or (k, 4) float64 (k <= 6) planes in clip space, a point kept where
+    p . (x_c, y_c, z_c, w_c) >= 0 (an eye-space plane times the inverse
+    projection: the same distance as p_eye . P_eye, as Mesa evaluates it).
     Triangles wholly outside a plane are dropped; those crossing one are cut
     into a fan of triangles (Sutherland-Hodgman, :func:`_clip_fans`; the
     readable twin is :func:`clip_triangles_reference`); the rest pass unchanged.
     """
-    planes = _planes(width, height)
+    planes = _planes(width, height, user_planes)
     faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
     clip = np.ascontiguousarray(clip, dtype=np.float64)
     status = np.empty(len(faces), np.int8)
@@ -186,10 +201,10 @@ def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int)
 
 
 def clip_triangles_reference(clip: np.ndarray, faces: np.ndarray, width: int,
-                             height: int) -> ClipResult:
+                             height: int, user_planes: np.ndarray | None = None) -> ClipResult:
     """Readable twin of :func:`clip_triangles` (a Python loop per crossing
     triangle), for tests."""
-    planes = _planes(width, height)
+    planes = _planes(width, height, user_planes)
     faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
     clip = np.ascontiguousarray(clip, dtype=np.float64)
     status = np.empty(len(faces), np.int8)

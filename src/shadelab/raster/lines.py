@@ -430,18 +430,34 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
 
 # -- clipping ---------------------------------------------------------------------------------
 
-def clip_points(clip, idx):
+def clip_points(clip, idx, user_planes=None):
     """The points (indices ``idx`` (m,) into ``clip`` (n, 4)) whose vertex lies inside the
-    clip volume -x, y, z <= w... (a point is kept or dropped whole): a bool mask (m,)."""
+    clip volume -x, y, z <= w... and on the kept side (p . c >= 0) of every user plane
+    ``user_planes`` (k, 4) (clip space; None: none) (a point is kept or dropped whole): a
+    bool mask (m,)."""
     c = clip[idx]
     w = c[:, 3:4]
-    return np.all((c[:, :3] <= w) & (c[:, :3] >= -w), axis=1) & (c[:, 3] > 0)
+    keep = np.all((c[:, :3] <= w) & (c[:, :3] >= -w), axis=1) & (c[:, 3] > 0)
+    if user_planes is not None and len(user_planes):
+        keep &= np.all(c @ np.asarray(user_planes, np.float64).reshape(-1, 4).T >= 0, axis=1)
+    return keep
 
 
-def clip_lines(clip, segs, guard=GUARD_BAND):
+def _line_planes(guard, user_planes):
+    """The planes p (p . c >= 0 inside) lines are clipped against: near, far, the guard
+    band's sides, then the user planes."""
+    fixed = np.array([[0, 0, -1, 1], [0, 0, 1, 1], [-1, 0, 0, guard], [1, 0, 0, guard],
+                      [0, -1, 0, guard], [0, 1, 0, guard]], np.float64)
+    if user_planes is None or len(user_planes) == 0:
+        return fixed
+    return np.vstack([fixed, np.asarray(user_planes, np.float64).reshape(-1, 4)])
+
+
+def clip_lines(clip, segs, guard=GUARD_BAND, user_planes=None):
     """Liang-Barsky clipping of segments ``segs`` (m, 2) int64 into ``clip`` (n, 4) float64
-    against the near and far planes (-w <= z <= w) and the side planes at the guard band
-    (|x|, |y| <= guard w). Returns (keep (m,) bool, t0, t1 (m,) float64): the part of each
+    against the near and far planes (-w <= z <= w), the side planes at the guard band
+    (|x|, |y| <= guard w) and the user planes ``user_planes`` (k, 4) (clip space, p . c >= 0
+    kept; None: none). Returns (keep (m,) bool, t0, t1 (m,) float64): the part of each
     kept segment from ``v0 + t0 (v1 - v0)`` to ``v0 + t1 (v1 - v0)``."""
     a = clip[segs[:, 0]]
     b = clip[segs[:, 1]]
@@ -449,11 +465,9 @@ def clip_lines(clip, segs, guard=GUARD_BAND):
     t1 = np.ones(len(segs))
     keep = np.ones(len(segs), bool)
     with np.errstate(divide="ignore", invalid="ignore"):
-        for k, s, g in ((2, 1, 1.0), (2, -1, 1.0), (0, 1, guard), (0, -1, guard), (1, 1, guard),
-                        (1, -1, guard)):
-            # inside when g w - s c >= 0
-            da = g * a[:, 3] - s * a[:, k]
-            db = g * b[:, 3] - s * b[:, k]
+        for p in _line_planes(guard, user_planes):
+            da = a @ p
+            db = b @ p
             out_a, out_b = da < 0, db < 0
             keep &= ~(out_a & out_b)
             t = da / (da - db)
@@ -463,11 +477,15 @@ def clip_lines(clip, segs, guard=GUARD_BAND):
     return keep, t0, t1
 
 
-def _inside_guard(clip, guard=GUARD_BAND):
-    """Whether every vertex lies inside the near and far planes and the guard band."""
+def _inside_guard(clip, guard=GUARD_BAND, user_planes=None):
+    """Whether every vertex lies inside the near and far planes, the guard band and the
+    user planes (k, 4) (None: none)."""
     w = clip[:, 3]
-    return bool(np.all((np.abs(clip[:, 2]) <= w) & (np.abs(clip[:, 0]) <= guard * w)
-                       & (np.abs(clip[:, 1]) <= guard * w)))
+    inside = bool(np.all((np.abs(clip[:, 2]) <= w) & (np.abs(clip[:, 0]) <= guard * w)
+                         & (np.abs(clip[:, 1]) <= guard * w)))
+    if inside and user_planes is not None and len(user_planes):
+        inside = bool(np.all(clip @ np.asarray(user_planes, np.float64).reshape(-1, 4).T >= 0))
+    return inside
 
 
 # -- the draw ---------------------------------------------------------------------------------
@@ -517,18 +535,18 @@ def draw(fb, geo, st, kind, size=1.0, stipple=None, counters=None, smooth=False)
     cbase = np.zeros(m, np.int64) if counters is None else np.asarray(counters, np.int64)
     # stage 2: clipping
     if kind == POINTS:
-        keep = clip_points(clip, faces[:, 0])
+        keep = clip_points(clip, faces[:, 0], st.clip_planes)
         prims = np.zeros((int(keep.sum()), 2), np.int64)
         prims[:, 0] = faces[keep, 0]
         prims[:, 1] = prims[:, 0]
         Kc, Ac = clip, A
-    elif _inside_guard(clip):
+    elif _inside_guard(clip, user_planes=st.clip_planes):
         # nothing to clip (the common case): the segments as they are
         keep = np.ones(m, bool)
         prims = np.ascontiguousarray(faces)
         Kc, Ac = clip, A
     else:
-        keep, t0, t1 = clip_lines(clip, faces)
+        keep, t0, t1 = clip_lines(clip, faces, user_planes=st.clip_planes)
         fk = faces[keep]
         t0, t1 = t0[keep][:, None], t1[keep][:, None]
         k = len(fk)

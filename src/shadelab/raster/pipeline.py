@@ -105,7 +105,9 @@ class DrawState:
     ``(kind, texture, scale)`` with kind "height" (Blinn's bump map, height =
     scale x red channel, eye-space units) or "normal" (a tangent-space normal map)
     and texture a ``shadelab.texture.Texture``, read at ``Geometry.T`` under Phong
-    shading (tangents from the texture coordinates; ignored by flat and Gouraud).
+    shading (tangents from the texture coordinates; ignored by flat and Gouraud);
+    clip_planes : None, or (k, 4) float64 user clip planes (glClipPlane, k <= 6) in
+    clip space: a vertex is kept where p . (x_c, y_c, z_c, w_c) >= 0.
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -114,7 +116,8 @@ class DrawState:
                 "flat_point": "provoking", "perspective": True, "viewport": None,
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
-                "background": None, "texture": None, "bump": None}
+                "background": None, "texture": None, "bump": None,
+                "clip_planes": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -151,7 +154,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     context). Returns the number of triangles rasterized (after clipping)."""
     H, W = fb.vis.height, fb.vis.width
     faces = geo.faces
-    cr = clip_triangles(geo.clip, faces, W, H) if len(faces) else None
+    cr = clip_triangles(geo.clip, faces, W, H, st.clip_planes) if len(faces) else None
     m = len(cr.faces) if cr is not None else 0
     if m == 0:
         _fill_background(fb, st)

@@ -17,6 +17,7 @@ One module per section of the specification:
 ``values``         argument conversions shared by the sections
 ``errors``         glGetError
 ``capabilities``   glEnable, glDisable, glIsEnabled
+``clipplanes``     glClipPlane, glGetClipPlane
 ``queries``        glGet*v, glGetString
 ``matrices``       matrix stacks and transforms, gluPerspective/LookAt/Ortho2D
 ``immediate``      glBegin/glEnd, glVertex, glNormal, glColor
@@ -43,7 +44,7 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
+from . import (accepted, arrays, buffers, capabilities, clipplanes, errors, evaluators, fog, framebuffer,
                immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
                pyopengl, quadrics, queries, rasterization, rasterpos, textures)
 from .accepted import *  # noqa: F403
@@ -51,6 +52,7 @@ from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
 from .calls import FUNCTIONS
 from .capabilities import *  # noqa: F403
+from .clipplanes import *  # noqa: F403
 from .errors import *  # noqa: F403
 from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
@@ -71,7 +73,7 @@ from .rasterpos import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
-__all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
+__all__ = [name for m in (errors, capabilities, clipplanes, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
                           rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
                           textures) for name in m.__all__]

@@ -44,7 +44,7 @@ from ..constants import (GL_ALIASED_LINE_WIDTH_RANGE, GL_ALIASED_POINT_SIZE_RANG
                          GL_POINT_SIZE_GRANULARITY, GL_POINT_SIZE_RANGE, GL_POLYGON_MODE)
 from ..context import MAX_LINE_WIDTH, MAX_POINT_SIZE
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
-from ..state import MAX_LIGHTS
+from ..state import MAX_CLIP_PLANES, MAX_LIGHTS
 from .calls import gl
 from .evaluators import eval_queries
 from .pixels import pixel_queries
@@ -73,7 +73,7 @@ def _query(ctx, pname):
         GL_MAX_PROJECTION_STACK_DEPTH: ctx.stack_limits[GL_PROJECTION],
         GL_MAX_TEXTURE_STACK_DEPTH: ctx.stack_limits[GL_TEXTURE],
         GL_MAX_LIST_NESTING: MAX_LIST_NESTING, GL_MAX_ATTRIB_STACK_DEPTH: 16,
-        GL_MAX_CLIP_PLANES: 8, GL_SUBPIXEL_BITS: 8,
+        GL_MAX_CLIP_PLANES: MAX_CLIP_PLANES, GL_SUBPIXEL_BITS: 8,
         GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
         GL_RED_BITS: 8, GL_GREEN_BITS: 8, GL_BLUE_BITS: 8, GL_ALPHA_BITS: 8,
         GL_DEPTH_BITS: ctx.depth_bits, GL_STENCIL_BITS: 0,
