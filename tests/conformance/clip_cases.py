@@ -11,6 +11,7 @@ decided by the last bit of the distance).
 from __future__ import annotations
 
 import math
+import types
 
 from tests.conformance.gl_cases import H, W, camera, clear, light, lit, ortho2d
 from tests.conformance.line_cases import _glut
@@ -155,3 +156,14 @@ CLIP_CASES = [
     ("lines_and_points", lines_and_points, W, H),
     ("plane_under_other_modelview", plane_under_other_modelview, W, H),
 ]
+
+
+def without_planes(gl, name):
+    """Case ``name`` with its glEnable(GL_CLIP_PLANEi) calls dropped (what it draws
+    unclipped), to measure how much its planes cut away."""
+    program = {n: p for n, p, *_ in CLIP_CASES}[name]
+    ns = types.SimpleNamespace(**{k: getattr(gl, k) for k in dir(gl) if k.startswith(("gl", "GL"))})
+    planes = {gl.GL_CLIP_PLANE0 + i for i in range(6)}
+    ns.glEnable = lambda cap: None if cap in planes else gl.glEnable(cap)
+    ns.__name__ = getattr(gl, "__name__", "")
+    program(ns)

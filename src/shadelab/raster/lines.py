@@ -9,8 +9,9 @@ vertex per point or two per line segment. The stages:
    illumination model (``pipeline._light``, front material: points and lines
    have no back side), or takes its colour when lighting is off;
 2. **clipping**: a point is kept whole when its vertex lies inside the clip
-   volume and dropped otherwise; a segment is cut at the near and far planes
-   and at a wide guard band on the side planes, its colours, alpha and fog
+   volume and the enabled user clip planes and dropped otherwise; a segment is
+   cut at the near and far planes, at a wide guard band on the side planes and
+   at the user clip planes (``DrawState.clip_planes``), its colours, alpha and fog
    coordinate interpolated linearly in clip space at the new ends (OpenGL 2.1
    section 2.12); pixels outside the viewport and scissor box are never drawn;
 3. **rasterization** (:func:`raster_prims`, one serial kernel, primitives in

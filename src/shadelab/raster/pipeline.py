@@ -10,7 +10,8 @@ the raster state), never a second path. The stages, in OpenGL's order:
 1. **vertex lighting**: the vertices some visible triangle needs are lit, front
    or back side, by the one illumination model (``shadelab.lighting``); for
    the lecture's flat shading, the face centroids instead;
-2. **clipping** (``clip.py``) at the near plane and a guard band; vertices made
+2. **clipping** (``clip.py``) at the near plane, a guard band and the user clip
+   planes (``DrawState.clip_planes``); vertices made
    by clipping get the lit colours interpolated, as OpenGL lights before it clips;
 3. **rasterization** (``kernels.py``): coverage with the top-left rule, the
    depth test, the id of the nearest triangle per pixel (a visibility buffer);

@@ -47,8 +47,10 @@ def _pos(ctx, x, y, z, w):
     eye = (mv @ v).astype(f32)
     clip = (mx.matmul(ctx.projection, ctx.modelview).astype(np.float64) @ v).astype(f32)
     cw = clip[3]
-    # the clip volume -w <= x, y, z <= w (no user clip planes in shadelab.gl)
-    if not bool(np.all(np.abs(clip[:3]) <= cw)) or cw <= 0:
+    # the clip volume -w <= x, y, z <= w and the enabled user clip planes (clip space)
+    planes = ctx.user_clip_planes()
+    if not bool(np.all(np.abs(clip[:3]) <= cw)) or cw <= 0 or (
+            planes is not None and not bool(np.all(planes @ clip.astype(np.float64) >= 0))):
         rp.valid = False
         return
     ndc = clip[:3].astype(np.float64) / float(cw)
