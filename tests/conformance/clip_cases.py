@@ -167,3 +167,36 @@ def without_planes(gl, name):
     ns.glEnable = lambda cap: None if cap in planes else gl.glEnable(cap)
     ns.__name__ = getattr(gl, "__name__", "")
     program(ns)
+
+
+def clip_plane_state(gl):
+    """glGetClipPlane after planes given under several modelviews, glIsEnabled, and the
+    errors of bad calls, each followed by glGetError: a list to compare with Mesa's.
+    (Mesa's llvmpipe has 8 planes, shadelab.gl the 6 the issue asks for: plane 6 is not
+    asked about.)"""
+    out = []
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.3, -1.2, -5.0)
+    gl.glRotatef(33.0, 0.2, 0.9, 0.4)
+    gl.glScalef(1.5, 0.7, 2.0)
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, (0.6, -0.3, 0.74, 0.137))
+    gl.glLoadIdentity()
+    gl.glRotatef(90.0, 1.0, 0.0, 0.0)
+    gl.glClipPlane(gl.GL_CLIP_PLANE5, (0.0, 1.0, 0.0, 2.0))
+    for i in (0, 1, 5):
+        out.append([float(x) for x in gl.glGetClipPlane(gl.GL_CLIP_PLANE0 + i)])
+    out.append(int(gl.glGetError()))
+    gl.glEnable(gl.GL_CLIP_PLANE5)
+    out += [bool(gl.glIsEnabled(gl.GL_CLIP_PLANE5)), bool(gl.glIsEnabled(gl.GL_CLIP_PLANE4))]
+    for call in (lambda: gl.glClipPlane(gl.GL_CLIP_PLANE0 - 1, (1.0, 0.0, 0.0, 0.0)),
+                 lambda: gl.glClipPlane(gl.GL_LIGHT0, (1.0, 0.0, 0.0, 0.0)),
+                 lambda: gl.glGetClipPlane(gl.GL_CLIP_PLANE0 + 16)):
+        call()
+        out.append(int(gl.glGetError()))
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glClipPlane(gl.GL_CLIP_PLANE1, (1.0, 0.0, 0.0, 0.0))
+    gl.glEnd()
+    out.append(int(gl.glGetError()))
+    out.append([float(x) for x in gl.glGetClipPlane(gl.GL_CLIP_PLANE1)])
+    return out

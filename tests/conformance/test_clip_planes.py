@@ -7,9 +7,11 @@ out, to show that its planes cut away a good part of the picture (else agreement
 say nothing about clipping).
 """
 
+import numpy as np
 import pytest
 
-from tests.conformance.clip_cases import CLIP_CASES, without_planes
+import shadelab.gl as G
+from tests.conformance.clip_cases import CLIP_CASES, clip_plane_state, without_planes
 from tests.conformance.compare import (
     TARGET_IDENTICAL,
     TARGET_WITHIN_1,
@@ -45,3 +47,15 @@ def test_clip_case_planes_cut(name, program, width, height):
     whole = mesa.render(without_planes, width, height, args=(name,))
     a = agreement(name, clipped, whole)
     assert a.covered_ours < 0.85 * a.covered_mesa, f"{name}: the planes cut little: {a}"
+
+
+def test_clip_plane_state_and_errors_match_mesa():
+    with G.Context(16, 16):
+        ours = clip_plane_state(G)
+    theirs = mesa.call(clip_plane_state)
+    assert len(ours) == len(theirs)
+    for a, b in zip(ours, theirs):
+        if isinstance(a, list):             # planes: float32 inverses, a few ulps apart
+            assert np.allclose(a, b, rtol=1e-6, atol=1e-6), (ours, theirs)
+        else:
+            assert a == b, (ours, theirs)

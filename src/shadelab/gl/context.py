@@ -58,8 +58,8 @@ from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
-from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, Light, LightModel, Material, PixelTransfer, Raster,
-                    RasterPos)
+from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, Light, LightModel, Material,
+                    PixelTransfer, Raster, RasterPos)
 
 f32 = np.float32
 
