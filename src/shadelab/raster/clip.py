@@ -17,7 +17,8 @@ from numba import prange
 from ..jit import by_size, kernel
 from ..scene.mesh import bad_face_error
 
-__all__ = ["GUARD_BAND_PX", "MAX_USER_PLANES", "ClipResult", "clip_triangles", "clip_triangles_reference"]
+__all__ = ["GUARD_BAND_PX", "MAX_USER_PLANES", "ClipResult", "clip_triangles",
+           "clip_triangles_reference"]
 
 GUARD_BAND_PX = 1 << 20   # |window coordinate| limit for the fixed-point rasterizer
 

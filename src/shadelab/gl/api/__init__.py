@@ -44,9 +44,10 @@ One module per section of the specification:
 
 from __future__ import annotations
 
-from . import (accepted, arrays, buffers, capabilities, clipplanes, errors, evaluators, fog, framebuffer,
+from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, framebuffer,
                immediate, lighting, lists, materials, matrices, nurbs, pixels, projection,
                pyopengl, quadrics, queries, rasterization, rasterpos, textures)
+from . import clipplanes
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -73,10 +74,12 @@ from .rasterpos import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
-__all__ = [name for m in (errors, capabilities, clipplanes, queries, matrices, immediate, arrays, buffers,
+__all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, accepted, framebuffer, pixels,
                           rasterpos, evaluators, nurbs, lists, quadrics, pyopengl, projection,
                           textures) for name in m.__all__]
+
+__all__ += clipplanes.__all__
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)
