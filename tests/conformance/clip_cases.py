@@ -148,6 +148,28 @@ def plane_under_other_modelview(gl):
     gl.glPopMatrix()
 
 
+def polygon_mode_cut(gl):
+    """glPolygonMode(GL_LINE) under a plane: unlit quads (the edges clipping makes along
+    the plane are drawn too, as llvmpipe draws them) and a lit sphere's front faces."""
+    clear(gl)
+    camera(gl)
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, (0.3, 1.0, 0.1, 0.213))
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glColor3f(1.0, 0.8, 0.3)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1.9, -1.2), (-0.5, -1.2)):
+        for dx, dy in ((0, 0), (1.2, 0), (1.2, 2.3), (0, 2.3)):
+            gl.glVertex3f(x + dx, y + dy, 0.0)
+    gl.glEnd()
+    light(gl, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1))
+    lit(gl)
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glTranslatef(1.3, 0.0, 0.0)
+    gl.glRotatef(60.0, 1.0, 0.2, 0.0)
+    gl.glutSolidSphere(0.9, 16, 10)
+
+
 CLIP_CASES = [
     ("redbook_clip", redbook_clip, W, H),
     ("solid_sphere_two_planes", solid_sphere_two_planes, W, H),
@@ -155,6 +177,7 @@ CLIP_CASES = [
     ("six_plane_box", six_plane_box, W, H),
     ("lines_and_points", lines_and_points, W, H),
     ("plane_under_other_modelview", plane_under_other_modelview, W, H),
+    ("polygon_mode_cut", polygon_mode_cut, W, H),
 ]
 
 

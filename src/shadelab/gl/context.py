@@ -1091,6 +1091,10 @@ class Context:
             if mode == GL_FILL:
                 draw(self, Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces, prov,
                                     geo.CV, geo.T), st)
+            elif mode == GL_LINE and st.clip_planes is not None:
+                g, lst = _clipped_polygon_edges(sgeo, sst, faces, prov, edges[sel],
+                                                self.width, self.height)
+                self._draw_points_lines(g, lst, np.ones(len(g.faces), bool))
             elif mode == GL_LINE:
                 e = edges[sel]
                 segs = np.stack([faces, np.roll(faces, -1, axis=1)], -1)[e]   # (k, 2)
@@ -1116,6 +1120,67 @@ class Context:
         if stipple is not None:
             counters = lines.stipple_counters(geo, st, restart, self.width, self.height)
         lines.draw(self, geo, st, lines.LINES, rs.line_width, stipple, counters)
+
+
+def _clipped_polygon_edges(geo, st, faces, prov, edges, width, height):
+    """glPolygonMode(GL_LINE) under user clip planes, as llvmpipe draws it: the triangles
+    ``faces`` (m, 3) are clipped first and the edges of what is left drawn, the flagged
+    (``edges`` (m, 3) bool) original edges cut at the planes and the new edges along the
+    planes. Returns (Geometry of the segments, the DrawState to draw them with: no user
+    planes, the segments being clipped already)."""
+    from ..raster.clip import clip_triangles
+    faces = np.ascontiguousarray(faces, np.int64)
+    cr = clip_triangles(np.asarray(geo.clip, np.float64), faces, width, height,
+                        st.clip_planes)
+    n0 = cr.n_orig
+    segs, sprov = [], []
+    whole = cr.faces.max(axis=1) < n0 if len(cr.faces) else np.zeros(0, bool)
+    src = cr.face_src[whole]
+    e = edges[src]
+    f = faces[src]
+    segs.append(np.stack([f, np.roll(f, -1, axis=1)], -1)[e])
+    sprov.append(np.repeat(prov[src], 3)[e.reshape(-1)])
+    ns = cr.new_src
+    starts = np.flatnonzero(np.r_[True, ns[1:] != ns[:-1]]) if len(ns) else np.zeros(0, int)
+    ends = np.r_[starts[1:], len(ns)].astype(int)
+    for a, b in zip(starts, ends):
+        t = int(ns[a])
+        w = cr.new_w[a:b]
+        m = b - a
+        for i in range(m):
+            j = (i + 1) % m
+            flag = True                 # an edge along a plane: drawn
+            for k in range(3):          # on original edge k (corner k to k + 1)?
+                third = (k + 2) % 3
+                if w[i, third] == 0.0 and w[j, third] == 0.0:
+                    flag = bool(edges[t, k])
+                    break
+            if flag:
+                segs.append(np.array([[n0 + a + i, n0 + a + j]], np.int64))
+                sprov.append(np.array([prov[t]], np.int64))
+    segs = np.concatenate(segs).astype(np.int64).reshape(-1, 2)
+    sprov = np.concatenate(sprov).astype(np.int64)
+    first = faces[ns, 0] if len(ns) else np.zeros(0, np.int64)
+    lst = DrawState(**{k: getattr(st, k) for k in DrawState.__slots__})
+    lst.clip_planes = None
+    n = len(geo.P)
+    C, CV = geo.C, geo.CV
+    if st.lighting and len(ns) and st.model[SEPARATE_SPECULAR] == 0.0:
+        # OpenGL lights the vertices before clipping: the new vertices get the lit
+        # colours interpolated (not lit at an interpolated normal), drawn unlit
+        from ..raster import pipeline as _p
+        cols = np.ascontiguousarray(geo.C[:, :3], f32) if len(geo.C) == n else None
+        vp, vs = _p._light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _p._lights(st),
+                           st.mats_f, st.model, np.ones(n, np.uint8))
+        C = np.column_stack([vp + vs, _p._alphas(geo, st)[0]]).astype(f32)
+        CV = np.ones(n, bool)
+        lst.lighting = False
+    C = C if len(C) != n else cr.extend(np.ascontiguousarray(C), faces)
+    P, N = cr.extend(geo.P, faces), cr.extend(geo.N, faces)
+    T = None if geo.T is None else cr.extend(geo.T, faces)
+    vmat = np.concatenate([geo.vmat, np.asarray(geo.vmat)[first]]).astype(geo.vmat.dtype)
+    CV = np.concatenate([CV, np.asarray(CV)[first]])
+    return Geometry(P, N, cr.clip, C, vmat, segs, sprov, CV, T), lst
 
 
 def _light_row(L: Light):
