@@ -58,8 +58,8 @@ from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
 from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
-from .state import (MAX_LIGHTS, Evaluators, Fog, FragmentOps, Light, LightModel, Material,
-                    PixelTransfer, Raster, RasterPos)
+from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, FragmentOps, Light,
+                    LightModel, Material, PixelTransfer, Raster, RasterPos)
 from ..raster import ops as _ops
 
 f32 = np.float32
@@ -83,10 +83,12 @@ MAX_LINE_WIDTH = 255.0          # as llvmpipe answers
 # the rest either change nothing shadelab draws (line smoothing, dithering) or
 # are out of its scope and refuse to be switched on (see UNSUPPORTED_CAPS).
 _LIGHTS = tuple(GL_LIGHT0 + i for i in range(MAX_LIGHTS))
+_CLIP_PLANES = (GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4,
+                GL_CLIP_PLANE5)
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE,
               GL_POINT_SMOOTH, GL_BLEND, GL_ALPHA_TEST, GL_STENCIL_TEST,
-              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP) + _LIGHTS
+              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP) + _LIGHTS + _CLIP_PLANES
 # the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
 # glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
 _EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
@@ -103,10 +105,7 @@ UNSUPPORTED_CAPS = {
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
     GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
     GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
-    GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_CLIP_PLANE0: "GL_CLIP_PLANE0",
-    GL_CLIP_PLANE1: "GL_CLIP_PLANE1", GL_CLIP_PLANE2: "GL_CLIP_PLANE2",
-    GL_CLIP_PLANE3: "GL_CLIP_PLANE3", GL_CLIP_PLANE4: "GL_CLIP_PLANE4",
-    GL_CLIP_PLANE5: "GL_CLIP_PLANE5", GL_COLOR_SUM: "GL_COLOR_SUM",
+    GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_COLOR_SUM: "GL_COLOR_SUM",
     GL_VERTEX_PROGRAM_ARB: "GL_VERTEX_PROGRAM_ARB",
     GL_FRAGMENT_PROGRAM_ARB: "GL_FRAGMENT_PROGRAM_ARB",
     # 0x0BF0 is GL_LOGIC_OP_MODE, not a capability; it has always been refused under this name
@@ -465,6 +464,7 @@ class Context:
         self.light_model = LightModel()
         self.fog = Fog()
         self.frag = FragmentOps()
+        self.clip_planes = np.zeros((MAX_CLIP_PLANES, 4), f32)   # eye space (glClipPlane)
         self.rs = Raster(width, height)
         self.matrix_mode = GL_MODELVIEW
         self.stacks = {GL_MODELVIEW: [mx.IDENTITY.copy()], GL_PROJECTION: [mx.IDENTITY.copy()],
@@ -824,12 +824,36 @@ class Context:
         return self.compiling[1] != GL_COMPILE
 
     def _clip_inside(self, V):
-        """True when every vertex (object coordinates) is inside the clip volume, in
-        Mesa's float32 arithmetic (modelview-projection product, then MVP @ v)."""
+        """True when every vertex (object coordinates) is inside the clip volume and the
+        enabled user planes, in Mesa's float32 arithmetic (modelview-projection product,
+        then MVP @ v)."""
         mvp = mx.matmul(self.projection, self.modelview).astype(np.float64)
         c = (np.asarray(V, np.float64) @ mvp.T).astype(f32)
         w = c[:, 3:4]
-        return bool(np.all((c[:, :3] <= w) & (c[:, :3] >= -w)))
+        inside = bool(np.all((c[:, :3] <= w) & (c[:, :3] >= -w)))
+        planes = self.user_clip_planes()
+        if inside and planes is not None:
+            inside = bool(np.all(c.astype(np.float64) @ planes.T >= 0))
+        return inside
+
+    # -- user clip planes ---------------------------------------------------------------
+    def set_clip_plane(self, i, equation):
+        """glClipPlane: plane ``i`` (0..5) from ``equation`` (4,) in object coordinates,
+        stored in eye coordinates, p M^-1 with M the current modelview (float32)."""
+        p = np.asarray(equation, np.float64) @ mx.inverse(self.modelview)
+        if self.enabled[_CLIP_PLANES[i]]:
+            self.state_change()
+        self.clip_planes[i] = p.astype(f32)
+
+    def user_clip_planes(self):
+        """The enabled user planes in clip space, (k, 4) float64, or None when none is
+        enabled: each eye-space plane times the inverse of the current projection, in
+        float32 as Mesa does (a point's clip-space distance p_c . c equals p_e . e)."""
+        on = [i for i in range(MAX_CLIP_PLANES) if self.enabled[_CLIP_PLANES[i]]]
+        if not on:
+            return None
+        inv = mx.inverse(self.projection).astype(f32)
+        return (self.clip_planes[on] @ inv).astype(np.float64)
 
     def _close_quads(self):
         """Run the pending immediate-mode GL_QUADS: llvmpipe splits them along v0-v2 when
@@ -1034,6 +1058,7 @@ class Context:
             dst_alpha=_FACTORS[f.blend_dst_alpha], blend_color=f.blend_color,
             color_mask=f.color_mask, logic_op=en[GL_COLOR_LOGIC_OP],
             logic_code=f.logic_op - GL_CLEAR)
+        st.clip_planes = self.user_clip_planes()
         tex = self.texturing()
         if tex is not None:
             env = self.texture_env
@@ -1115,6 +1140,10 @@ class Context:
             if mode == GL_FILL:
                 self._draw_triangles(Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces,
                                               prov, geo.CV, geo.T), st)
+            elif mode == GL_LINE and st.clip_planes is not None:
+                g, lst = _clipped_polygon_edges(sgeo, sst, faces, prov, edges[sel],
+                                                self.width, self.height)
+                self._draw_points_lines(g, lst, np.ones(len(g.faces), bool))
             elif mode == GL_LINE:
                 e = edges[sel]
                 segs = np.stack([faces, np.roll(faces, -1, axis=1)], -1)[e]   # (k, 2)
@@ -1144,6 +1173,67 @@ class Context:
         if stipple is not None:
             counters = lines.stipple_counters(geo, st, restart, self.width, self.height)
         lines.draw(self, geo, st, lines.LINES, rs.line_width, stipple, counters)
+
+
+def _clipped_polygon_edges(geo, st, faces, prov, edges, width, height):
+    """glPolygonMode(GL_LINE) under user clip planes, as llvmpipe draws it: the triangles
+    ``faces`` (m, 3) are clipped first and the edges of what is left drawn, the flagged
+    (``edges`` (m, 3) bool) original edges cut at the planes and the new edges along the
+    planes. Returns (Geometry of the segments, the DrawState to draw them with: no user
+    planes, the segments being clipped already)."""
+    from ..raster.clip import clip_triangles
+    faces = np.ascontiguousarray(faces, np.int64)
+    cr = clip_triangles(np.asarray(geo.clip, np.float64), faces, width, height,
+                        st.clip_planes)
+    n0 = cr.n_orig
+    segs, sprov = [], []
+    whole = cr.faces.max(axis=1) < n0 if len(cr.faces) else np.zeros(0, bool)
+    src = cr.face_src[whole]
+    e = edges[src]
+    f = faces[src]
+    segs.append(np.stack([f, np.roll(f, -1, axis=1)], -1)[e])
+    sprov.append(np.repeat(prov[src], 3)[e.reshape(-1)])
+    ns = cr.new_src
+    starts = np.flatnonzero(np.r_[True, ns[1:] != ns[:-1]]) if len(ns) else np.zeros(0, int)
+    ends = np.r_[starts[1:], len(ns)].astype(int)
+    for a, b in zip(starts, ends):
+        t = int(ns[a])
+        w = cr.new_w[a:b]
+        m = b - a
+        for i in range(m):
+            j = (i + 1) % m
+            flag = True                 # an edge along a plane: drawn
+            for k in range(3):          # on original edge k (corner k to k + 1)?
+                third = (k + 2) % 3
+                if w[i, third] == 0.0 and w[j, third] == 0.0:
+                    flag = bool(edges[t, k])
+                    break
+            if flag:
+                segs.append(np.array([[n0 + a + i, n0 + a + j]], np.int64))
+                sprov.append(np.array([prov[t]], np.int64))
+    segs = np.concatenate(segs).astype(np.int64).reshape(-1, 2)
+    sprov = np.concatenate(sprov).astype(np.int64)
+    first = faces[ns, 0] if len(ns) else np.zeros(0, np.int64)
+    lst = DrawState(**{k: getattr(st, k) for k in DrawState.__slots__})
+    lst.clip_planes = None
+    n = len(geo.P)
+    C, CV = geo.C, geo.CV
+    if st.lighting and len(ns) and st.model[SEPARATE_SPECULAR] == 0.0:
+        # OpenGL lights the vertices before clipping: the new vertices get the lit
+        # colours interpolated (not lit at an interpolated normal), drawn unlit
+        from ..raster import pipeline as _p
+        cols = np.ascontiguousarray(geo.C[:, :3], f32) if len(geo.C) == n else None
+        vp, vs = _p._light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _p._lights(st),
+                           st.mats_f, st.model, np.ones(n, np.uint8))
+        C = np.column_stack([vp + vs, _p._alphas(geo, st)[0]]).astype(f32)
+        CV = np.ones(n, bool)
+        lst.lighting = False
+    C = C if len(C) != n else cr.extend(np.ascontiguousarray(C), faces)
+    P, N = cr.extend(geo.P, faces), cr.extend(geo.N, faces)
+    T = None if geo.T is None else cr.extend(geo.T, faces)
+    vmat = np.concatenate([geo.vmat, np.asarray(geo.vmat)[first]]).astype(geo.vmat.dtype)
+    CV = np.concatenate([CV, np.asarray(CV)[first]])
+    return Geometry(P, N, cr.clip, C, vmat, segs, sprov, CV, T), lst
 
 
 def _light_row(L: Light):

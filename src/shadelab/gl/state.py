@@ -17,6 +17,7 @@ from .constants import (GL_ALWAYS, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_C
 
 f32 = np.float32
 MAX_LIGHTS = 8
+MAX_CLIP_PLANES = 6      # user clip planes, GL_CLIP_PLANE0..5 (the context keeps them, eye space)
 
 
 def vec4(*v) -> np.ndarray:

@@ -16,7 +16,6 @@ _WHY = {
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "multisample coverage": "glSampleCoverage",
-    "clip planes": "glClipPlane glGetClipPlane",
     "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
         gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",

@@ -10,7 +10,8 @@ the raster state), never a second path. The stages, in OpenGL's order:
 1. **vertex lighting**: the vertices some visible triangle needs are lit, front
    or back side, by the one illumination model (``shadelab.lighting``); for
    the lecture's flat shading, the face centroids instead;
-2. **clipping** (``clip.py``) at the near plane and a guard band; vertices made
+2. **clipping** (``clip.py``) at the near plane, a guard band and the user clip
+   planes (``DrawState.clip_planes``); vertices made
    by clipping get the lit colours interpolated, as OpenGL lights before it clips;
 3. **rasterization** (``kernels.py``): coverage with the top-left rule, the
    depth test, the id of the nearest triangle per pixel (a visibility buffer);
@@ -108,7 +109,9 @@ class DrawState:
     ``(kind, texture, scale)`` with kind "height" (Blinn's bump map, height =
     scale x red channel, eye-space units) or "normal" (a tangent-space normal map)
     and texture a ``shadelab.texture.Texture``, read at ``Geometry.T`` under Phong
-    shading (tangents from the texture coordinates; ignored by flat and Gouraud).
+    shading (tangents from the texture coordinates; ignored by flat and Gouraud);
+    clip_planes : None, or (k, 4) float64 user clip planes (glClipPlane, k <= 6) in
+    clip space: a vertex is kept where p . (x_c, y_c, z_c, w_c) >= 0.
     ops : None, or the
     packed per-fragment state ``raster.ops.pack(...)`` (alpha test, stencil,
     blending, logic op, masks; its depth slots are filled from the depth fields),
@@ -124,7 +127,7 @@ class DrawState:
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
                 "background": None, "texture": None, "bump": None, "ops": None,
-                "polygon_offset": None}
+                "polygon_offset": None, "clip_planes": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -164,7 +167,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     context). Returns the number of triangles rasterized (after clipping)."""
     H, W = fb.vis.height, fb.vis.width
     faces = geo.faces
-    cr = clip_triangles(geo.clip, faces, W, H) if len(faces) else None
+    cr = clip_triangles(geo.clip, faces, W, H, st.clip_planes) if len(faces) else None
     m = len(cr.faces) if cr is not None else 0
     if m == 0:
         _fill_background(fb, st)

@@ -17,6 +17,7 @@ One module per section of the specification:
 ``values``         argument conversions shared by the sections
 ``errors``         glGetError
 ``capabilities``   glEnable, glDisable, glIsEnabled
+``clipplanes``     glClipPlane, glGetClipPlane
 ``queries``        glGet*v, glGetString
 ``matrices``       matrix stacks and transforms, gluPerspective/LookAt/Ortho2D
 ``immediate``      glBegin/glEnd, glVertex, glNormal, glColor
@@ -49,11 +50,13 @@ from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
                textures)
+from . import clipplanes
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
 from .calls import FUNCTIONS
 from .capabilities import *  # noqa: F403
+from .clipplanes import *  # noqa: F403
 from .errors import *  # noqa: F403
 from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
@@ -80,6 +83,8 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
                           lighting, materials, fog, rasterization, fragments, accepted,
                           framebuffer, pixels, rasterpos, evaluators, nurbs, lists, quadrics,
                           pyopengl, projection, textures, selection) for name in m.__all__]
+
+__all__ += clipplanes.__all__
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)
