@@ -197,14 +197,7 @@ def draw(fb, geo: Geometry, st: DrawState) -> int:
     if k == 0:
         _fill_background(fb, st)
         return m
-    vx, vy, vw, vh = viewport
-    nc = len(cr.clip)
-    xw = np.empty(nc, np.float32)
-    yw = np.empty(nc, np.float32)
-    oow = np.empty(nc, np.float32)
-    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
-    if not st.perspective:
-        oow[:] = 1.0                     # affine: every attribute linear in window space
+    xw, yw, oow = _window_f32(cr, st, viewport)
     if st.shade == PHONG and st.lighting:
         _phong(fb, geo, st, cr, faces_c, src, slot, k, verts.facing, xw, yw, oow, off, m)
         return m
