@@ -1,6 +1,10 @@
 """Every journey (shadelab.warmup.JOURNEYS) in one process: each kernel compiled for
 exactly one signature, so render, GL, the tutors, the ray tracer and radiosity share
-their compiled code and a warm-up of one serves the others."""
+their compiled code and a warm-up of one serves the others.
+
+LLVM-inlined helpers (``kernel(inline="llvm")``: scalar functions such as a blend factor)
+are left out: each is compiled for the argument types of its callers, as a part of
+them, and is never called on its own."""
 
 import json
 import subprocess
@@ -21,7 +25,8 @@ for name in sys.argv[1:]:
                         and o.py_func.__module__.startswith("shadelab"))
 sigs = {f"{o.py_func.__module__}.{o.py_func.__qualname__}": [str(s) for s in o.signatures]
         for o in gc.get_objects() if isinstance(o, CPUDispatcher) and o.signatures
-        and o.py_func.__module__.startswith("shadelab")}
+        and o.py_func.__module__.startswith("shadelab")
+        and not o.targetoptions.get("forceinline")}
 print(json.dumps({"used": used, "sigs": sigs}))
 """
 

@@ -217,7 +217,7 @@ class TestKernelsAgreeWithReference:
         a[8] = [0.5, np.inf, 0.5]
         a = a.astype(dtype)
         out = np.empty_like(a)
-        getattr(kernels, name)(a, out)
+        getattr(kernels, name)(len(a), a, out)
         expected = getattr(reference, name)(a)
         assert out.dtype == expected.dtype == dtype
         np.testing.assert_array_equal(np.isnan(out), np.isnan(expected))
@@ -228,7 +228,7 @@ class TestKernelsAgreeWithReference:
         a = random_rgb(1000, seed=15)
         M = np.random.default_rng(0).normal(size=(3, 3))
         out = np.empty_like(a)
-        kernels.apply_matrix3(a, M, out)
+        kernels.apply_matrix3(len(a), a, M, out)
         np.testing.assert_allclose(out, reference.apply_matrix3(a, M), atol=1e-13)
 
 

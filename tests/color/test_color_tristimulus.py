@@ -179,10 +179,11 @@ class TestSdToXYZ:
         values = np.random.default_rng(5).random((50, len(grid)))
         W = tristimulus_weights(None, illuminant="D65")
         out = np.empty((50, 3))
-        kernels.weighted_sums(values, W, out)
+        W = np.ascontiguousarray(W)
+        kernels.weighted_sums(len(values), values, W, out)
         np.testing.assert_allclose(out, reference.weighted_sums(values, W), rtol=1e-12)
         out32 = np.empty((50, 3))
-        kernels.weighted_sums(values.astype(np.float32), W, out32)
+        kernels.weighted_sums(len(values), values.astype(np.float32), W, out32)
         np.testing.assert_allclose(out32, out, rtol=1e-6)
         monkeypatch.setattr(_arrays, "KERNEL_MIN_PIXELS", 1)
         from shadelab.color import tristimulus

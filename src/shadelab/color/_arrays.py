@@ -63,7 +63,7 @@ def apply_matrix(matrix: np.ndarray, a) -> np.ndarray:
         from . import kernels
 
         out = np.empty_like(flat)
-        kernels.apply_matrix3(flat, matrix, out)
+        kernels.apply_matrix3(len(flat), flat, np.ascontiguousarray(matrix), out)
     else:
         out = reference.apply_matrix3(flat, matrix)
     return out.reshape(shape)

@@ -1,7 +1,8 @@
 """Numba kernels for the hot colour conversions.
 
 Twins of :mod:`shadelab.color.reference` (same formulas, same conventions,
-see there), written pixel by pixel and run in parallel over pixels.  They
+see there), written pixel by pixel over a range ``lo <= n < hi`` of pixels and run as
+``f(n_pixels, ...)`` on threads (:func:`shadelab.jit.threaded`).  They
 write into a caller-provided ``out`` array so the public wrappers control
 allocation and dtype.  Compiled lazily on first use and cached on disk.
 """
@@ -11,9 +12,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import prange
-
-from ..jit import kernel
+from ..jit import kernel, threaded
 
 __all__ = [
     "RGB_to_HSV",
@@ -49,10 +48,10 @@ def _finite3(a, b, c):
     return math.isfinite(a) and math.isfinite(b) and math.isfinite(c)
 
 
-@kernel(parallel=True)
-def RGB_to_HSV(RGB, out):
+@threaded
+def RGB_to_HSV(lo, hi, RGB, out):
     """(N, 3) RGB -> out (N, 3) HSV, H in degrees."""
-    for n in prange(RGB.shape[0]):
+    for n in range(lo, hi):
         r = np.float64(RGB[n, 0])
         g = np.float64(RGB[n, 1])
         b = np.float64(RGB[n, 2])
@@ -75,10 +74,10 @@ def RGB_to_HSV(RGB, out):
         out[n, 2] = maxc
 
 
-@kernel(parallel=True)
-def HSV_to_RGB(HSV, out):
+@threaded
+def HSV_to_RGB(lo, hi, HSV, out):
     """(N, 3) HSV, H in degrees (any value, taken mod 360) -> out (N, 3) RGB."""
-    for n in prange(HSV.shape[0]):
+    for n in range(lo, hi):
         hue = np.float64(HSV[n, 0])
         s = np.float64(HSV[n, 1])
         v = np.float64(HSV[n, 2])
@@ -112,10 +111,10 @@ def HSV_to_RGB(HSV, out):
         out[n, 2] = b
 
 
-@kernel(parallel=True)
-def RGB_to_HLS(RGB, out):
+@threaded
+def RGB_to_HLS(lo, hi, RGB, out):
     """(N, 3) RGB -> out (N, 3) HLS, H in degrees."""
-    for n in prange(RGB.shape[0]):
+    for n in range(lo, hi):
         r = np.float64(RGB[n, 0])
         g = np.float64(RGB[n, 1])
         b = np.float64(RGB[n, 2])
@@ -156,10 +155,10 @@ def _hls_channel(m1, m2, hue):
     return m1
 
 
-@kernel(parallel=True)
-def HLS_to_RGB(HLS, out):
+@threaded
+def HLS_to_RGB(lo, hi, HLS, out):
     """(N, 3) HLS, H in degrees (any value, taken mod 360) -> out (N, 3) RGB."""
-    for n in prange(HLS.shape[0]):
+    for n in range(lo, hi):
         hue = np.float64(HLS[n, 0])
         lightness = np.float64(HLS[n, 1])
         s = np.float64(HLS[n, 2])
@@ -180,13 +179,13 @@ def HLS_to_RGB(HLS, out):
         out[n, 2] = _hls_channel(m1, m2, h - 1.0 / 3.0)
 
 
-@kernel(parallel=True)
-def apply_matrix3(a, matrix, out):
+@threaded
+def apply_matrix3(lo, hi, a, matrix, out):
     """(N, 3) a, (3, 3) matrix -> out (N, 3) = matrix @ a[n]."""
     m00, m01, m02 = matrix[0, 0], matrix[0, 1], matrix[0, 2]
     m10, m11, m12 = matrix[1, 0], matrix[1, 1], matrix[1, 2]
     m20, m21, m22 = matrix[2, 0], matrix[2, 1], matrix[2, 2]
-    for n in prange(a.shape[0]):
+    for n in range(lo, hi):
         x = np.float64(a[n, 0])
         y = np.float64(a[n, 1])
         z = np.float64(a[n, 2])
@@ -195,11 +194,11 @@ def apply_matrix3(a, matrix, out):
         out[n, 2] = m20 * x + m21 * y + m22 * z
 
 
-@kernel(parallel=True)
-def weighted_sums(values, weights, out):
+@threaded
+def weighted_sums(lo, hi, values, weights, out):
     """(N, n) spectra, (n, 3) float64 weights -> out (N, 3) float64 = values @ weights."""
     count = values.shape[1]
-    for n in prange(values.shape[0]):
+    for n in range(lo, hi):
         x = 0.0
         y = 0.0
         z = 0.0

@@ -72,7 +72,7 @@ def _convert(name: str, a) -> np.ndarray:
         from . import kernels
 
         out = np.empty_like(flat)
-        getattr(kernels, name)(flat, out)
+        getattr(kernels, name)(len(flat), flat, out)
     else:
         out = getattr(reference, name)(flat)
     return out.reshape(shape)

@@ -170,7 +170,7 @@ def sd_to_XYZ(
         from . import kernels
 
         out = np.empty((len(flat), 3))
-        kernels.weighted_sums(flat, W, out)
+        kernels.weighted_sums(len(flat), flat, np.ascontiguousarray(W), out)
     else:
         out = reference.weighted_sums(flat, W)
     return out.reshape(values.shape[:-1] + (3,))

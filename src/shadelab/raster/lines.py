@@ -112,19 +112,19 @@ def _line_width(width):
 
 # -- kernels ----------------------------------------------------------------------------------
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _sgn(v):
     """llvmpipe's sign test: v >= 0 (so that -0.0 counts as positive)."""
     return v >= 0.0
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _snap(v):
     """Window coordinate (float32, pixel offset removed) -> 1/256 pixel fixed point."""
     return np.int64(np.rint(v * np.float32(256.0)))
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _line_quad(x1, y1, x2, y2, width):
     """llvmpipe's line set-up: the quad corners (X0..X3, Y0..Y3, fixed point, pixel offset
     removed), whether anything is drawn, and the ends (x1, y1, x2, y2) after it orders them.
@@ -229,7 +229,7 @@ def _line_quad(x1, y1, x2, y2, width):
             _snap(ay), _snap(ay), _snap(by), _snap(by), True, x1, y1, x2, y2)
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _edge_in(xa, ya, xb, yb, px, py, ccw):
     """Whether (px, py) is on the inner side of edge a->b (fixed point), ties by the
     top-left rule."""
@@ -245,7 +245,7 @@ def _edge_in(xa, ya, xb, yb, px, py, ccw):
     return ey < 0 or (ey == 0 and ex > 0)
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
     """Whether the pixel at fixed-point (px, py) is inside the quad (any winding)."""
     area = (X0 * Y1 - X1 * Y0) + (X1 * Y2 - X2 * Y1) + (X2 * Y3 - X3 * Y2) + (X3 * Y0 - X0 * Y3)
@@ -254,7 +254,7 @@ def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
             and _edge_in(X2, Y2, X3, Y3, px, py, ccw) and _edge_in(X3, Y3, X0, Y0, px, py, ccw))
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
          stencil):
     """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog

@@ -140,7 +140,7 @@ def fragment_state(st) -> np.ndarray:
     return fs
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def passes(func, a, b):
     """The comparison ``func`` (NEVER..ALWAYS) of the incoming ``a`` with the stored ``b``."""
     if func == LESS:
@@ -160,7 +160,7 @@ def passes(func, a, b):
     return False
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _stencil_op(op, s, ref):
     """The new stencil value (0..255) of operation ``op`` on the stored ``s``."""
     if op == S_ZERO:
@@ -188,14 +188,14 @@ def _stencil_write(stencil, y, x, op, s, ref, wmask):
         stencil[y, x] = np.uint8((s & ~wmask & 255) | (v & wmask))
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _unorm8(c):
     """A colour as the 8-bit framebuffer holds it: rint(float32(c) * 255) of c clamped to
     [0, 1] (ties to even, as llvmpipe converts), an integer 0..255."""
     return int(np.rint(np.float32(min(max(c, 0.0), 1.0)) * np.float32(255.0)))
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _mul8(a, b):
     """a * b / 255 rounded, for 8-bit a, b, as llvmpipe multiplies normalized bytes:
     (ab + (ab >> 8) + 128) >> 8."""
@@ -203,7 +203,7 @@ def _mul8(a, b):
     return (ab + (ab >> 8) + 128) >> 8
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _factor(f, c_s, a_s, c_d, a_d, c_c, a_c, alpha_channel):
     """Blend factor ``f`` (8-bit) for one channel: c_s, c_d, c_c the source, destination
     and constant values of that channel, a_s, a_d, a_c their alphas (all 0..255)."""
@@ -239,7 +239,7 @@ def _factor(f, c_s, a_s, c_d, a_d, c_c, a_c, alpha_channel):
     return 255 if alpha_channel else min(a_s, 255 - a_d)
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _equation(eq, s, fs_, d, fd):
     """One channel of the blend equation on 8-bit values, saturated to 0..255."""
     if eq == MIN:
@@ -276,7 +276,7 @@ def _blend(r, g, b, a, dr, dg, db, da, fs):
     return r, g, b, a
 
 
-@kernel(inline=True)
+@kernel(inline="llvm")
 def _logic(op, s, d):
     """Logic operation ``op`` on the 8-bit source ``s`` and destination ``d`` -> float32
     k / 255."""
