@@ -30,7 +30,8 @@ from ..raster.kernels import VisBuffer, rasterize
 from ..scene.camera import frustum, look_at
 from .analytic import point_polygon_many
 
-__all__ = ["delta_form_factors", "hemicube_form_factors", "hemicube_row"]
+__all__ = ["delta_form_factors", "hemicube_drawer", "hemicube_form_factors", "hemicube_row",
+           "hemicube_rows"]
 
 
 @lru_cache(maxsize=8)
@@ -146,6 +147,32 @@ def hemicube_row(patches, i: int, resolution: int = 256, samples: int = 1, drawe
         for p, wt in zip(pts[i], w[i]):
             row += wt * d.row(p, patches.normal[i], i)
     return row
+
+
+def hemicube_rows(patches, lo: int, hi: int, resolution: int = 256, samples: int = 1,
+                  drawer=None) -> np.ndarray:
+    """Rows ``lo <= i < hi`` of :func:`hemicube_form_factors`, (hi - lo, n),
+    equal to those rows of the whole matrix (each row is drawn on its own).
+    ``drawer``: a :func:`hemicube_drawer` of the same patches and resolution,
+    kept between calls (``shadelab.distributed`` keeps one per worker)."""
+    n = len(patches)
+    lo, hi = int(lo), int(hi)
+    if not 0 <= lo <= hi <= n:
+        raise ValueError(f"rows: expected 0 <= lo <= hi <= {n}, got {lo}, {hi}")
+    d = drawer or _Drawer(patches, resolution)
+    pts, w = patches.points(samples)
+    F = np.zeros((hi - lo, n))
+    with single_threaded():
+        for i in range(lo, hi):
+            for p, wt in zip(pts[i], w[i]):
+                F[i - lo] += wt * d.row(p, patches.normal[i], i)
+    return F
+
+
+def hemicube_drawer(patches, resolution: int = 256):
+    """The patches as one triangle list with the hemicube's buffers, for
+    :func:`hemicube_rows` calls on the same patches."""
+    return _Drawer(patches, resolution)
 
 
 def hemicube_form_factors(patches, resolution: int = 256, samples: int = 1,

@@ -31,7 +31,7 @@ from .geometry import bilinear_density
 from .point import OFFSET
 from .visibility import Occluders
 
-__all__ = ["R4", "raycast_form_factors", "raycast_row"]
+__all__ = ["R4", "raycast_form_factors", "raycast_row", "raycast_rows", "raycast_setup"]
 
 
 def _r4_alpha():
@@ -134,3 +134,27 @@ def raycast_row(patches, i: int, rays: int = 65536, seed: int = 0) -> np.ndarray
     _rays_from(int(i), patches.verts, patches.normal, off, int(rays), shifts[i], R4, occ.nodes,
                occ.ints, occ.tris, occ.order, patches.normal, row)
     return row
+
+
+def raycast_setup(patches, seed: int = 0):
+    """The occluder BVH, per-patch sample shifts and ray offset of
+    :func:`raycast_form_factors` for ``seed``, for :func:`raycast_rows` calls
+    on the same patches."""
+    return _setup(patches, seed)
+
+
+def raycast_rows(patches, lo: int, hi: int, rays: int = 65536, seed: int = 0,
+                 setup=None) -> np.ndarray:
+    """Rows ``lo <= i < hi`` of :func:`raycast_form_factors`, (hi - lo, n):
+    the same rays (a patch's shifts come from ``seed`` and its index), the
+    same rows. ``setup``: a :func:`raycast_setup` of these patches and seed."""
+    n = len(patches)
+    lo, hi = int(lo), int(hi)
+    if not 0 <= lo <= hi <= n:
+        raise ValueError(f"rows: expected 0 <= lo <= hi <= {n}, got {lo}, {hi}")
+    occ, shifts, off = setup if setup is not None else _setup(patches, seed)
+    F = np.zeros((hi - lo, n))
+    for i in range(lo, hi):
+        _rays_from(i, patches.verts, patches.normal, off, int(rays), shifts[i], R4, occ.nodes,
+                   occ.ints, occ.tris, occ.order, patches.normal, F[i - lo])
+    return F

@@ -232,7 +232,8 @@ def _default_camera(patches):
 def solve(scene, *, patches: int | None = None, max_size: float | None = None,
           form_factor: str = "point", solver: str = "gauss_seidel", rounds: int | None = None,
           keep_rounds: bool = False, tol: float | None = None, progress: bool | Progress = False,
-          ff_options: dict | None = None, solver_options: dict | None = None) -> Solution:
+          ff_options: dict | None = None, solver_options: dict | None = None,
+          form_factors_fn=None) -> Solution:
     """Solve a scene's radiosity.
 
     Parameters
@@ -248,6 +249,9 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
     progress : print a progress line on stderr, after a line that gives the
         patch count and the expected time, and suggests the hierarchical solver
         above :data:`LARGE` patches.
+    form_factors_fn : ``fn(patches, method, progress=..., **ff_options)`` -> (n, n),
+        used instead of :func:`form_factors` (``shadelab.distributed`` computes
+        the rows on a cluster); None: :func:`form_factors`.
     """
     if solver not in SOLVER_NAMES:
         raise ValueError(f"solver: expected one of {SOLVER_NAMES}, got {solver!r}")
@@ -300,7 +304,7 @@ def solve(scene, *, patches: int | None = None, max_size: float | None = None,
     info.update({"patches": len(P), "form_factor": form_factor})
     prog.stage(f"{form_factor} F")
     ta = time.perf_counter()
-    F = form_factors(P, form_factor, progress=prog, **(ff_options or {}))
+    F = (form_factors_fn or form_factors)(P, form_factor, progress=prog, **(ff_options or {}))
     prog.done()
     info["form_factor_s"] = time.perf_counter() - ta
     info["form_factors_nonzero"] = int(np.count_nonzero(F))

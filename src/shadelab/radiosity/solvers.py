@@ -179,7 +179,8 @@ def _shoot(Fcol, rho, dB_i, B, dB):
 
 
 def progressive(F, rho, E, area, tol: float = 1e-3, max_shots: int | None = None,
-                ambient: bool = True, column=None, keep_every: int = 0) -> SolveResult:
+                ambient: bool = True, column=None, keep_every: int = 0, columns=None,
+                batch: int = 16) -> SolveResult:
     """Progressive refinement: shoot the largest unshot power until the unshot
     energy ``sum_i A_i dB_i`` is below ``tol`` times the emitted energy (or
     ``max_shots`` shots).
@@ -189,6 +190,12 @@ def progressive(F, rho, E, area, tol: float = 1e-3, max_shots: int | None = None
     from ``F`` or, for on-the-fly form factors, from ``column(i)``.
     ``history`` holds the unshot energy (summed over channels) after each shot;
     ``B_display`` adds the ambient term when ``ambient``.
+
+    ``columns(indices)`` -> (k, n), instead of ``column``, gives the columns of
+    several shooters at once: when the next shooter's column is not yet known,
+    those of the ``batch`` patches of most unshot power are asked for together
+    (form factors computed on a cluster). The shots are the same, in the same
+    order, as with ``column``.
     """
     rho = np.asarray(rho, dtype=np.float64).reshape(-1, 3)
     E = np.asarray(E, dtype=np.float64).reshape(-1, 3)
@@ -200,8 +207,19 @@ def progressive(F, rho, E, area, tol: float = 1e-3, max_shots: int | None = None
             raise ValueError(f"F: expected shape {(n, n)}, got {F.shape}")
         Ft = np.asfortranarray(F)          # columns contiguous
         column = (lambda i: Ft[:, i])
+    elif columns is not None:
+        known = {}
+
+        def column(i):
+            if i not in known:
+                want = [int(k) for k in np.argsort(-power, kind="stable")[:max(1, int(batch))]
+                        if int(k) not in known and power[k] > 0]
+                want = want if i in want else [i, *want[:-1]]
+                for k, c in zip(want, columns(want)):
+                    known[k] = c
+            return known[i]
     elif column is None:
-        raise ValueError("progressive: give F or column")
+        raise ValueError("progressive: give F, column or columns")
     t0 = time.perf_counter()
     B = E.copy()
     dB = E.copy()

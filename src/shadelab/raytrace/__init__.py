@@ -53,7 +53,7 @@ from .kernels import (
     render_tiles,
 )
 
-__all__ = ["DEFAULTS", "CompiledScene", "compile_scene", "render"]
+__all__ = ["DEFAULTS", "CompiledScene", "compile_scene", "render", "render_rect"]
 
 DEFAULTS = {"max_depth": 5, "threshold": 1.0 / 255.0, "shadows": True, "samples": 1,
             "jitter": True, "seed": 0, "light_jitter": True, "epsilon": None}
@@ -127,28 +127,13 @@ def _window_depth(camera, z, width, height):
     return np.clip(d, 0.0, 1.0).astype(np.float32)
 
 
-def render(scene, width: int, height: int, compiled: CompiledScene | None = None,
-           progress=False, **options) -> Image:
-    """Ray-trace ``scene`` into an :class:`~shadelab.image.Image`
-    (colour top row first, linear, after the overflow policy).
-
-    ``options`` are those of :data:`DEFAULTS`. ``compiled`` reuses a
-    :func:`compile_scene` result (else the scene is compiled here).
-    ``Image.info`` holds ``rays`` (all ray queries: camera, reflected,
-    transmitted), ``shadow_rays``, ``trace_s`` (the kernel), ``compile_s``
-    (arrays and BVH), ``bvh_s`` and ``triangles``. ``progress``: False, True
-    (a bar on stderr when it is a terminal: tiles done, rays per second, time
-    left) or ``progress(tiles_done, tiles)`` called as tiles finish (16 x 16
-    pixels each, from the threads that trace them).
-    """
+def _options(options):
+    """``options`` checked and merged with :data:`DEFAULTS`."""
     unknown = set(options) - set(DEFAULTS)
     if unknown:
         raise TypeError(f"raytrace.render: unknown options {sorted(unknown)}; "
                         f"known: {sorted(DEFAULTS)}")
     o = {**DEFAULTS, **options}
-    width, height = int(width), int(height)
-    if width < 1 or height < 1:
-        raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
     if int(o["max_depth"]) < 1:
         raise ValueError(f"max_depth: expected >= 1, got {o['max_depth']}")
     if int(o["samples"]) < 1:
@@ -158,10 +143,11 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
         raise ValueError(f"threshold: expected a finite number >= 0, got {o['threshold']!r}")
     if o["epsilon"] is not None and not 0.0 < float(o["epsilon"]) < math.inf:
         raise ValueError(f"epsilon: expected a finite number > 0 or None, got {o['epsilon']!r}")
-    check("pixels", width * height, f"pixels ({width} x {height})")
-    t0 = time.perf_counter()
-    cs = compiled if compiled is not None else CompiledScene(scene)
-    t1 = time.perf_counter()
+    return o
+
+
+def _packed(scene, cs, width, height, o):
+    """The camera, light model, atmosphere and option arrays of one render."""
     cam = _camera_array(scene.camera, width, height)
     model = pack_model(scene.light_model, global_ambient(scene), eye=scene.camera.eye)
     atm = pack_atmosphere(scene.atmosphere)
@@ -184,9 +170,64 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
     else:
         opt[O_SPREAD] = 2.0 * cam[C_HALF_H] / (height * aa)
         opt[O_SPREAD_ORTHO] = 1.0
-    color = np.zeros((height, width, 3), np.float32)
-    zbuf = np.full((height, width), np.inf, np.float32)
-    ntiles = ((width + TILE - 1) // TILE) * ((height + TILE - 1) // TILE)
+    return cam, model, atm, opt
+
+
+def render(scene, width: int, height: int, compiled: CompiledScene | None = None,
+           progress=False, **options) -> Image:
+    """Ray-trace ``scene`` into an :class:`~shadelab.image.Image`
+    (colour top row first, linear, after the overflow policy).
+
+    ``options`` are those of :data:`DEFAULTS`. ``compiled`` reuses a
+    :func:`compile_scene` result (else the scene is compiled here).
+    ``Image.info`` holds ``rays`` (all ray queries: camera, reflected,
+    transmitted), ``shadow_rays``, ``trace_s`` (the kernel), ``compile_s``
+    (arrays and BVH), ``bvh_s`` and ``triangles``. ``progress``: False, True
+    (a bar on stderr when it is a terminal: tiles done, rays per second, time
+    left) or ``progress(tiles_done, tiles)`` called as tiles finish (16 x 16
+    pixels each, from the threads that trace them).
+    """
+    return render_rect(scene, width, height, None, compiled, progress, **options)
+
+
+def render_rect(scene, width: int, height: int, rect=None, compiled: CompiledScene | None = None,
+                progress=False, **options) -> Image:
+    """The pixels ``x0 <= x < x1, y0 <= y < y1`` of :func:`render` ``(scene,
+    width, height, **options)``, ``rect = (x0, y0, x1, y1)`` in pixels of the
+    whole image (None: all of it), as an :class:`~shadelab.image.Image` of
+    ``x1 - x0`` by ``y1 - y0`` pixels.
+
+    Every pixel's camera ray and sampling seed depend only on its place in the
+    whole image, so the rectangle's colour and depth are those pixels of the
+    whole render, byte for byte, whatever the rectangles an image is cut into
+    (``shadelab.distributed`` traces tiles of one image on several machines).
+    ``compiled``, ``progress`` and ``Image.info`` as in :func:`render`.
+
+    >>> from shadelab.scene import Scene, Camera, PointLight, Material
+    >>> from shadelab.scene.shapes import Sphere
+    >>> s = Scene(Camera(eye=(0, 0, 4)), [PointLight((2, 2, 4))])
+    >>> _ = s.add(Sphere(), Material(diffuse=(1, 0, 0)))
+    >>> whole, part = render(s, 32, 24), render_rect(s, 32, 24, (8, 4, 20, 24))
+    >>> bool((part.color == whole.color[4:24, 8:20]).all())
+    True
+    """
+    o = _options(options)
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
+    check("pixels", width * height, f"pixels ({width} x {height})")
+    x0, y0, x1, y1 = (0, 0, width, height) if rect is None else (int(v) for v in rect)
+    if not (0 <= x0 < x1 <= width and 0 <= y0 < y1 <= height):
+        raise ValueError(f"rect: expected 0 <= x0 < x1 <= {width}, 0 <= y0 < y1 <= {height}, "
+                         f"got {tuple(rect)}")
+    t0 = time.perf_counter()
+    cs = compiled if compiled is not None else CompiledScene(scene)
+    t1 = time.perf_counter()
+    cam, model, atm, opt = _packed(scene, cs, width, height, o)
+    rw, rh = x1 - x0, y1 - y0
+    color = np.zeros((rh, rw, 3), np.float32)
+    zbuf = np.full((rh, rw), np.inf, np.float32)
+    ntiles = ((rw + TILE - 1) // TILE) * ((rh + TILE - 1) // TILE)
     counts = np.zeros((ntiles, 2), np.int64)
     bvh = cs.bvh
     t2 = time.perf_counter()
@@ -196,14 +237,16 @@ def render(scene, width: int, height: int, compiled: CompiledScene | None = None
             # rays of the finished tiles (others may be mid-write: an estimate)
             rays = counts.sum()
             b.note(f"{rays / max(time.perf_counter() - t2, 1e-9) / 1e6:.2f} Mrays/s")
-        render_tiles(ntiles, width, height, cam, cs.prims, bvh.nodes, bvh.node_ints, bvh.tris,
-                     cs.tri_corners, cs.tri_mat, cs.tri_trans, cs.materials, cs.rt_materials,
-                     cs.lights, cs.area, model, atm, opt, cs.tex_texels, cs.tex_levels,
-                     cs.tex_params, _stride(ntiles), color, zbuf, counts,
-                     done=done if progress else None)
+        render_tiles(ntiles, width, height, x0, y0, x1, y1, cam, cs.prims, bvh.nodes,
+                     bvh.node_ints, bvh.tris, cs.tri_corners, cs.tri_mat, cs.tri_trans,
+                     cs.materials, cs.rt_materials, cs.lights, cs.area, model, atm, opt,
+                     cs.tex_texels, cs.tex_levels, cs.tex_params, _stride(ntiles), color, zbuf,
+                     counts, done=done if progress else None)
     t3 = time.perf_counter()
     depth = _window_depth(scene.camera, zbuf, width, height)
     info = {"method": "raytrace", "rays": int(counts[:, 0].sum()),
             "shadow_rays": int(counts[:, 1].sum()), "trace_s": t3 - t2, "compile_s": t1 - t0,
             "bvh_s": bvh.build_s, "triangles": cs.n_triangles, "options": o}
+    if rect is not None:
+        info["rect"] = (x0, y0, x1, y1)
     return Image(color, depth, np.isfinite(zbuf), info)

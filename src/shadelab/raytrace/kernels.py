@@ -677,10 +677,12 @@ def camera_ray(cam, x, y, width, height):
 
 
 @kernel
-def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans,
-               materials, rtm, lights, area, model, atm, opt, tex_texels, tex_levels, tex_params,
-               color, zbuf, counts):
-    """One tile: every pixel's samples traced, averaged into ``color`` and ``zbuf``."""
+def trace_tile(tx0, ty0, x0, y0, x1, y1, width, height, cam, prims, nodes, ints, tris, corners,
+               tri_mat, tri_trans, materials, rtm, lights, area, model, atm, opt, tex_texels,
+               tex_levels, tex_params, color, zbuf, counts):
+    """One tile of the ``width x height`` image, from pixel (tx0, ty0), clipped to
+    the rectangle ``x0 <= x < x1, y0 <= y < y1``: every pixel's samples traced,
+    averaged into ``color[y - y0, x - x0]`` and ``zbuf[y - y0, x - x0]``."""
     aa = int(opt[O_AA])
     jitter = opt[O_JITTER] != 0.0
     seed = int(opt[O_SEED])
@@ -707,8 +709,8 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
     scratch = (borrowed(state), borrowed(st_o), borrowed(st_d), borrowed(st_w), borrowed(st_depth),
                borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt))
     tex = (borrowed(tex_texels), borrowed(tex_levels), borrowed(tex_params))
-    for py in range(ty0, min(ty0 + TILE, height)):
-        for px in range(tx0, min(tx0 + TILE, width)):
+    for py in range(ty0, min(ty0 + TILE, y1)):
+        for px in range(tx0, min(tx0 + TILE, x1)):
             r = 0.0
             g = 0.0
             b = 0.0
@@ -731,10 +733,10 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
                 g += sg
                 b += sb
                 zmin = min(zmin, z)
-            color[py, px, 0] = r * inv_n
-            color[py, px, 1] = g * inv_n
-            color[py, px, 2] = b * inv_n
-            zbuf[py, px] = zmin
+            color[py - y0, px - x0, 0] = r * inv_n
+            color[py - y0, px - x0, 1] = g * inv_n
+            color[py - y0, px - x0, 2] = b * inv_n
+            zbuf[py - y0, px - x0] = zmin
     counts[0] += cnt[0]
     counts[1] += cnt[1]
     # the owners of the borrowed views live until here (jit.keep_alive)
@@ -751,21 +753,26 @@ def trace_tile(tx0, ty0, width, height, cam, prims, nodes, ints, tris, corners, 
 
 
 @threaded(chunks_per_thread=16)
-def render_tiles(k_lo, k_hi, width, height, cam, prims, nodes, ints, tris, corners, tri_mat,
-                 tri_trans, materials, rtm, lights, area, model, atm, opt, tex_texels, tex_levels,
-                 tex_params, stride, color, zbuf, tile_counts):
-    """Render into ``color`` (H, W, 3) float32 and ``zbuf`` (H, W) (eye-plane
-    depth, inf where no surface), over 16 x 16 tiles visited in a scrambled order
-    (``stride`` coprime to the tile count) so that threads get even work. Called
-    as ``render_tiles(n_tiles, width, ...)``: tiles ``k_lo <= k < k_hi`` on threads."""
-    ntx = (width + TILE - 1) // TILE
-    nty = (height + TILE - 1) // TILE
+def render_tiles(k_lo, k_hi, width, height, x0, y0, x1, y1, cam, prims, nodes, ints, tris,
+                 corners, tri_mat, tri_trans, materials, rtm, lights, area, model, atm, opt,
+                 tex_texels, tex_levels, tex_params, stride, color, zbuf, tile_counts):
+    """Render the pixels ``x0 <= x < x1, y0 <= y < y1`` of the ``width x height``
+    image into ``color`` (y1 - y0, x1 - x0, 3) float32 and ``zbuf`` (y1 - y0,
+    x1 - x0) (eye-plane depth, inf where no surface), over 16 x 16 tiles from
+    (x0, y0) visited in a scrambled order (``stride`` coprime to the tile count)
+    so that threads get even work. A pixel's samples and seeds depend only on
+    its place in the whole image, so any rectangle gets the whole render's
+    bytes. Called as ``render_tiles(n_tiles, width, ...)``: tiles
+    ``k_lo <= k < k_hi`` on threads."""
+    ntx = (x1 - x0 + TILE - 1) // TILE
+    nty = (y1 - y0 + TILE - 1) // TILE
     n_tiles = ntx * nty
     for k in range(k_lo, k_hi):
         tile = (k * stride) % n_tiles
         counts = np.zeros(2, np.int64)
-        trace_tile((tile % ntx) * TILE, (tile // ntx) * TILE, width, height, cam, prims, nodes,
-                   ints, tris, corners, tri_mat, tri_trans, materials, rtm, lights, area, model,
-                   atm, opt, tex_texels, tex_levels, tex_params, color, zbuf, counts)
+        trace_tile(x0 + (tile % ntx) * TILE, y0 + (tile // ntx) * TILE, x0, y0, x1, y1, width,
+                   height, cam, prims, nodes, ints, tris, corners, tri_mat, tri_trans, materials,
+                   rtm, lights, area, model, atm, opt, tex_texels, tex_levels, tex_params, color,
+                   zbuf, counts)
         tile_counts[tile, 0] = counts[0]
         tile_counts[tile, 1] = counts[1]

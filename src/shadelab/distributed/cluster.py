@@ -1,0 +1,123 @@
+"""Clients and clusters: a running scheduler, a LocalCluster, or the default client."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+
+__all__ = ["THREADS_ENV", "Cluster", "connect", "dashboard_link", "using", "gather", "scatter_once"]
+
+
+THREADS_ENV = "SHADELAB_WORKER_THREADS"
+"""Environment variable: the threads a worker's kernels use (``numba.set_num_threads``
+in each task); unset, Numba's default (every core). ``dask worker`` processes
+on a machine of C cores running W workers want ``C // W``."""
+
+
+class Cluster:
+    """A :class:`distributed.Client` and, when this object started it, its
+    :class:`~distributed.LocalCluster`; a context manager that closes what it
+    started (a cluster it only connected to keeps running)."""
+
+    def __init__(self, client, local=None):
+        self.client, self.local = client, local
+
+    @property
+    def dashboard_link(self) -> str:
+        return dashboard_link(self.client)
+
+    def close(self) -> None:
+        self.client.close()
+        if self.local is not None:
+            self.local.close()
+
+    def __enter__(self):
+        return self.client
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def connect(scheduler: str | None = None, workers: int | None = None, *,
+            threads_per_worker: int = 1, processes: bool = True, **cluster_options) -> Cluster:
+    """A :class:`Cluster`: the scheduler at ``scheduler`` (``tcp://HOST:8786``,
+    started by ``dask scheduler``), or a new ``LocalCluster`` of ``workers``
+    worker processes of ``threads_per_worker`` threads each (default: one per
+    core). The workers inherit this process's environment (``NUMBA_CACHE_DIR``
+    among it: they use the compiled kernels already cached); a local worker's
+    kernels use ``threads_per_worker`` threads (:data:`THREADS_ENV`) so that
+    workers do not compete for the same cores."""
+    from distributed import Client, LocalCluster
+    if scheduler is not None and workers is not None:
+        raise ValueError("give a scheduler address or a worker count, not both")
+    if scheduler is not None:
+        return Cluster(Client(scheduler))
+    if workers is not None and int(workers) < 1:
+        raise ValueError(f"workers: expected at least 1, got {workers}")
+    n = int(workers) if workers is not None else max(1, (os.cpu_count() or 1)
+                                                     // max(1, threads_per_worker))
+    env = {THREADS_ENV: str(int(threads_per_worker))}
+    for k in ("NUMBA_CACHE_DIR", "SHADELAB_CACHE_DIR", "PYTHONPATH"):
+        if k in os.environ:
+            env[k] = os.environ[k]
+    cluster_options.setdefault("dashboard_address", ":0")
+    local = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker,
+                         processes=processes, env=env, **cluster_options)
+    return Cluster(Client(local), local)
+
+
+def dashboard_link(client) -> str:
+    """The Dask dashboard's address ('' when the scheduler serves none)."""
+    try:
+        return client.dashboard_link or ""
+    except Exception:                    # no dashboard (bokeh missing, or turned off)
+        return ""
+
+
+@contextlib.contextmanager
+def using(client):
+    """``client``; or the default client; or a LocalCluster for the block."""
+    if client is not None:
+        yield client
+        return
+    from distributed import default_client
+    try:
+        yield default_client()
+        return
+    except ValueError:                   # no client made yet
+        pass
+    with connect() as c:
+        yield c
+
+
+def scatter_once(client, value):
+    """``value`` scattered to every worker (one copy each: a worker that dies
+    loses no data), as a Future."""
+    return client.scatter(value, broadcast=True, hash=False)
+
+
+def gather(client, futures, progress=False, desc: str = "tasks", unit: str = "task",
+           on_error=None) -> list:
+    """The results of ``futures`` in their order, with a bar over the whole job
+    (:func:`shadelab.progress.bar`: True draws tqdm on stderr, or a callable
+    ``progress(done, total)``). A future that failed (its task raised, or the
+    workers that ran it died too often) gives ``on_error(index, exception)``,
+    or raises when ``on_error`` is None."""
+    from distributed import as_completed
+
+    from ..progress import bar
+    index = {f.key: i for i, f in enumerate(futures)}
+    out = [None] * len(futures)
+    with bar(progress, len(futures), desc, unit=unit) as b:
+        for f in as_completed(futures):
+            i = index[f.key]
+            if f.status == "error":
+                exc = f.exception()
+                if on_error is None:
+                    raise exc
+                out[i] = on_error(i, exc)
+            else:
+                out[i] = f.result()
+            f.release()
+            b.update(1)
+    return out

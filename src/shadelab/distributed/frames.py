@@ -1,0 +1,246 @@
+"""Frames on the workers: animations, walkthroughs, turntables, and one large
+ray-traced image cut into tiles."""
+
+from __future__ import annotations
+
+import copy
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _worker
+from .cluster import gather, scatter_once, using
+
+__all__ = ["Frame", "FrameError", "frames_along", "render_frames", "render_tiled", "tile_rects"]
+
+
+@dataclass
+class Frame:
+    """One frame to render.
+
+    scene : Scene, a :class:`~shadelab.radiosity.Solution` (a walkthrough of a
+        solved scene) or the path of a scene file (read on the worker, which
+        must see the same file)
+    size : (width, height) in pixels
+    method : "raster", "raytrace" or "radiosity" (as :func:`shadelab.render`);
+        ignored for a Solution, which is drawn by the raster pipeline
+    options : the method's options (``shading``, ``samples``, ``seed``, ...)
+    camera : Camera or None (None: the scene's own)
+    """
+
+    scene: object
+    size: tuple = (640, 480)
+    method: str = "raster"
+    options: dict = field(default_factory=dict)
+    camera: object = None
+
+    def __post_init__(self):
+        w, h = (int(v) for v in self.size)
+        if w < 1 or h < 1:
+            raise ValueError(f"size: expected positive (width, height), got {self.size}")
+        self.size = (w, h)
+        self.options = dict(self.options or {})
+
+
+@dataclass
+class FrameError:
+    """A frame that failed: its index, ``error`` (``Type: message``) and the
+    worker's ``traceback`` text. It stands in the frame's place; the other
+    frames complete."""
+
+    index: int
+    error: str
+    traceback: str = ""
+
+    def __str__(self):
+        return f"frame {self.index}: {self.error}"
+
+
+def frames_along(scene, cameras, size=(640, 480), method="raster", **options) -> list:
+    """One :class:`Frame` of ``scene`` per camera (a camera path, e.g.
+    :func:`shadelab.radiosity.camera_path`)."""
+    return [Frame(scene, size, method, dict(options), cam) for cam in cameras]
+
+
+def _as_frame(f) -> Frame:
+    if isinstance(f, Frame):
+        return f
+    if isinstance(f, (tuple, list)) and 1 <= len(f) <= 5:
+        return Frame(*f)
+    raise TypeError(f"frames: expected Frame or (scene, size, method, options[, camera]), "
+                    f"got {type(f).__name__}")
+
+
+def _scene_key(scene) -> str | None:
+    """A file's key (its resolved path and modification time); None for objects."""
+    if isinstance(scene, (str, Path)):
+        p = Path(scene)
+        try:
+            return f"{p.resolve()}@{p.stat().st_mtime_ns}"
+        except OSError:
+            return str(p)
+    return None
+
+
+def _with_camera(scene, camera):
+    if camera is None:
+        return scene
+    out = copy.copy(scene)
+    out.camera = camera
+    return out
+
+
+def _compiled(scene, key):
+    """The scene's ray-tracing arrays and BVH, built once per worker."""
+    from ..raytrace import compile_scene
+    return _worker.cached("bvh", key, lambda: compile_scene(scene))
+
+
+def _load(scene, key):
+    if isinstance(scene, (str, Path)):
+        from ..scene.files import load_scene
+        return _worker.cached("file", key, lambda: load_scene(scene))
+    return scene
+
+
+def render_one(scene, key, size, method, options, camera):
+    """Render one frame where this runs (a worker): a Solution drawn, a ray
+    trace with the worker's compiled scene, else :func:`shadelab.render`."""
+    from .. import render
+    from ..radiosity import Solution
+    w, h = size
+    scene = _load(scene, key)
+    if isinstance(scene, Solution):
+        return scene.render(camera, w, h, **options)
+    if method == "raytrace" and "compiled" not in options:
+        options = {**options, "compiled": _compiled(scene, key)}
+    return render(_with_camera(scene, camera), w, h, method=method, **options)
+
+
+def write_image(image, out: str, name: str) -> str:
+    """Write ``image`` as ``out/name`` (a folder or any fsspec URL); the path."""
+    if "://" in str(out):
+        import fsspec
+        url = str(out).rstrip("/") + "/" + name
+        fs, path = fsspec.core.url_to_fs(url)
+        fs.makedirs(fs._parent(path), exist_ok=True)
+        with fs.open(path, "wb") as f:
+            image.to_pil().save(f, format=Path(name).suffix.lstrip(".").upper() or "PNG")
+        return url
+    p = Path(out) / name
+    p.parent.mkdir(parents=True, exist_ok=True)
+    image.save(p)
+    return str(p)
+
+
+@_worker.task
+def _frame_task(index, scene, key, size, method, options, camera, out, name):
+    try:
+        image = render_one(scene, key, size, method, options, camera)
+        if out is None:
+            return image
+        return write_image(image, out, name.format(index))
+    except Exception as exc:                      # reported in the frame's place
+        return FrameError(index, f"{type(exc).__name__}: {exc}", traceback.format_exc())
+
+
+def render_frames(frames, client=None, out=None, name: str = "frame_{:04d}.png",
+                  progress=False, errors: str = "report") -> list:
+    """Render ``frames`` on the cluster's workers, in frame order.
+
+    frames : list of :class:`Frame` or ``(scene, size, method, options[, camera])``
+    out : None (return :class:`~shadelab.image.Image` s) or a folder / fsspec URL
+        (``s3://bucket/walk``, ``file:///tmp/walk``) the workers write
+        ``name.format(index)`` into; the paths are returned.
+    progress : True (a bar on stderr over the whole job) or ``progress(done, total)``.
+    errors : "report" (a failed frame is a :class:`FrameError` in its place, the
+        others complete) or "raise" (RuntimeError after all frames, naming the
+        failed ones).
+
+    Each distinct scene object is scattered to every worker once (not sent with
+    every frame); a ray-traced scene's BVH is built once per worker.
+    """
+    if errors not in ("report", "raise"):
+        raise ValueError(f"errors: expected 'report' or 'raise', got {errors!r}")
+    frames = [_as_frame(f) for f in frames]
+    if out is not None and "://" not in str(out):
+        out = str(Path(out).resolve())
+    with using(client) as c:
+        sent = {}                                     # id(scene) -> (future, key)
+        futures = []
+        for i, f in enumerate(frames):
+            key = _scene_key(f.scene)
+            if key is not None:
+                ref = str(f.scene)
+            else:
+                if id(f.scene) not in sent:
+                    fut = scatter_once(c, f.scene)
+                    sent[id(f.scene)] = (fut, fut.key)
+                ref, key = sent[id(f.scene)]
+            futures.append(c.submit(_frame_task, i, ref, key, f.size, f.method, f.options,
+                                    f.camera, out, name, pure=False))
+        results = gather(c, futures, progress, "frames", "frame",
+                         on_error=lambda i, exc: FrameError(i, f"{type(exc).__name__}: {exc}"))
+    failed = [r for r in results if isinstance(r, FrameError)]
+    if failed and errors == "raise":
+        raise RuntimeError(f"{len(failed)} of {len(frames)} frames failed: "
+                           + "; ".join(str(e) for e in failed[:5]))
+    return results
+
+
+def tile_rects(width: int, height: int, tile=256) -> list:
+    """``(x0, y0, x1, y1)`` rectangles covering ``width x height``, rows first;
+    ``tile`` an int or (tile width, tile height)."""
+    tw, th = (tile, tile) if np.isscalar(tile) else tile
+    tw, th = int(tw), int(th)
+    if tw < 1 or th < 1:
+        raise ValueError(f"tile: expected positive sizes, got {tile}")
+    return [(x, y, min(x + tw, width), min(y + th, height))
+            for y in range(0, height, th) for x in range(0, width, tw)]
+
+
+@_worker.task
+def _tile_task(scene, key, width, height, rect, options):
+    from ..raytrace import render_rect
+    return render_rect(scene, width, height, rect, compiled=_compiled(scene, key), **options)
+
+
+def render_tiled(scene, width: int, height: int, client=None, tile=256, progress=False,
+                 **options):
+    """Ray-trace ``scene`` at ``width x height`` with tiles as tasks: the
+    assembled :class:`~shadelab.image.Image` is byte for byte
+    :func:`shadelab.raytrace.render` ``(scene, width, height, **options)``
+    (sampling is seeded per pixel, not per task). ``tile``: pixels per side
+    (int or (w, h)); the scene goes to each worker once, and each worker builds
+    its BVH once. ``Image.info`` adds ``tiles`` and ``workers``."""
+    from ..image import Image
+    from ..raytrace import DEFAULTS
+    unknown = set(options) - set(DEFAULTS)
+    if unknown:
+        raise TypeError(f"render_tiled: unknown options {sorted(unknown)}; "
+                        f"known: {sorted(DEFAULTS)}")
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
+    rects = tile_rects(width, height, tile)
+    with using(client) as c:
+        fut = scatter_once(c, scene)
+        futures = [c.submit(_tile_task, fut, fut.key, width, height, r, options, pure=False)
+                   for r in rects]
+        parts = gather(c, futures, progress, "tiles", "tile")
+        workers = len(c.scheduler_info()["workers"])
+    color = np.zeros((height, width, 3), np.float32)
+    depth = np.ones((height, width), np.float32)
+    coverage = np.zeros((height, width), bool)
+    for (x0, y0, x1, y1), p in zip(rects, parts):
+        color[y0:y1, x0:x1] = p.color
+        depth[y0:y1, x0:x1] = p.depth
+        coverage[y0:y1, x0:x1] = p.coverage
+    info = {"method": "raytrace", "rays": sum(p.info["rays"] for p in parts),
+            "shadow_rays": sum(p.info["shadow_rays"] for p in parts),
+            "trace_s": sum(p.info["trace_s"] for p in parts), "triangles": parts[0].info[
+                "triangles"], "options": parts[0].info["options"], "tiles": len(rects),
+            "workers": workers}
+    return Image(color, depth, coverage, info)
