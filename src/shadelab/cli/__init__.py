@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-from . import color, examples, gallery, gl_run, radiosity, render, tutor, warmup
+from . import color, examples, gallery, gl_batch, gl_run, radiosity, render, tutor, warmup
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -35,6 +35,7 @@ COMMANDS = (
     Command("color", color.add_parser, color.run),
     Command("radiosity", radiosity.add_parser, radiosity.run),
     Command("gl-run", gl_run.add_parser, gl_run.run),
+    Command("gl-batch", gl_batch.add_parser, gl_batch.run),
     Command("tutor", tutor.add_parser, tutor.run),
     Command("view", tutor.add_view_parser, tutor.run_view),
     Command("warmup", warmup.add_warmup_parser, warmup.run_warmup),
@@ -49,7 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="shadelab",
         description="Lighting, shading and colour: render, gallery, examples, color, radiosity, "
-                    "gl-run, tutor, view (and warmup, cache: the compiled kernels).")
+                    "gl-run, gl-batch, tutor, view (and warmup, cache: the compiled kernels).")
     parser.add_argument("--version", action="version", version=f"shadelab {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:

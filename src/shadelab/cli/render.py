@@ -7,6 +7,7 @@ import threading
 import time
 
 from .args import api_name, size
+from .cluster import add_cluster_options, cluster, wants_cluster
 
 __all__ = ["add_parser", "run"]
 
@@ -46,7 +47,38 @@ def add_parser(subparsers):
     p.add_argument("--ground", action="store_true",
                    help="mesh files: put a floor under the model")
     p.add_argument("--quiet", action="store_true", help="no progress bar or notices on stderr")
+    p.add_argument("--sweep", action="append", default=[], metavar="PATH=V1,V2,...",
+                   help="render every combination of values (repeat for more parameters: "
+                        "material.k_s=0,0.5,1 material.n=5,50, light.position=..., a render "
+                        "option such as shading=flat,phong) and write their contact sheet")
+    p.add_argument("--tile", type=int, default=256,
+                   help="ray tracer on a cluster: pixels per side of a tile task (default 256)")
+    add_cluster_options(p)
     return p
+
+
+def _value(text):
+    """A sweep value: a number, a list of numbers ``1:0.5:0``, or a word."""
+    if ":" in text:
+        return tuple(float(v) for v in text.split(":"))
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def _sweep_params(items) -> dict:
+    params = {}
+    for item in items:
+        path, eq, values = item.partition("=")
+        if not eq or not path.strip() or not values.strip():
+            raise ValueError(f"--sweep: expected PATH=V1,V2,..., got {item!r}")
+        params[path.strip()] = [_value(v.strip()) for v in values.split(",")]
+    return params
 
 
 class _Notice:
@@ -75,6 +107,8 @@ def run(args) -> int:
     t0 = time.perf_counter()
     scene = _scene(shadelab, args.scene, ground=args.ground)
     w, h = args.size
+    if args.sweep or wants_cluster(args):
+        return _run_distributed(shadelab, scene, args, w, h, t0)
     if args.method == "raytrace":                # a bar of its own, tiles and rays/s
         image = _render(shadelab, scene, args, w, h)
     else:
@@ -102,12 +136,59 @@ def _scene(shadelab, name, ground=False):
     return shadelab.load_scene(name)
 
 
-def _render(shadelab, scene, args, w, h):
+def _options(args) -> dict:
+    """The render options the arguments give (``specular`` only when given)."""
     if args.method == "raytrace":
         opts = {k: v for k, v in (("samples", args.samples), ("max_depth", args.depth),
                                   ("seed", args.seed)) if v is not None}
-        return shadelab.render(scene, w, h, method="raytrace", specular=args.specular,
-                               progress=not args.quiet, **opts)
-    return shadelab.render(scene, w, h, shading=args.shading, flat_mode=args.flat_mode,
-                           perspective_correct=not args.affine, cull=args.cull,
-                           specular=args.specular)
+    else:
+        opts = {"shading": args.shading, "flat_mode": args.flat_mode,
+                "perspective_correct": not args.affine, "cull": args.cull}
+    if args.specular is not None:
+        opts["specular"] = args.specular
+    return opts
+
+
+def _render(shadelab, scene, args, w, h):
+    if args.method == "raytrace":
+        return shadelab.render(scene, w, h, method="raytrace", progress=not args.quiet,
+                               **_options(args))
+    return shadelab.render(scene, w, h, **_options(args))
+
+
+def _run_distributed(shadelab, scene, args, w, h, t0) -> int:
+    """--sweep (a contact sheet) or --scheduler/--workers (the render on a cluster)."""
+    import contextlib
+
+    from .. import distributed
+    params = _sweep_params(args.sweep)
+    opts = _options(args)
+    with (cluster(args, args.quiet) if wants_cluster(args)
+          else contextlib.nullcontext(None)) as client:
+        if params:
+            for k in params:                     # a swept option replaces the argument's
+                opts.pop(k, None)
+            result = distributed.sweep(scene, params, w, h, method=args.method, client=client,
+                                       progress=not args.quiet, **opts)
+            result.sheet.save(args.output)
+            n = result.images[..., 0, 0, 0].size
+            for idx, err in result.errors.items():
+                print(f"shadelab render: sweep frame {idx}: {err}", file=sys.stderr)
+            print(f"wrote {args.output} ({n} frames of {w}x{h}, {args.method}, "
+                  f"{' x '.join(f'{len(v)} {k}' for k, v in params.items())}) "
+                  f"in {time.perf_counter() - t0:.2f} s")
+            return 1 if result.errors else 0
+        if args.method == "raytrace":
+            if "specular" in opts:               # the tiles take the ray tracer's options
+                from ..render import _with_specular
+                scene = _with_specular(scene, opts.pop("specular"))
+            image = distributed.render_tiled(scene, w, h, client=client, tile=args.tile,
+                                             progress=not args.quiet, **opts)
+        else:
+            image, = distributed.render_frames([(scene, (w, h), args.method, opts)],
+                                               client=client, errors="raise")
+    image.save(args.output)
+    print(f"wrote {args.output} ({w}x{h}, {args.method} on the cluster"
+          f"{', ' + str(image.info.get('tiles')) + ' tiles' if 'tiles' in image.info else ''})"
+          f" in {time.perf_counter() - t0:.2f} s")
+    return 0

@@ -12,6 +12,10 @@ def main(spec_path: str) -> int:
     spec = json.loads(Path(spec_path).read_text())
     result = Path(spec["result"])
     status = {"ok": False, "error": ""}
+    if spec.get("memory_mb"):                # the cap on this process's address space
+        import resource
+        cap = int(spec["memory_mb"]) * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     try:
         from ..gl.run import ProgramError, run_program
         try:
@@ -37,7 +41,7 @@ def main(spec_path: str) -> int:
     except MemoryError:
         status["error"] = "out of memory (MemoryError)"
         return 0
-    except BaseException as exc:          # a program's sys.exit or crash: reported, not raised
+    except BaseException as exc:  # noqa: BLE001 - a program's exit or crash: reported
         status["error"] = f"{type(exc).__name__}: {exc}"
         return 0
     finally:

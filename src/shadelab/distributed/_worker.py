@@ -6,7 +6,7 @@ from __future__ import annotations
 import threading
 from collections import Counter, OrderedDict
 
-__all__ = ["cached", "builds", "clear", "task"]
+__all__ = ["builds", "cached", "clear", "task"]
 
 KEEP = 16
 """Entries kept per worker process (least recently used dropped first)."""

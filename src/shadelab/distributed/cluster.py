@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import os
 
-__all__ = ["THREADS_ENV", "Cluster", "connect", "dashboard_link", "using", "gather", "scatter_once"]
+__all__ = ["THREADS_ENV", "Cluster", "connect", "dashboard_link", "gather", "scatter_once", "using"]
 
 
 THREADS_ENV = "SHADELAB_WORKER_THREADS"
@@ -70,7 +70,7 @@ def dashboard_link(client) -> str:
     """The Dask dashboard's address ('' when the scheduler serves none)."""
     try:
         return client.dashboard_link or ""
-    except Exception:                    # no dashboard (bokeh missing, or turned off)
+    except Exception:  # noqa: BLE001 - no dashboard (bokeh missing, or turned off)
         return ""
 
 

@@ -142,7 +142,7 @@ def _frame_task(index, scene, key, size, method, options, camera, out, name):
         if out is None:
             return image
         return write_image(image, out, name.format(index))
-    except Exception as exc:                      # reported in the frame's place
+    except Exception as exc:  # noqa: BLE001 - reported in the frame's place
         return FrameError(index, f"{type(exc).__name__}: {exc}", traceback.format_exc())
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from .cluster import gather, using
 
-__all__ = ["ProgramResult", "run_programs", "run_limited"]
+__all__ = ["ProgramResult", "run_limited", "run_programs"]
 
 
 @dataclass
@@ -39,16 +39,6 @@ class ProgramResult:
     seconds: float = 0.0
 
 
-def _limits(memory_mb):
-    def set_limits():               # in the child, before it runs: its own address space cap
-        import resource
-        if memory_mb:
-            b = int(memory_mb) * 1024 * 1024
-            resource.setrlimit(resource.RLIMIT_AS, (b, b))
-        os.setsid()                 # its own process group: a kill takes its children too
-    return set_limits
-
-
 def run_limited(spec: dict, timeout: float = 60.0, memory_mb: int | None = 4096) -> ProgramResult:
     """Run one program (``spec``: ``program``, ``args``, ``frames``, ``size``,
     ``events``, ``dt``, ``chdir``, and ``out``: a folder for its PNG frames) in
@@ -58,15 +48,16 @@ def run_limited(spec: dict, timeout: float = 60.0, memory_mb: int | None = 4096)
     program = str(spec["program"])
     with tempfile.TemporaryDirectory(prefix="shadelab-gl-") as tmp:
         spec_file, result = Path(tmp) / "spec.json", Path(tmp) / "result"
-        spec_file.write_text(json.dumps({**spec, "program": program, "result": str(result)}))
+        spec_file.write_text(json.dumps({**spec, "program": program, "result": str(result),
+                                         "memory_mb": memory_mb}))
         t0 = time.perf_counter()
         proc = subprocess.Popen([sys.executable, "-m", "shadelab.distributed._program",
                                  str(spec_file)], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, preexec_fn=_limits(memory_mb))
+                                stderr=subprocess.PIPE, start_new_session=True)
         try:
             _, err = proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, 9)
+            os.killpg(proc.pid, 9)          # its own session: its children go too
             proc.communicate()
             return ProgramResult(program, False, error=f"timed out after {timeout:g} s",
                                  seconds=time.perf_counter() - t0)
@@ -75,7 +66,10 @@ def run_limited(spec: dict, timeout: float = 60.0, memory_mb: int | None = 4096)
         if status.is_file():
             s = json.loads(status.read_text())
             if not s["ok"]:
-                return ProgramResult(program, False, error=s["error"], seconds=dt)
+                why = s["error"]
+                if "MemoryError" in why and memory_mb:
+                    why = f"out of memory (limit {memory_mb} MB): {why}"
+                return ProgramResult(program, False, error=why, seconds=dt)
             frames = []
             if result.with_suffix(".npz").is_file():
                 import numpy as np

@@ -9,7 +9,7 @@ import numpy as np
 from . import _worker
 from .cluster import gather, scatter_once, using
 
-__all__ = ["METHODS", "form_factors", "solve", "progressive", "shooting_column"]
+__all__ = ["METHODS", "form_factors", "progressive", "shooting_column", "solve"]
 
 METHODS = {"hemicube": ("resolution", "samples"), "raycast": ("rays", "seed")}
 """The form-factor methods computed by rows, and their options."""

@@ -15,7 +15,7 @@ from . import _worker
 from .cluster import gather, scatter_once, using
 from .frames import FrameError
 
-__all__ = ["Sweep", "sweep", "apply"]
+__all__ = ["Sweep", "apply", "sweep"]
 
 _INDEX = re.compile(r"^(\w+)(?:\[(\d+)\])?$")
 LECTURE = {"k_a", "k_d", "k_s", "n"}
@@ -102,7 +102,7 @@ def _sweep_task(scene, key, assignment, size, method, options):
     from .. import render
     try:
         return render(apply(scene, assignment), *size, method=method, **options)
-    except Exception as exc:
+    except Exception as exc:  # noqa: BLE001 - reported in the frame's place
         return FrameError(-1, f"{type(exc).__name__}: {exc}")
 
 

@@ -1,0 +1,343 @@
+"""shadelab.distributed on a LocalCluster of two worker processes: every result
+against the same work done in this one process (byte for byte, or to 1e-9),
+a failing frame or program reported while the others complete, and a worker
+killed in the middle of a job."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("distributed")
+
+import shadelab.distributed as sd
+from shadelab import raytrace, render
+from shadelab.distributed import _worker
+from shadelab.scene import Camera, Material, PointLight, Scene
+from shadelab.scene.shapes import Sphere
+
+W, H = 32, 24
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+@pytest.fixture(scope="module")
+def client():
+    with sd.connect(workers=2, threads_per_worker=1, processes=True) as c:
+        yield c
+
+
+def make_scene():
+    s = Scene(Camera(eye=(0.3, 0.5, 4)), [PointLight((2, 3, 4))])
+    s.add(Sphere(), Material(diffuse=(0.9, 0.2, 0.1), specular=(0.5, 0.5, 0.5), shininess=20,
+                             reflectance=(0.2, 0.2, 0.2)))
+    s.add(Sphere(), Material(diffuse=(0.2, 0.3, 0.9)),
+          transform=np.diag([0.4, 0.4, 0.4, 1.0]) + np.array(
+              [[0, 0, 0, 0.9], [0, 0, 0, 0.9], [0, 0, 0, 1.0], [0, 0, 0, 0]]))
+    return s
+
+
+def same_image(a, b):
+    return (a.color.tobytes() == b.color.tobytes() and a.depth.tobytes() == b.depth.tobytes())
+
+
+# ----------------------------------------------------------------------------- set-up
+def test_importing_shadelab_imports_no_dask():
+    code = "import sys, shadelab; print(any(m.split('.')[0] in ('dask', 'distributed') " \
+           "for m in sys.modules))"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "False"
+
+
+def test_without_dask_the_import_error_names_the_extra():
+    code = "import sys; sys.modules['distributed'] = None; import shadelab.distributed"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert r.returncode != 0 and "ImportError" in r.stderr
+    assert 'pip install "shadelab[distributed]"' in r.stderr
+
+
+def test_workers_are_processes_that_share_the_kernel_cache(client):
+    pids = client.run(os.getpid)
+    assert len(pids) == 2 and os.getpid() not in pids.values()
+    cache = client.run(lambda: os.environ.get("NUMBA_CACHE_DIR"))
+    assert set(cache.values()) == {os.environ.get("NUMBA_CACHE_DIR")}
+    assert set(client.run(lambda: os.environ.get(sd.cluster.THREADS_ENV)).values()) == {"1"}
+
+
+# ----------------------------------------------------------------------------- tiles
+def test_tiled_ray_trace_is_the_single_process_render_byte_for_byte(client):
+    s = make_scene()
+    opts = {"samples": 2, "seed": 3}
+    ref = raytrace.render(s, 45, 29, **opts)
+    img = sd.render_tiled(s, 45, 29, client=client, tile=(16, 12), **opts)
+    assert same_image(img, ref) and np.array_equal(img.coverage, ref.coverage)
+    assert img.info["tiles"] == 3 * 3 and img.info["rays"] == ref.info["rays"]
+    # each worker built the scene's BVH at most once for the nine tiles
+    builds = client.run(_worker.stats)
+    per = [sum(v for k, v in b.items() if k.startswith("bvh:")) for b in builds.values()]
+    assert sum(per) >= 1 and max(per) <= 1
+
+
+def test_tiled_options_are_checked(client):
+    with pytest.raises(TypeError, match="unknown options"):
+        sd.render_tiled(make_scene(), W, H, client=client, shading="flat")
+
+
+# ----------------------------------------------------------------------------- frames
+def test_frames_come_back_in_order_and_the_scene_is_scattered_once(client, monkeypatch):
+    from shadelab.distributed import frames as fr
+    sent = []
+    real = fr.scatter_once
+    monkeypatch.setattr(fr, "scatter_once", lambda c, v: sent.append(v) or real(c, v))
+    s = make_scene()
+    cams = [Camera(eye=(4 * np.sin(a), 0.5, 4 * np.cos(a))) for a in np.linspace(0, 1.5, 5)]
+    jobs = sd.frames_along(s, cams, (W, H), "raytrace", samples=2)
+    jobs.append(sd.Frame(s, (W, H), "raster", {"shading": "gouraud"}))
+    out = sd.render_frames(jobs, client=client)
+    assert len(sent) == 1                           # one scene, one scatter, six frames
+    for cam, img in zip(cams, out[:5]):
+        s2 = make_scene()
+        s2.camera = cam
+        assert same_image(img, raytrace.render(s2, W, H, samples=2))
+    assert same_image(out[5], render(s, W, H, shading="gouraud"))
+    assert len({img.color.tobytes() for img in out[:5]}) == 5      # the camera moved
+
+
+def test_workers_write_the_frames_to_a_folder_or_an_fsspec_url(client, tmp_path):
+    from PIL import Image as PILImage
+    s = make_scene()
+    jobs = [(s, (W, H), "raster", {"shading": sh}) for sh in ("flat", "phong")]
+    local = sd.render_frames(jobs, client=client, out=tmp_path / "walk")
+    url = sd.render_frames(jobs, client=client, out=f"file://{tmp_path}/url", name="f{:02d}.png")
+    assert local == [str(tmp_path / "walk" / f"frame_{i:04d}.png") for i in range(2)]
+    assert url == [f"file://{tmp_path}/url/f{i:02d}.png" for i in range(2)]
+    for k, (sh, path) in enumerate(zip(("flat", "phong"), local)):
+        want = render(s, W, H, shading=sh).to_uint8()
+        assert np.array_equal(np.asarray(PILImage.open(path)), want)
+        assert np.array_equal(np.asarray(PILImage.open(tmp_path / "url" / f"f{k:02d}.png")), want)
+
+
+def test_a_failing_frame_is_reported_and_the_others_complete(client, tmp_path):
+    s = make_scene()
+    jobs = [(s, (W, H), "raster", {}), (s, (W, H), "raster", {"samples": 4}),
+            (str(tmp_path / "missing.toml"), (W, H), "raster", {}), (s, (W, H), "raytrace", {})]
+    out = sd.render_frames(jobs, client=client)
+    assert [type(o).__name__ for o in out] == ["Image", "FrameError", "FrameError", "Image"]
+    assert out[1].index == 1 and "samples" in out[1].error and "TypeError" in out[1].error
+    assert out[2].index == 2 and "missing.toml" in out[2].error
+    assert same_image(out[3], raytrace.render(s, W, H))
+    with pytest.raises(RuntimeError, match="2 of 4 frames failed"):
+        sd.render_frames(jobs, client=client, errors="raise")
+
+
+def test_a_scene_file_is_read_on_the_workers(client):
+    import shadelab
+    path = os.path.join(ROOT, "examples", min(os.listdir(os.path.join(ROOT, "examples"))))
+    if not path.endswith((".toml", ".json")):
+        path = next(os.path.join(ROOT, "examples", f) for f in sorted(os.listdir(
+            os.path.join(ROOT, "examples"))) if f.endswith(".toml"))
+    img, = sd.render_frames([(path, (W, H), "raster", {})], client=client)
+    assert same_image(img, render(shadelab.load_scene(path), W, H))
+
+
+# ----------------------------------------------------------------------------- sweeps
+def test_a_sweep_is_a_labelled_grid_of_the_single_process_frames(client):
+    from shadelab.distributed.sweep import apply
+    s = make_scene()
+    params = {"material.k_s": [0.0, 0.8], "material.n": [5, 60], "shading": ["gouraud", "phong"]}
+    sw = sd.sweep(s, params, W, H, client=client)
+    assert sw.images.shape == (2, 2, 2, H, W, 3) and not sw.errors
+    assert sw.dims == ("material.k_s", "material.n", "shading", "y", "x", "channel")
+    for i, ks in enumerate(params["material.k_s"]):
+        for j, n in enumerate(params["material.n"]):
+            for k, sh in enumerate(params["shading"]):
+                want = render(apply(s, {"material.k_s": ks, "material.n": n}), W, H,
+                              shading=sh)
+                assert sw.images[i, j, k].tobytes() == want.color.tobytes()
+    # no specular reflection: the exponent changes nothing; with it, it does
+    assert np.array_equal(sw.images[0, 0], sw.images[0, 1])
+    assert not np.array_equal(sw.images[1, 0, 1], sw.images[1, 1, 1])
+    # k_s scales the (white) highlight colour, n is the shininess; the scene is unchanged
+    m = apply(s, {"material.k_s": 0.8, "material.n": 60}).objects[0].material
+    assert m.specular == pytest.approx((0.8, 0.8, 0.8)) and m.shininess == 60
+    assert s.objects[0].material.shininess == 20
+    grid = sw.grid
+    try:
+        import xarray  # noqa: F401
+        assert grid.dims == sw.dims and list(grid.coords["material.n"].values) == [5, 60]
+    except ImportError:
+        assert grid is sw.images and sw.coords["material.n"] == [5, 60]
+    sheet = sw.sheet
+    assert sheet.size == (2 * (W + 2), 4 * (H + 12 + 2))
+    # the first frame is pasted as it is under its caption
+    from shadelab.image import to_uint8
+    assert np.array_equal(np.asarray(sheet)[13:13 + H, 1:1 + W], to_uint8(sw.images[0, 0, 0]))
+
+
+def test_sweep_paths_are_checked():
+    from shadelab.distributed.sweep import apply
+    s = make_scene()
+    with pytest.raises(KeyError, match="material.k_q"):
+        apply(s, {"material.k_q": 1})
+    with pytest.raises(KeyError, match="no \\[3\\]"):
+        apply(s, {"lights[3].position": (0, 0, 0)})
+    t = apply(s, {"lights[0].position": (0, 5, 0), "camera.fov": 30})
+    assert tuple(t.lights[0].position)[:3] == (0, 5, 0)
+    assert t.camera.fov == 30 and s.camera.fov != 30
+
+
+# ----------------------------------------------------------------------------- radiosity
+@pytest.fixture(scope="module")
+def patches():
+    from shadelab.radiosity import subdivide, surfaces_from_scene
+    from shadelab.scene.cornell import cornell_box
+    return subdivide(surfaces_from_scene(cornell_box()), count=40)
+
+
+@pytest.mark.parametrize("method, options", [("hemicube", {"resolution": 32}),
+                                             ("raycast", {"rays": 256, "seed": 2})])
+def test_form_factor_rows_on_the_workers_equal_one_machines(client, patches, method, options):
+    from shadelab.radiosity import form_factors
+    F = sd.form_factors(patches, method, client=client, block=7, **options)
+    F0 = form_factors(patches, method, **options)
+    assert F.shape == F0.shape == (len(patches), len(patches))
+    assert np.abs(F - F0).max() <= 1e-9
+    assert (F.sum(axis=1) <= 1.05).all() and F.sum(axis=1).mean() > 0.5   # a closed room
+
+
+def test_a_solve_with_distributed_form_factors_is_one_machines(client):
+    from shadelab.radiosity import solve
+    from shadelab.scene.cornell import cornell_box
+    opts = {"patches": 40, "form_factor": "hemicube", "ff_options": {"resolution": 32}}
+    a = sd.solve(cornell_box(), client=client, **opts)
+    b = solve(cornell_box(), **opts)
+    assert np.abs(a.B - b.B).max() <= 1e-9 and np.abs(a.B).max() > 0
+
+
+def test_progressive_shooting_in_batches_is_one_machines(client, patches):
+    from shadelab.radiosity import form_factors
+    from shadelab.radiosity.solvers import progressive
+    ff = {"resolution": 32}
+    F = form_factors(patches, "hemicube", **ff)
+    A = patches.area
+    ref = progressive(None, patches.rho, patches.emission, A, tol=1e-4,
+                      column=lambda i: sd.radiosity.shooting_column(F[i], i, A))
+    got = sd.progressive(patches, client=client, batch=5, ff_options=ff, tol=1e-4)
+    assert got.iterations == ref.iterations > 5
+    assert np.abs(got.B - ref.B).max() <= 1e-9 and np.abs(got.B_display - ref.B_display).max() <= 1e-9
+    assert got.history[-1] <= 1e-4 * got.history[0]
+
+
+def test_only_row_methods_go_to_the_cluster(client, patches):
+    with pytest.raises(ValueError, match="hemicube"):
+        sd.form_factors(patches, "point", client=client)
+    with pytest.raises(TypeError, match="unknown options"):
+        sd.form_factors(patches, "raycast", client=client, resolution=8)
+
+
+# ----------------------------------------------------------------------------- GL programs
+PROGRAMS = {
+    "raises.py": """
+        from OpenGL.GLUT import *
+        from OpenGL.GL import *
+        glutInit()
+        glutInitWindowSize(32, 24)
+        glutCreateWindow(b"x")
+        raise RuntimeError("student bug")
+        """,
+    "hangs.py": """
+        while True:
+            pass
+        """,
+    "greedy.py": """
+        hog = bytearray(64 * 1024 ** 3)
+        """,
+}
+
+
+def test_a_batch_of_programs_reports_failures_and_hangs_and_goes_on(client, tmp_path):
+    from shadelab.gl.run import run_program
+    for name, text in PROGRAMS.items():
+        (tmp_path / name).write_text(textwrap.dedent(text))
+    good = os.path.join(ROOT, "tests", "gl", "programs", "redbook_hello.py")
+    progs = [str(tmp_path / "raises.py"), good, str(tmp_path / "hangs.py"),
+             str(tmp_path / "greedy.py"), {"program": good, "size": (20, 16)}]
+    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=20,
+                          memory_mb=3000)
+    assert [r.ok for r in out] == [False, True, False, False, True]
+    assert "student bug" in out[0].error and "raises.py:7" in out[0].error
+    assert "timed out after 20 s" in out[2].error
+    assert "out of memory" in out[3].error and "3000 MB" in out[3].error
+    want = run_program(good, frames=2, size=(W, H))
+    assert len(out[1].frames) == len(want)
+    assert all(same_image(a, b) for a, b in zip(out[1].frames, want))
+    assert out[4].frames[0].color.shape == (16, 20, 3)
+
+
+# ----------------------------------------------------------------------------- the CLI
+def test_the_cli_renders_and_sweeps_on_a_running_scheduler(client, tmp_path, capsys):
+    from PIL import Image as PILImage
+
+    from shadelab.cli import main
+    address = client.scheduler.address
+    png = tmp_path / "rt.png"
+    assert main(["render", "--method", "raytrace", "--size", f"{W}x{H}", "--tile", "16",
+                 "--scheduler", address, "-o", str(png), "--quiet"]) == 0
+    import shadelab
+    want = raytrace.render(shadelab.default_scene(), W, H).to_uint8()
+    assert np.array_equal(np.asarray(PILImage.open(png)), want)
+    sheet = tmp_path / "sheet.png"
+    assert main(["render", "--size", f"{W}x{H}", "--sweep", "material.n=5,50", "--sweep",
+                 "shading=flat,phong", "--scheduler", address, "-o", str(sheet)]) == 0
+    captured = capsys.readouterr()
+    assert "dask: 2 workers" in captured.err and "dashboard" in captured.err
+    assert "2 material.n x 2 shading" in captured.out
+    assert PILImage.open(sheet).size == (2 * (W + 2), 2 * (H + 14))
+
+
+def test_the_cli_grades_a_batch(client, tmp_path, capsys):
+    from shadelab.cli import main
+    (tmp_path / "raises.py").write_text(textwrap.dedent(PROGRAMS["raises.py"]))
+    good = os.path.join(ROOT, "tests", "gl", "programs", "redbook_hello.py")
+    code = main(["gl-batch", good, str(tmp_path / "raises.py"), "--frames", "1", "--size",
+                 f"{W}x{H}", "-o", str(tmp_path / "graded"), "--scheduler",
+                 client.scheduler.address, "--quiet"])
+    out = capsys.readouterr().out.splitlines()
+    assert code == 1
+    assert out[0].startswith("ok      1 frame") and out[0].endswith("redbook_hello.py")
+    assert out[1].startswith("FAILED  ") and "student bug" in out[1]
+    assert (tmp_path / "graded" / "0-redbook_hello" / "frame_0000.png").is_file()
+
+
+# ----------------------------------------------------------------------------- reliability
+def test_a_worker_killed_mid_job_loses_nothing(client):
+    s = make_scene()
+    opts = {"samples": 3, "seed": 1}
+    healthy = sd.render_tiled(s, 96, 64, client=client, tile=8, **opts)
+    pids = client.run(os.getpid)
+    result, killed = {}, {}
+
+    def job():
+        result["image"] = sd.render_tiled(s, 96, 64, client=client, tile=8, **opts)
+    t = threading.Thread(target=job)
+    t.start()
+    deadline = time.monotonic() + 60
+    while not killed and time.monotonic() < deadline and t.is_alive():
+        for addr, tasks in client.processing().items():
+            if tasks and addr in pids:             # a worker holding tasks of the job
+                os.kill(pids[addr], signal.SIGKILL)
+                killed[addr] = len(tasks)
+                break
+        time.sleep(0.005)
+    t.join(120)
+    assert killed, "the job ended before a worker could be killed"
+    assert not t.is_alive() and same_image(result["image"], healthy)
+    client.wait_for_workers(2, timeout=60)          # the nanny started a new one
+    assert set(client.run(os.getpid).values()) != set(pids.values())
