@@ -269,11 +269,11 @@ def test_a_batch_of_programs_reports_failures_and_hangs_and_goes_on(client, tmp_
     good = os.path.join(ROOT, "tests", "gl", "programs", "redbook_hello.py")
     progs = [str(tmp_path / "raises.py"), good, str(tmp_path / "hangs.py"),
              str(tmp_path / "greedy.py"), {"program": good, "size": (20, 16)}]
-    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=20,
+    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=15,
                           memory_mb=3000)
     assert [r.ok for r in out] == [False, True, False, False, True]
     assert "student bug" in out[0].error and "raises.py:7" in out[0].error
-    assert "timed out after 20 s" in out[2].error
+    assert "timed out after 15 s" in out[2].error
     assert "out of memory" in out[3].error and "3000 MB" in out[3].error
     want = run_program(good, frames=2, size=(W, H))
     assert len(out[1].frames) == len(want)

@@ -1,0 +1,133 @@
+"""shadelab.distributed benchmark: a ray-traced walkthrough and one large tiled
+ray trace on a LocalCluster of 1 and 2 workers, against the plain render.
+
+Part 1 renders a 120-frame walkthrough of ``spheres_on_checker`` (an orbit of
+the camera, 320 x 240, depth 5) with :func:`shadelab.distributed.render_frames`;
+part 2 one 4096 x 4096 image with :func:`shadelab.distributed.render_tiled`
+(256 x 256 tiles). Each runs in this process (the plain render, on one thread
+and on ``--threads``), then on a LocalCluster of 1 worker and of 2 workers
+(one thread each). Targets: 1 worker within 10 % of the plain one-thread
+render; 2 workers at least 1.7x one worker on 2 free cores.
+
+    python -m benchmarks.distributed [--quick] [--part frames|tiles|all] [--threads 2]
+
+Cluster start-up is not timed; each worker loads its kernels and builds the
+scene's BVH on a small job first (a long job pays those once per worker).
+Results are checked: the tiled image is the plain render byte for byte.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+
+def _args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--quick", action="store_true", help="12 frames of 64x48, a 512x512 image")
+    p.add_argument("--part", choices=("all", "frames", "tiles"), default="all")
+    p.add_argument("--threads", type=int, default=2, help="threads of the plain render")
+    p.add_argument("--samples", type=int, default=1, help="supersamples per pixel side")
+    return p.parse_args()
+
+
+ARGS = _args()
+os.environ.setdefault("NUMBA_NUM_THREADS", str(max(ARGS.threads, 2)))
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+
+import shadelab.distributed as sd  # noqa: E402
+from shadelab.raytrace import compile_scene, render  # noqa: E402
+from shadelab.raytrace.scenes import spheres_on_checker  # noqa: E402
+from shadelab.scene import Camera  # noqa: E402
+
+
+def cameras(n):
+    return [Camera(eye=(7 * np.sin(a), 2.5, 7 * np.cos(a)), target=(0, 0.5, 0), fov=45)
+            for a in np.linspace(0, 2 * np.pi, n, endpoint=False)]
+
+
+def plain_frames(scene, cams, w, h, threads):
+    numba.set_num_threads(threads)
+    cs = compile_scene(scene)
+    t = time.perf_counter()
+    out = []
+    for cam in cams:
+        scene.camera = cam
+        out.append(render(scene, w, h, compiled=cs, samples=ARGS.samples))
+    return time.perf_counter() - t, out
+
+
+def on_cluster(n_workers, job, warm):
+    with sd.connect(workers=n_workers, threads_per_worker=1) as client:
+        warm(client)
+        t = time.perf_counter()
+        out = job(client)
+        return time.perf_counter() - t, out
+
+
+def report(title, plain1, plainN, one, two, bytes_equal):
+    print(f"\n## {title}")
+    print("| run | seconds | against plain, 1 thread |")
+    print("|---|---:|---:|")
+    print(f"| plain render, 1 thread | {plain1:.2f} | 1.00 |")
+    print(f"| plain render, {ARGS.threads} threads | {plainN:.2f} | {plain1 / plainN:.2f}x |")
+    print(f"| LocalCluster, 1 worker | {one:.2f} | {plain1 / one:.2f}x "
+          f"(overhead {100 * (one / plain1 - 1):+.1f} %) |")
+    print(f"| LocalCluster, 2 workers | {two:.2f} | {plain1 / two:.2f}x |")
+    print(f"2 workers / 1 worker: {one / two:.2f}x (target >= 1.7 on 2 free cores); "
+          f"1 worker against plain: {100 * (one / plain1 - 1):+.1f} % (target within 10 %); "
+          f"results equal to the plain render byte for byte: {bytes_equal}")
+
+
+def frames_part():
+    n, (w, h) = (12, (64, 48)) if ARGS.quick else (120, (320, 240))
+    scene = spheres_on_checker(aspect=w / h)
+    cams = cameras(n)
+    plain_frames(scene, cams[:1], 32, 24, 1)                 # kernels loaded
+    p1, ref = plain_frames(scene, cams, w, h, 1)
+    pN, _ = plain_frames(scene, cams, w, h, ARGS.threads)
+    jobs = sd.frames_along(scene, cams, (w, h), "raytrace", samples=ARGS.samples)
+
+    def warm(c):
+        sd.render_frames(sd.frames_along(scene, cams[:4], (16, 12), "raytrace"), client=c)
+    t1, a = on_cluster(1, lambda c: sd.render_frames(jobs, client=c), warm)
+    t2, b = on_cluster(2, lambda c: sd.render_frames(jobs, client=c), warm)
+    same = all(x.color.tobytes() == y.color.tobytes() == z.color.tobytes()
+               for x, y, z in zip(ref, a, b))
+    report(f"Walkthrough: {n} ray-traced frames of {w}x{h}, samples {ARGS.samples}", p1, pN,
+           t1, t2, same)
+
+
+def tiles_part():
+    size = 512 if ARGS.quick else 4096
+    scene = spheres_on_checker(aspect=1.0)
+    cs = compile_scene(scene)
+    render(scene, 32, 32, compiled=cs)
+    times = {}
+    for threads in (1, ARGS.threads):
+        numba.set_num_threads(threads)
+        t = time.perf_counter()
+        ref = render(scene, size, size, compiled=cs, samples=ARGS.samples)
+        times[threads] = time.perf_counter() - t
+
+    def warm(c):
+        sd.render_tiled(scene, 64, 64, client=c, tile=16)
+
+    def job(c):
+        return sd.render_tiled(scene, size, size, client=c, tile=256, samples=ARGS.samples)
+    t1, a = on_cluster(1, job, warm)
+    t2, b = on_cluster(2, job, warm)
+    same = ref.color.tobytes() == a.color.tobytes() == b.color.tobytes()
+    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({-(-size // 256) ** 2} tasks), "
+           f"samples {ARGS.samples}", times[1], times[ARGS.threads], t1, t2, same)
+
+
+if __name__ == "__main__":
+    print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
+    if ARGS.part in ("all", "frames"):
+        frames_part()
+    if ARGS.part in ("all", "tiles"):
+        tiles_part()
