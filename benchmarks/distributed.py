@@ -121,7 +121,7 @@ def tiles_part():
     t1, a = on_cluster(1, job, warm)
     t2, b = on_cluster(2, job, warm)
     same = ref.color.tobytes() == a.color.tobytes() == b.color.tobytes()
-    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({-(-size // 256) ** 2} tasks), "
+    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({(-(-size // 256)) ** 2} tasks), "
            f"samples {ARGS.samples}", times[1], times[ARGS.threads], t1, t2, same)
 
 

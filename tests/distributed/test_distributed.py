@@ -268,18 +268,17 @@ def test_a_batch_of_programs_reports_failures_and_hangs_and_goes_on(client, tmp_
         (tmp_path / name).write_text(textwrap.dedent(text))
     good = os.path.join(ROOT, "tests", "gl", "programs", "redbook_hello.py")
     # the hanging one first: it holds one worker while the other runs the rest
-    progs = [str(tmp_path / "hangs.py"), str(tmp_path / "raises.py"), good,
-             str(tmp_path / "greedy.py"), {"program": good, "size": (20, 16)}]
-    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=12,
+    progs = [str(tmp_path / "hangs.py"), str(tmp_path / "raises.py"),
+             {"program": good, "size": (20, 16)}, str(tmp_path / "greedy.py")]
+    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=10,
                           memory_mb=3000)
-    assert [r.ok for r in out] == [False, False, True, False, True]
-    assert "timed out after 12 s" in out[0].error and out[0].seconds < 30
+    assert [r.ok for r in out] == [False, False, True, False]
+    assert "timed out after 10 s" in out[0].error and out[0].seconds < 30
     assert "student bug" in out[1].error and "raises.py:7" in out[1].error
     assert "out of memory" in out[3].error and "3000 MB" in out[3].error
-    want = run_program(good, frames=2, size=(W, H))
-    assert len(out[2].frames) == len(want)
+    want = run_program(good, frames=2, size=(20, 16))     # the spec's size over the batch's
+    assert len(out[2].frames) == len(want) and out[2].frames[0].color.shape == (16, 20, 3)
     assert all(same_image(a, b) for a, b in zip(out[2].frames, want))
-    assert out[4].frames[0].color.shape == (16, 20, 3)
 
 
 # ----------------------------------------------------------------------------- the CLI

@@ -39,14 +39,18 @@ class Cluster:
 
 
 def connect(scheduler: str | None = None, workers: int | None = None, *,
-            threads_per_worker: int = 1, processes: bool = True, **cluster_options) -> Cluster:
+            threads_per_worker: int = 1, processes: bool = True, profile: bool = False,
+            **cluster_options) -> Cluster:
     """A :class:`Cluster`: the scheduler at ``scheduler`` (``tcp://HOST:8786``,
     started by ``dask scheduler``), or a new ``LocalCluster`` of ``workers``
     worker processes of ``threads_per_worker`` threads each (default: one per
     core). The workers inherit this process's environment (``NUMBA_CACHE_DIR``
     among it: they use the compiled kernels already cached); a local worker's
     kernels use ``threads_per_worker`` threads (:data:`THREADS_ENV`) so that
-    workers do not compete for the same cores."""
+    workers do not compete for the same cores. ``profile``: keep Dask's
+    statistical profiler on the local workers (the dashboard's Profile page);
+    it samples every task thread every 10 ms, which made a ray-traced tile
+    30 % slower on a busy 2-core machine, so it is off by default."""
     from distributed import Client, LocalCluster
     if scheduler is not None and workers is not None:
         raise ValueError("give a scheduler address or a worker count, not both")
@@ -61,8 +65,14 @@ def connect(scheduler: str | None = None, workers: int | None = None, *,
         if k in os.environ:
             env[k] = os.environ[k]
     cluster_options.setdefault("dashboard_address", ":0")
-    local = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker,
-                         processes=processes, env=env, **cluster_options)
+    import dask
+    # all ready tasks go to the workers at once (no round trip to the scheduler
+    # between two tasks of a worker: 20 ms each on a busy machine); work
+    # stealing still evens out the workers
+    with dask.config.set({"distributed.worker.profile.enabled": bool(profile),
+                          "distributed.scheduler.worker-saturation": float("inf")}):
+        local = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker,
+                             processes=processes, env=env, **cluster_options)
     return Cluster(Client(local), local)
 
 
@@ -91,9 +101,15 @@ def using(client):
 
 
 def scatter_once(client, value):
-    """``value`` scattered to every worker (one copy each: a worker that dies
-    loses no data), as a Future."""
-    return client.scatter(value, broadcast=True, hash=False)
+    """``(future, key)``: ``value`` scattered to every worker (one copy each: a
+    worker that dies loses no data), and a hash of its contents
+    (``dask.base.tokenize``) under which the workers keep what they build from
+    it (BVHs, hemicube drawers), so that a later job with the same scene finds
+    them. The future's own key is new each time: a key released by one job
+    and scattered again by the next could be forgotten under the second."""
+    from dask.base import tokenize
+    fut = client.scatter(value, broadcast=True, hash=False)
+    return fut, f"{type(value).__name__}-{tokenize(value)}"
 
 
 def gather(client, futures, progress=False, desc: str = "tasks", unit: str = "task",
@@ -109,15 +125,18 @@ def gather(client, futures, progress=False, desc: str = "tasks", unit: str = "ta
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(futures)
     with bar(progress, len(futures), desc, unit=unit) as b:
-        for f in as_completed(futures):
-            i = index[f.key]
-            if f.status == "error":
-                exc = f.exception()
-                if on_error is None:
-                    raise exc
-                out[i] = on_error(i, exc)
-            else:
-                out[i] = f.result()
-            f.release()
-            b.update(1)
+        # in batches of what has finished: one transfer each, not one per future
+        for batch in as_completed(futures).batches():
+            done = [f for f in batch if f.status != "error"]
+            for f in batch:
+                if f.status == "error":
+                    exc = f.exception()
+                    if on_error is None:
+                        raise exc
+                    out[index[f.key]] = on_error(index[f.key], exc)
+            for f, r in zip(done, client.gather(done)):
+                out[index[f.key]] = r
+            for f in batch:
+                f.release()
+            b.update(len(batch))
     return out

@@ -176,8 +176,7 @@ def render_frames(frames, client=None, out=None, name: str = "frame_{:04d}.png",
                 ref = str(f.scene)
             else:
                 if id(f.scene) not in sent:
-                    fut = scatter_once(c, f.scene)
-                    sent[id(f.scene)] = (fut, fut.key)
+                    sent[id(f.scene)] = scatter_once(c, f.scene)
                 ref, key = sent[id(f.scene)]
             futures.append(c.submit(_frame_task, i, ref, key, f.size, f.method, f.options,
                                     f.camera, out, name, pure=False))
@@ -226,8 +225,8 @@ def render_tiled(scene, width: int, height: int, client=None, tile=256, progress
         raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
     rects = tile_rects(width, height, tile)
     with using(client) as c:
-        fut = scatter_once(c, scene)
-        futures = [c.submit(_tile_task, fut, fut.key, width, height, r, options, pure=False)
+        fut, key = scatter_once(c, scene)
+        futures = [c.submit(_tile_task, fut, key, width, height, r, options, pure=False)
                    for r in rects]
         parts = gather(c, futures, progress, "tiles", "tile")
         workers = len(c.scheduler_info()["workers"])

@@ -67,9 +67,9 @@ def form_factors(patches, method: str = "hemicube", client=None, block: int | No
         block = int(block)
         if block < 1:
             raise ValueError(f"block: expected at least 1 row, got {block}")
-        fut = scatter_once(c, patches)
+        fut, key = scatter_once(c, patches)
         bounds = [(lo, min(n, lo + block)) for lo in range(0, n, block)]
-        futures = [c.submit(_block_task, fut, fut.key, method, options, lo, hi, pure=False)
+        futures = [c.submit(_block_task, fut, key, method, options, lo, hi, pure=False)
                    for lo, hi in bounds]
         parts = gather(c, futures, progress, f"{method} form factors", "block")
     return np.concatenate(parts) if parts else np.zeros((0, 0))
@@ -112,12 +112,12 @@ def progressive(patches, E=None, client=None, method: str = "hemicube", batch: i
     _check(method, ff)
     E = patches.emission if E is None else E
     with using(client) as c:
-        fut = scatter_once(c, patches)
+        fut, key = scatter_once(c, patches)
         workers = max(1, len(c.scheduler_info()["workers"]))
 
         def columns(indices):
             split = np.array_split(np.asarray(indices), min(workers, len(indices)))
-            futures = [c.submit(_list_task, fut, fut.key, method, ff, [int(k) for k in part],
+            futures = [c.submit(_list_task, fut, key, method, ff, [int(k) for k in part],
                                 pure=False) for part in split if len(part)]
             rows = np.concatenate(gather(c, futures))
             return [shooting_column(r, k, patches.area) for k, r in zip(indices, rows)]

@@ -196,13 +196,13 @@ def sweep(scene, params: dict, width: int = 160, height: int = 120, method: str 
     known = method_options(method)
     combos = list(itertools.product(*(range(len(v)) for v in values)))
     with using(client) as c:
-        fut = scatter_once(c, scene)
+        fut, key = scatter_once(c, scene)
         futures = []
         for idx in combos:
             opts, assign = dict(options), {}
             for k, v, i in zip(names, values, idx):
                 (opts if "." not in k and k in known else assign)[k] = v[i]
-            futures.append(c.submit(_sweep_task, fut, fut.key, assign, (width, height), method,
+            futures.append(c.submit(_sweep_task, fut, key, assign, (width, height), method,
                                     opts, pure=False))
         frames = gather(c, futures, progress, "sweep", "frame",
                         on_error=lambda i, exc: FrameError(i, f"{type(exc).__name__}: {exc}"))
