@@ -35,13 +35,13 @@ def _args():
 ARGS = _args()
 os.environ.setdefault("NUMBA_NUM_THREADS", str(max(ARGS.threads, 2)))
 
-import numba  # noqa: E402
-import numpy as np  # noqa: E402
+import numba
+import numpy as np
 
-import shadelab.distributed as sd  # noqa: E402
-from shadelab.raytrace import compile_scene, render  # noqa: E402
-from shadelab.raytrace.scenes import spheres_on_checker  # noqa: E402
-from shadelab.scene import Camera  # noqa: E402
+import shadelab.distributed as sd
+from shadelab.raytrace import compile_scene, render
+from shadelab.raytrace.scenes import spheres_on_checker
+from shadelab.scene import Camera
 
 
 def cameras(n):

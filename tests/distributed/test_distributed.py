@@ -341,3 +341,19 @@ def test_a_worker_killed_mid_job_loses_nothing(client):
     assert not t.is_alive() and same_image(result["image"], healthy)
     client.wait_for_workers(2, timeout=60)          # the nanny started a new one
     assert set(client.run(os.getpid).values()) != set(pids.values())
+
+
+def test_the_cli_solves_and_walks_a_radiosity_scene_on_the_cluster(client, tmp_path):
+    from PIL import Image as PILImage
+
+    from shadelab.cli import main
+    from shadelab.radiosity import solve
+    from shadelab.radiosity.walk import walk_frames
+    from shadelab.scene.cornell import cornell_box
+    walk = tmp_path / "walk"
+    assert main(["radiosity", "cornell", "--patches", "30", "--form-factor", "hemicube",
+                 "--walk", str(walk), "--frames", "3", "--size", "32x32", "--quiet",
+                 "--scheduler", client.scheduler.address]) == 0
+    here = walk_frames(solve(cornell_box(), patches=30, form_factor="hemicube"), None, 3, 32, 32)
+    for k in range(3):
+        assert np.array_equal(np.asarray(PILImage.open(walk / f"frame_{k:04d}.png")), here[k])

@@ -21,6 +21,7 @@ import sys
 import time
 
 from .args import api_name, size
+from .cluster import add_cluster_options, cluster, wants_cluster
 
 __all__ = ["add_parser", "run"]
 
@@ -60,7 +61,38 @@ def add_parser(subparsers):
                    help="load a saved solution instead of solving")
     p.add_argument("--exposure", type=float, default=None, help="display scale (default: automatic)")
     p.add_argument("--quiet", action="store_true", help="no progress lines or bars")
+    add_cluster_options(p)
     return p
+
+
+def _solve(scene, args, client):
+    """The solve: hemicube or ray-cast form factors on the cluster when one is
+    given (the solve itself here), else all here."""
+    from ..radiosity.solution import solve
+    opts = {"patches": args.patches, "solver": args.solver, "rounds": args.rounds,
+            "progress": not args.quiet}
+    if client is not None and args.form_factors in ("hemicube", "raycast") \
+            and args.solver != "hierarchical":
+        from .. import distributed
+        return distributed.solve(scene, client, form_factor=args.form_factors, **opts)
+    return solve(scene, form_factor=args.form_factors, **opts)
+
+
+def _walk(sol, args, client, w, h):
+    """The walkthrough's frames: on the cluster's workers when one is given."""
+    from ..radiosity.walk import camera_path, default_path, load_path, write_frames, write_walk
+    keys = load_path(args.camera_path) if args.camera_path else None
+    if client is None:
+        return write_walk(sol, args.walk, keys, frames=args.frames, width=w, height=h,
+                          shading=args.shading, fps=args.fps, progress=not args.quiet)
+    import numpy as np
+
+    from .. import distributed
+    cams = camera_path(keys if keys is not None else default_path(sol), args.frames, sol.camera)
+    images = distributed.render_frames(
+        distributed.frames_along(sol, cams, (w, h), shading=args.shading), client,
+        progress=not args.quiet, errors="raise")
+    return write_frames(np.stack([im.to_uint8() for im in images]), args.walk, args.fps)
 
 
 def _scene(name):
@@ -76,8 +108,15 @@ def _scene(name):
 
 def run(args) -> int:
     """Run ``shadelab radiosity`` with parsed ``args``; returns the exit status."""
-    from ..radiosity.solution import Solution, solve
-    from ..radiosity.walk import check_output, load_path, write_walk
+    if wants_cluster(args):
+        with cluster(args, args.quiet) as client:
+            return _run(args, client)
+    return _run(args, None)
+
+
+def _run(args, client) -> int:
+    from ..radiosity.solution import Solution
+    from ..radiosity.walk import check_output
     if args.output:
         from ..image import check_image_path
         check_image_path(args.output)            # before the solve, not after it
@@ -89,9 +128,7 @@ def run(args) -> int:
         what = f"loaded {args.load} ({len(sol)} patches)"
     else:
         scene = _scene(args.scene)
-        sol = solve(scene, patches=args.patches, form_factor=args.form_factors,
-                    solver=args.solver, rounds=args.rounds,
-                    progress=not args.quiet)
+        sol = _solve(scene, args, client)
         info = sol.info
         what = (f"solved {args.scene} by {info['solver']} ({len(sol)} patches"
                 + (f", {info['links']} links" if "links" in info else "")
@@ -110,9 +147,7 @@ def run(args) -> int:
         sol.render(width=w, height=h, shading=args.shading).save(out)
         print(f"wrote {out} ({w}x{h}, {args.shading})")
     if args.walk:
-        keys = load_path(args.camera_path) if args.camera_path else None
-        files = write_walk(sol, args.walk, keys, frames=args.frames, width=w, height=h,
-                           shading=args.shading, fps=args.fps, progress=not args.quiet)
+        files = _walk(sol, args, client, w, h)
         print(f"wrote {args.walk} ({len(files)} file{'s' if len(files) != 1 else ''}, "
               f"{args.frames} frames)")
     print(f"done in {time.perf_counter() - t0:.2f} s")
