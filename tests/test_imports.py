@@ -30,7 +30,7 @@ def test_import_after_colour_science_without_scipy():
 
 def test_raytrace_exports_only_its_api():
     import shadelab.raytrace as rt
-    assert set(rt.__all__) == {"DEFAULTS", "CompiledScene", "compile_scene", "render"}
+    assert set(rt.__all__) == {"DEFAULTS", "CompiledScene", "compile_scene", "render", "render_rect"}
     namespace: dict = {}
     exec("from shadelab.raytrace import *", namespace)
     assert not {"C_ASPECT", "np", "time", "math"} & set(namespace)

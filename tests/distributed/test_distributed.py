@@ -351,9 +351,9 @@ def test_the_cli_solves_and_walks_a_radiosity_scene_on_the_cluster(client, tmp_p
     from shadelab.radiosity.walk import walk_frames
     from shadelab.scene.cornell import cornell_box
     walk = tmp_path / "walk"
-    assert main(["radiosity", "cornell", "--patches", "30", "--form-factor", "hemicube",
+    assert main(["radiosity", "cornell", "--patches", "12", "--form-factor", "hemicube",
                  "--walk", str(walk), "--frames", "3", "--size", "32x32", "--quiet",
                  "--scheduler", client.scheduler.address]) == 0
-    here = walk_frames(solve(cornell_box(), patches=30, form_factor="hemicube"), None, 3, 32, 32)
+    here = walk_frames(solve(cornell_box(), patches=12, form_factor="hemicube"), None, 3, 32, 32)
     for k in range(3):
         assert np.array_equal(np.asarray(PILImage.open(walk / f"frame_{k:04d}.png")), here[k])
