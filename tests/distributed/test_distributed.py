@@ -268,12 +268,12 @@ def test_a_batch_of_programs_reports_failures_and_hangs_and_goes_on(client, tmp_
         (tmp_path / name).write_text(textwrap.dedent(text))
     good = os.path.join(ROOT, "tests", "gl", "programs", "redbook_hello.py")
     # the hanging one first: it holds one worker while the other runs the rest
-    progs = [str(tmp_path / "hangs.py"), str(tmp_path / "raises.py"),
+    progs = [{"program": tmp_path / "hangs.py", "timeout": 6}, str(tmp_path / "raises.py"),
              {"program": good, "size": (20, 16)}, str(tmp_path / "greedy.py")]
-    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=10,
+    out = sd.run_programs(progs, client=client, frames=2, size=(W, H), timeout=300,
                           memory_mb=3000)
     assert [r.ok for r in out] == [False, False, True, False]
-    assert "timed out after 10 s" in out[0].error and out[0].seconds < 30
+    assert "timed out after 6 s" in out[0].error and 6 <= out[0].seconds < 30
     assert "student bug" in out[1].error and "raises.py:7" in out[1].error
     assert "out of memory" in out[3].error and "3000 MB" in out[3].error
     want = run_program(good, frames=2, size=(20, 16))     # the spec's size over the batch's
@@ -351,9 +351,9 @@ def test_the_cli_solves_and_walks_a_radiosity_scene_on_the_cluster(client, tmp_p
     from shadelab.radiosity.walk import walk_frames
     from shadelab.scene.cornell import cornell_box
     walk = tmp_path / "walk"
-    assert main(["radiosity", "cornell", "--patches", "12", "--form-factor", "hemicube",
+    assert main(["radiosity", "cornell", "--patches", "24", "--form-factor", "hemicube",
                  "--walk", str(walk), "--frames", "3", "--size", "32x32", "--quiet",
                  "--scheduler", client.scheduler.address]) == 0
-    here = walk_frames(solve(cornell_box(), patches=12, form_factor="hemicube"), None, 3, 32, 32)
+    here = walk_frames(solve(cornell_box(), patches=24, form_factor="hemicube"), None, 3, 32, 32)
     for k in range(3):
         assert np.array_equal(np.asarray(PILImage.open(walk / f"frame_{k:04d}.png")), here[k])

@@ -88,7 +88,8 @@ def run_limited(spec: dict, timeout: float = 60.0, memory_mb: int | None = 4096)
 def run_programs(programs, client=None, *, frames: int = 60, size=None, timeout: float = 60.0,
                  memory_mb: int | None = 4096, out=None, progress=False) -> list:
     """Run ``programs`` (paths, or dicts of :func:`shadelab.gl.run_program`'s
-    arguments with ``program`` the path) on the cluster, each in its own
+    arguments with ``program`` the path, and optionally their own ``timeout``
+    and ``memory_mb``) on the cluster, each in its own
     process with ``timeout`` seconds and ``memory_mb`` MB, in order: a
     :class:`ProgramResult` each; a failure is reported there and never stops
     the batch. ``out``: a folder where program ``k``'s frames are written as
@@ -103,8 +104,9 @@ def run_programs(programs, client=None, *, frames: int = 60, size=None, timeout:
         if out is not None:
             s["out"] = str(Path(out).resolve() / f"{k}-{Path(s['program']).stem}")
         specs.append(s)
+    limits = [(s.pop("timeout", timeout), s.pop("memory_mb", memory_mb)) for s in specs]
     with using(client) as c:
-        futures = [c.submit(run_limited, s, timeout, memory_mb, pure=False) for s in specs]
+        futures = [c.submit(run_limited, s, t, m, pure=False) for s, (t, m) in zip(specs, limits)]
         return gather(c, futures, progress, "programs", "program",
                       on_error=lambda i, exc: ProgramResult(specs[i]["program"], False,
                                                             error=f"{type(exc).__name__}: {exc}"))

@@ -168,7 +168,8 @@ class Sweep:
             if label:
                 text = " ".join(f"{n.split('.')[-1]}={_label(self.coords[n][i])}"
                                 for n, i in zip(names, idx))
-                draw.text((x + 1, y), text, fill=(230, 230, 230))
+                # the default bitmap font is 6 pixels a character: keep to the frame's width
+                draw.text((x + 1, y), text[:max(1, (w - 2) // 6)], fill=(230, 230, 230))
         return sheet
 
     @property
