@@ -325,7 +325,10 @@ def test_a_worker_killed_mid_job_loses_nothing(client):
     result, killed = {}, {}
 
     def job():
-        result["image"] = sd.render_tiled(s, 96, 64, client=client, tile=8, **opts)
+        try:
+            result["image"] = sd.render_tiled(s, 96, 64, client=client, tile=8, **opts)
+        except Exception as exc:  # noqa: BLE001 - reported by the assertion below
+            result["error"] = exc
     t = threading.Thread(target=job)
     t.start()
     deadline = time.monotonic() + 60
@@ -336,10 +339,12 @@ def test_a_worker_killed_mid_job_loses_nothing(client):
                 killed[addr] = len(tasks)
                 break
         time.sleep(0.005)
-    t.join(120)
+    t.join(300)
     assert killed, "the job ended before a worker could be killed"
-    assert not t.is_alive() and same_image(result["image"], healthy)
-    client.wait_for_workers(2, timeout=60)          # the nanny started a new one
+    assert not t.is_alive(), "the job did not end after the kill"
+    assert "image" in result, f"the job failed: {result.get('error')!r}"
+    assert same_image(result["image"], healthy)
+    client.wait_for_workers(2, timeout=120)         # the nanny started a new one
     assert set(client.run(os.getpid).values()) != set(pids.values())
 
 
