@@ -219,7 +219,7 @@ def progressive(F, rho, E, area, tol: float = 1e-3, max_shots: int | None = None
                     known[k] = c
             return known[i]
     elif column is None:
-        raise ValueError("progressive: give F, column or columns")
+        raise ValueError("progressive: give F or column (or columns, for batches)")
     t0 = time.perf_counter()
     B = E.copy()
     dB = E.copy()
