@@ -319,7 +319,18 @@ def _logic(op, s, d):
 def apply(x, y, r, g, b, a, z, fs, color, alpha, depth, stencil):
     """One fragment at pixel (x, y) through the alpha test, stencil test, depth test,
     stencil and depth writes, blending and colour masks (see the module's contract).
-    Returns True when it reached the colour buffer."""
+    Returns True when it reached the colour buffer.
+
+    The work is :func:`_apply`, compiled once for one signature (int64 pixel, float32
+    colour and depth) and inlined by LLVM: IR-inlined into each rasterizer it cost each
+    of them 10-20 s of compile."""
+    return _apply(np.int64(x), np.int64(y), np.float32(r), np.float32(g), np.float32(b),
+                  np.float32(a), np.float32(z), fs, color, alpha, depth, stencil)
+
+
+@kernel(inline="llvm")
+def _apply(x, y, r, g, b, a, z, fs, color, alpha, depth, stencil):
+    """:func:`apply` with its arguments of one type each."""
     if fs[FS_ALPHA_TEST] != 0.0:
         if not passes(int(fs[FS_ALPHA_FUNC]), np.float32(a), np.float32(fs[FS_ALPHA_REF])):
             return False
