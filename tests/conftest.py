@@ -56,6 +56,15 @@ def pytest_sessionstart(session):
         start_new_session=True)
 
 
+# Tests that start worker processes of their own (a Dask LocalCluster) go last, when the
+# background warm-up has filled the kernel cache that those processes read.
+LAST = ("tests/distributed/",)
+
+
+def pytest_collection_modifyitems(session, config, items):
+    items.sort(key=lambda item: item.nodeid.startswith(LAST))      # a stable sort
+
+
 def pytest_sessionfinish(session, exitstatus):
     import signal
     if _warmup is None:

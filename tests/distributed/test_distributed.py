@@ -30,6 +30,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 @pytest.fixture(scope="module")
 def client():
+    # the kernels the workers run, compiled (or loaded) here first: two fresh worker
+    # processes would otherwise both compile them at once, the ray tracer's for minutes
+    from shadelab.warmup import run_journey
+    for journey in ("render", "raytrace", "radiosity", "gl"):
+        run_journey(journey)
     with sd.connect(workers=2, threads_per_worker=1, processes=True) as c:
         yield c
 
