@@ -136,18 +136,35 @@ def write_image(image, out: str, name: str) -> str:
 
 
 @_worker.task
-def _frame_task(index, scene, key, size, method, options, camera, out, name):
-    try:
-        image = render_one(scene, key, size, method, options, camera)
-        if out is None:
-            return image
-        return write_image(image, out, name.format(index))
-    except Exception as exc:  # noqa: BLE001 - reported in the frame's place
-        return FrameError(index, f"{type(exc).__name__}: {exc}", traceback.format_exc())
+def _frames_task(scene, key, frames, out, name):
+    """Frames ``(index, size, method, options, camera)`` of one scene, in order; a
+    frame that fails is a :class:`FrameError` in its place."""
+    results = []
+    for index, size, method, options, camera in frames:
+        try:
+            image = render_one(scene, key, size, method, options, camera)
+            results.append(image if out is None else write_image(image, out, name.format(index)))
+        except Exception as exc:  # noqa: BLE001 - reported in the frame's place
+            results.append(FrameError(index, f"{type(exc).__name__}: {exc}",
+                                      traceback.format_exc()))
+    return results
+
+
+def _chunks(frames, refs, per_task):
+    """Runs of at most ``per_task`` consecutive frames that share a scene: (first
+    index, ref, key, frames)."""
+    out = []
+    for i, (f, (ref, key)) in enumerate(zip(frames, refs)):
+        item = (i, f.size, f.method, f.options, f.camera)
+        if out and out[-1][2] == key and len(out[-1][3]) < per_task:
+            out[-1][3].append(item)
+        else:
+            out.append((i, ref, key, [item]))
+    return out
 
 
 def render_frames(frames, client=None, out=None, name: str = "frame_{:04d}.png",
-                  progress=False, errors: str = "report") -> list:
+                  progress=False, errors: str = "report", frames_per_task=None) -> list:
     """Render ``frames`` on the cluster's workers, in frame order.
 
     frames : list of :class:`Frame` or ``(scene, size, method, options[, camera])``
@@ -159,6 +176,10 @@ def render_frames(frames, client=None, out=None, name: str = "frame_{:04d}.png",
         others complete) or "raise" (RuntimeError after all frames, naming the
         failed ones).
 
+    frames_per_task : consecutive frames of one scene rendered by one task; None:
+        enough for about four tasks per worker (a small frame renders in tens of
+        milliseconds, about what the scheduler spends on a task).
+
     Each distinct scene object is scattered to every worker once (not sent with
     every frame); a ray-traced scene's BVH is built once per worker.
     """
@@ -167,21 +188,29 @@ def render_frames(frames, client=None, out=None, name: str = "frame_{:04d}.png",
     frames = [_as_frame(f) for f in frames]
     if out is not None and "://" not in str(out):
         out = str(Path(out).resolve())
+    if frames_per_task is not None and int(frames_per_task) < 1:
+        raise ValueError(f"frames_per_task: expected a positive count, got {frames_per_task}")
     with using(client) as c:
         sent = {}                                     # id(scene) -> (future, key)
-        futures = []
-        for i, f in enumerate(frames):
+        refs = []
+        for f in frames:
             key = _scene_key(f.scene)
             if key is not None:
-                ref = str(f.scene)
-            else:
-                if id(f.scene) not in sent:
-                    sent[id(f.scene)] = scatter_once(c, f.scene)
-                ref, key = sent[id(f.scene)]
-            futures.append(c.submit(_frame_task, i, ref, key, f.size, f.method, f.options,
-                                    f.camera, out, name, pure=False))
-        results = gather(c, futures, progress, "frames", "frame",
-                         on_error=lambda i, exc: FrameError(i, f"{type(exc).__name__}: {exc}"))
+                refs.append((str(f.scene), key))
+                continue
+            if id(f.scene) not in sent:
+                sent[id(f.scene)] = scatter_once(c, f.scene)
+            refs.append(sent[id(f.scene)])
+        per_task = (int(frames_per_task) if frames_per_task is not None else
+                    max(1, -(-len(frames) // (4 * max(1, len(c.scheduler_info()["workers"]))))))
+        chunks = _chunks(frames, refs, per_task)
+        futures = [c.submit(_frames_task, ref, key, items, out, name, pure=False)
+                   for _, ref, key, items in chunks]
+
+        def failed_chunk(k, exc):
+            return [FrameError(item[0], f"{type(exc).__name__}: {exc}") for item in chunks[k][3]]
+        results = [r for chunk in gather(c, futures, progress, "frames", "task",
+                                         on_error=failed_chunk) for r in chunk]
     failed = [r for r in results if isinstance(r, FrameError)]
     if failed and errors == "raise":
         raise RuntimeError(f"{len(failed)} of {len(frames)} frames failed: "
