@@ -209,6 +209,46 @@ def test_ply_vertex_colours_are_drawn(tmp_path):
         assert np.argmax(mean) == k, (corner, mean)
 
 
+PLY_FACES = """ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+element face 2
+property list uchar int vertex_indices
+property uchar red
+property uchar green
+property uchar blue
+end_header
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+3 0 1 2 255 0 0
+3 0 2 3 0 0 255
+"""
+
+
+def test_ply_face_colours_are_drawn(tmp_path):
+    """A square of a red and a blue triangle (colours on the PLY's faces, not its
+    vertices) comes out red below its diagonal and blue above it."""
+    from shadelab import render
+    from shadelab.scene.io import scene_for_mesh
+    path = write(tmp_path, "faces.ply", PLY_FACES)
+    mesh, mat = load_mesh(path)[0]
+    assert len(mesh.faces) == 2 and len(mesh.vertices) == 6      # a corner per face
+    np.testing.assert_allclose(mesh.colors, [[1, 0, 0]] * 3 + [[0, 0, 1]] * 3)
+    np.testing.assert_allclose(mesh.normals, [[0, 0, 1]] * 6, atol=1e-12)
+    assert mat.color_material == "ambient_and_diffuse"
+    scene = scene_for_mesh(path)
+    img = render(scene, 96, 96).to_uint8().astype(int)
+    for corner, k in (((0.8, 0.2, 0), 0), ((0.2, 0.8, 0), 2)):
+        x, y = _project(scene, corner, 96, 96)
+        mean = img[y - 3:y + 4, x - 3:x + 4].reshape(-1, 3).mean(axis=0)
+        assert np.argmax(mean) == k and mean[k] > 60, (corner, mean)
+
+
 def _project(scene, p, w, h):
     """Pixel (x, y), row 0 at the top, of world point ``p``."""
     cam = scene.camera

@@ -551,9 +551,24 @@ def mesh_from_trimesh(tm, crease_angle: float | None = DEFAULT_CREASE_ANGLE, nam
         if crease_angle is not None:
             mesh = mesh.with_normals(crease_angle)
             mesh.normals = _unit_or_z(mesh.normals)
+    if visual is not None and getattr(visual, "kind", None) == "face":
+        mesh = _face_coloured(mesh, np.asarray(visual.face_colors, float)[:, :3] / 255.0)
     if transform is not None and not np.allclose(transform, np.identity(4)):
         mesh = mesh.transformed(transform)
     return mesh
+
+
+def _face_coloured(mesh: Mesh, face_colors: np.ndarray) -> Mesh:
+    """``mesh`` with three corners of its own per face, each coloured with its face's
+    colour ((F, 3) in 0..1): the pipeline colours vertices, so a face colour needs
+    corners no other face shares. Normals (already smoothed across the welded mesh)
+    and texture coordinates are carried to the new corners."""
+    f = mesh.faces
+    corners = np.arange(3 * len(f), dtype=np.int64).reshape(-1, 3)
+    return Mesh(mesh.vertices[f].reshape(-1, 3), corners,
+                None if mesh.normals is None else mesh.normals[f].reshape(-1, 3),
+                np.repeat(face_colors, 3, axis=0), mesh.name,
+                uv=None if mesh.uv is None else mesh.uv[f].reshape(-1, 2))
 
 
 def _uv_of(tm):
