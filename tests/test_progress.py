@@ -57,3 +57,26 @@ def test_render_command_draws_a_bar_on_a_terminal_only(tmp_path, monkeypatch, ca
     assert main(["render", "--method", "raytrace", "-o", str(tmp_path / "t.png"),
                  "--size", "48x32", "--quiet"]) == 0
     assert "ray tracing" not in term.getvalue()
+
+
+def test_radiosity_stages_draw_a_bar_on_a_terminal_and_a_line_on_a_pipe():
+    from shadelab.radiosity.progress import Progress
+    term, pipe = _Terminal(), io.StringIO()
+    for stream in (term, pipe):
+        prog = Progress(stream=stream)
+        prog.stage("point F")
+        for k in range(5):
+            prog(k / 4)
+        prog.stage("gauss-seidel")
+        prog(1.0)
+        prog.done()
+    assert "radiosity: point F" in term.getvalue() and "100%" in term.getvalue()
+    assert "done in" not in term.getvalue()                 # the bar is the report
+    lines = pipe.getvalue().splitlines()
+    assert [line.split(" done in ")[0] for line in lines] == ["radiosity: point F",
+                                                              "radiosity: gauss-seidel"]
+    quiet = io.StringIO()
+    prog = Progress(stream=quiet, enabled=False)
+    prog(0.5)
+    prog.done()
+    assert quiet.getvalue() == ""

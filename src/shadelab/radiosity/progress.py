@@ -1,4 +1,4 @@
-"""A one-line progress report on stderr for long solves."""
+"""Progress of a radiosity solve's stages on stderr: a tqdm bar on a terminal, a line per stage elsewhere."""
 
 from __future__ import annotations
 
@@ -7,41 +7,59 @@ import time
 
 
 class Progress:
-    """``Progress("form factors")(0.45)`` rewrites one stderr line,
-    ``radiosity: form factors  45%  3.2 s  3.9 s left``, at most every ``interval`` seconds;
-    :meth:`done` ends the line. ``enabled=False`` makes it silent."""
+    """``Progress("form factors")(0.45)`` moves a bar to 45 %, with the time spent and
+    the time left; :meth:`stage` starts the next stage, :meth:`done` ends the current one.
 
-    def __init__(self, label: str = "", enabled: bool = True, stream=None, interval: float = 0.25):
+    On a terminal the bar is tqdm's (``radiosity: point F  45%|####  | 00:03<00:04``);
+    on a pipe or a log file there is no bar, and each stage that reported any
+    progress ends with one line, ``radiosity: point F done in 3.2 s``, so logs stay
+    short. ``enabled=False`` makes it silent. Lines written to :attr:`stream`
+    directly (the patch count before the work) appear either way.
+    """
+
+    def __init__(self, label: str = "", enabled: bool = True, stream=None):
         self.label, self.enabled = label, enabled
         self.stream = stream or sys.stderr
-        self.interval = interval
         self.t0 = time.perf_counter()
-        self._last = -1.0
+        self._bar = None
+        self._fraction = 0.0
         self._shown = False
 
     def stage(self, label: str) -> Progress:
+        """End the current stage and start ``label``."""
         self.done()
         self.label = label
         self.t0 = time.perf_counter()
-        self._last = -1.0
         return self
 
     def __call__(self, fraction: float) -> None:
+        """The current stage is ``fraction`` (0..1) done."""
         if not self.enabled:
             return
-        now = time.perf_counter()
-        if now - self._last < self.interval and fraction < 1.0:
-            return
-        self._last = now
-        f = min(max(fraction, 0.0), 1.0)
-        left = f"  {(now - self.t0) * (1 - f) / f:6.1f} s left" if 0.02 < f < 1.0 else ""
-        self.stream.write(f"\rradiosity: {self.label:<16s} {100 * f:3.0f}%"
-                          f"  {now - self.t0:6.1f} s{left}   ")
-        self.stream.flush()
-        self._shown = True
+        f = min(max(float(fraction), 0.0), 1.0)
+        if not self._shown:
+            from tqdm import tqdm
+            self._shown = True
+            # disable=None: a bar only when the stream is a terminal
+            self._bar = tqdm(total=1.0, desc=f"radiosity: {self.label}", file=self.stream,
+                             disable=None, leave=False, mininterval=0.25, dynamic_ncols=True,
+                             bar_format="{desc} {percentage:3.0f}%|{bar}| {elapsed}<{remaining}")
+            self._fraction = 0.0
+        if self._bar is not None and not self._bar.disable and f > self._fraction:
+            self._bar.update(f - self._fraction)
+            if f >= 1.0:
+                self._bar.refresh()                 # the last state, whatever mininterval says
+        self._fraction = max(self._fraction, f)
 
     def done(self) -> None:
+        """End the current stage (its bar closed, or its one line written)."""
         if self.enabled and self._shown:
-            self.stream.write("\n")
-            self.stream.flush()
+            terminal = self._bar is not None and not self._bar.disable
+            if self._bar is not None:
+                self._bar.close()
+            if not terminal:
+                self.stream.write(f"radiosity: {self.label} done in "
+                                  f"{time.perf_counter() - self.t0:.1f} s\n")
+                self.stream.flush()
+        self._bar = None
         self._shown = False
