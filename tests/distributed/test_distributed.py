@@ -184,10 +184,21 @@ def test_a_sweep_is_a_labelled_grid_of_the_single_process_frames(client):
     except ImportError:
         assert grid is sw.images and sw.coords["material.n"] == [5, 60]
     sheet = sw.sheet
-    assert sheet.size == (2 * (W + 2), 4 * (H + 12 + 2))
+    cap = 11 * 3 + 1               # 5 characters a line: "k_s=0", "n=5", "shadi" (cut)
+    assert sheet.size == (2 * (W + 2), 4 * (H + cap + 2))
     # the first frame is pasted as it is under its caption
     from shadelab.image import to_uint8
-    assert np.array_equal(np.asarray(sheet)[13:13 + H, 1:1 + W], to_uint8(sw.images[0, 0, 0]))
+    assert np.array_equal(np.asarray(sheet)[1 + cap:1 + cap + H, 1:1 + W],
+                          to_uint8(sw.images[0, 0, 0]))
+
+
+def test_sweep_captions_wrap_between_values_and_are_cut_only_when_one_is_too_long():
+    from shadelab.distributed.sweep import _wrap
+    assert _wrap(["n=5", "shading=flat"], 15) == ["n=5", "shading=flat"]
+    assert _wrap(["n=5", "shading=flat"], 16) == ["n=5 shading=flat"]
+    assert _wrap(["k_s=0.8", "n=5", "m=1"], 7) == ["k_s=0.8", "n=5 m=1"]
+    assert _wrap(["shading=gouraud"], 5) == ["shadi"]
+    assert _wrap([], 5) == []
 
 
 def test_sweep_paths_are_checked():
@@ -308,7 +319,7 @@ def test_the_cli_renders_and_sweeps_on_a_running_scheduler(client, tmp_path, cap
     captured = capsys.readouterr()
     assert "dask: 2 workers" in captured.err and "dashboard" in captured.err
     assert "2 material.n x 2 shading" in captured.out
-    assert PILImage.open(sheet).size == (2 * (W + 2), 2 * (H + 14))
+    assert PILImage.open(sheet).size == (2 * (W + 2), 2 * (H + 11 * 2 + 1 + 2))   # 2 caption lines
 
 
 def test_the_cli_grades_a_batch(client, tmp_path, capsys):

@@ -158,24 +158,40 @@ class Sweep:
         h, w = self.images.shape[-3:-1]
         cols = shape[-1] if shape else 1
         rows = int(np.prod(shape[:-1])) if len(shape) > 1 else 1
-        cap = 12 if label else 0
+        cells = list(itertools.product(*(range(s) for s in shape)))
+        # the default bitmap font is 6 x 11 pixels a character: captions wrap to the frame
+        chars = max(1, (w - 2) // 6)
+        captions = [_wrap([f"{n.split('.')[-1]}={_label(self.coords[n][i])}"
+                           for n, i in zip(names, idx)], chars) if label else []
+                    for idx in cells]
+        cap = 11 * max(map(len, captions), default=0) + (1 if label else 0)
         sheet = PILImage.new("RGB", (cols * (w + 2), rows * (h + cap + 2)), (40, 40, 40))
         draw = ImageDraw.Draw(sheet)
-        for k, idx in enumerate(itertools.product(*(range(s) for s in shape))):
+        for k, (idx, lines) in enumerate(zip(cells, captions)):
             r, col = divmod(k, cols)
             x, y = col * (w + 2) + 1, r * (h + cap + 2) + 1
             sheet.paste(PILImage.fromarray(to_uint8(self.images[idx]), "RGB"), (x, y + cap))
-            if label:
-                text = " ".join(f"{n.split('.')[-1]}={_label(self.coords[n][i])}"
-                                for n, i in zip(names, idx))
-                # the default bitmap font is 6 pixels a character: keep to the frame's width
-                draw.text((x + 1, y), text[:max(1, (w - 2) // 6)], fill=(230, 230, 230))
+            for j, line in enumerate(lines):
+                draw.text((x + 1, y + 11 * j), line, fill=(230, 230, 230))
         return sheet
 
     @property
     def sheet(self):
         """:meth:`contact_sheet` with captions."""
         return self.contact_sheet()
+
+
+def _wrap(tokens: list[str], chars: int) -> list[str]:
+    """``tokens`` joined by spaces into lines of at most ``chars`` characters,
+    breaking between tokens; a token longer than a line is cut to it."""
+    lines: list[str] = []
+    for t in tokens:
+        t = t[:chars]
+        if lines and len(lines[-1]) + 1 + len(t) <= chars:
+            lines[-1] += " " + t
+        else:
+            lines.append(t)
+    return lines
 
 
 def sweep(scene, params: dict, width: int = 160, height: int = 120, method: str = "raster",
