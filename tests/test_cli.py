@@ -100,6 +100,26 @@ def test_render_a_mesh_file_by_itself(tmp_path, capsys):
     assert "missing.ply" in capsys.readouterr().err
 
 
+def test_render_a_textured_obj_by_itself(tmp_path, monkeypatch):
+    """An OBJ whose MTL names a map_Kd image (left half red, right half green),
+    rendered from its own folder: the quad shows the texture, the right way round."""
+    texels = np.zeros((8, 16, 3), np.uint8)
+    texels[:, :8, 0] = texels[:, 8:, 1] = 255
+    Image.fromarray(texels).save(tmp_path / "halves.png")
+    (tmp_path / "quad.mtl").write_text("newmtl m\nKd 1 1 1\nmap_Kd halves.png\n")
+    (tmp_path / "quad.obj").write_text(
+        "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3 4/4\n")
+    monkeypatch.chdir(tmp_path)
+    assert main(["render", "quad.obj", "-o", "quad.png", "--size", "80x60", "--quiet"]) == 0
+    img = np.asarray(Image.open(tmp_path / "quad.png")).astype(float)
+    ys, xs = np.nonzero(img.sum(axis=2) > 30)
+    mid = xs.mean()
+    left, right = img[ys[xs < mid - 3], xs[xs < mid - 3]], img[ys[xs > mid + 3], xs[xs > mid + 3]]
+    assert (left[:, 0] > 2 * left[:, 1]).mean() > 0.95
+    assert (right[:, 1] > 2 * right[:, 0]).mean() > 0.95
+
+
 @pytest.mark.parametrize("ext", ["obj", "ply", "stl", "glb"])
 def test_render_any_mesh_format_well_framed(tmp_path, monkeypatch, capsys, ext):
     """An off-centre, elongated model in each format, rendered from a folder outside
