@@ -57,6 +57,7 @@ from .calls import gl
 from .evaluators import eval_queries
 from .pixels import pixel_queries
 from .rasterpos import raster_queries
+from .buffers import buffer_queries
 from .selection import selection_queries
 from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
@@ -162,6 +163,7 @@ def _query(ctx, pname):
     table.update(pixel_queries(ctx))
     table.update(eval_queries(ctx))
     table.update(selection_queries(ctx))
+    table.update(buffer_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]
