@@ -83,3 +83,31 @@ def test_pov_export_rejects_what_it_cannot_say():
                                          "color_material": "diffuse"})
     with pytest.raises(ValueError, match="color_material"):
         povray.to_pov(s, 64, 48)
+
+
+@pytest.mark.parametrize("alpha", [0.25, 0.5, 0.8])
+def test_a_thin_transparent_sheet_agrees_with_the_rasterizer(alpha):
+    """A sheet of opacity ``alpha`` (MTL ``d``) in front of a lit sphere and the
+    background: the ray tracer's straight-through transmission (weight 1 - alpha,
+    the sheet's own shading alpha) and the rasterizer's SRC_ALPHA blending give
+    the same colour within 2/255, over the sphere, over the background and where
+    the sheet's highlight is."""
+    from shadelab.scene.primitives import plane
+    s = _local_scene()
+    s.objects = s.objects[:1]
+    T = np.identity(4)
+    T[:3, :3] = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]            # the xz plane stood up, facing +z
+    T[:3, 3] = (0.0, 0.0, 1.4)
+    s.add(plane(1.6), Material(ambient=(0.05, 0.1, 0.2), diffuse=(0.2, 0.4, 0.8), specular=0.5,
+                               shininess=30, alpha=alpha), transform=T)
+    W, H = 96, 72
+    rt = render(s, W, H, shadows=False, max_depth=2)
+    ra = raster_render(s, W, H, shading="phong")
+    a, b = rt.to_uint8().astype(int), ra.to_uint8().astype(int)
+    d = np.abs(a - b).max(-1)
+    s.objects = s.objects[:1]
+    behind = render(s, W, H, shadows=False, max_depth=1).to_uint8().astype(int)
+    sheet = np.abs(a - behind).max(-1) > 3                      # pixels the sheet changes
+    assert sheet.mean() > 0.15, sheet.mean()
+    assert (d[sheet] <= 2).mean() >= 0.99, f"{(d[sheet] <= 2).mean():.4f} within 2/255"
+    assert (d <= 2).mean() >= 0.99
