@@ -223,3 +223,21 @@ class TestPictures:
             pytest.skip("no docs folder in this installation")
         for name in plots.PICTURES:
             assert (docs / f"{name}.png").exists(), name
+
+
+def test_the_vision_pictures_show_what_they_say():
+    """Night vision, Hermann grid, simultaneous contrast and subtractive mixing draw,
+    and the facts in their titles are the vision module's."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from shadelab.color import plots, vision
+    titles = [ax.get_title() for ax in plots.plot_night_vision().axes]
+    day, night = vision.purkinje_shift()
+    assert f"peak {day:.0f} nm -> {night:.0f} nm" in titles[0] and (day, round(night)) == (555, 507)
+    _, seen = vision.simultaneous_contrast(0.5)
+    titles = [ax.get_title() for ax in plots.plot_simultaneous_contrast(0.5).axes]
+    assert titles == [f"grey 0.50: model brightness {v:.3f}" for v in seen] and seen[0] > seen[1]
+    assert len(plots.plot_hermann_grid().axes) == 2
+    fig = plots.plot_subtractive_mixing()
+    swatches = [p.get_facecolor()[:3] for p in fig.axes[1].patches]
+    assert np.argmax(swatches[2]) == 1          # cyan x yellow: green

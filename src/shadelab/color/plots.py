@@ -32,9 +32,9 @@ from .display import dequantize, median_cut, palette_indices, quantize
 from .matching import rgb_color_matching_functions
 from .models import HLS_to_RGB, HSV_to_RGB
 from .perception import afterimage, lateral_inhibition, mach_bands, metamer, metameric_failure
-from .rgb import RGB_COLORSPACES, xy_to_display_sRGB
+from .rgb import RGB_COLORSPACES, RGB_to_XYZ, XYZ_to_RGB, eotf_inverse_sRGB, xy_to_display_sRGB
 from .spectrum import SpectralDistribution, wavelength_grid
-from .tristimulus import spectral_locus
+from .tristimulus import sd_to_XYZ, spectral_locus
 
 __all__ = [
     "DEFAULT_GAMUTS",
@@ -798,6 +798,108 @@ def plot_afterimage(size: int = 200):
     return fig
 
 
+def plot_night_vision():
+    """Rod vision: V(λ) beside V'(λ) with the Purkinje shift of their peaks, and an
+    image as the cones see it and as the rods do (achromatic, blues brighter)."""
+    from . import vision
+    V, Vp = vision.photopic_luminous_efficiency(), vision.scotopic_luminous_efficiency()
+    day_peak, night_peak = vision.purkinje_shift()
+    fig = _figure(11.0, 3.4)
+    ax = fig.add_subplot(1, 3, 1)
+    ax.plot(V.wavelengths, np.asarray(V.values), color="#d08000", label="V(λ), cones (CIE 1931)")
+    ax.plot(Vp.wavelengths, np.asarray(Vp.values), color="#2060c0",
+            label="V'(λ), rods (CIE 1951)")
+    for peak, c in ((day_peak, "#d08000"), (night_peak, "#2060c0")):
+        ax.axvline(peak, color=c, linewidth=0.8, linestyle=":")
+    ax.set_title(f"Purkinje shift: peak {day_peak:.0f} nm -> {night_peak:.0f} nm", fontsize=9)
+    ax.set_xlim(380, 780)
+    ax.set_xlabel("wavelength (nm)", fontsize=8)
+    ax.legend(fontsize=7, frameon=False)
+    ax.tick_params(labelsize=7)
+    image = _sample_image()
+    night = vision.night_vision(RGB_to_XYZ(image), tint=(1.0, 1.0, 1.0))
+    grey = np.repeat(RGB_to_XYZ(image)[..., 1:2], 3, axis=-1)       # photopic luminance
+    for k, (picture, title) in enumerate(((image, "as the cones see it"),
+                                          (night / max(night.max(), 1e-12) * grey.max(),
+                                           "as the rods see it: scotopic luminance"))):
+        ax = fig.add_subplot(1, 3, k + 2)
+        ax.imshow(np.clip(eotf_inverse_sRGB(np.clip(picture, 0, 1)), 0, 1),
+                  interpolation="nearest")
+        ax.set_title(title, fontsize=9)
+        ax.set_axis_off()
+    return fig
+
+
+def plot_hermann_grid():
+    """The Hermann grid and the centre-surround model's response: darker crossings."""
+    from . import vision
+    image, seen = vision.hermann_grid()
+    fig = _figure(7.0, 3.6)
+    for k, (picture, title) in enumerate(((image, "the Hermann grid"),
+                                          (seen, "centre-surround response: grey crossings"))):
+        ax = fig.add_subplot(1, 2, k + 1)
+        lo, hi = (0, 1) if k == 0 else (np.percentile(picture, 1), np.percentile(picture, 99))
+        ax.imshow(picture, cmap="gray", vmin=lo, vmax=hi, interpolation="nearest")
+        ax.set_title(title, fontsize=9)
+        ax.set_axis_off()
+    return fig
+
+
+def plot_simultaneous_contrast(grey: float = 0.5):
+    """The same grey on a dark and on a light surround, with the model's brightness of each."""
+    from . import vision
+    images, seen = vision.simultaneous_contrast(grey)
+    fig = _figure(7.0, 3.8)
+    for k, (picture, value) in enumerate(zip(images, seen)):
+        ax = fig.add_subplot(1, len(images), k + 1)
+        ax.imshow(picture, cmap="gray", vmin=0, vmax=1, interpolation="nearest")
+        ax.set_title(f"grey {grey:.2f}: model brightness {value:.3f}", fontsize=9)
+        ax.set_axis_off()
+    return fig
+
+
+def _filter(wavelengths, edge, rising, name, width=25.0):
+    """A smooth long-pass (``rising``) or short-pass filter of 50 % at ``edge`` nm."""
+    t = 1.0 / (1.0 + np.exp(-(wavelengths - edge) / width * 4.0))
+    return SpectralDistribution(wavelengths, t if rising else 1.0 - t, name)
+
+
+def plot_subtractive_mixing():
+    """Cyan and yellow filters stacked (the product of their transmittances: green),
+    beside the same two colours mixed additively (the sum of their lights)."""
+    from . import vision
+    wl = wavelength_grid(380, 780, 5)
+    cyan, yellow = _filter(wl, 590, False, "cyan"), _filter(wl, 490, True, "yellow")
+    both = vision.subtractive_mix(cyan, yellow)
+    fig = _figure(9.0, 3.4)
+    ax = fig.add_subplot(1, 2, 1)
+    for sd, color, label in ((cyan, "#00a0c0", "cyan filter"), (yellow, "#c0a000", "yellow filter"),
+                             (both, "#208020", "both: the product")):
+        ax.plot(wl, np.asarray(sd.values), color=color, label=label)
+    ax.set_xlabel("wavelength (nm)", fontsize=8)
+    ax.set_ylabel("transmittance", fontsize=8)
+    ax.legend(fontsize=7, frameon=False)
+    ax.tick_params(labelsize=7)
+    ax = fig.add_subplot(1, 2, 2)
+
+    def display(XYZ):
+        return np.clip(eotf_inverse_sRGB(np.clip(XYZ_to_RGB(XYZ), 0, 1)), 0, 1)
+    XYZ = {name: sd_to_XYZ(sd, illuminant="D65") for name, sd in
+           (("cyan", cyan), ("yellow", yellow), ("subtractive", both))}
+    additive = (XYZ["cyan"] + XYZ["yellow"]) / 2
+    swatches = (("cyan", XYZ["cyan"]), ("yellow", XYZ["yellow"]),
+                ("subtractive\n(stacked)", XYZ["subtractive"]), ("additive\n(mean of lights)", additive))
+    for k, (label, value) in enumerate(swatches):
+        ax.add_patch(_rectangle((k * 1.1, 0), 1.0, 1.0, display(value)))
+        ax.text(k * 1.1 + 0.5, -0.12, label, ha="center", va="top", fontsize=7)
+    ax.set_xlim(-0.1, 4.4)
+    ax.set_ylim(-0.6, 1.1)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    ax.set_title("under D65: filters multiply, lights add", fontsize=9)
+    return fig
+
+
 # --------------------------------------------------------------------------- all of them
 
 PICTURES = {
@@ -812,6 +914,10 @@ PICTURES = {
     "metamers": plot_metamers,
     "mach_bands": plot_mach_bands,
     "afterimage": plot_afterimage,
+    "night_vision": plot_night_vision,
+    "hermann_grid": plot_hermann_grid,
+    "simultaneous_contrast": plot_simultaneous_contrast,
+    "subtractive_mixing": plot_subtractive_mixing,
 }
 
 

@@ -40,6 +40,18 @@ _TEXT = [
      "Centre/surround lateral inhibition predicting Mach bands on a step ramp."),
     ("afterimage", "afterimage", "The afterimage",
      "The afterimage experiment: the complement the eye sees after staring."),
+    ("night_vision", "night_vision", "Night vision and the Purkinje shift",
+     ("Rods: the CIE 1951 scotopic V'(λ) peaks at 507 nm, the photopic V(λ) at 555 nm; an "
+      "image as the cones see it and as achromatic rod vision does, blues brighter.")),
+    ("hermann_grid", "hermann_grid", "The Hermann grid",
+     ("The Hermann grid: the centre-surround model that predicts the Mach bands sees the "
+      "crossings of the light streets darker.")),
+    ("simultaneous_contrast", "simultaneous_contrast", "Simultaneous contrast",
+     ("The same grey on a dark and on a light surround: the centre-surround model sees it "
+      "brighter on the dark one.")),
+    ("subtractive_mixing", "subtractive_mixing", "Subtractive and additive mixing",
+     ("Cyan and yellow filters stacked pass the product of their transmittances (green); "
+      "the same two colours of light mixed additively.")),
 ]
 
 FIGURES = [Figure(name, title, caption, picture(key), extras=("plot",))
