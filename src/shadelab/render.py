@@ -19,8 +19,10 @@ __all__ = ["render", "METHODS", "method_options"]
 
 METHODS = ("raster", "raytrace", "radiosity")
 
-_RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular"})
-_RADIOSITY_DRAW = frozenset({"shading", "transfer", "exposure", "background"})
+# the display transform (shadelab.display), accepted by every method
+_DISPLAY = frozenset({"display", "transfer", "exposure", "tonemap", "white"})
+_RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular"}) | _DISPLAY
+_RADIOSITY_DRAW = frozenset({"shading", "background"}) | _DISPLAY
 _RADIOSITY_SOLVE = frozenset({"patches", "max_size", "form_factor", "solver", "rounds", "tol",
                               "progress", "ff_options", "solver_options"})
 
@@ -31,7 +33,7 @@ def method_options(method: str) -> frozenset:
         return _RASTER
     if method == "raytrace":
         from .raytrace import DEFAULTS
-        return frozenset(DEFAULTS) | {"specular", "compiled", "progress"}
+        return frozenset(DEFAULTS) | {"specular", "compiled", "progress"} | _DISPLAY
     if method == "radiosity":
         return _RADIOSITY_DRAW | _RADIOSITY_SOLVE
     raise ValueError(f"method: expected one of {METHODS}, got {method!r}")
@@ -55,8 +57,11 @@ def render(scene, width: int = 640, height: int = 480, shading: str | None = Non
           ``samples``, ``shadows``, ...), ``specular``, ``compiled`` and
           ``progress`` (True: a bar on stderr; or ``progress(tiles_done, tiles)``);
         * radiosity: the solver's (:func:`shadelab.radiosity.solve`: ``patches``,
-          ``form_factor``, ``solver``, ...) and the display's (``transfer``,
-          ``exposure``, ``background``).
+          ``form_factor``, ``solver``, ...) and ``background``;
+        * every method: the display transform (:mod:`shadelab.display`), a
+          ``display=Display(...)`` or its fields ``transfer``, ``exposure``,
+          ``tonemap``, ``white`` (over ``display``'s). Defaults: linear, exposure
+          1 (raster, raytrace); sRGB, the solution's automatic exposure (radiosity).
 
         ``specular`` ("phong" or "blinn") overrides the scene's light model for
         this render; the scene itself is not changed.
@@ -76,15 +81,34 @@ def render(scene, width: int = 640, height: int = 480, shading: str | None = Non
     specular = options.pop("specular", None)
     if specular is not None:
         scene = _with_specular(scene, specular)
+    if method != "radiosity":
+        shown = {k: options.pop(k) for k in _DISPLAY if k in options}
+        shown = {k: v for k, v in shown.items() if v is not None}
+        display = _display(shown)
     if method == "raster":
         from .raster.scene import render as raster
-        return raster(scene, width, height, **options)
+        return raster(scene, width, height, **options).with_display(display)
     if method == "raytrace":
         from . import raytrace
-        return raytrace.render(scene, width, height, **options)
+        return raytrace.render(scene, width, height, **options).with_display(display)
     from .radiosity import solve
     draw = {k: options.pop(k) for k in _RADIOSITY_DRAW if k in options}
+    given = {k: v for k, v in draw.items() if k in _DISPLAY and v is not None}
+    checked = _display(dict(given))                 # bad display options fail before the solve
+    if "display" in given:                          # one Display, its fields overridden
+        for k in given:
+            draw.pop(k)
+        draw["display"] = checked
     return solve(scene, **options).render(scene.camera, width, height, **draw)
+
+
+def _display(fields: dict):
+    """A Display from ``display`` and the field options over it."""
+    from .display import Display
+    base = fields.pop("display", None) or Display()
+    if not isinstance(base, Display):
+        raise TypeError(f"display: expected a shadelab.display.Display, got {type(base).__name__}")
+    return dataclasses.replace(base, **fields)
 
 
 def _with_specular(scene, specular: str):

@@ -63,7 +63,7 @@ def test_draw_flat_and_gouraud(quad_patches):
     # background and sRGB encoding
     assert not flat.coverage[0, 0] and np.all(flat.color[0, 0] == 0)
     srgb = draw(P, B, CAM, 96, 96, "flat", exposure=1.0)
-    np.testing.assert_allclose(srgb.color[row, xs[2]], encode(0.2), atol=1e-6)
+    np.testing.assert_allclose(srgb.encoded()[row, xs[2]], encode(0.2), atol=1e-6)
     with pytest.raises(ValueError, match="shading"):
         draw(P, B, CAM, 8, 8, "phong")
 

@@ -22,6 +22,7 @@ import time
 
 from .args import api_name, size
 from .cluster import add_cluster_options, cluster, wants_cluster
+from .render import add_display_options, display_options
 
 __all__ = ["add_parser", "run"]
 
@@ -34,7 +35,8 @@ def add_parser(subparsers):
     p.add_argument("scene", nargs="?", default="cornell",
                    help="scene file, 'cornell' (default) or 'cornell-closed'")
     p.add_argument("-o", "--output", default=None, help="image to write (default radiosity.png "
-                   "unless only --save or --walk is asked for)")
+                   "unless only --save or --walk is asked for): PNG, ... or .hdr, .pfm, .exr "
+                   "(the linear radiosities)")
     p.add_argument("--size", type=size, default=(512, 512), help="WIDTHxHEIGHT (default 512x512)")
     p.add_argument("--shading", choices=["flat", "gouraud"], default="gouraud",
                    help="flat: one colour per patch; gouraud (default): per-vertex averages "
@@ -59,7 +61,7 @@ def add_parser(subparsers):
     p.add_argument("--save", metavar="FILE", default=None, help="save the solution (.npz)")
     p.add_argument("--load", metavar="FILE", default=None,
                    help="load a saved solution instead of solving")
-    p.add_argument("--exposure", type=float, default=None, help="display scale (default: automatic)")
+    add_display_options(p, transfer="srgb", exposure="auto, over the solution's patches")
     p.add_argument("--quiet", action="store_true", help="no progress lines or bars")
     add_cluster_options(p)
     return p
@@ -78,12 +80,27 @@ def _solve(scene, args, client):
     return solve(scene, form_factor=args.form_factors, **opts)
 
 
+class _Shown:
+    """A solution whose views go through the display options of the command
+    line (``exposure`` is the solution's own, set on it)."""
+
+    def __init__(self, sol, shown: dict):
+        self._sol, self._shown = sol, shown
+
+    def __getattr__(self, name):
+        return getattr(self._sol, name)
+
+    def render(self, *args, **kw):
+        return self._sol.render(*args, **(self._shown | kw))
+
+
 def _walk(sol, args, client, w, h):
     """The walkthrough's frames: on the cluster's workers when one is given."""
     from ..radiosity.walk import camera_path, default_path, load_path, write_frames, write_walk
     keys = load_path(args.camera_path) if args.camera_path else None
+    shown = {k: v for k, v in display_options(args).items() if k != "exposure"}
     if client is None:
-        return write_walk(sol, args.walk, keys, frames=args.frames, width=w, height=h,
+        return write_walk(_Shown(sol, shown), args.walk, keys, frames=args.frames, width=w, height=h,
                           shading=args.shading, fps=args.fps, progress=not args.quiet)
     import numpy as np
 
@@ -92,7 +109,8 @@ def _walk(sol, args, client, w, h):
     images = distributed.render_frames(
         distributed.frames_along(sol, cams, (w, h), shading=args.shading), client,
         progress=not args.quiet, errors="raise")
-    return write_frames(np.stack([im.to_uint8() for im in images]), args.walk, args.fps)
+    return write_frames(np.stack([im.with_display(**shown).to_uint8() for im in images]),
+                        args.walk, args.fps)
 
 
 def _scene(name):
@@ -122,6 +140,8 @@ def _run(args, client) -> int:
         check_image_path(args.output)            # before the solve, not after it
     if args.walk:
         check_output(args.walk)                  # MP4's packages, before the solve
+    from ..display import Display
+    Display(**display_options(args))             # a bad --white, before the solve
     t0 = time.perf_counter()
     if args.load:
         sol = Solution.load(args.load)
@@ -133,8 +153,8 @@ def _run(args, client) -> int:
         what = (f"solved {args.scene} by {info['solver']} ({len(sol)} patches"
                 + (f", {info['links']} links" if "links" in info else "")
                 + f") in {info['time_s']:.2f} s")
-    if args.exposure is not None:
-        sol.exposure = float(args.exposure)
+    if isinstance(args.exposure, float):         # "auto": the solution's own
+        sol.exposure = args.exposure
     print(what, file=sys.stderr if args.quiet else sys.stdout)
     if args.save:
         sol.save(args.save)
@@ -144,7 +164,8 @@ def _run(args, client) -> int:
     if out is None and not (args.save or args.walk):
         out = "radiosity.png"
     if out:
-        sol.render(width=w, height=h, shading=args.shading).save(out)
+        shown = {k: v for k, v in display_options(args).items() if k != "exposure"}
+        sol.render(width=w, height=h, shading=args.shading, **shown).save(out)
         print(f"wrote {out} ({w}x{h}, {args.shading})")
     if args.walk:
         files = _walk(sol, args, client, w, h)

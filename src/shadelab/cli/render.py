@@ -9,7 +9,55 @@ import time
 from .args import api_name, size
 from .cluster import add_cluster_options, cluster, wants_cluster
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_display_options", "add_parser", "display_options", "run"]
+
+
+def _exposure(text: str):
+    """``--exposure``: a number > 0 or ``auto``."""
+    import argparse
+    if text.strip().lower() == "auto":
+        return "auto"
+    try:
+        k = float(text)
+    except ValueError:
+        k = float("nan")
+    if not k > 0 or k == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number > 0 or 'auto', got {text!r}")
+    return k
+
+
+def _positive(text: str) -> float:
+    import argparse
+    try:
+        v = float(text)
+    except ValueError:
+        v = float("nan")
+    if not 0 < v < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}")
+    return v
+
+
+def add_display_options(p, transfer: str = "linear", exposure: str = "1"):
+    """``--transfer``, ``--exposure``, ``--tonemap``, ``--white``: the display
+    transform (:mod:`shadelab.display`) of ``render`` and ``radiosity``; each
+    defaults to None (the renderer's own default, stated in the help)."""
+    p.add_argument("--transfer", choices=["linear", "srgb"], default=None,
+                   help=f"display encoding: linear values as OpenGL writes them, or sRGB "
+                        f"(default {transfer})")
+    p.add_argument("--exposure", type=_exposure, default=None,
+                   help=f"scale before the tone map: a number, or auto (the 97th percentile of "
+                        f"the lit values maps to 0.85; default {exposure})")
+    p.add_argument("--tonemap", choices=["none", "reinhard"], default=None,
+                   help="tone map after the exposure: none (default: clamp) or reinhard "
+                        "(L/(1+L) on luminance, hue kept)")
+    p.add_argument("--white", type=_positive, default=None,
+                   help="reinhard: the luminance that maps to white (default: none, L/(1+L))")
+
+
+def display_options(args) -> dict:
+    """The display options the arguments give (only those given)."""
+    return {k: getattr(args, k) for k in ("transfer", "exposure", "tonemap", "white")
+            if getattr(args, k) is not None}
 
 
 def add_parser(subparsers):
@@ -20,7 +68,9 @@ def add_parser(subparsers):
                    help="TOML or JSON scene file, a built-in scene's name, or a mesh file "
                         "(OBJ/MTL, PLY, STL, OFF, glTF) shown by itself; omitted: the "
                         "built-in default scene")
-    p.add_argument("-o", "--output", default="shadelab.png", help="output image (PNG, JPEG, ...)")
+    p.add_argument("-o", "--output", default="shadelab.png",
+                   help="output image: PNG, JPEG, ... (display-encoded 8 bits) or .hdr, .pfm, "
+                        ".exr (linear floats before the display transform; .exr needs OpenEXR)")
     p.add_argument("--size", type=size, default=(800, 600), help="WIDTHxHEIGHT (default 800x600)")
     p.add_argument("--shading", choices=["flat", "gouraud", "phong"], default="phong",
                    help="rasterizer: flat (one colour per polygon), gouraud (per-vertex colours "
@@ -46,6 +96,7 @@ def add_parser(subparsers):
     p.add_argument("--seed", type=int, default=None, help="ray tracer: sampling seed")
     p.add_argument("--ground", action="store_true",
                    help="mesh files: put a floor under the model")
+    add_display_options(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or notices on stderr")
     p.add_argument("--sweep", action="append", default=[], metavar="PATH=V1,V2,...",
                    help="render every combination of values (repeat for more parameters: "
@@ -104,6 +155,11 @@ def run(args) -> int:
 
     from ..image import check_image_path
     check_image_path(args.output)                # before the work, not after it
+    from ..display import Display
+    Display(**display_options(args))             # a bad --white / --exposure, before the work
+    if args.sweep and display_options(args):
+        raise ValueError("--sweep: contact sheets show the linear values; --transfer, "
+                         "--exposure, --tonemap and --white do not apply to them")
     t0 = time.perf_counter()
     scene = _scene(shadelab, args.scene, ground=args.ground)
     w, h = args.size
@@ -146,7 +202,7 @@ def _options(args) -> dict:
                 "perspective_correct": not args.affine, "cull": args.cull}
     if args.specular is not None:
         opts["specular"] = args.specular
-    return opts
+    return opts | display_options(args)
 
 
 def _render(shadelab, scene, args, w, h):
@@ -163,6 +219,7 @@ def _run_distributed(shadelab, scene, args, w, h, t0) -> int:
     from .. import distributed
     params = _sweep_params(args.sweep)
     opts = _options(args)
+    shown = {k: opts.pop(k) for k in display_options(args)}   # applied to the image here
     with (cluster(args, args.quiet) if wants_cluster(args)
           else contextlib.nullcontext(None)) as client:
         if params:
@@ -187,6 +244,7 @@ def _run_distributed(shadelab, scene, args, w, h, t0) -> int:
         else:
             image, = distributed.render_frames([(scene, (w, h), args.method, opts)],
                                                client=client, errors="raise")
+    image = image.with_display(**shown)
     image.save(args.output)
     print(f"wrote {args.output} ({w}x{h}, {args.method} on the cluster"
           f"{', ' + str(image.info.get('tiles')) + ' tiles' if 'tiles' in image.info else ''})"

@@ -7,7 +7,8 @@
   converged;
 * local versus global: the same box by the local illumination model
   (rasterizer, Phong shading, a point light at the lamp), by the ray tracer
-  (shadows from the lamp as an area light) and by radiosity;
+  (shadows from the lamp as an area light) and by radiosity, all three shown
+  through one display transform (:data:`LOCAL_VS_GLOBAL_DISPLAY`);
 * a walkthrough of the solved box as an animated GIF, every frame drawn from
   the one solution.
 """
@@ -19,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..display import Display
 from ..radiosity.solution import solve
 from ..radiosity.walk import walk_frames, write_frames
 from ..raster.scene import render as raster
@@ -27,9 +29,14 @@ from ..scene.cornell import cornell_box, cornell_box_data
 from ..scene.shapes import RectLight
 from .figure import Figure, Options, row
 
-__all__ = ["FIGURES", "cornell_solution"]
+__all__ = ["FIGURES", "LOCAL_VS_GLOBAL_DISPLAY", "cornell_solution"]
 
 SIZE = 384      # default panel side, pixels
+
+# one transform for the three panels of local versus global: sRGB, and the
+# automatic exposure rule on each image's pixels (the renderers' units differ:
+# a point light of intensity 1 against the lamp's emitted radiosity)
+LOCAL_VS_GLOBAL_DISPLAY = Display(transfer="srgb", exposure="auto")
 
 
 def cornell_solution(patches: int = 2400, samples: int = 2):
@@ -87,6 +94,7 @@ def local_vs_global(options: Options):
     images = [raster(local, w, h, shading="phong"),
               raytrace(ray, w, h, samples=1 if options.quick else 2),
               _solution(options).render(width=w, height=h, shading="gouraud")]
+    images = [im.with_display(LOCAL_VS_GLOBAL_DISPLAY) for im in images]
     return row(images, ["local model (Phong shading)", "ray traced (area-light shadows)",
                         "radiosity"])
 
@@ -132,7 +140,10 @@ FIGURES = [
            "Local versus global models on one scene. The local model lights each point from the "
            "lamp (here a point light) and fills the rest with a flat ambient term; the ray "
            "tracer adds shadows; radiosity adds the diffuse-diffuse interreflection: lit "
-           "ceiling, soft light in the shadows, colour bleeding.",
+           "ceiling, soft light in the shadows, colour bleeding. All three go through one "
+           "display transform (sRGB, each image exposed by the same automatic rule: its 97th "
+           "percentile at 0.85), so the panels differ by their illumination, not by a tone "
+           "curve.",
            local_vs_global),
     Figure("radiosity_walkthrough", "A walkthrough of the solved box",
            "A walkthrough of the solved box: radiosity is view-independent, so all {frames} "

@@ -6,14 +6,17 @@ and allows Gouraud: for that each vertex takes the area-weighted average of
 the patches around it (:func:`vertex_radiosity`), and the rasterizer
 interpolates. No lighting happens here: the colours go through the
 pipeline unlit (``shadelab.raster.pipeline.draw`` with lighting off and no
-overflow clamp), linear and perspective-correct, and are encoded for the display (exposure, then
-sRGB) per pixel afterwards.
+overflow clamp), linear and perspective-correct. The image keeps the linear
+radiosities; its display transform (:mod:`shadelab.display`, the one every
+renderer uses) shows them, by default with :func:`auto_exposure` and sRGB.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..display import Display, percentile_exposure
+from ..display import encode as encode_display
 from ..image import Image
 from ..lighting.packing import pack_atmosphere, pack_model
 from ..raster.pipeline import FLAT, GOURAUD, DrawState, Framebuffer, Geometry, draw as draw_pipeline
@@ -23,7 +26,6 @@ from ..scene.lightmodel import LightModel
 __all__ = ["SHADINGS", "auto_exposure", "draw", "encode", "vertex_radiosity"]
 
 SHADINGS = ("flat", "gouraud")
-LUMA = np.array([0.2126, 0.7152, 0.0722])     # Rec. 709 / sRGB luminance weights
 
 
 def vertex_radiosity(patches, B) -> np.ndarray:
@@ -44,29 +46,22 @@ def vertex_radiosity(patches, B) -> np.ndarray:
 
 
 def auto_exposure(patches, B, key: float = 0.85, percentile: float = 97.0) -> float:
-    """A scale for display: the ``percentile`` (by area) of the non-emitting
-    patches' largest channel maps to ``key``. 1 if nothing is lit."""
+    """A scale for display: the automatic-exposure rule of every renderer
+    (:func:`shadelab.display.percentile_exposure`) on patches: the
+    ``percentile`` (by area) of the non-emitting patches' largest channel maps
+    to ``key``. 1 if nothing is lit. Taken over the patches, not the pixels, so
+    that every view of one solution (a walkthrough) shares it."""
     B = np.asarray(B, dtype=np.float64).reshape(-1, 3)
     lit = patches.emission.max(axis=1) <= 0
     if not lit.any():
         lit = np.ones(len(B), bool)
-    v = B[lit].max(axis=1)
-    a = patches.area[lit]
-    order = np.argsort(v)
-    cum = np.cumsum(a[order]) / a.sum()
-    top = v[order][min(len(v) - 1, int(np.searchsorted(cum, percentile / 100.0)))]
-    return float(key / top) if top > 0 else 1.0
+    return percentile_exposure(B[lit].max(axis=1), patches.area[lit], key, percentile)
 
 
 def encode(linear, exposure: float = 1.0, transfer: str = "srgb") -> np.ndarray:
-    """Scale, clip to [0, 1] and encode for display ("srgb" or "linear")."""
-    x = np.clip(np.asarray(linear, dtype=np.float64) * exposure, 0.0, 1.0)
-    if transfer == "linear":
-        return x.astype(np.float32)
-    if transfer != "srgb":
-        raise ValueError(f"transfer: expected 'srgb' or 'linear', got {transfer!r}")
-    from ..color.rgb import eotf_inverse_sRGB
-    return np.asarray(eotf_inverse_sRGB(x), dtype=np.float32)
+    """Scale, clip to [0, 1] and encode for display ("srgb" or "linear"):
+    :func:`shadelab.display.encode` with ``Display(transfer, exposure)``."""
+    return encode_display(linear, Display(transfer=transfer, exposure=exposure))
 
 
 def _unlit_state(shading):
@@ -77,20 +72,29 @@ def _unlit_state(shading):
 
 
 def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str = "gouraud",
-         exposure: float | None = None, transfer: str = "srgb", background=(0.0, 0.0, 0.0),
-         vertex_values=None) -> Image:
+         exposure: float | str | None = None, transfer: str = "srgb", background=(0.0, 0.0, 0.0),
+         vertex_values=None, tonemap: str | None = None, white: float | None = None,
+         display: Display | None = None) -> Image:
     """Draw patch radiosities ``B`` (n, 3) from ``camera`` with the rasterizer.
 
     shading : "flat" (each patch its own value) or "gouraud" (vertex averages
-        interpolated across the patches). ``exposure`` defaults to
-        :func:`auto_exposure`; ``vertex_values`` overrides the averages.
+        interpolated across the patches); ``vertex_values`` overrides the averages.
+    The image's ``color`` is the linear radiosity (``background``, linear, where
+    nothing is drawn); its display is ``display`` if given, else
+    ``Display(transfer, exposure, tonemap, white)`` with ``exposure`` None or
+    "auto" meaning :func:`auto_exposure` of the patches.
     """
     if shading not in SHADINGS:
         raise ValueError(f"shading: expected 'flat' or 'gouraud', got {shading!r}")
     width, height = int(width), int(height)
     B = np.asarray(B, dtype=np.float64).reshape(-1, 3)
-    if exposure is None:
-        exposure = auto_exposure(patches, B)
+    if display is None:
+        if exposure is None or (isinstance(exposure, str) and exposure == "auto"):
+            exposure = auto_exposure(patches, B)
+        display = Display(transfer=transfer, exposure=exposure, tonemap=tonemap, white=white)
+    if display.exposure == "auto":
+        display = Display(display.transfer, auto_exposure(patches, B), display.tonemap,
+                          display.white)
     if shading == "flat":
         tri, owner = patches.polygon_triangles()
         P = tri.reshape(-1, 3)
@@ -106,7 +110,7 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     P_eye = affine_points(view, P)
     n = len(P_eye)
     C = np.ones((n, 4), np.float32)
-    C[:, :3] = colors * exposure
+    C[:, :3] = colors
     fb = Framebuffer(width, height)
     faces = np.ascontiguousarray(faces, np.int64)
     geo = Geometry(np.ascontiguousarray(P_eye, np.float32), np.zeros((n, 3), np.float32),
@@ -114,8 +118,11 @@ def draw(patches, B, camera, width: int = 512, height: int = 512, shading: str =
     draw_pipeline(fb, geo, _unlit_state(shading))
     color, buffers = fb.color, fb.vis
     covered = buffers.tri >= 0
-    out = encode(color, 1.0, transfer)
-    bg = encode(np.asarray(background, dtype=np.float64), 1.0, transfer)
+    out = np.array(color[..., :3], dtype=np.float32)
+    bg = np.asarray(background, dtype=np.float32).reshape(-1)
+    if bg.size != 3 or not np.all(np.isfinite(bg)):
+        raise ValueError(f"background: expected 3 finite numbers, got {background!r}")
     out[~covered] = bg
     return Image(out[::-1].copy(), buffers.depth[::-1].copy(), covered[::-1].copy(),
-                 info={"triangles": len(faces), "shading": shading, "exposure": exposure})
+                 info={"triangles": len(faces), "shading": shading,
+                       "exposure": display.exposure}, display=display)
