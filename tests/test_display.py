@@ -2,6 +2,7 @@
 HDR output (.hdr, .pfm, .exr)."""
 
 import importlib.util
+import warnings
 
 import numpy as np
 import pytest
@@ -182,7 +183,9 @@ def test_image_save_writes_linear_hdr_pfm_and_exr(tmp_path):
             assert np.array_equal(f.channels()["RGB"].pixels, c)
     imageio = pytest.importorskip("imageio.v3")
     try:
-        other = imageio.imread(tmp_path / "a.hdr")
+        with warnings.catch_warnings():             # its plugins' deprecation notices
+            warnings.simplefilter("ignore")
+            other = imageio.imread(tmp_path / "a.hdr")
     except Exception as e:                          # imageio without a Radiance backend
         pytest.skip(f"imageio cannot read .hdr here ({type(e).__name__})")
     np.testing.assert_allclose(other, read_hdr(tmp_path / "a.hdr"), rtol=1e-6)
