@@ -66,7 +66,7 @@ def test_every_subcommand_has_help(capsys):
 
 
 @pytest.mark.parametrize("command", [["render"], ["radiosity", "cornell"]])
-@pytest.mark.parametrize("name", ["out.exr", "out.hdr", "out"])
+@pytest.mark.parametrize("name", ["out.xyz", "out"])      # .hdr, .pfm, .exr: tests/test_display.py
 def test_an_unwritable_output_is_refused_before_the_work(tmp_path, capsys, monkeypatch, command,
                                                          name):
     import shadelab

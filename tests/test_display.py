@@ -230,3 +230,13 @@ def test_cli_render_writes_hdr_and_applies_the_display(scene, tmp_path):
                  "--exposure", "auto", "--tonemap", "reinhard", "--quiet"]) == 0
     shown = want.with_display(transfer="srgb", exposure="auto", tonemap="reinhard")
     assert np.array_equal(np.asarray(PILImage.open(tmp_path / "s.png")), shown.to_uint8())
+
+
+def test_local_versus_global_panels_share_one_display(monkeypatch):
+    from shadelab.figures import radiosity as fig
+    from shadelab.figures.figure import Options
+    seen = {}
+    monkeypatch.setattr(fig, "row", lambda images, labels: seen.setdefault("images", images))
+    fig.local_vs_global(Options(size=(24, 24), quick=True))
+    assert [im.display for im in seen["images"]] == [fig.LOCAL_VS_GLOBAL_DISPLAY] * 3
+    assert fig.LOCAL_VS_GLOBAL_DISPLAY == Display(transfer="srgb", exposure="auto")
