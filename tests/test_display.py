@@ -129,8 +129,8 @@ def test_raster_and_raytrace_8_bits_unchanged_and_options_of_every_method(scene,
 
 
 def test_radiosity_goes_through_the_same_transform():
-    from shadelab.scene.cornell import cornell_box
     from shadelab.radiosity import solve
+    from shadelab.scene.cornell import cornell_box
     box = cornell_box()
     sol = solve(box, patches=120)
     img = sol.render(width=24, height=24)
@@ -186,7 +186,7 @@ def test_image_save_writes_linear_hdr_pfm_and_exr(tmp_path):
         with warnings.catch_warnings():             # its plugins' deprecation notices
             warnings.simplefilter("ignore")
             other = imageio.imread(tmp_path / "a.hdr")
-    except Exception as e:                          # imageio without a Radiance backend
+    except Exception as e:  # noqa: BLE001 (imageio without a Radiance backend raises its own)
         pytest.skip(f"imageio cannot read .hdr here ({type(e).__name__})")
     np.testing.assert_allclose(other, read_hdr(tmp_path / "a.hdr"), rtol=1e-6)
 
