@@ -29,13 +29,14 @@ def _import_numba() -> None:
 _import_numba()
 del _import_numba
 
+from .display import Display
 from .image import Image
 from .render import render
 from .scene import (AmbientLight, Attenuation, Camera, DepthCue,
                     DirectionalLight, Fog, LightModel, Material, Mesh, PointLight, Scene,
                     SceneObject, SpotLight)
 
-__all__ = ["render", "Image", "load_scene", "default_scene", "Scene", "SceneObject", "Camera",
+__all__ = ["render", "Image", "Display", "load_scene", "default_scene", "Scene", "SceneObject", "Camera",
            "Material", "Mesh", "LightModel", "Fog", "DepthCue", "AmbientLight",
            "DirectionalLight", "PointLight", "SpotLight", "Attenuation"]
 
