@@ -190,6 +190,11 @@ def test_a_sweep_is_a_labelled_grid_of_the_single_process_frames(client):
     from shadelab.image import to_uint8
     assert np.array_equal(np.asarray(sheet)[1 + cap:1 + cap + H, 1:1 + W],
                           to_uint8(sw.images[0, 0, 0]))
+    from shadelab.display import Display, encode
+    srgb = sw.contact_sheet(display=Display(transfer="srgb"))      # the display transform
+    assert np.array_equal(np.asarray(srgb)[1 + cap:1 + cap + H, 1:1 + W],
+                          to_uint8(encode(sw.images[0, 0, 0], Display(transfer="srgb"))))
+    assert not np.array_equal(np.asarray(srgb), np.asarray(sheet))
 
 
 def test_sweep_captions_wrap_between_values_and_are_cut_only_when_one_is_too_long():

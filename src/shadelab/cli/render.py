@@ -157,9 +157,6 @@ def run(args) -> int:
     check_image_path(args.output)                # before the work, not after it
     from ..display import Display
     Display(**display_options(args))             # a bad --white / --exposure, before the work
-    if args.sweep and display_options(args):
-        raise ValueError("--sweep: contact sheets show the linear values; --transfer, "
-                         "--exposure, --tonemap and --white do not apply to them")
     t0 = time.perf_counter()
     scene = _scene(shadelab, args.scene, ground=args.ground)
     w, h = args.size
@@ -227,7 +224,8 @@ def _run_distributed(shadelab, scene, args, w, h, t0) -> int:
                 opts.pop(k, None)
             result = distributed.sweep(scene, params, w, h, method=args.method, client=client,
                                        progress=not args.quiet, **opts)
-            result.sheet.save(args.output)
+            from ..display import Display
+            result.contact_sheet(display=Display(**shown) if shown else None).save(args.output)
             n = result.images[..., 0, 0, 0].size
             for idx, err in result.errors.items():
                 print(f"shadelab render: sweep frame {idx}: {err}", file=sys.stderr)

@@ -146,12 +146,15 @@ class Sweep:
             coords[k] = list(v) if simple else [_label(x) for x in v]
         return xr.DataArray(self.images, dims=self.dims, coords=coords)
 
-    def contact_sheet(self, label: bool = True):
+    def contact_sheet(self, label: bool = True, display=None):
         """A ``PIL.Image``: the frames in a grid, the last parameter across,
-        the others down, each frame captioned with its values."""
+        the others down, each frame captioned with its values; each frame shown
+        through ``display`` (a :class:`shadelab.display.Display`; default the
+        clamped linear values, as ``Image`` shows them)."""
         from PIL import Image as PILImage
         from PIL import ImageDraw
 
+        from ..display import encode
         from ..image import to_uint8
         names = list(self.coords)
         shape = self.images.shape[:len(names)]
@@ -170,7 +173,8 @@ class Sweep:
         for k, (idx, lines) in enumerate(zip(cells, captions)):
             r, col = divmod(k, cols)
             x, y = col * (w + 2) + 1, r * (h + cap + 2) + 1
-            sheet.paste(PILImage.fromarray(to_uint8(self.images[idx]), "RGB"), (x, y + cap))
+            frame = self.images[idx] if display is None else encode(self.images[idx], display)
+            sheet.paste(PILImage.fromarray(to_uint8(frame), "RGB"), (x, y + cap))
             for j, line in enumerate(lines):
                 draw.text((x + 1, y + 11 * j), line, fill=(230, 230, 230))
         return sheet
