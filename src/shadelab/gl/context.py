@@ -427,6 +427,12 @@ class Context:
         pixel zoom and transfer state (glPixelZoom, glPixelTransfer).
     evaluators : shadelab.gl.state.Evaluators
         The glMap1/glMap2 maps and the glMapGrid grids.
+    accum : (height, width, 4) float32 or None
+        The accumulation buffer (RGBA, ``Context(..., accum=True)``), None without one.
+    attrib_stack, client_attrib_stack : list
+        What glPushAttrib/glPushClientAttrib saved (see :mod:`shadelab.gl.api.attrib`).
+    polygon_stipple : (32, 32) bool
+        glPolygonStipple's mask, [window y % 32, window x % 32].
     stencil, stencil_bits : (height, width) uint8 or None, and 8 or 0
         The stencil buffer (8 bits, ``Context(..., stencil=True)``), None without one (the stencil test then always
         passes and nothing is written, section 4.1.5).
@@ -439,7 +445,7 @@ class Context:
     """
 
     def __init__(self, width: int, height: int, *, depth_bits: int = 24,
-                 double_buffer: bool = False, stencil: bool = False):
+                 double_buffer: bool = False, stencil: bool = False, accum: bool = False):
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_VIEWPORT_DIMS and 1 <= height <= MAX_VIEWPORT_DIMS):
             raise ValueError(f"Context: width and height must be 1..{MAX_VIEWPORT_DIMS}, "
@@ -510,6 +516,13 @@ class Context:
         self._last_texcoord = None
         self.render_mode = GL_RENDER                      # glRenderMode
         self.selection = None                             # GL_SELECT state (api.selection)
+        self.feedback = None                              # GL_FEEDBACK state (api.feedback)
+        self.attrib_stack = []                            # glPushAttrib (api.attrib)
+        self.client_attrib_stack = []                     # glPushClientAttrib
+        self.hints = {}                                   # glHint target -> mode (default GL_DONT_CARE)
+        self.polygon_stipple = np.ones((32, 32), bool)    # [row y % 32, column x % 32]
+        self.accum = np.zeros((height, width, 4), f32) if accum else None   # glAccum
+        self.accum_clear = np.zeros(4, f32)
         self.make_current()
 
     # -- framebuffer ------------------------------------------------------------------
@@ -545,6 +558,8 @@ class Context:
         self._flush()
         self.width, self.height = int(width), int(height)
         self._make_buffers(self.width, self.height)
+        if self.accum is not None:
+            self.accum = np.zeros((self.height, self.width, 4), f32)
 
     # -- context management -------------------------------------------------------
     def make_current(self):
@@ -650,6 +665,12 @@ class Context:
         if self.quad_group:
             self._close_quads()
         self.version += 1
+
+    def state_restored(self):
+        """State was replaced wholesale (glPopAttrib): forget what was derived from it."""
+        self._mv_cache = None
+        self._material_changed()
+        self.bump()
 
     # -- capabilities -------------------------------------------------------------------
     def set_enabled(self, cap, value):

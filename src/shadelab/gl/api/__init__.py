@@ -41,6 +41,7 @@ One module per section of the specification:
 ``pyopengl``       PyOpenGL's conventions: ctypes types, suffix-less spellings, glRect
 ``projection``     gluProject, gluUnProject, gluErrorString
 ``selection``      glRenderMode(GL_SELECT), glSelectBuffer, the name stack, gluPickMatrix
+``attrib``         glPushAttrib, glPopAttrib, glPushClientAttrib, glPopClientAttrib
 =================  ==============================================================
 """
 
@@ -50,7 +51,8 @@ from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
                textures)
-from . import clipplanes
+from . import attrib, clipplanes
+from .attrib import *  # noqa: F403
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
@@ -85,6 +87,7 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
                           pyopengl, projection, textures, selection) for name in m.__all__]
 
 __all__ += clipplanes.__all__
+__all__ += attrib.__all__
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

@@ -19,7 +19,7 @@ from ..constants import (GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_
                          GL_FOG_MODE, GL_FOG_START, GL_FRONT_FACE, GL_GREEN_BITS, GL_INDEX_MODE,
                          GL_INVALID_ENUM, GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL,
                          GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIST_BASE,
-                         GL_LIST_INDEX, GL_LIST_MODE, GL_MATRIX_MODE, GL_MAX_ATTRIB_STACK_DEPTH,
+                         GL_LIST_INDEX, GL_LIST_MODE, GL_MATRIX_MODE,
                          GL_MAX_CLIP_PLANES, GL_MAX_ELEMENTS_INDICES, GL_MAX_ELEMENTS_VERTICES,
                          GL_MAX_LIGHTS, GL_MAX_LIST_NESTING, GL_MAX_MODELVIEW_STACK_DEPTH,
                          GL_MAX_PROJECTION_STACK_DEPTH, GL_MAX_TEXTURE_STACK_DEPTH,
@@ -53,6 +53,8 @@ from ..constants import (GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF, GL_BLEND_COLOR, 
 from ..context import MAX_LINE_WIDTH, MAX_POINT_SIZE
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_CLIP_PLANES, MAX_LIGHTS
+from .accepted import hint_queries
+from .attrib import attrib_queries
 from .calls import gl
 from .evaluators import eval_queries
 from .pixels import pixel_queries
@@ -82,7 +84,7 @@ def _query(ctx, pname):
         GL_MAX_LIGHTS: MAX_LIGHTS, GL_MAX_MODELVIEW_STACK_DEPTH: ctx.stack_limits[GL_MODELVIEW],
         GL_MAX_PROJECTION_STACK_DEPTH: ctx.stack_limits[GL_PROJECTION],
         GL_MAX_TEXTURE_STACK_DEPTH: ctx.stack_limits[GL_TEXTURE],
-        GL_MAX_LIST_NESTING: MAX_LIST_NESTING, GL_MAX_ATTRIB_STACK_DEPTH: 16,
+        GL_MAX_LIST_NESTING: MAX_LIST_NESTING,
         GL_MAX_CLIP_PLANES: MAX_CLIP_PLANES, GL_SUBPIXEL_BITS: 8,
         GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
         GL_RED_BITS: 8, GL_GREEN_BITS: 8, GL_BLUE_BITS: 8, GL_ALPHA_BITS: 8,
@@ -162,6 +164,8 @@ def _query(ctx, pname):
     table.update(pixel_queries(ctx))
     table.update(eval_queries(ctx))
     table.update(selection_queries(ctx))
+    table.update(attrib_queries(ctx))
+    table.update(hint_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]

@@ -1,0 +1,377 @@
+"""State cases: programs that change and restore GL state, run on shadelab.gl and on Mesa.
+
+``ATTRIB_GROUPS`` lists, per attribute group, the calls that change its state and the
+queries that read it back; :func:`attrib_round_trip` pushes the group, changes it, pops it
+and returns the query answers before, while changed and after the pop. The drawing cases
+(``CASES``, like ``gl_cases.CASES``) draw after glPopAttrib, so that what the pop restores
+is seen in the pixels, not only in glGet.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tests.conformance.gl_cases import W, H, camera, clear, light, material, ortho2d
+
+
+def _f(gl, pname):
+    return [float(v) for v in np.asarray(gl.glGetFloatv(pname), np.float64).reshape(-1)]
+
+
+def _light(gl, pname):
+    return [float(v) for v in np.asarray(gl.glGetLightfv(gl.GL_LIGHT1, pname)).reshape(-1)]
+
+
+def _mat(gl, pname):
+    return [float(v) for v in np.asarray(gl.glGetMaterialfv(gl.GL_FRONT, pname)).reshape(-1)]
+
+
+def _on(gl, cap):
+    return [bool(gl.glIsEnabled(cap))]
+
+
+# name -> (mask, change(gl), queries(gl) -> list)
+def _current_change(gl):
+    gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    gl.glTexCoord4f(0.5, 0.25, 0.0, 1.0)
+    gl.glEdgeFlag(gl.GL_FALSE)
+    gl.glRasterPos2f(0.25, -0.5)
+
+
+def _current_q(gl):
+    return (_f(gl, gl.GL_CURRENT_COLOR) + _f(gl, gl.GL_CURRENT_NORMAL)
+            + _f(gl, gl.GL_CURRENT_TEXTURE_COORDS) + _f(gl, gl.GL_EDGE_FLAG)
+            + _f(gl, gl.GL_CURRENT_RASTER_POSITION))
+
+
+def _lighting_change(gl):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColorMaterial(gl.GL_FRONT, gl.GL_SPECULAR)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.5, 0.25, 0.125, 1.0))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 30.0)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.5, 0.5, 0.5, 1.0))
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.1, 0.2, 0.3, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 64.0)
+    gl.glShadeModel(gl.GL_FLAT)
+
+
+def _lighting_q(gl):
+    return (_on(gl, gl.GL_LIGHTING) + _on(gl, gl.GL_LIGHT1) + _on(gl, gl.GL_COLOR_MATERIAL)
+            + _f(gl, gl.GL_COLOR_MATERIAL_PARAMETER) + _f(gl, gl.GL_COLOR_MATERIAL_FACE)
+            + _light(gl, gl.GL_DIFFUSE) + _light(gl, gl.GL_POSITION)
+            + _light(gl, gl.GL_SPOT_CUTOFF) + _f(gl, gl.GL_LIGHT_MODEL_AMBIENT)
+            + _f(gl, gl.GL_LIGHT_MODEL_TWO_SIDE) + _mat(gl, gl.GL_DIFFUSE)
+            + _mat(gl, gl.GL_SHININESS) + _f(gl, gl.GL_SHADE_MODEL))
+
+
+def _point_change(gl):
+    gl.glPointSize(4.0)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+
+
+def _line_change(gl):
+    gl.glLineWidth(3.0)
+    gl.glLineStipple(3, 0x0F0F)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+
+
+def _polygon_change(gl):
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glCullFace(gl.GL_FRONT)
+    gl.glFrontFace(gl.GL_CW)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glPolygonOffset(2.0, 3.0)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+
+
+def _stipple_change(gl):
+    gl.glPolygonStipple(bytes(range(128)))
+
+
+def _stipple_q(gl):
+    return [int(b) for b in bytes(gl.glGetPolygonStipple())]
+
+
+def _pixel_change(gl):
+    gl.glPixelZoom(2.0, -1.5)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.25)
+
+
+def _fog_change(gl):
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 2.0)
+    gl.glFogf(gl.GL_FOG_END, 7.0)
+    gl.glFogf(gl.GL_FOG_DENSITY, 0.5)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.25, 0.5, 0.75, 1.0))
+
+
+def _depth_change(gl):
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_GEQUAL)
+    gl.glClearDepth(0.25)
+    gl.glDepthMask(gl.GL_FALSE)
+
+
+def _accum_change(gl):
+    gl.glClearAccum(0.25, -0.5, 0.75, 1.0)
+
+
+def _stencil_change(gl):
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_EQUAL, 0, 0x0F)     # Mesa's context has no stencil bits: ref 0
+    gl.glStencilOp(gl.GL_INCR, gl.GL_DECR, gl.GL_INVERT)
+    gl.glStencilMask(0x3C)
+    gl.glClearStencil(5)
+
+
+def _viewport_change(gl):
+    gl.glViewport(3, 4, 50, 60)
+    gl.glDepthRange(0.25, 0.75)
+
+
+def _transform_change(gl):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glClipPlane(gl.GL_CLIP_PLANE2, (1.0, 2.0, 3.0, 4.0))
+    gl.glEnable(gl.GL_CLIP_PLANE2)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glEnable(gl.GL_RESCALE_NORMAL)
+
+
+def _transform_q(gl):
+    return (_f(gl, gl.GL_MATRIX_MODE) + [float(v) for v in gl.glGetClipPlane(gl.GL_CLIP_PLANE2)]
+            + _on(gl, gl.GL_CLIP_PLANE2) + _on(gl, gl.GL_NORMALIZE)
+            + _on(gl, gl.GL_RESCALE_NORMAL))
+
+
+def _enable_change(gl):
+    for cap in (gl.GL_LIGHTING, gl.GL_LIGHT3, gl.GL_FOG, gl.GL_DEPTH_TEST, gl.GL_BLEND,
+                gl.GL_CULL_FACE, gl.GL_SCISSOR_TEST, gl.GL_TEXTURE_2D, gl.GL_NORMALIZE,
+                gl.GL_ALPHA_TEST, gl.GL_MAP2_VERTEX_3, gl.GL_AUTO_NORMAL):
+        gl.glEnable(cap)
+    gl.glDisable(gl.GL_DITHER)
+
+
+def _enable_q(gl):
+    return [bool(gl.glIsEnabled(c)) for c in (
+        gl.GL_LIGHTING, gl.GL_LIGHT3, gl.GL_FOG, gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_CULL_FACE,
+        gl.GL_SCISSOR_TEST, gl.GL_TEXTURE_2D, gl.GL_NORMALIZE, gl.GL_ALPHA_TEST,
+        gl.GL_MAP2_VERTEX_3, gl.GL_AUTO_NORMAL, gl.GL_DITHER)]
+
+
+def _color_change(gl):
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glBlendEquation(gl.GL_FUNC_SUBTRACT)
+    gl.glBlendColor(0.25, 0.5, 0.75, 1.0)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    gl.glLogicOp(gl.GL_XOR)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_FALSE)
+    gl.glClearColor(0.5, 0.25, 0.125, 1.0)
+    gl.glDrawBuffer(gl.GL_NONE)
+
+
+def _hint_change(gl):
+    gl.glHint(gl.GL_PERSPECTIVE_CORRECTION_HINT, gl.GL_NICEST)
+    gl.glHint(gl.GL_FOG_HINT, gl.GL_FASTEST)
+
+
+def _eval_change(gl):
+    gl.glMapGrid1f(7, 0.25, 0.75)
+    gl.glMapGrid2f(5, 0.0, 2.0, 9, -1.0, 1.0)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+
+
+def _list_change(gl):
+    gl.glListBase(42)
+
+
+def _texture_change(gl):
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.25, 0.5, 0.75, 1.0))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+
+
+def _texture_q(gl):
+    return (_on(gl, gl.GL_TEXTURE_2D)
+            + [float(gl.glGetTexEnviv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE))]
+            + [float(v) for v in gl.glGetTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR)]
+            + [float(gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S)),
+               float(gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER))])
+
+
+def _scissor_change(gl):
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(2, 3, 10, 11)
+
+
+ATTRIB_GROUPS = {
+    "current": ("GL_CURRENT_BIT", _current_change, _current_q),
+    "point": ("GL_POINT_BIT", _point_change,
+              lambda gl: _f(gl, gl.GL_POINT_SIZE) + _on(gl, gl.GL_POINT_SMOOTH)),
+    "line": ("GL_LINE_BIT", _line_change,
+             lambda gl: (_f(gl, gl.GL_LINE_WIDTH) + _f(gl, gl.GL_LINE_STIPPLE_REPEAT)
+                         + _f(gl, gl.GL_LINE_STIPPLE_PATTERN) + _on(gl, gl.GL_LINE_STIPPLE))),
+    "polygon": ("GL_POLYGON_BIT", _polygon_change,
+                lambda gl: (_on(gl, gl.GL_CULL_FACE) + _f(gl, gl.GL_CULL_FACE_MODE)
+                            + _f(gl, gl.GL_FRONT_FACE) + _f(gl, gl.GL_POLYGON_MODE)
+                            + _f(gl, gl.GL_POLYGON_OFFSET_FACTOR)
+                            + _f(gl, gl.GL_POLYGON_OFFSET_UNITS)
+                            + _on(gl, gl.GL_POLYGON_OFFSET_FILL)
+                            + _on(gl, gl.GL_POLYGON_STIPPLE))),
+    "polygon_stipple": ("GL_POLYGON_STIPPLE_BIT", _stipple_change, _stipple_q),
+    "pixel_mode": ("GL_PIXEL_MODE_BIT", _pixel_change,
+                   lambda gl: (_f(gl, gl.GL_ZOOM_X) + _f(gl, gl.GL_ZOOM_Y)
+                               + _f(gl, gl.GL_RED_SCALE) + _f(gl, gl.GL_GREEN_BIAS))),
+    "lighting": ("GL_LIGHTING_BIT", _lighting_change, _lighting_q),
+    "fog": ("GL_FOG_BIT", _fog_change,
+            lambda gl: (_on(gl, gl.GL_FOG) + _f(gl, gl.GL_FOG_MODE) + _f(gl, gl.GL_FOG_START)
+                        + _f(gl, gl.GL_FOG_END) + _f(gl, gl.GL_FOG_DENSITY)
+                        + _f(gl, gl.GL_FOG_COLOR))),
+    "depth_buffer": ("GL_DEPTH_BUFFER_BIT", _depth_change,
+                     lambda gl: (_on(gl, gl.GL_DEPTH_TEST) + _f(gl, gl.GL_DEPTH_FUNC)
+                                 + _f(gl, gl.GL_DEPTH_CLEAR_VALUE)
+                                 + _f(gl, gl.GL_DEPTH_WRITEMASK))),
+    "accum_buffer": ("GL_ACCUM_BUFFER_BIT", _accum_change,
+                     lambda gl: _f(gl, gl.GL_ACCUM_CLEAR_VALUE)),
+    "stencil_buffer": ("GL_STENCIL_BUFFER_BIT", _stencil_change,
+                       lambda gl: (_on(gl, gl.GL_STENCIL_TEST) + _f(gl, gl.GL_STENCIL_FUNC)
+                                   + _f(gl, gl.GL_STENCIL_REF)
+                                   + _f(gl, gl.GL_STENCIL_VALUE_MASK)
+                                   + _f(gl, gl.GL_STENCIL_FAIL)
+                                   + _f(gl, gl.GL_STENCIL_PASS_DEPTH_FAIL)
+                                   + _f(gl, gl.GL_STENCIL_PASS_DEPTH_PASS)
+                                   + _f(gl, gl.GL_STENCIL_WRITEMASK)
+                                   + _f(gl, gl.GL_STENCIL_CLEAR_VALUE))),
+    "viewport": ("GL_VIEWPORT_BIT", _viewport_change,
+                 lambda gl: _f(gl, gl.GL_VIEWPORT) + _f(gl, gl.GL_DEPTH_RANGE)),
+    "transform": ("GL_TRANSFORM_BIT", _transform_change, _transform_q),
+    "enable": ("GL_ENABLE_BIT", _enable_change, _enable_q),
+    "color_buffer": ("GL_COLOR_BUFFER_BIT", _color_change,
+                     lambda gl: (_on(gl, gl.GL_ALPHA_TEST) + _f(gl, gl.GL_ALPHA_TEST_FUNC)
+                                 + _f(gl, gl.GL_ALPHA_TEST_REF) + _on(gl, gl.GL_BLEND)
+                                 + _f(gl, gl.GL_BLEND_SRC_RGB) + _f(gl, gl.GL_BLEND_DST_RGB)
+                                 + _f(gl, gl.GL_BLEND_EQUATION_RGB)
+                                 + _f(gl, gl.GL_BLEND_COLOR) + _on(gl, gl.GL_COLOR_LOGIC_OP)
+                                 + _f(gl, gl.GL_LOGIC_OP_MODE) + _f(gl, gl.GL_COLOR_WRITEMASK)
+                                 + _f(gl, gl.GL_COLOR_CLEAR_VALUE)
+                                 + _f(gl, gl.GL_DRAW_BUFFER))),
+    "hint": ("GL_HINT_BIT", _hint_change,
+             lambda gl: (_f(gl, gl.GL_PERSPECTIVE_CORRECTION_HINT)
+                         + _f(gl, gl.GL_FOG_HINT))),
+    "eval": ("GL_EVAL_BIT", _eval_change,
+             lambda gl: (_f(gl, gl.GL_MAP1_GRID_DOMAIN) + _f(gl, gl.GL_MAP1_GRID_SEGMENTS)
+                         + _f(gl, gl.GL_MAP2_GRID_DOMAIN) + _f(gl, gl.GL_MAP2_GRID_SEGMENTS)
+                         + _on(gl, gl.GL_MAP1_VERTEX_3) + _on(gl, gl.GL_AUTO_NORMAL))),
+    "list": ("GL_LIST_BIT", _list_change, lambda gl: _f(gl, gl.GL_LIST_BASE)),
+    "texture": ("GL_TEXTURE_BIT", _texture_change, _texture_q),
+    "scissor": ("GL_SCISSOR_BIT", _scissor_change,
+                lambda gl: _on(gl, gl.GL_SCISSOR_TEST) + _f(gl, gl.GL_SCISSOR_BOX)),
+}
+
+
+def attrib_round_trip(gl, group, mask_name=None):
+    """Push ``group``'s bit (or ``mask_name``), change the group, pop: the answers of its
+    queries (before, changed, after the pop) and the glGetError codes seen."""
+    bit, change, queries = ATTRIB_GROUPS[group]
+    before = queries(gl)
+    gl.glPushAttrib(getattr(gl, mask_name or bit))
+    depth = int(gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH))
+    change(gl)
+    changed = queries(gl)
+    gl.glPopAttrib()
+    after = queries(gl)
+    return before, changed, after, depth, int(gl.glGetError())
+
+
+# --------------------------------------------------------------------------------------
+# drawing after glPopAttrib
+# --------------------------------------------------------------------------------------
+
+def case_pop_lighting_then_draw(gl):
+    """A lit sphere, a red unlit one inside glPushAttrib(GL_LIGHTING_BIT | GL_ENABLE_BIT),
+    then a third lit again with the restored light and material."""
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    light(gl, 0, position=(1.0, 1.0, 2.0, 0.0), diffuse=(0.9, 0.8, 0.7, 1.0))
+    material(gl, diffuse=(0.2, 0.6, 0.9, 1.0), specular=(0.5, 0.5, 0.5, 1.0), shininess=20.0)
+    gl.glTranslatef(-1.4, 0.0, 0.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.6, 24, 16)
+    gl.glPushAttrib(gl.GL_LIGHTING_BIT | gl.GL_ENABLE_BIT | gl.GL_CURRENT_BIT)
+    gl.glDisable(gl.GL_LIGHTING)
+    light(gl, 0, diffuse=(0.0, 1.0, 0.0, 1.0))
+    material(gl, diffuse=(1.0, 1.0, 0.0, 1.0))
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glTranslatef(1.4, 0.0, 0.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.6, 24, 16)
+    gl.glPopAttrib()
+    gl.glTranslatef(1.4, 0.0, 0.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.6, 24, 16)
+
+
+def case_pop_viewport_scissor_in_list(gl):
+    """glPushAttrib/glPopAttrib recorded in a display list: a quad drawn into a smaller
+    viewport with the scissor test and blending, then the whole-window state again."""
+    clear(gl, depth=False)
+    ortho2d(gl, 1, 1)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glPushAttrib(gl.GL_VIEWPORT_BIT | gl.GL_SCISSOR_BIT | gl.GL_COLOR_BUFFER_BIT)
+    gl.glViewport(10, 10, 60, 50)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(20, 0, 30, 96)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glColor4f(0.2, 0.4, 0.6, 1.0)
+    gl.glRectf(0.0, 0.0, 1.0, 1.0)
+    gl.glPopAttrib()
+    gl.glEndList()
+    gl.glColor4f(0.3, 0.1, 0.1, 1.0)
+    gl.glRectf(0.5, 0.0, 1.0, 0.5)
+    gl.glCallList(lst)
+    gl.glColor4f(0.1, 0.5, 0.2, 1.0)
+    gl.glRectf(0.0, 0.6, 0.7, 1.0)          # no scissor, no blend, the whole viewport
+
+
+def case_pop_polygon_fog_depth(gl):
+    """Fog, depth func and polygon mode changed and restored between two spheres."""
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 3.0)
+    gl.glFogf(gl.GL_FOG_END, 7.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.3, 0.3, 0.4, 1.0))
+    gl.glColor3f(0.9, 0.5, 0.2)
+    gl.glPushAttrib(gl.GL_FOG_BIT | gl.GL_POLYGON_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_FOG)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glPushMatrix()
+    gl.glTranslatef(-1.0, 0.0, -1.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.7, 12, 8)
+    gl.glPopMatrix()
+    gl.glPopAttrib()
+    gl.glTranslatef(1.0, 0.0, 0.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.8, 20, 14)
+
+
+CASES = [
+    ("pop_lighting_then_draw", case_pop_lighting_then_draw, W, H),
+    ("pop_viewport_scissor_in_list", case_pop_viewport_scissor_in_list, W, H),
+    ("pop_polygon_fog_depth", case_pop_polygon_fog_depth, W, H),
+]

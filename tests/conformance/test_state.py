@@ -1,0 +1,64 @@
+"""State cases against Mesa (see state_cases.py): glPushAttrib/glPopAttrib per group, and
+programs that draw after a pop."""
+
+import pytest
+
+import shadelab.gl as G
+from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
+                                       render_mesa, render_shadelab)
+from tests.conformance.state_cases import ATTRIB_GROUPS, CASES, attrib_round_trip
+from tests.oracles import mesa
+
+pytestmark = pytest.mark.mesa
+
+# Mesa's glPopAttrib(GL_ENABLE_BIT) leaves GL_LIGHTi enabled that was enabled after the
+# push (section 6.1.14 restores every enable; GL_LIGHTING_BIT's pop restores them in Mesa
+# too): the answers at these indices are compared with the specification only
+MESA_DEVIATES = {"enable": {1}}
+
+
+def _ours(fn, *args):
+    with G.Context(64, 48, stencil=True, accum=True):
+        return fn(G, *args)
+
+
+@pytest.fixture(scope="module")
+def mesa_round_trips():
+    return mesa.call(_all_round_trips, width=64, height=48)
+
+
+def _all_round_trips(gl):
+    return {g: attrib_round_trip(gl, g) for g in ATTRIB_GROUPS}
+
+
+@pytest.mark.parametrize("group", sorted(ATTRIB_GROUPS))
+def test_pop_restores_the_group_as_mesa_does(group, mesa_round_trips):
+    before, changed, after, depth, err = _ours(attrib_round_trip, group)
+    assert err == 0 and depth == 1
+    assert changed != before, f"{group}: the change changed nothing"
+    assert after == before, f"{group}: glPopAttrib left {after}, pushed {before}"
+    m_before, m_changed, m_after, m_depth, m_err = mesa_round_trips[group]
+    assert (m_err, m_depth) == (0, 1)
+    assert before == pytest.approx(m_before, abs=1e-6), f"{group}: defaults differ from Mesa's"
+    assert changed == pytest.approx(m_changed, abs=1e-6), f"{group}: changed state differs"
+    keep = [i for i in range(len(after)) if i not in MESA_DEVIATES.get(group, ())]
+    assert [after[i] for i in keep] == pytest.approx([m_after[i] for i in keep], abs=1e-6)
+
+
+@pytest.mark.parametrize("group", ["lighting", "viewport", "fog"])
+def test_all_attrib_bits_holds_the_group(group):
+    before, changed, after, _, err = _ours(attrib_round_trip, group, "GL_ALL_ATTRIB_BITS")
+    assert err == 0 and after == before and changed != before
+
+
+@pytest.mark.parametrize("name,program,width,height", CASES, ids=[c[0] for c in CASES])
+def test_drawing_after_pop_matches_mesa(name, program, width, height):
+    ours, errors = render_shadelab(program, width, height)
+    theirs = render_mesa(program, width, height)
+    a = agreement(name, ours, theirs)
+    print(a)
+    assert errors == 0
+    assert a.covered_mesa > 500
+    assert a.coverage_mismatch == 0, str(a)
+    assert a.identical >= TARGET_IDENTICAL, str(a)
+    assert a.within_1 >= TARGET_WITHIN_1, str(a)
