@@ -9,6 +9,8 @@ is seen in the pixels, not only in glGet.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from tests.conformance.gl_cases import W, H, camera, clear, light, material, ortho2d
@@ -374,4 +376,147 @@ CASES = [
     ("pop_lighting_then_draw", case_pop_lighting_then_draw, W, H),
     ("pop_viewport_scissor_in_list", case_pop_viewport_scissor_in_list, W, H),
     ("pop_polygon_fog_depth", case_pop_polygon_fog_depth, W, H),
+]
+
+
+# --------------------------------------------------------------------------------------
+# the remaining vertex-array calls
+# --------------------------------------------------------------------------------------
+
+# format name -> (texture coordinate size, colour (size, "f" or "ub"), normal?, vertex size)
+INTERLEAVED_FORMATS = {
+    "GL_V2F": (0, None, False, 2), "GL_V3F": (0, None, False, 3),
+    "GL_C4UB_V2F": (0, (4, "ub"), False, 2), "GL_C4UB_V3F": (0, (4, "ub"), False, 3),
+    "GL_C3F_V3F": (0, (3, "f"), False, 3), "GL_N3F_V3F": (0, None, True, 3),
+    "GL_C4F_N3F_V3F": (0, (4, "f"), True, 3), "GL_T2F_V3F": (2, None, False, 3),
+    "GL_T4F_V4F": (4, None, False, 4), "GL_T2F_C4UB_V3F": (2, (4, "ub"), False, 3),
+    "GL_T2F_C3F_V3F": (2, (3, "f"), False, 3), "GL_T2F_N3F_V3F": (2, None, True, 3),
+    "GL_T2F_C4F_N3F_V3F": (2, (4, "f"), True, 3), "GL_T4F_C4F_N3F_V4F": (4, (4, "f"), True, 4),
+}
+
+
+def interleaved_bytes(fmt, x0, y0, size, stride_pad=0):
+    """A quad's four vertices (a fan, corner (x0, y0), ``size`` wide) packed in ``fmt`` as
+    table 2.5 lays it out, each element followed by ``stride_pad`` spare bytes."""
+    import struct
+    tc, color, normal, vsize = INTERLEAVED_FORMATS[fmt]
+    out = b""
+    corners = ((0, 0), (1, 0), (1, 1), (0, 1))
+    for k, (u, v) in enumerate(corners):
+        e = b""
+        if tc:
+            e += struct.pack(f"<{tc}f", *((u, v, 0.0, 1.0)[:tc]))
+        if color is not None:
+            c = ((0.9, 0.2, 0.1, 1.0), (0.1, 0.8, 0.3, 1.0), (0.2, 0.3, 0.9, 1.0),
+                 (0.8, 0.8, 0.2, 1.0))[k][:color[0]]
+            e += (bytes(int(round(x * 255)) for x in c) if color[1] == "ub"
+                  else struct.pack(f"<{color[0]}f", *c))
+        if normal:
+            n = np.array([u - 0.5, v - 0.5, 1.0])
+            e += struct.pack("<3f", *(n / np.linalg.norm(n)))
+        p = (x0 + u * size, y0 + v * size, 0.0, 1.0)
+        e += struct.pack(f"<{vsize}f", *p[:vsize])
+        out += e + b"\0" * stride_pad
+    return out
+
+
+def _checker_texture(gl):
+    tex = np.zeros((4, 4, 4), np.uint8)
+    tex[..., 3] = 255
+    tex[::2, ::2, :3] = (255, 255, 255)
+    tex[1::2, 1::2, :3] = (255, 160, 40)
+    tex[::2, 1::2, :3] = (40, 80, 200)
+    tex[1::2, ::2, :3] = (90, 200, 90)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    tex.tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+
+
+def case_interleaved_arrays(gl):
+    """Each of the 14 interleaved formats draws one quad (glDrawArrays of a fan), lit with
+    GL_COLOR_MATERIAL where it has normals, textured where it has texture coordinates; odd
+    formats with a stride 8 bytes wider than packed."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    _checker_texture(gl)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    light(gl, 0, position=(0.3, 0.4, 1.0, 0.0))
+    gl.glColor4f(0.7, 0.6, 0.5, 1.0)
+    for k, fmt in enumerate(INTERLEAVED_FORMATS):
+        tc, color, normal, _ = INTERLEAVED_FORMATS[fmt]
+        pad = 8 if k % 2 else 0
+        data = interleaved_bytes(fmt, 4 + (k % 5) * 24, 4 + (k // 5) * 30, 20, pad)
+        buf = np.frombuffer(data, np.uint8).copy()
+        gl.glInterleavedArrays(getattr(gl, fmt), (len(data) // 4) if pad else 0, buf)
+        (gl.glEnable if normal else gl.glDisable)(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        (gl.glEnable if tc else gl.glDisable)(gl.GL_TEXTURE_2D)
+        gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 0, 4)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+
+
+def case_array_element_and_multidraw(gl):
+    """glArrayElement inside glBegin/glEnd (and compiled into a display list),
+    glMultiDrawArrays and glMultiDrawElements of triangle strips."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    n = 24
+    xs = np.linspace(4.0, 124.0, n // 2)
+    V = np.zeros((n, 2), np.float32)
+    V[0::2, 0], V[1::2, 0] = xs, xs
+    V[0::2, 1], V[1::2, 1] = 4.0, 24.0
+    C = np.zeros((n, 4), np.float32)
+    C[:, 0] = np.linspace(0.1, 1.0, n)
+    C[:, 1] = np.linspace(1.0, 0.2, n)
+    C[:, 2] = 0.5
+    C[:, 3] = 1.0
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, V)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, C)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    for i in range(n):
+        gl.glArrayElement(i)
+    gl.glEnd()
+    gl.glTranslatef(0.0, 24.0, 0.0)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for i in (0, 1, 2, 5, 6, 7, 12, 13, 14, 19, 20, 21):
+        gl.glArrayElement(i)
+    gl.glEnd()
+    gl.glEndList()
+    C[:, 2] = 1.0                           # the list keeps the values it compiled
+    gl.glCallList(lst)
+    gl.glTranslatef(0.0, 24.0, 0.0)
+    gl.glMultiDrawArrays(gl.GL_TRIANGLE_STRIP, np.array([0, 8, 16], np.int32),
+                         np.array([6, 6, 8], np.int32), 3)
+    gl.glTranslatef(0.0, 24.0, 0.0)
+    # PyOpenGL passes a list of index arrays wrongly: the indices live in a buffer object
+    idx = np.array([0, 1, 2, 3, 4, 5, 10, 11, 12, 13, 14, 15, 16, 17], np.uint16)
+    buf = gl.glGenBuffers(1)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, buf)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, gl.GL_STATIC_DRAW)
+    gl.glMultiDrawElements(gl.GL_TRIANGLE_STRIP, np.array([6, 8], np.int32),
+                           gl.GL_UNSIGNED_SHORT, (ctypes.c_void_p * 2)(0, 12), 2)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+
+
+CASES += [
+    ("array_element_and_multidraw", case_array_element_and_multidraw, W, H),
+]
+
+# Unlit quads whose four corners have four colours and lie on pixel corners: many colours
+# land exactly halfway between two 8-bit levels and the last bit of the interpolation
+# decides (the same quads drawn with glBegin/glEnd agree 99.0 % identical, 100 % within
+# 1/255): these cases must cover the same pixels and stay within 1/255
+TIE_CASES = [
+    ("interleaved_arrays", case_interleaved_arrays, W, H),
 ]

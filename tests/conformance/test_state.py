@@ -6,7 +6,7 @@ import pytest
 import shadelab.gl as G
 from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
                                        render_mesa, render_shadelab)
-from tests.conformance.state_cases import ATTRIB_GROUPS, CASES, attrib_round_trip
+from tests.conformance.state_cases import ATTRIB_GROUPS, CASES, TIE_CASES, attrib_round_trip
 from tests.oracles import mesa
 
 pytestmark = pytest.mark.mesa
@@ -62,3 +62,13 @@ def test_drawing_after_pop_matches_mesa(name, program, width, height):
     assert a.coverage_mismatch == 0, str(a)
     assert a.identical >= TARGET_IDENTICAL, str(a)
     assert a.within_1 >= TARGET_WITHIN_1, str(a)
+
+
+@pytest.mark.parametrize("name,program,width,height", TIE_CASES, ids=[c[0] for c in TIE_CASES])
+def test_halfway_colour_cases_within_one_level(name, program, width, height):
+    ours, errors = render_shadelab(program, width, height)
+    theirs = render_mesa(program, width, height)
+    a = agreement(name, ours, theirs)
+    print(a)
+    assert errors == 0 and a.covered_mesa > 500
+    assert a.coverage_mismatch == 0 and a.within_1 == 1.0, str(a)

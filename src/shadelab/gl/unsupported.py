@@ -26,7 +26,6 @@ _WHY = {
         glBindVertexArray""",
     "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
     "other GLUT shapes": "glutSolidTeacup glutSolidTeaspoon",
-    "other vertex array calls": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 
 

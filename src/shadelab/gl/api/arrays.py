@@ -27,6 +27,9 @@ from ..constants import (
     GL_UNSIGNED_SHORT,
     GL_VERTEX_ARRAY,
 )
+from ..constants import (GL_C3F_V3F, GL_C4F_N3F_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_N3F_V3F,
+                         GL_T2F_C3F_V3F, GL_T2F_C4F_N3F_V3F, GL_T2F_C4UB_V3F, GL_T2F_N3F_V3F,
+                         GL_T2F_V3F, GL_T4F_C4F_N3F_V4F, GL_T4F_V4F, GL_V2F, GL_V3F)
 from ..context import GLError, Prim
 from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current, gl
@@ -308,3 +311,157 @@ def _build_elements(ctx, mode, count, type, indices):
 
 glDrawArrays = _compiling_array_call(glDrawArrays, _build_arrays)
 glDrawElements = _compiling_array_call(glDrawElements, _build_elements)
+
+
+# --------------------------------------------------------------------------------------
+# glInterleavedArrays, glArrayElement, glMultiDrawArrays, glMultiDrawElements
+# --------------------------------------------------------------------------------------
+
+# OpenGL 2.1 table 2.5: format -> (texture coordinate size, colour (size, type), normal?,
+# vertex size); the offsets follow from the order t, c, n, v (GL_UNSIGNED_BYTE colours
+# take one float's room)
+INTERLEAVED = {
+    GL_V2F: (0, None, False, 2), GL_V3F: (0, None, False, 3),
+    GL_C4UB_V2F: (0, (4, GL_UNSIGNED_BYTE), False, 2),
+    GL_C4UB_V3F: (0, (4, GL_UNSIGNED_BYTE), False, 3),
+    GL_C3F_V3F: (0, (3, GL_FLOAT), False, 3), GL_N3F_V3F: (0, None, True, 3),
+    GL_C4F_N3F_V3F: (0, (4, GL_FLOAT), True, 3), GL_T2F_V3F: (2, None, False, 3),
+    GL_T4F_V4F: (4, None, False, 4), GL_T2F_C4UB_V3F: (2, (4, GL_UNSIGNED_BYTE), False, 3),
+    GL_T2F_C3F_V3F: (2, (3, GL_FLOAT), False, 3), GL_T2F_N3F_V3F: (2, None, True, 3),
+    GL_T2F_C4F_N3F_V3F: (2, (4, GL_FLOAT), True, 3),
+    GL_T4F_C4F_N3F_V4F: (4, (4, GL_FLOAT), True, 4),
+}
+
+
+def interleaved_layout(format):
+    """{array: (size, type, byte offset)} and the packed stride in bytes of an interleaved
+    ``format`` (table 2.5)."""
+    tc, color, normal, vsize = INTERLEAVED[format]
+    out, off = {}, 0
+    if tc:
+        out[GL_TEXTURE_COORD_ARRAY] = (tc, GL_FLOAT, off)
+        off += 4 * tc
+    if color is not None:
+        out[GL_COLOR_ARRAY] = (color[0], color[1], off)
+        off += 4 if color[1] == GL_UNSIGNED_BYTE else 4 * color[0]
+    if normal:
+        out[GL_NORMAL_ARRAY] = (3, GL_FLOAT, off)
+        off += 12
+    out[GL_VERTEX_ARRAY] = (vsize, GL_FLOAT, off)
+    return out, off + 4 * vsize
+
+
+def _raw_bytes(pointer):
+    """Client memory as bytes (uint8): an array's own memory; a list is float32 values."""
+    if isinstance(pointer, np.ndarray):
+        return np.ascontiguousarray(pointer).view(np.uint8).reshape(-1)
+    if isinstance(pointer, (list, tuple)):
+        return np.asarray(pointer, np.float32).view(np.uint8).reshape(-1)
+    return client_data(pointer, np.uint8)
+
+
+@gl(compiled=False)
+def glInterleavedArrays(ctx, format, stride, pointer):
+    """Set the vertex, normal, colour and texture coordinate arrays at once from one
+    interleaved array of ``format`` (GL_V2F ... GL_T4F_C4F_N3F_V4F, table 2.5) whose
+    elements are ``stride`` bytes apart (0: packed); enables the arrays the format has and
+    disables the others. ``pointer``: an array, bytes, or a byte offset into the bound
+    GL_ARRAY_BUFFER."""
+    format, stride = int(format), int(stride)
+    if format not in INTERLEAVED:
+        raise GLError(GL_INVALID_ENUM)
+    if stride < 0:
+        raise GLError(GL_INVALID_VALUE)
+    layout, packed = interleaved_layout(format)
+    stride = stride or packed
+    raw = None if ctx.array_buffer else _raw_bytes(pointer)
+    for which in _CLIENT_ARRAYS:
+        a = ctx.arrays[which]
+        a.enabled = which in layout
+        if not a.enabled:
+            continue
+        size, type_, off = layout[which]
+        a.size, a.type, a.stride = size, type_, stride
+        a.buffer = ctx.array_buffer
+        if ctx.array_buffer:
+            a.data = _offset(pointer) + off
+        else:
+            item = np.dtype(DTYPES[type_]).itemsize
+            part = raw[off:]
+            a.data = part[:len(part) // item * item].view(DTYPES[type_])
+
+
+def _element(ctx, i):
+    """Element ``i`` of the enabled arrays: {array: (size,) float32 values as OpenGL reads
+    them (normals and colours of integer types normalised)}."""
+    out = {}
+    for which in (GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_VERTEX_ARRAY):
+        a = ctx.arrays[which]
+        if a.enabled:
+            v = _fetch(ctx, a, i, 1)
+            if which in (GL_NORMAL_ARRAY, GL_COLOR_ARRAY):
+                v = _normalize_int(v, a.type)
+            out[which] = v.astype(np.float64).reshape(-1)
+    return out
+
+
+def glArrayElement(i):
+    """Element ``i`` of the enabled arrays as glNormal, glColor, glTexCoord and (between
+    glBegin and glEnd) glVertex calls, in that order; display lists compile the values."""
+    from . import immediate
+    ctx = current()
+    i = int(i)
+    if i < 0:
+        ctx.set_error(GL_INVALID_VALUE)
+        return
+    try:
+        values = _element(ctx, i)
+    except GLError as e:
+        ctx.set_error(e.code)
+        return
+    if GL_NORMAL_ARRAY in values:
+        immediate.glNormal3f(*values[GL_NORMAL_ARRAY][:3])
+    if GL_COLOR_ARRAY in values:
+        c = values[GL_COLOR_ARRAY]
+        immediate.glColor4f(*c[:3], c[3] if len(c) > 3 else 1.0)
+    if GL_TEXTURE_COORD_ARRAY in values:
+        t = np.array([0.0, 0.0, 0.0, 1.0])
+        v = values[GL_TEXTURE_COORD_ARRAY]
+        t[:len(v)] = v
+        immediate.glTexCoord4f(*t)
+    if GL_VERTEX_ARRAY in values:
+        v = np.array([0.0, 0.0, 0.0, 1.0])
+        p = values[GL_VERTEX_ARRAY]
+        v[:len(p)] = p
+        immediate.glVertex4f(*v)
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    """``glDrawArrays(mode, first[i], count[i])`` for i < ``drawcount``; GL_INVALID_VALUE
+    for a negative drawcount."""
+    ctx = current()
+    drawcount = int(drawcount)
+    if drawcount < 0:
+        ctx.set_error(GL_INVALID_VALUE)
+        return
+    first = np.asarray(first).reshape(-1)
+    count = np.asarray(count).reshape(-1)
+    for i in range(drawcount):
+        glDrawArrays(mode, int(first[i]), int(count[i]))
+
+
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    """``glDrawElements(mode, count[i], type, indices[i])`` for i < ``drawcount``
+    (``indices`` a sequence of index arrays, or of byte offsets into the bound
+    GL_ELEMENT_ARRAY_BUFFER); GL_INVALID_VALUE for a negative drawcount."""
+    ctx = current()
+    drawcount = int(drawcount)
+    if drawcount < 0:
+        ctx.set_error(GL_INVALID_VALUE)
+        return
+    count = np.asarray(count).reshape(-1)
+    for i in range(drawcount):
+        glDrawElements(mode, int(count[i]), type, indices[i])
+
+
+__all__ += ["glArrayElement", "glInterleavedArrays", "glMultiDrawArrays", "glMultiDrawElements"]
