@@ -520,3 +520,83 @@ CASES += [
 TIE_CASES = [
     ("interleaved_arrays", case_interleaved_arrays, W, H),
 ]
+
+
+# --------------------------------------------------------------------------------------
+# polygon stipple
+# --------------------------------------------------------------------------------------
+
+# the Red Book's polys.c masks: a fly and a halftone
+FLY = bytes([
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x80, 0x01, 0xC0, 0x06, 0xC0, 0x03, 0x60,
+    0x04, 0x60, 0x06, 0x20, 0x04, 0x30, 0x0C, 0x20, 0x04, 0x18, 0x18, 0x20, 0x04, 0x0C, 0x30, 0x20,
+    0x04, 0x06, 0x60, 0x20, 0x44, 0x03, 0xC0, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+    0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+    0x66, 0x01, 0x80, 0x66, 0x33, 0x01, 0x80, 0xCC, 0x19, 0x81, 0x81, 0x98, 0x0C, 0xC1, 0x83, 0x30,
+    0x07, 0xe1, 0x87, 0xe0, 0x03, 0x3f, 0xfc, 0xc0, 0x03, 0x31, 0x8c, 0xc0, 0x03, 0x33, 0xcc, 0xc0,
+    0x06, 0x64, 0x26, 0x60, 0x0c, 0xcc, 0x33, 0x30, 0x18, 0xcc, 0x33, 0x18, 0x10, 0xc4, 0x23, 0x08,
+    0x10, 0x63, 0xC6, 0x08, 0x10, 0x30, 0x0c, 0x08, 0x10, 0x18, 0x18, 0x08, 0x10, 0x00, 0x00, 0x08])
+HALFTONE = bytes([0xAA, 0xAA, 0xAA, 0xAA, 0x55, 0x55, 0x55, 0x55] * 16)
+
+
+def case_polygon_stipple(gl):
+    """The Red Book's polys.c: a plain rectangle, one with the fly, one with the halftone
+    (offset so the window-aligned pattern shows), and a lit, depth-tested sphere with the
+    fly mask unpacked LSB first."""
+    clear(gl)
+    ortho2d(gl)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glRectf(2.0, 50.0, 38.0, 90.0)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(FLY)
+    gl.glColor3f(0.9, 0.6, 0.2)
+    gl.glRectf(42.0, 50.0, 82.0, 90.0)
+    gl.glPolygonStipple(HALFTONE)
+    gl.glColor3f(0.3, 0.7, 0.9)
+    gl.glRectf(87.0, 51.0, 125.0, 90.0)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 1)
+    gl.glPolygonStipple(FLY)
+    gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, 0)
+    camera(gl, eye=(0.0, -1.6, 5.0), center=(0.0, -1.6, 0.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    material(gl, diffuse=(0.8, 0.3, 0.6, 1.0), specular=(0.4, 0.4, 0.4, 1.0), shininess=16.0)
+    gl.glBegin(gl.GL_QUADS)                     # a wall behind, not stippled off
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glVertex3f(-2.0, -2.8, -0.5)
+    gl.glVertex3f(2.0, -2.8, -0.5)
+    gl.glVertex3f(2.0, -0.6, -0.5)
+    gl.glVertex3f(-2.0, -0.6, -0.5)
+    gl.glEnd()
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glTranslatef(0.0, -1.6, 0.0)
+    gl.gluSphere(gl.gluNewQuadric(), 0.7, 24, 16)
+
+
+def case_stipple_in_list_and_lines(gl):
+    """glPolygonStipple compiled into a display list (the bits read when compiled), and
+    polygons in GL_LINE mode, which are not stippled."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glPolygonStipple(HALFTONE)
+    gl.glEndList()
+    gl.glPolygonStipple(FLY)
+    gl.glCallList(lst)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glColor3f(0.2, 0.9, 0.4)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(4.0, 4.0)
+    gl.glVertex2f(120.0, 10.0)
+    gl.glVertex2f(60.0, 90.0)
+    gl.glEnd()
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glColor3f(1.0, 0.3, 0.3)
+    gl.glRectf(10.3, 10.6, 110.2, 80.4)
+
+
+CASES += [
+    ("polygon_stipple", case_polygon_stipple, W, H),
+    ("stipple_in_list_and_lines", case_stipple_in_list_and_lines, W, H),
+]

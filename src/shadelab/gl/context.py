@@ -88,7 +88,7 @@ _CLIP_PLANES = (GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, 
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE,
               GL_POINT_SMOOTH, GL_BLEND, GL_ALPHA_TEST, GL_STENCIL_TEST,
-              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP) + _LIGHTS + _CLIP_PLANES
+              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP, GL_POLYGON_STIPPLE) + _LIGHTS + _CLIP_PLANES
 # the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
 # glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
 _EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
@@ -101,7 +101,7 @@ UNSUPPORTED_CAPS = {
     GL_TEXTURE_3D: "GL_TEXTURE_3D", GL_TEXTURE_CUBE_MAP: "GL_TEXTURE_CUBE_MAP",
     GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     GL_POLYGON_OFFSET_LINE: "GL_POLYGON_OFFSET_LINE",
-    GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
+    GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT",
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
     GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
     GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
@@ -1132,7 +1132,20 @@ class Context:
             from .api.selection import select_primitives
             select_primitives(self, geo, st)
             return
+        if not self.enabled[GL_POLYGON_STIPPLE] or self.polygon_stipple.all():
+            draw(self, geo, st)
+            return
+        # the stipple discards fragments before any test or write: the masked pixels keep
+        # what they held before the draw
+        from .api.stipple import window_mask
+        off = ~window_mask(self.polygon_stipple, self.height, self.width)
+        bufs = [self.color, self.alpha, self.vis.depth, self.vis.tri]
+        if self.stencil is not None:
+            bufs.append(self.stencil)
+        saved = [b[off] for b in bufs]
         draw(self, geo, st)
+        for b, v in zip(bufs, saved):
+            b[off] = v
 
     def _draw_polygon_modes(self, geo, st, edges):
         """glPolygonMode other than GL_FILL: each triangle faces front or back (culled as

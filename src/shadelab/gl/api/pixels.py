@@ -370,6 +370,9 @@ def _bitmap_bits(ctx, width, height, bitmap):
     return bits[:, skip_px:skip_px + width].astype(bool)
 
 
+bitmap_bits = _bitmap_bits        # glPolygonStipple's unpacker (stipple.py)
+
+
 @gl(compiled=False, flush=True)
 def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap, unpacked=None):
     """Draw a bitmap at the raster position and move the raster position by
