@@ -10,6 +10,7 @@ is seen in the pixels, not only in glGet.
 from __future__ import annotations
 
 import ctypes
+import math
 
 import numpy as np
 
@@ -599,4 +600,99 @@ def case_stipple_in_list_and_lines(gl):
 CASES += [
     ("polygon_stipple", case_polygon_stipple, W, H),
     ("stipple_in_list_and_lines", case_stipple_in_list_and_lines, W, H),
+]
+
+
+# --------------------------------------------------------------------------------------
+# the accumulation buffer (drawn with an accumulation buffer on both sides: ACCUM_CASES)
+# --------------------------------------------------------------------------------------
+
+# the Red Book's jitter.h, 8 samples (pixel offsets)
+JITTER8 = ((-0.334818, 0.435331), (0.286438, -0.393495), (0.459462, 0.141540),
+           (-0.414498, -0.192829), (-0.183790, 0.082102), (-0.079263, -0.317383),
+           (0.102254, 0.299133), (0.164216, -0.054399))
+
+
+def _acc_frustum(gl, left, right, bottom, top, near, far, pixdx, pixdy, w, h):
+    """The Red Book's accFrustum without depth of field: the frustum moved by a fraction
+    of a pixel."""
+    dx = -pixdx * (right - left) / w
+    dy = -pixdy * (top - bottom) / h
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(left + dx, right + dx, bottom + dy, top + dy, near, far)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+
+
+def case_accum_antialias(gl, jitter=JITTER8):
+    """The Red Book's accpersp.c: a lit scene drawn 8 times through jittered frusta,
+    each accumulated with weight 1/8, then returned."""
+    gl.glClearAccum(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    light(gl, 0, position=(0.0, 0.0, 10.0, 1.0))
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glShadeModel(gl.GL_FLAT)
+    q = gl.gluNewQuadric()
+    for jx, jy in jitter:
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        _acc_frustum(gl, -2.25 * W / H / 1.5, 2.25 * W / H / 1.5, -1.5, 1.5, 5.0, 15.0,
+                     jx, jy, W, H)
+        gl.glTranslatef(0.0, 0.0, -8.0)
+        gl.glPushMatrix()
+        gl.glTranslatef(-1.1, 0.4, 0.0)
+        gl.glRotatef(30.0, 1.0, 0.3, 0.0)
+        material(gl, diffuse=(0.8, 0.4, 0.1, 1.0), specular=(0.6, 0.6, 0.6, 1.0),
+                 shininess=30.0)
+        gl.glutSolidCube(1.0)
+        gl.glPopMatrix()
+        gl.glPushMatrix()
+        gl.glTranslatef(0.9, -0.3, 0.5)
+        material(gl, diffuse=(0.2, 0.5, 0.9, 1.0))
+        gl.gluSphere(q, 0.8, 16, 12)
+        gl.glPopMatrix()
+        gl.glAccum(gl.GL_ACCUM, 1.0 / len(jitter))
+    gl.glAccum(gl.GL_RETURN, 1.0)
+
+
+def case_accum_motion_blur(gl):
+    """Motion blur: a sphere moving right, each frame blended into the accumulation
+    buffer with GL_MULT 0.6 and GL_ACCUM 0.4; a GL_LOAD/GL_ADD pass and a returned
+    scissored strip at twice the weight."""
+    gl.glClearAccum(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    light(gl, 0, position=(1.0, 1.0, 3.0, 0.0))
+    material(gl, diffuse=(0.9, 0.7, 0.3, 1.0), specular=(0.5, 0.5, 0.5, 1.0), shininess=24.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    q = gl.gluNewQuadric()
+    for i in range(6):
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glPushMatrix()
+        gl.glTranslatef(-1.8 + 0.6 * i, 0.2 * math.sin(i), 0.0)
+        gl.gluSphere(q, 0.5, 20, 14)
+        gl.glPopMatrix()
+        gl.glAccum(gl.GL_MULT, 0.6)
+        gl.glAccum(gl.GL_ACCUM, 0.4)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(0, 60, W, 20)
+    gl.glAccum(gl.GL_MULT, 0.5)
+    gl.glAccum(gl.GL_ADD, 0.1)
+    gl.glAccum(gl.GL_RETURN, 2.0)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+
+
+# name, program, width, height, the pixels one frame alone already draws differently
+# (accum_antialias: the first jittered frame, drawn with weight 1, differs from Mesa at one
+# edge pixel, by 167/255; frames 2 to 8 are identical)
+ACCUM_CASES = [
+    ("accum_antialias", case_accum_antialias, W, H, 1),
+    ("accum_motion_blur", case_accum_motion_blur, W, H, 0),
 ]

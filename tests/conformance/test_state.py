@@ -1,12 +1,14 @@
 """State cases against Mesa (see state_cases.py): glPushAttrib/glPopAttrib per group, and
 programs that draw after a pop."""
 
+import numpy as np
 import pytest
 
 import shadelab.gl as G
 from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
                                        render_mesa, render_shadelab)
-from tests.conformance.state_cases import ATTRIB_GROUPS, CASES, TIE_CASES, attrib_round_trip
+from tests.conformance.state_cases import (ACCUM_CASES, ATTRIB_GROUPS, CASES, TIE_CASES,
+                                           attrib_round_trip)
 from tests.oracles import mesa
 
 pytestmark = pytest.mark.mesa
@@ -72,3 +74,24 @@ def test_halfway_colour_cases_within_one_level(name, program, width, height):
     print(a)
     assert errors == 0 and a.covered_mesa > 500
     assert a.coverage_mismatch == 0 and a.within_1 == 1.0, str(a)
+
+
+@pytest.mark.parametrize("name,program,width,height,frame_diffs", ACCUM_CASES,
+                         ids=[c[0] for c in ACCUM_CASES])
+def test_accumulation_buffer_programs_match_mesa(name, program, width, height, frame_diffs):
+    with G.Context(width, height, accum=True):
+        program(G)
+        ours = np.asarray(G.glReadPixels(0, 0, width, height, G.GL_RGBA,
+                                         G.GL_UNSIGNED_BYTE)).reshape(height, width, 4)
+        errors = G.glGetError()
+    theirs = mesa.render(program, width, height, accum=True)
+    a = agreement(name, ours, theirs)
+    print(a)
+    assert errors == 0 and a.covered_mesa > 500
+    assert a.coverage_mismatch == 0, str(a)
+    n = a.covered_mesa
+    # the accumulation adds nothing: at most the pixels a single frame differs at
+    assert round((1.0 - a.identical) * n) <= frame_diffs, str(a)
+    assert round((1.0 - a.within_1) * n) <= frame_diffs, str(a)
+    if frame_diffs == 0:
+        assert a.identical >= TARGET_IDENTICAL and a.within_1 >= TARGET_WITHIN_1, str(a)

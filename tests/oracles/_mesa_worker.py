@@ -47,12 +47,12 @@ class _Context:
     """An OSMesa RGBA8 context with a 24-bit depth buffer (and an 8-bit stencil buffer
     with ``stencil``), made current."""
 
-    def __init__(self, width, height, stencil=False):
+    def __init__(self, width, height, stencil=False, accum=False):
         self.width, self.height = width, height
         from shadelab.gl.shapes import reset_teapot
         reset_teapot()                  # glutSolidTeapot's first-call normals, per context
-        self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8 if stencil else 0, 0,
-                                                 None)
+        self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8 if stencil else 0,
+                                                 16 if accum else 0, None)
         if not self.ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
         self.buf = (GL.GLubyte * (width * height * 4))()
@@ -353,8 +353,8 @@ def _namespace(phong):
 # requests
 # ---------------------------------------------------------------------------
 
-def _with_context(width, height, fn, stencil=False):
-    ctx = _Context(width, height, stencil)
+def _with_context(width, height, fn, stencil=False, accum=False):
+    ctx = _Context(width, height, stencil, accum)
     try:
         return fn(ctx)
     finally:
@@ -372,12 +372,12 @@ def _do_info():
     return _with_context(4, 4, run)
 
 
-def _do_render(program, width, height, args, kwargs, depth, stencil=False):
+def _do_render(program, width, height, args, kwargs, depth, stencil=False, accum=False):
     def run(ctx):
         ns = _namespace(_Phong())
         program(ns, *args, **kwargs)
         return ctx.read(depth, stencil)
-    return _with_context(width, height, run, stencil)
+    return _with_context(width, height, run, stencil, accum)
 
 
 _sessions = {}

@@ -319,7 +319,8 @@ def info() -> dict:
 
 
 def render(program, width: int, height: int, *, args=(), kwargs=None, depth: bool = False,
-           stencil: bool = False, threads: int | None = None, timeout: float = 300.0):
+           stencil: bool = False, accum: bool = False, threads: int | None = None,
+           timeout: float = 300.0):
     """Run ``program(gl, *args, **kwargs)`` on Mesa and read the framebuffer back.
 
     Parameters
@@ -332,6 +333,8 @@ def render(program, width: int, height: int, *, args=(), kwargs=None, depth: boo
         Also return the depth buffer.
     stencil : bool
         Give the framebuffer an 8-bit stencil buffer (GL_STENCIL_BITS 8) and return it.
+    accum : bool
+        Give the framebuffer a 16-bit-per-channel accumulation buffer (accumBits 16).
 
     Returns
     -------
@@ -344,8 +347,8 @@ def render(program, width: int, height: int, *, args=(), kwargs=None, depth: boo
     """
     msg = ("render", program, int(width), int(height), tuple(args), dict(kwargs or {}),
            bool(depth))
-    if stencil:                 # the request of every other caller stays as it was
-        msg += (True,)
+    if stencil or accum:        # the request of every other caller stays as it was
+        msg += (bool(stencil),) + ((True,) if accum else ())
     out = _worker(threads).request(*msg, timeout=timeout)
     extra = ((out["depth"],) if depth else ()) + ((out["stencil"],) if stencil else ())
     return (out["rgba"],) + extra if extra else out["rgba"]

@@ -427,8 +427,9 @@ class Context:
         pixel zoom and transfer state (glPixelZoom, glPixelTransfer).
     evaluators : shadelab.gl.state.Evaluators
         The glMap1/glMap2 maps and the glMapGrid grids.
-    accum : (height, width, 4) float32 or None
-        The accumulation buffer (RGBA, ``Context(..., accum=True)``), None without one.
+    accum : (height, width, 4) int16 or None
+        The accumulation buffer (RGBA, k standing for k / 32767, ``Context(...,
+        accum=True)``), None without one.
     attrib_stack, client_attrib_stack : list
         What glPushAttrib/glPushClientAttrib saved (see :mod:`shadelab.gl.api.attrib`).
     polygon_stipple : (32, 32) bool
@@ -521,7 +522,7 @@ class Context:
         self.client_attrib_stack = []                     # glPushClientAttrib
         self.hints = {}                                   # glHint target -> mode (default GL_DONT_CARE)
         self.polygon_stipple = np.ones((32, 32), bool)    # [row y % 32, column x % 32]
-        self.accum = np.zeros((height, width, 4), f32) if accum else None   # glAccum
+        self.accum = np.zeros((height, width, 4), np.int16) if accum else None   # glAccum
         self.accum_clear = np.zeros(4, f32)
         self.make_current()
 
@@ -559,7 +560,7 @@ class Context:
         self.width, self.height = int(width), int(height)
         self._make_buffers(self.width, self.height)
         if self.accum is not None:
-            self.accum = np.zeros((self.height, self.width, 4), f32)
+            self.accum = np.zeros((self.height, self.width, 4), np.int16)
 
     # -- context management -------------------------------------------------------
     def make_current(self):

@@ -14,7 +14,7 @@ _WHY = {
     "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
         glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
-    "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
+    "pixel maps": "glPixelMapfv",
     "multisample coverage": "glSampleCoverage",
     "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim

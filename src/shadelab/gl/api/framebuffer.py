@@ -11,6 +11,7 @@ from ..constants import (GL_ACCUM_BUFFER_BIT, GL_AUX0, GL_AUX1, GL_AUX2, GL_AUX3
                          GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LEFT, GL_NONE,
                          GL_RIGHT, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT)
 from ..context import GLError
+from .accum import clear_accum
 from .calls import gl
 
 __all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glDrawBuffer", "glFinish",
@@ -85,6 +86,8 @@ def glClear(ctx, mask):
         wm = ctx.frag.stencil_writemask & 0xFF
         s = ctx.stencil[y0:y1, x0:x1]
         s[...] = (s & (~wm & 0xFF)) | (ctx.frag.clear_stencil & wm)
+    if mask & GL_ACCUM_BUFFER_BIT:
+        clear_accum(ctx)
     # the triangle-id buffer needs no clearing: every draw owns a fresh range of ids
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_BUFFER,
+from ..constants import (GL_ACCUM_CLEAR_VALUE, GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_BUFFER,
                          GL_STEREO, GL_BLUE_BITS, GL_COLOR_ARRAY, GL_COLOR_ARRAY_SIZE,
                          GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_TYPE, GL_COLOR_CLEAR_VALUE,
                          GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_CULL_FACE_MODE,
@@ -54,6 +54,7 @@ from ..context import MAX_LINE_WIDTH, MAX_POINT_SIZE
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_CLIP_PLANES, MAX_LIGHTS
 from .accepted import hint_queries
+from .accum import accum_queries
 from .attrib import attrib_queries
 from .calls import gl
 from .evaluators import eval_queries
@@ -67,7 +68,7 @@ __all__ = ["glGetBoolean", "glGetBooleanv", "glGetDouble", "glGetDoublev", "glGe
            "glGetFloatv", "glGetInteger", "glGetIntegerv", "glGetString"]
 
 
-_COLORISH = {GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
+_COLORISH = {GL_ACCUM_CLEAR_VALUE, GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
              GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_NORMAL, GL_ALPHA_TEST_REF,
              GL_BLEND_COLOR}
 
@@ -166,6 +167,7 @@ def _query(ctx, pname):
     table.update(selection_queries(ctx))
     table.update(attrib_queries(ctx))
     table.update(hint_queries(ctx))
+    table.update(accum_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]

@@ -26,8 +26,8 @@ class ShadelabBackend:
     """Windows as shadelab.gl contexts: RGBA8 colour; a 24-bit depth buffer with
     GLUT_DEPTH, none without (the depth test then always passes, as on a window without
     one); a back buffer with GLUT_DOUBLE; an 8-bit stencil buffer with GLUT_STENCIL, none
-    without. Accumulation and multisample buffers are not made (``glutGet`` still answers
-    what the mode asked)."""
+    without; an accumulation buffer with GLUT_ACCUM. Multisample buffers are not made
+    (``glutGet`` still answers what the mode asked)."""
 
     def __init__(self):
         self.gl = _GL()
@@ -40,7 +40,8 @@ class ShadelabBackend:
     def open(self, width, height, mode):
         return Context(width, height, depth_bits=24 if mode & K.GLUT_DEPTH else 0,
                        double_buffer=bool(mode & K.GLUT_DOUBLE),
-                       stencil=bool(mode & K.GLUT_STENCIL))          # made current
+                       stencil=bool(mode & K.GLUT_STENCIL),
+                       accum=bool(mode & K.GLUT_ACCUM))              # made current
 
     def make_current(self, ctx):
         ctx.make_current()
