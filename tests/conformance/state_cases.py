@@ -696,3 +696,94 @@ ACCUM_CASES = [
     ("accum_antialias", case_accum_antialias, W, H, 1),
     ("accum_motion_blur", case_accum_motion_blur, W, H, 0),
 ]
+
+
+# --------------------------------------------------------------------------------------
+# the GLU tessellator (the Red Book's tess.c shapes, on Mesa with libGLU)
+# --------------------------------------------------------------------------------------
+
+TESS_RECT = (((50.0, 50.0, 0.0), (300.0, 50.0, 0.0), (300.0, 300.0, 0.0), (50.0, 300.0, 0.0)),
+             ((100.0, 100.0, 0.0), (250.0, 100.0, 0.0), (250.0, 250.0, 0.0),
+              (100.0, 250.0, 0.0)))
+TESS_STAR = (((250.0, 50.0, 0.0), (325.0, 200.0, 0.0), (400.0, 50.0, 0.0),
+              (175.0, 150.0, 0.0), (400.0, 150.0, 0.0)),)
+# a contour crossing the rectangle's: overlaps give winding numbers up to 2 and -1
+TESS_CROSS = (((20.0, 180.0, 0.0), (330.0, 180.0, 0.0), (330.0, 220.0, 0.0),
+               (20.0, 220.0, 0.0)),
+              ((160.0, 20.0, 0.0), (160.0, 330.0, 0.0), (190.0, 330.0, 0.0),
+               (190.0, 20.0, 0.0)))
+
+
+def _tess_draw(gl, contours, rule, color, boundary=False, normal=None, old_api=False):
+    tobj = gl.gluNewTess()
+
+    def vertex(v):
+        gl.glVertex3dv(v)
+
+    def combine(coords, data, weights):
+        return (coords[0], coords[1], coords[2])
+
+    gl.gluTessCallback(tobj, gl.GLU_TESS_BEGIN, gl.glBegin)
+    gl.gluTessCallback(tobj, gl.GLU_TESS_VERTEX, vertex)
+    gl.gluTessCallback(tobj, gl.GLU_TESS_END, gl.glEnd)
+    gl.gluTessCallback(tobj, gl.GLU_TESS_COMBINE, combine)
+    gl.gluTessProperty(tobj, gl.GLU_TESS_WINDING_RULE, rule)
+    gl.gluTessProperty(tobj, gl.GLU_TESS_BOUNDARY_ONLY, gl.GL_TRUE if boundary else gl.GL_FALSE)
+    if normal is not None:
+        gl.gluTessNormal(tobj, *normal)
+    gl.glColor3f(*color)
+    if old_api:
+        gl.gluBeginPolygon(tobj)
+        for k, c in enumerate(contours):
+            if k:
+                gl.gluNextContour(tobj, gl.GLU_UNKNOWN)
+            for v in c:
+                gl.gluTessVertex(tobj, v, v)
+        gl.gluEndPolygon(tobj)
+    else:
+        gl.gluTessBeginPolygon(tobj, None)
+        for c in contours:
+            gl.gluTessBeginContour(tobj)
+            for v in c:
+                gl.gluTessVertex(tobj, v, v)
+            gl.gluTessEndContour(tobj)
+        gl.gluTessEndPolygon(tobj)
+    gl.gluDeleteTess(tobj)
+
+
+def case_tess(gl, rule_name="GLU_TESS_WINDING_ODD"):
+    """tess.c's rectangle with a hole and self-intersecting star, and two crossing bars
+    over a third rectangle, tessellated with ``rule_name``."""
+    clear(gl, depth=False)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0.0, 450.0, 0.0, 350.0, -1.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    rule = getattr(gl, rule_name)
+    _tess_draw(gl, TESS_RECT, rule, (1.0, 1.0, 1.0))
+    _tess_draw(gl, TESS_STAR, rule, (0.9, 0.5, 0.2))
+    gl.glTranslatef(150.0, 0.0, 0.0)
+    gl.glScalef(0.7, 0.9, 1.0)
+    _tess_draw(gl, TESS_RECT[:1] + TESS_CROSS, rule, (0.3, 0.6, 1.0), old_api=True)
+
+
+def case_tess_boundary_and_normal(gl):
+    """GLU_TESS_BOUNDARY_ONLY (line loops around the region) and gluTessNormal(0, 0, -1),
+    which turns the star's winding numbers negative."""
+    clear(gl, depth=False)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0.0, 450.0, 0.0, 350.0, -1.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _tess_draw(gl, TESS_RECT, gl.GLU_TESS_WINDING_ODD, (1.0, 1.0, 0.3), boundary=True)
+    _tess_draw(gl, TESS_STAR, gl.GLU_TESS_WINDING_NEGATIVE, (0.4, 0.9, 0.4),
+               normal=(0.0, 0.0, -1.0))
+    gl.glTranslatef(0.0, 170.0, 0.0)
+    _tess_draw(gl, TESS_STAR, gl.GLU_TESS_WINDING_POSITIVE, (0.9, 0.4, 0.9),
+               normal=(0.0, 0.0, 1.0))
+
+
+TESS_RULES = ("GLU_TESS_WINDING_ODD", "GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_POSITIVE",
+              "GLU_TESS_WINDING_NEGATIVE", "GLU_TESS_WINDING_ABS_GEQ_TWO")

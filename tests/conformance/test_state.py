@@ -7,8 +7,10 @@ import pytest
 import shadelab.gl as G
 from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
                                        render_mesa, render_shadelab)
-from tests.conformance.state_cases import (ACCUM_CASES, ATTRIB_GROUPS, CASES, TIE_CASES,
-                                           attrib_round_trip)
+from tests.conformance.gl_cases import H, W
+from tests.conformance.state_cases import (ACCUM_CASES, ATTRIB_GROUPS, CASES, TESS_RULES,
+                                           TIE_CASES, attrib_round_trip, case_tess,
+                                           case_tess_boundary_and_normal)
 from tests.oracles import mesa
 
 pytestmark = pytest.mark.mesa
@@ -95,3 +97,29 @@ def test_accumulation_buffer_programs_match_mesa(name, program, width, height, f
     assert round((1.0 - a.within_1) * n) <= frame_diffs, str(a)
     if frame_diffs == 0:
         assert a.identical >= TARGET_IDENTICAL and a.within_1 >= TARGET_WITHIN_1, str(a)
+
+
+@pytest.mark.parametrize("rule", TESS_RULES)
+def test_tessellated_regions_cover_what_libglu_covers(rule):
+    """Coverage, not triangle order: the pixels libGLU's triangles cover (flat colours)."""
+    with G.Context(W, H):
+        case_tess(G, rule)
+        ours = np.asarray(G.glReadPixels(0, 0, W, H, G.GL_RGBA, G.GL_UNSIGNED_BYTE)).reshape(H, W, 4)
+        errors = G.glGetError()
+    theirs = mesa.render(case_tess, W, H, args=(rule,))
+    a = agreement(rule, ours, theirs)
+    print(a)
+    assert errors == 0
+    assert a.covered_mesa > 500 if rule != "GLU_TESS_WINDING_NEGATIVE" else True
+    assert a.coverage_mismatch <= 0.0005 * max(a.covered_mesa, 1), str(a)
+    assert a.identical >= TARGET_IDENTICAL, str(a)
+
+
+def test_tess_boundary_only_and_normal():
+    ours, errors = render_shadelab(case_tess_boundary_and_normal, W, H)
+    theirs = render_mesa(case_tess_boundary_and_normal, W, H)
+    a = agreement("tess_boundary_and_normal", ours, theirs)
+    print(a)
+    assert errors == 0 and a.covered_mesa > 300      # line loops and two stars
+    assert a.coverage_mismatch == 0, str(a)
+    assert a.identical >= TARGET_IDENTICAL, str(a)

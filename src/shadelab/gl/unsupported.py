@@ -23,7 +23,6 @@ _WHY = {
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
-    "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
     "other GLUT shapes": "glutSolidTeacup glutSolidTeaspoon",
 }
 

@@ -43,6 +43,7 @@ One module per section of the specification:
 ``selection``      glRenderMode(GL_SELECT), glSelectBuffer, the name stack, gluPickMatrix
 ``stipple``        glPolygonStipple, glGetPolygonStipple
 ``accum``          glAccum, glClearAccum: the accumulation buffer
+``tess``           the GLU tessellator (gluNewTess, gluTessCallback, gluTessVertex...)
 ``attrib``         glPushAttrib, glPopAttrib, glPushClientAttrib, glPopClientAttrib
 =================  ==============================================================
 """
@@ -53,7 +54,8 @@ from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
                textures)
-from . import accum, attrib, clipplanes, stipple
+from . import accum, attrib, clipplanes, stipple, tess
+from .tess import *  # noqa: F403
 from .accum import *  # noqa: F403
 from .stipple import *  # noqa: F403
 from .attrib import *  # noqa: F403
@@ -91,7 +93,7 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
                           pyopengl, projection, textures, selection) for name in m.__all__]
 
 __all__ += clipplanes.__all__
-__all__ += accum.__all__ + attrib.__all__ + stipple.__all__
+__all__ += accum.__all__ + attrib.__all__ + stipple.__all__ + tess.__all__
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)
