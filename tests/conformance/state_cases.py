@@ -787,3 +787,90 @@ def case_tess_boundary_and_normal(gl):
 
 TESS_RULES = ("GLU_TESS_WINDING_ODD", "GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_POSITIVE",
               "GLU_TESS_WINDING_NEGATIVE", "GLU_TESS_WINDING_ABS_GEQ_TWO")
+
+
+# --------------------------------------------------------------------------------------
+# feedback (the records compared value by value: feedback_program returns plain lists)
+# --------------------------------------------------------------------------------------
+
+def feedback_program(gl, type_name="GL_3D_COLOR", lighting=False, clipped_triangle=False):
+    """Points, a line strip, a smooth triangle, a quad, a culled and a clipped triangle and
+    a glPassThrough in GL_FEEDBACK mode; returns [(token, [[values of each vertex]])]."""
+    gl.glViewport(0, 0, 64, 48)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1.0, 1.0, -1.0, 1.0, -2.0, 2.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if lighting:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+    gl.glFeedbackBuffer(1024, getattr(gl, type_name))
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor3f(1.0, 0.5, 0.25)
+    gl.glVertex3f(-0.5, 0.5, 0.25)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glVertex3f(0.5, -0.25, -0.5)
+    gl.glEnd()
+    gl.glPassThrough(7.0)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for x, y in ((-0.75, -0.75), (0.0, 0.5), (0.75, -0.5)):
+        gl.glColor3f(0.5 + x / 2, 0.5, 0.5 - y / 2)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glTexCoord2f(0.25, 0.75)
+    for (x, y), c in zip(((-0.5, -0.5), (0.5, -0.5), (0.0, 0.5)),
+                         ((1, 0, 0), (0, 1, 0), (0, 0, 1))):
+        gl.glColor3f(*c)
+        gl.glVertex3f(x, y, 0.5)
+    gl.glEnd()
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glBegin(gl.GL_TRIANGLES)                 # clockwise: culled
+    gl.glVertex2f(0.0, 0.0)
+    gl.glVertex2f(0.0, 0.5)
+    gl.glVertex2f(0.5, 0.0)
+    gl.glEnd()
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.2, 0.4, 0.6)
+    gl.glVertex2f(-0.25, -0.25)
+    gl.glVertex2f(0.25, -0.25)
+    gl.glColor3f(0.9, 0.1, 0.3)
+    gl.glVertex2f(0.25, 0.25)
+    gl.glVertex2f(-0.25, 0.25)
+    gl.glEnd()
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glBegin(gl.GL_LINES)                     # through the right side: clipped
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glVertex2f(0.5, 0.25)
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glVertex2f(1.5, -0.25)
+    gl.glEnd()
+    if clipped_triangle:
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1.0, 1.0, 0.0)
+        gl.glVertex2f(0.5, -0.5)
+        gl.glVertex2f(1.5, -0.5)
+        gl.glColor3f(0.0, 1.0, 1.0)
+        gl.glVertex2f(0.5, 0.5)
+        gl.glEnd()
+    records = gl.glRenderMode(gl.GL_RENDER)
+    out = []
+    for rec in records:
+        token = int(rec[0])
+        if token == gl.GL_PASS_THROUGH_TOKEN:
+            out.append((token, [[float(rec[1])]]))
+            continue
+        verts = []
+        for v in rec[1:]:
+            vals = [float(x) for x in v.vertex]
+            for extra in (v.color, v.texture):
+                if extra is not None:
+                    vals += [float(x) for x in extra]
+            verts.append(vals)
+        out.append((token, verts))
+    return out, int(gl.glGetError())

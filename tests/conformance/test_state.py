@@ -123,3 +123,20 @@ def test_tess_boundary_only_and_normal():
     assert errors == 0 and a.covered_mesa > 300      # line loops and two stars
     assert a.coverage_mismatch == 0, str(a)
     assert a.identical >= TARGET_IDENTICAL, str(a)
+
+
+@pytest.mark.parametrize("type_name,lighting", [("GL_2D", False), ("GL_3D", False),
+                                                ("GL_3D_COLOR", False), ("GL_3D_COLOR", True),
+                                                ("GL_3D_COLOR_TEXTURE", False),
+                                                ("GL_4D_COLOR_TEXTURE", False)])
+def test_feedback_records_equal_mesa(type_name, lighting):
+    from tests.conformance.state_cases import feedback_program
+    with G.Context(64, 48):
+        ours, err = feedback_program(G, type_name, lighting)
+    theirs, m_err = mesa.call(feedback_program, type_name, lighting, width=64, height=48)
+    assert err == m_err == 0
+    assert [t for t, _ in ours] == [t for t, _ in theirs]
+    for (t, a), (_, b) in zip(ours, theirs):
+        assert len(a) == len(b)
+        for va, vb in zip(a, b):
+            assert va == pytest.approx(vb, abs=2e-6), (t, va, vb)

@@ -203,8 +203,8 @@ def test_unsupported_functions_raise_not_implemented(ctx):
     with pytest.raises(NotImplementedError, match="GL_POLYGON_SMOOTH"):
         glEnable(GL_POLYGON_SMOOTH)
     glDisable(GL_POLYGON_SMOOTH)                          # the default: harmless
-    with pytest.raises(NotImplementedError, match="feedback"):
-        glFeedbackBuffer(16, GL_3D)
+    with pytest.raises(NotImplementedError, match="pixel maps"):
+        glPixelMapfv(0x0C76, [0.0, 1.0])
     assert err() == GL_NO_ERROR
 
 

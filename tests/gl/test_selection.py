@@ -371,9 +371,26 @@ def test_hit_depth_closed_form():
         assert abs(h.near - 0.25) < 1e-6 and abs(h.far - 0.75) < 1e-6
 
 
-def test_feedback_is_refused_clearly():
+def test_feedback_needs_a_buffer_and_reports_overflow():
+    """(Feedback records against Mesa: tests/conformance/test_state.py.)"""
     with G.Context(8, 8):
-        with pytest.raises(NotImplementedError, match="GL_FEEDBACK"):
-            G.glRenderMode(G.GL_FEEDBACK)
-        with pytest.raises(NotImplementedError, match="glFeedbackBuffer"):
-            G.glFeedbackBuffer(8, 0x0600)
+        G.glRenderMode(G.GL_FEEDBACK)
+        assert G.glGetError() == G.GL_INVALID_OPERATION
+        assert G.glGetIntegerv(G.GL_RENDER_MODE) == G.GL_RENDER
+        G.glFeedbackBuffer(8, 0x1234)
+        assert G.glGetError() == G.GL_INVALID_ENUM
+        buf = G.glFeedbackBuffer(4, G.GL_2D)
+        assert G.glGetIntegerv(G.GL_FEEDBACK_BUFFER_SIZE) == 4
+        G.glRenderMode(G.GL_FEEDBACK)
+        G.glFeedbackBuffer(4, G.GL_2D)
+        assert G.glGetError() == G.GL_INVALID_OPERATION
+        G.glBegin(G.GL_POINTS)
+        G.glVertex2f(0.0, 0.0)
+        G.glVertex2f(0.5, 0.5)
+        G.glEnd()
+        assert G.glRenderMode(G.GL_RENDER) == -1            # 6 values, room for 4
+        assert list(buf) == [G.GL_POINT_TOKEN, 4.0, 4.0, G.GL_POINT_TOKEN]
+        G.glRenderMode(G.GL_FEEDBACK)
+        G.glPassThrough(3.0)
+        recs = G.glRenderMode(G.GL_RENDER)
+        assert [(int(t), float(v)) for t, v in recs] == [(G.GL_PASS_THROUGH_TOKEN, 3.0)]

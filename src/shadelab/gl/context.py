@@ -883,7 +883,8 @@ class Context:
         group, self.quad_group = self.quad_group, []
         if not group:
             return
-        inside = all(self._clip_inside(p.V) for p in group)
+        # feedback reports the v1-v3 split whatever the clip volume says (as Mesa)
+        inside = self.render_mode != GL_FEEDBACK and all(self._clip_inside(p.V) for p in group)
         for p in group:
             if inside:
                 p.faces, p.edges = p.quads02, p.edges02
@@ -937,7 +938,7 @@ class Context:
                         clip)
         base = self.pending_n
         Tt = None
-        if T is not None and self.texturing() is not None:
+        if T is not None and (self.texturing() is not None or self.render_mode == GL_FEEDBACK):
             m = self.stacks[GL_TEXTURE][-1]
             Tt = np.asarray(T, f32)
             if not np.array_equal(m, mx.IDENTITY):
@@ -1004,7 +1005,7 @@ class Context:
             self.quad_group.append(p)            # may merge with the next GL_QUADS block
             return
         self._close_quads()
-        if p.quads02 is not None and self._clip_inside(p.V):
+        if p.quads02 is not None and self.render_mode != GL_FEEDBACK and self._clip_inside(p.V):
             p.faces, p.edges = p.quads02, p.edges02   # glDrawArrays(GL_QUADS) wholly inside
         self.run_prim(p)
 
@@ -1128,7 +1129,23 @@ class Context:
             return
         self._draw_triangles(geo, st)
 
+    def vertex_colors(self, geo, st):
+        """(n, 4) float32: the colours ``geo``'s vertices are drawn with (lit, front side,
+        when ``st`` lights), for feedback."""
+        n = len(geo.P)
+        if not st.lighting:
+            return np.broadcast_to(np.asarray(geo.C, f32), (n, 4)) if len(geo.C) != n else geo.C
+        from ..raster import pipeline as _p
+        cols = np.ascontiguousarray(geo.C[:, :3], f32) if len(geo.C) == n else None
+        vp, vs = _p._light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _p._lights(st),
+                           st.mats_f, st.model, np.ones(n, np.uint8))
+        return np.column_stack([vp + vs, _p._alphas(geo, st)[0]]).astype(f32)
+
     def _draw_triangles(self, geo, st):
+        if self.render_mode == GL_FEEDBACK:
+            from .api.feedback import feedback_primitives
+            feedback_primitives(self, geo, st, self.vertex_colors(geo, st))
+            return
         if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
             from .api.selection import select_primitives
             select_primitives(self, geo, st)
@@ -1194,6 +1211,10 @@ class Context:
 
     def _draw_points_lines(self, geo, st, restart):
         """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""
+        if self.render_mode == GL_FEEDBACK:
+            from .api.feedback import feedback_primitives
+            feedback_primitives(self, geo, st, self.vertex_colors(geo, st), restart)
+            return
         if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
             from .api.selection import select_primitives
             select_primitives(self, geo, st)

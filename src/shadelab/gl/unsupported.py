@@ -16,7 +16,6 @@ _WHY = {
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel maps": "glPixelMapfv",
     "multisample coverage": "glSampleCoverage",
-    "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
         gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader

@@ -44,6 +44,7 @@ One module per section of the specification:
 ``stipple``        glPolygonStipple, glGetPolygonStipple
 ``accum``          glAccum, glClearAccum: the accumulation buffer
 ``tess``           the GLU tessellator (gluNewTess, gluTessCallback, gluTessVertex...)
+``feedback``       glFeedbackBuffer, glPassThrough, glRenderMode(GL_FEEDBACK)'s records
 ``attrib``         glPushAttrib, glPopAttrib, glPushClientAttrib, glPopClientAttrib
 =================  ==============================================================
 """
@@ -54,7 +55,8 @@ from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
                textures)
-from . import accum, attrib, clipplanes, stipple, tess
+from . import accum, attrib, clipplanes, feedback, stipple, tess
+from .feedback import *  # noqa: F403
 from .tess import *  # noqa: F403
 from .accum import *  # noqa: F403
 from .stipple import *  # noqa: F403
@@ -93,7 +95,7 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
                           pyopengl, projection, textures, selection) for name in m.__all__]
 
 __all__ += clipplanes.__all__
-__all__ += accum.__all__ + attrib.__all__ + stipple.__all__ + tess.__all__
+__all__ += accum.__all__ + attrib.__all__ + feedback.__all__ + stipple.__all__ + tess.__all__
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

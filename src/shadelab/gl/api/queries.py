@@ -55,6 +55,7 @@ from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_CLIP_PLANES, MAX_LIGHTS
 from .accepted import hint_queries
 from .accum import accum_queries
+from .feedback import feedback_queries
 from .attrib import attrib_queries
 from .calls import gl
 from .evaluators import eval_queries
@@ -168,6 +169,7 @@ def _query(ctx, pname):
     table.update(attrib_queries(ctx))
     table.update(hint_queries(ctx))
     table.update(accum_queries(ctx))
+    table.update(feedback_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]

@@ -5,7 +5,7 @@ In GL_SELECT mode primitives are transformed and clipped as usual but never reac
 framebuffer: each one that survives clipping (and culling) sets the hit flag and widens the
 current hit's window-z range. A hit record (name count, min z, max z, the names bottom first;
 z scaled by 2^32 - 1 to unsigned 32-bit integers) is written to the selection buffer when the
-name stack changes or the render mode ends. Feedback (GL_FEEDBACK) is not supported.
+name stack changes or the render mode ends. Feedback (GL_FEEDBACK) is in :mod:`.feedback`.
 """
 
 from __future__ import annotations
@@ -225,21 +225,24 @@ def glSelectBuffer(ctx, size, buffer=None):
 
 @gl(compiled=False, default=0)
 def glRenderMode(ctx, mode):
-    """Switch to GL_RENDER, GL_SELECT or GL_FEEDBACK (not supported). Leaving GL_SELECT
-    returns the hits as a list of :class:`GLSelectRecord` (as PyOpenGL does), or -1 when the
-    buffer overflowed; leaving GL_RENDER returns 0. GL_INVALID_OPERATION for GL_SELECT
-    without a selection buffer."""
+    """Switch to GL_RENDER, GL_SELECT or GL_FEEDBACK. Leaving GL_SELECT returns the hits as
+    a list of :class:`GLSelectRecord` (as PyOpenGL does), leaving GL_FEEDBACK the records
+    (see :mod:`.feedback`), either -1 when the buffer overflowed; leaving GL_RENDER returns
+    0. GL_INVALID_OPERATION for GL_SELECT without a selection buffer, GL_FEEDBACK without
+    a feedback buffer."""
+    from . import feedback
     mode = int(mode)
-    if mode == GL_FEEDBACK:
-        raise NotImplementedError("glRenderMode(GL_FEEDBACK): feedback is not supported "
-                                  "(selection is); see docs/gl.md")
-    if mode not in (GL_RENDER, GL_SELECT):
+    if mode not in (GL_RENDER, GL_SELECT, GL_FEEDBACK):
         raise GLError(GL_INVALID_ENUM)
     sel = _selection(ctx)
     if mode == GL_SELECT and sel.buffer is None:
         raise GLError(GL_INVALID_OPERATION)
+    if mode == GL_FEEDBACK:
+        feedback.begin_feedback(ctx)
     ctx.state_change()                 # what is pending belongs to the mode it was drawn in
     result = 0
+    if ctx.render_mode == GL_FEEDBACK:
+        result = feedback.end_feedback(ctx)
     if ctx.render_mode == GL_SELECT:
         sel.write_hit()
         if sel.count > len(sel.buffer):
