@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from tests.conformance.gl_cases import W, H, camera, clear, light, material, ortho2d
+from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
 
 
 def _f(gl, pname):
@@ -410,7 +410,7 @@ def interleaved_bytes(fmt, x0, y0, size, stride_pad=0):
         if color is not None:
             c = ((0.9, 0.2, 0.1, 1.0), (0.1, 0.8, 0.3, 1.0), (0.2, 0.3, 0.9, 1.0),
                  (0.8, 0.8, 0.2, 1.0))[k][:color[0]]
-            e += (bytes(int(round(x * 255)) for x in c) if color[1] == "ub"
+            e += (bytes(round(x * 255) for x in c) if color[1] == "ub"
                   else struct.pack(f"<{color[0]}f", *c))
         if normal:
             n = np.array([u - 0.5, v - 0.5, 1.0])
@@ -446,7 +446,7 @@ def case_interleaved_arrays(gl):
     light(gl, 0, position=(0.3, 0.4, 1.0, 0.0))
     gl.glColor4f(0.7, 0.6, 0.5, 1.0)
     for k, fmt in enumerate(INTERLEAVED_FORMATS):
-        tc, color, normal, _ = INTERLEAVED_FORMATS[fmt]
+        tc, _, normal, _ = INTERLEAVED_FORMATS[fmt]
         pad = 8 if k % 2 else 0
         data = interleaved_bytes(fmt, 4 + (k % 5) * 24, 4 + (k // 5) * 30, 20, pad)
         buf = np.frombuffer(data, np.uint8).copy()

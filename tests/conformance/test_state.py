@@ -5,12 +5,24 @@ import numpy as np
 import pytest
 
 import shadelab.gl as G
-from tests.conformance.compare import (TARGET_IDENTICAL, TARGET_WITHIN_1, agreement,
-                                       render_mesa, render_shadelab)
+from tests.conformance.compare import (
+    TARGET_IDENTICAL,
+    TARGET_WITHIN_1,
+    agreement,
+    render_mesa,
+    render_shadelab,
+)
 from tests.conformance.gl_cases import H, W
-from tests.conformance.state_cases import (ACCUM_CASES, ATTRIB_GROUPS, CASES, TESS_RULES,
-                                           TIE_CASES, attrib_round_trip, case_tess,
-                                           case_tess_boundary_and_normal)
+from tests.conformance.state_cases import (
+    ACCUM_CASES,
+    ATTRIB_GROUPS,
+    CASES,
+    TESS_RULES,
+    TIE_CASES,
+    attrib_round_trip,
+    case_tess,
+    case_tess_boundary_and_normal,
+)
 from tests.oracles import mesa
 
 pytestmark = pytest.mark.mesa

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import shadelab.gl as G
-from shadelab.gl import *  # noqa: F403
+from shadelab.gl import *
 from tests.oracles import mesa
 
 

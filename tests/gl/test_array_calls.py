@@ -5,7 +5,7 @@ set, errors, and pictures equal to the plain glDrawArrays/glDrawElements they st
 import numpy as np
 import pytest
 
-from shadelab.gl import *  # noqa: F403
+from shadelab.gl import *
 from shadelab.gl.api.arrays import INTERLEAVED, interleaved_layout
 
 

@@ -4,7 +4,7 @@ groups left alone (the per-group round trips against Mesa are tests/conformance/
 import numpy as np
 import pytest
 
-from shadelab.gl import *  # noqa: F403
+from shadelab.gl import *
 
 
 @pytest.fixture

@@ -4,7 +4,7 @@
 import numpy as np
 import pytest
 
-from shadelab.gl import *  # noqa: F403
+from shadelab.gl import *
 from tests.conformance.state_cases import FLY
 
 

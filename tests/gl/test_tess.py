@@ -6,7 +6,7 @@ tests/conformance/test_state.py.)"""
 import numpy as np
 import pytest
 
-from shadelab.gl import *  # noqa: F403
+from shadelab.gl import *
 from shadelab.gl.api.tess import WINDING_RULES
 
 

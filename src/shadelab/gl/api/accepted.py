@@ -3,10 +3,19 @@ for ``glGet*`` and GL_HINT_BIT)."""
 
 from __future__ import annotations
 
-from ..constants import (GL_DONT_CARE, GL_FASTEST, GL_FOG_HINT, GL_FRAGMENT_SHADER_DERIVATIVE_HINT,
-                         GL_GENERATE_MIPMAP_HINT, GL_LINE_SMOOTH_HINT, GL_NICEST,
-                         GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT,
-                         GL_POLYGON_SMOOTH_HINT, GL_TEXTURE_COMPRESSION_HINT)
+from ..constants import (
+    GL_DONT_CARE,
+    GL_FASTEST,
+    GL_FOG_HINT,
+    GL_FRAGMENT_SHADER_DERIVATIVE_HINT,
+    GL_GENERATE_MIPMAP_HINT,
+    GL_LINE_SMOOTH_HINT,
+    GL_NICEST,
+    GL_PERSPECTIVE_CORRECTION_HINT,
+    GL_POINT_SMOOTH_HINT,
+    GL_POLYGON_SMOOTH_HINT,
+    GL_TEXTURE_COMPRESSION_HINT,
+)
 from .calls import enum_check, gl
 
 __all__ = ["glHint"]

@@ -26,9 +26,20 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_ACCUM, GL_ACCUM_ALPHA_BITS, GL_ACCUM_BLUE_BITS, GL_ACCUM_CLEAR_VALUE,
-                         GL_ACCUM_GREEN_BITS, GL_ACCUM_RED_BITS, GL_ADD, GL_INVALID_OPERATION,
-                         GL_LOAD, GL_MULT, GL_RETURN, GL_SCISSOR_TEST)
+from ..constants import (
+    GL_ACCUM,
+    GL_ACCUM_ALPHA_BITS,
+    GL_ACCUM_BLUE_BITS,
+    GL_ACCUM_CLEAR_VALUE,
+    GL_ACCUM_GREEN_BITS,
+    GL_ACCUM_RED_BITS,
+    GL_ADD,
+    GL_INVALID_OPERATION,
+    GL_LOAD,
+    GL_MULT,
+    GL_RETURN,
+    GL_SCISSOR_TEST,
+)
 from ..context import GLError
 from .calls import enum_check, gl
 

@@ -9,6 +9,10 @@ import numpy as np
 
 from ..constants import (
     GL_BYTE,
+    GL_C3F_V3F,
+    GL_C4F_N3F_V3F,
+    GL_C4UB_V2F,
+    GL_C4UB_V3F,
     GL_COLOR_ARRAY,
     GL_DOUBLE,
     GL_EDGE_FLAG_ARRAY,
@@ -18,18 +22,25 @@ from ..constants import (
     GL_INVALID_ENUM,
     GL_INVALID_OPERATION,
     GL_INVALID_VALUE,
+    GL_N3F_V3F,
     GL_NORMAL_ARRAY,
     GL_QUADS,
     GL_SHORT,
+    GL_T2F_C3F_V3F,
+    GL_T2F_C4F_N3F_V3F,
+    GL_T2F_C4UB_V3F,
+    GL_T2F_N3F_V3F,
+    GL_T2F_V3F,
+    GL_T4F_C4F_N3F_V4F,
+    GL_T4F_V4F,
     GL_TEXTURE_COORD_ARRAY,
     GL_UNSIGNED_BYTE,
     GL_UNSIGNED_INT,
     GL_UNSIGNED_SHORT,
+    GL_V2F,
+    GL_V3F,
     GL_VERTEX_ARRAY,
 )
-from ..constants import (GL_C3F_V3F, GL_C4F_N3F_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_N3F_V3F,
-                         GL_T2F_C3F_V3F, GL_T2F_C4F_N3F_V3F, GL_T2F_C4UB_V3F, GL_T2F_N3F_V3F,
-                         GL_T2F_V3F, GL_T4F_C4F_N3F_V4F, GL_T4F_V4F, GL_V2F, GL_V3F)
 from ..context import GLError, Prim
 from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current, gl

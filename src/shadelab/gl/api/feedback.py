@@ -21,11 +21,25 @@ from __future__ import annotations
 import numpy as np
 
 from ...raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT
-from ..constants import (GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE,
-                         GL_FEEDBACK, GL_FEEDBACK_BUFFER_SIZE, GL_FEEDBACK_BUFFER_TYPE,
-                         GL_INVALID_ENUM, GL_LINE_STIPPLE, GL_INVALID_OPERATION, GL_INVALID_VALUE,
-                         GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_PASS_THROUGH_TOKEN,
-                         GL_POINT_TOKEN, GL_POLYGON_TOKEN)
+from ..constants import (
+    GL_2D,
+    GL_3D,
+    GL_3D_COLOR,
+    GL_3D_COLOR_TEXTURE,
+    GL_4D_COLOR_TEXTURE,
+    GL_FEEDBACK,
+    GL_FEEDBACK_BUFFER_SIZE,
+    GL_FEEDBACK_BUFFER_TYPE,
+    GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
+    GL_INVALID_VALUE,
+    GL_LINE_RESET_TOKEN,
+    GL_LINE_STIPPLE,
+    GL_LINE_TOKEN,
+    GL_PASS_THROUGH_TOKEN,
+    GL_POINT_TOKEN,
+    GL_POLYGON_TOKEN,
+)
 from ..context import GLError
 from .calls import gl
 
@@ -58,7 +72,7 @@ class Feedback:
 class Vertex:
     """A feedback vertex, as PyOpenGL's ``OpenGL.GL.feedback.Vertex``."""
 
-    __slots__ = ("vertex", "color", "texture")
+    __slots__ = ("color", "texture", "vertex")
 
     def __init__(self, vertex, color=None, texture=None):
         self.vertex, self.color, self.texture = vertex, color, texture

@@ -23,23 +23,49 @@ number and order differ from libGLU's (which cuts the region into monotone piece
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
 
-from ..constants import (GL_LINE_LOOP, GL_TRIANGLES, GLU_CCW, GLU_CW, GLU_EXTERIOR,
-                         GLU_INTERIOR, GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_TESS_BEGIN,
-                         GLU_TESS_BEGIN_DATA, GLU_TESS_BOUNDARY_ONLY, GLU_TESS_COMBINE,
-                         GLU_TESS_COMBINE_DATA, GLU_TESS_COORD_TOO_LARGE, GLU_TESS_EDGE_FLAG,
-                         GLU_TESS_EDGE_FLAG_DATA, GLU_TESS_END, GLU_TESS_END_DATA,
-                         GLU_TESS_ERROR, GLU_TESS_ERROR_DATA, GLU_TESS_MAX_COORD,
-                         GLU_TESS_MISSING_BEGIN_CONTOUR, GLU_TESS_MISSING_BEGIN_POLYGON,
-                         GLU_TESS_MISSING_END_CONTOUR, GLU_TESS_MISSING_END_POLYGON,
-                         GLU_TESS_NEED_COMBINE_CALLBACK, GLU_TESS_TOLERANCE, GLU_TESS_VERTEX,
-                         GLU_TESS_VERTEX_DATA, GLU_TESS_WINDING_ABS_GEQ_TWO,
-                         GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_NONZERO,
-                         GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_POSITIVE, GLU_TESS_WINDING_RULE,
-                         GLU_UNKNOWN)
+from ..constants import (
+    GL_LINE_LOOP,
+    GL_TRIANGLES,
+    GLU_CCW,
+    GLU_CW,
+    GLU_EXTERIOR,
+    GLU_INTERIOR,
+    GLU_INVALID_ENUM,
+    GLU_INVALID_VALUE,
+    GLU_TESS_BEGIN,
+    GLU_TESS_BEGIN_DATA,
+    GLU_TESS_BOUNDARY_ONLY,
+    GLU_TESS_COMBINE,
+    GLU_TESS_COMBINE_DATA,
+    GLU_TESS_COORD_TOO_LARGE,
+    GLU_TESS_EDGE_FLAG,
+    GLU_TESS_EDGE_FLAG_DATA,
+    GLU_TESS_END,
+    GLU_TESS_END_DATA,
+    GLU_TESS_ERROR,
+    GLU_TESS_ERROR_DATA,
+    GLU_TESS_MAX_COORD,
+    GLU_TESS_MISSING_BEGIN_CONTOUR,
+    GLU_TESS_MISSING_BEGIN_POLYGON,
+    GLU_TESS_MISSING_END_CONTOUR,
+    GLU_TESS_MISSING_END_POLYGON,
+    GLU_TESS_NEED_COMBINE_CALLBACK,
+    GLU_TESS_TOLERANCE,
+    GLU_TESS_VERTEX,
+    GLU_TESS_VERTEX_DATA,
+    GLU_TESS_WINDING_ABS_GEQ_TWO,
+    GLU_TESS_WINDING_NEGATIVE,
+    GLU_TESS_WINDING_NONZERO,
+    GLU_TESS_WINDING_ODD,
+    GLU_TESS_WINDING_POSITIVE,
+    GLU_TESS_WINDING_RULE,
+    GLU_UNKNOWN,
+)
 
 __all__ = ["GLUtesselator", "gluBeginPolygon", "gluDeleteTess", "gluEndPolygon",
            "gluGetTessProperty", "gluNewTess", "gluNextContour", "gluTessBeginContour",
@@ -345,7 +371,7 @@ def _split_edges(tess, mesh, edges):
     pieces = []
     for (a, b), sp in zip(edges, splits):
         chain = [a] + [k for _, k in sorted(sp)] + [b]
-        for p, q in zip(chain[:-1], chain[1:]):
+        for p, q in itertools.pairwise(chain):
             if p != q:
                 pieces.append((p, q))
     return pieces
@@ -442,7 +468,7 @@ def _bridge(P, poly, hole):
                 bx, best = x, i
                 bi = i if a[0] > b[0] else (i + 1) % n
         elif a[1] == b[1] == h[1] and max(a[0], b[0]) >= h[0]:
-            x = min(a[0], b[0]) if min(a[0], b[0]) >= h[0] else h[0]
+            x = max(min(a[0], b[0]), h[0])
             if x < bx:
                 bx, best = x, i
                 bi = i if a[0] < b[0] else (i + 1) % n
@@ -556,7 +582,7 @@ def _tessellate(tess, contours):
     for c in contours:
         idx = [mesh.add(P2[start + k], c[k][:3], c[k][3]) for k in range(len(c))]
         start += len(c)
-        for a, b in zip(idx, idx[1:] + idx[:1]):
+        for a, b in zip(idx, idx[1:] + idx[:1], strict=True):
             if a != b:
                 edges.append((a, b))
     P = np.array(mesh.P, np.float64).reshape(-1, 2)
