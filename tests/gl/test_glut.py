@@ -320,6 +320,7 @@ def test_glut_get_reports_the_buffers_the_context_has():
     assert gl.glutGet(gl.GLUT_WINDOW_DEPTH_SIZE) == 24
     assert gl.glutGet(gl.GLUT_WINDOW_STENCIL_SIZE) == 8      # GLUT_STENCIL: 8 bits
     assert gl.glGetIntegerv(gl.GL_STENCIL_BITS) == 8
-    assert gl.glutGet(gl.GLUT_WINDOW_ACCUM_RED_SIZE) == 0
+    assert gl.glutGet(gl.GLUT_WINDOW_ACCUM_RED_SIZE) == 16     # GLUT_ACCUM: 16 bits
+    assert gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS) == 16
     assert gl.glutGet(gl.GLUT_WINDOW_DOUBLEBUFFER) == 0
     assert gl.glGetIntegerv(gl.GL_DEPTH_BITS) == 24

@@ -53,7 +53,7 @@ class ShadelabBackend:
     def bits(self, ctx):
         """The sizes glutGet(GLUT_WINDOW_*_SIZE) reports: what the context has."""
         return {"red": 8, "green": 8, "blue": 8, "alpha": 8, "depth": ctx.depth_bits,
-                "stencil": ctx.stencil_bits, "accum": 0}
+                "stencil": ctx.stencil_bits, "accum": 16 if ctx.accum is not None else 0}
 
     def swap(self, ctx):
         ctx.swap_buffers()
