@@ -88,7 +88,7 @@ _CLIP_PLANES = (GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, 
 _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FACE,
               GL_SCISSOR_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_LINE_STIPPLE,
               GL_POINT_SMOOTH, GL_BLEND, GL_ALPHA_TEST, GL_STENCIL_TEST,
-              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP) + _LIGHTS + _CLIP_PLANES
+              GL_POLYGON_OFFSET_FILL, GL_COLOR_LOGIC_OP, GL_POLYGON_STIPPLE) + _LIGHTS + _CLIP_PLANES
 # the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
 # glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
 _EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
@@ -101,7 +101,7 @@ UNSUPPORTED_CAPS = {
     GL_TEXTURE_3D: "GL_TEXTURE_3D", GL_TEXTURE_CUBE_MAP: "GL_TEXTURE_CUBE_MAP",
     GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     GL_POLYGON_OFFSET_LINE: "GL_POLYGON_OFFSET_LINE",
-    GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
+    GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT",
     GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
     GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
     GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
@@ -427,6 +427,13 @@ class Context:
         pixel zoom and transfer state (glPixelZoom, glPixelTransfer).
     evaluators : shadelab.gl.state.Evaluators
         The glMap1/glMap2 maps and the glMapGrid grids.
+    accum : (height, width, 4) int16 or None
+        The accumulation buffer (RGBA, k standing for k / 32767, ``Context(...,
+        accum=True)``), None without one.
+    attrib_stack, client_attrib_stack : list
+        What glPushAttrib/glPushClientAttrib saved (see :mod:`shadelab.gl.api.attrib`).
+    polygon_stipple : (32, 32) bool
+        glPolygonStipple's mask, [window y % 32, window x % 32].
     stencil, stencil_bits : (height, width) uint8 or None, and 8 or 0
         The stencil buffer (8 bits, ``Context(..., stencil=True)``), None without one (the stencil test then always
         passes and nothing is written, section 4.1.5).
@@ -439,7 +446,7 @@ class Context:
     """
 
     def __init__(self, width: int, height: int, *, depth_bits: int = 24,
-                 double_buffer: bool = False, stencil: bool = False):
+                 double_buffer: bool = False, stencil: bool = False, accum: bool = False):
         width, height = int(width), int(height)
         if not (1 <= width <= MAX_VIEWPORT_DIMS and 1 <= height <= MAX_VIEWPORT_DIMS):
             raise ValueError(f"Context: width and height must be 1..{MAX_VIEWPORT_DIMS}, "
@@ -510,6 +517,13 @@ class Context:
         self._last_texcoord = None
         self.render_mode = GL_RENDER                      # glRenderMode
         self.selection = None                             # GL_SELECT state (api.selection)
+        self.feedback = None                              # GL_FEEDBACK state (api.feedback)
+        self.attrib_stack = []                            # glPushAttrib (api.attrib)
+        self.client_attrib_stack = []                     # glPushClientAttrib
+        self.hints = {}                                   # glHint target -> mode (default GL_DONT_CARE)
+        self.polygon_stipple = np.ones((32, 32), bool)    # [row y % 32, column x % 32]
+        self.accum = np.zeros((height, width, 4), np.int16) if accum else None   # glAccum
+        self.accum_clear = np.zeros(4, f32)
         self.make_current()
 
     # -- framebuffer ------------------------------------------------------------------
@@ -545,6 +559,8 @@ class Context:
         self._flush()
         self.width, self.height = int(width), int(height)
         self._make_buffers(self.width, self.height)
+        if self.accum is not None:
+            self.accum = np.zeros((self.height, self.width, 4), np.int16)
 
     # -- context management -------------------------------------------------------
     def make_current(self):
@@ -650,6 +666,12 @@ class Context:
         if self.quad_group:
             self._close_quads()
         self.version += 1
+
+    def state_restored(self):
+        """State was replaced wholesale (glPopAttrib): forget what was derived from it."""
+        self._mv_cache = None
+        self._material_changed()
+        self.bump()
 
     # -- capabilities -------------------------------------------------------------------
     def set_enabled(self, cap, value):
@@ -861,7 +883,8 @@ class Context:
         group, self.quad_group = self.quad_group, []
         if not group:
             return
-        inside = all(self._clip_inside(p.V) for p in group)
+        # feedback reports the v1-v3 split whatever the clip volume says (as Mesa)
+        inside = self.render_mode != GL_FEEDBACK and all(self._clip_inside(p.V) for p in group)
         for p in group:
             if inside:
                 p.faces, p.edges = p.quads02, p.edges02
@@ -915,7 +938,7 @@ class Context:
                         clip)
         base = self.pending_n
         Tt = None
-        if T is not None and self.texturing() is not None:
+        if T is not None and (self.texturing() is not None or self.render_mode == GL_FEEDBACK):
             m = self.stacks[GL_TEXTURE][-1]
             Tt = np.asarray(T, f32)
             if not np.array_equal(m, mx.IDENTITY):
@@ -982,7 +1005,7 @@ class Context:
             self.quad_group.append(p)            # may merge with the next GL_QUADS block
             return
         self._close_quads()
-        if p.quads02 is not None and self._clip_inside(p.V):
+        if p.quads02 is not None and self.render_mode != GL_FEEDBACK and self._clip_inside(p.V):
             p.faces, p.edges = p.quads02, p.edges02   # glDrawArrays(GL_QUADS) wholly inside
         self.run_prim(p)
 
@@ -1106,12 +1129,41 @@ class Context:
             return
         self._draw_triangles(geo, st)
 
+    def vertex_colors(self, geo, st):
+        """(n, 4) float32: the colours ``geo``'s vertices are drawn with (lit, front side,
+        when ``st`` lights), for feedback."""
+        n = len(geo.P)
+        if not st.lighting:
+            return np.broadcast_to(np.asarray(geo.C, f32), (n, 4)) if len(geo.C) != n else geo.C
+        from ..raster import pipeline as _p
+        cols = np.ascontiguousarray(geo.C[:, :3], f32) if len(geo.C) == n else None
+        vp, vs = _p._light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _p._lights(st),
+                           st.mats_f, st.model, np.ones(n, np.uint8))
+        return np.column_stack([vp + vs, _p._alphas(geo, st)[0]]).astype(f32)
+
     def _draw_triangles(self, geo, st):
+        if self.render_mode == GL_FEEDBACK:
+            from .api.feedback import feedback_primitives
+            feedback_primitives(self, geo, st, self.vertex_colors(geo, st))
+            return
         if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
             from .api.selection import select_primitives
             select_primitives(self, geo, st)
             return
+        if not self.enabled[GL_POLYGON_STIPPLE] or self.polygon_stipple.all():
+            draw(self, geo, st)
+            return
+        # the stipple discards fragments before any test or write: the masked pixels keep
+        # what they held before the draw
+        from .api.stipple import window_mask
+        off = ~window_mask(self.polygon_stipple, self.height, self.width)
+        bufs = [self.color, self.alpha, self.vis.depth, self.vis.tri]
+        if self.stencil is not None:
+            bufs.append(self.stencil)
+        saved = [b[off] for b in bufs]
         draw(self, geo, st)
+        for b, v in zip(bufs, saved):
+            b[off] = v
 
     def _draw_polygon_modes(self, geo, st, edges):
         """glPolygonMode other than GL_FILL: each triangle faces front or back (culled as
@@ -1159,6 +1211,10 @@ class Context:
 
     def _draw_points_lines(self, geo, st, restart):
         """Points (faces (m, 1)) or line segments (m, 2) with the point and line state."""
+        if self.render_mode == GL_FEEDBACK:
+            from .api.feedback import feedback_primitives
+            feedback_primitives(self, geo, st, self.vertex_colors(geo, st), restart)
+            return
         if self.render_mode != GL_RENDER:       # GL_SELECT: hits only, no pixels
             from .api.selection import select_primitives
             select_primitives(self, geo, st)

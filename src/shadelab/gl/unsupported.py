@@ -14,20 +14,15 @@ _WHY = {
     "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
         glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
-    "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
+    "pixel maps": "glPixelMapfv",
     "multisample coverage": "glSampleCoverage",
-    "feedback": "glFeedbackBuffer glPassThrough",
     "NURBS curves and trimming": """gluNurbsCurve gluBeginCurve gluEndCurve gluBeginTrim
         gluEndTrim gluPwlCurve gluNurbsCallback gluLoadSamplingMatrices""",
-    "attribute stacks": "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib",
-    "polygon stipple": "glPolygonStipple",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays
         glBindVertexArray""",
-    "GLU tessellation": "gluNewTess gluTessCallback gluTessBeginPolygon",
     "other GLUT shapes": "glutSolidTeacup glutSolidTeaspoon",
-    "other vertex array calls": "glArrayElement glInterleavedArrays glMultiDrawArrays glMultiDrawElements",
 }
 
 

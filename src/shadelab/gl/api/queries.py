@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..constants import (GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_BUFFER,
+from ..constants import (GL_ACCUM_CLEAR_VALUE, GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_BUFFER,
                          GL_STEREO, GL_BLUE_BITS, GL_COLOR_ARRAY, GL_COLOR_ARRAY_SIZE,
                          GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_TYPE, GL_COLOR_CLEAR_VALUE,
                          GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_CULL_FACE_MODE,
@@ -19,7 +19,7 @@ from ..constants import (GL_ALPHA_BITS, GL_AUX_BUFFERS, GL_DRAW_BUFFER, GL_READ_
                          GL_FOG_MODE, GL_FOG_START, GL_FRONT_FACE, GL_GREEN_BITS, GL_INDEX_MODE,
                          GL_INVALID_ENUM, GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL,
                          GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIST_BASE,
-                         GL_LIST_INDEX, GL_LIST_MODE, GL_MATRIX_MODE, GL_MAX_ATTRIB_STACK_DEPTH,
+                         GL_LIST_INDEX, GL_LIST_MODE, GL_MATRIX_MODE,
                          GL_MAX_CLIP_PLANES, GL_MAX_ELEMENTS_INDICES, GL_MAX_ELEMENTS_VERTICES,
                          GL_MAX_LIGHTS, GL_MAX_LIST_NESTING, GL_MAX_MODELVIEW_STACK_DEPTH,
                          GL_MAX_PROJECTION_STACK_DEPTH, GL_MAX_TEXTURE_STACK_DEPTH,
@@ -53,11 +53,15 @@ from ..constants import (GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF, GL_BLEND_COLOR, 
 from ..context import MAX_LINE_WIDTH, MAX_POINT_SIZE
 from ..context import MAX_LIST_NESTING, MAX_VIEWPORT_DIMS, GLError
 from ..state import MAX_CLIP_PLANES, MAX_LIGHTS
+from .accepted import hint_queries
+from .accum import accum_queries
+from .attrib import attrib_queries
+from .buffers import buffer_queries
 from .calls import gl
 from .evaluators import eval_queries
+from .feedback import feedback_queries
 from .pixels import pixel_queries
 from .rasterpos import raster_queries
-from .buffers import buffer_queries
 from .selection import selection_queries
 from .textures import MAX_TEXTURE_SIZE
 from .values import float_to_int_color
@@ -66,7 +70,7 @@ __all__ = ["glGetBoolean", "glGetBooleanv", "glGetDouble", "glGetDoublev", "glGe
            "glGetFloatv", "glGetInteger", "glGetIntegerv", "glGetString"]
 
 
-_COLORISH = {GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
+_COLORISH = {GL_ACCUM_CLEAR_VALUE, GL_CURRENT_COLOR, GL_COLOR_CLEAR_VALUE, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
              GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_NORMAL, GL_ALPHA_TEST_REF,
              GL_BLEND_COLOR}
 
@@ -83,7 +87,7 @@ def _query(ctx, pname):
         GL_MAX_LIGHTS: MAX_LIGHTS, GL_MAX_MODELVIEW_STACK_DEPTH: ctx.stack_limits[GL_MODELVIEW],
         GL_MAX_PROJECTION_STACK_DEPTH: ctx.stack_limits[GL_PROJECTION],
         GL_MAX_TEXTURE_STACK_DEPTH: ctx.stack_limits[GL_TEXTURE],
-        GL_MAX_LIST_NESTING: MAX_LIST_NESTING, GL_MAX_ATTRIB_STACK_DEPTH: 16,
+        GL_MAX_LIST_NESTING: MAX_LIST_NESTING,
         GL_MAX_CLIP_PLANES: MAX_CLIP_PLANES, GL_SUBPIXEL_BITS: 8,
         GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
         GL_RED_BITS: 8, GL_GREEN_BITS: 8, GL_BLUE_BITS: 8, GL_ALPHA_BITS: 8,
@@ -164,6 +168,10 @@ def _query(ctx, pname):
     table.update(eval_queries(ctx))
     table.update(selection_queries(ctx))
     table.update(buffer_queries(ctx))
+    table.update(attrib_queries(ctx))
+    table.update(hint_queries(ctx))
+    table.update(accum_queries(ctx))
+    table.update(feedback_queries(ctx))
     if p not in table:
         raise GLError(GL_INVALID_ENUM)
     return table[p]
