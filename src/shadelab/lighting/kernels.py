@@ -237,8 +237,8 @@ def atmosphere_factor(z_eye, radial, atm):
 BLOCK = 256
 TINY = 1e-30       # keeps 1/sqrt finite for zero vectors without a branch
 # rows of the per-block scratch array
-_PX, _PY, _PZ, _NX, _NY, _NZ, _VX, _VY, _VZ, _LX, _LY, _LZ, _K, _NDL, _HL, _SP, _SH = range(17)
-_ROWS = 17
+_PX, _PY, _PZ, _NX, _NY, _NZ, _VX, _VY, _VZ, _LX, _LY, _LZ, _K, _NDL, _HL, _SP, _SH, _VIS = range(18)
+_ROWS = 18
 
 
 @kernel(inline=True)
@@ -263,22 +263,26 @@ def _pow_rows(S, src, dst, e, k):
 
 
 @threaded
-def shade_batch(b_lo, b_hi, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
-    """Vectorised twin of ``_shade_many`` (no shadowing): P, N (n, 3) float32,
-    mids (n,) int32, colors (n, 3) float32 or (0, 3); writes out_p, out_s (n, 3)
+def shade_batch(b_lo, b_hi, P, N, mids, colors, cm_mode, lights, materials, model, vis, out_p,
+                out_s):
+    """Vectorised twin of ``_shade_many``: P, N (n, 3) float32, mids (n,) int32,
+    colors (n, 3) float32 or (0, 3), vis (n, L) float32 each light's visibility
+    (1 lit, 0 shadowed; it scales the light's diffuse and specular terms, as
+    ``shade_point``'s ``vis`` does) or (0, 0) for none; writes out_p, out_s (n, 3)
     float32 after the overflow policy. Called as ``shade_batch(n_blocks, P, ...)``:
     blocks of ``BLOCK`` points, ``b_lo <= blk < b_hi``, on threads."""
     for blk in range(b_lo, b_hi):
-        _shade_block(blk * BLOCK, P, N, mids, colors, cm_mode, lights, materials, model,
+        _shade_block(blk * BLOCK, P, N, mids, colors, cm_mode, lights, materials, model, vis,
                      out_p, out_s)
 
 
 @kernel(fastmath=True)
-def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_p, out_s):
+def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, vis, out_p, out_s):
     """One block of ``shade_batch``. Loops are branch-free and work on one
     scratch array so that they compile to SIMD instructions."""
     n = P.shape[0]
     has_colors = colors.shape[0] == n
+    has_vis = vis.shape[0] == n and n > 0
     local = model[LOCAL_VIEWER] != 0.0
     separate = model[SEPARATE_SPECULAR] != 0.0
     blinn = model[SPEC_MODE] == SPEC_BLINN
@@ -325,6 +329,13 @@ def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_
         for j in range(k):
             acc[c, j] = mat[9 + c, j] + mat[c, j] * g
     for i in range(lights.shape[0]):
+        # one multiply in every case, so that a visibility of 1 gives the unshadowed bytes
+        if has_vis:
+            for j in range(k):
+                S[_VIS, j] = vis[j0 + j, i]
+        else:
+            for j in range(k):
+                S[_VIS, j] = one
         if lights[i, KIND] == DIRECTIONAL:
             Lx, Ly, Lz = f32(lights[i, POS]), f32(lights[i, POS + 1]), f32(lights[i, POS + 2])
             for j in range(k):
@@ -382,10 +393,11 @@ def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_
             so = 3 + c if separate else c
             for j in range(k):
                 ndl = S[_NDL, j]
-                acc[c, j] += S[_K, j] * (la * mat[c, j] + ld * mat[3 + c, j] * max(ndl, zero))
+                acc[c, j] += S[_K, j] * (la * mat[c, j]
+                                         + ld * mat[3 + c, j] * max(ndl, zero) * S[_VIS, j])
             for j in range(k):
                 sp = S[_SP, j] if S[_NDL, j] > zero else zero
-                acc[so, j] += S[_K, j] * ls * mat[6 + c, j] * sp
+                acc[so, j] += S[_K, j] * ls * mat[6 + c, j] * sp * S[_VIS, j]
     for j in range(k):
         i = j0 + j
         r, g, b = overflow3(acc[0, j], acc[1, j], acc[2, j], mode)
@@ -394,19 +406,32 @@ def _shade_block(j0, P, N, mids, colors, cm_mode, lights, materials, model, out_
         out_s[i, 0], out_s[i, 1], out_s[i, 2] = r, g, b
 
 
-def shade_fast(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0):
-    """Like :func:`shade` (no shadowing) through the vectorised ``shade_batch``."""
+_NO_VIS = np.zeros((0, 0), np.float32)
+
+
+def shade_fast(P, N, mat_ids, lights, materials, model, colors=None, cm_mode=0, vis=None):
+    """Like :func:`shade` through the vectorised ``shade_batch``; ``vis`` is None
+    or (n, L) per-light visibility in [0, 1] (one value for the three channels,
+    as a shadow map gives it), which scales each light's diffuse and specular
+    terms (its ambient term stays)."""
     P = np.ascontiguousarray(P, dtype=np.float32)
     N = np.ascontiguousarray(N, dtype=np.float32)
     n = len(P)
     # writable and C-contiguous, so every caller shares one compiled signature
     mat_ids = np.require(np.broadcast_to(mat_ids, (n,)), np.int32, ["C", "W"])
     colors = _NO_COLORS if colors is None else np.ascontiguousarray(colors[:, :3], dtype=np.float32)
+    lights = np.ascontiguousarray(lights, dtype=np.float64).reshape(-1, LIGHT_WIDTH)
+    if vis is None:
+        vis = _NO_VIS
+    else:
+        vis = np.require(vis, np.float32, ["C", "W"])
+        if vis.shape != (n, lights.shape[0]):
+            raise ValueError(f"vis: expected shape {(n, lights.shape[0])} (points, lights), "
+                             f"got {vis.shape}")
     out_p = np.empty((n, 3), np.float32)
     out_s = np.empty((n, 3), np.float32)
     if n:
-        shade_batch((n + BLOCK - 1) // BLOCK, P, N, mat_ids, colors, int(cm_mode),
-                    np.ascontiguousarray(lights, dtype=np.float64).reshape(-1, LIGHT_WIDTH),
+        shade_batch((n + BLOCK - 1) // BLOCK, P, N, mat_ids, colors, int(cm_mode), lights,
                     np.ascontiguousarray(materials, dtype=np.float64),
-                    np.ascontiguousarray(model, dtype=np.float64), out_p, out_s)
+                    np.ascontiguousarray(model, dtype=np.float64), vis, out_p, out_s)
     return out_p, out_s

@@ -117,7 +117,11 @@ class DrawState:
     blending, logic op, masks; its depth slots are filled from the depth fields),
     which sends the draw through the ordered path when it needs every fragment
     (``raster.ordered.needs_ordered``); polygon_offset : None or (factor,
-    units * r), added to each triangle's window depth.
+    units * r), added to each triangle's window depth; shadow : None, or the
+    lights' :class:`~shadelab.raster.shadow.ShadowMaps` (in the shading frame), whose
+    visibility scales each light's diffuse and specular terms wherever the draw
+    lights a point: per pixel under Phong shading, per vertex (Gouraud) or per
+    face (flat) otherwise.
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -127,7 +131,7 @@ class DrawState:
                 "depth_range": (0.0, 1.0), "cull": CULL_NONE, "ccw_front": True,
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
                 "background": None, "texture": None, "bump": None, "ops": None,
-                "polygon_offset": None, "clip_planes": None}
+                "polygon_offset": None, "clip_planes": None, "shadow": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values):
@@ -296,7 +300,8 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
     _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
                           Pc, Nc, Cc, midc)
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
-                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
+                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
+                        vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
     _ord.apply_lit(xy, fz, Pc, cp, cs, np.float32(af[geo.prov[0]]), int(st.model[OVERFLOW]),
                    st.atm, fs, fb.color, fb.alpha, fb.vis.depth, stencil)
@@ -304,16 +309,27 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------
 
-def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need):
+def _vis(st, P, N):
+    """Per-light visibility (n, L) at points P, N of the shading frame, or None
+    without shadow maps."""
+    return None if st.shadow is None else st.shadow.visibility(P, N)
+
+
+def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need, shadow=None):
     """Lit primary and secondary colours (n, 3) float32 of the points with ``need``
-    set, by the one illumination model; zeros elsewhere."""
+    set, by the one illumination model; zeros elsewhere. ``shadow``: the draw's
+    shadow maps (DrawState.shadow) or None."""
     n = len(P)
     colors = cols if cm_mode != CM_NONE else None
     if np.count_nonzero(need) > n // 3:          # gathering would cost more than it saves
-        return shade_fast(P, N, vmat, lights, mats, model, colors=colors, cm_mode=cm_mode)
+        vis = None if shadow is None else shadow.visibility(P, N)
+        return shade_fast(P, N, vmat, lights, mats, model, colors=colors, cm_mode=cm_mode,
+                          vis=vis)
     idx = np.flatnonzero(need)
+    vis = None if shadow is None else shadow.visibility(P[idx], N[idx])
     cp, cs = shade_fast(P[idx], N[idx], vmat[idx], lights, mats, model,
-                        colors=None if colors is None else colors[idx], cm_mode=cm_mode)
+                        colors=None if colors is None else colors[idx], cm_mode=cm_mode,
+                        vis=vis)
     vp = np.zeros((n, 3), np.float32)
     vs = np.zeros((n, 3), np.float32)
     vp[idx], vs[idx] = cp, cs
@@ -382,7 +398,8 @@ def _colors(geo, st, cr, src, seen, facing):
                     face_facing, two, np.ascontiguousarray(geo.vmat[prov], np.int32),
                     len(st.mats_f), Pf, Nf, midf, colf)
         cp, cs = shade_fast(Pf, Nf, midf, _lights(st), mats, st.model,
-                            colors=colf if use_cols else None, cm_mode=int(st.cm_front))
+                            colors=colf if use_cols else None, cm_mode=int(st.cm_front),
+                            vis=_vis(st, Pf, Nf))
         fp = np.zeros((len(faces), 3), np.float32)
         fs = np.zeros((len(faces), 3), np.float32)
         fp[which], fs[which] = cp, cs
@@ -397,11 +414,11 @@ def _colors(geo, st, cr, src, seen, facing):
         need_b = np.zeros(n, np.uint8)
         vertex_needs(geo.faces, prov, src, seen, facing, two, flat, need_f, need_b)
         vfp, vfs = _light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _lights(st), st.mats_f,
-                          st.model, need_f)
+                          st.model, need_f, st.shadow)
         vbp, vbs = vfp, vfs
         if two and need_b.any():
             vbp, vbs = _light(geo.P, -geo.N, geo.vmat, cols, int(st.cm_back), _lights(st),
-                              st.mats_b, st.model, need_b)
+                              st.mats_b, st.model, need_b, st.shadow)
         # lit colours are computed per vertex: varyings, never uniforms
         cvert = np.zeros(n, np.uint8)
     else:
@@ -539,7 +556,8 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
             texels, levels, tp = st.texture
             texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
-                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm))
+                        colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
+                        vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),

@@ -15,10 +15,23 @@ texture under OpenGL's MODULATE with the separate specular colour
 in other viewers (MTL's ``Kd`` map scales the diffuse and ambient reflectance,
 not ``Ks``). ``map_bump`` (or else ``map_normal``) bumps the normals under Phong
 shading.
+
+Shadows (``shadows=True``): the lights' depth maps (``raster/shadow.py``) are drawn
+first, then every point the draw lights is lit with each light's visibility: per
+pixel under Phong shading; per vertex (Gouraud) or per face centroid (flat), which
+is where those shadings evaluate the lights, so that their shadows have the
+resolution of the mesh (use Phong shading for per-pixel shadows).
+
+Anti-aliasing (``samples=N``, N = n * n): the picture is drawn at n times the
+width and height, in horizontal bands of at most ``AA_BAND_SAMPLES`` samples each
+(each band a window of the same projection), and each pixel is the mean of its
+n x n samples' linear colours: the sample at (x + (i + 0.5) / n, y + (j + 0.5) / n),
+the cell centres of the ray tracer's supersampling with ``jitter=False``.
 """
 
 from __future__ import annotations
 
+import math
 import time
 
 import numpy as np
@@ -35,15 +48,21 @@ from ..lighting.packing import (
 )
 from ..texture.image import pack
 from . import ops
+from . import shadow as _shadow
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
 from .transform import affine_points, to_clip
 
-__all__ = ["render", "gather", "SceneGeometry", "SHADINGS", "CULLS", "FLAT_MODES"]
+__all__ = ["render", "gather", "SceneGeometry", "SHADINGS", "CULLS", "FLAT_MODES",
+           "AA_BAND_SAMPLES"]
 
 SHADINGS = {"flat": FLAT, "gouraud": GOURAUD, "phong": PHONG}
 CULLS = {"none": CULL_NONE, "back": CULL_BACK, "front": CULL_FRONT}
 FLAT_MODES = ("centroid", "provoking")
+AA_BAND_SAMPLES = 1 << 22
+"""The most samples (pixels of the supersampled picture) drawn at once: bands of rows."""
+MAX_SIDE_SAMPLES = 8
+"""The finest supersampling grid: 8 x 8 samples a pixel."""
 
 
 class SceneGeometry:
@@ -149,7 +168,8 @@ def _maps(material, packed):
 
 def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *,
            flat_mode: str = "centroid", perspective_correct: bool = True,
-           cull: str = "none") -> Image:
+           cull: str = "none", shadows: bool | None = None, shadow_pcf: int = 1,
+           shadow_size: int = _shadow.MAP_SIZE, samples: int | None = None) -> Image:
     """Rasterize a scene to an :class:`~shadelab.image.Image`.
 
     Parameters
@@ -163,6 +183,17 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         affinely in screen space (colours and texture coordinates: the lecture's
         distortion of a textured floor).
     cull : "none", "back" or "front" faces removed before rasterization.
+    shadows : shadow maps for every light (see the module and
+        ``shadelab.raster.shadow``); None: the scene's ``render_options``
+        (a scene file's ``[render]`` table), else off.
+    shadow_pcf : odd width N of the percentage-closer filter (N x N texels; 1:
+        hard shadows).
+    shadow_size : texels per side of a directional or spot light's map (a cube
+        map's faces get half as many).
+    samples : samples per pixel, a square n * n (1, 4, 9, 16, ...): anti-aliasing
+        by supersampling on an n x n grid, the linear colours averaged. None: the
+        scene's ``render_options``, else 1. (The ray tracer's ``samples`` counts
+        per side: its ``samples=2`` is this ``samples=4``.)
 
     Objects whose material has ``alpha`` < 1 are transparent: drawn after the opaque
     ones, their triangles sorted back to front (by eye depth of the centroid) and
@@ -181,10 +212,86 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
     if cull not in CULLS:
         raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
+    opts = getattr(scene, "render_options", None) or {}
+    if shadows is None:
+        shadows = bool(opts.get("shadows", False))
+    if samples is None:
+        samples = int(opts.get("samples", 1))
+    if shadow_pcf == 1 and "shadow_pcf" in opts:
+        shadow_pcf = int(opts["shadow_pcf"])
+    if isinstance(samples, bool) or int(samples) != samples or samples < 1 \
+            or math.isqrt(int(samples)) ** 2 != int(samples):
+        raise ValueError(f"samples: expected a square number of samples per pixel (1, 4, 9, "
+                         f"16, ...), got {samples!r}")
+    n = math.isqrt(int(samples))
+    if n > MAX_SIDE_SAMPLES:
+        raise ValueError(f"samples: at most {MAX_SIDE_SAMPLES ** 2} per pixel, got {samples}")
+    if not isinstance(shadows, (bool, np.bool_)):
+        raise TypeError(f"shadows: expected True or False, got {shadows!r}")
+    t0 = time.perf_counter()
+    maps = None
+    if shadows:
+        sg = gather(scene)
+        maps = _shadow.build(scene, sg.vertices, sg.faces, scene.camera.view_matrix(),
+                             size=shadow_size, cube_size=max(int(shadow_size) // 2, 16),
+                             pcf=shadow_pcf)
+    t1 = time.perf_counter()
+    if n == 1:
+        image = _draw(scene, width, height, width, height, 0, height, shading, flat_mode,
+                      perspective_correct, cull, maps)
+    else:
+        image = _supersampled(scene, width, height, n, shading, flat_mode, perspective_correct,
+                              cull, maps)
+    image.info["samples"] = n * n
+    image.info["shadows"] = bool(shadows)
+    if maps is not None:
+        image.info["shadow_s"] = t1 - t0
+    return image
+
+
+def _supersampled(scene, width, height, n, shading, flat_mode, perspective_correct, cull,
+                  maps):
+    """The picture drawn at n x n samples a pixel in bands of rows, each pixel the mean
+    of its samples (linear colour), its depth the nearest sample's, covered where any
+    sample is."""
+    Ws, Hs = width * n, height * n
+    rows = max(n, (AA_BAND_SAMPLES // Ws) // n * n)      # whole output rows per band
+    color = np.empty((height, width, 3), np.float32)
+    depth = np.empty((height, width), np.float32)
+    covered = np.empty((height, width), bool)
+    info = {}
+    for r0 in range(0, Hs, rows):
+        r1 = min(r0 + rows, Hs)
+        band = _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode,
+                     perspective_correct, cull, maps)
+        o0, o1 = r0 // n, r1 // n
+        h = o1 - o0
+        c = band.color.reshape(h, n, width, n, 3).astype(np.float64)
+        color[o0:o1] = c.mean(axis=(1, 3))
+        depth[o0:o1] = band.depth.reshape(h, n, width, n).min(axis=(1, 3))
+        covered[o0:o1] = band.coverage.reshape(h, n, width, n).any(axis=(1, 3))
+        for k in ("triangles", "drawn", "setup_s", "draw_s"):
+            info[k] = info.get(k, 0) + band.info[k] if k != "triangles" else band.info[k]
+        info["shading"] = band.info["shading"]
+    return Image(color, depth, covered, info=info)
+
+
+def _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode, perspective_correct, cull,
+          maps):
+    """Rows ``r0 <= r < r1`` (top row 0) of the scene drawn ``Ws`` x ``Hs`` pixels with the
+    projection of a ``width`` x ``height`` picture (``Ws = width``, ``Hs = height``, rows
+    0..height: the whole picture)."""
     t0 = time.perf_counter()
     lm = scene.light_model
     view = scene.camera.view_matrix()
     proj = scene.camera.projection_matrix(width / height)
+    if (r0, r1) != (0, Hs):
+        # a band of rows: the window of the projection that maps them onto [-1, 1]
+        c, h = 1.0 - (r0 + r1) / Hs, (r1 - r0) / Hs
+        A = np.identity(4)
+        A[1, 1], A[1, 3] = 1.0 / h, -c / h
+        proj = A @ proj
+    width, height = Ws, r1 - r0
     sg = gather(scene)
     P_eye = affine_points(view, sg.vertices)
     rot = view.copy()
@@ -203,7 +310,7 @@ def render(scene, width: int = 640, height: int = 480, shading: str = "phong", *
         model=pack_model(lm, scene.global_ambient(), eye=(0, 0, 0), view_dir=(0, 0, 1)),
         atm=pack_atmosphere(scene.atmosphere), two_side=bool(lm.two_sided),
         shade=SHADINGS[shading], flat_point=flat_mode, perspective=bool(perspective_correct),
-        cull=CULLS[cull], background=scene.background)
+        cull=CULLS[cull], background=scene.background, shadow=maps)
     P32 = np.ascontiguousarray(P_eye, np.float32)
     N32 = np.ascontiguousarray(N_eye, np.float32)
     clip = to_clip(proj, P_eye)

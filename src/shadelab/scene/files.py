@@ -98,7 +98,8 @@ class SceneError(ValueError):
 _LIGHT_TYPES = {"point": PointLight, "spot": SpotLight, "directional": DirectionalLight,
                 "ambient": AmbientLight}
 _TOP_KEYS = ("name", "description", "background", "camera", "light_model", "fog", "depth_cue", "lights",
-             "materials", "objects")
+             "materials", "objects", "render")
+_RENDER_KEYS = ("shadows", "shadow_pcf", "samples")
 _MATERIAL_FIELDS = tuple(f.name for f in dataclasses.fields(Material))
 _COEFFICIENTS = ("k_a", "k_d", "k_s", "O_d", "O_s", "n")
 _OBJECT_KEYS = ("name", "mesh", "file", "part", "transform", "material", "back_material",
@@ -601,6 +602,20 @@ def _file_parts(r: _Reader, data, path, crease):
     return parts
 
 
+def _render_options(r: _Reader, data, path="render"):
+    """The ``[render]`` table: defaults of the rasterizer's options."""
+    r.table(data, path)
+    r.keys(data, _RENDER_KEYS, path)
+    out = {}
+    if "shadows" in data:
+        out["shadows"] = r.boolean(data["shadows"], _join(path, "shadows"))
+    if "shadow_pcf" in data:
+        out["shadow_pcf"] = r.integer(data["shadow_pcf"], _join(path, "shadow_pcf"), 1)
+    if "samples" in data:
+        out["samples"] = r.integer(data["samples"], _join(path, "samples"), 1)
+    return out
+
+
 # --- the whole scene ----------------------------------------------------------------------
 
 def scene_from_dict(data: dict, *, filename: str = "<scene>", base_dir=None) -> Scene:
@@ -627,6 +642,8 @@ def scene_from_dict(data: dict, *, filename: str = "<scene>", base_dir=None) -> 
         kw["atmosphere"] = _fog(r, data["fog"])
     if "depth_cue" in data:
         kw["atmosphere"] = _depth_cue(r, data["depth_cue"])
+    if "render" in data:
+        kw["render_options"] = _render_options(r, data["render"])
     lights = data.get("lights", [])
     if not isinstance(lights, list):
         raise r.error("lights", f"expected a list of tables ([[lights]]), got {_show(lights)}")
@@ -846,6 +863,8 @@ def scene_to_dict(scene: Scene, *, base_dir=None, source_dir=None) -> dict:
         out["fog"] = _dataclass_dict(scene.atmosphere)
     elif isinstance(scene.atmosphere, DepthCue):
         out["depth_cue"] = _dataclass_dict(scene.atmosphere)
+    if scene.render_options:
+        out["render"] = dict(scene.render_options)
     out["lights"] = [_light_dict(x) for x in scene.lights]
     keys, materials = [], {}                          # by identity: (material, key)
 

@@ -85,6 +85,9 @@ class Scene:
 
     ``atmosphere`` is a :class:`Fog`, a :class:`DepthCue` or ``None``.
     ``background`` is the colour of pixels no surface covers.
+    ``render_options`` are defaults of the rasterizer's options that the scene
+    asks for (a scene file's ``[render]`` table): ``shadows``, ``shadow_pcf``,
+    ``samples`` (see :func:`shadelab.raster.scene.render`).
     """
 
     camera: Camera = field(default_factory=Camera)
@@ -94,6 +97,7 @@ class Scene:
     atmosphere: Fog | DepthCue | None = None
     background: tuple = (0.0, 0.0, 0.0)
     name: str = ""
+    render_options: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.background = as_rgb(self.background, "background")
