@@ -18,7 +18,16 @@ shadelab and llvmpipe are timed in alternating rounds and each side's best
 round counts, so that load from other processes hits both alike;
 ``--under-load`` measures the table again with one busy process per core.
 
+Shadowed rows (``--no-shadows`` leaves them out): the same sphere over a floor
+with ``shadows=True`` (a map for each of the three lights: 1024^2 for the
+directional and the spot, six 512^2 faces for the point light), printing the
+shadow pass (``Image.info["shadow_s"]``: the depth passes) against the main
+pass (setup and draw) and the frame rate with and without shadows. llvmpipe
+has no shadow maps of its own: these rows have no anchor, their ratio is the
+shadow pass over the main pass.
+
 Run: python -m benchmarks.raster [--frames N] [--rounds R] [--sizes ...] [--under-load]
+     [--no-shadows]
 """
 
 from __future__ import annotations
@@ -83,6 +92,36 @@ def run_table(sizes, frames, rounds, label):
     return rows
 
 
+def shadow_table(sizes, frames, label):
+    """Shadowed rows: shadow pass against main pass per size and shading."""
+    from shadelab.scene import Material
+    from shadelab.scene.primitives import plane
+    print(f"\n{label}: shadows=True, sphere over a floor")
+    print(f"{'triangles':>10} {'shading':>8} {'fps':>7} {'fps shad':>9} {'shadow ms':>10} "
+          f"{'main ms':>8} {'shadow/main':>12}")
+    rows = []
+    for n in sizes:
+        mesh = sphere_with_triangles(n)
+        scene = bench_scene(mesh)
+        floor = np.identity(4)
+        floor[1, 3] = -1.2
+        scene.add(plane(6.0, 4), Material(diffuse=0.7), transform=floor)
+        f = frames if n < 1_000_000 else max(2, frames // 3)
+        for shading in ("gouraud", "phong"):
+            for _ in range(2):
+                shadelab.render(scene, 1024, 768, shading=shading, shadows=True)   # warm
+            plain, _ = time_shadelab(scene, {"shading": shading}, f)
+            shad, img = time_shadelab(scene, {"shading": shading, "shadows": True}, f)
+            sh = img.info["shadow_s"] * 1e3
+            main = (img.info["setup_s"] + img.info["draw_s"]) * 1e3
+            rows.append((len(mesh.faces), shading, plain, shad, sh, main))
+            print(f"{len(mesh.faces):>10} {shading:>8} {plain:>7.1f} {shad:>9.1f} {sh:>10.1f} "
+                  f"{main:>8.1f} {sh / main:>12.2f}", flush=True)
+    print(f"target: the shadow pass costs less than the main pass; met in "
+          f"{sum(r[4] < r[5] for r in rows)}/{len(rows)}")
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=10, help="frames per timed round")
@@ -90,10 +129,13 @@ def main(argv=None):
     ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
     ap.add_argument("--under-load", action="store_true",
                     help="measure the table again with one busy process per core")
+    ap.add_argument("--no-shadows", action="store_true", help="leave out the shadowed rows")
     args = ap.parse_args(argv)
     if not mesa.available():
         raise SystemExit(f"Mesa is not available: {mesa.unavailable_reason()}")
     rows = run_table(args.sizes, args.frames, args.rounds, "quiet (as the machine is)")
+    if not args.no_shadows:
+        shadow_table(args.sizes, args.frames, "quiet (as the machine is)")
     if args.under_load:
         with cpu_load() as n:
             rows += run_table(args.sizes, args.frames, args.rounds,

@@ -19,7 +19,8 @@ __all__ = ["render", "METHODS", "method_options"]
 
 METHODS = ("raster", "raytrace", "radiosity")
 
-_RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular"})
+_RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular",
+                     "shadows", "shadow_pcf", "shadow_size", "samples"})
 _RADIOSITY_DRAW = frozenset({"shading", "transfer", "exposure", "background"})
 _RADIOSITY_SOLVE = frozenset({"patches", "max_size", "form_factor", "solver", "rounds", "tol",
                               "progress", "ff_options", "solver_options"})
@@ -49,7 +50,8 @@ def render(scene, width: int = 640, height: int = 480, shading: str | None = Non
     method : "raster", "raytrace" or "radiosity".
     options : the chosen method's, see :func:`method_options`:
 
-        * raster: ``flat_mode``, ``perspective_correct``, ``cull`` (see
+        * raster: ``flat_mode``, ``perspective_correct``, ``cull``, ``shadows``,
+          ``shadow_pcf``, ``shadow_size``, ``samples`` (per pixel: 1, 4, 9, ...; see
           :func:`shadelab.raster.scene.render`) and ``specular``;
         * raytrace: :data:`shadelab.raytrace.DEFAULTS` (``max_depth``,
           ``samples``, ``shadows``, ...), ``specular``, ``compiled`` and

@@ -3,7 +3,7 @@
 A :class:`Figure` names one picture file, its title and caption, the
 function that draws it and the pip extras it needs. The topic modules hold
 the figures: :mod:`.lecture` (rows of rendered example scenes),
-:mod:`.color`, :mod:`.raytrace` and :mod:`.radiosity`; :data:`FIGURES` lists
+:mod:`.color`, :mod:`.raytrace`, :mod:`.raster` and :mod:`.radiosity`; :data:`FIGURES` lists
 them all, in gallery order. The drawing functions only call shadelab (the
 renderers, ``shadelab.color.plots``); no figure computes anything itself.
 """
@@ -15,14 +15,14 @@ import sys
 import time
 from pathlib import Path
 
-from . import color, lecture, radiosity, raytrace
+from . import color, lecture, radiosity, raster, raytrace
 from .figure import EXTRAS, Figure, Options
 
 __all__ = ["FIGURES", "TOPICS", "Figure", "Options", "select", "write_figures", "write_gallery",
            "write_index"]
 
 TOPICS = {"lecture": lecture.FIGURES, "color": color.FIGURES, "raytrace": raytrace.FIGURES,
-          "radiosity": radiosity.FIGURES}
+          "raster": raster.FIGURES, "radiosity": radiosity.FIGURES}
 FIGURES = [f for figures in TOPICS.values() for f in figures]
 
 _names = [f.name for f in FIGURES]

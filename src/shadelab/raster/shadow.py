@@ -69,7 +69,7 @@ BIAS_CONSTANT = 1.0
 """Constant depth bias, in texels at the point."""
 BIAS_SLOPE = 1.0
 """Slope-scaled depth bias, in texels per unit of tan(theta)."""
-TAN_MAX = 10.0
+TAN_MAX = 100.0
 """The largest tan(theta) the slope-scaled bias uses (grazing light)."""
 SPOT_MAX_CUTOFF = 70.0
 """Spots with a wider cone (degrees) get a cube map."""
@@ -79,8 +79,8 @@ AREA_MAX_RADIUS = 12
 """The widest filter (half-width, texels) an area light's penumbra gets."""
 
 # columns of ShadowMaps.info, one row per map face
-(I_PERSP, I_NEAR, I_FAR, I_TEXEL, I_LX, I_LY, I_LZ, I_PCF, I_AREA, I_CUBE) = range(10)
-INFO_WIDTH = 10
+(I_PERSP, I_NEAR, I_FAR, I_TEXEL, I_LX, I_LY, I_LZ, I_PCF, I_AREA, I_CUBE, I_SIZE) = range(11)
+INFO_WIDTH = 11
 
 
 class ShadowMaps:
@@ -92,7 +92,7 @@ class ShadowMaps:
     size (world units at unit distance, or absolute for orthographic maps), the
     light's position in the shading frame (its unit direction towards the light
     for directional ones), PCF half-width in texels, area-light size in world
-    units, cube flag); face_lo : (L + 1,) int64, the faces of packed light ``i``
+    units, cube flag, the face's size S_f in texels: it fills ``depth[f, :S_f, :S_f]``); face_lo : (L + 1,) int64, the faces of packed light ``i``
     are ``face_lo[i] <= f < face_lo[i + 1]``. ``pass_s`` is the time the depth
     passes took (seconds).
     """
@@ -225,21 +225,13 @@ def build(scene, vertices, faces, frame, *, size=MAP_SIZE, cube_size=CUBE_SIZE, 
                 info[I_LX:I_LZ + 1] = frame[:3, :3] @ where + frame[:3, 3]
             else:           # the unit vector towards the light
                 info[I_LX:I_LZ + 1] = frame[:3, :3] @ where
-            info[I_PCF], info[I_AREA], info[I_CUBE] = radius, a, float(cube)
+            info[I_PCF], info[I_AREA], info[I_CUBE], info[I_SIZE] = radius, a, float(cube), S
             infos.append(info)
         face_lo.append(len(maps))
     S_max = max([m.shape[0] for m in maps], default=1)
     depth = np.ones((max(len(maps), 1), S_max, S_max), np.float32)
     for f, m in enumerate(maps):
         depth[f, :m.shape[0], :m.shape[1]] = m
-    # faces smaller than the array: their texel size and clip maps scale to their size
-    for f, m in enumerate(maps):
-        if m.shape[0] != S_max:
-            s = m.shape[0] / S_max
-            A = np.identity(4)
-            A[0, 0] = A[1, 1] = s
-            A[0, 3] = A[1, 3] = s - 1.0          # [-1, 1] -> [-1, 2 s - 1]
-            Ms[f] = A @ Ms[f]
     M = np.ascontiguousarray(np.array(Ms).reshape(-1, 4, 4), np.float64)
     info = np.ascontiguousarray(np.array(infos).reshape(-1, INFO_WIDTH), np.float64)
     return ShadowMaps(depth, M, info, np.asarray(face_lo, np.int64),
@@ -266,7 +258,6 @@ def _visibility(lo, hi, P, N, M, info, depth, face_lo, vis):
     """Rows ``lo <= i < hi`` of :meth:`ShadowMaps.visibility` (see the module for the
     comparison, the bias and the filters). ``_visibility(n, P, ...)`` on threads."""
     L = face_lo.shape[0] - 1
-    S = depth.shape[1]
     for i in range(lo, hi):
         px, py, pz = np.float64(P[i, 0]), np.float64(P[i, 1]), np.float64(P[i, 2])
         nx, ny, nz = np.float64(N[i, 0]), np.float64(N[i, 1]), np.float64(N[i, 2])
@@ -290,7 +281,7 @@ def _visibility(lo, hi, P, N, M, info, depth, face_lo, vis):
                 if m <= best_m:
                     best, best_m, bx, by, bw = f, m, cx / cw, cy / cw, cw
             if best >= 0:
-                v = _lookup(best, bx, by, bw, px, py, pz, nx, ny, nz, M, info, depth, S)
+                v = _lookup(best, bx, by, bw, px, py, pz, nx, ny, nz, M, info, depth)
             vis[i, li] = v
 
 
@@ -304,12 +295,13 @@ def _linear(zw, persp, near, far):
 
 
 @kernel(inline="llvm")
-def _lookup(f, xn, yn, w, px, py, pz, nx, ny, nz, M, info, depth, S):
+def _lookup(f, xn, yn, w, px, py, pz, nx, ny, nz, M, info, depth):
     """Visibility of one light's face ``f`` at a point whose normalised map
     coordinates are (xn, yn) and clip w is ``w`` (``visibility_reference`` runs its
     Python source)."""
     persp = info[f, I_PERSP] != 0.0
     near, far, texel = info[f, I_NEAR], info[f, I_FAR], info[f, I_TEXEL]
+    S = int(info[f, I_SIZE])
     if persp:
         d = w                                   # clip w is the distance along the axis
         lx, ly, lz = info[f, I_LX] - px, info[f, I_LY] - py, info[f, I_LZ] - pz
@@ -367,7 +359,6 @@ def visibility_reference(maps: ShadowMaps, P, N) -> np.ndarray:
     and lights, the face chosen with NumPy, the lookup in plain Python."""
     P = np.asarray(P, np.float64)
     N = np.asarray(N, np.float64)
-    S = maps.depth.shape[1]
     out = np.ones((len(P), maps.n_lights), np.float32)
     for i in range(len(P)):
         n = N[i] / (np.linalg.norm(N[i]) or 1.0)
@@ -386,5 +377,5 @@ def visibility_reference(maps: ShadowMaps, P, N) -> np.ndarray:
                 continue
             f = f0 + k
             out[i, li] = _lookup.py_func(f, clip[k, 0] / w[k], clip[k, 1] / w[k], w[k], *P[i], *n,
-                                    maps.M, maps.info, maps.depth, S)
+                                    maps.M, maps.info, maps.depth)
     return out
