@@ -16,7 +16,7 @@ def _scene(specular="blinn"):
     return sc
 
 
-@pytest.mark.parametrize("method, bad", [("raster", "samples"), ("raytrace", "flat_mode"),
+@pytest.mark.parametrize("method, bad", [("raster", "max_depth"), ("raytrace", "flat_mode"),
                                          ("raytrace", "shading"), ("radiosity", "max_depth")])
 def test_options_of_another_method_are_refused_by_name(method, bad):
     with pytest.raises(TypeError, match=bad):
