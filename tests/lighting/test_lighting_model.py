@@ -55,6 +55,12 @@ def test_kernel_matches_reference(rng, spec, local, separate, overflow):
         b = shade_reference(P, N, ids, L, M, model, colors, cm)
         np.testing.assert_allclose(a[0], b[0], atol=3e-5, rtol=3e-5)
         np.testing.assert_allclose(a[1], b[1], atol=3e-5, rtol=3e-5)
+        # and with a shadow map's visibility, one value per light for all channels
+        v1 = vis[:, :, 0]
+        a = shade_fast(P, N, ids, L, M, model, colors, cm, vis=v1)
+        b = shade_reference(P, N, ids, L, M, model, colors, cm, np.repeat(v1[..., None], 3, -1))
+        np.testing.assert_allclose(a[0], b[0], atol=3e-5, rtol=3e-5)
+        np.testing.assert_allclose(a[1], b[1], atol=3e-5, rtol=3e-5)
 
 
 def test_vectorised_kernel_with_one_material_and_odd_sizes(rng):

@@ -267,3 +267,9 @@ def test_bad_options_are_clear_errors():
         raster(s, 16, 12, shadows="yes")
     with pytest.raises(ValueError, match="size"):
         raster(s, 16, 12, shadows=True, shadow_size=4)
+    from shadelab.lighting.kernels import shade_fast
+    from shadelab.lighting.packing import pack_lights, pack_materials, pack_model
+    with pytest.raises(ValueError, match="vis"):
+        shade_fast(np.zeros((4, 3)), np.ones((4, 3)), 0, pack_lights(s.lights),
+                   pack_materials([Material()]), pack_model(LightModel()),
+                   vis=np.ones((4, 2), np.float32))
