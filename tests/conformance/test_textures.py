@@ -6,10 +6,11 @@ of the pixels; the others are listed in ``EXACT`` with what they reach and
 docs/dev/llvmpipe.md ("Texture sampling") says why.
 """
 
+import numpy as np
 import pytest
 
 from tests.conformance.compare import agreement, render_mesa, render_shadelab
-from tests.conformance.texture_cases import TEXTURE_CASES
+from tests.conformance.texture_cases import GENERATED_CASES, TEXTURE_CASES
 
 pytestmark = pytest.mark.mesa
 
@@ -47,3 +48,23 @@ def test_texture_case_matches_mesa(name, program, width, height):
     assert a.coverage_mismatch == 0, f"{name}: {a.coverage_mismatch} pixels covered by one only"
     assert a.within_1 >= LOOSE.get(name, (WITHIN_1,))[0], f"{name}: {a}"
     assert a.identical >= EXACT.get(name, IDENTICAL), f"{name}: {a}"
+
+
+# texgen, copies from the framebuffer, depth textures, multitexture: the issue's targets
+WITHIN_2 = 0.99
+COVERAGE = 0.005
+
+
+@pytest.mark.parametrize("name,program,width,height", GENERATED_CASES,
+                         ids=[c[0] for c in GENERATED_CASES])
+def test_generated_case_matches_mesa(name, program, width, height):
+    ours, errors = render_shadelab(program, width, height)
+    theirs = render_mesa(program, width, height)
+    a = agreement(name, ours, theirs)
+    union = (ours[..., 3] > 0) | (theirs[..., 3] > 0)
+    d = np.abs(ours.astype(np.int16) - theirs.astype(np.int16)).max(axis=-1)
+    within_2 = float((d[union] <= 2).sum() / max(int(union.sum()), 1))
+    assert errors == 0, f"{name}: the program raised GL error {errors:#x} on shadelab.gl"
+    assert a.covered_mesa > 500, f"{name}: the reference drew almost nothing"
+    assert a.coverage_mismatch <= COVERAGE * union.sum(), f"{name}: {a}"
+    assert within_2 >= WITHIN_2, f"{name}: {within_2:.4f} within 2/255; {a}"

@@ -404,6 +404,116 @@ def sub_image_and_rebind(gl):
         gl.glEnd()
 
 
+# -- texture coordinate generation, copies, depth textures, multitexture --------------------------
+# (the issue's targets: 99 % of pixels within 2/255, coverage on at most 0.5 % of them differing;
+# ``GENERATED_CASES``)
+
+def stripes(n=16, c0=(240, 200, 40), c1=(40, 60, 200)):
+    """(1, n, 4) uint8: bands of two colours, half a texture apart, for a 1-texel-high map."""
+    img = np.empty((1, n, 4), np.uint8)
+    img[0, :n // 2, :3], img[0, n // 2:, :3] = c0, c1
+    img[..., 3] = 255
+    return img
+
+
+def _lit_sphere(gl):
+    light(gl, position=(2.0, 3.0, 4.0, 0.0), diffuse=(1.0, 1.0, 1.0, 1.0),
+          specular=(1.0, 1.0, 1.0, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    material(gl, diffuse=(0.9, 0.9, 0.9, 1.0), ambient=(0.3, 0.3, 0.3, 1.0))
+
+
+def texgen_object_linear(gl):
+    """OBJECT_LINEAR s from a tilted object plane: stripes fixed to a lit sphere that turns."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, np.repeat(stripes(), 16, axis=0), min_filter=gl.GL_LINEAR,
+            mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.9, 0.6, 0.0, 0.5))
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glRotatef(50.0, 0.0, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def texgen_object_linear_teapot(gl):
+    """OBJECT_LINEAR s and t on the teapot: a checker fixed to the object."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, checker(), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    for c, plane in ((gl.GL_S, (0.5, 0.0, 0.0, 0.5)), (gl.GL_T, (0.0, 0.5, 0.2, 0.5))):
+        gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glTexGenfv(c, gl.GL_OBJECT_PLANE, plane)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glRotatef(25.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(-30.0, 0.0, 1.0, 0.0)
+    gl.glutSolidTeapot(1.1)
+
+
+def texgen_eye_linear(gl):
+    """EYE_LINEAR s and t, the planes given under a modelview that the object's own
+    rotation does not change: the pattern stays put on the screen as the sphere turns."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR,
+            wrap=gl.GL_REPEAT)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.3, 0.0, 0.0)            # planes stored through this modelview's inverse
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, (0.4, 0.1, 0.0, 0.5))
+    gl.glTexGenfv(gl.GL_T, gl.GL_EYE_PLANE, (0.0, 0.4, 0.1, 0.5))
+    gl.glPopMatrix()
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glRotatef(70.0, 0.3, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def texgen_sphere_map(gl):
+    """SPHERE_MAP s and t on a lit sphere (an environment map): reflection vectors of the
+    eye-space position and normal."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(32), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glTranslatef(0.4, 0.2, 0.0)
+    uv_sphere(gl, slices=32, stacks=24)
+
+
+def texgen_reflection_normal_map(gl):
+    """REFLECTION_MAP s, NORMAL_MAP t (r unused by a 2D texture) on a torus, through a
+    texture matrix that maps [-1, 1] to [0, 1]."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(32), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_NORMAL_MAP)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glScalef(0.5, 0.5, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glRotatef(60.0, 1.0, 0.0, 0.0)
+    gl.glutSolidTorus(0.45, 1.1, 24, 32)
+
+
+GENERATED_CASES = [(f.__name__, f, W, H) for f in (
+    texgen_object_linear, texgen_object_linear_teapot, texgen_eye_linear, texgen_sphere_map,
+    texgen_reflection_normal_map)]
+"""Cases held to the issue's targets (see ``test_textures.py``)."""
+
+
 TEXTURE_CASES = [(f.__name__, f, W, H) for f in (
     checker_nearest, checker_linear, gradient_linear, floor_linear, floor_nearest_mipmap_nearest,
     floor_linear_mipmap_nearest, floor_nearest_mipmap_linear, floor_linear_mipmap_linear,

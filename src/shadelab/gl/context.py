@@ -57,6 +57,7 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
+from .texgen import TexGen, generate
 from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, FragmentOps, Light,
                     LightModel, Material, PixelTransfer, Raster, RasterPos)
@@ -92,7 +93,9 @@ _DRAW_CAPS = (GL_LIGHTING, GL_COLOR_MATERIAL, GL_FOG, GL_DEPTH_TEST, GL_CULL_FAC
 # the evaluator maps (glMap1/glMap2 targets) and GL_AUTO_NORMAL: read when glEvalCoord,
 # glEvalPoint or glEvalMesh runs, so switching them changes no pending drawing
 _EVAL_CAPS = tuple(range(0x0D90, 0x0D99)) + tuple(range(0x0DB0, 0x0DB9)) + (GL_AUTO_NORMAL,)
-_VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL) + _EVAL_CAPS
+# texture coordinate generation: applied as vertices are submitted (texgen.py)
+_TEXGEN_CAPS = (GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q)
+_VERTEX_CAPS = (GL_NORMALIZE, GL_RESCALE_NORMAL) + _EVAL_CAPS + _TEXGEN_CAPS
 _HARMLESS_CAPS = {GL_DITHER: True,         # on by default; 8-bit output is not dithered
                   GL_LINE_SMOOTH: False,
                   GL_MULTISAMPLE: True,      # no multisample buffer: no effect
@@ -102,8 +105,6 @@ UNSUPPORTED_CAPS = {
     GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     GL_POLYGON_OFFSET_LINE: "GL_POLYGON_OFFSET_LINE",
     GL_POLYGON_OFFSET_POINT: "GL_POLYGON_OFFSET_POINT", GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE",
-    GL_TEXTURE_GEN_S: "GL_TEXTURE_GEN_S", GL_TEXTURE_GEN_T: "GL_TEXTURE_GEN_T",
-    GL_TEXTURE_GEN_R: "GL_TEXTURE_GEN_R", GL_TEXTURE_GEN_Q: "GL_TEXTURE_GEN_Q",
     GL_INDEX_LOGIC_OP: "GL_INDEX_LOGIC_OP",
     GL_SAMPLE_ALPHA_TO_COVERAGE: "GL_SAMPLE_ALPHA_TO_COVERAGE", GL_COLOR_SUM: "GL_COLOR_SUM",
     GL_VERTEX_PROGRAM_ARB: "GL_VERTEX_PROGRAM_ARB",
@@ -481,6 +482,7 @@ class Context:
         self.texture_binding = {GL_TEXTURE_1D: 0, GL_TEXTURE_2D: 0}
         self.texture_names = set()                        # names glGenTextures handed out
         self.texture_env = {"mode": GL_MODULATE, "color": np.zeros(4, f32), "lod_bias": 0.0}
+        self.texgen = TexGen()                            # glTexGen (texgen.py)
         self.unpack = {GL_UNPACK_ALIGNMENT: 4, GL_UNPACK_ROW_LENGTH: 0, GL_UNPACK_SKIP_ROWS: 0,
                        GL_UNPACK_SKIP_PIXELS: 0, GL_UNPACK_LSB_FIRST: 0, GL_UNPACK_SWAP_BYTES: 0}
         self.raster_pos = RasterPos()                     # glRasterPos, glWindowPos, glBitmap
@@ -801,6 +803,11 @@ class Context:
         name = self.texture_binding[target]
         return self.textures[name] if name else self.default_textures[target]
 
+    def active_texgen(self):
+        """The texture coordinate generation state (:class:`~shadelab.gl.texgen.TexGen`)
+        that glTexGen sets."""
+        return self.texgen
+
     def texturing(self):
         """The texture the next draw samples (GL_TEXTURE_2D wins over GL_TEXTURE_1D), or None."""
         for target in (GL_TEXTURE_2D, GL_TEXTURE_1D):
@@ -918,6 +925,11 @@ class Context:
         if T is not None and self.texturing() is not None:
             m = self.stacks[GL_TEXTURE][-1]
             Tt = np.asarray(T, f32)
+            gen_on = [bool(self.enabled[c]) for c in _TEXGEN_CAPS]
+            if any(gen_on):             # generated coordinates, before the texture matrix
+                V32 = np.asarray(V, f32)
+                E = (V32 @ self.modelview.T).astype(f32)
+                Tt = generate(Tt, gen_on, self.texgen, V32, E, Ne)
             if not np.array_equal(m, mx.IDENTITY):
                 Tt = (Tt.astype(np.float64) @ m.astype(np.float64).T).astype(f32)
         if restart is None:

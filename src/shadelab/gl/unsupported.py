@@ -12,7 +12,7 @@ __all__ = []
 
 _WHY = {
     "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
-        glCopyTexSubImage2D glTexGeni glTexGenf glTexGenfv glTexGendv gluBuild1DMipmaps
+        glCopyTexSubImage2D gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "multisample coverage": "glSampleCoverage",

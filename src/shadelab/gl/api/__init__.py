@@ -34,6 +34,7 @@ One module per section of the specification:
 ``pixels``         glReadPixels, glPixelStore, glDrawPixels, glBitmap, glCopyPixels,
                    glPixelZoom, glPixelTransfer
 ``textures``       texture objects, images, parameters, environment, gluBuild2DMipmaps
+``texgen``         glTexGen: texture coordinate generation
 ``evaluators``     glMap1/2, glMapGrid, glEvalCoord, glEvalPoint, glEvalMesh
 ``nurbs``          GLU NURBS surfaces over the evaluators
 ``lists``          display lists
@@ -49,7 +50,7 @@ from __future__ import annotations
 from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog, fragments,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
-               textures)
+               texgen, textures)
 from . import clipplanes
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
@@ -76,13 +77,14 @@ from .queries import *  # noqa: F403
 from .rasterization import *  # noqa: F403
 from .rasterpos import *  # noqa: F403
 from .selection import *  # noqa: F403
+from .texgen import *  # noqa: F403
 from .textures import *  # noqa: F403
 
 # The names that make up ``from shadelab.gl import *`` (with the constants).
 __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, arrays, buffers,
                           lighting, materials, fog, rasterization, fragments, accepted,
                           framebuffer, pixels, rasterpos, evaluators, nurbs, lists, quadrics,
-                          pyopengl, projection, textures, selection) for name in m.__all__]
+                          pyopengl, projection, textures, texgen, selection) for name in m.__all__]
 
 __all__ += clipplanes.__all__
 
