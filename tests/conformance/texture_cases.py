@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
+from tests.conformance.gl_cases import H, W, camera, clear, grid, light, material, ortho2d, sphere
 
 
 def checker(n=8, c0=(230, 40, 30), c1=(30, 60, 220), alpha=255):
@@ -508,9 +508,156 @@ def texgen_reflection_normal_map(gl):
     gl.glutSolidTorus(0.45, 1.1, 24, 32)
 
 
+def copy_tex_image(gl):
+    """A lit sphere rendered, copied into a texture with glCopyTexImage2D (and a patch of
+    it again with glCopyTexSubImage2D), then drawn on a tilted quad."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    sphere(gl)
+    gl.glDisable(gl.GL_LIGHTING)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 32, 16, 64, 64, 0)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 48, 32, 16, 16)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    tilted_quad(gl)
+
+
+def _shadow_scene(gl):
+    """A floor, a sphere and a cube above it (lit, white material)."""
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    grid(gl, size=6.0, n=12, y=-1.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.5, 0.0, 0.0)
+    sphere(gl, r=0.7)
+    gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glTranslatef(1.0, -0.3, 0.6)
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    gl.glutSolidCube(0.6)
+    gl.glPopMatrix()
+
+
+LIGHT_EYE = (2.5, 5.0, 3.0)
+SHADOW_SIZE = 64
+
+
+def _light_view(gl):
+    gl.gluPerspective(55.0, 1.0, 2.0, 14.0)
+    gl.gluLookAt(*LIGHT_EYE, 0.0, -0.5, 0.0, 0.0, 1.0, 0.0)
+
+
+def shadow_map(gl, filt=None, compare_func=None, depth_mode=None, env=None):
+    """The classic two-pass shadow map: depth from the light's view copied with
+    glCopyTexSubImage2D into a depth texture, then the scene from the camera with EYE_LINEAR
+    texgen (planes given under the camera's view: world coordinates), the light's bias x
+    projection x view in the texture matrix and GL_COMPARE_R_TO_TEXTURE on."""
+    filt = gl.GL_NEAREST if filt is None else filt
+    clear(gl)
+    # pass 1: depth from the light, polygon offset against self-shadowing
+    gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _light_view(gl)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(2.0, 4.0)
+    _shadow_scene(gl)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, SHADOW_SIZE, SHADOW_SIZE, 0,
+                    gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_INT, None)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC,
+                       gl.GL_LEQUAL if compare_func is None else compare_func)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE,
+                       gl.GL_LUMINANCE if depth_mode is None else depth_mode)
+    # pass 2: the camera's view, texture coordinates = bias P_light V_light (world point)
+    gl.glViewport(0, 0, W, H)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    camera(gl, eye=(0.0, 2.5, 6.0), center=(0.0, -0.5, 0.0))
+    for c, plane in ((gl.GL_S, (1, 0, 0, 0)), (gl.GL_T, (0, 1, 0, 0)), (gl.GL_R, (0, 0, 1, 0)),
+                     (gl.GL_Q, (0, 0, 0, 1))):
+        gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+        gl.glTexGenfv(c, gl.GL_EYE_PLANE, plane)
+    for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R,
+                gl.GL_TEXTURE_GEN_Q):
+        gl.glEnable(cap)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.5, 0.5, 0.5)
+    gl.glScalef(0.5, 0.5, 0.5)
+    _light_view(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    light(gl, position=(*LIGHT_EYE, 1.0), diffuse=(0.9, 0.9, 0.9, 1.0),
+          ambient=(0.2, 0.2, 0.2, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    material(gl, diffuse=(0.9, 0.85, 0.8, 1.0), ambient=(0.6, 0.6, 0.6, 1.0))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE,
+                 gl.GL_MODULATE if env is None else env)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (1.0, 0.85, 0.3, 1.0))
+    _shadow_scene(gl)
+
+
+def shadow_map_nearest(gl):
+    """The two-pass shadow map, NEAREST: each pixel lit or in shadow."""
+    shadow_map(gl)
+
+
+def shadow_map_linear(gl):
+    """The two-pass shadow map, LINEAR: the four compares filtered (percentage closer)."""
+    shadow_map(gl, gl.GL_LINEAR)
+
+
+def shadow_map_gequal_intensity(gl):
+    """GEQUAL (1 where the surface is at or behind the stored depth), the result as
+    INTENSITY through GL_BLEND: the shadows tinted by the environment colour (alpha stays
+    1: Af (1 - I) + Ac I with Af = Ac = 1)."""
+    shadow_map(gl, gl.GL_LINEAR, gl.GL_GEQUAL, gl.GL_INTENSITY, gl.GL_BLEND)
+
+
+def depth_texture_luminance(gl):
+    """A depth texture without compare, read as luminance: the light's depth image shown."""
+    clear(gl)
+    gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _light_view(gl)
+    _shadow_scene(gl)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 0, 0, SHADOW_SIZE,
+                        SHADOW_SIZE, 0)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glViewport(0, 0, W, H)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    tilted_quad(gl)
+
+
 GENERATED_CASES = [(f.__name__, f, W, H) for f in (
     texgen_object_linear, texgen_object_linear_teapot, texgen_eye_linear, texgen_sphere_map,
-    texgen_reflection_normal_map)]
+    texgen_reflection_normal_map, copy_tex_image, shadow_map_nearest, shadow_map_linear,
+    shadow_map_gequal_intensity, depth_texture_luminance)]
 """Cases held to the issue's targets (see ``test_textures.py``)."""
 
 

@@ -9,7 +9,8 @@ from shadelab.texture import FILTERS, FORMATS, WRAPS, Texture, pack
 from shadelab.texture import kernels as K
 from shadelab.texture import reference as R
 
-_NC = {"RGBA": 4, "RGB": 3, "LUMINANCE": 1, "ALPHA": 1, "INTENSITY": 1, "LUMINANCE_ALPHA": 2}
+_NC = {"RGBA": 4, "RGB": 3, "LUMINANCE": 1, "ALPHA": 1, "INTENSITY": 1, "LUMINANCE_ALPHA": 2,
+       "DEPTH_COMPONENT": 1}
 
 
 def _kernel_sample(tx, lv, p, s, t, lam):
@@ -125,3 +126,47 @@ def test_from_file_reads_png_bottom_row_first(tmp_path):
     tex = Texture.from_file(tmp_path / "t.png")
     assert tex.format == "RGB" and tex.levels[0].shape == (2, 3, 4)
     assert tex.levels[0][1, 0, 0] == 1.0 and tex.levels[0][0, 0, 0] == 0.0
+
+
+# -- depth textures and the shadow compare -------------------------------------------------------
+
+@pytest.mark.parametrize("func", ["NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL",
+                                  "GEQUAL", "ALWAYS"])
+def test_depth_compare_kernel_equals_reference(func):
+    rng = np.random.default_rng(len(func))
+    depth = rng.integers(0, 8, (8, 16)).astype(np.float32) / 7   # ties with r below
+    for filt, wrap, mode in (("NEAREST", "REPEAT", "LUMINANCE"),
+                             ("LINEAR", "CLAMP_TO_EDGE", "INTENSITY"),
+                             ("LINEAR_MIPMAP_LINEAR", "CLAMP_TO_BORDER", "ALPHA")):
+        tex = Texture.from_array(depth, "DEPTH_COMPONENT", quantize=False,
+                                 mipmaps=filt.endswith("LINEAR") and "MIPMAP" in filt,
+                                 min_filter=filt,
+                                 mag_filter="NEAREST" if filt == "NEAREST" else "LINEAR",
+                                 wrap_s=wrap, wrap_t=wrap, border_color=(0.5, 0, 0, 0),
+                                 compare_mode=True, compare_func=func, depth_mode=mode)
+        tx, lv, p = pack(tex)
+        n = 2000
+        s, t = rng.uniform(-0.5, 1.5, n), rng.uniform(-0.5, 1.5, n)
+        r = np.where(rng.uniform(size=n) < 0.3, rng.integers(0, 8, n) / 7,
+                     rng.uniform(-0.2, 1.2, n))
+        lam = rng.uniform(-2, 4, n)
+        out = np.empty((n, 4))
+        K.sample_r_many(tx, lv, p, s, t, r, lam, out)
+        np.testing.assert_allclose(out, R.sample(tx, lv, p, s, t, lam, r), atol=1e-12)
+
+
+def test_linear_compare_is_the_weighted_fraction_of_four_compares():
+    """Depths 0 | 1 across two texels, r = 0.5 with LEQUAL: the left texel fails, the
+    right passes; at u = 1 (halfway between the texel centres) half the weight passes."""
+    tex = Texture.from_array(np.array([[0.0, 1.0]], np.float32), "DEPTH_COMPONENT",
+                             quantize=False, min_filter="LINEAR", mag_filter="LINEAR",
+                             wrap_s="CLAMP_TO_EDGE", compare_mode=True)
+    tx, lv, p = pack(tex)
+    s = np.array([0.25, 0.5, 0.625, 0.75])
+    out = np.empty((4, 4))
+    K.sample_r_many(tx, lv, p, s, np.full(4, 0.5), np.full(4, 0.5), np.full(4, -np.inf), out)
+    np.testing.assert_allclose(out[:, 0], [0.0, 0.5, 0.75, 1.0])
+    np.testing.assert_allclose(out[:, 3], 1.0)                  # LUMINANCE: alpha 1
+    # r = 2 is clamped to 1 first: 1 <= 0 fails, 1 <= 1 passes, the same fractions
+    K.sample_r_many(tx, lv, p, s, np.full(4, 0.5), np.full(4, 2.0), np.full(4, -np.inf), out)
+    np.testing.assert_allclose(out[:, 0], [0.0, 0.5, 0.75, 1.0])

@@ -594,6 +594,15 @@ GL_OR_INVERTED = 0x150D
 GL_NAND = 0x150E
 GL_SET = 0x150F
 
+# depth textures and shadow compare (GL 1.4, ARB_depth_texture, ARB_shadow)
+GL_DEPTH_COMPONENT16 = 0x81A5
+GL_DEPTH_COMPONENT24 = 0x81A6
+GL_DEPTH_COMPONENT32 = 0x81A7
+GL_DEPTH_TEXTURE_MODE = 0x884B
+GL_TEXTURE_COMPARE_MODE = 0x884C
+GL_TEXTURE_COMPARE_FUNC = 0x884D
+GL_COMPARE_R_TO_TEXTURE = 0x884E
+
 # fmt: on
 
 __all__ = [n for n in list(globals()) if n.startswith(("GL_", "GLU_"))]

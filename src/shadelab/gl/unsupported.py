@@ -11,8 +11,7 @@ from __future__ import annotations
 __all__ = []
 
 _WHY = {
-    "texture generation, 3D textures, multitexture and copies": """glTexImage3D glCopyTexImage2D
-        glCopyTexSubImage2D gluBuild1DMipmaps
+    "texture generation, 3D textures, multitexture and copies": """glTexImage3D gluBuild1DMipmaps
         gluScaleImage glActiveTexture glClientActiveTexture glMultiTexCoord2f""",
     "pixel maps and the accumulation buffer": "glPixelMapfv glAccum glClearAccum",
     "multisample coverage": "glSampleCoverage",

@@ -24,12 +24,15 @@ from ..jit import kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3
 from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from ..texture.kernels import lod as _lod
-from ..texture.kernels import sample as _sample
+from ..texture.image import TP
+from ..texture.kernels import sample_r as _sample_r
 from ..texture.kernels import tex_env
-from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_S, K_SECONDARY, K_T, K_W, plane_at
+from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at
 
 __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
            "pixel_texcoords", "shade_pixel"]
+
+_COMPARE = TP["COMPARE"]      # the packed texture's depth compare (0: off)
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
 """The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
@@ -177,8 +180,21 @@ def shade_pixel(coef, t, x, y, H, flat, ctri, use_secondary, use_alpha, alpha_va
     tr = tg = tb = ta = 0.0
     if textured:
         ts, tt, lam = _texcoords(coef, t, x, y, H, use_q, tw, th)
-        tr, tg, tb, ta = _sample(texels, levels, tp, ts, tt, lam)
+        rr = 0.0
+        if tp[_COMPARE] != 0.0:         # a depth texture's compare: r (divided by q)
+            rr = _r(coef, t, use_q, xf, yf)
+        tr, tg, tb, ta = _sample_r(texels, levels, tp, ts, tt, rr, lam)
     return fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, textured, tr, tg, tb, ta, tp)
+
+
+@kernel(inline="llvm")
+def _r(coef, t, use_q, xf, yf):
+    """Perspective-correct r (divided by q) of plane row t at pixel (xf, yf), float32."""
+    inv = np.float32(1.0) / plane_at(coef, t, K_W, xf, yf)
+    r = plane_at(coef, t, K_R, xf, yf) * inv
+    if use_q:
+        r = r / (plane_at(coef, t, K_Q, xf, yf) * inv)
+    return np.float64(r)
 
 
 @kernel(inline="llvm")

@@ -46,7 +46,7 @@ from ..lighting.packing import (
     SEPARATE_SPECULAR,
 )
 from ..texture import bump as _bump
-from ..texture.image import NO_TEXTURE, TP_WIDTH, pack
+from ..texture.image import NO_TEXTURE, TP, TP_WIDTH, pack
 from . import fragment as _fr
 from . import ops as _ops
 from . import ordered as _ord
@@ -461,9 +461,11 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
         T = geo.T if geo.T is not None else np.zeros((len(geo.P), 4), np.float32)
         T = _ext(cr, np.ascontiguousarray(T, np.float32), faces)
         use_q = bool(np.any(T[:, 3] != 1.0))
-        tc = np.ascontiguousarray(T[:, (0, 1, 3)])
+        use_r = tp[TP["COMPARE"]] != 0.0          # a depth texture's compare reads r
+        tc = np.ascontiguousarray(T[:, (0, 1, 3, 2) if use_r else (0, 1, 3)])
         need[_pl.K_S] = need[_pl.K_T] = 1
         need[_pl.K_Q] = use_q
+        need[_pl.K_R] = use_r
     else:
         texels, levels = NO_TEXTURE
         tp = _NO_TP

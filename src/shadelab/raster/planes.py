@@ -39,14 +39,15 @@ from ..jit import by_size, fma32, kernel, threaded
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "K_PRIMARY",
-           "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY", "K_S", "K_T", "K_Q"]
+           "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY", "K_S", "K_T", "K_Q", "K_R"]
 
 f32 = np.float32
 # attribute rows of a triangle's plane table: primary RGB, secondary RGB, alpha, the
-# fog coordinate |z_eye|, 1/w, eye x, y (for radial fog), texture coordinates s, t, q
-K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY, K_S, K_T, K_Q = \
-    0, 3, 6, 7, 8, 9, 10, 11, 12, 13
-N_ATTR = 14
+# fog coordinate |z_eye|, 1/w, eye x, y (for radial fog), texture coordinates s, t, q, and r
+# (read by a depth texture's compare only)
+K_PRIMARY, K_SECONDARY, K_ALPHA, K_FOG, K_W, K_EX, K_EY, K_S, K_T, K_Q, K_R = \
+    0, 3, 6, 7, 8, 9, 10, 11, 12, 13, 14
+N_ATTR = 15
 
 
 @kernel(inline=True)
@@ -128,8 +129,8 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     triangle (the row of vp, vs, va, bp, bs, ba, cvert that flat shading reads).
     vp/vs (primary/secondary RGB), va (alpha) per vertex, bp/bs/ba the back-face
     colours (two-sided lighting); fogp (n, 3): the fog coordinate |z_eye| and eye
-    x, y per vertex; tc (n, 3): texture coordinates s, t, q per vertex (read when
-    ``need[K_S]``; q when ``need[K_Q]``, else q = 1). Flat triangles get constant colour planes from the provoking
+    x, y per vertex; tc (n, 3) or (n, 4): texture coordinates s, t, q (and r) per vertex
+    (read when ``need[K_S]``; q when ``need[K_Q]``, else q = 1; r when ``need[K_R]``). Flat triangles get constant colour planes from the provoking
     vertex; the fog attributes and 1/w are always interpolated. ``cvert`` (n,) marks
     vertices whose colour is a uniform of the draw (not a per-vertex attribute):
     their triangles get the exact constant (``ctri[t] = 1``), as a shader reading
@@ -142,6 +143,7 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
     use_radial = need[K_EX] != 0
     use_tex = need[K_S] != 0
     use_q = need[K_Q] != 0
+    use_r = need[K_R] != 0
     for t in prange(faces.shape[0]):
         q = slot[t]
         if q < 0:
@@ -183,6 +185,9 @@ def setup_planes(faces, src, prov, slot, facing, two_sided, flat, xw, yw, oow, v
         if use_tex:                      # s, t (and q for projective coordinates)
             for c in range(3 if use_q else 2):
                 _plane(coef, q, K_S + c, tc[i0, c] * w0, tc[i1, c] * w1, tc[i2, c] * w2,
+                       dx01o, dy01o, dx20o, dy20o, x0c, y0c)
+            if use_r:
+                _plane(coef, q, K_R, tc[i0, 3] * w0, tc[i1, 3] * w1, tc[i2, 3] * w2,
                        dx01o, dy01o, dx20o, dy20o, x0c, y0c)
 
 

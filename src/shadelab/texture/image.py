@@ -20,18 +20,22 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["Texture", "FORMATS", "WRAPS", "FILTERS", "ENVS", "MIPMAP_FILTERS", "expand",
-           "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH", "NO_TEXTURE"]
+__all__ = ["Texture", "FORMATS", "COMPARE_FUNCS", "DEPTH_MODES", "WRAPS", "FILTERS", "ENVS",
+           "MIPMAP_FILTERS", "expand", "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH",
+           "NO_TEXTURE"]
 
 # base formats (GL 2.1 table 3.15), wrap modes, filters and environment modes, by code
-FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA")
+FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA",
+           "DEPTH_COMPONENT")
 WRAPS = ("REPEAT", "CLAMP", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER")
 FILTERS = ("NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST",
            "NEAREST_MIPMAP_LINEAR", "LINEAR_MIPMAP_LINEAR")
 MIPMAP_FILTERS = FILTERS[2:]
 ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD")
 _CHANNELS = {"ALPHA": 1, "LUMINANCE": 1, "LUMINANCE_ALPHA": 2, "INTENSITY": 1, "RGB": 3,
-             "RGBA": 4}
+             "RGBA": 4, "DEPTH_COMPONENT": 1}
+COMPARE_FUNCS = ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS")
+DEPTH_MODES = ("LUMINANCE", "INTENSITY", "ALPHA")
 _DEFAULT_FORMAT = {1: "LUMINANCE", 2: "LUMINANCE_ALPHA", 3: "RGB", 4: "RGBA"}
 
 
@@ -58,7 +62,7 @@ def expand(data, fmt: str):
     elif fmt == "LUMINANCE_ALPHA":
         out[..., :3] = data[..., :1]
         out[..., 3] = data[..., 1]
-    elif fmt == "INTENSITY":
+    elif fmt == "INTENSITY" or fmt == "DEPTH_COMPONENT":   # depth: D in every component
         out[...] = data[..., :1]
     elif fmt == "RGB":
         out[..., :3] = data
@@ -105,6 +109,10 @@ class Texture:
     rebuild the levels below the base level whenever it changes (GL_GENERATE_MIPMAP);
     wrap_r, priority : kept for queries (no 3D textures, no residency); source : the
     image file it was read from as given (a scene file names it), or "".
+    Depth textures (format DEPTH_COMPONENT, texels (D, D, D, D) in [0, 1]):
+    compare_mode : compare the r coordinate with the texels (GL_COMPARE_R_TO_TEXTURE);
+    compare_func : one of :data:`COMPARE_FUNCS`; depth_mode : one of
+    :data:`DEPTH_MODES`, how the result is returned (GL_DEPTH_TEXTURE_MODE).
     """
 
     levels: list = field(default_factory=list)
@@ -126,6 +134,9 @@ class Texture:
     priority: float = 1.0
     level_formats: list = field(default_factory=list)
     source: str = ""
+    compare_mode: bool = False
+    compare_func: str = "LEQUAL"
+    depth_mode: str = "LUMINANCE"
 
     @classmethod
     def from_array(cls, data, format: str | None = None, *, quantize: bool | None = None,
@@ -232,7 +243,8 @@ class Texture:
     def check(self):
         """ValueError naming the field when the sampler state holds an unknown value."""
         for name, allowed in (("wrap_s", WRAPS), ("wrap_t", WRAPS), ("min_filter", FILTERS),
-                              ("mag_filter", FILTERS[:2])):
+                              ("mag_filter", FILTERS[:2]), ("compare_func", COMPARE_FUNCS),
+                              ("depth_mode", DEPTH_MODES)):
             if getattr(self, name) not in allowed:
                 raise ValueError(f"Texture.{name}: {getattr(self, name)!r} is not one of "
                                  f"{allowed}")
@@ -240,9 +252,13 @@ class Texture:
 
 # -- packing for the kernels --------------------------------------------------------------------
 TP = dict(ENABLED=0, WRAP_S=1, WRAP_T=2, MIN=3, MAG=4, BORDER=5, MIN_LOD=9, MAX_LOD=10, BIAS=11,
-          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21)
-"""Indices into the packed sampler parameters (float64)."""
-TP_WIDTH = 22
+          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21, COMPARE=22,
+          DEPTH=23)
+"""Indices into the packed sampler parameters (float64). A depth texture: DEPTH 1 + its
+index in :data:`DEPTH_MODES` (FORMAT then that mode's base format, as the environment
+sees it); COMPARE 1 + the index of its function in :data:`COMPARE_FUNCS` when compare
+mode is on, else 0."""
+TP_WIDTH = 24
 
 FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
 """With these wrap modes in s and t, 8-bit textures are filtered in 8-bit fixed point
@@ -285,11 +301,17 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
     p[TP["BIAS"]] = tex.lod_bias + lod_bias
     p[TP["BASE"]] = b
     p[TP["LAST"]] = last
-    p[TP["FORMAT"]] = FORMATS.index(tex.level_formats[b] or tex.format)
+    fmt = tex.level_formats[b] or tex.format
+    if fmt == "DEPTH_COMPONENT":
+        p[TP["DEPTH"]] = 1 + DEPTH_MODES.index(tex.depth_mode)
+        if tex.compare_mode:
+            p[TP["COMPARE"]] = 1 + COMPARE_FUNCS.index(tex.compare_func)
+        fmt = tex.depth_mode
+    p[TP["FORMAT"]] = FORMATS.index(fmt)
     p[TP["ENV"]] = ENVS.index(env)
     p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4] = np.clip(np.asarray(env_color, np.float64), 0, 1)
     p[TP["DIMS"]] = tex.dims
-    p[TP["FIXED"]] = float(tex.eight_bit and tex.wrap_s in FIXED_POINT_WRAPS
+    p[TP["FIXED"]] = float(tex.eight_bit and p[TP["DEPTH"]] == 0.0 and tex.wrap_s in FIXED_POINT_WRAPS
                            and (tex.dims == 1 or tex.wrap_t in FIXED_POINT_WRAPS))
     return texels, rows, p
 

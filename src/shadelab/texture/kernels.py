@@ -15,14 +15,14 @@ import numpy as np
 from ..jit import kernel
 from .image import TP
 
-__all__ = ["lod", "sample", "sample_many", "tex_env"]
+__all__ = ["lod", "sample", "sample_r", "sample_many", "sample_r_many", "tex_env"]
 
 _ENABLED, _WRAP_S, _WRAP_T, _MIN, _MAG = TP["ENABLED"], TP["WRAP_S"], TP["WRAP_T"], TP["MIN"], \
     TP["MAG"]
 _BORDER, _MIN_LOD, _MAX_LOD, _BIAS = TP["BORDER"], TP["MIN_LOD"], TP["MAX_LOD"], TP["BIAS"]
 _BASE, _LAST, _FORMAT, _ENV, _ENV_COLOR = TP["BASE"], TP["LAST"], TP["FORMAT"], TP["ENV"], \
     TP["ENV_COLOR"]
-_FIXED = TP["FIXED"]
+_FIXED, _COMPARE, _DEPTH = TP["FIXED"], TP["COMPARE"], TP["DEPTH"]
 
 
 @kernel(inline="llvm")
@@ -46,10 +46,38 @@ def _wrap(i, n, mode):
 
 
 @kernel(inline="llvm")
-def _texel(texels, off, w, p, i, j, outside, c):
-    if outside:
-        return p[_BORDER + c]
-    return np.float64(texels[off + j * w + i, c])
+def _compare(r, d, func):
+    """The depth comparison (GL 2.1 section 3.8.14) of reference r with texel depth d:
+    1 or 0; ``func`` 0-7 in GL's order NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
+    GEQUAL, ALWAYS."""
+    if func == 0:
+        ok = False
+    elif func == 1:
+        ok = r < d
+    elif func == 2:
+        ok = r == d
+    elif func == 3:
+        ok = r <= d
+    elif func == 4:
+        ok = r > d
+    elif func == 5:
+        ok = r != d
+    elif func == 6:
+        ok = r >= d
+    else:
+        ok = True
+    return 1.0 if ok else 0.0
+
+
+@kernel(inline="llvm")
+def _texel(texels, off, w, p, i, j, outside, c, r):
+    """Component c of texel (i, j) (the border colour when ``outside``); for a depth
+    texture with compare mode on, the comparison of r with its depth instead."""
+    v = p[_BORDER + c] if outside else np.float64(texels[off + j * w + i, c])
+    if p[_COMPARE] != 0.0:
+        d = p[_BORDER] if outside else np.float64(texels[off + j * w + i, 0])
+        v = _compare(r, d, int(p[_COMPARE]) - 1)
+    return v
 
 
 @kernel(inline="llvm")
@@ -80,8 +108,8 @@ def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
 
 
 @kernel(inline="llvm")
-def _level(texels, levels, p, k, linear, s, t):
-    """RGBA of level k at (s, t), NEAREST or LINEAR."""
+def _level(texels, levels, p, k, linear, s, t, r):
+    """RGBA of level k at (s, t), NEAREST or LINEAR (r: the depth compare's reference)."""
     off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
     ws, wt = int(p[_WRAP_S]), int(p[_WRAP_T])
     if p[_FIXED] != 0.0 and linear:
@@ -96,8 +124,10 @@ def _level(texels, levels, p, k, linear, s, t):
         i, oi = _wrap(np.int64(math.floor(u)), w, 2 if ws == 1 else ws)
         j, oj = _wrap(np.int64(math.floor(v)), h, 2 if wt == 1 else wt)
         o = oi or oj
-        return (_texel(texels, off, w, p, i, j, o, 0), _texel(texels, off, w, p, i, j, o, 1),
-                _texel(texels, off, w, p, i, j, o, 2), _texel(texels, off, w, p, i, j, o, 3))
+        return (_texel(texels, off, w, p, i, j, o, 0, r),
+                _texel(texels, off, w, p, i, j, o, 1, r),
+                _texel(texels, off, w, p, i, j, o, 2, r),
+                _texel(texels, off, w, p, i, j, o, 3, r))
     u -= 0.5
     v -= 0.5
     fi, fj = math.floor(u), math.floor(v)
@@ -107,21 +137,21 @@ def _level(texels, levels, p, k, linear, s, t):
     j0, oj0 = _wrap(np.int64(fj), h, wt)
     j1, oj1 = _wrap(np.int64(fj) + 1, h, wt)
     w00, w10, w01, w11 = (1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b
-    r = g = bl = al = 0.0
+    rd = g = bl = al = 0.0
     for c in range(4):
-        x = (w00 * _texel(texels, off, w, p, i0, j0, oi0 or oj0, c)
-             + w10 * _texel(texels, off, w, p, i1, j0, oi1 or oj0, c)
-             + w01 * _texel(texels, off, w, p, i0, j1, oi0 or oj1, c)
-             + w11 * _texel(texels, off, w, p, i1, j1, oi1 or oj1, c))
+        x = (w00 * _texel(texels, off, w, p, i0, j0, oi0 or oj0, c, r)
+             + w10 * _texel(texels, off, w, p, i1, j0, oi1 or oj0, c, r)
+             + w01 * _texel(texels, off, w, p, i0, j1, oi0 or oj1, c, r)
+             + w11 * _texel(texels, off, w, p, i1, j1, oi1 or oj1, c, r))
         if c == 0:
-            r = x
+            rd = x
         elif c == 1:
             g = x
         elif c == 2:
             bl = x
         else:
             al = x
-    return r, g, bl, al
+    return rd, g, bl, al
 
 
 @kernel(inline="llvm")
@@ -134,26 +164,50 @@ def _lerp8(x1, x2, f8):
 def sample(texels, levels, p, s, t, lam):
     """RGBA (4 floats) at (s, t) with level of detail ``lam`` (before bias; -inf:
     magnify); zeros when ``p`` packs no texture."""
+    return sample_r(texels, levels, p, s, t, 0.0, lam)
+
+
+@kernel(inline="llvm")
+def sample_r(texels, levels, p, s, t, r, lam):
+    """:func:`sample` with the r coordinate: a depth texture with compare mode on
+    compares r (clamped to [0, 1]) with each texel it reads before filtering (LINEAR:
+    the weighted fraction of the four that pass, as llvmpipe), and a depth texture's
+    value v is returned as GL_DEPTH_TEXTURE_MODE says: LUMINANCE (v, v, v, 1),
+    INTENSITY (v, v, v, v), ALPHA (0, 0, 0, v)."""
     if p[_ENABLED] == 0.0:
         return 0.0, 0.0, 0.0, 0.0
+    if p[_DEPTH] == 0.0:
+        return _filtered(texels, levels, p, s, t, 0.0, lam)
+    v = _filtered(texels, levels, p, s, t, min(max(r, 0.0), 1.0), lam)[0]
+    mode = int(p[_DEPTH])
+    if mode == 1:
+        return v, v, v, 1.0
+    if mode == 2:
+        return v, v, v, v
+    return 0.0, 0.0, 0.0, v
+
+
+@kernel(inline="llvm")
+def _filtered(texels, levels, p, s, t, r, lam):
+    """RGBA of the packed texture at (s, t), level of detail ``lam``, filtered."""
     minf, magf = int(p[_MIN]), int(p[_MAG])
     base, last = int(p[_BASE]), int(p[_LAST])
     lam = min(max(lam + p[_BIAS], p[_MIN_LOD]), p[_MAX_LOD])
     if lam <= 0.0:                      # magnify (llvmpipe: c = 0 for every filter pair)
-        return _level(texels, levels, p, base, magf == 1, s, t)
+        return _level(texels, levels, p, base, magf == 1, s, t, r)
     if minf < 2:
-        return _level(texels, levels, p, base, minf == 1, s, t)
+        return _level(texels, levels, p, base, minf == 1, s, t, r)
     linear = minf == 3 or minf == 5
     if minf < 4:
         d = int(math.floor(lam + 0.5))
-        return _level(texels, levels, p, min(base + d, last), linear, s, t)
+        return _level(texels, levels, p, min(base + d, last), linear, s, t, r)
     fl = math.floor(lam)
     d1 = min(base + int(fl), last)
-    r1, g1, b1, a1 = _level(texels, levels, p, d1, linear, s, t)
+    r1, g1, b1, a1 = _level(texels, levels, p, d1, linear, s, t, r)
     if d1 >= last:
         return r1, g1, b1, a1
     f = lam - fl
-    r2, g2, b2, a2 = _level(texels, levels, p, d1 + 1, linear, s, t)
+    r2, g2, b2, a2 = _level(texels, levels, p, d1 + 1, linear, s, t, r)
     if p[_FIXED] != 0.0:
         f8 = np.int64(np.rint(f * 256.0))
         return (_lerp8(r1, r2, f8), _lerp8(g1, g2, f8), _lerp8(b1, b2, f8), _lerp8(a1, a2, f8))
@@ -209,6 +263,14 @@ def sample_many(texels, levels, p, s, t, lam, out):
     for i in range(s.shape[0]):
         r, g, b, a = sample(texels, levels, p, s[i], t[i], lam[i])
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
+
+
+@kernel
+def sample_r_many(texels, levels, p, s, t, r, lam, out):
+    """out[i] = :func:`sample_r` at (s[i], t[i], r[i], lam[i]); out (n, 4) float64."""
+    for i in range(s.shape[0]):
+        a, b, c, d = sample_r(texels, levels, p, s[i], t[i], r[i], lam[i])
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = a, b, c, d
 
 
 @kernel

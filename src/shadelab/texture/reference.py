@@ -72,12 +72,32 @@ def _fixed_level(img, w, h, ws, wt, linear, s, t):
     return ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
 
 
-def _level(texels, levels, p, k, linear, s, t):
+_COMPARE = (np.less, np.equal, np.less_equal, np.greater, np.not_equal, np.greater_equal)
+
+
+def compare(r, d, func):
+    """1.0 where the depth comparison (GL 2.1 section 3.8.14) of reference r with texel
+    depth d passes, else 0.0; func 0-7: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
+    GEQUAL, ALWAYS."""
+    r, d = np.broadcast_arrays(np.asarray(r, np.float64), np.asarray(d, np.float64))
+    if func == 0 or func == 7:
+        return np.full(r.shape, float(func == 7))
+    return _COMPARE[func - 1](r, d).astype(np.float64)
+
+
+def _level(texels, levels, p, k, linear, s, t, r=None):
     off, w, h = (int(v) for v in levels[k])
     img = texels[off:off + w * h].reshape(h, w, 4).astype(np.float64)
     if p[TP["FIXED"]] != 0 and linear:
         return _fixed_level(img, w, h, int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]]), linear, s, t)
     border = p[TP["BORDER"]:TP["BORDER"] + 4]
+    func = int(p[TP["COMPARE"]]) - 1
+
+    def tex(j, oj, i, oi):
+        v = np.where((oi | oj)[..., None], border, img[j, i])
+        if func >= 0:        # compare each texel read (or the border) with r: 1 or 0
+            v = np.repeat(compare(r, v[..., 0], func)[..., None], 4, -1)
+        return v
     ws, wt = int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]])
     if ws == 1:
         s = np.clip(s, 0.0, 1.0)
@@ -88,36 +108,50 @@ def _level(texels, levels, p, k, linear, s, t):
     if not linear:
         i, oi = _wrap(np.floor(u).astype(np.int64), w, 2 if ws == 1 else ws)
         j, oj = _wrap(np.floor(v).astype(np.int64), h, 2 if wt == 1 else wt)
-        return np.where((oi | oj)[..., None], border, img[j, i])
+        return tex(j, oj, i, oi)
     u, v = u - 0.5, v - 0.5
     i0f, j0f = np.floor(u), np.floor(v)
     a, b = (u - i0f)[..., None], (v - j0f)[..., None]
     i0, j0 = i0f.astype(np.int64), j0f.astype(np.int64)
     (i0, oi0), (i1, oi1) = _wrap(i0, w, ws), _wrap(i0 + 1, w, ws)
     (j0, oj0), (j1, oj1) = _wrap(j0, h, wt), _wrap(j0 + 1, h, wt)
-
-    def tex(j, oj, i, oi):
-        return np.where((oi | oj)[..., None], border, img[j, i])
     return ((1 - a) * (1 - b) * tex(j0, oj0, i0, oi0) + a * (1 - b) * tex(j0, oj0, i1, oi1)
             + (1 - a) * b * tex(j1, oj1, i0, oi0) + a * b * tex(j1, oj1, i1, oi1))
 
 
-def sample(texels, levels, p, s, t, lam):
+def sample(texels, levels, p, s, t, lam, r=0.0):
     """RGBA (..., 4) float64 at texture coordinates (s, t) with level of detail ``lam``
-    (before bias; -inf: magnify) for the packed texture (``image.pack``)."""
-    s, t, lam = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in (s, t, lam)))
+    (before bias; -inf: magnify) for the packed texture (``image.pack``). A depth texture
+    (``TP["DEPTH"]``) with compare mode on compares r, clamped to [0, 1], with every texel
+    it reads before filtering; a depth texture's value v comes back as its depth texture
+    mode says: LUMINANCE (v, v, v, 1), INTENSITY (v, v, v, v), ALPHA (0, 0, 0, v)."""
+    s, t, lam, r = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in (s, t, lam, r)))
     out = np.zeros(s.shape + (4,))
     if p[TP["ENABLED"]] == 0:
         return out
+    depth = int(p[TP["DEPTH"]])
+    if depth:
+        v = _filtered(texels, levels, p, s.ravel(), t.ravel(), lam.ravel(),
+                      np.clip(r.ravel(), 0.0, 1.0))[:, 0].reshape(s.shape)
+        out[..., 0] = out[..., 1] = out[..., 2] = v if depth < 3 else 0.0
+        out[..., 3] = 1.0 if depth == 1 else v
+        return out
+    return _filtered(texels, levels, p, s.ravel(), t.ravel(), lam.ravel(),
+                     r.ravel()).reshape(s.shape + (4,))
+
+
+def _filtered(texels, levels, p, s, t, lam, r):
+    """RGBA (n, 4) of the packed texture at (n,) coordinates, filtered."""
+    out = np.zeros(s.shape + (4,))
     minf, magf = int(p[TP["MIN"]]), int(p[TP["MAG"]])
     base, last = int(p[TP["BASE"]]), int(p[TP["LAST"]])
     lam = np.clip(lam + p[TP["BIAS"]], p[TP["MIN_LOD"]], p[TP["MAX_LOD"]])
     mag = lam <= 0.0
-    out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag])
+    out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag], r[mag])
     m = ~mag
-    sm, tm, lm = s[m], t[m], lam[m]
+    sm, tm, lm, rm = s[m], t[m], lam[m], r[m]
     if minf in (0, 1):
-        out[m] = _level(texels, levels, p, base, minf == 1, sm, tm)
+        out[m] = _level(texels, levels, p, base, minf == 1, sm, tm, rm)
         return out
     linear = minf in (3, 5)
     res = np.zeros(sm.shape + (4,))
@@ -126,7 +160,7 @@ def sample(texels, levels, p, s, t, lam):
         d = np.minimum(base + d, last)
         for k in np.unique(d):
             sel = d == k
-            res[sel] = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+            res[sel] = _level(texels, levels, p, k, linear, sm[sel], tm[sel], rm[sel])
     else:                                                   # *_MIPMAP_LINEAR
         fl = np.floor(lm)
         d1 = np.minimum(base + fl.astype(np.int64), last)
@@ -134,9 +168,9 @@ def sample(texels, levels, p, s, t, lam):
         f = np.where(d1 >= last, 0.0, lm - fl)[..., None]
         for k in np.unique(d1):
             sel = d1 == k
-            t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+            t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel], rm[sel])
             k2 = min(k + 1, last)
-            t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel])
+            t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel], rm[sel])
             if p[TP["FIXED"]] != 0:
                 f8 = np.rint(f[sel] * 256.0).astype(np.int64)
                 a1, a2 = np.rint(t1 * 255.0).astype(np.int64), np.rint(t2 * 255.0).astype(np.int64)

@@ -37,13 +37,17 @@ from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, G
                          GL_TEXTURE_WRAP_T, GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH,
                          GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS, GL_UNSIGNED_BYTE,
                          GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..constants import (GL_COMPARE_R_TO_TEXTURE, GL_DEPTH_COMPONENT,
+                         GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT32, GL_DEPTH_TEXTURE_MODE,
+                         GL_NEVER, GL_NONE, GL_TEXTURE_COMPARE_FUNC, GL_TEXTURE_COMPARE_MODE)
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
 from .calls import gl
 from .values import DTYPES, vec_len
 
-__all__ = ["glBindTexture", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
+__all__ = ["glBindTexture", "glCopyTexImage1D", "glCopyTexImage2D", "glCopyTexSubImage1D",
+           "glCopyTexSubImage2D", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
            "glGetTexEnvfv", "glGetTexEnviv", "glGetTexLevelParameterfv",
            "glGetTexLevelParameteriv", "glGetTexParameterfv", "glGetTexParameteriv",
            "glIsTexture", "glTexCoordPointer", "glTexCoordPointerf", "glTexEnvf", "glTexEnvfv",
@@ -65,7 +69,11 @@ _FILTER = {GL_NEAREST: "NEAREST", GL_LINEAR: "LINEAR",
            GL_LINEAR_MIPMAP_LINEAR: "LINEAR_MIPMAP_LINEAR"}
 _ENV = (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD)
 _BASE_ENUM = {"ALPHA": GL_ALPHA, "LUMINANCE": GL_LUMINANCE, "LUMINANCE_ALPHA": GL_LUMINANCE_ALPHA,
-              "INTENSITY": GL_INTENSITY, "RGB": GL_RGB, "RGBA": GL_RGBA}
+              "INTENSITY": GL_INTENSITY, "RGB": GL_RGB, "RGBA": GL_RGBA,
+              "DEPTH_COMPONENT": GL_DEPTH_COMPONENT}
+_DEPTH_MODES = {GL_LUMINANCE: "LUMINANCE", GL_INTENSITY: "INTENSITY", GL_ALPHA: "ALPHA"}
+_COMPARE_FUNCS = {GL_NEVER + k: name for k, name in enumerate(
+    ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS"))}
 
 
 def _internal_formats():
@@ -78,7 +86,9 @@ def _internal_formats():
                  LUMINANCE8_ALPHA8 LUMINANCE12_ALPHA4 LUMINANCE12_ALPHA12 LUMINANCE16_ALPHA16""",
              "INTENSITY": "INTENSITY INTENSITY4 INTENSITY8 INTENSITY12 INTENSITY16",
              "RGB": "RGB R3_G3_B2 RGB4 RGB5 RGB8 RGB10 RGB12 RGB16",
-             "RGBA": "RGBA RGBA2 RGBA4 RGB5_A1 RGBA8 RGB10_A2 RGBA12 RGBA16"}
+             "RGBA": "RGBA RGBA2 RGBA4 RGB5_A1 RGBA8 RGB10_A2 RGBA12 RGBA16",
+             "DEPTH_COMPONENT": "DEPTH_COMPONENT DEPTH_COMPONENT16 DEPTH_COMPONENT24 "
+                                "DEPTH_COMPONENT32"}
     for base, names in sized.items():
         for n in names.split():
             table[getattr(C, "GL_" + n)] = base
@@ -282,6 +292,43 @@ def _check_image(level, internalformat, width, height, border, dims):
     return level, base, width, height
 
 
+def _depth_format(base, format):
+    """Whether an image is depth (internal format DEPTH_COMPONENT*, client format
+    GL_DEPTH_COMPONENT); GL_INVALID_OPERATION when only one of the two is."""
+    depth = base == "DEPTH_COMPONENT"
+    if depth != (int(format) == GL_DEPTH_COMPONENT):
+        raise GLError(GL_INVALID_OPERATION)
+    return depth
+
+
+def _unpack_depth(ctx, pixels, width, height, type_):
+    """Client depth values (GL_DEPTH_COMPONENT of ``type_``) -> (height, width) float32."""
+    type_ = int(type_)
+    if type_ not in _TYPES:
+        raise GLError(GL_INVALID_ENUM)
+    vals = unpack_values(ctx, pixels, width, height, 1, type_)
+    if vals is None:
+        return np.zeros((height, width), f32)
+    return vals[..., 0]
+
+
+def depth_texels(D, internalformat):
+    """Depth values (h, w) -> (h, w, 4) float32 texels (D, D, D, D) clamped to [0, 1] and
+    rounded to the internal format's bits (16, 32; 24 for GL_DEPTH_COMPONENT and _24),
+    as an unsigned normalised depth texture stores them."""
+    bits = {GL_DEPTH_COMPONENT16: 16, GL_DEPTH_COMPONENT32: 32}.get(int(internalformat), 24)
+    m = 2.0 ** bits - 1.0
+    d = (np.rint(np.clip(np.asarray(D, np.float64), 0.0, 1.0) * m) / m).astype(f32)
+    return np.repeat(d[..., None], 4, -1)
+
+
+def _store_depth(tex, level, D, internalformat):
+    tex.eight_bit = False
+    tex.set_level(level, depth_texels(D, internalformat), "DEPTH_COMPONENT")
+    if tex.generate_mipmap and level == tex.base_level:
+        _regenerate(tex)
+
+
 def _store(ctx, tex, level, base, rgba):
     tex.eight_bit = True
     tex.set_level(level, _texels(rgba, base), base)
@@ -303,8 +350,12 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY and their sized variants (stored 8-bit)."""
     _check_target(target, (GL_TEXTURE_2D,), "glTexImage2D")
     level, base, width, height = _check_image(level, internalformat, width, height, border, 2)
+    tex = ctx.bound_texture(GL_TEXTURE_2D)
+    if _depth_format(base, format):
+        _store_depth(tex, level, _unpack_depth(ctx, pixels, width, height, type), internalformat)
+        return
     rgba = unpack_rgba(ctx, pixels, width, height, format, type)
-    _store(ctx, ctx.bound_texture(GL_TEXTURE_2D), level, base, rgba)
+    _store(ctx, tex, level, base, rgba)
 
 
 @gl(flush=True)
@@ -312,30 +363,49 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
     """Specify level ``level`` of the bound 1D texture (a 2D texture one texel high)."""
     _check_target(target, (GL_TEXTURE_1D,), "glTexImage1D")
     level, base, width, _ = _check_image(level, internalformat, width, 1, border, 1)
+    tex = ctx.bound_texture(GL_TEXTURE_1D)
+    if _depth_format(base, format):
+        _store_depth(tex, level, _unpack_depth(ctx, pixels, width, 1, type), internalformat)
+        return
     rgba = unpack_rgba(ctx, pixels, width, 1, format, type)
-    _store(ctx, ctx.bound_texture(GL_TEXTURE_1D), level, base, rgba)
+    _store(ctx, tex, level, base, rgba)
 
 
-def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
-    tex = ctx.bound_texture(target)
+def _sub_region(tex, level, xoffset, yoffset, width, height):
+    """The checked (level, xoffset, yoffset, width, height, base format) of a sub-image:
+    GL_INVALID_VALUE for a level or rectangle outside the image, GL_INVALID_OPERATION
+    for a level never specified."""
     level, xoffset, yoffset = int(level), int(xoffset), int(yoffset)
     width, height = int(width), int(height)
     if level < 0 or level >= MAX_LEVELS:
         raise GLError(GL_INVALID_VALUE)
     if level >= len(tex.levels) or tex.levels[level] is None:
         raise GLError(GL_INVALID_OPERATION)
-    img = tex.levels[level]
-    h, w = img.shape[:2]
+    h, w = tex.levels[level].shape[:2]
     if (width < 0 or height < 0 or xoffset < 0 or yoffset < 0 or xoffset + width > w
             or yoffset + height > h):
         raise GLError(GL_INVALID_VALUE)
-    rgba = unpack_rgba(ctx, pixels, width, height, format, type)
-    img = img.copy()
-    img[yoffset:yoffset + height, xoffset:xoffset + width] = _texels(rgba, tex.level_formats[
-        level])
+    return level, xoffset, yoffset, width, height, tex.level_formats[level]
+
+
+def _replace(tex, level, xoffset, yoffset, block):
+    """Texels (h, w, 4) ``block`` into level ``level`` at (xoffset, yoffset)."""
+    img = tex.levels[level].copy()
+    img[yoffset:yoffset + block.shape[0], xoffset:xoffset + block.shape[1]] = block
     tex.set_level(level, img, tex.level_formats[level])
     if tex.generate_mipmap and level == tex.base_level:
         _regenerate(tex)
+
+
+def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
+    tex = ctx.bound_texture(target)
+    level, xoffset, yoffset, width, height, fmt = _sub_region(tex, level, xoffset, yoffset,
+                                                              width, height)
+    if _depth_format(fmt, format):
+        block = depth_texels(_unpack_depth(ctx, pixels, width, height, type), GL_DEPTH_COMPONENT)
+    else:
+        block = _texels(unpack_rgba(ctx, pixels, width, height, format, type), fmt)
+    _replace(tex, level, xoffset, yoffset, block)
 
 
 @gl(flush=True)
@@ -350,6 +420,80 @@ def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
     """Replace a span of level ``level`` of the bound 1D texture."""
     _check_target(target, (GL_TEXTURE_1D,), "glTexSubImage1D")
     _sub_image(ctx, GL_TEXTURE_1D, level, xoffset, 0, width, 1, format, type, pixels)
+
+
+# -- copies from the framebuffer (GL 2.1 section 3.8.2) ------------------------------------------
+
+def _read_block(ctx, x, y, width, height, depth, internalformat):
+    """Texels (height, width, 4) read from the framebuffer as glReadPixels reads it: the
+    depth buffer for a depth texture (GL_INVALID_OPERATION without one), else the colour
+    of the read buffer (8-bit, k / 255); outside the window 0."""
+    from .pixels import glReadPixels             # pixels.py imports this module
+    if depth:
+        if not ctx.depth_bits:
+            raise GLError(GL_INVALID_OPERATION)
+        D = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT)
+        return depth_texels(np.asarray(D).reshape(height, width), internalformat)
+    rgba = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_RGBA, GL_FLOAT)
+    return np.asarray(rgba, f32).reshape(height, width, 4)
+
+
+def _copy_image(ctx, target, dims, level, internalformat, x, y, width, height, border):
+    if int(internalformat) in (1, 2, 3, 4):          # allowed by glTexImage only
+        raise GLError(GL_INVALID_VALUE)
+    level, base, width, height = _check_image(level, internalformat, width, height, border,
+                                              dims)
+    tex = ctx.bound_texture(target)
+    depth = base == "DEPTH_COMPONENT"
+    block = _read_block(ctx, int(x), int(y), width, height, depth, internalformat)
+    if depth:
+        tex.eight_bit = False
+        tex.set_level(level, block, base)
+        if tex.generate_mipmap and level == tex.base_level:
+            _regenerate(tex)
+    else:
+        _store(ctx, tex, level, base, block)
+
+
+def _copy_sub_image(ctx, target, level, xoffset, yoffset, x, y, width, height):
+    tex = ctx.bound_texture(target)
+    level, xoffset, yoffset, width, height, fmt = _sub_region(tex, level, xoffset, yoffset,
+                                                              width, height)
+    depth = fmt == "DEPTH_COMPONENT"
+    block = _read_block(ctx, int(x), int(y), width, height, depth, GL_DEPTH_COMPONENT)
+    _replace(tex, level, xoffset, yoffset, block if depth else _texels(block, fmt))
+
+
+@gl(flush=True)
+def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, border):
+    """Level ``level`` of the bound 2D texture from the ``width`` x ``height`` block of the
+    framebuffer at window (x, y): the read buffer's colour, or the depth buffer for a
+    GL_DEPTH_COMPONENT(16/24/32) internal format (GL_INVALID_OPERATION without one).
+    Internal formats as glTexImage2D's except 1-4 (GL_INVALID_VALUE)."""
+    _check_target(target, (GL_TEXTURE_2D,), "glCopyTexImage2D")
+    _copy_image(ctx, GL_TEXTURE_2D, 2, level, internalformat, x, y, width, height, border)
+
+
+@gl(flush=True)
+def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
+    """Level ``level`` of the bound 1D texture from one row of the framebuffer."""
+    _check_target(target, (GL_TEXTURE_1D,), "glCopyTexImage1D")
+    _copy_image(ctx, GL_TEXTURE_1D, 1, level, internalformat, x, y, width, 1, border)
+
+
+@gl(flush=True)
+def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height):
+    """Replace a rectangle of level ``level`` of the bound 2D texture by a block of the
+    framebuffer (colour, or depth for a depth texture)."""
+    _check_target(target, (GL_TEXTURE_2D,), "glCopyTexSubImage2D")
+    _copy_sub_image(ctx, GL_TEXTURE_2D, level, xoffset, yoffset, x, y, width, height)
+
+
+@gl(flush=True)
+def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
+    """Replace a span of level ``level`` of the bound 1D texture by a row of the framebuffer."""
+    _check_target(target, (GL_TEXTURE_1D,), "glCopyTexSubImage1D")
+    _copy_sub_image(ctx, GL_TEXTURE_1D, level, xoffset, 0, x, y, width, 1)
 
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
@@ -440,6 +584,18 @@ def _set_param(ctx, target, pname, values):
         tex.generate_mipmap = x != 0.0
     elif pname == GL_TEXTURE_PRIORITY:
         tex.priority = min(max(x, 0.0), 1.0)
+    elif pname == GL_TEXTURE_COMPARE_MODE:
+        if x not in (GL_NONE, GL_COMPARE_R_TO_TEXTURE):
+            raise GLError(GL_INVALID_ENUM)
+        tex.compare_mode = x == GL_COMPARE_R_TO_TEXTURE
+    elif pname == GL_TEXTURE_COMPARE_FUNC:
+        if x != int(x) or int(x) not in _COMPARE_FUNCS:
+            raise GLError(GL_INVALID_ENUM)
+        tex.compare_func = _COMPARE_FUNCS[int(x)]
+    elif pname == GL_DEPTH_TEXTURE_MODE:
+        if x != int(x) or int(x) not in _DEPTH_MODES:
+            raise GLError(GL_INVALID_ENUM)
+        tex.depth_mode = _DEPTH_MODES[int(x)]
     else:
         raise GLError(GL_INVALID_ENUM)
 
@@ -487,7 +643,11 @@ def _get_param(ctx, target, pname):
              GL_TEXTURE_LOD_BIAS: tex.lod_bias, GL_TEXTURE_BASE_LEVEL: tex.base_level,
              GL_TEXTURE_MAX_LEVEL: tex.max_level,
              GL_GENERATE_MIPMAP: float(tex.generate_mipmap),
-             GL_TEXTURE_PRIORITY: tex.priority, GL_TEXTURE_RESIDENT: 1.0}
+             GL_TEXTURE_PRIORITY: tex.priority, GL_TEXTURE_RESIDENT: 1.0,
+             GL_TEXTURE_COMPARE_MODE: GL_COMPARE_R_TO_TEXTURE if tex.compare_mode else GL_NONE,
+             GL_TEXTURE_COMPARE_FUNC: {v: k for k, v in _COMPARE_FUNCS.items()}[
+                 tex.compare_func],
+             GL_DEPTH_TEXTURE_MODE: {v: k for k, v in _DEPTH_MODES.items()}[tex.depth_mode]}
     if pname == GL_TEXTURE_BORDER_COLOR:
         return np.array(tex.border_color, np.float64), True
     if pname not in table:
