@@ -654,10 +654,105 @@ def depth_texture_luminance(gl):
     tilted_quad(gl)
 
 
+def _combine(gl, rgb, sources, operands=None, alpha=None, alpha_sources=None, scale=None):
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, rgb)
+    for k, src in enumerate(sources):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB + k, src)
+    for k, op in enumerate(operands or ()):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND0_RGB + k, op)
+    if alpha is not None:
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_ALPHA, alpha)
+    for k, src in enumerate(alpha_sources or ()):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_ALPHA + k, src)
+    if scale is not None:
+        gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, scale)
+
+
+def combine_interpolate(gl):
+    """GL_COMBINE INTERPOLATE: the texture and the (lit) primary colour mixed by the
+    constant colour's alpha, alpha REPLACEd by the primary's."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_NEAREST)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.2, 0.9, 0.3, 0.35))
+    _combine(gl, gl.GL_INTERPOLATE, (gl.GL_TEXTURE, gl.GL_PRIMARY_COLOR, gl.GL_CONSTANT),
+             (gl.GL_SRC_COLOR, gl.GL_SRC_COLOR, gl.GL_SRC_ALPHA), alpha=gl.GL_REPLACE,
+             alpha_sources=(gl.GL_PRIMARY_COLOR,))
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def normal_map(n=32):
+    """(n, n, 3) uint8 normals of a field of bumps, encoded (n + 1) / 2."""
+    i, j = np.indices((n, n)) + 0.5
+    hx = 0.6 * np.cos(2 * np.pi * 3 * j / n)
+    hy = 0.6 * np.cos(2 * np.pi * 2 * i / n)
+    N = np.stack([-hx, -hy, np.ones_like(hx)], -1)
+    N /= np.linalg.norm(N, axis=-1, keepdims=True)
+    return np.rint((N + 1) * 127.5).astype(np.uint8)
+
+
+def combine_dot3_bump(gl):
+    """DOT3_RGB bump mapping: a normal map dotted with the light vector the program encodes
+    in the primary colour of each vertex ((l + 1) / 2, unlit, interpolated)."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    texture(gl, normal_map(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    _combine(gl, gl.GL_DOT3_RGB, (gl.GL_TEXTURE, gl.GL_PRIMARY_COLOR))
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y), l in zip(((0, 0), (2, 0), (2, 2), (0, 2)),
+                                 ((6, 6), (122, 6), (122, 90), (6, 90)),
+                                 ((-0.6, -0.3), (0.6, -0.3), (0.5, 0.5), (-0.5, 0.6))):
+        lz = math.sqrt(max(0.0, 1.0 - l[0] ** 2 - l[1] ** 2))
+        gl.glColor4f((l[0] + 1) / 2, (l[1] + 1) / 2, (lz + 1) / 2, 1.0)
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def combine_dot3_rgba_constant(gl):
+    """DOT3_RGBA against a constant light vector, on a textured sphere (alpha from the dot
+    product, so part of the sphere draws with alpha 0: the comparison covers both)."""
+    clear(gl)
+    camera(gl)
+    texture(gl, normal_map(16), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.8, 0.7, 0.9, 1.0))
+    _combine(gl, gl.GL_DOT3_RGBA, (gl.GL_CONSTANT, gl.GL_TEXTURE))
+    gl.glColor3f(1.0, 1.0, 1.0)
+    uv_sphere(gl)
+
+
+def combine_add_signed_subtract(gl):
+    """ADD_SIGNED of the primary colour and one minus the texture, RGB_SCALE 2; alpha by
+    SUBTRACT of the constant's and the texture's (a LUMINANCE_ALPHA texture)."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    img = gradient()
+    la = np.stack([img[..., 0], 255 - img[..., 1] // 3], -1)
+    texture(gl, la, min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.0, 0.0, 0.0, 1.0))
+    _combine(gl, gl.GL_ADD_SIGNED, (gl.GL_PRIMARY_COLOR, gl.GL_TEXTURE),
+             (gl.GL_SRC_COLOR, gl.GL_ONE_MINUS_SRC_COLOR), alpha=gl.GL_SUBTRACT,
+             alpha_sources=(gl.GL_CONSTANT, gl.GL_TEXTURE), scale=2.0)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND1_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y), c in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                                 ((8, 8), (120, 8), (120, 88), (8, 88)),
+                                 ((0.9, 0.2, 0.3), (0.3, 0.8, 0.2), (0.2, 0.3, 0.9),
+                                  (0.7, 0.7, 0.7))):
+        gl.glColor3f(*c)
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
 GENERATED_CASES = [(f.__name__, f, W, H) for f in (
     texgen_object_linear, texgen_object_linear_teapot, texgen_eye_linear, texgen_sphere_map,
     texgen_reflection_normal_map, copy_tex_image, shadow_map_nearest, shadow_map_linear,
-    shadow_map_gequal_intensity, depth_texture_luminance)]
+    shadow_map_gequal_intensity, depth_texture_luminance, combine_interpolate,
+    combine_dot3_bump, combine_dot3_rgba_constant, combine_add_signed_subtract)]
 """Cases held to the issue's targets (see ``test_textures.py``)."""
 
 

@@ -109,8 +109,6 @@ def test_unsupported_texture_features_name_themselves():
     with G.Context(4, 4):
         with pytest.raises(NotImplementedError, match="glBindTexture"):
             G.glBindTexture(G.GL_TEXTURE_3D, 1)
-        with pytest.raises(NotImplementedError, match="GL_COMBINE"):
-            G.glTexEnvi(G.GL_TEXTURE_ENV, G.GL_TEXTURE_ENV_MODE, G.GL_COMBINE)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
             G.gluBuild2DMipmaps(G.GL_TEXTURE_2D, G.GL_RGB, 3, 4, G.GL_RGB, G.GL_UNSIGNED_BYTE,
                                 np.zeros(36, np.uint8))

@@ -170,3 +170,47 @@ def test_linear_compare_is_the_weighted_fraction_of_four_compares():
     # r = 2 is clamped to 1 first: 1 <= 0 fails, 1 <= 1 passes, the same fractions
     K.sample_r_many(tx, lv, p, s, np.full(4, 0.5), np.full(4, 2.0), np.full(4, -np.inf), out)
     np.testing.assert_allclose(out[:, 0], [0.0, 0.5, 0.75, 1.0])
+
+
+# -- GL_COMBINE ---------------------------------------------------------------------------------
+
+def test_combine_kernel_equals_reference():
+    from shadelab.texture.image import (COMBINE_FUNCS, COMBINE_OPERANDS, COMBINE_SOURCES,
+                                        TP)
+    rng = np.random.default_rng(7)
+    tex = Texture.from_array(np.zeros((2, 2, 4), np.uint8))
+    n = 64
+    for k in range(160):
+        combine = dict(rgb=COMBINE_FUNCS[k % 8], alpha=COMBINE_FUNCS[rng.integers(6)],
+                       source_rgb=tuple(rng.choice(COMBINE_SOURCES, 3)),
+                       operand_rgb=tuple(rng.choice(COMBINE_OPERANDS, 3)),
+                       source_alpha=tuple(rng.choice(COMBINE_SOURCES, 3)),
+                       operand_alpha=tuple(rng.choice(COMBINE_OPERANDS[2:], 3)),
+                       rgb_scale=float(rng.choice([1, 2, 4])),
+                       alpha_scale=float(rng.choice([1, 2, 4])))
+        _, _, p = pack(tex, "COMBINE", rng.uniform(0, 1, 4), combine=combine)
+        assert p[TP["ENV"]] == 5
+        cf, ct = rng.uniform(0, 1, (n, 4)), rng.uniform(0, 1, (n, 4))
+        out = np.empty((n, 4))
+        K.tex_env_many(cf, ct, p, out)
+        np.testing.assert_allclose(out, R.tex_env(cf, ct, p), atol=1e-12)
+
+
+def test_combine_closed_forms():
+    tex = Texture.from_array(np.zeros((2, 2, 4), np.uint8))
+    cf = np.array([[0.2, 0.4, 0.6, 0.8]])
+    ct = np.array([[1.0, 0.5, 0.0, 0.25]])
+    # INTERPOLATE texture and primary by the constant's alpha 0.25
+    _, _, p = pack(tex, "COMBINE", (0, 0, 0, 0.25), combine=dict(
+        rgb="INTERPOLATE", source_rgb=("TEXTURE", "PRIMARY_COLOR", "CONSTANT"), alpha="REPLACE",
+        source_alpha=("PRIMARY_COLOR", "TEXTURE", "CONSTANT")))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p), [[0.4, 0.425, 0.45, 0.8]])
+    # DOT3_RGBA of the texture with itself: 4 (0.25 + 0 + 0.25) = 2, clamped to 1
+    _, _, p = pack(tex, "COMBINE", combine=dict(rgb="DOT3_RGBA",
+                                                source_rgb=("TEXTURE", "TEXTURE", "CONSTANT")))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p), [[1.0, 1.0, 1.0, 1.0]])
+    # ADD_SIGNED primary + (1 - texture) - 1/2, scaled by 2
+    _, _, p = pack(tex, "COMBINE", combine=dict(
+        rgb="ADD_SIGNED", source_rgb=("PRIMARY_COLOR", "TEXTURE", "CONSTANT"),
+        operand_rgb=("SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_COLOR"), rgb_scale=2.0))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p)[0, :3], [0.0, 0.8, 1.0])

@@ -35,7 +35,7 @@ from ..jit import by_size
 from ..raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer
 from . import matrix as mx
 from .constants import *  # noqa: F403  (the enumerants, by their GL names)
-from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AUTO_NORMAL, GL_BACK,
+from .constants import (GL_COMBINE, GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AUTO_NORMAL, GL_BACK,
                         GL_BLEND, GL_CCW, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
                         GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_COLOR_ARRAY,
                         GL_COLOR_INDEXES, GL_COLOR_LOGIC_OP, GL_COLOR_MATERIAL, GL_COLOR_SUM,
@@ -57,6 +57,7 @@ from .constants import (GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AU
 from ..raster import lines
 from ..raster.pipeline import FLAT, GOURAUD, PHONG, DrawState, Geometry, draw
 from ..texture import Texture, pack
+from ..texture.image import COMBINE_DEFAULT
 from .texgen import TexGen, generate
 from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, FragmentOps, Light,
@@ -68,7 +69,7 @@ f32 = np.float32
 __all__ = ["Context", "GLError", "current_context"]
 
 _ENV_NAMES = {GL_MODULATE: "MODULATE", GL_REPLACE: "REPLACE", GL_DECAL: "DECAL",
-              GL_BLEND: "BLEND", GL_ADD: "ADD"}
+              GL_BLEND: "BLEND", GL_ADD: "ADD", GL_COMBINE: "COMBINE"}
 
 MAX_MODELVIEW_STACK_DEPTH = 32
 MAX_PROJECTION_STACK_DEPTH = 32
@@ -481,7 +482,8 @@ class Context:
         self.default_textures = {GL_TEXTURE_1D: Texture(dims=1), GL_TEXTURE_2D: Texture()}
         self.texture_binding = {GL_TEXTURE_1D: 0, GL_TEXTURE_2D: 0}
         self.texture_names = set()                        # names glGenTextures handed out
-        self.texture_env = {"mode": GL_MODULATE, "color": np.zeros(4, f32), "lod_bias": 0.0}
+        self.texture_env = {"mode": GL_MODULATE, "color": np.zeros(4, f32), "lod_bias": 0.0,
+                            "combine": dict(COMBINE_DEFAULT)}     # GL_COMBINE's state
         self.texgen = TexGen()                            # glTexGen (texgen.py)
         self.unpack = {GL_UNPACK_ALIGNMENT: 4, GL_UNPACK_ROW_LENGTH: 0, GL_UNPACK_SKIP_ROWS: 0,
                        GL_UNPACK_SKIP_PIXELS: 0, GL_UNPACK_LSB_FIRST: 0, GL_UNPACK_SWAP_BYTES: 0}
@@ -1074,7 +1076,8 @@ class Context:
         tex = self.texturing()
         if tex is not None:
             env = self.texture_env
-            st.texture = pack(tex, _ENV_NAMES[env["mode"]], env["color"], env["lod_bias"])
+            st.texture = pack(tex, _ENV_NAMES[env["mode"]], env["color"], env["lod_bias"],
+                              env["combine"])
         return st
 
     def draw_state(self):

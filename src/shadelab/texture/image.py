@@ -21,7 +21,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["Texture", "FORMATS", "COMPARE_FUNCS", "DEPTH_MODES", "WRAPS", "FILTERS", "ENVS",
-           "MIPMAP_FILTERS", "expand", "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH",
+           "MIPMAP_FILTERS", "COMBINE_FUNCS", "COMBINE_SOURCES", "COMBINE_OPERANDS",
+           "COMBINE_DEFAULT", "expand", "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH",
            "NO_TEXTURE"]
 
 # base formats (GL 2.1 table 3.15), wrap modes, filters and environment modes, by code
@@ -31,7 +32,11 @@ WRAPS = ("REPEAT", "CLAMP", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER
 FILTERS = ("NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST",
            "NEAREST_MIPMAP_LINEAR", "LINEAR_MIPMAP_LINEAR")
 MIPMAP_FILTERS = FILTERS[2:]
-ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD")
+ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD", "COMBINE")
+COMBINE_FUNCS = ("REPLACE", "MODULATE", "ADD", "ADD_SIGNED", "INTERPOLATE", "SUBTRACT",
+                 "DOT3_RGB", "DOT3_RGBA")
+COMBINE_SOURCES = ("TEXTURE", "CONSTANT", "PRIMARY_COLOR", "PREVIOUS")
+COMBINE_OPERANDS = ("SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA")
 _CHANNELS = {"ALPHA": 1, "LUMINANCE": 1, "LUMINANCE_ALPHA": 2, "INTENSITY": 1, "RGB": 3,
              "RGBA": 4, "DEPTH_COMPONENT": 1}
 COMPARE_FUNCS = ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS")
@@ -253,12 +258,22 @@ class Texture:
 # -- packing for the kernels --------------------------------------------------------------------
 TP = dict(ENABLED=0, WRAP_S=1, WRAP_T=2, MIN=3, MAG=4, BORDER=5, MIN_LOD=9, MAX_LOD=10, BIAS=11,
           BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21, COMPARE=22,
-          DEPTH=23)
+          DEPTH=23, COMBINE_RGB=24, COMBINE_ALPHA=25, SRC_RGB=26, OP_RGB=29, SRC_ALPHA=32,
+          OP_ALPHA=35, RGB_SCALE=38, ALPHA_SCALE=39)
 """Indices into the packed sampler parameters (float64). A depth texture: DEPTH 1 + its
 index in :data:`DEPTH_MODES` (FORMAT then that mode's base format, as the environment
 sees it); COMPARE 1 + the index of its function in :data:`COMPARE_FUNCS` when compare
-mode is on, else 0."""
-TP_WIDTH = 24
+mode is on, else 0. GL_COMBINE (ENV 5): COMBINE_RGB/ALPHA index :data:`COMBINE_FUNCS`,
+SRC_RGB..+2 and SRC_ALPHA..+2 :data:`COMBINE_SOURCES`, OP_RGB..+2 and OP_ALPHA..+2
+:data:`COMBINE_OPERANDS`, RGB_SCALE and ALPHA_SCALE 1, 2 or 4."""
+TP_WIDTH = 40
+COMBINE_DEFAULT = dict(rgb="MODULATE", alpha="MODULATE",
+                       source_rgb=("TEXTURE", "PREVIOUS", "CONSTANT"),
+                       operand_rgb=("SRC_COLOR", "SRC_COLOR", "SRC_ALPHA"),
+                       source_alpha=("TEXTURE", "PREVIOUS", "CONSTANT"),
+                       operand_alpha=("SRC_ALPHA", "SRC_ALPHA", "SRC_ALPHA"),
+                       rgb_scale=1.0, alpha_scale=1.0)
+"""GL's initial combiner state (GL 2.1 table 6.22)."""
 
 FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
 """With these wrap modes in s and t, 8-bit textures are filtered in 8-bit fixed point
@@ -266,11 +281,12 @@ FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
 
 
 def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0.0),
-         lod_bias: float = 0.0):
+         lod_bias: float = 0.0, combine: dict | None = None):
     """(texels (N, 4) float32, levels (L, 3) int64 rows (offset, width, height),
     params (TP_WIDTH,) float64) for the kernels; ``tex`` None or incomplete packs
     "no texture" (GL: texturing is then disabled). ``lod_bias`` is added to the
-    texture's own (GL_TEXTURE_FILTER_CONTROL's bias)."""
+    texture's own (GL_TEXTURE_FILTER_CONTROL's bias). ``combine``: the GL_COMBINE state
+    for env "COMBINE", keys as :data:`COMBINE_DEFAULT` (missing ones take its values)."""
     p = np.zeros(TP_WIDTH)
     if tex is None or not tex.complete():
         return NO_TEXTURE[0], NO_TEXTURE[1], p
@@ -310,6 +326,15 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
     p[TP["FORMAT"]] = FORMATS.index(fmt)
     p[TP["ENV"]] = ENVS.index(env)
     p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4] = np.clip(np.asarray(env_color, np.float64), 0, 1)
+    c = dict(COMBINE_DEFAULT, **(combine or {}))
+    p[TP["COMBINE_RGB"]] = COMBINE_FUNCS.index(c["rgb"])
+    p[TP["COMBINE_ALPHA"]] = COMBINE_FUNCS.index(c["alpha"])
+    for i in range(3):
+        p[TP["SRC_RGB"] + i] = COMBINE_SOURCES.index(c["source_rgb"][i])
+        p[TP["OP_RGB"] + i] = COMBINE_OPERANDS.index(c["operand_rgb"][i])
+        p[TP["SRC_ALPHA"] + i] = COMBINE_SOURCES.index(c["source_alpha"][i])
+        p[TP["OP_ALPHA"] + i] = COMBINE_OPERANDS.index(c["operand_alpha"][i])
+    p[TP["RGB_SCALE"]], p[TP["ALPHA_SCALE"]] = c["rgb_scale"], c["alpha_scale"]
     p[TP["DIMS"]] = tex.dims
     p[TP["FIXED"]] = float(tex.eight_bit and p[TP["DEPTH"]] == 0.0 and tex.wrap_s in FIXED_POINT_WRAPS
                            and (tex.dims == 1 or tex.wrap_t in FIXED_POINT_WRAPS))

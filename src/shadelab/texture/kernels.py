@@ -23,6 +23,10 @@ _BORDER, _MIN_LOD, _MAX_LOD, _BIAS = TP["BORDER"], TP["MIN_LOD"], TP["MAX_LOD"],
 _BASE, _LAST, _FORMAT, _ENV, _ENV_COLOR = TP["BASE"], TP["LAST"], TP["FORMAT"], TP["ENV"], \
     TP["ENV_COLOR"]
 _FIXED, _COMPARE, _DEPTH = TP["FIXED"], TP["COMPARE"], TP["DEPTH"]
+_C_RGB, _C_A, _SRC_RGB, _OP_RGB = TP["COMBINE_RGB"], TP["COMBINE_ALPHA"], TP["SRC_RGB"], \
+    TP["OP_RGB"]
+_SRC_A, _OP_A, _RGB_SCALE, _A_SCALE = TP["SRC_ALPHA"], TP["OP_ALPHA"], TP["RGB_SCALE"], \
+    TP["ALPHA_SCALE"]
 
 
 @kernel(inline="llvm")
@@ -216,6 +220,94 @@ def _filtered(texels, levels, p, s, t, r, lam):
 
 
 @kernel(inline="llvm")
+def _source(src, r, g, b, a, tr, tg, tb, ta, p):
+    """RGBA of a combiner source: 0 TEXTURE, 1 CONSTANT, 2 PRIMARY_COLOR, 3 PREVIOUS
+    (one texture unit: the fragment colour, as PRIMARY_COLOR)."""
+    if src == 0:
+        return tr, tg, tb, ta
+    if src == 1:
+        e = _ENV_COLOR
+        return p[e], p[e + 1], p[e + 2], p[e + 3]
+    return r, g, b, a
+
+
+@kernel(inline="llvm")
+def _operand(op, x, xa):
+    """Operand op (0 SRC_COLOR, 1 ONE_MINUS_SRC_COLOR, 2 SRC_ALPHA, 3 ONE_MINUS_SRC_ALPHA)
+    of component x with alpha xa."""
+    if op == 0:
+        return x
+    if op == 1:
+        return 1.0 - x
+    if op == 2:
+        return xa
+    return 1.0 - xa
+
+
+@kernel(inline="llvm")
+def _combine_fn(f, a0, a1, a2):
+    """GL 2.1 table 3.24 on one component (f: REPLACE, MODULATE, ADD, ADD_SIGNED,
+    INTERPOLATE, SUBTRACT)."""
+    if f == 0:
+        return a0
+    if f == 1:
+        return a0 * a1
+    if f == 2:
+        return a0 + a1
+    if f == 3:
+        return a0 + a1 - 0.5
+    if f == 4:
+        return a0 * a2 + a1 * (1.0 - a2)
+    return a0 - a1
+
+
+@kernel(inline="llvm")
+def _arg(i, c, r, g, b, a, tr, tg, tb, ta, p):
+    """Argument i (0-2) of the RGB combiner, component c (0-2; 3: the alpha combiner's)."""
+    if c == 3:
+        sr, sg, sb, sa = _source(int(p[_SRC_A + i]), r, g, b, a, tr, tg, tb, ta, p)
+        return _operand(int(p[_OP_A + i]), sa, sa)
+    sr, sg, sb, sa = _source(int(p[_SRC_RGB + i]), r, g, b, a, tr, tg, tb, ta, p)
+    x = sr if c == 0 else (sg if c == 1 else sb)
+    return _operand(int(p[_OP_RGB + i]), x, sa)
+
+
+@kernel(inline="llvm")
+def _combine(r, g, b, a, tr, tg, tb, ta, p):
+    """GL_COMBINE (GL 2.1 section 3.8.13, tables 3.24-3.26): the RGB and alpha combiners
+    on their three arguments, scaled by GL_RGB_SCALE / GL_ALPHA_SCALE, clamped to [0, 1].
+    DOT3_RGB(A): 4 ((r0 - 1/2)(r1 - 1/2) + (g0 - 1/2)(g1 - 1/2) + (b0 - 1/2)(b1 - 1/2)) in
+    every RGB component (and alpha for DOT3_RGBA)."""
+    frgb, fa = int(p[_C_RGB]), int(p[_C_A])
+    out = np.empty(4)
+    if frgb >= 6:
+        d = 0.0
+        for c in range(3):
+            d += ((_arg(0, c, r, g, b, a, tr, tg, tb, ta, p) - 0.5)
+                  * (_arg(1, c, r, g, b, a, tr, tg, tb, ta, p) - 0.5))
+        d = 4.0 * d
+        for c in range(3):
+            out[c] = d
+    else:
+        for c in range(3):
+            out[c] = _combine_fn(frgb, _arg(0, c, r, g, b, a, tr, tg, tb, ta, p),
+                                 _arg(1, c, r, g, b, a, tr, tg, tb, ta, p),
+                                 _arg(2, c, r, g, b, a, tr, tg, tb, ta, p))
+    if frgb == 7:
+        out[3] = out[0]
+    else:
+        out[3] = _combine_fn(fa, _arg(0, 3, r, g, b, a, tr, tg, tb, ta, p),
+                             _arg(1, 3, r, g, b, a, tr, tg, tb, ta, p),
+                             _arg(2, 3, r, g, b, a, tr, tg, tb, ta, p)) * p[_A_SCALE]
+    for c in range(3):
+        out[c] = out[c] * p[_RGB_SCALE]
+    if frgb == 7:
+        out[3] = out[0]
+    return (min(max(out[0], 0.0), 1.0), min(max(out[1], 0.0), 1.0),
+            min(max(out[2], 0.0), 1.0), min(max(out[3], 0.0), 1.0))
+
+
+@kernel(inline="llvm")
 def tex_env(r, g, b, a, tr, tg, tb, ta, p):
     """The texture environment (GL 2.1 table 3.22) of fragment colour (r, g, b, a) and
     texture colour (tr, tg, tb, ta) -> RGBA clamped to [0, 1]."""
@@ -246,6 +338,8 @@ def tex_env(r, g, b, a, tr, tg, tb, ta, p):
             a = a + ta * (p[_ENV_COLOR + 3] - a)
         elif has_a:
             a = a * ta
+    elif env == 5:                                          # COMBINE
+        return _combine(r, g, b, a, tr, tg, tb, ta, p)
     elif env == 4:                                          # ADD
         if has_rgb:
             r, g, b = r + tr, g + tg, b + tb

@@ -33,7 +33,7 @@ import numpy as np
 
 from .image import TP
 
-__all__ = ["lod", "sample", "tex_env"]
+__all__ = ["combine", "compare", "lod", "sample", "tex_env"]
 
 
 def lod(dudx, dvdx, dudy, dvdy):
@@ -190,6 +190,8 @@ def tex_env(cf, ct, p):
     Cf, Af, Ct, At = cf[..., :3], cf[..., 3:], ct[..., :3], ct[..., 3:]
     has_rgb, has_a = fmt != 0, fmt in (0, 2, 3, 5)
     C, A = Cf, Af
+    if env == 5:
+        return combine(cf, ct, p)
     if env == 1:                                            # REPLACE
         C = Ct if has_rgb else Cf
         A = At if has_a else Af
@@ -209,3 +211,39 @@ def tex_env(cf, ct, p):
         A = (Af + At) if fmt == 3 else (Af * At if has_a else Af)
     return np.clip(np.concatenate([np.broadcast_to(C, cf.shape[:-1] + (3,)),
                                    np.broadcast_to(A, cf.shape[:-1] + (1,))], -1), 0.0, 1.0)
+
+
+_FUNCS = (lambda a0, a1, a2: a0, lambda a0, a1, a2: a0 * a1, lambda a0, a1, a2: a0 + a1,
+          lambda a0, a1, a2: a0 + a1 - 0.5, lambda a0, a1, a2: a0 * a2 + a1 * (1 - a2),
+          lambda a0, a1, a2: a0 - a1)
+
+
+def combine(cf, ct, p):
+    """GL_COMBINE (GL 2.1 section 3.8.13, tables 3.24-3.26) of fragment colour ``cf`` and
+    texture colour ``ct`` (..., 4): each combiner's three arguments are a source
+    (TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS: the fragment colour on one unit) through
+    an operand (its colour, 1 - colour, its alpha, 1 - alpha); the function of table 3.24
+    (or DOT3: 4 sum (x0 - 1/2)(x1 - 1/2) in every RGB component, and alpha for DOT3_RGBA),
+    times the scale, clamped to [0, 1]."""
+    cf, ct = np.broadcast_arrays(np.asarray(cf, np.float64), np.asarray(ct, np.float64))
+    cc = np.broadcast_to(p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4], cf.shape)
+    sources = (ct, cc, cf, cf)
+
+    def arg(i, alpha):
+        src = sources[int(p[(TP["SRC_ALPHA"] if alpha else TP["SRC_RGB"]) + i])]
+        op = int(p[(TP["OP_ALPHA"] if alpha else TP["OP_RGB"]) + i])
+        x = src[..., 3:] if op >= 2 or alpha else src[..., :3]
+        x = np.broadcast_to(x, cf.shape[:-1] + ((1,) if alpha else (3,)))
+        return 1.0 - x if op in (1, 3) else x
+    frgb, fa = int(p[TP["COMBINE_RGB"]]), int(p[TP["COMBINE_ALPHA"]])
+    if frgb >= 6:
+        d = 4.0 * np.sum((arg(0, False) - 0.5) * (arg(1, False) - 0.5), -1, keepdims=True)
+        C = np.repeat(d, 3, -1)
+    else:
+        C = _FUNCS[frgb](arg(0, False), arg(1, False), arg(2, False))
+    C = C * p[TP["RGB_SCALE"]]
+    if frgb == 7:
+        A = C[..., :1]
+    else:
+        A = _FUNCS[fa](arg(0, True), arg(1, True), arg(2, True)) * p[TP["ALPHA_SCALE"]]
+    return np.clip(np.concatenate([C, A], -1), 0.0, 1.0)

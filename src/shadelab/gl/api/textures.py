@@ -6,9 +6,10 @@ of every renderer), named and bound as OpenGL does; ``glEnable(GL_TEXTURE_2D)``
 are stored with 8 bits per component whatever the internal format asks (as
 Mesa's ``GL_RGB``/``GL_RGBA``/``GL_LUMINANCE``... are), read from the client
 memory with the unpack state of ``glPixelStore`` (alignment, row length, skips).
-One texture unit: multitexture, texture coordinate generation, 3D and cube map
-textures and ``GL_COMBINE`` are not supported (``NotImplementedError`` naming
-the call).
+Depth textures (GL_DEPTH_COMPONENT*, with the GL_ARB_shadow compare) and
+copies from the framebuffer (glCopyTexImage*) are here, texture coordinate
+generation in ``texgen.py``. One texture unit: multitexture, 3D and cube map
+textures are not supported (``NotImplementedError`` naming the call).
 """
 
 from __future__ import annotations
@@ -40,6 +41,12 @@ from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, G
 from ..constants import (GL_COMPARE_R_TO_TEXTURE, GL_DEPTH_COMPONENT,
                          GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT32, GL_DEPTH_TEXTURE_MODE,
                          GL_NEVER, GL_NONE, GL_TEXTURE_COMPARE_FUNC, GL_TEXTURE_COMPARE_MODE)
+from ..constants import (GL_ADD_SIGNED, GL_ALPHA_SCALE, GL_COMBINE_ALPHA, GL_COMBINE_RGB,
+                         GL_CONSTANT, GL_DOT3_RGB, GL_DOT3_RGBA, GL_INTERPOLATE,
+                         GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_COLOR, GL_OPERAND0_ALPHA,
+                         GL_OPERAND0_RGB, GL_PREVIOUS, GL_PRIMARY_COLOR, GL_RGB_SCALE,
+                         GL_SOURCE0_ALPHA, GL_SOURCE0_RGB, GL_SRC_ALPHA, GL_SRC_COLOR,
+                         GL_SUBTRACT, GL_TEXTURE, GL_TEXTURE0)
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
@@ -67,7 +74,15 @@ _FILTER = {GL_NEAREST: "NEAREST", GL_LINEAR: "LINEAR",
            GL_LINEAR_MIPMAP_NEAREST: "LINEAR_MIPMAP_NEAREST",
            GL_NEAREST_MIPMAP_LINEAR: "NEAREST_MIPMAP_LINEAR",
            GL_LINEAR_MIPMAP_LINEAR: "LINEAR_MIPMAP_LINEAR"}
-_ENV = (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD)
+_ENV = (GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE)
+# GL_COMBINE's state: enum <-> the names shadelab.texture.pack takes
+_COMBINE = {GL_REPLACE: "REPLACE", GL_MODULATE: "MODULATE", GL_ADD: "ADD",
+            GL_ADD_SIGNED: "ADD_SIGNED", GL_INTERPOLATE: "INTERPOLATE", GL_SUBTRACT: "SUBTRACT",
+            GL_DOT3_RGB: "DOT3_RGB", GL_DOT3_RGBA: "DOT3_RGBA"}
+_SOURCES = {GL_TEXTURE: "TEXTURE", GL_CONSTANT: "CONSTANT", GL_PRIMARY_COLOR: "PRIMARY_COLOR",
+            GL_PREVIOUS: "PREVIOUS"}
+_OPERANDS = {GL_SRC_COLOR: "SRC_COLOR", GL_ONE_MINUS_SRC_COLOR: "ONE_MINUS_SRC_COLOR",
+             GL_SRC_ALPHA: "SRC_ALPHA", GL_ONE_MINUS_SRC_ALPHA: "ONE_MINUS_SRC_ALPHA"}
 _BASE_ENUM = {"ALPHA": GL_ALPHA, "LUMINANCE": GL_LUMINANCE, "LUMINANCE_ALPHA": GL_LUMINANCE_ALPHA,
               "INTENSITY": GL_INTENSITY, "RGB": GL_RGB, "RGBA": GL_RGBA,
               "DEPTH_COMPONENT": GL_DEPTH_COMPONENT}
@@ -716,12 +731,11 @@ def _set_env(ctx, target, pname, values):
         raise GLError(GL_INVALID_ENUM)
     if pname == GL_TEXTURE_ENV_MODE:
         mode = int(v[0])
-        if mode == GL_COMBINE:
-            raise NotImplementedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE) is not "
-                                      "supported by shadelab.gl; see docs/gl.md")
-        if mode not in _ENV:
+        if mode not in _ENV or mode != v[0]:
             raise GLError(GL_INVALID_ENUM)
         env["mode"] = mode
+    elif pname in _COMBINE_PNAMES:
+        _set_combine(env["combine"], pname, float(v[0]))
     elif pname == GL_TEXTURE_ENV_COLOR:
         if v.size < 4:
             raise ValueError(f"glTexEnv: GL_TEXTURE_ENV_COLOR needs 4 values, got {v.size}")
@@ -730,10 +744,70 @@ def _set_env(ctx, target, pname, values):
         raise GLError(GL_INVALID_ENUM)
 
 
+_COMBINE_PNAMES = ((GL_COMBINE_RGB, GL_COMBINE_ALPHA, GL_RGB_SCALE, GL_ALPHA_SCALE)
+                   + tuple(range(GL_SOURCE0_RGB, GL_SOURCE0_RGB + 3))
+                   + tuple(range(GL_SOURCE0_ALPHA, GL_SOURCE0_ALPHA + 3))
+                   + tuple(range(GL_OPERAND0_RGB, GL_OPERAND0_RGB + 3))
+                   + tuple(range(GL_OPERAND0_ALPHA, GL_OPERAND0_ALPHA + 3)))
+
+
+def _set_combine(c, pname, x):
+    """One GL_COMBINE parameter into ``c`` (names as :data:`shadelab.texture.image.
+    COMBINE_DEFAULT`); GL_INVALID_ENUM / GL_INVALID_VALUE (scales other than 1, 2, 4)."""
+    if pname in (GL_RGB_SCALE, GL_ALPHA_SCALE):
+        if x not in (1.0, 2.0, 4.0):
+            raise GLError(GL_INVALID_VALUE)
+        c["rgb_scale" if pname == GL_RGB_SCALE else "alpha_scale"] = x
+        return
+    e = int(x)
+    if e != x:
+        raise GLError(GL_INVALID_ENUM)
+    if pname in (GL_COMBINE_RGB, GL_COMBINE_ALPHA):
+        if e not in _COMBINE or (pname == GL_COMBINE_ALPHA and e in (GL_DOT3_RGB, GL_DOT3_RGBA)):
+            raise GLError(GL_INVALID_ENUM)
+        c["rgb" if pname == GL_COMBINE_RGB else "alpha"] = _COMBINE[e]
+        return
+    if pname < GL_OPERAND0_RGB:                                   # GL_SOURCEi_RGB/ALPHA
+        if e == GL_TEXTURE0:                 # the crossbar's unit 0: the one unit there is
+            e = GL_TEXTURE
+        if e not in _SOURCES:
+            raise GLError(GL_INVALID_ENUM)
+        key, i = ("source_rgb", pname - GL_SOURCE0_RGB) if pname < GL_SOURCE0_ALPHA else \
+            ("source_alpha", pname - GL_SOURCE0_ALPHA)
+        value = _SOURCES[e]
+    else:                                                         # GL_OPERANDi_RGB/ALPHA
+        alpha = pname >= GL_OPERAND0_ALPHA
+        if e not in _OPERANDS or (alpha and e not in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)):
+            raise GLError(GL_INVALID_ENUM)
+        key, i = ("operand_alpha", pname - GL_OPERAND0_ALPHA) if alpha else \
+            ("operand_rgb", pname - GL_OPERAND0_RGB)
+        value = _OPERANDS[e]
+    t = list(c[key])
+    t[i] = value
+    c[key] = tuple(t)
+
+
+def _get_combine(c, pname):
+    inv = {}
+    for table in (_COMBINE, _SOURCES, _OPERANDS):
+        inv.update({v: k for k, v in table.items()})
+    if pname in (GL_RGB_SCALE, GL_ALPHA_SCALE):
+        return c["rgb_scale" if pname == GL_RGB_SCALE else "alpha_scale"]
+    if pname in (GL_COMBINE_RGB, GL_COMBINE_ALPHA):
+        return inv[c["rgb" if pname == GL_COMBINE_RGB else "alpha"]]
+    for key, first in (("source_rgb", GL_SOURCE0_RGB), ("source_alpha", GL_SOURCE0_ALPHA),
+                       ("operand_rgb", GL_OPERAND0_RGB), ("operand_alpha", GL_OPERAND0_ALPHA)):
+        if first <= pname < first + 3:
+            return inv[c[key][pname - first]]
+    raise GLError(GL_INVALID_ENUM)
+
+
 @gl(flush=True)
 def glTexEnvi(ctx, target, pname, param):
-    """GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE: GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND or
-    GL_ADD; GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS: a bias added to every LOD."""
+    """GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE: GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND,
+    GL_ADD or GL_COMBINE, and GL_COMBINE's GL_COMBINE_RGB/ALPHA, GL_SOURCEn_RGB/ALPHA,
+    GL_OPERANDn_RGB/ALPHA, GL_RGB_SCALE/GL_ALPHA_SCALE (1, 2, 4); GL_TEXTURE_FILTER_CONTROL,
+    GL_TEXTURE_LOD_BIAS: a bias added to every LOD."""
     _set_env(ctx, target, pname, [param])
 
 
@@ -767,6 +841,8 @@ def _get_env(ctx, target, pname):
         return env["mode"]
     if pname == GL_TEXTURE_ENV_COLOR:
         return np.asarray(env["color"], np.float64)
+    if pname in _COMBINE_PNAMES:
+        return _get_combine(env["combine"], pname)
     raise GLError(GL_INVALID_ENUM)
 
 
