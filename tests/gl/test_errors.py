@@ -196,8 +196,8 @@ def test_errors_never_raise(ctx):
 
 
 def test_unsupported_functions_raise_not_implemented(ctx):
-    with pytest.raises(NotImplementedError, match="glTexGeni"):
-        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
+    with pytest.raises(NotImplementedError, match="glActiveTexture"):
+        glActiveTexture(GL_TEXTURE0 + 1)
     with pytest.raises(NotImplementedError, match="glutSolidTeacup"):
         glutSolidTeacup(1.0)
     with pytest.raises(NotImplementedError, match="GL_POLYGON_SMOOTH"):
