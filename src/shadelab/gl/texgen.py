@@ -15,7 +15,7 @@ import numpy as np
 from .constants import (GL_EYE_LINEAR, GL_NORMAL_MAP, GL_OBJECT_LINEAR, GL_REFLECTION_MAP,
                         GL_SPHERE_MAP)
 
-__all__ = ["TexGen", "MODES", "generate"]
+__all__ = ["MODES", "TexGen", "generate"]
 
 f32 = np.float32
 
