@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
+from tests.conformance.gl_cases import H, W, camera, clear, grid, light, material, ortho2d, sphere
 
 
 def checker(n=8, c0=(230, 40, 30), c1=(30, 60, 220), alpha=255):
@@ -402,6 +402,358 @@ def sub_image_and_rebind(gl):
             gl.glTexCoord2f(s, t)
             gl.glVertex2f(x, y)
         gl.glEnd()
+
+
+# -- texture coordinate generation, copies, depth textures, multitexture --------------------------
+# (the issue's targets: 99 % of pixels within 2/255, coverage on at most 0.5 % of them differing;
+# ``GENERATED_CASES``)
+
+def stripes(n=16, c0=(240, 200, 40), c1=(40, 60, 200)):
+    """(1, n, 4) uint8: bands of two colours, half a texture apart, for a 1-texel-high map."""
+    img = np.empty((1, n, 4), np.uint8)
+    img[0, :n // 2, :3], img[0, n // 2:, :3] = c0, c1
+    img[..., 3] = 255
+    return img
+
+
+def _lit_sphere(gl):
+    light(gl, position=(2.0, 3.0, 4.0, 0.0), diffuse=(1.0, 1.0, 1.0, 1.0),
+          specular=(1.0, 1.0, 1.0, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    material(gl, diffuse=(0.9, 0.9, 0.9, 1.0), ambient=(0.3, 0.3, 0.3, 1.0))
+
+
+def texgen_object_linear(gl):
+    """OBJECT_LINEAR s from a tilted object plane: stripes fixed to a lit sphere that turns."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, np.repeat(stripes(), 16, axis=0), min_filter=gl.GL_LINEAR,
+            mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.9, 0.6, 0.0, 0.5))
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glRotatef(50.0, 0.0, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def texgen_object_linear_teapot(gl):
+    """OBJECT_LINEAR s and t on the teapot: a checker fixed to the object."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, checker(), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    for c, plane in ((gl.GL_S, (0.5, 0.0, 0.0, 0.5)), (gl.GL_T, (0.0, 0.5, 0.2, 0.5))):
+        gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glTexGenfv(c, gl.GL_OBJECT_PLANE, plane)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glRotatef(25.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(-30.0, 0.0, 1.0, 0.0)
+    gl.glutSolidTeapot(1.1)
+
+
+def texgen_eye_linear(gl):
+    """EYE_LINEAR s and t, the planes given under a modelview that the object's own
+    rotation does not change: the pattern stays put on the screen as the sphere turns."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR,
+            wrap=gl.GL_REPEAT)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.3, 0.0, 0.0)            # planes stored through this modelview's inverse
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, (0.4, 0.1, 0.0, 0.5))
+    gl.glTexGenfv(gl.GL_T, gl.GL_EYE_PLANE, (0.0, 0.4, 0.1, 0.5))
+    gl.glPopMatrix()
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glRotatef(70.0, 0.3, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def texgen_sphere_map(gl):
+    """SPHERE_MAP s and t on a lit sphere (an environment map): reflection vectors of the
+    eye-space position and normal."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(32), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glTranslatef(0.4, 0.2, 0.0)
+    uv_sphere(gl, slices=32, stacks=24)
+
+
+def texgen_reflection_normal_map(gl):
+    """REFLECTION_MAP s, NORMAL_MAP t (r unused by a 2D texture) on a torus, through a
+    texture matrix that maps [-1, 1] to [0, 1]."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, gradient(32), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_NORMAL_MAP)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glScalef(0.5, 0.5, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glRotatef(60.0, 1.0, 0.0, 0.0)
+    gl.glutSolidTorus(0.45, 1.1, 24, 32)
+
+
+def copy_tex_image(gl):
+    """A lit sphere rendered, copied into a texture with glCopyTexImage2D (and a patch of
+    it again with glCopyTexSubImage2D), then drawn on a tilted quad."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    sphere(gl)
+    gl.glDisable(gl.GL_LIGHTING)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 32, 16, 64, 64, 0)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 48, 32, 16, 16)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    tilted_quad(gl)
+
+
+def _shadow_scene(gl):
+    """A floor, a sphere and a cube above it (lit, white material)."""
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    grid(gl, size=6.0, n=12, y=-1.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.5, 0.0, 0.0)
+    sphere(gl, r=0.7)
+    gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glTranslatef(1.0, -0.3, 0.6)
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    gl.glutSolidCube(0.6)
+    gl.glPopMatrix()
+
+
+LIGHT_EYE = (2.5, 5.0, 3.0)
+SHADOW_SIZE = 64
+
+
+def _light_view(gl):
+    gl.gluPerspective(55.0, 1.0, 2.0, 14.0)
+    gl.gluLookAt(*LIGHT_EYE, 0.0, -0.5, 0.0, 0.0, 1.0, 0.0)
+
+
+def shadow_map(gl, filt=None, compare_func=None, depth_mode=None, env=None):
+    """The classic two-pass shadow map: depth from the light's view copied with
+    glCopyTexSubImage2D into a depth texture, then the scene from the camera with EYE_LINEAR
+    texgen (planes given under the camera's view: world coordinates), the light's bias x
+    projection x view in the texture matrix and GL_COMPARE_R_TO_TEXTURE on."""
+    filt = gl.GL_NEAREST if filt is None else filt
+    clear(gl)
+    # pass 1: depth from the light, polygon offset against self-shadowing
+    gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _light_view(gl)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(2.0, 4.0)
+    _shadow_scene(gl)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, SHADOW_SIZE, SHADOW_SIZE, 0,
+                    gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_INT, None)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC,
+                       gl.GL_LEQUAL if compare_func is None else compare_func)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE,
+                       gl.GL_LUMINANCE if depth_mode is None else depth_mode)
+    # pass 2: the camera's view, texture coordinates = bias P_light V_light (world point)
+    gl.glViewport(0, 0, W, H)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    camera(gl, eye=(0.0, 2.5, 6.0), center=(0.0, -0.5, 0.0))
+    for c, plane in ((gl.GL_S, (1, 0, 0, 0)), (gl.GL_T, (0, 1, 0, 0)), (gl.GL_R, (0, 0, 1, 0)),
+                     (gl.GL_Q, (0, 0, 0, 1))):
+        gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+        gl.glTexGenfv(c, gl.GL_EYE_PLANE, plane)
+    for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R,
+                gl.GL_TEXTURE_GEN_Q):
+        gl.glEnable(cap)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.5, 0.5, 0.5)
+    gl.glScalef(0.5, 0.5, 0.5)
+    _light_view(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    light(gl, position=(*LIGHT_EYE, 1.0), diffuse=(0.9, 0.9, 0.9, 1.0),
+          ambient=(0.2, 0.2, 0.2, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    material(gl, diffuse=(0.9, 0.85, 0.8, 1.0), ambient=(0.6, 0.6, 0.6, 1.0))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE,
+                 gl.GL_MODULATE if env is None else env)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (1.0, 0.85, 0.3, 1.0))
+    _shadow_scene(gl)
+
+
+def shadow_map_nearest(gl):
+    """The two-pass shadow map, NEAREST: each pixel lit or in shadow."""
+    shadow_map(gl)
+
+
+def shadow_map_linear(gl):
+    """The two-pass shadow map, LINEAR: the four compares filtered (percentage closer)."""
+    shadow_map(gl, gl.GL_LINEAR)
+
+
+def shadow_map_gequal_intensity(gl):
+    """GEQUAL (1 where the surface is at or behind the stored depth), the result as
+    INTENSITY through GL_BLEND: the shadows tinted by the environment colour (alpha stays
+    1: Af (1 - I) + Ac I with Af = Ac = 1)."""
+    shadow_map(gl, gl.GL_LINEAR, gl.GL_GEQUAL, gl.GL_INTENSITY, gl.GL_BLEND)
+
+
+def depth_texture_luminance(gl):
+    """A depth texture without compare, read as luminance: the light's depth image shown."""
+    clear(gl)
+    gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _light_view(gl)
+    _shadow_scene(gl)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 0, 0, SHADOW_SIZE,
+                        SHADOW_SIZE, 0)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glViewport(0, 0, W, H)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    tilted_quad(gl)
+
+
+def _combine(gl, rgb, sources, operands=None, alpha=None, alpha_sources=None, scale=None):
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, rgb)
+    for k, src in enumerate(sources):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB + k, src)
+    for k, op in enumerate(operands or ()):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND0_RGB + k, op)
+    if alpha is not None:
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_ALPHA, alpha)
+    for k, src in enumerate(alpha_sources or ()):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_ALPHA + k, src)
+    if scale is not None:
+        gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, scale)
+
+
+def combine_interpolate(gl):
+    """GL_COMBINE INTERPOLATE: the texture and the (lit) primary colour mixed by the
+    constant colour's alpha, alpha REPLACEd by the primary's."""
+    clear(gl)
+    camera(gl)
+    _lit_sphere(gl)
+    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_NEAREST)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.2, 0.9, 0.3, 0.35))
+    _combine(gl, gl.GL_INTERPOLATE, (gl.GL_TEXTURE, gl.GL_PRIMARY_COLOR, gl.GL_CONSTANT),
+             (gl.GL_SRC_COLOR, gl.GL_SRC_COLOR, gl.GL_SRC_ALPHA), alpha=gl.GL_REPLACE,
+             alpha_sources=(gl.GL_PRIMARY_COLOR,))
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    uv_sphere(gl)
+
+
+def normal_map(n=32):
+    """(n, n, 3) uint8 normals of a field of bumps, encoded (n + 1) / 2."""
+    i, j = np.indices((n, n)) + 0.5
+    hx = 0.6 * np.cos(2 * np.pi * 3 * j / n)
+    hy = 0.6 * np.cos(2 * np.pi * 2 * i / n)
+    N = np.stack([-hx, -hy, np.ones_like(hx)], -1)
+    N /= np.linalg.norm(N, axis=-1, keepdims=True)
+    return np.rint((N + 1) * 127.5).astype(np.uint8)
+
+
+def combine_dot3_bump(gl):
+    """DOT3_RGB bump mapping: a normal map dotted with the light vector the program encodes
+    in the primary colour of each vertex ((l + 1) / 2, unlit, interpolated)."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    texture(gl, normal_map(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    _combine(gl, gl.GL_DOT3_RGB, (gl.GL_TEXTURE, gl.GL_PRIMARY_COLOR))
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y), l in zip(((0, 0), (2, 0), (2, 2), (0, 2)),
+                                 ((6, 6), (122, 6), (122, 90), (6, 90)),
+                                 ((-0.6, -0.3), (0.6, -0.3), (0.5, 0.5), (-0.5, 0.6))):
+        lz = math.sqrt(max(0.0, 1.0 - l[0] ** 2 - l[1] ** 2))
+        gl.glColor4f((l[0] + 1) / 2, (l[1] + 1) / 2, (lz + 1) / 2, 1.0)
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def combine_dot3_rgba_constant(gl):
+    """DOT3_RGBA against a constant light vector, on a textured sphere (alpha from the dot
+    product, so part of the sphere draws with alpha 0: the comparison covers both)."""
+    clear(gl)
+    camera(gl)
+    texture(gl, normal_map(16), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.8, 0.7, 0.9, 1.0))
+    _combine(gl, gl.GL_DOT3_RGBA, (gl.GL_CONSTANT, gl.GL_TEXTURE))
+    gl.glColor3f(1.0, 1.0, 1.0)
+    uv_sphere(gl)
+
+
+def combine_add_signed_subtract(gl):
+    """ADD_SIGNED of the primary colour and one minus the texture, RGB_SCALE 2; alpha by
+    SUBTRACT of the constant's and the texture's (a LUMINANCE_ALPHA texture)."""
+    clear(gl, depth=False)
+    ortho2d(gl)
+    img = gradient()
+    la = np.stack([img[..., 0], 255 - img[..., 1] // 3], -1)
+    texture(gl, la, min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.0, 0.0, 0.0, 1.0))
+    _combine(gl, gl.GL_ADD_SIGNED, (gl.GL_PRIMARY_COLOR, gl.GL_TEXTURE),
+             (gl.GL_SRC_COLOR, gl.GL_ONE_MINUS_SRC_COLOR), alpha=gl.GL_SUBTRACT,
+             alpha_sources=(gl.GL_CONSTANT, gl.GL_TEXTURE), scale=2.0)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND1_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, y), c in zip(((0, 0), (1, 0), (1, 1), (0, 1)),
+                                 ((8, 8), (120, 8), (120, 88), (8, 88)),
+                                 ((0.9, 0.2, 0.3), (0.3, 0.8, 0.2), (0.2, 0.3, 0.9),
+                                  (0.7, 0.7, 0.7))):
+        gl.glColor3f(*c)
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+GENERATED_CASES = [(f.__name__, f, W, H) for f in (
+    texgen_object_linear, texgen_object_linear_teapot, texgen_eye_linear, texgen_sphere_map,
+    texgen_reflection_normal_map, copy_tex_image, shadow_map_nearest, shadow_map_linear,
+    shadow_map_gequal_intensity, depth_texture_luminance, combine_interpolate,
+    combine_dot3_bump, combine_dot3_rgba_constant, combine_add_signed_subtract)]
+"""Cases held to the issue's targets (see ``test_textures.py``)."""
 
 
 TEXTURE_CASES = [(f.__name__, f, W, H) for f in (

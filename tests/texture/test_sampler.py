@@ -9,7 +9,8 @@ from shadelab.texture import FILTERS, FORMATS, WRAPS, Texture, pack
 from shadelab.texture import kernels as K
 from shadelab.texture import reference as R
 
-_NC = {"RGBA": 4, "RGB": 3, "LUMINANCE": 1, "ALPHA": 1, "INTENSITY": 1, "LUMINANCE_ALPHA": 2}
+_NC = {"RGBA": 4, "RGB": 3, "LUMINANCE": 1, "ALPHA": 1, "INTENSITY": 1, "LUMINANCE_ALPHA": 2,
+       "DEPTH_COMPONENT": 1}
 
 
 def _kernel_sample(tx, lv, p, s, t, lam):
@@ -125,3 +126,91 @@ def test_from_file_reads_png_bottom_row_first(tmp_path):
     tex = Texture.from_file(tmp_path / "t.png")
     assert tex.format == "RGB" and tex.levels[0].shape == (2, 3, 4)
     assert tex.levels[0][1, 0, 0] == 1.0 and tex.levels[0][0, 0, 0] == 0.0
+
+
+# -- depth textures and the shadow compare -------------------------------------------------------
+
+@pytest.mark.parametrize("func", ["NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL",
+                                  "GEQUAL", "ALWAYS"])
+def test_depth_compare_kernel_equals_reference(func):
+    rng = np.random.default_rng(len(func))
+    depth = rng.integers(0, 8, (8, 16)).astype(np.float32) / 7   # ties with r below
+    for filt, wrap, mode in (("NEAREST", "REPEAT", "LUMINANCE"),
+                             ("LINEAR", "CLAMP_TO_EDGE", "INTENSITY"),
+                             ("LINEAR_MIPMAP_LINEAR", "CLAMP_TO_BORDER", "ALPHA")):
+        tex = Texture.from_array(depth, "DEPTH_COMPONENT", quantize=False,
+                                 mipmaps=filt.endswith("LINEAR") and "MIPMAP" in filt,
+                                 min_filter=filt,
+                                 mag_filter="NEAREST" if filt == "NEAREST" else "LINEAR",
+                                 wrap_s=wrap, wrap_t=wrap, border_color=(0.5, 0, 0, 0),
+                                 compare_mode=True, compare_func=func, depth_mode=mode)
+        tx, lv, p = pack(tex)
+        n = 2000
+        s, t = rng.uniform(-0.5, 1.5, n), rng.uniform(-0.5, 1.5, n)
+        r = np.where(rng.uniform(size=n) < 0.3, rng.integers(0, 8, n) / 7,
+                     rng.uniform(-0.2, 1.2, n))
+        lam = rng.uniform(-2, 4, n)
+        out = np.empty((n, 4))
+        K.sample_r_many(tx, lv, p, s, t, r, lam, out)
+        np.testing.assert_allclose(out, R.sample(tx, lv, p, s, t, lam, r), atol=1e-12)
+
+
+def test_linear_compare_is_the_weighted_fraction_of_four_compares():
+    """Depths 0 | 1 across two texels, r = 0.5 with LEQUAL: the left texel fails, the
+    right passes; at u = 1 (halfway between the texel centres) half the weight passes."""
+    tex = Texture.from_array(np.array([[0.0, 1.0]], np.float32), "DEPTH_COMPONENT",
+                             quantize=False, min_filter="LINEAR", mag_filter="LINEAR",
+                             wrap_s="CLAMP_TO_EDGE", compare_mode=True)
+    tx, lv, p = pack(tex)
+    s = np.array([0.25, 0.5, 0.625, 0.75])
+    out = np.empty((4, 4))
+    K.sample_r_many(tx, lv, p, s, np.full(4, 0.5), np.full(4, 0.5), np.full(4, -np.inf), out)
+    np.testing.assert_allclose(out[:, 0], [0.0, 0.5, 0.75, 1.0])
+    np.testing.assert_allclose(out[:, 3], 1.0)                  # LUMINANCE: alpha 1
+    # r = 2 is clamped to 1 first: 1 <= 0 fails, 1 <= 1 passes, the same fractions
+    K.sample_r_many(tx, lv, p, s, np.full(4, 0.5), np.full(4, 2.0), np.full(4, -np.inf), out)
+    np.testing.assert_allclose(out[:, 0], [0.0, 0.5, 0.75, 1.0])
+
+
+# -- GL_COMBINE ---------------------------------------------------------------------------------
+
+def test_combine_kernel_equals_reference():
+    from shadelab.texture.image import (COMBINE_FUNCS, COMBINE_OPERANDS, COMBINE_SOURCES,
+                                        TP)
+    rng = np.random.default_rng(7)
+    tex = Texture.from_array(np.zeros((2, 2, 4), np.uint8))
+    n = 64
+    for k in range(160):
+        combine = dict(rgb=COMBINE_FUNCS[k % 8], alpha=COMBINE_FUNCS[rng.integers(6)],
+                       source_rgb=tuple(rng.choice(COMBINE_SOURCES, 3)),
+                       operand_rgb=tuple(rng.choice(COMBINE_OPERANDS, 3)),
+                       source_alpha=tuple(rng.choice(COMBINE_SOURCES, 3)),
+                       operand_alpha=tuple(rng.choice(COMBINE_OPERANDS[2:], 3)),
+                       rgb_scale=float(rng.choice([1, 2, 4])),
+                       alpha_scale=float(rng.choice([1, 2, 4])))
+        _, _, p = pack(tex, "COMBINE", rng.uniform(0, 1, 4), combine=combine)
+        assert p[TP["ENV"]] == 5
+        cf, ct = rng.uniform(0, 1, (n, 4)), rng.uniform(0, 1, (n, 4))
+        out = np.empty((n, 4))
+        K.tex_env_many(cf, ct, p, out)
+        np.testing.assert_allclose(out, R.tex_env(cf, ct, p), atol=1e-12)
+
+
+def test_combine_closed_forms():
+    tex = Texture.from_array(np.zeros((2, 2, 4), np.uint8))
+    cf = np.array([[0.2, 0.4, 0.6, 0.8]])
+    ct = np.array([[1.0, 0.5, 0.0, 0.25]])
+    # INTERPOLATE texture and primary by the constant's alpha 0.25
+    _, _, p = pack(tex, "COMBINE", (0, 0, 0, 0.25), combine=dict(
+        rgb="INTERPOLATE", source_rgb=("TEXTURE", "PRIMARY_COLOR", "CONSTANT"), alpha="REPLACE",
+        source_alpha=("PRIMARY_COLOR", "TEXTURE", "CONSTANT")))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p), [[0.4, 0.425, 0.45, 0.8]])
+    # DOT3_RGBA of the texture with itself: 4 (0.25 + 0 + 0.25) = 2, clamped to 1
+    _, _, p = pack(tex, "COMBINE", combine=dict(rgb="DOT3_RGBA",
+                                                source_rgb=("TEXTURE", "TEXTURE", "CONSTANT")))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p), [[1.0, 1.0, 1.0, 1.0]])
+    # ADD_SIGNED primary + (1 - texture) - 1/2, scaled by 2
+    _, _, p = pack(tex, "COMBINE", combine=dict(
+        rgb="ADD_SIGNED", source_rgb=("PRIMARY_COLOR", "TEXTURE", "CONSTANT"),
+        operand_rgb=("SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_COLOR"), rgb_scale=2.0))
+    np.testing.assert_allclose(R.tex_env(cf, ct, p)[0, :3], [0.0, 0.8, 1.0])

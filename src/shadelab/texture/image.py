@@ -20,18 +20,27 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["Texture", "FORMATS", "WRAPS", "FILTERS", "ENVS", "MIPMAP_FILTERS", "expand",
-           "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH", "NO_TEXTURE"]
+__all__ = ["Texture", "FORMATS", "COMPARE_FUNCS", "DEPTH_MODES", "WRAPS", "FILTERS", "ENVS",
+           "MIPMAP_FILTERS", "COMBINE_FUNCS", "COMBINE_SOURCES", "COMBINE_OPERANDS",
+           "COMBINE_DEFAULT", "expand", "quantize8", "halve", "pack", "pack_many", "TP", "TP_WIDTH",
+           "NO_TEXTURE"]
 
 # base formats (GL 2.1 table 3.15), wrap modes, filters and environment modes, by code
-FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA")
+FORMATS = ("ALPHA", "LUMINANCE", "LUMINANCE_ALPHA", "INTENSITY", "RGB", "RGBA",
+           "DEPTH_COMPONENT")
 WRAPS = ("REPEAT", "CLAMP", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER")
 FILTERS = ("NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST",
            "NEAREST_MIPMAP_LINEAR", "LINEAR_MIPMAP_LINEAR")
 MIPMAP_FILTERS = FILTERS[2:]
-ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD")
+ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD", "COMBINE")
+COMBINE_FUNCS = ("REPLACE", "MODULATE", "ADD", "ADD_SIGNED", "INTERPOLATE", "SUBTRACT",
+                 "DOT3_RGB", "DOT3_RGBA")
+COMBINE_SOURCES = ("TEXTURE", "CONSTANT", "PRIMARY_COLOR", "PREVIOUS")
+COMBINE_OPERANDS = ("SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA")
 _CHANNELS = {"ALPHA": 1, "LUMINANCE": 1, "LUMINANCE_ALPHA": 2, "INTENSITY": 1, "RGB": 3,
-             "RGBA": 4}
+             "RGBA": 4, "DEPTH_COMPONENT": 1}
+COMPARE_FUNCS = ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS")
+DEPTH_MODES = ("LUMINANCE", "INTENSITY", "ALPHA")
 _DEFAULT_FORMAT = {1: "LUMINANCE", 2: "LUMINANCE_ALPHA", 3: "RGB", 4: "RGBA"}
 
 
@@ -58,7 +67,7 @@ def expand(data, fmt: str):
     elif fmt == "LUMINANCE_ALPHA":
         out[..., :3] = data[..., :1]
         out[..., 3] = data[..., 1]
-    elif fmt == "INTENSITY":
+    elif fmt == "INTENSITY" or fmt == "DEPTH_COMPONENT":   # depth: D in every component
         out[...] = data[..., :1]
     elif fmt == "RGB":
         out[..., :3] = data
@@ -105,6 +114,10 @@ class Texture:
     rebuild the levels below the base level whenever it changes (GL_GENERATE_MIPMAP);
     wrap_r, priority : kept for queries (no 3D textures, no residency); source : the
     image file it was read from as given (a scene file names it), or "".
+    Depth textures (format DEPTH_COMPONENT, texels (D, D, D, D) in [0, 1]):
+    compare_mode : compare the r coordinate with the texels (GL_COMPARE_R_TO_TEXTURE);
+    compare_func : one of :data:`COMPARE_FUNCS`; depth_mode : one of
+    :data:`DEPTH_MODES`, how the result is returned (GL_DEPTH_TEXTURE_MODE).
     """
 
     levels: list = field(default_factory=list)
@@ -126,6 +139,9 @@ class Texture:
     priority: float = 1.0
     level_formats: list = field(default_factory=list)
     source: str = ""
+    compare_mode: bool = False
+    compare_func: str = "LEQUAL"
+    depth_mode: str = "LUMINANCE"
 
     @classmethod
     def from_array(cls, data, format: str | None = None, *, quantize: bool | None = None,
@@ -232,7 +248,8 @@ class Texture:
     def check(self):
         """ValueError naming the field when the sampler state holds an unknown value."""
         for name, allowed in (("wrap_s", WRAPS), ("wrap_t", WRAPS), ("min_filter", FILTERS),
-                              ("mag_filter", FILTERS[:2])):
+                              ("mag_filter", FILTERS[:2]), ("compare_func", COMPARE_FUNCS),
+                              ("depth_mode", DEPTH_MODES)):
             if getattr(self, name) not in allowed:
                 raise ValueError(f"Texture.{name}: {getattr(self, name)!r} is not one of "
                                  f"{allowed}")
@@ -240,9 +257,23 @@ class Texture:
 
 # -- packing for the kernels --------------------------------------------------------------------
 TP = dict(ENABLED=0, WRAP_S=1, WRAP_T=2, MIN=3, MAG=4, BORDER=5, MIN_LOD=9, MAX_LOD=10, BIAS=11,
-          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21)
-"""Indices into the packed sampler parameters (float64)."""
-TP_WIDTH = 22
+          BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21, COMPARE=22,
+          DEPTH=23, COMBINE_RGB=24, COMBINE_ALPHA=25, SRC_RGB=26, OP_RGB=29, SRC_ALPHA=32,
+          OP_ALPHA=35, RGB_SCALE=38, ALPHA_SCALE=39)
+"""Indices into the packed sampler parameters (float64). A depth texture: DEPTH 1 + its
+index in :data:`DEPTH_MODES` (FORMAT then that mode's base format, as the environment
+sees it); COMPARE 1 + the index of its function in :data:`COMPARE_FUNCS` when compare
+mode is on, else 0. GL_COMBINE (ENV 5): COMBINE_RGB/ALPHA index :data:`COMBINE_FUNCS`,
+SRC_RGB..+2 and SRC_ALPHA..+2 :data:`COMBINE_SOURCES`, OP_RGB..+2 and OP_ALPHA..+2
+:data:`COMBINE_OPERANDS`, RGB_SCALE and ALPHA_SCALE 1, 2 or 4."""
+TP_WIDTH = 40
+COMBINE_DEFAULT = dict(rgb="MODULATE", alpha="MODULATE",
+                       source_rgb=("TEXTURE", "PREVIOUS", "CONSTANT"),
+                       operand_rgb=("SRC_COLOR", "SRC_COLOR", "SRC_ALPHA"),
+                       source_alpha=("TEXTURE", "PREVIOUS", "CONSTANT"),
+                       operand_alpha=("SRC_ALPHA", "SRC_ALPHA", "SRC_ALPHA"),
+                       rgb_scale=1.0, alpha_scale=1.0)
+"""GL's initial combiner state (GL 2.1 table 6.22)."""
 
 FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
 """With these wrap modes in s and t, 8-bit textures are filtered in 8-bit fixed point
@@ -250,11 +281,12 @@ FIXED_POINT_WRAPS = ("REPEAT", "CLAMP_TO_EDGE")
 
 
 def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0.0),
-         lod_bias: float = 0.0):
+         lod_bias: float = 0.0, combine: dict | None = None):
     """(texels (N, 4) float32, levels (L, 3) int64 rows (offset, width, height),
     params (TP_WIDTH,) float64) for the kernels; ``tex`` None or incomplete packs
     "no texture" (GL: texturing is then disabled). ``lod_bias`` is added to the
-    texture's own (GL_TEXTURE_FILTER_CONTROL's bias)."""
+    texture's own (GL_TEXTURE_FILTER_CONTROL's bias). ``combine``: the GL_COMBINE state
+    for env "COMBINE", keys as :data:`COMBINE_DEFAULT` (missing ones take its values)."""
     p = np.zeros(TP_WIDTH)
     if tex is None or not tex.complete():
         return NO_TEXTURE[0], NO_TEXTURE[1], p
@@ -285,11 +317,26 @@ def pack(tex: Texture | None, env: str = "MODULATE", env_color=(0.0, 0.0, 0.0, 0
     p[TP["BIAS"]] = tex.lod_bias + lod_bias
     p[TP["BASE"]] = b
     p[TP["LAST"]] = last
-    p[TP["FORMAT"]] = FORMATS.index(tex.level_formats[b] or tex.format)
+    fmt = tex.level_formats[b] or tex.format
+    if fmt == "DEPTH_COMPONENT":
+        p[TP["DEPTH"]] = 1 + DEPTH_MODES.index(tex.depth_mode)
+        if tex.compare_mode:
+            p[TP["COMPARE"]] = 1 + COMPARE_FUNCS.index(tex.compare_func)
+        fmt = tex.depth_mode
+    p[TP["FORMAT"]] = FORMATS.index(fmt)
     p[TP["ENV"]] = ENVS.index(env)
     p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4] = np.clip(np.asarray(env_color, np.float64), 0, 1)
+    c = dict(COMBINE_DEFAULT, **(combine or {}))
+    p[TP["COMBINE_RGB"]] = COMBINE_FUNCS.index(c["rgb"])
+    p[TP["COMBINE_ALPHA"]] = COMBINE_FUNCS.index(c["alpha"])
+    for i in range(3):
+        p[TP["SRC_RGB"] + i] = COMBINE_SOURCES.index(c["source_rgb"][i])
+        p[TP["OP_RGB"] + i] = COMBINE_OPERANDS.index(c["operand_rgb"][i])
+        p[TP["SRC_ALPHA"] + i] = COMBINE_SOURCES.index(c["source_alpha"][i])
+        p[TP["OP_ALPHA"] + i] = COMBINE_OPERANDS.index(c["operand_alpha"][i])
+    p[TP["RGB_SCALE"]], p[TP["ALPHA_SCALE"]] = c["rgb_scale"], c["alpha_scale"]
     p[TP["DIMS"]] = tex.dims
-    p[TP["FIXED"]] = float(tex.eight_bit and tex.wrap_s in FIXED_POINT_WRAPS
+    p[TP["FIXED"]] = float(tex.eight_bit and p[TP["DEPTH"]] == 0.0 and tex.wrap_s in FIXED_POINT_WRAPS
                            and (tex.dims == 1 or tex.wrap_t in FIXED_POINT_WRAPS))
     return texels, rows, p
 

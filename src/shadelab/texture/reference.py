@@ -33,7 +33,7 @@ import numpy as np
 
 from .image import TP
 
-__all__ = ["lod", "sample", "tex_env"]
+__all__ = ["combine", "compare", "lod", "sample", "tex_env"]
 
 
 def lod(dudx, dvdx, dudy, dvdy):
@@ -72,12 +72,32 @@ def _fixed_level(img, w, h, ws, wt, linear, s, t):
     return ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
 
 
-def _level(texels, levels, p, k, linear, s, t):
+_COMPARE = (np.less, np.equal, np.less_equal, np.greater, np.not_equal, np.greater_equal)
+
+
+def compare(r, d, func):
+    """1.0 where the depth comparison (GL 2.1 section 3.8.14) of reference r with texel
+    depth d passes, else 0.0; func 0-7: NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL,
+    GEQUAL, ALWAYS."""
+    r, d = np.broadcast_arrays(np.asarray(r, np.float64), np.asarray(d, np.float64))
+    if func == 0 or func == 7:
+        return np.full(r.shape, float(func == 7))
+    return _COMPARE[func - 1](r, d).astype(np.float64)
+
+
+def _level(texels, levels, p, k, linear, s, t, r=None):
     off, w, h = (int(v) for v in levels[k])
     img = texels[off:off + w * h].reshape(h, w, 4).astype(np.float64)
     if p[TP["FIXED"]] != 0 and linear:
         return _fixed_level(img, w, h, int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]]), linear, s, t)
     border = p[TP["BORDER"]:TP["BORDER"] + 4]
+    func = int(p[TP["COMPARE"]]) - 1
+
+    def tex(j, oj, i, oi):
+        v = np.where((oi | oj)[..., None], border, img[j, i])
+        if func >= 0:        # compare each texel read (or the border) with r: 1 or 0
+            v = np.repeat(compare(r, v[..., 0], func)[..., None], 4, -1)
+        return v
     ws, wt = int(p[TP["WRAP_S"]]), int(p[TP["WRAP_T"]])
     if ws == 1:
         s = np.clip(s, 0.0, 1.0)
@@ -88,36 +108,50 @@ def _level(texels, levels, p, k, linear, s, t):
     if not linear:
         i, oi = _wrap(np.floor(u).astype(np.int64), w, 2 if ws == 1 else ws)
         j, oj = _wrap(np.floor(v).astype(np.int64), h, 2 if wt == 1 else wt)
-        return np.where((oi | oj)[..., None], border, img[j, i])
+        return tex(j, oj, i, oi)
     u, v = u - 0.5, v - 0.5
     i0f, j0f = np.floor(u), np.floor(v)
     a, b = (u - i0f)[..., None], (v - j0f)[..., None]
     i0, j0 = i0f.astype(np.int64), j0f.astype(np.int64)
     (i0, oi0), (i1, oi1) = _wrap(i0, w, ws), _wrap(i0 + 1, w, ws)
     (j0, oj0), (j1, oj1) = _wrap(j0, h, wt), _wrap(j0 + 1, h, wt)
-
-    def tex(j, oj, i, oi):
-        return np.where((oi | oj)[..., None], border, img[j, i])
     return ((1 - a) * (1 - b) * tex(j0, oj0, i0, oi0) + a * (1 - b) * tex(j0, oj0, i1, oi1)
             + (1 - a) * b * tex(j1, oj1, i0, oi0) + a * b * tex(j1, oj1, i1, oi1))
 
 
-def sample(texels, levels, p, s, t, lam):
+def sample(texels, levels, p, s, t, lam, r=0.0):
     """RGBA (..., 4) float64 at texture coordinates (s, t) with level of detail ``lam``
-    (before bias; -inf: magnify) for the packed texture (``image.pack``)."""
-    s, t, lam = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in (s, t, lam)))
+    (before bias; -inf: magnify) for the packed texture (``image.pack``). A depth texture
+    (``TP["DEPTH"]``) with compare mode on compares r, clamped to [0, 1], with every texel
+    it reads before filtering; a depth texture's value v comes back as its depth texture
+    mode says: LUMINANCE (v, v, v, 1), INTENSITY (v, v, v, v), ALPHA (0, 0, 0, v)."""
+    s, t, lam, r = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in (s, t, lam, r)))
     out = np.zeros(s.shape + (4,))
     if p[TP["ENABLED"]] == 0:
         return out
+    depth = int(p[TP["DEPTH"]])
+    if depth:
+        v = _filtered(texels, levels, p, s.ravel(), t.ravel(), lam.ravel(),
+                      np.clip(r.ravel(), 0.0, 1.0))[:, 0].reshape(s.shape)
+        out[..., 0] = out[..., 1] = out[..., 2] = v if depth < 3 else 0.0
+        out[..., 3] = 1.0 if depth == 1 else v
+        return out
+    return _filtered(texels, levels, p, s.ravel(), t.ravel(), lam.ravel(),
+                     r.ravel()).reshape(s.shape + (4,))
+
+
+def _filtered(texels, levels, p, s, t, lam, r):
+    """RGBA (n, 4) of the packed texture at (n,) coordinates, filtered."""
+    out = np.zeros(s.shape + (4,))
     minf, magf = int(p[TP["MIN"]]), int(p[TP["MAG"]])
     base, last = int(p[TP["BASE"]]), int(p[TP["LAST"]])
     lam = np.clip(lam + p[TP["BIAS"]], p[TP["MIN_LOD"]], p[TP["MAX_LOD"]])
     mag = lam <= 0.0
-    out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag])
+    out[mag] = _level(texels, levels, p, base, magf == 1, s[mag], t[mag], r[mag])
     m = ~mag
-    sm, tm, lm = s[m], t[m], lam[m]
+    sm, tm, lm, rm = s[m], t[m], lam[m], r[m]
     if minf in (0, 1):
-        out[m] = _level(texels, levels, p, base, minf == 1, sm, tm)
+        out[m] = _level(texels, levels, p, base, minf == 1, sm, tm, rm)
         return out
     linear = minf in (3, 5)
     res = np.zeros(sm.shape + (4,))
@@ -126,7 +160,7 @@ def sample(texels, levels, p, s, t, lam):
         d = np.minimum(base + d, last)
         for k in np.unique(d):
             sel = d == k
-            res[sel] = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+            res[sel] = _level(texels, levels, p, k, linear, sm[sel], tm[sel], rm[sel])
     else:                                                   # *_MIPMAP_LINEAR
         fl = np.floor(lm)
         d1 = np.minimum(base + fl.astype(np.int64), last)
@@ -134,9 +168,9 @@ def sample(texels, levels, p, s, t, lam):
         f = np.where(d1 >= last, 0.0, lm - fl)[..., None]
         for k in np.unique(d1):
             sel = d1 == k
-            t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel])
+            t1 = _level(texels, levels, p, k, linear, sm[sel], tm[sel], rm[sel])
             k2 = min(k + 1, last)
-            t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel])
+            t2 = _level(texels, levels, p, k2, linear, sm[sel], tm[sel], rm[sel])
             if p[TP["FIXED"]] != 0:
                 f8 = np.rint(f[sel] * 256.0).astype(np.int64)
                 a1, a2 = np.rint(t1 * 255.0).astype(np.int64), np.rint(t2 * 255.0).astype(np.int64)
@@ -156,6 +190,8 @@ def tex_env(cf, ct, p):
     Cf, Af, Ct, At = cf[..., :3], cf[..., 3:], ct[..., :3], ct[..., 3:]
     has_rgb, has_a = fmt != 0, fmt in (0, 2, 3, 5)
     C, A = Cf, Af
+    if env == 5:
+        return combine(cf, ct, p)
     if env == 1:                                            # REPLACE
         C = Ct if has_rgb else Cf
         A = At if has_a else Af
@@ -175,3 +211,39 @@ def tex_env(cf, ct, p):
         A = (Af + At) if fmt == 3 else (Af * At if has_a else Af)
     return np.clip(np.concatenate([np.broadcast_to(C, cf.shape[:-1] + (3,)),
                                    np.broadcast_to(A, cf.shape[:-1] + (1,))], -1), 0.0, 1.0)
+
+
+_FUNCS = (lambda a0, a1, a2: a0, lambda a0, a1, a2: a0 * a1, lambda a0, a1, a2: a0 + a1,
+          lambda a0, a1, a2: a0 + a1 - 0.5, lambda a0, a1, a2: a0 * a2 + a1 * (1 - a2),
+          lambda a0, a1, a2: a0 - a1)
+
+
+def combine(cf, ct, p):
+    """GL_COMBINE (GL 2.1 section 3.8.13, tables 3.24-3.26) of fragment colour ``cf`` and
+    texture colour ``ct`` (..., 4): each combiner's three arguments are a source
+    (TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS: the fragment colour on one unit) through
+    an operand (its colour, 1 - colour, its alpha, 1 - alpha); the function of table 3.24
+    (or DOT3: 4 sum (x0 - 1/2)(x1 - 1/2) in every RGB component, and alpha for DOT3_RGBA),
+    times the scale, clamped to [0, 1]."""
+    cf, ct = np.broadcast_arrays(np.asarray(cf, np.float64), np.asarray(ct, np.float64))
+    cc = np.broadcast_to(p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4], cf.shape)
+    sources = (ct, cc, cf, cf)
+
+    def arg(i, alpha):
+        src = sources[int(p[(TP["SRC_ALPHA"] if alpha else TP["SRC_RGB"]) + i])]
+        op = int(p[(TP["OP_ALPHA"] if alpha else TP["OP_RGB"]) + i])
+        x = src[..., 3:] if op >= 2 or alpha else src[..., :3]
+        x = np.broadcast_to(x, cf.shape[:-1] + ((1,) if alpha else (3,)))
+        return 1.0 - x if op in (1, 3) else x
+    frgb, fa = int(p[TP["COMBINE_RGB"]]), int(p[TP["COMBINE_ALPHA"]])
+    if frgb >= 6:
+        d = 4.0 * np.sum((arg(0, False) - 0.5) * (arg(1, False) - 0.5), -1, keepdims=True)
+        C = np.repeat(d, 3, -1)
+    else:
+        C = _FUNCS[frgb](arg(0, False), arg(1, False), arg(2, False))
+    C = C * p[TP["RGB_SCALE"]]
+    if frgb == 7:
+        A = C[..., :1]
+    else:
+        A = _FUNCS[fa](arg(0, True), arg(1, True), arg(2, True)) * p[TP["ALPHA_SCALE"]]
+    return np.clip(np.concatenate([C, A], -1), 0.0, 1.0)
