@@ -56,6 +56,12 @@ CALLS = {
     "glutSolidTeapot": st.tuples(f), "glutSolidTorus": st.tuples(f, f, i, i),
     "glReadPixels": st.tuples(i, i, i, i, enum, enum),
     "glGetError": st.tuples(),
+    "glFogfv": st.tuples(enum, vec), "glLoadMatrixf": st.tuples(st.lists(f, min_size=16,
+                                                                          max_size=16)),
+    "glBlendColor": st.tuples(f, f, f, f), "glBlendFunc": st.tuples(enum, enum),
+    "glColorPointer": st.tuples(i, enum, i, small_array),
+    "glDrawRangeElements": st.tuples(enum, i, i, i, enum, st.lists(i, max_size=12)),
+    "glTexEnvfv": st.tuples(enum, enum, vec),
 }
 call = st.sampled_from(sorted(CALLS)).flatmap(lambda name: CALLS[name].map(lambda a: (name, a)))
 
@@ -83,3 +89,55 @@ def test_random_gl_call_sequences(calls):
     assert np.all(np.isfinite(rgba)) and rgba.min() >= 0.0 and rgba.max() <= 1.0
     ctx = G.current_context()
     assert np.all(np.isfinite(ctx.color)), "NaN or inf in the colour buffer"
+
+
+# every public function of shadelab.gl, called with one argument of a wrong type
+_NEVER = {"glutMainLoop", "glutMainLoopEvent", "glutLeaveMainLoop"}   # they wait for events
+
+
+def _arity(fn):
+    import inspect
+    try:
+        ps = list(inspect.signature(fn.__wrapped__ if hasattr(fn, "__wrapped__") else fn)
+                  .parameters.values())
+    except (TypeError, ValueError):
+        return 0
+    ps = [p for p in ps if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    if hasattr(fn, "__wrapped__") and ps and ps[0].name == "ctx":
+        ps = ps[1:]
+    return len(ps)
+
+
+PUBLIC = sorted(n for n in G.__all__ if n.startswith("gl") and n not in _NEVER
+                and callable(getattr(G, n)) and not isinstance(getattr(G, n), type)
+                and _arity(getattr(G, n)) > 0)
+WRONG = (st.sampled_from([None, "x", "", b"\x00", object(), 2 ** 70, -2 ** 70, 2 ** 64,
+                          float("nan"), float("inf"), -float("inf"), 1.5, -1, [], {},
+                          [float("nan")] * 4, [None], ()]) | st.text(max_size=4))
+
+
+@FUZZ
+@given(name=st.sampled_from(PUBLIC), data=st.data())
+def test_wrong_argument_types_raise_type_or_value_errors(name, data):
+    """Like PyOpenGL (whose ctypes layer says ``TypeError: wrong type``): a call that
+    cannot convert an argument raises TypeError or ValueError, or records a GL error;
+    never KeyError, IndexError, AttributeError, OverflowError or MemoryError, never a
+    hang; and the next valid draw still draws a finite picture."""
+    fn = getattr(G, name)
+    n = _arity(fn)
+    args = [1] * n
+    for pos in data.draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True)):
+        args[pos] = data.draw(WRONG)
+    G.Context(W, H)
+    try:
+        fn(*args)
+    except (TypeError, ValueError, NotImplementedError, G.GLError):
+        pass
+    if G.current_context() is None:
+        G.Context(W, H)
+    G.glEnd()
+    G.glGetError()
+    G.glutSolidCube(1.0)
+    G.glFinish()
+    rgba = np.asarray(G.glReadPixels(0, 0, W, H, G.GL_RGBA, G.GL_FLOAT), np.float32)
+    assert np.all(np.isfinite(rgba)) and rgba.min() >= 0.0 and rgba.max() <= 1.0

@@ -54,7 +54,7 @@ from . import clipplanes
 from .accepted import *  # noqa: F403
 from .arrays import *  # noqa: F403
 from .buffers import *  # noqa: F403
-from .calls import FUNCTIONS
+from .calls import FUNCTIONS, guarded
 from .capabilities import *  # noqa: F403
 from .clipplanes import *  # noqa: F403
 from .errors import *  # noqa: F403
@@ -85,6 +85,15 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
                           pyopengl, projection, textures, selection) for name in m.__all__]
 
 __all__ += clipplanes.__all__
+
+# every public function raises TypeError/ValueError for arguments it cannot convert
+# (never KeyError, IndexError, AttributeError or OverflowError) and sets
+# GL_OUT_OF_MEMORY when memory runs out; gl()'s calls already do
+for _name in __all__:
+    _fn = globals()[_name]
+    if callable(_fn) and not isinstance(_fn, type) and _name.startswith("gl"):
+        globals()[_name] = guarded(_fn)
+del _name, _fn
 
 # display lists replay recorded calls through the functions user code calls
 FUNCTIONS.update((name, globals()[name]) for name in __all__)

@@ -30,7 +30,7 @@ from ..constants import (
 from ..context import GLError, Prim
 from ..geometry import ALL_MODES, LINE_MODES, decompose, decompose_lines, edge_flags
 from .calls import current, gl
-from .values import DTYPES
+from .values import DTYPES, finite
 
 __all__ = ["glColorPointer", "glColorPointerf", "glDisableClientState", "glDrawArrays",
            "glDrawElements", "glDrawRangeElements", "glEnableClientState", "glNormalPointer",
@@ -131,18 +131,37 @@ glColorPointerf = lambda p: glColorPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
                                            np.asarray(p, np.float32))
 
 
+def _array_bytes(ctx, a):
+    """(the bytes array ``a`` reads from, the offset of its first element)."""
+    if a.buffer:
+        return ctx.buffers[a.buffer].data, a.data
+    return np.ascontiguousarray(a.data).view(np.uint8).reshape(-1), 0
+
+
+def _elements(ctx, a) -> int:
+    """How many whole elements array ``a`` holds from its first one."""
+    raw, base = _array_bytes(ctx, a)
+    item = np.dtype(DTYPES[a.type]).itemsize * a.size
+    have = raw.size - base
+    return 0 if have < item else (have - item) // (a.stride or item) + 1
+
+
+def _check_range(ctx, end):
+    """GLError(GL_INVALID_OPERATION) unless every enabled array holds elements
+    0 .. end - 1. OpenGL leaves reads past an array undefined (Mesa reads whatever
+    memory follows it); shadelab draws nothing and says so."""
+    for which in _CLIENT_ARRAYS:
+        a = ctx.arrays[which]
+        if a.enabled and end > _elements(ctx, a):
+            raise GLError(GL_INVALID_OPERATION)
+
+
 def _fetch(ctx, a, first, count):
     """``count`` elements of client array ``a`` from ``first``: (count, size) float32."""
     dt = np.dtype(DTYPES[a.type])
     item = dt.itemsize * a.size
     stride = a.stride or item
-    if a.buffer:
-        raw = ctx.buffers[a.buffer].data
-        base = a.data
-    else:
-        arr = np.ascontiguousarray(a.data)
-        raw = arr.view(np.uint8).reshape(-1)
-        base = 0
+    raw, base = _array_bytes(ctx, a)
     start = base + first * stride
     need = start + (count - 1) * stride + item if count else start
     if count and need > raw.size:
@@ -158,7 +177,7 @@ def _fetch(ctx, a, first, count):
 def _normalize_int(vals, type_):
     """Integer normals/colours to floats as OpenGL maps them (table 2.9)."""
     if type_ in (GL_FLOAT, GL_DOUBLE):
-        return vals.astype(f32)
+        return finite(vals).astype(f32)
     if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
         return (vals.astype(np.float64) / np.iinfo(DTYPES[type_]).max).astype(f32)
     bits = np.dtype(DTYPES[type_]).itemsize * 8
@@ -219,13 +238,60 @@ def _check_mode(mode, call):
     return mode
 
 
+def _arrays_prim(ctx, mode, first, count):
+    """glDrawArrays' primitive (None: nothing to draw), or a GLError: GL_INVALID_ENUM
+    for a bad mode, GL_INVALID_VALUE for first < 0 or count < 0, GL_INVALID_OPERATION
+    for vertices past the end of an enabled array."""
+    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
+    if first < 0 or count < 0:
+        raise GLError(GL_INVALID_VALUE)
+    if count == 0 or not ctx.arrays[GL_VERTEX_ARRAY].enabled:
+        return None
+    _check_range(ctx, first + count)
+    return _array_prim(ctx, mode, first, count)
+
+
+_INDEX_TYPES = (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT)
+
+
+def _elements_prim(ctx, mode, count, type, indices, start=None, end=None):
+    """glDrawElements' (glDrawRangeElements') primitive (None: nothing to draw), or a
+    GLError: GL_INVALID_ENUM for a bad mode or index type, GL_INVALID_VALUE for
+    count < 0 (or end < start), GL_INVALID_OPERATION for fewer than ``count`` indices
+    or an index past the end of an enabled array."""
+    mode, count, type = _check_mode(mode, "glDrawElements"), int(count), int(type)
+    if count < 0 or (start is not None and int(end) < int(start)):
+        raise GLError(GL_INVALID_VALUE)
+    if type not in _INDEX_TYPES:
+        raise GLError(GL_INVALID_ENUM)
+    dt = np.dtype(DTYPES[type])
+    if ctx.element_buffer:
+        raw = ctx.buffers[ctx.element_buffer].data
+        off = _offset(indices)
+        if off < 0:
+            raise GLError(GL_INVALID_OPERATION)
+        idx = np.frombuffer(raw[off:off + count * dt.itemsize].tobytes(), dt)
+    else:
+        if indices is None:
+            raise TypeError("glDrawElements: indices is None and no "
+                            "GL_ELEMENT_ARRAY_BUFFER is bound")
+        idx = client_data(indices, dt).reshape(-1)
+        if idx.dtype != dt:
+            idx = idx.astype(dt)
+    if idx.size < count:
+        raise GLError(GL_INVALID_OPERATION)
+    idx = idx[:count].astype(np.int64)
+    if count == 0 or not ctx.arrays[GL_VERTEX_ARRAY].enabled:
+        return None
+    hi = int(idx.max()) + 1
+    _check_range(ctx, hi)
+    return _array_prim(ctx, mode, 0, hi, idx)
+
+
 @gl()
 def glDrawArrays(ctx, mode, first, count):
     """Draw ``count`` vertices of the enabled arrays from ``first`` as one primitive."""
-    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
-    if count < 0:
-        raise GLError(GL_INVALID_VALUE)
-    p = _array_prim(ctx, mode, first, count)
+    p = _arrays_prim(ctx, mode, first, count)
     if p is not None:
         ctx.execute(p)
 
@@ -234,34 +300,18 @@ def glDrawArrays(ctx, mode, first, count):
 def glDrawElements(ctx, mode, count, type, indices):
     """Draw the vertices ``indices`` (GL_UNSIGNED_BYTE/SHORT/INT; an array, or a byte offset
     into the bound GL_ELEMENT_ARRAY_BUFFER) as one primitive."""
-    mode, count = _check_mode(mode, "glDrawElements"), int(count)
-    if count < 0:
-        raise GLError(GL_INVALID_VALUE)
-    type = int(type)
-    if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
-        raise GLError(GL_INVALID_ENUM)
-    dt = DTYPES[type]
-    if ctx.element_buffer:
-        raw = ctx.buffers[ctx.element_buffer].data
-        off = _offset(indices)
-        idx = np.frombuffer(raw[off:off + count * np.dtype(dt).itemsize].tobytes(), dt)
-    else:
-        idx = client_data(indices, dt).reshape(-1)
-        if idx.dtype != dt:
-            idx = idx.astype(dt)
-        idx = idx[:count]
-    idx = idx.astype(np.int64)
-    if len(idx) == 0:
-        return
-    hi = int(idx.max()) + 1
-    p = _array_prim(ctx, mode, 0, hi, idx)
+    p = _elements_prim(ctx, mode, count, type, indices)
     if p is not None:
         ctx.execute(p)
 
 
 @gl()
 def glDrawRangeElements(ctx, mode, start, end, count, type, indices):
-    glDrawElements.__wrapped__(ctx, mode, count, type, indices)
+    """glDrawElements whose indices lie in [start, end] (GL_INVALID_VALUE when
+    end < start; indices outside the range are drawn, which OpenGL allows)."""
+    p = _elements_prim(ctx, mode, count, type, indices, start, end)
+    if p is not None:
+        ctx.execute(p)
 
 
 # Inside glNewList the array functions must compile the dereferenced data (not the call)
@@ -287,24 +337,10 @@ def _compiling_array_call(fn, build):
     return wrapper
 
 
-def _build_arrays(ctx, mode, first, count):
-    mode, first, count = _check_mode(mode, "glDrawArrays"), int(first), int(count)
-    if count < 0:
-        raise GLError(GL_INVALID_VALUE)
-    return _array_prim(ctx, mode, first, count)
+def _build_range_elements(ctx, mode, start, end, count, type, indices):
+    return _elements_prim(ctx, mode, count, type, indices, start, end)
 
 
-def _build_elements(ctx, mode, count, type, indices):
-    mode, count, type = _check_mode(mode, "glDrawElements"), int(count), int(type)
-    if type not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
-        raise GLError(GL_INVALID_ENUM)
-    idx = np.asarray(indices).reshape(-1)[:count].astype(np.int64) if not ctx.element_buffer \
-        else np.frombuffer(ctx.buffers[ctx.element_buffer].data[_offset(indices):].tobytes()[
-            :count * np.dtype(DTYPES[type]).itemsize], DTYPES[type]).astype(np.int64)
-    if len(idx) == 0:
-        return None
-    return _array_prim(ctx, mode, 0, int(idx.max()) + 1, idx)
-
-
-glDrawArrays = _compiling_array_call(glDrawArrays, _build_arrays)
-glDrawElements = _compiling_array_call(glDrawElements, _build_elements)
+glDrawArrays = _compiling_array_call(glDrawArrays, _arrays_prim)
+glDrawElements = _compiling_array_call(glDrawElements, _elements_prim)
+glDrawRangeElements = _compiling_array_call(glDrawRangeElements, _build_range_elements)

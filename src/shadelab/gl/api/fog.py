@@ -10,7 +10,7 @@ from ..constants import (GL_EXP, GL_EXP2, GL_FOG_COLOR, GL_FOG_COORDINATE,
                          GL_INVALID_VALUE, GL_LINEAR)
 from ..context import GLError
 from .calls import gl
-from .values import int_color, vec_len
+from .values import clamp01, finite, int_color, vec_len
 
 __all__ = ["glFogf", "glFogfv", "glFogi", "glFogiv"]
 
@@ -32,13 +32,13 @@ def _fog(ctx, pname, vals):
         f.density = f32(vals[0])
     elif pname == GL_FOG_START:
         ctx.state_change()
-        f.start = f32(vals[0])
+        f.start = f32(finite(vals[0]))
     elif pname == GL_FOG_END:
         ctx.state_change()
-        f.end = f32(vals[0])
+        f.end = f32(finite(vals[0]))
     elif pname == GL_FOG_COLOR:
         ctx.state_change()
-        f.color = np.asarray(vals, np.float64)[:4].astype(f32)
+        f.color = clamp01(np.asarray(vals, np.float64)[:4]).astype(f32)
     elif pname == GL_FOG_INDEX:
         f.index = f32(vals[0])
     elif pname == GL_FOG_COORDINATE_SOURCE:

@@ -15,6 +15,7 @@ from ..constants import (GL_ALWAYS, GL_CLEAR, GL_SET, GL_CONSTANT_ALPHA, GL_CONS
                          GL_ONE_MINUS_DST_COLOR, GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_COLOR,
                          GL_REPLACE, GL_SRC_ALPHA, GL_SRC_ALPHA_SATURATE, GL_SRC_COLOR, GL_ZERO)
 from .calls import enum_check, gl
+from .values import clamp01
 
 __all__ = ["glAlphaFunc", "glBlendColor", "glBlendEquation", "glBlendEquationSeparate",
            "glBlendFunc", "glBlendFuncSeparate", "glClearStencil", "glLogicOp", "glPolygonOffset",
@@ -33,7 +34,7 @@ _DST_FACTORS = FACTORS[:-1]         # GL_SRC_ALPHA_SATURATE is a source factor o
 
 
 def _clamp01(v):
-    return min(max(float(v), 0.0), 1.0)
+    return float(clamp01(float(v)))           # NaN -> 0
 
 
 @gl(flush=True)

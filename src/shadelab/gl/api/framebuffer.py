@@ -12,6 +12,7 @@ from ..constants import (GL_ACCUM_BUFFER_BIT, GL_AUX0, GL_AUX1, GL_AUX2, GL_AUX3
                          GL_RIGHT, GL_SCISSOR_TEST, GL_STENCIL_BUFFER_BIT)
 from ..context import GLError
 from .calls import gl
+from .values import clamp01
 
 __all__ = ["glClear", "glClearColor", "glClearDepth", "glClearDepthf", "glDrawBuffer", "glFinish",
            "glFlush", "glReadBuffer"]
@@ -46,7 +47,7 @@ def _clear_masked(ctx, x0, y0, x1, y1, c):
 @gl()
 def glClearColor(ctx, red, green, blue, alpha):
     """The colour ``glClear`` writes (clamped to [0, 1])."""
-    ctx.rs.clear_color = np.clip(np.array([red, green, blue, alpha], np.float64), 0, 1).astype(f32)
+    ctx.rs.clear_color = clamp01(np.array([red, green, blue, alpha], np.float64)).astype(f32)
 
 
 @gl()

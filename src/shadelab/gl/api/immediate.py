@@ -8,6 +8,7 @@ import numpy as np
 from ..constants import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from ..geometry import ALL_MODES
 from .calls import current
+from .values import finite
 
 __all__ = ["glBegin", "glEnd"]      # and the glVertex/glNormal/glColor/glTexCoord variants below
 
@@ -48,7 +49,7 @@ def _set_normal(x, y, z):
 
 def _set_color(r, g, b, a):
     ctx = current()
-    v = (float(f32(r)), float(f32(g)), float(f32(b)), float(f32(a)))
+    v = tuple(float(f32(c)) for c in finite((float(r), float(g), float(b), float(a))))
     if ctx.builder is None and not ctx.compile_call("glColor4f", v):
         return
     ctx.set_color(v)

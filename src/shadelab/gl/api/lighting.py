@@ -17,7 +17,7 @@ from ..constants import (GL_AMBIENT, GL_CONSTANT_ATTENUATION, GL_DIFFUSE, GL_FLA
                          GL_SPOT_DIRECTION, GL_SPOT_EXPONENT)
 from ..context import MAX_SPOT_EXPONENT, GLError
 from .calls import enum_check, gl
-from .values import float_to_int_color, int_color, state_value, vec_len
+from .values import finite, float_to_int_color, int_color, state_value, vec_len
 
 __all__ = ["glGetLightfv", "glGetLightiv", "glLightModelf", "glLightModelfv", "glLightModeli",
            "glLightModeliv", "glLightf", "glLightfv", "glLighti", "glLightiv", "glShadeModel"]
@@ -33,13 +33,14 @@ _LIGHT_SCALAR = (GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_L
 def _light(ctx, light, pname, values):
     L = ctx.light(light)
     if pname in _LIGHT_VEC:
-        v = np.asarray(values, np.float64).reshape(-1)[:_LIGHT_VEC[pname]].astype(f32)
+        v = finite(np.asarray(values, np.float64).reshape(-1)[:_LIGHT_VEC[pname]]).astype(f32)
         if pname == GL_POSITION:
             new = mx.transform_point(ctx.modelview, v)
         elif pname == GL_SPOT_DIRECTION:
             new = mx.transform_direction(ctx.modelview, v)
         else:
             new = v
+        new = finite(new).astype(f32)          # a NaN modelview, or one that overflows
         ctx.state_change()
         setattr(L, {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular",
                     GL_POSITION: "position", GL_SPOT_DIRECTION: "spot_direction"}[pname], new)
@@ -129,7 +130,7 @@ def _light_model(ctx, pname, vals):
     lm = ctx.light_model
     if pname == GL_LIGHT_MODEL_AMBIENT:
         ctx.state_change()
-        lm.ambient = np.asarray(vals, np.float64)[:4].astype(f32)
+        lm.ambient = finite(np.asarray(vals, np.float64)[:4]).astype(f32)
     elif pname == GL_LIGHT_MODEL_TWO_SIDE:
         ctx.state_change()
         lm.two_side = bool(vals[0] != 0)

@@ -10,7 +10,7 @@ from ..constants import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_I
                          GL_INVALID_VALUE, GL_SHININESS, GL_SPECULAR)
 from ..context import MAX_SHININESS, GLError
 from .calls import current, gl
-from .values import float_to_int_color, int_color, state_value, vec_len
+from .values import finite, float_to_int_color, int_color, state_value, vec_len
 
 __all__ = ["glColorMaterial", "glGetMaterialfv", "glGetMaterialiv", "glMaterialf",
            "glMaterialfv", "glMateriali", "glMaterialiv"]
@@ -42,6 +42,8 @@ def _material(face, pname, vals):
     # inside glBegin/glEnd the change belongs to the block (compiled with it)
     if ctx.builder is None and not ctx.compile_call("glMaterialfv", (face, pname, vals)):
         return
+    if pname != GL_SHININESS:
+        vals = finite(np.asarray(vals, np.float64).reshape(-1))   # NaN, inf: see values.finite
     ctx.set_material(face, pname, vals)
 
 

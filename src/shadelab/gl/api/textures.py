@@ -37,11 +37,12 @@ from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, G
                          GL_TEXTURE_WRAP_T, GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH,
                          GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS, GL_UNSIGNED_BYTE,
                          GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ..constants import GL_OUT_OF_MEMORY
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
 from .calls import gl
-from .values import DTYPES, vec_len
+from .values import DTYPES, clamp01, vec_len
 
 __all__ = ["glBindTexture", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
            "glGetTexEnvfv", "glGetTexEnviv", "glGetTexLevelParameterfv",
@@ -105,12 +106,18 @@ def _check_target(target, allowed, call):
 
 # -- texture objects ----------------------------------------------------------------------------
 
+MAX_GEN_TEXTURES = 1 << 20
+"""Most names one ``glGenTextures`` returns (GL_OUT_OF_MEMORY beyond)."""
+
+
 @gl(compiled=False)
 def glGenTextures(ctx, n):
     """``n`` unused texture names: one name (n = 1) or an array of them, as PyOpenGL returns."""
     n = int(n)
     if n < 0:
         raise GLError(GL_INVALID_VALUE)
+    if n > MAX_GEN_TEXTURES:
+        raise GLError(GL_OUT_OF_MEMORY)           # never loop over 2**70 names
     names = []
     k = 1
     while len(names) < n:
@@ -403,7 +410,7 @@ def _set_param(ctx, target, pname, values):
         if v.size < 4:
             raise ValueError(f"glTexParameter: GL_TEXTURE_BORDER_COLOR needs 4 values, "
                              f"got {v.size}")
-        tex.border_color = tuple(float(x) for x in np.clip(v[:4], 0.0, 1.0))
+        tex.border_color = tuple(float(x) for x in clamp01(v[:4]))
         return
     x = float(v[0])
     if pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
@@ -565,7 +572,7 @@ def _set_env(ctx, target, pname, values):
     elif pname == GL_TEXTURE_ENV_COLOR:
         if v.size < 4:
             raise ValueError(f"glTexEnv: GL_TEXTURE_ENV_COLOR needs 4 values, got {v.size}")
-        env["color"] = np.clip(v[:4], 0.0, 1.0).astype(f32)
+        env["color"] = clamp01(v[:4]).astype(f32)
     else:
         raise GLError(GL_INVALID_ENUM)
 

@@ -6,9 +6,11 @@ import numpy as np
 
 from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_INVALID_ENUM, GL_SHORT,
                          GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+from ...budget import LIMITS
 from ..context import GLError
 
-__all__ = ["DTYPES", "float_to_int_color", "int_color", "state_value", "vec_len"]
+__all__ = ["DTYPES", "MAGNITUDE", "clamp01", "finite", "float_to_int_color", "int_color",
+           "state_value", "vec_len"]
 
 f32 = np.float32
 
@@ -16,6 +18,25 @@ f32 = np.float32
 DTYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
           GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32,
           GL_FLOAT: np.float32, GL_DOUBLE: np.float64}
+
+
+MAGNITUDE = LIMITS["magnitude"]
+"""Largest |value| a colour, position or direction keeps: beyond it float32 lighting
+overflows to inf, and inf - inf or 0 * inf is NaN."""
+
+
+def finite(v):
+    """``v`` as a float64 array with NaN -> 0 and values clamped to [-MAGNITUDE,
+    MAGNITUDE] (±inf included). OpenGL leaves non-numbers unspecified (2.1 section
+    2.1.1) but they must not stop the GL; this keeps them out of the colour buffer."""
+    a = np.nan_to_num(np.asarray(v, np.float64), nan=0.0, posinf=MAGNITUDE, neginf=-MAGNITUDE)
+    return np.clip(a, -MAGNITUDE, MAGNITUDE)
+
+
+def clamp01(v):
+    """A colour clamped to [0, 1] as OpenGL clamps clear, fog and blend colours, NaN -> 0
+    (what Mesa stores; ``np.clip`` would keep the NaN)."""
+    return np.clip(np.nan_to_num(np.asarray(v, np.float64), nan=0.0), 0.0, 1.0)
 
 
 def int_color(v):
