@@ -11,6 +11,8 @@ class Tutor:
 
     VIEWS: tuple = ()
     """View names, in the order they are drawn."""
+    REDUCED: tuple = ()
+    """Views drawn at half size when ``job["reduced"]`` (the server is overloaded)."""
     NAME = ""
 
     ps = None

@@ -188,6 +188,7 @@ class GLTutor(Tutor):
     """State, code and pictures of one page's Light & Material or Light Position tutor."""
 
     VIEWS = ("screen", "world")
+    REDUCED = ("screen",)
 
     def __init__(self, kind: str):
         if kind not in PAGES:
@@ -481,6 +482,7 @@ class _Views:
         self.tutor = tutor
         self.ns_base = {k: getattr(gl, k) for k in gl.__all__}
         self.screen_ctx = gl.Context(SCREEN_SIZE, SCREEN_SIZE)
+        self.small_ctx = None       # the screen at half size, made when first overloaded
         self.world_ctx = gl.Context(WORLD_SIZE, WORLD_SIZE)
         self.lists = {}             # context id -> (model key, list id)
         self._compiled = {}
@@ -517,7 +519,12 @@ class _Views:
 
     def screen(self, job) -> np.ndarray:
         gl = self.gl
-        ctx = self.screen_ctx
+        if job.get("reduced"):
+            if self.small_ctx is None:
+                self.small_ctx = gl.Context(SCREEN_SIZE // 2, SCREEN_SIZE // 2)
+            ctx = self.small_ctx
+        else:
+            ctx = self.screen_ctx
         ctx.make_current()
         n = self._model_list(ctx, job)
         text = self.tutor.frame_code(job["values"], job["model"]).text()
@@ -528,6 +535,8 @@ class _Views:
         ns = self._namespace(job["obj"])
         ns["MODEL"] = n
         ns["ctx"] = ctx
+        if ctx is self.small_ctx:                  # the same program, a smaller framebuffer
+            ns["glViewport"] = lambda x, y, w, h: gl.glViewport(x // 2, y // 2, w // 2, h // 2)
         exec(code, ns)
         gl.glFinish()
         return framebuffer_rgb8(ctx)

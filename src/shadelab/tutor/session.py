@@ -5,7 +5,12 @@ views they affect as stale. A render loop per socket draws stale views one
 at a time on the shared render thread, always from the state as it is when
 the frame starts, so a burst of drag messages costs one frame, not a queue
 of them: at most one frame per socket is ever in flight, and the latest
-parameters win. While a drag keeps the first view (the one being dragged)
+parameters win. Sessions take turns on the render thread in the order they
+asked (:class:`Turns`: round robin, each session at most one frame a turn),
+and a frame's state is read when its turn comes, not when it joined the
+queue. With :data:`OVERLOAD_WAITING` or more sessions waiting, views that
+can be (``Tutor.REDUCED``) are drawn at half size and the frame says so
+(``"reduced": true``; the page shows a notice). While a drag keeps the first view (the one being dragged)
 busy, the other views are drawn at most every :data:`SECONDARY_INTERVAL`
 seconds, and as soon as the drag pauses (:data:`DRAG_PAUSE`).
 """
@@ -57,6 +62,53 @@ SECONDARY_INTERVAL = 0.5
 """While the first view is being dragged, the others are drawn at most this often (s)."""
 DRAG_PAUSE = 0.12
 """A drag whose last event is older than this (s) has paused: the other views catch up."""
+
+
+OVERLOAD_WAITING = 3
+"""Sessions waiting for the render thread at which frames are drawn at reduced size."""
+
+
+class Turns:
+    """Round-robin turns on the render thread for the sessions of one event loop.
+
+    ``async with turns:`` waits for this session's turn; asyncio's lock wakes
+    waiters first come, first served, and a session that has drawn joins the
+    back of the line, so no session draws twice while another waits.
+    ``waiting`` counts the sessions in line (what overload is measured by)."""
+
+    def __init__(self):
+        self.lock = asyncio.Lock()
+        self.waiting = 0
+
+    async def __aenter__(self):
+        self.waiting += 1
+        try:
+            await self.lock.acquire()
+        finally:
+            self.waiting -= 1
+        return self
+
+    async def __aexit__(self, *exc):
+        self.lock.release()
+        return False
+
+    @property
+    def overloaded(self) -> bool:
+        return self.waiting >= OVERLOAD_WAITING
+
+
+_TURNS: dict = {}
+
+
+def turns() -> Turns:
+    """The :class:`Turns` of the running event loop."""
+    loop = asyncio.get_running_loop()
+    t = _TURNS.get(loop)
+    if t is None:
+        for old in [k for k in _TURNS if k.is_closed()]:
+            del _TURNS[old]
+        t = _TURNS[loop] = Turns()
+    return t
 
 
 def set_render_threads(n: int) -> None:
@@ -304,10 +356,11 @@ class Session:
             if not views:
                 continue
             self.stale -= set(views)
-            tutor, seq, fmt, since = self.tutor, self.seq, self.format, self.last_input
-            job = tutor.job(set(views))
+            tutor = self.tutor
+            job = None
             primary = set(tutor.primary(self.first_view)) if self.first_view else set()
             deferred = set()
+            turn = turns()
             for view in views:
                 now = time.perf_counter()
                 dragging = bool(primary & self.stale) or now - self.input_at < DRAG_PAUSE
@@ -317,19 +370,27 @@ class Session:
                     # when the drag pauses (or SECONDARY_INTERVAL has passed)
                     deferred.add(view)
                     continue
-                self.drawn_at[view] = time.perf_counter()
-                self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
-                try:
-                    header, data = await self.inflight
-                except Exception as e:             # a frame that fails is reported, not fatal
-                    if not isinstance(e, ValueError):
-                        log.exception("tutor frame failed")
-                    await self.error(f"{view}: {type(e).__name__}: {e}", seq)
-                    continue
-                finally:
-                    self.inflight = None
+                async with turn:
+                    if tutor is not self.tutor:
+                        break
+                    if job is None:                # the state as it is now, when the turn came
+                        seq, fmt, since = self.seq, self.format, self.last_input
+                        job = tutor.job(set(views))
+                        job["reduced"] = turn.overloaded
+                    self.drawn_at[view] = time.perf_counter()
+                    self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
+                    try:
+                        header, data = await self.inflight
+                    except Exception as e:         # a frame that fails is reported, not fatal
+                        if not isinstance(e, ValueError):
+                            log.exception("tutor frame failed")
+                        await self.error(f"{view}: {type(e).__name__}: {e}", seq)
+                        continue
+                    finally:
+                        self.inflight = None
                 if tutor is not self.tutor:
                     break
+                header["reduced"] = bool(job.get("reduced")) and view in tutor.REDUCED
                 header["seq"] = seq
                 # from the newest message in this frame to its bytes leaving (ms)
                 header["server_ms"] = round(1000 * (time.perf_counter() - since), 2)

@@ -99,10 +99,20 @@ function onFrame(buf) {
     if (order !== decoders[view]) { bmp.close(); return; }   // a newer frame is already decoded
     const canvas = document.querySelector(`canvas[data-view="${view}"]`);
     if (canvas) {
-      if (canvas.width !== bmp.width || canvas.height !== bmp.height) {
-        canvas.width = bmp.width; canvas.height = bmp.height;
+      if (head.reduced) {
+        // the server is busy and drew this view at reduced size: stretch it over the canvas
+        canvas.getContext("2d").drawImage(bmp, 0, 0, canvas.width, canvas.height);
+      } else {
+        if (canvas.width !== bmp.width || canvas.height !== bmp.height) {
+          canvas.width = bmp.width; canvas.height = bmp.height;
+        }
+        canvas.getContext("2d").drawImage(bmp, 0, 0);
       }
-      canvas.getContext("2d").drawImage(bmp, 0, 0);
+      const load = document.getElementById("load");
+      if (load && (head.reduced || view === load.dataset.view)) {
+        load.dataset.view = view;
+        load.textContent = head.reduced ? "server busy: drawing at reduced size" : "";
+      }
       canvas.dataset.drawn = "1";                   // no "preparing" text over it from now on
     }
     bmp.close();
