@@ -17,6 +17,7 @@ import math
 import os
 import re
 import tempfile
+import threading
 
 import numpy as np
 
@@ -136,6 +137,31 @@ UPLOAD_SECONDS = 30.0
 
 _MTLLIB = re.compile(r"^[ \t]*mtllib\b[^\n]*", re.M)
 _MESHES = {}              # upload path -> (Mesh, Material), while its session lasts
+_DISK = {}                # session upload folder -> bytes of uploads it holds on disk
+_DISK_LOCK = threading.Lock()
+
+
+def upload_bytes() -> int:
+    """Bytes of uploaded OBJ files on disk, all sessions together."""
+    with _DISK_LOCK:
+        return sum(_DISK.values())
+
+
+def _reserve(folder: str, size: int, fname: str) -> int:
+    """Count ``size`` more bytes for ``folder`` (ValueError past the caps); returns what
+    the folder held before."""
+    from . import protocol
+    if size > protocol.UPLOAD_BYTES_SESSION:
+        raise ValueError(f"{fname}: {size} bytes; an upload may have at most "
+                         f"{protocol.UPLOAD_BYTES_SESSION} bytes")
+    with _DISK_LOCK:
+        held = _DISK.get(folder, 0)
+        if sum(_DISK.values()) + size > protocol.UPLOAD_BYTES_TOTAL:
+            raise ValueError(f"{fname}: the server's space for uploads is full "
+                             f"({protocol.UPLOAD_BYTES_TOTAL} bytes for all pages); "
+                             "try again when other pages have closed")
+        _DISK[folder] = held + size
+    return held
 
 
 def _load_child(path, conn):
@@ -272,12 +298,17 @@ class GLTutor(Tutor):
         if self._tmp is None:
             self._tmp = tempfile.mkdtemp(prefix="shadelab-tutor-")
         path = os.path.join(self._tmp, "upload-" + fname)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(_MTLLIB.sub("", text))
+        data = _MTLLIB.sub("", text).encode("utf-8", "surrogatepass")
+        held = _reserve(self._tmp, len(data), fname)      # the old file and the new one
         try:
+            with open(path, "wb") as f:
+                f.write(data)
             mesh = _load_isolated(path, fname)
-        except ValueError as e:
-            os.remove(path)
+        except (ValueError, OSError) as e:
+            with _DISK_LOCK:
+                _DISK[self._tmp] = held
+            if os.path.exists(path):
+                os.remove(path)
             raise ValueError(str(e).replace(path, fname)) from None
         final = os.path.join(self._tmp, fname)
         for old in os.listdir(self._tmp):                 # one upload per session on disk
@@ -285,6 +316,8 @@ class GLTutor(Tutor):
                 _MESHES.pop(os.path.join(self._tmp, old), None)
                 os.remove(os.path.join(self._tmp, old))
         os.replace(path, final)
+        with _DISK_LOCK:
+            _DISK[self._tmp] = len(data)                  # the old one is gone
         path = final
         _MESHES[path] = mesh
         v = mesh[0].vertices
@@ -300,6 +333,8 @@ class GLTutor(Tutor):
         if self._tmp:
             import shutil
             shutil.rmtree(self._tmp, ignore_errors=True)
+            with _DISK_LOCK:
+                _DISK.pop(self._tmp, None)
             self._tmp = None
 
     # -- code ------------------------------------------------------------------------------

@@ -37,12 +37,19 @@ import json
 import math
 import struct
 
-__all__ = ["ProtocolError", "parse", "frame", "MAX_MESSAGE", "MAX_OBJ_MESSAGE", "TUTORS"]
+__all__ = ["ProtocolError", "parse", "frame", "MAX_MESSAGE", "MAX_OBJ_MESSAGE", "TUTORS",
+           "UPLOAD_BYTES_SESSION", "UPLOAD_BYTES_TOTAL"]
 
 MAX_MESSAGE = 16 * 1024
 """Largest text message accepted, in bytes (``obj`` messages excepted)."""
 MAX_OBJ_MESSAGE = 8 * 1024 * 1024
 """Largest ``obj`` message, in bytes."""
+UPLOAD_BYTES_SESSION = MAX_OBJ_MESSAGE
+"""Most bytes of uploaded OBJ files one session keeps on disk (its one upload; while a
+replacement is checked, the old file counts too)."""
+UPLOAD_BYTES_TOTAL = 64 * 1024 * 1024
+"""Most bytes of uploaded OBJ files all sessions together keep on disk; an upload that
+would pass it is refused with a message until other sessions close."""
 MAX_PARAMS = 64
 """Most values one ``set`` message may change."""
 MAX_DRAG = 10000.0

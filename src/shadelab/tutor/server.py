@@ -109,6 +109,8 @@ def create_app(*, loopback_only: bool = True, allowed_hosts=(), model=None) -> S
     Any other name is what a DNS-rebinding page sends, so it is refused in every
     mode. ``model``: ``{"name": "x.obj", "text": ...}`` served at ``/api/model``
     (``shadelab view``: a page opened with ``?model`` loads it)."""
+    from .session import fix_mmap_threshold
+    fix_mmap_threshold()
     stats = Stats()
     static_root = STATIC.resolve()
     allowed = {h.lower() for h in allowed_hosts}

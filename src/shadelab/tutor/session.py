@@ -111,6 +111,46 @@ def turns() -> Turns:
     return t
 
 
+def release_memory() -> bool:
+    """Give the C heap's free pages back to the system (glibc ``malloc_trim``); False
+    where there is no glibc.
+
+    A closed session's framebuffers and display lists are freed at once, but
+    glibc keeps the pages: after it frees one large ``mmap``-ed array it raises
+    its ``mmap`` threshold, so the next frames' 1-3 MB arrays come from the heap
+    arenas of the render and Numba threads, whose free space it does not
+    return by itself (RSS grew by some 250 MB per round of ten sessions and
+    stayed there with none open)."""
+    global _TRIM
+    if _TRIM is None:
+        try:
+            import ctypes
+            _TRIM = ctypes.CDLL("libc.so.6").malloc_trim
+        except (OSError, AttributeError):
+            _TRIM = False
+    if not _TRIM:
+        return False
+    _TRIM(0)
+    return True
+
+
+_TRIM = None
+M_MMAP_THRESHOLD = -3
+MMAP_THRESHOLD = 256 * 1024
+"""Arrays from this size (bytes) always get pages of their own (see :func:`fix_mmap_threshold`)."""
+
+
+def fix_mmap_threshold() -> bool:
+    """Keep glibc's ``mmap`` threshold at :data:`MMAP_THRESHOLD` (``mallopt``), so that
+    framebuffers and per-frame arrays are mapped and unmapped by themselves instead
+    of fragmenting the heap once the threshold has drifted up; False without glibc."""
+    try:
+        import ctypes
+        return bool(ctypes.CDLL("libc.so.6").mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD))
+    except (OSError, AttributeError):
+        return False
+
+
 def set_render_threads(n: int) -> None:
     """Use ``n`` Numba threads for the kernels the render thread runs."""
     import numba
@@ -410,10 +450,14 @@ class Session:
         if t is None:
             return
         fut = self.inflight
-        if fut is not None and not fut.done():
-            fut.add_done_callback(lambda _f: t.close())      # after the frame in flight
-        else:
+
+        def close(_f=None):
             t.close()
+            UPLOADS.submit(release_memory)      # off the event loop: it walks the heap
+        if fut is not None and not fut.done():
+            fut.add_done_callback(close)                     # after the frame in flight
+        else:
+            close()
 
     def close(self):
         self.closed = True
