@@ -157,7 +157,7 @@ def _upload(client, name, text):
 
 def test_upload_byte_caps_and_replacement(server, monkeypatch):
     big = TRI + "# " + "x" * 3000 + "\n"
-    monkeypatch.setattr(protocol, "UPLOAD_BYTES_TOTAL", len(big) + 2 * len(TRI))
+    monkeypatch.setattr(protocol, "UPLOAD_BYTES_TOTAL", len(big) + len(TRI) // 2)
     monkeypatch.setattr(protocol, "UPLOAD_BYTES_SESSION", 2 * len(big))
     a, b = Client(server.url), Client(server.url)
     try:
