@@ -404,8 +404,11 @@ class Session:
             for view in views:
                 now = time.perf_counter()
                 dragging = bool(primary & self.stale) or now - self.input_at < DRAG_PAUSE
+                # with others waiting for the render thread, the dragged views come first:
+                # the others wait a turn of the whole line more
+                interval = SECONDARY_INTERVAL * (1 + turn.waiting)
                 if (primary and view not in primary and dragging
-                        and now - self.drawn_at.get(view, -1e9) < SECONDARY_INTERVAL):
+                        and now - self.drawn_at.get(view, -1e9) < interval):
                     # the first view is being dragged: keep drawing it, and this one
                     # when the drag pauses (or SECONDARY_INTERVAL has passed)
                     deferred.add(view)
