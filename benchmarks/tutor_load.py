@@ -102,7 +102,7 @@ async def client(port: int, rate: float, seconds: float, start: asyncio.Event, o
 
 async def round_(port: int, n: int, rate: float, seconds: float) -> dict:
     start = asyncio.Event()
-    outs = [dict() for _ in range(n)]
+    outs = [{} for _ in range(n)]
     tasks = [asyncio.create_task(client(port, rate, seconds, start, o)) for o in outs]
     while not all(o.get("ready") for o in outs):
         if any(t.done() and t.exception() for t in tasks):

@@ -157,7 +157,7 @@ def mesa_draw_errors(gl):
                  lambda: gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, idx)):
         try:
             call()
-        except Exception:              # PyOpenGL with error checking raises GLError too
+        except Exception:  # noqa: BLE001, S110 - PyOpenGL with error checking raises GLError
             pass
         out.append(int(gl.glGetError()))
     return out

@@ -12,8 +12,6 @@ import threading
 import time
 import weakref
 
-import pytest
-
 from shadelab.tutor import gltutor, protocol, session
 from tests.tutor.tutor_helpers import Client
 
