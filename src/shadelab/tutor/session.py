@@ -5,7 +5,12 @@ views they affect as stale. A render loop per socket draws stale views one
 at a time on the shared render thread, always from the state as it is when
 the frame starts, so a burst of drag messages costs one frame, not a queue
 of them: at most one frame per socket is ever in flight, and the latest
-parameters win. While a drag keeps the first view (the one being dragged)
+parameters win. Sessions take turns on the render thread in the order they
+asked (:class:`Turns`: round robin, each session at most one frame a turn),
+and a frame's state is read when its turn comes, not when it joined the
+queue. With :data:`OVERLOAD_WAITING` or more sessions waiting, views that
+can be (``Tutor.REDUCED``) are drawn at half size and the frame says so
+(``"reduced": true``; the page shows a notice). While a drag keeps the first view (the one being dragged)
 busy, the other views are drawn at most every :data:`SECONDARY_INTERVAL`
 seconds, and as soon as the drag pauses (:data:`DRAG_PAUSE`).
 """
@@ -57,6 +62,93 @@ SECONDARY_INTERVAL = 0.5
 """While the first view is being dragged, the others are drawn at most this often (s)."""
 DRAG_PAUSE = 0.12
 """A drag whose last event is older than this (s) has paused: the other views catch up."""
+
+
+OVERLOAD_WAITING = 3
+"""Sessions waiting for the render thread at which frames are drawn at reduced size."""
+
+
+class Turns:
+    """Round-robin turns on the render thread for the sessions of one event loop.
+
+    ``async with turns:`` waits for this session's turn; asyncio's lock wakes
+    waiters first come, first served, and a session that has drawn joins the
+    back of the line, so no session draws twice while another waits.
+    ``waiting`` counts the sessions in line (what overload is measured by)."""
+
+    def __init__(self):
+        self.lock = asyncio.Lock()
+        self.waiting = 0
+
+    async def __aenter__(self):
+        self.waiting += 1
+        try:
+            await self.lock.acquire()
+        finally:
+            self.waiting -= 1
+        return self
+
+    async def __aexit__(self, *exc):
+        self.lock.release()
+        return False
+
+    @property
+    def overloaded(self) -> bool:
+        return self.waiting >= OVERLOAD_WAITING
+
+
+_TURNS: dict = {}
+
+
+def turns() -> Turns:
+    """The :class:`Turns` of the running event loop."""
+    loop = asyncio.get_running_loop()
+    t = _TURNS.get(loop)
+    if t is None:
+        for old in [k for k in _TURNS if k.is_closed()]:
+            del _TURNS[old]
+        t = _TURNS[loop] = Turns()
+    return t
+
+
+def release_memory() -> bool:
+    """Give the C heap's free pages back to the system (glibc ``malloc_trim``); False
+    where there is no glibc.
+
+    A closed session's framebuffers and display lists are freed at once, but
+    glibc keeps the pages: after it frees one large ``mmap``-ed array it raises
+    its ``mmap`` threshold, so the next frames' 1-3 MB arrays come from the heap
+    arenas of the render and Numba threads, whose free space it does not
+    return by itself (RSS grew by some 250 MB per round of ten sessions and
+    stayed there with none open)."""
+    global _TRIM
+    if _TRIM is None:
+        try:
+            import ctypes
+            _TRIM = ctypes.CDLL("libc.so.6").malloc_trim
+        except (OSError, AttributeError):
+            _TRIM = False
+    if not _TRIM:
+        return False
+    _TRIM(0)
+    return True
+
+
+_TRIM = None
+M_MMAP_THRESHOLD = -3
+MMAP_THRESHOLD = 256 * 1024
+"""Arrays from this size (bytes) always get pages of their own (see :func:`fix_mmap_threshold`)."""
+
+
+def fix_mmap_threshold() -> bool:
+    """Keep glibc's ``mmap`` threshold at :data:`MMAP_THRESHOLD` (``mallopt``), so that
+    framebuffers and per-frame arrays are mapped and unmapped by themselves instead
+    of fragmenting the heap once the threshold has drifted up; False without glibc."""
+    try:
+        import ctypes
+        return bool(ctypes.CDLL("libc.so.6").mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD))
+    except (OSError, AttributeError):
+        return False
 
 
 def set_render_threads(n: int) -> None:
@@ -304,32 +396,44 @@ class Session:
             if not views:
                 continue
             self.stale -= set(views)
-            tutor, seq, fmt, since = self.tutor, self.seq, self.format, self.last_input
-            job = tutor.job(set(views))
+            tutor = self.tutor
+            job = None
             primary = set(tutor.primary(self.first_view)) if self.first_view else set()
             deferred = set()
+            turn = turns()
             for view in views:
                 now = time.perf_counter()
                 dragging = bool(primary & self.stale) or now - self.input_at < DRAG_PAUSE
+                # with others waiting for the render thread, the dragged views come first:
+                # the others wait a turn of the whole line more
+                interval = SECONDARY_INTERVAL * (1 + turn.waiting)
                 if (primary and view not in primary and dragging
-                        and now - self.drawn_at.get(view, -1e9) < SECONDARY_INTERVAL):
+                        and now - self.drawn_at.get(view, -1e9) < interval):
                     # the first view is being dragged: keep drawing it, and this one
                     # when the drag pauses (or SECONDARY_INTERVAL has passed)
                     deferred.add(view)
                     continue
-                self.drawn_at[view] = time.perf_counter()
-                self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
-                try:
-                    header, data = await self.inflight
-                except Exception as e:             # a frame that fails is reported, not fatal
-                    if not isinstance(e, ValueError):
-                        log.exception("tutor frame failed")
-                    await self.error(f"{view}: {type(e).__name__}: {e}", seq)
-                    continue
-                finally:
-                    self.inflight = None
+                async with turn:
+                    if tutor is not self.tutor:
+                        break
+                    if job is None:                # the state as it is now, when the turn came
+                        seq, fmt, since = self.seq, self.format, self.last_input
+                        job = tutor.job(set(views))
+                        job["reduced"] = turn.overloaded
+                    self.drawn_at[view] = time.perf_counter()
+                    self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
+                    try:
+                        header, data = await self.inflight
+                    except Exception as e:         # a frame that fails is reported, not fatal
+                        if not isinstance(e, ValueError):
+                            log.exception("tutor frame failed")
+                        await self.error(f"{view}: {type(e).__name__}: {e}", seq)
+                        continue
+                    finally:
+                        self.inflight = None
                 if tutor is not self.tutor:
                     break
+                header["reduced"] = bool(job.get("reduced")) and view in tutor.REDUCED
                 header["seq"] = seq
                 # from the newest message in this frame to its bytes leaving (ms)
                 header["server_ms"] = round(1000 * (time.perf_counter() - since), 2)
@@ -349,10 +453,14 @@ class Session:
         if t is None:
             return
         fut = self.inflight
-        if fut is not None and not fut.done():
-            fut.add_done_callback(lambda _f: t.close())      # after the frame in flight
-        else:
+
+        def close(_f=None):
             t.close()
+            UPLOADS.submit(release_memory)      # off the event loop: it walks the heap
+        if fut is not None and not fut.done():
+            fut.add_done_callback(close)                     # after the frame in flight
+        else:
+            close()
 
     def close(self):
         self.closed = True

@@ -47,11 +47,12 @@ from ..constants import (GL_ADD_SIGNED, GL_ALPHA_SCALE, GL_COMBINE_ALPHA, GL_COM
                          GL_OPERAND0_RGB, GL_PREVIOUS, GL_PRIMARY_COLOR, GL_RGB_SCALE,
                          GL_SOURCE0_ALPHA, GL_SOURCE0_RGB, GL_SRC_ALPHA, GL_SRC_COLOR,
                          GL_SUBTRACT, GL_TEXTURE, GL_TEXTURE0)
+from ..constants import GL_OUT_OF_MEMORY
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
 from .calls import gl
-from .values import DTYPES, vec_len
+from .values import DTYPES, clamp01, vec_len
 
 __all__ = ["glBindTexture", "glCopyTexImage1D", "glCopyTexImage2D", "glCopyTexSubImage1D",
            "glCopyTexSubImage2D", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
@@ -130,12 +131,18 @@ def _check_target(target, allowed, call):
 
 # -- texture objects ----------------------------------------------------------------------------
 
+MAX_GEN_TEXTURES = 1 << 20
+"""Most names one ``glGenTextures`` returns (GL_OUT_OF_MEMORY beyond)."""
+
+
 @gl(compiled=False)
 def glGenTextures(ctx, n):
     """``n`` unused texture names: one name (n = 1) or an array of them, as PyOpenGL returns."""
     n = int(n)
     if n < 0:
         raise GLError(GL_INVALID_VALUE)
+    if n > MAX_GEN_TEXTURES:
+        raise GLError(GL_OUT_OF_MEMORY)           # never loop over 2**70 names
     names = []
     k = 1
     while len(names) < n:
@@ -562,7 +569,7 @@ def _set_param(ctx, target, pname, values):
         if v.size < 4:
             raise ValueError(f"glTexParameter: GL_TEXTURE_BORDER_COLOR needs 4 values, "
                              f"got {v.size}")
-        tex.border_color = tuple(float(x) for x in np.clip(v[:4], 0.0, 1.0))
+        tex.border_color = tuple(float(x) for x in clamp01(v[:4]))
         return
     x = float(v[0])
     if pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
@@ -739,7 +746,7 @@ def _set_env(ctx, target, pname, values):
     elif pname == GL_TEXTURE_ENV_COLOR:
         if v.size < 4:
             raise ValueError(f"glTexEnv: GL_TEXTURE_ENV_COLOR needs 4 values, got {v.size}")
-        env["color"] = np.clip(v[:4], 0.0, 1.0).astype(f32)
+        env["color"] = clamp01(v[:4]).astype(f32)
     else:
         raise GLError(GL_INVALID_ENUM)
 
