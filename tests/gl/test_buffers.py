@@ -134,3 +134,38 @@ def test_an_unknown_buffer_parameter_is_invalid_enum():
         p = G.glMapBuffer(G.GL_ARRAY_BUFFER, G.GL_READ_ONLY)
         assert G.glGetBufferPointerv(G.GL_ARRAY_BUFFER, G.GL_BUFFER_MAP_POINTER) == p
         assert G.glGetError() == 0
+
+
+def mapped_draw(gl):
+    """Draws from a mapped vertex buffer and through a mapped element buffer: errors, nothing drawn."""
+    out = []
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    vbo, ibo = (int(b) for b in gl.glGenBuffers(2))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, POS.nbytes, POS, gl.GL_STATIC_DRAW)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, None)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_ONLY)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    out.append(int(gl.glGetError()))
+    gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ibo)
+    idx = np.array([0, 1, 2], np.uint16)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, gl.GL_STATIC_DRAW)
+    gl.glMapBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, gl.GL_READ_ONLY)
+    gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_SHORT, None)
+    out.append(int(gl.glGetError()))
+    gl.glUnmapBuffer(gl.GL_ELEMENT_ARRAY_BUFFER)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    return out
+
+
+def test_drawing_from_a_mapped_buffer_is_invalid_operation():
+    """The specification's rule (GL 2.1 section 2.9); Mesa's llvmpipe, which allows
+    mapped buffers during drawing, sets no error here: the test keeps that recorded."""
+    with G.Context(32, 24):
+        ours = mapped_draw(G)
+        drawn = np.asarray(G.glReadPixels(0, 0, 32, 24, G.GL_RGBA, G.GL_UNSIGNED_BYTE))
+    assert ours == [G.GL_INVALID_OPERATION] * 2 and not drawn.any()
+    assert mesa.call(mapped_draw, width=32, height=24) == [0, 0]

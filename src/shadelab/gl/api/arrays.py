@@ -163,9 +163,12 @@ def _elements(ctx, a) -> int:
 def _check_range(ctx, end):
     """GLError(GL_INVALID_OPERATION) unless every enabled array holds elements
     0 .. end - 1. OpenGL leaves reads past an array undefined (Mesa reads whatever
-    memory follows it); shadelab draws nothing and says so."""
+    memory follows it); shadelab draws nothing and says so. Drawing from a mapped
+    buffer is GL_INVALID_OPERATION too (section 2.9)."""
     for which in _CLIENT_ARRAYS:
         a = ctx.arrays[which]
+        if a.enabled and a.buffer and ctx.buffers[a.buffer].mapped:
+            raise GLError(GL_INVALID_OPERATION)
         if a.enabled and end > _elements(ctx, a):
             raise GLError(GL_INVALID_OPERATION)
 
@@ -280,6 +283,8 @@ def _elements_prim(ctx, mode, count, type, indices, start=None, end=None):
         raise GLError(GL_INVALID_ENUM)
     dt = np.dtype(DTYPES[type])
     if ctx.element_buffer:
+        if ctx.buffers[ctx.element_buffer].mapped:
+            raise GLError(GL_INVALID_OPERATION)
         raw = ctx.buffers[ctx.element_buffer].data
         off = _offset(indices)
         if off < 0:
