@@ -99,6 +99,18 @@ def _bound(ctx, target) -> _BufferObject:
     return ctx.buffers[name]
 
 
+def _range(ctx, target, offset, size):
+    """(buffer, offset, size) of a sub-data call on the bound buffer: GL_INVALID_VALUE
+    outside the buffer, GL_INVALID_OPERATION while it is mapped."""
+    buf = _bound(ctx, target)
+    offset, size = int(offset), int(size)
+    if offset < 0 or size < 0 or offset + size > buf.data.size:
+        raise GLError(GL_INVALID_VALUE)
+    if buf.mapped:
+        raise GLError(GL_INVALID_OPERATION)
+    return buf, offset, size
+
+
 def _bytes(data, size: int) -> np.ndarray:
     """The first ``size`` bytes of ``data`` (an array, bytes, a ctypes array...) as uint8;
     GL_INVALID_VALUE when ``data`` holds fewer (the driver would read past its end)."""
@@ -161,12 +173,7 @@ def glBufferData(ctx, target, size, data, usage):
 def glBufferSubData(ctx, target, offset, size, data):
     """Replace bytes ``offset`` .. ``offset + size`` of the bound buffer with ``data``'s first
     ``size`` bytes; GL_INVALID_VALUE outside the buffer, GL_INVALID_OPERATION while mapped."""
-    buf = _bound(ctx, target)
-    offset, size = int(offset), int(size)
-    if offset < 0 or size < 0 or offset + size > buf.data.size:
-        raise GLError(GL_INVALID_VALUE)
-    if buf.mapped:
-        raise GLError(GL_INVALID_OPERATION)
+    buf, offset, size = _range(ctx, target, offset, size)
     buf.data[offset:offset + size] = _bytes(data, size)
 
 
@@ -174,12 +181,7 @@ def glBufferSubData(ctx, target, offset, size, data):
 def glGetBufferSubData(ctx, target, offset, size, data=None):
     """Bytes ``offset`` .. ``offset + size`` of the bound buffer: written into ``data`` when
     it is a writable array or buffer, and returned as a uint8 array."""
-    buf = _bound(ctx, target)
-    offset, size = int(offset), int(size)
-    if offset < 0 or size < 0 or offset + size > buf.data.size:
-        raise GLError(GL_INVALID_VALUE)
-    if buf.mapped:
-        raise GLError(GL_INVALID_OPERATION)
+    buf, offset, size = _range(ctx, target, offset, size)
     out = buf.data[offset:offset + size].copy()
     if data is not None:
         view = memoryview(data).cast("B")
