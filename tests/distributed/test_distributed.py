@@ -132,14 +132,14 @@ def test_workers_write_the_frames_to_a_folder_or_an_fsspec_url(client, tmp_path)
 @pytest.mark.parametrize("per_task", [None, 1, 4])
 def test_a_failing_frame_is_reported_and_the_others_complete(client, tmp_path, per_task):
     s = make_scene()
-    jobs = [(s, (W, H), "raster", {}), (s, (W, H), "raster", {"samples": 4}),
+    jobs = [(s, (W, H), "raster", {}), (s, (W, H), "raster", {"max_depth": 4}),
             (str(tmp_path / "missing.toml"), (W, H), "raster", {}), (s, (W, H), "raytrace", {}),
             (s, (W, H), "raster", {"shading": "flat"})]
     out = sd.render_frames(jobs, client=client, frames_per_task=per_task)
     assert same_image(out[4], render(s, W, H, shading="flat"))
     out = out[:4]
     assert [type(o).__name__ for o in out] == ["Image", "FrameError", "FrameError", "Image"]
-    assert out[1].index == 1 and "samples" in out[1].error and "TypeError" in out[1].error
+    assert out[1].index == 1 and "max_depth" in out[1].error and "TypeError" in out[1].error
     assert out[2].index == 2 and "missing.toml" in out[2].error
     assert same_image(out[3], raytrace.render(s, W, H))
     with pytest.raises(RuntimeError, match="2 of 5 frames failed"):

@@ -235,13 +235,9 @@ class _FB:
         self.vis = vis
 
 
-written = []
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_fragment_kernel_equals_its_reference(seed):
+def _fragment_case(seed):
+    """Arguments of a random write_fragments call (after the framebuffer)."""
     from shadelab.raster.pipeline import DrawState
-    from shadelab.raster.pixels import write_fragments, write_fragments_reference
     rng = np.random.default_rng(seed)
     h, w = rng.integers(1, 12, 2)
     rgba = rng.uniform(0, 1, (h, w, 4)).astype(np.float32)
@@ -252,11 +248,16 @@ def test_fragment_kernel_equals_its_reference(seed):
     _, iy = zoom_indices(y0, [1.0, -1.0, 3.0][seed % 3], h)
     st = DrawState(depth_test=seed != 4, depth_func=(1, 3, 4, 6, 7, 5)[seed],
                    depth_write=seed != 2, scissor=(3, 2, 20, 15) if seed % 2 else None)
+    return x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_fragment_kernel_equals_its_reference(seed):
+    from shadelab.raster.pixels import write_fragments, write_fragments_reference
     a, b = _FB(np.random.default_rng(99)), _FB(np.random.default_rng(99))
-    na = write_fragments(a, x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st)
-    nb = write_fragments_reference(b, x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st)
+    na = write_fragments(a, *_fragment_case(seed))
+    nb = write_fragments_reference(b, *_fragment_case(seed))
     assert na == nb
-    written.append(na)
     for u, v in ((a.color, b.color), (a.alpha, b.alpha), (a.vis.depth, b.vis.depth),
                  (a.vis.tri, b.vis.tri)):
         np.testing.assert_array_equal(u, v)
@@ -290,7 +291,11 @@ def test_fragment_kernel_equals_its_reference_with_blending_alpha_and_stencil(se
 
 
 def test_fragment_kernel_cases_wrote_fragments():
-    assert len(written) == 6 and sum(n > 0 for n in written) >= 4, written
+    """The random cases above are not vacuous: most of them write fragments."""
+    from shadelab.raster.pixels import write_fragments_reference
+    written = [write_fragments_reference(_FB(np.random.default_rng(99)), *_fragment_case(seed))
+               for seed in range(6)]
+    assert sum(n > 0 for n in written) >= 4, written
 
 
 def test_shipped_fonts_are_freeglut_s():
