@@ -42,6 +42,7 @@ from ..constants import (
 )
 from ..context import GLError
 from .calls import gl
+from .selection import result_buffer
 
 __all__ = ["glFeedbackBuffer", "glPassThrough"]
 
@@ -100,12 +101,7 @@ def glFeedbackBuffer(ctx, size, type, buffer=None):
         raise GLError(GL_INVALID_VALUE)
     if ctx.render_mode == GL_FEEDBACK:
         raise GLError(GL_INVALID_OPERATION)
-    if buffer is None:
-        buffer = np.zeros(size, np.float32)
-    elif not (isinstance(buffer, np.ndarray) and buffer.dtype == np.float32
-              and buffer.flags.writeable and buffer.ndim == 1 and len(buffer) >= size):
-        raise TypeError("glFeedbackBuffer: buffer must be a writable 1-D float32 array of at "
-                        f"least {size} values")
+    buffer = result_buffer(buffer, size, np.float32, "glFeedbackBuffer")
     fb = _state(ctx)
     fb.buffer, fb.type, fb.count = buffer[:size], type, 0
     return buffer

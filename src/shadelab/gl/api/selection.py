@@ -200,6 +200,19 @@ def selection_queries(ctx):
             GL_SELECTION_BUFFER_SIZE: 0 if sel.buffer is None else len(sel.buffer)}
 
 
+def result_buffer(buffer, size: int, dtype, call: str) -> np.ndarray:
+    """The array a selection or feedback buffer call writes into: ``buffer`` itself
+    (a writable 1-D array of ``dtype`` holding at least ``size`` values, else
+    TypeError naming ``call``), or a new zeroed one when it is None."""
+    if buffer is None:
+        return np.zeros(size, dtype)
+    if not (isinstance(buffer, np.ndarray) and buffer.dtype == dtype
+            and buffer.flags.writeable and buffer.ndim == 1 and len(buffer) >= size):
+        raise TypeError(f"{call}: buffer must be a writable 1-D {np.dtype(dtype).name} array "
+                        f"of at least {size} values")
+    return buffer
+
+
 @gl(compiled=False)
 def glSelectBuffer(ctx, size, buffer=None):
     """Set the selection buffer of ``size`` (>= 0) unsigned ints and return it (a uint32
@@ -213,12 +226,7 @@ def glSelectBuffer(ctx, size, buffer=None):
         raise GLError(GL_INVALID_VALUE)
     if ctx.render_mode == GL_SELECT:
         raise GLError(GL_INVALID_OPERATION)
-    if buffer is None:
-        buffer = np.zeros(size, np.uint32)
-    elif not (isinstance(buffer, np.ndarray) and buffer.dtype == np.uint32
-              and buffer.flags.writeable and buffer.ndim == 1 and len(buffer) >= size):
-        raise TypeError("glSelectBuffer: buffer must be a writable 1-D uint32 array of at "
-                        f"least {size} values")
+    buffer = result_buffer(buffer, size, np.uint32, "glSelectBuffer")
     _selection(ctx).buffer = buffer[:size]
     return buffer
 
