@@ -144,3 +144,67 @@ def test_clear_empties_the_cache(monkeypatch, tmp_path):
     assert kernel_cache.clear() == 100
     assert not (tmp_path / "cache").exists()
     assert kernel_cache.clear() == 0
+
+
+def test_two_processes_compiling_one_kernel_compile_it_once(tmp_path):
+    """Started together, two processes that need the same new kernels (a caller and
+    its callee): one compiles them, the other waits and loads them from the cache."""
+    _write(tmp_path / "lpkg" / "__init__.py", "")
+    _write(tmp_path / "lpkg" / "slow.py", """
+        import numpy as np
+        from shadelab.jit import kernel
+
+        @kernel
+        def stats(a):          # several NumPy routines: a compile of a few seconds
+            s = np.sort(a)
+            return np.median(s) + np.percentile(s, 90.0) + np.unique(s).size + np.cumsum(s)[-1]
+
+        @kernel
+        def outer(a):
+            return stats(a) * 2.0
+        """)
+    code = textwrap.dedent("""
+        import numpy as np
+        from lpkg.slow import outer, stats
+        print(outer(np.arange(10.0)))
+        print(sum(stats.stats.cache_hits.values()) + sum(outer.stats.cache_hits.values()),
+              sum(stats.stats.cache_misses.values()) + sum(outer.stats.cache_misses.values()))
+        """)
+    env = dict(os.environ, SHADELAB_CACHE_DIR=str(tmp_path / "cache"),
+               PYTHONPATH=os.pathsep.join([str(tmp_path), SRC]))
+    procs = [subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    for p, (out, err) in zip(procs, outs):
+        assert p.returncode == 0, err
+    lines = [out.split("\n") for out, _ in outs]
+    assert lines[0][0] == lines[1][0]                        # the same result
+    counts = sorted(tuple(map(int, ls[1].split())) for ls in lines)
+    # (hits, misses): one compiled both; the other compiled nothing and loaded the caller
+    # (whose machine code holds the callee's)
+    assert counts[0] == (0, 2) and counts[1][1] == 0 and counts[1][0] >= 1
+
+
+def test_compile_lock_waits_for_its_holder_then_gives_up(monkeypatch, tmp_path):
+    monkeypatch.setenv("SHADELAB_CACHE_DIR", str(tmp_path))
+    holder = subprocess.Popen([sys.executable, "-c", textwrap.dedent("""
+        import sys, time
+        from shadelab.kernel_cache import compile_lock
+        with compile_lock("k"):
+            print("held", flush=True)
+            time.sleep(1.5)
+        """)], env=dict(os.environ, PYTHONPATH=SRC), stdout=subprocess.PIPE, text=True)
+    assert holder.stdout.readline().strip() == "held"
+    t0 = time.monotonic()
+    with kernel_cache.compile_lock("k", wait_s=0.3):          # gives up: goes on without it
+        pass
+    assert 0.25 < time.monotonic() - t0 < 1.4
+    t0 = time.monotonic()
+    with kernel_cache.compile_lock("k"):                      # waits for the holder
+        assert time.monotonic() - t0 > 0.5
+    holder.wait(10)
+    t0 = time.monotonic()
+    with kernel_cache.compile_lock("k"):                      # free: no wait
+        with kernel_cache.compile_lock("k"):                  # re-entered: no wait
+            pass
+    assert time.monotonic() - t0 < 0.2

@@ -27,10 +27,19 @@ Every :func:`shadelab.jit.kernel` is cached here instead:
 Folders of the same module under an older closure hash are deleted when a
 new one is made (after :data:`PRUNE_AGE_S`, so that a process still writing
 to one is not disturbed).
+
+One compile per machine, not one per process: a kernel's compile of a new
+signature holds a lock file (``<cache dir>/locks/``) from the cache lookup to
+the save, so a second process that needs the same kernel at the same moment
+(two test workers, a background ``shadelab warmup``) waits for the first and
+then loads its result instead of compiling it again. Callers lock before their
+callees and the call graph has no cycles, so the locks cannot deadlock; a wait
+longer than :data:`LOCK_WAIT_S` compiles anyway.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import os
@@ -38,18 +47,29 @@ import re
 import shutil
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import llvmlite
 import numba
 import numpy as np
+from numba.core import sigutils
 from numba.core.caching import CompileResultCacheImpl, FunctionCache, _CacheLocator
+from numba.core.compiler_lock import global_compiler_lock
+
+try:
+    import fcntl
+except ImportError:             # Windows: no advisory locks; each process compiles its own
+    fcntl = None
 
 __all__ = ["cache_root", "cache_dir", "module_closure", "closure_hash", "clear", "KernelCache",
-           "PRUNE_AGE_S"]
+           "PRUNE_AGE_S", "LOCK_WAIT_S", "compile_lock"]
 
 PRUNE_AGE_S = 600.0
 """Seconds after which a folder of an older closure hash of a module is deleted."""
+
+LOCK_WAIT_S = 900.0
+"""Longest wait, in seconds, for another process's compile of the same kernel."""
 
 
 def _user_cache_home() -> Path:
@@ -251,8 +271,69 @@ class KernelCache(FunctionCache):
 
 
 def enable(dispatcher) -> None:
-    """Cache the Numba ``dispatcher`` (made without ``cache=True``) here."""
+    """Cache the Numba ``dispatcher`` (made without ``cache=True``) here, its compiles
+    of new signatures under :func:`compile_lock`."""
     dispatcher._cache = KernelCache(dispatcher.py_func)
+    locator = dispatcher._cache._impl.locator
+    if fcntl is None or not isinstance(locator, _ClosureLocator):
+        return
+    compile_unlocked = dispatcher.compile
+    where = f"{locator.get_cache_path()}:{dispatcher.py_func.__qualname__}:" \
+            f"{locator.get_disambiguator()}"
+
+    def compile(sig):
+        # Numba's compiler lock first: a thread of this process never waits on the
+        # file while holding it (another thread of ours would wait on it forever)
+        with global_compiler_lock:
+            args, _ = sigutils.normalize_signature(sig)
+            if tuple(args) in dispatcher.overloads:
+                return compile_unlocked(sig)
+            with compile_lock(f"{where}:{args}"):
+                return compile_unlocked(sig)
+
+    dispatcher.compile = compile
+
+
+_held: set[str] = set()          # lock names this process holds (a compile may nest)
+
+
+@contextlib.contextmanager
+def compile_lock(name: str, wait_s: float | None = None) -> Iterator[None]:
+    """Hold the machine-wide lock ``name`` (a file under ``<cache dir>/locks``);
+    waits at most ``wait_s`` (default :data:`LOCK_WAIT_S`) seconds, then goes on
+    without it. Re-entering a lock this process holds does not wait."""
+    if fcntl is None or name in _held:
+        yield
+        return
+    folder = cache_dir() / "locks"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd = os.open(folder / (hashlib.sha1(name.encode()).hexdigest()[:24] + ".lock"),
+                     os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError:                         # a read-only cache: nothing to share
+        yield
+        return
+    try:
+        deadline = time.monotonic() + (LOCK_WAIT_S if wait_s is None else wait_s)
+        locked = False
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                locked = True
+                break
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    break
+                time.sleep(0.02)
+        _held.add(name)
+        try:
+            yield
+        finally:
+            _held.discard(name)
+            if locked:
+                fcntl.flock(fd, fcntl.LOCK_UN)
+    finally:
+        os.close(fd)
 
 
 def clear() -> int:
