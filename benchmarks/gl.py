@@ -5,7 +5,13 @@ of about 20k, 200k and 2M triangles, lit by a directional light, a point light
 with quadratic attenuation and a spotlight (cutoff 30, exponent 20),
 shininess 50 (``tests.oracles.mesa.BENCH_LIGHTS``/``BENCH_MATERIAL``);
 flat (``GL_FLAT``), smooth (``GL_SMOOTH``) and per-pixel (``GL_PHONG_WIN``;
-Mesa runs its GLSL per-pixel program). The mesh goes into a display list
+Mesa runs its GLSL per-pixel program); textured (smooth with a 256x256 mipmapped
+texture, ``GL_MODULATE``, ``GL_LINEAR_MIPMAP_LINEAR``; coordinates from the
+sphere's longitude and latitude); shadowed (smooth, the sphere over a floor
+quad, a two-pass shadow map each frame: depth from the light into a 512x512
+corner of the window with polygon offset, ``glCopyTexSubImage2D`` into a
+``GL_DEPTH_COMPONENT24`` texture, then the camera's view with ``EYE_LINEAR``
+texgen, ``GL_COMPARE_R_TO_TEXTURE`` and LINEAR filtering). The mesh goes into a display list
 built from vertex arrays (``glDrawElements``); each frame is ``glClear``,
 ``glCallList``, ``glFinish``. llvmpipe runs with LP_NUM_THREADS=2 in a worker
 process; shadelab.gl in this one (Numba threads as configured, 2 on the
@@ -50,7 +56,30 @@ from tests.oracles import mesa  # noqa: E402
 
 W, H = 1024, 768
 SHADE = {"flat": "GL_FLAT", "smooth": "GL_SMOOTH", "perpixel": "GL_PHONG_WIN",
-         "wire": "GL_SMOOTH"}        # wire: the mesh's edges as lit GL_LINES
+         "wire": "GL_SMOOTH",        # wire: the mesh's edges as lit GL_LINES
+         "textured": "GL_SMOOTH",    # smooth, a mipmapped texture (MODULATE, trilinear)
+         "shadowed": "GL_SMOOTH"}    # smooth over a floor, a two-pass shadow map
+TEX_SIZE = 256
+SHADOW_SIZE = 512
+LIGHT_EYE = (2.0, 4.0, 1.0)          # the shadow map's light, in the sphere's frame
+
+
+def sphere_uv(pos):
+    """(n, 2) float32 texture coordinates from a sphere's positions: longitude, latitude."""
+    u = np.arctan2(pos[:, 0], pos[:, 2]) / (2 * np.pi) + 0.5
+    v = np.arccos(np.clip(pos[:, 1] / np.linalg.norm(pos, axis=1), -1, 1)) / np.pi
+    return np.ascontiguousarray(np.stack([u, v], axis=1), np.float32)
+
+
+def texture_image():
+    """(TEX_SIZE, TEX_SIZE, 3) uint8: an 8 x 8 checker over a colour gradient."""
+    i, j = np.indices((TEX_SIZE, TEX_SIZE))
+    check = ((i // 32 + j // 32) % 2).astype(np.float32)
+    img = np.empty((TEX_SIZE, TEX_SIZE, 3), np.uint8)
+    img[..., 0] = 80 + 175 * check
+    img[..., 1] = (j * 255) // (TEX_SIZE - 1)
+    img[..., 2] = 255 - (i * 255) // (TEX_SIZE - 1)
+    return img
 
 
 def setup(gl, pos, nrm, idx, shading):
@@ -90,37 +119,131 @@ def setup(gl, pos, nrm, idx, shading):
     gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
     gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
     gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+    if shading == "textured":
+        gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, sphere_uv(pos))
     lst = gl.glGenLists(1)
     gl.glNewList(lst, gl.GL_COMPILE)
     mode = gl.GL_LINES if shading == "wire" else gl.GL_TRIANGLES
     gl.glDrawElements(mode, len(idx), gl.GL_UNSIGNED_INT, idx)
+    if shading == "shadowed":                       # the floor the sphere's shadow falls on
+        gl.glBegin(gl.GL_QUADS)
+        gl.glNormal3f(0.0, 1.0, 0.0)
+        for x, z in ((-3.0, 3.0), (3.0, 3.0), (3.0, -3.0), (-3.0, -3.0)):
+            gl.glVertex3f(x, -1.2, z)
+        gl.glEnd()
     gl.glEndList()
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
     gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+    if shading == "textured":
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, TEX_SIZE, TEX_SIZE, gl.GL_RGB,
+                             gl.GL_UNSIGNED_BYTE, texture_image())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+    if shading == "shadowed":
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, SHADOW_SIZE, SHADOW_SIZE, 0,
+                        gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_INT, None)
+        for pname, value in ((gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+                             (gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR),
+                             (gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE),
+                             (gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE),
+                             (gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE),
+                             (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_LEQUAL),
+                             (gl.GL_DEPTH_TEXTURE_MODE, gl.GL_LUMINANCE)):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, value)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
     return lst
 
 
-def frame(gl, lst):
+def _light_view(gl):
+    gl.gluPerspective(50.0, 1.0, 2.0, 10.0)
+    gl.gluLookAt(*LIGHT_EYE, 0.0, -0.5, 0.0, 0.0, 1.0, 0.0)
+
+
+def shadow_frame(gl, lst):
+    """One frame of the shadow map: the depth from the light (a SHADOW_SIZE square of the
+    window, polygon offset against self-shadowing) copied into the bound depth texture,
+    then the camera's view with EYE_LINEAR texgen and the light's bias x projection x view
+    in the texture matrix (GL_COMPARE_R_TO_TEXTURE, LINEAR: percentage closer)."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    _light_view(gl)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(2.0, 4.0)
+    gl.glCallList(lst)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, SHADOW_SIZE, SHADOW_SIZE)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glViewport(0, 0, W, H)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    gl.gluLookAt(0.0, 1.5, 3.5, 0.0, -0.4, 0.0, 0.0, 1.0, 0.0)
+    for c, plane in ((gl.GL_S, (1, 0, 0, 0)), (gl.GL_T, (0, 1, 0, 0)), (gl.GL_R, (0, 0, 1, 0)),
+                     (gl.GL_Q, (0, 0, 0, 1))):       # world coordinates: given under the view
+        gl.glTexGeni(c, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+        gl.glTexGenfv(c, gl.GL_EYE_PLANE, plane)
+    for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R,
+                gl.GL_TEXTURE_GEN_Q, gl.GL_TEXTURE_2D):
+        gl.glEnable(cap)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.5, 0.5, 0.5)
+    gl.glScalef(0.5, 0.5, 0.5)
+    _light_view(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glCallList(lst)
+    for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R,
+                gl.GL_TEXTURE_GEN_Q):
+        gl.glDisable(cap)
+    gl.glPopMatrix()
+    gl.glFinish()
+
+
+def frame(gl, lst, shading=None):
+    if shading == "shadowed":
+        shadow_frame(gl, lst)
+        return
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glCallList(lst)
     gl.glFinish()
 
 
-def timed_frames(gl, lst, frames):
+def timed_frames(gl, lst, frames, shading=None):
     """Seconds per frame over ``frames`` frames."""
     t0 = time.perf_counter()
     for _ in range(frames):
-        frame(gl, lst)
+        frame(gl, lst, shading)
     return (time.perf_counter() - t0) / frames
 
 
 def _mesa_setup(gl, state, pos, nrm, idx, shading):
     state["list"] = setup(gl, pos, nrm, idx, shading)
-    frame(gl, state["list"])
+    state["shading"] = shading
+    frame(gl, state["list"], shading)
 
 
 def _mesa_time(gl, state, frames):
-    return timed_frames(gl, state["list"], frames)
+    return timed_frames(gl, state["list"], frames, state["shading"])
 
 
 def _strings(gl):
@@ -137,12 +260,12 @@ def run_cell(pos, nrm, idx, shading, frames, rounds):
     each; the best round of each side counts (the machine may be shared)."""
     with G.Context(W, H), mesa.Session(W, H, threads=2) as m:
         lst = setup(G, pos, nrm, idx, shading)
-        frame(G, lst)
-        frame(G, lst)                       # warm: kernels compiled
+        frame(G, lst, shading)
+        frame(G, lst, shading)              # warm: kernels compiled
         m.call(_mesa_setup, pos, nrm, idx, shading, timeout=1200)
         ours, theirs = [], []
         for _ in range(rounds):
-            ours.append(timed_frames(G, lst, frames))
+            ours.append(timed_frames(G, lst, frames, shading))
             theirs.append(m.call(_mesa_time, frames, timeout=1200))
         a = read(G)
         b = m.read()
@@ -252,7 +375,8 @@ def main(argv=None):
     ap.add_argument("--frames", type=int, default=4, help="frames per timed round")
     ap.add_argument("--rounds", type=int, default=5, help="alternating rounds per cell")
     ap.add_argument("--sizes", type=int, nargs="*", default=[20_000, 200_000, 2_000_000])
-    ap.add_argument("--shadings", nargs="*", default=["flat", "smooth", "perpixel"])
+    ap.add_argument("--shadings", nargs="*", choices=sorted(SHADE.keys() - {"wire"}),
+                    default=["flat", "smooth", "perpixel", "textured", "shadowed"])
     ap.add_argument("--wire-edges", type=int, default=200_000,
                     help="edges of the wire-frame row (0: none)")
     ap.add_argument("--under-load", action="store_true",
