@@ -205,6 +205,15 @@ def _hash_files(files: tuple, stamps: tuple) -> str:
     return h.hexdigest()
 
 
+@functools.lru_cache(maxsize=None)
+def _module_stamp(path: Path) -> str:
+    """:func:`closure_hash` of a kernel's module, once per module and process: every
+    kernel of a module is declared when the module is imported, and a process runs the
+    code it imported, so walking the closure again for each of them (some hundred stat
+    calls, ~15 ms a kernel on a busy machine) would find the same folder."""
+    return closure_hash(path)
+
+
 # ----------------------------------------------------------------------------- Numba's hooks
 class _ClosureLocator(_CacheLocator):
     """Numba cache locator: the folder of :func:`cache_dir` named by the module and
@@ -213,7 +222,7 @@ class _ClosureLocator(_CacheLocator):
     def __init__(self, py_func, py_file):
         path = Path(py_file).resolve()
         self._lineno = py_func.__code__.co_firstlineno
-        self._stamp = closure_hash(path)
+        self._stamp = _module_stamp(path)
         _, parts = _package_root(path)
         name = ".".join(parts) or path.stem
         where = hashlib.sha1(str(path.parent).encode()).hexdigest()[:8]

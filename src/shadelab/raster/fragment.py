@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from ..jit import kernel, threaded
+from ..jit import borrowed, kernel, threaded
 from ..lighting.kernels import atmosphere_factor, overflow3
 from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from ..texture.kernels import lod as _lod
@@ -123,6 +123,11 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     radial = atm[ATM_RADIAL] != 0.0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     textured = any_unit(tp)
+    # views without reference counts (the arguments outlive the call): the texture
+    # stage's calls would otherwise count references to each array they are passed,
+    # atomically, on every pixel, which cost more than the sampling on two threads
+    coef_v, ctri_v, atm_v = borrowed(coef), borrowed(ctri), borrowed(atm)
+    texels_v, levels_v, tp_v = borrowed(texels), borrowed(levels), borrowed(tp)
     for y in range(y0 + lo, y0 + hi):
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -130,9 +135,9 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
                 if fill:
                     _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
-            r, g, b, a = shade_pixel(coef, slot[t], x, y, H, flat, ctri, use_secondary,
-                                     use_alpha, alpha_value, overflow, atm, use_fog, radial,
-                                     textured, texels, levels, tp)
+            r, g, b, a = shade_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_secondary,
+                                     use_alpha, alpha_value, overflow, atm_v, use_fog, radial,
+                                     textured, texels_v, levels_v, tp_v)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
@@ -278,6 +283,7 @@ def pixel_texcoords(y_lo, y_hi, tri, tri_offset, m, slot, coef, use_q, tw, th, r
     each pixel. ``pixel_texcoords(H, tri, ...)``: rows ``y_lo <= y < y_hi`` on threads."""
     H, W = tri.shape
     fw, fh = np.float32(tw), np.float32(th)
+    coef_v = borrowed(coef)             # no reference counts per call (see resolve)
     for y in range(y_lo, y_hi):
         k = row_start[y]
         for x in range(W):
@@ -285,12 +291,12 @@ def pixel_texcoords(y_lo, y_hi, tri, tri_offset, m, slot, coef, use_q, tw, th, r
             if t0 < 0 or t0 >= m:
                 continue
             t = slot[t0]
-            s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), K_S)
+            s, tt = _st(coef_v, t, use_q, np.float32(x), np.float32(y), K_S)
             qx = x - (x & 1)
             qy = (H - 1) - (((H - 1) - y) & ~1)
-            s0, t00 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), K_S)
-            sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), K_S)
-            sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), K_S)
+            s0, t00 = _st(coef_v, t, use_q, np.float32(qx), np.float32(qy), K_S)
+            sx, tx = _st(coef_v, t, use_q, np.float32(qx + 1), np.float32(qy), K_S)
+            sy, ty = _st(coef_v, t, use_q, np.float32(qx), np.float32(qy - 1), K_S)
             stx[k, 0] = np.float64(s)
             stx[k, 1] = np.float64(tt)
             stx[k, 2] = _lod(np.float64((sx - s0) * fw), np.float64((tx - t00) * fh),
@@ -318,6 +324,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
     textured = texel.shape[0] != 0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     tr = tg = tb = ta = 0.0
+    atm_v, tp_v = borrowed(atm), borrowed(tp)       # no reference counts per call (see resolve)
     for y in range(y_lo, y_hi):
         k = row_start[y]
         for x in range(W):
@@ -331,7 +338,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
                 tr, tg, tb, ta = texel[k, 0], texel[k, 1], texel[k, 2], texel[k, 3]
             r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
                                   alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
-                                  overflow, atm, textured, tr, tg, tb, ta, tp)
+                                  overflow, atm_v, textured, tr, tg, tb, ta, tp_v)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b

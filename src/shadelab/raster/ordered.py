@@ -34,7 +34,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..jit import kernel, threaded
+from ..jit import borrowed, kernel, threaded
 from . import ops
 from .fragment import any_unit, fragment, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
@@ -121,6 +121,11 @@ def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax,
     H = depth.shape[0]
     textured = any_unit(tp)
     use_offset = offset_factor != 0.0 or offset_units != 0.0
+    # views without reference counts for the per-fragment calls (fragment.resolve says why)
+    coef_v, ctri_v, atm_v = borrowed(coef), borrowed(ctri), borrowed(atm)
+    texels_v, levels_v, tp_v, fs_v = borrowed(texels), borrowed(levels), borrowed(tp), borrowed(fs)
+    color_v, alpha_v, depth_v, stencil_v = (borrowed(color), borrowed(alpha), borrowed(depth),
+                                            borrowed(stencil))
     for band in range(b_lo, b_hi):
         row_lo = band * BAND_ROWS
         row_hi = min(H, row_lo + BAND_ROWS) - 1
@@ -170,12 +175,12 @@ def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax,
                         z = za + (w1 - bias1) * inv_area * dzb + (w2 - bias2) * inv_area * dzc
                         if z >= 0.0 and z <= 1.0:
                             z = min(max(z + zoff, 0.0), 1.0)
-                            r, g, b, a = shade_pixel(coef, q, px, py, H, flat, ctri,
+                            r, g, b, a = shade_pixel(coef_v, q, px, py, H, flat, ctri_v,
                                                      use_secondary, use_alpha, alpha_value,
-                                                     overflow, atm, use_fog, radial, textured,
-                                                     texels, levels, tp)
+                                                     overflow, atm_v, use_fog, radial, textured,
+                                                     texels_v, levels_v, tp_v)
                             ops.apply_faced(px, py, r, g, b, a, np.float32(z), facing[t] < 0,
-                                            fs, color, alpha, depth, stencil)
+                                            fs_v, color_v, alpha_v, depth_v, stencil_v)
                     w0 -= s0
                     w1 -= s1
                     w2 -= s2

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from ..jit import kernel
+from ..jit import borrowed, kernel
 from .image import TP
 
 __all__ = ["lod", "sample", "sample_r", "sample_many", "sample_r_many", "tex_env", "tex_env_unit",
@@ -75,19 +75,9 @@ def _compare(r, d, func):
 
 
 @kernel(inline="llvm")
-def _texel(texels, off, w, p, i, j, outside, c, r):
-    """Component c of texel (i, j) (the border colour when ``outside``); for a depth
-    texture with compare mode on, the comparison of r with its depth instead."""
-    v = p[_BORDER + c] if outside else np.float64(texels[off + j * w + i, c])
-    if p[_COMPARE] != 0.0:
-        d = p[_BORDER] if outside else np.float64(texels[off + j * w + i, 0])
-        v = _compare(r, d, int(p[_COMPARE]) - 1)
-    return v
-
-
-@kernel(inline="llvm")
-def _k8(texels, off, w, i, j, c):
-    return np.int64(np.rint(texels[off + j * w + i, c] * np.float32(255.0)))
+def _k8(v):
+    """A float32 texel component in [0, 1] as llvmpipe's 8-bit value."""
+    return np.int64(np.rint(v * np.float32(255.0)))
 
 
 @kernel(inline="llvm")
@@ -102,14 +92,23 @@ def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
     i1, _ = _wrap((U >> 8) + 1, w, ws)
     j0, _ = _wrap(V >> 8, h, wt)
     j1, _ = _wrap((V >> 8) + 1, h, wt)
-    out = np.empty(4)
+    # scalars, not a 4-array: an array here was a heap allocation per fragment (whose
+    # atomic counters two threads then fight over)
+    k00, k10, k01, k11 = off + j0 * w + i0, off + j0 * w + i1, off + j1 * w + i0, off + j1 * w + i1
+    rd = g = bl = al = 0.0
     for c in range(4):
-        h0 = (_k8(texels, off, w, i0, j0, c) * (256 - a) + _k8(texels, off, w, i1, j0, c) * a
-              + 128) >> 8
-        h1 = (_k8(texels, off, w, i0, j1, c) * (256 - a) + _k8(texels, off, w, i1, j1, c) * a
-              + 128) >> 8
-        out[c] = ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
-    return out[0], out[1], out[2], out[3]
+        h0 = (_k8(texels[k00, c]) * (256 - a) + _k8(texels[k10, c]) * a + 128) >> 8
+        h1 = (_k8(texels[k01, c]) * (256 - a) + _k8(texels[k11, c]) * a + 128) >> 8
+        x = ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
+        if c == 0:
+            rd = x
+        elif c == 1:
+            g = x
+        elif c == 2:
+            bl = x
+        else:
+            al = x
+    return rd, g, bl, al
 
 
 @kernel(inline="llvm")
@@ -125,9 +124,9 @@ def _level(texels, levels, p, k, linear, s, t, r):
         t = min(max(t, 0.0), 1.0)
     u = s * w
     v = t * h
-    # one call site of each LLVM-inlined helper, in loops over channels and
-    # corners: unrolled call sites multiplied through _filtered and sample_r
-    # made every sampling kernel compile some 200 copies of _texel
+    # one loop over the corners, not unrolled call sites: those multiplied through
+    # _filtered and sample_r made every sampling kernel compile some 200 copies of a
+    # per-texel helper
     if linear:
         u -= 0.5
         v -= 0.5
@@ -145,27 +144,33 @@ def _level(texels, levels, p, k, linear, s, t, r):
         i1, oi1, j1, oj1 = i0, oi0, j0, oj0
         w00, w10, w01, w11 = 1.0, 0.0, 0.0, 0.0
         corners = 1
+    compare = int(p[_COMPARE])
+    # per channel w00 T00 + w10 T10 + w01 T01 + w11 T11, in that order: the corners in
+    # the outer loop, each texel read once (a corner outside the image is the border
+    # colour; a depth texture with compare mode on gives every channel the comparison
+    # of r with the texel's depth)
     rd = g = bl = al = 0.0
-    for c in range(4):
-        x = 0.0                         # w00 T00 + w10 T10 + w01 T01 + w11 T11, in that order
-        for q in range(corners):
-            if q == 0:
-                ii, jj, oo, wq = i0, j0, oi0 or oj0, w00
-            elif q == 1:
-                ii, jj, oo, wq = i1, j0, oi1 or oj0, w10
-            elif q == 2:
-                ii, jj, oo, wq = i0, j1, oi0 or oj1, w01
-            else:
-                ii, jj, oo, wq = i1, j1, oi1 or oj1, w11
-            x = x + wq * _texel(texels, off, w, p, ii, jj, oo, c, r)
-        if c == 0:
-            rd = x
-        elif c == 1:
-            g = x
-        elif c == 2:
-            bl = x
+    for q in range(corners):
+        if q == 0:
+            ii, jj, oo, wq = i0, j0, oi0 or oj0, w00
+        elif q == 1:
+            ii, jj, oo, wq = i1, j0, oi1 or oj0, w10
+        elif q == 2:
+            ii, jj, oo, wq = i0, j1, oi0 or oj1, w01
         else:
-            al = x
+            ii, jj, oo, wq = i1, j1, oi1 or oj1, w11
+        if oo:
+            t0, t1, t2, t3 = p[_BORDER], p[_BORDER + 1], p[_BORDER + 2], p[_BORDER + 3]
+        else:
+            k = off + jj * w + ii
+            t0, t1, t2, t3 = (np.float64(texels[k, 0]), np.float64(texels[k, 1]),
+                              np.float64(texels[k, 2]), np.float64(texels[k, 3]))
+        if compare != 0:
+            t0 = t1 = t2 = t3 = _compare(r, t0, compare - 1)
+        rd = rd + wq * t0
+        g = g + wq * t1
+        bl = bl + wq * t2
+        al = al + wq * t3
     return rd, g, bl, al
 
 
@@ -382,16 +387,18 @@ def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
 @kernel
 def sample_many(texels, levels, p, s, t, lam, out):
     """out[i] = :func:`sample` at (s[i], t[i], lam[i]); out (n, 4) float64."""
+    tx, lv, pv = borrowed(texels), borrowed(levels), borrowed(p)   # no counts per call
     for i in range(s.shape[0]):
-        r, g, b, a = sample(texels, levels, p, s[i], t[i], lam[i])
+        r, g, b, a = sample(tx, lv, pv, s[i], t[i], lam[i])
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
 
 
 @kernel
 def sample_r_many(texels, levels, p, s, t, r, lam, out):
     """out[i] = :func:`sample_r` at (s[i], t[i], r[i], lam[i]); out (n, 4) float64."""
+    tx, lv, pv = borrowed(texels), borrowed(levels), borrowed(p)   # no counts per call
     for i in range(s.shape[0]):
-        a, b, c, d = sample_r(texels, levels, p, s[i], t[i], r[i], lam[i])
+        a, b, c, d = sample_r(tx, lv, pv, s[i], t[i], r[i], lam[i])
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = a, b, c, d
 
 
