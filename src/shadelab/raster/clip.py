@@ -17,8 +17,8 @@ from numba import prange
 from ..jit import by_size, kernel
 from ..scene.mesh import bad_face_error
 
-__all__ = ["GUARD_BAND_PX", "MAX_USER_PLANES", "ClipResult", "clip_triangles",
-           "clip_triangles_reference"]
+__all__ = ["GUARD_BAND_PX", "MAX_USER_PLANES", "ClipResult", "classify_reference",
+           "clip_triangles", "clip_triangles_reference"]
 
 GUARD_BAND_PX = 1 << 20   # |window coordinate| limit for the fixed-point rasterizer
 
@@ -202,16 +202,37 @@ def clip_triangles(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
                       new_src[:nv].copy(), new_w[:nv].copy(), n)
 
 
+def classify_reference(clip: np.ndarray, faces: np.ndarray, planes: np.ndarray) -> np.ndarray:
+    """NumPy twin of :func:`_classify`: (m,) int8 status per triangle, 0 wholly inside,
+    1 wholly outside one plane, 2 crossing a plane, 3 naming a vertex that does not
+    exist. clip (n, 4), faces (m, 3) int64, planes (p, 4) as :func:`_planes` gives."""
+    n = len(clip)
+    # the kernel's order of operations (a matrix product may round a vertex on a plane
+    # to the other side)
+    d = (clip[:, None, 0] * planes[:, 0] + clip[:, None, 1] * planes[:, 1]
+         + clip[:, None, 2] * planes[:, 2] + clip[:, None, 3] * planes[:, 3])     # (n, p)
+    out = ~(d >= 0)                                      # NaN counts as outside
+    codes = (out * (1 << np.arange(len(planes), dtype=np.int64))).sum(axis=1)
+    status = np.zeros(len(faces), np.int8)
+    if not len(faces):
+        return status
+    bad = (faces.min(axis=1) < 0) | (faces.max(axis=1) >= n)
+    f = np.where(bad[:, None], 0, faces)
+    a, b, c = codes[f[:, 0]], codes[f[:, 1]], codes[f[:, 2]]
+    status[(a | b | c) != 0] = 2
+    status[(a & b & c) != 0] = 1
+    status[bad] = 3
+    return status
+
+
 def clip_triangles_reference(clip: np.ndarray, faces: np.ndarray, width: int,
                              height: int, user_planes: np.ndarray | None = None) -> ClipResult:
     """Readable twin of :func:`clip_triangles` (a Python loop per crossing
-    triangle), for tests."""
+    triangle, no kernel), for tests and the NumPy path (``numpy_path.py``)."""
     planes = _planes(width, height, user_planes)
     faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
     clip = np.ascontiguousarray(clip, dtype=np.float64)
-    status = np.empty(len(faces), np.int8)
-    if len(faces):
-        _classify(clip, faces, planes, status)
+    status = classify_reference(clip, faces, planes)
     n = len(clip)
     if (status == 3).any():
         raise bad_face_error(faces, n)
