@@ -248,26 +248,47 @@ def _setup(faces, X, Y, Z, W, H, cull):
 
 def _rasterize(faces, X, Y, Z, bbox, facing, W, H, tri, depth):
     """Coverage and GL_LESS depth of the triangles with ``facing != 0`` into ``tri``
-    (H * W,) int32 and ``depth`` (H * W,) float32 (window order, row 0 at the bottom):
-    every pixel of a chunk of triangles' bounding boxes tested at once, each pixel
-    then owned by its nearest fragment (the earliest triangle on a tie)."""
+    (H * W,) int32 and ``depth`` (H * W,) float32 (window order, row 0 at the bottom),
+    a chunk of triangles at a time: each row of a triangle's bounding box narrowed to
+    its exact span of covered pixels, each pixel then owned by its nearest fragment
+    (the earliest triangle on a tie)."""
     ids = np.flatnonzero(facing)
     if not len(ids):
         return
     b = bbox[ids]
-    bw = b[:, 1] - b[:, 0] + 1
-    size = bw * (b[:, 3] - b[:, 2] + 1)
-    end = np.cumsum(size)
+    end = np.cumsum((b[:, 1] - b[:, 0] + 1) * (b[:, 3] - b[:, 2] + 1))
     lo = 0
     while lo < len(ids):
         # triangles lo..hi-1: at least one, at most CHUNK_PIXELS box pixels past the first
         hi = max(lo + 1, int(np.searchsorted(end, (end[lo - 1] if lo else 0) + CHUNK_PIXELS,
                                               "right")))
-        _chunk(faces, X, Y, Z, ids[lo:hi], b[lo:hi], bw[lo:hi], size[lo:hi], W, tri, depth)
+        _chunk(faces, X, Y, Z, ids[lo:hi], b[lo:hi], W, tri, depth)
         lo = hi
 
 
-def _chunk(faces, X, Y, Z, t, b, bw, size, W, tri, depth):
+def _spans(k, b, edges, bias, sx, sy):
+    """Per box row (triangle row ``k`` of the chunk, sample centre ``sx`` of its first
+    pixel, ``sy`` of the row): the biased edge values ``w`` (3, R) at the first pixel,
+    their steps ``s`` (3, R) per pixel and the span [j_lo, j_hi] of pixels (offsets
+    from the box's left column) inside all three edges: ``kernels._edge_span`` in
+    integers (x = x_lo + j is inside edge e iff w_e - j s_e >= 0)."""
+    j_lo = np.zeros(len(k), np.int64)
+    j_hi = (b[:, 1] - b[:, 0])[k]
+    w, s = [], []
+    for (dx, dy, ux, uy), be in zip(edges, bias):
+        we = dx[k] * (sy - uy[k]) - dy[k] * (sx - ux[k]) + be[k]
+        se = dy[k] * ONE
+        div = np.where(se != 0, np.abs(se), 1)
+        j_hi = np.where(se > 0, np.minimum(j_hi, we // div), j_hi)
+        j_lo = np.where(se < 0, np.maximum(j_lo, -(we // div)), j_lo)
+        j_hi = np.where((se == 0) & (we < 0), -1, j_hi)
+        w.append(we)
+        s.append(se)
+    return w, s, j_lo, j_hi
+
+
+def _chunk(faces, X, Y, Z, t, b, W, tri, depth):
+    """:func:`_rasterize` for the triangles ``t`` with boxes ``b`` (k, 4)."""
     f = faces[t]
     ax, ay, bx, by, cx, cy = (A[f[:, k]] for k in range(3) for A in (X, Y))
     za, zb, zc = (Z[f[:, k]] for k in range(3))
@@ -277,40 +298,37 @@ def _chunk(faces, X, Y, Z, t, b, bw, size, W, tri, depth):
     by, cy = np.where(swap, cy, by), np.where(swap, by, cy)
     zb, zc = np.where(swap, zc, zb), np.where(swap, zb, zc)
     inv_area = 1.0 / np.abs(area)
-    # edge k opposite vertex k; the top-left rule's bias (TOP_IS_YMAX False)
+    # edge e opposite vertex e, and the top-left rule's bias (TOP_IS_YMAX False)
     edges = [(cx - bx, cy - by, bx, by), (ax - cx, ay - cy, cx, cy), (bx - ax, by - ay, ax, ay)]
-    # per box pixel: its triangle (row of this chunk) and its x, y
-    k = np.repeat(np.arange(len(t)), size)
-    local = np.arange(len(k)) - np.repeat(np.cumsum(size) - size, size)
-    jy, jx = np.divmod(local, bw[k])
-    px = b[k, 0] + jx
-    py = b[k, 2] + jy
-    sx = px * ONE + HALF
-    sy = py * ONE + HALF
-    w = []
-    inside = np.ones(len(k), bool)
-    for dx, dy, ux, uy in edges:
-        bias = np.where((dy < 0) | ((dy == 0) & (dx > 0)), 0, -1)
-        e = dx[k] * (sy - uy[k]) - dy[k] * (sx - ux[k])
-        inside &= e + bias[k] >= 0
-        w.append(e)
-    sel = np.flatnonzero(inside)
-    k, px, py = k[sel], px[sel], py[sel]
-    z = za[k] + (w[1][sel] * inv_area[k]) * (zb - za)[k] + (w[2][sel] * inv_area[k]) * (zc - za)[k]
-    ok = (z >= 0.0) & (z <= 1.0)
-    zf = np.clip(z[ok], 0.0, 1.0).astype(np.float32)
-    pix = (py[ok] * W + px[ok]).astype(np.int64)
-    tid = t[k[ok]].astype(np.int32)
-    if not len(pix):
+    bias = [np.where((dy < 0) | ((dy == 0) & (dx > 0)), 0, -1) for dx, dy, _, _ in edges]
+    rows = b[:, 3] - b[:, 2] + 1
+    k = np.repeat(np.arange(len(t)), rows)                     # box row -> triangle
+    py = b[k, 2] + np.arange(len(k)) - np.repeat(np.cumsum(rows) - rows, rows)
+    w, s, j_lo, j_hi = _spans(k, b, edges, bias, b[k, 0] * ONE + HALF, py * ONE + HALF)
+    n = np.maximum(j_hi - j_lo + 1, 0)
+    r = np.repeat(np.arange(len(k)), n)                        # fragment -> box row
+    j = j_lo[r] + np.arange(len(r)) - np.repeat(np.cumsum(n) - n, n)
+    tk = k[r]
+    l_b = (w[1][r] - j * s[1][r] - bias[1][tk]) * inv_area[tk]
+    l_c = (w[2][r] - j * s[2][r] - bias[2][tk]) * inv_area[tk]
+    z = za[tk] + l_b * (zb - za)[tk] + l_c * (zc - za)[tk]
+    ok = np.flatnonzero((z >= 0.0) & (z <= 1.0))
+    if not len(ok):
         return
-    order = np.lexsort((tid, zf, pix))   # per pixel: nearest, then earliest
-    pix, zf, tid = pix[order], zf[order], tid[order]
+    zf = np.clip(z[ok], 0.0, 1.0).astype(np.float32)
+    r, tk = r[ok], tk[ok]
+    pix = py[r] * W + b[tk, 0] + j[ok]
+    # per pixel the nearest fragment, the earliest triangle on a tie: one sort by pixel
+    # and a key of depth (a float32 in [0, 1]: its bits order as it does) and triangle
+    key = (zf.view(np.int32).astype(np.int64) << 32) | tk
+    order = np.lexsort((key, pix))
+    pix, zf, tk = pix[order], zf[order], tk[order]
     first = np.ones(len(pix), bool)
     first[1:] = pix[1:] != pix[:-1]
-    pix, zf, tid = pix[first], zf[first], tid[first]
+    pix, zf, tk = pix[first], zf[first], tk[first]
     win = zf < depth[pix]                # earlier chunks hold earlier triangles: GL_LESS
     depth[pix[win]] = zf[win]
-    tri[pix[win]] = tid[win]
+    tri[pix[win]] = t[tk[win]]
 
 
 # ----------------------------------------------------------------------------- stages 4-5
