@@ -17,14 +17,15 @@ from typing import Any, Literal
 from .image import Image
 from .scene.scene import Scene
 
-__all__ = ["render", "METHODS", "method_options"]
+__all__ = ["ENGINES", "METHODS", "method_options", "render"]
 
 METHODS = ("raster", "raytrace", "radiosity")
 
 # the display transform (shadelab.display), accepted by every method
 _DISPLAY = frozenset({"display", "transfer", "exposure", "tonemap", "white"})
 _RASTER = frozenset({"shading", "flat_mode", "perspective_correct", "cull", "specular",
-                     "shadows", "shadow_pcf", "shadow_size", "samples"}) | _DISPLAY
+                     "shadows", "shadow_pcf", "shadow_size", "samples", "engine"}) | _DISPLAY
+ENGINES = ("kernels", "numpy", "auto")
 _RADIOSITY_DRAW = frozenset({"shading", "background"}) | _DISPLAY
 _RADIOSITY_SOLVE = frozenset({"patches", "max_size", "form_factor", "solver", "rounds", "tol",
                               "progress", "ff_options", "solver_options"})
@@ -58,7 +59,14 @@ def render(scene: Scene, width: int = 640, height: int = 480,
 
         * raster: ``flat_mode``, ``perspective_correct``, ``cull``, ``shadows``,
           ``shadow_pcf``, ``shadow_size``, ``samples`` (per pixel: 1, 4, 9, ...; see
-          :func:`shadelab.raster.scene.render`) and ``specular``;
+          :func:`shadelab.raster.scene.render`), ``specular`` and ``engine``:
+          "kernels" (default: the compiled pipeline, compiling on first use),
+          "numpy" (:mod:`shadelab.raster.numpy_path`, the same picture from the
+          NumPy twins without compiling; no shadows, supersampling, texture maps or
+          transparency) or "auto" (the kernels when the render journey is in the
+          kernel cache, else the NumPy path while a detached process compiles the
+          kernels into the cache, :mod:`shadelab.background`; the kernels for what
+          the NumPy path does not draw); ``image.info["engine"]`` says which drew;
         * raytrace: :data:`shadelab.raytrace.DEFAULTS` (``max_depth``,
           ``samples``, ``shadows``, ...), ``specular``, ``compiled`` and
           ``progress`` (True: a bar on stderr; or ``progress(tiles_done, tiles)``);
@@ -92,8 +100,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
         shown = {k: v for k, v in shown.items() if v is not None}
         display = _display(shown)
     if method == "raster":
-        from .raster.scene import render as raster
-        return raster(scene, width, height, **options).with_display(display)
+        return _raster(scene, width, height, options).with_display(display)
     if method == "raytrace":
         from . import raytrace
         return raytrace.render(scene, width, height, **options).with_display(display)
@@ -106,6 +113,30 @@ def render(scene: Scene, width: int = 640, height: int = 480,
             draw.pop(k)
         draw["display"] = checked
     return solve(scene, **options).render(scene.camera, width, height, **draw)
+
+
+def _raster(scene, width, height, options):
+    """The raster picture by the engine ``options`` asks for (see :func:`render`)."""
+    engine = options.pop("engine", None) or "kernels"
+    if engine not in ENGINES:
+        raise ValueError(f"engine: expected one of {ENGINES}, got {engine!r}")
+    pid = None
+    if engine == "auto":
+        from . import background
+        from .raster.numpy_path import unsupported
+        engine = "kernels"
+        if unsupported(scene, **options) is None and not background.journey_cached("render"):
+            pid, _ = background.compile_in_background("render")
+            engine = "numpy"
+    if engine == "numpy":
+        from .raster.numpy_path import render as raster
+    else:
+        from .raster.scene import render as raster
+    image = raster(scene, width, height, **options)
+    image.info.setdefault("engine", "kernels")
+    if pid is not None:
+        image.info["compile_pid"] = pid
+    return image
 
 
 def _display(fields: dict):

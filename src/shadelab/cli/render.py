@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import threading
 import time
@@ -99,6 +100,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument("--ground", action="store_true",
                    help="mesh files: put a floor under the model")
     add_display_options(p)
+    p.add_argument("--engine", choices=["auto", "numpy", "kernels"],
+                   default=os.environ.get("SHADELAB_ENGINE") or "auto",
+                   help="rasterizer: auto (default, or $SHADELAB_ENGINE): the compiled kernels "
+                        "when they are in the cache, else the NumPy path while they compile "
+                        "in a background process; numpy (no compiling; no shadows, "
+                        "supersampling, texture maps or transparency); kernels (compile now "
+                        "if need be)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or notices on stderr")
     p.add_argument("--sweep", action="append", default=[], metavar="PATH=V1,V2,...",
                    help="render every combination of values (repeat for more parameters: "
@@ -162,8 +170,15 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     scene = _scene(shadelab, args.scene, ground=args.ground)
     w, h = args.size
+    if args.engine == "numpy" and (args.method != "raster" or args.sweep or wants_cluster(args)):
+        raise ValueError("--engine numpy: the NumPy path draws one raster picture here "
+                         "(not --method raytrace, --sweep or a cluster)")
     if args.sweep or wants_cluster(args):
         return _run_distributed(shadelab, scene, args, w, h, t0)
+    if args.method == "raster" and args.engine != "kernels":
+        done = _first_picture(shadelab, scene, args, w, h, t0)
+        if done is not None:
+            return done
     if args.method == "raytrace":                # a bar of its own, tiles and rays/s
         image = _render(shadelab, scene, args, w, h)
     else:
@@ -173,6 +188,39 @@ def run(args: argparse.Namespace) -> int:
     dt = time.perf_counter() - t0
     print(f"wrote {args.output} ({w}x{h}, {args.method}"
           f"{'' if args.method == 'raytrace' else ', ' + args.shading}) in {dt:.2f} s")
+    return 0
+
+
+def _first_picture(shadelab, scene, args, w, h, t0):
+    """--engine numpy, or auto on a cold cache: the picture by the NumPy path, the
+    kernels compiling in a background process meanwhile (auto); returns the exit
+    status, or None when the kernels should draw (auto: they are cached, or the
+    NumPy path does not draw what was asked)."""
+    from .. import background
+    from ..raster.numpy_path import unsupported
+    opts = _options(args)
+    why = unsupported(scene, **opts)
+    if args.engine == "numpy" and why is not None:
+        raise ValueError(f"--engine numpy: the NumPy path does not draw {why}; "
+                         "use --engine kernels")
+    pid = started = None
+    if args.engine == "auto":
+        if why is not None or background.journey_cached("render"):
+            return None
+        pid, started = background.compile_in_background("render")
+    image = shadelab.render(scene, w, h, engine="numpy", **opts)
+    image.save(args.output)
+    dt = time.perf_counter() - t0
+    print(f"wrote {args.output} ({w}x{h}, raster, {args.shading}) in {dt:.2f} s")
+    if pid is not None and not args.quiet:
+        if started:
+            note = (f"first picture drawn with the NumPy path in {dt:.1f} s; kernels compiling "
+                    f"in the background (pid {pid}), later renders use them")
+        else:
+            last = background.last_progress("render")
+            note = (f"picture drawn with the NumPy path in {dt:.1f} s; kernels still compiling "
+                    f"in the background (pid {pid}" + (f": {last}" if last else "") + ")")
+        print(note, file=sys.stderr)
     return 0
 
 

@@ -31,12 +31,12 @@ most of it imports and set-up; the kernels win on every frame after the first).
 
 from __future__ import annotations
 
-import math
 import time
 from typing import Literal
 
 import numpy as np
 
+from ..budget import LIMITS
 from ..image import Image
 from ..lighting.packing import (
     ATM_MODE,
@@ -57,14 +57,18 @@ from ..lighting.reference import (
 from ..scene.mesh import bad_face_error
 from ..scene.scene import Scene
 from .clip import clip_triangles_reference
+from .gather import gather
 from .kernels import CULL_BACK, CULL_FRONT, HALF, ONE
 
-__all__ = ["render", "unsupported", "CHUNK_PIXELS"]
+__all__ = ["CHUNK_PIXELS", "render", "unsupported"]
 
 CHUNK_PIXELS = 1 << 19
 """Bounding-box pixels tested at once (memory: about 100 bytes each while testing)."""
 
+# the names raster.scene's SHADINGS, FLAT_MODES and CULLS take (that module imports
+# the pipeline's kernels, which this one must not)
 _SHADINGS = ("flat", "gouraud", "phong")
+_FLAT_MODES = ("centroid", "provoking")
 _CULLS = {"none": 0, "back": CULL_BACK, "front": CULL_FRONT}
 f32 = np.float32
 
@@ -95,29 +99,31 @@ def render(scene: Scene, width: int = 640, height: int = 480,
            shading: Literal["flat", "gouraud", "phong"] = "phong", *,
            flat_mode: Literal["centroid", "provoking"] = "centroid",
            perspective_correct: bool = True, cull: Literal["none", "back", "front"] = "none",
-           shadows: bool | None = None, samples: int | None = None) -> Image:
+           shadows: bool | None = None, shadow_pcf: int = 1, shadow_size: int = 0,
+           samples: int | None = None) -> Image:
     """Rasterize ``scene`` in NumPy: the picture of ``raster.scene.render`` with the
     same arguments, within the agreement ``tests/raster/test_numpy_path.py`` states.
+
+    ``shadow_pcf`` and ``shadow_size`` are accepted for the same signature (they only
+    matter with ``shadows``, which this path does not draw).
 
     Returns an :class:`~shadelab.image.Image` (linear colour; the caller applies
     the display transform) whose ``info["engine"]`` is ``"numpy"``. Raises
     ValueError for bad arguments (as the kernel path does) and NotImplementedError
     naming what :func:`unsupported` finds.
     """
-    from .scene import CULLS, FLAT_MODES, SHADINGS, gather
-    from .pipeline import MAX_PIXELS
     width, height = int(width), int(height)
     if width < 1 or height < 1:
         raise ValueError(f"size: expected positive width and height, got {width}x{height}")
-    if width * height > MAX_PIXELS:
+    if width * height > LIMITS["pixels"]:
         raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
-                         f"{MAX_PIXELS} (shadelab.raster.pipeline.MAX_PIXELS)")
-    if shading not in SHADINGS:
-        raise ValueError(f"shading: expected one of {sorted(SHADINGS)}, got {shading!r}")
-    if flat_mode not in FLAT_MODES:
-        raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
-    if cull not in CULLS:
-        raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
+                         f"{LIMITS['pixels']} (shadelab.raster.pipeline.MAX_PIXELS)")
+    if shading not in _SHADINGS:
+        raise ValueError(f"shading: expected one of {sorted(_SHADINGS)}, got {shading!r}")
+    if flat_mode not in _FLAT_MODES:
+        raise ValueError(f"flat_mode: expected one of {_FLAT_MODES}, got {flat_mode!r}")
+    if cull not in _CULLS:
+        raise ValueError(f"cull: expected one of {sorted(_CULLS)}, got {cull!r}")
     why = unsupported(scene, shadows=shadows, samples=samples)
     if why is not None:
         raise NotImplementedError(f"the NumPy raster path does not draw {why}; "
@@ -131,7 +137,6 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     rot = view.copy()
     rot[:3, 3] = 0.0
     N_eye = _affine(rot, sg.normals, 3)
-    n = len(P_eye)
     lm = scene.light_model
     lights = pack_lights(scene.lights, view)
     mats_f = pack_materials([o.material for o in scene.objects])
@@ -170,7 +175,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     t2 = time.perf_counter()
     tri = tri.reshape(H, W)
     return Image(color[::-1], depth.reshape(H, W)[::-1], (tri >= 0)[::-1],
-                 info={"triangles": int(len(faces)), "drawn": int(drawn), "setup_s": t1 - t0,
+                 info={"triangles": len(faces), "drawn": int(drawn), "setup_s": t1 - t0,
                        "draw_s": t2 - t1, "shading": shading, "samples": 1, "shadows": False,
                        "engine": "numpy"})
 
@@ -415,10 +420,9 @@ def _shade(st, cr, faces, vmat, P32, N32, cols, facing, t, own, W, H):
         if st.cm != CM_NONE and cols is not None:
             Cc = _ext(cr, cols, faces)
             colors = np.stack([interpolated(Cc[:, c]) for c in range(3)], axis=1)
-        cp, cs = shade_reference(p, nrm, mid, st.lights, st.mats, st.model, colors=colors,
-                                 cm_mode=int(st.cm))
+        cp, cs = _lit(p, nrm, mid, st.lights, st.mats, st.model, colors, st.cm)
         p64 = p.astype(np.float64)
-        return _sum_and_fog(st, cp.astype(f32), cs.astype(f32), np.abs(p64[:, 2]),
+        return _sum_and_fog(st, cp, cs, np.abs(p64[:, 2]),
                             np.sqrt((p64 * p64).sum(axis=1)))
     # flat and Gouraud: colours lit per face or vertex, their planes interpolated
     vp, vs, bp, bs, prov = _colors(st, cr, faces, vmat, P32, N32, cols, facing)
@@ -470,8 +474,7 @@ def _colors(st, cr, faces, vmat, P32, N32, cols, facing):
         rear = (face_facing[which] < 0) & st.two_side
         Nf[rear] = -Nf[rear]
         mid[rear] += len(st.mats_f)
-        cp, cs = shade_reference(Pf, Nf, mid, st.lights, st.mats, st.model, colors=colf,
-                                 cm_mode=int(st.cm))
+        cp, cs = _lit(Pf, Nf, mid, st.lights, st.mats, st.model, colf, st.cm)
         fp = np.zeros((len(faces), 3), f32)
         fs = np.zeros((len(faces), 3), f32)
         fp[which], fs[which] = cp, cs
@@ -495,10 +498,28 @@ def _light(P, N, vmat, cols, lights, mats, model, idx, cm):
     vp = np.zeros((len(P), 3), f32)
     vs = np.zeros((len(P), 3), f32)
     if len(idx):
-        cp, cs = shade_reference(P[idx], N[idx], vmat[idx], lights, mats, model,
-                                 colors=None if cols is None else cols[idx], cm_mode=int(cm))
+        cp, cs = _lit(P[idx], N[idx], vmat[idx], lights, mats, model,
+                      None if cols is None else cols[idx], cm)
         vp[idx], vs[idx] = cp, cs
     return vp, vs
+
+
+SHADE_CHUNK = 16384
+"""Points lit at once: ``shade_reference``'s temporaries then stay in the CPU's caches
+(300,000 Phong pixels of the default scene: 1.2 s in chunks against 2.2 s at once)."""
+
+
+def _lit(P, N, mid, lights, mats, model, colors, cm):
+    """``shade_reference`` in chunks of :data:`SHADE_CHUNK` points -> (n, 3) float32 twice."""
+    n = len(P)
+    cp = np.empty((n, 3), f32)
+    cs = np.empty((n, 3), f32)
+    for i in range(0, n, SHADE_CHUNK):
+        j = slice(i, i + SHADE_CHUNK)
+        cp[j], cs[j] = shade_reference(P[j], N[j], mid[j], lights, mats, model,
+                                       colors=None if colors is None else colors[j],
+                                       cm_mode=int(cm))
+    return cp, cs
 
 
 def _face_points(f, P, cols):

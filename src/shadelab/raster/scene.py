@@ -51,6 +51,7 @@ from ..scene.scene import Scene
 from ..texture.image import pack
 from . import ops
 from . import shadow as _shadow
+from .gather import SceneGeometry, gather
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
 from .transform import affine_points, to_clip
@@ -65,66 +66,6 @@ AA_BAND_SAMPLES = 1 << 22
 """The most samples (pixels of the supersampled picture) drawn at once: bands of rows."""
 MAX_SIDE_SAMPLES = 8
 """The finest supersampling grid: 8 x 8 samples a pixel."""
-
-
-class SceneGeometry:
-    """All objects of a scene as one triangle list in world space.
-
-    vertices, normals : (n, 3) float64; faces : (m, 3) int64; fmat : (m,) int32
-    object (= material row) of each face; vmat : (n,) int32 that of each vertex
-    (objects share no vertices); colors : (n, 3) float32 or None; uv : (n, 2)
-    float64 or None (zeros for the meshes without texture coordinates).
-    """
-
-    def __init__(self, vertices: np.ndarray, normals: np.ndarray, faces: np.ndarray,
-                 fmat: np.ndarray, vmat: np.ndarray, colors: np.ndarray | None = None,
-                 uv: np.ndarray | None = None) -> None:
-        self.vertices, self.normals, self.faces, self.fmat, self.vmat, self.colors = (
-            vertices, normals, faces, fmat, vmat, colors)
-        self.uv = uv
-
-
-_world_cache: dict = {}
-
-
-def _world_mesh(obj):
-    key = (id(obj.mesh), obj.transform.tobytes(), obj.crease_angle)
-    hit = _world_cache.get(id(obj))
-    if hit is not None and hit[0] == key and hit[1] is obj.mesh:
-        return hit[2]
-    mesh = obj.world_mesh()
-    if len(_world_cache) > 256:
-        _world_cache.clear()
-    _world_cache[id(obj)] = (key, obj.mesh, mesh)
-    return mesh
-
-
-def gather(scene: Scene) -> SceneGeometry:
-    """Concatenate the scene's objects (world space, with normals)."""
-    meshes = [_world_mesh(o) for o in scene.objects]
-    if len(meshes) == 1:
-        m = meshes[0]
-        return SceneGeometry(m.vertices, m.normals, m.faces, np.zeros(len(m.faces), np.int32),
-                             np.zeros(len(m.vertices), np.int32),
-                             None if m.colors is None else m.colors.astype(np.float32), m.uv)
-    if not meshes:
-        z = np.zeros((0, 3))
-        return SceneGeometry(z, z, np.zeros((0, 3), np.int64), np.zeros(0, np.int32),
-                             np.zeros(0, np.int32))
-    offsets = np.cumsum([0] + [len(m.vertices) for m in meshes])
-    faces = np.vstack([m.faces + o for m, o in zip(meshes, offsets)])
-    fmat = np.concatenate([np.full(len(m.faces), i, np.int32) for i, m in enumerate(meshes)])
-    vmat = np.repeat(np.arange(len(meshes), dtype=np.int32), [len(m.vertices) for m in meshes])
-    colors = None
-    if any(m.colors is not None for m in meshes):
-        colors = np.vstack([m.colors if m.colors is not None else np.ones((len(m.vertices), 3))
-                            for m in meshes]).astype(np.float32)
-    uv = None
-    if any(m.uv is not None for m in meshes):
-        uv = np.vstack([m.uv if m.uv is not None else np.zeros((len(m.vertices), 2))
-                        for m in meshes])
-    return SceneGeometry(np.vstack([m.vertices for m in meshes]),
-                         np.vstack([m.normals for m in meshes]), faces, fmat, vmat, colors, uv)
 
 
 def _map_key(m):
