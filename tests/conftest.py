@@ -8,6 +8,9 @@ pytest_plugins = ["tests.oracles.plugin", "pytester"]
 
 os.environ.setdefault("NUMBA_CACHE_DIR",
                       os.path.join(os.path.dirname(__file__), "..", ".numba_cache"))
+# `shadelab render` in tests draws with the kernels: no background compile processes
+# (tests/test_background.py asks for the other engines where it means to)
+os.environ.setdefault("SHADELAB_ENGINE", "kernels")
 
 
 def pytest_addoption(parser):
