@@ -99,8 +99,8 @@ def journey_cached(name: str = "render") -> bool:
     """Whether journey ``name``'s kernels are all in the kernel cache (module
     docstring): its marker for the current sources exists and so does every
     index file the marker lists. Compiles nothing, imports no kernel module."""
+    marker = _marker(name)                   # ValueError for an unknown journey
     try:
-        marker = _marker(name)
         data = json.loads(marker.read_text())
     except (OSError, ValueError):
         return False
