@@ -195,3 +195,12 @@ def test_engine_choices_and_misuse(tmp_path, capsys):
     assert main(["render", "--engine", "numpy", "--method", "raytrace",
                  "-o", str(tmp_path / "x.png"), "--size", "16x12"]) == 2
     assert "--engine numpy" in capsys.readouterr().err
+
+
+def test_warmup_marks_the_journeys_it_compiled(cache, monkeypatch, capsys):
+    _fake_index(cache)
+    monkeypatch.setattr("shadelab.warmup.warmup",
+                        lambda journeys, processes=None: {"render": (1.0, 3), "color": (1.0, 2)})
+    assert not background.journey_cached("render")
+    assert main(["warmup", "render", "color"]) == 0
+    assert background.journey_cached("render")
