@@ -77,6 +77,28 @@ def test_two_sided_lighting_of_back_faces_agrees():
         _check(scene, shading, cull="none")
 
 
+@pytest.mark.parametrize("mode", ["ambient_and_diffuse", "specular"])
+def test_vertex_colours_under_colour_material_agree(mode, rng):
+    scene = shadelab.default_scene()
+    for o in scene.objects:
+        o.mesh = dataclasses.replace(o.mesh, colors=rng.random((len(o.mesh.vertices), 3)))
+        o.material = dataclasses.replace(o.material, color_material=mode)
+    assert numpy_path.unsupported(scene) is None
+    for shading in ("flat", "gouraud", "phong"):
+        _check(scene, shading)
+    scene.objects[0].material = dataclasses.replace(scene.objects[0].material,
+                                                    color_material="emission")
+    assert "colour-material" in numpy_path.unsupported(scene)
+
+
+def test_an_empty_scene_is_its_background():
+    scene = shadelab.Scene(camera=shadelab.default_scene().camera, background=(0.1, 0.2, 0.3))
+    a = numpy_path.render(scene, 32, 24)
+    b = kernel_render(scene, 32, 24)
+    assert not a.coverage.any() and not b.coverage.any()
+    np.testing.assert_array_equal(a.color, b.color)
+
+
 def test_rasterizer_follows_the_readable_reference(rng):
     from shadelab.raster.readable import rasterize_reference
     w, h, m = 61, 47, 40
