@@ -92,7 +92,8 @@ def test_the_lock_keeps_a_second_compile_from_starting(cache):
         pid, started = background.compile_in_background("render")
         assert (pid, started) == (holder.pid, False)          # nothing new started
         out = subprocess.run([sys.executable, "-m", "shadelab.background", "render"],
-                             capture_output=True, text=True, timeout=120, env=dict(os.environ))
+                             capture_output=True, text=True, timeout=120, env=dict(os.environ),
+                             check=False)
         assert out.returncode == 0 and "another process is compiling" in out.stdout
         assert not background.journey_cached("render")
     finally:
@@ -106,7 +107,7 @@ def test_the_background_compile_outlives_its_parent(cache):
     code = ("from shadelab import background\n"
             "pid, started = background.compile_in_background('render')\n"
             "print(pid, started)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False,
                          timeout=120, env=dict(os.environ))
     assert out.returncode == 0, out.stderr
     pid, started = out.stdout.split()

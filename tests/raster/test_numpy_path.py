@@ -189,7 +189,7 @@ def test_an_empty_cache_compiles_no_kernel(tmp_path):
     env = dict(os.environ, SHADELAB_CACHE_DIR=str(tmp_path / "cache"))
     env.pop("NUMBA_CACHE_DIR", None)
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                         timeout=300)
+                         check=False, timeout=300)
     assert out.returncode == 0, out.stderr
     done, covered = out.stdout.split()
     assert int(done) == 0 and float(covered) > 0.3
