@@ -118,7 +118,8 @@ def test_the_background_compile_outlives_its_parent(cache):
         while background.compiling("render") != pid and time.monotonic() < t_end:
             time.sleep(0.1)
         assert background.compiling("render") == pid          # alive, holding the lock
-        assert os.getsid(pid) == pid                          # its own session: detached
+        if hasattr(os, "getsid"):
+            assert os.getsid(pid) == pid                      # its own session: detached
         assert background.compile_in_background("render") == (pid, False)
         t_end = time.monotonic() + 30
         while "compiling the render journey" not in (background.log_path().read_text()) \

@@ -11,7 +11,8 @@ kernel cache (:mod:`shadelab.kernel_cache`); later renders find it there.
   The key hashes the sources of those modules (their import closure, as the
   kernel folders are keyed): an edit to any of them makes a new key and so a
   cold journey. The journey is warm when its marker exists and every index file
-  it lists still does. About 20 ms: reading sources and a few dozen ``stat`` calls.
+  it lists still does: reading 41 sources and a few dozen ``stat`` calls, 0.05-0.1 s
+  on the reference machine under load.
 * **One compile at a time** (:func:`compiling`): the background process holds an
   exclusive lock on ``<name>.lock`` (``fcntl.flock``, released by the system when
   the process ends, however it ends) and writes its pid there; a second one finds
