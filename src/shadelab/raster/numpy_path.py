@@ -41,6 +41,7 @@ from ..image import Image
 from ..lighting.packing import (
     ATM_MODE,
     ATM_RADIAL,
+    CM_MODES,
     CM_NONE,
     SEPARATE_SPECULAR,
     pack_atmosphere,
@@ -146,7 +147,6 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     cm = CM_NONE
     cols = None
     if sg.colors is not None and scene.objects:
-        from ..lighting.packing import CM_MODES
         cm = CM_MODES[scene.objects[0].material.color_material]
         cols = np.ascontiguousarray(sg.colors[:, :3], np.float32)
     P32 = P_eye.astype(np.float32)
@@ -168,7 +168,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
         _rasterize(cr.faces, X, Y, Z, bbox, facing, W, H, tri, depth)
         own = np.flatnonzero(tri >= 0)
         if len(own):
-            st = _State(scene, lights, mats_f, mats_b, model, atm, cm, bool(lm.two_sided),
+            st = _State(lights, mats_f, mats_b, model, atm, cm, bool(lm.two_sided),
                         shading, flat_mode, bool(perspective_correct))
             rgb = _shade(st, cr, faces, sg.vmat, P32, N32, cols, facing, tri[own], own, W, H)
             color.reshape(-1, 3)[own] = rgb
@@ -183,7 +183,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
 class _State:
     """What shading reads besides the geometry (the NumPy path's ``DrawState``)."""
 
-    def __init__(self, scene, lights, mats_f, mats_b, model, atm, cm, two_side, shading,
+    def __init__(self, lights, mats_f, mats_b, model, atm, cm, two_side, shading,
                  flat_mode, perspective):
         self.lights, self.mats_f, self.mats_b, self.model, self.atm = (
             lights, mats_f, mats_b, model, atm)
