@@ -157,7 +157,7 @@ def test_engine_auto_on_a_cold_cache_draws_with_numpy_and_compiles_behind(tmp_pa
     out = tmp_path / "a.png"
     assert main(["render", "--engine", "auto", "-o", str(out), "--size", "64x48"]) == 0
     err = capsys.readouterr().err
-    assert started == ["render"]
+    assert started == [("render",)]
     assert "first picture drawn with the NumPy path in" in err
     assert "kernels compiling in the background (pid 4242), later renders use them" in err
     # one already running: said so, none started
@@ -206,3 +206,29 @@ def test_warmup_marks_the_journeys_it_compiled(cache, monkeypatch, capsys):
     assert not background.journey_cached("render")
     assert main(["warmup", "render", "color"]) == 0
     assert background.journey_cached("render")
+
+
+def test_a_large_mesh_needs_the_threaded_variants_too():
+    import shadelab
+    from shadelab.jit import PARALLEL_MIN_ITEMS
+    from shadelab.scene import Camera, DirectionalLight, Material, Scene
+    from shadelab.scene.primitives import uv_sphere
+    assert background.journeys_for(shadelab.default_scene()) == ("render",)
+    n = int((PARALLEL_MIN_ITEMS * 1.1) ** 0.5)
+    scene = Scene(camera=Camera(eye=(0, 0, 4)), lights=[DirectionalLight((-1, -1, -1))])
+    scene.add(uv_sphere(1.0, 2 * n, n), Material())
+    assert background.journeys_for(scene) == ("render", "render-large")
+    with pytest.raises(ValueError, match="journeys"):
+        background.compile_in_background(["render", "nonsense"])
+
+
+def test_the_background_process_skips_cached_journeys_and_refuses_unknown_ones(cache):
+    _fake_index(cache)
+    background.mark_cached("render")
+    run = [sys.executable, "-m", "shadelab.background"]
+    out = subprocess.run([*run, "render"], capture_output=True, text=True, timeout=120,
+                         env=dict(os.environ), check=False)
+    assert out.returncode == 0 and "compiling the render journey" not in out.stdout
+    bad = subprocess.run([*run, "nonsense"], capture_output=True, text=True, timeout=120,
+                         env=dict(os.environ), check=False)
+    assert bad.returncode == 2 and "usage" in bad.stderr

@@ -31,17 +31,19 @@ import os
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 __all__ = ["JOURNEY_ROOTS", "compile_in_background", "compiling", "journey_cached",
-           "journey_key", "last_progress", "log_path", "main", "mark_cached"]
+           "journey_key", "journeys_for", "last_progress", "log_path", "main", "mark_cached"]
 
-JOURNEY_ROOTS: dict[str, tuple[str, ...]] = {
-    "render": ("raster/scene.py", "scene/presets.py", "image.py", "display.py"),
-}
+_RASTER_ROOTS = ("raster/scene.py", "scene/presets.py", "image.py", "display.py")
+JOURNEY_ROOTS: dict[str, tuple[str, ...]] = {"render": _RASTER_ROOTS,
+                                             "render-large": _RASTER_ROOTS}
 """Journey -> the modules (paths in the package) whose import closure holds every
-kernel the journey runs: for ``render``, the raster front end, the default scene and
-the picture it returns."""
+kernel the journey runs: for ``render`` (and ``render-large``, the threaded variants
+of the per-vertex and per-triangle passes), the raster front end, the default scene
+and the picture it returns."""
 
 _PACKAGE = Path(__file__).resolve().parent
 LOCK_WAIT_S = 2.0
@@ -109,6 +111,17 @@ def journey_cached(name: str = "render") -> bool:
     root = cache_dir()
     files = data.get("index_files", [])
     return bool(files) and all((root / f).is_file() for f in files)
+
+
+def journeys_for(scene) -> tuple[str, ...]:
+    """The journeys whose kernels a raster render of ``scene`` runs: ``render``, and
+    ``render-large`` for meshes of at least :data:`shadelab.jit.PARALLEL_MIN_ITEMS`
+    vertices or faces (their passes run threaded)."""
+    from .jit import PARALLEL_MIN_ITEMS
+    from .raster.gather import gather
+    sg = gather(scene)                       # cached: the render gathers it again for free
+    large = max(len(sg.vertices), len(sg.faces)) >= PARALLEL_MIN_ITEMS
+    return ("render", "render-large") if large else ("render",)
 
 
 def mark_cached(name: str = "render") -> Path:
@@ -186,10 +199,16 @@ def compiling(name: str = "render") -> int | None:
         return -1                            # held, pid not written yet
 
 
-def compile_in_background(name: str = "render") -> tuple[int, bool]:
-    """Start compiling journey ``name`` in a detached process (module docstring)
-    unless one is at it already: returns (its pid, whether this call started it).
-    The process outlives its parent; its output goes to :func:`log_path`."""
+def compile_in_background(names: str | Sequence[str] = "render") -> tuple[int, bool]:
+    """Start compiling journey ``names`` (one name, or several run one after another)
+    in a detached process (module docstring) unless one is at it already (the lock of
+    the first name): returns (its pid, whether this call started it). The process
+    outlives its parent; its output goes to :func:`log_path` of the first name."""
+    names = [names] if isinstance(names, str) else list(names)
+    unknown = [n for n in names if n not in JOURNEY_ROOTS]
+    if unknown or not names:
+        raise ValueError(f"journeys: expected some of {sorted(JOURNEY_ROOTS)}, got {names}")
+    name = names[0]
     pid = compiling(name)
     if pid is not None:
         return pid, False
@@ -206,7 +225,7 @@ def compile_in_background(name: str = "render") -> tuple[int, bool]:
     else:
         kw["start_new_session"] = True       # no terminal's hang-up or Ctrl-C reaches it
     with open(log_path(name), "a") as log:
-        proc = subprocess.Popen([sys.executable, "-m", "shadelab.background", name],
+        proc = subprocess.Popen([sys.executable, "-m", "shadelab.background", *names],
                                 stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
                                 env=env, close_fds=True, **kw)
     return proc.pid, True
@@ -224,12 +243,13 @@ def last_progress(name: str = "render") -> str | None:
 
 # ----------------------------------------------------------------------------- the process
 def main(argv: list[str] | None = None) -> int:
-    """The background process: take the lock of the journey named in ``argv``, run
-    the journey (compiling into the cache), write its marker. Exit status 0 also
-    when another process holds the lock (it is compiling the same)."""
+    """The background process: take the lock of the first journey named in ``argv``,
+    run each named journey not cached yet (compiling into the cache), writing its
+    marker when it is done. Exit status 0 also when another process holds the lock
+    (it is compiling the same)."""
     args = sys.argv[1:] if argv is None else list(argv)
-    if len(args) != 1 or args[0] not in JOURNEY_ROOTS:
-        print(f"usage: python -m shadelab.background {{{','.join(JOURNEY_ROOTS)}}}",
+    if not args or any(a not in JOURNEY_ROOTS for a in args):
+        print(f"usage: python -m shadelab.background JOURNEY... (of {', '.join(JOURNEY_ROOTS)})",
               file=sys.stderr)
         return 2
     name = args[0]
@@ -250,13 +270,17 @@ def main(argv: list[str] | None = None) -> int:
         if hasattr(os, "nice"):
             os.nice(10)                       # the foreground picture first
         from .warmup import CompileProgress, run_journey
-        print(f"{stamp} pid {os.getpid()}: compiling the {name} journey", flush=True)
-        progress = CompileProgress(report=lambda line: print(line, flush=True), every=0.0)
-        with progress:
-            seconds = run_journey(name)
-        mark_cached(name)
-        print(f"compiled {progress.done} kernels for {name} in {seconds:.1f} s; "
-              "later renders use them", flush=True)
+        for journey in args:
+            if journey_cached(journey):
+                continue
+            print(f"{time.strftime('%Y-%m-%d %H:%M:%S')} pid {os.getpid()}: compiling the "
+                  f"{journey} journey", flush=True)
+            progress = CompileProgress(report=lambda line: print(line, flush=True), every=0.0)
+            with progress:
+                seconds = run_journey(journey)
+            mark_cached(journey)
+            print(f"compiled {progress.done} kernels for {journey} in {seconds:.1f} s; "
+                  "later renders use them", flush=True)
         fd.seek(0)
         fd.truncate()
     return 0

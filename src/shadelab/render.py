@@ -125,9 +125,11 @@ def _raster(scene, width, height, options):
         from . import background
         from .raster.numpy_path import unsupported
         engine = "kernels"
-        if unsupported(scene, **options) is None and not background.journey_cached("render"):
-            pid, _ = background.compile_in_background("render")
-            engine = "numpy"
+        if unsupported(scene, **options) is None:
+            journeys = background.journeys_for(scene)
+            if not all(background.journey_cached(j) for j in journeys):
+                pid, _ = background.compile_in_background(journeys)
+                engine = "numpy"
     if engine == "numpy":
         from .raster.numpy_path import render as raster
     else:

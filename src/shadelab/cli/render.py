@@ -205,9 +205,12 @@ def _first_picture(shadelab, scene, args, w, h, t0):
                          "use --engine kernels")
     pid = started = None
     if args.engine == "auto":
-        if why is not None or background.journey_cached("render"):
+        if why is not None:
             return None
-        pid, started = background.compile_in_background("render")
+        journeys = background.journeys_for(scene)
+        if all(background.journey_cached(j) for j in journeys):
+            return None
+        pid, started = background.compile_in_background(journeys)
     image = shadelab.render(scene, w, h, engine="numpy", **opts)
     image.save(args.output)
     dt = time.perf_counter() - t0
