@@ -63,10 +63,11 @@ def render(scene: Scene, width: int = 640, height: int = 480,
           "kernels" (default: the compiled pipeline, compiling on first use),
           "numpy" (:mod:`shadelab.raster.numpy_path`, the same picture from the
           NumPy twins without compiling; no shadows, supersampling, texture maps or
-          transparency) or "auto" (the kernels when the render journeys the scene
-          needs are in the kernel cache, ``background.journeys_for``, else the NumPy path while a detached process compiles the
-          kernels into the cache, :mod:`shadelab.background`; the kernels for what
-          the NumPy path does not draw); ``image.info["engine"]`` says which drew;
+          transparency) or "auto" (the kernels when the journeys the scene needs,
+          ``background.journeys_for``, are in the kernel cache, else the NumPy path
+          while a detached process compiles them into the cache,
+          :mod:`shadelab.background`; the kernels for what the NumPy path does not
+          draw); ``image.info["engine"]`` says which drew;
         * raytrace: :data:`shadelab.raytrace.DEFAULTS` (``max_depth``,
           ``samples``, ``shadows``, ...), ``specular``, ``compiled`` and
           ``progress`` (True: a bar on stderr; or ``progress(tiles_done, tiles)``);
