@@ -232,3 +232,20 @@ def test_the_background_process_skips_cached_journeys_and_refuses_unknown_ones(c
     bad = subprocess.run([*run, "nonsense"], capture_output=True, text=True, timeout=120,
                          env=dict(os.environ), check=False)
     assert bad.returncode == 2 and "usage" in bad.stderr
+
+
+def test_the_library_call_compiles_in_the_background_only_when_asked(monkeypatch):
+    import shadelab
+    calls = []
+    monkeypatch.setattr(background, "journey_cached", lambda name="render": False)
+    monkeypatch.setattr(background, "compile_in_background",
+                        lambda names="render": calls.append(names) or (77, True))
+    scene = shadelab.default_scene()
+    assert shadelab.render(scene, 32, 24).info["engine"] == "kernels"     # the default
+    assert calls == []
+    auto = shadelab.render(scene, 32, 24, engine="auto")
+    assert auto.info["engine"] == "numpy" and auto.info["compile_pid"] == 77
+    assert calls == [("render",)]
+    monkeypatch.setattr(background, "journey_cached", lambda name="render": True)
+    assert shadelab.render(scene, 32, 24, engine="auto").info["engine"] == "kernels"
+    assert len(calls) == 1
