@@ -129,8 +129,11 @@ def _raster(scene, width, height, options):
         if unsupported(scene, **options) is None:
             journeys = background.journeys_for(scene)
             if not all(background.journey_cached(j) for j in journeys):
-                pid, _ = background.compile_in_background(journeys)
-                engine = "numpy"
+                try:
+                    pid, _ = background.compile_in_background(journeys)
+                    engine = "numpy"
+                except OSError:              # no writable cache: the kernels, as before
+                    pass
     if engine == "numpy":
         from .raster.numpy_path import render as raster
     else:

@@ -210,7 +210,10 @@ def _first_picture(shadelab, scene, args, w, h, t0):
         journeys = background.journeys_for(scene)
         if all(background.journey_cached(j) for j in journeys):
             return None
-        pid, started = background.compile_in_background(journeys)
+        try:
+            pid, started = background.compile_in_background(journeys)
+        except OSError:                      # no writable cache: the kernels, as before
+            return None
     image = shadelab.render(scene, w, h, engine="numpy", **opts)
     image.save(args.output)
     dt = time.perf_counter() - t0
