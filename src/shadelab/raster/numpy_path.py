@@ -23,9 +23,10 @@ It covers what a first picture needs: flat (centroid or provoking), Gouraud and
 Phong shading, every light kind, the light model's options, colour material, two-
 sided lighting, culling, affine interpolation, fog and depth cue.
 :func:`unsupported` names what it leaves to the kernels (shadow maps,
-supersampling, texture and bump maps, transparency). Speed: the default scene at
-800 x 600 in about a second (against 2 s for a warm kernel render started fresh,
-most of it imports and set-up; the kernels win on every frame after the first).
+supersampling, texture and bump maps, transparency). Speed, the default scene at
+800 x 600 on two busy cores: 0.5 s flat or Gouraud, 1.5-3 s Phong (its 300,000
+lit pixels through ``shade_reference``); the kernels take tens of milliseconds a
+frame once compiled, so they take over as soon as they are.
 ``tests/raster/test_numpy_path.py`` compares its pictures with the kernels'.
 """
 
