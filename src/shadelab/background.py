@@ -33,6 +33,10 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .scene.scene import Scene
 
 __all__ = ["JOURNEY_ROOTS", "compile_in_background", "compiling", "journey_cached",
            "journey_key", "journeys_for", "last_progress", "log_path", "main", "mark_cached"]
@@ -113,7 +117,7 @@ def journey_cached(name: str = "render") -> bool:
     return bool(files) and all((root / f).is_file() for f in files)
 
 
-def journeys_for(scene) -> tuple[str, ...]:
+def journeys_for(scene: Scene) -> tuple[str, ...]:
     """The journeys whose kernels a raster render of ``scene`` runs: ``render``, and
     ``render-large`` for meshes of at least :data:`shadelab.jit.PARALLEL_MIN_ITEMS`
     vertices or faces (their passes run threaded)."""
