@@ -336,6 +336,9 @@ class GLTutor(Tutor):
             with _DISK_LOCK:
                 _DISK.pop(self._tmp, None)
             self._tmp = None
+        # the contexts go now, by reference count, not at the cyclic collector's next
+        # full pass (which a server that allocates little can put off for many sessions)
+        self.views = None
 
     # -- code ------------------------------------------------------------------------------
     def model_code(self, model: str | None = None, obj: str | None = None) -> list[str]:
@@ -497,10 +500,10 @@ class GLTutor(Tutor):
     def render(self, job: dict, view: str) -> np.ndarray:
         """(H, W, 3) uint8, top row first."""
         if self.views is None:
-            self.views = _Views(self)
+            self.views = _Views()
         if view == "screen":
-            return self.views.screen(job)
-        return self.views.world(job)
+            return self.views.screen(self, job)
+        return self.views.world(self, job)
 
 
 def _wrap(a: float) -> float:
@@ -509,12 +512,14 @@ def _wrap(a: float) -> float:
 
 
 class _Views:
-    """The two GL contexts of a page and their display lists (used on the render thread)."""
+    """The two GL contexts of a page and their display lists (used on the render thread).
 
-    def __init__(self, tutor: GLTutor):
+    No reference back to the tutor (it is passed to each call): a cycle would keep
+    a closed page's framebuffers until the cyclic garbage collector runs."""
+
+    def __init__(self):
         from .. import gl
         self.gl = gl
-        self.tutor = tutor
         self.ns_base = {k: getattr(gl, k) for k in gl.__all__}
         self.screen_ctx = gl.Context(SCREEN_SIZE, SCREEN_SIZE)
         self.small_ctx = None       # the screen at half size, made when first overloaded
@@ -535,7 +540,7 @@ class _Views:
             ns["load_merged_mesh"] = load
         return ns
 
-    def _model_list(self, ctx, job):
+    def _model_list(self, tutor, ctx, job):
         key = (job["model"], job["obj"][0] if job["model"] == "obj" else None)
         have = self.lists.get(id(ctx))
         if have and have[0] == key:
@@ -547,12 +552,12 @@ class _Views:
         ns = self._namespace(job["obj"])
         ns["MODEL"] = n
         text = "glNewList(MODEL, GL_COMPILE)\n" + "\n".join(
-            self.tutor.model_code(job["model"], job["obj"])) + "\nglEndList()\n"
+            tutor.model_code(job["model"], job["obj"])) + "\nglEndList()\n"
         exec(compile(text, "<model>", "exec"), ns)
         self.lists[id(ctx)] = (key, n)
         return n
 
-    def screen(self, job) -> np.ndarray:
+    def screen(self, tutor, job) -> np.ndarray:
         gl = self.gl
         if job.get("reduced"):
             if self.small_ctx is None:
@@ -561,8 +566,8 @@ class _Views:
         else:
             ctx = self.screen_ctx
         ctx.make_current()
-        n = self._model_list(ctx, job)
-        text = self.tutor.frame_code(job["values"], job["model"]).text()
+        n = self._model_list(tutor, ctx, job)
+        text = tutor.frame_code(job["values"], job["model"]).text()
         code = self._compiled.get(text)
         if code is None:
             code = compile(text, "<frame>", "exec")
@@ -576,11 +581,11 @@ class _Views:
         gl.glFinish()
         return framebuffer_rgb8(ctx)
 
-    def world(self, job) -> np.ndarray:
+    def world(self, tutor, job) -> np.ndarray:
         gl = self.gl
         ctx = self.world_ctx
         ctx.make_current()
-        n = self._model_list(ctx, job)
+        n = self._model_list(tutor, ctx, job)
         v = job["values"]
         W = WORLD_SIZE
         az, el = (math.radians(a) for a in v["world"][:2])
