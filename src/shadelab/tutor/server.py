@@ -200,10 +200,13 @@ def create_app(*, loopback_only: bool = True, allowed_hosts: Sequence[str] = (),
             pass
         finally:
             renderer.cancel()
-            try:
-                await renderer
-            except BaseException:                 # cancelled, or a send on a closed socket
-                pass
+            # waited for, not awaited: awaiting re-raises the loop's end (cancelled, or a
+            # send on a closed socket) through this frame, and the exception's traceback
+            # then holds this frame, whose `renderer` holds the exception: a cycle that
+            # kept the closed session until the cyclic collector ran
+            await asyncio.wait([renderer])
+            if not renderer.cancelled():
+                renderer.exception()              # retrieved: no "never retrieved" log
             session.close()
             stats.frames += session.frames
             stats.sessions.discard(session)
