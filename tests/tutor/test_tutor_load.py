@@ -181,3 +181,106 @@ def test_upload_byte_caps_and_replacement(server, monkeypatch):
         a.close()
         b.close()
     assert _wait(lambda: gltutor.upload_bytes() == 0)
+
+
+def _rss_mb():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+def _round(server, n, rotates=3):
+    """n pages at once: hello, both first frames, a short drag with every frame awaited."""
+    clients = [Client(server.url) for _ in range(n)]
+    try:
+        for c in clients:
+            c.hello("light_material")
+        for c in clients:
+            c.frame("screen")
+            c.frame("world")
+        for _ in range(rotates):
+            seqs = [c.send({"type": "rotate", "view": "screen", "dx": 7, "dy": 2}) for c in clients]
+            for c, q in zip(clients, seqs):
+                c.frame("screen", q)
+        for c, q in zip(clients, seqs):
+            c.frame("world", q)
+    finally:
+        for c in clients:
+            c.close()
+
+
+def _closed(stats, before, timeout=30.0):
+    """Wait (without the cyclic collector) for the server to end every session."""
+    end = time.monotonic() + timeout
+    while len(stats.sessions) != before:
+        if time.monotonic() > end:
+            return False
+        time.sleep(0.05)
+    session.RENDERER.submit(lambda: None).result()    # a close after a frame in flight
+    return True
+
+
+def test_closed_sessions_are_freed_without_the_cyclic_collector(server, monkeypatch):
+    """A closed page's tutor and framebuffers go when its socket's end runs, by reference
+    count. A reference cycle (the tutor and its views pointed at each other; the socket's
+    end re-raised the render loop's exception through a frame that held the task) kept
+    them until Python's next full collection, which a server that allocates few objects
+    puts off for many sessions: its RSS grew ~130 MB a round of ten pages and stayed."""
+    monkeypatch.setattr(session, "OVERLOAD_WAITING", 1)     # the reduced context too
+    stats = server.app.state.stats
+    before = len(stats.sessions)
+    gc.collect()
+    gc.disable()
+    try:
+        clients = [Client(server.url) for _ in range(3)]
+        for c in clients:
+            c.hello("light_material")
+        for c in clients:
+            c.frame("screen")
+            c.frame("world")
+        ours = [s for s in list(stats.sessions) if s.kind == "light_material" and s.tutor]
+        refs = [weakref.ref(s) for s in ours] + [weakref.ref(s.tutor) for s in ours]
+        refs += [weakref.ref(s.tutor.views.screen_ctx) for s in ours if s.tutor.views]
+        assert len(refs) == 9
+        del ours
+        # the last one closes while a frame may be in flight; nobody reads the others'
+        seqs = [c.send({"type": "rotate", "view": "screen", "dx": 5, "dy": 0}) for c in clients]
+        clients[0].frame("screen", seqs[0])
+        for c in clients:
+            c.close()
+        assert _closed(stats, before)
+        session.RENDERER.submit(lambda: __import__("shadelab.gl").gl.Context(1, 1)).result()
+        left = [type(r()).__name__ for r in refs if r() is not None]
+        assert not left, f"kept until a collection: {left}"
+    finally:
+        gc.enable()
+
+
+def test_rss_returns_to_idle_after_sessions_close(server, monkeypatch):
+    """Three rounds of five pages (each ~16 MB of framebuffers: the screen view, its
+    half-size context under overload, the world view): after each round has closed,
+    RSS is within 20 % of the idle level measured after a warm-up round (so that
+    kernel compiles and first-use caches are not counted). The cyclic collector is
+    off for the test: what a closed session holds must go by its close alone."""
+    import pytest
+    if not os.path.exists("/proc/self/statm"):
+        pytest.skip("RSS is read from /proc/self/statm (Linux)")
+    monkeypatch.setattr(session, "OVERLOAD_WAITING", 2)     # reduced frames on the way
+    stats = server.app.state.stats
+    before = len(stats.sessions)
+    _round(server, 3)                                       # warm-up: compiles, first uses
+    assert _closed(stats, before)
+    gc.collect()
+    gc.disable()
+    try:
+        session.release_memory()
+        idle = _rss_mb()
+        after = []
+        for _ in range(3):
+            _round(server, 5)
+            assert _closed(stats, before)
+            session.release_memory()                        # as the server does on close
+            after.append(_rss_mb())
+    finally:
+        gc.enable()
+    figures = f"idle {idle:.0f} MB, after each round {', '.join(f'{a:.0f}' for a in after)} MB"
+    assert max(after) <= 1.2 * idle, figures
