@@ -10,8 +10,9 @@ while a poller asks ``/api/status`` twice a second. Printed:
 - the longest gap between two frames a client received while dragging,
 - ``/api/status`` latency (median / max, ms),
 - how many frames came at reduced size (the server's overload mode),
-- the server's RSS idle before the clients, with them, and after they closed
-  (``--rounds`` repeats the whole load to show whether memory keeps growing).
+- the server's RSS idle before the clients (once its renderer warm-up is done),
+  with them, and after they closed (``--rounds`` repeats the whole load to show
+  whether memory keeps growing; issue 15: it must come back to within 20 % of idle).
 
 Target (issue 15): 50 clients at 60 messages/s for 30 s, every client at least
 2 frames/s, longest gap under 2 s, status under 100 ms.
@@ -47,15 +48,27 @@ def rss_mb(pid: int) -> float:
     return psutil.Process(pid).memory_info().rss / 2 ** 20
 
 
-async def status_latency(port: int) -> float:
+async def status(port: int) -> tuple[float, dict]:
+    """(/api/status latency in ms, its JSON)."""
     t0 = time.perf_counter()
     r, w = await asyncio.open_connection("127.0.0.1", port)
     w.write(f"GET /api/status HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
             "Connection: close\r\n\r\n".encode())
     await w.drain()
-    await r.read()
+    reply = await r.read()
     w.close()
-    return 1000 * (time.perf_counter() - t0)
+    return 1000 * (time.perf_counter() - t0), json.loads(reply.split(b"\r\n\r\n", 1)[1])
+
+
+async def status_latency(port: int) -> float:
+    return (await status(port))[0]
+
+
+async def warmed_up(port: int, timeout: float = 600.0) -> None:
+    """Wait for the server's renderer warm-up (its compiles are not the sessions' memory)."""
+    end = time.perf_counter() + timeout
+    while (await status(port))[1]["warm_up"]["active"] and time.perf_counter() < end:
+        await asyncio.sleep(0.5)
 
 
 async def client(port: int, rate: float, seconds: float, start: asyncio.Event, out: dict):
@@ -131,8 +144,8 @@ def main(argv=None):
                             stdout=subprocess.PIPE, text=True, env=env)
     try:
         port = int(proc.stdout.readline())
+        asyncio.run(warmed_up(port))
         time.sleep(1.0)
-        asyncio.run(status_latency(port))
         idle = rss_mb(proc.pid)
         results = []
         print(f"server idle RSS {idle:.0f} MB; {a.clients} clients x {a.rate:g} msg/s x "
