@@ -59,7 +59,7 @@ from .planes import compact
 from .shade import FLAT, GOURAUD, PHONG, face_points, vertex_needs
 
 __all__ = ["Geometry", "DrawState", "Framebuffer", "draw", "FLAT", "GOURAUD", "PHONG",
-           "MAX_PIXELS", "FLAT_POINTS"]
+           "MAX_PIXELS", "FLAT_POINTS", "shade_finite"]
 
 MAX_PIXELS = LIMITS["pixels"]    # the pixel budget of one frame (about 7000 x 7000)
 FLAT_POINTS = ("provoking", "centroid")
@@ -310,7 +310,7 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
                           Pc, Nc, Cc, midc)
-    cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
+    cp, cs = shade_finite(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
@@ -319,6 +319,49 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
 
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------
+
+
+def shade_finite(P: np.ndarray, N: np.ndarray, mat_ids: np.ndarray, lights: np.ndarray,
+                 materials: np.ndarray, model: np.ndarray, colors: np.ndarray | None = None,
+                 cm_mode: int = 0,
+                 vis: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`shade_fast` (same arguments; (n, 3) float32 primary and secondary) that
+    never returns NaN or infinity, where the illumination model keeps them (a NaN
+    normal; eye-space positions near 1e30, whose squares overflow to inf - inf).
+
+    A point whose normal is not finite is lit as Mesa lights it: its NaN N.L and
+    N.H read as 0 in ``max(N.L, 0)`` and as false in ``N.L > 0``, which leaves the
+    emission and the ambient terms, the model evaluated with N = 0. What is still
+    not finite then is NaN -> 0 (Mesa stores a NaN colour as 0) and +-inf -> the
+    largest float32 (the colour clamp makes it 1)."""
+    cp, cs = shade_fast(P, N, mat_ids, lights, materials, model, colors=colors,
+                        cm_mode=cm_mode, vis=vis)
+    if np.isfinite(cp).all() and np.isfinite(cs).all():
+        return cp, cs
+    N = np.asarray(N, np.float32)
+    idx = np.flatnonzero(~np.isfinite(N).all(axis=1)
+                         & ~(np.isfinite(cp).all(axis=1) & np.isfinite(cs).all(axis=1)))
+    if len(idx):
+        mids = np.broadcast_to(mat_ids, (len(N),))[idx]
+        zp, zs = shade_fast(np.asarray(P, np.float32)[idx], np.zeros((len(idx), 3), np.float32),
+                            mids, lights, materials, model,
+                            colors=None if colors is None else np.asarray(colors)[idx],
+                            cm_mode=cm_mode, vis=None if vis is None else np.asarray(vis)[idx])
+        cp[idx], cs[idx] = zp, zs
+    idx = np.flatnonzero(~(np.isfinite(cp).all(axis=1) & np.isfinite(cs).all(axis=1)))
+    if len(idx):
+        # a light whose terms overflow (at 1e30, |P - light|^2 is inf) gives nothing,
+        # as in Mesa: the emission and the scene's ambient remain
+        mids = np.broadcast_to(mat_ids, (len(cp),))[idx]
+        zp, zs = shade_fast(np.zeros((len(idx), 3), np.float32),
+                            np.zeros((len(idx), 3), np.float32), mids,
+                            np.zeros((0, np.shape(lights)[-1]), np.float64), materials, model,
+                            colors=None if colors is None else np.asarray(colors)[idx],
+                            cm_mode=cm_mode)
+        cp[idx], cs[idx] = zp, zs
+    for c in (cp, cs):
+        np.nan_to_num(c, copy=False, nan=0.0)
+    return cp, cs
 
 def _vis(st, P, N):
     """Per-light visibility (n, L) at points P, N of the shading frame, or None
@@ -334,11 +377,11 @@ def _light(P, N, vmat, cols, cm_mode, lights, mats, model, need, shadow=None):
     colors = cols if cm_mode != CM_NONE else None
     if np.count_nonzero(need) > n // 3:          # gathering would cost more than it saves
         vis = None if shadow is None else shadow.visibility(P, N)
-        return shade_fast(P, N, vmat, lights, mats, model, colors=colors, cm_mode=cm_mode,
+        return shade_finite(P, N, vmat, lights, mats, model, colors=colors, cm_mode=cm_mode,
                           vis=vis)
     idx = np.flatnonzero(need)
     vis = None if shadow is None else shadow.visibility(P[idx], N[idx])
-    cp, cs = shade_fast(P[idx], N[idx], vmat[idx], lights, mats, model,
+    cp, cs = shade_finite(P[idx], N[idx], vmat[idx], lights, mats, model,
                         colors=None if colors is None else colors[idx], cm_mode=cm_mode,
                         vis=vis)
     vp = np.zeros((n, 3), np.float32)
@@ -408,7 +451,7 @@ def _colors(geo, st, cr, src, seen, facing):
         face_points(faces, geo.P, cols if use_cols else np.zeros((0, 3), np.float32), which,
                     face_facing, two, np.ascontiguousarray(geo.vmat[prov], np.int32),
                     len(st.mats_f), Pf, Nf, midf, colf)
-        cp, cs = shade_fast(Pf, Nf, midf, _lights(st), mats, st.model,
+        cp, cs = shade_finite(Pf, Nf, midf, _lights(st), mats, st.model,
                             colors=colf if use_cols else None, cm_mode=int(st.cm_front),
                             vis=_vis(st, Pf, Nf))
         fp = np.zeros((len(faces), 3), np.float32)
@@ -575,7 +618,7 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
             texels, levels, tp = _units(st.texture)
             tp = tp[0]
             texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
-    cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
+    cp, cs = shade_finite(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)

@@ -16,8 +16,8 @@ import math
 
 import numpy as np
 
-from ...lighting.kernels import shade_fast
 from ...lighting.packing import M_ALPHA
+from ...raster.pipeline import shade_finite
 from .. import matrix as mx
 from ..constants import (
     GL_CURRENT_RASTER_COLOR,
@@ -82,8 +82,8 @@ def _lit(ctx, st, eye):
     elif ctx.enabled[GL_RESCALE_NORMAL]:
         s = math.sqrt(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
         N = N / s if s > 0 else N
-    cp, cs = shade_fast(eye[None].astype(f32), N[None].astype(f32), np.zeros(1, np.int32),
-                        st.lights, st.mats_f, st.model)
+    cp, cs = shade_finite(eye[None].astype(f32), N[None].astype(f32), np.zeros(1, np.int32),
+                          st.lights, st.mats_f, st.model)
     alpha = f32(np.clip(st.mats_f[0, M_ALPHA], 0.0, 1.0))
     prim = np.append(np.clip(cp[0], 0.0, 1.0), alpha).astype(f32)
     sec = np.append(np.clip(cs[0], 0.0, 1.0), 1.0).astype(f32)
