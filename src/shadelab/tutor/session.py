@@ -119,12 +119,13 @@ def release_memory() -> bool:
     """Give the C heap's free pages back to the system (glibc ``malloc_trim``); False
     where there is no glibc.
 
-    A closed session's framebuffers and display lists are freed at once, but
-    glibc keeps the pages: after it frees one large ``mmap``-ed array it raises
-    its ``mmap`` threshold, so the next frames' 1-3 MB arrays come from the heap
-    arenas of the render and Numba threads, whose free space it does not
-    return by itself (RSS grew by some 250 MB per round of ten sessions and
-    stayed there with none open)."""
+    A closed session's framebuffers and display lists are freed when it closes
+    (by reference count: nothing of a session may sit in a reference cycle, or
+    it waits for Python's next full collection, as ~16 MB a page once did), but
+    glibc may keep the pages: after it frees one large ``mmap``-ed array it
+    raises its ``mmap`` threshold, so the next frames' 1-3 MB arrays come from
+    the heap arenas of the render and Numba threads, whose free space it does
+    not return by itself."""
     global _TRIM
     if _TRIM is None:
         try:
