@@ -499,11 +499,12 @@ class GLTutor(Tutor):
 
     def render(self, job: dict, view: str) -> np.ndarray:
         """(H, W, 3) uint8, top row first."""
-        if self.views is None:
-            self.views = _Views()
+        views = self.views            # read once: close() may drop it from the event loop
+        if views is None:
+            views = self.views = _Views()
         if view == "screen":
-            return self.views.screen(self, job)
-        return self.views.world(self, job)
+            return views.screen(self, job)
+        return views.world(self, job)
 
 
 def _wrap(a: float) -> float:

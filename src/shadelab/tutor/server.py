@@ -204,12 +204,14 @@ def create_app(*, loopback_only: bool = True, allowed_hosts: Sequence[str] = (),
             # send on a closed socket) through this frame, and the exception's traceback
             # then holds this frame, whose `renderer` holds the exception: a cycle that
             # kept the closed session until the cyclic collector ran
-            await asyncio.wait([renderer])
-            if not renderer.cancelled():
-                renderer.exception()              # retrieved: no "never retrieved" log
-            session.close()
-            stats.frames += session.frames
-            stats.sessions.discard(session)
+            try:
+                await asyncio.wait([renderer])
+            finally:                              # the server itself may be cancelling us
+                if renderer.done() and not renderer.cancelled():
+                    renderer.exception()          # retrieved: no "never retrieved" log
+                session.close()
+                stats.frames += session.frames
+                stats.sessions.discard(session)
 
     routes = [Route(p, page) for p in PAGES]
     routes += [Route("/static/{path:path}", static), Route("/api/status", status),
