@@ -200,13 +200,18 @@ def create_app(*, loopback_only: bool = True, allowed_hosts: Sequence[str] = (),
             pass
         finally:
             renderer.cancel()
+            # waited for, not awaited: awaiting re-raises the loop's end (cancelled, or a
+            # send on a closed socket) through this frame, and the exception's traceback
+            # then holds this frame, whose `renderer` holds the exception: a cycle that
+            # kept the closed session until the cyclic collector ran
             try:
-                await renderer
-            except BaseException:                 # cancelled, or a send on a closed socket
-                pass
-            session.close()
-            stats.frames += session.frames
-            stats.sessions.discard(session)
+                await asyncio.wait([renderer])
+            finally:                              # the server itself may be cancelling us
+                if renderer.done() and not renderer.cancelled():
+                    renderer.exception()          # retrieved: no "never retrieved" log
+                session.close()
+                stats.frames += session.frames
+                stats.sessions.discard(session)
 
     routes = [Route(p, page) for p in PAGES]
     routes += [Route("/static/{path:path}", static), Route("/api/status", status),
