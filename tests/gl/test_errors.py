@@ -203,8 +203,6 @@ def test_unsupported_functions_raise_not_implemented(ctx):
     with pytest.raises(NotImplementedError, match="GL_POLYGON_SMOOTH"):
         glEnable(GL_POLYGON_SMOOTH)
     glDisable(GL_POLYGON_SMOOTH)                          # the default: harmless
-    with pytest.raises(NotImplementedError, match="GL_COLOR_INDEX"):
-        glDrawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, b"\x00")
     assert err() == GL_NO_ERROR
 
 

@@ -33,9 +33,9 @@ from ..constants import (GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_BITMAP, GL_BLUE_BIAS,
                          GL_STENCIL, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
                          GL_UNPACK_SKIP_ROWS, GL_ZOOM_X, GL_ZOOM_Y)
 from ..constants import (GL_MAX_PIXEL_MAP_TABLE, GL_PIXEL_MAP_A_TO_A, GL_PIXEL_MAP_B_TO_B,
-                         GL_PIXEL_MAP_G_TO_G, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_I,
-                         GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S,
-                         GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
+                         GL_PIXEL_MAP_G_TO_G, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_B,
+                         GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_I_TO_R,
+                         GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S)
 from ..context import GLError
 from .calls import gl
 from .textures import unpack_rgba, unpack_values
@@ -75,8 +75,9 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     ``.reshape(height, width, -1)`` is the image. ``outputType=bytes`` gives
     the raw bytes instead. ``format``: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR,
     GL_RED/GREEN/BLUE/ALPHA, GL_LUMINANCE(_ALPHA), GL_DEPTH_COMPONENT, GL_STENCIL_INDEX
-    (with a stencil buffer);
-    ``type``: GL_UNSIGNED_BYTE or GL_FLOAT.
+    (with a stencil buffer; GL_COLOR_INDEX is GL_INVALID_OPERATION, the framebuffer being
+    RGBA); ``type``: GL_UNSIGNED_BYTE or GL_FLOAT, or GL_BITMAP with GL_STENCIL_INDEX
+    (bit = index & 1; (height, ceil(width / 8)) uint8, most significant bit first).
     """
     x, y, width, height = int(x), int(y), int(width), int(height)
     if width < 0 or height < 0:
@@ -85,9 +86,13 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         raise GLError(GL_INVALID_OPERATION)      # no stencil buffer (section 4.3.2)
     if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
         raise GLError(GL_INVALID_OPERATION)      # no depth buffer
+    if format == GL_COLOR_INDEX:
+        raise GLError(GL_INVALID_OPERATION)      # an RGBA framebuffer holds no indices
     if format not in _FORMATS and format != GL_STENCIL_INDEX:
         raise GLError(GL_INVALID_ENUM)
-    if type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
+    if type == GL_BITMAP and format != GL_STENCIL_INDEX:
+        raise GLError(GL_INVALID_ENUM)           # bitmaps hold indices only
+    if type not in (GL_UNSIGNED_BYTE, GL_FLOAT, GL_BITMAP):
         if type in DTYPES:
             raise NotImplementedError(f"glReadPixels: type {type:#x}: only GL_UNSIGNED_BYTE and "
                                       "GL_FLOAT are supported")
@@ -102,6 +107,11 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         # the 8-bit stencil values through shift, offset and S_TO_S (as floats with
         # GL_FLOAT, their low 8 bits with GL_UNSIGNED_BYTE)
         sv = transfer_stencil(ctx, ctx.stencil[np.ix_(ys, xs)])
+        if type == GL_BITMAP:
+            # bit = index & 1, rows of ceil(width / 8) bytes, most significant bit first
+            bits = np.where(inside, sv & 1, 0).astype(np.uint8)
+            packed = np.packbits(bits, axis=1) if width else np.zeros((height, 0), np.uint8)
+            return packed.tobytes() if outputType is bytes else packed
         sv = sv.astype(f32) if type == GL_FLOAT else (sv & 0xFF).astype(np.uint8)
         img = np.where(inside, sv, 0).astype(sv.dtype)[..., None]
     elif format == GL_DEPTH_COMPONENT:
@@ -276,8 +286,9 @@ def glPixelMapfv(ctx, map, mapsize, values=None):
     maps, else GL_INVALID_VALUE) from ``values`` (floats: colour maps clamped to [0, 1],
     index maps rounded to integers); ``glPixelMapfv(map, values)`` takes the size from
     ``values``. The R_TO_R ... A_TO_A maps apply with GL_MAP_COLOR on, S_TO_S with
-    GL_MAP_STENCIL; the I_TO_* maps are stored and queried (colour-index images are not
-    drawn)."""
+    GL_MAP_STENCIL; the I_TO_R ... I_TO_A maps turn colour indices into RGBA
+    (GL_COLOR_INDEX images of glDrawPixels and glTexImage, whatever GL_MAP_COLOR); I_TO_I
+    is stored and queried (an RGBA context keeps no indices)."""
     _pixel_map(ctx, "glPixelMapfv", map, mapsize, values, None)
 
 
@@ -346,18 +357,71 @@ def _map_rgba(px, out):
     return out
 
 
+def _index_arithmetic(px, s):
+    """Arithmetic on indices (section 3.6.5): (h, w) int64 indices shifted by
+    GL_INDEX_SHIFT (left when positive) and offset by GL_INDEX_OFFSET. The indices are
+    fixed-point numbers with no fraction bits (the specification leaves the count open;
+    Mesa keeps none), so a right shift drops the bits it moves out."""
+    s = np.asarray(s, np.int64)
+    sh = int(px.index_shift)
+    s = (s << sh) if sh >= 0 else (s >> -sh)
+    return s + int(px.index_offset)
+
+
 def transfer_stencil(ctx, s):
     """Index shift and offset, then with GL_MAP_STENCIL the S_TO_S lookup (index masked
     by size - 1) of (h, w) int64 stencil indices (section 3.6.5); the result int64."""
     px = ctx.pixel
-    s = np.asarray(s, np.int64)
-    sh = int(px.index_shift)
-    s = (s << sh) if sh >= 0 else (s >> -sh)
-    s = s + int(px.index_offset)
+    s = _index_arithmetic(px, s)
     if px.map_stencil:
         m = px.maps[GL_PIXEL_MAP_S_TO_S]
         s = m.astype(np.int64)[s & (len(m) - 1)]
     return s
+
+
+_I_TO_RGBA = (GL_PIXEL_MAP_I_TO_R, GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_B,
+              GL_PIXEL_MAP_I_TO_A)
+
+
+def index_to_rgba(ctx, i):
+    """Colour indices to RGBA in an RGBA context (section 3.6.5, "Arithmetic on Indices"
+    then "Color Index Lookup"): (h, w) int64 indices shifted and offset, then each of R,
+    G, B, A looked up in its I_TO_R ... I_TO_A map at index & (size - 1); the result
+    (h, w, 4) float32 in [0, 1]. GL_MAP_COLOR does not matter here, and the component
+    scale, bias and R_TO_R ... A_TO_A maps come before this step, so they do not apply
+    to it."""
+    px = ctx.pixel
+    i = _index_arithmetic(px, i)
+    out = np.empty(i.shape + (4,), f32)
+    for c, pname in enumerate(_I_TO_RGBA):
+        m = px.maps[pname].astype(f32)
+        out[..., c] = m[i & (len(m) - 1)]
+    return out
+
+
+def unpack_indices(ctx, pixels, width, height, type, call="glDrawPixels"):
+    """A GL_COLOR_INDEX or GL_STENCIL_INDEX image's (height, width) int64 indices, read
+    with the unpack state: integer types their values (signed ones two's complement),
+    GL_FLOAT truncated toward zero (fixed point without fraction bits, as Mesa),
+    GL_BITMAP one bit a pixel (``bitmap_bits``)."""
+    if type == GL_BITMAP:
+        return _bitmap_bits(ctx, width, height, pixels, call).astype(np.int64)
+    v = unpack_values(ctx, pixels, width, height, 1, type, call, normalized=False)[..., 0]
+    if type == GL_FLOAT:
+        return np.trunc(np.nan_to_num(v.astype(np.float64), nan=0.0).clip(-2.0**62, 2.0**62)
+                        ).astype(np.int64)
+    return v.astype(np.int64)
+
+
+def index_image_rgba(ctx, pixels, width, height, type, call):
+    """The texels of a GL_COLOR_INDEX texture image (glTexImage*, glTexSubImage*):
+    (height, width, 4) float32 RGBA through ``index_to_rgba``; opaque black for
+    ``pixels=None`` (undefined texels)."""
+    if pixels is None or width == 0 or height == 0:
+        rgba = np.zeros((height, width, 4), f32)
+        rgba[..., 3] = 1.0
+        return rgba
+    return index_to_rgba(ctx, unpack_indices(ctx, pixels, width, height, type, call))
 
 
 def transfer_rgba(ctx, rgba):
@@ -433,13 +497,16 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
     """Draw a (height, width) image, bottom row first, at the raster position.
 
     ``format``: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED/GREEN/BLUE/ALPHA,
-    GL_LUMINANCE(_ALPHA) or GL_DEPTH_COMPONENT (depth values, coloured with the raster
-    colour); ``type``: GL_UNSIGNED_BYTE, GL_BYTE, GL_(UNSIGNED_)SHORT, GL_(UNSIGNED_)INT
+    GL_LUMINANCE(_ALPHA), GL_DEPTH_COMPONENT (depth values, coloured with the raster
+    colour), GL_COLOR_INDEX or GL_STENCIL_INDEX; ``type``: GL_UNSIGNED_BYTE, GL_BYTE, GL_(UNSIGNED_)SHORT, GL_(UNSIGNED_)INT
     or GL_FLOAT; ``pixels``: bytes or an array, read with the unpack state. Each
     component is scaled and biased by glPixelTransfer, clamped to [0, 1] and, with
-    GL_MAP_COLOR, looked up in the R_TO_R ... A_TO_A maps; GL_STENCIL_INDEX images (with
-    a stencil buffer) are shifted, offset, looked up in S_TO_S with GL_MAP_STENCIL and
-    written to the stencil buffer through its write mask; the
+    GL_MAP_COLOR, looked up in the R_TO_R ... A_TO_A maps. GL_COLOR_INDEX images (any
+    integer type, GL_FLOAT truncated, or GL_BITMAP: one bit a pixel) are shifted, offset
+    and become RGBA through the I_TO_R ... I_TO_A maps (``index_to_rgba``);
+    GL_STENCIL_INDEX images (with a stencil buffer; also GL_BITMAP) are shifted, offset,
+    looked up in S_TO_S with GL_MAP_STENCIL and written to the stencil buffer through its
+    write mask (GL_BITMAP with another format: GL_INVALID_ENUM); the
     fragments take the raster position's depth (colour formats) and are zoomed by
     glPixelZoom. Compiled into a display list, the image is read from ``pixels`` then
     (``unpacked``: that image, as the list replays it), transfer and zoom when it runs.
@@ -459,12 +526,9 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
         raise GLError(GL_INVALID_OPERATION)          # no stencil buffer
     if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
         raise GLError(GL_INVALID_OPERATION)
-    if format == GL_COLOR_INDEX or (format == GL_STENCIL_INDEX and type == GL_BITMAP):
-        raise NotImplementedError("glDrawPixels: GL_COLOR_INDEX images and GL_BITMAP stencil "
-                                  "images are not supported by shadelab.gl")
     if unpacked is None and width and height:
-        if format == GL_STENCIL_INDEX:
-            unpacked = _stencil_indices(ctx, pixels, width, height, type)
+        if format in (GL_STENCIL_INDEX, GL_COLOR_INDEX):
+            unpacked = unpack_indices(ctx, pixels, width, height, type)
         elif format == GL_DEPTH_COMPONENT:
             unpacked = unpack_values(ctx, pixels, width, height, 1, type, "glDrawPixels")[..., 0]
         else:
@@ -482,20 +546,10 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
     if format == GL_STENCIL_INDEX:
         _draw_stencil(ctx, transfer_stencil(ctx, unpacked))
         return
+    if format == GL_COLOR_INDEX:
+        _draw_rect(ctx, index_to_rgba(ctx, unpacked), None)
+        return
     _draw_rect(ctx, _transfer_color(ctx, unpacked, type == GL_UNSIGNED_BYTE), None)
-
-
-def _stencil_indices(ctx, pixels, width, height, type):
-    """A GL_STENCIL_INDEX image's (height, width) int64 indices: the integers themselves,
-    floats to the nearest integer (as fixed-point numbers lose their fraction by shifting,
-    which the 8-bit buffer then drops)."""
-    v = unpack_values(ctx, pixels, width, height, 1, type, "glDrawPixels")[..., 0]
-    v = v.astype(np.float64)
-    if type in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
-        v = v * float(np.iinfo(DTYPES[type]).max)
-    elif type != GL_FLOAT:                      # signed: undo (2 v + 1) / (2^b - 1)
-        v = (v * (2.0 ** (8 * np.dtype(DTYPES[type]).itemsize) - 1.0) - 1.0) / 2.0
-    return np.floor(v + 0.5).astype(np.int64)
 
 
 def _draw_stencil(ctx, s, inside=None):
@@ -564,7 +618,7 @@ def glCopyPixels(ctx, x, y, width, height, type):
     _draw_rect(ctx, rgba, src, inside)
 
 
-def _bitmap_bits(ctx, width, height, bitmap):
+def _bitmap_bits(ctx, width, height, bitmap, call="glBitmap"):
     """A bitmap's (height, width) bool bits, bottom row first, read with the unpack state:
     rows of ceil(row length / 8) bytes padded to the alignment, most significant bit
     first unless GL_UNPACK_LSB_FIRST (section 3.7)."""
@@ -579,7 +633,7 @@ def _bitmap_bits(ctx, width, height, bitmap):
         raw = np.ascontiguousarray(np.asarray(bitmap).astype(np.uint8, copy=False)).reshape(-1)
     need = skip_rows * row_bytes + (height - 1) * row_bytes + math.ceil((skip_px + width) / 8)
     if raw.size < need:
-        raise ValueError(f"glBitmap: a {width}x{height} bitmap needs {need} bytes with this "
+        raise ValueError(f"{call}: a {width}x{height} bitmap needs {need} bytes with this "
                          f"unpack state, got {raw.size}")
     order = "little" if up[GL_UNPACK_LSB_FIRST] else "big"
     rows = np.zeros((height, row_bytes), np.uint8)

@@ -47,7 +47,7 @@ from ..constants import (GL_ADD_SIGNED, GL_ALPHA_SCALE, GL_COMBINE_ALPHA, GL_COM
                          GL_OPERAND0_RGB, GL_PREVIOUS, GL_PRIMARY_COLOR, GL_RGB_SCALE,
                          GL_SOURCE0_ALPHA, GL_SOURCE0_RGB, GL_SRC_ALPHA, GL_SRC_COLOR,
                          GL_SUBTRACT, GL_TEXTURE, GL_TEXTURE0)
-from ..constants import GL_OUT_OF_MEMORY
+from ..constants import GL_BITMAP, GL_COLOR_INDEX, GL_OUT_OF_MEMORY
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
@@ -206,11 +206,12 @@ def glIsTexture(ctx, texture):
 
 # -- images -------------------------------------------------------------------------------------
 
-def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
+def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", normalized=True):
     """Client pixels -> (height, width, nc) float32 components (GL 2.1 section 3.6.4):
     read with the unpack state (alignment, row length, skips), unsigned integers mapped
     to [0, 1] and signed ones to [-1, 1], floats as they are; None for ``pixels=None``.
-    ``type_`` a GL data type of ``DTYPES``; ValueError when ``pixels`` is too short."""
+    ``type_`` a GL data type of ``DTYPES``; ValueError when ``pixels`` is too short.
+    ``normalized=False``: the values as stored, in ``type_``'s own dtype (indices)."""
     dt = np.dtype(DTYPES[type_])
     if pixels is None:
         return None
@@ -236,6 +237,8 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage"):
     rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * group),
                                            strides=(row_bytes, 1))
     vals = np.ascontiguousarray(rows).view(dt).reshape(height, width, nc)
+    if not normalized:
+        return vals
     if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT):
         # float32 k / max is the float64 quotient rounded to float32 for every k < 2^16
         return vals.astype(f32) / f32(np.iinfo(dt).max)
@@ -253,18 +256,31 @@ def _transferred(ctx, rgba):
     return rgba if rgba is None else transfer_rgba(ctx, rgba)
 
 
+def _image_rgba(ctx, pixels, width, height, format, type_, call):
+    """A texture image's (height, width, 4) float32 RGBA after pixel transfer: component
+    formats scaled, biased and mapped (``_transferred``), GL_COLOR_INDEX images (any
+    integer type, GL_FLOAT or GL_BITMAP) shifted, offset and looked up in the I_TO_R ...
+    I_TO_A maps (``pixels.index_to_rgba``)."""
+    if int(format) == GL_COLOR_INDEX:
+        from .pixels import index_image_rgba
+        if int(type_) not in _TYPES + (GL_BITMAP,):
+            raise GLError(GL_INVALID_ENUM)
+        return index_image_rgba(ctx, pixels, width, height, int(type_), call)
+    return _transferred(ctx, unpack_rgba(ctx, pixels, width, height, format, type_, call))
+
+
 def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
     """Client pixels -> (height, width, 4) float32 RGBA (GL 2.1 sections 3.6.4 and 3.8.1:
     unpacked with the unpack state, converted to floats, L/LA spread to RGB); the one
     unpacker of texture images and pixel rectangles."""
     format, type_ = int(format), int(type_)
-    if format not in _FORMATS:
+    if format not in _FORMATS or type_ == GL_BITMAP:    # bitmaps hold indices only
         raise GLError(GL_INVALID_ENUM)
     if type_ not in _TYPES:
         import shadelab.gl.constants as C
         names = [n for n in ALL_CONSTANTS if getattr(C, n) == type_]
         if names and names[0].startswith(("GL_UNSIGNED_BYTE_", "GL_UNSIGNED_SHORT_",
-                                          "GL_UNSIGNED_INT_", "GL_BITMAP")):
+                                          "GL_UNSIGNED_INT_")):
             raise NotImplementedError(f"{call}: packed pixel type {names[0]} is not "
                                       "supported by shadelab.gl")
         raise GLError(GL_INVALID_ENUM)
@@ -384,8 +400,8 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     if _depth_format(base, format):
         _store_depth(tex, level, _unpack_depth(ctx, pixels, width, height, type), internalformat)
         return
-    rgba = _transferred(ctx, unpack_rgba(ctx, pixels, width, height, format, type))
-    _store(ctx, tex, level, base, rgba)
+    _store(ctx, tex, level, base, _image_rgba(ctx, pixels, width, height, format, type,
+                                              "glTexImage2D"))
 
 
 @gl(flush=True)
@@ -397,8 +413,8 @@ def glTexImage1D(ctx, target, level, internalformat, width, border, format, type
     if _depth_format(base, format):
         _store_depth(tex, level, _unpack_depth(ctx, pixels, width, 1, type), internalformat)
         return
-    rgba = _transferred(ctx, unpack_rgba(ctx, pixels, width, 1, format, type))
-    _store(ctx, tex, level, base, rgba)
+    _store(ctx, tex, level, base, _image_rgba(ctx, pixels, width, 1, format, type,
+                                              "glTexImage1D"))
 
 
 def _sub_region(tex, level, xoffset, yoffset, width, height):
@@ -434,8 +450,8 @@ def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type
     if _depth_format(fmt, format):
         block = depth_texels(_unpack_depth(ctx, pixels, width, height, type), GL_DEPTH_COMPONENT)
     else:
-        block = _texels(_transferred(ctx, unpack_rgba(ctx, pixels, width, height, format,
-                                                      type)), fmt)
+        block = _texels(_image_rgba(ctx, pixels, width, height, format, type,
+                                    "glTexSubImage"), fmt)
     _replace(tex, level, xoffset, yoffset, block)
 
 
