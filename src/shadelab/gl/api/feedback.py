@@ -7,13 +7,17 @@ vertices, each vertex as the buffer's type asks: window x, y (GL_2D), and z (GL_
 colour (GL_3D_COLOR; lit when lighting is on; each vertex's own, also under GL_FLAT, as
 Mesa reports it), the
 texture coordinates (GL_3D_COLOR_TEXTURE, through the texture matrix), and clip
-w (GL_4D_COLOR_TEXTURE). Triangles are GL_POLYGON_TOKEN 3 (or the vertex count of the
-clipped polygon; quads split along v1-v3, as Mesa's feedback splits them), segments
-GL_LINE_RESET_TOKEN where the line stipple (when enabled) restarts and GL_LINE_TOKEN
-otherwise, points GL_POINT_TOKEN. ``glRenderMode(GL_RENDER)`` returns the
+w (GL_4D_COLOR_TEXTURE). Triangles are GL_POLYGON_TOKEN 3 (quads split along v1-v3, as
+Mesa's feedback splits them); a triangle the clip volume cuts becomes the fan of
+triangles (p_i, p_i+1, p_0) of the clipped polygon p_0 ... p_k-1, each GL_POLYGON_TOKEN 3,
+as Mesa writes it. With two-sided lighting a back-facing triangle carries its back
+colours. Segments are GL_LINE_RESET_TOKEN where the line stipple (when enabled) restarts
+and GL_LINE_TOKEN otherwise, points GL_POINT_TOKEN. glBitmap, glDrawPixels and
+glCopyPixels write GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN and GL_COPY_PIXEL_TOKEN with the
+current raster position as the vertex (its window coordinates and clip w, colour and
+texture coordinates; nothing when it is invalid). ``glRenderMode(GL_RENDER)`` returns the
 records as PyOpenGL's ``parseFeedback`` does: tuples (token, vertices...) whose vertices
-have ``vertex``, ``color`` and ``texture``; -1 when the buffer overflowed. The raster
-position, bitmaps and pixel rectangles write no tokens.
+have ``vertex``, ``color`` and ``texture``; -1 when the buffer overflowed.
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ from ..constants import (
     GL_3D_COLOR,
     GL_3D_COLOR_TEXTURE,
     GL_4D_COLOR_TEXTURE,
+    GL_BITMAP_TOKEN,
+    GL_COPY_PIXEL_TOKEN,
+    GL_DRAW_PIXEL_TOKEN,
     GL_FEEDBACK,
     GL_FEEDBACK_BUFFER_SIZE,
     GL_FEEDBACK_BUFFER_TYPE,
@@ -150,7 +157,7 @@ def parse(buffer, count, type):
     while i < count:
         token = int(buffer[i])
         i += 1
-        if token == GL_POINT_TOKEN:
+        if token in (GL_POINT_TOKEN, GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN):
             v, i = vertex(i)
             out.append((token, v))
         elif token in (GL_LINE_TOKEN, GL_LINE_RESET_TOKEN):
@@ -173,11 +180,26 @@ def parse(buffer, count, type):
     return out
 
 
-def feedback_primitives(ctx, geo, st, colors, restart=None):
-    """GL_FEEDBACK: write the primitives ``geo.faces`` ((m, 3), (m, 2) or (m, 1) into
-    ``geo.clip`` (n, 4)) with their vertex ``colors`` (n, 4) to the feedback buffer."""
+def feedback_raster(ctx, token):
+    """glBitmap, glDrawPixels, glCopyPixels in GL_FEEDBACK mode: ``token`` and the current
+    raster position as a vertex (window x, y, z, clip w, raster colour and texture
+    coordinates, as the buffer's type asks); nothing when the raster position is
+    invalid."""
+    rp = ctx.raster_pos
+    if not rp.valid:
+        return
     fb = _state(ctx)
     size, want_color, want_tex = TYPES[fb.type]
+    values = [token] + [float(v) for v in rp.window[:size]]
+    if want_color:
+        values += [float(v) for v in rp.color]
+    if want_tex:
+        values += [float(v) for v in rp.texcoord]
+    fb.write(values)
+
+
+def _vertex_attrs(geo, colors):
+    """(n, 12) float64: clip coordinates, colours clamped to [0, 1], texture coordinates."""
     clip = np.ascontiguousarray(geo.clip, np.float64)
     n = len(clip)
     C = np.asarray(colors, np.float64)
@@ -185,8 +207,31 @@ def feedback_primitives(ctx, geo, st, colors, restart=None):
     T = np.zeros((n, 4)) if geo.T is None else np.asarray(geo.T, np.float64)
     if geo.T is None:
         T[:, 3] = 1.0
-    attrs = np.concatenate([clip, np.clip(C, 0.0, 1.0), T], axis=1)     # (n, 12)
+    return np.concatenate([clip, np.clip(C, 0.0, 1.0), T], axis=1)
+
+
+def _back_colors(ctx, geo, st):
+    """The vertices' colours lit with the back material and the reversed normals (two-sided
+    lighting's back faces), as ``Context._draw_polygon_modes`` lights them."""
+    from ...raster.pipeline import Geometry
+    bst = ctx._build_draw_state()
+    bst.mats_f, bst.alpha_f, bst.cm_front = st.mats_b, st.alpha_b, st.cm_back
+    bgeo = Geometry(geo.P, -geo.N, geo.clip, geo.C, geo.vmat, geo.faces, geo.prov, geo.CV,
+                    geo.T)
+    return ctx.vertex_colors(bgeo, bst)
+
+
+def feedback_primitives(ctx, geo, st, colors, restart=None):
+    """GL_FEEDBACK: write the primitives ``geo.faces`` ((m, 3), (m, 2) or (m, 1) into
+    ``geo.clip`` (n, 4)) with their vertex ``colors`` (n, 4) to the feedback buffer."""
+    fb = _state(ctx)
+    size, want_color, want_tex = TYPES[fb.type]
+    clip = np.ascontiguousarray(geo.clip, np.float64)
+    attrs = _vertex_attrs(geo, colors)                                  # (n, 12)
     faces = np.asarray(geo.faces, np.int64)
+    back = None
+    if faces.shape[1] == 3 and want_color and st.two_side:
+        back = _vertex_attrs(geo, _back_colors(ctx, geo, st))
     stipple = bool(ctx.enabled[GL_LINE_STIPPLE])
     vx, vy, vw, vh = (float(v) for v in st.viewport)
     dn, df = (float(v) for v in st.depth_range)
@@ -206,14 +251,17 @@ def feedback_primitives(ctx, geo, st, colors, restart=None):
 
     for k, f in enumerate(faces):
         poly = attrs[f].copy()
-        if len(f) == 3 and st.cull != 0:
+        if len(f) == 3 and (st.cull != 0 or back is not None):
             det = np.linalg.det(clip[f][:, (0, 1, 3)])
             front = (det > 0) == bool(st.ccw_front)
             if (st.cull in (CULL_BACK, CULL_BOTH) and not front) or \
                     (st.cull in (CULL_FRONT, CULL_BOTH) and front):
                 continue
+            if back is not None and not front:
+                poly = back[f].copy()
         d = poly[:, :4] @ CLIP_VOLUME.T
-        if (d >= 0).all():
+        inside = bool((d >= 0).all())
+        if inside:
             kept = poly
         elif len(f) == 1:
             continue
@@ -236,13 +284,19 @@ def feedback_primitives(ctx, geo, st, colors, restart=None):
             if len(kept) < 3:
                 continue
         values = []
+        if len(f) == 3:
+            # the clipped polygon as the fan (p_i, p_i+1, p_0), as Mesa's feedback writes it
+            for i in range(1, len(kept) - 1):
+                values += [GL_POLYGON_TOKEN, 3]
+                for a in kept if inside else (kept[i], kept[i + 1], kept[0]):
+                    values += vertex_values(a)
+            fb.write(values)
+            continue
         if len(f) == 1:
             values.append(GL_POINT_TOKEN)
-        elif len(f) == 2:
+        else:
             reset = stipple and (restart is None or bool(restart[k]))
             values.append(GL_LINE_RESET_TOKEN if reset else GL_LINE_TOKEN)
-        else:
-            values += [GL_POLYGON_TOKEN, len(kept)]
         for a in kept:
             values += vertex_values(a)
         fb.write(values)

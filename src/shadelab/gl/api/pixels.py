@@ -36,8 +36,11 @@ from ..constants import (GL_MAX_PIXEL_MAP_TABLE, GL_PIXEL_MAP_A_TO_A, GL_PIXEL_M
                          GL_PIXEL_MAP_G_TO_G, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_I_TO_B,
                          GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_I_TO_R,
                          GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S)
+from ..constants import (GL_BITMAP_TOKEN, GL_COPY_PIXEL_TOKEN, GL_DRAW_PIXEL_TOKEN,
+                         GL_FEEDBACK)
 from ..context import GLError
 from .calls import gl
+from .feedback import feedback_raster
 from .textures import unpack_rgba, unpack_values
 from .values import DTYPES
 
@@ -537,6 +540,8 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
             "glDrawPixels", (width, height, format, type, None), {"unpacked": unpacked}):
         return
     ctx.bump()
+    if ctx.render_mode == GL_FEEDBACK:
+        feedback_raster(ctx, GL_DRAW_PIXEL_TOKEN)
     # GL_SELECT: no fragments and no hit (as Mesa)
     if not ctx.raster_pos.valid or width == 0 or height == 0 or ctx.render_mode != GL_RENDER:
         return
@@ -595,6 +600,8 @@ def glCopyPixels(ctx, x, y, width, height, type):
         raise GLError(GL_INVALID_ENUM)
     if (type == GL_STENCIL and ctx.stencil is None) or (type == GL_DEPTH and not ctx.depth_bits):
         raise GLError(GL_INVALID_OPERATION)
+    if ctx.render_mode == GL_FEEDBACK:
+        feedback_raster(ctx, GL_COPY_PIXEL_TOKEN)
     # GL_SELECT: no fragments and no hit (as Mesa)
     if not ctx.raster_pos.valid or width == 0 or height == 0 or ctx.render_mode != GL_RENDER:
         return
@@ -672,6 +679,8 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap, unpacked=No
     rp = ctx.raster_pos
     if not rp.valid:
         return
+    if ctx.render_mode == GL_FEEDBACK:                 # the raster position before the move
+        feedback_raster(ctx, GL_BITMAP_TOKEN)
     if unpacked is not None and ctx.render_mode == GL_RENDER:     # GL_SELECT: only the move
         bits = unpacked
         # Mesa's epsilon: a raster position a rounding error below an integer keeps it
