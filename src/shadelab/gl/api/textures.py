@@ -472,17 +472,20 @@ def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
 # -- copies from the framebuffer (GL 2.1 section 3.8.2) ------------------------------------------
 
 def _read_block(ctx, x, y, width, height, depth, internalformat):
-    """Texels (height, width, 4) read from the framebuffer as glReadPixels reads it: the
-    depth buffer for a depth texture (GL_INVALID_OPERATION without one), else the colour
-    of the read buffer (8-bit, k / 255); outside the window 0."""
+    """Texels (height, width, 4) read from the framebuffer as glReadPixels reads it, pixel
+    transfer included (scale, bias, GL_MAP_COLOR; depth scale and bias): the depth buffer
+    for a depth texture (GL_INVALID_OPERATION without one), else the colour of the read
+    buffer (8-bit, k / 255); outside the window 0."""
     from .pixels import glReadPixels             # pixels.py imports this module
     if depth:
         if not ctx.depth_bits:
             raise GLError(GL_INVALID_OPERATION)
         D = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT)
         return depth_texels(np.asarray(D).reshape(height, width), internalformat)
-    rgba = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_RGBA, GL_FLOAT)
-    return np.asarray(rgba, f32).reshape(height, width, 4)
+    # through the pixel transfer (section 3.8.2: as glCopyPixels reads, up to the end of
+    # the transfer) and held with 8 bits, as glReadPixels(GL_UNSIGNED_BYTE) computes it
+    rgba = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE)
+    return np.asarray(rgba, np.uint8).reshape(height, width, 4).astype(f32) / f32(255)
 
 
 def _copy_image(ctx, target, dims, level, internalformat, x, y, width, height, border):
