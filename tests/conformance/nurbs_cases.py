@@ -200,3 +200,52 @@ def outline_patch(gl):
 NURBS_CASES = [(f.__name__, f, W, H) for f in (redbook_trim, trim_island, redbook_curve,
                                                curve_colored_knots, tessellator_callbacks,
                                                outline_patch)]
+
+
+# --------------------------------------------------------------------------------------
+# GLU_CULLING: seen only through GLU_NURBS_TESSELLATOR callbacks (a culled patch lies
+# outside the view volume, so it draws nothing either way)
+# --------------------------------------------------------------------------------------
+
+STRIP_KNOTS = np.array([0, 0, 0, 0, 1, 2, 3, 3, 3, 3], np.float32)
+"""Cubic knots of 6 control points: three Bézier pieces, s in [0, 1], [1, 2], [2, 3]."""
+
+
+def culling_program(gl, culling, shift=0.0, curve=False):
+    """A strip of three cubic Bézier patches along x (or, with ``curve``, a curve of three
+    segments) over x in [-1.5 + shift, 8.5 + shift], seen through glOrtho(-1, 1, -1, 1);
+    GLU_CULLING ``culling``; GLU_NURBS_TESSELLATOR callbacks collect the vertices.
+    Returns, per piece (by the x of its vertices: the pieces' control points lie in
+    [-1.5, 2], [1, 5], [4, 8.5] plus ``shift``), how many vertices libGLU handed over."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glViewport(0, 0, 64, 64)
+    xs = np.array([-1.5, 0.0, 2.0, 4.5, 6.5, 8.5]) + shift
+    verts = []
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_CULLING, gl.GL_TRUE if culling else gl.GL_FALSE)
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 50.0)
+    gl.gluNurbsProperty(nurb, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR)
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_VERTEX, lambda v: verts.append(float(v[0])))
+    if curve:
+        ctl = np.stack([xs, 0.3 * np.sin(xs), np.zeros(6)], 1).astype(np.float32)
+        gl.gluBeginCurve(nurb)
+        gl.gluNurbsCurve(nurb, STRIP_KNOTS, ctl, gl.GL_MAP1_VERTEX_3)
+        gl.gluEndCurve(nurb)
+    else:
+        P = np.zeros((6, 4, 3), np.float32)
+        for u in range(6):
+            for v in range(4):
+                P[u, v] = (xs[u], -0.6 + 0.4 * v, 0.2 * ((u + v) % 2))
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, STRIP_KNOTS, np.array([0, 0, 0, 0, 1, 1, 1, 1], np.float32),
+                           P, gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(nurb)
+    gl.gluDeleteNurbsRenderer(nurb)
+    x = np.array(verts) - shift
+    # piece k's surface lies in its control points' hull: pieces meet at x 0.667, 4.5
+    bounds = (-np.inf, 0.6, 0.7, 4.4, 4.6, np.inf)
+    return [int(((x > bounds[2 * k]) & (x < bounds[2 * k + 1])).sum()) for k in range(3)]

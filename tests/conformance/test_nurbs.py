@@ -11,8 +11,10 @@ the fraction below (figures against Mesa 22.3.6, libGLU 9.0.2, in docs/gl.md).
 import numpy as np
 import pytest
 
+import shadelab.gl as G
 from tests.conformance.compare import render_mesa, render_shadelab
 from tests.conformance.nurbs_cases import NURBS_CASES
+from tests.oracles import mesa
 
 pytestmark = pytest.mark.mesa
 
@@ -37,3 +39,22 @@ def test_nurbs_case_matches_mesa(name, program, width, height):
     assert cb.sum() > 250, f"{name}: the reference drew almost nothing"
     assert mismatch <= most, f"{name}: coverage differs on {mismatch:.2%} of the covered pixels"
     assert within_2 >= least, f"{name}: within 2/255 on {within_2:.4f} of the covered pixels"
+
+
+CULLING_ARGS = [(culling, shift, curve) for curve in (False, True)
+                for culling, shift in ((False, 0.0), (True, 0.0), (True, -5.0), (False, -5.0))]
+
+
+@pytest.mark.parametrize("culling,shift,curve", CULLING_ARGS)
+def test_culling_skips_the_pieces_libglu_skips(culling, shift, curve):
+    """GLU_CULLING against libGLU (through GLU_NURBS_TESSELLATOR callbacks): the same
+    pieces of a three-piece surface or curve hand over no vertex at all; libGLU samples
+    surfaces adaptively, so only curves' vertex counts are compared exactly."""
+    from tests.conformance.nurbs_cases import culling_program
+    theirs = mesa.call(culling_program, culling, shift, curve, width=64, height=64)
+    with G.Context(64, 64):
+        ours = culling_program(G, culling, shift, curve)
+    assert [n > 0 for n in ours] == [n > 0 for n in theirs], (ours, theirs)
+    assert sum(n == 0 for n in theirs) == (1 if culling else 0)   # the case culls
+    if curve:
+        assert ours == theirs

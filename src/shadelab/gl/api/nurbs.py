@@ -46,8 +46,9 @@ nothing and hands the same primitives to the ``gluNurbsCallback`` functions
 (GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END and their _DATA forms,
 evaluated here in float64); GLU_NURBS_ERROR gets the GLU errors. With
 ``GLU_AUTO_LOAD_MATRIX`` false the sampling uses the matrices and viewport of
-``gluLoadSamplingMatrices`` instead of GL's. ``GLU_CULLING`` is stored (no patch
-is culled).
+``gluLoadSamplingMatrices`` instead of GL's. With ``GLU_CULLING`` true a Bézier patch
+whose control points all lie outside one plane of the view volume (with the sampling
+matrices) is skipped, drawn and tessellated for no callback, as libGLU skips it.
 """
 
 from __future__ import annotations
@@ -210,8 +211,9 @@ def gluNurbsProperty(nurb, property, value):
     """GLU_SAMPLING_TOLERANCE (> 0 pixels), GLU_PARAMETRIC_TOLERANCE (> 0),
     GLU_SAMPLING_METHOD (GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE),
     GLU_U_STEP/GLU_V_STEP (> 0), GLU_DISPLAY_MODE (GLU_FILL, GLU_OUTLINE_POLYGON,
-    GLU_OUTLINE_PATCH), GLU_CULLING (stored), GLU_AUTO_LOAD_MATRIX (true: sample with
-    GL's matrices; false: with gluLoadSamplingMatrices'), GLU_NURBS_MODE
+    GLU_OUTLINE_PATCH), GLU_CULLING (true: skip the pieces outside the view volume),
+    GLU_AUTO_LOAD_MATRIX (true: sample with GL's matrices; false: with
+    gluLoadSamplingMatrices'), GLU_NURBS_MODE
     (GLU_NURBS_RENDERER, GLU_NURBS_TESSELLATOR: the callbacks get the primitives).
     Anything else: GLU_INVALID_ENUM / GLU_INVALID_VALUE to the error callback."""
     p, v = int(property), float(value)
@@ -407,8 +409,9 @@ def _bezier1(cp, u):
 
 def gluEndCurve(nurb):
     """Draw the curves collected since gluBeginCurve: per Bézier segment of the position
-    curve, glMap1f of it and of the attribute curves, glMapGrid1f, glEvalMesh1(GL_LINE)
-    (or, with GLU_NURBS_TESSELLATOR, the same line strips to the callbacks)."""
+    curve (unless GLU_CULLING culls it), glMap1f of it and of the attribute curves,
+    glMapGrid1f, glEvalMesh1(GL_LINE) (or, with GLU_NURBS_TESSELLATOR, the same line
+    strips to the callbacks)."""
     from . import capabilities, evaluators, queries
     curves, nurb.curves = nurb.curves, None
     if not curves:
@@ -429,6 +432,8 @@ def gluEndCurve(nurb):
         for t in targets:
             capabilities.glEnable(t)
     for k, (a, b, cp) in enumerate(pos):
+        if culled(ctx, nurb, cp):
+            continue
         n = _curve_steps(ctx, nurb, cp, a, b)
         if tess:
             u = np.linspace(0.0, 1.0, n + 1)
@@ -574,9 +579,10 @@ def _patches(rec):
 
 # -- sampling ---------------------------------------------------------------------------------
 
-def _window(ctx, nurb, pts):
-    """Control points (..., 3 or 4) to window x, y (..., 2) with the current matrices (or
-    gluLoadSamplingMatrices' while GLU_AUTO_LOAD_MATRIX is false)."""
+def _clip_coords(ctx, nurb, pts):
+    """Control points (..., 3 or 4) to clip coordinates (..., 4) with the current matrices
+    (or gluLoadSamplingMatrices' while GLU_AUTO_LOAD_MATRIX is false), and the viewport
+    that goes with them."""
     h = np.concatenate([pts[..., :3], np.ones(pts.shape[:-1] + (1,))], -1) if \
         pts.shape[-1] == 3 else pts[..., :4]
     if not nurb.props[GLU_AUTO_LOAD_MATRIX] and nurb.sampling is not None:
@@ -585,7 +591,24 @@ def _window(ctx, nurb, pts):
     else:
         mvp = mx.matmul(ctx.projection, ctx.modelview).astype(np.float64)
         viewport = ctx.rs.viewport
-    c = h @ mvp.T
+    return h @ mvp.T, viewport
+
+
+def culled(ctx, nurb, cn):
+    """GLU_CULLING: True when every control point of a Bézier patch or curve segment
+    ``cn`` (..., 3 or 4) lies outside one and the same plane of the view volume, so that
+    its convex hull, and the surface in it, cannot be seen (libGLU's trivial reject)."""
+    if not nurb.props[GLU_CULLING]:
+        return False
+    c, _ = _clip_coords(ctx, nurb, np.asarray(cn, np.float64).reshape(-1, cn.shape[-1]))
+    x, y, z, w = c.T
+    return any(bool(np.all(d < 0)) for d in (w + x, w - x, w + y, w - y, w + z, w - z))
+
+
+def _window(ctx, nurb, pts):
+    """Control points (..., 3 or 4) to window x, y (..., 2) with the current matrices (or
+    gluLoadSamplingMatrices' while GLU_AUTO_LOAD_MATRIX is false)."""
+    c, viewport = _clip_coords(ctx, nurb, pts)
     w = np.where(np.abs(c[..., 3:]) > 1e-12, c[..., 3:], 1e-12)
     ndc = c[..., :2] / w
     vx, vy, vw, vh = viewport
@@ -637,6 +660,8 @@ def gluEndSurface(nurb):
     display = int(nurb.props[GLU_DISPLAY_MODE])
     if int(nurb.props[GLU_NURBS_MODE]) == GLU_NURBS_TESSELLATOR:
         for k, (s0, s1, t0, t1, cn) in enumerate(pos):
+            if culled(ctx, nurb, cn):
+                continue
             nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
             tri = _domain_triangles(loops, s0, s1, t0, t1, nu, nv)
             if len(tri):
@@ -651,6 +676,8 @@ def gluEndSurface(nurb):
         capabilities.glEnable(t)
     mesh = GL_LINE if display == GLU_OUTLINE_POLYGON else GL_FILL
     for k, (s0, s1, t0, t1, cn) in enumerate(pos):
+        if culled(ctx, nurb, cn):
+            continue
         evaluators.glMap2f(geom[-1][0], s0, s1, t0, t1, cn.astype(np.float32))
         for t, patches in attrs.items():
             a = patches[k] if k < len(patches) else patches[-1]
