@@ -197,6 +197,36 @@ def outline_patch(gl):
     gl.gluEndSurface(nurb)
 
 
+def outline_polygon(gl, trimmed=False, fill=False, flip=False, cull=True):
+    """surface.c's surface in GLU_OUTLINE_POLYGON, unlit, under GL_CULL_FACE (back faces
+    culled): libGLU's outline lines (with ``trimmed``, trim.c's loops; with ``fill``, in
+    GLU_FILL instead; with ``flip``, turned to show its back, where culling removes the
+    filled surface but not the outline's lines; ``cull`` False: no GL_CULL_FACE); then a
+    filled quad."""
+    clear(gl)
+    _lit_view(gl)
+    if flip:
+        gl.glRotatef(180.0, 0.0, 1.0, 0.0)
+    gl.glDisable(gl.GL_LIGHTING)
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+    gl.glColor3f(0.3, 1.0, 0.6)
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 25.0)
+    gl.gluNurbsProperty(nurb, gl.GLU_DISPLAY_MODE,
+                        gl.GLU_FILL if fill else gl.GLU_OUTLINE_POLYGON)
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, KNOTS4, KNOTS4, _redbook_surface(), gl.GL_MAP2_VERTEX_3)
+    if trimmed:
+        _trim_loops(gl, nurb)
+    gl.gluEndSurface(nurb)
+    gl.glDisable(gl.GL_CULL_FACE)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-3.0, -3.0), (-2.0, -3.0), (-2.0, -2.0), (-3.0, -2.0)):
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
+
+
 NURBS_CASES = [(f.__name__, f, W, H) for f in (redbook_trim, trim_island, redbook_curve,
                                                curve_colored_knots, tessellator_callbacks,
                                                outline_patch)]

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import shadelab.gl as G
-from tests.conformance.compare import render_mesa, render_shadelab
+from tests.conformance.compare import agreement, render_mesa, render_shadelab
 from tests.conformance.nurbs_cases import NURBS_CASES
 from tests.oracles import mesa
 
@@ -22,6 +22,7 @@ pytestmark = pytest.mark.mesa
 FLOORS = {"redbook_trim": (0.93, 0.005), "trim_island": (0.99, 0.005),
           "redbook_curve": (0.999, 0.0), "curve_colored_knots": (0.99, 0.0),
           "tessellator_callbacks": (0.93, 0.005), "outline_patch": (0.999, 0.0)}
+
 
 
 @pytest.mark.parametrize("name,program,width,height", NURBS_CASES,
@@ -58,3 +59,61 @@ def test_culling_skips_the_pieces_libglu_skips(culling, shift, curve):
     assert sum(n == 0 for n in theirs) == (1 if culling else 0)   # the case culls
     if curve:
         assert ours == theirs
+
+
+def _dilate(mask):
+    out = mask.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            out |= np.roll(np.roll(mask, dy, 0), dx, 1)
+    return out
+
+
+@pytest.mark.parametrize("trimmed,flip", [(False, False), (True, False), (False, True),
+                                          (True, True)])
+def test_outline_polygon_outlines_libglus_surface(trimmed, flip):
+    """GLU_OUTLINE_POLYGON against libGLU: libGLU samples its own (finer, adaptive) grid,
+    so the lines are not the same pixels; asked instead: every line pixel lies on (within
+    a pixel of) libGLU's picture of the surface (GLU_FILL without culling), and the outline
+    covers 50-150 % as many pixels as libGLU's, also where the surface shows its back
+    under GL_CULL_FACE (outlines are lines: libGLU does not cull them)."""
+    from tests.conformance.nurbs_cases import H as h
+    from tests.conformance.nurbs_cases import W as w
+    from tests.conformance.nurbs_cases import outline_polygon
+
+    def prog(gl):
+        outline_polygon(gl, trimmed, False, flip)
+    ours, errors = render_shadelab(prog, w, h)
+    theirs = mesa.render(outline_polygon, w, h, args=(trimmed, False, flip))
+    # libGLU's filled surface in the same view, nothing culled
+    filled = mesa.render(outline_polygon, w, h, args=(trimmed, True, flip, False))
+    assert errors == 0
+    ca, cb = ours[..., 3] > 0, theirs[..., 3] > 0
+    surface = filled[..., 3] > 0
+    outside = int((ca & ~_dilate(surface)).sum())
+    print(f"trimmed={trimmed} flip={flip}: {int(ca.sum())} outline pixels "
+          f"(libGLU {int(cb.sum())}), {outside} off libGLU's surface")
+    assert outside == 0
+    assert 0.5 * cb.sum() <= ca.sum() <= 1.5 * cb.sum()
+
+
+@pytest.mark.parametrize("flip", [False, True])
+def test_fill_is_culled_as_libglu_culls_it(flip):
+    """GLU_FILL under GL_CULL_FACE: the grid's triangles face the way libGLU's do, so the
+    surface is kept from the front (coverage within 1 % of libGLU's, unlit: one colour)
+    and culled from the back (only the quad drawn after it is left, identical)."""
+    from tests.conformance.nurbs_cases import H as h
+    from tests.conformance.nurbs_cases import W as w
+    from tests.conformance.nurbs_cases import outline_polygon
+
+    def prog(gl):
+        outline_polygon(gl, False, True, flip)
+    ours, errors = render_shadelab(prog, w, h)
+    theirs = mesa.render(outline_polygon, w, h, args=(False, True, flip))
+    a = agreement("fill_culled", ours, theirs)
+    print(a)
+    assert errors == 0 and a.covered_mesa > 50
+    if flip:
+        assert a.coverage_mismatch == 0 and a.identical == 1.0, str(a)
+    else:
+        assert a.covered_mesa > 1000 and a.coverage_mismatch <= 0.01 * a.covered_mesa, str(a)
