@@ -22,6 +22,8 @@ have ``vertex``, ``color`` and ``texture``; -1 when the buffer overflowed.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from ...raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT
@@ -212,9 +214,9 @@ def _vertex_attrs(geo, colors):
 
 def _back_colors(ctx, geo, st):
     """The vertices' colours lit with the back material and the reversed normals (two-sided
-    lighting's back faces), as ``Context._draw_polygon_modes`` lights them."""
+    lighting's back faces), as glPolygonMode's back faces are lit."""
     from ...raster.pipeline import Geometry
-    bst = ctx._build_draw_state()
+    bst = copy.copy(st)
     bst.mats_f, bst.alpha_f, bst.cm_front = st.mats_b, st.alpha_b, st.cm_back
     bgeo = Geometry(geo.P, -geo.N, geo.clip, geo.C, geo.vmat, geo.faces, geo.prov, geo.CV,
                     geo.T)
