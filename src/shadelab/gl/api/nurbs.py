@@ -5,9 +5,10 @@ A NURBS surface is cut into Bézier patches by knot insertion (Boehm's
 algorithm: every interior knot raised to multiplicity order - 1); each patch
 is drawn as libGLU draws one, through the evaluators: ``glMap2f`` of the
 position (and of the normal, colour and texture surfaces given with it),
-``glMapGrid2f`` with the number of steps the sampling method asks, then the grid's
-rows as ``glEvalCoord2f`` quad strips (counterclockwise in (s, t), facing as libGLU's
-triangles face). The calls are ordinary GL calls, so a surface given
+``glMapGrid2f`` with the number of steps the sampling method asks (t running from
+its upper end down, so that the strips turn counterclockwise in (s, t) and face as
+libGLU's triangles face), then ``glEvalMesh2(GL_FILL)``. The calls are ordinary GL
+calls, so a surface given
 while a display list is compiled goes into the list. Sampling:
 
 - ``GLU_PATH_LENGTH`` (the default): steps = ceil((order - 1) x the longest
@@ -35,13 +36,12 @@ Trimming (``gluBeginTrim``, ``gluPwlCurve``, ``gluNurbsCurve`` with
 (s, t) domain (NURBS trim curves sampled with ``TRIM_STEPS`` steps per Bézier
 segment); the region kept is where the loops' winding number is positive (the
 region to the left of each loop: outer loops counterclockwise, holes clockwise, as
-GLU asks). Grid cells wholly inside it are drawn as quad-strip row runs,
+GLU asks). Grid cells wholly inside it are drawn with ``glEvalMesh2`` row runs,
 cells the loops cross are clipped to it (each loop clipped to the cell,
 Sutherland-Hodgman, then the GLU tessellator with GLU_TESS_WINDING_POSITIVE) and
 drawn as ``glEvalCoord2f`` triangles, cells outside are left out.
 
-``GLU_DISPLAY_MODE``: ``GLU_FILL`` (grid rows as quad strips, counterclockwise in (s, t)
-as libGLU's triangles, so that face culling keeps what libGLU keeps);
+``GLU_DISPLAY_MODE``: ``GLU_FILL`` (face culling keeps what libGLU keeps, above);
 ``GLU_OUTLINE_POLYGON`` (the grid as ``glEvalMesh2(GL_LINE)`` lines and each trimmed
 cell's triangle as a GL_LINE_LOOP: line primitives, never culled, as libGLU draws its
 outlines); ``GLU_OUTLINE_PATCH`` (each patch's boundary and
@@ -63,6 +63,7 @@ import numpy as np
 
 from .. import matrix as mx
 from ..constants import (
+    GL_FILL,
     GL_LINE,
     GL_LINE_LOOP,
     GL_LINE_STRIP,
@@ -87,7 +88,6 @@ from ..constants import (
     GL_MAP2_TEXTURE_COORD_4,
     GL_MAP2_VERTEX_3,
     GL_MAP2_VERTEX_4,
-    GL_QUAD_STRIP,
     GLU_AUTO_LOAD_MATRIX,
     GLU_CULLING,
     GLU_DISPLAY_MODE,
@@ -647,8 +647,8 @@ def _steps(ctx, nurb, cn, s0, s1, t0, t1):
 def gluEndSurface(nurb):
     """Draw the surfaces collected since gluBeginSurface: per Bézier patch of the position
     surface (unless GLU_CULLING culls it), glMap2f of it and of the attribute surfaces,
-    glMapGrid2f, then the patch's grid (quad strips; GLU_OUTLINE_POLYGON:
-    glEvalMesh2(GL_LINE)) or, trimmed, its cells inside the trim loops; with
+    glMapGrid2f, then the patch's grid (glEvalMesh2) or, trimmed, its cells inside the
+    trim loops; with
     GLU_NURBS_TESSELLATOR the same triangles go to the callbacks instead."""
     from . import capabilities, evaluators, queries
     surfaces, nurb.surfaces = nurb.surfaces or [], None
@@ -688,7 +688,11 @@ def gluEndSurface(nurb):
             a = patches[k] if k < len(patches) else patches[-1]
             evaluators.glMap2f(t, s0, s1, t0, t1, a[4].astype(np.float32))
         nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
-        evaluators.glMapGrid2f(nu, s0, s1, nv, t0, t1)
+        # GLU_FILL: the grid with t running down, so that glEvalMesh2's strips turn
+        # counterclockwise in (s, t), the way libGLU's triangles face (face culling keeps
+        # what libGLU keeps); row j of the patch is row nv - 1 - j of that grid
+        fill = display == GLU_FILL
+        evaluators.glMapGrid2f(nu, s0, s1, nv, t1 if fill else t0, t0 if fill else t1)
         if display == GLU_OUTLINE_PATCH:
             if not loops:
                 _outline(evaluators, _box(s0, s1, t0, t1, nu, nv))
@@ -705,7 +709,7 @@ def gluEndSurface(nurb):
             if outline:         # lines, never culled: libGLU outlines with line primitives
                 evaluators.glEvalMesh2(GL_LINE, i1, i2, j, j + rows)
             else:
-                _quad_rows(evaluators, s0, s1, t0, t1, nu, nv, j, j + rows, i1, i2)
+                evaluators.glEvalMesh2(GL_FILL, i1, i2, nv - j - rows, nv - j)
         if tri is not None:
             _triangles(evaluators, tri, outline)
     for t in targets:
@@ -713,21 +717,6 @@ def gluEndSurface(nurb):
             capabilities.glDisable(t)
     (gu, gv), (u1, u2, v1, v2) = grid[0][:2], grid[1][:4]
     evaluators.glMapGrid2f(int(gu), u1, u2, int(gv), v1, v2)
-
-
-def _quad_rows(evaluators, s0, s1, t0, t1, nu, nv, j1, j2, i1, i2):
-    """Rows j1..j2 - 1, cells i1..i2 - 1 of a patch's nu x nv grid as one GL_QUAD_STRIP a
-    row, counterclockwise in (s, t) like libGLU's triangles, so that face culling keeps
-    the side libGLU keeps (glEvalMesh2(GL_FILL)'s strips turn the other way)."""
-    from . import immediate
-    u = s0 + (s1 - s0) * np.arange(i1, i2 + 1) / nu
-    for j in range(j1, j2):
-        v0, v1 = t0 + (t1 - t0) * j / nv, t0 + (t1 - t0) * (j + 1) / nv
-        immediate.glBegin(GL_QUAD_STRIP)
-        for x in u:
-            evaluators.glEvalCoord2f(float(x), float(v1))
-            evaluators.glEvalCoord2f(float(x), float(v0))
-        immediate.glEnd()
 
 
 def _triangles(evaluators, tri, outline):
