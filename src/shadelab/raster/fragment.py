@@ -30,7 +30,7 @@ from ..texture.kernels import tex_env, tex_env_unit
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at
 
 __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
-           "pixel_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit"]
+           "pixel_texcoords", "fragment_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit"]
 
 _COMPARE = TP["COMPARE"]      # the packed texture's depth compare (0: off)
 _ENABLED, _BASE, _PROJ = TP["ENABLED"], TP["BASE"], TP["PROJ"]
@@ -43,7 +43,7 @@ IMPLEMENTED_OPS = FRAGMENT_OPS
 rest in ``ops.py`` (the ordered path, ``ordered.py``; the fast path's depth test is the
 rasterizer's). Texturing is done for flat and Gouraud shading (``resolve`` and the
 ordered path) and for Phong's ``scatter`` (the texels looked up at the coordinates of
-:func:`pixel_texcoords`), not yet on Phong's ordered path."""
+:func:`pixel_texcoords`) and Phong's ordered path (those of :func:`fragment_texcoords`)."""
 
 
 @kernel(inline=True)
@@ -284,23 +284,41 @@ def pixel_texcoords(y_lo, y_hi, tri, tri_offset, m, slot, coef, use_q, tw, th, r
             t0 = tri[y, x] - tri_offset
             if t0 < 0 or t0 >= m:
                 continue
-            t = slot[t0]
-            s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), K_S)
-            qx = x - (x & 1)
-            qy = (H - 1) - (((H - 1) - y) & ~1)
-            s0, t00 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), K_S)
-            sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), K_S)
-            sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), K_S)
-            stx[k, 0] = np.float64(s)
-            stx[k, 1] = np.float64(tt)
-            stx[k, 2] = _lod(np.float64((sx - s0) * fw), np.float64((tx - t00) * fh),
-                             np.float64((sy - s0) * fw), np.float64((ty - t00) * fh))
-            stx[k, 3] = np.float64(sx - s0)
-            stx[k, 4] = np.float64(tx - t00)
-            stx[k, 5] = np.float64(sy - s0)
-            stx[k, 6] = np.float64(ty - t00)
+            _stx_at(coef, slot[t0], use_q, x, y, H, fw, fh, stx, k)
             face[k] = t0
             k += 1
+
+
+@kernel
+def fragment_texcoords(frag_xy, frag_t, slot, coef, use_q, tw, th, H, stx, face):
+    """:func:`pixel_texcoords` for a list of fragments (Phong shading's ordered path):
+    ``frag_xy`` (k, 2) int64 window pixels, ``frag_t`` (k,) int64 their triangles,
+    ``H`` the buffer height; ``stx`` (k, 7) and ``face`` (k,) as there."""
+    fw, fh = np.float32(tw), np.float32(th)
+    for k in range(frag_t.shape[0]):
+        t0 = frag_t[k]
+        _stx_at(coef, slot[t0], use_q, frag_xy[k, 0], frag_xy[k, 1], H, fw, fh, stx, k)
+        face[k] = t0
+
+
+@kernel(inline=True)
+def _stx_at(coef, t, use_q, x, y, H, fw, fh, stx, k):
+    """Row k of ``stx``: (s, t, lambda, ds/dx, dt/dx, ds/dy, dt/dy) at pixel (x, y) of
+    triangle row t, the differences over the pixel's 2x2 quad as :func:`_texcoords`."""
+    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), K_S)
+    qx = x - (x & 1)
+    qy = (H - 1) - (((H - 1) - y) & ~1)
+    s0, t00 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), K_S)
+    sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), K_S)
+    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), K_S)
+    stx[k, 0] = np.float64(s)
+    stx[k, 1] = np.float64(tt)
+    stx[k, 2] = _lod(np.float64((sx - s0) * fw), np.float64((tx - t00) * fh),
+                     np.float64((sy - s0) * fw), np.float64((ty - t00) * fh))
+    stx[k, 3] = np.float64(sx - s0)
+    stx[k, 4] = np.float64(tx - t00)
+    stx[k, 5] = np.float64(sy - s0)
+    stx[k, 6] = np.float64(ty - t00)
 
 
 @threaded

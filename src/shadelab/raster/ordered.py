@@ -283,15 +283,21 @@ def gather_fragments(frag_xy, frag_t, slot, pcoef, facing, two_sided, fmat, back
 
 
 @kernel
-def apply_lit(frag_xy, frag_z, frag_t, facing, Pc, cp, cs, alpha_value, overflow, atm, fs, color,
-              alpha, depth, stencil):
+def apply_lit(frag_xy, frag_z, frag_t, facing, Pc, cp, cs, alpha_value, overflow, atm, texel, tp,
+              fs, color, alpha, depth, stencil):
     """The listed fragments, lit per pixel (``cp``, ``cs`` primary and secondary colour,
-    ``Pc`` eye position), through ``fragment.fragment`` (colour sum, fog) and
-    ``ops.apply_faced`` in order (back facing where ``facing[frag_t]`` < 0)."""
+    ``Pc`` eye position), through ``fragment.fragment`` (texture, colour sum, fog) and
+    ``ops.apply_faced`` in order (back facing where ``facing[frag_t]`` < 0). ``texel``
+    (k, 4) float64: each fragment's filtered texel, combined by the environment of the
+    packed texture ``tp`` ((0, 4): untextured), as ``fragment.scatter``."""
+    textured = texel.shape[0] != 0
+    tr = tg = tb = ta = 0.0
     for k in range(frag_z.shape[0]):
         ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
+        if textured:
+            tr, tg, tb, ta = texel[k, 0], texel[k, 1], texel[k, 2], texel[k, 3]
         r, g, b, a = fragment(cp[k, 0], cp[k, 1], cp[k, 2], cs[k, 0], cs[k, 1], cs[k, 2],
                               alpha_value, abs(ez), math.sqrt(ex * ex + ey * ey + ez * ez),
-                              overflow, atm, False, 0.0, 0.0, 0.0, 0.0, atm)
+                              overflow, atm, textured, tr, tg, tb, ta, tp)
         ops.apply_faced(frag_xy[k, 0], frag_xy[k, 1], r, g, b, a, frag_z[k],
                         facing[frag_t[k]] < 0, fs, color, alpha, depth, stencil)

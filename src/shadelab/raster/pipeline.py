@@ -48,7 +48,8 @@ from ..lighting.packing import (
     SEPARATE_SPECULAR,
 )
 from ..texture import bump as _bump
-from ..texture.image import NO_TEXTURE, TP, TP_WIDTH, pack
+from ..texture import surface as _surf
+from ..texture.image import ENVS, FORMATS, NO_TEXTURE, TP, TP_WIDTH, pack
 from . import fragment as _fr
 from . import ops as _ops
 from . import ordered as _ord
@@ -128,7 +129,11 @@ class DrawState:
     face (flat) otherwise; shade_offset : None, or (dx, dy) window pixels added to the
     vertices' positions the attribute planes are set up from (not to coverage or depth):
     a multisample plane drawn with the geometry moved by -(dx, dy) still shades at the
-    pixel centre (``shadelab.gl.multisample``).
+    pixel centre (``shadelab.gl.multisample``); surface : None, or ``{name: Texture}``
+    of a material's ``map_Ks``, ``map_Ns``, ``map_Ke`` and ``map_d``
+    (``texture.surface``), read at ``Geometry.T``: per pixel under Phong shading (the
+    material rows per pixel, the opacity in the fragment's alpha); flat and Gouraud
+    see :func:`draw`'s note.
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -139,7 +144,7 @@ class DrawState:
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
                 "background": None, "texture": None, "bump": None, "ops": None,
                 "polygon_offset": None, "clip_planes": None, "shadow": None,
-                "shade_offset": None}
+                "shade_offset": None, "surface": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values: Any) -> None:
@@ -252,9 +257,6 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
     """The ordered path (``ordered.py``): every triangle, in submission order, through the
     per-fragment operations ``fs``."""
     H, W = fb.vis.height, fb.vis.width
-    if st.shade == PHONG and st.lighting and _textured(st):
-        raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
-                                  "is not supported yet")
     viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
     X, Y, Z, bbox, facing = _ord.prepare(cr.clip, faces_c, W, H, viewport, st.depth_range,
                                          st.cull, st.ccw_front, st.scissor)
@@ -310,12 +312,15 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
                           Pc, Nc, Cc, midc)
+    Nc, mats, midc, texel, tp = _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing,
+                                              xw, yw, oow, P, Nc, mats, midc, (xy, ft))
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
     _ord.apply_lit(xy, fz, ft, facing, Pc, cp, cs, np.float32(af[geo.prov[0]]),
-                   int(st.model[OVERFLOW]), st.atm, fs, fb.color, fb.alpha, fb.vis.depth, stencil)
+                   int(st.model[OVERFLOW]), st.atm, texel, tp, fs, fb.color, fb.alpha,
+                   fb.vis.depth, stencil)
 
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------
@@ -560,21 +565,9 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _pl.gather_planes(H, fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
                       len(st.mats_f), row_start, Pc, Nc, Cc, midc)
-    textured = _textured(st)
-    texel, tp = np.zeros((0, 4)), _NO_TP[0]
-    if textured and len(_units(st.texture)[2]) > 1:
-        raise NotImplementedError("more than one texture unit with per-pixel (Phong, "
-                                  "GL_PHONG_WIN) shading is not supported yet")
-    if textured or st.bump is not None:
-        T = np.ascontiguousarray(_ext(cr, _tex_coords(geo), faces))
-        stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw,
-                                     oow, off, m, k, row_start)
-        if st.bump is not None:
-            Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
-        if textured:
-            texels, levels, tp = _units(st.texture)
-            tp = tp[0]
-            texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
+    Nc, mats, midc, texel, tp = _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing,
+                                              xw, yw, oow, P, Nc, mats, midc,
+                                              (off, m, k, row_start))
     cp, cs = shade_fast(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
@@ -582,6 +575,70 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                 int(st.model[OVERFLOW]), st.atm, texel, tp, fill, bg, fb.color, fb.alpha)
+
+
+def _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, P, Nc, mats,
+                  midc, where):
+    """What Phong shading reads per pixel besides its planes: (normals (k, 3) float32,
+    bumped with ``st.bump``; material rows and each pixel's row, per pixel with
+    ``st.surface``; texel (k, 4) float64 and packed texture row of the texture
+    environment, texel (0, 4) when untextured). ``where``: (off, m, k, row_start) for
+    the pixels of the visibility buffer, or (frag_xy, frag_t) for a fragment list."""
+    textured = _textured(st)
+    texel, tp = np.zeros((0, 4)), _NO_TP[0]
+    if textured and len(_units(st.texture)[2]) > 1:
+        raise NotImplementedError("more than one texture unit with per-pixel (Phong, "
+                                  "GL_PHONG_WIN) shading is not supported yet")
+    if not (textured or st.bump is not None or st.surface is not None):
+        return Nc, mats, midc, texel, tp
+    T = np.ascontiguousarray(_ext(cr, _tex_coords(geo), geo.faces))
+    stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow,
+                                 where)
+    if st.bump is not None:
+        Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
+    if textured:
+        texels, levels, tp = _units(st.texture)
+        tp = tp[0]
+        texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
+    if st.surface is not None:
+        mats, midc, texel, tp = _surface_inputs(st.surface, stx, mats, midc, texel, tp)
+    return Nc, mats, midc, texel, tp
+
+
+def _surface_inputs(surface, stx, mats, midc, texel, tp):
+    """A material's map_Ks, map_Ns, map_Ke and map_d at each pixel's (s, t) and level of
+    detail (``stx``): material rows per pixel (``texture.surface.surface_rows``) and the
+    opacity in the texel's alpha, the texture environment MODULATE on RGBA (so the
+    fragment's alpha is the material's times the map's; map_Kd's own alpha is not
+    opacity). Returns (mats, midc, texel, tp)."""
+    k = len(midc)
+    got = {}
+    for name, tex in surface.items():
+        packed = pack(tex, "MODULATE")
+        if packed[2][0] == 0.0:                  # incomplete: nothing to read
+            continue
+        base = tex.levels[tex.base_level]
+        lam = _bump.map_lod((base.shape[1], base.shape[0]), stx[:, 3:7])
+        got[name] = (_bump.sample_at(packed, stx[:, 0], stx[:, 1], lam), packed)
+    ks, ns, ke = (got[n][0] if n in got else None for n in ("map_Ks", "map_Ns", "map_Ke"))
+    if ks is not None or ns is not None or ke is not None:
+        mats = _surf.surface_rows(mats[midc], None if ks is None else ks[:, :3],
+                                  None if ns is None else ns[:, 0],
+                                  None if ke is None else ke[:, :3])
+        midc = np.arange(k, dtype=np.int32)
+    if "map_d" in got:
+        texel_d, packed = got["map_d"]
+        a = _surf.map_alpha(texel_d, _surf.has_alpha(surface["map_d"]))
+        if texel.shape[0] == 0:
+            texel = np.ones((k, 4))
+            tp = np.array(np.reshape(packed[2], (-1, TP_WIDTH))[0], np.float64)
+        else:
+            tp = np.array(tp, np.float64)
+        tp[TP["FORMAT"]] = FORMATS.index("RGBA")
+        tp[TP["ENV"]] = ENVS.index("MODULATE")
+        texel = np.ascontiguousarray(texel)
+        texel[:, 3] = a
+    return mats, midc, texel, tp
 
 
 def _tex_coords(geo, units=1):
@@ -594,10 +651,11 @@ def _tex_coords(geo, units=1):
     return np.ascontiguousarray(T, np.float32)
 
 
-def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m, k,
-                     row_start):
-    """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`: the
-    planes of s, t (and q) set up exactly as for Gouraud shading."""
+def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where):
+    """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`
+    (``where`` = (off, m, k, row_start)) or ``fragment_texcoords`` (``where`` =
+    (frag_xy, frag_t)): the planes of s, t (and q) set up exactly as for Gouraud
+    shading."""
     nc = len(T)
     use_q = bool(np.any(T[:, 3] != 1.0))
     need = np.zeros(_pl.N_ATTR, np.uint8)
@@ -617,6 +675,13 @@ def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oo
         tw, th = float(levels[b0, 1]), float(levels[b0, 2])
     else:
         tw = th = 1.0
+    if len(where) == 2:
+        xy, ft = where
+        stx = np.empty((len(ft), 7))
+        face = np.empty(len(ft), np.int64)
+        _fr.fragment_texcoords(xy, ft, slot, coef, use_q, tw, th, fb.vis.height, stx, face)
+        return stx, face
+    off, m, k, row_start = where
     stx = np.empty((k, 7))
     face = np.empty(k, np.int64)
     _fr.pixel_texcoords(fb.vis.height, fb.vis.tri, off, m, slot, coef, use_q, tw, th, row_start,

@@ -49,6 +49,7 @@ from ..lighting.packing import (
 )
 from ..scene.scene import Scene
 from ..texture.image import pack
+from ..texture.surface import SURFACE_MAPS
 from . import ops
 from . import shadow as _shadow
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
@@ -128,7 +129,8 @@ def gather(scene: Scene) -> SceneGeometry:
 
 
 def _map_key(m):
-    return (id(m.map_Kd), id(m.map_bump), id(m.map_normal), m.bump_scale)
+    return (id(m.map_Kd), id(m.map_bump), id(m.map_normal), m.bump_scale) + tuple(
+        id(getattr(m, k)) for k in SURFACE_MAPS)
 
 
 def _groups(scene, geo):
@@ -153,9 +155,10 @@ def _groups(scene, geo):
 
 
 def _maps(material, packed):
-    """(texture, bump) of a DrawState for ``material``'s maps (packed once per render)."""
+    """(texture, bump, surface) of a DrawState for ``material``'s maps (packed once per
+    render)."""
     if material is None:
-        return None, None
+        return None, None, None
     texture = None
     if material.map_Kd is not None:
         key = id(material.map_Kd)
@@ -167,7 +170,14 @@ def _maps(material, packed):
         bump = ("height", material.map_bump, material.bump_scale)
     elif material.map_normal is not None:
         bump = ("normal", material.map_normal, 1.0)
-    return texture, bump
+    surface = {k: getattr(material, k) for k in SURFACE_MAPS if getattr(material, k) is not None}
+    return texture, bump, surface or None
+
+
+def _cut_out(material):
+    """Whether the material's opacity varies over its surface (``map_d``): its fully
+    opaque texels drawn with the opaque objects, the rest blended with the transparent."""
+    return material is not None and material.map_d is not None
 
 
 def render(scene: Scene, width: int = 640, height: int = 480,
@@ -202,10 +212,14 @@ def render(scene: Scene, width: int = 640, height: int = 480,
         scene's ``render_options``, else 1. (The ray tracer's ``samples`` counts
         per side: its ``samples=2`` is this ``samples=4``.)
 
-    Objects whose material has ``alpha`` < 1 are transparent: drawn after the opaque
-    ones, their triangles sorted back to front (by eye depth of the centroid) and
-    blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's ordered path,
-    depth-tested against the opaque ones without writing depth.
+    Objects whose material has ``alpha`` < 1 or a ``map_d`` are transparent: drawn
+    after the opaque ones, their triangles sorted back to front (by eye depth of the
+    centroid) and blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's
+    ordered path, depth-tested against the opaque ones without writing depth. A
+    ``map_d`` object is drawn twice: with the opaque objects, only its fragments of
+    opacity 1 (alpha test GEQUAL 1, writing depth), then with the transparent ones
+    those of opacity between 0 and 1 (alpha test GREATER 0; the opaque ones fail the
+    depth test LESS there): fragments of opacity 0 are cut out, in neither pass.
     """
     width, height = int(width), int(height)
     if width < 1 or height < 1:
@@ -326,7 +340,8 @@ def _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode, perspective_
         T = np.zeros((n, 4), np.float32)
         T[:, :2] = sg.uv
         T[:, 3] = 1.0
-    see_through = np.array([o.material.alpha < 1.0 for o in scene.objects], bool)
+    see_through = np.array([o.material.alpha < 1.0 or _cut_out(o.material)
+                            for o in scene.objects], bool)
     clear_face = see_through[sg.fmat] if see_through.any() else None
     fb = Framebuffer(width, height, alpha=False, clear=False,   # the first draw fills
                      stencil=clear_face is not None)
@@ -336,7 +351,7 @@ def _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode, perspective_
 
     def use(cm_mode, material):
         st.cm_front = st.cm_back = cm_mode
-        st.texture, st.bump = _maps(material, packed)
+        st.texture, st.bump, st.surface = _maps(material, packed)
         st.model = model
         if st.texture is not None:           # MODULATE, the highlight added after it
             st.model = model.copy()
@@ -354,11 +369,22 @@ def _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode, perspective_
                       st)
         st.background = None                 # the first draw filled the uncovered pixels
     if clear_face is not None:
+        # the opaque fragments of map_d cut-outs, with the opaque objects: alpha 1 only
+        st.ops = ops.pack(alpha_test=True, alpha_func=ops.GEQUAL, alpha_ref=1.0,
+                          stencil_test=True, stencil_ref=1, stencil_zpass=ops.REPLACE)
+        for cm_mode, mask, material in groups:
+            if not _cut_out(material) or material.alpha < 1.0:
+                continue
+            faces = sg.faces[clear_face if mask is None else clear_face & mask]
+            use(cm_mode, material)
+            drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy(),
+                                       T=T), st)
         # then the transparent ones, back to front, blended over what is there; the
         # stencil marks the pixels they cover (the image's mask)
         st.ops = ops.pack(blend=True, src_rgb=ops.SRC_ALPHA, dst_rgb=ops.ONE_MINUS_SRC_ALPHA,
                           src_alpha=ops.SRC_ALPHA, dst_alpha=ops.ONE_MINUS_SRC_ALPHA,
-                          stencil_test=True, stencil_ref=1, stencil_zpass=ops.REPLACE)
+                          stencil_test=True, stencil_ref=1, stencil_zpass=ops.REPLACE,
+                          alpha_test=True, alpha_func=ops.GREATER, alpha_ref=0.0)
         st.depth_write = False
         z = P_eye[:, 2][sg.faces].sum(axis=1)
         for cm_mode, mask, material in groups:
