@@ -51,6 +51,7 @@ from .kernels import (
     O_SPREAD_ORTHO,
     O_THRESHOLD,
     OPT_WIDTH,
+    O_CUT_OUTS,
     TILE,
     render_tiles,
 )
@@ -165,6 +166,7 @@ def _packed(scene, cs, width, height, o):
     opt[O_JITTER] = float(bool(o["jitter"]))
     opt[O_SEED] = int(o["seed"]) & 0x7FFFFFFF
     opt[O_LIGHT_JITTER] = float(bool(o["light_jitter"]))
+    opt[O_CUT_OUTS] = float(getattr(cs, "cut_outs", False))
     eps = o["epsilon"]
     opt[O_EPS] = max(1e-5 * cs.extent, 1e-6) if eps is None else float(eps)
     opt[O_BG:O_BG + 3] = scene.background

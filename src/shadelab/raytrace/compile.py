@@ -21,7 +21,11 @@ module adds what the ray tracer alone needs:
     mode (``packing.CM_*``: which reflectance the vertex colours replace);
     ``R_TEX`` the row of its ``map_Kd`` in the packed maps (-1: none); ``R_BUMP``
     that of its bump map (-1: none), ``R_BUMP_KIND`` 1 a height map (``map_bump``),
-    2 a normal map (``map_normal``), ``R_BUMP_SCALE`` the height scale.
+    2 a normal map (``map_normal``), ``R_BUMP_SCALE`` the height scale;
+    ``R_MAP_KS``, ``R_MAP_NS``, ``R_MAP_KE``, ``R_MAP_D`` the rows of those maps (-1:
+    none; ``texture.surface`` says what each does), ``R_D_ALPHA`` 1 if the ``map_d``
+    has an alpha channel (else its luminance is the opacity), ``R_SURFACE`` 1 if
+    any of the four is there.
 ``tex_texels, tex_levels, tex_params`` : the maps, ``texture.image.pack_many``.
 ``tri_corners`` : (T, 30) float32 per triangle: corner normals [0:9], corner
     colours [9:18], corner texture coordinates [18:24] and the tangents
@@ -78,6 +82,7 @@ from ..lighting.packing import CM_MODES, LIGHT_WIDTH, POINT, light_row, pack_lig
 from ..scene.lights import AmbientLight
 from ..scene.shapes import DiscLight, Plane, RectLight, Sphere, SphereLight, sample_grid
 from ..texture.bump import face_tangents
+from ..texture.surface import SURFACE_MAPS, has_alpha
 from ..texture.image import pack_many
 from .bvh import build_bvh
 
@@ -132,6 +137,13 @@ __all__ = [
     "R_LOCAL",
     "R_REFL",
     "R_TEX",
+    "R_MAP_KS",
+    "R_MAP_NS",
+    "R_MAP_KE",
+    "R_MAP_D",
+    "R_D_ALPHA",
+    "R_SURFACE",
+    "CUT_OUT",
     "R_TRANS",
     "T_DISC",
     "T_PLANE",
@@ -151,7 +163,11 @@ PRIM_WIDTH = 27
 R_REFL, R_TRANS, R_IOR, R_FRESNEL, R_BEND, R_LOCAL, R_CONST, R_ANY, R_CM = (
     0, 3, 6, 7, 8, 9, 10, 11, 12)
 R_TEX, R_BUMP, R_BUMP_KIND, R_BUMP_SCALE = 13, 14, 15, 16
-RT_WIDTH = 17
+R_MAP_KS, R_MAP_NS, R_MAP_KE, R_MAP_D, R_D_ALPHA, R_SURFACE = 17, 18, 19, 20, 21, 22
+RT_WIDTH = 23
+CUT_OUT = -1.0
+"""``tri_trans`` of a triangle whose material has a ``map_d``: the shadow feeler
+looks its opacity up (``kernels.transmittance``)."""
 FRESNEL_NONE, FRESNEL_SCHLICK, FRESNEL_DIELECTRIC = 0, 1, 2
 # area lights
 A_RECT, A_DISC, A_SPHERE = 0, 1, 2
@@ -207,6 +223,7 @@ def rt_material(m: Material) -> tuple[np.ndarray, np.ndarray]:
     rt[R_ANY] = float(bool(np.any(refl > 0) or np.any(trans > 0)))
     rt[R_CM] = CM_MODES[m.color_material]
     rt[R_TEX] = rt[R_BUMP] = -1.0
+    rt[R_MAP_KS:R_MAP_D + 1] = -1.0
     rt[R_BUMP_SCALE] = m.bump_scale
     return light, rt
 
@@ -347,6 +364,12 @@ class CompiledScene:
                 rr[R_BUMP], rr[R_BUMP_KIND] = map_row(m.map_bump), 1
             elif m.map_normal is not None:
                 rr[R_BUMP], rr[R_BUMP_KIND] = map_row(m.map_normal), 2
+            for col, name in zip((R_MAP_KS, R_MAP_NS, R_MAP_KE, R_MAP_D), SURFACE_MAPS):
+                if getattr(m, name) is not None:
+                    rr[col] = map_row(getattr(m, name))
+                    rr[R_SURFACE] = 1.0
+            if m.map_d is not None:
+                rr[R_D_ALPHA] = float(has_alpha(m.map_d))
             light_rows.append(lr)
             rt_rows.append(rr)
         self.tex_texels, self.tex_levels, self.tex_params = pack_many(
@@ -384,8 +407,10 @@ class CompiledScene:
         self.tri_mat = np.ascontiguousarray(TM[o], dtype=np.int32).reshape(-1, 2)
         # shadow transmittance of each triangle (front material; 0 = opaque)
         trans = self.rt_materials[:, R_TRANS:R_TRANS + 3]
+        trans = np.where(self.rt_materials[:, R_MAP_D:R_MAP_D + 1] >= 0, CUT_OUT, trans)
         self.tri_trans = np.ascontiguousarray(
             trans[self.tri_mat[:, 0]] if len(o) else np.zeros((0, 3)), dtype=np.float32).reshape(-1, 3)
+        self.cut_outs = bool(len(o) and (self.tri_trans[:, 0] == CUT_OUT).any())
         self.n_triangles = len(o)
         lo = [np.full(3, np.inf)]
         hi = [np.full(3, -np.inf)]

@@ -30,11 +30,16 @@ from ..lighting.packing import (
     KIND,
     LOCAL_VIEWER,
     M_DIF,
+    M_EMI,
+    M_SHINE,
+    M_SPE,
+    MATERIAL_WIDTH,
     OVERFLOW,
     POS,
 )
 from ..texture.image import TP
 from ..texture.kernels import sample as _sample
+from ..texture.surface import LUMA
 from .bvh import STACK, any_hit, closest_hit
 from .compile import (
     A_C,
@@ -71,6 +76,11 @@ from .compile import (
     R_BUMP_KIND,
     R_BUMP_SCALE,
     R_CM,
+    R_D_ALPHA,
+    R_MAP_D,
+    R_MAP_KS,
+    R_SURFACE,
+    CUT_OUT,
     R_CONST,
     R_FRESNEL,
     R_IOR,
@@ -99,6 +109,7 @@ __all__ = [
     "C_U",
     "MAX_STACK",
     "OPT_WIDTH",
+    "O_CUT_OUTS",
     "O_AA",
     "O_BG",
     "O_EPS",
@@ -136,8 +147,9 @@ _shade = inlined_copy(shade_point)
 CAM_WIDTH = 18
 # options array
 (O_MAX_DEPTH, O_THRESHOLD, O_SHADOWS, O_AA, O_JITTER, O_SEED, O_EPS, O_BG, O_LIGHT_JITTER,
- O_SPREAD, O_SPREAD_ORTHO) = (0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 12)
-OPT_WIDTH = 13
+ O_SPREAD, O_SPREAD_ORTHO, O_CUT_OUTS) = (0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 12, 13)
+OPT_WIDTH = 14
+_LUMA_R, _LUMA_G, _LUMA_B = LUMA
 _TP_BASE = TP["BASE"]
 MAX_STACK = 64
 TILE = 16
@@ -244,9 +256,35 @@ def scene_hit(prims, nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stac
 
 
 @kernel(inline="llvm")
-def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack):
+def opacity(alpha_channel, r, g, b, a):
+    """A ``map_d`` texel's opacity in [0, 1]: its alpha, or its luminance when the map
+    has no alpha channel (``texture.surface.map_alpha``)."""
+    v = a if alpha_channel != 0.0 else _LUMA_R * r + _LUMA_G * g + _LUMA_B * b
+    return min(max(v, 0.0), 1.0)
+
+
+@kernel(inline=True)
+def cut_out_opacity(k, bu, bv, corners, tri_mat, rtm, tex_texels, tex_levels, tex_params):
+    """Opacity of triangle k (a ``map_d`` material's, front side) at barycentrics
+    (bu, bv), its map read at the base level (a shadow feeler has no footprint)."""
+    mid = tri_mat[k, 0]
+    w0 = 1.0 - bu - bv
+    s = w0 * corners[k, 18] + bu * corners[k, 20] + bv * corners[k, 22]
+    t = w0 * corners[k, 19] + bu * corners[k, 21] + bv * corners[k, 23]
+    mk = int(rtm[mid, R_MAP_D])
+    c0, c1, c2, c3 = _sample(tex_texels, tex_levels, tex_params[mk], np.float64(s),
+                             np.float64(t), -np.inf)
+    return opacity(rtm[mid, R_D_ALPHA], c0, c1, c2, c3)
+
+
+@kernel(inline="llvm")
+def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack,
+                  tstack, corners, tri_mat, tex, cut_outs):
     """What reaches along a shadow feeler from o to distance tmax: the product
-    of the transmission of every surface crossed (0 for an opaque one)."""
+    of the transmission of every surface crossed (0 for an opaque one). With
+    ``cut_outs`` (some triangle's material has a ``map_d``), the triangles are met
+    one by one, nearest first, and a cut-out one lets ``1 - opacity x (1 - its
+    material's transmission)`` through at the point crossed."""
     ar = 1.0
     ag = 1.0
     ab = 1.0
@@ -267,8 +305,31 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
                 return 0.0, 0.0, 0.0
             if prims[k, P_TYPE] != T_SPHERE:
                 break
-    tr, tg, tb = any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, 0.0, tmax, stack)
-    return ar * tr, ag * tg, ab * tb
+    if not cut_outs:
+        tr, tg, tb = any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, 0.0, tmax,
+                             stack)
+        return ar * tr, ag * tg, ab * tb
+    tex_texels, tex_levels, tex_params = tex
+    tmin = 0.0
+    while True:
+        t, k, bu, bv = closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack,
+                                   tstack)
+        if k < 0:
+            return ar, ag, ab
+        fr, fg, fb = tri_trans[k, 0], tri_trans[k, 1], tri_trans[k, 2]
+        if fr == CUT_OUT:
+            a = cut_out_opacity(k, bu, bv, corners, tri_mat, rtm, tex_texels, tex_levels,
+                                tex_params)
+            m = tri_mat[k, 0]
+            fr = 1.0 - a * (1.0 - rtm[m, R_TRANS])
+            fg = 1.0 - a * (1.0 - rtm[m, R_TRANS + 1])
+            fb = 1.0 - a * (1.0 - rtm[m, R_TRANS + 2])
+        ar *= fr
+        ag *= fg
+        ab *= fb
+        if ar == 0.0 and ag == 0.0 and ab == 0.0:
+            return 0.0, 0.0, 0.0
+        tmin = t
 
 
 # ----------------------------------------------------------------------------- area lights
@@ -523,7 +584,8 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, te
     tex_texels, tex_levels, tex_params = tex
     spread = opt[O_SPREAD]
     ortho = opt[O_SPREAD_ORTHO] != 0.0
-    state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts = scratch
+    state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts, mrow = scratch
+    cut_outs = opt[O_CUT_OUTS] != 0.0
     max_depth = int(opt[O_MAX_DEPTH])
     threshold = opt[O_THRESHOLD]
     shadows = opt[O_SHADOWS] != 0.0
@@ -613,32 +675,74 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, te
             mid = _prim_material(prims, idx, px, py, pz, front)
         else:
             mid = tri_mat[idx, 0] if front else tri_mat[idx, 1]
-        # texture maps: map_Kd's texel (tr, tg, tb), the bumped shading normal
+        # texture maps: map_Kd's texel (tr, tg, tb), the bumped shading normal; map_Ks,
+        # map_Ns and map_Ke change this hit's material row (mt[mi], a copy in mrow),
+        # map_d gives it an opacity (texture.surface)
         ti = int(rtm[mid, R_TEX])
         bi = int(rtm[mid, R_BUMP])
+        surf = rtm[mid, R_SURFACE] != 0.0
         tr = tg = tb = 1.0
-        if ti >= 0 or bi >= 0:
+        alpha = 1.0
+        mt, mi = materials, mid
+        if ti >= 0 or bi >= 0 or surf:
             su, sv, psx, psy, psz, ptx, pty, ptz = hit_uv(kind, idx, prims, corners, px, py, pz,
                                                           bu, bv)
             width = spread if ortho and primary else spread * t
             cosv = abs(dx * gx + dy * gy + dz * gz)
             psl = math.sqrt(psx * psx + psy * psy + psz * psz)
             ptl = math.sqrt(ptx * ptx + pty * pty + ptz * ptz)
-            if ti >= 0:
-                lam = footprint_lod(tex_levels, tex_params, ti, width, cosv, psl, ptl)
-                tr, tg, tb, _ = _sample(tex_texels, tex_levels, tex_params[ti], su, sv, lam)
+            if surf:
+                for c in range(MATERIAL_WIDTH):
+                    mrow[0, c] = materials[mid, c]
+                mt, mi = mrow, 0
+            # one call site of the (LLVM-inlined) sampler for map_Kd and the four others
+            for j in range(5 if surf else 1):
+                mk = ti if j == 0 else int(rtm[mid, R_MAP_KS + j - 1])
+                if mk < 0:
+                    continue
+                lam = footprint_lod(tex_levels, tex_params, mk, width, cosv, psl, ptl)
+                c0, c1, c2, c3 = _sample(tex_texels, tex_levels, tex_params[mk], su, sv, lam)
+                if j == 0:
+                    tr, tg, tb = c0, c1, c2
+                elif j == 1:
+                    mrow[0, M_SPE] *= c0
+                    mrow[0, M_SPE + 1] *= c1
+                    mrow[0, M_SPE + 2] *= c2
+                elif j == 2:
+                    mrow[0, M_SHINE] *= c0
+                elif j == 3:
+                    mrow[0, M_EMI] *= c0
+                    mrow[0, M_EMI + 1] *= c1
+                    mrow[0, M_EMI + 2] *= c2
+                else:
+                    alpha = opacity(rtm[mid, R_D_ALPHA], c0, c1, c2, c3)
             if bi >= 0:
                 lam = footprint_lod(tex_levels, tex_params, bi, width, cosv, psl, ptl)
                 nx, ny, nz = bump_normal(tex_texels, tex_levels, tex_params, bi,
                                          int(rtm[mid, R_BUMP_KIND]), rtm[mid, R_BUMP_SCALE], su,
                                          sv, lam, nx, ny, nz, psx, psy, psz, ptx, pty, ptz)
+        if alpha < 1.0:
+            # a map_d's opacity: this hit weighs alpha, the ray goes on unbent with the
+            # rest (pushed past max_depth too: a hole is no bounce)
+            ar, ag, ab = wr * (1.0 - alpha), wg * (1.0 - alpha), wb * (1.0 - alpha)
+            if max(ar, ag, ab) >= threshold and sp < MAX_STACK:
+                st_o[sp, 0], st_o[sp, 1], st_o[sp, 2] = px - eps * gx, py - eps * gy, pz - eps * gz
+                st_d[sp, 0], st_d[sp, 1], st_d[sp, 2] = dx, dy, dz
+                st_w[sp, 0], st_w[sp, 1], st_w[sp, 2] = ar, ag, ab
+                st_depth[sp] = depth + 1
+                sp += 1
+            wr, wg, wb = wr * alpha, wg * alpha, wb * alpha
+            if primary and alpha == 0.0:
+                z_depth = np.inf            # a hole: the pixel shows what is behind
+            if alpha == 0.0:
+                continue
         # local illumination, with a feeler to every light
         w_loc = rtm[mid, R_LOCAL]
         cm = int(rtm[mid, R_CM])            # which reflectance the vertex colour replaces
         if rtm[mid, R_CONST] != 0.0:
-            lr = materials[mid, M_DIF]
-            lg = materials[mid, M_DIF + 1]
-            lb = materials[mid, M_DIF + 2]
+            lr = mt[mi, M_DIF]
+            lg = mt[mi, M_DIF + 1]
+            lb = mt[mi, M_DIF + 2]
             if cm == CM_DIFFUSE or cm == CM_AMBIENT_AND_DIFFUSE:
                 lr, lg, lb = vr, vg, vb
             lr, lg, lb = lr * tr, lg * tg, lb * tb
@@ -667,11 +771,12 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, te
                         vis[0, i, 0] = vis[0, i, 1] = vis[0, i, 2] = 0.0
                         continue
                     ar, ag, ab = transmittance(prims, nodes, ints, tris, tri_trans, rtm,
-                                               sx, sy, sz, lx, ly, lz, dist, stack)
+                                               sx, sy, sz, lx, ly, lz, dist, stack, tstack,
+                                               corners, tri_mat, tex, cut_outs)
                     counts[1] += 1
                     vis[0, i, 0], vis[0, i, 1], vis[0, i, 2] = ar, ag, ab
             model[EYE], model[EYE + 1], model[EYE + 2] = ox, oy, oz
-            p1, p2, p3, q1, q2, q3 = _shade(px, py, pz, nx, ny, nz, materials, mid,
+            p1, p2, p3, q1, q2, q3 = _shade(px, py, pz, nx, ny, nz, mt, mi,
                                                  vr, vg, vb, cm, lights, model, vis, vi)
             if ti >= 0:
                 # OpenGL's MODULATE on the primary colour (clamped first, as GL's colours
@@ -761,13 +866,14 @@ def trace_tile(tx0, ty0, x0, y0, x1, y1, width, height, cam, prims, nodes, ints,
     vis = np.ones((1, max(n_lights, 1), 3))
     state = np.zeros(1, np.uint64)
     cnt = np.zeros(2, np.int64)
+    mrow = np.empty((1, materials.shape[1]))     # a hit's material with its maps applied
     # borrowed views: no reference counting when the tuples are unpacked per ray
     geo = (borrowed(prims), borrowed(nodes), borrowed(ints), borrowed(tris), borrowed(corners),
            borrowed(tri_mat), borrowed(tri_trans))
     shading = (borrowed(cam), borrowed(materials), borrowed(rtm), borrowed(my_lights),
                borrowed(area), borrowed(my_model), borrowed(atm), borrowed(opt))
     scratch = (borrowed(state), borrowed(st_o), borrowed(st_d), borrowed(st_w), borrowed(st_depth),
-               borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt))
+               borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt), borrowed(mrow))
     tex = (borrowed(tex_texels), borrowed(tex_levels), borrowed(tex_params))
     for py in range(ty0, min(ty0 + TILE, y1)):
         for px in range(tx0, min(tx0 + TILE, x1)):

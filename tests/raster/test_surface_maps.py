@@ -1,0 +1,104 @@
+"""A material's map_Ks, map_Ns, map_Ke and map_d in the rasterizer: closed forms.
+
+A constant map is the scalar coefficient it multiplies, so the picture must equal
+that of the map-free material with the product; map_d's zero texels show what
+is behind; a checker map_Ks lights the highlight only on its white squares.
+"""
+
+import numpy as np
+import pytest
+
+from shadelab.raster.scene import render as raster
+from shadelab.scene import Camera, Material, Scene
+from shadelab.scene import primitives as P
+from shadelab.scene.lights import DirectionalLight, PointLight
+from shadelab.texture import Texture
+
+W, H = 64, 48
+FACE_Z = np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])   # +y -> +z
+BG = (0.1, 0.2, 0.3)
+
+
+def _scene(material, shading_light=None):
+    s = Scene(camera=Camera(eye=(0.0, 0.0, 3.0), fov=45),
+              lights=[shading_light or PointLight(position=(0.3, 0.2, 1.5))])
+    s.background = BG
+    s.add(P.plane(size=2.0), material, transform=FACE_Z)
+    return s
+
+
+def _const(value, channels=3):
+    return Texture.from_array(np.full((4, 4, channels), value, np.float32))
+
+
+def _checker(n=4, lo=0.0, hi=1.0):
+    k = (np.indices((n, n)).sum(0) % 2).astype(bool)
+    return np.where(k, hi, lo).astype(np.float32), k
+
+
+BASE = dict(diffuse=(0.6, 0.4, 0.2), specular=(0.9, 0.8, 0.7), shininess=30.0,
+            emission=(0.1, 0.05, 0.0))
+
+
+@pytest.mark.parametrize("maps, scalars", [
+    ({"map_Ks": 0.5}, {"specular": (0.45, 0.4, 0.35)}),
+    ({"map_Ns": 0.25}, {"shininess": 7.5}),
+    ({"map_Ke": 0.5}, {"emission": (0.05, 0.025, 0.0)}),
+    ({"map_d": 0.5}, {"alpha": 0.5}),
+])
+def test_a_constant_map_is_the_scalar_coefficient(maps, scalars):
+    # float maps: the texels are 0.5 and 0.25 exactly, so are the products
+    mapped = _scene(Material(**BASE, **{k: _const(v) for k, v in maps.items()}))
+    plain = _scene(Material(**{**BASE, **scalars}))
+    a, b = raster(mapped, W, H, "phong"), raster(plain, W, H, "phong")
+    assert (a.coverage == b.coverage).all() and a.coverage.sum() > 500
+    np.testing.assert_allclose(a.color, b.color, atol=2e-6)
+
+
+def test_map_d_zero_shows_the_background_and_cuts_coverage():
+    d, white = _checker()
+    s = _scene(Material(**BASE, map_d=Texture.from_array(d, mag_filter="NEAREST",
+                                                        min_filter="NEAREST")))
+    im = raster(s, W, H, "phong")
+    full = raster(_scene(Material(**BASE)), W, H, "phong")
+    inside = full.coverage
+    # which checker square each covered pixel is in, from the texel the pixel centre reads
+    cut = inside & ~im.coverage
+    kept = inside & im.coverage
+    assert 0.4 < cut.sum() / inside.sum() < 0.6
+    np.testing.assert_array_equal(im.color[cut], np.broadcast_to(np.float32(BG), (cut.sum(), 3)))
+    # the opaque squares are the material unblended
+    np.testing.assert_allclose(im.color[kept], full.color[kept], atol=2e-6)
+
+
+def test_a_cut_out_shows_what_is_behind_it():
+    d, _ = _checker()
+    s = _scene(Material(**BASE, map_d=Texture.from_array(d, mag_filter="NEAREST",
+                                                        min_filter="NEAREST")))
+    back = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -1.0], [0, 0, 0, 1]]) @ FACE_Z
+    s.add(P.plane(size=6.0), Material(diffuse=(0.0, 0.9, 0.0), ambient=0.0), transform=back)
+    im = raster(s, W, H, "phong")
+    front_only = raster(_scene(Material(**BASE, map_d=Texture.from_array(
+        d, mag_filter="NEAREST", min_filter="NEAREST"))), W, H, "phong")
+    cut = raster(_scene(Material(**BASE)), W, H, "phong").coverage & ~front_only.coverage
+    # green (the plane behind) through every cut-out pixel, none of the sheet's red
+    assert cut.sum() > 200
+    assert (im.color[cut][:, 1] > 0.3).all() and (im.color[cut][:, 0] == 0).all()
+
+
+def test_a_checker_map_ks_lights_the_highlight_only_on_white_squares():
+    ks, white = _checker(lo=0.0, hi=1.0)
+    tex = Texture.from_array(np.repeat(ks[..., None], 3, axis=2), mag_filter="NEAREST",
+                             min_filter="NEAREST")
+    light = DirectionalLight(direction=(0.0, 0.0, -1.0))     # highlight over the whole sheet
+    m = dict(diffuse=(0.3, 0.3, 0.3), specular=(0.7, 0.7, 0.7), shininess=2.0, ambient=0.0)
+    im = raster(_scene(Material(**m, map_Ks=tex), light), W, H, "phong")
+    lit = raster(_scene(Material(**m), light), W, H, "phong")
+    dull = raster(_scene(Material(**{**m, "specular": 0.0}), light), W, H, "phong")
+    inside = lit.coverage
+    same_lit = np.abs(im.color - lit.color).max(axis=2) <= 2e-6
+    same_dull = np.abs(im.color - dull.color).max(axis=2) <= 2e-6
+    # every pixel is one or the other, about half each, and the two differ everywhere
+    assert (np.abs(lit.color - dull.color).max(axis=2)[inside] > 0.1).all()
+    assert (same_lit | same_dull)[inside].mean() > 0.97     # texel edges filtered NEAREST
+    assert 0.4 < same_lit[inside].mean() < 0.6
