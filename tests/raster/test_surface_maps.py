@@ -102,3 +102,32 @@ def test_a_checker_map_ks_lights_the_highlight_only_on_white_squares():
     assert (np.abs(lit.color - dull.color).max(axis=2)[inside] > 0.1).all()
     assert (same_lit | same_dull)[inside].mean() > 0.97     # texel edges filtered NEAREST
     assert 0.4 < same_lit[inside].mean() < 0.6
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud"])
+@pytest.mark.parametrize("maps, scalars", [
+    ({"map_Ks": 0.5}, {"specular": (0.45, 0.4, 0.35)}),
+    ({"map_Ns": 0.25}, {"shininess": 7.5}),
+    ({"map_Ke": 0.5}, {"emission": (0.05, 0.025, 0.0)}),
+    ({"map_d": 0.5}, {"alpha": 0.5}),
+])
+def test_flat_and_gouraud_constant_maps_are_the_scalar_coefficient(shading, maps, scalars):
+    # map_Ks, map_Ns and map_Ke per vertex (flat: per face centroid), map_d per pixel
+    mapped = _scene(Material(**BASE, **{k: _const(v) for k, v in maps.items()}))
+    plain = _scene(Material(**{**BASE, **scalars}))
+    a, b = raster(mapped, W, H, shading), raster(plain, W, H, shading)
+    assert (a.coverage == b.coverage).all() and a.coverage.sum() > 500
+    np.testing.assert_allclose(a.color, b.color, atol=2e-6)
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud"])
+def test_flat_and_gouraud_cut_out_per_pixel_as_phong(shading):
+    # the opacity unit modulates each fragment's alpha: the holes are those of Phong shading
+    d, _ = _checker()
+    m = Material(**BASE, map_d=Texture.from_array(d, mag_filter="NEAREST", min_filter="NEAREST"))
+    a, b = raster(_scene(m), W, H, shading), raster(_scene(m), W, H, "phong")
+    full = raster(_scene(Material(**BASE)), W, H, shading)
+    assert (a.coverage == b.coverage).all()
+    assert 0.4 < (full.coverage & ~a.coverage).sum() / full.coverage.sum() < 0.6
+    np.testing.assert_array_equal(a.color[~a.coverage],
+                                  np.broadcast_to(np.float32(BG), ((~a.coverage).sum(), 3)))

@@ -49,7 +49,7 @@ from ..lighting.packing import (
 )
 from ..texture import bump as _bump
 from ..texture import surface as _surf
-from ..texture.image import ENVS, FORMATS, NO_TEXTURE, TP, TP_WIDTH, pack
+from ..texture.image import ENVS, FORMATS, NO_TEXTURE, TP, TP_WIDTH, Texture, pack, pack_units
 from . import fragment as _fr
 from . import ops as _ops
 from . import ordered as _ord
@@ -413,6 +413,9 @@ def _colors(geo, st, cr, src, seen, facing):
         face_points(faces, geo.P, cols if use_cols else np.zeros((0, 3), np.float32), which,
                     face_facing, two, np.ascontiguousarray(geo.vmat[prov], np.int32),
                     len(st.mats_f), Pf, Nf, midf, colf)
+        if st.surface is not None:       # the maps at the centroid's texture coordinates
+            Tf = _tex_coords(geo)[faces[which]].mean(axis=1)
+            mats, midf = _surface_at(st.surface, mats, midf, Tf[:, 0], Tf[:, 1])
         cp, cs = shade_fast(Pf, Nf, midf, _lights(st), mats, st.model,
                             colors=colf if use_cols else None, cm_mode=int(st.cm_front),
                             vis=_vis(st, Pf, Nf))
@@ -429,12 +432,18 @@ def _colors(geo, st, cr, src, seen, facing):
         need_f = np.zeros(n, np.uint8)
         need_b = np.zeros(n, np.uint8)
         vertex_needs(geo.faces, prov, src, seen, facing, two, flat, need_f, need_b)
-        vfp, vfs = _light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _lights(st), st.mats_f,
+        mats_f, vmat_f, mats_b, vmat_b = st.mats_f, geo.vmat, st.mats_b, geo.vmat
+        if st.surface is not None:       # the maps at the vertices' texture coordinates
+            Tv = _tex_coords(geo)
+            mats_f, vmat_f = _surface_at(st.surface, mats_f, geo.vmat, Tv[:, 0], Tv[:, 1])
+            if two:
+                mats_b, vmat_b = _surface_at(st.surface, mats_b, geo.vmat, Tv[:, 0], Tv[:, 1])
+        vfp, vfs = _light(geo.P, geo.N, vmat_f, cols, int(st.cm_front), _lights(st), mats_f,
                           st.model, need_f, st.shadow)
         vbp, vbs = vfp, vfs
         if two and need_b.any():
-            vbp, vbs = _light(geo.P, -geo.N, geo.vmat, cols, int(st.cm_back), _lights(st),
-                              st.mats_b, st.model, need_b, st.shadow)
+            vbp, vbs = _light(geo.P, -geo.N, vmat_b, cols, int(st.cm_back), _lights(st),
+                              mats_b, st.model, need_b, st.shadow)
         # lit colours are computed per vertex: varyings, never uniforms
         cvert = np.zeros(n, np.uint8)
     else:
@@ -482,9 +491,14 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     a_lo, a_hi = float(min(va.min(), ba.min())), float(max(va.max(), ba.max()))
     use_alpha = a_lo != a_hi
     textured = _textured(st)
-    if textured:
-        texels, levels, tp = _units(st.texture)
-        T = _ext(cr, _tex_coords(geo, len(tp)), faces)
+    cut = st.surface is not None and "map_d" in st.surface and st.lighting
+    if textured or cut:
+        texels, levels, tp = _units(st.texture) if not cut else _opacity_unit(st)
+        T = _tex_coords(geo, len(tp))
+        if cut:                          # the opacity unit reads unit 0's coordinates
+            u0 = len(tp) - 1
+            T = np.hstack([_tex_coords(geo, u0)[:, :4 * u0], _tex_coords(geo)[:, :4]])
+        T = _ext(cr, np.ascontiguousarray(T), faces)
         tc = np.empty((len(T), 4 * len(tp)), np.float32)
         for u in range(len(tp)):        # unit u: (s, t, q, r), q and r only where read
             Tu = T[:, 4 * u:4 * u + 4]
@@ -501,7 +515,8 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     need[_pl.K_ALPHA] = use_alpha
     need[_pl.K_FOG] = use_fog
     need[_pl.K_EX] = need[_pl.K_EY] = radial
-    if textured:
+    if textured or cut:
+        textured = True
         for u in range(len(tp)):
             ks = _pl.K_S + 4 * u
             need[ks] = need[ks + 1] = tp[u, TP["ENABLED"]] != 0.0
@@ -639,6 +654,65 @@ def _surface_inputs(surface, stx, mats, midc, texel, tp):
         texel = np.ascontiguousarray(texel)
         texel[:, 3] = a
     return mats, midc, texel, tp
+
+
+def _surface_at(surface, mats, mids, s, t):
+    """Flat and Gouraud shading: (material rows, row of each point) for points at texture
+    coordinates (s, t) (n,), with the material's map_Ks, map_Ns and map_Ke read there at
+    the base level (a vertex has no footprint) into per-point rows; ``mats``, ``mids``
+    unchanged without those maps."""
+    got = {}
+    for name in ("map_Ks", "map_Ns", "map_Ke"):
+        tex = surface.get(name)
+        if tex is None:
+            continue
+        packed = pack(tex, "MODULATE")
+        if packed[2][0] == 0.0:
+            continue
+        got[name] = _bump.sample_at(packed, s, t, np.full(len(s), -np.inf))
+    if not got:
+        return mats, mids
+    ks, ns, ke = (got.get(n) for n in ("map_Ks", "map_Ns", "map_Ke"))
+    rows = _surf.surface_rows(np.asarray(mats, np.float64)[mids],
+                              None if ks is None else ks[:, :3],
+                              None if ns is None else ns[:, 0],
+                              None if ke is None else ke[:, :3])
+    return rows, np.arange(len(mids), dtype=np.int32)
+
+
+_OPACITY_CACHE: dict = {}
+
+
+def _opacity_texture(tex):
+    """A ``map_d`` as an ALPHA texture of its opacity (``texture.surface.map_alpha``),
+    same size, filters and wrap modes, its mipmaps made from it: what flat and Gouraud
+    shading modulate the fragment's alpha with."""
+    key = id(tex)
+    hit = _OPACITY_CACHE.get(key)
+    if hit is not None and hit[0] is tex and hit[1] is tex.levels[tex.base_level]:
+        return hit[2]
+    base = tex.levels[tex.base_level]
+    a = _surf.map_alpha(base.reshape(-1, 4), _surf.has_alpha(tex)).reshape(base.shape[:2])
+    out = Texture.from_array(a[..., None].astype(np.float32), "ALPHA",
+                             mipmaps=tex.min_filter not in ("NEAREST", "LINEAR"),
+                             min_filter=tex.min_filter, mag_filter=tex.mag_filter,
+                             wrap_s=tex.wrap_s, wrap_t=tex.wrap_t)
+    if len(_OPACITY_CACHE) > 64:
+        _OPACITY_CACHE.clear()
+    _OPACITY_CACHE[key] = (tex, tex.levels[tex.base_level], out)
+    return out
+
+
+def _opacity_unit(st):
+    """(texels, levels, tp (U, TP_WIDTH)) of the draw's texture units with one more, the
+    opacity of its ``map_d`` under MODULATE (the fragment's alpha times it)."""
+    packs = [pack(_opacity_texture(st.surface["map_d"]), "MODULATE")]
+    if _textured(st):
+        if np.ndim(st.texture[2]) != 1:
+            raise NotImplementedError("map_d with several texture units under flat or "
+                                      "Gouraud shading")
+        packs.insert(0, st.texture)
+    return _units(pack_units(packs))
 
 
 def _tex_coords(geo, units=1):
