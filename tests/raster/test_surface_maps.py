@@ -131,3 +131,52 @@ def test_flat_and_gouraud_cut_out_per_pixel_as_phong(shading):
     assert 0.4 < (full.coverage & ~a.coverage).sum() / full.coverage.sum() < 0.6
     np.testing.assert_array_equal(a.color[~a.coverage],
                                   np.broadcast_to(np.float32(BG), ((~a.coverage).sum(), 3)))
+
+
+def test_an_obj_with_all_four_maps_loads_and_renders(tmp_path):
+    # an OBJ/MTL as other tools write it: PNG maps (map_d an RGBA image's alpha), Ke set
+    from PIL import Image as PILImage
+
+    from shadelab.raytrace import render as trace
+    from shadelab.scene.io import load_mesh
+
+    k = (np.indices((4, 4)).sum(0) % 2).astype(bool)
+    grey = np.where(k, 255, 0).astype(np.uint8)
+    rgba = np.zeros((4, 4, 4), np.uint8)
+    rgba[..., :3] = 200
+    rgba[..., 3] = np.where(k, 255, 0)                  # see-through squares
+    PILImage.fromarray(np.stack([grey] * 3, -1)).save(tmp_path / "ks.png")
+    PILImage.fromarray(np.full((4, 4), 128, np.uint8)).save(tmp_path / "ns.png")
+    PILImage.fromarray(np.full((4, 4, 3), 255, np.uint8)).save(tmp_path / "ke.png")
+    PILImage.fromarray(rgba, "RGBA").save(tmp_path / "d.png")
+    (tmp_path / "q.mtl").write_text(
+        "newmtl q\nKa 0 0 0\nKd 0.6 0.4 0.2\nKs 0.8 0.8 0.8\nNs 40\nKe 0.1 0.1 0.1\nillum 2\n"
+        "map_Ks ks.png\nmap_Ns ns.png\nmap_Ke ke.png\nmap_d -clamp on d.png\n")
+    (tmp_path / "q.obj").write_text(
+        "mtllib q.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl q\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n")
+    (mesh, mat), = load_mesh(tmp_path / "q.obj")
+    assert set(mat.maps) == {"map_Ks", "map_Ns", "map_Ke", "map_d"}
+    for tex in (mat.map_Ks, mat.map_d):                 # sharp squares: no filtering across
+        tex.mag_filter = tex.min_filter = "NEAREST"
+    a = raster(_scene_obj(mesh, mat), W, H, "phong")
+    b = trace(_scene_obj(mesh, mat), W, H, shadows=False)
+    # half the quad cut out, in both renderers, the background there
+    opaque = raster(_scene_obj(mesh, Material(diffuse=mat.diffuse)), W, H, "phong")
+    holes = opaque.coverage & ~a.coverage
+    assert 0.4 < holes.sum() / opaque.coverage.sum() < 0.6
+    assert (b.coverage != a.coverage).sum() <= 4
+    np.testing.assert_array_equal(a.color[holes], np.broadcast_to(np.float32(BG), (holes.sum(), 3)))
+    # where drawn, map_Ks and map_d are 1, map_Ke white, map_Ns 128/255: the scalar material
+    n = float(np.float32(128 / 255)) * 40.0
+    plain = raster(_scene_obj(mesh, mat.replace(map_Ks=None, map_Ns=None, map_Ke=None,
+                                                map_d=None, shininess=n)), W, H, "phong")
+    np.testing.assert_allclose(a.color[a.coverage], plain.color[a.coverage], atol=1e-5)
+
+
+def _scene_obj(mesh, material):
+    s = Scene(camera=Camera(eye=(0.0, 0.0, 3.0), fov=45),
+              lights=[PointLight(position=(0.3, 0.2, 1.5))])
+    s.background = BG
+    s.add(mesh, material)
+    return s
