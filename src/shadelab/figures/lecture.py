@@ -15,7 +15,7 @@ import numpy as np
 
 from .. import load_scene, render
 from ..scene import Camera, DirectionalLight, Material, Mesh, Scene
-from ..scene.primitives import uv_sphere
+from ..scene.primitives import plane, uv_sphere
 from ..texture import Texture
 from .figure import Figure, Options, row
 
@@ -114,6 +114,32 @@ def _bump_shading(options: Options):
     return row(images, ["flat", "Gouraud", "Phong", "Phong + bump map"])
 
 
+def _cut_out_scene():
+    # a uv sphere with a fence of map_d bars (gaps cut out) and a map_Ks checker, over a floor
+    j, i = np.indices((64, 64))
+    fence = np.where((j // 4) % 3 == 0, 0.0, 1.0)                       # bars along t
+    shiny = np.where(((i // 8 + j // 8) % 2)[..., None] == 0, 1.0, 0.1) * np.ones(3)
+    s = Scene(camera=Camera(eye=(0.0, 1.2, 4.0), target=(0.0, 0.2, 0.0), fov=40),
+              lights=[DirectionalLight(direction=(-0.4, -1.0, -0.6))])
+    s.background = (0.15, 0.18, 0.25)
+    m = Material(diffuse=(0.85, 0.45, 0.15), specular=0.9, shininess=12,
+                 map_d=Texture.from_array(fence, mag_filter="NEAREST", min_filter="NEAREST"),
+                 map_Ks=Texture.from_array(shiny, mag_filter="NEAREST", min_filter="NEAREST"))
+    s.add(uv_sphere(1.0, 48, 24, uv=True), m)
+    floor = np.identity(4)
+    floor[1, 3] = -1.0
+    s.add(plane(6.0), Material(diffuse=(0.5, 0.55, 0.5)), transform=floor)
+    return s
+
+
+def _surface_maps(options: Options):
+    w, h = options.size or SIZE
+    s = _cut_out_scene()
+    images = [render(s, w, h, shading="phong"), render(s, w, h, shading="gouraud"),
+              render(s, w, h, method="raytrace", shadows=True)]
+    return row(images, ["Phong", "Gouraud", "ray traced, shadows"])
+
+
 FIGURES = [
     Figure("specular_exponent", "Specular reflection: the exponent n",
            "The Phong highlight (R.V)^n on the same sphere at n = 0, 10 and 100: from a broad "
@@ -173,4 +199,10 @@ FIGURES = [
            "The same coarse sphere flat, Gouraud and Phong shaded, then Phong with Blinn's bump "
            "map: the normal perturbed by the gradient of a height field of dimples, the "
            "geometry unchanged (see the silhouette).", _bump_shading),
+    Figure("surface_maps", "A map_d cut-out and a map_Ks checker",
+           "A sphere whose map_d cuts gaps between bars (opacity 0: the far side and the floor "
+           "show through) and whose map_Ks lights the highlight only on the bright squares. "
+           "Phong reads both maps per pixel; Gouraud reads map_Ks at the vertices but cuts "
+           "map_d per pixel; the ray tracer's shadow feelers pass through the gaps.",
+           _surface_maps),
 ]
