@@ -15,10 +15,13 @@ import pytest
 from tests.conformance.compare import agreement, render_mesa, render_shadelab
 from tests.conformance.gl_cases import H, W, light, material
 from tests.conformance.texture_cases import (
+    _units_quad,
+    camera,
     checker,
     clear,
     floor_camera,
     floor_quad,
+    gradient,
     texture,
     tilted_quad,
 )
@@ -89,13 +92,65 @@ def floor_smooth_mipmap(gl):
     _floor(gl, gl.GL_SMOOTH, "GL_MODULATE", True)
 
 
+def _two_units(gl, shade):
+    # unit 0 a checker MODULATEd by the lit colour, unit 1 a gradient MODULATE on top, each
+    # unit at its own coordinates (unit 1 repeated twice)
+    clear(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    _lit(gl, gl.GL_MODULATE, True)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glShadeModel(shade)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    camera(gl)
+    gl.glRotatef(-35.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(20.0, 0.0, 1.0, 0.0)
+    _units_quad(gl, ((-1.4, -1.4, 0), (1.4, -1.4, 0), (1.4, 1.4, 0), (-1.4, 1.4, 0)),
+                (((0, 0), (1, 0), (1, 1), (0, 1)), ((0, 0), (2, 0), (2, 2), (0, 2))))
+
+
+def two_units_phong(gl):
+    _two_units(gl, gl.GL_PHONG_WIN)
+
+
+def two_units_smooth(gl):
+    _two_units(gl, gl.GL_SMOOTH)
+
+
+def _blended(gl, shade):
+    # lit, textured and blended: the ordered path, over a grey background quad
+    clear(gl)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    texture(gl, checker(alpha=200), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
+    _lit(gl, gl.GL_MODULATE, True)
+    material(gl, diffuse=(0.8, 0.7, 0.6, 0.6), ambient=(0.2, 0.2, 0.2, 0.6),
+             specular=(0.5, 0.5, 0.5, 1.0), shininess=8.0)
+    gl.glShadeModel(shade)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    tilted_quad(gl, 0.0, 2.0)
+
+
+def blended_phong(gl):
+    _blended(gl, gl.GL_PHONG_WIN)
+
+
+def blended_smooth(gl):
+    _blended(gl, gl.GL_SMOOTH)
+
+
 # (ours, Mesa's, identical at least, within 1/255 at least); measured against Mesa 22.3.6
-# llvmpipe: 99.96 %, 99.98 %, 99.96 % and 99.96 % identical, every pixel within 1/255
+# llvmpipe: 99.96 %, 99.98 %, 99.96 % and 99.96 % identical, every pixel within 1/255; two
+# units 99.96 % identical (4481 pixels), the blended (ordered) draw 100 %
 CASES = [
     ("quad_modulate_separate_specular", quad_phong_modulate, quad_smooth_modulate, 0.999, 1.0),
     ("quad_modulate", quad_phong_modulate_single, quad_smooth_modulate_single, 0.999, 1.0),
     ("quad_decal", quad_phong_decal, quad_smooth_decal, 0.999, 1.0),
     ("floor_linear_mipmap_nearest", floor_phong_mipmap, floor_smooth_mipmap, 0.999, 1.0),
+    ("two_units_modulate", two_units_phong, two_units_smooth, 0.999, 1.0),
+    ("blended_ordered_path", blended_phong, blended_smooth, 0.999, 1.0),
 ]
 
 

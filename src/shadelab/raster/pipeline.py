@@ -48,6 +48,7 @@ from ..lighting.packing import (
     SEPARATE_SPECULAR,
 )
 from ..texture import bump as _bump
+from ..texture import kernels as _texk
 from ..texture import surface as _surf
 from ..texture.image import ENVS, FORMATS, NO_TEXTURE, TP, TP_WIDTH, Texture, pack, pack_units
 from . import fragment as _fr
@@ -318,6 +319,7 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
+    texel, tp = _combine_units(texel, tp, cp, af[geo.prov[0]])
     _ord.apply_lit(xy, fz, ft, facing, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                    int(st.model[OVERFLOW]), st.atm, texel, tp, fs, fb.color, fb.alpha,
                    fb.vis.depth, stencil)
@@ -587,6 +589,7 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
+    texel, tp = _combine_units(texel, tp, cp, af[geo.prov[0]])
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                 int(st.model[OVERFLOW]), st.atm, texel, tp, fill, bg, fb.color, fb.alpha)
@@ -601,16 +604,26 @@ def _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow
     the pixels of the visibility buffer, or (frag_xy, frag_t) for a fragment list."""
     textured = _textured(st)
     texel, tp = np.zeros((0, 4)), _NO_TP[0]
-    if textured and len(_units(st.texture)[2]) > 1:
-        raise NotImplementedError("more than one texture unit with per-pixel (Phong, "
-                                  "GL_PHONG_WIN) shading is not supported yet")
     if not (textured or st.bump is not None or st.surface is not None):
         return Nc, mats, midc, texel, tp
-    T = np.ascontiguousarray(_ext(cr, _tex_coords(geo), geo.faces))
+    units = len(_units(st.texture)[2]) if textured else 1
+    T = np.ascontiguousarray(_ext(cr, _tex_coords(geo, units), geo.faces))
     stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow,
                                  where)
     if st.bump is not None:
         Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
+    if textured and units > 1:
+        # each unit's texel at its own coordinates; combined after lighting (_combine_units)
+        texels, levels, tps = _units(st.texture)
+        texel = []
+        for u in range(units):
+            if tps[u, TP["ENABLED"]] == 0.0:
+                continue
+            su = stx if u == 0 else _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis,
+                                                     facing, xw, yw, oow, where, u)[0]
+            texel.append((_bump.sample_at((texels, levels, tps[u]), su[:, 0], su[:, 1],
+                                          su[:, 2]), tps[u]))
+        return Nc, mats, midc, texel, None
     if textured:
         texels, levels, tp = _units(st.texture)
         tp = tp[0]
@@ -618,6 +631,34 @@ def _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow
     if st.surface is not None:
         mats, midc, texel, tp = _surface_inputs(st.surface, stx, mats, midc, texel, tp)
     return Nc, mats, midc, texel, tp
+
+
+_REPLACE_RGBA = np.zeros(TP_WIDTH)
+_REPLACE_RGBA[TP["ENABLED"]] = 1.0
+_REPLACE_RGBA[TP["FORMAT"]] = FORMATS.index("RGBA")
+_REPLACE_RGBA[TP["ENV"]] = ENVS.index("REPLACE")
+
+
+def _combine_units(texel, tp, cp, alpha):
+    """Several texture units under Phong shading: ``texel`` a list of (texels (k, 4),
+    packed row) per enabled unit, combined in order with the lit primary colour ``cp``
+    (k, 3) and ``alpha`` by each unit's environment (``texture.kernels.tex_env_unit``,
+    as ``fragment.texture_units`` does for flat and Gouraud shading). Returns (texel
+    (k, 4), tp): the result as a texel that REPLACEs the fragment's colour and alpha, or
+    the arguments unchanged for one unit."""
+    if tp is not None:
+        return texel, tp
+    k = len(cp)
+    prim = np.empty((k, 4))
+    prim[:, :3] = np.clip(cp, 0.0, 1.0)
+    prim[:, 3] = min(max(float(alpha), 0.0), 1.0)
+    cf = prim.copy()
+    out = np.empty((k, 4))
+    for ct, p in texel:
+        _texk.tex_env_unit_many(cf, prim, np.ascontiguousarray(ct, np.float64),
+                                np.ascontiguousarray(p, np.float64), out)
+        cf, out = out, cf
+    return cf, _REPLACE_RGBA
 
 
 def _surface_inputs(surface, stx, mats, midc, texel, tp):
@@ -725,11 +766,14 @@ def _tex_coords(geo, units=1):
     return np.ascontiguousarray(T, np.float32)
 
 
-def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where):
+def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where,
+                     unit=0):
     """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`
     (``where`` = (off, m, k, row_start)) or ``fragment_texcoords`` (``where`` =
-    (frag_xy, frag_t)): the planes of s, t (and q) set up exactly as for Gouraud
-    shading."""
+    (frag_xy, frag_t)) for texture unit ``unit`` (its coordinates ``T[:, 4 unit:4 unit +
+    4]``, lambda for its base level): the planes of s, t (and q) set up exactly as for
+    Gouraud shading."""
+    T = T[:, 4 * unit:4 * unit + 4]
     nc = len(T)
     use_q = bool(np.any(T[:, 3] != 1.0))
     need = np.zeros(_pl.N_ATTR, np.uint8)
@@ -744,7 +788,7 @@ def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oo
     _pl.setup_planes(faces_c, src, prov, slot, facing, False, False, xw, yw, oow, z3, z3, z3, z3,
                      z1, z1, z3, tc, np.zeros(nc, np.uint8), need, coef, ctri)
     if _textured(st):
-        levels, tp = st.texture[1], _units(st.texture)[2][0]
+        levels, tp = st.texture[1], _units(st.texture)[2][unit]
         b0 = int(tp[TP["BASE"]])
         tw, th = float(levels[b0, 1]), float(levels[b0, 2])
     else:
