@@ -133,8 +133,9 @@ class DrawState:
     pixel centre (``shadelab.gl.multisample``); surface : None, or ``{name: Texture}``
     of a material's ``map_Ks``, ``map_Ns``, ``map_Ke`` and ``map_d``
     (``texture.surface``), read at ``Geometry.T``: per pixel under Phong shading (the
-    material rows per pixel, the opacity in the fragment's alpha); flat and Gouraud
-    see :func:`draw`'s note.
+    material rows per pixel, the opacity in the fragment's alpha); under flat and
+    Gouraud shading map_Ks, map_Ns and map_Ke at the lit vertices (or face centroids)
+    and map_d per pixel as one more texture unit (its opacity, MODULATE).
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -280,7 +281,8 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
 def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, facing, xw, yw,
                    oow, fs, stencil):
     """Phong shading on the ordered path: the fragments listed in submission order, lit in
-    one batch, then through the fragment operations in that order (``ordered.py``)."""
+    one batch (textures, bump and surface maps read per fragment as :func:`_phong` reads
+    them per pixel), then through the fragment operations in that order (``ordered.py``)."""
     faces = geo.faces
     cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
     P = np.ascontiguousarray(_ext(cr, geo.P, faces))
