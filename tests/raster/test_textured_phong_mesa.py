@@ -22,6 +22,7 @@ from tests.conformance.texture_cases import (
     floor_camera,
     floor_quad,
     gradient,
+    shadow_map,
     texture,
     tilted_quad,
 )
@@ -141,9 +142,20 @@ def blended_smooth(gl):
     _blended(gl, gl.GL_SMOOTH)
 
 
+def shadow_phong(gl):
+    # GL_REPLACE: the depth compare's result is the colour, the lighting drops out
+    gl.glShadeModel(gl.GL_PHONG_WIN)
+    shadow_map(gl, env=gl.GL_REPLACE)
+
+
+def shadow_smooth(gl):
+    shadow_map(gl, env=gl.GL_REPLACE)
+
+
 # (ours, Mesa's, identical at least, within 1/255 at least); measured against Mesa 22.3.6
 # llvmpipe: 99.96 %, 99.98 %, 99.96 % and 99.96 % identical, every pixel within 1/255; two
-# units 99.96 % identical (4481 pixels), the blended (ordered) draw 100 %
+# units 99.96 % identical (4481 pixels), the blended (ordered) draw 100 %, the shadow map's
+# depth compare 99.986 % (1 of 7250 pixels on the other side of its compare)
 CASES = [
     ("quad_modulate_separate_specular", quad_phong_modulate, quad_smooth_modulate, 0.999, 1.0),
     ("quad_modulate", quad_phong_modulate_single, quad_smooth_modulate_single, 0.999, 1.0),
@@ -151,6 +163,7 @@ CASES = [
     ("floor_linear_mipmap_nearest", floor_phong_mipmap, floor_smooth_mipmap, 0.999, 1.0),
     ("two_units_modulate", two_units_phong, two_units_smooth, 0.999, 1.0),
     ("blended_ordered_path", blended_phong, blended_smooth, 0.999, 1.0),
+    ("shadow_map_compare", shadow_phong, shadow_smooth, 0.999, 0.999),
 ]
 
 

@@ -616,23 +616,41 @@ def _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow
         Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
     if textured and units > 1:
         # each unit's texel at its own coordinates; combined after lighting (_combine_units)
-        texels, levels, tps = _units(st.texture)
+        tps = _units(st.texture)[2]
         texel = []
         for u in range(units):
             if tps[u, TP["ENABLED"]] == 0.0:
                 continue
             su = stx if u == 0 else _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis,
                                                      facing, xw, yw, oow, where, u)[0]
-            texel.append((_bump.sample_at((texels, levels, tps[u]), su[:, 0], su[:, 1],
-                                          su[:, 2]), tps[u]))
+            texel.append((_unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw,
+                                       oow, where, u, su), tps[u]))
         return Nc, mats, midc, texel, None
     if textured:
-        texels, levels, tp = _units(st.texture)
-        tp = tp[0]
-        texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
+        tp = _units(st.texture)[2][0]
+        texel = _unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow,
+                             where, 0, stx)
     if st.surface is not None:
         mats, midc, texel, tp = _surface_inputs(st.surface, stx, mats, midc, texel, tp)
     return Nc, mats, midc, texel, tp
+
+
+def _unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where, u, stx):
+    """Texels (k, 4) float64 of texture unit ``u`` at each pixel's (s, t, lambda) ``stx``;
+    a depth texture with compare mode on compares each pixel's r / q, from the unit's
+    planes set up with r in t's place (the same float32 arithmetic as Gouraud's)."""
+    texels, levels, tps = _units(st.texture)
+    p = tps[u]
+    if p[TP["COMPARE"]] == 0.0:
+        return _bump.sample_at((texels, levels, p), stx[:, 0], stx[:, 1], stx[:, 2])
+    Tr = T.copy()
+    Tr[:, 4 * u + 1] = T[:, 4 * u + 2]
+    r = _pixel_texcoords(fb, st, Tr, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where,
+                         u)[0][:, 1]
+    out = np.empty((len(stx), 4))
+    c = np.ascontiguousarray
+    _texk.sample_r_many(texels, levels, p, c(stx[:, 0]), c(stx[:, 1]), c(r), c(stx[:, 2]), out)
+    return out
 
 
 _REPLACE_RGBA = np.zeros(TP_WIDTH)
