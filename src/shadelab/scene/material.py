@@ -120,9 +120,10 @@ class Material:
         Texture maps (MTL's names): the texel's RGB multiplies the diffuse and
         ambient, the specular and the emission colour (OpenGL's MODULATE).
     map_Ns : Texture or None
-        Its luminance multiplies the shininess (ray tracer).
+        Its first channel (0..1) multiplies the shininess (a white map leaves it).
     map_d : Texture or None
-        Its luminance (or alpha) multiplies the alpha.
+        The opacity: its alpha channel where the image has one, else its
+        luminance, times ``alpha``; 0 cuts the surface out (``texture.surface``).
     map_bump : Texture or None
         A height map in [0, 1] (its red channel), scaled by ``bump_scale`` in
         texture-space units: Blinn's perturbed normal from its gradient.
