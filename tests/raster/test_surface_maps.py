@@ -180,3 +180,29 @@ def _scene_obj(mesh, material):
     s.background = BG
     s.add(mesh, material)
     return s
+
+
+def test_transparent_objects_of_different_maps_are_sorted_together():
+    # two half-transparent sheets, the far one with a map_d (another draw group): drawn in
+    # one back-to-front order, the near sheet's colour lies over the far one's
+    near = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]) @ FACE_Z
+    far = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -0.5], [0, 0, 0, 1]]) @ FACE_Z
+    red = dict(diffuse=(1.0, 0.0, 0.0), ambient=0.0)
+    blue = dict(diffuse=(0.0, 0.0, 1.0), ambient=0.0)
+
+    def picture(far_material, first):
+        s = Scene(camera=Camera(eye=(0.0, 0.0, 3.0), fov=45),
+                  lights=[DirectionalLight(direction=(0.0, 0.0, -1.0))])
+        s.background = (0.0, 0.0, 0.0)
+        objs = [(P.plane(size=1.0), Material(**red, alpha=0.5), near),
+                (P.plane(size=1.0), far_material, far)]
+        for mesh, m, T in (objs if first == "near" else objs[::-1]):
+            s.add(mesh, m, transform=T)
+        return raster(s, W, H, "phong").color[H // 2, W // 2]
+
+    mapped = Material(**blue, map_d=_const(0.5, 1))
+    plain = Material(**blue, alpha=0.5)
+    expect = picture(plain, "near")              # one group: sorted back to front
+    for first in ("near", "far"):
+        np.testing.assert_allclose(picture(mapped, first), expect, atol=1.5 / 255)
+    assert expect[0] > expect[2] > 0.1           # red (near) over blue (far)

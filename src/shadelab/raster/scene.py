@@ -214,7 +214,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
 
     Objects whose material has ``alpha`` < 1 or a ``map_d`` are transparent: drawn
     after the opaque ones, their triangles sorted back to front (by eye depth of the
-    centroid) and blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's
+    centroid, all transparent objects in one order, whatever their maps) and blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's
     ordered path, depth-tested against the opaque ones without writing depth. A
     ``map_d`` object is drawn twice: with the opaque objects, only its fragments of
     opacity 1 (alpha test GEQUAL 1, writing depth), then with the transparent ones
@@ -387,11 +387,18 @@ def _draw(scene, width, height, Ws, Hs, r0, r1, shading, flat_mode, perspective_
                           alpha_test=True, alpha_func=ops.GREATER, alpha_ref=0.0)
         st.depth_write = False
         z = P_eye[:, 2][sg.faces].sum(axis=1)
-        for cm_mode, mask, material in groups:
-            sel = clear_face if mask is None else clear_face & mask
-            idx = np.flatnonzero(sel)
-            idx = idx[np.argsort(z[idx], kind="stable")]     # farthest (most negative z) first
-            faces = sg.faces[idx]
+        idx = np.flatnonzero(clear_face)
+        idx = idx[np.argsort(z[idx], kind="stable")]         # farthest (most negative z) first
+        # one back-to-front order across all groups: a draw per run of one group's faces
+        group = np.zeros(len(sg.faces), np.int64)
+        for g, (_, mask, _) in enumerate(groups):
+            if mask is not None:
+                group[mask] = g
+        g_idx = group[idx]
+        cuts = np.flatnonzero(np.diff(g_idx)) + 1
+        for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(idx)]):
+            cm_mode, _, material = groups[int(g_idx[a])]
+            faces = sg.faces[idx[a:b]]
             use(cm_mode, material)
             drawn += draw(fb, Geometry(P32, N32, clip, C, sg.vmat, faces, faces[:, 2].copy(),
                                        T=T), st)
