@@ -45,7 +45,7 @@ from ..scene.mesh import bad_face_error
 from numpy.typing import ArrayLike
 
 __all__ = ["BVH", "MAX_LEAF", "N_BINS", "STACK4", "WIDE_CHILD", "WIDE_COLS", "WIDE_COUNT",
-           "WIDE_HI", "WIDE_LANES", "WIDE_LO", "any_hit", "build_bvh", "check_mesh", "closest_hit",
+           "WIDE_HI", "WIDE_LANES", "WIDE_LO", "any_hit", "any_hit_marked", "build_bvh", "check_mesh", "closest_hit",
            "closest_hit4", "collapse4", "pop_nearer", "push_children4"]
 
 N_BINS = 16
@@ -452,11 +452,26 @@ def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, st
     """Transmittance (r, g, b) along the segment ``tmin < t < tmax``: the
     product of ``tri_trans[k]`` (0 for opaque) over every triangle crossed;
     stops at the first opaque one."""
+    # mark NaN equals nothing, so nothing is listed and ``marks`` is never written:
+    # tri_trans stands in for it (no allocation per ray)
+    tr, tg, tb, _ = any_hit_marked(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin,
+                                   tmax, stack, np.nan, tri_trans)
+    return tr, tg, tb
+
+
+@kernel(inline=True)
+def any_hit_marked(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, stack,
+                   mark, marks):
+    """:func:`any_hit`, except that a crossed triangle whose ``tri_trans[k, 0]`` equals
+    ``mark`` is not multiplied in but listed in ``marks`` (m, 3): row j < n holds (k, u, v)
+    (its barycentrics at the crossing). Returns (r, g, b, n); more than m crossings
+    count as opaque (0, 0, 0). ``mark`` NaN lists none."""
     ar = 1.0
     ag = 1.0
     ab = 1.0
+    n_marks = 0
     if tris.shape[0] == 0:
-        return ar, ag, ab
+        return ar, ag, ab, n_marks
     ix, iy, iz = _safe_inv(dx), _safe_inv(dy), _safe_inv(dz)
     stack[0] = 0
     sp = 1
@@ -469,19 +484,25 @@ def any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, tmin, tmax, st
         if cnt > 0:
             first = ints[node, 6]
             for k in range(first, first + cnt):
-                t, _, _ = tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax)
+                t, u, v = tri_hit(tris, k, ox, oy, oz, dx, dy, dz, tmin, tmax)
                 if t < np.inf:
+                    if tri_trans[k, 0] == mark:
+                        if n_marks == marks.shape[0]:
+                            return 0.0, 0.0, 0.0, n_marks
+                        marks[n_marks, 0], marks[n_marks, 1], marks[n_marks, 2] = k, u, v
+                        n_marks += 1
+                        continue
                     ar *= tri_trans[k, 0]
                     ag *= tri_trans[k, 1]
                     ab *= tri_trans[k, 2]
                     if ar == 0.0 and ag == 0.0 and ab == 0.0:
-                        return 0.0, 0.0, 0.0
+                        return 0.0, 0.0, 0.0, n_marks
         else:
             c0 = ints[node, 6]
             stack[sp] = c0 + 1
             stack[sp + 1] = c0
             sp += 2
-    return ar, ag, ab
+    return ar, ag, ab, n_marks
 
 
 # ----------------------------------------------------------------------------- 4-wide BVH

@@ -40,7 +40,7 @@ from ..lighting.packing import (
 from ..texture.image import TP
 from ..texture.kernels import sample as _sample
 from ..texture.surface import LUMA
-from .bvh import STACK, any_hit, closest_hit
+from .bvh import STACK, any_hit_marked, closest_hit
 from .compile import (
     A_C,
     A_DISC,
@@ -152,6 +152,7 @@ OPT_WIDTH = 14
 _LUMA_R, _LUMA_G, _LUMA_B = LUMA
 _TP_BASE = TP["BASE"]
 MAX_STACK = 64
+MAX_CUTS = 64            # cut-out triangles one shadow feeler may cross (more: opaque)
 TILE = 16
 
 
@@ -279,12 +280,13 @@ def cut_out_opacity(k, bu, bv, corners, tri_mat, rtm, tex_texels, tex_levels, te
 
 @kernel(inline="llvm")
 def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, dz, tmax, stack,
-                  tstack, corners, tri_mat, tex, cut_outs):
+                  marks, corners, tri_mat, tex, cut_outs):
     """What reaches along a shadow feeler from o to distance tmax: the product
     of the transmission of every surface crossed (0 for an opaque one). With
-    ``cut_outs`` (some triangle's material has a ``map_d``), the triangles are met
-    one by one, nearest first, and a cut-out one lets ``1 - opacity x (1 - its
-    material's transmission)`` through at the point crossed."""
+    ``cut_outs`` (some triangle's material has a ``map_d``), a crossed cut-out
+    triangle (``tri_trans`` CUT_OUT, listed in ``marks`` by ``bvh.any_hit_marked``)
+    lets ``1 - opacity x (1 - its material's transmission)`` through at the point
+    crossed."""
     ar = 1.0
     ag = 1.0
     ab = 1.0
@@ -305,31 +307,21 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
                 return 0.0, 0.0, 0.0
             if prims[k, P_TYPE] != T_SPHERE:
                 break
-    if not cut_outs:
-        tr, tg, tb = any_hit(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, 0.0, tmax,
-                             stack)
-        return ar * tr, ag * tg, ab * tb
+    tr, tg, tb, n = any_hit_marked(nodes, ints, tris, tri_trans, ox, oy, oz, dx, dy, dz, 0.0,
+                                   tmax, stack, CUT_OUT if cut_outs else np.nan, marks)
+    ar, ag, ab = ar * tr, ag * tg, ab * tb
+    if ar == 0.0 and ag == 0.0 and ab == 0.0:
+        return 0.0, 0.0, 0.0
     tex_texels, tex_levels, tex_params = tex
-    tmin = 0.0
-    while True:
-        t, k, bu, bv = closest_hit(nodes, ints, tris, ox, oy, oz, dx, dy, dz, tmin, tmax, stack,
-                                   tstack)
-        if k < 0:
-            return ar, ag, ab
-        fr, fg, fb = tri_trans[k, 0], tri_trans[k, 1], tri_trans[k, 2]
-        if fr == CUT_OUT:
-            a = cut_out_opacity(k, bu, bv, corners, tri_mat, rtm, tex_texels, tex_levels,
-                                tex_params)
-            m = tri_mat[k, 0]
-            fr = 1.0 - a * (1.0 - rtm[m, R_TRANS])
-            fg = 1.0 - a * (1.0 - rtm[m, R_TRANS + 1])
-            fb = 1.0 - a * (1.0 - rtm[m, R_TRANS + 2])
-        ar *= fr
-        ag *= fg
-        ab *= fb
-        if ar == 0.0 and ag == 0.0 and ab == 0.0:
-            return 0.0, 0.0, 0.0
-        tmin = t
+    for j in range(n):
+        k = int(marks[j, 0])
+        a = cut_out_opacity(k, marks[j, 1], marks[j, 2], corners, tri_mat, rtm, tex_texels,
+                            tex_levels, tex_params)
+        m = tri_mat[k, 0]
+        ar *= 1.0 - a * (1.0 - rtm[m, R_TRANS])
+        ag *= 1.0 - a * (1.0 - rtm[m, R_TRANS + 1])
+        ab *= 1.0 - a * (1.0 - rtm[m, R_TRANS + 2])
+    return ar, ag, ab
 
 
 # ----------------------------------------------------------------------------- area lights
@@ -584,7 +576,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, te
     tex_texels, tex_levels, tex_params = tex
     spread = opt[O_SPREAD]
     ortho = opt[O_SPREAD_ORTHO] != 0.0
-    state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts, mrow = scratch
+    state, st_o, st_d, st_w, st_depth, stack, tstack, vis, counts, mrow, marks = scratch
     cut_outs = opt[O_CUT_OUTS] != 0.0
     max_depth = int(opt[O_MAX_DEPTH])
     threshold = opt[O_THRESHOLD]
@@ -771,7 +763,7 @@ def trace_sample(ox, oy, oz, dx, dy, dz, tmin0, tmax0, geo, shading, scratch, te
                         vis[0, i, 0] = vis[0, i, 1] = vis[0, i, 2] = 0.0
                         continue
                     ar, ag, ab = transmittance(prims, nodes, ints, tris, tri_trans, rtm,
-                                               sx, sy, sz, lx, ly, lz, dist, stack, tstack,
+                                               sx, sy, sz, lx, ly, lz, dist, stack, marks,
                                                corners, tri_mat, tex, cut_outs)
                     counts[1] += 1
                     vis[0, i, 0], vis[0, i, 1], vis[0, i, 2] = ar, ag, ab
@@ -867,13 +859,15 @@ def trace_tile(tx0, ty0, x0, y0, x1, y1, width, height, cam, prims, nodes, ints,
     state = np.zeros(1, np.uint64)
     cnt = np.zeros(2, np.int64)
     mrow = np.empty((1, materials.shape[1]))     # a hit's material with its maps applied
+    marks = np.zeros((MAX_CUTS, 3))              # the cut-out triangles a feeler crosses
     # borrowed views: no reference counting when the tuples are unpacked per ray
     geo = (borrowed(prims), borrowed(nodes), borrowed(ints), borrowed(tris), borrowed(corners),
            borrowed(tri_mat), borrowed(tri_trans))
     shading = (borrowed(cam), borrowed(materials), borrowed(rtm), borrowed(my_lights),
                borrowed(area), borrowed(my_model), borrowed(atm), borrowed(opt))
     scratch = (borrowed(state), borrowed(st_o), borrowed(st_d), borrowed(st_w), borrowed(st_depth),
-               borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt), borrowed(mrow))
+               borrowed(stack), borrowed(tstack), borrowed(vis), borrowed(cnt), borrowed(mrow),
+               borrowed(marks))
     tex = (borrowed(tex_texels), borrowed(tex_levels), borrowed(tex_params))
     for py in range(ty0, min(ty0 + TILE, y1)):
         for px in range(tx0, min(tx0 + TILE, x1)):
