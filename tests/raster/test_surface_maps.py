@@ -36,8 +36,8 @@ def _checker(n=4, lo=0.0, hi=1.0):
     return np.where(k, hi, lo).astype(np.float32), k
 
 
-BASE = dict(diffuse=(0.6, 0.4, 0.2), specular=(0.9, 0.8, 0.7), shininess=30.0,
-            emission=(0.1, 0.05, 0.0))
+BASE = {"diffuse": (0.6, 0.4, 0.2), "specular": (0.9, 0.8, 0.7), "shininess": 30.0,
+        "emission": (0.1, 0.05, 0.0)}
 
 
 @pytest.mark.parametrize("maps, scalars", [
@@ -56,7 +56,7 @@ def test_a_constant_map_is_the_scalar_coefficient(maps, scalars):
 
 
 def test_map_d_zero_shows_the_background_and_cuts_coverage():
-    d, white = _checker()
+    d, _ = _checker()
     s = _scene(Material(**BASE, map_d=Texture.from_array(d, mag_filter="NEAREST",
                                                         min_filter="NEAREST")))
     im = raster(s, W, H, "phong")
@@ -87,11 +87,11 @@ def test_a_cut_out_shows_what_is_behind_it():
 
 
 def test_a_checker_map_ks_lights_the_highlight_only_on_white_squares():
-    ks, white = _checker(lo=0.0, hi=1.0)
+    ks, _ = _checker(lo=0.0, hi=1.0)
     tex = Texture.from_array(np.repeat(ks[..., None], 3, axis=2), mag_filter="NEAREST",
                              min_filter="NEAREST")
     light = DirectionalLight(direction=(0.0, 0.0, -1.0))     # highlight over the whole sheet
-    m = dict(diffuse=(0.3, 0.3, 0.3), specular=(0.7, 0.7, 0.7), shininess=2.0, ambient=0.0)
+    m = {"diffuse": (0.3, 0.3, 0.3), "specular": (0.7, 0.7, 0.7), "shininess": 2.0, "ambient": 0.0}
     im = raster(_scene(Material(**m, map_Ks=tex), light), W, H, "phong")
     lit = raster(_scene(Material(**m), light), W, H, "phong")
     dull = raster(_scene(Material(**{**m, "specular": 0.0}), light), W, H, "phong")
@@ -187,8 +187,8 @@ def test_transparent_objects_of_different_maps_are_sorted_together():
     # one back-to-front order, the near sheet's colour lies over the far one's
     near = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]) @ FACE_Z
     far = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -0.5], [0, 0, 0, 1]]) @ FACE_Z
-    red = dict(diffuse=(1.0, 0.0, 0.0), ambient=0.0)
-    blue = dict(diffuse=(0.0, 0.0, 1.0), ambient=0.0)
+    red = {"diffuse": (1.0, 0.0, 0.0), "ambient": 0.0}
+    blue = {"diffuse": (0.0, 0.0, 1.0), "ambient": 0.0}
 
     def picture(far_material, first):
         s = Scene(camera=Camera(eye=(0.0, 0.0, 3.0), fov=45),

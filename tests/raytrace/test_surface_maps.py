@@ -24,12 +24,12 @@ def _all_maps():
     k = _checker()
     ramp = np.linspace(0.2, 1.0, 8, dtype=np.float32)[None, :] * np.ones((8, 1), np.float32)
     d = np.where(k > 0, 1.0, np.where(np.indices((8, 8))[0] % 4 < 2, 0.0, 0.5))
-    return dict(
-        map_Ks=Texture.from_array(np.stack([k, 0.5 + 0.5 * k, np.ones_like(k)], -1)),
-        map_Ns=Texture.from_array(ramp),
-        map_Ke=Texture.from_array(np.stack([ramp, 1 - ramp, 0.5 * k], -1)),
-        map_d=Texture.from_array(d.astype(np.float32), mag_filter="NEAREST",
-                                 min_filter="NEAREST"))
+    return {
+        "map_Ks": Texture.from_array(np.stack([k, 0.5 + 0.5 * k, np.ones_like(k)], -1)),
+        "map_Ns": Texture.from_array(ramp),
+        "map_Ke": Texture.from_array(np.stack([ramp, 1 - ramp, 0.5 * k], -1)),
+        "map_d": Texture.from_array(d.astype(np.float32), mag_filter="NEAREST",
+                                 min_filter="NEAREST")}
 
 
 def test_a_quad_with_all_four_maps_traced_as_rasterized():

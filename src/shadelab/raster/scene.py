@@ -214,8 +214,9 @@ def render(scene: Scene, width: int = 640, height: int = 480,
 
     Objects whose material has ``alpha`` < 1 or a ``map_d`` are transparent: drawn
     after the opaque ones, their triangles sorted back to front (by eye depth of the
-    centroid, all transparent objects in one order, whatever their maps) and blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's
-    ordered path, depth-tested against the opaque ones without writing depth. A
+    centroid, all transparent objects in one order, whatever their maps) and
+    blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA through the pipeline's ordered path,
+    depth-tested against the opaque ones without writing depth. A
     ``map_d`` object is drawn twice: with the opaque objects, only its fragments of
     opacity 1 (alpha test GEQUAL 1, writing depth), then with the transparent ones
     those of opacity between 0 and 1 (alpha test GREATER 0; the opaque ones fail the

@@ -25,7 +25,7 @@ import numpy as np
 from ..lighting.packing import M_EMI, M_SHINE, M_SPE
 from .image import Texture
 
-__all__ = ["SURFACE_MAPS", "has_alpha", "map_alpha", "surface_rows", "LUMA"]
+__all__ = ["LUMA", "SURFACE_MAPS", "has_alpha", "map_alpha", "surface_rows"]
 
 SURFACE_MAPS = ("map_Ks", "map_Ns", "map_Ke", "map_d")
 """The maps that change the material row (or the opacity) per point."""
