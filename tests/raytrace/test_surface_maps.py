@@ -80,3 +80,15 @@ def test_shadow_feelers_pass_through_map_d_holes_only():
     # in the shadow every pixel is lit (under a hole) or dark (under a square), half each
     assert (as_lit | as_dark)[shade].mean() > 0.97
     assert 0.35 < as_lit[shade].mean() < 0.65
+
+
+def test_the_kernels_opacity_is_the_reference_map_alpha():
+    from shadelab.raytrace.kernels import opacity
+    from shadelab.texture.surface import map_alpha
+
+    rng = np.random.default_rng(7)
+    texel = rng.uniform(-0.2, 1.2, (200, 4))            # out of range too: clamped
+    for alpha_channel in (True, False):
+        ref = map_alpha(texel, alpha_channel)
+        got = [opacity(float(alpha_channel), *row) for row in texel]
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
