@@ -206,3 +206,34 @@ def test_transparent_objects_of_different_maps_are_sorted_together():
     for first in ("near", "far"):
         np.testing.assert_allclose(picture(mapped, first), expect, atol=1.5 / 255)
     assert expect[0] > expect[2] > 0.1           # red (near) over blue (far)
+
+
+def _shadow_scene(sheet):
+    # the floor y = 0 seen from above; a sheet at y = 2 over x in [3, 5], out of view,
+    # casts its shadow along the light (-1, -1, 0) onto x in [1, 3]
+    from shadelab.scene import LightModel
+
+    s = Scene(camera=Camera(eye=(1.0, 3.0, 0.0), target=(1.0, 0.0, 0.0), up=(0, 0, -1)),
+              lights=[DirectionalLight(direction=(-1.0, -1.0, 0.0))],
+              light_model=LightModel(ambient=0.2))
+    s.add(P.plane(size=8.0), Material(diffuse=(0.7, 0.7, 0.7), ambient=(1, 1, 1)))
+    if sheet is not None:
+        s.add(P.plane(size=2.0), sheet, transform=np.array(
+            [[1.0, 0, 0, 4.0], [0, 1, 0, 2.0], [0, 0, 1, 0], [0, 0, 0, 1]]))
+    return s
+
+
+def test_shadow_maps_let_light_through_map_d_holes():
+    # the depth passes alpha-test the cut-out: under it each floor pixel is lit or dark
+    d = Texture.from_array(_checker(4)[0], mag_filter="NEAREST", min_filter="NEAREST")
+    kw = {"shading": "phong", "shadows": True, "shadow_size": 256}
+    lit = raster(_shadow_scene(None), 64, 64, **kw).color
+    dark = raster(_shadow_scene(Material()), 64, 64, **kw).color
+    cut = raster(_shadow_scene(Material(map_d=d)), 64, 64, **kw).color
+    shade = np.abs(lit - dark).max(-1) > 0.1
+    assert 0.2 < shade.mean() < 0.8
+    as_lit = np.abs(cut - lit).max(-1) < 1e-6
+    as_dark = np.abs(cut - dark).max(-1) < 1e-6
+    assert as_lit[~shade].all()
+    assert (as_lit | as_dark)[shade].mean() > 0.97
+    assert 0.35 < as_lit[shade].mean() < 0.65

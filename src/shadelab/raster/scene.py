@@ -53,7 +53,17 @@ from ..texture.surface import SURFACE_MAPS
 from . import ops
 from . import shadow as _shadow
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
-from .pipeline import FLAT, GOURAUD, MAX_PIXELS, PHONG, DrawState, Framebuffer, Geometry, draw
+from .pipeline import (
+    FLAT,
+    GOURAUD,
+    MAX_PIXELS,
+    PHONG,
+    DrawState,
+    Framebuffer,
+    Geometry,
+    _opacity_texture,
+    draw,
+)
 from .transform import affine_points, to_clip
 
 __all__ = ["render", "gather", "SceneGeometry", "SHADINGS", "CULLS", "FLAT_MODES",
@@ -254,7 +264,11 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     maps = None
     if shadows:
         sg = gather(scene)
+        cut = [(sg.fmat == i, _opacity_texture(o.material.map_d))
+               for i, o in enumerate(scene.objects) if o.material.map_d is not None]
+        uv = sg.uv if sg.uv is not None else np.zeros((len(sg.vertices), 2))
         maps = _shadow.build(scene, sg.vertices, sg.faces, scene.camera.view_matrix(),
+                             cut_outs=(uv, cut) if cut else None,
                              size=shadow_size, cube_size=max(int(shadow_size) // 2, 16),
                              pcf=shadow_pcf)
     t1 = time.perf_counter()

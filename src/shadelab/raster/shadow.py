@@ -152,9 +152,13 @@ def _depth_range(lo, hi, pos):
     return max(near, far * 1e-3), far
 
 
+CUT_OUT_ALPHA = 0.5
+"""A map_d cut-out casts a shadow where its opacity is above this (an alpha test)."""
+
+
 def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarray, *,
           size: int = MAP_SIZE, cube_size: int = CUBE_SIZE, pcf: int = 1,
-          area: bool = True) -> ShadowMaps:
+          area: bool = True, cut_outs: tuple | None = None) -> ShadowMaps:
     """Depth maps of every (non-ambient) light of ``scene``, in the order
     ``packing.pack_lights`` packs them.
 
@@ -162,7 +166,11 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
     face casts); frame : (4, 4) the shading frame's matrix (the view matrix: the
     rasterizer shades in eye space); size, cube_size : texels per side of a
     directional or spot map and of a cube face; pcf : odd filter width N (N x N
-    texels; 1 is a hard shadow); area : soften area lights' shadows by their size.
+    texels; 1 is a hard shadow); area : soften area lights' shadows by their size;
+    cut_outs : None, or (uv (n, 2), [(face mask (m,) bool, opacity Texture), ...]):
+    faces whose material has a ``map_d``, drawn into the depth maps through the
+    pipeline with the alpha test GREATER :data:`CUT_OUT_ALPHA` on their opacity, so
+    their holes let light through.
     """
     import time
     t0 = time.perf_counter()
@@ -224,7 +232,7 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
         a = _area_size(light) if area else 0.0
         for V, proj, (persp, near, far, texel), S, where, cube in rows:
             PV = proj @ V
-            maps.append(_depth_pass(PV, vertices, faces, S))
+            maps.append(_depth_pass(PV, vertices, faces, S, cut_outs))
             Ms.append(PV @ to_world)
             info = np.zeros(INFO_WIDTH)
             info[I_PERSP], info[I_NEAR], info[I_FAR], info[I_TEXEL] = persp, near, far, texel
@@ -245,17 +253,58 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
                       time.perf_counter() - t0)
 
 
-def _depth_pass(PV, vertices, faces, S):
+def _depth_pass(PV, vertices, faces, S, cut_outs=None):
     """(S, S) float32 window depth of the triangles seen through ``PV`` (world ->
-    clip), through the pipeline's clipper and rasterizer (no shading)."""
+    clip), through the pipeline's clipper and rasterizer (no shading); the faces of
+    ``cut_outs`` (see :func:`build`) alpha-tested on their opacity."""
     if len(faces) == 0:
         return np.ones((S, S), np.float32)
     clip = to_clip(PV, vertices)
-    cr = clip_triangles(clip, faces, S, S)
-    if len(cr.faces) == 0:
-        return np.ones((S, S), np.float32)
-    vis, _ = rasterize(cr.clip, cr.faces, S, S, cull=CULL_NONE, barycentrics=False)
-    return vis.depth
+    solid = faces
+    if cut_outs is not None:
+        any_cut = np.zeros(len(faces), bool)
+        for mask, _ in cut_outs[1]:
+            any_cut |= mask
+        solid = faces[~any_cut]
+    cr = clip_triangles(clip, solid, S, S) if len(solid) else None
+    vis = None
+    if cr is not None and len(cr.faces):
+        vis, _ = rasterize(cr.clip, cr.faces, S, S, cull=CULL_NONE, barycentrics=False)
+    if cut_outs is None:
+        return vis.depth if vis is not None else np.ones((S, S), np.float32)
+    return _cut_out_depth(clip, faces, S, cut_outs, vis)
+
+
+def _cut_out_depth(clip, faces, S, cut_outs, vis):
+    """The depth map ``vis`` (or a cleared one) with the cut-out faces drawn into it:
+    unlit, their opacity the texture's alpha, the alpha test discarding the holes."""
+    from ..lighting.packing import pack_atmosphere, pack_model
+    from ..scene.lightmodel import LightModel
+    from ..texture.image import pack
+    from . import ops
+    from .pipeline import GOURAUD, DrawState, Framebuffer, Geometry, draw
+
+    fb = Framebuffer(S, S, alpha=False)
+    if vis is not None:
+        fb.vis = vis
+    uv, groups = cut_outs
+    n = len(clip)
+    T = np.zeros((n, 4), np.float32)
+    T[:, :2] = uv
+    T[:, 3] = 1.0
+    zero = np.zeros((n, 3), np.float32)
+    st = DrawState(lighting=False, shade=GOURAUD, model=pack_model(LightModel()),
+                   atm=pack_atmosphere(None),
+                   ops=ops.pack(alpha_test=True, alpha_func=ops.GREATER, alpha_ref=CUT_OUT_ALPHA,
+                                color_mask=(False, False, False, False)))
+    for mask, tex in groups:
+        fc = faces[mask]
+        if not len(fc):
+            continue
+        st.texture = pack(tex, "MODULATE")
+        draw(fb, Geometry(zero, zero, clip, np.ones((1, 4), np.float32), np.zeros(n, np.int32),
+                          fc, fc[:, 2].copy(), T=T), st)
+    return fb.vis.depth
 
 
 # -- the lookup: a kernel and its readable twin ---------------------------------------------------
