@@ -48,7 +48,9 @@ from ..lighting.packing import (
     SEPARATE_SPECULAR,
 )
 from ..texture import bump as _bump
-from ..texture.image import NO_TEXTURE, TP, TP_WIDTH, pack
+from ..texture import kernels as _texk
+from ..texture import surface as _surf
+from ..texture.image import ENVS, FORMATS, NO_TEXTURE, TP, TP_WIDTH, Texture, pack, pack_units
 from . import fragment as _fr
 from . import ops as _ops
 from . import ordered as _ord
@@ -128,7 +130,12 @@ class DrawState:
     face (flat) otherwise; shade_offset : None, or (dx, dy) window pixels added to the
     vertices' positions the attribute planes are set up from (not to coverage or depth):
     a multisample plane drawn with the geometry moved by -(dx, dy) still shades at the
-    pixel centre (``shadelab.gl.multisample``).
+    pixel centre (``shadelab.gl.multisample``); surface : None, or ``{name: Texture}``
+    of a material's ``map_Ks``, ``map_Ns``, ``map_Ke`` and ``map_d``
+    (``texture.surface``), read at ``Geometry.T``: per pixel under Phong shading (the
+    material rows per pixel, the opacity in the fragment's alpha); under flat and
+    Gouraud shading map_Ks, map_Ns and map_Ke at the lit vertices (or face centroids)
+    and map_d per pixel as one more texture unit (its opacity, MODULATE).
     """
 
     DEFAULTS = {"lighting": True, "lights": None, "mats_f": None, "mats_b": None,
@@ -139,7 +146,7 @@ class DrawState:
                 "depth_test": True, "depth_func": LESS, "depth_write": True, "scissor": None,
                 "background": None, "texture": None, "bump": None, "ops": None,
                 "polygon_offset": None, "clip_planes": None, "shadow": None,
-                "shade_offset": None}
+                "shade_offset": None, "surface": None}
     __slots__ = tuple(DEFAULTS)
 
     def __init__(self, **values: Any) -> None:
@@ -252,9 +259,6 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
     """The ordered path (``ordered.py``): every triangle, in submission order, through the
     per-fragment operations ``fs``."""
     H, W = fb.vis.height, fb.vis.width
-    if st.shade == PHONG and st.lighting and _textured(st):
-        raise NotImplementedError("texturing with per-pixel (Phong, GL_PHONG_WIN) shading "
-                                  "is not supported yet")
     viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
     X, Y, Z, bbox, facing = _ord.prepare(cr.clip, faces_c, W, H, viewport, st.depth_range,
                                          st.cull, st.ccw_front, st.scissor)
@@ -277,7 +281,8 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
 def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, facing, xw, yw,
                    oow, fs, stencil):
     """Phong shading on the ordered path: the fragments listed in submission order, lit in
-    one batch, then through the fragment operations in that order (``ordered.py``)."""
+    one batch (textures, bump and surface maps read per fragment as :func:`_phong` reads
+    them per pixel), then through the fragment operations in that order (``ordered.py``)."""
     faces = geo.faces
     cm = st.cm_front if st.cm_front != CM_NONE else st.cm_back
     P = np.ascontiguousarray(_ext(cr, geo.P, faces))
@@ -310,12 +315,16 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
                           Pc, Nc, Cc, midc)
+    Nc, mats, midc, texel, tp = _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing,
+                                              xw, yw, oow, P, Nc, mats, midc, (xy, ft))
     cp, cs = shade_finite(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
+    texel, tp = _combine_units(texel, tp, cp, af[geo.prov[0]])
     _ord.apply_lit(xy, fz, ft, facing, Pc, cp, cs, np.float32(af[geo.prov[0]]),
-                   int(st.model[OVERFLOW]), st.atm, fs, fb.color, fb.alpha, fb.vis.depth, stencil)
+                   int(st.model[OVERFLOW]), st.atm, texel, tp, fs, fb.color, fb.alpha,
+                   fb.vis.depth, stencil)
 
 
 # -- stage 1: vertex colours ----------------------------------------------------------------------
@@ -451,6 +460,9 @@ def _colors(geo, st, cr, src, seen, facing):
         face_points(faces, geo.P, cols if use_cols else np.zeros((0, 3), np.float32), which,
                     face_facing, two, np.ascontiguousarray(geo.vmat[prov], np.int32),
                     len(st.mats_f), Pf, Nf, midf, colf)
+        if st.surface is not None:       # the maps at the centroid's texture coordinates
+            Tf = _tex_coords(geo)[faces[which]].mean(axis=1)
+            mats, midf = _surface_at(st.surface, mats, midf, Tf[:, 0], Tf[:, 1])
         cp, cs = shade_finite(Pf, Nf, midf, _lights(st), mats, st.model,
                             colors=colf if use_cols else None, cm_mode=int(st.cm_front),
                             vis=_vis(st, Pf, Nf))
@@ -467,12 +479,18 @@ def _colors(geo, st, cr, src, seen, facing):
         need_f = np.zeros(n, np.uint8)
         need_b = np.zeros(n, np.uint8)
         vertex_needs(geo.faces, prov, src, seen, facing, two, flat, need_f, need_b)
-        vfp, vfs = _light(geo.P, geo.N, geo.vmat, cols, int(st.cm_front), _lights(st), st.mats_f,
+        mats_f, vmat_f, mats_b, vmat_b = st.mats_f, geo.vmat, st.mats_b, geo.vmat
+        if st.surface is not None:       # the maps at the vertices' texture coordinates
+            Tv = _tex_coords(geo)
+            mats_f, vmat_f = _surface_at(st.surface, mats_f, geo.vmat, Tv[:, 0], Tv[:, 1])
+            if two:
+                mats_b, vmat_b = _surface_at(st.surface, mats_b, geo.vmat, Tv[:, 0], Tv[:, 1])
+        vfp, vfs = _light(geo.P, geo.N, vmat_f, cols, int(st.cm_front), _lights(st), mats_f,
                           st.model, need_f, st.shadow)
         vbp, vbs = vfp, vfs
         if two and need_b.any():
-            vbp, vbs = _light(geo.P, -geo.N, geo.vmat, cols, int(st.cm_back), _lights(st),
-                              st.mats_b, st.model, need_b, st.shadow)
+            vbp, vbs = _light(geo.P, -geo.N, vmat_b, cols, int(st.cm_back), _lights(st),
+                              mats_b, st.model, need_b, st.shadow)
         # lit colours are computed per vertex: varyings, never uniforms
         cvert = np.zeros(n, np.uint8)
     else:
@@ -520,9 +538,14 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     a_lo, a_hi = float(min(va.min(), ba.min())), float(max(va.max(), ba.max()))
     use_alpha = a_lo != a_hi
     textured = _textured(st)
-    if textured:
-        texels, levels, tp = _units(st.texture)
-        T = _ext(cr, _tex_coords(geo, len(tp)), faces)
+    cut = st.surface is not None and "map_d" in st.surface and st.lighting
+    if textured or cut:
+        texels, levels, tp = _units(st.texture) if not cut else _opacity_unit(st)
+        T = _tex_coords(geo, len(tp))
+        if cut:                          # the opacity unit reads unit 0's coordinates
+            u0 = len(tp) - 1
+            T = np.hstack([_tex_coords(geo, u0)[:, :4 * u0], _tex_coords(geo)[:, :4]])
+        T = _ext(cr, np.ascontiguousarray(T), faces)
         tc = np.empty((len(T), 4 * len(tp)), np.float32)
         for u in range(len(tp)):        # unit u: (s, t, q, r), q and r only where read
             Tu = T[:, 4 * u:4 * u + 4]
@@ -539,7 +562,8 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     need[_pl.K_ALPHA] = use_alpha
     need[_pl.K_FOG] = use_fog
     need[_pl.K_EX] = need[_pl.K_EY] = radial
-    if textured:
+    if textured or cut:
+        textured = True
         for u in range(len(tp)):
             ks = _pl.K_S + 4 * u
             need[ks] = need[ks + 1] = tp[u, TP["ENABLED"]] != 0.0
@@ -603,28 +627,196 @@ def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, 
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _pl.gather_planes(H, fb.vis.tri, off, slot, pcoef, facing, bool(st.two_side), fmat,
                       len(st.mats_f), row_start, Pc, Nc, Cc, midc)
-    textured = _textured(st)
-    texel, tp = np.zeros((0, 4)), _NO_TP[0]
-    if textured and len(_units(st.texture)[2]) > 1:
-        raise NotImplementedError("more than one texture unit with per-pixel (Phong, "
-                                  "GL_PHONG_WIN) shading is not supported yet")
-    if textured or st.bump is not None:
-        T = np.ascontiguousarray(_ext(cr, _tex_coords(geo), faces))
-        stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw,
-                                     oow, off, m, k, row_start)
-        if st.bump is not None:
-            Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
-        if textured:
-            texels, levels, tp = _units(st.texture)
-            tp = tp[0]
-            texel = _bump.sample_at((texels, levels, tp), stx[:, 0], stx[:, 1], stx[:, 2])
+    Nc, mats, midc, texel, tp = _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing,
+                                              xw, yw, oow, P, Nc, mats, midc,
+                                              (off, m, k, row_start))
     cp, cs = shade_finite(Pc, Nc, midc, _lights(st), mats, st.model,
                         colors=Cc if cm != CM_NONE else None, cm_mode=int(cm),
                         vis=_vis(st, Pc, Nc))
     af, _ = _alphas(geo, st)
+    texel, tp = _combine_units(texel, tp, cp, af[geo.prov[0]])
     fill, bg = _background(st)
     _fr.scatter(H, fb.vis.tri, off, m, row_start, Pc, cp, cs, np.float32(af[geo.prov[0]]),
                 int(st.model[OVERFLOW]), st.atm, texel, tp, fill, bg, fb.color, fb.alpha)
+
+
+def _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, P, Nc, mats,
+                  midc, where):
+    """What Phong shading reads per pixel besides its planes: (normals (k, 3) float32,
+    bumped with ``st.bump``; material rows and each pixel's row, per pixel with
+    ``st.surface``; texel (k, 4) float64 and packed texture row of the texture
+    environment, texel (0, 4) when untextured). ``where``: (off, m, k, row_start) for
+    the pixels of the visibility buffer, or (frag_xy, frag_t) for a fragment list."""
+    textured = _textured(st)
+    texel, tp = np.zeros((0, 4)), _NO_TP[0]
+    if not (textured or st.bump is not None or st.surface is not None):
+        return Nc, mats, midc, texel, tp
+    units = len(_units(st.texture)[2]) if textured else 1
+    T = np.ascontiguousarray(_ext(cr, _tex_coords(geo, units), geo.faces))
+    stx, face = _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow,
+                                 where)
+    if st.bump is not None:
+        Nc = _bumped(st.bump, Nc, P, T, faces_c, stx, face)
+    if textured and units > 1:
+        # each unit's texel at its own coordinates; combined after lighting (_combine_units)
+        tps = _units(st.texture)[2]
+        texel = []
+        for u in range(units):
+            if tps[u, TP["ENABLED"]] == 0.0:
+                continue
+            su = stx if u == 0 else _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis,
+                                                     facing, xw, yw, oow, where, u)[0]
+            texel.append((_unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw,
+                                       oow, where, u, su), tps[u]))
+        return Nc, mats, midc, texel, None
+    if textured:
+        tp = _units(st.texture)[2][0]
+        texel = _unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow,
+                             where, 0, stx)
+    if st.surface is not None:
+        mats, midc, texel, tp = _surface_inputs(st.surface, stx, mats, midc, texel, tp)
+    return Nc, mats, midc, texel, tp
+
+
+def _unit_texels(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where, u, stx):
+    """Texels (k, 4) float64 of texture unit ``u`` at each pixel's (s, t, lambda) ``stx``;
+    a depth texture with compare mode on compares each pixel's r / q, from the unit's
+    planes set up with r in t's place (the same float32 arithmetic as Gouraud's)."""
+    texels, levels, tps = _units(st.texture)
+    p = tps[u]
+    if p[TP["COMPARE"]] == 0.0:
+        return _bump.sample_at((texels, levels, p), stx[:, 0], stx[:, 1], stx[:, 2])
+    Tr = T.copy()
+    Tr[:, 4 * u + 1] = T[:, 4 * u + 2]
+    r = _pixel_texcoords(fb, st, Tr, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where,
+                         u)[0][:, 1]
+    out = np.empty((len(stx), 4))
+    c = np.ascontiguousarray
+    _texk.sample_r_many(texels, levels, p, c(stx[:, 0]), c(stx[:, 1]), c(r), c(stx[:, 2]), out)
+    return out
+
+
+_REPLACE_RGBA = np.zeros(TP_WIDTH)
+_REPLACE_RGBA[TP["ENABLED"]] = 1.0
+_REPLACE_RGBA[TP["FORMAT"]] = FORMATS.index("RGBA")
+_REPLACE_RGBA[TP["ENV"]] = ENVS.index("REPLACE")
+
+
+def _combine_units(texel, tp, cp, alpha):
+    """Several texture units under Phong shading: ``texel`` a list of (texels (k, 4),
+    packed row) per enabled unit, combined in order with the lit primary colour ``cp``
+    (k, 3) and ``alpha`` by each unit's environment (``texture.kernels.tex_env_unit``,
+    as ``fragment.texture_units`` does for flat and Gouraud shading). Returns (texel
+    (k, 4), tp): the result as a texel that REPLACEs the fragment's colour and alpha, or
+    the arguments unchanged for one unit."""
+    if tp is not None:
+        return texel, tp
+    k = len(cp)
+    prim = np.empty((k, 4))
+    prim[:, :3] = np.clip(cp, 0.0, 1.0)
+    prim[:, 3] = min(max(float(alpha), 0.0), 1.0)
+    cf = prim.copy()
+    out = np.empty((k, 4))
+    for ct, p in texel:
+        _texk.tex_env_unit_many(cf, prim, np.ascontiguousarray(ct, np.float64),
+                                np.ascontiguousarray(p, np.float64), out)
+        cf, out = out, cf
+    return cf, _REPLACE_RGBA
+
+
+def _surface_inputs(surface, stx, mats, midc, texel, tp):
+    """A material's map_Ks, map_Ns, map_Ke and map_d at each pixel's (s, t) and level of
+    detail (``stx``): material rows per pixel (``texture.surface.surface_rows``) and the
+    opacity in the texel's alpha, the texture environment MODULATE on RGBA (so the
+    fragment's alpha is the material's times the map's; map_Kd's own alpha is not
+    opacity). Returns (mats, midc, texel, tp)."""
+    k = len(midc)
+    got = {}
+    for name, tex in surface.items():
+        packed = pack(tex, "MODULATE")
+        if packed[2][0] == 0.0:                  # incomplete: nothing to read
+            continue
+        base = tex.levels[tex.base_level]
+        lam = _bump.map_lod((base.shape[1], base.shape[0]), stx[:, 3:7])
+        got[name] = (_bump.sample_at(packed, stx[:, 0], stx[:, 1], lam), packed)
+    ks, ns, ke = (got[n][0] if n in got else None for n in ("map_Ks", "map_Ns", "map_Ke"))
+    if ks is not None or ns is not None or ke is not None:
+        mats = _surf.surface_rows(mats[midc], None if ks is None else ks[:, :3],
+                                  None if ns is None else ns[:, 0],
+                                  None if ke is None else ke[:, :3])
+        midc = np.arange(k, dtype=np.int32)
+    if "map_d" in got:
+        texel_d, packed = got["map_d"]
+        a = _surf.map_alpha(texel_d, _surf.has_alpha(surface["map_d"]))
+        if texel.shape[0] == 0:
+            texel = np.ones((k, 4))
+            tp = np.array(np.reshape(packed[2], (-1, TP_WIDTH))[0], np.float64)
+        else:
+            tp = np.array(tp, np.float64)
+        tp[TP["FORMAT"]] = FORMATS.index("RGBA")
+        tp[TP["ENV"]] = ENVS.index("MODULATE")
+        texel = np.ascontiguousarray(texel)
+        texel[:, 3] = a
+    return mats, midc, texel, tp
+
+
+def _surface_at(surface, mats, mids, s, t):
+    """Flat and Gouraud shading: (material rows, row of each point) for points at texture
+    coordinates (s, t) (n,), with the material's map_Ks, map_Ns and map_Ke read there at
+    the base level (a vertex has no footprint) into per-point rows; ``mats``, ``mids``
+    unchanged without those maps."""
+    got = {}
+    for name in ("map_Ks", "map_Ns", "map_Ke"):
+        tex = surface.get(name)
+        if tex is None:
+            continue
+        packed = pack(tex, "MODULATE")
+        if packed[2][0] == 0.0:
+            continue
+        got[name] = _bump.sample_at(packed, s, t, np.full(len(s), -np.inf))
+    if not got:
+        return mats, mids
+    ks, ns, ke = (got.get(n) for n in ("map_Ks", "map_Ns", "map_Ke"))
+    rows = _surf.surface_rows(np.asarray(mats, np.float64)[mids],
+                              None if ks is None else ks[:, :3],
+                              None if ns is None else ns[:, 0],
+                              None if ke is None else ke[:, :3])
+    return rows, np.arange(len(mids), dtype=np.int32)
+
+
+_OPACITY_CACHE: dict = {}
+
+
+def _opacity_texture(tex):
+    """A ``map_d`` as an ALPHA texture of its opacity (``texture.surface.map_alpha``),
+    same size, filters and wrap modes, its mipmaps made from it: what flat and Gouraud
+    shading modulate the fragment's alpha with."""
+    key = id(tex)
+    hit = _OPACITY_CACHE.get(key)
+    if hit is not None and hit[0] is tex and hit[1] is tex.levels[tex.base_level]:
+        return hit[2]
+    base = tex.levels[tex.base_level]
+    a = _surf.map_alpha(base.reshape(-1, 4), _surf.has_alpha(tex)).reshape(base.shape[:2])
+    out = Texture.from_array(a[..., None].astype(np.float32), "ALPHA",
+                             mipmaps=tex.min_filter not in ("NEAREST", "LINEAR"),
+                             min_filter=tex.min_filter, mag_filter=tex.mag_filter,
+                             wrap_s=tex.wrap_s, wrap_t=tex.wrap_t)
+    if len(_OPACITY_CACHE) > 64:
+        _OPACITY_CACHE.clear()
+    _OPACITY_CACHE[key] = (tex, tex.levels[tex.base_level], out)
+    return out
+
+
+def _opacity_unit(st):
+    """(texels, levels, tp (U, TP_WIDTH)) of the draw's texture units with one more, the
+    opacity of its ``map_d`` under MODULATE (the fragment's alpha times it)."""
+    packs = [pack(_opacity_texture(st.surface["map_d"]), "MODULATE")]
+    if _textured(st):
+        if np.ndim(st.texture[2]) != 1:
+            raise NotImplementedError("map_d with several texture units under flat or "
+                                      "Gouraud shading")
+        packs.insert(0, st.texture)
+    return _units(pack_units(packs))
 
 
 def _tex_coords(geo, units=1):
@@ -637,10 +829,14 @@ def _tex_coords(geo, units=1):
     return np.ascontiguousarray(T, np.float32)
 
 
-def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m, k,
-                     row_start):
-    """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`: the
-    planes of s, t (and q) set up exactly as for Gouraud shading."""
+def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, where,
+                     unit=0):
+    """(stx (k, 7), face (k,)) of :func:`~shadelab.raster.fragment.pixel_texcoords`
+    (``where`` = (off, m, k, row_start)) or ``fragment_texcoords`` (``where`` =
+    (frag_xy, frag_t)) for texture unit ``unit`` (its coordinates ``T[:, 4 unit:4 unit +
+    4]``, lambda for its base level): the planes of s, t (and q) set up exactly as for
+    Gouraud shading."""
+    T = T[:, 4 * unit:4 * unit + 4]
     nc = len(T)
     use_q = bool(np.any(T[:, 3] != 1.0))
     need = np.zeros(_pl.N_ATTR, np.uint8)
@@ -655,11 +851,18 @@ def _pixel_texcoords(fb, st, T, cr, faces_c, src, slot, nvis, facing, xw, yw, oo
     _pl.setup_planes(faces_c, src, prov, slot, facing, False, False, xw, yw, oow, z3, z3, z3, z3,
                      z1, z1, z3, tc, np.zeros(nc, np.uint8), need, coef, ctri)
     if _textured(st):
-        levels, tp = st.texture[1], _units(st.texture)[2][0]
+        levels, tp = st.texture[1], _units(st.texture)[2][unit]
         b0 = int(tp[TP["BASE"]])
         tw, th = float(levels[b0, 1]), float(levels[b0, 2])
     else:
         tw = th = 1.0
+    if len(where) == 2:
+        xy, ft = where
+        stx = np.empty((len(ft), 7))
+        face = np.empty(len(ft), np.int64)
+        _fr.fragment_texcoords(xy, ft, slot, coef, use_q, tw, th, fb.vis.height, stx, face)
+        return stx, face
+    off, m, k, row_start = where
     stx = np.empty((k, 7))
     face = np.empty(k, np.int64)
     _fr.pixel_texcoords(fb.vis.height, fb.vis.tri, off, m, slot, coef, use_q, tw, th, row_start,
