@@ -372,6 +372,7 @@ def shade_finite(P: np.ndarray, N: np.ndarray, mat_ids: np.ndarray, lights: np.n
         np.nan_to_num(c, copy=False, nan=0.0)
     return cp, cs
 
+
 def _vis(st, P, N):
     """Per-light visibility (n, L) at points P, N of the shading frame, or None
     without shadow maps."""
