@@ -147,25 +147,30 @@ def test_clear_empties_the_cache(monkeypatch, tmp_path):
 
 
 def test_two_processes_compiling_one_kernel_compile_it_once(tmp_path):
-    """Started together, two processes that need the same new kernels (a caller and
-    its callee): one compiles them, the other waits and loads them from the cache."""
+    """Two processes that need the same new kernels (a caller and its callee) at the same
+    moment (both wait for a signal after importing): one compiles them, the other waits
+    and loads them from the cache."""
     _write(tmp_path / "lpkg" / "__init__.py", "")
     _write(tmp_path / "lpkg" / "slow.py", """
         import numpy as np
         from shadelab.jit import kernel
 
         @kernel
-        def stats(a):          # several NumPy routines: a compile of a few seconds
-            s = np.sort(a)
-            return np.median(s) + np.percentile(s, 90.0) + np.unique(s).size + np.cumsum(s)[-1]
+        def stats(a):          # NumPy's sort and median: a compile of a second or two
+            return np.median(np.sort(a))
 
         @kernel
         def outer(a):
             return stats(a) * 2.0
         """)
-    code = textwrap.dedent("""
+    go = tmp_path / "go"
+    code = textwrap.dedent(f"""
+        import os, time
         import numpy as np
         from lpkg.slow import outer, stats
+        print("ready", flush=True)
+        while not os.path.exists({str(go)!r}):
+            time.sleep(0.005)
         print(outer(np.arange(10.0)))
         print(sum(stats.stats.cache_hits.values()) + sum(outer.stats.cache_hits.values()),
               sum(stats.stats.cache_misses.values()) + sum(outer.stats.cache_misses.values()))
@@ -174,6 +179,9 @@ def test_two_processes_compiling_one_kernel_compile_it_once(tmp_path):
                PYTHONPATH=os.pathsep.join([str(tmp_path), SRC]))
     procs = [subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    for p in procs:
+        assert p.stdout.readline().strip() == "ready"
+    go.touch()                                               # both start at once
     outs = [p.communicate(timeout=300) for p in procs]
     for p, (out, err) in zip(procs, outs):
         assert p.returncode == 0, err
