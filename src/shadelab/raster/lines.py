@@ -57,7 +57,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..jit import kernel
+from ..jit import borrowed, kernel
 from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
 from .fragment import fragment
 from .ops import apply, fragment_state
@@ -387,6 +387,10 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
     bx0, by0, bx1, by1 = box[0], box[1], box[2], box[3]
+    # views without reference counts for the per-fragment _put (docs/dev/numba.md)
+    atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v = (borrowed(atm), borrowed(fs),
+                                                       borrowed(depth), borrowed(out),
+                                                       borrowed(alpha), borrowed(stencil))
     half = np.float32(0.5)
     one = np.float32(1.0)
     av = np.empty(N_LATTR, np.float32)
@@ -429,8 +433,8 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                             continue
                         cov = _aa_point_cov(ddx * ddx + ddy * ddy, r)
                     _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR],
-                         av[L_SG], av[L_SB], fz, fr, overflow, atm, fs, depth, out, alpha,
-                         stencil)
+                         av[L_SG], av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v,
+                         alpha_v, stencil_v)
             continue
         j = prims[p, 1]
         q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
@@ -550,7 +554,7 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                         fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2
                                        + fz * fz)
                 _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG],
-                     av[L_SB], fz, fr, overflow, atm, fs, depth, out, alpha, stencil)
+                     av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v)
 
 
 # -- clipping ---------------------------------------------------------------------------------

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from ..jit import kernel
+from ..jit import borrowed, kernel
 from .ops import FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_DEPTH_WRITE, apply, apply_reference, fragment_state
 from typing import TYPE_CHECKING
 
@@ -131,6 +131,9 @@ def _write_rect(color, alpha, depth, stencil, tri, cx0, cy0, cx1, cy1, x0, y0, i
     depth_test = fs[FS_DEPTH_TEST] != 0.0
     depth_func = int(fs[FS_DEPTH_FUNC])
     depth_write = fs[FS_DEPTH_WRITE] != 0.0
+    # views without reference counts for the per-fragment calls (docs/dev/numba.md)
+    fs_v, color_v, alpha_v, depth_v, stencil_v = (borrowed(fs), borrowed(color), borrowed(alpha),
+                                                  borrowed(depth), borrowed(stencil))
     for y in range(cy0, cy1):
         r = iy[y - y0]
         for x in range(cx0, cx1):
@@ -141,7 +144,7 @@ def _write_rect(color, alpha, depth, stencil, tri, cx0, cy0, cx1, cy1, x0, y0, i
             z = min(max(z, np.float32(0.0)), np.float32(1.0))
             if has_color:                # a colour fragment: every per-fragment operation
                 if not apply(x, y, rgba[r, c, 0], rgba[r, c, 1], rgba[r, c, 2], rgba[r, c, 3],
-                             z, fs, color, alpha, depth, stencil):
+                             z, fs_v, color_v, alpha_v, depth_v, stencil_v):
                     continue
             elif depth_test:             # a depth-only copy: the depth test and write
                 if not _depth_pass(depth_func, z, depth[y, x]):

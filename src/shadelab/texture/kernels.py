@@ -310,24 +310,66 @@ def _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     DOT3_RGB(A): 4 ((r0 - 1/2)(r1 - 1/2) + (g0 - 1/2)(g1 - 1/2) + (b0 - 1/2)(b1 - 1/2)) in
     every RGB component (and alpha for DOT3_RGBA)."""
     frgb, fa = int(p[_C_RGB]), int(p[_C_A])
-    # buf[4 i + c]: argument i of component c (c = 3: the alpha combiner's); buf[12 + c]:
-    # the result. One call site of _arg (LLVM-inlined), not one per argument and component
-    buf = np.empty(16)
+    # a{i}{c}: argument i of component c (c = a: the alpha combiner's), in scalars (an
+    # array here was a heap allocation per fragment). One call site of _arg (LLVM-inlined),
+    # not one per argument and component
+    a0r = a0g = a0b = a0a = a1r = a1g = a1b = a1a = a2r = a2g = a2b = a2a = 0.0
     for k in range(12):
-        buf[k] = _arg(k // 4, k % 4, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
+        v = _arg(k // 4, k % 4, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
+        if k == 0:
+            a0r = v
+        elif k == 1:
+            a0g = v
+        elif k == 2:
+            a0b = v
+        elif k == 3:
+            a0a = v
+        elif k == 4:
+            a1r = v
+        elif k == 5:
+            a1g = v
+        elif k == 6:
+            a1b = v
+        elif k == 7:
+            a1a = v
+        elif k == 8:
+            a2r = v
+        elif k == 9:
+            a2g = v
+        elif k == 10:
+            a2b = v
+        else:
+            a2a = v
     d = 0.0
-    for c in range(3):
-        d += (buf[c] - 0.5) * (buf[4 + c] - 0.5)
+    d += (a0r - 0.5) * (a1r - 0.5)
+    d += (a0g - 0.5) * (a1g - 0.5)
+    d += (a0b - 0.5) * (a1b - 0.5)
     d = 4.0 * d
+    o0 = o1 = o2 = o3 = 0.0
     for c in range(4):
+        if c == 0:
+            x0, x1, x2 = a0r, a1r, a2r
+        elif c == 1:
+            x0, x1, x2 = a0g, a1g, a2g
+        elif c == 2:
+            x0, x1, x2 = a0b, a1b, a2b
+        else:
+            x0, x1, x2 = a0a, a1a, a2a
         if c == 3 and frgb == 7:        # DOT3_RGBA: alpha is the scaled dot product too
-            buf[15] = buf[12]
+            o3 = o0
             continue
-        x = d if c < 3 and frgb >= 6 else _combine_fn(fa if c == 3 else frgb, buf[c],
-                                                       buf[4 + c], buf[8 + c])
-        buf[12 + c] = x * (p[_A_SCALE] if c == 3 else p[_RGB_SCALE])
-    return (min(max(buf[12], 0.0), 1.0), min(max(buf[13], 0.0), 1.0),
-            min(max(buf[14], 0.0), 1.0), min(max(buf[15], 0.0), 1.0))
+        x = d if c < 3 and frgb >= 6 else _combine_fn(fa if c == 3 else frgb, x0, x1, x2)
+        x = x * (p[_A_SCALE] if c == 3 else p[_RGB_SCALE])
+        if c == 0:
+            o0 = x
+        elif c == 1:
+            o1 = x
+        elif c == 2:
+            o2 = x
+        else:
+            o3 = x
+    return (min(max(o0, 0.0), 1.0), min(max(o1, 0.0), 1.0), min(max(o2, 0.0), 1.0),
+            min(max(o3, 0.0), 1.0))
 
 
 @kernel(inline="llvm")
