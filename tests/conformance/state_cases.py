@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from tests.conformance.feedback_cases import records
 from tests.conformance.gl_cases import H, W, camera, clear, light, material, ortho2d
 
 
@@ -858,19 +859,4 @@ def feedback_program(gl, type_name="GL_3D_COLOR", lighting=False, clipped_triang
         gl.glColor3f(0.0, 1.0, 1.0)
         gl.glVertex2f(0.5, 0.5)
         gl.glEnd()
-    records = gl.glRenderMode(gl.GL_RENDER)
-    out = []
-    for rec in records:
-        token = int(rec[0])
-        if token == gl.GL_PASS_THROUGH_TOKEN:
-            out.append((token, [[float(rec[1])]]))
-            continue
-        verts = []
-        for v in rec[1:]:
-            vals = [float(x) for x in v.vertex]
-            for extra in (v.color, v.texture):
-                if extra is not None:
-                    vals += [float(x) for x in extra]
-            verts.append(vals)
-        out.append((token, verts))
-    return out, int(gl.glGetError())
+    return records(gl, gl.glRenderMode(gl.GL_RENDER)), int(gl.glGetError())

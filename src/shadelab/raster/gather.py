@@ -8,9 +8,31 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..budget import LIMITS
 from ..scene.scene import Scene
 
-__all__ = ["SceneGeometry", "gather"]
+__all__ = ["SceneGeometry", "check_frame", "gather"]
+
+
+def check_frame(width: int, height: int, shading: str, flat_mode: str,
+                cull: str) -> tuple[int, int]:
+    """The arguments every raster path of ``render`` takes, checked (ValueError naming the
+    bad one); returns (width, height) as ints."""
+    width, height = int(width), int(height)
+    if width < 1 or height < 1:
+        raise ValueError(f"size: expected positive width and height, got {width}x{height}")
+    if width * height > LIMITS["pixels"]:
+        raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
+                         f"{LIMITS['pixels']} (shadelab.raster.pipeline.MAX_PIXELS)")
+    shadings, flat_modes, culls = ("flat", "gouraud", "phong"), ("centroid", "provoking"), \
+        ("back", "front", "none")
+    if shading not in shadings:
+        raise ValueError(f"shading: expected one of {list(shadings)}, got {shading!r}")
+    if flat_mode not in flat_modes:
+        raise ValueError(f"flat_mode: expected one of {flat_modes}, got {flat_mode!r}")
+    if cull not in culls:
+        raise ValueError(f"cull: expected one of {list(culls)}, got {cull!r}")
+    return width, height
 
 
 class SceneGeometry:

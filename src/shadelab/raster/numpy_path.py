@@ -37,7 +37,6 @@ from typing import Literal
 
 import numpy as np
 
-from ..budget import LIMITS
 from ..image import Image
 from ..lighting.packing import (
     ATM_MODE,
@@ -59,7 +58,7 @@ from ..lighting.reference import (
 from ..scene.mesh import bad_face_error
 from ..scene.scene import Scene
 from .clip import clip_triangles_reference
-from .gather import gather
+from .gather import check_frame, gather
 from .kernels import CULL_BACK, CULL_FRONT, HALF, ONE
 
 __all__ = ["CHUNK_PIXELS", "render", "unsupported"]
@@ -69,8 +68,6 @@ CHUNK_PIXELS = 1 << 19
 
 # the names raster.scene's SHADINGS, FLAT_MODES and CULLS take (that module imports
 # the pipeline's kernels, which this one must not)
-_SHADINGS = ("flat", "gouraud", "phong")
-_FLAT_MODES = ("centroid", "provoking")
 _CULLS = {"none": 0, "back": CULL_BACK, "front": CULL_FRONT}
 f32 = np.float32
 
@@ -114,18 +111,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     ValueError for bad arguments (as the kernel path does) and NotImplementedError
     naming what :func:`unsupported` finds.
     """
-    width, height = int(width), int(height)
-    if width < 1 or height < 1:
-        raise ValueError(f"size: expected positive width and height, got {width}x{height}")
-    if width * height > LIMITS["pixels"]:
-        raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
-                         f"{LIMITS['pixels']} (shadelab.raster.pipeline.MAX_PIXELS)")
-    if shading not in _SHADINGS:
-        raise ValueError(f"shading: expected one of {sorted(_SHADINGS)}, got {shading!r}")
-    if flat_mode not in _FLAT_MODES:
-        raise ValueError(f"flat_mode: expected one of {_FLAT_MODES}, got {flat_mode!r}")
-    if cull not in _CULLS:
-        raise ValueError(f"cull: expected one of {sorted(_CULLS)}, got {cull!r}")
+    width, height = check_frame(width, height, shading, flat_mode, cull)
     why = unsupported(scene, shadows=shadows, samples=samples)
     if why is not None:
         raise NotImplementedError(f"the NumPy raster path does not draw {why}; "

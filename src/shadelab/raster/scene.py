@@ -52,12 +52,11 @@ from ..texture.image import pack
 from ..texture.surface import SURFACE_MAPS
 from . import ops
 from . import shadow as _shadow
-from .gather import SceneGeometry, gather
+from .gather import SceneGeometry, check_frame, gather
 from .kernels import CULL_BACK, CULL_FRONT, CULL_NONE
 from .pipeline import (
     FLAT,
     GOURAUD,
-    MAX_PIXELS,
     PHONG,
     DrawState,
     Framebuffer,
@@ -173,18 +172,7 @@ def render(scene: Scene, width: int = 640, height: int = 480,
     those of opacity between 0 and 1 (alpha test GREATER 0; the opaque ones fail the
     depth test LESS there): fragments of opacity 0 are cut out, in neither pass.
     """
-    width, height = int(width), int(height)
-    if width < 1 or height < 1:
-        raise ValueError(f"size: expected positive width and height, got {width}x{height}")
-    if width * height > MAX_PIXELS:
-        raise ValueError(f"size: {width}x{height} is {width * height} pixels, over the budget of "
-                         f"{MAX_PIXELS} (shadelab.raster.pipeline.MAX_PIXELS)")
-    if shading not in SHADINGS:
-        raise ValueError(f"shading: expected one of {sorted(SHADINGS)}, got {shading!r}")
-    if flat_mode not in FLAT_MODES:
-        raise ValueError(f"flat_mode: expected one of {FLAT_MODES}, got {flat_mode!r}")
-    if cull not in CULLS:
-        raise ValueError(f"cull: expected one of {sorted(CULLS)}, got {cull!r}")
+    width, height = check_frame(width, height, shading, flat_mode, cull)
     opts = getattr(scene, "render_options", None) or {}
     if shadows is None:
         shadows = bool(opts.get("shadows", False))
