@@ -16,7 +16,8 @@ from tests.oracles import mesa
 nan, inf = math.nan, math.inf
 W = H = 24
 CASES = ("nan normal", "nan normal one vertex", "inf normal", "huge modelview",
-         "huge modelview local viewer", "huge modelview spot", "huge modelview light ambient")
+         "huge modelview local viewer", "huge modelview spot", "huge modelview light ambient",
+         "huge modelview attenuated light ambient")
 
 
 def nan_lighting(gl, which, shade):
@@ -34,6 +35,8 @@ def nan_lighting(gl, which, shade):
         gl.glEnable(gl.GL_NORMALIZE)
         if which.endswith("light ambient"):
             gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.3, 0.2, 0.1, 1.0))
+        if which.startswith("huge modelview attenuated"):
+            gl.glLightf(gl.GL_LIGHT0, gl.GL_LINEAR_ATTENUATION, 0.5)
         if which.endswith("local viewer"):
             gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_TRUE)
     elif which == "nan normal":
@@ -81,16 +84,14 @@ def test_colour_buffer_stays_finite(which, shade):
     assert bad == 0, f"{bad} non-finite components in the colour buffer"
 
 
-KNOWN = {"huge modelview light ambient": "the illumination model's attenuation 1 / (kc + kl d "
-                                         "+ kq d^2) is NaN at d = inf even with kl = kq = 0, "
-                                         "which Mesa leaves out: there the light's ambient "
-                                         "term remains, here the whole light is dropped"}
+# Not compared with Mesa: an attenuated light at d = inf, where Mesa's 1 / (kc + kl d)
+# is NaN and its colour clamp makes the whole colour white; here f_att is its limit, 0.
+MESA_CASES = tuple(c for c in CASES if c != "huge modelview attenuated light ambient")
 
 
 @pytest.mark.mesa
 @pytest.mark.parametrize("shade", [G.GL_SMOOTH, G.GL_FLAT])
-@pytest.mark.parametrize("which", [pytest.param(c, marks=pytest.mark.xfail(
-    reason=KNOWN[c], strict=True)) if c in KNOWN else c for c in CASES])
+@pytest.mark.parametrize("which", MESA_CASES)
 def test_agrees_with_mesa(which, shade):
     ours = _ours(which, shade)[0].astype(int)
     theirs = mesa.render(nan_lighting, W, H, args=(which, shade)).astype(int)
@@ -98,3 +99,22 @@ def test_agrees_with_mesa(which, shade):
     exact, within1 = (d == 0).mean(), (d <= 1).mean()
     assert within1 == 1.0, (f"{which}: identical {exact:.3f}, within 1/255 {within1:.3f}, "
                             f"max difference {d.max()}")
+
+
+@pytest.mark.parametrize("kw, kept", [
+    ({}, 1.0),                                           # kc = 1, kl = kq = 0: f_att = 1
+    ({"attenuation": (2.0, 0.0, 0.0)}, 0.5),             # 1 / kc
+    ({"attenuation": (1.0, 0.5, 0.0)}, 0.0),             # kl d -> inf
+    ({"attenuation": (1.0, 0.0, 0.1)}, 0.0),             # kq d^2 -> inf
+    ({"cutoff": 60.0}, 0.0),                             # cos(phi) = 0 is outside the cone
+    ({"cutoff": 89.0}, 0.0),
+])
+def test_far_lights_keep_what_mesa_keeps_at_an_overflowing_distance(kw, kept):
+    from shadelab.lighting import packing as pk
+    from shadelab.raster.pipeline import far_lights
+    kind = pk.SPOT if "cutoff" in kw else pk.POINT
+    row = pk.light_row(kind, (1e30, 0, 0), (0.3, 0.2, 0.1), (1, 1, 1), (1, 1, 1), **kw)
+    far = far_lights(row[None])[0]
+    assert far[pk.KIND] == pk.DIRECTIONAL and far[pk.COS_CUT] == pk.NO_CONE
+    np.testing.assert_allclose(far[pk.AMB:pk.AMB + 3], np.multiply((0.3, 0.2, 0.1), kept))
+    assert not far[pk.DIF:pk.DIF + 3].any() and not far[pk.SPE:pk.SPE + 3].any()

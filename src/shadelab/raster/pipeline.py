@@ -36,16 +36,26 @@ import numpy as np
 from ..budget import LIMITS
 from ..lighting.kernels import shade_fast
 from ..lighting.packing import (
+    AMB,
     ATM_MODE,
     ATM_RADIAL,
+    ATT,
+    ATT_CAP,
     CM_AMBIENT_AND_DIFFUSE,
     CM_DIFFUSE,
     CM_NONE,
+    COS_CUT,
+    DIF,
+    DIRECTIONAL,
+    KIND,
     LIGHT_WIDTH,
     M_ALPHA,
     OVERFLOW,
     OVERFLOW_CLAMP,
+    NO_CONE,
+    POS,
     SEPARATE_SPECULAR,
+    SPE,
 )
 from ..texture import bump as _bump
 from ..texture import kernels as _texk
@@ -359,18 +369,42 @@ def shade_finite(P: np.ndarray, N: np.ndarray, mat_ids: np.ndarray, lights: np.n
         cp[idx], cs[idx] = zp, zs
     idx = np.flatnonzero(~(np.isfinite(cp).all(axis=1) & np.isfinite(cs).all(axis=1)))
     if len(idx):
-        # a light whose terms overflow (at 1e30, |P - light|^2 is inf) gives nothing,
-        # as in Mesa: the emission and the scene's ambient remain
+        # where |P - light|^2 overflows (positions near 1e30) the lights are the
+        # ambient terms Mesa keeps there (far_lights); emission and the scene's
+        # ambient remain
         mids = np.broadcast_to(mat_ids, (len(cp),))[idx]
         zp, zs = shade_fast(np.zeros((len(idx), 3), np.float32),
-                            np.zeros((len(idx), 3), np.float32), mids,
-                            np.zeros((0, np.shape(lights)[-1]), np.float64), materials, model,
+                            np.zeros((len(idx), 3), np.float32), mids, far_lights(lights),
+                            materials, model,
                             colors=None if colors is None else np.asarray(colors)[idx],
                             cm_mode=cm_mode)
         cp[idx], cs[idx] = zp, zs
     for c in (cp, cs):
         np.nan_to_num(c, copy=False, nan=0.0)
     return cp, cs
+
+
+def far_lights(lights: np.ndarray) -> np.ndarray:
+    """What each packed light (L, LIGHT_WIDTH) gives a point at an overflowing
+    distance, as Mesa evaluates it there: the unit vector to the light is 0, so
+    N.L = 0 (no diffuse or specular term) and cos(phi) = 0, outside a cone; zero
+    attenuation coefficients are left out, so f_att = 1 / c1 when c2 = c3 = 0 and
+    0 otherwise. Returned as directional lights of ambient f_att * spot * ambient."""
+    L = np.array(np.reshape(lights, (-1, LIGHT_WIDTH)), np.float64)
+    for row in L:
+        f = 1.0
+        if row[KIND] != DIRECTIONAL:
+            c1, c2, c3 = row[ATT:ATT + 3]
+            f = 0.0 if c2 != 0.0 or c3 != 0.0 or c1 == 0.0 else 1.0 / c1
+            if row[ATT_CAP]:
+                f = min(f, 1.0)
+        if row[COS_CUT] != NO_CONE:     # cos(phi) = 0 < cos(cutoff) for cutoff < 90
+            f = 0.0
+        row[AMB:AMB + 3] *= f
+        row[DIF:DIF + 3] = row[SPE:SPE + 3] = 0.0
+        row[KIND], row[COS_CUT] = DIRECTIONAL, NO_CONE
+        row[POS:POS + 3] = (0.0, 0.0, 1.0)
+    return L
 
 
 def _vis(st, P, N):
