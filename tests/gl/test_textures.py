@@ -109,9 +109,9 @@ def test_unsupported_texture_features_name_themselves():
     with G.Context(4, 4):
         with pytest.raises(NotImplementedError, match="glBindTexture"):
             G.glBindTexture(G.GL_TEXTURE_3D, 1)
-        with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
-            G.gluBuild2DMipmaps(G.GL_TEXTURE_2D, G.GL_RGB, 3, 4, G.GL_RGB, G.GL_UNSIGNED_BYTE,
-                                np.zeros(36, np.uint8))
+        with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps.*GL_UNSIGNED_BYTE"):
+            G.gluBuild2DMipmaps(G.GL_TEXTURE_2D, G.GL_RGB, 3, 4, G.GL_RGB, G.GL_FLOAT,
+                                np.zeros(36, np.float32))
 
 
 def test_incomplete_texture_draws_as_if_untextured():
@@ -132,10 +132,10 @@ def test_incomplete_texture_draws_as_if_untextured():
     assert np.all(img == (51, 153, 255))
 
 
-def test_glu_build_1d_mipmaps_levels_average_pairs_truncating():
-    """gluBuild1DMipmaps: every level down to 1 texel, each texel the truncated mean of
-    the two above it (GLU's 1D halving; the pictures are compared with Mesa in
-    tests/conformance, glu_build_1d_mipmaps)."""
+def test_glu_build_1d_mipmaps_levels():
+    """gluBuild1DMipmaps: every level down to 1 texel, means of neighbours rounded as
+    libGLU's 16-bit filter gives them (its texels exactly: tests/gl/test_gluimage.py);
+    a width of 3 becomes libGLU's nearest power of two, 4."""
     with G.Context(8, 8) as ctx:
         img = np.array([[10, 0, 255], [13, 1, 254], [100, 50, 0], [0, 51, 3]], np.uint8)
         name = G.glGenTextures(1)
@@ -145,9 +145,9 @@ def test_glu_build_1d_mipmaps_levels_average_pairs_truncating():
                                    G.GL_UNSIGNED_BYTE, img) == 0
         tex = ctx.textures[name]
         got = [np.rint(lev[0, :, :3] * 255).astype(int).tolist() for lev in tex.levels]
-        assert got == [img.tolist(), [[11, 0, 254], [50, 50, 1]], [[30, 25, 127]]]
+        assert got == [img.tolist(), [[11, 0, 254], [50, 50, 1]], [[31, 25, 128]]]
         assert G.glGetError() == G.GL_NO_ERROR
+        G.gluBuild1DMipmaps(G.GL_TEXTURE_1D, G.GL_RGB, 3, G.GL_RGB, G.GL_UNSIGNED_BYTE, img)
+        assert [lev.shape[1] for lev in tex.levels] == [4, 2, 1]
         G.gluBuild1DMipmaps(G.GL_TEXTURE_2D, G.GL_RGB, 4, G.GL_RGB, G.GL_UNSIGNED_BYTE, img)
         assert G.glGetError() == G.GL_INVALID_ENUM
-        with pytest.raises(NotImplementedError, match="gluBuild1DMipmaps"):
-            G.gluBuild1DMipmaps(G.GL_TEXTURE_1D, G.GL_RGB, 3, G.GL_RGB, G.GL_UNSIGNED_BYTE, img)

@@ -172,6 +172,9 @@ OVERRIDES: dict[str, dict[str, str]] = {
     "gluPickMatrix": {"x": "float", "y": "float", "viewport": "_Array"},
     "gluQuadricCallback": {"callback": "Callable[..., Any] | None"},
     "gluTessVertex": {"location": "_Array", "data": "Any"},
+    "gluScaleImage": {"widthin": "int", "heightin": "int", "typein": "int", "datain": "_Array",
+                      "widthout": "int", "heightout": "int", "typeout": "int",
+                      "dataout": "_Array"},
 }
 
 # callback parameters of GLUT (and GLU's callbacks): any callable; their own arguments vary
@@ -190,7 +193,7 @@ RETURNS: dict[str, str] = {
     "gluNewNurbsRenderer": "GLUnurbs", "gluNewQuadric": "GLUquadric", "gluNewTess":
     "GLUtesselator", "gluErrorString": "bytes | None",
     "gluProject": "tuple[float, float, float]", "gluUnProject": "tuple[float, ...]",
-    "gluUnProject4": "tuple[float, ...]", "gluBuild2DMipmaps": "int", "gluBuild1DMipmaps": "int",
+    "gluUnProject4": "tuple[float, ...]", "gluBuild2DMipmaps": "int", "gluBuild1DMipmaps": "int", "gluScaleImage": "int",
     **{f"glGetPixelMap{t}v": "NDArray[Any]" for t in ("f", "ui", "us")},
     "as_8_bit": "bytes", "buffer_offset": "ctypes.c_void_p",
     **{f"gl{a}Pointer{t}": "None" for a in ("Vertex", "Normal", "Color", "TexCoord")

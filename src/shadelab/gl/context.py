@@ -565,6 +565,9 @@ class Context:
         self.texcoord_arrays = [_Array(4) for _ in range(MAX_TEXTURE_UNITS)]
         self.unpack = {GL_UNPACK_ALIGNMENT: 4, GL_UNPACK_ROW_LENGTH: 0, GL_UNPACK_SKIP_ROWS: 0,
                        GL_UNPACK_SKIP_PIXELS: 0, GL_UNPACK_LSB_FIRST: 0, GL_UNPACK_SWAP_BYTES: 0}
+        # the pack state: gluScaleImage writes with it (glReadPixels returns arrays)
+        self.pack = {GL_PACK_ALIGNMENT: 4, GL_PACK_ROW_LENGTH: 0, GL_PACK_SKIP_ROWS: 0,
+                     GL_PACK_SKIP_PIXELS: 0}
         self.raster_pos = RasterPos()                     # glRasterPos, glWindowPos, glBitmap
         self.pixel = PixelTransfer()                      # glPixelZoom, glPixelTransfer
         self.evaluators = Evaluators()                    # glMap1/2, glMapGrid1/2

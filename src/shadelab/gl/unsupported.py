@@ -11,7 +11,7 @@ from __future__ import annotations
 __all__ = []
 
 _WHY = {
-    "3D textures and GLU image scaling": "glTexImage3D gluScaleImage",
+    "3D textures": "glTexImage3D",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays

@@ -57,7 +57,8 @@ from . import (accepted, arrays, buffers, capabilities, errors, evaluators, fog,
                framebuffer, immediate, lighting, lists, materials, matrices, nurbs, pixels,
                projection, pyopengl, quadrics, queries, rasterization, rasterpos, selection,
                texgen, textures)
-from . import accum, attrib, clipplanes, feedback, multisample, multitexture, stipple, tess
+from . import (accum, attrib, clipplanes, feedback, gluimage, multisample, multitexture, stipple,
+               tess)
 from .multisample import *  # noqa: F403
 from .feedback import *  # noqa: F403
 from .tess import *  # noqa: F403
@@ -74,6 +75,7 @@ from .errors import *  # noqa: F403
 from .evaluators import *  # noqa: F403
 from .fog import *  # noqa: F403
 from .fragments import *  # noqa: F403
+from .gluimage import *  # noqa: F403
 from .framebuffer import *  # noqa: F403
 from .immediate import *  # noqa: F403
 from .lighting import *  # noqa: F403
@@ -101,7 +103,7 @@ __all__ = [name for m in (errors, capabilities, queries, matrices, immediate, ar
 
 __all__ += clipplanes.__all__ + multitexture.__all__
 __all__ += accum.__all__ + attrib.__all__ + feedback.__all__ + stipple.__all__ + tess.__all__
-__all__ += multisample.__all__
+__all__ += multisample.__all__ + gluimage.__all__
 
 # every public function raises TypeError/ValueError for arguments it cannot convert
 # (never KeyError, IndexError, AttributeError or OverflowError) and sets

@@ -135,7 +135,7 @@ _TEXTURE_PARAMS = ("wrap_s", "wrap_t", "wrap_r", "min_filter", "mag_filter", "mi
                    "priority", "generate_mipmap")
 
 CLIENT_GROUPS = {
-    GL_CLIENT_PIXEL_STORE_BIT: ("unpack",),
+    GL_CLIENT_PIXEL_STORE_BIT: ("unpack", "pack"),
     GL_CLIENT_VERTEX_ARRAY_BIT: ("arrays", "texcoord_arrays", "client_active_texture",
                                  "array_buffer", "element_buffer"),
 }
@@ -246,7 +246,7 @@ def _save_client(ctx, mask):
 
 @gl(compiled=False)
 def glPushClientAttrib(ctx, mask):
-    """Save the client groups of ``mask`` (GL_CLIENT_PIXEL_STORE_BIT: the unpack state;
+    """Save the client groups of ``mask`` (GL_CLIENT_PIXEL_STORE_BIT: the pack and unpack state;
     GL_CLIENT_VERTEX_ARRAY_BIT: the array enables, pointers and buffer bindings;
     GL_CLIENT_ALL_ATTRIB_BITS) on the client attribute stack (16 deep)."""
     mask = int(mask) & 0xFFFFFFFF

@@ -161,8 +161,8 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
 def glPixelStorei(ctx, pname, param):
     """GL_UNPACK_ALIGNMENT (1, 2, 4, 8), GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS,
     GL_UNPACK_SKIP_PIXELS (>= 0) and GL_UNPACK_LSB_FIRST (bitmaps) for texture images,
-    glDrawPixels and glBitmap; the pack parameters are accepted (``glReadPixels``
-    always packs rows tightly)."""
+    glDrawPixels and glBitmap; the pack parameters are kept (gluScaleImage writes with
+    them; ``glReadPixels`` returns arrays, rows packed tightly)."""
     pname, v = int(pname), int(param)
     if pname in (GL_UNPACK_ALIGNMENT, GL_PACK_ALIGNMENT) and v not in (1, 2, 4, 8):
         raise GLError(GL_INVALID_VALUE)
@@ -170,6 +170,8 @@ def glPixelStorei(ctx, pname, param):
         raise GLError(GL_INVALID_VALUE)
     if pname in ctx.unpack:
         ctx.unpack[pname] = v
+    elif pname in ctx.pack:
+        ctx.pack[pname] = v
     elif pname not in _ACCEPTED_STORE:
         raise GLError(GL_INVALID_ENUM)
 

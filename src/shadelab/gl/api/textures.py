@@ -51,7 +51,7 @@ from ..constants import GL_BITMAP, GL_COLOR_INDEX, GL_OUT_OF_MEMORY
 from ..constants import __all__ as ALL_CONSTANTS
 from ..context import GLError
 from . import arrays as _arrays
-from .calls import gl
+from .calls import current, gl
 from .values import DTYPES, clamp01, vec_len
 
 __all__ = ["glBindTexture", "glCopyTexImage1D", "glCopyTexImage2D", "glCopyTexSubImage1D",
@@ -548,54 +548,119 @@ def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
     """Level 0 from ``data`` and every smaller level by GLU's 2x2 box filter; returns 0.
-    Power-of-two sizes only (GLU would first rescale others with gluScaleImage, which
-    shadelab.gl does not do: NotImplementedError)."""
+    A size that is not a power of two (or over GL_MAX_TEXTURE_SIZE) is first rescaled to
+    libGLU's nearest power of two by its filter (``gluimage.scale_ubyte``; 8-bit images:
+    GL_UNSIGNED_BYTE)."""
     width, height = int(width), int(height)
     if width < 1 or height < 1:
         return GL_INVALID_VALUE
-    if width & (width - 1) or height & (height - 1):
-        raise NotImplementedError("gluBuild2DMipmaps: sizes that are not powers of two need "
-                                  "gluScaleImage, which shadelab.gl does not implement")
+    size = _glu_size(width), _glu_size(height)
+    while max(size) > MAX_TEXTURE_SIZE:
+        size = max(1, size[0] // 2), max(1, size[1] // 2)
+    if size != (width, height) and int(format) in _FORMATS and int(type) in _TYPES:
+        from . import gluimage
+        data, width, height = _glu_rescaled(format, type, data, width, height, size,
+                                            gluimage.scale_ubyte, "gluBuild2DMipmaps")
+        return _build_mipmaps(target, internalFormat, width, height, format, type, data,
+                              tight=True)
     return _build_mipmaps(target, internalFormat, width, height, format, type, data)
 
 
 def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
-    """The 1D twin of :func:`gluBuild2DMipmaps` (target GL_TEXTURE_1D): level 0 from
-    ``data`` and every smaller level by averaging pairs of texels; returns 0. Power-of-two
-    widths only (others: NotImplementedError, as gluBuild2DMipmaps)."""
+    """The 1D twin of :func:`gluBuild2DMipmaps` (target GL_TEXTURE_1D); returns 0. As
+    libGLU: 16-bit components, rescaled to its nearest power of two and halved by
+    gluScaleImage's filter (``_glu_levels_1d``)."""
     width = int(width)
     if width < 1:
         return GL_INVALID_VALUE
-    if width & (width - 1):
-        raise NotImplementedError("gluBuild1DMipmaps: widths that are not powers of two need "
-                                  "gluScaleImage, which shadelab.gl does not implement")
-    return _build_mipmaps(target, internalFormat, width, 1, format, type, data, dims=1)
+    size = _glu_size(width)
+    while size > MAX_TEXTURE_SIZE:
+        size //= 2
+    return _build_mipmaps(target, internalFormat, width, 1, format, type, data, dims=1,
+                          pot=size)
+
+
+def _glu_size(n):
+    from .gluimage import nearest_power
+    return nearest_power(n)
+
+
+def _glu_rescaled(format, type, data, width, height, size, scale, call):
+    """``data`` (read with the unpack state) rescaled by ``scale`` to ``size``: the new
+    pixels ((h, w, components) uint8, rows tight), their width and height."""
+    if int(type) != GL_UNSIGNED_BYTE:
+        raise NotImplementedError(f"{call}: a {width}x{height} image is rescaled to a power "
+                                  "of two only from GL_UNSIGNED_BYTE pixels")
+    vals = unpack_values(current(), data, width, height, _FORMATS[int(format)],
+                         GL_UNSIGNED_BYTE, call, normalized=False)
+    if vals is None:
+        raise TypeError(f"{call}: data: expected the image's pixels, got None")
+    return scale(vals, size[0], size[1]), size[0], size[1]
 
 
 @gl(compiled=False, flush=True, default=GL_INVALID_VALUE)
-def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, data, dims=2):
+def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, data, dims=2,
+                   tight=False, pot=None):
+    """``tight``: ``data`` is rows of pixels without padding or skips (a rescaled image),
+    whatever the unpack state says; ``pot``: the width 1D levels start from."""
     want = GL_TEXTURE_2D if dims == 2 else GL_TEXTURE_1D
     _check_target(target, (want,), f"gluBuild{dims}DMipmaps")
     base = _INTERNAL.get(int(internalFormat))
     if base is None:
         raise GLError(GL_INVALID_VALUE)
     tex = ctx.bound_texture(want)
-    rgba = unpack_rgba(ctx, data, width, height, format, type)
+    saved = dict(ctx.unpack)
+    if tight:
+        ctx.unpack.update({GL_UNPACK_ALIGNMENT: 1, GL_UNPACK_ROW_LENGTH: 0,
+                           GL_UNPACK_SKIP_ROWS: 0, GL_UNPACK_SKIP_PIXELS: 0})
+    try:
+        rgba = unpack_rgba(ctx, data, width, height, format, type)
+    finally:
+        ctx.unpack.update(saved)
     tex.eight_bit = True
-    tex.set_level(0, _texels(rgba, base), base)
-    if dims == 1:                   # GLU averages pairs of 8-bit texels, truncating
-        k, lev = 0, np.rint(tex.levels[0] * 255.0)
-        while lev.shape[1] > 1:
-            lev = np.floor((lev[:, 0::2] + lev[:, 1::2]) / 2.0)
-            k += 1
-            tex.set_level(k, (lev / 255.0).astype(np.float32), base)
-        del tex.levels[k + 1:], tex.level_formats[k + 1:]
-        return 0
-    saved = tex.base_level
-    tex.base_level = 0
-    tex.generate_mipmaps(0)
-    tex.base_level = saved
+    if dims == 1:
+        _glu_levels_1d(tex, rgba, int(type), pot, base)
+    else:
+        _glu_levels_2d(tex, rgba, base)
     return 0
+
+
+def _glu_levels_2d(tex, rgba, base):
+    """gluBuild2DMipmaps' levels in 8 bits: 2x2 means rounded while both sides are
+    over 1, then pairs truncated (libGLU's halveImage_ubyte / halve1Dimage_ubyte)."""
+    lev = np.rint(rgba * 255.0).astype(np.int64)
+    k = 0
+    tex.set_level(0, _texels(rgba, base), base)
+    while lev.shape[0] > 1 or lev.shape[1] > 1:
+        if lev.shape[0] > 1 and lev.shape[1] > 1:
+            lev = (lev[0::2, 0::2] + lev[0::2, 1::2] + lev[1::2, 0::2] + lev[1::2, 1::2]
+                   + 2) // 4
+        elif lev.shape[1] > 1:
+            lev = (lev[:, 0::2] + lev[:, 1::2]) // 2
+        else:
+            lev = (lev[0::2] + lev[1::2]) // 2
+        k += 1
+        tex.set_level(k, _texels((lev / 255.0).astype(f32), base), base)
+    del tex.levels[k + 1:], tex.level_formats[k + 1:]
+
+
+def _glu_levels_1d(tex, rgba, type_, width, base):
+    """gluBuild1DMipmaps' levels: libGLU keeps 16-bit components (8-bit k -> 257 k),
+    rescales to ``width`` and halves by gluScaleImage's filter, and loads each level as
+    GL_UNSIGNED_SHORT, which GL rounds to 8 bits."""
+    from .gluimage import scale_ushort
+    u = (np.rint(rgba * 255.0).astype(np.uint16) * 257 if type_ == GL_UNSIGNED_BYTE else
+         np.clip(np.nan_to_num(rgba * f32(65535)), 0, 65535).astype(np.uint16))
+    k = 0
+    while True:
+        if u.shape[1] != width:
+            u = scale_ushort(u, width, 1)
+        lev = (u.astype(np.int64) * 255 + 32767) // 65535
+        tex.set_level(k, _texels((lev / 255.0).astype(f32), base), base)
+        if width == 1:
+            break
+        width, k = width // 2, k + 1
+    del tex.levels[k + 1:], tex.level_formats[k + 1:]
 
 
 @gl(flush=True)
