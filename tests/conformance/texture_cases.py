@@ -631,7 +631,7 @@ def shadow_map_gequal_intensity(gl):
     shadow_map(gl, gl.GL_LINEAR, gl.GL_GEQUAL, gl.GL_INTENSITY, gl.GL_BLEND)
 
 
-def depth_texture_luminance(gl):
+def depth_texture_luminance(gl, reset_transfer=False):
     """A depth texture without compare, read as luminance: the light's depth image shown."""
     clear(gl)
     gl.glViewport(0, 0, SHADOW_SIZE, SHADOW_SIZE)
@@ -645,6 +645,9 @@ def depth_texture_luminance(gl):
     gl.glBindTexture(gl.GL_TEXTURE_2D, name)
     gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 0, 0, SHADOW_SIZE,
                         SHADOW_SIZE, 0)
+    if reset_transfer:
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
     gl.glViewport(0, 0, W, H)
@@ -652,6 +655,15 @@ def depth_texture_luminance(gl):
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     tilted_quad(gl)
+
+
+def depth_texture_scaled(gl):
+    """As depth_texture_luminance, the depth copied through GL_DEPTH_SCALE 0.5 and
+    GL_DEPTH_BIAS 0.3 (the pixel transfer of glCopyTexImage2D, GL 2.1 section 3.8.2):
+    the light's depth image compressed into [0.3, 0.8]."""
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.3)
+    depth_texture_luminance(gl, reset_transfer=True)
 
 
 def _combine(gl, rgb, sources, operands=None, alpha=None, alpha_sources=None, scale=None):
@@ -937,7 +949,8 @@ GLU_CASES = [(f.__name__, f, W, H) for f in (glu_build_1d_mipmaps,)]
 GENERATED_CASES = [(f.__name__, f, W, H) for f in (
     texgen_object_linear, texgen_object_linear_teapot, texgen_eye_linear, texgen_sphere_map,
     texgen_reflection_normal_map, copy_tex_image, shadow_map_nearest, shadow_map_linear,
-    shadow_map_gequal_intensity, depth_texture_luminance, combine_interpolate,
+    shadow_map_gequal_intensity, depth_texture_luminance, depth_texture_scaled,
+    combine_interpolate,
     combine_dot3_bump, combine_dot3_rgba_constant, combine_add_signed_subtract)] + \
     MULTITEXTURE_CASES + GLU_CASES
 """Cases held to the issue's targets (see ``test_textures.py``)."""
