@@ -92,3 +92,32 @@ def test_the_kernels_opacity_is_the_reference_map_alpha():
         ref = map_alpha(texel, alpha_channel)
         got = [opacity(float(alpha_channel), *row) for row in texel]
         np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
+
+
+def _sphere_shadow_scene(material):
+    # as _shadow_scene, the caster an analytic sphere out of view at (4, 2, 0)
+    from shadelab.scene.shapes import Sphere
+    s = _shadow_scene(None)
+    if material is not None:
+        s.add(Sphere(center=(4.0, 2.0, 0.0), radius=0.8), material)
+    return s
+
+
+def test_an_analytic_sphere_s_map_d_lets_its_shadow_through_its_holes():
+    lit = trace(_sphere_shadow_scene(None), 64, 64, shadows=True).color
+    dark = trace(_sphere_shadow_scene(Material()), 64, 64, shadows=True).color
+    shade = np.abs(lit - dark).max(-1) > 0.1
+    assert 0.05 < shade.mean() < 0.8
+    for d, want in ((0.0, "lit"), (1.0, "dark")):            # all holes; no hole
+        m = Material(map_d=Texture.from_array(np.full((4, 4), d, np.float32)))
+        got = trace(_sphere_shadow_scene(m), 64, 64, shadows=True).color
+        np.testing.assert_allclose(got, lit if want == "lit" else dark, rtol=0, atol=1e-6)
+    m = Material(map_d=Texture.from_array(_checker(8), mag_filter="NEAREST",
+                                          min_filter="NEAREST"))
+    cut = trace(_sphere_shadow_scene(m), 64, 64, shadows=True).color
+    as_lit = np.abs(cut - lit).max(-1) < 1e-6
+    as_dark = np.abs(cut - dark).max(-1) < 1e-6
+    assert as_lit[~shade].all()
+    assert (as_lit | as_dark)[shade].mean() > 0.9
+    # a feeler crosses the sphere twice: lit through a hole on both sides (about 1/4)
+    assert 0.1 < as_lit[shade].mean() < 0.4

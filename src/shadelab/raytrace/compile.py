@@ -410,7 +410,10 @@ class CompiledScene:
         trans = np.where(self.rt_materials[:, R_MAP_D:R_MAP_D + 1] >= 0, CUT_OUT, trans)
         self.tri_trans = np.ascontiguousarray(
             trans[self.tri_mat[:, 0]] if len(o) else np.zeros((0, 3)), dtype=np.float32).reshape(-1, 3)
-        self.cut_outs = bool(len(o) and (self.tri_trans[:, 0] == CUT_OUT).any())
+        # analytic shapes' map_d cut-outs are read by the feelers too (kernels.transmittance)
+        pm = self.prims[:, [P_MAT, P_MAT_ODD]].astype(np.int64).reshape(-1)
+        self.cut_outs = bool((len(o) and (self.tri_trans[:, 0] == CUT_OUT).any())
+                             or (self.rt_materials[pm, R_MAP_D] >= 0).any())
         self.n_triangles = len(o)
         lo = [np.full(3, np.inf)]
         hi = [np.full(3, -np.inf)]

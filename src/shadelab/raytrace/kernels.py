@@ -283,10 +283,10 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
                   marks, corners, tri_mat, tex, cut_outs):
     """What reaches along a shadow feeler from o to distance tmax: the product
     of the transmission of every surface crossed (0 for an opaque one). With
-    ``cut_outs`` (some triangle's material has a ``map_d``), a crossed cut-out
-    triangle (``tri_trans`` CUT_OUT, listed in ``marks`` by ``bvh.any_hit_marked``)
-    lets ``1 - opacity x (1 - its material's transmission)`` through at the point
-    crossed."""
+    ``cut_outs`` (some material has a ``map_d``), a crossed cut-out triangle
+    (``tri_trans`` CUT_OUT, listed in ``marks`` by ``bvh.any_hit_marked``) or
+    analytic shape lets ``1 - opacity x (1 - its material's transmission)`` through
+    at the point crossed."""
     ar = 1.0
     ag = 1.0
     ab = 1.0
@@ -299,10 +299,22 @@ def transmittance(prims, nodes, ints, tris, tri_trans, rtm, ox, oy, oz, dx, dy, 
                 if prims[k, P_TYPE] != T_SPHERE:
                     break
                 continue
-            m = _prim_material(prims, k, ox + t * dx, oy + t * dy, oz + t * dz, True)
-            ar *= rtm[m, R_TRANS]
-            ag *= rtm[m, R_TRANS + 1]
-            ab *= rtm[m, R_TRANS + 2]
+            hx, hy, hz = ox + t * dx, oy + t * dy, oz + t * dz
+            m = _prim_material(prims, k, hx, hy, hz, True)
+            mk = int(rtm[m, R_MAP_D])
+            if cut_outs and mk >= 0:
+                # a map_d cut-out, as on triangles: its opacity where the feeler crosses
+                su, sv, _a, _b, _c, _d, _e, _f = hit_uv(1, k, prims, corners, hx, hy, hz, 0.0,
+                                                        0.0)
+                c0, c1, c2, c3 = _sample(tex[0], tex[1], tex[2][mk], su, sv, -np.inf)
+                a = opacity(rtm[m, R_D_ALPHA], c0, c1, c2, c3)
+                ar *= 1.0 - a * (1.0 - rtm[m, R_TRANS])
+                ag *= 1.0 - a * (1.0 - rtm[m, R_TRANS + 1])
+                ab *= 1.0 - a * (1.0 - rtm[m, R_TRANS + 2])
+            else:
+                ar *= rtm[m, R_TRANS]
+                ag *= rtm[m, R_TRANS + 1]
+                ab *= rtm[m, R_TRANS + 2]
             if ar == 0.0 and ag == 0.0 and ab == 0.0:
                 return 0.0, 0.0, 0.0
             if prims[k, P_TYPE] != T_SPHERE:
