@@ -11,13 +11,31 @@ if TYPE_CHECKING:                 # for the annotations only (Dask is imported w
     from distributed import Client, Future, LocalCluster
 
 
-__all__ = ["THREADS_ENV", "Cluster", "connect", "dashboard_link", "gather", "scatter_once", "using"]
+__all__ = ["QUIET", "THREADS_ENV", "Cluster", "connect", "dashboard_link", "gather",
+           "gather_queued", "scatter_once", "using"]
 
 
 THREADS_ENV = "SHADELAB_WORKER_THREADS"
 """Environment variable: the threads a worker's kernels use (``numba.set_num_threads``
 in each task); unset, Numba's default (every core). ``dask worker`` processes
 on a machine of C cores running W workers want ``C // W``."""
+
+
+QUIET = {"distributed.admin.tick.interval": "500ms",
+         "distributed.admin.system-monitor.interval": "2s",
+         "distributed.admin.system-monitor.disk": False,
+         "distributed.worker.memory.monitor-interval": "500ms"}
+"""Dask settings of the clusters :func:`connect` starts: fewer of the periodic
+callbacks every scheduler, nanny and worker runs whether or not it has work
+(Dask's defaults: an event-loop health tick every 20 ms, a psutil sample of
+CPU, memory, network and disk every 500 ms, a memory check every 100 ms).
+Each wakes the process, and a worker's event loop must take the GIL from the
+task's kernel to run them. With them, an idle 1-worker cluster used 52 ms of
+CPU a second in the client's process and 27 ms in the worker; a 60-frame
+walkthrough's event loops 0.49-0.56 s (client) and 0.45 s (worker) of CPU,
+0.28-0.30 s and 0.30-0.34 s with these (measured under load). The worker
+still reports to the scheduler (heartbeats) as often, and the memory limits
+are still enforced, checked every 0.5 s."""
 
 
 class Cluster:
@@ -82,7 +100,7 @@ def connect(scheduler: str | None = None, workers: int | None = None, *,
                                                   {}).items() if k != "MALLOC_TRIM_THRESHOLD_"}
     with dask.config.set({"distributed.worker.profile.enabled": bool(profile),
                           "distributed.scheduler.worker-saturation": float("inf"),
-                          "distributed.nanny.pre-spawn-environ": spawn_env}):
+                          "distributed.nanny.pre-spawn-environ": spawn_env, **QUIET}):
         local = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker,
                              processes=processes, env=env, **cluster_options)
     return Cluster(Client(local), local)
@@ -132,14 +150,43 @@ def gather(client: Client, futures: Sequence[Future],
     ``progress(done, total)``). A future that failed (its task raised, or the
     workers that ran it died too often) gives ``on_error(index, exception)``,
     or raises when ``on_error`` is None."""
+    futures = list(futures)
+    return gather_queued(futures.__getitem__, len(futures), len(futures), client, progress,
+                         desc, unit, on_error)
+
+
+def gather_queued(submit: Callable[[int], Future], count: int, window: int,
+                  client: Client, progress: bool | Callable[..., Any] | None = False,
+                  desc: str = "tasks", unit: str = "task",
+                  on_error: Callable[[int, BaseException], Any] | None = None,
+                  sizes: Sequence[int] | None = None) -> list:
+    """The results of ``submit(i)`` (a future) for ``0 <= i < count``, in that
+    order, with at most ``window`` tasks submitted and unfinished: each one
+    that finishes lets the next in, so a worker that runs faster (or has a
+    core to itself) gets more of them, and none waits at the end for a long
+    queue of another's. ``sizes``: each task's share of the bar (default 1);
+    ``progress`` and ``on_error`` as in :func:`gather`."""
     from distributed import as_completed
 
     from ..progress import bar
-    index = {f.key: i for i, f in enumerate(futures)}
-    out = [None] * len(futures)
-    with bar(progress, len(futures), desc, unit=unit) as b:
+    sizes = [1] * count if sizes is None else list(sizes)
+    out: list = [None] * count
+    index: dict = {}
+    issued = 0
+
+    def more():
+        nonlocal issued
+        f = submit(issued)
+        index[f.key] = issued
+        issued += 1
+        return f
+    pending = as_completed([more() for _ in range(min(max(1, window), count))])
+    with bar(progress, sum(sizes), desc, unit=unit) as b:
         # in batches of what has finished: one transfer each, not one per future
-        for batch in as_completed(futures).batches():
+        for batch in pending.batches():
+            for _ in batch:                    # the next tasks first: the workers' queues
+                if issued < count:             # stay full while this process unpacks
+                    pending.add(more())
             done = [f for f in batch if f.status != "error"]
             for f in batch:
                 if f.status == "error":
@@ -151,5 +198,5 @@ def gather(client: Client, futures: Sequence[Future],
                 out[index[f.key]] = r
             for f in batch:
                 f.release()
-            b.update(len(batch))
+            b.update(sum(sizes[index[f.key]] for f in batch))
     return out

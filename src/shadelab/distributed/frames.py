@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _worker
-from .cluster import gather, scatter_once, using
+from .cluster import gather, gather_queued, scatter_once, using
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
     from distributed import Client
@@ -23,7 +23,8 @@ if TYPE_CHECKING:                 # for the annotations only (Dask is imported w
     from ..scene.scene import Scene
 
 
-__all__ = ["Frame", "FrameError", "frames_along", "render_frames", "render_tiled", "tile_rects"]
+__all__ = ["TASK_BYTES", "Frame", "FrameError", "frames_along", "render_frames", "render_tiled",
+           "tile_rects"]
 
 
 @dataclass
@@ -161,16 +162,30 @@ def _frames_task(scene, key, frames, out, name):
     return results
 
 
-def _chunks(frames, refs, per_task):
-    """Runs of at most ``per_task`` consecutive frames that share a scene: (first
-    index, ref, key, frames)."""
-    out = []
+TASK_BYTES = 64 * 2 ** 20
+"""The most result bytes (17 a pixel: colour, depth, coverage) one frame task
+is planned to send back."""
+
+
+def _chunks(frames, refs, per_task=None, workers=1):
+    """Runs of consecutive frames that share a scene: (first index, ref, key,
+    frames). ``per_task`` frames each; None: guided, a run starting with ``r``
+    frames left takes ``ceil(r / (2 workers))`` (at most :data:`TASK_BYTES` of
+    results), so the first tasks are long (few of them to schedule) and the
+    last ones a frame or two (no worker finishes long after the others)."""
+    out, size = [], 0
+    n = len(frames)
     for i, (f, (ref, key)) in enumerate(zip(frames, refs)):
         item = (i, f.size, f.method, f.options, f.camera)
-        if out and out[-1][2] == key and len(out[-1][3]) < per_task:
+        if out and out[-1][2] == key and len(out[-1][3]) < size:
             out[-1][3].append(item)
+            continue
+        if per_task is not None:
+            size = int(per_task)
         else:
-            out.append((i, ref, key, [item]))
+            w, h = f.size
+            size = max(1, min(-(-(n - i) // (2 * max(1, workers))), TASK_BYTES // (17 * w * h)))
+        out.append((i, ref, key, [item]))
     return out
 
 
@@ -185,17 +200,21 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
     out : None (return :class:`~shadelab.image.Image` s) or a folder / fsspec URL
         (``s3://bucket/walk``, ``file:///tmp/walk``) the workers write
         ``name.format(index)`` into; the paths are returned.
-    progress : True (a bar on stderr over the whole job) or ``progress(done, total)``.
+    progress : True (a bar on stderr over the whole job, in frames) or
+        ``progress(done, total)``.
     errors : "report" (a failed frame is a :class:`FrameError` in its place, the
         others complete) or "raise" (RuntimeError after all frames, naming the
         failed ones).
-
     frames_per_task : consecutive frames of one scene rendered by one task; None:
-        enough for about four tasks per worker (a small frame renders in tens of
-        milliseconds, about what the scheduler spends on a task).
+        shrinking tasks, half the frames left shared by the workers, down to
+        one frame (a small frame renders in tens of milliseconds, about what
+        the scheduler spends on a task, so it pays to batch them; the small
+        last tasks keep the workers busy to the end).
 
-    Each distinct scene object is scattered to every worker once (not sent with
-    every frame); a ray-traced scene's BVH is built once per worker.
+    Tasks are handed out two per worker at a time, the next as one finishes,
+    so a faster worker renders more frames. Each distinct scene object is
+    scattered to every worker once (not sent with every frame); a ray-traced
+    scene's BVH is built once per worker.
     """
     if errors not in ("report", "raise"):
         raise ValueError(f"errors: expected 'report' or 'raise', got {errors!r}")
@@ -215,16 +234,19 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
             if id(f.scene) not in sent:
                 sent[id(f.scene)] = scatter_once(c, f.scene)
             refs.append(sent[id(f.scene)])
-        per_task = (int(frames_per_task) if frames_per_task is not None else
-                    max(1, -(-len(frames) // (4 * max(1, len(c.scheduler_info()["workers"]))))))
-        chunks = _chunks(frames, refs, per_task)
-        futures = [c.submit(_frames_task, ref, key, items, out, name, pure=False)
-                   for _, ref, key, items in chunks]
+        workers = max(1, len(c.scheduler_info()["workers"]))
+        chunks = _chunks(frames, refs, frames_per_task, workers)
+
+        def submit(k):
+            _, ref, key, items = chunks[k]
+            return c.submit(_frames_task, ref, key, items, out, name, pure=False)
 
         def failed_chunk(k, exc):
             return [FrameError(item[0], f"{type(exc).__name__}: {exc}") for item in chunks[k][3]]
-        results = [r for chunk in gather(c, futures, progress, "frames", "task",
-                                         on_error=failed_chunk) for r in chunk]
+        results = [r for chunk in gather_queued(submit, len(chunks), 2 * workers, c, progress,
+                                                "frames", "frame", on_error=failed_chunk,
+                                                sizes=[len(ch[3]) for ch in chunks])
+                   for r in chunk]
     failed = [r for r in results if isinstance(r, FrameError)]
     if failed and errors == "raise":
         raise RuntimeError(f"{len(failed)} of {len(frames)} frames failed: "
