@@ -103,7 +103,10 @@ def connect(scheduler: str | None = None, workers: int | None = None, *,
                           "distributed.nanny.pre-spawn-environ": spawn_env, **QUIET}):
         local = LocalCluster(n_workers=n, threads_per_worker=threads_per_worker,
                              processes=processes, env=env, **cluster_options)
-    return Cluster(Client(local), local)
+    # results straight from the workers: through the scheduler (Dask's default,
+    # for clients that cannot reach the workers) each is pickled in-band with
+    # protocol 4 by the worker and crosses this process's sockets twice
+    return Cluster(Client(local, direct_to_workers=True), local)
 
 
 def dashboard_link(client: Client) -> str:
