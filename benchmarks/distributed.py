@@ -70,33 +70,50 @@ def plain_frames(scene, cams, w, h, threads):
     return time.perf_counter() - t, cpu_seconds() - c, out
 
 
+def warmed(client):
+    """Whether every worker has built a BVH (its kernels loaded, the scene compiled)."""
+    from shadelab.distributed import _worker
+    return all(any(k.startswith("bvh:") for k in st)
+               for st in client.run(_worker.stats).values())
+
+
 def on_cluster(n_workers, job, warm):
-    """(wall s, CPU s of this process and the workers, result) of ``job``."""
+    """(wall s, CPU s of this process and the workers, result, (CPU s of this
+    process, of the workers)) of ``job``."""
     with sd.connect(workers=n_workers, threads_per_worker=1) as client:
-        warm(client)
-        c = cpu_seconds() + sum(client.run(cpu_seconds).values())
+        for _ in range(5):                  # a worker the warm-up missed would pay it in the job
+            warm(client)
+            if warmed(client):
+                break
+        c0, w0 = cpu_seconds(), sum(client.run(cpu_seconds).values())
         t = time.perf_counter()
         out = job(client)
         wall = time.perf_counter() - t
-        c = cpu_seconds() + sum(client.run(cpu_seconds).values()) - c
-        return wall, c, out
+        c, w = cpu_seconds() - c0, sum(client.run(cpu_seconds).values()) - w0
+        return wall, c + w, out, (c, w)
 
 
-def report(title, plain1, plainN, one, two, bytes_equal):
-    """Each run as (wall s, CPU s)."""
+def report(title, plain1, plainN, one, two, bytes_equal, n_items=None, item="frame"):
+    """Each run as (wall s, CPU s) (a cluster's with its (client, workers) CPU s)."""
     print(f"\n## {title}")
     print("| run | seconds | against plain, 1 thread | CPU seconds | CPU against plain |")
     print("|---|---:|---:|---:|---:|")
     p1, c1 = plain1
-    for name, (t, c) in (("plain render, 1 thread", plain1),
-                         (f"plain render, {ARGS.threads} threads", plainN),
-                         ("LocalCluster, 1 worker", one), ("LocalCluster, 2 workers", two)):
+    for name, (t, c, *_) in (("plain render, 1 thread", plain1),
+                             (f"plain render, {ARGS.threads} threads", plainN),
+                             ("LocalCluster, 1 worker", one), ("LocalCluster, 2 workers", two)):
         print(f"| {name} | {t:.2f} | {p1 / t:.2f}x | {c:.2f} | {100 * (c / c1 - 1):+.1f} % |")
     print(f"2 workers / 1 worker: {one[0] / two[0]:.2f}x (target >= 1.7 on 2 free cores); "
           f"1 worker against plain: {100 * (one[0] / p1 - 1):+.1f} % wall, "
           f"{100 * (one[1] / c1 - 1):+.1f} % CPU (target within 10 %); "
           f"load average {os.getloadavg()[0]:.1f}; "
           f"results equal to the plain render byte for byte: {bytes_equal}")
+    if n_items:
+        for name, run in (("1 worker", one), ("2 workers", two)):
+            c, w = run[2]
+            print(f"CPU per {item}, {name}: this process (client, scheduler, nannies) "
+                  f"{1e3 * c / n_items:.1f} ms, workers {1e3 * w / n_items:.1f} ms "
+                  f"(plain render {1e3 * c1 / n_items:.1f} ms)")
 
 
 def frames_part():
@@ -109,13 +126,14 @@ def frames_part():
     jobs = sd.frames_along(scene, cams, (w, h), "raytrace", samples=ARGS.samples)
 
     def warm(c):
-        sd.render_frames(sd.frames_along(scene, cams[:4], (16, 12), "raytrace"), client=c)
-    *t1, a = on_cluster(1, lambda c: sd.render_frames(jobs, client=c), warm)
-    *t2, b = on_cluster(2, lambda c: sd.render_frames(jobs, client=c), warm)
+        sd.render_frames(sd.frames_along(scene, cams[:8], (16, 12), "raytrace"), client=c)
+    t1, c1, a, s1 = on_cluster(1, lambda c: sd.render_frames(jobs, client=c), warm)
+    t2, c2, b, s2 = on_cluster(2, lambda c: sd.render_frames(jobs, client=c), warm)
     same = all(x.color.tobytes() == y.color.tobytes() == z.color.tobytes()
+               and x.depth.tobytes() == y.depth.tobytes() == z.depth.tobytes()
                for x, y, z in zip(ref, a, b))
     report(f"Walkthrough: {n} ray-traced frames of {w}x{h}, samples {ARGS.samples}", p1, pN,
-           t1, t2, same)
+           (t1, c1, s1), (t2, c2, s2), same, n, "frame")
 
 
 def tiles_part():
@@ -135,11 +153,13 @@ def tiles_part():
 
     def job(c):
         return sd.render_tiled(scene, size, size, client=c, tile=256, samples=ARGS.samples)
-    *t1, a = on_cluster(1, job, warm)
-    *t2, b = on_cluster(2, job, warm)
+    t1, c1, a, s1 = on_cluster(1, job, warm)
+    t2, c2, b, s2 = on_cluster(2, job, warm)
     same = ref.color.tobytes() == a.color.tobytes() == b.color.tobytes()
-    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({(-(-size // 256)) ** 2} tasks), "
-           f"samples {ARGS.samples}", times[1], times[ARGS.threads], t1, t2, same)
+    tiles = (-(-size // 256)) ** 2
+    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({tiles} tasks), "
+           f"samples {ARGS.samples}", times[1], times[ARGS.threads], (t1, c1, s1),
+           (t2, c2, s2), same, tiles, "tile")
 
 
 if __name__ == "__main__":
