@@ -133,6 +133,60 @@ def test_tiled_image_carries_the_callers_display(client):
 
 
 # ----------------------------------------------------------------------------- frames
+def test_a_local_cluster_gathers_from_the_workers_and_wakes_them_less(client):
+    """Results through the scheduler are pickled in-band (protocol 4) and cross
+    this process twice; the local workers run Dask's periodic callbacks less
+    often (cluster.QUIET)."""
+    import dask
+    assert client.direct_to_workers is True
+    for key, value in sd.cluster.QUIET.items():
+        assert set(client.run(dask.config.get, key).values()) == {value}, key
+    assert dask.config.get("distributed.admin.tick.interval") == "20ms"   # this process's own
+
+
+def _square_later(i):
+    time.sleep(0.02)
+    if i == 4:
+        raise ValueError("four")
+    return i * i
+
+
+def test_queued_tasks_go_out_as_others_finish_and_come_back_in_order(client):
+    from shadelab.distributed.cluster import gather_queued
+    submitted, seen = [], []
+
+    def submit(i):
+        seen.append(sum(not f.done() for f in submitted))
+        submitted.append(client.submit(_square_later, i, pure=False))
+        return submitted[-1]
+    done = []
+    out = gather_queued(submit, 10, 3, client, progress=lambda d, t: done.append((d, t)),
+                        on_error=lambda i, exc: f"{i}: {exc}", sizes=[2] * 10)
+    assert out == [i * i for i in range(4)] + ["4: four"] + [i * i for i in range(5, 10)]
+    assert len(submitted) == 10 and max(seen) <= 2      # never more than 3 unfinished
+    assert done[-1] == (20, 20)
+    with pytest.raises(ValueError, match="four"):
+        gather_queued(lambda i: client.submit(_square_later, i, pure=False), 6, 2, client)
+
+
+def test_frame_tasks_shrink_to_one_frame_and_keep_to_one_scene():
+    from shadelab.distributed.frames import TASK_BYTES, Frame, _chunks
+    frames = [Frame(None, (320, 240)) for _ in range(120)]
+    refs = [("ref", "scene")] * 120
+    for workers, first in ((1, TASK_BYTES // (17 * 320 * 240)), (2, 30), (4, 15)):
+        sizes = [len(c[3]) for c in _chunks(frames, refs, None, workers)]
+        assert sum(sizes) == 120 and sizes[0] == first and sizes[-1] == 1
+        assert sizes == sorted(sizes, reverse=True)
+        starts = [c[0] for c in _chunks(frames, refs, None, workers)]
+        assert starts == [sum(sizes[:k]) for k in range(len(sizes))]
+    assert [len(c[3]) for c in _chunks(frames, refs, 50, 2)] == [50, 50, 20]
+    two = [("a", "A") if i < 7 else ("b", "B") for i in range(10)]
+    chunks = _chunks(frames[:10], two, None, 1)
+    assert [(c[2], len(c[3])) for c in chunks] == [("A", 5), ("A", 2), ("B", 2), ("B", 1)]
+    big = [Frame(None, (4096, 4096))] * 3
+    assert [len(c[3]) for c in _chunks(big, [("r", "k")] * 3, None, 1)] == [1, 1, 1]
+
+
 def test_frames_come_back_in_order_and_the_scene_is_scattered_once(client, monkeypatch):
     from shadelab.distributed import frames as fr
     sent = []
