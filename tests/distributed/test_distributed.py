@@ -99,13 +99,18 @@ def test_local_workers_reuse_freed_memory_as_this_process_does(client):
 
 
 # ----------------------------------------------------------------------------- tiles
-def test_tiled_ray_trace_is_the_single_process_render_byte_for_byte(client):
+@pytest.mark.parametrize("per_task", [None, 1, 4])
+def test_tiled_ray_trace_is_the_single_process_render_byte_for_byte(client, per_task):
     s = make_scene()
     opts = {"samples": 2, "seed": 3}
     ref = raytrace.render(s, 45, 29, **opts)
-    img = sd.render_tiled(s, 45, 29, client=client, tile=(16, 12), **opts)
+    assert len(client.run(_worker.clear)) == 2         # the BVH counts below are this job's
+    done = []
+    img = sd.render_tiled(s, 45, 29, client=client, tile=(16, 12), tiles_per_task=per_task,
+                          progress=lambda d, t: done.append((d, t)), **opts)
     assert same_image(img, ref) and np.array_equal(img.coverage, ref.coverage)
     assert img.info["tiles"] == 3 * 3 and img.info["rays"] == ref.info["rays"]
+    assert done[-1] == (9, 9)
     # each worker built the scene's BVH at most once for the nine tiles
     builds = client.run(_worker.stats)
     per = [sum(v for k, v in b.items() if k.startswith("bvh:")) for b in builds.values()]
@@ -113,6 +118,8 @@ def test_tiled_ray_trace_is_the_single_process_render_byte_for_byte(client):
 
 
 def test_tiled_options_are_checked(client):
+    with pytest.raises(ValueError, match="tiles_per_task"):
+        sd.render_tiled(make_scene(), W, H, client=client, tiles_per_task=0)
     with pytest.raises(TypeError, match="unknown options"):
         sd.render_tiled(make_scene(), W, H, client=client, shading="flat")
     with pytest.raises(ValueError, match="transfer"):

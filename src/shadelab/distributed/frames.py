@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _worker
-from .cluster import gather, gather_queued, scatter_once, using
+from .cluster import gather_queued, scatter_once, using
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
     from distributed import Client
@@ -23,8 +23,8 @@ if TYPE_CHECKING:                 # for the annotations only (Dask is imported w
     from ..scene.scene import Scene
 
 
-__all__ = ["TASK_BYTES", "Frame", "FrameError", "frames_along", "render_frames", "render_tiled",
-           "tile_rects"]
+__all__ = ["TASK_BYTES", "Frame", "FrameError", "frames_along", "guided", "render_frames",
+           "render_tiled", "tile_rects"]
 
 
 @dataclass
@@ -167,6 +167,15 @@ TASK_BYTES = 64 * 2 ** 20
 is planned to send back."""
 
 
+def guided(left: int, workers: int, item_bytes: int) -> int:
+    """Items the next task takes when ``left`` remain: ``ceil(left / (2
+    workers))``, at most :data:`TASK_BYTES` of results of ``item_bytes``
+    each, at least one. Long tasks first (few to schedule: a task costs the
+    scheduler and the client milliseconds), a frame or tile at the end (the
+    workers finish together)."""
+    return max(1, min(-(-left // (2 * max(1, workers))), TASK_BYTES // max(1, item_bytes)))
+
+
 def _chunks(frames, refs, per_task=None, workers=1):
     """Runs of consecutive frames that share a scene: (first index, ref, key,
     frames). ``per_task`` frames each; None: guided, a run starting with ``r``
@@ -180,11 +189,8 @@ def _chunks(frames, refs, per_task=None, workers=1):
         if out and out[-1][2] == key and len(out[-1][3]) < size:
             out[-1][3].append(item)
             continue
-        if per_task is not None:
-            size = int(per_task)
-        else:
-            w, h = f.size
-            size = max(1, min(-(-(n - i) // (2 * max(1, workers))), TASK_BYTES // (17 * w * h)))
+        w, h = f.size
+        size = int(per_task) if per_task is not None else guided(n - i, workers, 17 * w * h)
         out.append((i, ref, key, [item]))
     return out
 
@@ -267,23 +273,27 @@ def tile_rects(width: int, height: int,
 
 
 @_worker.task
-def _tile_task(scene, key, width, height, rect, options):
+def _tiles_task(scene, key, width, height, rects, options):
     from ..raytrace import render_rect
-    return render_rect(scene, width, height, rect, compiled=_compiled(scene, key), **options)
+    compiled = _compiled(scene, key)
+    return [render_rect(scene, width, height, r, compiled=compiled, **options) for r in rects]
 
 
 def render_tiled(scene: Scene, width: int, height: int, client: Client | None = None,
                  tile: int | tuple[int, int] = 256,
-                 progress: bool | Callable[..., Any] | None = False, **options: Any) -> Image:
-    """Ray-trace ``scene`` at ``width x height`` with tiles as tasks: the
+                 progress: bool | Callable[..., Any] | None = False,
+                 tiles_per_task: int | None = None, **options: Any) -> Image:
+    """Ray-trace ``scene`` at ``width x height`` in tiles on the workers: the
     assembled :class:`~shadelab.image.Image` is byte for byte
     :func:`shadelab.raytrace.render` ``(scene, width, height, **options)``
     (sampling is seeded per pixel, not per task). ``tile``: pixels per side
-    (int or (w, h)); the scene goes to each worker once, and each worker builds
-    its BVH once. ``Image.info`` adds ``tiles`` and ``workers``. The display
-    transform options of :func:`shadelab.render` (``display``, ``transfer``,
-    ``exposure``, ``tonemap``, ``white``) are checked before any work and
-    carried by the returned image."""
+    (int or (w, h)); ``tiles_per_task``: consecutive tiles (rows first) one
+    task traces, None: :func:`guided` sizes, handed out two per worker at a
+    time as in :func:`render_frames`. The scene goes to each worker once, and
+    each worker builds its BVH once. ``Image.info`` adds ``tiles`` and
+    ``workers``. The display transform options of :func:`shadelab.render`
+    (``display``, ``transfer``, ``exposure``, ``tonemap``, ``white``) are
+    checked before any work and carried by the returned image."""
     from ..image import Image
     from ..raytrace import DEFAULTS
     from ..render import _DISPLAY, _display
@@ -296,12 +306,25 @@ def render_tiled(scene: Scene, width: int, height: int, client: Client | None = 
     width, height = int(width), int(height)
     if width < 1 or height < 1:
         raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
+    if tiles_per_task is not None and int(tiles_per_task) < 1:
+        raise ValueError(f"tiles_per_task: expected a positive count, got {tiles_per_task}")
     rects = tile_rects(width, height, tile)
     with using(client) as c:
+        workers = max(1, len(c.scheduler_info()["workers"]))
+        x0, y0, x1, y1 = rects[0]
+        groups, i = [], 0
+        while i < len(rects):
+            k = (int(tiles_per_task) if tiles_per_task is not None else
+                 guided(len(rects) - i, workers, 17 * (x1 - x0) * (y1 - y0)))
+            groups.append(rects[i:i + k])
+            i += k
         fut, key = scatter_once(c, scene)
-        futures = [c.submit(_tile_task, fut, key, width, height, r, options, pure=False)
-                   for r in rects]
-        parts = gather(c, futures, progress, "tiles", "tile")
+
+        def submit(g):
+            return c.submit(_tiles_task, fut, key, width, height, groups[g], options, pure=False)
+        parts = [p for group in gather_queued(submit, len(groups), 2 * workers, c, progress,
+                                              "tiles", "tile", sizes=[len(g) for g in groups])
+                 for p in group]
         workers = len(c.scheduler_info()["workers"])
     color = np.zeros((height, width, 3), np.float32)
     depth = np.ones((height, width), np.float32)
