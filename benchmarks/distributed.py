@@ -157,7 +157,7 @@ def tiles_part():
     t2, c2, b, s2 = on_cluster(2, job, warm)
     same = ref.color.tobytes() == a.color.tobytes() == b.color.tobytes()
     tiles = (-(-size // 256)) ** 2
-    report(f"Tiled ray trace: {size}x{size}, 256x256 tiles ({tiles} tasks), "
+    report(f"Tiled ray trace: {size}x{size}, {tiles} tiles of 256x256, "
            f"samples {ARGS.samples}", times[1], times[ARGS.threads], (t1, c1, s1),
            (t2, c2, s2), same, tiles, "tile")
 
