@@ -31,9 +31,10 @@ callbacks every scheduler, nanny and worker runs whether or not it has work
 CPU, memory, network and disk every 500 ms, a memory check every 100 ms).
 Each wakes the process, and a worker's event loop must take the GIL from the
 task's kernel to run them. With them, an idle 1-worker cluster used 52 ms of
-CPU a second in the client's process and 27 ms in the worker; a 60-frame
-walkthrough's event loops 0.49-0.56 s (client) and 0.45 s (worker) of CPU,
-0.28-0.30 s and 0.30-0.34 s with these (measured under load). The worker
+CPU a second in the client's process and 27 ms in the worker, 9 ms and 5 ms
+with these; a 60-frame walkthrough's event loops 0.49-0.56 s (client) and
+0.45 s (worker) of CPU, 0.28-0.30 s and 0.30-0.34 s (measured under load,
+results still gathered through the scheduler). The worker
 still reports to the scheduler (heartbeats) as often, and the memory limits
 are still enforced, checked every 0.5 s."""
 
