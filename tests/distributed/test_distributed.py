@@ -151,6 +151,17 @@ def test_a_local_cluster_gathers_from_the_workers_and_wakes_them_less(client):
     assert dask.config.get("distributed.admin.tick.interval") == "20ms"   # this process's own
 
 
+def test_a_worker_freezes_its_long_lived_objects_after_a_task_and_this_process_does_not(client):
+    import gc
+    for addr in client.run(os.getpid):
+        client.submit(_worker.task(abs), -1, workers=[addr], pure=False).result()
+    frozen = client.run(gc.get_freeze_count)
+    assert len(frozen) == 2 and min(frozen.values()) > 10_000
+    before = gc.get_freeze_count()
+    assert _worker.task(abs)(-2) == 2
+    assert gc.get_freeze_count() == before
+
+
 def _square_later(i):
     time.sleep(0.02)
     if i == 4:

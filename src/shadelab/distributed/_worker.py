@@ -54,9 +54,33 @@ def clear() -> None:
         builds.clear()
 
 
+_frozen = False
+
+
+def _freeze() -> None:
+    """Once per worker process (one a nanny started), after its first task:
+    the objects alive then (Dask's, Numba's, the loaded kernels and scenes,
+    some 150,000) moved out of the cyclic garbage collector's reach
+    (``gc.freeze``). They live as long as the worker; a full collection
+    scanned them all, 0.09 s with the GIL held in a 120-frame walkthrough
+    (0.001 s after). Objects still go when their last reference does. Not in
+    a process that is no multiprocessing child (threads of the client's own
+    process, ``processes=False``): its objects are not this package's."""
+    global _frozen
+    with _lock:
+        if _frozen:
+            return
+        _frozen = True
+    import gc
+    import multiprocessing
+    if multiprocessing.parent_process() is not None:
+        gc.freeze()
+
+
 def task(fn):
     """A task function: its kernels on ``$SHADELAB_WORKER_THREADS`` threads
-    (``numba.set_num_threads`` is per thread, so it is set in the task's own)."""
+    (``numba.set_num_threads`` is per thread, so it is set in the task's own);
+    after the first, :func:`_freeze`."""
     import functools
     import os
 
@@ -66,5 +90,9 @@ def task(fn):
         if n:
             import numba
             numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
-        return fn(*args, **kw)
+        try:
+            return fn(*args, **kw)
+        finally:
+            if not _frozen:
+                _freeze()
     return run
