@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _worker
-from .cluster import gather, scatter_once, using
+from .cluster import gather_queued, scatter_once, using
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
     from distributed import Client
@@ -23,7 +23,8 @@ if TYPE_CHECKING:                 # for the annotations only (Dask is imported w
     from ..scene.scene import Scene
 
 
-__all__ = ["Frame", "FrameError", "frames_along", "render_frames", "render_tiled", "tile_rects"]
+__all__ = ["TASK_BYTES", "Frame", "FrameError", "frames_along", "guided", "render_frames",
+           "render_tiled", "tile_rects"]
 
 
 @dataclass
@@ -161,16 +162,36 @@ def _frames_task(scene, key, frames, out, name):
     return results
 
 
-def _chunks(frames, refs, per_task):
-    """Runs of at most ``per_task`` consecutive frames that share a scene: (first
-    index, ref, key, frames)."""
-    out = []
+TASK_BYTES = 64 * 2 ** 20
+"""The most result bytes (17 a pixel: colour, depth, coverage) one frame task
+is planned to send back."""
+
+
+def guided(left: int, workers: int, item_bytes: int) -> int:
+    """Items the next task takes when ``left`` remain: ``ceil(left / (2
+    workers))``, at most :data:`TASK_BYTES` of results of ``item_bytes``
+    each, at least one. Long tasks first (few to schedule: a task costs the
+    scheduler and the client milliseconds), a frame or tile at the end (the
+    workers finish together)."""
+    return max(1, min(-(-left // (2 * max(1, workers))), TASK_BYTES // max(1, item_bytes)))
+
+
+def _chunks(frames, refs, per_task=None, workers=1):
+    """Runs of consecutive frames that share a scene: (first index, ref, key,
+    frames). ``per_task`` frames each; None: guided, a run starting with ``r``
+    frames left takes ``ceil(r / (2 workers))`` (at most :data:`TASK_BYTES` of
+    results), so the first tasks are long (few of them to schedule) and the
+    last ones a frame or two (no worker finishes long after the others)."""
+    out, size = [], 0
+    n = len(frames)
     for i, (f, (ref, key)) in enumerate(zip(frames, refs)):
         item = (i, f.size, f.method, f.options, f.camera)
-        if out and out[-1][2] == key and len(out[-1][3]) < per_task:
+        if out and out[-1][2] == key and len(out[-1][3]) < size:
             out[-1][3].append(item)
-        else:
-            out.append((i, ref, key, [item]))
+            continue
+        w, h = f.size
+        size = int(per_task) if per_task is not None else guided(n - i, workers, 17 * w * h)
+        out.append((i, ref, key, [item]))
     return out
 
 
@@ -185,17 +206,21 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
     out : None (return :class:`~shadelab.image.Image` s) or a folder / fsspec URL
         (``s3://bucket/walk``, ``file:///tmp/walk``) the workers write
         ``name.format(index)`` into; the paths are returned.
-    progress : True (a bar on stderr over the whole job) or ``progress(done, total)``.
+    progress : True (a bar on stderr over the whole job, in frames) or
+        ``progress(done, total)``.
     errors : "report" (a failed frame is a :class:`FrameError` in its place, the
         others complete) or "raise" (RuntimeError after all frames, naming the
         failed ones).
-
     frames_per_task : consecutive frames of one scene rendered by one task; None:
-        enough for about four tasks per worker (a small frame renders in tens of
-        milliseconds, about what the scheduler spends on a task).
+        shrinking tasks, half the frames left shared by the workers, down to
+        one frame (a small frame renders in tens of milliseconds, about what
+        the scheduler spends on a task, so it pays to batch them; the small
+        last tasks keep the workers busy to the end).
 
-    Each distinct scene object is scattered to every worker once (not sent with
-    every frame); a ray-traced scene's BVH is built once per worker.
+    Tasks are handed out two per worker at a time, the next as one finishes,
+    so a faster worker renders more frames. Each distinct scene object is
+    scattered to every worker once (not sent with every frame); a ray-traced
+    scene's BVH is built once per worker.
     """
     if errors not in ("report", "raise"):
         raise ValueError(f"errors: expected 'report' or 'raise', got {errors!r}")
@@ -215,16 +240,19 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
             if id(f.scene) not in sent:
                 sent[id(f.scene)] = scatter_once(c, f.scene)
             refs.append(sent[id(f.scene)])
-        per_task = (int(frames_per_task) if frames_per_task is not None else
-                    max(1, -(-len(frames) // (4 * max(1, len(c.scheduler_info()["workers"]))))))
-        chunks = _chunks(frames, refs, per_task)
-        futures = [c.submit(_frames_task, ref, key, items, out, name, pure=False)
-                   for _, ref, key, items in chunks]
+        workers = max(1, len(c.scheduler_info()["workers"]))
+        chunks = _chunks(frames, refs, frames_per_task, workers)
+
+        def submit(k):
+            _, ref, key, items = chunks[k]
+            return c.submit(_frames_task, ref, key, items, out, name, pure=False)
 
         def failed_chunk(k, exc):
             return [FrameError(item[0], f"{type(exc).__name__}: {exc}") for item in chunks[k][3]]
-        results = [r for chunk in gather(c, futures, progress, "frames", "task",
-                                         on_error=failed_chunk) for r in chunk]
+        results = [r for chunk in gather_queued(submit, len(chunks), 2 * workers, c, progress,
+                                                "frames", "frame", on_error=failed_chunk,
+                                                sizes=[len(ch[3]) for ch in chunks])
+                   for r in chunk]
     failed = [r for r in results if isinstance(r, FrameError)]
     if failed and errors == "raise":
         raise RuntimeError(f"{len(failed)} of {len(frames)} frames failed: "
@@ -245,23 +273,27 @@ def tile_rects(width: int, height: int,
 
 
 @_worker.task
-def _tile_task(scene, key, width, height, rect, options):
+def _tiles_task(scene, key, width, height, rects, options):
     from ..raytrace import render_rect
-    return render_rect(scene, width, height, rect, compiled=_compiled(scene, key), **options)
+    compiled = _compiled(scene, key)
+    return [render_rect(scene, width, height, r, compiled=compiled, **options) for r in rects]
 
 
 def render_tiled(scene: Scene, width: int, height: int, client: Client | None = None,
                  tile: int | tuple[int, int] = 256,
-                 progress: bool | Callable[..., Any] | None = False, **options: Any) -> Image:
-    """Ray-trace ``scene`` at ``width x height`` with tiles as tasks: the
+                 progress: bool | Callable[..., Any] | None = False,
+                 tiles_per_task: int | None = None, **options: Any) -> Image:
+    """Ray-trace ``scene`` at ``width x height`` in tiles on the workers: the
     assembled :class:`~shadelab.image.Image` is byte for byte
     :func:`shadelab.raytrace.render` ``(scene, width, height, **options)``
     (sampling is seeded per pixel, not per task). ``tile``: pixels per side
-    (int or (w, h)); the scene goes to each worker once, and each worker builds
-    its BVH once. ``Image.info`` adds ``tiles`` and ``workers``. The display
-    transform options of :func:`shadelab.render` (``display``, ``transfer``,
-    ``exposure``, ``tonemap``, ``white``) are checked before any work and
-    carried by the returned image."""
+    (int or (w, h)); ``tiles_per_task``: consecutive tiles (rows first) one
+    task traces, None: :func:`guided` sizes, handed out two per worker at a
+    time as in :func:`render_frames`. The scene goes to each worker once, and
+    each worker builds its BVH once. ``Image.info`` adds ``tiles`` and
+    ``workers``. The display transform options of :func:`shadelab.render`
+    (``display``, ``transfer``, ``exposure``, ``tonemap``, ``white``) are
+    checked before any work and carried by the returned image."""
     from ..image import Image
     from ..raytrace import DEFAULTS
     from ..render import _DISPLAY, _display
@@ -274,12 +306,25 @@ def render_tiled(scene: Scene, width: int, height: int, client: Client | None = 
     width, height = int(width), int(height)
     if width < 1 or height < 1:
         raise ValueError(f"width, height: expected >= 1, got {width} x {height}")
+    if tiles_per_task is not None and int(tiles_per_task) < 1:
+        raise ValueError(f"tiles_per_task: expected a positive count, got {tiles_per_task}")
     rects = tile_rects(width, height, tile)
     with using(client) as c:
+        workers = max(1, len(c.scheduler_info()["workers"]))
+        x0, y0, x1, y1 = rects[0]
+        groups, i = [], 0
+        while i < len(rects):
+            k = (int(tiles_per_task) if tiles_per_task is not None else
+                 guided(len(rects) - i, workers, 17 * (x1 - x0) * (y1 - y0)))
+            groups.append(rects[i:i + k])
+            i += k
         fut, key = scatter_once(c, scene)
-        futures = [c.submit(_tile_task, fut, key, width, height, r, options, pure=False)
-                   for r in rects]
-        parts = gather(c, futures, progress, "tiles", "tile")
+
+        def submit(g):
+            return c.submit(_tiles_task, fut, key, width, height, groups[g], options, pure=False)
+        parts = [p for group in gather_queued(submit, len(groups), 2 * workers, c, progress,
+                                              "tiles", "tile", sizes=[len(g) for g in groups])
+                 for p in group]
         workers = len(c.scheduler_info()["workers"])
     color = np.zeros((height, width, 3), np.float32)
     depth = np.ones((height, width), np.float32)
