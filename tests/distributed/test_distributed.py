@@ -187,6 +187,41 @@ def test_queued_tasks_go_out_as_others_finish_and_come_back_in_order(client):
         gather_queued(lambda i: client.submit(_square_later, i, pure=False), 6, 2, client)
 
 
+def _plus_len(shared_value, i):
+    return i + len(shared_value)
+
+
+def test_lost_tasks_and_lost_scattered_data_are_sent_again(client):
+    """Dask cancels the dependents of scattered data whose every copy died and cannot
+    recompute it (dask/distributed#3149): Shared scatters it again, gather_queued
+    submits the lost tasks again, the results as if nothing was lost."""
+    from shadelab.distributed.cluster import RESUBMITS, Shared, gather_queued
+    shared = Shared(client, "abc")
+    first = shared.future
+    assert shared.future is first and first.result() == "abc"
+    first.cancel()                           # as Dask reports data it lost
+    again = shared.future
+    assert again is not first and again.result() == "abc"
+    calls = []
+
+    def submit(i):
+        calls.append(i)
+        f = client.submit(_plus_len, shared.future, i, pure=False)
+        if calls.count(i) == 1 and i % 2:
+            f.cancel()                       # lost on its first run
+        return f
+    assert gather_queued(submit, 6, 3, client) == [3, 4, 5, 6, 7, 8]
+    assert sorted(calls) == [0, 1, 1, 2, 3, 3, 4, 5, 5]
+
+    def never(i):
+        f = client.submit(_plus_len, "x", i, pure=False)
+        f.cancel()
+        return f
+    errors = gather_queued(never, 2, 2, client, on_error=lambda i, exc: type(exc).__name__)
+    assert errors == ["CancelledError"] * 2
+    assert RESUBMITS >= 1
+
+
 def test_frame_tasks_shrink_to_one_frame_and_keep_to_one_scene():
     from shadelab.distributed.frames import TASK_BYTES, Frame, _chunks
     frames = [Frame(None, (320, 240)) for _ in range(120)]

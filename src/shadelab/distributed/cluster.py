@@ -11,8 +11,8 @@ if TYPE_CHECKING:                 # for the annotations only (Dask is imported w
     from distributed import Client, Future, LocalCluster
 
 
-__all__ = ["QUIET", "THREADS_ENV", "Cluster", "connect", "dashboard_link", "gather",
-           "gather_queued", "scatter_once", "using"]
+__all__ = ["LOST", "QUIET", "RESUBMITS", "THREADS_ENV", "Cluster", "Shared", "connect",
+           "dashboard_link", "gather", "gather_queued", "scatter_once", "using"]
 
 
 THREADS_ENV = "SHADELAB_WORKER_THREADS"
@@ -134,16 +134,42 @@ def using(client: Client | None) -> Iterator[Client]:
         yield c
 
 
-def scatter_once(client: Client, value: Any) -> tuple[Future, str]:
-    """``(future, key)``: ``value`` scattered to every worker (one copy each: a
-    worker that dies loses no data), and a hash of its contents
-    (``dask.base.tokenize``) under which the workers keep what they build from
-    it (BVHs, hemicube drawers), so that a later job with the same scene finds
-    them. The future's own key is new each time: a key released by one job
-    and scattered again by the next could be forgotten under the second."""
-    from dask.base import tokenize
-    fut = client.scatter(value, broadcast=True, hash=False)
-    return fut, f"{type(value).__name__}-{tokenize(value)}"
+class Shared:
+    """A value on every worker: scattered once to all of them (``broadcast``: a
+    worker that dies loses no data) and scattered again if every copy was lost
+    anyway (Dask cannot recompute scattered data: dask/distributed#3149, whose
+    dependents it cancels), so that :func:`gather_queued`'s resubmitted tasks find
+    it. ``key``: a hash of the contents (``dask.base.tokenize``) under which the
+    workers keep what they build from it (BVHs, hemicube drawers), so that a later
+    job with the same value finds them. The future's own key is new at each
+    scatter: a key released by one job and scattered again by the next could be
+    forgotten under the second."""
+
+    def __init__(self, client: Client, value: Any) -> None:
+        from dask.base import tokenize
+        self.client, self.value = client, value
+        self.key = f"{type(value).__name__}-{tokenize(value)}"
+        self._future: Future | None = None
+
+    @property
+    def future(self) -> Future:
+        if self._future is None or self._future.status in LOST:
+            self._future = self.client.scatter(self.value, broadcast=True, hash=False)
+        return self._future
+
+
+LOST = ("lost", "cancelled")
+"""Future states of a task whose inputs or result Dask lost (every worker that held
+them died): :func:`gather_queued` submits such tasks again."""
+RESUBMITS = 3
+"""How many times :func:`gather_queued` submits a lost task again before it
+counts as failed."""
+
+
+def scatter_once(client: Client, value: Any) -> Shared:
+    """``value`` on every worker (:class:`Shared`: ``.future`` for the tasks,
+    ``.key`` for what the workers build from it)."""
+    return Shared(client, value)
 
 
 def gather(client: Client, futures: Sequence[Future],
@@ -169,38 +195,52 @@ def gather_queued(submit: Callable[[int], Future], count: int, window: int,
     that finishes lets the next in, so a worker that runs faster (or has a
     core to itself) gets more of them, and none waits at the end for a long
     queue of another's. ``sizes``: each task's share of the bar (default 1);
-    ``progress`` and ``on_error`` as in :func:`gather`."""
+    ``progress`` and ``on_error`` as in :func:`gather`. A task Dask lost (its
+    future :data:`LOST`: the workers holding its inputs or result died) is
+    submitted again, up to :data:`RESUBMITS` times; its ``submit(i)`` must take
+    scattered inputs from a :class:`Shared`."""
+    from concurrent.futures import CancelledError
+
     from distributed import as_completed
 
     from ..progress import bar
     sizes = [1] * count if sizes is None else list(sizes)
     out: list = [None] * count
     index: dict = {}
+    tries = [0] * count
     issued = 0
 
-    def more():
+    def more(i=None):
         nonlocal issued
-        f = submit(issued)
-        index[f.key] = issued
-        issued += 1
+        if i is None:
+            i, issued = issued, issued + 1
+        f = submit(i)
+        index[f.key] = i
         return f
     pending = as_completed([more() for _ in range(min(max(1, window), count))])
     with bar(progress, sum(sizes), desc, unit=unit) as b:
         # in batches of what has finished: one transfer each, not one per future
         for batch in pending.batches():
+            lost = [f for f in batch if f.status in LOST and tries[index[f.key]] < RESUBMITS]
+            for f in lost:
+                tries[index[f.key]] += 1
+                pending.add(more(index[f.key]))
+            batch = [f for f in batch if f not in lost]
             for _ in batch:                    # the next tasks first: the workers' queues
                 if issued < count:             # stay full while this process unpacks
                     pending.add(more())
-            done = [f for f in batch if f.status != "error"]
+            done = [f for f in batch if f.status == "finished"]
             for f in batch:
-                if f.status == "error":
-                    exc = f.exception()
+                if f.status != "finished":
+                    exc = f.exception() if f.status == "error" else CancelledError(
+                        f"task {index[f.key]}: {f.status} {1 + tries[index[f.key]]} times "
+                        "(the workers holding its inputs died)")
                     if on_error is None:
                         raise exc
                     out[index[f.key]] = on_error(index[f.key], exc)
             for f, r in zip(done, client.gather(done)):
                 out[index[f.key]] = r
-            for f in batch:
+            for f in batch + lost:
                 f.release()
             b.update(sum(sizes[index[f.key]] for f in batch))
     return out

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from . import _worker
-from .cluster import gather_queued, scatter_once, using
+from .cluster import Shared, gather_queued, scatter_once, using
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
     from distributed import Client
@@ -230,7 +230,7 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
     if frames_per_task is not None and int(frames_per_task) < 1:
         raise ValueError(f"frames_per_task: expected a positive count, got {frames_per_task}")
     with using(client) as c:
-        sent = {}                                     # id(scene) -> (future, key)
+        sent = {}                                     # id(scene) -> Shared
         refs = []
         for f in frames:
             key = _scene_key(f.scene)
@@ -239,12 +239,13 @@ def render_frames(frames: Sequence[Frame | tuple], client: Client | None = None,
                 continue
             if id(f.scene) not in sent:
                 sent[id(f.scene)] = scatter_once(c, f.scene)
-            refs.append(sent[id(f.scene)])
+            refs.append((sent[id(f.scene)], sent[id(f.scene)].key))
         workers = max(1, len(c.scheduler_info()["workers"]))
         chunks = _chunks(frames, refs, frames_per_task, workers)
 
         def submit(k):
             _, ref, key, items = chunks[k]
+            ref = ref.future if isinstance(ref, Shared) else ref
             return c.submit(_frames_task, ref, key, items, out, name, pure=False)
 
         def failed_chunk(k, exc):
@@ -318,10 +319,11 @@ def render_tiled(scene: Scene, width: int, height: int, client: Client | None = 
                  guided(len(rects) - i, workers, 17 * (x1 - x0) * (y1 - y0)))
             groups.append(rects[i:i + k])
             i += k
-        fut, key = scatter_once(c, scene)
+        shared = scatter_once(c, scene)
 
         def submit(g):
-            return c.submit(_tiles_task, fut, key, width, height, groups[g], options, pure=False)
+            return c.submit(_tiles_task, shared.future, shared.key, width, height, groups[g],
+                            options, pure=False)
         parts = [p for group in gather_queued(submit, len(groups), 2 * workers, c, progress,
                                               "tiles", "tile", sizes=[len(g) for g in groups])
                  for p in group]

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import _worker
-from .cluster import gather, scatter_once, using
+from .cluster import gather_queued, scatter_once, using
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
     from distributed import Client
@@ -80,11 +80,14 @@ def form_factors(patches: Patches, method: str = "hemicube", client: Client | No
         block = int(block)
         if block < 1:
             raise ValueError(f"block: expected at least 1 row, got {block}")
-        fut, key = scatter_once(c, patches)
+        shared = scatter_once(c, patches)
         bounds = [(lo, min(n, lo + block)) for lo in range(0, n, block)]
-        futures = [c.submit(_block_task, fut, key, method, options, lo, hi, pure=False)
-                   for lo, hi in bounds]
-        parts = gather(c, futures, progress, f"{method} form factors", "block")
+
+        def submit(i):
+            return c.submit(_block_task, shared.future, shared.key, method, options,
+                            *bounds[i], pure=False)
+        parts = gather_queued(submit, len(bounds), len(bounds), c, progress,
+                              f"{method} form factors", "block")
     return np.concatenate(parts) if parts else np.zeros((0, 0))
 
 
@@ -127,14 +130,17 @@ def progressive(patches: Patches, E: np.ndarray | None = None, client: Client | 
     _check(method, ff)
     E = patches.emission if E is None else E
     with using(client) as c:
-        fut, key = scatter_once(c, patches)
+        shared = scatter_once(c, patches)
         workers = max(1, len(c.scheduler_info()["workers"]))
 
         def columns(indices):
-            split = np.array_split(np.asarray(indices), min(workers, len(indices)))
-            futures = [c.submit(_list_task, fut, key, method, ff, [int(k) for k in part],
-                                pure=False) for part in split if len(part)]
-            rows = np.concatenate(gather(c, futures))
+            split = [p for p in np.array_split(np.asarray(indices), min(workers, len(indices)))
+                     if len(p)]
+
+            def submit(i):
+                return c.submit(_list_task, shared.future, shared.key, method, ff,
+                                [int(k) for k in split[i]], pure=False)
+            rows = np.concatenate(gather_queued(submit, len(split), len(split), c))
             return [shooting_column(r, k, patches.area) for k, r in zip(indices, rows)]
         return progressive_here(None, patches.rho, E, patches.area, columns=columns,
                                 batch=batch, **options)

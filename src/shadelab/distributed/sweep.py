@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import _worker
-from .cluster import gather, scatter_once, using
+from .cluster import gather_queued, scatter_once, using
 from .frames import FrameError
 
 if TYPE_CHECKING:                 # for the annotations only (Dask is imported when used)
@@ -229,16 +229,21 @@ def sweep(scene: Scene, params: dict, width: int = 160, height: int = 120, metho
     known = method_options(method)
     combos = list(itertools.product(*(range(len(v)) for v in values)))
     with using(client) as c:
-        fut, key = scatter_once(c, scene)
-        futures = []
+        shared = scatter_once(c, scene)
+        jobs = []
         for idx in combos:
             opts, assign = dict(options), {}
             for k, v, i in zip(names, values, idx):
                 (opts if "." not in k and k in known else assign)[k] = v[i]
-            futures.append(c.submit(_sweep_task, fut, key, assign, (width, height), method,
-                                    opts, pure=False))
-        frames = gather(c, futures, progress, "sweep", "frame",
-                        on_error=lambda i, exc: FrameError(i, f"{type(exc).__name__}: {exc}"))
+            jobs.append((assign, opts))
+
+        def submit(i):
+            assign, opts = jobs[i]
+            return c.submit(_sweep_task, shared.future, shared.key, assign, (width, height),
+                            method, opts, pure=False)
+        frames = gather_queued(
+            submit, len(jobs), len(jobs), c, progress, "sweep", "frame",
+            on_error=lambda i, exc: FrameError(i, f"{type(exc).__name__}: {exc}"))
     images = np.full((*(len(v) for v in values), height, width, 3), np.nan, np.float32)
     errors = {}
     for idx, f in zip(combos, frames):
