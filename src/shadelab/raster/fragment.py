@@ -128,6 +128,8 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     # atomically, on every pixel, which cost more than the sampling on two threads
     coef_v, ctri_v, atm_v = borrowed(coef), borrowed(ctri), borrowed(atm)
     texels_v, levels_v, tp_v = borrowed(texels), borrowed(levels), borrowed(tp)
+    # most frames have no texture, secondary colour or fog: a body of a fifth the size
+    plain = not textured and not use_fog and not use_secondary
     for y in range(y0 + lo, y0 + hi):
         for x in range(W):
             t = tri[y, x] - tri_offset
@@ -135,14 +137,38 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
                 if fill:
                     _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
                 continue
-            r, g, b, a = shade_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_secondary,
-                                     use_alpha, alpha_value, overflow, atm_v, use_fog, radial,
-                                     textured, texels_v, levels_v, tp_v)
+            if plain:
+                r, g, b, a = _plain_pixel(coef_v, slot[t], x, y, flat, ctri_v, use_alpha,
+                                          alpha_value, overflow)
+            else:
+                r, g, b, a = shade_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_secondary,
+                                         use_alpha, alpha_value, overflow, atm_v, use_fog,
+                                         radial, textured, texels_v, levels_v, tp_v)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
             if has_alpha:
                 alpha[y, x] = a
+
+
+@kernel(inline=True)
+def _plain_pixel(coef, t, x, y, flat, ctri, use_alpha, alpha_value, overflow):
+    """:func:`shade_pixel` of a pixel without texture, secondary colour or fog: the same
+    arithmetic with none of the branches and calls those need."""
+    zero = np.float32(0.0)
+    xf = np.float32(x)
+    yf = np.float32(y)
+    if flat or ctri[t] != 0:
+        r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
+        a = coef[t, K_ALPHA, 0] if use_alpha else alpha_value
+    else:
+        inv = np.float32(1.0) / plane_at(coef, t, K_W, xf, yf)
+        r = plane_at(coef, t, 0, xf, yf) * inv
+        g = plane_at(coef, t, 1, xf, yf) * inv
+        b = plane_at(coef, t, 2, xf, yf) * inv
+        a = plane_at(coef, t, K_ALPHA, xf, yf) * inv if use_alpha else alpha_value
+    r, g, b = overflow3(r + zero, g + zero, b + zero, overflow)     # sum_and_fog's
+    return r, g, b, min(max(a, 0.0), 1.0)
 
 
 @kernel(inline=True)
