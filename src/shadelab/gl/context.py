@@ -35,7 +35,8 @@ from ..lighting.packing import (ATM_COLOR, ATM_DENSITY, ATM_END, ATM_EXP, ATM_EX
                                 M_SPE, MATERIAL_WIDTH, MODEL_WIDTH, OVERFLOW, OVERFLOW_CLAMP, POINT,
                                 SEPARATE_SPECULAR, SPEC_BLINN, SPEC_MODE, SPOT, VIEW_DIR, light_row)
 from ..jit import by_size
-from ..raster.kernels import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer
+from ..raster.kernels import (CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, VisBuffer, fill_rgb,
+                              fill_rows)
 from . import matrix as mx
 from .constants import *  # noqa: F403  (the enumerants, by their GL names)
 from .constants import (GL_COMBINE, GL_ALPHA_TEST, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_AUTO_NORMAL, GL_BACK,
@@ -604,7 +605,73 @@ class Context:
         self.make_current()
 
     # -- framebuffer ------------------------------------------------------------------
+    # A glClear of the whole colour buffer (no scissor, every channel written, no
+    # multisample buffer) is kept as a pending colour until the next draw, which
+    # writes it to the pixels it does not cover while it resolves (one pass over the
+    # buffer instead of two: ``take_clear``), or until anything else touches the colour
+    # buffers: reading ``color``, ``alpha`` or ``color_buffers`` writes it first, and
+    # every flush ends with none pending.
+    _clear_pending = None
+
+    @property
+    def color(self) -> np.ndarray:
+        """(H, W, 3) float32 colour buffer drawn into (row 0 at the bottom)."""
+        if self._clear_pending is not None:
+            self._apply_clear()
+        return self._color
+
+    @color.setter
+    def color(self, value: np.ndarray) -> None:
+        self._color = value
+
+    @property
+    def alpha(self) -> np.ndarray:
+        """(H, W) float32 alpha of the colour buffer drawn into."""
+        if self._clear_pending is not None:
+            self._apply_clear()
+        return self._alpha
+
+    @alpha.setter
+    def alpha(self, value: np.ndarray) -> None:
+        self._alpha = value
+
+    @property
+    def color_buffers(self) -> dict:
+        """Buffer name (GL_FRONT, GL_BACK, GL_NONE) -> (colour, alpha) arrays."""
+        if self._clear_pending is not None:
+            self._apply_clear()
+        return self._color_buffers
+
+    @color_buffers.setter
+    def color_buffers(self, value: dict) -> None:
+        self._color_buffers = value
+
+    def defer_clear(self, rgba: np.ndarray) -> None:
+        """glClear of the whole colour buffer drawn into to ``rgba`` (4,) float32, written
+        by the next draw or the next access to the buffers, whichever comes first."""
+        self._clear_pending = (self.draw_target, np.array(rgba, np.float32).reshape(4))
+
+    def take_clear(self) -> np.ndarray | None:
+        """The pending clear colour (4,) float32 of the buffer drawn into, now the
+        caller's to write to every pixel its draw does not cover; None when there is none."""
+        pending = self._clear_pending
+        if pending is None:
+            return None
+        if pending[0] != self.draw_target or self._color is not self._color_buffers[pending[0]][0]:
+            self._apply_clear()         # drawing elsewhere (a multisample buffer's samples)
+            return None
+        self._clear_pending = None
+        return pending[1]
+
+    def _apply_clear(self) -> None:
+        target, c = self._clear_pending
+        self._clear_pending = None
+        color, alpha = self._color_buffers[target]
+        fill_rgb(color, float(c[0]), float(c[1]), float(c[2]))
+        fill_rows(alpha, np.float32(c[3]))
+
     def _make_buffers(self, width, height):
+        self._clear_pending = None
         self.color_buffers = {b: (np.zeros((height, width, 3), f32), np.zeros((height, width), f32))
                               for b in ((GL_FRONT, GL_BACK) if self.double_buffer else (GL_FRONT,))}
         self.vis = VisBuffer(width, height)
@@ -1289,6 +1356,13 @@ class Context:
             self.snapshots = snapshots
 
     def _flush(self):
+        try:
+            self._flush_draws()
+        finally:
+            if self._clear_pending is not None:      # no draw took it
+                self._apply_clear()
+
+    def _flush_draws(self):
         self._close_quads()
         if not self.pending:
             return

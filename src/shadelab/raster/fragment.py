@@ -85,13 +85,13 @@ def sum_and_fog(r, g, b, sr, sg, sb, a, fog_z, fog_radial, overflow, atm):
 
 
 @kernel(inline=True)
-def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2):
+def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2, bg3):
     """A pixel no fragment of the draw reached, when the draw fills the background."""
     out[y, x, 0] = bg0
     out[y, x, 1] = bg1
     out[y, x, 2] = bg2
     if has_alpha:
-        alpha[y, x] = 0.0
+        alpha[y, x] = bg3
 
 
 @threaded
@@ -108,7 +108,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     eye distance from the planes K_EX, K_EY, K_FOG, other fog K_FOG alone. Called
     as ``resolve(y1 - y0, tri, ..., y0, ...)``: rows y0 <= y < y1 on threads; with
     ``fill`` (pass y0 = 0, y1 = H) pixels the draw does not own get
-    ``background`` (RGB) and alpha 0.
+    ``background`` (4,) float64 (RGB, then alpha).
 
     Texturing: ``tp`` (U, TP_WIDTH) the packed texture units drawn, in unit order
     (``texture.image.pack_units``; row 0 packing no texture: untextured), unit k's
@@ -122,6 +122,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
+    bg3 = np.float32(background[3])
     textured = any_unit(tp)
     # views without reference counts (the arguments outlive the call): the texture
     # stage's calls would otherwise count references to each array they are passed,
@@ -135,7 +136,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
+                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2, bg3)
                 continue
             if plain:
                 r, g, b, a = _plain_pixel(coef_v, slot[t], x, y, flat, ctri_v, use_alpha,
@@ -359,7 +360,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
     """Phong shading: the pixels lit one by one (``cp``, ``cs`` (k, 3) primary and
     secondary, eye positions ``Pc`` (k, 3), packed row by row from ``row_start``)
     through :func:`fragment` into ``out`` and ``alpha``; with ``fill`` the pixels
-    the draw does not own get ``background`` and alpha 0. ``texel`` (k, 4) float64:
+    the draw does not own get ``background`` (RGB, alpha). ``texel`` (k, 4) float64:
     each pixel's filtered texel, combined by the environment of the packed texture
     ``tp`` (``texel`` (0, 4): untextured). ``scatter(H, tri, ...)``: rows
     ``y_lo <= y < y_hi`` on threads."""
@@ -367,6 +368,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
     has_alpha = alpha.shape[0] != 0
     textured = texel.shape[0] != 0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
+    bg3 = np.float32(background[3])
     tr = tg = tb = ta = 0.0
     atm_v, tp_v = borrowed(atm), borrowed(tp)       # no reference counts per call (see resolve)
     for y in range(y_lo, y_hi):
@@ -375,7 +377,7 @@ def scatter(y_lo, y_hi, tri, tri_offset, m, row_start, Pc, cp, cs, alpha_value, 
             t = tri[y, x] - tri_offset
             if t < 0 or t >= m:
                 if fill:
-                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2)
+                    _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2, bg3)
                 continue
             ex, ey, ez = np.float64(Pc[k, 0]), np.float64(Pc[k, 1]), np.float64(Pc[k, 2])
             if textured:

@@ -591,6 +591,11 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
                             atm, use_fog, bool(radial), texels, levels, tp, fs, fb.color,
                             fb.alpha, fb.vis.depth, stencil)
         return
+    take_clear = getattr(fb, "take_clear", None)     # a gl.Context's glClear not yet written
+    if not fill and take_clear is not None:
+        c = take_clear()
+        if c is not None:               # written here with the draw: one pass, not two
+            fill, bg = True, np.asarray(c, np.float64)
     if fill:
         y0, y1 = 0, fb.vis.height
     _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
@@ -907,9 +912,11 @@ def _textured(st):
 
 
 def _background(st):
+    """(fill, (4,) float64 RGBA): the colour of the pixels a draw that fills its
+    background does not cover (alpha 0)."""
     if st.background is None:
-        return False, np.zeros(3)
-    return True, np.asarray(st.background, np.float64).reshape(3)
+        return False, np.zeros(4)
+    return True, np.append(np.asarray(st.background, np.float64).reshape(3), 0.0)
 
 
 def _fill_background(fb, st):

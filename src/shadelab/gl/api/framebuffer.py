@@ -75,6 +75,15 @@ def glClear(ctx, mask):
         if x1 <= x0 or y1 <= y0:
             return
     sb = ctx.sample_buffer
+    if (mask & GL_COLOR_BUFFER_BIT and sb is None and (x0, y0, x1, y1) == (0, 0, ctx.width, ctx.height)
+            and all(ctx.frag.color_mask)):
+        # the whole colour buffer: written by the next draw as it resolves (Context.take_clear)
+        ctx._clear_pending = None           # what an earlier one would have written is covered
+        _clear_buffers(ctx, mask & ~GL_COLOR_BUFFER_BIT, x0, y0, x1, y1)
+        ctx.defer_clear(ctx.rs.clear_color)
+        if mask & GL_ACCUM_BUFFER_BIT:
+            clear_accum(ctx)
+        return
     if sb is not None:              # a multisample buffer: every sample is cleared alike
         sb.for_each_sample(ctx, lambda: _clear_buffers(ctx, mask, x0, y0, x1, y1))
     _clear_buffers(ctx, mask, x0, y0, x1, y1)
