@@ -200,6 +200,9 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
     """
     H = depth.shape[0]
     use_offset = offset_factor != 0.0 or offset_units != 0.0
+    # the usual state (GL_LESS, depth writes, no barycentrics) has a pixel loop of its
+    # own: the general one's branches on the state cost about a tenth of the kernel
+    less = depth_test and depth_func == LESS and depth_write and not write_lam
     for b in range(b_lo, b_hi):
         row_lo = b * band_h
         row_hi = min(H, row_lo + band_h) - 1
@@ -262,8 +265,17 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
                     w0 -= j_lo * s0
                     w1 -= j_lo * s1
                     w2 -= j_lo * s2
+                if less:
+                    for px in range(px_lo + j_lo, px_lo + j_hi + 1):
+                        if (w0 | w1 | w2) >= 0:      # no sign bit set (always, within a span)
+                            _pixel_less(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area,
+                                        za, dzb, dzc, zoff, tid, depth, tri_id)
+                        w0 -= s0
+                        w1 -= s1
+                        w2 -= s2
+                    continue
                 for px in range(px_lo + j_lo, px_lo + j_hi + 1):
-                    if (w0 | w1 | w2) >= 0:          # no sign bit set (always, within a span)
+                    if (w0 | w1 | w2) >= 0:
                         _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
                                dzc, zoff, swapped, tid, depth_test, depth_func, depth_write,
                                write_lam, depth, tri_id, lam1, lam2)
@@ -291,6 +303,18 @@ def _pixel(py, px, l_b, l_c, za, dzb, dzc, zoff, swapped, tid, depth_test, depth
                 else:
                     lam1[py, px] = l_b
                     lam2[py, px] = l_c
+
+
+@kernel(inline=True)
+def _pixel_less(py, px, l_b, l_c, za, dzb, dzc, zoff, tid, depth, tri_id):
+    """:func:`_pixel` under GL_LESS with depth writes and no barycentrics (the same
+    arithmetic)."""
+    z = za + l_b * dzb + l_c * dzc
+    if z >= 0.0 and z <= 1.0:
+        zf = np.float32(min(max(z + zoff, 0.0), 1.0))
+        if zf < depth[py, px]:
+            depth[py, px] = zf
+            tri_id[py, px] = tid
 
 
 @kernel
