@@ -416,7 +416,7 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int, *,
         sx1, sy1 = min(sx1, scissor[0] + scissor[2]), min(sy1, scissor[1] + scissor[3])
     facing = np.zeros(m, np.int8)
     if m and sx1 > sx0 and sy1 > sy0:
-        band_h = 8 if height <= 256 else 16
+        band_h = 8 if height <= 256 else 32      # 32: a sixth fewer triangle-band pairs than 16 at 1024x768
         n_bands = (height + band_h - 1) // band_h
         n_chunks = max(1, min(4 * get_num_threads(), (m + 4095) // 4096))
         bbox = np.empty((m, 4), np.int32)
