@@ -52,7 +52,7 @@ def _frame(draw, written_at_once, ctx):
     G.glClearColor(0.2, 0.3, 0.4, 0.25)
     G.glClear(G.GL_COLOR_BUFFER_BIT | G.GL_DEPTH_BUFFER_BIT)
     if written_at_once:
-        ctx.color               # reading the buffer writes the pending clear now
+        _ = ctx.color           # reading the buffer writes the pending clear now
     draw()
     G.glFinish()
     return ctx.color.copy(), ctx.alpha.copy(), ctx.vis.depth.copy()
