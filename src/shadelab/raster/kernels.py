@@ -98,6 +98,22 @@ def _pixel_range(lo, hi):
     return _ceil_div(lo - HALF, ONE), (hi - HALF) // ONE
 
 
+@kernel
+def _shift_of(n):
+    """k with 2**k = n (n > 0), or -1 when n is not a power of two."""
+    k = 0
+    while (1 << k) < n:
+        k += 1
+    return k if (1 << k) == n else -1
+
+
+@kernel(inline=True)
+def _band(py, band_h, shift):
+    """py // band_h for a row py >= 0, by a shift where band_h is a power of two (a
+    64-bit division per triangle edge cost a third of the binning)."""
+    return py >> shift if shift >= 0 else py // band_h
+
+
 @by_size
 def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_bands,
                     n_chunks, bbox, facing, counts, bad):
@@ -111,6 +127,7 @@ def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_b
     m = faces.shape[0]
     n_vertices = X.shape[0]
     per = (m + n_chunks - 1) // n_chunks
+    shift = _shift_of(band_h)
     for c in prange(n_chunks):
         bad[c] = 0
         for b in range(n_bands):
@@ -141,7 +158,7 @@ def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_b
                 continue
             bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3] = px_lo, px_hi, py_lo, py_hi
             facing[t] = 1 if front else -1
-            for b in range(py_lo // band_h, py_hi // band_h + 1):
+            for b in range(_band(py_lo, band_h, shift), _band(py_hi, band_h, shift) + 1):
                 counts[c, b] += 1
 
 
@@ -151,12 +168,13 @@ def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
     start positions (exclusive prefix sums of the counts, band-major)."""
     m = facing.shape[0]
     per = (m + n_chunks - 1) // n_chunks
+    shift = _shift_of(band_h)
     for c in prange(n_chunks):
         pos = offsets[c].copy()
         for t in range(c * per, min(m, (c + 1) * per)):
             if facing[t] == 0:
                 continue
-            for b in range(bbox[t, 2] // band_h, bbox[t, 3] // band_h + 1):
+            for b in range(_band(bbox[t, 2], band_h, shift), _band(bbox[t, 3], band_h, shift) + 1):
                 bins[pos[b]] = t
                 pos[b] += 1
 
