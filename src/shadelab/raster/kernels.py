@@ -98,6 +98,22 @@ def _pixel_range(lo, hi):
     return _ceil_div(lo - HALF, ONE), (hi - HALF) // ONE
 
 
+@kernel
+def _shift_of(n):
+    """k with 2**k = n (n > 0), or -1 when n is not a power of two."""
+    k = 0
+    while (1 << k) < n:
+        k += 1
+    return k if (1 << k) == n else -1
+
+
+@kernel(inline=True)
+def _band(py, band_h, shift):
+    """py // band_h for a row py >= 0, by a shift where band_h is a power of two (a
+    64-bit division per triangle edge cost a third of the binning)."""
+    return py >> shift if shift >= 0 else py // band_h
+
+
 @by_size
 def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_bands,
                     n_chunks, bbox, facing, counts, bad):
@@ -111,6 +127,7 @@ def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_b
     m = faces.shape[0]
     n_vertices = X.shape[0]
     per = (m + n_chunks - 1) // n_chunks
+    shift = _shift_of(band_h)
     for c in prange(n_chunks):
         bad[c] = 0
         for b in range(n_bands):
@@ -141,7 +158,7 @@ def setup_triangles(faces, X, Y, Z, x0, y0, x1, y1, cull, ccw_front, band_h, n_b
                 continue
             bbox[t, 0], bbox[t, 1], bbox[t, 2], bbox[t, 3] = px_lo, px_hi, py_lo, py_hi
             facing[t] = 1 if front else -1
-            for b in range(py_lo // band_h, py_hi // band_h + 1):
+            for b in range(_band(py_lo, band_h, shift), _band(py_hi, band_h, shift) + 1):
                 counts[c, b] += 1
 
 
@@ -151,12 +168,13 @@ def bin_triangles(bbox, facing, band_h, n_chunks, offsets, bins):
     start positions (exclusive prefix sums of the counts, band-major)."""
     m = facing.shape[0]
     per = (m + n_chunks - 1) // n_chunks
+    shift = _shift_of(band_h)
     for c in prange(n_chunks):
         pos = offsets[c].copy()
         for t in range(c * per, min(m, (c + 1) * per)):
             if facing[t] == 0:
                 continue
-            for b in range(bbox[t, 2] // band_h, bbox[t, 3] // band_h + 1):
+            for b in range(_band(bbox[t, 2], band_h, shift), _band(bbox[t, 3], band_h, shift) + 1):
                 bins[pos[b]] = t
                 pos[b] += 1
 
@@ -200,6 +218,9 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
     """
     H = depth.shape[0]
     use_offset = offset_factor != 0.0 or offset_units != 0.0
+    # the usual state (GL_LESS, depth writes, no barycentrics) has a pixel loop of its
+    # own: the general one's branches on the state cost about a tenth of the kernel
+    less = depth_test and depth_func == LESS and depth_write and not write_lam
     for b in range(b_lo, b_hi):
         row_lo = b * band_h
         row_hi = min(H, row_lo + band_h) - 1
@@ -262,8 +283,17 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
                     w0 -= j_lo * s0
                     w1 -= j_lo * s1
                     w2 -= j_lo * s2
+                if less:
+                    for px in range(px_lo + j_lo, px_lo + j_hi + 1):
+                        if (w0 | w1 | w2) >= 0:      # no sign bit set (always, within a span)
+                            _pixel_less(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area,
+                                        za, dzb, dzc, zoff, tid, depth, tri_id)
+                        w0 -= s0
+                        w1 -= s1
+                        w2 -= s2
+                    continue
                 for px in range(px_lo + j_lo, px_lo + j_hi + 1):
-                    if (w0 | w1 | w2) >= 0:          # no sign bit set (always, within a span)
+                    if (w0 | w1 | w2) >= 0:
                         _pixel(py, px, (w1 - bias1) * inv_area, (w2 - bias2) * inv_area, za, dzb,
                                dzc, zoff, swapped, tid, depth_test, depth_func, depth_write,
                                write_lam, depth, tri_id, lam1, lam2)
@@ -291,6 +321,18 @@ def _pixel(py, px, l_b, l_c, za, dzb, dzc, zoff, swapped, tid, depth_test, depth
                 else:
                     lam1[py, px] = l_b
                     lam2[py, px] = l_c
+
+
+@kernel(inline=True)
+def _pixel_less(py, px, l_b, l_c, za, dzb, dzc, zoff, tid, depth, tri_id):
+    """:func:`_pixel` under GL_LESS with depth writes and no barycentrics (the same
+    arithmetic)."""
+    z = za + l_b * dzb + l_c * dzc
+    if z >= 0.0 and z <= 1.0:
+        zf = np.float32(min(max(z + zoff, 0.0), 1.0))
+        if zf < depth[py, px]:
+            depth[py, px] = zf
+            tri_id[py, px] = tid
 
 
 @kernel
@@ -392,7 +434,7 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int, *,
         sx1, sy1 = min(sx1, scissor[0] + scissor[2]), min(sy1, scissor[1] + scissor[3])
     facing = np.zeros(m, np.int8)
     if m and sx1 > sx0 and sy1 > sy0:
-        band_h = 8 if height <= 256 else 16
+        band_h = 8 if height <= 256 else 32      # 32: a sixth fewer triangle-band pairs than 16 at 1024x768
         n_bands = (height + band_h - 1) // band_h
         n_chunks = max(1, min(4 * get_num_threads(), (m + 4095) // 4096))
         bbox = np.empty((m, 4), np.int32)
