@@ -82,7 +82,7 @@ def test_commands_run(page, reader_folder, capsys):
         if argv[:1] in (["tutor"], ["view"]):
             _serve(argv, reader_folder)
             continue
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         with CompileProgress(report=lambda line: None) as compiling:
             try:
                 status = main(argv)
@@ -91,8 +91,10 @@ def test_commands_run(page, reader_folder, capsys):
         out = capsys.readouterr()
         where = f"{_id(block)}: shadelab {' '.join(argv)}"
         assert status == 0, f"{where}\n{out.err}"
-        # the doc's sizes keep a command short once compiled (warmup only compiles)
-        work = time.perf_counter() - t0 - compiling.seconds
+        # the doc's sizes keep a command short once compiled (warmup only compiles): the
+        # CPU seconds of this process, which a busy machine does not stretch as it does
+        # wall time, less the compile's (wall) seconds
+        work = time.process_time() - t0 - compiling.seconds
         assert argv[:1] == ["warmup"] or work < 60, f"{where}: give it a smaller size in the doc"
         for name in re.findall(r"(?:-o|--output|--save|--walk)\s+(\S+)", " ".join(argv)):
             assert (reader_folder / name).exists(), f"{where}: wrote no {name}"

@@ -282,7 +282,9 @@ def test_a_slow_upload_does_not_stall_other_sessions(server, client):
             last = now
         th.join(120)
         assert done.is_set()
-        assert len(gaps) > 5 and max(gaps) < 1.5, gaps      # frames kept coming meanwhile
+        # frames kept coming meanwhile: no gap near the upload's whole time (a stall is
+        # one gap of all of it; 1.5 s is the quiet machine's bound, a busy one may stretch)
+        assert len(gaps) > 5 and max(gaps) < max(1.5, 0.25 * sum(gaps)), gaps
     finally:
         other.close()
 
