@@ -121,3 +121,17 @@ def test_an_analytic_sphere_s_map_d_lets_its_shadow_through_its_holes():
     assert (as_lit | as_dark)[shade].mean() > 0.9
     # a feeler crosses the sphere twice: lit through a hole on both sides (about 1/4)
     assert 0.1 < as_lit[shade].mean() < 0.4
+
+
+def test_a_feeler_crosses_a_hundred_cut_outs():
+    # 100 sheets, all holes, stacked where the opaque sheet of _shadow_scene hangs: a
+    # feeler crosses each (over 100 cut-out triangles, more than it once could list)
+    # and the floor is lit as if they were not there
+    clear = Texture.from_array(np.zeros((2, 2), np.float32))
+    s = _shadow_scene(None)
+    for i in range(100):
+        s.add(P.plane(size=2.0), Material(map_d=clear), transform=np.array(
+            [[1.0, 0, 0, 4.0], [0, 1, 0, 2.0 + 0.01 * i], [0, 0, 1, 0], [0, 0, 0, 1]]))
+    lit = trace(_shadow_scene(None), 64, 64, shadows=True).color
+    got = trace(s, 64, 64, shadows=True).color
+    np.testing.assert_allclose(got, lit, rtol=0, atol=1e-6)

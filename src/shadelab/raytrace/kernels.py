@@ -152,7 +152,7 @@ OPT_WIDTH = 14
 _LUMA_R, _LUMA_G, _LUMA_B = LUMA
 _TP_BASE = TP["BASE"]
 MAX_STACK = 64
-MAX_CUTS = 64            # cut-out triangles one shadow feeler may cross (more: opaque)
+MAX_CUTS = 1024          # cut-out triangles one shadow feeler may cross (more: opaque)
 TILE = 16
 
 
