@@ -43,6 +43,13 @@ s.stop()
 """
 
 
+def cpu_s(pid: int) -> float:
+    """CPU seconds (user + system) a process has used so far, all its threads."""
+    import psutil
+    t = psutil.Process(pid).cpu_times()
+    return t.user + t.system
+
+
 def rss_mb(pid: int) -> float:
     import psutil
     return psutil.Process(pid).memory_info().rss / 2 ** 20
@@ -71,63 +78,152 @@ async def warmed_up(port: int, timeout: float = 600.0) -> None:
         await asyncio.sleep(0.5)
 
 
-async def client(port: int, rate: float, seconds: float, start: asyncio.Event, out: dict):
-    import websockets
+class RawSocket:
+    """The least a WebSocket client can do (RFC 6455), so that the clients' CPU is not
+    what the benchmark measures: a hand-written handshake, text frames masked with an
+    integer XOR, and of each binary frame only the JSON header read (no image decoded).
+    Pings are answered; text frames (state messages) are skipped."""
 
-    from shadelab.tutor.protocol import read_frame
-    url = f"ws://127.0.0.1:{port}/ws"
-    async with websockets.connect(url, max_size=None, open_timeout=120,
-                                  origin=f"http://127.0.0.1:{port}") as ws:
-        await ws.send(json.dumps({"type": "hello", "tutor": "light_material"}))
-        got = set()
-        while len(got) < 2:                       # the page's first frames
-            m = await ws.recv()
-            if isinstance(m, bytes):
-                got.add(read_frame(m)[0]["view"])
-        out["ready"] = True
-        await start.wait()
-        times, reduced, render_ms = [], 0, []
-        t_end = time.perf_counter() + seconds
+    def __init__(self, reader, writer):
+        self.r, self.w = reader, writer
+        self.key = os.urandom(4)
+        self.mask = int.from_bytes(self.key * 16, "big")     # 64 bytes of the key
 
-        async def reader():
-            nonlocal reduced
-            async for m in ws:
-                if isinstance(m, bytes):
-                    head = read_frame(m)[0]
-                    if time.perf_counter() <= t_end:
-                        times.append(time.perf_counter())
-                        reduced += bool(head.get("reduced"))
-                        render_ms.append(head["render_ms"] + head["encode_ms"])
+    @classmethod
+    async def connect(cls, port: int) -> "RawSocket":
+        import base64
+        r, w = await asyncio.open_connection("127.0.0.1", port)
+        key = base64.b64encode(os.urandom(16)).decode()
+        w.write(f"GET /ws HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\n"
+                f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"
+                f"Sec-WebSocket-Version: 13\r\nOrigin: http://127.0.0.1:{port}\r\n\r\n".encode())
+        head = await r.readuntil(b"\r\n\r\n")
+        if b" 101 " not in head.split(b"\r\n", 1)[0]:
+            raise RuntimeError(f"WebSocket handshake refused: {head[:200]!r}")
+        return cls(r, w)
 
-        task = asyncio.create_task(reader())
-        k = 0
-        t0 = time.perf_counter()
-        while time.perf_counter() < t_end:
-            k += 1
-            await ws.send(json.dumps({"type": "rotate", "view": "screen", "dx": 3, "dy": 1,
-                                      "seq": k}))
-            await asyncio.sleep(max(0.0, t0 + k / rate - time.perf_counter()))
-        await asyncio.sleep(0.2)
-        task.cancel()
-        gaps = [b - a for a, b in zip([t0] + times, times + [t_end])]
-        out.update(frames=len(times), gap=max(gaps), reduced=reduced, sent=k, render_ms=render_ms)
+    def _send(self, opcode: int, data: bytes) -> None:
+        n = len(data)
+        if n < 126:
+            head = bytes((0x80 | opcode, 0x80 | n))
+        elif n < 65536:
+            head = bytes((0x80 | opcode, 0x80 | 126)) + n.to_bytes(2, "big")
+        else:
+            head = bytes((0x80 | opcode, 0x80 | 127)) + n.to_bytes(8, "big")
+        m = (self.mask >> (8 * (64 - n)) if n <= 64 else
+             int.from_bytes((self.key * (n // 4 + 1))[:n], "big"))
+        body = (int.from_bytes(data, "big") ^ m).to_bytes(n, "big")
+        self.w.write(head + self.key + body)
+
+    def send(self, text: str) -> None:
+        self._send(0x1, text.encode())
+
+    async def recv(self) -> tuple[int, bytes]:
+        """The next (opcode, payload) frame from the server (unmasked, unfragmented)."""
+        while True:
+            b0, b1 = await self.r.readexactly(2)
+            n = b1 & 0x7F
+            if n == 126:
+                n = int.from_bytes(await self.r.readexactly(2), "big")
+            elif n == 127:
+                n = int.from_bytes(await self.r.readexactly(8), "big")
+            data = await self.r.readexactly(n)
+            op = b0 & 0x0F
+            if op == 0x9:                         # ping
+                self._send(0xA, data)
+                continue
+            if op == 0x8:
+                raise ConnectionError("closed by the server")
+            return op, data
+
+    def close(self) -> None:
+        try:
+            self._send(0x8, (1000).to_bytes(2, "big"))
+        except (ConnectionError, RuntimeError):
+            pass
+        self.w.close()
+
+
+def header(data: bytes) -> dict:
+    """A binary frame's JSON header (the picture after it is not looked at)."""
+    n = int.from_bytes(data[:4], "big")
+    return json.loads(data[4:4 + n])
+
+
+async def client(i: int, port: int, out: dict):
+    """One page: hello, its first frames, then frames read until the round ends; the
+    rotate messages are written by :func:`round_`'s one ticker for all clients."""
+    ws = await RawSocket.connect(port)
+    ws.send(json.dumps({"type": "hello", "tutor": "light_material"}))
+    got = set()
+    while len(got) < 2:                           # the page's first frames
+        op, data = await ws.recv()
+        if op == 0x2:
+            got.add(header(data)["view"])
+    out.update(ws=ws, ready=True, sent_at=[0.0], times=[], reduced=0, render_ms=[],
+               latency=[], sizes=[])
+    times, sent_at = out["times"], out["sent_at"]
+    try:
+        while True:
+            op, data = await ws.recv()
+            if op != 0x2:
+                continue
+            now = time.perf_counter()
+            if out.get("t_end") is None or now > out["t_end"]:
+                continue
+            head = header(data)
+            times.append(now)
+            out["sizes"].append(head["width"])
+            out["reduced"] += bool(head.get("reduced"))
+            out["render_ms"].append(head["render_ms"] + head["encode_ms"])
+            seq = head.get("seq") or 0
+            if head.get("view") == "screen" and 0 < seq < len(sent_at):
+                out["latency"].append(now - sent_at[seq])
+    except (ConnectionError, asyncio.IncompleteReadError, asyncio.CancelledError):
+        pass
 
 
 async def round_(port: int, n: int, rate: float, seconds: float) -> dict:
-    start = asyncio.Event()
     outs = [{} for _ in range(n)]
-    tasks = [asyncio.create_task(client(port, rate, seconds, start, o)) for o in outs]
+    readers = [asyncio.create_task(client(i, port, o)) for i, o in enumerate(outs)]
     while not all(o.get("ready") for o in outs):
-        if any(t.done() and t.exception() for t in tasks):
-            raise next(t.exception() for t in tasks if t.done() and t.exception())
+        if any(t.done() and t.exception() for t in readers):
+            raise next(t.exception() for t in readers if t.done() and t.exception())
         await asyncio.sleep(0.2)
-    start.set()
+    # each client drags its own way (dx 2..8), so that no two sessions ask for one picture
+    msgs = [('{"type":"rotate","view":"screen","dx":%d,"dy":1,"seq":' % (2 + i % 7)).encode()
+            for i in range(n)]
+
+    async def ticker():
+        k = 0
+        t0 = time.perf_counter()
+        for o in outs:
+            o["t0"], o["t_end"] = t0, t0 + seconds
+        while time.perf_counter() < t0 + seconds:
+            k += 1
+            now = time.perf_counter()
+            for o, m in zip(outs, msgs):
+                o["sent_at"].append(now)
+                o["ws"]._send(0x1, m + b"%d}" % k)
+            await asyncio.sleep(max(0.0, t0 + k / rate - time.perf_counter()))
+        for o in outs:
+            o["sent"] = k
+    tick = asyncio.create_task(ticker())
     lat = []
-    t_end = time.perf_counter() + seconds
-    while time.perf_counter() < t_end:
+    await asyncio.sleep(0)
+    while not tick.done():
         lat.append(await status_latency(port))
         await asyncio.sleep(0.5)
-    await asyncio.gather(*tasks)
+    await tick
+    await asyncio.sleep(0.2)
+    for t, o in zip(readers, outs):
+        t.cancel()
+        o["ws"].close()
+    await asyncio.gather(*readers, return_exceptions=True)
+    for o in outs:
+        times = o["times"]
+        gaps = [b - a for a, b in zip([o["t0"]] + times, times + [o["t_end"]])]
+        o.update(frames=len(times), gap=max(gaps))
     return {"outs": outs, "status_ms": lat}
 
 
@@ -151,8 +247,11 @@ def main(argv=None):
         print(f"server idle RSS {idle:.0f} MB; {a.clients} clients x {a.rate:g} msg/s x "
               f"{a.seconds:g} s, {a.rounds} round(s); load average {os.getloadavg()[0]:.1f}")
         for r in range(a.rounds):
+            cpu0, own0, wall0 = cpu_s(proc.pid), time.process_time(), time.perf_counter()
             res = asyncio.run(round_(port, a.clients, a.rate, a.seconds))
             during = rss_mb(proc.pid)
+            server_cpu, client_cpu = cpu_s(proc.pid) - cpu0, time.process_time() - own0
+            wall = time.perf_counter() - wall0
             time.sleep(3.0)                     # sockets closed: the sessions' teardown
             after = rss_mb(proc.pid)
             frames = [o["frames"] for o in res["outs"]]
@@ -164,17 +263,26 @@ def main(argv=None):
                    "fps_min": min(frames) / a.seconds, "longest_gap_s": max(gaps),
                    "status_median_ms": statistics.median(lat), "status_max_ms": max(lat),
                    "reduced_frames": sum(o["reduced"] for o in res["outs"]),
+                   "latency_median_ms": 1000 * statistics.median(
+                       [x for o in res["outs"] for x in o["latency"]] or [0.0]),
+                   "sizes": sorted({w for o in res["outs"] for w in o["sizes"]}),
                    "frame_ms_median": statistics.median(
                        [x for o in res["outs"] for x in o["render_ms"]] or [0.0]),
-                   "rss_during_mb": during, "rss_after_mb": after}
+                   "rss_during_mb": during, "rss_after_mb": after,
+                   "server_cpu_s": server_cpu, "client_cpu_s": client_cpu, "wall_s": wall,
+                   "messages_sent": sum(o["sent"] for o in res["outs"])}
             results.append(row)
             print(f"round {r + 1}: frames per client min {row['frames_min']} median "
                   f"{row['frames_median']:g} max {row['frames_max']} (total "
                   f"{row['frames_total']}; min {row['fps_min']:.2f}/s), longest gap "
-                  f"{row['longest_gap_s']:.2f} s, status median {row['status_median_ms']:.1f} ms "
-                  f"max {row['status_max_ms']:.1f} ms, reduced frames {row['reduced_frames']}, "
+                  f"{row['longest_gap_s']:.2f} s, drag-to-screen-frame latency median "
+                  f"{row['latency_median_ms']:.0f} ms, status median {row['status_median_ms']:.1f} ms "
+                  f"max {row['status_max_ms']:.1f} ms, reduced frames {row['reduced_frames']} "
+                  f"(widths {row['sizes']}), "
                   f"server render+encode median {row['frame_ms_median']:.1f} ms, "
-                  f"RSS during {during:.0f} MB after {after:.0f} MB")
+                  f"RSS during {during:.0f} MB after {after:.0f} MB; CPU over {wall:.0f} s: "
+                  f"server {server_cpu:.1f} s, clients {client_cpu:.1f} s "
+                  f"({row['messages_sent']} messages); load average {os.getloadavg()[0]:.1f}")
         out = {"clients": a.clients, "rate": a.rate, "seconds": a.seconds,
                "rss_idle_mb": idle, "rounds": results}
         if a.json:

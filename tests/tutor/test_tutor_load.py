@@ -13,29 +13,81 @@ import time
 import weakref
 
 from shadelab.tutor import gltutor, protocol, session
-from tests.tutor.tutor_helpers import Client
+import pytest
+
+from tests.tutor.tutor_helpers import Client, decode
 
 TRI = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+
+
+def _turn_order(depth, names="ABC", rounds=3):
+    order, seen_waiting = [], []
+
+    async def main():
+        turns = session.Turns(depth)
+
+        async def one(name):
+            for _ in range(rounds):
+                async with turns:
+                    seen_waiting.append(turns.waiting)
+                    order.append(name)
+                    await asyncio.sleep(0.001)      # the frame on the render thread
+        await asyncio.gather(*(one(n) for n in names))
+    asyncio.run(main())
+    return "".join(order), seen_waiting
 
 
 def test_turns_are_round_robin_and_count_the_line():
     """Three sessions that each want three frames draw A B C A B C A B C: none draws
     twice while another waits (a plain lock taken in a loop would let A barge in)."""
-    order, seen_waiting = [], []
-
-    async def main():
-        turns = session.Turns()
-
-        async def one(name):
-            for _ in range(3):
-                async with turns:
-                    seen_waiting.append(turns.waiting)
-                    order.append(name)
-                    await asyncio.sleep(0.001)      # the frame on the render thread
-        await asyncio.gather(one("A"), one("B"), one("C"))
-    asyncio.run(main())
-    assert "".join(order) == "ABCABCABC"
+    order, seen_waiting = _turn_order(1)
+    assert order == "ABCABCABC"
     assert max(seen_waiting) == 2 and session.OVERLOAD_WAITING >= 2
+
+
+def test_pipelined_turns_stay_round_robin():
+    """With two turns held at once (one frame drawing, the next queued behind it) four
+    sessions still take turns A B C D A B C D ..., and ``waiting`` counts only those
+    without a turn."""
+    order, seen_waiting = _turn_order(2, "ABCD", 4)
+    assert order == "ABCD" * 4
+    assert max(seen_waiting) == 2
+
+
+def test_turns_cancelled_in_line_pass_their_turn_on():
+    """A session that closes while in line leaves it; one cancelled just as the turn came
+    passes the turn on (else the line would stall for good)."""
+    async def main():
+        turns = session.Turns(1)
+        got = []
+        await turns.__aenter__()
+        waiter = asyncio.ensure_future(turns.__aenter__())
+        other = asyncio.ensure_future(turns.__aenter__())
+        await asyncio.sleep(0)
+        assert turns.waiting == 2
+        await turns.__aexit__(None, None, None)    # the turn goes to `waiter` ...
+        waiter.cancel()                             # ... which is cancelled before it runs
+        await asyncio.sleep(0)
+        await asyncio.wait_for(other, 5)            # so `other` gets it
+        got.append(turns.waiting)
+        await turns.__aexit__(None, None, None)
+        assert turns.free == 1
+        return got
+    assert asyncio.run(main()) == [0]
+
+
+def test_reduced_sizes_shrink_with_the_line():
+    assert [session.scale_for(w) for w in (0, session.OVERLOAD_WAITING - 1)] == [1, 1]
+    assert session.scale_for(session.OVERLOAD_WAITING) == 2
+    assert session.scale_for(session.QUARTER_WAITING - 1) == 2
+    assert session.scale_for(session.QUARTER_WAITING) == 4
+    assert session.scale_for(1000) == 4
+    side = gltutor.screen_side
+    assert side({"reduced": False, "scale": 4}) == gltutor.SCREEN_SIZE
+    assert side({"reduced": True, "scale": 2}) == gltutor.SCREEN_SIZE // 2
+    assert side({"reduced": True, "scale": 4}) == max(gltutor.SCREEN_SIZE // 4,
+                                                      gltutor.REDUCED_MIN)
+    assert side({"reduced": True, "scale": 64}) == gltutor.REDUCED_MIN
 
 
 def _status(server):
@@ -69,34 +121,115 @@ def test_status_is_not_behind_a_render(server, client, monkeypatch):
     client.frame("screen", seq)
 
 
-def test_overload_draws_the_screen_at_half_size_and_says_so(server, monkeypatch):
-    monkeypatch.setattr(session, "OVERLOAD_WAITING", 1)     # one other session waiting
-    a, b = Client(server.url), Client(server.url)
+def _thresholds(monkeypatch, half, quarter):
+    monkeypatch.setattr(session, "OVERLOAD_WAITING", half)
+    monkeypatch.setattr(session, "QUARTER_WAITING", quarter)
+
+
+def test_overload_draws_the_screen_smaller_and_says_so(server, monkeypatch):
+    """Thresholds at 0 waiting: every screen frame is drawn at half, then a quarter of the
+    side, says so, and shows the same picture as the full-size frame at that size."""
+    _thresholds(monkeypatch, 0, 10 ** 6)
+    a = Client(server.url)
     try:
-        for c in (a, b):
-            c.hello("light_material")
-        for c in (a, b):
-            c.frame("screen")
-        heads = []
-        for _ in range(4):
-            qa = a.send({"type": "rotate", "view": "screen", "dx": 4, "dy": 0})
-            qb = b.send({"type": "rotate", "view": "screen", "dx": 4, "dy": 0})
-            heads += [a.frame("screen", qa)[0], b.frame("screen", qb)[0]]
-        reduced = [h for h in heads if h["reduced"]]
-        assert reduced, heads
-        assert all(h["width"] == gltutor.SCREEN_SIZE // 2 for h in reduced)
-        assert all(h["width"] == gltutor.SCREEN_SIZE for h in heads if not h["reduced"])
+        a.hello("light_material")
+        half, _ = a.frame("screen")
+        assert half["reduced"] and half["width"] == gltutor.SCREEN_SIZE // 2
+        assert half["scale"] == 0.5
+        _thresholds(monkeypatch, 0, 0)
+        q = a.send({"type": "rotate", "view": "screen", "dx": 4, "dy": 0})
+        quarter, data = a.frame("screen", q)
+        side = max(gltutor.SCREEN_SIZE // 4, gltutor.REDUCED_MIN)
+        assert quarter["reduced"] and quarter["width"] == quarter["height"] == side
+        assert quarter["scale"] == side / gltutor.SCREEN_SIZE
+        small = decode(data).astype(float)
+        # the full-size frame of the same state, averaged down to the quarter's side
+        _thresholds(monkeypatch, 10 ** 6, 10 ** 6)
+        q = a.send({"type": "set", "params": {"material_Se": 10.25}})
+        a.frame("screen", q)
+        q = a.send({"type": "set", "params": {"material_Se": 10.0}})
+        full, data = a.frame("screen", q)
+        assert not full["reduced"] and full["width"] == gltutor.SCREEN_SIZE
+        k = gltutor.SCREEN_SIZE // side
+        big = decode(data).astype(float).reshape(side, k, side, k, 3).mean((1, 3))
+        lit = big.max(-1) > 40
+        assert lit.mean() > 0.1 and (small.max(-1) > 40).mean() > 0.1
+        assert abs(small[lit].mean() - big[lit].mean()) < 20     # the same torus, smaller
     finally:
         a.close()
-        b.close()
-    monkeypatch.setattr(session, "OVERLOAD_WAITING", 10 ** 6)
-    c = Client(server.url)
+
+
+def test_reduced_frames_come_back_at_full_size(server, monkeypatch):
+    """A view last sent at reduced size is drawn again at full size once the line is
+    short, with no new message from the page (else a burst would leave small pictures
+    until the next drag)."""
+    _thresholds(monkeypatch, 0, 0)
+    a = Client(server.url)
     try:
-        c.hello("light_material")
-        head, _ = c.frame("screen")
-        assert not head["reduced"] and head["width"] == gltutor.SCREEN_SIZE
+        a.hello("light_material")
+        q = a.send({"type": "rotate", "view": "screen", "dx": 4, "dy": 0})
+        head, _ = a.frame("screen", q)
+        assert head["reduced"]
+        _thresholds(monkeypatch, 10 ** 6, 10 ** 6)            # the load has gone
+        head, _ = a.frame("screen", q, timeout=30)
+        while head["reduced"]:
+            head, _ = a.frame("screen", q, timeout=30)
+        assert head["width"] == gltutor.SCREEN_SIZE and head["seq"] == q
+        a.drop()
+        with pytest.raises(TimeoutError):                     # and then nothing more
+            a.frame("screen", timeout=3 * session.RESTORE_AFTER + 1)
     finally:
-        c.close()
+        a.close()
+
+
+def test_unchanged_views_are_not_drawn_or_sent(server, client):
+    """A message that leaves a view's picture as it was (a value set to what it is, a
+    drag of the world view, which the screen view does not show) sends no frame of it;
+    the frames that do come carry the newer seq."""
+    client.hello("light_material")
+    client.frame("screen")
+    client.frame("world")
+    ours = [s for s in server.app.state.stats.sessions if s.kind == "light_material"]
+    skipped = sum(s.skipped for s in ours)
+    q1 = client.send({"type": "set", "params": {"material_Se": 10.0}})     # the default
+    q2 = client.send({"type": "rotate", "view": "world", "dx": 6, "dy": 0})
+    head, _ = client.frame("world", q2)
+    q3 = client.send({"type": "set", "params": {"material_Se": 11.0}})
+    screen, _ = client.frame("screen", q3)
+    frames = [a for k, a, b in client.backlog if k == "frame"]
+    assert not [h for h in frames if h["view"] == "screen" and h["seq"] < q3], frames
+    assert screen["seq"] == q3 and q1 < q2 < q3
+    assert sum(s.skipped for s in ours) > skipped
+
+
+def test_every_dragging_client_gets_frames(server, monkeypatch):
+    """Fairness: four pages that drag without waiting for frames (as a busy class does)
+    each get frames, none starved; with a threshold of one waiting they come reduced."""
+    _thresholds(monkeypatch, 1, 3)
+    clients = [Client(server.url) for _ in range(4)]
+    try:
+        for c in clients:
+            c.hello("light_material")
+        for c in clients:
+            c.frame("screen")
+            c.frame("world")
+            c.drop()
+        end = time.monotonic() + 6.0
+        while time.monotonic() < end:
+            for c in clients:
+                c.send({"type": "rotate", "view": "screen", "dx": 3, "dy": 1})
+            time.sleep(0.05)
+        last = [c.seq for c in clients]
+        counts = []
+        for c, q in zip(clients, last):
+            c.frame("screen", q)                          # the last drag's frame comes
+            counts.append(sum(1 for k, a, b in c.backlog if k == "frame"
+                              and a["view"] == "screen"))
+        assert min(counts) >= 2, counts
+        assert max(counts) <= 3 * min(counts) + 2, counts
+    finally:
+        for c in clients:
+            c.close()
 
 
 def _wait(pred, timeout=30.0):
@@ -261,7 +394,6 @@ def test_rss_returns_to_idle_after_sessions_close(server, monkeypatch):
     RSS is within 20 % of the idle level measured after a warm-up round (so that
     kernel compiles and first-use caches are not counted). The cyclic collector is
     off for the test: what a closed session holds must go by its close alone."""
-    import pytest
     if not os.path.exists("/proc/self/statm"):
         pytest.skip("RSS is read from /proc/self/statm (Linux)")
     monkeypatch.setattr(session, "OVERLOAD_WAITING", 2)     # reduced frames on the way

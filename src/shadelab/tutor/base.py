@@ -14,7 +14,8 @@ class Tutor:
     VIEWS: tuple = ()
     """View names, in the order they are drawn."""
     REDUCED: tuple = ()
-    """Views drawn at half size when ``job["reduced"]`` (the server is overloaded)."""
+    """Views drawn smaller when ``job["reduced"]`` (the server is overloaded): their side
+    divided by ``job["scale"]`` (2 or 4), never below what stays readable."""
     NAME = ""
 
     ps = None
@@ -68,6 +69,16 @@ class Tutor:
 
     def job(self, views: set) -> dict:
         return {"values": self.ps.snapshot(), "views": set(views)}
+
+    def view_key(self, job: dict, view: str) -> Any:
+        """A hashable value that is equal for two jobs exactly when ``view`` drawn from
+        them is the same picture (the session then does not draw or send it again);
+        None: always draw."""
+        return None
+
+    def full_width(self, view: str) -> int | None:
+        """The width of ``view`` at full size (None: not known)."""
+        return None
 
     def render(self, job: dict, view: str) -> Any:
         raise NotImplementedError

@@ -43,6 +43,17 @@ def vector(key: str, values: Sequence[float], digits: int = 2) -> list:
     return parts
 
 
+def _literal(text: str) -> int | float | None:
+    """The number a field's text is as a Python literal, or None if it is not one."""
+    t = text.strip()
+    body = t[1:] if t[:1] == "-" else t
+    if body.isdigit():
+        return int(t)
+    if body.replace(".", "", 1).isdigit():
+        return float(t)
+    return None
+
+
 class Code:
     """Lines of code, each tagged with the section it belongs to."""
 
@@ -83,6 +94,33 @@ class Code:
         while out and not out[-1]:
             out.pop()
         return "".join(line + "\n" for line in out)
+
+    def template(self) -> tuple[str, dict]:
+        """``text()`` with each numeric field replaced by a name, and the names' values:
+        ``exec`` of the template with them does what ``exec`` of the text does, and a
+        program whose numbers alone changed compiles to the same code (a drag changes
+        only numbers; compiling the text again cost ~1-3 ms a frame)."""
+        out, values = [], {}
+        for tag, parts in self.lines:
+            line = []
+            for p in parts:
+                if isinstance(p, str):
+                    line.append(p)
+                    continue
+                value = _literal(p[2])
+                if value is None:                   # GL_TRUE and the like: part of the text
+                    line.append(p[2])
+                    continue
+                name = f"_n{len(values)}"
+                values[name] = value
+                line.append(name)
+            line = "".join(line)
+            if not line and (not out or not out[-1]):
+                continue
+            out.append(line)
+        while out and not out[-1]:
+            out.pop()
+        return "".join(line + "\n" for line in out), values
 
     def view(self, tags: Collection[str] | None) -> list:
         """The lines of the given sections as JSON for the page, runs of blank lines folded."""

@@ -31,6 +31,9 @@ __all__ = ["GLTutor", "MODELS", "PRESETS", "SCREEN_SIZE", "WORLD_SIZE"]
 
 SCREEN_SIZE = 512
 WORLD_SIZE = 512
+REDUCED_MIN = 128
+"""The smallest side the screen view is drawn at under overload (pixels): a torus and its
+highlight still read at this size, enlarged 4x by the page."""
 FOVY, NEAR, FAR = 60.0, 1.0, 256.0
 
 MODELS = ("torus", "sphere", "teapot", "plane")
@@ -497,6 +500,18 @@ class GLTutor(Tutor):
         return {"values": self.ps.snapshot(), "model": self.model, "obj": self.obj,
                 "views": set(views)}
 
+    def full_width(self, view: str) -> int:
+        return SCREEN_SIZE if view == "screen" else WORLD_SIZE
+
+    def view_key(self, job: dict, view: str):
+        """The values ``view`` depends on (the screen: all but the world camera), the
+        model and its side."""
+        v = job["values"]
+        items = tuple((k, tuple(x) if isinstance(x, list) else x) for k, x in sorted(v.items())
+                      if view != "screen" or k != "world")
+        return (view, items, job["model"], repr(job["obj"]), screen_side(job)
+                if view == "screen" else WORLD_SIZE)
+
     def render(self, job: dict, view: str) -> np.ndarray:
         """(H, W, 3) uint8, top row first."""
         views = self.views            # read once: close() may drop it from the event loop
@@ -505,6 +520,15 @@ class GLTutor(Tutor):
         if view == "screen":
             return views.screen(self, job)
         return views.world(self, job)
+
+
+def screen_side(job: dict) -> int:
+    """The side the screen view of ``job`` is drawn at: SCREEN_SIZE over ``job["scale"]``
+    when reduced, never below REDUCED_MIN."""
+    if not job.get("reduced"):
+        return SCREEN_SIZE
+    d = int(job.get("scale") or 2)
+    return max(SCREEN_SIZE // max(d, 1), min(REDUCED_MIN, SCREEN_SIZE))
 
 
 def _wrap(a: float) -> float:
@@ -523,7 +547,7 @@ class _Views:
         self.gl = gl
         self.ns_base = {k: getattr(gl, k) for k in gl.__all__}
         self.screen_ctx = gl.Context(SCREEN_SIZE, SCREEN_SIZE)
-        self.small_ctx = None       # the screen at half size, made when first overloaded
+        self.small = {}             # side -> the screen at that side, made when first overloaded
         self.world_ctx = gl.Context(WORLD_SIZE, WORLD_SIZE)
         self.lists = {}             # context id -> (model key, list id)
         self._compiled = {}
@@ -560,24 +584,28 @@ class _Views:
 
     def screen(self, tutor, job) -> np.ndarray:
         gl = self.gl
-        if job.get("reduced"):
-            if self.small_ctx is None:
-                self.small_ctx = gl.Context(SCREEN_SIZE // 2, SCREEN_SIZE // 2)
-            ctx = self.small_ctx
-        else:
+        side = screen_side(job)
+        if side == SCREEN_SIZE:
             ctx = self.screen_ctx
+        else:
+            ctx = self.small.get(side)
+            if ctx is None:
+                ctx = self.small[side] = gl.Context(side, side)
         ctx.make_current()
         n = self._model_list(tutor, ctx, job)
-        text = tutor.frame_code(job["values"], job["model"]).text()
+        text, numbers = tutor.frame_code(job["values"], job["model"]).template()
         code = self._compiled.get(text)
         if code is None:
             code = compile(text, "<frame>", "exec")
             self._compiled = {text: code}
         ns = self._namespace(job["obj"])
+        ns.update(numbers)
         ns["MODEL"] = n
         ns["ctx"] = ctx
-        if ctx is self.small_ctx:                  # the same program, a smaller framebuffer
-            ns["glViewport"] = lambda x, y, w, h: gl.glViewport(x // 2, y // 2, w // 2, h // 2)
+        if side != SCREEN_SIZE:                    # the same program, a smaller framebuffer
+            S = SCREEN_SIZE
+            ns["glViewport"] = lambda x, y, w, h: gl.glViewport(x * side // S, y * side // S,
+                                                                w * side // S, h * side // S)
         exec(code, ns)
         gl.glFinish()
         return framebuffer_rgb8(ctx)

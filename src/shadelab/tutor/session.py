@@ -8,16 +8,27 @@ of them: at most one frame per socket is ever in flight, and the latest
 parameters win. Sessions take turns on the render thread in the order they
 asked (:class:`Turns`: round robin, each session at most one frame a turn),
 and a frame's state is read when its turn comes, not when it joined the
-queue. With :data:`OVERLOAD_WAITING` or more sessions waiting, views that
-can be (``Tutor.REDUCED``) are drawn at half size and the frame says so
-(``"reduced": true``; the page shows a notice). While a drag keeps the first view (the one being dragged)
-busy, the other views are drawn at most every :data:`SECONDARY_INTERVAL`
-seconds, and as soon as the drag pauses (:data:`DRAG_PAUSE`).
+queue. Up to :data:`PIPELINE` sessions hold a turn at once, so that the
+render thread finds the next frame queued when one ends instead of waiting
+for the event loop to hand it one. With :data:`OVERLOAD_WAITING` or more
+sessions waiting, views that can be (``Tutor.REDUCED``) are drawn at half
+the side, with :data:`QUARTER_WAITING` or more at a quarter (never below the
+tutor's smallest readable side); the frame says so (``"reduced": true``,
+``"scale"``: its side over the full side; the page enlarges it and shows a
+notice), and a view whose last frame was reduced is drawn again at the size
+the load allows once it has been still for :data:`RESTORE_AFTER` seconds.
+A view whose picture would be the same as the one last sent (the tutor's
+``view_key``: the values it depends on, its size and format) is neither drawn
+nor sent. While a drag keeps the first view (the one being dragged) busy,
+the other views are drawn at most every :data:`SECONDARY_INTERVAL` seconds
+(times one plus the sessions waiting), and as soon as the drag pauses
+(:data:`DRAG_PAUSE`).
 """
 
 from __future__ import annotations
 
 import asyncio
+import collections
 import io
 import json
 import logging
@@ -69,36 +80,78 @@ DRAG_PAUSE = 0.12
 
 
 OVERLOAD_WAITING = 3
-"""Sessions waiting for the render thread at which frames are drawn at reduced size."""
+"""Sessions waiting for the render thread at which frames are drawn at half the side."""
+QUARTER_WAITING = 10
+"""Sessions waiting at which frames are drawn at a quarter of the side."""
+RESTORE_AFTER = 0.5
+"""A view last sent at reduced size is drawn again after this long (s) without changes,
+at the size the load then allows (so full-size pictures come back after a burst)."""
+PIPELINE = 2
+"""Sessions holding a turn at once: one frame on the render thread, the next one queued
+behind it (its state read then, one frame before it is drawn)."""
+
+
+def scale_for(waiting: int) -> int:
+    """The divisor of a reduced view's side with ``waiting`` sessions in line: 1, 2 or 4."""
+    if waiting >= QUARTER_WAITING:
+        return 4
+    if waiting >= OVERLOAD_WAITING:
+        return 2
+    return 1
 
 
 class Turns:
     """Round-robin turns on the render thread for the sessions of one event loop.
 
-    ``async with turns:`` waits for this session's turn; asyncio's lock wakes
-    waiters first come, first served, and a session that has drawn joins the
-    back of the line, so no session draws twice while another waits.
+    ``async with turns:`` waits for this session's turn. Waiters are woken first
+    come, first served, and a session that has drawn joins the back of the line,
+    so no session draws twice while another waits. ``depth`` sessions hold a turn
+    at once (:data:`PIPELINE`; their frames queue on the one render thread).
     ``waiting`` counts the sessions in line (what overload is measured by)."""
 
-    def __init__(self):
-        self.lock = asyncio.Lock()
-        self.waiting = 0
+    def __init__(self, depth: int | None = None):
+        self.free = PIPELINE if depth is None else depth
+        self.line: collections.deque = collections.deque()
+
+    @property
+    def waiting(self) -> int:
+        return len(self.line)
 
     async def __aenter__(self):
-        self.waiting += 1
+        if self.free > 0 and not self.line:
+            self.free -= 1
+            return self
+        fut = asyncio.get_running_loop().create_future()
+        self.line.append(fut)
         try:
-            await self.lock.acquire()
-        finally:
-            self.waiting -= 1
+            await fut
+        except asyncio.CancelledError:
+            if fut.done() and not fut.cancelled():
+                self._release()                 # handed the turn as we were cancelled
+            else:
+                self.line.remove(fut)
+            raise
         return self
 
     async def __aexit__(self, *exc):
-        self.lock.release()
+        self._release()
         return False
+
+    def _release(self):
+        while self.line:
+            fut = self.line.popleft()
+            if not fut.done():
+                fut.set_result(None)            # the turn passes straight to the next in line
+                return
+        self.free += 1
 
     @property
     def overloaded(self) -> bool:
         return self.waiting >= OVERLOAD_WAITING
+
+    @property
+    def scale(self) -> int:
+        return scale_for(self.waiting)
 
 
 _TURNS: dict = {}
@@ -276,6 +329,10 @@ class Session:
         self.wake = asyncio.Event()
         self.inflight = None
         self.frames = 0
+        self.skipped = 0                 # views not drawn: the same picture as last sent
+        self.sent_keys: dict = {}        # view -> view_key of the picture last sent
+        self.sent_scale: dict = {}       # view -> the divisor of its side it was last sent at
+        self._restore = None
         self.closed = False
 
     # -- messages ------------------------------------------------------------------------
@@ -318,6 +375,8 @@ class Session:
             self.tutor = make_tutor(msg["tutor"])
             self.kind = msg["tutor"]
             self.stale = set()
+            self.sent_keys = {}
+            self.sent_scale = {}
             self.code_shape = None
             await self.send_text(json.dumps({"type": "hello", "tutor": self.kind,
                                              "specs": self.tutor.specs(), **self.tutor.meta(),
@@ -420,13 +479,22 @@ class Session:
                     # when the drag pauses (or SECONDARY_INTERVAL has passed)
                     deferred.add(view)
                     continue
+                if self._same_as_sent(tutor, tutor.job({view}), view, fmt=self.format,
+                                      scale=turn.scale):
+                    self.skipped += 1              # nothing it shows has changed
+                    continue
                 async with turn:
                     if tutor is not self.tutor:
                         break
                     if job is None:                # the state as it is now, when the turn came
                         seq, fmt, since = self.seq, self.format, self.last_input
                         job = tutor.job(set(views))
-                        job["reduced"] = turn.overloaded
+                        job["scale"] = turn.scale
+                        job["reduced"] = job["scale"] > 1
+                    if self._same_as_sent(tutor, job, view, fmt):
+                        self.skipped += 1
+                        continue
+                    key = self._key(tutor, job, view, fmt)
                     self.drawn_at[view] = time.perf_counter()
                     self.inflight = loop.run_in_executor(RENDERER, _draw, tutor, job, view, fmt)
                     try:
@@ -440,12 +508,19 @@ class Session:
                         self.inflight = None
                 if tutor is not self.tutor:
                     break
-                header["reduced"] = bool(job.get("reduced")) and view in tutor.REDUCED
+                reduced = bool(job.get("reduced")) and view in tutor.REDUCED
+                header["reduced"] = reduced
+                full = tutor.full_width(view) if reduced else None
+                header["scale"] = round(header["width"] / full, 4) if full else 1.0
                 header["seq"] = seq
                 # from the newest message in this frame to its bytes leaving (ms)
                 header["server_ms"] = round(1000 * (time.perf_counter() - since), 2)
                 await self.send_bytes(frame(header, data))
+                self.sent_keys[view] = key
+                self.sent_scale[view] = job["scale"] if reduced else 1
                 self.frames += 1
+                if reduced:
+                    self._restore_later()
             if deferred:
                 self.stale |= deferred
                 if self._later is not None:
@@ -453,6 +528,36 @@ class Session:
                 self._later = loop.call_later(DRAG_PAUSE, self.wake.set)
             if self.stale - deferred:
                 self.wake.set()
+
+    def _key(self, tutor, job, view, fmt):
+        key = tutor.view_key(job, view)
+        return None if key is None else (key, fmt)
+
+    def _same_as_sent(self, tutor, job, view, fmt, scale=None):
+        """Whether ``view`` drawn from ``job`` (at reduced ``scale``, if given) is the
+        picture last sent."""
+        if scale is not None:
+            job["scale"] = scale
+            job["reduced"] = scale > 1
+        key = self._key(tutor, job, view, fmt)
+        return key is not None and self.sent_keys.get(view) == key
+
+    def _restore_later(self):
+        """Mark the reduced views stale again in RESTORE_AFTER s (they are drawn then if the
+        load allows a larger size; otherwise the key check skips them and this repeats)."""
+        if self._restore is not None:
+            self._restore.cancel()
+
+        def again():
+            self._restore = None
+            if self.closed or self.tutor is None:
+                return
+            small = [v for v, scale in self.sent_scale.items() if scale > 1]
+            if small:
+                self.stale |= set(small)
+                self.wake.set()
+                self._restore_later()
+        self._restore = asyncio.get_running_loop().call_later(RESTORE_AFTER, again)
 
     # -- teardown -------------------------------------------------------------------------
     def _close_tutor(self):
@@ -473,4 +578,7 @@ class Session:
         self.closed = True
         if self._later is not None:
             self._later.cancel()
+        if self._restore is not None:
+            self._restore.cancel()
+            self._restore = None
         self._close_tutor()

@@ -84,6 +84,12 @@ async function loadServerModel() {
   send({ type: "obj", name: m.name, text: m.text }, "screen");
 }
 
+// 0.25 -> "1/4": how much of the full side a reduced frame has
+function reducedFraction(scale) {
+  const k = scale > 0 ? Math.round(1 / scale) : 0;
+  return k > 1 && Math.abs(k * scale - 1) < 0.01 ? `1/${k}` : `${Math.round(100 * (scale || 0))} %`;
+}
+
 const decoders = {};
 function onFrame(buf) {
   const tRecv = performance.now();
@@ -111,7 +117,9 @@ function onFrame(buf) {
       const load = document.getElementById("load");
       if (load && (head.reduced || view === load.dataset.view)) {
         load.dataset.view = view;
-        load.textContent = head.reduced ? "server busy: drawing at reduced size" : "";
+        load.textContent = head.reduced
+          ? `server busy: drawn at ${head.width}\u00d7${head.height} (${reducedFraction(head.scale)} size), enlarged`
+          : "";
       }
       canvas.dataset.drawn = "1";                   // no "preparing" text over it from now on
     }
