@@ -34,10 +34,11 @@ import time
 SERVER = """
 import sys, time
 from shadelab.tutor.server import TutorServer
-from shadelab.tutor.session import warm_up
+import threading
+from shadelab.tutor.session import RENDERER, warm_up
 s = TutorServer("127.0.0.1", 0).start()
 warm_up(("light_material",))
-print(s.port, flush=True)
+print(s.port, RENDERER.submit(threading.get_native_id).result(), s._thread.native_id, flush=True)
 sys.stdin.read()
 s.stop()
 """
@@ -48,6 +49,12 @@ def cpu_s(pid: int) -> float:
     import psutil
     t = psutil.Process(pid).cpu_times()
     return t.user + t.system
+
+
+def thread_cpu(pid: int) -> dict:
+    """{native thread id: CPU seconds} of a process."""
+    import psutil
+    return {t.id: t.user_time + t.system_time for t in psutil.Process(pid).threads()}
 
 
 def rss_mb(pid: int) -> float:
@@ -239,7 +246,7 @@ def main(argv=None):
     proc = subprocess.Popen([sys.executable, "-c", SERVER], stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, text=True, env=env)
     try:
-        port = int(proc.stdout.readline())
+        port, render_tid, loop_tid = map(int, proc.stdout.readline().split())
         asyncio.run(warmed_up(port))
         time.sleep(1.0)
         idle = rss_mb(proc.pid)
@@ -248,9 +255,12 @@ def main(argv=None):
               f"{a.seconds:g} s, {a.rounds} round(s); load average {os.getloadavg()[0]:.1f}")
         for r in range(a.rounds):
             cpu0, own0, wall0 = cpu_s(proc.pid), time.process_time(), time.perf_counter()
+            threads0 = thread_cpu(proc.pid)
             res = asyncio.run(round_(port, a.clients, a.rate, a.seconds))
             during = rss_mb(proc.pid)
             server_cpu, client_cpu = cpu_s(proc.pid) - cpu0, time.process_time() - own0
+            threads = {k: v - threads0.get(k, 0.0) for k, v in thread_cpu(proc.pid).items()}
+            render_cpu, loop_cpu = threads.get(render_tid, 0.0), threads.get(loop_tid, 0.0)
             wall = time.perf_counter() - wall0
             time.sleep(3.0)                     # sockets closed: the sessions' teardown
             after = rss_mb(proc.pid)
@@ -269,7 +279,8 @@ def main(argv=None):
                    "frame_ms_median": statistics.median(
                        [x for o in res["outs"] for x in o["render_ms"]] or [0.0]),
                    "rss_during_mb": during, "rss_after_mb": after,
-                   "server_cpu_s": server_cpu, "client_cpu_s": client_cpu, "wall_s": wall,
+                   "server_cpu_s": server_cpu, "render_thread_cpu_s": render_cpu,
+                   "event_loop_cpu_s": loop_cpu, "client_cpu_s": client_cpu, "wall_s": wall,
                    "messages_sent": sum(o["sent"] for o in res["outs"])}
             results.append(row)
             print(f"round {r + 1}: frames per client min {row['frames_min']} median "
@@ -281,7 +292,8 @@ def main(argv=None):
                   f"(widths {row['sizes']}), "
                   f"server render+encode median {row['frame_ms_median']:.1f} ms, "
                   f"RSS during {during:.0f} MB after {after:.0f} MB; CPU over {wall:.0f} s: "
-                  f"server {server_cpu:.1f} s, clients {client_cpu:.1f} s "
+                  f"server {server_cpu:.1f} s (render thread {render_cpu:.1f}, event loop "
+                  f"{loop_cpu:.1f}, others {server_cpu - render_cpu - loop_cpu:.1f}), clients {client_cpu:.1f} s "
                   f"({row['messages_sent']} messages); load average {os.getloadavg()[0]:.1f}")
         out = {"clients": a.clients, "rate": a.rate, "seconds": a.seconds,
                "rss_idle_mb": idle, "rounds": results}

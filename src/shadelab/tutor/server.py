@@ -111,8 +111,9 @@ def create_app(*, loopback_only: bool = True, allowed_hosts: Sequence[str] = (),
     Any other name is what a DNS-rebinding page sends, so it is refused in every
     mode. ``model``: ``{"name": "x.obj", "text": ...}`` served at ``/api/model``
     (``shadelab view``: a page opened with ``?model`` loads it)."""
-    from .session import fix_mmap_threshold
+    from .session import fix_mmap_threshold, fix_switch_interval
     fix_mmap_threshold()
+    fix_switch_interval()
     stats = Stats()
     static_root = STATIC.resolve()
     allowed = {h.lower() for h in allowed_hosts}

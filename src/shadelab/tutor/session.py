@@ -209,6 +209,23 @@ def fix_mmap_threshold() -> bool:
         return False
 
 
+SWITCH_INTERVAL = 0.0005
+"""Seconds the render thread may hold the GIL while the event loop waits for it
+(``sys.setswitchinterval``; Python's default is 0.005)."""
+
+
+def fix_switch_interval() -> None:
+    """Let the event loop take the GIL back from the render thread within
+    :data:`SWITCH_INTERVAL`. Every socket read, write and ``epoll`` change releases the
+    GIL; with Python's default of 5 ms the loop waited that long for it again behind a
+    frame's Python work, some 3000 times a second with 50 pages dragging (a profile of
+    10 pages: 1.6 s of its 19 s in ``recv`` and 1.8 s in ``epoll`` register/unregister,
+    calls of microseconds)."""
+    import sys
+    if sys.getswitchinterval() > SWITCH_INTERVAL:
+        sys.setswitchinterval(SWITCH_INTERVAL)
+
+
 def set_render_threads(n: int) -> None:
     """Use ``n`` Numba threads for the kernels the render thread runs."""
     import numba
