@@ -183,23 +183,27 @@ def test_reduced_frames_come_back_at_full_size(server, monkeypatch):
 
 
 def test_unchanged_views_are_not_drawn_or_sent(server, client):
-    """A message that leaves a view's picture as it was (a value set to what it is, a
-    drag of the world view, which the screen view does not show) sends no frame of it;
-    the frames that do come carry the newer seq."""
+    """A message that leaves a view's picture as it was (a value set to what it is; the
+    world camera, which the screen view does not show) sends no frame of it; the frames
+    that do come carry the newer seq. A format message asks for the pictures again."""
     client.hello("light_material")
     client.frame("screen")
     client.frame("world")
     ours = [s for s in server.app.state.stats.sessions if s.kind == "light_material"]
     skipped = sum(s.skipped for s in ours)
     q1 = client.send({"type": "set", "params": {"material_Se": 10.0}})     # the default
-    q2 = client.send({"type": "rotate", "view": "world", "dx": 6, "dy": 0})
+    q2 = client.send({"type": "set", "params": {"world[0]": 40.0}})        # world view only
     head, _ = client.frame("world", q2)
+    assert head["seq"] == q2
+    assert sum(s.skipped for s in ours) >= skipped + 1
     q3 = client.send({"type": "set", "params": {"material_Se": 11.0}})
     screen, _ = client.frame("screen", q3)
     frames = [a for k, a, b in client.backlog if k == "frame"]
     assert not [h for h in frames if h["view"] == "screen" and h["seq"] < q3], frames
     assert screen["seq"] == q3 and q1 < q2 < q3
-    assert sum(s.skipped for s in ours) > skipped
+    q4 = client.send({"type": "format", "value": "jpeg"})                  # as it was
+    for view in ("screen", "world"):
+        assert client.frame(view, q4)[0]["seq"] == q4
 
 
 def test_every_dragging_client_gets_frames(server, monkeypatch):

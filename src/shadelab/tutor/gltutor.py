@@ -228,6 +228,7 @@ class GLTutor(Tutor):
         self.model = "torus"
         self.page = next(iter(PAGES[kind]))
         self.obj = None             # (file name, path on disk, centre, scale)
+        self.uploads = 0            # OBJ files loaded: a new one under an old name is new
         self._tmp = None
         self.views = None           # render-thread state (contexts, display lists)
 
@@ -328,6 +329,7 @@ class GLTutor(Tutor):
         radius = float(np.linalg.norm(v - centre, axis=1).max()) or 1.0
         self.obj = (fname, path, [float(f"{c:.6g}") for c in centre], float(f"{1.0 / radius:.6g}"))
         self.model = "obj"
+        self.uploads += 1
         return {"screen", "world"}
 
     def close(self) -> None:
@@ -498,7 +500,7 @@ class GLTutor(Tutor):
     def job(self, views: set) -> dict:
         """An immutable description of the frames to draw, taken on the event loop."""
         return {"values": self.ps.snapshot(), "model": self.model, "obj": self.obj,
-                "views": set(views)}
+                "upload": self.uploads, "views": set(views)}
 
     def full_width(self, view: str) -> int:
         return SCREEN_SIZE if view == "screen" else WORLD_SIZE
@@ -509,8 +511,8 @@ class GLTutor(Tutor):
         v = job["values"]
         items = tuple((k, tuple(x) if isinstance(x, list) else x) for k, x in sorted(v.items())
                       if view != "screen" or k != "world")
-        return (view, items, job["model"], repr(job["obj"]), screen_side(job)
-                if view == "screen" else WORLD_SIZE)
+        return (view, items, job["model"], repr(job["obj"]), job.get("upload"),
+                screen_side(job) if view == "screen" else WORLD_SIZE)
 
     def render(self, job: dict, view: str) -> np.ndarray:
         """(H, W, 3) uint8, top row first."""
@@ -566,7 +568,8 @@ class _Views:
         return ns
 
     def _model_list(self, tutor, ctx, job):
-        key = (job["model"], job["obj"][0] if job["model"] == "obj" else None)
+        # an upload that replaces one of the same name is another mesh
+        key = (job["model"], (job["obj"][0], job.get("upload")) if job["model"] == "obj" else None)
         have = self.lists.get(id(ctx))
         if have and have[0] == key:
             return have[1]

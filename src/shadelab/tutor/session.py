@@ -349,6 +349,7 @@ class Session:
         self.skipped = 0                 # views not drawn: the same picture as last sent
         self.sent_keys: dict = {}        # view -> view_key of the picture last sent
         self.sent_scale: dict = {}       # view -> the divisor of its side it was last sent at
+        self.epoch = 0                   # part of every key: a format message renews it
         self._restore = None
         self.closed = False
 
@@ -436,6 +437,7 @@ class Session:
             return
         elif kind == "format":
             self.format = msg["value"]
+            self.epoch += 1                       # the page asks for its pictures again
             views = set(t.VIEWS)
             first = None
         else:                                      # pragma: no cover (parse() refuses it)
@@ -548,7 +550,7 @@ class Session:
 
     def _key(self, tutor, job, view, fmt):
         key = tutor.view_key(job, view)
-        return None if key is None else (key, fmt)
+        return None if key is None else (key, fmt, self.epoch)
 
     def _same_as_sent(self, tutor, job, view, fmt, scale=None):
         """Whether ``view`` drawn from ``job`` (at reduced ``scale``, if given) is the
