@@ -4,18 +4,29 @@ Starts the tutor server in a process of its own (so that its memory is its
 own and the clients do not share its event loop), opens N sockets on the
 Light & Material tutor, waits for each page's first frames, then every client
 sends ``rotate`` messages over the screen view at R per second for T seconds
-while a poller asks ``/api/status`` twice a second. Printed:
+(each client its own dx, so that no two ask for the same picture) while a
+poller asks ``/api/status`` twice a second.
+
+The clients are made cheap, since they share the machine with the server: one
+asyncio process, a hand-written WebSocket client (:class:`RawSocket`: no
+library framing, no image decoded, only each frame's JSON header read) and
+one ticker that writes every client's message of a tick (not one timer per
+client). Printed:
 
 - frames per client (min / median / max) and frames per second per client,
 - the longest gap between two frames a client received while dragging,
+- the median time from a drag message to the screen frame that shows it,
 - ``/api/status`` latency (median / max, ms),
-- how many frames came at reduced size (the server's overload mode),
+- how many frames came at reduced size, and their widths,
 - the server's RSS idle before the clients (once its renderer warm-up is done),
   with them, and after they closed (``--rounds`` repeats the whole load to show
-  whether memory keeps growing; issue 15: it must come back to within 20 % of idle).
+  whether memory keeps growing; issue 15: it must come back to within 20 % of idle),
+- CPU seconds over the round: the server's (its render thread and its event
+  loop apart) beside the clients'.
 
 Target (issue 15): 50 clients at 60 messages/s for 30 s, every client at least
-2 frames/s, longest gap under 2 s, status under 100 ms.
+2 frames/s, longest gap under 2 s, status under 100 ms; one client alone, a
+median latency of at most 50 ms.
 
     python -m benchmarks.tutor_load [--clients 50] [--rate 60] [--seconds 30] [--rounds 1]
 """

@@ -24,8 +24,14 @@ Server -> page: text frames ``{"type": "state" | "script" | "error" | "pong" |
 
     4 bytes   big-endian length n of the header
     n bytes   UTF-8 JSON header {"view": "screen", "seq": 12, "mime": "image/jpeg",
-                                 "width": 512, "height": 512, "render_ms": 9.1}
+                                 "width": 512, "height": 512, "render_ms": 9.1,
+                                 "reduced": false, "scale": 1.0}
     rest      the JPEG or PNG file
+
+``"reduced": true`` marks a frame drawn smaller because the server is busy;
+``"scale"`` is its width over the view's full width (0.5, 0.25). A view whose
+picture did not change is not sent again; a ``format`` message asks for every
+view again.
 
 A message that is not valid gets ``{"type": "error", "message": ..., "seq": ...}``
 and changes nothing; the connection stays open.

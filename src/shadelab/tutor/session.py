@@ -8,9 +8,7 @@ of them: at most one frame per socket is ever in flight, and the latest
 parameters win. Sessions take turns on the render thread in the order they
 asked (:class:`Turns`: round robin, each session at most one frame a turn),
 and a frame's state is read when its turn comes, not when it joined the
-queue. Up to :data:`PIPELINE` sessions hold a turn at once, so that the
-render thread finds the next frame queued when one ends instead of waiting
-for the event loop to hand it one. With :data:`OVERLOAD_WAITING` or more
+queue (:data:`PIPELINE` sessions hold a turn at once). With :data:`OVERLOAD_WAITING` or more
 sessions waiting, views that can be (``Tutor.REDUCED``) are drawn at half
 the side, with :data:`QUARTER_WAITING` or more at a quarter (never below the
 tutor's smallest readable side); the frame says so (``"reduced": true``,
@@ -86,9 +84,11 @@ QUARTER_WAITING = 10
 RESTORE_AFTER = 0.5
 """A view last sent at reduced size is drawn again after this long (s) without changes,
 at the size the load then allows (so full-size pictures come back after a burst)."""
-PIPELINE = 2
-"""Sessions holding a turn at once: one frame on the render thread, the next one queued
-behind it (its state read then, one frame before it is drawn)."""
+PIPELINE = 1
+"""Sessions holding a turn at once. With 2, the next frame waits on the render thread
+behind the one drawing (its state read then, a frame early): measured under load, it
+gave no more frames (the render thread is short of CPU, not of work) and later
+pictures (drag-to-frame median 146 against 63 ms with 50 clients), so 1."""
 
 
 def scale_for(waiting: int) -> int:
