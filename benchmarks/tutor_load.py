@@ -108,7 +108,7 @@ class RawSocket:
         self.mask = int.from_bytes(self.key * 16, "big")     # 64 bytes of the key
 
     @classmethod
-    async def connect(cls, port: int) -> "RawSocket":
+    async def connect(cls, port: int) -> RawSocket:
         import base64
         r, w = await asyncio.open_connection("127.0.0.1", port)
         key = base64.b64encode(os.urandom(16)).decode()
@@ -209,7 +209,7 @@ async def round_(port: int, n: int, rate: float, seconds: float) -> dict:
             raise next(t.exception() for t in readers if t.done() and t.exception())
         await asyncio.sleep(0.2)
     # each client drags its own way (dx 2..8), so that no two sessions ask for one picture
-    msgs = [('{"type":"rotate","view":"screen","dx":%d,"dy":1,"seq":' % (2 + i % 7)).encode()
+    msgs = [f'{{"type":"rotate","view":"screen","dx":{2 + i % 7},"dy":1,"seq":'.encode()
             for i in range(n)]
 
     async def ticker():

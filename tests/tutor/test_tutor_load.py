@@ -12,9 +12,9 @@ import threading
 import time
 import weakref
 
-from shadelab.tutor import gltutor, protocol, session
 import pytest
 
+from shadelab.tutor import gltutor, protocol, session
 from tests.tutor.tutor_helpers import Client, decode
 
 TRI = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
