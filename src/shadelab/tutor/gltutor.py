@@ -31,6 +31,9 @@ __all__ = ["GLTutor", "MODELS", "PRESETS", "SCREEN_SIZE", "WORLD_SIZE"]
 
 SCREEN_SIZE = 512
 WORLD_SIZE = 512
+REDUCED_MIN = 128
+"""The smallest side the screen view is drawn at under overload (pixels): a torus and its
+highlight still read at this size, enlarged 4x by the page."""
 FOVY, NEAR, FAR = 60.0, 1.0, 256.0
 
 MODELS = ("torus", "sphere", "teapot", "plane")
@@ -225,6 +228,7 @@ class GLTutor(Tutor):
         self.model = "torus"
         self.page = next(iter(PAGES[kind]))
         self.obj = None             # (file name, path on disk, centre, scale)
+        self.uploads = 0            # OBJ files loaded: a new one under an old name is new
         self._tmp = None
         self.views = None           # render-thread state (contexts, display lists)
 
@@ -325,6 +329,7 @@ class GLTutor(Tutor):
         radius = float(np.linalg.norm(v - centre, axis=1).max()) or 1.0
         self.obj = (fname, path, [float(f"{c:.6g}") for c in centre], float(f"{1.0 / radius:.6g}"))
         self.model = "obj"
+        self.uploads += 1
         return {"screen", "world"}
 
     def close(self) -> None:
@@ -495,7 +500,19 @@ class GLTutor(Tutor):
     def job(self, views: set) -> dict:
         """An immutable description of the frames to draw, taken on the event loop."""
         return {"values": self.ps.snapshot(), "model": self.model, "obj": self.obj,
-                "views": set(views)}
+                "upload": self.uploads, "views": set(views)}
+
+    def full_width(self, view: str) -> int:
+        return SCREEN_SIZE if view == "screen" else WORLD_SIZE
+
+    def view_key(self, job: dict, view: str):
+        """The values ``view`` depends on (the screen: all but the world camera), the
+        model and its side."""
+        v = job["values"]
+        items = tuple((k, tuple(x) if isinstance(x, list) else x) for k, x in sorted(v.items())
+                      if view != "screen" or k != "world")
+        return (view, items, job["model"], repr(job["obj"]), job.get("upload"),
+                screen_side(job) if view == "screen" else WORLD_SIZE)
 
     def render(self, job: dict, view: str) -> np.ndarray:
         """(H, W, 3) uint8, top row first."""
@@ -505,6 +522,15 @@ class GLTutor(Tutor):
         if view == "screen":
             return views.screen(self, job)
         return views.world(self, job)
+
+
+def screen_side(job: dict) -> int:
+    """The side the screen view of ``job`` is drawn at: SCREEN_SIZE over ``job["scale"]``
+    when reduced, never below REDUCED_MIN."""
+    if not job.get("reduced"):
+        return SCREEN_SIZE
+    d = int(job.get("scale") or 2)
+    return max(SCREEN_SIZE // max(d, 1), min(REDUCED_MIN, SCREEN_SIZE))
 
 
 def _wrap(a: float) -> float:
@@ -523,7 +549,7 @@ class _Views:
         self.gl = gl
         self.ns_base = {k: getattr(gl, k) for k in gl.__all__}
         self.screen_ctx = gl.Context(SCREEN_SIZE, SCREEN_SIZE)
-        self.small_ctx = None       # the screen at half size, made when first overloaded
+        self.small = {}             # side -> the screen at that side, made when first overloaded
         self.world_ctx = gl.Context(WORLD_SIZE, WORLD_SIZE)
         self.lists = {}             # context id -> (model key, list id)
         self._compiled = {}
@@ -542,7 +568,8 @@ class _Views:
         return ns
 
     def _model_list(self, tutor, ctx, job):
-        key = (job["model"], job["obj"][0] if job["model"] == "obj" else None)
+        # an upload that replaces one of the same name is another mesh
+        key = (job["model"], (job["obj"][0], job.get("upload")) if job["model"] == "obj" else None)
         have = self.lists.get(id(ctx))
         if have and have[0] == key:
             return have[1]
@@ -560,24 +587,28 @@ class _Views:
 
     def screen(self, tutor, job) -> np.ndarray:
         gl = self.gl
-        if job.get("reduced"):
-            if self.small_ctx is None:
-                self.small_ctx = gl.Context(SCREEN_SIZE // 2, SCREEN_SIZE // 2)
-            ctx = self.small_ctx
-        else:
+        side = screen_side(job)
+        if side == SCREEN_SIZE:
             ctx = self.screen_ctx
+        else:
+            ctx = self.small.get(side)
+            if ctx is None:
+                ctx = self.small[side] = gl.Context(side, side)
         ctx.make_current()
         n = self._model_list(tutor, ctx, job)
-        text = tutor.frame_code(job["values"], job["model"]).text()
+        text, numbers = tutor.frame_code(job["values"], job["model"]).template()
         code = self._compiled.get(text)
         if code is None:
             code = compile(text, "<frame>", "exec")
             self._compiled = {text: code}
         ns = self._namespace(job["obj"])
+        ns.update(numbers)
         ns["MODEL"] = n
         ns["ctx"] = ctx
-        if ctx is self.small_ctx:                  # the same program, a smaller framebuffer
-            ns["glViewport"] = lambda x, y, w, h: gl.glViewport(x // 2, y // 2, w // 2, h // 2)
+        if side != SCREEN_SIZE:                    # the same program, a smaller framebuffer
+            S = SCREEN_SIZE
+            ns["glViewport"] = lambda x, y, w, h: gl.glViewport(x * side // S, y * side // S,
+                                                                w * side // S, h * side // S)
         exec(code, ns)
         gl.glFinish()
         return framebuffer_rgb8(ctx)
