@@ -649,6 +649,10 @@ class Context:
     def color_buffers(self, value: dict) -> None:
         self._color_buffers = value
 
+    def discard_clear(self) -> None:
+        """Forget a pending clear (a new clear of the whole buffer covers it)."""
+        self._clear_pending = None
+
     def defer_clear(self, rgba: np.ndarray) -> None:
         """glClear of the whole colour buffer drawn into to ``rgba`` (4,) float32, written
         by the next draw or the next access to the buffers, whichever comes first."""

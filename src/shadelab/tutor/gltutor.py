@@ -505,7 +505,7 @@ class GLTutor(Tutor):
     def full_width(self, view: str) -> int:
         return SCREEN_SIZE if view == "screen" else WORLD_SIZE
 
-    def view_key(self, job: dict, view: str):
+    def view_key(self, job: dict, view: str) -> tuple:
         """The values ``view`` depends on (the screen: all but the world camera), the
         model and its side."""
         v = job["values"]

@@ -78,7 +78,7 @@ def glClear(ctx, mask):
     if (mask & GL_COLOR_BUFFER_BIT and sb is None and (x0, y0, x1, y1) == (0, 0, ctx.width, ctx.height)
             and all(ctx.frag.color_mask)):
         # the whole colour buffer: written by the next draw as it resolves (Context.take_clear)
-        ctx._clear_pending = None           # what an earlier one would have written is covered
+        ctx.discard_clear()                 # what an earlier one would have written is covered
         _clear_buffers(ctx, mask & ~GL_COLOR_BUFFER_BIT, x0, y0, x1, y1)
         ctx.defer_clear(ctx.rs.clear_color)
         if mask & GL_ACCUM_BUFFER_BIT:
