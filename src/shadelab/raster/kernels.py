@@ -29,6 +29,7 @@ from numba import config, get_num_threads, prange, set_num_threads
 
 from ..jit import by_size, kernel, threaded
 from ..scene.mesh import bad_face_error
+from .blocks import BLOCK_H, BLOCK_MAX_EXTENT, BLOCK_W, block_less
 
 __all__ = [
     "ALWAYS",
@@ -215,12 +216,21 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
     ``offset_units`` (units * r, window depth) are glPolygonOffset's: each triangle's
     depth moves by max(|dz/dx|, |dz/dy|) * factor + units, then is clamped to [0, 1].
     Called as ``raster_bands(n_bands, faces, ...)``: bands ``b_lo <= b < b_hi`` on threads.
+    Under GL_LESS with depth writes and no barycentrics, triangles less than
+    ``BLOCK_MAX_EXTENT`` pixels wide and high whose box the scissor does not cut go
+    through 8 x 2 pixel blocks (``blocks.block_less``, the same arithmetic as the
+    pixel loop); ``depth`` and ``tri_id`` must then be C-contiguous.
     """
-    H = depth.shape[0]
+    H, W = depth.shape[0], depth.shape[1]
     use_offset = offset_factor != 0.0 or offset_units != 0.0
     # the usual state (GL_LESS, depth writes, no barycentrics) has a pixel loop of its
     # own: the general one's branches on the state cost about a tenth of the kernel
     less = depth_test and depth_func == LESS and depth_write and not write_lam
+    # blocks sit on a grid from pixel (0, 0): with bands a whole number of block rows
+    # no two threads write one block; blocks must end inside the buffers
+    blocks = less and band_h % BLOCK_H == 0
+    x_end, y_end = W - W % BLOCK_W, H - H % BLOCK_H
+    small = BLOCK_MAX_EXTENT * ONE
     for b in range(b_lo, b_hi):
         row_lo = b * band_h
         row_hi = min(H, row_lo + band_h) - 1
@@ -262,6 +272,31 @@ def raster_bands(b_lo, b_hi, faces, X, Y, Z, bbox, band_start, bins, band_h, dep
                 zoff = max(abs(dzdx), abs(dzdy)) * offset_factor + offset_units
             s0, s1, s2 = e0dy * ONE, e1dy * ONE, e2dy * ONE
             tid = np.int32(t + tri_offset)
+            if blocks and px_hi < x_end and bbox[t, 3] < y_end:
+                x_min, x_max = min(ax, bx, cx), max(ax, bx, cx)
+                y_min, y_max = min(ay, by, cy), max(ay, by, cy)
+                if x_max - x_min < small and y_max - y_min < small:
+                    # the box as setup_triangles found it before the scissor: not cut
+                    rx_lo, rx_hi = _pixel_range(x_min, x_max)
+                    ry_lo, ry_hi = _pixel_range(y_min, y_max)
+                    if (rx_lo == px_lo and rx_hi == px_hi and ry_lo == bbox[t, 2]
+                            and ry_hi == bbox[t, 3]):
+                        t0, t1, t2 = e0dx * ONE, e1dx * ONE, e2dx * ONE
+                        qx_lo = px_lo - px_lo % BLOCK_W
+                        sx_q = qx_lo * ONE + HALF
+                        for qy in range(py_lo - py_lo % BLOCK_H, py_hi + 1, BLOCK_H):
+                            sy = qy * ONE + HALF
+                            w0 = e0dx * (sy - by) - e0dy * (sx_q - bx) + bias0
+                            w1 = e1dx * (sy - cy) - e1dy * (sx_q - cx) + bias1
+                            w2 = e2dx * (sy - ay) - e2dy * (sx_q - ax) + bias2
+                            for qx in range(qx_lo, px_hi + 1, BLOCK_W):
+                                block_less(depth, tri_id, qx, qy, w0, w1, w2, s0, s1, s2, t0,
+                                           t1, t2, bias1, bias2, inv_area, za, dzb, dzc, zoff,
+                                           tid)
+                                w0 -= BLOCK_W * s0
+                                w1 -= BLOCK_W * s1
+                                w2 -= BLOCK_W * s2
+                        continue
             # Narrow triangles test every pixel of their box; wide ones first narrow
             # each row to its span from the edge values (x = px_lo + j is inside
             # edge k iff w_k - j * s_k >= 0), which skips the box's empty corners.
