@@ -5,8 +5,13 @@ import numpy as np
 import pytest
 
 from shadelab.jit import kernel
-from shadelab.raster.blocks import (BLOCK_H, BLOCK_MAX_EXTENT, BLOCK_W, block_less,
-                                    block_less_reference)
+from shadelab.raster.blocks import (
+    BLOCK_H,
+    BLOCK_MAX_EXTENT,
+    BLOCK_W,
+    block_less,
+    block_less_reference,
+)
 from shadelab.raster.kernels import rasterize
 
 
