@@ -155,8 +155,10 @@ def block_less(typingctx, depth, tri_id, qx, qy, w0, w1, w2, s0, s1, s2, t0, t1,
     return sig, codegen
 
 
-def block_less_reference(depth, tri_id, qx, qy, w0, w1, w2, s0, s1, s2, t0, t1, t2, bias1,
-                         bias2, inv_area, za, dzb, dzc, zoff, tid):
+def block_less_reference(depth: np.ndarray, tri_id: np.ndarray, qx: int, qy: int, w0: int,
+                         w1: int, w2: int, s0: int, s1: int, s2: int, t0: int, t1: int,
+                         t2: int, bias1: int, bias2: int, inv_area: float, za: float,
+                         dzb: float, dzc: float, zoff: float, tid: int) -> None:
     """:func:`block_less` in NumPy (the same arithmetic, lane by lane): writes
     ``depth`` and ``tri_id`` in place."""
     i = np.arange(BLOCK_W, dtype=np.int64)[None, :]
