@@ -244,12 +244,13 @@ def _fragment_case(seed):
     x0, y0 = (int(v) for v in rng.integers(-4, 18, 2))
     _, ix = zoom_indices(x0, [1.0, 2.0, -1.5, 0.5][seed % 4], w)
     _, iy = zoom_indices(y0, [1.0, -1.0, 3.0][seed % 3], h)
-    st = DrawState(depth_test=seed != 4, depth_func=(1, 3, 4, 6, 7, 5)[seed],
+    # 6 and 9: every fragment passes (no test, no mask): write_fragments copies the block
+    st = DrawState(depth_test=seed not in (4, 6, 9), depth_func=(1, 3, 4, 6, 7, 5)[seed % 6],
                    depth_write=seed != 2, scissor=(3, 2, 20, 15) if seed % 2 else None)
     return x0, y0, iy, ix, None if seed == 5 else rgba, z, mask, st
 
 
-@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5, 6, 9])
 def test_fragment_kernel_equals_its_reference(seed):
     from shadelab.raster.pixels import write_fragments, write_fragments_reference
     a, b = _FB(np.random.default_rng(99)), _FB(np.random.default_rng(99))

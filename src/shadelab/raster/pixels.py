@@ -22,7 +22,9 @@ import math
 import numpy as np
 
 from ..jit import borrowed, kernel
-from .ops import FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_DEPTH_WRITE, apply, apply_reference, fragment_state
+from .ops import (FS_ALPHA_TEST, FS_BLEND, FS_COLOR_MASK, FS_DEPTH_FUNC, FS_DEPTH_TEST,
+                  FS_DEPTH_WRITE, FS_LOGIC_OP, FS_STENCIL_TEST, apply, apply_reference,
+                  fragment_state)
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:                 # for the annotations only (the modules import this one)
@@ -190,6 +192,9 @@ def write_fragments(fb: Framebuffer, x0: int, y0: int, iy: np.ndarray, ix: np.nd
     cx0, cy0, cx1, cy1 = _clip_box(fb, st, x0, y0, len(iy), len(ix))
     if cx0 >= cx1 or cy0 >= cy1:
         return 0
+    fs = fragment_state(st)
+    if rgba is not None and mask is None and _passes_all(fs, fb):
+        return _copy_rect(fb, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba)
     has_z = bool(np.ndim(z))
     return int(_write_rect(
         fb.color, fb.alpha, fb.vis.depth, _stencil(fb), fb.vis.tri, cx0, cy0, cx1, cy1,
@@ -198,4 +203,42 @@ def write_fragments(fb: Framebuffer, x0: int, y0: int, iy: np.ndarray, ix: np.nd
         _NO_RGBA if rgba is None else np.require(rgba, f32, ["C", "W"]), rgba is not None,
         np.require(z, f32, ["C", "W"]) if has_z else _NO_Z, f32(0.0 if has_z else z), has_z,
         _NO_MASK if mask is None else np.require(mask, np.uint8, ["C", "W"]), mask is not None,
-        fragment_state(st)))
+        fs))
+
+
+def _passes_all(fs: np.ndarray, fb: Framebuffer) -> bool:
+    """Whether every colour fragment reaches the colour buffer unchanged: no alpha,
+    stencil or depth test, no blending or logic op, every channel written."""
+    s = getattr(fb, "stencil", None)
+    stencil = s is not None and s.shape[0] != 0
+    return (fs[FS_ALPHA_TEST] == 0.0 and (fs[FS_STENCIL_TEST] == 0.0 or not stencil)
+            and fs[FS_DEPTH_TEST] == 0.0 and fs[FS_BLEND] == 0.0 and fs[FS_LOGIC_OP] == 0.0
+            and bool(np.all(fs[FS_COLOR_MASK:FS_COLOR_MASK + 4] != 0.0)))
+
+
+def _copy_rect(fb, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba) -> int:
+    """:func:`write_fragments` when every fragment passes (``_passes_all``): the
+    rectangle's colours stored as ``ops.apply`` stores them, without its tests; a
+    pending clear of the whole buffer that the rectangle covers is dropped unwritten."""
+    H, W = fb.vis.depth.shape
+    if hasattr(fb, "take_clear") and (cx0, cy0, cx1, cy1) == (0, 0, W, H):
+        fb.take_clear()                       # a GL context's, for this buffer: overwritten
+    _copy_block(fb.color, fb.alpha, fb.vis.tri, cx0, cy0, cx1, cy1, int(x0), int(y0),
+                np.ascontiguousarray(iy, np.int64), np.ascontiguousarray(ix, np.int64),
+                np.require(rgba, f32, ["C", "W"]))
+    return (cy1 - cy0) * (cx1 - cx0)
+
+
+@kernel     # memory-bound, as _write_rect
+def _copy_block(color, alpha, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba):
+    has_alpha = alpha.shape[0] != 0
+    for y in range(cy0, cy1):
+        r = iy[y - y0]
+        for x in range(cx0, cx1):
+            c = ix[x - x0]
+            color[y, x, 0] = rgba[r, c, 0]
+            color[y, x, 1] = rgba[r, c, 1]
+            color[y, x, 2] = rgba[r, c, 2]
+            if has_alpha:
+                alpha[y, x] = rgba[r, c, 3]
+            tri[y, x] = -1

@@ -234,11 +234,16 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", norm
     if raw.size < need:
         raise ValueError(f"{call}: {width}x{height} pixels of {nc} components need "
                          f"{need} bytes with this unpack state, got {raw.size}")
-    rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * group),
-                                           strides=(row_bytes, 1))
-    vals = np.ascontiguousarray(rows).view(dt).reshape(height, width, nc)
+    if row_bytes == width * group:          # rows without padding: no copy
+        vals = raw[start:start + height * row_bytes]
+    else:
+        vals = np.ascontiguousarray(np.lib.stride_tricks.as_strided(
+            raw[start:], shape=(height, width * group), strides=(row_bytes, 1)))
+    if start % dt.itemsize:
+        vals = vals.copy()                  # aligned for the view below
+    vals = vals.view(dt).reshape(height, width, nc)
     if not normalized:
-        return vals
+        return np.array(vals)               # the caller's own (vals may view the client's)
     if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT):
         # float32 k / max is the float64 quotient rounded to float32 for every k < 2^16
         return vals.astype(f32) / f32(np.iinfo(dt).max)
@@ -285,13 +290,14 @@ def unpack_rgba(ctx, pixels, width, height, format, type_, call="glTexImage"):
                                       "supported by shadelab.gl")
         raise GLError(GL_INVALID_ENUM)
     nc = _FORMATS[format]
+    vals = None if width == 0 or height == 0 else unpack_values(ctx, pixels, width, height,
+                                                                  nc, type_, call)
+    if vals is not None and format == GL_RGBA:
+        return vals                         # RGBA as unpacked
     rgba = np.zeros((height, width, 4), f32)
     rgba[..., 3] = 1.0
-    if width == 0 or height == 0:
-        return rgba
-    vals = unpack_values(ctx, pixels, width, height, nc, type_, call)
     if vals is None:
-        return rgba                         # undefined texels; GL allocates them
+        return rgba                         # empty, or undefined texels (GL allocates them)
     if format == GL_LUMINANCE:
         rgba[..., :3] = vals
     elif format == GL_LUMINANCE_ALPHA:
