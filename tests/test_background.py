@@ -200,12 +200,16 @@ def test_engine_choices_and_misuse(tmp_path, capsys):
 
 
 def test_warmup_marks_the_journeys_it_compiled(cache, monkeypatch, capsys):
+    from shadelab.warmup import mark_journeys
     _fake_index(cache)
-    monkeypatch.setattr("shadelab.warmup.warmup",
-                        lambda journeys, processes=None: {"render": (1.0, 3), "color": (1.0, 2)})
     assert not background.journey_cached("render")
-    assert main(["warmup", "render", "color"]) == 0
+    assert mark_journeys({"render": (1.0, 3), "color": (1.0, 2)}) == ["render"]
     assert background.journey_cached("render")
+    asked = []
+    monkeypatch.setattr("shadelab.warmup.warmup",
+                        lambda journeys, processes=None: asked.append((journeys, processes)))
+    assert main(["warmup", "render", "color", "--processes", "1"]) == 0
+    assert asked == [(["render", "color"], 1)]
 
 
 def test_a_large_mesh_needs_the_threaded_variants_too():

@@ -39,6 +39,19 @@ def test_warmup_refuses_an_unknown_journey():
         warmup(["render", "nonsense"])
 
 
+def test_the_library_warmup_marks_the_journeys_render_checks(monkeypatch):
+    """After ``warmup(["render", "color"])`` (the library call, not only the command),
+    ``shadelab render`` knows the render journey is warm: its marker is written; color,
+    which render does not check, gets none."""
+    from shadelab import background
+    marked = []
+    monkeypatch.setattr(background, "mark_cached", marked.append)
+    lines = []
+    done = warmup(["render", "color"], processes=1, report=lines.append)
+    assert set(done) == {"render", "color"} and marked == ["render"]
+    assert lines[-1].startswith("warmed up 2 journeys")
+
+
 def test_warmup_command_compiles_into_the_cache(tmp_path):
     env = dict(os.environ, SHADELAB_CACHE_DIR=str(tmp_path / "cache"))
     out = subprocess.run([sys.executable, "-m", "shadelab", "warmup", "color"],

@@ -22,7 +22,7 @@ import time
 from collections.abc import Callable
 from collections.abc import Sequence
 
-__all__ = ["JOURNEYS", "GROUPS", "CompileProgress", "run_journey", "warmup"]
+__all__ = ["JOURNEYS", "GROUPS", "CompileProgress", "mark_journeys", "run_journey", "warmup"]
 
 
 # ----------------------------------------------------------------------------- the journeys
@@ -237,6 +237,17 @@ def _run_group(names):
     return out
 
 
+def mark_journeys(done: Sequence[str] | dict) -> list[str]:
+    """Write the marker of each journey in ``done`` that ``shadelab render`` checks
+    (``background.JOURNEY_ROOTS``), so that it draws with the kernels from then on;
+    returns their names."""
+    from . import background
+    marked = [name for name in done if name in background.JOURNEY_ROOTS]
+    for name in marked:
+        background.mark_cached(name)
+    return marked
+
+
 def warmup(journeys: Sequence[str] | None = None, processes: int | None = None,
            report: Callable[[str], None] = print) -> dict[str, tuple[float, int]]:
     """Compile the kernels of ``journeys`` (names of :data:`JOURNEYS`; default all)
@@ -244,7 +255,9 @@ def warmup(journeys: Sequence[str] | None = None, processes: int | None = None,
     :data:`GROUPS`, at most the CPUs), into the shared kernel cache.
 
     Returns {journey: (seconds, kernels compiled)}; ``report`` gets a line per
-    finished journey and a total. Raises ValueError for an unknown journey."""
+    finished journey and a total. Journeys ``shadelab render`` checks
+    (``background.JOURNEY_ROOTS``) get their marker, so that it draws with the
+    kernels from then on. Raises ValueError for an unknown journey."""
     import concurrent.futures as cf
     import multiprocessing as mp
     import os
@@ -268,6 +281,7 @@ def warmup(journeys: Sequence[str] | None = None, processes: int | None = None,
             for name, seconds, compiled in fut.result():
                 results[name] = (seconds, compiled)
                 report(f"  {name:<13} {seconds:6.1f} s  {compiled:3d} kernels compiled")
+    mark_journeys(results)
     n = len(results)
     report(f"warmed up {n} journey{'s' if n != 1 else ''} in {time.perf_counter() - t0:.1f} s "
            f"with {workers} processes")

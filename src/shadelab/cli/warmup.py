@@ -23,14 +23,10 @@ def add_warmup_parser(subparsers: argparse._SubParsersAction) -> argparse.Argume
 
 def run_warmup(args: argparse.Namespace) -> int:
     """Run ``shadelab warmup``; returns the exit status."""
-    from ..background import JOURNEY_ROOTS, mark_cached
     from ..kernel_cache import cache_dir
     from ..warmup import warmup
     print(f"compiling into {cache_dir()}")
-    done = warmup(args.journeys or None, processes=args.processes)
-    for name in done:                    # `shadelab render` then knows the cache is warm
-        if name in JOURNEY_ROOTS:
-            mark_cached(name)
+    warmup(args.journeys or None, processes=args.processes)    # and the journeys' markers
     return 0
 
 
