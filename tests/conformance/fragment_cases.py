@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from tests.conformance.gl_cases import H, W, camera, clear, light, lit, material, ortho2d, sphere
+from tests.conformance.gl_cases import H, W, camera, light, lit, material, ortho2d, sphere
 
 
 def _clear_all(gl, stencil=0):

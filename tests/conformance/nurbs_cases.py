@@ -100,7 +100,6 @@ def trim_island(gl):
     for k in range(4):
         a0, a1 = k * np.pi / 2, (k + 1) * np.pi / 2
         p0 = (c + r * np.cos(a0), c + r * np.sin(a0))
-        p2 = (c + r * np.cos(a1), c + r * np.sin(a1))
         m = (a0 + a1) / 2                       # the corner of the arc's control triangle
         p1 = (c + r * np.sqrt(2) * np.cos(m), c + r * np.sqrt(2) * np.sin(m))
         pts += [(p0[0], p0[1], 1.0), (p1[0] * w, p1[1] * w, w)]

@@ -1,7 +1,6 @@
 """Rasterization rules: fill rule, shared edges, depth, clipping, against the
 readable NumPy reference and closed forms."""
 
-import math
 
 import numpy as np
 import pytest

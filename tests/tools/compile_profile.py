@@ -100,7 +100,7 @@ def report(records: list[dict], top: int = 25) -> str:
         k[1] += r["cpu"]
         k[2] += r["wall"]
         k[3] = k[3] or r["test"]
-    lines.append(f"\ntop-level compiles by kernel (CPU s, wall s, count, first test):")
+    lines.append("\ntop-level compiles by kernel (CPU s, wall s, count, first test):")
     for name, (n, cpu, wall, test) in sorted(by_kernel.items(), key=lambda kv: -kv[1][1])[:top]:
         lines.append(f"{cpu:8.1f} {wall:8.1f} {n:4d}  {name}  [{test}]")
     by_self = collections.defaultdict(lambda: [0, 0.0])
@@ -108,7 +108,7 @@ def report(records: list[dict], top: int = 25) -> str:
         s = by_self[r["name"]]
         s[0] += 1
         s[1] += r["self_cpu"]
-    lines.append(f"\nself CPU time by function (s, compiles):")
+    lines.append("\nself CPU time by function (s, compiles):")
     for name, (n, cpu) in sorted(by_self.items(), key=lambda kv: -kv[1][1])[:top]:
         lines.append(f"{cpu:8.1f} {n:4d}  {name}")
     return "\n".join(lines)

@@ -116,7 +116,7 @@ PIXEL_XY = {"glViewport", "glScissor", "glCopyPixels", "glReadPixels", "glCopyTe
 # per function: the exceptions to the tables above
 OVERRIDES: dict[str, dict[str, str]] = {
     "glDepthMask": {"flag": "_Bool"}, "glEdgeFlag": {"flag": "_Bool"},
-    "glEdgeFlagv": {"flag": "_Array"}, "glPolygonStipple": {"mask": "_Array"},
+    "glEdgeFlagv": {"flag": "_Array"},
     "glSelectBuffer": {"buffer": "_Array | None"},
     "glSampleCoverage": {"invert": "_Bool"}, "gluNurbsCurve": {"knots": "_Array"},
     "gluLoadSamplingMatrices": {"perspective": "_Array"},
