@@ -58,6 +58,13 @@ def nearest_power(n: int) -> int:
     return p
 
 
+def halve(img: np.ndarray) -> np.ndarray:
+    """libGLU's exact halving, (2h, 2w, c) -> (h, w, c) int64: each 2x2 block's sum plus 2,
+    divided by 4 (rounded means; halveImage, halveImage_ubyte)."""
+    s = img.astype(np.int64)
+    return (s[0::2, 0::2] + s[0::2, 1::2] + s[1::2, 0::2] + s[1::2, 1::2] + 2) // 4
+
+
 # -- gluScaleImage's filter (16-bit components) --------------------------------------------
 
 def _footprints(n_in: int, n_out: int) -> tuple[np.ndarray, np.ndarray]:
@@ -94,9 +101,7 @@ def scale_ushort(img: np.ndarray, w_out: int, h_out: int) -> np.ndarray:
     """libGLU's ``scale_internal``: (h, w, c) uint16 -> (h_out, w_out, c) uint16."""
     h, w, c = img.shape
     if w == 2 * w_out and h == 2 * h_out:            # halveImage: 2x2 means, rounded
-        s = img.astype(np.int64)
-        return ((s[0::2, 0::2] + s[0::2, 1::2] + s[1::2, 0::2] + s[1::2, 1::2] + 2) // 4
-                ).astype(np.uint16)
+        return halve(img).astype(np.uint16)
     Ix, Cx = _footprints(w, w_out)
     Iy, Cy = _footprints(h, h_out)
     data = img.astype(f32)
@@ -146,9 +151,7 @@ def scale_ubyte(img: np.ndarray, w_out: int, h_out: int) -> np.ndarray:
     zero-weighted terms, which leave float32 sums unchanged."""
     h, w, c = img.shape
     if w == 2 * w_out and h == 2 * h_out:            # halveImage_ubyte
-        s = img.astype(np.int64)
-        return ((s[0::2, 0::2] + s[0::2, 1::2] + s[1::2, 0::2] + s[1::2, 1::2] + 2) // 4
-                ).astype(np.uint8)
+        return halve(img).astype(np.uint8)
     one = f32(1)
     area = (f32(w) / f32(w_out)) * (f32(h) / f32(h_out))
     rows = _walk(h, h_out, clamp_low=False)

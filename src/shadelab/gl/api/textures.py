@@ -634,13 +634,13 @@ def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, dat
 def _glu_levels_2d(tex, rgba, base):
     """gluBuild2DMipmaps' levels in 8 bits: 2x2 means rounded while both sides are
     over 1, then pairs truncated (libGLU's halveImage_ubyte / halve1Dimage_ubyte)."""
+    from .gluimage import halve
     lev = np.rint(rgba * 255.0).astype(np.int64)
     k = 0
     tex.set_level(0, _texels(rgba, base), base)
     while lev.shape[0] > 1 or lev.shape[1] > 1:
         if lev.shape[0] > 1 and lev.shape[1] > 1:
-            lev = (lev[0::2, 0::2] + lev[0::2, 1::2] + lev[1::2, 0::2] + lev[1::2, 1::2]
-                   + 2) // 4
+            lev = halve(lev)
         elif lev.shape[1] > 1:
             lev = (lev[:, 0::2] + lev[:, 1::2]) // 2
         else:
