@@ -30,10 +30,12 @@ from ..texture.kernels import tex_env, tex_env_unit
 from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at
 
 __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
-           "pixel_texcoords", "fragment_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit"]
+           "pixel_texcoords", "fragment_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit",
+           "quad_memo"]
 
 _COMPARE = TP["COMPARE"]      # the packed texture's depth compare (0: off)
 _ENABLED, _BASE, _PROJ = TP["ENABLED"], TP["BASE"], TP["PROJ"]
+_MIN, _MAG = TP["MIN"], TP["MAG"]
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
 """The per-fragment operations in OpenGL's order (glspec 1.5, sections 3.8-4.1)."""
@@ -129,6 +131,8 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     # atomically, on every pixel, which cost more than the sampling on two threads
     coef_v, ctri_v, atm_v = borrowed(coef), borrowed(ctri), borrowed(atm)
     texels_v, levels_v, tp_v = borrowed(texels), borrowed(levels), borrowed(tp)
+    memo = quad_memo(tp)
+    memo_v = borrowed(memo)
     # most frames have no texture, secondary colour or fog: a body of a fifth the size
     plain = not textured and not use_fog and not use_secondary
     for y in range(y0 + lo, y0 + hi):
@@ -144,7 +148,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
             else:
                 r, g, b, a = shade_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_secondary,
                                          use_alpha, alpha_value, overflow, atm_v, use_fog,
-                                         radial, textured, texels_v, levels_v, tp_v)
+                                         radial, textured, texels_v, levels_v, tp_v, memo_v)
             out[y, x, 0] = r
             out[y, x, 1] = g
             out[y, x, 2] = b
@@ -174,11 +178,12 @@ def _plain_pixel(coef, t, x, y, flat, ctri, use_alpha, alpha_value, overflow):
 
 @kernel(inline=True)
 def shade_pixel(coef, t, x, y, H, flat, ctri, use_secondary, use_alpha, alpha_value, overflow,
-                atm, use_fog, radial, textured, texels, levels, tp):
+                atm, use_fog, radial, textured, texels, levels, tp, memo):
     """The (r, g, b, a) of pixel (x, y) of the triangle in plane-table row ``t``: its
     attributes from the planes, the texture units in order (:func:`texture_units`), then
-    :func:`fragment` (colour sum, fog). The arguments are :func:`resolve`'s; the ordered
-    path (``ordered.py``) shades its fragments with it too."""
+    :func:`fragment` (colour sum, fog). The arguments are :func:`resolve`'s, ``memo`` a
+    :func:`quad_memo` of ``tp`` kept over the pixels of one call; the ordered path
+    (``ordered.py``) shades its fragments with it too."""
     one = np.float32(1.0)
     zero = np.float32(0.0)
     xf = np.float32(x)
@@ -215,7 +220,7 @@ def shade_pixel(coef, t, x, y, H, flat, ctri, use_secondary, use_alpha, alpha_va
             ey = np.float64(plane_at(coef, t, K_EY, xf, yf) * inv)
             fr = math.sqrt(ex * ex + ey * ey + fz * fz)
     if textured:
-        r, g, b, a = texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp)
+        r, g, b, a = texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo)
     return sum_and_fog(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm)
 
 
@@ -228,14 +233,25 @@ def any_unit(tp):
     return False
 
 
+@kernel(inline=True)
+def quad_memo(tp):
+    """A memo for :func:`texture_units` over the pixels of one call: per unit of ``tp``
+    (U, TP_WIDTH) the last 2x2 quad whose derivatives were taken (U, 10) float64, keyed by
+    nothing yet."""
+    memo = np.empty((tp.shape[0], 10), np.float64)
+    for u in range(tp.shape[0]):    # a loop: an array expression would be a parfor in the
+        memo[u, 0] = -1.0           # threaded kernels, a nested parallel region
+    return memo
+
+
 @kernel(inline="llvm")
-def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp):
+def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo):
     """The texture stage (GL 2.1 section 3.8.16) of pixel (x, y) of plane-table row ``t``:
     the primary colour (r, g, b, a), clamped to [0, 1], through each unit of ``tp``
     (U, TP_WIDTH) in order, unit k's texel sampled at its coordinates (planes K_S + 4 k
     ...) and combined by its environment with the result so far (PREVIOUS) and the
     primary colour (PRIMARY_COLOR) -> RGBA in [0, 1]. A row packing no texture passes
-    the colour on."""
+    the colour on. ``memo``: a :func:`quad_memo` of ``tp`` (see :func:`_texcoords`)."""
     pr, pg, pb, pa = (min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0), min(max(b, 0.0), 1.0),
                       min(max(a, 0.0), 1.0))
     cr, cg, cb, ca = pr, pg, pb, pa
@@ -246,8 +262,12 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp):
         ks = K_S + 4 * u
         use_q = p[_PROJ] != 0.0
         b0 = int(p[_BASE])
+        minf = p[_MIN]
+        # the filter depends on the level of detail only through mipmaps, or through the
+        # choice of a minification filter unlike the magnification one
+        need_lod = minf >= 2.0 or minf != p[_MAG]
         ts, tt, lam = _texcoords(coef, t, x, y, H, use_q, np.float64(levels[b0, 1]),
-                                 np.float64(levels[b0, 2]), ks)
+                                 np.float64(levels[b0, 2]), ks, need_lod, memo, u)
         rr = 0.0
         if p[_COMPARE] != 0.0:          # a depth texture's compare: r (divided by q)
             rr = _r(coef, t, use_q, np.float32(x), np.float32(y), ks)
@@ -281,21 +301,43 @@ def _st(coef, t, use_q, xf, yf, ks):
 
 
 @kernel(inline="llvm")
-def _texcoords(coef, t, x, y, H, use_q, tw, th, ks):
+def _texcoords(coef, t, x, y, H, use_q, tw, th, ks, need_lod, memo, u):
     """Texture coordinates (s, t) of the unit whose s is plane row ``ks`` at pixel (x, y)
     and the level of detail of its 2x2 quad: llvmpipe shades pixels in quads aligned in
     memory (row 0 at the top), and takes the derivatives as differences from the quad's
     top-left pixel, with the plane of the triangle being shaded evaluated at all four
-    (tw, th: base level size)."""
-    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), ks)
+    (tw, th: base level size). Without ``need_lod`` the level of detail is 0 (unused).
+
+    ``memo[u]`` keeps the last quad's (qx, qy, t, s0, t0, sx, tx, sy, ty, lambda): the
+    next pixel of the same quad and triangle (the right one of a pair) reuses them, and a
+    pixel at one of the three corners evaluated takes its own (s, t) from them, the same
+    float32 values as evaluated again."""
+    if not need_lod:
+        s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), ks)
+        return np.float64(s), np.float64(tt), 0.0
     qx = x - (x & 1)
     qy = (H - 1) - (((H - 1) - y) & ~1)           # the quad's top row, window y
-    s0, t0 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), ks)
-    sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), ks)
-    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), ks)
-    fw, fh = np.float32(tw), np.float32(th)
-    lam = _lod(np.float64((sx - s0) * fw), np.float64((tx - t0) * fh),
-               np.float64((sy - s0) * fw), np.float64((ty - t0) * fh))
+    if memo[u, 0] == qx and memo[u, 1] == qy and memo[u, 2] == t:
+        s0, t0 = np.float32(memo[u, 3]), np.float32(memo[u, 4])
+        sx, tx = np.float32(memo[u, 5]), np.float32(memo[u, 6])
+        sy, ty = np.float32(memo[u, 7]), np.float32(memo[u, 8])
+        lam = memo[u, 9]
+    else:
+        s0, t0 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), ks)
+        sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), ks)
+        sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), ks)
+        fw, fh = np.float32(tw), np.float32(th)
+        lam = _lod(np.float64((sx - s0) * fw), np.float64((tx - t0) * fh),
+                   np.float64((sy - s0) * fw), np.float64((ty - t0) * fh))
+        memo[u, 0], memo[u, 1], memo[u, 2] = qx, qy, t
+        memo[u, 3], memo[u, 4], memo[u, 5], memo[u, 6] = s0, t0, sx, tx
+        memo[u, 7], memo[u, 8], memo[u, 9] = sy, ty, lam
+    if y == qy:
+        s, tt = (s0, t0) if x == qx else (sx, tx)
+    elif x == qx:
+        s, tt = sy, ty
+    else:
+        s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), ks)
     return np.float64(s), np.float64(tt), lam
 
 

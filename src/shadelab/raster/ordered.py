@@ -36,7 +36,7 @@ import numpy as np
 
 from ..jit import borrowed, kernel, threaded
 from . import ops
-from .fragment import any_unit, fragment, shade_pixel
+from .fragment import any_unit, fragment, quad_memo, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
 from .planes import plane_at
 
@@ -124,6 +124,8 @@ def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax,
     # views without reference counts for the per-fragment calls (fragment.resolve says why)
     coef_v, ctri_v, atm_v = borrowed(coef), borrowed(ctri), borrowed(atm)
     texels_v, levels_v, tp_v, fs_v = borrowed(texels), borrowed(levels), borrowed(tp), borrowed(fs)
+    memo = quad_memo(tp)
+    memo_v = borrowed(memo)
     color_v, alpha_v, depth_v, stencil_v = (borrowed(color), borrowed(alpha), borrowed(depth),
                                             borrowed(stencil))
     for band in range(b_lo, b_hi):
@@ -178,7 +180,7 @@ def draw_triangles(b_lo, b_hi, order, faces, X, Y, Z, bbox, facing, top_is_ymax,
                             r, g, b, a = shade_pixel(coef_v, q, px, py, H, flat, ctri_v,
                                                      use_secondary, use_alpha, alpha_value,
                                                      overflow, atm_v, use_fog, radial, textured,
-                                                     texels_v, levels_v, tp_v)
+                                                     texels_v, levels_v, tp_v, memo_v)
                             ops.apply_faced(px, py, r, g, b, a, np.float32(z), facing[t] < 0,
                                             fs_v, color_v, alpha_v, depth_v, stencil_v)
                     w0 -= s0

@@ -42,7 +42,9 @@ def lod(dudx, dvdx, dudy, dvdy):
 def _wrap(i, n, mode):
     """(index in [0, n), outside: use the border) of integer texel index i."""
     if mode == 0:
-        return i % n, False
+        # i mod n; a power of two (most textures) by a mask, which is the same
+        # non-negative residue without the integer division
+        return (i & (n - 1) if n & (n - 1) == 0 else i % n), False
     if mode == 3:
         m = i % (2 * n)
         return (2 * n - 1 - m if m >= n else m), False
@@ -75,40 +77,78 @@ def _compare(r, d, func):
 
 
 @kernel(inline="llvm")
-def _k8(v):
-    """A float32 texel component in [0, 1] as llvmpipe's 8-bit value."""
-    return np.int64(np.rint(v * np.float32(255.0)))
+def _lerp8x2(x00, x10, x01, x11, a, b):
+    """llvmpipe's 8-bit bilinear weighting of four 8-bit values (float32, integer-valued)
+    with weights a, b in [0, 256]: ((x00 (256 - a) + x10 a + 128) >> 8, the same of the
+    other row, then the two the same way by b. In float32 every value is an integer below
+    2**17, so each sum is exact and the shift is a floor of the product by 1/256."""
+    one8 = np.float32(256.0)
+    half = np.float32(128.0)
+    s8 = np.float32(1.0 / 256.0)
+    h0 = np.floor((x00 * (one8 - a) + x10 * a + half) * s8)
+    h1 = np.floor((x01 * (one8 - a) + x11 * a + half) * s8)
+    return np.floor((h0 * (one8 - b) + np.float32(h1) * b + half) * s8)
 
 
 @kernel(inline="llvm")
-def _fixed_level(texels, off, w, h, ws, wt, linear, s, t):
-    """llvmpipe's 8-bit fixed-point filtering (see ``reference.py``): RGBA as k / 255."""
+def _fixed_level(texels, off, w, h, ws, wt, s, t):
+    """llvmpipe's 8-bit fixed-point bilinear filtering (see ``reference.py``) of the level at
+    ``off`` (w x h texels): RGBA as 8-bit values k, float32 (the texel is k / 255)."""
     U = np.int64(np.rint(np.float32(s) * np.float32(w) * np.float32(256.0)))
     V = np.int64(np.rint(np.float32(t) * np.float32(h) * np.float32(256.0)))
     U -= 128
     V -= 128
-    a, b = U & 255, V & 255
+    a, b = np.float32(U & 255), np.float32(V & 255)
     i0, _ = _wrap(U >> 8, w, ws)
     i1, _ = _wrap((U >> 8) + 1, w, ws)
     j0, _ = _wrap(V >> 8, h, wt)
     j1, _ = _wrap((V >> 8) + 1, h, wt)
     # scalars, not a 4-array: an array here was a heap allocation per fragment (whose
-    # atomic counters two threads then fight over)
+    # atomic counters two threads then fight over); the channels written out, not a
+    # loop with a branch per channel, so that LLVM keeps them in registers
     k00, k10, k01, k11 = off + j0 * w + i0, off + j0 * w + i1, off + j1 * w + i0, off + j1 * w + i1
-    rd = g = bl = al = 0.0
-    for c in range(4):
-        h0 = (_k8(texels[k00, c]) * (256 - a) + _k8(texels[k10, c]) * a + 128) >> 8
-        h1 = (_k8(texels[k01, c]) * (256 - a) + _k8(texels[k11, c]) * a + 128) >> 8
-        x = ((h0 * (256 - b) + h1 * b + 128) >> 8) / 255.0
-        if c == 0:
-            rd = x
-        elif c == 1:
-            g = x
-        elif c == 2:
-            bl = x
-        else:
-            al = x
-    return rd, g, bl, al
+    c = np.float32(255.0)
+    return (_lerp8x2(np.rint(texels[k00, 0] * c), np.rint(texels[k10, 0] * c),
+                     np.rint(texels[k01, 0] * c), np.rint(texels[k11, 0] * c), a, b),
+            _lerp8x2(np.rint(texels[k00, 1] * c), np.rint(texels[k10, 1] * c),
+                     np.rint(texels[k01, 1] * c), np.rint(texels[k11, 1] * c), a, b),
+            _lerp8x2(np.rint(texels[k00, 2] * c), np.rint(texels[k10, 2] * c),
+                     np.rint(texels[k01, 2] * c), np.rint(texels[k11, 2] * c), a, b),
+            _lerp8x2(np.rint(texels[k00, 3] * c), np.rint(texels[k10, 3] * c),
+                     np.rint(texels[k01, 3] * c), np.rint(texels[k11, 3] * c), a, b))
+
+
+@kernel(inline="llvm")
+def _fixed_filtered(texels, levels, p, d1, d2, f, s, t):
+    """Fixed-point LINEAR filtering of level d1, blended with level d2 by f (d2 = -1:
+    none) as llvmpipe does in 8 bits: ((k1 (256 - f8) + k2 f8 + 128) >> 8) / 255 with
+    f8 = rint(256 f) -> RGBA float64."""
+    ws, wt = int(p[_WRAP_S]), int(p[_WRAP_T])
+    r1, g1, b1, a1 = _fixed_level(texels, levels[d1, 0], levels[d1, 1], levels[d1, 2], ws, wt,
+                                  s, t)
+    if d2 >= 0:
+        r2, g2, b2, a2 = _fixed_level(texels, levels[d2, 0], levels[d2, 1], levels[d2, 2], ws,
+                                      wt, s, t)
+        return _lerp8(r1, r2, g1, g2, b1, b2, a1, a2, f)
+    return (np.float64(r1) / 255.0, np.float64(g1) / 255.0, np.float64(b1) / 255.0,
+            np.float64(a1) / 255.0)
+
+
+@kernel(inline="llvm")
+def _lerp8(r1, r2, g1, g2, b1, b2, a1, a2, f):
+    """Two levels' RGBA as 8-bit values k (integer-valued floats) blended by f as llvmpipe
+    does: ((k1 (256 - f8) + k2 f8 + 128) >> 8) / 255 with f8 = rint(256 f) -> float64.
+    Exact in float32 (integers below 2**17; the shift a floor of the product by 1/256)."""
+    f8 = np.float32(np.rint(f * 256.0))
+    half = np.float32(128.0)
+    s8 = np.float32(1.0 / 256.0)
+    g = np.float32(256.0) - f8
+    r = np.floor((np.float32(r1) * g + np.float32(r2) * f8 + half) * s8)
+    gg = np.floor((np.float32(g1) * g + np.float32(g2) * f8 + half) * s8)
+    b = np.floor((np.float32(b1) * g + np.float32(b2) * f8 + half) * s8)
+    a = np.floor((np.float32(a1) * g + np.float32(a2) * f8 + half) * s8)
+    return (np.float64(r) / 255.0, np.float64(gg) / 255.0, np.float64(b) / 255.0,
+            np.float64(a) / 255.0)
 
 
 @kernel(inline="llvm")
@@ -116,8 +156,6 @@ def _level(texels, levels, p, k, linear, s, t, r):
     """RGBA of level k at (s, t), NEAREST or LINEAR (r: the depth compare's reference)."""
     off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
     ws, wt = int(p[_WRAP_S]), int(p[_WRAP_T])
-    if p[_FIXED] != 0.0 and linear:
-        return _fixed_level(texels, off, w, h, ws, wt, linear, s, t)
     if ws == 1:
         s = min(max(s, 0.0), 1.0)
     if wt == 1:
@@ -175,12 +213,6 @@ def _level(texels, levels, p, k, linear, s, t, r):
 
 
 @kernel(inline="llvm")
-def _lerp8(x1, x2, f8):
-    a1, a2 = np.int64(np.rint(x1 * 255.0)), np.int64(np.rint(x2 * 255.0))
-    return ((a1 * (256 - f8) + a2 * f8 + 128) >> 8) / 255.0
-
-
-@kernel(inline="llvm")
 def sample(texels, levels, p, s, t, lam):
     """RGBA (4 floats) at (s, t) with level of detail ``lam`` (before bias; -inf:
     magnify); zeros when ``p`` packs no texture."""
@@ -231,6 +263,8 @@ def _filtered(texels, levels, p, s, t, r, lam):
             d1 = min(base + int(fl), last)
             if d1 < last:
                 d2, f = d1 + 1, lam - fl
+    if p[_FIXED] != 0.0 and linear:     # 8-bit texels filtered in 8 bits, as llvmpipe
+        return _fixed_filtered(texels, levels, p, d1, d2, f, s, t)
     r1 = g1 = b1 = a1 = r2 = g2 = b2 = a2 = 0.0
     for q in range(1 if d2 < 0 else 2):     # one call site of the inlined _level
         x0, x1, x2, x3 = _level(texels, levels, p, d1 if q == 0 else d2, linear, s, t, r)
@@ -240,9 +274,10 @@ def _filtered(texels, levels, p, s, t, r, lam):
             r2, g2, b2, a2 = x0, x1, x2, x3
     if d2 < 0:
         return r1, g1, b1, a1
-    if p[_FIXED] != 0.0:
-        f8 = np.int64(np.rint(f * 256.0))
-        return (_lerp8(r1, r2, f8), _lerp8(g1, g2, f8), _lerp8(b1, b2, f8), _lerp8(a1, a2, f8))
+    if p[_FIXED] != 0.0:                # NEAREST_MIPMAP_LINEAR of 8-bit texels: 8-bit blend
+        c = 255.0
+        return _lerp8(np.rint(r1 * c), np.rint(r2 * c), np.rint(g1 * c), np.rint(g2 * c),
+                      np.rint(b1 * c), np.rint(b2 * c), np.rint(a1 * c), np.rint(a2 * c), f)
     return ((1 - f) * r1 + f * r2, (1 - f) * g1 + f * g2, (1 - f) * b1 + f * b2,
             (1 - f) * a1 + f * a2)
 
