@@ -181,7 +181,9 @@ def test_visibility_kernel_matches_reference():
     s.lights += [DirectionalLight((0.5, -1, 0.2)), PointLight((0.5, 0.8, 0.5)),
                  RectLight((-1.0, 3.0, 0.5), (0.8, 0, 0), (0, 0, 0.8))]
     maps = _maps(s, pcf=3)
-    assert maps.depth.shape == (1 + 1 + 6 + 6, 128, 128)
+    sizes = [128, 128] + [64] * 12                  # spot, directional, two cube maps
+    assert maps.depth.shape == (sum(S * S for S in sizes),)
+    assert [maps.face(f).shape for f in range(14)] == [(S, S) for S in sizes]
     rng = np.random.default_rng(4)
     view = s.camera.view_matrix()
     Pw = rng.uniform((-3, -1.0, -3), (3, 1, 3), (300, 3))

@@ -528,10 +528,18 @@ class VisBuffer:
     only by ``rasterize(barycentrics=True)``), all (H, W) with row 0 at the bottom
     (OpenGL's window order)."""
 
-    def __init__(self, width: int, height: int, clear_depth: float = 1.0) -> None:
+    def __init__(self, width: int, height: int, clear_depth: float = 1.0, *,
+                 depth: np.ndarray | None = None, tri: np.ndarray | None = None) -> None:
+        """``depth``, ``tri``: (height, width) C-contiguous float32 / int32 arrays to draw
+        into (cleared here) instead of new ones: a view of a larger buffer, scratch kept
+        between draws."""
         self.width, self.height = width, height
-        self.depth = np.empty((height, width), np.float32)
-        self.tri = np.empty((height, width), np.int32)
+        self.depth = np.empty((height, width), np.float32) if depth is None else depth
+        self.tri = np.empty((height, width), np.int32) if tri is None else tri
+        for name, a, dt in (("depth", self.depth, np.float32), ("tri", self.tri, np.int32)):
+            if a.shape != (height, width) or a.dtype != dt or not a.flags.c_contiguous:
+                raise ValueError(f"VisBuffer: {name}: expected a C-contiguous ({height}, "
+                                 f"{width}) {np.dtype(dt)} array, got {a.shape} {a.dtype}")
         clear_vis(self.depth, self.tri, np.float32(clear_depth), True)
         self._lam = None
 

@@ -47,6 +47,7 @@ is right to first order, its profile a box filter's.
 from __future__ import annotations
 
 import math
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -55,7 +56,7 @@ from ..jit import kernel, threaded
 from ..scene.camera import look_at, orthographic, perspective
 from ..scene.lights import AmbientLight, DirectionalLight, SpotLight
 from .clip import clip_triangles
-from .kernels import CULL_NONE, rasterize
+from .kernels import CULL_NONE, VisBuffer, rasterize
 from .transform import to_clip
 
 if TYPE_CHECKING:                 # for the annotations only (the modules import this one)
@@ -84,22 +85,24 @@ AREA_MAX_RADIUS = 12
 """The widest filter (half-width, texels) an area light's penumbra gets."""
 
 # columns of ShadowMaps.info, one row per map face
-(I_PERSP, I_NEAR, I_FAR, I_TEXEL, I_LX, I_LY, I_LZ, I_PCF, I_AREA, I_CUBE, I_SIZE) = range(11)
-INFO_WIDTH = 11
+(I_PERSP, I_NEAR, I_FAR, I_TEXEL, I_LX, I_LY, I_LZ, I_PCF, I_AREA, I_CUBE, I_SIZE,
+ I_OFFSET) = range(12)
+INFO_WIDTH = 12
 
 
 class ShadowMaps:
     """The depth maps of a scene's lights, ready for :meth:`visibility`.
 
-    depth : (F, S, S) float32 window depth of every face (row 0 at the bottom, 1
-    where nothing was drawn); M : (F, 4, 4) float64, shading frame -> the face's
-    clip space; info : (F, INFO_WIDTH) float64 (perspective flag, near, far, texel
-    size (world units at unit distance, or absolute for orthographic maps), the
-    light's position in the shading frame (its unit direction towards the light
-    for directional ones), PCF half-width in texels, area-light size in world
-    units, cube flag, the face's size S_f in texels: it fills ``depth[f, :S_f, :S_f]``); face_lo : (L + 1,) int64, the faces of packed light ``i``
-    are ``face_lo[i] <= f < face_lo[i + 1]``. ``pass_s`` is the time the depth
-    passes took (seconds).
+    depth : (sum of S_f**2,) float32 window depth of every face, one after the other,
+    each S_f x S_f texels row by row (row 0 at the bottom, 1 where nothing was drawn;
+    :meth:`face` gives one as an image); M : (F, 4, 4) float64, shading frame -> the
+    face's clip space; info : (F, INFO_WIDTH) float64 (perspective flag, near, far,
+    texel size (world units at unit distance, or absolute for orthographic maps), the
+    light's position in the shading frame (its unit direction towards the light for
+    directional ones), PCF half-width in texels, area-light size in world units, cube
+    flag, the face's size S_f in texels, its first texel in ``depth``); face_lo :
+    (L + 1,) int64, the faces of packed light ``i`` are ``face_lo[i] <= f <
+    face_lo[i + 1]``. ``pass_s`` is the time the depth passes took (seconds).
     """
 
     def __init__(self, depth: np.ndarray, M: np.ndarray, info: np.ndarray, face_lo: np.ndarray,
@@ -110,6 +113,11 @@ class ShadowMaps:
     @property
     def n_lights(self) -> int:
         return len(self.face_lo) - 1
+
+    def face(self, f: int) -> np.ndarray:
+        """(S_f, S_f) float32 depth image of face ``f`` (a view of :attr:`depth`)."""
+        S, off = int(self.info[f, I_SIZE]), int(self.info[f, I_OFFSET])
+        return self.depth[off:off + S * S].reshape(S, S)
 
     def visibility(self, P: np.ndarray, N: np.ndarray) -> np.ndarray:
         """(n, L) float32 visibility of every light at the points ``P`` with normals
@@ -188,7 +196,8 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
         lo = hi = np.zeros(3)
     frame = np.asarray(frame, np.float64)
     to_world = np.linalg.inv(frame)
-    maps, Ms, infos, face_lo = [], [], [], [0]
+    passes, Ms, infos, face_lo = [], [], [], [0]       # passes: (PV, S) per face
+    offset = 0
     radius = pcf // 2
     for light in lights:
         rows = []            # (view, projection, info, map size)
@@ -232,7 +241,7 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
         a = _area_size(light) if area else 0.0
         for V, proj, (persp, near, far, texel), S, where, cube in rows:
             PV = proj @ V
-            maps.append(_depth_pass(PV, vertices, faces, S, cut_outs))
+            passes.append((PV, S))
             Ms.append(PV @ to_world)
             info = np.zeros(INFO_WIDTH)
             info[I_PERSP], info[I_NEAR], info[I_FAR], info[I_TEXEL] = persp, near, far, texel
@@ -241,24 +250,45 @@ def build(scene: Scene, vertices: np.ndarray, faces: np.ndarray, frame: np.ndarr
             else:           # the unit vector towards the light
                 info[I_LX:I_LZ + 1] = frame[:3, :3] @ where
             info[I_PCF], info[I_AREA], info[I_CUBE], info[I_SIZE] = radius, a, float(cube), S
+            info[I_OFFSET] = offset
+            offset += S * S
             infos.append(info)
-        face_lo.append(len(maps))
-    S_max = max([m.shape[0] for m in maps], default=1)
-    depth = np.ones((max(len(maps), 1), S_max, S_max), np.float32)
-    for f, m in enumerate(maps):
-        depth[f, :m.shape[0], :m.shape[1]] = m
+        face_lo.append(len(passes))
+    # every face drawn straight into its part of one buffer (cleared by the pass), the
+    # triangle ids into one scratch buffer: no (F, S, S) buffer of ones, no copies
+    depth = np.empty(max(offset, 1), np.float32)
+    depth[offset:] = 1.0
+    tri = _scratch(max([S * S for _, S in passes], default=0))
+    for (PV, S), info in zip(passes, infos):
+        off = int(info[I_OFFSET])
+        _depth_pass(PV, vertices, faces, S, cut_outs, depth[off:off + S * S].reshape(S, S),
+                    tri[:S * S].reshape(S, S))
     M = np.ascontiguousarray(np.array(Ms).reshape(-1, 4, 4), np.float64)
     info = np.ascontiguousarray(np.array(infos).reshape(-1, INFO_WIDTH), np.float64)
     return ShadowMaps(depth, M, info, np.asarray(face_lo, np.int64),
                       time.perf_counter() - t0)
 
 
-def _depth_pass(PV, vertices, faces, S, cut_outs=None):
-    """(S, S) float32 window depth of the triangles seen through ``PV`` (world ->
-    clip), through the pipeline's clipper and rasterizer (no shading); the faces of
-    ``cut_outs`` (see :func:`build`) alpha-tested on their opacity."""
+_SCRATCH = threading.local()
+
+
+def _scratch(n):
+    """(n,) int32 scratch kept per thread between renders (the depth passes' triangle
+    ids, which nothing reads: a new buffer would cost its page faults every frame)."""
+    a = getattr(_SCRATCH, "tri", None)
+    if a is None or len(a) < n:
+        a = _SCRATCH.tri = np.empty(n, np.int32)
+    return a
+
+
+def _depth_pass(PV, vertices, faces, S, cut_outs, depth, tri):
+    """Into ``depth`` (S, S) float32: the window depth of the triangles seen through
+    ``PV`` (world -> clip), through the pipeline's clipper and rasterizer (no
+    shading), 1 where none is; the faces of ``cut_outs`` (see :func:`build`)
+    alpha-tested on their opacity. ``tri`` (S, S) int32: scratch for the triangle ids."""
+    vis = VisBuffer(S, S, depth=depth, tri=tri)          # cleared
     if len(faces) == 0:
-        return np.ones((S, S), np.float32)
+        return
     clip = to_clip(PV, vertices)
     solid = faces
     if cut_outs is not None:
@@ -267,17 +297,15 @@ def _depth_pass(PV, vertices, faces, S, cut_outs=None):
             any_cut |= mask
         solid = faces[~any_cut]
     cr = clip_triangles(clip, solid, S, S) if len(solid) else None
-    vis = None
     if cr is not None and len(cr.faces):
-        vis, _ = rasterize(cr.clip, cr.faces, S, S, cull=CULL_NONE, barycentrics=False)
-    if cut_outs is None:
-        return vis.depth if vis is not None else np.ones((S, S), np.float32)
-    return _cut_out_depth(clip, faces, S, cut_outs, vis)
+        rasterize(cr.clip, cr.faces, S, S, cull=CULL_NONE, barycentrics=False, buffers=vis)
+    if cut_outs is not None:
+        _cut_out_depth(clip, faces, S, cut_outs, vis)
 
 
 def _cut_out_depth(clip, faces, S, cut_outs, vis):
-    """The depth map ``vis`` (or a cleared one) with the cut-out faces drawn into it:
-    unlit, their opacity the texture's alpha, the alpha test discarding the holes."""
+    """The cut-out faces drawn into the depth map ``vis`` (a VisBuffer): unlit, their
+    opacity the texture's alpha, the alpha test discarding the holes."""
     from ..lighting.packing import pack_atmosphere, pack_model
     from ..scene.lightmodel import LightModel
     from ..texture.image import pack
@@ -285,8 +313,7 @@ def _cut_out_depth(clip, faces, S, cut_outs, vis):
     from .pipeline import GOURAUD, DrawState, Framebuffer, Geometry, draw
 
     fb = Framebuffer(S, S, alpha=False)
-    if vis is not None:
-        fb.vis = vis
+    fb.vis = vis
     uv, groups = cut_outs
     n = len(clip)
     T = np.zeros((n, 4), np.float32)
@@ -304,7 +331,6 @@ def _cut_out_depth(clip, faces, S, cut_outs, vis):
         st.texture = pack(tex, "MODULATE")
         draw(fb, Geometry(zero, zero, clip, np.ones((1, 4), np.float32), np.zeros(n, np.int32),
                           fc, fc[:, 2].copy(), T=T), st)
-    return fb.vis.depth
 
 
 # -- the lookup: a kernel and its readable twin ---------------------------------------------------
@@ -358,6 +384,7 @@ def _lookup(f, xn, yn, w, px, py, pz, nx, ny, nz, M, info, depth):
     persp = info[f, I_PERSP] != 0.0
     near, far, texel = info[f, I_NEAR], info[f, I_FAR], info[f, I_TEXEL]
     S = int(info[f, I_SIZE])
+    off = int(info[f, I_OFFSET])
     if persp:
         d = w                                   # clip w is the distance along the axis
         lx, ly, lz = info[f, I_LX] - px, info[f, I_LY] - py, info[f, I_LZ] - pz
@@ -389,7 +416,7 @@ def _lookup(f, xn, yn, w, px, py, pz, nx, ny, nz, M, info, depth):
             yy = min(max(iy + dy, 0), S - 1)
             for dx in range(-AREA_SEARCH, AREA_SEARCH + 1):
                 xx = min(max(ix + dx, 0), S - 1)
-                dm = _linear(np.float64(depth[f, yy, xx]), persp, near, far)
+                dm = _linear(np.float64(depth[off + yy * S + xx]), persp, near, far)
                 if d - b > dm:
                     total += dm
                     count += 1
@@ -404,7 +431,7 @@ def _lookup(f, xn, yn, w, px, py, pz, nx, ny, nz, M, info, depth):
         yy = min(max(iy + dy, 0), S - 1)
         for dx in range(-r, r + 1):
             xx = min(max(ix + dx, 0), S - 1)
-            dm = _linear(np.float64(depth[f, yy, xx]), persp, near, far)
+            dm = _linear(np.float64(depth[off + yy * S + xx]), persp, near, far)
             if d - b <= dm:
                 lit += 1
     return lit / ((2 * r + 1) * (2 * r + 1))
