@@ -18,6 +18,13 @@ shadelab and llvmpipe are timed in alternating rounds and each side's best
 round counts, so that load from other processes hits both alike;
 ``--under-load`` measures the table again with one busy process per core.
 
+The textured row (``--no-textured`` leaves it out): the sphere Gouraud-shaded with
+a 256x256 mipmapped ``map_Kd`` (8-bit, ``LINEAR_MIPMAP_LINEAR``, the texel
+modulating ambient and diffuse, specular added after), coordinates from its
+longitude and latitude; llvmpipe draws the ``benchmarks.gl`` textured program
+(``GL_MODULATE`` of the whole lit colour, so the pictures differ where there is a
+highlight: the "same px" column says by how much).
+
 Shadowed rows (``--no-shadows`` leaves them out): the same sphere over a floor
 with ``shadows=True`` (a map for each of the three lights: 1024^2 for the
 directional and the spot, six 512^2 faces for the point light), printing the
@@ -27,6 +34,7 @@ has no shadow maps of its own: these rows have no anchor, their ratio is the
 shadow pass over the main pass.
 
 Run: python -m benchmarks.raster [--frames N] [--rounds R] [--sizes ...] [--under-load]
+     [--no-shadows] [--no-textured]
      [--no-shadows]
 """
 
@@ -52,7 +60,40 @@ def time_shadelab(scene, opts, frames, w=1024, h=768):
     return frames / (time.perf_counter() - t0), img
 
 
-def run_table(sizes, frames, rounds, label):
+def textured_scene(mesh):
+    """The benchmark scene with ``benchmarks.gl``'s texture as the sphere's ``map_Kd``."""
+    import dataclasses
+
+    from shadelab.texture.image import Texture
+    from benchmarks.gl import sphere_uv, texture_image
+    uv = sphere_uv(np.asarray(mesh.vertices, np.float32)).astype(np.float64)
+    scene = bench_scene(dataclasses.replace(mesh, uv=uv))
+    tex = Texture.from_array(texture_image(), mipmaps=True, min_filter="LINEAR_MIPMAP_LINEAR")
+    obj = scene.objects[0]
+    obj.material = obj.material.replace(map_Kd=tex)
+    return scene
+
+
+def _llvmpipe_textured(mesh, frames, rounds, ours):
+    """llvmpipe's frame rate of ``benchmarks.gl``'s textured program, in rounds
+    alternating with ``ours()`` (which returns our frame rate and image); the best
+    round of each, and the two last images (ours top-down, llvmpipe's flipped to match)."""
+    from benchmarks import gl as bgl
+    pos = np.ascontiguousarray(mesh.vertices, np.float32)
+    nrm = np.ascontiguousarray(mesh.normals, np.float32)
+    idx = np.ascontiguousarray(mesh.faces, np.uint32).reshape(-1)
+    fps, ref_fps = [], []
+    with mesa.Session(1024, 768, threads=2) as m:
+        m.call(bgl._mesa_setup, pos, nrm, idx, "textured", timeout=1200)
+        for _ in range(rounds):
+            r, img = ours()
+            fps.append(r)
+            ref_fps.append(1.0 / m.call(bgl._mesa_time, max(2, frames // 2), timeout=1200))
+        ref = m.read()
+    return max(fps), max(ref_fps), img.to_uint8(), ref[::-1, :, :3]
+
+
+def run_table(sizes, frames, rounds, label, textured=True):
     """One table: every size and shading, shadelab and llvmpipe in alternating
     rounds, the best round of each counting."""
     cells = [("flat", "flat"), ("gouraud", "smooth"), ("phong", "perpixel")]
@@ -84,6 +125,17 @@ def run_table(sizes, frames, rounds, label):
             rows.append((len(mesh.faces), ours, max(fps), max(ref_fps), ratio, same))
             print(f"{len(mesh.faces):>10} {ours:>8} {max(fps):>13.1f} {max(ref_fps):>13.1f} "
                   f"{ratio:>6.2f} {same:>8.2%}", flush=True)
+        if textured:
+            tscene = textured_scene(mesh)
+            opts = dict(shading="gouraud")
+            for _ in range(2):
+                shadelab.render(tscene, 1024, 768, **opts)       # warm
+            fps, ref_fps, a, b = _llvmpipe_textured(
+                mesh, f, rounds, lambda: time_shadelab(tscene, opts, f))
+            same = np.mean(np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1)
+            rows.append((len(mesh.faces), "textured", fps, ref_fps, fps / ref_fps, same))
+            print(f"{len(mesh.faces):>10} {'textured':>8} {fps:>13.1f} {ref_fps:>13.1f} "
+                  f"{fps / ref_fps:>6.2f} {same:>8.2%}", flush=True)
     import numba
     print(f"reference: {ref['renderer']}, {ref['version']}, LP_NUM_THREADS={ref['threads']}; "
           f"shadelab with {numba.get_num_threads()} Numba threads "
@@ -130,16 +182,18 @@ def main(argv=None):
     ap.add_argument("--under-load", action="store_true",
                     help="measure the table again with one busy process per core")
     ap.add_argument("--no-shadows", action="store_true", help="leave out the shadowed rows")
+    ap.add_argument("--no-textured", action="store_true", help="leave out the textured row")
     args = ap.parse_args(argv)
     if not mesa.available():
         raise SystemExit(f"Mesa is not available: {mesa.unavailable_reason()}")
-    rows = run_table(args.sizes, args.frames, args.rounds, "quiet (as the machine is)")
+    rows = run_table(args.sizes, args.frames, args.rounds, "quiet (as the machine is)",
+                     not args.no_textured)
     if not args.no_shadows:
         shadow_table(args.sizes, args.frames, "quiet (as the machine is)")
     if args.under_load:
         with cpu_load() as n:
             rows += run_table(args.sizes, args.frames, args.rounds,
-                              f"under load ({n} busy processes)")
+                              f"under load ({n} busy processes)", not args.no_textured)
     return rows
 
 
