@@ -26,7 +26,7 @@ from .api import *  # noqa: F401,F403
 from .constants import *  # noqa: F401,F403
 from .context import Context, GLError, current_context
 from .glut import *  # noqa: F401,F403  (the headless GLUT: glut* and GLUT_*)
-from .run import ProgramError, run_program
+from .run import ProgramError, run_program  # noqa: F401  (public, outside the star-import surface)
 from .unsupported import *  # noqa: F401,F403
 
 __all__ = (["Context", "GLError", "current_context"] + list(_constants.__all__) + list(_api.__all__)

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from ..jit import kernel, threaded
-from .packing import (AMB, ATM_COLOR, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_EXP, ATM_EXP2,
+from .packing import (AMB, ATM_DENSITY, ATM_DEPTH_CUE, ATM_END, ATM_EXP, ATM_EXP2,
                       ATM_LINEAR, ATM_MODE, ATM_RADIAL, ATM_SB, ATM_SF, ATM_START, ATT, ATT_CAP,
                       CM_AMBIENT, CM_AMBIENT_AND_DIFFUSE, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR,
                       COS_CUT, COS_INNER, DIF, DIRECTIONAL, EYE, G_AMB, KIND, LIGHT_WIDTH,

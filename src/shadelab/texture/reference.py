@@ -168,7 +168,6 @@ def _filtered(texels, levels, p, s, t, lam, r):
     else:                                                   # *_MIPMAP_LINEAR
         fl = np.floor(lm)
         d1 = np.minimum(base + fl.astype(np.int64), last)
-        d2 = np.minimum(d1 + 1, last)
         f = np.where(d1 >= last, 0.0, lm - fl)[..., None]
         for k in np.unique(d1):
             sel = d1 == k
