@@ -331,3 +331,38 @@ def test_many_small_primitives_are_drawn_in_order():
     less, lequal = draw_with(run(GL_LESS)), draw_with(run(GL_LEQUAL))
     c = less[..., 3] > 0
     assert less[c][:, 0].min() == 255 and lequal[c][:, 1].min() == 255
+
+
+def _quad_in_modes(gl, front, back, facing_back):
+    """A colour quad wholly inside the view, drawn in polygon modes (front, back), facing
+    the viewer or away; the back faces filled, the front outlined, or as asked."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0, 64, 0, 64, -1, 1)
+    gl.glPolygonMode(gl.GL_FRONT, front)
+    gl.glPolygonMode(gl.GL_BACK, back)
+    corners = [(8, 20), (56, 20), (56, 44), (8, 44)]
+    if facing_back:
+        corners = corners[::-1]
+    gl.glBegin(gl.GL_QUADS)
+    for c, (x, y) in zip(((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)), corners):
+        gl.glColor3f(*c)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("front, back, facing_back", [
+    ("GL_FILL", "GL_FILL", False), ("GL_FILL", "GL_LINE", False),
+    ("GL_POINT", "GL_FILL", True), ("GL_LINE", "GL_FILL", True)])
+def test_quads_in_polygon_modes_split_like_llvmpipe(front, back, facing_back):
+    """A GL_LINE or GL_POINT polygon mode on either face sends a draw through Mesa's draw
+    pipeline, which splits quads along v1-v3 even wholly inside the view (NeHe lesson 11's
+    flag was 42 % identical before): every pixel equal to Mesa's."""
+    from tests.oracles import mesa
+    args = (getattr(gl, front), getattr(gl, back), facing_back)
+    theirs = mesa.render(_quad_in_modes, 64, 64, args=args)
+    with gl.Context(64, 64):
+        _quad_in_modes(gl, *args)
+        ours = np.asarray(glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE)).reshape(64, 64, 4)
+    assert (ours[..., :3] != 0).any()
+    assert np.array_equal(ours[..., :3], theirs[..., :3])

@@ -25,13 +25,28 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "glut_gears", "glut_glutplane", "tom/cone", "tom/checker", "tom/conechecker",
         "tom/conesave", "tom/text", "proesch_colorCube", "proesch_simpleQuad",
         "proesch_simpleAnimation", "da_dots", "redbook_cube", "redbook_movelight",
-        "tom/arraytest", "tom/lorentz", "glut_gluttimerfunc_testCase", "glut_molehill"]
+        "tom/arraytest", "tom/lorentz", "glut_gluttimerfunc_testCase", "glut_molehill",
+        # textures (NeHe 6, 6-multi, 16-26, texturedQuad), stencil (26), fog (16), display
+        # lists (12), quadrics (18), blending (19), sphere maps (23), polygon modes (11),
+        # line stipple (lines), bitmaps (drawf), evaluators (bezier), GLUT menus (interactionPot)
+        "nehe_lesson1", "nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson11", "nehe_lesson12",
+        "nehe_lesson16", "nehe_lesson18", "nehe_lesson19", "nehe_lesson23", "nehe_lesson26",
+        "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
+        "proesch_interactionMatrix/interactionPot"]
+# programs that open their images by bare name: run in the programs' folder
+CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
+         "nehe_lesson23", "nehe_lesson26"}
 # below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
-# interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
-KNOWN_IDENTICAL = {"redbook_smooth": 0.994, "glut_molehill": 0.93}
+# interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels;
+# lesson 12's top row of cubes, cut by the window's top edge (the clipper's new vertices'
+# colours round a level apart from llvmpipe's on 3 % of the pixels)
+KNOWN_IDENTICAL = {"redbook_smooth": 0.994, "glut_molehill": 0.93, "nehe_lesson12": 0.965,
+                   "nehe_lesson11": 0.99}
 # below the 99.95 % within-1/255 target: NURBS hills whose patch boundaries libGLU samples
-# more finely (and one patch it splits) than the evaluator grid shadelab.gl draws
-KNOWN_WITHIN_1 = {"glut_molehill": 0.994}
+# more finely (and one patch it splits) than the evaluator grid shadelab.gl draws; lesson
+# 11's front faces drawn as lines (GL_LINE polygon mode): 0.2 % of the pixels, on the edges
+# along the flag's top border, a pixel apart from llvmpipe's
+KNOWN_WITHIN_1 = {"glut_molehill": 0.994, "nehe_lesson11": 0.997}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}
 # program -> the events.toml its run scripts
@@ -61,8 +76,9 @@ def test_program_matches_mesa(name):
     from tests.gl import wire_mesa      # Mesa's GLUT with freeglut's wire shapes as well
     path = HERE / f"{name}.py"
     events = EVENTS.get(name)
-    images = G.run_program(path, frames=FRAMES, size=SIZE, events=events)
-    ref = wire_mesa.run(path, frames=FRAMES, size=SIZE, events=events)
+    chdir = name in CHDIR
+    images = G.run_program(path, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
+    ref = wire_mesa.run(path, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
     assert ref["error"] is None, ref["error"]
     assert len(images) == len(ref["frames"]) >= 1
     ours = [im.info["rgba"][::-1] for im in images]          # bottom row first, as Mesa reads

@@ -20,7 +20,7 @@ POLYHEDRA = {"Tetrahedron": "tetrahedron", "Octahedron": "octahedron",
              "RhombicDodecahedron": "rhombic_dodecahedron"}
 
 
-def _run_in_worker(gl_ns, path, args, frames, size, events):
+def _run_in_worker(gl_ns, path, args, frames, size, events, chdir=False):
     from shadelab.gl import shapes
     original = glut_mesa._MesaBackend.__init__
 
@@ -38,7 +38,7 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
 
     glut_mesa._MesaBackend.__init__ = init
     try:
-        return glut_mesa._run_in_worker(gl_ns, path, args, frames, size, events)
+        return glut_mesa._run_in_worker(gl_ns, path, args, frames, size, events, chdir)
     finally:
         glut_mesa._MesaBackend.__init__ = original
 
@@ -48,7 +48,8 @@ def _drawer(backend, make):
     return lambda *args: backend._emit(make(*args))
 
 
-def run(path, args=(), *, frames=60, size=None, events=None, timeout=600.0) -> dict:
+def run(path, args=(), *, frames=60, size=None, events=None, chdir=False,
+        timeout=600.0) -> dict:
     """As ``glut_mesa.run``, with the wire shapes."""
     return mesa.call(_run_in_worker, str(path), tuple(args), int(frames), size, events,
-                     timeout=timeout)
+                     bool(chdir), timeout=timeout)

@@ -122,8 +122,10 @@ class _MesaBackend:
         self.W.osmesa.OSMesaDestroyContext(h["ctx"])
 
 
-def _run_in_worker(gl_ns, path, args, frames, size, events):
-    """In the worker (through :func:`mesa.call`): the frames, or the ProgramError line."""
+def _run_in_worker(gl_ns, path, args, frames, size, events, chdir=False):
+    """In the worker (through :func:`mesa.call`): the frames, or the ProgramError line;
+    with ``chdir`` run in the program's folder (programs that load images by bare name)."""
+    import os
     import sys
 
     from shadelab.gl.glut import Glut, constants
@@ -136,20 +138,25 @@ def _run_in_worker(gl_ns, path, args, frames, size, events):
     ns.update(backend.shapes)
     modules = {m: ns for m in ("OpenGL.GLUT", "OpenGL.GLUT.freeglut", "OpenGL.GLUT.special",
                                "OpenGL.GLUT.fonts")}
+    cwd = os.getcwd()
     try:
+        if chdir:
+            os.chdir(os.path.dirname(os.path.abspath(path)))
         execute(path, args, modules, prefixes=("OpenGL.GLUT",), clock=lambda: g.tick * g.dt)
         if not g.frames and g.windows:
             g._capture(g.windows[min(g.windows)])
     except ProgramError as exc:
         return {"error": str(exc), "frames": [f.rgba for f in g.frames]}
     finally:
+        os.chdir(cwd)
         for h in [w.handle for w in g.windows.values()]:
             backend.close(h)
     return {"error": None, "frames": [f.rgba for f in g.frames]}
 
 
-def run(path, args=(), *, frames=60, size=None, events=None, timeout=600.0) -> dict:
+def run(path, args=(), *, frames=60, size=None, events=None, chdir=False,
+        timeout=600.0) -> dict:
     """``{"error": None or the one-line message, "frames": [(h, w, 4) uint8, bottom row
-    first]}`` of the program at ``path`` on Mesa."""
+    first]}`` of the program at ``path`` on Mesa (``chdir``: in the program's folder)."""
     return mesa.call(_run_in_worker, str(path), tuple(args), int(frames), size, events,
-                     timeout=timeout)
+                     bool(chdir), timeout=timeout)

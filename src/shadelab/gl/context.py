@@ -1081,9 +1081,13 @@ class Context:
         return self.compiling[1] != GL_COMPILE
 
     def _clip_inside(self, V):
-        """True when every vertex (object coordinates) is inside the clip volume and the
-        enabled user planes, in Mesa's float32 arithmetic (modelview-projection product,
-        then MVP @ v)."""
+        """True when llvmpipe would pass the draw straight through (its quads split along
+        v0-v2): every vertex (object coordinates) inside the clip volume and the enabled
+        user planes, in Mesa's float32 arithmetic (modelview-projection product, then
+        MVP @ v), and both faces filled (a GL_LINE or GL_POINT polygon mode sends every
+        primitive through Mesa's draw pipeline, which splits quads along v1-v3)."""
+        if self.rs.polygon_mode != [GL_FILL, GL_FILL]:
+            return False
         mvp = mx.matmul(self.projection, self.modelview).astype(np.float64)
         c = (np.asarray(V, np.float64) @ mvp.T).astype(f32)
         w = c[:, 3:4]
