@@ -70,6 +70,7 @@ from .geometry import LINE_MODES, decompose, decompose_lines, edge_flags
 from .state import (MAX_CLIP_PLANES, MAX_LIGHTS, Evaluators, Fog, FragmentOps, Light,
                     LightModel, Material, PixelTransfer, Raster, RasterPos)
 from ..raster import ops as _ops
+from ..raster import ordered as _ord
 
 f32 = np.float32
 
@@ -1363,16 +1364,20 @@ class Context:
             self.snapshots = snapshots
 
     def _flush(self):
+        depth_only = False
         try:
-            self._flush_draws()
+            depth_only = self._flush_draws()
         finally:
-            if self._clear_pending is not None:      # no draw took it
+            # no draw took it; a flush that drew only depth leaves it for the next one
+            if self._clear_pending is not None and not depth_only:
                 self._apply_clear()
 
     def _flush_draws(self):
+        """Draw what is pending; True when it drew triangles that write depth only
+        (``ordered.depth_only``: the colour buffers untouched)."""
         self._close_quads()
         if not self.pending:
-            return
+            return False
         chunks, self.pending = self.pending, []
         self.pending_n = 0
         Ts = [c[8] for c in chunks]
@@ -1393,11 +1398,12 @@ class Context:
         geo = Geometry(P, N, K, C, S, F, R, CV, T)
         if F.shape[1] != 3:
             self._draw_points_lines(geo, st, restart)
-            return
+            return False
         if self.rs.polygon_mode != [GL_FILL, GL_FILL]:
             self._draw_polygon_modes(geo, st, restart)
-            return
+            return False
         self._draw_triangles(geo, st)
+        return _ord.depth_only(_ops.fragment_state(st), self.stencil is not None)
 
     def vertex_colors(self, geo: Geometry, st: DrawState) -> np.ndarray:
         """(n, 4) float32: the colours ``geo``'s vertices are drawn with (lit, front side,

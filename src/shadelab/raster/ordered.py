@@ -40,7 +40,7 @@ from .fragment import any_unit, fragment, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
 from .planes import plane_at
 
-__all__ = ["needs_ordered", "prepare", "draw_triangles", "list_fragments", "gather_fragments",
+__all__ = ["needs_ordered", "depth_only", "prepare", "draw_triangles", "list_fragments", "gather_fragments",
            "apply_lit", "BAND_ROWS"]
 
 BAND_ROWS = 16
@@ -70,6 +70,21 @@ def needs_ordered(fs: np.ndarray, has_stencil: bool = True) -> bool:
     if not fs[ops.FS_DEPTH_TEST] or not fs[ops.FS_DEPTH_WRITE]:
         return True
     return False
+
+
+def depth_only(fs: np.ndarray, has_stencil: bool = True) -> bool:
+    """Whether a draw under the per-fragment state ``fs`` (``ops.pack``) changes nothing but
+    the depth buffer: every colour channel masked off (blending and the logic op then
+    write nothing), the alpha test off (it would need each fragment's colour) and no
+    stencil test on a stencil buffer. Such a draw (a shadow map's depth pass) needs no
+    lighting, no planes and no fragment colours: its depth buffer is what the fast
+    path's rasterizer writes (``pipeline`` draws it there; the ordered path gives the
+    same depth, every test with writes on keeping the nearest, or the last in
+    submission order under ALWAYS and NOTEQUAL, which the pipeline rasterizes in
+    submission order)."""
+    if any(fs[ops.FS_COLOR_MASK:ops.FS_COLOR_MASK + 4]) or fs[ops.FS_ALPHA_TEST]:
+        return False
+    return not (has_stencil and fs[ops.FS_STENCIL_TEST])
 
 
 def prepare(clip: np.ndarray, faces: np.ndarray, width: int, height: int,

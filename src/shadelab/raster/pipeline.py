@@ -204,6 +204,8 @@ def draw(fb: Framebuffer | Any, geo: Geometry, st: DrawState) -> int:
     faces_c, src = cr.faces, cr.face_src
     fs = _fragment_state(st)
     stencil = _stencil(fb)
+    if fs is not None and _ord.depth_only(fs, stencil.shape[0] != 0):
+        return _depth_only(fb, st, cr, faces_c, src, m)
     if fs is not None and _ord.needs_ordered(fs, stencil.shape[0] != 0):
         return _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil)
     off = fb.next_tri_id
@@ -263,6 +265,33 @@ def _window_f32(cr, st, viewport):
         xw += np.float32(st.shade_offset[0])
         yw += np.float32(st.shade_offset[1])
     return xw, yw, oow
+
+
+def _depth_only(fb, st, cr, faces_c, src, m):
+    """A draw that writes depth only (``ordered.depth_only``: every colour channel masked,
+    no alpha or stencil test): the rasterizer's depth test and writes, nothing lit,
+    interpolated or shaded, the colour buffers not touched (a pending clear of a
+    ``gl.Context`` stays pending). Triangles go in submission order (clipping appends
+    the ones it makes), so the last fragment wins where the order decides (ALWAYS,
+    NOTEQUAL), as on the ordered path."""
+    _fill_background(fb, st)
+    if not (st.depth_test and st.depth_write):
+        return m                         # the depth buffer is written only through the test
+    if len(src) > 1 and np.any(src[1:] < src[:-1]):
+        order = np.argsort(src, kind="stable")
+        faces_c = np.ascontiguousarray(faces_c[order])
+    off = fb.next_tri_id
+    if off + m >= 2 ** 31 - 1:
+        fb.vis.tri.fill(-1)
+        off = 0
+    fb.next_tri_id = off + m
+    H, W = fb.vis.height, fb.vis.width
+    viewport = st.viewport if st.viewport is not None else (0, 0, W, H)
+    rasterize(cr.clip, faces_c, W, H, viewport=viewport, depth_range=st.depth_range,
+              cull=st.cull, ccw_front=st.ccw_front, depth_test=True, depth_func=st.depth_func,
+              depth_write=True, top_is_ymax=TOP_IS_YMAX, buffers=fb.vis, tri_offset=off,
+              scissor=st.scissor, barycentrics=False, polygon_offset=st.polygon_offset)
+    return m
 
 
 def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):

@@ -310,10 +310,15 @@ def pack(tex: Texture | None, env: str = "MODULATE",
         if k >= b:
             rows[k] = (off, lev.shape[1], lev.shape[0])
             off += lev.shape[0] * lev.shape[1]
-    texels = np.empty((off, 4), np.float32)
-    for k in range(b, len(levels)):
-        o, w, h = rows[k]
-        texels[o:o + w * h] = levels[k].reshape(-1, 4)
+    lev = levels[b]
+    if len(levels) == b + 1 and lev.dtype == np.float32 and lev.flags.c_contiguous \
+            and lev.flags.writeable:
+        texels = lev.reshape(-1, 4)     # one level read: its texels as they are, no copy
+    else:
+        texels = np.empty((off, 4), np.float32)
+        for k in range(b, len(levels)):
+            o, w, h = rows[k]
+            texels[o:o + w * h] = levels[k].reshape(-1, 4)
     p[TP["ENABLED"]] = 1.0
     p[TP["WRAP_S"]] = WRAPS.index(tex.wrap_s)
     p[TP["WRAP_T"]] = WRAPS.index(tex.wrap_t) if tex.dims == 2 else WRAPS.index("CLAMP_TO_EDGE")

@@ -22,16 +22,13 @@ f32 = np.float32
 
 
 @kernel     # memory-bound: threads gain little and cost much on a busy machine
-def _clear(color, alpha, depth, x0, y0, x1, y1, do_color, do_depth, r, g, b, a, d):
+def _clear(color, alpha, x0, y0, x1, y1, r, g, b, a):
     for y in range(y0, y1):
         for x in range(x0, x1):
-            if do_color:
-                color[y, x, 0] = r
-                color[y, x, 1] = g
-                color[y, x, 2] = b
-                alpha[y, x] = a
-            if do_depth:
-                depth[y, x] = d
+            color[y, x, 0] = r
+            color[y, x, 1] = g
+            color[y, x, 2] = b
+            alpha[y, x] = a
 
 
 def _clear_masked(ctx, x0, y0, x1, y1, c):
@@ -101,9 +98,11 @@ def _clear_buffers(ctx, mask, x0, y0, x1, y1):
     if do_color and not all(ctx.frag.color_mask):
         _clear_masked(ctx, x0, y0, x1, y1, c)
         do_color = False
-    _clear(ctx.color, ctx.alpha, ctx.vis.depth, x0, y0, x1, y1, do_color,
-           bool(mask & GL_DEPTH_BUFFER_BIT) and ctx.rs.depth_mask, f32(c[0]), f32(c[1]),
-           f32(c[2]), f32(c[3]), f32(ctx.rs.clear_depth))
+    if do_color:
+        _clear(ctx.color, ctx.alpha, x0, y0, x1, y1, f32(c[0]), f32(c[1]), f32(c[2]), f32(c[3]))
+    if mask & GL_DEPTH_BUFFER_BIT and ctx.rs.depth_mask:
+        # NumPy's fill: a memset, several times the speed of the kernel's loop
+        ctx.vis.depth[y0:y1, x0:x1] = f32(ctx.rs.clear_depth)
     if mask & GL_STENCIL_BUFFER_BIT and ctx.stencil is not None:
         # through the stencil write mask: the bits it leaves out keep their values
         wm = ctx.frag.stencil_writemask & 0xFF

@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 
+from ...jit import kernel
 from ...texture.image import expand, quantize8
 from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, GL_BYTE, GL_CLAMP,
                          GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE, GL_COMBINE, GL_DECAL, GL_DOUBLE,
@@ -368,10 +369,55 @@ def depth_texels(D, internalformat):
     """Depth values (h, w) -> (h, w, 4) float32 texels (D, D, D, D) clamped to [0, 1] and
     rounded to the internal format's bits (16, 32; 24 for GL_DEPTH_COMPONENT and _24),
     as an unsigned normalised depth texture stores them."""
-    bits = {GL_DEPTH_COMPONENT16: 16, GL_DEPTH_COMPONENT32: 32}.get(int(internalformat), 24)
-    m = 2.0 ** bits - 1.0
+    m = 2.0 ** _depth_bits(internalformat) - 1.0
     d = (np.rint(np.clip(np.asarray(D, np.float64), 0.0, 1.0) * m) / m).astype(f32)
     return np.repeat(d[..., None], 4, -1)
+
+
+def _depth_bits(internalformat):
+    return {GL_DEPTH_COMPONENT16: 16, GL_DEPTH_COMPONENT32: 32}.get(int(internalformat), 24)
+
+
+@kernel
+def _depth_block(depth, x, y, width, height, scale, bias, m, out, x_out, y_out):
+    """The depth texels of the ``width`` x ``height`` window block at (x, y) into ``out``
+    (h, w, 4) float32 at (x_out, y_out), as ``depth_texels`` of ``glReadPixels(...,
+    GL_DEPTH_COMPONENT, GL_FLOAT)`` makes them: the float32 depth through the depth
+    transfer (``scale``, ``bias`` float32; clamped to [0, 1]), rounded to ``m`` = 2^bits - 1
+    steps in float64, stored (D, D, D, D); 0 outside the window. depth : (H, W) float32,
+    window order."""
+    H, W = depth.shape[0], depth.shape[1]
+    zero, one = np.float32(0.0), np.float32(1.0)
+    for i in range(height):
+        yy = y + i
+        for j in range(width):
+            xx = x + j
+            t = zero
+            if yy >= 0 and yy < H and xx >= 0 and xx < W:
+                v = depth[yy, xx] * scale + bias
+                if v < zero:                # as np.clip: NaN stays NaN
+                    v = zero
+                elif v > one:
+                    v = one
+                t = np.float32(np.rint(np.float64(v) * m) / m)
+            for c in range(4):
+                out[y_out + i, x_out + j, c] = t
+
+
+def _read_depth(ctx, x, y, width, height, internalformat, out=None, xoffset=0, yoffset=0):
+    """Depth texels of the framebuffer's ``width`` x ``height`` block at window (x, y), as
+    ``depth_texels(glReadPixels(..., GL_DEPTH_COMPONENT, GL_FLOAT))`` reads them (the depth
+    transfer included; 0 outside the window) but by one kernel from the depth buffer:
+    a new (height, width, 4) float32 array, or written into ``out`` (h, w, 4) float32,
+    C-contiguous, at (xoffset, yoffset)."""
+    if out is None:
+        out = np.empty((height, width, 4), f32)
+        xoffset = yoffset = 0
+    px = ctx.pixel
+    _depth_block(ctx.vis.depth, int(x), int(y), int(width), int(height), f32(px.depth_scale),
+                 f32(px.depth_bias), 2.0 ** _depth_bits(internalformat) - 1.0, out,
+                 int(xoffset), int(yoffset))
+    return out
 
 
 def _store_depth(tex, level, D, internalformat):
@@ -486,8 +532,7 @@ def _read_block(ctx, x, y, width, height, depth, internalformat):
     if depth:
         if not ctx.depth_bits:
             raise GLError(GL_INVALID_OPERATION)
-        D = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT)
-        return depth_texels(np.asarray(D).reshape(height, width), internalformat)
+        return _read_depth(ctx, x, y, width, height, internalformat)
     # through the pixel transfer (section 3.8.2: as glCopyPixels reads, up to the end of
     # the transfer) and held with 8 bits, as glReadPixels(GL_UNSIGNED_BYTE) computes it
     rgba = glReadPixels.__wrapped__(ctx, x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE)
@@ -515,9 +560,28 @@ def _copy_sub_image(ctx, target, level, xoffset, yoffset, x, y, width, height):
     tex = ctx.bound_texture(target)
     level, xoffset, yoffset, width, height, fmt = _sub_region(tex, level, xoffset, yoffset,
                                                               width, height)
-    depth = fmt == "DEPTH_COMPONENT"
-    block = _read_block(ctx, int(x), int(y), width, height, depth, GL_DEPTH_COMPONENT)
-    _replace(tex, level, xoffset, yoffset, block if depth else _texels(block, fmt))
+    if fmt == "DEPTH_COMPONENT":
+        _copy_depth(ctx, tex, level, xoffset, yoffset, int(x), int(y), width, height)
+        return
+    block = _read_block(ctx, int(x), int(y), width, height, False, GL_DEPTH_COMPONENT)
+    _replace(tex, level, xoffset, yoffset, _texels(block, fmt))
+
+
+def _copy_depth(ctx, tex, level, xoffset, yoffset, x, y, width, height):
+    """glCopyTexSubImage of a depth texture: the depth buffer's block written straight into
+    the new level (a copy of the old one where the block does not cover it all; texture
+    levels are replaced, never changed in place)."""
+    if not ctx.depth_bits:
+        raise GLError(GL_INVALID_OPERATION)
+    old = tex.levels[level]
+    if (xoffset, yoffset, width, height) == (0, 0, old.shape[1], old.shape[0]):
+        img = np.empty(old.shape, f32)
+    else:
+        img = np.array(old, f32, order="C")
+    _read_depth(ctx, x, y, width, height, GL_DEPTH_COMPONENT, img, xoffset, yoffset)
+    tex.set_level(level, img, tex.level_formats[level])
+    if tex.generate_mipmap and level == tex.base_level:
+        _regenerate(tex)
 
 
 @gl(flush=True)
