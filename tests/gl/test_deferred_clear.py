@@ -38,12 +38,20 @@ def _blended():
     G.glDisable(G.GL_BLEND)
 
 
+def _depth_only():
+    G.glColorMask(False, False, False, False)      # a shadow map's depth pass: the clear waits
+    G.glRectf(-0.5, -0.5, 0.6, 0.4)
+    G.glColorMask(True, True, True, True)
+    _triangles(G.GL_SMOOTH)
+
+
 DRAWS = {
     "smooth": lambda: _triangles(G.GL_SMOOTH),
     "flat": lambda: _triangles(G.GL_FLAT),
     "per pixel": lambda: _triangles(G.GL_PHONG_WIN),
     "lines": _lines,
     "blended": _blended,
+    "depth only, then smooth": _depth_only,
     "nothing": lambda: None,
 }
 

@@ -40,8 +40,8 @@ from .fragment import any_unit, fragment, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
 from .planes import plane_at
 
-__all__ = ["needs_ordered", "depth_only", "prepare", "draw_triangles", "list_fragments", "gather_fragments",
-           "apply_lit", "BAND_ROWS"]
+__all__ = ["needs_ordered", "depth_only", "prepare", "draw_triangles", "list_fragments",
+           "gather_fragments", "apply_lit", "BAND_ROWS"]
 
 BAND_ROWS = 16
 
