@@ -169,3 +169,26 @@ def test_drawing_from_a_mapped_buffer_is_invalid_operation():
         drawn = np.asarray(G.glReadPixels(0, 0, 32, 24, G.GL_RGBA, G.GL_UNSIGNED_BYTE))
     assert ours == [G.GL_INVALID_OPERATION] * 2 and not drawn.any()
     assert mesa.call(mapped_draw, width=32, height=24) == [0, 0]
+
+
+def short_forms(gl):
+    """PyOpenGL's three-argument glBufferData(target, data, usage) and
+    glBufferSubData(target, offset, data): sizes taken from the data, read back."""
+    out = []
+    b = int(gl.glGenBuffers(1))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, b)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, np.arange(6, dtype=np.float32), gl.GL_STATIC_DRAW)
+    out.append(int(gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_SIZE)))
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 4, np.array([9.5, 8.5], np.float32))
+    back = gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, 24)
+    out.append(np.frombuffer(bytes(np.asarray(back, np.uint8).reshape(-1)[:24]),
+                             np.float32).tolist())
+    out.append(int(gl.glGetError()))
+    return out
+
+
+def test_three_argument_buffer_calls_are_pyopengl_s():
+    with G.Context(8, 8):
+        ours = short_forms(G)
+    assert ours == [24, [0.0, 9.5, 8.5, 3.0, 4.0, 5.0], 0]
+    assert ours == mesa.call(short_forms)

@@ -111,15 +111,19 @@ def _range(ctx, target, offset, size):
     return buf, offset, size
 
 
+def _raw(data) -> np.ndarray:
+    """Every byte of ``data`` (an array, bytes, a ctypes array...) as uint8."""
+    if isinstance(data, np.ndarray):
+        return np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+    if isinstance(data, (bytes, bytearray, memoryview, ctypes.Array)) or hasattr(data, "buffer_info"):
+        return np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
+    return np.ascontiguousarray(np.asarray(data)).reshape(-1).view(np.uint8)
+
+
 def _bytes(data, size: int) -> np.ndarray:
     """The first ``size`` bytes of ``data`` (an array, bytes, a ctypes array...) as uint8;
     GL_INVALID_VALUE when ``data`` holds fewer (the driver would read past its end)."""
-    if isinstance(data, np.ndarray):
-        raw = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
-    elif isinstance(data, (bytes, bytearray, memoryview, ctypes.Array)) or hasattr(data, "buffer_info"):
-        raw = np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
-    else:
-        raw = np.ascontiguousarray(np.asarray(data)).reshape(-1).view(np.uint8)
+    raw = _raw(data)
     if raw.size < size:
         raise GLError(GL_INVALID_VALUE)
     return raw[:size]
@@ -154,9 +158,18 @@ def glBindBuffer(ctx, target, buffer):
 
 
 @gl(compiled=False)
-def glBufferData(ctx, target, size, data, usage):
+def glBufferData(ctx, target, size, data=None, usage=None):
     """New storage of ``size`` bytes for the bound buffer, copied from ``data`` (None:
-    uninitialised, zeros here); a mapped buffer is unmapped first."""
+    uninitialised, zeros here); a mapped buffer is unmapped first. As PyOpenGL,
+    ``glBufferData(target, data, usage)`` takes the size from the data."""
+    if usage is None:                    # PyOpenGL's three-argument form
+        if data is None:
+            raise TypeError("glBufferData(target, size, data, usage) or "
+                            "glBufferData(target, data, usage): usage missing")
+        size, data, usage = None, size, data
+    if size is None:
+        data = _raw(data)
+        size = data.size
     buf = _bound(ctx, target)
     size, usage = int(size), int(usage)
     if usage not in USAGES:
@@ -170,9 +183,13 @@ def glBufferData(ctx, target, size, data, usage):
 
 
 @gl(compiled=False)
-def glBufferSubData(ctx, target, offset, size, data):
+def glBufferSubData(ctx, target, offset, size, data=None):
     """Replace bytes ``offset`` .. ``offset + size`` of the bound buffer with ``data``'s first
-    ``size`` bytes; GL_INVALID_VALUE outside the buffer, GL_INVALID_OPERATION while mapped."""
+    ``size`` bytes; GL_INVALID_VALUE outside the buffer, GL_INVALID_OPERATION while mapped.
+    As PyOpenGL, ``glBufferSubData(target, offset, data)`` takes the size from the data."""
+    if data is None:                     # PyOpenGL's three-argument form
+        data = _raw(size)
+        size = data.size
     buf, offset, size = _range(ctx, target, offset, size)
     buf.data[offset:offset + size] = _bytes(data, size)
 
