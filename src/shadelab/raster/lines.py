@@ -57,10 +57,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..jit import borrowed, kernel
+from ..jit import borrowed, kernel, threaded
 from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
 from .fragment import fragment
-from .ops import apply, fragment_state
+from .ops import (FS_ALPHA_TEST, FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_STENCIL_TEST, apply,
+                  fragment_state, passes)
 
 if TYPE_CHECKING:                 # for the annotations only (the modules import this one)
     from .pipeline import DrawState, Framebuffer, Geometry
@@ -364,10 +365,60 @@ def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out,
     apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
 
 
-@kernel
-def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
-                 round_points, stipple, box, fs, overflow, atm, depth, out, alpha, stencil):
-    """Rasterize points or lines in submission order and write their fragments.
+@kernel(inline="llvm")
+def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a0, early_z,
+                   zfunc, ks, nk, const, aprov, av, use_fog, radial, overflow, atm, fs, depth,
+                   out, alpha, stencil):
+    """Line ``p``'s fragment at pixel (px, py) of coverage ``cov``: the stipple, its depth
+    and attributes from the line's planes (``dadx``, ``dady``, ``a0``: the ``nk``
+    attributes ``ks``, then 1/w and depth; ``const``: the colours are ``aprov[p]``'s),
+    then :func:`_put`. ``early_z``: the depth test decides first (no alpha or stencil
+    test comes before it). The arrays are borrowed views (no reference counts)."""
+    half = np.float32(0.5)
+    if stipple[0] != 0:
+        d = abs(np.float32(px) + half - sx) if xmajor else abs(np.float32(py) + half - sy)
+        c = cbase[p] + int(math.floor(d))
+        if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
+            return
+    xf = np.float32(px)
+    yf = np.float32(py)
+    z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
+    if early_z:
+        zt = z
+        if zt < 0.0 or zt > 1.0:             # as _put clamps it
+            zt = min(max(zt, np.float32(0.0)), np.float32(1.0))
+        if not passes(zfunc, zt, depth[py, px]):
+            return
+    w = np.float32(1.0) / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
+    for t in range(nk):
+        k = ks[t]
+        if const and k < L_FZ:
+            av[k] = aprov[p, k]
+        else:
+            av[k] = (dadx[k] * xf + dady[k] * yf + a0[k]) * w
+    fz = 0.0
+    fr = 0.0
+    if use_fog:
+        fz = np.float64(av[L_FZ])
+        if radial:
+            fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2 + fz * fz)
+    _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG], av[L_SB],
+         fz, fr, overflow, atm, fs, depth, out, alpha, stencil)
+
+
+RASTER_THREADS_MIN = 4_000
+"""Primitives from which :func:`draw` rasterizes in row bands on threads (fewer: one
+band, on the caller's thread)."""
+
+
+@threaded
+def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
+                 size, round_points, stipple, box, fs, overflow, atm, sec, depth, out, alpha,
+                 stencil):
+    """Rasterize points or lines in submission order and write their fragments in the
+    rows ``box[1] + band0 <= y < box[1] + band1``: ``raster_prims(box[3] - box[1], ...)``
+    runs bands of rows on threads. Every band takes every primitive that reaches it, in
+    order, so each pixel still meets its fragments in submission order.
 
     kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
     aprov : (m, N_LATTR) float32 the provoking vertex's attributes (flat shading);
@@ -381,12 +432,21 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     stipple : (enabled, factor, pattern) int64;
     box : (x0, y0, x1, y1) int64 pixels that may be drawn (viewport, scissor, buffer);
     fs : (FS_WIDTH,) float64 the per-fragment state (``ops.pack``, depth test included);
+    sec : whether lines interpolate the secondary colour (A's ``L_SR..L_SB``; else it is
+    0 everywhere and not read);
     depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32, stencil (H, W)
     uint8 or (0, 0): read and written by ``ops.apply``.
     """
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
-    bx0, by0, bx1, by1 = box[0], box[1], box[2], box[3]
+    bx0, bx1 = box[0], box[2]
+    by0 = box[1] + band0
+    by1 = min(box[3], box[1] + band1)
+    # with no alpha or stencil test before it, a fragment that fails the depth test
+    # writes nothing: test it before its attributes are computed
+    early_z = (fs[FS_DEPTH_TEST] != 0.0 and fs[FS_ALPHA_TEST] == 0.0
+               and (stencil.shape[0] == 0 or fs[FS_STENCIL_TEST] == 0.0))
+    zfunc = int(fs[FS_DEPTH_FUNC])
     # views without reference counts for the per-fragment _put (docs/dev/numba.md)
     atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v = (borrowed(atm), borrowed(fs),
                                                        borrowed(depth), borrowed(out),
@@ -394,12 +454,40 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     half = np.float32(0.5)
     one = np.float32(1.0)
     av = np.empty(N_LATTR, np.float32)
+    for k in range(N_LATTR):        # (a loop: np.zeros would be a parfor here)
+        av[k] = 0.0
     dadx = np.empty(N_LATTR + 2, np.float32)
     dady = np.empty(N_LATTR + 2, np.float32)
     a0 = np.empty(N_LATTR + 2, np.float32)
+    # the attributes a line's fragments read (the rest stay 0): colour and alpha, the
+    # secondary colour, the fog coordinate, the eye x and y of radial fog
+    ks = np.empty(N_LATTR, np.int64)
+    nk = 0
+    for k in range(N_LATTR):
+        if (L_SR <= k <= L_SB and not sec) or (k == L_FZ and not use_fog) or \
+                (k >= L_EX and not radial):
+            continue
+        ks[nk] = k
+        nk += 1
+    e_kind = np.empty(4, np.int64)   # a line's edges (see the DDA below)
+    e_s = np.empty(4, np.int64)
+    e_ds = np.empty(4, np.int64)
+    e_d = np.empty(4, np.int64)
+    e_q = np.empty(4, np.int64)
+    e_tie = np.empty(4, np.bool_)
+    # the per-fragment helper's arrays, borrowed too
+    cbase_v, stipple_v, aprov_v, av_v, ks_v = (borrowed(cbase), borrowed(stipple),
+                                               borrowed(aprov), borrowed(av), borrowed(ks))
+    dadx_v, dady_v, a0_v = borrowed(dadx), borrowed(dady), borrowed(a0)
+    # a band takes the primitives whose pixels may reach its rows
+    reach_y = np.float32(size) * half + np.float32(2.0)
+    band_lo = np.float32(by0) - reach_y
+    band_hi = np.float32(by1) + reach_y
     for p in range(prims.shape[0]):
         i = prims[p, 0]
         if kind == POINTS:
+            if yw[i] < band_lo or yw[i] >= band_hi:
+                continue
             r = np.float32(size) * half
             if round_points:
                 r = max(r, one)              # llvmpipe draws smooth points 2 wide at least
@@ -437,12 +525,15 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                          alpha_v, stencil_v)
             continue
         j = prims[p, 1]
+        if min(yw[i], yw[j]) >= band_hi or max(yw[i], yw[j]) < band_lo:
+            continue
         q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
         if not q[8]:
             continue
         X0, X1, X2, X3, Y0, Y1, Y2, Y3 = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
         swapped = q[9] != xw[i] or q[10] != yw[i]
         v1, v2 = (j, i) if swapped else (i, j)
+        const = flat or uniform
         # llvmpipe's line planes: attributes vary along the major axis only (measured),
         # anchored at v1's pixel-centre offset
         ldx = xw[v1] - xw[v2]
@@ -457,7 +548,10 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
             ln = np.float32(math.sqrt((xw[j] - xw[i]) ** 2 + (yw[j] - yw[i]) ** 2))
             ux = (xw[j] - xw[i]) / ln
             uy = (yw[j] - yw[i]) / ln
-        for k in range(N_LATTR + 2):
+        for t in range(nk + 2):          # the attributes read, then 1/w and depth
+            k = ks[t] if t < nk else N_LATTR + t - nk
+            if const and k < L_FZ:
+                continue                 # the provoking vertex's
             if k < N_LATTR:
                 a1, a2 = A[v1, k] * oow[v1], A[v2, k] * oow[v2]
             elif k == N_LATTR:
@@ -480,7 +574,6 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
             gy = np.float32(0.0) if xmaj else g
             dadx[k], dady[k] = gx, gy
             a0[k] = a1 - (gx * cx + gy * cy)
-        const = flat or uniform
         # stipple: counter from the segment's first submitted vertex, along the major axis
         xmajor = abs(xw[i] - xw[j]) >= abs(yw[i] - yw[j])
         sx, sy = xw[i], yw[i]
@@ -488,19 +581,87 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
         px1 = min(bx1, max(X0, X1, X2, X3) // 256 + 1)
         py0 = max(by0, min(Y0, Y1, Y2, Y3) // 256)
         py1 = min(by1, max(Y0, Y1, Y2, Y3) // 256 + 1)
-        reach = np.float32(size) * half + np.float32(1.5)
-        hw = np.float32(size) * half + half
-        if round_points:            # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out
-            ext = hw + one
-            px0 = max(bx0, int(math.floor(min(xw[i], xw[j]) - ext)))
-            px1 = min(bx1, int(math.ceil(max(xw[i], xw[j]) + ext)) + 1)
-            py0 = max(by0, int(math.floor(min(yw[i], yw[j]) - ext)))
-            py1 = min(by1, int(math.ceil(max(yw[i], yw[j]) + ext)) + 1)
-            reach = hw * np.float32(1.5) + np.float32(1.5)
-        # walk the major axis; across it only the pixels near the line (the exact test
-        # decides), so a long diagonal costs its length, not its bounding box
         slope = (yw[i] - yw[j]) / (xw[i] - xw[j]) if xmajor else \
             (xw[i] - xw[j]) / (yw[i] - yw[j])
+        n_major = (px1 - px0) if xmajor else (py1 - py0)
+        hw = np.float32(size) * half + half
+        if not round_points:
+            # the quad's edges as e = A n + B(m) in the minor (n) and major (m) pixel
+            # coordinates: each bounds n from below (A > 0) or above (A < 0), or holds or
+            # fails for a whole step (A = 0); the bounds step along the major axis as exact
+            # integers (a DDA), the pixels the edge test of every pixel would keep
+            area = (X0 * Y1 - X1 * Y0) + (X1 * Y2 - X2 * Y1) + (X2 * Y3 - X3 * Y2) + \
+                (X3 * Y0 - X0 * Y3)
+            m0 = px0 if xmajor else py0
+            for k in range(4):
+                xa, ya = (X0, Y0) if k == 0 else ((X1, Y1) if k == 1 else
+                                                  ((X2, Y2) if k == 2 else (X3, Y3)))
+                xb, yb = (X1, Y1) if k == 0 else ((X2, Y2) if k == 1 else
+                                                  ((X3, Y3) if k == 2 else (X0, Y0)))
+                if not area > 0:
+                    xa, ya, xb, yb = xb, yb, xa, ya
+                ex = xb - xa
+                ey = yb - ya
+                tie = ey < 0 or (ey == 0 and ex > 0)       # the top-left rule
+                if xmajor:
+                    ak = 256 * ex
+                    bk = ey * xa - ex * ya - ey * (256 * m0)
+                    dbk = -256 * ey
+                else:
+                    ak = -256 * ey
+                    bk = ey * xa - ex * ya + ex * (256 * m0)
+                    dbk = 256 * ex
+                if ak == 0:                  # e = B: the whole step in or out
+                    e_kind[k], e_s[k], e_ds[k], e_tie[k] = 0, bk, dbk, tie
+                    continue
+                if ak > 0:                   # n >= floor(S / D) + 1
+                    e_kind[k], e_s[k], e_ds[k], e_d[k] = 1, -bk - (1 if tie else 0), -dbk, ak
+                else:                        # n < floor(S / D) + 1
+                    e_kind[k], e_s[k], e_ds[k], e_d[k] = -1, bk - (0 if tie else 1), dbk, -ak
+                e_q[k] = e_s[k] // e_d[k]
+                e_s[k] -= e_q[k] * e_d[k]    # the remainder, 0 <= S < D
+            n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
+            for u in range(n_major):
+                lo, hi = n_lo, n_hi
+                for k in range(4):
+                    if e_kind[k] == 0:
+                        if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
+                            hi = lo
+                        e_s[k] += e_ds[k]
+                        continue
+                    if e_kind[k] > 0:
+                        lo = max(lo, e_q[k] + 1)
+                    else:
+                        hi = min(hi, e_q[k] + 1)
+                    r = e_s[k] + e_ds[k]
+                    d = e_d[k]
+                    while r >= d:
+                        r -= d
+                        e_q[k] += 1
+                    while r < 0:
+                        r += d
+                        e_q[k] -= 1
+                    e_s[k] = r
+                for v in range(lo, hi):
+                    if xmajor:
+                        px, py = px0 + u, v
+                    else:
+                        px, py = v, py0 + u
+                    _line_fragment(p, px, py, one, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
+                                   dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v,
+                                   av_v, use_fog,
+                                   radial, overflow, atm_v, fs_v, depth_v, out_v, alpha_v,
+                                   stencil_v)
+            continue
+        # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis, across
+        # it only the pixels near the line (the coverage decides), so a long diagonal costs
+        # its length, not its bounding box
+        ext = hw + one
+        px0 = max(bx0, int(math.floor(min(xw[i], xw[j]) - ext)))
+        px1 = min(bx1, int(math.ceil(max(xw[i], xw[j]) + ext)) + 1)
+        py0 = max(by0, int(math.floor(min(yw[i], yw[j]) - ext)))
+        py1 = min(by1, int(math.ceil(max(yw[i], yw[j]) + ext)) + 1)
+        reach = hw * np.float32(1.5) + np.float32(1.5)
         n_major = (px1 - px0) if xmajor else (py1 - py0)
         lo, hi = (py0, py1) if xmajor else (px0, px1)
         spans = (hi - lo) > 2.0 * reach + 3.0       # worth narrowing (a long slanted line)
@@ -522,39 +683,14 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                     py = v
                 else:
                     px = v
-                yf = np.float32(py)
-                cov = one
-                if round_points:
-                    cov = _aa_cov_persp(np.float32(px) + half - xw[i], yf + half - yw[i], ux,
-                                        uy, ln, hw, oow[i], oow[j])
-                    if cov <= np.float32(0.0):
-                        continue
-                elif not _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, np.int64(px) * 256,
-                                 np.int64(py) * 256):
+                cov = _aa_cov_persp(np.float32(px) + half - xw[i], np.float32(py) + half - yw[i],
+                                    ux, uy, ln, hw, oow[i], oow[j])
+                if cov <= np.float32(0.0):
                     continue
-                if stipple[0] != 0:
-                    d = abs(np.float32(px) + half - sx) if xmajor else \
-                        abs(np.float32(py) + half - sy)
-                    c = cbase[p] + int(math.floor(d))
-                    if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
-                        continue
-                xf = np.float32(px)
-                w = one / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
-                z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
-                for k in range(N_LATTR if use_fog else L_FZ):
-                    if const and k < L_FZ:
-                        av[k] = aprov[p, k]
-                    else:
-                        av[k] = (dadx[k] * xf + dady[k] * yf + a0[k]) * w
-                fz = 0.0
-                fr = 0.0
-                if use_fog:
-                    fz = np.float64(av[L_FZ])
-                    if radial:
-                        fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2
-                                       + fz * fz)
-                _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG],
-                     av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v)
+                _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
+                               dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v, av_v,
+                               use_fog, radial,
+                               overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v)
 
 
 # -- clipping ---------------------------------------------------------------------------------
@@ -720,11 +856,17 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
     stip = np.zeros(3, np.int64)
     if stipple is not None and kind == LINES:
         stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
-    raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
-                 np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
-                 float(size), bool(smooth), stip, box, fragment_state(st),
-                 int(st.model[OVERFLOW]), np.ascontiguousarray(st.atm, np.float64),
-                 fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
+    rows = y1 - y0
+    if rows <= 0 or x1 <= x0:
+        return len(prims)
+    # row bands on threads for a large draw (each takes the primitives in order)
+    run = raster_prims if len(prims) >= RASTER_THREADS_MIN else \
+        (lambda n, *args: raster_prims.kernel(0, n, *args))
+    run(rows, int(kind), prims, aprov, cbase, xw, yw, zw, oow,
+        np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform), float(size),
+        bool(smooth), stip, box, fragment_state(st), int(st.model[OVERFLOW]),
+        np.ascontiguousarray(st.atm, np.float64), bool(st.model[SEPARATE_SPECULAR] != 0.0),
+        fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
     return len(prims)
 
 
