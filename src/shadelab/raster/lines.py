@@ -60,8 +60,8 @@ import numpy as np
 from ..jit import borrowed, kernel, threaded
 from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
 from .fragment import fragment
-from .ops import (FS_ALPHA_TEST, FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_STENCIL_TEST, apply,
-                  fragment_state, passes)
+from .ops import (FS_ALPHA_TEST, FS_BLEND, FS_COLOR_MASK, FS_DEPTH_FUNC, FS_DEPTH_TEST,
+                  FS_DEPTH_WRITE, FS_LOGIC_OP, FS_STENCIL_TEST, apply, fragment_state, passes)
 
 if TYPE_CHECKING:                 # for the annotations only (the modules import this one)
     from .pipeline import DrawState, Framebuffer, Geometry
@@ -353,22 +353,49 @@ def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
 
 @kernel(inline="llvm")
 def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
-         stencil):
+         stencil, plain, tested):
     """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog
     (``fragment.fragment``), then the per-fragment operations ``ops.apply`` (alpha,
     stencil and depth tests, blending, masks) with the packed state ``fs``. The one
-    place a point or line fragment reaches the framebuffer."""
+    place a point or line fragment reaches the framebuffer.
+
+    ``plain``: the state has no alpha or stencil test, blending, logic op or masked
+    channel (:func:`_plain`), so the operations are the depth test (skipped when
+    ``tested``: it passed already) and the writes, done here as ``ops.apply`` does them."""
     if z < 0.0 or z > 1.0:
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
+    ztest = fs[FS_DEPTH_TEST] != 0.0
+    if plain and ztest and not tested and not passes(int(fs[FS_DEPTH_FUNC]), z, depth[y, x]):
+        return
     r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, False, 0.0, 0.0, 0.0,
                           0.0, atm)
-    apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
+    if not plain:
+        apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
+        return
+    if ztest and fs[FS_DEPTH_WRITE] != 0.0:
+        depth[y, x] = z
+    out[y, x, 0] = np.float32(r)
+    out[y, x, 1] = np.float32(g)
+    out[y, x, 2] = np.float32(b)
+    if alpha.shape[0] != 0:
+        alpha[y, x] = np.float32(a)
+
+
+@kernel(inline="llvm")
+def _plain(fs, stencil):
+    """Whether the packed state ``fs`` leaves a fragment only the depth test and the
+    writes: no alpha test, no stencil test (or no stencil buffer), no blending or logic
+    op, every channel written."""
+    return (fs[FS_ALPHA_TEST] == 0.0 and (stencil.shape[0] == 0 or fs[FS_STENCIL_TEST] == 0.0)
+            and fs[FS_BLEND] == 0.0 and fs[FS_LOGIC_OP] == 0.0 and fs[FS_COLOR_MASK] != 0.0
+            and fs[FS_COLOR_MASK + 1] != 0.0 and fs[FS_COLOR_MASK + 2] != 0.0
+            and fs[FS_COLOR_MASK + 3] != 0.0)
 
 
 @kernel(inline="llvm")
 def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a0, early_z,
                    zfunc, ks, nk, const, aprov, av, use_fog, radial, overflow, atm, fs, depth,
-                   out, alpha, stencil):
+                   out, alpha, stencil, plain):
     """Line ``p``'s fragment at pixel (px, py) of coverage ``cov``: the stipple, its depth
     and attributes from the line's planes (``dadx``, ``dady``, ``a0``: the ``nk``
     attributes ``ks``, then 1/w and depth; ``const``: the colours are ``aprov[p]``'s),
@@ -403,7 +430,7 @@ def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a
         if radial:
             fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2 + fz * fz)
     _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG], av[L_SB],
-         fz, fr, overflow, atm, fs, depth, out, alpha, stencil)
+         fz, fr, overflow, atm, fs, depth, out, alpha, stencil, plain, early_z)
 
 
 RASTER_THREADS_MIN = 4_000
@@ -447,6 +474,7 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
     early_z = (fs[FS_DEPTH_TEST] != 0.0 and fs[FS_ALPHA_TEST] == 0.0
                and (stencil.shape[0] == 0 or fs[FS_STENCIL_TEST] == 0.0))
     zfunc = int(fs[FS_DEPTH_FUNC])
+    plain = _plain(fs, stencil)
     # views without reference counts for the per-fragment _put (docs/dev/numba.md)
     atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v = (borrowed(atm), borrowed(fs),
                                                        borrowed(depth), borrowed(out),
@@ -522,7 +550,7 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                         cov = _aa_point_cov(ddx * ddx + ddy * ddy, r)
                     _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR],
                          av[L_SG], av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v,
-                         alpha_v, stencil_v)
+                         alpha_v, stencil_v, plain, False)
             continue
         j = prims[p, 1]
         if min(yw[i], yw[j]) >= band_hi or max(yw[i], yw[j]) < band_lo:
@@ -577,9 +605,10 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
         # stipple: counter from the segment's first submitted vertex, along the major axis
         xmajor = abs(xw[i] - xw[j]) >= abs(yw[i] - yw[j])
         sx, sy = xw[i], yw[i]
-        px0 = max(bx0, min(X0, X1, X2, X3) // 256)
+        # the pixel centres (256 p, fixed point) within the quad's box: a convex quad
+        px0 = max(bx0, -(-min(X0, X1, X2, X3) // 256))
         px1 = min(bx1, max(X0, X1, X2, X3) // 256 + 1)
-        py0 = max(by0, min(Y0, Y1, Y2, Y3) // 256)
+        py0 = max(by0, -(-min(Y0, Y1, Y2, Y3) // 256))
         py1 = min(by1, max(Y0, Y1, Y2, Y3) // 256 + 1)
         slope = (yw[i] - yw[j]) / (xw[i] - xw[j]) if xmajor else \
             (xw[i] - xw[j]) / (yw[i] - yw[j])
@@ -651,7 +680,7 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                                    dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v,
                                    av_v, use_fog,
                                    radial, overflow, atm_v, fs_v, depth_v, out_v, alpha_v,
-                                   stencil_v)
+                                   stencil_v, plain)
             continue
         # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis, across
         # it only the pixels near the line (the coverage decides), so a long diagonal costs
@@ -690,7 +719,8 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                 _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
                                dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v, av_v,
                                use_fog, radial,
-                               overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v)
+                               overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v,
+                               plain)
 
 
 # -- clipping ---------------------------------------------------------------------------------
@@ -797,11 +827,16 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
             c = np.clip(c, 0.0, 1.0)
         A[:, L_R:L_B + 1] = c
     A[:, L_A] = _p._alphas(geo, st)[0]
-    A[:, L_FZ] = np.abs(geo.P[:, 2])
-    A[:, L_EX:L_EY + 1] = geo.P[:, :2]
+    atm = np.ascontiguousarray(st.atm, np.float64)
+    if atm[ATM_MODE] != 0.0:                 # the fog coordinates only where fog reads them
+        A[:, L_FZ] = np.abs(geo.P[:, 2])
+        if atm[ATM_RADIAL] != 0.0:
+            A[:, L_EX:L_EY + 1] = geo.P[:, :2]
     uniform = (not st.lighting) and not np.any(geo.CV)
-    prov = np.asarray(geo.prov, np.int64)
-    aprov = np.ascontiguousarray(A[prov])
+    # the provoking vertex's attributes, read by flat shading and a uniform colour only
+    const = st.shade == _p.FLAT or uniform
+    aprov = np.ascontiguousarray(A[np.asarray(geo.prov, np.int64)]) if const else \
+        np.zeros((1, N_LATTR), np.float32)
     cbase = np.zeros(m, np.int64) if counters is None else np.asarray(counters, np.int64)
     # stage 2: clipping
     if kind == POINTS:
@@ -831,7 +866,8 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
         prims = np.arange(2 * k, dtype=np.int64).reshape(k, 2)
         # the stipple counter where a clipped segment now starts
         cbase = cbase[keep]
-    aprov = np.ascontiguousarray(aprov[keep])
+    if const and not keep.all():
+        aprov = np.ascontiguousarray(aprov[keep])
     cbase = np.ascontiguousarray(cbase[:len(prims)], np.int64)
     if len(prims) == 0:
         return 0
@@ -864,8 +900,8 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
         (lambda n, *args: raster_prims.kernel(0, n, *args))
     run(rows, int(kind), prims, aprov, cbase, xw, yw, zw, oow,
         np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform), float(size),
-        bool(smooth), stip, box, fragment_state(st), int(st.model[OVERFLOW]),
-        np.ascontiguousarray(st.atm, np.float64), bool(st.model[SEPARATE_SPECULAR] != 0.0),
+        bool(smooth), stip, box, fragment_state(st), int(st.model[OVERFLOW]), atm,
+        bool(st.model[SEPARATE_SPECULAR] != 0.0),
         fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
     return len(prims)
 
