@@ -352,6 +352,57 @@ def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
 
 
 @kernel(inline="llvm")
+def _line_plane(a1, a2, inv, xmaj, cx, cy):
+    """llvmpipe's line plane of an attribute with values ``a1``, ``a2`` (over w) at the
+    ends: (da/dx, da/dy, a at the origin), varying along the major axis only, ``inv``
+    1 / the ends' difference along it, anchored at (cx, cy). float32."""
+    g = (a1 - a2) * inv
+    gx = g if xmaj else np.float32(0.0)
+    gy = np.float32(0.0) if xmaj else g
+    return gx, gy, a1 - (gx * cx + gy * cy)
+
+
+@kernel(inline="llvm")
+def _edge_bound(xa, ya, xb, yb, ccw, xmajor, m0):
+    """The quad edge a -> b (fixed point; ``ccw``: the quad's winding) as a bound on the
+    minor pixel coordinate n of the pixel centres it keeps (the edge test of
+    :func:`_edge_in`), at major coordinate ``m0`` and per step along the major axis:
+    (kind, S, dS, D, q, tie). The edge function is e = A n + B(m) (centres at 256 n,
+    256 m); kind 1 (A > 0): n >= q + 1, kind -1 (A < 0): n < q + 1, with q = floor(S / D)
+    kept as q and the remainder 0 <= S < D, S growing by dS a step; kind 0 (A = 0): every
+    n or none, e = S (tie: whether e = 0 keeps a pixel, the top-left rule)."""
+    if not ccw:
+        xa, ya, xb, yb = xb, yb, xa, ya
+    ex = xb - xa
+    ey = yb - ya
+    tie = ey < 0 or (ey == 0 and ex > 0)
+    if xmajor:
+        ak = 256 * ex
+        bk = ey * xa - ex * ya - ey * (256 * m0)
+        dbk = -256 * ey
+    else:
+        ak = -256 * ey
+        bk = ey * xa - ex * ya + ex * (256 * m0)
+        dbk = 256 * ex
+    if ak == 0:
+        return 0, bk, dbk, np.int64(1), np.int64(0), tie
+    if ak > 0:                       # e > 0 (or >= 0): n > -B / A
+        kind, sv, ds, d = 1, -bk - (1 if tie else 0), -dbk, ak
+    else:                            # n < B / -A
+        kind, sv, ds, d = -1, bk - (0 if tie else 1), dbk, -ak
+    # floor(S / D) through float64 (exact operands, |S| < 2^53), then made exact
+    q = np.int64(math.floor(np.float64(sv) / np.float64(d)))
+    r = sv - q * d
+    if r < 0:
+        q -= 1
+        r += d
+    elif r >= d:
+        q += 1
+        r -= d
+    return kind, r, ds, d, q, tie
+
+
+@kernel(inline="llvm")
 def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
          stencil, plain, tested):
     """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog
@@ -576,32 +627,29 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
             ln = np.float32(math.sqrt((xw[j] - xw[i]) ** 2 + (yw[j] - yw[i]) ** 2))
             ux = (xw[j] - xw[i]) / ln
             uy = (yw[j] - yw[i]) / ln
-        for t in range(nk + 2):          # the attributes read, then 1/w and depth
+        if not round_points:             # the attributes read (not the provoking
+            o1, o2 = oow[v1], oow[v2]    # vertex's colours), then 1/w and depth
+            for t in range(nk):
+                k = ks[t]
+                if not (const and k < L_FZ):
+                    dadx[k], dady[k], a0[k] = _line_plane(A[v1, k] * o1, A[v2, k] * o2, inv,
+                                                          xmaj, cx, cy)
+            dadx[N_LATTR], dady[N_LATTR], a0[N_LATTR] = _line_plane(o1, o2, inv, xmaj, cx, cy)
+            dadx[N_LATTR + 1], dady[N_LATTR + 1], a0[N_LATTR + 1] = _line_plane(
+                zw[v1], zw[v2], inv, xmaj, cx, cy)
+        for t in range(nk + 2 if round_points else 0):    # GL_LINE_SMOOTH's planes
             k = ks[t] if t < nk else N_LATTR + t - nk
             if const and k < L_FZ:
                 continue                 # the provoking vertex's
             if k < N_LATTR:
-                a1, a2 = A[v1, k] * oow[v1], A[v2, k] * oow[v2]
+                b1, b2 = A[i, k] * oow[i], A[j, k] * oow[j]
             elif k == N_LATTR:
-                a1, a2 = oow[v1], oow[v2]
+                b1, b2 = oow[i], oow[j]
             else:
-                a1, a2 = zw[v1], zw[v2]
-            if round_points:
-                if k < N_LATTR:
-                    b1, b2 = A[i, k] * oow[i], A[j, k] * oow[j]
-                elif k == N_LATTR:
-                    b1, b2 = oow[i], oow[j]
-                else:
-                    b1, b2 = zw[i], zw[j]
-                g = (b2 - b1) / (ln + one)
-                dadx[k], dady[k] = g * ux, g * uy
-                a0[k] = b1 + g * ((half - xw[i]) * ux + (half - yw[i]) * uy + half)
-                continue
-            g = (a1 - a2) * inv
-            gx = g if xmaj else np.float32(0.0)
-            gy = np.float32(0.0) if xmaj else g
-            dadx[k], dady[k] = gx, gy
-            a0[k] = a1 - (gx * cx + gy * cy)
+                b1, b2 = zw[i], zw[j]
+            g = (b2 - b1) / (ln + one)
+            dadx[k], dady[k] = g * ux, g * uy
+            a0[k] = b1 + g * ((half - xw[i]) * ux + (half - yw[i]) * uy + half)
         # stipple: counter from the segment's first submitted vertex, along the major axis
         xmajor = abs(xw[i] - xw[j]) >= abs(yw[i] - yw[j])
         sx, sy = xw[i], yw[i]
@@ -621,56 +669,78 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
             # integers (a DDA), the pixels the edge test of every pixel would keep
             area = (X0 * Y1 - X1 * Y0) + (X1 * Y2 - X2 * Y1) + (X2 * Y3 - X3 * Y2) + \
                 (X3 * Y0 - X0 * Y3)
+            ccw = area > 0
             m0 = px0 if xmajor else py0
-            for k in range(4):
-                xa, ya = (X0, Y0) if k == 0 else ((X1, Y1) if k == 1 else
-                                                  ((X2, Y2) if k == 2 else (X3, Y3)))
-                xb, yb = (X1, Y1) if k == 0 else ((X2, Y2) if k == 1 else
-                                                  ((X3, Y3) if k == 2 else (X0, Y0)))
-                if not area > 0:
-                    xa, ya, xb, yb = xb, yb, xa, ya
-                ex = xb - xa
-                ey = yb - ya
-                tie = ey < 0 or (ey == 0 and ex > 0)       # the top-left rule
-                if xmajor:
-                    ak = 256 * ex
-                    bk = ey * xa - ex * ya - ey * (256 * m0)
-                    dbk = -256 * ey
-                else:
-                    ak = -256 * ey
-                    bk = ey * xa - ex * ya + ex * (256 * m0)
-                    dbk = 256 * ex
-                if ak == 0:                  # e = B: the whole step in or out
-                    e_kind[k], e_s[k], e_ds[k], e_tie[k] = 0, bk, dbk, tie
-                    continue
-                if ak > 0:                   # n >= floor(S / D) + 1
-                    e_kind[k], e_s[k], e_ds[k], e_d[k] = 1, -bk - (1 if tie else 0), -dbk, ak
-                else:                        # n < floor(S / D) + 1
-                    e_kind[k], e_s[k], e_ds[k], e_d[k] = -1, bk - (0 if tie else 1), dbk, -ak
-                e_q[k] = e_s[k] // e_d[k]
-                e_s[k] -= e_q[k] * e_d[k]    # the remainder, 0 <= S < D
+            e_kind[0], e_s[0], e_ds[0], e_d[0], e_q[0], e_tie[0] = _edge_bound(
+                X0, Y0, X1, Y1, ccw, xmajor, m0)
+            e_kind[1], e_s[1], e_ds[1], e_d[1], e_q[1], e_tie[1] = _edge_bound(
+                X1, Y1, X2, Y2, ccw, xmajor, m0)
+            e_kind[2], e_s[2], e_ds[2], e_d[2], e_q[2], e_tie[2] = _edge_bound(
+                X2, Y2, X3, Y3, ccw, xmajor, m0)
+            e_kind[3], e_s[3], e_ds[3], e_d[3], e_q[3], e_tie[3] = _edge_bound(
+                X3, Y3, X0, Y0, ccw, xmajor, m0)
             n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
+            # the quad's two sides across the minor axis (kind 0) and its two long edges,
+            # one bound below and one above, as scalars (any other shape: the loop below)
+            il = ih = iz = jz = -1
+            for k in range(4):
+                if e_kind[k] > 0:
+                    il = k
+                elif e_kind[k] < 0:
+                    ih = k
+                elif iz < 0:
+                    iz = k
+                else:
+                    jz = k
+            trapezoid = il >= 0 and ih >= 0 and iz >= 0 and jz >= 0
+            if trapezoid:
+                ql, rl, dsl, dl = e_q[il], e_s[il], e_ds[il], e_d[il]
+                qh, rh, dsh, dh = e_q[ih], e_s[ih], e_ds[ih], e_d[ih]
+                sz, dsz, tz = e_s[iz], e_ds[iz], e_tie[iz]
+                sj, dsj, tj = e_s[jz], e_ds[jz], e_tie[jz]
             for u in range(n_major):
-                lo, hi = n_lo, n_hi
-                for k in range(4):
-                    if e_kind[k] == 0:
-                        if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
-                            hi = lo
-                        e_s[k] += e_ds[k]
-                        continue
-                    if e_kind[k] > 0:
-                        lo = max(lo, e_q[k] + 1)
-                    else:
-                        hi = min(hi, e_q[k] + 1)
-                    r = e_s[k] + e_ds[k]
-                    d = e_d[k]
-                    while r >= d:
-                        r -= d
-                        e_q[k] += 1
-                    while r < 0:
-                        r += d
-                        e_q[k] -= 1
-                    e_s[k] = r
+                if trapezoid:
+                    lo = max(n_lo, ql + 1)
+                    hi = min(n_hi, qh + 1)
+                    if not ((sz > 0 or (sz == 0 and tz)) and (sj > 0 or (sj == 0 and tj))):
+                        hi = lo
+                    sz += dsz
+                    sj += dsj
+                    rl += dsl
+                    while rl >= dl:
+                        rl -= dl
+                        ql += 1
+                    while rl < 0:
+                        rl += dl
+                        ql -= 1
+                    rh += dsh
+                    while rh >= dh:
+                        rh -= dh
+                        qh += 1
+                    while rh < 0:
+                        rh += dh
+                        qh -= 1
+                else:
+                    lo, hi = n_lo, n_hi
+                    for k in range(4):
+                        if e_kind[k] == 0:
+                            if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
+                                hi = lo
+                            e_s[k] += e_ds[k]
+                            continue
+                        if e_kind[k] > 0:
+                            lo = max(lo, e_q[k] + 1)
+                        else:
+                            hi = min(hi, e_q[k] + 1)
+                        r = e_s[k] + e_ds[k]
+                        d = e_d[k]
+                        while r >= d:
+                            r -= d
+                            e_q[k] += 1
+                        while r < 0:
+                            r += d
+                            e_q[k] -= 1
+                        e_s[k] = r
                 for v in range(lo, hi):
                     if xmajor:
                         px, py = px0 + u, v
@@ -678,9 +748,8 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                         px, py = v, py0 + u
                     _line_fragment(p, px, py, one, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
                                    dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v,
-                                   av_v, use_fog,
-                                   radial, overflow, atm_v, fs_v, depth_v, out_v, alpha_v,
-                                   stencil_v, plain)
+                                   av_v, use_fog, radial, overflow, atm_v, fs_v, depth_v,
+                                   out_v, alpha_v, stencil_v, plain)
             continue
         # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis, across
         # it only the pixels near the line (the coverage decides), so a long diagonal costs
