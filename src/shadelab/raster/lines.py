@@ -225,7 +225,8 @@ def _snap(v):
 def _line_quad(x1, y1, x2, y2, width):
     """llvmpipe's line set-up: the quad corners (X0..X3, Y0..Y3, fixed point, pixel offset
     removed), whether anything is drawn, and the ends (x1, y1, x2, y2) after it orders them.
-    All arithmetic float32, as llvmpipe's."""
+    All arithmetic float32, as llvmpipe's (``np.floor``: an instruction, where
+    ``math.floor`` is a call that spills the caller's registers)."""
     half = np.float32(0.5)
     one = np.float32(1.0)
     zero = np.float32(0.0)
@@ -235,10 +236,10 @@ def _line_quad(x1, y1, x2, y2, width):
     xo = yo = xoe = yoe = zero
     if dx * dx + dy * dy == zero:
         return (0, 0, 0, 0, 0, 0, 0, 0, False, x1, y1, x2, y2)
-    x1d = x1 - np.float32(math.floor(x1)) - half
-    y1d = y1 - np.float32(math.floor(y1)) - half
-    x2d = x2 - np.float32(math.floor(x2)) - half
-    y2d = y2 - np.float32(math.floor(y2)) - half
+    x1d = x1 - np.floor(x1) - half
+    y1d = y1 - np.floor(y1) - half
+    x2d = x2 - np.floor(x2) - half
+    y2d = y2 - np.floor(y2) - half
     if abs(dx) >= abs(dy):
         dydx = dy / dx
         if y2d == -half and dy < zero:
@@ -251,7 +252,7 @@ def _line_quad(x1, y1, x2, y2, width):
         elif _sgn(-y1d) != _sgn(dy):
             ds = True
         else:
-            yi = (y1 - np.float32(math.floor(y1))) + x1d * dydx
+            yi = (y1 - np.floor(y1)) + x1d * dydx
             ds = yi < one and yi > zero
         # ... and at the end
         if abs(x2d) + abs(y2d) < half or _sgn(x2d) != _sgn(-dx):
@@ -259,7 +260,7 @@ def _line_quad(x1, y1, x2, y2, width):
         elif _sgn(-y2d) == _sgn(dy):
             de = True
         else:
-            yi = (y2 - np.float32(math.floor(y2))) + x2d * dydx
+            yi = (y2 - np.floor(y2)) + x2d * dydx
             de = yi < one and yi > zero
         wds = _sgn(-x1d) != _sgn(dx)
         wde = _sgn(x2d) == _sgn(-dx) or x2d == zero
@@ -293,14 +294,14 @@ def _line_quad(x1, y1, x2, y2, width):
     elif _sgn(-x1d) != _sgn(dx):
         ds = True
     else:
-        xi = (x1 - np.float32(math.floor(x1))) + y1d * dxdy
+        xi = (x1 - np.floor(x1)) + y1d * dxdy
         ds = xi < one and xi > zero
     if abs(x2d) + abs(y2d) < half or _sgn(y2d) != _sgn(-dy):
         de = False
     elif _sgn(-x2d) == _sgn(dx):
         de = True
     else:
-        xi = (x2 - np.float32(math.floor(x2))) + y2d * dxdy
+        xi = (x2 - np.floor(x2)) + y2d * dxdy
         de = xi < one and xi > zero
     wds = _sgn(-y1d) != _sgn(dy)
     wde = _sgn(y2d) == _sgn(-dy) or y2d == zero
@@ -455,7 +456,7 @@ def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a
     half = np.float32(0.5)
     if stipple[0] != 0:
         d = abs(np.float32(px) + half - sx) if xmajor else abs(np.float32(py) + half - sy)
-        c = cbase[p] + int(math.floor(d))
+        c = cbase[p] + int(np.floor(d))
         if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
             return
     xf = np.float32(px)
