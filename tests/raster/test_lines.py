@@ -81,6 +81,73 @@ def test_kernel_matches_reference_lines(width):
     assert np.array_equal(got, want)
 
 
+def _kernel_line_pixels(a, b, width):
+    """The pixels ``raster_prims`` draws for one line with window ends ``a``, ``b`` exactly
+    as given (float32; no transform to round them), every test off."""
+    from shadelab.lighting.packing import ATM_WIDTH
+    from shadelab.raster import ops
+    out = np.zeros((H, W, 3), np.float32)
+    A = np.ones((2, L.N_LATTR), np.float32)
+    L.raster_prims.kernel(0, H, L.LINES, np.array([[0, 1]], np.int64), A[:1].copy(),
+                          np.zeros(1, np.int64), np.array([a[0], b[0]], np.float32),
+                          np.array([a[1], b[1]], np.float32), np.zeros(2, np.float32),
+                          np.ones(2, np.float32), A, False, False, float(width), False,
+                          np.zeros(3, np.int64), np.array([0, 0, W, H], np.int64), ops.pack(),
+                          0, np.zeros(ATM_WIDTH), False, np.ones((H, W), np.float32), out,
+                          np.zeros((H, W), np.float32), np.zeros((0, 0), np.uint8))
+    return out[..., 0] > 0
+
+
+def test_kernel_matches_reference_line_by_line():
+    """Each line alone: the kernel's pixels (its quad's edges stepped as integers along
+    the major axis) are the readable twin's (the edge test at every pixel centre), for
+    ends on and off the pixel grid (centres, edges, corners: the top-left rule's ties),
+    every direction and widths from 1 to 4."""
+    rng = np.random.default_rng(11)
+    for k in range(400):
+        grid = (1, 2, 4, 256)[k % 4]        # ends on 1, 1/2, 1/4 or 1/256 pixel steps
+        a, b = (tuple(np.round(rng.uniform(3, 60, 2) * (1, 0.75) * grid) / grid)
+                for _ in range(2))
+        if k % 7 == 0:                       # axis-aligned and diagonal
+            b = (a[0], b[1]) if k % 2 else (b[0], a[1] + (b[0] - a[0]) * (1 if k % 3 else -1))
+        width = (1.0, 1.0, 1.5, 2.0, 3.0, 4.0)[k % 6]
+        want = _mask(L.line_pixels(*a, *b, width))
+        assert np.array_equal(_kernel_line_pixels(a, b, width), want), (a, b, width)
+
+
+def test_bands_on_threads_draw_as_one_band(monkeypatch):
+    """A draw of RASTER_THREADS_MIN lines or more is rasterized in row bands on threads,
+    each band taking every line in order: with blending (whose result depends on the
+    order) and a depth test it leaves the colour, alpha and depth of one band."""
+    rng = np.random.default_rng(5)
+    n = L.RASTER_THREADS_MIN + 500
+    v = np.empty((2 * n, 3), np.float32)
+    v[0::2] = rng.uniform((-1, -1, -0.5), (1, 1, 0.5), (n, 3))
+    v[1::2] = v[0::2] + rng.uniform(-0.1, 0.1, (n, 3))
+    col = rng.uniform(0, 1, (2 * n, 4)).astype(np.float32)
+
+    def draw():
+        with G.Context(160, 120) as ctx:
+            G.glEnable(G.GL_DEPTH_TEST)
+            G.glDepthFunc(G.GL_LEQUAL)
+            G.glEnable(G.GL_BLEND)
+            G.glBlendFunc(G.GL_SRC_ALPHA, G.GL_ONE_MINUS_SRC_ALPHA)
+            G.glLineWidth(1.5)
+            G.glEnableClientState(G.GL_VERTEX_ARRAY)
+            G.glEnableClientState(G.GL_COLOR_ARRAY)
+            G.glVertexPointer(3, G.GL_FLOAT, 0, v)
+            G.glColorPointer(4, G.GL_FLOAT, 0, col)
+            G.glDrawArrays(G.GL_LINES, 0, 2 * n)
+            G.glFinish()
+            return np.array(ctx.color), np.array(ctx.alpha), np.array(ctx.vis.depth)
+
+    banded = draw()
+    monkeypatch.setattr(L, "RASTER_THREADS_MIN", 10 ** 9)
+    whole = draw()
+    for a, b in zip(banded, whole):
+        assert np.array_equal(a, b)
+
+
 @pytest.mark.parametrize("size", [1.0, 2.0, 4.0, 7.0])
 def test_kernel_matches_reference_points(size):
     rng = np.random.default_rng(int(size))
