@@ -14,15 +14,19 @@ vertex per point or two per line segment. The stages:
    at the user clip planes (``DrawState.clip_planes``), its colours, alpha and fog
    coordinate interpolated linearly in clip space at the new ends (OpenGL 2.1
    section 2.12); pixels outside the viewport and scissor box are never drawn;
-3. **rasterization** (:func:`raster_prims`, one serial kernel, primitives in
-   order) as llvmpipe's ``lp_setup_line`` and ``lp_setup_point`` do:
+3. **rasterization** (:func:`raster_prims`, primitives in submission order; a draw
+   of :data:`RASTER_THREADS_MIN` or more runs bands of rows on threads, each band
+   taking every primitive that reaches it, in order) as llvmpipe's
+   ``lp_setup_line`` and ``lp_setup_point`` do:
 
    - a line becomes a parallelogram: for an x-major line (|dx| >= |dy|) the
      ends are moved along the line by up to half a pixel where GL's
      *diamond-exit* rule says the end pixel is (or is not) drawn, and the
      quad extends ``width / 2`` above and below the line (left and right for
      a y-major line); corners are snapped to 1/256 pixel and the quad is
-     filled with the triangles' top-left rule at pixel centres;
+     filled with the triangles' top-left rule at pixel centres (the kernel
+     steps each edge's bound along the major axis as exact integers, a DDA,
+     where the readable :func:`line_pixels` tests every pixel centre);
    - a point of size ``s`` (rounded to an integer, at least 1) covers the
      pixels whose centres lie in ``(x - s/2, x + s/2] x (y - s/2, y + s/2]``;
    - attributes along a line vary along its major axis only, as llvmpipe's
@@ -67,8 +71,8 @@ if TYPE_CHECKING:                 # for the annotations only (the modules import
     from .pipeline import DrawState, Framebuffer, Geometry
 
 
-__all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "clip_lines", "clip_points", "draw",
-           "line_pixels", "point_pixels", "stipple_counters"]
+__all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "RASTER_THREADS_MIN", "clip_lines",
+           "clip_points", "draw", "line_pixels", "point_pixels", "stipple_counters"]
 
 POINTS, LINES = 1, 2
 GUARD_BAND = 8.0
