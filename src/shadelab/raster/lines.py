@@ -473,6 +473,14 @@ def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a
         if not passes(zfunc, zt, depth[py, px]):
             return
     w = np.float32(1.0) / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
+    if nk == 4 and not const:            # colour and alpha only (the usual): in registers
+        zero = np.float32(0.0)
+        _put(px, py, z, (dadx[L_R] * xf + dady[L_R] * yf + a0[L_R]) * w,
+             (dadx[L_G] * xf + dady[L_G] * yf + a0[L_G]) * w,
+             (dadx[L_B] * xf + dady[L_B] * yf + a0[L_B]) * w,
+             ((dadx[L_A] * xf + dady[L_A] * yf + a0[L_A]) * w) * cov, zero, zero, zero, 0.0,
+             0.0, overflow, atm, fs, depth, out, alpha, stencil, plain, early_z)
+        return
     for t in range(nk):
         k = ks[t]
         if const and k < L_FZ:
