@@ -675,6 +675,12 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
             (xw[i] - xw[j]) / (yw[i] - yw[j])
         n_major = (px1 - px0) if xmajor else (py1 - py0)
         hw = np.float32(size) * half + half
+        # DDA state (see below); every name typed on both paths
+        trapezoid = spans = False
+        ql = rl = dsl = dl = qh = rh = dsh = dh = sz = dsz = sj = dsj = np.int64(0)
+        tz = tj = False
+        n_lo = n_hi = np.int64(0)
+        reach = np.float32(0.0)
         if not round_points:
             # the quad's edges as e = A n + B(m) in the minor (n) and major (m) pixel
             # coordinates: each bounds n from below (A > 0) or above (A < 0), or holds or
@@ -694,7 +700,7 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                 X3, Y3, X0, Y0, ccw, xmajor, m0)
             n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
             # the quad's two sides across the minor axis (kind 0) and its two long edges,
-            # one bound below and one above, as scalars (any other shape: the loop below)
+            # one bound below and one above, as scalars (any other shape: the arrays)
             il = ih = iz = jz = -1
             for k in range(4):
                 if e_kind[k] > 0:
@@ -711,99 +717,87 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                 qh, rh, dsh, dh = e_q[ih], e_s[ih], e_ds[ih], e_d[ih]
                 sz, dsz, tz = e_s[iz], e_ds[iz], e_tie[iz]
                 sj, dsj, tj = e_s[jz], e_ds[jz], e_tie[jz]
-            for u in range(n_major):
-                if trapezoid:
-                    lo = max(n_lo, ql + 1)
-                    hi = min(n_hi, qh + 1)
-                    if not ((sz > 0 or (sz == 0 and tz)) and (sj > 0 or (sj == 0 and tj))):
-                        hi = lo
-                    sz += dsz
-                    sj += dsj
-                    rl += dsl
-                    while rl >= dl:
-                        rl -= dl
-                        ql += 1
-                    while rl < 0:
-                        rl += dl
-                        ql -= 1
-                    rh += dsh
-                    while rh >= dh:
-                        rh -= dh
-                        qh += 1
-                    while rh < 0:
-                        rh += dh
-                        qh -= 1
-                else:
-                    lo, hi = n_lo, n_hi
-                    for k in range(4):
-                        if e_kind[k] == 0:
-                            if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
-                                hi = lo
-                            e_s[k] += e_ds[k]
-                            continue
-                        if e_kind[k] > 0:
-                            lo = max(lo, e_q[k] + 1)
-                        else:
-                            hi = min(hi, e_q[k] + 1)
-                        r = e_s[k] + e_ds[k]
-                        d = e_d[k]
-                        while r >= d:
-                            r -= d
-                            e_q[k] += 1
-                        while r < 0:
-                            r += d
-                            e_q[k] -= 1
-                        e_s[k] = r
-                for v in range(lo, hi):
-                    if xmajor:
-                        px, py = px0 + u, v
-                    else:
-                        px, py = v, py0 + u
-                    _line_fragment(p, px, py, one, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
-                                   dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v,
-                                   av_v, use_fog, radial, overflow, atm_v, fs_v, depth_v,
-                                   out_v, alpha_v, stencil_v, plain)
-            continue
-        # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis, across
-        # it only the pixels near the line (the coverage decides), so a long diagonal costs
-        # its length, not its bounding box
-        ext = hw + one
-        px0 = max(bx0, int(math.floor(min(xw[i], xw[j]) - ext)))
-        px1 = min(bx1, int(math.ceil(max(xw[i], xw[j]) + ext)) + 1)
-        py0 = max(by0, int(math.floor(min(yw[i], yw[j]) - ext)))
-        py1 = min(by1, int(math.ceil(max(yw[i], yw[j]) + ext)) + 1)
-        reach = hw * np.float32(1.5) + np.float32(1.5)
-        n_major = (px1 - px0) if xmajor else (py1 - py0)
-        lo, hi = (py0, py1) if xmajor else (px0, px1)
-        spans = (hi - lo) > 2.0 * reach + 3.0       # worth narrowing (a long slanted line)
+        else:
+            # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis,
+            # across it only the pixels near the line (the coverage decides), so a long
+            # diagonal costs its length, not its bounding box
+            ext = hw + one
+            px0 = max(bx0, int(math.floor(min(xw[i], xw[j]) - ext)))
+            px1 = min(bx1, int(math.ceil(max(xw[i], xw[j]) + ext)) + 1)
+            py0 = max(by0, int(math.floor(min(yw[i], yw[j]) - ext)))
+            py1 = min(by1, int(math.ceil(max(yw[i], yw[j]) + ext)) + 1)
+            reach = hw * np.float32(1.5) + np.float32(1.5)
+            n_major = (px1 - px0) if xmajor else (py1 - py0)
+            n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
+            spans = (n_hi - n_lo) > 2.0 * reach + 3.0    # worth narrowing (a long slant)
         for u in range(n_major):
-            if xmajor:
-                px = px0 + u
-                if spans:
-                    yc = yw[i] + (np.float32(px) + half - xw[i]) * slope
+            lo, hi = n_lo, n_hi
+            if round_points:
+                if spans and xmajor:
+                    yc = yw[i] + (np.float32(px0 + u) + half - xw[i]) * slope
                     lo = max(py0, int(math.floor(yc - reach)))
                     hi = min(py1, int(math.ceil(yc + reach)) + 1)
-            else:
-                py = py0 + u
-                if spans:
-                    xc = xw[i] + (np.float32(py) + half - yw[i]) * slope
+                elif spans:
+                    xc = xw[i] + (np.float32(py0 + u) + half - yw[i]) * slope
                     lo = max(px0, int(math.floor(xc - reach)))
                     hi = min(px1, int(math.ceil(xc + reach)) + 1)
+            elif trapezoid:
+                lo = max(n_lo, ql + 1)
+                hi = min(n_hi, qh + 1)
+                if not ((sz > 0 or (sz == 0 and tz)) and (sj > 0 or (sj == 0 and tj))):
+                    hi = lo
+                sz += dsz
+                sj += dsj
+                rl += dsl
+                while rl >= dl:
+                    rl -= dl
+                    ql += 1
+                while rl < 0:
+                    rl += dl
+                    ql -= 1
+                rh += dsh
+                while rh >= dh:
+                    rh -= dh
+                    qh += 1
+                while rh < 0:
+                    rh += dh
+                    qh -= 1
+            else:
+                for k in range(4):
+                    if e_kind[k] == 0:
+                        if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
+                            hi = lo
+                        e_s[k] += e_ds[k]
+                        continue
+                    if e_kind[k] > 0:
+                        lo = max(lo, e_q[k] + 1)
+                    else:
+                        hi = min(hi, e_q[k] + 1)
+                    r = e_s[k] + e_ds[k]
+                    d = e_d[k]
+                    while r >= d:
+                        r -= d
+                        e_q[k] += 1
+                    while r < 0:
+                        r += d
+                        e_q[k] -= 1
+                    e_s[k] = r
             for v in range(lo, hi):
                 if xmajor:
-                    py = v
+                    px, py = px0 + u, v
                 else:
-                    px = v
-                cov = _aa_cov_persp(np.float32(px) + half - xw[i], np.float32(py) + half - yw[i],
-                                    ux, uy, ln, hw, oow[i], oow[j])
-                if cov <= np.float32(0.0):
-                    continue
+                    px, py = v, py0 + u
+                cov = one
+                if round_points:
+                    cov = _aa_cov_persp(np.float32(px) + half - xw[i],
+                                        np.float32(py) + half - yw[i], ux, uy, ln, hw, oow[i],
+                                        oow[j])
+                    if cov <= np.float32(0.0):
+                        continue
                 _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
                                dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v, av_v,
-                               use_fog, radial,
-                               overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v,
-                               plain)
-
+                               use_fog, radial, overflow, atm_v, fs_v, depth_v, out_v, alpha_v,
+                               stencil_v, plain)
 
 # -- clipping ---------------------------------------------------------------------------------
 
