@@ -14,15 +14,19 @@ vertex per point or two per line segment. The stages:
    at the user clip planes (``DrawState.clip_planes``), its colours, alpha and fog
    coordinate interpolated linearly in clip space at the new ends (OpenGL 2.1
    section 2.12); pixels outside the viewport and scissor box are never drawn;
-3. **rasterization** (:func:`raster_prims`, one serial kernel, primitives in
-   order) as llvmpipe's ``lp_setup_line`` and ``lp_setup_point`` do:
+3. **rasterization** (:func:`raster_prims`, primitives in submission order; a draw
+   of :data:`RASTER_THREADS_MIN` or more runs bands of rows on threads, each band
+   taking every primitive that reaches it, in order) as llvmpipe's
+   ``lp_setup_line`` and ``lp_setup_point`` do:
 
    - a line becomes a parallelogram: for an x-major line (|dx| >= |dy|) the
      ends are moved along the line by up to half a pixel where GL's
      *diamond-exit* rule says the end pixel is (or is not) drawn, and the
      quad extends ``width / 2`` above and below the line (left and right for
      a y-major line); corners are snapped to 1/256 pixel and the quad is
-     filled with the triangles' top-left rule at pixel centres;
+     filled with the triangles' top-left rule at pixel centres (the kernel
+     steps each edge's bound along the major axis as exact integers, a DDA,
+     where the readable :func:`line_pixels` tests every pixel centre);
    - a point of size ``s`` (rounded to an integer, at least 1) covers the
      pixels whose centres lie in ``(x - s/2, x + s/2] x (y - s/2, y + s/2]``;
    - attributes along a line vary along its major axis only, as llvmpipe's
@@ -57,17 +61,18 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..jit import borrowed, kernel
+from ..jit import borrowed, kernel, threaded
 from ..lighting.packing import ATM_MODE, ATM_RADIAL, OVERFLOW, OVERFLOW_CLAMP, SEPARATE_SPECULAR
 from .fragment import fragment
-from .ops import apply, fragment_state
+from .ops import (FS_ALPHA_TEST, FS_BLEND, FS_COLOR_MASK, FS_DEPTH_FUNC, FS_DEPTH_TEST,
+                  FS_DEPTH_WRITE, FS_LOGIC_OP, FS_STENCIL_TEST, apply, fragment_state, passes)
 
 if TYPE_CHECKING:                 # for the annotations only (the modules import this one)
     from .pipeline import DrawState, Framebuffer, Geometry
 
 
-__all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "clip_lines", "clip_points", "draw",
-           "line_pixels", "point_pixels", "stipple_counters"]
+__all__ = ["GUARD_BAND", "LINES", "N_LATTR", "POINTS", "RASTER_THREADS_MIN", "clip_lines",
+           "clip_points", "draw", "line_pixels", "point_pixels", "stipple_counters"]
 
 POINTS, LINES = 1, 2
 GUARD_BAND = 8.0
@@ -224,7 +229,8 @@ def _snap(v):
 def _line_quad(x1, y1, x2, y2, width):
     """llvmpipe's line set-up: the quad corners (X0..X3, Y0..Y3, fixed point, pixel offset
     removed), whether anything is drawn, and the ends (x1, y1, x2, y2) after it orders them.
-    All arithmetic float32, as llvmpipe's."""
+    All arithmetic float32, as llvmpipe's (``np.floor``: an instruction, where
+    ``math.floor`` is a call that spills the caller's registers)."""
     half = np.float32(0.5)
     one = np.float32(1.0)
     zero = np.float32(0.0)
@@ -234,10 +240,10 @@ def _line_quad(x1, y1, x2, y2, width):
     xo = yo = xoe = yoe = zero
     if dx * dx + dy * dy == zero:
         return (0, 0, 0, 0, 0, 0, 0, 0, False, x1, y1, x2, y2)
-    x1d = x1 - np.float32(math.floor(x1)) - half
-    y1d = y1 - np.float32(math.floor(y1)) - half
-    x2d = x2 - np.float32(math.floor(x2)) - half
-    y2d = y2 - np.float32(math.floor(y2)) - half
+    x1d = x1 - np.floor(x1) - half
+    y1d = y1 - np.floor(y1) - half
+    x2d = x2 - np.floor(x2) - half
+    y2d = y2 - np.floor(y2) - half
     if abs(dx) >= abs(dy):
         dydx = dy / dx
         if y2d == -half and dy < zero:
@@ -250,7 +256,7 @@ def _line_quad(x1, y1, x2, y2, width):
         elif _sgn(-y1d) != _sgn(dy):
             ds = True
         else:
-            yi = (y1 - np.float32(math.floor(y1))) + x1d * dydx
+            yi = (y1 - np.floor(y1)) + x1d * dydx
             ds = yi < one and yi > zero
         # ... and at the end
         if abs(x2d) + abs(y2d) < half or _sgn(x2d) != _sgn(-dx):
@@ -258,7 +264,7 @@ def _line_quad(x1, y1, x2, y2, width):
         elif _sgn(-y2d) == _sgn(dy):
             de = True
         else:
-            yi = (y2 - np.float32(math.floor(y2))) + x2d * dydx
+            yi = (y2 - np.floor(y2)) + x2d * dydx
             de = yi < one and yi > zero
         wds = _sgn(-x1d) != _sgn(dx)
         wde = _sgn(x2d) == _sgn(-dx) or x2d == zero
@@ -292,14 +298,14 @@ def _line_quad(x1, y1, x2, y2, width):
     elif _sgn(-x1d) != _sgn(dx):
         ds = True
     else:
-        xi = (x1 - np.float32(math.floor(x1))) + y1d * dxdy
+        xi = (x1 - np.floor(x1)) + y1d * dxdy
         ds = xi < one and xi > zero
     if abs(x2d) + abs(y2d) < half or _sgn(y2d) != _sgn(-dy):
         de = False
     elif _sgn(-x2d) == _sgn(dx):
         de = True
     else:
-        xi = (x2 - np.float32(math.floor(x2))) + y2d * dxdy
+        xi = (x2 - np.floor(x2)) + y2d * dxdy
         de = xi < one and xi > zero
     wds = _sgn(-y1d) != _sgn(dy)
     wde = _sgn(y2d) == _sgn(-dy) or y2d == zero
@@ -351,23 +357,159 @@ def _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, px, py):
 
 
 @kernel(inline="llvm")
+def _line_plane(a1, a2, inv, xmaj, cx, cy):
+    """llvmpipe's line plane of an attribute with values ``a1``, ``a2`` (over w) at the
+    ends: (da/dx, da/dy, a at the origin), varying along the major axis only, ``inv``
+    1 / the ends' difference along it, anchored at (cx, cy). float32."""
+    g = (a1 - a2) * inv
+    gx = g if xmaj else np.float32(0.0)
+    gy = np.float32(0.0) if xmaj else g
+    return gx, gy, a1 - (gx * cx + gy * cy)
+
+
+@kernel(inline="llvm")
+def _edge_bound(xa, ya, xb, yb, ccw, xmajor, m0):
+    """The quad edge a -> b (fixed point; ``ccw``: the quad's winding) as a bound on the
+    minor pixel coordinate n of the pixel centres it keeps (the edge test of
+    :func:`_edge_in`), at major coordinate ``m0`` and per step along the major axis:
+    (kind, S, dS, D, q, tie). The edge function is e = A n + B(m) (centres at 256 n,
+    256 m); kind 1 (A > 0): n >= q + 1, kind -1 (A < 0): n < q + 1, with q = floor(S / D)
+    kept as q and the remainder 0 <= S < D, S growing by dS a step; kind 0 (A = 0): every
+    n or none, e = S (tie: whether e = 0 keeps a pixel, the top-left rule)."""
+    if not ccw:
+        xa, ya, xb, yb = xb, yb, xa, ya
+    ex = xb - xa
+    ey = yb - ya
+    tie = ey < 0 or (ey == 0 and ex > 0)
+    if xmajor:
+        ak = 256 * ex
+        bk = ey * xa - ex * ya - ey * (256 * m0)
+        dbk = -256 * ey
+    else:
+        ak = -256 * ey
+        bk = ey * xa - ex * ya + ex * (256 * m0)
+        dbk = 256 * ex
+    if ak == 0:
+        return 0, bk, dbk, np.int64(1), np.int64(0), tie
+    if ak > 0:                       # e > 0 (or >= 0): n > -B / A
+        kind, sv, ds, d = 1, -bk - (1 if tie else 0), -dbk, ak
+    else:                            # n < B / -A
+        kind, sv, ds, d = -1, bk - (0 if tie else 1), dbk, -ak
+    # floor(S / D) through float64 (exact operands, |S| < 2^53), then made exact
+    q = np.int64(math.floor(np.float64(sv) / np.float64(d)))
+    r = sv - q * d
+    if r < 0:
+        q -= 1
+        r += d
+    elif r >= d:
+        q += 1
+        r -= d
+    return kind, r, ds, d, q, tie
+
+
+@kernel(inline="llvm")
 def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
-         stencil):
+         stencil, plain, tested):
     """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog
     (``fragment.fragment``), then the per-fragment operations ``ops.apply`` (alpha,
     stencil and depth tests, blending, masks) with the packed state ``fs``. The one
-    place a point or line fragment reaches the framebuffer."""
+    place a point or line fragment reaches the framebuffer.
+
+    ``plain``: the state has no alpha or stencil test, blending, logic op or masked
+    channel (:func:`_plain`), so the operations are the depth test (skipped when
+    ``tested``: it passed already) and the writes, done here as ``ops.apply`` does them."""
     if z < 0.0 or z > 1.0:
         z = min(max(z, np.float32(0.0)), np.float32(1.0))
+    ztest = fs[FS_DEPTH_TEST] != 0.0
+    if plain and ztest and not tested and not passes(int(fs[FS_DEPTH_FUNC]), z, depth[y, x]):
+        return
     r, g, b, a = fragment(r, g, b, sr, sg, sb, a, fz, fr, overflow, atm, False, 0.0, 0.0, 0.0,
                           0.0, atm)
-    apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
+    if not plain:
+        apply(x, y, r, g, b, a, z, fs, out, alpha, depth, stencil)
+        return
+    if ztest and fs[FS_DEPTH_WRITE] != 0.0:
+        depth[y, x] = z
+    out[y, x, 0] = np.float32(r)
+    out[y, x, 1] = np.float32(g)
+    out[y, x, 2] = np.float32(b)
+    if alpha.shape[0] != 0:
+        alpha[y, x] = np.float32(a)
 
 
-@kernel
-def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, size,
-                 round_points, stipple, box, fs, overflow, atm, depth, out, alpha, stencil):
-    """Rasterize points or lines in submission order and write their fragments.
+@kernel(inline="llvm")
+def _plain(fs, stencil):
+    """Whether the packed state ``fs`` leaves a fragment only the depth test and the
+    writes: no alpha test, no stencil test (or no stencil buffer), no blending or logic
+    op, every channel written."""
+    return (fs[FS_ALPHA_TEST] == 0.0 and (stencil.shape[0] == 0 or fs[FS_STENCIL_TEST] == 0.0)
+            and fs[FS_BLEND] == 0.0 and fs[FS_LOGIC_OP] == 0.0 and fs[FS_COLOR_MASK] != 0.0
+            and fs[FS_COLOR_MASK + 1] != 0.0 and fs[FS_COLOR_MASK + 2] != 0.0
+            and fs[FS_COLOR_MASK + 3] != 0.0)
+
+
+@kernel(inline="llvm")
+def _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase, stipple, dadx, dady, a0, early_z,
+                   zfunc, ks, nk, const, aprov, av, use_fog, radial, overflow, atm, fs, depth,
+                   out, alpha, stencil, plain):
+    """Line ``p``'s fragment at pixel (px, py) of coverage ``cov``: the stipple, its depth
+    and attributes from the line's planes (``dadx``, ``dady``, ``a0``: the ``nk``
+    attributes ``ks``, then 1/w and depth; ``const``: the colours are ``aprov[p]``'s),
+    then :func:`_put`. ``early_z``: the depth test decides first (no alpha or stencil
+    test comes before it). The arrays are borrowed views (no reference counts)."""
+    half = np.float32(0.5)
+    if stipple[0] != 0:
+        d = abs(np.float32(px) + half - sx) if xmajor else abs(np.float32(py) + half - sy)
+        c = cbase[p] + int(np.floor(d))
+        if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
+            return
+    xf = np.float32(px)
+    yf = np.float32(py)
+    z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
+    if early_z:
+        zt = z
+        if zt < 0.0 or zt > 1.0:             # as _put clamps it
+            zt = min(max(zt, np.float32(0.0)), np.float32(1.0))
+        if not passes(zfunc, zt, depth[py, px]):
+            return
+    w = np.float32(1.0) / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
+    if nk == 4 and not const:            # colour and alpha only (the usual): in registers
+        zero = np.float32(0.0)
+        _put(px, py, z, (dadx[L_R] * xf + dady[L_R] * yf + a0[L_R]) * w,
+             (dadx[L_G] * xf + dady[L_G] * yf + a0[L_G]) * w,
+             (dadx[L_B] * xf + dady[L_B] * yf + a0[L_B]) * w,
+             ((dadx[L_A] * xf + dady[L_A] * yf + a0[L_A]) * w) * cov, zero, zero, zero, 0.0,
+             0.0, overflow, atm, fs, depth, out, alpha, stencil, plain, early_z)
+        return
+    for t in range(nk):
+        k = ks[t]
+        if const and k < L_FZ:
+            av[k] = aprov[p, k]
+        else:
+            av[k] = (dadx[k] * xf + dady[k] * yf + a0[k]) * w
+    fz = 0.0
+    fr = 0.0
+    if use_fog:
+        fz = np.float64(av[L_FZ])
+        if radial:
+            fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2 + fz * fz)
+    _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG], av[L_SB],
+         fz, fr, overflow, atm, fs, depth, out, alpha, stencil, plain, early_z)
+
+
+RASTER_THREADS_MIN = 4_000
+"""Primitives from which :func:`draw` rasterizes in row bands on threads (fewer: one
+band, on the caller's thread)."""
+
+
+@threaded
+def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
+                 size, round_points, stipple, box, fs, overflow, atm, sec, depth, out, alpha,
+                 stencil):
+    """Rasterize points or lines in submission order and write their fragments in the
+    rows ``box[1] + band0 <= y < box[1] + band1``: ``raster_prims(box[3] - box[1], ...)``
+    runs bands of rows on threads. Every band takes every primitive that reaches it, in
+    order, so each pixel still meets its fragments in submission order.
 
     kind : POINTS or LINES; prims : (m, 2) int64 vertex rows (a point uses column 0);
     aprov : (m, N_LATTR) float32 the provoking vertex's attributes (flat shading);
@@ -381,12 +523,22 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     stipple : (enabled, factor, pattern) int64;
     box : (x0, y0, x1, y1) int64 pixels that may be drawn (viewport, scissor, buffer);
     fs : (FS_WIDTH,) float64 the per-fragment state (``ops.pack``, depth test included);
+    sec : whether lines interpolate the secondary colour (A's ``L_SR..L_SB``; else it is
+    0 everywhere and not read);
     depth (H, W) float32, out (H, W, 3), alpha (H, W) or (0, 0) float32, stencil (H, W)
     uint8 or (0, 0): read and written by ``ops.apply``.
     """
     use_fog = atm[ATM_MODE] != 0.0
     radial = atm[ATM_RADIAL] != 0.0
-    bx0, by0, bx1, by1 = box[0], box[1], box[2], box[3]
+    bx0, bx1 = box[0], box[2]
+    by0 = box[1] + band0
+    by1 = min(box[3], box[1] + band1)
+    # with no alpha or stencil test before it, a fragment that fails the depth test
+    # writes nothing: test it before its attributes are computed
+    early_z = (fs[FS_DEPTH_TEST] != 0.0 and fs[FS_ALPHA_TEST] == 0.0
+               and (stencil.shape[0] == 0 or fs[FS_STENCIL_TEST] == 0.0))
+    zfunc = int(fs[FS_DEPTH_FUNC])
+    plain = _plain(fs, stencil)
     # views without reference counts for the per-fragment _put (docs/dev/numba.md)
     atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v = (borrowed(atm), borrowed(fs),
                                                        borrowed(depth), borrowed(out),
@@ -394,12 +546,40 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
     half = np.float32(0.5)
     one = np.float32(1.0)
     av = np.empty(N_LATTR, np.float32)
+    for k in range(N_LATTR):        # (a loop: np.zeros would be a parfor here)
+        av[k] = 0.0
     dadx = np.empty(N_LATTR + 2, np.float32)
     dady = np.empty(N_LATTR + 2, np.float32)
     a0 = np.empty(N_LATTR + 2, np.float32)
+    # the attributes a line's fragments read (the rest stay 0): colour and alpha, the
+    # secondary colour, the fog coordinate, the eye x and y of radial fog
+    ks = np.empty(N_LATTR, np.int64)
+    nk = 0
+    for k in range(N_LATTR):
+        if (L_SR <= k <= L_SB and not sec) or (k == L_FZ and not use_fog) or \
+                (k >= L_EX and not radial):
+            continue
+        ks[nk] = k
+        nk += 1
+    e_kind = np.empty(4, np.int64)   # a line's edges (see the DDA below)
+    e_s = np.empty(4, np.int64)
+    e_ds = np.empty(4, np.int64)
+    e_d = np.empty(4, np.int64)
+    e_q = np.empty(4, np.int64)
+    e_tie = np.empty(4, np.bool_)
+    # the per-fragment helper's arrays, borrowed too
+    cbase_v, stipple_v, aprov_v, av_v, ks_v = (borrowed(cbase), borrowed(stipple),
+                                               borrowed(aprov), borrowed(av), borrowed(ks))
+    dadx_v, dady_v, a0_v = borrowed(dadx), borrowed(dady), borrowed(a0)
+    # a band takes the primitives whose pixels may reach its rows
+    reach_y = np.float32(size) * half + np.float32(2.0)
+    band_lo = np.float32(by0) - reach_y
+    band_hi = np.float32(by1) + reach_y
     for p in range(prims.shape[0]):
         i = prims[p, 0]
         if kind == POINTS:
+            if yw[i] < band_lo or yw[i] >= band_hi:
+                continue
             r = np.float32(size) * half
             if round_points:
                 r = max(r, one)              # llvmpipe draws smooth points 2 wide at least
@@ -434,15 +614,18 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
                         cov = _aa_point_cov(ddx * ddx + ddy * ddy, r)
                     _put(px, py, zw[i], av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR],
                          av[L_SG], av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v,
-                         alpha_v, stencil_v)
+                         alpha_v, stencil_v, plain, False)
             continue
         j = prims[p, 1]
+        if min(yw[i], yw[j]) >= band_hi or max(yw[i], yw[j]) < band_lo:
+            continue
         q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
         if not q[8]:
             continue
         X0, X1, X2, X3, Y0, Y1, Y2, Y3 = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
         swapped = q[9] != xw[i] or q[10] != yw[i]
         v1, v2 = (j, i) if swapped else (i, j)
+        const = flat or uniform
         # llvmpipe's line planes: attributes vary along the major axis only (measured),
         # anchored at v1's pixel-centre offset
         ldx = xw[v1] - xw[v2]
@@ -457,105 +640,164 @@ def raster_prims(kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform, s
             ln = np.float32(math.sqrt((xw[j] - xw[i]) ** 2 + (yw[j] - yw[i]) ** 2))
             ux = (xw[j] - xw[i]) / ln
             uy = (yw[j] - yw[i]) / ln
-        for k in range(N_LATTR + 2):
+        if not round_points:             # the attributes read (not the provoking
+            o1, o2 = oow[v1], oow[v2]    # vertex's colours), then 1/w and depth
+            for t in range(nk):
+                k = ks[t]
+                if not (const and k < L_FZ):
+                    dadx[k], dady[k], a0[k] = _line_plane(A[v1, k] * o1, A[v2, k] * o2, inv,
+                                                          xmaj, cx, cy)
+            dadx[N_LATTR], dady[N_LATTR], a0[N_LATTR] = _line_plane(o1, o2, inv, xmaj, cx, cy)
+            dadx[N_LATTR + 1], dady[N_LATTR + 1], a0[N_LATTR + 1] = _line_plane(
+                zw[v1], zw[v2], inv, xmaj, cx, cy)
+        for t in range(nk + 2 if round_points else 0):    # GL_LINE_SMOOTH's planes
+            k = ks[t] if t < nk else N_LATTR + t - nk
+            if const and k < L_FZ:
+                continue                 # the provoking vertex's
             if k < N_LATTR:
-                a1, a2 = A[v1, k] * oow[v1], A[v2, k] * oow[v2]
+                b1, b2 = A[i, k] * oow[i], A[j, k] * oow[j]
             elif k == N_LATTR:
-                a1, a2 = oow[v1], oow[v2]
+                b1, b2 = oow[i], oow[j]
             else:
-                a1, a2 = zw[v1], zw[v2]
-            if round_points:
-                if k < N_LATTR:
-                    b1, b2 = A[i, k] * oow[i], A[j, k] * oow[j]
-                elif k == N_LATTR:
-                    b1, b2 = oow[i], oow[j]
-                else:
-                    b1, b2 = zw[i], zw[j]
-                g = (b2 - b1) / (ln + one)
-                dadx[k], dady[k] = g * ux, g * uy
-                a0[k] = b1 + g * ((half - xw[i]) * ux + (half - yw[i]) * uy + half)
-                continue
-            g = (a1 - a2) * inv
-            gx = g if xmaj else np.float32(0.0)
-            gy = np.float32(0.0) if xmaj else g
-            dadx[k], dady[k] = gx, gy
-            a0[k] = a1 - (gx * cx + gy * cy)
-        const = flat or uniform
+                b1, b2 = zw[i], zw[j]
+            g = (b2 - b1) / (ln + one)
+            dadx[k], dady[k] = g * ux, g * uy
+            a0[k] = b1 + g * ((half - xw[i]) * ux + (half - yw[i]) * uy + half)
         # stipple: counter from the segment's first submitted vertex, along the major axis
         xmajor = abs(xw[i] - xw[j]) >= abs(yw[i] - yw[j])
         sx, sy = xw[i], yw[i]
-        px0 = max(bx0, min(X0, X1, X2, X3) // 256)
+        # the pixel centres (256 p, fixed point) within the quad's box: a convex quad
+        px0 = max(bx0, -(-min(X0, X1, X2, X3) // 256))
         px1 = min(bx1, max(X0, X1, X2, X3) // 256 + 1)
-        py0 = max(by0, min(Y0, Y1, Y2, Y3) // 256)
+        py0 = max(by0, -(-min(Y0, Y1, Y2, Y3) // 256))
         py1 = min(by1, max(Y0, Y1, Y2, Y3) // 256 + 1)
-        reach = np.float32(size) * half + np.float32(1.5)
+        slope = (yw[i] - yw[j]) / (xw[i] - xw[j]) if xmajor else \
+            (xw[i] - xw[j]) / (yw[i] - yw[j])
+        n_major = (px1 - px0) if xmajor else (py1 - py0)
         hw = np.float32(size) * half + half
-        if round_points:            # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out
+        # DDA state (see below); every name typed on both paths
+        trapezoid = spans = False
+        ql = rl = dsl = dl = qh = rh = dsh = dh = sz = dsz = sj = dsj = np.int64(0)
+        tz = tj = False
+        n_lo = n_hi = np.int64(0)
+        reach = np.float32(0.0)
+        if not round_points:
+            # the quad's edges as e = A n + B(m) in the minor (n) and major (m) pixel
+            # coordinates: each bounds n from below (A > 0) or above (A < 0), or holds or
+            # fails for a whole step (A = 0); the bounds step along the major axis as exact
+            # integers (a DDA), the pixels the edge test of every pixel would keep
+            area = (X0 * Y1 - X1 * Y0) + (X1 * Y2 - X2 * Y1) + (X2 * Y3 - X3 * Y2) + \
+                (X3 * Y0 - X0 * Y3)
+            ccw = area > 0
+            m0 = px0 if xmajor else py0
+            e_kind[0], e_s[0], e_ds[0], e_d[0], e_q[0], e_tie[0] = _edge_bound(
+                X0, Y0, X1, Y1, ccw, xmajor, m0)
+            e_kind[1], e_s[1], e_ds[1], e_d[1], e_q[1], e_tie[1] = _edge_bound(
+                X1, Y1, X2, Y2, ccw, xmajor, m0)
+            e_kind[2], e_s[2], e_ds[2], e_d[2], e_q[2], e_tie[2] = _edge_bound(
+                X2, Y2, X3, Y3, ccw, xmajor, m0)
+            e_kind[3], e_s[3], e_ds[3], e_d[3], e_q[3], e_tie[3] = _edge_bound(
+                X3, Y3, X0, Y0, ccw, xmajor, m0)
+            n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
+            # the quad's two sides across the minor axis (kind 0) and its two long edges,
+            # one bound below and one above, as scalars (any other shape: the arrays)
+            il = ih = iz = jz = -1
+            for k in range(4):
+                if e_kind[k] > 0:
+                    il = k
+                elif e_kind[k] < 0:
+                    ih = k
+                elif iz < 0:
+                    iz = k
+                else:
+                    jz = k
+            trapezoid = il >= 0 and ih >= 0 and iz >= 0 and jz >= 0
+            if trapezoid:
+                ql, rl, dsl, dl = e_q[il], e_s[il], e_ds[il], e_d[il]
+                qh, rh, dsh, dh = e_q[ih], e_s[ih], e_ds[ih], e_d[ih]
+                sz, dsz, tz = e_s[iz], e_ds[iz], e_tie[iz]
+                sj, dsj, tj = e_s[jz], e_ds[jz], e_tie[jz]
+        else:
+            # GL_LINE_SMOOTH: the footprint reaches hw + 1/2 out; walk the major axis,
+            # across it only the pixels near the line (the coverage decides), so a long
+            # diagonal costs its length, not its bounding box
             ext = hw + one
             px0 = max(bx0, int(math.floor(min(xw[i], xw[j]) - ext)))
             px1 = min(bx1, int(math.ceil(max(xw[i], xw[j]) + ext)) + 1)
             py0 = max(by0, int(math.floor(min(yw[i], yw[j]) - ext)))
             py1 = min(by1, int(math.ceil(max(yw[i], yw[j]) + ext)) + 1)
             reach = hw * np.float32(1.5) + np.float32(1.5)
-        # walk the major axis; across it only the pixels near the line (the exact test
-        # decides), so a long diagonal costs its length, not its bounding box
-        slope = (yw[i] - yw[j]) / (xw[i] - xw[j]) if xmajor else \
-            (xw[i] - xw[j]) / (yw[i] - yw[j])
-        n_major = (px1 - px0) if xmajor else (py1 - py0)
-        lo, hi = (py0, py1) if xmajor else (px0, px1)
-        spans = (hi - lo) > 2.0 * reach + 3.0       # worth narrowing (a long slanted line)
+            n_major = (px1 - px0) if xmajor else (py1 - py0)
+            n_lo, n_hi = (py0, py1) if xmajor else (px0, px1)
+            spans = (n_hi - n_lo) > 2.0 * reach + 3.0    # worth narrowing (a long slant)
         for u in range(n_major):
-            if xmajor:
-                px = px0 + u
-                if spans:
-                    yc = yw[i] + (np.float32(px) + half - xw[i]) * slope
+            lo, hi = n_lo, n_hi
+            if round_points:
+                if spans and xmajor:
+                    yc = yw[i] + (np.float32(px0 + u) + half - xw[i]) * slope
                     lo = max(py0, int(math.floor(yc - reach)))
                     hi = min(py1, int(math.ceil(yc + reach)) + 1)
-            else:
-                py = py0 + u
-                if spans:
-                    xc = xw[i] + (np.float32(py) + half - yw[i]) * slope
+                elif spans:
+                    xc = xw[i] + (np.float32(py0 + u) + half - yw[i]) * slope
                     lo = max(px0, int(math.floor(xc - reach)))
                     hi = min(px1, int(math.ceil(xc + reach)) + 1)
+            elif trapezoid:
+                lo = max(n_lo, ql + 1)
+                hi = min(n_hi, qh + 1)
+                if not ((sz > 0 or (sz == 0 and tz)) and (sj > 0 or (sj == 0 and tj))):
+                    hi = lo
+                sz += dsz
+                sj += dsj
+                rl += dsl
+                while rl >= dl:
+                    rl -= dl
+                    ql += 1
+                while rl < 0:
+                    rl += dl
+                    ql -= 1
+                rh += dsh
+                while rh >= dh:
+                    rh -= dh
+                    qh += 1
+                while rh < 0:
+                    rh += dh
+                    qh -= 1
+            else:
+                for k in range(4):
+                    if e_kind[k] == 0:
+                        if not (e_s[k] > 0 or (e_s[k] == 0 and e_tie[k])):
+                            hi = lo
+                        e_s[k] += e_ds[k]
+                        continue
+                    if e_kind[k] > 0:
+                        lo = max(lo, e_q[k] + 1)
+                    else:
+                        hi = min(hi, e_q[k] + 1)
+                    r = e_s[k] + e_ds[k]
+                    d = e_d[k]
+                    while r >= d:
+                        r -= d
+                        e_q[k] += 1
+                    while r < 0:
+                        r += d
+                        e_q[k] -= 1
+                    e_s[k] = r
             for v in range(lo, hi):
                 if xmajor:
-                    py = v
+                    px, py = px0 + u, v
                 else:
-                    px = v
-                yf = np.float32(py)
+                    px, py = v, py0 + u
                 cov = one
                 if round_points:
-                    cov = _aa_cov_persp(np.float32(px) + half - xw[i], yf + half - yw[i], ux,
-                                        uy, ln, hw, oow[i], oow[j])
+                    cov = _aa_cov_persp(np.float32(px) + half - xw[i],
+                                        np.float32(py) + half - yw[i], ux, uy, ln, hw, oow[i],
+                                        oow[j])
                     if cov <= np.float32(0.0):
                         continue
-                elif not _inside(X0, Y0, X1, Y1, X2, Y2, X3, Y3, np.int64(px) * 256,
-                                 np.int64(py) * 256):
-                    continue
-                if stipple[0] != 0:
-                    d = abs(np.float32(px) + half - sx) if xmajor else \
-                        abs(np.float32(py) + half - sy)
-                    c = cbase[p] + int(math.floor(d))
-                    if (stipple[2] >> ((c // stipple[1]) & 15)) & 1 == 0:
-                        continue
-                xf = np.float32(px)
-                w = one / (dadx[N_LATTR] * xf + dady[N_LATTR] * yf + a0[N_LATTR])
-                z = dadx[N_LATTR + 1] * xf + dady[N_LATTR + 1] * yf + a0[N_LATTR + 1]
-                for k in range(N_LATTR if use_fog else L_FZ):
-                    if const and k < L_FZ:
-                        av[k] = aprov[p, k]
-                    else:
-                        av[k] = (dadx[k] * xf + dady[k] * yf + a0[k]) * w
-                fz = 0.0
-                fr = 0.0
-                if use_fog:
-                    fz = np.float64(av[L_FZ])
-                    if radial:
-                        fr = math.sqrt(np.float64(av[L_EX]) ** 2 + np.float64(av[L_EY]) ** 2
-                                       + fz * fz)
-                _put(px, py, z, av[L_R], av[L_G], av[L_B], av[L_A] * cov, av[L_SR], av[L_SG],
-                     av[L_SB], fz, fr, overflow, atm_v, fs_v, depth_v, out_v, alpha_v, stencil_v)
-
+                _line_fragment(p, px, py, cov, xmajor, sx, sy, cbase_v, stipple_v, dadx_v,
+                               dady_v, a0_v, early_z, zfunc, ks_v, nk, const, aprov_v, av_v,
+                               use_fog, radial, overflow, atm_v, fs_v, depth_v, out_v, alpha_v,
+                               stencil_v, plain)
 
 # -- clipping ---------------------------------------------------------------------------------
 
@@ -661,11 +903,16 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
             c = np.clip(c, 0.0, 1.0)
         A[:, L_R:L_B + 1] = c
     A[:, L_A] = _p._alphas(geo, st)[0]
-    A[:, L_FZ] = np.abs(geo.P[:, 2])
-    A[:, L_EX:L_EY + 1] = geo.P[:, :2]
+    atm = np.ascontiguousarray(st.atm, np.float64)
+    if atm[ATM_MODE] != 0.0:                 # the fog coordinates only where fog reads them
+        A[:, L_FZ] = np.abs(geo.P[:, 2])
+        if atm[ATM_RADIAL] != 0.0:
+            A[:, L_EX:L_EY + 1] = geo.P[:, :2]
     uniform = (not st.lighting) and not np.any(geo.CV)
-    prov = np.asarray(geo.prov, np.int64)
-    aprov = np.ascontiguousarray(A[prov])
+    # the provoking vertex's attributes, read by flat shading and a uniform colour only
+    const = st.shade == _p.FLAT or uniform
+    aprov = np.ascontiguousarray(A[np.asarray(geo.prov, np.int64)]) if const else \
+        np.zeros((1, N_LATTR), np.float32)
     cbase = np.zeros(m, np.int64) if counters is None else np.asarray(counters, np.int64)
     # stage 2: clipping
     if kind == POINTS:
@@ -695,7 +942,8 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
         prims = np.arange(2 * k, dtype=np.int64).reshape(k, 2)
         # the stipple counter where a clipped segment now starts
         cbase = cbase[keep]
-    aprov = np.ascontiguousarray(aprov[keep])
+    if const and not keep.all():
+        aprov = np.ascontiguousarray(aprov[keep])
     cbase = np.ascontiguousarray(cbase[:len(prims)], np.int64)
     if len(prims) == 0:
         return 0
@@ -720,11 +968,17 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
     stip = np.zeros(3, np.int64)
     if stipple is not None and kind == LINES:
         stip[:] = (1, int(stipple[0]), int(stipple[1]) & 0xFFFF)
-    raster_prims(int(kind), prims, aprov, cbase, xw, yw, zw, oow,
-                 np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform),
-                 float(size), bool(smooth), stip, box, fragment_state(st),
-                 int(st.model[OVERFLOW]), np.ascontiguousarray(st.atm, np.float64),
-                 fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
+    rows = y1 - y0
+    if rows <= 0 or x1 <= x0:
+        return len(prims)
+    # row bands on threads for a large draw (each takes the primitives in order)
+    run = raster_prims if len(prims) >= RASTER_THREADS_MIN else \
+        (lambda n, *args: raster_prims.kernel(0, n, *args))
+    run(rows, int(kind), prims, aprov, cbase, xw, yw, zw, oow,
+        np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform), float(size),
+        bool(smooth), stip, box, fragment_state(st), int(st.model[OVERFLOW]), atm,
+        bool(st.model[SEPARATE_SPECULAR] != 0.0),
+        fb.vis.depth, fb.color, fb.alpha, _p._stencil(fb))
     return len(prims)
 
 
