@@ -24,6 +24,7 @@ from ..constants import (
     GL_DOMAIN,
     GL_FILL,
     GL_INVALID_ENUM,
+    GL_INVALID_OPERATION,
     GL_INVALID_VALUE,
     GL_LINE,
     GL_LINE_STRIP,
@@ -38,7 +39,7 @@ from ..constants import (
     GL_TRIANGLE_STRIP,
 )
 from ..context import GLError
-from .calls import current, gl
+from .calls import FUNCTIONS, current, gl
 
 __all__ = ["glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2d",
            "glEvalCoord2dv", "glEvalCoord2f", "glEvalCoord2fv", "glEvalMesh1", "glEvalMesh2",
@@ -360,6 +361,29 @@ def _eval_coord(dims, args):
     attrs = evaluate1(ctx, u) if dims == 1 else evaluate2(ctx, u, np.array([args[1]], f32))
     with _KeepCurrent(ctx):
         _send(ctx, attrs, 0)
+
+
+def eval_coords2(mode, uv):
+    """``glBegin(mode)``, ``glEvalCoord2f`` at each domain point of ``uv`` (n, 2), ``glEnd``,
+    as one call (what GLU's NURBS renderer issues per fan and strip). A display list
+    records it whole and evaluates it when it runs, with the maps and enables of then,
+    as Mesa evaluates the glEvalCoord calls it compiles."""
+    ctx = current()
+    uv = np.asarray(uv, f32).reshape(-1, 2)
+    if not ctx.compile_call("_glEvalCoords2", (int(mode), uv)):
+        return
+    if ctx.builder is not None:
+        ctx.set_error(GL_INVALID_OPERATION)
+        return
+    attrs = evaluate2(ctx, uv[:, 0].copy(), uv[:, 1].copy())
+    ctx.begin(int(mode))
+    with _KeepCurrent(ctx):
+        for i in range(len(uv)):
+            _send(ctx, attrs, i)
+    ctx.end()
+
+
+FUNCTIONS["_glEvalCoords2"] = eval_coords2     # the name display lists record it by
 
 
 def glEvalCoord1f(u):

@@ -77,6 +77,8 @@ from ..constants import (
     GL_MAP1_VERTEX_4,
     GL_MAP1_GRID_DOMAIN,
     GL_MAP1_GRID_SEGMENTS,
+    GL_QUAD_STRIP,
+    GL_TRIANGLE_FAN,
     GL_TRIANGLES,
     GL_MAP2_COLOR_4,
     GL_MAP2_GRID_DOMAIN,
@@ -135,6 +137,7 @@ from ..constants import (
     GLU_TESS_END,
     GLU_TESS_COMBINE,
 )
+from . import nurbstess
 from .calls import current
 from .evaluators import horner_surface, surface_derivatives
 
@@ -663,9 +666,14 @@ def gluEndSurface(nurb):
             attrs[s[0]] = _patches(s)
     pos = _patches(geom[-1])
     display = int(nurb.props[GLU_DISPLAY_MODE])
+    libglu = not loops and int(nurb.props[GLU_SAMPLING_METHOD]) != GLU_PARAMETRIC_ERROR
     if int(nurb.props[GLU_NURBS_MODE]) == GLU_NURBS_TESSELLATOR:
         for k, (s0, s1, t0, t1, cn) in enumerate(pos):
             if culled(ctx, nurb, cn):
+                continue
+            if libglu:
+                for mode, uv in _plan_primitives(_plan(ctx, nurb, cn, s0, s1, t0, t1)):
+                    _emit(nurb, mode, _evaluate_patch(cn, attrs, k, s0, s1, t0, t1, uv))
                 continue
             nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
             tri = _domain_triangles(loops, s0, s1, t0, t1, nu, nv)
@@ -687,6 +695,9 @@ def gluEndSurface(nurb):
         for t, patches in attrs.items():
             a = patches[k] if k < len(patches) else patches[-1]
             evaluators.glMap2f(t, s0, s1, t0, t1, a[4].astype(np.float32))
+        if libglu and display == GLU_FILL:
+            _draw_plan(evaluators, _plan(ctx, nurb, cn, s0, s1, t0, t1))
+            continue
         nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
         # GLU_FILL: the grid with t running down, so that glEvalMesh2's strips turn
         # counterclockwise in (s, t), the way libGLU's triangles face (face culling keeps
@@ -717,6 +728,66 @@ def gluEndSurface(nurb):
             capabilities.glDisable(t)
     (gu, gv), (u1, u2, v1, v2) = grid[0][:2], grid[1][:4]
     evaluators.glMapGrid2f(int(gu), u1, u2, int(gv), v1, v2)
+
+
+def _plan(ctx, nurb, cn, s0, s1, t0, t1):
+    """libGLU's tessellation of one untrimmed Bézier patch (:func:`.nurbstess.plan`)
+    with the sampling matrices, tolerance and GLU_U_STEP / GLU_V_STEP of ``nurb``."""
+    if not nurb.props[GLU_AUTO_LOAD_MATRIX] and nurb.sampling is not None:
+        m, p, viewport = nurb.sampling
+        mvp = p @ m
+    else:
+        mvp = mx.matmul(ctx.projection, ctx.modelview).astype(np.float64)
+        viewport = ctx.rs.viewport
+    spts = nurbstess.sampling_points(cn, mvp, viewport)
+    return nurbstess.plan(spts, s0, s1, t0, t1, float(nurb.props[GLU_SAMPLING_TOLERANCE]),
+                          (float(nurb.props[GLU_U_STEP]), float(nurb.props[GLU_V_STEP])),
+                          int(nurb.props[GLU_SAMPLING_METHOD]) == GLU_DOMAIN_DISTANCE)
+
+
+def _draw_plan(evaluators, plan):
+    """The plan as libGLU's renderer draws it: glBegin(GL_TRIANGLE_FAN / GL_QUAD_STRIP)
+    with glEvalCoord2f, the grid as glMapGrid2f and glEvalMesh2(GL_FILL)."""
+    for prim in plan:
+        if prim[0] == "grid":
+            u0, u1, nu, v0, v1, nv = prim[1:]
+            evaluators.glMapGrid2f(nu, u0, u1, nv, v0, v1)
+            evaluators.glEvalMesh2(GL_FILL, 0, nu, 0, nv)
+        else:
+            evaluators.eval_coords2(GL_TRIANGLE_FAN if prim[0] == "fan" else GL_QUAD_STRIP,
+                                    prim[1])
+
+
+def _plan_primitives(plan):
+    """The plan as libGLU's GLU_NURBS_TESSELLATOR hands it over: [(GL mode, (m, 2) domain
+    points)], the fans as GL_TRIANGLE_FAN and the grid as GL_QUAD_STRIPs (one per step
+    of its longer direction, libnurbs' mapmesh2f with output_triangles)."""
+    f32 = np.float32
+    out = []
+    for prim in plan:
+        if prim[0] != "grid":
+            out.append((GL_TRIANGLE_FAN if prim[0] == "fan" else GL_QUAD_STRIP,
+                        np.asarray(prim[1], np.float64)))
+            continue
+        u0, u1, nu, v0, v1, nv = prim[1:]
+        du, dv = f32(f32(u1 - u0) / f32(nu)), f32(f32(v1 - v0) / f32(nv))
+
+        def at(x0, x1, d, n, i):
+            return x1 if i == n else f32(x0 + f32(i * d))
+
+        if nu >= nv:
+            for i in range(nu):
+                a, b = at(u0, u1, du, nu, i), at(u0, u1, du, nu, i + 1)
+                vs = [at(v0, v1, dv, nv, j) for j in range(nv, -1, -1)]
+                out.append((GL_QUAD_STRIP, np.array([(x, v) for v in vs for x in (a, b)],
+                                                    np.float64)))
+        else:
+            for i in range(nv):
+                a, b = at(v0, v1, dv, nv, i), at(v0, v1, dv, nv, i + 1)
+                us = [at(u0, u1, du, nu, j) for j in range(nu, -1, -1)]
+                out.append((GL_QUAD_STRIP, np.array([(u, y) for u in us for y in (b, a)],
+                                                    np.float64)))
+    return out
 
 
 def _triangles(evaluators, tri, outline):
