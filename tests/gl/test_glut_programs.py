@@ -28,10 +28,9 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "tom/arraytest", "tom/lorentz", "glut_gluttimerfunc_testCase", "glut_molehill"]
 # below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
 # interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
-KNOWN_IDENTICAL = {"redbook_smooth": 0.994, "glut_molehill": 0.93}
-# below the 99.95 % within-1/255 target: NURBS hills whose patch boundaries libGLU samples
-# more finely (and one patch it splits) than the evaluator grid shadelab.gl draws
-KNOWN_WITHIN_1 = {"glut_molehill": 0.994}
+KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
+# below the 99.95 % within-1/255 target: none
+KNOWN_WITHIN_1 = {}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}
 # program -> the events.toml its run scripts

@@ -221,3 +221,201 @@ def test_sampling_matrices_replace_the_gl_ones():
         G.gluLoadSamplingMatrices(nurb, model, proj, (0, 0, 320, 120))
         G.gluNurbsProperty(nurb, G.GLU_AUTO_LOAD_MATRIX, 0.0)
         assert _steps(ctx, nurb, red_hill(), 0, 1, 0, 1) == wide
+
+
+# -- against the installed libGLU -----------------------------------------------------------
+
+def _molehill_hills():
+    """glut_molehill.py's four control nets (4, 4, 4, 3)."""
+    pts = np.zeros((4, 4, 4, 3))
+    for u in range(4):
+        for v in range(4):
+            pts[:, u, v] = [(2.0 * u, 2.0 * v, 0), (2.0 * u - 6, 2.0 * v - 6, 0),
+                            (2.0 * u - 6, 2.0 * v, 0), (2.0 * u, 2.0 * v - 6, 0)]
+            if u in (1, 2) and v in (1, 2):
+                pts[0, u, v, 2] = 6.0
+                pts[1, u, v, 2] = 15.0 if (u, v) == (1, 1) else -2.0
+                pts[2, u, v, 2] = 11.0 if (u, v) == (1, 2) else 2.0
+            if u != 0 and v in (1, 2):
+                pts[3, u, v, 2] = -2.0 if v == 1 else 5.0
+    pts[0, 3, 3, 2], pts[1, 0, 0, 2] = 6.0, -2.0
+    pts[0, 0, 0, 2] = pts[1, 3, 3, 2] = pts[2, 3, 0, 2] = pts[3, 0, 3, 2] = 1.0
+    return pts.astype(np.float32)
+
+
+@pytest.fixture(scope="module")
+def libglu(tmp_path_factory):
+    """Run tests/gl/nurbs_recorder.c over the installed libGLU: fn(mv, proj, viewport, props,
+    surfaces [(sknots, tknots, (ns, nt, k) points)], tess) -> per surface [prims]: renderer
+    ("fan"/"qstrip", (m, 2) uv) and ("grid", u0, u1, nu, v0, v1, nv); tessellator (mode,
+    (m, 3) vertices)."""
+    import shutil
+    import subprocess
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler (apt-get install gcc libglu1-mesa-dev)")
+    exe = tmp_path_factory.mktemp("nurbsrec") / "rec"
+    src = str(pytest.importorskip("pathlib").Path(__file__).with_name("nurbs_recorder.c"))
+    r = subprocess.run([cc, "-O1", "-rdynamic", "-o", str(exe), src, "-lGLU", "-lGL"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        pytest.skip("libGLU development files missing (apt-get install libglu1-mesa-dev): "
+                    + r.stderr.strip()[-200:])
+
+    def run(mv, proj, viewport, props, surfaces, tess=False):
+        tol, method, us, vs = props
+        lines = [" ".join(repr(float(x)) for x in np.asarray(mv, np.float32).T.reshape(-1)),
+                 " ".join(repr(float(x)) for x in np.asarray(proj, np.float32).T.reshape(-1)),
+                 " ".join(str(int(x)) for x in viewport),
+                 f"{tol} {int(method)} {us} {vs} {int(tess)}"]
+        for sk, tk, P in surfaces:
+            ns, nt, k = P.shape
+            lines += ["S", f"P {len(sk) - ns} {len(tk) - nt} {ns} {nt} "
+                      f"{G.GL_MAP2_VERTEX_3 if k == 3 else G.GL_MAP2_VERTEX_4} {k} "
+                      + " ".join(repr(float(x)) for x in np.concatenate(
+                          [np.ravel(sk), np.ravel(tk), np.ravel(P)])), "X"]
+        txt = subprocess.run([str(exe)], input="\n".join(lines), capture_output=True,
+                             text=True, check=True).stdout
+        out, grid = [], None
+        for line in txt.splitlines():
+            w = line.split()
+            if w[0] == "S":
+                out.append([])
+            elif w[0] == "B":
+                out[-1].append([int(w[1]), []])
+            elif w[0] in ("C", "V"):
+                out[-1][-1][1].append([float.fromhex(x) for x in w[1:]])
+            elif w[0] == "G":
+                grid = (float.fromhex(w[2]), float.fromhex(w[3]), int(w[1]),
+                        float.fromhex(w[5]), float.fromhex(w[6]), int(w[4]))
+            elif w[0] == "M":
+                out[-1].append(("grid",) + grid)
+        return out
+    return run
+
+
+def _ours(ctx, nurb, sk, tk, P):
+    """Our plan for each Bézier patch of a surface, in libGLU's recorded form."""
+    from shadelab.gl.api.nurbs import _patches, _plan
+    out = []
+    for s0, s1, t0, t1, cn in _patches((G.GL_MAP2_VERTEX_3, np.asarray(sk, np.float64),
+                                        np.asarray(tk, np.float64), P.astype(np.float64),
+                                        len(sk) - P.shape[0], len(tk) - P.shape[1])):
+        for p in _plan(ctx, nurb, cn, s0, s1, t0, t1):
+            if p[0] == "grid":
+                out.append(("grid",) + tuple(float(x) for x in p[1:]))
+            else:
+                out.append([G.GL_TRIANGLE_FAN if p[0] == "fan" else G.GL_QUAD_STRIP,
+                            p[1].astype(np.float64).tolist()])
+    return out
+
+
+def _drawn(prims):
+    """libGLU's primitives less its zero-area fans (points along one side: no pixels)."""
+    def flat(p):
+        a = np.array(p[1])
+        return len(set(a[:, 0])) == 1 or len(set(a[:, 1])) == 1
+    return [p for p in prims if p[0] == "grid" or not flat(p)]
+
+
+def _view(size, setup):
+    ctx = G.Context(*size)
+    ctx.__enter__()
+    setup()
+    mv = np.asarray(G.glGetFloatv(G.GL_MODELVIEW_MATRIX), np.float32).reshape(4, 4).T
+    pr = np.asarray(G.glGetFloatv(G.GL_PROJECTION_MATRIX), np.float32).reshape(4, 4).T
+    return ctx, mv, pr
+
+
+def _molehill_view():
+    G.glMatrixMode(G.GL_PROJECTION)
+    G.gluPerspective(55.0, 1.0, 2.0, 24.0)
+    G.glMatrixMode(G.GL_MODELVIEW)
+    G.glTranslatef(0.0, 0.0, -15.0)
+    G.glRotatef(330.0, 1.0, 0.0, 0.0)
+
+
+def _two_span():
+    """A cubic NURBS of 6 x 5 control points (two spans in s, with a non-uniform knot;
+    two in t), heights from a fixed seed."""
+    rng = np.random.default_rng(7)
+    P = np.zeros((6, 5, 3), np.float32)
+    for i in range(6):
+        for j in range(5):
+            P[i, j] = (1.2 * i - 3, 1.5 * j - 3, rng.uniform(-1.5, 2.5))
+    sk = np.array([0, 0, 0, 0, 0.4, 0.7, 1, 1, 1, 1], np.float32)
+    tk = np.array([0, 0, 0, 0, 0.5, 1, 1, 1, 1], np.float32)
+    return sk, tk, P
+
+
+@pytest.mark.glu
+@pytest.mark.parametrize("case", ["molehill", "two_span_50", "two_span_8", "domain",
+                                  "parametric", "parametric_fine", "coarse", "coarser"])
+def test_untrimmed_tessellation_is_libglus(libglu, case):
+    """Every fan, strip and grid libGLU's renderer issues (glEvalCoord2f points, exact
+    float32; glMapGrid2 / glEvalMesh2 arguments) is ours, in the same order: the
+    molehill hills (two of them cut in parts), a two-span surface at four path-length
+    tolerances (the coarse ones with no inner line, triangulateRect's fans and strips),
+    two parametric-error ones and with GLU_DOMAIN_DISTANCE."""
+    size = (160, 120) if case == "molehill" else (200, 150)
+    knots = np.array([0, 0, 0, 0, 1, 1, 1, 1], np.float32)
+    if case == "molehill":
+        ctx, mv, pr = _view(size, _molehill_view)
+        surfaces = [(knots, knots, h) for h in _molehill_hills()]
+        props = (5.0, G.GLU_PATH_LENGTH, 100.0, 100.0)
+    else:
+        def setup():
+            G.glMatrixMode(G.GL_PROJECTION)
+            G.gluPerspective(45.0, 4 / 3, 1.0, 30.0)
+            G.glMatrixMode(G.GL_MODELVIEW)
+            G.gluLookAt(2.0, -7.0, 6.0, 0, 0, 0, 0, 0, 1)
+        ctx, mv, pr = _view(size, setup)
+        surfaces = [_two_span()]
+        props = {"two_span_50": (50.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
+                 "two_span_8": (8.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
+                 "domain": (50.0, G.GLU_DOMAIN_DISTANCE, 20.0, 13.0),
+                 "parametric": (0.5, G.GLU_PARAMETRIC_ERROR, 100.0, 100.0),
+                 "parametric_fine": (0.05, G.GLU_PARAMETRIC_ERROR, 100.0, 100.0),
+                 "coarse": (150.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
+                 "coarser": (600.0, G.GLU_PATH_LENGTH, 100.0, 100.0)}[case]
+    try:
+        nurb = G.gluNewNurbsRenderer()
+        G.gluNurbsProperty(nurb, G.GLU_SAMPLING_TOLERANCE, props[0])
+        G.gluNurbsProperty(nurb, G.GLU_PARAMETRIC_TOLERANCE, props[0])
+        G.gluNurbsProperty(nurb, G.GLU_SAMPLING_METHOD, props[1])
+        G.gluNurbsProperty(nurb, G.GLU_U_STEP, props[2])
+        G.gluNurbsProperty(nurb, G.GLU_V_STEP, props[3])
+        ref = libglu(mv, pr, (0, 0) + size, props, surfaces)
+        for k, (sk, tk, P) in enumerate(surfaces):
+            theirs, ours = _drawn(ref[k]), _ours(ctx, nurb, sk, tk, P)
+            assert len(ours) == len(theirs), (k, len(ours), len(theirs))
+            for a, b in zip(ours, theirs):
+                assert list(a) == list(b), (k, a, b)
+    finally:
+        ctx.__exit__(None, None, None)
+
+
+@pytest.mark.glu
+def test_tessellator_callbacks_are_libglus(libglu):
+    """GLU_NURBS_TESSELLATOR: the primitives (fans, then the grid's quad strips) and
+    their vertex counts are libGLU's, the vertices equal to float32 rounding."""
+    knots = np.array([0, 0, 0, 0, 1, 1, 1, 1], np.float32)
+    hills = _molehill_hills()
+    ctx, mv, pr = _view((160, 120), _molehill_view)
+    try:
+        ref = libglu(mv, pr, (0, 0, 160, 120), (5.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
+                     [(knots, knots, hills[0])], tess=True)[0]
+        nurb = G.gluNewNurbsRenderer()
+        G.gluNurbsProperty(nurb, G.GLU_SAMPLING_TOLERANCE, 5.0)
+        G.gluNurbsProperty(nurb, G.GLU_NURBS_MODE, G.GLU_NURBS_TESSELLATOR)
+        got = []
+        G.gluNurbsCallback(nurb, G.GLU_NURBS_BEGIN, lambda m: got.append([m, []]))
+        G.gluNurbsCallback(nurb, G.GLU_NURBS_VERTEX, lambda v: got[-1][1].append(v))
+        G.gluBeginSurface(nurb)
+        G.gluNurbsSurface(nurb, knots, knots, hills[0], G.GL_MAP2_VERTEX_3)
+        G.gluEndSurface(nurb)
+    finally:
+        ctx.__exit__(None, None, None)
+    assert [(m, len(v)) for m, v in got] == [(m, len(v)) for m, v in ref]
+    for (_, a), (_, b) in zip(got, ref):
+        np.testing.assert_allclose(np.array(a), np.array(b), atol=2e-5)

@@ -666,7 +666,7 @@ def gluEndSurface(nurb):
             attrs[s[0]] = _patches(s)
     pos = _patches(geom[-1])
     display = int(nurb.props[GLU_DISPLAY_MODE])
-    libglu = not loops and int(nurb.props[GLU_SAMPLING_METHOD]) != GLU_PARAMETRIC_ERROR
+    libglu = not loops
     if int(nurb.props[GLU_NURBS_MODE]) == GLU_NURBS_TESSELLATOR:
         for k, (s0, s1, t0, t1, cn) in enumerate(pos):
             if culled(ctx, nurb, cn):
@@ -740,9 +740,12 @@ def _plan(ctx, nurb, cn, s0, s1, t0, t1):
         mvp = mx.matmul(ctx.projection, ctx.modelview).astype(np.float64)
         viewport = ctx.rs.viewport
     spts = nurbstess.sampling_points(cn, mvp, viewport)
-    return nurbstess.plan(spts, s0, s1, t0, t1, float(nurb.props[GLU_SAMPLING_TOLERANCE]),
-                          (float(nurb.props[GLU_U_STEP]), float(nurb.props[GLU_V_STEP])),
-                          int(nurb.props[GLU_SAMPLING_METHOD]) == GLU_DOMAIN_DISTANCE)
+    method = {GLU_PATH_LENGTH: "path", GLU_PARAMETRIC_ERROR: "param",
+              GLU_DOMAIN_DISTANCE: "domain"}[int(nurb.props[GLU_SAMPLING_METHOD])]
+    how = (method, float(nurb.props[GLU_SAMPLING_TOLERANCE]),
+           float(nurb.props[GLU_PARAMETRIC_TOLERANCE]),
+           (float(nurb.props[GLU_U_STEP]), float(nurb.props[GLU_V_STEP])))
+    return nurbstess.plan(spts, s0, s1, t0, t1, how)
 
 
 def _draw_plan(evaluators, plan):

@@ -23,6 +23,9 @@ For one patch with ``GLU_PATH_LENGTH`` or ``GLU_PARAMETRIC_ERROR`` sampling, lib
    with fewer than one inner line a direction is cut into fans and a quad strip
    between its opposite sides (``triangulateRect``).
 
+With ``GLU_DOMAIN_DISTANCE`` libGLU draws an untrimmed patch as one grid of
+``int(GLU_U_STEP x range_s)`` by ``int(GLU_V_STEP x range_t)`` steps, sides included.
+
 The functions here return that plan; :mod:`.nurbs` issues it as GL calls (the
 renderer) or evaluates it for the GLU_NURBS_TESSELLATOR callbacks. Written from the
 behaviour of libnurbs (``patch.cc``, ``arctess.cc``, ``slicer.cc``, ``glsurfeval.cc``)
@@ -50,15 +53,27 @@ def sampling_points(cn, mvp, viewport):
     return (h.astype(f32) @ m.T).astype(f32)
 
 
-def _velocity(p, axis, rng):
-    """libnurbs' calcPartialVelocity of the first partial along ``axis`` of the
-    projected net p (so, to, 2): (max over the net, (first side, last side))."""
-    d = np.diff(p, axis=axis).astype(f32)
+def _velocity(p, sp, tp, rs, rt, side=None):
+    """libnurbs' calcPartialVelocity: the largest magnitude of the (sp, tp) partial
+    derivative's control net of the projected net p (so, to, 2), and with ``side`` 0
+    (1) the largest over its first and last column (row): the boundary curves t = t0,
+    t1 (s = s0, s1). float32 as libnurbs."""
+    d = np.asarray(p, f32)
+    for _ in range(sp):
+        d = np.diff(d, axis=0).astype(f32)
+    for _ in range(tp):
+        d = np.diff(d, axis=1).astype(f32)
     mag = (d * d).sum(-1, dtype=f32)
-    fac = f32(p.shape[axis] - 1) * (f32(1.0) / f32(rng))
-    sides = (mag[:, 0], mag[:, -1]) if axis == 0 else (mag[0, :], mag[-1, :])
-    return (f32(fac * np.sqrt(mag.max())),
-            tuple(f32(fac * np.sqrt(s.max())) for s in sides))
+    fac = f32(1.0)
+    for n, k, r in ((p.shape[0] - 1, sp, rs), (p.shape[1] - 1, tp, rt)):
+        inv = f32(1.0) / f32(r)
+        for j in range(n, n - k, -1):
+            fac = f32(fac * f32(f32(j) * inv))
+    m = f32(fac * np.sqrt(mag.max()))
+    if side is None:
+        return m, None
+    rows = (mag[:, 0], mag[:, -1]) if side == 0 else (mag[0, :], mag[-1, :])
+    return m, tuple(f32(fac * np.sqrt(r.max())) for r in rows)
 
 
 def _fixed(rs, rt, ns, nt):
@@ -69,41 +84,81 @@ def _fixed(rs, rt, ns, nt):
     return (ss, st), ((ss, ss), (st, st)), (False, False)
 
 
-def stepsizes(spts, ranges, t1, rates=(MAX_RATE, MAX_RATE), domain=False):
+def stepsizes(spts, ranges, how):
     """Patch::getstepsize: ((stepsize_s, stepsize_t), ((side_s at t0, at t1), (side_t
-    at s0, at s1)), (needs cut in s, in t)) for path-length sampling with tolerance t1
-    (pixels) and at most ``rates`` (GLU_U_STEP, GLU_V_STEP) steps a patch, or with
-    ``domain`` (GLU_DOMAIN_DISTANCE) ``rates`` steps per unit of the parameters."""
+    at s0, at s1)), (needs cut in s, in t)); ``how`` = (method "path", "param" or
+    "domain", GLU_SAMPLING_TOLERANCE (pixels), GLU_PARAMETRIC_TOLERANCE, (GLU_U_STEP,
+    GLU_V_STEP): the most interior steps a patch, or with "domain" per unit)."""
+    method, t1, t2, rates = how
     rs, rt = (f32(r) for r in ranges)
     maxs, maxt = (f32(r) for r in rates)
-    if domain:
+    if method == "domain":
         return _fixed(rs, rt, f32(maxs * rs), f32(maxt * rt))
     w = spts[..., 3]
-    t1 = f32(t1)
     if not (np.all(w > 0) or np.all(w < 0)):
         return _fixed(rs, rt, maxs, maxt)      # the net crosses infinity
     p = (spts[..., :2] / w[..., None]).astype(f32)
-    ms, msv = _velocity(p, 0, rs)
-    mt, mtv = _velocity(p, 1, rt)
+    step, sides = (_parametric if method == "param" else _path_length)(p, rs, rt, f32(t1),
+                                                                         f32(t2))
+    mins = (rs / maxs if maxs > 0 else f32(0), rt / maxt if maxt > 0 else f32(0))
+    needs = (bool(step[0] < mins[0]), bool(step[1] < mins[1]))
+    return tuple(f32(x) for x in step), sides, needs
+
+
+def _path_length(p, rs, rt, t1, t2):
+    """GLU_PATH_LENGTH: interior steps t1 / (2 m), sides t1 / m_side (pixels)."""
+    ms, msv = _velocity(p, 1, 0, rs, rt, 0)
+    mt, mtv = _velocity(p, 0, 1, rs, rt, 1)
 
     def side(v, r):
         return t1 / v if v * r > t1 else r
 
     if ms != 0 and mt != 0:
         ds, dt = t1 / (f32(2.0) * ms), t1 / (f32(2.0) * mt)
-        step = (min(ds, rs), min(dt, rt))
-        sides = ((side(msv[0], rs), side(msv[1], rs)), (side(mtv[0], rt), side(mtv[1], rt)))
-    elif ms != 0:
-        step = (t1 / ms if t1 < ms * rs else rs, rt)
-        sides = ((side(msv[0], rs), side(msv[1], rs)), (rt, rt))
-    elif mt != 0:
-        step = (rs, t1 / mt if t1 < mt * rt else rt)
-        sides = ((rs, rs), (side(mtv[0], rt), side(mtv[1], rt)))
-    else:
-        step, sides = (rs, rt), ((rs, rs), (rt, rt))
-    mins = (rs / maxs if maxs > 0 else f32(0), rt / maxt if maxt > 0 else f32(0))
-    needs = (bool(step[0] < mins[0]), bool(step[1] < mins[1]))
-    return tuple(f32(x) for x in step), sides, needs
+        return ((min(ds, rs), min(dt, rt)),
+                ((side(msv[0], rs), side(msv[1], rs)), (side(mtv[0], rt), side(mtv[1], rt))))
+    if ms != 0:
+        return ((t1 / ms if t1 < ms * rs else rs, rt),
+                ((side(msv[0], rs), side(msv[1], rs)), (rt, rt)))
+    if mt != 0:
+        return ((rs, t1 / mt if t1 < mt * rt else rt),
+                ((rs, rs), (side(mtv[0], rt), side(mtv[1], rt))))
+    return (rs, rt), ((rs, rs), (rt, rt))
+
+
+def _parametric(p, rs, rt, t1, t2):
+    """GLU_PARAMETRIC_ERROR: steps from the second partials' bound with the distance
+    tolerance t2 (pixels); the sides from their own second partials."""
+    ss, ssv = _velocity(p, 2, 0, rs, rt, 0)
+    st, _ = _velocity(p, 1, 1, rs, rt)
+    tt, ttv = _velocity(p, 0, 2, rs, rt, 1)
+    two = f32(2.0) * t2
+
+    def side(v, r):
+        return np.sqrt(f32(two / v)) if v > f32(two / f32(r * r)) else r
+
+    def root(x, a):         # (sqrt(x^2 + 8 t2 a) - x) / a, the sum in double as libnurbs
+        return f32((np.sqrt(f32(np.float64(f32(x * x)) + 8.0 * np.float64(t2) * np.float64(a)))
+                    - x) / a)
+
+    if ss != 0 and tt != 0:
+        ttq, ssq = np.sqrt(ss), np.sqrt(tt)
+        four = f32(4.0) * t2
+        ds = np.sqrt(f32(f32(four * ttq) / f32(f32(ss * ttq) + f32(st * ssq))))
+        dt = np.sqrt(f32(f32(four * ssq) / f32(f32(tt * ssq) + f32(st * ttq))))
+        return ((min(ds, rs), min(dt, rt)),
+                ((side(ssv[0], rs), side(ssv[1], rs)), (side(ttv[0], rt), side(ttv[1], rt))))
+    if ss != 0:
+        return ((min(root(f32(rt * st), ss), rs), rt),
+                ((side(ssv[0], rs), side(ssv[1], rs)), (rt, rt)))
+    if tt != 0:
+        return ((rs, min(root(f32(rs * st), tt), rt)),
+                ((rs, rs), (side(ttv[0], rt), side(ttv[1], rt))))
+    if 4.0 * float(t2) > float(st) * float(rs) * float(rt):
+        return (rs, rt), ((rs, rs), (rt, rt))
+    area = f32(4.0 * float(t2) / float(st))
+    ds, dt = np.sqrt(f32(f32(area * rs) / rt)), np.sqrt(f32(f32(area * rt) / rs))
+    return (min(ds, rs), min(dt, rt)), ((rs, rs), (rt, rt))
 
 
 def side_points(lo, hi, rate):
@@ -130,13 +185,20 @@ def _split(arc, mid):
     return np.concatenate([lo, m]), np.concatenate([m, hi])
 
 
-def plan(spts, s0, s1, t0, t1, tol, rates=(MAX_RATE, MAX_RATE), domain=False):
+def plan(spts, s0, s1, t0, t1, how):
     """libGLU's primitives for one untrimmed patch: a list of ``("fan", (m, 2))``,
     ``("qstrip", (m, 2))`` domain points (float32) and ``("grid", u0, u1, nu, v0, v1,
-    nv)`` (a glMapGrid2 and the whole glEvalMesh2(GL_FILL) of it), in drawing order."""
+    nv)`` (a glMapGrid2 and the whole glEvalMesh2(GL_FILL) of it), in drawing order.
+    ``spts`` from :func:`sampling_points`; ``how`` as :func:`stepsizes` takes it."""
+    if how[0] == "domain":
+        # GLU_DOMAIN_DISTANCE on an untrimmed surface: one grid over the patch,
+        # int(rate x range) steps (at least one), no stitching
+        rates = how[3]
+        nu = max(1, int(f32(f32(rates[0]) * f32(f32(s1) - f32(s0)))))
+        nv = max(1, int(f32(f32(rates[1]) * f32(f32(t1) - f32(t0)))))
+        return [("grid", f32(s0), f32(s1), nu, f32(t1), f32(t0), nv)]
     out = []
     sides = {"bottom": None, "right": None, "top": None, "left": None}
-    how = (f32(tol), rates, domain)
     _sample(np.asarray(spts, f32), f32(s0), f32(s1), f32(t0), f32(t1), sides, how,
             MAX_SUBDIVISIONS, 0, out)
     return out
@@ -146,7 +208,7 @@ def _sample(spts, s0, s1, t0, t1, sides, how, subdivisions, param, out):
     """Subdivider::samplingSplit: sample the sides not yet sampled, then cut the patch
     in half while its interior sampling is too fine, else slice it."""
     rs, rt = f32(s1 - s0), f32(t1 - t0)
-    step, side, needs = stepsizes(spts, (rs, rt), *how)
+    step, side, needs = stepsizes(spts, (rs, rt), how)
     # tessellate the sides not yet sampled, at this patch's side rates
     rates = {"bottom": side[0][0], "top": side[0][1], "left": side[1][0], "right": side[1][1]}
     span = {"bottom": (s0, s1), "top": (s0, s1), "left": (t0, t1), "right": (t0, t1)}
