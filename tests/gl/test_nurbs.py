@@ -1,5 +1,6 @@
-"""GLU NURBS surfaces: the Bézier decomposition against de Boor's algorithm, libGLU's
-sampling of glut_molehill.py's red hill, properties and errors."""
+"""GLU NURBS surfaces: the Bézier decomposition against de Boor's algorithm, the
+tessellation of untrimmed surfaces against the installed libGLU's calls, properties
+and errors."""
 
 import numpy as np
 import pytest
@@ -51,8 +52,9 @@ def red_hill():
 
 
 def test_path_length_sampling_gives_libglus_grid():
-    """libGLU (through PyOpenGL's GLU_NURBS_TESSELLATOR callbacks on Mesa) samples the red
-    hill of glut_molehill.py, at tolerance 5 in a 160 x 120 window, on a 34 x 33 grid."""
+    """The grid of trimmed surfaces (``_steps``) for the red hill of glut_molehill.py, at
+    tolerance 5 in a 160 x 120 window: 34 x 33, the steps libGLU takes along the hill's
+    top and right sides (its interior grid is twice as fine, test below)."""
     with G.Context(160, 120) as ctx:
         G.glMatrixMode(G.GL_PROJECTION)
         G.gluPerspective(55.0, 1.0, 2.0, 24.0)

@@ -4,28 +4,29 @@
 A NURBS surface is cut into Bézier patches by knot insertion (Boehm's
 algorithm: every interior knot raised to multiplicity order - 1); each patch
 is drawn as libGLU draws one, through the evaluators: ``glMap2f`` of the
-position (and of the normal, colour and texture surfaces given with it),
-``glMapGrid2f`` with the number of steps the sampling method asks (t running from
-its upper end down, so that the strips turn counterclockwise in (s, t) and face as
-libGLU's triangles face), then ``glEvalMesh2(GL_FILL)``. The calls are ordinary GL
-calls, so a surface given
-while a display list is compiled goes into the list. Sampling:
+position (and of the normal, colour and texture surfaces given with it), then,
+for an untrimmed surface, libGLU's tessellation of the patch
+(:mod:`.nurbstess`: its sampling, the inner ``glMapGrid2f`` /
+``glEvalMesh2(GL_FILL)`` grid and the ``GL_TRIANGLE_FAN`` blocks of
+``glEvalCoord2f`` that stitch the sampled sides to it, equal to the installed
+libGLU's calls). The calls are ordinary GL calls, so a surface given while a
+display list is compiled goes into the list.
+
+Trimmed surfaces (and ``GLU_OUTLINE_POLYGON`` / ``GLU_OUTLINE_PATCH``) use one
+evaluator grid per patch instead, with the number of steps the sampling method
+asks (t running from its upper end down, so that the strips turn
+counterclockwise in (s, t) and face as libGLU's triangles face):
 
 - ``GLU_PATH_LENGTH`` (the default): steps = ceil((order - 1) x the longest
   edge of the patch's control net in that direction, projected to the window
-  with the current matrices and viewport, / ``GLU_SAMPLING_TOLERANCE`` pixels),
-  libGLU's bound on the derivative (it gives libGLU's 34 x 33 interior grid
-  of ``glut_molehill.py``'s hills);
+  with the current matrices and viewport, / ``GLU_SAMPLING_TOLERANCE`` pixels);
 - ``GLU_PARAMETRIC_ERROR``: the flatness bound, steps = ceil(sqrt(n (n - 1)
   max |second difference| / (8 tolerance))) in window pixels;
 - ``GLU_DOMAIN_DISTANCE``: ``GLU_U_STEP``/``GLU_V_STEP`` steps per unit of the
-  parameter.
+  parameter;
 
-libGLU samples a patch's boundary more finely and stitches it to the interior
-grid with triangle fans, and splits patches whose sampling rate is too high
-(a control net reaching behind the eye); here the grid runs to the boundary
-and has at most ``MAX_STEPS`` steps a direction, so pixels near patch edges,
-and whole patches libGLU splits, differ from Mesa's.
+at most ``MAX_STEPS`` a direction (libGLU samples their boundaries more finely
+and splits patches whose sampling rate is too high, which this grid does not).
 
 Curves (``gluBeginCurve``/``gluNurbsCurve``/``gluEndCurve``) are cut into Bézier
 segments the same way and drawn with ``glMap1f``, ``glMapGrid1f`` and
@@ -41,14 +42,15 @@ cells the loops cross are clipped to it (each loop clipped to the cell,
 Sutherland-Hodgman, then the GLU tessellator with GLU_TESS_WINDING_POSITIVE) and
 drawn as ``glEvalCoord2f`` triangles, cells outside are left out.
 
-``GLU_DISPLAY_MODE``: ``GLU_FILL`` (face culling keeps what libGLU keeps, above);
+``GLU_DISPLAY_MODE``: ``GLU_FILL`` (face culling keeps what libGLU keeps);
 ``GLU_OUTLINE_POLYGON`` (the grid as ``glEvalMesh2(GL_LINE)`` lines and each trimmed
 cell's triangle as a GL_LINE_LOOP: line primitives, never culled, as libGLU draws its
 outlines); ``GLU_OUTLINE_PATCH`` (each patch's boundary and
 the trim loops as line strips). ``GLU_NURBS_MODE`` = ``GLU_NURBS_TESSELLATOR`` draws
 nothing and hands the same primitives to the ``gluNurbsCallback`` functions
 (GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END and their _DATA forms,
-evaluated here in float64); GLU_NURBS_ERROR gets the GLU errors. With
+evaluated here in float64): for an untrimmed surface libGLU's fans, then its grid
+as GL_QUAD_STRIPs, for a trimmed one GL_TRIANGLES; GLU_NURBS_ERROR gets the GLU errors. With
 ``GLU_AUTO_LOAD_MATRIX`` false the sampling uses the matrices and viewport of
 ``gluLoadSamplingMatrices`` instead of GL's. With ``GLU_CULLING`` true a Bézier patch
 whose control points all lie outside one plane of the view volume (with the sampling
