@@ -226,9 +226,40 @@ def outline_polygon(gl, trimmed=False, fill=False, flip=False, cull=True):
     gl.glEnd()
 
 
+def redbook_surface(gl):
+    """The Red Book's surface.c: its lit hill untrimmed, tolerance 25 (libGLU's own
+    tessellation, which shadelab.gl reproduces for untrimmed surfaces)."""
+    clear(gl)
+    _lit_view(gl)
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 25.0)
+    gl.gluNurbsProperty(nurb, gl.GLU_DISPLAY_MODE, gl.GLU_FILL)
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, KNOTS4, KNOTS4, _redbook_surface(), gl.GL_MAP2_VERTEX_3)
+    gl.gluEndSurface(nurb)
+
+
+def surface_tessellator(gl):
+    """surface.c's hill, tolerance 10, through GLU_NURBS_TESSELLATOR: the callbacks get
+    libGLU's fans and quad strips with their normals and draw them."""
+    clear(gl)
+    _lit_view(gl)
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 10.0)
+    gl.gluNurbsProperty(nurb, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR)
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_BEGIN, lambda mode: gl.glBegin(mode))
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_NORMAL, lambda n: gl.glNormal3f(n[0], n[1], n[2]))
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_VERTEX, lambda v: gl.glVertex3f(v[0], v[1], v[2]))
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_END, lambda: gl.glEnd())
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, KNOTS4, KNOTS4, _redbook_surface(), gl.GL_MAP2_VERTEX_3)
+    gl.gluEndSurface(nurb)
+
+
 NURBS_CASES = [(f.__name__, f, W, H) for f in (redbook_trim, trim_island, redbook_curve,
                                                curve_colored_knots, tessellator_callbacks,
-                                               outline_patch)]
+                                               outline_patch, redbook_surface,
+                                               surface_tessellator)]
 
 
 # --------------------------------------------------------------------------------------

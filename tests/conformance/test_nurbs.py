@@ -1,11 +1,14 @@
 """GLU NURBS curves, trimming, outlines and tessellator callbacks on shadelab.gl against
 Mesa's llvmpipe with libGLU (see nurbs_cases.py).
 
-libGLU samples patch boundaries more finely than its interior grid and stitches them with
-fans; shadelab.gl draws the grid to the boundary and clips the cells a trim loop crosses.
-So exact equality is reported, not asked: per case, the covered pixels differ on at most
-the fraction below and the colours of the covered pixels are within 2/255 on at least
-the fraction below (figures against Mesa 22.3.6, libGLU 9.0.2, in docs/gl.md).
+Untrimmed surfaces are tessellated as libGLU tessellates them (``redbook_surface``,
+``surface_tessellator``: every pixel identical to Mesa's; 16 % and 49 % with one
+evaluator grid per patch). For trimmed ones libGLU samples patch boundaries more finely
+than its interior grid and stitches them with fans, while shadelab.gl draws the grid to
+the boundary and clips the cells a trim loop crosses. So exact equality is reported, not
+asked: per case, the covered pixels differ on at most the fraction below and the colours
+of the covered pixels are within 2/255 on at least the fraction below (figures against
+Mesa 22.3.6, libGLU 9.0.2, in docs/gl.md).
 """
 
 import numpy as np
@@ -21,7 +24,8 @@ pytestmark = pytest.mark.mesa
 # name: (least fraction within 2/255, most coverage mismatch as a fraction of covered)
 FLOORS = {"redbook_trim": (0.93, 0.005), "trim_island": (0.99, 0.005),
           "redbook_curve": (0.999, 0.0), "curve_colored_knots": (0.99, 0.0),
-          "tessellator_callbacks": (0.93, 0.005), "outline_patch": (0.999, 0.0)}
+          "tessellator_callbacks": (0.93, 0.005), "outline_patch": (0.999, 0.0),
+          "redbook_surface": (1.0, 0.0), "surface_tessellator": (1.0, 0.0)}
 
 
 
