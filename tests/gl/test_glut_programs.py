@@ -26,10 +26,8 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "tom/conesave", "tom/text", "proesch_colorCube", "proesch_simpleQuad",
         "proesch_simpleAnimation", "da_dots", "redbook_cube", "redbook_movelight",
         "tom/arraytest", "tom/lorentz", "glut_gluttimerfunc_testCase", "glut_molehill"]
-# below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
-# interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels
-KNOWN_IDENTICAL = {"redbook_smooth": 0.994}
-# below the 99.95 % within-1/255 target: none
+# below the 99.5 % identical / 99.95 % within-1/255 targets: none (program -> floor)
+KNOWN_IDENTICAL = {}
 KNOWN_WITHIN_1 = {}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}

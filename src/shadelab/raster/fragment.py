@@ -27,7 +27,8 @@ from ..texture.kernels import lod as _lod
 from ..texture.image import TP
 from ..texture.kernels import sample_r as _sample_r
 from ..texture.kernels import tex_env, tex_env_unit
-from .planes import K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at
+from .planes import (K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at,
+                     plane_y)
 
 __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
            "pixel_texcoords", "fragment_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit"]
@@ -139,7 +140,7 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
                     _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2, bg3)
                 continue
             if plain:
-                r, g, b, a = _plain_pixel(coef_v, slot[t], x, y, flat, ctri_v, use_alpha,
+                r, g, b, a = _plain_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_alpha,
                                           alpha_value, overflow)
             else:
                 r, g, b, a = shade_pixel(coef_v, slot[t], x, y, H, flat, ctri_v, use_secondary,
@@ -153,12 +154,12 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
 
 
 @kernel(inline=True)
-def _plain_pixel(coef, t, x, y, flat, ctri, use_alpha, alpha_value, overflow):
+def _plain_pixel(coef, t, x, y, H, flat, ctri, use_alpha, alpha_value, overflow):
     """:func:`shade_pixel` of a pixel without texture, secondary colour or fog: the same
     arithmetic with none of the branches and calls those need."""
     zero = np.float32(0.0)
     xf = np.float32(x)
-    yf = np.float32(y)
+    yf = plane_y(H, y)
     if flat or ctri[t] != 0:
         r, g, b = coef[t, 0, 0], coef[t, 1, 0], coef[t, 2, 0]
         a = coef[t, K_ALPHA, 0] if use_alpha else alpha_value
@@ -182,7 +183,7 @@ def shade_pixel(coef, t, x, y, H, flat, ctri, use_secondary, use_alpha, alpha_va
     one = np.float32(1.0)
     zero = np.float32(0.0)
     xf = np.float32(x)
-    yf = np.float32(y)
+    yf = plane_y(H, y)
     const = flat or ctri[t] != 0
     # 1/W: for anything interpolated (a flat, fog-free pixel needs none)
     inv = one / plane_at(coef, t, K_W, xf, yf) if not const or use_fog else one
@@ -250,7 +251,7 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp):
                                  np.float64(levels[b0, 2]), ks)
         rr = 0.0
         if p[_COMPARE] != 0.0:          # a depth texture's compare: r (divided by q)
-            rr = _r(coef, t, use_q, np.float32(x), np.float32(y), ks)
+            rr = _r(coef, t, use_q, np.float32(x), plane_y(H, y), ks)
         tr, tg, tb, ta = _sample_r(texels, levels, p, ts, tt, rr, lam)
         cr, cg, cb, ca = tex_env_unit(cr, cg, cb, ca, pr, pg, pb, pa, tr, tg, tb, ta, p)
     return cr, cg, cb, ca
@@ -287,12 +288,13 @@ def _texcoords(coef, t, x, y, H, use_q, tw, th, ks):
     memory (row 0 at the top), and takes the derivatives as differences from the quad's
     top-left pixel, with the plane of the triangle being shaded evaluated at all four
     (tw, th: base level size)."""
-    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), ks)
+    yd = (H - 1) - y                              # llvmpipe's row (0 at the top)
+    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(yd), ks)
     qx = x - (x & 1)
-    qy = (H - 1) - (((H - 1) - y) & ~1)           # the quad's top row, window y
+    qy = yd & ~1                                  # the quad's top row
     s0, t0 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), ks)
     sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), ks)
-    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), ks)
+    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy + 1), ks)
     fw, fh = np.float32(tw), np.float32(th)
     lam = _lod(np.float64((sx - s0) * fw), np.float64((tx - t0) * fh),
                np.float64((sy - s0) * fw), np.float64((ty - t0) * fh))
@@ -338,12 +340,13 @@ def fragment_texcoords(frag_xy, frag_t, slot, coef, use_q, tw, th, H, stx, face)
 def _stx_at(coef, t, use_q, x, y, H, fw, fh, stx, k):
     """Row k of ``stx``: (s, t, lambda, ds/dx, dt/dx, ds/dy, dt/dy) at pixel (x, y) of
     triangle row t, the differences over the pixel's 2x2 quad as :func:`_texcoords`."""
-    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(y), K_S)
+    yd = (H - 1) - y                              # llvmpipe's row (0 at the top)
+    s, tt = _st(coef, t, use_q, np.float32(x), np.float32(yd), K_S)
     qx = x - (x & 1)
-    qy = (H - 1) - (((H - 1) - y) & ~1)
+    qy = yd & ~1
     s0, t00 = _st(coef, t, use_q, np.float32(qx), np.float32(qy), K_S)
     sx, tx = _st(coef, t, use_q, np.float32(qx + 1), np.float32(qy), K_S)
-    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy - 1), K_S)
+    sy, ty = _st(coef, t, use_q, np.float32(qx), np.float32(qy + 1), K_S)
     stx[k, 0] = np.float64(s)
     stx[k, 1] = np.float64(tt)
     stx[k, 2] = _lod(np.float64((sx - s0) * fw), np.float64((tx - t00) * fh),

@@ -327,7 +327,7 @@ def _chunk(faces, X, Y, Z, t, b, W, tri, depth):
 def _window_f32(clip, perspective, W, H):
     """float32 window x, y and 1/w: ``planes.window_f32`` (llvmpipe's viewport transform)."""
     sx, tx = f32(W * 0.5), f32(0 + W * 0.5)
-    sy, ty = f32(H * 0.5), f32(0 + H * 0.5)
+    sy, ty = f32(-H * 0.5), f32(H - H * 0.5)        # llvmpipe's y-down frame
     w = clip[:, 3].astype(np.float32)
     with np.errstate(divide="ignore"):
         iw = np.where(w != 0, f32(1.0) / np.where(w != 0, w, f32(1.0)), f32(0.0)).astype(f32)
@@ -385,7 +385,7 @@ def _shade(st, cr, faces, vmat, P32, N32, cols, facing, t, own, W, H):
     xw, yw, oow = _window_f32(cr.clip, st.perspective, W, H)
     pl = _Planes(faces_c[seen], xw, yw, oow)
     y, x = np.divmod(own, W)
-    xf, yf = x.astype(np.float64), y.astype(np.float64)
+    xf, yf = x.astype(np.float64), (H - 1 - y).astype(np.float64)   # planes.plane_y
     inv = f32(1.0) / _at(pl.oow, slot, xf, yf)
     back = ((facing[seen] < 0) & st.two_side)[slot]
 

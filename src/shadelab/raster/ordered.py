@@ -38,7 +38,7 @@ from ..jit import borrowed, kernel, threaded
 from . import ops
 from .fragment import any_unit, fragment, shade_pixel
 from .kernels import HALF, ONE, setup_triangles, window_coords
-from .planes import plane_at
+from .planes import plane_at, plane_y
 
 __all__ = ["needs_ordered", "prepare", "draw_triangles", "list_fragments", "gather_fragments",
            "apply_lit", "BAND_ROWS"]
@@ -254,7 +254,7 @@ def list_fragments(order, faces, X, Y, Z, bbox, facing, top_is_ymax, offset_fact
 
 @kernel
 def gather_fragments(frag_xy, frag_t, slot, pcoef, facing, two_sided, fmat, back_offset, Pc,
-                     Nc, Cc, midc):
+                     Nc, Cc, midc, H):
     """Eye position, normal (renormalised; negated on back faces under two-sided
     lighting), colour and material row of each listed fragment, from the planes
     ``pcoef`` (k, 10, 3) of ``planes.setup_planes_phong`` (as ``planes.gather_planes``
@@ -264,7 +264,7 @@ def gather_fragments(frag_xy, frag_t, slot, pcoef, facing, two_sided, fmat, back
         t0 = frag_t[k]
         t = slot[t0]
         xf = np.float32(frag_xy[k, 0])
-        yf = np.float32(frag_xy[k, 1])
+        yf = plane_y(H, frag_xy[k, 1])
         inv = one / plane_at(pcoef, t, 9, xf, yf)
         nx = plane_at(pcoef, t, 3, xf, yf) * inv
         ny = plane_at(pcoef, t, 4, xf, yf) * inv

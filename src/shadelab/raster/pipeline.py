@@ -226,7 +226,7 @@ def draw(fb: Framebuffer | Any, geo: Geometry, st: DrawState) -> int:
     if k == 0:
         _fill_background(fb, st)
         return m
-    xw, yw, oow = _window_f32(cr, st, viewport)
+    xw, yw, oow = _window_f32(cr, st, viewport, H)
     if st.shade == PHONG and st.lighting:
         _phong(fb, geo, st, cr, faces_c, src, slot, k, verts.facing, xw, yw, oow, off, m)
         return m
@@ -250,18 +250,22 @@ def _stencil(fb):
     return _NO_STENCIL if s is None else s
 
 
-def _window_f32(cr, st, viewport):
+def _window_f32(cr, st, viewport, H):
+    """float32 window x, y and 1/w of the clipped vertices in llvmpipe's frame for the
+    attribute planes: y down from the top of the H-row buffer (the state tracker flips
+    the viewport: scale -h/2, translate H - (y + h/2)), so a window row y reads the
+    planes at H - 1 - y (``planes.plane_y``)."""
     vx, vy, vw, vh = viewport
     nc = len(cr.clip)
     xw = np.empty(nc, np.float32)
     yw = np.empty(nc, np.float32)
     oow = np.empty(nc, np.float32)
-    _pl.window_f32(cr.clip, float(vx), float(vy), float(vw), float(vh), xw, yw, oow)
+    _pl.window_f32(cr.clip, float(vx), float(H - vy), float(vw), float(-vh), xw, yw, oow)
     if not st.perspective:
         oow[:] = 1.0                     # affine: every attribute linear in window space
     if st.shade_offset is not None:      # attributes at the unmoved positions
         xw += np.float32(st.shade_offset[0])
-        yw += np.float32(st.shade_offset[1])
+        yw -= np.float32(st.shade_offset[1])
     return xw, yw, oow
 
 
@@ -278,7 +282,7 @@ def _ordered(fb, geo, st, cr, faces_c, src, m, fs, stencil):
     if k == 0:
         _fill_background(fb, st)
         return m
-    xw, yw, oow = _window_f32(cr, st, viewport)
+    xw, yw, oow = _window_f32(cr, st, viewport, H)
     if st.shade == PHONG and st.lighting:
         _phong_ordered(fb, geo, st, cr, faces_c, src, slot, k, X, Y, Z, bbox, facing, xw, yw,
                        oow, fs, stencil)
@@ -324,7 +328,7 @@ def _phong_ordered(fb, geo, st, cr, faces_c, src, slot, nvis, X, Y, Z, bbox, fac
     fmat = np.ascontiguousarray(geo.vmat[geo.prov[src]], np.int32)
     mats = np.ascontiguousarray(np.vstack([st.mats_f, st.mats_b]), np.float64)
     _ord.gather_fragments(xy, ft, slot, pcoef, facing, bool(st.two_side), fmat, len(st.mats_f),
-                          Pc, Nc, Cc, midc)
+                          Pc, Nc, Cc, midc, fb.vis.height)
     Nc, mats, midc, texel, tp = _pixel_inputs(fb, geo, st, cr, faces_c, src, slot, nvis, facing,
                                               xw, yw, oow, P, Nc, mats, midc, (xy, ft))
     cp, cs = shade_finite(Pc, Nc, midc, _lights(st), mats, st.model,

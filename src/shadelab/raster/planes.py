@@ -9,7 +9,9 @@ llvmpipe). This module reproduces llvmpipe's arithmetic instead
 identical too:
 
 * per triangle, from the float32 window coordinates (xw, yw) and 1/w of its
-  vertices v0, v1, v2 *in submission order*::
+  vertices v0, v1, v2 *in submission order*, y counted down from the top of the
+  buffer as llvmpipe counts it (OSMesa's surface is Y_0_TOP: ``window_f32`` with
+  the viewport flipped, ``pipeline._window_f32``)::
 
       x0c, y0c = xw0 - 0.5, yw0 - 0.5
       dx01, dy01 = xw0 - xw1, yw0 - yw1;  dx20, dy20 = xw2 - xw0, yw2 - yw0
@@ -20,7 +22,8 @@ identical too:
           a_0  = a0 - (dadx x0c + dady y0c)
 
 * perspective-correct attributes are premultiplied by 1/w; at the pixel
-  (x, y) (integers) ``A = fma(dady, y, fma(dadx, x, a_0))`` and the value is
+  (x, y) (integers, y = ``plane_y(H, window row)`` = H - 1 - the row)
+  ``A = fma(dady, y, fma(dadx, x, a_0))`` and the value is
   ``A * (1 / W)``, W being the interpolated 1/w. All float32.
 
 Coverage comes from ``kernels.rasterize``; what is done with the interpolated
@@ -38,6 +41,7 @@ from numba import prange
 from ..jit import by_size, fma32, kernel, threaded
 
 __all__ = ["window_f32", "compact", "mark_rows", "row_range", "setup_planes", "plane_at",
+           "plane_y",
            "setup_planes_phong", "count_rows", "gather_planes", "N_ATTR", "n_attr", "K_PRIMARY",
            "K_SECONDARY", "K_ALPHA", "K_FOG", "K_W", "K_EX", "K_EY", "K_S", "K_T", "K_Q", "K_R"]
 
@@ -62,6 +66,14 @@ def plane_at(coef, t, k, xf, yf):
     """Attribute ``k`` of plane table row ``t`` at pixel (xf, yf), as llvmpipe
     evaluates it (still premultiplied by 1/w where the attribute is)."""
     return fma32(coef[t, k, 2], yf, fma32(coef[t, k, 1], xf, coef[t, k, 0]))
+
+
+@kernel(inline=True)
+def plane_y(H, y):
+    """The row at which the planes are read for window row ``y`` (0 at the bottom) of an
+    H-row buffer: llvmpipe rasterizes the window top down (row 0 at the top; the planes'
+    vertices are in that frame, see ``pipeline._window_f32``), float32 H - 1 - y."""
+    return np.float32(H - 1 - y)
 
 
 @threaded
@@ -253,7 +265,7 @@ def gather_planes(y_lo, y_hi, tri, tri_offset, slot, pcoef, facing, two_sided, f
     m = slot.shape[0]
     one = np.float32(1.0)
     for y in range(y_lo, y_hi):
-        yf = np.float32(y)
+        yf = plane_y(H, y)
         k = row_start[y]
         for x in range(W):
             t0 = tri[y, x] - tri_offset
