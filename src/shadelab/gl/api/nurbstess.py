@@ -34,7 +34,13 @@ and checked against the installed libGLU's calls (``tests/gl/nurbs_recorder.c``)
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
+
+__all__ = ["MAX_RATE", "MAX_SUBDIVISIONS", "plan", "sampling_points", "side_points",
+           "stepsizes"]
 
 f32 = np.float32
 # GLU's N_S_STEPS / N_T_STEPS (most interior steps per patch before it is cut) and
@@ -43,7 +49,7 @@ MAX_RATE = 100.0
 MAX_SUBDIVISIONS = 6
 
 
-def sampling_points(cn, mvp, viewport):
+def sampling_points(cn: ArrayLike, mvp: ArrayLike, viewport: Sequence[float]) -> np.ndarray:
     """Control points (so, to, 3 or 4) to libGLU's sampling space: (so, to, 4) float32
     homogeneous (x, y scaled by half the viewport's size, z dropped)."""
     cn = np.asarray(cn, np.float64)
@@ -84,7 +90,7 @@ def _fixed(rs, rt, ns, nt):
     return (ss, st), ((ss, ss), (st, st)), (False, False)
 
 
-def stepsizes(spts, ranges, how):
+def stepsizes(spts: np.ndarray, ranges: tuple[float, float], how: tuple) -> tuple:
     """Patch::getstepsize: ((stepsize_s, stepsize_t), ((side_s at t0, at t1), (side_t
     at s0, at s1)), (needs cut in s, in t)); ``how`` = (method "path", "param" or
     "domain", GLU_SAMPLING_TOLERANCE (pixels), GLU_PARAMETRIC_TOLERANCE, (GLU_U_STEP,
@@ -161,7 +167,7 @@ def _parametric(p, rs, rt, t1, t2):
     return (min(ds, rs), min(dt, rt)), ((rs, rs), (rt, rt))
 
 
-def side_points(lo, hi, rate):
+def side_points(lo: float, hi: float, rate: float) -> np.ndarray:
     """ArcTessellator's pwl side from lo to hi (lo < hi): (n + 1,) float32, n =
     max(1, 1 + int((hi - lo) / rate)) equal steps summed from lo, hi exact."""
     lo, hi = f32(lo), f32(hi)
@@ -185,7 +191,7 @@ def _split(arc, mid):
     return np.concatenate([lo, m]), np.concatenate([m, hi])
 
 
-def plan(spts, s0, s1, t0, t1, how):
+def plan(spts: ArrayLike, s0: float, s1: float, t0: float, t1: float, how: tuple) -> list:
     """libGLU's primitives for one untrimmed patch: a list of ``("fan", (m, 2))``,
     ``("qstrip", (m, 2))`` domain points (float32) and ``("grid", u0, u1, nu, v0, v1,
     nv)`` (a glMapGrid2 and the whole glEvalMesh2(GL_FILL) of it), in drawing order.
