@@ -312,12 +312,24 @@ def _ours(ctx, nurb, sk, tk, P):
     return out
 
 
-def _drawn(prims):
-    """libGLU's primitives less its zero-area fans (points along one side: no pixels)."""
+def _canonical(prims):
+    """The primitives with each run of consecutive cut-side fans (three points along one
+    side of the domain, where libGLU cuts a patch) sorted: their order within a run
+    follows libnurbs' linked lists of arcs, which is not reproduced."""
     def flat(p):
+        if p[0] == "grid":
+            return False
         a = np.array(p[1])
-        return len(set(a[:, 0])) == 1 or len(set(a[:, 1])) == 1
-    return [p for p in prims if p[0] == "grid" or not flat(p)]
+        return len(a) == 3 and (len(set(a[:, 0])) == 1 or len(set(a[:, 1])) == 1)
+    out, run = [], []
+    for p in prims:
+        if flat(p):
+            run.append(list(p))
+            continue
+        out += sorted(run, key=repr)
+        run = []
+        out.append(list(p))
+    return out + sorted(run, key=repr)
 
 
 def _view(size, setup):
@@ -352,13 +364,17 @@ def _two_span():
 
 @pytest.mark.glu
 @pytest.mark.parametrize("case", ["molehill", "two_span_50", "two_span_8", "domain",
-                                  "parametric", "parametric_fine", "coarse", "coarser"])
+                                  "parametric", "parametric_fine", "coarse", "coarser",
+                                  "cut", "cut_parametric", "cut_to_the_limit"])
 def test_untrimmed_tessellation_is_libglus(libglu, case):
     """Every fan, strip and grid libGLU's renderer issues (glEvalCoord2f points, exact
-    float32; glMapGrid2 / glEvalMesh2 arguments) is ours, in the same order: the
+    float32; glMapGrid2 / glEvalMesh2 arguments) is ours, in the same order (bar the
+    order within runs of cut-side fans, ``_canonical``): the
     molehill hills (two of them cut in parts), a two-span surface at four path-length
     tolerances (the coarse ones with no inner line, triangulateRect's fans and strips),
-    two parametric-error ones and with GLU_DOMAIN_DISTANCE."""
+    two parametric-error ones, with GLU_DOMAIN_DISTANCE, and with GLU_U_STEP /
+    GLU_V_STEP so low that its patches are cut again and again (the cut sides' zero-area
+    fans included, as libGLU draws them)."""
     size = (160, 120) if case == "molehill" else (200, 150)
     knots = np.array([0, 0, 0, 0, 1, 1, 1, 1], np.float32)
     if case == "molehill":
@@ -379,7 +395,10 @@ def test_untrimmed_tessellation_is_libglus(libglu, case):
                  "parametric": (0.5, G.GLU_PARAMETRIC_ERROR, 100.0, 100.0),
                  "parametric_fine": (0.05, G.GLU_PARAMETRIC_ERROR, 100.0, 100.0),
                  "coarse": (150.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
-                 "coarser": (600.0, G.GLU_PATH_LENGTH, 100.0, 100.0)}[case]
+                 "coarser": (600.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
+                 "cut": (8.0, G.GLU_PATH_LENGTH, 10.0, 7.0),
+                 "cut_parametric": (0.1, G.GLU_PARAMETRIC_ERROR, 12.0, 5.0),
+                 "cut_to_the_limit": (20.0, G.GLU_PATH_LENGTH, 1.0, 1.0)}[case]
     try:
         nurb = G.gluNewNurbsRenderer()
         G.gluNurbsProperty(nurb, G.GLU_SAMPLING_TOLERANCE, props[0])
@@ -389,7 +408,7 @@ def test_untrimmed_tessellation_is_libglus(libglu, case):
         G.gluNurbsProperty(nurb, G.GLU_V_STEP, props[3])
         ref = libglu(mv, pr, (0, 0) + size, props, surfaces)
         for k, (sk, tk, P) in enumerate(surfaces):
-            theirs, ours = _drawn(ref[k]), _ours(ctx, nurb, sk, tk, P)
+            theirs, ours = _canonical(ref[k]), _canonical(_ours(ctx, nurb, sk, tk, P))
             assert len(ours) == len(theirs), (k, len(ours), len(theirs))
             for a, b in zip(ours, theirs):
                 assert list(a) == list(b), (k, a, b)
@@ -398,15 +417,17 @@ def test_untrimmed_tessellation_is_libglus(libglu, case):
 
 
 @pytest.mark.glu
-def test_tessellator_callbacks_are_libglus(libglu):
-    """GLU_NURBS_TESSELLATOR: the primitives (fans, then the grid's quad strips) and
-    their vertex counts are libGLU's, the vertices equal to float32 rounding."""
+@pytest.mark.parametrize("hill", [0, 1, 2])
+def test_tessellator_callbacks_are_libglus(libglu, hill):
+    """GLU_NURBS_TESSELLATOR: the primitives (fans, then the grid's quad strips; for the
+    cut hills 1 and 2 per part, the cut sides' fans first) and their vertex counts are
+    libGLU's, the vertices equal to float32 rounding."""
     knots = np.array([0, 0, 0, 0, 1, 1, 1, 1], np.float32)
     hills = _molehill_hills()
     ctx, mv, pr = _view((160, 120), _molehill_view)
     try:
         ref = libglu(mv, pr, (0, 0, 160, 120), (5.0, G.GLU_PATH_LENGTH, 100.0, 100.0),
-                     [(knots, knots, hills[0])], tess=True)[0]
+                     [(knots, knots, hills[hill])], tess=True)[0]
         nurb = G.gluNewNurbsRenderer()
         G.gluNurbsProperty(nurb, G.GLU_SAMPLING_TOLERANCE, 5.0)
         G.gluNurbsProperty(nurb, G.GLU_NURBS_MODE, G.GLU_NURBS_TESSELLATOR)
@@ -414,7 +435,7 @@ def test_tessellator_callbacks_are_libglus(libglu):
         G.gluNurbsCallback(nurb, G.GLU_NURBS_BEGIN, lambda m: got.append([m, []]))
         G.gluNurbsCallback(nurb, G.GLU_NURBS_VERTEX, lambda v: got[-1][1].append(v))
         G.gluBeginSurface(nurb)
-        G.gluNurbsSurface(nurb, knots, knots, hills[0], G.GL_MAP2_VERTEX_3)
+        G.gluNurbsSurface(nurb, knots, knots, hills[hill], G.GL_MAP2_VERTEX_3)
         G.gluEndSurface(nurb)
     finally:
         ctx.__exit__(None, None, None)

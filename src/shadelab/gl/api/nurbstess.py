@@ -10,9 +10,12 @@ For one patch with ``GLU_PATH_LENGTH`` or ``GLU_PARAMETRIC_ERROR`` sampling, lib
    each boundary curve, over its row alone;
 2. chooses the interior step ``t1 / (2 m)`` (path length ``t1`` =
    ``GLU_SAMPLING_TOLERANCE``) and, for each of the four sides, the coarser side step
-   ``t1 / m_side``; a patch whose interior step is below ``range / 100`` (more than
-   100 steps, GLU's ``N_S_STEPS``) is cut in half (at t first, then alternating, at
-   most 6 times) and each half sampled again, the sides already sampled kept;
+   ``t1 / m_side``; while the interior step in s is below ``range_s / GLU_U_STEP``
+   (more than 100 steps by default; libnurbs ORs the s flag into both directions, so
+   t alone never cuts) the patch is cut in half, at t first, then alternating, at
+   most 6 times, and each half sampled again, the sides already sampled kept (a cut
+   side's three points around the cut become a fan of their own, drawn first: flat
+   in (s, t), a sliver on the surface);
 3. samples each side with ``1 + int(length / side step)`` equal steps (float32 sums
    from the lower end, the upper end exact), the interior with
    ``n_u = 1 + int(range_s / step_s)`` lines strictly inside in s and
@@ -107,8 +110,11 @@ def stepsizes(spts: np.ndarray, ranges: tuple[float, float], how: tuple) -> tupl
     step, sides = (_parametric if method == "param" else _path_length)(p, rs, rt, f32(t1),
                                                                          f32(t2))
     mins = (rs / maxs if maxs > 0 else f32(0), rt / maxt if maxt > 0 else f32(0))
-    needs = (bool(step[0] < mins[0]), bool(step[1] < mins[1]))
-    return tuple(f32(x) for x in step), sides, needs
+    # Patchlist::needsSamplingSubdivision ORs the patches' s flag into both directions
+    # (pspec[1] |= p->pspec[0]): libGLU cuts a patch only while its s sampling is too
+    # fine, and then in both directions alternately
+    cut = bool(step[0] < mins[0])
+    return tuple(f32(x) for x in step), sides, (cut, cut)
 
 
 def _path_length(p, rs, rt, t1, t2):
@@ -182,12 +188,19 @@ def side_points(lo: float, hi: float, rate: float) -> np.ndarray:
     return out
 
 
-def _split(arc, mid):
+def _split(arc, mid, at, side, out):
     """A side's sorted points cut at mid: (points <= mid ending at mid, points >= mid
-    starting at mid), as arc_split leaves them."""
+    starting at mid), as arc_split leaves them. Where no point was at mid, libnurbs
+    also leaves the three points around the cut as a loop of their own, which it draws
+    (a fan, in the order opposite to the side's) before the halves: flat in (s, t), a
+    sliver on the surface. ``at`` the side's constant coordinate."""
     lo = arc[arc < mid]
     hi = arc[arc > mid]
     m = np.array([mid], f32)
+    if not np.any(arc == mid) and len(lo) and len(hi):
+        run = (hi[0], mid, lo[-1]) if side in ("bottom", "right") else (lo[-1], mid, hi[0])
+        pts = [(x, at) for x in run] if side in ("bottom", "top") else [(at, x) for x in run]
+        _fan(out, pts)
     return np.concatenate([lo, m]), np.concatenate([m, hi])
 
 
@@ -226,8 +239,8 @@ def _sample(spts, s0, s1, t0, t1, sides, how, subdivisions, param, out):
         if param == 1:
             mid = f32(f32(t0 + t1) * f32(0.5))
             lo, hi = _cut(spts, 1, f32((mid - t0) / rt))
-            la, ua = _split(sides["left"], mid)
-            lr, ur = _split(sides["right"], mid)
+            la, ua = _split(sides["left"], mid, s0, "left", out)
+            lr, ur = _split(sides["right"], mid, s1, "right", out)
             _sample(lo, s0, s1, t0, mid, {"bottom": sides["bottom"], "right": lr, "top": None,
                                           "left": la}, how, subdivisions - 1, param, out)
             _sample(hi, s0, s1, mid, t1, {"bottom": None, "right": ur, "top": sides["top"],
@@ -235,8 +248,8 @@ def _sample(spts, s0, s1, t0, t1, sides, how, subdivisions, param, out):
         else:
             mid = f32(f32(s0 + s1) * f32(0.5))
             lo, hi = _cut(spts, 0, f32((mid - s0) / rs))
-            lb, ub = _split(sides["bottom"], mid)
-            lt, ut = _split(sides["top"], mid)
+            lt, ut = _split(sides["top"], mid, t1, "top", out)
+            lb, ub = _split(sides["bottom"], mid, t0, "bottom", out)
             _sample(lo, s0, mid, t0, t1, {"bottom": lb, "right": None, "top": lt,
                                           "left": sides["left"]}, how, subdivisions - 1,
                     param, out)
