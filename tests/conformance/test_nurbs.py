@@ -1,9 +1,10 @@
 """GLU NURBS curves, trimming, outlines and tessellator callbacks on shadelab.gl against
 Mesa's llvmpipe with libGLU (see nurbs_cases.py).
 
-Untrimmed surfaces are tessellated as libGLU tessellates them (``redbook_surface``,
-``surface_tessellator``: every pixel identical to Mesa's; 16 % and 49 % with one
-evaluator grid per patch). For trimmed ones libGLU samples patch boundaries more finely
+Untrimmed surfaces are tessellated as libGLU tessellates them (``redbook_surface``
+identical to Mesa on every pixel, ``surface_tessellator`` on 99.97 %, the rest within
+1/255 where its callbacks' float64 vertices put a sliver's edge apart from libGLU's
+float32 ones; 16 % and 49 % with one evaluator grid per patch). For trimmed ones libGLU samples patch boundaries more finely
 than its interior grid and stitches them with fans, while shadelab.gl draws the grid to
 the boundary and clips the cells a trim loop crosses. So exact equality is reported, not
 asked: per case, the covered pixels differ on at most the fraction below and the colours
