@@ -2,9 +2,10 @@
 Mesa's llvmpipe with libGLU (see nurbs_cases.py).
 
 Untrimmed surfaces are tessellated as libGLU tessellates them (``redbook_surface``
-identical to Mesa on every pixel, ``surface_tessellator`` on 99.97 %, the rest within
-1/255 where its callbacks' float64 vertices put a sliver's edge apart from libGLU's
-float32 ones; 16 % and 49 % with one evaluator grid per patch). For trimmed ones libGLU samples patch boundaries more finely
+identical to Mesa on every pixel, ``surface_tessellator`` on 99.97 % and within 1/255
+on all: its callbacks hand over float64 vertices where libGLU's are float32, and
+since the planes moved to llvmpipe's y-down frame one lit pixel rounds the other way;
+16 % and 49 % with one evaluator grid per patch). For trimmed ones libGLU samples patch boundaries more finely
 than its interior grid and stitches them with fans, while shadelab.gl draws the grid to
 the boundary and clips the cells a trim loop crosses. So exact equality is reported, not
 asked: per case, the covered pixels differ on at most the fraction below and the colours
