@@ -2,6 +2,8 @@
 tessellation of untrimmed surfaces against the installed libGLU's calls, properties
 and errors."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -257,7 +259,7 @@ def libglu(tmp_path_factory):
     if cc is None:
         pytest.skip("no C compiler (apt-get install gcc libglu1-mesa-dev)")
     exe = tmp_path_factory.mktemp("nurbsrec") / "rec"
-    src = str(pytest.importorskip("pathlib").Path(__file__).with_name("nurbs_recorder.c"))
+    src = os.path.join(os.path.dirname(__file__), "nurbs_recorder.c")
     r = subprocess.run([cc, "-O1", "-rdynamic", "-o", str(exe), src, "-lGLU", "-lGL"],
                        capture_output=True, text=True)
     if r.returncode != 0:
