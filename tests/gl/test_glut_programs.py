@@ -37,17 +37,14 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
 # programs that open their images by bare name: run in the programs' folder
 CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
          "nehe_lesson23", "nehe_lesson26", "nehe_lesson45"}
-# below the 99.5 % identical target, all pixels within 1/255: a window-filling triangle of
-# interpolated colour whose rounding differs from llvmpipe's on 0.58 % of its pixels;
-# lesson 12's top row of cubes, cut by the window's top edge (the clipper's new vertices'
-# colours round a level apart from llvmpipe's on 3 % of the pixels)
-KNOWN_IDENTICAL = {"redbook_smooth": 0.994, "glut_molehill": 0.93, "nehe_lesson12": 0.965,
-                   "nehe_lesson11": 0.99}
-# below the 99.95 % within-1/255 target: NURBS hills whose patch boundaries libGLU samples
-# more finely (and one patch it splits) than the evaluator grid shadelab.gl draws; lesson
-# 11's front faces drawn as lines (GL_LINE polygon mode): 0.2 % of the pixels, on the edges
-# along the flag's top border, a pixel apart from llvmpipe's
-KNOWN_WITHIN_1 = {"glut_molehill": 0.994, "nehe_lesson11": 0.997}
+# below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
+# top row of cubes, cut by the window's top edge (the clipper's new vertices' colours round
+# a level apart from llvmpipe's on 3 % of the pixels)
+KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.99}
+# below the 99.95 % within-1/255 target: lesson 11's front faces drawn as lines (GL_LINE
+# polygon mode): 0.2 % of the pixels, on the edges along the flag's top border, a pixel
+# apart from llvmpipe's
+KNOWN_WITHIN_1 = {"nehe_lesson11": 0.997}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}
 # program -> the events.toml its run scripts

@@ -4,28 +4,29 @@
 A NURBS surface is cut into Bézier patches by knot insertion (Boehm's
 algorithm: every interior knot raised to multiplicity order - 1); each patch
 is drawn as libGLU draws one, through the evaluators: ``glMap2f`` of the
-position (and of the normal, colour and texture surfaces given with it),
-``glMapGrid2f`` with the number of steps the sampling method asks (t running from
-its upper end down, so that the strips turn counterclockwise in (s, t) and face as
-libGLU's triangles face), then ``glEvalMesh2(GL_FILL)``. The calls are ordinary GL
-calls, so a surface given
-while a display list is compiled goes into the list. Sampling:
+position (and of the normal, colour and texture surfaces given with it), then,
+for an untrimmed surface, libGLU's tessellation of the patch
+(:mod:`.nurbstess`: its sampling, the inner ``glMapGrid2f`` /
+``glEvalMesh2(GL_FILL)`` grid and the ``GL_TRIANGLE_FAN`` blocks of
+``glEvalCoord2f`` that stitch the sampled sides to it, equal to the installed
+libGLU's calls). The calls are ordinary GL calls, so a surface given while a
+display list is compiled goes into the list.
+
+Trimmed surfaces (and ``GLU_OUTLINE_POLYGON`` / ``GLU_OUTLINE_PATCH``) use one
+evaluator grid per patch instead, with the number of steps the sampling method
+asks (t running from its upper end down, so that the strips turn
+counterclockwise in (s, t) and face as libGLU's triangles face):
 
 - ``GLU_PATH_LENGTH`` (the default): steps = ceil((order - 1) x the longest
   edge of the patch's control net in that direction, projected to the window
-  with the current matrices and viewport, / ``GLU_SAMPLING_TOLERANCE`` pixels),
-  libGLU's bound on the derivative (it gives libGLU's 34 x 33 interior grid
-  of ``glut_molehill.py``'s hills);
+  with the current matrices and viewport, / ``GLU_SAMPLING_TOLERANCE`` pixels);
 - ``GLU_PARAMETRIC_ERROR``: the flatness bound, steps = ceil(sqrt(n (n - 1)
   max |second difference| / (8 tolerance))) in window pixels;
 - ``GLU_DOMAIN_DISTANCE``: ``GLU_U_STEP``/``GLU_V_STEP`` steps per unit of the
-  parameter.
+  parameter;
 
-libGLU samples a patch's boundary more finely and stitches it to the interior
-grid with triangle fans, and splits patches whose sampling rate is too high
-(a control net reaching behind the eye); here the grid runs to the boundary
-and has at most ``MAX_STEPS`` steps a direction, so pixels near patch edges,
-and whole patches libGLU splits, differ from Mesa's.
+at most ``MAX_STEPS`` a direction (libGLU samples their boundaries more finely
+and splits patches whose sampling rate is too high, which this grid does not).
 
 Curves (``gluBeginCurve``/``gluNurbsCurve``/``gluEndCurve``) are cut into Bézier
 segments the same way and drawn with ``glMap1f``, ``glMapGrid1f`` and
@@ -41,14 +42,15 @@ cells the loops cross are clipped to it (each loop clipped to the cell,
 Sutherland-Hodgman, then the GLU tessellator with GLU_TESS_WINDING_POSITIVE) and
 drawn as ``glEvalCoord2f`` triangles, cells outside are left out.
 
-``GLU_DISPLAY_MODE``: ``GLU_FILL`` (face culling keeps what libGLU keeps, above);
+``GLU_DISPLAY_MODE``: ``GLU_FILL`` (face culling keeps what libGLU keeps);
 ``GLU_OUTLINE_POLYGON`` (the grid as ``glEvalMesh2(GL_LINE)`` lines and each trimmed
 cell's triangle as a GL_LINE_LOOP: line primitives, never culled, as libGLU draws its
 outlines); ``GLU_OUTLINE_PATCH`` (each patch's boundary and
 the trim loops as line strips). ``GLU_NURBS_MODE`` = ``GLU_NURBS_TESSELLATOR`` draws
 nothing and hands the same primitives to the ``gluNurbsCallback`` functions
 (GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END and their _DATA forms,
-evaluated here in float64); GLU_NURBS_ERROR gets the GLU errors. With
+evaluated here in float64): for an untrimmed surface libGLU's fans, then its grid
+as GL_QUAD_STRIPs, for a trimmed one GL_TRIANGLES; GLU_NURBS_ERROR gets the GLU errors. With
 ``GLU_AUTO_LOAD_MATRIX`` false the sampling uses the matrices and viewport of
 ``gluLoadSamplingMatrices`` instead of GL's. With ``GLU_CULLING`` true a Bézier patch
 whose control points all lie outside one plane of the view volume (with the sampling
@@ -77,6 +79,8 @@ from ..constants import (
     GL_MAP1_VERTEX_4,
     GL_MAP1_GRID_DOMAIN,
     GL_MAP1_GRID_SEGMENTS,
+    GL_QUAD_STRIP,
+    GL_TRIANGLE_FAN,
     GL_TRIANGLES,
     GL_MAP2_COLOR_4,
     GL_MAP2_GRID_DOMAIN,
@@ -135,6 +139,7 @@ from ..constants import (
     GLU_TESS_END,
     GLU_TESS_COMBINE,
 )
+from . import nurbstess
 from .calls import current
 from .evaluators import horner_surface, surface_derivatives
 
@@ -663,9 +668,14 @@ def gluEndSurface(nurb):
             attrs[s[0]] = _patches(s)
     pos = _patches(geom[-1])
     display = int(nurb.props[GLU_DISPLAY_MODE])
+    libglu = not loops
     if int(nurb.props[GLU_NURBS_MODE]) == GLU_NURBS_TESSELLATOR:
         for k, (s0, s1, t0, t1, cn) in enumerate(pos):
             if culled(ctx, nurb, cn):
+                continue
+            if libglu:
+                for mode, uv in _plan_primitives(_plan(ctx, nurb, cn, s0, s1, t0, t1)):
+                    _emit(nurb, mode, _evaluate_patch(cn, attrs, k, s0, s1, t0, t1, uv))
                 continue
             nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
             tri = _domain_triangles(loops, s0, s1, t0, t1, nu, nv)
@@ -687,6 +697,9 @@ def gluEndSurface(nurb):
         for t, patches in attrs.items():
             a = patches[k] if k < len(patches) else patches[-1]
             evaluators.glMap2f(t, s0, s1, t0, t1, a[4].astype(np.float32))
+        if libglu and display == GLU_FILL:
+            _draw_plan(evaluators, _plan(ctx, nurb, cn, s0, s1, t0, t1))
+            continue
         nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
         # GLU_FILL: the grid with t running down, so that glEvalMesh2's strips turn
         # counterclockwise in (s, t), the way libGLU's triangles face (face culling keeps
@@ -717,6 +730,69 @@ def gluEndSurface(nurb):
             capabilities.glDisable(t)
     (gu, gv), (u1, u2, v1, v2) = grid[0][:2], grid[1][:4]
     evaluators.glMapGrid2f(int(gu), u1, u2, int(gv), v1, v2)
+
+
+def _plan(ctx, nurb, cn, s0, s1, t0, t1):
+    """libGLU's tessellation of one untrimmed Bézier patch (:func:`.nurbstess.plan`)
+    with the sampling matrices, tolerance and GLU_U_STEP / GLU_V_STEP of ``nurb``."""
+    if not nurb.props[GLU_AUTO_LOAD_MATRIX] and nurb.sampling is not None:
+        m, p, viewport = nurb.sampling
+        mvp = p @ m
+    else:
+        mvp = mx.matmul(ctx.projection, ctx.modelview).astype(np.float64)
+        viewport = ctx.rs.viewport
+    spts = nurbstess.sampling_points(cn, mvp, viewport)
+    method = {GLU_PATH_LENGTH: "path", GLU_PARAMETRIC_ERROR: "param",
+              GLU_DOMAIN_DISTANCE: "domain"}[int(nurb.props[GLU_SAMPLING_METHOD])]
+    how = (method, float(nurb.props[GLU_SAMPLING_TOLERANCE]),
+           float(nurb.props[GLU_PARAMETRIC_TOLERANCE]),
+           (float(nurb.props[GLU_U_STEP]), float(nurb.props[GLU_V_STEP])))
+    return nurbstess.plan(spts, s0, s1, t0, t1, how)
+
+
+def _draw_plan(evaluators, plan):
+    """The plan as libGLU's renderer draws it: glBegin(GL_TRIANGLE_FAN / GL_QUAD_STRIP)
+    with glEvalCoord2f, the grid as glMapGrid2f and glEvalMesh2(GL_FILL)."""
+    for prim in plan:
+        if prim[0] == "grid":
+            u0, u1, nu, v0, v1, nv = prim[1:]
+            evaluators.glMapGrid2f(nu, u0, u1, nv, v0, v1)
+            evaluators.glEvalMesh2(GL_FILL, 0, nu, 0, nv)
+        else:
+            evaluators.eval_coords2(GL_TRIANGLE_FAN if prim[0] == "fan" else GL_QUAD_STRIP,
+                                    prim[1])
+
+
+def _plan_primitives(plan):
+    """The plan as libGLU's GLU_NURBS_TESSELLATOR hands it over: [(GL mode, (m, 2) domain
+    points)], the fans as GL_TRIANGLE_FAN and the grid as GL_QUAD_STRIPs (one per step
+    of its longer direction, libnurbs' mapmesh2f with output_triangles)."""
+    f32 = np.float32
+    out = []
+    for prim in plan:
+        if prim[0] != "grid":
+            out.append((GL_TRIANGLE_FAN if prim[0] == "fan" else GL_QUAD_STRIP,
+                        np.asarray(prim[1], np.float64)))
+            continue
+        u0, u1, nu, v0, v1, nv = prim[1:]
+        du, dv = f32(f32(u1 - u0) / f32(nu)), f32(f32(v1 - v0) / f32(nv))
+
+        def at(x0, x1, d, n, i):
+            return x1 if i == n else f32(x0 + f32(i * d))
+
+        if nu >= nv:
+            for i in range(nu):
+                a, b = at(u0, u1, du, nu, i), at(u0, u1, du, nu, i + 1)
+                vs = [at(v0, v1, dv, nv, j) for j in range(nv, -1, -1)]
+                out.append((GL_QUAD_STRIP, np.array([(x, v) for v in vs for x in (a, b)],
+                                                    np.float64)))
+        else:
+            for i in range(nv):
+                a, b = at(v0, v1, dv, nv, i), at(v0, v1, dv, nv, i + 1)
+                us = [at(u0, u1, du, nu, j) for j in range(nu, -1, -1)]
+                out.append((GL_QUAD_STRIP, np.array([(u, y) for u in us for y in (b, a)],
+                                                    np.float64)))
+    return out
 
 
 def _triangles(evaluators, tri, outline):
