@@ -529,10 +529,12 @@ class VisBuffer:
     (OpenGL's window order)."""
 
     def __init__(self, width: int, height: int, clear_depth: float = 1.0, *,
-                 depth: np.ndarray | None = None, tri: np.ndarray | None = None) -> None:
+                 depth: np.ndarray | None = None, tri: np.ndarray | None = None,
+                 ids: bool = True) -> None:
         """``depth``, ``tri``: (height, width) C-contiguous float32 / int32 arrays to draw
         into (cleared here) instead of new ones: a view of a larger buffer, scratch kept
-        between draws."""
+        between draws. ``ids=False``: nothing will read the triangle ids (a depth map's
+        pass), so ``tri`` is scratch left as it is and only the depth is cleared."""
         self.width, self.height = width, height
         self.depth = np.empty((height, width), np.float32) if depth is None else depth
         self.tri = np.empty((height, width), np.int32) if tri is None else tri
@@ -540,7 +542,10 @@ class VisBuffer:
             if a.shape != (height, width) or a.dtype != dt or not a.flags.c_contiguous:
                 raise ValueError(f"VisBuffer: {name}: expected a C-contiguous ({height}, "
                                  f"{width}) {np.dtype(dt)} array, got {a.shape} {a.dtype}")
-        clear_vis(self.depth, self.tri, np.float32(clear_depth), True)
+        if ids:
+            clear_vis(self.depth, self.tri, np.float32(clear_depth), True)
+        else:
+            self.depth.fill(np.float32(clear_depth))
         self._lam = None
 
     @property

@@ -286,7 +286,8 @@ def _depth_pass(PV, vertices, faces, S, cut_outs, depth, tri):
     ``PV`` (world -> clip), through the pipeline's clipper and rasterizer (no
     shading), 1 where none is; the faces of ``cut_outs`` (see :func:`build`)
     alpha-tested on their opacity. ``tri`` (S, S) int32: scratch for the triangle ids."""
-    vis = VisBuffer(S, S, depth=depth, tri=tri)          # cleared
+    # cleared; the ids are read only by the cut-out faces' draw (its fragments' owners)
+    vis = VisBuffer(S, S, depth=depth, tri=tri, ids=cut_outs is not None)
     if len(faces) == 0:
         return
     clip = to_clip(PV, vertices)
