@@ -536,9 +536,11 @@ def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
 
 # -- Bézier decomposition -------------------------------------------------------------------
 
-def _insert(knots, P, order, u):
-    """Boehm's knot insertion of ``u`` into the curves along axis 0 of ``P``."""
-    k = int(np.searchsorted(knots, u, side="right")) - 1
+def _insert(knots, P, order, u, left=False):
+    """Boehm's knot insertion of ``u`` into the curves along axis 0 of ``P``, in the knot
+    span u starts (``left``: the span it ends, for the domain's far end, whose own span
+    lies past the last control point)."""
+    k = int(np.searchsorted(knots, u, side="left" if left else "right")) - 1
     n = P.shape[0]
     Q = np.empty((n + 1,) + P.shape[1:])
     for i in range(n + 1):
@@ -563,7 +565,7 @@ def bezier_segments(knots, P, order):
     lo, hi = knots[order - 1], knots[n]
     for u in (lo, hi):                        # clamp the ends
         while np.count_nonzero(knots == u) < order:
-            knots, P = _insert(knots, P, order, u)
+            knots, P = _insert(knots, P, order, u, left=u == hi)
     for u in np.unique(knots[(knots > lo) & (knots < hi)]):
         while np.count_nonzero(knots == u) < order - 1:
             knots, P = _insert(knots, P, order, u)
