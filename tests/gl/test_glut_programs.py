@@ -39,7 +39,7 @@ CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18",
          "nehe_lesson23", "nehe_lesson26", "nehe_lesson45"}
 # below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
 # top row of cubes, cut by the window's top edge (the clipper's new vertices' colours round
-# a level apart from llvmpipe's on 3 % of the pixels)
+# a level apart from llvmpipe's on 2.3 % of the pixels)
 KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.99}
 # below the 99.95 % within-1/255 target: lesson 11's front faces drawn as lines (GL_LINE
 # polygon mode): 0.2 % of the pixels, on the edges along the flag's top border, a pixel
