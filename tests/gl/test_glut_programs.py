@@ -29,14 +29,14 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         # textures (NeHe 6, 6-multi, 16-26, texturedQuad), stencil (26), fog (16), display
         # lists (12), quadrics (18), blending (19), sphere maps (23), polygon modes (11),
         # line stipple (lines), bitmaps (drawf), evaluators (bezier), GLUT menus (interactionPot),
-        # vertex buffer objects (45), NURBS curves on unclamped knots (nurbsCurve, nurbsCircle)
+        # vertex buffer objects (45), fog coordinates (41), NURBS curves on unclamped knots (nurbsCurve, nurbsCircle)
         "nehe_lesson1", "nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson11", "nehe_lesson12",
         "nehe_lesson16", "nehe_lesson18", "nehe_lesson19", "nehe_lesson23", "nehe_lesson26",
-        "nehe_lesson45", "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
+        "nehe_lesson41", "nehe_lesson45", "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
         "proesch_interactionMatrix/interactionPot", "proesch_nurbsCurve", "proesch_nurbsCircle"]
 # programs that open their images by bare name: run in the programs' folder
 CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
-         "nehe_lesson23", "nehe_lesson26", "nehe_lesson45"}
+         "nehe_lesson23", "nehe_lesson26", "nehe_lesson41", "nehe_lesson45"}
 # below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
 # top row of cubes, cut by the window's top edge (the clipper's new vertices' colours round
 # a level apart from llvmpipe's on 2.3 % of the pixels)

@@ -513,6 +513,9 @@ __all__ = [
     'GL_CULL_FACE_MODE',
     'GL_CURRENT_BIT',
     'GL_CURRENT_COLOR',
+    'GL_CURRENT_FOG_COORD',
+    'GL_CURRENT_FOG_COORDINATE',
+    'GL_CURRENT_FOG_COORDINATE_EXT',
     'GL_CURRENT_NORMAL',
     'GL_CURRENT_PROGRAM',
     'GL_CURRENT_RASTER_COLOR',
@@ -584,8 +587,20 @@ __all__ = [
     'GL_FOG',
     'GL_FOG_BIT',
     'GL_FOG_COLOR',
+    'GL_FOG_COORD',
     'GL_FOG_COORDINATE',
+    'GL_FOG_COORDINATE_ARRAY',
+    'GL_FOG_COORDINATE_ARRAY_EXT',
+    'GL_FOG_COORDINATE_ARRAY_POINTER',
+    'GL_FOG_COORDINATE_ARRAY_STRIDE',
+    'GL_FOG_COORDINATE_ARRAY_TYPE',
+    'GL_FOG_COORDINATE_EXT',
     'GL_FOG_COORDINATE_SOURCE',
+    'GL_FOG_COORDINATE_SOURCE_EXT',
+    'GL_FOG_COORD_ARRAY',
+    'GL_FOG_COORD_ARRAY_POINTER',
+    'GL_FOG_COORD_ARRAY_STRIDE',
+    'GL_FOG_COORD_ARRAY_TYPE',
     'GL_FOG_COORD_SRC',
     'GL_FOG_DENSITY',
     'GL_FOG_END',
@@ -594,6 +609,7 @@ __all__ = [
     'GL_FOG_MODE',
     'GL_FOG_START',
     'GL_FRAGMENT_DEPTH',
+    'GL_FRAGMENT_DEPTH_EXT',
     'GL_FRAGMENT_PROGRAM_ARB',
     'GL_FRAGMENT_SHADER_DERIVATIVE_HINT',
     'GL_FRONT',
@@ -1217,6 +1233,16 @@ __all__ = [
     'glFeedbackBuffer',
     'glFinish',
     'glFlush',
+    'glFogCoordPointer',
+    'glFogCoordPointerEXT',
+    'glFogCoordd',
+    'glFogCoorddEXT',
+    'glFogCoorddv',
+    'glFogCoorddvEXT',
+    'glFogCoordf',
+    'glFogCoordfEXT',
+    'glFogCoordfv',
+    'glFogCoordfvEXT',
     'glFogf',
     'glFogfv',
     'glFogi',
@@ -2223,6 +2249,9 @@ GL_CULL_FACE: int
 GL_CULL_FACE_MODE: int
 GL_CURRENT_BIT: int
 GL_CURRENT_COLOR: int
+GL_CURRENT_FOG_COORD: int
+GL_CURRENT_FOG_COORDINATE: int
+GL_CURRENT_FOG_COORDINATE_EXT: int
 GL_CURRENT_NORMAL: int
 GL_CURRENT_PROGRAM: int
 GL_CURRENT_RASTER_COLOR: int
@@ -2294,8 +2323,20 @@ GL_FLOAT: int
 GL_FOG: int
 GL_FOG_BIT: int
 GL_FOG_COLOR: int
+GL_FOG_COORD: int
 GL_FOG_COORDINATE: int
+GL_FOG_COORDINATE_ARRAY: int
+GL_FOG_COORDINATE_ARRAY_EXT: int
+GL_FOG_COORDINATE_ARRAY_POINTER: int
+GL_FOG_COORDINATE_ARRAY_STRIDE: int
+GL_FOG_COORDINATE_ARRAY_TYPE: int
+GL_FOG_COORDINATE_EXT: int
 GL_FOG_COORDINATE_SOURCE: int
+GL_FOG_COORDINATE_SOURCE_EXT: int
+GL_FOG_COORD_ARRAY: int
+GL_FOG_COORD_ARRAY_POINTER: int
+GL_FOG_COORD_ARRAY_STRIDE: int
+GL_FOG_COORD_ARRAY_TYPE: int
 GL_FOG_COORD_SRC: int
 GL_FOG_DENSITY: int
 GL_FOG_END: int
@@ -2304,6 +2345,7 @@ GL_FOG_INDEX: int
 GL_FOG_MODE: int
 GL_FOG_START: int
 GL_FRAGMENT_DEPTH: int
+GL_FRAGMENT_DEPTH_EXT: int
 GL_FRAGMENT_PROGRAM_ARB: int
 GL_FRAGMENT_SHADER_DERIVATIVE_HINT: int
 GL_FRONT: int
@@ -2927,6 +2969,16 @@ def glEvalPoint2(i: int, j: int) -> None: ...
 def glFeedbackBuffer(size: int, type: int, buffer: _Array | None = ...) -> Any: ...
 def glFinish() -> None: ...
 def glFlush() -> None: ...
+def glFogCoordPointer(type: int, stride: int, pointer: _Array) -> None: ...
+def glFogCoordPointerEXT(type: int, stride: int, pointer: _Array) -> None: ...
+def glFogCoordd(*a: float) -> None: ...
+def glFogCoorddEXT(*a: float) -> None: ...
+def glFogCoorddv(*a: _Array) -> None: ...
+def glFogCoorddvEXT(*a: float) -> None: ...
+def glFogCoordf(*a: float) -> None: ...
+def glFogCoordfEXT(*a: float) -> None: ...
+def glFogCoordfv(*a: _Array) -> None: ...
+def glFogCoordfvEXT(*a: float) -> None: ...
 def glFogf(pname: int, param: float) -> None: ...
 def glFogfv(pname: int, params: _Array) -> None: ...
 def glFogi(pname: int, param: int) -> None: ...

@@ -244,7 +244,7 @@ class Prim:
 
     __slots__ = ("V", "N", "C", "n_inherit", "c_inherit", "last_n", "last_c", "faces", "prov",
                  "mat_events", "quads02", "live", "CV", "T", "t_inherit", "last_t", "restart",
-                 "edges", "edges02", "TU", "last_tu")
+                 "edges", "edges02", "TU", "last_tu", "F", "f_inherit", "last_f")
 
     def __init__(self, V, N, C, faces, prov, n_inherit=0, c_inherit=0, last_n=None, last_c=None,
                  mat_events=(), quads02=None, live=False, CV=None, T=None, t_inherit=None,
@@ -270,6 +270,10 @@ class Prim:
         self.live = live            # immediate mode: the current values were set already
         self.TU = None
         self.last_tu = None
+        # F (n,) float32 fog coordinates (glFogCoord), f_inherit/last_f as for texcoords
+        self.F = np.zeros(len(V), f32)
+        self.f_inherit = len(V)
+        self.last_f = None
 
 
 class _Builder:
@@ -296,6 +300,9 @@ class _Builder:
         self.e = []
         self.mt = None                  # (U, 4) units' coordinates once glMultiTexCoord ran
         self.tu = []
+        self.fogcoord = None            # glFogCoord in this block (None: inherited)
+        self.f = []
+        self.f_inherit = 0
 
     def multi_texcoord(self, i, v, current):
         """glMultiTexCoord of unit i >= 1 inside the block; ``current`` (U, 4) the
@@ -313,6 +320,9 @@ class _Builder:
         if not self.t_set:
             self.t_inherit += 1
         self.t.append(self.texcoord if self.texcoord is not None else (0.0, 0.0, 0.0, 1.0))
+        if self.fogcoord is None:
+            self.f_inherit += 1
+        self.f.append(0.0 if self.fogcoord is None else self.fogcoord)
         self.e.append(self.edge_flag)
         if self.mt is not None:
             self.tu.append(self.mt[1:].reshape(-1).copy())
@@ -339,6 +349,9 @@ class _Builder:
         if self.mt is not None:
             p.TU = np.array(self.tu, f32).reshape(len(V), -1)
             p.last_tu = self.mt.copy()
+        p.F = np.array(self.f, f32).reshape(-1)
+        p.f_inherit = self.f_inherit
+        p.last_f = self.fogcoord
         return p
 
 
@@ -408,10 +421,20 @@ def _merge(a: Prim, b: Prim) -> Prim:
         restart = np.concatenate([_restarts(a), _restarts(b)])
     if a.edges is not None or b.edges is not None:
         edges = np.concatenate([_edges(a), _edges(b)])
-    return Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
-                np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
-                CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t,
-                restart=restart, edges=edges)
+    F = np.concatenate([a.F, b.F])
+    f_inh = a.f_inherit
+    if b.f_inherit:
+        if a.last_f is not None:
+            F[n0:n0 + b.f_inherit] = a.last_f
+        elif f_inh == n0:
+            f_inh = n0 + b.f_inherit
+    p = Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
+             np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
+             CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t,
+             restart=restart, edges=edges)
+    p.F, p.f_inherit = F, f_inh
+    p.last_f = b.last_f if b.last_f is not None else a.last_f
+    return p
 
 
 def _restarts(p: Prim):
@@ -548,6 +571,7 @@ class Context:
         self.current_color = np.array([1, 1, 1, 1], f32)
         self.current_normal = np.array([0, 0, 1], f32)
         self.current_texcoord = np.array([0, 0, 0, 1], f32)
+        self.current_fog_coord = f32(0)
         self.current_edge_flag = True
         self.textures = {}                                # name -> shadelab.texture.Texture
         self.default_textures = {GL_TEXTURE_1D: Texture(dims=1), GL_TEXTURE_2D: Texture()}
@@ -576,7 +600,8 @@ class Context:
         self.builder = None                               # inside glBegin/glEnd
         self.list_builder = None                          # glBegin inside glNewList
         self.arrays = {GL_VERTEX_ARRAY: _Array(4), GL_NORMAL_ARRAY: _Array(3),
-                       GL_COLOR_ARRAY: _Array(4), GL_TEXTURE_COORD_ARRAY: _Array(4)}
+                       GL_COLOR_ARRAY: _Array(4), GL_TEXTURE_COORD_ARRAY: _Array(4),
+                       GL_FOG_COORD_ARRAY: _Array(1)}
         self.buffers = {}
         self.next_buffer = 1
         self.array_buffer = 0
@@ -905,6 +930,7 @@ class Context:
         else:
             self.builder = _Builder(mode, tuple(self.current_normal), tuple(self.current_color),
                                     tuple(self.current_texcoord))
+            self.builder.fogcoord = float(self.current_fog_coord)
         self.builder.edge_flag = bool(self.current_edge_flag)
         self._last_normal = None
         self._last_color = None
@@ -966,6 +992,17 @@ class Context:
                 self.current_texcoord = np.array(v, f32)
             return
         self.current_texcoord = np.array(v, f32)
+
+    def set_fog_coord(self, f: float) -> None:
+        """glFogCoord: the fog coordinate of the following vertices and the current one
+        (read when GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE)."""
+        b = self.builder
+        if b is not None:
+            b.fogcoord = float(f)
+            if self.compiling is None:
+                self.current_fog_coord = f32(f)
+            return
+        self.current_fog_coord = f32(f)
 
     # -- textures -------------------------------------------------------------------------
     def bound_texture(self, target: int) -> Texture:
@@ -1155,7 +1192,7 @@ class Context:
                     self._material_changed()
 
     # -- submission -----------------------------------------------------------------------
-    def _submit(self, V, N, C, faces, prov, S, CV, T=None, restart=None, TU=None):
+    def _submit(self, V, N, C, faces, prov, S, CV, T=None, restart=None, TU=None, F=None):
         # restart: (m,) bool for line segments (stipple restarts), or (m, 3) bool polygon
         # edges for triangles (glPolygonMode GL_LINE)
         """Queue triangles: object-space V (n, 4), N (n, 3), colours C (n, 4), material
@@ -1185,8 +1222,11 @@ class Context:
                 if len(units) > 1 else self._unit_coords(units[0], V, Ne, T, TU)
         if restart is None:
             restart = np.ones(len(faces) if faces.shape[1] != 3 else (len(faces), 3), bool)
+        if F is None:                   # the current fog coordinate for every vertex
+            F = np.full(n, self.current_fog_coord, f32)
         self.pending.append((P, Ne, clip, C, np.asarray(S, np.int32),
-                             faces + base, prov + base, np.asarray(CV, bool), Tt, restart))
+                             faces + base, prov + base, np.asarray(CV, bool), Tt, restart,
+                             np.asarray(F, f32).reshape(n)))
         self.pending_n += n
 
     def _unit_coords(self, i, V, Ne, T, TU):
@@ -1238,10 +1278,18 @@ class Context:
         elif p.t_inherit:
             T = T.copy()
             T[:p.t_inherit] = self.current_texcoord
+        F = p.F
+        if p.f_inherit == n:
+            F = np.full(n, self.current_fog_coord, f32)
+        elif p.f_inherit:
+            F = F.copy()
+            F[:p.f_inherit] = self.current_fog_coord
         self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T,
-                     p.restart if p.faces.shape[1] != 3 else p.edges, p.TU)
+                     p.restart if p.faces.shape[1] != 3 else p.edges, p.TU, F)
         if p.live:
             return
+        if p.last_f is not None:
+            self.current_fog_coord = f32(p.last_f)
         if p.last_tu is not None:
             self.multi_texcoord[1:] = p.last_tu[1:]
         if p.last_t is not None:
@@ -1386,6 +1434,7 @@ class Context:
         self.pending_n = 0
         Ts = [c[8] for c in chunks]
         restart = np.concatenate([c[9] for c in chunks])
+        fogc = np.concatenate([c[10] for c in chunks])
         chunks = [c[:8] for c in chunks]
         if len(chunks) == 1:
             P, N, K, C, S, F, R, CV = chunks[0]
@@ -1400,6 +1449,8 @@ class Context:
         self.snapshots = []
         self.snapshot_id = -1
         geo = Geometry(P, N, K, C, S, F, R, CV, T)
+        if self.enabled[GL_FOG] and self.fog.coord_src == GL_FOG_COORDINATE:
+            geo.fog = fogc              # glFogCoord's values in place of the eye distance
         if F.shape[1] != 3:
             self._draw_points_lines(geo, st, restart)
             return False
@@ -1490,9 +1541,11 @@ class Context:
                 sst.mats_f, sst.alpha_f, sst.cm_front = st.mats_b, st.alpha_b, st.cm_back
                 sgeo = Geometry(geo.P, -geo.N, geo.clip, geo.C, geo.vmat, geo.faces, geo.prov,
                                 geo.CV, geo.T)
+                sgeo.fog = geo.fog
             if mode == GL_FILL:
-                self._draw_triangles(Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces,
-                                              prov, geo.CV, geo.T), st)
+                g = Geometry(geo.P, geo.N, geo.clip, geo.C, geo.vmat, faces, prov, geo.CV, geo.T)
+                g.fog = geo.fog
+                self._draw_triangles(g, st)
             elif mode == GL_LINE and st.clip_planes is not None:
                 g, lst = _clipped_polygon_edges(sgeo, sst, faces, prov, edges[sel],
                                                 self.width, self.height)
@@ -1503,11 +1556,13 @@ class Context:
                 lprov = np.repeat(prov, 3)[e.reshape(-1)]
                 g = Geometry(sgeo.P, sgeo.N, sgeo.clip, sgeo.C, sgeo.vmat, segs, lprov,
                              sgeo.CV, sgeo.T)
+                g.fog = sgeo.fog
                 self._draw_points_lines(g, sst, np.ones(len(segs), bool))
             else:
                 pts = faces[edges[sel]]
                 g = Geometry(sgeo.P, sgeo.N, sgeo.clip, sgeo.C, sgeo.vmat, pts[:, None], pts,
                              sgeo.CV, sgeo.T)
+                g.fog = sgeo.fog
                 self._draw_points_lines(g, sst, None)
 
     def _draw_points_lines(self, geo, st, restart):
@@ -1591,7 +1646,10 @@ def _clipped_polygon_edges(geo, st, faces, prov, edges, width, height):
     T = None if geo.T is None else cr.extend(geo.T, faces)
     vmat = np.concatenate([geo.vmat, np.asarray(geo.vmat)[first]]).astype(geo.vmat.dtype)
     CV = np.concatenate([CV, np.asarray(CV)[first]])
-    return Geometry(P, N, cr.clip, C, vmat, segs, sprov, CV, T), lst
+    g = Geometry(P, N, cr.clip, C, vmat, segs, sprov, CV, T)
+    if geo.fog is not None:
+        g.fog = cr.extend(np.ascontiguousarray(geo.fog, f32), faces)
+    return g, lst
 
 
 def _light_row(L: Light):

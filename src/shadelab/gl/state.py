@@ -112,9 +112,10 @@ class LightModel:
 
 
 class Fog:
-    __slots__ = ("mode", "density", "start", "end", "color", "index")
+    __slots__ = ("mode", "density", "start", "end", "color", "index", "coord_src")
 
     def __init__(self) -> None:
+        self.coord_src = 0x8452            # GL_FRAGMENT_DEPTH (or GL_FOG_COORDINATE 0x8451)
         self.mode = GL_EXP
         self.density = f32(1)
         self.start = f32(0)

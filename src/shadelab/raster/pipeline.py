@@ -90,10 +90,12 @@ class Geometry:
     colour and material serve flat shading); CV : (n,) bool, the colour is a
     per-vertex attribute (else the current colour for the whole draw, a uniform:
     Mesa's shaders then see the exact constant); T : (n, 4) float32 texture
-    coordinates (s, t, r, q), or None (read only when the state textures).
+    coordinates (s, t, r, q), or None (read only when the state textures); fog : (n,)
+    float32 fog coordinates that fog reads in place of the eye-plane distance (OpenGL's
+    GL_FOG_COORDINATE source, their absolute values), or None (set after construction).
     """
 
-    __slots__ = ("P", "N", "clip", "C", "vmat", "faces", "prov", "CV", "T")
+    __slots__ = ("P", "N", "clip", "C", "vmat", "faces", "prov", "CV", "T", "fog")
 
     def __init__(self, P: np.ndarray, N: np.ndarray, clip: np.ndarray, C: np.ndarray,
                  vmat: np.ndarray, faces: np.ndarray, prov: np.ndarray,
@@ -102,6 +104,7 @@ class Geometry:
         self.vmat, self.faces, self.prov = vmat, faces, prov
         self.CV = np.ones(len(P), bool) if CV is None else CV
         self.T = T
+        self.fog = None
 
 
 class DrawState:
@@ -202,6 +205,9 @@ def draw(fb: Framebuffer | Any, geo: Geometry, st: DrawState) -> int:
         _fill_background(fb, st)
         return 0
     faces_c, src = cr.faces, cr.face_src
+    if geo.fog is not None and st.shade == PHONG and st.lighting and st.atm[ATM_MODE] != 0.0:
+        raise NotImplementedError("fog coordinates (GL_FOG_COORDINATE) under per-pixel "
+                                  "lighting (GL_PHONG_WIN) are not supported")
     fs = _fragment_state(st)
     stencil = _stencil(fb)
     if fs is not None and _ord.depth_only(fs, stencil.shape[0] != 0):
@@ -595,7 +601,11 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
     use_fog = atm[ATM_MODE] != 0.0
     radial = use_fog and atm[ATM_RADIAL] != 0.0
     nc = len(cr.clip)
-    if use_fog:                          # from the clipped positions: exact at the new vertices
+    if use_fog and geo.fog is not None:  # glFogCoord's coordinates (no radial distance)
+        fogp = np.zeros((nc, 3), np.float32)
+        fogp[:, 0] = np.abs(_ext(cr, np.ascontiguousarray(geo.fog, np.float32), faces))
+        radial = False
+    elif use_fog:                        # from the clipped positions: exact at the new vertices
         Pc = _ext(cr, geo.P, faces)
         fogp = np.empty((nc, 3), np.float32)
         fogp[:, 0] = np.abs(Pc[:, 2])

@@ -17,6 +17,7 @@ from ..constants import (
     GL_DOUBLE,
     GL_EDGE_FLAG_ARRAY,
     GL_FLOAT,
+    GL_FOG_COORD_ARRAY,
     GL_INDEX_ARRAY,
     GL_INT,
     GL_INVALID_ENUM,
@@ -48,12 +49,14 @@ from .values import DTYPES, finite
 
 __all__ = ["glColorPointer", "glColorPointerf", "glDisableClientState", "glDrawArrays",
            "glDrawElements", "glDrawRangeElements", "glEnableClientState", "glNormalPointer",
-           "glNormalPointerf", "glVertexPointer", "glVertexPointerf"]
+           "glNormalPointerf", "glVertexPointer", "glVertexPointerf", "glFogCoordPointer",
+           "glFogCoordPointerEXT"]
 
 f32 = np.float32
 
 
-_CLIENT_ARRAYS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY)
+_CLIENT_ARRAYS = (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                  GL_FOG_COORD_ARRAY)
 # arrays of attributes shadelab ignores: enabling them is accepted
 _IGNORED_ARRAYS = (GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY)
 
@@ -136,6 +139,16 @@ def glNormalPointer(ctx, type, stride, pointer):
 def glColorPointer(ctx, size, type, stride, pointer):
     _pointer(ctx, GL_COLOR_ARRAY, int(size), int(type), int(stride), pointer, (3, 4),
              tuple(DTYPES))
+
+
+@gl(compiled=False)
+def glFogCoordPointer(ctx, type, stride, pointer):
+    """The fog coordinate array (GL_FOG_COORD_ARRAY): one GL_FLOAT or GL_DOUBLE a vertex."""
+    _pointer(ctx, GL_FOG_COORD_ARRAY, 1, int(type), int(stride), pointer, (1,),
+             (GL_FLOAT, GL_DOUBLE))
+
+
+glFogCoordPointerEXT = glFogCoordPointer
 
 
 glVertexPointerf = lambda p: glVertexPointer(np.asarray(p).shape[-1], GL_FLOAT, 0,
@@ -257,6 +270,10 @@ def _array_prim(ctx, mode, first, count, indices=None):
              quads02=q02, CV=np.full(n, bool(ca.enabled)), T=T, restart=restart,
              edges=edges, edges02=edges02)
     p.TU = TU
+    fa = ctx.arrays[GL_FOG_COORD_ARRAY]
+    if fa.enabled:
+        p.F = finite(_fetch(ctx, fa, first, n).astype(np.float64)).astype(f32).reshape(n)
+        p.f_inherit = 0
     return p
 
 

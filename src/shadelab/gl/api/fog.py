@@ -42,11 +42,10 @@ def _fog(ctx, pname, vals):
     elif pname == GL_FOG_INDEX:
         f.index = f32(vals[0])
     elif pname == GL_FOG_COORDINATE_SOURCE:
-        if int(vals[0]) == GL_FOG_COORDINATE:
-            raise NotImplementedError("glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE): "
-                                      "fog coordinates are not supported")
-        if int(vals[0]) != GL_FRAGMENT_DEPTH:
+        if int(vals[0]) not in (GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH):
             raise GLError(GL_INVALID_ENUM)
+        ctx.state_change()
+        f.coord_src = int(vals[0])
     else:
         raise GLError(GL_INVALID_ENUM)
 

@@ -194,3 +194,36 @@ def glEdgeFlagv(flag):
 
 
 __all__ += ["glEdgeFlag", "glEdgeFlagv"]
+
+
+def _set_fog_coord(f):
+    ctx = current()
+    v = float(f32(f))
+    if ctx.builder is None and not ctx.compile_call("glFogCoordf", (v,)):
+        return
+    ctx.set_fog_coord(v)
+
+
+def _make_fog_coord_functions():
+    """glFogCoord{f,d}[v] and their EXT_fog_coord names: the fog coordinate fog reads
+    under ``glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE)`` (GL 1.4 section 3.10)."""
+    g = globals()
+    for t in ("f", "d"):
+        def ff(coord):
+            _set_fog_coord(coord)
+
+        def ffv(v):
+            a = np.asarray(v, np.float64).reshape(-1)
+            if a.size < 1:
+                raise ValueError("glFogCoordv: expected 1 coordinate, got 0")
+            _set_fog_coord(a[0])
+        for fn, base in ((ff, f"glFogCoord{t}"), (ffv, f"glFogCoord{t}v")):
+            for nm in (base, base + "EXT"):
+                h = (lambda f: lambda *a: f(*a))(fn)
+                h.__name__ = nm
+                h.__doc__ = "Set the current fog coordinate (GL_FOG_COORDINATE source)."
+                g[nm] = h
+                __all__.append(nm)
+
+
+_make_fog_coord_functions()

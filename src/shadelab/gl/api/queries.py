@@ -114,6 +114,7 @@ def _query(ctx, pname):
         GL_LIGHT_MODEL_COLOR_CONTROL: lm.color_control,
         GL_FOG_MODE: fog.mode, GL_FOG_DENSITY: fog.density, GL_FOG_START: fog.start,
         GL_FOG_END: fog.end, GL_FOG_COLOR: tuple(fog.color), GL_FOG_INDEX: fog.index,
+        0x8450: fog.coord_src, 0x8453: float(ctx.current_fog_coord),   # GL_FOG_COORD_SRC, _CURRENT_FOG_COORD
         GL_CURRENT_COLOR: tuple(ctx.current_color), GL_CURRENT_NORMAL: tuple(ctx.current_normal),
         GL_LIST_INDEX: ctx.compiling[0] if ctx.compiling else 0,
         GL_LIST_MODE: ctx.compiling[1] if ctx.compiling else 0,
@@ -123,6 +124,7 @@ def _query(ctx, pname):
         GL_VERTEX_ARRAY_STRIDE: ctx.arrays[GL_VERTEX_ARRAY].stride,
         GL_NORMAL_ARRAY_TYPE: ctx.arrays[GL_NORMAL_ARRAY].type,
         GL_NORMAL_ARRAY_STRIDE: ctx.arrays[GL_NORMAL_ARRAY].stride,
+        0x8454: ctx.arrays[0x8457].type, 0x8455: ctx.arrays[0x8457].stride,  # GL_FOG_COORD_ARRAY_*
         GL_COLOR_ARRAY_SIZE: ctx.arrays[GL_COLOR_ARRAY].size,
         GL_COLOR_ARRAY_TYPE: ctx.arrays[GL_COLOR_ARRAY].type,
         GL_COLOR_ARRAY_STRIDE: ctx.arrays[GL_COLOR_ARRAY].stride,
