@@ -33,7 +33,10 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "nehe_lesson1", "nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson11", "nehe_lesson12",
         "nehe_lesson16", "nehe_lesson18", "nehe_lesson19", "nehe_lesson23", "nehe_lesson26",
         "nehe_lesson41", "nehe_lesson45", "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
-        "proesch_interactionMatrix/interactionPot", "proesch_nurbsCurve", "proesch_nurbsCircle"]
+        "proesch_interactionMatrix/interactionPot", "proesch_nurbsCurve", "proesch_nurbsCircle",
+        "proesch_stereo/stereoDemo"]
+# program -> its command-line arguments (the stereo demo's red-green anaglyph: colour masks)
+ARGS = {"proesch_stereo/stereoDemo": ["ANAGLYPH"]}
 # programs that open their images by bare name: run in the programs' folder
 CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
          "nehe_lesson23", "nehe_lesson26", "nehe_lesson41", "nehe_lesson45"}
@@ -74,9 +77,9 @@ def test_program_matches_mesa(name):
     from tests.gl import wire_mesa      # Mesa's GLUT with freeglut's wire shapes as well
     path = HERE / f"{name}.py"
     events = EVENTS.get(name)
-    chdir = name in CHDIR
-    images = G.run_program(path, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
-    ref = wire_mesa.run(path, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
+    chdir, args = name in CHDIR, ARGS.get(name, ())
+    images = G.run_program(path, args, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
+    ref = wire_mesa.run(path, args, frames=FRAMES, size=SIZE, events=events, chdir=chdir)
     assert ref["error"] is None, ref["error"]
     assert len(images) == len(ref["frames"]) >= 1
     ours = [im.info["rgba"][::-1] for im in images]          # bottom row first, as Mesa reads

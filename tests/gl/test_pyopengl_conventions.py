@@ -148,3 +148,20 @@ def test_every_queryable_state_has_pyopengls_type_and_shape():
            for fn in ("glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv")
            if ours[p, fn] != theirs[p, fn]]
     assert not bad, bad
+
+
+def test_glut_star_import_leaks_what_pyopengls_does():
+    """PyOpenGL's modules have no ``__all__``: ``from OpenGL.GLUT import *`` hands a program
+    the standard modules they import (proesch's stereo demo reads ``sys.argv`` that way);
+    the run's OpenGL.GLUT gives the same objects for those names."""
+    from shadelab.gl.run import pyopengl_modules
+    real = {}
+    try:
+        exec("from OpenGL.GLUT import *", real)
+    except Exception as exc:            # no libglut to load
+        pytest.skip(f"PyOpenGL's GLUT does not import here: {exc}")
+    ours = pyopengl_modules()["OpenGL.GLUT"]
+    for name in ("sys", "os", "ctypes", "logging", "traceback", "c_int", "c_void_p", "GLfloat",
+                 "GLint", "sizeof"):
+        assert name in real, name
+        assert ours[name] is real[name], name

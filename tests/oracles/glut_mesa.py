@@ -136,6 +136,10 @@ def _run_in_worker(gl_ns, path, args, frames, size, events, chdir=False):
     ns = {n: getattr(constants, n) for n in constants.__all__}
     ns.update((n, getattr(g, n)) for n in dir(g) if n.startswith("glut"))
     ns.update(backend.shapes)
+    # the standard modules PyOpenGL's GLUT star import leaks (programs use its sys)
+    import logging
+    import traceback
+    ns.update(sys=sys, os=os, logging=logging, traceback=traceback)
     modules = {m: ns for m in ("OpenGL.GLUT", "OpenGL.GLUT.freeglut", "OpenGL.GLUT.special",
                                "OpenGL.GLUT.fonts")}
     cwd = os.getcwd()

@@ -142,6 +142,19 @@ def pyopengl_modules(glut_ns: dict | None = None) -> dict:
     if glut_ns is None:
         glut_ns = {n: getattr(gl, n) for n in names if n.startswith(("glut", "GLUT_"))}
     GLUT = dict(glut_ns)
+    # what PyOpenGL's ``from OpenGL.GLUT import *`` leaks besides glut*/GLUT_* (its modules
+    # have no __all__): the standard modules it imports (programs call sys.argv through it,
+    # e.g. proesch/stereo), the ctypes helpers and the GL types
+    import logging
+    import os
+    import sys
+    import traceback
+    GLUT.update(sys=sys, os=os, ctypes=ctypes, logging=logging, traceback=traceback,
+                c_void_p=ctypes.c_void_p, c_ubyte=ctypes.c_ubyte, HAVE_FREEGLUT=True)
+    for n in ("long", "unicode", "bytes", "integer_types", "sizeof", "c_int", "c_char_p",
+              "size_t", "int32_t", "int64_t"):
+        GLUT[n] = GL[n]
+    GLUT.update((n, getattr(pyopengl, n)) for n in pyopengl.__all__ if n.startswith("GL"))
     constants = {n: GL[n] for n in pyopengl.__all__ if n.startswith("GL")}
     constants.update((n, GL[n]) for n in ("GL_TRUE", "GL_FALSE", "GL_BYTE", "GL_SHORT", "GL_INT",
                                           "GL_FLOAT", "GL_DOUBLE", "GL_UNSIGNED_BYTE",
