@@ -34,7 +34,7 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "nehe_lesson16", "nehe_lesson18", "nehe_lesson19", "nehe_lesson23", "nehe_lesson26",
         "nehe_lesson41", "nehe_lesson45", "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
         "proesch_interactionMatrix/interactionPot", "proesch_nurbsCurve", "proesch_nurbsCircle",
-        "proesch_stereo/stereoDemo"]
+        "proesch_stereo/stereoDemo", "proesch_nurbs"]
 # program -> its command-line arguments (the stereo demo's red-green anaglyph: colour masks)
 ARGS = {"proesch_stereo/stereoDemo": ["ANAGLYPH"]}
 # programs that open their images by bare name: run in the programs' folder
@@ -43,11 +43,14 @@ CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18",
 # below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
 # top row of cubes, cut by the window's top edge (the clipper's new vertices' colours round
 # a level apart from llvmpipe's on 2.3 % of the pixels)
-KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.99}
+KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.99,
+                   # a trimmed NURBS surface (two holes): libGLU's trimming tessellator is
+                   # not reproduced (the untrimmed parts are; docs/gl.md, NURBS)
+                   "proesch_nurbs": 0.85}
 # below the 99.95 % within-1/255 target: lesson 11's front faces drawn as lines (GL_LINE
 # polygon mode): 0.2 % of the pixels, on the edges along the flag's top border, a pixel
 # apart from llvmpipe's
-KNOWN_WITHIN_1 = {"nehe_lesson11": 0.997}
+KNOWN_WITHIN_1 = {"nehe_lesson11": 0.997, "proesch_nurbs": 0.87}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}
 # program -> the events.toml its run scripts

@@ -800,28 +800,22 @@ def _plan_primitives(plan):
 def _triangles(evaluators, tri, outline):
     """(m, 3, 2) domain triangles through the enabled maps: one GL_TRIANGLES, or with
     ``outline`` a GL_LINE_LOOP each."""
-    from . import immediate
     if not len(tri):
         return
     if outline:
         for t in tri:
             _outline(evaluators, t)
         return
-    immediate.glBegin(GL_TRIANGLES)
-    for u, v in tri.reshape(-1, 2):
-        evaluators.glEvalCoord2f(float(u), float(v))
-    immediate.glEnd()
+    # one call a display list records whole (glEvalCoord inside glBegin/glEnd is evaluated
+    # when the list runs, with its maps)
+    evaluators.eval_coords2(GL_TRIANGLES, tri.reshape(-1, 2))
 
 
 def _outline(evaluators, uv, closed=True):
     """A GL_LINE_LOOP (or GL_LINE_STRIP) through the enabled maps at domain points uv."""
-    from . import immediate
     if len(uv) < 2:
         return
-    immediate.glBegin(GL_LINE_LOOP if closed else GL_LINE_STRIP)
-    for u, v in uv:
-        evaluators.glEvalCoord2f(float(u), float(v))
-    immediate.glEnd()
+    evaluators.eval_coords2(GL_LINE_LOOP if closed else GL_LINE_STRIP, uv)
 
 
 def _box(s0, s1, t0, t1, nu, nv):
