@@ -41,8 +41,8 @@ ARGS = {"proesch_stereo/stereoDemo": ["ANAGLYPH"]}
 CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
          "nehe_lesson23", "nehe_lesson26", "nehe_lesson41", "nehe_lesson45"}
 # below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
-# top row of cubes, cut by the window's top edge (the clipper's new vertices' colours round
-# a level apart from llvmpipe's on 2.3 % of the pixels)
+# top row of cyan faces lit to exactly 0.7 (178.5 levels), a tie llvmpipe rounds up and our
+# float32 sum down (2.3 % of the pixels)
 KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.99,
                    # a trimmed NURBS surface (two holes): libGLU's trimming tessellator is
                    # not reproduced (the untrimmed parts are; docs/gl.md, NURBS)
