@@ -386,30 +386,27 @@ class DisplayList:
         self.ops = out
 
 
+def _joined(xa, xb, a_inh, b_inh, a_last, n0):
+    """One attribute of two merged primitives: the values of a then b, b's inherited
+    leading rows taken from a's last value when a set one, else still inherited (the count
+    grows while a inherits all of its rows) -> (values, inherit count)."""
+    x = np.concatenate([xa, xb])
+    inh = a_inh
+    if b_inh:
+        if a_last is not None:
+            x[n0:n0 + b_inh] = a_last
+        elif inh == n0:
+            inh = n0 + b_inh
+    return x, inh
+
+
 def _merge(a: Prim, b: Prim) -> Prim:
     V = np.concatenate([a.V, b.V])
-    N = np.concatenate([a.N, b.N])
-    C = np.concatenate([a.C, b.C])
     n0 = len(a.V)
-    n_inh, c_inh = a.n_inherit, a.c_inherit
-    # b's inherited leading attributes come from a's last value when a set one
-    if b.n_inherit:
-        if a.last_n is not None:
-            N[n0:n0 + b.n_inherit] = a.last_n
-        elif n_inh == n0:
-            n_inh = n0 + b.n_inherit
-    if b.c_inherit:
-        if a.last_c is not None:
-            C[n0:n0 + b.c_inherit] = a.last_c
-        elif c_inh == n0:
-            c_inh = n0 + b.c_inherit
-    T = np.concatenate([a.T, b.T])
-    t_inh = a.t_inherit
-    if b.t_inherit:
-        if a.last_t is not None:
-            T[n0:n0 + b.t_inherit] = a.last_t
-        elif t_inh == n0:
-            t_inh = n0 + b.t_inherit
+    N, n_inh = _joined(a.N, b.N, a.n_inherit, b.n_inherit, a.last_n, n0)
+    C, c_inh = _joined(a.C, b.C, a.c_inherit, b.c_inherit, a.last_c, n0)
+    T, t_inh = _joined(a.T, b.T, a.t_inherit, b.t_inherit, a.last_t, n0)
+    F, f_inh = _joined(a.F, b.F, a.f_inherit, b.f_inherit, a.last_f, n0)
     last_n = b.last_n if b.last_n is not None else a.last_n
     last_c = b.last_c if b.last_c is not None else a.last_c
     last_t = b.last_t if b.last_t is not None else a.last_t
@@ -421,13 +418,6 @@ def _merge(a: Prim, b: Prim) -> Prim:
         restart = np.concatenate([_restarts(a), _restarts(b)])
     if a.edges is not None or b.edges is not None:
         edges = np.concatenate([_edges(a), _edges(b)])
-    F = np.concatenate([a.F, b.F])
-    f_inh = a.f_inherit
-    if b.f_inherit:
-        if a.last_f is not None:
-            F[n0:n0 + b.f_inherit] = a.last_f
-        elif f_inh == n0:
-            f_inh = n0 + b.f_inherit
     p = Prim(V, N, C, np.concatenate([a.faces, b.faces + n0]),
              np.concatenate([a.prov, b.prov + n0]), n_inh, c_inh, last_n, last_c,
              CV=np.concatenate([a.CV, b.CV]), T=T, t_inherit=t_inh, last_t=last_t,
@@ -435,6 +425,17 @@ def _merge(a: Prim, b: Prim) -> Prim:
     p.F, p.f_inherit = F, f_inh
     p.last_f = b.last_f if b.last_f is not None else a.last_f
     return p
+
+
+def _with_current(x, k, current):
+    """Per-vertex values ``x`` (n, ...) whose first ``k`` rows take the context's
+    ``current`` value (all of them: a broadcast view of it)."""
+    if k == len(x):
+        return np.broadcast_to(current, x.shape)
+    if k:
+        x = x.copy()
+        x[:k] = current
+    return x
 
 
 def _restarts(p: Prim):
@@ -1257,11 +1258,7 @@ class Context:
         if p.n_inherit:
             N = N.copy()
             N[:p.n_inherit] = self.current_normal
-        if p.c_inherit == n:
-            C = np.broadcast_to(self.current_color, (n, 4))
-        elif p.c_inherit:
-            C = C.copy()
-            C[:p.c_inherit] = self.current_color
+        C = _with_current(C, p.c_inherit, self.current_color)
         if p.mat_events:
             S = np.empty(n, np.int32)
             start = 0
@@ -1272,18 +1269,8 @@ class Context:
             S[start:] = self._snapshot()
         else:
             S = np.full(n, self._snapshot(), np.int32)
-        T = p.T
-        if p.t_inherit == n:
-            T = np.broadcast_to(self.current_texcoord, (n, 4))
-        elif p.t_inherit:
-            T = T.copy()
-            T[:p.t_inherit] = self.current_texcoord
-        F = p.F
-        if p.f_inherit == n:
-            F = np.full(n, self.current_fog_coord, f32)
-        elif p.f_inherit:
-            F = F.copy()
-            F[:p.f_inherit] = self.current_fog_coord
+        T = _with_current(p.T, p.t_inherit, self.current_texcoord)
+        F = _with_current(p.F, p.f_inherit, self.current_fog_coord)
         self._submit(p.V, N, C, p.faces, p.prov, S, p.CV, T,
                      p.restart if p.faces.shape[1] != 3 else p.edges, p.TU, F)
         if p.live:
