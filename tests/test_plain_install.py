@@ -2,6 +2,7 @@
 more than numpy (pictures, GIFs, the gallery) run with every package that is
 only a test or optional extra made unimportable (issue 17)."""
 
+import importlib.metadata
 import subprocess
 import sys
 import tomllib
@@ -10,7 +11,8 @@ from tests.docs_harness import ROOT
 
 # distribution name -> module, where they differ
 _MODULE = {"colour-science": "colour", "PyOpenGL": "OpenGL", "pillow": "PIL",
-           "imageio-ffmpeg": "imageio_ffmpeg", "embreex": "embreex"}
+           "imageio-ffmpeg": "imageio_ffmpeg", "embreex": "embreex",
+           "pytest-xdist": "xdist"}
 
 
 def _name(requirement: str) -> str:
@@ -19,12 +21,32 @@ def _name(requirement: str) -> str:
     return requirement
 
 
+def _closure(names: set[str]) -> set[str]:
+    """``names`` and every distribution they require, as installed here
+    (lower case, ``_`` as ``-``; requirements under an extra's marker left out)."""
+    seen, todo = set(), [n.lower().replace("_", "-") for n in names]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        try:
+            requires = importlib.metadata.requires(name) or []
+        except importlib.metadata.PackageNotFoundError:
+            continue
+        todo += [_name(r).lower().replace("_", "-") for r in requires if "extra ==" not in r]
+    return seen
+
+
 def extras_only() -> set[str]:
-    """Modules of the optional extras that the default install does not bring."""
+    """Modules of the optional extras that the default install does not bring,
+    directly or through what its dependencies require (``six`` comes with
+    matplotlib's python-dateutil)."""
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    default = {_name(r).lower() for r in project["dependencies"]}
+    default = _closure({_name(r) for r in project["dependencies"]})
     extra = {_name(r) for reqs in project["optional-dependencies"].values() for r in reqs}
-    return {_MODULE.get(d, d) for d in extra if d.lower() not in default} - {"pytest"}
+    return {_MODULE.get(d, d) for d in extra
+            if d.lower().replace("_", "-") not in default} - {"pytest"}
 
 
 _SCRIPT = """
