@@ -60,6 +60,37 @@ def draw_rgb_alignment(gl):
     gl.glDrawPixels(31, 17, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, rows)
 
 
+def draw_ubyte_formats(gl):
+    """Every other 8-bit colour format side by side, one of them zoomed and one over the
+    whole window's width and clipped (the copy without a float image,
+    ``raster.pixels.write_unorm8``), and one blended (through the fragment operations)."""
+    clear(gl)
+    ortho2d(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    img = image(W + 8, 12, alpha=170)
+    gl.glRasterPos2i(-4, 0)
+    gl.glDrawPixels(W + 8, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    x = 2
+    for fmt, take in ((gl.GL_BGR, [2, 1, 0]), (gl.GL_LUMINANCE, [0]),
+                      (gl.GL_LUMINANCE_ALPHA, [1, 3]), (gl.GL_RED, [0]), (gl.GL_GREEN, [1]),
+                      (gl.GL_BLUE, [2]), (gl.GL_ALPHA, [3])):
+        gl.glRasterPos2i(x, 16)
+        gl.glDrawPixels(14, 20, fmt, gl.GL_UNSIGNED_BYTE,
+                        np.ascontiguousarray(image(14, 20, alpha=90)[..., take]))
+        x += 16
+    gl.glPixelZoom(1.5, -2.0)
+    gl.glRasterPos2i(10, 90)
+    gl.glDrawPixels(30, 20, gl.GL_BGRA, gl.GL_UNSIGNED_BYTE,
+                    np.ascontiguousarray(image(alpha=120)[..., [2, 1, 0, 3]]))
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos2i(70, 50)
+    gl.glDrawPixels(30, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image(alpha=100))
+    gl.glDisable(gl.GL_BLEND)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+
+
 def draw_luminance_float(gl):
     clear(gl)
     ortho2d(gl)
@@ -401,7 +432,7 @@ def glut_text_lit_3d(gl):
 
 
 PIXEL_CASES = [(f.__name__, f, W, H) for f in (
-    draw_rgba_ubyte, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
+    draw_rgba_ubyte, draw_ubyte_formats, draw_rgb_alignment, draw_luminance_float, draw_rgba_float, draw_bgra_skip,
     draw_zoom, draw_depth_test, draw_transfer, draw_depth_component, draw_perspective_raster,
     draw_window_pos, bitmap_unlit, bitmap_lit, bitmap_clipped, bitmap_unpack, bitmap_depth,
     copy_color, copy_depth, pixels_in_list, pixels_fog_texture, glut_text, glut_text_lit_3d)]

@@ -289,6 +289,50 @@ def test_fragment_kernel_equals_its_reference_with_blending_alpha_and_stencil(se
         np.testing.assert_array_equal(u, v)
 
 
+@pytest.mark.parametrize("seed", range(8))
+def test_8bit_copy_equals_the_float_path(seed):
+    """write_unorm8 (glDrawPixels' 8-bit copy) stores what write_fragments stores for the
+    same image as floats k / 255, for every component order, zoom and clip, with and
+    without an alpha buffer; None (nothing written) when a fragment operation applies."""
+    from shadelab.gl.api.pixels import _UNORM8_ORDER
+    from shadelab.raster.pipeline import DrawState
+    from shadelab.raster.pixels import write_fragments, write_unorm8
+    rng = np.random.default_rng(seed)
+    order = list(_UNORM8_ORDER.values())[seed % len(_UNORM8_ORDER)]
+    h, w = (int(v) for v in rng.integers(1, 14, 2))
+    img8 = rng.integers(0, 256, (h, w, 1 + max(order)), dtype=np.uint8)
+    rgba = np.zeros((h, w, 4), np.float32)
+    rgba[..., 3] = 1.0
+    for c, k in enumerate(order):
+        if k >= 0:
+            rgba[..., c] = img8[..., k].astype(np.float32) / np.float32(255)
+    x0, y0 = (int(v) for v in rng.integers(-4, 18, 2))
+    _, ix = zoom_indices(x0, [1.0, 2.0, -1.5, 0.5][seed % 4], w)
+    _, iy = zoom_indices(y0, [1.0, -1.0, 3.0][seed % 3], h)
+    st = DrawState(depth_test=False, scissor=(3, 2, 20, 15) if seed % 2 else None)
+    a, b = _FB(np.random.default_rng(99)), _FB(np.random.default_rng(99))
+    if seed % 4 == 3:
+        a.alpha = b.alpha = np.zeros((0, 0), np.float32)      # no alpha buffer
+    na = write_unorm8(a, x0, y0, iy, ix, img8, order, st)
+    nb = write_fragments(b, x0, y0, iy, ix, rgba, 0.4, None, st)
+    assert na == nb
+    for u, v in ((a.color, b.color), (a.alpha, b.alpha), (a.vis.depth, b.vis.depth),
+                 (a.vis.tri, b.vis.tri)):
+        np.testing.assert_array_equal(u, v)
+    assert write_unorm8(a, x0, y0, iy, ix, img8, order,
+                        DrawState(depth_test=True, scissor=st.scissor)) in (None, 0)
+
+
+def test_8bit_copy_cases_wrote_fragments():
+    from shadelab.raster.pipeline import DrawState
+    from shadelab.raster.pixels import write_unorm8
+    img8 = np.full((5, 6, 4), 7, np.uint8)
+    fb = _FB(np.random.default_rng(1))
+    assert write_unorm8(fb, 2, 3, np.arange(5), np.arange(6), img8, (0, 1, 2, 3),
+                        DrawState(depth_test=False)) == 30
+    np.testing.assert_array_equal(fb.color[3:8, 2:8], np.float32(7) / np.float32(255))
+
+
 def test_fragment_kernel_cases_wrote_fragments():
     """The random cases above are not vacuous: most of them write fragments."""
     from shadelab.raster.pixels import write_fragments_reference

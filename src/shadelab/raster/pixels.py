@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from ..jit import borrowed, kernel
+from ..jit import borrowed, kernel, threaded
 from .ops import (FS_ALPHA_TEST, FS_BLEND, FS_COLOR_MASK, FS_DEPTH_FUNC, FS_DEPTH_TEST,
                   FS_DEPTH_WRITE, FS_LOGIC_OP, FS_STENCIL_TEST, apply, apply_reference,
                   fragment_state)
@@ -32,7 +32,7 @@ if TYPE_CHECKING:                 # for the annotations only (the modules import
 
 
 __all__ = ["DEPTH_FUNCS", "depth_passes", "write_fragments", "write_fragments_reference",
-           "zoom_indices"]
+           "write_unorm8", "zoom_indices"]
 
 f32 = np.float32
 
@@ -216,13 +216,18 @@ def _passes_all(fs: np.ndarray, fb: Framebuffer) -> bool:
             and bool(np.all(fs[FS_COLOR_MASK:FS_COLOR_MASK + 4] != 0.0)))
 
 
-def _copy_rect(fb, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba) -> int:
-    """:func:`write_fragments` when every fragment passes (``_passes_all``): the
-    rectangle's colours stored as ``ops.apply`` stores them, without its tests; a
-    pending clear of the whole buffer that the rectangle covers is dropped unwritten."""
+def _take_covered_clear(fb, cx0, cy0, cx1, cy1) -> None:
+    """A pending clear of the whole buffer (a GL context's) that the rectangle covers
+    is dropped unwritten: every pixel is overwritten."""
     H, W = fb.vis.depth.shape
     if hasattr(fb, "take_clear") and (cx0, cy0, cx1, cy1) == (0, 0, W, H):
-        fb.take_clear()                       # a GL context's, for this buffer: overwritten
+        fb.take_clear()
+
+
+def _copy_rect(fb, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba) -> int:
+    """:func:`write_fragments` when every fragment passes (``_passes_all``): the
+    rectangle's colours stored as ``ops.apply`` stores them, without its tests."""
+    _take_covered_clear(fb, cx0, cy0, cx1, cy1)
     _copy_block(fb.color, fb.alpha, fb.vis.tri, cx0, cy0, cx1, cy1, int(x0), int(y0),
                 np.ascontiguousarray(iy, np.int64), np.ascontiguousarray(ix, np.int64),
                 np.require(rgba, f32, ["C", "W"]))
@@ -242,3 +247,56 @@ def _copy_block(color, alpha, tri, cx0, cy0, cx1, cy1, x0, y0, iy, ix, rgba):
             if has_alpha:
                 alpha[y, x] = rgba[r, c, 3]
             tri[y, x] = -1
+
+
+# k / 255 in float32 for k = 0..255: the correctly rounded quotient, as the float path's
+# ``astype(float32) / 255`` (IEEE division is correctly rounded in either)
+_UNORM8 = np.arange(256, dtype=f32) / f32(255)
+
+
+def write_unorm8(fb: Framebuffer, x0: int, y0: int, iy: np.ndarray, ix: np.ndarray,
+                 img8: np.ndarray, order: tuple[int, int, int, int],
+                 st: DrawState) -> int | None:
+    """:func:`write_fragments` of an 8-bit unsigned normalized image, without its float
+    copy: each component k stored as k / 255, when every fragment passes unchanged (no
+    alpha, stencil or depth test, blending, logic op or colour mask; glDrawPixels' common
+    case, a frame copied into the window).
+
+    img8 : (h, w, nc) uint8, the image as unpacked; order : for R, G, B, A the component
+    of img8 that holds it, or -1 for none (0 for a colour, 1 for alpha: RGB's alpha,
+    LUMINANCE's (0, 0, 0, -1)); the other arguments as :func:`write_fragments`.
+
+    Returns the number of fragments written, or None when some fragment operation
+    applies (the caller then goes through :func:`write_fragments` with floats)."""
+    cx0, cy0, cx1, cy1 = _clip_box(fb, st, x0, y0, len(iy), len(ix))
+    if cx0 >= cx1 or cy0 >= cy1:
+        return 0
+    if not _passes_all(fragment_state(st), fb):
+        return None
+    _take_covered_clear(fb, cx0, cy0, cx1, cy1)
+    _copy_rows8(cy1 - cy0, fb.color, fb.alpha, fb.vis.tri, cx0, cy0, cx1, int(x0), int(y0),
+                np.ascontiguousarray(iy, np.int64), np.ascontiguousarray(ix, np.int64),
+                np.require(img8, np.uint8, ["C", "W"]), np.array(order, np.int64), _UNORM8)
+    return (cy1 - cy0) * (cx1 - cx0)
+
+
+@threaded   # memory-bound: the rows of a full-window copy on every thread
+def _copy_rows8(lo, hi, color, alpha, tri, cx0, cy0, cx1, x0, y0, iy, ix, img8, order, lut):
+    # no branch per component (it costs 20 %): a missing one reads component 0 times 0
+    # (exact: lut's values are finite), alpha adds 1
+    i_r, i_g, i_b, i_a = max(order[0], 0), max(order[1], 0), max(order[2], 0), max(order[3], 0)
+    m_r, m_g, m_b = f32(order[0] >= 0), f32(order[1] >= 0), f32(order[2] >= 0)
+    m_a, c_a = f32(order[3] >= 0), f32(order[3] < 0)
+    has_alpha = alpha.shape[0] != 0
+    jx = ix[cx0 - x0:cx1 - x0]          # rows sliced from 0: indexing x - x0 costs 2x
+    for y in range(cy0 + lo, cy0 + hi):
+        src, dst, t_row = img8[iy[y - y0]], color[y, cx0:cx1], tri[y, cx0:cx1]
+        a_row = alpha[y if has_alpha else 0, cx0:cx1]     # empty without an alpha buffer
+        for x in range(cx1 - cx0):
+            p = src[jx[x]]
+            dst[x, 0] = lut[p[i_r]] * m_r
+            dst[x, 1] = lut[p[i_g]] * m_g
+            dst[x, 2] = lut[p[i_b]] * m_b
+            if has_alpha:
+                a_row[x] = lut[p[i_a]] * m_a + c_a
+            t_row[x] = -1

@@ -25,7 +25,7 @@ from ..constants import (GL_ALPHA, GL_BACK, GL_BACK_LEFT, GL_BGR, GL_BGRA, GL_BL
                          GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS, GL_PACK_SWAP_BYTES, GL_RED,
                          GL_RGB, GL_RGBA, GL_STENCIL_INDEX, GL_UNPACK_ALIGNMENT,
                          GL_UNPACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES, GL_UNSIGNED_BYTE)
-from ...raster.pixels import write_fragments, zoom_indices
+from ...raster.pixels import write_fragments, write_unorm8, zoom_indices
 from ..constants import (GL_ALPHA_BIAS, GL_ALPHA_SCALE, GL_BITMAP, GL_BLUE_BIAS, GL_BLUE_SCALE,
                          GL_COLOR, GL_COLOR_INDEX, GL_DEPTH, GL_DEPTH_BIAS, GL_DEPTH_SCALE,
                          GL_GREEN_BIAS, GL_GREEN_SCALE, GL_INDEX_OFFSET, GL_INDEX_SHIFT,
@@ -531,7 +531,16 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
         raise GLError(GL_INVALID_OPERATION)          # no stencil buffer
     if format == GL_DEPTH_COMPONENT and not ctx.depth_bits:
         raise GLError(GL_INVALID_OPERATION)
-    if unpacked is None and width and height:
+    # an 8-bit colour image drawn now with the identity transfer: kept as bytes until
+    # the fragments are known to pass unchanged (``write_unorm8``), no float copy
+    raw8 = None
+    if (unpacked is None and width and height and type == GL_UNSIGNED_BYTE
+            and format in _UNORM8_ORDER and ctx.compiling is None
+            and _identity_transfer(ctx.pixel)):
+        nc = 1 + max(_UNORM8_ORDER[format])     # the components an image pixel holds
+        raw8 = unpack_values(ctx, pixels, width, height, nc, type,
+                             "glDrawPixels", normalized=False, copy=False)
+    elif unpacked is None and width and height:
         if format in (GL_STENCIL_INDEX, GL_COLOR_INDEX):
             unpacked = unpack_indices(ctx, pixels, width, height, type)
         elif format == GL_DEPTH_COMPONENT:
@@ -556,7 +565,35 @@ def glDrawPixels(ctx, width, height, format, type, pixels, unpacked=None):
     if format == GL_COLOR_INDEX:
         _draw_rect(ctx, index_to_rgba(ctx, unpacked), None)
         return
+    if raw8 is not None:
+        if _draw_rect8(ctx, raw8, _UNORM8_ORDER[format]):
+            return
+        unpacked = unpack_rgba(ctx, pixels, width, height, format, type, "glDrawPixels")
     _draw_rect(ctx, _transfer_color(ctx, unpacked, type == GL_UNSIGNED_BYTE), None)
+
+
+# for R, G, B, A the component of an unpacked 8-bit image that holds it (-1: none)
+_UNORM8_ORDER = {GL_RGBA: (0, 1, 2, 3), GL_RGB: (0, 1, 2, -1), GL_BGRA: (2, 1, 0, 3),
+                 GL_BGR: (2, 1, 0, -1), GL_LUMINANCE: (0, 0, 0, -1),
+                 GL_LUMINANCE_ALPHA: (0, 0, 0, 1), GL_RED: (0, -1, -1, -1),
+                 GL_GREEN: (-1, 0, -1, -1), GL_BLUE: (-1, -1, 0, -1),
+                 GL_ALPHA: (-1, -1, -1, 0)}
+
+
+def _identity_transfer(px) -> bool:
+    return not (px.scale != 1).any() and not px.bias.any() and not px.map_color
+
+
+def _draw_rect8(ctx, img8, order) -> bool:
+    """``_draw_rect`` of an 8-bit image when every fragment passes unchanged; False
+    (nothing drawn) when some fragment operation applies."""
+    ox, oy = _raster_origin(ctx)
+    h, w = img8.shape[:2]
+    x0, ix = zoom_indices(ox, float(ctx.pixel.zoom[0]), w)
+    y0, iy = zoom_indices(oy, float(ctx.pixel.zoom[1]), h)
+    if len(ix) == 0 or len(iy) == 0:
+        return True
+    return write_unorm8(ctx, x0, y0, iy, ix, img8, order, ctx.draw_state()) is not None
 
 
 def _draw_stencil(ctx, s, inside=None):

@@ -207,12 +207,14 @@ def glIsTexture(ctx, texture):
 
 # -- images -------------------------------------------------------------------------------------
 
-def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", normalized=True):
+def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", normalized=True,
+                  copy=True):
     """Client pixels -> (height, width, nc) float32 components (GL 2.1 section 3.6.4):
     read with the unpack state (alignment, row length, skips), unsigned integers mapped
     to [0, 1] and signed ones to [-1, 1], floats as they are; None for ``pixels=None``.
     ``type_`` a GL data type of ``DTYPES``; ValueError when ``pixels`` is too short.
-    ``normalized=False``: the values as stored, in ``type_``'s own dtype (indices)."""
+    ``normalized=False``: the values as stored, in ``type_``'s own dtype (indices), a
+    view of the client's memory where it can be with ``copy=False``."""
     dt = np.dtype(DTYPES[type_])
     if pixels is None:
         return None
@@ -244,7 +246,7 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", norm
         vals = vals.copy()                  # aligned for the view below
     vals = vals.view(dt).reshape(height, width, nc)
     if not normalized:
-        return np.array(vals)               # the caller's own (vals may view the client's)
+        return np.array(vals) if copy else vals     # vals may view the client's memory
     if type_ in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT):
         # float32 k / max is the float64 quotient rounded to float32 for every k < 2^16
         return vals.astype(f32) / f32(np.iinfo(dt).max)
