@@ -575,11 +575,20 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
     reach_y = np.float32(size) * half + np.float32(2.0)
     band_lo = np.float32(by0) - reach_y
     band_hi = np.float32(by1) + reach_y
+    # those primitives first, in a tight loop (the main loop's test of each of 200k lines
+    # cost 1.7 ms a band; this one a fraction)
+    mine = np.empty(prims.shape[0], np.int64)
+    n_mine = 0
+    last = 0 if kind == POINTS else 1
     for p in range(prims.shape[0]):
+        ya, yb = yw[prims[p, 0]], yw[prims[p, last]]
+        if min(ya, yb) < band_hi and max(ya, yb) >= band_lo:
+            mine[n_mine] = p
+            n_mine += 1
+    for p_mine in range(n_mine):
+        p = mine[p_mine]
         i = prims[p, 0]
         if kind == POINTS:
-            if yw[i] < band_lo or yw[i] >= band_hi:
-                continue
             r = np.float32(size) * half
             if round_points:
                 r = max(r, one)              # llvmpipe draws smooth points 2 wide at least
@@ -617,8 +626,6 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                          alpha_v, stencil_v, plain, False)
             continue
         j = prims[p, 1]
-        if min(yw[i], yw[j]) >= band_hi or max(yw[i], yw[j]) < band_lo:
-            continue
         q = _line_quad(xw[i], yw[i], xw[j], yw[j], np.float32(size))
         if not q[8]:
             continue
