@@ -366,3 +366,48 @@ def test_quads_in_polygon_modes_split_like_llvmpipe(front, back, facing_back):
         ours = np.asarray(glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE)).reshape(64, 64, 4)
     assert (ours[..., :3] != 0).any()
     assert np.array_equal(ours[..., :3], theirs[..., :3])
+
+
+def _folded_quads_in_modes(gl, front, back):
+    """A row of quads folded like a fan (alternate quads face the viewer and away), each
+    corner its own colour, with the depth test on: each quad's edges meet its
+    neighbours' at one depth, so the order in which the edges and fills are drawn
+    decides every shared pixel (GL_LESS: the first fragment stays)."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0, 96, 0, 64, -1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glPolygonMode(gl.GL_FRONT, front)
+    gl.glPolygonMode(gl.GL_BACK, back)
+    gl.glBegin(gl.GL_QUADS)
+    colours = ((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0))
+    for k in range(6):
+        x0, x1 = 6 + 14 * k, 20 + 14 * k
+        corners = [(x0, 12), (x0, 50), (x1, 50), (x1, 12)]
+        if k % 2:
+            corners = corners[::-1]
+        for c, (x, y) in zip(colours, corners):
+            gl.glColor3f(*c)
+            gl.glVertex2f(x + 0.3, y + 0.4)
+    gl.glEnd()
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("front, back", [("GL_LINE", "GL_FILL"), ("GL_LINE", "GL_LINE"),
+                                         ("GL_FILL", "GL_LINE")])
+def test_polygon_mode_edges_in_llvmpipe_order(front, back):
+    """Mesa's unfilled stage draws a triangle's edges v2 -> v0, v0 -> v1, v1 -> v2, and
+    each triangle's fill or edges in submission order whichever way it faces (NeHe lesson
+    11's flag border). Against Mesa 22.3.6: at most 8 of the 6,144 pixels differ, by one
+    level along the lines (their planes' last bits) but for three line ends where three
+    edges meet (4 levels); drawing all front faces before all back faces made 116 differ."""
+    from tests.oracles import mesa
+    args = (getattr(gl, front), getattr(gl, back))
+    theirs = mesa.render(_folded_quads_in_modes, 96, 64, args=args)
+    with gl.Context(96, 64):
+        _folded_quads_in_modes(gl, *args)
+        ours = np.asarray(glReadPixels(0, 0, 96, 64, GL_RGBA, GL_UNSIGNED_BYTE)).reshape(64, 96, 4)
+    assert (ours[..., :3] != 0).any(axis=2).sum() > 300
+    d = np.abs(ours[..., :3].astype(int) - theirs[..., :3]).max(axis=2)
+    assert (d > 0).sum() <= 8 and (d > 1).sum() <= 3 and d.max() <= 4, \
+        ((d > 0).sum(), (d > 1).sum(), d.max())

@@ -1517,8 +1517,21 @@ class Context:
         if st.cull in (CULL_FRONT, CULL_BOTH):
             keep &= ~front
         rs = self.rs
-        for side, mode in ((True, rs.polygon_mode[0]), (False, rs.polygon_mode[1])):
-            sel = keep & (front == side)
+        # runs of triangles facing one way, in submission order (llvmpipe draws each
+        # triangle's fill, edges or vertices in turn: where they meet at one depth, the
+        # first wins); with one mode for both sides, one run each way is the same picture
+        runs = [(True, keep & front), (False, keep & ~front)]
+        if rs.polygon_mode[0] != rs.polygon_mode[1]:
+            idx = np.flatnonzero(keep)
+            cut = np.flatnonzero(np.diff(front[idx].astype(np.int8))) + 1
+            runs = []
+            for part in np.split(idx, cut):
+                if len(part):
+                    sel = np.zeros(len(det), bool)
+                    sel[part] = True
+                    runs.append((bool(front[part[0]]), sel))
+        for side, sel in runs:
+            mode = rs.polygon_mode[0 if side else 1]
             if not sel.any():
                 continue
             faces, prov = geo.faces[sel], geo.prov[sel]
@@ -1538,8 +1551,10 @@ class Context:
                                                 self.width, self.height)
                 self._draw_points_lines(g, lst, np.ones(len(g.faces), bool))
             elif mode == GL_LINE:
-                e = edges[sel]
-                segs = np.stack([faces, np.roll(faces, -1, axis=1)], -1)[e]   # (k, 2)
+                # each triangle's edges in the order of Mesa's unfilled stage: f2 -> f0,
+                # f0 -> f1, f1 -> f2 (where fragments meet at one depth the first wins)
+                e = edges[sel][:, _EDGE_ORDER]
+                segs = np.stack([faces[:, _EDGE_ORDER], faces], -1)[e]   # (k, 2)
                 lprov = np.repeat(prov, 3)[e.reshape(-1)]
                 g = Geometry(sgeo.P, sgeo.N, sgeo.clip, sgeo.C, sgeo.vmat, segs, lprov,
                              sgeo.CV, sgeo.T)
@@ -1573,6 +1588,9 @@ class Context:
             counters = lines.stipple_counters(geo, st, restart, self.width, self.height)
         lines.draw(self, geo, st, lines.LINES, rs.line_width, stipple, counters,
                    smooth=bool(self.enabled[GL_LINE_SMOOTH]))
+
+
+_EDGE_ORDER = [2, 0, 1]      # edge k of a triangle joins vertex _EDGE_ORDER[k] to vertex k
 
 
 def _clipped_polygon_edges(geo, st, faces, prov, edges, width, height):

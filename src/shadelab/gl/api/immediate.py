@@ -8,7 +8,7 @@ import numpy as np
 from ..constants import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from ..geometry import ALL_MODES
 from .calls import current
-from .values import finite
+from .values import finite_scalar, round_f32
 
 __all__ = ["glBegin", "glEnd"]      # and the glVertex/glNormal/glColor/glTexCoord variants below
 
@@ -40,7 +40,7 @@ def glEnd():
 
 def _set_normal(x, y, z):
     ctx = current()
-    v = (float(f32(x)), float(f32(y)), float(f32(z)))
+    v = (round_f32(x), round_f32(y), round_f32(z))
     # inside glBegin/glEnd the normal belongs to the block (compiled with it)
     if ctx.builder is None and not ctx.compile_call("glNormal3f", v):
         return
@@ -49,7 +49,8 @@ def _set_normal(x, y, z):
 
 def _set_color(r, g, b, a):
     ctx = current()
-    v = tuple(float(f32(c)) for c in finite((float(r), float(g), float(b), float(a))))
+    v = (round_f32(finite_scalar(r)), round_f32(finite_scalar(g)),
+         round_f32(finite_scalar(b)), round_f32(finite_scalar(a)))
     if ctx.builder is None and not ctx.compile_call("glColor4f", v):
         return
     ctx.set_color(v)
@@ -59,7 +60,7 @@ def _vertex(x, y, z=0.0, w=1.0):
     ctx = current()
     if ctx.builder is None:
         return                      # outside glBegin/glEnd: undefined, ignored
-    ctx.vertex(float(f32(x)), float(f32(y)), float(f32(z)), float(f32(w)))
+    ctx.vertex(round_f32(x), round_f32(y), round_f32(z), round_f32(w))
 
 
 def _make_vertex_functions():
@@ -127,9 +128,9 @@ def _norm_int(kind, v):
 
 
 def _color_conv(t, a):
-    a = np.asarray(a, np.float64)
     if t in ("f", "d"):
-        return a
+        return a                      # floats as they are (_set_color converts them)
+    a = np.asarray(a, np.float64)
     if t == "ub":
         return a / 255.0
     if t == "us":
@@ -144,7 +145,7 @@ _make_vertex_functions()
 
 def _set_texcoord(s, t=0.0, r=0.0, q=1.0):
     ctx = current()
-    v = (float(f32(s)), float(f32(t)), float(f32(r)), float(f32(q)))
+    v = (round_f32(s), round_f32(t), round_f32(r), round_f32(q))
     if ctx.builder is None and not ctx.compile_call("glTexCoord4f", v):
         return
     ctx.set_texcoord(v)
@@ -198,7 +199,7 @@ __all__ += ["glEdgeFlag", "glEdgeFlagv"]
 
 def _set_fog_coord(f):
     ctx = current()
-    v = float(f32(f))
+    v = round_f32(f)
     if ctx.builder is None and not ctx.compile_call("glFogCoordf", (v,)):
         return
     ctx.set_fog_coord(v)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+import struct
+
 import numpy as np
 
 from ..constants import (GL_BYTE, GL_DOUBLE, GL_FLOAT, GL_INT, GL_INVALID_ENUM, GL_SHORT,
@@ -10,8 +13,8 @@ from ...budget import LIMITS
 from ..context import GLError
 from numpy.typing import ArrayLike
 
-__all__ = ["DTYPES", "MAGNITUDE", "clamp01", "finite", "float_to_int_color", "int_color",
-           "state_value", "vec_len"]
+__all__ = ["DTYPES", "MAGNITUDE", "clamp01", "finite", "finite_scalar", "float_to_int_color",
+           "int_color", "round_f32", "state_value", "vec_len"]
 
 f32 = np.float32
 
@@ -32,6 +35,29 @@ def finite(v: ArrayLike) -> np.ndarray:
     2.1.1) but they must not stop the GL; this keeps them out of the colour buffer."""
     a = np.nan_to_num(np.asarray(v, np.float64), nan=0.0, posinf=MAGNITUDE, neginf=-MAGNITUDE)
     return np.clip(a, -MAGNITUDE, MAGNITUDE)
+
+
+_F32 = struct.Struct("f")
+
+
+def round_f32(x: float) -> float:
+    """``float(np.float32(x))`` without NumPy: x rounded to the nearest float32 (ties to
+    even; beyond the largest, ±inf; NaN stays NaN), in a fifth of the time (immediate-mode
+    calls round every coordinate)."""
+    x = float(x)
+    try:
+        return _F32.unpack(_F32.pack(x))[0]
+    except OverflowError:                   # struct refuses what rounds to inf
+        return math.copysign(math.inf, x)
+
+
+def finite_scalar(x: float) -> float:
+    """:func:`finite` of one number, without NumPy (immediate-mode calls take it per
+    vertex: 40 us through NumPy)."""
+    x = float(x)
+    if x != x:
+        return 0.0
+    return min(max(x, -MAGNITUDE), MAGNITUDE)
 
 
 def clamp01(v: ArrayLike) -> np.ndarray:
