@@ -121,7 +121,9 @@ class Texture:
     Depth textures (format DEPTH_COMPONENT, texels (D, D, D, D) in [0, 1]):
     compare_mode : compare the r coordinate with the texels (GL_COMPARE_R_TO_TEXTURE);
     compare_func : one of :data:`COMPARE_FUNCS`; depth_mode : one of
-    :data:`DEPTH_MODES`, how the result is returned (GL_DEPTH_TEXTURE_MODE).
+    :data:`DEPTH_MODES`, how the result is returned (GL_DEPTH_TEXTURE_MODE); depth_bits :
+    the precision its texels hold (16, 24 or 32: the sized internal format it was
+    given), to which copies and sub-images are rounded too.
     """
 
     levels: list = field(default_factory=list)
@@ -146,6 +148,7 @@ class Texture:
     compare_mode: bool = False
     compare_func: str = "LEQUAL"
     depth_mode: str = "LUMINANCE"
+    depth_bits: int = 24
 
     @classmethod
     def from_array(cls, data: ArrayLike, format: str | None = None, *,

@@ -38,6 +38,7 @@ from ..constants import (GL_MAX_PIXEL_MAP_TABLE, GL_PIXEL_MAP_A_TO_A, GL_PIXEL_M
                          GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_S_TO_S)
 from ..constants import (GL_BITMAP_TOKEN, GL_COPY_PIXEL_TOKEN, GL_DRAW_PIXEL_TOKEN,
                          GL_FEEDBACK)
+from ..constants import GL_TEXTURE_1D, GL_TEXTURE_2D
 from ..context import GLError
 from .calls import gl
 from .feedback import feedback_raster
@@ -45,6 +46,7 @@ from .textures import unpack_rgba, unpack_values
 from .values import DTYPES
 
 __all__ = ["glBitmap", "glCopyPixels", "glDrawPixels", "glGetPixelMapfv", "glGetPixelMapuiv",
+           "glGetTexImage",
            "glGetPixelMapusv", "glPixelMapfv", "glPixelMapuiv", "glPixelMapusv", "glPixelStoref",
            "glPixelStorei", "glPixelTransferf", "glPixelTransferi", "glPixelZoom",
            "glReadPixels"]
@@ -139,13 +141,29 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         else:
             rgba = _to_unorm8(_transfer_color(ctx, held, True))
         rgba = np.where(inside[..., None], rgba, 0).astype(rgba.dtype)
-        if format == GL_LUMINANCE or format == GL_LUMINANCE_ALPHA:
-            lum = np.clip(rgba[..., :3].astype(np.float64).sum(-1) if type == GL_FLOAT else
-                          rgba[..., :3].astype(np.int64).sum(-1), 0, 1 if type == GL_FLOAT else 255)
-            parts = [lum] + ([rgba[..., 3]] if format == GL_LUMINANCE_ALPHA else [])
-            img = np.stack(parts, -1).astype(rgba.dtype)
-        else:
-            img = rgba[..., list(_FORMATS[format])]
+        img = _rgba_as(rgba, format, type)
+    return _returned(img, width, height, array, outputType)
+
+
+def _rgba_as(rgba, format, type, lum_sum=True):
+    """(h, w, 4) RGBA (uint8 for GL_UNSIGNED_BYTE, else float) -> the components of a
+    colour ``format`` (section 4.3.2, "Conversion of RGBA values": L = R + G + B clamped;
+    ``lum_sum=False``: L = R, as Mesa's glGetTexImage reads it)."""
+    if (format == GL_LUMINANCE or format == GL_LUMINANCE_ALPHA) and not lum_sum:
+        parts = [rgba[..., 0]] + ([rgba[..., 3]] if format == GL_LUMINANCE_ALPHA else [])
+        return np.stack(parts, -1)
+    if format == GL_LUMINANCE or format == GL_LUMINANCE_ALPHA:
+        lum = np.clip(rgba[..., :3].astype(np.float64).sum(-1) if type == GL_FLOAT else
+                      rgba[..., :3].astype(np.int64).sum(-1), 0, 1 if type == GL_FLOAT else 255)
+        parts = [lum] + ([rgba[..., 3]] if format == GL_LUMINANCE_ALPHA else [])
+        return np.stack(parts, -1).astype(rgba.dtype)
+    return rgba[..., list(_FORMATS[format])]
+
+
+def _returned(img, width, height, array, outputType):
+    """An (h, w, c) image as PyOpenGL's image reads return it: (width, height, c) (or
+    (width, height)) over its rows bottom first, bytes with ``outputType=bytes``, or
+    written into ``array``."""
     img = np.ascontiguousarray(img)
     if outputType is bytes:
         return img.tobytes()
@@ -155,6 +173,58 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         np.asarray(array).reshape(-1)[:] = out.reshape(-1)
         return array
     return out
+
+
+# a level's texels as GetTexImage reads them (GL 2.1 table 6.1): (R, G, B, A) from the
+# stored RGBA of each base format; None: 0 (colour) or 1 (alpha)
+_TEX_RGBA = {"ALPHA": (None, None, None, 3), "LUMINANCE": (0, None, None, None),
+             "LUMINANCE_ALPHA": (0, None, None, 3), "INTENSITY": (0, None, None, None),
+             "RGB": (0, 1, 2, None), "RGBA": (0, 1, 2, 3)}
+
+
+@gl(compiled=False)
+def glGetTexImage(ctx, target, level, format, type, array=None, outputType=None):
+    """A level of the bound GL_TEXTURE_1D or GL_TEXTURE_2D texture, as glReadPixels
+    returns an image (PyOpenGL's shape (width, height, c) over the rows bottom first;
+    ``outputType=bytes``: the raw bytes). The texels become RGBA as GL 2.1 table 6.1 says
+    (LUMINANCE L -> (L, 0, 0, 1), INTENSITY I -> (I, 0, 0, 1), ALPHA -> (0, 0, 0, A)),
+    then the components of ``format`` (GL_RGBA, GL_RGB, GL_BGR(A), GL_RED/GREEN/BLUE/
+    ALPHA, GL_LUMINANCE(_ALPHA) with L = R as Mesa reads it, not the sum glReadPixels
+    takes; GL_DEPTH_COMPONENT for depth textures) in ``type``
+    GL_UNSIGNED_BYTE or GL_FLOAT; no pixel transfer. A level never given: an empty image."""
+    from .textures import MAX_LEVELS, check_target
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexImage")
+    level, format, type = int(level), int(format), int(type)
+    if level < 0 or level >= MAX_LEVELS:
+        raise GLError(GL_INVALID_VALUE)
+    if format not in _FORMATS or format == GL_STENCIL_INDEX:
+        raise GLError(GL_INVALID_ENUM)
+    if type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
+        if type in DTYPES:
+            raise NotImplementedError(f"glGetTexImage: type {type:#x}: only GL_UNSIGNED_BYTE "
+                                      "and GL_FLOAT are supported")
+        raise GLError(GL_INVALID_ENUM)
+    ctx.flush()
+    tex = ctx.bound_texture(target)
+    img = tex.levels[level] if level < len(tex.levels) else None
+    if img is None:
+        return _returned(np.zeros((0, 0, 1), np.uint8 if type == GL_UNSIGNED_BYTE else f32),
+                         0, 0, array, outputType)
+    fmt = tex.level_formats[level]
+    if (format == GL_DEPTH_COMPONENT) != (fmt == "DEPTH_COMPONENT"):
+        raise GLError(GL_INVALID_OPERATION)     # depth from a colour texture, or the reverse
+    h, w = img.shape[:2]
+    if format == GL_DEPTH_COMPONENT:
+        d = img[..., :1].astype(f32)
+        out = d if type == GL_FLOAT else np.rint(np.clip(d, 0, 1) * 255).astype(np.uint8)
+        return _returned(out, w, h, array, outputType)
+    rgba = np.zeros((h, w, 4), f32)
+    rgba[..., 3] = 1.0
+    for c, k in enumerate(_TEX_RGBA[fmt]):
+        if k is not None:
+            rgba[..., c] = img[..., k]
+    rgba = rgba if type == GL_FLOAT else _to_unorm8(rgba)
+    return _returned(_rgba_as(rgba, format, type, lum_sum=False), w, h, array, outputType)
 
 
 @gl(compiled=False)

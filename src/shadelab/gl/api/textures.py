@@ -40,7 +40,7 @@ from ..constants import (GL_ADD, GL_ALPHA, GL_BGR, GL_BGRA, GL_BLEND, GL_BLUE, G
                          GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS, GL_UNSIGNED_BYTE,
                          GL_UNSIGNED_INT, GL_UNSIGNED_SHORT)
 from ..constants import (GL_COMPARE_R_TO_TEXTURE, GL_DEPTH_COMPONENT,
-                         GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT32, GL_DEPTH_TEXTURE_MODE,
+                         GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, GL_DEPTH_TEXTURE_MODE,
                          GL_NEVER, GL_NONE, GL_TEXTURE_COMPARE_FUNC, GL_TEXTURE_COMPARE_MODE)
 from ..constants import (GL_ADD_SIGNED, GL_ALPHA_SCALE, GL_COMBINE_ALPHA, GL_COMBINE_RGB,
                          GL_CONSTANT, GL_DOT3_RGB, GL_DOT3_RGBA, GL_INTERPOLATE,
@@ -120,7 +120,9 @@ _TYPES = (GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_IN
           GL_FLOAT)
 
 
-def _check_target(target, allowed, call):
+def check_target(target, allowed, call):
+    """``target`` as an int when it is one of ``allowed``; GL_INVALID_ENUM otherwise, and a
+    clear NotImplementedError naming ``call`` for 3D and cube map targets."""
     target = int(target)
     if target in (GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP):
         raise NotImplementedError(f"{call}: 3D and cube map textures are outside the scope of "
@@ -183,7 +185,7 @@ def glDeleteTextures(ctx, textures, n=None):
 def glBindTexture(ctx, target, texture):
     """Bind texture object ``texture`` to GL_TEXTURE_1D or GL_TEXTURE_2D, creating it on
     first bind; GL_INVALID_OPERATION when it exists with the other dimensionality."""
-    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glBindTexture")
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glBindTexture")
     name = int(texture)
     if name < 0:
         raise GLError(GL_INVALID_VALUE)
@@ -347,7 +349,7 @@ def _check_image(level, internalformat, width, height, border, dims):
     return level, base, width, height
 
 
-def _depth_format(base, format):
+def _is_depth_image(base, format):
     """Whether an image is depth (internal format DEPTH_COMPONENT*, client format
     GL_DEPTH_COMPONENT); GL_INVALID_OPERATION when only one of the two is."""
     depth = base == "DEPTH_COMPONENT"
@@ -378,6 +380,12 @@ def depth_texels(D, internalformat):
 
 def _depth_bits(internalformat):
     return {GL_DEPTH_COMPONENT16: 16, GL_DEPTH_COMPONENT32: 32}.get(int(internalformat), 24)
+
+
+def _depth_format(tex):
+    """The sized internal format of a depth texture (its texels' precision)."""
+    return {16: GL_DEPTH_COMPONENT16, 32: GL_DEPTH_COMPONENT32}.get(tex.depth_bits,
+                                                                   GL_DEPTH_COMPONENT24)
 
 
 @kernel
@@ -424,6 +432,7 @@ def _read_depth(ctx, x, y, width, height, internalformat, out=None, xoffset=0, y
 
 def _store_depth(tex, level, D, internalformat):
     tex.eight_bit = False
+    tex.depth_bits = _depth_bits(internalformat)
     tex.set_level(level, depth_texels(D, internalformat), "DEPTH_COMPONENT")
     if tex.generate_mipmap and level == tex.base_level:
         _regenerate(tex)
@@ -448,10 +457,10 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     """Specify level ``level`` of the bound 2D texture from ``pixels`` (an array, bytes or
     None) of ``format``/``type``; internal formats 1-4, GL_RGB, GL_RGBA, GL_LUMINANCE,
     GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY and their sized variants (stored 8-bit)."""
-    _check_target(target, (GL_TEXTURE_2D,), "glTexImage2D")
+    check_target(target, (GL_TEXTURE_2D,), "glTexImage2D")
     level, base, width, height = _check_image(level, internalformat, width, height, border, 2)
     tex = ctx.bound_texture(GL_TEXTURE_2D)
-    if _depth_format(base, format):
+    if _is_depth_image(base, format):
         _store_depth(tex, level, _unpack_depth(ctx, pixels, width, height, type), internalformat)
         return
     _store(ctx, tex, level, base, _image_rgba(ctx, pixels, width, height, format, type,
@@ -461,10 +470,10 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
 @gl(flush=True)
 def glTexImage1D(ctx, target, level, internalformat, width, border, format, type, pixels):
     """Specify level ``level`` of the bound 1D texture (a 2D texture one texel high)."""
-    _check_target(target, (GL_TEXTURE_1D,), "glTexImage1D")
+    check_target(target, (GL_TEXTURE_1D,), "glTexImage1D")
     level, base, width, _ = _check_image(level, internalformat, width, 1, border, 1)
     tex = ctx.bound_texture(GL_TEXTURE_1D)
-    if _depth_format(base, format):
+    if _is_depth_image(base, format):
         _store_depth(tex, level, _unpack_depth(ctx, pixels, width, 1, type), internalformat)
         return
     _store(ctx, tex, level, base, _image_rgba(ctx, pixels, width, 1, format, type,
@@ -501,8 +510,9 @@ def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type
     tex = ctx.bound_texture(target)
     level, xoffset, yoffset, width, height, fmt = _sub_region(tex, level, xoffset, yoffset,
                                                               width, height)
-    if _depth_format(fmt, format):
-        block = depth_texels(_unpack_depth(ctx, pixels, width, height, type), GL_DEPTH_COMPONENT)
+    if _is_depth_image(fmt, format):
+        block = depth_texels(_unpack_depth(ctx, pixels, width, height, type),
+                             _depth_format(tex))
     else:
         block = _texels(_image_rgba(ctx, pixels, width, height, format, type,
                                     "glTexSubImage"), fmt)
@@ -512,14 +522,14 @@ def _sub_image(ctx, target, level, xoffset, yoffset, width, height, format, type
 @gl(flush=True)
 def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
     """Replace a rectangle of level ``level`` of the bound 2D texture."""
-    _check_target(target, (GL_TEXTURE_2D,), "glTexSubImage2D")
+    check_target(target, (GL_TEXTURE_2D,), "glTexSubImage2D")
     _sub_image(ctx, GL_TEXTURE_2D, level, xoffset, yoffset, width, height, format, type, pixels)
 
 
 @gl(flush=True)
 def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
     """Replace a span of level ``level`` of the bound 1D texture."""
-    _check_target(target, (GL_TEXTURE_1D,), "glTexSubImage1D")
+    check_target(target, (GL_TEXTURE_1D,), "glTexSubImage1D")
     _sub_image(ctx, GL_TEXTURE_1D, level, xoffset, 0, width, 1, format, type, pixels)
 
 
@@ -551,6 +561,7 @@ def _copy_image(ctx, target, dims, level, internalformat, x, y, width, height, b
     block = _read_block(ctx, int(x), int(y), width, height, depth, internalformat)
     if depth:
         tex.eight_bit = False
+        tex.depth_bits = _depth_bits(internalformat)
         tex.set_level(level, block, base)
         if tex.generate_mipmap and level == tex.base_level:
             _regenerate(tex)
@@ -580,7 +591,7 @@ def _copy_depth(ctx, tex, level, xoffset, yoffset, x, y, width, height):
         img = np.empty(old.shape, f32)
     else:
         img = np.array(old, f32, order="C")
-    _read_depth(ctx, x, y, width, height, GL_DEPTH_COMPONENT, img, xoffset, yoffset)
+    _read_depth(ctx, x, y, width, height, _depth_format(tex), img, xoffset, yoffset)
     tex.set_level(level, img, tex.level_formats[level])
     if tex.generate_mipmap and level == tex.base_level:
         _regenerate(tex)
@@ -592,14 +603,14 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
     framebuffer at window (x, y): the read buffer's colour, or the depth buffer for a
     GL_DEPTH_COMPONENT(16/24/32) internal format (GL_INVALID_OPERATION without one).
     Internal formats as glTexImage2D's except 1-4 (GL_INVALID_VALUE)."""
-    _check_target(target, (GL_TEXTURE_2D,), "glCopyTexImage2D")
+    check_target(target, (GL_TEXTURE_2D,), "glCopyTexImage2D")
     _copy_image(ctx, GL_TEXTURE_2D, 2, level, internalformat, x, y, width, height, border)
 
 
 @gl(flush=True)
 def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
     """Level ``level`` of the bound 1D texture from one row of the framebuffer."""
-    _check_target(target, (GL_TEXTURE_1D,), "glCopyTexImage1D")
+    check_target(target, (GL_TEXTURE_1D,), "glCopyTexImage1D")
     _copy_image(ctx, GL_TEXTURE_1D, 1, level, internalformat, x, y, width, 1, border)
 
 
@@ -607,14 +618,14 @@ def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
 def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height):
     """Replace a rectangle of level ``level`` of the bound 2D texture by a block of the
     framebuffer (colour, or depth for a depth texture)."""
-    _check_target(target, (GL_TEXTURE_2D,), "glCopyTexSubImage2D")
+    check_target(target, (GL_TEXTURE_2D,), "glCopyTexSubImage2D")
     _copy_sub_image(ctx, GL_TEXTURE_2D, level, xoffset, yoffset, x, y, width, height)
 
 
 @gl(flush=True)
 def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
     """Replace a span of level ``level`` of the bound 1D texture by a row of the framebuffer."""
-    _check_target(target, (GL_TEXTURE_1D,), "glCopyTexSubImage1D")
+    check_target(target, (GL_TEXTURE_1D,), "glCopyTexSubImage1D")
     _copy_sub_image(ctx, GL_TEXTURE_1D, level, xoffset, 0, x, y, width, 1)
 
 
@@ -676,7 +687,7 @@ def _build_mipmaps(ctx, target, internalFormat, width, height, format, type, dat
     """``tight``: ``data`` is rows of pixels without padding or skips (a rescaled image),
     whatever the unpack state says; ``pot``: the width 1D levels start from."""
     want = GL_TEXTURE_2D if dims == 2 else GL_TEXTURE_1D
-    _check_target(target, (want,), f"gluBuild{dims}DMipmaps")
+    check_target(target, (want,), f"gluBuild{dims}DMipmaps")
     base = _INTERNAL.get(int(internalFormat))
     if base is None:
         raise GLError(GL_INVALID_VALUE)
@@ -738,7 +749,7 @@ def _glu_levels_1d(tex, rgba, type_, width, base):
 @gl(flush=True)
 def glGenerateMipmap(ctx, target):
     """Levels base+1 ... of the bound texture from its base level (2x2 box filter)."""
-    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGenerateMipmap")
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGenerateMipmap")
     tex = ctx.bound_texture(target)
     if tex.base_level >= len(tex.levels) or tex.levels[tex.base_level] is None:
         raise GLError(GL_INVALID_OPERATION)
@@ -748,7 +759,7 @@ def glGenerateMipmap(ctx, target):
 # -- parameters ---------------------------------------------------------------------------------
 
 def _set_param(ctx, target, pname, values):
-    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glTexParameter")
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glTexParameter")
     tex = ctx.bound_texture(target)
     pname = int(pname)
     v = np.asarray(values, np.float64).reshape(-1)
@@ -839,7 +850,7 @@ def glTexParameterfv(ctx, target, pname, params):
 
 
 def _get_param(ctx, target, pname):
-    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexParameter")
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexParameter")
     tex = ctx.bound_texture(target)
     pname = int(pname)
     inv_wrap = {v: k for k, v in _WRAP.items()}
@@ -881,7 +892,7 @@ def glGetTexParameteriv(ctx, target, pname):
 
 
 def _level_param(ctx, target, level, pname):
-    target = _check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexLevelParameter")
+    target = check_target(target, (GL_TEXTURE_1D, GL_TEXTURE_2D), "glGetTexLevelParameter")
     tex = ctx.bound_texture(target)
     level = int(level)
     if level < 0 or level >= MAX_LEVELS:
