@@ -26,7 +26,7 @@ from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from ..texture.kernels import lod as _lod
 from ..texture.image import TP
 from ..texture.kernels import sample_r as _sample_r
-from ..texture.kernels import XT, tex_env, tex_env_unit
+from ..texture.kernels import XT, tex_env, tex_env_unit, tex_env_unit_x
 from .planes import (K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at,
                      plane_y)
 
@@ -257,18 +257,12 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo):
     pr, pg, pb, pa = (min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0), min(max(b, 0.0), 1.0),
                       min(max(a, 0.0), 1.0))
     cr, cg, cb, ca = pr, pg, pb, pa
-    # a combiner reads another unit's texel (GL_TEXTUREn): every unit samples first
-    # (pass 0, into memo[u, XT..]), then each combines (pass 1); else one pass
+    # a combiner reads another unit's texel (GL_TEXTUREn): every unit samples first (into
+    # memo[u, XT..]), then each combines, below
     crossbar = tp[0, _CROSSBAR] != 0.0
-    for k in range(2 * tp.shape[0] if crossbar else tp.shape[0]):
-        u = k % tp.shape[0]
+    for u in range(tp.shape[0]):
         p = tp[u]
         if p[_ENABLED] == 0.0:
-            continue
-        if crossbar and k >= tp.shape[0]:
-            cr, cg, cb, ca = tex_env_unit(cr, cg, cb, ca, pr, pg, pb, pa, memo[u, XT],
-                                          memo[u, XT + 1], memo[u, XT + 2], memo[u, XT + 3],
-                                          p, memo)
             continue
         ks = K_S + 4 * u
         use_q = p[_PROJ] != 0.0
@@ -286,7 +280,14 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo):
         if crossbar:
             memo[u, XT], memo[u, XT + 1], memo[u, XT + 2], memo[u, XT + 3] = tr, tg, tb, ta
             continue
-        cr, cg, cb, ca = tex_env_unit(cr, cg, cb, ca, pr, pg, pb, pa, tr, tg, tb, ta, p, memo)
+        cr, cg, cb, ca = tex_env_unit(cr, cg, cb, ca, pr, pg, pb, pa, tr, tg, tb, ta, p)
+    if crossbar:
+        for u in range(tp.shape[0]):
+            p = tp[u]
+            if p[_ENABLED] != 0.0:
+                cr, cg, cb, ca = tex_env_unit_x(cr, cg, cb, ca, pr, pg, pb, pa, memo[u, XT],
+                                                memo[u, XT + 1], memo[u, XT + 2],
+                                                memo[u, XT + 3], p, memo)
     return cr, cg, cb, ca
 
 

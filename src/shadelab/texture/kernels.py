@@ -16,6 +16,7 @@ from ..jit import borrowed, kernel
 from .image import TP
 
 __all__ = ["lod", "sample", "sample_r", "sample_many", "sample_r_many", "tex_env", "tex_env_unit",
+           "tex_env_unit_x",
            "tex_env_many", "tex_env_unit_many"]
 
 _ENABLED, _WRAP_S, _WRAP_T, _MIN, _MAG = TP["ENABLED"], TP["WRAP_S"], TP["WRAP_T"], TP["MIN"], \
@@ -298,9 +299,9 @@ def _source(src, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
         return p[e], p[e + 1], p[e + 2], p[e + 3]
     if src == 2:
         return pr, pg, pb, pa
-    if src >= 8:
-        return 0.0, 0.0, 0.0, 0.0
     if src >= 4:
+        if xt is None or src >= 8:      # None: no unit's texel at hand (compiled out)
+            return 0.0, 0.0, 0.0, 0.0
         n = src - 4
         return xt[n, XT], xt[n, XT + 1], xt[n, XT + 2], xt[n, XT + 3]
     return r, g, b, a
@@ -423,17 +424,27 @@ def tex_env(r, g, b, a, tr, tg, tb, ta, p):
     """The texture environment (GL 2.1 table 3.22) of fragment colour (r, g, b, a) and
     texture colour (tr, tg, tb, ta) -> RGBA clamped to [0, 1] (one unit: PREVIOUS and
     PRIMARY_COLOR are both the fragment colour)."""
-    # one unit: no crossbar texels to read (p itself fills the argument's place)
-    return tex_env_unit(r, g, b, a, r, g, b, a, tr, tg, tb, ta, p, p.reshape((1, p.size)))
+    return tex_env_unit(r, g, b, a, r, g, b, a, tr, tg, tb, ta, p)
 
 
 @kernel(inline="llvm")
-def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
+def tex_env_unit_x(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
+    """:func:`tex_env_unit` whose GL_COMBINE may read other units' texels (TEXTUREn, the
+    crossbar): ``xt`` (U, >= XT + 4) float64 holds every unit's (row n: unit n's, at
+    :data:`XT`). A separate entry so that the usual path passes no array (an array
+    argument per pixel cost the textured frame 5 %)."""
+    if int(p[_ENV]) == 5:
+        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt)
+    return tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
+
+
+@kernel(inline="llvm")
+def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     """The texture environment of one texture unit: (r, g, b, a) the previous unit's
     result (unit 0: the primary colour), (pr, pg, pb, pa) the fragment's primary
     colour (GL_COMBINE's PRIMARY_COLOR), (tr, tg, tb, ta) this unit's texel, ``p`` its
-    packed parameters, ``xt`` (U, >= XT + 4) float64 every unit's texel for a combiner
-    that reads TEXTUREn (read only then) -> RGBA clamped to [0, 1]."""
+    packed parameters -> RGBA clamped to [0, 1]. TEXTUREn sources read 0 here
+    (:func:`tex_env_unit_x` reads them)."""
     fmt, env = int(p[_FORMAT]), int(p[_ENV])
     has_rgb = fmt != 0
     has_a = fmt == 0 or fmt == 2 or fmt == 3 or fmt == 5
@@ -462,7 +473,7 @@ def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
         elif has_a:
             a = a * ta
     elif env == 5:                                          # COMBINE
-        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt)
+        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, None)
     elif env == 4:                                          # ADD
         if has_rgb:
             r, g, b = r + tr, g + tg, b + tb
@@ -505,9 +516,7 @@ def tex_env_many(cf, ct, p, out):
 def tex_env_unit_many(cf, cp, ct, p, out):
     """out[i] = :func:`tex_env_unit` of previous colour cf[i], primary colour cp[i] and
     texel ct[i] (n, 4) float64 (no crossbar sources)."""
-    xt = p.reshape((1, p.size))
     for i in range(cf.shape[0]):
         r, g, b, a = tex_env_unit(cf[i, 0], cf[i, 1], cf[i, 2], cf[i, 3], cp[i, 0], cp[i, 1],
-                                  cp[i, 2], cp[i, 3], ct[i, 0], ct[i, 1], ct[i, 2], ct[i, 3], p,
-                                  xt)
+                                  cp[i, 2], cp[i, 3], ct[i, 0], ct[i, 1], ct[i, 2], ct[i, 3], p)
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
