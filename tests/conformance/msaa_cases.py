@@ -91,5 +91,60 @@ def msaa_sample_coverage(gl):
     gl.glDisable(gl.GL_SAMPLE_COVERAGE)
 
 
+def _alpha_ramp(gl, x0, x1, y0, y1, rgb, a0=0.0, a1=1.0):
+    """A quad whose alpha runs from a0 at x0 to a1 at x1."""
+    gl.glBegin(gl.GL_QUADS)
+    for x, y, a in ((x0, y0, a0), (x1, y0, a1), (x1, y1, a1), (x0, y1, a0)):
+        gl.glColor4f(*rgb, a)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def msaa_alpha_to_coverage(gl):
+    """GL_SAMPLE_ALPHA_TO_COVERAGE: quads whose alpha ramps from 0 to 1 over a lit sphere
+    cover 0 to 4 samples of each pixel by their alpha; one with glSampleCoverage(0.5)
+    as well, one under the alpha test (GREATER 0.6)."""
+    _clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    lit(gl)
+    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0))
+    sphere(gl, 1.1)
+    gl.glDisable(gl.GL_LIGHTING)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+    _alpha_ramp(gl, 6, 150, 6, 34, (1.0, 0.3, 0.1))
+    gl.glEnable(gl.GL_SAMPLE_COVERAGE)
+    gl.glSampleCoverage(0.5, True)
+    _alpha_ramp(gl, 6, 150, 40, 66, (0.2, 1.0, 0.3))
+    gl.glDisable(gl.GL_SAMPLE_COVERAGE)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.6)
+    _alpha_ramp(gl, 6, 150, 72, 100, (0.2, 0.4, 1.0))
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glDisable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+
+
+def msaa_alpha_to_one(gl):
+    """GL_SAMPLE_ALPHA_TO_COVERAGE with GL_SAMPLE_ALPHA_TO_ONE under SRC_ALPHA blending:
+    the samples the alpha covers take the colour unblended (alpha 1); then alpha-to-one
+    alone, which makes a translucent quad opaque."""
+    _clear(gl)
+    ortho2d(gl)
+    gl.glColor4f(0.9, 0.9, 0.2, 1.0)
+    gl.glRectf(20, 10, 140, 100)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+    gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_ONE)
+    _alpha_ramp(gl, 6, 150, 6, 50, (0.1, 0.2, 1.0))
+    gl.glDisable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
+    _alpha_ramp(gl, 6, 150, 58, 104, (1.0, 0.1, 0.4), 0.3, 0.3)
+    gl.glDisable(gl.GL_SAMPLE_ALPHA_TO_ONE)
+    gl.glDisable(gl.GL_BLEND)
+
+
 MSAA_CASES = [(f.__name__, f, W, H) for f in (msaa_rotated_cube, msaa_thin_triangles,
-                                              msaa_depth_overlap, msaa_sample_coverage)]
+                                              msaa_depth_overlap, msaa_sample_coverage,
+                                              msaa_alpha_to_coverage, msaa_alpha_to_one)]

@@ -1479,7 +1479,9 @@ class Context:
             self.sample_buffer = multisample.SampleBuffer(self)
         value, invert = self.sample_coverage
         mask = multisample.coverage_mask(self.enabled[GL_SAMPLE_COVERAGE], value, invert)
-        self.sample_buffer.draw(self, geo, st, lambda g, s: draw(self, g, s), mask)
+        self.sample_buffer.draw(self, geo, st, lambda g, s: draw(self, g, s), mask,
+                                self.enabled[GL_SAMPLE_ALPHA_TO_COVERAGE],
+                                self.enabled[GL_SAMPLE_ALPHA_TO_ONE])
 
     def _draw_triangles(self, geo, st):
         if self.render_mode == GL_FEEDBACK:

@@ -36,7 +36,7 @@ if TYPE_CHECKING:
     from .context import Context
 
 __all__ = ["POSITIONS", "SAMPLES", "MAX_SAMPLES", "SampleBuffer", "coverage_mask",
-           "resolve_8bit"]
+           "resolve_8bit", "sample_ops"]
 
 SAMPLES = 4
 MAX_SAMPLES = 4
@@ -67,6 +67,22 @@ def resolve_8bit(planes: np.ndarray) -> np.ndarray:
     for i in range(1, k.shape[0]):
         s = s + k[i]
     return np.rint(s * f32(0.25) * f32(255)) / f32(255)
+
+
+def sample_ops(st: Any, k: int, alpha_to_coverage: bool, alpha_to_one: bool) -> np.ndarray:
+    """The packed per-fragment state of sample k's pass (GL 2.1 section 4.1.3): with
+    GL_SAMPLE_ALPHA_TO_COVERAGE a fragment reaches sample k only if its alpha > k / 4 (the
+    coverage llvmpipe derives from alpha: floor-like, no dither), then with
+    GL_SAMPLE_ALPHA_TO_ONE its alpha is 1, both before the alpha test (``ops.FS_A2C``,
+    ``ops.FS_A2ONE``; the alpha test is switched on, ALWAYS if it was off, so that every
+    path runs them)."""
+    from ..raster import ops
+    fs = ops.fragment_state(st)
+    if not fs[ops.FS_ALPHA_TEST]:
+        fs[ops.FS_ALPHA_TEST], fs[ops.FS_ALPHA_FUNC] = 1.0, ops.ALWAYS
+    fs[ops.FS_A2C] = k / SAMPLES if alpha_to_coverage else -1.0
+    fs[ops.FS_A2ONE] = float(alpha_to_one)
+    return fs
 
 
 class SampleBuffer:
@@ -137,9 +153,12 @@ class SampleBuffer:
         self.seen = self._single(ctx)
 
     def draw(self, ctx: Context, geo: Any, st: Any, draw_one: Callable[..., Any],
-             mask: int) -> None:
+             mask: int, alpha_to_coverage: bool = False, alpha_to_one: bool = False) -> None:
         """``draw_one(geo, st)`` once per sample in ``mask`` (bits), each into its plane with
-        the geometry moved by the sample's offset from the pixel centre; then resolve."""
+        the geometry moved by the sample's offset from the pixel centre; then resolve.
+        ``alpha_to_coverage``: sample k takes a fragment only when its alpha > k / 4
+        (llvmpipe's rule); ``alpha_to_one``: the fragment's alpha is then 1
+        (:func:`sample_ops`)."""
         self.take_changes(ctx)
         vx, vy, vw, vh = st.viewport if st.viewport is not None else (0, 0, ctx.width,
                                                                       ctx.height)
@@ -156,6 +175,8 @@ class SampleBuffer:
                 g.clip = clip
                 s = copy.copy(st)
                 s.shade_offset = (sx - 0.5, sy - 0.5)      # shaded at the pixel centre
+                if alpha_to_coverage or alpha_to_one:
+                    s.ops = sample_ops(st, k, alpha_to_coverage, alpha_to_one)
                 ctx.color, ctx.alpha, ctx.vis = self.color[k], self.alpha[k], self.vis[k]
                 if self.stencil is not None:
                     ctx.stencil = self.stencil[k]

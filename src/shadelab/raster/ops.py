@@ -89,7 +89,11 @@ FS_COLOR_MASK = 25                  # 4 slots: r, g, b, a (1 written, 0 kept)
 FS_LOGIC_OP, FS_LOGIC_CODE = 29, 30  # logic op on (blending then off) and its code
 # the back faces' stencil state: 7 slots in the order of FS_STENCIL_FUNC..FS_STENCIL_WRITEMASK
 FS_STENCIL_BACK = 31
-FS_WIDTH = 38
+# the multisample fragment operations (GL 2.1 section 4.1.3) of one sample's pass, read
+# only with FS_ALPHA_TEST set: the fragment passes only if alpha > FS_A2C (-1: always;
+# GL_SAMPLE_ALPHA_TO_COVERAGE), then takes alpha 1 when FS_A2ONE (GL_SAMPLE_ALPHA_TO_ONE)
+FS_A2C, FS_A2ONE = 38, 39
+FS_WIDTH = 40
 
 # logic operations (GL 2.1 table 4.3), GL's order (GL_CLEAR + k)
 L_CLEAR, L_AND, L_AND_REVERSE, L_COPY, L_AND_INVERTED, L_NOOP, L_XOR, L_OR, L_NOR, L_EQUIV, \
@@ -140,6 +144,7 @@ def pack(*, alpha_test: bool = False, alpha_func: int = ALWAYS, alpha_ref: float
             raise ValueError(f"ops.pack: slot {k} expects an integer code in 0..{hi}, got {v!r}")
         fs[k] = int(v)
     fs[FS_ALPHA_TEST] = bool(alpha_test)
+    fs[FS_A2C] = -1.0
     fs[FS_ALPHA_REF] = np.float32(min(max(float(alpha_ref), 0.0), 1.0))
     fs[FS_STENCIL_TEST] = bool(stencil_test)
     fs[FS_STENCIL_REF] = min(max(int(stencil_ref), 0), 255)
@@ -372,6 +377,10 @@ def _apply(x, y, r, g, b, a, z, back, fs, color, alpha, depth, stencil):
     """:func:`apply` with its arguments of one type each; ``back`` picks the back faces'
     stencil slots."""
     if fs[FS_ALPHA_TEST] != 0.0:
+        if fs[FS_A2C] >= 0.0 and not np.float32(a) > np.float32(fs[FS_A2C]):
+            return False                 # not this sample's share of the coverage
+        if fs[FS_A2ONE] != 0.0:
+            a = np.float32(1.0)
         if not passes(int(fs[FS_ALPHA_FUNC]), np.float32(a), np.float32(fs[FS_ALPHA_REF])):
             return False
     has_stencil = stencil.shape[0] != 0
@@ -475,6 +484,10 @@ def apply_reference(xy: np.ndarray, rgba: np.ndarray, z: np.ndarray, fs: np.ndar
         fs = fs0.copy()
         if back is not None and back[k]:        # the back slots stand in for the front's
             fs[FS_STENCIL_FUNC:FS_STENCIL_WRITEMASK + 1] = fs0[FS_STENCIL_BACK:FS_STENCIL_BACK + 7]
+        if fs[FS_ALPHA_TEST] and fs[FS_A2C] >= 0 and not np.float32(c[3]) > np.float32(fs[FS_A2C]):
+            continue
+        if fs[FS_ALPHA_TEST] and fs[FS_A2ONE]:
+            c = np.array([c[0], c[1], c[2], 1.0], np.float32)
         if fs[FS_ALPHA_TEST] and not _CMP[int(fs[FS_ALPHA_FUNC])](np.float32(c[3]),
                                                                  np.float32(fs[FS_ALPHA_REF])):
             continue
