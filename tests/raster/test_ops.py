@@ -37,6 +37,10 @@ def _random_state(rng):
 def test_kernel_matches_reference(seed):
     rng = np.random.default_rng(seed)
     fs = _random_state(rng)
+    if seed % 4 == 1:           # a multisample pass: alpha-to-coverage and alpha-to-one
+        fs[ops.FS_ALPHA_TEST] = 1.0
+        fs[ops.FS_A2C] = (seed // 4 % 4) / 4
+        fs[ops.FS_A2ONE] = float(seed % 8 == 1)
     n = 60
     xy = np.stack([rng.integers(0, 5, n), rng.integers(0, 6, n)], 1).astype(np.int64)
     rgba = rng.random((n, 4)).astype(np.float32)
