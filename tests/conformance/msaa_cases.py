@@ -7,6 +7,7 @@ alpha 1, so a resolved pixel's alpha says how many of its samples were covered).
 
 from __future__ import annotations
 
+from tests.conformance.fragment_cases import _lit_sphere
 from tests.conformance.gl_cases import H, W, camera, light, lit, material, ortho2d, sphere
 
 
@@ -67,18 +68,19 @@ def msaa_depth_overlap(gl):
     gl.glEnd()
 
 
+def _sphere_backdrop(gl):
+    """Cleared, a lit sphere drawn, then lighting and the depth test off and a window-sized
+    orthographic view: quads drawn next cover the sphere's edges."""
+    _clear(gl)
+    _lit_sphere(gl)
+    ortho2d(gl)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+
+
 def msaa_sample_coverage(gl):
     """glSampleCoverage(0.5): a quad writes two of the four samples of each pixel over a
     lit sphere, then (inverted) another quad the other two."""
-    _clear(gl)
-    camera(gl)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    lit(gl)
-    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0))
-    sphere(gl, 1.1)
-    gl.glDisable(gl.GL_LIGHTING)
-    ortho2d(gl)
-    gl.glDisable(gl.GL_DEPTH_TEST)
+    _sphere_backdrop(gl)
     gl.glEnable(gl.GL_SAMPLE_COVERAGE)
     for invert, (x0, x1), c in ((False, (10, 80), (1.0, 0.2, 0.1, 1.0)),
                                 (True, (50, 120), (0.1, 0.3, 1.0, 1.0))):
@@ -104,15 +106,7 @@ def msaa_alpha_to_coverage(gl):
     """GL_SAMPLE_ALPHA_TO_COVERAGE: quads whose alpha ramps from 0 to 1 over a lit sphere
     cover 0 to 4 samples of each pixel by their alpha; one with glSampleCoverage(0.5)
     as well, one under the alpha test (GREATER 0.6)."""
-    _clear(gl)
-    camera(gl)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    lit(gl)
-    light(gl, 0, position=(2.0, 3.0, 4.0, 0.0))
-    sphere(gl, 1.1)
-    gl.glDisable(gl.GL_LIGHTING)
-    ortho2d(gl)
-    gl.glDisable(gl.GL_DEPTH_TEST)
+    _sphere_backdrop(gl)
     gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE)
     _alpha_ramp(gl, 6, 150, 6, 34, (1.0, 0.3, 0.1))
     gl.glEnable(gl.GL_SAMPLE_COVERAGE)
