@@ -215,3 +215,34 @@ def test_no_context():
             glEnable(GL_LIGHTING)
     finally:
         C._current = saved
+
+
+def test_every_gl_1_5_function_is_there_or_names_what_it_is():
+    """Each function of OpenGL 1.0-1.5 (PyOpenGL's list) is shadelab.gl's, or raises
+    NotImplementedError naming itself and the feature (a program never meets a NameError)."""
+    import importlib
+    import shadelab.gl as G
+    names = set()
+    for v in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5"):
+        m = importlib.import_module(f"OpenGL.raw.GL.VERSION.GL_{v}")
+        names |= {n for n in dir(m) if n.startswith("gl") and callable(getattr(m, n))}
+    assert len(names) > 400
+    missing = sorted(n for n in names if not hasattr(G, n))
+    assert not missing, missing
+    for name in ("glIndexi", "glSecondaryColor3f", "glBeginQuery", "glPointParameterf",
+                 "glCompressedTexImage2D", "glTexSubImage3D", "glGetPointerv"):
+        with pytest.raises(NotImplementedError, match=f"^{name}: .+ outside the scope"):
+            getattr(G, name)(0)
+
+
+def test_texture_residency_and_priorities(ctx):
+    t = glGenTextures(2)
+    glBindTexture(GL_TEXTURE_2D, int(t[0]))
+    assert glAreTexturesResident([int(t[0])]) is True
+    assert glGetError() == GL_NO_ERROR
+    glAreTexturesResident(1, [int(t[1])], None)      # named, never bound: no object
+    assert glGetError() == GL_INVALID_VALUE
+    glPrioritizeTextures([int(t[0]), 999], [0.25, 0.5])
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 0.25
+    glPrioritizeTextures(1, [int(t[0])], [1.5])
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 1.0

@@ -61,8 +61,10 @@ def test_what_the_program_sees(tmp_path, capsys):
 
 
 ONE_LINERS = {
+    "from OpenGL.GL import *\nglClampColor(1, 2)\n":
+        r"bad\.py:2: glClampColor: not provided by shadelab\.gl",
     "from OpenGL.GL import *\nglIndexi(1)\n":
-        r"bad\.py:2: glIndexi: not provided by shadelab\.gl",
+        r"bad\.py:2: glIndexi: colour index mode is outside the scope",
     "import OpenGL.Tk\n": r"bad\.py:1: OpenGL\.Tk: not provided by shadelab\.gl",
     "from OpenGL.GL.shaders import compileShader\ncompileShader('x', 1)\n":
         r"bad\.py:2: OpenGL\.GL\.shaders\.compileShader: GLSL shaders are out of scope",

@@ -148,6 +148,7 @@ OVERRIDES: dict[str, dict[str, str]] = {
     "glutInit": {"argv": "str | bytes"},
     "glGetBufferSubData": {"data": "_Array | None"},
     "glReadPixels": {"array": "_Array | None", "outputType": "type | None"},
+    "glGetTexImage": {"array": "_Array | None", "outputType": "type | None"},
     "glGetMapdv": {"v": "_Array | None"}, "glGetMapfv": {"v": "_Array | None"},
     "glGetMapiv": {"v": "_Array | None"},
     "gluUnProject4": {"near": "float", "far": "float"},
@@ -186,9 +187,11 @@ RETURNS: dict[str, str] = {
     "glGetError": "int", "glIsEnabled": "bool", "glGetString": "bytes | None",
     "glGenBuffers": "int | NDArray[np.uint32]", "glGenTextures": "np.uint32 | NDArray[np.uint32]",
     "glGenLists": "int", "glIsBuffer": "bool", "glIsList": "bool", "glIsTexture": "bool",
+    "glAreTexturesResident": "bool",
     "glGetBufferParameteriv": "int", "glGetBufferPointerv": "int | None",
     "glGetBufferSubData": "NDArray[np.uint8]", "glMapBuffer": "int", "glUnmapBuffer": "bool",
-    "glReadPixels": "NDArray[Any] | bytes", "glRenderMode": "int | list[GLSelectRecord]"
+    "glReadPixels": "NDArray[Any] | bytes", "glGetTexImage": "NDArray[Any] | bytes",
+    "glRenderMode": "int | list[GLSelectRecord]"
     " | list[Any]", "glSelectBuffer": "Any", "glFeedbackBuffer": "Any",
     "glGetClipPlane": "NDArray[np.float64]", "glGetPolygonStipple": "NDArray[np.uint8]",
     "gluGetNurbsProperty": "float", "gluGetTessProperty": "float",

@@ -11,7 +11,23 @@ from __future__ import annotations
 __all__ = []
 
 _WHY = {
-    "3D textures": "glTexImage3D",
+    "3D textures": "glTexImage3D glTexSubImage3D glCopyTexSubImage3D",
+    "compressed textures": """glCompressedTexImage1D glCompressedTexImage2D
+        glCompressedTexImage3D glCompressedTexSubImage1D glCompressedTexSubImage2D
+        glCompressedTexSubImage3D glGetCompressedTexImage""",
+    "colour index mode": """glIndexd glIndexdv glIndexf glIndexfv glIndexi glIndexiv glIndexs
+        glIndexsv glIndexub glIndexubv glIndexPointer glIndexMask glClearIndex""",
+    "secondary colours per vertex (GL_COLOR_SUM; the separate specular colour of lighting is "
+    "supported)": """glSecondaryColor3b glSecondaryColor3bv glSecondaryColor3d
+        glSecondaryColor3dv glSecondaryColor3f glSecondaryColor3fv glSecondaryColor3i
+        glSecondaryColor3iv glSecondaryColor3s glSecondaryColor3sv glSecondaryColor3ub
+        glSecondaryColor3ubv glSecondaryColor3ui glSecondaryColor3uiv glSecondaryColor3us
+        glSecondaryColor3usv glSecondaryColorPointer""",
+    "point parameters (distance attenuation of point sizes)": """glPointParameterf
+        glPointParameterfv glPointParameteri glPointParameteriv""",
+    "occlusion queries": """glGenQueries glDeleteQueries glIsQuery glBeginQuery glEndQuery
+        glGetQueryiv glGetQueryObjectiv glGetQueryObjectuiv""",
+    "edge flag arrays and array pointer queries": "glEdgeFlagPointer glGetPointerv",
     "shaders": """glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader
         glLinkProgram glUseProgram glGetUniformLocation glUniform1f glUniform3f glUniform4f
         glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray glGenVertexArrays

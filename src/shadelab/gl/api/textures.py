@@ -55,10 +55,11 @@ from . import arrays as _arrays
 from .calls import current, gl
 from .values import DTYPES, clamp01, vec_len
 
-__all__ = ["glBindTexture", "glCopyTexImage1D", "glCopyTexImage2D", "glCopyTexSubImage1D",
-           "glCopyTexSubImage2D", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
+__all__ = ["glAreTexturesResident", "glBindTexture", "glCopyTexImage1D", "glCopyTexImage2D",
+           "glCopyTexSubImage1D", "glCopyTexSubImage2D", "glDeleteTextures", "glGenTextures", "glGenerateMipmap",
            "glGetTexEnvfv", "glGetTexEnviv", "glGetTexLevelParameterfv",
            "glGetTexLevelParameteriv", "glGetTexParameterfv", "glGetTexParameteriv",
+           "glPrioritizeTextures",
            "glIsTexture", "glTexCoordPointer", "glTexCoordPointerf", "glTexEnvf", "glTexEnvfv",
            "glTexEnvi", "glTexEnviv", "glTexImage1D", "glTexImage2D", "glTexParameterf",
            "glTexParameterfv", "glTexParameteri", "glTexParameteriv", "glTexSubImage1D",
@@ -199,6 +200,47 @@ def glBindTexture(ctx, target, texture):
         elif tex.dims != dims:
             raise GLError(GL_INVALID_OPERATION)
     ctx.texture_binding[target] = name
+
+
+def _names_of(call, args):
+    """The texture names of ``glX(textures, ...)`` or the C form ``glX(n, textures, ...)``,
+    and the arguments after them."""
+    if args and np.ndim(args[0]) == 0 and len(args) >= 2 and np.ndim(args[1]) > 0:
+        n = int(args[0])
+        if n < 0:
+            raise GLError(GL_INVALID_VALUE)
+        return np.asarray(args[1]).reshape(-1).astype(np.int64)[:n], args[2:]
+    if not args:
+        raise TypeError(f"{call}: expected the texture names")
+    return np.asarray(args[0]).reshape(-1).astype(np.int64), args[1:]
+
+
+@gl(compiled=False, default=False)
+def glAreTexturesResident(ctx, *args):
+    """GL_TRUE: every texture is resident (one memory here); GL_INVALID_VALUE for a name
+    that is no texture object. Takes ``(textures)`` or the C form ``(n, textures,
+    residences)`` (``residences`` untouched when all are resident, as GL says)."""
+    names, _ = _names_of("glAreTexturesResident", args)
+    if any(int(k) == 0 or int(k) not in ctx.textures for k in names):
+        raise GLError(GL_INVALID_VALUE)
+    return True
+
+
+@gl(compiled=False)
+def glPrioritizeTextures(ctx, *args):
+    """Set GL_TEXTURE_PRIORITY (clamped to [0, 1]) of each named texture object:
+    ``(textures, priorities)`` or the C form ``(n, textures, priorities)``; names of no
+    texture object and 0 are ignored."""
+    names, rest = _names_of("glPrioritizeTextures", args)
+    if not rest:
+        raise TypeError("glPrioritizeTextures: expected the priorities")
+    prio = np.asarray(rest[0], np.float64).reshape(-1)
+    if len(prio) < len(names):
+        raise ValueError(f"glPrioritizeTextures: {len(names)} names, {len(prio)} priorities")
+    for k, v in zip(names, prio):
+        tex = ctx.textures.get(int(k))
+        if int(k) and tex is not None:
+            tex.priority = float(min(max(v, 0.0), 1.0))
 
 
 @gl(compiled=False, default=False)
