@@ -940,70 +940,7 @@ def glu_build_1d_mipmaps(gl):
         gl.glEnd()
 
 
-def crossbar_swap(gl):
-    """The crossbar (GL 1.4): unit 0 shows unit 1's texture (REPLACE of GL_TEXTURE1, alpha
-    of GL_TEXTURE0) and unit 1 SUBTRACTs unit 0's texture (GL_TEXTURE0) from PREVIOUS, so
-    each unit reads the other's texel at the same pixel (without the crossbar, each its
-    own: checker - gradient instead of gradient - checker)."""
-    clear(gl)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_NEAREST)
-    _combine(gl, gl.GL_REPLACE, (gl.GL_TEXTURE1,), alpha=gl.GL_REPLACE,
-             alpha_sources=(gl.GL_TEXTURE0,))
-    gl.glActiveTexture(gl.GL_TEXTURE1)
-    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
-    _combine(gl, gl.GL_SUBTRACT, (gl.GL_PREVIOUS, gl.GL_TEXTURE0))
-    camera(gl)
-    gl.glRotatef(-30.0, 1.0, 0.0, 0.0)
-    _units_quad(gl, ((-1.4, -1.4, 0), (1.4, -1.4, 0), (1.4, 1.4, 0), (-1.4, 1.4, 0)),
-                (((0, 0), (2, 0), (2, 2), (0, 2)), ((0, 0), (1, 0), (1, 1), (0, 1))))
-
-
-def crossbar_units_0_and_2(gl):
-    """Units 0 and 2 enabled, 1 not: unit 2 INTERPOLATEs GL_TEXTURE0 and its own texture by
-    the primary colour's alpha, and adds (ADD_SIGNED) nothing else; GL_TEXTUREn names the
-    GL unit, whichever units are on."""
-    clear(gl)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    texture(gl, checker(4), min_filter=gl.GL_NEAREST, mag_filter=gl.GL_NEAREST)
-    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
-    gl.glActiveTexture(gl.GL_TEXTURE2)
-    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
-    _combine(gl, gl.GL_INTERPOLATE, (gl.GL_TEXTURE0, gl.GL_TEXTURE, gl.GL_PRIMARY_COLOR),
-             (gl.GL_SRC_COLOR, gl.GL_SRC_COLOR, gl.GL_SRC_ALPHA), alpha=gl.GL_MODULATE,
-             alpha_sources=(gl.GL_TEXTURE2, gl.GL_PRIMARY_COLOR))
-    camera(gl)
-    gl.glRotatef(25.0, 0.0, 1.0, 0.0)
-    gl.glBegin(gl.GL_QUADS)
-    for (x, y), a in zip(((-1.4, -1.4), (1.4, -1.4), (1.4, 1.4), (-1.4, 1.4)),
-                         (0.1, 0.9, 0.6, 0.3)):
-        gl.glColor4f(0.9, 0.8, 0.7, a)
-        gl.glMultiTexCoord2f(gl.GL_TEXTURE0, (x + 1.4) / 2.8, (y + 1.4) / 2.8)
-        gl.glMultiTexCoord2f(gl.GL_TEXTURE2, (y + 1.4) / 2.8, (x + 1.4) / 2.8)
-        gl.glVertex3f(x, y, 0.0)
-    gl.glEnd()
-
-
-def crossbar_disabled_unit(gl):
-    """A combiner reading a unit that is not enabled (unit 1: a texture bound, the target
-    disabled): Mesa reads (0, 0, 0, 0), so ADD of it and the primary colour is the primary
-    colour (GL leaves it undefined)."""
-    clear(gl)
-    gl.glActiveTexture(gl.GL_TEXTURE1)
-    texture(gl, gradient(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_LINEAR)
-    gl.glDisable(gl.GL_TEXTURE_2D)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    texture(gl, checker(), min_filter=gl.GL_LINEAR, mag_filter=gl.GL_NEAREST)
-    _combine(gl, gl.GL_ADD, (gl.GL_TEXTURE1, gl.GL_PRIMARY_COLOR), alpha=gl.GL_ADD,
-             alpha_sources=(gl.GL_TEXTURE1, gl.GL_PRIMARY_COLOR))
-    camera(gl)
-    gl.glColor4f(0.3, 0.6, 0.9, 0.7)
-    _units_quad(gl, ((-1.4, -1.4, 0), (1.4, -1.4, 0), (1.4, 1.4, 0), (-1.4, 1.4, 0)),
-                (((0, 0), (2, 0), (2, 2), (0, 2)), ((0, 0), (1, 0), (1, 1), (0, 1))))
-
-
 MULTITEXTURE_CASES = [(f.__name__, f, W, H) for f in (
-    crossbar_swap, crossbar_units_0_and_2, crossbar_disabled_unit,
     multitex_lightmap, multitex_detail_add_signed, multitex_interpolate_previous,
     multitex_arrays, multitex_texgen_unit1)]
 GLU_CASES = [(f.__name__, f, W, H) for f in (glu_build_1d_mipmaps,)]

@@ -27,14 +27,14 @@ def test_set_and_query():
         G.glTexEnvi(ENV, G.GL_TEXTURE_ENV_MODE, G.GL_COMBINE)
         G.glTexEnvi(ENV, G.GL_COMBINE_RGB, G.GL_DOT3_RGBA)
         G.glTexEnvi(ENV, G.GL_SRC1_RGB, G.GL_PRIMARY_COLOR)
-        G.glTexEnvi(ENV, G.GL_SOURCE2_ALPHA, G.GL_TEXTURE0)     # the crossbar's unit 0
+        G.glTexEnvi(ENV, G.GL_SOURCE2_ALPHA, G.GL_TEXTURE0)     # unit 0: GL_TEXTURE
         G.glTexEnvi(ENV, G.GL_OPERAND2_RGB, G.GL_ONE_MINUS_SRC_COLOR)
         G.glTexEnvf(ENV, G.GL_ALPHA_SCALE, 4.0)
         assert G.glGetError() == G.GL_NO_ERROR
         assert G.glGetTexEnviv(ENV, G.GL_TEXTURE_ENV_MODE) == G.GL_COMBINE
         assert G.glGetTexEnviv(ENV, G.GL_COMBINE_RGB) == G.GL_DOT3_RGBA
         assert G.glGetTexEnviv(ENV, G.GL_SOURCE1_RGB) == G.GL_PRIMARY_COLOR
-        assert G.glGetTexEnviv(ENV, G.GL_SOURCE2_ALPHA) == G.GL_TEXTURE0   # as set
+        assert G.glGetTexEnviv(ENV, G.GL_SOURCE2_ALPHA) == G.GL_TEXTURE
         assert G.glGetTexEnviv(ENV, G.GL_OPERAND2_RGB) == G.GL_ONE_MINUS_SRC_COLOR
         assert G.glGetTexEnvfv(ENV, G.GL_ALPHA_SCALE) == 4.0
 

@@ -182,9 +182,9 @@ def test_combine_kernel_equals_reference():
     n = 64
     for k in range(160):
         combine = dict(rgb=COMBINE_FUNCS[k % 8], alpha=COMBINE_FUNCS[rng.integers(6)],
-                       source_rgb=tuple(rng.choice(COMBINE_SOURCES[:4], 3)),
+                       source_rgb=tuple(rng.choice(COMBINE_SOURCES, 3)),
                        operand_rgb=tuple(rng.choice(COMBINE_OPERANDS, 3)),
-                       source_alpha=tuple(rng.choice(COMBINE_SOURCES[:4], 3)),
+                       source_alpha=tuple(rng.choice(COMBINE_SOURCES, 3)),
                        operand_alpha=tuple(rng.choice(COMBINE_OPERANDS[2:], 3)),
                        rgb_scale=float(rng.choice([1, 2, 4])),
                        alpha_scale=float(rng.choice([1, 2, 4])))
@@ -229,9 +229,9 @@ def test_unit_env_kernel_equals_reference_with_primary_and_previous_apart():
         fmt = FORMATS[k % len(FORMATS)]
         tex = Texture.from_array(np.zeros((2, 2, 4), np.uint8))
         combine = dict(rgb=COMBINE_FUNCS[k % 8], alpha=COMBINE_FUNCS[rng.integers(6)],
-                       source_rgb=tuple(rng.choice(COMBINE_SOURCES[:4], 3)),
+                       source_rgb=tuple(rng.choice(COMBINE_SOURCES, 3)),
                        operand_rgb=tuple(rng.choice(COMBINE_OPERANDS, 3)),
-                       source_alpha=tuple(rng.choice(COMBINE_SOURCES[:4], 3)),
+                       source_alpha=tuple(rng.choice(COMBINE_SOURCES, 3)),
                        operand_alpha=tuple(rng.choice(COMBINE_OPERANDS[2:], 3)),
                        rgb_scale=float(rng.choice([1, 2, 4])),
                        alpha_scale=float(rng.choice([1, 2, 4])))

@@ -1381,11 +1381,10 @@ class Context:
             logic_code=f.logic_op - GL_CLEAR, stencil_back=self._stencil_back())
         st.clip_planes = self.user_clip_planes()
         packs = []
-        units = self.texture_units()
-        for i in units:
+        for i in self.texture_units():
             env = self.unit(i).env
             packs.append(pack(self.unit_texture(i), _ENV_NAMES[env["mode"]], env["color"],
-                              env["lod_bias"], _crossbar_sources(env["combine"], i, units)))
+                              env["lod_bias"], env["combine"]))
         if len(packs) == 1:
             st.texture = packs[0]
         elif packs:                     # the units in order: Geometry.T has 4 columns each
@@ -1591,27 +1590,6 @@ class Context:
             counters = lines.stipple_counters(geo, st, restart, self.width, self.height)
         lines.draw(self, geo, st, lines.LINES, rs.line_width, stipple, counters,
                    smooth=bool(self.enabled[GL_LINE_SMOOTH]))
-
-
-def _crossbar_sources(combine, unit, units):
-    """A unit's GL_COMBINE state with its GL_TEXTUREn sources (GL unit numbers) as the
-    packed units' TEXTUREk (k: n's place among the enabled ``units``): its own unit is
-    TEXTURE; a unit not enabled reads as (0, 0, 0, 0), as in Mesa (GL leaves it undefined)."""
-    names = combine["source_rgb"] + combine["source_alpha"]
-    if all(s == "TEXTURE" or not s.startswith("TEXTURE") for s in names):
-        return combine
-
-    def place(s):
-        if s == "TEXTURE" or not s.startswith("TEXTURE"):
-            return s
-        n = int(s[len("TEXTURE"):])
-        if n == unit:
-            return "TEXTURE"
-        return f"TEXTURE{units.index(n)}" if n in units else "ZERO"
-
-    return dict(combine, source_rgb=tuple(place(s) for s in combine["source_rgb"]),
-                source_alpha=tuple(place(s) for s in combine["source_alpha"]))
-
 
 
 _EDGE_ORDER = [2, 0, 1]      # edge k of a triangle joins vertex _EDGE_ORDER[k] to vertex k

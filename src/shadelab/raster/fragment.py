@@ -26,7 +26,7 @@ from ..lighting.packing import ATM_COLOR, ATM_MODE, ATM_RADIAL
 from ..texture.kernels import lod as _lod
 from ..texture.image import TP
 from ..texture.kernels import sample_r as _sample_r
-from ..texture.kernels import XT, tex_env, tex_env_unit, tex_env_unit_x
+from ..texture.kernels import tex_env, tex_env_unit
 from .planes import (K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at,
                      plane_y)
 
@@ -35,7 +35,7 @@ __all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
            "quad_memo"]
 
 _COMPARE = TP["COMPARE"]      # the packed texture's depth compare (0: off)
-_ENABLED, _BASE, _PROJ, _CROSSBAR = TP["ENABLED"], TP["BASE"], TP["PROJ"], TP["CROSSBAR"]
+_ENABLED, _BASE, _PROJ = TP["ENABLED"], TP["BASE"], TP["PROJ"]
 _MIN, _MAG = TP["MIN"], TP["MAG"]
 
 FRAGMENT_OPS = ("texture", "color sum", "fog", "alpha test", "stencil", "depth", "blend", "masks")
@@ -237,10 +237,9 @@ def any_unit(tp):
 @kernel(inline=True)
 def quad_memo(tp):
     """A memo for :func:`texture_units` over the pixels of one call: per unit of ``tp``
-    (U, TP_WIDTH) the last 2x2 quad whose derivatives were taken (columns 0-9), keyed by
-    nothing yet, and the unit's texel at the pixel (columns ``XT``..``XT`` + 3, read by
-    crossbar combiners): (U, XT + 4) float64."""
-    memo = np.empty((tp.shape[0], XT + 4), np.float64)
+    (U, TP_WIDTH) the last 2x2 quad whose derivatives were taken (U, 10) float64, keyed by
+    nothing yet."""
+    memo = np.empty((tp.shape[0], 10), np.float64)
     for u in range(tp.shape[0]):    # a loop: an array expression would be a parfor in the
         memo[u, 0] = -1.0           # threaded kernels, a nested parallel region
     return memo
@@ -257,9 +256,6 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo):
     pr, pg, pb, pa = (min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0), min(max(b, 0.0), 1.0),
                       min(max(a, 0.0), 1.0))
     cr, cg, cb, ca = pr, pg, pb, pa
-    # a combiner reads another unit's texel (GL_TEXTUREn): every unit samples first (into
-    # memo[u, XT..]), then each combines, below
-    crossbar = tp[0, _CROSSBAR] != 0.0
     for u in range(tp.shape[0]):
         p = tp[u]
         if p[_ENABLED] == 0.0:
@@ -277,17 +273,7 @@ def texture_units(r, g, b, a, coef, t, x, y, H, texels, levels, tp, memo):
         if p[_COMPARE] != 0.0:          # a depth texture's compare: r (divided by q)
             rr = _r(coef, t, use_q, np.float32(x), plane_y(H, y), ks)
         tr, tg, tb, ta = _sample_r(texels, levels, p, ts, tt, rr, lam)
-        if crossbar:
-            memo[u, XT], memo[u, XT + 1], memo[u, XT + 2], memo[u, XT + 3] = tr, tg, tb, ta
-            continue
         cr, cg, cb, ca = tex_env_unit(cr, cg, cb, ca, pr, pg, pb, pa, tr, tg, tb, ta, p)
-    if crossbar:
-        for u in range(tp.shape[0]):
-            p = tp[u]
-            if p[_ENABLED] != 0.0:
-                cr, cg, cb, ca = tex_env_unit_x(cr, cg, cb, ca, pr, pg, pb, pa, memo[u, XT],
-                                                memo[u, XT + 1], memo[u, XT + 2],
-                                                memo[u, XT + 3], p, memo)
     return cr, cg, cb, ca
 
 

@@ -794,9 +794,6 @@ def _combine_units(texel, tp, cp, alpha):
     the arguments unchanged for one unit."""
     if tp is not None:
         return texel, tp
-    if any(p[TP["CROSSBAR"]] for _, p in texel):
-        raise NotImplementedError("GL_TEXTUREn combiner sources (the crossbar) with several "
-                                  "units under Phong shading are not supported")
     k = len(cp)
     prim = np.empty((k, 4))
     prim[:, :3] = np.clip(cp, 0.0, 1.0)

@@ -39,10 +39,7 @@ MIPMAP_FILTERS = FILTERS[2:]
 ENVS = ("MODULATE", "REPLACE", "DECAL", "BLEND", "ADD", "COMBINE")
 COMBINE_FUNCS = ("REPLACE", "MODULATE", "ADD", "ADD_SIGNED", "INTERPOLATE", "SUBTRACT",
                  "DOT3_RGB", "DOT3_RGBA")
-COMBINE_SOURCES = ("TEXTURE", "CONSTANT", "PRIMARY_COLOR", "PREVIOUS", "TEXTURE0", "TEXTURE1",
-                   "TEXTURE2", "TEXTURE3", "ZERO")
-"""TEXTUREn (the crossbar, GL 1.4): the texel of the n-th unit packed by :func:`pack_units`;
-ZERO: (0, 0, 0, 0), what Mesa reads for a unit that is not enabled."""
+COMBINE_SOURCES = ("TEXTURE", "CONSTANT", "PRIMARY_COLOR", "PREVIOUS")
 COMBINE_OPERANDS = ("SRC_COLOR", "ONE_MINUS_SRC_COLOR", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA")
 _CHANNELS = {"ALPHA": 1, "LUMINANCE": 1, "LUMINANCE_ALPHA": 2, "INTENSITY": 1, "RGB": 3,
              "RGBA": 4, "DEPTH_COMPONENT": 1}
@@ -270,7 +267,7 @@ class Texture:
 TP = dict(ENABLED=0, WRAP_S=1, WRAP_T=2, MIN=3, MAG=4, BORDER=5, MIN_LOD=9, MAX_LOD=10, BIAS=11,
           BASE=12, LAST=13, FORMAT=14, ENV=15, ENV_COLOR=16, DIMS=20, FIXED=21, COMPARE=22,
           DEPTH=23, COMBINE_RGB=24, COMBINE_ALPHA=25, SRC_RGB=26, OP_RGB=29, SRC_ALPHA=32,
-          OP_ALPHA=35, RGB_SCALE=38, ALPHA_SCALE=39, PROJ=40, CROSSBAR=41)
+          OP_ALPHA=35, RGB_SCALE=38, ALPHA_SCALE=39, PROJ=40)
 """Indices into the packed sampler parameters (float64). A depth texture: DEPTH 1 + its
 index in :data:`DEPTH_MODES` (FORMAT then that mode's base format, as the environment
 sees it); COMPARE 1 + the index of its function in :data:`COMPARE_FUNCS` when compare
@@ -278,9 +275,8 @@ mode is on, else 0. GL_COMBINE (ENV 5): COMBINE_RGB/ALPHA index :data:`COMBINE_F
 SRC_RGB..+2 and SRC_ALPHA..+2 :data:`COMBINE_SOURCES`, OP_RGB..+2 and OP_ALPHA..+2
 :data:`COMBINE_OPERANDS`, RGB_SCALE and ALPHA_SCALE 1, 2 or 4. PROJ: a property of the
 draw, not of the texture, set by the pipeline: 1 when this unit's q coordinates are not
-all 1 (the texture coordinates are then divided by q). CROSSBAR: set on every unit by
-:func:`pack_units` when some unit's combiner reads another's texel (a TEXTUREn source)."""
-TP_WIDTH = 42
+all 1 (the texture coordinates are then divided by q)."""
+TP_WIDTH = 41
 COMBINE_DEFAULT = dict(rgb="MODULATE", alpha="MODULATE",
                        source_rgb=("TEXTURE", "PREVIOUS", "CONSTANT"),
                        operand_rgb=("SRC_COLOR", "SRC_COLOR", "SRC_ALPHA"),
@@ -388,17 +384,6 @@ def pack_units(packs: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]]
         params.append(p)
         n_texels += len(texels)
         n_levels += len(levels)
-    params = np.array(params, np.float64)
-    first = COMBINE_SOURCES.index("TEXTURE0")
-    srcs = params[:, [TP["SRC_RGB"] + i for i in range(3)] + [TP["SRC_ALPHA"] + i
-                                                               for i in range(3)]]
-    reads = srcs[params[:, TP["ENV"]] == ENVS.index("COMBINE")]
-    reads = reads[reads != COMBINE_SOURCES.index("ZERO")]
-    if (reads >= first).any():
-        if (reads >= first + len(packs)).any():
-            raise ValueError(f"a combiner reads TEXTURE{int(reads.max()) - first}; "
-                             f"{len(packs)} units are packed")
-        params[:, TP["CROSSBAR"]] = 1.0
     return (np.ascontiguousarray(np.vstack(all_t), np.float32),
             np.ascontiguousarray(np.vstack(all_l), np.int64), np.ascontiguousarray(params))
 

@@ -16,7 +16,6 @@ from ..jit import borrowed, kernel
 from .image import TP
 
 __all__ = ["lod", "sample", "sample_r", "sample_many", "sample_r_many", "tex_env", "tex_env_unit",
-           "tex_env_unit_x",
            "tex_env_many", "tex_env_unit_many"]
 
 _ENABLED, _WRAP_S, _WRAP_T, _MIN, _MAG = TP["ENABLED"], TP["WRAP_S"], TP["WRAP_T"], TP["MIN"], \
@@ -29,9 +28,6 @@ _C_RGB, _C_A, _SRC_RGB, _OP_RGB = TP["COMBINE_RGB"], TP["COMBINE_ALPHA"], TP["SR
     TP["OP_RGB"]
 _SRC_A, _OP_A, _RGB_SCALE, _A_SCALE = TP["SRC_ALPHA"], TP["OP_ALPHA"], TP["RGB_SCALE"], \
     TP["ALPHA_SCALE"]
-XT = 10
-"""Column of a unit's texel in the rows of ``xt`` (the crossbar's texels: row n holds unit
-n's at XT..XT + 3; ``raster.fragment.quad_memo`` keeps them there)."""
 
 
 @kernel(inline="llvm")
@@ -287,11 +283,10 @@ def _filtered(texels, levels, p, s, t, r, lam):
 
 
 @kernel(inline="llvm")
-def _source(src, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
+def _source(src, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     """RGBA of a combiner source: 0 TEXTURE, 1 CONSTANT, 2 PRIMARY_COLOR ((pr, pg, pb, pa),
     the fragment's primary colour), 3 PREVIOUS ((r, g, b, a): the previous unit's result,
-    on unit 0 the primary colour), 4 + n TEXTUREn (the crossbar: unit n's texel, row n of
-    ``xt`` at :data:`XT`), 8 ZERO."""
+    on unit 0 the primary colour)."""
     if src == 0:
         return tr, tg, tb, ta
     if src == 1:
@@ -299,11 +294,6 @@ def _source(src, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
         return p[e], p[e + 1], p[e + 2], p[e + 3]
     if src == 2:
         return pr, pg, pb, pa
-    if src >= 4:
-        if xt is None or src >= 8:      # None: no unit's texel at hand (compiled out)
-            return 0.0, 0.0, 0.0, 0.0
-        n = src - 4
-        return xt[n, XT], xt[n, XT + 1], xt[n, XT + 2], xt[n, XT + 3]
     return r, g, b, a
 
 
@@ -338,20 +328,18 @@ def _combine_fn(f, a0, a1, a2):
 
 
 @kernel(inline="llvm")
-def _arg(i, c, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
+def _arg(i, c, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     """Argument i (0-2) of the RGB combiner, component c (0-2; 3: the alpha combiner's)."""
     if c == 3:
-        sr, sg, sb, sa = _source(int(p[_SRC_A + i]), r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta,
-                                 p, xt)
+        sr, sg, sb, sa = _source(int(p[_SRC_A + i]), r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
         return _operand(int(p[_OP_A + i]), sa, sa)
-    sr, sg, sb, sa = _source(int(p[_SRC_RGB + i]), r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta,
-                             p, xt)
+    sr, sg, sb, sa = _source(int(p[_SRC_RGB + i]), r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
     x = sr if c == 0 else (sg if c == 1 else sb)
     return _operand(int(p[_OP_RGB + i]), x, sa)
 
 
 @kernel(inline="llvm")
-def _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
+def _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     """GL_COMBINE (GL 2.1 section 3.8.13, tables 3.24-3.26): the RGB and alpha combiners
     on their three arguments, scaled by GL_RGB_SCALE / GL_ALPHA_SCALE, clamped to [0, 1].
     DOT3_RGB(A): 4 ((r0 - 1/2)(r1 - 1/2) + (g0 - 1/2)(g1 - 1/2) + (b0 - 1/2)(b1 - 1/2)) in
@@ -362,7 +350,7 @@ def _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
     # not one per argument and component
     a0r = a0g = a0b = a0a = a1r = a1g = a1b = a1a = a2r = a2g = a2b = a2a = 0.0
     for k in range(12):
-        v = _arg(k // 4, k % 4, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt)
+        v = _arg(k // 4, k % 4, r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
         if k == 0:
             a0r = v
         elif k == 1:
@@ -428,23 +416,11 @@ def tex_env(r, g, b, a, tr, tg, tb, ta, p):
 
 
 @kernel(inline="llvm")
-def tex_env_unit_x(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt):
-    """:func:`tex_env_unit` whose GL_COMBINE may read other units' texels (TEXTUREn, the
-    crossbar): ``xt`` (U, >= XT + 4) float64 holds every unit's (row n: unit n's, at
-    :data:`XT`). A separate entry so that the usual path passes no array (an array
-    argument per pixel cost the textured frame 5 %)."""
-    if int(p[_ENV]) == 5:
-        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, xt)
-    return tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
-
-
-@kernel(inline="llvm")
 def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
     """The texture environment of one texture unit: (r, g, b, a) the previous unit's
     result (unit 0: the primary colour), (pr, pg, pb, pa) the fragment's primary
     colour (GL_COMBINE's PRIMARY_COLOR), (tr, tg, tb, ta) this unit's texel, ``p`` its
-    packed parameters -> RGBA clamped to [0, 1]. TEXTUREn sources read 0 here
-    (:func:`tex_env_unit_x` reads them)."""
+    packed parameters -> RGBA clamped to [0, 1]."""
     fmt, env = int(p[_FORMAT]), int(p[_ENV])
     has_rgb = fmt != 0
     has_a = fmt == 0 or fmt == 2 or fmt == 3 or fmt == 5
@@ -473,7 +449,7 @@ def tex_env_unit(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p):
         elif has_a:
             a = a * ta
     elif env == 5:                                          # COMBINE
-        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p, None)
+        return _combine(r, g, b, a, pr, pg, pb, pa, tr, tg, tb, ta, p)
     elif env == 4:                                          # ADD
         if has_rgb:
             r, g, b = r + tr, g + tg, b + tb
@@ -515,7 +491,7 @@ def tex_env_many(cf, ct, p, out):
 @kernel
 def tex_env_unit_many(cf, cp, ct, p, out):
     """out[i] = :func:`tex_env_unit` of previous colour cf[i], primary colour cp[i] and
-    texel ct[i] (n, 4) float64 (no crossbar sources)."""
+    texel ct[i] (n, 4) float64."""
     for i in range(cf.shape[0]):
         r, g, b, a = tex_env_unit(cf[i, 0], cf[i, 1], cf[i, 2], cf[i, 3], cp[i, 0], cp[i, 1],
                                   cp[i, 2], cp[i, 3], ct[i, 0], ct[i, 1], ct[i, 2], ct[i, 3], p)

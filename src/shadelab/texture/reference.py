@@ -185,12 +185,11 @@ def _filtered(texels, levels, p, s, t, lam, r):
 
 
 def tex_env(cf: np.ndarray, ct: np.ndarray, p: np.ndarray,
-            cp: np.ndarray | None = None, cts: Sequence[np.ndarray] = ()) -> np.ndarray:
+            cp: np.ndarray | None = None) -> np.ndarray:
     """The texture environment (GL 2.1 table 3.22): fragment colour ``cf`` (the previous
     unit's result; unit 0: the primary colour) and texture colour ``ct`` (..., 4) RGBA ->
     (..., 4), by the packed base format and mode. ``cp``: the primary colour that
-    GL_COMBINE's PRIMARY_COLOR reads (None: ``cf``, as on one unit); ``cts``: every unit's
-    texel, for TEXTUREn sources."""
+    GL_COMBINE's PRIMARY_COLOR reads (None: ``cf``, as on one unit)."""
     cf, ct = np.asarray(cf, np.float64), np.asarray(ct, np.float64)
     fmt, env = int(p[TP["FORMAT"]]), int(p[TP["ENV"]])
     cc = p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4]
@@ -198,7 +197,7 @@ def tex_env(cf: np.ndarray, ct: np.ndarray, p: np.ndarray,
     has_rgb, has_a = fmt != 0, fmt in (0, 2, 3, 5)
     C, A = Cf, Af
     if env == 5:
-        return combine(cf, ct, p, cp, cts)
+        return combine(cf, ct, p, cp)
     if env == 1:                                            # REPLACE
         C = Ct if has_rgb else Cf
         A = At if has_a else Af
@@ -226,11 +225,11 @@ _FUNCS = (lambda a0, a1, a2: a0, lambda a0, a1, a2: a0 * a1, lambda a0, a1, a2: 
 
 
 def combine(cf: np.ndarray, ct: np.ndarray, p: np.ndarray,
-            cp: np.ndarray | None = None, cts: Sequence[np.ndarray] = ()) -> np.ndarray:
+            cp: np.ndarray | None = None) -> np.ndarray:
     """GL_COMBINE (GL 2.1 section 3.8.13, tables 3.24-3.26) of fragment colour ``cf`` (the
     previous unit's result) and texture colour ``ct`` (..., 4): each combiner's three
     arguments are a source (TEXTURE, CONSTANT, PRIMARY_COLOR ``cp``, None: ``cf`` as on one
-    unit, PREVIOUS ``cf``, TEXTUREn ``cts[n]``: the crossbar, ZERO) through
+    unit, PREVIOUS ``cf``) through
     an operand (its colour, 1 - colour, its alpha, 1 - alpha); the function of table 3.24
     (or DOT3: 4 sum (x0 - 1/2)(x1 - 1/2) in every RGB component, and alpha for DOT3_RGBA),
     times the scale, clamped to [0, 1]."""
@@ -238,9 +237,7 @@ def combine(cf: np.ndarray, ct: np.ndarray, p: np.ndarray,
     cf, ct, cp = np.broadcast_arrays(np.asarray(cf, np.float64), np.asarray(ct, np.float64),
                                      np.asarray(cp, np.float64))
     cc = np.broadcast_to(p[TP["ENV_COLOR"]:TP["ENV_COLOR"] + 4], cf.shape)
-    zero = np.zeros_like(cf)
-    sources = (ct, cc, cp, cf) + tuple(np.broadcast_to(np.asarray(c, np.float64), cf.shape)
-                                       for c in cts) + (zero,) * (4 - len(cts)) + (zero,)
+    sources = (ct, cc, cp, cf)
 
     def arg(i, alpha):
         src = sources[int(p[(TP["SRC_ALPHA"] if alpha else TP["SRC_RGB"]) + i])]
@@ -272,5 +269,5 @@ def tex_units(cp: np.ndarray, cts: Sequence[np.ndarray],
     c = cp
     for ct, p in zip(cts, params):
         if p[TP["ENABLED"]] != 0.0:
-            c = tex_env(c, ct, p, cp, cts)
+            c = tex_env(c, ct, p, cp)
     return c

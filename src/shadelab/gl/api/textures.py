@@ -50,7 +50,7 @@ from ..constants import (GL_ADD_SIGNED, GL_ALPHA_SCALE, GL_COMBINE_ALPHA, GL_COM
                          GL_SUBTRACT, GL_TEXTURE, GL_TEXTURE0)
 from ..constants import GL_BITMAP, GL_COLOR_INDEX, GL_OUT_OF_MEMORY
 from ..constants import __all__ as ALL_CONSTANTS
-from ..context import MAX_TEXTURE_UNITS, GLError
+from ..context import GLError
 from . import arrays as _arrays
 from .calls import current, gl
 from .values import DTYPES, clamp01, vec_len
@@ -1015,16 +1015,13 @@ def _set_combine(c, pname, x):
         c["rgb" if pname == GL_COMBINE_RGB else "alpha"] = _COMBINE[e]
         return
     if pname < GL_OPERAND0_RGB:                                   # GL_SOURCEi_RGB/ALPHA
-        # GL_TEXTUREn (the crossbar, GL 1.4): unit n's texel, by its GL unit number
-        # (Context.draw's packing maps it to the packed units)
-        if GL_TEXTURE0 <= e < GL_TEXTURE0 + MAX_TEXTURE_UNITS:
-            value = f"TEXTURE{e - GL_TEXTURE0}"
-        elif e in _SOURCES:
-            value = _SOURCES[e]
-        else:
+        if e == GL_TEXTURE0:                 # the crossbar's unit 0: the one unit there is
+            e = GL_TEXTURE
+        if e not in _SOURCES:
             raise GLError(GL_INVALID_ENUM)
         key, i = ("source_rgb", pname - GL_SOURCE0_RGB) if pname < GL_SOURCE0_ALPHA else \
             ("source_alpha", pname - GL_SOURCE0_ALPHA)
+        value = _SOURCES[e]
     else:                                                         # GL_OPERANDi_RGB/ALPHA
         alpha = pname >= GL_OPERAND0_ALPHA
         if e not in _OPERANDS or (alpha and e not in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)):
@@ -1038,7 +1035,7 @@ def _set_combine(c, pname, x):
 
 
 def _get_combine(c, pname):
-    inv = {f"TEXTURE{n}": GL_TEXTURE0 + n for n in range(MAX_TEXTURE_UNITS)}
+    inv = {}
     for table in (_COMBINE, _SOURCES, _OPERANDS):
         inv.update({v: k for k, v in table.items()})
     if pname in (GL_RGB_SCALE, GL_ALPHA_SCALE):
