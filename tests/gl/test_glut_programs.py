@@ -34,12 +34,16 @@ RUNS = ["nehe_lesson2", "nehe_lesson3", "nehe_lesson4", "nehe_lesson5", "redbook
         "nehe_lesson16", "nehe_lesson18", "nehe_lesson19", "nehe_lesson23", "nehe_lesson26",
         "nehe_lesson41", "nehe_lesson45", "redbook_lines", "redbook_drawf", "proesch_texturedQuad", "proesch_bezier",
         "proesch_interactionMatrix/interactionPot", "proesch_nurbsCurve", "proesch_nurbsCircle",
-        "proesch_stereo/stereoDemo", "proesch_nurbs"]
+        "proesch_stereo/stereoDemo", "proesch_nurbs",
+        # lens flares from textures, blending and a depth read-back (glReadPixelsf),
+        # NeHe's ArcBall (48), a mouse-driven quad
+        "nehe_lesson44/lesson44", "nehe_lesson48/NeHeGL", "proesch_simpleInteraction"]
 # program -> its command-line arguments (the stereo demo's red-green anaglyph: colour masks)
 ARGS = {"proesch_stereo/stereoDemo": ["ANAGLYPH"]}
 # programs that open their images by bare name: run in the programs' folder
 CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18", "nehe_lesson19",
-         "nehe_lesson23", "nehe_lesson26", "nehe_lesson41", "nehe_lesson45"}
+         "nehe_lesson23", "nehe_lesson26", "nehe_lesson41", "nehe_lesson45",
+         "nehe_lesson44/lesson44", "nehe_lesson48/NeHeGL"}
 # below the 99.5 % identical target, all pixels within 1/255 (program -> floor): lesson 12's
 # top row of cyan faces lit to exactly 0.7 (178.5 levels), a tie llvmpipe rounds up and our
 # float32 sum down (2.3 % of the pixels)

@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -28,3 +29,28 @@ def test_round_f32_is_numpys_float32_rounding(x):
 @given(st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from(EDGES))
 def test_finite_scalar_is_finite_of_one_value(x):
     assert _same(finite_scalar(x), float(finite([x])[0]))
+
+
+def test_a_str_of_pixels_is_its_utf8_bytes_as_pyopengl_takes_it():
+    """NeHe lesson 43 builds its glyph textures as a str of chr() values: PyOpenGL passes a
+    str on as its UTF-8 bytes, and so does shadelab.gl (a longer buffer than asked for)."""
+    import shadelab.gl as G
+    with G.Context(4, 4):
+        t = G.glGenTextures(1)
+        G.glBindTexture(G.GL_TEXTURE_2D, t)
+        G.glPixelStorei(G.GL_UNPACK_ALIGNMENT, 1)
+        G.glTexImage2D(G.GL_TEXTURE_2D, 0, G.GL_LUMINANCE, 2, 1, 0, G.GL_LUMINANCE,
+                       G.GL_UNSIGNED_BYTE, "A\xff")
+        got = np.asarray(G.glGetTexImage(G.GL_TEXTURE_2D, 0, G.GL_LUMINANCE, G.GL_UNSIGNED_BYTE))
+        assert got.reshape(-1).tolist() == list("A\xff".encode("utf-8")[:2])
+
+
+def test_typed_read_pixels():
+    import shadelab.gl as G
+    with G.Context(4, 4):
+        G.glClearColor(0.5, 0.25, 1.0, 1.0)
+        G.glClear(G.GL_COLOR_BUFFER_BIT | G.GL_DEPTH_BUFFER_BIT)
+        assert G.glReadPixelsf(0, 0, 1, 1, G.GL_DEPTH_COMPONENT).reshape(-1).tolist() == [1.0]
+        assert G.glReadPixelsub(0, 0, 1, 1, G.GL_RGB).reshape(-1).tolist() == [128, 64, 255]
+        with pytest.raises(NotImplementedError, match="type 0x1404"):
+            G.glReadPixelsi(0, 0, 1, 1, G.GL_RGB)

@@ -148,6 +148,8 @@ OVERRIDES: dict[str, dict[str, str]] = {
     "glutInit": {"argv": "str | bytes"},
     "glGetBufferSubData": {"data": "_Array | None"},
     "glReadPixels": {"array": "_Array | None", "outputType": "type | None"},
+    **{f"glReadPixels{s}": {"array": "_Array | None", "outputType": "type | None"}
+       for s in ("b", "ub", "s", "us", "i", "ui", "f", "d")},
     "glGetTexImage": {"array": "_Array | None", "outputType": "type | None"},
     "glGetMapdv": {"v": "_Array | None"}, "glGetMapfv": {"v": "_Array | None"},
     "glGetMapiv": {"v": "_Array | None"},
@@ -191,6 +193,8 @@ RETURNS: dict[str, str] = {
     "glGetBufferParameteriv": "int", "glGetBufferPointerv": "int | None",
     "glGetBufferSubData": "NDArray[np.uint8]", "glMapBuffer": "int", "glUnmapBuffer": "bool",
     "glReadPixels": "NDArray[Any] | bytes", "glGetTexImage": "NDArray[Any] | bytes",
+    **{f"glReadPixels{s}": "NDArray[Any] | bytes" for s in ("b", "ub", "s", "us", "i", "ui", "f",
+                                                             "d")},
     "glRenderMode": "int | list[GLSelectRecord]"
     " | list[Any]", "glSelectBuffer": "Any", "glFeedbackBuffer": "Any",
     "glGetClipPlane": "NDArray[np.float64]", "glGetPolygonStipple": "NDArray[np.uint8]",

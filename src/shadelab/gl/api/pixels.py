@@ -145,6 +145,25 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     return _returned(img, width, height, array, outputType)
 
 
+def _typed_read(suffix, type_):
+    """PyOpenGL's glReadPixels<suffix>(x, y, width, height, format): glReadPixels with
+    ``type`` fixed (f GL_FLOAT, ub GL_UNSIGNED_BYTE; the others name their type in the
+    NotImplementedError glReadPixels gives)."""
+    def read(x, y, width, height, format, array=None, outputType=None):
+        return glReadPixels(x, y, width, height, format, type_, array, outputType)
+    read.__name__ = read.__qualname__ = f"glReadPixels{suffix}"
+    read.__doc__ = f"glReadPixels with type {type_:#06x} (PyOpenGL's typed spelling)."
+    return read
+
+
+# GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT,
+# GL_DOUBLE
+for _s, _t in (("b", 0x1400), ("ub", 0x1401), ("s", 0x1402), ("us", 0x1403), ("i", 0x1404),
+               ("ui", 0x1405), ("f", 0x1406), ("d", 0x140A)):
+    globals()[f"glReadPixels{_s}"] = _typed_read(_s, _t)
+    __all__.append(f"glReadPixels{_s}")
+
+
 def _rgba_as(rgba, format, type, lum_sum=True):
     """(h, w, 4) RGBA (uint8 for GL_UNSIGNED_BYTE, else float) -> the components of a
     colour ``format`` (section 4.3.2, "Conversion of RGBA values": L = R + G + B clamped;

@@ -264,6 +264,8 @@ def unpack_values(ctx, pixels, width, height, nc, type_, call="glTexImage", norm
         return None
     if width == 0 or height == 0:
         return np.zeros((height, width, nc), f32)
+    if isinstance(pixels, str):             # PyOpenGL takes a str as its UTF-8 bytes
+        pixels = pixels.encode("utf-8")
     if isinstance(pixels, (bytes, bytearray, memoryview)):
         raw = np.frombuffer(bytes(pixels), np.uint8)
     else:
