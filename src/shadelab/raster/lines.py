@@ -408,6 +408,20 @@ def _edge_bound(xa, ya, xb, yb, ccw, xmajor, m0):
 
 
 @kernel(inline="llvm")
+def _dda_step(q, r, ds, d):
+    """One step of an edge bound along the major axis: q + r / d (0 <= r < d) moved by
+    ds / d, as exact integers -> the new (q, r)."""
+    r += ds
+    while r >= d:
+        r -= d
+        q += 1
+    while r < 0:
+        r += d
+        q -= 1
+    return q, r
+
+
+@kernel(inline="llvm")
 def _put(x, y, z, r, g, b, a, sr, sg, sb, fz, fr, overflow, atm, fs, depth, out, alpha,
          stencil, plain, tested):
     """One fragment at pixel (x, y) with window depth ``z``: colour sum and fog
@@ -755,20 +769,8 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                     hi = lo
                 sz += dsz
                 sj += dsj
-                rl += dsl
-                while rl >= dl:
-                    rl -= dl
-                    ql += 1
-                while rl < 0:
-                    rl += dl
-                    ql -= 1
-                rh += dsh
-                while rh >= dh:
-                    rh -= dh
-                    qh += 1
-                while rh < 0:
-                    rh += dh
-                    qh -= 1
+                ql, rl = _dda_step(ql, rl, dsl, dl)
+                qh, rh = _dda_step(qh, rh, dsh, dh)
             else:
                 for k in range(4):
                     if e_kind[k] == 0:
@@ -780,15 +782,7 @@ def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, fl
                         lo = max(lo, e_q[k] + 1)
                     else:
                         hi = min(hi, e_q[k] + 1)
-                    r = e_s[k] + e_ds[k]
-                    d = e_d[k]
-                    while r >= d:
-                        r -= d
-                        e_q[k] += 1
-                    while r < 0:
-                        r += d
-                        e_q[k] -= 1
-                    e_s[k] = r
+                    e_q[k], e_s[k] = _dda_step(e_q[k], e_s[k], e_ds[k], e_d[k])
             for v in range(lo, hi):
                 if xmajor:
                     px, py = px0 + u, v
