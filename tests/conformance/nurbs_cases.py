@@ -163,18 +163,26 @@ def curve_colored_knots(gl):
     gl.glLineWidth(1.0)
 
 
-def tessellator_callbacks(gl):
-    """trim.c's surface with GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR: the callbacks get the
-    triangles (and normals) and draw them with glBegin/glNormal/glVertex/glEnd."""
+def _tessellator_view(gl, tolerance):
+    """Cleared, the lit view, and a NURBS renderer in GLU_NURBS_TESSELLATOR mode at the
+    sampling ``tolerance`` whose callbacks draw what they get (glBegin, glNormal3f,
+    glVertex3f, glEnd)."""
     clear(gl)
     _lit_view(gl)
     nurb = gl.gluNewNurbsRenderer()
-    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 5.0)
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, tolerance)
     gl.gluNurbsProperty(nurb, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR)
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_BEGIN, lambda mode: gl.glBegin(mode))
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_NORMAL, lambda n: gl.glNormal3f(n[0], n[1], n[2]))
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_VERTEX, lambda v: gl.glVertex3f(v[0], v[1], v[2]))
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_END, lambda: gl.glEnd())
+    return nurb
+
+
+def tessellator_callbacks(gl):
+    """trim.c's surface with GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR: the callbacks get the
+    triangles (and normals) and draw them with glBegin/glNormal/glVertex/glEnd."""
+    nurb = _tessellator_view(gl, 5.0)
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, KNOTS4, KNOTS4, _redbook_surface(), gl.GL_MAP2_VERTEX_3)
     _trim_loops(gl, nurb)
@@ -242,15 +250,7 @@ def redbook_surface(gl):
 def surface_tessellator(gl):
     """surface.c's hill, tolerance 10, through GLU_NURBS_TESSELLATOR: the callbacks get
     libGLU's fans and quad strips with their normals and draw them."""
-    clear(gl)
-    _lit_view(gl)
-    nurb = gl.gluNewNurbsRenderer()
-    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 10.0)
-    gl.gluNurbsProperty(nurb, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR)
-    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_BEGIN, lambda mode: gl.glBegin(mode))
-    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_NORMAL, lambda n: gl.glNormal3f(n[0], n[1], n[2]))
-    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_VERTEX, lambda v: gl.glVertex3f(v[0], v[1], v[2]))
-    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_END, lambda: gl.glEnd())
+    nurb = _tessellator_view(gl, 10.0)
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, KNOTS4, KNOTS4, _redbook_surface(), gl.GL_MAP2_VERTEX_3)
     gl.gluEndSurface(nurb)
