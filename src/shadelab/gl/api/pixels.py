@@ -518,12 +518,18 @@ def index_image_rgba(ctx, pixels, width, height, type, call):
     return index_to_rgba(ctx, unpack_indices(ctx, pixels, width, height, type, call))
 
 
+def _identity_transfer(px) -> bool:
+    """Whether the pixel transfer leaves colours as they are: unit scales, no bias, no
+    GL_MAP_COLOR."""
+    return not (px.scale != 1).any() and not px.bias.any() and not px.map_color
+
+
 def transfer_rgba(ctx, rgba):
     """The pixel transfer of a texture image (glTexImage*, section 3.8.1): (h, w, 4)
     float32 RGBA scaled, biased, clamped and looked up in the colour maps; the input itself
     when the transfer is the identity."""
     px = ctx.pixel
-    if not (px.scale != 1).any() and not px.bias.any() and not px.map_color:
+    if _identity_transfer(px):
         return rgba
     return _transfer_color(ctx, rgba)
 
@@ -563,7 +569,7 @@ def _transfer_color(ctx, rgba, unorm8=False):
     computes k * float32(1 / 255) * scale + bias in float32 and holds the result with 8
     bits again (rounded to nearest even), and so does this."""
     px = ctx.pixel
-    if not (px.scale != 1).any() and not px.bias.any() and not px.map_color:
+    if _identity_transfer(px):
         # the identity: 8-bit values stay k / 255, others are only clamped
         return rgba if unorm8 else np.clip(rgba, f32(0), f32(1)).astype(f32)
     if unorm8:
@@ -667,10 +673,6 @@ _UNORM8_ORDER = {GL_RGBA: (0, 1, 2, 3), GL_RGB: (0, 1, 2, -1), GL_BGRA: (2, 1, 0
                  GL_LUMINANCE_ALPHA: (0, 0, 0, 1), GL_RED: (0, -1, -1, -1),
                  GL_GREEN: (-1, 0, -1, -1), GL_BLUE: (-1, -1, 0, -1),
                  GL_ALPHA: (-1, -1, -1, 0)}
-
-
-def _identity_transfer(px) -> bool:
-    return not (px.scale != 1).any() and not px.bias.any() and not px.map_color
 
 
 def _draw_rect8(ctx, img8, order) -> bool:
