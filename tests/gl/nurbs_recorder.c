@@ -7,6 +7,7 @@
  *   S                  a surface (gluBeginSurface ... gluEndSurface) begins
  *   B <mode> / E       glBegin / glEnd
  *   C u v              glEvalCoord2f
+ *   I i j              glEvalPoint2
  *   G nu u1 u2 nv v1 v2  glMapGrid2d / glMapGrid2f
  *   M <mode> i1 i2 j1 j2 glEvalMesh2
  * With GLU_NURBS_TESSELLATOR (mode 1 on stdin) the callbacks print instead:
@@ -15,7 +16,9 @@
  * stdin: 16 modelview and 16 projection floats (column-major), the viewport (4
  * ints), the tolerance (GLU_SAMPLING_TOLERANCE and GLU_PARAMETRIC_TOLERANCE both),
  * sampling method, u step, v step, nurbs mode (0 renderer, 1 tessellator); then per surface "S", per map "P s_order t_order s_count t_count
- * type components" with the knots and points, and "X" to end the surface.
+ * type components" with the knots and points, trims as "T" (gluBeginTrim), "W n" and n
+ * (s, t) points (gluPwlCurve, GLU_MAP1_TRIM_2), "Q order n" with the knots and n (s, t)
+ * points (gluNurbsCurve, GLU_MAP1_TRIM_2) and "Y" (gluEndTrim), and "X" to end the surface.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,6 +32,7 @@ static int VP[4];
 void glBegin(GLenum m) { printf("B %u\n", m); }
 void glEnd(void) { printf("E\n"); }
 void glEvalCoord2f(GLfloat u, GLfloat v) { printf("C %a %a\n", u, v); }
+void glEvalPoint2(GLint i, GLint j) { printf("I %d %d\n", i, j); }
 void glEvalMesh2(GLenum m, GLint a, GLint b, GLint c, GLint d) {
     printf("M %u %d %d %d %d\n", m, a, b, c, d);
 }
@@ -97,6 +101,25 @@ int main(void) {
             for (int i = 0; i < ns * nt * k; i++) if (scanf("%f", &p[i]) != 1) return 1;
             gluNurbsSurface(nurb, ns + so, sk, nt + to, tk, nt * k, k, p, so, to, type);
             free(sk); free(tk); free(p);
+        }
+        else if (!strcmp(w, "T")) gluBeginTrim(nurb);
+        else if (!strcmp(w, "Y")) gluEndTrim(nurb);
+        else if (!strcmp(w, "W")) {
+            int n;
+            if (scanf("%d", &n) != 1) return 1;
+            float *p = malloc(sizeof(float) * 2 * n);
+            for (int i = 0; i < 2 * n; i++) if (scanf("%f", &p[i]) != 1) return 1;
+            gluPwlCurve(nurb, n, p, 2, GLU_MAP1_TRIM_2);
+            free(p);
+        }
+        else if (!strcmp(w, "Q")) {
+            int o, n;
+            if (scanf("%d %d", &o, &n) != 2) return 1;
+            float *k = malloc(sizeof(float) * (n + o)), *p = malloc(sizeof(float) * 2 * n);
+            for (int i = 0; i < n + o; i++) if (scanf("%f", &k[i]) != 1) return 1;
+            for (int i = 0; i < 2 * n; i++) if (scanf("%f", &p[i]) != 1) return 1;
+            gluNurbsCurve(nurb, n + o, k, 2, p, o, GLU_MAP1_TRIM_2);
+            free(k); free(p);
         }
     }
     gluDeleteNurbsRenderer(nurb);

@@ -50,13 +50,14 @@ CHDIR = {"nehe_lesson6", "nehe_lesson6-multi", "nehe_lesson16", "nehe_lesson18",
 # lesson 11's lines between its green vertices are exactly 0.5 green, 127.5 levels, the same
 # kind of tie (0.56 % of the pixels)
 KNOWN_IDENTICAL = {"nehe_lesson12": 0.965, "nehe_lesson11": 0.993,
-                   # a trimmed NURBS surface (two holes): libGLU's trimming tessellator is
-                   # not reproduced (the untrimmed parts are; docs/gl.md, NURBS)
-                   "proesch_nurbs": 0.85}
+                   # a trimmed NURBS surface (two holes): the 10 of its 144 patches the trim
+                   # loops meet are not tessellated as libGLU does (the other 134 are;
+                   # docs/gl.md, NURBS)
+                   "proesch_nurbs": 0.99}
 # below the 99.95 % within-1/255 target: lesson 11's front faces drawn as lines (GL_LINE
 # polygon mode): 0.05 % of the pixels (12 a frame), where two edges meet along the flag's
 # top border, take the other edge's colour than llvmpipe's
-KNOWN_WITHIN_1 = {"nehe_lesson11": 0.9992, "proesch_nurbs": 0.87}
+KNOWN_WITHIN_1 = {"nehe_lesson11": 0.9992, "proesch_nurbs": 0.992}
 # program -> (the call named, the line of the program that makes it)
 FAILS = {"glut_shader_test": ("GL_VERTEX_SHADER", 49)}
 # program -> the events.toml its run scripts

@@ -2,6 +2,7 @@
 tessellation of untrimmed surfaces against the installed libGLU's calls, properties
 and errors."""
 
+import math
 import os
 
 import numpy as np
@@ -250,7 +251,8 @@ def _molehill_hills():
 @pytest.fixture(scope="module")
 def libglu(tmp_path_factory):
     """Run tests/gl/nurbs_recorder.c over the installed libGLU: fn(mv, proj, viewport, props,
-    surfaces [(sknots, tknots, (ns, nt, k) points)], tess) -> per surface [prims]: renderer
+    surfaces [(sknots, tknots, (ns, nt, k) points[, trim loops])], tess) -> per surface
+    [prims]: renderer
     ("fan"/"qstrip", (m, 2) uv) and ("grid", u0, u1, nu, v0, v1, nv); tessellator (mode,
     (m, 3) vertices)."""
     import shutil
@@ -266,18 +268,35 @@ def libglu(tmp_path_factory):
         pytest.skip("libGLU development files missing (apt-get install libglu1-mesa-dev): "
                     + r.stderr.strip()[-200:])
 
+    def trim_lines(trims):
+        """trims: loops [[("pwl", (n, 2)) or ("curve", order, knots, (n, 2))]]."""
+        out = []
+        for loop in trims:
+            out.append("T")
+            for piece in loop:
+                if piece[0] == "pwl":
+                    pts = np.ravel(piece[1])
+                    out.append(f"W {len(pts) // 2} " + " ".join(repr(float(x)) for x in pts))
+                else:
+                    _, order, kn, pts = piece
+                    out.append(f"Q {order} {len(pts)} " + " ".join(
+                        repr(float(x)) for x in np.concatenate([np.ravel(kn), np.ravel(pts)])))
+            out.append("Y")
+        return out
+
     def run(mv, proj, viewport, props, surfaces, tess=False):
         tol, method, us, vs = props
         lines = [" ".join(repr(float(x)) for x in np.asarray(mv, np.float32).T.reshape(-1)),
                  " ".join(repr(float(x)) for x in np.asarray(proj, np.float32).T.reshape(-1)),
                  " ".join(str(int(x)) for x in viewport),
                  f"{tol} {int(method)} {us} {vs} {int(tess)}"]
-        for sk, tk, P in surfaces:
+        for sk, tk, P, *trims in surfaces:
             ns, nt, k = P.shape
             lines += ["S", f"P {len(sk) - ns} {len(tk) - nt} {ns} {nt} "
                       f"{G.GL_MAP2_VERTEX_3 if k == 3 else G.GL_MAP2_VERTEX_4} {k} "
                       + " ".join(repr(float(x)) for x in np.concatenate(
-                          [np.ravel(sk), np.ravel(tk), np.ravel(P)])), "X"]
+                          [np.ravel(sk), np.ravel(tk), np.ravel(P)]))]
+            lines += trim_lines(trims[0] if trims else []) + ["X"]
         txt = subprocess.run([str(exe)], input="\n".join(lines), capture_output=True,
                              text=True, check=True).stdout
         out, grid = [], None
@@ -444,3 +463,116 @@ def test_tessellator_callbacks_are_libglus(libglu, hill):
     assert [(m, len(v)) for m, v in got] == [(m, len(v)) for m, v in ref]
     for (_, a), (_, b) in zip(got, ref):
         np.testing.assert_allclose(np.array(a), np.array(b), atol=2e-5)
+
+
+def _with_area(prims):
+    """The primitives less the fans along one side of the domain (zero area: they draw
+    nothing). libGLU adds them where a neighbouring patch is split, at the split's
+    point on the side they share."""
+    return [p for p in prims if p[0] == "grid" or len(p[1]) != 3
+            or len({q[0] for q in p[1]}) > 1 and len({q[1] for q in p[1]}) > 1]
+
+
+def _damped_surface(t):
+    """PyOpenGL-Demo's proesch/nurbs.py surface: 15 x 15 control points of a damped
+    oscillation, cubic, knots clamped to two zeros and two ones (domain [1/14, 13/14])."""
+    P = np.zeros((15, 15, 3))
+    for i in range(15):
+        for j in range(15):
+            u, v = -1 + i / 7, -1 + j / 7
+            r2 = u * u + v * v
+            P[i, j] = (u, v, 0.5 * math.exp(-r2 / 0.5) * math.cos(4 * math.pi * math.sqrt(r2) - t))
+    knots = np.array([0.0, 0.0] + [i / 14 for i in range(15)] + [1.0, 1.0], np.float32)
+    return knots, knots, P.astype(np.float32)
+
+
+def _circle_trim(centre, radius):
+    """A clockwise cubic trim circle as the program gives it: 16 points and the first three
+    again, uniform knots."""
+    a = -2 * np.pi * np.arange(16) / 16
+    pts = np.stack([centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a)], 1)
+    pts = np.concatenate([pts, pts[:3]]).astype(np.float32)
+    return [("curve", 4, np.arange(len(pts) + 4, dtype=np.float32) / (len(pts) + 3), pts)]
+
+
+def _pwl(pts):
+    return [("pwl", np.array(pts, np.float32))]
+
+
+def _give_trims(nurb, trims):
+    for loop in trims:
+        G.gluBeginTrim(nurb)
+        for piece in loop:
+            if piece[0] == "pwl":
+                G.gluPwlCurve(nurb, piece[1], G.GLU_MAP1_TRIM_2)
+            else:
+                G.gluNurbsCurve(nurb, piece[2], piece[3], G.GLU_MAP1_TRIM_2)
+        G.gluEndTrim(nurb)
+
+
+@pytest.mark.glu
+@pytest.mark.parametrize("case", ["holes", "holes_far", "aligned"])
+def test_trimmed_surface_keeps_libglus_untouched_patches(libglu, case):
+    """A trimmed surface: every Bézier patch that no trim loop meets and that is kept whole
+    is tessellated exactly as libGLU tessellates it (the untrimmed plan), and libGLU draws
+    nothing in the patches trimmed away. The program's two holes (a square and a NURBS
+    circle) with its enclosing loop outside the domain, seen near and far (the display
+    list compiled under other matrices); and loops along the patch sides (the domain's
+    edge and a hole of four whole patches), where the sides touched are libGLU's own, with
+    a hole that holds four patches whole (libGLU draws nothing there)."""
+    from shadelab.gl.api.nurbs import _patches, _plan, patch_kept
+    sk, tk, P = _damped_surface(0.05)
+    lo, hi, h0, h1 = 1 / 14, 13 / 14, 4.5 / 14, 7.5 / 14
+    if case == "aligned":
+        a0, a1, b0, b1 = 9 / 14, 11 / 14, 2 / 14, 4 / 14
+        trims = [_pwl([[lo, lo], [hi, lo], [hi, hi], [lo, hi], [lo, lo]]),
+                 _pwl([[a0, b0], [a0, b1], [a1, b1], [a1, b0], [a0, b0]]),
+                 _pwl([[h0, h0], [h0, h1], [h1, h1], [h1, h0], [h0, h0]]),
+                 _circle_trim((0.4, 0.8), 0.05)]
+    else:
+        trims = [_pwl([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]),
+                 _pwl([[0.4, 0.4], [0.4, 0.45], [0.45, 0.45], [0.45, 0.4], [0.4, 0.4]]),
+                 _circle_trim((0.4, 0.6), 0.05)]
+
+    def setup():
+        if case == "holes_far":
+            G.glMatrixMode(G.GL_PROJECTION)
+            G.gluPerspective(60.0, 160 / 120, 0.1, 50.0)
+            G.glMatrixMode(G.GL_MODELVIEW)
+            G.glTranslatef(0.0, 0.0, -12.0)
+    ctx, mv, pr = _view((160, 120), setup)
+    props = (2.0, G.GLU_PATH_LENGTH, 100.0, 100.0)
+    try:
+        ref = libglu(mv, pr, (0, 0, 160, 120), props, [(sk, tk, P, trims)])[0]
+        nurb = G.gluNewNurbsRenderer()
+        G.gluNurbsProperty(nurb, G.GLU_SAMPLING_TOLERANCE, props[0])
+        G.gluBeginSurface(nurb)
+        _give_trims(nurb, trims)
+        loops = nurb.loops
+        by_patch = {}
+        for p in ref:
+            uv = (np.array(p[1]) if p[0] != "grid" else
+                  np.array([[p[1], p[4]], [p[2], p[5]]]))
+            key = tuple(int(x) for x in uv.mean(0) * 14)
+            by_patch.setdefault(key, []).append(list(p))
+        kept = gone = 0
+        for s0, s1, t0, t1, cn in _patches((G.GL_MAP2_VERTEX_3, sk.astype(np.float64),
+                                            tk.astype(np.float64), P.astype(np.float64), 4, 4)):
+            key = (int(round(s0 * 14)), int(round(t0 * 14)))
+            whole = patch_kept(loops, s0, s1, t0, t1)
+            if whole is None:
+                assert key not in by_patch, key
+                gone += 1
+            elif whole:
+                ours = [["grid"] + [float(x) for x in q[1:]] if q[0] == "grid" else
+                        [G.GL_TRIANGLE_FAN if q[0] == "fan" else G.GL_QUAD_STRIP,
+                         q[1].astype(np.float64).tolist()]
+                        for q in _plan(ctx, nurb, cn, s0, s1, t0, t1)]
+                theirs = [["grid"] + list(q[1:]) if q[0] == "grid" else q
+                          for q in by_patch[key]]
+                assert _canonical(_with_area(ours)) == _canonical(_with_area(theirs)), key
+                kept += 1
+    finally:
+        ctx.__exit__(None, None, None)
+    assert kept == {"aligned": 66, "holes": 134, "holes_far": 134}[case], kept
+    assert gone == (4 if case == "aligned" else 0)

@@ -37,7 +37,9 @@ Trimming (``gluBeginTrim``, ``gluPwlCurve``, ``gluNurbsCurve`` with
 (s, t) domain (NURBS trim curves sampled with ``TRIM_STEPS`` steps per Bézier
 segment); the region kept is where the loops' winding number is positive (the
 region to the left of each loop: outer loops counterclockwise, holes clockwise, as
-GLU asks). Grid cells wholly inside it are drawn with ``glEvalMesh2`` row runs,
+GLU asks). A Bézier patch that no loop meets is tessellated whole as an untrimmed
+one (libGLU's plan) or left out when it lies outside. In a patch a loop meets, grid
+cells wholly inside the region are drawn with ``glEvalMesh2`` row runs,
 cells the loops cross are clipped to it (each loop clipped to the cell,
 Sutherland-Hodgman, then the GLU tessellator with GLU_TESS_WINDING_POSITIVE) and
 drawn as ``glEvalCoord2f`` triangles, cells outside are left out.
@@ -49,8 +51,8 @@ outlines); ``GLU_OUTLINE_PATCH`` (each patch's boundary and
 the trim loops as line strips). ``GLU_NURBS_MODE`` = ``GLU_NURBS_TESSELLATOR`` draws
 nothing and hands the same primitives to the ``gluNurbsCallback`` functions
 (GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END and their _DATA forms,
-evaluated here in float64): for an untrimmed surface libGLU's fans, then its grid
-as GL_QUAD_STRIPs, for a trimmed one GL_TRIANGLES; GLU_NURBS_ERROR gets the GLU errors. With
+evaluated here in float64): for an untrimmed patch libGLU's fans, then its grid
+as GL_QUAD_STRIPs, for a patch a trim loop meets GL_TRIANGLES; GLU_NURBS_ERROR gets the GLU errors. With
 ``GLU_AUTO_LOAD_MATRIX`` false the sampling uses the matrices and viewport of
 ``gluLoadSamplingMatrices`` instead of GL's. With ``GLU_CULLING`` true a Bézier patch
 whose control points all lie outside one plane of the view volume (with the sampling
@@ -670,12 +672,14 @@ def gluEndSurface(nurb):
             attrs[s[0]] = _patches(s)
     pos = _patches(geom[-1])
     display = int(nurb.props[GLU_DISPLAY_MODE])
-    libglu = not loops
+    # per patch: True when no loop crosses it and it is kept whole (libGLU then tessellates
+    # it as an untrimmed patch), False when a loop crosses it, None when it is trimmed away
+    whole = [patch_kept(loops, s0, s1, t0, t1) for s0, s1, t0, t1, _ in pos]
     if int(nurb.props[GLU_NURBS_MODE]) == GLU_NURBS_TESSELLATOR:
         for k, (s0, s1, t0, t1, cn) in enumerate(pos):
-            if culled(ctx, nurb, cn):
+            if whole[k] is None or culled(ctx, nurb, cn):
                 continue
-            if libglu:
+            if whole[k]:
                 for mode, uv in _plan_primitives(_plan(ctx, nurb, cn, s0, s1, t0, t1)):
                     _emit(nurb, mode, _evaluate_patch(cn, attrs, k, s0, s1, t0, t1, uv))
                 continue
@@ -693,13 +697,13 @@ def gluEndSurface(nurb):
         capabilities.glEnable(t)
     outline = display == GLU_OUTLINE_POLYGON
     for k, (s0, s1, t0, t1, cn) in enumerate(pos):
-        if culled(ctx, nurb, cn):
+        if culled(ctx, nurb, cn) or (whole[k] is None and display != GLU_OUTLINE_PATCH):
             continue
         evaluators.glMap2f(geom[-1][0], s0, s1, t0, t1, cn.astype(np.float32))
         for t, patches in attrs.items():
             a = patches[k] if k < len(patches) else patches[-1]
             evaluators.glMap2f(t, s0, s1, t0, t1, a[4].astype(np.float32))
-        if libglu and display == GLU_FILL:
+        if whole[k] and display == GLU_FILL:
             _draw_plan(evaluators, _plan(ctx, nurb, cn, s0, s1, t0, t1))
             continue
         nu, nv = _steps(ctx, nurb, cn, s0, s1, t0, t1)
@@ -717,7 +721,7 @@ def gluEndSurface(nurb):
                         _outline(evaluators, piece, closed=False)
             continue
         runs, tri = [(0, 0, nu, nv)], None          # (first row, i1, i2, rows)
-        if loops:
+        if not whole[k]:
             r, tri = _trim_cells(loops, s0, s1, t0, t1, nu, nv)
             runs = [(j, i1, i2, 1) for j, i1, i2 in r]
         for j, i1, i2, rows in runs:
@@ -916,6 +920,34 @@ def _tessellate_region(polys):
     n = len(cur) // 3 * 3
     tris = np.array(cur[:n], np.float64).reshape(-1, 3, 2)
     return tris
+
+
+def patch_kept(loops, s0, s1, t0, t1):
+    """How the trim loops [(m, 2)] treat the patch [s0, s1] x [t0, t1]: True when none of
+    their edges meets the closed rectangle and the rectangle lies where the winding number
+    is positive (kept whole: libGLU then tessellates it as an untrimmed patch), None when
+    it lies outside (trimmed away), False when an edge meets it, along its sides too (a
+    loop's edge on a side replaces libGLU's sampled side with the loop's points).
+    No loops: True."""
+    if not loops:
+        return True
+    for L in loops:
+        a, b = L, np.roll(L, -1, axis=0)
+        # Liang-Barsky: the parameter interval of each edge inside the rectangle
+        lo, hi = np.zeros(len(L)), np.ones(len(L))
+        meets = np.ones(len(L), bool)
+        for axis, (m0, m1) in enumerate(((s0, s1), (t0, t1))):
+            x, d = a[:, axis], b[:, axis] - a[:, axis]
+            flat = d == 0
+            meets &= ~flat | ((x >= m0) & (x <= m1))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                e0, e1 = (m0 - x) / d, (m1 - x) / d
+            lo = np.where(flat, lo, np.maximum(lo, np.minimum(e0, e1)))
+            hi = np.where(flat, hi, np.minimum(hi, np.maximum(e0, e1)))
+        if np.any(meets & (lo <= hi)):
+            return False
+    centre = np.array([[(s0 + s1) / 2, (t0 + t1) / 2]])
+    return True if winding(loops, centre)[0] > 0 else None
 
 
 def _trim_cells(loops, s0, s1, t0, t1, nu, nv):
