@@ -72,3 +72,46 @@ def test_cli_lists_every_journey_in_warmup_help(capsys):
         main(["warmup", "--help"])
     text = capsys.readouterr().out
     assert all(name in text for name in JOURNEYS)
+
+
+def test_library_compiles_are_reported_unless_a_command_reports_them(capsys):
+    """A library use that compiles (no command's reporter around it) gets a line on
+    stderr; inside a CompileProgress of its own the library's report stays silent."""
+    from shadelab.jit import kernel
+    from shadelab.warmup import _LibraryProgress
+
+    salt = float(time.time_ns())
+
+    @kernel
+    def _fresh_library_kernel(a):
+        return a.sum() * salt
+
+    lib = _LibraryProgress(every=0.0)
+    lib.modules = __name__
+    with lib:
+        _fresh_library_kernel(np.ones(3))
+        err = capsys.readouterr().err
+        assert "shadelab: compiling kernels" in err and "_fresh_library_kernel" in err
+        lines = []
+        with CompileProgress(report=lines.append, every=0.0, modules=__name__):
+            _fresh_library_kernel(np.ones((2, 2)))        # a new signature
+        assert lines and capsys.readouterr().err == ""
+
+
+@pytest.mark.parametrize("setting", ["1", "0"])
+def test_first_library_use_says_it_compiles(tmp_path, setting):
+    """A script on an empty kernel cache: one of shadelab's kernels compiling is
+    reported on stderr, and not with SHADELAB_COMPILE_PROGRESS=0."""
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, SHADELAB_CACHE_DIR=str(tmp_path), SHADELAB_COMPILE_PROGRESS=setting)
+    env.pop("NUMBA_CACHE_DIR", None)
+    code = ("import numpy as np\n"
+            "from shadelab.raster.kernels import fill_rows\n"
+            "fill_rows(np.zeros((2, 3), np.float32), np.float32(1.0))\n")
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    said = "shadelab: compiling kernels (once; cached afterwards)" in r.stderr
+    assert said == (setting == "1"), r.stderr

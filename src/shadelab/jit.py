@@ -68,6 +68,7 @@ from numba.core.errors import TypingError
 from numba.extending import intrinsic
 
 from . import kernel_cache
+from .warmup import report_library_compiles
 
 if TYPE_CHECKING:
     from numba.core.dispatcher import Dispatcher
@@ -76,6 +77,8 @@ __all__ = ["ERROR_MODEL", "PARALLEL_MIN_ITEMS", "TypingError", "borrowed", "by_s
            "inlined_copy", "ir_i64", "keep_alive", "threaded", "ir_lane_mask",
            "ir_load", "ir_load_vector", "ir_max", "ir_min", "ir_splat", "ir_store_vector",
            "ir_vector", "kernel", "require_array", "require_scalar"]
+
+report_library_compiles()      # first uses on a new machine say that they compile
 
 ERROR_MODEL = "numpy"
 _INLINE = (False, True, "llvm")

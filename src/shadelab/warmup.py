@@ -12,6 +12,11 @@ journeys share their compiled code.
 :class:`CompileProgress` reports Numba compiles as they happen (what is being
 compiled, how many so far, the seconds spent): the command line shows it on
 stderr whenever a command has to compile, and stays silent when all is cached.
+Library calls (a ``shadelab.gl`` program, ``shadelab.render`` from a script or a
+notebook) get a plainer report of their own (:func:`report_library_compiles`,
+set up when the first kernel is declared): a line on stderr at most every few
+seconds while kernels compile, so that a first use on a new machine is never a
+silent wait; ``SHADELAB_COMPILE_PROGRESS=0`` turns it off.
 """
 
 from __future__ import annotations
@@ -22,7 +27,8 @@ import time
 from collections.abc import Callable
 from collections.abc import Sequence
 
-__all__ = ["JOURNEYS", "GROUPS", "CompileProgress", "mark_journeys", "run_journey", "warmup"]
+__all__ = ["JOURNEYS", "GROUPS", "CompileProgress", "mark_journeys", "report_library_compiles",
+           "run_journey", "warmup"]
 
 
 # ----------------------------------------------------------------------------- the journeys
@@ -139,6 +145,8 @@ class CompileProgress:
     Only kernels of modules whose names start with ``modules`` count. Thread-safe;
     use as a context manager."""
 
+    _command = 1                  # counted in _ACTIVE: the library's report then waits
+
     def __init__(self, report: Callable[[str], None] | None = None, every: float = 2.0,
                  modules: str = "shadelab.") -> None:
         self._report = report or self._stderr
@@ -182,6 +190,8 @@ class CompileProgress:
         from numba.core import event
 
         progress = self
+        with _ACTIVE_LOCK:
+            _ACTIVE[0] += self._command
 
         class Listener(event.Listener):
             def on_start(self, ev):
@@ -204,6 +214,8 @@ class CompileProgress:
     def __exit__(self, *exc):
         from numba.core import event
         event.unregister("numba:compile", self._listener)
+        with _ACTIVE_LOCK:
+            _ACTIVE[0] -= self._command
         if self._t0 is not None:
             self.seconds = time.perf_counter() - self._t0
             if self._report == self._stderr:
@@ -211,6 +223,50 @@ class CompileProgress:
                 print(f"{end}compiled {self.done} kernels in {self.seconds:.1f} s "
                       "(cached for later runs)".ljust(100 if self._tty else 0),
                       file=sys.stderr, flush=True)
+
+
+_ACTIVE = [0]                 # commands' CompileProgress reporters entered and not left
+_ACTIVE_LOCK = threading.Lock()
+_LIBRARY: list = []
+
+
+class _LibraryProgress(CompileProgress):
+    """The process-wide report of :func:`report_library_compiles`: one plain line on
+    stderr (never rewritten: a notebook or a log shows each) at most every
+    ``every`` seconds, saying that kernels compile for a first use; silent while a
+    :class:`CompileProgress` of a command reports them itself."""
+
+    _command = 0
+
+    def __init__(self, every: float) -> None:
+        super().__init__(report=self._plain, every=every)
+        self._last_end = -1e9
+
+    def _plain(self, line):
+        print("shadelab: " + line, file=sys.stderr, flush=True)
+
+    def _start(self, name):
+        if _ACTIVE[0]:                # a command's reporter says it
+            return
+        with self._lock:              # a later first use: counted afresh
+            if time.perf_counter() - self._last_end > 2 * self.every:
+                self._t0, self.done = None, 0
+        super()._start(name)
+
+    def _end(self):
+        super()._end()
+        self._last_end = time.perf_counter()
+
+
+def report_library_compiles(every: float = 5.0) -> None:
+    """Report Numba compiles of shadelab's kernels on stderr for the rest of the process
+    (at most one line every ``every`` seconds; nothing when everything is cached), unless
+    ``SHADELAB_COMPILE_PROGRESS`` is ``0``. Idempotent; :mod:`shadelab.jit` calls it
+    when it is imported, so that every use of the library is covered."""
+    import os
+    if _LIBRARY or os.environ.get("SHADELAB_COMPILE_PROGRESS", "1").strip() == "0":
+        return
+    _LIBRARY.append(_LibraryProgress(every).__enter__())
 
 
 # ----------------------------------------------------------------------------- shadelab warmup
