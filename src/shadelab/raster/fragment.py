@@ -30,7 +30,7 @@ from ..texture.kernels import tex_env, tex_env_unit
 from .planes import (K_ALPHA, K_EX, K_EY, K_FOG, K_Q, K_R, K_S, K_SECONDARY, K_T, K_W, plane_at,
                      plane_y)
 
-__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "scatter",
+__all__ = ["FRAGMENT_OPS", "IMPLEMENTED_OPS", "fragment", "resolve", "resolve_untextured", "scatter",
            "pixel_texcoords", "fragment_texcoords", "shade_pixel", "sum_and_fog", "texture_units", "any_unit",
            "quad_memo"]
 
@@ -100,6 +100,30 @@ def _background(out, alpha, y, x, has_alpha, bg0, bg1, bg2, bg3):
 @threaded
 def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
             alpha_value, overflow, atm, texels, levels, tp, y0, fill, background, out, alpha):
+    """Flat and Gouraud shading (:func:`_resolve_rows` with the texture stage where
+    ``tp`` enables a unit; :func:`resolve_untextured` for draws with none)."""
+    _resolve_rows(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
+                  alpha_value, overflow, atm, texels, levels, tp, y0, fill, background, out,
+                  alpha, any_unit(tp))
+
+
+@threaded
+def resolve_untextured(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary,
+                       use_alpha, alpha_value, overflow, atm, texels, levels, tp, y0, fill,
+                       background, out, alpha):
+    """:func:`resolve` for a draw that enables no texture unit (``tp`` packs none; it
+    and the texel arrays are not read): the same pixels from code compiled without the
+    texture stage (its constant ``textured=False`` prunes it before typing), so that an
+    untextured program compiles in 8 s what took 20."""
+    _resolve_rows(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
+                  alpha_value, overflow, atm, texels, levels, tp, y0, fill, background, out,
+                  alpha, False)
+
+
+@kernel(inline=True)
+def _resolve_rows(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_alpha,
+                  alpha_value, overflow, atm, texels, levels, tp, y0, fill, background, out,
+                  alpha, textured):
     """Flat and Gouraud shading: every pixel this draw owns, its attributes from the
     plane equations ``coef`` (k, N_ATTR, 3) of its triangle (row ``slot[t]``),
     through :func:`fragment` into ``out`` (H, W, 3) and ``alpha`` (H, W) float32
@@ -117,7 +141,8 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     (``texture.image.pack_units``; row 0 packing no texture: untextured), unit k's
     coordinates from the planes K_S + 4 k, K_T + 4 k (divided by K_Q + 4 k when its
     PROJ slot is set), the level of detail from their differences over the pixel's 2x2
-    quad (:func:`_texcoords`).
+    quad (:func:`_texcoords`), where ``textured`` (whether ``tp`` enables a unit; a
+    constant False leaves the texture stage out of the compiled code).
     """
     H, W = tri.shape
     m = slot.shape[0]
@@ -126,7 +151,6 @@ def resolve(lo, hi, tri, tri_offset, slot, coef, ctri, flat, use_secondary, use_
     radial = atm[ATM_RADIAL] != 0.0
     bg0, bg1, bg2 = np.float32(background[0]), np.float32(background[1]), np.float32(background[2])
     bg3 = np.float32(background[3])
-    textured = any_unit(tp)
     # views without reference counts (the arguments outlive the call): the texture
     # stage's calls would otherwise count references to each array they are passed,
     # atomically, on every pixel, which cost more than the sampling on two threads

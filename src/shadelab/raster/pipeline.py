@@ -675,9 +675,10 @@ def _smooth_or_flat(fb, geo, st, cr, faces_c, src, seen, slot, k, facing, xw, yw
             fill, bg = True, np.asarray(c, np.float64)
     if fill:
         y0, y1 = 0, fb.vis.height
-    _fr.resolve(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
-                np.float32(a_lo), int(st.model[OVERFLOW]), atm, texels, levels, tp, y0,
-                fill, bg, fb.color, fb.alpha)
+    run = _fr.resolve if tp[:, TP["ENABLED"]].any() else _fr.resolve_untextured
+    run(y1 - y0, fb.vis.tri, off, slot, coef, ctri, flat, use_secondary, use_alpha,
+        np.float32(a_lo), int(st.model[OVERFLOW]), atm, texels, levels, tp, y0, fill, bg,
+        fb.color, fb.alpha)
 
 
 def _phong(fb, geo, st, cr, faces_c, src, slot, nvis, facing, xw, yw, oow, off, m):
