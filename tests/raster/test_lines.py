@@ -265,3 +265,37 @@ def test_smooth_points_kernel_matches_reference():
         assert np.abs(got - want)[both].max() <= 1.5 / 255, size
         # a rim pixel whose centre lies on the circle to float32 rounding may differ
         assert ((got > 0) != (want > 0)).sum() <= 1, size
+
+
+@pytest.mark.parametrize("uniform, flat, stippled, depth_test", [
+    (True, False, False, False), (False, False, False, True), (False, True, True, True),
+    (True, False, True, False)])
+def test_thin_line_kernel_draws_what_the_general_one_draws(uniform, flat, stippled, depth_test):
+    """``raster_thin_lines`` (compiled without GL_LINE_SMOOTH's code) and
+    ``raster_prims`` write the same colour and depth for 60 lines of every slope, several
+    of them crossing, in one colour or varying, flat, stippled, depth-tested or not."""
+    from shadelab.lighting.packing import ATM_WIDTH
+    from shadelab.raster import ops
+    rng = np.random.default_rng(5)
+    n = 60
+    xw = rng.uniform(-3, W + 3, 2 * n).astype(np.float32)
+    yw = rng.uniform(-3, H + 3, 2 * n).astype(np.float32)
+    zw = rng.uniform(0.1, 0.9, 2 * n).astype(np.float32)
+    A = rng.uniform(0, 1, (2 * n, L.N_LATTR)).astype(np.float32)
+    prims = np.arange(2 * n, dtype=np.int64).reshape(n, 2)
+    aprov = np.ascontiguousarray(A[prims[:, 1]])
+    fs = ops.pack(depth_test=depth_test)
+    outs = []
+    for fn in (L.raster_prims, L.raster_thin_lines):
+        depth = np.ones((H, W), np.float32)
+        out = np.zeros((H, W, 3), np.float32)
+        alpha = np.zeros((H, W), np.float32)
+        stip = np.array([1, 2, 0x3F0F], np.int64) if stippled else np.zeros(3, np.int64)
+        fn.kernel(0, H, L.LINES, prims, aprov, np.zeros(n, np.int64), xw, yw, zw,
+                  np.ones(2 * n, np.float32), A, flat, uniform, 1.0, False, stip,
+                  np.array([0, 0, W, H], np.int64), fs, 0, np.zeros(ATM_WIDTH), False, depth,
+                  out, alpha, np.zeros((0, 0), np.uint8))
+        outs.append((out, depth, alpha))
+    assert (outs[0][0] > 0).any(axis=2).sum() > 200
+    for a, b in zip(*outs):
+        assert np.array_equal(a, b)

@@ -520,6 +520,31 @@ band, on the caller's thread)."""
 def raster_prims(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
                  size, round_points, stipple, box, fs, overflow, atm, sec, depth, out, alpha,
                  stencil):
+    """Points and lines of every kind (:func:`_raster_rows`; :func:`raster_thin_lines`
+    for lines without GL_LINE_SMOOTH)."""
+    _raster_rows(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
+                 size, round_points, stipple, box, fs, overflow, atm, sec, depth, out, alpha,
+                 stencil)
+
+
+@threaded
+def raster_thin_lines(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat,
+                      uniform, size, round_points, stipple, box, fs, overflow, atm, sec, depth,
+                      out, alpha, stencil):
+    """:func:`raster_prims` for lines (``kind`` LINES) without GL_LINE_SMOOTH
+    (``round_points`` False), the usual wire frame: the same pixels from code compiled
+    with ``round_points`` the constant False, which Numba prunes before typing (no
+    antialiasing code: it compiles and runs faster). ``kind`` stays an argument: with
+    the constant LINES as well, pruning the points' branch (it ends in ``continue``)
+    made code that crashed on a second line drawn in one uniform colour (Numba 0.68)."""
+    _raster_rows(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
+                 size, False, stipple, box, fs, overflow, atm, sec, depth, out, alpha, stencil)
+
+
+@kernel(inline=True)
+def _raster_rows(band0, band1, kind, prims, aprov, cbase, xw, yw, zw, oow, A, flat, uniform,
+                 size, round_points, stipple, box, fs, overflow, atm, sec, depth, out, alpha,
+                 stencil):
     """Rasterize points or lines in submission order and write their fragments in the
     rows ``box[1] + band0 <= y < box[1] + band1``: ``raster_prims(box[3] - box[1], ...)``
     runs bands of rows on threads. Every band takes every primitive that reaches it, in
@@ -973,8 +998,8 @@ def draw(fb: Framebuffer, geo: Geometry, st: DrawState, kind: int, size: float =
     if rows <= 0 or x1 <= x0:
         return len(prims)
     # row bands on threads for a large draw (each takes the primitives in order)
-    run = raster_prims if len(prims) >= RASTER_THREADS_MIN else \
-        (lambda n, *args: raster_prims.kernel(0, n, *args))
+    fn = raster_thin_lines if kind == LINES and not smooth else raster_prims
+    run = fn if len(prims) >= RASTER_THREADS_MIN else (lambda n, *args: fn.kernel(0, n, *args))
     run(rows, int(kind), prims, aprov, cbase, xw, yw, zw, oow,
         np.ascontiguousarray(Ac, np.float32), st.shade == _p.FLAT, bool(uniform), float(size),
         bool(smooth), stip, box, fragment_state(st), int(st.model[OVERFLOW]), atm,
