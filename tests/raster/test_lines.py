@@ -299,3 +299,52 @@ def test_thin_line_kernel_draws_what_the_general_one_draws(uniform, flat, stippl
     assert (outs[0][0] > 0).any(axis=2).sum() > 200
     for a, b in zip(*outs):
         assert np.array_equal(a, b)
+
+
+def test_thin_line_kernel_agrees_over_random_states():
+    """The same over 80 random draws: 1-40 lines (some sharing vertices, some on half
+    pixels), widths 0.5-5.5, flat, uniform, stipple with counters, depth test and function,
+    depth writes, blending, secondary colour, with and without an alpha buffer, a box
+    inside the buffer. (The kernels' compile with NUMBA_BOUNDSCHECK=1 passed 300 such draws
+    with no index out of bounds.)"""
+    from shadelab.lighting.packing import ATM_WIDTH
+    from shadelab.raster import ops
+    rng = np.random.default_rng(11)
+    for trial in range(80):
+        n = int(rng.integers(1, 40))
+        xw = rng.uniform(-4, W + 4, 2 * n)
+        yw = rng.uniform(-4, H + 4, 2 * n)
+        if rng.random() < 0.3:
+            xw, yw = np.round(xw * 2) / 2, np.round(yw * 2) / 2
+        xw, yw = xw.astype(np.float32), yw.astype(np.float32)
+        zw = rng.uniform(0, 1, 2 * n).astype(np.float32)
+        A = rng.uniform(0, 1, (2 * n, L.N_LATTR)).astype(np.float32)
+        prims = np.arange(2 * n, dtype=np.int64).reshape(n, 2)
+        if rng.random() < 0.3:
+            prims = rng.integers(0, 2 * n, (n, 2)).astype(np.int64)
+        aprov = np.ascontiguousarray(A[prims[:, 1]])
+        flat, uniform = bool(rng.random() < 0.3), bool(rng.random() < 0.3)
+        size = float(rng.choice([1.0, 1.0, 2.0, 3.0, 0.5, 5.5]))
+        stip = (np.array([1, int(rng.integers(1, 4)), int(rng.integers(0, 65536))], np.int64)
+                if rng.random() < 0.3 else np.zeros(3, np.int64))
+        fs = ops.pack(depth_test=bool(rng.random() < 0.6),
+                      depth_func=int(rng.choice([ops.LESS, ops.LEQUAL, ops.ALWAYS, ops.GREATER])),
+                      depth_write=bool(rng.random() < 0.8), blend=bool(rng.random() < 0.2),
+                      src_rgb=ops.SRC_ALPHA, dst_rgb=ops.ONE_MINUS_SRC_ALPHA)
+        sec = bool(rng.random() < 0.3)
+        has_alpha = rng.random() < 0.5
+        box = np.array([rng.integers(0, 6), rng.integers(0, 6), W - rng.integers(0, 6),
+                        H - rng.integers(0, 6)], np.int64)
+        cbase = rng.integers(0, 30, n).astype(np.int64)
+        outs = []
+        for fn in (L.raster_prims, L.raster_thin_lines):
+            depth = np.full((H, W), 0.5, np.float32)
+            out = np.zeros((H, W, 3), np.float32)
+            alpha = np.zeros((H, W) if has_alpha else (0, 0), np.float32)
+            fn.kernel(0, int(box[3] - box[1]), L.LINES, prims, aprov, cbase, xw, yw, zw,
+                      np.ones(2 * n, np.float32), A, flat, uniform, size, False, stip, box, fs,
+                      0, np.zeros(ATM_WIDTH), sec, depth, out, alpha,
+                      np.zeros((0, 0), np.uint8))
+            outs.append((out, depth, alpha))
+        for a, b in zip(*outs):
+            assert np.array_equal(a, b), trial
