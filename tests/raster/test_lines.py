@@ -267,6 +267,23 @@ def test_smooth_points_kernel_matches_reference():
         assert ((got > 0) != (want > 0)).sum() <= 1, size
 
 
+def _thin_and_general(prims, xw, yw, zw, A, aprov, cbase, flat, uniform, size, stip, box, fs,
+                      sec, has_alpha, depth0=0.5):
+    """(colour, depth, alpha) that ``raster_prims`` and ``raster_thin_lines`` write for the
+    same lines (window coordinates as given, 1/w = 1, the depth buffer at ``depth0``)."""
+    from shadelab.lighting.packing import ATM_WIDTH
+    outs = []
+    for fn in (L.raster_prims, L.raster_thin_lines):
+        depth = np.full((H, W), depth0, np.float32)
+        out = np.zeros((H, W, 3), np.float32)
+        alpha = np.zeros((H, W) if has_alpha else (0, 0), np.float32)
+        fn.kernel(0, int(box[3] - box[1]), L.LINES, prims, aprov, cbase, xw, yw, zw,
+                  np.ones(len(xw), np.float32), A, flat, uniform, size, False, stip, box, fs, 0,
+                  np.zeros(ATM_WIDTH), sec, depth, out, alpha, np.zeros((0, 0), np.uint8))
+        outs.append((out, depth, alpha))
+    return outs
+
+
 @pytest.mark.parametrize("uniform, flat, stippled, depth_test", [
     (True, False, False, False), (False, False, False, True), (False, True, True, True),
     (True, False, True, False)])
@@ -274,7 +291,6 @@ def test_thin_line_kernel_draws_what_the_general_one_draws(uniform, flat, stippl
     """``raster_thin_lines`` (compiled without GL_LINE_SMOOTH's code) and
     ``raster_prims`` write the same colour and depth for 60 lines of every slope, several
     of them crossing, in one colour or varying, flat, stippled, depth-tested or not."""
-    from shadelab.lighting.packing import ATM_WIDTH
     from shadelab.raster import ops
     rng = np.random.default_rng(5)
     n = 60
@@ -284,18 +300,10 @@ def test_thin_line_kernel_draws_what_the_general_one_draws(uniform, flat, stippl
     A = rng.uniform(0, 1, (2 * n, L.N_LATTR)).astype(np.float32)
     prims = np.arange(2 * n, dtype=np.int64).reshape(n, 2)
     aprov = np.ascontiguousarray(A[prims[:, 1]])
-    fs = ops.pack(depth_test=depth_test)
-    outs = []
-    for fn in (L.raster_prims, L.raster_thin_lines):
-        depth = np.ones((H, W), np.float32)
-        out = np.zeros((H, W, 3), np.float32)
-        alpha = np.zeros((H, W), np.float32)
-        stip = np.array([1, 2, 0x3F0F], np.int64) if stippled else np.zeros(3, np.int64)
-        fn.kernel(0, H, L.LINES, prims, aprov, np.zeros(n, np.int64), xw, yw, zw,
-                  np.ones(2 * n, np.float32), A, flat, uniform, 1.0, False, stip,
-                  np.array([0, 0, W, H], np.int64), fs, 0, np.zeros(ATM_WIDTH), False, depth,
-                  out, alpha, np.zeros((0, 0), np.uint8))
-        outs.append((out, depth, alpha))
+    stip = np.array([1, 2, 0x3F0F], np.int64) if stippled else np.zeros(3, np.int64)
+    outs = _thin_and_general(prims, xw, yw, zw, A, aprov, np.zeros(n, np.int64), flat, uniform,
+                             1.0, stip, np.array([0, 0, W, H], np.int64),
+                             ops.pack(depth_test=depth_test), False, True, depth0=1.0)
     assert (outs[0][0] > 0).any(axis=2).sum() > 200
     for a, b in zip(*outs):
         assert np.array_equal(a, b)
@@ -307,7 +315,6 @@ def test_thin_line_kernel_agrees_over_random_states():
     depth writes, blending, secondary colour, with and without an alpha buffer, a box
     inside the buffer. (The kernels' compile with NUMBA_BOUNDSCHECK=1 passed 300 such draws
     with no index out of bounds.)"""
-    from shadelab.lighting.packing import ATM_WIDTH
     from shadelab.raster import ops
     rng = np.random.default_rng(11)
     for trial in range(80):
@@ -336,15 +343,7 @@ def test_thin_line_kernel_agrees_over_random_states():
         box = np.array([rng.integers(0, 6), rng.integers(0, 6), W - rng.integers(0, 6),
                         H - rng.integers(0, 6)], np.int64)
         cbase = rng.integers(0, 30, n).astype(np.int64)
-        outs = []
-        for fn in (L.raster_prims, L.raster_thin_lines):
-            depth = np.full((H, W), 0.5, np.float32)
-            out = np.zeros((H, W, 3), np.float32)
-            alpha = np.zeros((H, W) if has_alpha else (0, 0), np.float32)
-            fn.kernel(0, int(box[3] - box[1]), L.LINES, prims, aprov, cbase, xw, yw, zw,
-                      np.ones(2 * n, np.float32), A, flat, uniform, size, False, stip, box, fs,
-                      0, np.zeros(ATM_WIDTH), sec, depth, out, alpha,
-                      np.zeros((0, 0), np.uint8))
-            outs.append((out, depth, alpha))
+        outs = _thin_and_general(prims, xw, yw, zw, A, aprov, cbase, flat, uniform, size, stip,
+                                 box, fs, sec, has_alpha)
         for a, b in zip(*outs):
             assert np.array_equal(a, b), trial
